@@ -1,0 +1,1 @@
+//! Active auxiliary bearing physics. See docs/physics.md.

@@ -1,0 +1,1 @@
+//! Rotor / AMB physics. See docs/rotor.md.
