@@ -1,0 +1,1304 @@
+//! The C ABI of `fmi3Functions.h`, generic over the model: the only module with `unsafe`.
+//!
+//! Each function here is the thin `extern "C"` twin of a safe [`Instance`] method: it checks
+//! pointers, turns C arrays into slices, runs the safe method inside `catch_unwind` so no
+//! panic reaches the host, logs a refusal through the importer's logger and maps it to
+//! `fmi3Error` or `fmi3Discard`. [`crate::export_fmu!`] instantiates them for one model under
+//! the standard's symbol names.
+#![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
+
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+pub use fmi_sys::fmi3::*;
+
+use crate::instance::{ErrorStatus, FmiError, Instance, LogCategory, LogSink};
+use crate::snapshot::Snapshot;
+use crate::variables::find;
+use crate::Model;
+
+const OK: fmi3Status = fmi3Status_fmi3OK;
+const ERROR: fmi3Status = fmi3Status_fmi3Error;
+const DISCARD: fmi3Status = fmi3Status_fmi3Discard;
+/// Marks a live instance, so that a pointer that is not one of ours (or a freed one whose
+/// memory was not reused yet) is refused rather than used.
+const MAGIC: u64 = 0x4141_4246_4d49_3330; // "AABFMI30"
+
+/// Name of the environment variable that forces a panic inside the named FMI function of
+/// every instance created while it is set: the misuse tests use it to prove that no panic
+/// crosses the C boundary. Read once at instantiation, never written.
+pub const FORCE_PANIC_ENV: &str = "AAB_FMU_TEST_PANIC";
+
+struct FfiInstance<M: Model> {
+    magic: u64,
+    inner: Instance<M>,
+    /// Keeps the strings handed out by `fmi3GetString` alive until the next call.
+    strings: Vec<CString>,
+    /// FMU states created by this instance; any other pointer is refused.
+    states: Vec<*mut Snapshot<M>>,
+    force_panic: Option<String>,
+}
+
+/// The importer's logger callback and environment. The environment pointer is the
+/// importer's to keep valid for the life of the instance (FMI 3.0, 2.3.1).
+struct Logger {
+    callback: unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String),
+    env: fmi3InstanceEnvironment,
+}
+// SAFETY: the standard lets an instance be used from any one thread at a time; the
+// environment pointer is only passed back to the importer's own callback.
+unsafe impl Send for Logger {}
+
+impl Logger {
+    fn sink(self) -> LogSink {
+        // Whole-struct capture (not the fields, which edition 2021 would split out) keeps Send.
+        let logger = self;
+        Box::new(move |category: LogCategory, message: &str| {
+            let logger = &logger;
+            let status = match category {
+                LogCategory::Events => OK,
+                LogCategory::Warning => fmi3Status_fmi3Warning,
+                LogCategory::Discard => DISCARD,
+                LogCategory::Error => ERROR,
+            };
+            let cat = CString::new(category.name()).unwrap_or_default();
+            let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
+            // SAFETY: callback and env come from the importer, which guarantees them valid
+            // while the instance lives; the strings outlive the call.
+            unsafe { (logger.callback)(logger.env, status, cat.as_ptr(), msg.as_ptr()) }
+        })
+    }
+}
+
+fn panic_message(payload: &Box<dyn std::any::Any + Send>) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_owned()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic payload".to_owned()
+    }
+}
+
+fn status_of(err: &FmiError) -> fmi3Status {
+    match err.status() {
+        ErrorStatus::Discard => DISCARD,
+        ErrorStatus::Error => ERROR,
+    }
+}
+
+/// Runs `body` on a live instance of ours, catching panics and reporting errors.
+unsafe fn guard<M: Model>(
+    instance: fmi3Instance,
+    function: &'static str,
+    body: impl FnOnce(&mut FfiInstance<M>) -> Result<fmi3Status, FmiError>,
+) -> fmi3Status {
+    if instance.is_null() {
+        return ERROR;
+    }
+    let ptr = instance as *mut FfiInstance<M>;
+    // SAFETY: non-null; an importer passes back what fmi3InstantiateCoSimulation returned.
+    // The magic check refuses pointers that are plainly not ours.
+    if unsafe { (*ptr).magic } != MAGIC {
+        return ERROR;
+    }
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: as above; the importer calls one function of an instance at a time.
+        let inst = unsafe { &mut *ptr };
+        if inst.force_panic.as_deref() == Some(function) {
+            panic!("forced by {FORCE_PANIC_ENV}={function}");
+        }
+        body(inst)
+    }));
+    // SAFETY: as above; the closure's borrow has ended.
+    let inst = unsafe { &mut *ptr };
+    match result {
+        Ok(Ok(status)) => status,
+        Ok(Err(err)) => {
+            let status = status_of(&err);
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.inner.report(function, &err)));
+            status
+        }
+        Err(payload) => {
+            let err = FmiError::Panic(panic_message(&payload));
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.inner.report(function, &err)));
+            ERROR
+        }
+    }
+}
+
+/// A C array as a slice; `n == 0` accepts NULL, otherwise NULL is refused.
+unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &'static str) -> Result<&'a [T], FmiError> {
+    if n == 0 {
+        Ok(&[])
+    } else if ptr.is_null() {
+        Err(FmiError::NullPointer(what))
+    } else {
+        // SAFETY: the importer guarantees n readable elements at a non-null pointer.
+        Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+    }
+}
+
+unsafe fn slice_mut<'a, T>(
+    ptr: *mut T,
+    n: usize,
+    what: &'static str,
+) -> Result<&'a mut [T], FmiError> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if ptr.is_null() {
+        Err(FmiError::NullPointer(what))
+    } else {
+        // SAFETY: the importer guarantees n writable elements at a non-null pointer.
+        Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+    }
+}
+
+unsafe fn c_str<'a>(ptr: *const c_char, what: &'static str) -> Result<&'a str, FmiError> {
+    if ptr.is_null() {
+        return Err(FmiError::NullPointer(what));
+    }
+    // SAFETY: the importer passes NUL-terminated strings.
+    unsafe { CStr::from_ptr(ptr) }
+        .to_str()
+        .map_err(|_| FmiError::BadArgument(format!("{what} is not valid UTF-8")))
+}
+
+unsafe fn write_out<T>(ptr: *mut T, value: T) {
+    if !ptr.is_null() {
+        // SAFETY: non-null out-parameter supplied by the importer.
+        unsafe { ptr.write(value) }
+    }
+}
+
+pub unsafe fn get_version() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+pub unsafe fn instantiate_co_simulation<M: Model>(
+    instance_name: fmi3String,
+    instantiation_token: fmi3String,
+    _resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    event_mode_used: fmi3Boolean,
+    _early_return_allowed: fmi3Boolean,
+    _required_intermediate_variables: *const fmi3ValueReference,
+    _n_required_intermediate_variables: usize,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    _intermediate_update: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let mut sink = log_message.map(|callback| {
+            Logger {
+                callback,
+                env: instance_environment,
+            }
+            .sink()
+        });
+        let mut fail = |msg: String| {
+            if let Some(s) = sink.as_mut() {
+                s(
+                    LogCategory::Error,
+                    &format!("fmi3InstantiateCoSimulation: {msg}"),
+                );
+            }
+            std::ptr::null_mut::<c_void>()
+        };
+        // SAFETY: strings from the importer, NUL-terminated or NULL.
+        let name = match unsafe { c_str(instance_name, "instanceName") } {
+            Ok(n) => n.to_owned(),
+            Err(e) => return fail(e.to_string()),
+        };
+        let token = match unsafe { c_str(instantiation_token, "instantiationToken") } {
+            Ok(t) => t.to_owned(),
+            Err(e) => return fail(e.to_string()),
+        };
+        if event_mode_used {
+            return fail("eventModeUsed = true, but this FMU has no Event Mode".into());
+        }
+        match Instance::<M>::new(&name, &token, logging_on, sink.take()) {
+            Ok(inner) => {
+                let force_panic = std::env::var(FORCE_PANIC_ENV).ok();
+                let boxed = Box::new(FfiInstance {
+                    magic: MAGIC,
+                    inner,
+                    strings: Vec::new(),
+                    states: Vec::new(),
+                    force_panic,
+                });
+                Box::into_raw(boxed) as fmi3Instance
+            }
+            Err((err, s)) => {
+                sink = s;
+                if let Some(s) = sink.as_mut() {
+                    s(
+                        LogCategory::Error,
+                        &format!("fmi3InstantiateCoSimulation: {err}"),
+                    );
+                }
+                std::ptr::null_mut()
+            }
+        }
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+/// Model Exchange and Scheduled Execution are not provided: NULL, with a message.
+pub unsafe fn instantiate_unsupported(
+    interface: &str,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        if let Some(callback) = log_message {
+            let mut sink = Logger {
+                callback,
+                env: instance_environment,
+            }
+            .sink();
+            sink(
+                LogCategory::Error,
+                &format!("{interface} is not supported: this is a Co-Simulation FMU"),
+            );
+        }
+    }));
+    std::ptr::null_mut()
+}
+
+pub unsafe fn free_instance<M: Model>(instance: fmi3Instance) {
+    if instance.is_null() {
+        return;
+    }
+    let ptr = instance as *mut FfiInstance<M>;
+    // SAFETY: see guard.
+    if unsafe { (*ptr).magic } != MAGIC {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: a live instance of ours; the importer does not use it after this call.
+        let mut boxed = unsafe { Box::from_raw(ptr) };
+        boxed.magic = 0;
+        for s in boxed.states.drain(..) {
+            // SAFETY: every registered state came from Box::into_raw and was not freed.
+            drop(unsafe { Box::from_raw(s) });
+        }
+    }));
+}
+
+pub unsafe fn set_debug_logging<M: Model>(
+    instance: fmi3Instance,
+    logging_on: fmi3Boolean,
+    n_categories: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3SetDebugLogging", |inst| {
+            let ptrs = slice(categories, n_categories, "categories")?;
+            let mut names = Vec::with_capacity(ptrs.len());
+            for &p in ptrs {
+                names.push(c_str(p, "categories[i]")?);
+            }
+            inst.inner.set_debug_logging(logging_on, &names)?;
+            Ok(OK)
+        })
+    }
+}
+
+pub unsafe fn enter_initialization_mode<M: Model>(
+    instance: fmi3Instance,
+    tolerance_defined: fmi3Boolean,
+    tolerance: fmi3Float64,
+    start_time: fmi3Float64,
+    stop_time_defined: fmi3Boolean,
+    stop_time: fmi3Float64,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3EnterInitializationMode", |inst| {
+            inst.inner.enter_initialization_mode(
+                tolerance_defined.then_some(tolerance),
+                start_time,
+                stop_time_defined.then_some(stop_time),
+            )?;
+            Ok(OK)
+        })
+    }
+}
+
+pub unsafe fn exit_initialization_mode<M: Model>(instance: fmi3Instance) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3ExitInitializationMode", |inst| {
+            inst.inner.exit_initialization_mode()?;
+            Ok(OK)
+        })
+    }
+}
+
+pub unsafe fn enter_step_mode<M: Model>(instance: fmi3Instance) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3EnterStepMode", |inst| {
+            inst.inner.enter_step_mode()?;
+            Ok(OK)
+        })
+    }
+}
+
+pub unsafe fn terminate<M: Model>(instance: fmi3Instance) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3Terminate", |inst| {
+            inst.inner.terminate()?;
+            Ok(OK)
+        })
+    }
+}
+
+pub unsafe fn reset<M: Model>(instance: fmi3Instance) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3Reset", |inst| {
+            inst.inner.reset();
+            Ok(OK)
+        })
+    }
+}
+
+macro_rules! getter {
+    ($name:ident, $fmi:literal, $t:ty, $method:ident) => {
+        pub unsafe fn $name<M: Model>(
+            instance: fmi3Instance,
+            vrs: *const fmi3ValueReference,
+            n_vrs: usize,
+            values: *mut $t,
+            n_values: usize,
+        ) -> fmi3Status {
+            unsafe {
+                guard::<M>(instance, $fmi, |inst| {
+                    let vrs = slice(vrs, n_vrs, "valueReferences")?;
+                    let out = slice_mut(values, n_values, "values")?;
+                    inst.inner.$method(vrs, out)?;
+                    Ok(OK)
+                })
+            }
+        }
+    };
+}
+
+macro_rules! setter {
+    ($name:ident, $fmi:literal, $t:ty, $method:ident) => {
+        pub unsafe fn $name<M: Model>(
+            instance: fmi3Instance,
+            vrs: *const fmi3ValueReference,
+            n_vrs: usize,
+            values: *const $t,
+            n_values: usize,
+        ) -> fmi3Status {
+            unsafe {
+                guard::<M>(instance, $fmi, |inst| {
+                    let vrs = slice(vrs, n_vrs, "valueReferences")?;
+                    let vals = slice(values, n_values, "values")?;
+                    inst.inner.$method(vrs, vals)?;
+                    Ok(OK)
+                })
+            }
+        }
+    };
+}
+
+getter!(get_float64, "fmi3GetFloat64", fmi3Float64, get_float64);
+getter!(get_int32, "fmi3GetInt32", fmi3Int32, get_int32);
+getter!(get_int64, "fmi3GetInt64", fmi3Int64, get_int64);
+getter!(get_boolean, "fmi3GetBoolean", fmi3Boolean, get_boolean);
+setter!(set_float64, "fmi3SetFloat64", fmi3Float64, set_float64);
+setter!(set_int32, "fmi3SetInt32", fmi3Int32, set_int32);
+setter!(set_int64, "fmi3SetInt64", fmi3Int64, set_int64);
+
+/// `fmi3SetBoolean`: C `bool` may hold bit patterns other than 0 and 1 when the importer
+/// is careless; read them as bytes so no invalid `bool` is ever formed.
+pub unsafe fn set_boolean<M: Model>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vrs: usize,
+    values: *const fmi3Boolean,
+    n_values: usize,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3SetBoolean", |inst| {
+            let vrs = slice(vrs, n_vrs, "valueReferences")?;
+            let bytes = slice(values as *const u8, n_values, "values")?;
+            let vals: Vec<bool> = bytes.iter().map(|b| *b != 0).collect();
+            inst.inner.set_boolean(vrs, &vals)?;
+            Ok(OK)
+        })
+    }
+}
+
+pub unsafe fn get_string<M: Model>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vrs: usize,
+    values: *mut fmi3String,
+    n_values: usize,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3GetString", |inst| {
+            let vrs = slice(vrs, n_vrs, "valueReferences")?;
+            let out = slice_mut(values, n_values, "values")?;
+            let strings = inst.inner.get_string(vrs, out.len())?;
+            inst.strings = strings
+                .into_iter()
+                .map(|s| CString::new(s.replace('\0', " ")).unwrap_or_default())
+                .collect();
+            for (o, s) in out.iter_mut().zip(&inst.strings) {
+                *o = s.as_ptr();
+            }
+            Ok(OK)
+        })
+    }
+}
+
+pub unsafe fn set_string<M: Model>(
+    instance: fmi3Instance,
+    vrs: *const fmi3ValueReference,
+    n_vrs: usize,
+    values: *const fmi3String,
+    n_values: usize,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3SetString", |inst| {
+            let vrs = slice(vrs, n_vrs, "valueReferences")?;
+            let ptrs = slice(values, n_values, "values")?;
+            let mut vals = Vec::with_capacity(ptrs.len());
+            for &p in ptrs {
+                vals.push(c_str(p, "values[i]")?);
+            }
+            inst.inner.set_string(vrs, &vals)?;
+            Ok(OK)
+        })
+    }
+}
+
+/// Get/Set of a type this FMU has no variables of (Float32, Int8..UInt64, Binary, Clock):
+/// an empty call succeeds, any value reference is unknown or of another type.
+pub unsafe fn no_such_type<M: Model>(
+    instance: fmi3Instance,
+    function: &'static str,
+    vrs: *const fmi3ValueReference,
+    n_vrs: usize,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, function, |inst| {
+            let _ = &inst.inner;
+            let vrs = slice(vrs, n_vrs, "valueReferences")?;
+            match vrs.first() {
+                None => Ok(OK),
+                Some(&vr) => match find(M::variables(), vr) {
+                    None => Err(FmiError::UnknownValueReference(vr)),
+                    Some(v) => Err(FmiError::BadArgument(format!(
+                        "value reference {vr} ({}) is a {}; {function} does not apply",
+                        v.name,
+                        v.base_type()
+                    ))),
+                },
+            }
+        })
+    }
+}
+
+/// Functions of capabilities this FMU does not declare: `fmi3Error` with the reason.
+pub unsafe fn unsupported<M: Model>(
+    instance: fmi3Instance,
+    function: &'static str,
+    reason: &'static str,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, function, |_| {
+            Err(FmiError::Unsupported { function, reason })
+        })
+    }
+}
+
+pub unsafe fn do_step<M: Model>(
+    instance: fmi3Instance,
+    current_communication_point: fmi3Float64,
+    communication_step_size: fmi3Float64,
+    _no_set_fmu_state_prior_to_current_point: fmi3Boolean,
+    event_handling_needed: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_successful_time: *mut fmi3Float64,
+) -> fmi3Status {
+    unsafe {
+        write_out(event_handling_needed, false);
+        write_out(terminate_simulation, false);
+        write_out(early_return, false);
+        guard::<M>(instance, "fmi3DoStep", |inst| {
+            // On refusal lastSuccessfulTime stays at the communication point: nothing moved.
+            write_out(last_successful_time, inst.inner.time());
+            let r = inst
+                .inner
+                .do_step(current_communication_point, communication_step_size)?;
+            write_out(last_successful_time, r.last_successful_time);
+            Ok(OK)
+        })
+    }
+}
+
+fn owns<M: Model>(inst: &FfiInstance<M>, state: fmi3FMUState) -> Result<usize, FmiError> {
+    inst.states
+        .iter()
+        .position(|s| *s as fmi3FMUState == state)
+        .ok_or_else(|| {
+            FmiError::BadState(
+                "pointer is not an FMU state of this instance (or was freed)".to_owned(),
+            )
+        })
+}
+
+pub unsafe fn get_fmu_state<M: Model>(
+    instance: fmi3Instance,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3GetFMUState", |inst| {
+            if state.is_null() {
+                return Err(FmiError::NullPointer("FMUState"));
+            }
+            let snap = inst.inner.get_state()?;
+            store_state(inst, state, snap)
+        })
+    }
+}
+
+/// Puts `snap` where `*state` points: overwrites one of ours, or allocates a new one.
+unsafe fn store_state<M: Model>(
+    inst: &mut FfiInstance<M>,
+    state: *mut fmi3FMUState,
+    snap: Snapshot<M>,
+) -> Result<fmi3Status, FmiError> {
+    unsafe {
+        let current = *state;
+        if !current.is_null() {
+            let i = owns(inst, current)?;
+            *inst.states[i] = snap;
+        } else {
+            let p = Box::into_raw(Box::new(snap));
+            inst.states.push(p);
+            *state = p as fmi3FMUState;
+        }
+    }
+    Ok(OK)
+}
+
+pub unsafe fn set_fmu_state<M: Model>(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3SetFMUState", |inst| {
+            if state.is_null() {
+                return Err(FmiError::NullPointer("FMUState"));
+            }
+            let i = owns(inst, state)?;
+            // SAFETY: registered, hence live.
+            let snap = &*inst.states[i];
+            inst.inner.set_state(snap);
+            Ok(OK)
+        })
+    }
+}
+
+pub unsafe fn free_fmu_state<M: Model>(
+    instance: fmi3Instance,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3FreeFMUState", |inst| {
+            if state.is_null() || (*state).is_null() {
+                return Ok(OK);
+            }
+            let i = owns(inst, *state)?;
+            let p = inst.states.swap_remove(i);
+            drop(Box::from_raw(p));
+            *state = std::ptr::null_mut();
+            Ok(OK)
+        })
+    }
+}
+
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    instance: fmi3Instance,
+    state: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3SerializedFMUStateSize", |inst| {
+            if size.is_null() {
+                return Err(FmiError::NullPointer("size"));
+            }
+            let i = owns(inst, state)?;
+            *size = (*inst.states[i]).to_bytes().len();
+            Ok(OK)
+        })
+    }
+}
+
+pub unsafe fn serialize_fmu_state<M: Model>(
+    instance: fmi3Instance,
+    state: fmi3FMUState,
+    buffer: *mut fmi3Byte,
+    size: usize,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3SerializeFMUState", |inst| {
+            let i = owns(inst, state)?;
+            let bytes = (*inst.states[i]).to_bytes();
+            if size < bytes.len() {
+                return Err(FmiError::BadArgument(format!(
+                    "buffer of {size} bytes is smaller than the {} bytes the state needs",
+                    bytes.len()
+                )));
+            }
+            let out = slice_mut(buffer, size, "serializedState")?;
+            out[..bytes.len()].copy_from_slice(&bytes);
+            out[bytes.len()..].fill(0);
+            Ok(OK)
+        })
+    }
+}
+
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    instance: fmi3Instance,
+    buffer: *const fmi3Byte,
+    size: usize,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
+    unsafe {
+        guard::<M>(instance, "fmi3DeserializeFMUState", |inst| {
+            if state.is_null() {
+                return Err(FmiError::NullPointer("FMUState"));
+            }
+            let bytes = slice(buffer, size, "serializedState")?;
+            let snap =
+                Snapshot::<M>::from_bytes(bytes).map_err(|e| FmiError::BadState(e.to_string()))?;
+            store_state(inst, state, snap)
+        })
+    }
+}
+
+/// Exports the whole of `fmi3Functions.h` for one model type under the standard's names.
+/// Each signature is checked at compile time against the `fmi3*TYPE` of the FMI headers.
+#[macro_export]
+macro_rules! export_fmu {
+    ($model:ty) => {
+        mod fmi3_exports {
+            #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+            use super::*;
+            use $crate::ffi::*;
+            use ::std::ffi::c_char;
+            type M = $model;
+
+            macro_rules! check_type {
+                ($f:ident, $t:ident) => {
+                    const _: $t = Some($f);
+                };
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetVersion() -> *const c_char {
+                unsafe { get_version() }
+            }
+            check_type!(fmi3GetVersion, fmi3GetVersionTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetDebugLogging(
+                instance: fmi3Instance,
+                loggingOn: fmi3Boolean,
+                nCategories: usize,
+                categories: *const fmi3String,
+            ) -> fmi3Status {
+                unsafe { set_debug_logging::<M>(instance, loggingOn, nCategories, categories) }
+            }
+            check_type!(fmi3SetDebugLogging, fmi3SetDebugLoggingTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+                _instanceName: fmi3String,
+                _instantiationToken: fmi3String,
+                _resourcePath: fmi3String,
+                _visible: fmi3Boolean,
+                _loggingOn: fmi3Boolean,
+                instanceEnvironment: fmi3InstanceEnvironment,
+                logMessage: fmi3LogMessageCallback,
+            ) -> fmi3Instance {
+                unsafe {
+                    instantiate_unsupported("Model Exchange", instanceEnvironment, logMessage)
+                }
+            }
+            check_type!(fmi3InstantiateModelExchange, fmi3InstantiateModelExchangeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+                instanceName: fmi3String,
+                instantiationToken: fmi3String,
+                resourcePath: fmi3String,
+                visible: fmi3Boolean,
+                loggingOn: fmi3Boolean,
+                eventModeUsed: fmi3Boolean,
+                earlyReturnAllowed: fmi3Boolean,
+                requiredIntermediateVariables: *const fmi3ValueReference,
+                nRequiredIntermediateVariables: usize,
+                instanceEnvironment: fmi3InstanceEnvironment,
+                logMessage: fmi3LogMessageCallback,
+                intermediateUpdate: fmi3IntermediateUpdateCallback,
+            ) -> fmi3Instance {
+                unsafe {
+                    instantiate_co_simulation::<M>(
+                        instanceName,
+                        instantiationToken,
+                        resourcePath,
+                        visible,
+                        loggingOn,
+                        eventModeUsed,
+                        earlyReturnAllowed,
+                        requiredIntermediateVariables,
+                        nRequiredIntermediateVariables,
+                        instanceEnvironment,
+                        logMessage,
+                        intermediateUpdate,
+                    )
+                }
+            }
+            check_type!(fmi3InstantiateCoSimulation, fmi3InstantiateCoSimulationTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+                _instanceName: fmi3String,
+                _instantiationToken: fmi3String,
+                _resourcePath: fmi3String,
+                _visible: fmi3Boolean,
+                _loggingOn: fmi3Boolean,
+                instanceEnvironment: fmi3InstanceEnvironment,
+                logMessage: fmi3LogMessageCallback,
+                _clockUpdate: fmi3ClockUpdateCallback,
+                _lockPreemption: fmi3LockPreemptionCallback,
+                _unlockPreemption: fmi3UnlockPreemptionCallback,
+            ) -> fmi3Instance {
+                unsafe {
+                    instantiate_unsupported("Scheduled Execution", instanceEnvironment, logMessage)
+                }
+            }
+            check_type!(fmi3InstantiateScheduledExecution, fmi3InstantiateScheduledExecutionTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
+                unsafe { free_instance::<M>(instance) }
+            }
+            check_type!(fmi3FreeInstance, fmi3FreeInstanceTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3EnterInitializationMode(
+                instance: fmi3Instance,
+                toleranceDefined: fmi3Boolean,
+                tolerance: fmi3Float64,
+                startTime: fmi3Float64,
+                stopTimeDefined: fmi3Boolean,
+                stopTime: fmi3Float64,
+            ) -> fmi3Status {
+                unsafe {
+                    enter_initialization_mode::<M>(
+                        instance,
+                        toleranceDefined,
+                        tolerance,
+                        startTime,
+                        stopTimeDefined,
+                        stopTime,
+                    )
+                }
+            }
+            check_type!(fmi3EnterInitializationMode, fmi3EnterInitializationModeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
+                unsafe { exit_initialization_mode::<M>(instance) }
+            }
+            check_type!(fmi3ExitInitializationMode, fmi3ExitInitializationModeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3EnterEventMode", "hasEventMode is false") }
+            }
+            check_type!(fmi3EnterEventMode, fmi3EnterEventModeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
+                unsafe { terminate::<M>(instance) }
+            }
+            check_type!(fmi3Terminate, fmi3TerminateTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
+                unsafe { reset::<M>(instance) }
+            }
+            check_type!(fmi3Reset, fmi3ResetTYPE);
+
+            $crate::__typed_accessors! {
+                fmi3GetFloat64 get_float64 fmi3Float64 *mut fmi3GetFloat64TYPE;
+                fmi3GetInt32 get_int32 fmi3Int32 *mut fmi3GetInt32TYPE;
+                fmi3GetInt64 get_int64 fmi3Int64 *mut fmi3GetInt64TYPE;
+                fmi3GetBoolean get_boolean fmi3Boolean *mut fmi3GetBooleanTYPE;
+                fmi3GetString get_string fmi3String *mut fmi3GetStringTYPE;
+                fmi3SetFloat64 set_float64 fmi3Float64 *const fmi3SetFloat64TYPE;
+                fmi3SetInt32 set_int32 fmi3Int32 *const fmi3SetInt32TYPE;
+                fmi3SetInt64 set_int64 fmi3Int64 *const fmi3SetInt64TYPE;
+                fmi3SetBoolean set_boolean fmi3Boolean *const fmi3SetBooleanTYPE;
+                fmi3SetString set_string fmi3String *const fmi3SetStringTYPE;
+            }
+            $crate::__absent_types! {
+                fmi3GetFloat32 fmi3Float32 *mut fmi3GetFloat32TYPE;
+                fmi3GetInt8 fmi3Int8 *mut fmi3GetInt8TYPE;
+                fmi3GetUInt8 fmi3UInt8 *mut fmi3GetUInt8TYPE;
+                fmi3GetInt16 fmi3Int16 *mut fmi3GetInt16TYPE;
+                fmi3GetUInt16 fmi3UInt16 *mut fmi3GetUInt16TYPE;
+                fmi3GetUInt32 fmi3UInt32 *mut fmi3GetUInt32TYPE;
+                fmi3GetUInt64 fmi3UInt64 *mut fmi3GetUInt64TYPE;
+                fmi3SetFloat32 fmi3Float32 *const fmi3SetFloat32TYPE;
+                fmi3SetInt8 fmi3Int8 *const fmi3SetInt8TYPE;
+                fmi3SetUInt8 fmi3UInt8 *const fmi3SetUInt8TYPE;
+                fmi3SetInt16 fmi3Int16 *const fmi3SetInt16TYPE;
+                fmi3SetUInt16 fmi3UInt16 *const fmi3SetUInt16TYPE;
+                fmi3SetUInt32 fmi3UInt32 *const fmi3SetUInt32TYPE;
+                fmi3SetUInt64 fmi3UInt64 *const fmi3SetUInt64TYPE;
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetBinary(
+                instance: fmi3Instance,
+                valueReferences: *const fmi3ValueReference,
+                nValueReferences: usize,
+                _valueSizes: *mut usize,
+                _values: *mut fmi3Binary,
+                _nValues: usize,
+            ) -> fmi3Status {
+                unsafe { no_such_type::<M>(instance, "fmi3GetBinary", valueReferences, nValueReferences) }
+            }
+            check_type!(fmi3GetBinary, fmi3GetBinaryTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetBinary(
+                instance: fmi3Instance,
+                valueReferences: *const fmi3ValueReference,
+                nValueReferences: usize,
+                _valueSizes: *const usize,
+                _values: *const fmi3Binary,
+                _nValues: usize,
+            ) -> fmi3Status {
+                unsafe { no_such_type::<M>(instance, "fmi3SetBinary", valueReferences, nValueReferences) }
+            }
+            check_type!(fmi3SetBinary, fmi3SetBinaryTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetClock(
+                instance: fmi3Instance,
+                valueReferences: *const fmi3ValueReference,
+                nValueReferences: usize,
+                _values: *mut fmi3Clock,
+            ) -> fmi3Status {
+                unsafe { no_such_type::<M>(instance, "fmi3GetClock", valueReferences, nValueReferences) }
+            }
+            check_type!(fmi3GetClock, fmi3GetClockTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetClock(
+                instance: fmi3Instance,
+                valueReferences: *const fmi3ValueReference,
+                nValueReferences: usize,
+                _values: *const fmi3Clock,
+            ) -> fmi3Status {
+                unsafe { no_such_type::<M>(instance, "fmi3SetClock", valueReferences, nValueReferences) }
+            }
+            check_type!(fmi3SetClock, fmi3SetClockTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
+                instance: fmi3Instance,
+                _valueReference: fmi3ValueReference,
+                _nDependencies: *mut usize,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3GetNumberOfVariableDependencies", "providesPerElementDependencies is false") }
+            }
+            check_type!(fmi3GetNumberOfVariableDependencies, fmi3GetNumberOfVariableDependenciesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetVariableDependencies(
+                instance: fmi3Instance,
+                _dependent: fmi3ValueReference,
+                _elementIndicesOfDependent: *mut usize,
+                _independents: *mut fmi3ValueReference,
+                _elementIndicesOfIndependents: *mut usize,
+                _dependencyKinds: *mut fmi3DependencyKind,
+                _nDependencies: usize,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3GetVariableDependencies", "providesPerElementDependencies is false") }
+            }
+            check_type!(fmi3GetVariableDependencies, fmi3GetVariableDependenciesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
+                unsafe { get_fmu_state::<M>(instance, FMUState) }
+            }
+            check_type!(fmi3GetFMUState, fmi3GetFMUStateTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
+                unsafe { set_fmu_state::<M>(instance, FMUState) }
+            }
+            check_type!(fmi3SetFMUState, fmi3SetFMUStateTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
+                unsafe { free_fmu_state::<M>(instance, FMUState) }
+            }
+            check_type!(fmi3FreeFMUState, fmi3FreeFMUStateTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+                instance: fmi3Instance,
+                FMUState: fmi3FMUState,
+                size: *mut usize,
+            ) -> fmi3Status {
+                unsafe { serialized_fmu_state_size::<M>(instance, FMUState, size) }
+            }
+            check_type!(fmi3SerializedFMUStateSize, fmi3SerializedFMUStateSizeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SerializeFMUState(
+                instance: fmi3Instance,
+                FMUState: fmi3FMUState,
+                serializedState: *mut fmi3Byte,
+                size: usize,
+            ) -> fmi3Status {
+                unsafe { serialize_fmu_state::<M>(instance, FMUState, serializedState, size) }
+            }
+            check_type!(fmi3SerializeFMUState, fmi3SerializeFMUStateTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3DeserializeFMUState(
+                instance: fmi3Instance,
+                serializedState: *const fmi3Byte,
+                size: usize,
+                FMUState: *mut fmi3FMUState,
+            ) -> fmi3Status {
+                unsafe { deserialize_fmu_state::<M>(instance, serializedState, size, FMUState) }
+            }
+            check_type!(fmi3DeserializeFMUState, fmi3DeserializeFMUStateTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+                instance: fmi3Instance,
+                _unknowns: *const fmi3ValueReference,
+                _nUnknowns: usize,
+                _knowns: *const fmi3ValueReference,
+                _nKnowns: usize,
+                _seed: *const fmi3Float64,
+                _nSeed: usize,
+                _sensitivity: *mut fmi3Float64,
+                _nSensitivity: usize,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3GetDirectionalDerivative", "providesDirectionalDerivatives is false") }
+            }
+            check_type!(fmi3GetDirectionalDerivative, fmi3GetDirectionalDerivativeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetAdjointDerivative(
+                instance: fmi3Instance,
+                _unknowns: *const fmi3ValueReference,
+                _nUnknowns: usize,
+                _knowns: *const fmi3ValueReference,
+                _nKnowns: usize,
+                _seed: *const fmi3Float64,
+                _nSeed: usize,
+                _sensitivity: *mut fmi3Float64,
+                _nSensitivity: usize,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3GetAdjointDerivative", "providesAdjointDerivatives is false") }
+            }
+            check_type!(fmi3GetAdjointDerivative, fmi3GetAdjointDerivativeTYPE);
+
+            $crate::__instance_only! {
+                fmi3EnterConfigurationMode fmi3EnterConfigurationModeTYPE "there are no structural parameters";
+                fmi3ExitConfigurationMode fmi3ExitConfigurationModeTYPE "there are no structural parameters";
+                fmi3EvaluateDiscreteStates fmi3EvaluateDiscreteStatesTYPE "hasEventMode is false";
+                fmi3EnterContinuousTimeMode fmi3EnterContinuousTimeModeTYPE "Model Exchange is not provided";
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
+                unsafe { enter_step_mode::<M>(instance) }
+            }
+            check_type!(fmi3EnterStepMode, fmi3EnterStepModeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetIntervalDecimal(
+                instance: fmi3Instance,
+                _valueReferences: *const fmi3ValueReference,
+                _nValueReferences: usize,
+                _intervals: *mut fmi3Float64,
+                _qualifiers: *mut fmi3IntervalQualifier,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3GetIntervalDecimal", "there are no clocks") }
+            }
+            check_type!(fmi3GetIntervalDecimal, fmi3GetIntervalDecimalTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetIntervalFraction(
+                instance: fmi3Instance,
+                _valueReferences: *const fmi3ValueReference,
+                _nValueReferences: usize,
+                _counters: *mut fmi3UInt64,
+                _resolutions: *mut fmi3UInt64,
+                _qualifiers: *mut fmi3IntervalQualifier,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3GetIntervalFraction", "there are no clocks") }
+            }
+            check_type!(fmi3GetIntervalFraction, fmi3GetIntervalFractionTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetShiftDecimal(
+                instance: fmi3Instance,
+                _valueReferences: *const fmi3ValueReference,
+                _nValueReferences: usize,
+                _shifts: *mut fmi3Float64,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3GetShiftDecimal", "there are no clocks") }
+            }
+            check_type!(fmi3GetShiftDecimal, fmi3GetShiftDecimalTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetShiftFraction(
+                instance: fmi3Instance,
+                _valueReferences: *const fmi3ValueReference,
+                _nValueReferences: usize,
+                _counters: *mut fmi3UInt64,
+                _resolutions: *mut fmi3UInt64,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3GetShiftFraction", "there are no clocks") }
+            }
+            check_type!(fmi3GetShiftFraction, fmi3GetShiftFractionTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetIntervalDecimal(
+                instance: fmi3Instance,
+                _valueReferences: *const fmi3ValueReference,
+                _nValueReferences: usize,
+                _intervals: *const fmi3Float64,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3SetIntervalDecimal", "there are no clocks") }
+            }
+            check_type!(fmi3SetIntervalDecimal, fmi3SetIntervalDecimalTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetIntervalFraction(
+                instance: fmi3Instance,
+                _valueReferences: *const fmi3ValueReference,
+                _nValueReferences: usize,
+                _counters: *const fmi3UInt64,
+                _resolutions: *const fmi3UInt64,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3SetIntervalFraction", "there are no clocks") }
+            }
+            check_type!(fmi3SetIntervalFraction, fmi3SetIntervalFractionTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetShiftDecimal(
+                instance: fmi3Instance,
+                _valueReferences: *const fmi3ValueReference,
+                _nValueReferences: usize,
+                _shifts: *const fmi3Float64,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3SetShiftDecimal", "there are no clocks") }
+            }
+            check_type!(fmi3SetShiftDecimal, fmi3SetShiftDecimalTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetShiftFraction(
+                instance: fmi3Instance,
+                _valueReferences: *const fmi3ValueReference,
+                _nValueReferences: usize,
+                _counters: *const fmi3UInt64,
+                _resolutions: *const fmi3UInt64,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3SetShiftFraction", "there are no clocks") }
+            }
+            check_type!(fmi3SetShiftFraction, fmi3SetShiftFractionTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+                instance: fmi3Instance,
+                _discreteStatesNeedUpdate: *mut fmi3Boolean,
+                _terminateSimulation: *mut fmi3Boolean,
+                _nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+                _valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+                _nextEventTimeDefined: *mut fmi3Boolean,
+                _nextEventTime: *mut fmi3Float64,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3UpdateDiscreteStates", "hasEventMode is false") }
+            }
+            check_type!(fmi3UpdateDiscreteStates, fmi3UpdateDiscreteStatesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+                instance: fmi3Instance,
+                _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+                _enterEventMode: *mut fmi3Boolean,
+                _terminateSimulation: *mut fmi3Boolean,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3CompletedIntegratorStep", "Model Exchange is not provided") }
+            }
+            check_type!(fmi3CompletedIntegratorStep, fmi3CompletedIntegratorStepTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, _time: fmi3Float64) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3SetTime", "Model Exchange is not provided") }
+            }
+            check_type!(fmi3SetTime, fmi3SetTimeTYPE);
+
+            $crate::__me_arrays! {
+                fmi3SetContinuousStates *const fmi3SetContinuousStatesTYPE;
+                fmi3GetContinuousStateDerivatives *mut fmi3GetContinuousStateDerivativesTYPE;
+                fmi3GetEventIndicators *mut fmi3GetEventIndicatorsTYPE;
+                fmi3GetContinuousStates *mut fmi3GetContinuousStatesTYPE;
+                fmi3GetNominalsOfContinuousStates *mut fmi3GetNominalsOfContinuousStatesTYPE;
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, _n: *mut usize) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3GetNumberOfEventIndicators", "Model Exchange is not provided") }
+            }
+            check_type!(fmi3GetNumberOfEventIndicators, fmi3GetNumberOfEventIndicatorsTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance, _n: *mut usize) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3GetNumberOfContinuousStates", "Model Exchange is not provided") }
+            }
+            check_type!(fmi3GetNumberOfContinuousStates, fmi3GetNumberOfContinuousStatesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+                instance: fmi3Instance,
+                _valueReferences: *const fmi3ValueReference,
+                _nValueReferences: usize,
+                _orders: *const fmi3Int32,
+                _values: *mut fmi3Float64,
+                _nValues: usize,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3GetOutputDerivatives", "maxOutputDerivativeOrder is 0") }
+            }
+            check_type!(fmi3GetOutputDerivatives, fmi3GetOutputDerivativesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3DoStep(
+                instance: fmi3Instance,
+                currentCommunicationPoint: fmi3Float64,
+                communicationStepSize: fmi3Float64,
+                noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+                eventHandlingNeeded: *mut fmi3Boolean,
+                terminateSimulation: *mut fmi3Boolean,
+                earlyReturn: *mut fmi3Boolean,
+                lastSuccessfulTime: *mut fmi3Float64,
+            ) -> fmi3Status {
+                unsafe {
+                    do_step::<M>(
+                        instance,
+                        currentCommunicationPoint,
+                        communicationStepSize,
+                        noSetFMUStatePriorToCurrentPoint,
+                        eventHandlingNeeded,
+                        terminateSimulation,
+                        earlyReturn,
+                        lastSuccessfulTime,
+                    )
+                }
+            }
+            check_type!(fmi3DoStep, fmi3DoStepTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3ActivateModelPartition(
+                instance: fmi3Instance,
+                _clockReference: fmi3ValueReference,
+                _activationTime: fmi3Float64,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, "fmi3ActivateModelPartition", "Scheduled Execution is not provided") }
+            }
+            check_type!(fmi3ActivateModelPartition, fmi3ActivateModelPartitionTYPE);
+        }
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __typed_accessors {
+    ($($fmi:ident $inner:ident $t:ident *$m:tt $ty:ident;)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $fmi(
+                instance: fmi3Instance,
+                valueReferences: *const fmi3ValueReference,
+                nValueReferences: usize,
+                values: *$m $t,
+                nValues: usize,
+            ) -> fmi3Status {
+                unsafe { $inner::<M>(instance, valueReferences, nValueReferences, values, nValues) }
+            }
+            check_type!($fmi, $ty);
+        )*
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __absent_types {
+    ($($fmi:ident $t:ident *$m:tt $ty:ident;)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $fmi(
+                instance: fmi3Instance,
+                valueReferences: *const fmi3ValueReference,
+                nValueReferences: usize,
+                _values: *$m $t,
+                _nValues: usize,
+            ) -> fmi3Status {
+                unsafe { no_such_type::<M>(instance, stringify!($fmi), valueReferences, nValueReferences) }
+            }
+            check_type!($fmi, $ty);
+        )*
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __instance_only {
+    ($($fmi:ident $ty:ident $reason:literal;)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $fmi(instance: fmi3Instance) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, stringify!($fmi), $reason) }
+            }
+            check_type!($fmi, $ty);
+        )*
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __me_arrays {
+    ($($fmi:ident *$m:tt $ty:ident;)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $fmi(
+                instance: fmi3Instance,
+                _values: *$m fmi3Float64,
+                _n: usize,
+            ) -> fmi3Status {
+                unsafe { unsupported::<M>(instance, stringify!($fmi), "Model Exchange is not provided") }
+            }
+            check_type!($fmi, $ty);
+        )*
+    };
+}

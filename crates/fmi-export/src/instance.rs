@@ -1,0 +1,705 @@
+//! The safe half of the export layer: one FMU instance, its state machine, and every check on
+//! the arguments of an FMI call. [`crate::ffi`] is a thin `extern "C"` twin of these methods.
+
+use crate::snapshot::Snapshot;
+use crate::variables::{find, BaseType, Causality, Initial, Kind, Variability, Variable};
+use crate::{instantiation_token, Model, ModelError};
+
+/// The states of the FMI 3.0 Co-Simulation state machine that this layer supports (no Event
+/// Mode, no Configuration Mode), plus `Failed` after an error that may have left the model
+/// inconsistent (only `fmi3Reset`, `fmi3SetFMUState`, `fmi3FreeInstance` go on from there).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Mode {
+    Instantiated,
+    InitializationMode,
+    StepMode,
+    Terminated,
+    Failed,
+}
+
+/// Log categories declared in `modelDescription.xml`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LogCategory {
+    Events,
+    Warning,
+    Discard,
+    Error,
+}
+
+impl LogCategory {
+    pub const ALL: [LogCategory; 4] = [
+        LogCategory::Events,
+        LogCategory::Warning,
+        LogCategory::Discard,
+        LogCategory::Error,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            LogCategory::Events => "logEvents",
+            LogCategory::Warning => "logStatusWarning",
+            LogCategory::Discard => "logStatusDiscard",
+            LogCategory::Error => "logStatusError",
+        }
+    }
+
+    pub fn description(self) -> &'static str {
+        match self {
+            LogCategory::Events => "Calls and events: mode changes, steps refused or retried",
+            LogCategory::Warning => "Messages of calls that return fmi3Warning",
+            LogCategory::Discard => "Messages of calls that return fmi3Discard",
+            LogCategory::Error => "Messages of calls that return fmi3Error",
+        }
+    }
+
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// Where log messages go: in the C ABI, the importer's logger callback.
+pub type LogSink = Box<dyn FnMut(LogCategory, &str) + Send>;
+
+/// Why a call was refused. Each message names what was wrong and, where it helps, what is
+/// allowed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FmiError {
+    #[error("{function} is not allowed in {mode:?}")]
+    IllegalCall { function: &'static str, mode: Mode },
+    #[error("instantiation token {got:?} does not match this FMU's {expected:?}")]
+    TokenMismatch { expected: String, got: String },
+    #[error("unknown value reference {0}")]
+    UnknownValueReference(u32),
+    #[error("value reference {vr} ({name}) is a {actual}, not a {requested}")]
+    WrongType {
+        vr: u32,
+        name: &'static str,
+        actual: BaseType,
+        requested: BaseType,
+    },
+    #[error("nValues = {n_values} does not match the {expected} values of the {n_refs} value references (all variables are scalars)")]
+    ArrayLength {
+        n_refs: usize,
+        n_values: usize,
+        expected: usize,
+    },
+    #[error("argument {0} must not be NULL")]
+    NullPointer(&'static str),
+    #[error("{name} (vr {vr}, causality {causality:?}, variability {variability:?}) cannot be set in {mode:?}")]
+    NotSettable {
+        vr: u32,
+        name: &'static str,
+        causality: Causality,
+        variability: Variability,
+        mode: Mode,
+    },
+    #[error("{name} = {value} is not a finite number")]
+    NonFinite { name: &'static str, value: f64 },
+    #[error("{name} = {value} is outside its range [{min}, {max}]")]
+    OutOfRange {
+        name: &'static str,
+        value: String,
+        min: String,
+        max: String,
+    },
+    #[error("{name}: {value} is not a valid item of the enumeration")]
+    BadEnumerationItem { name: &'static str, value: i64 },
+    #[error("currentCommunicationPoint {got} does not match the FMU's time {expected}")]
+    TimeMismatch { expected: f64, got: f64 },
+    #[error("communicationStepSize {0} must be positive and finite")]
+    BadStepSize(f64),
+    #[error("the step to {end} goes beyond the stop time {stop}")]
+    BeyondStopTime { end: f64, stop: f64 },
+    #[error("{0}")]
+    BadArgument(String),
+    #[error("FMU state: {0}")]
+    BadState(String),
+    #[error("{function} is not supported by this FMU ({reason})")]
+    Unsupported {
+        function: &'static str,
+        reason: &'static str,
+    },
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    #[error("internal error (panic caught): {0}")]
+    Panic(String),
+}
+
+/// How the FFI layer answers an error.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ErrorStatus {
+    Discard,
+    Error,
+}
+
+impl FmiError {
+    pub fn status(&self) -> ErrorStatus {
+        match self {
+            FmiError::Model(ModelError::Discard(_)) => ErrorStatus::Discard,
+            _ => ErrorStatus::Error,
+        }
+    }
+}
+
+/// What `fmi3DoStep` reports besides its status.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepResult {
+    pub last_successful_time: f64,
+}
+
+/// One instance of model `M`.
+pub struct Instance<M: Model> {
+    name: String,
+    mode: Mode,
+    /// Current communication point [s]; set from the master's own numbers at each step so it
+    /// never drifts from the master's time.
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    model: M,
+    sink: Option<LogSink>,
+    logging_on: bool,
+    categories: [bool; 4],
+}
+
+impl<M: Model> Instance<M> {
+    /// `fmi3InstantiateCoSimulation`: refuses a token that is not this table's.
+    pub fn new(
+        name: &str,
+        token: &str,
+        logging_on: bool,
+        sink: Option<LogSink>,
+    ) -> Result<Self, (FmiError, Option<LogSink>)> {
+        let expected = instantiation_token::<M>();
+        if token != expected {
+            return Err((
+                FmiError::TokenMismatch {
+                    expected,
+                    got: token.to_owned(),
+                },
+                sink,
+            ));
+        }
+        let mut inst = Instance {
+            name: name.to_owned(),
+            mode: Mode::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            model: M::default(),
+            sink,
+            logging_on,
+            categories: [true; 4],
+        };
+        inst.log(LogCategory::Events, "instantiated");
+        Ok(inst)
+    }
+
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// Logs through the sink if logging is on and the category enabled. Errors are logged
+    /// even with logging off unless `fmi3SetDebugLogging` disabled their category, as the
+    /// Reference FMUs do: an importer that refuses debug output still learns why a call failed.
+    pub fn log(&mut self, category: LogCategory, message: &str) {
+        let enabled = self.categories[category.index()]
+            && (self.logging_on || category == LogCategory::Error);
+        if enabled {
+            if let Some(sink) = self.sink.as_mut() {
+                sink(category, message);
+            }
+        }
+    }
+
+    /// Logs a refused call and moves to `Failed` where the model may be inconsistent.
+    pub fn report(&mut self, function: &str, err: &FmiError) {
+        let category = match err.status() {
+            ErrorStatus::Discard => LogCategory::Discard,
+            ErrorStatus::Error => LogCategory::Error,
+        };
+        if matches!(
+            err,
+            FmiError::Panic(_) | FmiError::Model(ModelError::Fatal(_))
+        ) {
+            self.mode = Mode::Failed;
+        }
+        self.log(category, &format!("{function}: {err}"));
+    }
+
+    fn require(&self, function: &'static str, allowed: &[Mode]) -> Result<(), FmiError> {
+        if allowed.contains(&self.mode) {
+            Ok(())
+        } else {
+            Err(FmiError::IllegalCall {
+                function,
+                mode: self.mode,
+            })
+        }
+    }
+
+    /// `fmi3SetDebugLogging`. An empty category list means all categories.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), FmiError> {
+        let mut selected = [categories.is_empty(); 4];
+        for c in categories {
+            let cat = LogCategory::ALL
+                .iter()
+                .find(|k| k.name() == *c)
+                .ok_or_else(|| {
+                    FmiError::BadArgument(format!(
+                        "unknown log category {c:?}; declared: {}",
+                        LogCategory::ALL.map(|k| k.name()).join(", ")
+                    ))
+                })?;
+            selected[cat.index()] = true;
+        }
+        self.logging_on = on;
+        if on {
+            self.categories = selected;
+        } else if !categories.is_empty() {
+            for (i, s) in selected.iter().enumerate() {
+                if *s {
+                    self.categories[i] = false;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `fmi3EnterInitializationMode`.
+    pub fn enter_initialization_mode(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), FmiError> {
+        self.require("fmi3EnterInitializationMode", &[Mode::Instantiated])?;
+        if !start_time.is_finite() {
+            return Err(FmiError::BadArgument(format!(
+                "startTime {start_time} is not finite"
+            )));
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return Err(FmiError::BadArgument(format!(
+                    "tolerance {tol} must be positive and finite"
+                )));
+            }
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return Err(FmiError::BadArgument(format!(
+                    "stopTime {stop} must be finite and not before startTime {start_time}"
+                )));
+            }
+        }
+        self.start_time = start_time;
+        self.time = start_time;
+        self.stop_time = stop_time;
+        self.mode = Mode::InitializationMode;
+        self.log(LogCategory::Events, "entered Initialization Mode");
+        Ok(())
+    }
+
+    /// `fmi3ExitInitializationMode`: the model checks its parameters together; a refusal
+    /// leaves the instance in Initialization Mode so the parameter can be corrected.
+    pub fn exit_initialization_mode(&mut self) -> Result<(), FmiError> {
+        self.require("fmi3ExitInitializationMode", &[Mode::InitializationMode])?;
+        let mut trial = self.model.clone();
+        match trial.exit_initialization() {
+            Ok(()) => {
+                self.model = trial;
+                self.mode = Mode::StepMode;
+                self.log(LogCategory::Events, "entered Step Mode");
+                Ok(())
+            }
+            Err(ModelError::Fatal(m)) => Err(FmiError::Model(ModelError::InvalidParameter {
+                name: "(model)".into(),
+                value: String::new(),
+                reason: m,
+            })),
+            Err(e) => Err(e.into()),
+        }
+    }
+
+    /// `fmi3EnterStepMode`: only for instances that use Event Mode, which this FMU does not.
+    pub fn enter_step_mode(&mut self) -> Result<(), FmiError> {
+        Err(FmiError::Unsupported {
+            function: "fmi3EnterStepMode",
+            reason: "hasEventMode is false; the instance is in Step Mode after initialization",
+        })
+    }
+
+    /// `fmi3Terminate`.
+    pub fn terminate(&mut self) -> Result<(), FmiError> {
+        self.require("fmi3Terminate", &[Mode::InitializationMode, Mode::StepMode])?;
+        self.mode = Mode::Terminated;
+        self.log(LogCategory::Events, "terminated");
+        Ok(())
+    }
+
+    /// `fmi3Reset`: back to a freshly instantiated model, from any state.
+    pub fn reset(&mut self) {
+        self.model = M::default();
+        self.mode = Mode::Instantiated;
+        self.time = 0.0;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.log(LogCategory::Events, "reset");
+    }
+
+    fn check_counts(n_refs: usize, n_values: usize) -> Result<(), FmiError> {
+        if n_refs != n_values {
+            return Err(FmiError::ArrayLength {
+                n_refs,
+                n_values,
+                expected: n_refs,
+            });
+        }
+        Ok(())
+    }
+
+    fn variable(vr: u32, requested: BaseType) -> Result<&'static Variable<M>, FmiError> {
+        let v = find(M::variables(), vr).ok_or(FmiError::UnknownValueReference(vr))?;
+        if v.base_type() != requested {
+            return Err(FmiError::WrongType {
+                vr,
+                name: v.name,
+                actual: v.base_type(),
+                requested,
+            });
+        }
+        Ok(v)
+    }
+
+    fn check_get(&self, function: &'static str) -> Result<(), FmiError> {
+        self.require(
+            function,
+            &[Mode::InitializationMode, Mode::StepMode, Mode::Terminated],
+        )
+    }
+
+    fn check_settable(&self, v: &Variable<M>) -> Result<(), FmiError> {
+        let ok = match self.mode {
+            Mode::Instantiated | Mode::InitializationMode => {
+                matches!(v.causality, Causality::Parameter | Causality::Input)
+                    && v.variability != Variability::Constant
+                    && v.effective_initial() != Some(Initial::Calculated)
+            }
+            Mode::StepMode => {
+                v.causality == Causality::Input
+                    || (v.causality == Causality::Parameter
+                        && v.variability == Variability::Tunable)
+            }
+            Mode::Terminated | Mode::Failed => false,
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(FmiError::NotSettable {
+                vr: v.vr,
+                name: v.name,
+                causality: v.causality,
+                variability: v.variability,
+                mode: self.mode,
+            })
+        }
+    }
+
+    /// Checks every value reference, mode and value first, then writes: a refused call
+    /// changes nothing. Tunable parameters in Step Mode go through a trial copy so the model
+    /// can refuse the new combination.
+    fn set_all<T: Copy>(
+        &mut self,
+        function: &'static str,
+        vrs: &[u32],
+        values: &[T],
+        base: BaseType,
+        check: impl Fn(&Variable<M>, T) -> Result<(), FmiError>,
+        write: impl Fn(&Variable<M>, &mut M, T),
+    ) -> Result<(), FmiError> {
+        if matches!(self.mode, Mode::Terminated | Mode::Failed) {
+            return Err(FmiError::IllegalCall {
+                function,
+                mode: self.mode,
+            });
+        }
+        Self::check_counts(vrs.len(), values.len())?;
+        let mut tunable = false;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let v = Self::variable(vr, base)?;
+            self.check_settable(v)?;
+            check(v, x)?;
+            tunable |= self.mode == Mode::StepMode && v.causality == Causality::Parameter;
+        }
+        if tunable {
+            let mut trial = self.model.clone();
+            for (&vr, &x) in vrs.iter().zip(values) {
+                write(Self::variable(vr, base)?, &mut trial, x);
+            }
+            trial.tunable_changed()?;
+            self.model = trial;
+        } else {
+            for (&vr, &x) in vrs.iter().zip(values) {
+                write(Self::variable(vr, base)?, &mut self.model, x);
+            }
+        }
+        Ok(())
+    }
+
+    pub fn get_float64(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
+        self.check_get("fmi3GetFloat64")?;
+        Self::check_counts(vrs.len(), out.len())?;
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Kind::Float64 { get, .. } = &Self::variable(vr, BaseType::Float64)?.kind {
+                *o = get(&self.model);
+            }
+        }
+        Ok(())
+    }
+
+    pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
+        self.set_all(
+            "fmi3SetFloat64",
+            vrs,
+            values,
+            BaseType::Float64,
+            check_float,
+            |v, m, x| {
+                if let Kind::Float64 { set: Some(set), .. } = &v.kind {
+                    set(m, x);
+                }
+            },
+        )
+    }
+
+    pub fn get_int32(&self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmiError> {
+        self.check_get("fmi3GetInt32")?;
+        Self::check_counts(vrs.len(), out.len())?;
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Kind::Int32 { get, .. } = &Self::variable(vr, BaseType::Int32)?.kind {
+                *o = get(&self.model);
+            }
+        }
+        Ok(())
+    }
+
+    pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiError> {
+        self.set_all(
+            "fmi3SetInt32",
+            vrs,
+            values,
+            BaseType::Int32,
+            check_int,
+            |v, m, x| {
+                if let Kind::Int32 { set: Some(set), .. } = &v.kind {
+                    set(m, x);
+                }
+            },
+        )
+    }
+
+    pub fn get_int64(&self, vrs: &[u32], out: &mut [i64]) -> Result<(), FmiError> {
+        self.check_get("fmi3GetInt64")?;
+        Self::check_counts(vrs.len(), out.len())?;
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Kind::Enumeration { get, .. } = &Self::variable(vr, BaseType::Int64)?.kind {
+                *o = get(&self.model);
+            }
+        }
+        Ok(())
+    }
+
+    pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> Result<(), FmiError> {
+        self.set_all(
+            "fmi3SetInt64",
+            vrs,
+            values,
+            BaseType::Int64,
+            check_enum,
+            |v, m, x| {
+                if let Kind::Enumeration { set: Some(set), .. } = &v.kind {
+                    set(m, x);
+                }
+            },
+        )
+    }
+
+    pub fn get_boolean(&self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmiError> {
+        self.check_get("fmi3GetBoolean")?;
+        Self::check_counts(vrs.len(), out.len())?;
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Kind::Boolean { get, .. } = &Self::variable(vr, BaseType::Boolean)?.kind {
+                *o = get(&self.model);
+            }
+        }
+        Ok(())
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiError> {
+        self.set_all(
+            "fmi3SetBoolean",
+            vrs,
+            values,
+            BaseType::Boolean,
+            |_, _| Ok(()),
+            |v, m, x| {
+                if let Kind::Boolean { set: Some(set), .. } = &v.kind {
+                    set(m, x);
+                }
+            },
+        )
+    }
+
+    pub fn get_string(&self, vrs: &[u32], n_values: usize) -> Result<Vec<String>, FmiError> {
+        self.check_get("fmi3GetString")?;
+        Self::check_counts(vrs.len(), n_values)?;
+        vrs.iter()
+            .map(|&vr| match &Self::variable(vr, BaseType::String)?.kind {
+                Kind::String { get, .. } => Ok(get(&self.model)),
+                _ => Err(FmiError::UnknownValueReference(vr)),
+            })
+            .collect()
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmiError> {
+        self.set_all(
+            "fmi3SetString",
+            vrs,
+            values,
+            BaseType::String,
+            |_, _| Ok(()),
+            |v, m, x| {
+                if let Kind::String { set: Some(set), .. } = &v.kind {
+                    set(m, x);
+                }
+            },
+        )
+    }
+
+    /// `fmi3DoStep`. A model failure that leaves the state consistent is a Discard with the
+    /// state before the step kept.
+    pub fn do_step(
+        &mut self,
+        current_communication_point: f64,
+        step: f64,
+    ) -> Result<StepResult, FmiError> {
+        self.require("fmi3DoStep", &[Mode::StepMode])?;
+        if !(step.is_finite() && step > 0.0) {
+            return Err(FmiError::BadStepSize(step));
+        }
+        let t = current_communication_point;
+        // Tools accumulate the time in their own arithmetic (0.0010000000000000009 for
+        // 0.001); a millionth of the step plus a few ulps of t absorbs that and nothing more.
+        let tol = 1e-6 * step + 16.0 * f64::EPSILON * self.time.abs().max(t.abs());
+        if !t.is_finite() || (t - self.time).abs() > tol {
+            return Err(FmiError::TimeMismatch {
+                expected: self.time,
+                got: t,
+            });
+        }
+        let end = t + step;
+        if let Some(stop) = self.stop_time {
+            if end > stop + tol {
+                return Err(FmiError::BeyondStopTime { end, stop });
+            }
+        }
+        let before = self.model.clone();
+        match self.model.do_step(t, step) {
+            Ok(()) => {
+                self.time = end;
+                Ok(StepResult {
+                    last_successful_time: end,
+                })
+            }
+            Err(e) => {
+                self.model = before;
+                Err(e.into())
+            }
+        }
+    }
+
+    /// `fmi3GetFMUState`.
+    pub fn get_state(&self) -> Result<Snapshot<M>, FmiError> {
+        self.require(
+            "fmi3GetFMUState",
+            &[
+                Mode::Instantiated,
+                Mode::InitializationMode,
+                Mode::StepMode,
+                Mode::Terminated,
+            ],
+        )?;
+        Ok(Snapshot {
+            mode: self.mode,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            model: self.model.clone(),
+        })
+    }
+
+    /// `fmi3SetFMUState`: also the way out of `Failed`.
+    pub fn set_state(&mut self, s: &Snapshot<M>) {
+        self.mode = s.mode;
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.model = s.model.clone();
+    }
+}
+
+fn check_float<M>(v: &Variable<M>, x: f64) -> Result<(), FmiError> {
+    if !x.is_finite() {
+        return Err(FmiError::NonFinite {
+            name: v.name,
+            value: x,
+        });
+    }
+    if let Kind::Float64 { min, max, .. } = &v.kind {
+        if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+            return Err(FmiError::OutOfRange {
+                name: v.name,
+                value: format!("{x:e}"),
+                min: min.map_or("-inf".into(), |m| format!("{m:e}")),
+                max: max.map_or("inf".into(), |m| format!("{m:e}")),
+            });
+        }
+    }
+    Ok(())
+}
+
+fn check_int<M>(v: &Variable<M>, x: i32) -> Result<(), FmiError> {
+    if let Kind::Int32 { min, max, .. } = &v.kind {
+        if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+            return Err(FmiError::OutOfRange {
+                name: v.name,
+                value: x.to_string(),
+                min: min.map_or("-inf".into(), |m| m.to_string()),
+                max: max.map_or("inf".into(), |m| m.to_string()),
+            });
+        }
+    }
+    Ok(())
+}
+
+fn check_enum<M>(v: &Variable<M>, x: i64) -> Result<(), FmiError> {
+    if let Kind::Enumeration { items, .. } = &v.kind {
+        if !items.iter().any(|(value, _, _)| *value == x) {
+            return Err(FmiError::BadEnumerationItem {
+                name: v.name,
+                value: x,
+            });
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,321 @@
+//! The variable table: the single source of truth for value references, names, types, units and
+//! bounds. The FFI layer reads and writes variables through it and `modelDescription.xml` is
+//! generated from it, so the two cannot drift apart.
+
+/// FMI 3.0 causality of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+/// FMI 3.0 variability of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 3.0 `initial` attribute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// Type, accessors and type-specific attributes of one variable.
+///
+/// Start values are not written here: they are read through `get` from a default-constructed
+/// model, so the default lives in exactly one place (the physics crate's `Default`).
+pub enum Kind<M> {
+    Float64 {
+        /// Unit name; every unit used must be known to [`crate::units`].
+        unit: Option<&'static str>,
+        min: Option<f64>,
+        max: Option<f64>,
+        get: fn(&M) -> f64,
+        set: Option<fn(&mut M, f64)>,
+    },
+    Int32 {
+        min: Option<i32>,
+        max: Option<i32>,
+        get: fn(&M) -> i32,
+        set: Option<fn(&mut M, i32)>,
+    },
+    /// An FMI 3.0 Enumeration (accessed with `fmi3GetInt64`/`fmi3SetInt64`).
+    Enumeration {
+        /// Name of the enumeration type in `TypeDefinitions`.
+        type_name: &'static str,
+        /// `(value, name, description)` of each item.
+        items: &'static [(i64, &'static str, &'static str)],
+        get: fn(&M) -> i64,
+        set: Option<fn(&mut M, i64)>,
+    },
+    Boolean {
+        get: fn(&M) -> bool,
+        set: Option<fn(&mut M, bool)>,
+    },
+    String {
+        get: fn(&M) -> String,
+        set: Option<fn(&mut M, &str)>,
+    },
+}
+
+/// The base type of a variable, as seen by `fmi3Get*`/`fmi3Set*`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BaseType {
+    Float64,
+    Int32,
+    Int64,
+    Boolean,
+    String,
+}
+
+impl std::fmt::Display for BaseType {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = match self {
+            BaseType::Float64 => "Float64",
+            BaseType::Int32 => "Int32",
+            BaseType::Int64 => "Int64 (Enumeration)",
+            BaseType::Boolean => "Boolean",
+            BaseType::String => "String",
+        };
+        f.write_str(s)
+    }
+}
+
+/// One row of the variable table.
+pub struct Variable<M> {
+    pub vr: u32,
+    pub name: &'static str,
+    pub description: &'static str,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` lets the generator choose the default that the standard requires for the
+    /// combination of causality and variability.
+    pub initial: Option<Initial>,
+    pub kind: Kind<M>,
+}
+
+impl<M> Variable<M> {
+    pub fn base_type(&self) -> BaseType {
+        match self.kind {
+            Kind::Float64 { .. } => BaseType::Float64,
+            Kind::Int32 { .. } => BaseType::Int32,
+            Kind::Enumeration { .. } => BaseType::Int64,
+            Kind::Boolean { .. } => BaseType::Boolean,
+            Kind::String { .. } => BaseType::String,
+        }
+    }
+
+    /// The `initial` attribute in effect (explicit, or the standard's default).
+    pub fn effective_initial(&self) -> Option<Initial> {
+        self.initial.or(match (self.causality, self.variability) {
+            (Causality::Parameter, _) | (Causality::Input, _) => Some(Initial::Exact),
+            (_, Variability::Constant) => Some(Initial::Exact),
+            (Causality::CalculatedParameter, _)
+            | (Causality::Output, _)
+            | (Causality::Local, _) => Some(Initial::Calculated),
+        })
+    }
+
+    /// Whether the variable has a start value in the model description.
+    pub fn has_start(&self) -> bool {
+        !matches!(self.effective_initial(), Some(Initial::Calculated))
+    }
+
+    /// Parameter shorthand: fixed Float64 parameter with unit and bounds.
+    #[allow(clippy::too_many_arguments)]
+    pub const fn parameter(
+        vr: u32,
+        name: &'static str,
+        description: &'static str,
+        unit: &'static str,
+        min: Option<f64>,
+        max: Option<f64>,
+        get: fn(&M) -> f64,
+        set: fn(&mut M, f64),
+    ) -> Self {
+        Variable {
+            vr,
+            name,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: None,
+            kind: Kind::Float64 {
+                unit: Some(unit),
+                min,
+                max,
+                get,
+                set: Some(set),
+            },
+        }
+    }
+
+    /// Continuous Float64 input with a unit.
+    pub const fn input(
+        vr: u32,
+        name: &'static str,
+        description: &'static str,
+        unit: &'static str,
+        get: fn(&M) -> f64,
+        set: fn(&mut M, f64),
+    ) -> Self {
+        Variable {
+            vr,
+            name,
+            description,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            kind: Kind::Float64 {
+                unit: Some(unit),
+                min: None,
+                max: None,
+                get,
+                set: Some(set),
+            },
+        }
+    }
+
+    /// Continuous Float64 output with a unit.
+    pub const fn output(
+        vr: u32,
+        name: &'static str,
+        description: &'static str,
+        unit: &'static str,
+        get: fn(&M) -> f64,
+    ) -> Self {
+        Variable {
+            vr,
+            name,
+            description,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: None,
+            kind: Kind::Float64 {
+                unit: Some(unit),
+                min: None,
+                max: None,
+                get,
+                set: None,
+            },
+        }
+    }
+}
+
+/// Problems with a variable table itself (found by [`check_table`]).
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum TableError {
+    #[error("value references must be strictly increasing: {name} has vr {vr} after {prev}")]
+    UnsortedReference {
+        name: &'static str,
+        vr: u32,
+        prev: u32,
+    },
+    #[error("variable name {0:?} appears twice")]
+    DuplicateName(&'static str),
+    #[error("variable {name}: unit {unit:?} is not in the unit table")]
+    UnknownUnit {
+        name: &'static str,
+        unit: &'static str,
+    },
+    #[error("variable {name}: {problem}")]
+    Inconsistent { name: &'static str, problem: String },
+}
+
+/// Checks the invariants the FFI layer relies on: sorted, unique value references (binary
+/// search), unique names, known units, settable exactly where causality allows.
+pub fn check_table<M: Default>(table: &[Variable<M>]) -> Result<(), TableError> {
+    let defaults = M::default();
+    let mut names = std::collections::HashSet::new();
+    let mut prev: Option<u32> = None;
+    for v in table {
+        if v.vr == 0 {
+            return Err(TableError::Inconsistent {
+                name: v.name,
+                problem: "value reference 0 is the independent variable time".into(),
+            });
+        }
+        if let Some(p) = prev {
+            if v.vr <= p {
+                return Err(TableError::UnsortedReference {
+                    name: v.name,
+                    vr: v.vr,
+                    prev: p,
+                });
+            }
+        }
+        prev = Some(v.vr);
+        if !names.insert(v.name) {
+            return Err(TableError::DuplicateName(v.name));
+        }
+        let settable = match &v.kind {
+            Kind::Float64 {
+                unit,
+                min,
+                max,
+                get,
+                set,
+                ..
+            } => {
+                if let Some(u) = unit {
+                    if crate::units::lookup(u).is_none() {
+                        return Err(TableError::UnknownUnit {
+                            name: v.name,
+                            unit: u,
+                        });
+                    }
+                }
+                let start = get(&defaults);
+                if v.has_start() {
+                    if !start.is_finite() {
+                        return Err(TableError::Inconsistent {
+                            name: v.name,
+                            problem: format!("start value {start} is not finite"),
+                        });
+                    }
+                    if min.is_some_and(|m| start < m) || max.is_some_and(|m| start > m) {
+                        return Err(TableError::Inconsistent {
+                            name: v.name,
+                            problem: format!("start {start} outside [{min:?}, {max:?}]"),
+                        });
+                    }
+                }
+                set.is_some()
+            }
+            Kind::Int32 { set, .. } => set.is_some(),
+            Kind::Enumeration { set, .. } => set.is_some(),
+            Kind::Boolean { set, .. } => set.is_some(),
+            Kind::String { set, .. } => set.is_some(),
+        };
+        let should_set = matches!(v.causality, Causality::Parameter | Causality::Input);
+        if settable != should_set {
+            return Err(TableError::Inconsistent {
+                name: v.name,
+                problem: format!(
+                    "causality {:?} but setter {}",
+                    v.causality,
+                    if settable { "present" } else { "absent" }
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Finds a variable by value reference (the table is sorted, see [`check_table`]).
+pub fn find<M>(table: &[Variable<M>], vr: u32) -> Option<&Variable<M>> {
+    table
+        .binary_search_by_key(&vr, |v| v.vr)
+        .ok()
+        .map(|i| &table[i])
+}
