@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# System packages the build needs on a fresh Debian machine: libclang for fmi-sys's bindgen
+# (the FMI 3.0 headers), binutils for strip. Installs only what is missing.
+set -euo pipefail
+missing=()
+ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 || ls /usr/lib/x86_64-linux-gnu/libclang*.so* >/dev/null 2>&1 || missing+=(libclang-dev)
+command -v strip >/dev/null 2>&1 || missing+=(binutils)
+if [ ${#missing[@]} -gt 0 ]; then
+    SUDO=""
+    [ "$(id -u)" -ne 0 ] && SUDO=sudo
+    $SUDO apt-get install -y --no-install-recommends "${missing[@]}" >/dev/null 2>&1 \
+        || { $SUDO apt-get update >/dev/null && $SUDO apt-get install -y --no-install-recommends "${missing[@]}" >/dev/null; }
+fi
