@@ -1,0 +1,294 @@
+//! The command line: `aab simulate`, `aab info`, `aab demo`, `aab figures`.
+
+use std::path::{Path, PathBuf};
+
+use clap::{Args, Parser, Subcommand};
+
+use crate::error::{Error, Result};
+use crate::fmu::instance::Unpacked;
+use crate::master::{self, Algorithm, Options};
+use crate::output::CsvSink;
+use crate::system::{System, SystemSpec, VarRef};
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "aab",
+    version,
+    about = "Co-simulation master for FMI 3.0 Co-Simulation FMUs, and the rotor drop on active auxiliary bearings"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Co-simulate a system of FMUs (an SSP/SSD file and/or --fmu/--connect/--set).
+    Simulate(SimulateArgs),
+    /// Print an FMU's model name, interface, capability flags and variables.
+    Info {
+        /// The .fmu file (or an unpacked FMU directory).
+        fmu: PathBuf,
+    },
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct SimulateArgs {
+    /// A system description: SYSTEM.ssp (archive) or SYSTEM.ssd.
+    pub system: Option<PathBuf>,
+    /// Add a component NAME, an instance of the FMU at PATH (repeatable).
+    #[arg(long = "fmu", value_name = "NAME=PATH")]
+    pub fmus: Vec<String>,
+    /// Feed output FROM into input TO, both NAME.VAR (repeatable).
+    #[arg(long = "connect", value_name = "NAME.VAR=NAME.VAR")]
+    pub connects: Vec<String>,
+    /// Set a parameter or start value before initialization (repeatable).
+    #[arg(long = "set", value_name = "NAME.VAR=VALUE")]
+    pub sets: Vec<String>,
+    #[arg(long = "start-time", value_name = "T0")]
+    pub start_time: Option<f64>,
+    #[arg(long = "stop-time", value_name = "T")]
+    pub stop_time: Option<f64>,
+    /// Communication step (adaptive: the initial and largest step).
+    #[arg(long, value_name = "H")]
+    pub step: Option<f64>,
+    #[arg(long, default_value = "gauss-seidel", value_parser = parse_algorithm)]
+    pub algorithm: Algorithm,
+    /// Adaptive: smallest communication step (default step/1e4).
+    #[arg(long = "min-step", value_name = "H")]
+    pub min_step: Option<f64>,
+    /// Adaptive: relative tolerance on the change of coupled signals per step.
+    #[arg(long, default_value_t = 1e-3)]
+    pub tolerance: f64,
+    /// Adaptive: also locate sign changes of this signal, NAME.VAR (repeatable).
+    #[arg(long = "event", value_name = "NAME.VAR")]
+    pub events: Vec<String>,
+    /// Adaptive: do not locate changes of coupled signals between zero and non-zero.
+    #[arg(long = "no-contact-events")]
+    pub no_contact_events: bool,
+    /// Result file (default: no file, a summary only).
+    #[arg(long, value_name = "FILE.csv")]
+    pub output: Option<PathBuf>,
+    /// Record this variable instead of every output (repeatable).
+    #[arg(long = "record", value_name = "NAME.VAR")]
+    pub records: Vec<String>,
+    /// Record only every DT seconds.
+    #[arg(long = "output-interval", value_name = "DT")]
+    pub output_interval: Option<f64>,
+    /// Pass loggingOn=true to the FMUs and print all their messages.
+    #[arg(long)]
+    pub log: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+fn parse_algorithm(s: &str) -> std::result::Result<Algorithm, String> {
+    s.parse()
+}
+
+fn split_eq<'a>(s: &'a str, what: &str) -> Result<(&'a str, &'a str)> {
+    s.split_once('=')
+        .filter(|(a, b)| !a.trim().is_empty() && !b.trim().is_empty())
+        .ok_or_else(|| Error::system(format!("`{s}` is not of the form {what}")))
+}
+
+/// Build the system spec from the SSP (if any) and the flags; returns the holder of an
+/// unpacked SSP archive too.
+pub fn build_spec(args: &SimulateArgs) -> Result<(SystemSpec, Option<crate::ssp::SspSystem>)> {
+    let (mut spec, holder) = match &args.system {
+        Some(p) => {
+            let s = crate::ssp::load(p)?;
+            (s.spec.clone(), Some(s))
+        }
+        None => (SystemSpec::default(), None),
+    };
+    for f in &args.fmus {
+        let (name, path) = split_eq(f, "NAME=PATH")?;
+        spec.add_component(name.trim(), Path::new(path.trim()))?;
+    }
+    for c in &args.connects {
+        let (from, to) = split_eq(c, "NAME.VAR=NAME.VAR")?;
+        spec.connections
+            .push((VarRef::parse(from)?, VarRef::parse(to)?));
+    }
+    for s in &args.sets {
+        let (r, v) = s
+            .split_once('=')
+            .ok_or_else(|| Error::system(format!("`{s}` is not of the form NAME.VAR=VALUE")))?;
+        spec.parameters.push((VarRef::parse(r)?, v.to_string()));
+    }
+    Ok((spec, holder))
+}
+
+pub fn simulate(args: &SimulateArgs) -> Result<()> {
+    let (spec, _holder) = build_spec(args)?;
+    let start = args.start_time.or(spec.start_time).unwrap_or(0.0);
+    let stop = args.stop_time.or(spec.stop_time).ok_or_else(|| {
+        Error::system("no stop time: give --stop-time T (or a DefaultExperiment in the SSD)")
+    })?;
+    let step = args
+        .step
+        .ok_or_else(|| Error::system("no communication step: give --step H"))?;
+    let mut sys = System::build(&spec, args.log)?;
+    let record: Vec<VarRef> = if args.records.is_empty() {
+        sys.all_outputs()
+    } else {
+        args.records
+            .iter()
+            .map(|r| VarRef::parse(r))
+            .collect::<Result<_>>()?
+    };
+    let opts = Options {
+        algorithm: args.algorithm,
+        start_time: start,
+        stop_time: stop,
+        step,
+        min_step: args.min_step,
+        tolerance: args.tolerance,
+        output_interval: args.output_interval,
+        event_signals: args
+            .events
+            .iter()
+            .map(|r| VarRef::parse(r))
+            .collect::<Result<_>>()?,
+        contact_events: !args.no_contact_events,
+        progress: !args.quiet,
+    };
+    let started = std::time::Instant::now();
+    let stats = match &args.output {
+        Some(p) => {
+            let mut sink = CsvSink::create(p)?;
+            master::run(&mut sys, &record, &opts, &mut sink)?
+        }
+        None => {
+            let mut sink = crate::master::Recording::default();
+            master::run(&mut sys, &record, &opts, &mut sink)?
+        }
+    };
+    eprintln!(
+        "aab: {} components, {} connections, t={}..{}: {} steps accepted, {} rejected, {} discarded, {} events; step {:.3e}..{:.3e}; {:.2} s{}",
+        sys.components.len(),
+        sys.connections.len(),
+        start,
+        stats.end_time,
+        stats.accepted_steps,
+        stats.rejected_steps,
+        stats.discarded_steps,
+        stats.events_located,
+        stats.min_step_taken,
+        stats.max_step_taken,
+        started.elapsed().as_secs_f64(),
+        args.output
+            .as_ref()
+            .map(|p| format!("; wrote {}", p.display()))
+            .unwrap_or_default()
+    );
+    Ok(())
+}
+
+pub fn info(path: &Path) -> Result<()> {
+    let u = Unpacked::open(path)?;
+    let md = &u.md;
+    let cs = &md.co_simulation;
+    let yes = |b: bool| if b { "yes" } else { "no" };
+    println!("model name:            {}", md.model_name);
+    println!("FMI version:           {}", md.fmi_version);
+    if let Some(d) = &md.description {
+        println!("description:           {d}");
+    }
+    if let Some(g) = &md.generation_tool {
+        println!("generation tool:       {g}");
+    }
+    println!("instantiation token:   {}", md.instantiation_token);
+    let mut interfaces = vec!["CoSimulation"];
+    if md.has_model_exchange {
+        interfaces.push("ModelExchange");
+    }
+    if md.has_scheduled_execution {
+        interfaces.push("ScheduledExecution");
+    }
+    println!("interfaces:            {}", interfaces.join(", "));
+    println!("model identifier:      {}", cs.model_identifier);
+    let bin = u.binary_relative();
+    println!(
+        "binary:                {bin} ({})",
+        if u.root.join(&bin).is_file() {
+            "present".to_string()
+        } else {
+            format!("MISSING; platforms: {}", u.platforms().join(", "))
+        }
+    );
+    println!("capabilities:");
+    println!(
+        "  canGetAndSetFMUState:                   {}",
+        yes(cs.can_get_and_set_fmu_state)
+    );
+    println!(
+        "  canSerializeFMUState:                   {}",
+        yes(cs.can_serialize_fmu_state)
+    );
+    println!(
+        "  canHandleVariableCommunicationStepSize: {}",
+        yes(cs.can_handle_variable_communication_step_size)
+    );
+    println!(
+        "  canBeInstantiatedOnlyOncePerProcess:    {}",
+        yes(cs.can_be_instantiated_only_once_per_process)
+    );
+    println!(
+        "  providesDirectionalDerivatives:         {}",
+        yes(cs.provides_directional_derivatives)
+    );
+    println!(
+        "  providesIntermediateUpdate:             {}",
+        yes(cs.provides_intermediate_update)
+    );
+    println!(
+        "  hasEventMode:                           {}",
+        yes(cs.has_event_mode)
+    );
+    println!(
+        "  needsExecutionTool:                     {}",
+        yes(cs.needs_execution_tool)
+    );
+    if let Some(h) = cs.fixed_internal_step_size {
+        println!("  fixedInternalStepSize:                  {h}");
+    }
+    if let Some(de) = &md.default_experiment {
+        println!(
+            "default experiment:    start={:?} stop={:?} step={:?} tolerance={:?}",
+            de.start_time, de.stop_time, de.step_size, de.tolerance
+        );
+    }
+    if !md.units.is_empty() {
+        let names: Vec<&str> = md.units.iter().map(|u| u.name.as_str()).collect();
+        println!("units:                 {}", names.join(", "));
+    }
+    println!("variables ({}):", md.variables.len());
+    println!(
+        "  {:<40} {:<11} {:<20} {:<11} {:<11} {:<10} {:<14} description",
+        "name", "type", "causality", "variability", "initial", "unit", "start"
+    );
+    for v in &md.variables {
+        println!(
+            "  {:<40} {:<11} {:<20} {:<11} {:<11} {:<10} {:<14} {}",
+            v.name,
+            format!("{}{}", v.ty, if v.is_array { "[]" } else { "" }),
+            v.causality.name(),
+            v.variability.name(),
+            v.initial.map(|i| i.name()).unwrap_or("-"),
+            md.effective_unit(v).unwrap_or_else(|| "-".into()),
+            v.start.clone().unwrap_or_else(|| "-".into()),
+            v.description.clone().unwrap_or_default()
+        );
+    }
+    Ok(())
+}
+
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Simulate(a) => simulate(&a),
+        Command::Info { fmu } => info(&fmu),
+    }
+}

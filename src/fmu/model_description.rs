@@ -1,0 +1,766 @@
+//! `modelDescription.xml` of FMI 3.0, read with quick-xml.
+
+use std::collections::HashMap;
+use std::fmt;
+use std::path::Path;
+
+use quick_xml::events::{BytesStart, Event};
+use quick_xml::Reader;
+
+use crate::error::{Error, Result};
+
+/// The FMI 3.0 variable types.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VarType {
+    Float32,
+    Float64,
+    Int8,
+    UInt8,
+    Int16,
+    UInt16,
+    Int32,
+    UInt32,
+    Int64,
+    UInt64,
+    Boolean,
+    String,
+    Binary,
+    Enumeration,
+    Clock,
+}
+
+impl VarType {
+    fn from_element(name: &str) -> Option<Self> {
+        Some(match name {
+            "Float32" => VarType::Float32,
+            "Float64" => VarType::Float64,
+            "Int8" => VarType::Int8,
+            "UInt8" => VarType::UInt8,
+            "Int16" => VarType::Int16,
+            "UInt16" => VarType::UInt16,
+            "Int32" => VarType::Int32,
+            "UInt32" => VarType::UInt32,
+            "Int64" => VarType::Int64,
+            "UInt64" => VarType::UInt64,
+            "Boolean" => VarType::Boolean,
+            "String" => VarType::String,
+            "Binary" => VarType::Binary,
+            "Enumeration" => VarType::Enumeration,
+            "Clock" => VarType::Clock,
+            _ => return None,
+        })
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            VarType::Float32 => "Float32",
+            VarType::Float64 => "Float64",
+            VarType::Int8 => "Int8",
+            VarType::UInt8 => "UInt8",
+            VarType::Int16 => "Int16",
+            VarType::UInt16 => "UInt16",
+            VarType::Int32 => "Int32",
+            VarType::UInt32 => "UInt32",
+            VarType::Int64 => "Int64",
+            VarType::UInt64 => "UInt64",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+            VarType::Binary => "Binary",
+            VarType::Enumeration => "Enumeration",
+            VarType::Clock => "Clock",
+        }
+    }
+    pub fn is_float(self) -> bool {
+        matches!(self, VarType::Float32 | VarType::Float64)
+    }
+    /// Whether the master can get, set, connect and record values of this type.
+    pub fn is_value_type(self) -> bool {
+        !matches!(self, VarType::Binary | VarType::Clock)
+    }
+}
+
+impl fmt::Display for VarType {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    StructuralParameter,
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+impl Causality {
+    fn parse(s: &str) -> Option<Self> {
+        Some(match s {
+            "structuralParameter" => Causality::StructuralParameter,
+            "parameter" => Causality::Parameter,
+            "calculatedParameter" => Causality::CalculatedParameter,
+            "input" => Causality::Input,
+            "output" => Causality::Output,
+            "local" => Causality::Local,
+            "independent" => Causality::Independent,
+            _ => return None,
+        })
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::StructuralParameter => "structuralParameter",
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    fn parse(s: &str) -> Option<Self> {
+        Some(match s {
+            "constant" => Variability::Constant,
+            "fixed" => Variability::Fixed,
+            "tunable" => Variability::Tunable,
+            "discrete" => Variability::Discrete,
+            "continuous" => Variability::Continuous,
+            _ => return None,
+        })
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+impl Initial {
+    fn parse(s: &str) -> Option<Self> {
+        Some(match s {
+            "exact" => Initial::Exact,
+            "approx" => Initial::Approx,
+            "calculated" => Initial::Calculated,
+            _ => return None,
+        })
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Approx => "approx",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+/// One `<Float64 .../>` (or other type) element of `<ModelVariables>`.
+#[derive(Debug, Clone)]
+pub struct ModelVariable {
+    pub name: String,
+    pub value_reference: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    /// The start value as written in the XML (a String's `<Start value>` for strings).
+    pub start: Option<String>,
+    pub unit: Option<String>,
+    pub declared_type: Option<String>,
+    pub description: Option<String>,
+    pub min: Option<String>,
+    pub max: Option<String>,
+    pub nominal: Option<f64>,
+    /// Has `<Dimension>` children: an array variable, listed but not connected or recorded.
+    pub is_array: bool,
+}
+
+impl ModelVariable {
+    /// Whether the master may set this variable before initialization (FMI 3.0, 2.4.7.4).
+    pub fn settable_before_init(&self) -> bool {
+        (self.variability != Variability::Constant
+            && matches!(self.initial, Some(Initial::Exact) | Some(Initial::Approx)))
+            || self.causality == Causality::Input
+            || self.causality == Causality::StructuralParameter
+    }
+}
+
+/// A `<Float64Type>` (etc.) of `<TypeDefinitions>`.
+#[derive(Debug, Clone)]
+pub struct TypeDefinition {
+    pub name: String,
+    pub ty: VarType,
+    pub unit: Option<String>,
+    pub quantity: Option<String>,
+    pub nominal: Option<f64>,
+    /// Items of an `EnumerationType`: (name, value).
+    pub items: Vec<(String, i64)>,
+}
+
+/// A `<Unit>` of `<UnitDefinitions>` with its SI base-unit exponents.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnitDefinition {
+    pub name: String,
+    /// Exponents of kg, m, s, A, K, mol, cd, rad.
+    pub exponents: [i32; 8],
+    pub factor: f64,
+    pub offset: f64,
+    pub has_base_unit: bool,
+}
+
+/// The `<CoSimulation>` element.
+#[derive(Debug, Clone, Default)]
+pub struct CoSimulation {
+    pub model_identifier: String,
+    pub needs_execution_tool: bool,
+    pub can_be_instantiated_only_once_per_process: bool,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivatives: bool,
+    pub can_handle_variable_communication_step_size: bool,
+    pub can_return_early_after_intermediate_update: bool,
+    pub fixed_internal_step_size: Option<f64>,
+    pub max_output_derivative_order: u32,
+    pub provides_intermediate_update: bool,
+    pub has_event_mode: bool,
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct DefaultExperiment {
+    pub start_time: Option<f64>,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub step_size: Option<f64>,
+}
+
+/// What the master needs from `modelDescription.xml`.
+#[derive(Debug, Clone)]
+pub struct ModelDescription {
+    pub fmi_version: String,
+    pub model_name: String,
+    pub instantiation_token: String,
+    pub description: Option<String>,
+    pub generation_tool: Option<String>,
+    pub co_simulation: CoSimulation,
+    pub has_model_exchange: bool,
+    pub has_scheduled_execution: bool,
+    pub variables: Vec<ModelVariable>,
+    pub type_definitions: Vec<TypeDefinition>,
+    pub units: Vec<UnitDefinition>,
+    pub default_experiment: Option<DefaultExperiment>,
+    pub event_indicator_count: usize,
+    by_name: HashMap<String, usize>,
+}
+
+impl ModelDescription {
+    /// The variable with this name.
+    pub fn variable(&self, name: &str) -> Option<&ModelVariable> {
+        self.by_name.get(name).map(|&i| &self.variables[i])
+    }
+    pub fn variable_index(&self, name: &str) -> Option<usize> {
+        self.by_name.get(name).copied()
+    }
+    pub fn type_definition(&self, name: &str) -> Option<&TypeDefinition> {
+        self.type_definitions.iter().find(|t| t.name == name)
+    }
+    /// The unit of a variable: its own `unit`, else that of its declared type.
+    pub fn effective_unit(&self, v: &ModelVariable) -> Option<String> {
+        v.unit.clone().or_else(|| {
+            v.declared_type
+                .as_deref()
+                .and_then(|t| self.type_definition(t))
+                .and_then(|t| t.unit.clone())
+        })
+    }
+    pub fn effective_nominal(&self, v: &ModelVariable) -> Option<f64> {
+        v.nominal.or_else(|| {
+            v.declared_type
+                .as_deref()
+                .and_then(|t| self.type_definition(t))
+                .and_then(|t| t.nominal)
+        })
+    }
+    pub fn unit_definition(&self, name: &str) -> Option<&UnitDefinition> {
+        self.units.iter().find(|u| u.name == name)
+    }
+    /// Items of the enumeration type of variable `v`.
+    pub fn enumeration_items(&self, v: &ModelVariable) -> &[(String, i64)] {
+        v.declared_type
+            .as_deref()
+            .and_then(|t| self.type_definition(t))
+            .map(|t| t.items.as_slice())
+            .unwrap_or(&[])
+    }
+
+    /// Parse the XML text; `path` names the FMU in error messages.
+    pub fn parse(xml: &str, path: &Path) -> Result<Self> {
+        Parser::new(path).parse(xml)
+    }
+}
+
+fn malformed(path: &Path, reason: impl Into<String>) -> Error {
+    Error::MalformedXml {
+        path: path.to_path_buf(),
+        reason: reason.into(),
+    }
+}
+
+struct Parser<'p> {
+    path: &'p Path,
+}
+
+type Attrs = HashMap<String, String>;
+
+fn attrs_of(e: &BytesStart<'_>, path: &Path) -> Result<Attrs> {
+    let mut out = HashMap::new();
+    for a in e.attributes() {
+        let a = a.map_err(|err| malformed(path, format!("bad attribute: {err}")))?;
+        let key = String::from_utf8_lossy(a.key.local_name().as_ref()).into_owned();
+        let value = a
+            .unescape_value()
+            .map_err(|err| malformed(path, format!("bad attribute value: {err}")))?
+            .into_owned();
+        out.insert(key, value);
+    }
+    Ok(out)
+}
+
+fn flag(a: &Attrs, key: &str) -> bool {
+    matches!(a.get(key).map(String::as_str), Some("true") | Some("1"))
+}
+
+fn float_attr(a: &Attrs, key: &str, path: &Path) -> Result<Option<f64>> {
+    match a.get(key) {
+        None => Ok(None),
+        Some(s) => s
+            .trim()
+            .parse::<f64>()
+            .map(Some)
+            .map_err(|_| malformed(path, format!("attribute {key}=\"{s}\" is not a number"))),
+    }
+}
+
+impl<'p> Parser<'p> {
+    fn new(path: &'p Path) -> Self {
+        Parser { path }
+    }
+
+    fn parse(&self, xml: &str) -> Result<ModelDescription> {
+        let path = self.path;
+        let mut reader = Reader::from_str(xml);
+        reader.config_mut().trim_text(true);
+        let mut stack: Vec<String> = Vec::new();
+        let mut md: Option<ModelDescription> = None;
+        let mut saw_cs = false;
+        loop {
+            let ev = reader.read_event().map_err(|e| {
+                malformed(
+                    path,
+                    format!("{e} at byte {}", reader.error_position().max(0)),
+                )
+            })?;
+            let (e, empty) = match &ev {
+                Event::Start(e) => (e.clone(), false),
+                Event::Empty(e) => (e.clone(), true),
+                Event::End(_) => {
+                    stack.pop();
+                    continue;
+                }
+                Event::Eof => break,
+                _ => continue,
+            };
+            let name = String::from_utf8_lossy(e.local_name().as_ref()).into_owned();
+            let a = attrs_of(&e, path)?;
+            let parent = stack.last().map(String::as_str);
+            match (parent, name.as_str()) {
+                (None, "fmiModelDescription") => {
+                    let version = a.get("fmiVersion").cloned().unwrap_or_default();
+                    if !version.starts_with("3.") {
+                        return Err(Error::UnsupportedVersion {
+                            path: path.to_path_buf(),
+                            version: if version.is_empty() {
+                                "(none given)".into()
+                            } else {
+                                version
+                            },
+                        });
+                    }
+                    let token = a.get("instantiationToken").cloned().ok_or_else(|| {
+                        malformed(path, "fmiModelDescription has no instantiationToken")
+                    })?;
+                    md = Some(ModelDescription {
+                        fmi_version: version,
+                        model_name: a.get("modelName").cloned().unwrap_or_default(),
+                        instantiation_token: token,
+                        description: a.get("description").cloned(),
+                        generation_tool: a.get("generationTool").cloned(),
+                        co_simulation: CoSimulation::default(),
+                        has_model_exchange: false,
+                        has_scheduled_execution: false,
+                        variables: Vec::new(),
+                        type_definitions: Vec::new(),
+                        units: Vec::new(),
+                        default_experiment: None,
+                        event_indicator_count: 0,
+                        by_name: HashMap::new(),
+                    });
+                }
+                (None, other) => {
+                    return Err(malformed(
+                        path,
+                        format!("root element is <{other}>, expected <fmiModelDescription>"),
+                    ))
+                }
+                (Some(_), _) if md.is_none() => {
+                    return Err(malformed(path, "no <fmiModelDescription> root"))
+                }
+                (Some("fmiModelDescription"), "CoSimulation") => {
+                    saw_cs = true;
+                    let m = md.as_mut().expect("root parsed");
+                    let id = a
+                        .get("modelIdentifier")
+                        .cloned()
+                        .ok_or_else(|| malformed(path, "<CoSimulation> has no modelIdentifier"))?;
+                    if id.is_empty() || id.contains('/') || id.contains("..") {
+                        return Err(malformed(path, format!("invalid modelIdentifier `{id}`")));
+                    }
+                    m.co_simulation = CoSimulation {
+                        model_identifier: id,
+                        needs_execution_tool: flag(&a, "needsExecutionTool"),
+                        can_be_instantiated_only_once_per_process: flag(
+                            &a,
+                            "canBeInstantiatedOnlyOncePerProcess",
+                        ),
+                        can_get_and_set_fmu_state: flag(&a, "canGetAndSetFMUState"),
+                        can_serialize_fmu_state: flag(&a, "canSerializeFMUState"),
+                        provides_directional_derivatives: flag(
+                            &a,
+                            "providesDirectionalDerivatives",
+                        ),
+                        can_handle_variable_communication_step_size: flag(
+                            &a,
+                            "canHandleVariableCommunicationStepSize",
+                        ),
+                        can_return_early_after_intermediate_update: flag(
+                            &a,
+                            "canReturnEarlyAfterIntermediateUpdate",
+                        ),
+                        fixed_internal_step_size: float_attr(&a, "fixedInternalStepSize", path)?,
+                        max_output_derivative_order: a
+                            .get("maxOutputDerivativeOrder")
+                            .and_then(|s| s.parse().ok())
+                            .unwrap_or(0),
+                        provides_intermediate_update: flag(&a, "providesIntermediateUpdate"),
+                        has_event_mode: flag(&a, "hasEventMode"),
+                    };
+                }
+                (Some("fmiModelDescription"), "ModelExchange") => {
+                    md.as_mut().expect("root parsed").has_model_exchange = true;
+                }
+                (Some("fmiModelDescription"), "ScheduledExecution") => {
+                    md.as_mut().expect("root parsed").has_scheduled_execution = true;
+                }
+                (Some("fmiModelDescription"), "DefaultExperiment") => {
+                    md.as_mut().expect("root parsed").default_experiment =
+                        Some(DefaultExperiment {
+                            start_time: float_attr(&a, "startTime", path)?,
+                            stop_time: float_attr(&a, "stopTime", path)?,
+                            tolerance: float_attr(&a, "tolerance", path)?,
+                            step_size: float_attr(&a, "stepSize", path)?,
+                        });
+                }
+                (Some("UnitDefinitions"), "Unit") => {
+                    let name = a
+                        .get("name")
+                        .cloned()
+                        .ok_or_else(|| malformed(path, "<Unit> without name"))?;
+                    md.as_mut()
+                        .expect("root parsed")
+                        .units
+                        .push(UnitDefinition {
+                            name,
+                            exponents: [0; 8],
+                            factor: 1.0,
+                            offset: 0.0,
+                            has_base_unit: false,
+                        });
+                }
+                (Some("Unit"), "BaseUnit") => {
+                    let m = md.as_mut().expect("root parsed");
+                    if let Some(u) = m.units.last_mut() {
+                        let keys = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+                        for (i, k) in keys.iter().enumerate() {
+                            if let Some(v) = a.get(*k) {
+                                u.exponents[i] = v.trim().parse().map_err(|_| {
+                                    malformed(path, format!("BaseUnit {k}=\"{v}\" not an integer"))
+                                })?;
+                            }
+                        }
+                        u.factor = float_attr(&a, "factor", path)?.unwrap_or(1.0);
+                        u.offset = float_attr(&a, "offset", path)?.unwrap_or(0.0);
+                        u.has_base_unit = true;
+                    }
+                }
+                (Some("TypeDefinitions"), tname) if tname.ends_with("Type") => {
+                    let ty = VarType::from_element(&tname[..tname.len() - 4]).ok_or_else(|| {
+                        malformed(path, format!("unknown type definition <{tname}>"))
+                    })?;
+                    let name = a
+                        .get("name")
+                        .cloned()
+                        .ok_or_else(|| malformed(path, format!("<{tname}> without name")))?;
+                    md.as_mut()
+                        .expect("root parsed")
+                        .type_definitions
+                        .push(TypeDefinition {
+                            name,
+                            ty,
+                            unit: a.get("unit").cloned(),
+                            quantity: a.get("quantity").cloned(),
+                            nominal: float_attr(&a, "nominal", path)?,
+                            items: Vec::new(),
+                        });
+                }
+                (Some("EnumerationType"), "Item") => {
+                    let m = md.as_mut().expect("root parsed");
+                    let item_name = a.get("name").cloned().unwrap_or_default();
+                    let value = a
+                        .get("value")
+                        .and_then(|v| v.trim().parse::<i64>().ok())
+                        .ok_or_else(|| malformed(path, "enumeration <Item> without value"))?;
+                    if let Some(t) = m.type_definitions.last_mut() {
+                        t.items.push((item_name, value));
+                    }
+                }
+                (Some("ModelVariables"), vname) => {
+                    let ty = VarType::from_element(vname).ok_or_else(|| {
+                        malformed(path, format!("unknown variable element <{vname}>"))
+                    })?;
+                    let v = self.variable(ty, &a)?;
+                    let m = md.as_mut().expect("root parsed");
+                    if m.by_name.contains_key(&v.name) {
+                        return Err(malformed(path, format!("duplicate variable `{}`", v.name)));
+                    }
+                    m.by_name.insert(v.name.clone(), m.variables.len());
+                    m.variables.push(v);
+                }
+                (Some(p), "Dimension") if VarType::from_element(p).is_some() => {
+                    if stack.len() >= 2 && stack[stack.len() - 2] == "ModelVariables" {
+                        if let Some(v) = md.as_mut().expect("root parsed").variables.last_mut() {
+                            v.is_array = true;
+                        }
+                    }
+                }
+                (Some(p), "Start") if p == "String" || p == "Binary" => {
+                    if stack.len() >= 2 && stack[stack.len() - 2] == "ModelVariables" {
+                        if let Some(v) = md.as_mut().expect("root parsed").variables.last_mut() {
+                            if let Some(s) = a.get("value") {
+                                if v.start.is_some() {
+                                    // several <Start>: an array of strings
+                                    v.is_array = true;
+                                }
+                                v.start = Some(s.clone());
+                            }
+                        }
+                    }
+                }
+                (Some(p), "Alias") if VarType::from_element(p).is_some() => {
+                    let m = md.as_mut().expect("root parsed");
+                    if let (Some(orig), Some(alias)) = (m.variables.last().cloned(), a.get("name"))
+                    {
+                        let mut v = orig;
+                        v.name = alias.clone();
+                        if let Some(d) = a.get("description") {
+                            v.description = Some(d.clone());
+                        }
+                        if !m.by_name.contains_key(&v.name) {
+                            m.by_name.insert(v.name.clone(), m.variables.len());
+                            m.variables.push(v);
+                        }
+                    }
+                }
+                (Some("EventIndicators"), "Unknown") => {
+                    md.as_mut().expect("root parsed").event_indicator_count += 1;
+                }
+                _ => {}
+            }
+            if !empty {
+                stack.push(name);
+            }
+        }
+        let md = md.ok_or_else(|| malformed(path, "no <fmiModelDescription> element"))?;
+        if !stack.is_empty() {
+            return Err(malformed(path, format!("unclosed element <{}>", stack[0])));
+        }
+        if !saw_cs {
+            return Err(Error::NoCoSimulation {
+                path: path.to_path_buf(),
+            });
+        }
+        Ok(md)
+    }
+
+    fn variable(&self, ty: VarType, a: &Attrs) -> Result<ModelVariable> {
+        let path = self.path;
+        let name = a
+            .get("name")
+            .cloned()
+            .ok_or_else(|| malformed(path, format!("a <{ty}> variable without name")))?;
+        let vr = a
+            .get("valueReference")
+            .and_then(|s| s.trim().parse::<u32>().ok())
+            .ok_or_else(|| {
+                malformed(
+                    path,
+                    format!("variable `{name}` has no valid valueReference"),
+                )
+            })?;
+        let causality = match a.get("causality") {
+            None => Causality::Local,
+            Some(c) => Causality::parse(c).ok_or_else(|| {
+                malformed(path, format!("variable `{name}`: unknown causality `{c}`"))
+            })?,
+        };
+        let default_variability = if ty.is_float() {
+            Variability::Continuous
+        } else {
+            Variability::Discrete
+        };
+        let variability = match a.get("variability") {
+            None => default_variability,
+            Some(c) => Variability::parse(c).ok_or_else(|| {
+                malformed(
+                    path,
+                    format!("variable `{name}`: unknown variability `{c}`"),
+                )
+            })?,
+        };
+        let initial = match a.get("initial") {
+            None => default_initial(causality, variability),
+            Some(c) => Some(Initial::parse(c).ok_or_else(|| {
+                malformed(path, format!("variable `{name}`: unknown initial `{c}`"))
+            })?),
+        };
+        let start = a.get("start").cloned();
+        let is_array = start.as_deref().is_some_and(|s| {
+            ty.is_value_type() && ty != VarType::String && s.split_whitespace().count() > 1
+        });
+        Ok(ModelVariable {
+            name,
+            value_reference: vr,
+            ty,
+            causality,
+            variability,
+            initial,
+            start,
+            unit: a.get("unit").cloned(),
+            declared_type: a.get("declaredType").cloned(),
+            description: a.get("description").cloned(),
+            min: a.get("min").cloned(),
+            max: a.get("max").cloned(),
+            nominal: float_attr(a, "nominal", path)?,
+            is_array,
+        })
+    }
+}
+
+/// Default of `initial` per FMI 3.0 table 22.
+fn default_initial(c: Causality, v: Variability) -> Option<Initial> {
+    use Causality as C;
+    use Variability as V;
+    match (c, v) {
+        (C::Parameter | C::StructuralParameter, V::Fixed | V::Tunable) => Some(Initial::Exact),
+        (C::CalculatedParameter, V::Fixed | V::Tunable) => Some(Initial::Calculated),
+        (C::Input, _) => None,
+        (C::Output | C::Local, V::Constant) => Some(Initial::Exact),
+        (C::Output | C::Local, _) => Some(Initial::Calculated),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="{abc}">
+  <CoSimulation modelIdentifier="M" canGetAndSetFMUState="true" canHandleVariableCommunicationStepSize="true"/>
+  <UnitDefinitions><Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit></UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Force" unit="N"/>
+    <EnumerationType name="Mode"><Item name="off" value="0"/><Item name="on" value="1"/></EnumerationType>
+  </TypeDefinitions>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent"/>
+    <Float64 name="f" valueReference="1" causality="input" declaredType="Force" start="0"/>
+    <Float64 name="x" valueReference="2" causality="output" unit="m"/>
+    <Boolean name="on" valueReference="3" causality="parameter" variability="fixed" start="true"/>
+    <Enumeration name="mode" valueReference="4" causality="parameter" variability="tunable" declaredType="Mode" start="1"/>
+    <String name="label" valueReference="5" causality="parameter" variability="fixed"><Start value="a&amp;b"/></String>
+    <Float64 name="arr" valueReference="6" causality="output"><Dimension start="3"/></Float64>
+  </ModelVariables>
+  <ModelStructure><Output valueReference="2"/></ModelStructure>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn parses_variables_types_and_units() {
+        let md = ModelDescription::parse(MD, Path::new("t.fmu")).unwrap();
+        assert_eq!(md.co_simulation.model_identifier, "M");
+        assert!(md.co_simulation.can_get_and_set_fmu_state);
+        assert!(!md.co_simulation.can_serialize_fmu_state);
+        let f = md.variable("f").unwrap();
+        assert_eq!(f.causality, Causality::Input);
+        assert_eq!(md.effective_unit(f).as_deref(), Some("N"));
+        assert_eq!(md.unit_definition("N").unwrap().exponents[..3], [1, 1, -2]);
+        let on = md.variable("on").unwrap();
+        assert_eq!(on.ty, VarType::Boolean);
+        assert_eq!(on.initial, Some(Initial::Exact));
+        assert_eq!(md.variable("x").unwrap().initial, Some(Initial::Calculated));
+        assert_eq!(md.variable("label").unwrap().start.as_deref(), Some("a&b"));
+        assert_eq!(md.enumeration_items(md.variable("mode").unwrap()).len(), 2);
+        assert!(md.variable("arr").unwrap().is_array);
+        assert!(!md.variable("x").unwrap().is_array);
+    }
+
+    #[test]
+    fn refuses_fmi2_and_missing_cosimulation() {
+        let fmi2 = MD.replace("fmiVersion=\"3.0\"", "fmiVersion=\"2.0\"");
+        assert!(matches!(
+            ModelDescription::parse(&fmi2, Path::new("t")),
+            Err(Error::UnsupportedVersion { .. })
+        ));
+        let no_cs = MD.replace("<CoSimulation", "<ModelExchange");
+        assert!(matches!(
+            ModelDescription::parse(&no_cs, Path::new("t")),
+            Err(Error::NoCoSimulation { .. })
+        ));
+        let broken = MD.replace("</ModelVariables>", "");
+        assert!(matches!(
+            ModelDescription::parse(&broken, Path::new("t")),
+            Err(Error::MalformedXml { .. })
+        ));
+    }
+}

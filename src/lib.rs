@@ -1,0 +1,10 @@
+//! `aab`: a co-simulation master for FMI 3.0 Co-Simulation FMUs, and the study of a rotor drop
+//! on active auxiliary bearings built on it.
+
+pub mod cli;
+pub mod error;
+pub mod fmu;
+pub mod master;
+pub mod output;
+pub mod ssp;
+pub mod system;

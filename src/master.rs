@@ -1,0 +1,777 @@
+//! Master algorithms: fixed-step Jacobi and Gauss-Seidel, and an adaptive communication step
+//! with rollback through FMU states.
+//!
+//! Call order per FMI 3.0 Co-Simulation: set parameters (Instantiated) ->
+//! `fmi3EnterInitializationMode` -> propagate outputs to inputs (Get/Set in Initialization Mode)
+//! -> `fmi3ExitInitializationMode` -> Get outputs at t0 -> repeat { Set inputs, `fmi3DoStep`,
+//! Get outputs } -> `fmi3Terminate`. Outputs are never read between a Set and the next DoStep of
+//! the same instance; after a rollback (`fmi3SetFMUState`) the master sets inputs and steps before
+//! it reads again, using the outputs it cached at the restored communication point.
+
+use std::collections::HashMap;
+use std::io::IsTerminal;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use crate::error::{Error, Result};
+use crate::fmu::{StepOutcome, Value, VarType};
+use crate::system::{System, VarRef};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Algorithm {
+    Jacobi,
+    GaussSeidel,
+    Adaptive,
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "jacobi" => Ok(Algorithm::Jacobi),
+            "gauss-seidel" => Ok(Algorithm::GaussSeidel),
+            "adaptive" => Ok(Algorithm::Adaptive),
+            _ => Err(format!(
+                "unknown algorithm `{s}` (jacobi, gauss-seidel or adaptive)"
+            )),
+        }
+    }
+}
+
+/// How to run a system.
+#[derive(Debug, Clone)]
+pub struct Options {
+    pub algorithm: Algorithm,
+    pub start_time: f64,
+    pub stop_time: f64,
+    /// Fixed algorithms: the communication step. Adaptive: the initial and largest step.
+    pub step: f64,
+    /// Adaptive: the smallest step (default step / 1e4).
+    pub min_step: Option<f64>,
+    /// Adaptive: relative tolerance on the change of every coupled signal over one step.
+    pub tolerance: f64,
+    /// Record only every this many seconds (a multiple of the step for fixed algorithms).
+    pub output_interval: Option<f64>,
+    /// Extra signals whose sign change the adaptive master locates (`NAME.VAR`).
+    pub event_signals: Vec<VarRef>,
+    /// Adaptive: locate changes between zero and non-zero of coupled signals (contact state).
+    pub contact_events: bool,
+    pub progress: bool,
+}
+
+impl Options {
+    pub fn fixed(algorithm: Algorithm, start: f64, stop: f64, step: f64) -> Self {
+        Options {
+            algorithm,
+            start_time: start,
+            stop_time: stop,
+            step,
+            min_step: None,
+            tolerance: 1e-3,
+            output_interval: None,
+            event_signals: Vec::new(),
+            contact_events: true,
+            progress: true,
+        }
+    }
+}
+
+/// Where recorded rows go.
+pub trait Sink {
+    fn header(&mut self, names: &[VarRef]) -> Result<()>;
+    fn row(&mut self, time: f64, values: &[Value]) -> Result<()>;
+    fn finish(&mut self) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// Rows kept in memory as numbers.
+#[derive(Debug, Default, Clone)]
+pub struct Recording {
+    pub names: Vec<String>,
+    pub time: Vec<f64>,
+    pub columns: Vec<Vec<f64>>,
+}
+
+impl Recording {
+    pub fn column(&self, name: &str) -> Option<&[f64]> {
+        self.names
+            .iter()
+            .position(|n| n == name)
+            .map(|i| self.columns[i].as_slice())
+    }
+}
+
+impl Sink for Recording {
+    fn header(&mut self, names: &[VarRef]) -> Result<()> {
+        self.names = names.iter().map(|n| n.to_string()).collect();
+        self.columns = vec![Vec::new(); names.len()];
+        Ok(())
+    }
+    fn row(&mut self, time: f64, values: &[Value]) -> Result<()> {
+        self.time.push(time);
+        for (c, v) in self.columns.iter_mut().zip(values) {
+            c.push(v.as_f64());
+        }
+        Ok(())
+    }
+}
+
+/// Both sinks.
+pub struct Tee<'a>(pub &'a mut dyn Sink, pub &'a mut dyn Sink);
+
+impl Sink for Tee<'_> {
+    fn header(&mut self, names: &[VarRef]) -> Result<()> {
+        self.0.header(names)?;
+        self.1.header(names)
+    }
+    fn row(&mut self, time: f64, values: &[Value]) -> Result<()> {
+        self.0.row(time, values)?;
+        self.1.row(time, values)
+    }
+    fn finish(&mut self) -> Result<()> {
+        self.0.finish()?;
+        self.1.finish()
+    }
+}
+
+/// What a run did.
+#[derive(Debug, Clone, Default)]
+pub struct Stats {
+    pub accepted_steps: u64,
+    pub rejected_steps: u64,
+    pub discarded_steps: u64,
+    pub events_located: u64,
+    pub min_step_taken: f64,
+    pub max_step_taken: f64,
+    pub end_time: f64,
+    pub rollback_available: bool,
+    /// Set when an FMU asked to terminate before the stop time.
+    pub terminated: Option<String>,
+}
+
+struct GetGroup {
+    ty: VarType,
+    vrs: Vec<u32>,
+    slots: Vec<usize>,
+}
+struct SetGroup {
+    ty: VarType,
+    vrs: Vec<u32>,
+    /// source slot of each value
+    sources: Vec<usize>,
+}
+
+enum Step {
+    Done,
+    Discard(usize),
+    Terminate(usize, f64),
+}
+
+struct Engine<'s> {
+    sys: &'s mut System,
+    gets: Vec<Vec<GetGroup>>,
+    sets: Vec<Vec<SetGroup>>,
+    values: Vec<Value>,
+    buf: Vec<Value>,
+    record_slots: Vec<usize>,
+    /// (source slot, scale) per connection, for the error estimate
+    coupled: Vec<(usize, Option<f64>)>,
+    running_max: Vec<f64>,
+    event_slots: Vec<usize>,
+    algorithm: Algorithm,
+}
+
+fn group<T>(items: Vec<(VarType, u32, T)>) -> Vec<(VarType, Vec<u32>, Vec<T>)> {
+    let mut out: Vec<(VarType, Vec<u32>, Vec<T>)> = Vec::new();
+    for (ty, vr, t) in items {
+        match out.iter_mut().find(|g| g.0 == ty) {
+            Some(g) => {
+                g.1.push(vr);
+                g.2.push(t);
+            }
+            None => out.push((ty, vec![vr], vec![t])),
+        }
+    }
+    out
+}
+
+impl<'s> Engine<'s> {
+    fn new(sys: &'s mut System, record: &[VarRef], opts: &Options) -> Result<Self> {
+        let mut slot_of: HashMap<(usize, u32, VarType), usize> = HashMap::new();
+        let mut slot_list: Vec<(usize, u32, VarType)> = Vec::new();
+        let mut slot = |k: (usize, u32, VarType)| -> usize {
+            *slot_of.entry(k).or_insert_with(|| {
+                slot_list.push(k);
+                slot_list.len() - 1
+            })
+        };
+        let coupled_src: Vec<usize> = sys
+            .connections
+            .iter()
+            .map(|c| slot((c.from_comp, c.from_vr, c.ty)))
+            .collect();
+        let mut record_slots = Vec::new();
+        for r in record {
+            let k = sys.resolve(r)?;
+            record_slots.push(slot(k));
+        }
+        let mut event_slots = Vec::new();
+        for r in &opts.event_signals {
+            let k = sys.resolve(r)?;
+            if !k.2.is_float()
+                && !matches!(
+                    k.2,
+                    VarType::Int8 | VarType::Int16 | VarType::Int32 | VarType::Int64
+                )
+            {
+                return Err(Error::system(format!(
+                    "event signal `{r}` must be a Float or signed Int variable"
+                )));
+            }
+            event_slots.push(slot(k));
+        }
+        let n = sys.components.len();
+        let mut gets = Vec::with_capacity(n);
+        for ci in 0..n {
+            let items: Vec<(VarType, u32, usize)> = slot_list
+                .iter()
+                .enumerate()
+                .filter(|(_, k)| k.0 == ci)
+                .map(|(s, k)| (k.2, k.1, s))
+                .collect();
+            gets.push(
+                group(items)
+                    .into_iter()
+                    .map(|(ty, vrs, slots)| GetGroup { ty, vrs, slots })
+                    .collect(),
+            );
+        }
+        let mut sets = Vec::with_capacity(n);
+        for ci in 0..n {
+            let items: Vec<(VarType, u32, usize)> = sys
+                .connections
+                .iter()
+                .zip(&coupled_src)
+                .filter(|(c, _)| c.to_comp == ci)
+                .map(|(c, &s)| (c.ty, c.to_vr, s))
+                .collect();
+            sets.push(
+                group(items)
+                    .into_iter()
+                    .map(|(ty, vrs, sources)| SetGroup { ty, vrs, sources })
+                    .collect(),
+            );
+        }
+        let values = slot_list.iter().map(|k| Value::zero(k.2)).collect();
+        let coupled: Vec<(usize, Option<f64>)> = sys
+            .connections
+            .iter()
+            .zip(&coupled_src)
+            .filter(|(c, _)| c.ty != VarType::String)
+            .map(|(c, &s)| (s, c.nominal))
+            .collect();
+        let running_max = vec![0.0; coupled.len()];
+        Ok(Engine {
+            sys,
+            gets,
+            sets,
+            values,
+            buf: Vec::new(),
+            record_slots,
+            coupled,
+            running_max,
+            event_slots,
+            algorithm: opts.algorithm,
+        })
+    }
+
+    fn get_outputs(&mut self, ci: usize) -> Result<()> {
+        for g in &self.gets[ci] {
+            self.sys.components[ci]
+                .instance
+                .get(g.ty, &g.vrs, &mut self.buf)?;
+            for (k, &s) in g.slots.iter().enumerate() {
+                self.values[s] = std::mem::replace(&mut self.buf[k], Value::Bool(false));
+            }
+        }
+        Ok(())
+    }
+
+    fn set_inputs(&mut self, ci: usize) -> Result<()> {
+        for g in &self.sets[ci] {
+            let vals: Vec<Value> = g.sources.iter().map(|&s| self.values[s].clone()).collect();
+            self.sys.components[ci].instance.set(g.ty, &g.vrs, &vals)?;
+        }
+        Ok(())
+    }
+
+    fn initialize(&mut self, start: f64, stop: f64) -> Result<()> {
+        let params = std::mem::take(&mut self.sys.parameters);
+        for (ci, vr, ty, v) in &params {
+            self.sys.components[*ci]
+                .instance
+                .set(*ty, &[*vr], std::slice::from_ref(v))?;
+        }
+        self.sys.parameters = params;
+        for c in &mut self.sys.components {
+            c.instance.enter_initialization_mode(start, Some(stop))?;
+        }
+        // Propagate outputs to inputs until they settle (algebraic loops through
+        // initialization), at most once per component plus one.
+        let n = self.sys.components.len();
+        for _ in 0..=n {
+            let before = self.values.clone();
+            for ci in 0..n {
+                self.get_outputs(ci)?;
+            }
+            for ci in 0..n {
+                self.set_inputs(ci)?;
+            }
+            if before == self.values {
+                break;
+            }
+        }
+        for c in &mut self.sys.components {
+            c.instance.exit_initialization_mode()?;
+        }
+        for ci in 0..n {
+            self.get_outputs(ci)?;
+        }
+        for (k, &(s, _)) in self.coupled.iter().enumerate() {
+            self.running_max[k] = self.values[s].as_f64().abs();
+        }
+        Ok(())
+    }
+
+    /// One communication step of every component from `t` over `h`.
+    fn step(&mut self, t: f64, h: f64, no_prior_set: bool) -> Result<Step> {
+        let n = self.sys.components.len();
+        match self.algorithm {
+            Algorithm::Jacobi => {
+                for ci in 0..n {
+                    self.set_inputs(ci)?;
+                }
+                for ci in 0..n {
+                    match self.sys.components[ci]
+                        .instance
+                        .do_step(t, h, no_prior_set)?
+                    {
+                        StepOutcome::Done => {}
+                        StepOutcome::Discard => return Ok(Step::Discard(ci)),
+                        StepOutcome::Terminate { time } => return Ok(Step::Terminate(ci, time)),
+                    }
+                }
+                for ci in 0..n {
+                    self.get_outputs(ci)?;
+                }
+            }
+            Algorithm::GaussSeidel | Algorithm::Adaptive => {
+                for ci in 0..n {
+                    self.set_inputs(ci)?;
+                    match self.sys.components[ci]
+                        .instance
+                        .do_step(t, h, no_prior_set)?
+                    {
+                        StepOutcome::Done => {}
+                        StepOutcome::Discard => return Ok(Step::Discard(ci)),
+                        StepOutcome::Terminate { time } => return Ok(Step::Terminate(ci, time)),
+                    }
+                    self.get_outputs(ci)?;
+                }
+            }
+        }
+        Ok(Step::Done)
+    }
+
+    fn save(&mut self) -> Result<()> {
+        for c in &mut self.sys.components {
+            c.instance.save_state(0)?;
+        }
+        Ok(())
+    }
+    fn restore(&mut self, values: &[Value]) -> Result<()> {
+        for c in &mut self.sys.components {
+            c.instance.restore_state(0)?;
+        }
+        self.values.clone_from_slice(values);
+        Ok(())
+    }
+
+    fn recorded(&self) -> Vec<Value> {
+        self.record_slots
+            .iter()
+            .map(|&s| self.values[s].clone())
+            .collect()
+    }
+
+    /// Normalised coupling error of the last step (<= 1 is acceptable) and whether the
+    /// step crossed an event (contact on/off or a sign change of an event signal).
+    fn assess(&mut self, before: &[Value], rtol: f64, contact_events: bool) -> (f64, bool) {
+        let mut err: f64 = 0.0;
+        let mut event = false;
+        for (k, &(s, nominal)) in self.coupled.iter().enumerate() {
+            let a = before[s].as_f64();
+            let b = self.values[s].as_f64();
+            if !a.is_finite() || !b.is_finite() {
+                err = f64::INFINITY;
+                continue;
+            }
+            let scale = nominal
+                .map(f64::abs)
+                .unwrap_or(0.0)
+                .max(self.running_max[k])
+                .max(b.abs());
+            if scale > 0.0 {
+                err = err.max((b - a).abs() / (rtol * scale));
+            }
+            if contact_events && ((a == 0.0) != (b == 0.0)) {
+                event = true;
+            }
+        }
+        for &s in &self.event_slots {
+            let a = before[s].as_f64();
+            let b = self.values[s].as_f64();
+            if (a < 0.0 && b >= 0.0) || (a > 0.0 && b <= 0.0) {
+                event = true;
+            }
+        }
+        (err, event)
+    }
+
+    fn accept(&mut self) {
+        for (k, &(s, _)) in self.coupled.iter().enumerate() {
+            let v = self.values[s].as_f64().abs();
+            if v.is_finite() && v > self.running_max[k] {
+                self.running_max[k] = v;
+            }
+        }
+    }
+}
+
+fn progress_bar(opts: &Options) -> ProgressBar {
+    if !opts.progress || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::with_draw_target(Some(1000), ProgressDrawTarget::stderr());
+    pb.set_style(
+        ProgressStyle::with_template("{bar:40} {percent:>3}% t={msg} eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    pb
+}
+
+/// Run the system from start to stop, recording `record` into `sink`.
+pub fn run(
+    sys: &mut System,
+    record: &[VarRef],
+    opts: &Options,
+    sink: &mut dyn Sink,
+) -> Result<Stats> {
+    let (t0, t1, h) = (opts.start_time, opts.stop_time, opts.step);
+    if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
+        return Err(Error::system(format!(
+            "stop time {t1} must be finite and after start time {t0}"
+        )));
+    }
+    if !(h.is_finite() && h > 0.0) {
+        return Err(Error::system(format!("step {h} must be positive")));
+    }
+    if let Some(d) = opts.output_interval {
+        if !(d.is_finite() && d > 0.0) {
+            return Err(Error::system(format!(
+                "output interval {d} must be positive"
+            )));
+        }
+    }
+    let rollback = sys
+        .components
+        .iter()
+        .all(|c| c.instance.fmu().can_roll_back());
+    let variable_step = sys.components.iter().all(|c| {
+        c.md()
+            .co_simulation
+            .can_handle_variable_communication_step_size
+    });
+    let mut eng = Engine::new(sys, record, opts)?;
+    sink.header(record)?;
+    eng.initialize(t0, t1)?;
+    sink.row(t0, &eng.recorded())?;
+    let pb = progress_bar(opts);
+    let mut stats = Stats {
+        rollback_available: rollback,
+        min_step_taken: f64::INFINITY,
+        ..Default::default()
+    };
+    let result = match opts.algorithm {
+        Algorithm::Jacobi | Algorithm::GaussSeidel => {
+            run_fixed(&mut eng, opts, rollback, sink, &pb, &mut stats)
+        }
+        Algorithm::Adaptive => {
+            if !rollback {
+                eprintln!(
+                    "aab: note: not every FMU can save and restore its state; the adaptive master \
+                     adapts the step but cannot reject a step{}",
+                    if variable_step {
+                        ""
+                    } else {
+                        ", and some FMU needs a fixed step: running fixed steps"
+                    }
+                );
+            }
+            run_adaptive(
+                &mut eng,
+                opts,
+                rollback,
+                variable_step,
+                sink,
+                &pb,
+                &mut stats,
+            )
+        }
+    };
+    pb.finish_and_clear();
+    result?;
+    sink.finish()?;
+    for c in &mut eng.sys.components {
+        c.instance.terminate()?;
+    }
+    if stats.min_step_taken == f64::INFINITY {
+        stats.min_step_taken = 0.0;
+    }
+    Ok(stats)
+}
+
+fn note_step(stats: &mut Stats, h: f64) {
+    stats.accepted_steps += 1;
+    stats.min_step_taken = stats.min_step_taken.min(h);
+    stats.max_step_taken = stats.max_step_taken.max(h);
+}
+
+/// Step over [t, t + h]; on fmi3Discard roll back and cover it in halves (when possible).
+fn fixed_interval(
+    eng: &mut Engine<'_>,
+    t: f64,
+    h: f64,
+    rollback: bool,
+    depth: u32,
+    stats: &mut Stats,
+) -> Result<Option<(usize, f64)>> {
+    let before = if rollback {
+        eng.save()?;
+        Some(eng.values.clone())
+    } else {
+        None
+    };
+    match eng.step(t, h, !rollback)? {
+        Step::Done => {
+            note_step(stats, h);
+            Ok(None)
+        }
+        Step::Terminate(ci, time) => Ok(Some((ci, time))),
+        Step::Discard(ci) => {
+            stats.discarded_steps += 1;
+            let name = eng.sys.components[ci].name.clone();
+            let said = eng.sys.components[ci]
+                .instance
+                .take_last_log()
+                .map(|m| format!(" ({m})"))
+                .unwrap_or_default();
+            let Some(before) = before else {
+                return Err(Error::system(format!(
+                    "{name} discarded the step at t={t} (h={h}){said} and cannot be rolled back \
+                     (canGetAndSetFMUState=false): try a smaller --step"
+                )));
+            };
+            if depth >= 20 {
+                return Err(Error::system(format!(
+                    "{name} keeps discarding the step at t={t} even at h={h}{said}"
+                )));
+            }
+            eng.restore(&before)?;
+            let half = h / 2.0;
+            if let Some(x) = fixed_interval(eng, t, half, rollback, depth + 1, stats)? {
+                return Ok(Some(x));
+            }
+            fixed_interval(eng, t + half, h - half, rollback, depth + 1, stats)
+        }
+    }
+}
+
+fn run_fixed(
+    eng: &mut Engine<'_>,
+    opts: &Options,
+    rollback: bool,
+    sink: &mut dyn Sink,
+    pb: &ProgressBar,
+    stats: &mut Stats,
+) -> Result<()> {
+    let (t0, t1, h) = (opts.start_time, opts.stop_time, opts.step);
+    let span = t1 - t0;
+    let n_float = span / h;
+    let mut n_steps = n_float.round() as u64;
+    if (n_float - n_float.round()).abs() > 1e-9 * n_float.max(1.0) {
+        n_steps = n_float.ceil() as u64;
+    }
+    let every = match opts.output_interval {
+        None => 1,
+        Some(d) => {
+            let m = d / h;
+            if (m - m.round()).abs() > 1e-6 * m.max(1.0) || m.round() < 1.0 {
+                return Err(Error::system(format!(
+                    "output interval {d} is not a whole multiple of the step {h}"
+                )));
+            }
+            m.round() as u64
+        }
+    };
+    let mut t = t0;
+    for n in 1..=n_steps {
+        let next = if n == n_steps { t1 } else { t0 + n as f64 * h };
+        let hh = next - t;
+        if let Some((ci, time)) = fixed_interval(eng, t, hh, rollback, 0, stats)? {
+            let name = eng.sys.components[ci].name.clone();
+            eprintln!("aab: note: {name} asked to terminate the simulation at t={time}");
+            stats.terminated = Some(format!("{name} at t={time}"));
+            stats.end_time = t;
+            return Ok(());
+        }
+        t = next;
+        if n % every == 0 || n == n_steps {
+            sink.row(t, &eng.recorded())?;
+        }
+        if n % 256 == 0 {
+            pb.set_position(((t - t0) / span * 1000.0) as u64);
+            pb.set_message(format!("{t:.6}"));
+        }
+    }
+    stats.end_time = t;
+    Ok(())
+}
+
+fn run_adaptive(
+    eng: &mut Engine<'_>,
+    opts: &Options,
+    rollback: bool,
+    variable_step: bool,
+    sink: &mut dyn Sink,
+    pb: &ProgressBar,
+    stats: &mut Stats,
+) -> Result<()> {
+    if !variable_step {
+        return run_fixed(eng, opts, rollback, sink, pb, stats);
+    }
+    let (t0, t1, hmax) = (opts.start_time, opts.stop_time, opts.step);
+    let hmin = opts.min_step.unwrap_or(hmax * 1e-4).min(hmax);
+    let span = t1 - t0;
+    let eps = 1e-12 * span.max(t1.abs());
+    let mut t = t0;
+    let mut h = hmax;
+    let mut next_out = opts.output_interval.map(|d| t0 + d);
+    let mut out_count: u64 = 1;
+    let mut since_pb = 0u32;
+    while t < t1 - eps {
+        // Land exactly on the stop time and on output points.
+        let mut target = t + h;
+        if let Some(o) = next_out {
+            if target > o - eps {
+                target = o;
+            }
+        }
+        if target > t1 - eps || t1 - target < hmin * 0.5 {
+            target = t1;
+        }
+        let hh = target - t;
+        let before = eng.values.clone();
+        if rollback {
+            eng.save()?;
+        }
+        let outcome = eng.step(t, hh, !rollback)?;
+        match outcome {
+            Step::Terminate(ci, time) => {
+                let name = eng.sys.components[ci].name.clone();
+                eprintln!("aab: note: {name} asked to terminate the simulation at t={time}");
+                stats.terminated = Some(format!("{name} at t={time}"));
+                stats.end_time = t;
+                return Ok(());
+            }
+            Step::Discard(ci) => {
+                stats.discarded_steps += 1;
+                let name = eng.sys.components[ci].name.clone();
+                if !rollback || hh <= hmin * (1.0 + 1e-9) {
+                    let said = eng.sys.components[ci]
+                        .instance
+                        .take_last_log()
+                        .map(|m| format!(" ({m})"))
+                        .unwrap_or_default();
+                    return Err(Error::system(format!(
+                        "{name} discarded the step at t={t} (h={hh}){said}{}",
+                        if rollback {
+                            " at the smallest step"
+                        } else {
+                            " and cannot be rolled back"
+                        }
+                    )));
+                }
+                eng.restore(&before)?;
+                h = (hh / 2.0).max(hmin);
+                continue;
+            }
+            Step::Done => {}
+        }
+        let (err, event) = eng.assess(&before, opts.tolerance, opts.contact_events);
+        let can_shrink = rollback && hh > hmin * (1.0 + 1e-9);
+        if can_shrink && (event || err > 1.0) {
+            stats.rejected_steps += 1;
+            eng.restore(&before)?;
+            h = if event {
+                (hh / 2.0).max(hmin)
+            } else {
+                (hh * (0.9 / err).max(0.2)).max(hmin)
+            };
+            continue;
+        }
+        if event {
+            stats.events_located += 1;
+        }
+        eng.accept();
+        note_step(stats, hh);
+        t = target;
+        // Next step: grow gently after an event, otherwise follow the error (first order).
+        let factor = if event {
+            1.0
+        } else if err > 0.0 {
+            (0.9 / err).clamp(0.2, 2.0)
+        } else {
+            2.0
+        };
+        if target == t1 || Some(target) == next_out {
+            // a step shortened to land on a point says nothing about the step size
+            h = h.max(hh * factor).min(hmax).max(hmin);
+        } else {
+            h = (hh * factor).min(hmax).max(hmin);
+        }
+        match next_out {
+            Some(o) if (t - o).abs() <= eps => {
+                sink.row(t, &eng.recorded())?;
+                out_count += 1;
+                let d = opts.output_interval.unwrap_or(hmax);
+                next_out = Some(t0 + out_count as f64 * d);
+            }
+            Some(_) => {
+                if t >= t1 - eps {
+                    sink.row(t, &eng.recorded())?;
+                }
+            }
+            None => sink.row(t, &eng.recorded())?,
+        }
+        since_pb += 1;
+        if since_pb >= 64 {
+            since_pb = 0;
+            pb.set_position(((t - t0) / span * 1000.0) as u64);
+            pb.set_message(format!("{t:.6} h={hh:.2e}"));
+        }
+    }
+    stats.end_time = t;
+    Ok(())
+}

@@ -1,0 +1,172 @@
+//! Shared helpers of the master's integration tests: the `aab` binary, a from-scratch C FMU
+//! (a mass-spring-damper oscillator), zip building, and the project's real FMUs.
+#![allow(dead_code)]
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+pub const OSC_TOKEN: &str = "{aab-test-oscillator-1}";
+pub const OSC_C: &str = include_str!("osc.c");
+
+/// The repository root (the root package's manifest directory).
+pub fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A fresh scratch directory for one test.
+pub fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("master-tests")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+pub fn aab() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_aab"));
+    c.current_dir(repo());
+    c
+}
+
+pub fn run(args: &[&str]) -> Output {
+    aab().args(args).output().expect("run aab")
+}
+
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The model description of the oscillator, with knobs for broken variants.
+pub fn osc_md(token: &str, fmi_version: &str, interface: &str) -> String {
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="{fmi_version}" modelName="Oscillator" instantiationToken="{token}"
+  description="mass-spring-damper test model" generationTool="aab tests">
+  <{interface} modelIdentifier="Osc" canGetAndSetFMUState="true" canSerializeFMUState="false"
+    canHandleVariableCommunicationStepSize="true"/>
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="mm"><BaseUnit m="1" factor="0.001"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+  </UnitDefinitions>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+    <Float64 name="m" valueReference="1" causality="parameter" variability="fixed" start="1" unit="kg" min="1e-9"/>
+    <Float64 name="k" valueReference="2" causality="parameter" variability="fixed" start="100" unit="N/m"/>
+    <Float64 name="c" valueReference="3" causality="parameter" variability="fixed" start="0" unit="N.s/m"/>
+    <Float64 name="x0" valueReference="4" causality="parameter" variability="fixed" start="0" unit="m"/>
+    <Float64 name="v0" valueReference="5" causality="parameter" variability="fixed" start="0" unit="m/s"/>
+    <Float64 name="maxStep" valueReference="6" causality="parameter" variability="fixed" start="0" unit="s"/>
+    <Float64 name="F" valueReference="7" causality="input" start="0" unit="N"/>
+    <Float64 name="x" valueReference="8" causality="output" unit="m"/>
+    <Float64 name="v" valueReference="9" causality="output" unit="m/s"/>
+    <Float64 name="springForce" valueReference="13" causality="output" unit="N"/>
+    <Int32 name="steps" valueReference="10" causality="output" variability="discrete"/>
+    <Boolean name="flag" valueReference="11" causality="parameter" variability="fixed" start="false"/>
+    <String name="label" valueReference="12" causality="parameter" variability="fixed"><Start value="osc"/></String>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="8"/><Output valueReference="9"/><Output valueReference="10"/><Output valueReference="13"/>
+  </ModelStructure>
+</fmiModelDescription>
+"#
+    )
+}
+
+/// Compile the oscillator into a shared object with extra C flags.
+pub fn build_osc_so(dir: &Path, flags: &[&str]) -> Vec<u8> {
+    let src = dir.join("osc.c");
+    std::fs::write(&src, OSC_C).unwrap();
+    let so = dir.join(format!("osc{}.so", flags.join("").replace(['-', '='], "_")));
+    let out = Command::new("cc")
+        .args(["-shared", "-fPIC", "-O1", "-o"])
+        .arg(&so)
+        .arg(&src)
+        .args(flags)
+        .arg("-lm")
+        .output()
+        .expect("a C compiler `cc` is needed to build the test FMU");
+    assert!(
+        out.status.success(),
+        "cc failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::read(so).unwrap()
+}
+
+/// Write a zip archive with these entries.
+pub fn zip_entries(path: &Path, entries: &[(&str, &[u8])]) {
+    let f = std::fs::File::create(path).unwrap();
+    let mut z = zip::ZipWriter::new(f);
+    let opts: zip::write::SimpleFileOptions = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    for (name, data) in entries {
+        z.start_file(*name, opts).unwrap();
+        z.write_all(data).unwrap();
+    }
+    z.finish().unwrap();
+}
+
+/// The working oscillator FMU in `dir`.
+pub fn osc_fmu(dir: &Path) -> PathBuf {
+    let so = build_osc_so(dir, &[]);
+    let p = dir.join("Oscillator.fmu");
+    let md = osc_md(OSC_TOKEN, "3.0", "CoSimulation");
+    zip_entries(
+        &p,
+        &[
+            ("modelDescription.xml", md.as_bytes()),
+            ("binaries/x86_64-linux/Osc.so", &so),
+        ],
+    );
+    p
+}
+
+/// One of the project's FMUs; tells how to build them when absent.
+pub fn project_fmu(name: &str) -> PathBuf {
+    let p = repo().join("target/fmu").join(format!("{name}.fmu"));
+    assert!(
+        p.is_file(),
+        "{} is missing: run `scripts/build-fmus.sh` first (it builds target/fmu/*.fmu)",
+        p.display()
+    );
+    p
+}
+
+/// The project's Python (with fmpy, pythonfmu3); tells how to make it when absent.
+pub fn venv_python() -> PathBuf {
+    let p = repo().join(".venv/bin/python");
+    assert!(
+        p.exists(),
+        "{} is missing: run `scripts/setup-venv.sh` and `scripts/master-setup.sh` first",
+        p.display()
+    );
+    p
+}
+
+/// Read a CSV written by aab: header and rows of numbers.
+pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<String> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|s| s.trim_matches('"').to_string())
+        .collect();
+    let rows = lines
+        .filter(|l| !l.is_empty())
+        .map(|l| l.split(',').map(|c| c.parse::<f64>().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+pub fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
+    let i = header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {header:?}"));
+    rows.iter().map(|r| r[i]).collect()
+}
