@@ -108,8 +108,8 @@ pub fn model_description<M: Model>() -> String {
     }
     empty(&mut w, "CoSimulation", &cs);
 
-    // Units actually used, in table order.
-    let mut used: Vec<&str> = Vec::new();
+    // Units actually used, in table order; "s" always, for the independent variable time.
+    let mut used: Vec<&str> = vec!["s"];
     for v in vars {
         if let Kind::Float64 { unit: Some(u), .. } = v.kind {
             if !used.contains(&u) {

@@ -1,0 +1,337 @@
+//! ActiveAuxiliaryBearing.fmu: the variable table and the model of one active auxiliary
+//! bearing (physics in `aab-bearing`, FMI glue in `aab-fmi-export`). Nothing else lives here.
+
+use std::sync::OnceLock;
+
+use aab_bearing::{ActiveAuxiliaryBearing, BearingError, BearingInput, BearingParams};
+use aab_fmi_export::{Causality, Kind, Model, ModelError, ModelInfo, Variability, Variable};
+use serde::{Deserialize, Serialize};
+
+/// The FMU's whole state: parameters, the inputs last set, and the stepping engine.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct Bearing {
+    params: BearingParams,
+    input: BearingInput,
+    engine: ActiveAuxiliaryBearing,
+}
+
+impl Default for Bearing {
+    fn default() -> Self {
+        let params = BearingParams::default();
+        let engine = ActiveAuxiliaryBearing::new(&params)
+            .expect("the default parameters are valid (tested in aab-bearing)");
+        Bearing {
+            params,
+            input: BearingInput::default(),
+            engine,
+        }
+    }
+}
+
+impl Bearing {
+    pub fn params(&self) -> &BearingParams {
+        &self.params
+    }
+    pub fn engine(&self) -> &ActiveAuxiliaryBearing {
+        &self.engine
+    }
+}
+
+fn model_error(e: BearingError) -> ModelError {
+    match e {
+        BearingError::InvalidParameter {
+            name,
+            value,
+            reason,
+        } => ModelError::InvalidParameter {
+            name: fmu_name(name),
+            value: value.to_string(),
+            reason,
+        },
+        BearingError::NonFinite { .. } | BearingError::Numerical(_) => {
+            ModelError::Discard(e.to_string())
+        }
+        other => ModelError::Fatal(other.to_string()),
+    }
+}
+
+/// FMU names are structured and camelCase (`line.actuatorChamber.length`), like the rest of
+/// the contract (`amb.failureTime`); the physics crate names its fields in snake_case.
+pub fn fmu_name(physics_name: &str) -> String {
+    let mut out = String::with_capacity(physics_name.len());
+    let mut upper = false;
+    for c in physics_name.chars() {
+        if c == '_' {
+            upper = true;
+        } else if upper {
+            out.extend(c.to_uppercase());
+            upper = false;
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+impl Model for Bearing {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn variables() -> &'static [Variable<Self>] {
+        static TABLE: OnceLock<Vec<Variable<Bearing>>> = OnceLock::new();
+        TABLE.get_or_init(table)
+    }
+
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
+        self.engine = ActiveAuxiliaryBearing::new(&self.params).map_err(model_error)?;
+        Ok(())
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
+        self.engine.step(&self.input, h).map_err(model_error)
+    }
+}
+
+/// Rebuilds the engine after a parameter change before initialisation, so that outputs read
+/// in Initialization Mode are those of the parameters set; a combination that is not valid
+/// yet (half-way through setting related parameters) keeps the old engine until
+/// `fmi3ExitInitializationMode` decides.
+fn rebuild(m: &mut Bearing) {
+    if let Ok(e) = ActiveAuxiliaryBearing::new(&m.params) {
+        m.engine = e;
+    }
+}
+
+static INFO: ModelInfo = ModelInfo {
+    model_name: "ActiveAuxiliaryBearing",
+    model_identifier: "ActiveAuxiliaryBearing",
+    description: "Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks \
+                  drive a rolling-element auxiliary bearing through closed hydraulic lines, with \
+                  local PID control of the bearing displacement",
+    version: env!("CARGO_PKG_VERSION"),
+    author: "aab developers",
+    default_start: 0.0,
+    default_stop: 0.01,
+    default_step: 1e-5,
+    fixed_internal_step_size: None,
+    documentation_html: include_str!("../documentation.html"),
+};
+
+macro_rules! float_param {
+    ($($path:ident).+) => {
+        (
+            |m: &Bearing| m.params.$($path).+,
+            |m: &mut Bearing, v: f64| {
+                m.params.$($path).+ = v;
+                rebuild(m);
+            },
+        )
+    };
+}
+
+type Getter = fn(&Bearing) -> f64;
+type Setter = fn(&mut Bearing, f64);
+
+/// Accessors of every real parameter, by its name in `aab_bearing::PARAMETERS` (which holds
+/// the unit, description and bounds: one source for the FMU and the physics checks).
+fn real_parameters() -> Vec<(&'static str, Getter, Setter)> {
+    macro_rules! row {
+        ($name:literal, $($path:ident).+) => {{
+            let (g, s) = float_param!($($path).+);
+            ($name, g as Getter, s as Setter)
+        }};
+    }
+    vec![
+        row!("seal.stiffness", seal.stiffness),
+        row!("seal.damping", seal.damping),
+        row!("seal.preload", seal.preload),
+        row!("isolator.stiffness", isolator.stiffness),
+        row!("isolator.damping", isolator.damping),
+        row!("piezo.mass", piezo.mass),
+        row!("piezo.stiffness", piezo.stiffness),
+        row!("piezo.damping", piezo.damping),
+        row!("piezo.transform_ratio", piezo.transform_ratio),
+        row!("piezo.max_voltage", piezo.max_voltage),
+        row!("piezo.hysteresis_width", piezo.hysteresis_width),
+        row!("plug.mass", plug.mass),
+        row!("plug.contact_stiffness", plug.contact_stiffness),
+        row!("bearing.mass", bearing.mass),
+        row!("line.actuator_chamber.length", line.actuator_chamber.length),
+        row!("line.actuator_chamber.diameter", line.actuator_chamber.diameter),
+        row!("line.bearing_chamber.length", line.bearing_chamber.length),
+        row!("line.bearing_chamber.diameter", line.bearing_chamber.diameter),
+        row!("line.internal.length", line.internal.length),
+        row!("line.internal.inner_diameter", line.internal.inner_diameter),
+        row!("line.internal.outer_diameter", line.internal.outer_diameter),
+        row!("line.internal.poisson_ratio", line.internal.poisson_ratio),
+        row!("line.internal.youngs_modulus", line.internal.youngs_modulus),
+        row!("line.external.length", line.external.length),
+        row!("line.external.inner_diameter", line.external.inner_diameter),
+        row!("line.external.outer_diameter", line.external.outer_diameter),
+        row!("line.external.poisson_ratio", line.external.poisson_ratio),
+        row!("line.external.youngs_modulus", line.external.youngs_modulus),
+        row!("fluid.bulk_modulus", fluid.bulk_modulus),
+        row!("fluid.viscosity", fluid.viscosity),
+        row!("fluid.density", fluid.density),
+        row!("pid.kp", pid.kp),
+        row!("pid.ki", pid.ki),
+        row!("pid.kd", pid.kd),
+        row!("pid.cutoff", pid.cutoff),
+    ]
+}
+
+const AXES: [&str; 2] = ["x", "y"];
+const ACTUATORS: [&str; 4] = ["xNeg", "xPos", "yNeg", "yPos"];
+
+fn leak(s: String) -> &'static str {
+    // Built once per process for the static table (OnceLock), never per instance.
+    Box::leak(s.into_boxed_str())
+}
+
+/// The variable table, value references assigned in order from 1.
+fn table() -> Vec<Variable<Bearing>> {
+    let mut t: Vec<Variable<Bearing>> = Vec::new();
+    let mut vr = 0u32;
+    let mut next = || {
+        vr += 1;
+        vr
+    };
+
+    // Inputs.
+    macro_rules! axis_input {
+        ($i:expr, $name:literal, $desc:literal) => {
+            t.push(Variable::input(
+                next(),
+                $name,
+                $desc,
+                "N",
+                |m| m.input.contact_force[$i],
+                |m, v| m.input.contact_force[$i] = v,
+            ));
+        };
+    }
+    axis_input!(0, "contactForce.x", "Force the rotor exerts on the auxiliary bearing, x");
+    axis_input!(1, "contactForce.y", "Force the rotor exerts on the auxiliary bearing, y (up)");
+    macro_rules! disturbance {
+        ($i:expr) => {
+            t.push(Variable::input(
+                next(),
+                leak(format!("actuatorDisturbance.{}", ACTUATORS[$i])),
+                leak(format!(
+                    "External force on piezo stack {} (the paper's impulse at the actuator), positive into its line",
+                    ACTUATORS[$i]
+                )),
+                "N",
+                |m| m.input.actuator_disturbance[$i],
+                |m, v| m.input.actuator_disturbance[$i] = v,
+            ));
+        };
+    }
+    disturbance!(0);
+    disturbance!(1);
+    disturbance!(2);
+    disturbance!(3);
+
+    // Outputs.
+    macro_rules! out {
+        ($name:expr, $desc:expr, $unit:literal, $get:expr) => {
+            t.push(Variable::output(next(), $name, $desc, $unit, $get));
+        };
+    }
+    out!("displacement.x", "Auxiliary bearing displacement from its centred rest position, x", "m", |m| m.engine.output().displacement[0]);
+    out!("displacement.y", "Auxiliary bearing displacement from its centred rest position, y (up)", "m", |m| m.engine.output().displacement[1]);
+    out!("velocity.x", "Auxiliary bearing velocity, x", "m/s", |m| m.engine.output().velocity[0]);
+    out!("velocity.y", "Auxiliary bearing velocity, y (up)", "m/s", |m| m.engine.output().velocity[1]);
+    macro_rules! actuator_out {
+        ($i:expr) => {
+            out!(
+                leak(format!("actuator.{}.displacement", ACTUATORS[$i])),
+                leak(format!("Piezo stack {} displacement x_a, positive into its hydraulic line", ACTUATORS[$i])),
+                "m",
+                |m| m.engine.output().actuator_displacement[$i]
+            );
+            out!(
+                leak(format!("actuator.{}.voltage", ACTUATORS[$i])),
+                leak(format!("Voltage v_in applied to piezo stack {}, within [0, v_max]", ACTUATORS[$i])),
+                "V",
+                |m| m.engine.output().voltage[$i]
+            );
+        };
+    }
+    actuator_out!(0);
+    actuator_out!(1);
+    actuator_out!(2);
+    actuator_out!(3);
+    out!("controlForce.x", "PID control signal u_c, eq. (18), x", "N", |m| m.engine.output().control_force[0]);
+    out!("controlForce.y", "PID control signal u_c, eq. (18), y", "N", |m| m.engine.output().control_force[1]);
+    let _ = AXES;
+
+    // Parameters.
+    t.push(Variable {
+        vr: next(),
+        name: "pid.enabled",
+        description: "Controller on; off holds both voltages of each axis at v_max/2",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: None,
+        kind: Kind::Boolean {
+            get: |m| m.params.pid.enabled,
+            set: Some(|m, v| {
+                m.params.pid.enabled = v;
+                rebuild(m);
+            }),
+        },
+    });
+    t.push(Variable {
+        vr: next(),
+        name: "piezo.hysteresis",
+        description: "Rate-independent hysteresis v_c(q) of eq. (6) on (off by default)",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: None,
+        kind: Kind::Boolean {
+            get: |m| m.params.piezo.hysteresis,
+            set: Some(|m, v| {
+                m.params.piezo.hysteresis = v;
+                rebuild(m);
+            }),
+        },
+    });
+    t.push(Variable {
+        vr: next(),
+        name: "line.segments",
+        description: "Lumped segments per pipe section of the time-domain line model (resolution)",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: None,
+        kind: Kind::Int32 {
+            min: Some(aab_bearing::params::SEGMENTS_MIN as i32),
+            max: Some(aab_bearing::params::SEGMENTS_MAX as i32),
+            get: |m| m.params.line.segments as i32,
+            set: Some(|m, v| {
+                m.params.line.segments = v.max(0) as u32;
+                rebuild(m);
+            }),
+        },
+    });
+    for (name, get, set) in real_parameters() {
+        let info = aab_bearing::PARAMETERS
+            .iter()
+            .find(|p| p.name == name)
+            .unwrap_or_else(|| panic!("{name} is not in aab_bearing::PARAMETERS"));
+        t.push(Variable::parameter(
+            next(),
+            leak(fmu_name(name)),
+            info.description,
+            info.unit,
+            Some(info.min),
+            Some(info.max),
+            get,
+            set,
+        ));
+    }
+    t
+}
+
+aab_fmi_export::export_fmu!(Bearing);
