@@ -1,0 +1,444 @@
+//! The stepping engine: both axes, four actuators, exact ZOH of the piecewise-linear model.
+//!
+//! Accuracy (docs/physics.md, "Integrator"): within one mode the update is the exact solution
+//! of the lumped linear model for inputs held over the step (error = round-off of the matrix
+//! exponential, ~1e-12 relative). The step h is split into n = ceil(h / H_SUB_MAX) equal
+//! substeps; mode changes (lift-off, re-contact, PID saturation) are checked at each substep
+//! end and located by dyadic bisection to h_sub / 2^EVENT_LEVELS, so the switching time error
+//! is ≤ 5 µs / 256 ≈ 20 ns.
+
+use crate::error::BearingError;
+use crate::model::{AxisModel, Mode, N_INPUTS};
+use crate::params::BearingParams;
+use crate::zoh::Discrete;
+use serde::{Deserialize, Serialize};
+
+/// Largest internal substep [s] (event-detection grid; the linear update is exact for any h).
+pub const H_SUB_MAX: f64 = 5.0e-6;
+/// Dyadic bisection levels for locating a mode switch inside a substep.
+pub const EVENT_LEVELS: usize = 8;
+/// Smallest accepted communication step [s].
+pub const H_MIN: f64 = 1.0e-9;
+/// Largest accepted communication step [s].
+pub const H_MAX: f64 = 1.0;
+const N_MODES: usize = 12;
+const CACHE_SLOTS: usize = 4;
+
+/// Inputs held constant over a communication step (ZOH).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BearingInput {
+    /// Force the rotor exerts on the bearing, [x, y] [N].
+    pub contact_force: [f64; 2],
+    /// External force on each piezo stack, positive into its line, order
+    /// [xNeg, xPos, yNeg, yPos] [N].
+    pub actuator_disturbance: [f64; 4],
+}
+
+/// Outputs at the current time.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BearingOutput {
+    /// Bearing displacement from its centred rest position, [x, y] [m].
+    pub displacement: [f64; 2],
+    /// Bearing velocity, [x, y] [m/s].
+    pub velocity: [f64; 2],
+    /// Stack displacement x_a from rest, positive into its line, [xNeg, xPos, yNeg, yPos] [m].
+    pub actuator_displacement: [f64; 4],
+    /// Applied voltage v_in in [0, v_max], [xNeg, xPos, yNeg, yPos] [V].
+    pub voltage: [f64; 4],
+    /// PID control signal u_c of eq. (18) (negative-feedback sign), [x, y] [N]; 0 if disabled.
+    pub control_force: [f64; 2],
+}
+
+#[derive(Clone, Debug, Default)]
+struct Slot {
+    h_bits: u64,
+    /// index: mode.index() * (EVENT_LEVELS + 1) + level
+    disc: Vec<Option<Box<Discrete>>>,
+}
+
+#[derive(Clone, Debug, Default)]
+struct Cache {
+    slots: Vec<Slot>,
+    next_evict: usize,
+}
+
+impl Cache {
+    fn slot_for(&mut self, h: f64) -> usize {
+        let bits = h.to_bits();
+        if let Some(i) = self.slots.iter().position(|s| s.h_bits == bits) {
+            return i;
+        }
+        let slot = Slot {
+            h_bits: bits,
+            disc: vec![None; N_MODES * (EVENT_LEVELS + 1)],
+        };
+        if self.slots.len() < CACHE_SLOTS {
+            self.slots.push(slot);
+            self.slots.len() - 1
+        } else {
+            let i = self.next_evict;
+            self.next_evict = (self.next_evict + 1) % CACHE_SLOTS;
+            self.slots[i] = slot;
+            i
+        }
+    }
+}
+
+/// Serialised form: everything that defines the future, nothing derived.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Snapshot {
+    params: BearingParams,
+    state: [Vec<f64>; 2],
+    mode: [Mode; 2],
+    hysteresis_voltage: [[f64; 2]; 2],
+}
+
+/// The active auxiliary bearing: two identical axes (x, y), each with two opposing
+/// piezo-hydraulic actuators.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(into = "Snapshot", try_from = "Snapshot")]
+pub struct ActiveAuxiliaryBearing {
+    params: BearingParams,
+    model: AxisModel,
+    state: [Vec<f64>; 2],
+    mode: [Mode; 2],
+    /// Play-operator output (effective voltage) per axis and side [V].
+    hysteresis_voltage: [[f64; 2]; 2],
+    cache: Cache,
+    scratch: Vec<f64>,
+    scratch2: Vec<f64>,
+    backup: [Vec<f64>; 2],
+}
+
+impl From<ActiveAuxiliaryBearing> for Snapshot {
+    fn from(b: ActiveAuxiliaryBearing) -> Self {
+        Snapshot {
+            params: b.params,
+            state: b.state,
+            mode: b.mode,
+            hysteresis_voltage: b.hysteresis_voltage,
+        }
+    }
+}
+
+impl TryFrom<Snapshot> for ActiveAuxiliaryBearing {
+    type Error = BearingError;
+    fn try_from(s: Snapshot) -> Result<Self, BearingError> {
+        let mut b = ActiveAuxiliaryBearing::new(&s.params)?;
+        for axis in 0..2 {
+            if s.state[axis].len() != b.model.layout.n {
+                return Err(BearingError::Numerical(format!(
+                    "snapshot state length {} does not match the model ({})",
+                    s.state[axis].len(),
+                    b.model.layout.n
+                )));
+            }
+        }
+        b.state = s.state;
+        b.mode = s.mode;
+        b.hysteresis_voltage = s.hysteresis_voltage;
+        Ok(b)
+    }
+}
+
+impl ActiveAuxiliaryBearing {
+    /// Validate `params` and start at the preloaded static equilibrium, centred, at rest
+    /// (all deviation states zero, voltages v_max/2).
+    pub fn new(params: &BearingParams) -> Result<Self, BearingError> {
+        params.validate()?;
+        let model = AxisModel::new(params);
+        let n = model.layout.n;
+        let vb = 0.5 * params.piezo.max_voltage;
+        Ok(ActiveAuxiliaryBearing {
+            params: params.clone(),
+            model,
+            state: [vec![0.0; n], vec![0.0; n]],
+            mode: [Mode::default(); 2],
+            hysteresis_voltage: [[vb; 2]; 2],
+            cache: Cache::default(),
+            scratch: vec![0.0; n],
+            scratch2: vec![0.0; n],
+            backup: [vec![0.0; n], vec![0.0; n]],
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &BearingParams {
+        &self.params
+    }
+
+    /// The axis model (layout, lumped line) shared by both axes.
+    pub fn model(&self) -> &AxisModel {
+        &self.model
+    }
+
+    /// Scaled state vector ξ of axis 0 (x) or 1 (y), see [`crate::model`] for the layout and
+    /// [`AxisModel::ph`] for physical values.
+    pub fn axis_state(&self, axis: usize) -> &[f64] {
+        &self.state[axis.min(1)]
+    }
+
+    /// Physical state vector of axis 0 (x) or 1 (y) (layout in [`crate::model`]).
+    pub fn axis_state_physical(&self, axis: usize) -> Vec<f64> {
+        let x = &self.state[axis.min(1)];
+        (0..x.len()).map(|i| self.model.ph(x, i)).collect()
+    }
+
+    /// Set the physical state of one axis (e.g. an initial condition for tests); the mode is
+    /// re-derived from it.
+    pub fn set_axis_state_physical(&mut self, axis: usize, x: &[f64]) -> Result<(), BearingError> {
+        let axis = axis.min(1);
+        if x.len() != self.model.layout.n {
+            return Err(BearingError::Numerical(format!(
+                "state length {} does not match the model ({})",
+                x.len(),
+                self.model.layout.n
+            )));
+        }
+        if let Some((i, &v)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(BearingError::NonFinite {
+                what: "state",
+                index: i,
+                value: v,
+            });
+        }
+        for (i, s) in self.state[axis].iter_mut().enumerate() {
+            *s = x[i] * self.model.scale[i];
+        }
+        self.mode[axis] = self.model.mode_for(&self.state[axis], Mode::default());
+        Ok(())
+    }
+
+    /// Current piecewise-linear mode of each axis.
+    pub fn modes(&self) -> [Mode; 2] {
+        self.mode
+    }
+
+    /// Smallest absolute line pressure over all nodes of both axes [Pa] (cavitation monitor).
+    pub fn min_abs_pressure(&self) -> f64 {
+        self.model
+            .min_abs_pressure(&self.state[0])
+            .min(self.model.min_abs_pressure(&self.state[1]))
+    }
+
+    /// Total contact forces plug/bearing [xNeg, xPos, yNeg, yPos] [N] (0 when lifted off).
+    pub fn plug_contact_forces(&self) -> [f64; 4] {
+        let mut out = [0.0; 4];
+        for axis in 0..2 {
+            let f = self.model.contact_forces(&self.state[axis]);
+            out[2 * axis] = f[0].max(0.0);
+            out[2 * axis + 1] = f[1].max(0.0);
+        }
+        out
+    }
+
+    /// Energy of the deviation state (both axes) [J], see [`AxisModel::energy`].
+    pub fn energy(&self) -> f64 {
+        self.model.energy(&self.state[0]) + self.model.energy(&self.state[1])
+    }
+
+    /// Outputs at the current time.
+    pub fn output(&self) -> BearingOutput {
+        let l = &self.model.layout;
+        let mut o = BearingOutput::default();
+        let t = self.params.piezo.transform_ratio;
+        let vb = 0.5 * self.params.piezo.max_voltage;
+        for axis in 0..2 {
+            let x = &self.state[axis];
+            let m = &self.model;
+            o.displacement[axis] = m.ph(x, l.xb);
+            o.velocity[axis] = m.ph(x, l.xb + 1);
+            o.actuator_displacement[2 * axis] = m.ph(x, 0);
+            o.actuator_displacement[2 * axis + 1] = m.ph(x, l.xar);
+            let u = if self.params.pid.enabled {
+                self.model.u_c(x, self.mode[axis])
+            } else {
+                0.0
+            };
+            o.control_force[axis] = u;
+            let vmax = self.params.piezo.max_voltage;
+            o.voltage[2 * axis] = (vb + u / t).clamp(0.0, vmax);
+            o.voltage[2 * axis + 1] = (vb - u / t).clamp(0.0, vmax);
+        }
+        o
+    }
+
+    /// Advance by the communication step `h` with `input` held constant (ZOH). The caller never
+    /// chooses substeps. On error the state is left unchanged.
+    pub fn step(&mut self, input: &BearingInput, h: f64) -> Result<(), BearingError> {
+        if !h.is_finite() {
+            return Err(BearingError::NonFinite {
+                what: "step size",
+                index: 0,
+                value: h,
+            });
+        }
+        if !(H_MIN..=H_MAX).contains(&h) {
+            return Err(BearingError::InvalidStep {
+                h,
+                min: H_MIN,
+                max: H_MAX,
+            });
+        }
+        for (i, &v) in input.contact_force.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(BearingError::NonFinite {
+                    what: "contact_force",
+                    index: i,
+                    value: v,
+                });
+            }
+        }
+        for (i, &v) in input.actuator_disturbance.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(BearingError::NonFinite {
+                    what: "actuator_disturbance",
+                    index: i,
+                    value: v,
+                });
+            }
+        }
+        let n_sub = ((h / H_SUB_MAX) * (1.0 - 1e-12)).ceil().max(1.0);
+        let n_sub_i = n_sub as u64;
+        let hs = h / n_sub;
+        let slot = self.cache.slot_for(hs);
+        for axis in 0..2 {
+            self.backup[axis].copy_from_slice(&self.state[axis]);
+        }
+        let saved_modes = self.mode;
+        let saved_hyst = self.hysteresis_voltage;
+        for _ in 0..n_sub_i {
+            let mut us = [[0.0; N_INPUTS]; 2];
+            for (axis, u) in us.iter_mut().enumerate() {
+                *u = [
+                    input.contact_force[axis],
+                    input.actuator_disturbance[2 * axis],
+                    input.actuator_disturbance[2 * axis + 1],
+                    1.0,
+                ];
+                if self.params.piezo.hysteresis {
+                    let corr = self.hysteresis_correction(axis);
+                    u[1] += corr[0];
+                    u[2] += corr[1];
+                }
+            }
+            if self.mode[0] == self.mode[1] {
+                // Fast path: both axes in the same mode share Φ; try the full substep.
+                let mode = self.mode[0];
+                let idx = self.disc(slot, mode, 0, hs);
+                if let Some(d) = self.cache.slots[slot].disc[idx].as_deref() {
+                    let (s0, s1) = self.state.split_at(1);
+                    d.apply2(
+                        &s0[0],
+                        &us[0],
+                        &mut self.scratch,
+                        &s1[0],
+                        &us[1],
+                        &mut self.scratch2,
+                    );
+                }
+                let ok0 = self.model.mode_for(&self.scratch, mode) == mode;
+                let ok1 = self.model.mode_for(&self.scratch2, mode) == mode;
+                if ok0 {
+                    std::mem::swap(&mut self.state[0], &mut self.scratch);
+                } else {
+                    self.advance_axis(0, slot, hs, &us[0]);
+                }
+                if ok1 {
+                    std::mem::swap(&mut self.state[1], &mut self.scratch2);
+                } else {
+                    self.advance_axis(1, slot, hs, &us[1]);
+                }
+            } else {
+                for (axis, u) in us.iter().enumerate() {
+                    self.advance_axis(axis, slot, hs, u);
+                }
+            }
+        }
+        for axis in 0..2 {
+            if let Some((i, &v)) = self.state[axis]
+                .iter()
+                .enumerate()
+                .find(|(_, v)| !v.is_finite())
+            {
+                for ax in 0..2 {
+                    let (s, b) = (&mut self.state[ax], &self.backup[ax]);
+                    s.copy_from_slice(b);
+                }
+                self.mode = saved_modes;
+                self.hysteresis_voltage = saved_hyst;
+                return Err(BearingError::NonFinite {
+                    what: "state",
+                    index: i,
+                    value: v,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Play operator on each stack's voltage; returns the extra stack force T (v_eff − v_in)
+    /// applied over the next substep (eq. (6) with v_c the operator's lag).
+    fn hysteresis_correction(&mut self, axis: usize) -> [f64; 2] {
+        let t = self.params.piezo.transform_ratio;
+        let vmax = self.params.piezo.max_voltage;
+        let r = self.params.piezo.hysteresis_width;
+        let u = if self.params.pid.enabled {
+            self.model.u_c(&self.state[axis], self.mode[axis])
+        } else {
+            0.0
+        };
+        let vin = [
+            (0.5 * vmax + u / t).clamp(0.0, vmax),
+            (0.5 * vmax - u / t).clamp(0.0, vmax),
+        ];
+        let mut out = [0.0; 2];
+        for side in 0..2 {
+            let y = &mut self.hysteresis_voltage[axis][side];
+            *y = y.clamp(vin[side] - r, vin[side] + r);
+            out[side] = t * (*y - vin[side]);
+        }
+        out
+    }
+
+    fn disc(&mut self, slot: usize, mode: Mode, level: usize, hs: f64) -> usize {
+        let idx = mode.index() * (EVENT_LEVELS + 1) + level;
+        if self.cache.slots[slot].disc[idx].is_none() {
+            let (a, b) = self.model.continuous(mode);
+            let dt = hs / (1u64 << level) as f64;
+            self.cache.slots[slot].disc[idx] = Some(Box::new(Discrete::new(&a, &b, dt)));
+        }
+        idx
+    }
+
+    fn advance_axis(&mut self, axis: usize, slot: usize, hs: f64, u: &[f64; N_INPUTS]) {
+        let total: u64 = 1 << EVENT_LEVELS;
+        let mut remaining = total;
+        let mut min_level = 0usize;
+        while remaining > 0 {
+            // largest piece 2^(EVENT_LEVELS - level) <= remaining with level >= min_level
+            let mut level = min_level;
+            while (1u64 << (EVENT_LEVELS - level)) > remaining {
+                level += 1;
+            }
+            let piece = 1u64 << (EVENT_LEVELS - level);
+            let mode = self.mode[axis];
+            let idx = self.disc(slot, mode, level, hs);
+            if let Some(d) = self.cache.slots[slot].disc[idx].as_deref() {
+                d.apply(&self.state[axis], u, &mut self.scratch);
+            }
+            let next = self.model.mode_for(&self.scratch, mode);
+            if next == mode {
+                std::mem::swap(&mut self.state[axis], &mut self.scratch);
+                remaining -= piece;
+            } else if level < EVENT_LEVELS {
+                min_level = level + 1;
+            } else {
+                std::mem::swap(&mut self.state[axis], &mut self.scratch);
+                remaining -= piece;
+                self.mode[axis] = next;
+                min_level = 0;
+            }
+        }
+    }
+}

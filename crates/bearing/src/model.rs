@@ -1,0 +1,540 @@
+//! One control axis as a linear, piecewise-affine state-space model (time domain) and as an
+//! exact distributed-line dynamic-stiffness model (frequency domain), eq. (5)-(19).
+//!
+//! Layout (docs/physics.md, "Figure 2"): per axis, housing | piezo stack L (m_a, k_a, c_a) |
+//! actuator piston | line L (4 sections) | plug L (m_p, seal k_s c_s to housing) | contact k_c
+//! (compression only) | bearing m_b (plus lateral isolators 2 k_i, 2 c_i of the two
+//! orthogonal lines) | contact | plug R | line R | piezo R | housing. L = the actuator on the
+//! negative side of the axis (pushes +x), R = the positive side (pushes −x).
+//!
+//! State (deviations from the preloaded rest equilibrium):
+//! `[x_aL, v_aL, p_L(0..nn), q_L(0..nb), x_pL, v_pL, x_b, v_b, x_pR, v_pR, p_R, q_R, x_aR, v_aR, z, w]`.
+//! x_a is positive into its line, x_p positive out of its line (towards the bearing), x_b along
+//! +axis, p node pressures (node 0 at the actuator piston), q branch flows towards the bearing,
+//! z = ∫x_b dt, w the derivative-filter state. Inputs: `[f_c, d_L, d_R, 1]` (contact force on
+//! the bearing along +axis, disturbance forces on the stacks positive into their lines, and the
+//! constant 1 that carries the affine terms of lift-off and saturation).
+
+use crate::line::{line_chain_exact, sections, Section};
+use crate::params::BearingParams;
+use nalgebra::DMatrix;
+use num_complex::Complex64 as C64;
+use serde::{Deserialize, Serialize};
+
+/// Number of inputs of the axis model: `[f_c, d_L, d_R, 1]`.
+pub const N_INPUTS: usize = 4;
+
+/// The lumped ladder of one line: node compliances and branch inertances/resistances.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LumpedLine {
+    /// Node compliances C_k [m³/Pa] (half of each adjacent segment).
+    pub node_c: Vec<f64>,
+    /// Branch inertances I_j [kg/m⁴].
+    pub br_i: Vec<f64>,
+    /// Branch laminar resistances R_j [Pa s/m³].
+    pub br_r: Vec<f64>,
+    /// Actuator piston area A_a [m²].
+    pub area_a: f64,
+    /// Bearing piston area A_b [m²].
+    pub area_b: f64,
+}
+
+/// Segments used for a section: pipes get `segments`, chambers ceil(segments·l/l_internal) ≥ 1.
+pub fn segments_for(p: &BearingParams, sec: &Section, index: usize) -> usize {
+    let n = p.line.segments.max(1) as usize;
+    if index == 1 || index == 2 {
+        n
+    } else {
+        ((n as f64 * sec.length / p.line.internal.length).ceil() as usize).clamp(1, n)
+    }
+}
+
+impl LumpedLine {
+    /// Build the ladder: each segment of length l_s contributes C = A l_s/β_e (half to each
+    /// end node), I = ρ l_s/A and R = 128 µ_f l_s/(π d⁴) in its branch. Converges to the
+    /// distributed line (eq. 7) with second-order error in the segment length.
+    pub fn new(p: &BearingParams) -> Self {
+        let secs = sections(p);
+        let mut node_c = vec![0.0];
+        let mut br_i = Vec::new();
+        let mut br_r = Vec::new();
+        for (k, sec) in secs.iter().enumerate() {
+            let n = segments_for(p, sec, k);
+            let ls = sec.length / n as f64;
+            let c = sec.compliance_per_length() * ls;
+            for _ in 0..n {
+                *node_c.last_mut().unwrap_or(&mut 0.0) += 0.5 * c;
+                node_c.push(0.5 * c);
+                br_i.push(sec.inertance_per_length() * ls);
+                br_r.push(sec.resistance_per_length() * ls);
+            }
+        }
+        LumpedLine {
+            node_c,
+            br_i,
+            br_r,
+            area_a: secs[0].area(),
+            area_b: secs[3].area(),
+        }
+    }
+    /// Total compliance Σ C_k [m³/Pa].
+    pub fn total_compliance(&self) -> f64 {
+        self.node_c.iter().sum()
+    }
+}
+
+/// Piecewise-linear mode of one axis: contact state of each plug and PID saturation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+pub struct Mode {
+    /// Plug L separated from the bearing (lift-off).
+    pub lift_l: bool,
+    /// Plug R separated from the bearing (lift-off).
+    pub lift_r: bool,
+    /// PID saturation: 0 linear, +1 u_c clamped to +U, −1 clamped to −U (U = T v_max/2).
+    pub sat: i8,
+}
+
+impl Mode {
+    /// Dense index 0..12.
+    pub fn index(&self) -> usize {
+        (self.lift_l as usize) + 2 * (self.lift_r as usize) + 4 * ((self.sat + 1) as usize)
+    }
+}
+
+/// Indices of the state vector of one axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Layout {
+    /// Pressure nodes per line.
+    pub nn: usize,
+    /// Flow branches per line.
+    pub nb: usize,
+    /// State dimension.
+    pub n: usize,
+    /// Start of line L (nodes then branches).
+    pub line_l: usize,
+    /// Plug L displacement.
+    pub xpl: usize,
+    /// Bearing displacement.
+    pub xb: usize,
+    /// Plug R displacement.
+    pub xpr: usize,
+    /// Start of line R.
+    pub line_r: usize,
+    /// Piezo R displacement.
+    pub xar: usize,
+    /// PID integral state.
+    pub z: usize,
+    /// PID derivative-filter state.
+    pub w: usize,
+}
+
+impl Layout {
+    fn new(nn: usize, nb: usize) -> Self {
+        let line_l = 2;
+        let xpl = line_l + nn + nb;
+        let xb = xpl + 2;
+        let xpr = xb + 2;
+        let line_r = xpr + 2;
+        let xar = line_r + nn + nb;
+        let z = xar + 2;
+        let w = z + 1;
+        Layout {
+            nn,
+            nb,
+            n: w + 1,
+            line_l,
+            xpl,
+            xb,
+            xpr,
+            line_r,
+            xar,
+            z,
+            w,
+        }
+    }
+    /// Piezo L displacement index (always 0).
+    pub const XAL: usize = 0;
+}
+
+/// The assembled model of one axis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AxisModel {
+    /// Parameters it was built from.
+    pub params: BearingParams,
+    /// The lumped line (identical for both sides).
+    pub line: LumpedLine,
+    /// State indices.
+    pub layout: Layout,
+    /// Energy scaling ξ_i = s_i x_i of every state (sqrt of stiffness, mass, compliance or
+    /// inertance), so the engine's matrices are well balanced (undamped part skew-symmetric).
+    pub scale: Vec<f64>,
+}
+
+impl AxisModel {
+    /// Assemble from (validated) parameters.
+    pub fn new(params: &BearingParams) -> Self {
+        let line = LumpedLine::new(params);
+        let layout = Layout::new(line.node_c.len(), line.br_i.len());
+        let p = params;
+        let l = &layout;
+        let mut scale = vec![1.0; l.n];
+        let kc = p.plug.contact_stiffness;
+        let kb = 2.0 * p.isolator.stiffness + 2.0 * kc;
+        for (xa, ls, xp) in [(Layout::XAL, l.line_l, l.xpl), (l.xar, l.line_r, l.xpr)] {
+            scale[xa] = p.piezo.stiffness.sqrt();
+            scale[xa + 1] = p.piezo.mass.sqrt();
+            for k in 0..l.nn {
+                scale[ls + k] = line.node_c[k].sqrt();
+            }
+            for j in 0..l.nb {
+                scale[ls + l.nn + j] = line.br_i[j].sqrt();
+            }
+            scale[xp] = (p.seal.stiffness + kc).sqrt();
+            scale[xp + 1] = p.plug.mass.sqrt();
+        }
+        scale[l.xb] = kb.sqrt();
+        scale[l.xb + 1] = p.bearing.mass.sqrt();
+        scale[l.z] = kb.sqrt() * p.pid.cutoff;
+        scale[l.w] = kb.sqrt();
+        AxisModel {
+            params: params.clone(),
+            line,
+            layout,
+            scale,
+        }
+    }
+
+    /// Physical value of state `i` from the scaled state ξ.
+    #[inline]
+    pub fn ph(&self, xi: &[f64], i: usize) -> f64 {
+        xi[i] / self.scale[i]
+    }
+
+    /// Scaled matrices S A S⁻¹, S B used by the engine (state ξ = S x).
+    pub fn continuous(&self, mode: Mode) -> (DMatrix<f64>, DMatrix<f64>) {
+        let (mut a, mut b) = self.continuous_physical(mode);
+        let n = self.layout.n;
+        for i in 0..n {
+            for j in 0..n {
+                a[(i, j)] *= self.scale[i] / self.scale[j];
+            }
+            for j in 0..N_INPUTS {
+                b[(i, j)] *= self.scale[i];
+            }
+        }
+        (a, b)
+    }
+
+    /// Saturation limit U = T v_max / 2 of the control signal [N].
+    pub fn u_limit(&self) -> f64 {
+        0.5 * self.params.piezo.transform_ratio * self.params.piezo.max_voltage
+    }
+
+    /// Continuous-time matrices (A, B) of eq. (5)-(19) in `mode`, physical state.
+    pub fn continuous_physical(&self, mode: Mode) -> (DMatrix<f64>, DMatrix<f64>) {
+        let p = &self.params;
+        let l = &self.layout;
+        let n = l.n;
+        let mut a = DMatrix::<f64>::zeros(n, n);
+        let mut b = DMatrix::<f64>::zeros(n, N_INPUTS);
+        let (ma, ka, ca) = (p.piezo.mass, p.piezo.stiffness, p.piezo.damping);
+        let (mp, ks, cs) = (p.plug.mass, p.seal.stiffness, p.seal.damping);
+        let (mb, kc, n0) = (p.bearing.mass, p.plug.contact_stiffness, p.seal.preload);
+        let (aa, ab) = (self.line.area_a, self.line.area_b);
+        let one = N_INPUTS - 1;
+
+        // Two sides: (piezo index, line start, plug index, disturbance input, sign of the
+        // plug force on the bearing along +axis, lifted?).
+        for (xa, ls, xp, din, sgn, lifted) in [
+            (Layout::XAL, l.line_l, l.xpl, 1usize, 1.0f64, mode.lift_l),
+            (l.xar, l.line_r, l.xpr, 2usize, -1.0f64, mode.lift_r),
+        ] {
+            let va = xa + 1;
+            let vp = xp + 1;
+            // Piezo stack, eq. (5): m_a ẍ_a = −k_a x_a − c_a ẋ_a + T Δv + f_e − A_a p_0.
+            a[(xa, va)] = 1.0;
+            a[(va, xa)] = -ka / ma;
+            a[(va, va)] = -ca / ma;
+            a[(va, ls)] = -aa / ma;
+            b[(va, din)] = 1.0 / ma;
+            // Line ladder, eq. (7) lumped.
+            let nn = l.nn;
+            let nb = l.nb;
+            for k in 0..nn {
+                let row = ls + k;
+                let c = self.line.node_c[k];
+                if k == 0 {
+                    a[(row, va)] += aa / c;
+                } else {
+                    a[(row, ls + nn + k - 1)] += 1.0 / c;
+                }
+                if k == nn - 1 {
+                    a[(row, vp)] -= ab / c;
+                } else {
+                    a[(row, ls + nn + k)] -= 1.0 / c;
+                }
+            }
+            for j in 0..nb {
+                let row = ls + nn + j;
+                let i = self.line.br_i[j];
+                a[(row, ls + j)] += 1.0 / i;
+                a[(row, ls + j + 1)] -= 1.0 / i;
+                a[(row, row)] -= self.line.br_r[j] / i;
+            }
+            // Plug: m_p ẍ_p = A_b p_last − k_s x_p − c_s ẋ_p − N.
+            a[(xp, vp)] = 1.0;
+            a[(vp, xp)] = -ks / mp;
+            a[(vp, vp)] = -cs / mp;
+            a[(vp, ls + nn - 1)] = ab / mp;
+            // Contact N = N_0 + k_c (x_p + sgn·x_b·(−1))... compression grows with x_p and with
+            // the bearing moving towards this plug: δ = x_p − sgn·x_b.
+            let vb = l.xb + 1;
+            if lifted {
+                // N = 0: deviation −N_0 on the plug (−(−N_0)/m_p) and on the bearing.
+                b[(vp, one)] += n0 / mp;
+                b[(vb, one)] += sgn * (-n0) / mb;
+            } else {
+                a[(vp, xp)] -= kc / mp;
+                a[(vp, l.xb)] += sgn * kc / mp;
+                a[(vb, xp)] += sgn * kc / mb;
+                a[(vb, l.xb)] -= kc / mb;
+            }
+        }
+        // Bearing: m_b ẍ_b = f_c + N_L − N_R − 2k_i x_b − 2c_i ẋ_b.
+        let vb = l.xb + 1;
+        a[(l.xb, vb)] = 1.0;
+        a[(vb, l.xb)] -= 2.0 * p.isolator.stiffness / mb;
+        a[(vb, vb)] -= 2.0 * p.isolator.damping / mb;
+        b[(vb, 0)] = 1.0 / mb;
+
+        // PID, eq. (18) with the sign of negative feedback:
+        // u_c = −(g_p x_b + g_i z + g_d ω_c (x_b − w)), ż = x_b, ẇ = ω_c (x_b − w);
+        // eq. (19): T Δv_L = +u_c on stack L, T Δv_R = −u_c on stack R.
+        if p.pid.enabled {
+            let wc = p.pid.cutoff;
+            a[(l.w, l.xb)] = wc;
+            a[(l.w, l.w)] = -wc;
+            let var = l.xar + 1;
+            if mode.sat == 0 {
+                a[(l.z, l.xb)] = 1.0;
+                let g = self.u_gains();
+                for (idx, gain) in [(l.xb, g[0]), (l.z, g[1]), (l.w, g[2])] {
+                    a[(1, idx)] += gain / ma;
+                    a[(var, idx)] -= gain / ma;
+                }
+            } else {
+                // Saturated: u_c = ±U, integrator frozen (clamping anti-windup).
+                let u = mode.sat as f64 * self.u_limit();
+                b[(1, one)] += u / ma;
+                b[(var, one)] -= u / ma;
+            }
+        }
+        (a, b)
+    }
+
+    /// Coefficients of u_lin = g·[x_b, z, w].
+    pub fn u_gains(&self) -> [f64; 3] {
+        let p = &self.params.pid;
+        [-(p.kp + p.kd * p.cutoff), -p.ki, p.kd * p.cutoff]
+    }
+
+    /// Unsaturated control signal u_lin from the state (0 if the PID is disabled).
+    pub fn u_lin(&self, x: &[f64]) -> f64 {
+        if !self.params.pid.enabled {
+            return 0.0;
+        }
+        let g = self.u_gains();
+        let l = &self.layout;
+        g[0] * self.ph(x, l.xb) + g[1] * self.ph(x, l.z) + g[2] * self.ph(x, l.w)
+    }
+
+    /// Control signal u_c in `mode` [N].
+    pub fn u_c(&self, x: &[f64], mode: Mode) -> f64 {
+        if mode.sat == 0 {
+            self.u_lin(x)
+        } else {
+            mode.sat as f64 * self.u_limit()
+        }
+    }
+
+    /// Would-be total contact forces [N_L, N_R] = N_0 + k_c δ (negative = a gap).
+    pub fn contact_forces(&self, x: &[f64]) -> [f64; 2] {
+        let l = &self.layout;
+        let kc = self.params.plug.contact_stiffness;
+        let n0 = self.params.seal.preload;
+        [
+            n0 + kc * (self.ph(x, l.xpl) - self.ph(x, l.xb)),
+            n0 + kc * (self.ph(x, l.xpr) + self.ph(x, l.xb)),
+        ]
+    }
+
+    /// The mode consistent with the state, given the previous mode (hysteresis-free switching
+    /// on the continuous functions N and u_lin).
+    pub fn mode_for(&self, x: &[f64], prev: Mode) -> Mode {
+        let nf = self.contact_forces(x);
+        let u = self.u_lin(x);
+        let lim = self.u_limit();
+        let sat = if !self.params.pid.enabled {
+            0
+        } else {
+            match prev.sat {
+                0 if u > lim => 1,
+                0 if u < -lim => -1,
+                1 if u < lim => {
+                    if u < -lim {
+                        -1
+                    } else {
+                        0
+                    }
+                }
+                -1 if u > -lim => {
+                    if u > lim {
+                        1
+                    } else {
+                        0
+                    }
+                }
+                s => s,
+            }
+        };
+        Mode {
+            lift_l: nf[0] < 0.0,
+            lift_r: nf[1] < 0.0,
+            sat,
+        }
+    }
+
+    /// Mechanical + hydraulic energy of the (scaled) deviation state in the all-contact mode
+    /// [J] (kinetic, strain, fluid compression and fluid kinetic energy); conserved without
+    /// damping.
+    pub fn energy(&self, xi: &[f64]) -> f64 {
+        let x: Vec<f64> = (0..xi.len()).map(|i| self.ph(xi, i)).collect();
+        let p = &self.params;
+        let l = &self.layout;
+        let mut e = 0.0;
+        for (xa, ls, xp) in [(Layout::XAL, l.line_l, l.xpl), (l.xar, l.line_r, l.xpr)] {
+            e += 0.5 * p.piezo.mass * x[xa + 1].powi(2) + 0.5 * p.piezo.stiffness * x[xa].powi(2);
+            e += 0.5 * p.plug.mass * x[xp + 1].powi(2) + 0.5 * p.seal.stiffness * x[xp].powi(2);
+            for k in 0..l.nn {
+                e += 0.5 * self.line.node_c[k] * x[ls + k].powi(2);
+            }
+            for j in 0..l.nb {
+                e += 0.5 * self.line.br_i[j] * x[ls + l.nn + j].powi(2);
+            }
+        }
+        let d = self.contact_forces(xi);
+        let kc = p.plug.contact_stiffness;
+        let n0 = p.seal.preload;
+        for nf in d {
+            e += 0.5 * (nf - n0).powi(2) / kc;
+        }
+        e += 0.5 * p.bearing.mass * x[l.xb + 1].powi(2) + p.isolator.stiffness * x[l.xb].powi(2);
+        e
+    }
+
+    /// Absolute pressure at every node of both lines [Pa] (static p_0 = N_0/A_b plus the
+    /// deviation); the linear fluid model requires it to stay positive (no cavitation).
+    pub fn min_abs_pressure(&self, x: &[f64]) -> f64 {
+        let l = &self.layout;
+        let p0 = self.static_pressure();
+        let mut m = f64::INFINITY;
+        for ls in [l.line_l, l.line_r] {
+            for k in 0..l.nn {
+                m = m.min(p0 + self.ph(x, ls + k));
+            }
+        }
+        m
+    }
+
+    /// Static line pressure p_0 = N_0 / A_b [Pa] (the seals are unstrained at rest).
+    pub fn static_pressure(&self) -> f64 {
+        self.params.seal.preload / self.line.area_b
+    }
+}
+
+/// Exact frequency response of one axis with the distributed line, eq. (15)-(17) solved
+/// directly from the dynamic-stiffness matrix: H[out][in] with in = [T V_l, D_c, T V_r]
+/// (forces on stack L, on the bearing, on stack R) and out = [X_l, X_b, X_r]
+/// (X_l, X_r stack displacements into their lines, X_b along +axis). If the PID is enabled it
+/// closes the loop (the inputs are then disturbance forces on the stacks).
+/// `line` selects the chain matrix: `None` exact, `Some(n)` the N-term series (14).
+pub fn frf(p: &BearingParams, omega: f64, line: Option<usize>) -> [[C64; 3]; 3] {
+    let s = C64::new(0.0, omega);
+    let secs = sections(p);
+    let chain = match line {
+        None => line_chain_exact(p, s),
+        Some(n) => crate::line::line_chain_series(p, s, n),
+    };
+    let zm = chain.impedance();
+    let aa = secs[0].area();
+    let ab = secs[3].area();
+    let kc = C64::new(p.plug.contact_stiffness, 0.0);
+    let zero = C64::new(0.0, 0.0);
+    // DOFs: 0 x_aL, 1 x_pL, 2 x_b, 3 x_pR, 4 x_aR. Q1 = s A_a x_a, Q2 = s A_b x_p,
+    // P1 = z11 Q1 + z12 Q2 acts as −A_a P1 on the stack, P2 = z21 Q1 + z22 Q2 as +A_b P2 on
+    // the plug.
+    let mut d = [[zero; 5]; 5];
+    let stack = s * s * p.piezo.mass + s * p.piezo.damping + p.piezo.stiffness;
+    let plug = s * s * p.plug.mass + s * p.seal.damping + p.seal.stiffness;
+    for (ia, ip, sg) in [(0usize, 1usize, 1.0f64), (4, 3, -1.0)] {
+        d[ia][ia] += stack + aa * zm[0][0] * s * aa;
+        d[ia][ip] += aa * zm[0][1] * s * ab;
+        d[ip][ia] -= ab * zm[1][0] * s * aa;
+        d[ip][ip] += plug - ab * zm[1][1] * s * ab + kc;
+        // contact δ = x_p − sg x_b
+        d[ip][2] -= kc * sg;
+        d[2][ip] -= kc * sg;
+        d[2][2] += kc;
+    }
+    d[2][2] += s * s * p.bearing.mass + s * 2.0 * p.isolator.damping + 2.0 * p.isolator.stiffness;
+    if p.pid.enabled {
+        // u_c = −C(s) x_b; stack L gets +u_c, stack R −u_c.
+        let wc = p.pid.cutoff;
+        let c = C64::new(p.pid.kp, 0.0) + p.pid.ki / s + s * (p.pid.kd * wc) / (s + wc);
+        d[0][2] += c;
+        d[4][2] -= c;
+    }
+    let m = nalgebra::DMatrix::<C64>::from_fn(5, 5, |i, j| d[i][j]);
+    let inv = m
+        .try_inverse()
+        .unwrap_or_else(|| nalgebra::DMatrix::<C64>::zeros(5, 5));
+    let ins = [0usize, 2, 4];
+    let outs = [0usize, 2, 4];
+    let mut h = [[zero; 3]; 3];
+    for (o, &io) in outs.iter().enumerate() {
+        for (i, &ii) in ins.iter().enumerate() {
+            h[o][i] = inv[(io, ii)];
+        }
+    }
+    h
+}
+
+/// Frequency response of the lumped state-space model (physical state) (all plugs in contact, unsaturated),
+/// same convention as [`frf`].
+pub fn frf_lumped(m: &AxisModel, omega: f64) -> [[C64; 3]; 3] {
+    let (a, b) = m.continuous_physical(Mode::default());
+    let n = m.layout.n;
+    let s = C64::new(0.0, omega);
+    let mut sys = DMatrix::<C64>::from_fn(n, n, |i, j| C64::new(-a[(i, j)], 0.0));
+    for i in 0..n {
+        sys[(i, i)] += s;
+    }
+    // inputs: [T V_l -> column 1 (d_L), D_c -> column 0, T V_r -> column 2]
+    let bc = DMatrix::<C64>::from_fn(n, 3, |i, j| {
+        let col = [1usize, 0, 2][j];
+        C64::new(b[(i, col)], 0.0)
+    });
+    let x = sys
+        .lu()
+        .solve(&bc)
+        .unwrap_or_else(|| DMatrix::<C64>::zeros(n, 3));
+    let l = &m.layout;
+    let outs = [Layout::XAL, l.xb, l.xar];
+    let mut h = [[C64::new(0.0, 0.0); 3]; 3];
+    for (o, &io) in outs.iter().enumerate() {
+        for i in 0..3 {
+            h[o][i] = x[(io, i)];
+        }
+    }
+    h
+}
