@@ -142,3 +142,25 @@ EXPORT fmi3Status fmi3SetFMUState(fmi3Instance i, fmi3FMUState st) {
     memcpy(&((Osc *)i)->s, st, sizeof(State)); return fmi3OK;
 }
 EXPORT fmi3Status fmi3FreeFMUState(fmi3Instance i, fmi3FMUState *st) { free(*st); *st = NULL; return fmi3OK; }
+
+/* Functions of other interfaces and types this model does not use: present (importers such
+ * as fmpy resolve every FMI 3.0 function) but refusing. */
+#define STUB(n) EXPORT int n(void) { return fmi3Error; }
+EXPORT void *fmi3InstantiateModelExchange(void) { return NULL; }
+EXPORT void *fmi3InstantiateScheduledExecution(void) { return NULL; }
+STUB(fmi3EnterEventMode) STUB(fmi3GetFloat32) STUB(fmi3SetFloat32) STUB(fmi3GetInt8) STUB(fmi3SetInt8)
+STUB(fmi3GetUInt8) STUB(fmi3SetUInt8) STUB(fmi3GetInt16) STUB(fmi3SetInt16) STUB(fmi3GetUInt16)
+STUB(fmi3SetUInt16) STUB(fmi3GetUInt32) STUB(fmi3SetUInt32) STUB(fmi3GetInt64) STUB(fmi3SetInt64)
+STUB(fmi3GetUInt64) STUB(fmi3SetUInt64) STUB(fmi3GetBinary) STUB(fmi3SetBinary) STUB(fmi3GetClock)
+STUB(fmi3SetClock) STUB(fmi3GetNumberOfVariableDependencies) STUB(fmi3GetVariableDependencies)
+STUB(fmi3SerializedFMUStateSize) STUB(fmi3SerializeFMUState) STUB(fmi3DeserializeFMUState)
+STUB(fmi3GetDirectionalDerivative) STUB(fmi3GetAdjointDerivative) STUB(fmi3EnterConfigurationMode)
+STUB(fmi3ExitConfigurationMode) STUB(fmi3GetIntervalDecimal) STUB(fmi3GetIntervalFraction)
+STUB(fmi3GetShiftDecimal) STUB(fmi3GetShiftFraction) STUB(fmi3SetIntervalDecimal)
+STUB(fmi3SetIntervalFraction) STUB(fmi3SetShiftDecimal) STUB(fmi3SetShiftFraction)
+STUB(fmi3EvaluateDiscreteStates) STUB(fmi3UpdateDiscreteStates) STUB(fmi3EnterContinuousTimeMode)
+STUB(fmi3CompletedIntegratorStep) STUB(fmi3SetTime) STUB(fmi3SetContinuousStates)
+STUB(fmi3GetContinuousStateDerivatives) STUB(fmi3GetEventIndicators) STUB(fmi3GetContinuousStates)
+STUB(fmi3GetNominalsOfContinuousStates) STUB(fmi3GetNumberOfEventIndicators)
+STUB(fmi3GetNumberOfContinuousStates) STUB(fmi3EnterStepMode) STUB(fmi3GetOutputDerivatives)
+STUB(fmi3ActivateModelPartition)
