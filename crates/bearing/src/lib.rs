@@ -6,6 +6,7 @@
 // Index loops mirror the matrix equations; iterator rewrites obscure them.
 #![allow(clippy::needless_range_loop)]
 
+pub mod analysis;
 pub mod engine;
 pub mod error;
 pub mod line;

@@ -1,0 +1,448 @@
+//! Time-domain engine tests: analytic checks, invariants and robustness.
+use aab_bearing::model::{frf, frf_lumped, AxisModel, Mode};
+use aab_bearing::*;
+use nalgebra::DMatrix;
+use std::f64::consts::PI;
+
+fn pulse_run(
+    p: &BearingParams,
+    inp: BearingInput,
+    steps_on: usize,
+    steps: usize,
+    h: f64,
+) -> (ActiveAuxiliaryBearing, Vec<BearingOutput>) {
+    let mut b = ActiveAuxiliaryBearing::new(p).unwrap();
+    let mut out = Vec::with_capacity(steps);
+    for k in 0..steps {
+        let i = if k < steps_on {
+            inp
+        } else {
+            BearingInput::default()
+        };
+        b.step(&i, h).unwrap();
+        out.push(b.output());
+    }
+    (b, out)
+}
+
+fn bearing_pulse(f: f64) -> BearingInput {
+    BearingInput {
+        contact_force: [f, 0.0],
+        actuator_disturbance: [0.0; 4],
+    }
+}
+
+#[test]
+fn rest_is_equilibrium() {
+    let (_, out) = pulse_run(
+        &BearingParams::default(),
+        BearingInput::default(),
+        0,
+        1000,
+        1e-6,
+    );
+    let o = out.last().unwrap();
+    assert_eq!(o.displacement, [0.0, 0.0]);
+    assert_eq!(o.voltage, [500.0; 4]);
+}
+
+#[test]
+fn serialize_round_trip_and_clone_are_bit_identical() {
+    let mut p = BearingParams::default();
+    p.pid.enabled = true;
+    p.piezo.hysteresis = true;
+    let mut a = ActiveAuxiliaryBearing::new(&p).unwrap();
+    let inp = BearingInput {
+        contact_force: [3e3, -2e3],
+        actuator_disturbance: [1e3, 0.0, 0.0, -5e2],
+    };
+    for _ in 0..300 {
+        a.step(&inp, 1e-6).unwrap();
+    }
+    let bytes = postcard::to_allocvec(&a).unwrap();
+    let mut b: ActiveAuxiliaryBearing = postcard::from_bytes(&bytes).unwrap();
+    let mut c = a.clone();
+    for k in 0..500 {
+        let h = if k % 2 == 0 { 1e-6 } else { 2.5e-5 };
+        a.step(&inp, h).unwrap();
+        b.step(&inp, h).unwrap();
+        c.step(&inp, h).unwrap();
+        assert_eq!(a.output(), b.output());
+        assert_eq!(a.output(), c.output());
+    }
+    assert_eq!(a.axis_state(0), b.axis_state(0));
+    assert_eq!(a.axis_state(1), c.axis_state(1));
+}
+
+#[test]
+fn energy_conserved_without_damping() {
+    let mut p = BearingParams::default();
+    p.seal.damping = 0.0;
+    p.isolator.damping = 0.0;
+    p.piezo.damping = 0.0;
+    p.fluid.viscosity = 0.0;
+    let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+    for _ in 0..10 {
+        b.step(&bearing_pulse(1e4), 1e-6).unwrap();
+    }
+    let e0 = b.energy();
+    let mut worst: f64 = 0.0;
+    let steps = 100_000;
+    for _ in 0..steps {
+        b.step(&BearingInput::default(), 1e-6).unwrap();
+        worst = worst.max((b.energy() / e0 - 1.0).abs());
+    }
+    println!("energy drift over {steps} steps of 1 µs: max |E/E0 - 1| = {worst:.3e}");
+    // Each exact-exponential step is orthogonal in the energy norm up to round-off
+    // (~n·eps ≈ 1e-14); a random walk over 1e5 steps stays well below 1e-9.
+    assert!(worst < 1e-9, "{worst}");
+    assert!(b.modes()[0] == Mode::default());
+}
+
+#[test]
+fn opposing_actuators_are_mirror_symmetric() {
+    let p = BearingParams::default();
+    let l = BearingInput {
+        contact_force: [0.0; 2],
+        actuator_disturbance: [1e4, 0.0, 0.0, 0.0],
+    };
+    let r = BearingInput {
+        contact_force: [0.0; 2],
+        actuator_disturbance: [0.0, 1e4, 0.0, 0.0],
+    };
+    let (_, a) = pulse_run(&p, l, 10, 3000, 1e-6);
+    let (_, b) = pulse_run(&p, r, 10, 3000, 1e-6);
+    let scale = a.iter().fold(0.0f64, |m, o| m.max(o.displacement[0].abs()));
+    for (x, y) in a.iter().zip(&b) {
+        // Same equations in a permuted order: round-off only (1e-9 of the peak).
+        assert!((x.displacement[0] + y.displacement[0]).abs() < 1e-9 * scale);
+        assert!((x.actuator_displacement[0] - y.actuator_displacement[1]).abs() < 1e-9 * scale);
+        assert!((x.actuator_displacement[1] - y.actuator_displacement[0]).abs() < 1e-9 * scale);
+    }
+}
+
+#[test]
+fn axes_are_independent() {
+    let mut p = BearingParams::default();
+    p.pid.enabled = true;
+    let only_x = BearingInput {
+        contact_force: [5e3, 0.0],
+        actuator_disturbance: [1e3, 0.0, 0.0, 0.0],
+    };
+    let both = BearingInput {
+        contact_force: [5e3, -7e3],
+        actuator_disturbance: [1e3, 0.0, 2e3, 0.0],
+    };
+    let (_, a) = pulse_run(&p, only_x, 20, 2000, 1e-6);
+    let (_, b) = pulse_run(&p, both, 20, 2000, 1e-6);
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(x.displacement[1], 0.0);
+        assert_eq!(x.displacement[0], y.displacement[0]);
+        assert_eq!(x.actuator_displacement[0], y.actuator_displacement[0]);
+    }
+}
+
+#[test]
+fn linear_below_saturation_and_lift_off() {
+    let p = BearingParams::default();
+    let (_, a) = pulse_run(&p, bearing_pulse(2e3), 10, 2000, 1e-6);
+    let (_, b) = pulse_run(&p, bearing_pulse(4e3), 10, 2000, 1e-6);
+    let scale = a.iter().fold(0.0f64, |m, o| m.max(o.displacement[0].abs()));
+    for (x, y) in a.iter().zip(&b) {
+        // Linear map: doubling is exact up to round-off.
+        assert!((2.0 * x.displacement[0] - y.displacement[0]).abs() < 1e-10 * scale);
+    }
+}
+
+/// Static compliance from the stiffness network: per side the line is a spring
+/// k_h = A_b²/(C + A_a²/k_a) (fluid compliance C in series with the stack), in parallel with the
+/// seal and in series with the contact; the bearing adds two lateral isolators.
+#[test]
+fn static_compliance_matches_network() {
+    let p = BearingParams::default();
+    let m = AxisModel::new(&p);
+    let c = m.line.total_compliance();
+    let (aa, ab) = (m.line.area_a, m.line.area_b);
+    let kh = ab * ab / (c + aa * aa / p.piezo.stiffness);
+    let ks = p.seal.stiffness + kh;
+    let kc = p.plug.contact_stiffness;
+    let side = ks * kc / (ks + kc);
+    let k = 2.0 * side + 2.0 * p.isolator.stiffness;
+    let f = 100.0;
+    let (_, out) = pulse_run(&p, bearing_pulse(f), 500, 500, 1e-3);
+    let x = out.last().unwrap().displacement[0];
+    println!(
+        "static: x = {x:e} m, network F/k = {:e} m, k = {k:e} N/m",
+        f / k
+    );
+    // Slowest mode decays as exp(-ζω t) with ζω ≈ 370 1/s: after 0.5 s the transient is
+    // e^-185; the remaining error is round-off (1e-9 relative is generous).
+    assert!((x * k / f - 1.0).abs() < 1e-9);
+}
+
+/// Frequency responses of the lumped ladder converge to the exact distributed line
+/// (second order in the segment length).
+#[test]
+fn lumped_converges_to_exact() {
+    let p = BearingParams::default();
+    for f in [300.0, 800.0, 1500.0] {
+        let w = 2.0 * PI * f;
+        let ex = frf(&p, w, None);
+        let mut errs = Vec::new();
+        for seg in [2u32, 4, 8, 16, 32] {
+            let mut q = p.clone();
+            q.line.segments = seg;
+            let lu = frf_lumped(&AxisModel::new(&q), w);
+            let e = (0..3)
+                .map(|i| (lu[i][0] - ex[i][0]).norm() / ex[i][0].norm())
+                .fold(0.0, f64::max);
+            errs.push(e);
+        }
+        println!("f = {f} Hz: relative FRF error for 2..32 segments {errs:?}");
+        for k in 1..errs.len() {
+            assert!(errs[k] < errs[k - 1], "not converging at {f} Hz: {errs:?}");
+        }
+        // 32 segments: Δx ≈ 11 mm, (kΔx)²/24 ≈ 1e-4 at 1.5 kHz, amplified near the
+        // resonances by the peak sharpness; 1 % bounds it at all three frequencies.
+        assert!(errs[4] < 1e-2, "{errs:?}");
+    }
+}
+
+/// Exact ZOH: with inputs held constant, results at common times do not depend on h
+/// (1 µs, 10 µs, 1 ms) beyond round-off.
+#[test]
+fn step_size_independent_with_held_input() {
+    let mut p = BearingParams::default();
+    p.pid.enabled = true;
+    let inp = BearingInput {
+        contact_force: [1e3, 0.0],
+        actuator_disturbance: [0.0, 5e2, 0.0, 0.0],
+    };
+    let mut res = Vec::new();
+    for (h, n) in [(1e-6, 3000), (1e-5, 300), (1e-3, 3)] {
+        let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+        for _ in 0..n {
+            b.step(&inp, h).unwrap();
+        }
+        res.push(b.output());
+    }
+    for r in &res[1..] {
+        for k in 0..2 {
+            // Up to 3000 matrix products: round-off growth ~1e-12 relative; 1e-8 is generous.
+            assert!(
+                (r.displacement[k] - res[0].displacement[k]).abs()
+                    <= 1e-8 * res[0].displacement[0].abs()
+            );
+        }
+        assert!(
+            (r.actuator_displacement[1] - res[0].actuator_displacement[1]).abs()
+                <= 1e-8 * res[0].actuator_displacement[1].abs()
+        );
+    }
+}
+
+#[test]
+fn non_finite_input_is_rejected_and_state_kept() {
+    let mut b = ActiveAuxiliaryBearing::new(&BearingParams::default()).unwrap();
+    b.step(&bearing_pulse(1e3), 1e-6).unwrap();
+    let before = b.output();
+    let bad = BearingInput {
+        contact_force: [f64::NAN, 0.0],
+        actuator_disturbance: [0.0; 4],
+    };
+    assert!(matches!(
+        b.step(&bad, 1e-6),
+        Err(BearingError::NonFinite { .. })
+    ));
+    let bad = BearingInput {
+        contact_force: [0.0, 0.0],
+        actuator_disturbance: [0.0, f64::INFINITY, 0.0, 0.0],
+    };
+    assert!(matches!(
+        b.step(&bad, 1e-6),
+        Err(BearingError::NonFinite { .. })
+    ));
+    assert!(b.step(&BearingInput::default(), f64::NAN).is_err());
+    assert!(b.step(&BearingInput::default(), 0.0).is_err());
+    assert!(b.step(&BearingInput::default(), -1e-6).is_err());
+    // Finite but absurd: overflows to inf -> NonFinite, state unchanged, no panic.
+    let huge = BearingInput {
+        contact_force: [1e308, -1e308],
+        actuator_disturbance: [1e308; 4],
+    };
+    let r = b.step(&huge, 1e-3);
+    assert!(r.is_err() || b.output().displacement[0].is_finite());
+    if r.is_err() {
+        assert_eq!(b.output(), before);
+    }
+    let mut p = BearingParams::default();
+    p.fluid.density = f64::NAN;
+    assert!(ActiveAuxiliaryBearing::new(&p).is_err());
+}
+
+/// Lift-off: with a small preload the 10 kN pulse separates a plug; the event is located
+/// by bisection, contact forces stay ≥ 0, and the result is nearly independent of h.
+#[test]
+fn lift_off_events() {
+    let mut p = BearingParams::default();
+    p.seal.preload = 200.0;
+    let run = |h: f64| {
+        let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+        let mut lifted = false;
+        let n = (2e-3 / h).round() as usize;
+        let on = (10e-6 / h).round() as usize;
+        let mut xs = Vec::new();
+        for k in 0..n {
+            let i = if k < on {
+                bearing_pulse(1e4)
+            } else {
+                BearingInput::default()
+            };
+            b.step(&i, h).unwrap();
+            lifted |= b.modes()[0].lift_r || b.modes()[0].lift_l;
+            assert!(b.plug_contact_forces().iter().all(|&c| c >= 0.0));
+            xs.push(b.output().displacement[0]);
+        }
+        (lifted, xs)
+    };
+    let (l1, a) = run(1e-6);
+    let (l2, b) = run(1e-5);
+    assert!(l1 && l2, "no lift-off with 200 N preload");
+    let scale = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let mut worst: f64 = 0.0;
+    for k in 0..b.len() {
+        worst = worst.max((b[k] - a[10 * k + 9]).abs());
+    }
+    println!(
+        "lift-off: max |x(h=10µs) - x(h=1µs)| / peak = {:.2e}",
+        worst / scale
+    );
+    // Events are located to h_sub/256 (≤ 20 ns); their timing error times the velocity jump
+    // accumulates over a few contact cycles: 1e-3 of the peak bounds it.
+    assert!(worst < 1e-3 * scale);
+}
+
+#[test]
+fn saturation_and_anti_windup() {
+    let mut p = BearingParams::default();
+    p.pid.enabled = true;
+    p.pid.kp = 1e9;
+    p.pid.ki = 1e12;
+    let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+    let u_max = 0.5 * p.piezo.transform_ratio * p.piezo.max_voltage;
+    let mut saturated = false;
+    for k in 0..4000 {
+        let i = if k < 2000 {
+            bearing_pulse(3e3)
+        } else {
+            BearingInput::default()
+        };
+        b.step(&i, 1e-6).unwrap();
+        let o = b.output();
+        saturated |= b.modes()[0].sat != 0;
+        for v in o.voltage {
+            assert!((0.0..=p.piezo.max_voltage).contains(&v));
+        }
+        assert!(o.control_force[0].abs() <= u_max * (1.0 + 1e-12));
+        assert!((o.voltage[0] + o.voltage[1] - p.piezo.max_voltage).abs() < 1e-9);
+    }
+    assert!(saturated);
+}
+
+/// Mass-spring frequencies: with a vanishingly short, wide line the fluid is a massless spring
+/// k_h and the axis is a 5-DOF chain; its eigenfrequencies must match the state-space model.
+#[test]
+fn mass_spring_frequencies() {
+    let mut p = BearingParams::default();
+    for pipe in [&mut p.line.internal, &mut p.line.external] {
+        pipe.length = 1e-4;
+        pipe.inner_diameter = 14e-3;
+        pipe.outer_diameter = 20e-3;
+    }
+    p.line.actuator_chamber.length = 1e-4;
+    p.line.bearing_chamber.length = 1e-4;
+    p.line.segments = 1;
+    for d in [
+        &mut p.seal.damping,
+        &mut p.isolator.damping,
+        &mut p.piezo.damping,
+    ] {
+        *d = 0.0;
+    }
+    p.fluid.viscosity = 0.0;
+    let m = AxisModel::new(&p);
+    let kh = m.line.area_b.powi(2) / m.line.total_compliance();
+    let (ka, ks, kc, ki) = (
+        p.piezo.stiffness,
+        p.seal.stiffness,
+        p.plug.contact_stiffness,
+        p.isolator.stiffness,
+    );
+    // DOFs x_aL, x_pL, x_b, x_pR, x_aR (x_pR, x_aR positive towards the bearing = −x).
+    let mass = [
+        p.piezo.mass,
+        p.plug.mass,
+        p.bearing.mass,
+        p.plug.mass,
+        p.piezo.mass,
+    ];
+    let mut k = DMatrix::<f64>::zeros(5, 5);
+    for (a, pl, sg) in [(0usize, 1usize, 1.0f64), (4, 3, -1.0)] {
+        k[(a, a)] += ka + kh;
+        k[(a, pl)] -= kh;
+        k[(pl, a)] -= kh;
+        k[(pl, pl)] += kh + ks + kc;
+        k[(pl, 2)] -= sg * kc;
+        k[(2, pl)] -= sg * kc;
+        k[(2, 2)] += kc;
+    }
+    k[(2, 2)] += 2.0 * ki;
+    let kn = DMatrix::from_fn(5, 5, |i, j| k[(i, j)] / (mass[i] * mass[j]).sqrt());
+    let mut wref: Vec<f64> = kn
+        .symmetric_eigen()
+        .eigenvalues
+        .iter()
+        .map(|l| l.sqrt())
+        .collect();
+    wref.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    let (a, _) = m.continuous(Mode::default());
+    let mut w: Vec<f64> = a
+        .complex_eigenvalues()
+        .iter()
+        .filter(|e| e.im > 1.0)
+        .map(|e| e.im)
+        .collect();
+    w.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    println!("reference {wref:?}\nmodel {:?}", &w[..5]);
+    for i in 0..5 {
+        // Residual fluid mass ρ l A ≈ 1e-5 kg vs the 25 g plug: relative shift ≤ 3e-4.
+        assert!(
+            (w[i] / wref[i] - 1.0).abs() < 1e-3,
+            "{i}: {} vs {}",
+            w[i],
+            wref[i]
+        );
+    }
+}
+
+#[test]
+fn step_cost() {
+    let p = BearingParams::default();
+    for h in [1e-6, 1e-5] {
+        let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+        b.step(&bearing_pulse(1.0), h).unwrap();
+        let n = 20_000;
+        let t = std::time::Instant::now();
+        for _ in 0..n {
+            b.step(&bearing_pulse(1.0), h).unwrap();
+        }
+        let us = t.elapsed().as_secs_f64() / n as f64 * 1e6;
+        println!(
+            "step cost at h = {h:e} s: {us:.2} µs ({} states per axis)",
+            b.model().layout.n
+        );
+        // Generous bound so a loaded shared machine does not fail it; the measured cost is
+        // reported in docs/physics.md.
+        assert!(us < 200.0);
+    }
+}
