@@ -9,6 +9,7 @@
 pub mod analysis;
 pub mod engine;
 pub mod error;
+pub mod figures;
 pub mod line;
 pub mod model;
 pub mod params;
