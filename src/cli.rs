@@ -30,6 +30,8 @@ pub enum Command {
         /// The .fmu file (or an unpacked FMU directory).
         fmu: PathBuf,
     },
+    /// The main job: a rotor drop on two active auxiliary bearings, rigid, passive and PID.
+    Demo(crate::demo::DemoArgs),
 }
 
 #[derive(Args, Debug, Clone)]
@@ -290,5 +292,6 @@ pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Simulate(a) => simulate(&a),
         Command::Info { fmu } => info(&fmu),
+        Command::Demo(a) => crate::demo::run(&a),
     }
 }

@@ -2,9 +2,11 @@
 //! on active auxiliary bearings built on it.
 
 pub mod cli;
+pub mod demo;
 pub mod error;
 pub mod fmu;
 pub mod master;
 pub mod output;
+pub mod plot;
 pub mod ssp;
 pub mod system;

@@ -1,0 +1,289 @@
+//! PNG plots with plotters (bitmap backend, text with an embedded DejaVu Sans through ab_glyph:
+//! no system fonts or fontconfig needed).
+
+use std::path::Path;
+use std::sync::Once;
+
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::error::{Error, Result};
+
+/// One curve.
+#[derive(Debug, Clone, Default)]
+pub struct Series {
+    pub label: String,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+}
+
+/// A chart: axes, labels, curves.
+#[derive(Debug, Clone, Default)]
+pub struct Figure {
+    pub id: String,
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub log_x: bool,
+    pub log_y: bool,
+    pub series: Vec<Series>,
+    /// Same scale on both axes (orbits).
+    pub equal_axes: bool,
+}
+
+const COLORS: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(255, 127, 14),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(23, 190, 207),
+    RGBColor(127, 127, 127),
+];
+
+fn register_fonts() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        for family in ["sans-serif", "serif", "monospace"] {
+            let _ =
+                plotters::style::register_font(family, FontStyle::Normal, dejavu::sans::regular());
+            let _ = plotters::style::register_font(family, FontStyle::Bold, dejavu::sans::bold());
+        }
+    });
+}
+
+/// Keep at most about `max` points, keeping each bucket's minimum and maximum so that peaks
+/// (contact force spikes) survive.
+pub fn decimate(x: &[f64], y: &[f64], max: usize) -> Vec<(f64, f64)> {
+    let n = x.len().min(y.len());
+    if n <= max || max < 4 {
+        return x.iter().zip(y).map(|(&a, &b)| (a, b)).collect();
+    }
+    let buckets = max / 2;
+    let per = n.div_ceil(buckets);
+    let mut out = Vec::with_capacity(buckets * 2 + 1);
+    let mut i = 0;
+    while i < n {
+        let end = (i + per).min(n);
+        let (mut lo, mut hi) = (i, i);
+        for j in i..end {
+            if y[j] < y[lo] {
+                lo = j;
+            }
+            if y[j] > y[hi] {
+                hi = j;
+            }
+        }
+        let (a, b) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+        out.push((x[a], y[a]));
+        if b != a {
+            out.push((x[b], y[b]));
+        }
+        i = end;
+    }
+    out
+}
+
+fn bounds(fig: &Figure, log: bool, pick: impl Fn(&Series) -> &Vec<f64>) -> (f64, f64) {
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    for s in &fig.series {
+        for &v in pick(s) {
+            if v.is_finite() && (!log || v > 0.0) {
+                lo = lo.min(v);
+                hi = hi.max(v);
+            }
+        }
+    }
+    if !lo.is_finite() {
+        return if log { (1.0, 10.0) } else { (0.0, 1.0) };
+    }
+    if log {
+        if hi <= lo {
+            return (lo / 2.0, hi * 2.0);
+        }
+        let f = (hi / lo).powf(0.03);
+        return (lo / f, hi * f);
+    }
+    if hi <= lo {
+        let d = if lo == 0.0 { 1.0 } else { lo.abs() * 0.1 };
+        return (lo - d, hi + d);
+    }
+    let pad = (hi - lo) * 0.04;
+    (lo - pad, hi + pad)
+}
+
+fn plot_err(e: impl std::fmt::Display) -> Error {
+    Error::Plot(format!("plotting failed: {e}"))
+}
+
+fn draw_chart<XS, YS>(
+    area: &DrawingArea<BitMapBackend<'_>, Shift>,
+    fig: &Figure,
+    xs: XS,
+    ys: YS,
+) -> Result<()>
+where
+    XS: AsRangedCoord<Value = f64>,
+    YS: AsRangedCoord<Value = f64>,
+    XS::CoordDescType: ValueFormatter<f64>,
+    YS::CoordDescType: ValueFormatter<f64>,
+{
+    let mut chart = ChartBuilder::on(area)
+        .caption(&fig.title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(80)
+        .build_cartesian_2d(xs, ys)
+        .map_err(plot_err)?;
+    chart
+        .configure_mesh()
+        .x_desc(fig.x_label.as_str())
+        .y_desc(fig.y_label.as_str())
+        .label_style(("sans-serif", 13))
+        .axis_desc_style(("sans-serif", 15))
+        .x_labels(7)
+        .y_labels(7)
+        .draw()
+        .map_err(plot_err)?;
+    let mut labelled = false;
+    for (i, s) in fig.series.iter().enumerate() {
+        let color = COLORS[i % COLORS.len()];
+        let pts: Vec<(f64, f64)> = decimate(&s.x, &s.y, 6000)
+            .into_iter()
+            .filter(|(a, b)| {
+                a.is_finite()
+                    && b.is_finite()
+                    && (!fig.log_x || *a > 0.0)
+                    && (!fig.log_y || *b > 0.0)
+            })
+            .collect();
+        let series = chart
+            .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+            .map_err(plot_err)?;
+        if !s.label.is_empty() {
+            labelled = true;
+            series.label(s.label.clone()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+            });
+        }
+    }
+    if labelled {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 13))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(plot_err)?;
+    }
+    Ok(())
+}
+
+fn draw_figure(area: &DrawingArea<BitMapBackend<'_>, Shift>, fig: &Figure) -> Result<()> {
+    let (mut x0, mut x1) = bounds(fig, fig.log_x, |s| &s.x);
+    let (mut y0, mut y1) = bounds(fig, fig.log_y, |s| &s.y);
+    if fig.equal_axes && !fig.log_x && !fig.log_y {
+        let (w, h) = area.dim_in_pixel();
+        let (pw, ph) = ((w as f64 - 100.0).max(1.0), (h as f64 - 90.0).max(1.0));
+        let scale = ((x1 - x0) / pw).max((y1 - y0) / ph);
+        let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+        x0 = cx - scale * pw / 2.0;
+        x1 = cx + scale * pw / 2.0;
+        y0 = cy - scale * ph / 2.0;
+        y1 = cy + scale * ph / 2.0;
+    }
+    match (fig.log_x, fig.log_y) {
+        (false, false) => draw_chart(area, fig, x0..x1, y0..y1),
+        (true, false) => draw_chart(area, fig, (x0..x1).log_scale(), y0..y1),
+        (false, true) => draw_chart(area, fig, x0..x1, (y0..y1).log_scale()),
+        (true, true) => draw_chart(area, fig, (x0..x1).log_scale(), (y0..y1).log_scale()),
+    }
+}
+
+/// One figure as a PNG.
+pub fn render_png(fig: &Figure, path: &Path) -> Result<()> {
+    render_grid(std::slice::from_ref(fig), 1, (900, 600), path)
+}
+
+/// Several figures side by side (`cols` per row), each panel `panel` pixels.
+pub fn render_grid(figs: &[Figure], cols: usize, panel: (u32, u32), path: &Path) -> Result<()> {
+    register_fonts();
+    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent).map_err(|e| Error::write(parent, e))?;
+    }
+    let cols = cols.max(1);
+    let rows = figs.len().div_ceil(cols).max(1);
+    let size = (panel.0 * cols as u32, panel.1 * rows as u32);
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(plot_err)?;
+    let areas = root.split_evenly((rows, cols));
+    for (fig, area) in figs.iter().zip(areas.iter()) {
+        draw_figure(area, fig)?;
+    }
+    root.present().map_err(plot_err)?;
+    Ok(())
+}
+
+/// A figure's data as CSV: `series,x,y` rows.
+pub fn write_figure_csv(fig: &Figure, path: &Path) -> Result<()> {
+    use std::io::Write;
+    let f = std::fs::File::create(path).map_err(|e| Error::write(path, e))?;
+    let mut out = std::io::BufWriter::new(f);
+    let q = |s: &str| crate::fmu::Value::Str(s.to_string()).to_string();
+    writeln!(out, "series,{},{}", q(&fig.x_label), q(&fig.y_label))
+        .map_err(|e| Error::write(path, e))?;
+    for s in &fig.series {
+        for (x, y) in s.x.iter().zip(&s.y) {
+            writeln!(out, "{},{x:?},{y:?}", q(&s.label)).map_err(|e| Error::write(path, e))?;
+        }
+    }
+    out.flush().map_err(|e| Error::write(path, e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimation_keeps_peaks() {
+        let x: Vec<f64> = (0..100_000).map(|i| i as f64).collect();
+        let mut y = vec![0.0; 100_000];
+        y[54_321] = 7.0;
+        let d = decimate(&x, &y, 1000);
+        assert!(d.len() <= 1002);
+        assert!(d.iter().any(|p| p.1 == 7.0));
+    }
+
+    #[test]
+    fn renders_linear_and_log_pngs() {
+        let dir = crate::fmu::archive::TempDir::new("aab-plot-test").unwrap();
+        let fig = Figure {
+            id: "t".into(),
+            title: "Test µm".into(),
+            x_label: "f [Hz]".into(),
+            y_label: "|G|".into(),
+            log_x: true,
+            log_y: true,
+            series: vec![Series {
+                label: "a".into(),
+                x: (1..100).map(|i| i as f64).collect(),
+                y: (1..100).map(|i| 1.0 / i as f64).collect(),
+            }],
+            equal_axes: false,
+        };
+        let p = dir.path().join("t.png");
+        render_png(&fig, &p).unwrap();
+        let bytes = std::fs::read(&p).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG");
+        let mut lin = fig.clone();
+        lin.log_x = false;
+        lin.log_y = false;
+        lin.equal_axes = true;
+        render_grid(&[fig, lin], 2, (400, 300), &dir.path().join("g.png")).unwrap();
+        assert!(dir.path().join("g.png").is_file());
+    }
+}

@@ -1,0 +1,472 @@
+//! Master algorithms, connections, SSP and CSV on the from-scratch oscillator FMU (two instances
+//! of one FMU): refusals, unconnected inputs, fmi3Discard retries, convergence, adaptive steps.
+
+mod master_support;
+
+use master_support::*;
+use std::path::{Path, PathBuf};
+
+fn sim(args: &[String]) -> (std::process::Output, String) {
+    let o = aab().args(args).output().unwrap();
+    let e = stderr(&o);
+    (o, e)
+}
+
+fn s(v: &[&str]) -> Vec<String> {
+    v.iter().map(|x| x.to_string()).collect()
+}
+
+fn pair_args(fmu: &Path, out: &Path, extra: &[&str]) -> Vec<String> {
+    let mut a = s(&[
+        "simulate",
+        "--fmu",
+        &format!("A={}", fmu.display()),
+        "--fmu",
+        &format!("B={}", fmu.display()),
+        "--connect",
+        "A.springForce=B.F",
+        "--set",
+        "A.x0=0.01",
+        "--set",
+        "B.k=400",
+        "--output",
+        out.to_str().unwrap(),
+    ]);
+    a.extend(s(extra));
+    a
+}
+
+/// Number after `label` in aab's closing summary line (e.g. "123 steps accepted").
+fn stat(err: &str, label: &str) -> u64 {
+    let line = err
+        .lines()
+        .find(|l| l.contains(label))
+        .unwrap_or_else(|| panic!("{err}"));
+    let before = &line[..line.find(label).unwrap()];
+    before
+        .split(|c: char| !c.is_ascii_digit())
+        .rfind(|w| !w.is_empty())
+        .unwrap()
+        .parse()
+        .unwrap()
+}
+
+fn osc(name: &str) -> (PathBuf, PathBuf) {
+    let d = scratch(name);
+    let f = osc_fmu(&d);
+    (d, f)
+}
+
+#[test]
+fn refuses_bad_connections_and_settings() {
+    let (_d, f) = osc("refusals");
+    let fa = format!("A={}", f.display());
+    let fb = format!("B={}", f.display());
+    let cases: &[(&[&str], &str)] = &[
+        (&["--connect", "A.x=B.F"], "unit m does not match unit N"),
+        (&["--connect", "A.springForce=B.x"], "B.x is not an input"),
+        (&["--connect", "A.F=B.F"], "A.F is not an output"),
+        (
+            &["--connect", "A.steps=B.F"],
+            "type Int32 does not match type Float64",
+        ),
+        (
+            &[
+                "--connect",
+                "A.springForce=B.F",
+                "--connect",
+                "B.springForce=B.F",
+            ],
+            "B.F is already driven by A.springForce",
+        ),
+        (&["--connect", "A.nothing=B.F"], "has no variable `nothing`"),
+        (&["--connect", "C.x=B.F"], "no component `C`"),
+        (&["--set", "A.x=1"], "cannot set `A.x`"),
+        (&["--set", "A.m=-1"], "below its min"),
+        (&["--set", "A.flag=maybe"], "not a valid Boolean"),
+        (
+            &["--connect", "A.springForce"],
+            "not of the form NAME.VAR=NAME.VAR",
+        ),
+    ];
+    for (extra, want) in cases {
+        let mut a = s(&[
+            "simulate",
+            "--fmu",
+            &fa,
+            "--fmu",
+            &fb,
+            "--stop-time",
+            "0.1",
+            "--step",
+            "0.01",
+        ]);
+        a.extend(s(extra));
+        let (o, e) = sim(&a);
+        assert!(!o.status.success(), "{extra:?} was accepted");
+        assert!(e.contains(want), "{extra:?}: expected `{want}`, got {e}");
+        assert_eq!(e.lines().count(), 1, "one line: {e}");
+    }
+    let (o, e) = sim(&s(&["simulate", "--fmu", &fa, "--step", "0.01"]));
+    assert!(!o.status.success() && e.contains("no stop time"), "{e}");
+}
+
+#[test]
+fn unconnected_input_keeps_its_start_value_and_csv_is_exact() {
+    let (d, f) = osc("unconnected");
+    let out = d.join("b.csv");
+    let (o, e) = sim(&s(&[
+        "simulate",
+        "--fmu",
+        &format!("B={}", f.display()),
+        "--set",
+        "B.F=2",
+        "--set",
+        "B.c=20",
+        "--set",
+        "B.label=with,comma",
+        "--stop-time",
+        "2",
+        "--step",
+        "0.01",
+        "--output",
+        out.to_str().unwrap(),
+    ]));
+    assert!(o.status.success(), "{e}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        text.starts_with("time,B.x,B.v,B.springForce,B.steps\n"),
+        "{text:.80}"
+    );
+    let (h, rows) = read_csv(&out);
+    assert_eq!(rows.len(), 201, "one row per communication point incl. t0");
+    assert_eq!(column(&h, &rows, "time")[200], 2.0);
+    // damped to rest at the static deflection F/k
+    let x = column(&h, &rows, "B.x");
+    assert!((x[200] - 0.02).abs() < 1e-5, "x(end) = {}", x[200]);
+    let steps = column(&h, &rows, "B.steps");
+    assert_eq!(steps[200], 200.0);
+    // full precision: every float cell reads back to a double that prints the same
+    for line in text.lines().skip(1).take(50) {
+        let cells: Vec<&str> = line.split(',').collect();
+        // time and the Float64 columns; B.steps is an Int32 and prints as an integer
+        for cell in &cells[..4] {
+            let v: f64 = cell.parse().unwrap();
+            assert_eq!(&format!("{v:?}"), cell);
+        }
+        assert!(cells[4].parse::<i64>().is_ok(), "{}", cells[4]);
+    }
+}
+
+fn run_pair(
+    f: &Path,
+    d: &Path,
+    name: &str,
+    extra: &[&str],
+) -> (Vec<String>, Vec<Vec<f64>>, String) {
+    let out = d.join(format!("{name}.csv"));
+    let (o, e) = sim(&pair_args(f, &out, extra));
+    assert!(o.status.success(), "{name}: {e}");
+    let (h, r) = read_csv(&out);
+    (h, r, e)
+}
+
+fn final_value(h: &[String], r: &[Vec<f64>], name: &str) -> f64 {
+    *column(h, r, name).last().unwrap()
+}
+
+#[test]
+fn fixed_step_converges_at_first_order() {
+    let (d, f) = osc("convergence");
+    let stop = "1";
+    let reference = {
+        let (h, r, _) = run_pair(
+            &f,
+            &d,
+            "ref",
+            &[
+                "--stop-time",
+                stop,
+                "--step",
+                "1e-4",
+                "--algorithm",
+                "jacobi",
+            ],
+        );
+        final_value(&h, &r, "B.x")
+    };
+    for alg in ["jacobi", "gauss-seidel"] {
+        let mut errs = Vec::new();
+        for hstep in ["8e-3", "4e-3", "2e-3"] {
+            let (h, r, _) = run_pair(
+                &f,
+                &d,
+                &format!("{alg}{hstep}"),
+                &["--stop-time", stop, "--step", hstep, "--algorithm", alg],
+            );
+            errs.push((final_value(&h, &r, "B.x") - reference).abs());
+        }
+        let orders: Vec<f64> = errs.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+        eprintln!("{alg}: errors {errs:?}, observed orders {orders:?}");
+        for p in orders {
+            assert!(
+                (0.7..1.4).contains(&p),
+                "{alg}: observed order {p}, errors {errs:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn discard_is_retried_from_a_saved_state() {
+    let (d, f) = osc("discard");
+    let (h1, r1, e1) = run_pair(
+        &f,
+        &d,
+        "coarse",
+        &[
+            "--stop-time",
+            "0.2",
+            "--step",
+            "0.01",
+            "--set",
+            "B.maxStep=0.003",
+            "--algorithm",
+            "jacobi",
+        ],
+    );
+    assert!(stat(&e1, "discarded") > 0, "{e1}");
+    assert_eq!(r1.len(), 21, "the output grid stays that of --step");
+    let (h2, r2, _) = run_pair(
+        &f,
+        &d,
+        "fine",
+        &[
+            "--stop-time",
+            "0.2",
+            "--step",
+            "0.0025",
+            "--output-interval",
+            "0.01",
+            "--algorithm",
+            "jacobi",
+        ],
+    );
+    assert_eq!(r2.len(), 21);
+    // B stepped in quarters either way; A stepped 0.01 (coarse) vs 0.0025 with the same
+    // internal steps, so the B trajectories agree to rounding.
+    for name in ["A.x", "B.x"] {
+        let a = column(&h1, &r1, name);
+        let b = column(&h2, &r2, name);
+        for (x, y) in a.iter().zip(&b) {
+            assert!(
+                (x - y).abs() <= 1e-9 * x.abs().max(1e-6),
+                "{name}: {x} vs {y}"
+            );
+        }
+    }
+    // Without FMU state the master cannot retry: a clear error, not a crash.
+    let nostate = d.join("NoState.fmu");
+    let so = build_osc_so(&d, &[]);
+    let md = osc_md(OSC_TOKEN, "3.0", "CoSimulation").replace(
+        "canGetAndSetFMUState=\"true\"",
+        "canGetAndSetFMUState=\"false\"",
+    );
+    zip_entries(
+        &nostate,
+        &[
+            ("modelDescription.xml", md.as_bytes()),
+            ("binaries/x86_64-linux/Osc.so", &so),
+        ],
+    );
+    let out = d.join("ns.csv");
+    let (o, e) = sim(&pair_args(
+        &nostate,
+        &out,
+        &[
+            "--stop-time",
+            "0.2",
+            "--step",
+            "0.01",
+            "--set",
+            "B.maxStep=0.003",
+        ],
+    ));
+    assert!(!o.status.success());
+    assert!(
+        e.contains("discarded the step") && e.contains("cannot be rolled back"),
+        "{e}"
+    );
+    assert!(
+        e.contains("[B]"),
+        "the FMU's log line is routed with the instance name: {e}"
+    );
+}
+
+#[test]
+fn adaptive_steps_follow_the_tolerance_and_roll_back() {
+    let (d, f) = osc("adaptive");
+    let (hr, rr, _) = run_pair(
+        &f,
+        &d,
+        "ref",
+        &[
+            "--stop-time",
+            "1",
+            "--step",
+            "1e-4",
+            "--algorithm",
+            "gauss-seidel",
+        ],
+    );
+    let reference = final_value(&hr, &rr, "B.x");
+    let mut last_err = f64::INFINITY;
+    for tol in ["1e-1", "1e-2", "1e-3"] {
+        let (h, r, e) = run_pair(
+            &f,
+            &d,
+            &format!("ad{tol}"),
+            &[
+                "--stop-time",
+                "1",
+                "--step",
+                "0.05",
+                "--algorithm",
+                "adaptive",
+                "--tolerance",
+                tol,
+            ],
+        );
+        let err = (final_value(&h, &r, "B.x") - reference).abs();
+        let steps = stat(&e, "steps accepted");
+        eprintln!(
+            "tolerance {tol}: error {err:e}, {steps} steps, {} rejected",
+            stat(&e, "rejected")
+        );
+        assert_eq!(
+            *column(&h, &r, "time").last().unwrap(),
+            1.0,
+            "lands on the stop time"
+        );
+        assert!(
+            err < last_err,
+            "tighter tolerance, smaller error: {err} vs {last_err}"
+        );
+        assert!(
+            stat(&e, "rejected") > 0,
+            "steps were rejected and rolled back: {e}"
+        );
+        last_err = err;
+    }
+    // An FMU without state: the master says so and adapts without rejecting.
+    let nostate = d.join("NoState.fmu");
+    let so = build_osc_so(&d, &[]);
+    let md = osc_md(OSC_TOKEN, "3.0", "CoSimulation").replace(
+        "canGetAndSetFMUState=\"true\"",
+        "canGetAndSetFMUState=\"false\"",
+    );
+    zip_entries(
+        &nostate,
+        &[
+            ("modelDescription.xml", md.as_bytes()),
+            ("binaries/x86_64-linux/Osc.so", &so),
+        ],
+    );
+    let out = d.join("ns.csv");
+    let (o, e) = sim(&pair_args(
+        &nostate,
+        &out,
+        &[
+            "--stop-time",
+            "1",
+            "--step",
+            "0.05",
+            "--algorithm",
+            "adaptive",
+            "--tolerance",
+            "1e-2",
+        ],
+    ));
+    assert!(o.status.success(), "{e}");
+    assert!(e.contains("cannot reject a step"), "{e}");
+    assert_eq!(stat(&e, "rejected"), 0);
+}
+
+#[test]
+fn ssd_and_ssp_give_the_same_result_as_flags() {
+    let (d, f) = osc("ssp");
+    let ssd_text = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="pair">
+  <ssd:System name="pair">
+    <ssd:Elements>
+      <ssd:Component name="A" type="application/x-fmu-sharedlibrary" source="resources/Oscillator.fmu">
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="a"><ssv:Parameters>
+            <ssv:Parameter name="x0"><ssv:Real value="0.01"/></ssv:Parameter>
+          </ssv:Parameters></ssv:ParameterSet>
+        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:Component>
+      <ssd:Component name="B" type="application/x-fmu-sharedlibrary" source="resources/Oscillator.fmu">
+        <ssd:ParameterBindings><ssd:ParameterBinding source="resources/b.ssv"/></ssd:ParameterBindings>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="A" startConnector="springForce" endElement="B" endConnector="F"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.5"/>
+</ssd:SystemStructureDescription>
+"#;
+    let ssv = r#"<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="b">
+  <ssv:Parameters><ssv:Parameter name="k"><ssv:Real value="400"/></ssv:Parameter></ssv:Parameters>
+</ssv:ParameterSet>"#;
+    let fmu_bytes = std::fs::read(&f).unwrap();
+    std::fs::create_dir_all(d.join("resources")).unwrap();
+    std::fs::write(d.join("resources/Oscillator.fmu"), &fmu_bytes).unwrap();
+    std::fs::write(d.join("resources/b.ssv"), ssv).unwrap();
+    let ssd = d.join("pair.ssd");
+    std::fs::write(&ssd, ssd_text).unwrap();
+    let ssp = d.join("pair.ssp");
+    zip_entries(
+        &ssp,
+        &[
+            ("SystemStructure.ssd", ssd_text.as_bytes()),
+            ("resources/Oscillator.fmu", &fmu_bytes),
+            ("resources/b.ssv", ssv.as_bytes()),
+        ],
+    );
+    let mut outs = Vec::new();
+    for (name, sys) in [("ssd", &ssd), ("ssp", &ssp)] {
+        let out = d.join(format!("{name}.csv"));
+        let (o, e) = sim(&s(&[
+            "simulate",
+            sys.to_str().unwrap(),
+            "--step",
+            "0.01",
+            "--output",
+            out.to_str().unwrap(),
+        ]));
+        assert!(o.status.success(), "{name}: {e}");
+        outs.push(std::fs::read_to_string(&out).unwrap());
+    }
+    let flags_out = d.join("flags.csv");
+    let (o, e) = sim(&pair_args(
+        &f,
+        &flags_out,
+        &["--stop-time", "0.5", "--step", "0.01"],
+    ));
+    assert!(o.status.success(), "{e}");
+    let flags = std::fs::read_to_string(&flags_out).unwrap();
+    assert_eq!(outs[0], flags, "ssd == flags");
+    assert_eq!(outs[1], flags, "ssp == flags");
+    assert!(flags.lines().count() == 52);
+    // A connection to a non-input in an SSD is refused like on the command line.
+    let bad = ssd_text.replace("endConnector=\"F\"", "endConnector=\"x\"");
+    std::fs::write(&ssd, bad).unwrap();
+    let (o, e) = sim(&s(&["simulate", ssd.to_str().unwrap(), "--step", "0.01"]));
+    assert!(
+        !o.status.success() && e.contains("B.x is not an input"),
+        "{e}"
+    );
+}
