@@ -1,4 +1,5 @@
 //! Time-domain engine tests: analytic checks, invariants and robustness.
+#![allow(clippy::needless_range_loop)]
 use aab_bearing::model::{frf, frf_lumped, AxisModel, Mode};
 use aab_bearing::*;
 use nalgebra::DMatrix;

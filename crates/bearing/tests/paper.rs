@@ -1,4 +1,5 @@
 //! Every number of the paper-vs-ours table in docs/physics.md, with its tolerance.
+#![allow(clippy::needless_range_loop)]
 use aab_bearing::analysis::*;
 use aab_bearing::line::sections;
 use aab_bearing::*;
