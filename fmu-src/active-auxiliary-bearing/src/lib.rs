@@ -158,9 +158,15 @@ fn real_parameters() -> Vec<(&'static str, Getter, Setter)> {
         row!("plug.contact_stiffness", plug.contact_stiffness),
         row!("bearing.mass", bearing.mass),
         row!("line.actuator_chamber.length", line.actuator_chamber.length),
-        row!("line.actuator_chamber.diameter", line.actuator_chamber.diameter),
+        row!(
+            "line.actuator_chamber.diameter",
+            line.actuator_chamber.diameter
+        ),
         row!("line.bearing_chamber.length", line.bearing_chamber.length),
-        row!("line.bearing_chamber.diameter", line.bearing_chamber.diameter),
+        row!(
+            "line.bearing_chamber.diameter",
+            line.bearing_chamber.diameter
+        ),
         row!("line.internal.length", line.internal.length),
         row!("line.internal.inner_diameter", line.internal.inner_diameter),
         row!("line.internal.outer_diameter", line.internal.outer_diameter),
@@ -211,8 +217,16 @@ fn table() -> Vec<Variable<Bearing>> {
             ));
         };
     }
-    axis_input!(0, "contactForce.x", "Force the rotor exerts on the auxiliary bearing, x");
-    axis_input!(1, "contactForce.y", "Force the rotor exerts on the auxiliary bearing, y (up)");
+    axis_input!(
+        0,
+        "contactForce.x",
+        "Force the rotor exerts on the auxiliary bearing, x"
+    );
+    axis_input!(
+        1,
+        "contactForce.y",
+        "Force the rotor exerts on the auxiliary bearing, y (up)"
+    );
     macro_rules! disturbance {
         ($i:expr) => {
             t.push(Variable::input(
@@ -239,21 +253,45 @@ fn table() -> Vec<Variable<Bearing>> {
             t.push(Variable::output(next(), $name, $desc, $unit, $get));
         };
     }
-    out!("displacement.x", "Auxiliary bearing displacement from its centred rest position, x", "m", |m| m.engine.output().displacement[0]);
-    out!("displacement.y", "Auxiliary bearing displacement from its centred rest position, y (up)", "m", |m| m.engine.output().displacement[1]);
-    out!("velocity.x", "Auxiliary bearing velocity, x", "m/s", |m| m.engine.output().velocity[0]);
-    out!("velocity.y", "Auxiliary bearing velocity, y (up)", "m/s", |m| m.engine.output().velocity[1]);
+    out!(
+        "displacement.x",
+        "Auxiliary bearing displacement from its centred rest position, x",
+        "m",
+        |m| m.engine.output().displacement[0]
+    );
+    out!(
+        "displacement.y",
+        "Auxiliary bearing displacement from its centred rest position, y (up)",
+        "m",
+        |m| m.engine.output().displacement[1]
+    );
+    out!("velocity.x", "Auxiliary bearing velocity, x", "m/s", |m| m
+        .engine
+        .output()
+        .velocity[0]);
+    out!(
+        "velocity.y",
+        "Auxiliary bearing velocity, y (up)",
+        "m/s",
+        |m| m.engine.output().velocity[1]
+    );
     macro_rules! actuator_out {
         ($i:expr) => {
             out!(
                 leak(format!("actuator.{}.displacement", ACTUATORS[$i])),
-                leak(format!("Piezo stack {} displacement x_a, positive into its hydraulic line", ACTUATORS[$i])),
+                leak(format!(
+                    "Piezo stack {} displacement x_a, positive into its hydraulic line",
+                    ACTUATORS[$i]
+                )),
                 "m",
                 |m| m.engine.output().actuator_displacement[$i]
             );
             out!(
                 leak(format!("actuator.{}.voltage", ACTUATORS[$i])),
-                leak(format!("Voltage v_in applied to piezo stack {}, within [0, v_max]", ACTUATORS[$i])),
+                leak(format!(
+                    "Voltage v_in applied to piezo stack {}, within [0, v_max]",
+                    ACTUATORS[$i]
+                )),
                 "V",
                 |m| m.engine.output().voltage[$i]
             );
@@ -263,8 +301,18 @@ fn table() -> Vec<Variable<Bearing>> {
     actuator_out!(1);
     actuator_out!(2);
     actuator_out!(3);
-    out!("controlForce.x", "PID control signal u_c, eq. (18), x", "N", |m| m.engine.output().control_force[0]);
-    out!("controlForce.y", "PID control signal u_c, eq. (18), y", "N", |m| m.engine.output().control_force[1]);
+    out!(
+        "controlForce.x",
+        "PID control signal u_c, eq. (18), x",
+        "N",
+        |m| m.engine.output().control_force[0]
+    );
+    out!(
+        "controlForce.y",
+        "PID control signal u_c, eq. (18), y",
+        "N",
+        |m| m.engine.output().control_force[1]
+    );
     let _ = AXES;
 
     // Parameters.

@@ -9,8 +9,8 @@ fn checked_in_model_descriptions_match_the_code() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription");
     for f in fmu_package::all() {
         let path = dir.join(format!("{}.xml", f.model_identifier));
-        let on_disk = std::fs::read_to_string(&path)
-            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let on_disk =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert!(
             on_disk == (f.model_description)(),
             "{} differs from the code; regenerate with \
@@ -22,6 +22,8 @@ fn checked_in_model_descriptions_match_the_code() {
 
 #[test]
 fn variable_tables_are_consistent() {
-    aab_fmi_export::check_table(<active_auxiliary_bearing::Bearing as aab_fmi_export::Model>::variables())
-        .unwrap();
+    aab_fmi_export::check_table(
+        <active_auxiliary_bearing::Bearing as aab_fmi_export::Model>::variables(),
+    )
+    .unwrap();
 }
