@@ -32,6 +32,11 @@ pub enum Command {
     },
     /// The main job: a rotor drop on two active auxiliary bearings, rigid, passive and PID.
     Demo(crate::demo::DemoArgs),
+    /// Write every figure of the bearing study as <id>.csv and <id>.png.
+    Figures {
+        #[arg(long, default_value = "out/figures")]
+        out: PathBuf,
+    },
 }
 
 #[derive(Args, Debug, Clone)]
@@ -293,5 +298,6 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Simulate(a) => simulate(&a),
         Command::Info { fmu } => info(&fmu),
         Command::Demo(a) => crate::demo::run(&a),
+        Command::Figures { out } => crate::figures::run(&out),
     }
 }

@@ -4,6 +4,7 @@
 pub mod cli;
 pub mod demo;
 pub mod error;
+pub mod figures;
 pub mod fmu;
 pub mod master;
 pub mod output;

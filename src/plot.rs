@@ -115,6 +115,36 @@ fn bounds(fig: &Figure, log: bool, pick: impl Fn(&Series) -> &Vec<f64>) -> (f64,
     (lo - pad, hi + pad)
 }
 
+/// Axis tick text: at most four significant digits, exponent form for very small or large.
+pub fn tick(v: &f64) -> String {
+    let v = *v;
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    if (1e-3..1e5).contains(&a) {
+        let s = format!(
+            "{:.*}",
+            (3 - a.log10().floor() as i32).clamp(0, 6) as usize,
+            v
+        );
+        let s = if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        };
+        return s;
+    }
+    let s = format!("{v:.3e}");
+    let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+    let m = if m.contains('.') {
+        m.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        m
+    };
+    format!("{m}e{e}")
+}
+
 fn plot_err(e: impl std::fmt::Display) -> Error {
     Error::Plot(format!("plotting failed: {e}"))
 }
@@ -146,6 +176,8 @@ where
         .axis_desc_style(("sans-serif", 15))
         .x_labels(7)
         .y_labels(7)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .draw()
         .map_err(plot_err)?;
     let mut labelled = false;
@@ -247,6 +279,15 @@ pub fn write_figure_csv(fig: &Figure, path: &Path) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ticks_are_short() {
+        assert_eq!(tick(&9.999999999e-5), "1e-4");
+        assert_eq!(tick(&10.0), "10");
+        assert_eq!(tick(&0.0125), "0.0125");
+        assert_eq!(tick(&-2.5e-6), "-2.5e-6");
+        assert_eq!(tick(&1234.5678), "1235");
+    }
 
     #[test]
     fn decimation_keeps_peaks() {

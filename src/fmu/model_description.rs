@@ -376,12 +376,9 @@ impl<'p> Parser<'p> {
         let mut md: Option<ModelDescription> = None;
         let mut saw_cs = false;
         loop {
-            let ev = reader.read_event().map_err(|e| {
-                malformed(
-                    path,
-                    format!("{e} at byte {}", reader.error_position().max(0)),
-                )
-            })?;
+            let ev = reader
+                .read_event()
+                .map_err(|e| malformed(path, format!("{e} at byte {}", reader.error_position())))?;
             let (e, empty) = match &ev {
                 Event::Start(e) => (e.clone(), false),
                 Event::Empty(e) => (e.clone(), true),
@@ -567,23 +564,27 @@ impl<'p> Parser<'p> {
                     m.by_name.insert(v.name.clone(), m.variables.len());
                     m.variables.push(v);
                 }
-                (Some(p), "Dimension") if VarType::from_element(p).is_some() => {
-                    if stack.len() >= 2 && stack[stack.len() - 2] == "ModelVariables" {
-                        if let Some(v) = md.as_mut().expect("root parsed").variables.last_mut() {
-                            v.is_array = true;
-                        }
+                (Some(p), "Dimension")
+                    if VarType::from_element(p).is_some()
+                        && stack.len() >= 2
+                        && stack[stack.len() - 2] == "ModelVariables" =>
+                {
+                    if let Some(v) = md.as_mut().expect("root parsed").variables.last_mut() {
+                        v.is_array = true;
                     }
                 }
-                (Some(p), "Start") if p == "String" || p == "Binary" => {
-                    if stack.len() >= 2 && stack[stack.len() - 2] == "ModelVariables" {
-                        if let Some(v) = md.as_mut().expect("root parsed").variables.last_mut() {
-                            if let Some(s) = a.get("value") {
-                                if v.start.is_some() {
-                                    // several <Start>: an array of strings
-                                    v.is_array = true;
-                                }
-                                v.start = Some(s.clone());
+                (Some(p), "Start")
+                    if (p == "String" || p == "Binary")
+                        && stack.len() >= 2
+                        && stack[stack.len() - 2] == "ModelVariables" =>
+                {
+                    if let Some(v) = md.as_mut().expect("root parsed").variables.last_mut() {
+                        if let Some(s) = a.get("value") {
+                            if v.start.is_some() {
+                                // several <Start>: an array of strings
+                                v.is_array = true;
                             }
+                            v.start = Some(s.clone());
                         }
                     }
                 }
