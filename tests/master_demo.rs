@@ -1,6 +1,6 @@
 //! The main job on the project's FMUs: the rotor drop on two active auxiliary bearings (RotorAMB
-//! + two ActiveAuxiliaryBearing instances), its outputs, the convergence of the coupled drop as
-//! the communication step shrinks from 1e-5 to 1e-7 s, and the adaptive master reaching the
+//! with two ActiveAuxiliaryBearing instances), its outputs, the convergence of the coupled drop
+//! as the communication step shrinks from 1e-5 to 1e-7 s, and the adaptive master reaching the
 //! fine-step answer with far fewer steps.
 
 mod master_support;
