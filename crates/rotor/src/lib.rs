@@ -1,1 +1,24 @@
-//! Rotor / AMB physics. See docs/rotor.md.
+//! Physics of the rotor on two active magnetic bearings (AMBs) with auxiliary-bearing contact,
+//! after "On the design of an active auxiliary bearing for rotor/magnetic bearing systems"
+//! (eq. (1)-(4)). Pure Rust, no FFI. See `docs/rotor.md` for the layout, the decisions and the
+//! comparison with the paper.
+//!
+//! Frame: rotor axis z, x/y in the bearing plane, y vertical up, gravity along -y. Index 0 is
+//! auxiliary bearing / AMB "A" (at z = 0.025 m / 0.100 m), index 1 is "B".
+
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+// Index loops mirror the matrix notation of the equations.
+#![allow(clippy::needless_range_loop)]
+
+pub mod analysis;
+pub mod contact;
+mod engine;
+mod error;
+pub mod fe;
+pub mod model;
+mod params;
+
+pub use engine::{AuxBearingState, RotorAmb, RotorInput, RotorOutput, MAX_STEP};
+pub use error::RotorError;
+pub use params::{ParamSpec, RotorParams, G0, PARAMETERS};

@@ -1,0 +1,795 @@
+//! The stepping engine for co-simulation.
+//!
+//! Integration scheme (see `docs/rotor.md` for the accuracy discussion):
+//! * The linear part (modal rotor + AMB PID + roll-off) is integrated **exactly** over every
+//!   substep for piecewise-linear (first-order-hold) forces: `s1 = Φ s0 + Γ0 u0 + Γ1 (u1 - u0)`.
+//! * The contact forces at A and B are the only stiff non-linearity. They enter as the FOH end
+//!   value `F1`, found **implicitly** by Newton iteration on the 4 unknowns
+//!   `F1 = F_c(d_pred + S_x F1, v_pred + S_v F1)` (trapezoidal-like, 2nd order).
+//! * AMB saturation and the change of the gyroscopic term when the spin slows down are explicit
+//!   (zero-order hold over a substep); both are weak compared with the substep length.
+//! * A communication step h is cut into `n = ⌈h / solver.maxStep⌉` equal base substeps; each is
+//!   refined dyadically (down to 1/32): to locate a contact onset (the free prediction ends, or
+//!   passes at mid-step, beyond the clearance), to put events (AMB failure, shock start/end) on
+//!   a fine tick, and to keep substeps in contact at most `solver.contactStep`.
+//! * The auxiliary-bearing inputs are linearly extrapolated over the step with their own
+//!   velocity: `x_b(τ) = x_b(t) + v_b(t) (τ - t)`, `v_b` held.
+
+use crate::analysis::closed_loop_abscissa;
+use crate::contact::ContactEval;
+use crate::model::{Ladder, Model, LADDER_LEVELS};
+use crate::{RotorError, RotorParams};
+use nalgebra::{DVector, Matrix4, Vector4};
+use num_complex::Complex64;
+
+/// Largest communication step accepted by [`RotorAmb::step`] [s].
+pub const MAX_STEP: f64 = 1.0;
+
+/// State of one auxiliary bearing as delivered by the bearing FMU (housing frame).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct AuxBearingState {
+    /// Bearing displacement [x, y] [m].
+    pub displacement: [f64; 2],
+    /// Bearing velocity [x, y] [m/s].
+    pub velocity: [f64; 2],
+}
+
+/// Inputs of one communication step.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct RotorInput {
+    /// Auxiliary bearings: index 0 = A, 1 = B.
+    pub aux: [AuxBearingState; 2],
+}
+
+/// Outputs at the current time (end of the last step). Index 0 = A, 1 = B; vectors are [x, y].
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct RotorOutput {
+    /// Force the rotor exerts ON auxiliary bearing A/B [N] (zero out of contact).
+    pub contact_force: [[f64; 2]; 2],
+    /// Rotor displacement at the node of auxiliary bearing A/B [m].
+    pub rotor_displacement: [[f64; 2]; 2],
+    /// Rotor velocity at the node of auxiliary bearing A/B [m/s].
+    pub rotor_velocity: [[f64; 2]; 2],
+    /// Force of AMB A/B on the rotor [N] (saturated control force plus negative-stiffness
+    /// force; zero after the failure time).
+    pub amb_force: [[f64; 2]; 2],
+    /// Rotor displacement at AMB A/B [m].
+    pub amb_displacement: [[f64; 2]; 2],
+    /// Sensed rotor displacement at the sensors of AMB A/B [m].
+    pub sensor_displacement: [[f64; 2]; 2],
+    /// Rotor displacement at mid-span [m].
+    pub midspan_displacement: [f64; 2],
+    /// Spin speed Ω [rad/s].
+    pub spin_speed: f64,
+    /// Spin angle [rad] (unbalance phase).
+    pub spin_angle: f64,
+    /// Penetration δ = |x_r - x_b| - c at A/B, clamped at zero out of contact [m].
+    pub penetration: [f64; 2],
+    /// Radial excursion |x_r - x_b| of the rotor relative to bearing A/B [m].
+    pub eccentricity: [f64; 2],
+    /// Normal contact force magnitude f_c at A/B [N], eq. (3)-(4).
+    pub normal_force: [f64; 2],
+    /// Friction force on the rotor along t = ẑ × n at A/B [N] (signed).
+    pub friction_force: [f64; 2],
+    /// Friction drag torque on the spin at A/B [N m].
+    pub drag_torque: [f64; 2],
+    /// Whether the AMBs are acting.
+    pub amb_active: bool,
+}
+
+/// Dynamic state (what is serialized besides the parameters).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+struct Dynamic {
+    /// Linear state (modal coordinates, velocities, integrators, filtered forces).
+    s: Vec<f64>,
+    /// Spin speed [rad/s].
+    omega: f64,
+    /// Spin angle [rad].
+    phi: f64,
+    /// Contact force on the rotor [A x, A y, B x, B y] [N].
+    fc: [f64; 4],
+    /// Friction drag torque at A, B [N m].
+    torque: [f64; 2],
+    /// Normal force at A, B [N].
+    normal: [f64; 2],
+    /// Signed penetration at A, B [m].
+    delta: [f64; 2],
+    /// Tangential friction force at A, B [N].
+    tangential: [f64; 2],
+    /// AMBs acting.
+    amb_on: bool,
+    /// Time of the state [s].
+    time: f64,
+}
+
+/// Serialized form: parameters plus dynamic state; the model is rebuilt deterministically.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+struct Snapshot {
+    params: RotorParams,
+    state: Dynamic,
+}
+
+/// Preallocated work vectors (not serialized).
+#[derive(Clone, Debug, Default)]
+struct Scratch {
+    s: DVector<f64>,
+    pred: DVector<f64>,
+    u0: DVector<f64>,
+    u1: DVector<f64>,
+    tmp: DVector<f64>,
+    backup: DVector<f64>,
+}
+
+/// The rotor on two AMBs with contact at auxiliary bearings A and B.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "Snapshot", into = "Snapshot")]
+pub struct RotorAmb {
+    params: RotorParams,
+    model: Model,
+    state: Dynamic,
+    ladders: Vec<Ladder>,
+    scratch: Scratch,
+}
+
+impl From<RotorAmb> for Snapshot {
+    fn from(r: RotorAmb) -> Snapshot {
+        Snapshot {
+            params: r.params,
+            state: r.state,
+        }
+    }
+}
+
+impl TryFrom<Snapshot> for RotorAmb {
+    type Error = RotorError;
+    fn try_from(snap: Snapshot) -> Result<RotorAmb, RotorError> {
+        let mut r = RotorAmb::new(&snap.params)?;
+        if snap.state.s.len() != r.model.n {
+            return Err(RotorError::Model {
+                reason: "state length does not match the model".into(),
+            });
+        }
+        r.state = snap.state;
+        Ok(r)
+    }
+}
+
+/// Rotate [x, y] into the AMB control axes at ±45° from the vertical, saturate each at ±fmax
+/// and rotate back.
+fn saturate(f: [f64; 2], fmax: f64) -> [f64; 2] {
+    let r = core::f64::consts::FRAC_1_SQRT_2;
+    let a1 = (r * (f[0] + f[1])).clamp(-fmax, fmax);
+    let a2 = (r * (-f[0] + f[1])).clamp(-fmax, fmax);
+    [r * (a1 - a2), r * (a1 + a2)]
+}
+
+impl RotorAmb {
+    /// Build the model and put it at its initial state: levitated at the static equilibrium
+    /// under gravity with the AMBs acting (sensors centred, integrators holding the weight), on
+    /// the steady unbalance orbit, spinning at `speed`, spin angle 0.
+    pub fn new(params: &RotorParams) -> Result<Self, RotorError> {
+        params.validate()?;
+        let model = Model::new(params)?;
+        let n = model.n;
+        let amb_on = params.amb_failure_time > 0.0;
+        // The loop must be stable while the AMBs act (not checked if they never do).
+        if amb_on {
+            let ab = closed_loop_abscissa(&model);
+            if ab.is_nan() || ab > 1e-3 {
+                return Err(RotorError::Model {
+                    reason: format!(
+                        "closed loop rotor/AMB is unstable (largest real part of the eigenvalues {ab:.3e} 1/s)"
+                    ),
+                });
+            }
+        }
+        let s = initial_state(&model, params)?;
+        let scratch = Scratch {
+            s: DVector::zeros(n),
+            pred: DVector::zeros(n),
+            u0: DVector::zeros(model.nq()),
+            u1: DVector::zeros(model.nq()),
+            tmp: DVector::zeros(model.nq()),
+            backup: DVector::zeros(n),
+        };
+        let mut r = RotorAmb {
+            params: params.clone(),
+            model,
+            state: Dynamic {
+                s: s.as_slice().to_vec(),
+                omega: params.speed,
+                phi: 0.0,
+                fc: [0.0; 4],
+                torque: [0.0; 2],
+                normal: [0.0; 2],
+                delta: [0.0; 2],
+                tangential: [0.0; 2],
+                amb_on,
+                time: 0.0,
+            },
+            ladders: Vec::new(),
+            scratch,
+        };
+        let o = r.output();
+        for b in 0..2 {
+            r.state.delta[b] = o.eccentricity[b] - params.clearance;
+        }
+        Ok(r)
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &RotorParams {
+        &self.params
+    }
+
+    /// The linear model (for analysis and tests).
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Time of the current state [s] (end of the last step; 0 after `new`).
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// Raw linear state (modal coordinates etc., see [`crate::model`]).
+    pub fn linear_state(&self) -> &[f64] {
+        &self.state.s
+    }
+
+    /// Mechanical energy [J]: modal kinetic + strain energy, the AMB negative-stiffness energy
+    /// is NOT included (use with the AMBs off), gravity/shock potential of the rotor for the
+    /// body acceleration at time `t`, elastic energy of the two contacts (eq. (3) integrated)
+    /// for fixed bearings at `aux`, and spin kinetic energy.
+    pub fn mechanical_energy(&self, aux: &RotorInput, t: f64) -> f64 {
+        let m = &self.model;
+        let s = &self.state.s;
+        let nq = m.nq();
+        let nm = m.nm;
+        let mut e = 0.0;
+        for pl in 0..2 {
+            for i in 0..nm {
+                let q = s[pl * nm + i];
+                let v = s[nq + pl * nm + i];
+                e += 0.5 * v * v + 0.5 * m.omega[i] * m.omega[i] * q * q;
+            }
+        }
+        // Potential of the body load a_y: -a_y Σ (Ψᵀ M r)_i ξ_y,i.
+        let ay = body_accel(&self.params, t);
+        for i in 0..nm {
+            e -= ay * m.body[i] * s[nm + i];
+        }
+        for (b, a) in aux.aux.iter().enumerate() {
+            let d = m.node_disp(&m.row_aux[b], &self.scratch_state());
+            let dx = d[0] - a.displacement[0];
+            let dy = d[1] - a.displacement[1];
+            let delta = (dx * dx + dy * dy).sqrt() - m.law.clearance;
+            e += m.law.hertz.energy(delta);
+        }
+        e + 0.5 * m.polar_inertia * self.state.omega * self.state.omega
+    }
+
+    fn scratch_state(&self) -> DVector<f64> {
+        DVector::from_column_slice(&self.state.s)
+    }
+
+    /// Outputs at the current state.
+    pub fn output(&self) -> RotorOutput {
+        let m = &self.model;
+        let s = DVector::from_column_slice(&self.state.s);
+        let mut o = RotorOutput {
+            spin_speed: self.state.omega,
+            spin_angle: self.state.phi,
+            amb_active: self.state.amb_on,
+            ..Default::default()
+        };
+        for b in 0..2 {
+            o.rotor_displacement[b] = m.node_disp(&m.row_aux[b], &s);
+            o.rotor_velocity[b] = m.node_vel(&m.row_aux[b], &s);
+            o.amb_displacement[b] = m.node_disp(&m.row_amb[b], &s);
+            o.sensor_displacement[b] = m.node_disp(&m.row_sensor[b], &s);
+            o.contact_force[b] = [-self.state.fc[2 * b], -self.state.fc[2 * b + 1]];
+            o.normal_force[b] = self.state.normal[b];
+            o.penetration[b] = self.state.delta[b].max(0.0);
+            o.eccentricity[b] = self.state.delta[b] + m.law.clearance;
+            o.friction_force[b] = self.state.tangential[b];
+            o.drag_torque[b] = self.state.torque[b];
+            if self.state.amb_on {
+                let iff = m.iff();
+                let f = saturate(
+                    [s[iff + 2 * b], s[iff + 2 * b + 1]],
+                    self.params.amb_force_capacity,
+                );
+                let x = o.amb_displacement[b];
+                let ks = self.params.amb_negative_stiffness;
+                o.amb_force[b] = [f[0] + ks * x[0], f[1] + ks * x[1]];
+            }
+        }
+        o.midspan_displacement = m.node_disp(&m.row_unb, &s);
+        o
+    }
+
+    /// Advance from time `t` by the communication step `h` with the inputs held (bearing
+    /// displacement extrapolated with the bearing velocity). On error the state is unchanged.
+    pub fn step(&mut self, input: &RotorInput, t: f64, h: f64) -> Result<(), RotorError> {
+        if !t.is_finite() {
+            return Err(RotorError::NonFinite { what: "t" });
+        }
+        if !h.is_finite() {
+            return Err(RotorError::NonFinite { what: "h" });
+        }
+        if h <= 0.0 || h > MAX_STEP {
+            return Err(RotorError::InvalidStep {
+                h,
+                reason: format!("must lie in (0, {MAX_STEP}] s"),
+            });
+        }
+        for a in &input.aux {
+            if a.displacement
+                .iter()
+                .chain(a.velocity.iter())
+                .any(|v| !v.is_finite())
+            {
+                return Err(RotorError::NonFinite { what: "input" });
+            }
+        }
+        let nsub = (h / self.params.solver_max_step * (1.0 - 1e-12))
+            .ceil()
+            .max(1.0);
+        if nsub > 1e9 {
+            return Err(RotorError::InvalidStep {
+                h,
+                reason: "too many substeps".into(),
+            });
+        }
+        let nsub = nsub as usize;
+        let dt0 = h / nsub as f64;
+        // Keep a copy so that a failed step leaves the state untouched.
+        let backup_dyn = (
+            self.state.omega,
+            self.state.phi,
+            self.state.fc,
+            self.state.torque,
+            self.state.normal,
+            self.state.delta,
+            self.state.tangential,
+            self.state.amb_on,
+            self.state.time,
+        );
+        self.scratch
+            .backup
+            .as_mut_slice()
+            .copy_from_slice(&self.state.s);
+        self.scratch.s.as_mut_slice().copy_from_slice(&self.state.s);
+        let mut res = Ok(());
+        for i in 0..nsub {
+            let t0 = t + dt0 * i as f64;
+            if let Err(e) = self.base_substep(input, t, t0, dt0) {
+                res = Err(e);
+                break;
+            }
+        }
+        if res.is_ok()
+            && (self.scratch.s.iter().any(|v| !v.is_finite()) || !self.state.omega.is_finite())
+        {
+            res = Err(RotorError::NonFinite { what: "state" });
+        }
+        match res {
+            Ok(()) => {
+                self.state.s.copy_from_slice(self.scratch.s.as_slice());
+                self.state.time = t + h;
+                Ok(())
+            }
+            Err(e) => {
+                let b = backup_dyn;
+                (
+                    self.state.omega,
+                    self.state.phi,
+                    self.state.fc,
+                    self.state.torque,
+                ) = (b.0, b.1, b.2, b.3);
+                (
+                    self.state.normal,
+                    self.state.delta,
+                    self.state.tangential,
+                    self.state.amb_on,
+                    self.state.time,
+                ) = (b.4, b.5, b.6, b.7, b.8);
+                Err(e)
+            }
+        }
+    }
+
+    fn ladder_index(&mut self, dt0: f64, amb_on: bool) -> usize {
+        if let Some(i) = self
+            .ladders
+            .iter()
+            .position(|l| l.dt0.to_bits() == dt0.to_bits() && l.amb_on == amb_on)
+        {
+            return i;
+        }
+        if self.ladders.len() >= 4 {
+            self.ladders.remove(0);
+        }
+        self.ladders.push(Ladder::new(&self.model, dt0, amb_on));
+        self.ladders.len() - 1
+    }
+
+    /// One base substep [t0, t0 + dt0], refined dyadically.
+    fn base_substep(
+        &mut self,
+        input: &RotorInput,
+        tc: f64,
+        t0: f64,
+        dt0: f64,
+    ) -> Result<(), RotorError> {
+        let kmax = LADDER_LEVELS;
+        let ticks: u64 = 1 << kmax;
+        let mut kc = 0;
+        while kc < kmax
+            && dt0 / (1u64 << kc) as f64 > self.params.solver_contact_step * (1.0 + 1e-12)
+        {
+            kc += 1;
+        }
+        let tf = self.params.amb_failure_time;
+        let ts0 = self.params.shock_start;
+        let ts1 = self.params.shock_start + self.params.shock_duration;
+        let mut tick: u64 = 0;
+        let mut kpref = if self.in_contact() { kc } else { 0 };
+        while tick < ticks {
+            let mut k = kpref;
+            while !tick.is_multiple_of(ticks >> k) {
+                k += 1;
+            }
+            loop {
+                let size = ticks >> k;
+                let ta = t0 + dt0 * tick as f64 / ticks as f64;
+                let tb = t0 + dt0 * (tick + size) as f64 / ticks as f64;
+                let shock =
+                    self.params.shock_duration > 0.0 && self.params.shock_acceleration != 0.0;
+                let event_inside = (tf > ta && tf < tb)
+                    || (shock && [ts0, ts1].iter().any(|&te| te > ta && te < tb));
+                if event_inside && k < kmax {
+                    k += 1;
+                    continue;
+                }
+                let in_contact = self.in_contact();
+                if in_contact && k < kc {
+                    k += 1;
+                    continue;
+                }
+                let amb_on = 0.5 * (ta + tb) < tf;
+                let li = self.ladder_index(dt0, amb_on);
+                let pen = self.predict(li, k, input, tc, ta, tb);
+                if pen && !in_contact && k < kmax {
+                    k += 1;
+                    continue;
+                }
+                if pen && k < kc {
+                    k += 1;
+                    continue;
+                }
+                self.finish(li, k, input, tc, ta, tb, pen || in_contact)?;
+                self.state.amb_on = amb_on && tb < tf;
+                tick += size;
+                kpref = if self.in_contact() { kc } else { 0 };
+                break;
+            }
+        }
+        Ok(())
+    }
+
+    fn in_contact(&self) -> bool {
+        self.state.fc.iter().any(|&f| f != 0.0)
+    }
+
+    fn bearing_at(input: &RotorInput, tc: f64, t: f64) -> [[f64; 4]; 2] {
+        let mut out = [[0.0; 4]; 2];
+        for b in 0..2 {
+            let a = &input.aux[b];
+            out[b] = [
+                a.displacement[0] + a.velocity[0] * (t - tc),
+                a.displacement[1] + a.velocity[1] * (t - tc),
+                a.velocity[0],
+                a.velocity[1],
+            ];
+        }
+        out
+    }
+
+    /// Free prediction (end contact force zero) into `scratch.pred`; returns whether the
+    /// prediction penetrates at A or B at the end or at mid-step (cubic Hermite in time).
+    fn predict(
+        &mut self,
+        li: usize,
+        k: usize,
+        input: &RotorInput,
+        tc: f64,
+        ta: f64,
+        tb: f64,
+    ) -> bool {
+        let p = &self.params;
+        let m = &self.model;
+        let lv = &self.ladders[li].levels[k];
+        let dt = tb - ta;
+        let nm = m.nm;
+        let nq = m.nq();
+        let sc = &mut self.scratch;
+        // u0: forces at ta (contact, unbalance, body); u1: at tb without contact.
+        sc.u0.fill(0.0);
+        sc.u1.fill(0.0);
+        m.aux_modal_force(&self.state.fc, &mut sc.u0);
+        let om = self.state.omega;
+        let fu = p.unbalance * om * om;
+        let (phi0, phi1) = (self.state.phi, self.state.phi + om * dt);
+        let ay0 = body_accel(p, ta);
+        let ay1 = body_accel(p, tb);
+        for i in 0..nm {
+            let r = m.row_unb[i];
+            sc.u0[i] += r * fu * phi0.cos();
+            sc.u0[nm + i] += r * fu * phi0.sin() + m.body[i] * ay0;
+            sc.u1[i] += r * fu * phi1.cos();
+            sc.u1[nm + i] += r * fu * phi1.sin() + m.body[i] * ay1;
+        }
+        // u1 <- u1 - u0 (FOH increment), then u0 += explicit ZOH forces.
+        sc.u1 -= &sc.u0;
+        if self.ladders[li].amb_on {
+            let iff = m.iff();
+            for b in 0..2 {
+                let f = [sc.s[iff + 2 * b], sc.s[iff + 2 * b + 1]];
+                let fs = saturate(f, p.amb_force_capacity);
+                let (dx, dy) = (fs[0] - f[0], fs[1] - f[1]);
+                if dx != 0.0 || dy != 0.0 {
+                    for i in 0..nm {
+                        sc.u0[i] += m.row_amb[b][i] * dx;
+                        sc.u0[nm + i] += m.row_amb[b][i] * dy;
+                    }
+                }
+            }
+        }
+        let dom = om - m.omega0;
+        if dom != 0.0 {
+            // -(Ω - Ω0) G ξ̇
+            for i in 0..nq {
+                let mut acc = 0.0;
+                for j in 0..nq {
+                    acc += m.gyro[(i, j)] * sc.s[nq + j];
+                }
+                sc.tmp[i] = -dom * acc;
+            }
+            sc.u0 += &sc.tmp;
+        }
+        sc.pred.gemv(1.0, &lv.phi, &sc.s, 0.0);
+        sc.pred.gemv(1.0, &lv.g0, &sc.u0, 1.0);
+        sc.pred.gemv(1.0, &lv.g1, &sc.u1, 1.0);
+        // Penetration check at the end and at mid-step.
+        let xa = Self::bearing_at(input, tc, ta);
+        let xb = Self::bearing_at(input, tc, tb);
+        let xm = Self::bearing_at(input, tc, 0.5 * (ta + tb));
+        let c = m.law.clearance;
+        for b in 0..2 {
+            let d0 = m.node_disp(&m.row_aux[b], &sc.s);
+            let v0 = m.node_vel(&m.row_aux[b], &sc.s);
+            let d1 = m.node_disp(&m.row_aux[b], &sc.pred);
+            let v1 = m.node_vel(&m.row_aux[b], &sc.pred);
+            let mut end = [0.0; 2];
+            let mut mid = [0.0; 2];
+            for j in 0..2 {
+                end[j] = d1[j] - xb[b][j];
+                // Hermite at θ = 1/2: (p0 + p1)/2 + dt (v0 - v1)/8
+                mid[j] = 0.5 * (d0[j] + d1[j]) + dt * (v0[j] - v1[j]) / 8.0 - xm[b][j];
+            }
+            let _ = xa;
+            if (end[0] * end[0] + end[1] * end[1]).sqrt() > c
+                || (mid[0] * mid[0] + mid[1] * mid[1]).sqrt() > c
+            {
+                return true;
+            }
+        }
+        false
+    }
+
+    /// Complete the substep from the prediction: implicit contact solve if needed, spin update.
+    #[allow(clippy::too_many_arguments)]
+    fn finish(
+        &mut self,
+        li: usize,
+        k: usize,
+        input: &RotorInput,
+        tc: f64,
+        ta: f64,
+        tb: f64,
+        contact: bool,
+    ) -> Result<(), RotorError> {
+        let m = &self.model;
+        let lv = &self.ladders[li].levels[k];
+        let dt = tb - ta;
+        let om0 = self.state.omega;
+        let xb = Self::bearing_at(input, tc, tb);
+        let sc = &mut self.scratch;
+        let mut dpred = Vector4::zeros();
+        let mut vpred = Vector4::zeros();
+        for b in 0..2 {
+            let d = m.node_disp(&m.row_aux[b], &sc.pred);
+            let v = m.node_vel(&m.row_aux[b], &sc.pred);
+            for j in 0..2 {
+                dpred[2 * b + j] = d[j] - xb[b][j];
+                vpred[2 * b + j] = v[j] - xb[b][2 + j];
+            }
+        }
+        let mut f = Vector4::from_column_slice(&self.state.fc);
+        let mut evals = [ContactEval::default(); 2];
+        if contact {
+            let law = m.law;
+            let eval =
+                |f: &Vector4<f64>, ev: &mut [ContactEval; 2]| -> (Vector4<f64>, Matrix4<f64>) {
+                    let d = dpred + lv.sx * f;
+                    let v = vpred + lv.sv * f;
+                    let mut r = *f;
+                    let mut ld = Matrix4::zeros();
+                    let mut lvv = Matrix4::zeros();
+                    for b in 0..2 {
+                        let e = law.eval([d[2 * b], d[2 * b + 1]], [v[2 * b], v[2 * b + 1]], om0);
+                        for i in 0..2 {
+                            r[2 * b + i] -= e.force[i];
+                            for j in 0..2 {
+                                ld[(2 * b + i, 2 * b + j)] = e.dfd[i][j];
+                                lvv[(2 * b + i, 2 * b + j)] = e.dfv[i][j];
+                            }
+                        }
+                        ev[b] = e;
+                    }
+                    let jac = Matrix4::identity() - ld * lv.sx - lvv * lv.sv;
+                    (r, jac)
+                };
+            let (mut r, mut jac) = eval(&f, &mut evals);
+            let mut rn = r.norm();
+            let mut converged = false;
+            for _ in 0..60 {
+                let scale = 1.0 + f.norm();
+                if rn <= 1e-9 * scale {
+                    converged = true;
+                    break;
+                }
+                let step = match jac.try_inverse() {
+                    Some(ji) => ji * r,
+                    None => r,
+                };
+                let mut lam = 1.0;
+                let mut accepted = false;
+                for _ in 0..30 {
+                    let fnew = f - step * lam;
+                    let mut evn = [ContactEval::default(); 2];
+                    let (rnew, jnew) = eval(&fnew, &mut evn);
+                    let rnn = rnew.norm();
+                    if rnn < rn || lam < 1e-6 {
+                        f = fnew;
+                        r = rnew;
+                        jac = jnew;
+                        rn = rnn;
+                        evals = evn;
+                        accepted = true;
+                        break;
+                    }
+                    lam *= 0.5;
+                }
+                if !accepted {
+                    break;
+                }
+                if (step * lam).norm() <= 1e-12 * scale {
+                    converged = rn <= 1e-6 * scale;
+                    break;
+                }
+            }
+            if !converged && rn > 1e-6 * (1.0 + f.norm()) {
+                return Err(RotorError::ContactSolve {
+                    t: tb,
+                    residual: rn,
+                });
+            }
+            // Report the forces exactly as evaluated by the law at the converged state.
+            for b in 0..2 {
+                if evals[b].normal == 0.0 {
+                    f[2 * b] = 0.0;
+                    f[2 * b + 1] = 0.0;
+                } else {
+                    f[2 * b] = evals[b].force[0];
+                    f[2 * b + 1] = evals[b].force[1];
+                }
+            }
+        } else {
+            f = Vector4::zeros();
+            for b in 0..2 {
+                evals[b].delta =
+                    (dpred[2 * b] * dpred[2 * b] + dpred[2 * b + 1] * dpred[2 * b + 1]).sqrt()
+                        - m.law.clearance;
+            }
+        }
+        // s1 = pred + Γ1 Ψc F1
+        sc.s.copy_from(&sc.pred);
+        if f != Vector4::zeros() {
+            sc.s.gemv(1.0, &lv.g1c, &f, 1.0);
+        }
+        // Spin: trapezoidal torque.
+        let tau0 = self.state.torque[0] + self.state.torque[1];
+        let tau1 = evals[0].torque + evals[1].torque;
+        let om1 = om0 + dt * 0.5 * (tau0 + tau1) / m.polar_inertia;
+        self.state.phi += 0.5 * dt * (om0 + om1);
+        if self.state.phi.abs() > 1e6 {
+            self.state.phi = self.state.phi.rem_euclid(2.0 * core::f64::consts::PI);
+        }
+        self.state.omega = om1;
+        self.state.fc = [f[0], f[1], f[2], f[3]];
+        for b in 0..2 {
+            self.state.torque[b] = evals[b].torque;
+            self.state.normal[b] = evals[b].normal;
+            self.state.delta[b] = evals[b].delta;
+            self.state.tangential[b] = evals[b].tangential;
+        }
+        Ok(())
+    }
+}
+
+/// Body acceleration along y in the housing frame at time t: -g plus the shock pulse.
+fn body_accel(p: &RotorParams, t: f64) -> f64 {
+    let shock =
+        if p.shock_duration > 0.0 && t >= p.shock_start && t < p.shock_start + p.shock_duration {
+            p.shock_acceleration
+        } else {
+            0.0
+        };
+    -p.gravity + shock
+}
+
+/// Static equilibrium under gravity with the AMBs acting (integrators make the sensors read
+/// zero), plus the steady unbalance orbit at the running speed (phase: spin angle 0 at t = 0).
+fn initial_state(model: &Model, p: &RotorParams) -> Result<DVector<f64>, RotorError> {
+    let n = model.n;
+    let nm = model.nm;
+    let nq = model.nq();
+    let a = &model.a_on;
+    let mut rhs = DVector::zeros(n);
+    for i in 0..nm {
+        rhs[nq + nm + i] = -model.body[i] * (-p.gravity);
+    }
+    let mut s = DVector::zeros(n);
+    {
+        // Drop the integrator states from the solve when k_i = 0 (then they do not act and the
+        // equilibrium has the sensors off-centre).
+        let keep: Vec<usize> = (0..n)
+            .filter(|&i| p.amb_ki != 0.0 || !(model.iz()..model.iz() + 4).contains(&i))
+            .collect();
+        let ar = a.select_rows(&keep).select_columns(&keep);
+        let br = rhs.select_rows(&keep);
+        let x = ar.lu().solve(&br).ok_or_else(|| RotorError::Model {
+            reason: "no static equilibrium (singular system)".into(),
+        })?;
+        for (j, &i) in keep.iter().enumerate() {
+            s[i] = x[j];
+        }
+        let om = p.speed;
+        let fu = p.unbalance * om * om;
+        if fu > 0.0 {
+            let mut mat = a.map(|v| Complex64::new(-v, 0.0));
+            for i in 0..n {
+                mat[(i, i)] += Complex64::new(0.0, om);
+            }
+            let mut b = nalgebra::DVector::from_element(n, Complex64::new(0.0, 0.0));
+            for i in 0..nm {
+                b[nq + i] = Complex64::new(model.row_unb[i] * fu, 0.0);
+                b[nq + nm + i] = Complex64::new(0.0, -model.row_unb[i] * fu);
+            }
+            if let Some(x) = mat.lu().solve(&b) {
+                for i in 0..n {
+                    if x[i].re.is_finite() {
+                        s[i] += x[i].re;
+                    }
+                }
+            }
+        }
+    }
+    if s.iter().any(|v| !v.is_finite()) {
+        return Err(RotorError::NonFinite { what: "state" });
+    }
+    Ok(s)
+}

@@ -1,0 +1,50 @@
+//! Errors of the rotor engine.
+
+/// Everything that can go wrong when building or stepping the rotor model.
+///
+/// The engine never panics on finite input: every failure surfaces as one of these.
+#[derive(Debug, thiserror::Error, Clone, PartialEq)]
+pub enum RotorError {
+    /// A parameter is outside its physical range (see [`crate::PARAMETERS`]).
+    #[error("invalid parameter `{name}` = {value}: {reason}")]
+    InvalidParameter {
+        /// FMU-side name of the parameter, e.g. `amb.kp`.
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+        /// Why it is rejected.
+        reason: String,
+    },
+    /// An input, the time, the step size or the resulting state is NaN or infinite.
+    #[error("non-finite value in {what}")]
+    NonFinite {
+        /// What was non-finite (`input`, `t`, `h`, `state`).
+        what: &'static str,
+    },
+    /// The communication step size is not usable (must be finite, > 0 and at most [`crate::MAX_STEP`]).
+    #[error("invalid communication step h = {h} s: {reason}")]
+    InvalidStep {
+        /// The offending step size [s].
+        h: f64,
+        /// Why it is rejected.
+        reason: String,
+    },
+    /// The parameters give a closed loop (rotor + AMB PID) that is unstable or a model
+    /// that cannot be built (singular matrices, failed eigen-decomposition).
+    #[error("model cannot be built: {reason}")]
+    Model {
+        /// Explanation.
+        reason: String,
+    },
+    /// The implicit contact solve did not converge (should not happen for physical inputs).
+    #[error("contact solve did not converge at t = {t} s (residual {residual} N)")]
+    ContactSolve {
+        /// Time of the failing substep [s].
+        t: f64,
+        /// Remaining residual norm [N].
+        residual: f64,
+    },
+    /// A parameter name that the model does not know (by-name access).
+    #[error("unknown parameter `{0}`")]
+    UnknownParameter(String),
+}

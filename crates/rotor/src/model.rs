@@ -1,0 +1,381 @@
+//! The linear part of the system in state-space form: modally reduced rotor of eq. (1) plus the
+//! two AMBs (negative stiffness, PID, roll-off), and its exact discretisation.
+//!
+//! State `s = [ξ_x, ξ_y, ξ̇_x, ξ̇_y, z, f]` with `ξ` the mass-normalised modal coordinates of the
+//! free-free, non-rotating rotor (first [`MODES_PER_PLANE`] modes of each plane, rigid modes
+//! included), `z` the four PID integrator states (∫ sensor displacement: A x, A y, B x, B y) and
+//! `f` the four low-pass filtered PID force commands. Inputs are generalised modal forces.
+//!
+//! Discretisation over a substep of length T with a first-order-hold (piecewise-linear) input
+//! `u(τ) = u0 + (u1 - u0) τ/T` is exact: `s(T) = Φ s0 + Γ0 u0 + Γ1 (u1 - u0)` with
+//! `Φ = e^{AT}`, `Γ0 = ∫ e^{A(T-τ)} B dτ`, `Γ1 = ∫ e^{A(T-τ)} B τ/T dτ`, all three taken from
+//! one exponential of an augmented matrix. Halving ladders are built by exact doubling.
+
+use crate::contact::{ContactLaw, Hertz};
+use crate::fe::{FeOptions, PlaneModel};
+use crate::{RotorError, RotorParams};
+use nalgebra::{DMatrix, DVector, Matrix4};
+
+/// Modes kept per bending plane (2 rigid + 8 flexible). The highest kept mode is near
+/// 1.7e5 rad/s, so everything up to the contact frequencies (≈ 3e4 rad/s) is resolved and the
+/// first four flexible modes are within 0.1 % of the full FE model (tested).
+pub const MODES_PER_PLANE: usize = 10;
+
+/// Number of dyadic refinement levels below the base substep (onset located to dt0/2^K).
+pub const LADDER_LEVELS: usize = 5;
+
+/// The continuous-time linear model.
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// Modes per plane.
+    pub nm: usize,
+    /// State dimension 4 nm + 8.
+    pub n: usize,
+    /// Modal circular frequencies of the free-free rotor (one plane) [rad/s].
+    pub omega: Vec<f64>,
+    /// Modal displacement rows (length nm): aux A, aux B.
+    pub row_aux: [DVector<f64>; 2],
+    /// Rows at the AMBs.
+    pub row_amb: [DVector<f64>; 2],
+    /// Rows at the sensors.
+    pub row_sensor: [DVector<f64>; 2],
+    /// Row at the unbalance node.
+    pub row_unb: DVector<f64>,
+    /// Modal load of a unit body acceleration along one plane (Ψᵀ M r).
+    pub body: DVector<f64>,
+    /// Reduced gyroscopic matrix (2nm × 2nm), multiply by Ω.
+    pub gyro: DMatrix<f64>,
+    /// Continuous system matrix with the AMBs acting, at the nominal speed.
+    pub a_on: DMatrix<f64>,
+    /// Continuous system matrix with the AMBs off (rotor drop).
+    pub a_off: DMatrix<f64>,
+    /// Nominal speed Ω0 built into `a_on`/`a_off` [rad/s].
+    pub omega0: f64,
+    /// Total polar inertia [kg m²].
+    pub polar_inertia: f64,
+    /// Total mass [kg].
+    pub mass: f64,
+    /// Contact law (identical at A and B).
+    pub law: ContactLaw,
+}
+
+/// Index helpers into the state vector.
+impl Model {
+    /// Number of modal coordinates (both planes).
+    pub fn nq(&self) -> usize {
+        2 * self.nm
+    }
+    /// Index of the first integrator state.
+    pub fn iz(&self) -> usize {
+        4 * self.nm
+    }
+    /// Index of the first filtered-force state.
+    pub fn iff(&self) -> usize {
+        4 * self.nm + 4
+    }
+
+    /// Build from parameters.
+    pub fn new(p: &RotorParams) -> Result<Model, RotorError> {
+        Self::with_layout(p, &crate::fe::LAYOUT)
+    }
+
+    /// Build with another axial layout (used by the layout study in the docs).
+    pub fn with_layout(p: &RotorParams, layout: &crate::fe::Layout) -> Result<Model, RotorError> {
+        let plane = PlaneModel::with_layout(p, FeOptions::FULL, layout);
+        let nm = MODES_PER_PLANE;
+        let (omega, psi) = modal_basis(&plane.m, &plane.k, nm)?;
+        let row = |node: usize| -> DVector<f64> { psi.row(2 * node).transpose() };
+        let row_aux = [row(plane.aux_nodes[0]), row(plane.aux_nodes[1])];
+        let row_amb = [row(plane.amb_nodes[0]), row(plane.amb_nodes[1])];
+        let row_sensor = [row(plane.sensor_nodes[0]), row(plane.sensor_nodes[1])];
+        let row_unb = row(plane.unbalance_node);
+        let body = psi.transpose() * plane.body_load(1.0);
+        let rr = psi.transpose() * &plane.r * &psi;
+        let nq = 2 * nm;
+        let mut gyro = DMatrix::zeros(nq, nq);
+        gyro.view_mut((0, nm), (nm, nm)).copy_from(&rr);
+        gyro.view_mut((nm, 0), (nm, nm)).copy_from(&(-&rr));
+        let n = 4 * nm + 8;
+        let omega0 = p.speed;
+        // Rotor part shared by both matrices.
+        let mut a_off = DMatrix::zeros(n, n);
+        for i in 0..nq {
+            a_off[(i, nq + i)] = 1.0;
+        }
+        for pl in 0..2 {
+            for i in 0..nm {
+                let w = omega[i];
+                a_off[(nq + pl * nm + i, pl * nm + i)] = -w * w;
+                a_off[(nq + pl * nm + i, nq + pl * nm + i)] = -2.0 * p.rotor_damping_ratio * w;
+            }
+        }
+        for i in 0..nq {
+            for j in 0..nq {
+                a_off[(nq + i, nq + j)] -= omega0 * gyro[(i, j)];
+            }
+        }
+        let mut a_on = a_off.clone();
+        let iz = 4 * nm;
+        let iff = iz + 4;
+        let wr = p.amb_rolloff;
+        for b in 0..2 {
+            for pl in 0..2 {
+                let ch = 2 * b + pl; // channel: A x, A y, B x, B y
+                let (ra, rs) = (&row_amb[b], &row_sensor[b]);
+                for i in 0..nm {
+                    // AMB force f + k_s x_amb at the AMB node, in plane pl.
+                    a_on[(nq + pl * nm + i, iff + ch)] += ra[i];
+                    for j in 0..nm {
+                        a_on[(nq + pl * nm + i, pl * nm + j)] +=
+                            p.amb_negative_stiffness * ra[i] * ra[j];
+                    }
+                    // Integrator of the sensed displacement.
+                    a_on[(iz + ch, pl * nm + i)] = rs[i];
+                    // Roll-off filter of the PID command -(kp x + ki z + kd ẋ).
+                    a_on[(iff + ch, pl * nm + i)] = -wr * p.amb_kp * rs[i];
+                    a_on[(iff + ch, nq + pl * nm + i)] = -wr * p.amb_kd * rs[i];
+                }
+                a_on[(iff + ch, iz + ch)] = -wr * p.amb_ki;
+                a_on[(iff + ch, iff + ch)] = -wr;
+            }
+        }
+        let hertz = Hertz::new(
+            p.contact_youngs_modulus,
+            p.contact_poisson_ratio,
+            p.contact_length,
+            p.clearance,
+        );
+        let law = ContactLaw {
+            hertz,
+            clearance: p.clearance,
+            radius: p.contact_rotor_radius,
+            mu: p.friction,
+            v_eps: p.contact_friction_velocity,
+            damping: p.contact_damping,
+        };
+        Ok(Model {
+            nm,
+            n,
+            omega,
+            row_aux,
+            row_amb,
+            row_sensor,
+            row_unb,
+            body,
+            gyro,
+            a_on,
+            a_off,
+            omega0,
+            polar_inertia: plane.polar_inertia,
+            mass: plane.mass,
+            law,
+        })
+    }
+
+    /// Input matrix B (n × nq): generalised modal forces act on the modal accelerations.
+    pub fn b(&self) -> DMatrix<f64> {
+        let nq = self.nq();
+        let mut b = DMatrix::zeros(self.n, nq);
+        for i in 0..nq {
+            b[(nq + i, i)] = 1.0;
+        }
+        b
+    }
+
+    /// Exact FOH discretisation of `a` over `dt`: (Φ, Γ0, Γ1).
+    pub fn discretise(
+        &self,
+        a: &DMatrix<f64>,
+        dt: f64,
+    ) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+        let n = self.n;
+        let m = self.nq();
+        let mut aug = DMatrix::zeros(n + 2 * m, n + 2 * m);
+        aug.view_mut((0, 0), (n, n)).copy_from(&(a * dt));
+        aug.view_mut((0, n), (n, m)).copy_from(&(self.b() * dt));
+        for i in 0..m {
+            aug[(n + i, n + m + i)] = 1.0;
+        }
+        let e = aug.exp();
+        (
+            e.view((0, 0), (n, n)).into_owned(),
+            e.view((0, n), (n, m)).into_owned(),
+            e.view((0, n + m), (n, m)).into_owned(),
+        )
+    }
+
+    /// Modal force vector (length nq) of forces at aux A and B, `f = [A x, A y, B x, B y]`.
+    pub fn aux_modal_force(&self, f: &[f64; 4], out: &mut DVector<f64>) {
+        let nm = self.nm;
+        for i in 0..nm {
+            out[i] += self.row_aux[0][i] * f[0] + self.row_aux[1][i] * f[2];
+            out[nm + i] += self.row_aux[0][i] * f[1] + self.row_aux[1][i] * f[3];
+        }
+    }
+
+    /// Physical displacement (x, y) at a node given its modal row, from state `s`.
+    pub fn node_disp(&self, row: &DVector<f64>, s: &DVector<f64>) -> [f64; 2] {
+        let nm = self.nm;
+        let (mut x, mut y) = (0.0, 0.0);
+        for i in 0..nm {
+            x += row[i] * s[i];
+            y += row[i] * s[nm + i];
+        }
+        [x, y]
+    }
+
+    /// Physical velocity (x, y) at a node.
+    pub fn node_vel(&self, row: &DVector<f64>, s: &DVector<f64>) -> [f64; 2] {
+        let nm = self.nm;
+        let nq = 2 * nm;
+        let (mut x, mut y) = (0.0, 0.0);
+        for i in 0..nm {
+            x += row[i] * s[nq + i];
+            y += row[i] * s[nq + nm + i];
+        }
+        [x, y]
+    }
+}
+
+/// First `nm` mass-normalised modes of `(K, M)` (ascending frequency): (ω [rad/s], Ψ).
+pub fn modal_basis(
+    m: &DMatrix<f64>,
+    k: &DMatrix<f64>,
+    nm: usize,
+) -> Result<(Vec<f64>, DMatrix<f64>), RotorError> {
+    let nd = m.nrows();
+    let chol = m.clone().cholesky().ok_or_else(|| RotorError::Model {
+        reason: "mass matrix not positive definite".into(),
+    })?;
+    let l = chol.l();
+    let linv = l.clone().try_inverse().ok_or_else(|| RotorError::Model {
+        reason: "singular mass factor".into(),
+    })?;
+    let mut s = &linv * k * linv.transpose();
+    s = (&s + s.transpose()) * 0.5;
+    let eig = s.symmetric_eigen();
+    let mut idx: Vec<usize> = (0..nd).collect();
+    idx.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    let nm = nm.min(nd);
+    let mut psi = DMatrix::zeros(nd, nm);
+    let mut omega = Vec::with_capacity(nm);
+    let lt_inv = linv.transpose();
+    for (c, &i) in idx.iter().take(nm).enumerate() {
+        let lam = eig.eigenvalues[i];
+        let mut w = lam.max(0.0).sqrt();
+        if w < 1.0 {
+            w = 0.0; // rigid-body mode
+        }
+        omega.push(w);
+        let mut v = &lt_inv * eig.eigenvectors.column(i);
+        // Deterministic sign: largest-magnitude component positive.
+        let imax = v.iamax();
+        if v[imax] < 0.0 {
+            v = -v;
+        }
+        psi.set_column(c, &v);
+    }
+    Ok((omega, psi))
+}
+
+/// One rung of the discretisation ladder.
+#[derive(Clone, Debug)]
+pub struct Level {
+    /// Substep [s].
+    pub dt: f64,
+    /// e^{A dt}.
+    pub phi: DMatrix<f64>,
+    /// ZOH input matrix.
+    pub g0: DMatrix<f64>,
+    /// FOH ramp input matrix.
+    pub g1: DMatrix<f64>,
+    /// Γ1 Ψ_c: end-state response to contact forces at the end of the substep (n × 4).
+    pub g1c: DMatrix<f64>,
+    /// Contact-node displacement sensitivity ∂d/∂F_c1 (4 × 4).
+    pub sx: Matrix4<f64>,
+    /// Contact-node velocity sensitivity ∂v/∂F_c1 (4 × 4).
+    pub sv: Matrix4<f64>,
+}
+
+/// Dyadic ladder: `levels[k].dt = dt0 / 2^k`.
+#[derive(Clone, Debug)]
+pub struct Ladder {
+    /// Base substep [s].
+    pub dt0: f64,
+    /// AMBs acting?
+    pub amb_on: bool,
+    /// Rungs, coarse to fine.
+    pub levels: Vec<Level>,
+}
+
+impl Ladder {
+    /// Build for base substep `dt0`: one exponential at the finest rung, then exact doubling
+    /// `Φ' = Φ²`, `Γ0' = ΦΓ0 + Γ0`, `Γ1' = ½(ΦΓ1 + Γ0 + Γ1)`.
+    pub fn new(model: &Model, dt0: f64, amb_on: bool) -> Ladder {
+        let a = if amb_on { &model.a_on } else { &model.a_off };
+        let kmax = LADDER_LEVELS;
+        let dtf = dt0 / (1u64 << kmax) as f64;
+        let (mut phi, mut g0, mut g1) = model.discretise(a, dtf);
+        let mut fine_to_coarse = Vec::with_capacity(kmax + 1);
+        let mut dt = dtf;
+        for k in 0..=kmax {
+            fine_to_coarse.push(make_level(model, dt, phi.clone(), g0.clone(), g1.clone()));
+            if k < kmax {
+                let g1n = (&phi * &g1 + &g0 + &g1) * 0.5;
+                let g0n = &phi * &g0 + &g0;
+                phi = &phi * &phi;
+                g0 = g0n;
+                g1 = g1n;
+                dt *= 2.0;
+            }
+        }
+        fine_to_coarse.reverse();
+        Ladder {
+            dt0,
+            amb_on,
+            levels: fine_to_coarse,
+        }
+    }
+}
+
+fn make_level(
+    model: &Model,
+    dt: f64,
+    phi: DMatrix<f64>,
+    g0: DMatrix<f64>,
+    g1: DMatrix<f64>,
+) -> Level {
+    let n = model.n;
+    let nm = model.nm;
+    let nq = 2 * nm;
+    let mut g1c = DMatrix::zeros(n, 4);
+    for j in 0..4 {
+        let mut f = [0.0; 4];
+        f[j] = 1.0;
+        let mut u = DVector::zeros(nq);
+        model.aux_modal_force(&f, &mut u);
+        g1c.set_column(j, &(&g1 * u));
+    }
+    let mut sx = Matrix4::zeros();
+    let mut sv = Matrix4::zeros();
+    for j in 0..4 {
+        let col: DVector<f64> = g1c.column(j).into_owned();
+        for b in 0..2 {
+            let d = model.node_disp(&model.row_aux[b], &col);
+            let v = model.node_vel(&model.row_aux[b], &col);
+            sx[(2 * b, j)] = d[0];
+            sx[(2 * b + 1, j)] = d[1];
+            sv[(2 * b, j)] = v[0];
+            sv[(2 * b + 1, j)] = v[1];
+        }
+    }
+    Level {
+        dt,
+        phi,
+        g0,
+        g1,
+        g1c,
+        sx,
+        sv,
+    }
+}
