@@ -79,7 +79,7 @@
     <Float64 name="controlForce.y" valueReference="20" description="PID control signal u_c, eq. (18), y" causality="output" variability="continuous" unit="N"/>
     <Boolean name="pid.enabled" valueReference="21" description="Controller on; off holds both voltages of each axis at v_max/2" causality="parameter" variability="fixed" start="false"/>
     <Boolean name="piezo.hysteresis" valueReference="22" description="Rate-independent hysteresis v_c(q) of eq. (6) on (off by default)" causality="parameter" variability="fixed" start="false"/>
-    <Int32 name="line.segments" valueReference="23" description="Lumped segments per pipe section of the time-domain line model (resolution)" causality="parameter" variability="fixed" min="1" max="64" start="8"/>
+    <Int32 name="line.segments" valueReference="23" description="Lumped segments per pipe section of the time-domain line model (resolution)" causality="parameter" variability="fixed" min="1" max="64" start="4"/>
     <Float64 name="seal.stiffness" valueReference="24" description="combined seal stiffness k_s, Table 2" causality="parameter" variability="fixed" unit="N/m" min="1" max="10000000000" start="1000000"/>
     <Float64 name="seal.damping" valueReference="25" description="combined seal damping c_s, Table 2" causality="parameter" variability="fixed" unit="N.s/m" min="0" max="1000000" start="500"/>
     <Float64 name="seal.preload" valueReference="26" description="static plug/bearing contact force N_0 at rest (preload)" causality="parameter" variability="fixed" unit="N" min="0" max="1000000" start="5000"/>

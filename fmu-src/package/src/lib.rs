@@ -25,7 +25,8 @@ fn spec<M: Model>(library: &'static str) -> FmuSpec {
 }
 
 pub fn all() -> Vec<FmuSpec> {
-    vec![spec::<active_auxiliary_bearing::Bearing>(
-        "libactive_auxiliary_bearing.so",
-    )]
+    vec![
+        spec::<active_auxiliary_bearing::Bearing>("libactive_auxiliary_bearing.so"),
+        spec::<rotor_amb::Rotor>("librotor_amb.so"),
+    ]
 }

@@ -1,0 +1,366 @@
+//! RotorAMB.fmu: the variable table and the model of the rotor on two active magnetic
+//! bearings with auxiliary bearings A and B (physics in `aab-rotor`, FMI glue in
+//! `aab-fmi-export`). Nothing else lives here.
+
+use std::sync::OnceLock;
+
+use aab_fmi_export::{Model, ModelError, ModelInfo, Variable};
+use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams};
+use serde::{Deserialize, Serialize};
+
+/// The FMU's whole state: parameters, the inputs last set, and the stepping engine.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct Rotor {
+    params: RotorParams,
+    input: RotorInput,
+    engine: RotorAmb,
+    /// Outputs at the current time, kept so that a Get reads a value, not a computation.
+    output: RotorOutput,
+}
+
+impl Default for Rotor {
+    fn default() -> Self {
+        let params = RotorParams::default();
+        let engine =
+            RotorAmb::new(&params).expect("the default parameters are valid (tested in aab-rotor)");
+        let output = engine.output();
+        Rotor {
+            params,
+            input: RotorInput::default(),
+            engine,
+            output,
+        }
+    }
+}
+
+impl Rotor {
+    pub fn params(&self) -> &RotorParams {
+        &self.params
+    }
+    pub fn engine(&self) -> &RotorAmb {
+        &self.engine
+    }
+}
+
+fn model_error(e: RotorError) -> ModelError {
+    match e {
+        RotorError::InvalidParameter {
+            name,
+            value,
+            reason,
+        } => ModelError::InvalidParameter {
+            name: name.to_owned(),
+            value: value.to_string(),
+            reason,
+        },
+        RotorError::NonFinite { .. } | RotorError::ContactSolve { .. } => {
+            ModelError::Discard(e.to_string())
+        }
+        other => ModelError::Fatal(other.to_string()),
+    }
+}
+
+/// See the bearing FMU: outputs in Initialization Mode follow the parameters set so far.
+fn rebuild(m: &mut Rotor) {
+    if let Ok(e) = RotorAmb::new(&m.params) {
+        m.output = e.output();
+        m.engine = e;
+    }
+}
+
+impl Model for Rotor {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn variables() -> &'static [Variable<Self>] {
+        static TABLE: OnceLock<Vec<Variable<Rotor>>> = OnceLock::new();
+        TABLE.get_or_init(table)
+    }
+
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
+        self.engine = RotorAmb::new(&self.params).map_err(model_error)?;
+        self.output = self.engine.output();
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
+        self.engine.step(&self.input, t, h).map_err(model_error)?;
+        self.output = self.engine.output();
+        Ok(())
+    }
+}
+
+static INFO: ModelInfo = ModelInfo {
+    model_name: "RotorAMB",
+    model_identifier: "RotorAMB",
+    description: "Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings \
+                  with PID control, with Hertzian contact and dry friction at auxiliary \
+                  bearings A and B",
+    version: env!("CARGO_PKG_VERSION"),
+    author: "aab developers",
+    default_start: 0.0,
+    default_stop: 0.05,
+    default_step: 1e-5,
+    fixed_internal_step_size: None,
+    documentation_html: include_str!("../documentation.html"),
+};
+
+type Getter = fn(&Rotor) -> f64;
+type Setter = fn(&mut Rotor, f64);
+
+/// Accessors of every parameter by its FMU name; unit, description and bounds come from
+/// `aab_rotor::PARAMETERS` (one source for the FMU and the physics checks). A test checks
+/// that the two lists cover each other.
+pub fn parameter_accessors() -> Vec<(&'static str, Getter, Setter)> {
+    macro_rules! rows {
+        ($($name:literal => $field:ident),* $(,)?) => {
+            vec![$((
+                $name,
+                (|m: &Rotor| m.params.$field) as Getter,
+                (|m: &mut Rotor, v: f64| {
+                    m.params.$field = v;
+                    rebuild(m);
+                }) as Setter,
+            )),*]
+        };
+    }
+    rows![
+        "speed" => speed,
+        "clearance" => clearance,
+        "friction" => friction,
+        "amb.failureTime" => amb_failure_time,
+        "shock.acceleration" => shock_acceleration,
+        "shock.start" => shock_start,
+        "shock.duration" => shock_duration,
+        "unbalance" => unbalance,
+        "amb.kp" => amb_kp,
+        "amb.ki" => amb_ki,
+        "amb.kd" => amb_kd,
+        "amb.negativeStiffness" => amb_negative_stiffness,
+        "amb.forceCapacity" => amb_force_capacity,
+        "amb.rolloff" => amb_rolloff,
+        "amb.clearance" => amb_clearance,
+        "contact.youngsModulus" => contact_youngs_modulus,
+        "contact.poissonRatio" => contact_poisson_ratio,
+        "contact.length" => contact_length,
+        "contact.rotorRadius" => contact_rotor_radius,
+        "contact.frictionVelocity" => contact_friction_velocity,
+        "contact.damping" => contact_damping,
+        "rotor.youngsModulus" => rotor_youngs_modulus,
+        "rotor.poissonRatio" => rotor_poisson_ratio,
+        "rotor.density" => rotor_density,
+        "rotor.dampingRatio" => rotor_damping_ratio,
+        "gravity" => gravity,
+        "solver.maxStep" => solver_max_step,
+        "solver.contactStep" => solver_contact_step,
+    ]
+}
+
+const SIDES: [&str; 2] = ["A", "B"];
+const AXES: [&str; 2] = ["x", "y"];
+
+fn leak(s: String) -> &'static str {
+    // Built once per process for the static table (OnceLock), never per instance.
+    Box::leak(s.into_boxed_str())
+}
+
+/// The variable table, value references assigned in order from 1.
+fn table() -> Vec<Variable<Rotor>> {
+    let mut t: Vec<Variable<Rotor>> = Vec::new();
+    let mut vr = 0u32;
+    let mut next = || {
+        vr += 1;
+        vr
+    };
+    // Inputs: the auxiliary bearings' motion, from the bearing FMUs.
+    macro_rules! aux_inputs {
+        ($s:literal, $a:literal) => {
+            t.push(Variable::input(
+                next(),
+                leak(format!("auxBearing{}.displacement.{}", SIDES[$s], AXES[$a])),
+                leak(format!(
+                    "Displacement of auxiliary bearing {} along {}",
+                    SIDES[$s], AXES[$a]
+                )),
+                "m",
+                |m| m.input.aux[$s].displacement[$a],
+                |m, v| m.input.aux[$s].displacement[$a] = v,
+            ));
+            t.push(Variable::input(
+                next(),
+                leak(format!("auxBearing{}.velocity.{}", SIDES[$s], AXES[$a])),
+                leak(format!(
+                    "Velocity of auxiliary bearing {} along {}",
+                    SIDES[$s], AXES[$a]
+                )),
+                "m/s",
+                |m| m.input.aux[$s].velocity[$a],
+                |m, v| m.input.aux[$s].velocity[$a] = v,
+            ));
+        };
+    }
+    aux_inputs!(0, 0);
+    aux_inputs!(0, 1);
+    aux_inputs!(1, 0);
+    aux_inputs!(1, 1);
+
+    // Outputs.
+    macro_rules! vec_out {
+        ($fmt:literal, $desc:literal, $unit:literal, $field:ident) => {
+            vec_out!(@one 0, 0, $fmt, $desc, $unit, $field);
+            vec_out!(@one 0, 1, $fmt, $desc, $unit, $field);
+            vec_out!(@one 1, 0, $fmt, $desc, $unit, $field);
+            vec_out!(@one 1, 1, $fmt, $desc, $unit, $field);
+        };
+        (@one $s:literal, $a:literal, $fmt:literal, $desc:literal, $unit:literal, $field:ident) => {
+            t.push(Variable::output(
+                next(),
+                leak(format!($fmt, SIDES[$s], AXES[$a])),
+                leak(format!($desc, SIDES[$s], AXES[$a])),
+                $unit,
+                |m| m.output.$field[$s][$a],
+            ));
+        };
+    }
+    macro_rules! side_out {
+        ($fmt:literal, $desc:literal, $unit:literal, $field:ident) => {
+            side_out!(@one 0, $fmt, $desc, $unit, $field);
+            side_out!(@one 1, $fmt, $desc, $unit, $field);
+        };
+        (@one $s:literal, $fmt:literal, $desc:literal, $unit:literal, $field:ident) => {
+            t.push(Variable::output(
+                next(),
+                leak(format!($fmt, SIDES[$s])),
+                leak(format!($desc, SIDES[$s])),
+                $unit,
+                |m| m.output.$field[$s],
+            ));
+        };
+    }
+    vec_out!(
+        "auxBearing{}.contactForce.{}",
+        "Force the rotor exerts on auxiliary bearing {} along {} (zero out of contact)",
+        "N",
+        contact_force
+    );
+    vec_out!(
+        "rotor{}.{}",
+        "Rotor displacement at the node of auxiliary bearing {}, {}",
+        "m",
+        rotor_displacement
+    );
+    vec_out!(
+        "rotor{}.velocity.{}",
+        "Rotor velocity at the node of auxiliary bearing {}, {}",
+        "m/s",
+        rotor_velocity
+    );
+    vec_out!(
+        "amb{}.force.{}",
+        "Force of AMB {} on the rotor along {} (zero after amb.failureTime)",
+        "N",
+        amb_force
+    );
+    vec_out!(
+        "amb{}.displacement.{}",
+        "Rotor displacement at AMB {}, {}",
+        "m",
+        amb_displacement
+    );
+    side_out!(
+        "auxBearing{}.normalForce",
+        "Normal contact force magnitude f_c at auxiliary bearing {}, eq. (3)-(4)",
+        "N",
+        normal_force
+    );
+    side_out!(
+        "auxBearing{}.frictionForce",
+        "Friction force on the rotor along z x n at auxiliary bearing {} (signed)",
+        "N",
+        friction_force
+    );
+    side_out!(
+        "auxBearing{}.penetration",
+        "Penetration beyond the clearance at auxiliary bearing {} (zero out of contact)",
+        "m",
+        penetration
+    );
+    side_out!(
+        "auxBearing{}.eccentricity",
+        "Radial excursion of the rotor relative to auxiliary bearing {}",
+        "m",
+        eccentricity
+    );
+    side_out!(
+        "auxBearing{}.dragTorque",
+        "Friction drag torque on the spin at auxiliary bearing {}",
+        "N.m",
+        drag_torque
+    );
+    t.push(Variable::output(
+        next(),
+        "midspan.x",
+        "Rotor displacement at mid-span, x",
+        "m",
+        |m| m.output.midspan_displacement[0],
+    ));
+    t.push(Variable::output(
+        next(),
+        "midspan.y",
+        "Rotor displacement at mid-span, y (up)",
+        "m",
+        |m| m.output.midspan_displacement[1],
+    ));
+    t.push(Variable::output(
+        next(),
+        "spinSpeed",
+        "Spin speed of the rotor (slowed by contact friction)",
+        "rad/s",
+        |m| m.output.spin_speed,
+    ));
+
+    // Parameters.
+    for (name, get, set) in parameter_accessors() {
+        let spec = RotorParams::spec(name)
+            .unwrap_or_else(|| panic!("{name} is not in aab_rotor::PARAMETERS"));
+        t.push(Variable::parameter(
+            next(),
+            spec.name,
+            leak(spec.description.trim().replace('\n', " ")),
+            spec.unit,
+            Some(spec.min),
+            Some(spec.max),
+            get,
+            set,
+        ));
+    }
+    t
+}
+
+aab_fmi_export::export_fmu!(Rotor);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_physics_parameter_is_an_fmu_parameter() {
+        let rows: Vec<_> = parameter_accessors().into_iter().map(|r| r.0).collect();
+        for p in aab_rotor::PARAMETERS {
+            assert!(rows.contains(&p.name), "{} has no FMU accessor", p.name);
+        }
+        assert_eq!(rows.len(), aab_rotor::PARAMETERS.len());
+        // Each accessor reaches its own field: perturb one, read all.
+        for (name, get, set) in parameter_accessors() {
+            let mut m = Rotor::default();
+            let before: Vec<f64> = parameter_accessors().iter().map(|r| (r.1)(&m)).collect();
+            let v = get(&m) * 0.5 + RotorParams::spec(name).unwrap().max * 0.5;
+            set(&mut m, v);
+            assert_eq!(m.params.get(name), Some(v), "{name}");
+            let after: Vec<f64> = parameter_accessors().iter().map(|r| (r.1)(&m)).collect();
+            let changed = before.iter().zip(&after).filter(|(a, b)| a != b).count();
+            assert!(changed <= 1, "{name} changed {changed} parameters");
+        }
+    }
+}
