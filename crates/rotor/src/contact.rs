@@ -76,31 +76,24 @@ impl Hertz {
         if delta >= self.dt {
             return (self.ft + (delta - self.dt) / self.ct, 1.0 / self.ct);
         }
-        // Bracket [lo, hi] on f with δ(lo) < δ < δ(hi); the log term varies slowly, so the
-        // fixed point f = δ / (A (2/3 + ln(B/f))) gives an excellent start.
-        let (mut lo, mut hi) = (0.0, self.ft);
-        let mut f = delta / (self.a * (2.0 / 3.0 + 10.0));
-        for _ in 0..3 {
-            f = (delta / (self.a * (2.0 / 3.0 + (self.b / f).ln()))).clamp(1e-300, self.ft);
-        }
-        for _ in 0..60 {
-            let r = self.penetration(f) - delta;
-            if r > 0.0 {
-                hi = f;
-            } else {
-                lo = f;
-            }
-            let df = r / self.compliance(f);
-            let mut fn_ = f - df;
-            if fn_ <= lo || fn_ >= hi {
-                fn_ = 0.5 * (lo + hi);
-            }
-            let done = (fn_ - f).abs() <= 1e-14 * f.abs();
-            f = fn_;
-            if done {
+        // Newton on u = ln f for g(u) = ln δ(e^u) - ln δ = u + ln A + ln(2/3 + ln B - u) - ln δ.
+        // g is increasing (g' = 1 - 1/X ∈ [5/8, 1) with X = 2/3 + ln(B/f) ≥ 8/3 below f_t) and
+        // concave, so Newton converges monotonically after at most one overshoot to the left;
+        // a few iterations give full precision from the start f = δ / (11 A).
+        let lnb = self.b.ln();
+        let target = delta.ln() - self.a.ln();
+        let umax = self.ft.ln();
+        let mut u = (delta / (11.0 * self.a)).ln().min(umax);
+        for _ in 0..50 {
+            let x = 2.0 / 3.0 + lnb - u;
+            let g = u + x.ln() - target;
+            let du = g / (1.0 - 1.0 / x);
+            u = (u - du).min(umax);
+            if du.abs() <= 1e-15 * u.abs().max(1.0) {
                 break;
             }
         }
+        let f = u.exp();
         (f, 1.0 / self.compliance(f))
     }
 

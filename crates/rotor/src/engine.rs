@@ -69,6 +69,9 @@ pub struct RotorOutput {
     pub eccentricity: [f64; 2],
     /// Normal contact force magnitude f_c at A/B [N], eq. (3)-(4).
     pub normal_force: [f64; 2],
+    /// Largest normal contact force at A/B over the internal substeps of the last step [N]
+    /// (impacts are much shorter than a large communication step).
+    pub peak_normal_force: [f64; 2],
     /// Friction force on the rotor along t = ẑ × n at A/B [N] (signed).
     pub friction_force: [f64; 2],
     /// Friction drag torque on the spin at A/B [N m].
@@ -98,8 +101,55 @@ struct Dynamic {
     tangential: [f64; 2],
     /// AMBs acting.
     amb_on: bool,
+    /// Peak normal force at A, B during the last step [N].
+    peak: [f64; 2],
     /// Time of the state [s].
     time: f64,
+}
+
+/// The scalar part of [`Dynamic`] (everything but the linear state vector).
+type Scalars = (
+    f64,
+    f64,
+    [f64; 4],
+    [f64; 2],
+    [f64; 2],
+    [f64; 2],
+    [f64; 2],
+    bool,
+    [f64; 2],
+    f64,
+);
+
+impl Dynamic {
+    fn clone_scalars(&self) -> Scalars {
+        (
+            self.omega,
+            self.phi,
+            self.fc,
+            self.torque,
+            self.normal,
+            self.delta,
+            self.tangential,
+            self.amb_on,
+            self.peak,
+            self.time,
+        )
+    }
+    fn restore_scalars(&mut self, b: Scalars) {
+        (
+            self.omega,
+            self.phi,
+            self.fc,
+            self.torque,
+            self.normal,
+            self.delta,
+            self.tangential,
+            self.amb_on,
+            self.peak,
+            self.time,
+        ) = b;
+    }
 }
 
 /// Serialized form: parameters plus dynamic state; the model is rebuilt deterministically.
@@ -205,6 +255,7 @@ impl RotorAmb {
                 delta: [0.0; 2],
                 tangential: [0.0; 2],
                 amb_on,
+                peak: [0.0; 2],
                 time: 0.0,
             },
             ladders: Vec::new(),
@@ -293,6 +344,7 @@ impl RotorAmb {
             o.penetration[b] = self.state.delta[b].max(0.0);
             o.eccentricity[b] = self.state.delta[b] + m.law.clearance;
             o.friction_force[b] = self.state.tangential[b];
+            o.peak_normal_force[b] = self.state.peak[b];
             o.drag_torque[b] = self.state.torque[b];
             if self.state.amb_on {
                 let iff = m.iff();
@@ -345,17 +397,8 @@ impl RotorAmb {
         let nsub = nsub as usize;
         let dt0 = h / nsub as f64;
         // Keep a copy so that a failed step leaves the state untouched.
-        let backup_dyn = (
-            self.state.omega,
-            self.state.phi,
-            self.state.fc,
-            self.state.torque,
-            self.state.normal,
-            self.state.delta,
-            self.state.tangential,
-            self.state.amb_on,
-            self.state.time,
-        );
+        let backup_dyn = self.state.clone_scalars();
+        self.state.peak = self.state.normal;
         self.scratch
             .backup
             .as_mut_slice()
@@ -381,20 +424,7 @@ impl RotorAmb {
                 Ok(())
             }
             Err(e) => {
-                let b = backup_dyn;
-                (
-                    self.state.omega,
-                    self.state.phi,
-                    self.state.fc,
-                    self.state.torque,
-                ) = (b.0, b.1, b.2, b.3);
-                (
-                    self.state.normal,
-                    self.state.delta,
-                    self.state.tangential,
-                    self.state.amb_on,
-                    self.state.time,
-                ) = (b.4, b.5, b.6, b.7, b.8);
+                self.state.restore_scalars(backup_dyn);
                 Err(e)
             }
         }
@@ -725,6 +755,7 @@ impl RotorAmb {
             self.state.normal[b] = evals[b].normal;
             self.state.delta[b] = evals[b].delta;
             self.state.tangential[b] = evals[b].tangential;
+            self.state.peak[b] = self.state.peak[b].max(evals[b].normal);
         }
         Ok(())
     }

@@ -1,0 +1,54 @@
+//! Per-step cost of the engine: `cargo run --release -p aab-rotor --example bench`.
+use aab_rotor::*;
+use std::time::Instant;
+
+fn time_steps(r: &mut RotorAmb, t0: f64, h: f64, n: usize) -> (f64, f64) {
+    let inp = RotorInput::default();
+    let start = Instant::now();
+    for i in 0..n {
+        r.step(&inp, t0 + i as f64 * h, h).unwrap();
+    }
+    (
+        start.elapsed().as_secs_f64() / n as f64 * 1e6,
+        t0 + n as f64 * h,
+    )
+}
+
+fn main() {
+    for &h in &[1e-6, 10e-6, 100e-6, 1e-3] {
+        let p = RotorParams::default();
+        let mut r = RotorAmb::new(&p).unwrap();
+        let n = (0.02 / h) as usize;
+        let _ = time_steps(&mut r, 0.0, h, 10); // build the ladders
+        let (us, _) = time_steps(&mut r, 10.0 * h, h, n);
+        println!("levitated, h = {:>6.0e} s: {us:8.2} µs per step", h);
+    }
+    for &h in &[1e-6, 10e-6, 100e-6, 1e-3] {
+        // Rotor resting on (speed 0) / rubbing in (500 rad/s) the auxiliary bearings after a drop.
+        for &speed in &[0.0, 500.0] {
+            let p = RotorParams {
+                amb_failure_time: 0.0,
+                speed,
+                unbalance: 0.0,
+                ..Default::default()
+            };
+            let mut r = RotorAmb::new(&p).unwrap();
+            let (_, t) = time_steps(&mut r, 0.0, 10e-6, 30_000);
+            let n = (0.02 / h) as usize;
+            let (us, _) = time_steps(&mut r, t, h, n.max(5));
+            println!("in contact (speed {speed}), h = {:>6.0e} s: {us:8.2} µs per step ({:.2} µs per µs simulated)", h, us / (h * 1e6));
+        }
+    }
+    let law = aab_rotor::model::Model::new(&RotorParams::default())
+        .unwrap()
+        .law;
+    let start = Instant::now();
+    let mut acc = 0.0;
+    for i in 0..1_000_000 {
+        acc += law.hertz.force(1e-7 + 1e-13 * i as f64).0;
+    }
+    println!(
+        "Hertz f(δ): {:.3} µs per call ({acc:.1})",
+        start.elapsed().as_secs_f64()
+    );
+}

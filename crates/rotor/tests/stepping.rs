@@ -1,0 +1,233 @@
+//! Integrator tests: convergence over communication steps 1 µs .. 1 ms, contact-onset location,
+#![allow(clippy::needless_range_loop)]
+//! misuse (non-finite input, bad steps, bad parameters), base-motion shock.
+
+use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams, PARAMETERS};
+
+fn run(p: &RotorParams, h: f64, t_end: f64) -> (RotorOutput, f64) {
+    let mut r = RotorAmb::new(p).unwrap();
+    let inp = RotorInput::default();
+    let n = (t_end / h).round() as usize;
+    let mut peak: f64 = 0.0;
+    for i in 0..n {
+        r.step(&inp, i as f64 * h, h).unwrap();
+        let o = r.output();
+        peak = peak.max(o.peak_normal_force[0]).max(o.peak_normal_force[1]);
+    }
+    (r.output(), peak)
+}
+
+/// A rotor drop (AMBs fail at 1 ms, first impact at ≈ 11 ms, rebound by 12 ms) gives the same
+/// rebound for every communication step from 1 µs to 1 ms, and converges with the contact
+/// substep towards a fine reference.
+#[test]
+fn drop_converges_for_all_communication_steps() {
+    let base = RotorParams {
+        amb_failure_time: 1e-3,
+        ..Default::default()
+    };
+    let t_end = 0.012;
+    let reference = RotorParams {
+        solver_contact_step: 0.0625e-6,
+        solver_max_step: 2e-6,
+        ..base.clone()
+    };
+    let (oref, pref) = run(&reference, 2e-6, t_end);
+    let vref = oref.rotor_velocity[0][1];
+    println!("reference: rebound velocity {vref:.6e} m/s, peak normal force {pref:.3} N");
+    assert!(vref > 0.02, "the rotor must be rebounding at 12 ms");
+    assert!(pref > 1000.0, "a 0.5 mm drop hits with > 1 kN");
+    // Steps that divide t_end exactly, including ones that are no multiple of the 10 µs base substep.
+    for h in [1e-6, 3e-6, 10e-6, 30e-6, 100e-6, 1e-3] {
+        let (o, peak) = run(&base, h, t_end);
+        let ev = (o.rotor_velocity[0][1] - vref).abs() / vref;
+        let ex = (o.rotor_displacement[0][1] - oref.rotor_displacement[0][1]).abs();
+        let ep = (peak - pref).abs() / pref;
+        println!("h = {h:e}: rebound velocity error {ev:.2e}, position error {ex:.2e} m, peak force error {ep:.2e}");
+        // Measured errors are ≤ 3e-4 (second order in the 1 µs contact substep, see
+        // docs/rotor.md); the bounds leave a factor of > 3.
+        assert!(ev < 1e-3, "h = {h}: velocity error {ev}");
+        // Position error: a few 1e-9 m against a 5e-4 m excursion.
+        assert!(ex < 1e-8, "h = {h}: position error {ex}");
+        assert!(ep < 1e-3, "h = {h}: peak force error {ep}");
+    }
+    // Second-order convergence in the contact substep: halving it cuts the error by > 3.
+    let e = |cs: f64| {
+        let p = RotorParams {
+            solver_contact_step: cs,
+            ..base.clone()
+        };
+        let (o, _) = run(&p, 10e-6, t_end);
+        (o.rotor_velocity[0][1] - vref).abs()
+    };
+    let (e4, e2) = (e(4e-6), e(2e-6));
+    println!("contact substep 4 µs: {e4:.3e} m/s, 2 µs: {e2:.3e} m/s");
+    assert!(e4 > 3.0 * e2, "not second order: {e4} vs {e2}");
+}
+
+/// Without contact the linear part is exact, so the result does not depend on how the time is
+/// cut into communication steps (only round-off).
+#[test]
+fn levitated_step_independent() {
+    let p = RotorParams::default();
+    let (a, _) = run(&p, 10e-6, 0.01);
+    let (b, _) = run(&p, 1e-3, 0.01);
+    let (c, _) = run(&p, 1e-6, 0.01);
+    for (x, y) in [(a, b), (a, c)] {
+        for k in 0..2 {
+            for j in 0..2 {
+                // Unbalance response ≈ 1 µm; the first-order hold of the rotating unbalance force
+                // (Ω dt = 5e-3 at 10 µs) and the round-off of 10⁴ products with Φ leave a
+                // measured 4e-11 m (4e-5 relative); bound 1e-10 m.
+                let d = (x.rotor_displacement[k][j] - y.rotor_displacement[k][j]).abs();
+                println!("difference {d:.3e} m");
+                assert!(d < 1e-10, "{d}");
+            }
+        }
+        assert_eq!(x.normal_force, [0.0, 0.0]);
+    }
+}
+
+/// Contact onset is located inside a step: with a 1 ms step the first contact force appears in
+/// the step that contains the impact, and its peak matches the 10 µs run.
+#[test]
+fn contact_onset_located_inside_step() {
+    let p = RotorParams {
+        amb_failure_time: 0.0,
+        speed: 0.0,
+        unbalance: 0.0,
+        ..Default::default()
+    };
+    let inp = RotorInput::default();
+    let first_contact = |h: f64| -> (f64, f64) {
+        let mut r = RotorAmb::new(&p).unwrap();
+        for i in 0..(0.05 / h) as usize {
+            r.step(&inp, i as f64 * h, h).unwrap();
+            let o = r.output();
+            if o.peak_normal_force[0] > 0.0 {
+                return ((i + 1) as f64 * h, o.peak_normal_force[0]);
+            }
+        }
+        (f64::NAN, 0.0)
+    };
+    let (t1, p1) = first_contact(1e-6);
+    let (t2, _) = first_contact(1e-3);
+    println!("first contact by t = {t1} s (h = 1 µs) and in the step ending {t2} s (h = 1 ms), peak {p1} N");
+    // Free fall over the 0.5 mm clearance (plus the levitated sag): ≈ 10 ms.
+    assert!(t1 > 0.009 && t1 < 0.0105, "{t1}");
+    assert!(
+        t2 >= t1 && t2 - 1e-3 < t1,
+        "onset must fall inside the 1 ms step: {t2} vs {t1}"
+    );
+}
+
+/// Misuse: non-finite inputs and times, bad steps and parameters give errors, never panics,
+/// and a failed step leaves the state untouched.
+#[test]
+fn misuse_is_rejected() {
+    let p = RotorParams::default();
+    let mut r = RotorAmb::new(&p).unwrap();
+    let good = RotorInput::default();
+    r.step(&good, 0.0, 1e-5).unwrap();
+    let before = r.output();
+    let mut bad = good;
+    bad.aux[1].velocity[0] = f64::NAN;
+    assert_eq!(
+        r.step(&bad, 1e-5, 1e-5),
+        Err(RotorError::NonFinite { what: "input" })
+    );
+    bad = good;
+    bad.aux[0].displacement[1] = f64::INFINITY;
+    assert!(r.step(&bad, 1e-5, 1e-5).is_err());
+    assert_eq!(
+        r.step(&good, f64::NAN, 1e-5),
+        Err(RotorError::NonFinite { what: "t" })
+    );
+    assert!(r.step(&good, 1e-5, f64::NAN).is_err());
+    assert!(matches!(
+        r.step(&good, 1e-5, 0.0),
+        Err(RotorError::InvalidStep { .. })
+    ));
+    assert!(matches!(
+        r.step(&good, 1e-5, -1e-5),
+        Err(RotorError::InvalidStep { .. })
+    ));
+    assert!(matches!(
+        r.step(&good, 1e-5, 10.0),
+        Err(RotorError::InvalidStep { .. })
+    ));
+    assert_eq!(r.output(), before);
+    // A huge bearing displacement is finite input: the rotor is violently pushed, no panic.
+    bad = good;
+    bad.aux[0].displacement = [3e-3, -2e-3];
+    let res = r.step(&bad, 1e-5, 1e-5);
+    assert!(res.is_ok() || res.is_err());
+    // Every parameter out of bounds or non-finite is rejected by name.
+    for spec in PARAMETERS {
+        for v in [
+            f64::NAN,
+            spec.min - 1.0 - spec.min.abs(),
+            spec.max + 1.0 + spec.max.abs(),
+        ] {
+            let mut q = RotorParams::default();
+            q.set(spec.name, v).unwrap();
+            match q.validate() {
+                Err(RotorError::InvalidParameter { name, .. }) => assert_eq!(name, spec.name),
+                other => panic!("{} = {v}: {other:?}", spec.name),
+            }
+            assert!(RotorAmb::new(&q).is_err());
+        }
+        let q = RotorParams::default();
+        assert_eq!(q.get(spec.name), Some(spec.default), "{}", spec.name);
+    }
+    assert!(RotorParams::default().set("nope", 1.0).is_err());
+    // Auxiliary clearance must be below the AMB clearance.
+    let q = RotorParams {
+        amb_clearance: 0.45e-3,
+        clearance: 0.5e-3,
+        ..Default::default()
+    };
+    assert!(q.validate().is_err());
+}
+
+/// A base-motion shock of 20 g along -y lifts the rotor (housing frame: inertial load m a along
+/// +y): with the AMBs acting they hold most of it and the rotor just reaches the top of the
+/// bearings; with the AMBs off it is thrown against the top with forces of the order m·19 g.
+#[test]
+fn shock_throws_rotor_into_contact() {
+    for failed in [false, true] {
+        let p = RotorParams {
+            shock_acceleration: 20.0 * aab_rotor::G0,
+            shock_start: 1e-3,
+            shock_duration: 20e-3,
+            amb_failure_time: if failed { 0.0 } else { 1e9 },
+            ..Default::default()
+        };
+        let mut r = RotorAmb::new(&p).unwrap();
+        let inp = RotorInput::default();
+        let h = 10e-6;
+        let mut peak = [0.0f64; 2];
+        let mut ymax = f64::MIN;
+        for i in 0..2500 {
+            r.step(&inp, i as f64 * h, h).unwrap();
+            let o = r.output();
+            for b in 0..2 {
+                peak[b] = peak[b].max(o.peak_normal_force[b]);
+                if o.normal_force[b] > 0.0 && (110..2100).contains(&i) {
+                    // During the shock: contact on the upper side of the bearing.
+                    assert!(o.rotor_displacement[b][1] > 0.0);
+                    assert!(o.contact_force[b][1] > 0.0, "rotor pushes the bearing up");
+                }
+            }
+            ymax = ymax.max(o.rotor_displacement[0][1]);
+        }
+        let w = r.model().mass * 19.0 * aab_rotor::G0;
+        println!("AMB failed {failed}: peak normal forces {peak:?} N, net load {w:.0} N, max y {ymax:e} m");
+        assert!(ymax > p.clearance);
+        assert!(peak[0] > 0.0 && peak[1] > 0.0);
+        if failed {
+            // Impact after a 1 mm flight under 19 g: far above the quasi-static m·19g/2.
+            assert!(peak[0] > 0.5 * w && peak[1] > 0.5 * w);
+        }
+    }
+}
