@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import socket
 import subprocess
 import tempfile
@@ -73,6 +74,14 @@ def _error_line(stderr: str, rc: int) -> str:
     return msg[:ERROR_CHARS]
 
 
+def _kill(proc: subprocess.Popen):
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    proc.communicate()
+
+
 def run_case(payload: dict, blobs: dict | None = None) -> dict:
     """Run one case; never raises for a failing simulation: the status says what happened."""
     started = time.perf_counter()
@@ -90,23 +99,30 @@ def run_case(payload: dict, blobs: dict | None = None) -> dict:
         csv = os.path.join(work, "result.csv")
         cmd = command(payload, aab, fmus, csv)
         try:
-            proc = subprocess.run(cmd, stdin=subprocess.DEVNULL, capture_output=True, text=True,
-                                  timeout=payload["timeout"], cwd=work)
-        except subprocess.TimeoutExpired:
-            res["status"] = "timeout"
-            res["error"] = f"timed out after {payload['timeout']:g} s"
-            return res
+            # A session of its own: on a timeout or an interrupt the whole process group goes.
+            proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                    stderr=subprocess.PIPE, text=True, cwd=work, start_new_session=True)
         except OSError as e:
             res["status"] = "failed"
             res["error"] = f"cannot run the master {aab}: {e}"[:ERROR_CHARS]
             return res
+        try:
+            _, stderr = proc.communicate(timeout=payload["timeout"])
+        except subprocess.TimeoutExpired:
+            _kill(proc)
+            res["status"] = "timeout"
+            res["error"] = f"timed out after {payload['timeout']:g} s"
+            return res
+        except BaseException:
+            _kill(proc)
+            raise
         if proc.returncode != 0:
             res["status"] = "failed"
-            res["error"] = _error_line(proc.stderr, proc.returncode)
+            res["error"] = _error_line(stderr, proc.returncode)
             return res
         try:
             res["metrics"] = M.compute(payload["key"]["metrics"], csv, payload["failure_time"],
-                                       payload["spin"], proc.stderr)
+                                       payload["spin"], stderr)
         except Exception as e:  # noqa: BLE001 - a result file we cannot evaluate is a failed case
             res["status"] = "failed"
             res["error"] = f"metrics: {type(e).__name__}: {e}"[:ERROR_CHARS]

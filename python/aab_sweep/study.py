@@ -6,6 +6,7 @@ all at once with the place in the file it concerns (`StudyError`).
 
 from __future__ import annotations
 
+import difflib
 import hashlib
 import itertools
 import json
@@ -266,7 +267,9 @@ def _resolve_target(ck: _Checker, where: str, target: str, models: dict) -> obje
     md: ModelDescription = models[comp]
     v = md.variables.get(var)
     if v is None:
-        ck.err(f"{where}: unknown parameter `{target}`: {md.model_name} (component `{comp}`) has no variable `{var}`")
+        near = difflib.get_close_matches(var, [n for n, x in md.variables.items() if x.settable], n=1)
+        hint = f"; did you mean `{comp}.{near[0]}`?" if near else ""
+        ck.err(f"{where}: unknown parameter `{target}`: {md.model_name} (component `{comp}`) has no variable `{var}`{hint}")
         return None
     if not v.settable:
         ck.err(f"{where}: `{target}` is not a parameter of {md.model_name} (causality {v.causality}, variability {v.variability})")
