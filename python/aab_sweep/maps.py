@@ -50,8 +50,7 @@ def plot_map(study, ms, rows: list[dict]) -> bytes:
     red = {"max": np.nanmax, "min": np.nanmin, "mean": np.nanmean}[ms.reduce]
     others = [p.name for p in study.parameters if p.name not in (ms.x, ms.y)]
     fig, ax = plt.subplots(figsize=(7.2, 5.6), dpi=110)
-    cmap = plt.get_cmap("RdYlGn_r" if is_bool else "viridis").copy()
-    cmap.set_bad("#bbbbbb")
+    cmap = plt.get_cmap("RdYlGn_r" if is_bool else "viridis").with_extremes(bad="#bbbbbb")
     title = f"{ms.metric}"
     if others:
         title += f"\n({ms.reduce} over {', '.join(others)})"
@@ -76,7 +75,7 @@ def plot_map(study, ms, rows: list[dict]) -> bytes:
             for j in range(len(ys)):
                 for i in range(len(xs)):
                     v = grid[j, i]
-                    txt = "n/a" if math.isnan(v) else (("yes" if v >= 0.5 else "no") if is_bool and not others else f"{v:.3g}")
+                    txt = "n/a" if math.isnan(v) else (("yes" if v >= 0.5 else "no") if is_bool and not others else f"{v:.4g}")
                     ax.text(i, j, txt, ha="center", va="center", fontsize=8,
                             color="black" if (math.isnan(v) or is_bool or v > mid) else "white")
     else:
