@@ -14,7 +14,14 @@ fn sweep_pytest() {
         py.display()
     );
     let status = Command::new(&py)
-        .args(["-m", "pytest", "tests/sweep", "-q", "-p", "no:cacheprovider"])
+        .args([
+            "-m",
+            "pytest",
+            "tests/sweep",
+            "-q",
+            "-p",
+            "no:cacheprovider",
+        ])
         .current_dir(root)
         .env("AAB_BIN", env!("CARGO_BIN_EXE_aab"))
         .env("PYTHONDONTWRITEBYTECODE", "1")

@@ -306,10 +306,10 @@ def _check_value(ck: _Checker, where: str, target: str, var, value):
     if kind in ("float", "int"):
         unit = f" {var.unit}" if var.unit else ""
         if var.min is not None and value < var.min:
-            ck.err(f"{where}: `{target}` = {value!r} is below its minimum {var.min:g}{unit}")
+            ck.err(f"{where}: `{target}` = {value!r} is below its minimum {var.min!r}{unit}")
             return None
         if var.max is not None and value > var.max:
-            ck.err(f"{where}: `{target}` = {value!r} is above its maximum {var.max:g}{unit}")
+            ck.err(f"{where}: `{target}` = {value!r} is above its maximum {var.max!r}{unit}")
             return None
     return value
 
@@ -665,7 +665,7 @@ def load_study(path, fmu_dir=None) -> Study:
     if not isinstance(md_, list):
         ck.err("maps: expected an array of tables [[maps]]")
         md_ = []
-    pnames = [p.name for p in params]
+    pnames = [n for n, _ in flat]
     for i, mp in enumerate(md_):
         if not isinstance(mp, dict):
             ck.err(f"maps[{i}]: expected a table")
