@@ -35,8 +35,17 @@ fn main() {
             let mut r = RotorAmb::new(&p).unwrap();
             let (_, t) = time_steps(&mut r, 0.0, 10e-6, 30_000);
             let n = (0.02 / h) as usize;
+            let s0 = r.stats();
             let (us, _) = time_steps(&mut r, t, h, n.max(5));
-            println!("in contact (speed {speed}), h = {:>6.0e} s: {us:8.2} µs per step ({:.2} µs per µs simulated)", h, us / (h * 1e6));
+            let s1 = r.stats();
+            println!(
+                "in contact (speed {speed}), h = {:>6.0e} s: {us:8.2} µs per step ({:.2} µs per µs simulated); per step {:.1} substeps, {:.1} contact solves, {:.2} Newton iterations per solve",
+                h,
+                us / (h * 1e6),
+                (s1.substeps - s0.substeps) as f64 / n.max(5) as f64,
+                (s1.contact_substeps - s0.contact_substeps) as f64 / n.max(5) as f64,
+                (s1.newton_iterations - s0.newton_iterations) as f64 / (s1.contact_substeps - s0.contact_substeps).max(1) as f64
+            );
         }
     }
     let law = aab_rotor::model::Model::new(&RotorParams::default())

@@ -206,7 +206,20 @@ pub fn campbell(
     speeds
         .iter()
         .map(|&s| {
-            let modes = undamped_modes(params, s.max(1e-3), amb)?;
+            if s == 0.0 {
+                // Degenerate x/y pairs: forward and backward coincide.
+                let f: Vec<f64> = zero_speed_frequencies(params, amb)?
+                    .into_iter()
+                    .filter(|&w| w > 1.0)
+                    .take(count)
+                    .collect();
+                return Ok(CampbellPoint {
+                    speed: s,
+                    forward: f.clone(),
+                    backward: f,
+                });
+            }
+            let modes = undamped_modes(params, s, amb)?;
             let forward: Vec<f64> = modes
                 .iter()
                 .filter(|m| m.forward)

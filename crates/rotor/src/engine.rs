@@ -21,6 +21,7 @@ use crate::model::{Ladder, Model, LADDER_LEVELS};
 use crate::{RotorError, RotorParams};
 use nalgebra::{DVector, Matrix4, Vector4};
 use num_complex::Complex64;
+use std::sync::Arc;
 
 /// Largest communication step accepted by [`RotorAmb::step`] [s].
 pub const MAX_STEP: f64 = 1.0;
@@ -91,6 +92,10 @@ struct Dynamic {
     phi: f64,
     /// Contact force on the rotor [A x, A y, B x, B y] [N].
     fc: [f64; 4],
+    /// Contact force one substep earlier (Newton start by extrapolation) [N].
+    fc_prev: [f64; 4],
+    /// Length of the last substep [s].
+    dt_prev: f64,
     /// Friction drag torque at A, B [N m].
     torque: [f64; 2],
     /// Normal force at A, B [N].
@@ -105,51 +110,6 @@ struct Dynamic {
     peak: [f64; 2],
     /// Time of the state [s].
     time: f64,
-}
-
-/// The scalar part of [`Dynamic`] (everything but the linear state vector).
-type Scalars = (
-    f64,
-    f64,
-    [f64; 4],
-    [f64; 2],
-    [f64; 2],
-    [f64; 2],
-    [f64; 2],
-    bool,
-    [f64; 2],
-    f64,
-);
-
-impl Dynamic {
-    fn clone_scalars(&self) -> Scalars {
-        (
-            self.omega,
-            self.phi,
-            self.fc,
-            self.torque,
-            self.normal,
-            self.delta,
-            self.tangential,
-            self.amb_on,
-            self.peak,
-            self.time,
-        )
-    }
-    fn restore_scalars(&mut self, b: Scalars) {
-        (
-            self.omega,
-            self.phi,
-            self.fc,
-            self.torque,
-            self.normal,
-            self.delta,
-            self.tangential,
-            self.amb_on,
-            self.peak,
-            self.time,
-        ) = b;
-    }
 }
 
 /// Serialized form: parameters plus dynamic state; the model is rebuilt deterministically.
@@ -167,7 +127,19 @@ struct Scratch {
     u0: DVector<f64>,
     u1: DVector<f64>,
     tmp: DVector<f64>,
-    backup: DVector<f64>,
+}
+
+/// Work counters since construction (not part of the serialized state).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StepStats {
+    /// Internal substeps taken.
+    pub substeps: u64,
+    /// Substeps with the implicit contact solve.
+    pub contact_substeps: u64,
+    /// Newton iterations of the contact solve.
+    pub newton_iterations: u64,
+    /// Substeps rejected by the dyadic refinement (onset location, events).
+    pub rejected: u64,
 }
 
 /// The rotor on two AMBs with contact at auxiliary bearings A and B.
@@ -175,10 +147,14 @@ struct Scratch {
 #[serde(try_from = "Snapshot", into = "Snapshot")]
 pub struct RotorAmb {
     params: RotorParams,
-    model: Model,
+    /// Immutable after `new`; shared so that a clone (the FMI layer keeps one per step and
+    /// per FMU state) copies only the dynamic state.
+    model: Arc<Model>,
     state: Dynamic,
-    ladders: Vec<Ladder>,
+    /// Discretisation ladders (immutable once built), shared between clones likewise.
+    ladders: Vec<Arc<Ladder>>,
     scratch: Scratch,
+    stats: StepStats,
 }
 
 impl From<RotorAmb> for Snapshot {
@@ -219,7 +195,7 @@ impl RotorAmb {
     /// the steady unbalance orbit, spinning at `speed`, spin angle 0.
     pub fn new(params: &RotorParams) -> Result<Self, RotorError> {
         params.validate()?;
-        let model = Model::new(params)?;
+        let model = Arc::new(Model::new(params)?);
         let n = model.n;
         let amb_on = params.amb_failure_time > 0.0;
         // The loop must be stable while the AMBs act (not checked if they never do).
@@ -240,7 +216,6 @@ impl RotorAmb {
             u0: DVector::zeros(model.nq()),
             u1: DVector::zeros(model.nq()),
             tmp: DVector::zeros(model.nq()),
-            backup: DVector::zeros(n),
         };
         let mut r = RotorAmb {
             params: params.clone(),
@@ -250,6 +225,8 @@ impl RotorAmb {
                 omega: params.speed,
                 phi: 0.0,
                 fc: [0.0; 4],
+                fc_prev: [0.0; 4],
+                dt_prev: 0.0,
                 torque: [0.0; 2],
                 normal: [0.0; 2],
                 delta: [0.0; 2],
@@ -260,12 +237,18 @@ impl RotorAmb {
             },
             ladders: Vec::new(),
             scratch,
+            stats: StepStats::default(),
         };
         let o = r.output();
         for b in 0..2 {
             r.state.delta[b] = o.eccentricity[b] - params.clearance;
         }
         Ok(r)
+    }
+
+    /// Work counters (substeps, contact solves, Newton iterations) since construction.
+    pub fn stats(&self) -> StepStats {
+        self.stats
     }
 
     /// The parameters.
@@ -311,7 +294,7 @@ impl RotorAmb {
             e -= ay * m.body[i] * s[nm + i];
         }
         for (b, a) in aux.aux.iter().enumerate() {
-            let d = m.node_disp(&m.row_aux[b], &self.scratch_state());
+            let d = m.node_disp(&m.row_aux[b], &self.state.s);
             let dx = d[0] - a.displacement[0];
             let dy = d[1] - a.displacement[1];
             let delta = (dx * dx + dy * dy).sqrt() - m.law.clearance;
@@ -320,14 +303,10 @@ impl RotorAmb {
         e + 0.5 * m.polar_inertia * self.state.omega * self.state.omega
     }
 
-    fn scratch_state(&self) -> DVector<f64> {
-        DVector::from_column_slice(&self.state.s)
-    }
-
     /// Outputs at the current state.
     pub fn output(&self) -> RotorOutput {
         let m = &self.model;
-        let s = DVector::from_column_slice(&self.state.s);
+        let s = self.state.s.as_slice();
         let mut o = RotorOutput {
             spin_speed: self.state.omega,
             spin_angle: self.state.phi,
@@ -335,10 +314,10 @@ impl RotorAmb {
             ..Default::default()
         };
         for b in 0..2 {
-            o.rotor_displacement[b] = m.node_disp(&m.row_aux[b], &s);
-            o.rotor_velocity[b] = m.node_vel(&m.row_aux[b], &s);
-            o.amb_displacement[b] = m.node_disp(&m.row_amb[b], &s);
-            o.sensor_displacement[b] = m.node_disp(&m.row_sensor[b], &s);
+            o.rotor_displacement[b] = m.node_disp(&m.row_aux[b], s);
+            o.rotor_velocity[b] = m.node_vel(&m.row_aux[b], s);
+            o.amb_displacement[b] = m.node_disp(&m.row_amb[b], s);
+            o.sensor_displacement[b] = m.node_disp(&m.row_sensor[b], s);
             o.contact_force[b] = [-self.state.fc[2 * b], -self.state.fc[2 * b + 1]];
             o.normal_force[b] = self.state.normal[b];
             o.penetration[b] = self.state.delta[b].max(0.0);
@@ -357,7 +336,7 @@ impl RotorAmb {
                 o.amb_force[b] = [f[0] + ks * x[0], f[1] + ks * x[1]];
             }
         }
-        o.midspan_displacement = m.node_disp(&m.row_unb, &s);
+        o.midspan_displacement = m.node_disp(&m.row_unb, s);
         o
     }
 
@@ -396,13 +375,12 @@ impl RotorAmb {
         }
         let nsub = nsub as usize;
         let dt0 = h / nsub as f64;
-        // Keep a copy so that a failed step leaves the state untouched.
-        let backup_dyn = self.state.clone_scalars();
+        // The linear state is advanced in scratch and copied back only on success; the scalars are
+        // restored on failure, so a failed step leaves the state untouched.
+        let s_keep = std::mem::take(&mut self.state.s);
+        let backup = self.state.clone(); // no allocation: its state vector is empty
+        self.state.s = s_keep;
         self.state.peak = self.state.normal;
-        self.scratch
-            .backup
-            .as_mut_slice()
-            .copy_from_slice(&self.state.s);
         self.scratch.s.as_mut_slice().copy_from_slice(&self.state.s);
         let mut res = Ok(());
         for i in 0..nsub {
@@ -424,13 +402,16 @@ impl RotorAmb {
                 Ok(())
             }
             Err(e) => {
-                self.state.restore_scalars(backup_dyn);
+                let s_keep = std::mem::take(&mut self.state.s);
+                self.state = backup;
+                self.state.s = s_keep;
                 Err(e)
             }
         }
     }
 
     fn ladder_index(&mut self, dt0: f64, amb_on: bool) -> usize {
+        let dt0 = canonical_step(dt0);
         if let Some(i) = self
             .ladders
             .iter()
@@ -441,7 +422,8 @@ impl RotorAmb {
         if self.ladders.len() >= 4 {
             self.ladders.remove(0);
         }
-        self.ladders.push(Ladder::new(&self.model, dt0, amb_on));
+        self.ladders
+            .push(Arc::new(Ladder::new(&self.model, dt0, amb_on)));
         self.ladders.len() - 1
     }
 
@@ -491,14 +473,12 @@ impl RotorAmb {
                 let amb_on = 0.5 * (ta + tb) < tf;
                 let li = self.ladder_index(dt0, amb_on);
                 let pen = self.predict(li, k, input, tc, ta, tb);
-                if pen && !in_contact && k < kmax {
+                if (pen && !in_contact && k < kmax) || (pen && k < kc) {
+                    self.stats.rejected += 1;
                     k += 1;
                     continue;
                 }
-                if pen && k < kc {
-                    k += 1;
-                    continue;
-                }
+                self.stats.substeps += 1;
                 self.finish(li, k, input, tc, ta, tb, pen || in_contact)?;
                 self.state.amb_on = amb_on && tb < tf;
                 tick += size;
@@ -598,10 +578,10 @@ impl RotorAmb {
         let xm = Self::bearing_at(input, tc, 0.5 * (ta + tb));
         let c = m.law.clearance;
         for b in 0..2 {
-            let d0 = m.node_disp(&m.row_aux[b], &sc.s);
-            let v0 = m.node_vel(&m.row_aux[b], &sc.s);
-            let d1 = m.node_disp(&m.row_aux[b], &sc.pred);
-            let v1 = m.node_vel(&m.row_aux[b], &sc.pred);
+            let d0 = m.node_disp(&m.row_aux[b], sc.s.as_slice());
+            let v0 = m.node_vel(&m.row_aux[b], sc.s.as_slice());
+            let d1 = m.node_disp(&m.row_aux[b], sc.pred.as_slice());
+            let v1 = m.node_vel(&m.row_aux[b], sc.pred.as_slice());
             let mut end = [0.0; 2];
             let mut mid = [0.0; 2];
             for j in 0..2 {
@@ -640,14 +620,23 @@ impl RotorAmb {
         let mut dpred = Vector4::zeros();
         let mut vpred = Vector4::zeros();
         for b in 0..2 {
-            let d = m.node_disp(&m.row_aux[b], &sc.pred);
-            let v = m.node_vel(&m.row_aux[b], &sc.pred);
+            let d = m.node_disp(&m.row_aux[b], sc.pred.as_slice());
+            let v = m.node_vel(&m.row_aux[b], sc.pred.as_slice());
             for j in 0..2 {
                 dpred[2 * b + j] = d[j] - xb[b][j];
                 vpred[2 * b + j] = v[j] - xb[b][2 + j];
             }
         }
+        // Initial guess: linear extrapolation of the last two substeps' contact forces.
         let mut f = Vector4::from_column_slice(&self.state.fc);
+        if self.state.dt_prev > 0.0 {
+            let r = dt / self.state.dt_prev;
+            for i in 0..4 {
+                if self.state.fc[i] != 0.0 && self.state.fc_prev[i] != 0.0 {
+                    f[i] += (self.state.fc[i] - self.state.fc_prev[i]) * r;
+                }
+            }
+        }
         let mut evals = [ContactEval::default(); 2];
         if contact {
             let law = m.law;
@@ -675,7 +664,9 @@ impl RotorAmb {
             let (mut r, mut jac) = eval(&f, &mut evals);
             let mut rn = r.norm();
             let mut converged = false;
+            self.stats.contact_substeps += 1;
             for _ in 0..60 {
+                self.stats.newton_iterations += 1;
                 let scale = 1.0 + f.norm();
                 if rn <= 1e-9 * scale {
                     converged = true;
@@ -749,6 +740,8 @@ impl RotorAmb {
             self.state.phi = self.state.phi.rem_euclid(2.0 * core::f64::consts::PI);
         }
         self.state.omega = om1;
+        self.state.fc_prev = self.state.fc;
+        self.state.dt_prev = dt;
         self.state.fc = [f[0], f[1], f[2], f[3]];
         for b in 0..2 {
             self.state.torque[b] = evals[b].torque;
@@ -758,6 +751,30 @@ impl RotorAmb {
             self.state.peak[b] = self.state.peak[b].max(evals[b].normal);
         }
         Ok(())
+    }
+}
+
+/// The substep the discretisation is built for: `dt` rounded to 9 significant decimal digits.
+///
+/// Masters compute the communication step as `t_next - t`, which differs from the nominal
+/// step in its last bits from one step to the next (19 different values over 1e5 steps of
+/// 1 µs); keyed by the exact bits, every new value cost a new ladder (a matrix exponential).
+/// A step written with at most 9 significant digits (1e-6, 2.5e-5) maps to itself exactly;
+/// any other is advanced over a substep within 5e-9 relative of the true one.
+fn canonical_step(dt: f64) -> f64 {
+    if !(dt.is_finite() && dt > 0.0) {
+        return dt;
+    }
+    let k = 8 - dt.log10().floor() as i32;
+    if !(0..=300).contains(&k) {
+        return dt;
+    }
+    let den = 10f64.powi(k);
+    let q = (dt * den).round() / den;
+    if q > 0.0 && (q - dt).abs() <= 1e-8 * dt {
+        q
+    } else {
+        dt
     }
 }
 

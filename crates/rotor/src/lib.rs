@@ -19,6 +19,6 @@ pub mod fe;
 pub mod model;
 mod params;
 
-pub use engine::{AuxBearingState, RotorAmb, RotorInput, RotorOutput, MAX_STEP};
+pub use engine::{AuxBearingState, RotorAmb, RotorInput, RotorOutput, StepStats, MAX_STEP};
 pub use error::RotorError;
 pub use params::{ParamSpec, RotorParams, G0, PARAMETERS};

@@ -214,7 +214,7 @@ impl Model {
     }
 
     /// Physical displacement (x, y) at a node given its modal row, from state `s`.
-    pub fn node_disp(&self, row: &DVector<f64>, s: &DVector<f64>) -> [f64; 2] {
+    pub fn node_disp(&self, row: &DVector<f64>, s: &[f64]) -> [f64; 2] {
         let nm = self.nm;
         let (mut x, mut y) = (0.0, 0.0);
         for i in 0..nm {
@@ -225,7 +225,7 @@ impl Model {
     }
 
     /// Physical velocity (x, y) at a node.
-    pub fn node_vel(&self, row: &DVector<f64>, s: &DVector<f64>) -> [f64; 2] {
+    pub fn node_vel(&self, row: &DVector<f64>, s: &[f64]) -> [f64; 2] {
         let nm = self.nm;
         let nq = 2 * nm;
         let (mut x, mut y) = (0.0, 0.0);
@@ -361,8 +361,8 @@ fn make_level(
     for j in 0..4 {
         let col: DVector<f64> = g1c.column(j).into_owned();
         for b in 0..2 {
-            let d = model.node_disp(&model.row_aux[b], &col);
-            let v = model.node_vel(&model.row_aux[b], &col);
+            let d = model.node_disp(&model.row_aux[b], col.as_slice());
+            let v = model.node_vel(&model.row_aux[b], col.as_slice());
             sx[(2 * b, j)] = d[0];
             sx[(2 * b + 1, j)] = d[1];
             sv[(2 * b, j)] = v[0];
