@@ -9,7 +9,7 @@ from pathlib import Path
 
 from . import case as C
 from .fmu import default_aab, sha256_file
-from .runner import SweepInterrupted, collect, payload_from_inputs, read_table, run_sweep
+from .runner import FileChangedError, SweepInterrupted, collect, payload_from_inputs, read_table, run_sweep
 from .study import StudyError, load_study
 
 
@@ -133,7 +133,7 @@ def main(argv=None) -> int:
     except StudyError as e:
         print(f"aab-sweep: error: {e}", file=sys.stderr)
         return 2
-    except FileNotFoundError as e:
+    except (FileNotFoundError, FileChangedError) as e:
         print(f"aab-sweep: error: {e}", file=sys.stderr)
         return 1
 

@@ -37,6 +37,10 @@ def _fmt(v) -> str:
     return str(v)
 
 
+def _cellfmt(v: float) -> str:
+    return f"{v:.0f}" if 100 <= abs(v) < 1e6 else f"{v:.3g}"
+
+
 def plot_map(study, ms, rows: list[dict]) -> bytes:
     import matplotlib
 
@@ -52,9 +56,9 @@ def plot_map(study, ms, rows: list[dict]) -> bytes:
     fig, ax = plt.subplots(figsize=(7.2, 5.6), dpi=110)
     cmap = plt.get_cmap("RdYlGn_r" if is_bool else "viridis").with_extremes(bad="#bbbbbb")
     title = f"{ms.metric}"
-    if others:
-        title += f"\n({ms.reduce} over {', '.join(others)})"
     if px.is_grid and py.is_grid:
+        if others:
+            title += f"\n({ms.reduce} over {', '.join(others)})"
         xs, ys = px.values, py.values
         grid = np.full((len(ys), len(xs)), np.nan)
         for j, yv in enumerate(ys):
@@ -75,10 +79,12 @@ def plot_map(study, ms, rows: list[dict]) -> bytes:
             for j in range(len(ys)):
                 for i in range(len(xs)):
                     v = grid[j, i]
-                    txt = "n/a" if math.isnan(v) else (("yes" if v >= 0.5 else "no") if is_bool and not others else f"{v:.4g}")
+                    txt = "n/a" if math.isnan(v) else (("yes" if v >= 0.5 else "no") if is_bool and not others else _cellfmt(v))
                     ax.text(i, j, txt, ha="center", va="center", fontsize=8,
                             color="black" if (math.isnan(v) or is_bool or v > mid) else "white")
     else:
+        if others:
+            title += f"\n(one point per case; {', '.join(others)} vary too)"
         xs = np.array([_num(r[ms.x]) for r in rows])
         ys = np.array([_num(r[ms.y]) for r in rows])
         zs = np.array([_num(r[ms.metric]) if r["status"] == "ok" else math.nan for r in rows])

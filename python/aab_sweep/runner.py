@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import io
 import json
 import os
@@ -18,6 +19,10 @@ from .fmu import default_aab, sha256_file
 from .study import Case, Study, fmt_value
 
 STATUSES = ("ok", "failed", "timeout")
+
+
+class FileChangedError(Exception):
+    pass
 
 
 class SweepInterrupted(Exception):
@@ -82,11 +87,12 @@ def _start(study: Study, comp: str, var: str, default: float) -> float:
         return default
 
 
-def payload(study: Study, case: Case, aab: str, aab_sha: str) -> dict:
+def payload(study: Study, case: Case, aab: str, aab_sha: str, fmu_paths: dict | None = None) -> dict:
     sets = dict(case.sets)
     failure = float(sets["rotor.amb.failureTime"]) if "rotor.amb.failureTime" in sets else _start(study, "rotor", "amb.failureTime", 1e9)
     spin = float(sets["rotor.speed"]) if "rotor.speed" in sets else _start(study, "rotor", "speed", 1.0)
-    return {"case_id": case.case_id, "index": case.index, "key": case.key, "fmu_paths": dict(study.components),
+    return {"case_id": case.case_id, "index": case.index, "key": case.key,
+            "fmu_paths": dict(fmu_paths or study.components),
             "aab": aab, "aab_sha256": aab_sha, "timeout": study.timeout, "failure_time": failure, "spin": spin}
 
 
@@ -283,7 +289,20 @@ def run_sweep(study: Study, out_dir, *, client=None, scheduler: str | None = Non
     if not aab.is_file():
         raise FileNotFoundError(f"the master {aab} does not exist: run `cargo build --release` (or give --aab / $AAB_BIN)")
     aab = aab.resolve()
-    aab_sha = sha256_file(aab)
+    # Pin the master and the FMUs: content-addressed copies (keyed by SHA-256) are what the cases
+    # run, so a rebuild during the sweep changes nothing, and each row's hashes are what ran.
+    aab_bytes = aab.read_bytes()
+    aab_sha = hashlib.sha256(aab_bytes).hexdigest()
+    pinned_aab = C.materialize(aab_sha, "aab", aab_bytes, executable=True)
+    blobs_data = {"aab": aab_bytes}
+    pinned = {}
+    for n, p in study.components.items():
+        data = Path(p).read_bytes()
+        sha = hashlib.sha256(data).hexdigest()
+        if sha != study.fmu_sha256[n]:
+            raise FileChangedError(f"{p} changed since the study was loaded (rebuilt?): load it again")
+        pinned[n] = C.materialize(sha, Path(p).name, data)
+        blobs_data[n] = data
     cases = study.cases()
     by_id: dict[str, list[Case]] = {}
     for c in cases:
@@ -319,7 +338,7 @@ def run_sweep(study: Study, out_dir, *, client=None, scheduler: str | None = Non
     try:
         if todo and serial:
             for cid in todo:
-                finish(cid, C.run_case(payload(study, by_id[cid][0], str(aab), aab_sha)))
+                finish(cid, C.run_case(payload(study, by_id[cid][0], pinned_aab, aab_sha, pinned)))
         elif todo:
             from distributed import as_completed
 
@@ -343,14 +362,12 @@ def run_sweep(study: Study, out_dir, *, client=None, scheduler: str | None = Non
             prog.note(f"running {len(todo)} cases on Dask ({n_workers} workers, scheduler {client.scheduler.address})")
             blobs = None
             if ship:
-                data = {"aab": aab.read_bytes()}
-                for n, p in study.components.items():
-                    data[n] = Path(p).read_bytes()
-                blobs = client.scatter([data], broadcast=True)[0]
+                blobs = client.scatter([blobs_data], broadcast=True)[0]
+            prog.t0 = time.monotonic()  # the ETA without the cluster's start
             tag = uuid.uuid4().hex[:8]
             futs = {}
             for cid in todo:
-                f = client.submit(C.run_case, payload(study, by_id[cid][0], str(aab), aab_sha), blobs,
+                f = client.submit(C.run_case, payload(study, by_id[cid][0], pinned_aab, aab_sha, pinned), blobs,
                                   key=f"aab-case-{cid}-{tag}", pure=False)
                 futs[f] = cid
             try:

@@ -2,6 +2,7 @@
 
 import csv
 import os
+import shutil
 import stat
 import sys
 import textwrap
@@ -18,19 +19,24 @@ AAB = Path(os.environ.get("AAB_BIN") or ROOT / "target" / "release" / "aab")
 FMU_DIR = Path(os.environ.get("AAB_FMU_DIR") or ROOT / "target" / "fmu")
 
 
+# Snapshots of the master and the FMUs: others may rebuild target/ while the tests run.
 @pytest.fixture(scope="session")
-def aab() -> Path:
+def aab(tmp_path_factory) -> Path:
     if not AAB.is_file():
         pytest.fail(f"{AAB} is missing: run `cargo build --release` (or set AAB_BIN)")
-    return AAB
+    p = tmp_path_factory.mktemp("bin") / "aab"
+    shutil.copy2(AAB, p)
+    return p
 
 
 @pytest.fixture(scope="session")
-def fmu_dir() -> Path:
+def fmu_dir(tmp_path_factory) -> Path:
+    d = tmp_path_factory.mktemp("fmu")
     for n in ("RotorAMB.fmu", "ActiveAuxiliaryBearing.fmu"):
         if not (FMU_DIR / n).is_file():
             pytest.fail(f"{FMU_DIR / n} is missing: run `bash scripts/build-fmus.sh` (or set AAB_FMU_DIR)")
-    return FMU_DIR
+        shutil.copy2(FMU_DIR / n, d / n)
+    return d
 
 
 # A short rotor drop: AMBs off at t = 0 and a 10 g shock that adds to gravity, so the rotor

@@ -187,3 +187,25 @@ def test_a_row_reruns_alone(serial_table):
     r = subprocess.run([sys.executable, "-m", "aab_sweep", "rerun", str(serial_table), case, "--print"], cwd=ROOT,
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 0 and " simulate " in r.stdout and "--set rotor.friction=" in r.stdout
+
+
+def test_the_sweep_runs_pinned_copies_of_the_fmus_and_the_master(tmp_path, fmu_dir, aab):
+    """A rebuild during a sweep must not change what its cases run: they run content-addressed
+    copies; an FMU that changed between loading the study and running it is refused."""
+    import shutil
+
+    fd = tmp_path / "fmu"
+    fd.mkdir()
+    for n in ("RotorAMB.fmu", "ActiveAuxiliaryBearing.fmu"):
+        shutil.copy(fmu_dir / n, fd / n)
+    p = write_study(tmp_path, fd, "[parameters]\nrotor.clearance = [4e-4]\n", stop_time=0.001)
+    study = load_study(p)
+    res = run_sweep(study, tmp_path / "out", serial=True, aab=aab, progress=False)
+    doc = json.loads(next((tmp_path / "out" / "cases").glob("*.json")).read_text())
+    assert res.rows[0]["status"] == "ok" and doc["result"]["status"] == "ok"
+    with open(fd / "RotorAMB.fmu", "ab") as f:
+        f.write(b"\0")  # "rebuilt"
+    from aab_sweep.runner import FileChangedError
+
+    with pytest.raises(FileChangedError, match="RotorAMB.fmu changed"):
+        run_sweep(study, tmp_path / "out2", serial=True, aab=aab, progress=False)
