@@ -93,8 +93,13 @@ pub enum FmiError {
         variability: Variability,
         mode: Mode,
     },
-    #[error("{name} = {value} is not a finite number")]
-    NonFinite { name: &'static str, value: f64 },
+    /// `range` is ` (range [min, max])` for a bounded variable, empty otherwise.
+    #[error("{name} = {value} is not a finite number{range}")]
+    NonFinite {
+        name: &'static str,
+        value: f64,
+        range: String,
+    },
     #[error("{name} = {value} is outside its range [{min}, {max}]")]
     OutOfRange {
         name: &'static str,
@@ -660,9 +665,19 @@ impl<M: Model> Instance<M> {
 
 fn check_float<M>(v: &Variable<M>, x: f64) -> Result<(), FmiError> {
     if !x.is_finite() {
+        // A bounded parameter's refusal names its bounds too, as every other refusal does.
+        let range = match &v.kind {
+            Kind::Float64 { min, max, .. } if min.is_some() || max.is_some() => format!(
+                " (range [{}, {}])",
+                min.map_or("-inf".into(), |m| format!("{m:e}")),
+                max.map_or("inf".into(), |m| format!("{m:e}"))
+            ),
+            _ => String::new(),
+        };
         return Err(FmiError::NonFinite {
             name: v.name,
             value: x,
+            range,
         });
     }
     if let Kind::Float64 { min, max, .. } = &v.kind {

@@ -240,6 +240,20 @@ fn value_references_types_lengths_and_values_are_checked() {
     assert_eq!(j.get_string(&[5], 1).unwrap(), vec!["hello".to_owned()]);
 }
 
+/// Regression (docs/hardening.md): a NaN or infinite value of a bounded parameter was refused
+/// with a message that named the variable but not its bounds.
+#[test]
+fn non_finite_parameter_refusal_names_the_bounds() {
+    let (mut i, _) = instance(true);
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let m = i.set_float64(&[1], &[bad]).unwrap_err().to_string();
+        assert!(m.contains("k = ") && m.contains("[0e0, 1e6]"), "{m}");
+    }
+    // An unbounded input says only that the value is not finite.
+    let m = i.set_float64(&[2], &[f64::NAN]).unwrap_err().to_string();
+    assert!(m.ends_with("is not a finite number"), "{m}");
+}
+
 #[test]
 fn exit_initialization_refuses_bad_parameters_and_stays_in_initialization_mode() {
     let (mut i, _) = instance(true);
