@@ -84,7 +84,7 @@ def plot_map(study, ms, rows: list[dict]) -> bytes:
                             color="black" if (math.isnan(v) or is_bool or v > mid) else "white")
     else:
         if others:
-            title += f"\n(one point per case; {', '.join(others)} vary too)"
+            title += f"\n(one point per case; also varied: {', '.join(others)})"
         xs = np.array([_num(r[ms.x]) for r in rows])
         ys = np.array([_num(r[ms.y]) for r in rows])
         zs = np.array([_num(r[ms.metric]) if r["status"] == "ok" else math.nan for r in rows])

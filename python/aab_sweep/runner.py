@@ -6,6 +6,7 @@ import hashlib
 import io
 import json
 import os
+import shutil
 import sys
 import tempfile
 import time
@@ -354,10 +355,13 @@ def run_sweep(study: Study, out_dir, *, client=None, scheduler: str | None = Non
                     own_cluster = local_cluster(workers)
                     own_client = client = Client(own_cluster)
             if scheduler:
+                z = _package_zip()
                 try:
-                    client.upload_file(_package_zip())
+                    client.upload_file(z)
                 except Exception as e:  # noqa: BLE001 - a local cluster has the package anyway
                     prog.note(f"could not upload the package to the workers ({e}); they must have it installed")
+                finally:
+                    shutil.rmtree(os.path.dirname(z), ignore_errors=True)
             n_workers = len(client.scheduler_info().get("workers", {}))
             prog.note(f"running {len(todo)} cases on Dask ({n_workers} workers, scheduler {client.scheduler.address})")
             blobs = None
