@@ -13,7 +13,7 @@ use crate::system::{System, SystemSpec, VarRef};
 #[derive(Parser, Debug)]
 #[command(
     name = "aab",
-    version,
+    version = env!("AAB_VERSION"),
     about = "Co-simulation master for FMI 3.0 Co-Simulation FMUs, and the rotor drop on active auxiliary bearings"
 )]
 pub struct Cli {
