@@ -74,7 +74,7 @@ def cmd_rerun(args) -> int:
     if args.print:
         import shlex
 
-        print(shlex.join(C.command(p, str(aab), p["fmu_paths"], args.output or "result.csv")))
+        print(shlex.join(C.command(p, p["aab"], p["fmu_paths"], args.output or "result.csv")))
         return 0
     res = C.run_case(p)
     print(f"case {row['case']} ({p['case_id']}): {res['status']} {res['error']}".rstrip())

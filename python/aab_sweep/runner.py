@@ -435,9 +435,11 @@ def payload_from_inputs(inputs: dict, aab, fmu_dir=None) -> dict:
     from .fmu import read_model_description
 
     key = inputs["key"]
+    aab = Path(aab).resolve()  # the case runs in a directory of its own
     paths = dict(inputs["fmu_paths"])
     if fmu_dir:
         paths = {n: str(Path(fmu_dir) / Path(p).name) for n, p in paths.items()}
+    paths = {n: str(Path(p).resolve()) for n, p in paths.items()}
     sets = dict(key["set"])
 
     def start(var, default):

@@ -6,7 +6,6 @@ import os
 import signal
 import subprocess
 import sys
-import threading
 import time
 
 import pytest
@@ -177,13 +176,13 @@ def test_timed_out_and_failing_cases_are_recorded_and_the_sweep_goes_on(tmp_path
     assert len(calls(log)) == n + 2 and sorted(res.computed) == sorted(r["case_id"] for r in res.rows if r["status"] != "ok")
 
 
-def test_a_row_reruns_alone(serial_table):
+def test_a_row_reruns_alone(serial_table, aab):
     rows = table(serial_table)
     case = next(r["case"] for r in rows if r["status"] == "ok")
-    r = subprocess.run([sys.executable, "-m", "aab_sweep", "rerun", str(serial_table), case], cwd=ROOT,
+    r = subprocess.run([sys.executable, "-m", "aab_sweep", "rerun", str(serial_table), case, "--aab", str(aab)], cwd=ROOT,
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stdout + r.stderr
-    assert "same as the table" in r.stdout
+    assert "same as the table" in r.stdout and "warning" not in r.stderr
     r = subprocess.run([sys.executable, "-m", "aab_sweep", "rerun", str(serial_table), case, "--print"], cwd=ROOT,
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 0 and " simulate " in r.stdout and "--set rotor.friction=" in r.stdout
