@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ActiveAuxiliaryBearing" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local PID control of the bearing displacement" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{dc7d3784-8984-56d7-4c69-7d69e560a423}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ActiveAuxiliaryBearing" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{c3cc2238-dd1a-3c61-1b0e-96cc38c11525}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ActiveAuxiliaryBearing" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -48,6 +48,14 @@
       <BaseUnit s="-1" rad="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="ControllerType">
+      <Item name="paperPid" value="1" description="The paper&apos;s PID, eq. (18), gains pid.kp, pid.ki, pid.kd, pid.cutoff"/>
+      <Item name="retunedPid" value="2" description="PID re-tuned on the identified plant (gain margin &gt;= 6 dB, phase margin &gt;= 45 deg on +-30 % plants), gains control.retuned.*"/>
+      <Item name="admittance" value="3" description="Contact-force reducing law: the bearing yields under the contact force within the voltage limits and recentres, control.admittance.*"/>
+      <Item name="whirlBreaking" value="4" description="Whirl-breaking law: contact-force yield plus active damping of the bearing motion, control.whirl.*"/>
+    </EnumerationType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Calls and events: mode changes, steps refused or retried"/>
     <Category name="logStatusWarning" description="Messages of calls that return fmi3Warning"/>
@@ -75,8 +83,8 @@
     <Float64 name="actuator.yNeg.voltage" valueReference="16" description="Voltage v_in applied to piezo stack yNeg, within [0, v_max]" causality="output" variability="continuous" unit="V"/>
     <Float64 name="actuator.yPos.displacement" valueReference="17" description="Piezo stack yPos displacement x_a, positive into its hydraulic line" causality="output" variability="continuous" unit="m"/>
     <Float64 name="actuator.yPos.voltage" valueReference="18" description="Voltage v_in applied to piezo stack yPos, within [0, v_max]" causality="output" variability="continuous" unit="V"/>
-    <Float64 name="controlForce.x" valueReference="19" description="PID control signal u_c, eq. (18), x" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="controlForce.y" valueReference="20" description="PID control signal u_c, eq. (18), y" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="controlForce.x" valueReference="19" description="Control signal u_c of the selected controller (eq. (18) for the PIDs), x" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="controlForce.y" valueReference="20" description="Control signal u_c of the selected controller (eq. (18) for the PIDs), y" causality="output" variability="continuous" unit="N"/>
     <Boolean name="pid.enabled" valueReference="21" description="Controller on; off holds both voltages of each axis at v_max/2" causality="parameter" variability="fixed" start="false"/>
     <Boolean name="piezo.hysteresis" valueReference="22" description="Rate-independent hysteresis v_c(q) of eq. (6) on (off by default)" causality="parameter" variability="fixed" start="false"/>
     <Int32 name="line.segments" valueReference="23" description="Lumped segments per pipe section of the time-domain line model (resolution)" causality="parameter" variability="fixed" min="1" max="64" start="4"/>
@@ -115,6 +123,19 @@
     <Float64 name="pid.ki" valueReference="56" description="integral gain g_i, eq. (18)" causality="parameter" variability="fixed" unit="N/(m.s)" min="0" max="10000000000000" start="1000"/>
     <Float64 name="pid.kd" valueReference="57" description="derivative gain g_d, eq. (18)" causality="parameter" variability="fixed" unit="N.s/m" min="0" max="10000000" start="900"/>
     <Float64 name="pid.cutoff" valueReference="58" description="derivative filter cut-off ω_c, eq. (18)" causality="parameter" variability="fixed" unit="rad/s" min="1" max="100000000" start="6283.185307179586"/>
+    <Float64 name="control.retuned.kp" valueReference="59" description="re-tuned PID proportional gain (docs/control.md)" causality="parameter" variability="fixed" unit="N/m" min="0" max="10000000000" start="2000000"/>
+    <Float64 name="control.retuned.ki" valueReference="60" description="re-tuned PID integral gain" causality="parameter" variability="fixed" unit="N/(m.s)" min="0" max="10000000000000" start="1000000000"/>
+    <Float64 name="control.retuned.kd" valueReference="61" description="re-tuned PID derivative gain" causality="parameter" variability="fixed" unit="N.s/m" min="0" max="10000000" start="1000"/>
+    <Float64 name="control.retuned.cutoff" valueReference="62" description="re-tuned PID derivative filter cut-off" causality="parameter" variability="fixed" unit="rad/s" min="1" max="100000000" start="6283.185307179586"/>
+    <Float64 name="control.admittance.softening" valueReference="63" description="admittance law: positive feedback of the bearing displacement (softening)" causality="parameter" variability="fixed" unit="N/m" min="0" max="10000000000" start="0"/>
+    <Float64 name="control.admittance.yieldGain" valueReference="64" description="admittance law: feed-forward of the filtered contact force into u_c (yield)" causality="parameter" variability="fixed" unit="1" min="0" max="100" start="4"/>
+    <Float64 name="control.admittance.damping" valueReference="65" description="admittance law: negative feedback of the bearing velocity" causality="parameter" variability="fixed" unit="N.s/m" min="0" max="10000000" start="1000"/>
+    <Float64 name="control.admittance.cutoff" valueReference="66" description="admittance law: low-pass cut-off of both paths" causality="parameter" variability="fixed" unit="rad/s" min="1" max="100000000" start="1884.9555921538758"/>
+    <Float64 name="control.whirl.softening" valueReference="67" description="whirl-breaking law: positive feedback of the bearing displacement (softening)" causality="parameter" variability="fixed" unit="N/m" min="0" max="10000000000" start="0"/>
+    <Float64 name="control.whirl.yieldGain" valueReference="68" description="whirl-breaking law: feed-forward of the filtered contact force into u_c" causality="parameter" variability="fixed" unit="1" min="0" max="100" start="2"/>
+    <Float64 name="control.whirl.damping" valueReference="69" description="whirl-breaking law: negative feedback of the bearing velocity" causality="parameter" variability="fixed" unit="N.s/m" min="0" max="10000000" start="1000"/>
+    <Float64 name="control.whirl.cutoff" valueReference="70" description="whirl-breaking law: low-pass cut-off of both paths" causality="parameter" variability="fixed" unit="rad/s" min="1" max="100000000" start="3769.9111843077517"/>
+    <Enumeration name="controller" valueReference="71" description="Which controller acts when pid.enabled is true (docs/control.md)" causality="parameter" variability="fixed" declaredType="ControllerType" start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="7"/>

@@ -7,6 +7,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod analysis;
+pub mod control;
 pub mod engine;
 pub mod error;
 pub mod figures;
@@ -15,6 +16,7 @@ pub mod model;
 pub mod params;
 pub mod zoh;
 
+pub use control::{ControlParams, Controller, ForceLawParams, LinearLaw, RetunedPidParams};
 pub use engine::{ActiveAuxiliaryBearing, BearingInput, BearingOutput};
 pub use error::BearingError;
 pub use params::{

@@ -15,6 +15,7 @@
 //! the bearing along +axis, disturbance forces on the stacks positive into their lines, and the
 //! constant 1 that carries the affine terms of lift-off and saturation).
 
+use crate::control::LinearLaw;
 use crate::line::{line_chain_exact, sections, Section};
 use crate::params::BearingParams;
 use nalgebra::DMatrix;
@@ -168,6 +169,8 @@ pub struct AxisModel {
     /// Energy scaling ξ_i = s_i x_i of every state (sqrt of stiffness, mass, compliance or
     /// inertance), so the engine's matrices are well balanced (undamped part skew-symmetric).
     pub scale: Vec<f64>,
+    /// The selected controller's linear law (used when `pid.enabled`), see [`crate::control`].
+    pub law: LinearLaw,
 }
 
 impl AxisModel {
@@ -194,13 +197,25 @@ impl AxisModel {
         }
         scale[l.xb] = kb.sqrt();
         scale[l.xb + 1] = p.bearing.mass.sqrt();
-        scale[l.z] = kb.sqrt() * p.pid.cutoff;
-        scale[l.w] = kb.sqrt();
+        let law = LinearLaw::of(params);
+        // z is an integral of x_b (PID) or a low-passed x_b (contact-force laws).
+        scale[l.z] = if law.z_rate == 0.0 {
+            kb.sqrt() * law.w_rate
+        } else {
+            kb.sqrt()
+        };
+        // w is a displacement (PID derivative filter) or a force (contact-force filter).
+        scale[l.w] = if law.w_is_force() {
+            1.0 / kb.sqrt()
+        } else {
+            kb.sqrt()
+        };
         AxisModel {
             params: params.clone(),
             line,
             layout,
             scale,
+            law,
         }
     }
 
@@ -307,18 +322,30 @@ impl AxisModel {
         a[(vb, vb)] -= 2.0 * p.isolator.damping / mb;
         b[(vb, 0)] = 1.0 / mb;
 
-        // PID, eq. (18) with the sign of negative feedback:
-        // u_c = −(g_p x_b + g_i z + g_d ω_c (x_b − w)), ż = x_b, ẇ = ω_c (x_b − w);
-        // eq. (19): T Δv_L = +u_c on stack L, T Δv_R = −u_c on stack R.
+        // Controller (crate::control): u_lin = g_x x_b + g_v v_b + g_z z + g_w w,
+        // ż = x_b (integrator) or r_z (x_b − z), ẇ = r_w (a_x x_b + a_v v_b + a_f f_c − w).
+        // For the paper's PID this is eq. (18) with the sign of negative feedback:
+        // u_c = −(g_p x_b + g_i z + g_d ω_c (x_b − w)), ż = x_b, ẇ = ω_c (x_b − w).
+        // Eq. (19): T Δv_L = +u_c on stack L, T Δv_R = −u_c on stack R.
         if p.pid.enabled {
-            let wc = p.pid.cutoff;
-            a[(l.w, l.xb)] = wc;
-            a[(l.w, l.w)] = -wc;
+            let law = &self.law;
+            let wr = law.w_rate;
+            a[(l.w, l.xb)] = wr * law.w_x;
+            a[(l.w, vb)] = wr * law.w_v;
+            b[(l.w, 0)] = wr * law.w_f;
+            a[(l.w, l.w)] = -wr;
             let var = l.xar + 1;
+            if law.z_rate != 0.0 {
+                // A low-pass is no integrator: it runs on while u_c saturates.
+                a[(l.z, l.xb)] = law.z_rate;
+                a[(l.z, l.z)] = -law.z_rate;
+            }
             if mode.sat == 0 {
-                a[(l.z, l.xb)] = 1.0;
+                if law.z_rate == 0.0 {
+                    a[(l.z, l.xb)] = 1.0;
+                }
                 let g = self.u_gains();
-                for (idx, gain) in [(l.xb, g[0]), (l.z, g[1]), (l.w, g[2])] {
+                for (idx, gain) in [(l.xb, g[0]), (l.z, g[1]), (l.w, g[2]), (vb, g[3])] {
                     a[(1, idx)] += gain / ma;
                     a[(var, idx)] -= gain / ma;
                 }
@@ -332,10 +359,10 @@ impl AxisModel {
         (a, b)
     }
 
-    /// Coefficients of u_lin = g·[x_b, z, w].
-    pub fn u_gains(&self) -> [f64; 3] {
-        let p = &self.params.pid;
-        [-(p.kp + p.kd * p.cutoff), -p.ki, p.kd * p.cutoff]
+    /// Coefficients of u_lin = g·[x_b, z, w, v_b].
+    pub fn u_gains(&self) -> [f64; 4] {
+        let g = &self.law;
+        [g.gx, g.gz, g.gw, g.gv]
     }
 
     /// Unsaturated control signal u_lin from the state (0 if the PID is disabled).
@@ -345,7 +372,10 @@ impl AxisModel {
         }
         let g = self.u_gains();
         let l = &self.layout;
-        g[0] * self.ph(x, l.xb) + g[1] * self.ph(x, l.z) + g[2] * self.ph(x, l.w)
+        g[0] * self.ph(x, l.xb)
+            + g[1] * self.ph(x, l.z)
+            + g[2] * self.ph(x, l.w)
+            + g[3] * self.ph(x, l.xb + 1)
     }
 
     /// Control signal u_c in `mode` [N].
@@ -487,23 +517,31 @@ pub fn frf(p: &BearingParams, omega: f64, line: Option<usize>) -> [[C64; 3]; 3] 
         d[2][2] += kc;
     }
     d[2][2] += s * s * p.bearing.mass + s * 2.0 * p.isolator.damping + 2.0 * p.isolator.stiffness;
+    // Right-hand sides: unit force on DOF 0 (stack L), 2 (bearing), 4 (stack R).
+    let mut rhs = nalgebra::DMatrix::<C64>::zeros(5, 3);
+    rhs[(0, 0)] = C64::new(1.0, 0.0);
+    rhs[(2, 1)] = C64::new(1.0, 0.0);
+    rhs[(4, 2)] = C64::new(1.0, 0.0);
     if p.pid.enabled {
-        // u_c = −C(s) x_b; stack L gets +u_c, stack R −u_c.
-        let wc = p.pid.cutoff;
-        let c = C64::new(p.pid.kp, 0.0) + p.pid.ki / s + s * (p.pid.kd * wc) / (s + wc);
-        d[0][2] += c;
-        d[4][2] -= c;
+        // u_c = K_x(s) x_b + K_f(s) f_c (crate::control); stack L gets +u_c, stack R −u_c.
+        let law = LinearLaw::of(p);
+        let kx = law.k_x(s);
+        d[0][2] -= kx;
+        d[4][2] += kx;
+        let kf = law.k_f(s);
+        rhs[(0, 1)] += kf;
+        rhs[(4, 1)] -= kf;
     }
     let m = nalgebra::DMatrix::<C64>::from_fn(5, 5, |i, j| d[i][j]);
     let inv = m
-        .try_inverse()
-        .unwrap_or_else(|| nalgebra::DMatrix::<C64>::zeros(5, 5));
-    let ins = [0usize, 2, 4];
+        .lu()
+        .solve(&rhs)
+        .unwrap_or_else(|| nalgebra::DMatrix::<C64>::zeros(5, 3));
     let outs = [0usize, 2, 4];
     let mut h = [[zero; 3]; 3];
     for (o, &io) in outs.iter().enumerate() {
-        for (i, &ii) in ins.iter().enumerate() {
-            h[o][i] = inv[(io, ii)];
+        for (i, v) in h[o].iter_mut().enumerate() {
+            *v = inv[(io, i)];
         }
     }
     h

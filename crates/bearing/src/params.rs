@@ -7,6 +7,7 @@
 //! that the FMU copies into `min`/`max`; [`BearingParams::get`] / [`BearingParams::set`] access
 //! them by name.
 
+use crate::control::{ControlParams, Controller};
 use crate::error::BearingError;
 use serde::{Deserialize, Serialize};
 
@@ -160,8 +161,14 @@ pub struct BearingParams {
     pub line: LineParams,
     /// Hydraulic fluid, Table 1.
     pub fluid: FluidParams,
-    /// PID controller, eq. (18)-(19).
+    /// PID controller, eq. (18)-(19); `pid.enabled` switches whichever controller is selected.
     pub pid: PidParams,
+    /// Which controller acts when `pid.enabled` (docs/control.md); default the paper's PID.
+    #[serde(default)]
+    pub controller: Controller,
+    /// Gains of the controllers beyond the paper's PID (docs/control.md).
+    #[serde(default)]
+    pub control: ControlParams,
 }
 
 impl Default for BearingParams {
@@ -227,6 +234,8 @@ impl Default for BearingParams {
                 kd: 900.0,
                 cutoff: 2.0 * std::f64::consts::PI * 1000.0,
             },
+            controller: Controller::PaperPid,
+            control: ControlParams::default(),
         }
     }
 }
@@ -505,6 +514,90 @@ pub const PARAMETERS: &[ParamInfo] = &[
         1.0,
         1.0e8,
     ),
+    p(
+        "control.retuned.kp",
+        "N/m",
+        "re-tuned PID proportional gain (docs/control.md)",
+        0.0,
+        1.0e10,
+    ),
+    p(
+        "control.retuned.ki",
+        "N/(m.s)",
+        "re-tuned PID integral gain",
+        0.0,
+        1.0e13,
+    ),
+    p(
+        "control.retuned.kd",
+        "N.s/m",
+        "re-tuned PID derivative gain",
+        0.0,
+        1.0e7,
+    ),
+    p(
+        "control.retuned.cutoff",
+        "rad/s",
+        "re-tuned PID derivative filter cut-off",
+        1.0,
+        1.0e8,
+    ),
+    p(
+        "control.admittance.softening",
+        "N/m",
+        "admittance law: positive feedback of the bearing displacement (softening)",
+        0.0,
+        1.0e10,
+    ),
+    p(
+        "control.admittance.yield_gain",
+        "1",
+        "admittance law: feed-forward of the filtered contact force into u_c (yield)",
+        0.0,
+        100.0,
+    ),
+    p(
+        "control.admittance.damping",
+        "N.s/m",
+        "admittance law: negative feedback of the bearing velocity",
+        0.0,
+        1.0e7,
+    ),
+    p(
+        "control.admittance.cutoff",
+        "rad/s",
+        "admittance law: low-pass cut-off of both paths",
+        1.0,
+        1.0e8,
+    ),
+    p(
+        "control.whirl.softening",
+        "N/m",
+        "whirl-breaking law: positive feedback of the bearing displacement (softening)",
+        0.0,
+        1.0e10,
+    ),
+    p(
+        "control.whirl.yield_gain",
+        "1",
+        "whirl-breaking law: feed-forward of the filtered contact force into u_c",
+        0.0,
+        100.0,
+    ),
+    p(
+        "control.whirl.damping",
+        "N.s/m",
+        "whirl-breaking law: negative feedback of the bearing velocity",
+        0.0,
+        1.0e7,
+    ),
+    p(
+        "control.whirl.cutoff",
+        "rad/s",
+        "whirl-breaking law: low-pass cut-off of both paths",
+        1.0,
+        1.0e8,
+    ),
 ];
 
 /// Smallest allowed `line.segments`.
@@ -550,6 +643,18 @@ impl BearingParams {
             "pid.ki" => &mut self.pid.ki,
             "pid.kd" => &mut self.pid.kd,
             "pid.cutoff" => &mut self.pid.cutoff,
+            "control.retuned.kp" => &mut self.control.retuned.kp,
+            "control.retuned.ki" => &mut self.control.retuned.ki,
+            "control.retuned.kd" => &mut self.control.retuned.kd,
+            "control.retuned.cutoff" => &mut self.control.retuned.cutoff,
+            "control.admittance.softening" => &mut self.control.admittance.softening,
+            "control.admittance.yield_gain" => &mut self.control.admittance.yield_gain,
+            "control.admittance.damping" => &mut self.control.admittance.damping,
+            "control.admittance.cutoff" => &mut self.control.admittance.cutoff,
+            "control.whirl.softening" => &mut self.control.whirl.softening,
+            "control.whirl.yield_gain" => &mut self.control.whirl.yield_gain,
+            "control.whirl.damping" => &mut self.control.whirl.damping,
+            "control.whirl.cutoff" => &mut self.control.whirl.cutoff,
             _ => return None,
         })
     }

@@ -3,7 +3,7 @@
 
 use std::sync::OnceLock;
 
-use aab_bearing::{ActiveAuxiliaryBearing, BearingError, BearingInput, BearingParams};
+use aab_bearing::{ActiveAuxiliaryBearing, BearingError, BearingInput, BearingParams, Controller};
 use aab_fmi_export::{Causality, Kind, Model, ModelError, ModelInfo, Variability, Variable};
 use serde::{Deserialize, Serialize};
 
@@ -108,7 +108,8 @@ static INFO: ModelInfo = ModelInfo {
     model_identifier: "ActiveAuxiliaryBearing",
     description: "Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks \
                   drive a rolling-element auxiliary bearing through closed hydraulic lines, with \
-                  local PID control of the bearing displacement",
+                  local control of the bearing (the paper's PID, a re-tuned PID, a contact-force \
+                  reducing admittance law or a whirl-breaking law)",
     version: env!("CARGO_PKG_VERSION"),
     author: "aab developers",
     default_start: 0.0,
@@ -184,8 +185,47 @@ fn real_parameters() -> Vec<(&'static str, Getter, Setter)> {
         row!("pid.ki", pid.ki),
         row!("pid.kd", pid.kd),
         row!("pid.cutoff", pid.cutoff),
+        row!("control.retuned.kp", control.retuned.kp),
+        row!("control.retuned.ki", control.retuned.ki),
+        row!("control.retuned.kd", control.retuned.kd),
+        row!("control.retuned.cutoff", control.retuned.cutoff),
+        row!("control.admittance.softening", control.admittance.softening),
+        row!(
+            "control.admittance.yield_gain",
+            control.admittance.yield_gain
+        ),
+        row!("control.admittance.damping", control.admittance.damping),
+        row!("control.admittance.cutoff", control.admittance.cutoff),
+        row!("control.whirl.softening", control.whirl.softening),
+        row!("control.whirl.yield_gain", control.whirl.yield_gain),
+        row!("control.whirl.damping", control.whirl.damping),
+        row!("control.whirl.cutoff", control.whirl.cutoff),
     ]
 }
+
+/// Items of the `controller` Enumeration, in the order of `Controller::ALL` (values 1..4).
+static CONTROLLER_ITEMS: &[(i64, &str, &str)] = &[
+    (
+        1,
+        "paperPid",
+        "The paper's PID, eq. (18), gains pid.kp, pid.ki, pid.kd, pid.cutoff",
+    ),
+    (
+        2,
+        "retunedPid",
+        "PID re-tuned on the identified plant (gain margin >= 6 dB, phase margin >= 45 deg on +-30 % plants), gains control.retuned.*",
+    ),
+    (
+        3,
+        "admittance",
+        "Contact-force reducing law: the bearing yields under the contact force within the voltage limits and recentres, control.admittance.*",
+    ),
+    (
+        4,
+        "whirlBreaking",
+        "Whirl-breaking law: contact-force yield plus active damping of the bearing motion, control.whirl.*",
+    ),
+];
 
 const AXES: [&str; 2] = ["x", "y"];
 const ACTUATORS: [&str; 4] = ["xNeg", "xPos", "yNeg", "yPos"];
@@ -303,13 +343,13 @@ fn table() -> Vec<Variable<Bearing>> {
     actuator_out!(3);
     out!(
         "controlForce.x",
-        "PID control signal u_c, eq. (18), x",
+        "Control signal u_c of the selected controller (eq. (18) for the PIDs), x",
         "N",
         |m| m.engine.output().control_force[0]
     );
     out!(
         "controlForce.y",
-        "PID control signal u_c, eq. (18), y",
+        "Control signal u_c of the selected controller (eq. (18) for the PIDs), y",
         "N",
         |m| m.engine.output().control_force[1]
     );
@@ -379,6 +419,27 @@ fn table() -> Vec<Variable<Bearing>> {
             set,
         ));
     }
+    // Appended last so the value references of the earlier variables are unchanged.
+    t.push(Variable {
+        vr: next(),
+        name: "controller",
+        description: "Which controller acts when pid.enabled is true (docs/control.md)",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: None,
+        kind: Kind::Enumeration {
+            type_name: "ControllerType",
+            items: CONTROLLER_ITEMS,
+            get: |m| m.params.controller.value(),
+            set: Some(|m, v| {
+                // The export layer admits only the listed item values.
+                if let Some(c) = Controller::from_value(v) {
+                    m.params.controller = c;
+                    rebuild(m);
+                }
+            }),
+        },
+    });
     t
 }
 

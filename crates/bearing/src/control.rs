@@ -1,0 +1,595 @@
+//! Controllers of the active auxiliary bearing and their loop-transfer analysis
+//! (`docs/control.md`).
+//!
+//! Every controller is a linear law of what one axis senses, clamped to the voltage limits:
+//!
+//! u_lin = g_x x_b + g_v v_b + g_z z + g_w w,   ż = x_b (frozen while saturated),
+//! ẇ = ω_w (a_x x_b + a_f f_c − w),
+//!
+//! where x_b, v_b are the bearing's displacement and velocity (eddy-current sensors and their
+//! derivative), f_c the contact force it feels, z the integral of x_b and w a first-order filter
+//! of x_b (the PID's derivative filter) or of f_c (the contact-force laws). u_c = clamp(u_lin,
+//! ±U) with U = T v_max / 2, so v_L = v_max/2 + u_c/T and v_R = v_max/2 − u_c/T stay in
+//! [0, v_max] (eq. 19). Because the law is linear in the model's state, it is a part of the
+//! piecewise-linear axis model and the engine's exact ZOH stepping holds for every controller.
+//! The laws are identical on the x and y axes, so the axes stay independent.
+//!
+//! Frequency domain: u_c = K_x(s) X_b + K_f(s) F_c with
+//! K_x = g_x + g_v s + g_z / s + g_w ω_w a_x / (s + ω_w) and K_f = g_w ω_w a_f / (s + ω_w).
+//! The loop, broken at u_c, is L(s) = −K_x(s) G(s) with G = X_b / U_c of the uncontrolled
+//! axis from the exact distributed-line model ([`crate::model::frf`]).
+
+use crate::model::frf;
+use crate::params::BearingParams;
+use num_complex::Complex64 as C64;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Which controller acts when `pid.enabled` is true (off always means both voltages at
+/// v_max/2, the passive bearing).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Controller {
+    /// The paper's PID, eq. (18), with the gains `pid.kp`, `pid.ki`, `pid.kd`, `pid.cutoff`.
+    #[default]
+    PaperPid,
+    /// PID re-tuned on the identified plant, gains `control.retuned.*`.
+    RetunedPid,
+    /// Contact-force reducing admittance law: the bearing yields under the contact force
+    /// (softened, damped), within the voltage limits, and recentres.
+    Admittance,
+    /// Whirl-breaking law: the admittance law plus strong damping of the bearing's motion, so
+    /// a rub that drags the bearing round loses energy instead of locking into backward whirl.
+    WhirlBreaking,
+}
+
+impl Controller {
+    /// All controllers in the order of their FMU enumeration values 1, 2, 3, 4.
+    pub const ALL: [Controller; 4] = [
+        Controller::PaperPid,
+        Controller::RetunedPid,
+        Controller::Admittance,
+        Controller::WhirlBreaking,
+    ];
+    /// FMU enumeration value (1-based).
+    pub fn value(self) -> i64 {
+        match self {
+            Controller::PaperPid => 1,
+            Controller::RetunedPid => 2,
+            Controller::Admittance => 3,
+            Controller::WhirlBreaking => 4,
+        }
+    }
+    /// From an FMU enumeration value.
+    pub fn from_value(v: i64) -> Option<Controller> {
+        Controller::ALL.into_iter().find(|c| c.value() == v)
+    }
+    /// FMU item name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Controller::PaperPid => "paperPid",
+            Controller::RetunedPid => "retunedPid",
+            Controller::Admittance => "admittance",
+            Controller::WhirlBreaking => "whirlBreaking",
+        }
+    }
+    /// One-line description (FMU enumeration item description).
+    pub fn description(self) -> &'static str {
+        match self {
+            Controller::PaperPid => "The paper's PID, eq. (18), gains pid.*",
+            Controller::RetunedPid => {
+                "PID re-tuned on the identified plant (gain margin >= 6 dB, phase margin >= 45 deg over +-30 % plants), gains control.retuned.*"
+            }
+            Controller::Admittance => {
+                "Contact-force reducing admittance law: yields under the contact force within the voltage limits, then recentres; control.admittance.*"
+            }
+            Controller::WhirlBreaking => {
+                "Whirl-breaking law: admittance plus strong damping of the bearing motion; control.whirl.*"
+            }
+        }
+    }
+}
+
+/// Gains of the re-tuned PID (same structure as eq. (18), negative feedback).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RetunedPidParams {
+    /// Proportional gain [N/m].
+    pub kp: f64,
+    /// Integral gain [N/(m s)].
+    pub ki: f64,
+    /// Derivative gain [N s/m].
+    pub kd: f64,
+    /// Derivative filter cut-off [rad/s].
+    pub cutoff: f64,
+}
+
+/// Parameters of a contact-force law (admittance and whirl breaking share the structure):
+/// u_c = softening · LP(x_b) + LP(yield · f_c − damping · v_b), LP a first-order low-pass at
+/// `cutoff` (the roll-off keeps the loop gain low at the line's wave modes near 1.5 and 3 kHz).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ForceLawParams {
+    /// Softening: positive feedback of x_b [N/m]; lowers the bearing's static stiffness by the
+    /// factor 1 − softening · G(0) (G(0) = 7.5 nm/N nominal).
+    pub softening: f64,
+    /// Yield: feed-forward of the contact force into u_c [1] (u_c = yield · f_c moves the
+    /// bearing along the force).
+    pub yield_gain: f64,
+    /// Damping: negative feedback of v_b [N s/m].
+    pub damping: f64,
+    /// Low-pass cut-off of both paths [rad/s].
+    pub cutoff: f64,
+}
+
+/// Parameters of the controllers beyond the paper's PID.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ControlParams {
+    /// Re-tuned PID.
+    pub retuned: RetunedPidParams,
+    /// Admittance (contact-force reducing) law.
+    pub admittance: ForceLawParams,
+    /// Whirl-breaking law.
+    pub whirl: ForceLawParams,
+}
+
+impl Default for ControlParams {
+    fn default() -> Self {
+        ControlParams {
+            // Chosen by examples/control_design.rs (docs/control.md, section 3).
+            retuned: RetunedPidParams {
+                kp: 2.0e6,
+                ki: 1.0e9,
+                kd: 1.0e3,
+                cutoff: 2.0 * PI * 1000.0,
+            },
+            admittance: ForceLawParams {
+                softening: 0.0,
+                yield_gain: 4.0,
+                damping: 1.0e3,
+                cutoff: 2.0 * PI * 300.0,
+            },
+            whirl: ForceLawParams {
+                softening: 0.0,
+                yield_gain: 2.0,
+                damping: 1.0e3,
+                cutoff: 2.0 * PI * 600.0,
+            },
+        }
+    }
+}
+
+/// The linear law of one axis (module documentation):
+/// u_lin = g_x x_b + g_v v_b + g_z z + g_w w,
+/// ż = x_b (integrator, r_z = 0) or ż = r_z (x_b − z) (low-pass),
+/// ẇ = r_w (a_x x_b + a_v v_b + a_f f_c − w).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearLaw {
+    /// Gain on x_b [N/m].
+    pub gx: f64,
+    /// Gain on v_b [N s/m].
+    pub gv: f64,
+    /// Gain on z [N/(m s) for the integrator, N/m for the low-pass].
+    pub gz: f64,
+    /// Gain on w [N/m when w is a displacement, 1 when it is a force].
+    pub gw: f64,
+    /// Rate of z [rad/s]; 0 makes z the integral of x_b (frozen while saturated).
+    pub z_rate: f64,
+    /// Rate r_w of the w filter [rad/s].
+    pub w_rate: f64,
+    /// Weight a_x of x_b in the w filter's input.
+    pub w_x: f64,
+    /// Weight a_v of v_b in the w filter's input [N s/m when w is a force].
+    pub w_v: f64,
+    /// Weight a_f of f_c in the w filter's input [1 when w is a force].
+    pub w_f: f64,
+}
+
+impl LinearLaw {
+    /// The law of the selected controller (`p.controller`), regardless of `pid.enabled`.
+    pub fn of(p: &BearingParams) -> LinearLaw {
+        Self::for_controller(p, p.controller)
+    }
+
+    /// The law of controller `c` with the gains in `p`.
+    pub fn for_controller(p: &BearingParams, c: Controller) -> LinearLaw {
+        match c {
+            Controller::PaperPid => Self::pid(p.pid.kp, p.pid.ki, p.pid.kd, p.pid.cutoff),
+            Controller::RetunedPid => {
+                let r = &p.control.retuned;
+                Self::pid(r.kp, r.ki, r.kd, r.cutoff)
+            }
+            Controller::Admittance => Self::force_law(&p.control.admittance),
+            Controller::WhirlBreaking => Self::force_law(&p.control.whirl),
+        }
+    }
+
+    /// Eq. (18) with the negative-feedback sign: u = −(k_p x + k_i z + k_d ω_c (x − w)),
+    /// ż = x, ẇ = ω_c (x − w).
+    pub fn pid(kp: f64, ki: f64, kd: f64, cutoff: f64) -> LinearLaw {
+        LinearLaw {
+            gx: -(kp + kd * cutoff),
+            gv: 0.0,
+            gz: -ki,
+            gw: kd * cutoff,
+            z_rate: 0.0,
+            w_rate: cutoff,
+            w_x: 1.0,
+            w_v: 0.0,
+            w_f: 0.0,
+        }
+    }
+
+    /// u = softening · z + w, ż = r (x_b − z), ẇ = r (yield · f_c − damping · v_b − w).
+    pub fn force_law(f: &ForceLawParams) -> LinearLaw {
+        LinearLaw {
+            gx: 0.0,
+            gv: 0.0,
+            gz: f.softening,
+            gw: 1.0,
+            z_rate: f.cutoff,
+            w_rate: f.cutoff,
+            w_x: 0.0,
+            w_v: -f.damping,
+            w_f: f.yield_gain,
+        }
+    }
+
+    /// Feedback part K_x(s) = U_c/X_b.
+    pub fn k_x(&self, s: C64) -> C64 {
+        let z = if self.z_rate == 0.0 {
+            C64::new(1.0, 0.0) / s
+        } else {
+            self.z_rate / (s + self.z_rate)
+        };
+        C64::new(self.gx, 0.0)
+            + s * self.gv
+            + z * self.gz
+            + (s * self.w_v + self.w_x) * (self.gw * self.w_rate) / (s + self.w_rate)
+    }
+
+    /// Feed-forward part K_f(s) = U_c/F_c.
+    pub fn k_f(&self, s: C64) -> C64 {
+        C64::new(self.gw * self.w_rate * self.w_f, 0.0) / (s + self.w_rate)
+    }
+
+    /// Whether the filter state w is a force (scaled differently in the engine).
+    pub fn w_is_force(&self) -> bool {
+        self.w_f != 0.0 || self.w_v != 0.0
+    }
+}
+
+/// The uncontrolled axis on a frequency grid: G = X_b/U_c and G_f = X_b/F_c (exact line).
+/// The controller does not change them, so a design search evaluates many laws on one set.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlantFrf {
+    /// Frequencies [rad/s].
+    pub grid: Vec<f64>,
+    /// X_b/U_c (u_c with + on stack L, − on stack R, eq. 19).
+    pub g: Vec<C64>,
+    /// X_b/F_c.
+    pub gf: Vec<C64>,
+}
+
+impl PlantFrf {
+    /// Evaluate plant `p` on `grid`.
+    pub fn new(p: &BearingParams, grid: &[f64]) -> PlantFrf {
+        let mut q = p.clone();
+        q.pid.enabled = false;
+        let mut g = Vec::with_capacity(grid.len());
+        let mut gf = Vec::with_capacity(grid.len());
+        for &w in grid {
+            let h = frf(&q, w, None);
+            g.push(h[1][0] - h[1][2]);
+            gf.push(h[1][1]);
+        }
+        PlantFrf {
+            grid: grid.to_vec(),
+            g,
+            gf,
+        }
+    }
+    /// Loop transfer L = −K_x G of `law` on the grid.
+    pub fn loop_transfer(&self, law: &LinearLaw) -> Vec<C64> {
+        self.grid
+            .iter()
+            .zip(&self.g)
+            .map(|(&w, &g)| -law.k_x(C64::new(0.0, w)) * g)
+            .collect()
+    }
+    /// Closed-loop compliance X_b/F_c = (G_f + G K_f)/(1 − G K_x) of `law` on the grid.
+    pub fn compliance(&self, law: &LinearLaw) -> Vec<C64> {
+        self.grid
+            .iter()
+            .zip(self.g.iter().zip(&self.gf))
+            .map(|(&w, (&g, &gf))| {
+                let s = C64::new(0.0, w);
+                (gf + g * law.k_f(s)) / (C64::new(1.0, 0.0) - g * law.k_x(s))
+            })
+            .collect()
+    }
+    /// Margins of `law`.
+    pub fn margins(&self, law: &LinearLaw) -> Margins {
+        margins_of(&self.grid, &self.loop_transfer(law))
+    }
+}
+
+/// Open-loop plant G(jω) = X_b/U_c of one uncontrolled axis (exact distributed line):
+/// u_c acts with + on stack L and − on stack R, eq. (19).
+pub fn plant(p: &BearingParams, omega: f64) -> C64 {
+    let mut q = p.clone();
+    q.pid.enabled = false;
+    let h = frf(&q, omega, None);
+    h[1][0] - h[1][2]
+}
+
+/// Compliance X_b/F_c of the axis to the contact force, with the selected controller closing
+/// the loop if `p.pid.enabled` (exact line).
+pub fn compliance(p: &BearingParams, omega: f64) -> C64 {
+    frf(p, omega, None)[1][1]
+}
+
+/// Loop transfer L(jω) = −K_x(jω) G(jω) of controller `law`.
+pub fn loop_transfer(p: &BearingParams, law: &LinearLaw, omega: f64) -> C64 {
+    let s = C64::new(0.0, omega);
+    -law.k_x(s) * plant(p, omega)
+}
+
+/// Log-spaced frequency grid [rad/s] used by the margin analysis: 0.1 Hz to 50 kHz, 6000
+/// points (about 860 per decade, so the 579 Hz mode with ζ ≈ 0.1 is resolved by ~100 points
+/// across its half-power width).
+pub fn analysis_grid() -> Vec<f64> {
+    let n = 6000;
+    let (lo, hi) = (2.0 * PI * 0.1, 2.0 * PI * 5.0e4);
+    (0..n)
+        .map(|i| lo * (hi / lo).powf(i as f64 / (n - 1) as f64))
+        .collect()
+}
+
+/// Stability margins of a loop.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Margins {
+    /// Gain margin [1]: smallest 1/|L| at a crossing of the negative real axis (∞ if none).
+    pub gain: f64,
+    /// Frequency of that crossing [Hz] (0 for the DC limit of a positive-feedback law).
+    pub gain_freq_hz: f64,
+    /// Phase margin [deg]: smallest 180° − |∠L| at a crossing of |L| = 1 (∞ if none).
+    pub phase_deg: f64,
+    /// Frequency of that crossing [Hz].
+    pub phase_freq_hz: f64,
+    /// Modulus margin min |1 + L| [1] (distance of the Nyquist curve from −1).
+    pub modulus: f64,
+}
+
+impl Margins {
+    /// Gain margin in dB.
+    pub fn gain_db(&self) -> f64 {
+        20.0 * self.gain.log10()
+    }
+}
+
+/// Margins of L sampled on `grid` ([`analysis_grid`]); crossings are located by linear
+/// interpolation between grid points.
+pub fn margins_of(grid: &[f64], l: &[C64]) -> Margins {
+    let mut m = Margins {
+        gain: f64::INFINITY,
+        gain_freq_hz: f64::NAN,
+        phase_deg: f64::INFINITY,
+        phase_freq_hz: f64::NAN,
+        modulus: f64::INFINITY,
+    };
+    // DC limit: a law with L(0) real negative (positive feedback, no integrator) meets the
+    // negative real axis at ω → 0.
+    if l[0].re < 0.0 && l[0].im.abs() < 1e-3 * l[0].re.abs() {
+        m.gain = 1.0 / l[0].norm();
+        m.gain_freq_hz = 0.0;
+    }
+    for i in 0..l.len() {
+        m.modulus = m.modulus.min((l[i] + 1.0).norm());
+        if i == 0 {
+            continue;
+        }
+        let (a, b) = (l[i - 1], l[i]);
+        // Negative real axis: Im changes sign while Re < 0.
+        if a.im * b.im < 0.0 || (b.im == 0.0 && a.im != 0.0) {
+            let t = a.im / (a.im - b.im);
+            let re = a.re + t * (b.re - a.re);
+            if re < 0.0 && 1.0 / -re < m.gain {
+                m.gain = 1.0 / -re;
+                m.gain_freq_hz = (grid[i - 1] + t * (grid[i] - grid[i - 1])) / (2.0 * PI);
+            }
+        }
+        // Unit circle.
+        let (na, nb) = (a.norm() - 1.0, b.norm() - 1.0);
+        if na * nb < 0.0 {
+            let t = na / (na - nb);
+            let z = a + (b - a) * t;
+            let pm = 180.0 - z.arg().abs().to_degrees();
+            if pm < m.phase_deg {
+                m.phase_deg = pm;
+                m.phase_freq_hz = (grid[i - 1] + t * (grid[i] - grid[i - 1])) / (2.0 * PI);
+            }
+        }
+    }
+    m
+}
+
+/// Margins of `law` on plant `p` (exact line).
+pub fn margins(p: &BearingParams, law: &LinearLaw) -> Margins {
+    PlantFrf::new(p, &analysis_grid()).margins(law)
+}
+
+/// Names of the Table 1 and Table 2 parameters that the robustness study varies by ±30 %.
+pub const TABLE_PARAMETERS: [&str; 25] = [
+    // Table 1
+    "line.actuator_chamber.length",
+    "line.bearing_chamber.length",
+    "line.actuator_chamber.diameter",
+    "line.bearing_chamber.diameter",
+    "line.internal.length",
+    "line.internal.inner_diameter",
+    "line.internal.outer_diameter",
+    "line.internal.poisson_ratio",
+    "line.internal.youngs_modulus",
+    "line.external.length",
+    "line.external.inner_diameter",
+    "line.external.outer_diameter",
+    "line.external.poisson_ratio",
+    "line.external.youngs_modulus",
+    "fluid.bulk_modulus",
+    "fluid.viscosity",
+    "fluid.density",
+    // Table 2
+    "seal.stiffness",
+    "seal.damping",
+    "isolator.stiffness",
+    "isolator.damping",
+    "piezo.mass",
+    "piezo.stiffness",
+    "piezo.damping",
+    "plug.mass",
+];
+
+/// A perturbed plant: `factors[i]` multiplies [`TABLE_PARAMETERS`]`[i]`.
+pub fn perturbed(p: &BearingParams, factors: &[f64; 25]) -> BearingParams {
+    let mut q = p.clone();
+    for (name, f) in TABLE_PARAMETERS.iter().zip(factors) {
+        let v = q.get(name).unwrap_or(f64::NAN);
+        // Every name is in PARAMETERS (tested), so set cannot fail.
+        let _ = q.set(name, v * f);
+    }
+    q
+}
+
+/// The ±30 % plant set: the nominal plant, each parameter alone at 0.7 and 1.3 (50 plants),
+/// and `corners` random corners of the 25-dimensional box (every factor 0.7 or 1.3, drawn
+/// with a fixed xorshift seed so the set is reproducible). A plant whose pipe would have an
+/// outer diameter not above its inner diameter is skipped (not a pipe: the external pipe's
+/// outer diameter ×0.7 equals its inner diameter, 3.36 mm). Every plant in the set is valid.
+pub fn plant_set(p: &BearingParams, corners: usize) -> Vec<(String, BearingParams)> {
+    let mut out = vec![("nominal".to_string(), p.clone())];
+    for i in 0..25 {
+        for f in [0.7, 1.3] {
+            let mut fac = [1.0; 25];
+            fac[i] = f;
+            let q = perturbed(p, &fac);
+            if q.validate().is_ok() {
+                out.push((format!("{} x{f}", TABLE_PARAMETERS[i]), q));
+            }
+        }
+    }
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut n = 0;
+    while n < corners {
+        let mut fac = [1.0; 25];
+        for f in fac.iter_mut() {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            *f = if state & 1 == 0 { 0.7 } else { 1.3 };
+        }
+        let q = perturbed(p, &fac);
+        if q.validate().is_ok() {
+            n += 1;
+            out.push((format!("corner {n}"), q));
+        }
+    }
+    out
+}
+
+/// Worst margins of `c` over a plant set, with the name of the plant that attains each.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobustMargins {
+    /// Margins at the nominal plant.
+    pub nominal: Margins,
+    /// Smallest gain margin and its plant.
+    pub worst_gain: (f64, String),
+    /// Smallest phase margin [deg] and its plant.
+    pub worst_phase: (f64, String),
+    /// Smallest modulus margin and its plant.
+    pub worst_modulus: (f64, String),
+}
+
+/// Worst margins of `law` over the frequency responses `plants` (names alongside).
+pub fn robust_margins(law: &LinearLaw, plants: &[(String, PlantFrf)]) -> RobustMargins {
+    let nominal = plants[0].1.margins(law);
+    let mut r = RobustMargins {
+        nominal,
+        worst_gain: (f64::INFINITY, String::new()),
+        worst_phase: (f64::INFINITY, String::new()),
+        worst_modulus: (f64::INFINITY, String::new()),
+    };
+    for (name, q) in plants {
+        let m = q.margins(law);
+        if m.gain < r.worst_gain.0 {
+            r.worst_gain = (m.gain, name.clone());
+        }
+        if m.phase_deg < r.worst_phase.0 {
+            r.worst_phase = (m.phase_deg, name.clone());
+        }
+        if m.modulus < r.worst_modulus.0 {
+            r.worst_modulus = (m.modulus, name.clone());
+        }
+    }
+    r
+}
+
+/// Frequency responses of [`plant_set`] on [`analysis_grid`] (the first is the nominal plant).
+pub fn plant_frf_set(p: &BearingParams, corners: usize) -> Vec<(String, PlantFrf)> {
+    let grid = analysis_grid();
+    plant_set(p, corners)
+        .into_iter()
+        .map(|(n, q)| (n, PlantFrf::new(&q, &grid)))
+        .collect()
+}
+
+/// Static stiffness of the bearing against the contact force [N/m] with the selected
+/// controller acting (`p.pid.enabled`), from the exact model at 0.01 Hz (an integrator makes
+/// it grow without bound as ω → 0; the value then reports 0.01 Hz).
+pub fn static_stiffness(p: &BearingParams) -> f64 {
+    1.0 / compliance(p, 2.0 * PI * 0.01).norm()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn enumeration_values_round_trip() {
+        for c in Controller::ALL {
+            assert_eq!(Controller::from_value(c.value()), Some(c));
+        }
+        assert_eq!(Controller::from_value(0), None);
+        assert_eq!(Controller::from_value(5), None);
+    }
+
+    #[test]
+    fn table_parameters_exist() {
+        let p = BearingParams::default();
+        for n in TABLE_PARAMETERS {
+            assert!(p.get(n).is_some(), "{n}");
+        }
+    }
+
+    /// Margins of a known loop: L = k/(s+1)^3 has its phase crossover at ω = √3 with
+    /// |L| = k/8, so GM = 8/k.
+    #[test]
+    fn margins_of_third_order_loop() {
+        let grid: Vec<f64> = (0..20000)
+            .map(|i| 1e-2 * 1e5f64.powf(i as f64 / 19999.0))
+            .collect();
+        let k = 4.0;
+        let l: Vec<C64> = grid
+            .iter()
+            .map(|&w| {
+                let s = C64::new(0.0, w);
+                k / ((s + 1.0) * (s + 1.0) * (s + 1.0))
+            })
+            .collect();
+        let m = margins_of(&grid, &l);
+        // Linear interpolation between grid points 0.06 % apart: error ≪ 1e-4.
+        assert!((m.gain - 2.0).abs() < 1e-4, "{}", m.gain);
+        assert!((m.gain_freq_hz * 2.0 * PI - 3f64.sqrt()).abs() < 1e-3);
+        // |L| = 1 at ω = sqrt(k^(2/3) − 1); PM = 180 − 3 atan(ω).
+        let wc = (k.powf(2.0 / 3.0) - 1.0).sqrt();
+        let pm = 180.0 - 3.0 * wc.atan().to_degrees();
+        assert!((m.phase_deg - pm).abs() < 1e-2, "{} vs {pm}", m.phase_deg);
+    }
+}
