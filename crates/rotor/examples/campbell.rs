@@ -27,6 +27,8 @@ fn panel(
     chart
         .configure_mesh()
         .x_desc("spin speed Ω [rad/s]")
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.0}"))
         .y_desc("whirl frequency [rad/s]")
         .label_style(("sans-serif", 15))
         .axis_desc_style(("sans-serif", 17))

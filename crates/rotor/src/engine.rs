@@ -17,11 +17,31 @@
 
 use crate::analysis::closed_loop_abscissa;
 use crate::contact::ContactEval;
-use crate::model::{Ladder, Model, LADDER_LEVELS};
+use crate::model::{Ladder, Level, Model, LADDER_LEVELS};
 use crate::{RotorError, RotorParams};
-use nalgebra::{DVector, Matrix4, Vector4};
+use nalgebra::{DMatrix, DVector, Matrix4, Vector4};
 use num_complex::Complex64;
 use std::sync::Arc;
+
+/// Which discretisation a substep uses: a ladder rung, or the series for a micro step (AMBs on?).
+#[derive(Clone, Copy, Debug)]
+enum Lv {
+    Ladder(usize, usize),
+    Micro(bool),
+}
+
+/// Terms of the exponential series of a micro step.
+const MICRO_TERMS: usize = 12;
+/// 1/k! for k = 0..=MICRO_TERMS + 2.
+const INV_FACT: [f64; MICRO_TERMS + 3] = {
+    let mut a = [1.0; MICRO_TERMS + 3];
+    let mut k = 1;
+    while k < MICRO_TERMS + 3 {
+        a[k] = a[k - 1] / k as f64;
+        k += 1;
+    }
+    a
+};
 
 /// Largest communication step accepted by [`RotorAmb::step`] [s].
 pub const MAX_STEP: f64 = 1.0;
@@ -96,6 +116,8 @@ struct Dynamic {
     fc_prev: [f64; 4],
     /// Length of the last substep [s].
     dt_prev: f64,
+    /// Base substep (canonical) of the last communication step [s] (0: none yet).
+    last_dt0: f64,
     /// Friction drag torque at A, B [N m].
     torque: [f64; 2],
     /// Normal force at A, B [N].
@@ -127,6 +149,8 @@ struct Scratch {
     u0: DVector<f64>,
     u1: DVector<f64>,
     tmp: DVector<f64>,
+    h1: DVector<f64>,
+    h2: DVector<f64>,
 }
 
 /// Work counters since construction (not part of the serialized state).
@@ -140,6 +164,8 @@ pub struct StepStats {
     pub newton_iterations: u64,
     /// Substeps rejected by the dyadic refinement (onset location, events).
     pub rejected: u64,
+    /// Discretisation ladders built (one matrix exponential and 5 doublings each).
+    pub ladders_built: u64,
 }
 
 /// The rotor on two AMBs with contact at auxiliary bearings A and B.
@@ -154,6 +180,8 @@ pub struct RotorAmb {
     /// Discretisation ladders (immutable once built), shared between clones likewise.
     ladders: Vec<Arc<Ladder>>,
     scratch: Scratch,
+    /// Work space of a micro step's contact sensitivities (phi, g0, g1 unused).
+    micro: Level,
     stats: StepStats,
 }
 
@@ -216,6 +244,8 @@ impl RotorAmb {
             u0: DVector::zeros(model.nq()),
             u1: DVector::zeros(model.nq()),
             tmp: DVector::zeros(model.nq()),
+            h1: DVector::zeros(n),
+            h2: DVector::zeros(n),
         };
         let mut r = RotorAmb {
             params: params.clone(),
@@ -227,6 +257,7 @@ impl RotorAmb {
                 fc: [0.0; 4],
                 fc_prev: [0.0; 4],
                 dt_prev: 0.0,
+                last_dt0: 0.0,
                 torque: [0.0; 2],
                 normal: [0.0; 2],
                 delta: [0.0; 2],
@@ -237,6 +268,15 @@ impl RotorAmb {
             },
             ladders: Vec::new(),
             scratch,
+            micro: Level {
+                dt: 0.0,
+                phi: DMatrix::zeros(0, 0),
+                g0: DMatrix::zeros(0, 0),
+                g1: DMatrix::zeros(0, 0),
+                g1c: DMatrix::zeros(n, 4),
+                sx: Matrix4::zeros(),
+                sv: Matrix4::zeros(),
+            },
             stats: StepStats::default(),
         };
         let o = r.output();
@@ -382,14 +422,7 @@ impl RotorAmb {
         self.state.s = s_keep;
         self.state.peak = self.state.normal;
         self.scratch.s.as_mut_slice().copy_from_slice(&self.state.s);
-        let mut res = Ok(());
-        for i in 0..nsub {
-            let t0 = t + dt0 * i as f64;
-            if let Err(e) = self.base_substep(input, t, t0, dt0) {
-                res = Err(e);
-                break;
-            }
-        }
+        let mut res = self.cover(input, t, h, nsub, dt0);
         if res.is_ok()
             && (self.scratch.s.iter().any(|v| !v.is_finite()) || !self.state.omega.is_finite())
         {
@@ -399,6 +432,7 @@ impl RotorAmb {
             Ok(()) => {
                 self.state.s.copy_from_slice(self.scratch.s.as_slice());
                 self.state.time = t + h;
+                self.state.last_dt0 = canonical_step(dt0);
                 Ok(())
             }
             Err(e) => {
@@ -406,6 +440,105 @@ impl RotorAmb {
                 self.state = backup;
                 self.state.s = s_keep;
                 Err(e)
+            }
+        }
+    }
+
+    /// Cover [t, t + h]. A step whose base substep dt0 = h/n repeats the previous step's (or is
+    /// `solver.maxStep` itself) uses a ladder built for dt0: n equal base substeps. Any other
+    /// step (a one-off h of an adaptive master) avoids building a ladder (≈ 1 ms): full base
+    /// substeps of `solver.maxStep`, then the remainder as dyadic pieces of the same ladder, then
+    /// a last piece shorter than maxStep/32 by the series of the exponential. Deterministic in
+    /// the (serialized) state, so clones and round trips stay bit-identical.
+    fn cover(
+        &mut self,
+        input: &RotorInput,
+        t: f64,
+        h: f64,
+        nsub: usize,
+        dt0: f64,
+    ) -> Result<(), RotorError> {
+        let base = self.params.solver_max_step;
+        let c0 = canonical_step(dt0);
+        if c0.to_bits() == self.state.last_dt0.to_bits()
+            || c0.to_bits() == canonical_step(base).to_bits()
+        {
+            for i in 0..nsub {
+                self.base_substep(input, t, t + dt0 * i as f64, dt0, 1 << LADDER_LEVELS)?;
+            }
+            return Ok(());
+        }
+        let nfull = ((h / base) * (1.0 + 1e-12)).floor();
+        let nfull = if nfull * base > h { nfull - 1.0 } else { nfull }.max(0.0) as usize;
+        for i in 0..nfull {
+            self.base_substep(input, t, t + base * i as f64, base, 1 << LADDER_LEVELS)?;
+        }
+        let t1 = t + base * nfull as f64;
+        let rem = h - base * nfull as f64;
+        let dtf = base / (1u64 << LADDER_LEVELS) as f64;
+        let ticks = ((rem / dtf) * (1.0 + 1e-12))
+            .floor()
+            .clamp(0.0, ((1u64 << LADDER_LEVELS) - 1) as f64) as u64;
+        if ticks > 0 {
+            self.base_substep(input, t, t1, base, ticks)?;
+        }
+        let ta = t1 + dtf * ticks as f64;
+        let eps = rem - dtf * ticks as f64;
+        if eps > 1e-9 * dtf {
+            self.micro_step(input, t, ta, ta + eps)?;
+        }
+        Ok(())
+    }
+
+    /// A substep shorter than dt0/32 by the series of the matrix exponential (no ladder).
+    fn micro_step(
+        &mut self,
+        input: &RotorInput,
+        tc: f64,
+        ta: f64,
+        tb: f64,
+    ) -> Result<(), RotorError> {
+        let tf = self.params.amb_failure_time;
+        let amb_on = 0.5 * (ta + tb) < tf;
+        let pen = self.predict(Lv::Micro(amb_on), input, tc, ta, tb);
+        let contact = pen || self.in_contact();
+        self.stats.substeps += 1;
+        self.finish(Lv::Micro(amb_on), input, tc, ta, tb, contact)?;
+        self.state.amb_on = amb_on && tb < tf;
+        Ok(())
+    }
+
+    /// Γ1(ε)Ψ_c and the contact-node sensitivities for a micro step, into `self.micro`.
+    fn micro_sensitivities(&mut self, amb_on: bool, eps: f64) {
+        let m = &self.model;
+        let a = if amb_on { &m.a_on } else { &m.a_off };
+        let nq = m.nq();
+        let sc = &mut self.scratch;
+        for j in 0..4 {
+            let mut f = [0.0; 4];
+            f[j] = 1.0;
+            sc.tmp.fill(0.0);
+            m.aux_modal_force(&f, &mut sc.tmp);
+            // Γ1 B u = ε Σ (εA)^k B u/(k+2)!
+            sc.h2.fill(0.0);
+            for kk in (0..=MICRO_TERMS).rev() {
+                sc.h1.gemv(eps, a, &sc.h2, 0.0);
+                sc.h2.copy_from(&sc.h1);
+                for i in 0..nq {
+                    sc.h2[nq + i] += eps * sc.tmp[i] * INV_FACT[kk + 2];
+                }
+            }
+            self.micro.g1c.set_column(j, &sc.h2);
+        }
+        for j in 0..4 {
+            for b in 0..2 {
+                let col = self.micro.g1c.column(j);
+                let d = m.node_disp(&m.row_aux[b], col.as_slice());
+                let v = m.node_vel(&m.row_aux[b], col.as_slice());
+                self.micro.sx[(2 * b, j)] = d[0];
+                self.micro.sx[(2 * b + 1, j)] = d[1];
+                self.micro.sv[(2 * b, j)] = v[0];
+                self.micro.sv[(2 * b + 1, j)] = v[1];
             }
         }
     }
@@ -422,18 +555,20 @@ impl RotorAmb {
         if self.ladders.len() >= 4 {
             self.ladders.remove(0);
         }
+        self.stats.ladders_built += 1;
         self.ladders
             .push(Arc::new(Ladder::new(&self.model, dt0, amb_on)));
         self.ladders.len() - 1
     }
 
-    /// One base substep [t0, t0 + dt0], refined dyadically.
+    /// One base substep [t0, t0 + dt0 · end/32] (end = 32: a full one), refined dyadically.
     fn base_substep(
         &mut self,
         input: &RotorInput,
         tc: f64,
         t0: f64,
         dt0: f64,
+        end: u64,
     ) -> Result<(), RotorError> {
         let kmax = LADDER_LEVELS;
         let ticks: u64 = 1 << kmax;
@@ -448,9 +583,9 @@ impl RotorAmb {
         let ts1 = self.params.shock_start + self.params.shock_duration;
         let mut tick: u64 = 0;
         let mut kpref = if self.in_contact() { kc } else { 0 };
-        while tick < ticks {
+        while tick < end {
             let mut k = kpref;
-            while !tick.is_multiple_of(ticks >> k) {
+            while !tick.is_multiple_of(ticks >> k) || tick + (ticks >> k) > end {
                 k += 1;
             }
             loop {
@@ -472,14 +607,14 @@ impl RotorAmb {
                 }
                 let amb_on = 0.5 * (ta + tb) < tf;
                 let li = self.ladder_index(dt0, amb_on);
-                let pen = self.predict(li, k, input, tc, ta, tb);
+                let pen = self.predict(Lv::Ladder(li, k), input, tc, ta, tb);
                 if (pen && !in_contact && k < kmax) || (pen && k < kc) {
                     self.stats.rejected += 1;
                     k += 1;
                     continue;
                 }
                 self.stats.substeps += 1;
-                self.finish(li, k, input, tc, ta, tb, pen || in_contact)?;
+                self.finish(Lv::Ladder(li, k), input, tc, ta, tb, pen || in_contact)?;
                 self.state.amb_on = amb_on && tb < tf;
                 tick += size;
                 kpref = if self.in_contact() { kc } else { 0 };
@@ -509,18 +644,9 @@ impl RotorAmb {
 
     /// Free prediction (end contact force zero) into `scratch.pred`; returns whether the
     /// prediction penetrates at A or B at the end or at mid-step (cubic Hermite in time).
-    fn predict(
-        &mut self,
-        li: usize,
-        k: usize,
-        input: &RotorInput,
-        tc: f64,
-        ta: f64,
-        tb: f64,
-    ) -> bool {
+    fn predict(&mut self, which: Lv, input: &RotorInput, tc: f64, ta: f64, tb: f64) -> bool {
         let p = &self.params;
         let m = &self.model;
-        let lv = &self.ladders[li].levels[k];
         let dt = tb - ta;
         let nm = m.nm;
         let nq = m.nq();
@@ -543,7 +669,11 @@ impl RotorAmb {
         }
         // u1 <- u1 - u0 (FOH increment), then u0 += explicit ZOH forces.
         sc.u1 -= &sc.u0;
-        if self.ladders[li].amb_on {
+        let amb_on = match which {
+            Lv::Ladder(li, _) => self.ladders[li].amb_on,
+            Lv::Micro(on) => on,
+        };
+        if amb_on {
             let iff = m.iff();
             for b in 0..2 {
                 let f = [sc.s[iff + 2 * b], sc.s[iff + 2 * b + 1]];
@@ -569,9 +699,33 @@ impl RotorAmb {
             }
             sc.u0 += &sc.tmp;
         }
-        sc.pred.gemv(1.0, &lv.phi, &sc.s, 0.0);
-        sc.pred.gemv(1.0, &lv.g0, &sc.u0, 1.0);
-        sc.pred.gemv(1.0, &lv.g1, &sc.u1, 1.0);
+        match which {
+            Lv::Ladder(li, k) => {
+                let lv = &self.ladders[li].levels[k];
+                sc.pred.gemv(1.0, &lv.phi, &sc.s, 0.0);
+                sc.pred.gemv(1.0, &lv.g0, &sc.u0, 1.0);
+                sc.pred.gemv(1.0, &lv.g1, &sc.u1, 1.0);
+            }
+            Lv::Micro(on) => {
+                // Horner: Σ_k (εA)^k c_k with c_k = s/k! + ε B u0/(k+1)! + ε B Δu/(k+2)!
+                // (the series of Φ, Γ0, Γ1; ε ρ(A) ≤ 0.015 so 12 terms are exact to round-off).
+                let a = if on { &m.a_on } else { &m.a_off };
+                let eps = dt;
+                sc.pred.fill(0.0);
+                for kk in (0..=MICRO_TERMS).rev() {
+                    // pred <- ε A pred + c_kk
+                    sc.h1.gemv(eps, a, &sc.pred, 0.0);
+                    sc.pred.copy_from(&sc.h1);
+                    let (f0, f1, f2) = (INV_FACT[kk], INV_FACT[kk + 1], INV_FACT[kk + 2]);
+                    for i in 0..m.n {
+                        sc.pred[i] += sc.s[i] * f0;
+                    }
+                    for i in 0..nq {
+                        sc.pred[nq + i] += eps * (sc.u0[i] * f1 + sc.u1[i] * f2);
+                    }
+                }
+            }
+        }
         // Penetration check at the end and at mid-step.
         let xa = Self::bearing_at(input, tc, ta);
         let xb = Self::bearing_at(input, tc, tb);
@@ -603,16 +757,23 @@ impl RotorAmb {
     #[allow(clippy::too_many_arguments)]
     fn finish(
         &mut self,
-        li: usize,
-        k: usize,
+        which: Lv,
         input: &RotorInput,
         tc: f64,
         ta: f64,
         tb: f64,
         contact: bool,
     ) -> Result<(), RotorError> {
+        if contact {
+            if let Lv::Micro(on) = which {
+                self.micro_sensitivities(on, tb - ta);
+            }
+        }
         let m = &self.model;
-        let lv = &self.ladders[li].levels[k];
+        let lv: &Level = match which {
+            Lv::Ladder(li, k) => &self.ladders[li].levels[k],
+            Lv::Micro(_) => &self.micro,
+        };
         let dt = tb - ta;
         let om0 = self.state.omega;
         let xb = Self::bearing_at(input, tc, tb);

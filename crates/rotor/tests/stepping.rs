@@ -231,3 +231,45 @@ fn shock_throws_rotor_into_contact() {
         }
     }
 }
+
+/// An adaptive master's one-off step sizes (landing on output points, halving) are covered
+/// without building a ladder per size: full base substeps, dyadic pieces and a series micro step.
+/// The result matches a fixed-step run, in and out of contact.
+#[test]
+fn irregular_steps_match_fixed_steps() {
+    let p = RotorParams {
+        amb_failure_time: 1e-3,
+        ..Default::default()
+    };
+    let inp = RotorInput::default();
+    let t_end = 0.012;
+    let mut fixed = RotorAmb::new(&p).unwrap();
+    for i in 0..1200 {
+        fixed.step(&inp, i as f64 * 1e-5, 1e-5).unwrap();
+    }
+    let mut irr = RotorAmb::new(&p).unwrap();
+    let mut t = 0.0;
+    let mut k = 0u64;
+    while t < t_end - 1e-15 {
+        // Pseudo-random steps between 0.7 µs and 170 µs, never repeating twice in a row.
+        k = k
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let u = (k >> 11) as f64 / (1u64 << 53) as f64;
+        let h = (0.7e-6 * (170.0f64 / 0.7).powf(u)).min(t_end - t);
+        irr.step(&inp, t, h).unwrap();
+        t += h;
+    }
+    let (a, b) = (fixed.output(), irr.output());
+    let dv = (a.rotor_velocity[0][1] - b.rotor_velocity[0][1]).abs() / a.rotor_velocity[0][1].abs();
+    let dx = (a.rotor_displacement[0][1] - b.rotor_displacement[0][1]).abs();
+    println!(
+        "irregular vs fixed: rebound velocity {dv:.2e} (relative), position {dx:.2e} m; {:?}",
+        irr.stats()
+    );
+    // Same accuracy class as the fixed-step convergence test (measured 4e-5 and 6e-9 m, i.e.
+    // 1e-5 of the 0.5 mm excursion); bounds 1e-3 and 3e-8 m.
+    assert!(dv < 1e-3 && dx < 3e-8, "{dv} {dx}");
+    // Only the base ladders (AMBs on and off) were built: no ladder per step size.
+    assert!(irr.stats().ladders_built <= 2, "{:?}", irr.stats());
+}
