@@ -273,3 +273,106 @@ fn irregular_steps_match_fixed_steps() {
     // Only the base ladders (AMBs on and off) were built: no ladder per step size.
     assert!(irr.stats().ladders_built <= 2, "{:?}", irr.stats());
 }
+
+/// Friction drag slows the spin exactly as the reported drag torques say:
+/// Ω(t) − Ω(0) = Σ ∫ τ dt / J_p (trapezoidal over the outputs, 10 µs steps).
+#[test]
+fn friction_torque_decelerates_spin() {
+    let p = RotorParams {
+        amb_failure_time: 0.0,
+        unbalance: 0.0,
+        friction: 0.3,
+        ..Default::default()
+    };
+    let mut r = RotorAmb::new(&p).unwrap();
+    let inp = RotorInput::default();
+    let h = 1e-6; // one substep per step, so the output torques are the substep torques
+    let jp = r.model().polar_inertia;
+    let mut impulse = 0.0;
+    let mut tau_prev = 0.0;
+    for i in 0..40_000 {
+        r.step(&inp, i as f64 * h, h).unwrap();
+        let o = r.output();
+        let tau = o.drag_torque[0] + o.drag_torque[1];
+        impulse += 0.5 * (tau + tau_prev) * h;
+        tau_prev = tau;
+    }
+    let dom = r.output().spin_speed - p.speed;
+    println!(
+        "spin change {dom:.6} rad/s, torque impulse / J_p {:.6} rad/s",
+        impulse / jp
+    );
+    assert!(dom < -0.1, "friction must slow the spin: {dom}");
+    // Same trapezoidal rule as the engine, except in the few steps where a contact onset is
+    // refined into sub-µs pieces whose torques the outputs do not show: measured 2e-5 relative.
+    assert!((dom - impulse / jp).abs() < 1e-4 * dom.abs());
+}
+
+/// The initial state is on the steady unbalance orbit: no start-up transient.
+#[test]
+fn unbalance_orbit_is_steady_from_the_start() {
+    let p = RotorParams::default();
+    let mut r = RotorAmb::new(&p).unwrap();
+    let inp = RotorInput::default();
+    let h = 10e-6;
+    let mut amp = [0.0f64; 2];
+    for i in 0..20_000 {
+        r.step(&inp, i as f64 * h, h).unwrap();
+        let x = r.output().midspan_displacement[0];
+        let w = if i < 2000 {
+            0
+        } else if i >= 18_000 {
+            1
+        } else {
+            continue;
+        };
+        amp[w] = amp[w].max(x.abs());
+    }
+    println!(
+        "mid-span orbit amplitude: first 20 ms {:.6e} m, last 20 ms {:.6e} m",
+        amp[0], amp[1]
+    );
+    assert!(amp[0] > 1e-7);
+    // A start-up transient of the heavily damped rigid modes would show up as a difference of
+    // order 1; the FOH of the unbalance force leaves ~1e-6.
+    assert!((amp[0] - amp[1]).abs() < 1e-3 * amp[1]);
+}
+
+/// AMB forces respect the 2.6 kN capacity along each 45° control axis (plus the
+/// negative-stiffness force, which is not limited) during a 20 g shock on a failed-free rotor.
+#[test]
+fn amb_force_saturates_at_capacity() {
+    let p = RotorParams {
+        shock_acceleration: -20.0 * aab_rotor::G0,
+        shock_start: 0.0,
+        shock_duration: 0.05,
+        amb_force_capacity: 500.0,
+        ..Default::default()
+    };
+    let mut r = RotorAmb::new(&p).unwrap();
+    let inp = RotorInput::default();
+    let s = std::f64::consts::FRAC_1_SQRT_2;
+    let mut hit = false;
+    for i in 0..3000 {
+        r.step(&inp, i as f64 * 10e-6, 10e-6).unwrap();
+        let o = r.output();
+        for b in 0..2 {
+            let x = o.amb_displacement[b];
+            let f = [
+                o.amb_force[b][0] - p.amb_negative_stiffness * x[0],
+                o.amb_force[b][1] - p.amb_negative_stiffness * x[1],
+            ];
+            let (a1, a2) = (s * (f[0] + f[1]), s * (-f[0] + f[1]));
+            assert!(a1.abs() <= 500.0 * (1.0 + 1e-12) && a2.abs() <= 500.0 * (1.0 + 1e-12));
+            if a1.abs() > 499.9 || a2.abs() > 499.9 {
+                hit = true;
+            }
+        }
+    }
+    // 20 g on 6.5 kg is 1.3 kN, more than the 2 × √2 × 500 N the AMBs can give vertically.
+    assert!(hit, "the AMBs should have saturated");
+    assert!(
+        r.output().normal_force.iter().any(|&f| f > 0.0),
+        "rotor pushed into the bearings"
+    );
+}
