@@ -614,7 +614,15 @@ impl RotorAmb {
                     continue;
                 }
                 self.stats.substeps += 1;
-                self.finish(Lv::Ladder(li, k), input, tc, ta, tb, pen || in_contact)?;
+                match self.finish(Lv::Ladder(li, k), input, tc, ta, tb, pen || in_contact) {
+                    // A contact solve that fails is retried on a shorter substep.
+                    Err(RotorError::ContactSolve { .. }) if k < kmax => {
+                        self.stats.rejected += 1;
+                        k += 1;
+                        continue;
+                    }
+                    r => r?,
+                }
                 self.state.amb_on = amb_on && tb < tf;
                 tick += size;
                 kpref = if self.in_contact() { kc } else { 0 };
@@ -822,48 +830,59 @@ impl RotorAmb {
                     let jac = Matrix4::identity() - ld * lv.sx - lvv * lv.sv;
                     (r, jac)
                 };
-            let (mut r, mut jac) = eval(&f, &mut evals);
-            let mut rn = r.norm();
+            // Newton with line search; if it fails from the extrapolated start, once more from
+            // F = 0 (from below, the normal-force residual converges monotonically).
+            let guess = f;
+            let mut rn = f64::INFINITY;
             let mut converged = false;
             self.stats.contact_substeps += 1;
-            for _ in 0..60 {
-                self.stats.newton_iterations += 1;
-                let scale = 1.0 + f.norm();
-                if rn <= 1e-9 * scale {
+            for start in [guess, Vector4::zeros()] {
+                f = start;
+                let (mut r, mut jac) = eval(&f, &mut evals);
+                rn = r.norm();
+                for _ in 0..60 {
+                    self.stats.newton_iterations += 1;
+                    let scale = 1.0 + f.norm();
+                    if rn <= 1e-9 * scale {
+                        converged = true;
+                        break;
+                    }
+                    let step = match jac.try_inverse() {
+                        Some(ji) => ji * r,
+                        None => r,
+                    };
+                    let mut lam = 1.0;
+                    let mut accepted = false;
+                    for _ in 0..30 {
+                        let fnew = f - step * lam;
+                        let mut evn = [ContactEval::default(); 2];
+                        let (rnew, jnew) = eval(&fnew, &mut evn);
+                        let rnn = rnew.norm();
+                        if rnn < rn || lam < 1e-6 {
+                            f = fnew;
+                            r = rnew;
+                            jac = jnew;
+                            rn = rnn;
+                            evals = evn;
+                            accepted = true;
+                            break;
+                        }
+                        lam *= 0.5;
+                    }
+                    if !accepted {
+                        break;
+                    }
+                    if (step * lam).norm() <= 1e-12 * scale {
+                        converged = rn <= 1e-6 * scale;
+                        break;
+                    }
+                }
+                if converged || rn <= 1e-6 * (1.0 + f.norm()) {
                     converged = true;
                     break;
                 }
-                let step = match jac.try_inverse() {
-                    Some(ji) => ji * r,
-                    None => r,
-                };
-                let mut lam = 1.0;
-                let mut accepted = false;
-                for _ in 0..30 {
-                    let fnew = f - step * lam;
-                    let mut evn = [ContactEval::default(); 2];
-                    let (rnew, jnew) = eval(&fnew, &mut evn);
-                    let rnn = rnew.norm();
-                    if rnn < rn || lam < 1e-6 {
-                        f = fnew;
-                        r = rnew;
-                        jac = jnew;
-                        rn = rnn;
-                        evals = evn;
-                        accepted = true;
-                        break;
-                    }
-                    lam *= 0.5;
-                }
-                if !accepted {
-                    break;
-                }
-                if (step * lam).norm() <= 1e-12 * scale {
-                    converged = rn <= 1e-6 * scale;
-                    break;
-                }
             }
-            if !converged && rn > 1e-6 * (1.0 + f.norm()) {
+            if !converged {
                 return Err(RotorError::ContactSolve {
                     t: tb,
                     residual: rn,

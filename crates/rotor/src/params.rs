@@ -127,8 +127,9 @@ rotor_params! {
     /// AMB stator/core radial air gap [m]. Paper: 0.8 mm. Only checked: the auxiliary
     /// clearance must be smaller, so that the auxiliary bearings protect the AMBs.
     amb_clearance: "amb.clearance", "m", 0.8e-3, [1.0e-4, 5.0e-3];
-    /// E: Young's modulus of collar and auxiliary bearing in eq. (3)-(4) [Pa] (steel).
-    contact_youngs_modulus: "contact.youngsModulus", "Pa", 2.1e11, [1.0e9, 1.0e12];
+    /// E: Young's modulus of collar and auxiliary bearing in eq. (3)-(4) [Pa] (steel). Bounds:
+    /// metals, magnesium (45 GPa) to tungsten carbide (≈ 650 GPa).
+    contact_youngs_modulus: "contact.youngsModulus", "Pa", 2.1e11, [4.0e10, 7.0e11];
     /// ν: Poisson's ratio of collar and auxiliary bearing in eq. (3) [1] (steel).
     contact_poisson_ratio: "contact.poissonRatio", "1", 0.3, [0.0, 0.499];
     /// L_i: axial length of the auxiliary-bearing contact, eq. (3)-(4) [m]. Not in the paper:
@@ -143,8 +144,9 @@ rotor_params! {
     /// (3)-(4). Not in the paper (eq. (3) is purely elastic); 5 s/m gives a coefficient of
     /// restitution ≈ 1 - 2χv/3 ≈ 0.67 for the 0.1 m/s impact of a 0.5 mm drop. 0: elastic.
     contact_damping: "contact.damping", "s/m", 5.0, [0.0, 1000.0];
-    /// E: Young's modulus of the shaft, eq. (1) [Pa] (steel).
-    rotor_youngs_modulus: "rotor.youngsModulus", "Pa", 2.1e11, [1.0e9, 1.0e12];
+    /// E: Young's modulus of the shaft, eq. (1) [Pa] (steel). Bounds as for the contact: a much
+    /// softer shaft would sag more than the clearance under its own weight.
+    rotor_youngs_modulus: "rotor.youngsModulus", "Pa", 2.1e11, [4.0e10, 7.0e11];
     /// ν: Poisson's ratio of the shaft (shear modulus G = E/(2(1+ν)), Timoshenko) [1].
     rotor_poisson_ratio: "rotor.poissonRatio", "1", 0.3, [0.0, 0.499];
     /// ρ: density of shaft, collars and AMB cores [kg/m³] (steel).

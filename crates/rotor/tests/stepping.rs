@@ -376,3 +376,61 @@ fn amb_force_saturates_at_capacity() {
         "rotor pushed into the bearings"
     );
 }
+
+/// Random parameters within their bounds, random bearing motion and random steps (1 µs..1 ms):
+/// the engine never panics, and a step only fails on an unstable closed loop at `new` (refused)
+/// — the contact solve always converges (retrying on shorter substeps if needed).
+#[test]
+fn random_parameters_and_inputs_are_robust() {
+    let mut k: u64 = 12345;
+    let mut rnd = || {
+        k = k
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (k >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut steps = 0;
+    let mut built = 0;
+    for _ in 0..120 {
+        let mut p = RotorParams::default();
+        for spec in PARAMETERS {
+            if rnd() < 0.3 {
+                let (lo, hi) = (spec.min, spec.max);
+                let v = if lo > 0.0 && hi / lo > 100.0 {
+                    (lo.ln() + rnd() * (hi.ln() - lo.ln())).exp()
+                } else {
+                    lo + rnd() * (hi - lo)
+                };
+                p.set(spec.name, v).unwrap();
+            }
+        }
+        if p.validate().is_err() {
+            continue;
+        }
+        let mut r = match RotorAmb::new(&p) {
+            Ok(r) => r,
+            Err(RotorError::Model { .. }) => continue,
+            Err(e) => panic!("unexpected error {e:?} for {p:?}"),
+        };
+        built += 1;
+        let mut t = 0.0;
+        let mut inp = RotorInput::default();
+        for _ in 0..100 {
+            let h = (1e-6f64.ln() + rnd() * (1e-3f64.ln() - 1e-6f64.ln())).exp();
+            if rnd() < 0.2 {
+                for b in 0..2 {
+                    for j in 0..2 {
+                        inp.aux[b].displacement[j] = (rnd() - 0.5) * 2e-4;
+                        inp.aux[b].velocity[j] = (rnd() - 0.5) * 0.2;
+                    }
+                }
+            }
+            r.step(&inp, t, h)
+                .unwrap_or_else(|e| panic!("{e:?} at t = {t}, h = {h}, {p:?}"));
+            t += h;
+            steps += 1;
+        }
+    }
+    println!("{built} models built, {steps} steps");
+    assert!(built >= 20 && steps >= 2000);
+}
