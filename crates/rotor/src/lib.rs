@@ -10,6 +10,8 @@
 #![warn(missing_docs)]
 // Index loops mirror the matrix notation of the equations.
 #![allow(clippy::needless_range_loop)]
+// Units are written in square brackets ([N], [m/s]), which rustdoc would take for links.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod analysis;
 pub mod contact;

@@ -503,3 +503,21 @@ fn clone_and_serde_are_bit_identical() {
     assert_eq!(bits(r.linear_state()), bits(c.linear_state()));
     assert_eq!(bits(r.linear_state()), bits(d.linear_state()));
 }
+
+/// The chosen layout reproduces the paper's two rigid-body frequencies with k_p alone as the
+/// bearing stiffness (the paper's convention), and the physical k_p − k_s model is far below.
+#[test]
+fn paper_rigid_body_frequencies_with_kp_alone() {
+    let p = RotorParams::default();
+    let kp = zero_speed_frequencies(&p, AmbStiffness::ProportionalOnly).unwrap();
+    let net = zero_speed_frequencies(&p, AmbStiffness::Net).unwrap();
+    println!("k_p alone: {:?}\nk_p - k_s: {:?}", &kp[..4], &net[..4]);
+    // Paper: 1049 and 1252 rad/s; the layout was chosen to match them (0.5 % and 0.6 %).
+    assert!((kp[0] - 1049.0).abs() < 0.01 * 1049.0);
+    assert!((kp[1] - 1252.0).abs() < 0.01 * 1252.0);
+    // Flexible modes: within the ±10 % that the unknown mass distribution allows.
+    assert!((kp[2] - 2329.0).abs() < 0.1 * 2329.0);
+    assert!((kp[3] - 4599.0).abs() < 0.1 * 4599.0);
+    // Net stiffness 1.2 MN/m instead of 5.1 MN/m: rigid modes well below.
+    assert!(net[0] < 0.3 * kp[0] && net[1] < 0.6 * kp[1]);
+}
