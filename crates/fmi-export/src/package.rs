@@ -125,3 +125,47 @@ pub fn write_fmu<M: Model>(library: &Path, out: &Path) -> std::io::Result<()> {
     }
     std::fs::rename(tmp, out)
 }
+
+/// The command line of an FMU crate's packing binary (`src/bin/pack.rs`, one line):
+///
+/// - `--model-description PATH` writes the generated `modelDescription.xml`;
+/// - `--check-model-description PATH` fails if the file differs from the generated text;
+/// - `--pack LIBRARY OUT.fmu` writes the `.fmu` around the built shared library.
+///
+/// Each FMU has its own binary because an executable cannot link two FMU crates: both export
+/// the same `fmi3*` symbols.
+pub fn cli<M: Model>() -> std::process::ExitCode {
+    use std::process::ExitCode;
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let name = M::info().model_identifier;
+    if let Err(e) = crate::variables::check_table(M::variables()) {
+        eprintln!("{name}: inconsistent variable table: {e}");
+        return ExitCode::FAILURE;
+    }
+    let result = match args.iter().map(String::as_str).collect::<Vec<_>>()[..] {
+        ["--model-description", path] => {
+            std::fs::write(path, crate::xml::model_description::<M>()).map_err(|e| e.to_string())
+        }
+        ["--check-model-description", path] => match std::fs::read_to_string(path) {
+            Ok(text) if text == crate::xml::model_description::<M>() => Ok(()),
+            Ok(_) => Err(format!(
+                "{path} differs from the variable table; regenerate it with --model-description"
+            )),
+            Err(e) => Err(format!("{path}: {e}")),
+        },
+        ["--pack", library, out] => {
+            write_fmu::<M>(Path::new(library), Path::new(out)).map_err(|e| e.to_string())
+        }
+        _ => Err(
+            "usage: --model-description PATH | --check-model-description PATH | --pack LIBRARY OUT.fmu"
+                .to_owned(),
+        ),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("{name}: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

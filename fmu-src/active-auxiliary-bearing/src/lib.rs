@@ -444,3 +444,21 @@ fn table() -> Vec<Variable<Bearing>> {
 }
 
 aab_fmi_export::export_fmu!(Bearing);
+
+/// The checked-in `modelDescription/ActiveAuxiliaryBearing.xml` is what this table generates: the published
+/// description cannot drift from the code. Regenerate with
+/// `cargo run -p active-auxiliary-bearing-fmu --bin active-auxiliary-bearing-pack -- --model-description modelDescription/ActiveAuxiliaryBearing.xml`.
+#[cfg(test)]
+mod model_description_tests {
+    #[test]
+    fn checked_in_model_description_matches_the_table() {
+        aab_fmi_export::check_table(<super::Bearing as aab_fmi_export::Model>::variables())
+            .unwrap();
+        let on_disk = include_str!("../../../modelDescription/ActiveAuxiliaryBearing.xml");
+        assert!(
+            on_disk == aab_fmi_export::xml::model_description::<super::Bearing>(),
+            "modelDescription/ActiveAuxiliaryBearing.xml differs from the variable table; regenerate it with \
+             `cargo run -p active-auxiliary-bearing-fmu --bin active-auxiliary-bearing-pack -- --model-description modelDescription/ActiveAuxiliaryBearing.xml`"
+        );
+    }
+}

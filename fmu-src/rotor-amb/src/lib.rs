@@ -340,6 +340,23 @@ fn table() -> Vec<Variable<Rotor>> {
 
 aab_fmi_export::export_fmu!(Rotor);
 
+/// The checked-in `modelDescription/RotorAMB.xml` is what this table generates: the published
+/// description cannot drift from the code. Regenerate with
+/// `cargo run -p rotor-amb-fmu --bin rotor-amb-pack -- --model-description modelDescription/RotorAMB.xml`.
+#[cfg(test)]
+mod model_description_tests {
+    #[test]
+    fn checked_in_model_description_matches_the_table() {
+        aab_fmi_export::check_table(<super::Rotor as aab_fmi_export::Model>::variables()).unwrap();
+        let on_disk = include_str!("../../../modelDescription/RotorAMB.xml");
+        assert!(
+            on_disk == aab_fmi_export::xml::model_description::<super::Rotor>(),
+            "modelDescription/RotorAMB.xml differs from the variable table; regenerate it with \
+             `cargo run -p rotor-amb-fmu --bin rotor-amb-pack -- --model-description modelDescription/RotorAMB.xml`"
+        );
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,0 +1,5 @@
+//! Packs ActiveAuxiliaryBearing.fmu and writes its modelDescription.xml (see
+//! `aab_fmi_export::package::cli`).
+fn main() -> std::process::ExitCode {
+    aab_fmi_export::package::cli::<active_auxiliary_bearing::Bearing>()
+}
