@@ -434,3 +434,45 @@ fn random_parameters_and_inputs_are_robust() {
     println!("{built} models built, {steps} steps");
     assert!(built >= 20 && steps >= 2000);
 }
+
+/// Contact is relative to the bearing inputs: bearing A moving towards +x at 50 mm/s (its
+/// displacement and velocity inputs consistent) reaches the levitated rotor after the 0.5 mm
+/// clearance, pushes it towards +x, and the rotor pushes back on the bearing towards -x.
+#[test]
+fn bearing_displacement_input_drives_contact() {
+    let p = RotorParams {
+        unbalance: 0.0,
+        speed: 0.0,
+        ..Default::default()
+    };
+    let mut r = RotorAmb::new(&p).unwrap();
+    let mut inp = RotorInput::default();
+    let (h, v) = (10e-6, 0.05);
+    let mut first = None;
+    for i in 0..1500 {
+        let t = i as f64 * h;
+        inp.aux[0].displacement = [v * t, 0.0];
+        inp.aux[0].velocity = [v, 0.0];
+        r.step(&inp, t, h).unwrap();
+        let o = r.output();
+        if o.normal_force[0] > 0.0 {
+            first.get_or_insert(t + h);
+            assert!(
+                o.contact_force[0][0] < 0.0,
+                "rotor pushes bearing A towards -x"
+            );
+        }
+        assert_eq!(o.normal_force[1], 0.0);
+    }
+    let t1 = first.expect("contact at A");
+    println!(
+        "first contact at {t1} s; rotor at A: {:?}",
+        r.output().rotor_displacement[0]
+    );
+    // The gap closes at 50 mm/s: 0.5 mm (plus the tiny levitated offset) takes 10 ms.
+    assert!((t1 - 0.01).abs() < 2e-4, "{t1}");
+    assert!(
+        r.output().rotor_displacement[0][0] > 1e-5,
+        "the rotor is pushed towards +x"
+    );
+}
