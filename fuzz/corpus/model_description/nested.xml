@@ -1,0 +1,1 @@
+<a><fmiModelDescription fmiVersion="3.0" instantiationToken="t"><CoSimulation modelIdentifier="M"/></fmiModelDescription></a>
