@@ -22,19 +22,20 @@ fn fmpy_validate_finds_no_problem() {
     assert!(text.contains("No problems found"), "{text}");
 }
 
-/// Auxiliary bearing A moves up by 200 µm over the first 2 ms and then holds, so that with the
-/// AMBs failed from t = 0 the falling rotor meets it early: the run covers contact.
+/// Auxiliary bearing A moves up by 300 µm over the first 3 ms and then holds, so that with the
+/// AMBs failed from t = 0 the falling rotor meets it after ~6.4 ms (a 0.2 mm fall): the run
+/// covers contact.
 fn bearing_a_y(t: f64) -> (f64, f64) {
-    if t < 2e-3 {
+    if t < 3e-3 {
         (1e-1 * t, 1e-1)
     } else {
-        (2e-4, 0.0)
+        (3e-4, 0.0)
     }
 }
 
 #[test]
 fn fmpy_simulation_matches_the_rust_engine_at_three_steps() {
-    let stop: f64 = 6e-3;
+    let stop: f64 = 10e-3;
     for h in [1e-6f64, 1e-5, 1e-4] {
         let n = (stop / h).round() as usize;
         let dir = std::env::temp_dir().join(format!("aab-fmpy-rotor-{}-{n}", std::process::id()));
@@ -101,7 +102,7 @@ fn fmpy_simulation_matches_the_rust_engine_at_three_steps() {
                 engine.step(&input, t, h).unwrap();
             }
         }
-        println!("h = {h:e}: max |fmpy - rust| = {worst:e?} (peaks {scale:e?})");
+        println!("h = {h:e}: max |fmpy - rust| = {worst:?} (peaks {scale:?})");
         assert!(scale[1] > 10.0, "the run must include contact");
         for j in 0..3 {
             // Same arithmetic on both sides, the input table interpolated by fmpy at its own
