@@ -144,15 +144,37 @@ fn parameter_set(
     }
 }
 
+/// Largest `.ssd`/`.ssv` file read. A `source` may name any local path: without the cap and
+/// the regular-file check, `/dev/zero` or a FIFO would make the reader exhaust memory or
+/// hang (found by fuzzing, docs/hardening.md).
+const MAX_XML_BYTES: u64 = 64 << 20;
+
+fn read_xml_file(file: &Path) -> Result<String> {
+    use std::io::Read;
+    let meta = std::fs::metadata(file).map_err(|e| Error::io(file, e))?;
+    if !meta.is_file() {
+        return Err(bad(file, "not a regular file"));
+    }
+    let f = std::fs::File::open(file).map_err(|e| Error::io(file, e))?;
+    let mut text = String::new();
+    f.take(MAX_XML_BYTES + 1)
+        .read_to_string(&mut text)
+        .map_err(|e| Error::io(file, e))?;
+    if text.len() as u64 > MAX_XML_BYTES {
+        return Err(bad(file, format!("larger than {MAX_XML_BYTES} bytes")));
+    }
+    Ok(text)
+}
+
 fn read_ssv_file(file: &Path) -> Result<Vec<(String, String)>> {
-    let text = std::fs::read_to_string(file).map_err(|e| Error::io(file, e))?;
+    let text = read_xml_file(file)?;
     let mut reader = Reader::from_str(&text);
     reader.config_mut().trim_text(true);
     parameter_set(&mut reader, file, 0)
 }
 
 fn read_ssd(ssd: &Path, base: &Path) -> Result<SystemSpec> {
-    let text = std::fs::read_to_string(ssd).map_err(|e| Error::io(ssd, e))?;
+    let text = read_xml_file(ssd)?;
     let mut reader = Reader::from_str(&text);
     reader.config_mut().trim_text(true);
     let mut spec = SystemSpec::default();

@@ -52,7 +52,11 @@ fn long_run_through_the_fmu_keeps_time_and_stays_finite() {
                 .fmi3DoStep(inst.ptr, t, h, true, &mut a, &mut b, &mut c, &mut last)
         };
         assert_eq!(s, OK, "step {k} at t = {t}: {:?}", inst.messages());
-        assert_eq!(last.to_bits(), (t + h).to_bits(), "lastSuccessfulTime at {k}");
+        assert_eq!(
+            last.to_bits(),
+            (t + h).to_bits(),
+            "lastSuccessfulTime at {k}"
+        );
         let s = unsafe {
             fmu.lib.fmi3GetFloat64(
                 inst.ptr,
