@@ -12,6 +12,7 @@ use crate::model::{AxisModel, Mode, N_INPUTS};
 use crate::params::BearingParams;
 use crate::zoh::Discrete;
 use serde::{Deserialize, Serialize};
+use std::sync::{Arc, OnceLock};
 
 /// Largest internal substep [s] (event-detection grid; the linear update is exact for any h).
 pub const H_SUB_MAX: f64 = 5.0e-6;
@@ -49,11 +50,13 @@ pub struct BearingOutput {
     pub control_force: [f64; 2],
 }
 
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 struct Slot {
     h_bits: u64,
-    /// index: mode.index() * (EVENT_LEVELS + 1) + level
-    disc: Vec<Option<Box<Discrete>>>,
+    /// index: mode.index() * (EVENT_LEVELS + 1) + level; filled on first use and shared by
+    /// clones (the FMI layer clones the model at every step and every FMU state), so a clone
+    /// costs one reference count, not the matrices.
+    disc: Arc<[OnceLock<Discrete>]>,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -70,7 +73,9 @@ impl Cache {
         }
         let slot = Slot {
             h_bits: bits,
-            disc: vec![None; N_MODES * (EVENT_LEVELS + 1)],
+            disc: (0..N_MODES * (EVENT_LEVELS + 1))
+                .map(|_| OnceLock::new())
+                .collect(),
         };
         if self.slots.len() < CACHE_SLOTS {
             self.slots.push(slot);
@@ -81,6 +86,47 @@ impl Cache {
             self.slots[i] = slot;
             i
         }
+    }
+}
+
+/// The discretisation of `mode` at substep `hs / 2^level`, built on first use.
+fn disc<'a>(
+    cache: &'a Cache,
+    model: &AxisModel,
+    slot: usize,
+    mode: Mode,
+    level: usize,
+    hs: f64,
+) -> &'a Discrete {
+    let idx = mode.index() * (EVENT_LEVELS + 1) + level;
+    cache.slots[slot].disc[idx].get_or_init(|| {
+        let (a, b) = model.continuous(mode);
+        let dt = hs / (1u64 << level) as f64;
+        Discrete::new(&a, &b, dt)
+    })
+}
+
+/// The substep the discretisation is built for: `h` rounded to 9 significant decimal digits.
+///
+/// Masters compute the communication step as `t_next - t`, which differs from the nominal
+/// step in its last bits from one step to the next (19 different values over 1e5 steps of
+/// 1 µs); keyed by the exact bits, a new value cost new matrix exponentials. A step written
+/// with at most 9 significant digits (1e-6, 2.5e-5) maps to itself exactly; any other is
+/// advanced over a substep within 5e-9 relative of the true one.
+fn canonical_step(h: f64) -> f64 {
+    if !(h.is_finite() && h > 0.0) {
+        return h;
+    }
+    let k = 8 - h.log10().floor() as i32;
+    if !(0..=300).contains(&k) {
+        return h;
+    }
+    let den = 10f64.powi(k);
+    let q = (h * den).round() / den;
+    if q > 0.0 && (q - h).abs() <= 1e-8 * h {
+        q
+    } else {
+        h
     }
 }
 
@@ -99,7 +145,8 @@ struct Snapshot {
 #[serde(into = "Snapshot", try_from = "Snapshot")]
 pub struct ActiveAuxiliaryBearing {
     params: BearingParams,
-    model: AxisModel,
+    /// Immutable after `new`; shared by clones.
+    model: Arc<AxisModel>,
     state: [Vec<f64>; 2],
     mode: [Mode; 2],
     /// Play-operator output (effective voltage) per axis and side [V].
@@ -146,7 +193,7 @@ impl ActiveAuxiliaryBearing {
     /// (all deviation states zero, voltages v_max/2).
     pub fn new(params: &BearingParams) -> Result<Self, BearingError> {
         params.validate()?;
-        let model = AxisModel::new(params);
+        let model = Arc::new(AxisModel::new(params));
         let n = model.layout.n;
         let vb = 0.5 * params.piezo.max_voltage;
         Ok(ActiveAuxiliaryBearing {
@@ -300,7 +347,7 @@ impl ActiveAuxiliaryBearing {
         }
         let n_sub = ((h / H_SUB_MAX) * (1.0 - 1e-12)).ceil().max(1.0);
         let n_sub_i = n_sub as u64;
-        let hs = h / n_sub;
+        let hs = canonical_step(h / n_sub);
         let slot = self.cache.slot_for(hs);
         for axis in 0..2 {
             self.backup[axis].copy_from_slice(&self.state[axis]);
@@ -325,8 +372,8 @@ impl ActiveAuxiliaryBearing {
             if self.mode[0] == self.mode[1] {
                 // Fast path: both axes in the same mode share Φ; try the full substep.
                 let mode = self.mode[0];
-                let idx = self.disc(slot, mode, 0, hs);
-                if let Some(d) = self.cache.slots[slot].disc[idx].as_deref() {
+                let d = disc(&self.cache, &self.model, slot, mode, 0, hs);
+                {
                     let (s0, s1) = self.state.split_at(1);
                     d.apply2(
                         &s0[0],
@@ -401,16 +448,6 @@ impl ActiveAuxiliaryBearing {
         out
     }
 
-    fn disc(&mut self, slot: usize, mode: Mode, level: usize, hs: f64) -> usize {
-        let idx = mode.index() * (EVENT_LEVELS + 1) + level;
-        if self.cache.slots[slot].disc[idx].is_none() {
-            let (a, b) = self.model.continuous(mode);
-            let dt = hs / (1u64 << level) as f64;
-            self.cache.slots[slot].disc[idx] = Some(Box::new(Discrete::new(&a, &b, dt)));
-        }
-        idx
-    }
-
     fn advance_axis(&mut self, axis: usize, slot: usize, hs: f64, u: &[f64; N_INPUTS]) {
         let total: u64 = 1 << EVENT_LEVELS;
         let mut remaining = total;
@@ -423,8 +460,8 @@ impl ActiveAuxiliaryBearing {
             }
             let piece = 1u64 << (EVENT_LEVELS - level);
             let mode = self.mode[axis];
-            let idx = self.disc(slot, mode, level, hs);
-            if let Some(d) = self.cache.slots[slot].disc[idx].as_deref() {
+            let d = disc(&self.cache, &self.model, slot, mode, level, hs);
+            {
                 d.apply(&self.state[axis], u, &mut self.scratch);
             }
             let next = self.model.mode_for(&self.scratch, mode);
