@@ -87,7 +87,7 @@ int main(int argc, char **argv) {
         double t = 0.0, h = 1e-5, last;
         fmi3Boolean a, b, c;
         for (int k = 0; k < 6; k++) {
-            for (size_t j = 0; j < n_in; j++) u[j] = 1e-3 * (double)((k + 1) * (int)(j + 1));
+            for (size_t j = 0; j < n_in; j++) u[j] = 1e-6 * (double)((k + 1) * (int)(j + 1));
             CHECK(fmi3SetFloat64(inst, in, n_in, u, n_in));
             CHECK(fmi3DoStep(inst, t, h, fmi3False, &a, &b, &c, &last));
             t += h;

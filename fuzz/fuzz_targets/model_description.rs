@@ -12,7 +12,10 @@ fuzz_target!(|data: &[u8]| {
     };
     if let Ok(md) = aab::fmu::ModelDescription::parse(xml, Path::new("fuzz.fmu")) {
         let id = &md.co_simulation.model_identifier;
-        assert!(!id.is_empty() && !id.contains('/') && !id.contains(".."), "{id:?}");
+        assert!(
+            !id.is_empty() && !id.contains('/') && !id.contains(".."),
+            "{id:?}"
+        );
         for v in &md.variables {
             let _ = md.effective_unit(v);
             let _ = md.effective_nominal(v);

@@ -12,9 +12,29 @@ use libfuzzer_sys::fuzz_target;
 use zip::write::SimpleFileOptions;
 
 const PIECES: &[&str] = &[
-    "..", ".", "a", "b", "", "/", "\\", "..\\..", "C:", "c:\\x", "%2e%2e", "modelDescription.xml",
-    "binaries", "x86_64-linux", "M.so", "SystemStructure.ssd", "resources", "...", "..a", " ..",
-    "\u{2024}\u{2024}", "//", "~",
+    "..",
+    ".",
+    "a",
+    "b",
+    "",
+    "/",
+    "\\",
+    "..\\..",
+    "C:",
+    "c:\\x",
+    "%2e%2e",
+    "modelDescription.xml",
+    "binaries",
+    "x86_64-linux",
+    "M.so",
+    "SystemStructure.ssd",
+    "resources",
+    "...",
+    "..a",
+    " ..",
+    "\u{2024}\u{2024}",
+    "//",
+    "~",
 ];
 
 fn name(u: &mut Unstructured<'_>) -> String {
@@ -25,7 +45,11 @@ fn name(u: &mut Unstructured<'_>) -> String {
     }
     for i in 0..n {
         if i > 0 {
-            s.push(if u.ratio(1, 5).unwrap_or(false) { '\\' } else { '/' });
+            s.push(if u.ratio(1, 5).unwrap_or(false) {
+                '\\'
+            } else {
+                '/'
+            });
         }
         s.push_str(PIECES[u.choose_index(PIECES.len()).unwrap_or(0)]);
     }
@@ -54,10 +78,14 @@ fuzz_target!(|data: &[u8]| {
             1 => w.add_symlink(nm, name(&mut u), opts),
             2 => {
                 // A bomb: 2 MiB of zeros, deflated to a few kB, twice the unpack cap.
-                w.start_file(nm, opts.compression_method(zip::CompressionMethod::Deflated))
-                    .and_then(|()| {
-                        w.write_all(&vec![0u8; 2 << 20]).map_err(zip::result::ZipError::Io)
-                    })
+                w.start_file(
+                    nm,
+                    opts.compression_method(zip::CompressionMethod::Deflated),
+                )
+                .and_then(|()| {
+                    w.write_all(&vec![0u8; 2 << 20])
+                        .map_err(zip::result::ZipError::Io)
+                })
             }
             _ => {
                 let body: Vec<u8> = u.arbitrary().unwrap_or_default();

@@ -206,7 +206,10 @@ unsafe extern "C" fn logger(
     category: fmi3String,
     message: fmi3String,
 ) {
-    assert!(!env.is_null(), "logger called with NULL instanceEnvironment");
+    assert!(
+        !env.is_null(),
+        "logger called with NULL instanceEnvironment"
+    );
     assert!(!category.is_null() && !message.is_null());
     // SAFETY: env is the Box<Log> the interpreter passed; strings valid for the call.
     unsafe {
@@ -455,11 +458,19 @@ pub fn run_calls(table: &Table, data: &[u8]) {
                     continue;
                 }
                 2 => {
-                    let start = if u.ratio(3, 4).unwrap_or(true) { 0.0 } else { value(&mut u) };
+                    let start = if u.ratio(3, 4).unwrap_or(true) {
+                        0.0
+                    } else {
+                        value(&mut u)
+                    };
                     let tol_def: bool = u.arbitrary().unwrap_or(false);
                     let tol = value(&mut u);
                     let stop_def: bool = u.arbitrary().unwrap_or(false);
-                    let stop = if u.arbitrary().unwrap_or(false) { 1e9 } else { value(&mut u) };
+                    let stop = if u.arbitrary().unwrap_or(false) {
+                        1e9
+                    } else {
+                        value(&mut u)
+                    };
                     let st = fmi3EnterInitializationMode(inst, tol_def, tol, start, stop_def, stop);
                     if st == OK {
                         s.time = start;
@@ -496,7 +507,13 @@ pub fn run_calls(table: &Table, data: &[u8]) {
                     let v = vrs(&mut u, &table.int32_vrs, table);
                     let n = n_values(&mut u, v.len());
                     let vals: Vec<i32> = (0..n).map(|_| u.arbitrary().unwrap_or(0)).collect();
-                    fmi3SetInt32(inst, v.as_ptr(), v.len(), maybe_null(&mut u, vals.as_ptr()), n)
+                    fmi3SetInt32(
+                        inst,
+                        v.as_ptr(),
+                        v.len(),
+                        maybe_null(&mut u, vals.as_ptr()),
+                        n,
+                    )
                 }
                 9 => {
                     let v = vrs(&mut u, &table.int32_vrs, table);
@@ -515,8 +532,12 @@ pub fn run_calls(table: &Table, data: &[u8]) {
                     let v = vrs(&mut u, &table.bool_vrs, table);
                     let n = n_values(&mut u, v.len());
                     let mut out = vec![0u8; n];
-                    let st = fmi3GetBoolean(inst, v.as_ptr(), v.len(), out.as_mut_ptr() as *mut bool, n);
-                    assert!(out.iter().all(|b| *b <= 1), "GetBoolean wrote a byte other than 0/1");
+                    let st =
+                        fmi3GetBoolean(inst, v.as_ptr(), v.len(), out.as_mut_ptr() as *mut bool, n);
+                    assert!(
+                        out.iter().all(|b| *b <= 1),
+                        "GetBoolean wrote a byte other than 0/1"
+                    );
                     st
                 }
                 12 => {
@@ -537,7 +558,8 @@ pub fn run_calls(table: &Table, data: &[u8]) {
                     let n = n_values(&mut u, v.len());
                     if u.arbitrary().unwrap_or(false) {
                         let strings: Vec<CString> = (0..n).map(|_| c_string(&mut u)).collect();
-                        let mut ptrs: Vec<*const c_char> = strings.iter().map(|c| c.as_ptr()).collect();
+                        let mut ptrs: Vec<*const c_char> =
+                            strings.iter().map(|c| c.as_ptr()).collect();
                         if let Some(p) = ptrs.first_mut() {
                             if u.ratio(1, 8).unwrap_or(false) {
                                 *p = std::ptr::null();
@@ -576,7 +598,10 @@ pub fn run_calls(table: &Table, data: &[u8]) {
                         let mut y = vec![0.0; n];
                         let g = fmi3GetFloat64(inst, table.outputs.as_ptr(), n, y.as_mut_ptr(), n);
                         assert_eq!(g, OK);
-                        assert!(y.iter().all(|v| v.is_finite()), "non-finite output after OK step: {y:?}");
+                        assert!(
+                            y.iter().all(|v| v.is_finite()),
+                            "non-finite output after OK step: {y:?}"
+                        );
                     }
                     st
                 }
@@ -607,7 +632,12 @@ pub fn run_calls(table: &Table, data: &[u8]) {
                     };
                     let st = fmi3SetFMUState(inst, p);
                     if st == OK {
-                        s.time = s.states.iter().find(|x| x.0 == p).expect("restored a state not ours").1;
+                        s.time = s
+                            .states
+                            .iter()
+                            .find(|x| x.0 == p)
+                            .expect("restored a state not ours")
+                            .1;
                     }
                     st
                 }
@@ -732,7 +762,10 @@ pub fn run_calls(table: &Table, data: &[u8]) {
                 },
             }
         };
-        assert!(status <= fmi3Status_fmi3Fatal, "status {status} outside fmi3Status");
+        assert!(
+            status <= fmi3Status_fmi3Fatal,
+            "status {status} outside fmi3Status"
+        );
         let s = &slots[si];
         if status == ERROR && s.has_logger && s.errors_logged {
             assert!(
@@ -798,7 +831,10 @@ impl Sandbox {
     pub fn check_nothing_escaped(&self) {
         let mut strays = Vec::new();
         self.strays(&self.root, &mut strays);
-        assert!(strays.is_empty(), "written outside the unpack folder: {strays:?}");
+        assert!(
+            strays.is_empty(),
+            "written outside the unpack folder: {strays:?}"
+        );
     }
 
     /// `dir` (an unpack folder) holds no symbolic link and at most LIMIT + 1 bytes.
@@ -806,7 +842,11 @@ impl Sandbox {
         fn walk(d: &Path, total: &mut u64) {
             for e in std::fs::read_dir(d).unwrap().flatten() {
                 let m = std::fs::symlink_metadata(e.path()).unwrap();
-                assert!(!m.file_type().is_symlink(), "symlink unpacked: {:?}", e.path());
+                assert!(
+                    !m.file_type().is_symlink(),
+                    "symlink unpacked: {:?}",
+                    e.path()
+                );
                 if m.is_dir() {
                     walk(&e.path(), total);
                 } else {
