@@ -140,17 +140,22 @@ impl Default for ControlParams {
                 kd: 1.0e3,
                 cutoff: 2.0 * PI * 1000.0,
             },
+            // Designed on the loop closed through the contact (docs/control.md, section 4):
+            // softening s G(0) = 0.14 (static stiffness −13 %, GM ≥ 6 dB on every ±30 %
+            // plant), a small yield (y k_c ≤ 1e8 N/m at a 1e9 N/m contact: yield 0.3 is unstable
+            // there) and damping, all rolled off at 150 Hz, far below the 579 Hz mode and the
+            // line's wave modes; stable through a 1e7–1e9 N/m contact (tests/control.rs).
             admittance: ForceLawParams {
-                softening: 0.0,
-                yield_gain: 4.0,
-                damping: 1.0e3,
-                cutoff: 2.0 * PI * 300.0,
+                softening: 1.9e7,
+                yield_gain: 0.1,
+                damping: 3.0e3,
+                cutoff: 2.0 * PI * 150.0,
             },
             whirl: ForceLawParams {
-                softening: 0.0,
-                yield_gain: 2.0,
-                damping: 1.0e3,
-                cutoff: 2.0 * PI * 600.0,
+                softening: 1.9e7,
+                yield_gain: 0.1,
+                damping: 6.0e3,
+                cutoff: 2.0 * PI * 150.0,
             },
         }
     }

@@ -52,8 +52,25 @@ fn invariant_basis(m: &AxisModel) -> DMatrix<f64> {
 /// decay over 5 µs (the paper's PID: pole at −k_i G(0) = −7.5e-6 rad/s, ρ(5 µs) = 1 − 4e-11)
 /// is below the eigenvalue solver's resolution of a 54-state nonnormal matrix.
 fn discrete_spectral_radius(p: &BearingParams) -> (f64, f64) {
+    discrete_spectral_radius_in_contact(p, 0.0, 10.0)
+}
+
+/// As [`discrete_spectral_radius`], with the loop closed through the contact: the rotor held
+/// still and a linearised contact spring k_c between it and the bearing, f_c = −k_c x_b
+/// (A′ = A − k_c B_f e_xbᵀ; in the scaled state ξ = S x the column x_b gains
+/// −k_c B_f / s_xb). The spring acts on the bearing's velocity row and on the force filter
+/// only, so ℓᵀB = 0 keeps the fluid-volume subspace invariant.
+fn discrete_spectral_radius_in_contact(
+    p: &BearingParams,
+    k_contact: f64,
+    horizon: f64,
+) -> (f64, f64) {
     let m = AxisModel::new(p);
-    let (a, b) = m.continuous(Mode::default());
+    let (mut a, b) = m.continuous(Mode::default());
+    let xb = m.layout.xb;
+    for i in 0..m.layout.n {
+        a[(i, xb)] -= k_contact * b[(i, 0)] / m.scale[xb];
+    }
     let q = invariant_basis(&m);
     let rho = |h: f64| {
         let d = Discrete::new(&a, &b, h);
@@ -74,7 +91,7 @@ fn discrete_spectral_radius(p: &BearingParams) -> (f64, f64) {
         // Growing over one substep: e^{A·10 s} would overflow.
         return (rho_h, f64::INFINITY);
     }
-    (rho_h, rho(10.0))
+    (rho_h, rho(horizon))
 }
 
 /// The conserved volumes really are invariants: ℓᵀ A = 0 for both lines (so the reduction
@@ -120,6 +137,53 @@ fn closed_loop_stable_nominal_and_perturbed() {
         }
         println!("{c:?}: worst ρ(10 s) {} on {}", worst.0, worst.1);
     }
+}
+
+/// Every controller with the loop closed through the contact (the rotor held, a contact
+/// spring of 1e7 to 1e9 N/m, the range of the linearised Hertz stiffness over the contact
+/// forces of the drop, docs/rotor.md), on the nominal plant and on the one-at-a-time ±30 %
+/// set: every eigenvalue of the discretised closed loop inside the unit circle. This is the
+/// loop in which a contact-force feed-forward y·f_c becomes a position feedback of gain
+/// y·k_c (docs/control.md, section 4).
+#[test]
+fn closed_loop_stable_through_the_contact() {
+    for c in Controller::ALL {
+        let base = with(c);
+        for (name, q) in plant_set(&base, 0) {
+            for kc in [1.0e7, 1.0e8, 1.0e9] {
+                let (rho_h, rho_t) = discrete_spectral_radius_in_contact(&q, kc, 1.0e5);
+                // Over a substep as in closed_loop_stable_nominal_and_perturbed. The contact
+                // spring stiffens the bearing, so an integrator acts ~10x slower in contact
+                // (the paper PID's pole moves to ~1e-7 rad/s at 1e9 N/m): the horizon is 1e5 s,
+                // over which that mode decays to e^{−0.01}; 1 − 1e-3 still fails for any mode
+                // slower than 1e-8 rad/s.
+                assert!(
+                    rho_h < 1.0 + 1e-12,
+                    "{c:?} on {name}, k_c {kc:e}: ρ(5 µs) = {rho_h}"
+                );
+                assert!(
+                    rho_t < 1.0 - 1e-3,
+                    "{c:?} on {name}, k_c {kc:e}: ρ(1e5 s) = {rho_t}"
+                );
+            }
+        }
+    }
+}
+
+/// The contact-loop check can fail: the contact-force feed-forward gain that the previous
+/// admittance design used at a 2 kHz filter (yield 4) is unstable through a 1e9 N/m contact,
+/// as the co-simulation showed (docs/control.md, section 4).
+#[test]
+fn contact_loop_check_detects_an_unstable_yield() {
+    let mut p = with(Controller::Admittance);
+    p.control.admittance.softening = 0.0;
+    p.control.admittance.yield_gain = 4.0;
+    p.control.admittance.cutoff = 2.0 * PI * 2000.0;
+    let (rho_h, rho_t) = discrete_spectral_radius_in_contact(&p, 1.0e9, 1.0e5);
+    assert!(
+        rho_h > 1.0 + 1e-9 || rho_t > 1.0,
+        "ρ(5 µs) {rho_h}, ρ(10 s) {rho_t}"
+    );
 }
 
 /// The integrator alone would sit on the unit circle: the test above must be able to fail.
@@ -252,6 +316,12 @@ fn voltages_within_limits() {
         if c == Controller::PaperPid {
             p.pid.kp = 5.0e7;
         }
+        // Nor would the contact-force laws' small default yields (0.1 of 3 kN is far below
+        // U = T v_max / 2): the clamp is what is tested, so raise the yield to 4.
+        if matches!(c, Controller::Admittance | Controller::WhirlBreaking) {
+            p.control.admittance.yield_gain = 4.0;
+            p.control.whirl.yield_gain = 4.0;
+        }
         let inputs = |k: usize| {
             let t = k as f64 * 1e-5;
             let mut i = BearingInput::default();
@@ -345,8 +415,8 @@ fn paper_pid_is_eq18() {
 }
 
 /// The admittance law yields: under a quasi-static contact force the bearing travels further
-/// than the passive one (by the factor documented in docs/control.md, 1 + yield·G(0)/G_f(0)
-/// = 1.49 at DC), the voltages follow the force, and when the force is removed the bearing
+/// than the passive one (by the factor documented in docs/control.md,
+/// (1 + yield·G(0)/G_f(0))/(1 − softening·G(0)) at DC), the voltages follow the force, and when the force is removed the bearing
 /// recentres (back within 0.1 µm of the centre 20 ms later).
 #[test]
 fn admittance_yields_and_recentres() {
@@ -362,7 +432,9 @@ fn admittance_yields_and_recentres() {
     let g0 = plant(&BearingParams::default(), 1e-3).re;
     let gf0 = BearingParams::default();
     let gf0 = compliance(&gf0, 1e-3).re;
-    let expect = 1.0 + BearingParams::default().control.admittance.yield_gain * g0 / gf0;
+    let law = BearingParams::default().control.admittance;
+    // DC closed loop X_b/F_c = (G_f + y G)/(1 − s G) against the passive G_f.
+    let expect = (1.0 + law.yield_gain * g0 / gf0) / (1.0 - law.softening * g0);
     println!("passive {xp:e} m, admittance {xa:e} m, ratio {}", xa / xp);
     // 20 ms after the load step the slowest mode (ms) has settled to < 1e-3 of the step.
     assert!(
