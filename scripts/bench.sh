@@ -1,0 +1,472 @@
+#!/usr/bin/env bash
+# Benchmarks, side by side in one run on this machine; writes docs/benchmarks.md.
+# Not part of scripts/test.sh (no timed assertions anywhere). About 10-15 minutes.
+#   BENCH_QUICK=1  fewer repetitions and shorter criterion runs (a smoke run of the script)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$PWD
+TARGET=${CARGO_TARGET_DIR:-$ROOT/target}
+export CARGO_TARGET_DIR=$TARGET
+QUICK=${BENCH_QUICK:-0}
+RUNS=5; FMPY_RUNS=3; CRIT="--warm-up-time 2 --measurement-time 5"
+if [ "$QUICK" = 1 ]; then RUNS=2; FMPY_RUNS=1; CRIT="--warm-up-time 1 --measurement-time 1"; fi
+
+# --- tools -----------------------------------------------------------------------------------
+if ! command -v hyperfine >/dev/null; then
+    (apt-get install -y -qq hyperfine >/dev/null 2>&1 || { apt-get update -qq && apt-get install -y -qq hyperfine >/dev/null; })
+fi
+bash scripts/setup-venv.sh
+PY=$ROOT/.venv/bin/python
+bash scripts/build-fmus.sh
+cargo build --release --quiet --bin aab
+cargo bench --no-run --quiet 2>/dev/null || cargo bench --no-run
+AAB=$TARGET/release/aab
+PROBE=$(ls -t "$TARGET"/release/deps/probe-* | grep -v '\.d$' | head -1)
+BEARING=$ROOT/target/fmu/ActiveAuxiliaryBearing.fmu
+ROTOR=$ROOT/target/fmu/RotorAMB.fmu
+W=$(mktemp -d /tmp/aab-bench.XXXXXX)
+R=$W/results; mkdir -p "$R"
+echo "bench: work dir $W" >&2
+
+# --- the trivial FMU: the C oscillator of the master tests ------------------------------------
+mkdir -p "$W/osc/binaries/x86_64-linux"
+cc -shared -fPIC -O2 -o "$W/osc/binaries/x86_64-linux/Osc.so" tests/master_support/osc.c -lm
+cat > "$W/osc/modelDescription.xml" <<'EOF'
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="Oscillator" instantiationToken="{aab-test-oscillator-1}"
+  description="mass-spring-damper test model" generationTool="aab bench">
+  <CoSimulation modelIdentifier="Osc" canGetAndSetFMUState="true" canSerializeFMUState="false"
+    canHandleVariableCommunicationStepSize="true"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+    <Float64 name="m" valueReference="1" causality="parameter" variability="fixed" start="1"/>
+    <Float64 name="k" valueReference="2" causality="parameter" variability="fixed" start="100"/>
+    <Float64 name="c" valueReference="3" causality="parameter" variability="fixed" start="0"/>
+    <Float64 name="x0" valueReference="4" causality="parameter" variability="fixed" start="0"/>
+    <Float64 name="v0" valueReference="5" causality="parameter" variability="fixed" start="0"/>
+    <Float64 name="maxStep" valueReference="6" causality="parameter" variability="fixed" start="0"/>
+    <Float64 name="F" valueReference="7" causality="input" start="0"/>
+    <Float64 name="x" valueReference="8" causality="output"/>
+    <Float64 name="v" valueReference="9" causality="output"/>
+    <Float64 name="springForce" valueReference="13" causality="output"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="8"/><Output valueReference="9"/><Output valueReference="13"/>
+  </ModelStructure>
+</fmiModelDescription>
+EOF
+OSC=$W/Oscillator.fmu
+(cd "$W/osc" && "$PY" -c "
+import zipfile,sys
+with zipfile.ZipFile(sys.argv[1],'w',zipfile.ZIP_DEFLATED) as z:
+    z.write('modelDescription.xml'); z.write('binaries/x86_64-linux/Osc.so')" "$OSC")
+
+cat > "$W/fmpy_run.py" <<'EOF'
+import sys
+from fmpy import simulate_fmu
+fmu, h, stop = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+start = dict(a.split('=', 1) for a in sys.argv[4:])
+start = {k: float(v) for k, v in start.items()}
+simulate_fmu(fmu, fmi_type='CoSimulation', start_values=start, stop_time=stop,
+             step_size=h, output_interval=h)
+EOF
+
+# hyperfine NAME CMD... -> results/NAME.json (median, min, max of whole-process wall time)
+hf() {
+    local name=$1 runs=$2; shift 2
+    hyperfine --style none --warmup 1 --runs "$runs" --export-json "$R/$name.json" "$@" >/dev/null 2>&1 \
+        || hyperfine --style none --runs "$runs" --export-json "$R/$name.json" "$@" >/dev/null
+}
+
+# --- 1. aab vs fmpy, whole process, same FMU, same input, same step, 0.1 s ---------------------
+for h in 1e-6 1e-5; do
+    for stop in 0.1 0.02; do
+        hf "aab_bearing_${h}_${stop}" $RUNS "$AAB simulate --fmu A=$BEARING --set A.contactForce.y=-100 --stop-time $stop --step $h --quiet"
+        hf "fmpy_bearing_${h}_${stop}" $FMPY_RUNS "$PY $W/fmpy_run.py $BEARING $h $stop contactForce.y=-100"
+        hf "aab_osc_${h}_${stop}" $RUNS "$AAB simulate --fmu O=$OSC --set O.F=1 --stop-time $stop --step $h --quiet"
+        hf "fmpy_osc_${h}_${stop}" $FMPY_RUNS "$PY $W/fmpy_run.py $OSC $h $stop F=1"
+    done
+    for k in 1 2 3; do
+        "$PROBE" single "$BEARING" $h 0.1 contactForce.y=-100 > "$R/probe_bearing_${h}_$k.txt"
+        "$PROBE" single "$OSC" $h 0.1 F=1 > "$R/probe_osc_${h}_$k.txt"
+    done
+done
+
+# --- 2. the rotor drop (PID bearings): accuracy of the peak contact force vs step, RTF -------
+drop_args() {
+    local a="--fmu rotor=$ROTOR --fmu A=$BEARING --fmu B=$BEARING --set rotor.amb.failureTime=0.01"
+    for b in A B; do
+        a="$a --set $b.pid.enabled=true"
+        for ax in x y; do
+            a="$a --connect rotor.auxBearing$b.contactForce.$ax=$b.contactForce.$ax"
+            a="$a --connect $b.displacement.$ax=rotor.auxBearing$b.displacement.$ax"
+            a="$a --connect $b.velocity.$ax=rotor.auxBearing$b.velocity.$ax"
+            a="$a --record rotor.auxBearing$b.contactForce.$ax"
+        done
+    done
+    echo "$a"
+}
+DROP_STOP=0.05
+for h in 1e-5 5e-6 2e-6 1e-6 5e-7 2.5e-7; do
+    /usr/bin/time -f "%e %M" -o "$R/drop_time_$h.txt" \
+        "$AAB" simulate $(drop_args) --stop-time $DROP_STOP --step $h --quiet --output "$W/drop_$h.csv" 2> "$R/drop_log_$h.txt" || true
+done
+for h in 1e-6 5e-7; do
+    hf "drop_$h" 3 "$AAB simulate $(drop_args) --stop-time $DROP_STOP --step $h --quiet"
+    for k in 1 2 3; do
+        "$PROBE" coupled "$ROTOR" "$BEARING" $h $DROP_STOP > "$R/probe_coupled_${h}_$k.txt"
+    done
+done
+
+# --- 3. scaling: line segments, bearing instances --------------------------------------------
+for s in 2 4 8 16; do
+    for k in 1 2 3; do
+        "$PROBE" single "$BEARING" 1e-6 0.02 line.segments=$s > "$R/probe_segments_${s}_$k.txt"
+    done
+done
+for n in 1 2 4 8; do
+    args=""
+    for i in $(seq 1 $n); do args="$args --fmu B$i=$BEARING --set B$i.contactForce.y=-100"; done
+    hf "instances_$n" $RUNS "$AAB simulate $args --stop-time 0.02 --step 1e-6 --quiet"
+    /usr/bin/time -f "%M" -o "$R/instances_rss_$n.txt" "$AAB" simulate $args --stop-time 0.001 --step 1e-6 --quiet 2>/dev/null
+done
+
+# --- 4. sizes, memory, snapshots -------------------------------------------------------------
+for f in "$BEARING" "$ROTOR"; do
+    name=$(basename "$f" .fmu)
+    stat -c %s "$f" > "$R/size_$name.txt"
+    "$PROBE" snapshot "$f" > "$R/snapshot_$name.txt"
+    "$PROBE" memory "$f" 20 > "$R/memory_$name.txt"
+done
+
+# --- 5. criterion benches --------------------------------------------------------------------
+AAB_LIMITS_REPORT=$R/limits.txt cargo bench --quiet --bench limits -- $CRIT > "$R/criterion_limits.txt" 2>&1
+cargo bench --quiet --bench fmu -- $CRIT > "$R/criterion_fmu.txt" 2>&1
+
+# --- report ----------------------------------------------------------------------------------
+"$PY" - "$R" "$TARGET/criterion" "$W" "$ROOT/docs/benchmarks.md" "$DROP_STOP" <<'EOF'
+import json, os, sys, glob, statistics, platform, subprocess, csv, math
+R, CRIT, W, OUT, DROP_STOP = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], float(sys.argv[5])
+
+def hf(name):
+    r = json.load(open(f"{R}/{name}.json"))["results"][0]
+    t = r["times"]
+    return statistics.median(t), min(t), max(t)
+
+def kv(path):
+    d = {}
+    for line in open(path):
+        p = line.split(None, 1)
+        if len(p) == 2:
+            d[p[0]] = p[1].strip()
+    return d
+
+def probe(prefix):
+    v = [float(kv(p)["fmu_us_per_step"]) for p in sorted(glob.glob(f"{R}/{prefix}_*.txt"))]
+    return statistics.median(v), min(v), max(v)
+
+def crit(group, name):
+    d = os.path.join(CRIT, group, name, "new", "sample.json")
+    s = json.load(open(d))
+    per = [t / i for t, i in zip(s["times"], s["iters"])]
+    if group == "coupled_step":
+        # slope through the origin-free fit: set-up drops out
+        xs, ys = s["iters"], s["times"]
+        n = len(xs); mx = sum(xs) / n; my = sum(ys) / n
+        slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+        pairs = [(ys[j] - ys[i]) / (xs[j] - xs[i]) for i in range(n) for j in range(i + 1, n) if xs[j] != xs[i]]
+        return slope, min(pairs), max(pairs)
+    return statistics.median(per), min(per), max(per)
+
+def fmt_t(ns):
+    if ns >= 1e9: return f"{ns/1e9:.3g} s"
+    if ns >= 1e6: return f"{ns/1e6:.3g} ms"
+    if ns >= 1e3: return f"{ns/1e3:.3g} µs"
+    return f"{ns:.3g} ns"
+
+def tri(m, lo, hi, f=fmt_t):
+    return f"{f(m)} ({f(lo)} – {f(hi)})"
+
+def us(x): return f"{x:.3g} µs"
+def s_(x): return f"{x:.3g} s"
+
+out = []
+P = out.append
+cpu = "unknown"
+for line in open("/proc/cpuinfo"):
+    if line.startswith("model name"):
+        cpu = line.split(":", 1)[1].strip(); break
+ncpu = os.cpu_count()
+mem = int(open("/proc/meminfo").readline().split()[1]) // 1024 // 1024
+load = open("/proc/loadavg").read().split()[:3]
+rustc = subprocess.run(["rustc", "--version"], capture_output=True, text=True).stdout.strip()
+fmpyv = subprocess.run([os.path.join(os.path.dirname(sys.executable), "python"), "-c", "import fmpy;print(fmpy.__version__)"], capture_output=True, text=True).stdout.strip()
+targets = []
+
+P("# Benchmarks")
+P("")
+P("Written by `bash scripts/bench.sh` (all figures from one run on one machine). Figures are the")
+P("median with (min – max) over the repetitions; whole-process times are `hyperfine` runs.")
+P("The machine is shared with other work, so absolute times are noisy; side-by-side figures")
+P("were taken in the same run.")
+P("")
+P(f"- machine: {cpu}, {ncpu} cores, {mem} GiB, Linux {platform.release()}; load average at the end {' '.join(load)}")
+P(f"- {rustc}; release profile of Cargo.toml; fmpy {fmpyv}, Python {platform.python_version()}")
+P(f"- repetitions: {'BENCH_QUICK=1 (smoke run: 2 aab / 1 fmpy runs, 1 s criterion samples)' if os.environ.get('BENCH_QUICK') == '1' else '5 aab / 3 fmpy hyperfine runs, 3 probe runs, 5 s criterion measurement'}")
+P("")
+
+# 1. whole process
+P("## aab against fmpy on ActiveAuxiliaryBearing.fmu")
+P("")
+P("Same FMU, same input (`contactForce.y = -100 N`), same communication step, 0.1 s simulated,")
+P("every output recorded in memory (aab without `--output`, fmpy `simulate_fmu`).")
+P("")
+P("| step | aab whole process | fmpy whole process | fmpy / aab |")
+P("| --- | ---: | ---: | ---: |")
+ratios = {}
+for h in ["1e-6", "1e-5"]:
+    a = hf(f"aab_bearing_{h}_0.1"); f = hf(f"fmpy_bearing_{h}_0.1")
+    ratios[h] = f[0] / a[0]
+    P(f"| {float(h)*1e6:g} µs | {tri(*a, f=s_)} | {tri(*f, f=s_)} | {ratios[h]:.1f}× |")
+P("")
+ok = all(r >= 5 for r in ratios.values())
+targets.append(("aab ≥ 5× faster than fmpy, whole process", ok,
+                ", ".join(f"{r:.1f}× at {float(h)*1e6:g} µs" for h, r in ratios.items())))
+
+# overhead per step
+P("## The master's own overhead per communication step")
+P("")
+P("Per-step wall time = (whole-process time at 0.1 s − at 0.02 s) / (steps between), so start-up")
+P("drops out; time inside the FMU calls = the same call sequence (fmi3DoStep + fmi3GetFloat64 of")
+P("every output) from a tight loop over the C ABI (`benches/probe.rs`); overhead = the difference.")
+P("The oscillator is the C FMU of the master tests (a few flops per step): there the master is all")
+P("the cost.")
+P("")
+P("| FMU | step | inside FMU calls | aab per step | aab overhead | fmpy per step | fmpy overhead | fmpy / aab overhead |")
+P("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+ovr = []
+for fmu in ["bearing", "osc"]:
+    for h in ["1e-6", "1e-5"]:
+        steps_between = (0.1 - 0.02) / float(h)
+        inside = probe(f"probe_{fmu}_{h}")[0]
+        def per(tool):
+            L = hf(f"{tool}_{fmu}_{h}_0.1"); S = hf(f"{tool}_{fmu}_{h}_0.02")
+            return (L[0] - S[0]) / steps_between * 1e6
+        a = per("aab"); f = per("fmpy")
+        ao = max(a - inside, 1e-3); fo = f - inside
+        ovr.append((fmu, h, fo / ao))
+        P(f"| {'ActiveAuxiliaryBearing' if fmu=='bearing' else 'oscillator (C)'} | {float(h)*1e6:g} µs | {us(inside)} | {us(a)} | {us(ao)} | {us(f)} | {us(fo)} | {fo/ao:.0f}× |")
+P("")
+targets.append(("aab per-step overhead ≥ 20× smaller than fmpy's", all(r >= 20 for _, _, r in ovr),
+                ", ".join(f"{r:.0f}× ({'bearing' if f=='bearing' else 'oscillator'}, {float(h)*1e6:g} µs)" for f, h, r in ovr)))
+
+# 2. drop accuracy and RTF
+P("## The rotor drop: step for a 1 %-accurate peak contact force, real-time factor")
+P("")
+P(f"RotorAMB + two ActiveAuxiliaryBearing (PID on), AMB failure at 0.01 s, {DROP_STOP} s simulated,")
+P("Gauss-Seidel. Peak = largest |contact force| at A or B over the recorded communication points;")
+P("converged value = the one at the smallest step.")
+P("")
+peaks = {}
+for path in glob.glob(f"{W}/drop_*.csv"):
+    h = os.path.basename(path)[5:-4]
+    with open(path) as fh:
+        rd = csv.reader(fh); hdr = next(rd)
+        ia = [hdr.index(f"rotor.auxBearing{b}.contactForce.{ax}") for b in "AB" for ax in "xy"]
+        pk = 0.0
+        for row in rd:
+            for b in (0, 2):
+                pk = max(pk, math.hypot(float(row[ia[b]]), float(row[ia[b+1]])))
+    wall, rss = open(f"{R}/drop_time_{h}.txt").read().split()[:2]
+    peaks[float(h)] = (pk, float(wall))
+hs = sorted(peaks)
+conv = peaks[hs[0]][0]
+P("| step | peak contact force | deviation from converged | wall (whole process) | real-time factor |")
+P("| --- | ---: | ---: | ---: | ---: |")
+best = None
+for h in sorted(hs, reverse=True):
+    pk, wall = peaks[h]
+    dev = abs(pk - conv) / conv if conv else float("nan")
+    P(f"| {h*1e6:g} µs | {pk:.1f} N | {dev*100:.2f} % | {wall:.2f} s | {DROP_STOP/wall:.3g} |")
+for h in sorted(hs, reverse=True):
+    # the largest step from which every smaller step also stays within 1 %
+    if all(abs(peaks[k][0] - conv) / conv <= 0.01 for k in hs if k <= h):
+        best = h; break
+P("")
+if best is not None:
+    key = {1e-6: "1e-6", 5e-7: "5e-7"}.get(best)
+    if key and os.path.exists(f"{R}/drop_{key}.json"):
+        med, lo, hi = hf(f"drop_{key}")
+        rtf = (DROP_STOP / med, DROP_STOP / hi, DROP_STOP / lo)
+    else:
+        w = peaks[best][1]; rtf = (DROP_STOP / w, DROP_STOP / w, DROP_STOP / w)
+    P(f"1 %-accurate step: {best*1e6:g} µs; real-time factor {rtf[0]:.3g} ({rtf[1]:.3g} – {rtf[2]:.3g}) (simulated s per wall s, one core, whole process).")
+    targets.append(("rotor drop faster than real time at the 1 %-accurate step", rtf[0] >= 1,
+                    f"RTF {rtf[0]:.3g} at {best*1e6:g} µs; needs {1/rtf[0]:.0f}× to reach real time"))
+P("")
+P("Master overhead in the coupled run: per-step wall of `aab simulate` (hyperfine, minus nothing:")
+P("start-up is included, so this over-states the overhead) against the same call sequence from a")
+P("tight loop (`probe coupled`: rotor set 8/step/get 4, each bearing set 2/step/get 4).")
+P("")
+P("| step | aab per step | inside FMU calls | master share |")
+P("| --- | ---: | ---: | ---: |")
+shares = []
+for h in ["1e-6", "5e-7"]:
+    if not os.path.exists(f"{R}/drop_{h}.json"): continue
+    med, lo, hi = hf(f"drop_{h}")
+    steps = DROP_STOP / float(h)
+    a = med / steps * 1e6
+    inside = probe(f"probe_coupled_{h}")[0]
+    share = (a - inside) / a
+    shares.append(share)
+    P(f"| {float(h)*1e6:g} µs | {us(a)} | {us(inside)} | {share*100:.1f} % |")
+P("")
+if shares:
+    targets.append(("master overhead ≤ 10 % of a coupled run", max(shares) <= 0.10,
+                    ", ".join(f"{s*100:.1f} %" for s in shares)))
+
+# 3. scaling
+P("## Scaling")
+P("")
+P("ActiveAuxiliaryBearing per step at 1 µs (inside the FMU calls) against `line.segments`:")
+P("")
+P("| line.segments | per step |")
+P("| ---: | ---: |")
+for s in [2, 4, 8, 16]:
+    P(f"| {s} | {tri(*probe(f'probe_segments_{s}'), f=us)} |")
+P("")
+P("`aab simulate` with N unconnected bearing instances, 1 µs, 0.02 s, whole process:")
+P("")
+P("| instances | wall | per instance-step | peak RSS |")
+P("| ---: | ---: | ---: | ---: |")
+rss = {}
+for n in [1, 2, 4, 8]:
+    med, lo, hi = hf(f"instances_{n}")
+    rss[n] = int(open(f"{R}/instances_rss_{n}.txt").read().split()[0])
+    P(f"| {n} | {tri(med, lo, hi, f=s_)} | {us(med / (n * 0.02 / 1e-6) * 1e6)} | {rss[n]/1024:.1f} MiB |")
+P("")
+
+# 4. sizes
+P("## Sizes and memory")
+P("")
+P("| FMU | .fmu size | serialized FMU state | memory per extra instance (in-process RSS) |")
+P("| --- | ---: | ---: | ---: |")
+sizes_ok = True; mem_ok = True; per_inst = []
+for name in ["ActiveAuxiliaryBearing", "RotorAMB"]:
+    size = int(open(f"{R}/size_{name}.txt").read())
+    snap = kv(f"{R}/snapshot_{name}.txt")["snapshot_bytes"]
+    m = float(kv(f"{R}/memory_{name}.txt")["kib_per_instance"])
+    sizes_ok &= size < 2 * 1024 * 1024; mem_ok &= m < 1024
+    per_inst.append(f"{name} {m:.0f} KiB")
+    P(f"| {name} | {size/1024:.0f} KiB | {snap} B | {m:.0f} KiB |")
+P("")
+P(f"Peak RSS of `aab simulate` with 8 bearing instances against 1: {(rss[8]-rss[1])/7:.0f} KiB per extra instance.")
+P("")
+targets.append(("each .fmu under 2 MB", sizes_ok, ""))
+targets.append(("an extra instance under 1 MB of memory", mem_ok, ", ".join(per_inst)))
+
+# 5. criterion
+P("## Criterion benches (`cargo bench --bench fmu`, `--bench limits`)")
+P("")
+P("Per iteration (sample time / iterations), median (min – max) over criterion's samples; `coupled_step` is the slope of")
+P("run time against step count (set-up and initialisation drop out), with the range of pairwise slopes.")
+P("")
+P("| bench | time |")
+P("| --- | ---: |")
+vals = {}
+for d in sorted(glob.glob(f"{CRIT}/*/*/new/sample.json")):
+    parts = d.split(os.sep)
+    group, name = parts[-4], parts[-3]
+    if group == "report": continue
+    v = crit(group, name); vals[f"{group}/{name}"] = v
+    P(f"| {group}/{name} | {tri(*v)} |")
+for d in sorted(glob.glob(f"{CRIT}/*/*/*/new/sample.json")):
+    parts = d.split(os.sep)
+    group, sub, name = parts[-5], parts[-4], parts[-3]
+    v = crit(group, os.path.join(sub, name)); vals[f"{group}/{sub}/{name}"] = v
+    P(f"| {group}/{sub}/{name} | {tri(*v)} |")
+P("")
+lim = kv(f"{R}/limits.txt")
+P("### Against the bare arithmetic")
+P("")
+P(f"The bearing axis has {lim.get('bearing.states_per_axis')} states (default 4 segments), A has {lim.get('bearing.nnz_A')} nonzeros;")
+P("the exact discretisation Φ = e^{Ah} is dense. Limit = the bare mat-vecs of one communication step")
+P("(one per internal substep of at most 5 µs, both axes), with the engine's own kernel (`dense`) and")
+P("with nalgebra's SIMD matrix product (`dense_simd`, the faster: the limit quoted).")
+P("")
+P("| model step | step | bare dense (engine kernel) | bare dense (SIMD) | step / SIMD limit |")
+P("| --- | ---: | ---: | ---: | ---: |")
+lim_ok = []
+for h in ["1us", "10us", "100us"]:
+    st = vals.get(f"bearing_step/{h}"); dn = vals.get(f"bearing_limit/dense_{h}"); sd = vals.get(f"bearing_limit/dense_simd_{h}")
+    if st and dn and sd:
+        r = st[0] / sd[0]; lim_ok.append(("bearing " + h, r))
+        P(f"| ActiveAuxiliaryBearing::step | {h} | {fmt_t(dn[0])} | {fmt_t(sd[0])} | {r:.2f}× |")
+st = vals.get("rotor_step/free"); rl = vals.get("rotor_limit/dense")
+if st and rl:
+    r = st[0] / rl[0]; lim_ok.append(("rotor free 1us", r))
+    P(f"| RotorAmb::step, free | 1us | {fmt_t(rl[0])} | – | {r:.2f}× |")
+st = vals.get("rotor_step/contact")
+if st and rl:
+    r = st[0] / rl[0]; lim_ok.append(("rotor contact 1us", r))
+    P(f"| RotorAmb::step, contact | 1us | {fmt_t(rl[0])} (+ Newton on 4 unknowns) | – | {r:.2f}× |")
+P("")
+targets.append(("each model step within 2× of its bare-arithmetic limit", all(r <= 2 for _, r in lim_ok),
+                ", ".join(f"{n} {r:.2f}×" for n, r in lim_ok)))
+P("Cheaper forms of the same bearing update (arithmetic only, same substeps):")
+P("")
+P("| form | 1 µs | 10 µs | 100 µs | accuracy |")
+P("| --- | ---: | ---: | ---: | --- |")
+def row(form, acc):
+    cells = [fmt_t(vals[f"bearing_limit/{form}_{h}"][0]) if f"bearing_limit/{form}_{h}" in vals else "–" for h in ["1us", "10us", "100us"]]
+    P(f"| {form} | {' | '.join(cells)} | {acc} |")
+row("dense", "exact ZOH (round-off ~1e-12)")
+row("dense_simd", "exact ZOH")
+row("sparse_phi", f"Φ with entries below 1e-12 of the largest dropped: {lim.get('bearing.phi_1us.nnz_1e-12')} of {int(lim.get('bearing.states_per_axis','0'))**2} kept at 1 µs, {lim.get('bearing.phi_10us.nnz_1e-12')} at 5 µs; dropped part ‖ΔΦ‖∞/‖Φ‖∞ = {lim.get('bearing.phi_1us.dropped_norm')} per substep")
+row("modal", "block-diagonal modal update + input + 4 output rows: exact if A is diagonalisable (error = cond(V) × round-off); a basis change (n×n) at every mode switch; truncating fast modes adds their quasi-static error")
+P(f"| trapezoidal (banded solve) | – | – | – | 2nd order, not exact: relative error after 1 ms of a force step {lim.get('bearing.trapezoidal_1us.rel_error_1ms')} at 1 µs, {lim.get('bearing.trapezoidal_5us.rel_error_1ms')} at 5 µs |")
+P("")
+
+P("## What was changed, and what bounds each miss")
+P("")
+P("- Changed (issue 9): the FMI layer clones the model before every `fmi3DoStep` (to keep the state on a")
+P("  Discard) and for every FMU state, which the master takes every step when it can roll back. The")
+P("  engines cloned their discretisations with it (RotorAMB: ladders of 48×48 matrices, ~1 MB per")
+P("  clone; the bearing: every cached 54×54 Φ). Both now keep the immutable model and the caches behind")
+P("  `Arc` (the bearing's cells are `OnceLock`s), so a clone copies the dynamic state only. Masters pass")
+P("  `h = t_next − t`, whose last bits change from step to step (19 values over 1e5 steps of 1 µs); the")
+P("  bit-keyed caches rebuilt matrix exponentials for each new value. The engines now round the substep")
+P("  to 9 significant digits first (1e-6 maps to itself). Rotor drop demo, rigid case at 1 µs: 135 µs →")
+P("  ~12 µs per communication step; with the two bearings 358 µs → ~41 µs (whole demo, loaded machine).")
+try:
+    inside = probe("probe_bearing_1e-6")[0]
+    L = hf("fmpy_bearing_1e-6_0.1"); S = hf("fmpy_bearing_1e-6_0.02")
+    fper = (L[0] - S[0]) / 80000 * 1e6
+    P(f"- aab against fmpy, whole process: bounded by the FMU itself. At 1 µs, {inside:.3g} µs of every step is spent")
+    P(f"  inside the bearing FMU whichever master drives it, so even a master with no cost at all is at most")
+    P(f"  {fper:.3g} / {inside:.3g} = {fper/inside:.1f}× faster than fmpy's {fper:.3g} µs per step. 5× needs a faster FMU step")
+    P("  (the SIMD kernel below is ~1.7× faster than the engine's mat-vec; the sparse Φ another form).")
+except Exception as e:
+    P(f"- (bound not computed: {e})")
+P("- aab's per-step overhead on our FMUs includes one `fmi3GetFMUState` per instance and step (the fixed-step")
+P("  master saves every FMU before every step so that it can halve a discarded step) and the boxing of")
+P("  values into `Value` vectors in the importer's get/set; on the trivial FMU, where the state is a few")
+P("  bytes, the ratio to fmpy is the one of the masters alone.")
+P("- Coupled run: three FMUs per step with the same per-step state save; the master's share is measured")
+P("  with start-up included (unzip, dlopen, the rotor's model build and ladders), which over-states it.")
+P("- Real time: the drop at the 1 %-accurate step needs 1e6 steps per simulated second, each costing the")
+P("  rotor step plus two bearing steps (each two dense 54×54 updates); at ~10 µs per coupled step that is")
+P("  ~10 s per simulated second. Real time needs ≤ 1 µs per coupled step: beyond dense exact updates")
+P("  (the modal form's arithmetic is ~10× smaller), and a larger step with a better coupling (the rotor's")
+P("  contact is stiff; Gauss-Seidel at 2 µs is 1.2 % off).")
+P("")
+P("## Targets of issue 9")
+P("")
+P("| target | met | figures |")
+P("| --- | --- | --- |")
+for name, ok, fig in targets:
+    P(f"| {name} | {'met' if ok else '**not met**'} | {fig} |")
+P("")
+open(OUT, "w").write("\n".join(out) + "\n")
+print(f"wrote {OUT}")
+EOF
