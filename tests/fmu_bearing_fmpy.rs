@@ -10,16 +10,6 @@ use std::process::Command;
 
 const NAME: &str = "ActiveAuxiliaryBearing";
 
-fn python() -> std::path::PathBuf {
-    let p = repo().join(".venv/bin/python");
-    assert!(
-        p.exists(),
-        "{} is missing: run `bash scripts/setup-venv.sh`",
-        p.display()
-    );
-    p
-}
-
 #[test]
 fn fmpy_validate_finds_no_problem() {
     let out = Command::new(repo().join(".venv/bin/fmpy"))
@@ -52,44 +42,20 @@ fn fmpy_simulation_matches_the_rust_engine_at_three_steps() {
     let stop: f64 = 4e-3;
     for h in [1e-6f64, 1e-5, 1e-4] {
         let n = (stop / h).round() as usize;
-        let dir = std::env::temp_dir().join(format!("aab-fmpy-{}-{n}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let input = dir.join("input.csv");
-        let mut text = String::from("time,contactForce.x,contactForce.y\n");
-        for k in 0..=n {
-            let t = k as f64 * h;
-            let f = force(t);
-            text.push_str(&format!("{t:?},{:?},{:?}\n", f[0], f[1]));
-        }
-        std::fs::write(&input, text).unwrap();
-        let output = dir.join("output.csv");
         let names = [
             "displacement.x",
             "displacement.y",
             "actuator.xNeg.displacement",
         ];
-        let st = Command::new(python())
-            .arg(repo().join("tests/python/fmpy_run.py"))
-            .arg(fmu_path(NAME))
-            .arg(h.to_string())
-            .arg(stop.to_string())
-            .arg(&input)
-            .arg(&output)
-            .args(names)
-            .output()
-            .unwrap();
-        assert!(
-            st.status.success(),
-            "{}",
-            String::from_utf8_lossy(&st.stderr)
+        let rows = fmpy_simulate(
+            NAME,
+            h,
+            stop,
+            &["contactForce.x", "contactForce.y"],
+            |t| force(t).to_vec(),
+            &names,
+            "",
         );
-        let rows: Vec<Vec<f64>> = std::fs::read_to_string(&output)
-            .unwrap()
-            .lines()
-            .skip(1)
-            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-            .collect();
-        assert_eq!(rows.len(), n + 1, "one row per communication point");
 
         let mut engine = ActiveAuxiliaryBearing::new(&BearingParams::default()).unwrap();
         let mut worst = 0.0f64;
@@ -124,10 +90,9 @@ fn fmpy_simulation_matches_the_rust_engine_at_three_steps() {
         println!("h = {h:e}: max |fmpy - rust| = {worst:e} (peak {scale:e})");
         assert!(scale > 1e-6, "the input must move the bearing");
         assert!(
-            worst <= 1e-9 * scale,
+            worst <= 1e-10 * scale,
             "h = {h:e}: {worst:e} vs peak {scale:e}"
         );
-        let _ = std::fs::remove_dir_all(&dir);
     }
 }
 

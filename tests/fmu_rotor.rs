@@ -38,42 +38,19 @@ fn fmpy_simulation_matches_the_rust_engine_at_three_steps() {
     let stop: f64 = 10e-3;
     for h in [1e-6f64, 1e-5, 1e-4] {
         let n = (stop / h).round() as usize;
-        let dir = std::env::temp_dir().join(format!("aab-fmpy-rotor-{}-{n}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let input = dir.join("input.csv");
-        let mut text = String::from("time,auxBearingA.displacement.y,auxBearingA.velocity.y\n");
-        for k in 0..=n {
-            let t = k as f64 * h;
-            let (y, v) = bearing_a_y(t);
-            text.push_str(&format!("{t:?},{y:?},{v:?}\n"));
-        }
-        std::fs::write(&input, text).unwrap();
-        // The failure time goes in through the start values of the python driver's table.
-        let output = dir.join("output.csv");
         let names = ["rotorA.y", "auxBearingA.contactForce.y", "rotorB.y"];
-        let st = Command::new(repo().join(".venv/bin/python"))
-            .arg(repo().join("tests/python/fmpy_run.py"))
-            .arg(fmu_path(NAME))
-            .arg(h.to_string())
-            .arg(stop.to_string())
-            .arg(&input)
-            .arg(&output)
-            .args(names)
-            .env("AAB_FMPY_START_VALUES", "amb.failureTime=0")
-            .output()
-            .unwrap();
-        assert!(
-            st.status.success(),
-            "{}",
-            String::from_utf8_lossy(&st.stderr)
+        let rows = fmpy_simulate(
+            NAME,
+            h,
+            stop,
+            &["auxBearingA.displacement.y", "auxBearingA.velocity.y"],
+            |t| {
+                let (y, v) = bearing_a_y(t);
+                vec![y, v]
+            },
+            &names,
+            "amb.failureTime=0",
         );
-        let rows: Vec<Vec<f64>> = std::fs::read_to_string(&output)
-            .unwrap()
-            .lines()
-            .skip(1)
-            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-            .collect();
-        assert_eq!(rows.len(), n + 1);
 
         let params = RotorParams {
             amb_failure_time: 0.0,
@@ -112,7 +89,6 @@ fn fmpy_simulation_matches_the_rust_engine_at_three_steps() {
                 "h = {h:e}, output {j}: {worst:?} vs {scale:?}"
             );
         }
-        let _ = std::fs::remove_dir_all(&dir);
     }
 }
 

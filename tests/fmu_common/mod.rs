@@ -278,3 +278,60 @@ pub fn cstr_ptr(s: &CString) -> *const c_char {
 pub fn path_exists(p: &Path) -> bool {
     p.exists()
 }
+
+/// Simulates `name`'s FMU with fmpy (`tests/python/fmpy_run.py`) at step `h` up to `stop`,
+/// with the inputs `columns` given by `input(t)` at every communication point, and returns the
+/// rows `[time, names...]` that fmpy recorded. `start_values` is `name=value,...` or empty.
+pub fn fmpy_simulate(
+    name: &str,
+    h: f64,
+    stop: f64,
+    columns: &[&str],
+    input: impl Fn(f64) -> Vec<f64>,
+    names: &[&str],
+    start_values: &str,
+) -> Vec<Vec<f64>> {
+    let python = repo().join(".venv/bin/python");
+    assert!(
+        python.exists(),
+        "{} is missing: run `bash scripts/setup-venv.sh`",
+        python.display()
+    );
+    let n = (stop / h).round() as usize;
+    let dir = std::env::temp_dir().join(format!("aab-fmpy-{name}-{}-{n}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input_csv = dir.join("input.csv");
+    let mut text = format!("time,{}\n", columns.join(","));
+    for k in 0..=n {
+        let t = k as f64 * h;
+        let row: Vec<String> = input(t).iter().map(|v| format!("{v:?}")).collect();
+        text.push_str(&format!("{t:?},{}\n", row.join(",")));
+    }
+    std::fs::write(&input_csv, text).unwrap();
+    let output = dir.join("output.csv");
+    let st = std::process::Command::new(python)
+        .arg(repo().join("tests/python/fmpy_run.py"))
+        .arg(fmu_path(name))
+        .arg(h.to_string())
+        .arg(stop.to_string())
+        .arg(&input_csv)
+        .arg(&output)
+        .args(names)
+        .env("AAB_FMPY_START_VALUES", start_values)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let rows: Vec<Vec<f64>> = std::fs::read_to_string(&output)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(rows.len(), n + 1, "one row per communication point");
+    rows
+}
