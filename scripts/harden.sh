@@ -98,11 +98,11 @@ if [[ $SKIP != *" fuzz "* ]]; then
     BIN=$FUZZ_TARGET_DIR/x86_64-unknown-linux-gnu/release
     for t in "${TARGETS[@]}"; do
         say "fuzzing $t for $FUZZ_SECONDS s"
-        mkdir -p "fuzz/corpus-work/$t" "fuzz/artifacts/$t"
+        mkdir -p "fuzz/corpus/$t" "fuzz/corpus-work/$t" "fuzz/artifacts/$t"
         log="$WORK/fuzz-$t.log"
         if ! "$BIN/$t" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 \
             -artifact_prefix="fuzz/artifacts/$t/" "fuzz/corpus-work/$t" "fuzz/corpus/$t" >"$log" 2>&1; then
-            grep -E 'panicked|ERROR|SUMMARY' "$log" | head -n 20 >&2
+            grep -E 'panicked|ERROR|SUMMARY' "$log" | head -n 20 >&2 || tail -n 20 "$log" >&2
             echo "fuzz target $t failed; the input is in fuzz/artifacts/$t/ (reproduce: $BIN/$t FILE)" >&2
             exit 1
         fi
