@@ -117,6 +117,8 @@ pub enum FmiError {
     BeyondStopTime { end: f64, stop: f64 },
     #[error("{0}")]
     BadArgument(String),
+    #[error("the parameters, taken together, are refused: {0}")]
+    ParametersRefused(String),
     #[error("FMU state: {0}")]
     BadState(String),
     #[error("{function} is not supported by this FMU ({reason})")]
@@ -327,11 +329,9 @@ impl<M: Model> Instance<M> {
                 self.log(LogCategory::Events, "entered Step Mode");
                 Ok(())
             }
-            Err(ModelError::Fatal(m)) => Err(FmiError::Model(ModelError::InvalidParameter {
-                name: "(model)".into(),
-                value: String::new(),
-                reason: m,
-            })),
+            // The engine refused the parameters as a whole (say, an unstable closed loop):
+            // not an internal failure, the instance stays in Initialization Mode.
+            Err(ModelError::Fatal(m)) => Err(FmiError::ParametersRefused(m)),
             Err(e) => Err(e.into()),
         }
     }

@@ -111,6 +111,9 @@ impl Model for Osc {
         &VARS
     }
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
+        if self.k > 1e5 {
+            return Err(ModelError::Fatal("closed loop unstable".into()));
+        }
         if self.k == 0.0 && self.on {
             return Err(ModelError::InvalidParameter {
                 name: "k".into(),
@@ -263,6 +266,24 @@ fn exit_initialization_refuses_bad_parameters_and_stays_in_initialization_mode()
     assert!(e.to_string().contains("k"), "{e}");
     assert_eq!(i.mode(), Mode::InitializationMode);
     i.set_float64(&[1], &[1.0]).unwrap();
+    i.exit_initialization_mode().unwrap();
+}
+
+/// Regression: an engine that refused the parameters as a whole (RotorAMB's unstable closed
+/// loop) was reported as "invalid parameter (model) = :", naming nothing.
+#[test]
+fn parameters_refused_together_say_so_and_stay_in_initialization_mode() {
+    let (mut i, _) = instance(true);
+    i.set_float64(&[1], &[2e5]).unwrap();
+    i.enter_initialization_mode(None, 0.0, None).unwrap();
+    let e = i.exit_initialization_mode().unwrap_err();
+    assert!(
+        e.to_string().contains("refused") && e.to_string().contains("unstable"),
+        "{e}"
+    );
+    i.report("fmi3ExitInitializationMode", &e);
+    assert_eq!(i.mode(), Mode::InitializationMode);
+    i.set_float64(&[1], &[4.0]).unwrap();
     i.exit_initialization_mode().unwrap();
 }
 
