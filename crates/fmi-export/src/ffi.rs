@@ -538,7 +538,11 @@ pub unsafe fn do_step<M: Model>(
                 .inner
                 .do_step(current_communication_point, communication_step_size)?;
             write_out(last_successful_time, r.last_successful_time);
-            Ok(OK)
+            Ok(if r.warning {
+                fmi3Status_fmi3Warning
+            } else {
+                OK
+            })
         })
     }
 }

@@ -152,6 +152,8 @@ impl FmiError {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepResult {
     pub last_successful_time: f64,
+    /// The model raised a warning (logged): the FFI answers `fmi3Warning`.
+    pub warning: bool,
 }
 
 /// One instance of model `M`.
@@ -622,8 +624,16 @@ impl<M: Model> Instance<M> {
         match self.model.do_step(t, step) {
             Ok(()) => {
                 self.time = end;
+                let warning = match self.model.take_warning() {
+                    Some(w) => {
+                        self.log(LogCategory::Warning, &format!("fmi3DoStep at t = {t}: {w}"));
+                        true
+                    }
+                    None => false,
+                };
                 Ok(StepResult {
                     last_successful_time: end,
+                    warning,
                 })
             }
             Err(e) => {

@@ -72,6 +72,12 @@ pub trait Model:
     fn exit_initialization(&mut self) -> Result<(), ModelError>;
     /// Advance by `h` from `t`, inputs as last set. Only called in Step Mode.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError>;
+    /// After a successful step: a condition the caller should know of but that does not stop
+    /// the step (a model assumption left behind, say). Logged in `logStatusWarning` and
+    /// answered with `fmi3Warning`.
+    fn take_warning(&mut self) -> Option<String> {
+        None
+    }
     /// A tunable parameter was set in Step Mode.
     fn tunable_changed(&mut self) -> Result<(), ModelError> {
         Ok(())

@@ -123,6 +123,9 @@ impl Model for Osc {
         }
         Ok(())
     }
+    fn take_warning(&mut self) -> Option<String> {
+        (self.f > 1e6 && self.f <= 1e300).then(|| "force above 1 MN".to_owned())
+    }
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
         if self.f > 1e300 {
             return Err(ModelError::Discard("force too large".into()));
@@ -333,6 +336,22 @@ fn discard_keeps_the_state_before_the_step() {
         .unwrap()
         .iter()
         .any(|(c, m)| *c == LogCategory::Discard && m.contains("force too large")));
+}
+
+#[test]
+fn a_model_warning_is_logged_and_flagged_but_the_step_completes() {
+    let (mut i, log) = stepping();
+    let r = i.do_step(0.0, 1e-3).unwrap();
+    assert!(!r.warning);
+    i.set_float64(&[2], &[2e6]).unwrap();
+    let r = i.do_step(1e-3, 1e-3).unwrap();
+    assert!(r.warning);
+    assert_eq!(i.time(), 2e-3);
+    assert!(log
+        .lock()
+        .unwrap()
+        .iter()
+        .any(|(c, m)| *c == LogCategory::Warning && m.contains("force above 1 MN")));
 }
 
 #[test]

@@ -13,6 +13,11 @@ pub struct Bearing {
     params: BearingParams,
     input: BearingInput,
     engine: ActiveAuxiliaryBearing,
+    /// A line's absolute pressure has been at or below zero (the vapour pressure, to the
+    /// model's accuracy) in this run: the linear fluid model has no cavitation, so the first
+    /// time is warned of. Wave ringing takes the pressure across zero many times an episode,
+    /// so later times are not repeated.
+    cavitating: bool,
 }
 
 impl Default for Bearing {
@@ -24,6 +29,7 @@ impl Default for Bearing {
             params,
             input: BearingInput::default(),
             engine,
+            cavitating: false,
         }
     }
 }
@@ -90,6 +96,23 @@ impl Model for Bearing {
 
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
         self.engine.step(&self.input, h).map_err(model_error)
+    }
+
+    fn take_warning(&mut self) -> Option<String> {
+        if self.cavitating {
+            return None;
+        }
+        let p = self.engine.min_abs_pressure();
+        let onset = p <= 0.0;
+        self.cavitating = onset;
+        onset.then(|| {
+            format!(
+                "a hydraulic line's absolute pressure fell to {p:.3e} Pa: it would cavitate, \
+                 which the linear fluid model does not represent (docs/physics.md, section 4); \
+                 results past this point are outside the model's validity (later occurrences \
+                 in this run are not reported)"
+            )
+        })
     }
 }
 
@@ -460,5 +483,56 @@ mod model_description_tests {
             "modelDescription/ActiveAuxiliaryBearing.xml differs from the variable table; regenerate it with \
              `cargo run -p active-auxiliary-bearing-fmu --bin active-auxiliary-bearing-pack -- --model-description modelDescription/ActiveAuxiliaryBearing.xml`"
         );
+    }
+}
+
+#[cfg(test)]
+mod cavitation_tests {
+    use super::*;
+
+    /// A stack pulled out of its line hard enough takes the line below zero absolute
+    /// pressure: the FMU warns at the first onset (the linear fluid model cannot cavitate),
+    /// not again in the same run, and again after a reset to a fresh model.
+    #[test]
+    fn line_pressure_below_zero_warns_once_per_run() {
+        let mut m = Bearing::default();
+        m.exit_initialization().unwrap();
+        let mut warnings = Vec::new();
+        let mut min_p = f64::INFINITY;
+        for (pull, steps) in [(0.0, 200), (-2.0e4, 2000), (0.0, 4000), (-2.0e4, 2000)] {
+            m.input.actuator_disturbance[0] = pull;
+            for _ in 0..steps {
+                m.do_step(0.0, 1e-6).unwrap();
+                min_p = min_p.min(m.engine.min_abs_pressure());
+                if let Some(w) = m.take_warning() {
+                    warnings.push(w);
+                }
+            }
+        }
+        assert!(
+            min_p <= 0.0,
+            "the pull must take a line below zero: {min_p:e} Pa"
+        );
+        assert_eq!(warnings.len(), 1, "{warnings:?}");
+        assert!(warnings[0].contains("cavitate"), "{}", warnings[0]);
+        // Serialised and restored, the run remembers that it was warned.
+        let bytes = postcard::to_allocvec(&m).unwrap();
+        let mut back: Bearing = postcard::from_bytes(&bytes).unwrap();
+        back.input.actuator_disturbance[0] = -2.0e4;
+        for _ in 0..2000 {
+            back.do_step(0.0, 1e-6).unwrap();
+            assert_eq!(back.take_warning(), None);
+        }
+    }
+
+    #[test]
+    fn normal_operation_does_not_warn() {
+        let mut m = Bearing::default();
+        m.exit_initialization().unwrap();
+        m.input.contact_force = [2000.0, -1000.0];
+        for _ in 0..2000 {
+            m.do_step(0.0, 1e-6).unwrap();
+            assert_eq!(m.take_warning(), None);
+        }
     }
 }
