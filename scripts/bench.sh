@@ -253,9 +253,16 @@ for fmu in ["bearing", "osc"]:
             L = hf(f"{tool}_{fmu}_{h}_0.1"); S = hf(f"{tool}_{fmu}_{h}_0.02")
             return (L[0] - S[0]) / steps_between * 1e6
         a = per("aab"); f = per("fmpy")
-        ao = max(a - inside, 1e-3); fo = f - inside
+        fo = f - inside
+        # The overhead is a difference of two separate measurements; below 5 % of the time
+        # inside the FMU it is within their noise: report the bound, and the ratio against it.
+        resolution = 0.05 * inside
+        if a - inside > resolution:
+            ao = a - inside; aos = us(ao); ratio = f"{fo/ao:.0f}×"
+        else:
+            ao = resolution; aos = f"< {us(resolution)} (below resolution)"; ratio = f"≥ {fo/ao:.0f}×"
         ovr.append((fmu, h, fo / ao))
-        P(f"| {'ActiveAuxiliaryBearing' if fmu=='bearing' else 'oscillator (C)'} | {float(h)*1e6:g} µs | {us(inside)} | {us(a)} | {us(ao)} | {us(f)} | {us(fo)} | {fo/ao:.0f}× |")
+        P(f"| {'ActiveAuxiliaryBearing' if fmu=='bearing' else 'oscillator (C)'} | {float(h)*1e6:g} µs | {us(inside)} | {us(a)} | {aos} | {us(f)} | {us(fo)} | {ratio} |")
 P("")
 targets.append(("aab per-step overhead ≥ 20× smaller than fmpy's", all(r >= 20 for _, _, r in ovr),
                 ", ".join(f"{r:.0f}× ({'bearing' if f=='bearing' else 'oscillator'}, {float(h)*1e6:g} µs)" for f, h, r in ovr)))
