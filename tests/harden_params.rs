@@ -105,12 +105,20 @@ fn step_some(inst: &Inst<'_>, vars: &[Var], what: &str) {
             .collect();
         let vrs: Vec<u32> = inputs.iter().map(|v| v.vr).collect();
         assert_eq!(inst.set(&vrs, &u), OK, "{what}: {:?}", inst.messages());
-        assert_eq!(
-            inst.step(t, H),
-            OK,
-            "{what}: step {n}: {:?}",
+        // A step may end with fmi3Warning where a parameter at its bound leaves the model's
+        // validity (zero preload: a line reaches zero pressure); it completes, with a message.
+        let s = inst.step(t, H);
+        assert!(
+            s == OK || s == fmi3Status_fmi3Warning,
+            "{what}: step {n}: status {s}: {:?}",
             inst.messages()
         );
+        if s == fmi3Status_fmi3Warning {
+            assert!(
+                inst.messages().iter().any(|m| m.contains("fmi3DoStep")),
+                "{what}: a warning without a message"
+            );
+        }
         t += H;
     }
     let (s, y) = inst.get(&outputs);
