@@ -591,7 +591,9 @@ pub fn run_calls(table: &Table, data: &[u8]) {
                     let mut last = f64::NAN;
                     let st = fmi3DoStep(inst, t, h, false, &mut a, &mut b, &mut c, &mut last);
                     assert!(!a && !b && !c, "DoStep flags set");
-                    if st == OK {
+                    // fmi3Warning: the step completed (the bearing warns when a line reaches
+                    // zero pressure), so time advances as for fmi3OK.
+                    if st == OK || st == fmi3Status_fmi3Warning {
                         assert_eq!(last.to_bits(), (t + h).to_bits(), "lastSuccessfulTime");
                         s.time = t + h;
                         let n = table.outputs.len();
