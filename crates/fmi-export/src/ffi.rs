@@ -824,11 +824,38 @@ macro_rules! export_fmu {
             }
             check_type!(fmi3ExitInitializationMode, fmi3ExitInitializationModeTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3EnterEventMode", "hasEventMode is false") }
+            // Capabilities this FMU does not declare: fmi3Error with the reason.
+            $crate::__unsupported! {
+                fmi3EnterEventMode fmi3EnterEventModeTYPE "hasEventMode is false" ();
+                fmi3GetNumberOfVariableDependencies fmi3GetNumberOfVariableDependenciesTYPE "providesPerElementDependencies is false" (_valueReference: fmi3ValueReference, _nDependencies: *mut usize);
+                fmi3GetVariableDependencies fmi3GetVariableDependenciesTYPE "providesPerElementDependencies is false" (_dependent: fmi3ValueReference, _elementIndicesOfDependent: *mut usize, _independents: *mut fmi3ValueReference, _elementIndicesOfIndependents: *mut usize, _dependencyKinds: *mut fmi3DependencyKind, _nDependencies: usize);
+                fmi3GetDirectionalDerivative fmi3GetDirectionalDerivativeTYPE "providesDirectionalDerivatives is false" (_unknowns: *const fmi3ValueReference, _nUnknowns: usize, _knowns: *const fmi3ValueReference, _nKnowns: usize, _seed: *const fmi3Float64, _nSeed: usize, _sensitivity: *mut fmi3Float64, _nSensitivity: usize);
+                fmi3GetAdjointDerivative fmi3GetAdjointDerivativeTYPE "providesAdjointDerivatives is false" (_unknowns: *const fmi3ValueReference, _nUnknowns: usize, _knowns: *const fmi3ValueReference, _nKnowns: usize, _seed: *const fmi3Float64, _nSeed: usize, _sensitivity: *mut fmi3Float64, _nSensitivity: usize);
+                fmi3GetIntervalDecimal fmi3GetIntervalDecimalTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _intervals: *mut fmi3Float64, _qualifiers: *mut fmi3IntervalQualifier);
+                fmi3GetIntervalFraction fmi3GetIntervalFractionTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64, _qualifiers: *mut fmi3IntervalQualifier);
+                fmi3GetShiftDecimal fmi3GetShiftDecimalTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _shifts: *mut fmi3Float64);
+                fmi3GetShiftFraction fmi3GetShiftFractionTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64);
+                fmi3SetIntervalDecimal fmi3SetIntervalDecimalTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _intervals: *const fmi3Float64);
+                fmi3SetIntervalFraction fmi3SetIntervalFractionTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64);
+                fmi3SetShiftDecimal fmi3SetShiftDecimalTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _shifts: *const fmi3Float64);
+                fmi3SetShiftFraction fmi3SetShiftFractionTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64);
+                fmi3UpdateDiscreteStates fmi3UpdateDiscreteStatesTYPE "hasEventMode is false" (_discreteStatesNeedUpdate: *mut fmi3Boolean, _terminateSimulation: *mut fmi3Boolean, _nominalsOfContinuousStatesChanged: *mut fmi3Boolean, _valuesOfContinuousStatesChanged: *mut fmi3Boolean, _nextEventTimeDefined: *mut fmi3Boolean, _nextEventTime: *mut fmi3Float64);
+                fmi3CompletedIntegratorStep fmi3CompletedIntegratorStepTYPE "Model Exchange is not provided" (_noSetFMUStatePriorToCurrentPoint: fmi3Boolean, _enterEventMode: *mut fmi3Boolean, _terminateSimulation: *mut fmi3Boolean);
+                fmi3SetTime fmi3SetTimeTYPE "Model Exchange is not provided" (_time: fmi3Float64);
+                fmi3GetNumberOfEventIndicators fmi3GetNumberOfEventIndicatorsTYPE "Model Exchange is not provided" (_n: *mut usize);
+                fmi3GetNumberOfContinuousStates fmi3GetNumberOfContinuousStatesTYPE "Model Exchange is not provided" (_n: *mut usize);
+                fmi3GetOutputDerivatives fmi3GetOutputDerivativesTYPE "maxOutputDerivativeOrder is 0" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _orders: *const fmi3Int32, _values: *mut fmi3Float64, _nValues: usize);
+                fmi3ActivateModelPartition fmi3ActivateModelPartitionTYPE "Scheduled Execution is not provided" (_clockReference: fmi3ValueReference, _activationTime: fmi3Float64);
+                fmi3EnterConfigurationMode fmi3EnterConfigurationModeTYPE "there are no structural parameters" ();
+                fmi3ExitConfigurationMode fmi3ExitConfigurationModeTYPE "there are no structural parameters" ();
+                fmi3EvaluateDiscreteStates fmi3EvaluateDiscreteStatesTYPE "hasEventMode is false" ();
+                fmi3EnterContinuousTimeMode fmi3EnterContinuousTimeModeTYPE "Model Exchange is not provided" ();
+                fmi3SetContinuousStates fmi3SetContinuousStatesTYPE "Model Exchange is not provided" (_values: *const fmi3Float64, _n: usize);
+                fmi3GetContinuousStateDerivatives fmi3GetContinuousStateDerivativesTYPE "Model Exchange is not provided" (_values: *mut fmi3Float64, _n: usize);
+                fmi3GetEventIndicators fmi3GetEventIndicatorsTYPE "Model Exchange is not provided" (_values: *mut fmi3Float64, _n: usize);
+                fmi3GetContinuousStates fmi3GetContinuousStatesTYPE "Model Exchange is not provided" (_values: *mut fmi3Float64, _n: usize);
+                fmi3GetNominalsOfContinuousStates fmi3GetNominalsOfContinuousStatesTYPE "Model Exchange is not provided" (_values: *mut fmi3Float64, _n: usize);
             }
-            check_type!(fmi3EnterEventMode, fmi3EnterEventModeTYPE);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
@@ -919,29 +946,7 @@ macro_rules! export_fmu {
             }
             check_type!(fmi3SetClock, fmi3SetClockTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
-                instance: fmi3Instance,
-                _valueReference: fmi3ValueReference,
-                _nDependencies: *mut usize,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3GetNumberOfVariableDependencies", "providesPerElementDependencies is false") }
-            }
-            check_type!(fmi3GetNumberOfVariableDependencies, fmi3GetNumberOfVariableDependenciesTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetVariableDependencies(
-                instance: fmi3Instance,
-                _dependent: fmi3ValueReference,
-                _elementIndicesOfDependent: *mut usize,
-                _independents: *mut fmi3ValueReference,
-                _elementIndicesOfIndependents: *mut usize,
-                _dependencyKinds: *mut fmi3DependencyKind,
-                _nDependencies: usize,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3GetVariableDependencies", "providesPerElementDependencies is false") }
-            }
-            check_type!(fmi3GetVariableDependencies, fmi3GetVariableDependenciesTYPE);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
@@ -993,44 +998,8 @@ macro_rules! export_fmu {
             }
             check_type!(fmi3DeserializeFMUState, fmi3DeserializeFMUStateTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-                instance: fmi3Instance,
-                _unknowns: *const fmi3ValueReference,
-                _nUnknowns: usize,
-                _knowns: *const fmi3ValueReference,
-                _nKnowns: usize,
-                _seed: *const fmi3Float64,
-                _nSeed: usize,
-                _sensitivity: *mut fmi3Float64,
-                _nSensitivity: usize,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3GetDirectionalDerivative", "providesDirectionalDerivatives is false") }
-            }
-            check_type!(fmi3GetDirectionalDerivative, fmi3GetDirectionalDerivativeTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-                instance: fmi3Instance,
-                _unknowns: *const fmi3ValueReference,
-                _nUnknowns: usize,
-                _knowns: *const fmi3ValueReference,
-                _nKnowns: usize,
-                _seed: *const fmi3Float64,
-                _nSeed: usize,
-                _sensitivity: *mut fmi3Float64,
-                _nSensitivity: usize,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3GetAdjointDerivative", "providesAdjointDerivatives is false") }
-            }
-            check_type!(fmi3GetAdjointDerivative, fmi3GetAdjointDerivativeTYPE);
 
-            $crate::__instance_only! {
-                fmi3EnterConfigurationMode fmi3EnterConfigurationModeTYPE "there are no structural parameters";
-                fmi3ExitConfigurationMode fmi3ExitConfigurationModeTYPE "there are no structural parameters";
-                fmi3EvaluateDiscreteStates fmi3EvaluateDiscreteStatesTYPE "hasEventMode is false";
-                fmi3EnterContinuousTimeMode fmi3EnterContinuousTimeModeTYPE "Model Exchange is not provided";
-            }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
@@ -1038,163 +1007,20 @@ macro_rules! export_fmu {
             }
             check_type!(fmi3EnterStepMode, fmi3EnterStepModeTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetIntervalDecimal(
-                instance: fmi3Instance,
-                _valueReferences: *const fmi3ValueReference,
-                _nValueReferences: usize,
-                _intervals: *mut fmi3Float64,
-                _qualifiers: *mut fmi3IntervalQualifier,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3GetIntervalDecimal", "there are no clocks") }
-            }
-            check_type!(fmi3GetIntervalDecimal, fmi3GetIntervalDecimalTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetIntervalFraction(
-                instance: fmi3Instance,
-                _valueReferences: *const fmi3ValueReference,
-                _nValueReferences: usize,
-                _counters: *mut fmi3UInt64,
-                _resolutions: *mut fmi3UInt64,
-                _qualifiers: *mut fmi3IntervalQualifier,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3GetIntervalFraction", "there are no clocks") }
-            }
-            check_type!(fmi3GetIntervalFraction, fmi3GetIntervalFractionTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetShiftDecimal(
-                instance: fmi3Instance,
-                _valueReferences: *const fmi3ValueReference,
-                _nValueReferences: usize,
-                _shifts: *mut fmi3Float64,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3GetShiftDecimal", "there are no clocks") }
-            }
-            check_type!(fmi3GetShiftDecimal, fmi3GetShiftDecimalTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetShiftFraction(
-                instance: fmi3Instance,
-                _valueReferences: *const fmi3ValueReference,
-                _nValueReferences: usize,
-                _counters: *mut fmi3UInt64,
-                _resolutions: *mut fmi3UInt64,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3GetShiftFraction", "there are no clocks") }
-            }
-            check_type!(fmi3GetShiftFraction, fmi3GetShiftFractionTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetIntervalDecimal(
-                instance: fmi3Instance,
-                _valueReferences: *const fmi3ValueReference,
-                _nValueReferences: usize,
-                _intervals: *const fmi3Float64,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3SetIntervalDecimal", "there are no clocks") }
-            }
-            check_type!(fmi3SetIntervalDecimal, fmi3SetIntervalDecimalTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetIntervalFraction(
-                instance: fmi3Instance,
-                _valueReferences: *const fmi3ValueReference,
-                _nValueReferences: usize,
-                _counters: *const fmi3UInt64,
-                _resolutions: *const fmi3UInt64,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3SetIntervalFraction", "there are no clocks") }
-            }
-            check_type!(fmi3SetIntervalFraction, fmi3SetIntervalFractionTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetShiftDecimal(
-                instance: fmi3Instance,
-                _valueReferences: *const fmi3ValueReference,
-                _nValueReferences: usize,
-                _shifts: *const fmi3Float64,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3SetShiftDecimal", "there are no clocks") }
-            }
-            check_type!(fmi3SetShiftDecimal, fmi3SetShiftDecimalTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetShiftFraction(
-                instance: fmi3Instance,
-                _valueReferences: *const fmi3ValueReference,
-                _nValueReferences: usize,
-                _counters: *const fmi3UInt64,
-                _resolutions: *const fmi3UInt64,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3SetShiftFraction", "there are no clocks") }
-            }
-            check_type!(fmi3SetShiftFraction, fmi3SetShiftFractionTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-                instance: fmi3Instance,
-                _discreteStatesNeedUpdate: *mut fmi3Boolean,
-                _terminateSimulation: *mut fmi3Boolean,
-                _nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
-                _valuesOfContinuousStatesChanged: *mut fmi3Boolean,
-                _nextEventTimeDefined: *mut fmi3Boolean,
-                _nextEventTime: *mut fmi3Float64,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3UpdateDiscreteStates", "hasEventMode is false") }
-            }
-            check_type!(fmi3UpdateDiscreteStates, fmi3UpdateDiscreteStatesTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
-                instance: fmi3Instance,
-                _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
-                _enterEventMode: *mut fmi3Boolean,
-                _terminateSimulation: *mut fmi3Boolean,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3CompletedIntegratorStep", "Model Exchange is not provided") }
-            }
-            check_type!(fmi3CompletedIntegratorStep, fmi3CompletedIntegratorStepTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, _time: fmi3Float64) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3SetTime", "Model Exchange is not provided") }
-            }
-            check_type!(fmi3SetTime, fmi3SetTimeTYPE);
 
-            $crate::__me_arrays! {
-                fmi3SetContinuousStates *const fmi3SetContinuousStatesTYPE;
-                fmi3GetContinuousStateDerivatives *mut fmi3GetContinuousStateDerivativesTYPE;
-                fmi3GetEventIndicators *mut fmi3GetEventIndicatorsTYPE;
-                fmi3GetContinuousStates *mut fmi3GetContinuousStatesTYPE;
-                fmi3GetNominalsOfContinuousStates *mut fmi3GetNominalsOfContinuousStatesTYPE;
-            }
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, _n: *mut usize) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3GetNumberOfEventIndicators", "Model Exchange is not provided") }
-            }
-            check_type!(fmi3GetNumberOfEventIndicators, fmi3GetNumberOfEventIndicatorsTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance, _n: *mut usize) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3GetNumberOfContinuousStates", "Model Exchange is not provided") }
-            }
-            check_type!(fmi3GetNumberOfContinuousStates, fmi3GetNumberOfContinuousStatesTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetOutputDerivatives(
-                instance: fmi3Instance,
-                _valueReferences: *const fmi3ValueReference,
-                _nValueReferences: usize,
-                _orders: *const fmi3Int32,
-                _values: *mut fmi3Float64,
-                _nValues: usize,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3GetOutputDerivatives", "maxOutputDerivativeOrder is 0") }
-            }
-            check_type!(fmi3GetOutputDerivatives, fmi3GetOutputDerivativesTYPE);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DoStep(
@@ -1222,15 +1048,6 @@ macro_rules! export_fmu {
             }
             check_type!(fmi3DoStep, fmi3DoStepTYPE);
 
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ActivateModelPartition(
-                instance: fmi3Instance,
-                _clockReference: fmi3ValueReference,
-                _activationTime: fmi3Float64,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, "fmi3ActivateModelPartition", "Scheduled Execution is not provided") }
-            }
-            check_type!(fmi3ActivateModelPartition, fmi3ActivateModelPartitionTYPE);
         }
     };
 }
@@ -1277,30 +1094,12 @@ macro_rules! __absent_types {
 
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __instance_only {
-    ($($fmi:ident $ty:ident $reason:literal;)*) => {
+macro_rules! __unsupported {
+    ($($fmi:ident $ty:ident $reason:literal ($($arg:ident : $t:ty),*);)*) => {
         $(
             #[no_mangle]
-            pub unsafe extern "C" fn $fmi(instance: fmi3Instance) -> fmi3Status {
+            pub unsafe extern "C" fn $fmi(instance: fmi3Instance, $($arg: $t),*) -> fmi3Status {
                 unsafe { unsupported::<M>(instance, stringify!($fmi), $reason) }
-            }
-            check_type!($fmi, $ty);
-        )*
-    };
-}
-
-#[doc(hidden)]
-#[macro_export]
-macro_rules! __me_arrays {
-    ($($fmi:ident *$m:tt $ty:ident;)*) => {
-        $(
-            #[no_mangle]
-            pub unsafe extern "C" fn $fmi(
-                instance: fmi3Instance,
-                _values: *$m fmi3Float64,
-                _n: usize,
-            ) -> fmi3Status {
-                unsafe { unsupported::<M>(instance, stringify!($fmi), "Model Exchange is not provided") }
             }
             check_type!($fmi, $ty);
         )*
