@@ -8,7 +8,7 @@
 
 use nalgebra::DMatrix;
 
-/// Row-major Φ (n×n) and Γ (n×m) for one step size.
+/// Φ (n×n) and Γ (n×m) for one step size.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Discrete {
     /// State dimension.
@@ -19,6 +19,10 @@ pub struct Discrete {
     pub phi: Vec<f64>,
     /// Γ = ∫ e^{Aτ}dτ B, row-major.
     pub gamma: Vec<f64>,
+    /// [Φ Γ] column by column (n × (n+m), column-major): the kernel's layout. A column-major
+    /// product is a sum of scaled columns (axpy), whose inner loop has no reduction and so
+    /// vectorises; the row-major dot-product form ran 1.9× slower (docs/benchmarks.md).
+    cols: Vec<f64>,
 }
 
 impl Discrete {
@@ -40,44 +44,40 @@ impl Discrete {
                 gamma.push(e[(i, n + j)]);
             }
         }
-        Discrete { n, m, phi, gamma }
+        let mut cols = Vec::with_capacity(n * (n + m));
+        for j in 0..n + m {
+            cols.extend((0..n).map(|i| e[(i, j)]));
+        }
+        Discrete {
+            n,
+            m,
+            phi,
+            gamma,
+            cols,
+        }
     }
 
     /// out = Φ x + Γ u (no allocation).
     #[inline]
     pub fn apply(&self, x: &[f64], u: &[f64], out: &mut [f64]) {
         let n = self.n;
-        let m = self.m;
-        for (i, o) in out.iter_mut().enumerate().take(n) {
-            let row = &self.phi[i * n..(i + 1) * n];
-            let mut acc0 = 0.0;
-            let mut acc1 = 0.0;
-            let mut acc2 = 0.0;
-            let mut acc3 = 0.0;
-            let chunks = n / 4;
-            for c in 0..chunks {
-                let k = 4 * c;
-                acc0 += row[k] * x[k];
-                acc1 += row[k + 1] * x[k + 1];
-                acc2 += row[k + 2] * x[k + 2];
-                acc3 += row[k + 3] * x[k + 3];
+        let out = &mut out[..n];
+        out.fill(0.0);
+        for (j, col) in self.cols.chunks_exact(n).enumerate() {
+            let a = if j < n { x[j] } else { u[j - n] };
+            // Skip only input columns: a zero disturbance input is the common case, while
+            // a state that happens to be zero (a quiet axis) is not worth a branch per column.
+            if j >= n && a == 0.0 {
+                continue;
             }
-            for k in 4 * chunks..n {
-                acc0 += row[k] * x[k];
+            for (o, &c) in out.iter_mut().zip(col) {
+                *o += c * a;
             }
-            let g = &self.gamma[i * m..(i + 1) * m];
-            let mut accu = 0.0;
-            for k in 0..m {
-                accu += g[k] * u[k];
-            }
-            *o = (acc0 + acc1) + (acc2 + acc3) + accu;
         }
     }
-}
 
-impl Discrete {
-    /// Two independent right-hand sides at once (both axes share Φ, Γ): halves the memory
-    /// traffic of Φ. Bit-identical to two calls of [`Discrete::apply`].
+    /// Two independent right-hand sides at once (both axes share Φ, Γ): one pass over Φ for
+    /// both. Bit-identical to two calls of [`Discrete::apply`].
     #[inline]
     pub fn apply2(
         &self,
@@ -89,35 +89,34 @@ impl Discrete {
         out1: &mut [f64],
     ) {
         let n = self.n;
-        let m = self.m;
-        let chunks = n / 4;
-        for i in 0..n {
-            let row = &self.phi[i * n..(i + 1) * n];
-            let (mut a0, mut a1, mut a2, mut a3) = (0.0, 0.0, 0.0, 0.0);
-            let (mut b0, mut b1, mut b2, mut b3) = (0.0, 0.0, 0.0, 0.0);
-            for c in 0..chunks {
-                let k = 4 * c;
-                a0 += row[k] * x0[k];
-                a1 += row[k + 1] * x0[k + 1];
-                a2 += row[k + 2] * x0[k + 2];
-                a3 += row[k + 3] * x0[k + 3];
-                b0 += row[k] * x1[k];
-                b1 += row[k + 1] * x1[k + 1];
-                b2 += row[k + 2] * x1[k + 2];
-                b3 += row[k + 3] * x1[k + 3];
+        let (out0, out1) = (&mut out0[..n], &mut out1[..n]);
+        out0.fill(0.0);
+        out1.fill(0.0);
+        for (j, col) in self.cols.chunks_exact(n).enumerate() {
+            let (a, b) = if j < n {
+                (x0[j], x1[j])
+            } else {
+                (u0[j - n], u1[j - n])
+            };
+            match (j >= n && a == 0.0, j >= n && b == 0.0) {
+                (true, true) => {}
+                (false, true) => {
+                    for (o, &c) in out0.iter_mut().zip(col) {
+                        *o += c * a;
+                    }
+                }
+                (true, false) => {
+                    for (o, &c) in out1.iter_mut().zip(col) {
+                        *o += c * b;
+                    }
+                }
+                (false, false) => {
+                    for ((o0, o1), &c) in out0.iter_mut().zip(out1.iter_mut()).zip(col) {
+                        *o0 += c * a;
+                        *o1 += c * b;
+                    }
+                }
             }
-            for k in 4 * chunks..n {
-                a0 += row[k] * x0[k];
-                b0 += row[k] * x1[k];
-            }
-            let g = &self.gamma[i * m..(i + 1) * m];
-            let (mut ua, mut ub) = (0.0, 0.0);
-            for k in 0..m {
-                ua += g[k] * u0[k];
-                ub += g[k] * u1[k];
-            }
-            out0[i] = (a0 + a1) + (a2 + a3) + ua;
-            out1[i] = (b0 + b1) + (b2 + b3) + ub;
         }
     }
 }
