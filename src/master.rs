@@ -299,9 +299,17 @@ impl<'s> Engine<'s> {
     }
 
     fn set_inputs(&mut self, ci: usize) -> Result<()> {
-        for g in &self.sets[ci] {
-            let vals: Vec<Value> = g.sources.iter().map(|&s| self.values[s].clone()).collect();
-            self.sys.components[ci].instance.set(g.ty, &g.vrs, &vals)?;
+        let Engine {
+            sys,
+            sets,
+            values,
+            buf,
+            ..
+        } = self;
+        for g in &sets[ci] {
+            buf.clear();
+            buf.extend(g.sources.iter().map(|&s| values[s].clone()));
+            sys.components[ci].instance.set(g.ty, &g.vrs, buf)?;
         }
         Ok(())
     }

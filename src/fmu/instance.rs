@@ -408,6 +408,9 @@ pub struct Instance {
     env: Box<LogEnv>,
     phase: Phase,
     states: Vec<sys::fmi3FMUState>,
+    /// Reused by `get`/`set` of Float64, the type of every coupling signal: a step of the
+    /// master allocates nothing.
+    f64buf: Vec<f64>,
 }
 
 impl std::fmt::Debug for Instance {
@@ -465,6 +468,7 @@ impl Instance {
             env,
             phase: Phase::Instantiated,
             states: Vec::new(),
+            f64buf: Vec::new(),
         })
     }
 
@@ -602,7 +606,15 @@ impl Instance {
             }};
         }
         let (f, s) = match ty {
-            VarType::Float64 => get_num!(fmi3GetFloat64, f64, Value::Float),
+            VarType::Float64 => {
+                let buf = &mut self.f64buf;
+                buf.clear();
+                buf.resize(n, 0.0);
+                // SAFETY: buffer of length n; symbol checked at load for types in use.
+                let s = unsafe { b.fmi3GetFloat64(self.ptr, vrs.as_ptr(), n, buf.as_mut_ptr(), n) };
+                out.extend(buf.iter().map(|&v| Value::Float(v)));
+                ("fmi3GetFloat64", s)
+            }
             VarType::Float32 => get_num!(fmi3GetFloat32, f32, |v| Value::Float(v as f64)),
             VarType::Int8 => get_num!(fmi3GetInt8, i8, |v| Value::Int(v as i64)),
             VarType::Int16 => get_num!(fmi3GetInt16, i16, |v| Value::Int(v as i64)),
@@ -644,6 +656,14 @@ impl Instance {
             return Ok(());
         }
         let n = vrs.len();
+        if values.len() != n {
+            // The FMU would read n values from a shorter buffer.
+            return Err(Error::system(format!(
+                "{}: {} values for {n} value references",
+                self.name,
+                values.len()
+            )));
+        }
         let b = &self.fmu.binding;
         macro_rules! set_num {
             ($f:ident, $t:ty, $conv:expr) => {{
@@ -654,7 +674,14 @@ impl Instance {
             }};
         }
         let (f, s) = match ty {
-            VarType::Float64 => set_num!(fmi3SetFloat64, f64, |v| v.as_f64()),
+            VarType::Float64 => {
+                let buf = &mut self.f64buf;
+                buf.clear();
+                buf.extend(values.iter().map(Value::as_f64));
+                // SAFETY: buffer of length n; symbol checked at load for types in use.
+                let s = unsafe { b.fmi3SetFloat64(self.ptr, vrs.as_ptr(), n, buf.as_ptr(), n) };
+                ("fmi3SetFloat64", s)
+            }
             VarType::Float32 => set_num!(fmi3SetFloat32, f32, |v| v.as_f64() as f32),
             VarType::Int8 => set_num!(fmi3SetInt8, i8, |v| as_i64(v) as i8),
             VarType::Int16 => set_num!(fmi3SetInt16, i16, |v| as_i64(v) as i16),

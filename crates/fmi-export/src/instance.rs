@@ -620,7 +620,7 @@ impl<M: Model> Instance<M> {
                 return Err(FmiError::BeyondStopTime { end, stop });
             }
         }
-        let before = self.model.clone();
+        let before = (!M::STEP_IS_ATOMIC).then(|| self.model.clone());
         match self.model.do_step(t, step) {
             Ok(()) => {
                 self.time = end;
@@ -637,7 +637,9 @@ impl<M: Model> Instance<M> {
                 })
             }
             Err(e) => {
-                self.model = before;
+                if let Some(before) = before {
+                    self.model = before;
+                }
                 Err(e.into())
             }
         }

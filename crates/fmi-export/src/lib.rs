@@ -65,6 +65,11 @@ pub enum ModelError {
 pub trait Model:
     Default + Clone + Send + serde::Serialize + serde::de::DeserializeOwned + 'static
 {
+    /// Whether a `do_step` that returns `Err` leaves the model as it was (everything that
+    /// defines its future; caches may differ). If not, the export layer copies the model before
+    /// every step to restore it on failure: for the FMUs here that copy cost more than the
+    /// state update itself at 1 µs steps.
+    const STEP_IS_ATOMIC: bool = false;
     fn info() -> &'static ModelInfo;
     /// The variable table, sorted by value reference.
     fn variables() -> &'static [Variable<Self>];

@@ -80,6 +80,9 @@ pub fn fmu_name(physics_name: &str) -> String {
 }
 
 impl Model for Bearing {
+    /// `ActiveAuxiliaryBearing::step` restores its state on failure, and nothing else changes
+    /// in a step (test `a_failed_step_leaves_the_model_as_it_was`).
+    const STEP_IS_ATOMIC: bool = true;
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -523,6 +526,26 @@ mod cavitation_tests {
             back.do_step(0.0, 1e-6).unwrap();
             assert_eq!(back.take_warning(), None);
         }
+    }
+
+    /// Pins `STEP_IS_ATOMIC`: the export layer makes no copy of the model before a step, so
+    /// a failing step must leave the model exactly as it was (byte-identical serialised state).
+    #[test]
+    fn a_failed_step_leaves_the_model_as_it_was() {
+        let mut m = Bearing::default();
+        m.exit_initialization().unwrap();
+        m.input.contact_force = [500.0, -100.0];
+        for _ in 0..50 {
+            m.do_step(0.0, 1e-6).unwrap();
+        }
+        // A state near f64::MAX overflows in the first product of the step.
+        let n = m.engine.model().layout.n;
+        m.engine
+            .set_axis_state_physical(1, &vec![1e306; n])
+            .unwrap();
+        let before = postcard::to_allocvec(&m).unwrap();
+        assert!(m.do_step(0.0, 1e-6).is_err(), "the step should overflow");
+        assert_eq!(postcard::to_allocvec(&m).unwrap(), before);
     }
 
     #[test]

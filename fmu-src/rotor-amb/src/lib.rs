@@ -69,6 +69,9 @@ fn rebuild(m: &mut Rotor) {
 }
 
 impl Model for Rotor {
+    /// `RotorAmb::step` advances a scratch copy and restores its scalars on failure; the
+    /// outputs are only taken after a success (test `a_failed_step_leaves_the_model_as_it_was`).
+    const STEP_IS_ATOMIC: bool = true;
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -360,6 +363,24 @@ mod model_description_tests {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Pins `STEP_IS_ATOMIC`: the export layer makes no copy of the model before a step, so
+    /// a failing step must leave the model exactly as it was (byte-identical serialised state).
+    #[test]
+    fn a_failed_step_leaves_the_model_as_it_was() {
+        let mut m = Rotor::default();
+        m.exit_initialization().unwrap();
+        let mut t = 0.0;
+        for _ in 0..50 {
+            m.do_step(t, 1e-6).unwrap();
+            t += 1e-6;
+        }
+        // A bearing displaced by 1e150 m: the contact force overflows and the solve fails.
+        m.input.aux[0].displacement = [1e150, 0.0];
+        let before = postcard::to_allocvec(&m).unwrap();
+        assert!(m.do_step(t, 1e-6).is_err(), "the step should fail");
+        assert_eq!(postcard::to_allocvec(&m).unwrap(), before);
+    }
 
     #[test]
     fn every_physics_parameter_is_an_fmu_parameter() {
