@@ -141,7 +141,7 @@ struct Snapshot {
 
 /// The active auxiliary bearing: two identical axes (x, y), each with two opposing
 /// piezo-hydraulic actuators.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Debug, Serialize, Deserialize)]
 #[serde(into = "Snapshot", try_from = "Snapshot")]
 pub struct ActiveAuxiliaryBearing {
     params: BearingParams,
@@ -155,6 +155,41 @@ pub struct ActiveAuxiliaryBearing {
     scratch: Vec<f64>,
     scratch2: Vec<f64>,
     backup: [Vec<f64>; 2],
+}
+
+impl Clone for ActiveAuxiliaryBearing {
+    fn clone(&self) -> Self {
+        ActiveAuxiliaryBearing {
+            params: self.params.clone(),
+            model: Arc::clone(&self.model),
+            state: self.state.clone(),
+            mode: self.mode,
+            hysteresis_voltage: self.hysteresis_voltage,
+            cache: self.cache.clone(),
+            scratch: self.scratch.clone(),
+            scratch2: self.scratch2.clone(),
+            backup: self.backup.clone(),
+        }
+    }
+
+    /// Reuses this bearing's buffers: the FMI layer copies the model into a saved FMU state at
+    /// every step of a master that can roll back. The work vectors are sized, not copied (their
+    /// contents never outlive a step).
+    fn clone_from(&mut self, src: &Self) {
+        self.params.clone_from(&src.params);
+        if !Arc::ptr_eq(&self.model, &src.model) {
+            self.model = Arc::clone(&src.model);
+        }
+        for axis in 0..2 {
+            self.state[axis].clone_from(&src.state[axis]);
+            self.backup[axis].resize(src.backup[axis].len(), 0.0);
+        }
+        self.mode = src.mode;
+        self.hysteresis_voltage = src.hysteresis_voltage;
+        self.cache.clone_from(&src.cache);
+        self.scratch.resize(src.scratch.len(), 0.0);
+        self.scratch2.resize(src.scratch2.len(), 0.0);
+    }
 }
 
 impl From<ActiveAuxiliaryBearing> for Snapshot {

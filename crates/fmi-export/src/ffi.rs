@@ -567,8 +567,15 @@ pub unsafe fn get_fmu_state<M: Model>(
             if state.is_null() {
                 return Err(FmiError::NullPointer("FMUState"));
             }
-            let snap = inst.inner.get_state()?;
-            store_state(inst, state, snap)
+            let current = *state;
+            if current.is_null() {
+                let snap = inst.inner.get_state()?;
+                return store_state(inst, state, snap);
+            }
+            let i = owns(inst, current)?;
+            // SAFETY: registered, hence live; overwritten in place.
+            inst.inner.get_state_into(&mut *inst.states[i])?;
+            Ok(OK)
         })
     }
 }

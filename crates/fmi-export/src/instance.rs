@@ -665,13 +665,33 @@ impl<M: Model> Instance<M> {
         })
     }
 
+    /// `fmi3GetFMUState` into a state taken before: `clone_from` lets the model reuse the
+    /// snapshot's buffers, so a master that saves every step allocates nothing.
+    pub fn get_state_into(&self, dst: &mut Snapshot<M>) -> Result<(), FmiError> {
+        self.require(
+            "fmi3GetFMUState",
+            &[
+                Mode::Instantiated,
+                Mode::InitializationMode,
+                Mode::StepMode,
+                Mode::Terminated,
+            ],
+        )?;
+        dst.mode = self.mode;
+        dst.time = self.time;
+        dst.start_time = self.start_time;
+        dst.stop_time = self.stop_time;
+        dst.model.clone_from(&self.model);
+        Ok(())
+    }
+
     /// `fmi3SetFMUState`: also the way out of `Failed`.
     pub fn set_state(&mut self, s: &Snapshot<M>) {
         self.mode = s.mode;
         self.time = s.time;
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
-        self.model = s.model.clone();
+        self.model.clone_from(&s.model);
     }
 }
 

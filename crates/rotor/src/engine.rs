@@ -102,7 +102,7 @@ pub struct RotorOutput {
 }
 
 /// Dynamic state (what is serialized besides the parameters).
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Dynamic {
     /// Linear state (modal coordinates, velocities, integrators, filtered forces).
     s: Vec<f64>,
@@ -132,6 +132,22 @@ struct Dynamic {
     peak: [f64; 2],
     /// Time of the state [s].
     time: f64,
+}
+
+impl Clone for Dynamic {
+    fn clone(&self) -> Self {
+        Dynamic {
+            s: self.s.clone(),
+            ..*self
+        }
+    }
+
+    /// Keeps the allocation of `s`; every other field is a plain value.
+    fn clone_from(&mut self, src: &Self) {
+        let mut s = std::mem::take(&mut self.s);
+        s.clone_from(&src.s);
+        *self = Dynamic { s, ..*src };
+    }
 }
 
 /// Serialized form: parameters plus dynamic state; the model is rebuilt deterministically.
@@ -169,7 +185,7 @@ pub struct StepStats {
 }
 
 /// The rotor on two AMBs with contact at auxiliary bearings A and B.
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
 #[serde(try_from = "Snapshot", into = "Snapshot")]
 pub struct RotorAmb {
     params: RotorParams,
@@ -183,6 +199,39 @@ pub struct RotorAmb {
     /// Work space of a micro step's contact sensitivities (phi, g0, g1 unused).
     micro: Level,
     stats: StepStats,
+}
+
+impl Clone for RotorAmb {
+    fn clone(&self) -> Self {
+        RotorAmb {
+            params: self.params.clone(),
+            model: Arc::clone(&self.model),
+            state: self.state.clone(),
+            ladders: self.ladders.clone(),
+            scratch: self.scratch.clone(),
+            micro: self.micro.clone(),
+            stats: self.stats,
+        }
+    }
+
+    /// Reuses this rotor's buffers: the FMI layer copies the model into a saved FMU state at
+    /// every step of a master that can roll back. The scratch vectors and the micro-step work
+    /// space are recomputed before every use, so they are kept (sized alike), not copied.
+    fn clone_from(&mut self, src: &Self) {
+        self.params.clone_from(&src.params);
+        if !Arc::ptr_eq(&self.model, &src.model) {
+            self.model = Arc::clone(&src.model);
+        }
+        self.state.clone_from(&src.state);
+        self.ladders.clone_from(&src.ladders);
+        if self.scratch.s.len() != src.scratch.s.len()
+            || self.micro.g1c.shape() != src.micro.g1c.shape()
+        {
+            self.scratch = src.scratch.clone();
+            self.micro = src.micro.clone();
+        }
+        self.stats = src.stats;
+    }
 }
 
 impl From<RotorAmb> for Snapshot {

@@ -8,7 +8,7 @@ use aab_fmi_export::{Causality, Kind, Model, ModelError, ModelInfo, Variability,
 use serde::{Deserialize, Serialize};
 
 /// The FMU's whole state: parameters, the inputs last set, and the stepping engine.
-#[derive(Clone, Serialize, Deserialize)]
+#[derive(Serialize, Deserialize)]
 pub struct Bearing {
     params: BearingParams,
     input: BearingInput,
@@ -18,6 +18,25 @@ pub struct Bearing {
     /// time is warned of. Wave ringing takes the pressure across zero many times an episode,
     /// so later times are not repeated.
     cavitating: bool,
+}
+
+impl Clone for Bearing {
+    fn clone(&self) -> Self {
+        Bearing {
+            params: self.params.clone(),
+            input: self.input,
+            engine: self.engine.clone(),
+            cavitating: self.cavitating,
+        }
+    }
+
+    /// Field by field, so that the engine reuses its buffers (a saved FMU state per step).
+    fn clone_from(&mut self, src: &Self) {
+        self.params.clone_from(&src.params);
+        self.input = src.input;
+        self.engine.clone_from(&src.engine);
+        self.cavitating = src.cavitating;
+    }
 }
 
 impl Default for Bearing {
@@ -546,6 +565,30 @@ mod cavitation_tests {
         let before = postcard::to_allocvec(&m).unwrap();
         assert!(m.do_step(0.0, 1e-6).is_err(), "the step should overflow");
         assert_eq!(postcard::to_allocvec(&m).unwrap(), before);
+    }
+
+    /// `clone_from` (the in-place FMU state save) into a model with another history gives
+    /// the same future as a fresh clone.
+    #[test]
+    fn clone_from_a_used_model_continues_like_the_source() {
+        let mut a = Bearing::default();
+        a.exit_initialization().unwrap();
+        a.input.contact_force = [800.0, -300.0];
+        let mut b = a.clone();
+        b.input.contact_force = [-50.0, 20.0];
+        for _ in 0..40 {
+            a.do_step(0.0, 1e-6).unwrap();
+        }
+        for _ in 0..7 {
+            b.do_step(0.0, 3e-6).unwrap();
+        }
+        b.clone_from(&a);
+        let mut c = a.clone();
+        for _ in 0..40 {
+            b.do_step(0.0, 1e-6).unwrap();
+            c.do_step(0.0, 1e-6).unwrap();
+        }
+        assert_eq!(postcard::to_allocvec(&b).unwrap(), postcard::to_allocvec(&c).unwrap());
     }
 
     #[test]

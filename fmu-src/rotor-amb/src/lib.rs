@@ -9,13 +9,32 @@ use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams};
 use serde::{Deserialize, Serialize};
 
 /// The FMU's whole state: parameters, the inputs last set, and the stepping engine.
-#[derive(Clone, Serialize, Deserialize)]
+#[derive(Serialize, Deserialize)]
 pub struct Rotor {
     params: RotorParams,
     input: RotorInput,
     engine: RotorAmb,
     /// Outputs at the current time, kept so that a Get reads a value, not a computation.
     output: RotorOutput,
+}
+
+impl Clone for Rotor {
+    fn clone(&self) -> Self {
+        Rotor {
+            params: self.params.clone(),
+            input: self.input,
+            engine: self.engine.clone(),
+            output: self.output,
+        }
+    }
+
+    /// Field by field, so that the engine reuses its buffers (a saved FMU state per step).
+    fn clone_from(&mut self, src: &Self) {
+        self.params.clone_from(&src.params);
+        self.input = src.input;
+        self.engine.clone_from(&src.engine);
+        self.output = src.output;
+    }
 }
 
 impl Default for Rotor {
@@ -363,6 +382,37 @@ mod model_description_tests {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `clone_from` (the in-place FMU state save) into a model with another history gives
+    /// the same future as a fresh clone, in contact too.
+    #[test]
+    fn clone_from_a_used_model_continues_like_the_source() {
+        let mut a = Rotor::default();
+        a.params.amb_failure_time = 0.0;
+        a.exit_initialization().unwrap();
+        let mut b = Rotor::default();
+        b.exit_initialization().unwrap();
+        let (mut ta, mut tb) = (0.0, 0.0);
+        // Dropped without AMBs, `a` reaches the clearance within 8 ms.
+        while a.engine.output().normal_force.iter().all(|f| *f == 0.0) {
+            a.do_step(ta, 1e-6).unwrap();
+            ta += 1e-6;
+            assert!(ta < 0.05, "the dropped rotor never touched");
+        }
+        for _ in 0..30 {
+            b.do_step(tb, 2e-6).unwrap();
+            tb += 2e-6;
+        }
+        b.clone_from(&a);
+        let mut c = a.clone();
+        for _ in 0..200 {
+            b.do_step(ta, 1e-6).unwrap();
+            c.do_step(ta, 1e-6).unwrap();
+            ta += 1e-6;
+        }
+        assert_eq!(postcard::to_allocvec(&b).unwrap(), postcard::to_allocvec(&c).unwrap());
+        assert_eq!(b.output, c.output);
+    }
 
     /// Pins `STEP_IS_ATOMIC`: the export layer makes no copy of the model before a step, so
     /// a failing step must leave the model exactly as it was (byte-identical serialised state).
