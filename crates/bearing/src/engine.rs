@@ -6,6 +6,14 @@
 //! substeps; mode changes (lift-off, re-contact, PID saturation) are checked at each substep
 //! end and located by dyadic bisection to h_sub / 2^EVENT_LEVELS, so the switching time error
 //! is ≤ 5 µs / 256 ≈ 20 ns.
+//!
+//! A step is covered by full H_SUB_MAX substeps and the binary digits of the remainder, pieces
+//! H_SUB_MAX / 2^k (k ≤ LADDER_LEVELS) of one shared ladder, when that takes at most 4 pieces
+//! (dyadic steps: an adaptive master's, 10 µs, 2.5 µs) or when the step is a one-off; new
+//! matrix exponentials (~0.3 ms each) for an arbitrary step would cost more than the pieces.
+//! A step with more digits that repeats the previous one (a fixed-step master's 1 µs) gets
+//! discretisations of its own. What is left below H_SUB_MAX / 2^LADDER_LEVELS ≈ 5 fs is not
+//! advanced (relative error ≤ 5e-15 s × the fastest rate, ~1e-8).
 
 use crate::error::BearingError;
 use crate::model::{AxisModel, Mode, N_INPUTS};
@@ -22,6 +30,8 @@ pub const EVENT_LEVELS: usize = 8;
 pub const H_MIN: f64 = 1.0e-9;
 /// Largest accepted communication step [s].
 pub const H_MAX: f64 = 1.0;
+/// Levels of the shared ladder that covers one-off steps (pieces down to 5 µs / 2^30).
+pub const LADDER_LEVELS: usize = 30;
 const N_MODES: usize = 12;
 const CACHE_SLOTS: usize = 4;
 
@@ -53,7 +63,9 @@ pub struct BearingOutput {
 #[derive(Clone, Debug)]
 struct Slot {
     h_bits: u64,
-    /// index: mode.index() * (EVENT_LEVELS + 1) + level; filled on first use and shared by
+    /// Dyadic levels of this slot: EVENT_LEVELS, or LADDER_LEVELS for the shared ladder.
+    levels: usize,
+    /// index: mode.index() * (levels + 1) + level; filled on first use and shared by
     /// clones (the FMI layer clones the model at every step and every FMU state), so a clone
     /// costs one reference count, not the matrices.
     disc: Arc<[OnceLock<Discrete>]>,
@@ -66,14 +78,19 @@ struct Cache {
 }
 
 impl Cache {
-    fn slot_for(&mut self, h: f64) -> usize {
+    fn slot_for(&mut self, h: f64, levels: usize) -> usize {
         let bits = h.to_bits();
-        if let Some(i) = self.slots.iter().position(|s| s.h_bits == bits) {
+        if let Some(i) = self
+            .slots
+            .iter()
+            .position(|s| s.h_bits == bits && s.levels == levels)
+        {
             return i;
         }
         let slot = Slot {
             h_bits: bits,
-            disc: (0..N_MODES * (EVENT_LEVELS + 1))
+            levels,
+            disc: (0..N_MODES * (levels + 1))
                 .map(|_| OnceLock::new())
                 .collect(),
         };
@@ -98,7 +115,7 @@ fn disc<'a>(
     level: usize,
     hs: f64,
 ) -> &'a Discrete {
-    let idx = mode.index() * (EVENT_LEVELS + 1) + level;
+    let idx = mode.index() * (cache.slots[slot].levels + 1) + level;
     cache.slots[slot].disc[idx].get_or_init(|| {
         let (a, b) = model.continuous(mode);
         let dt = hs / (1u64 << level) as f64;
@@ -137,6 +154,7 @@ struct Snapshot {
     state: [Vec<f64>; 2],
     mode: [Mode; 2],
     hysteresis_voltage: [[f64; 2]; 2],
+    last_substep: f64,
 }
 
 /// The active auxiliary bearing: two identical axes (x, y), each with two opposing
@@ -151,6 +169,10 @@ pub struct ActiveAuxiliaryBearing {
     mode: [Mode; 2],
     /// Play-operator output (effective voltage) per axis and side [V].
     hysteresis_voltage: [[f64; 2]; 2],
+    /// Canonical substep of the last step [s] (0: none yet): a step that repeats it is a
+    /// fixed-step master's, worth discretisations of its own. Serialised, so that a restored
+    /// state takes the same path (bit-identical futures).
+    last_substep: f64,
     cache: Cache,
     scratch: Vec<f64>,
     scratch2: Vec<f64>,
@@ -165,6 +187,7 @@ impl Clone for ActiveAuxiliaryBearing {
             state: self.state.clone(),
             mode: self.mode,
             hysteresis_voltage: self.hysteresis_voltage,
+            last_substep: self.last_substep,
             cache: self.cache.clone(),
             scratch: self.scratch.clone(),
             scratch2: self.scratch2.clone(),
@@ -177,8 +200,12 @@ impl Clone for ActiveAuxiliaryBearing {
     /// contents never outlive a step).
     fn clone_from(&mut self, src: &Self) {
         self.params.clone_from(&src.params);
+        // The discretisation cache depends on the model and the step sizes only: with the same
+        // model, this instance keeps its own (restoring an older state must not drop what was
+        // built since).
         if !Arc::ptr_eq(&self.model, &src.model) {
             self.model = Arc::clone(&src.model);
+            self.cache.clone_from(&src.cache);
         }
         for axis in 0..2 {
             self.state[axis].clone_from(&src.state[axis]);
@@ -186,7 +213,7 @@ impl Clone for ActiveAuxiliaryBearing {
         }
         self.mode = src.mode;
         self.hysteresis_voltage = src.hysteresis_voltage;
-        self.cache.clone_from(&src.cache);
+        self.last_substep = src.last_substep;
         self.scratch.resize(src.scratch.len(), 0.0);
         self.scratch2.resize(src.scratch2.len(), 0.0);
     }
@@ -199,6 +226,7 @@ impl From<ActiveAuxiliaryBearing> for Snapshot {
             state: b.state,
             mode: b.mode,
             hysteresis_voltage: b.hysteresis_voltage,
+            last_substep: b.last_substep,
         }
     }
 }
@@ -219,6 +247,7 @@ impl TryFrom<Snapshot> for ActiveAuxiliaryBearing {
         b.state = s.state;
         b.mode = s.mode;
         b.hysteresis_voltage = s.hysteresis_voltage;
+        b.last_substep = s.last_substep;
         Ok(b)
     }
 }
@@ -237,6 +266,7 @@ impl ActiveAuxiliaryBearing {
             state: [vec![0.0; n], vec![0.0; n]],
             mode: [Mode::default(); 2],
             hysteresis_voltage: [[vb; 2]; 2],
+            last_substep: 0.0,
             cache: Cache::default(),
             scratch: vec![0.0; n],
             scratch2: vec![0.0; n],
@@ -355,7 +385,8 @@ impl ActiveAuxiliaryBearing {
                 value: h,
             });
         }
-        if !(H_MIN..=H_MAX).contains(&h) {
+        // A master's t_next - t may fall a few ulps short of a bound it meant to hit.
+        if !(H_MIN * (1.0 - 1e-9)..=H_MAX * (1.0 + 1e-9)).contains(&h) {
             return Err(BearingError::InvalidStep {
                 h,
                 min: H_MIN,
@@ -383,60 +414,40 @@ impl ActiveAuxiliaryBearing {
         let n_sub = ((h / H_SUB_MAX) * (1.0 - 1e-12)).ceil().max(1.0);
         let n_sub_i = n_sub as u64;
         let hs = canonical_step(h / n_sub);
-        let slot = self.cache.slot_for(hs);
         for axis in 0..2 {
             self.backup[axis].copy_from_slice(&self.state[axis]);
         }
         let saved_modes = self.mode;
         let saved_hyst = self.hysteresis_voltage;
-        for _ in 0..n_sub_i {
-            let mut us = [[0.0; N_INPUTS]; 2];
-            for (axis, u) in us.iter_mut().enumerate() {
-                *u = [
-                    input.contact_force[axis],
-                    input.actuator_disturbance[2 * axis],
-                    input.actuator_disturbance[2 * axis + 1],
-                    1.0,
-                ];
-                if self.params.piezo.hysteresis {
-                    let corr = self.hysteresis_correction(axis);
-                    u[1] += corr[0];
-                    u[2] += corr[1];
-                }
+        let h_max_sub = canonical_step(H_SUB_MAX);
+        let mut n_full = (h / h_max_sub).floor();
+        if n_full * h_max_sub > h {
+            n_full -= 1.0;
+        }
+        let n_full = n_full.max(0.0);
+        let tick = h_max_sub / (1u64 << LADDER_LEVELS) as f64;
+        let ticks = ((h - n_full * h_max_sub) / tick)
+            .floor()
+            .clamp(0.0, ((1u64 << LADDER_LEVELS) - 1) as f64) as u64;
+        // Dyadic steps (an adaptive master's, or 5 µs·k/2^j) are exact in a few ladder pieces;
+        // a step of other digits gets discretisations of its own once it repeats (or on the
+        // first step: a fixed-step master's first step is its typical one).
+        let repeated = hs.to_bits() == self.last_substep.to_bits() || self.last_substep == 0.0;
+        if ticks.count_ones() > 4 && repeated {
+            let slot = self.cache.slot_for(hs, EVENT_LEVELS);
+            for _ in 0..n_sub_i {
+                self.substep(input, slot, hs, EVENT_LEVELS, 1 << EVENT_LEVELS);
             }
-            if self.mode[0] == self.mode[1] {
-                // Fast path: both axes in the same mode share Φ; try the full substep.
-                let mode = self.mode[0];
-                let d = disc(&self.cache, &self.model, slot, mode, 0, hs);
-                {
-                    let (s0, s1) = self.state.split_at(1);
-                    d.apply2(
-                        &s0[0],
-                        &us[0],
-                        &mut self.scratch,
-                        &s1[0],
-                        &us[1],
-                        &mut self.scratch2,
-                    );
-                }
-                let ok0 = self.model.mode_for(&self.scratch, mode) == mode;
-                let ok1 = self.model.mode_for(&self.scratch2, mode) == mode;
-                if ok0 {
-                    std::mem::swap(&mut self.state[0], &mut self.scratch);
-                } else {
-                    self.advance_axis(0, slot, hs, &us[0]);
-                }
-                if ok1 {
-                    std::mem::swap(&mut self.state[1], &mut self.scratch2);
-                } else {
-                    self.advance_axis(1, slot, hs, &us[1]);
-                }
-            } else {
-                for (axis, u) in us.iter().enumerate() {
-                    self.advance_axis(axis, slot, hs, u);
-                }
+        } else {
+            let slot = self.cache.slot_for(h_max_sub, LADDER_LEVELS);
+            for _ in 0..n_full as u64 {
+                self.substep(input, slot, h_max_sub, LADDER_LEVELS, 1 << LADDER_LEVELS);
+            }
+            if ticks > 0 {
+                self.substep(input, slot, h_max_sub, LADDER_LEVELS, ticks);
             }
         }
+        self.last_substep = hs;
         for axis in 0..2 {
             if let Some((i, &v)) = self.state[axis]
                 .iter()
@@ -483,17 +494,76 @@ impl ActiveAuxiliaryBearing {
         out
     }
 
-    fn advance_axis(&mut self, axis: usize, slot: usize, hs: f64, u: &[f64; N_INPUTS]) {
-        let total: u64 = 1 << EVENT_LEVELS;
+    /// Advance both axes over `ticks` of `hs / 2^levels` (a whole substep when ticks = 2^levels).
+    fn substep(&mut self, input: &BearingInput, slot: usize, hs: f64, levels: usize, ticks: u64) {
+        let mut us = [[0.0; N_INPUTS]; 2];
+        for (axis, u) in us.iter_mut().enumerate() {
+            *u = [
+                input.contact_force[axis],
+                input.actuator_disturbance[2 * axis],
+                input.actuator_disturbance[2 * axis + 1],
+                1.0,
+            ];
+            if self.params.piezo.hysteresis {
+                let corr = self.hysteresis_correction(axis);
+                u[1] += corr[0];
+                u[2] += corr[1];
+            }
+        }
+        if ticks == 1 << levels && self.mode[0] == self.mode[1] {
+            // Fast path: both axes in the same mode share Φ; try the full substep.
+            let mode = self.mode[0];
+            let d = disc(&self.cache, &self.model, slot, mode, 0, hs);
+            {
+                let (s0, s1) = self.state.split_at(1);
+                d.apply2(
+                    &s0[0],
+                    &us[0],
+                    &mut self.scratch,
+                    &s1[0],
+                    &us[1],
+                    &mut self.scratch2,
+                );
+            }
+            let ok0 = self.model.mode_for(&self.scratch, mode) == mode;
+            let ok1 = self.model.mode_for(&self.scratch2, mode) == mode;
+            if ok0 {
+                std::mem::swap(&mut self.state[0], &mut self.scratch);
+            } else {
+                self.advance_axis(0, slot, hs, &us[0], levels, ticks);
+            }
+            if ok1 {
+                std::mem::swap(&mut self.state[1], &mut self.scratch2);
+            } else {
+                self.advance_axis(1, slot, hs, &us[1], levels, ticks);
+            }
+        } else {
+            for (axis, u) in us.iter().enumerate() {
+                self.advance_axis(axis, slot, hs, u, levels, ticks);
+            }
+        }
+    }
+
+    /// Advance one axis over `total` ticks of `hs / 2^levels` in the largest dyadic pieces that
+    /// fit; a piece that changes the mode is bisected until it is at most hs / 2^EVENT_LEVELS.
+    fn advance_axis(
+        &mut self,
+        axis: usize,
+        slot: usize,
+        hs: f64,
+        u: &[f64; N_INPUTS],
+        levels: usize,
+        total: u64,
+    ) {
         let mut remaining = total;
         let mut min_level = 0usize;
         while remaining > 0 {
-            // largest piece 2^(EVENT_LEVELS - level) <= remaining with level >= min_level
+            // largest piece 2^(levels - level) <= remaining with level >= min_level
             let mut level = min_level;
-            while (1u64 << (EVENT_LEVELS - level)) > remaining {
+            while (1u64 << (levels - level)) > remaining {
                 level += 1;
             }
-            let piece = 1u64 << (EVENT_LEVELS - level);
+            let piece = 1u64 << (levels - level);
             let mode = self.mode[axis];
             let d = disc(&self.cache, &self.model, slot, mode, level, hs);
             {
@@ -503,7 +573,7 @@ impl ActiveAuxiliaryBearing {
             if next == mode {
                 std::mem::swap(&mut self.state[axis], &mut self.scratch);
                 remaining -= piece;
-            } else if level < EVENT_LEVELS {
+            } else if level < EVENT_LEVELS.min(levels) {
                 min_level = level + 1;
             } else {
                 std::mem::swap(&mut self.state[axis], &mut self.scratch);

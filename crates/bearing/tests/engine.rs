@@ -447,3 +447,44 @@ fn step_cost() {
         assert!(us < 200.0);
     }
 }
+
+/// A one-off step (an adaptive master's) is covered by H_SUB_MAX substeps and ladder pieces
+/// H_SUB_MAX/2^k instead of new matrix exponentials; it must agree with the step's own exact
+/// discretisation (what a fresh engine uses on its first step).
+#[test]
+fn one_off_step_by_ladder_pieces_matches_its_own_discretisation() {
+    let p = BearingParams::default();
+    let input = BearingInput {
+        contact_force: [300.0, -800.0],
+        ..Default::default()
+    };
+    let mut worst: f64 = 0.0;
+    for h in [3.7e-6, 1.3e-5, 7.77e-7] {
+        let mut a = ActiveAuxiliaryBearing::new(&p).unwrap();
+        for _ in 0..20 {
+            a.step(&input, 1e-6).unwrap();
+        }
+        let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+        for axis in 0..2 {
+            b.set_axis_state_physical(axis, &a.axis_state_physical(axis))
+                .unwrap();
+        }
+        assert_eq!(a.modes(), b.modes());
+        a.step(&input, h).unwrap(); // one-off: ladder pieces
+        b.step(&input, h).unwrap(); // first step: its own Φ(h)
+        for axis in 0..2 {
+            let (xa, xb) = (a.axis_state(axis), b.axis_state(axis));
+            let scale = xb.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let err = xa
+                .iter()
+                .zip(xb)
+                .fold(0.0f64, |m, (u, v)| m.max((u - v).abs()));
+            worst = worst.max(err / scale);
+        }
+    }
+    println!("ladder pieces vs own discretisation: max relative difference {worst:.2e}");
+    // Each piece is exact to the matrix exponential's round-off (~1e-13 after scaling and
+    // squaring); ~15 pieces add that up, and the uncovered rest (< 5 µs/2^30 ≈ 5 fs) is a
+    // relative 5 fs × (fastest rate ≈ 1e5/s) ≈ 5e-10: 1e-9 bounds both.
+    assert!(worst < 1e-9, "{worst:e}");
+}

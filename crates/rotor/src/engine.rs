@@ -45,6 +45,8 @@ const INV_FACT: [f64; MICRO_TERMS + 3] = {
 
 /// Largest communication step accepted by [`RotorAmb::step`] [s].
 pub const MAX_STEP: f64 = 1.0;
+/// Discretisation ladders kept per instance (oldest evicted; a ladder costs ~1 ms to build).
+const MAX_LADDERS: usize = 4;
 
 /// State of one auxiliary bearing as delivered by the bearing FMU (housing frame).
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -219,11 +221,15 @@ impl Clone for RotorAmb {
     /// space are recomputed before every use, so they are kept (sized alike), not copied.
     fn clone_from(&mut self, src: &Self) {
         self.params.clone_from(&src.params);
+        // The ladders are a cache (deterministic in the model and the step size, never in the
+        // state): with the same model, this instance keeps its own. Restoring a state taken
+        // before a rejected step used to drop the ladder that step had built, and an adaptive
+        // master at its smallest step rebuilt one (~1 ms) at every step.
         if !Arc::ptr_eq(&self.model, &src.model) {
             self.model = Arc::clone(&src.model);
+            self.ladders.clone_from(&src.ladders);
         }
         self.state.clone_from(&src.state);
-        self.ladders.clone_from(&src.ladders);
         if self.scratch.s.len() != src.scratch.s.len()
             || self.micro.g1c.shape() != src.micro.g1c.shape()
         {
@@ -601,7 +607,7 @@ impl RotorAmb {
         {
             return i;
         }
-        if self.ladders.len() >= 4 {
+        if self.ladders.len() >= MAX_LADDERS {
             self.ladders.remove(0);
         }
         self.stats.ladders_built += 1;

@@ -476,3 +476,37 @@ fn bearing_displacement_input_drives_contact() {
         "the rotor is pushed towards +x"
     );
 }
+
+/// Regression: restoring an FMU state (`clone_from` of a state saved before a step) dropped the
+/// discretisation ladders built since, so an adaptive master that rejects and retries steps
+/// rebuilt a ladder (~1 ms) at every step. The cache now survives a restore.
+#[test]
+fn restoring_a_state_keeps_the_ladders_built_since() {
+    let p = RotorParams::default();
+    let mut r = RotorAmb::new(&p).unwrap();
+    let input = RotorInput::default();
+    let mut t = 0.0;
+    for _ in 0..3 {
+        r.step(&input, t, 1e-6).unwrap();
+        t += 1e-6;
+    }
+    let saved = r.clone();
+    let t_saved = t;
+    for _ in 0..3 {
+        r.step(&input, t, 2e-6).unwrap();
+        t += 2e-6;
+    }
+    let built = r.stats().ladders_built;
+    r.clone_from(&saved);
+    t = t_saved;
+    for _ in 0..3 {
+        r.step(&input, t, 2e-6).unwrap();
+        t += 2e-6;
+    }
+    // The counter is part of the restored copy; one more ladder would show as built + 1.
+    assert!(
+        r.stats().ladders_built < built,
+        "the 2 µs ladder was rebuilt after the restore ({} vs {built})",
+        r.stats().ladders_built
+    );
+}

@@ -588,7 +588,10 @@ mod cavitation_tests {
             b.do_step(0.0, 1e-6).unwrap();
             c.do_step(0.0, 1e-6).unwrap();
         }
-        assert_eq!(postcard::to_allocvec(&b).unwrap(), postcard::to_allocvec(&c).unwrap());
+        assert_eq!(
+            postcard::to_allocvec(&b).unwrap(),
+            postcard::to_allocvec(&c).unwrap()
+        );
     }
 
     #[test]

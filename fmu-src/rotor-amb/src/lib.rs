@@ -410,7 +410,10 @@ mod tests {
             c.do_step(ta, 1e-6).unwrap();
             ta += 1e-6;
         }
-        assert_eq!(postcard::to_allocvec(&b).unwrap(), postcard::to_allocvec(&c).unwrap());
+        assert_eq!(
+            postcard::to_allocvec(&b).unwrap(),
+            postcard::to_allocvec(&c).unwrap()
+        );
         assert_eq!(b.output, c.output);
     }
 
