@@ -159,6 +159,19 @@ pub fn line_frequencies_product(p: &BearingParams, f_max: f64) -> Vec<f64> {
     })
 }
 
+/// The same product reading with each section's transfer from the truncated series, eq. (14)
+/// with `n_terms` = N: what the paper's Fig. 3(b) plots. Peak frequencies [Hz] below `f_max`.
+pub fn line_frequencies_product_series(p: &BearingParams, f_max: f64, n_terms: usize) -> Vec<f64> {
+    peaks_hz(10.0, f_max, 6000, |f| {
+        let s = C64::new(0.0, 2.0 * PI * f);
+        sections(p)
+            .iter()
+            .map(|sec| sec.chain_series(s, n_terms).pressure_ratio(None))
+            .fold(C64::new(1.0, 0.0), |a, b| a * b)
+            .norm()
+    })
+}
+
 /// Peaks [rad/s] of |X_b/(T V_l)| of the exact system (eq. 15) below `w_max`.
 pub fn system_frequencies(p: &BearingParams, w_max: f64) -> Vec<f64> {
     let mut q = p.clone();

@@ -45,6 +45,31 @@ fn paper_5926_17709_are_quarter_wave_of_external_pipe() {
     assert!((2.0 * PI * w[1] / 17709.0 - 1.0).abs() < 0.013);
 }
 
+/// The reading that gives the paper's count of 4: Fig. 3(b) as the product of the four
+/// sections' N = 10 series transfers (the product reading that reproduces 5926/17709 rad/s).
+/// Its first 4 peaks are the exact product's (the external pipe's 1st, 2nd and 3rd quarter
+/// waves and the internal pipe's 1st) before the series makes its first artefact.
+#[test]
+fn paper_4_natural_frequencies_are_the_series_product_before_its_first_artefact() {
+    let p = BearingParams::default();
+    let exact = line_frequencies_product(&p, 12000.0);
+    let series = line_frequencies_product_series(&p, 12000.0, 10);
+    // Peak search converged to 1e-9; rounding in docs/physics.md 1e-4.
+    for (k, f) in [951.6, 2854.7, 4696.5].iter().enumerate() {
+        close(series[k], *f, 1e-4, &format!("series product f{}", k + 1));
+        close(exact[k], *f, 1e-4, &format!("exact product f{}", k + 1));
+    }
+    // The 4th is the external pipe's third quarter wave, 0.6 % high in the series (Γl = 7.9
+    // is near the edge of what 11 Taylor terms resolve): tolerance 1 % on the exact value.
+    close(series[3], exact[3], 0.01, "series product f4 against exact");
+    // The 5th series peak is an artefact: 5.5 kHz, where the exact product has none (its next
+    // is the 4th quarter wave at 6.66 kHz).
+    close(series[4], 5506.0, 1e-3, "first artefact [Hz]");
+    assert!(exact.iter().all(|f| (f / series[4] - 1.0).abs() > 0.1));
+    // In rad/s, as the paper quotes 5926/17709: the 4 lie below 3.1e4 rad/s.
+    assert!(2.0 * PI * series[3] < 3.1e4);
+}
+
 #[test]
 fn system_natural_frequencies_and_flatness() {
     let p = BearingParams::default();
