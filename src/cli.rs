@@ -73,6 +73,10 @@ pub struct SimulateArgs {
     /// Adaptive: do not locate changes of coupled signals between zero and non-zero.
     #[arg(long = "no-contact-events")]
     pub no_contact_events: bool,
+    /// Fixed steps: save the FMU states every N steps to retry a discarded step (restore,
+    /// replay, halve); after a first discard, every step. 1 saves every step.
+    #[arg(long = "checkpoint-interval", value_name = "N", default_value_t = master::CHECKPOINT_INTERVAL)]
+    pub checkpoint_interval: u64,
     /// Result file (default: no file, a summary only).
     #[arg(long, value_name = "FILE.csv")]
     pub output: Option<PathBuf>,
@@ -160,6 +164,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
             .map(|r| VarRef::parse(r))
             .collect::<Result<_>>()?,
         contact_events: !args.no_contact_events,
+        checkpoint_interval: args.checkpoint_interval,
         progress: !args.quiet,
     };
     let started = std::time::Instant::now();

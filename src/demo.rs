@@ -370,6 +370,7 @@ pub fn run_case(
         output_interval: Some(args.output_interval),
         event_signals: Vec::new(),
         contact_events: true,
+        checkpoint_interval: crate::master::CHECKPOINT_INTERVAL,
         progress: !args.quiet,
     };
     let mut rec = Recording::default();

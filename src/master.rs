@@ -56,8 +56,16 @@ pub struct Options {
     pub event_signals: Vec<VarRef>,
     /// Adaptive: locate changes between zero and non-zero of coupled signals (contact state).
     pub contact_events: bool,
+    /// Fixed algorithms with FMUs that can save their state: save every FMU every this many
+    /// steps, so that a discarded step can be retried in halves (restore, replay the steps
+    /// since, halve). After the first discard the states are saved at every step.
+    pub checkpoint_interval: u64,
     pub progress: bool,
 }
+
+/// Default of [`Options::checkpoint_interval`]: a state save per step cost 15–20 % of a coupled
+/// run; one per 64 steps is noise, and a first discard replays at most 63 steps.
+pub const CHECKPOINT_INTERVAL: u64 = 64;
 
 impl Options {
     pub fn fixed(algorithm: Algorithm, start: f64, stop: f64, step: f64) -> Self {
@@ -71,6 +79,7 @@ impl Options {
             output_interval: None,
             event_signals: Vec::new(),
             contact_events: true,
+            checkpoint_interval: CHECKPOINT_INTERVAL,
             progress: true,
         }
     }
@@ -633,11 +642,51 @@ fn run_fixed(
             m.round() as u64
         }
     };
+    let grid = |n: u64| if n == n_steps { t1 } else { t0 + n as f64 * h };
+    let k_cp = opts.checkpoint_interval.max(1);
+    // Before the first discard the states are saved every k_cp steps (at step `cp`, with the
+    // master's values then); from it on, at every step.
+    let mut every_step = k_cp == 1;
+    let mut cp: Option<(u64, Vec<Value>)> = None;
     let mut t = t0;
     for n in 1..=n_steps {
-        let next = if n == n_steps { t1 } else { t0 + n as f64 * h };
+        let next = grid(n);
         let hh = next - t;
-        if let Some((ci, time)) = fixed_interval(eng, t, hh, rollback, 0, stats)? {
+        let outcome = if rollback && !every_step {
+            if (n - 1) % k_cp == 0 {
+                eng.save()?;
+                cp = Some((n - 1, eng.values.clone()));
+            }
+            match eng.step(t, hh, false)? {
+                Step::Done => {
+                    note_step(stats, hh);
+                    None
+                }
+                Step::Terminate(ci, time) => Some((ci, time)),
+                Step::Discard(_) => {
+                    // Back to the checkpoint, replay the steps since (deterministic: same
+                    // states, same inputs), then retry this one with a save per step.
+                    let (c, values) = cp.take().expect("a checkpoint precedes every step");
+                    eng.restore(&values)?;
+                    for k in c + 1..n {
+                        let (ta, tb) = (grid(k - 1), grid(k));
+                        if !matches!(eng.step(ta, tb - ta, false)?, Step::Done) {
+                            return Err(Error::system(format!(
+                                "replaying the step at t={ta} from the checkpoint at t={} did not \
+                                 repeat its first result: an FMU is not deterministic under \
+                                 fmi3SetFMUState; try --checkpoint-interval 1",
+                                grid(c)
+                            )));
+                        }
+                    }
+                    every_step = true;
+                    fixed_interval(eng, t, hh, true, 0, stats)?
+                }
+            }
+        } else {
+            fixed_interval(eng, t, hh, rollback, 0, stats)?
+        };
+        if let Some((ci, time)) = outcome {
             let name = eng.sys.components[ci].name.clone();
             eprintln!("aab: note: {name} asked to terminate the simulation at t={time}");
             stats.terminated = Some(format!("{name} at t={time}"));

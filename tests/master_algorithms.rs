@@ -470,3 +470,48 @@ fn ssd_and_ssp_give_the_same_result_as_flags() {
         "{e}"
     );
 }
+
+/// Fixed-step checkpointing: B discards steps longer than 3 ms from t = 0.1 s on, so the first
+/// discard comes at step 11. With a checkpoint every 64 (or 4) steps the master restores the
+/// checkpoint, replays the steps since and halves; the result must be bit-identical to saving
+/// every FMU state at every step (`--checkpoint-interval 1`).
+#[test]
+fn a_late_discard_replays_from_the_checkpoint_like_saving_every_step() {
+    let (d, f) = osc("late-discard");
+    for alg in ["jacobi", "gauss-seidel"] {
+        let run = |k: &str| {
+            run_pair(
+                &f,
+                &d,
+                &format!("{alg}-cp{k}"),
+                &[
+                    "--stop-time",
+                    "0.2",
+                    "--step",
+                    "0.01",
+                    "--set",
+                    "B.maxStep=0.003",
+                    "--set",
+                    "B.discardAfter=0.1",
+                    "--algorithm",
+                    alg,
+                    "--checkpoint-interval",
+                    k,
+                ],
+            )
+        };
+        let (h1, r1, e1) = run("1");
+        assert!(stat(&e1, "discarded") > 0, "{e1}");
+        assert_eq!(r1.len(), 21);
+        for k in ["4", "64"] {
+            let (h, r, e) = run(k);
+            assert_eq!(h, h1);
+            assert_eq!(
+                stat(&e, "discarded"),
+                stat(&e1, "discarded"),
+                "{alg} k={k}: {e}"
+            );
+            assert_eq!(r, r1, "{alg} k={k}: differs from saving every step");
+        }
+    }
+}

@@ -64,6 +64,7 @@ pub fn osc_md(token: &str, fmi_version: &str, interface: &str) -> String {
     <Float64 name="x0" valueReference="4" causality="parameter" variability="fixed" start="0" unit="m"/>
     <Float64 name="v0" valueReference="5" causality="parameter" variability="fixed" start="0" unit="m/s"/>
     <Float64 name="maxStep" valueReference="6" causality="parameter" variability="fixed" start="0" unit="s"/>
+    <Float64 name="discardAfter" valueReference="14" causality="parameter" variability="fixed" start="0" unit="s"/>
     <Float64 name="F" valueReference="7" causality="input" start="0" unit="N"/>
     <Float64 name="x" valueReference="8" causality="output" unit="m"/>
     <Float64 name="v" valueReference="9" causality="output" unit="m/s"/>

@@ -1,7 +1,7 @@
 /* A small FMI 3.0 Co-Simulation FMU written from scratch for the master's tests:
  * a mass-spring-damper m x'' = F - k x - c v, integrated with semi-implicit Euler on
  * internal steps of at most 1e-4 s. Discards a communication step longer than maxStep
- * (when maxStep > 0), checks its instantiationToken, supports FMU state. */
+ * (when maxStep > 0) that starts at or after discardAfter, checks its instantiationToken, supports FMU state. */
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -26,7 +26,7 @@ typedef void (*fmi3LogMessageCallback)(fmi3InstanceEnvironment, fmi3Status, fmi3
 #define EXPORT __attribute__((visibility("default")))
 
 typedef struct {
-    double m, k, c, x0, v0, max_step, F, x, v, time, spring;
+    double m, k, c, x0, v0, max_step, F, x, v, time, spring, discard_after;
     int steps;
     bool flag;
     char label[64];
@@ -60,7 +60,7 @@ EXPORT fmi3Instance fmi3InstantiateCoSimulation(fmi3String name, fmi3String toke
     Osc *o = calloc(1, sizeof(Osc));
     o->env = env; o->log = log; o->logging = loggingOn;
     snprintf(o->name, sizeof o->name, "%s", name);
-    o->s.m = 1; o->s.k = 100; o->s.c = 0; o->s.x0 = 0; o->s.v0 = 0; o->s.max_step = 0;
+    o->s.m = 1; o->s.k = 100; o->s.c = 0; o->s.x0 = 0; o->s.v0 = 0; o->s.max_step = 0; o->s.discard_after = 0;
     snprintf(o->s.label, sizeof o->s.label, "osc");
     if (loggingOn) logf_(o, fmi3OK, "instantiated");
     return o;
@@ -75,13 +75,14 @@ EXPORT fmi3Status fmi3Terminate(fmi3Instance i) { return fmi3OK; }
 EXPORT fmi3Status fmi3Reset(fmi3Instance i) { return fmi3OK; }
 
 /* value references: 1 m, 2 k, 3 c, 4 x0, 5 v0, 6 maxStep, 7 F (input), 8 x, 9 v (outputs),
- * 13 springForce = k x (output), 0 time, 10 steps (Int32 output), 11 flag (Boolean parameter), 12 label (String parameter) */
+ * 13 springForce = k x (output), 14 discardAfter, 0 time, 10 steps (Int32 output), 11 flag (Boolean parameter), 12 label (String parameter) */
 static double *fref(Osc *o, fmi3ValueReference vr) {
     switch (vr) {
     case 0: return &o->s.time; case 1: return &o->s.m; case 2: return &o->s.k; case 3: return &o->s.c;
     case 4: return &o->s.x0; case 5: return &o->s.v0; case 6: return &o->s.max_step;
     case 7: return &o->s.F; case 8: return &o->s.x; case 9: return &o->s.v;
     case 13: o->s.spring = o->s.k * o->s.x; return &o->s.spring;
+    case 14: return &o->s.discard_after;
     default: return NULL;
     }
 }
@@ -90,7 +91,7 @@ EXPORT fmi3Status fmi3GetFloat64(fmi3Instance i, const fmi3ValueReference vr[], 
     return fmi3OK;
 }
 EXPORT fmi3Status fmi3SetFloat64(fmi3Instance i, const fmi3ValueReference vr[], size_t n, const fmi3Float64 v[], size_t nv) {
-    for (size_t j = 0; j < n; j++) { double *p = fref(i, vr[j]); if (!p || vr[j] == 0 || vr[j] >= 8) return fmi3Error; *p = v[j]; }
+    for (size_t j = 0; j < n; j++) { double *p = fref(i, vr[j]); if (!p || vr[j] == 0 || (vr[j] >= 8 && vr[j] != 14)) return fmi3Error; *p = v[j]; }
     return fmi3OK;
 }
 EXPORT fmi3Status fmi3GetInt32(fmi3Instance i, const fmi3ValueReference vr[], size_t n, fmi3Int32 v[], size_t nv) {
@@ -119,7 +120,7 @@ EXPORT fmi3Status fmi3DoStep(fmi3Instance i, fmi3Float64 t, fmi3Float64 h, fmi3B
     fmi3Boolean *event, fmi3Boolean *terminate, fmi3Boolean *early, fmi3Float64 *last) {
     Osc *o = i; State *s = &o->s;
     *event = false; *terminate = false; *early = false; *last = t;
-    if (s->max_step > 0 && h > s->max_step * (1 + 1e-12)) {
+    if (s->max_step > 0 && h > s->max_step * (1 + 1e-12) && t >= s->discard_after - 1e-12) {
         logf_(o, fmi3Discard, "step too long: discarded");
         return fmi3Discard;
     }
