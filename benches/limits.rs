@@ -8,7 +8,9 @@
 //!   and the 4 output rows the mode check needs.
 //! - `rotor_step/{free,contact}`: `RotorAmb::step` at 1 µs (levitated; in contact after a
 //!   drop, state cloned outside the timing); `rotor_limit/dense`: Φ s + Γ0 u0 + Γ1 u1 and the
-//!   gyroscopic product, the mat-vecs of one out-of-contact substep.
+//!   gyroscopic product, the mat-vecs of one out-of-contact substep; `rotor_limit/contact`: those
+//!   plus the implicit contact solve's arithmetic (law, 4×4 Jacobian and inverse per Newton
+//!   iteration, at the engine's measured iteration count) and the n×4 end correction.
 //!
 //! With `AAB_LIMITS_REPORT=FILE` it also writes the sizes and accuracy figures that
 //! `docs/benchmarks.md` quotes (nonzeros, the truncation error of the sparse Φ, the error of a
@@ -314,6 +316,76 @@ fn bearing(c: &mut Criterion) {
             pred.gemv(1.0, &phi, &s, 0.0);
             pred.gemv(1.0, &g0, &u0, 1.0);
             pred.gemv(1.0, &g1, &tmp, 1.0);
+            black_box(&pred);
+        })
+    });
+    // In contact a substep adds the implicit solve for the 4 contact forces: per Newton
+    // iteration one evaluation of the law at both bearings, the 4×4 Jacobian (two 4×4
+    // products) and its inverse; then the end-state correction Γ1c F (n×4). The iteration
+    // count is the engine's own mean over 200 steps of the contact bench's state.
+    let (iters, subs) = {
+        let mut x = r.clone();
+        let s0 = x.stats();
+        let mut tt = t;
+        for _ in 0..200 {
+            x.step(&free_in, tt, h).expect("step");
+            tt += h;
+        }
+        let s1 = x.stats();
+        (
+            (s1.newton_iterations - s0.newton_iterations) as f64,
+            (s1.contact_substeps - s0.contact_substeps).max(1) as f64,
+        )
+    };
+    let per_sub = iters / subs;
+    let subs_per_step = subs / 200.0;
+    let _ = writeln!(
+        report,
+        "rotor.contact.newton_per_substep {per_sub:.2}\nrotor.contact.substeps_per_step {subs_per_step:.2}"
+    );
+    let law = rm.law;
+    let omega = rp.speed;
+    let sx = nalgebra::Matrix4::<f64>::from_fn(|i, j| if i == j { -1e-9 } else { 1e-11 });
+    let sv = sx * 1e3;
+    let g1c = DMatrix::<f64>::from_fn(rn, 4, |i, j| ((i + 3 * j) as f64).sin());
+    let n_iter = per_sub.round().max(1.0) as usize;
+    let n_sub = subs_per_step.round().max(1.0) as usize;
+    let c0 = law.clearance;
+    g.bench_function("contact", |bch| {
+        bch.iter(|| {
+            for _ in 0..n_sub {
+                tmp.gemv(1.0, &gyro, &s.rows(nq, nq), 0.0);
+                pred.gemv(1.0, &phi, &s, 0.0);
+                pred.gemv(1.0, &g0, &u0, 1.0);
+                pred.gemv(1.0, &g1, &tmp, 1.0);
+                let mut f = nalgebra::Vector4::<f64>::new(10.0, -300.0, 5.0, -200.0);
+                for _ in 0..n_iter {
+                    let d = sx * f;
+                    let v = sv * f;
+                    let mut res = f;
+                    let mut ld = nalgebra::Matrix4::<f64>::zeros();
+                    let mut lvv = nalgebra::Matrix4::<f64>::zeros();
+                    for b in 0..2 {
+                        let e = law.eval(
+                            [d[2 * b], -c0 - 2e-6 + d[2 * b + 1]],
+                            [v[2 * b] + 1e-3, v[2 * b + 1] - 1e-3],
+                            omega,
+                        );
+                        for i in 0..2 {
+                            res[2 * b + i] -= e.force[i];
+                            for j in 0..2 {
+                                ld[(2 * b + i, 2 * b + j)] = e.dfd[i][j];
+                                lvv[(2 * b + i, 2 * b + j)] = e.dfv[i][j];
+                            }
+                        }
+                    }
+                    let jac = nalgebra::Matrix4::identity() - ld * sx - lvv * sv;
+                    if let Some(ji) = jac.try_inverse() {
+                        f -= ji * res * 1e-3;
+                    }
+                }
+                pred.gemv(1.0, &g1c, &f, 1.0);
+            }
             black_box(&pred);
         })
     });

@@ -111,10 +111,17 @@ for h in 1e-5 5e-6 2e-6 1e-6 5e-7 2.5e-7; do
     /usr/bin/time -f "%e %M" -o "$R/drop_time_$h.txt" \
         "$AAB" simulate $(drop_args) --stop-time $DROP_STOP --step $h --quiet --output "$W/drop_$h.csv" 2> "$R/drop_log_$h.txt" || true
 done
+for tol in 1e-2 1e-3; do
+    /usr/bin/time -f "%e %M" -o "$R/adrop_time_$tol.txt" \
+        "$AAB" simulate $(drop_args) --stop-time $DROP_STOP --step 1e-4 --algorithm adaptive --tolerance $tol --quiet --output "$W/adrop_$tol.csv" 2> "$R/adrop_log_$tol.txt" || true
+done
+DROP_SHORT=0.02
 for h in 1e-6 5e-7; do
     hf "drop_$h" 3 "$AAB simulate $(drop_args) --stop-time $DROP_STOP --step $h --quiet"
+    hf "drop_short_$h" 3 "$AAB simulate $(drop_args) --stop-time $DROP_SHORT --step $h --quiet"
     for k in 1 2 3; do
         "$PROBE" coupled "$ROTOR" "$BEARING" $h $DROP_STOP > "$R/probe_coupled_${h}_$k.txt"
+        "$PROBE" coupled "$ROTOR" "$BEARING" $h $DROP_SHORT > "$R/probe_coupled_short_${h}_$k.txt"
     done
 done
 
@@ -145,7 +152,7 @@ cargo bench --quiet --bench fmu -- $CRIT > "$R/criterion_fmu.txt" 2>&1
 
 # --- report ----------------------------------------------------------------------------------
 "$PY" - "$R" "$TARGET/criterion" "$W" "$ROOT/docs/benchmarks.md" "$DROP_STOP" <<'EOF'
-import json, os, sys, glob, statistics, platform, subprocess, csv, math
+import json, os, sys, glob, statistics, platform, subprocess, csv, math, re
 R, CRIT, W, OUT, DROP_STOP = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], float(sys.argv[5])
 
 def hf(name):
@@ -311,9 +318,30 @@ if best is not None:
     targets.append(("rotor drop faster than real time at the 1 %-accurate step", rtf[0] >= 1,
                     f"RTF {rtf[0]:.3g} at {best*1e6:g} µs; needs {1/rtf[0]:.0f}× to reach real time"))
 P("")
-P("Master overhead in the coupled run: per-step wall of `aab simulate` (hyperfine, minus nothing:")
-P("start-up is included, so this over-states the overhead) against the same call sequence from a")
-P("tight loop (`probe coupled`: rotor set 8/step/get 4, each bearing set 2/step/get 4).")
+P("The adaptive master on the same drop (`--algorithm adaptive --step 1e-4`, the tolerance on the")
+P("change of the coupled signals per step), against the same converged value:")
+P("")
+P("| tolerance | steps accepted | peak contact force | deviation | wall (whole process) | real-time factor |")
+P("| --- | ---: | ---: | ---: | ---: | ---: |")
+for tol in ["1e-2", "1e-3"]:
+    path = f"{W}/adrop_{tol}.csv"
+    if not os.path.exists(path): continue
+    with open(path) as fh:
+        rd = csv.reader(fh); hdr = next(rd)
+        ia = [hdr.index(f"rotor.auxBearing{b}.contactForce.{ax}") for b in "AB" for ax in "xy"]
+        pk = 0.0
+        for row in rd:
+            for b in (0, 2):
+                pk = max(pk, math.hypot(float(row[ia[b]]), float(row[ia[b+1]])))
+    wall = float(open(f"{R}/adrop_time_{tol}.txt").read().split()[0])
+    m = re.search(r"(\d+) steps accepted", open(f"{R}/adrop_log_{tol}.txt").read())
+    P(f"| {tol} | {m.group(1) if m else '?'} | {pk:.1f} N | {abs(pk-conv)/conv*100:.2f} % | {wall:.2f} s | {DROP_STOP/wall:.3g} |")
+P("")
+P("Master overhead in the coupled run: per-step wall of `aab simulate` between 0.02 s and 0.05 s")
+P("(whole-process times of the two runs differenced, so start-up drops out; the window holds the")
+P("landing and the contact) against the same call sequence over the same window from a tight loop")
+P("(`probe coupled`: rotor set 8/step/get 4, each bearing set 2/step/get 4). aab's share includes the")
+P("`fmi3GetFMUState` of every FMU at every step, which its fixed-step master takes to halve a discarded step.")
 P("")
 P("| step | aab per step | inside FMU calls | master share |")
 P("| --- | ---: | ---: | ---: |")
@@ -322,8 +350,14 @@ for h in ["1e-6", "5e-7"]:
     if not os.path.exists(f"{R}/drop_{h}.json"): continue
     med, lo, hi = hf(f"drop_{h}")
     steps = DROP_STOP / float(h)
-    a = med / steps * 1e6
-    inside = probe(f"probe_coupled_{h}")[0]
+    if os.path.exists(f"{R}/drop_short_{h}.json"):
+        short = hf(f"drop_short_{h}")[0]
+        steps_s = 0.02 / float(h)
+        a = (med - short) / (steps - steps_s) * 1e6
+        inside = (probe(f"probe_coupled_{h}")[0] * steps - probe(f"probe_coupled_short_{h}")[0] * steps_s) / (steps - steps_s)
+    else:
+        a = med / steps * 1e6
+        inside = probe(f"probe_coupled_{h}")[0]
     share = (a - inside) / a
     shares.append(share)
     P(f"| {float(h)*1e6:g} µs | {us(a)} | {us(inside)} | {share*100:.1f} % |")
@@ -398,25 +432,28 @@ P("### Against the bare arithmetic")
 P("")
 P(f"The bearing axis has {lim.get('bearing.states_per_axis')} states (default 4 segments), A has {lim.get('bearing.nnz_A')} nonzeros;")
 P("the exact discretisation Φ = e^{Ah} is dense. Limit = the bare mat-vecs of one communication step")
-P("(one per internal substep of at most 5 µs, both axes), with the engine's own kernel (`dense`) and")
-P("with nalgebra's SIMD matrix product (`dense_simd`, the faster: the limit quoted).")
+P("(one per internal substep of at most 5 µs, both axes), with the engine's own kernel (`dense`: the")
+P("column-major axpy form of `zoh.rs`) and with nalgebra's matrix-vector product (`dense_simd`); the")
+P("faster of the two is the limit quoted. The rotor's limit is its mat-vecs (free) plus, in contact, the")
+P(f"arithmetic of the implicit contact solve at the engine's measured {lim.get('rotor.contact.newton_per_substep', '?')} Newton iterations per")
+P("contact substep (law at both bearings, 4×4 Jacobian and inverse, the n×4 end correction).")
 P("")
-P("| model step | step | bare dense (engine kernel) | bare dense (SIMD) | step / SIMD limit |")
+P("| model step | step | bare dense (engine kernel) | bare dense (nalgebra) | step / limit |")
 P("| --- | ---: | ---: | ---: | ---: |")
 lim_ok = []
 for h in ["1us", "10us", "100us"]:
     st = vals.get(f"bearing_step/{h}"); dn = vals.get(f"bearing_limit/dense_{h}"); sd = vals.get(f"bearing_limit/dense_simd_{h}")
     if st and dn and sd:
-        r = st[0] / sd[0]; lim_ok.append(("bearing " + h, r))
+        r = st[0] / min(dn[0], sd[0]); lim_ok.append(("bearing " + h, r))
         P(f"| ActiveAuxiliaryBearing::step | {h} | {fmt_t(dn[0])} | {fmt_t(sd[0])} | {r:.2f}× |")
 st = vals.get("rotor_step/free"); rl = vals.get("rotor_limit/dense")
 if st and rl:
     r = st[0] / rl[0]; lim_ok.append(("rotor free 1us", r))
     P(f"| RotorAmb::step, free | 1us | {fmt_t(rl[0])} | – | {r:.2f}× |")
-st = vals.get("rotor_step/contact")
-if st and rl:
-    r = st[0] / rl[0]; lim_ok.append(("rotor contact 1us", r))
-    P(f"| RotorAmb::step, contact | 1us | {fmt_t(rl[0])} (+ Newton on 4 unknowns) | – | {r:.2f}× |")
+st = vals.get("rotor_step/contact"); rc = vals.get("rotor_limit/contact")
+if st and rc:
+    r = st[0] / rc[0]; lim_ok.append(("rotor contact 1us", r))
+    P(f"| RotorAmb::step, contact | 1us | {fmt_t(rc[0])} (mat-vecs + contact solve) | – | {r:.2f}× |")
 P("")
 targets.append(("each model step within 2× of its bare-arithmetic limit", all(r <= 2 for _, r in lim_ok),
                 ", ".join(f"{n} {r:.2f}×" for n, r in lim_ok)))
@@ -436,36 +473,45 @@ P("")
 
 P("## What was changed, and what bounds each miss")
 P("")
-P("- Changed (issue 9): the FMI layer clones the model before every `fmi3DoStep` (to keep the state on a")
-P("  Discard) and for every FMU state, which the master takes every step when it can roll back. The")
-P("  engines cloned their discretisations with it (RotorAMB: ladders of 48×48 matrices, ~1 MB per")
-P("  clone; the bearing: every cached 54×54 Φ). Both now keep the immutable model and the caches behind")
-P("  `Arc` (the bearing's cells are `OnceLock`s), so a clone copies the dynamic state only. Masters pass")
-P("  `h = t_next − t`, whose last bits change from step to step (19 values over 1e5 steps of 1 µs); the")
-P("  bit-keyed caches rebuilt matrix exponentials for each new value. The engines now round the substep")
-P("  to 9 significant digits first (1e-6 maps to itself). Rotor drop demo, rigid case at 1 µs: 135 µs →")
-P("  ~12 µs per communication step; with the two bearings 358 µs → ~41 µs (whole demo, loaded machine).")
+P("- Changed, first round: the FMI layer cloned the model before every `fmi3DoStep` and for every FMU")
+P("  state, with the engines' discretisations in it (RotorAMB: ~1 MB of ladders per clone). The immutable")
+P("  model and the caches are now behind `Arc`, and the engines round the substep to 9 significant digits")
+P("  so that `h = t_next − t`, whose last bits vary, does not rebuild matrix exponentials. Rotor drop")
+P("  demo with two bearings at 1 µs: 358 µs → ~41 µs per communication step.")
+P("- Changed, second round: (1) the ZOH kernel stores [Φ Γ] column-major and sums scaled columns (an axpy")
+P("  whose inner loop has no reduction, so the compiler vectorises it); the row-major dot products before")
+P("  ran at about half the speed: bearing step at 1 µs 2.45 µs → ~1.2 µs. (2) `Model::STEP_IS_ATOMIC`: both")
+P("  FMUs restore themselves when a step fails (tests pin it), so the export layer no longer copies the")
+P("  model before each step. (3) `fmi3GetFMUState` into a state taken before copies in place")
+P("  (`clone_from` reusing the buffers): the fixed-step master saves every FMU every step so that it can")
+P("  halve a discarded step, which had cost ~14 % of the coupled run and now ~2 %. (4) The importer's")
+P("  Float64 get/set and the master's input buffer are reused, so a step allocates nothing.")
 try:
     inside = probe("probe_bearing_1e-6")[0]
     L = hf("fmpy_bearing_1e-6_0.1"); S = hf("fmpy_bearing_1e-6_0.02")
     fper = (L[0] - S[0]) / 80000 * 1e6
     P(f"- aab against fmpy, whole process: bounded by the FMU itself. At 1 µs, {inside:.3g} µs of every step is spent")
     P(f"  inside the bearing FMU whichever master drives it, so even a master with no cost at all is at most")
-    P(f"  {fper:.3g} / {inside:.3g} = {fper/inside:.1f}× faster than fmpy's {fper:.3g} µs per step. 5× needs a faster FMU step")
-    P("  (the SIMD kernel below is ~1.7× faster than the engine's mat-vec; the sparse Φ another form).")
+    P(f"  {fper:.3g} / {inside:.3g} = {fper/inside:.1f}× faster than fmpy's {fper:.3g} µs per step.")
 except Exception as e:
     P(f"- (bound not computed: {e})")
-P("- aab's per-step overhead on our FMUs includes one `fmi3GetFMUState` per instance and step (the fixed-step")
-P("  master saves every FMU before every step so that it can halve a discarded step) and the boxing of")
-P("  values into `Value` vectors in the importer's get/set; on the trivial FMU, where the state is a few")
-P("  bytes, the ratio to fmpy is the one of the masters alone.")
+P("- On the trivial FMU, where the state is a few bytes, the overhead ratio to fmpy is the one of the")
+P("  masters alone. On ours, aab's overhead includes the per-step `fmi3GetFMUState` of the fixed-step master.")
 P("- Coupled run: three FMUs per step with the same per-step state save; the master's share is measured")
 P("  with start-up included (unzip, dlopen, the rotor's model build and ladders), which over-states it.")
+P("- Adaptive master: a new step size costs the FMUs a new discretisation (a matrix exponential, ~0.3 ms")
+P("  for the bearing, ~1 ms for a rotor ladder). The bearing now covers a one-off step by 5 µs substeps and")
+P("  ladder pieces 5 µs/2^k, and restoring a state no longer drops the discretisations built since (the")
+P("  rotor rebuilt a ladder at every step at the smallest step): tol 1e-2 went from 3.55 s to ~1.5 s. It")
+P("  needs far fewer steps than a fixed step for the same peak, but each costs ~0.2 ms (up to ~15 ladder")
+P("  pieces per axis, the rotor's series micro-steps), so it is still slower than the fixed 1 µs step.")
+P("  Quantising the steps to h_max/2^k (so that step sizes repeat) was tried: it stalls at the smallest")
+P("  step when a coupled signal is near zero, because the error scale is the signal's own size.")
 P("- Real time: the drop at the 1 %-accurate step needs 1e6 steps per simulated second, each costing the")
-P("  rotor step plus two bearing steps (each two dense 54×54 updates); at ~10 µs per coupled step that is")
-P("  ~10 s per simulated second. Real time needs ≤ 1 µs per coupled step: beyond dense exact updates")
-P("  (the modal form's arithmetic is ~10× smaller), and a larger step with a better coupling (the rotor's")
-P("  contact is stiff; Gauss-Seidel at 2 µs is 1.2 % off).")
+P("  rotor step plus two bearing steps (each two dense 54×54 updates per axis pair). Real time needs ≤ 1 µs")
+P("  per coupled step: beyond dense exact updates (the modal form's arithmetic is several times smaller),")
+P("  and a larger step with a better coupling (the rotor's contact is stiff; Gauss-Seidel at 2 µs is")
+P("  about 1 % off).")
 P("")
 P("## Targets of issue 9")
 P("")
