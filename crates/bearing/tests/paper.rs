@@ -290,3 +290,37 @@ fn figures_complete_and_fast() {
     println!("all_figures: {secs:.2} s");
     assert!(secs < 30.0);
 }
+
+/// Fig. 7 against Fig. 6: no pulse length reproduces both. The paper's bearing peak from a
+/// piezo impulse (≈ 70 µm) exceeds the one from an impulse at the bearing (58 µm), a ratio of
+/// 1.21; in the model the ratio is at most 0.28 over τ = 1 µs … 2 ms (the line and the stack
+/// take most of the piezo's impulse). 70 µm from the piezo alone needs τ ≈ 150 µs, at which an
+/// impulse at the bearing gives 250 µm.
+#[test]
+fn fig7_over_fig6_stays_below_the_papers_ratio_for_every_pulse_length() {
+    let mut p = BearingParams::default();
+    p.pid.enabled = false;
+    let mut worst: f64 = 0.0;
+    for tau in [1e-6, 1e-5, 2.9e-5, 1e-4, 1.5e-4, 2e-4, 4e-4, 1e-3, 2e-3] {
+        let peak = |at| {
+            let tr = impulse(&p, at, PULSE_FORCE, tau, 1e-6, 10e-3 + tau, 1).unwrap();
+            Trace::max_abs(&tr.xb)
+        };
+        let (direct, via_piezo) = (peak(ImpulseAt::Bearing), peak(ImpulseAt::Piezo));
+        println!(
+            "tau {tau:.1e} s: bearing {:.2} µm from a bearing impulse, {:.2} µm from a piezo impulse",
+            direct * 1e6,
+            via_piezo * 1e6
+        );
+        if tau == 1.5e-4 {
+            // documented: ≈ 70 µm via the piezo, ≈ 250 µm direct (10 % band: "≈" in the text)
+            assert!((via_piezo * 1e6 / 70.0 - 1.0).abs() < 0.1, "{via_piezo}");
+            assert!((direct * 1e6 / 250.0 - 1.0).abs() < 0.1, "{direct}");
+        }
+        worst = worst.max(via_piezo / direct);
+    }
+    println!("largest ratio piezo/bearing: {worst:.3} (paper 70/58 = 1.207)");
+    // Documented 0.28; the margin to the paper's 1.21 is a factor of 4, far beyond any
+    // resolution effect of the 4-segment line (7 % on the peak).
+    assert!(worst < 0.3, "{worst}");
+}
