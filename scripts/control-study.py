@@ -34,6 +34,7 @@ ENUM = {"paperPid": 1, "retunedPid": 2, "admittance": 3, "whirlBreaking": 4}
 VMAX = 1000.0
 T_FAIL = 0.01
 STEP = 1e-5
+UNBALANCE_DEFAULT = 3.25e-5  # RotorAMB's default m·e [kg m]
 
 
 def run(case, stop, sets):
@@ -66,12 +67,27 @@ def run(case, stop, sets):
         args += ["--stop-time", str(stop), "--step", str(STEP), "--output", out]
         p = subprocess.run(args, capture_output=True, text=True)
         if p.returncode != 0:
-            raise SystemExit(f"aab failed for {case} {sets}: {p.stderr.strip()}")
+            # A run that fails (e.g. the rotor's contact solve after the bearing's line has
+            # cavitated, outside the model's validity) is a result of the study, not its end.
+            msg = p.stderr.strip().splitlines()[-1] if p.stderr.strip() else f"exit {p.returncode}"
+            print(f"FAILED {case} {sets}: {msg}", flush=True)
+            return None
         with open(out) as f:
             rows = list(csv.reader(f))
     head = rows[0]
     data = np.array([[float(x) for x in r] for r in rows[1:]])
     return {h: data[:, i] for i, h in enumerate(head)}
+
+
+def failed(msg="aab failed"):
+    return dict(peak_contact_force_N=float("nan"), contact_time_fraction=float("nan"),
+                sustained_rub=False, backward_whirl=False, whirl_rate_rad_s=float("nan"),
+                peak_travel_um=float("nan"), travel_within_100um=False,
+                voltage_saturation_fraction=float("nan"), status=msg)
+
+
+def measure(c, t_event):
+    return failed() if c is None else dict(metrics(c, t_event), status="ok")
 
 
 def metrics(c, t_event):
@@ -132,9 +148,9 @@ def write_table(name, rows, keys):
 
 
 os.makedirs(OUT, exist_ok=True)
-KEYS = ["scenario", "case", "clearance_mm", "speed_rad_s", "friction", "peak_contact_force_N",
+KEYS = ["scenario", "case", "clearance_mm", "speed_rad_s", "friction", "unbalance_kg_m", "peak_contact_force_N",
         "contact_time_fraction", "sustained_rub", "backward_whirl", "whirl_rate_rad_s",
-        "peak_travel_um", "travel_within_100um", "voltage_saturation_fraction"]
+        "peak_travel_um", "travel_within_100um", "voltage_saturation_fraction", "status"]
 STOP = 0.08 if QUICK else 0.15
 
 # 1. Rotor drop, clearance sweep at 500 rad/s, friction 0.1 (with traces for the plots).
@@ -143,10 +159,11 @@ for cl in ([0.5] if QUICK else [0.4, 0.5, 0.75]):
     for case in CASES:
         sets = {"amb.failureTime": T_FAIL, "clearance": cl * 1e-3, "speed": 500.0, "friction": 0.1}
         c = run(case, STOP, sets)
-        m = metrics(c, T_FAIL)
-        m.update(scenario="drop", case=case, clearance_mm=cl, speed_rad_s=500.0, friction=0.1)
+        m = measure(c, T_FAIL)
+        m.update(scenario="drop", case=case, clearance_mm=cl, speed_rad_s=500.0, friction=0.1,
+                 unbalance_kg_m=UNBALANCE_DEFAULT)
         drop_rows.append(m)
-        if cl == 0.5:
+        if cl == 0.5 and c is not None:
             traces[case] = c
         print("drop", cl, case, {k: m[k] for k in ("peak_contact_force_N", "peak_travel_um", "backward_whirl")}, flush=True)
 write_table("drop", drop_rows, KEYS)
@@ -158,24 +175,30 @@ for cl in ([0.5] if QUICK else [0.4, 0.5, 0.75]):
         sets = {"clearance": cl * 1e-3, "speed": 500.0, "friction": 0.1,
                 "shock.acceleration": 20 * 9.80665, "shock.start": 0.01, "shock.duration": 0.01}
         c = run(case, 0.05 if QUICK else 0.06, sets)
-        m = metrics(c, 0.01)
-        m.update(scenario="shock20g", case=case, clearance_mm=cl, speed_rad_s=500.0, friction=0.1)
+        m = measure(c, 0.01)
+        m.update(scenario="shock20g", case=case, clearance_mm=cl, speed_rad_s=500.0, friction=0.1,
+                 unbalance_kg_m=UNBALANCE_DEFAULT)
         shock_rows.append(m)
         print("shock", cl, case, {k: m[k] for k in ("peak_contact_force_N", "peak_travel_um")}, flush=True)
 write_table("shock", shock_rows, KEYS)
 
-# 3. Whirl map: drop at 0.5 mm, speeds x friction.
+# 3. Whirl map: drop at 0.5 mm, speeds x friction x unbalance. Without unbalance no drop
+# whirls (docs/control.md); the larger unbalances are where backward whirl establishes.
 speeds = [0.0, 500.0, 1500.0] if QUICK else [0.0, 250.0, 500.0, 1000.0, 1500.0, 2000.0]
 frictions = [0.1, 0.3] if QUICK else [0.1, 0.2, 0.3]
+unbalances = [UNBALANCE_DEFAULT, 3e-4] if QUICK else [UNBALANCE_DEFAULT, 1e-4, 3e-4]
 map_rows = []
 for case in CASES:
     for sp in speeds:
         for mu in frictions:
-            sets = {"amb.failureTime": T_FAIL, "clearance": 0.5e-3, "speed": sp, "friction": mu}
-            c = run(case, STOP, sets)
-            m = metrics(c, T_FAIL)
-            m.update(scenario="whirl-map", case=case, clearance_mm=0.5, speed_rad_s=sp, friction=mu)
-            map_rows.append(m)
+            for ub in unbalances:
+                sets = {"amb.failureTime": T_FAIL, "clearance": 0.5e-3, "speed": sp, "friction": mu,
+                        "unbalance": ub}
+                c = run(case, STOP, sets)
+                m = measure(c, T_FAIL)
+                m.update(scenario="whirl-map", case=case, clearance_mm=0.5, speed_rad_s=sp,
+                         friction=mu, unbalance_kg_m=ub)
+                map_rows.append(m)
     print("map", case, "backward whirl in", sum(r["backward_whirl"] for r in map_rows if r["case"] == case), "cases", flush=True)
 write_table("whirl-map", map_rows, KEYS)
 
@@ -186,13 +209,14 @@ for case in CASES:
     summary.append(dict(
         case=case,
         runs=len(rs),
-        max_peak_contact_force_N=max(r["peak_contact_force_N"] for r in rs),
-        mean_peak_contact_force_N=float(np.mean([r["peak_contact_force_N"] for r in rs])),
-        mean_contact_time_fraction=float(np.mean([r["contact_time_fraction"] for r in rs])),
+        failed_runs=sum(r["status"] != "ok" for r in rs),
+        max_peak_contact_force_N=float(np.nanmax([r["peak_contact_force_N"] for r in rs])),
+        mean_peak_contact_force_N=float(np.nanmean([r["peak_contact_force_N"] for r in rs])),
+        mean_contact_time_fraction=float(np.nanmean([r["contact_time_fraction"] for r in rs])),
         backward_whirl_cases=sum(r["backward_whirl"] for r in rs),
-        max_peak_travel_um=max(r["peak_travel_um"] for r in rs),
-        cases_over_100um=sum(not r["travel_within_100um"] for r in rs),
-        max_voltage_saturation_fraction=max(r["voltage_saturation_fraction"] for r in rs),
+        max_peak_travel_um=float(np.nanmax([r["peak_travel_um"] for r in rs])),
+        cases_over_100um=sum((not r["travel_within_100um"]) and r["status"] == "ok" for r in rs),
+        max_voltage_saturation_fraction=float(np.nanmax([r["voltage_saturation_fraction"] for r in rs])),
     ))
 write_table("summary", summary, list(summary[0].keys()))
 
@@ -222,20 +246,22 @@ for ax, (case, c) in zip(axs.flat, traces.items()):
 fig.tight_layout()
 fig.savefig(os.path.join(OUT, "control-orbits.png"), dpi=110)
 
-fig, axs = plt.subplots(1, len(CASES), figsize=(3 * len(CASES), 3.4), sharey=True)
+fig, axs = plt.subplots(1, len(CASES), figsize=(3 * len(CASES), 4.2), sharey=True)
 for ax, case in zip(axs, CASES):
-    grid = np.zeros((len(frictions), len(speeds)))
+    rows_yx = [(ub, mu) for ub in unbalances for mu in frictions]
+    grid = np.zeros((len(rows_yx), len(speeds)))
     for r in map_rows:
         if r["case"] == case:
-            grid[frictions.index(r["friction"]), speeds.index(r["speed_rad_s"])] = (
-                2 if r["backward_whirl"] else (1 if r["sustained_rub"] else 0))
+            grid[rows_yx.index((r["unbalance_kg_m"], r["friction"])), speeds.index(r["speed_rad_s"])] = (
+                float("nan") if r["status"] != "ok"
+                else 2 if r["backward_whirl"] else (1 if r["sustained_rub"] else 0))
     ax.imshow(grid, origin="lower", vmin=0, vmax=2, cmap="RdYlGn_r", aspect="auto")
     ax.set_xticks(range(len(speeds)), [f"{s:.0f}" for s in speeds], rotation=60)
-    ax.set_yticks(range(len(frictions)), [str(m) for m in frictions])
+    ax.set_yticks(range(len(rows_yx)), [f"e {ub:.2g}, μ {mu}" for ub, mu in rows_yx])
     ax.set_title(case)
     ax.set_xlabel("speed [rad/s]")
-axs[0].set_ylabel("friction")
-fig.suptitle("drop at 0.5 mm: green no sustained rub, yellow sustained rub, red backward whirl")
+axs[0].set_ylabel("unbalance m·e [kg m], friction")
+fig.suptitle("drop at 0.5 mm: green no sustained rub, yellow sustained rub, red backward whirl, white failed run")
 fig.tight_layout()
 fig.savefig(os.path.join(OUT, "control-whirl-map.png"), dpi=110)
 print("wrote", OUT)
