@@ -152,6 +152,7 @@ fn canonical_step(h: f64) -> f64 {
 struct Snapshot {
     params: BearingParams,
     state: [Vec<f64>; 2],
+    cavity: [Vec<f64>; 2],
     mode: [Mode; 2],
     hysteresis_voltage: [[f64; 2]; 2],
     last_substep: f64,
@@ -166,6 +167,9 @@ pub struct ActiveAuxiliaryBearing {
     /// Immutable after `new`; shared by clones.
     model: Arc<AxisModel>,
     state: [Vec<f64>; 2],
+    /// Vapour cavity volume at each line node [m³], line L's nodes then line R's, per axis
+    /// (all zero while no node has reached the vapour pressure).
+    cavity: [Vec<f64>; 2],
     mode: [Mode; 2],
     /// Play-operator output (effective voltage) per axis and side [V].
     hysteresis_voltage: [[f64; 2]; 2],
@@ -185,6 +189,7 @@ impl Clone for ActiveAuxiliaryBearing {
             params: self.params.clone(),
             model: Arc::clone(&self.model),
             state: self.state.clone(),
+            cavity: self.cavity.clone(),
             mode: self.mode,
             hysteresis_voltage: self.hysteresis_voltage,
             last_substep: self.last_substep,
@@ -209,6 +214,7 @@ impl Clone for ActiveAuxiliaryBearing {
         }
         for axis in 0..2 {
             self.state[axis].clone_from(&src.state[axis]);
+            self.cavity[axis].clone_from(&src.cavity[axis]);
             self.backup[axis].resize(src.backup[axis].len(), 0.0);
         }
         self.mode = src.mode;
@@ -224,6 +230,7 @@ impl From<ActiveAuxiliaryBearing> for Snapshot {
         Snapshot {
             params: b.params,
             state: b.state,
+            cavity: b.cavity,
             mode: b.mode,
             hysteresis_voltage: b.hysteresis_voltage,
             last_substep: b.last_substep,
@@ -244,7 +251,17 @@ impl TryFrom<Snapshot> for ActiveAuxiliaryBearing {
                 )));
             }
         }
+        for axis in 0..2 {
+            if s.cavity[axis].len() != 2 * b.model.layout.nn {
+                return Err(BearingError::Numerical(format!(
+                    "snapshot cavity length {} does not match the model ({})",
+                    s.cavity[axis].len(),
+                    2 * b.model.layout.nn
+                )));
+            }
+        }
         b.state = s.state;
+        b.cavity = s.cavity;
         b.mode = s.mode;
         b.hysteresis_voltage = s.hysteresis_voltage;
         b.last_substep = s.last_substep;
@@ -259,11 +276,13 @@ impl ActiveAuxiliaryBearing {
         params.validate()?;
         let model = Arc::new(AxisModel::new(params));
         let n = model.layout.n;
+        let nodes = 2 * model.layout.nn;
         let vb = 0.5 * params.piezo.max_voltage;
         Ok(ActiveAuxiliaryBearing {
             params: params.clone(),
             model,
             state: [vec![0.0; n], vec![0.0; n]],
+            cavity: [vec![0.0; nodes], vec![0.0; nodes]],
             mode: [Mode::default(); 2],
             hysteresis_voltage: [[vb; 2]; 2],
             last_substep: 0.0,
@@ -317,6 +336,7 @@ impl ActiveAuxiliaryBearing {
         for (i, s) in self.state[axis].iter_mut().enumerate() {
             *s = x[i] * self.model.scale[i];
         }
+        self.cavity[axis].fill(0.0);
         self.mode[axis] = self.model.mode_for(&self.state[axis], Mode::default());
         Ok(())
     }
@@ -419,6 +439,8 @@ impl ActiveAuxiliaryBearing {
         }
         let saved_modes = self.mode;
         let saved_hyst = self.hysteresis_voltage;
+        // Cavities are rare and small (2 nn values per axis): a copy, not a standing buffer.
+        let saved_cavity = self.cavities_present().then(|| self.cavity.clone());
         let h_max_sub = canonical_step(H_SUB_MAX);
         let mut n_full = (h / h_max_sub).floor();
         if n_full * h_max_sub > h {
@@ -460,6 +482,10 @@ impl ActiveAuxiliaryBearing {
                 }
                 self.mode = saved_modes;
                 self.hysteresis_voltage = saved_hyst;
+                match &saved_cavity {
+                    Some(c) => self.cavity.clone_from(c),
+                    None => self.cavity.iter_mut().for_each(|c| c.fill(0.0)),
+                }
                 return Err(BearingError::NonFinite {
                     what: "state",
                     index: i,
@@ -492,6 +518,55 @@ impl ActiveAuxiliaryBearing {
             out[side] = t * (*y - vin[side]);
         }
         out
+    }
+
+    /// Total vapour cavity volume in the four lines [m³] (zero without column separation).
+    pub fn cavity_volume(&self) -> f64 {
+        self.cavity.iter().flatten().sum()
+    }
+
+    fn cavities_present(&self) -> bool {
+        self.cavity.iter().flatten().any(|&v| v > 0.0)
+    }
+
+    /// Discrete vapour cavity model at the line nodes, applied after each substep (first-order
+    /// splitting of the node's volume balance). A node's liquid compression C·p and its cavity
+    /// volume V obey C ṗ − V̇ = q_in − q_out, so C·p − V is what the linear update advances. Where
+    /// the updated absolute pressure is below the vapour pressure p_v, or a cavity is open, the
+    /// node holds p_v and V takes up the difference, V ← V + C (p_v − p); a V that would turn
+    /// negative has collapsed, and its excess compresses the liquid, p = p_v − V/C. The mode is
+    /// re-derived, since the end pressures carry the plug contact.
+    fn cavitate(&mut self, axis: usize) {
+        let m = &self.model;
+        let l = &m.layout;
+        let p0 = m.static_pressure();
+        let p_v = 0.0;
+        let x = &mut self.state[axis];
+        let cav = &mut self.cavity[axis];
+        let mut changed = false;
+        for (side, ls) in [l.line_l, l.line_r].into_iter().enumerate() {
+            for k in 0..l.nn {
+                let i = ls + k;
+                let v = &mut cav[side * l.nn + k];
+                let p = p0 + x[i] / m.scale[i];
+                if *v > 0.0 || p < p_v {
+                    let c = m.line.node_c[k];
+                    let v_new = *v + c * (p_v - p);
+                    let p_new = if v_new > 0.0 {
+                        *v = v_new;
+                        p_v
+                    } else {
+                        *v = 0.0;
+                        p_v - v_new / c
+                    };
+                    x[i] = (p_new - p0) * m.scale[i];
+                    changed = true;
+                }
+            }
+        }
+        if changed {
+            self.mode[axis] = m.mode_for(&self.state[axis], self.mode[axis]);
+        }
     }
 
     /// Advance both axes over `ticks` of `hs / 2^levels` (a whole substep when ticks = 2^levels).
@@ -540,6 +615,11 @@ impl ActiveAuxiliaryBearing {
         } else {
             for (axis, u) in us.iter().enumerate() {
                 self.advance_axis(axis, slot, hs, u, levels, ticks);
+            }
+        }
+        if self.params.line.cavitation {
+            for axis in 0..2 {
+                self.cavitate(axis);
             }
         }
     }

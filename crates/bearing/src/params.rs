@@ -116,6 +116,10 @@ pub struct LineParams {
     /// Lumped segments per pipe section (internal and external pipe each); the chambers get
     /// ceil(segments * l_chamber / l_internal) >= 1. Resolution of the time-domain line.
     pub segments: u32,
+    /// Column separation where a node's absolute pressure would fall below the vapour pressure
+    /// (0 Pa, to the model's accuracy): the discrete vapour cavity model (DVCM, Wylie &
+    /// Streeter) at the lumped nodes, docs/physics.md §4. Our default: on.
+    pub cavitation: bool,
 }
 
 /// The hydraulic fluid (mineral oil), Table 1.
@@ -221,6 +225,7 @@ impl Default for BearingParams {
                     youngs_modulus: 210.0e9,
                 },
                 segments: 4,
+                cavitation: true,
             },
             fluid: FluidParams {
                 bulk_modulus: 1.6e9,
@@ -272,7 +277,7 @@ const fn p(
 }
 
 /// Every real-valued parameter with unit, description and bounds. Booleans `pid.enabled`,
-/// `piezo.hysteresis` and the integer `line.segments` (bounds [`SEGMENTS_MIN`], [`SEGMENTS_MAX`])
+/// `piezo.hysteresis`, `line.cavitation` and the integer `line.segments` (bounds [`SEGMENTS_MIN`], [`SEGMENTS_MAX`])
 /// are separate fields.
 pub const PARAMETERS: &[ParamInfo] = &[
     p(

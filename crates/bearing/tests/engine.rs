@@ -287,6 +287,10 @@ fn non_finite_input_is_rejected_and_state_kept() {
 fn lift_off_events() {
     let mut p = BearingParams::default();
     p.seal.preload = 200.0;
+    // At 200 N preload (1.3 MPa) the pulse also takes the lines to the vapour pressure; the
+    // cavity model is a first-order splitting per substep, tested on its own below. This test
+    // is about the event location of lift-off.
+    p.line.cavitation = false;
     let run = |h: f64| {
         let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
         let mut lifted = false;
@@ -487,4 +491,93 @@ fn one_off_step_by_ladder_pieces_matches_its_own_discretisation() {
     // squaring); ~15 pieces add that up, and the uncovered rest (< 5 µs/2^30 ≈ 5 fs) is a
     // relative 5 fs × (fastest rate ≈ 1e5/s) ≈ 5e-10: 1e-9 bounds both.
     assert!(worst < 1e-9, "{worst:e}");
+}
+
+/// Column separation (DVCM): a stack pulled out of its line with 20 kN holds the nodes at the
+/// vapour pressure and opens cavities, which collapse again when the pull ends; a load that
+/// never reaches the vapour pressure runs bit-identical with and without the model.
+#[test]
+fn cavities_open_at_vapour_pressure_and_collapse_after_the_pull() {
+    let run = |cavitation: bool, pull: f64| {
+        let mut p = BearingParams::default();
+        p.line.cavitation = cavitation;
+        let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+        let p0 = b.model().static_pressure();
+        let (mut min_p, mut max_v, mut states) = (f64::INFINITY, 0.0f64, Vec::new());
+        for k in 0..8000 {
+            let input = BearingInput {
+                actuator_disturbance: [if k < 2000 { pull } else { 0.0 }, 0.0, 0.0, 0.0],
+                ..Default::default()
+            };
+            b.step(&input, 1e-6).unwrap();
+            min_p = min_p.min(b.min_abs_pressure());
+            max_v = max_v.max(b.cavity_volume());
+            states.push(b.axis_state(0).to_vec());
+        }
+        (min_p / p0, max_v, b.cavity_volume(), states)
+    };
+    let (min_on, vmax_on, v_end, _) = run(true, -2.0e4);
+    let (min_off, _, _, _) = run(false, -2.0e4);
+    println!("20 kN pull: min p/p0 {min_on:.3e} with cavities (max {vmax_on:.3e} m³, {v_end:.1e} m³ at 8 ms), {min_off:.3} without");
+    // Held at 0 Pa to the round-off of p0 + deviation (p0 = 32 MPa, 1e-9 relative).
+    assert!(min_on.abs() < 1e-9, "{min_on:e}");
+    assert!(
+        min_off < -0.05,
+        "the linear model must go below zero: {min_off}"
+    );
+    // A cavity of at least a cubic millimetre opened, and it closed once the pull ended
+    // (6 ms of ringing at ζ ≈ 0.1 recompress the line).
+    assert!(vmax_on > 1e-9, "{vmax_on:e}");
+    assert_eq!(v_end, 0.0, "the cavity did not collapse");
+    // 2 kN never reaches the vapour pressure: the model must not touch the run.
+    let (min_small, vmax_small, _, s_on) = run(true, -2.0e3);
+    let (_, _, _, s_off) = run(false, -2.0e3);
+    assert!(min_small > 0.5 && vmax_small == 0.0);
+    assert_eq!(s_on, s_off);
+}
+
+/// The cavity model is applied after every substep (first-order splitting): with lift-off and
+/// cavitation together (200 N preload, the 10 kN pulse) the bearing displacement converges as
+/// the communication step, hence the substep, shrinks.
+#[test]
+fn cavitation_with_lift_off_converges_with_the_step() {
+    let mut p = BearingParams::default();
+    p.seal.preload = 200.0;
+    let run = |h: f64| {
+        let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+        let n = (2e-3 / h).round() as usize;
+        let on = (10e-6 / h).round() as usize;
+        let per = (1e-6 / h).round() as usize;
+        let (mut xs, mut vmax) = (Vec::new(), 0.0f64);
+        for k in 0..n {
+            let i = if k < on {
+                bearing_pulse(1e4)
+            } else {
+                BearingInput::default()
+            };
+            b.step(&i, h).unwrap();
+            vmax = vmax.max(b.cavity_volume());
+            if (k + 1) % per == 0 {
+                xs.push(b.output().displacement[0]);
+            }
+        }
+        (xs, vmax)
+    };
+    let (x1, v1) = run(1e-6);
+    let (x2, _) = run(5e-7);
+    let (x4, _) = run(2.5e-7);
+    assert!(v1 > 0.0, "no cavity with 200 N preload");
+    let scale = x4.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let diff = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .fold(0.0f64, |m, (u, v)| m.max((u - v).abs()))
+            / scale
+    };
+    let (e1, e2) = (diff(&x1, &x4), diff(&x2, &x4));
+    println!("cavitation + lift-off: error vs h = 0.25 µs: {e1:.2e} at 1 µs, {e2:.2e} at 0.5 µs");
+    // First order: halving the step about halves the error (ratio 1.5–4 allows for the event
+    // timing); and 1 µs is within 5 % of the peak.
+    assert!(e1 < 0.05, "{e1}");
+    assert!(e1 / e2 > 1.5, "{e1} {e2}");
 }

@@ -127,13 +127,22 @@ impl Model for Bearing {
         let p = self.engine.min_abs_pressure();
         let onset = p <= 0.0;
         self.cavitating = onset;
+        let modelled = self.params.line.cavitation;
         onset.then(|| {
-            format!(
-                "a hydraulic line's absolute pressure fell to {p:.3e} Pa: it would cavitate, \
-                 which the linear fluid model does not represent (docs/physics.md, section 4); \
-                 results past this point are outside the model's validity (later occurrences \
-                 in this run are not reported)"
-            )
+            if modelled {
+                "a hydraulic line reached the vapour pressure: column separation, modelled by \
+                 vapour cavities at the line nodes (docs/physics.md, section 4); the bearing is \
+                 loaded beyond what its preload holds (later occurrences in this run are not \
+                 reported)"
+                    .to_string()
+            } else {
+                format!(
+                    "a hydraulic line's absolute pressure fell to {p:.3e} Pa: it would cavitate, \
+                     which the linear fluid model (line.cavitation = false) does not represent \
+                     (docs/physics.md, section 4); results past this point are outside the \
+                     model's validity (later occurrences in this run are not reported)"
+                )
+            }
         })
     }
 }
@@ -485,6 +494,22 @@ fn table() -> Vec<Variable<Bearing>> {
             }),
         },
     });
+    t.push(Variable {
+        vr: next(),
+        name: "line.cavitation",
+        description: "Column separation at the vapour pressure (discrete vapour cavity model) on \
+                      (on by default; off: the linear fluid model, warned of below 0 Pa)",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: None,
+        kind: Kind::Boolean {
+            get: |m| m.params.line.cavitation,
+            set: Some(|m, v| {
+                m.params.line.cavitation = v;
+                rebuild(m);
+            }),
+        },
+    });
     t
 }
 
@@ -512,38 +537,51 @@ mod model_description_tests {
 mod cavitation_tests {
     use super::*;
 
-    /// A stack pulled out of its line hard enough takes the line below zero absolute
-    /// pressure: the FMU warns at the first onset (the linear fluid model cannot cavitate),
-    /// not again in the same run, and again after a reset to a fresh model.
+    /// A stack pulled out of its line hard enough takes the line to the vapour pressure. With
+    /// `line.cavitation` (the default) the nodes hold it and cavities open; without it the
+    /// linear model goes below zero. Either way the FMU warns at the first onset, not again in
+    /// the same run (also after a serialise/restore), and again after a reset.
     #[test]
-    fn line_pressure_below_zero_warns_once_per_run() {
-        let mut m = Bearing::default();
-        m.exit_initialization().unwrap();
-        let mut warnings = Vec::new();
-        let mut min_p = f64::INFINITY;
-        for (pull, steps) in [(0.0, 200), (-2.0e4, 2000), (0.0, 4000), (-2.0e4, 2000)] {
-            m.input.actuator_disturbance[0] = pull;
-            for _ in 0..steps {
-                m.do_step(0.0, 1e-6).unwrap();
-                min_p = min_p.min(m.engine.min_abs_pressure());
-                if let Some(w) = m.take_warning() {
-                    warnings.push(w);
+    fn line_pressure_at_vapour_warns_once_per_run() {
+        for cavitation in [true, false] {
+            let mut m = Bearing::default();
+            m.params.line.cavitation = cavitation;
+            m.exit_initialization().unwrap();
+            let p0 = m.engine.model().static_pressure();
+            let mut warnings = Vec::new();
+            let (mut min_p, mut max_cavity) = (f64::INFINITY, 0.0f64);
+            for (pull, steps) in [(0.0, 200), (-2.0e4, 2000), (0.0, 4000), (-2.0e4, 2000)] {
+                m.input.actuator_disturbance[0] = pull;
+                for _ in 0..steps {
+                    m.do_step(0.0, 1e-6).unwrap();
+                    min_p = min_p.min(m.engine.min_abs_pressure());
+                    max_cavity = max_cavity.max(m.engine.cavity_volume());
+                    if let Some(w) = m.take_warning() {
+                        warnings.push(w);
+                    }
                 }
             }
-        }
-        assert!(
-            min_p <= 0.0,
-            "the pull must take a line below zero: {min_p:e} Pa"
-        );
-        assert_eq!(warnings.len(), 1, "{warnings:?}");
-        assert!(warnings[0].contains("cavitate"), "{}", warnings[0]);
-        // Serialised and restored, the run remembers that it was warned.
-        let bytes = postcard::to_allocvec(&m).unwrap();
-        let mut back: Bearing = postcard::from_bytes(&bytes).unwrap();
-        back.input.actuator_disturbance[0] = -2.0e4;
-        for _ in 0..2000 {
-            back.do_step(0.0, 1e-6).unwrap();
-            assert_eq!(back.take_warning(), None);
+            if cavitation {
+                // Held at the vapour pressure (0 Pa) up to the round-off of p0 + deviation.
+                assert!(min_p >= -1e-9 * p0 && min_p <= 1e-9 * p0, "{min_p:e} Pa");
+                assert!(max_cavity > 0.0, "no cavity opened");
+                assert!(warnings[0].contains("vapour"), "{}", warnings[0]);
+            } else {
+                assert!(
+                    min_p < 0.0,
+                    "the pull must take a line below zero: {min_p:e} Pa"
+                );
+                assert_eq!(max_cavity, 0.0);
+                assert!(warnings[0].contains("cavitate"), "{}", warnings[0]);
+            }
+            assert_eq!(warnings.len(), 1, "{warnings:?}");
+            let bytes = postcard::to_allocvec(&m).unwrap();
+            let mut back: Bearing = postcard::from_bytes(&bytes).unwrap();
+            back.input.actuator_disturbance[0] = -2.0e4;
+            for _ in 0..2000 {
+                back.do_step(0.0, 1e-6).unwrap();
+                assert_eq!(back.take_warning(), None);
+            }
         }
     }
 
