@@ -341,7 +341,7 @@ P("Master overhead in the coupled run: per-step wall of `aab simulate` between 0
 P("(whole-process times of the two runs differenced, so start-up drops out; the window holds the")
 P("landing and the contact) against the same call sequence over the same window from a tight loop")
 P("(`probe coupled`: rotor set 8/step/get 4, each bearing set 2/step/get 4). aab's share includes the")
-P("`fmi3GetFMUState` of every FMU at every step, which its fixed-step master takes to halve a discarded step.")
+P("`fmi3GetFMUState` of every FMU every 64 steps, the checkpoints from which it retries a discarded step.")
 P("")
 P("| step | aab per step | inside FMU calls | master share |")
 P("| --- | ---: | ---: | ---: |")
@@ -485,7 +485,9 @@ P("  FMUs restore themselves when a step fails (tests pin it), so the export lay
 P("  model before each step. (3) `fmi3GetFMUState` into a state taken before copies in place")
 P("  (`clone_from` reusing the buffers): the fixed-step master saves every FMU every step so that it can")
 P("  halve a discarded step, which had cost ~14 % of the coupled run and now ~2 %. (4) The importer's")
-P("  Float64 get/set and the master's input buffer are reused, so a step allocates nothing.")
+P("  Float64 get/set and the master's input buffer are reused, so a step allocates nothing. (5) The")
+P("  fixed-step master saves the FMU states every 64 steps (`--checkpoint-interval`), not every step; a")
+P("  discard restores the checkpoint, replays the steps since and halves (bit-identical, tested).")
 try:
     inside = probe("probe_bearing_1e-6")[0]
     L = hf("fmpy_bearing_1e-6_0.1"); S = hf("fmpy_bearing_1e-6_0.02")
@@ -496,7 +498,8 @@ try:
 except Exception as e:
     P(f"- (bound not computed: {e})")
 P("- On the trivial FMU, where the state is a few bytes, the overhead ratio to fmpy is the one of the")
-P("  masters alone. On ours, aab's overhead includes the per-step `fmi3GetFMUState` of the fixed-step master.")
+P("  masters alone. The single-FMU rows are differences of two whole-process runs on a shared machine:")
+P("  sub-microsecond overheads there are within the run-to-run noise (compare the min–max ranges).")
 P("- Coupled run: three FMUs per step with the same per-step state save; the master's share is measured")
 P("  with start-up included (unzip, dlopen, the rotor's model build and ladders), which over-states it.")
 P("- Adaptive master: a new step size costs the FMUs a new discretisation (a matrix exponential, ~0.3 ms")
