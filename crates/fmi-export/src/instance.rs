@@ -645,17 +645,17 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// The modes in which an FMU state may be taken (every one but `Failed`).
+    const STATE_MODES: [Mode; 4] = [
+        Mode::Instantiated,
+        Mode::InitializationMode,
+        Mode::StepMode,
+        Mode::Terminated,
+    ];
+
     /// `fmi3GetFMUState`.
     pub fn get_state(&self) -> Result<Snapshot<M>, FmiError> {
-        self.require(
-            "fmi3GetFMUState",
-            &[
-                Mode::Instantiated,
-                Mode::InitializationMode,
-                Mode::StepMode,
-                Mode::Terminated,
-            ],
-        )?;
+        self.require("fmi3GetFMUState", &Self::STATE_MODES)?;
         Ok(Snapshot {
             mode: self.mode,
             time: self.time,
@@ -668,15 +668,7 @@ impl<M: Model> Instance<M> {
     /// `fmi3GetFMUState` into a state taken before: `clone_from` lets the model reuse the
     /// snapshot's buffers, so a master that saves every step allocates nothing.
     pub fn get_state_into(&self, dst: &mut Snapshot<M>) -> Result<(), FmiError> {
-        self.require(
-            "fmi3GetFMUState",
-            &[
-                Mode::Instantiated,
-                Mode::InitializationMode,
-                Mode::StepMode,
-                Mode::Terminated,
-            ],
-        )?;
+        self.require("fmi3GetFMUState", &Self::STATE_MODES)?;
         dst.mode = self.mode;
         dst.time = self.time;
         dst.start_time = self.start_time;
