@@ -83,8 +83,11 @@ hf() {
 }
 
 # --- 1. aab vs fmpy, whole process, same FMU, same input, same step, 0.1 s ---------------------
+# The per-step figures difference a long and a short run: at 10 µs the long one is 1 s (98 000
+# steps between), so that fmpy's start-up noise (~0.1 s) does not swamp its per-step time.
 for h in 1e-6 1e-5; do
-    for stop in 0.1 0.02; do
+    stops="0.1 0.02"; [ "$h" = 1e-5 ] && stops="1.0 0.1 0.02"
+    for stop in $stops; do
         hf "aab_bearing_${h}_${stop}" $RUNS "$AAB simulate --fmu A=$BEARING --set A.contactForce.y=-100 --stop-time $stop --step $h --quiet"
         hf "fmpy_bearing_${h}_${stop}" $FMPY_RUNS "$PY $W/fmpy_run.py $BEARING $h $stop contactForce.y=-100"
         hf "aab_osc_${h}_${stop}" $RUNS "$AAB simulate --fmu O=$OSC --set O.F=1 --stop-time $stop --step $h --quiet"
@@ -253,7 +256,7 @@ targets.append(("aab ≥ 5× faster than fmpy, whole process", ok,
 # overhead per step
 P("## The master's own overhead per communication step")
 P("")
-P("Per-step wall time = (whole-process time at 0.1 s − at 0.02 s) / (steps between), so start-up")
+P("Per-step wall time = (whole-process time at 0.1 s (1 s at 10 µs) − at 0.02 s) / (steps between), so start-up")
 P("drops out; time inside the FMU calls = the same call sequence (fmi3DoStep + fmi3GetFloat64 of")
 P("every output) from a tight loop over the C ABI (`benches/probe.rs`); overhead = the difference.")
 P("The oscillator is the C FMU of the master tests (a few flops per step): there the master is all")
@@ -264,10 +267,11 @@ P("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |")
 ovr = []
 for fmu in ["bearing", "osc"]:
     for h in ["1e-6", "1e-5"]:
-        steps_between = (0.1 - 0.02) / float(h)
+        long_stop = "1.0" if os.path.exists(f"{R}/aab_{fmu}_{h}_1.0.json") else "0.1"
+        steps_between = (float(long_stop) - 0.02) / float(h)
         inside = probe(f"probe_{fmu}_{h}")[1]
         def per(tool):
-            L = hf(f"{tool}_{fmu}_{h}_0.1"); S = hf(f"{tool}_{fmu}_{h}_0.02")
+            L = hf(f"{tool}_{fmu}_{h}_{long_stop}"); S = hf(f"{tool}_{fmu}_{h}_0.02")
             return (L[1] - S[1]) / steps_between * 1e6
         a = per("aab"); f = per("fmpy")
         fo = f - inside
