@@ -3,7 +3,9 @@
 # (the FMI 3.0 headers), binutils for strip. Installs only what is missing.
 set -euo pipefail
 missing=()
-ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 || ls /usr/lib/x86_64-linux-gnu/libclang*.so* >/dev/null 2>&1 || missing+=(libclang-dev)
+# libclang itself, not libclang-cpp (which some images carry alone and bindgen cannot use).
+ls /usr/lib/llvm-*/lib/libclang.so* /usr/lib/x86_64-linux-gnu/libclang-[0-9]*.so* >/dev/null 2>&1 \
+    || missing+=(libclang-dev)
 command -v strip >/dev/null 2>&1 || missing+=(binutils)
 if [ ${#missing[@]} -gt 0 ]; then
     SUDO=""
