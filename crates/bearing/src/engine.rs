@@ -13,7 +13,8 @@
 //! matrix exponentials (~0.3 ms each) for an arbitrary step would cost more than the pieces.
 //! A step with more digits that repeats the previous one (a fixed-step master's 1 µs) gets
 //! discretisations of its own. What is left below H_SUB_MAX / 2^LADDER_LEVELS ≈ 5 fs is not
-//! advanced (relative error ≤ 5e-15 s × the fastest rate, ~1e-8).
+//! advanced (relative error ≤ 5e-15 s × the fastest rate, ~1e-8), nor a remainder within 1e-9
+//! of the step (a master's round-off of t, [`COUNT_TOL`]).
 
 use crate::error::BearingError;
 use crate::model::{AxisModel, Mode, N_INPUTS};
@@ -121,6 +122,23 @@ fn disc<'a>(
         let dt = hs / (1u64 << level) as f64;
         Discrete::new(&a, &b, dt)
     })
+}
+
+/// Relative tolerance within which a communication step counts as a whole number of
+/// substeps. A master's `t_next - t` is off its nominal step by the round-off of t
+/// (ulp(t) / h = 1e-11 at t = 0.5 s, h = 10 µs); counted exactly, such a step took a third
+/// substep or 30 femtosecond ladder pieces and ran 10× slower. What this drops is at most
+/// 1e-9 of the step, below the 5e-9 that [`canonical_step`] already allows.
+const COUNT_TOL: f64 = 1e-9;
+
+/// `x` rounded to the nearest integer when within [`COUNT_TOL`] of it (relative).
+fn snap_count(x: f64) -> f64 {
+    let r = x.round();
+    if (x - r).abs() <= COUNT_TOL * r.max(1.0) {
+        r
+    } else {
+        x
+    }
 }
 
 /// The substep the discretisation is built for: `h` rounded to 9 significant decimal digits.
@@ -431,7 +449,7 @@ impl ActiveAuxiliaryBearing {
                 });
             }
         }
-        let n_sub = ((h / H_SUB_MAX) * (1.0 - 1e-12)).ceil().max(1.0);
+        let n_sub = snap_count(h / H_SUB_MAX).ceil().max(1.0);
         let n_sub_i = n_sub as u64;
         let hs = canonical_step(h / n_sub);
         for axis in 0..2 {
@@ -442,15 +460,16 @@ impl ActiveAuxiliaryBearing {
         // Cavities are rare and small (2 nn values per axis): a copy, not a standing buffer.
         let saved_cavity = self.cavities_present().then(|| self.cavity.clone());
         let h_max_sub = canonical_step(H_SUB_MAX);
-        let mut n_full = (h / h_max_sub).floor();
-        if n_full * h_max_sub > h {
-            n_full -= 1.0;
-        }
-        let n_full = n_full.max(0.0);
+        let n_full = snap_count(h / h_max_sub).floor().max(0.0);
+        let rem = (h - n_full * h_max_sub).max(0.0);
         let tick = h_max_sub / (1u64 << LADDER_LEVELS) as f64;
-        let ticks = ((h - n_full * h_max_sub) / tick)
-            .floor()
-            .clamp(0.0, ((1u64 << LADDER_LEVELS) - 1) as f64) as u64;
+        let ticks = if rem <= COUNT_TOL * h {
+            0
+        } else {
+            (rem / tick)
+                .floor()
+                .clamp(0.0, ((1u64 << LADDER_LEVELS) - 1) as f64) as u64
+        };
         // Dyadic steps (an adaptive master's, or 5 µs·k/2^j) are exact in a few ladder pieces;
         // a step of other digits gets discretisations of its own once it repeats (or on the
         // first step: a fixed-step master's first step is its typical one).
@@ -518,6 +537,16 @@ impl ActiveAuxiliaryBearing {
             out[side] = t * (*y - vin[side]);
         }
         out
+    }
+
+    /// Matrix exponentials built so far in this engine's cache (a cost diagnostic: each is
+    /// ~0.3 ms; a fixed-step run builds a handful and then none).
+    pub fn discretisations_built(&self) -> usize {
+        self.cache
+            .slots
+            .iter()
+            .map(|s| s.disc.iter().filter(|d| d.get().is_some()).count())
+            .sum()
     }
 
     /// Total vapour cavity volume in the four lines [m³] (zero without column separation).

@@ -581,3 +581,57 @@ fn cavitation_with_lift_off_converges_with_the_step() {
     assert!(e1 < 0.05, "{e1}");
     assert!(e1 / e2 > 1.5, "{e1} {e2}");
 }
+
+/// Regression: a master's `t_next - t` at t ≈ 0.5 s is off 10 µs by up to ~1e-11 relative
+/// (the round-off of t), far above the 1e-12 the engine used to count substeps with: such
+/// steps took a third substep or 30 femtosecond ladder pieces, building ~200 matrix
+/// exponentials and running 10× slower (found by `scripts/bench.sh`). Now they take the
+/// nominal step's substeps: no extra discretisations, and the same response.
+#[test]
+fn a_masters_round_off_in_the_step_builds_no_extra_discretisations() {
+    let p = BearingParams::default();
+    let inp = BearingInput {
+        contact_force: [300.0, -100.0],
+        ..Default::default()
+    };
+    let h = 1e-5;
+    let t0 = 0.5;
+    let mut exact = ActiveAuxiliaryBearing::new(&p).unwrap();
+    let mut jittered = ActiveAuxiliaryBearing::new(&p).unwrap();
+    let (mut off, mut worst) = (0usize, 0.0f64);
+    let mut drift = 0.0;
+    for k in 0..2000 {
+        let hk = (t0 + (k + 1) as f64 * h) - (t0 + k as f64 * h);
+        off += usize::from(hk != h);
+        worst = worst.max((hk / h - 1.0).abs());
+        drift += hk - h;
+        exact.step(&inp, h).unwrap();
+        jittered.step(&inp, hk).unwrap();
+    }
+    println!(
+        "{off} of 2000 steps off 10 µs, by up to {worst:.2e} relative; net time shift {drift:.2e} s; \
+         discretisations built: {} exact, {} jittered",
+        exact.discretisations_built(),
+        jittered.discretisations_built()
+    );
+    assert!(
+        off > 1000 && worst > 1e-12,
+        "the test must exercise the round-off"
+    );
+    assert_eq!(
+        jittered.discretisations_built(),
+        exact.discretisations_built()
+    );
+    let (a, b) = (exact.output(), jittered.output());
+    for i in 0..2 {
+        // The jittered run drops only the round-off durations (|net shift| ≤ 2000 ulp(0.5 s)
+        // ≈ 2e-13 s in a 20 ms run), so its response agrees to well within 1e-9 relative.
+        let d = (a.displacement[i] - b.displacement[i]).abs();
+        assert!(
+            d <= 1e-9 * a.displacement[i].abs(),
+            "axis {i}: {:e} vs {:e}",
+            a.displacement[i],
+            b.displacement[i]
+        );
+    }
+}

@@ -459,9 +459,7 @@ impl RotorAmb {
                 return Err(RotorError::NonFinite { what: "input" });
             }
         }
-        let nsub = (h / self.params.solver_max_step * (1.0 - 1e-12))
-            .ceil()
-            .max(1.0);
+        let nsub = snap_count(h / self.params.solver_max_step).ceil().max(1.0);
         if nsub > 1e9 {
             return Err(RotorError::InvalidStep {
                 h,
@@ -523,13 +521,15 @@ impl RotorAmb {
             }
             return Ok(());
         }
-        let nfull = ((h / base) * (1.0 + 1e-12)).floor();
-        let nfull = if nfull * base > h { nfull - 1.0 } else { nfull }.max(0.0) as usize;
+        let nfull = snap_count(h / base).floor().max(0.0) as usize;
         for i in 0..nfull {
             self.base_substep(input, t, t + base * i as f64, base, 1 << LADDER_LEVELS)?;
         }
         let t1 = t + base * nfull as f64;
-        let rem = h - base * nfull as f64;
+        let rem = (h - base * nfull as f64).max(0.0);
+        if rem <= COUNT_TOL * h {
+            return Ok(());
+        }
         let dtf = base / (1u64 << LADDER_LEVELS) as f64;
         let ticks = ((rem / dtf) * (1.0 + 1e-12))
             .floor()
@@ -986,6 +986,23 @@ impl RotorAmb {
             self.state.peak[b] = self.state.peak[b].max(evals[b].normal);
         }
         Ok(())
+    }
+}
+
+/// Relative tolerance within which a communication step counts as a whole number of base
+/// substeps. A master's `t_next - t` is off its nominal step by the round-off of t
+/// (ulp(t) / h = 1e-11 at t = 0.5 s, h = 10 µs); counted exactly, such a step took two half
+/// substeps off the ladder or a femtosecond series micro-step. What this drops is at most
+/// 1e-9 of the step, below the 5e-9 that [`canonical_step`] already allows.
+const COUNT_TOL: f64 = 1e-9;
+
+/// `x` rounded to the nearest integer when within [`COUNT_TOL`] of it (relative).
+fn snap_count(x: f64) -> f64 {
+    let r = x.round();
+    if (x - r).abs() <= COUNT_TOL * r.max(1.0) {
+        r
+    } else {
+        x
     }
 }
 

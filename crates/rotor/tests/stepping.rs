@@ -510,3 +510,43 @@ fn restoring_a_state_keeps_the_ladders_built_since() {
         r.stats().ladders_built
     );
 }
+
+/// Regression: a master's `t_next - t` at t ≈ 0.5 s is off the 10 µs base substep by up to
+/// ~1e-11 relative (the round-off of t), above the 1e-12 the step was counted with: two such
+/// steps in a row took two 5 µs substeps each and built a second ladder (~1 ms). Now they
+/// take the nominal step's one base substep, with the same response. The offset is the
+/// positive one of the 0.5 s grid, 1e-5 (1 + 6.55e-12), in every step.
+#[test]
+fn a_masters_round_off_in_the_step_takes_the_regular_substeps() {
+    let p = RotorParams::default();
+    let inp = RotorInput::default();
+    let h: f64 = 1e-5;
+    let t0: f64 = 0.5;
+    let grid: f64 = (t0 + 2.0 * h) - (t0 + h);
+    let hk = h * (1.0 + 6.55e-12);
+    assert!(
+        grid > h && (grid / h - 1.0 - 6.55e-12).abs() < 1e-13,
+        "{:e}",
+        grid / h - 1.0
+    );
+    let mut exact = RotorAmb::new(&p).unwrap();
+    let mut jittered = RotorAmb::new(&p).unwrap();
+    for k in 0..2000 {
+        exact.step(&inp, t0 + k as f64 * h, h).unwrap();
+        jittered.step(&inp, t0 + k as f64 * hk, hk).unwrap();
+    }
+    let (se, sj) = (exact.stats(), jittered.stats());
+    println!(
+        "substeps {} exact, {} jittered; ladders {} / {}",
+        se.substeps, sj.substeps, se.ladders_built, sj.ladders_built
+    );
+    assert_eq!(sj.substeps, se.substeps);
+    assert_eq!(sj.ladders_built, se.ladders_built);
+    let (a, b) = (exact.output(), jittered.output());
+    // Only the round-off durations differ (2000 × 6.55e-17 s ≈ 1.3e-13 s in 20 ms).
+    let d = (a.rotor_displacement[0][1] - b.rotor_displacement[0][1]).abs();
+    assert!(
+        d <= 1e-9 * a.rotor_displacement[0][1].abs().max(1e-9),
+        "{d:e}"
+    );
+}
