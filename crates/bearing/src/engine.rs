@@ -33,7 +33,6 @@ pub const H_MIN: f64 = 1.0e-9;
 pub const H_MAX: f64 = 1.0;
 /// Levels of the shared ladder that covers one-off steps (pieces down to 5 µs / 2^30).
 pub const LADDER_LEVELS: usize = 30;
-const N_MODES: usize = 12;
 const CACHE_SLOTS: usize = 4;
 
 /// Inputs held constant over a communication step (ZOH).
@@ -69,7 +68,7 @@ struct Slot {
     /// index: mode.index() * (levels + 1) + level; filled on first use and shared by
     /// clones (the FMI layer clones the model at every step and every FMU state), so a clone
     /// costs one reference count, not the matrices.
-    disc: Arc<[OnceLock<Discrete>]>,
+    disc: Arc<[OnceLock<Box<Discrete>>]>,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -91,7 +90,7 @@ impl Cache {
         let slot = Slot {
             h_bits: bits,
             levels,
-            disc: (0..N_MODES * (levels + 1))
+            disc: (0..Mode::COUNT * (levels + 1))
                 .map(|_| OnceLock::new())
                 .collect(),
         };
@@ -120,7 +119,7 @@ fn disc<'a>(
     cache.slots[slot].disc[idx].get_or_init(|| {
         let (a, b) = model.continuous(mode);
         let dt = hs / (1u64 << level) as f64;
-        Discrete::new(&a, &b, dt)
+        Box::new(Discrete::new(&a, &b, dt))
     })
 }
 

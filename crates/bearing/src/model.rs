@@ -93,12 +93,20 @@ pub struct Mode {
     pub lift_r: bool,
     /// PID saturation: 0 linear, +1 u_c clamped to +U, −1 clamped to −U (U = T v_max/2).
     pub sat: i8,
+    /// Housing end stop: 0 free, +1 the bearing beyond +s_h, −1 beyond −s_h.
+    pub stop: i8,
 }
 
 impl Mode {
-    /// Dense index 0..12.
+    /// Number of modes, the range of [`Mode::index`].
+    pub const COUNT: usize = 36;
+
+    /// Dense index 0..[`Mode::COUNT`].
     pub fn index(&self) -> usize {
-        (self.lift_l as usize) + 2 * (self.lift_r as usize) + 4 * ((self.sat + 1) as usize)
+        (self.lift_l as usize)
+            + 2 * (self.lift_r as usize)
+            + 4 * ((self.sat + 1) as usize)
+            + 12 * ((self.stop + 1) as usize)
     }
 }
 
@@ -315,12 +323,18 @@ impl AxisModel {
                 a[(vb, l.xb)] -= kc / mb;
             }
         }
-        // Bearing: m_b ẍ_b = f_c + N_L − N_R − 2k_i x_b − 2c_i ẋ_b.
+        // Bearing: m_b ẍ_b = f_c + N_L − N_R − 2k_i x_b − 2c_i ẋ_b − F_h.
         let vb = l.xb + 1;
         a[(l.xb, vb)] = 1.0;
         a[(vb, l.xb)] -= 2.0 * p.isolator.stiffness / mb;
         a[(vb, vb)] -= 2.0 * p.isolator.damping / mb;
         b[(vb, 0)] = 1.0 / mb;
+        if mode.stop != 0 {
+            // Housing end stop: F_h = k_h (x_b − stop·s_h) beyond the travel.
+            let (kh, sh) = (p.end_stop.stiffness, p.end_stop.travel);
+            a[(vb, l.xb)] -= kh / mb;
+            b[(vb, one)] += mode.stop as f64 * kh * sh / mb;
+        }
 
         // Controller (crate::control): u_lin = g_x x_b + g_v v_b + g_z z + g_w w,
         // ż = x_b (integrator) or r_z (x_b − z), ẇ = r_w (a_x x_b + a_v v_b + a_f f_c − w).
@@ -427,15 +441,28 @@ impl AxisModel {
                 s => s,
             }
         };
+        let xb = self.ph(x, self.layout.xb);
+        let sh = self.params.end_stop.travel;
+        let stop = if self.params.end_stop.stiffness == 0.0 {
+            0
+        } else if xb > sh {
+            1
+        } else if xb < -sh {
+            -1
+        } else {
+            0
+        };
         Mode {
             lift_l: nf[0] < 0.0,
             lift_r: nf[1] < 0.0,
             sat,
+            stop,
         }
     }
 
     /// Mechanical + hydraulic energy of the (scaled) deviation state in the all-contact mode
-    /// [J] (kinetic, strain, fluid compression and fluid kinetic energy); conserved without
+    /// [J] (kinetic, strain, fluid compression and fluid kinetic energy, and the end stop's
+    /// strain beyond the travel); conserved without
     /// damping.
     pub fn energy(&self, xi: &[f64]) -> f64 {
         let x: Vec<f64> = (0..xi.len()).map(|i| self.ph(xi, i)).collect();
@@ -459,6 +486,8 @@ impl AxisModel {
             e += 0.5 * (nf - n0).powi(2) / kc;
         }
         e += 0.5 * p.bearing.mass * x[l.xb + 1].powi(2) + p.isolator.stiffness * x[l.xb].powi(2);
+        let beyond = (x[l.xb].abs() - p.end_stop.travel).max(0.0);
+        e += 0.5 * p.end_stop.stiffness * beyond * beyond;
         e
     }
 

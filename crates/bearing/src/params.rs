@@ -35,6 +35,29 @@ pub struct IsolatorParams {
     pub damping: f64,
 }
 
+/// Housing end stop of the bearing's travel along each axis. Not in the paper (its Fig. 2,
+/// the layout, is missing); a bearing that can be pushed without limit is not a machine
+/// (docs/physics.md, section 1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EndStopParams {
+    /// Travel s_h of the bearing from its centred rest position to the housing along each
+    /// axis [m]. Our choice 200 µm: twice the 100 µm design stroke, so no load case within
+    /// the design envelope reaches it.
+    pub travel: f64,
+    /// Stiffness k_h of the bearing/housing contact [N/m], acting on |x_b| − s_h beyond the
+    /// travel. Our choice 1 GN/m, the order of the plug contact k_c (steel on steel).
+    pub stiffness: f64,
+}
+
+impl Default for EndStopParams {
+    fn default() -> Self {
+        EndStopParams {
+            travel: 200.0e-6,
+            stiffness: 1.0e9,
+        }
+    }
+}
+
 /// Piezo stack, eq. (5)-(6), Table 2.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PiezoParams {
@@ -161,6 +184,9 @@ pub struct BearingParams {
     pub plug: PlugParams,
     /// Rolling-element bearing.
     pub bearing: BearingMassParams,
+    /// Housing end stop of the bearing's travel.
+    #[serde(default)]
+    pub end_stop: EndStopParams,
     /// Hydraulic line, Table 1.
     pub line: LineParams,
     /// Hydraulic fluid, Table 1.
@@ -201,6 +227,7 @@ impl Default for BearingParams {
                 contact_stiffness: 1.0e9,
             },
             bearing: BearingMassParams { mass: 0.18 },
+            end_stop: EndStopParams::default(),
             line: LineParams {
                 actuator_chamber: ChamberParams {
                     length: 9.0e-3,
@@ -603,6 +630,20 @@ pub const PARAMETERS: &[ParamInfo] = &[
         1.0,
         1.0e8,
     ),
+    p(
+        "end_stop.travel",
+        "m",
+        "travel s_h of the bearing to its housing end stop, along each axis",
+        1.0e-6,
+        0.1,
+    ),
+    p(
+        "end_stop.stiffness",
+        "N/m",
+        "stiffness k_h of the bearing/housing end-stop contact (0: no end stop)",
+        0.0,
+        1.0e12,
+    ),
 ];
 
 /// Smallest allowed `line.segments`.
@@ -660,6 +701,8 @@ impl BearingParams {
             "control.whirl.yield_gain" => &mut self.control.whirl.yield_gain,
             "control.whirl.damping" => &mut self.control.whirl.damping,
             "control.whirl.cutoff" => &mut self.control.whirl.cutoff,
+            "end_stop.travel" => &mut self.end_stop.travel,
+            "end_stop.stiffness" => &mut self.end_stop.stiffness,
             _ => return None,
         })
     }

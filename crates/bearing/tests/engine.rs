@@ -635,3 +635,83 @@ fn a_masters_round_off_in_the_step_builds_no_extra_discretisations() {
         );
     }
 }
+
+/// Linear plant (no lift-off: a preload no load here overcomes; linear fluid): the static
+/// stiffness k of the network, and a push that would move the bearing 2 s_h without a stop.
+fn linear_plant_with_static_stiffness() -> (BearingParams, f64) {
+    let mut p = BearingParams::default();
+    p.seal.preload = 1.0e5;
+    p.line.cavitation = false;
+    let m = AxisModel::new(&p);
+    let c = m.line.total_compliance();
+    let (aa, ab) = (m.line.area_a, m.line.area_b);
+    let kh = ab * ab / (c + aa * aa / p.piezo.stiffness);
+    let ks = p.seal.stiffness + kh;
+    let kc = p.plug.contact_stiffness;
+    let k = 2.0 * ks * kc / (ks + kc) + 2.0 * p.isolator.stiffness;
+    (p, k)
+}
+
+/// The housing end stop holds a static push beyond the travel where the network alone would
+/// not: x = (F + k_h s_h) / (k + k_h) for both signs, against F / k = 2 s_h without it.
+#[test]
+fn end_stop_holds_a_static_push_beyond_the_travel() {
+    let (p, k) = linear_plant_with_static_stiffness();
+    let (sh, kh) = (p.end_stop.travel, p.end_stop.stiffness);
+    let f = 2.0 * sh * k;
+    for sign in [1.0, -1.0] {
+        let (b, out) = pulse_run(&p, bearing_pulse(sign * f), 2000, 2000, 1e-3);
+        let x = out.last().unwrap().displacement[0];
+        let expected = sign * (f + kh * sh) / (k + kh);
+        println!(
+            "push {:.0} N: x = {x:e} m, stop network {expected:e} m, without the stop {:e} m",
+            sign * f,
+            sign * f / k
+        );
+        assert_eq!(b.modes()[0].stop, sign as i8);
+        // Pinned on the stop, the slowest mode decays at ≈ 22 1/s (1.5e-5 left after
+        // 0.5 s); after 2 s the transient is ≈ e^-44, and what is left is round-off.
+        assert!((x / expected - 1.0).abs() < 1e-9, "{x:e} vs {expected:e}");
+        let mut free = p.clone();
+        free.end_stop.stiffness = 0.0;
+        let (_, out) = pulse_run(&free, bearing_pulse(sign * f), 500, 500, 1e-3);
+        let x_free = out.last().unwrap().displacement[0];
+        assert!((x_free / (sign * f / k) - 1.0).abs() < 1e-9, "{x_free:e}");
+    }
+}
+
+/// Without damping, energy (including the stop's strain) is conserved through
+/// an impact on the housing; the only loss is the event location: a switch found up to
+/// τ = H_SUB_MAX / 2^EVENT_LEVELS late costs at most ½ k_h (v τ)² per crossing.
+#[test]
+fn end_stop_impacts_conserve_energy_without_damping() {
+    let (mut p, _) = linear_plant_with_static_stiffness();
+    p.seal.damping = 0.0;
+    p.isolator.damping = 0.0;
+    p.piezo.damping = 0.0;
+    p.fluid.viscosity = 0.0;
+    let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+    // 30 kN for 20 µs: ≈ 2.6 m/s, an amplitude of ≈ 280 µm against the 200 µm stop.
+    for _ in 0..20 {
+        b.step(&bearing_pulse(3e4), 1e-6).unwrap();
+    }
+    let e0 = b.energy();
+    let (mut crossings, mut vmax, mut worst) = (0u32, 0.0f64, 0.0f64);
+    let mut prev = b.modes()[0].stop;
+    for _ in 0..20_000 {
+        b.step(&BearingInput::default(), 1e-6).unwrap();
+        let stop = b.modes()[0].stop;
+        crossings += u32::from(stop != prev);
+        prev = stop;
+        vmax = vmax.max(b.output().velocity[0].abs());
+        worst = worst.max((b.energy() - e0).abs());
+    }
+    let tau = aab_bearing::engine::H_SUB_MAX / (1u64 << aab_bearing::engine::EVENT_LEVELS) as f64;
+    let bound = f64::from(crossings) * 0.5 * p.end_stop.stiffness * (vmax * tau).powi(2);
+    println!(
+        "{crossings} stop crossings, v_max {vmax:.3} m/s: max |E − E0| = {worst:.3e} J of \
+         {e0:.3e} J, event bound {bound:.3e} J"
+    );
+    assert!(crossings >= 2, "the bearing must hit the stop and leave it");
+    assert!(worst <= bound + 1e-9 * e0, "{worst:e} > {bound:e}");
+}

@@ -300,6 +300,9 @@ fn figures_complete_and_fast() {
 fn fig7_over_fig6_stays_below_the_papers_ratio_for_every_pulse_length() {
     let mut p = BearingParams::default();
     p.pid.enabled = false;
+    // The paper's model has no housing end stop; the long pulses here push the bearing
+    // past our 200 µm one, which would cap the direct peak and hide the comparison.
+    p.end_stop.stiffness = 0.0;
     let mut worst: f64 = 0.0;
     for tau in [1e-6, 1e-5, 2.9e-5, 1e-4, 1.5e-4, 2e-4, 4e-4, 1e-3, 2e-3] {
         let peak = |at| {

@@ -458,20 +458,7 @@ fn table() -> Vec<Variable<Bearing>> {
         },
     });
     for (name, get, set) in real_parameters() {
-        let info = aab_bearing::PARAMETERS
-            .iter()
-            .find(|p| p.name == name)
-            .unwrap_or_else(|| panic!("{name} is not in aab_bearing::PARAMETERS"));
-        t.push(Variable::parameter(
-            next(),
-            leak(fmu_name(name)),
-            info.description,
-            info.unit,
-            Some(info.min),
-            Some(info.max),
-            get,
-            set,
-        ));
+        t.push(real_parameter(next(), name, get, set));
     }
     // Appended last so the value references of the earlier variables are unchanged.
     t.push(Variable {
@@ -510,7 +497,39 @@ fn table() -> Vec<Variable<Bearing>> {
             }),
         },
     });
+    let end_stop: [(&str, Getter, Setter); 2] = [
+        {
+            let (g, s) = float_param!(end_stop.travel);
+            ("end_stop.travel", g, s)
+        },
+        {
+            let (g, s) = float_param!(end_stop.stiffness);
+            ("end_stop.stiffness", g, s)
+        },
+    ];
+    for (name, get, set) in end_stop {
+        t.push(real_parameter(next(), name, get, set));
+    }
     t
+}
+
+/// The FMU variable of the real parameter `name`, described and bounded by
+/// `aab_bearing::PARAMETERS`.
+fn real_parameter(vr: u32, name: &'static str, get: Getter, set: Setter) -> Variable<Bearing> {
+    let info = aab_bearing::PARAMETERS
+        .iter()
+        .find(|p| p.name == name)
+        .unwrap_or_else(|| panic!("{name} is not in aab_bearing::PARAMETERS"));
+    Variable::parameter(
+        vr,
+        leak(fmu_name(name)),
+        info.description,
+        info.unit,
+        Some(info.min),
+        Some(info.max),
+        get,
+        set,
+    )
 }
 
 aab_fmi_export::export_fmu!(Bearing);
