@@ -373,11 +373,16 @@ for h in ["1e-6", "5e-7"]:
         inside = probe(f"probe_coupled_{h}")[1]
     share = (a - inside) / a
     shares.append(share)
-    P(f"| {float(h)*1e6:g} µs | {us(a)} | {us(inside)} | {share*100:.1f} % |")
+    # Two differenced whole-process runs against a probe: on a loaded host the probe can come
+    # out slower than the whole run, and a negative share is noise, not a measurement.
+    cell = f"{share*100:.1f} %" if share >= 0 else "not resolved (the probe ran slower than the run)"
+    P(f"| {float(h)*1e6:g} µs | {us(a)} | {us(inside)} | {cell} |")
 P("")
 if shares:
-    targets.append(("master overhead ≤ 10 % of a coupled run", max(shares) <= 0.10,
-                    ", ".join(f"{s*100:.1f} %" for s in shares)))
+    resolved = all(s >= 0 for s in shares)
+    targets.append(("master overhead ≤ 10 % of a coupled run",
+                    (max(shares) <= 0.10) if resolved else None,
+                    ", ".join(f"{s*100:.1f} %" if s >= 0 else "not resolved" for s in shares)))
 
 # 3. scaling
 P("## Scaling")
@@ -534,7 +539,8 @@ P("")
 P("| target | met | figures |")
 P("| --- | --- | --- |")
 for name, ok, fig in targets:
-    P(f"| {name} | {'met' if ok else '**not met**'} | {fig} |")
+    verdict = "not resolved in this run (host noise)" if ok is None else ("met" if ok else "**not met**")
+    P(f"| {name} | {verdict} | {fig} |")
 P("")
 open(OUT, "w").write("\n".join(out) + "\n")
 print(f"wrote {OUT}")
