@@ -37,7 +37,10 @@ STEP = 1e-5
 UNBALANCE_DEFAULT = 3.25e-5  # RotorAMB's default m·e [kg m]
 
 
-def run(case, stop, sets):
+LAST_STEP = STEP  # the step the last successful run() used
+
+
+def run(case, stop, sets, step=STEP):
     """One co-simulation; returns the columns of its CSV as numpy arrays."""
     args = [AAB, "simulate", "--fmu", f"rotor={ROTOR}"]
     if case != "rigid":
@@ -64,16 +67,23 @@ def run(case, stop, sets):
         args += ["--record", r]
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "o.csv")
-        args += ["--stop-time", str(stop), "--step", str(STEP), "--output", out]
+        args += ["--stop-time", str(stop), "--step", str(step), "--output", out]
         p = subprocess.run(args, capture_output=True, text=True)
         if p.returncode != 0:
             # A run that fails (e.g. the rotor's contact solve after the bearing's line has
             # cavitated, outside the model's validity) is a result of the study, not its end.
             msg = p.stderr.strip().splitlines()[-1] if p.stderr.strip() else f"exit {p.returncode}"
-            print(f"FAILED {case} {sets}: {msg}", flush=True)
+            print(f"FAILED {case} {sets} at h = {step:g} s: {msg}", flush=True)
+            if step > STEP / 4:
+                # The explicit coupling of a stiff contact (Hertz plus the housing stop, ω up
+                # to ~1.2e5 rad/s against the 0.18 kg bearing) is at ωh ≈ 1 at 10 µs: in a
+                # violent whirl it can diverge. Such a run is repeated at half the step.
+                return run(case, stop, sets, step / 2)
             return None
         with open(out) as f:
             rows = list(csv.reader(f))
+    global LAST_STEP
+    LAST_STEP = step
     head = rows[0]
     data = np.array([[float(x) for x in r] for r in rows[1:]])
     return {h: data[:, i] for i, h in enumerate(head)}
@@ -87,7 +97,10 @@ def failed(msg="aab failed"):
 
 
 def measure(c, t_event):
-    return failed() if c is None else dict(metrics(c, t_event), status="ok")
+    if c is None:
+        return failed()
+    status = "ok" if LAST_STEP == STEP else f"ok at h = {LAST_STEP * 1e6:g} us"
+    return dict(metrics(c, t_event), status=status)
 
 
 def metrics(c, t_event):
@@ -209,13 +222,14 @@ for case in CASES:
     summary.append(dict(
         case=case,
         runs=len(rs),
-        failed_runs=sum(r["status"] != "ok" for r in rs),
+        failed_runs=sum(not r["status"].startswith("ok") for r in rs),
+        runs_at_half_step=sum(r["status"].startswith("ok at") for r in rs),
         max_peak_contact_force_N=float(np.nanmax([r["peak_contact_force_N"] for r in rs])),
         mean_peak_contact_force_N=float(np.nanmean([r["peak_contact_force_N"] for r in rs])),
         mean_contact_time_fraction=float(np.nanmean([r["contact_time_fraction"] for r in rs])),
         backward_whirl_cases=sum(r["backward_whirl"] for r in rs),
         max_peak_travel_um=float(np.nanmax([r["peak_travel_um"] for r in rs])),
-        cases_over_100um=sum((not r["travel_within_100um"]) and r["status"] == "ok" for r in rs),
+        cases_over_100um=sum((not r["travel_within_100um"]) and r["status"].startswith("ok") for r in rs),
         max_voltage_saturation_fraction=float(np.nanmax([r["voltage_saturation_fraction"] for r in rs])),
     ))
 write_table("summary", summary, list(summary[0].keys()))
@@ -253,7 +267,7 @@ for ax, case in zip(axs, CASES):
     for r in map_rows:
         if r["case"] == case:
             grid[rows_yx.index((r["unbalance_kg_m"], r["friction"])), speeds.index(r["speed_rad_s"])] = (
-                float("nan") if r["status"] != "ok"
+                float("nan") if not r["status"].startswith("ok")
                 else 2 if r["backward_whirl"] else (1 if r["sustained_rub"] else 0))
     ax.imshow(grid, origin="lower", vmin=0, vmax=2, cmap="RdYlGn_r", aspect="auto")
     ax.set_xticks(range(len(speeds)), [f"{s:.0f}" for s in speeds], rotation=60)
