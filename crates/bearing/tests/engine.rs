@@ -26,6 +26,14 @@ fn pulse_run(
     (b, out)
 }
 
+/// Every damping term and the line's viscous friction off: the model is then conservative.
+fn remove_damping(p: &mut BearingParams) {
+    p.seal.damping = 0.0;
+    p.isolator.damping = 0.0;
+    p.piezo.damping = 0.0;
+    p.fluid.viscosity = 0.0;
+}
+
 fn bearing_pulse(f: f64) -> BearingInput {
     BearingInput {
         contact_force: [f, 0.0],
@@ -78,10 +86,7 @@ fn serialize_round_trip_and_clone_are_bit_identical() {
 #[test]
 fn energy_conserved_without_damping() {
     let mut p = BearingParams::default();
-    p.seal.damping = 0.0;
-    p.isolator.damping = 0.0;
-    p.piezo.damping = 0.0;
-    p.fluid.viscosity = 0.0;
+    remove_damping(&mut p);
     let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
     for _ in 0..10 {
         b.step(&bearing_pulse(1e4), 1e-6).unwrap();
@@ -686,10 +691,7 @@ fn end_stop_holds_a_static_push_beyond_the_travel() {
 #[test]
 fn end_stop_impacts_conserve_energy_without_damping() {
     let (mut p, _) = linear_plant_with_static_stiffness();
-    p.seal.damping = 0.0;
-    p.isolator.damping = 0.0;
-    p.piezo.damping = 0.0;
-    p.fluid.viscosity = 0.0;
+    remove_damping(&mut p);
     let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
     // 30 kN for 20 µs: ≈ 2.6 m/s, an amplitude of ≈ 280 µm against the 200 µm stop.
     for _ in 0..20 {
