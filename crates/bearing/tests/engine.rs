@@ -589,7 +589,7 @@ fn cavitation_with_lift_off_converges_with_the_step() {
 
 /// Regression: a master's `t_next - t` at t ≈ 0.5 s is off 10 µs by up to ~1e-11 relative
 /// (the round-off of t), far above the 1e-12 the engine used to count substeps with: such
-/// steps took a third substep or 30 femtosecond ladder pieces, building ~200 matrix
+/// steps took a third substep or 30 femtosecond ladder pieces, building 31 extra matrix
 /// exponentials and running 10× slower (found by `scripts/bench.sh`). Now they take the
 /// nominal step's substeps: no extra discretisations, and the same response.
 #[test]
