@@ -1,10 +1,17 @@
-//! The master's one build-time job: record which commit it was built from, so that
-//! `aab --version` (and every result a user reports) names the exact sources. Outside a git
-//! checkout (a source tarball) the version says so.
+//! The master's build-time jobs: record which commit it was built from, so that
+//! `aab --version` (and every result a user reports) names the exact sources (outside a git
+//! checkout, a source tarball, the version says so); and compile the FMI 2.0 logger shim
+//! (`src/fmu/fmi2_logger.c`), since FMI 2.0's logger callback is C-variadic.
 
 use std::process::Command;
 
 fn main() {
+    cc::Build::new()
+        .file("src/fmu/fmi2_logger.c")
+        .warnings(true)
+        .extra_warnings(true)
+        .compile("aab_fmi2_logger");
+    println!("cargo:rerun-if-changed=src/fmu/fmi2_logger.c");
     let commit = Command::new("git")
         .args(["describe", "--always", "--abbrev=12"])
         .output()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Creates .venv with the Python tools the tests use (fmpy, the reference FMI tool for Python;
-# pythonfmu3, a third-party FMI 3.0 exporter). Idempotent: does nothing when already set up.
+# pythonfmu3 and pythonfmu, third-party FMI 3.0 and FMI 2.0 exporters). Idempotent: does nothing when already set up.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 REQ=scripts/requirements.txt

@@ -14,7 +14,7 @@ use crate::system::{System, SystemSpec, VarRef};
 #[command(
     name = "aab",
     version = env!("AAB_VERSION"),
-    about = "Co-simulation master for FMI 3.0 Co-Simulation FMUs, and the rotor drop on active auxiliary bearings"
+    about = "Co-simulation master for FMI 2.0 and FMI 3.0 Co-Simulation FMUs, and the rotor drop on active auxiliary bearings"
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -212,7 +212,10 @@ pub fn info(path: &Path) -> Result<()> {
     if let Some(g) = &md.generation_tool {
         println!("generation tool:       {g}");
     }
-    println!("instantiation token:   {}", md.instantiation_token);
+    match md.version {
+        crate::fmu::FmiVersion::V2 => println!("guid:                  {}", md.instantiation_token),
+        crate::fmu::FmiVersion::V3 => println!("instantiation token:   {}", md.instantiation_token),
+    }
     let mut interfaces = vec!["CoSimulation"];
     if md.has_model_exchange {
         interfaces.push("ModelExchange");
@@ -286,7 +289,11 @@ pub fn info(path: &Path) -> Result<()> {
         println!(
             "  {:<40} {:<11} {:<20} {:<11} {:<11} {:<10} {:<14} {}",
             v.name,
-            format!("{}{}", v.ty, if v.is_array { "[]" } else { "" }),
+            format!(
+                "{}{}",
+                v.ty.name_in(md.version),
+                if v.is_array { "[]" } else { "" }
+            ),
             v.causality.name(),
             v.variability.name(),
             v.initial.map(|i| i.name()).unwrap_or("-"),

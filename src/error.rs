@@ -2,6 +2,8 @@
 
 use std::path::PathBuf;
 
+use crate::fmu::FmiVersion;
+
 /// Everything that can go wrong while importing an FMU or running a system.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
@@ -22,7 +24,7 @@ pub enum Error {
     #[error("{path}: malformed modelDescription.xml: {reason}")]
     MalformedXml { path: PathBuf, reason: String },
     #[error(
-        "{path}: FMI version {version} is not supported; this master imports FMI 3.0 FMUs only"
+        "{path}: FMI version {version} is not supported; this master imports FMI 2.0 and FMI 3.0 FMUs"
     )]
     UnsupportedVersion { path: PathBuf, version: String },
     #[error("{path}: the FMU has no Co-Simulation interface (no <CoSimulation> element)")]
@@ -31,11 +33,17 @@ pub enum Error {
     NoBinary { path: PathBuf, expected: String },
     #[error("{path}: cannot load the FMU binary: {reason}")]
     LoadFailed { path: PathBuf, reason: String },
-    #[error("{path}: the FMU binary lacks required FMI 3.0 functions: {}", missing.join(", "))]
-    MissingSymbols { path: PathBuf, missing: Vec<String> },
-    #[error("{instance}: fmi3InstantiateCoSimulation failed (the FMU rejected instantiationToken `{token}` or could not start){}", fmu_said(.log))]
+    #[error("{path}: the FMU binary lacks required {version} functions: {}", missing.join(", "))]
+    MissingSymbols {
+        path: PathBuf,
+        version: FmiVersion,
+        missing: Vec<String>,
+    },
+    #[error("{instance}: {} failed (the FMU rejected {} `{token}` or could not start){}",
+        instantiate_function(*.version), token_name(*.version), fmu_said(.log))]
     InstantiationFailed {
         instance: String,
+        version: FmiVersion,
         token: String,
         log: Option<String>,
     },
@@ -58,6 +66,20 @@ pub enum Error {
     },
     #[error("{0}")]
     Plot(String),
+}
+
+fn instantiate_function(v: FmiVersion) -> &'static str {
+    match v {
+        FmiVersion::V2 => "fmi2Instantiate",
+        FmiVersion::V3 => "fmi3InstantiateCoSimulation",
+    }
+}
+
+fn token_name(v: FmiVersion) -> &'static str {
+    match v {
+        FmiVersion::V2 => "guid",
+        FmiVersion::V3 => "instantiationToken",
+    }
 }
 
 fn fmu_said(log: &Option<String>) -> String {

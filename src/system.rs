@@ -335,11 +335,14 @@ impl System {
                         component: c.name.clone(),
                         variable: v.name.clone(),
                     };
-                    // aliases share a value reference: record the first name only
+                    // aliases share a value reference: record the first name only (FMI 2.0
+                    // numbers each type apart, so an alias also shares the type)
                     if !out.iter().any(|o: &VarRef| {
                         o.component == c.name
-                            && c.md().variable(&o.variable).map(|x| x.value_reference)
-                                == Some(v.value_reference)
+                            && c.md()
+                                .variable(&o.variable)
+                                .map(|x| (x.value_reference, x.ty))
+                                == Some((v.value_reference, v.ty))
                     }) {
                         out.push(r);
                     }

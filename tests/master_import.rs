@@ -92,12 +92,12 @@ fn malformed_xml() {
 }
 
 #[test]
-fn fmi2_and_other_versions() {
+fn other_versions() {
     let d = scratch("versions");
     let so = build_osc_so(&d, &[]);
     for (v, file) in [
-        ("2.0", "fmi2.fmu"),
         ("1.0", "fmi1.fmu"),
+        ("2.1", "fmi21.fmu"),
         ("4.0", "fmi4.fmu"),
     ] {
         let md = osc_md(OSC_TOKEN, v, "CoSimulation");
@@ -111,6 +111,17 @@ fn fmi2_and_other_versions() {
         );
         expect_refused(&p, &format!("FMI version {v} is not supported"));
     }
+    // fmiVersion="2.0" is read as FMI 2.0: an FMI 3.0 description relabelled lacks the guid.
+    let md = osc_md(OSC_TOKEN, "2.0", "CoSimulation");
+    let p = d.join("relabelled.fmu");
+    zip_entries(
+        &p,
+        &[
+            ("modelDescription.xml", md.as_bytes()),
+            ("binaries/linux64/Osc.so", &so),
+        ],
+    );
+    expect_refused(&p, "fmiModelDescription has no guid");
 }
 
 #[test]

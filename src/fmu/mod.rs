@@ -1,4 +1,7 @@
-//! Import of FMI 3.0 Co-Simulation FMUs: unpack, read, load, instantiate.
+//! Import of FMI 2.0 and FMI 3.0 Co-Simulation FMUs: unpack, read, load, instantiate.
+//!
+//! One importer: `model_description.rs` reads both versions into one model, `instance.rs`
+//! drives one life cycle; `abi2.rs` and `abi3.rs` make the calls where the C ABIs differ.
 //!
 //! The layer is written on `fmi-sys` (bindgen types plus a libloading binding that resolves each
 //! symbol as a `Result`) rather than on the `fmi` crate's `Fmi3Import`, because the master needs
@@ -8,14 +11,17 @@
 //! libpython preload for FMUs that expect the host to carry Python, and one error enum whose
 //! messages name the file and the failing function.
 
+pub mod abi2;
+pub mod abi3;
 pub mod archive;
 pub mod elf;
 pub mod instance;
+pub mod log;
 pub mod model_description;
 pub mod value;
 
 pub use instance::{Fmu, Instance, StepOutcome};
 pub use model_description::{
-    Causality, Initial, ModelDescription, ModelVariable, VarType, Variability,
+    Causality, FmiVersion, Initial, ModelDescription, ModelVariable, VarType, Variability,
 };
 pub use value::Value;

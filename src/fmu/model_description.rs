@@ -1,4 +1,8 @@
-//! `modelDescription.xml` of FMI 3.0, read with quick-xml.
+//! `modelDescription.xml` of FMI 3.0 and FMI 2.0, read with quick-xml into one model.
+//!
+//! FMI 2.0 maps onto the FMI 3.0 vocabulary: `Real` is Float64, `Integer` Int32, `Boolean`,
+//! `String` and `Enumeration` keep their names; the `guid` is the instantiation token; a
+//! `SimpleType` is a type definition. The master's algorithms see one model whatever the version.
 
 use std::collections::HashMap;
 use std::fmt;
@@ -9,7 +13,47 @@ use quick_xml::Reader;
 
 use crate::error::{Error, Result};
 
-/// The FMI 3.0 variable types.
+/// The major FMI version of an FMU: the ABI the importer drives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FmiVersion {
+    V2,
+    V3,
+}
+
+impl FmiVersion {
+    /// From the `fmiVersion` attribute; `None` for a version this master does not import.
+    pub fn from_attribute(s: &str) -> Option<Self> {
+        let s = s.trim();
+        if s.starts_with("3.") {
+            Some(FmiVersion::V3)
+        } else if s == "2.0" || s.starts_with("2.0.") {
+            Some(FmiVersion::V2)
+        } else {
+            None
+        }
+    }
+    /// The prefix of the C functions of this version: `fmi2`, `fmi3`.
+    pub fn prefix(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "fmi2",
+            FmiVersion::V3 => "fmi3",
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "FMI 2.0",
+            FmiVersion::V3 => "FMI 3.0",
+        }
+    }
+}
+
+impl fmt::Display for FmiVersion {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// The FMI 3.0 variable types (FMI 2.0 types are mapped onto them, see the module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum VarType {
     Float32,
@@ -30,6 +74,25 @@ pub enum VarType {
 }
 
 impl VarType {
+    /// An FMI 2.0 type element of `ScalarVariable` or `SimpleType`.
+    fn from_fmi2_element(name: &str) -> Option<Self> {
+        Some(match name {
+            "Real" => VarType::Float64,
+            "Integer" => VarType::Int32,
+            "Boolean" => VarType::Boolean,
+            "String" => VarType::String,
+            "Enumeration" => VarType::Enumeration,
+            _ => return None,
+        })
+    }
+    /// The type's name as the FMU's own standard spells it.
+    pub fn name_in(self, version: FmiVersion) -> &'static str {
+        match (version, self) {
+            (FmiVersion::V2, VarType::Float64) => "Real",
+            (FmiVersion::V2, VarType::Int32) => "Integer",
+            _ => self.name(),
+        }
+    }
     fn from_element(name: &str) -> Option<Self> {
         Some(match name {
             "Float32" => VarType::Float32,
@@ -200,6 +263,7 @@ pub struct ModelVariable {
 
 impl ModelVariable {
     /// Whether the master may set this variable before initialization (FMI 3.0, 2.4.7.4).
+    /// FMI 2.0 (2.2.7) gives the same rule.
     pub fn settable_before_init(&self) -> bool {
         (self.variability != Variability::Constant
             && matches!(self.initial, Some(Initial::Exact) | Some(Initial::Approx)))
@@ -231,7 +295,8 @@ pub struct UnitDefinition {
     pub has_base_unit: bool,
 }
 
-/// The `<CoSimulation>` element.
+/// The `<CoSimulation>` element (FMI 2.0 spells the state flags `...FMUstate`; they land in the
+/// same fields).
 #[derive(Debug, Clone, Default)]
 pub struct CoSimulation {
     pub model_identifier: String,
@@ -259,8 +324,12 @@ pub struct DefaultExperiment {
 /// What the master needs from `modelDescription.xml`.
 #[derive(Debug, Clone)]
 pub struct ModelDescription {
+    /// The `fmiVersion` attribute as written.
     pub fmi_version: String,
+    /// Which ABI the binary has.
+    pub version: FmiVersion,
     pub model_name: String,
+    /// FMI 3.0 `instantiationToken`, FMI 2.0 `guid`: passed to instantiation.
     pub instantiation_token: String,
     pub description: Option<String>,
     pub generation_tool: Option<String>,
@@ -272,6 +341,9 @@ pub struct ModelDescription {
     pub units: Vec<UnitDefinition>,
     pub default_experiment: Option<DefaultExperiment>,
     pub event_indicator_count: usize,
+    /// Indices into `variables` of the outputs `<ModelStructure>` lists (FMI 2.0 only: its
+    /// 1-based `index`, checked to name an output).
+    pub structure_outputs: Vec<usize>,
     by_name: HashMap<String, usize>,
 }
 
@@ -348,6 +420,20 @@ fn attrs_of(e: &BytesStart<'_>, path: &Path) -> Result<Attrs> {
     Ok(out)
 }
 
+/// An FMI 2.0 `ScalarVariable` or `SimpleType` still waiting for its type element is malformed.
+fn untyped(pending: &Option<Attrs>, path: &Path) -> Result<()> {
+    match pending {
+        Some(p) => Err(malformed(
+            path,
+            format!(
+                "`{}` has no type element (Real, Integer, Boolean, String or Enumeration)",
+                p.get("name").map(String::as_str).unwrap_or("")
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
 fn flag(a: &Attrs, key: &str) -> bool {
     matches!(a.get(key).map(String::as_str), Some("true") | Some("1"))
 }
@@ -375,6 +461,11 @@ impl<'p> Parser<'p> {
         let mut stack: Vec<String> = Vec::new();
         let mut md: Option<ModelDescription> = None;
         let mut saw_cs = false;
+        // FMI 2.0: the elements that differ from FMI 3.0 take their own arms below.
+        let mut fmi2 = false;
+        let mut fmi2_outputs: Vec<usize> = Vec::new();
+        // FMI 2.0 `ScalarVariable` / `SimpleType` attributes until their type element comes.
+        let mut pending: Option<Attrs> = None;
         loop {
             let ev = reader
                 .read_event()
@@ -395,7 +486,7 @@ impl<'p> Parser<'p> {
             match (parent, name.as_str()) {
                 (None, "fmiModelDescription") => {
                     let version = a.get("fmiVersion").cloned().unwrap_or_default();
-                    if !version.starts_with("3.") {
+                    let Some(major) = FmiVersion::from_attribute(&version) else {
                         return Err(Error::UnsupportedVersion {
                             path: path.to_path_buf(),
                             version: if version.is_empty() {
@@ -404,12 +495,18 @@ impl<'p> Parser<'p> {
                                 version
                             },
                         });
-                    }
-                    let token = a.get("instantiationToken").cloned().ok_or_else(|| {
-                        malformed(path, "fmiModelDescription has no instantiationToken")
+                    };
+                    let token_key = match major {
+                        FmiVersion::V3 => "instantiationToken",
+                        FmiVersion::V2 => "guid",
+                    };
+                    let token = a.get(token_key).cloned().ok_or_else(|| {
+                        malformed(path, format!("fmiModelDescription has no {token_key}"))
                     })?;
+                    fmi2 = major == FmiVersion::V2;
                     md = Some(ModelDescription {
                         fmi_version: version,
+                        version: major,
                         model_name: a.get("modelName").cloned().unwrap_or_default(),
                         instantiation_token: token,
                         description: a.get("description").cloned(),
@@ -422,6 +519,7 @@ impl<'p> Parser<'p> {
                         units: Vec::new(),
                         default_experiment: None,
                         event_indicator_count: 0,
+                        structure_outputs: Vec::new(),
                         by_name: HashMap::new(),
                     });
                 }
@@ -451,11 +549,29 @@ impl<'p> Parser<'p> {
                             &a,
                             "canBeInstantiatedOnlyOncePerProcess",
                         ),
-                        can_get_and_set_fmu_state: flag(&a, "canGetAndSetFMUState"),
-                        can_serialize_fmu_state: flag(&a, "canSerializeFMUState"),
+                        can_get_and_set_fmu_state: flag(
+                            &a,
+                            if fmi2 {
+                                "canGetAndSetFMUstate"
+                            } else {
+                                "canGetAndSetFMUState"
+                            },
+                        ),
+                        can_serialize_fmu_state: flag(
+                            &a,
+                            if fmi2 {
+                                "canSerializeFMUstate"
+                            } else {
+                                "canSerializeFMUState"
+                            },
+                        ),
                         provides_directional_derivatives: flag(
                             &a,
-                            "providesDirectionalDerivatives",
+                            if fmi2 {
+                                "providesDirectionalDerivative"
+                            } else {
+                                "providesDirectionalDerivatives"
+                            },
                         ),
                         can_handle_variable_communication_step_size: flag(
                             &a,
@@ -521,6 +637,62 @@ impl<'p> Parser<'p> {
                         u.has_base_unit = true;
                     }
                 }
+                (Some("TypeDefinitions"), "SimpleType") if fmi2 => {
+                    untyped(&pending, path)?;
+                    pending = Some(a);
+                }
+                (Some("SimpleType"), tname) if fmi2 => {
+                    let ty = VarType::from_fmi2_element(tname).ok_or_else(|| {
+                        malformed(path, format!("unknown SimpleType element <{tname}>"))
+                    })?;
+                    let outer = pending.take().unwrap_or_default();
+                    let name = outer
+                        .get("name")
+                        .cloned()
+                        .ok_or_else(|| malformed(path, "<SimpleType> without name"))?;
+                    md.as_mut()
+                        .expect("root parsed")
+                        .type_definitions
+                        .push(TypeDefinition {
+                            name,
+                            ty,
+                            unit: a.get("unit").cloned(),
+                            quantity: a.get("quantity").cloned(),
+                            nominal: float_attr(&a, "nominal", path)?,
+                            items: Vec::new(),
+                        });
+                }
+                (Some("ModelVariables"), "ScalarVariable") if fmi2 => {
+                    untyped(&pending, path)?;
+                    pending = Some(a);
+                }
+                (Some("ScalarVariable"), tname)
+                    if fmi2 && VarType::from_fmi2_element(tname).is_some() =>
+                {
+                    let ty = VarType::from_fmi2_element(tname).expect("checked by the guard");
+                    // The variable's own attributes and its type element's (start, unit, ...)
+                    // make one attribute set; FMI 2.0 keeps their names apart.
+                    let mut all = pending.take().ok_or_else(|| {
+                        malformed(path, format!("<{tname}> outside a ScalarVariable"))
+                    })?;
+                    all.extend(a.clone());
+                    let v = self.variable(ty, &all)?;
+                    let m = md.as_mut().expect("root parsed");
+                    if m.by_name.contains_key(&v.name) {
+                        return Err(malformed(path, format!("duplicate variable `{}`", v.name)));
+                    }
+                    m.by_name.insert(v.name.clone(), m.variables.len());
+                    m.variables.push(v);
+                }
+                (Some("Outputs"), "Unknown") if fmi2 => {
+                    let index = a
+                        .get("index")
+                        .and_then(|s| s.trim().parse::<usize>().ok())
+                        .ok_or_else(|| {
+                            malformed(path, "<Outputs><Unknown> without a valid index")
+                        })?;
+                    fmi2_outputs.push(index);
+                }
                 (Some("TypeDefinitions"), tname) if tname.ends_with("Type") => {
                     let ty = VarType::from_element(&tname[..tname.len() - 4]).ok_or_else(|| {
                         malformed(path, format!("unknown type definition <{tname}>"))
@@ -541,7 +713,7 @@ impl<'p> Parser<'p> {
                             items: Vec::new(),
                         });
                 }
-                (Some("EnumerationType"), "Item") => {
+                (Some("EnumerationType" | "Enumeration"), "Item") => {
                     let m = md.as_mut().expect("root parsed");
                     let item_name = a.get("name").cloned().unwrap_or_default();
                     let value = a
@@ -612,7 +784,33 @@ impl<'p> Parser<'p> {
                 stack.push(name);
             }
         }
-        let md = md.ok_or_else(|| malformed(path, "no <fmiModelDescription> element"))?;
+        let mut md = md.ok_or_else(|| malformed(path, "no <fmiModelDescription> element"))?;
+        untyped(&pending, path)?;
+        for index in fmi2_outputs {
+            // FMI 2.0 (2.2.8): 1-based indices into the ScalarVariable list.
+            let i = index.wrapping_sub(1);
+            match md.variables.get(i) {
+                Some(v) if v.causality == Causality::Output => md.structure_outputs.push(i),
+                Some(v) => {
+                    return Err(malformed(
+                        path,
+                        format!(
+                            "<ModelStructure><Outputs> index {index} names `{}`, which is not an output",
+                            v.name
+                        ),
+                    ))
+                }
+                None => {
+                    return Err(malformed(
+                        path,
+                        format!(
+                            "<ModelStructure><Outputs> index {index} is outside 1..{}",
+                            md.variables.len()
+                        ),
+                    ))
+                }
+            }
+        }
         if !stack.is_empty() {
             return Err(malformed(path, format!("unclosed element <{}>", stack[0])));
         }
@@ -688,7 +886,7 @@ impl<'p> Parser<'p> {
     }
 }
 
-/// Default of `initial` per FMI 3.0 table 22.
+/// Default of `initial` per FMI 3.0 table 22 (FMI 2.0, 2.2.7, has the same defaults).
 fn default_initial(c: Causality, v: Variability) -> Option<Initial> {
     use Causality as C;
     use Variability as V;
@@ -746,13 +944,93 @@ mod tests {
         assert!(!md.variable("x").unwrap().is_array);
     }
 
+    /// An FMI 2.0 description in the shape pythonfmu and the FMI 2.0 standard (2.2) write it.
+    const MD2: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M2" guid="{0123-guid}" generationTool="t">
+  <CoSimulation modelIdentifier="M2" canGetAndSetFMUstate="true" canSerializeFMUstate="true"
+    canHandleVariableCommunicationStepSize="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions><Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit></UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Force"><Real unit="N" nominal="10"/></SimpleType>
+    <SimpleType name="Mode"><Enumeration><Item name="off" value="1"/><Item name="on" value="2"/></Enumeration></SimpleType>
+  </TypeDefinitions>
+  <DefaultExperiment startTime="0" stopTime="2" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous"><Real/></ScalarVariable>
+    <ScalarVariable name="f" valueReference="1" causality="input"><Real declaredType="Force" start="0"/></ScalarVariable>
+    <ScalarVariable name="x" valueReference="2" causality="output" description="position"><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="n" valueReference="2" causality="output"><Integer/></ScalarVariable>
+    <ScalarVariable name="on" valueReference="3" causality="parameter" variability="fixed"><Boolean start="true"/></ScalarVariable>
+    <ScalarVariable name="mode" valueReference="4" causality="parameter" variability="tunable"><Enumeration declaredType="Mode" start="2"/></ScalarVariable>
+    <ScalarVariable name="label" valueReference="5" causality="parameter" variability="fixed"><String start="a&amp;b"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="3"/><Unknown index="4" dependencies="2"/></Outputs></ModelStructure>
+</fmiModelDescription>"#;
+
     #[test]
-    fn refuses_fmi2_and_missing_cosimulation() {
-        let fmi2 = MD.replace("fmiVersion=\"3.0\"", "fmiVersion=\"2.0\"");
-        assert!(matches!(
-            ModelDescription::parse(&fmi2, Path::new("t")),
-            Err(Error::UnsupportedVersion { .. })
-        ));
+    fn parses_fmi2_scalar_variables_types_and_flags() {
+        let md = ModelDescription::parse(MD2, Path::new("t2.fmu")).unwrap();
+        assert_eq!(md.version, FmiVersion::V2);
+        assert_eq!(md.instantiation_token, "{0123-guid}");
+        let cs = &md.co_simulation;
+        assert_eq!(cs.model_identifier, "M2");
+        assert!(cs.can_get_and_set_fmu_state && cs.can_serialize_fmu_state);
+        assert!(cs.can_handle_variable_communication_step_size);
+        let f = md.variable("f").unwrap();
+        assert_eq!((f.ty, f.causality), (VarType::Float64, Causality::Input));
+        assert_eq!(f.start.as_deref(), Some("0"));
+        assert_eq!(md.effective_unit(f).as_deref(), Some("N"));
+        assert_eq!(md.effective_nominal(f), Some(10.0));
+        let x = md.variable("x").unwrap();
+        assert_eq!((x.ty, x.value_reference), (VarType::Float64, 2));
+        assert_eq!(x.initial, Some(Initial::Calculated));
+        assert_eq!(x.description.as_deref(), Some("position"));
+        // Value references are per type in FMI 2.0: an Integer may share 2 with a Real.
+        let n = md.variable("n").unwrap();
+        assert_eq!((n.ty, n.value_reference), (VarType::Int32, 2));
+        assert_eq!(n.variability, Variability::Discrete);
+        assert_eq!(VarType::Int32.name_in(FmiVersion::V2), "Integer");
+        let on = md.variable("on").unwrap();
+        assert_eq!(
+            (on.ty, on.initial),
+            (VarType::Boolean, Some(Initial::Exact))
+        );
+        let mode = md.variable("mode").unwrap();
+        assert_eq!(mode.ty, VarType::Enumeration);
+        assert_eq!(md.enumeration_items(mode)[1], ("on".to_string(), 2));
+        assert_eq!(md.variable("label").unwrap().start.as_deref(), Some("a&b"));
+        assert_eq!(md.structure_outputs, vec![2, 3]);
+        let de = md.default_experiment.as_ref().unwrap();
+        assert_eq!((de.stop_time, de.step_size), (Some(2.0), Some(0.01)));
+    }
+
+    #[test]
+    fn refuses_bad_fmi2_structure_and_missing_guid() {
+        let not_output = MD2.replace("<Unknown index=\"3\"/>", "<Unknown index=\"2\"/>");
+        let e = ModelDescription::parse(&not_output, Path::new("t")).unwrap_err();
+        assert!(e.to_string().contains("not an output"), "{e}");
+        let outside = MD2.replace("<Unknown index=\"3\"/>", "<Unknown index=\"8\"/>");
+        let e = ModelDescription::parse(&outside, Path::new("t")).unwrap_err();
+        assert!(e.to_string().contains("outside 1..7"), "{e}");
+        let no_guid = MD2.replace("guid=\"{0123-guid}\"", "");
+        let e = ModelDescription::parse(&no_guid, Path::new("t")).unwrap_err();
+        assert!(e.to_string().contains("no guid"), "{e}");
+        let untyped = MD2.replace("<Boolean start=\"true\"/>", "");
+        assert!(ModelDescription::parse(&untyped, Path::new("t")).is_err());
+    }
+
+    #[test]
+    fn refuses_other_versions_and_missing_cosimulation() {
+        for v in ["1.0", "2.1", "4.0", ""] {
+            let other = MD.replace("fmiVersion=\"3.0\"", &format!("fmiVersion=\"{v}\""));
+            assert!(
+                matches!(
+                    ModelDescription::parse(&other, Path::new("t")),
+                    Err(Error::UnsupportedVersion { .. })
+                ),
+                "fmiVersion {v}"
+            );
+        }
         let no_cs = MD.replace("<CoSimulation", "<ModelExchange");
         assert!(matches!(
             ModelDescription::parse(&no_cs, Path::new("t")),

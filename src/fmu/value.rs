@@ -93,6 +93,39 @@ impl Value {
         }
     }
 
+    /// The value as a signed integer (Set of the integer types).
+    pub fn as_i64(&self) -> i64 {
+        match self {
+            Value::Int(i) => *i,
+            Value::UInt(u) => *u as i64,
+            other => other.as_f64() as i64,
+        }
+    }
+
+    /// The value as an unsigned integer (Set of the unsigned types).
+    pub fn as_u64(&self) -> u64 {
+        match self {
+            Value::UInt(u) => *u,
+            Value::Int(i) => *i as u64,
+            other => other.as_f64() as u64,
+        }
+    }
+
+    /// The values as C strings for a Set of String variables (an interior NUL cannot cross
+    /// the C ABI and is dropped).
+    pub fn c_strings(values: &[Value]) -> Vec<std::ffi::CString> {
+        values
+            .iter()
+            .map(|v| {
+                let s = match v {
+                    Value::Str(s) => s.replace('\0', ""),
+                    other => other.to_string(),
+                };
+                std::ffi::CString::new(s).unwrap_or_default()
+            })
+            .collect()
+    }
+
     /// A zero value of the master's representation of type `ty`.
     pub fn zero(ty: VarType) -> Value {
         match ty {

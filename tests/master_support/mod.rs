@@ -8,6 +8,7 @@ use std::process::{Command, Output};
 
 pub const OSC_TOKEN: &str = "{aab-test-oscillator-1}";
 pub const OSC_C: &str = include_str!("osc.c");
+pub const OSC2_C: &str = include_str!("osc2.c");
 
 /// The repository root (the root package's manifest directory).
 pub fn repo() -> PathBuf {
@@ -81,11 +82,81 @@ pub fn osc_md(token: &str, fmi_version: &str, interface: &str) -> String {
     )
 }
 
+/// The FMI 2.0 model description of the oscillator of `osc2.c`: the variables of `osc_md`
+/// as ScalarVariables (same names, value references, units).
+pub fn osc2_md(guid: &str) -> String {
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Oscillator" guid="{guid}"
+  description="mass-spring-damper test model" generationTool="aab tests">
+  <CoSimulation modelIdentifier="Osc" canGetAndSetFMUstate="true" canSerializeFMUstate="false"
+    canHandleVariableCommunicationStepSize="true"/>
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+  </UnitDefinitions>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous"><Real unit="s"/></ScalarVariable>
+    <ScalarVariable name="m" valueReference="1" causality="parameter" variability="fixed"><Real start="1" unit="kg" min="1e-9"/></ScalarVariable>
+    <ScalarVariable name="k" valueReference="2" causality="parameter" variability="fixed"><Real start="100" unit="N/m"/></ScalarVariable>
+    <ScalarVariable name="c" valueReference="3" causality="parameter" variability="fixed"><Real start="0" unit="N.s/m"/></ScalarVariable>
+    <ScalarVariable name="x0" valueReference="4" causality="parameter" variability="fixed"><Real start="0" unit="m"/></ScalarVariable>
+    <ScalarVariable name="v0" valueReference="5" causality="parameter" variability="fixed"><Real start="0" unit="m/s"/></ScalarVariable>
+    <ScalarVariable name="maxStep" valueReference="6" causality="parameter" variability="fixed"><Real start="0" unit="s"/></ScalarVariable>
+    <ScalarVariable name="discardAfter" valueReference="14" causality="parameter" variability="fixed"><Real start="0" unit="s"/></ScalarVariable>
+    <ScalarVariable name="F" valueReference="7" causality="input"><Real start="0" unit="N"/></ScalarVariable>
+    <ScalarVariable name="x" valueReference="8" causality="output"><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="v" valueReference="9" causality="output"><Real unit="m/s"/></ScalarVariable>
+    <ScalarVariable name="springForce" valueReference="13" causality="output"><Real unit="N"/></ScalarVariable>
+    <ScalarVariable name="steps" valueReference="10" causality="output" variability="discrete"><Integer/></ScalarVariable>
+    <ScalarVariable name="flag" valueReference="11" causality="parameter" variability="fixed"><Boolean start="false"/></ScalarVariable>
+    <ScalarVariable name="label" valueReference="12" causality="parameter" variability="fixed"><String start="osc"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs><Unknown index="10"/><Unknown index="11"/><Unknown index="12"/><Unknown index="13"/></Outputs>
+  </ModelStructure>
+</fmiModelDescription>
+"#
+    )
+}
+
+/// Compile the FMI 2.0 oscillator (`osc2.c`) with extra C flags.
+pub fn build_osc2_so(dir: &Path, flags: &[&str]) -> Vec<u8> {
+    build_c_so(dir, "osc2", OSC2_C, flags)
+}
+
+/// The working FMI 2.0 oscillator FMU `name` in `dir` (binary in `binaries/linux64`).
+pub fn osc2_fmu(dir: &Path, name: &str) -> PathBuf {
+    let so = build_osc2_so(dir, &[]);
+    let p = dir.join(name);
+    let md = osc2_md(OSC_TOKEN);
+    zip_entries(
+        &p,
+        &[
+            ("modelDescription.xml", md.as_bytes()),
+            ("binaries/linux64/Osc.so", &so),
+        ],
+    );
+    p
+}
+
 /// Compile the oscillator into a shared object with extra C flags.
 pub fn build_osc_so(dir: &Path, flags: &[&str]) -> Vec<u8> {
-    let src = dir.join("osc.c");
-    std::fs::write(&src, OSC_C).unwrap();
-    let so = dir.join(format!("osc{}.so", flags.join("").replace(['-', '='], "_")));
+    build_c_so(dir, "osc", OSC_C, flags)
+}
+
+fn build_c_so(dir: &Path, stem: &str, code: &str, flags: &[&str]) -> Vec<u8> {
+    let src = dir.join(format!("{stem}.c"));
+    std::fs::write(&src, code).unwrap();
+    let so = dir.join(format!(
+        "{stem}{}.so",
+        flags.join("").replace(['-', '='], "_")
+    ));
     let out = Command::new("cc")
         .args(["-shared", "-fPIC", "-O1", "-o"])
         .arg(&so)
@@ -138,6 +209,38 @@ pub fn project_fmu(name: &str) -> PathBuf {
         "{} is missing: run `scripts/build-fmus.sh` first (it builds target/fmu/*.fmu)",
         p.display()
     );
+    p
+}
+
+/// Build the pythonfmu (FMI 2.0) rotor of `pyrotor2.py` into `dir` (with FMU state, as
+/// pythonfmu's `--handle-state` declares it).
+pub fn pythonfmu_rotor(dir: &Path) -> PathBuf {
+    std::fs::copy(
+        repo().join("tests/master_support/pyrotor2.py"),
+        dir.join("pyrotor2.py"),
+    )
+    .unwrap();
+    let o = Command::new(venv_python())
+        .current_dir(dir)
+        .args([
+            "-m",
+            "pythonfmu",
+            "build",
+            "-f",
+            "pyrotor2.py",
+            "--handle-state",
+            "-d",
+        ])
+        .arg(dir)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "pythonfmu build failed (is pythonfmu in .venv? scripts/setup-venv.sh): {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let p = dir.join("PyRotor2.fmu");
+    assert!(p.is_file());
     p
 }
 
