@@ -1,5 +1,5 @@
 //! The same single FMU run by `aab` and by fmpy (the reference FMI tool for Python) with the same
-//! communication step gives the same outputs (relative 1e-12).
+//! communication step gives the same outputs (relative 1e-12), FMI 3.0 and FMI 2.0 alike.
 
 mod master_support;
 
@@ -121,4 +121,28 @@ fn active_auxiliary_bearing_matches_fmpy() {
         ],
     );
     compare(&fmu, &d, "0.005", "2e-5", &[("contactForce.y", "-100")]);
+}
+
+#[test]
+fn fmi2_oscillator_matches_fmpy() {
+    let d = scratch("fmpy_osc2");
+    let fmu = osc2_fmu(&d, "Oscillator2.fmu");
+    compare(
+        &fmu,
+        &d,
+        "0.5",
+        "0.001",
+        &[("x0", "0.01"), ("c", "0.5"), ("F", "2")],
+    );
+}
+
+/// A third-party FMI 2.0 FMU, exported by pythonfmu from PyPI: the rotor falls onto the fixed
+/// bearing (its inputs stay 0), bounces and settles; the Real, Integer and Boolean outputs
+/// agree with fmpy's at every communication point. Both run the same Python arithmetic in the
+/// same order, so the 1e-12 of `compare` only absorbs the text round trip of the CSVs.
+#[test]
+fn pythonfmu_rotor_matches_fmpy() {
+    let d = scratch("fmpy_pythonfmu");
+    let fmu = pythonfmu_rotor(&d);
+    compare(&fmu, &d, "0.02", "1e-4", &[("contactDamping", "5000")]);
 }
