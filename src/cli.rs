@@ -138,9 +138,11 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
     let stop = args.stop_time.or(spec.stop_time).ok_or_else(|| {
         Error::system("no stop time: give --stop-time T (or a DefaultExperiment in the SSD)")
     })?;
-    let step = args
-        .step
-        .ok_or_else(|| Error::system("no communication step: give --step H"))?;
+    let step = args.step.or(spec.step).ok_or_else(|| {
+        Error::system(
+            "no communication step: give --step H (or an org.aab.master annotation in the SSD)",
+        )
+    })?;
     let mut sys = System::build(&spec, args.log)?;
     let record: Vec<VarRef> = if args.records.is_empty() {
         sys.all_outputs()
@@ -157,7 +159,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         step,
         min_step: args.min_step,
         tolerance: args.tolerance,
-        output_interval: args.output_interval,
+        output_interval: args.output_interval.or(spec.output_interval),
         event_signals: args
             .events
             .iter()

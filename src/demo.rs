@@ -555,6 +555,10 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         clearance = Some(c);
     }
     plots(&args.out, &results, clearance)?;
+    eprintln!(
+        "aab demo: wrote {}",
+        crate::demo_ssp::write(args, &rotor, &bearing)?.display()
+    );
     let md = summary_markdown(&rows, args);
     let p = args.out.join("summary.md");
     std::fs::write(&p, &md).map_err(|e| Error::write(&p, e))?;

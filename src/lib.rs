@@ -1,8 +1,9 @@
-//! `aab`: a co-simulation master for FMI 3.0 Co-Simulation FMUs, and the study of a rotor drop
+//! `aab`: a co-simulation master for FMI 2.0 and FMI 3.0 Co-Simulation FMUs, and the study of a rotor drop
 //! on active auxiliary bearings built on it.
 
 pub mod cli;
 pub mod demo;
+pub mod demo_ssp;
 pub mod error;
 pub mod figures;
 pub mod fmu;
@@ -10,4 +11,5 @@ pub mod master;
 pub mod output;
 pub mod plot;
 pub mod ssp;
+pub mod ssp_write;
 pub mod system;

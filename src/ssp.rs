@@ -4,8 +4,10 @@
 //! used by several components), their parameter values (`ssd:ParameterBindings` with inline
 //! `ssd:ParameterValues`/`ssv:ParameterSet` or an `.ssv` file as `source`, optionally with a
 //! `prefix`), parameter bindings of the system itself (names `COMPONENT.VAR`), the connections
-//! between components, and `ssd:DefaultExperiment`. Nested systems and connections to the
-//! system's own connectors are refused with a message.
+//! between components, and `ssd:DefaultExperiment` (start and stop time; the communication
+//! step and output interval from the master's own `org.aab.master` annotation, which
+//! `ssp_write.rs` writes). Nested systems and connections to the system's own connectors are
+//! refused with a message.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -183,6 +185,8 @@ fn read_ssd(ssd: &Path, base: &Path) -> Result<SystemSpec> {
     let mut system_depth = 0usize;
     let mut binding_prefix: Option<String> = None;
     let mut saw_root = false;
+    // Inside `ssc:Annotation type="org.aab.master"` of the default experiment.
+    let mut aab_annotation = false;
     loop {
         let ev = reader
             .read_event()
@@ -197,6 +201,9 @@ fn read_ssd(ssd: &Path, base: &Path) -> Result<SystemSpec> {
                 }
                 if name == "System" {
                     system_depth -= 1;
+                }
+                if name == "Annotation" {
+                    aab_annotation = false;
                 }
                 stack.pop();
                 continue;
@@ -312,6 +319,27 @@ fn read_ssd(ssd: &Path, base: &Path) -> Result<SystemSpec> {
                 spec.start_time = num("startTime")?;
                 spec.stop_time = num("stopTime")?;
             }
+            "Annotation" if stack.len() == 3 && stack[1] == "DefaultExperiment" => {
+                aab_annotation =
+                    a.get("type").map(String::as_str) == Some(crate::ssp_write::AAB_ANNOTATION);
+            }
+            "Experiment" if aab_annotation => {
+                let num = |k: &str| -> Result<Option<f64>> {
+                    a.get(k)
+                        .map(|s| {
+                            s.trim()
+                                .parse::<f64>()
+                                .ok()
+                                .filter(|v| v.is_finite() && *v > 0.0)
+                                .ok_or_else(|| {
+                                    bad(ssd, format!("{k}=\"{s}\" is not a positive number"))
+                                })
+                        })
+                        .transpose()
+                };
+                spec.step = num("stepSize")?;
+                spec.output_interval = num("outputInterval")?;
+            }
             _ => {}
         }
         if !empty {
@@ -399,7 +427,12 @@ mod tests {
       <ssd:Connection startElement="A" startConnector="displacement.x" endElement="B" endConnector="contactForce.x"/>
     </ssd:Connections>
   </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="0.5"/>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.5">
+    <ssd:Annotations>
+      <ssc:Annotation type="org.other.tool"><o:Experiment xmlns:o="urn:o" stepSize="7"/></ssc:Annotation>
+      <ssc:Annotation type="org.aab.master"><aab:Experiment xmlns:aab="urn:aab:master:1" stepSize="1e-6" outputInterval="1e-5"/></ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
 </ssd:SystemStructureDescription>"#,
         )
         .unwrap();
@@ -415,5 +448,8 @@ mod tests {
         assert_eq!(s.spec.parameters[1].0.to_string(), "B.seal.stiffness");
         assert_eq!(s.spec.connections[0].1.to_string(), "B.contactForce.x");
         assert_eq!(s.spec.stop_time, Some(0.5));
+        // Only the master's own annotation sets the step; another tool's is ignored.
+        assert_eq!(s.spec.step, Some(1e-6));
+        assert_eq!(s.spec.output_interval, Some(1e-5));
     }
 }

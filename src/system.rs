@@ -46,7 +46,10 @@ pub struct SystemSpec {
     pub parameters: Vec<(VarRef, String)>,
     pub start_time: Option<f64>,
     pub stop_time: Option<f64>,
+    /// The communication step [s] the system description proposes.
     pub step: Option<f64>,
+    /// The recording interval [s] the system description proposes.
+    pub output_interval: Option<f64>,
 }
 
 impl SystemSpec {

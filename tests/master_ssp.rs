@@ -1,0 +1,206 @@
+//! `drop.ssp`, the demo's system as an SSP 1.0 archive: `aab simulate DIR/drop.ssp` repeats the
+//! demo's `pid` case bit for bit (and its `passive` case with two `--set`s), the SSD and SSVs
+//! validate against the SSP 1.0 schemas fmpy ships, and `examples/drop/` is what the code
+//! writes for the default demo.
+
+mod master_support;
+
+use clap::Parser;
+use master_support::*;
+use std::path::Path;
+
+/// The columns of a demo CSV, as `--record` flags.
+fn record_flags(csv: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(csv).unwrap();
+    let header = text.lines().next().unwrap();
+    header
+        .split(',')
+        .skip(1)
+        .flat_map(|c| ["--record".to_string(), c.to_string()])
+        .collect()
+}
+
+#[test]
+fn drop_ssp_repeats_the_demo_bit_for_bit() {
+    let d = scratch("drop_ssp");
+    let o = aab()
+        .args(["demo", "--out", d.to_str().unwrap()])
+        .args(["--failure-time", "0.002", "--stop-time", "0.02", "--quiet"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let ssp = d.join("drop.ssp");
+    assert!(ssp.is_file(), "aab demo writes drop.ssp: {}", stderr(&o));
+    for (case, sets) in [
+        ("pid", &[][..]),
+        (
+            "passive",
+            &[
+                "--set",
+                "A.pid.enabled=false",
+                "--set",
+                "B.pid.enabled=false",
+            ][..],
+        ),
+    ] {
+        let demo_csv = d.join(format!("{case}.csv"));
+        let out = d.join(format!("ssp-{case}.csv"));
+        // No --stop-time, --step or --output-interval: the SSD's default experiment has them.
+        let o = aab()
+            .arg("simulate")
+            .arg(&ssp)
+            .args(sets)
+            .args(record_flags(&demo_csv))
+            .args(["--quiet", "--output", out.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{case}: {}", stderr(&o));
+        let ours = std::fs::read_to_string(&out).unwrap();
+        let demo = std::fs::read_to_string(&demo_csv).unwrap();
+        assert_eq!(
+            ours.lines().count(),
+            2002,
+            "{case}: 0 ... 0.02 s every 1e-5 s"
+        );
+        assert!(
+            ours == demo,
+            "{case}: aab simulate drop.ssp differs from the demo"
+        );
+        // Not vacuous: the rotor reached the bearings and pushed them.
+        let (h, rows) = read_csv(&out);
+        let f = column(&h, &rows, "rotor.auxBearingA.contactForce.y");
+        assert!(f.iter().any(|&v| v != 0.0), "{case}: no contact in 0.02 s");
+        let y = column(&h, &rows, "A.displacement.y");
+        assert!(y.iter().any(|&v| v != 0.0), "{case}: bearing A never moved");
+    }
+    // The two cases differ, so the --set reached the SSV's parameters.
+    assert_ne!(
+        std::fs::read_to_string(d.join("pid.csv")).unwrap(),
+        std::fs::read_to_string(d.join("passive.csv")).unwrap()
+    );
+}
+
+const VALIDATE: &str = r#"
+import sys, zipfile
+from fmpy.ssp.ssd import read_ssd, read_ssv
+ssp = sys.argv[1]
+ssd = read_ssd(ssp, validate=True)
+names = sorted(n for n in zipfile.ZipFile(ssp).namelist() if n.endswith('.ssv'))
+for n in names:
+    read_ssv(ssp, resource=n, validate=True)
+print(ssd.name, len(ssd.system.elements), len(ssd.system.connections), len(names))
+"#;
+
+fn validate(ssp: &Path) -> std::process::Output {
+    std::process::Command::new(venv_python())
+        .arg("-c")
+        .arg(VALIDATE)
+        .arg(ssp)
+        .output()
+        .unwrap()
+}
+
+/// A copy of `ssp` with one entry's text changed.
+fn tampered(ssp: &Path, out: &Path, entry: &str, from: &str, to: &str) {
+    let mut z = zip::ZipArchive::new(std::fs::File::open(ssp).unwrap()).unwrap();
+    let mut entries: Vec<(String, Vec<u8>)> = Vec::new();
+    for i in 0..z.len() {
+        let mut f = z.by_index(i).unwrap();
+        let mut b = Vec::new();
+        std::io::Read::read_to_end(&mut f, &mut b).unwrap();
+        if f.name() == entry {
+            let t = String::from_utf8(b).unwrap();
+            assert!(t.contains(from), "{entry} has no `{from}`");
+            b = t.replacen(from, to, 1).into_bytes();
+        }
+        entries.push((f.name().to_string(), b));
+    }
+    let refs: Vec<(&str, &[u8])> = entries
+        .iter()
+        .map(|(n, b)| (n.as_str(), b.as_slice()))
+        .collect();
+    zip_entries(out, &refs);
+}
+
+#[test]
+fn drop_ssd_and_ssv_validate_against_the_ssp_schemas() {
+    let d = scratch("drop_ssp_schema");
+    let o = aab()
+        .args(["demo", "--out", d.to_str().unwrap()])
+        .args(["--stop-time", "0.001", "--quiet"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let ssp = d.join("drop.ssp");
+    let v = validate(&ssp);
+    assert!(
+        v.status.success(),
+        "fmpy refuses drop.ssp: {}",
+        String::from_utf8_lossy(&v.stderr)
+    );
+    assert_eq!(String::from_utf8_lossy(&v.stdout).trim(), "drop 3 12 3");
+    // The validation is real: an element the schema does not allow, or a Boolean that is no
+    // xs:boolean, is refused.
+    let bad = d.join("bad-ssd.ssp");
+    tampered(
+        &ssp,
+        &bad,
+        "SystemStructure.ssd",
+        "<ssd:Elements>",
+        "<ssd:Elements><ssd:Bogus/>",
+    );
+    assert!(!validate(&bad).status.success());
+    let bad = d.join("bad-ssv.ssp");
+    tampered(
+        &ssp,
+        &bad,
+        "resources/A.ssv",
+        "value=\"true\"",
+        "value=\"yes\"",
+    );
+    let v = validate(&bad);
+    assert!(!v.status.success());
+    assert!(
+        String::from_utf8_lossy(&v.stderr).contains("boolean"),
+        "{}",
+        String::from_utf8_lossy(&v.stderr)
+    );
+}
+
+#[test]
+fn examples_drop_is_what_the_demo_writes() {
+    let cli = aab::cli::Cli::try_parse_from(["aab", "demo"]).unwrap();
+    let aab::cli::Command::Demo(args) = cli.command else {
+        panic!("not the demo command")
+    };
+    let files = aab::demo_ssp::files(
+        &args,
+        &project_fmu("RotorAMB"),
+        &project_fmu("ActiveAuxiliaryBearing"),
+    )
+    .unwrap();
+    let ex = repo().join("examples/drop");
+    let regen = "regenerate: aab demo, then `unzip -o out/demo/drop.ssp SystemStructure.ssd \
+                 'resources/*.ssv' -d examples/drop`";
+    assert_eq!(
+        std::fs::read_to_string(ex.join("SystemStructure.ssd")).unwrap(),
+        files.ssd,
+        "examples/drop/SystemStructure.ssd is stale; {regen}"
+    );
+    assert_eq!(files.ssvs.len(), 3);
+    for (entry, text) in &files.ssvs {
+        assert_eq!(
+            &std::fs::read_to_string(ex.join(entry)).unwrap(),
+            text,
+            "examples/drop/{entry} is stale; {regen}"
+        );
+    }
+    let names: Vec<&str> = files.fmus.iter().map(|(e, _)| e.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "resources/RotorAMB.fmu",
+            "resources/ActiveAuxiliaryBearing.fmu"
+        ]
+    );
+}
