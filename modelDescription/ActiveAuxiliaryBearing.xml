@@ -58,9 +58,9 @@
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Calls and events: mode changes, steps refused or retried"/>
-    <Category name="logStatusWarning" description="Messages of calls that return fmi3Warning"/>
-    <Category name="logStatusDiscard" description="Messages of calls that return fmi3Discard"/>
-    <Category name="logStatusError" description="Messages of calls that return fmi3Error"/>
+    <Category name="logStatusWarning" description="Messages of calls that return Warning"/>
+    <Category name="logStatusDiscard" description="Messages of calls that return Discard"/>
+    <Category name="logStatusError" description="Messages of calls that return Error"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="0.01" stepSize="1e-5"/>
   <ModelVariables>
@@ -141,20 +141,20 @@
     <Float64 name="endStop.stiffness" valueReference="74" description="stiffness k_h of the bearing/housing end-stop contact (0: no end stop)" causality="parameter" variability="fixed" unit="N/m" min="0" max="1000000000000" start="1000000000"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="7"/>
-    <Output valueReference="8"/>
-    <Output valueReference="9"/>
-    <Output valueReference="10"/>
-    <Output valueReference="11"/>
-    <Output valueReference="12"/>
-    <Output valueReference="13"/>
-    <Output valueReference="14"/>
-    <Output valueReference="15"/>
-    <Output valueReference="16"/>
-    <Output valueReference="17"/>
-    <Output valueReference="18"/>
-    <Output valueReference="19"/>
-    <Output valueReference="20"/>
+    <Output valueReference="7" dependencies=""/>
+    <Output valueReference="8" dependencies=""/>
+    <Output valueReference="9" dependencies=""/>
+    <Output valueReference="10" dependencies=""/>
+    <Output valueReference="11" dependencies=""/>
+    <Output valueReference="12" dependencies=""/>
+    <Output valueReference="13" dependencies=""/>
+    <Output valueReference="14" dependencies=""/>
+    <Output valueReference="15" dependencies=""/>
+    <Output valueReference="16" dependencies=""/>
+    <Output valueReference="17" dependencies=""/>
+    <Output valueReference="18" dependencies=""/>
+    <Output valueReference="19" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
     <InitialUnknown valueReference="7"/>
     <InitialUnknown valueReference="8"/>
     <InitialUnknown valueReference="9"/>

@@ -50,9 +50,9 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Calls and events: mode changes, steps refused or retried"/>
-    <Category name="logStatusWarning" description="Messages of calls that return fmi3Warning"/>
-    <Category name="logStatusDiscard" description="Messages of calls that return fmi3Discard"/>
-    <Category name="logStatusError" description="Messages of calls that return fmi3Error"/>
+    <Category name="logStatusWarning" description="Messages of calls that return Warning"/>
+    <Category name="logStatusDiscard" description="Messages of calls that return Discard"/>
+    <Category name="logStatusError" description="Messages of calls that return Error"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="0.05" stepSize="1e-5"/>
   <ModelVariables>
@@ -128,39 +128,39 @@
     <Float64 name="solver.contactStep" valueReference="69" description="Largest internal substep in contact [s] (implicit first-order-hold contact solve)." causality="parameter" variability="fixed" unit="s" min="1e-8" max="1e-5" start="1e-6"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="9"/>
-    <Output valueReference="10"/>
-    <Output valueReference="11"/>
-    <Output valueReference="12"/>
-    <Output valueReference="13"/>
-    <Output valueReference="14"/>
-    <Output valueReference="15"/>
-    <Output valueReference="16"/>
-    <Output valueReference="17"/>
-    <Output valueReference="18"/>
-    <Output valueReference="19"/>
-    <Output valueReference="20"/>
-    <Output valueReference="21"/>
-    <Output valueReference="22"/>
-    <Output valueReference="23"/>
-    <Output valueReference="24"/>
-    <Output valueReference="25"/>
-    <Output valueReference="26"/>
-    <Output valueReference="27"/>
-    <Output valueReference="28"/>
-    <Output valueReference="29"/>
-    <Output valueReference="30"/>
-    <Output valueReference="31"/>
-    <Output valueReference="32"/>
-    <Output valueReference="33"/>
-    <Output valueReference="34"/>
-    <Output valueReference="35"/>
-    <Output valueReference="36"/>
-    <Output valueReference="37"/>
-    <Output valueReference="38"/>
-    <Output valueReference="39"/>
-    <Output valueReference="40"/>
-    <Output valueReference="41"/>
+    <Output valueReference="9" dependencies=""/>
+    <Output valueReference="10" dependencies=""/>
+    <Output valueReference="11" dependencies=""/>
+    <Output valueReference="12" dependencies=""/>
+    <Output valueReference="13" dependencies=""/>
+    <Output valueReference="14" dependencies=""/>
+    <Output valueReference="15" dependencies=""/>
+    <Output valueReference="16" dependencies=""/>
+    <Output valueReference="17" dependencies=""/>
+    <Output valueReference="18" dependencies=""/>
+    <Output valueReference="19" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
+    <Output valueReference="21" dependencies=""/>
+    <Output valueReference="22" dependencies=""/>
+    <Output valueReference="23" dependencies=""/>
+    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="25" dependencies=""/>
+    <Output valueReference="26" dependencies=""/>
+    <Output valueReference="27" dependencies=""/>
+    <Output valueReference="28" dependencies=""/>
+    <Output valueReference="29" dependencies=""/>
+    <Output valueReference="30" dependencies=""/>
+    <Output valueReference="31" dependencies=""/>
+    <Output valueReference="32" dependencies=""/>
+    <Output valueReference="33" dependencies=""/>
+    <Output valueReference="34" dependencies=""/>
+    <Output valueReference="35" dependencies=""/>
+    <Output valueReference="36" dependencies=""/>
+    <Output valueReference="37" dependencies=""/>
+    <Output valueReference="38" dependencies=""/>
+    <Output valueReference="39" dependencies=""/>
+    <Output valueReference="40" dependencies=""/>
+    <Output valueReference="41" dependencies=""/>
     <InitialUnknown valueReference="9"/>
     <InitialUnknown valueReference="10"/>
     <InitialUnknown valueReference="11"/>

@@ -1,64 +1,14 @@
-//! The safe half of the export layer: one FMU instance, its state machine, and every check on
-//! the arguments of an FMI call. [`crate::ffi`] is a thin `extern "C"` twin of these methods.
+//! The safe core of the export layer: one FMU instance, its state machine, and every check on
+//! the arguments of a call, for both FMI versions. The C ABIs ([`crate::ffi::fmi3`],
+//! [`crate::ffi::fmi2`]) are thin `extern "C"` twins of these methods; operations are named here
+//! without a version prefix (`DoStep`), and the ABI prefixes its own function name to each
+//! message it logs.
 
+use crate::logging::{LogCategory, LogSink};
+use crate::mode::Mode;
 use crate::snapshot::Snapshot;
-use crate::variables::{find, BaseType, Causality, Initial, Kind, Variability, Variable};
+use crate::variables::{find, BaseType, Causality, Initial, Kind, Variability, Variable, TIME_VR};
 use crate::{instantiation_token, Model, ModelError};
-
-/// The states of the FMI 3.0 Co-Simulation state machine that this layer supports (no Event
-/// Mode, no Configuration Mode), plus `Failed` after an error that may have left the model
-/// inconsistent (only `fmi3Reset`, `fmi3SetFMUState`, `fmi3FreeInstance` go on from there).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-pub enum Mode {
-    Instantiated,
-    InitializationMode,
-    StepMode,
-    Terminated,
-    Failed,
-}
-
-/// Log categories declared in `modelDescription.xml`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum LogCategory {
-    Events,
-    Warning,
-    Discard,
-    Error,
-}
-
-impl LogCategory {
-    pub const ALL: [LogCategory; 4] = [
-        LogCategory::Events,
-        LogCategory::Warning,
-        LogCategory::Discard,
-        LogCategory::Error,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            LogCategory::Events => "logEvents",
-            LogCategory::Warning => "logStatusWarning",
-            LogCategory::Discard => "logStatusDiscard",
-            LogCategory::Error => "logStatusError",
-        }
-    }
-
-    pub fn description(self) -> &'static str {
-        match self {
-            LogCategory::Events => "Calls and events: mode changes, steps refused or retried",
-            LogCategory::Warning => "Messages of calls that return fmi3Warning",
-            LogCategory::Discard => "Messages of calls that return fmi3Discard",
-            LogCategory::Error => "Messages of calls that return fmi3Error",
-        }
-    }
-
-    fn index(self) -> usize {
-        self as usize
-    }
-}
-
-/// Where log messages go: in the C ABI, the importer's logger callback.
-pub type LogSink = Box<dyn FnMut(LogCategory, &str) + Send>;
 
 /// Why a call was refused. Each message names what was wrong and, where it helps, what is
 /// allowed.
@@ -111,6 +61,8 @@ pub enum FmiError {
     BadEnumerationItem { name: &'static str, value: i64 },
     #[error("currentCommunicationPoint {got} does not match the FMU's time {expected}")]
     TimeMismatch { expected: f64, got: f64 },
+    #[error("value reference 0 is the independent variable time: {operation} cannot set it (it is read with GetFloat64/fmi2GetReal)")]
+    IndependentVariable { operation: &'static str },
     #[error("communicationStepSize {0} must be positive and finite")]
     BadStepSize(f64),
     #[error("the step to {end} goes beyond the stop time {stop}")]
@@ -148,7 +100,43 @@ impl FmiError {
     }
 }
 
-/// What `fmi3DoStep` reports besides its status.
+/// Which variables a typed Get/Set reaches: FMI 3.0 has one function per base type, FMI 2.0's
+/// `fmi2GetInteger`/`fmi2SetInteger` reach Int32 and Enumeration variables alike.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Access {
+    Float64,
+    Int32,
+    Int64,
+    Boolean,
+    String,
+    Integer,
+}
+
+impl Access {
+    fn reaches(self, t: BaseType) -> bool {
+        match self {
+            Access::Float64 => t == BaseType::Float64,
+            Access::Int32 => t == BaseType::Int32,
+            Access::Int64 => t == BaseType::Int64,
+            Access::Boolean => t == BaseType::Boolean,
+            Access::String => t == BaseType::String,
+            Access::Integer => matches!(t, BaseType::Int32 | BaseType::Int64),
+        }
+    }
+
+    /// The type named in a refusal.
+    fn base(self) -> BaseType {
+        match self {
+            Access::Float64 => BaseType::Float64,
+            Access::Int32 | Access::Integer => BaseType::Int32,
+            Access::Int64 => BaseType::Int64,
+            Access::Boolean => BaseType::Boolean,
+            Access::String => BaseType::String,
+        }
+    }
+}
+
+/// What a DoStep reports besides its status.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepResult {
     pub last_successful_time: f64,
@@ -172,7 +160,7 @@ pub struct Instance<M: Model> {
 }
 
 impl<M: Model> Instance<M> {
-    /// `fmi3InstantiateCoSimulation`: refuses a token that is not this table's.
+    /// Instantiation: refuses a token that is not this table's.
     pub fn new(
         name: &str,
         token: &str,
@@ -284,14 +272,31 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// `fmi3EnterInitializationMode`.
+    /// EnterInitializationMode (FMI 2.0 passes what `fmi2SetupExperiment` stored).
     pub fn enter_initialization_mode(
         &mut self,
         tolerance: Option<f64>,
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Result<(), FmiError> {
-        self.require("fmi3EnterInitializationMode", &[Mode::Instantiated])?;
+        self.require("EnterInitializationMode", &[Mode::Instantiated])?;
+        Self::check_experiment(tolerance, start_time, stop_time)?;
+        self.start_time = start_time;
+        self.time = start_time;
+        self.stop_time = stop_time;
+        self.mode = Mode::InitializationMode;
+        self.log(LogCategory::Events, "entered Initialization Mode");
+        Ok(())
+    }
+
+    /// The experiment's numbers: finite start, positive finite tolerance, finite stop not
+    /// before the start. FMI 2.0 checks them at `fmi2SetupExperiment`, FMI 3.0 at
+    /// `fmi3EnterInitializationMode`.
+    pub fn check_experiment(
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), FmiError> {
         if !start_time.is_finite() {
             return Err(FmiError::BadArgument(format!(
                 "startTime {start_time} is not finite"
@@ -311,18 +316,13 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
-        self.start_time = start_time;
-        self.time = start_time;
-        self.stop_time = stop_time;
-        self.mode = Mode::InitializationMode;
-        self.log(LogCategory::Events, "entered Initialization Mode");
         Ok(())
     }
 
-    /// `fmi3ExitInitializationMode`: the model checks its parameters together; a refusal
+    /// ExitInitializationMode: the model checks its parameters together; a refusal
     /// leaves the instance in Initialization Mode so the parameter can be corrected.
     pub fn exit_initialization_mode(&mut self) -> Result<(), FmiError> {
-        self.require("fmi3ExitInitializationMode", &[Mode::InitializationMode])?;
+        self.require("ExitInitializationMode", &[Mode::InitializationMode])?;
         let mut trial = self.model.clone();
         match trial.exit_initialization() {
             Ok(()) => {
@@ -338,23 +338,27 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// `fmi3EnterStepMode`: only for instances that use Event Mode, which this FMU does not.
+    /// EnterStepMode (FMI 3.0): the transition from Event Mode, which an instance without Event
+    /// Mode never is in. An importer that calls it in Step Mode asks for the state it already
+    /// has: answered OK and logged, not refused (the call's postcondition holds).
     pub fn enter_step_mode(&mut self) -> Result<(), FmiError> {
-        Err(FmiError::Unsupported {
-            function: "fmi3EnterStepMode",
-            reason: "hasEventMode is false; the instance is in Step Mode after initialization",
-        })
+        self.require("EnterStepMode", &[Mode::StepMode])?;
+        self.log(
+            LogCategory::Events,
+            "already in Step Mode (no Event Mode: Step Mode follows initialization)",
+        );
+        Ok(())
     }
 
-    /// `fmi3Terminate`.
+    /// Terminate.
     pub fn terminate(&mut self) -> Result<(), FmiError> {
-        self.require("fmi3Terminate", &[Mode::InitializationMode, Mode::StepMode])?;
+        self.require("Terminate", &[Mode::InitializationMode, Mode::StepMode])?;
         self.mode = Mode::Terminated;
         self.log(LogCategory::Events, "terminated");
         Ok(())
     }
 
-    /// `fmi3Reset`: back to a freshly instantiated model, from any state.
+    /// Reset: back to a freshly instantiated model, from any state.
     pub fn reset(&mut self) {
         self.model = M::default();
         self.mode = Mode::Instantiated;
@@ -375,23 +379,41 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    fn variable(vr: u32, requested: BaseType) -> Result<&'static Variable<M>, FmiError> {
+    /// The variable `vr` if `access` reaches it. The independent variable (vr 0) is not in the
+    /// table: it is answered by [`Self::get_float64`] and refused everywhere else with its name.
+    fn variable(vr: u32, access: Access) -> Result<&'static Variable<M>, FmiError> {
+        if vr == TIME_VR {
+            return Err(FmiError::WrongType {
+                vr,
+                name: "time",
+                actual: BaseType::Float64,
+                requested: access.base(),
+            });
+        }
         let v = find(M::variables(), vr).ok_or(FmiError::UnknownValueReference(vr))?;
-        if v.base_type() != requested {
+        if !access.reaches(v.base_type()) {
             return Err(FmiError::WrongType {
                 vr,
                 name: v.name,
                 actual: v.base_type(),
-                requested,
+                requested: access.base(),
             });
         }
         Ok(v)
     }
 
-    fn check_get(&self, function: &'static str) -> Result<(), FmiError> {
+    /// Get is allowed wherever the model holds values, `Failed` included: both standards let an
+    /// importer read variables after an error to diagnose it (FMI 2.0 §4.2.4 "error" state), and
+    /// a read changes nothing.
+    fn check_get(&self, operation: &'static str) -> Result<(), FmiError> {
         self.require(
-            function,
-            &[Mode::InitializationMode, Mode::StepMode, Mode::Terminated],
+            operation,
+            &[
+                Mode::InitializationMode,
+                Mode::StepMode,
+                Mode::Terminated,
+                Mode::Failed,
+            ],
         )
     }
 
@@ -427,23 +449,26 @@ impl<M: Model> Instance<M> {
     /// can refuse the new combination.
     fn set_all<T: Copy>(
         &mut self,
-        function: &'static str,
+        operation: &'static str,
         vrs: &[u32],
         values: &[T],
-        base: BaseType,
+        access: Access,
         check: impl Fn(&Variable<M>, T) -> Result<(), FmiError>,
         write: impl Fn(&Variable<M>, &mut M, T),
     ) -> Result<(), FmiError> {
         if matches!(self.mode, Mode::Terminated | Mode::Failed) {
             return Err(FmiError::IllegalCall {
-                function,
+                function: operation,
                 mode: self.mode,
             });
         }
         Self::check_counts(vrs.len(), values.len())?;
         let mut tunable = false;
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = Self::variable(vr, base)?;
+            if vr == TIME_VR {
+                return Err(FmiError::IndependentVariable { operation });
+            }
+            let v = Self::variable(vr, access)?;
             self.check_settable(v)?;
             check(v, x)?;
             tunable |= self.mode == Mode::StepMode && v.causality == Causality::Parameter;
@@ -451,23 +476,27 @@ impl<M: Model> Instance<M> {
         if tunable {
             let mut trial = self.model.clone();
             for (&vr, &x) in vrs.iter().zip(values) {
-                write(Self::variable(vr, base)?, &mut trial, x);
+                write(Self::variable(vr, access)?, &mut trial, x);
             }
             trial.tunable_changed()?;
             self.model = trial;
         } else {
             for (&vr, &x) in vrs.iter().zip(values) {
-                write(Self::variable(vr, base)?, &mut self.model, x);
+                write(Self::variable(vr, access)?, &mut self.model, x);
             }
         }
         Ok(())
     }
 
+    /// Reads Float64 variables; value reference 0 is the independent variable and answers the
+    /// instance's current time.
     pub fn get_float64(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
-        self.check_get("fmi3GetFloat64")?;
+        self.check_get("GetFloat64")?;
         Self::check_counts(vrs.len(), out.len())?;
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if let Kind::Float64 { get, .. } = &Self::variable(vr, BaseType::Float64)?.kind {
+            if vr == TIME_VR {
+                *o = self.time;
+            } else if let Kind::Float64 { get, .. } = &Self::variable(vr, Access::Float64)?.kind {
                 *o = get(&self.model);
             }
         }
@@ -476,10 +505,10 @@ impl<M: Model> Instance<M> {
 
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
         self.set_all(
-            "fmi3SetFloat64",
+            "SetFloat64",
             vrs,
             values,
-            BaseType::Float64,
+            Access::Float64,
             check_float,
             |v, m, x| {
                 if let Kind::Float64 { set: Some(set), .. } = &v.kind {
@@ -490,10 +519,10 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_int32(&self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmiError> {
-        self.check_get("fmi3GetInt32")?;
+        self.check_get("GetInt32")?;
         Self::check_counts(vrs.len(), out.len())?;
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if let Kind::Int32 { get, .. } = &Self::variable(vr, BaseType::Int32)?.kind {
+            if let Kind::Int32 { get, .. } = &Self::variable(vr, Access::Int32)?.kind {
                 *o = get(&self.model);
             }
         }
@@ -502,10 +531,10 @@ impl<M: Model> Instance<M> {
 
     pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiError> {
         self.set_all(
-            "fmi3SetInt32",
+            "SetInt32",
             vrs,
             values,
-            BaseType::Int32,
+            Access::Int32,
             check_int,
             |v, m, x| {
                 if let Kind::Int32 { set: Some(set), .. } = &v.kind {
@@ -515,11 +544,12 @@ impl<M: Model> Instance<M> {
         )
     }
 
+    /// FMI 3.0 reads Enumeration variables as Int64.
     pub fn get_int64(&self, vrs: &[u32], out: &mut [i64]) -> Result<(), FmiError> {
-        self.check_get("fmi3GetInt64")?;
+        self.check_get("GetInt64")?;
         Self::check_counts(vrs.len(), out.len())?;
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if let Kind::Enumeration { get, .. } = &Self::variable(vr, BaseType::Int64)?.kind {
+            if let Kind::Enumeration { get, .. } = &Self::variable(vr, Access::Int64)?.kind {
                 *o = get(&self.model);
             }
         }
@@ -528,10 +558,10 @@ impl<M: Model> Instance<M> {
 
     pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> Result<(), FmiError> {
         self.set_all(
-            "fmi3SetInt64",
+            "SetInt64",
             vrs,
             values,
-            BaseType::Int64,
+            Access::Int64,
             check_enum,
             |v, m, x| {
                 if let Kind::Enumeration { set: Some(set), .. } = &v.kind {
@@ -541,11 +571,44 @@ impl<M: Model> Instance<M> {
         )
     }
 
-    pub fn get_boolean(&self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmiError> {
-        self.check_get("fmi3GetBoolean")?;
+    /// FMI 2.0's Integer access: Int32 and Enumeration variables alike (`fmi2GetInteger`).
+    pub fn get_integer(&self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmiError> {
+        self.check_get("GetInteger")?;
         Self::check_counts(vrs.len(), out.len())?;
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if let Kind::Boolean { get, .. } = &Self::variable(vr, BaseType::Boolean)?.kind {
+            let v = Self::variable(vr, Access::Integer)?;
+            *o = match &v.kind {
+                Kind::Int32 { get, .. } => get(&self.model),
+                Kind::Enumeration { get, .. } => enum_as_i32(v, get(&self.model))?,
+                _ => unreachable!("Access::Integer reaches Int32 and Enumeration only"),
+            };
+        }
+        Ok(())
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiError> {
+        self.set_all(
+            "SetInteger",
+            vrs,
+            values,
+            Access::Integer,
+            |v, x| match &v.kind {
+                Kind::Enumeration { .. } => check_enum(v, i64::from(x)),
+                _ => check_int(v, x),
+            },
+            |v, m, x| match &v.kind {
+                Kind::Int32 { set: Some(set), .. } => set(m, x),
+                Kind::Enumeration { set: Some(set), .. } => set(m, i64::from(x)),
+                _ => {}
+            },
+        )
+    }
+
+    pub fn get_boolean(&self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmiError> {
+        self.check_get("GetBoolean")?;
+        Self::check_counts(vrs.len(), out.len())?;
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Kind::Boolean { get, .. } = &Self::variable(vr, Access::Boolean)?.kind {
                 *o = get(&self.model);
             }
         }
@@ -554,10 +617,10 @@ impl<M: Model> Instance<M> {
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiError> {
         self.set_all(
-            "fmi3SetBoolean",
+            "SetBoolean",
             vrs,
             values,
-            BaseType::Boolean,
+            Access::Boolean,
             |_, _| Ok(()),
             |v, m, x| {
                 if let Kind::Boolean { set: Some(set), .. } = &v.kind {
@@ -568,10 +631,10 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_string(&self, vrs: &[u32], n_values: usize) -> Result<Vec<String>, FmiError> {
-        self.check_get("fmi3GetString")?;
+        self.check_get("GetString")?;
         Self::check_counts(vrs.len(), n_values)?;
         vrs.iter()
-            .map(|&vr| match &Self::variable(vr, BaseType::String)?.kind {
+            .map(|&vr| match &Self::variable(vr, Access::String)?.kind {
                 Kind::String { get, .. } => Ok(get(&self.model)),
                 _ => Err(FmiError::UnknownValueReference(vr)),
             })
@@ -580,10 +643,10 @@ impl<M: Model> Instance<M> {
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), FmiError> {
         self.set_all(
-            "fmi3SetString",
+            "SetString",
             vrs,
             values,
-            BaseType::String,
+            Access::String,
             |_, _| Ok(()),
             |v, m, x| {
                 if let Kind::String { set: Some(set), .. } = &v.kind {
@@ -593,14 +656,14 @@ impl<M: Model> Instance<M> {
         )
     }
 
-    /// `fmi3DoStep`. A model failure that leaves the state consistent is a Discard with the
+    /// DoStep. A model failure that leaves the state consistent is a Discard with the
     /// state before the step kept.
     pub fn do_step(
         &mut self,
         current_communication_point: f64,
         step: f64,
     ) -> Result<StepResult, FmiError> {
-        self.require("fmi3DoStep", &[Mode::StepMode])?;
+        self.require("DoStep", &[Mode::StepMode])?;
         if !(step.is_finite() && step > 0.0) {
             return Err(FmiError::BadStepSize(step));
         }
@@ -626,7 +689,7 @@ impl<M: Model> Instance<M> {
                 self.time = end;
                 let warning = match self.model.take_warning() {
                     Some(w) => {
-                        self.log(LogCategory::Warning, &format!("fmi3DoStep at t = {t}: {w}"));
+                        self.log(LogCategory::Warning, &format!("DoStep at t = {t}: {w}"));
                         true
                     }
                     None => false,
@@ -653,9 +716,9 @@ impl<M: Model> Instance<M> {
         Mode::Terminated,
     ];
 
-    /// `fmi3GetFMUState`.
+    /// GetFMUState.
     pub fn get_state(&self) -> Result<Snapshot<M>, FmiError> {
-        self.require("fmi3GetFMUState", &Self::STATE_MODES)?;
+        self.require("GetFMUState", &Self::STATE_MODES)?;
         Ok(Snapshot {
             mode: self.mode,
             time: self.time,
@@ -665,10 +728,10 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// `fmi3GetFMUState` into a state taken before: `clone_from` lets the model reuse the
+    /// GetFMUState into a state taken before: `clone_from` lets the model reuse the
     /// snapshot's buffers, so a master that saves every step allocates nothing.
     pub fn get_state_into(&self, dst: &mut Snapshot<M>) -> Result<(), FmiError> {
-        self.require("fmi3GetFMUState", &Self::STATE_MODES)?;
+        self.require("GetFMUState", &Self::STATE_MODES)?;
         dst.mode = self.mode;
         dst.time = self.time;
         dst.start_time = self.start_time;
@@ -677,7 +740,7 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// `fmi3SetFMUState`: also the way out of `Failed`.
+    /// SetFMUState: also the way out of `Failed`.
     pub fn set_state(&mut self, s: &Snapshot<M>) {
         self.mode = s.mode;
         self.time = s.time;
@@ -715,6 +778,17 @@ fn check_float<M>(v: &Variable<M>, x: f64) -> Result<(), FmiError> {
         }
     }
     Ok(())
+}
+
+/// An Enumeration value through FMI 2.0's 32-bit Integer access; the tables' items are small,
+/// so a value outside i32 can only come from a corrupted model and is reported, not wrapped.
+fn enum_as_i32<M>(v: &Variable<M>, x: i64) -> Result<i32, FmiError> {
+    i32::try_from(x).map_err(|_| FmiError::OutOfRange {
+        name: v.name,
+        value: x.to_string(),
+        min: i32::MIN.to_string(),
+        max: i32::MAX.to_string(),
+    })
 }
 
 fn check_int<M>(v: &Variable<M>, x: i32) -> Result<(), FmiError> {

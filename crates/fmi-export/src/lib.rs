@@ -1,21 +1,29 @@
-//! A generic FMI 3.0 Co-Simulation export layer.
+//! A generic FMI Co-Simulation export layer, FMI 3.0 and FMI 2.0 from one core.
 //!
 //! An FMU crate declares its variable table ([`Variable`]) and its model ([`Model`]) and calls
-//! [`export_fmu!`]; this crate supplies everything else: the C ABI of `fmi3Functions.h`
-//! ([`ffi`], the only place with `unsafe`), the state machine and argument checks
-//! ([`Instance`], a safe Rust API that tests can drive directly), FMU-state snapshots and their
-//! versioned serialisation ([`snapshot`]), and the generated `modelDescription.xml` and
-//! documentation ([`xml`], [`package`]).
+//! [`export_fmu!`]; this crate supplies everything else: one core with the state machine and
+//! every argument check ([`Instance`], a safe Rust API that tests can drive directly), a thin C
+//! ABI per FMI version over it ([`ffi::fmi3`], [`ffi::fmi2`]: the only place with `unsafe`),
+//! FMU-state snapshots and their checksummed serialisation ([`snapshot`]), and the generated
+//! `modelDescription.xml` of each version and the documentation ([`xml`], [`package`]).
+//!
+//! Modules, leaves first: [`mode`], [`logging`], [`units`], [`hash`], [`variables`] →
+//! [`snapshot`], [`xml`] → [`instance`] → [`ffi`], [`package`].
 
 pub mod ffi;
+pub mod hash;
 pub mod instance;
+pub mod logging;
+pub mod mode;
 pub mod package;
 pub mod snapshot;
 pub mod units;
 pub mod variables;
 pub mod xml;
 
-pub use instance::{Instance, LogCategory, LogSink, Mode, StepResult};
+pub use instance::{Instance, StepResult};
+pub use logging::{LogCategory, LogSink};
+pub use mode::Mode;
 pub use variables::{check_table, BaseType, Causality, Initial, Kind, Variability, Variable};
 
 /// Static facts about a model, written to `modelDescription.xml`.
@@ -87,21 +95,25 @@ pub trait Model:
     fn tunable_changed(&mut self) -> Result<(), ModelError> {
         Ok(())
     }
+    /// Whether the outputs follow the inputs at the same instant. The FMUs here compute their
+    /// outputs from the state at the communication point, so an input set now changes no output
+    /// before the next step: `false` declares outputs without dependencies on inputs
+    /// (`dependencies=""` in `ModelStructure`), which spares an importer a spurious algebraic
+    /// loop when two FMUs feed each other (the rotor and its bearings).
+    const DIRECT_FEEDTHROUGH: bool = true;
+    /// Checks a model decoded from a serialized FMU state: every field that a corrupted byte
+    /// could make inconsistent (discrete modes, vector lengths against the parameters, finite
+    /// values). Called before a deserialized state is accepted.
+    fn validate_state(&self) -> Result<(), ModelError> {
+        Ok(())
+    }
 }
 
 /// The instantiation token: a hash of everything an importer relies on in the variable table
 /// (names, value references, types, causalities), so that a stale `modelDescription.xml` is
 /// refused at instantiation.
 pub fn instantiation_token<M: Model>() -> String {
-    // FNV-1a, 64 bit, twice with different offsets: stable across platforms and Rust versions.
-    fn fnv(seed: u64, bytes: &[u8], mut h: u64) -> u64 {
-        h ^= seed;
-        for b in bytes {
-            h ^= u64::from(*b);
-            h = h.wrapping_mul(0x0000_0100_0000_01b3);
-        }
-        h
-    }
+    use hash::fnv1a;
     let info = M::info();
     let mut text = format!("{}|{}|", info.model_identifier, info.version);
     for v in M::variables() {
@@ -114,11 +126,11 @@ pub fn instantiation_token<M: Model>() -> String {
             v.variability
         ));
     }
-    let a = fnv(0, text.as_bytes(), 0xcbf2_9ce4_8422_2325);
-    let b = fnv(
-        0x9e37_79b9_7f4a_7c15,
+    // Two FNV-1a passes from different offsets: 128 bits for the UUID form.
+    let a = fnv1a(0xcbf2_9ce4_8422_2325, text.as_bytes());
+    let b = fnv1a(
+        0x8422_2325_cbf2_9ce4 ^ 0x9e37_79b9_7f4a_7c15,
         text.as_bytes(),
-        0x8422_2325_cbf2_9ce4,
     );
     format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",

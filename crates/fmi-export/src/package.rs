@@ -90,17 +90,69 @@ pub fn documentation_html<M: Model>() -> String {
     )
 }
 
-/// Writes the `.fmu` archive: `modelDescription.xml`, the shared library under
-/// `binaries/x86_64-linux/<modelIdentifier>.so`, and `documentation/index.html`.
-pub fn write_fmu<M: Model>(library: &Path, out: &Path) -> std::io::Result<()> {
+/// The FMI version of an archive.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FmiVersion {
+    V2,
+    V3,
+}
+
+/// Where the shared library of this build goes inside an archive of `version`, or why this
+/// target cannot be packed. The packer runs on the target it was built for (the FMU's library
+/// comes from the same `cargo build`), so its own `cfg` is the library's.
+///
+/// FMI 3.0 names platforms by tuple (§2.5.1.1: `x86_64-linux`, `aarch64-darwin`, ...); FMI 2.0
+/// knows only `win32`, `win64`, `linux32`, `linux64`, `darwin32`, `darwin64` (§2.5), so an
+/// ARM build has no FMI 2.0 folder.
+pub fn binary_path(version: FmiVersion, model_identifier: &str) -> Result<String, String> {
+    let (arch, os) = (std::env::consts::ARCH, std::env::consts::OS);
+    let (dir, ext) = match (version, arch, os) {
+        (FmiVersion::V3, "x86_64" | "aarch64" | "x86", "linux") => (format!("{arch}-linux"), "so"),
+        (FmiVersion::V3, "x86_64" | "aarch64", "macos") => (format!("{arch}-darwin"), "dylib"),
+        (FmiVersion::V3, "x86_64" | "aarch64" | "x86", "windows") => {
+            (format!("{arch}-windows"), "dll")
+        }
+        (FmiVersion::V2, "x86_64", "linux") => ("linux64".into(), "so"),
+        (FmiVersion::V2, "x86", "linux") => ("linux32".into(), "so"),
+        (FmiVersion::V2, "x86_64", "macos") => ("darwin64".into(), "dylib"),
+        (FmiVersion::V2, "x86_64", "windows") => ("win64".into(), "dll"),
+        (FmiVersion::V2, "x86", "windows") => ("win32".into(), "dll"),
+        _ => {
+            return Err(format!(
+                "this build's target ({arch}-{os}) has no platform folder in FMI {}; \
+                 refusing to pack a binary that an importer would not find",
+                match version {
+                    FmiVersion::V2 => "2.0",
+                    FmiVersion::V3 => "3.0",
+                }
+            ))
+        }
+    };
+    Ok(format!("binaries/{dir}/{model_identifier}.{ext}"))
+}
+
+/// The model description of `version`.
+pub fn model_description<M: Model>(version: FmiVersion) -> String {
+    match version {
+        FmiVersion::V2 => crate::xml::model_description_fmi2::<M>(),
+        FmiVersion::V3 => crate::xml::model_description::<M>(),
+    }
+}
+
+/// Writes the `.fmu` archive of `version`: `modelDescription.xml`, the shared library under
+/// [`binary_path`], and `documentation/index.html`. One library serves both versions (it
+/// exports the `fmi2*` and the `fmi3*` functions).
+pub fn write_fmu<M: Model>(version: FmiVersion, library: &Path, out: &Path) -> Result<(), String> {
     let info = M::info();
-    let so = std::fs::read(library)?;
+    let binary = binary_path(version, info.model_identifier)?;
+    let io = |e: std::io::Error| format!("{}: {e}", out.display());
+    let so = std::fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
     if let Some(dir) = out.parent() {
-        std::fs::create_dir_all(dir)?;
+        std::fs::create_dir_all(dir).map_err(io)?;
     }
     let tmp = out.with_extension("fmu.part");
     {
-        let file = std::fs::File::create(&tmp)?;
+        let file = std::fs::File::create(&tmp).map_err(io)?;
         let mut zip = zip::ZipWriter::new(file);
         let opts = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated)
@@ -111,29 +163,30 @@ pub fn write_fmu<M: Model>(library: &Path, out: &Path) -> std::io::Result<()> {
         };
         add(
             "modelDescription.xml",
-            crate::xml::model_description::<M>().as_bytes(),
-        )?;
-        add(
-            &format!("binaries/x86_64-linux/{}.so", info.model_identifier),
-            &so,
-        )?;
+            model_description::<M>(version).as_bytes(),
+        )
+        .map_err(io)?;
+        add(&binary, &so).map_err(io)?;
         add(
             "documentation/index.html",
             documentation_html::<M>().as_bytes(),
-        )?;
-        zip.finish().map_err(std::io::Error::other)?;
+        )
+        .map_err(io)?;
+        zip.finish().map_err(|e| io(std::io::Error::other(e)))?;
     }
-    std::fs::rename(tmp, out)
+    std::fs::rename(tmp, out).map_err(io)
 }
 
 /// The command line of an FMU crate's packing binary (`src/bin/pack.rs`, one line):
 ///
-/// - `--model-description PATH` writes the generated `modelDescription.xml`;
-/// - `--check-model-description PATH` fails if the file differs from the generated text;
-/// - `--pack LIBRARY OUT.fmu` writes the `.fmu` around the built shared library.
+/// - `--model-description PATH` / `--model-description-fmi2 PATH` writes the generated
+///   FMI 3.0 / FMI 2.0 `modelDescription.xml`;
+/// - `--check-model-description PATH` (and `-fmi2`) fails if the file differs from it;
+/// - `--pack LIBRARY OUT.fmu` / `--pack-fmi2 LIBRARY OUT.fmu` writes the archive around the
+///   built shared library.
 ///
 /// Each FMU has its own binary because an executable cannot link two FMU crates: both export
-/// the same `fmi3*` symbols.
+/// the same `fmi2*`/`fmi3*` symbols.
 pub fn cli<M: Model>() -> std::process::ExitCode {
     use std::process::ExitCode;
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -142,22 +195,30 @@ pub fn cli<M: Model>() -> std::process::ExitCode {
         eprintln!("{name}: inconsistent variable table: {e}");
         return ExitCode::FAILURE;
     }
+    let check = |version, path: &str| match std::fs::read_to_string(path) {
+        Ok(text) if text == model_description::<M>(version) => Ok(()),
+        Ok(_) => Err(format!(
+            "{path} differs from the variable table; regenerate it with --model-description"
+        )),
+        Err(e) => Err(format!("{path}: {e}")),
+    };
+    let write = |version, path: &str| {
+        std::fs::write(path, model_description::<M>(version)).map_err(|e| format!("{path}: {e}"))
+    };
     let result = match args.iter().map(String::as_str).collect::<Vec<_>>()[..] {
-        ["--model-description", path] => {
-            std::fs::write(path, crate::xml::model_description::<M>()).map_err(|e| e.to_string())
-        }
-        ["--check-model-description", path] => match std::fs::read_to_string(path) {
-            Ok(text) if text == crate::xml::model_description::<M>() => Ok(()),
-            Ok(_) => Err(format!(
-                "{path} differs from the variable table; regenerate it with --model-description"
-            )),
-            Err(e) => Err(format!("{path}: {e}")),
-        },
+        ["--model-description", path] => write(FmiVersion::V3, path),
+        ["--model-description-fmi2", path] => write(FmiVersion::V2, path),
+        ["--check-model-description", path] => check(FmiVersion::V3, path),
+        ["--check-model-description-fmi2", path] => check(FmiVersion::V2, path),
         ["--pack", library, out] => {
-            write_fmu::<M>(Path::new(library), Path::new(out)).map_err(|e| e.to_string())
+            write_fmu::<M>(FmiVersion::V3, Path::new(library), Path::new(out))
+        }
+        ["--pack-fmi2", library, out] => {
+            write_fmu::<M>(FmiVersion::V2, Path::new(library), Path::new(out))
         }
         _ => Err(
-            "usage: --model-description PATH | --check-model-description PATH | --pack LIBRARY OUT.fmu"
+            "usage: --model-description[-fmi2] PATH | --check-model-description[-fmi2] PATH | \
+             --pack[-fmi2] LIBRARY OUT.fmu"
                 .to_owned(),
         ),
     };

@@ -2,7 +2,12 @@
 //! bounds. The FFI layer reads and writes variables through it and `modelDescription.xml` is
 //! generated from it, so the two cannot drift apart.
 
-/// FMI 3.0 causality of a variable.
+/// The value reference of the independent variable `time`, declared by the export layer in
+/// every model description (FMI 3.0 and 2.0) and answered by the core with the instance's time;
+/// a table may not use it.
+pub const TIME_VR: u32 = 0;
+
+/// Causality of a variable (the same words in FMI 3.0 and 2.0).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
     Parameter,
@@ -12,7 +17,7 @@ pub enum Causality {
     Local,
 }
 
-/// FMI 3.0 variability of a variable.
+/// Variability of a variable (FMI 3.0 and 2.0).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Variability {
     Constant,
@@ -22,7 +27,7 @@ pub enum Variability {
     Continuous,
 }
 
-/// FMI 3.0 `initial` attribute.
+/// The `initial` attribute (FMI 3.0 and 2.0).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Initial {
     Exact,
@@ -49,7 +54,7 @@ pub enum Kind<M> {
         get: fn(&M) -> i32,
         set: Option<fn(&mut M, i32)>,
     },
-    /// An FMI 3.0 Enumeration (accessed with `fmi3GetInt64`/`fmi3SetInt64`).
+    /// An Enumeration (FMI 3.0: `fmi3GetInt64`/`fmi3SetInt64`; FMI 2.0: `fmi2GetInteger`).
     Enumeration {
         /// Name of the enumeration type in `TypeDefinitions`.
         type_name: &'static str,
@@ -68,7 +73,8 @@ pub enum Kind<M> {
     },
 }
 
-/// The base type of a variable, as seen by `fmi3Get*`/`fmi3Set*`.
+/// The base type of a variable, as seen by `fmi3Get*`/`fmi3Set*` (FMI 2.0 reads Int32 and
+/// Enumeration alike as Integer).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BaseType {
     Float64,
@@ -239,7 +245,7 @@ pub fn check_table<M: Default>(table: &[Variable<M>]) -> Result<(), TableError> 
     let mut names = std::collections::HashSet::new();
     let mut prev: Option<u32> = None;
     for v in table {
-        if v.vr == 0 {
+        if v.vr == TIME_VR {
             return Err(TableError::Inconsistent {
                 name: v.name,
                 problem: "value reference 0 is the independent variable time".into(),

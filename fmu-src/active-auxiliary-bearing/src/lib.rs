@@ -102,6 +102,8 @@ impl Model for Bearing {
     /// `ActiveAuxiliaryBearing::step` restores its state on failure, and nothing else changes
     /// in a step (test `a_failed_step_leaves_the_model_as_it_was`).
     const STEP_IS_ATOMIC: bool = true;
+    /// Outputs are read from the state at the communication point (`engine.output()`).
+    const DIRECT_FEEDTHROUGH: bool = false;
     fn info() -> &'static ModelInfo {
         &INFO
     }

@@ -91,6 +91,8 @@ impl Model for Rotor {
     /// `RotorAmb::step` advances a scratch copy and restores its scalars on failure; the
     /// outputs are only taken after a success (test `a_failed_step_leaves_the_model_as_it_was`).
     const STEP_IS_ATOMIC: bool = true;
+    /// Outputs are read from the state at the communication point (`engine.output()`).
+    const DIRECT_FEEDTHROUGH: bool = false;
     fn info() -> &'static ModelInfo {
         &INFO
     }

@@ -1,77 +1,19 @@
-//! `modelDescription.xml`, generated from the variable table and [`crate::ModelInfo`].
+//! FMI 3.0 `modelDescription.xml` (FMI 3.0 §2.4).
 
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
-use quick_xml::Writer;
+use super::{
+    causality, close, empty, enumeration_types, finish, initial, initial_unknowns, open, outputs,
+    real, start_document, unit_definitions, variability,
+};
+use crate::logging::LogCategory;
+use crate::variables::{Kind, TIME_VR};
+use crate::{instantiation_token, Model};
 
-use crate::instance::LogCategory;
-use crate::variables::{Causality, Initial, Kind, Variability};
-use crate::{instantiation_token, units, Model};
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
-}
-
-/// Shortest text that parses back to the same double.
-pub fn real(x: f64) -> String {
-    let s = format!("{x:?}");
-    s.strip_suffix(".0").map(str::to_owned).unwrap_or(s)
-}
-
-type W = Writer<Vec<u8>>;
-
-fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) {
-    let mut e = BytesStart::new(name);
-    for (k, v) in attrs {
-        e.push_attribute((*k, v.as_str()));
-    }
-    w.write_event(Event::Empty(e)).expect("write to Vec");
-}
-
-fn open(w: &mut W, name: &str, attrs: &[(&str, String)]) {
-    let mut e = BytesStart::new(name);
-    for (k, v) in attrs {
-        e.push_attribute((*k, v.as_str()));
-    }
-    w.write_event(Event::Start(e)).expect("write to Vec");
-}
-
-fn close(w: &mut W, name: &str) {
-    w.write_event(Event::End(BytesEnd::new(name)))
-        .expect("write to Vec");
-}
-
-/// The whole `modelDescription.xml` of model `M`.
+/// The whole FMI 3.0 `modelDescription.xml` of model `M`.
 pub fn model_description<M: Model>() -> String {
     let info = M::info();
     let vars = M::variables();
     let defaults = M::default();
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
-        .expect("write to Vec");
+    let mut w = start_document();
     open(
         &mut w,
         "fmiModelDescription",
@@ -107,57 +49,12 @@ pub fn model_description<M: Model>() -> String {
         cs.push(("fixedInternalStepSize", real(h)));
     }
     empty(&mut w, "CoSimulation", &cs);
+    unit_definitions(&mut w, vars);
 
-    // Units actually used, in table order; "s" always, for the independent variable time.
-    let mut used: Vec<&str> = vec!["s"];
-    for v in vars {
-        if let Kind::Float64 { unit: Some(u), .. } = v.kind {
-            if !used.contains(&u) {
-                used.push(u);
-            }
-        }
-    }
-    if !used.is_empty() {
-        open(&mut w, "UnitDefinitions", &[]);
-        for u in &used {
-            let b = units::lookup(u).expect("units checked by check_table");
-            open(&mut w, "Unit", &[("name", (*u).into())]);
-            let mut attrs = Vec::new();
-            for (k, e) in [
-                ("kg", b.kg),
-                ("m", b.m),
-                ("s", b.s),
-                ("A", b.a),
-                ("K", b.k),
-                ("rad", b.rad),
-            ] {
-                if e != 0 {
-                    attrs.push((k, e.to_string()));
-                }
-            }
-            empty(&mut w, "BaseUnit", &attrs);
-            close(&mut w, "Unit");
-        }
-        close(&mut w, "UnitDefinitions");
-    }
-
-    let enums: Vec<_> = vars
-        .iter()
-        .filter_map(|v| match &v.kind {
-            Kind::Enumeration {
-                type_name, items, ..
-            } => Some((*type_name, *items)),
-            _ => None,
-        })
-        .collect();
+    let enums = enumeration_types(vars);
     if !enums.is_empty() {
         open(&mut w, "TypeDefinitions", &[]);
-        let mut seen = Vec::new();
         for (name, items) in enums {
-            if seen.contains(&name) {
-                continue;
-            }
-            seen.push(name);
             open(&mut w, "EnumerationType", &[("name", name.into())]);
             for (value, item, description) in items {
                 empty(
@@ -204,7 +101,7 @@ pub fn model_description<M: Model>() -> String {
         "Float64",
         &[
             ("name", "time".into()),
-            ("valueReference", "0".into()),
+            ("valueReference", TIME_VR.to_string()),
             ("causality", "independent".into()),
             ("variability", "continuous".into()),
             ("description", "Simulation time".into()),
@@ -284,16 +181,23 @@ pub fn model_description<M: Model>() -> String {
     }
     close(&mut w, "ModelVariables");
 
+    // Without direct feedthrough an output depends on no input at the same instant: an empty
+    // dependency list says so (FMI 3.0 §2.4.8); otherwise the attribute is left out, which
+    // declares a dependency on every input.
+    let deps = |vr: u32| {
+        let mut a = vec![("valueReference", vr.to_string())];
+        if !M::DIRECT_FEEDTHROUGH {
+            a.push(("dependencies", String::new()));
+        }
+        a
+    };
     open(&mut w, "ModelStructure", &[]);
-    for v in vars.iter().filter(|v| v.causality == Causality::Output) {
-        empty(&mut w, "Output", &[("valueReference", v.vr.to_string())]);
+    for v in outputs(vars) {
+        empty(&mut w, "Output", &deps(v.vr));
     }
-    for v in vars.iter().filter(|v| {
-        matches!(
-            v.causality,
-            Causality::Output | Causality::CalculatedParameter
-        ) && v.effective_initial() != Some(Initial::Exact)
-    }) {
+    // Initial values follow the parameters (outputs read in Initialization Mode are those of
+    // the parameters set so far): no dependency list, i.e. all of them.
+    for v in initial_unknowns(vars) {
         empty(
             &mut w,
             "InitialUnknown",
@@ -302,7 +206,5 @@ pub fn model_description<M: Model>() -> String {
     }
     close(&mut w, "ModelStructure");
     close(&mut w, "fmiModelDescription");
-    let mut s = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
-    s.push('\n');
-    s
+    finish(w)
 }

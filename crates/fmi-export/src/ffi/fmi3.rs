@@ -1,42 +1,45 @@
-//! The C ABI of `fmi3Functions.h`, generic over the model: the only module with `unsafe`.
+//! The FMI 3.0 C ABI (`fmi3Functions.h`): thin `extern "C"` twins of the core's methods.
 //!
-//! Each function here is the thin `extern "C"` twin of a safe [`Instance`] method: it checks
-//! pointers, turns C arrays into slices, runs the safe method inside `catch_unwind` so no
-//! panic reaches the host, logs a refusal through the importer's logger and maps it to
-//! `fmi3Error` or `fmi3Discard`. [`crate::export_fmu!`] instantiates them for one model under
-//! the standard's symbol names.
+//! Each function checks pointers, turns C arrays into slices and runs the safe method inside
+//! [`super::guard`] (`catch_unwind`, refusal logged through the importer's logger), then maps the
+//! [`Outcome`] to `fmi3Status`. [`crate::export_fmu!`] instantiates them for one model under the
+//! standard's symbol names, each signature checked at compile time against the `fmi3*TYPE` of
+//! the FMI 3.0 headers.
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_char, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 pub use fmi_sys::fmi3::*;
 
-use crate::instance::{ErrorStatus, FmiError, Instance, LogCategory, LogSink};
-use crate::snapshot::Snapshot;
-use crate::variables::find;
+use super::{c_message, c_str, guard, slice, slice_mut, write_out, FfiInstance, Outcome};
+use crate::instance::{FmiError, Instance};
+use crate::logging::{LogCategory, LogSink};
 use crate::Model;
 
-const OK: fmi3Status = fmi3Status_fmi3OK;
-const ERROR: fmi3Status = fmi3Status_fmi3Error;
-const DISCARD: fmi3Status = fmi3Status_fmi3Discard;
-/// Marks a live instance, so that a pointer that is not one of ours (or a freed one whose
-/// memory was not reused yet) is refused rather than used.
-const MAGIC: u64 = 0x4141_4246_4d49_3330; // "AABFMI30"
+/// Marks a live FMI 3.0 instance ("AABFMI30"); an FMI 2.0 instance carries another number, so
+/// a pointer handed to the wrong ABI is refused.
+const MAGIC: u64 = 0x4141_4246_4d49_3330;
 
-/// Name of the environment variable that forces a panic inside the named FMI function of
-/// every instance created while it is set: the misuse tests use it to prove that no panic
-/// crosses the C boundary. Read once at instantiation, never written.
-pub const FORCE_PANIC_ENV: &str = "AAB_FMU_TEST_PANIC";
+/// FMI 3.0 keeps nothing beside the core.
+pub type Fmi3Instance<M> = FfiInstance<M, ()>;
 
-struct FfiInstance<M: Model> {
-    magic: u64,
-    inner: Instance<M>,
-    /// Keeps the strings handed out by `fmi3GetString` alive until the next call.
-    strings: Vec<CString>,
-    /// FMU states created by this instance; any other pointer is refused.
-    states: Vec<*mut Snapshot<M>>,
-    force_panic: Option<String>,
+fn status(outcome: Outcome) -> fmi3Status {
+    match outcome {
+        Outcome::Ok => fmi3Status_fmi3OK,
+        Outcome::Warning => fmi3Status_fmi3Warning,
+        Outcome::Discard => fmi3Status_fmi3Discard,
+        Outcome::Error => fmi3Status_fmi3Error,
+    }
+}
+
+unsafe fn call<M: Model>(
+    instance: fmi3Instance,
+    function: &'static str,
+    body: impl FnOnce(&mut Fmi3Instance<M>) -> Result<Outcome, FmiError>,
+) -> fmi3Status {
+    // SAFETY: the importer passes what instantiation returned; `guard` checks it.
+    status(unsafe { guard::<M, ()>(instance, MAGIC, function, body) })
 }
 
 /// The importer's logger callback and environment. The environment pointer is the
@@ -55,119 +58,18 @@ impl Logger {
         let logger = self;
         Box::new(move |category: LogCategory, message: &str| {
             let logger = &logger;
-            let status = match category {
-                LogCategory::Events => OK,
-                LogCategory::Warning => fmi3Status_fmi3Warning,
-                LogCategory::Discard => DISCARD,
-                LogCategory::Error => ERROR,
-            };
-            let cat = CString::new(category.name()).unwrap_or_default();
-            let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
+            let s = status(match category {
+                LogCategory::Events => Outcome::Ok,
+                LogCategory::Warning => Outcome::Warning,
+                LogCategory::Discard => Outcome::Discard,
+                LogCategory::Error => Outcome::Error,
+            });
+            let cat = c_message(category.name());
+            let msg = c_message(message);
             // SAFETY: callback and env come from the importer, which guarantees them valid
             // while the instance lives; the strings outlive the call.
-            unsafe { (logger.callback)(logger.env, status, cat.as_ptr(), msg.as_ptr()) }
+            unsafe { (logger.callback)(logger.env, s, cat.as_ptr(), msg.as_ptr()) }
         })
-    }
-}
-
-fn panic_message(payload: &Box<dyn std::any::Any + Send>) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_owned()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic payload".to_owned()
-    }
-}
-
-fn status_of(err: &FmiError) -> fmi3Status {
-    match err.status() {
-        ErrorStatus::Discard => DISCARD,
-        ErrorStatus::Error => ERROR,
-    }
-}
-
-/// Runs `body` on a live instance of ours, catching panics and reporting errors.
-unsafe fn guard<M: Model>(
-    instance: fmi3Instance,
-    function: &'static str,
-    body: impl FnOnce(&mut FfiInstance<M>) -> Result<fmi3Status, FmiError>,
-) -> fmi3Status {
-    if instance.is_null() {
-        return ERROR;
-    }
-    let ptr = instance as *mut FfiInstance<M>;
-    // SAFETY: non-null; an importer passes back what fmi3InstantiateCoSimulation returned.
-    // The magic check refuses pointers that are plainly not ours.
-    if unsafe { (*ptr).magic } != MAGIC {
-        return ERROR;
-    }
-    let result = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: as above; the importer calls one function of an instance at a time.
-        let inst = unsafe { &mut *ptr };
-        if inst.force_panic.as_deref() == Some(function) {
-            panic!("forced by {FORCE_PANIC_ENV}={function}");
-        }
-        body(inst)
-    }));
-    // SAFETY: as above; the closure's borrow has ended.
-    let inst = unsafe { &mut *ptr };
-    match result {
-        Ok(Ok(status)) => status,
-        Ok(Err(err)) => {
-            let status = status_of(&err);
-            let _ = catch_unwind(AssertUnwindSafe(|| inst.inner.report(function, &err)));
-            status
-        }
-        Err(payload) => {
-            let err = FmiError::Panic(panic_message(&payload));
-            let _ = catch_unwind(AssertUnwindSafe(|| inst.inner.report(function, &err)));
-            ERROR
-        }
-    }
-}
-
-/// A C array as a slice; `n == 0` accepts NULL, otherwise NULL is refused.
-unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &'static str) -> Result<&'a [T], FmiError> {
-    if n == 0 {
-        Ok(&[])
-    } else if ptr.is_null() {
-        Err(FmiError::NullPointer(what))
-    } else {
-        // SAFETY: the importer guarantees n readable elements at a non-null pointer.
-        Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
-    }
-}
-
-unsafe fn slice_mut<'a, T>(
-    ptr: *mut T,
-    n: usize,
-    what: &'static str,
-) -> Result<&'a mut [T], FmiError> {
-    if n == 0 {
-        Ok(&mut [])
-    } else if ptr.is_null() {
-        Err(FmiError::NullPointer(what))
-    } else {
-        // SAFETY: the importer guarantees n writable elements at a non-null pointer.
-        Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
-    }
-}
-
-unsafe fn c_str<'a>(ptr: *const c_char, what: &'static str) -> Result<&'a str, FmiError> {
-    if ptr.is_null() {
-        return Err(FmiError::NullPointer(what));
-    }
-    // SAFETY: the importer passes NUL-terminated strings.
-    unsafe { CStr::from_ptr(ptr) }
-        .to_str()
-        .map_err(|_| FmiError::BadArgument(format!("{what} is not valid UTF-8")))
-}
-
-unsafe fn write_out<T>(ptr: *mut T, value: T) {
-    if !ptr.is_null() {
-        // SAFETY: non-null out-parameter supplied by the importer.
-        unsafe { ptr.write(value) }
     }
 }
 
@@ -197,7 +99,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
             }
             .sink()
         });
-        let mut fail = |msg: String| {
+        let fail = |sink: &mut Option<LogSink>, msg: String| {
             if let Some(s) = sink.as_mut() {
                 s(
                     LogCategory::Error,
@@ -209,36 +111,26 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
         // SAFETY: strings from the importer, NUL-terminated or NULL.
         let name = match unsafe { c_str(instance_name, "instanceName") } {
             Ok(n) => n.to_owned(),
-            Err(e) => return fail(e.to_string()),
+            Err(e) => return fail(&mut sink, e.to_string()),
         };
         let token = match unsafe { c_str(instantiation_token, "instantiationToken") } {
             Ok(t) => t.to_owned(),
-            Err(e) => return fail(e.to_string()),
+            Err(e) => return fail(&mut sink, e.to_string()),
         };
+        // FMI 3.0 §4.3.1: eventModeUsed "may only be fmi3True if hasEventMode = true,
+        // otherwise the FMU must raise an error". earlyReturnAllowed only permits an early
+        // return, which this FMU never takes: accepted.
         if event_mode_used {
-            return fail("eventModeUsed = true, but this FMU has no Event Mode".into());
+            return fail(
+                &mut sink,
+                "eventModeUsed = true, but this FMU declares hasEventMode = false".into(),
+            );
         }
         match Instance::<M>::new(&name, &token, logging_on, sink.take()) {
-            Ok(inner) => {
-                let force_panic = std::env::var(FORCE_PANIC_ENV).ok();
-                let boxed = Box::new(FfiInstance {
-                    magic: MAGIC,
-                    inner,
-                    strings: Vec::new(),
-                    states: Vec::new(),
-                    force_panic,
-                });
-                Box::into_raw(boxed) as fmi3Instance
-            }
+            Ok(inner) => FfiInstance::into_raw(inner, (), MAGIC),
             Err((err, s)) => {
                 sink = s;
-                if let Some(s) = sink.as_mut() {
-                    s(
-                        LogCategory::Error,
-                        &format!("fmi3InstantiateCoSimulation: {err}"),
-                    );
-                }
-                std::ptr::null_mut()
+                fail(&mut sink, err.to_string())
             }
         }
     }));
@@ -268,23 +160,8 @@ pub unsafe fn instantiate_unsupported(
 }
 
 pub unsafe fn free_instance<M: Model>(instance: fmi3Instance) {
-    if instance.is_null() {
-        return;
-    }
-    let ptr = instance as *mut FfiInstance<M>;
-    // SAFETY: see guard.
-    if unsafe { (*ptr).magic } != MAGIC {
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: a live instance of ours; the importer does not use it after this call.
-        let mut boxed = unsafe { Box::from_raw(ptr) };
-        boxed.magic = 0;
-        for s in boxed.states.drain(..) {
-            // SAFETY: every registered state came from Box::into_raw and was not freed.
-            drop(unsafe { Box::from_raw(s) });
-        }
-    }));
+    // SAFETY: see `super::free`.
+    unsafe { super::free::<M, ()>(instance, MAGIC) }
 }
 
 pub unsafe fn set_debug_logging<M: Model>(
@@ -294,14 +171,14 @@ pub unsafe fn set_debug_logging<M: Model>(
     categories: *const fmi3String,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3SetDebugLogging", |inst| {
+        call::<M>(instance, "fmi3SetDebugLogging", |inst| {
             let ptrs = slice(categories, n_categories, "categories")?;
             let mut names = Vec::with_capacity(ptrs.len());
             for &p in ptrs {
                 names.push(c_str(p, "categories[i]")?);
             }
             inst.inner.set_debug_logging(logging_on, &names)?;
-            Ok(OK)
+            Ok(Outcome::Ok)
         })
     }
 }
@@ -315,49 +192,49 @@ pub unsafe fn enter_initialization_mode<M: Model>(
     stop_time: fmi3Float64,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3EnterInitializationMode", |inst| {
+        call::<M>(instance, "fmi3EnterInitializationMode", |inst| {
             inst.inner.enter_initialization_mode(
                 tolerance_defined.then_some(tolerance),
                 start_time,
                 stop_time_defined.then_some(stop_time),
             )?;
-            Ok(OK)
+            Ok(Outcome::Ok)
         })
     }
 }
 
 pub unsafe fn exit_initialization_mode<M: Model>(instance: fmi3Instance) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3ExitInitializationMode", |inst| {
+        call::<M>(instance, "fmi3ExitInitializationMode", |inst| {
             inst.inner.exit_initialization_mode()?;
-            Ok(OK)
+            Ok(Outcome::Ok)
         })
     }
 }
 
 pub unsafe fn enter_step_mode<M: Model>(instance: fmi3Instance) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3EnterStepMode", |inst| {
+        call::<M>(instance, "fmi3EnterStepMode", |inst| {
             inst.inner.enter_step_mode()?;
-            Ok(OK)
+            Ok(Outcome::Ok)
         })
     }
 }
 
 pub unsafe fn terminate<M: Model>(instance: fmi3Instance) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3Terminate", |inst| {
+        call::<M>(instance, "fmi3Terminate", |inst| {
             inst.inner.terminate()?;
-            Ok(OK)
+            Ok(Outcome::Ok)
         })
     }
 }
 
 pub unsafe fn reset<M: Model>(instance: fmi3Instance) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3Reset", |inst| {
+        call::<M>(instance, "fmi3Reset", |inst| {
             inst.inner.reset();
-            Ok(OK)
+            Ok(Outcome::Ok)
         })
     }
 }
@@ -372,11 +249,11 @@ macro_rules! getter {
             n_values: usize,
         ) -> fmi3Status {
             unsafe {
-                guard::<M>(instance, $fmi, |inst| {
+                call::<M>(instance, $fmi, |inst| {
                     let vrs = slice(vrs, n_vrs, "valueReferences")?;
                     let out = slice_mut(values, n_values, "values")?;
                     inst.inner.$method(vrs, out)?;
-                    Ok(OK)
+                    Ok(Outcome::Ok)
                 })
             }
         }
@@ -393,11 +270,11 @@ macro_rules! setter {
             n_values: usize,
         ) -> fmi3Status {
             unsafe {
-                guard::<M>(instance, $fmi, |inst| {
+                call::<M>(instance, $fmi, |inst| {
                     let vrs = slice(vrs, n_vrs, "valueReferences")?;
                     let vals = slice(values, n_values, "values")?;
                     inst.inner.$method(vrs, vals)?;
-                    Ok(OK)
+                    Ok(Outcome::Ok)
                 })
             }
         }
@@ -422,12 +299,12 @@ pub unsafe fn set_boolean<M: Model>(
     n_values: usize,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3SetBoolean", |inst| {
+        call::<M>(instance, "fmi3SetBoolean", |inst| {
             let vrs = slice(vrs, n_vrs, "valueReferences")?;
             let bytes = slice(values as *const u8, n_values, "values")?;
             let vals: Vec<bool> = bytes.iter().map(|b| *b != 0).collect();
             inst.inner.set_boolean(vrs, &vals)?;
-            Ok(OK)
+            Ok(Outcome::Ok)
         })
     }
 }
@@ -440,18 +317,10 @@ pub unsafe fn get_string<M: Model>(
     n_values: usize,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3GetString", |inst| {
+        call::<M>(instance, "fmi3GetString", |inst| {
             let vrs = slice(vrs, n_vrs, "valueReferences")?;
             let out = slice_mut(values, n_values, "values")?;
-            let strings = inst.inner.get_string(vrs, out.len())?;
-            inst.strings = strings
-                .into_iter()
-                .map(|s| CString::new(s.replace('\0', " ")).unwrap_or_default())
-                .collect();
-            for (o, s) in out.iter_mut().zip(&inst.strings) {
-                *o = s.as_ptr();
-            }
-            Ok(OK)
+            super::get_strings(inst, vrs, out)
         })
     }
 }
@@ -464,21 +333,15 @@ pub unsafe fn set_string<M: Model>(
     n_values: usize,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3SetString", |inst| {
+        call::<M>(instance, "fmi3SetString", |inst| {
             let vrs = slice(vrs, n_vrs, "valueReferences")?;
             let ptrs = slice(values, n_values, "values")?;
-            let mut vals = Vec::with_capacity(ptrs.len());
-            for &p in ptrs {
-                vals.push(c_str(p, "values[i]")?);
-            }
-            inst.inner.set_string(vrs, &vals)?;
-            Ok(OK)
+            super::set_strings(inst, vrs, ptrs)
         })
     }
 }
 
-/// Get/Set of a type this FMU has no variables of (Float32, Int8..UInt64, Binary, Clock):
-/// an empty call succeeds, any value reference is unknown or of another type.
+/// Get/Set of a type this FMU has no variables of (Float32, Int8..UInt64, Binary, Clock).
 pub unsafe fn no_such_type<M: Model>(
     instance: fmi3Instance,
     function: &'static str,
@@ -486,20 +349,9 @@ pub unsafe fn no_such_type<M: Model>(
     n_vrs: usize,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, function, |inst| {
-            let _ = &inst.inner;
+        call::<M>(instance, function, |inst| {
             let vrs = slice(vrs, n_vrs, "valueReferences")?;
-            match vrs.first() {
-                None => Ok(OK),
-                Some(&vr) => match find(M::variables(), vr) {
-                    None => Err(FmiError::UnknownValueReference(vr)),
-                    Some(v) => Err(FmiError::BadArgument(format!(
-                        "value reference {vr} ({}) is a {}; {function} does not apply",
-                        v.name,
-                        v.base_type()
-                    ))),
-                },
-            }
+            super::no_such_type(inst, function, vrs)
         })
     }
 }
@@ -511,7 +363,7 @@ pub unsafe fn unsupported<M: Model>(
     reason: &'static str,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, function, |_| {
+        call::<M>(instance, function, |_| {
             Err(FmiError::Unsupported { function, reason })
         })
     }
@@ -531,7 +383,7 @@ pub unsafe fn do_step<M: Model>(
         write_out(event_handling_needed, false);
         write_out(terminate_simulation, false);
         write_out(early_return, false);
-        guard::<M>(instance, "fmi3DoStep", |inst| {
+        call::<M>(instance, "fmi3DoStep", |inst| {
             // On refusal lastSuccessfulTime stays at the communication point: nothing moved.
             write_out(last_successful_time, inst.inner.time());
             let r = inst
@@ -539,23 +391,12 @@ pub unsafe fn do_step<M: Model>(
                 .do_step(current_communication_point, communication_step_size)?;
             write_out(last_successful_time, r.last_successful_time);
             Ok(if r.warning {
-                fmi3Status_fmi3Warning
+                Outcome::Warning
             } else {
-                OK
+                Outcome::Ok
             })
         })
     }
-}
-
-fn owns<M: Model>(inst: &FfiInstance<M>, state: fmi3FMUState) -> Result<usize, FmiError> {
-    inst.states
-        .iter()
-        .position(|s| *s as fmi3FMUState == state)
-        .ok_or_else(|| {
-            FmiError::BadState(
-                "pointer is not an FMU state of this instance (or was freed)".to_owned(),
-            )
-        })
 }
 
 pub unsafe fn get_fmu_state<M: Model>(
@@ -563,54 +404,16 @@ pub unsafe fn get_fmu_state<M: Model>(
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3GetFMUState", |inst| {
-            if state.is_null() {
-                return Err(FmiError::NullPointer("FMUState"));
-            }
-            let current = *state;
-            if current.is_null() {
-                let snap = inst.inner.get_state()?;
-                return store_state(inst, state, snap);
-            }
-            let i = owns(inst, current)?;
-            // SAFETY: registered, hence live; overwritten in place.
-            inst.inner.get_state_into(&mut *inst.states[i])?;
-            Ok(OK)
+        call::<M>(instance, "fmi3GetFMUState", |inst| {
+            super::get_fmu_state(inst, state)
         })
     }
 }
 
-/// Puts `snap` where `*state` points: overwrites one of ours, or allocates a new one.
-unsafe fn store_state<M: Model>(
-    inst: &mut FfiInstance<M>,
-    state: *mut fmi3FMUState,
-    snap: Snapshot<M>,
-) -> Result<fmi3Status, FmiError> {
-    unsafe {
-        let current = *state;
-        if !current.is_null() {
-            let i = owns(inst, current)?;
-            *inst.states[i] = snap;
-        } else {
-            let p = Box::into_raw(Box::new(snap));
-            inst.states.push(p);
-            *state = p as fmi3FMUState;
-        }
-    }
-    Ok(OK)
-}
-
 pub unsafe fn set_fmu_state<M: Model>(instance: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3SetFMUState", |inst| {
-            if state.is_null() {
-                return Err(FmiError::NullPointer("FMUState"));
-            }
-            let i = owns(inst, state)?;
-            // SAFETY: registered, hence live.
-            let snap = &*inst.states[i];
-            inst.inner.set_state(snap);
-            Ok(OK)
+        call::<M>(instance, "fmi3SetFMUState", |inst| {
+            super::set_fmu_state(inst, state)
         })
     }
 }
@@ -620,15 +423,8 @@ pub unsafe fn free_fmu_state<M: Model>(
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3FreeFMUState", |inst| {
-            if state.is_null() || (*state).is_null() {
-                return Ok(OK);
-            }
-            let i = owns(inst, *state)?;
-            let p = inst.states.swap_remove(i);
-            drop(Box::from_raw(p));
-            *state = std::ptr::null_mut();
-            Ok(OK)
+        call::<M>(instance, "fmi3FreeFMUState", |inst| {
+            super::free_fmu_state(inst, state)
         })
     }
 }
@@ -639,13 +435,8 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     size: *mut usize,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3SerializedFMUStateSize", |inst| {
-            if size.is_null() {
-                return Err(FmiError::NullPointer("size"));
-            }
-            let i = owns(inst, state)?;
-            *size = (*inst.states[i]).to_bytes().len();
-            Ok(OK)
+        call::<M>(instance, "fmi3SerializedFMUStateSize", |inst| {
+            super::serialized_fmu_state_size(inst, state, size)
         })
     }
 }
@@ -657,19 +448,8 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     size: usize,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3SerializeFMUState", |inst| {
-            let i = owns(inst, state)?;
-            let bytes = (*inst.states[i]).to_bytes();
-            if size < bytes.len() {
-                return Err(FmiError::BadArgument(format!(
-                    "buffer of {size} bytes is smaller than the {} bytes the state needs",
-                    bytes.len()
-                )));
-            }
-            let out = slice_mut(buffer, size, "serializedState")?;
-            out[..bytes.len()].copy_from_slice(&bytes);
-            out[bytes.len()..].fill(0);
-            Ok(OK)
+        call::<M>(instance, "fmi3SerializeFMUState", |inst| {
+            super::serialize_fmu_state(inst, state, buffer, size)
         })
     }
 }
@@ -681,27 +461,22 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     unsafe {
-        guard::<M>(instance, "fmi3DeserializeFMUState", |inst| {
-            if state.is_null() {
-                return Err(FmiError::NullPointer("FMUState"));
-            }
-            let bytes = slice(buffer, size, "serializedState")?;
-            let snap =
-                Snapshot::<M>::from_bytes(bytes).map_err(|e| FmiError::BadState(e.to_string()))?;
-            store_state(inst, state, snap)
+        call::<M>(instance, "fmi3DeserializeFMUState", |inst| {
+            super::deserialize_fmu_state(inst, buffer, size, state)
         })
     }
 }
 
 /// Exports the whole of `fmi3Functions.h` for one model type under the standard's names.
 /// Each signature is checked at compile time against the `fmi3*TYPE` of the FMI headers.
+#[doc(hidden)]
 #[macro_export]
-macro_rules! export_fmu {
+macro_rules! __export_fmi3 {
     ($model:ty) => {
         mod fmi3_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
             use super::*;
-            use $crate::ffi::*;
+            use $crate::ffi::fmi3::*;
             use ::std::ffi::c_char;
             type M = $model;
 
@@ -832,7 +607,7 @@ macro_rules! export_fmu {
             check_type!(fmi3ExitInitializationMode, fmi3ExitInitializationModeTYPE);
 
             // Capabilities this FMU does not declare: fmi3Error with the reason.
-            $crate::__unsupported! {
+            $crate::__fmi3_unsupported! {
                 fmi3EnterEventMode fmi3EnterEventModeTYPE "hasEventMode is false" ();
                 fmi3GetNumberOfVariableDependencies fmi3GetNumberOfVariableDependenciesTYPE "providesPerElementDependencies is false" (_valueReference: fmi3ValueReference, _nDependencies: *mut usize);
                 fmi3GetVariableDependencies fmi3GetVariableDependenciesTYPE "providesPerElementDependencies is false" (_dependent: fmi3ValueReference, _elementIndicesOfDependent: *mut usize, _independents: *mut fmi3ValueReference, _elementIndicesOfIndependents: *mut usize, _dependencyKinds: *mut fmi3DependencyKind, _nDependencies: usize);
@@ -876,7 +651,7 @@ macro_rules! export_fmu {
             }
             check_type!(fmi3Reset, fmi3ResetTYPE);
 
-            $crate::__typed_accessors! {
+            $crate::__fmi3_typed_accessors! {
                 fmi3GetFloat64 get_float64 fmi3Float64 *mut fmi3GetFloat64TYPE;
                 fmi3GetInt32 get_int32 fmi3Int32 *mut fmi3GetInt32TYPE;
                 fmi3GetInt64 get_int64 fmi3Int64 *mut fmi3GetInt64TYPE;
@@ -888,7 +663,7 @@ macro_rules! export_fmu {
                 fmi3SetBoolean set_boolean fmi3Boolean *const fmi3SetBooleanTYPE;
                 fmi3SetString set_string fmi3String *const fmi3SetStringTYPE;
             }
-            $crate::__absent_types! {
+            $crate::__fmi3_absent_types! {
                 fmi3GetFloat32 fmi3Float32 *mut fmi3GetFloat32TYPE;
                 fmi3GetInt8 fmi3Int8 *mut fmi3GetInt8TYPE;
                 fmi3GetUInt8 fmi3UInt8 *mut fmi3GetUInt8TYPE;
@@ -953,8 +728,6 @@ macro_rules! export_fmu {
             }
             check_type!(fmi3SetClock, fmi3SetClockTYPE);
 
-
-
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
                 unsafe { get_fmu_state::<M>(instance, FMUState) }
@@ -1005,29 +778,11 @@ macro_rules! export_fmu {
             }
             check_type!(fmi3DeserializeFMUState, fmi3DeserializeFMUStateTYPE);
 
-
-
-
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
                 unsafe { enter_step_mode::<M>(instance) }
             }
             check_type!(fmi3EnterStepMode, fmi3EnterStepModeTYPE);
-
-
-
-
-
-
-
-
-
-
-
-
-
-
-
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DoStep(
@@ -1061,7 +816,7 @@ macro_rules! export_fmu {
 
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __typed_accessors {
+macro_rules! __fmi3_typed_accessors {
     ($($fmi:ident $inner:ident $t:ident *$m:tt $ty:ident;)*) => {
         $(
             #[no_mangle]
@@ -1081,7 +836,7 @@ macro_rules! __typed_accessors {
 
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __absent_types {
+macro_rules! __fmi3_absent_types {
     ($($fmi:ident $t:ident *$m:tt $ty:ident;)*) => {
         $(
             #[no_mangle]
@@ -1101,7 +856,7 @@ macro_rules! __absent_types {
 
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __unsupported {
+macro_rules! __fmi3_unsupported {
     ($($fmi:ident $ty:ident $reason:literal ($($arg:ident : $t:ty),*);)*) => {
         $(
             #[no_mangle]

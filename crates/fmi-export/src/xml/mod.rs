@@ -1,0 +1,153 @@
+//! `modelDescription.xml` of each FMI version, generated from the variable table and
+//! [`crate::ModelInfo`]: [`fmi3`] and [`fmi2`] share the helpers here and nothing else.
+
+pub mod fmi2;
+pub mod fmi3;
+
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+
+use crate::units;
+use crate::variables::{Causality, Initial, Kind, Variability, Variable};
+
+pub use fmi2::model_description as model_description_fmi2;
+pub use fmi3::model_description;
+
+pub(crate) fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+pub(crate) fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+pub(crate) fn initial(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Approx => "approx",
+        Initial::Calculated => "calculated",
+    }
+}
+
+/// Shortest text that parses back to the same double.
+pub fn real(x: f64) -> String {
+    let s = format!("{x:?}");
+    s.strip_suffix(".0").map(str::to_owned).unwrap_or(s)
+}
+
+pub(crate) type W = Writer<Vec<u8>>;
+
+pub(crate) fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) {
+    let mut e = BytesStart::new(name);
+    for (k, v) in attrs {
+        e.push_attribute((*k, v.as_str()));
+    }
+    w.write_event(Event::Empty(e)).expect("write to Vec");
+}
+
+pub(crate) fn open(w: &mut W, name: &str, attrs: &[(&str, String)]) {
+    let mut e = BytesStart::new(name);
+    for (k, v) in attrs {
+        e.push_attribute((*k, v.as_str()));
+    }
+    w.write_event(Event::Start(e)).expect("write to Vec");
+}
+
+pub(crate) fn close(w: &mut W, name: &str) {
+    w.write_event(Event::End(BytesEnd::new(name)))
+        .expect("write to Vec");
+}
+
+/// A writer with the XML declaration written.
+pub(crate) fn start_document() -> W {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
+        .expect("write to Vec");
+    w
+}
+
+/// The finished document as text, with a final newline.
+pub(crate) fn finish(w: W) -> String {
+    let mut s = String::from_utf8(w.into_inner()).expect("XML is UTF-8");
+    s.push('\n');
+    s
+}
+
+/// `<UnitDefinitions>`: "s" for the independent variable, then every unit a Float64 variable
+/// names, in table order (the same element in both versions).
+pub(crate) fn unit_definitions<M>(w: &mut W, vars: &[Variable<M>]) {
+    let mut used: Vec<&str> = vec!["s"];
+    for v in vars {
+        if let Kind::Float64 { unit: Some(u), .. } = v.kind {
+            if !used.contains(&u) {
+                used.push(u);
+            }
+        }
+    }
+    open(w, "UnitDefinitions", &[]);
+    for u in &used {
+        let b = units::lookup(u).expect("units checked by check_table");
+        open(w, "Unit", &[("name", (*u).into())]);
+        let mut attrs = Vec::new();
+        for (k, e) in [
+            ("kg", b.kg),
+            ("m", b.m),
+            ("s", b.s),
+            ("A", b.a),
+            ("K", b.k),
+            ("rad", b.rad),
+        ] {
+            if e != 0 {
+                attrs.push((k, e.to_string()));
+            }
+        }
+        empty(w, "BaseUnit", &attrs);
+        close(w, "Unit");
+    }
+    close(w, "UnitDefinitions");
+}
+
+/// `(value, name, description)` of each item of an enumeration type.
+type Items = &'static [(i64, &'static str, &'static str)];
+
+/// The enumeration types the table uses, each once: `(name, items)`.
+pub(crate) fn enumeration_types<M>(vars: &[Variable<M>]) -> Vec<(&'static str, Items)> {
+    let mut out: Vec<(&'static str, Items)> = Vec::new();
+    for v in vars {
+        if let Kind::Enumeration {
+            type_name, items, ..
+        } = &v.kind
+        {
+            if !out.iter().any(|(n, _)| n == type_name) {
+                out.push((type_name, items));
+            }
+        }
+    }
+    out
+}
+
+/// The outputs and initial unknowns of `ModelStructure` (the same variables in both versions).
+pub(crate) fn outputs<M>(vars: &[Variable<M>]) -> impl Iterator<Item = &Variable<M>> {
+    vars.iter().filter(|v| v.causality == Causality::Output)
+}
+
+pub(crate) fn initial_unknowns<M>(vars: &[Variable<M>]) -> impl Iterator<Item = &Variable<M>> {
+    vars.iter().filter(|v| {
+        matches!(
+            v.causality,
+            Causality::Output | Causality::CalculatedParameter
+        ) && v.effective_initial() != Some(Initial::Exact)
+    })
+}

@@ -1,0 +1,342 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAMB" guid="{b096064e-0440-e93d-8be1-53b8483be531}" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="RotorAMB" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg.m">
+      <BaseUnit kg="1" m="1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N/(m.s)">
+      <BaseUnit kg="1" s="-3"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="s/m">
+      <BaseUnit m="-1" s="1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Calls and events: mode changes, steps refused or retried"/>
+    <Category name="logStatusWarning" description="Messages of calls that return Warning"/>
+    <Category name="logStatusDiscard" description="Messages of calls that return Discard"/>
+    <Category name="logStatusError" description="Messages of calls that return Error"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="0.05" stepSize="1e-5"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.displacement.x" valueReference="1" description="Displacement of auxiliary bearing A along x" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.velocity.x" valueReference="2" description="Velocity of auxiliary bearing A along x" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.displacement.y" valueReference="3" description="Displacement of auxiliary bearing A along y" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.velocity.y" valueReference="4" description="Velocity of auxiliary bearing A along y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.displacement.x" valueReference="5" description="Displacement of auxiliary bearing B along x" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.velocity.x" valueReference="6" description="Velocity of auxiliary bearing B along x" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.displacement.y" valueReference="7" description="Displacement of auxiliary bearing B along y" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.velocity.y" valueReference="8" description="Velocity of auxiliary bearing B along y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.contactForce.x" valueReference="9" description="Force the rotor exerts on auxiliary bearing A along x (zero out of contact)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.contactForce.y" valueReference="10" description="Force the rotor exerts on auxiliary bearing A along y (zero out of contact)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.contactForce.x" valueReference="11" description="Force the rotor exerts on auxiliary bearing B along x (zero out of contact)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.contactForce.y" valueReference="12" description="Force the rotor exerts on auxiliary bearing B along y (zero out of contact)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotorA.x" valueReference="13" description="Rotor displacement at the node of auxiliary bearing A, x" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotorA.y" valueReference="14" description="Rotor displacement at the node of auxiliary bearing A, y" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotorB.x" valueReference="15" description="Rotor displacement at the node of auxiliary bearing B, x" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotorB.y" valueReference="16" description="Rotor displacement at the node of auxiliary bearing B, y" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotorA.velocity.x" valueReference="17" description="Rotor velocity at the node of auxiliary bearing A, x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotorA.velocity.y" valueReference="18" description="Rotor velocity at the node of auxiliary bearing A, y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotorB.velocity.x" valueReference="19" description="Rotor velocity at the node of auxiliary bearing B, x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotorB.velocity.y" valueReference="20" description="Rotor velocity at the node of auxiliary bearing B, y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambA.force.x" valueReference="21" description="Force of AMB A on the rotor along x (zero after amb.failureTime)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambA.force.y" valueReference="22" description="Force of AMB A on the rotor along y (zero after amb.failureTime)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambB.force.x" valueReference="23" description="Force of AMB B on the rotor along x (zero after amb.failureTime)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambB.force.y" valueReference="24" description="Force of AMB B on the rotor along y (zero after amb.failureTime)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambA.displacement.x" valueReference="25" description="Rotor displacement at AMB A, x" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambA.displacement.y" valueReference="26" description="Rotor displacement at AMB A, y" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambB.displacement.x" valueReference="27" description="Rotor displacement at AMB B, x" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambB.displacement.y" valueReference="28" description="Rotor displacement at AMB B, y" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.normalForce" valueReference="29" description="Normal contact force magnitude f_c at auxiliary bearing A, eq. (3)-(4)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.normalForce" valueReference="30" description="Normal contact force magnitude f_c at auxiliary bearing B, eq. (3)-(4)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.frictionForce" valueReference="31" description="Friction force on the rotor along z x n at auxiliary bearing A (signed)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.frictionForce" valueReference="32" description="Friction force on the rotor along z x n at auxiliary bearing B (signed)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.penetration" valueReference="33" description="Penetration beyond the clearance at auxiliary bearing A (zero out of contact)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.penetration" valueReference="34" description="Penetration beyond the clearance at auxiliary bearing B (zero out of contact)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.eccentricity" valueReference="35" description="Radial excursion of the rotor relative to auxiliary bearing A" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.eccentricity" valueReference="36" description="Radial excursion of the rotor relative to auxiliary bearing B" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.dragTorque" valueReference="37" description="Friction drag torque on the spin at auxiliary bearing A" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.dragTorque" valueReference="38" description="Friction drag torque on the spin at auxiliary bearing B" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="midspan.x" valueReference="39" description="Rotor displacement at mid-span, x" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="midspan.y" valueReference="40" description="Rotor displacement at mid-span, y (up)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="spinSpeed" valueReference="41" description="Spin speed of the rotor (slowed by contact friction)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed" valueReference="42" description="Ω: running (spin) speed at t = 0 [rad/s]. The paper gives no running speed; the  default 500 rad/s (4775 rpm) lies below the rigid-body modes. After t = 0 the spin is a  state: it is only changed by the friction drag torque of the auxiliary-bearing contacts  (no drive torque: the motor is assumed off / torque-free during the events studied)." causality="parameter" variability="fixed">
+      <Real unit="rad/s" min="0" max="5000" start="500"/>
+    </ScalarVariable>
+    <ScalarVariable name="clearance" valueReference="43" description="c_i: radial clearance of auxiliary bearings A and B [m], eq. (2)-(4). Paper: collars allow  0.4 to 0.75 mm; default 0.5 mm." causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0004" max="0.00075" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction" valueReference="44" description="μ: dry (Coulomb) friction coefficient between rotor collar and auxiliary bearing [1].  Not in the paper; 0.1 is typical of lubricated/dry steel on steel rubs." causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="1" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="amb.failureTime" valueReference="45" description="t_f: time from which both AMBs stop acting (coil currents and bias off: no control  force and no negative stiffness), i.e. a rotor drop [s]. Default: never (1e9 s)." causality="parameter" variability="fixed">
+      <Real unit="s" min="0" max="1000000000000" start="1000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="shock.acceleration" valueReference="46" description="a_s: base-motion (housing) acceleration along -y during the shock [m/s²]. In the housing  frame, in which every position of this model is measured, the rotor then feels an  inertial load m·a_s along +y (a positive value throws the rotor towards the top of the  bearings; a negative value adds to gravity). Paper: up to 20 g." causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="-196.13299999999998" max="196.13299999999998" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shock.start" valueReference="47" description="Start time of the rectangular base-motion shock pulse [s]." causality="parameter" variability="fixed">
+      <Real unit="s" min="0" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shock.duration" valueReference="48" description="Duration of the rectangular base-motion shock pulse [s] (0: no shock)." causality="parameter" variability="fixed">
+      <Real unit="s" min="0" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="unbalance" valueReference="49" description="m·e: static unbalance at mid-span [kg m]; force m e Ω² rotating with the spin angle.  Default 3.25e-5 kg m = balance grade G 2.5 for 6.5 kg at 500 rad/s (e = 5 µm)." causality="parameter" variability="fixed">
+      <Real unit="kg.m" min="0" max="0.001" start="3.25e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="amb.kp" valueReference="50" description="k_p: AMB proportional gain, per axis and bearing [N/m]. Paper: 5.1 MN/m." causality="parameter" variability="fixed">
+      <Real unit="N/m" min="0" max="100000000" start="5100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="amb.ki" valueReference="51" description="k_i: AMB integral gain, per axis and bearing [N/(m s)]. Paper: &quot;0.01 MNsm&quot;, read as  0.01 MN/(m s) = 1e4 N/(m s) (the only unit that makes it an integral gain)." causality="parameter" variability="fixed">
+      <Real unit="N/(m.s)" min="0" max="10000000000" start="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="amb.kd" valueReference="52" description="k_d: AMB derivative gain, per axis and bearing [N s/m]. Paper: 0.01 MNs/m = 1e4 N s/m." causality="parameter" variability="fixed">
+      <Real unit="N.s/m" min="0" max="1000000" start="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="amb.negativeStiffness" valueReference="53" description="k_s: AMB negative (open-loop, bias-flux) stiffness per axis and bearing [N/m]. Paper:  3.9 MN/m at 0.8 mm AMB clearance. The net static stiffness is k_p - k_s." causality="parameter" variability="fixed">
+      <Real unit="N/m" min="0" max="100000000" start="3900000"/>
+    </ScalarVariable>
+    <ScalarVariable name="amb.forceCapacity" valueReference="54" description="F_max: force capacity of one AMB along each of its two control axes (at ±45° from the  vertical) [N]. Paper: 2.6 kN. The commanded force per axis saturates at ±F_max." causality="parameter" variability="fixed">
+      <Real unit="N" min="1" max="1000000" start="2600"/>
+    </ScalarVariable>
+    <ScalarVariable name="amb.rolloff" valueReference="55" description="ω_r: AMB force roll-off (first-order low-pass of the actuator/amplifier, applied to the  PID command) [rad/s]. Paper: 275 Hz = 1727.9 rad/s." causality="parameter" variability="fixed">
+      <Real unit="rad/s" min="1" max="10000000" start="1727.8759594743863"/>
+    </ScalarVariable>
+    <ScalarVariable name="amb.clearance" valueReference="56" description="AMB stator/core radial air gap [m]. Paper: 0.8 mm. Only checked: the auxiliary  clearance must be smaller, so that the auxiliary bearings protect the AMBs." causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0001" max="0.005" start="0.0008"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.youngsModulus" valueReference="57" description="E: Young&apos;s modulus of collar and auxiliary bearing in eq. (3)-(4) [Pa] (steel). Bounds:  metals, magnesium (45 GPa) to tungsten carbide (≈ 650 GPa)." causality="parameter" variability="fixed">
+      <Real unit="Pa" min="40000000000" max="700000000000" start="210000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.poissonRatio" valueReference="58" description="ν: Poisson&apos;s ratio of collar and auxiliary bearing in eq. (3) [1] (steel)." causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="0.499" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.length" valueReference="59" description="L_i: axial length of the auxiliary-bearing contact, eq. (3)-(4) [m]. Not in the paper:  10 mm, the width of a thin-section rolling bearing of 40 mm bore." causality="parameter" variability="fixed">
+      <Real unit="m" min="0.001" max="0.1" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.rotorRadius" valueReference="60" description="R_i: outer radius of the rotor collar at A and B, eq. (3)-(4) [m]. Choice: 20 mm (40 mm  collar on the 30 mm shaft). The bearing inner radius is r_i = R_i + c_i." causality="parameter" variability="fixed">
+      <Real unit="m" min="0.015" max="0.05" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.frictionVelocity" valueReference="61" description="v_ε: slip velocity of the regularised Coulomb law, μ f_n v/√(v²+v_ε²) [m/s]." causality="parameter" variability="fixed">
+      <Real unit="m/s" min="1e-6" max="10" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.damping" valueReference="62" description="χ: Hunt-Crossley contact damping factor [s/m], f_n = f(δ)(1 + χ δ̇) with f(δ) from eq.  (3)-(4). Not in the paper (eq. (3) is purely elastic); 5 s/m gives a coefficient of  restitution ≈ 1 - 2χv/3 ≈ 0.67 for the 0.1 m/s impact of a 0.5 mm drop. 0: elastic." causality="parameter" variability="fixed">
+      <Real unit="s/m" min="0" max="1000" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.youngsModulus" valueReference="63" description="E: Young&apos;s modulus of the shaft, eq. (1) [Pa] (steel). Bounds as for the contact: a much  softer shaft would sag more than the clearance under its own weight." causality="parameter" variability="fixed">
+      <Real unit="Pa" min="40000000000" max="700000000000" start="210000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.poissonRatio" valueReference="64" description="ν: Poisson&apos;s ratio of the shaft (shear modulus G = E/(2(1+ν)), Timoshenko) [1]." causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="0.499" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.density" valueReference="65" description="ρ: density of shaft, collars and AMB cores [kg/m³] (steel)." causality="parameter" variability="fixed">
+      <Real unit="kg/m3" min="1000" max="20000" start="7850"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor.dampingRatio" valueReference="66" description="ζ: modal damping ratio of the flexible shaft modes (stationary damping C_r of eq. (1))  [1]. Choice: 0.002, typical of a solid steel shaft with shrink-fitted parts." causality="parameter" variability="fixed">
+      <Real unit="1" min="0" max="0.5" start="0.002"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity" valueReference="67" description="g: gravity along -y [m/s²]." causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0" max="100" start="9.80665"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.maxStep" valueReference="68" description="Largest internal substep out of contact [s] (the linear part is integrated exactly, so  this only bounds how late a contact onset is detected and the explicit AMB saturation)." causality="parameter" variability="fixed">
+      <Real unit="s" min="1e-7" max="0.0001" start="1e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.contactStep" valueReference="69" description="Largest internal substep in contact [s] (implicit first-order-hold contact solve)." causality="parameter" variability="fixed">
+      <Real unit="s" min="1e-8" max="1e-5" start="1e-6"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
