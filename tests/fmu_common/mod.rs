@@ -6,6 +6,8 @@ use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
+pub mod fmi2;
+
 pub use fmi_sys::fmi3::*;
 
 pub const OK: fmi3Status = fmi3Status_fmi3OK;
