@@ -264,3 +264,38 @@ fn debug_logging_categories_are_checked() {
         ERROR
     );
 }
+
+/// Every single-byte corruption of a serialized state, at every position and with two flip
+/// patterns, is refused with a message: the checksum catches each one (FNV-1a's steps are
+/// bijections, `crates/fmi-export/src/hash.rs`), and the instance goes on.
+#[test]
+fn every_single_byte_corruption_of_a_serialized_state_is_refused() {
+    let fmu = Fmu::load(NAME);
+    let i = fmu.instantiate("corrupt");
+    i.init();
+    let f = fmu.vr("contactForce.y");
+    assert_eq!(i.set(&[f], &[-1500.0]), OK);
+    for k in 0..30 {
+        assert_eq!(i.step(k as f64 * 1e-5, 1e-5), OK);
+    }
+    let s = i.get_state();
+    let bytes = i.serialize(s);
+    let (st, good) = i.deserialize(&bytes);
+    assert_eq!(st, OK);
+    assert_eq!(i.free_state(good), OK);
+    for pos in 0..bytes.len() {
+        for flip in [0x01u8, 0xff] {
+            let mut bad = bytes.clone();
+            bad[pos] ^= flip;
+            let (st, p) = i.deserialize(&bad);
+            assert_eq!(st, ERROR, "byte {pos} ^ {flip:#x} accepted");
+            assert!(p.is_null());
+        }
+    }
+    assert!(i.last_message().contains("FMU state"), "{}", i.last_message());
+    // Truncated at every length: refused too.
+    for n in 0..bytes.len() {
+        assert_eq!(i.deserialize(&bytes[..n]).0, ERROR, "{n} bytes");
+    }
+    assert_eq!(i.step(30e-5, 1e-5), OK);
+}
