@@ -15,6 +15,14 @@
 //! discretisations of its own. What is left below H_SUB_MAX / 2^LADDER_LEVELS ≈ 5 fs is not
 //! advanced (relative error ≤ 5e-15 s × the fastest rate, ~1e-8), nor a remainder within 1e-9
 //! of the step (a master's round-off of t, [`COUNT_TOL`]).
+//!
+//! Every finite h > 0 is a step (FMI 3.0 §4.2.1: `fmi3DoStep` with any positive step). A step
+//! shorter than [`H_LADDER_MIN`] (an importer's float remainder of its time grid, 5.2e-18 s)
+//! is advanced exactly by the ZOH of its own length, which the matrix exponential gives for any
+//! h; the ladder's 5 fs resolution would leave up to 5e-6 of a 1 ns step unadvanced. Such a
+//! step is not recorded as the master's typical step, so the steps around it take the path they
+//! take without it. A step of any length above H_SUB_MAX is covered by substeps of at most
+//! H_SUB_MAX: there is no largest step.
 
 use crate::error::BearingError;
 use crate::model::{AxisModel, Mode, N_INPUTS};
@@ -27,12 +35,12 @@ use std::sync::{Arc, OnceLock};
 pub const H_SUB_MAX: f64 = 5.0e-6;
 /// Dyadic bisection levels for locating a mode switch inside a substep.
 pub const EVENT_LEVELS: usize = 8;
-/// Smallest accepted communication step [s].
-pub const H_MIN: f64 = 1.0e-9;
-/// Largest accepted communication step [s].
-pub const H_MAX: f64 = 1.0;
+/// Shortest communication step covered by the shared ladder [s]; a shorter one is advanced by
+/// the exact ZOH of its own length (one matrix exponential per mode on first use).
+pub const H_LADDER_MIN: f64 = 1.0e-9;
 /// Levels of the shared ladder that covers one-off steps (pieces down to 5 µs / 2^30).
 pub const LADDER_LEVELS: usize = 30;
+/// Discretisation slots per engine: the ladder, the master's typical step and two others.
 const CACHE_SLOTS: usize = 4;
 
 /// Inputs held constant over a communication step (ZOH).
@@ -78,7 +86,10 @@ struct Cache {
 }
 
 impl Cache {
-    fn slot_for(&mut self, h: f64, levels: usize) -> usize {
+    /// The slot of step `h` at `levels`, made on first use. When all slots are taken, the next
+    /// one in turn is replaced, except the shared ladder and the slot of the step `keep` (the
+    /// master's typical one): a one-off step must not cost the regular steps their matrices.
+    fn slot_for(&mut self, h: f64, levels: usize, keep: f64) -> usize {
         let bits = h.to_bits();
         if let Some(i) = self
             .slots
@@ -98,8 +109,13 @@ impl Cache {
             self.slots.push(slot);
             self.slots.len() - 1
         } else {
-            let i = self.next_evict;
-            self.next_evict = (self.next_evict + 1) % CACHE_SLOTS;
+            let kept = |s: &Slot| s.levels == LADDER_LEVELS || s.h_bits == keep.to_bits();
+            let mut i = self.next_evict;
+            // At most two of the CACHE_SLOTS (> 2) slots are kept, so this ends.
+            while kept(&self.slots[i]) {
+                i = (i + 1) % CACHE_SLOTS;
+            }
+            self.next_evict = (i + 1) % CACHE_SLOTS;
             self.slots[i] = slot;
             i
         }
@@ -422,13 +438,8 @@ impl ActiveAuxiliaryBearing {
                 value: h,
             });
         }
-        // A master's t_next - t may fall a few ulps short of a bound it meant to hit.
-        if !(H_MIN * (1.0 - 1e-9)..=H_MAX * (1.0 + 1e-9)).contains(&h) {
-            return Err(BearingError::InvalidStep {
-                h,
-                min: H_MIN,
-                max: H_MAX,
-            });
+        if h <= 0.0 {
+            return Err(BearingError::InvalidStep { h });
         }
         for (i, &v) in input.contact_force.iter().enumerate() {
             if !v.is_finite() {
@@ -473,13 +484,16 @@ impl ActiveAuxiliaryBearing {
         // a step of other digits gets discretisations of its own once it repeats (or on the
         // first step: a fixed-step master's first step is its typical one).
         let repeated = hs.to_bits() == self.last_substep.to_bits() || self.last_substep == 0.0;
-        if ticks.count_ones() > 4 && repeated {
-            let slot = self.cache.slot_for(hs, EVENT_LEVELS);
+        let below_ladder = h < H_LADDER_MIN;
+        if below_ladder || (ticks.count_ones() > 4 && repeated) {
+            let slot = self.cache.slot_for(hs, EVENT_LEVELS, self.last_substep);
             for _ in 0..n_sub_i {
                 self.substep(input, slot, hs, EVENT_LEVELS, 1 << EVENT_LEVELS);
             }
         } else {
-            let slot = self.cache.slot_for(h_max_sub, LADDER_LEVELS);
+            let slot = self
+                .cache
+                .slot_for(h_max_sub, LADDER_LEVELS, self.last_substep);
             for _ in 0..n_full as u64 {
                 self.substep(input, slot, h_max_sub, LADDER_LEVELS, 1 << LADDER_LEVELS);
             }
@@ -487,7 +501,9 @@ impl ActiveAuxiliaryBearing {
                 self.substep(input, slot, h_max_sub, LADDER_LEVELS, ticks);
             }
         }
-        self.last_substep = hs;
+        if !below_ladder {
+            self.last_substep = hs;
+        }
         for axis in 0..2 {
             if let Some((i, &v)) = self.state[axis]
                 .iter()

@@ -23,15 +23,11 @@ pub enum BearingError {
         /// The value found.
         value: f64,
     },
-    /// The communication step is outside the supported range.
-    #[error("step size h = {h} s outside the supported range [{min}, {max}] s")]
+    /// The communication step is not positive (every finite h > 0 is a step).
+    #[error("step size h = {h} s is not positive")]
     InvalidStep {
         /// Requested step.
         h: f64,
-        /// Smallest supported step.
-        min: f64,
-        /// Largest supported step.
-        max: f64,
     },
     /// A numerical operation failed (singular matrix, non-converging search).
     #[error("numerical failure: {0}")]

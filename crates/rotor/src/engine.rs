@@ -43,8 +43,14 @@ const INV_FACT: [f64; MICRO_TERMS + 3] = {
     a
 };
 
-/// Largest communication step accepted by [`RotorAmb::step`] [s].
-pub const MAX_STEP: f64 = 1.0;
+/// Longest stretch of a communication step covered at once [s]: a longer step is cut into
+/// equal chunks of at most this, each covered like a step of its own (its base substeps are
+/// then at most `solver.maxStep` as always, and the count per chunk stays small).
+pub const CHUNK_MAX: f64 = 1.0;
+/// Fraction of the finest ladder rung below which a one-off step's remainder is round-off of
+/// its decomposition and dropped; a whole step this short is advanced by the series and not
+/// recorded as the master's typical step.
+const MICRO_MIN: f64 = 1e-9;
 /// Discretisation ladders kept per instance (oldest evicted; a ladder costs ~1 ms to build).
 const MAX_LADDERS: usize = 4;
 
@@ -444,10 +450,10 @@ impl RotorAmb {
         if !h.is_finite() {
             return Err(RotorError::NonFinite { what: "h" });
         }
-        if h <= 0.0 || h > MAX_STEP {
+        if h <= 0.0 {
             return Err(RotorError::InvalidStep {
                 h,
-                reason: format!("must lie in (0, {MAX_STEP}] s"),
+                reason: "must be positive".into(),
             });
         }
         for a in &input.aux {
@@ -459,15 +465,13 @@ impl RotorAmb {
                 return Err(RotorError::NonFinite { what: "input" });
             }
         }
-        let nsub = snap_count(h / self.params.solver_max_step).ceil().max(1.0);
-        if nsub > 1e9 {
-            return Err(RotorError::InvalidStep {
-                h,
-                reason: "too many substeps".into(),
-            });
-        }
-        let nsub = nsub as usize;
-        let dt0 = h / nsub as f64;
+        let nchunk = snap_count(h / CHUNK_MAX).ceil().max(1.0) as usize;
+        let hc = h / nchunk as f64;
+        // At most CHUNK_MAX / 1e-7 = 1e7 base substeps per chunk (solver.maxStep ≥ 1e-7 s).
+        let nsub = snap_count(hc / self.params.solver_max_step).ceil().max(1.0) as usize;
+        let dt0 = hc / nsub as f64;
+        let dtf = self.params.solver_max_step / (1u64 << LADDER_LEVELS) as f64;
+        let sub_resolution = h <= MICRO_MIN * dtf;
         // The linear state is advanced in scratch and copied back only on success; the scalars are
         // restored on failure, so a failed step leaves the state untouched.
         let s_keep = std::mem::take(&mut self.state.s);
@@ -475,7 +479,13 @@ impl RotorAmb {
         self.state.s = s_keep;
         self.state.peak = self.state.normal;
         self.scratch.s.as_mut_slice().copy_from_slice(&self.state.s);
-        let mut res = self.cover(input, t, h, nsub, dt0);
+        let mut res = Ok(());
+        for j in 0..nchunk {
+            res = self.cover(input, t, t + hc * j as f64, hc, nsub, dt0);
+            if res.is_err() {
+                break;
+            }
+        }
         if res.is_ok()
             && (self.scratch.s.iter().any(|v| !v.is_finite()) || !self.state.omega.is_finite())
         {
@@ -485,7 +495,9 @@ impl RotorAmb {
             Ok(()) => {
                 self.state.s.copy_from_slice(self.scratch.s.as_slice());
                 self.state.time = t + h;
-                self.state.last_dt0 = canonical_step(dt0);
+                if !sub_resolution {
+                    self.state.last_dt0 = canonical_step(dt0);
+                }
                 Ok(())
             }
             Err(e) => {
@@ -497,15 +509,17 @@ impl RotorAmb {
         }
     }
 
-    /// Cover [t, t + h]. A step whose base substep dt0 = h/n repeats the previous step's (or is
-    /// `solver.maxStep` itself) uses a ladder built for dt0: n equal base substeps. Any other
-    /// step (a one-off h of an adaptive master) avoids building a ladder (≈ 1 ms): full base
-    /// substeps of `solver.maxStep`, then the remainder as dyadic pieces of the same ladder, then
-    /// a last piece shorter than maxStep/32 by the series of the exponential. Deterministic in
-    /// the (serialized) state, so clones and round trips stay bit-identical.
+    /// Cover [t, t + h] of the step that starts at `tc` (where the inputs hold). A step whose
+    /// base substep dt0 = h/n repeats the previous step's (or is `solver.maxStep` itself) uses a
+    /// ladder built for dt0: n equal base substeps. Any other step (a one-off h of an adaptive
+    /// master) avoids building a ladder (≈ 1 ms): full base substeps of `solver.maxStep`, then
+    /// the remainder as dyadic pieces of the same ladder, then a last piece shorter than
+    /// maxStep/32 by the series of the exponential. Deterministic in the (serialized) state, so
+    /// clones and round trips stay bit-identical.
     fn cover(
         &mut self,
         input: &RotorInput,
+        tc: f64,
         t: f64,
         h: f64,
         nsub: usize,
@@ -517,13 +531,13 @@ impl RotorAmb {
             || c0.to_bits() == canonical_step(base).to_bits()
         {
             for i in 0..nsub {
-                self.base_substep(input, t, t + dt0 * i as f64, dt0, 1 << LADDER_LEVELS)?;
+                self.base_substep(input, tc, t + dt0 * i as f64, dt0, 1 << LADDER_LEVELS)?;
             }
             return Ok(());
         }
         let nfull = snap_count(h / base).floor().max(0.0) as usize;
         for i in 0..nfull {
-            self.base_substep(input, t, t + base * i as f64, base, 1 << LADDER_LEVELS)?;
+            self.base_substep(input, tc, t + base * i as f64, base, 1 << LADDER_LEVELS)?;
         }
         let t1 = t + base * nfull as f64;
         let rem = (h - base * nfull as f64).max(0.0);
@@ -535,12 +549,22 @@ impl RotorAmb {
             .floor()
             .clamp(0.0, ((1u64 << LADDER_LEVELS) - 1) as f64) as u64;
         if ticks > 0 {
-            self.base_substep(input, t, t1, base, ticks)?;
+            self.base_substep(input, tc, t1, base, ticks)?;
         }
         let ta = t1 + dtf * ticks as f64;
         let eps = rem - dtf * ticks as f64;
-        if eps > 1e-9 * dtf {
-            self.micro_step(input, t, ta, ta + eps)?;
+        // A whole step below the threshold (an importer's remainder of its time grid) is still
+        // advanced, over the representable [ta, ta + eps] that the master's clock moves by too
+        // (not at all when ta + eps rounds to ta).
+        if eps > MICRO_MIN * dtf {
+            self.micro_step(input, tc, ta, ta + eps)?;
+        } else if nfull == 0 && ticks == 0 && ta + eps > ta {
+            // The Newton start extrapolates over the last substep; one this short would turn
+            // the round-off of its force change into a wild guess for the next substep.
+            let (fc_prev, dt_prev) = (self.state.fc_prev, self.state.dt_prev);
+            self.micro_step(input, tc, ta, ta + eps)?;
+            self.state.fc_prev = fc_prev;
+            self.state.dt_prev = dt_prev;
         }
         Ok(())
     }

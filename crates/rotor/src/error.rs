@@ -21,7 +21,7 @@ pub enum RotorError {
         /// What was non-finite (`input`, `t`, `h`, `state`).
         what: &'static str,
     },
-    /// The communication step size is not usable (must be finite, > 0 and at most [`crate::MAX_STEP`]).
+    /// The communication step size is not positive (every finite h > 0 is a step).
     #[error("invalid communication step h = {h} s: {reason}")]
     InvalidStep {
         /// The offending step size [s].

@@ -152,10 +152,6 @@ fn misuse_is_rejected() {
         r.step(&good, 1e-5, -1e-5),
         Err(RotorError::InvalidStep { .. })
     ));
-    assert!(matches!(
-        r.step(&good, 1e-5, 10.0),
-        Err(RotorError::InvalidStep { .. })
-    ));
     assert_eq!(r.output(), before);
     // A huge bearing displacement is finite input: the rotor is violently pushed, no panic.
     bad = good;
