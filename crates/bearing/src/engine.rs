@@ -14,7 +14,7 @@
 //! A step with more digits that repeats the previous one (a fixed-step master's 1 µs) gets
 //! discretisations of its own. What is left below H_SUB_MAX / 2^LADDER_LEVELS ≈ 5 fs is not
 //! advanced (relative error ≤ 5e-15 s × the fastest rate, ~1e-8), nor a remainder within 1e-9
-//! of the step (a master's round-off of t, [`COUNT_TOL`]).
+//! of the step (a master's round-off of t, [`aab_stepping::COUNT_TOL`]).
 //!
 //! Every finite h > 0 is a step (FMI 3.0 §4.2.1: `fmi3DoStep` with any positive step). A step
 //! shorter than [`H_LADDER_MIN`] (an importer's float remainder of its time grid, 5.2e-18 s)
@@ -28,6 +28,7 @@ use crate::error::BearingError;
 use crate::model::{AxisModel, Mode, N_INPUTS};
 use crate::params::BearingParams;
 use crate::zoh::Discrete;
+use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
 use serde::{Deserialize, Serialize};
 use std::sync::{Arc, OnceLock};
 
@@ -137,47 +138,6 @@ fn disc<'a>(
         let dt = hs / (1u64 << level) as f64;
         Box::new(Discrete::new(&a, &b, dt))
     })
-}
-
-/// Relative tolerance within which a communication step counts as a whole number of
-/// substeps. A master's `t_next - t` is off its nominal step by the round-off of t
-/// (ulp(t) / h = 1e-11 at t = 0.5 s, h = 10 µs); counted exactly, such a step took a third
-/// substep or 30 femtosecond ladder pieces and ran 10× slower. What this drops is at most
-/// 1e-9 of the step, below the 5e-9 that [`canonical_step`] already allows.
-const COUNT_TOL: f64 = 1e-9;
-
-/// `x` rounded to the nearest integer when within [`COUNT_TOL`] of it (relative).
-fn snap_count(x: f64) -> f64 {
-    let r = x.round();
-    if (x - r).abs() <= COUNT_TOL * r.max(1.0) {
-        r
-    } else {
-        x
-    }
-}
-
-/// The substep the discretisation is built for: `h` rounded to 9 significant decimal digits.
-///
-/// Masters compute the communication step as `t_next - t`, which differs from the nominal
-/// step in its last bits from one step to the next (19 different values over 1e5 steps of
-/// 1 µs); keyed by the exact bits, a new value cost new matrix exponentials. A step written
-/// with at most 9 significant digits (1e-6, 2.5e-5) maps to itself exactly; any other is
-/// advanced over a substep within 5e-9 relative of the true one.
-fn canonical_step(h: f64) -> f64 {
-    if !(h.is_finite() && h > 0.0) {
-        return h;
-    }
-    let k = 8 - h.log10().floor() as i32;
-    if !(0..=300).contains(&k) {
-        return h;
-    }
-    let den = 10f64.powi(k);
-    let q = (h * den).round() / den;
-    if q > 0.0 && (q - h).abs() <= 1e-8 * h {
-        q
-    } else {
-        h
-    }
 }
 
 /// Serialised form: everything that defines the future, nothing derived.
@@ -406,8 +366,6 @@ impl ActiveAuxiliaryBearing {
     pub fn output(&self) -> BearingOutput {
         let l = &self.model.layout;
         let mut o = BearingOutput::default();
-        let t = self.params.piezo.transform_ratio;
-        let vb = 0.5 * self.params.piezo.max_voltage;
         for axis in 0..2 {
             let x = &self.state[axis];
             let m = &self.model;
@@ -415,15 +373,9 @@ impl ActiveAuxiliaryBearing {
             o.velocity[axis] = m.ph(x, l.xb + 1);
             o.actuator_displacement[2 * axis] = m.ph(x, 0);
             o.actuator_displacement[2 * axis + 1] = m.ph(x, l.xar);
-            let u = if self.params.pid.enabled {
-                self.model.u_c(x, self.mode[axis])
-            } else {
-                0.0
-            };
+            let u = self.control_signal(axis);
             o.control_force[axis] = u;
-            let vmax = self.params.piezo.max_voltage;
-            o.voltage[2 * axis] = (vb + u / t).clamp(0.0, vmax);
-            o.voltage[2 * axis + 1] = (vb - u / t).clamp(0.0, vmax);
+            [o.voltage[2 * axis], o.voltage[2 * axis + 1]] = self.stack_voltages(u);
         }
         o
     }
@@ -530,21 +482,30 @@ impl ActiveAuxiliaryBearing {
         Ok(())
     }
 
+    /// PID control signal u_c of `axis` (eq. (18)) [N]; 0 with the PID disabled.
+    fn control_signal(&self, axis: usize) -> f64 {
+        if self.params.pid.enabled {
+            self.model.u_c(&self.state[axis], self.mode[axis])
+        } else {
+            0.0
+        }
+    }
+
+    /// Applied voltages v_in of the two stacks of an axis [V]: the bias v_max/2 plus and minus
+    /// u_c / T, clamped to the amplifier range [0, v_max] (eq. (18)).
+    fn stack_voltages(&self, u: f64) -> [f64; 2] {
+        let t = self.params.piezo.transform_ratio;
+        let vmax = self.params.piezo.max_voltage;
+        let vb = 0.5 * vmax;
+        [(vb + u / t).clamp(0.0, vmax), (vb - u / t).clamp(0.0, vmax)]
+    }
+
     /// Play operator on each stack's voltage; returns the extra stack force T (v_eff − v_in)
     /// applied over the next substep (eq. (6) with v_c the operator's lag).
     fn hysteresis_correction(&mut self, axis: usize) -> [f64; 2] {
         let t = self.params.piezo.transform_ratio;
-        let vmax = self.params.piezo.max_voltage;
         let r = self.params.piezo.hysteresis_width;
-        let u = if self.params.pid.enabled {
-            self.model.u_c(&self.state[axis], self.mode[axis])
-        } else {
-            0.0
-        };
-        let vin = [
-            (0.5 * vmax + u / t).clamp(0.0, vmax),
-            (0.5 * vmax - u / t).clamp(0.0, vmax),
-        ];
+        let vin = self.stack_voltages(self.control_signal(axis));
         let mut out = [0.0; 2];
         for side in 0..2 {
             let y = &mut self.hysteresis_voltage[axis][side];

@@ -19,6 +19,7 @@ use crate::analysis::closed_loop_abscissa;
 use crate::contact::ContactEval;
 use crate::model::{Ladder, Level, Model, LADDER_LEVELS};
 use crate::{RotorError, RotorParams};
+use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
 use nalgebra::{DMatrix, DVector, Matrix4, Vector4};
 use num_complex::Complex64;
 use std::sync::Arc;
@@ -1010,47 +1011,6 @@ impl RotorAmb {
             self.state.peak[b] = self.state.peak[b].max(evals[b].normal);
         }
         Ok(())
-    }
-}
-
-/// Relative tolerance within which a communication step counts as a whole number of base
-/// substeps. A master's `t_next - t` is off its nominal step by the round-off of t
-/// (ulp(t) / h = 1e-11 at t = 0.5 s, h = 10 µs); counted exactly, such a step took two half
-/// substeps off the ladder or a femtosecond series micro-step. What this drops is at most
-/// 1e-9 of the step, below the 5e-9 that [`canonical_step`] already allows.
-const COUNT_TOL: f64 = 1e-9;
-
-/// `x` rounded to the nearest integer when within [`COUNT_TOL`] of it (relative).
-fn snap_count(x: f64) -> f64 {
-    let r = x.round();
-    if (x - r).abs() <= COUNT_TOL * r.max(1.0) {
-        r
-    } else {
-        x
-    }
-}
-
-/// The substep the discretisation is built for: `dt` rounded to 9 significant decimal digits.
-///
-/// Masters compute the communication step as `t_next - t`, which differs from the nominal
-/// step in its last bits from one step to the next (19 different values over 1e5 steps of
-/// 1 µs); keyed by the exact bits, every new value cost a new ladder (a matrix exponential).
-/// A step written with at most 9 significant digits (1e-6, 2.5e-5) maps to itself exactly;
-/// any other is advanced over a substep within 5e-9 relative of the true one.
-fn canonical_step(dt: f64) -> f64 {
-    if !(dt.is_finite() && dt > 0.0) {
-        return dt;
-    }
-    let k = 8 - dt.log10().floor() as i32;
-    if !(0..=300).contains(&k) {
-        return dt;
-    }
-    let den = 10f64.powi(k);
-    let q = (dt * den).round() / den;
-    if q > 0.0 && (q - dt).abs() <= 1e-8 * dt {
-        q
-    } else {
-        dt
     }
 }
 
