@@ -235,30 +235,24 @@ impl TryFrom<Snapshot> for ActiveAuxiliaryBearing {
     type Error = BearingError;
     fn try_from(s: Snapshot) -> Result<Self, BearingError> {
         let mut b = ActiveAuxiliaryBearing::new(&s.params)?;
-        for axis in 0..2 {
-            if s.state[axis].len() != b.model.layout.n {
-                return Err(BearingError::Numerical(format!(
-                    "snapshot state length {} does not match the model ({})",
-                    s.state[axis].len(),
-                    b.model.layout.n
-                )));
-            }
-        }
-        for axis in 0..2 {
-            if s.cavity[axis].len() != 2 * b.model.layout.nn {
-                return Err(BearingError::Numerical(format!(
-                    "snapshot cavity length {} does not match the model ({})",
-                    s.cavity[axis].len(),
-                    2 * b.model.layout.nn
-                )));
-            }
-        }
         b.state = s.state;
         b.cavity = s.cavity;
         b.mode = s.mode;
         b.hysteresis_voltage = s.hysteresis_voltage;
         b.last_substep = s.last_substep;
+        b.validate_state()?;
         Ok(b)
+    }
+}
+
+/// `Err(InvalidState)` naming the first non-finite entry of `v`, if any.
+fn check_finite(what: &str, v: &[f64]) -> Result<(), BearingError> {
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(i) => Err(BearingError::InvalidState(format!(
+            "{what}[{i}] = {} is not finite",
+            v[i]
+        ))),
+        None => Ok(()),
     }
 }
 
@@ -284,6 +278,65 @@ impl ActiveAuxiliaryBearing {
             scratch2: vec![0.0; n],
             backup: [vec![0.0; n], vec![0.0; n]],
         })
+    }
+
+    /// Check every field that a corrupted serialised state could get wrong: the parameters,
+    /// the vector lengths the layout implies, finite values, modes in range, cavities and
+    /// play-operator outputs where a run can take them. Deserialisation calls it; the FMU calls
+    /// it after restoring a serialised FMU state.
+    pub fn validate_state(&self) -> Result<(), BearingError> {
+        self.params.validate()?;
+        let l = &self.model.layout;
+        let vmax = self.params.piezo.max_voltage;
+        let r = self.params.piezo.hysteresis_width;
+        for axis in 0..2 {
+            let name = ["x", "y"][axis];
+            if self.state[axis].len() != l.n {
+                return Err(BearingError::InvalidState(format!(
+                    "state of axis {name} has {} entries, the model {}",
+                    self.state[axis].len(),
+                    l.n
+                )));
+            }
+            if self.cavity[axis].len() != 2 * l.nn {
+                return Err(BearingError::InvalidState(format!(
+                    "cavities of axis {name}: {} entries, the lines have {} nodes",
+                    self.cavity[axis].len(),
+                    2 * l.nn
+                )));
+            }
+            check_finite("state", &self.state[axis])?;
+            check_finite("cavity", &self.cavity[axis])?;
+            if let Some(v) = self.cavity[axis].iter().find(|&&v| v < 0.0) {
+                return Err(BearingError::InvalidState(format!(
+                    "negative cavity volume {v:e} m³ on axis {name}"
+                )));
+            }
+            let m = self.mode[axis];
+            if !(-1..=1).contains(&m.sat) || !(-1..=1).contains(&m.stop) {
+                return Err(BearingError::InvalidState(format!(
+                    "mode of axis {name} out of range: saturation {}, end stop {} (each -1, 0 or 1)",
+                    m.sat, m.stop
+                )));
+            }
+            // The play operator's output stays within r of a voltage in [0, v_max].
+            for &y in &self.hysteresis_voltage[axis] {
+                if !(y.is_finite() && (-r..=vmax + r).contains(&y)) {
+                    return Err(BearingError::InvalidState(format!(
+                        "hysteresis voltage {y} V of axis {name} outside [{}, {}] V",
+                        -r,
+                        vmax + r
+                    )));
+                }
+            }
+        }
+        if !(self.last_substep.is_finite() && self.last_substep >= 0.0) {
+            return Err(BearingError::InvalidState(format!(
+                "last substep {} s is not a step",
+                self.last_substep
+            )));
+        }
+        Ok(())
     }
 
     /// The parameters.
@@ -667,5 +720,66 @@ impl ActiveAuxiliaryBearing {
                 min_level = 0;
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod validate_state_tests {
+    use super::*;
+
+    fn running() -> ActiveAuxiliaryBearing {
+        let mut p = BearingParams::default();
+        p.piezo.hysteresis = true;
+        let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+        let u = BearingInput {
+            contact_force: [1500.0, -700.0],
+            actuator_disturbance: [0.0; 4],
+        };
+        for _ in 0..200 {
+            b.step(&u, 1e-5).unwrap();
+        }
+        b
+    }
+
+    /// Each kind of corruption, applied to a valid state: refused by `validate_state` with a
+    /// message naming it, and by deserialisation.
+    #[test]
+    fn a_valid_state_passes_and_each_corruption_is_refused() {
+        let b = running();
+        b.validate_state().unwrap();
+        let n = b.model.layout.n;
+        type Corrupt = fn(&mut ActiveAuxiliaryBearing);
+        let cases: [(&str, Corrupt); 11] = [
+            ("parameter", |b| b.params.seal.stiffness = f64::NAN),
+            ("entries", |b| b.state[1].push(0.0)),
+            ("entries", |b| {
+                b.cavity[0].pop();
+            }),
+            ("not finite", |b| b.state[0][3] = f64::INFINITY),
+            ("not finite", |b| b.cavity[1][0] = f64::NAN),
+            ("negative cavity", |b| b.cavity[0][1] = -1e-12),
+            ("mode", |b| b.mode[1].sat = 2),
+            ("mode", |b| b.mode[0].stop = -2),
+            ("hysteresis", |b| b.hysteresis_voltage[0][1] = 1e9),
+            ("hysteresis", |b| b.hysteresis_voltage[1][0] = f64::NAN),
+            ("last substep", |b| b.last_substep = -1e-6),
+        ];
+        for (what, corrupt) in cases {
+            let mut c = b.clone();
+            corrupt(&mut c);
+            let e = c.validate_state().unwrap_err().to_string();
+            assert!(e.contains(what), "{what}: {e}");
+            let bytes = postcard::to_allocvec(&c).unwrap();
+            assert!(
+                postcard::from_bytes::<ActiveAuxiliaryBearing>(&bytes).is_err(),
+                "{what}: deserialised"
+            );
+        }
+        assert_eq!(b.state[0].len(), n);
+        let bytes = postcard::to_allocvec(&b).unwrap();
+        postcard::from_bytes::<ActiveAuxiliaryBearing>(&bytes)
+            .unwrap()
+            .validate_state()
+            .unwrap();
     }
 }

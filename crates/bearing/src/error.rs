@@ -32,6 +32,9 @@ pub enum BearingError {
     /// A numerical operation failed (singular matrix, non-converging search).
     #[error("numerical failure: {0}")]
     Numerical(String),
+    /// A state from outside (a deserialised FMU state) that no run of the model reaches.
+    #[error("invalid state: {0}")]
+    InvalidState(String),
     /// Unknown structured parameter name.
     #[error("unknown parameter `{0}`")]
     UnknownParameter(String),

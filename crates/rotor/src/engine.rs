@@ -260,12 +260,8 @@ impl TryFrom<Snapshot> for RotorAmb {
     type Error = RotorError;
     fn try_from(snap: Snapshot) -> Result<RotorAmb, RotorError> {
         let mut r = RotorAmb::new(&snap.params)?;
-        if snap.state.s.len() != r.model.n {
-            return Err(RotorError::Model {
-                reason: "state length does not match the model".into(),
-            });
-        }
         r.state = snap.state;
+        r.validate_state()?;
         Ok(r)
     }
 }
@@ -346,6 +342,53 @@ impl RotorAmb {
             r.state.delta[b] = o.eccentricity[b] - params.clearance;
         }
         Ok(r)
+    }
+
+    /// Check every field that a corrupted serialised state could get wrong: the parameters,
+    /// the state length the model implies, finite values, and the signs a run keeps (normal
+    /// and peak forces, substep lengths). Deserialisation calls it; the FMU calls it after
+    /// restoring a serialised FMU state.
+    pub fn validate_state(&self) -> Result<(), RotorError> {
+        self.params.validate()?;
+        let bad = |what: String| Err(RotorError::InvalidState(what));
+        let st = &self.state;
+        if st.s.len() != self.model.n {
+            return bad(format!(
+                "linear state has {} entries, the model {}",
+                st.s.len(),
+                self.model.n
+            ));
+        }
+        if let Some(i) = st.s.iter().position(|v| !v.is_finite()) {
+            return bad(format!("linear state [{i}] = {} is not finite", st.s[i]));
+        }
+        let finite: [(&str, &[f64]); 8] = [
+            ("spin speed", &[st.omega]),
+            ("spin angle", &[st.phi]),
+            ("contact force", &st.fc),
+            ("previous contact force", &st.fc_prev),
+            ("drag torque", &st.torque),
+            ("penetration", &st.delta),
+            ("friction force", &st.tangential),
+            ("time", &[st.time]),
+        ];
+        for (what, v) in finite {
+            if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+                return bad(format!("{what} {x} is not finite"));
+            }
+        }
+        let non_negative: [(&str, &[f64]); 4] = [
+            ("normal force", &st.normal),
+            ("peak normal force", &st.peak),
+            ("last substep", &[st.dt_prev]),
+            ("last base substep", &[st.last_dt0]),
+        ];
+        for (what, v) in non_negative {
+            if let Some(x) = v.iter().find(|x| !(x.is_finite() && **x >= 0.0)) {
+                return bad(format!("{what} {x} is not finite and non-negative"));
+            }
+        }
+        Ok(())
     }
 
     /// Work counters (substeps, contact solves, Newton iterations) since construction.
@@ -1076,4 +1119,55 @@ fn initial_state(model: &Model, p: &RotorParams) -> Result<DVector<f64>, RotorEr
         return Err(RotorError::NonFinite { what: "state" });
     }
     Ok(s)
+}
+
+#[cfg(test)]
+mod validate_state_tests {
+    use super::*;
+
+    /// Each kind of corruption, applied to a valid state in contact: refused by
+    /// `validate_state` with a message naming it, and by deserialisation.
+    #[test]
+    fn a_valid_state_passes_and_each_corruption_is_refused() {
+        let p = RotorParams {
+            amb_failure_time: 0.0,
+            ..Default::default()
+        };
+        let mut r = RotorAmb::new(&p).unwrap();
+        let mut t = 0.0;
+        for _ in 0..1500 {
+            r.step(&RotorInput::default(), t, 1e-5).unwrap();
+            t += 1e-5;
+        }
+        r.validate_state().unwrap();
+        type Corrupt = fn(&mut RotorAmb);
+        let cases: [(&str, Corrupt); 10] = [
+            ("parameter", |r| r.params.friction = -0.5),
+            ("entries", |r| r.state.s.push(0.0)),
+            ("linear state", |r| r.state.s[5] = f64::NAN),
+            ("spin speed", |r| r.state.omega = f64::INFINITY),
+            ("contact force", |r| r.state.fc[2] = f64::NAN),
+            ("time", |r| r.state.time = f64::NAN),
+            ("normal force", |r| r.state.normal[0] = -1.0),
+            ("peak normal force", |r| r.state.peak[1] = f64::NAN),
+            ("last substep", |r| r.state.dt_prev = -1e-6),
+            ("last base substep", |r| r.state.last_dt0 = f64::INFINITY),
+        ];
+        for (what, corrupt) in cases {
+            let mut c = r.clone();
+            corrupt(&mut c);
+            let e = c.validate_state().unwrap_err().to_string();
+            assert!(e.contains(what), "{what}: {e}");
+            let bytes = postcard::to_allocvec(&c).unwrap();
+            assert!(
+                postcard::from_bytes::<RotorAmb>(&bytes).is_err(),
+                "{what}: deserialised"
+            );
+        }
+        let bytes = postcard::to_allocvec(&r).unwrap();
+        postcard::from_bytes::<RotorAmb>(&bytes)
+            .unwrap()
+            .validate_state()
+            .unwrap();
+    }
 }

@@ -44,6 +44,9 @@ pub enum RotorError {
         /// Remaining residual norm [N].
         residual: f64,
     },
+    /// A state from outside (a deserialised FMU state) that no run of the model reaches.
+    #[error("invalid state: {0}")]
+    InvalidState(String),
     /// A parameter name that the model does not know (by-name access).
     #[error("unknown parameter `{0}`")]
     UnknownParameter(String),

@@ -60,6 +60,37 @@ impl Bearing {
     pub fn engine(&self) -> &ActiveAuxiliaryBearing {
         &self.engine
     }
+
+    /// Check a restored (deserialised) FMU state for what no sequence of FMI calls produces:
+    /// non-finite inputs, parameters outside their bounds (Set refuses both), and an engine
+    /// state that fails [`ActiveAuxiliaryBearing::validate_state`]. The parameters set may
+    /// differ from the engine's before initialisation (a combination half-way through being
+    /// set), so only their bounds are checked.
+    pub fn validate_state(&self) -> Result<(), ModelError> {
+        let refuse = |what: String| Err(ModelError::Fatal(format!("FMU state refused: {what}")));
+        let inputs = self
+            .input
+            .contact_force
+            .iter()
+            .chain(&self.input.actuator_disturbance);
+        if let Some(v) = inputs.into_iter().find(|v| !v.is_finite()) {
+            return refuse(format!("input {v} is not finite"));
+        }
+        for info in aab_bearing::PARAMETERS {
+            let v = self.params.get(info.name).unwrap_or(f64::NAN);
+            if !(v.is_finite() && (info.min..=info.max).contains(&v)) {
+                return refuse(format!(
+                    "parameter {} = {v} outside [{}, {}]",
+                    fmu_name(info.name),
+                    info.min,
+                    info.max
+                ));
+            }
+        }
+        self.engine
+            .validate_state()
+            .or_else(|e| refuse(e.to_string()))
+    }
 }
 
 fn model_error(e: BearingError) -> ModelError {
@@ -660,5 +691,32 @@ mod cavitation_tests {
             m.do_step(0.0, 1e-6).unwrap();
             assert_eq!(m.take_warning(), None);
         }
+    }
+
+    /// A valid state passes, after steps and a serialise/restore; corrupted inputs and
+    /// parameters are refused by the model, the engine's own fields by the engine (tested in
+    /// aab-bearing, where they are reachable).
+    #[test]
+    fn validate_state_passes_a_run_and_refuses_corruption() {
+        let mut m = Bearing::default();
+        m.validate_state().unwrap();
+        m.exit_initialization().unwrap();
+        m.input.contact_force = [900.0, -200.0];
+        for _ in 0..300 {
+            m.do_step(0.0, 1e-5).unwrap();
+        }
+        m.validate_state().unwrap();
+        let back: Bearing = postcard::from_bytes(&postcard::to_allocvec(&m).unwrap()).unwrap();
+        back.validate_state().unwrap();
+
+        let mut bad = m.clone();
+        bad.input.actuator_disturbance[3] = f64::NAN;
+        let e = bad.validate_state().unwrap_err().to_string();
+        assert!(e.contains("input"), "{e}");
+
+        let mut bad = m.clone();
+        bad.params.seal.stiffness = -1.0;
+        let e = bad.validate_state().unwrap_err().to_string();
+        assert!(e.contains("seal.stiffness"), "{e}");
     }
 }

@@ -59,6 +59,40 @@ impl Rotor {
     pub fn engine(&self) -> &RotorAmb {
         &self.engine
     }
+
+    /// Check a restored (deserialised) FMU state for what no sequence of FMI calls produces:
+    /// non-finite inputs, parameters outside their bounds (Set refuses both), an engine state
+    /// that fails [`RotorAmb::validate_state`], and outputs that are not the engine's (they are
+    /// kept, not computed, at a Get).
+    pub fn validate_state(&self) -> Result<(), ModelError> {
+        let refuse = |what: String| Err(ModelError::Fatal(format!("FMU state refused: {what}")));
+        for a in &self.input.aux {
+            if let Some(v) = a
+                .displacement
+                .iter()
+                .chain(&a.velocity)
+                .find(|v| !v.is_finite())
+            {
+                return refuse(format!("input {v} is not finite"));
+            }
+        }
+        for spec in aab_rotor::PARAMETERS {
+            let v = self.params.get(spec.name).unwrap_or(f64::NAN);
+            if !(v.is_finite() && (spec.min..=spec.max).contains(&v)) {
+                return refuse(format!(
+                    "parameter {} = {v} outside [{}, {}]",
+                    spec.name, spec.min, spec.max
+                ));
+            }
+        }
+        self.engine
+            .validate_state()
+            .or_else(|e| refuse(e.to_string()))?;
+        if self.output != self.engine.output() {
+            return refuse("the outputs are not those of the engine's state".into());
+        }
+        Ok(())
+    }
 }
 
 fn model_error(e: RotorError) -> ModelError {
@@ -453,5 +487,39 @@ mod tests {
             let changed = before.iter().zip(&after).filter(|(a, b)| a != b).count();
             assert!(changed <= 1, "{name} changed {changed} parameters");
         }
+    }
+
+    /// A valid state passes, after steps and a serialise/restore; corrupted inputs, parameters
+    /// and kept outputs are refused by the model, the engine's own fields by the engine
+    /// (tested in aab-rotor, where they are reachable).
+    #[test]
+    fn validate_state_passes_a_run_and_refuses_corruption() {
+        let mut m = Rotor::default();
+        m.validate_state().unwrap();
+        m.params.amb_failure_time = 1e-4;
+        m.exit_initialization().unwrap();
+        let mut t = 0.0;
+        for _ in 0..300 {
+            m.do_step(t, 1e-5).unwrap();
+            t += 1e-5;
+        }
+        m.validate_state().unwrap();
+        let back: Rotor = postcard::from_bytes(&postcard::to_allocvec(&m).unwrap()).unwrap();
+        back.validate_state().unwrap();
+
+        let mut bad = m.clone();
+        bad.input.aux[1].velocity[0] = f64::INFINITY;
+        let e = bad.validate_state().unwrap_err().to_string();
+        assert!(e.contains("input"), "{e}");
+
+        let mut bad = m.clone();
+        bad.params.clearance = -1.0;
+        let e = bad.validate_state().unwrap_err().to_string();
+        assert!(e.contains("clearance"), "{e}");
+
+        let mut bad = m.clone();
+        bad.output.spin_speed += 1.0;
+        let e = bad.validate_state().unwrap_err().to_string();
+        assert!(e.contains("outputs"), "{e}");
     }
 }
