@@ -19,6 +19,7 @@ use crate::analysis::closed_loop_abscissa;
 use crate::contact::ContactEval;
 use crate::model::{Ladder, Level, Model, LADDER_LEVELS};
 use crate::{RotorError, RotorParams};
+use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
 use nalgebra::{DMatrix, DVector, Matrix4, Vector4};
 use num_complex::Complex64;
 use std::sync::Arc;
@@ -43,8 +44,14 @@ const INV_FACT: [f64; MICRO_TERMS + 3] = {
     a
 };
 
-/// Largest communication step accepted by [`RotorAmb::step`] [s].
-pub const MAX_STEP: f64 = 1.0;
+/// Longest stretch of a communication step covered at once [s]: a longer step is cut into
+/// equal chunks of at most this, each covered like a step of its own (its base substeps are
+/// then at most `solver.maxStep` as always, and the count per chunk stays small).
+pub const CHUNK_MAX: f64 = 1.0;
+/// Fraction of the finest ladder rung below which a one-off step's remainder is round-off of
+/// its decomposition and dropped; a whole step this short is advanced by the series and not
+/// recorded as the master's typical step.
+const MICRO_MIN: f64 = 1e-9;
 /// Discretisation ladders kept per instance (oldest evicted; a ladder costs ~1 ms to build).
 const MAX_LADDERS: usize = 4;
 
@@ -253,12 +260,8 @@ impl TryFrom<Snapshot> for RotorAmb {
     type Error = RotorError;
     fn try_from(snap: Snapshot) -> Result<RotorAmb, RotorError> {
         let mut r = RotorAmb::new(&snap.params)?;
-        if snap.state.s.len() != r.model.n {
-            return Err(RotorError::Model {
-                reason: "state length does not match the model".into(),
-            });
-        }
         r.state = snap.state;
+        r.validate_state()?;
         Ok(r)
     }
 }
@@ -339,6 +342,53 @@ impl RotorAmb {
             r.state.delta[b] = o.eccentricity[b] - params.clearance;
         }
         Ok(r)
+    }
+
+    /// Check every field that a corrupted serialised state could get wrong: the parameters,
+    /// the state length the model implies, finite values, and the signs a run keeps (normal
+    /// and peak forces, substep lengths). Deserialisation calls it; the FMU calls it after
+    /// restoring a serialised FMU state.
+    pub fn validate_state(&self) -> Result<(), RotorError> {
+        self.params.validate()?;
+        let bad = |what: String| Err(RotorError::InvalidState(what));
+        let st = &self.state;
+        if st.s.len() != self.model.n {
+            return bad(format!(
+                "linear state has {} entries, the model {}",
+                st.s.len(),
+                self.model.n
+            ));
+        }
+        if let Some(i) = st.s.iter().position(|v| !v.is_finite()) {
+            return bad(format!("linear state [{i}] = {} is not finite", st.s[i]));
+        }
+        let finite: [(&str, &[f64]); 8] = [
+            ("spin speed", &[st.omega]),
+            ("spin angle", &[st.phi]),
+            ("contact force", &st.fc),
+            ("previous contact force", &st.fc_prev),
+            ("drag torque", &st.torque),
+            ("penetration", &st.delta),
+            ("friction force", &st.tangential),
+            ("time", &[st.time]),
+        ];
+        for (what, v) in finite {
+            if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+                return bad(format!("{what} {x} is not finite"));
+            }
+        }
+        let non_negative: [(&str, &[f64]); 4] = [
+            ("normal force", &st.normal),
+            ("peak normal force", &st.peak),
+            ("last substep", &[st.dt_prev]),
+            ("last base substep", &[st.last_dt0]),
+        ];
+        for (what, v) in non_negative {
+            if let Some(x) = v.iter().find(|x| !(x.is_finite() && **x >= 0.0)) {
+                return bad(format!("{what} {x} is not finite and non-negative"));
+            }
+        }
+        Ok(())
     }
 
     /// Work counters (substeps, contact solves, Newton iterations) since construction.
@@ -444,10 +494,10 @@ impl RotorAmb {
         if !h.is_finite() {
             return Err(RotorError::NonFinite { what: "h" });
         }
-        if h <= 0.0 || h > MAX_STEP {
+        if h <= 0.0 {
             return Err(RotorError::InvalidStep {
                 h,
-                reason: format!("must lie in (0, {MAX_STEP}] s"),
+                reason: "must be positive".into(),
             });
         }
         for a in &input.aux {
@@ -459,15 +509,13 @@ impl RotorAmb {
                 return Err(RotorError::NonFinite { what: "input" });
             }
         }
-        let nsub = snap_count(h / self.params.solver_max_step).ceil().max(1.0);
-        if nsub > 1e9 {
-            return Err(RotorError::InvalidStep {
-                h,
-                reason: "too many substeps".into(),
-            });
-        }
-        let nsub = nsub as usize;
-        let dt0 = h / nsub as f64;
+        let nchunk = snap_count(h / CHUNK_MAX).ceil().max(1.0) as usize;
+        let hc = h / nchunk as f64;
+        // At most CHUNK_MAX / 1e-7 = 1e7 base substeps per chunk (solver.maxStep ≥ 1e-7 s).
+        let nsub = snap_count(hc / self.params.solver_max_step).ceil().max(1.0) as usize;
+        let dt0 = hc / nsub as f64;
+        let dtf = self.params.solver_max_step / (1u64 << LADDER_LEVELS) as f64;
+        let sub_resolution = h <= MICRO_MIN * dtf;
         // The linear state is advanced in scratch and copied back only on success; the scalars are
         // restored on failure, so a failed step leaves the state untouched.
         let s_keep = std::mem::take(&mut self.state.s);
@@ -475,7 +523,13 @@ impl RotorAmb {
         self.state.s = s_keep;
         self.state.peak = self.state.normal;
         self.scratch.s.as_mut_slice().copy_from_slice(&self.state.s);
-        let mut res = self.cover(input, t, h, nsub, dt0);
+        let mut res = Ok(());
+        for j in 0..nchunk {
+            res = self.cover(input, t, t + hc * j as f64, hc, nsub, dt0);
+            if res.is_err() {
+                break;
+            }
+        }
         if res.is_ok()
             && (self.scratch.s.iter().any(|v| !v.is_finite()) || !self.state.omega.is_finite())
         {
@@ -485,7 +539,9 @@ impl RotorAmb {
             Ok(()) => {
                 self.state.s.copy_from_slice(self.scratch.s.as_slice());
                 self.state.time = t + h;
-                self.state.last_dt0 = canonical_step(dt0);
+                if !sub_resolution {
+                    self.state.last_dt0 = canonical_step(dt0);
+                }
                 Ok(())
             }
             Err(e) => {
@@ -497,15 +553,17 @@ impl RotorAmb {
         }
     }
 
-    /// Cover [t, t + h]. A step whose base substep dt0 = h/n repeats the previous step's (or is
-    /// `solver.maxStep` itself) uses a ladder built for dt0: n equal base substeps. Any other
-    /// step (a one-off h of an adaptive master) avoids building a ladder (≈ 1 ms): full base
-    /// substeps of `solver.maxStep`, then the remainder as dyadic pieces of the same ladder, then
-    /// a last piece shorter than maxStep/32 by the series of the exponential. Deterministic in
-    /// the (serialized) state, so clones and round trips stay bit-identical.
+    /// Cover [t, t + h] of the step that starts at `tc` (where the inputs hold). A step whose
+    /// base substep dt0 = h/n repeats the previous step's (or is `solver.maxStep` itself) uses a
+    /// ladder built for dt0: n equal base substeps. Any other step (a one-off h of an adaptive
+    /// master) avoids building a ladder (≈ 1 ms): full base substeps of `solver.maxStep`, then
+    /// the remainder as dyadic pieces of the same ladder, then a last piece shorter than
+    /// maxStep/32 by the series of the exponential. Deterministic in the (serialized) state, so
+    /// clones and round trips stay bit-identical.
     fn cover(
         &mut self,
         input: &RotorInput,
+        tc: f64,
         t: f64,
         h: f64,
         nsub: usize,
@@ -517,13 +575,13 @@ impl RotorAmb {
             || c0.to_bits() == canonical_step(base).to_bits()
         {
             for i in 0..nsub {
-                self.base_substep(input, t, t + dt0 * i as f64, dt0, 1 << LADDER_LEVELS)?;
+                self.base_substep(input, tc, t + dt0 * i as f64, dt0, 1 << LADDER_LEVELS)?;
             }
             return Ok(());
         }
         let nfull = snap_count(h / base).floor().max(0.0) as usize;
         for i in 0..nfull {
-            self.base_substep(input, t, t + base * i as f64, base, 1 << LADDER_LEVELS)?;
+            self.base_substep(input, tc, t + base * i as f64, base, 1 << LADDER_LEVELS)?;
         }
         let t1 = t + base * nfull as f64;
         let rem = (h - base * nfull as f64).max(0.0);
@@ -535,12 +593,22 @@ impl RotorAmb {
             .floor()
             .clamp(0.0, ((1u64 << LADDER_LEVELS) - 1) as f64) as u64;
         if ticks > 0 {
-            self.base_substep(input, t, t1, base, ticks)?;
+            self.base_substep(input, tc, t1, base, ticks)?;
         }
         let ta = t1 + dtf * ticks as f64;
         let eps = rem - dtf * ticks as f64;
-        if eps > 1e-9 * dtf {
-            self.micro_step(input, t, ta, ta + eps)?;
+        // A whole step below the threshold (an importer's remainder of its time grid) is still
+        // advanced, over the representable [ta, ta + eps] that the master's clock moves by too
+        // (not at all when ta + eps rounds to ta).
+        if eps > MICRO_MIN * dtf {
+            self.micro_step(input, tc, ta, ta + eps)?;
+        } else if nfull == 0 && ticks == 0 && ta + eps > ta {
+            // The Newton start extrapolates over the last substep; one this short would turn
+            // the round-off of its force change into a wild guess for the next substep.
+            let (fc_prev, dt_prev) = (self.state.fc_prev, self.state.dt_prev);
+            self.micro_step(input, tc, ta, ta + eps)?;
+            self.state.fc_prev = fc_prev;
+            self.state.dt_prev = dt_prev;
         }
         Ok(())
     }
@@ -989,47 +1057,6 @@ impl RotorAmb {
     }
 }
 
-/// Relative tolerance within which a communication step counts as a whole number of base
-/// substeps. A master's `t_next - t` is off its nominal step by the round-off of t
-/// (ulp(t) / h = 1e-11 at t = 0.5 s, h = 10 µs); counted exactly, such a step took two half
-/// substeps off the ladder or a femtosecond series micro-step. What this drops is at most
-/// 1e-9 of the step, below the 5e-9 that [`canonical_step`] already allows.
-const COUNT_TOL: f64 = 1e-9;
-
-/// `x` rounded to the nearest integer when within [`COUNT_TOL`] of it (relative).
-fn snap_count(x: f64) -> f64 {
-    let r = x.round();
-    if (x - r).abs() <= COUNT_TOL * r.max(1.0) {
-        r
-    } else {
-        x
-    }
-}
-
-/// The substep the discretisation is built for: `dt` rounded to 9 significant decimal digits.
-///
-/// Masters compute the communication step as `t_next - t`, which differs from the nominal
-/// step in its last bits from one step to the next (19 different values over 1e5 steps of
-/// 1 µs); keyed by the exact bits, every new value cost a new ladder (a matrix exponential).
-/// A step written with at most 9 significant digits (1e-6, 2.5e-5) maps to itself exactly;
-/// any other is advanced over a substep within 5e-9 relative of the true one.
-fn canonical_step(dt: f64) -> f64 {
-    if !(dt.is_finite() && dt > 0.0) {
-        return dt;
-    }
-    let k = 8 - dt.log10().floor() as i32;
-    if !(0..=300).contains(&k) {
-        return dt;
-    }
-    let den = 10f64.powi(k);
-    let q = (dt * den).round() / den;
-    if q > 0.0 && (q - dt).abs() <= 1e-8 * dt {
-        q
-    } else {
-        dt
-    }
-}
-
 /// Body acceleration along y in the housing frame at time t: -g plus the shock pulse.
 fn body_accel(p: &RotorParams, t: f64) -> f64 {
     let shock =
@@ -1092,4 +1119,55 @@ fn initial_state(model: &Model, p: &RotorParams) -> Result<DVector<f64>, RotorEr
         return Err(RotorError::NonFinite { what: "state" });
     }
     Ok(s)
+}
+
+#[cfg(test)]
+mod validate_state_tests {
+    use super::*;
+
+    /// Each kind of corruption, applied to a valid state in contact: refused by
+    /// `validate_state` with a message naming it, and by deserialisation.
+    #[test]
+    fn a_valid_state_passes_and_each_corruption_is_refused() {
+        let p = RotorParams {
+            amb_failure_time: 0.0,
+            ..Default::default()
+        };
+        let mut r = RotorAmb::new(&p).unwrap();
+        let mut t = 0.0;
+        for _ in 0..1500 {
+            r.step(&RotorInput::default(), t, 1e-5).unwrap();
+            t += 1e-5;
+        }
+        r.validate_state().unwrap();
+        type Corrupt = fn(&mut RotorAmb);
+        let cases: [(&str, Corrupt); 10] = [
+            ("parameter", |r| r.params.friction = -0.5),
+            ("entries", |r| r.state.s.push(0.0)),
+            ("linear state", |r| r.state.s[5] = f64::NAN),
+            ("spin speed", |r| r.state.omega = f64::INFINITY),
+            ("contact force", |r| r.state.fc[2] = f64::NAN),
+            ("time", |r| r.state.time = f64::NAN),
+            ("normal force", |r| r.state.normal[0] = -1.0),
+            ("peak normal force", |r| r.state.peak[1] = f64::NAN),
+            ("last substep", |r| r.state.dt_prev = -1e-6),
+            ("last base substep", |r| r.state.last_dt0 = f64::INFINITY),
+        ];
+        for (what, corrupt) in cases {
+            let mut c = r.clone();
+            corrupt(&mut c);
+            let e = c.validate_state().unwrap_err().to_string();
+            assert!(e.contains(what), "{what}: {e}");
+            let bytes = postcard::to_allocvec(&c).unwrap();
+            assert!(
+                postcard::from_bytes::<RotorAmb>(&bytes).is_err(),
+                "{what}: deserialised"
+            );
+        }
+        let bytes = postcard::to_allocvec(&r).unwrap();
+        postcard::from_bytes::<RotorAmb>(&bytes)
+            .unwrap()
+            .validate_state()
+            .unwrap();
+    }
 }

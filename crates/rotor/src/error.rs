@@ -21,7 +21,7 @@ pub enum RotorError {
         /// What was non-finite (`input`, `t`, `h`, `state`).
         what: &'static str,
     },
-    /// The communication step size is not usable (must be finite, > 0 and at most [`crate::MAX_STEP`]).
+    /// The communication step size is not positive (every finite h > 0 is a step).
     #[error("invalid communication step h = {h} s: {reason}")]
     InvalidStep {
         /// The offending step size [s].
@@ -44,6 +44,9 @@ pub enum RotorError {
         /// Remaining residual norm [N].
         residual: f64,
     },
+    /// A state from outside (a deserialised FMU state) that no run of the model reaches.
+    #[error("invalid state: {0}")]
+    InvalidState(String),
     /// A parameter name that the model does not know (by-name access).
     #[error("unknown parameter `{0}`")]
     UnknownParameter(String),
