@@ -244,6 +244,17 @@ pub fn pythonfmu_rotor(dir: &Path) -> PathBuf {
     p
 }
 
+/// One of the project's FMI 2.0 twins (`target/fmu/fmi2/`); tells how to build them.
+pub fn project_fmu2(name: &str) -> PathBuf {
+    let p = repo().join("target/fmu/fmi2").join(format!("{name}.fmu"));
+    assert!(
+        p.is_file(),
+        "{} is missing: run `scripts/build-fmus.sh` first (it builds target/fmu/fmi2/*.fmu)",
+        p.display()
+    );
+    p
+}
+
 /// The project's Python (with fmpy, pythonfmu3); tells how to make it when absent.
 pub fn venv_python() -> PathBuf {
     let p = repo().join(".venv/bin/python");
