@@ -301,11 +301,21 @@ fn ssv(
             continue;
         };
         let Some(t) = ssp_type(v.ty) else { continue };
+        // An SSV Enumeration value is the item name (the SSV schema says so).
+        let text = match value {
+            Value::Int(i) if v.ty == VarType::Enumeration => md
+                .enumeration_items(v)
+                .iter()
+                .find(|(_, x)| x == i)
+                .map(|(n, _)| n.clone())
+                .unwrap_or_else(|| i.to_string()),
+            other => schema_text(other),
+        };
         let _ = writeln!(
             s,
             r#"    <ssv:Parameter name="{}"><ssv:{t} value="{}"/></ssv:Parameter>"#,
             attr(name),
-            attr(&schema_text(value))
+            attr(&text)
         );
     }
     let _ = writeln!(s, "  </ssv:Parameters>");

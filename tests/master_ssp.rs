@@ -167,6 +167,76 @@ fn drop_ssd_and_ssv_validate_against_the_ssp_schemas() {
     );
 }
 
+/// drop.ssp of the FMI 2.0 twins, with an enumeration parameter: the SSV names the item, the
+/// archive validates, and the run repeats the demo's.
+#[test]
+fn drop_ssp_of_the_fmi2_twins_with_an_enumeration() {
+    let d = scratch("drop_ssp_fmi2");
+    project_fmu2("RotorAMB");
+    let o = aab()
+        .args(["demo", "--out", d.to_str().unwrap()])
+        .args([
+            "--fmu-dir",
+            repo().join("target/fmu/fmi2").to_str().unwrap(),
+        ])
+        .args(["--failure-time", "0.002", "--stop-time", "0.02", "--quiet"])
+        .args([
+            "--set",
+            "A.controller=admittance",
+            "--set",
+            "B.controller=3",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let ssp = d.join("drop.ssp");
+    let mut z = zip::ZipArchive::new(std::fs::File::open(&ssp).unwrap()).unwrap();
+    for b in ["A", "B"] {
+        let mut text = String::new();
+        std::io::Read::read_to_string(
+            &mut z.by_name(&format!("resources/{b}.ssv")).unwrap(),
+            &mut text,
+        )
+        .unwrap();
+        assert!(
+            text.contains(
+                r#"<ssv:Parameter name="controller"><ssv:Enumeration value="admittance"/>"#
+            ),
+            "{b}: {text}"
+        );
+    }
+    let mut fmu = Vec::new();
+    std::io::Read::read_to_end(
+        &mut z.by_name("resources/ActiveAuxiliaryBearing.fmu").unwrap(),
+        &mut fmu,
+    )
+    .unwrap();
+    let mut inner = zip::ZipArchive::new(std::io::Cursor::new(fmu)).unwrap();
+    let mut md = String::new();
+    std::io::Read::read_to_string(&mut inner.by_name("modelDescription.xml").unwrap(), &mut md)
+        .unwrap();
+    assert!(
+        md.contains(r#"fmiVersion="2.0""#),
+        "the archive packs the FMI 2.0 twin"
+    );
+    let v = validate(&ssp);
+    assert!(v.status.success(), "{}", String::from_utf8_lossy(&v.stderr));
+    let out = d.join("ssp-pid.csv");
+    let o = aab()
+        .arg("simulate")
+        .arg(&ssp)
+        .args(record_flags(&d.join("pid.csv")))
+        .args(["--quiet", "--output", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        std::fs::read_to_string(&out).unwrap()
+            == std::fs::read_to_string(d.join("pid.csv")).unwrap(),
+        "simulate drop.ssp (FMI 2.0) differs from the demo"
+    );
+}
+
 #[test]
 fn examples_drop_is_what_the_demo_writes() {
     let cli = aab::cli::Cli::try_parse_from(["aab", "demo"]).unwrap();
