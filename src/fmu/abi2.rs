@@ -114,7 +114,7 @@ fn file_uri(dir: &Path) -> String {
 
 impl Abi2 {
     /// Load the library and check that every function the master will call for this model is
-    /// there, that `fmi2GetVersion` says 2.0 and `fmi2GetTypesPlatform` "default".
+    /// there, that `fmi2GetVersion` says 2.0 (or 2.0.x) and `fmi2GetTypesPlatform` "default".
     pub fn load(lib_path: &Path, md: &ModelDescription, fmu: &Path) -> Result<Self> {
         // SAFETY: loading a library runs its initialisers; that is what importing an FMU means.
         let b = unsafe { sys::Fmi2Binding::new(lib_path) }.map_err(|e| Error::LoadFailed {
@@ -167,7 +167,9 @@ impl Abi2 {
         // SAFETY: both take no arguments and return static strings.
         let (version, platform) =
             unsafe { (text(b.fmi2GetVersion()), text(b.fmi2GetTypesPlatform())) };
-        if version.trim() != "2.0" {
+        // The FMI 2.0 header defines fmi2Version as "2.0"; a maintenance release's number
+        // (2.0.x) is the same ABI.
+        if !version.trim().starts_with("2.0") {
             return Err(Error::UnsupportedVersion {
                 path: fmu.to_path_buf(),
                 version: format!("{version} (reported by fmi2GetVersion)"),
