@@ -259,3 +259,27 @@ fn info_shows_the_fmi2_version_guid_and_types() {
     assert_eq!(line("flag")[1], "Boolean");
     assert_eq!(line("label")[1], "String");
 }
+
+/// A message longer than the shim's stack buffer (1024 bytes) is formatted on the heap and
+/// arrives whole: osc2.c logs "instantiated as NAME" with a 3000-character instance name.
+#[test]
+fn long_fmi2_log_messages_arrive_whole() {
+    let d = scratch("fmi2_long_log");
+    let p = osc2_fmu(&d, "Oscillator2.fmu");
+    let name = "N".repeat(3000);
+    let o = run(&[
+        "simulate",
+        "--fmu",
+        &format!("{name}={}", p.display()),
+        "--stop-time",
+        "0.01",
+        "--step",
+        "0.001",
+        "--log",
+        "--quiet",
+    ]);
+    let e = stderr(&o);
+    assert!(o.status.success(), "{e}");
+    let want = format!("[{name}] fmi2OK logEvents: instantiated as {name}\n");
+    assert!(e.contains(&want), "{} bytes of stderr", e.len());
+}
