@@ -135,6 +135,9 @@ impl Model for Bearing {
     const STEP_IS_ATOMIC: bool = true;
     /// Outputs are read from the state at the communication point (`engine.output()`).
     const DIRECT_FEEDTHROUGH: bool = false;
+    fn validate_state(&self) -> Result<(), ModelError> {
+        Bearing::validate_state(self)
+    }
     fn info() -> &'static ModelInfo {
         &INFO
     }
