@@ -422,3 +422,27 @@ fn an_fmi3_instance_is_refused_by_the_fmi2_functions() {
     assert_eq!(unsafe { f2.lib.fmi2DoStep(i3.ptr, 0.0, 1e-5, 1) }, ERROR);
     assert_eq!(i3.step(0.0, 1e-5), fmu_common::OK, "and it is intact");
 }
+
+/// The steps importers send that a model finds inconvenient, through FMI 2.0 too: the float
+/// remainder of a time grid (a few attoseconds) and 2 s (above the rotor's internal maximum of
+/// 1 s; the 10 s case is `fmu_importers`), both FMUs.
+#[test]
+fn fmi2_takes_every_finite_positive_step() {
+    for name in [BEARING, ROTOR] {
+        let f = Fmu2::load(name);
+        let i = f.instantiate(&format!("steps-{name}"));
+        i.init();
+        let mut t = 0.0;
+        for h in [1e-5, 5.2e-18, 1e-18, 1e-5, 2.0, 1e-5] {
+            assert_eq!(
+                i.step(t, h),
+                OK,
+                "{name}: h = {h:e}: {:?}",
+                messages(&i.name)
+            );
+            t += h;
+            let (s, v) = i.get(&[0]);
+            assert_eq!((s, v[0]), (OK, t));
+        }
+    }
+}
