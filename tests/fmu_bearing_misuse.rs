@@ -292,7 +292,11 @@ fn every_single_byte_corruption_of_a_serialized_state_is_refused() {
             assert!(p.is_null());
         }
     }
-    assert!(i.last_message().contains("FMU state"), "{}", i.last_message());
+    assert!(
+        i.last_message().contains("FMU state"),
+        "{}",
+        i.last_message()
+    );
     // Truncated at every length: refused too.
     for n in 0..bytes.len() {
         assert_eq!(i.deserialize(&bytes[..n]).0, ERROR, "{n} bytes");

@@ -41,7 +41,13 @@ fn omsimulator_reads_time_with_every_variable_after_each_step() {
         let vrs = all_float64(&fmu);
         assert_eq!(vrs[0], 0, "{name}: time is declared first, at vr 0");
         let i = fmu.instantiate("oms");
-        assert_eq!(unsafe { fmu.lib.fmi3EnterInitializationMode(i.ptr, true, 1e-4, 0.0, true, 0.01) }, OK);
+        assert_eq!(
+            unsafe {
+                fmu.lib
+                    .fmi3EnterInitializationMode(i.ptr, true, 1e-4, 0.0, true, 0.01)
+            },
+            OK
+        );
         let (s, v) = i.get(&vrs);
         assert_eq!((s, v[0]), (OK, 0.0), "{name}: in Initialization Mode");
         assert_eq!(i.exit_init(), OK);
@@ -52,15 +58,26 @@ fn omsimulator_reads_time_with_every_variable_after_each_step() {
             t += h;
             let (s, v) = i.get(&vrs);
             assert_eq!(s, OK, "{name}: {:?}", errors(&i));
-            assert_eq!(v[0], t, "{name}: time is the FMU's time, the master's own sum");
+            assert_eq!(
+                v[0], t,
+                "{name}: time is the FMU's time, the master's own sum"
+            );
             assert!(v.iter().all(|x| x.is_finite()));
         }
         assert!(errors(&i).is_empty(), "{name}: {:?}", errors(&i));
         // Setting the independent variable stays an error, with its name.
         assert_eq!(i.set(&[0], &[1.0]), ERROR);
-        assert!(i.last_message().contains("independent variable time"), "{}", i.last_message());
+        assert!(
+            i.last_message().contains("independent variable time"),
+            "{}",
+            i.last_message()
+        );
         let mut n = 0i32;
-        assert_eq!(unsafe { fmu.lib.fmi3GetInt32(i.ptr, &0, 1, &mut n, 1) }, ERROR, "time is a Float64");
+        assert_eq!(
+            unsafe { fmu.lib.fmi3GetInt32(i.ptr, &0, 1, &mut n, 1) },
+            ERROR,
+            "time is a Float64"
+        );
     }
 }
 
@@ -72,7 +89,13 @@ fn omsimulator_last_step_of_a_few_attoseconds_is_taken() {
     for name in [BEARING, ROTOR] {
         let fmu = Fmu::load(name);
         let i = fmu.instantiate("tail");
-        assert_eq!(unsafe { fmu.lib.fmi3EnterInitializationMode(i.ptr, false, 0.0, 0.0, true, 0.01) }, OK);
+        assert_eq!(
+            unsafe {
+                fmu.lib
+                    .fmi3EnterInitializationMode(i.ptr, false, 0.0, 0.0, true, 0.01)
+            },
+            OK
+        );
         assert_eq!(i.exit_init(), OK);
         let (h, stop) = (1e-5, 0.01);
         let mut t = 0.0f64;
@@ -81,15 +104,26 @@ fn omsimulator_last_step_of_a_few_attoseconds_is_taken() {
             t += h;
         }
         let remainder = stop - t;
-        assert!(remainder > 0.0 && remainder < 1e-15, "{name}: {remainder:e}");
+        assert!(
+            remainder > 0.0 && remainder < 1e-15,
+            "{name}: {remainder:e}"
+        );
         let y_before = i.get(&all_float64(&fmu)).1;
-        assert_eq!(i.step(t, remainder), OK, "{name}: step of {remainder:e} s: {:?}", i.messages());
+        assert_eq!(
+            i.step(t, remainder),
+            OK,
+            "{name}: step of {remainder:e} s: {:?}",
+            i.messages()
+        );
         let y_after = i.get(&all_float64(&fmu)).1;
         assert_eq!(y_after[0], t + remainder);
         // Over a few attoseconds nothing physical moves measurably: every output within 1e-9 of
         // its own size (a velocity of 1 m/s moves 5e-18 m), none non-finite.
         for (a, b) in y_before.iter().zip(&y_after).skip(1) {
-            assert!((a - b).abs() <= 1e-9 * a.abs().max(1e-300) + 1e-12, "{name}: {a} -> {b}");
+            assert!(
+                (a - b).abs() <= 1e-9 * a.abs().max(1e-300) + 1e-12,
+                "{name}: {a} -> {b}"
+            );
         }
         // And the smallest steps of all, past the stop time's remainder.
         let j = fmu.instantiate("tiny");
@@ -116,7 +150,12 @@ fn a_step_of_ten_seconds_is_taken() {
     }
 }
 
-fn instantiate_flags<'a>(fmu: &'a Fmu, name: &str, event_mode: bool, early_return: bool) -> fmi3Instance {
+fn instantiate_flags<'a>(
+    fmu: &'a Fmu,
+    name: &str,
+    event_mode: bool,
+    early_return: bool,
+) -> fmi3Instance {
     let n = c(name);
     let token = c(&fmu.token());
     unsafe {
@@ -145,14 +184,24 @@ fn event_mode_is_refused_as_the_standard_requires_early_return_is_accepted() {
     let fmu = Fmu::load(BEARING);
     assert!(fmu.xml.contains("hasEventMode=\"false\""));
     assert!(instantiate_flags(&fmu, "ev", true, false).is_null());
-    assert!(fmu.instantiate_with("ev-logged", &fmu.token(), true).is_some());
+    assert!(fmu
+        .instantiate_with("ev-logged", &fmu.token(), true)
+        .is_some());
     let p = instantiate_flags(&fmu, "early", false, true);
     assert!(!p.is_null());
     unsafe {
-        assert_eq!(fmu.lib.fmi3EnterInitializationMode(p, false, 0.0, 0.0, false, 0.0), OK);
+        assert_eq!(
+            fmu.lib
+                .fmi3EnterInitializationMode(p, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
         assert_eq!(fmu.lib.fmi3ExitInitializationMode(p), OK);
         let (mut e, mut term, mut early, mut last) = (true, true, true, 0.0);
-        assert_eq!(fmu.lib.fmi3DoStep(p, 0.0, 1e-5, true, &mut e, &mut term, &mut early, &mut last), OK);
+        assert_eq!(
+            fmu.lib
+                .fmi3DoStep(p, 0.0, 1e-5, true, &mut e, &mut term, &mut early, &mut last),
+            OK
+        );
         assert_eq!((e, term, early, last), (false, false, false, 1e-5));
         fmu.lib.fmi3FreeInstance(p);
     }
@@ -184,7 +233,11 @@ fn terminate_after_a_discarded_step() {
     let y = fmu.vr("auxBearingA.displacement.y");
     assert_eq!(i.set(&[y], &[1e10]), OK);
     assert_eq!(i.step(1e-5, 1e-5), DISCARD);
-    assert_eq!(i.get(&[0]).1[0], 1e-5, "time stays at the last communication point");
+    assert_eq!(
+        i.get(&[0]).1[0],
+        1e-5,
+        "time stays at the last communication point"
+    );
     assert_eq!(unsafe { fmu.lib.fmi3Terminate(i.ptr) }, OK);
     assert_eq!(i.get(&[0]), (OK, vec![1e-5]), "Get in Terminated");
 }
@@ -209,7 +262,9 @@ fn reset_from_every_state_gives_a_fresh_instance() {
     let reference = run(&fmu.instantiate("fresh"));
     let into_state: [(&str, &dyn Fn(&Inst)); 5] = [
         ("Instantiated", &|_| {}),
-        ("Initialization Mode", &|i| assert_eq!(i.enter_init(0.0), OK)),
+        ("Initialization Mode", &|i| {
+            assert_eq!(i.enter_init(0.0), OK)
+        }),
         ("Step Mode", &|i| {
             i.init();
             assert_eq!(i.set(&f, &[-2e3, 5e2]), OK);
@@ -239,7 +294,12 @@ fn reset_from_every_state_gives_a_fresh_instance() {
 #[test]
 fn get_of_every_causality_in_every_state_that_allows_it() {
     let fmu = Fmu::load(BEARING);
-    let vrs = [0, fmu.vr("contactForce.x"), fmu.vr("seal.stiffness"), fmu.vr("displacement.x")];
+    let vrs = [
+        0,
+        fmu.vr("contactForce.x"),
+        fmu.vr("seal.stiffness"),
+        fmu.vr("displacement.x"),
+    ];
     let i = fmu.instantiate("get");
     assert_eq!(i.get(&vrs).0, ERROR, "Instantiated");
     assert_eq!(i.set(&[vrs[1]], &[123.0]), OK);
@@ -248,7 +308,11 @@ fn get_of_every_causality_in_every_state_that_allows_it() {
     assert_eq!(s, OK);
     assert_eq!(in_init[1], 123.0);
     assert_eq!(i.exit_init(), OK);
-    assert_eq!(i.get(&vrs), (OK, in_init.clone()), "outputs right after initialization");
+    assert_eq!(
+        i.get(&vrs),
+        (OK, in_init.clone()),
+        "outputs right after initialization"
+    );
     assert_eq!(i.step(0.0, 1e-5), OK);
     assert_eq!(i.get(&vrs).0, OK);
     assert_eq!(unsafe { fmu.lib.fmi3Terminate(i.ptr) }, OK);
@@ -259,5 +323,9 @@ fn get_of_every_causality_in_every_state_that_allows_it() {
     let j = fmu.instantiate("fixed");
     j.init();
     assert_eq!(j.set(&[vrs[2]], &[1.0]), ERROR);
-    assert!(j.last_message().contains("cannot be set in StepMode"), "{}", j.last_message());
+    assert!(
+        j.last_message().contains("cannot be set in StepMode"),
+        "{}",
+        j.last_message()
+    );
 }

@@ -31,7 +31,14 @@ static INFO: ModelInfo = ModelInfo {
 };
 
 static VARS: [Variable<Bomb>; 2] = [
-    Variable::input(1, "arm", "panic when above 0.5", "1", |m| m.arm, |m, v| m.arm = v),
+    Variable::input(
+        1,
+        "arm",
+        "panic when above 0.5",
+        "1",
+        |m| m.arm,
+        |m, v| m.arm = v,
+    ),
     Variable::output(2, "x", "steps taken", "1", |m| m.x),
 ];
 
@@ -63,7 +70,9 @@ unsafe extern "C" fn logger(
     message: *const std::ffi::c_char,
 ) {
     // SAFETY: the FMU passes a NUL-terminated message valid for the call.
-    let m = unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned();
+    let m = unsafe { CStr::from_ptr(message) }
+        .to_string_lossy()
+        .into_owned();
     LOG.lock().unwrap().push(m);
 }
 
@@ -89,36 +98,60 @@ fn fmi3_panic_is_caught_and_failed_allows_get_reset_and_free() {
         assert!(!p.is_null());
         let ok = fmi3::fmi3Status_fmi3OK;
         let err = fmi3::fmi3Status_fmi3Error;
-        assert_eq!(fmi3::enter_initialization_mode::<Bomb>(p, false, 0.0, 0.0, false, 0.0), ok);
+        assert_eq!(
+            fmi3::enter_initialization_mode::<Bomb>(p, false, 0.0, 0.0, false, 0.0),
+            ok
+        );
         assert_eq!(fmi3::exit_initialization_mode::<Bomb>(p), ok);
         assert_eq!(fmi3::set_float64::<Bomb>(p, &1, 1, &1.0, 1), ok);
         let (mut a, mut b, mut c, mut last) = (false, false, false, -1.0);
-        assert_eq!(fmi3::do_step::<Bomb>(p, 0.0, 1e-3, true, &mut a, &mut b, &mut c, &mut last), err);
+        assert_eq!(
+            fmi3::do_step::<Bomb>(p, 0.0, 1e-3, true, &mut a, &mut b, &mut c, &mut last),
+            err
+        );
         assert_eq!(last, 0.0, "nothing moved");
         let msg = LOG.lock().unwrap().last().cloned().unwrap();
-        assert!(msg.contains("fmi3DoStep") && msg.contains("boom inside the model"), "{msg}");
+        assert!(
+            msg.contains("fmi3DoStep") && msg.contains("boom inside the model"),
+            "{msg}"
+        );
         // Failed: Get answers (diagnosis), Set and DoStep do not, no state can be taken.
         let mut x = -1.0;
         assert_eq!(fmi3::get_float64::<Bomb>(p, &2, 1, &mut x, 1), ok);
         assert_eq!(x, 0.0);
         assert_eq!(fmi3::set_float64::<Bomb>(p, &1, 1, &0.0, 1), err);
-        assert_eq!(fmi3::do_step::<Bomb>(p, 0.0, 1e-3, true, &mut a, &mut b, &mut c, &mut last), err);
+        assert_eq!(
+            fmi3::do_step::<Bomb>(p, 0.0, 1e-3, true, &mut a, &mut b, &mut c, &mut last),
+            err
+        );
         let mut s: *mut c_void = std::ptr::null_mut();
         assert_eq!(fmi3::get_fmu_state::<Bomb>(p, &mut s), err);
         assert!(s.is_null());
         // Reset leads out of Failed; the instance runs again.
         assert_eq!(fmi3::reset::<Bomb>(p), ok);
-        assert_eq!(fmi3::enter_initialization_mode::<Bomb>(p, false, 0.0, 0.0, false, 0.0), ok);
+        assert_eq!(
+            fmi3::enter_initialization_mode::<Bomb>(p, false, 0.0, 0.0, false, 0.0),
+            ok
+        );
         assert_eq!(fmi3::exit_initialization_mode::<Bomb>(p), ok);
-        assert_eq!(fmi3::do_step::<Bomb>(p, 0.0, 1e-3, true, &mut a, &mut b, &mut c, &mut last), ok);
+        assert_eq!(
+            fmi3::do_step::<Bomb>(p, 0.0, 1e-3, true, &mut a, &mut b, &mut c, &mut last),
+            ok
+        );
         // FreeInstance in Failed frees without complaint.
         assert_eq!(fmi3::set_float64::<Bomb>(p, &1, 1, &1.0, 1), ok);
-        assert_eq!(fmi3::do_step::<Bomb>(p, 1e-3, 1e-3, true, &mut a, &mut b, &mut c, &mut last), err);
+        assert_eq!(
+            fmi3::do_step::<Bomb>(p, 1e-3, 1e-3, true, &mut a, &mut b, &mut c, &mut last),
+            err
+        );
         fmi3::free_instance::<Bomb>(p);
         // NULL and foreign pointers are refused, not dereferenced.
         assert_eq!(fmi3::reset::<Bomb>(std::ptr::null_mut()), err);
         let mut garbage = [0u64; 64];
-        assert_eq!(fmi3::reset::<Bomb>(garbage.as_mut_ptr() as *mut c_void), err);
+        assert_eq!(
+            fmi3::reset::<Bomb>(garbage.as_mut_ptr() as *mut c_void),
+            err
+        );
     }
 }
 
@@ -154,7 +187,11 @@ fn fmi2_panic_is_caught_and_failed_allows_get_reset_and_free() {
         assert_eq!(fmi2::set_real::<Bomb>(p, &1, 1, &1.0), ok);
         assert_eq!(fmi2::do_step::<Bomb>(p, 0.0, 1e-3, 1), err);
         let mut x = -1.0;
-        assert_eq!(fmi2::get_real::<Bomb>(p, &2, 1, &mut x), ok, "Get in the error state");
+        assert_eq!(
+            fmi2::get_real::<Bomb>(p, &2, 1, &mut x),
+            ok,
+            "Get in the error state"
+        );
         assert_eq!(x, 0.0);
         let mut s: *mut c_void = std::ptr::null_mut();
         assert_eq!(fmi2::get_fmu_state::<Bomb>(p, &mut s), err);
