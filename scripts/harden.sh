@@ -88,7 +88,7 @@ if [[ $SKIP != *" fuzz "* ]]; then
         FUZZ_CARGO=(cargo)
     fi
     FEATURES=()
-    TARGETS=(model_description ssd fmu_archive zip_entries fmi_calls_bearing)
+    TARGETS=(model_description ssd fmu_archive zip_entries fmi_calls_bearing fmu_state)
     if [ -f target/fmu/RotorAMB.fmu ]; then
         FEATURES=(--features rotor)
         TARGETS+=(fmi_calls_rotor)
