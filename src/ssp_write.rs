@@ -1,5 +1,5 @@
-//! Writing a system as SSP 1.0: `SystemStructure.ssd` (components with their connectors, the
-//! connections, units, the default experiment), one `resources/<component>.ssv` per component
+//! Writing a system as SSP 1.0: `SystemStructure.ssd` (components with their connectors: outputs,
+//! connected inputs, bound parameters; the connections, units, the default experiment), one `resources/<component>.ssv` per component
 //! with its parameter values, and the `.ssp` archive that holds them with the FMUs. What
 //! `ssp.rs` reads back into the same `SystemSpec`.
 //!
@@ -162,9 +162,18 @@ pub fn describe(name: &str, spec: &SystemSpec, exp: &Experiment) -> Result<SspFi
         let _ = writeln!(w, "        <ssd:Connectors>");
         let mut seen = std::collections::HashSet::new();
         for v in &md.variables {
+            // Every output (to record), the inputs a connection drives and the parameters the
+            // SSV binds. An input left open keeps its start value and is no connector: an SSP
+            // tool may take every input connector for a connected one (fmpy 0.3.32's SSP
+            // simulator then feeds it the previous input's source).
             let bound = params[ci].contains_key(&v.name);
-            let interface = matches!(v.causality, Causality::Input | Causality::Output);
-            if !(interface || bound) || v.is_array || !seen.insert(v.name.clone()) {
+            let connected_input = v.causality == Causality::Input
+                && spec
+                    .connections
+                    .iter()
+                    .any(|(_, to)| to.component == *cname && to.variable == v.name);
+            let wanted = bound || connected_input || v.causality == Causality::Output;
+            if !wanted || v.is_array || !seen.insert(v.name.clone()) {
                 continue;
             }
             let Some(t) = ssp_type(v.ty) else { continue };

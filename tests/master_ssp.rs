@@ -274,3 +274,101 @@ fn examples_drop_is_what_the_demo_writes() {
         ]
     );
 }
+
+/// Another SSP tool runs drop.ssp: fmpy's SSP simulator (FMI 2.0 only, so the archive of the FMI
+/// 2.0 twins; Jacobi steps, like `--algorithm jacobi`) reads the SSD, instantiates both FMUs
+/// from `resources/`, applies the SSVs and follows the connections, and every connector it
+/// reports agrees with aab's run of the same archive.
+#[test]
+fn fmpy_ssp_simulator_runs_drop_ssp_like_aab() {
+    let d = scratch("drop_ssp_fmpy");
+    project_fmu2("RotorAMB");
+    // A failure time between grid points: fmpy's clock is t += h, aab's t0 + k h; both must
+    // see the failure in the same step.
+    let o = aab()
+        .args(["demo", "--out", d.to_str().unwrap()])
+        .args([
+            "--fmu-dir",
+            repo().join("target/fmu/fmi2").to_str().unwrap(),
+        ])
+        .args(["--failure-time", "0.002005", "--stop-time", "0.02"])
+        .args(["--step", "1e-5", "--output-interval", "1e-5", "--quiet"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let ssp = d.join("drop.ssp");
+    let ours = d.join("aab.csv");
+    let o = aab()
+        .arg("simulate")
+        .arg(&ssp)
+        .args(["--algorithm", "jacobi", "--quiet", "--output"])
+        .arg(&ours)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let theirs = d.join("fmpy.csv");
+    let o = std::process::Command::new(venv_python())
+        .arg(repo().join("tests/master_support/fmpy_ssp.py"))
+        .arg(&ssp)
+        .arg(&theirs)
+        .args(["0.02", "1e-5"])
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "fmpy: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let (ha, ra) = read_csv(&ours);
+    let (hb, rb) = read_csv(&theirs);
+    // aab's row k is t = k h; fmpy's row k is the step from t = k h, reported at its end.
+    // fmpy's loop `while time < stop` may add one step for the round-off of t += h.
+    assert!(
+        rb.len() >= 2000 && ra.len() == 2001,
+        "{} {}",
+        ra.len(),
+        rb.len()
+    );
+    let mut compared = 0;
+    let mut inputs = 0;
+    let mut worst = 0.0f64;
+    for (j, name) in hb.iter().enumerate().skip(1) {
+        // fmpy reports the connected inputs (copies of outputs aab records) and the bound
+        // parameters too.
+        if !ha.contains(name) {
+            inputs += 1;
+            continue;
+        }
+        let a = column(&ha, &ra, name);
+        let b: Vec<f64> = rb.iter().map(|r| r[j]).collect();
+        let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for k in 0..2000 {
+            // Both run the same FMUs on the same inputs; only the communication points differ,
+            // by the round-off of fmpy's t += h (up to ~3e-16 s at 10 ms), which reaches the
+            // models through their time-dependent terms: 1e-11 of a signal's largest magnitude
+            // before contact, 2.3e-8 after the landing (the stiff contact amplifies it; the
+            // contact force and penetration), asserted at 1e-6. A wrong parameter, connection
+            // or step order differs at order one.
+            let (x, y) = (a[k + 1], b[k]);
+            if scale > 0.0 {
+                worst = worst.max((x - y).abs() / scale);
+            }
+            assert!(
+                (x - y).abs() <= 1e-6 * scale,
+                "{name} at t = {:e}: aab {x:e}, fmpy {y:e} (scale {scale:e})",
+                rb[k][0] + 1e-5
+            );
+            compared += 1;
+        }
+    }
+    assert_eq!(inputs, 12 + 3, "12 connected inputs, 3 bound parameters");
+    assert!(hb.len() > 50, "{} connectors", hb.len());
+    // Not vacuous: the rotor landed on bearing A within the run.
+    let f = column(&ha, &ra, "rotor.auxBearingA.contactForce.y");
+    assert!(f.iter().any(|&v| v < 0.0), "no contact");
+    eprintln!(
+        "compared {compared} values of {} connectors with fmpy: largest difference {worst:e} \
+         of the signal's scale",
+        hb.len() - 1 - inputs
+    );
+}
