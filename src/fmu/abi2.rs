@@ -187,9 +187,12 @@ impl Abi2 {
         Ok(Abi2 { b })
     }
 
-    /// `fmi2Instantiate` as Co-Simulation; null when the FMU refuses. The callbacks must stay
-    /// alive until after `fmi2FreeInstance`.
-    pub fn instantiate(
+    /// `fmi2Instantiate` as Co-Simulation; null when the FMU refuses.
+    ///
+    /// # Safety
+    /// `env` and the returned callbacks must stay where they are until after `free_instance`
+    /// of the returned instance: the FMU keeps the callbacks' pointer and logs with `env`.
+    pub unsafe fn instantiate(
         &self,
         name: &CStr,
         guid: &CStr,

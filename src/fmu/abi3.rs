@@ -131,7 +131,11 @@ impl Abi3 {
     }
 
     /// `fmi3InstantiateCoSimulation`; null when the FMU refuses.
-    pub fn instantiate(
+    ///
+    /// # Safety
+    /// `env` must stay where it is until after `free_instance` of the returned instance: the
+    /// FMU calls the logger with it.
+    pub unsafe fn instantiate(
         &self,
         name: &CStr,
         token: &CStr,

@@ -345,12 +345,17 @@ impl Instance {
         let ctoken = CString::new(token.as_str())
             .map_err(|_| Error::system("instantiationToken contains NUL"))?;
         let resources = fmu.unpacked.root.join("resources");
+        // SAFETY: env (boxed) and the callbacks are kept in the Instance and dropped only
+        // after fmi*FreeInstance (Drop).
         let (ptr, callbacks) = match &fmu.abi {
             Abi::V2(a) => {
-                let (p, cb) = a.instantiate(&cname, &ctoken, &resources, &env)?;
+                let (p, cb) = unsafe { a.instantiate(&cname, &ctoken, &resources, &env)? };
                 (p, Some(cb))
             }
-            Abi::V3(a) => (a.instantiate(&cname, &ctoken, &resources, &env)?, None),
+            Abi::V3(a) => (
+                unsafe { a.instantiate(&cname, &ctoken, &resources, &env)? },
+                None,
+            ),
         };
         if ptr.is_null() {
             return Err(Error::InstantiationFailed {

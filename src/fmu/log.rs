@@ -98,9 +98,4 @@ impl LogEnv {
     pub fn take_last(&self) -> Option<String> {
         self.last_error.lock().ok().and_then(|mut l| l.take())
     }
-
-    /// Whether the FMU logged an error since the last `take_last`.
-    pub fn has_error(&self) -> bool {
-        self.last_error.lock().map(|l| l.is_some()).unwrap_or(false)
-    }
 }

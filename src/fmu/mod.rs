@@ -11,12 +11,12 @@
 //! libpython preload for FMUs that expect the host to carry Python, and one error enum whose
 //! messages name the file and the failing function.
 
-pub mod abi2;
-pub mod abi3;
+mod abi2;
+mod abi3;
 pub mod archive;
 pub mod elf;
 pub mod instance;
-pub mod log;
+mod log;
 pub mod model_description;
 pub mod value;
 
