@@ -150,8 +150,8 @@ fn a_step_of_ten_seconds_is_taken() {
     }
 }
 
-fn instantiate_flags<'a>(
-    fmu: &'a Fmu,
+fn instantiate_flags(
+    fmu: &Fmu,
     name: &str,
     event_mode: bool,
     early_return: bool,
@@ -260,7 +260,8 @@ fn reset_from_every_state_gives_a_fresh_instance() {
             .collect()
     };
     let reference = run(&fmu.instantiate("fresh"));
-    let into_state: [(&str, &dyn Fn(&Inst)); 5] = [
+    type Into<'a> = (&'a str, &'a dyn Fn(&Inst));
+    let into_state: [Into; 5] = [
         ("Instantiated", &|_| {}),
         ("Initialization Mode", &|i| {
             assert_eq!(i.enter_init(0.0), OK)
