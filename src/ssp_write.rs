@@ -6,6 +6,11 @@
 //! SSP 1.0's default experiment has start and stop time only; the communication step and the
 //! output interval, which a run of the master needs to repeat a result bit for bit, travel in an
 //! `ssc:Annotation` of type `org.aab.master` that other tools ignore (SSP 1.0, 2.4.7).
+//!
+//! OMSimulator refuses a system that does not say which of its masters runs it ("internal
+//! error" at import): its vendor annotation `org.openmodelica` on the system, with a fixed-step
+//! master at the communication step, is written too, so that OMSimulator runs `drop.ssp` as it
+//! is; other tools ignore it.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -25,6 +30,10 @@ pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterV
 /// The annotation type and namespace of the master's own experiment settings.
 pub const AAB_ANNOTATION: &str = "org.aab.master";
 pub const NS_AAB: &str = "urn:aab:master:1";
+/// OMSimulator's vendor annotation: type and namespace, as OMSimulator writes them itself.
+pub const OMS_ANNOTATION: &str = "org.openmodelica";
+pub const NS_OMS: &str =
+    "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
 
 /// The experiment the SSD proposes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -238,6 +247,14 @@ pub fn describe(name: &str, spec: &SystemSpec, exp: &Experiment) -> Result<SspFi
             );
         }
         let _ = writeln!(w, "    </ssd:Connections>");
+    }
+    if let Some(h) = exp.step {
+        let _ = writeln!(w, "    <ssd:Annotations>");
+        let _ = writeln!(
+            w,
+            r#"      <ssc:Annotation type="{OMS_ANNOTATION}"><oms:Annotations xmlns:oms="{NS_OMS}"><oms:SimulationInformation><oms:FixedStepMaster description="oms-ma" stepSize="{h:?}"/></oms:SimulationInformation></oms:Annotations></ssc:Annotation>"#
+        );
+        let _ = writeln!(w, "    </ssd:Annotations>");
     }
     let _ = writeln!(w, "  </ssd:System>");
     if !unit_defs.is_empty() {

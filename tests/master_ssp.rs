@@ -372,3 +372,32 @@ fn fmpy_ssp_simulator_runs_drop_ssp_like_aab() {
         hb.len() - 1 - inputs
     );
 }
+
+/// OMSimulator imports an SSD only when its own vendor annotation names the master of the
+/// system ("[NewSystem] internal error" otherwise, with drop.ssp unchanged by any other tool);
+/// the annotation carries the communication step. OMSimulator itself (built from its sources,
+/// docs/master.md) ran the drop from this archive without an error.
+#[test]
+fn omsimulator_refused_drop_ssp_without_its_master_annotation() {
+    let cli = aab::cli::Cli::try_parse_from(["aab", "demo"]).unwrap();
+    let aab::cli::Command::Demo(args) = cli.command else {
+        panic!("not the demo command")
+    };
+    let files = aab::demo_ssp::files(
+        &args,
+        &project_fmu("RotorAMB"),
+        &project_fmu("ActiveAuxiliaryBearing"),
+    )
+    .unwrap();
+    let system = &files.ssd
+        [files.ssd.find("<ssd:System ").unwrap()..files.ssd.find("</ssd:System>").unwrap()];
+    let ann = system
+        .find(r#"<ssc:Annotation type="org.openmodelica">"#)
+        .expect("OMSimulator's annotation on the system");
+    let master = &system[ann..];
+    assert!(master.contains("<oms:FixedStepMaster"), "{master}");
+    assert!(
+        master.contains(&format!(r#"stepSize="{:?}""#, args.step)),
+        "{master}"
+    );
+}
