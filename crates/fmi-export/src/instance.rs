@@ -137,11 +137,12 @@ impl Access {
 }
 
 /// What a DoStep reports besides its status.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct StepResult {
     pub last_successful_time: f64,
-    /// The model raised a warning (logged): the FFI answers `fmi3Warning`.
-    pub warning: bool,
+    /// The model's warning, if it raised one: the ABI logs it under its own function name
+    /// (`logStatusWarning`) and answers Warning.
+    pub warning: Option<String>,
 }
 
 /// One instance of model `M`.
@@ -687,13 +688,10 @@ impl<M: Model> Instance<M> {
         match self.model.do_step(t, step) {
             Ok(()) => {
                 self.time = end;
-                let warning = match self.model.take_warning() {
-                    Some(w) => {
-                        self.log(LogCategory::Warning, &format!("DoStep at t = {t}: {w}"));
-                        true
-                    }
-                    None => false,
-                };
+                let warning = self
+                    .model
+                    .take_warning()
+                    .map(|w| format!("at t = {t}: {w}"));
                 Ok(StepResult {
                     last_successful_time: end,
                     warning,

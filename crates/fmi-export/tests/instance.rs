@@ -338,20 +338,21 @@ fn discard_keeps_the_state_before_the_step() {
         .any(|(c, m)| *c == LogCategory::Discard && m.contains("force too large")));
 }
 
+/// The core hands the warning to the ABI, which logs it under its own function name
+/// (`fmi3DoStep`/`fmi2DoStep`, pinned by `tests/harden_params.rs` on the real FMU).
 #[test]
-fn a_model_warning_is_logged_and_flagged_but_the_step_completes() {
-    let (mut i, log) = stepping();
+fn a_model_warning_is_returned_with_its_time_and_the_step_completes() {
+    let (mut i, _log) = stepping();
     let r = i.do_step(0.0, 1e-3).unwrap();
-    assert!(!r.warning);
+    assert!(r.warning.is_none());
     i.set_float64(&[2], &[2e6]).unwrap();
     let r = i.do_step(1e-3, 1e-3).unwrap();
-    assert!(r.warning);
+    let w = r.warning.expect("a warning");
+    assert!(
+        w.contains("force above 1 MN") && w.contains("t = 0.001"),
+        "{w}"
+    );
     assert_eq!(i.time(), 2e-3);
-    assert!(log
-        .lock()
-        .unwrap()
-        .iter()
-        .any(|(c, m)| *c == LogCategory::Warning && m.contains("force above 1 MN")));
 }
 
 #[test]

@@ -422,8 +422,14 @@ pub unsafe fn do_step<M: Model>(
                 .inner
                 .do_step(current_communication_point, communication_step_size);
             let outcome = match &r {
-                Ok(s) if s.warning => Outcome::Warning,
-                Ok(_) => Outcome::Ok,
+                Ok(s) => match &s.warning {
+                    Some(w) => {
+                        inst.inner
+                            .log(LogCategory::Warning, &format!("fmi2DoStep {w}"));
+                        Outcome::Warning
+                    }
+                    None => Outcome::Ok,
+                },
                 Err(e) => Outcome::from(e),
             };
             inst.extra.last_step = Some(outcome);

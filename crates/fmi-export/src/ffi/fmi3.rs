@@ -390,10 +390,13 @@ pub unsafe fn do_step<M: Model>(
                 .inner
                 .do_step(current_communication_point, communication_step_size)?;
             write_out(last_successful_time, r.last_successful_time);
-            Ok(if r.warning {
-                Outcome::Warning
-            } else {
-                Outcome::Ok
+            Ok(match r.warning {
+                Some(w) => {
+                    inst.inner
+                        .log(LogCategory::Warning, &format!("fmi3DoStep {w}"));
+                    Outcome::Warning
+                }
+                None => Outcome::Ok,
             })
         })
     }
