@@ -30,7 +30,8 @@ pub fn convert(f: aab_bearing::figures::Figure) -> Figure {
 
 pub fn run(out: &Path) -> Result<()> {
     std::fs::create_dir_all(out).map_err(|e| Error::write(out, e))?;
-    let figs = aab_bearing::figures::all_figures();
+    let figs = aab_bearing::figures::all_figures()
+        .map_err(|e| Error::system(format!("the bearing figures: {e}")))?;
     if figs.is_empty() {
         return Err(Error::system("the bearing crate provides no figures"));
     }

@@ -25,7 +25,7 @@ fn main() {
         .nth(2)
         .map(|s| s.parse().unwrap())
         .unwrap_or(60);
-    let set = plant_frf_set(&p, corners);
+    let set = plant_frf_set(&p, corners).expect("the plant set has a frequency response");
     let nom = &set[0].1;
     let passive = nom.gf.clone();
     let pk_pass = band(&nom.grid, &passive, 0.1, 5000.0)

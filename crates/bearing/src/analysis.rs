@@ -173,48 +173,57 @@ pub fn line_frequencies_product_series(p: &BearingParams, f_max: f64, n_terms: u
 }
 
 /// Peaks [rad/s] of |X_b/(T V_l)| of the exact system (eq. 15) below `w_max`.
-pub fn system_frequencies(p: &BearingParams, w_max: f64) -> Vec<f64> {
+pub fn system_frequencies(p: &BearingParams, w_max: f64) -> Result<Vec<f64>, BearingError> {
     let mut q = p.clone();
     q.pid.enabled = false;
-    peaks_hz(10.0, w_max / (2.0 * PI), 6000, |f| {
-        frf(&q, 2.0 * PI * f, None)[1][0].norm()
-    })
-    .into_iter()
-    .map(|f| 2.0 * PI * f)
-    .collect()
+    // The peak search takes a plain magnitude; the first failure is kept and returned.
+    let failure = std::cell::RefCell::new(None);
+    let peaks = peaks_hz(10.0, w_max / (2.0 * PI), 6000, |f| {
+        match frf(&q, 2.0 * PI * f, None) {
+            Ok(h) => h[1][0].norm(),
+            Err(e) => {
+                failure.borrow_mut().get_or_insert(e);
+                f64::NAN
+            }
+        }
+    });
+    match failure.into_inner() {
+        Some(e) => Err(e),
+        None => Ok(peaks.into_iter().map(|f| 2.0 * PI * f).collect()),
+    }
 }
 
 /// Flatness of |X_b/(T V_l)| up to `f` [Hz]: (max over (0, f] / DC value, value at f / DC).
-pub fn flatness(p: &BearingParams, f: f64) -> (f64, f64) {
+pub fn flatness(p: &BearingParams, f: f64) -> Result<(f64, f64), BearingError> {
     let mut q = p.clone();
     q.pid.enabled = false;
-    let dc = frf(&q, 2.0 * PI * 0.1, None)[1][0].norm();
+    let dc = frf(&q, 2.0 * PI * 0.1, None)?[1][0].norm();
     let mut mx: f64 = 0.0;
     for i in 1..=2000 {
         let fi = f * i as f64 / 2000.0;
-        mx = mx.max(frf(&q, 2.0 * PI * fi, None)[1][0].norm());
+        mx = mx.max(frf(&q, 2.0 * PI * fi, None)?[1][0].norm());
     }
-    (mx / dc, frf(&q, 2.0 * PI * f, None)[1][0].norm() / dc)
+    Ok((mx / dc, frf(&q, 2.0 * PI * f, None)?[1][0].norm() / dc))
 }
 
 /// Static gain from u_c to x_b [m/N] (both stacks, eq. (19)) and the PID's static loop gain
 /// g_p · that, plus the derivative path's loop gain near the first system mode.
-pub fn loop_gains(p: &BearingParams) -> (f64, f64, f64) {
+pub fn loop_gains(p: &BearingParams) -> Result<(f64, f64, f64), BearingError> {
     let mut q = p.clone();
     q.pid.enabled = false;
-    let h = frf(&q, 2.0 * PI * 0.1, None);
+    let h = frf(&q, 2.0 * PI * 0.1, None)?;
     // u_c on stack L (+) and stack R (−)
     let g = (h[1][0] - h[1][2]).norm();
-    let w1 = system_frequencies(p, 2.0e4)
+    let w1 = system_frequencies(p, 2.0e4)?
         .first()
         .cloned()
         .unwrap_or(1.0e3);
     let s = C64::new(0.0, w1);
-    let hw = frf(&q, w1, None);
+    let hw = frf(&q, w1, None)?;
     let gw = (hw[1][0] - hw[1][2]).norm();
     let wc = p.pid.cutoff;
     let d = (s * (p.pid.kd * wc) / (s + wc)).norm();
-    (g, p.pid.kp * g, d * gw)
+    Ok((g, p.pid.kp * g, d * gw))
 }
 
 /// Bisection for the pulse duration that makes the bearing peak equal `target` [m]

@@ -19,6 +19,7 @@
 //! The loop, broken at u_c, is L(s) = −K_x(s) G(s) with G = X_b / U_c of the uncontrolled
 //! axis from the exact distributed-line model ([`crate::model::frf`]).
 
+use crate::error::BearingError;
 use crate::model::frf;
 use crate::params::BearingParams;
 use num_complex::Complex64 as C64;
@@ -275,21 +276,21 @@ pub struct PlantFrf {
 
 impl PlantFrf {
     /// Evaluate plant `p` on `grid`.
-    pub fn new(p: &BearingParams, grid: &[f64]) -> PlantFrf {
+    pub fn new(p: &BearingParams, grid: &[f64]) -> Result<PlantFrf, BearingError> {
         let mut q = p.clone();
         q.pid.enabled = false;
         let mut g = Vec::with_capacity(grid.len());
         let mut gf = Vec::with_capacity(grid.len());
         for &w in grid {
-            let h = frf(&q, w, None);
+            let h = frf(&q, w, None)?;
             g.push(h[1][0] - h[1][2]);
             gf.push(h[1][1]);
         }
-        PlantFrf {
+        Ok(PlantFrf {
             grid: grid.to_vec(),
             g,
             gf,
-        }
+        })
     }
     /// Loop transfer L = −K_x G of `law` on the grid.
     pub fn loop_transfer(&self, law: &LinearLaw) -> Vec<C64> {
@@ -318,23 +319,23 @@ impl PlantFrf {
 
 /// Open-loop plant G(jω) = X_b/U_c of one uncontrolled axis (exact distributed line):
 /// u_c acts with + on stack L and − on stack R, eq. (19).
-pub fn plant(p: &BearingParams, omega: f64) -> C64 {
+pub fn plant(p: &BearingParams, omega: f64) -> Result<C64, BearingError> {
     let mut q = p.clone();
     q.pid.enabled = false;
-    let h = frf(&q, omega, None);
-    h[1][0] - h[1][2]
+    let h = frf(&q, omega, None)?;
+    Ok(h[1][0] - h[1][2])
 }
 
 /// Compliance X_b/F_c of the axis to the contact force, with the selected controller closing
 /// the loop if `p.pid.enabled` (exact line).
-pub fn compliance(p: &BearingParams, omega: f64) -> C64 {
-    frf(p, omega, None)[1][1]
+pub fn compliance(p: &BearingParams, omega: f64) -> Result<C64, BearingError> {
+    Ok(frf(p, omega, None)?[1][1])
 }
 
 /// Loop transfer L(jω) = −K_x(jω) G(jω) of controller `law`.
-pub fn loop_transfer(p: &BearingParams, law: &LinearLaw, omega: f64) -> C64 {
+pub fn loop_transfer(p: &BearingParams, law: &LinearLaw, omega: f64) -> Result<C64, BearingError> {
     let s = C64::new(0.0, omega);
-    -law.k_x(s) * plant(p, omega)
+    Ok(-law.k_x(s) * plant(p, omega)?)
 }
 
 /// Log-spaced frequency grid [rad/s] used by the margin analysis: 0.1 Hz to 50 kHz, 6000
@@ -417,8 +418,8 @@ pub fn margins_of(grid: &[f64], l: &[C64]) -> Margins {
 }
 
 /// Margins of `law` on plant `p` (exact line).
-pub fn margins(p: &BearingParams, law: &LinearLaw) -> Margins {
-    PlantFrf::new(p, &analysis_grid()).margins(law)
+pub fn margins(p: &BearingParams, law: &LinearLaw) -> Result<Margins, BearingError> {
+    Ok(PlantFrf::new(p, &analysis_grid())?.margins(law))
 }
 
 /// Names of the Table 1 and Table 2 parameters that the robustness study varies by ±30 %.
@@ -537,19 +538,22 @@ pub fn robust_margins(law: &LinearLaw, plants: &[(String, PlantFrf)]) -> RobustM
 }
 
 /// Frequency responses of [`plant_set`] on [`analysis_grid`] (the first is the nominal plant).
-pub fn plant_frf_set(p: &BearingParams, corners: usize) -> Vec<(String, PlantFrf)> {
+pub fn plant_frf_set(
+    p: &BearingParams,
+    corners: usize,
+) -> Result<Vec<(String, PlantFrf)>, BearingError> {
     let grid = analysis_grid();
     plant_set(p, corners)
         .into_iter()
-        .map(|(n, q)| (n, PlantFrf::new(&q, &grid)))
+        .map(|(n, q)| Ok((n, PlantFrf::new(&q, &grid)?)))
         .collect()
 }
 
 /// Static stiffness of the bearing against the contact force [N/m] with the selected
 /// controller acting (`p.pid.enabled`), from the exact model at 0.01 Hz (an integrator makes
 /// it grow without bound as ω → 0; the value then reports 0.01 Hz).
-pub fn static_stiffness(p: &BearingParams) -> f64 {
-    1.0 / compliance(p, 2.0 * PI * 0.01).norm()
+pub fn static_stiffness(p: &BearingParams) -> Result<f64, BearingError> {
+    Ok(1.0 / compliance(p, 2.0 * PI * 0.01)?.norm())
 }
 
 #[cfg(test)]

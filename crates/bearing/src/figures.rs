@@ -1,6 +1,7 @@
 //! Data of the paper's figures 3, 5, 6, 7 and 8 as plain series; the master renders CSV + PNG.
 
 use crate::analysis::{impulse, ImpulseAt, Trace, PULSE_DURATION, PULSE_FORCE};
+use crate::error::BearingError;
 use crate::line::{line_chain_exact, line_chain_series, sections};
 use crate::model::frf;
 use crate::params::BearingParams;
@@ -117,21 +118,24 @@ pub fn fig3(p: &BearingParams) -> Vec<Figure> {
 }
 
 /// Fig. 5: system frequency response, eq. (15), |X/F| [m/N].
-pub fn fig5(p: &BearingParams) -> Figure {
+pub fn fig5(p: &BearingParams) -> Result<Figure, BearingError> {
     let mut q = p.clone();
     q.pid.enabled = false;
     let f = freqs(1500);
-    let h: Vec<_> = f.iter().map(|&fi| frf(&q, 2.0 * PI * fi, None)).collect();
-    let hs: Vec<_> = f
+    let h = f
+        .iter()
+        .map(|&fi| frf(&q, 2.0 * PI * fi, None))
+        .collect::<Result<Vec<_>, _>>()?;
+    let hs = f
         .iter()
         .map(|&fi| frf(&q, 2.0 * PI * fi, Some(10)))
-        .collect();
+        .collect::<Result<Vec<_>, _>>()?;
     let pick = |label: &str, o: usize, i: usize, src: &Vec<[[C64; 3]; 3]>| Series {
         label: label.into(),
         x: f.clone(),
         y: src.iter().map(|m| m[o][i].norm()).collect(),
     };
-    Figure {
+    Ok(Figure {
         id: "fig5",
         title: "Active auxiliary bearing frequency response (exact line)".into(),
         x_label: "frequency [Hz]".into(),
@@ -145,7 +149,7 @@ pub fn fig5(p: &BearingParams) -> Figure {
             pick("T_dc,xb", 1, 1, &h),
             pick("T_vl,xb series N=10", 1, 0, &hs),
         ],
-    }
+    })
 }
 
 fn time_figs(ids: [&'static str; 3], what: &str, traces: &[(&str, &Trace)]) -> Vec<Figure> {
@@ -175,16 +179,16 @@ fn time_figs(ids: [&'static str; 3], what: &str, traces: &[(&str, &Trace)]) -> V
 }
 
 /// All figures (3a, 3b, 5, 6a-c, 7a-c, 8a-d) with the default parameters.
-pub fn all_figures() -> Vec<Figure> {
+pub fn all_figures() -> Result<Vec<Figure>, BearingError> {
     let p = BearingParams::default();
     let mut v = fig3(&p);
-    v.push(fig5(&p));
+    v.push(fig5(&p)?);
     let h = 1e-6;
     let t_end = 10e-3;
     let mut q = p.clone();
     q.pid.enabled = false;
     let label = format!("10 kN for {} µs", PULSE_DURATION * 1e6);
-    if let Ok(tb) = impulse(
+    let tb = impulse(
         &q,
         ImpulseAt::Bearing,
         PULSE_FORCE,
@@ -192,14 +196,13 @@ pub fn all_figures() -> Vec<Figure> {
         h,
         t_end,
         10,
-    ) {
-        v.extend(time_figs(
-            ["fig6a", "fig6b", "fig6c"],
-            "Impulse at the bearing",
-            &[(&label, &tb)],
-        ));
-    }
-    let open = impulse(
+    )?;
+    v.extend(time_figs(
+        ["fig6a", "fig6b", "fig6c"],
+        "Impulse at the bearing",
+        &[(&label, &tb)],
+    ));
+    let tp = impulse(
         &q,
         ImpulseAt::Piezo,
         PULSE_FORCE,
@@ -207,32 +210,28 @@ pub fn all_figures() -> Vec<Figure> {
         h,
         t_end,
         10,
-    );
-    if let Ok(tp) = &open {
-        v.extend(time_figs(
-            ["fig7a", "fig7b", "fig7c"],
-            "Impulse at the left piezo",
-            &[(&label, tp)],
-        ));
-    }
+    )?;
+    v.extend(time_figs(
+        ["fig7a", "fig7b", "fig7c"],
+        "Impulse at the left piezo",
+        &[(&label, &tp)],
+    ));
     let mut c = p.clone();
     c.pid.enabled = true;
-    if let (Ok(tp), Ok(tc)) = (
-        &open,
-        impulse(
-            &c,
-            ImpulseAt::Piezo,
-            PULSE_FORCE,
-            PULSE_DURATION,
-            h,
-            t_end,
-            10,
-        ),
-    ) {
+    let tc = impulse(
+        &c,
+        ImpulseAt::Piezo,
+        PULSE_FORCE,
+        PULSE_DURATION,
+        h,
+        t_end,
+        10,
+    )?;
+    {
         v.extend(time_figs(
             ["fig8a", "fig8b", "fig8c"],
             "PID closed loop, impulse at the left piezo",
-            &[("PID (paper gains)", &tc), ("uncontrolled", tp)],
+            &[("PID (paper gains)", &tc), ("uncontrolled", &tp)],
         ));
         v.push(Figure {
             id: "fig8d",
@@ -248,5 +247,5 @@ pub fn all_figures() -> Vec<Figure> {
             }],
         });
     }
-    v
+    Ok(v)
 }

@@ -16,6 +16,7 @@
 //! constant 1 that carries the affine terms of lift-off and saturation).
 
 use crate::control::LinearLaw;
+use crate::error::BearingError;
 use crate::line::{line_chain_exact, sections, Section};
 use crate::params::BearingParams;
 use nalgebra::DMatrix;
@@ -517,7 +518,13 @@ impl AxisModel {
 /// (X_l, X_r stack displacements into their lines, X_b along +axis). If the PID is enabled it
 /// closes the loop (the inputs are then disturbance forces on the stacks).
 /// `line` selects the chain matrix: `None` exact, `Some(n)` the N-term series (14).
-pub fn frf(p: &BearingParams, omega: f64, line: Option<usize>) -> [[C64; 3]; 3] {
+/// A singular dynamic-stiffness matrix (an undamped resonance hit exactly) is an error: a zero
+/// response would read as infinite stability margins.
+pub fn frf(
+    p: &BearingParams,
+    omega: f64,
+    line: Option<usize>,
+) -> Result<[[C64; 3]; 3], BearingError> {
     let s = C64::new(0.0, omega);
     let secs = sections(p);
     let chain = match line {
@@ -562,10 +569,7 @@ pub fn frf(p: &BearingParams, omega: f64, line: Option<usize>) -> [[C64; 3]; 3] 
         rhs[(4, 1)] -= kf;
     }
     let m = nalgebra::DMatrix::<C64>::from_fn(5, 5, |i, j| d[i][j]);
-    let inv = m
-        .lu()
-        .solve(&rhs)
-        .unwrap_or_else(|| nalgebra::DMatrix::<C64>::zeros(5, 3));
+    let inv = m.lu().solve(&rhs).ok_or_else(|| singular(omega))?;
     let outs = [0usize, 2, 4];
     let mut h = [[zero; 3]; 3];
     for (o, &io) in outs.iter().enumerate() {
@@ -573,12 +577,18 @@ pub fn frf(p: &BearingParams, omega: f64, line: Option<usize>) -> [[C64; 3]; 3] 
             *v = inv[(io, i)];
         }
     }
-    h
+    Ok(h)
+}
+
+fn singular(omega: f64) -> BearingError {
+    BearingError::Numerical(format!(
+        "singular frequency response at ω = {omega} rad/s (an undamped resonance)"
+    ))
 }
 
 /// Frequency response of the lumped state-space model (physical state) (all plugs in contact, unsaturated),
-/// same convention as [`frf`].
-pub fn frf_lumped(m: &AxisModel, omega: f64) -> [[C64; 3]; 3] {
+/// same convention as [`frf`], and like it an error where the system is singular.
+pub fn frf_lumped(m: &AxisModel, omega: f64) -> Result<[[C64; 3]; 3], BearingError> {
     let (a, b) = m.continuous_physical(Mode::default());
     let n = m.layout.n;
     let s = C64::new(0.0, omega);
@@ -591,10 +601,7 @@ pub fn frf_lumped(m: &AxisModel, omega: f64) -> [[C64; 3]; 3] {
         let col = [1usize, 0, 2][j];
         C64::new(b[(i, col)], 0.0)
     });
-    let x = sys
-        .lu()
-        .solve(&bc)
-        .unwrap_or_else(|| DMatrix::<C64>::zeros(n, 3));
+    let x = sys.lu().solve(&bc).ok_or_else(|| singular(omega))?;
     let l = &m.layout;
     let outs = [Layout::XAL, l.xb, l.xar];
     let mut h = [[C64::new(0.0, 0.0); 3]; 3];
@@ -603,5 +610,5 @@ pub fn frf_lumped(m: &AxisModel, omega: f64) -> [[C64; 3]; 3] {
             h[o][i] = x[(io, i)];
         }
     }
-    h
+    Ok(h)
 }

@@ -204,7 +204,7 @@ fn stability_check_detects_an_unstable_loop() {
 #[test]
 fn stated_margins() {
     let p = BearingParams::default();
-    let set = plant_frf_set(&p, 30);
+    let set = plant_frf_set(&p, 30).unwrap();
     for c in Controller::ALL {
         let law = LinearLaw::for_controller(&p, c);
         let r = robust_margins(&law, &set);
@@ -234,7 +234,7 @@ fn stated_margins() {
     // The paper's PID: documented nominal GM 16.1 dB at 3241 Hz, |L| < 1 everywhere (no
     // phase crossover). Crossing located by interpolation on an 860-per-decade grid: the
     // frequency is good to 0.1 %, the gain to 0.5 % (0.04 dB).
-    let paper = margins(&p, &LinearLaw::of(&p));
+    let paper = margins(&p, &LinearLaw::of(&p)).unwrap();
     assert!((paper.gain_db() - 16.10).abs() < 0.05, "{paper:?}");
     assert!(
         (paper.gain_freq_hz / 3241.1 - 1.0).abs() < 1e-3,
@@ -253,7 +253,8 @@ fn margin_requirement_can_fail() {
     let m = margins(
         &p,
         &LinearLaw::for_controller(&law_p, Controller::RetunedPid),
-    );
+    )
+    .unwrap();
     assert!(m.gain < 2.0, "{m:?}");
 }
 
@@ -268,10 +269,10 @@ fn closed_loop_frequency_response_consistent() {
     for c in Controller::ALL {
         let p = with(c);
         let law = LinearLaw::of(&p);
-        let pf = PlantFrf::new(&p, &grid);
+        let pf = PlantFrf::new(&p, &grid).unwrap();
         let cl = pf.compliance(&law);
         for (k, &w) in grid.iter().enumerate() {
-            let direct = compliance(&p, w);
+            let direct = compliance(&p, w).unwrap();
             // Two algebraically equal routes through the same 5x5 solve: round-off only.
             assert!(
                 (direct - cl[k]).norm() < 1e-9 * direct.norm(),
@@ -280,8 +281,8 @@ fn closed_loop_frequency_response_consistent() {
             );
         }
         let m = AxisModel::new(&p);
-        let lumped = aab_bearing::model::frf_lumped(&m, grid[1])[1][1];
-        let exact = compliance(&p, grid[1]);
+        let lumped = aab_bearing::model::frf_lumped(&m, grid[1]).unwrap()[1][1];
+        let exact = compliance(&p, grid[1]).unwrap();
         assert!(
             (lumped - exact).norm() < 0.05 * exact.norm(),
             "{c:?}: lumped {lumped} vs exact {exact}"
@@ -429,9 +430,9 @@ fn admittance_yields_and_recentres() {
     let adm = run(&with(Controller::Admittance), &inputs, 4000, 1e-5);
     let xp = passive[1999].displacement[0];
     let xa = adm[1999].displacement[0];
-    let g0 = plant(&BearingParams::default(), 1e-3).re;
+    let g0 = plant(&BearingParams::default(), 1e-3).unwrap().re;
     let gf0 = BearingParams::default();
-    let gf0 = compliance(&gf0, 1e-3).re;
+    let gf0 = compliance(&gf0, 1e-3).unwrap().re;
     let law = BearingParams::default().control.admittance;
     // DC closed loop X_b/F_c = (G_f + y G)/(1 − s G) against the passive G_f.
     let expect = (1.0 + law.yield_gain * g0 / gf0) / (1.0 - law.softening * g0);

@@ -188,17 +188,30 @@ fn static_compliance_matches_network() {
 
 /// Frequency responses of the lumped ladder converge to the exact distributed line
 /// (second order in the segment length).
+/// A singular solve is an error, not a zero response (which would read as infinite stability
+/// margins): at ω = 0 the uncontrolled axis' integrator state z = ∫x_b has a zero column in
+/// sI − A.
+#[test]
+fn a_singular_frequency_response_is_an_error() {
+    let mut p = BearingParams::default();
+    p.pid.enabled = false;
+    let m = AxisModel::new(&p);
+    let e = frf_lumped(&m, 0.0).unwrap_err();
+    assert!(e.to_string().contains("singular"), "{e}");
+    assert!(frf_lumped(&m, 1.0).is_ok());
+}
+
 #[test]
 fn lumped_converges_to_exact() {
     let p = BearingParams::default();
     for f in [300.0, 800.0, 1500.0] {
         let w = 2.0 * PI * f;
-        let ex = frf(&p, w, None);
+        let ex = frf(&p, w, None).unwrap();
         let mut errs = Vec::new();
         for seg in [2u32, 4, 8, 16, 32] {
             let mut q = p.clone();
             q.line.segments = seg;
-            let lu = frf_lumped(&AxisModel::new(&q), w);
+            let lu = frf_lumped(&AxisModel::new(&q), w).unwrap();
             let e = (0..3)
                 .map(|i| (lu[i][0] - ex[i][0]).norm() / ex[i][0].norm())
                 .fold(0.0, f64::max);

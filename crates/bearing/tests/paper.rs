@@ -73,10 +73,10 @@ fn paper_4_natural_frequencies_are_the_series_product_before_its_first_artefact(
 #[test]
 fn system_natural_frequencies_and_flatness() {
     let p = BearingParams::default();
-    let w = system_frequencies(&p, 2.0e4);
+    let w = system_frequencies(&p, 2.0e4).unwrap();
     close(w[0], 3637.1, 1e-4, "system w1 [rad/s]");
     close(w[1], 10211.8, 1e-4, "system w2 [rad/s]");
-    let (mx, at1k) = flatness(&p, 1000.0);
+    let (mx, at1k) = flatness(&p, 1000.0).unwrap();
     // 2000-point scan of a resonance with ζ ≈ 0.1: the sampled maximum is within 0.5 %.
     close(mx, 6.41, 5e-3, "max |H|/|H(0)| up to 1 kHz");
     close(at1k, 1.2525, 1e-3, "|H(1 kHz)|/|H(0)|");
@@ -169,7 +169,7 @@ fn impulse_numbers() {
 #[test]
 fn pid_effect_and_loop_gain() {
     let p = BearingParams::default();
-    let (g, lp, ld) = loop_gains(&p);
+    let (g, lp, ld) = loop_gains(&p).unwrap();
     close(g, 7.539e-9, 1e-3, "static x_b/u_c [m/N]");
     close(lp, 7.539e-5, 1e-3, "proportional loop gain");
     close(ld, 0.137, 5e-3, "derivative loop gain at w1");
@@ -272,7 +272,7 @@ fn series_n10_has_unstable_poles() {
 #[test]
 fn figures_complete_and_fast() {
     let t = std::time::Instant::now();
-    let figs = aab_bearing::figures::all_figures();
+    let figs = aab_bearing::figures::all_figures().unwrap();
     let ids: Vec<&str> = figs.iter().map(|f| f.id).collect();
     for id in [
         "fig3a", "fig3b", "fig5", "fig6a", "fig6b", "fig6c", "fig7a", "fig7b", "fig7c", "fig8a",
