@@ -98,7 +98,7 @@ pub fn impulse(
         let c = b.plug_contact_forces();
         let nmin = b
             .model()
-            .contact_forces(b.axis_state(0))
+            .contact_forces(b.axis_state(0)?)
             .iter()
             .cloned()
             .fold(f64::INFINITY, f64::min);

@@ -245,6 +245,15 @@ impl TryFrom<Snapshot> for ActiveAuxiliaryBearing {
     }
 }
 
+/// `axis` if it names one (0 = x, 1 = y).
+fn axis_index(axis: usize) -> Result<usize, BearingError> {
+    if axis < 2 {
+        Ok(axis)
+    } else {
+        Err(BearingError::UnknownAxis(axis))
+    }
+}
+
 /// `Err(InvalidState)` naming the first non-finite entry of `v`, if any.
 fn check_finite(what: &str, v: &[f64]) -> Result<(), BearingError> {
     match v.iter().position(|x| !x.is_finite()) {
@@ -351,20 +360,20 @@ impl ActiveAuxiliaryBearing {
 
     /// Scaled state vector ξ of axis 0 (x) or 1 (y), see [`crate::model`] for the layout and
     /// [`AxisModel::ph`] for physical values.
-    pub fn axis_state(&self, axis: usize) -> &[f64] {
-        &self.state[axis.min(1)]
+    pub fn axis_state(&self, axis: usize) -> Result<&[f64], BearingError> {
+        Ok(&self.state[axis_index(axis)?])
     }
 
     /// Physical state vector of axis 0 (x) or 1 (y) (layout in [`crate::model`]).
-    pub fn axis_state_physical(&self, axis: usize) -> Vec<f64> {
-        let x = &self.state[axis.min(1)];
-        (0..x.len()).map(|i| self.model.ph(x, i)).collect()
+    pub fn axis_state_physical(&self, axis: usize) -> Result<Vec<f64>, BearingError> {
+        let x = &self.state[axis_index(axis)?];
+        Ok((0..x.len()).map(|i| self.model.ph(x, i)).collect())
     }
 
     /// Set the physical state of one axis (e.g. an initial condition for tests); the mode is
     /// re-derived from it.
     pub fn set_axis_state_physical(&mut self, axis: usize, x: &[f64]) -> Result<(), BearingError> {
-        let axis = axis.min(1);
+        let axis = axis_index(axis)?;
         if x.len() != self.model.layout.n {
             return Err(BearingError::Numerical(format!(
                 "state length {} does not match the model ({})",
@@ -739,6 +748,20 @@ mod validate_state_tests {
             b.step(&u, 1e-5).unwrap();
         }
         b
+    }
+
+    /// An axis index other than 0 and 1 is an error, not silently the y axis.
+    #[test]
+    fn an_unknown_axis_is_an_error() {
+        let mut b = running();
+        assert!(b.axis_state(1).is_ok());
+        assert_eq!(b.axis_state(2), Err(BearingError::UnknownAxis(2)));
+        assert!(b.axis_state_physical(7).is_err());
+        let n = b.model.layout.n;
+        assert_eq!(
+            b.set_axis_state_physical(2, &vec![0.0; n]),
+            Err(BearingError::UnknownAxis(2))
+        );
     }
 
     /// Each kind of corruption, applied to a valid state: refused by `validate_state` with a

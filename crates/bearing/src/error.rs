@@ -35,6 +35,9 @@ pub enum BearingError {
     /// A state from outside (a deserialised FMU state) that no run of the model reaches.
     #[error("invalid state: {0}")]
     InvalidState(String),
+    /// An axis index other than 0 (x) and 1 (y).
+    #[error("axis {0} does not exist (0 = x, 1 = y)")]
+    UnknownAxis(usize),
     /// Unknown structured parameter name.
     #[error("unknown parameter `{0}`")]
     UnknownParameter(String),

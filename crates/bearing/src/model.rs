@@ -492,8 +492,9 @@ impl AxisModel {
         e
     }
 
-    /// Absolute pressure at every node of both lines [Pa] (static p_0 = N_0/A_b plus the
-    /// deviation); the linear fluid model requires it to stay positive (no cavitation).
+    /// Smallest absolute pressure over the nodes of both lines [Pa] (static p_0 = N_0/A_b plus
+    /// the deviation). With `line.cavitation` the cavity model holds it at the vapour pressure
+    /// (0 Pa); the linear fluid model alone lets it go below, outside its validity.
     pub fn min_abs_pressure(&self, x: &[f64]) -> f64 {
         let l = &self.layout;
         let p0 = self.static_pressure();

@@ -21,7 +21,7 @@ pub struct Discrete {
     pub gamma: Vec<f64>,
     /// [Φ Γ] column by column (n × (n+m), column-major): the kernel's layout. A column-major
     /// product is a sum of scaled columns (axpy), whose inner loop has no reduction and so
-    /// vectorises; the row-major dot-product form ran 1.9× slower (docs/benchmarks.md).
+    /// vectorises; the row-major dot-product form is 1.9× slower (docs/benchmarks.md).
     cols: Vec<f64>,
 }
 

@@ -34,7 +34,10 @@ fn inf_norm(v: &[f64]) -> f64 {
 /// the round-off of component i. Returns how many components moved by more than 10× their
 /// bound, i.e. where an advanced state is told from a held one.
 fn step_follows_the_derivative(b: &mut ActiveAuxiliaryBearing, u: &BearingInput, h: f64) -> usize {
-    let x0 = [b.axis_state(0).to_vec(), b.axis_state(1).to_vec()];
+    let x0 = [
+        b.axis_state(0).unwrap().to_vec(),
+        b.axis_state(1).unwrap().to_vec(),
+    ];
     let modes = b.modes();
     b.step(u, h).unwrap();
     assert_eq!(b.modes(), modes, "no mode switch inside a step this short");
@@ -64,7 +67,7 @@ fn step_follows_the_derivative(b: &mut ActiveAuxiliaryBearing, u: &BearingInput,
         assert!(h * norm_a <= 1.0);
         let rate = inf_norm(&xd);
         let series = (h * norm_a).powi(2) * h * rate;
-        let x1 = b.axis_state(axis);
+        let x1 = b.axis_state(axis).unwrap();
         let mut worst: f64 = 0.0;
         for i in 0..n {
             let mag = x[i].abs()
@@ -129,7 +132,11 @@ fn a_step_of_10_s_equals_the_same_interval_in_ordinary_steps() {
         many.step(&u, 0.01).unwrap();
     }
     for axis in 0..2 {
-        assert_eq!(one.axis_state(axis), many.axis_state(axis), "axis {axis}");
+        assert_eq!(
+            one.axis_state(axis).unwrap(),
+            many.axis_state(axis).unwrap(),
+            "axis {axis}"
+        );
     }
     assert_eq!(one.output(), many.output());
     // Settled under the held push: not a trivially equal rest state.

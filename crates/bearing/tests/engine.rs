@@ -79,8 +79,8 @@ fn serialize_round_trip_and_clone_are_bit_identical() {
         assert_eq!(a.output(), b.output());
         assert_eq!(a.output(), c.output());
     }
-    assert_eq!(a.axis_state(0), b.axis_state(0));
-    assert_eq!(a.axis_state(1), c.axis_state(1));
+    assert_eq!(a.axis_state(0).unwrap(), b.axis_state(0).unwrap());
+    assert_eq!(a.axis_state(1).unwrap(), c.axis_state(1).unwrap());
 }
 
 #[test]
@@ -488,14 +488,14 @@ fn one_off_step_by_ladder_pieces_matches_its_own_discretisation() {
         }
         let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
         for axis in 0..2 {
-            b.set_axis_state_physical(axis, &a.axis_state_physical(axis))
+            b.set_axis_state_physical(axis, &a.axis_state_physical(axis).unwrap())
                 .unwrap();
         }
         assert_eq!(a.modes(), b.modes());
         a.step(&input, h).unwrap(); // one-off: ladder pieces
         b.step(&input, h).unwrap(); // first step: its own Φ(h)
         for axis in 0..2 {
-            let (xa, xb) = (a.axis_state(axis), b.axis_state(axis));
+            let (xa, xb) = (a.axis_state(axis).unwrap(), b.axis_state(axis).unwrap());
             let scale = xb.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             let err = xa
                 .iter()
@@ -530,7 +530,7 @@ fn cavities_open_at_vapour_pressure_and_collapse_after_the_pull() {
             b.step(&input, 1e-6).unwrap();
             min_p = min_p.min(b.min_abs_pressure());
             max_v = max_v.max(b.cavity_volume());
-            states.push(b.axis_state(0).to_vec());
+            states.push(b.axis_state(0).unwrap().to_vec());
         }
         (min_p / p0, max_v, b.cavity_volume(), states)
     };
@@ -600,11 +600,11 @@ fn cavitation_with_lift_off_converges_with_the_step() {
     assert!(e1 / e2 > 1.5, "{e1} {e2}");
 }
 
-/// Regression: a master's `t_next - t` at t ≈ 0.5 s is off 10 µs by up to ~1e-11 relative
-/// (the round-off of t), far above the 1e-12 the engine used to count substeps with: such
-/// steps took a third substep or 30 femtosecond ladder pieces, building 31 extra matrix
-/// exponentials and running 10× slower (found by `scripts/bench.sh`). Now they take the
-/// nominal step's substeps: no extra discretisations, and the same response.
+/// A master's `t_next - t` at t ≈ 0.5 s is off 10 µs by up to ~1e-11 relative (the round-off
+/// of t). Counted exactly, such steps would take a third substep or 30 femtosecond ladder
+/// pieces, building 31 extra matrix exponentials and running 10× slower (`scripts/bench.sh`
+/// shows it); counted with `aab_stepping::COUNT_TOL` they take the nominal step's substeps: no
+/// extra discretisations, and the same response.
 #[test]
 fn a_masters_round_off_in_the_step_builds_no_extra_discretisations() {
     let p = BearingParams::default();

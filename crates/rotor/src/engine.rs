@@ -52,6 +52,28 @@ pub const CHUNK_MAX: f64 = 1.0;
 /// its decomposition and dropped; a whole step this short is advanced by the series and not
 /// recorded as the master's typical step.
 const MICRO_MIN: f64 = 1e-9;
+/// Newton iterations per start of the contact solve. Two suffice in practice (docs/rotor.md,
+/// §5); the rest is room for a line search crawling from a poor start before the restart
+/// from F = 0.
+const NEWTON_MAX_ITER: usize = 60;
+/// Converged when the residual |r| [N] is at most this times 1 + |F|: 1e-9 of the contact
+/// force, far below the contact substep's own error (7e-5 of the rebound velocity at the
+/// default substep, docs/rotor.md §5 accuracy table).
+const NEWTON_TOL: f64 = 1e-9;
+/// Halvings of the Newton step tried by the line search (it stops earlier, at
+/// [`LINE_SEARCH_MIN`], after 20).
+const LINE_SEARCH_HALVINGS: usize = 30;
+/// Smallest line-search factor: a step this short is taken even without a decrease of the
+/// residual, so that the iteration moves on instead of stalling at a kink of the Hertz law.
+const LINE_SEARCH_MIN: f64 = 1e-6;
+/// A Newton step below this times 1 + |F| has stalled: nothing more is gained.
+const NEWTON_STALL: f64 = 1e-12;
+/// Residual accepted from a stalled iteration, relative to 1 + |F|: 1e-6 of the force is
+/// still 70× below the contact substep's error.
+const NEWTON_ACCEPT: f64 = 1e-6;
+/// Spin angle [rad] beyond which it is wrapped into [0, 2π): ulp(1e6) = 1.2e-10 rad keeps the
+/// unbalance phase exact to far below the FOH error of the unbalance force.
+const SPIN_ANGLE_WRAP: f64 = 1e6;
 /// Discretisation ladders kept per instance (oldest evicted; a ladder costs ~1 ms to build).
 const MAX_LADDERS: usize = 4;
 
@@ -229,9 +251,9 @@ impl Clone for RotorAmb {
     fn clone_from(&mut self, src: &Self) {
         self.params.clone_from(&src.params);
         // The ladders are a cache (deterministic in the model and the step size, never in the
-        // state): with the same model, this instance keeps its own. Restoring a state taken
-        // before a rejected step used to drop the ladder that step had built, and an adaptive
-        // master at its smallest step rebuilt one (~1 ms) at every step.
+        // state): with the same model, this instance keeps its own, so that restoring a state
+        // taken before a rejected step keeps the ladder that step built (an adaptive master at
+        // its smallest step would otherwise rebuild one, ~1 ms, at every step).
         if !Arc::ptr_eq(&self.model, &src.model) {
             self.model = Arc::clone(&src.model);
             self.ladders.clone_from(&src.ladders);
@@ -858,7 +880,6 @@ impl RotorAmb {
             }
         }
         // Penetration check at the end and at mid-step.
-        let xa = Self::bearing_at(input, tc, ta);
         let xb = Self::bearing_at(input, tc, tb);
         let xm = Self::bearing_at(input, tc, 0.5 * (ta + tb));
         let c = m.law.clearance;
@@ -874,7 +895,6 @@ impl RotorAmb {
                 // Hermite at θ = 1/2: (p0 + p1)/2 + dt (v0 - v1)/8
                 mid[j] = 0.5 * (d0[j] + d1[j]) + dt * (v0[j] - v1[j]) / 8.0 - xm[b][j];
             }
-            let _ = xa;
             if (end[0] * end[0] + end[1] * end[1]).sqrt() > c
                 || (mid[0] * mid[0] + mid[1] * mid[1]).sqrt() > c
             {
@@ -963,10 +983,10 @@ impl RotorAmb {
                 f = start;
                 let (mut r, mut jac) = eval(&f, &mut evals);
                 rn = r.norm();
-                for _ in 0..60 {
+                for _ in 0..NEWTON_MAX_ITER {
                     self.stats.newton_iterations += 1;
                     let scale = 1.0 + f.norm();
-                    if rn <= 1e-9 * scale {
+                    if rn <= NEWTON_TOL * scale {
                         converged = true;
                         break;
                     }
@@ -976,12 +996,12 @@ impl RotorAmb {
                     };
                     let mut lam = 1.0;
                     let mut accepted = false;
-                    for _ in 0..30 {
+                    for _ in 0..LINE_SEARCH_HALVINGS {
                         let fnew = f - step * lam;
                         let mut evn = [ContactEval::default(); 2];
                         let (rnew, jnew) = eval(&fnew, &mut evn);
                         let rnn = rnew.norm();
-                        if rnn < rn || lam < 1e-6 {
+                        if rnn < rn || lam < LINE_SEARCH_MIN {
                             f = fnew;
                             r = rnew;
                             jac = jnew;
@@ -995,12 +1015,12 @@ impl RotorAmb {
                     if !accepted {
                         break;
                     }
-                    if (step * lam).norm() <= 1e-12 * scale {
-                        converged = rn <= 1e-6 * scale;
+                    if (step * lam).norm() <= NEWTON_STALL * scale {
+                        converged = rn <= NEWTON_ACCEPT * scale;
                         break;
                     }
                 }
-                if converged || rn <= 1e-6 * (1.0 + f.norm()) {
+                if converged || rn <= NEWTON_ACCEPT * (1.0 + f.norm()) {
                     converged = true;
                     break;
                 }
@@ -1039,7 +1059,7 @@ impl RotorAmb {
         let tau1 = evals[0].torque + evals[1].torque;
         let om1 = om0 + dt * 0.5 * (tau0 + tau1) / m.polar_inertia;
         self.state.phi += 0.5 * dt * (om0 + om1);
-        if self.state.phi.abs() > 1e6 {
+        if self.state.phi.abs() > SPIN_ANGLE_WRAP {
             self.state.phi = self.state.phi.rem_euclid(2.0 * core::f64::consts::PI);
         }
         self.state.omega = om1;

@@ -153,11 +153,22 @@ fn misuse_is_rejected() {
         Err(RotorError::InvalidStep { .. })
     ));
     assert_eq!(r.output(), before);
-    // A huge bearing displacement is finite input: the rotor is violently pushed, no panic.
+    // A huge bearing displacement is finite input: the rotor is violently pushed. Either the
+    // step succeeds with finite outputs or it fails and leaves the state as it was.
     bad = good;
     bad.aux[0].displacement = [3e-3, -2e-3];
-    let res = r.step(&bad, 1e-5, 1e-5);
-    assert!(res.is_ok() || res.is_err());
+    let before = r.output();
+    match r.step(&bad, 1e-5, 1e-5) {
+        Ok(()) => {
+            let o = r.output();
+            assert!(o.contact_force[0].iter().all(|f| f.is_finite()), "{o:?}");
+            assert!(
+                o.peak_normal_force[0] > 0.0,
+                "a 3 mm push must reach contact: {o:?}"
+            );
+        }
+        Err(_) => assert_eq!(r.output(), before),
+    }
     // Every parameter out of bounds or non-finite is rejected by name.
     for spec in PARAMETERS {
         for v in [
@@ -473,9 +484,9 @@ fn bearing_displacement_input_drives_contact() {
     );
 }
 
-/// Regression: restoring an FMU state (`clone_from` of a state saved before a step) dropped the
-/// discretisation ladders built since, so an adaptive master that rejects and retries steps
-/// rebuilt a ladder (~1 ms) at every step. The cache now survives a restore.
+/// Restoring an FMU state (`clone_from` of a state saved before a step) keeps the
+/// discretisation ladders built since: an adaptive master that rejects and retries steps
+/// would otherwise rebuild a ladder (~1 ms) at every step.
 #[test]
 fn restoring_a_state_keeps_the_ladders_built_since() {
     let p = RotorParams::default();
@@ -507,10 +518,11 @@ fn restoring_a_state_keeps_the_ladders_built_since() {
     );
 }
 
-/// Regression: a master's `t_next - t` at t ≈ 0.5 s is off the 10 µs base substep by up to
-/// ~1e-11 relative (the round-off of t), above the 1e-12 the step was counted with: two such
-/// steps in a row took two 5 µs substeps each and built a second ladder (~1 ms). Now they
-/// take the nominal step's one base substep, with the same response. The offset is the
+/// A master's `t_next - t` at t ≈ 0.5 s is off the 10 µs base substep by up to ~1e-11
+/// relative (the round-off of t). Counted exactly, two such steps in a row would take two
+/// 5 µs substeps each and build a second ladder (~1 ms); counted with
+/// `aab_stepping::COUNT_TOL` they take the nominal step's one base substep, with the same
+/// response. The offset is the
 /// positive one of the 0.5 s grid, 1e-5 (1 + 6.55e-12), in every step.
 #[test]
 fn a_masters_round_off_in_the_step_takes_the_regular_substeps() {

@@ -13,10 +13,11 @@ pub struct Bearing {
     params: BearingParams,
     input: BearingInput,
     engine: ActiveAuxiliaryBearing,
-    /// A line's absolute pressure has been at or below zero (the vapour pressure, to the
-    /// model's accuracy) in this run: the linear fluid model has no cavitation, so the first
-    /// time is warned of. Wave ringing takes the pressure across zero many times an episode,
-    /// so later times are not repeated.
+    /// A line's absolute pressure has reached zero (the vapour pressure, to the model's
+    /// accuracy) in this run: the first time is warned of (column separation, modelled by the
+    /// cavities with `line.cavitation`, outside the linear fluid model's validity without).
+    /// Wave ringing takes the pressure to zero many times an episode, so later times are not
+    /// repeated.
     cavitating: bool,
 }
 
@@ -314,7 +315,6 @@ static CONTROLLER_ITEMS: &[(i64, &str, &str)] = &[
     ),
 ];
 
-const AXES: [&str; 2] = ["x", "y"];
 const ACTUATORS: [&str; 4] = ["xNeg", "xPos", "yNeg", "yPos"];
 
 fn leak(s: String) -> &'static str {
@@ -440,7 +440,6 @@ fn table() -> Vec<Variable<Bearing>> {
         "N",
         |m| m.engine.output().control_force[1]
     );
-    let _ = AXES;
 
     // Parameters.
     t.push(Variable {
