@@ -16,10 +16,11 @@ pub mod model;
 pub mod params;
 pub mod zoh;
 
-pub use control::{ControlParams, Controller, ForceLawParams, LinearLaw, RetunedPidParams};
+pub use control::LinearLaw;
 pub use engine::{ActiveAuxiliaryBearing, BearingInput, BearingOutput};
 pub use error::BearingError;
 pub use params::{
-    BearingMassParams, BearingParams, ChamberParams, FluidParams, IsolatorParams, LineParams,
-    ParamInfo, PidParams, PiezoParams, PipeParams, PlugParams, SealParams, PARAMETERS,
+    BearingMassParams, BearingParams, ChamberParams, ControlParams, Controller, EndStopParams,
+    FluidParams, ForceLawParams, IsolatorParams, LineParams, ParamInfo, PidParams, PiezoParams,
+    PipeParams, PlugParams, RetunedPidParams, SealParams, PARAMETERS,
 };

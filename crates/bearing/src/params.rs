@@ -1,18 +1,20 @@
-//! Parameters of the active auxiliary bearing, one struct per physical component.
+//! Parameters of the active auxiliary bearing, one struct per physical component, and the
+//! controller selection.
 //!
-//! Field names map 1:1 onto the FMU's structured parameter names (`seal.stiffness`,
-//! `line.external.length`, ...). Defaults are the paper's Tables 1 and 2 plus the documented
-//! choices of `docs/physics.md` (T, v_max, preload, contact stiffness, PID units).
-//! [`PARAMETERS`] lists every real-valued parameter with unit, description and physical bounds
-//! that the FMU copies into `min`/`max`; [`BearingParams::get`] / [`BearingParams::set`] access
-//! them by name.
+//! Every real-valued parameter is declared once, in the `bearing_params!` invocation below:
+//! its field path, FMU name, unit, default, physical bounds and description. From that one
+//! row come [`PARAMETERS`] (what the FMU's variable table and `modelDescription.xml` show),
+//! [`BearingParams::get`] / [`BearingParams::set`] by name, the bounds check of
+//! [`BearingParams::validate`] and the real-valued defaults of [`BearingParams::default`]
+//! (Tables 1 and 2 of the paper plus the documented choices of `docs/physics.md`). The
+//! booleans, `line.segments` and the controller are declared with their fields.
 
-use crate::control::{ControlParams, Controller};
 use crate::error::BearingError;
 use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
 
 /// Combined seal (primary SKY seal + secondary O-ring) acting on each plug, Table 2.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct SealParams {
     /// Combined seal stiffness k_s [N/m], Table 2 (1 MN/m).
     pub stiffness: f64,
@@ -26,7 +28,7 @@ pub struct SealParams {
 }
 
 /// Rubber isolators supporting the hydraulic lines in the housing, Table 2.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct IsolatorParams {
     /// Isolator stiffness k_i [N/m], Table 2 (1 MN/m). Acts laterally on the bearing end of
     /// each line, i.e. on the bearing along the *orthogonal* axis (layout, docs/physics.md).
@@ -38,7 +40,7 @@ pub struct IsolatorParams {
 /// Housing end stop of the bearing's travel along each axis. Not in the paper (its Fig. 2,
 /// the layout, is missing); a bearing that can be pushed without limit is not a machine
 /// (docs/physics.md, section 1).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct EndStopParams {
     /// Travel s_h of the bearing from its centred rest position to the housing along each
     /// axis [m]. Our choice 200 µm: twice the 100 µm design stroke, so no load case within
@@ -49,17 +51,8 @@ pub struct EndStopParams {
     pub stiffness: f64,
 }
 
-impl Default for EndStopParams {
-    fn default() -> Self {
-        EndStopParams {
-            travel: 200.0e-6,
-            stiffness: 1.0e9,
-        }
-    }
-}
-
 /// Piezo stack, eq. (5)-(6), Table 2.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PiezoParams {
     /// Stack mass m_a [kg], Table 2 (275 g).
     pub mass: f64,
@@ -84,7 +77,7 @@ pub struct PiezoParams {
 }
 
 /// Plug (piston) at the bearing end of each line, Table 2.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PlugParams {
     /// Plug mass m_p [kg], Table 2 (25 g).
     pub mass: f64,
@@ -95,14 +88,14 @@ pub struct PlugParams {
 }
 
 /// The rolling-element auxiliary bearing.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct BearingMassParams {
     /// Bearing mass m_b [kg], "System Configuration" (0.18 kg).
     pub mass: f64,
 }
 
 /// A piston chamber (treated as rigid walled; Table 1 gives no wall data).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ChamberParams {
     /// Chamber length l [m], Table 1.
     pub length: f64,
@@ -111,7 +104,7 @@ pub struct ChamberParams {
 }
 
 /// An elastic pipe of the hydraulic line, eq. (13), Table 1.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PipeParams {
     /// Pipe length l [m], Table 1.
     pub length: f64,
@@ -126,7 +119,7 @@ pub struct PipeParams {
 }
 
 /// The hydraulic line: four sections from the actuator to the bearing.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct LineParams {
     /// Actuator piston chamber, Table 1 (9 mm long, 14 mm diameter).
     pub actuator_chamber: ChamberParams,
@@ -146,7 +139,7 @@ pub struct LineParams {
 }
 
 /// The hydraulic fluid (mineral oil), Table 1.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct FluidParams {
     /// Fluid bulk modulus β [Pa], Table 1 (1.6 GPa).
     pub bulk_modulus: f64,
@@ -157,7 +150,7 @@ pub struct FluidParams {
 }
 
 /// Local PID position controller, eq. (18)-(19).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PidParams {
     /// Controller on; off holds both voltages of each axis at v_max / 2.
     pub enabled: bool,
@@ -185,7 +178,7 @@ pub struct BearingParams {
     /// Rolling-element bearing.
     pub bearing: BearingMassParams,
     /// Housing end stop of the bearing's travel.
-    #[serde(default)]
+    #[serde(default = "default_end_stop")]
     pub end_stop: EndStopParams,
     /// Hydraulic line, Table 1.
     pub line: LineParams,
@@ -197,88 +190,128 @@ pub struct BearingParams {
     #[serde(default)]
     pub controller: Controller,
     /// Gains of the controllers beyond the paper's PID (docs/control.md).
-    #[serde(default)]
+    #[serde(default = "default_control")]
     pub control: ControlParams,
 }
 
-impl Default for BearingParams {
-    fn default() -> Self {
-        BearingParams {
-            seal: SealParams {
-                stiffness: 1.0e6,
-                damping: 500.0,
-                preload: 5.0e3,
-            },
-            isolator: IsolatorParams {
-                stiffness: 1.0e6,
-                damping: 100.0,
-            },
-            piezo: PiezoParams {
-                mass: 0.275,
-                stiffness: 100.0e6,
-                damping: 324.0,
-                transform_ratio: 10.0,
-                max_voltage: 1000.0,
-                hysteresis: false,
-                hysteresis_width: 75.0,
-            },
-            plug: PlugParams {
-                mass: 0.025,
-                contact_stiffness: 1.0e9,
-            },
-            bearing: BearingMassParams { mass: 0.18 },
-            end_stop: EndStopParams::default(),
-            line: LineParams {
-                actuator_chamber: ChamberParams {
-                    length: 9.0e-3,
-                    diameter: 14.0e-3,
-                },
-                bearing_chamber: ChamberParams {
-                    length: 4.0e-3,
-                    diameter: 14.0e-3,
-                },
-                internal: PipeParams {
-                    length: 70.0e-3,
-                    inner_diameter: 3.0e-3,
-                    outer_diameter: 5.0e-3,
-                    poisson_ratio: 0.34,
-                    youngs_modulus: 104.0e9,
-                },
-                external: PipeParams {
-                    length: 350.0e-3,
-                    inner_diameter: 3.36e-3,
-                    outer_diameter: 4.8e-3,
-                    poisson_ratio: 0.25,
-                    youngs_modulus: 210.0e9,
-                },
-                segments: 4,
-                cavitation: true,
-            },
-            fluid: FluidParams {
-                bulk_modulus: 1.6e9,
-                viscosity: 0.003,
-                density: 860.0,
-            },
-            pid: PidParams {
-                enabled: false,
-                kp: 10.0e3,
-                ki: 1.0e3,
-                kd: 900.0,
-                cutoff: 2.0 * std::f64::consts::PI * 1000.0,
-            },
-            controller: Controller::PaperPid,
-            control: ControlParams::default(),
+/// Which controller acts when `pid.enabled` is true (off always means both voltages at
+/// v_max/2, the passive bearing).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Controller {
+    /// The paper's PID, eq. (18), with the gains `pid.kp`, `pid.ki`, `pid.kd`, `pid.cutoff`.
+    #[default]
+    PaperPid,
+    /// PID re-tuned on the identified plant, gains `control.retuned.*`.
+    RetunedPid,
+    /// Contact-force reducing admittance law: the bearing yields under the contact force
+    /// (softened, damped), within the voltage limits, and recentres.
+    Admittance,
+    /// Whirl-breaking law: the admittance law plus strong damping of the bearing's motion, so
+    /// a rub that drags the bearing round loses energy instead of locking into backward whirl.
+    WhirlBreaking,
+}
+
+impl Controller {
+    /// All controllers in the order of their FMU enumeration values 1, 2, 3, 4.
+    pub const ALL: [Controller; 4] = [
+        Controller::PaperPid,
+        Controller::RetunedPid,
+        Controller::Admittance,
+        Controller::WhirlBreaking,
+    ];
+    /// FMU enumeration value (1-based).
+    pub fn value(self) -> i64 {
+        match self {
+            Controller::PaperPid => 1,
+            Controller::RetunedPid => 2,
+            Controller::Admittance => 3,
+            Controller::WhirlBreaking => 4,
+        }
+    }
+    /// From an FMU enumeration value.
+    pub fn from_value(v: i64) -> Option<Controller> {
+        Controller::ALL.into_iter().find(|c| c.value() == v)
+    }
+    /// FMU item name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Controller::PaperPid => "paperPid",
+            Controller::RetunedPid => "retunedPid",
+            Controller::Admittance => "admittance",
+            Controller::WhirlBreaking => "whirlBreaking",
+        }
+    }
+    /// One-line description (the FMU enumeration item's).
+    pub fn description(self) -> &'static str {
+        match self {
+            Controller::PaperPid => {
+                "The paper's PID, eq. (18), gains pid.kp, pid.ki, pid.kd, pid.cutoff"
+            }
+            Controller::RetunedPid => {
+                "PID re-tuned on the identified plant (gain margin >= 6 dB, phase margin >= 45 deg on +-30 % plants), gains control.retuned.*"
+            }
+            Controller::Admittance => {
+                "Contact-force reducing law: the bearing yields under the contact force within the voltage limits and recentres, control.admittance.*"
+            }
+            Controller::WhirlBreaking => {
+                "Whirl-breaking law: contact-force yield plus active damping of the bearing motion, control.whirl.*"
+            }
         }
     }
 }
 
-/// Description and physical bounds of one real-valued parameter (inclusive bounds).
+/// Gains of the re-tuned PID (same structure as eq. (18), negative feedback).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct RetunedPidParams {
+    /// Proportional gain [N/m].
+    pub kp: f64,
+    /// Integral gain [N/(m s)].
+    pub ki: f64,
+    /// Derivative gain [N s/m].
+    pub kd: f64,
+    /// Derivative filter cut-off [rad/s].
+    pub cutoff: f64,
+}
+
+/// Parameters of a contact-force law (admittance and whirl breaking share the structure):
+/// u_c = softening · LP(x_b) + LP(yield · f_c − damping · v_b), LP a first-order low-pass at
+/// `cutoff` (the roll-off keeps the loop gain low at the line's wave modes near 1.5 and 3 kHz).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ForceLawParams {
+    /// Softening: positive feedback of x_b [N/m]; lowers the bearing's static stiffness by the
+    /// factor 1 − softening · G(0) (G(0) = 7.5 nm/N nominal).
+    pub softening: f64,
+    /// Yield: feed-forward of the contact force into u_c [1] (u_c = yield · f_c moves the
+    /// bearing along the force).
+    pub yield_gain: f64,
+    /// Damping: negative feedback of v_b [N s/m].
+    pub damping: f64,
+    /// Low-pass cut-off of both paths [rad/s].
+    pub cutoff: f64,
+}
+
+/// Parameters of the controllers beyond the paper's PID.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ControlParams {
+    /// Re-tuned PID.
+    pub retuned: RetunedPidParams,
+    /// Admittance (contact-force reducing) law.
+    pub admittance: ForceLawParams,
+    /// Whirl-breaking law.
+    pub whirl: ForceLawParams,
+}
+
+/// Name, unit, default, bounds (inclusive) and description of one real-valued parameter.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParamInfo {
-    /// Structured FMU name, e.g. `seal.stiffness`.
+    /// Field path in [`BearingParams`], e.g. `piezo.transform_ratio` (errors name it).
     pub name: &'static str,
+    /// Structured FMU name, e.g. `piezo.transformRatio`.
+    pub fmu_name: &'static str,
     /// SI unit string.
     pub unit: &'static str,
+    /// Default value.
+    pub default: f64,
     /// Symbol and source.
     pub description: &'static str,
     /// Smallest physically meaningful value.
@@ -287,364 +320,199 @@ pub struct ParamInfo {
     pub max: f64,
 }
 
-const fn p(
-    name: &'static str,
-    unit: &'static str,
-    description: &'static str,
-    min: f64,
-    max: f64,
-) -> ParamInfo {
-    ParamInfo {
-        name,
-        unit,
-        description,
-        min,
-        max,
+macro_rules! bearing_params {
+    ($( $first:ident $(. $rest:ident)* : $fmu:literal, $unit:literal, $default:expr,
+        [$min:expr, $max:expr], $desc:literal; )*) => {
+        /// Every real-valued parameter, in declaration order. The booleans `pid.enabled`,
+        /// `piezo.hysteresis`, `line.cavitation`, the integer `line.segments` (bounds
+        /// [`SEGMENTS_MIN`], [`SEGMENTS_MAX`]) and `controller` are separate fields.
+        pub const PARAMETERS: &[ParamInfo] = &[
+            $( ParamInfo {
+                name: stringify!($first $(. $rest)*),
+                fmu_name: $fmu,
+                unit: $unit,
+                default: $default,
+                description: $desc,
+                min: $min,
+                max: $max,
+            }, )*
+        ];
+
+        impl BearingParams {
+            /// Value of the real-valued parameter at field path `name` (see [`PARAMETERS`]).
+            pub fn get(&self, name: &str) -> Option<f64> {
+                match name {
+                    $( stringify!($first $(. $rest)*) => Some(self.$first $(. $rest)*), )*
+                    _ => None,
+                }
+            }
+
+            /// Set the real-valued parameter at field path `name`; the value is checked by
+            /// [`Self::validate`] later (cross-parameter checks need the whole set).
+            pub fn set(&mut self, name: &str, value: f64) -> Result<(), BearingError> {
+                match name {
+                    $( stringify!($first $(. $rest)*) => {
+                        self.$first $(. $rest)* = value;
+                        Ok(())
+                    } )*
+                    _ => Err(BearingError::UnknownParameter(name.to_string())),
+                }
+            }
+
+            /// Every real-valued parameter at its declared default.
+            fn set_real_defaults(&mut self) {
+                $( self.$first $(. $rest)* = $default; )*
+            }
+        }
+    };
+}
+
+bearing_params! {
+    seal.stiffness: "seal.stiffness", "N/m", 1.0e6, [1.0, 1.0e10],
+        "combined seal stiffness k_s, Table 2";
+    seal.damping: "seal.damping", "N.s/m", 500.0, [0.0, 1.0e6],
+        "combined seal damping c_s, Table 2";
+    seal.preload: "seal.preload", "N", 5.0e3, [0.0, 1.0e6],
+        "static plug/bearing contact force N_0 at rest (preload)";
+    isolator.stiffness: "isolator.stiffness", "N/m", 1.0e6, [0.0, 1.0e10],
+        "isolator stiffness k_i, Table 2";
+    isolator.damping: "isolator.damping", "N.s/m", 100.0, [0.0, 1.0e6],
+        "isolator damping c_i, Table 2";
+    piezo.mass: "piezo.mass", "kg", 0.275, [1.0e-4, 100.0],
+        "piezo stack mass m_a, Table 2";
+    piezo.stiffness: "piezo.stiffness", "N/m", 100.0e6, [1.0e3, 1.0e11],
+        "piezo stack stiffness k_a, Table 2";
+    piezo.damping: "piezo.damping", "N.s/m", 324.0, [0.0, 1.0e6],
+        "piezo stack damping c_a, Table 2";
+    piezo.transform_ratio: "piezo.transformRatio", "N/V", 10.0, [1.0e-3, 1.0e4],
+        "electromechanical transform ratio T, eq. (6)";
+    piezo.max_voltage: "piezo.maxVoltage", "V", 1000.0, [1.0, 1.0e4],
+        "maximum control voltage v_max, eq. (19)";
+    piezo.hysteresis_width: "piezo.hysteresisWidth", "V", 75.0, [0.0, 1.0e4],
+        "half-width r of the play hysteresis operator";
+    plug.mass: "plug.mass", "kg", 0.025, [1.0e-5, 10.0],
+        "plug mass m_p, Table 2";
+    plug.contact_stiffness: "plug.contactStiffness", "N/m", 1.0e9, [1.0e5, 1.0e12],
+        "plug/bearing contact stiffness k_c";
+    bearing.mass: "bearing.mass", "kg", 0.18, [1.0e-3, 100.0],
+        "auxiliary bearing mass m_b";
+    line.actuator_chamber.length: "line.actuatorChamber.length", "m", 9.0e-3, [1.0e-4, 1.0],
+        "actuator chamber length l(a), Table 1";
+    line.actuator_chamber.diameter: "line.actuatorChamber.diameter", "m", 14.0e-3, [1.0e-4, 0.5],
+        "actuator chamber diameter, Table 1";
+    line.bearing_chamber.length: "line.bearingChamber.length", "m", 4.0e-3, [1.0e-4, 1.0],
+        "bearing chamber length l(b), Table 1";
+    line.bearing_chamber.diameter: "line.bearingChamber.diameter", "m", 14.0e-3, [1.0e-4, 0.5],
+        "bearing chamber diameter, Table 1";
+    line.internal.length: "line.internal.length", "m", 70.0e-3, [1.0e-4, 10.0],
+        "internal pipe length l(i), Table 1";
+    line.internal.inner_diameter: "line.internal.innerDiameter", "m", 3.0e-3, [1.0e-4, 0.1],
+        "internal pipe inner diameter d_i, Table 1";
+    line.internal.outer_diameter: "line.internal.outerDiameter", "m", 5.0e-3, [1.0e-4, 0.2],
+        "internal pipe outer diameter d_o, Table 1";
+    line.internal.poisson_ratio: "line.internal.poissonRatio", "1", 0.34, [0.0, 0.4999],
+        "internal pipe Poisson's ratio µ, Table 1";
+    line.internal.youngs_modulus: "line.internal.youngsModulus", "Pa", 104.0e9, [1.0e6, 1.0e12],
+        "internal pipe Young's modulus E, Table 1";
+    line.external.length: "line.external.length", "m", 350.0e-3, [1.0e-4, 10.0],
+        "external pipe length l(e), Table 1";
+    line.external.inner_diameter: "line.external.innerDiameter", "m", 3.36e-3, [1.0e-4, 0.1],
+        "external pipe inner diameter d_i, Table 1";
+    line.external.outer_diameter: "line.external.outerDiameter", "m", 4.8e-3, [1.0e-4, 0.2],
+        "external pipe outer diameter d_o, Table 1";
+    line.external.poisson_ratio: "line.external.poissonRatio", "1", 0.25, [0.0, 0.4999],
+        "external pipe Poisson's ratio µ, Table 1";
+    line.external.youngs_modulus: "line.external.youngsModulus", "Pa", 210.0e9, [1.0e6, 1.0e12],
+        "external pipe Young's modulus E, Table 1";
+    fluid.bulk_modulus: "fluid.bulkModulus", "Pa", 1.6e9, [1.0e6, 1.0e11],
+        "fluid bulk modulus β, Table 1";
+    fluid.viscosity: "fluid.viscosity", "Pa.s", 0.003, [0.0, 10.0],
+        "fluid dynamic viscosity, Table 1";
+    fluid.density: "fluid.density", "kg/m3", 860.0, [1.0, 2.0e4],
+        "fluid density ρ, Table 1";
+    pid.kp: "pid.kp", "N/m", 10.0e3, [0.0, 1.0e10],
+        "proportional gain g_p, eq. (18)";
+    pid.ki: "pid.ki", "N/(m.s)", 1.0e3, [0.0, 1.0e13],
+        "integral gain g_i, eq. (18)";
+    pid.kd: "pid.kd", "N.s/m", 900.0, [0.0, 1.0e7],
+        "derivative gain g_d, eq. (18)";
+    pid.cutoff: "pid.cutoff", "rad/s", 2.0 * PI * 1000.0, [1.0, 1.0e8],
+        "derivative filter cut-off ω_c, eq. (18)";
+    // control.retuned.*: chosen by examples/control_design.rs (docs/control.md, section 3).
+    control.retuned.kp: "control.retuned.kp", "N/m", 2.0e6, [0.0, 1.0e10],
+        "re-tuned PID proportional gain (docs/control.md)";
+    control.retuned.ki: "control.retuned.ki", "N/(m.s)", 1.0e9, [0.0, 1.0e13],
+        "re-tuned PID integral gain";
+    control.retuned.kd: "control.retuned.kd", "N.s/m", 1.0e3, [0.0, 1.0e7],
+        "re-tuned PID derivative gain";
+    control.retuned.cutoff: "control.retuned.cutoff", "rad/s", 2.0 * PI * 1000.0, [1.0, 1.0e8],
+        "re-tuned PID derivative filter cut-off";
+    // control.admittance.*: designed on the loop closed through the contact (docs/control.md,
+    // section 4): softening s G(0) = 0.14 (static stiffness −13 %, GM ≥ 6 dB on every ±30 %
+    // plant), a small yield (y k_c ≤ 1e8 N/m at a 1e9 N/m contact: yield 0.3 is unstable
+    // there) and damping, all rolled off at 150 Hz, far below the 579 Hz mode and the line's
+    // wave modes; stable through a 1e7–1e9 N/m contact (tests/control.rs).
+    control.admittance.softening: "control.admittance.softening", "N/m", 1.9e7, [0.0, 1.0e10],
+        "admittance law: positive feedback of the bearing displacement (softening)";
+    control.admittance.yield_gain: "control.admittance.yieldGain", "1", 0.1, [0.0, 100.0],
+        "admittance law: feed-forward of the filtered contact force into u_c (yield)";
+    control.admittance.damping: "control.admittance.damping", "N.s/m", 3.0e3, [0.0, 1.0e7],
+        "admittance law: negative feedback of the bearing velocity";
+    control.admittance.cutoff: "control.admittance.cutoff", "rad/s", 2.0 * PI * 150.0, [1.0, 1.0e8],
+        "admittance law: low-pass cut-off of both paths";
+    control.whirl.softening: "control.whirl.softening", "N/m", 1.9e7, [0.0, 1.0e10],
+        "whirl-breaking law: positive feedback of the bearing displacement (softening)";
+    control.whirl.yield_gain: "control.whirl.yieldGain", "1", 0.1, [0.0, 100.0],
+        "whirl-breaking law: feed-forward of the filtered contact force into u_c";
+    control.whirl.damping: "control.whirl.damping", "N.s/m", 6.0e3, [0.0, 1.0e7],
+        "whirl-breaking law: negative feedback of the bearing velocity";
+    control.whirl.cutoff: "control.whirl.cutoff", "rad/s", 2.0 * PI * 150.0, [1.0, 1.0e8],
+        "whirl-breaking law: low-pass cut-off of both paths";
+    end_stop.travel: "endStop.travel", "m", 200.0e-6, [1.0e-6, 0.1],
+        "travel s_h of the bearing to its housing end stop, along each axis";
+    end_stop.stiffness: "endStop.stiffness", "N/m", 1.0e9, [0.0, 1.0e12],
+        "stiffness k_h of the bearing/housing end-stop contact (0: no end stop)";
+}
+
+/// The FMU name of the real-valued parameter at field path `name`, if it is one.
+pub fn fmu_name_of(name: &str) -> Option<&'static str> {
+    PARAMETERS
+        .iter()
+        .find(|p| p.name == name)
+        .map(|p| p.fmu_name)
+}
+
+impl Default for BearingParams {
+    fn default() -> Self {
+        let mut p = BearingParams {
+            seal: SealParams::default(),
+            isolator: IsolatorParams::default(),
+            piezo: PiezoParams::default(),
+            plug: PlugParams::default(),
+            bearing: BearingMassParams::default(),
+            end_stop: EndStopParams::default(),
+            line: LineParams {
+                segments: 4,
+                cavitation: true,
+                ..LineParams::default()
+            },
+            fluid: FluidParams::default(),
+            pid: PidParams::default(),
+            controller: Controller::PaperPid,
+            control: ControlParams::default(),
+        };
+        p.set_real_defaults();
+        p
     }
 }
 
-/// Every real-valued parameter with unit, description and bounds. Booleans `pid.enabled`,
-/// `piezo.hysteresis`, `line.cavitation` and the integer `line.segments` (bounds [`SEGMENTS_MIN`], [`SEGMENTS_MAX`])
-/// are separate fields.
-pub const PARAMETERS: &[ParamInfo] = &[
-    p(
-        "seal.stiffness",
-        "N/m",
-        "combined seal stiffness k_s, Table 2",
-        1.0,
-        1.0e10,
-    ),
-    p(
-        "seal.damping",
-        "N.s/m",
-        "combined seal damping c_s, Table 2",
-        0.0,
-        1.0e6,
-    ),
-    p(
-        "seal.preload",
-        "N",
-        "static plug/bearing contact force N_0 at rest (preload)",
-        0.0,
-        1.0e6,
-    ),
-    p(
-        "isolator.stiffness",
-        "N/m",
-        "isolator stiffness k_i, Table 2",
-        0.0,
-        1.0e10,
-    ),
-    p(
-        "isolator.damping",
-        "N.s/m",
-        "isolator damping c_i, Table 2",
-        0.0,
-        1.0e6,
-    ),
-    p(
-        "piezo.mass",
-        "kg",
-        "piezo stack mass m_a, Table 2",
-        1.0e-4,
-        100.0,
-    ),
-    p(
-        "piezo.stiffness",
-        "N/m",
-        "piezo stack stiffness k_a, Table 2",
-        1.0e3,
-        1.0e11,
-    ),
-    p(
-        "piezo.damping",
-        "N.s/m",
-        "piezo stack damping c_a, Table 2",
-        0.0,
-        1.0e6,
-    ),
-    p(
-        "piezo.transform_ratio",
-        "N/V",
-        "electromechanical transform ratio T, eq. (6)",
-        1.0e-3,
-        1.0e4,
-    ),
-    p(
-        "piezo.max_voltage",
-        "V",
-        "maximum control voltage v_max, eq. (19)",
-        1.0,
-        1.0e4,
-    ),
-    p(
-        "piezo.hysteresis_width",
-        "V",
-        "half-width r of the play hysteresis operator",
-        0.0,
-        1.0e4,
-    ),
-    p("plug.mass", "kg", "plug mass m_p, Table 2", 1.0e-5, 10.0),
-    p(
-        "plug.contact_stiffness",
-        "N/m",
-        "plug/bearing contact stiffness k_c",
-        1.0e5,
-        1.0e12,
-    ),
-    p(
-        "bearing.mass",
-        "kg",
-        "auxiliary bearing mass m_b",
-        1.0e-3,
-        100.0,
-    ),
-    p(
-        "line.actuator_chamber.length",
-        "m",
-        "actuator chamber length l(a), Table 1",
-        1.0e-4,
-        1.0,
-    ),
-    p(
-        "line.actuator_chamber.diameter",
-        "m",
-        "actuator chamber diameter, Table 1",
-        1.0e-4,
-        0.5,
-    ),
-    p(
-        "line.bearing_chamber.length",
-        "m",
-        "bearing chamber length l(b), Table 1",
-        1.0e-4,
-        1.0,
-    ),
-    p(
-        "line.bearing_chamber.diameter",
-        "m",
-        "bearing chamber diameter, Table 1",
-        1.0e-4,
-        0.5,
-    ),
-    p(
-        "line.internal.length",
-        "m",
-        "internal pipe length l(i), Table 1",
-        1.0e-4,
-        10.0,
-    ),
-    p(
-        "line.internal.inner_diameter",
-        "m",
-        "internal pipe inner diameter d_i, Table 1",
-        1.0e-4,
-        0.1,
-    ),
-    p(
-        "line.internal.outer_diameter",
-        "m",
-        "internal pipe outer diameter d_o, Table 1",
-        1.0e-4,
-        0.2,
-    ),
-    p(
-        "line.internal.poisson_ratio",
-        "1",
-        "internal pipe Poisson's ratio µ, Table 1",
-        0.0,
-        0.4999,
-    ),
-    p(
-        "line.internal.youngs_modulus",
-        "Pa",
-        "internal pipe Young's modulus E, Table 1",
-        1.0e6,
-        1.0e12,
-    ),
-    p(
-        "line.external.length",
-        "m",
-        "external pipe length l(e), Table 1",
-        1.0e-4,
-        10.0,
-    ),
-    p(
-        "line.external.inner_diameter",
-        "m",
-        "external pipe inner diameter d_i, Table 1",
-        1.0e-4,
-        0.1,
-    ),
-    p(
-        "line.external.outer_diameter",
-        "m",
-        "external pipe outer diameter d_o, Table 1",
-        1.0e-4,
-        0.2,
-    ),
-    p(
-        "line.external.poisson_ratio",
-        "1",
-        "external pipe Poisson's ratio µ, Table 1",
-        0.0,
-        0.4999,
-    ),
-    p(
-        "line.external.youngs_modulus",
-        "Pa",
-        "external pipe Young's modulus E, Table 1",
-        1.0e6,
-        1.0e12,
-    ),
-    p(
-        "fluid.bulk_modulus",
-        "Pa",
-        "fluid bulk modulus β, Table 1",
-        1.0e6,
-        1.0e11,
-    ),
-    p(
-        "fluid.viscosity",
-        "Pa.s",
-        "fluid dynamic viscosity, Table 1",
-        0.0,
-        10.0,
-    ),
-    p(
-        "fluid.density",
-        "kg/m3",
-        "fluid density ρ, Table 1",
-        1.0,
-        2.0e4,
-    ),
-    p(
-        "pid.kp",
-        "N/m",
-        "proportional gain g_p, eq. (18)",
-        0.0,
-        1.0e10,
-    ),
-    p(
-        "pid.ki",
-        "N/(m.s)",
-        "integral gain g_i, eq. (18)",
-        0.0,
-        1.0e13,
-    ),
-    p(
-        "pid.kd",
-        "N.s/m",
-        "derivative gain g_d, eq. (18)",
-        0.0,
-        1.0e7,
-    ),
-    p(
-        "pid.cutoff",
-        "rad/s",
-        "derivative filter cut-off ω_c, eq. (18)",
-        1.0,
-        1.0e8,
-    ),
-    p(
-        "control.retuned.kp",
-        "N/m",
-        "re-tuned PID proportional gain (docs/control.md)",
-        0.0,
-        1.0e10,
-    ),
-    p(
-        "control.retuned.ki",
-        "N/(m.s)",
-        "re-tuned PID integral gain",
-        0.0,
-        1.0e13,
-    ),
-    p(
-        "control.retuned.kd",
-        "N.s/m",
-        "re-tuned PID derivative gain",
-        0.0,
-        1.0e7,
-    ),
-    p(
-        "control.retuned.cutoff",
-        "rad/s",
-        "re-tuned PID derivative filter cut-off",
-        1.0,
-        1.0e8,
-    ),
-    p(
-        "control.admittance.softening",
-        "N/m",
-        "admittance law: positive feedback of the bearing displacement (softening)",
-        0.0,
-        1.0e10,
-    ),
-    p(
-        "control.admittance.yield_gain",
-        "1",
-        "admittance law: feed-forward of the filtered contact force into u_c (yield)",
-        0.0,
-        100.0,
-    ),
-    p(
-        "control.admittance.damping",
-        "N.s/m",
-        "admittance law: negative feedback of the bearing velocity",
-        0.0,
-        1.0e7,
-    ),
-    p(
-        "control.admittance.cutoff",
-        "rad/s",
-        "admittance law: low-pass cut-off of both paths",
-        1.0,
-        1.0e8,
-    ),
-    p(
-        "control.whirl.softening",
-        "N/m",
-        "whirl-breaking law: positive feedback of the bearing displacement (softening)",
-        0.0,
-        1.0e10,
-    ),
-    p(
-        "control.whirl.yield_gain",
-        "1",
-        "whirl-breaking law: feed-forward of the filtered contact force into u_c",
-        0.0,
-        100.0,
-    ),
-    p(
-        "control.whirl.damping",
-        "N.s/m",
-        "whirl-breaking law: negative feedback of the bearing velocity",
-        0.0,
-        1.0e7,
-    ),
-    p(
-        "control.whirl.cutoff",
-        "rad/s",
-        "whirl-breaking law: low-pass cut-off of both paths",
-        1.0,
-        1.0e8,
-    ),
-    p(
-        "end_stop.travel",
-        "m",
-        "travel s_h of the bearing to its housing end stop, along each axis",
-        1.0e-6,
-        0.1,
-    ),
-    p(
-        "end_stop.stiffness",
-        "N/m",
-        "stiffness k_h of the bearing/housing end-stop contact (0: no end stop)",
-        0.0,
-        1.0e12,
-    ),
-];
+fn default_end_stop() -> EndStopParams {
+    BearingParams::default().end_stop
+}
+
+fn default_control() -> ControlParams {
+    BearingParams::default().control
+}
 
 /// Smallest allowed `line.segments`.
 pub const SEGMENTS_MIN: u32 = 1;
@@ -652,79 +520,6 @@ pub const SEGMENTS_MIN: u32 = 1;
 pub const SEGMENTS_MAX: u32 = 64;
 
 impl BearingParams {
-    fn slot(&mut self, name: &str) -> Option<&mut f64> {
-        Some(match name {
-            "seal.stiffness" => &mut self.seal.stiffness,
-            "seal.damping" => &mut self.seal.damping,
-            "seal.preload" => &mut self.seal.preload,
-            "isolator.stiffness" => &mut self.isolator.stiffness,
-            "isolator.damping" => &mut self.isolator.damping,
-            "piezo.mass" => &mut self.piezo.mass,
-            "piezo.stiffness" => &mut self.piezo.stiffness,
-            "piezo.damping" => &mut self.piezo.damping,
-            "piezo.transform_ratio" => &mut self.piezo.transform_ratio,
-            "piezo.max_voltage" => &mut self.piezo.max_voltage,
-            "piezo.hysteresis_width" => &mut self.piezo.hysteresis_width,
-            "plug.mass" => &mut self.plug.mass,
-            "plug.contact_stiffness" => &mut self.plug.contact_stiffness,
-            "bearing.mass" => &mut self.bearing.mass,
-            "line.actuator_chamber.length" => &mut self.line.actuator_chamber.length,
-            "line.actuator_chamber.diameter" => &mut self.line.actuator_chamber.diameter,
-            "line.bearing_chamber.length" => &mut self.line.bearing_chamber.length,
-            "line.bearing_chamber.diameter" => &mut self.line.bearing_chamber.diameter,
-            "line.internal.length" => &mut self.line.internal.length,
-            "line.internal.inner_diameter" => &mut self.line.internal.inner_diameter,
-            "line.internal.outer_diameter" => &mut self.line.internal.outer_diameter,
-            "line.internal.poisson_ratio" => &mut self.line.internal.poisson_ratio,
-            "line.internal.youngs_modulus" => &mut self.line.internal.youngs_modulus,
-            "line.external.length" => &mut self.line.external.length,
-            "line.external.inner_diameter" => &mut self.line.external.inner_diameter,
-            "line.external.outer_diameter" => &mut self.line.external.outer_diameter,
-            "line.external.poisson_ratio" => &mut self.line.external.poisson_ratio,
-            "line.external.youngs_modulus" => &mut self.line.external.youngs_modulus,
-            "fluid.bulk_modulus" => &mut self.fluid.bulk_modulus,
-            "fluid.viscosity" => &mut self.fluid.viscosity,
-            "fluid.density" => &mut self.fluid.density,
-            "pid.kp" => &mut self.pid.kp,
-            "pid.ki" => &mut self.pid.ki,
-            "pid.kd" => &mut self.pid.kd,
-            "pid.cutoff" => &mut self.pid.cutoff,
-            "control.retuned.kp" => &mut self.control.retuned.kp,
-            "control.retuned.ki" => &mut self.control.retuned.ki,
-            "control.retuned.kd" => &mut self.control.retuned.kd,
-            "control.retuned.cutoff" => &mut self.control.retuned.cutoff,
-            "control.admittance.softening" => &mut self.control.admittance.softening,
-            "control.admittance.yield_gain" => &mut self.control.admittance.yield_gain,
-            "control.admittance.damping" => &mut self.control.admittance.damping,
-            "control.admittance.cutoff" => &mut self.control.admittance.cutoff,
-            "control.whirl.softening" => &mut self.control.whirl.softening,
-            "control.whirl.yield_gain" => &mut self.control.whirl.yield_gain,
-            "control.whirl.damping" => &mut self.control.whirl.damping,
-            "control.whirl.cutoff" => &mut self.control.whirl.cutoff,
-            "end_stop.travel" => &mut self.end_stop.travel,
-            "end_stop.stiffness" => &mut self.end_stop.stiffness,
-            _ => return None,
-        })
-    }
-
-    /// Value of the real-valued parameter `name` (see [`PARAMETERS`]).
-    pub fn get(&self, name: &str) -> Option<f64> {
-        let mut c = self.clone();
-        c.slot(name).map(|v| *v)
-    }
-
-    /// Set the real-valued parameter `name`; the value is checked by [`Self::validate`] later
-    /// (cross-parameter checks need the whole set).
-    pub fn set(&mut self, name: &str, value: f64) -> Result<(), BearingError> {
-        match self.slot(name) {
-            Some(v) => {
-                *v = value;
-                Ok(())
-            }
-            None => Err(BearingError::UnknownParameter(name.to_string())),
-        }
-    }
-
     /// Check every value against [`PARAMETERS`] (finite, within bounds) and the
     /// cross-parameter conditions (pipe outer diameter > inner, hysteresis width < v_max/2,
     /// segments within [`SEGMENTS_MIN`, `SEGMENTS_MAX`]).
@@ -799,6 +594,33 @@ mod tests {
             assert_eq!(q.get(info.name).unwrap(), v * 0.5 + info.min * 0.5);
         }
         assert!(p.clone().set("no.such", 1.0).is_err());
+    }
+
+    /// The FMU name is the field path with each `_x` written `X`, unique; the declared default
+    /// is the default's value.
+    #[test]
+    fn every_declaration_is_consistent() {
+        let p = BearingParams::default();
+        let mut seen = std::collections::BTreeSet::new();
+        for info in PARAMETERS {
+            let mut camel = String::new();
+            let mut up = false;
+            for c in info.name.chars() {
+                match (c, up) {
+                    ('_', _) => up = true,
+                    (c, true) => {
+                        camel.extend(c.to_uppercase());
+                        up = false;
+                    }
+                    (c, false) => camel.push(c),
+                }
+            }
+            assert_eq!(info.fmu_name, camel, "{}", info.name);
+            assert!(seen.insert(info.fmu_name), "{} twice", info.fmu_name);
+            assert_eq!(p.get(info.name), Some(info.default), "{}", info.name);
+            assert_eq!(fmu_name_of(info.name), Some(info.fmu_name));
+        }
+        assert_eq!(fmu_name_of("line.segments"), None);
     }
 
     #[test]

@@ -82,9 +82,7 @@ impl Bearing {
             if !(v.is_finite() && (info.min..=info.max).contains(&v)) {
                 return refuse(format!(
                     "parameter {} = {v} outside [{}, {}]",
-                    fmu_name(info.name),
-                    info.min,
-                    info.max
+                    info.fmu_name, info.min, info.max
                 ));
             }
         }
@@ -101,7 +99,9 @@ fn model_error(e: BearingError) -> ModelError {
             value,
             reason,
         } => ModelError::InvalidParameter {
-            name: fmu_name(name),
+            name: aab_bearing::params::fmu_name_of(name)
+                .unwrap_or(name)
+                .to_owned(),
             value: value.to_string(),
             reason,
         },
@@ -110,24 +110,6 @@ fn model_error(e: BearingError) -> ModelError {
         }
         other => ModelError::Fatal(other.to_string()),
     }
-}
-
-/// FMU names are structured and camelCase (`line.actuatorChamber.length`), like the rest of
-/// the contract (`amb.failureTime`); the physics crate names its fields in snake_case.
-pub fn fmu_name(physics_name: &str) -> String {
-    let mut out = String::with_capacity(physics_name.len());
-    let mut upper = false;
-    for c in physics_name.chars() {
-        if c == '_' {
-            upper = true;
-        } else if upper {
-            out.extend(c.to_uppercase());
-            upper = false;
-        } else {
-            out.push(c);
-        }
-    }
-    out
 }
 
 impl Model for Bearing {
@@ -207,113 +189,65 @@ static INFO: ModelInfo = ModelInfo {
     documentation_html: include_str!("../documentation.html"),
 };
 
-macro_rules! float_param {
-    ($($path:ident).+) => {
-        (
+type Getter = fn(&Bearing) -> f64;
+type Setter = fn(&mut Bearing, f64);
+
+/// A real parameter: value reference `$vr`, the field at `$path` in `BearingParams`; FMU
+/// name, description, unit and bounds from its declaration in `aab_bearing::PARAMETERS`.
+macro_rules! real {
+    ($vr:literal, $($path:ident).+) => {{
+        let name = stringify!($($path).+);
+        let info = aab_bearing::PARAMETERS
+            .iter()
+            .find(|p| p.name == name)
+            .unwrap_or_else(|| panic!("{name} is not in aab_bearing::PARAMETERS"));
+        Variable::parameter(
+            $vr,
+            info.fmu_name,
+            info.description,
+            info.unit,
+            Some(info.min),
+            Some(info.max),
             |m: &Bearing| m.params.$($path).+,
             |m: &mut Bearing, v: f64| {
                 m.params.$($path).+ = v;
                 rebuild(m);
             },
         )
+    }};
+}
+
+/// A Boolean parameter at `$path` in `BearingParams`.
+macro_rules! boolean {
+    ($vr:literal, $name:literal, $desc:expr, $($path:ident).+) => {
+        Variable {
+            vr: $vr,
+            name: $name,
+            description: $desc,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: None,
+            kind: Kind::Boolean {
+                get: |m| m.params.$($path).+,
+                set: Some(|m, v| {
+                    m.params.$($path).+ = v;
+                    rebuild(m);
+                }),
+            },
+        }
     };
 }
 
-type Getter = fn(&Bearing) -> f64;
-type Setter = fn(&mut Bearing, f64);
-
-/// Accessors of every real parameter, by its name in `aab_bearing::PARAMETERS` (which holds
-/// the unit, description and bounds: one source for the FMU and the physics checks).
-fn real_parameters() -> Vec<(&'static str, Getter, Setter)> {
-    macro_rules! row {
-        ($name:literal, $($path:ident).+) => {{
-            let (g, s) = float_param!($($path).+);
-            ($name, g as Getter, s as Setter)
-        }};
-    }
-    vec![
-        row!("seal.stiffness", seal.stiffness),
-        row!("seal.damping", seal.damping),
-        row!("seal.preload", seal.preload),
-        row!("isolator.stiffness", isolator.stiffness),
-        row!("isolator.damping", isolator.damping),
-        row!("piezo.mass", piezo.mass),
-        row!("piezo.stiffness", piezo.stiffness),
-        row!("piezo.damping", piezo.damping),
-        row!("piezo.transform_ratio", piezo.transform_ratio),
-        row!("piezo.max_voltage", piezo.max_voltage),
-        row!("piezo.hysteresis_width", piezo.hysteresis_width),
-        row!("plug.mass", plug.mass),
-        row!("plug.contact_stiffness", plug.contact_stiffness),
-        row!("bearing.mass", bearing.mass),
-        row!("line.actuator_chamber.length", line.actuator_chamber.length),
-        row!(
-            "line.actuator_chamber.diameter",
-            line.actuator_chamber.diameter
-        ),
-        row!("line.bearing_chamber.length", line.bearing_chamber.length),
-        row!(
-            "line.bearing_chamber.diameter",
-            line.bearing_chamber.diameter
-        ),
-        row!("line.internal.length", line.internal.length),
-        row!("line.internal.inner_diameter", line.internal.inner_diameter),
-        row!("line.internal.outer_diameter", line.internal.outer_diameter),
-        row!("line.internal.poisson_ratio", line.internal.poisson_ratio),
-        row!("line.internal.youngs_modulus", line.internal.youngs_modulus),
-        row!("line.external.length", line.external.length),
-        row!("line.external.inner_diameter", line.external.inner_diameter),
-        row!("line.external.outer_diameter", line.external.outer_diameter),
-        row!("line.external.poisson_ratio", line.external.poisson_ratio),
-        row!("line.external.youngs_modulus", line.external.youngs_modulus),
-        row!("fluid.bulk_modulus", fluid.bulk_modulus),
-        row!("fluid.viscosity", fluid.viscosity),
-        row!("fluid.density", fluid.density),
-        row!("pid.kp", pid.kp),
-        row!("pid.ki", pid.ki),
-        row!("pid.kd", pid.kd),
-        row!("pid.cutoff", pid.cutoff),
-        row!("control.retuned.kp", control.retuned.kp),
-        row!("control.retuned.ki", control.retuned.ki),
-        row!("control.retuned.kd", control.retuned.kd),
-        row!("control.retuned.cutoff", control.retuned.cutoff),
-        row!("control.admittance.softening", control.admittance.softening),
-        row!(
-            "control.admittance.yield_gain",
-            control.admittance.yield_gain
-        ),
-        row!("control.admittance.damping", control.admittance.damping),
-        row!("control.admittance.cutoff", control.admittance.cutoff),
-        row!("control.whirl.softening", control.whirl.softening),
-        row!("control.whirl.yield_gain", control.whirl.yield_gain),
-        row!("control.whirl.damping", control.whirl.damping),
-        row!("control.whirl.cutoff", control.whirl.cutoff),
-    ]
+/// Items of the `controller` Enumeration: [`Controller::ALL`], named and described there.
+fn controller_items() -> &'static [(i64, &'static str, &'static str)] {
+    static ITEMS: OnceLock<Vec<(i64, &'static str, &'static str)>> = OnceLock::new();
+    ITEMS.get_or_init(|| {
+        Controller::ALL
+            .iter()
+            .map(|c| (c.value(), c.name(), c.description()))
+            .collect()
+    })
 }
-
-/// Items of the `controller` Enumeration, in the order of `Controller::ALL` (values 1..4).
-static CONTROLLER_ITEMS: &[(i64, &str, &str)] = &[
-    (
-        1,
-        "paperPid",
-        "The paper's PID, eq. (18), gains pid.kp, pid.ki, pid.kd, pid.cutoff",
-    ),
-    (
-        2,
-        "retunedPid",
-        "PID re-tuned on the identified plant (gain margin >= 6 dB, phase margin >= 45 deg on +-30 % plants), gains control.retuned.*",
-    ),
-    (
-        3,
-        "admittance",
-        "Contact-force reducing law: the bearing yields under the contact force within the voltage limits and recentres, control.admittance.*",
-    ),
-    (
-        4,
-        "whirlBreaking",
-        "Whirl-breaking law: contact-force yield plus active damping of the bearing motion, control.whirl.*",
-    ),
-];
 
 const ACTUATORS: [&str; 4] = ["xNeg", "xPos", "yNeg", "yPos"];
 
@@ -322,246 +256,247 @@ fn leak(s: String) -> &'static str {
     Box::leak(s.into_boxed_str())
 }
 
-/// The variable table, value references assigned in order from 1.
+/// The variable table. Each variable's value reference is written where it is declared;
+/// `value-references.csv` pins the released ones (tests/value_references.rs).
 fn table() -> Vec<Variable<Bearing>> {
-    let mut t: Vec<Variable<Bearing>> = Vec::new();
-    let mut vr = 0u32;
-    let mut next = || {
-        vr += 1;
-        vr
+    let disturbance = |vr: u32, i: usize, get: Getter, set: Setter| {
+        Variable::input(
+            vr,
+            leak(format!("actuatorDisturbance.{}", ACTUATORS[i])),
+            leak(format!(
+                "External force on piezo stack {} (the paper's impulse at the actuator), positive into its line",
+                ACTUATORS[i]
+            )),
+            "N",
+            get,
+            set,
+        )
     };
-
-    // Inputs.
-    macro_rules! axis_input {
-        ($i:expr, $name:literal, $desc:literal) => {
-            t.push(Variable::input(
-                next(),
-                $name,
-                $desc,
-                "N",
-                |m| m.input.contact_force[$i],
-                |m, v| m.input.contact_force[$i] = v,
-            ));
-        };
-    }
-    axis_input!(
-        0,
-        "contactForce.x",
-        "Force the rotor exerts on the auxiliary bearing, x"
-    );
-    axis_input!(
-        1,
-        "contactForce.y",
-        "Force the rotor exerts on the auxiliary bearing, y (up)"
-    );
-    macro_rules! disturbance {
-        ($i:expr) => {
-            t.push(Variable::input(
-                next(),
-                leak(format!("actuatorDisturbance.{}", ACTUATORS[$i])),
-                leak(format!(
-                    "External force on piezo stack {} (the paper's impulse at the actuator), positive into its line",
-                    ACTUATORS[$i]
-                )),
-                "N",
-                |m| m.input.actuator_disturbance[$i],
-                |m, v| m.input.actuator_disturbance[$i] = v,
-            ));
-        };
-    }
-    disturbance!(0);
-    disturbance!(1);
-    disturbance!(2);
-    disturbance!(3);
-
-    // Outputs.
-    macro_rules! out {
-        ($name:expr, $desc:expr, $unit:literal, $get:expr) => {
-            t.push(Variable::output(next(), $name, $desc, $unit, $get));
-        };
-    }
-    out!(
-        "displacement.x",
-        "Auxiliary bearing displacement from its centred rest position, x",
-        "m",
-        |m| m.engine.output().displacement[0]
-    );
-    out!(
-        "displacement.y",
-        "Auxiliary bearing displacement from its centred rest position, y (up)",
-        "m",
-        |m| m.engine.output().displacement[1]
-    );
-    out!("velocity.x", "Auxiliary bearing velocity, x", "m/s", |m| m
-        .engine
-        .output()
-        .velocity[0]);
-    out!(
-        "velocity.y",
-        "Auxiliary bearing velocity, y (up)",
-        "m/s",
-        |m| m.engine.output().velocity[1]
-    );
-    macro_rules! actuator_out {
-        ($i:expr) => {
-            out!(
-                leak(format!("actuator.{}.displacement", ACTUATORS[$i])),
-                leak(format!(
-                    "Piezo stack {} displacement x_a, positive into its hydraulic line",
-                    ACTUATORS[$i]
-                )),
-                "m",
-                |m| m.engine.output().actuator_displacement[$i]
-            );
-            out!(
-                leak(format!("actuator.{}.voltage", ACTUATORS[$i])),
-                leak(format!(
-                    "Voltage v_in applied to piezo stack {}, within [0, v_max]",
-                    ACTUATORS[$i]
-                )),
-                "V",
-                |m| m.engine.output().voltage[$i]
-            );
-        };
-    }
-    actuator_out!(0);
-    actuator_out!(1);
-    actuator_out!(2);
-    actuator_out!(3);
-    out!(
-        "controlForce.x",
-        "Control signal u_c of the selected controller (eq. (18) for the PIDs), x",
-        "N",
-        |m| m.engine.output().control_force[0]
-    );
-    out!(
-        "controlForce.y",
-        "Control signal u_c of the selected controller (eq. (18) for the PIDs), y",
-        "N",
-        |m| m.engine.output().control_force[1]
-    );
-
-    // Parameters.
-    t.push(Variable {
-        vr: next(),
-        name: "pid.enabled",
-        description: "Controller on; off holds both voltages of each axis at v_max/2",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: None,
-        kind: Kind::Boolean {
-            get: |m| m.params.pid.enabled,
-            set: Some(|m, v| {
-                m.params.pid.enabled = v;
-                rebuild(m);
-            }),
-        },
-    });
-    t.push(Variable {
-        vr: next(),
-        name: "piezo.hysteresis",
-        description: "Rate-independent hysteresis v_c(q) of eq. (6) on (off by default)",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: None,
-        kind: Kind::Boolean {
-            get: |m| m.params.piezo.hysteresis,
-            set: Some(|m, v| {
-                m.params.piezo.hysteresis = v;
-                rebuild(m);
-            }),
-        },
-    });
-    t.push(Variable {
-        vr: next(),
-        name: "line.segments",
-        description: "Lumped segments per pipe section of the time-domain line model (resolution)",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: None,
-        kind: Kind::Int32 {
-            min: Some(aab_bearing::params::SEGMENTS_MIN as i32),
-            max: Some(aab_bearing::params::SEGMENTS_MAX as i32),
-            get: |m| m.params.line.segments as i32,
-            set: Some(|m, v| {
-                m.params.line.segments = v.max(0) as u32;
-                rebuild(m);
-            }),
-        },
-    });
-    for (name, get, set) in real_parameters() {
-        t.push(real_parameter(next(), name, get, set));
-    }
-    // Appended last so the value references of the earlier variables are unchanged.
-    t.push(Variable {
-        vr: next(),
-        name: "controller",
-        description: "Which controller acts when pid.enabled is true (docs/control.md)",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: None,
-        kind: Kind::Enumeration {
-            type_name: "ControllerType",
-            items: CONTROLLER_ITEMS,
-            get: |m| m.params.controller.value(),
-            set: Some(|m, v| {
-                // The export layer admits only the listed item values.
-                if let Some(c) = Controller::from_value(v) {
-                    m.params.controller = c;
+    let stack_displacement = |vr: u32, i: usize, get: Getter| {
+        Variable::output(
+            vr,
+            leak(format!("actuator.{}.displacement", ACTUATORS[i])),
+            leak(format!(
+                "Piezo stack {} displacement x_a, positive into its hydraulic line",
+                ACTUATORS[i]
+            )),
+            "m",
+            get,
+        )
+    };
+    let stack_voltage = |vr: u32, i: usize, get: Getter| {
+        Variable::output(
+            vr,
+            leak(format!("actuator.{}.voltage", ACTUATORS[i])),
+            leak(format!(
+                "Voltage v_in applied to piezo stack {}, within [0, v_max]",
+                ACTUATORS[i]
+            )),
+            "V",
+            get,
+        )
+    };
+    vec![
+        // Inputs.
+        Variable::input(
+            1,
+            "contactForce.x",
+            "Force the rotor exerts on the auxiliary bearing, x",
+            "N",
+            |m| m.input.contact_force[0],
+            |m, v| m.input.contact_force[0] = v,
+        ),
+        Variable::input(
+            2,
+            "contactForce.y",
+            "Force the rotor exerts on the auxiliary bearing, y (up)",
+            "N",
+            |m| m.input.contact_force[1],
+            |m, v| m.input.contact_force[1] = v,
+        ),
+        disturbance(
+            3,
+            0,
+            |m| m.input.actuator_disturbance[0],
+            |m, v| m.input.actuator_disturbance[0] = v,
+        ),
+        disturbance(
+            4,
+            1,
+            |m| m.input.actuator_disturbance[1],
+            |m, v| m.input.actuator_disturbance[1] = v,
+        ),
+        disturbance(
+            5,
+            2,
+            |m| m.input.actuator_disturbance[2],
+            |m, v| m.input.actuator_disturbance[2] = v,
+        ),
+        disturbance(
+            6,
+            3,
+            |m| m.input.actuator_disturbance[3],
+            |m, v| m.input.actuator_disturbance[3] = v,
+        ),
+        // Outputs.
+        Variable::output(
+            7,
+            "displacement.x",
+            "Auxiliary bearing displacement from its centred rest position, x",
+            "m",
+            |m| m.engine.output().displacement[0],
+        ),
+        Variable::output(
+            8,
+            "displacement.y",
+            "Auxiliary bearing displacement from its centred rest position, y (up)",
+            "m",
+            |m| m.engine.output().displacement[1],
+        ),
+        Variable::output(
+            9,
+            "velocity.x",
+            "Auxiliary bearing velocity, x",
+            "m/s",
+            |m| m.engine.output().velocity[0],
+        ),
+        Variable::output(
+            10,
+            "velocity.y",
+            "Auxiliary bearing velocity, y (up)",
+            "m/s",
+            |m| m.engine.output().velocity[1],
+        ),
+        stack_displacement(11, 0, |m| m.engine.output().actuator_displacement[0]),
+        stack_voltage(12, 0, |m| m.engine.output().voltage[0]),
+        stack_displacement(13, 1, |m| m.engine.output().actuator_displacement[1]),
+        stack_voltage(14, 1, |m| m.engine.output().voltage[1]),
+        stack_displacement(15, 2, |m| m.engine.output().actuator_displacement[2]),
+        stack_voltage(16, 2, |m| m.engine.output().voltage[2]),
+        stack_displacement(17, 3, |m| m.engine.output().actuator_displacement[3]),
+        stack_voltage(18, 3, |m| m.engine.output().voltage[3]),
+        Variable::output(
+            19,
+            "controlForce.x",
+            "Control signal u_c of the selected controller (eq. (18) for the PIDs), x",
+            "N",
+            |m| m.engine.output().control_force[0],
+        ),
+        Variable::output(
+            20,
+            "controlForce.y",
+            "Control signal u_c of the selected controller (eq. (18) for the PIDs), y",
+            "N",
+            |m| m.engine.output().control_force[1],
+        ),
+        // Parameters.
+        boolean!(
+            21,
+            "pid.enabled",
+            "Controller on; off holds both voltages of each axis at v_max/2",
+            pid.enabled
+        ),
+        boolean!(
+            22,
+            "piezo.hysteresis",
+            "Rate-independent hysteresis v_c(q) of eq. (6) on (off by default)",
+            piezo.hysteresis
+        ),
+        Variable {
+            vr: 23,
+            name: "line.segments",
+            description:
+                "Lumped segments per pipe section of the time-domain line model (resolution)",
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: None,
+            kind: Kind::Int32 {
+                min: Some(aab_bearing::params::SEGMENTS_MIN as i32),
+                max: Some(aab_bearing::params::SEGMENTS_MAX as i32),
+                get: |m| m.params.line.segments as i32,
+                set: Some(|m, v| {
+                    m.params.line.segments = v.max(0) as u32;
                     rebuild(m);
-                }
-            }),
+                }),
+            },
         },
-    });
-    t.push(Variable {
-        vr: next(),
-        name: "line.cavitation",
-        description: "Column separation at the vapour pressure (discrete vapour cavity model) on \
-                      (on by default; off: the linear fluid model, warned of below 0 Pa)",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: None,
-        kind: Kind::Boolean {
-            get: |m| m.params.line.cavitation,
-            set: Some(|m, v| {
-                m.params.line.cavitation = v;
-                rebuild(m);
-            }),
+        real!(24, seal.stiffness),
+        real!(25, seal.damping),
+        real!(26, seal.preload),
+        real!(27, isolator.stiffness),
+        real!(28, isolator.damping),
+        real!(29, piezo.mass),
+        real!(30, piezo.stiffness),
+        real!(31, piezo.damping),
+        real!(32, piezo.transform_ratio),
+        real!(33, piezo.max_voltage),
+        real!(34, piezo.hysteresis_width),
+        real!(35, plug.mass),
+        real!(36, plug.contact_stiffness),
+        real!(37, bearing.mass),
+        real!(38, line.actuator_chamber.length),
+        real!(39, line.actuator_chamber.diameter),
+        real!(40, line.bearing_chamber.length),
+        real!(41, line.bearing_chamber.diameter),
+        real!(42, line.internal.length),
+        real!(43, line.internal.inner_diameter),
+        real!(44, line.internal.outer_diameter),
+        real!(45, line.internal.poisson_ratio),
+        real!(46, line.internal.youngs_modulus),
+        real!(47, line.external.length),
+        real!(48, line.external.inner_diameter),
+        real!(49, line.external.outer_diameter),
+        real!(50, line.external.poisson_ratio),
+        real!(51, line.external.youngs_modulus),
+        real!(52, fluid.bulk_modulus),
+        real!(53, fluid.viscosity),
+        real!(54, fluid.density),
+        real!(55, pid.kp),
+        real!(56, pid.ki),
+        real!(57, pid.kd),
+        real!(58, pid.cutoff),
+        real!(59, control.retuned.kp),
+        real!(60, control.retuned.ki),
+        real!(61, control.retuned.kd),
+        real!(62, control.retuned.cutoff),
+        real!(63, control.admittance.softening),
+        real!(64, control.admittance.yield_gain),
+        real!(65, control.admittance.damping),
+        real!(66, control.admittance.cutoff),
+        real!(67, control.whirl.softening),
+        real!(68, control.whirl.yield_gain),
+        real!(69, control.whirl.damping),
+        real!(70, control.whirl.cutoff),
+        Variable {
+            vr: 71,
+            name: "controller",
+            description: "Which controller acts when pid.enabled is true (docs/control.md)",
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: None,
+            kind: Kind::Enumeration {
+                type_name: "ControllerType",
+                items: controller_items(),
+                get: |m| m.params.controller.value(),
+                set: Some(|m, v| {
+                    // The export layer admits only the listed item values.
+                    if let Some(c) = Controller::from_value(v) {
+                        m.params.controller = c;
+                        rebuild(m);
+                    }
+                }),
+            },
         },
-    });
-    let end_stop: [(&str, Getter, Setter); 2] = [
-        {
-            let (g, s) = float_param!(end_stop.travel);
-            ("end_stop.travel", g, s)
-        },
-        {
-            let (g, s) = float_param!(end_stop.stiffness);
-            ("end_stop.stiffness", g, s)
-        },
-    ];
-    for (name, get, set) in end_stop {
-        t.push(real_parameter(next(), name, get, set));
-    }
-    t
-}
-
-/// The FMU variable of the real parameter `name`, described and bounded by
-/// `aab_bearing::PARAMETERS`.
-fn real_parameter(vr: u32, name: &'static str, get: Getter, set: Setter) -> Variable<Bearing> {
-    let info = aab_bearing::PARAMETERS
-        .iter()
-        .find(|p| p.name == name)
-        .unwrap_or_else(|| panic!("{name} is not in aab_bearing::PARAMETERS"));
-    Variable::parameter(
-        vr,
-        leak(fmu_name(name)),
-        info.description,
-        info.unit,
-        Some(info.min),
-        Some(info.max),
-        get,
-        set,
-    )
+        boolean!(
+            72,
+            "line.cavitation",
+            "Column separation at the vapour pressure (discrete vapour cavity model) on \
+             (on by default; off: the linear fluid model, warned of below 0 Pa)",
+            line.cavitation
+        ),
+        real!(73, end_stop.travel),
+        real!(74, end_stop.stiffness),
+    ]
 }
 
 aab_fmi_export::export_fmu!(Bearing);
@@ -691,6 +626,31 @@ mod cavitation_tests {
         for _ in 0..2000 {
             m.do_step(0.0, 1e-6).unwrap();
             assert_eq!(m.take_warning(), None);
+        }
+    }
+
+    /// Every declared real parameter is an FMU parameter once, under its declared FMU name,
+    /// and each accessor reaches its own field.
+    #[test]
+    fn every_physics_parameter_is_an_fmu_parameter_once() {
+        let vars = <Bearing as Model>::variables();
+        for info in aab_bearing::PARAMETERS {
+            let found: Vec<_> = vars.iter().filter(|v| v.name == info.fmu_name).collect();
+            assert_eq!(found.len(), 1, "{}", info.fmu_name);
+            let Kind::Float64 { get, set, .. } = &found[0].kind else {
+                panic!("{} is not a Float64", info.fmu_name);
+            };
+            let set = set.expect("a parameter can be set");
+            let mut m = Bearing::default();
+            let v = 0.5 * (info.default + info.max);
+            set(&mut m, v);
+            assert_eq!(get(&m), v, "{}", info.fmu_name);
+            assert_eq!(m.params.get(info.name), Some(v), "{}", info.fmu_name);
+            let changed = aab_bearing::PARAMETERS
+                .iter()
+                .filter(|o| m.params.get(o.name) != Some(o.default))
+                .count();
+            assert_eq!(changed, 1, "{} changed {changed} parameters", info.fmu_name);
         }
     }
 
