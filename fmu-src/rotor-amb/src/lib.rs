@@ -164,55 +164,28 @@ static INFO: ModelInfo = ModelInfo {
     documentation_html: include_str!("../documentation.html"),
 };
 
-type Getter = fn(&Rotor) -> f64;
-type Setter = fn(&mut Rotor, f64);
-
-/// Accessors of every parameter by its FMU name; unit, description and bounds come from
-/// `aab_rotor::PARAMETERS` (one source for the FMU and the physics checks). A test checks
-/// that the two lists cover each other.
-pub fn parameter_accessors() -> Vec<(&'static str, Getter, Setter)> {
-    macro_rules! rows {
-        ($($name:literal => $field:ident),* $(,)?) => {
-            vec![$((
-                $name,
-                (|m: &Rotor| m.params.$field) as Getter,
-                (|m: &mut Rotor, v: f64| {
-                    m.params.$field = v;
-                    rebuild(m);
-                }) as Setter,
-            )),*]
-        };
-    }
-    rows![
-        "speed" => speed,
-        "clearance" => clearance,
-        "friction" => friction,
-        "amb.failureTime" => amb_failure_time,
-        "shock.acceleration" => shock_acceleration,
-        "shock.start" => shock_start,
-        "shock.duration" => shock_duration,
-        "unbalance" => unbalance,
-        "amb.kp" => amb_kp,
-        "amb.ki" => amb_ki,
-        "amb.kd" => amb_kd,
-        "amb.negativeStiffness" => amb_negative_stiffness,
-        "amb.forceCapacity" => amb_force_capacity,
-        "amb.rolloff" => amb_rolloff,
-        "amb.clearance" => amb_clearance,
-        "contact.youngsModulus" => contact_youngs_modulus,
-        "contact.poissonRatio" => contact_poisson_ratio,
-        "contact.length" => contact_length,
-        "contact.rotorRadius" => contact_rotor_radius,
-        "contact.frictionVelocity" => contact_friction_velocity,
-        "contact.damping" => contact_damping,
-        "rotor.youngsModulus" => rotor_youngs_modulus,
-        "rotor.poissonRatio" => rotor_poisson_ratio,
-        "rotor.density" => rotor_density,
-        "rotor.dampingRatio" => rotor_damping_ratio,
-        "gravity" => gravity,
-        "solver.maxStep" => solver_max_step,
-        "solver.contactStep" => solver_contact_step,
-    ]
+/// A parameter: value reference `$vr`, the field `$field` of `RotorParams`; FMU name,
+/// description, unit and bounds from its declaration in `aab_rotor::PARAMETERS`.
+macro_rules! param {
+    ($vr:literal, $field:ident) => {{
+        let spec = aab_rotor::PARAMETERS
+            .iter()
+            .find(|p| p.field == stringify!($field))
+            .unwrap_or_else(|| panic!("{} is not in aab_rotor::PARAMETERS", stringify!($field)));
+        Variable::parameter(
+            $vr,
+            spec.name,
+            leak(spec.description.trim().replace('\n', " ")),
+            spec.unit,
+            Some(spec.min),
+            Some(spec.max),
+            |m: &Rotor| m.params.$field,
+            |m: &mut Rotor, v: f64| {
+                m.params.$field = v;
+                rebuild(m);
+            },
+        )
+    }};
 }
 
 const SIDES: [&str; 2] = ["A", "B"];
@@ -223,19 +196,16 @@ fn leak(s: String) -> &'static str {
     Box::leak(s.into_boxed_str())
 }
 
-/// The variable table, value references assigned in order from 1.
+/// The variable table. Each variable's value reference is written where it is declared (a
+/// group of four: A x, A y, B x, B y from the one given; of two: A, B);
+/// `value-references.csv` pins the released ones (tests/value_references.rs).
 fn table() -> Vec<Variable<Rotor>> {
     let mut t: Vec<Variable<Rotor>> = Vec::new();
-    let mut vr = 0u32;
-    let mut next = || {
-        vr += 1;
-        vr
-    };
     // Inputs: the auxiliary bearings' motion, from the bearing FMUs.
     macro_rules! aux_inputs {
-        ($s:literal, $a:literal) => {
+        ($vr:literal, $s:literal, $a:literal) => {
             t.push(Variable::input(
-                next(),
+                $vr,
                 leak(format!("auxBearing{}.displacement.{}", SIDES[$s], AXES[$a])),
                 leak(format!(
                     "Displacement of auxiliary bearing {} along {}",
@@ -246,7 +216,7 @@ fn table() -> Vec<Variable<Rotor>> {
                 |m, v| m.input.aux[$s].displacement[$a] = v,
             ));
             t.push(Variable::input(
-                next(),
+                $vr + 1,
                 leak(format!("auxBearing{}.velocity.{}", SIDES[$s], AXES[$a])),
                 leak(format!(
                     "Velocity of auxiliary bearing {} along {}",
@@ -258,22 +228,22 @@ fn table() -> Vec<Variable<Rotor>> {
             ));
         };
     }
-    aux_inputs!(0, 0);
-    aux_inputs!(0, 1);
-    aux_inputs!(1, 0);
-    aux_inputs!(1, 1);
+    aux_inputs!(1, 0, 0);
+    aux_inputs!(3, 0, 1);
+    aux_inputs!(5, 1, 0);
+    aux_inputs!(7, 1, 1);
 
     // Outputs.
     macro_rules! vec_out {
-        ($fmt:literal, $desc:literal, $unit:literal, $field:ident) => {
-            vec_out!(@one 0, 0, $fmt, $desc, $unit, $field);
-            vec_out!(@one 0, 1, $fmt, $desc, $unit, $field);
-            vec_out!(@one 1, 0, $fmt, $desc, $unit, $field);
-            vec_out!(@one 1, 1, $fmt, $desc, $unit, $field);
+        ($vr:literal, $fmt:literal, $desc:literal, $unit:literal, $field:ident) => {
+            vec_out!(@one $vr, 0, 0, $fmt, $desc, $unit, $field);
+            vec_out!(@one $vr + 1, 0, 1, $fmt, $desc, $unit, $field);
+            vec_out!(@one $vr + 2, 1, 0, $fmt, $desc, $unit, $field);
+            vec_out!(@one $vr + 3, 1, 1, $fmt, $desc, $unit, $field);
         };
-        (@one $s:literal, $a:literal, $fmt:literal, $desc:literal, $unit:literal, $field:ident) => {
+        (@one $vr:expr, $s:literal, $a:literal, $fmt:literal, $desc:literal, $unit:literal, $field:ident) => {
             t.push(Variable::output(
-                next(),
+                $vr,
                 leak(format!($fmt, SIDES[$s], AXES[$a])),
                 leak(format!($desc, SIDES[$s], AXES[$a])),
                 $unit,
@@ -282,13 +252,13 @@ fn table() -> Vec<Variable<Rotor>> {
         };
     }
     macro_rules! side_out {
-        ($fmt:literal, $desc:literal, $unit:literal, $field:ident) => {
-            side_out!(@one 0, $fmt, $desc, $unit, $field);
-            side_out!(@one 1, $fmt, $desc, $unit, $field);
+        ($vr:literal, $fmt:literal, $desc:literal, $unit:literal, $field:ident) => {
+            side_out!(@one $vr, 0, $fmt, $desc, $unit, $field);
+            side_out!(@one $vr + 1, 1, $fmt, $desc, $unit, $field);
         };
-        (@one $s:literal, $fmt:literal, $desc:literal, $unit:literal, $field:ident) => {
+        (@one $vr:expr, $s:literal, $fmt:literal, $desc:literal, $unit:literal, $field:ident) => {
             t.push(Variable::output(
-                next(),
+                $vr,
                 leak(format!($fmt, SIDES[$s])),
                 leak(format!($desc, SIDES[$s])),
                 $unit,
@@ -297,81 +267,91 @@ fn table() -> Vec<Variable<Rotor>> {
         };
     }
     vec_out!(
+        9,
         "auxBearing{}.contactForce.{}",
         "Force the rotor exerts on auxiliary bearing {} along {} (zero out of contact)",
         "N",
         contact_force
     );
     vec_out!(
+        13,
         "rotor{}.{}",
         "Rotor displacement at the node of auxiliary bearing {}, {}",
         "m",
         rotor_displacement
     );
     vec_out!(
+        17,
         "rotor{}.velocity.{}",
         "Rotor velocity at the node of auxiliary bearing {}, {}",
         "m/s",
         rotor_velocity
     );
     vec_out!(
+        21,
         "amb{}.force.{}",
         "Force of AMB {} on the rotor along {} (zero after amb.failureTime)",
         "N",
         amb_force
     );
     vec_out!(
+        25,
         "amb{}.displacement.{}",
         "Rotor displacement at AMB {}, {}",
         "m",
         amb_displacement
     );
     side_out!(
+        29,
         "auxBearing{}.normalForce",
         "Normal contact force magnitude f_c at auxiliary bearing {}, eq. (3)-(4)",
         "N",
         normal_force
     );
     side_out!(
+        31,
         "auxBearing{}.frictionForce",
         "Friction force on the rotor along z x n at auxiliary bearing {} (signed)",
         "N",
         friction_force
     );
     side_out!(
+        33,
         "auxBearing{}.penetration",
         "Penetration beyond the clearance at auxiliary bearing {} (zero out of contact)",
         "m",
         penetration
     );
     side_out!(
+        35,
         "auxBearing{}.eccentricity",
         "Radial excursion of the rotor relative to auxiliary bearing {}",
         "m",
         eccentricity
     );
     side_out!(
+        37,
         "auxBearing{}.dragTorque",
         "Friction drag torque on the spin at auxiliary bearing {}",
         "N.m",
         drag_torque
     );
     t.push(Variable::output(
-        next(),
+        39,
         "midspan.x",
         "Rotor displacement at mid-span, x",
         "m",
         |m| m.output.midspan_displacement[0],
     ));
     t.push(Variable::output(
-        next(),
+        40,
         "midspan.y",
         "Rotor displacement at mid-span, y (up)",
         "m",
         |m| m.output.midspan_displacement[1],
     ));
     t.push(Variable::output(
-        next(),
+        41,
         "spinSpeed",
         "Spin speed of the rotor (slowed by contact friction)",
         "rad/s",
@@ -379,20 +359,36 @@ fn table() -> Vec<Variable<Rotor>> {
     ));
 
     // Parameters.
-    for (name, get, set) in parameter_accessors() {
-        let spec = RotorParams::spec(name)
-            .unwrap_or_else(|| panic!("{name} is not in aab_rotor::PARAMETERS"));
-        t.push(Variable::parameter(
-            next(),
-            spec.name,
-            leak(spec.description.trim().replace('\n', " ")),
-            spec.unit,
-            Some(spec.min),
-            Some(spec.max),
-            get,
-            set,
-        ));
-    }
+    t.extend([
+        param!(42, speed),
+        param!(43, clearance),
+        param!(44, friction),
+        param!(45, amb_failure_time),
+        param!(46, shock_acceleration),
+        param!(47, shock_start),
+        param!(48, shock_duration),
+        param!(49, unbalance),
+        param!(50, amb_kp),
+        param!(51, amb_ki),
+        param!(52, amb_kd),
+        param!(53, amb_negative_stiffness),
+        param!(54, amb_force_capacity),
+        param!(55, amb_rolloff),
+        param!(56, amb_clearance),
+        param!(57, contact_youngs_modulus),
+        param!(58, contact_poisson_ratio),
+        param!(59, contact_length),
+        param!(60, contact_rotor_radius),
+        param!(61, contact_friction_velocity),
+        param!(62, contact_damping),
+        param!(63, rotor_youngs_modulus),
+        param!(64, rotor_poisson_ratio),
+        param!(65, rotor_density),
+        param!(66, rotor_damping_ratio),
+        param!(67, gravity),
+        param!(68, solver_max_step),
+        param!(69, solver_contact_step),
+    ]);
     t
 }
 
@@ -471,23 +467,33 @@ mod tests {
         assert_eq!(postcard::to_allocvec(&m).unwrap(), before);
     }
 
+    /// Every declared parameter is an FMU parameter once, under its declared FMU name, and
+    /// each accessor reaches its own field.
     #[test]
-    fn every_physics_parameter_is_an_fmu_parameter() {
-        let rows: Vec<_> = parameter_accessors().into_iter().map(|r| r.0).collect();
-        for p in aab_rotor::PARAMETERS {
-            assert!(rows.contains(&p.name), "{} has no FMU accessor", p.name);
-        }
-        assert_eq!(rows.len(), aab_rotor::PARAMETERS.len());
-        // Each accessor reaches its own field: perturb one, read all.
-        for (name, get, set) in parameter_accessors() {
+    fn every_physics_parameter_is_an_fmu_parameter_once() {
+        let vars = <Rotor as Model>::variables();
+        let params = vars
+            .iter()
+            .filter(|v| v.causality == aab_fmi_export::Causality::Parameter)
+            .count();
+        assert_eq!(params, aab_rotor::PARAMETERS.len());
+        for spec in aab_rotor::PARAMETERS {
+            let found: Vec<_> = vars.iter().filter(|v| v.name == spec.name).collect();
+            assert_eq!(found.len(), 1, "{}", spec.name);
+            let aab_fmi_export::Kind::Float64 { get, set, .. } = &found[0].kind else {
+                panic!("{} is not a Float64", spec.name);
+            };
+            let set = set.expect("a parameter can be set");
             let mut m = Rotor::default();
-            let before: Vec<f64> = parameter_accessors().iter().map(|r| (r.1)(&m)).collect();
-            let v = get(&m) * 0.5 + RotorParams::spec(name).unwrap().max * 0.5;
+            let v = 0.5 * (spec.default + spec.max);
             set(&mut m, v);
-            assert_eq!(m.params.get(name), Some(v), "{name}");
-            let after: Vec<f64> = parameter_accessors().iter().map(|r| (r.1)(&m)).collect();
-            let changed = before.iter().zip(&after).filter(|(a, b)| a != b).count();
-            assert!(changed <= 1, "{name} changed {changed} parameters");
+            assert_eq!(get(&m), v, "{}", spec.name);
+            assert_eq!(m.params.get(spec.name), Some(v), "{}", spec.name);
+            let changed = aab_rotor::PARAMETERS
+                .iter()
+                .filter(|o| m.params.get(o.name) != Some(o.default))
+                .count();
+            assert_eq!(changed, 1, "{} changed {changed} parameters", spec.name);
         }
     }
 
