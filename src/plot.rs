@@ -10,27 +10,9 @@ use plotters::prelude::*;
 
 use crate::error::{Error, Result};
 
-/// One curve.
-#[derive(Debug, Clone, Default)]
-pub struct Series {
-    pub label: String,
-    pub x: Vec<f64>,
-    pub y: Vec<f64>,
-}
-
-/// A chart: axes, labels, curves.
-#[derive(Debug, Clone, Default)]
-pub struct Figure {
-    pub id: String,
-    pub title: String,
-    pub x_label: String,
-    pub y_label: String,
-    pub log_x: bool,
-    pub log_y: bool,
-    pub series: Vec<Series>,
-    /// Same scale on both axes (orbits).
-    pub equal_axes: bool,
-}
+/// A chart (axes, labels, curves) and one of its curves: the bearing studies' figures and the
+/// master's own plots are the same data.
+pub use aab_bearing_studies::figures::{Figure, Series};
 
 const COLORS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),

@@ -9,7 +9,7 @@ fn figures_are_written_as_csv_and_png() {
     let d = scratch("figures");
     let o = run(&["figures", "--out", d.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let figs = aab_bearing::figures::all_figures().unwrap();
+    let figs = aab_bearing_studies::figures::all_figures().unwrap();
     assert!(!figs.is_empty());
     for f in figs {
         let png = std::fs::read(d.join(format!("{}.png", f.id))).unwrap();

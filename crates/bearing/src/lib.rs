@@ -6,19 +6,20 @@
 // Index loops mirror the matrix equations; iterator rewrites obscure them.
 #![allow(clippy::needless_range_loop)]
 
-pub mod analysis;
-pub mod control;
+// Leaf first: parameters; the line and the laws; the time-domain model and its exact
+// discretisation; the engine; the frequency response. Design studies are `aab-bearing-studies`.
 pub mod engine;
 pub mod error;
-pub mod figures;
+pub mod frf;
+pub mod law;
 pub mod line;
 pub mod model;
 pub mod params;
 pub mod zoh;
 
-pub use control::LinearLaw;
 pub use engine::{ActiveAuxiliaryBearing, BearingInput, BearingOutput};
 pub use error::BearingError;
+pub use law::LinearLaw;
 pub use params::{
     BearingMassParams, BearingParams, ChamberParams, ControlParams, Controller, EndStopParams,
     FluidParams, ForceLawParams, IsolatorParams, LineParams, ParamInfo, PidParams, PiezoParams,

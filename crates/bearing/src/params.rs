@@ -438,7 +438,7 @@ bearing_params! {
         "derivative gain g_d, eq. (18)";
     pid.cutoff: "pid.cutoff", "rad/s", 2.0 * PI * 1000.0, [1.0, 1.0e8],
         "derivative filter cut-off ω_c, eq. (18)";
-    // control.retuned.*: chosen by examples/control_design.rs (docs/control.md, section 3).
+    // control.retuned.*: chosen by crates/bearing-studies/examples/control_design.rs (docs/control.md, section 3).
     control.retuned.kp: "control.retuned.kp", "N/m", 2.0e6, [0.0, 1.0e10],
         "re-tuned PID proportional gain (docs/control.md)";
     control.retuned.ki: "control.retuned.ki", "N/(m.s)", 1.0e9, [0.0, 1.0e13],
@@ -621,6 +621,15 @@ mod tests {
             assert_eq!(fmu_name_of(info.name), Some(info.fmu_name));
         }
         assert_eq!(fmu_name_of("line.segments"), None);
+    }
+
+    #[test]
+    fn enumeration_values_round_trip() {
+        for c in Controller::ALL {
+            assert_eq!(Controller::from_value(c.value()), Some(c));
+        }
+        assert_eq!(Controller::from_value(0), None);
+        assert_eq!(Controller::from_value(5), None);
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! Time-domain engine tests: analytic checks, invariants and robustness.
 #![allow(clippy::needless_range_loop)]
-use aab_bearing::model::{frf, frf_lumped, AxisModel, Mode};
+use aab_bearing::frf::{frf, frf_lumped};
+use aab_bearing::model::{AxisModel, Mode};
 use aab_bearing::*;
 use nalgebra::DMatrix;
 use std::f64::consts::PI;

@@ -1,8 +1,8 @@
 //! Design search behind the defaults of `ControlParams` (docs/control.md): grids of gains,
 //! each evaluated on the ±30 % plant set (exact line), margins required GM ≥ 6 dB and
-//! PM ≥ 45° on every plant. `cargo run -p aab-bearing --release --example control_design`.
-use aab_bearing::control::*;
+//! PM ≥ 45° on every plant. `cargo run -p aab-bearing-studies --release --example control_design`.
 use aab_bearing::*;
+use aab_bearing_studies::control::*;
 use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
 

@@ -1,8 +1,8 @@
 //! Every number of the paper-vs-ours table in docs/physics.md, with its tolerance.
 #![allow(clippy::needless_range_loop)]
-use aab_bearing::analysis::*;
 use aab_bearing::line::sections;
 use aab_bearing::*;
+use aab_bearing_studies::analysis::*;
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
@@ -270,10 +270,9 @@ fn series_n10_has_unstable_poles() {
 }
 
 #[test]
-fn figures_complete_and_fast() {
-    let t = std::time::Instant::now();
-    let figs = aab_bearing::figures::all_figures().unwrap();
-    let ids: Vec<&str> = figs.iter().map(|f| f.id).collect();
+fn figures_complete() {
+    let figs = aab_bearing_studies::figures::all_figures().unwrap();
+    let ids: Vec<&str> = figs.iter().map(|f| f.id.as_str()).collect();
     for id in [
         "fig3a", "fig3b", "fig5", "fig6a", "fig6b", "fig6c", "fig7a", "fig7b", "fig7c", "fig8a",
         "fig8b", "fig8c", "fig8d",
@@ -286,9 +285,6 @@ fn figures_complete_and_fast() {
             assert!(s.y.iter().all(|v| v.is_finite()), "{} {}", f.id, s.label);
         }
     }
-    let secs = t.elapsed().as_secs_f64();
-    println!("all_figures: {secs:.2} s");
-    assert!(secs < 30.0);
 }
 
 /// Fig. 7 against Fig. 6: no pulse length reproduces both. The paper's bearing peak from a

@@ -3,11 +3,11 @@
 //! voltage limits, controller off = passive model exactly, bit reproducibility, and the
 //! contact-force law's yield.
 #![allow(clippy::needless_range_loop)]
-use aab_bearing::control::*;
 use aab_bearing::engine::H_SUB_MAX;
 use aab_bearing::model::{AxisModel, Mode};
 use aab_bearing::zoh::Discrete;
 use aab_bearing::*;
+use aab_bearing_studies::control::*;
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
@@ -281,7 +281,7 @@ fn closed_loop_frequency_response_consistent() {
             );
         }
         let m = AxisModel::new(&p);
-        let lumped = aab_bearing::model::frf_lumped(&m, grid[1]).unwrap()[1][1];
+        let lumped = aab_bearing::frf::frf_lumped(&m, grid[1]).unwrap()[1][1];
         let exact = compliance(&p, grid[1]).unwrap();
         assert!(
             (lumped - exact).norm() < 0.05 * exact.norm(),

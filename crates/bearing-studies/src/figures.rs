@@ -1,15 +1,17 @@
 //! Data of the paper's figures 3, 5, 6, 7 and 8 as plain series; the master renders CSV + PNG.
+//! [`Figure`] and [`Series`] are also what the master's plot module draws (one pair for every
+//! chart).
 
 use crate::analysis::{impulse, ImpulseAt, Trace, PULSE_DURATION, PULSE_FORCE};
-use crate::error::BearingError;
-use crate::line::{line_chain_exact, line_chain_series, sections};
-use crate::model::frf;
-use crate::params::BearingParams;
+use aab_bearing::frf::frf;
+use aab_bearing::line::{line_chain_exact, line_chain_series, sections};
+use aab_bearing::BearingError;
+use aab_bearing::BearingParams;
 use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
 
 /// One curve.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Series {
     /// Legend label.
     pub label: String,
@@ -19,11 +21,11 @@ pub struct Series {
     pub y: Vec<f64>,
 }
 
-/// One figure panel.
-#[derive(Clone, Debug, PartialEq)]
+/// One figure panel: axes, labels, curves.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Figure {
-    /// Identifier, e.g. "fig3a".
-    pub id: &'static str,
+    /// Identifier, e.g. "fig3a" (the file name of its CSV and PNG).
+    pub id: String,
     /// Title.
     pub title: String,
     /// Abscissa label with unit.
@@ -36,6 +38,8 @@ pub struct Figure {
     pub log_y: bool,
     /// Curves.
     pub series: Vec<Series>,
+    /// Same scale on both axes (orbits).
+    pub equal_axes: bool,
 }
 
 fn freqs(n: usize) -> Vec<f64> {
@@ -102,14 +106,15 @@ pub fn fig3(p: &BearingParams) -> Vec<Figure> {
                 .collect(),
         },
     ];
-    let mk = |id, title: &str, series| Figure {
-        id,
+    let mk = |id: &str, title: &str, series| Figure {
+        id: id.into(),
         title: title.into(),
         x_label: "frequency [Hz]".into(),
         y_label: "|P2/P1| [-]".into(),
         log_x: true,
         log_y: true,
         series,
+        equal_axes: false,
     };
     vec![
         mk("fig3a", "Transmission line sections, blocked end", a),
@@ -136,7 +141,7 @@ pub fn fig5(p: &BearingParams) -> Result<Figure, BearingError> {
         y: src.iter().map(|m| m[o][i].norm()).collect(),
     };
     Ok(Figure {
-        id: "fig5",
+        id: "fig5".into(),
         title: "Active auxiliary bearing frequency response (exact line)".into(),
         x_label: "frequency [Hz]".into(),
         y_label: "|X/F| [m/N]".into(),
@@ -149,6 +154,7 @@ pub fn fig5(p: &BearingParams) -> Result<Figure, BearingError> {
             pick("T_dc,xb", 1, 1, &h),
             pick("T_vl,xb series N=10", 1, 0, &hs),
         ],
+        equal_axes: false,
     })
 }
 
@@ -160,7 +166,7 @@ fn time_figs(ids: [&'static str; 3], what: &str, traces: &[(&str, &Trace)]) -> V
     ];
     (0..3)
         .map(|k| Figure {
-            id: ids[k],
+            id: ids[k].into(),
             title: format!("{what}: {}", names[k]),
             x_label: "time [ms]".into(),
             y_label: "displacement [µm]".into(),
@@ -174,6 +180,7 @@ fn time_figs(ids: [&'static str; 3], what: &str, traces: &[(&str, &Trace)]) -> V
                     y: [&t.xl, &t.xb, &t.xr][k].iter().map(|v| v * 1e6).collect(),
                 })
                 .collect(),
+            equal_axes: false,
         })
         .collect()
 }
@@ -234,7 +241,7 @@ pub fn all_figures() -> Result<Vec<Figure>, BearingError> {
             &[("PID (paper gains)", &tc), ("uncontrolled", &tp)],
         ));
         v.push(Figure {
-            id: "fig8d",
+            id: "fig8d".into(),
             title: "PID control signal u_c".into(),
             x_label: "time [ms]".into(),
             y_label: "u_c [N]".into(),
@@ -245,6 +252,7 @@ pub fn all_figures() -> Result<Vec<Figure>, BearingError> {
                 x: tc.t.iter().map(|v| v * 1e3).collect(),
                 y: tc.uc.clone(),
             }],
+            equal_axes: false,
         });
     }
     Ok(v)

@@ -1,10 +1,10 @@
 //! The numbers the paper reports, computed from our model (docs/physics.md, table).
 
-use crate::engine::{ActiveAuxiliaryBearing, BearingInput};
-use crate::error::BearingError;
-use crate::line::{line_chain_exact, peaks_hz, reynolds, sections};
-use crate::model::frf;
-use crate::params::BearingParams;
+use aab_bearing::engine::{ActiveAuxiliaryBearing, BearingInput};
+use aab_bearing::frf::frf;
+use aab_bearing::line::{line_chain_exact, peaks_hz, reynolds, sections};
+use aab_bearing::BearingError;
+use aab_bearing::BearingParams;
 use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
 
