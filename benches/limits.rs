@@ -16,7 +16,7 @@
 //! `docs/benchmarks.md` quotes (nonzeros, the truncation error of the sparse Φ, the error of a
 //! trapezoidal banded step) as `key value` lines.
 
-use aab_bearing::model::Mode;
+use aab_bearing::model::Regime;
 use aab_bearing::zoh::Discrete;
 use aab_bearing::{ActiveAuxiliaryBearing, BearingInput, BearingParams};
 use aab_rotor::{RotorAmb, RotorInput, RotorParams};
@@ -89,7 +89,7 @@ fn bearing(c: &mut Criterion) {
     let model = engine.model();
     let n = model.layout.n;
     let m = aab_bearing::model::N_INPUTS;
-    let (a, b) = model.continuous(Mode::default());
+    let (a, b) = model.continuous(Regime::default());
     let input = BearingInput {
         contact_force: [0.0, -100.0],
         ..Default::default()
@@ -104,16 +104,16 @@ fn bearing(c: &mut Criterion) {
         // located by bisection: extra mat-vecs).
         let mut e = engine.clone();
         let mut changes = 0;
-        let mut last = e.modes();
+        let mut last = e.regimes();
         for _ in 0..100_000 {
             e.step(&input, 1e-6).expect("step");
-            if e.modes() != last {
+            if e.regimes() != last {
                 changes += 1;
-                last = e.modes();
+                last = e.regimes();
             }
         }
         let _ = writeln!(report, "bearing.mode_changes_per_1e5_steps {changes}");
-        let _ = writeln!(report, "bearing.mode_after_0.1s {:?}", e.modes());
+        let _ = writeln!(report, "bearing.mode_after_0.1s {:?}", e.regimes());
     }
     let mut g = c.benchmark_group("bearing_step");
     for (label, h) in [("1us", 1e-6), ("10us", 1e-5), ("100us", 1e-4)] {

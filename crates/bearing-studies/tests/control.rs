@@ -4,7 +4,7 @@
 //! contact-force law's yield.
 #![allow(clippy::needless_range_loop)]
 use aab_bearing::engine::H_SUB_MAX;
-use aab_bearing::model::{AxisModel, Mode};
+use aab_bearing::model::{AxisModel, Regime};
 use aab_bearing::zoh::Discrete;
 use aab_bearing::*;
 use aab_bearing_studies::control::*;
@@ -66,7 +66,7 @@ fn discrete_spectral_radius_in_contact(
     horizon: f64,
 ) -> (f64, f64) {
     let m = AxisModel::new(p);
-    let (mut a, b) = m.continuous(Mode::default());
+    let (mut a, b) = m.continuous(Regime::default());
     let xb = m.layout.xb;
     for i in 0..m.layout.n {
         a[(i, xb)] -= k_contact * b[(i, 0)] / m.scale[xb];
@@ -100,7 +100,7 @@ fn discrete_spectral_radius_in_contact(
 fn fluid_volume_is_conserved() {
     for c in Controller::ALL {
         let m = AxisModel::new(&with(c));
-        let (a, b) = m.continuous(Mode::default());
+        let (a, b) = m.continuous(Regime::default());
         let q = invariant_basis(&m);
         let n = m.layout.n;
         // Projector onto the complement of the invariant subspace: I − Q Qᵀ.

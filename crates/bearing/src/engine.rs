@@ -25,7 +25,7 @@
 //! H_SUB_MAX: there is no largest step.
 
 use crate::error::BearingError;
-use crate::model::{AxisModel, Mode, N_INPUTS};
+use crate::model::{AxisModel, Regime, N_INPUTS};
 use crate::params::BearingParams;
 use crate::zoh::Discrete;
 use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
@@ -102,7 +102,7 @@ impl Cache {
         let slot = Slot {
             h_bits: bits,
             levels,
-            disc: (0..Mode::COUNT * (levels + 1))
+            disc: (0..Regime::COUNT * (levels + 1))
                 .map(|_| OnceLock::new())
                 .collect(),
         };
@@ -128,7 +128,7 @@ fn disc<'a>(
     cache: &'a Cache,
     model: &AxisModel,
     slot: usize,
-    mode: Mode,
+    mode: Regime,
     level: usize,
     hs: f64,
 ) -> &'a Discrete {
@@ -146,7 +146,7 @@ struct Snapshot {
     params: BearingParams,
     state: [Vec<f64>; 2],
     cavity: [Vec<f64>; 2],
-    mode: [Mode; 2],
+    mode: [Regime; 2],
     hysteresis_voltage: [[f64; 2]; 2],
     last_substep: f64,
 }
@@ -163,7 +163,7 @@ pub struct ActiveAuxiliaryBearing {
     /// Vapour cavity volume at each line node [m³], line L's nodes then line R's, per axis
     /// (all zero while no node has reached the vapour pressure).
     cavity: [Vec<f64>; 2],
-    mode: [Mode; 2],
+    mode: [Regime; 2],
     /// Play-operator output (effective voltage) per axis and side [V].
     hysteresis_voltage: [[f64; 2]; 2],
     /// Canonical substep of the last step [s] (0: none yet): a step that repeats it is a
@@ -279,7 +279,7 @@ impl ActiveAuxiliaryBearing {
             model,
             state: [vec![0.0; n], vec![0.0; n]],
             cavity: [vec![0.0; nodes], vec![0.0; nodes]],
-            mode: [Mode::default(); 2],
+            mode: [Regime::default(); 2],
             hysteresis_voltage: [[vb; 2]; 2],
             last_substep: 0.0,
             cache: Cache::default(),
@@ -392,12 +392,12 @@ impl ActiveAuxiliaryBearing {
             *s = x[i] * self.model.scale[i];
         }
         self.cavity[axis].fill(0.0);
-        self.mode[axis] = self.model.mode_for(&self.state[axis], Mode::default());
+        self.mode[axis] = self.model.regime_for(&self.state[axis], Regime::default());
         Ok(())
     }
 
     /// Current piecewise-linear mode of each axis.
-    pub fn modes(&self) -> [Mode; 2] {
+    pub fn regimes(&self) -> [Regime; 2] {
         self.mode
     }
 
@@ -632,7 +632,7 @@ impl ActiveAuxiliaryBearing {
             }
         }
         if changed {
-            self.mode[axis] = m.mode_for(&self.state[axis], self.mode[axis]);
+            self.mode[axis] = m.regime_for(&self.state[axis], self.mode[axis]);
         }
     }
 
@@ -667,8 +667,8 @@ impl ActiveAuxiliaryBearing {
                     &mut self.scratch2,
                 );
             }
-            let ok0 = self.model.mode_for(&self.scratch, mode) == mode;
-            let ok1 = self.model.mode_for(&self.scratch2, mode) == mode;
+            let ok0 = self.model.regime_for(&self.scratch, mode) == mode;
+            let ok1 = self.model.regime_for(&self.scratch2, mode) == mode;
             if ok0 {
                 std::mem::swap(&mut self.state[0], &mut self.scratch);
             } else {
@@ -716,7 +716,7 @@ impl ActiveAuxiliaryBearing {
             {
                 d.apply(&self.state[axis], u, &mut self.scratch);
             }
-            let next = self.model.mode_for(&self.scratch, mode);
+            let next = self.model.regime_for(&self.scratch, mode);
             if next == mode {
                 std::mem::swap(&mut self.state[axis], &mut self.scratch);
                 remaining -= piece;

@@ -4,7 +4,7 @@
 use crate::error::BearingError;
 use crate::law::LinearLaw;
 use crate::line::{line_chain_exact, sections};
-use crate::model::{AxisModel, Layout, Mode};
+use crate::model::{AxisModel, Regime, StateLayout};
 use crate::params::BearingParams;
 use nalgebra::DMatrix;
 use num_complex::Complex64 as C64;
@@ -86,7 +86,7 @@ fn singular(omega: f64) -> BearingError {
 /// Frequency response of the lumped state-space model (physical state) (all plugs in contact, unsaturated),
 /// same convention as [`frf`], and like it an error where the system is singular.
 pub fn frf_lumped(m: &AxisModel, omega: f64) -> Result<[[C64; 3]; 3], BearingError> {
-    let (a, b) = m.continuous_physical(Mode::default());
+    let (a, b) = m.continuous_physical(Regime::default());
     let n = m.layout.n;
     let s = C64::new(0.0, omega);
     let mut sys = DMatrix::<C64>::from_fn(n, n, |i, j| C64::new(-a[(i, j)], 0.0));
@@ -100,7 +100,7 @@ pub fn frf_lumped(m: &AxisModel, omega: f64) -> Result<[[C64; 3]; 3], BearingErr
     });
     let x = sys.lu().solve(&bc).ok_or_else(|| singular(omega))?;
     let l = &m.layout;
-    let outs = [Layout::XAL, l.xb, l.xar];
+    let outs = [StateLayout::XAL, l.xb, l.xar];
     let mut h = [[C64::new(0.0, 0.0); 3]; 3];
     for (o, &io) in outs.iter().enumerate() {
         for i in 0..3 {

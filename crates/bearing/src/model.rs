@@ -83,9 +83,10 @@ impl LumpedLine {
     }
 }
 
-/// Piecewise-linear mode of one axis: contact state of each plug and PID saturation.
+/// Piecewise-linear regime of one axis: contact state of each plug, controller saturation and
+/// the housing end stop (named apart from the export layer's FMI `Mode`, the state machine).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
-pub struct Mode {
+pub struct Regime {
     /// Plug L separated from the bearing (lift-off).
     pub lift_l: bool,
     /// Plug R separated from the bearing (lift-off).
@@ -96,11 +97,11 @@ pub struct Mode {
     pub stop: i8,
 }
 
-impl Mode {
-    /// Number of modes, the range of [`Mode::index`].
+impl Regime {
+    /// Number of regimes, the range of [`Regime::index`].
     pub const COUNT: usize = 36;
 
-    /// Dense index 0..[`Mode::COUNT`].
+    /// Dense index 0..[`Regime::COUNT`].
     pub fn index(&self) -> usize {
         (self.lift_l as usize)
             + 2 * (self.lift_r as usize)
@@ -109,9 +110,9 @@ impl Mode {
     }
 }
 
-/// Indices of the state vector of one axis.
+/// Indices of the state vector of one axis (the rotor's `AxialLayout` is about positions).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Layout {
+pub struct StateLayout {
     /// Pressure nodes per line.
     pub nn: usize,
     /// Flow branches per line.
@@ -136,7 +137,7 @@ pub struct Layout {
     pub w: usize,
 }
 
-impl Layout {
+impl StateLayout {
     fn new(nn: usize, nb: usize) -> Self {
         let line_l = 2;
         let xpl = line_l + nn + nb;
@@ -146,7 +147,7 @@ impl Layout {
         let xar = line_r + nn + nb;
         let z = xar + 2;
         let w = z + 1;
-        Layout {
+        StateLayout {
             nn,
             nb,
             n: w + 1,
@@ -172,7 +173,7 @@ pub struct AxisModel {
     /// The lumped line (identical for both sides).
     pub line: LumpedLine,
     /// State indices.
-    pub layout: Layout,
+    pub layout: StateLayout,
     /// Energy scaling ξ_i = s_i x_i of every state (sqrt of stiffness, mass, compliance or
     /// inertance), so the engine's matrices are well balanced (undamped part skew-symmetric).
     pub scale: Vec<f64>,
@@ -184,13 +185,16 @@ impl AxisModel {
     /// Assemble from (validated) parameters.
     pub fn new(params: &BearingParams) -> Self {
         let line = LumpedLine::new(params);
-        let layout = Layout::new(line.node_c.len(), line.br_i.len());
+        let layout = StateLayout::new(line.node_c.len(), line.br_i.len());
         let p = params;
         let l = &layout;
         let mut scale = vec![1.0; l.n];
         let kc = p.plug.contact_stiffness;
         let kb = 2.0 * p.isolator.stiffness + 2.0 * kc;
-        for (xa, ls, xp) in [(Layout::XAL, l.line_l, l.xpl), (l.xar, l.line_r, l.xpr)] {
+        for (xa, ls, xp) in [
+            (StateLayout::XAL, l.line_l, l.xpl),
+            (l.xar, l.line_r, l.xpr),
+        ] {
             scale[xa] = p.piezo.stiffness.sqrt();
             scale[xa + 1] = p.piezo.mass.sqrt();
             for k in 0..l.nn {
@@ -233,7 +237,7 @@ impl AxisModel {
     }
 
     /// Scaled matrices S A S⁻¹, S B used by the engine (state ξ = S x).
-    pub fn continuous(&self, mode: Mode) -> (DMatrix<f64>, DMatrix<f64>) {
+    pub fn continuous(&self, mode: Regime) -> (DMatrix<f64>, DMatrix<f64>) {
         let (mut a, mut b) = self.continuous_physical(mode);
         let n = self.layout.n;
         for i in 0..n {
@@ -253,7 +257,7 @@ impl AxisModel {
     }
 
     /// Continuous-time matrices (A, B) of eq. (5)-(19) in `mode`, physical state.
-    pub fn continuous_physical(&self, mode: Mode) -> (DMatrix<f64>, DMatrix<f64>) {
+    pub fn continuous_physical(&self, mode: Regime) -> (DMatrix<f64>, DMatrix<f64>) {
         let p = &self.params;
         let l = &self.layout;
         let n = l.n;
@@ -268,7 +272,14 @@ impl AxisModel {
         // Two sides: (piezo index, line start, plug index, disturbance input, sign of the
         // plug force on the bearing along +axis, lifted?).
         for (xa, ls, xp, din, sgn, lifted) in [
-            (Layout::XAL, l.line_l, l.xpl, 1usize, 1.0f64, mode.lift_l),
+            (
+                StateLayout::XAL,
+                l.line_l,
+                l.xpl,
+                1usize,
+                1.0f64,
+                mode.lift_l,
+            ),
             (l.xar, l.line_r, l.xpr, 2usize, -1.0f64, mode.lift_r),
         ] {
             let va = xa + 1;
@@ -392,7 +403,7 @@ impl AxisModel {
     }
 
     /// Control signal u_c in `mode` [N].
-    pub fn u_c(&self, x: &[f64], mode: Mode) -> f64 {
+    pub fn u_c(&self, x: &[f64], mode: Regime) -> f64 {
         if mode.sat == 0 {
             self.u_lin(x)
         } else {
@@ -413,7 +424,7 @@ impl AxisModel {
 
     /// The mode consistent with the state, given the previous mode (hysteresis-free switching
     /// on the continuous functions N and u_lin).
-    pub fn mode_for(&self, x: &[f64], prev: Mode) -> Mode {
+    pub fn regime_for(&self, x: &[f64], prev: Regime) -> Regime {
         let nf = self.contact_forces(x);
         let u = self.u_lin(x);
         let lim = self.u_limit();
@@ -451,7 +462,7 @@ impl AxisModel {
         } else {
             0
         };
-        Mode {
+        Regime {
             lift_l: nf[0] < 0.0,
             lift_r: nf[1] < 0.0,
             sat,
@@ -468,7 +479,10 @@ impl AxisModel {
         let p = &self.params;
         let l = &self.layout;
         let mut e = 0.0;
-        for (xa, ls, xp) in [(Layout::XAL, l.line_l, l.xpl), (l.xar, l.line_r, l.xpr)] {
+        for (xa, ls, xp) in [
+            (StateLayout::XAL, l.line_l, l.xpl),
+            (l.xar, l.line_r, l.xpr),
+        ] {
             e += 0.5 * p.piezo.mass * x[xa + 1].powi(2) + 0.5 * p.piezo.stiffness * x[xa].powi(2);
             e += 0.5 * p.plug.mass * x[xp + 1].powi(2) + 0.5 * p.seal.stiffness * x[xp].powi(2);
             for k in 0..l.nn {

@@ -38,9 +38,13 @@ fn step_follows_the_derivative(b: &mut ActiveAuxiliaryBearing, u: &BearingInput,
         b.axis_state(0).unwrap().to_vec(),
         b.axis_state(1).unwrap().to_vec(),
     ];
-    let modes = b.modes();
+    let modes = b.regimes();
     b.step(u, h).unwrap();
-    assert_eq!(b.modes(), modes, "no mode switch inside a step this short");
+    assert_eq!(
+        b.regimes(),
+        modes,
+        "no mode switch inside a step this short"
+    );
     let mut resolved = 0;
     for axis in 0..2 {
         let (a, bm) = b.model().continuous(modes[axis]);
@@ -165,7 +169,7 @@ fn alternating_tiny_and_regular_steps_match_regular_stepping() {
         ordinary.step(&u, h).unwrap();
         mixed.step(&u, h).unwrap();
         mixed.step(&u, tiny[k % 2]).unwrap();
-        lifted |= ordinary.modes().iter().any(|m| m.lift_l || m.lift_r);
+        lifted |= ordinary.regimes().iter().any(|m| m.lift_l || m.lift_r);
         let o = ordinary.output();
         vmax = o.velocity.iter().fold(vmax, |m, v| m.max(v.abs()));
     }

@@ -1,7 +1,7 @@
 //! Time-domain engine tests: analytic checks, invariants and robustness.
 #![allow(clippy::needless_range_loop)]
 use aab_bearing::frf::{frf, frf_lumped};
-use aab_bearing::model::{AxisModel, Mode};
+use aab_bearing::model::{AxisModel, Regime};
 use aab_bearing::*;
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
@@ -103,7 +103,7 @@ fn energy_conserved_without_damping() {
     // Each exact-exponential step is orthogonal in the energy norm up to round-off
     // (~n·eps ≈ 1e-14); a random walk over 1e5 steps stays well below 1e-9.
     assert!(worst < 1e-9, "{worst}");
-    assert!(b.modes()[0] == Mode::default());
+    assert!(b.regimes()[0] == Regime::default());
 }
 
 #[test]
@@ -323,7 +323,7 @@ fn lift_off_events() {
                 BearingInput::default()
             };
             b.step(&i, h).unwrap();
-            lifted |= b.modes()[0].lift_r || b.modes()[0].lift_l;
+            lifted |= b.regimes()[0].lift_r || b.regimes()[0].lift_l;
             assert!(b.plug_contact_forces().iter().all(|&c| c >= 0.0));
             xs.push(b.output().displacement[0]);
         }
@@ -363,7 +363,7 @@ fn saturation_and_anti_windup() {
         };
         b.step(&i, 1e-6).unwrap();
         let o = b.output();
-        saturated |= b.modes()[0].sat != 0;
+        saturated |= b.regimes()[0].sat != 0;
         for v in o.voltage {
             assert!((0.0..=p.piezo.max_voltage).contains(&v));
         }
@@ -429,7 +429,7 @@ fn mass_spring_frequencies() {
         .map(|l| l.sqrt())
         .collect();
     wref.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    let (a, _) = m.continuous(Mode::default());
+    let (a, _) = m.continuous(Regime::default());
     let mut w: Vec<f64> = a
         .complex_eigenvalues()
         .iter()
@@ -492,7 +492,7 @@ fn one_off_step_by_ladder_pieces_matches_its_own_discretisation() {
             b.set_axis_state_physical(axis, &a.axis_state_physical(axis).unwrap())
                 .unwrap();
         }
-        assert_eq!(a.modes(), b.modes());
+        assert_eq!(a.regimes(), b.regimes());
         a.step(&input, h).unwrap(); // one-off: ladder pieces
         b.step(&input, h).unwrap(); // first step: its own Φ(h)
         for axis in 0..2 {
@@ -687,7 +687,7 @@ fn end_stop_holds_a_static_push_beyond_the_travel() {
             sign * f,
             sign * f / k
         );
-        assert_eq!(b.modes()[0].stop, sign as i8);
+        assert_eq!(b.regimes()[0].stop, sign as i8);
         // Pinned on the stop, the slowest mode decays at ≈ 22 1/s (1.5e-5 left after
         // 0.5 s); after 2 s the transient is ≈ e^-44, and what is left is round-off.
         assert!((x / expected - 1.0).abs() < 1e-9, "{x:e} vs {expected:e}");
@@ -713,10 +713,10 @@ fn end_stop_impacts_conserve_energy_without_damping() {
     }
     let e0 = b.energy();
     let (mut crossings, mut vmax, mut worst) = (0u32, 0.0f64, 0.0f64);
-    let mut prev = b.modes()[0].stop;
+    let mut prev = b.regimes()[0].stop;
     for _ in 0..20_000 {
         b.step(&BearingInput::default(), 1e-6).unwrap();
-        let stop = b.modes()[0].stop;
+        let stop = b.regimes()[0].stop;
         crossings += u32::from(stop != prev);
         prev = stop;
         vmax = vmax.max(b.output().velocity[0].abs());

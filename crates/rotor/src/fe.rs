@@ -28,7 +28,7 @@ pub const MAX_ELEMENT_LENGTH: f64 = 0.025;
 /// eddy-current sensors adjacent to the AMBs on the inboard side (non-collocated by 45 mm, as in
 /// most rigs), the unbalance at mid-span. Symmetric about mid-span.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Layout {
+pub struct AxialLayout {
     /// Auxiliary bearings (collars) A and B.
     pub aux: [f64; 2],
     /// AMB A and B (core centres).
@@ -40,7 +40,7 @@ pub struct Layout {
 }
 
 /// The layout used by the model.
-pub const LAYOUT: Layout = Layout {
+pub const LAYOUT: AxialLayout = AxialLayout {
     aux: [0.035, 0.565],
     amb: [0.130, 0.470],
     sensor: [0.165, 0.435],
@@ -125,7 +125,7 @@ pub struct PlaneModel {
 
 /// Node positions: every feature of `layout` plus uniform subdivision so that no element is
 /// longer than [`MAX_ELEMENT_LENGTH`].
-pub fn mesh(layout: &Layout) -> Vec<f64> {
+pub fn mesh(layout: &AxialLayout) -> Vec<f64> {
     let mut pts = vec![0.0, SHAFT_LENGTH, layout.unbalance];
     pts.extend_from_slice(&layout.aux);
     pts.extend_from_slice(&layout.amb);
@@ -216,7 +216,7 @@ impl PlaneModel {
     }
 
     /// Assemble with an arbitrary layout.
-    pub fn with_layout(params: &RotorParams, opts: FeOptions, layout: &Layout) -> PlaneModel {
+    pub fn with_layout(params: &RotorParams, opts: FeOptions, layout: &AxialLayout) -> PlaneModel {
         let z = mesh(layout);
         let n = z.len();
         let nd = 2 * n;

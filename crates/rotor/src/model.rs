@@ -80,7 +80,10 @@ impl Model {
     }
 
     /// Build with another axial layout (used by the layout study in the docs).
-    pub fn with_layout(p: &RotorParams, layout: &crate::fe::Layout) -> Result<Model, RotorError> {
+    pub fn with_layout(
+        p: &RotorParams,
+        layout: &crate::fe::AxialLayout,
+    ) -> Result<Model, RotorError> {
         let plane = PlaneModel::with_layout(p, FeOptions::FULL, layout);
         let nm = MODES_PER_PLANE;
         let (omega, psi) = modal_basis(&plane.m, &plane.k, nm)?;
