@@ -190,34 +190,19 @@ pub fn all_figures() -> Result<Vec<Figure>, BearingError> {
     let p = BearingParams::default();
     let mut v = fig3(&p);
     v.push(fig5(&p)?);
-    let h = 1e-6;
-    let t_end = 10e-3;
+    // The paper's pulse, 10 ms at 1 µs steps, every 10th step kept.
+    let pulse =
+        |p: &BearingParams, at| impulse(p, at, PULSE_FORCE, PULSE_DURATION, 1e-6, 10e-3, 10);
     let mut q = p.clone();
     q.pid.enabled = false;
     let label = format!("10 kN for {} µs", PULSE_DURATION * 1e6);
-    let tb = impulse(
-        &q,
-        ImpulseAt::Bearing,
-        PULSE_FORCE,
-        PULSE_DURATION,
-        h,
-        t_end,
-        10,
-    )?;
+    let tb = pulse(&q, ImpulseAt::Bearing)?;
     v.extend(time_figs(
         ["fig6a", "fig6b", "fig6c"],
         "Impulse at the bearing",
         &[(&label, &tb)],
     ));
-    let tp = impulse(
-        &q,
-        ImpulseAt::Piezo,
-        PULSE_FORCE,
-        PULSE_DURATION,
-        h,
-        t_end,
-        10,
-    )?;
+    let tp = pulse(&q, ImpulseAt::Piezo)?;
     v.extend(time_figs(
         ["fig7a", "fig7b", "fig7c"],
         "Impulse at the left piezo",
@@ -225,15 +210,7 @@ pub fn all_figures() -> Result<Vec<Figure>, BearingError> {
     ));
     let mut c = p.clone();
     c.pid.enabled = true;
-    let tc = impulse(
-        &c,
-        ImpulseAt::Piezo,
-        PULSE_FORCE,
-        PULSE_DURATION,
-        h,
-        t_end,
-        10,
-    )?;
+    let tc = pulse(&c, ImpulseAt::Piezo)?;
     {
         v.extend(time_figs(
             ["fig8a", "fig8b", "fig8c"],
