@@ -10,3 +10,4 @@
 pub mod analysis;
 pub mod control;
 pub mod figures;
+pub mod plants;

@@ -8,6 +8,7 @@ use aab_bearing::model::{AxisModel, Regime};
 use aab_bearing::zoh::Discrete;
 use aab_bearing::*;
 use aab_bearing_studies::control::*;
+use aab_bearing_studies::plants::*;
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
