@@ -14,7 +14,7 @@ use crate::system::{System, SystemSpec, VarRef};
 #[command(
     name = "aab",
     version = env!("AAB_VERSION"),
-    about = "Co-simulation master for FMI 3.0 Co-Simulation FMUs, and the rotor drop on active auxiliary bearings"
+    about = "Co-simulation master for FMI 2.0 and FMI 3.0 Co-Simulation FMUs, and the rotor drop on active auxiliary bearings"
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -138,9 +138,11 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
     let stop = args.stop_time.or(spec.stop_time).ok_or_else(|| {
         Error::system("no stop time: give --stop-time T (or a DefaultExperiment in the SSD)")
     })?;
-    let step = args
-        .step
-        .ok_or_else(|| Error::system("no communication step: give --step H"))?;
+    let step = args.step.or(spec.step).ok_or_else(|| {
+        Error::system(
+            "no communication step: give --step H (or an org.aab.master annotation in the SSD)",
+        )
+    })?;
     let mut sys = System::build(&spec, args.log)?;
     let record: Vec<VarRef> = if args.records.is_empty() {
         sys.all_outputs()
@@ -157,7 +159,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         step,
         min_step: args.min_step,
         tolerance: args.tolerance,
-        output_interval: args.output_interval,
+        output_interval: args.output_interval.or(spec.output_interval),
         event_signals: args
             .events
             .iter()
@@ -212,7 +214,10 @@ pub fn info(path: &Path) -> Result<()> {
     if let Some(g) = &md.generation_tool {
         println!("generation tool:       {g}");
     }
-    println!("instantiation token:   {}", md.instantiation_token);
+    match md.version {
+        crate::fmu::FmiVersion::V2 => println!("guid:                  {}", md.instantiation_token),
+        crate::fmu::FmiVersion::V3 => println!("instantiation token:   {}", md.instantiation_token),
+    }
     let mut interfaces = vec!["CoSimulation"];
     if md.has_model_exchange {
         interfaces.push("ModelExchange");
@@ -286,7 +291,11 @@ pub fn info(path: &Path) -> Result<()> {
         println!(
             "  {:<40} {:<11} {:<20} {:<11} {:<11} {:<10} {:<14} {}",
             v.name,
-            format!("{}{}", v.ty, if v.is_array { "[]" } else { "" }),
+            format!(
+                "{}{}",
+                v.ty.name_in(md.version),
+                if v.is_array { "[]" } else { "" }
+            ),
             v.causality.name(),
             v.variability.name(),
             v.initial.map(|i| i.name()).unwrap_or("-"),
