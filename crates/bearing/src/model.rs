@@ -1,5 +1,5 @@
-//! One control axis as a linear, piecewise-affine state-space model (time domain) and as an
-//! exact distributed-line dynamic-stiffness model (frequency domain), eq. (5)-(19).
+//! One control axis as a linear, piecewise-affine state-space model (time domain), eq. (5)-(19);
+//! its frequency response is [`crate::frf`].
 //!
 //! Layout (docs/physics.md, "Figure 2"): per axis, housing | piezo stack L (m_a, k_a, c_a) |
 //! actuator piston | line L (4 sections) | plug L (m_p, seal k_s c_s to housing) | contact k_c
@@ -15,11 +15,10 @@
 //! the bearing along +axis, disturbance forces on the stacks positive into their lines, and the
 //! constant 1 that carries the affine terms of lift-off and saturation).
 
-use crate::control::LinearLaw;
-use crate::line::{line_chain_exact, sections, Section};
+use crate::law::LinearLaw;
+use crate::line::{sections, Section};
 use crate::params::BearingParams;
 use nalgebra::DMatrix;
-use num_complex::Complex64 as C64;
 use serde::{Deserialize, Serialize};
 
 /// Number of inputs of the axis model: `[f_c, d_L, d_R, 1]`.
@@ -84,9 +83,10 @@ impl LumpedLine {
     }
 }
 
-/// Piecewise-linear mode of one axis: contact state of each plug and PID saturation.
+/// Piecewise-linear regime of one axis: contact state of each plug, controller saturation and
+/// the housing end stop (named apart from the export layer's FMI `Mode`, the state machine).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
-pub struct Mode {
+pub struct Regime {
     /// Plug L separated from the bearing (lift-off).
     pub lift_l: bool,
     /// Plug R separated from the bearing (lift-off).
@@ -97,11 +97,11 @@ pub struct Mode {
     pub stop: i8,
 }
 
-impl Mode {
-    /// Number of modes, the range of [`Mode::index`].
+impl Regime {
+    /// Number of regimes, the range of [`Regime::index`].
     pub const COUNT: usize = 36;
 
-    /// Dense index 0..[`Mode::COUNT`].
+    /// Dense index 0..[`Regime::COUNT`].
     pub fn index(&self) -> usize {
         (self.lift_l as usize)
             + 2 * (self.lift_r as usize)
@@ -110,9 +110,9 @@ impl Mode {
     }
 }
 
-/// Indices of the state vector of one axis.
+/// Indices of the state vector of one axis (the rotor's `AxialLayout` is about positions).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Layout {
+pub struct StateLayout {
     /// Pressure nodes per line.
     pub nn: usize,
     /// Flow branches per line.
@@ -137,7 +137,7 @@ pub struct Layout {
     pub w: usize,
 }
 
-impl Layout {
+impl StateLayout {
     fn new(nn: usize, nb: usize) -> Self {
         let line_l = 2;
         let xpl = line_l + nn + nb;
@@ -147,7 +147,7 @@ impl Layout {
         let xar = line_r + nn + nb;
         let z = xar + 2;
         let w = z + 1;
-        Layout {
+        StateLayout {
             nn,
             nb,
             n: w + 1,
@@ -173,7 +173,7 @@ pub struct AxisModel {
     /// The lumped line (identical for both sides).
     pub line: LumpedLine,
     /// State indices.
-    pub layout: Layout,
+    pub layout: StateLayout,
     /// Energy scaling ξ_i = s_i x_i of every state (sqrt of stiffness, mass, compliance or
     /// inertance), so the engine's matrices are well balanced (undamped part skew-symmetric).
     pub scale: Vec<f64>,
@@ -185,13 +185,16 @@ impl AxisModel {
     /// Assemble from (validated) parameters.
     pub fn new(params: &BearingParams) -> Self {
         let line = LumpedLine::new(params);
-        let layout = Layout::new(line.node_c.len(), line.br_i.len());
+        let layout = StateLayout::new(line.node_c.len(), line.br_i.len());
         let p = params;
         let l = &layout;
         let mut scale = vec![1.0; l.n];
         let kc = p.plug.contact_stiffness;
         let kb = 2.0 * p.isolator.stiffness + 2.0 * kc;
-        for (xa, ls, xp) in [(Layout::XAL, l.line_l, l.xpl), (l.xar, l.line_r, l.xpr)] {
+        for (xa, ls, xp) in [
+            (StateLayout::XAL, l.line_l, l.xpl),
+            (l.xar, l.line_r, l.xpr),
+        ] {
             scale[xa] = p.piezo.stiffness.sqrt();
             scale[xa + 1] = p.piezo.mass.sqrt();
             for k in 0..l.nn {
@@ -234,7 +237,7 @@ impl AxisModel {
     }
 
     /// Scaled matrices S A S⁻¹, S B used by the engine (state ξ = S x).
-    pub fn continuous(&self, mode: Mode) -> (DMatrix<f64>, DMatrix<f64>) {
+    pub fn continuous(&self, mode: Regime) -> (DMatrix<f64>, DMatrix<f64>) {
         let (mut a, mut b) = self.continuous_physical(mode);
         let n = self.layout.n;
         for i in 0..n {
@@ -254,7 +257,7 @@ impl AxisModel {
     }
 
     /// Continuous-time matrices (A, B) of eq. (5)-(19) in `mode`, physical state.
-    pub fn continuous_physical(&self, mode: Mode) -> (DMatrix<f64>, DMatrix<f64>) {
+    pub fn continuous_physical(&self, mode: Regime) -> (DMatrix<f64>, DMatrix<f64>) {
         let p = &self.params;
         let l = &self.layout;
         let n = l.n;
@@ -269,7 +272,14 @@ impl AxisModel {
         // Two sides: (piezo index, line start, plug index, disturbance input, sign of the
         // plug force on the bearing along +axis, lifted?).
         for (xa, ls, xp, din, sgn, lifted) in [
-            (Layout::XAL, l.line_l, l.xpl, 1usize, 1.0f64, mode.lift_l),
+            (
+                StateLayout::XAL,
+                l.line_l,
+                l.xpl,
+                1usize,
+                1.0f64,
+                mode.lift_l,
+            ),
             (l.xar, l.line_r, l.xpr, 2usize, -1.0f64, mode.lift_r),
         ] {
             let va = xa + 1;
@@ -393,7 +403,7 @@ impl AxisModel {
     }
 
     /// Control signal u_c in `mode` [N].
-    pub fn u_c(&self, x: &[f64], mode: Mode) -> f64 {
+    pub fn u_c(&self, x: &[f64], mode: Regime) -> f64 {
         if mode.sat == 0 {
             self.u_lin(x)
         } else {
@@ -414,7 +424,7 @@ impl AxisModel {
 
     /// The mode consistent with the state, given the previous mode (hysteresis-free switching
     /// on the continuous functions N and u_lin).
-    pub fn mode_for(&self, x: &[f64], prev: Mode) -> Mode {
+    pub fn regime_for(&self, x: &[f64], prev: Regime) -> Regime {
         let nf = self.contact_forces(x);
         let u = self.u_lin(x);
         let lim = self.u_limit();
@@ -452,7 +462,7 @@ impl AxisModel {
         } else {
             0
         };
-        Mode {
+        Regime {
             lift_l: nf[0] < 0.0,
             lift_r: nf[1] < 0.0,
             sat,
@@ -469,7 +479,10 @@ impl AxisModel {
         let p = &self.params;
         let l = &self.layout;
         let mut e = 0.0;
-        for (xa, ls, xp) in [(Layout::XAL, l.line_l, l.xpl), (l.xar, l.line_r, l.xpr)] {
+        for (xa, ls, xp) in [
+            (StateLayout::XAL, l.line_l, l.xpl),
+            (l.xar, l.line_r, l.xpr),
+        ] {
             e += 0.5 * p.piezo.mass * x[xa + 1].powi(2) + 0.5 * p.piezo.stiffness * x[xa].powi(2);
             e += 0.5 * p.plug.mass * x[xp + 1].powi(2) + 0.5 * p.seal.stiffness * x[xp].powi(2);
             for k in 0..l.nn {
@@ -491,8 +504,9 @@ impl AxisModel {
         e
     }
 
-    /// Absolute pressure at every node of both lines [Pa] (static p_0 = N_0/A_b plus the
-    /// deviation); the linear fluid model requires it to stay positive (no cavitation).
+    /// Smallest absolute pressure over the nodes of both lines [Pa] (static p_0 = N_0/A_b plus
+    /// the deviation). With `line.cavitation` the cavity model holds it at the vapour pressure
+    /// (0 Pa); the linear fluid model alone lets it go below, outside its validity.
     pub fn min_abs_pressure(&self, x: &[f64]) -> f64 {
         let l = &self.layout;
         let p0 = self.static_pressure();
@@ -509,99 +523,4 @@ impl AxisModel {
     pub fn static_pressure(&self) -> f64 {
         self.params.seal.preload / self.line.area_b
     }
-}
-
-/// Exact frequency response of one axis with the distributed line, eq. (15)-(17) solved
-/// directly from the dynamic-stiffness matrix: H[out][in] with in = [T V_l, D_c, T V_r]
-/// (forces on stack L, on the bearing, on stack R) and out = [X_l, X_b, X_r]
-/// (X_l, X_r stack displacements into their lines, X_b along +axis). If the PID is enabled it
-/// closes the loop (the inputs are then disturbance forces on the stacks).
-/// `line` selects the chain matrix: `None` exact, `Some(n)` the N-term series (14).
-pub fn frf(p: &BearingParams, omega: f64, line: Option<usize>) -> [[C64; 3]; 3] {
-    let s = C64::new(0.0, omega);
-    let secs = sections(p);
-    let chain = match line {
-        None => line_chain_exact(p, s),
-        Some(n) => crate::line::line_chain_series(p, s, n),
-    };
-    let zm = chain.impedance();
-    let aa = secs[0].area();
-    let ab = secs[3].area();
-    let kc = C64::new(p.plug.contact_stiffness, 0.0);
-    let zero = C64::new(0.0, 0.0);
-    // DOFs: 0 x_aL, 1 x_pL, 2 x_b, 3 x_pR, 4 x_aR. Q1 = s A_a x_a, Q2 = s A_b x_p,
-    // P1 = z11 Q1 + z12 Q2 acts as −A_a P1 on the stack, P2 = z21 Q1 + z22 Q2 as +A_b P2 on
-    // the plug.
-    let mut d = [[zero; 5]; 5];
-    let stack = s * s * p.piezo.mass + s * p.piezo.damping + p.piezo.stiffness;
-    let plug = s * s * p.plug.mass + s * p.seal.damping + p.seal.stiffness;
-    for (ia, ip, sg) in [(0usize, 1usize, 1.0f64), (4, 3, -1.0)] {
-        d[ia][ia] += stack + aa * zm[0][0] * s * aa;
-        d[ia][ip] += aa * zm[0][1] * s * ab;
-        d[ip][ia] -= ab * zm[1][0] * s * aa;
-        d[ip][ip] += plug - ab * zm[1][1] * s * ab + kc;
-        // contact δ = x_p − sg x_b
-        d[ip][2] -= kc * sg;
-        d[2][ip] -= kc * sg;
-        d[2][2] += kc;
-    }
-    d[2][2] += s * s * p.bearing.mass + s * 2.0 * p.isolator.damping + 2.0 * p.isolator.stiffness;
-    // Right-hand sides: unit force on DOF 0 (stack L), 2 (bearing), 4 (stack R).
-    let mut rhs = nalgebra::DMatrix::<C64>::zeros(5, 3);
-    rhs[(0, 0)] = C64::new(1.0, 0.0);
-    rhs[(2, 1)] = C64::new(1.0, 0.0);
-    rhs[(4, 2)] = C64::new(1.0, 0.0);
-    if p.pid.enabled {
-        // u_c = K_x(s) x_b + K_f(s) f_c (crate::control); stack L gets +u_c, stack R −u_c.
-        let law = LinearLaw::of(p);
-        let kx = law.k_x(s);
-        d[0][2] -= kx;
-        d[4][2] += kx;
-        let kf = law.k_f(s);
-        rhs[(0, 1)] += kf;
-        rhs[(4, 1)] -= kf;
-    }
-    let m = nalgebra::DMatrix::<C64>::from_fn(5, 5, |i, j| d[i][j]);
-    let inv = m
-        .lu()
-        .solve(&rhs)
-        .unwrap_or_else(|| nalgebra::DMatrix::<C64>::zeros(5, 3));
-    let outs = [0usize, 2, 4];
-    let mut h = [[zero; 3]; 3];
-    for (o, &io) in outs.iter().enumerate() {
-        for (i, v) in h[o].iter_mut().enumerate() {
-            *v = inv[(io, i)];
-        }
-    }
-    h
-}
-
-/// Frequency response of the lumped state-space model (physical state) (all plugs in contact, unsaturated),
-/// same convention as [`frf`].
-pub fn frf_lumped(m: &AxisModel, omega: f64) -> [[C64; 3]; 3] {
-    let (a, b) = m.continuous_physical(Mode::default());
-    let n = m.layout.n;
-    let s = C64::new(0.0, omega);
-    let mut sys = DMatrix::<C64>::from_fn(n, n, |i, j| C64::new(-a[(i, j)], 0.0));
-    for i in 0..n {
-        sys[(i, i)] += s;
-    }
-    // inputs: [T V_l -> column 1 (d_L), D_c -> column 0, T V_r -> column 2]
-    let bc = DMatrix::<C64>::from_fn(n, 3, |i, j| {
-        let col = [1usize, 0, 2][j];
-        C64::new(b[(i, col)], 0.0)
-    });
-    let x = sys
-        .lu()
-        .solve(&bc)
-        .unwrap_or_else(|| DMatrix::<C64>::zeros(n, 3));
-    let l = &m.layout;
-    let outs = [Layout::XAL, l.xb, l.xar];
-    let mut h = [[C64::new(0.0, 0.0); 3]; 3];
-    for (o, &io) in outs.iter().enumerate() {
-        for i in 0..3 {
-            h[o][i] = x[(io, i)];
-        }
-    }
-    h
 }

@@ -1,6 +1,7 @@
 //! Time-domain engine tests: analytic checks, invariants and robustness.
 #![allow(clippy::needless_range_loop)]
-use aab_bearing::model::{frf, frf_lumped, AxisModel, Mode};
+use aab_bearing::frf::{frf, frf_lumped};
+use aab_bearing::model::{AxisModel, Regime};
 use aab_bearing::*;
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
@@ -79,8 +80,8 @@ fn serialize_round_trip_and_clone_are_bit_identical() {
         assert_eq!(a.output(), b.output());
         assert_eq!(a.output(), c.output());
     }
-    assert_eq!(a.axis_state(0), b.axis_state(0));
-    assert_eq!(a.axis_state(1), c.axis_state(1));
+    assert_eq!(a.axis_state(0).unwrap(), b.axis_state(0).unwrap());
+    assert_eq!(a.axis_state(1).unwrap(), c.axis_state(1).unwrap());
 }
 
 #[test]
@@ -102,7 +103,7 @@ fn energy_conserved_without_damping() {
     // Each exact-exponential step is orthogonal in the energy norm up to round-off
     // (~n·eps ≈ 1e-14); a random walk over 1e5 steps stays well below 1e-9.
     assert!(worst < 1e-9, "{worst}");
-    assert!(b.modes()[0] == Mode::default());
+    assert!(b.regimes()[0] == Regime::default());
 }
 
 #[test]
@@ -188,17 +189,30 @@ fn static_compliance_matches_network() {
 
 /// Frequency responses of the lumped ladder converge to the exact distributed line
 /// (second order in the segment length).
+/// A singular solve is an error, not a zero response (which would read as infinite stability
+/// margins): at ω = 0 the uncontrolled axis' integrator state z = ∫x_b has a zero column in
+/// sI − A.
+#[test]
+fn a_singular_frequency_response_is_an_error() {
+    let mut p = BearingParams::default();
+    p.pid.enabled = false;
+    let m = AxisModel::new(&p);
+    let e = frf_lumped(&m, 0.0).unwrap_err();
+    assert!(e.to_string().contains("singular"), "{e}");
+    assert!(frf_lumped(&m, 1.0).is_ok());
+}
+
 #[test]
 fn lumped_converges_to_exact() {
     let p = BearingParams::default();
     for f in [300.0, 800.0, 1500.0] {
         let w = 2.0 * PI * f;
-        let ex = frf(&p, w, None);
+        let ex = frf(&p, w, None).unwrap();
         let mut errs = Vec::new();
         for seg in [2u32, 4, 8, 16, 32] {
             let mut q = p.clone();
             q.line.segments = seg;
-            let lu = frf_lumped(&AxisModel::new(&q), w);
+            let lu = frf_lumped(&AxisModel::new(&q), w).unwrap();
             let e = (0..3)
                 .map(|i| (lu[i][0] - ex[i][0]).norm() / ex[i][0].norm())
                 .fold(0.0, f64::max);
@@ -309,7 +323,7 @@ fn lift_off_events() {
                 BearingInput::default()
             };
             b.step(&i, h).unwrap();
-            lifted |= b.modes()[0].lift_r || b.modes()[0].lift_l;
+            lifted |= b.regimes()[0].lift_r || b.regimes()[0].lift_l;
             assert!(b.plug_contact_forces().iter().all(|&c| c >= 0.0));
             xs.push(b.output().displacement[0]);
         }
@@ -349,7 +363,7 @@ fn saturation_and_anti_windup() {
         };
         b.step(&i, 1e-6).unwrap();
         let o = b.output();
-        saturated |= b.modes()[0].sat != 0;
+        saturated |= b.regimes()[0].sat != 0;
         for v in o.voltage {
             assert!((0.0..=p.piezo.max_voltage).contains(&v));
         }
@@ -415,7 +429,7 @@ fn mass_spring_frequencies() {
         .map(|l| l.sqrt())
         .collect();
     wref.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    let (a, _) = m.continuous(Mode::default());
+    let (a, _) = m.continuous(Regime::default());
     let mut w: Vec<f64> = a
         .complex_eigenvalues()
         .iter()
@@ -475,14 +489,14 @@ fn one_off_step_by_ladder_pieces_matches_its_own_discretisation() {
         }
         let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
         for axis in 0..2 {
-            b.set_axis_state_physical(axis, &a.axis_state_physical(axis))
+            b.set_axis_state_physical(axis, &a.axis_state_physical(axis).unwrap())
                 .unwrap();
         }
-        assert_eq!(a.modes(), b.modes());
+        assert_eq!(a.regimes(), b.regimes());
         a.step(&input, h).unwrap(); // one-off: ladder pieces
         b.step(&input, h).unwrap(); // first step: its own Φ(h)
         for axis in 0..2 {
-            let (xa, xb) = (a.axis_state(axis), b.axis_state(axis));
+            let (xa, xb) = (a.axis_state(axis).unwrap(), b.axis_state(axis).unwrap());
             let scale = xb.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             let err = xa
                 .iter()
@@ -517,7 +531,7 @@ fn cavities_open_at_vapour_pressure_and_collapse_after_the_pull() {
             b.step(&input, 1e-6).unwrap();
             min_p = min_p.min(b.min_abs_pressure());
             max_v = max_v.max(b.cavity_volume());
-            states.push(b.axis_state(0).to_vec());
+            states.push(b.axis_state(0).unwrap().to_vec());
         }
         (min_p / p0, max_v, b.cavity_volume(), states)
     };
@@ -587,11 +601,11 @@ fn cavitation_with_lift_off_converges_with_the_step() {
     assert!(e1 / e2 > 1.5, "{e1} {e2}");
 }
 
-/// Regression: a master's `t_next - t` at t ≈ 0.5 s is off 10 µs by up to ~1e-11 relative
-/// (the round-off of t), far above the 1e-12 the engine used to count substeps with: such
-/// steps took a third substep or 30 femtosecond ladder pieces, building 31 extra matrix
-/// exponentials and running 10× slower (found by `scripts/bench.sh`). Now they take the
-/// nominal step's substeps: no extra discretisations, and the same response.
+/// A master's `t_next - t` at t ≈ 0.5 s is off 10 µs by up to ~1e-11 relative (the round-off
+/// of t). Counted exactly, such steps would take a third substep or 30 femtosecond ladder
+/// pieces, building 31 extra matrix exponentials and running 10× slower (`scripts/bench.sh`
+/// shows it); counted with `aab_stepping::COUNT_TOL` they take the nominal step's substeps: no
+/// extra discretisations, and the same response.
 #[test]
 fn a_masters_round_off_in_the_step_builds_no_extra_discretisations() {
     let p = BearingParams::default();
@@ -673,7 +687,7 @@ fn end_stop_holds_a_static_push_beyond_the_travel() {
             sign * f,
             sign * f / k
         );
-        assert_eq!(b.modes()[0].stop, sign as i8);
+        assert_eq!(b.regimes()[0].stop, sign as i8);
         // Pinned on the stop, the slowest mode decays at ≈ 22 1/s (1.5e-5 left after
         // 0.5 s); after 2 s the transient is ≈ e^-44, and what is left is round-off.
         assert!((x / expected - 1.0).abs() < 1e-9, "{x:e} vs {expected:e}");
@@ -699,10 +713,10 @@ fn end_stop_impacts_conserve_energy_without_damping() {
     }
     let e0 = b.energy();
     let (mut crossings, mut vmax, mut worst) = (0u32, 0.0f64, 0.0f64);
-    let mut prev = b.modes()[0].stop;
+    let mut prev = b.regimes()[0].stop;
     for _ in 0..20_000 {
         b.step(&BearingInput::default(), 1e-6).unwrap();
-        let stop = b.modes()[0].stop;
+        let stop = b.regimes()[0].stop;
         crossings += u32::from(stop != prev);
         prev = stop;
         vmax = vmax.max(b.output().velocity[0].abs());

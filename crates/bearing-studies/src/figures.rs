@@ -1,14 +1,17 @@
 //! Data of the paper's figures 3, 5, 6, 7 and 8 as plain series; the master renders CSV + PNG.
+//! [`Figure`] and [`Series`] are also what the master's plot module draws (one pair for every
+//! chart).
 
 use crate::analysis::{impulse, ImpulseAt, Trace, PULSE_DURATION, PULSE_FORCE};
-use crate::line::{line_chain_exact, line_chain_series, sections};
-use crate::model::frf;
-use crate::params::BearingParams;
+use aab_bearing::frf::frf;
+use aab_bearing::line::{line_chain_exact, line_chain_series, sections};
+use aab_bearing::BearingError;
+use aab_bearing::BearingParams;
 use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
 
 /// One curve.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Series {
     /// Legend label.
     pub label: String,
@@ -18,11 +21,11 @@ pub struct Series {
     pub y: Vec<f64>,
 }
 
-/// One figure panel.
-#[derive(Clone, Debug, PartialEq)]
+/// One figure panel: axes, labels, curves.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Figure {
-    /// Identifier, e.g. "fig3a".
-    pub id: &'static str,
+    /// Identifier, e.g. "fig3a" (the file name of its CSV and PNG).
+    pub id: String,
     /// Title.
     pub title: String,
     /// Abscissa label with unit.
@@ -35,6 +38,8 @@ pub struct Figure {
     pub log_y: bool,
     /// Curves.
     pub series: Vec<Series>,
+    /// Same scale on both axes (orbits).
+    pub equal_axes: bool,
 }
 
 fn freqs(n: usize) -> Vec<f64> {
@@ -101,14 +106,15 @@ pub fn fig3(p: &BearingParams) -> Vec<Figure> {
                 .collect(),
         },
     ];
-    let mk = |id, title: &str, series| Figure {
-        id,
+    let mk = |id: &str, title: &str, series| Figure {
+        id: id.into(),
         title: title.into(),
         x_label: "frequency [Hz]".into(),
         y_label: "|P2/P1| [-]".into(),
         log_x: true,
         log_y: true,
         series,
+        equal_axes: false,
     };
     vec![
         mk("fig3a", "Transmission line sections, blocked end", a),
@@ -117,22 +123,25 @@ pub fn fig3(p: &BearingParams) -> Vec<Figure> {
 }
 
 /// Fig. 5: system frequency response, eq. (15), |X/F| [m/N].
-pub fn fig5(p: &BearingParams) -> Figure {
+pub fn fig5(p: &BearingParams) -> Result<Figure, BearingError> {
     let mut q = p.clone();
     q.pid.enabled = false;
     let f = freqs(1500);
-    let h: Vec<_> = f.iter().map(|&fi| frf(&q, 2.0 * PI * fi, None)).collect();
-    let hs: Vec<_> = f
+    let h = f
+        .iter()
+        .map(|&fi| frf(&q, 2.0 * PI * fi, None))
+        .collect::<Result<Vec<_>, _>>()?;
+    let hs = f
         .iter()
         .map(|&fi| frf(&q, 2.0 * PI * fi, Some(10)))
-        .collect();
+        .collect::<Result<Vec<_>, _>>()?;
     let pick = |label: &str, o: usize, i: usize, src: &Vec<[[C64; 3]; 3]>| Series {
         label: label.into(),
         x: f.clone(),
         y: src.iter().map(|m| m[o][i].norm()).collect(),
     };
-    Figure {
-        id: "fig5",
+    Ok(Figure {
+        id: "fig5".into(),
         title: "Active auxiliary bearing frequency response (exact line)".into(),
         x_label: "frequency [Hz]".into(),
         y_label: "|X/F| [m/N]".into(),
@@ -145,7 +154,8 @@ pub fn fig5(p: &BearingParams) -> Figure {
             pick("T_dc,xb", 1, 1, &h),
             pick("T_vl,xb series N=10", 1, 0, &hs),
         ],
-    }
+        equal_axes: false,
+    })
 }
 
 fn time_figs(ids: [&'static str; 3], what: &str, traces: &[(&str, &Trace)]) -> Vec<Figure> {
@@ -156,7 +166,7 @@ fn time_figs(ids: [&'static str; 3], what: &str, traces: &[(&str, &Trace)]) -> V
     ];
     (0..3)
         .map(|k| Figure {
-            id: ids[k],
+            id: ids[k].into(),
             title: format!("{what}: {}", names[k]),
             x_label: "time [ms]".into(),
             y_label: "displacement [µm]".into(),
@@ -170,72 +180,45 @@ fn time_figs(ids: [&'static str; 3], what: &str, traces: &[(&str, &Trace)]) -> V
                     y: [&t.xl, &t.xb, &t.xr][k].iter().map(|v| v * 1e6).collect(),
                 })
                 .collect(),
+            equal_axes: false,
         })
         .collect()
 }
 
 /// All figures (3a, 3b, 5, 6a-c, 7a-c, 8a-d) with the default parameters.
-pub fn all_figures() -> Vec<Figure> {
+pub fn all_figures() -> Result<Vec<Figure>, BearingError> {
     let p = BearingParams::default();
     let mut v = fig3(&p);
-    v.push(fig5(&p));
-    let h = 1e-6;
-    let t_end = 10e-3;
+    v.push(fig5(&p)?);
+    // The paper's pulse, 10 ms at 1 µs steps, every 10th step kept.
+    let pulse =
+        |p: &BearingParams, at| impulse(p, at, PULSE_FORCE, PULSE_DURATION, 1e-6, 10e-3, 10);
     let mut q = p.clone();
     q.pid.enabled = false;
     let label = format!("10 kN for {} µs", PULSE_DURATION * 1e6);
-    if let Ok(tb) = impulse(
-        &q,
-        ImpulseAt::Bearing,
-        PULSE_FORCE,
-        PULSE_DURATION,
-        h,
-        t_end,
-        10,
-    ) {
-        v.extend(time_figs(
-            ["fig6a", "fig6b", "fig6c"],
-            "Impulse at the bearing",
-            &[(&label, &tb)],
-        ));
-    }
-    let open = impulse(
-        &q,
-        ImpulseAt::Piezo,
-        PULSE_FORCE,
-        PULSE_DURATION,
-        h,
-        t_end,
-        10,
-    );
-    if let Ok(tp) = &open {
-        v.extend(time_figs(
-            ["fig7a", "fig7b", "fig7c"],
-            "Impulse at the left piezo",
-            &[(&label, tp)],
-        ));
-    }
+    let tb = pulse(&q, ImpulseAt::Bearing)?;
+    v.extend(time_figs(
+        ["fig6a", "fig6b", "fig6c"],
+        "Impulse at the bearing",
+        &[(&label, &tb)],
+    ));
+    let tp = pulse(&q, ImpulseAt::Piezo)?;
+    v.extend(time_figs(
+        ["fig7a", "fig7b", "fig7c"],
+        "Impulse at the left piezo",
+        &[(&label, &tp)],
+    ));
     let mut c = p.clone();
     c.pid.enabled = true;
-    if let (Ok(tp), Ok(tc)) = (
-        &open,
-        impulse(
-            &c,
-            ImpulseAt::Piezo,
-            PULSE_FORCE,
-            PULSE_DURATION,
-            h,
-            t_end,
-            10,
-        ),
-    ) {
+    let tc = pulse(&c, ImpulseAt::Piezo)?;
+    {
         v.extend(time_figs(
             ["fig8a", "fig8b", "fig8c"],
             "PID closed loop, impulse at the left piezo",
-            &[("PID (paper gains)", &tc), ("uncontrolled", tp)],
+            &[("PID (paper gains)", &tc), ("uncontrolled", &tp)],
         ));
         v.push(Figure {
-            id: "fig8d",
+            id: "fig8d".into(),
             title: "PID control signal u_c".into(),
             x_label: "time [ms]".into(),
             y_label: "u_c [N]".into(),
@@ -246,7 +229,8 @@ pub fn all_figures() -> Vec<Figure> {
                 x: tc.t.iter().map(|v| v * 1e3).collect(),
                 y: tc.uc.clone(),
             }],
+            equal_axes: false,
         });
     }
-    v
+    Ok(v)
 }
