@@ -150,12 +150,7 @@ fn a_step_of_ten_seconds_is_taken() {
     }
 }
 
-fn instantiate_flags(
-    fmu: &Fmu,
-    name: &str,
-    event_mode: bool,
-    early_return: bool,
-) -> fmi3Instance {
+fn instantiate_flags(fmu: &Fmu, name: &str, event_mode: bool, early_return: bool) -> fmi3Instance {
     let n = c(name);
     let token = c(&fmu.token());
     unsafe {
