@@ -9,6 +9,7 @@ use fmi_sys::fmi3 as sys;
 use super::archive::{unzip_into, TempDir};
 use super::elf;
 use super::model_description::{ModelDescription, VarType};
+use super::python_env;
 use super::value::Value;
 use crate::error::{Error, Result};
 
@@ -240,14 +241,13 @@ impl Fmu {
 
 /// Find and load libpython with RTLD_GLOBAL, once per process.
 ///
-/// Looks at `AAB_LIBPYTHON` (a path to libpython), else asks the Python interpreter named by
-/// `AAB_PYTHON`, `./.venv/bin/python`, or `python3` in PATH. If that interpreter lives in a
-/// virtual environment, its site-packages is added to `PYTHONPATH` so the embedded interpreter
-/// finds the packages (e.g. pythonfmu3) the FMU imports.
+/// Looks at `AAB_LIBPYTHON` (a path to libpython), else asks the Python interpreters of
+/// [`python_env::interpreters`]. The embedded interpreter finds the packages the FMU imports
+/// (pythonfmu3) through `PYTHONPATH`, which this library leaves alone: see [`python_env`].
 fn preload_libpython() -> std::result::Result<(), String> {
     static DONE: OnceLock<std::result::Result<(), String>> = OnceLock::new();
     DONE.get_or_init(|| {
-        let (lib, site) = locate_libpython()?;
+        let lib = locate_libpython()?;
         let c = CString::new(lib.clone()).map_err(|e| e.to_string())?;
         // SAFETY: dlopen with a valid C string; the handle is kept for the life of the process.
         let h = unsafe { libc::dlopen(c.as_ptr(), libc::RTLD_NOW | libc::RTLD_GLOBAL) };
@@ -263,38 +263,21 @@ fn preload_libpython() -> std::result::Result<(), String> {
             };
             return Err(format!("dlopen({lib}) failed: {msg}"));
         }
-        if let Some(site) = site {
-            let joined = match std::env::var("PYTHONPATH") {
-                Ok(p) if !p.is_empty() => format!("{site}:{p}"),
-                _ => site,
-            };
-            std::env::set_var("PYTHONPATH", joined);
-        }
         Ok(())
     })
     .clone()
 }
 
-fn locate_libpython() -> std::result::Result<(String, Option<String>), String> {
+fn locate_libpython() -> std::result::Result<String, String> {
     if let Ok(p) = std::env::var("AAB_LIBPYTHON") {
-        return Ok((p, None));
+        return Ok(p);
     }
-    let candidates: Vec<String> = std::env::var("AAB_PYTHON")
-        .ok()
-        .into_iter()
-        .chain(
-            Path::new(".venv/bin/python")
-                .exists()
-                .then(|| ".venv/bin/python".to_string()),
-        )
-        .chain(std::iter::once("python3".to_string()))
-        .collect();
-    let script = "import sysconfig,sys,os\n\
+    let candidates = python_env::interpreters();
+    let script = "import sysconfig,os\n\
         d=sysconfig.get_config_var('LIBDIR') or ''\n\
         n=sysconfig.get_config_var('INSTSONAME') or sysconfig.get_config_var('LDLIBRARY') or ''\n\
         p=os.path.join(d,n)\n\
-        print(p if os.path.exists(p) else n)\n\
-        print(sysconfig.get_paths()['purelib'] if sys.prefix!=sys.base_prefix else '')";
+        print(p if os.path.exists(p) else n)";
     let mut errors = Vec::new();
     for py in candidates {
         match std::process::Command::new(&py)
@@ -306,12 +289,11 @@ fn locate_libpython() -> std::result::Result<(String, Option<String>), String> {
                 let text = String::from_utf8_lossy(&out.stdout).into_owned();
                 let mut lines = text.lines();
                 let lib = lines.next().unwrap_or("").trim().to_string();
-                let site = lines.next().map(str::trim).filter(|s| !s.is_empty());
                 if lib.is_empty() || !lib.contains(".so") {
                     errors.push(format!("{py} has no shared libpython"));
                     continue;
                 }
-                return Ok((lib, site.map(str::to_string)));
+                return Ok(lib);
             }
             Ok(out) => errors.push(format!(
                 "{py}: {}",

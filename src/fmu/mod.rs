@@ -12,6 +12,7 @@ pub mod archive;
 pub mod elf;
 pub mod instance;
 pub mod model_description;
+pub mod python_env;
 pub mod value;
 
 pub use instance::{Fmu, Instance, StepOutcome};
