@@ -120,7 +120,7 @@ for h in 1e-5 5e-6 2e-6 1e-6 5e-7 2.5e-7; do
 done
 for tol in 1e-2 1e-3; do
     /usr/bin/time -f "%e %M" -o "$R/adrop_time_$tol.txt" \
-        "$AAB" simulate $(drop_args) --stop-time $DROP_STOP --step 1e-4 --algorithm adaptive --tolerance $tol --quiet --output "$W/adrop_$tol.csv" 2> "$R/adrop_log_$tol.txt" || true
+        "$AAB" simulate $(drop_args) --stop-time $DROP_STOP --step 1e-4 --algorithm adaptive --tolerance $tol --quiet --output "$W/adrop_$tol.csv" --summary-json "$R/adrop_summary_$tol.json" 2> "$R/adrop_log_$tol.txt" || true
 done
 DROP_SHORT=0.02
 for h in 1e-6 5e-7; do
@@ -347,8 +347,9 @@ for tol in ["1e-2", "1e-3"]:
     if not os.path.exists(path): continue
     pk = peak_force(path)
     wall = float(open(f"{R}/adrop_time_{tol}.txt").read().split()[0])
-    m = re.search(r"(\d+) steps accepted", open(f"{R}/adrop_log_{tol}.txt").read())
-    P(f"| {tol} | {m.group(1) if m else '?'} | {pk:.1f} N | {abs(pk-conv)/conv*100:.2f} % | {wall:.2f} s | {DROP_STOP/wall:.3g} |")
+    sp = f"{R}/adrop_summary_{tol}.json"
+    steps = json.load(open(sp))["steps"] if os.path.exists(sp) else "?"
+    P(f"| {tol} | {steps} | {pk:.1f} N | {abs(pk-conv)/conv*100:.2f} % | {wall:.2f} s | {DROP_STOP/wall:.3g} |")
 P("")
 P("Master overhead in the coupled run: per-step wall of `aab simulate` between 0.02 s and 0.05 s")
 P("(whole-process times of the two runs differenced, so start-up drops out; the window holds the")

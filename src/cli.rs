@@ -6,7 +6,7 @@ use clap::{Args, Parser, Subcommand};
 
 use crate::error::{Error, Result};
 use crate::fmu::instance::Unpacked;
-use crate::master::{self, Algorithm, Options};
+use crate::master::{self, Algorithm, Options, Recording, Select, Sink, Tee};
 use crate::output::CsvSink;
 use crate::system::{System, SystemSpec, VarRef};
 
@@ -86,6 +86,10 @@ pub struct SimulateArgs {
     /// Record only every DT seconds.
     #[arg(long = "output-interval", value_name = "DT")]
     pub output_interval: Option<f64>,
+    /// Write a machine-readable summary (JSON): steps, rejections, discards, events, wall time
+    /// and, for a rotor drop (a component `rotor`), the drop metrics of `aab demo`.
+    #[arg(long = "summary-json", value_name = "FILE.json")]
+    pub summary_json: Option<PathBuf>,
     /// Pass loggingOn=true to the FMUs and print all their messages.
     #[arg(long)]
     pub log: bool,
@@ -167,17 +171,37 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         checkpoint_interval: args.checkpoint_interval,
         progress: !args.quiet,
     };
+    // The drop metrics read their own signals, recorded next to the user's and kept apart
+    // from the result file.
+    let drop = args
+        .summary_json
+        .as_ref()
+        .and_then(|_| crate::summary::DropSetup::of(&sys));
+    let mut recorded = record.clone();
+    let mut drop_columns = Vec::new();
+    for s in drop.iter().flat_map(|d| &d.signals) {
+        let i = recorded.iter().position(|r| r == s).unwrap_or_else(|| {
+            recorded.push(s.clone());
+            recorded.len() - 1
+        });
+        drop_columns.push(i);
+    }
+    let mut drop_rec = Recording::default();
+    let mut to_drop = Select::new(&mut drop_rec, drop_columns);
     let started = std::time::Instant::now();
     let stats = match &args.output {
         Some(p) => {
-            let mut sink = CsvSink::create(p)?;
-            master::run(&mut sys, &record, &opts, &mut sink)?
+            let mut csv = CsvSink::create(p)?;
+            let mut to_csv = Select::new(&mut csv, (0..record.len()).collect());
+            let mut tee = Tee(&mut to_csv, &mut to_drop);
+            master::run(&mut sys, &recorded, &opts, &mut tee)?
         }
-        None => {
-            let mut sink = crate::master::Recording::default();
-            master::run(&mut sys, &record, &opts, &mut sink)?
-        }
+        None => master::run(&mut sys, &recorded, &opts, &mut to_drop as &mut dyn Sink)?,
     };
+    let wall_time = started.elapsed().as_secs_f64();
+    for n in &stats.notes {
+        eprintln!("aab: note: {n}");
+    }
     eprintln!(
         "aab: {} components, {} connections, t={}..{}: {} steps accepted, {} rejected, {} discarded, {} events; step {:.3e}..{:.3e}; {:.2} s{}",
         sys.components.len(),
@@ -190,12 +214,29 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         stats.events_located,
         stats.min_step_taken,
         stats.max_step_taken,
-        started.elapsed().as_secs_f64(),
+        wall_time,
         args.output
             .as_ref()
             .map(|p| format!("; wrote {}", p.display()))
             .unwrap_or_default()
     );
+    if let Some(p) = &args.summary_json {
+        let summary = crate::summary::RunSummary {
+            format: crate::summary::FORMAT,
+            aab_version: env!("AAB_VERSION"),
+            components: sys.components.iter().map(|c| c.name.clone()).collect(),
+            connections: sys.connections.len(),
+            algorithm: args.algorithm.name().into(),
+            start_time: start,
+            stop_time: stop,
+            drop: drop
+                .as_ref()
+                .map(|d| crate::metrics::drop_metrics(&drop_rec, d.failure_time, d.spin)),
+            stats,
+            wall_time_s: wall_time,
+        };
+        summary.write(p)?;
+    }
     Ok(())
 }
 

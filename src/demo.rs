@@ -17,8 +17,12 @@ use clap::Args;
 
 use crate::error::{Error, Result};
 use crate::master::{self, Algorithm, Options, Recording, Tee};
+use crate::metrics::{
+    drop_metrics, DropMetrics, BACKWARD_WHIRL_RATE, BEARINGS, SUSTAINED_RUB_SHARE, TAIL_SHARE,
+};
 use crate::output::CsvSink;
 use crate::plot::{render_grid, Figure, Series};
+use crate::summary::DropSetup;
 use crate::system::{System, SystemSpec, VarRef};
 
 #[derive(Args, Debug, Clone)]
@@ -78,8 +82,6 @@ impl Case {
         }
     }
 }
-
-pub const BEARINGS: [&str; 2] = ["A", "B"];
 
 fn r(s: &str) -> VarRef {
     VarRef::parse(s).expect("a well-formed NAME.VAR literal")
@@ -149,19 +151,10 @@ pub fn case_record(case: Case) -> Vec<VarRef> {
 }
 
 /// What the summary table reports for one case.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct CaseSummary {
     pub case: String,
-    pub peak_contact_force: f64,
-    /// Fraction of the time after the failure with contact at either bearing.
-    pub contact_fraction: f64,
-    pub peak_bearing_displacement: f64,
-    /// In contact (at some bearing) during at least 90 % of the last quarter of the run.
-    pub sustained_rub: bool,
-    /// Sustained rub with the orbit turning against the spin.
-    pub backward_whirl: bool,
-    /// Mean whirl rate of the rotor at the bearing in the last quarter [rad/s] (+: with spin).
-    pub whirl_rate: f64,
+    pub metrics: DropMetrics,
     pub steps: u64,
     pub rejected: u64,
     pub seconds: f64,
@@ -169,91 +162,6 @@ pub struct CaseSummary {
 
 fn mag(a: &[f64], b: &[f64]) -> Vec<f64> {
     a.iter().zip(b).map(|(x, y)| x.hypot(*y)).collect()
-}
-
-/// Compute the summary of a recorded case.
-pub fn summarize(case: Case, rec: &Recording, failure_time: f64, spin: f64) -> CaseSummary {
-    let t = &rec.time;
-    let col = |n: &str| rec.column(n).map(<[f64]>::to_vec).unwrap_or_default();
-    let after: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= failure_time).collect();
-    let tail_start = t
-        .last()
-        .map(|&te| te - 0.25 * (te - failure_time))
-        .unwrap_or(0.0);
-    let tail: Vec<usize> = after
-        .iter()
-        .copied()
-        .filter(|&i| t[i] >= tail_start)
-        .collect();
-    let mut s = CaseSummary {
-        case: case.name().into(),
-        ..Default::default()
-    };
-    let mut in_contact = vec![false; t.len()];
-    let mut best_tail_rub = (0.0, None::<&str>);
-    for b in BEARINGS {
-        let f = mag(
-            &col(&format!("rotor.auxBearing{b}.contactForce.x")),
-            &col(&format!("rotor.auxBearing{b}.contactForce.y")),
-        );
-        for (i, &fi) in f.iter().enumerate() {
-            s.peak_contact_force = s.peak_contact_force.max(fi);
-            if fi > 0.0 {
-                in_contact[i] = true;
-            }
-        }
-        let tail_frac = if tail.is_empty() || f.is_empty() {
-            0.0
-        } else {
-            tail.iter().filter(|&&i| f[i] > 0.0).count() as f64 / tail.len() as f64
-        };
-        if tail_frac >= best_tail_rub.0 {
-            best_tail_rub = (tail_frac, Some(b));
-        }
-        let d = mag(
-            &col(&format!("{b}.displacement.x")),
-            &col(&format!("{b}.displacement.y")),
-        );
-        for di in d {
-            s.peak_bearing_displacement = s.peak_bearing_displacement.max(di);
-        }
-    }
-    if !after.is_empty() {
-        s.contact_fraction =
-            after.iter().filter(|&&i| in_contact[i]).count() as f64 / after.len() as f64;
-    }
-    s.sustained_rub = best_tail_rub.0 >= 0.9;
-    // Whirl of the rotor at the rubbing bearing: the mean rate of its angle about the bearing.
-    if let Some(b) = best_tail_rub.1 {
-        let x = col(&format!("rotor.rotor{b}.x"));
-        let y = col(&format!("rotor.rotor{b}.y"));
-        let bx = col(&format!("{b}.displacement.x"));
-        let by = col(&format!("{b}.displacement.y"));
-        let rel = |v: &[f64], w: &[f64], i: usize| v[i] - w.get(i).copied().unwrap_or(0.0);
-        if tail.len() > 2 && !x.is_empty() {
-            let mut turned = 0.0;
-            for w in tail.windows(2) {
-                let (i, j) = (w[0], w[1]);
-                let a0 = rel(&y, &by, i).atan2(rel(&x, &bx, i));
-                let a1 = rel(&y, &by, j).atan2(rel(&x, &bx, j));
-                let mut da = a1 - a0;
-                while da > std::f64::consts::PI {
-                    da -= 2.0 * std::f64::consts::PI;
-                }
-                while da < -std::f64::consts::PI {
-                    da += 2.0 * std::f64::consts::PI;
-                }
-                turned += da;
-            }
-            let dt = t[*tail.last().expect("non-empty")] - t[tail[0]];
-            if dt > 0.0 {
-                let sign = if spin < 0.0 { -1.0 } else { 1.0 };
-                s.whirl_rate = turned / dt * sign;
-            }
-        }
-    }
-    s.backward_whirl = s.sustained_rub && s.whirl_rate < -10.0;
-    s
 }
 
 fn summary_markdown(rows: &[CaseSummary], args: &DemoArgs) -> String {
@@ -280,16 +188,17 @@ fn summary_markdown(rows: &[CaseSummary], args: &DemoArgs) -> String {
         "| --- | ---: | ---: | ---: | --- | --- | ---: | ---: | ---: |"
     );
     for s in rows {
+        let m = &s.metrics;
         let _ = writeln!(
             md,
             "| {} | {:.1} | {:.3} | {:.2} | {} | {} | {:.0} | {} | {:.1} |",
             s.case,
-            s.peak_contact_force,
-            s.contact_fraction,
-            s.peak_bearing_displacement * 1e6,
-            if s.sustained_rub { "yes" } else { "no" },
-            if s.backward_whirl { "yes" } else { "no" },
-            s.whirl_rate,
+            m.peak_contact_force,
+            m.contact_fraction,
+            m.peak_bearing_displacement * 1e6,
+            if m.sustained_rub { "yes" } else { "no" },
+            if m.backward_whirl { "yes" } else { "no" },
+            m.whirl_rate,
             s.steps,
             s.seconds
         );
@@ -297,9 +206,13 @@ fn summary_markdown(rows: &[CaseSummary], args: &DemoArgs) -> String {
     let _ = writeln!(
         md,
         "\nContact time fraction: share of the time after the failure with a non-zero contact force \
-         at either bearing. Sustained rub: contact at one bearing during at least 90 % of the last \
-         quarter of the run. Backward whirl: a sustained rub whose orbit about the bearing turns \
-         against the spin (whirl rate below -10 rad/s). Rigid: bearing displacement inputs held at 0."
+         at either bearing. Sustained rub: contact at one bearing during at least {:.0} % of the \
+         last {:.0} % of the time after the failure. Backward whirl: a sustained rub whose orbit about \
+         the bearing turns against the spin (whirl rate below {} rad/s). Rigid: bearing \
+         displacement inputs held at 0.",
+        SUSTAINED_RUB_SHARE * 100.0,
+        TAIL_SHARE * 100.0,
+        BACKWARD_WHIRL_RATE
     );
     md
 }
@@ -309,16 +222,17 @@ fn summary_csv(rows: &[CaseSummary]) -> String {
         "case,peak_contact_force_N,contact_time_fraction,peak_bearing_displacement_m,sustained_rub,backward_whirl,whirl_rate_rad_s,steps,rejected_steps,wall_time_s\n",
     );
     for r in rows {
+        let m = &r.metrics;
         let _ = writeln!(
             s,
             "{},{:?},{:?},{:?},{},{},{:?},{},{},{:?}",
             r.case,
-            r.peak_contact_force,
-            r.contact_fraction,
-            r.peak_bearing_displacement,
-            r.sustained_rub,
-            r.backward_whirl,
-            r.whirl_rate,
+            m.peak_contact_force,
+            m.contact_fraction,
+            m.peak_bearing_displacement,
+            m.sustained_rub,
+            m.backward_whirl,
+            m.whirl_rate,
             r.steps,
             r.rejected,
             r.seconds
@@ -334,7 +248,7 @@ pub fn run_case(
     rotor: &Path,
     bearing: &Path,
     csv: Option<&Path>,
-) -> Result<(Recording, master::Stats, f64)> {
+) -> Result<(Recording, master::Stats, DropSetup)> {
     let mut spec = case_spec(case, rotor, bearing, args.failure_time);
     for s in &args.sets {
         let (k, v) = s
@@ -346,19 +260,12 @@ pub fn run_case(
         }
     }
     let mut sys = System::build(&spec, false)?;
-    let spin = sys.components[0]
-        .md()
-        .variable("speed")
-        .and_then(|v| v.start.as_deref())
-        .and_then(|s| s.parse::<f64>().ok())
-        .unwrap_or(1.0);
-    let spin = spec
-        .parameters
-        .iter()
-        .rev()
-        .find(|(r, _)| r.component == "rotor" && r.variable == "speed")
-        .and_then(|(_, v)| v.parse::<f64>().ok())
-        .unwrap_or(spin);
+    let drop = DropSetup::of(&sys).ok_or_else(|| {
+        Error::system(format!(
+            "{}: not a rotor drop (no amb.failureTime or speed)",
+            rotor.display()
+        ))
+    })?;
     let record = case_record(case);
     let opts = Options {
         algorithm: args.algorithm,
@@ -382,7 +289,7 @@ pub fn run_case(
         }
         None => master::run(&mut sys, &record, &opts, &mut rec)?,
     };
-    Ok((rec, stats, spin))
+    Ok((rec, stats, drop))
 }
 
 fn series(rec: &Recording, label: &str, x: &str, y: &str, scale: f64) -> Series {
@@ -523,17 +430,23 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         let started = std::time::Instant::now();
         let csv = args.out.join(format!("{}.csv", case.name()));
         eprintln!("aab demo: {} ...", case.title());
-        let (rec, stats, spin) = run_case(case, args, &rotor, &bearing, Some(&csv))?;
-        let mut s = summarize(case, &rec, args.failure_time, spin);
-        s.steps = stats.accepted_steps;
-        s.rejected = stats.rejected_steps;
-        s.seconds = started.elapsed().as_secs_f64();
+        let (rec, stats, drop) = run_case(case, args, &rotor, &bearing, Some(&csv))?;
+        let s = CaseSummary {
+            case: case.name().into(),
+            metrics: drop_metrics(&rec, drop.failure_time, drop.spin),
+            steps: stats.accepted_steps,
+            rejected: stats.rejected_steps,
+            seconds: started.elapsed().as_secs_f64(),
+        };
+        for n in &stats.notes {
+            eprintln!("aab demo: note: {n}");
+        }
         eprintln!(
             "aab demo: {}: peak contact force {:.1} N, contact fraction {:.3}, peak bearing displacement {:.2} µm, {} steps, {:.1} s",
             case.name(),
-            s.peak_contact_force,
-            s.contact_fraction,
-            s.peak_bearing_displacement * 1e6,
+            s.metrics.peak_contact_force,
+            s.metrics.contact_fraction,
+            s.metrics.peak_bearing_displacement * 1e6,
             s.steps,
             s.seconds
         );

@@ -12,6 +12,7 @@ use std::collections::HashMap;
 use std::io::IsTerminal;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::fmu::{StepOutcome, Value, VarType};
@@ -24,17 +25,32 @@ pub enum Algorithm {
     Adaptive,
 }
 
+impl Algorithm {
+    pub const ALL: [Algorithm; 3] = [
+        Algorithm::Jacobi,
+        Algorithm::GaussSeidel,
+        Algorithm::Adaptive,
+    ];
+    /// The command-line name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::Jacobi => "jacobi",
+            Algorithm::GaussSeidel => "gauss-seidel",
+            Algorithm::Adaptive => "adaptive",
+        }
+    }
+}
+
 impl std::str::FromStr for Algorithm {
     type Err = String;
     fn from_str(s: &str) -> std::result::Result<Self, String> {
-        match s {
-            "jacobi" => Ok(Algorithm::Jacobi),
-            "gauss-seidel" => Ok(Algorithm::GaussSeidel),
-            "adaptive" => Ok(Algorithm::Adaptive),
-            _ => Err(format!(
-                "unknown algorithm `{s}` (jacobi, gauss-seidel or adaptive)"
-            )),
-        }
+        Algorithm::ALL
+            .into_iter()
+            .find(|a| a.name() == s)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Algorithm::ALL.iter().map(|a| a.name()).collect();
+                format!("unknown algorithm `{s}` ({})", names.join(", "))
+            })
     }
 }
 
@@ -46,7 +62,7 @@ pub struct Options {
     pub stop_time: f64,
     /// Fixed algorithms: the communication step. Adaptive: the initial and largest step.
     pub step: f64,
-    /// Adaptive: the smallest step (default step / 1e4).
+    /// Adaptive: the smallest step (default step × [`DEFAULT_MIN_STEP_RATIO`]).
     pub min_step: Option<f64>,
     /// Adaptive: relative tolerance on the change of every coupled signal over one step.
     pub tolerance: f64,
@@ -62,6 +78,42 @@ pub struct Options {
     pub checkpoint_interval: u64,
     pub progress: bool,
 }
+
+/// Fixed steps: how often a discarded step is halved before the run gives up. 2^-20 of the
+/// communication step (1e-6 s of a 1 s step) is far below any step an FMU that accepts small
+/// steps at all would need; an FMU that still discards there will discard at any step.
+const MAX_HALVINGS: u32 = 20;
+
+/// Adaptive: the default smallest step as a share of the largest ([`Options::min_step`]).
+/// Four decades of step adaptation cover a contact event resolved to 1e-4 of the step.
+pub const DEFAULT_MIN_STEP_RATIO: f64 = 1e-4;
+
+/// Relative slack in comparisons of times and step counts: far above the round-off of sums of
+/// steps (1e-16 per addition, over up to 1e7 steps) and far below any step ratio that matters.
+const TIME_RTOL: f64 = 1e-9;
+
+/// Relative slack of "the output interval is a whole multiple of the step": intervals are
+/// given in decimal (1e-5 over 1e-6 is 10.000000000000002 in binary).
+const MULTIPLE_RTOL: f64 = 1e-6;
+
+/// Adaptive: time points closer than this share of the span are the same point (landing on
+/// output points and on the stop time).
+const SAME_TIME_RTOL: f64 = 1e-12;
+
+/// Adaptive step control, first order: the next step is `h * SAFETY / err`, clamped to
+/// [`SHRINK_MIN`, `GROW_MAX`] times `h`. 0.9 keeps the next error estimate below 1 when the
+/// error grows with h; growing at most 2x and shrinking at most 5x per step keeps a single
+/// outlier of the estimate from throwing the step far off.
+const SAFETY: f64 = 0.9;
+const SHRINK_MIN: f64 = 0.2;
+const GROW_MAX: f64 = 2.0;
+
+/// The progress bar is updated every this many steps (fixed) / accepted steps (adaptive):
+/// drawing costs microseconds, a step of the coupled drop about ten.
+const PROGRESS_EVERY_FIXED: u64 = 256;
+const PROGRESS_EVERY_ADAPTIVE: u32 = 64;
+/// Resolution of the progress bar (positions per run).
+const PROGRESS_TICKS: u64 = 1000;
 
 /// Default of [`Options::checkpoint_interval`]: a state save per step cost 15–20 % of a coupled
 /// run; one per 64 steps is noise, and a first discard replays at most 63 steps.
@@ -126,6 +178,39 @@ impl Sink for Recording {
     }
 }
 
+/// Passes on only some of the recorded columns (by index into the recorded list).
+pub struct Select<'a> {
+    pub sink: &'a mut dyn Sink,
+    pub columns: Vec<usize>,
+    buf: Vec<Value>,
+}
+
+impl<'a> Select<'a> {
+    pub fn new(sink: &'a mut dyn Sink, columns: Vec<usize>) -> Self {
+        Select {
+            sink,
+            columns,
+            buf: Vec::new(),
+        }
+    }
+}
+
+impl Sink for Select<'_> {
+    fn header(&mut self, names: &[VarRef]) -> Result<()> {
+        let picked: Vec<VarRef> = self.columns.iter().map(|&i| names[i].clone()).collect();
+        self.sink.header(&picked)
+    }
+    fn row(&mut self, time: f64, values: &[Value]) -> Result<()> {
+        self.buf.clear();
+        self.buf
+            .extend(self.columns.iter().map(|&i| values[i].clone()));
+        self.sink.row(time, &self.buf)
+    }
+    fn finish(&mut self) -> Result<()> {
+        self.sink.finish()
+    }
+}
+
 /// Both sinks.
 pub struct Tee<'a>(pub &'a mut dyn Sink, pub &'a mut dyn Sink);
 
@@ -145,10 +230,13 @@ impl Sink for Tee<'_> {
 }
 
 /// What a run did.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, Serialize)]
 pub struct Stats {
+    #[serde(rename = "steps")]
     pub accepted_steps: u64,
+    #[serde(rename = "rejected_steps")]
     pub rejected_steps: u64,
+    #[serde(rename = "discarded_steps")]
     pub discarded_steps: u64,
     pub events_located: u64,
     pub min_step_taken: f64,
@@ -157,6 +245,9 @@ pub struct Stats {
     pub rollback_available: bool,
     /// Set when an FMU asked to terminate before the stop time.
     pub terminated: Option<String>,
+    /// What the user should know about how the run went (e.g. no rollback available);
+    /// the caller decides where to show it.
+    pub notes: Vec<String>,
 }
 
 struct GetGroup {
@@ -177,7 +268,9 @@ enum Step {
     Terminate(usize, f64),
 }
 
-struct Engine<'s> {
+/// The master's side of a run: one value slot per coupled, recorded or watched variable, and
+/// the grouped Get/Set calls that move values between the slots and the components.
+struct Coupler<'s> {
     sys: &'s mut System,
     gets: Vec<Vec<GetGroup>>,
     sets: Vec<Vec<SetGroup>>,
@@ -205,7 +298,7 @@ fn group<T>(items: Vec<(VarType, u32, T)>) -> Vec<(VarType, Vec<u32>, Vec<T>)> {
     out
 }
 
-impl<'s> Engine<'s> {
+impl<'s> Coupler<'s> {
     fn new(sys: &'s mut System, record: &[VarRef], opts: &Options) -> Result<Self> {
         let mut slot_of: HashMap<(usize, u32, VarType), usize> = HashMap::new();
         let mut slot_list: Vec<(usize, u32, VarType)> = Vec::new();
@@ -281,7 +374,7 @@ impl<'s> Engine<'s> {
             .map(|(c, &s)| (s, c.nominal))
             .collect();
         let running_max = vec![0.0; coupled.len()];
-        Ok(Engine {
+        Ok(Coupler {
             sys,
             gets,
             sets,
@@ -308,7 +401,7 @@ impl<'s> Engine<'s> {
     }
 
     fn set_inputs(&mut self, ci: usize) -> Result<()> {
-        let Engine {
+        let Coupler {
             sys,
             sets,
             values,
@@ -335,7 +428,7 @@ impl<'s> Engine<'s> {
             c.instance.enter_initialization_mode(start, Some(stop))?;
         }
         // Propagate outputs to inputs until they settle (algebraic loops through
-        // initialization), at most once per component plus one.
+        // initialization): a chain of n components settles in n passes, one more confirms.
         let n = self.sys.components.len();
         for _ in 0..=n {
             let before = self.values.clone();
@@ -470,7 +563,7 @@ fn progress_bar(opts: &Options) -> ProgressBar {
     if !opts.progress || !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }
-    let pb = ProgressBar::with_draw_target(Some(1000), ProgressDrawTarget::stderr());
+    let pb = ProgressBar::with_draw_target(Some(PROGRESS_TICKS), ProgressDrawTarget::stderr());
     pb.set_style(
         ProgressStyle::with_template("{bar:40} {percent:>3}% t={msg} eta {eta}")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
@@ -510,10 +603,10 @@ pub fn run(
             .co_simulation
             .can_handle_variable_communication_step_size
     });
-    let mut eng = Engine::new(sys, record, opts)?;
+    let mut coupler = Coupler::new(sys, record, opts)?;
     sink.header(record)?;
-    eng.initialize(t0, t1)?;
-    sink.row(t0, &eng.recorded())?;
+    coupler.initialize(t0, t1)?;
+    sink.row(t0, &coupler.recorded())?;
     let pb = progress_bar(opts);
     let mut stats = Stats {
         rollback_available: rollback,
@@ -522,22 +615,22 @@ pub fn run(
     };
     let result = match opts.algorithm {
         Algorithm::Jacobi | Algorithm::GaussSeidel => {
-            run_fixed(&mut eng, opts, rollback, sink, &pb, &mut stats)
+            run_fixed(&mut coupler, opts, rollback, sink, &pb, &mut stats)
         }
         Algorithm::Adaptive => {
             if !rollback {
-                eprintln!(
-                    "aab: note: not every FMU can save and restore its state; the adaptive master \
+                stats.notes.push(format!(
+                    "not every FMU can save and restore its state; the adaptive master \
                      adapts the step but cannot reject a step{}",
                     if variable_step {
                         ""
                     } else {
                         ", and some FMU needs a fixed step: running fixed steps"
                     }
-                );
+                ));
             }
             run_adaptive(
-                &mut eng,
+                &mut coupler,
                 opts,
                 rollback,
                 variable_step,
@@ -550,7 +643,7 @@ pub fn run(
     pb.finish_and_clear();
     result?;
     sink.finish()?;
-    for c in &mut eng.sys.components {
+    for c in &mut coupler.sys.components {
         c.instance.terminate()?;
     }
     if stats.min_step_taken == f64::INFINITY {
@@ -567,7 +660,7 @@ fn note_step(stats: &mut Stats, h: f64) {
 
 /// Step over [t, t + h]; on fmi3Discard roll back and cover it in halves (when possible).
 fn fixed_interval(
-    eng: &mut Engine<'_>,
+    coupler: &mut Coupler<'_>,
     t: f64,
     h: f64,
     rollback: bool,
@@ -575,12 +668,12 @@ fn fixed_interval(
     stats: &mut Stats,
 ) -> Result<Option<(usize, f64)>> {
     let before = if rollback {
-        eng.save()?;
-        Some(eng.values.clone())
+        coupler.save()?;
+        Some(coupler.values.clone())
     } else {
         None
     };
-    match eng.step(t, h, !rollback)? {
+    match coupler.step(t, h, !rollback)? {
         Step::Done => {
             note_step(stats, h);
             Ok(None)
@@ -588,8 +681,8 @@ fn fixed_interval(
         Step::Terminate(ci, time) => Ok(Some((ci, time))),
         Step::Discard(ci) => {
             stats.discarded_steps += 1;
-            let name = eng.sys.components[ci].name.clone();
-            let said = eng.sys.components[ci]
+            let name = coupler.sys.components[ci].name.clone();
+            let said = coupler.sys.components[ci]
                 .instance
                 .take_last_log()
                 .map(|m| format!(" ({m})"))
@@ -600,23 +693,23 @@ fn fixed_interval(
                      (canGetAndSetFMUState=false): try a smaller --step"
                 )));
             };
-            if depth >= 20 {
+            if depth >= MAX_HALVINGS {
                 return Err(Error::system(format!(
                     "{name} keeps discarding the step at t={t} even at h={h}{said}"
                 )));
             }
-            eng.restore(&before)?;
+            coupler.restore(&before)?;
             let half = h / 2.0;
-            if let Some(x) = fixed_interval(eng, t, half, rollback, depth + 1, stats)? {
+            if let Some(x) = fixed_interval(coupler, t, half, rollback, depth + 1, stats)? {
                 return Ok(Some(x));
             }
-            fixed_interval(eng, t + half, h - half, rollback, depth + 1, stats)
+            fixed_interval(coupler, t + half, h - half, rollback, depth + 1, stats)
         }
     }
 }
 
 fn run_fixed(
-    eng: &mut Engine<'_>,
+    coupler: &mut Coupler<'_>,
     opts: &Options,
     rollback: bool,
     sink: &mut dyn Sink,
@@ -627,14 +720,14 @@ fn run_fixed(
     let span = t1 - t0;
     let n_float = span / h;
     let mut n_steps = n_float.round() as u64;
-    if (n_float - n_float.round()).abs() > 1e-9 * n_float.max(1.0) {
+    if (n_float - n_float.round()).abs() > TIME_RTOL * n_float.max(1.0) {
         n_steps = n_float.ceil() as u64;
     }
     let every = match opts.output_interval {
         None => 1,
         Some(d) => {
             let m = d / h;
-            if (m - m.round()).abs() > 1e-6 * m.max(1.0) || m.round() < 1.0 {
+            if (m - m.round()).abs() > MULTIPLE_RTOL * m.max(1.0) || m.round() < 1.0 {
                 return Err(Error::system(format!(
                     "output interval {d} is not a whole multiple of the step {h}"
                 )));
@@ -654,10 +747,10 @@ fn run_fixed(
         let hh = next - t;
         let outcome = if rollback && !every_step {
             if (n - 1) % k_cp == 0 {
-                eng.save()?;
-                cp = Some((n - 1, eng.values.clone()));
+                coupler.save()?;
+                cp = Some((n - 1, coupler.values.clone()));
             }
-            match eng.step(t, hh, false)? {
+            match coupler.step(t, hh, false)? {
                 Step::Done => {
                     note_step(stats, hh);
                     None
@@ -667,10 +760,10 @@ fn run_fixed(
                     // Back to the checkpoint, replay the steps since (deterministic: same
                     // states, same inputs), then retry this one with a save per step.
                     let (c, values) = cp.take().expect("a checkpoint precedes every step");
-                    eng.restore(&values)?;
+                    coupler.restore(&values)?;
                     for k in c + 1..n {
                         let (ta, tb) = (grid(k - 1), grid(k));
-                        if !matches!(eng.step(ta, tb - ta, false)?, Step::Done) {
+                        if !matches!(coupler.step(ta, tb - ta, false)?, Step::Done) {
                             return Err(Error::system(format!(
                                 "replaying the step at t={ta} from the checkpoint at t={} did not \
                                  repeat its first result: an FMU is not deterministic under \
@@ -680,25 +773,27 @@ fn run_fixed(
                         }
                     }
                     every_step = true;
-                    fixed_interval(eng, t, hh, true, 0, stats)?
+                    fixed_interval(coupler, t, hh, true, 0, stats)?
                 }
             }
         } else {
-            fixed_interval(eng, t, hh, rollback, 0, stats)?
+            fixed_interval(coupler, t, hh, rollback, 0, stats)?
         };
         if let Some((ci, time)) = outcome {
-            let name = eng.sys.components[ci].name.clone();
-            eprintln!("aab: note: {name} asked to terminate the simulation at t={time}");
+            let name = coupler.sys.components[ci].name.clone();
+            stats.notes.push(format!(
+                "{name} asked to terminate the simulation at t={time}"
+            ));
             stats.terminated = Some(format!("{name} at t={time}"));
             stats.end_time = t;
             return Ok(());
         }
         t = next;
         if n % every == 0 || n == n_steps {
-            sink.row(t, &eng.recorded())?;
+            sink.row(t, &coupler.recorded())?;
         }
-        if n % 256 == 0 {
-            pb.set_position(((t - t0) / span * 1000.0) as u64);
+        if n % PROGRESS_EVERY_FIXED == 0 {
+            pb.set_position(((t - t0) / span * PROGRESS_TICKS as f64) as u64);
             pb.set_message(format!("{t:.6}"));
         }
     }
@@ -707,7 +802,7 @@ fn run_fixed(
 }
 
 fn run_adaptive(
-    eng: &mut Engine<'_>,
+    coupler: &mut Coupler<'_>,
     opts: &Options,
     rollback: bool,
     variable_step: bool,
@@ -716,12 +811,15 @@ fn run_adaptive(
     stats: &mut Stats,
 ) -> Result<()> {
     if !variable_step {
-        return run_fixed(eng, opts, rollback, sink, pb, stats);
+        return run_fixed(coupler, opts, rollback, sink, pb, stats);
     }
     let (t0, t1, hmax) = (opts.start_time, opts.stop_time, opts.step);
-    let hmin = opts.min_step.unwrap_or(hmax * 1e-4).min(hmax);
+    let hmin = opts
+        .min_step
+        .unwrap_or(hmax * DEFAULT_MIN_STEP_RATIO)
+        .min(hmax);
     let span = t1 - t0;
-    let eps = 1e-12 * span.max(t1.abs());
+    let eps = SAME_TIME_RTOL * span.max(t1.abs());
     let mut t = t0;
     let mut h = hmax;
     let mut next_out = opts.output_interval.map(|d| t0 + d);
@@ -739,24 +837,26 @@ fn run_adaptive(
             target = t1;
         }
         let hh = target - t;
-        let before = eng.values.clone();
+        let before = coupler.values.clone();
         if rollback {
-            eng.save()?;
+            coupler.save()?;
         }
-        let outcome = eng.step(t, hh, !rollback)?;
+        let outcome = coupler.step(t, hh, !rollback)?;
         match outcome {
             Step::Terminate(ci, time) => {
-                let name = eng.sys.components[ci].name.clone();
-                eprintln!("aab: note: {name} asked to terminate the simulation at t={time}");
+                let name = coupler.sys.components[ci].name.clone();
+                stats.notes.push(format!(
+                    "{name} asked to terminate the simulation at t={time}"
+                ));
                 stats.terminated = Some(format!("{name} at t={time}"));
                 stats.end_time = t;
                 return Ok(());
             }
             Step::Discard(ci) => {
                 stats.discarded_steps += 1;
-                let name = eng.sys.components[ci].name.clone();
-                if !rollback || hh <= hmin * (1.0 + 1e-9) {
-                    let said = eng.sys.components[ci]
+                let name = coupler.sys.components[ci].name.clone();
+                if !rollback || hh <= hmin * (1.0 + TIME_RTOL) {
+                    let said = coupler.sys.components[ci]
                         .instance
                         .take_last_log()
                         .map(|m| format!(" ({m})"))
@@ -770,37 +870,37 @@ fn run_adaptive(
                         }
                     )));
                 }
-                eng.restore(&before)?;
+                coupler.restore(&before)?;
                 h = (hh / 2.0).max(hmin);
                 continue;
             }
             Step::Done => {}
         }
-        let (err, event) = eng.assess(&before, opts.tolerance, opts.contact_events);
-        let can_shrink = rollback && hh > hmin * (1.0 + 1e-9);
+        let (err, event) = coupler.assess(&before, opts.tolerance, opts.contact_events);
+        let can_shrink = rollback && hh > hmin * (1.0 + TIME_RTOL);
         if can_shrink && (event || err > 1.0) {
             stats.rejected_steps += 1;
-            eng.restore(&before)?;
+            coupler.restore(&before)?;
             h = if event {
                 (hh / 2.0).max(hmin)
             } else {
-                (hh * (0.9 / err).max(0.2)).max(hmin)
+                (hh * (SAFETY / err).max(SHRINK_MIN)).max(hmin)
             };
             continue;
         }
         if event {
             stats.events_located += 1;
         }
-        eng.accept();
+        coupler.accept();
         note_step(stats, hh);
         t = target;
         // Next step: grow gently after an event, otherwise follow the error (first order).
         let factor = if event {
             1.0
         } else if err > 0.0 {
-            (0.9 / err).clamp(0.2, 2.0)
+            (SAFETY / err).clamp(SHRINK_MIN, GROW_MAX)
         } else {
-            2.0
+            GROW_MAX
         };
         if target == t1 || Some(target) == next_out {
             // a step shortened to land on a point says nothing about the step size
@@ -810,22 +910,22 @@ fn run_adaptive(
         }
         match next_out {
             Some(o) if (t - o).abs() <= eps => {
-                sink.row(t, &eng.recorded())?;
+                sink.row(t, &coupler.recorded())?;
                 out_count += 1;
                 let d = opts.output_interval.unwrap_or(hmax);
                 next_out = Some(t0 + out_count as f64 * d);
             }
             Some(_) => {
                 if t >= t1 - eps {
-                    sink.row(t, &eng.recorded())?;
+                    sink.row(t, &coupler.recorded())?;
                 }
             }
-            None => sink.row(t, &eng.recorded())?,
+            None => sink.row(t, &coupler.recorded())?,
         }
         since_pb += 1;
-        if since_pb >= 64 {
+        if since_pb >= PROGRESS_EVERY_ADAPTIVE {
             since_pb = 0;
-            pb.set_position(((t - t0) / span * 1000.0) as u64);
+            pb.set_position(((t - t0) / span * PROGRESS_TICKS as f64) as u64);
             pb.set_message(format!("{t:.6} h={hh:.2e}"));
         }
     }

@@ -325,6 +325,22 @@ impl System {
         Ok((ci, v.value_reference, v.ty))
     }
 
+    /// The value `NAME.VAR` starts the run with, as a number: the last value given for it
+    /// (`parameters`), else its start value in the model description.
+    pub fn initial_f64(&self, r: &VarRef) -> Option<f64> {
+        let ci = self.component_index(&r.component)?;
+        let v = self.components[ci].md().variable(&r.variable)?;
+        match self
+            .parameters
+            .iter()
+            .rev()
+            .find(|(c, vr, _, _)| *c == ci && *vr == v.value_reference)
+        {
+            Some((_, _, _, value)) => Some(value.as_f64()),
+            None => v.start.as_deref()?.trim().parse().ok(),
+        }
+    }
+
     /// Every scalar output of every component, in component and declaration order.
     pub fn all_outputs(&self) -> Vec<VarRef> {
         let mut out = Vec::new();

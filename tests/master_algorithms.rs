@@ -31,24 +31,39 @@ fn pair_args(fmu: &Path, out: &Path, extra: &[&str]) -> Vec<String> {
         "B.k=400",
         "--output",
         out.to_str().unwrap(),
+        "--summary-json",
+        out.with_extension("json").to_str().unwrap(),
     ]);
     a.extend(s(extra));
     a
 }
 
-/// Number after `label` in aab's closing summary line (e.g. "123 steps accepted").
-fn stat(err: &str, label: &str) -> u64 {
-    let line = err
-        .lines()
-        .find(|l| l.contains(label))
-        .unwrap_or_else(|| panic!("{err}"));
-    let before = &line[..line.find(label).unwrap()];
-    before
-        .split(|c: char| !c.is_ascii_digit())
-        .rfind(|w| !w.is_empty())
-        .unwrap()
-        .parse()
-        .unwrap()
+/// What a run said: its standard error (for messages) and its run summary (for numbers).
+struct Ran {
+    stderr: String,
+    summary: serde_json::Value,
+}
+
+impl Ran {
+    /// A count of the run summary (`steps`, `rejected_steps`, `discarded_steps`, ...).
+    fn stat(&self, key: &str) -> u64 {
+        self.summary[key]
+            .as_u64()
+            .unwrap_or_else(|| panic!("no count `{key}` in {}", self.summary))
+    }
+}
+
+impl std::fmt::Display for Ran {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.stderr)
+    }
+}
+
+/// The run summary written next to the result file `out` (`pair_args`).
+fn summary_of(out: &Path) -> serde_json::Value {
+    let p = out.with_extension("json");
+    let text = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    serde_json::from_str(&text).unwrap()
 }
 
 fn osc(name: &str) -> (PathBuf, PathBuf) {
@@ -158,17 +173,16 @@ fn unconnected_input_keeps_its_start_value_and_csv_is_exact() {
     }
 }
 
-fn run_pair(
-    f: &Path,
-    d: &Path,
-    name: &str,
-    extra: &[&str],
-) -> (Vec<String>, Vec<Vec<f64>>, String) {
+fn run_pair(f: &Path, d: &Path, name: &str, extra: &[&str]) -> (Vec<String>, Vec<Vec<f64>>, Ran) {
     let out = d.join(format!("{name}.csv"));
     let (o, e) = sim(&pair_args(f, &out, extra));
     assert!(o.status.success(), "{name}: {e}");
     let (h, r) = read_csv(&out);
-    (h, r, e)
+    let ran = Ran {
+        stderr: e,
+        summary: summary_of(&out),
+    };
+    (h, r, ran)
 }
 
 fn final_value(h: &[String], r: &[Vec<f64>], name: &str) -> f64 {
@@ -235,7 +249,7 @@ fn discard_is_retried_from_a_saved_state() {
             "jacobi",
         ],
     );
-    assert!(stat(&e1, "discarded") > 0, "{e1}");
+    assert!(e1.stat("discarded_steps") > 0, "{e1}");
     assert_eq!(r1.len(), 21, "the output grid stays that of --step");
     let (h2, r2, _) = run_pair(
         &f,
@@ -338,10 +352,10 @@ fn adaptive_steps_follow_the_tolerance_and_roll_back() {
             ],
         );
         let err = (final_value(&h, &r, "B.x") - reference).abs();
-        let steps = stat(&e, "steps accepted");
+        let steps = e.stat("steps");
         eprintln!(
             "tolerance {tol}: error {err:e}, {steps} steps, {} rejected",
-            stat(&e, "rejected")
+            e.stat("rejected_steps")
         );
         assert_eq!(
             *column(&h, &r, "time").last().unwrap(),
@@ -353,7 +367,7 @@ fn adaptive_steps_follow_the_tolerance_and_roll_back() {
             "tighter tolerance, smaller error: {err} vs {last_err}"
         );
         assert!(
-            stat(&e, "rejected") > 0,
+            e.stat("rejected_steps") > 0,
             "steps were rejected and rolled back: {e}"
         );
         last_err = err;
@@ -388,8 +402,14 @@ fn adaptive_steps_follow_the_tolerance_and_roll_back() {
         ],
     ));
     assert!(o.status.success(), "{e}");
-    assert!(e.contains("cannot reject a step"), "{e}");
-    assert_eq!(stat(&e, "rejected"), 0);
+    let summary = summary_of(&out);
+    let notes = summary["notes"].to_string();
+    assert!(notes.contains("cannot reject a step"), "{notes}");
+    assert!(
+        e.contains("aab: note: not every FMU"),
+        "the CLI prints the note: {e}"
+    );
+    assert_eq!(summary["rejected_steps"], 0);
 }
 
 #[test]
@@ -501,14 +521,14 @@ fn a_late_discard_replays_from_the_checkpoint_like_saving_every_step() {
             )
         };
         let (h1, r1, e1) = run("1");
-        assert!(stat(&e1, "discarded") > 0, "{e1}");
+        assert!(e1.stat("discarded_steps") > 0, "{e1}");
         assert_eq!(r1.len(), 21);
         for k in ["4", "64"] {
             let (h, r, e) = run(k);
             assert_eq!(h, h1);
             assert_eq!(
-                stat(&e, "discarded"),
-                stat(&e1, "discarded"),
+                e.stat("discarded_steps"),
+                e1.stat("discarded_steps"),
                 "{alg} k={k}: {e}"
             );
             assert_eq!(r, r1, "{alg} k={k}: differs from saving every step");

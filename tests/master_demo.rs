@@ -55,6 +55,8 @@ fn drop_run(dir: &Path, name: &str, extra: &[&str]) -> (Vec<f64>, u64) {
         "--quiet".into(),
         "--output".into(),
         out.to_string_lossy().into_owned(),
+        "--summary-json".into(),
+        out.with_extension("json").to_string_lossy().into_owned(),
     ];
     for p in PROBES {
         args.push("--record".into());
@@ -71,13 +73,12 @@ fn drop_run(dir: &Path, name: &str, extra: &[&str]) -> (Vec<f64>, u64) {
         .iter()
         .map(|p| last[h.iter().position(|x| x == p).unwrap()])
         .collect();
-    let line = err.lines().find(|l| l.contains("steps accepted")).unwrap();
-    let before = &line[..line.find(" steps accepted").unwrap()];
-    let steps = before
-        .rsplit(' ')
-        .next()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or_else(|| panic!("{line}"));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.with_extension("json")).unwrap())
+            .unwrap();
+    let steps = summary["steps"]
+        .as_u64()
+        .unwrap_or_else(|| panic!("{summary}"));
     (probes, steps)
 }
 

@@ -20,8 +20,9 @@ from . import metrics as M
 ERROR_CHARS = 2000
 
 
-def command(payload: dict, aab: str, fmus: dict, csv: str) -> list[str]:
-    """The `aab simulate` command line of a case."""
+def command(payload: dict, aab: str, fmus: dict, csv: str, summary: str = "summary.json") -> list[str]:
+    """The `aab simulate` command line of a case: the result file `csv` only when the case records
+    signals (for reductions); the built-in metrics come from the run summary `summary`."""
     key = payload["key"]
     cmd = [aab, "simulate"]
     for name in sorted(fmus):
@@ -38,7 +39,9 @@ def command(payload: dict, aab: str, fmus: dict, csv: str) -> list[str]:
         cmd += ["--output-interval", repr(key["output_interval"])]
     for r in key["record"]:
         cmd += ["--record", r]
-    cmd += ["--output", csv, "--quiet"]
+    if key["record"]:
+        cmd += ["--output", csv]
+    cmd += ["--summary-json", summary, "--quiet"]
     return cmd
 
 
@@ -97,7 +100,8 @@ def run_case(payload: dict, blobs: dict | None = None) -> dict:
         else:
             aab, fmus = payload["aab"], payload["fmu_paths"]
         csv = os.path.join(work, "result.csv")
-        cmd = command(payload, aab, fmus, csv)
+        summary = os.path.join(work, "summary.json")
+        cmd = command(payload, aab, fmus, csv, summary)
         try:
             # A session of its own: on a timeout or an interrupt the whole process group goes.
             proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
@@ -121,8 +125,8 @@ def run_case(payload: dict, blobs: dict | None = None) -> dict:
             res["error"] = _error_line(stderr, proc.returncode)
             return res
         try:
-            res["metrics"] = M.compute(payload["key"]["metrics"], csv, payload["failure_time"],
-                                       payload["spin"], stderr)
+            res["metrics"] = M.compute(payload["key"]["metrics"], M.read_summary(summary),
+                                       csv if payload["key"]["record"] else None)
         except Exception as e:  # noqa: BLE001 - a result file we cannot evaluate is a failed case
             res["status"] = "failed"
             res["error"] = f"metrics: {type(e).__name__}: {e}"[:ERROR_CHARS]

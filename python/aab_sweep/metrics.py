@@ -1,21 +1,13 @@
-"""Metrics of one case, computed from the CSV that `aab simulate` wrote.
+"""Metrics of one case: the master's own, read from the summary that `aab simulate --summary-json`
+wrote, and reductions of recorded signals, computed from its result CSV.
 
-The built-in rotor-drop metrics are the ones of `aab demo`'s summary (src/demo.rs, `summarize`),
-with the same names as the columns of its summary.csv and the same definitions:
+From the summary (computed once, in Rust: `src/metrics.rs` for the drop, `src/master.rs` for the
+steps; their definitions are documented there and in docs/sweeps.md):
 
-- `peak_contact_force_N`: the largest |F| = hypot(Fx, Fy) of `rotor.auxBearing{A,B}.contactForce`
-  over the whole run.
-- `contact_time_fraction`: share of the samples at t >= amb.failureTime with |F| > 0 at either
-  bearing (0 when the AMBs never fail within the run).
-- `peak_bearing_displacement_m`: the largest hypot of `{A,B}.displacement.{x,y}` (0 without bearing
-  components).
-- `sustained_rub`: contact at one bearing during at least 90 % of the samples of the last quarter
-  of the time after the failure (the bearing with the larger share, B on a tie, is "the rubbing
-  bearing").
-- `whirl_rate_rad_s`: mean rate of the angle of the rotor about the rubbing bearing
-  (`rotor.rotor{b}` minus `{b}.displacement`) over that last quarter, positive with the spin.
-- `backward_whirl`: a sustained rub with a whirl rate below -10 rad/s.
-- `steps`, `rejected_steps`: accepted and rejected communication steps, from the master's summary.
+- the rotor-drop metrics, the columns of `aab demo`'s summary.csv: `peak_contact_force_N`,
+  `contact_time_fraction`, `peak_bearing_displacement_m`, `sustained_rub`, `backward_whirl`,
+  `whirl_rate_rad_s` (the summary's `drop` object; it is null when the system is no rotor drop);
+- `steps`, `rejected_steps`: accepted and rejected communication steps.
 
 Others, on any recorded output `NAME.VAR`: `max(S)`, `min(S)`, `max_abs(S)`, `mean(S)`, `rms(S)`,
 `final(S)`, and `max_hypot(SX,SY)`.
@@ -23,23 +15,19 @@ Others, on any recorded output `NAME.VAR`: `max(S)`, `min(S)`, `max_abs(S)`, `me
 
 from __future__ import annotations
 
-import math
+import json
 import re
 
 import numpy as np
 
-BEARINGS = ("A", "B")
-
-BUILTIN = {
-    "peak_contact_force_N": float,
-    "contact_time_fraction": float,
-    "peak_bearing_displacement_m": float,
-    "sustained_rub": bool,
-    "backward_whirl": bool,
-    "whirl_rate_rad_s": float,
-    "steps": int,
-    "rejected_steps": int,
-}
+# The summary's layout this reader knows (`FORMAT` in src/summary.rs).
+SUMMARY_FORMAT = 1
+# Metrics of the rotor drop: keys of the summary's `drop` object.
+DROP = ("peak_contact_force_N", "contact_time_fraction", "peak_bearing_displacement_m", "sustained_rub",
+        "backward_whirl", "whirl_rate_rad_s")
+# Metrics of the run: keys at the summary's top level.
+RUN = ("steps", "rejected_steps")
+BUILTIN = DROP + RUN
 
 _REDUCE = re.compile(r"^(max|min|max_abs|mean|rms|final)\(\s*([A-Za-z_][\w]*\.[^\s(),]+)\s*\)$")
 _HYPOT = re.compile(r"^max_hypot\(\s*([A-Za-z_][\w]*\.[^\s(),]+)\s*,\s*([A-Za-z_][\w]*\.[^\s(),]+)\s*\)$")
@@ -58,18 +46,6 @@ def parse_metric(name: str) -> tuple[str, list[str]] | None:
     return None
 
 
-def builtin_signals(components: list[str]) -> list[str]:
-    """The signals the built-in metrics read (the same as `aab demo` records)."""
-    v = []
-    for b in BEARINGS:
-        v += [f"rotor.rotor{b}.x", f"rotor.rotor{b}.y"]
-        v += [f"rotor.auxBearing{b}.contactForce.x", f"rotor.auxBearing{b}.contactForce.y"]
-    for b in BEARINGS:
-        if b in components:
-            v += [f"{b}.displacement.x", f"{b}.displacement.y"]
-    return v
-
-
 def read_csv(path: str) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """(time, {column: values}) of an `aab simulate` result file."""
     with open(path) as f:
@@ -81,87 +57,32 @@ def read_csv(path: str) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     return cols.get("time", np.zeros(0)), cols
 
 
-def _summary(t: np.ndarray, cols: dict[str, np.ndarray], failure_time: float, spin: float) -> dict:
-    """The built-in metrics; a line-by-line transcription of `summarize` in src/demo.rs."""
-    empty = np.zeros(0)
-
-    def col(n):
-        return cols.get(n, empty)
-
-    n = len(t)
-    after = np.nonzero(t >= failure_time)[0]
-    tail_start = t[-1] - 0.25 * (t[-1] - failure_time) if n else 0.0
-    tail = after[t[after] >= tail_start] if len(after) else after
-    s = {"peak_contact_force_N": 0.0, "contact_time_fraction": 0.0, "peak_bearing_displacement_m": 0.0,
-         "sustained_rub": False, "backward_whirl": False, "whirl_rate_rad_s": 0.0}
-    in_contact = np.zeros(n, dtype=bool)
-    best = (0.0, None)
-    for b in BEARINGS:
-        f = np.hypot(col(f"rotor.auxBearing{b}.contactForce.x"), col(f"rotor.auxBearing{b}.contactForce.y"))
-        if len(f):
-            s["peak_contact_force_N"] = max(s["peak_contact_force_N"], float(f.max()))
-            in_contact |= f > 0.0
-        if len(tail) == 0 or len(f) == 0:
-            tail_frac = 0.0
-        else:
-            tail_frac = int(np.count_nonzero(f[tail] > 0.0)) / len(tail)
-        if tail_frac >= best[0]:
-            best = (tail_frac, b)
-        d = np.hypot(col(f"{b}.displacement.x"), col(f"{b}.displacement.y"))
-        if len(d):
-            s["peak_bearing_displacement_m"] = max(s["peak_bearing_displacement_m"], float(d.max()))
-    if len(after):
-        s["contact_time_fraction"] = int(np.count_nonzero(in_contact[after])) / len(after)
-    s["sustained_rub"] = best[0] >= 0.9
-    b = best[1]
-    if b is not None:
-        x, y = col(f"rotor.rotor{b}.x"), col(f"rotor.rotor{b}.y")
-        bx, by = col(f"{b}.displacement.x"), col(f"{b}.displacement.y")
-        if len(tail) > 2 and len(x):
-            rx = x[tail] - (bx[tail] if len(bx) else 0.0)
-            ry = y[tail] - (by[tail] if len(by) else 0.0)
-            a = np.arctan2(ry, rx)
-            da = a[1:] - a[:-1]
-            two_pi = 2.0 * math.pi
-            da = np.where(da > math.pi, da - two_pi, da)
-            da = np.where(da < -math.pi, da + two_pi, da)
-            turned = float(np.cumsum(da)[-1])  # sequential, like the Rust loop
-            dt = t[tail[-1]] - t[tail[0]]
-            if dt > 0.0:
-                sign = -1.0 if spin < 0.0 else 1.0
-                s["whirl_rate_rad_s"] = float(turned / dt * sign)
-    s["backward_whirl"] = bool(s["sustained_rub"] and s["whirl_rate_rad_s"] < -10.0)
-    s["sustained_rub"] = bool(s["sustained_rub"])
-    return s
+def read_summary(path: str) -> dict:
+    """The run summary `aab simulate --summary-json` wrote, checked for its layout."""
+    with open(path) as f:
+        summary = json.load(f)
+    if summary.get("format") != SUMMARY_FORMAT:
+        raise ValueError(f"{path}: summary format {summary.get('format')!r}, this reader knows {SUMMARY_FORMAT}")
+    return summary
 
 
-_STEPS = re.compile(r"(\d+) steps accepted, (\d+) rejected")
-
-
-def master_stats(stderr: str) -> dict:
-    m = None
-    for m in _STEPS.finditer(stderr):
-        pass
-    if m is None:
-        return {"steps": None, "rejected_steps": None}
-    return {"steps": int(m.group(1)), "rejected_steps": int(m.group(2))}
-
-
-def compute(metrics: list[str], csv_path: str, failure_time: float, spin: float, stderr: str = "") -> dict:
-    """The value of each metric of `metrics` for the result file `csv_path`."""
-    t, cols = read_csv(csv_path)
+def compute(metrics: list[str], summary: dict, csv_path: str | None) -> dict:
+    """The value of each metric of `metrics`: built-in ones from the run `summary`, reductions from
+    the result file `csv_path` (None when the case recorded no signal)."""
     out: dict = {}
-    summary = None
-    stats = None
+    cols = None
     for name in metrics:
         kind, sig = parse_metric(name)
-        if kind in ("steps", "rejected_steps"):
-            stats = stats or master_stats(stderr)
-            out[name] = stats[kind]
-        elif kind in BUILTIN:
-            summary = summary or _summary(t, cols, failure_time, spin)
+        if kind in RUN:
             out[name] = summary[kind]
+        elif kind in DROP:
+            drop = summary.get("drop")
+            out[name] = None if drop is None else drop[kind]
         else:
+            if cols is None:
+                if csv_path is None:
+                    raise ValueError(f"metric `{name}`: no result file")
+                cols = read_csv(csv_path)[1]
             for s in sig:
                 if s not in cols:
                     raise ValueError(f"metric `{name}`: `{s}` is not in the result file")

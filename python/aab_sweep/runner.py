@@ -79,22 +79,10 @@ def write_atomic(path: Path, data: bytes | str):
 # cases -> payloads, results -> rows
 
 
-def _start(study: Study, comp: str, var: str, default: float) -> float:
-    md = study.models.get(comp)
-    v = md.variables.get(var) if md else None
-    try:
-        return float(v.start) if v is not None and v.start is not None else default
-    except ValueError:
-        return default
-
-
 def payload(study: Study, case: Case, aab: str, aab_sha: str, fmu_paths: dict | None = None) -> dict:
-    sets = dict(case.sets)
-    failure = float(sets["rotor.amb.failureTime"]) if "rotor.amb.failureTime" in sets else _start(study, "rotor", "amb.failureTime", 1e9)
-    spin = float(sets["rotor.speed"]) if "rotor.speed" in sets else _start(study, "rotor", "speed", 1.0)
     return {"case_id": case.case_id, "index": case.index, "key": case.key,
             "fmu_paths": dict(fmu_paths or study.components),
-            "aab": aab, "aab_sha256": aab_sha, "timeout": study.timeout, "failure_time": failure, "spin": spin}
+            "aab": aab, "aab_sha256": aab_sha, "timeout": study.timeout}
 
 
 def inputs_of(study: Study, case: Case, aab_sha: str) -> dict:
@@ -432,29 +420,13 @@ def collect(study: Study, out_dir, aab=None) -> list[dict]:
 
 def payload_from_inputs(inputs: dict, aab, fmu_dir=None) -> dict:
     """A case's payload rebuilt from a table row's `inputs` alone (`rerun`)."""
-    from .fmu import read_model_description
-
     key = inputs["key"]
     aab = Path(aab).resolve()  # the case runs in a directory of its own
     paths = dict(inputs["fmu_paths"])
     if fmu_dir:
         paths = {n: str(Path(fmu_dir) / Path(p).name) for n, p in paths.items()}
     paths = {n: str(Path(p).resolve()) for n, p in paths.items()}
-    sets = dict(key["set"])
-
-    def start(var, default):
-        if "rotor" not in paths:
-            return default
-        v = read_model_description(paths["rotor"]).variables.get(var)
-        try:
-            return float(v.start) if v is not None and v.start is not None else default
-        except ValueError:
-            return default
-
-    failure = float(sets["rotor.amb.failureTime"]) if "rotor.amb.failureTime" in sets else start("amb.failureTime", 1e9)
-    spin = float(sets["rotor.speed"]) if "rotor.speed" in sets else start("speed", 1.0)
     from .study import key_id
 
     return {"case_id": key_id(key), "index": -1, "key": key, "fmu_paths": paths, "aab": str(aab),
-            "aab_sha256": sha256_file(aab), "timeout": inputs.get("timeout", 3600.0),
-            "failure_time": failure, "spin": spin}
+            "aab_sha256": sha256_file(aab), "timeout": inputs.get("timeout", 3600.0)}

@@ -642,11 +642,10 @@ def load_study(path, fmu_dir=None) -> Study:
                    f"max_abs(S), mean(S), rms(S), final(S), max_hypot(SX,SY) of an output S = NAME.VAR)")
             continue
         kind, sigs = pm
-        if kind in M.BUILTIN and kind not in ("steps", "rejected_steps"):
+        if kind in M.DROP:
             if "rotor" not in models or "auxBearingA.contactForce.x" not in models["rotor"].variables:
                 ck.err(f"metrics: `{m}` needs a RotorAMB component named `rotor`")
                 continue
-            sigs = M.builtin_signals(list(models))
         for s in sigs:
             comp, _, var = s.partition(".")
             md = models.get(comp)

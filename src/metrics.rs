@@ -1,0 +1,257 @@
+//! What a rotor drop did, measured once: the metrics of `aab demo`'s summary, of
+//! `aab simulate --summary-json` and of the sweeps (`python/aab_sweep` reads them from the
+//! summary file).
+//!
+//! The signals are those of the contract's wiring: the rotor component `rotor` (RotorAMB) with
+//! its contact forces `rotor.auxBearing{A,B}.contactForce.{x,y}` and journal positions
+//! `rotor.rotor{A,B}.{x,y}`, and, when present, the bearing components `A` and `B`
+//! (ActiveAuxiliaryBearing) with `{A,B}.displacement.{x,y}`. A rigid case has no bearing
+//! components: its bearing displacements are 0.
+
+use serde::Serialize;
+
+use crate::master::Recording;
+use crate::system::VarRef;
+
+/// The component name of the rotor in a drop.
+pub const ROTOR: &str = "rotor";
+/// The component names of the two auxiliary bearings, and the suffixes of the rotor's ports.
+pub const BEARINGS: [&str; 2] = ["A", "B"];
+
+/// Share of the time after the failure, at its end, over which a rub and its whirl are judged.
+/// The landing transient (the first bounces) is over a few milliseconds after the failure; the
+/// last quarter of the demo's 90 ms after it starts 68 ms after, and spans several turns of a
+/// whirl at the rates a rub reaches (hundreds of rad/s).
+pub const TAIL_SHARE: f64 = 0.25;
+
+/// A rub is sustained when one bearing is in contact during at least this share of the tail.
+/// Bouncing drops stay well below it; a rub that loses contact briefly (a rebound off a
+/// surface irregularity or a single bounce of the housing) stays above it.
+pub const SUSTAINED_RUB_SHARE: f64 = 0.9;
+
+/// A sustained rub is backward whirl when its orbit turns against the spin faster than this
+/// [rad/s]. A rotor that rests or slides at the bottom of the clearance drifts at a few rad/s
+/// either way; a backward whirl turns at a sizeable fraction of the spin (hundreds of rad/s at
+/// the spins studied, 500–2000 rad/s).
+pub const BACKWARD_WHIRL_RATE: f64 = -10.0;
+
+/// The metrics of one drop.
+///
+/// The serialized names, with their units, are the columns of `summary.csv` and the metric
+/// names of the sweeps.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct DropMetrics {
+    /// The largest |F| = hypot(Fx, Fy) of the contact force at either bearing [N].
+    #[serde(rename = "peak_contact_force_N")]
+    pub peak_contact_force: f64,
+    /// Share of the samples at t >= the failure time with a non-zero contact force at either
+    /// bearing (0 when the AMBs do not fail within the run). The rotor's contact force is
+    /// exactly 0 while the gap is open, so "non-zero" is "in contact".
+    #[serde(rename = "contact_time_fraction")]
+    pub contact_fraction: f64,
+    /// The largest |x_b| of either bearing's displacement [m] (0 without bearing components).
+    #[serde(rename = "peak_bearing_displacement_m")]
+    pub peak_bearing_displacement: f64,
+    /// One bearing in contact during at least [`SUSTAINED_RUB_SHARE`] of the samples of the
+    /// last [`TAIL_SHARE`] of the time after the failure (that bearing, the later one on a tie,
+    /// is "the rubbing bearing").
+    pub sustained_rub: bool,
+    /// A sustained rub whose whirl rate is below [`BACKWARD_WHIRL_RATE`].
+    pub backward_whirl: bool,
+    /// Mean rate of the angle of the rotor about the rubbing bearing (`rotor.rotor{b}` minus
+    /// `{b}.displacement`) over the tail [rad/s], positive with the spin.
+    #[serde(rename = "whirl_rate_rad_s")]
+    pub whirl_rate: f64,
+}
+
+/// The signals [`drop_metrics`] reads, for a drop with the bearing components `bearings`
+/// (none in a rigid case).
+pub fn drop_signals(bearings: &[&str]) -> Vec<VarRef> {
+    let r = |c: &str, v: String| VarRef {
+        component: c.to_string(),
+        variable: v,
+    };
+    let mut v = Vec::new();
+    for b in BEARINGS {
+        for ax in ["x", "y"] {
+            v.push(r(ROTOR, format!("rotor{b}.{ax}")));
+        }
+        for ax in ["x", "y"] {
+            v.push(r(ROTOR, format!("auxBearing{b}.contactForce.{ax}")));
+        }
+    }
+    for b in BEARINGS.iter().filter(|b| bearings.contains(b)) {
+        for ax in ["x", "y"] {
+            v.push(r(b, format!("displacement.{ax}")));
+        }
+    }
+    v
+}
+
+fn magnitude(x: &[f64], y: &[f64]) -> Vec<f64> {
+    x.iter().zip(y).map(|(a, b)| a.hypot(*b)).collect()
+}
+
+/// An angle step wrapped into [-π, π]: the samples are dense enough that the orbit turns by
+/// less than half a turn between two of them.
+fn wrapped(mut da: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    while da > PI {
+        da -= TAU;
+    }
+    while da < -PI {
+        da += TAU;
+    }
+    da
+}
+
+/// The metrics of a recorded drop whose AMBs fail at `failure_time` [s], spinning at `spin`
+/// [rad/s] (only its sign matters). Signals missing from `rec` count as absent bearings.
+pub fn drop_metrics(rec: &Recording, failure_time: f64, spin: f64) -> DropMetrics {
+    let t = &rec.time;
+    let col = |n: String| rec.column(&n).unwrap_or(&[]);
+    let after: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= failure_time).collect();
+    let tail_start = t
+        .last()
+        .map(|&te| te - TAIL_SHARE * (te - failure_time))
+        .unwrap_or(0.0);
+    let tail: Vec<usize> = after
+        .iter()
+        .copied()
+        .filter(|&i| t[i] >= tail_start)
+        .collect();
+    let mut m = DropMetrics::default();
+    let mut in_contact = vec![false; t.len()];
+    let mut rubbing = (0.0, None::<&str>);
+    for b in BEARINGS {
+        let f = magnitude(
+            col(format!("{ROTOR}.auxBearing{b}.contactForce.x")),
+            col(format!("{ROTOR}.auxBearing{b}.contactForce.y")),
+        );
+        for (i, &fi) in f.iter().enumerate() {
+            m.peak_contact_force = m.peak_contact_force.max(fi);
+            if fi > 0.0 {
+                in_contact[i] = true;
+            }
+        }
+        let tail_share = if tail.is_empty() || f.is_empty() {
+            0.0
+        } else {
+            tail.iter().filter(|&&i| f[i] > 0.0).count() as f64 / tail.len() as f64
+        };
+        if tail_share >= rubbing.0 {
+            rubbing = (tail_share, Some(b));
+        }
+        let d = magnitude(
+            col(format!("{b}.displacement.x")),
+            col(format!("{b}.displacement.y")),
+        );
+        for di in d {
+            m.peak_bearing_displacement = m.peak_bearing_displacement.max(di);
+        }
+    }
+    if !after.is_empty() {
+        m.contact_fraction =
+            after.iter().filter(|&&i| in_contact[i]).count() as f64 / after.len() as f64;
+    }
+    m.sustained_rub = rubbing.0 >= SUSTAINED_RUB_SHARE;
+    if let Some(b) = rubbing.1 {
+        m.whirl_rate = whirl_rate(rec, b, &tail, spin);
+    }
+    m.backward_whirl = m.sustained_rub && m.whirl_rate < BACKWARD_WHIRL_RATE;
+    m
+}
+
+/// Mean rate of the rotor's angle about bearing `b` over the samples `tail`, signed with the
+/// spin; 0 when there is too little to measure.
+fn whirl_rate(rec: &Recording, b: &str, tail: &[usize], spin: f64) -> f64 {
+    let col = |n: String| rec.column(&n).unwrap_or(&[]);
+    let x = col(format!("{ROTOR}.rotor{b}.x"));
+    let y = col(format!("{ROTOR}.rotor{b}.y"));
+    let bx = col(format!("{b}.displacement.x"));
+    let by = col(format!("{b}.displacement.y"));
+    if tail.len() <= 2 || x.is_empty() {
+        return 0.0;
+    }
+    let rel = |v: &[f64], w: &[f64], i: usize| v[i] - w.get(i).copied().unwrap_or(0.0);
+    let angle = |i: usize| rel(y, by, i).atan2(rel(x, bx, i));
+    let turned: f64 = tail
+        .windows(2)
+        .map(|w| wrapped(angle(w[1]) - angle(w[0])))
+        .fold(0.0, |acc, da| acc + da);
+    let t = &rec.time;
+    let dt = t[tail[tail.len() - 1]] - t[tail[0]];
+    if dt > 0.0 {
+        let sign = if spin < 0.0 { -1.0 } else { 1.0 };
+        turned / dt * sign
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A recording of the rotor at `b` orbiting the origin at `rate` [rad/s] on a circle of
+    /// radius `r`, pressed with a force `f(t)`, sampled every `dt` from 0 to `end`.
+    fn orbit(rate: f64, r: f64, f: impl Fn(f64) -> f64, dt: f64, end: f64) -> Recording {
+        let n = (end / dt).round() as usize + 1;
+        let time: Vec<f64> = (0..n).map(|i| i as f64 * dt).collect();
+        let names: Vec<String> = drop_signals(&[]).iter().map(ToString::to_string).collect();
+        let columns = names
+            .iter()
+            .map(|name| {
+                time.iter()
+                    .map(|&t| match name.as_str() {
+                        "rotor.rotorA.x" => r * (rate * t).cos(),
+                        "rotor.rotorA.y" => r * (rate * t).sin(),
+                        "rotor.auxBearingA.contactForce.x" => f(t),
+                        _ => 0.0,
+                    })
+                    .collect()
+            })
+            .collect();
+        Recording {
+            names,
+            time,
+            columns,
+        }
+    }
+
+    #[test]
+    fn a_backward_whirl_is_measured_at_its_rate() {
+        // -300 rad/s sampled every 10 µs turns 3 mrad per sample: no wrap ambiguity. The mean
+        // of wrapped steps equals the rate up to round-off of the sum (1e-9 relative).
+        let rec = orbit(-300.0, 1e-4, |_| 100.0, 1e-5, 0.1);
+        let m = drop_metrics(&rec, 0.01, 500.0);
+        assert!((m.whirl_rate + 300.0).abs() < 300.0 * 1e-9, "{m:?}");
+        assert!(m.sustained_rub && m.backward_whirl);
+        assert_eq!(m.contact_fraction, 1.0);
+        assert_eq!(m.peak_contact_force, 100.0);
+        // The same orbit spun the other way is a forward whirl.
+        let m = drop_metrics(&rec, 0.01, -500.0);
+        assert!(m.whirl_rate > 0.0 && !m.backward_whirl, "{m:?}");
+    }
+
+    #[test]
+    fn a_bouncing_contact_is_no_sustained_rub() {
+        // In contact during the first half of every millisecond: half the tail.
+        let rec = orbit(
+            -300.0,
+            1e-4,
+            |t| if (t * 1e3).fract() < 0.5 { 50.0 } else { 0.0 },
+            1e-5,
+            0.1,
+        );
+        let m = drop_metrics(&rec, 0.01, 500.0);
+        assert!(!m.sustained_rub && !m.backward_whirl, "{m:?}");
+        assert!((m.contact_fraction - 0.5).abs() < 0.01, "{m:?}");
+    }
+
+    #[test]
+    fn nothing_recorded_is_all_zero() {
+        let m = drop_metrics(&Recording::default(), 0.01, 500.0);
+        assert_eq!(m, DropMetrics::default());
+    }
+}
