@@ -193,7 +193,7 @@ where
             })
             .collect();
         let series = chart
-            .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+            .draw_series(segments(&pts, color.stroke_width(2)))
             .map_err(plot_err)?;
         if !s.label.is_empty() {
             labelled = true;
@@ -213,6 +213,18 @@ where
             .map_err(plot_err)?;
     }
     Ok(())
+}
+
+/// A polyline as separate segments. A wide polyline drawn in one piece joins its segments with
+/// miters, and at the acute turns of a dense spiky trace (a contact force bouncing between 0
+/// and its peak several times per pixel) a miter reaches far past both segments: below zero and
+/// off the chart. Segments drawn apart have no joins.
+fn segments(
+    pts: &[(f64, f64)],
+    style: ShapeStyle,
+) -> impl Iterator<Item = PathElement<(f64, f64)>> + '_ {
+    pts.windows(2)
+        .map(move |w| PathElement::new(vec![w[0], w[1]], style))
 }
 
 fn draw_figure(area: &DrawingArea<BitMapBackend<'_>, Shift>, fig: &Figure) -> Result<()> {
@@ -260,6 +272,128 @@ pub fn render_grid(figs: &[Figure], cols: usize, panel: (u32, u32), path: &Path)
     Ok(())
 }
 
+/// One bar of a [`BarChart`]: its label, its value and its colour (an index into the palette,
+/// so that one case keeps one colour across charts).
+#[derive(Debug, Clone)]
+pub struct Bar {
+    pub label: String,
+    pub value: f64,
+    /// Text written above the bar (the value with its unit).
+    pub text: String,
+    pub color: usize,
+}
+
+/// A bar chart: one value per bar, bars side by side.
+#[derive(Debug, Clone, Default)]
+pub struct BarChart {
+    pub title: String,
+    pub y_label: String,
+    /// Values spanning decades (a rigid bearing in whirl against a controlled one).
+    pub log_y: bool,
+    pub bars: Vec<Bar>,
+}
+
+fn bar_range(chart: &BarChart) -> (f64, f64) {
+    let vals = chart.bars.iter().map(|b| b.value).filter(|v| v.is_finite());
+    if chart.log_y {
+        let pos: Vec<f64> = vals.filter(|&v| v > 0.0).collect();
+        let lo = pos.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = pos.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        if !lo.is_finite() {
+            return (1.0, 10.0);
+        }
+        // Room below the smallest bar (so that it shows) and above the largest (its labels).
+        (lo / 3.0, hi * 8.0)
+    } else {
+        let hi = vals.fold(0.0, f64::max);
+        (0.0, if hi > 0.0 { hi * 1.3 } else { 1.0 })
+    }
+}
+
+fn draw_bars<YS>(
+    area: &DrawingArea<BitMapBackend<'_>, Shift>,
+    chart: &BarChart,
+    ys: YS,
+    base: f64,
+) -> Result<()>
+where
+    YS: AsRangedCoord<Value = f64>,
+    YS::CoordDescType: ValueFormatter<f64>,
+{
+    let n = chart.bars.len().max(1) as f64;
+    let mut c = ChartBuilder::on(area)
+        .caption(&chart.title, ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(10)
+        .y_label_area_size(80)
+        .build_cartesian_2d(-0.5..n - 0.5, ys)
+        .map_err(plot_err)?;
+    c.configure_mesh()
+        .disable_x_mesh()
+        .x_labels(0)
+        .y_desc(chart.y_label.as_str())
+        .label_style(("sans-serif", 13))
+        .axis_desc_style(("sans-serif", 15))
+        .y_labels(6)
+        .y_label_formatter(&tick)
+        .draw()
+        .map_err(plot_err)?;
+    let font = ("sans-serif", 14).into_font();
+    for (i, b) in chart.bars.iter().enumerate() {
+        let x = i as f64;
+        let color = COLORS[b.color % COLORS.len()];
+        let top = if b.value.is_finite() {
+            b.value.max(base)
+        } else {
+            base
+        };
+        c.draw_series(std::iter::once(Rectangle::new(
+            [(x - 0.35, base), (x + 0.35, top)],
+            color.filled(),
+        )))
+        .map_err(plot_err)?;
+        let label = |s: &str, dy: i32| {
+            EmptyElement::at((x, top))
+                + Text::new(
+                    s.to_string(),
+                    (-(s.chars().count() as i32) * 7 / 2, dy),
+                    font.clone(),
+                )
+        };
+        c.draw_series([label(&b.text, -18), label(&b.label, -36)])
+            .map_err(plot_err)?;
+    }
+    Ok(())
+}
+
+/// Bar charts side by side (`cols` per row), each panel `panel` pixels.
+pub fn render_bar_grid(
+    charts: &[BarChart],
+    cols: usize,
+    panel: (u32, u32),
+    path: &Path,
+) -> Result<()> {
+    register_fonts();
+    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent).map_err(|e| Error::write(parent, e))?;
+    }
+    let cols = cols.max(1);
+    let rows = charts.len().div_ceil(cols).max(1);
+    let size = (panel.0 * cols as u32, panel.1 * rows as u32);
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(plot_err)?;
+    for (chart, area) in charts.iter().zip(root.split_evenly((rows, cols)).iter()) {
+        let (lo, hi) = bar_range(chart);
+        if chart.log_y {
+            draw_bars(area, chart, (lo..hi).log_scale(), lo)?;
+        } else {
+            draw_bars(area, chart, lo..hi, lo)?;
+        }
+    }
+    root.present().map_err(plot_err)?;
+    Ok(())
+}
+
 /// A figure's data as CSV: `series,x,y` rows.
 pub fn write_figure_csv(fig: &Figure, path: &Path) -> Result<()> {
     use std::io::Write;
@@ -287,6 +421,51 @@ mod tests {
         assert_eq!(tick(&0.0125), "0.0125");
         assert_eq!(tick(&-2.5e-6), "-2.5e-6");
         assert_eq!(tick(&1234.5678), "1235");
+    }
+
+    /// A dense non-negative spike train, drawn wide, stays inside its chart: nothing of the
+    /// trace's colour in the margin and the x-label area under the plotting area.
+    #[test]
+    fn spikes_stay_on_the_chart() {
+        register_fonts();
+        let n = 20_000;
+        let fig = Figure {
+            title: "spikes".into(),
+            series: vec![Series {
+                label: String::new(),
+                x: (0..n).map(|i| i as f64 * 1e-5).collect(),
+                y: (0..n)
+                    .map(|i| {
+                        if (i / 3) % 2 == 0 {
+                            0.0
+                        } else {
+                            700.0 + (i % 7) as f64 * 40.0
+                        }
+                    })
+                    .collect(),
+            }],
+            ..Default::default()
+        };
+        let (w, h) = (1400u32, 380u32);
+        let mut buf = vec![0u8; (w * h * 3) as usize];
+        {
+            let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+            root.fill(&WHITE).unwrap();
+            draw_figure(&root, &fig).unwrap();
+            root.present().unwrap();
+        }
+        // The bottom margin (12 px) and x-label area (45 px) hold tick labels and the axis
+        // description, in black and grey, never the series colour.
+        let c = COLORS[0];
+        let below = (h - 57)..h;
+        let stray = below
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .filter(|&(x, y)| {
+                let i = ((y * w + x) * 3) as usize;
+                (buf[i], buf[i + 1], buf[i + 2]) == (c.0, c.1, c.2)
+            })
+            .count();
+        assert_eq!(stray, 0, "trace pixels under the chart");
     }
 
     #[test]
