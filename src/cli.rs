@@ -30,7 +30,7 @@ pub enum Command {
         /// The .fmu file (or an unpacked FMU directory).
         fmu: PathBuf,
     },
-    /// The main job: a rotor drop on two active auxiliary bearings, rigid, passive and PID.
+    /// The main job: rotor drops on two active auxiliary bearings, rigid, passive and controlled.
     Demo(crate::demo::DemoArgs),
     /// Write every figure of the bearing study as <id>.csv and <id>.png.
     Figures {

@@ -1,27 +1,29 @@
-//! The main job: a rotor drop on two active auxiliary bearings.
+//! The main job: rotor drops on two active auxiliary bearings, in scenarios that show what the
+//! active bearing buys and what it cannot.
 //!
-//! Three cases side by side, each a co-simulation of the RotorAMB FMU (component `rotor`):
+//! Each case is a co-simulation of the RotorAMB FMU (component `rotor`):
 //! - `rigid`: no bearing FMUs; the rotor's bearing inputs stay at their start value 0, i.e. the
 //!   auxiliary bearings are fixed (a rigid, infinitely heavy housing);
 //! - `passive`: two ActiveAuxiliaryBearing instances `A` and `B` wired per the contract, with
 //!   `pid.enabled=false` (voltages held at v_max/2: the hydraulic bearing is a passive
 //!   spring-damper);
-//! - `pid`: the same with `pid.enabled=true`.
+//! - `pid`: the same with the paper's PID (`controller=paperPid`);
+//! - `admittance`, `whirlBreaking`: the contact-force laws of docs/control.md §4b.
 //!
-//! The AMBs fail at `amb.failureTime`; the rotor drops onto the auxiliary bearings.
+//! The AMBs fail at `amb.failureTime`; the rotor drops onto the auxiliary bearings. The
+//! scenarios ([`SCENARIOS`]) are the drops of docs/control.md in which each law's effect shows,
+//! at that study's step, so the numbers are the study's.
 
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
 
+use crate::demo_figures;
+use crate::demo_report;
 use crate::error::{Error, Result};
 use crate::master::{self, Algorithm, Options, Recording, Tee};
-use crate::metrics::{
-    drop_metrics, DropMetrics, BACKWARD_WHIRL_RATE, BEARINGS, SUSTAINED_RUB_SHARE, TAIL_SHARE,
-};
+use crate::metrics::{drop_metrics, DropMetrics, BEARINGS};
 use crate::output::CsvSink;
-use crate::plot::{render_grid, Figure, Series};
 use crate::summary::DropSetup;
 use crate::system::{System, SystemSpec, VarRef};
 
@@ -33,23 +35,28 @@ pub struct DemoArgs {
     /// Directory with RotorAMB.fmu and ActiveAuxiliaryBearing.fmu.
     #[arg(long = "fmu-dir", default_value = "target/fmu")]
     pub fmu_dir: PathBuf,
-    /// When the AMBs stop acting [s].
-    #[arg(long = "failure-time", default_value_t = 0.01)]
-    pub failure_time: f64,
-    #[arg(long = "stop-time", default_value_t = 0.1)]
-    pub stop_time: f64,
-    /// Communication step (adaptive: the largest step).
-    #[arg(long, default_value_t = 1e-6)]
-    pub step: f64,
+    /// Run only this scenario (repeatable; default: every one): gentle, rub, whirl.
+    #[arg(long = "scenario", value_name = "ID")]
+    pub scenarios: Vec<String>,
+    /// When the AMBs stop acting [s] (default: each scenario's).
+    #[arg(long = "failure-time")]
+    pub failure_time: Option<f64>,
+    /// Stop time [s] (default: each scenario's).
+    #[arg(long = "stop-time")]
+    pub stop_time: Option<f64>,
+    /// Communication step [s] (default: each scenario's; adaptive: the largest step).
+    #[arg(long)]
+    pub step: Option<f64>,
     #[arg(long, default_value = "gauss-seidel", value_parser = |s: &str| s.parse::<Algorithm>())]
     pub algorithm: Algorithm,
     /// Adaptive: relative tolerance.
     #[arg(long, default_value_t = 1e-3)]
     pub tolerance: f64,
-    /// Record every DT seconds (a multiple of the step).
-    #[arg(long = "output-interval", default_value_t = 1e-5)]
-    pub output_interval: f64,
-    /// Extra parameter values, NAME.VAR=VALUE with NAME rotor, A or B (repeatable).
+    /// Record every DT seconds (a multiple of the step; default 1e-5 s, or the step if longer).
+    #[arg(long = "output-interval")]
+    pub output_interval: Option<f64>,
+    /// Extra parameter values, NAME.VAR=VALUE with NAME rotor, A or B (repeatable; after the
+    /// scenario's).
     #[arg(long = "set", value_name = "NAME.VAR=VALUE")]
     pub sets: Vec<String>,
     /// No progress bar.
@@ -62,23 +69,149 @@ pub struct DemoArgs {
 pub enum Case {
     Rigid,
     Passive,
+    /// The paper's PID, eq. (18).
     Pid,
+    Admittance,
+    WhirlBreaking,
 }
 
 impl Case {
-    pub const ALL: [Case; 3] = [Case::Rigid, Case::Passive, Case::Pid];
     pub fn name(self) -> &'static str {
         match self {
             Case::Rigid => "rigid",
             Case::Passive => "passive",
             Case::Pid => "pid",
+            Case::Admittance => "admittance",
+            Case::WhirlBreaking => "whirlBreaking",
         }
     }
     pub fn title(self) -> &'static str {
         match self {
             Case::Rigid => "rigid auxiliary bearings",
-            Case::Passive => "passive active-bearings (PID off)",
-            Case::Pid => "PID-controlled active bearings",
+            Case::Passive => "active bearings, controller off (passive)",
+            Case::Pid => "active bearings, the paper's PID",
+            Case::Admittance => "active bearings, admittance law",
+            Case::WhirlBreaking => "active bearings, whirl-breaking law",
+        }
+    }
+    /// A short label for the figures.
+    pub fn label(self) -> &'static str {
+        match self {
+            Case::Rigid => "rigid",
+            Case::Passive => "passive",
+            Case::Pid => "paper's PID",
+            Case::Admittance => "admittance",
+            Case::WhirlBreaking => "whirl-breaking",
+        }
+    }
+    /// The bearing's `controller` item when the controller is on; `None` when it is off or
+    /// there is no bearing.
+    fn controller(self) -> Option<&'static str> {
+        match self {
+            Case::Rigid | Case::Passive => None,
+            Case::Pid => Some("paperPid"),
+            Case::Admittance => Some("admittance"),
+            Case::WhirlBreaking => Some("whirlBreaking"),
+        }
+    }
+}
+
+/// One drop and the cases run on it.
+#[derive(Debug, Clone, Copy)]
+pub struct Scenario {
+    pub id: &'static str,
+    pub title: &'static str,
+    /// What the scenario shows; the demo's test checks each claim on the numbers.
+    pub lesson: &'static str,
+    /// RotorAMB parameters beyond its defaults (NAME, VALUE).
+    pub rotor: &'static [(&'static str, &'static str)],
+    /// `amb.failureTime` [s].
+    pub failure_time: f64,
+    pub stop_time: f64,
+    /// Communication step [s]: the step of the study the scenario comes from.
+    pub step: f64,
+    pub cases: &'static [Case],
+}
+
+/// The demo's drops. `gentle` is the default drop of the FMUs (0.5 mm, 500 rad/s, friction 0.1)
+/// at a fine step. `rub` and `whirl` are the drops of docs/control.md §4/§4b at its 10 µs step:
+/// a rub after landing that the admittance law lowers, and a backward whirl that the
+/// whirl-breaking law keeps from establishing.
+pub const SCENARIOS: [Scenario; 3] = [
+    Scenario {
+        id: "gentle",
+        title: "Gentle drop: 0.5 mm clearance, 500 rad/s, friction 0.1",
+        lesson:
+            "The peak is the landing spike, tens of µs after first contact: the hydraulic line \
+                 halves it against a rigid bearing, and no controller can act that fast (the \
+                 paper's PID gives the passive value).",
+        rotor: &[],
+        failure_time: 0.01,
+        stop_time: 0.1,
+        step: 1e-6,
+        cases: &[Case::Rigid, Case::Passive, Case::Pid],
+    },
+    Scenario {
+        id: "rub",
+        title: "Harder drop: 0.4 mm clearance, 2000 rad/s, friction 0.3",
+        lesson: "The peak comes from the rub after landing, where a controller can act: the \
+                 admittance law lowers it by about a fifth against the passive bearing; the \
+                 paper's PID does not.",
+        rotor: &[
+            ("clearance", "0.0004"),
+            ("speed", "2000.0"),
+            ("friction", "0.3"),
+        ],
+        failure_time: 0.01,
+        stop_time: 0.04,
+        step: 1e-5,
+        cases: &[Case::Rigid, Case::Passive, Case::Pid, Case::Admittance],
+    },
+    Scenario {
+        id: "whirl",
+        title: "Unbalanced rotor: 1e-4 kg m, 1500 rad/s, friction 0.3",
+        lesson: "The rigid and the passive bearing, and the paper's PID, let backward whirl \
+                 establish (tens to hundreds of kN, the bearing on its end stop); the \
+                 whirl-breaking law keeps it from establishing, at a few kN and a travel \
+                 within the 100 µm stroke.",
+        rotor: &[
+            ("clearance", "0.0005"),
+            ("speed", "1500.0"),
+            ("friction", "0.3"),
+            ("unbalance", "0.0001"),
+        ],
+        failure_time: 0.01,
+        stop_time: 0.15,
+        step: 1e-5,
+        cases: &[Case::Rigid, Case::Passive, Case::Pid, Case::WhirlBreaking],
+    },
+];
+
+/// The default output interval [s]: every 10 µs resolves a bounce (hundreds of µs) and the
+/// whirl (a turn of several ms), and keeps the CSVs small.
+pub const OUTPUT_INTERVAL: f64 = 1e-5;
+
+/// A scenario as run: its settings after the command line's overrides.
+#[derive(Debug, Clone)]
+pub struct Settings {
+    pub failure_time: f64,
+    pub stop_time: f64,
+    pub step: f64,
+    pub output_interval: f64,
+    pub algorithm: Algorithm,
+    pub tolerance: f64,
+}
+
+impl Settings {
+    pub fn of(scenario: &Scenario, args: &DemoArgs) -> Settings {
+        let step = args.step.unwrap_or(scenario.step);
+        Settings {
+            failure_time: args.failure_time.unwrap_or(scenario.failure_time),
+            stop_time: args.stop_time.unwrap_or(scenario.stop_time),
+            step,
+            output_interval: args.output_interval.unwrap_or(OUTPUT_INTERVAL.max(step)),
+            algorithm: args.algorithm,
+            tolerance: args.tolerance,
         }
     }
 }
@@ -106,8 +239,12 @@ pub fn case_spec(
         spec.components.push((b.into(), bearing_fmu.to_path_buf()));
         spec.parameters.push((
             r(&format!("{b}.pid.enabled")),
-            (case == Case::Pid).to_string(),
+            case.controller().is_some().to_string(),
         ));
+        if let Some(c) = case.controller() {
+            spec.parameters
+                .push((r(&format!("{b}.controller")), c.to_string()));
+        }
         for ax in ["x", "y"] {
             spec.connections.push((
                 r(&format!("rotor.auxBearing{b}.contactForce.{ax}")),
@@ -150,106 +287,53 @@ pub fn case_record(case: Case) -> Vec<VarRef> {
     v
 }
 
-/// What the summary table reports for one case.
-#[derive(Debug, Clone)]
-pub struct CaseSummary {
-    pub case: String,
+/// One case as run.
+pub struct CaseRun {
+    pub case: Case,
+    pub recording: Recording,
+    pub stats: master::Stats,
     pub metrics: DropMetrics,
-    pub steps: u64,
-    pub rejected: u64,
+    /// The rotor's auxiliary-bearing clearance [m], for the orbit plots.
+    pub clearance: Option<f64>,
+    /// Wall time of the case, loading the FMUs included [s].
     pub seconds: f64,
 }
 
-fn mag(a: &[f64], b: &[f64]) -> Vec<f64> {
-    a.iter().zip(b).map(|(x, y)| x.hypot(*y)).collect()
+/// One scenario as run.
+pub struct ScenarioRun {
+    pub scenario: Scenario,
+    pub settings: Settings,
+    pub runs: Vec<CaseRun>,
 }
 
-fn summary_markdown(rows: &[CaseSummary], args: &DemoArgs) -> String {
-    let mut md = String::new();
-    let _ = writeln!(md, "# Rotor drop on two active auxiliary bearings\n");
-    let _ = writeln!(
-        md,
-        "AMB failure at t = {} s, simulated to {} s, {} communication step {} s.\n",
-        args.failure_time,
-        args.stop_time,
-        match args.algorithm {
-            Algorithm::Jacobi => "Jacobi",
-            Algorithm::GaussSeidel => "Gauss-Seidel",
-            Algorithm::Adaptive => "adaptive (largest)",
-        },
-        args.step
-    );
-    let _ = writeln!(
-        md,
-        "| case | peak contact force [N] | contact time fraction | peak bearing displacement [µm] | sustained rub | backward whirl | whirl rate [rad/s] | steps | wall time [s] |"
-    );
-    let _ = writeln!(
-        md,
-        "| --- | ---: | ---: | ---: | --- | --- | ---: | ---: | ---: |"
-    );
-    for s in rows {
-        let m = &s.metrics;
-        let _ = writeln!(
-            md,
-            "| {} | {:.1} | {:.3} | {:.2} | {} | {} | {:.0} | {} | {:.1} |",
-            s.case,
-            m.peak_contact_force,
-            m.contact_fraction,
-            m.peak_bearing_displacement * 1e6,
-            if m.sustained_rub { "yes" } else { "no" },
-            if m.backward_whirl { "yes" } else { "no" },
-            m.whirl_rate,
-            s.steps,
-            s.seconds
-        );
+impl ScenarioRun {
+    /// The run of `case`, when the scenario has it.
+    pub fn case(&self, case: Case) -> Option<&CaseRun> {
+        self.runs.iter().find(|r| r.case == case)
     }
-    let _ = writeln!(
-        md,
-        "\nContact time fraction: share of the time after the failure with a non-zero contact force \
-         at either bearing. Sustained rub: contact at one bearing during at least {:.0} % of the \
-         last {:.0} % of the time after the failure. Backward whirl: a sustained rub whose orbit about \
-         the bearing turns against the spin (whirl rate below {} rad/s). Rigid: bearing \
-         displacement inputs held at 0.",
-        SUSTAINED_RUB_SHARE * 100.0,
-        TAIL_SHARE * 100.0,
-        BACKWARD_WHIRL_RATE
-    );
-    md
 }
 
-fn summary_csv(rows: &[CaseSummary]) -> String {
-    let mut s = String::from(
-        "case,peak_contact_force_N,contact_time_fraction,peak_bearing_displacement_m,sustained_rub,backward_whirl,whirl_rate_rad_s,steps,rejected_steps,wall_time_s\n",
-    );
-    for r in rows {
-        let m = &r.metrics;
-        let _ = writeln!(
-            s,
-            "{},{:?},{:?},{:?},{},{},{:?},{},{},{:?}",
-            r.case,
-            m.peak_contact_force,
-            m.contact_fraction,
-            m.peak_bearing_displacement,
-            m.sustained_rub,
-            m.backward_whirl,
-            m.whirl_rate,
-            r.steps,
-            r.rejected,
-            r.seconds
-        );
-    }
-    s
-}
-
-/// Run one case; returns the recording and the run statistics.
+/// Run one case of `scenario`; records into `csv` when given.
 pub fn run_case(
+    scenario: &Scenario,
     case: Case,
     args: &DemoArgs,
     rotor: &Path,
     bearing: &Path,
     csv: Option<&Path>,
-) -> Result<(Recording, master::Stats, DropSetup)> {
-    let mut spec = case_spec(case, rotor, bearing, args.failure_time);
+) -> Result<CaseRun> {
+    let started = std::time::Instant::now();
+    let settings = Settings::of(scenario, args);
+    let mut spec = case_spec(case, rotor, bearing, settings.failure_time);
+    for (k, v) in scenario.rotor {
+        spec.parameters.push((
+            VarRef {
+                component: "rotor".into(),
+                variable: k.to_string(),
+            },
+            v.to_string(),
+        ));
+    }
     for s in &args.sets {
         let (k, v) = s
             .split_once('=')
@@ -266,15 +350,16 @@ pub fn run_case(
             rotor.display()
         ))
     })?;
+    let clearance = sys.initial_f64(&r("rotor.clearance"));
     let record = case_record(case);
     let opts = Options {
-        algorithm: args.algorithm,
+        algorithm: settings.algorithm,
         start_time: 0.0,
-        stop_time: args.stop_time,
-        step: args.step,
+        stop_time: settings.stop_time,
+        step: settings.step,
         min_step: None,
-        tolerance: args.tolerance,
-        output_interval: Some(args.output_interval),
+        tolerance: settings.tolerance,
+        output_interval: Some(settings.output_interval),
         event_signals: Vec::new(),
         contact_events: true,
         checkpoint_interval: crate::master::CHECKPOINT_INTERVAL,
@@ -289,129 +374,37 @@ pub fn run_case(
         }
         None => master::run(&mut sys, &record, &opts, &mut rec)?,
     };
-    Ok((rec, stats, drop))
+    let metrics = drop_metrics(&rec, drop.failure_time, drop.spin);
+    Ok(CaseRun {
+        case,
+        recording: rec,
+        stats,
+        metrics,
+        clearance,
+        seconds: started.elapsed().as_secs_f64(),
+    })
 }
 
-fn series(rec: &Recording, label: &str, x: &str, y: &str, scale: f64) -> Series {
-    let get = |n: &str| -> Vec<f64> {
-        if n == "time" {
-            rec.time.clone()
-        } else {
-            rec.column(n)
-                .map(|c| c.iter().map(|v| v * scale).collect())
-                .unwrap_or_default()
-        }
-    };
-    let xs = if x == "time" {
-        rec.time.clone()
-    } else {
-        get(x)
-    };
-    Series {
-        label: label.into(),
-        x: xs,
-        y: get(y),
-    }
-}
-
-fn plots(out: &Path, results: &[(Case, Recording)], clearance: Option<f64>) -> Result<()> {
-    let um = 1e6;
-    let mut orbits = Vec::new();
-    let mut forces = Vec::new();
-    let mut disps = Vec::new();
-    for (case, rec) in results {
-        let mut s = Vec::new();
-        for b in BEARINGS {
-            s.push(series(
-                rec,
-                &format!("rotor at {b}"),
-                &format!("rotor.rotor{b}.x"),
-                &format!("rotor.rotor{b}.y"),
-                um,
-            ));
-        }
-        if let Some(c) = clearance {
-            let n = 361;
-            s.push(Series {
-                label: "clearance".into(),
-                x: (0..n)
-                    .map(|i| c * um * (i as f64 / (n - 1) as f64 * std::f64::consts::TAU).cos())
-                    .collect(),
-                y: (0..n)
-                    .map(|i| c * um * (i as f64 / (n - 1) as f64 * std::f64::consts::TAU).sin())
-                    .collect(),
-            });
-        }
-        orbits.push(Figure {
-            id: format!("orbit_{}", case.name()),
-            title: format!("Rotor orbits, {}", case.title()),
-            x_label: "x [µm]".into(),
-            y_label: "y [µm]".into(),
-            series: s,
-            equal_axes: true,
-            ..Default::default()
-        });
-        let mut f = Vec::new();
-        for b in BEARINGS {
-            let fx = rec
-                .column(&format!("rotor.auxBearing{b}.contactForce.x"))
-                .unwrap_or(&[]);
-            let fy = rec
-                .column(&format!("rotor.auxBearing{b}.contactForce.y"))
-                .unwrap_or(&[]);
-            f.push(Series {
-                label: format!("|F| at {b}"),
-                x: rec.time.clone(),
-                y: mag(fx, fy),
-            });
-        }
-        forces.push(Figure {
-            id: format!("contact_{}", case.name()),
-            title: format!("Contact force, {}", case.title()),
-            x_label: "t [s]".into(),
-            y_label: "contact force [N]".into(),
-            series: f,
-            ..Default::default()
-        });
-        if *case != Case::Rigid {
-            let mut d = Vec::new();
-            for b in BEARINGS {
-                for ax in ["x", "y"] {
-                    d.push(series(
-                        rec,
-                        &format!("{b}.{ax}"),
-                        "time",
-                        &format!("{b}.displacement.{ax}"),
-                        um,
-                    ));
-                }
-            }
-            disps.push(Figure {
-                id: format!("bearing_{}", case.name()),
-                title: format!("Bearing displacement, {}", case.title()),
-                x_label: "t [s]".into(),
-                y_label: "displacement [µm]".into(),
-                series: d,
-                ..Default::default()
-            });
+/// The scenarios `args` asks for, in the demo's order.
+fn chosen(args: &DemoArgs) -> Result<Vec<&'static Scenario>> {
+    for id in &args.scenarios {
+        if !SCENARIOS.iter().any(|s| s.id == id) {
+            let ids: Vec<&str> = SCENARIOS.iter().map(|s| s.id).collect();
+            return Err(Error::system(format!(
+                "unknown scenario `{id}` (one of {})",
+                ids.join(", ")
+            )));
         }
     }
-    let n = orbits.len();
-    render_grid(&orbits, n, (600, 600), &out.join("orbits.png"))?;
-    render_grid(&forces, 1, (1400, 380), &out.join("contact_forces.png"))?;
-    if !disps.is_empty() {
-        render_grid(
-            &disps,
-            1,
-            (1400, 380),
-            &out.join("bearing_displacements.png"),
-        )?;
-    }
-    Ok(())
+    Ok(SCENARIOS
+        .iter()
+        .filter(|s| args.scenarios.is_empty() || args.scenarios.iter().any(|id| id == s.id))
+        .collect())
 }
 
 /// `aab demo`.
 pub fn run(args: &DemoArgs) -> Result<()> {
+    let started = std::time::Instant::now();
     let rotor = args.fmu_dir.join("RotorAMB.fmu");
     let bearing = args.fmu_dir.join("ActiveAuxiliaryBearing.fmu");
     for p in [&rotor, &bearing] {
@@ -423,60 +416,62 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         }
     }
     std::fs::create_dir_all(&args.out).map_err(|e| Error::write(&args.out, e))?;
+    let scenarios = chosen(args)?;
+    let total: usize = scenarios.iter().map(|s| s.cases.len()).sum();
+    let mut done = 0;
     let mut results = Vec::new();
-    let mut rows = Vec::new();
-    let mut clearance = None;
-    for case in Case::ALL {
-        let started = std::time::Instant::now();
-        let csv = args.out.join(format!("{}.csv", case.name()));
-        eprintln!("aab demo: {} ...", case.title());
-        let (rec, stats, drop) = run_case(case, args, &rotor, &bearing, Some(&csv))?;
-        let s = CaseSummary {
-            case: case.name().into(),
-            metrics: drop_metrics(&rec, drop.failure_time, drop.spin),
-            steps: stats.accepted_steps,
-            rejected: stats.rejected_steps,
-            seconds: started.elapsed().as_secs_f64(),
+    for scenario in scenarios {
+        let mut runs = Vec::new();
+        for &case in scenario.cases {
+            done += 1;
+            eprintln!(
+                "aab demo: [{done}/{total}] {}: {} ...",
+                scenario.id,
+                case.title()
+            );
+            let csv = args
+                .out
+                .join(format!("{}-{}.csv", scenario.id, case.name()));
+            let run = run_case(scenario, case, args, &rotor, &bearing, Some(&csv))?;
+            for n in &run.stats.notes {
+                eprintln!("aab demo: note: {n}");
+            }
+            let m = &run.metrics;
+            eprintln!(
+                "aab demo: [{done}/{total}] {}: {}: peak contact force {:.1} N, peak bearing travel {:.1} µm, backward whirl {}, {} steps, {:.1} s",
+                scenario.id,
+                case.name(),
+                m.peak_contact_force,
+                m.peak_bearing_displacement * 1e6,
+                if m.backward_whirl { "yes" } else { "no" },
+                run.stats.accepted_steps,
+                run.seconds
+            );
+            runs.push(run);
+        }
+        let sr = ScenarioRun {
+            scenario: *scenario,
+            settings: Settings::of(scenario, args),
+            runs,
         };
-        for n in &stats.notes {
-            eprintln!("aab demo: note: {n}");
-        }
-        eprintln!(
-            "aab demo: {}: peak contact force {:.1} N, contact fraction {:.3}, peak bearing displacement {:.2} µm, {} steps, {:.1} s",
-            case.name(),
-            s.metrics.peak_contact_force,
-            s.metrics.contact_fraction,
-            s.metrics.peak_bearing_displacement * 1e6,
-            s.steps,
-            s.seconds
-        );
-        rows.push(s);
-        results.push((case, rec));
-        if clearance.is_none() {
-            clearance = crate::fmu::instance::Unpacked::open(&rotor)
-                .ok()
-                .and_then(|u| u.md.variable("clearance").and_then(|v| v.start.clone()))
-                .and_then(|s| s.parse::<f64>().ok());
-        }
+        demo_figures::scenario_plots(&args.out, &sr)?;
+        results.push(sr);
     }
-    if let Some(c) = args
-        .sets
-        .iter()
-        .find_map(|s| s.strip_prefix("rotor.clearance="))
-        .and_then(|v| v.parse::<f64>().ok())
-    {
-        clearance = Some(c);
-    }
-    plots(&args.out, &results, clearance)?;
-    let md = summary_markdown(&rows, args);
-    let p = args.out.join("summary.md");
-    std::fs::write(&p, &md).map_err(|e| Error::write(&p, e))?;
-    let p = args.out.join("summary.csv");
-    std::fs::write(&p, summary_csv(&rows)).map_err(|e| Error::write(&p, e))?;
+    demo_figures::comparison(&args.out.join(demo_report::COMPARISON_PNG), &results)?;
+    let md = demo_report::markdown(&results);
+    let write = |name: &str, text: &str| {
+        let p = args.out.join(name);
+        std::fs::write(&p, text).map_err(|e| Error::write(&p, e))
+    };
+    write("summary.md", &md)?;
+    write("summary.csv", &demo_report::csv(&results))?;
+    write("index.html", &demo_report::html(&results))?;
     print!("{md}");
     eprintln!(
-        "aab demo: wrote {}/{{rigid,passive,pid}}.csv, orbits.png, contact_forces.png, bearing_displacements.png, summary.md, summary.csv",
-        args.out.display()
+        "aab demo: {total} cases in {:.1} s; wrote {}/: a CSV per case, per scenario orbits, contact forces and bearing travel (PNG), {}, summary.md, summary.csv, index.html",
+        started.elapsed().as_secs_f64(),
+        args.out.display(),
+        demo_report::COMPARISON_PNG
     );
     Ok(())
 }

@@ -3,6 +3,8 @@
 
 pub mod cli;
 pub mod demo;
+pub mod demo_figures;
+pub mod demo_report;
 pub mod error;
 pub mod figures;
 pub mod fmu;

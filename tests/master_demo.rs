@@ -142,68 +142,234 @@ fn coupled_drop_converges_and_adaptive_needs_fewer_steps() {
     );
 }
 
+/// The whole demo with its defaults, run once for the tests below (about 15 s).
+fn demo_out() -> &'static Path {
+    static OUT: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
+    OUT.get_or_init(|| {
+        let d = scratch("demo_run");
+        let o = aab()
+            .args(["demo", "--out", d.to_str().unwrap(), "--quiet"])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(
+            stderr(&o).contains("[11/11] whirl: whirlBreaking:"),
+            "progress per case: {}",
+            stderr(&o)
+        );
+        d
+    })
+}
+
+/// summary.csv by (scenario, case): the columns by name.
+fn summary_rows(d: &Path) -> Vec<std::collections::HashMap<String, String>> {
+    let text = std::fs::read_to_string(d.join("summary.csv")).unwrap();
+    let mut lines = text.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    lines
+        .map(|l| {
+            head.iter()
+                .map(|h| h.to_string())
+                .zip(l.split(',').map(str::to_string))
+                .collect()
+        })
+        .collect()
+}
+
 #[test]
-fn demo_writes_tables_and_plots() {
-    let d = scratch("demo_run");
-    let o = aab()
-        .args([
-            "demo",
-            "--out",
-            d.to_str().unwrap(),
-            "--stop-time",
-            "0.05",
-            "--step",
-            "1e-6",
-            "--quiet",
-        ])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", stderr(&o));
-    for f in [
-        "rigid.csv",
-        "passive.csv",
-        "pid.csv",
-        "orbits.png",
-        "contact_forces.png",
-        "bearing_displacements.png",
-        "summary.md",
-        "summary.csv",
-    ] {
+fn demo_writes_every_case_table_figure_and_the_page() {
+    let d = demo_out();
+    let rows = summary_rows(d);
+    let cases: Vec<String> = rows
+        .iter()
+        .map(|r| format!("{}-{}", r["scenario"], r["case"]))
+        .collect();
+    assert_eq!(
+        cases,
+        [
+            "gentle-rigid",
+            "gentle-passive",
+            "gentle-pid",
+            "rub-rigid",
+            "rub-passive",
+            "rub-pid",
+            "rub-admittance",
+            "whirl-rigid",
+            "whirl-passive",
+            "whirl-pid",
+            "whirl-whirlBreaking"
+        ]
+    );
+    let mut files: Vec<String> = cases.iter().map(|c| format!("{c}.csv")).collect();
+    for s in ["gentle", "rub", "whirl"] {
+        for f in ["orbits", "contact_forces", "bearing_displacements"] {
+            files.push(format!("{s}-{f}.png"));
+        }
+    }
+    files.extend(["comparison.png", "summary.md", "summary.csv", "index.html"].map(String::from));
+    for f in &files {
         assert!(d.join(f).is_file(), "{f} missing");
     }
-    let summary = std::fs::read_to_string(d.join("summary.csv")).unwrap();
-    let rows: Vec<Vec<&str>> = summary
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').collect())
-        .collect();
-    assert_eq!(rows.len(), 3);
-    let num = |r: &[&str], i: usize| r[i].parse::<f64>().unwrap();
-    let (rigid, passive, pid) = (&rows[0], &rows[1], &rows[2]);
-    assert_eq!((rigid[0], passive[0], pid[0]), ("rigid", "passive", "pid"));
-    for r in &rows {
+    let html = std::fs::read_to_string(d.join("index.html")).unwrap();
+    for f in files.iter().filter(|f| f.ends_with(".png")) {
         assert!(
-            num(r, 1) > 0.0,
-            "{}: the rotor dropped onto the bearings",
-            r[0]
-        );
-        assert!(
-            num(r, 2) > 0.0 && num(r, 2) <= 1.0,
-            "{}: contact fraction",
-            r[0]
+            html.contains(&format!("src=\"{f}\"")),
+            "index.html shows {f}"
         );
     }
-    assert_eq!(num(rigid, 3), 0.0, "rigid bearings do not move");
-    assert!(
-        num(passive, 3) > 0.0 && num(pid, 3) > 0.0,
-        "compliant bearings move"
+}
+
+/// The claims each scenario's lesson makes (src/demo.rs, `SCENARIOS`), on the demo's numbers.
+#[test]
+fn demo_numbers_tell_the_scenarios_story() {
+    let rows = summary_rows(demo_out());
+    let get = |scenario: &str, case: &str, col: &str| -> String {
+        rows.iter()
+            .find(|r| r["scenario"] == scenario && r["case"] == case)
+            .unwrap_or_else(|| panic!("no row {scenario}-{case}"))[col]
+            .clone()
+    };
+    let force = |s: &str, c: &str| get(s, c, "peak_contact_force_N").parse::<f64>().unwrap();
+    let travel = |s: &str, c: &str| {
+        get(s, c, "peak_bearing_displacement_m")
+            .parse::<f64>()
+            .unwrap()
+    };
+    let whirl = |s: &str, c: &str| get(s, c, "backward_whirl") == "true";
+    // gentle: the line halves the landing spike; the paper's PID gives the passive value (to
+    // 0.1 %: the spike is over before any sensed signal reaches the actuator).
+    assert!(force("gentle", "passive") < 0.6 * force("gentle", "rigid"));
+    assert!((force("gentle", "pid") / force("gentle", "passive") - 1.0).abs() < 1e-3);
+    // rub: the admittance law lowers the peak by about a fifth (docs/control.md: -23 %); the
+    // paper's PID stays within 5 % of passive.
+    let rub = force("rub", "admittance") / force("rub", "passive");
+    assert!((0.7..0.85).contains(&rub), "admittance/passive {rub}");
+    assert!((force("rub", "pid") / force("rub", "passive") - 1.0).abs() < 0.05);
+    // whirl: rigid, passive and the paper's PID whirl backward, the passive bearing beyond its
+    // 100 µm stroke; the whirl-breaking law does not, at a few kN, within the stroke.
+    for c in ["rigid", "passive", "pid"] {
+        assert!(whirl("whirl", c), "{c} whirls");
+        assert!(force("whirl", c) > 1e4, "{c}: tens of kN and more");
+    }
+    assert!(travel("whirl", "passive") > 100e-6);
+    assert!(!whirl("whirl", "whirlBreaking"));
+    assert!(force("whirl", "whirlBreaking") < 5e3);
+    assert!(travel("whirl", "whirlBreaking") < 100e-6);
+}
+
+/// The README's table is the demo's at-a-glance table, line for line.
+#[test]
+fn readme_shows_the_demo_table() {
+    let md = std::fs::read_to_string(demo_out().join("summary.md")).unwrap();
+    let table: Vec<&str> = md
+        .split("## At a glance")
+        .nth(1)
+        .unwrap()
+        .lines()
+        .skip_while(|l| !l.starts_with('|'))
+        .take_while(|l| l.starts_with('|'))
+        .collect();
+    assert!(table.len() > 2);
+    let readme = std::fs::read_to_string(repo().join("README.md")).unwrap();
+    let at = readme
+        .find(table[0])
+        .unwrap_or_else(|| panic!("README lacks the table header {}", table[0]));
+    let shown: Vec<&str> = readme[at..].lines().take(table.len()).collect();
+    assert_eq!(
+        shown, table,
+        "README.md's table differs from out/demo/summary.md: copy it over"
     );
+}
+
+/// Width, height and RGBA pixels of a PNG screenshot.
+fn read_png(p: &Path) -> (u32, u32, Vec<u8>) {
+    let decoder = png::Decoder::new(std::fs::File::open(p).unwrap());
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    buf.truncate(info.buffer_size());
+    let rgba = match info.color_type {
+        png::ColorType::Rgba => buf,
+        png::ColorType::Rgb => buf
+            .chunks(3)
+            .flat_map(|c| [c[0], c[1], c[2], 255])
+            .collect(),
+        t => panic!("screenshot colour type {t:?}"),
+    };
+    (info.width, info.height, rgba)
+}
+
+/// index.html in a real headless Chromium (Debian's, installed by scripts/ensure-chromium.sh
+/// when missing): every image loads, and the screenshot shows the page with its figures.
+#[test]
+fn index_html_renders_in_headless_chromium() {
+    let d = demo_out();
+    let o = std::process::Command::new("bash")
+        .arg(repo().join("scripts/ensure-chromium.sh"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "no chromium: {}", stderr(&o));
+    let chromium = String::from_utf8(o.stdout).unwrap().trim().to_string();
+    let page = format!("file://{}", d.join("index.html").display());
+    let run = |extra: &[String]| {
+        let profile = scratch(&format!("chromium-profile-{}", extra.len()));
+        let mut c = std::process::Command::new(&chromium);
+        c.args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--no-first-run",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .args(extra)
+        .arg(&page);
+        let o = c.output().unwrap();
+        assert!(o.status.success(), "chromium failed: {}", stderr(&o));
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    // The page's own check (a load handler that counts the images that decoded).
+    let dom = run(&["--dump-dom".to_string()]);
+    let n = std::fs::read_to_string(d.join("index.html"))
+        .unwrap()
+        .matches("<img ")
+        .count();
+    assert!(n >= 10, "{n} images");
     assert!(
-        num(passive, 1) < num(rigid, 1),
-        "a compliant bearing lowers the peak contact force: {} vs {}",
-        num(passive, 1),
-        num(rigid, 1)
+        dom.contains(&format!("data-images-loaded=\"{n}/{n}\"")),
+        "not every image loaded: {}",
+        dom.lines()
+            .find(|l| l.contains("<body"))
+            .unwrap_or("no <body>")
     );
-    let md = std::fs::read_to_string(d.join("summary.md")).unwrap();
-    assert!(md.contains("| rigid |") && md.contains("| pid |"), "{md}");
+    // The screenshot: the page's own colours are greys; saturated pixels come from the
+    // figures (the palette's blue, orange, green...), so many of them mean the figures render.
+    let shot = d.join("screenshot.png");
+    let _ = std::fs::remove_file(&shot);
+    run(&[
+        format!("--screenshot={}", shot.display()),
+        "--window-size=1400,2000".to_string(),
+        "--hide-scrollbars".to_string(),
+    ]);
+    let (w, h, px) = read_png(&shot);
+    assert_eq!((w, h), (1400, 2000));
+    let saturated = px
+        .chunks(4)
+        .filter(|p| {
+            let (mx, mn) = (p[0].max(p[1]).max(p[2]), p[0].min(p[1]).min(p[2]));
+            mx as i32 - mn as i32 > 80
+        })
+        .count();
+    let dark = px
+        .chunks(4)
+        .filter(|p| p[0] < 80 && p[1] < 80 && p[2] < 80)
+        .count();
+    eprintln!("screenshot {w}x{h}: {saturated} saturated pixels, {dark} dark (text)");
+    assert!(dark > 2000, "text rendered");
+    assert!(
+        saturated > 20_000,
+        "the figures rendered: {saturated} saturated pixels"
+    );
 }

@@ -31,14 +31,15 @@ def wiring(fmu_dir, case):
 def test_summary_metrics_equal_aab_demo_summary(tmp_path, aab, fmu_dir):
     out = tmp_path / "demo"
     sets = [x for k, v in SETS.items() if k != "rotor.amb.failureTime" for x in ("--set", f"{k}={v}")]
-    r = subprocess.run([str(aab), "demo", "--out", str(out), "--fmu-dir", str(fmu_dir), *DROP, "--failure-time",
+    r = subprocess.run([str(aab), "demo", "--out", str(out), "--fmu-dir", str(fmu_dir), "--scenario", "gentle", *DROP,
+                        "--failure-time",
                         SETS["rotor.amb.failureTime"], "--quiet", *sets], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     with open(out / "summary.csv", newline="") as f:
         rows = list(csv.DictReader(f))
-    assert [r["case"] for r in rows][:3] == ["rigid", "passive", "pid"]
+    assert [(r["scenario"], r["case"]) for r in rows] == [("gentle", "rigid"), ("gentle", "passive"), ("gentle", "pid")]
     touched = 0
-    for row in rows[:3]:
+    for row in rows:
         summary = tmp_path / f"{row['case']}.json"
         cmd = [str(aab), "simulate", *wiring(fmu_dir, row["case"]), *DROP, "--quiet", "--summary-json", str(summary)]
         for k, v in SETS.items():

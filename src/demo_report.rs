@@ -1,0 +1,320 @@
+//! The demo's tables and page: `summary.md`, `summary.csv` and `index.html` (static: the page
+//! loads its figures from files next to it, no server).
+
+use std::fmt::Write as _;
+
+use crate::demo::{Case, CaseRun, ScenarioRun};
+use crate::demo_figures::{format_force, scenario_pngs};
+use crate::master::Algorithm;
+use crate::metrics::{BACKWARD_WHIRL_RATE, SUSTAINED_RUB_SHARE, TAIL_SHARE};
+
+/// The comparison figure's file name.
+pub const COMPARISON_PNG: &str = "comparison.png";
+
+/// The heading of the table that the README shows.
+pub const GLANCE_HEADING: &str = "## At a glance";
+
+fn yes(b: bool) -> &'static str {
+    if b {
+        "yes"
+    } else {
+        "no"
+    }
+}
+
+fn algorithm(a: Algorithm) -> &'static str {
+    match a {
+        Algorithm::Jacobi => "Jacobi",
+        Algorithm::GaussSeidel => "Gauss-Seidel",
+        Algorithm::Adaptive => "adaptive (largest)",
+    }
+}
+
+/// The peak contact force against the passive bearing's in the same drop: "−23 %".
+fn versus_passive(sr: &ScenarioRun, run: &CaseRun) -> String {
+    match sr.case(Case::Passive) {
+        Some(p) if run.case != Case::Passive && p.metrics.peak_contact_force > 0.0 => {
+            let d = (run.metrics.peak_contact_force / p.metrics.peak_contact_force - 1.0) * 100.0;
+            // U+2212 for the minus: the sign reads as one in a table of numbers.
+            if d < 0.0 {
+                format!("\u{2212}{:.0} %", -d)
+            } else {
+                format!("+{d:.0} %")
+            }
+        }
+        _ => "—".into(),
+    }
+}
+
+fn travel_um(run: &CaseRun) -> String {
+    format!("{:.0} µm", run.metrics.peak_bearing_displacement * 1e6)
+}
+
+/// The rows of the at-a-glance table: drop, case, peak contact force, against passive, peak
+/// bearing travel, backward whirl. No wall times: the table is the same on every machine.
+fn glance_rows(results: &[ScenarioRun]) -> Vec<[String; 6]> {
+    let mut rows = Vec::new();
+    for sr in results {
+        for run in &sr.runs {
+            rows.push([
+                sr.scenario.id.to_string(),
+                run.case.title().to_string(),
+                format_force(run.metrics.peak_contact_force),
+                versus_passive(sr, run),
+                travel_um(run),
+                yes(run.metrics.backward_whirl).to_string(),
+            ]);
+        }
+    }
+    rows
+}
+
+const GLANCE_HEADER: [&str; 6] = [
+    "drop",
+    "case",
+    "peak contact force",
+    "vs passive",
+    "peak bearing travel",
+    "backward whirl",
+];
+
+fn settings_line(sr: &ScenarioRun) -> String {
+    let s = &sr.settings;
+    format!(
+        "AMB failure at t = {:?} s, simulated to {:?} s, {} communication step {:?} s, recorded every {:?} s.",
+        s.failure_time,
+        s.stop_time,
+        algorithm(s.algorithm),
+        s.step,
+        s.output_interval
+    )
+}
+
+fn definitions() -> String {
+    format!(
+        "Contact time fraction: share of the time after the failure with a non-zero contact force \
+         at either bearing. Sustained rub: contact at one bearing during at least {:.0} % of the \
+         last {:.0} % of the time after the failure. Backward whirl: a sustained rub whose orbit \
+         about the bearing turns against the spin (whirl rate below {} rad/s). Rigid: bearing \
+         displacement inputs held at 0. Peak bearing travel: the largest |x_b| of A and B (the \
+         stroke is 100 µm; past it the bearing meets its housing end stop).",
+        SUSTAINED_RUB_SHARE * 100.0,
+        TAIL_SHARE * 100.0,
+        BACKWARD_WHIRL_RATE
+    )
+}
+
+const INTRO: &str = "The AMBs fail and the rotor drops onto auxiliary bearings A and B: rigid \
+    ones, or the piezo-hydraulic active bearing with its controller off (passive), with the \
+    paper's PID, or with a law designed in docs/control.md. Each drop is a co-simulation of \
+    RotorAMB.fmu and two ActiveAuxiliaryBearing.fmu by the aab master.";
+
+/// `summary.md`.
+pub fn markdown(results: &[ScenarioRun]) -> String {
+    let mut md = String::new();
+    let _ = writeln!(md, "# Rotor drops on two active auxiliary bearings\n");
+    let _ = writeln!(md, "{INTRO}\n");
+    let _ = writeln!(md, "{GLANCE_HEADING}\n");
+    md.push_str(&glance_table(results));
+    let _ = writeln!(md, "\n![comparison]({COMPARISON_PNG})\n");
+    for sr in results {
+        let _ = writeln!(md, "## {}: {}\n", sr.scenario.id, sr.scenario.title);
+        let _ = writeln!(md, "{}\n", sr.scenario.lesson);
+        let _ = writeln!(md, "{}\n", settings_line(sr));
+        let _ = writeln!(
+            md,
+            "| case | peak contact force [N] | contact time fraction | peak bearing travel [µm] | sustained rub | backward whirl | whirl rate [rad/s] | steps | wall time [s] |"
+        );
+        let _ = writeln!(
+            md,
+            "| --- | ---: | ---: | ---: | --- | --- | ---: | ---: | ---: |"
+        );
+        for run in &sr.runs {
+            let m = &run.metrics;
+            let _ = writeln!(
+                md,
+                "| {} | {:.1} | {:.3} | {:.2} | {} | {} | {:.0} | {} | {:.1} |",
+                run.case.name(),
+                m.peak_contact_force,
+                m.contact_fraction,
+                m.peak_bearing_displacement * 1e6,
+                yes(m.sustained_rub),
+                yes(m.backward_whirl),
+                m.whirl_rate,
+                run.stats.accepted_steps,
+                run.seconds
+            );
+        }
+        let pngs = scenario_pngs(sr.scenario.id);
+        let _ = writeln!(
+            md,
+            "\nFigures: {}.\n",
+            pngs.iter()
+                .map(|p| format!("`{p}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
+    let _ = writeln!(md, "{}", definitions());
+    md
+}
+
+/// The at-a-glance table in Markdown (the README carries it).
+pub fn glance_table(results: &[ScenarioRun]) -> String {
+    let mut md = String::new();
+    let _ = writeln!(md, "| {} |", GLANCE_HEADER.join(" | "));
+    let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | --- |");
+    for row in glance_rows(results) {
+        let _ = writeln!(md, "| {} |", row.join(" | "));
+    }
+    md
+}
+
+/// `summary.csv`: one row per case, full precision; the metric columns are the names of
+/// [`crate::metrics::DropMetrics`].
+pub fn csv(results: &[ScenarioRun]) -> String {
+    let mut s = String::from(
+        "scenario,case,peak_contact_force_N,contact_time_fraction,peak_bearing_displacement_m,sustained_rub,backward_whirl,whirl_rate_rad_s,steps,rejected_steps,wall_time_s\n",
+    );
+    for sr in results {
+        for run in &sr.runs {
+            let m = &run.metrics;
+            let _ = writeln!(
+                s,
+                "{},{},{:?},{:?},{:?},{},{},{:?},{},{},{:?}",
+                sr.scenario.id,
+                run.case.name(),
+                m.peak_contact_force,
+                m.contact_fraction,
+                m.peak_bearing_displacement,
+                m.sustained_rub,
+                m.backward_whirl,
+                m.whirl_rate,
+                run.stats.accepted_steps,
+                run.stats.rejected_steps,
+                run.seconds
+            );
+        }
+    }
+    s
+}
+
+/// Text for HTML: `&`, `<`, `>` and `"` escaped.
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+fn html_table(header: &[&str], rows: &[Vec<String>], numeric: &[bool]) -> String {
+    let mut h = String::from("<table>\n<thead><tr>");
+    for c in header {
+        let _ = write!(h, "<th>{}</th>", esc(c));
+    }
+    h.push_str("</tr></thead>\n<tbody>\n");
+    for row in rows {
+        h.push_str("<tr>");
+        for (i, c) in row.iter().enumerate() {
+            let class = if numeric.get(i) == Some(&true) {
+                " class=\"num\""
+            } else {
+                ""
+            };
+            let _ = write!(h, "<td{class}>{}</td>", esc(c));
+        }
+        h.push_str("</tr>\n");
+    }
+    h.push_str("</tbody>\n</table>\n");
+    h
+}
+
+/// Tells a test, through `data-images-loaded="LOADED/ALL"` on the body, whether every figure
+/// loaded; a reader never sees it.
+const IMAGE_CHECK: &str = "<script>\naddEventListener(\"load\", () => {\n  const all = \
+    [...document.images];\n  const ok = all.filter(i => i.complete && i.naturalWidth > 0).length;\n  \
+    document.body.dataset.imagesLoaded = ok + \"/\" + all.length;\n});\n</script>\n";
+
+const STYLE: &str = "<style>\nbody { font-family: sans-serif; max-width: 1500px; margin: 2em auto; \
+    padding: 0 1em; color: #222; line-height: 1.4; }\ntable { border-collapse: collapse; margin: 1em 0; }\n\
+    th, td { border: 1px solid #bbb; padding: 0.25em 0.6em; }\nth { background: #eee; }\n\
+    td.num { text-align: right; }\nimg { max-width: 100%; display: block; margin: 0.5em 0 1.5em; \
+    border: 1px solid #ddd; }\n.lesson { font-size: 1.1em; }\n</style>\n";
+
+/// `index.html`.
+pub fn html(results: &[ScenarioRun]) -> String {
+    let mut h = String::from(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <title>aab: rotor drops on active auxiliary bearings</title>\n",
+    );
+    h.push_str(STYLE);
+    h.push_str("</head>\n<body>\n<h1>Rotor drops on two active auxiliary bearings</h1>\n");
+    let _ = writeln!(h, "<p>{}</p>", esc(INTRO));
+    let _ = writeln!(h, "<h2>At a glance</h2>");
+    let rows: Vec<Vec<String>> = glance_rows(results)
+        .into_iter()
+        .map(|r| r.to_vec())
+        .collect();
+    h.push_str(&html_table(
+        &GLANCE_HEADER,
+        &rows,
+        &[false, false, true, true, true, false],
+    ));
+    let _ = writeln!(
+        h,
+        "<img src=\"{COMPARISON_PNG}\" alt=\"peak contact force and peak bearing travel of every case\">"
+    );
+    for sr in results {
+        let _ = writeln!(
+            h,
+            "<h2 id=\"{}\">{}</h2>",
+            esc(sr.scenario.id),
+            esc(sr.scenario.title)
+        );
+        let _ = writeln!(h, "<p class=\"lesson\">{}</p>", esc(sr.scenario.lesson));
+        let _ = writeln!(h, "<p>{}</p>", esc(&settings_line(sr)));
+        let rows: Vec<Vec<String>> = sr
+            .runs
+            .iter()
+            .map(|run| {
+                let m = &run.metrics;
+                vec![
+                    run.case.title().to_string(),
+                    format!("{:.1}", m.peak_contact_force),
+                    versus_passive(sr, run),
+                    format!("{:.3}", m.contact_fraction),
+                    format!("{:.2}", m.peak_bearing_displacement * 1e6),
+                    yes(m.sustained_rub).to_string(),
+                    yes(m.backward_whirl).to_string(),
+                    format!("{:.0}", m.whirl_rate),
+                ]
+            })
+            .collect();
+        h.push_str(&html_table(
+            &[
+                "case",
+                "peak contact force [N]",
+                "vs passive",
+                "contact time fraction",
+                "peak bearing travel [µm]",
+                "sustained rub",
+                "backward whirl",
+                "whirl rate [rad/s]",
+            ],
+            &rows,
+            &[false, true, true, true, true, false, false, true],
+        ));
+        let [orbits, forces, travel] = scenario_pngs(sr.scenario.id);
+        for (src, alt) in [
+            (orbits, "rotor orbits at A and B with the clearance circle"),
+            (forces, "contact force magnitude at A and B against time"),
+            (travel, "bearing travel at A and B against time"),
+        ] {
+            let _ = writeln!(h, "<img src=\"{}\" alt=\"{alt}\">", esc(&src));
+        }
+    }
+    let _ = writeln!(h, "<p>{}</p>", esc(&definitions()));
+    h.push_str(IMAGE_CHECK);
+    h.push_str("</body>\n</html>\n");
+    h
+}
