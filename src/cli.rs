@@ -65,7 +65,7 @@ pub struct SimulateArgs {
     #[arg(long = "min-step", value_name = "H")]
     pub min_step: Option<f64>,
     /// Adaptive: relative tolerance on the change of coupled signals per step.
-    #[arg(long, default_value_t = 1e-3)]
+    #[arg(long, default_value_t = master::DEFAULT_TOLERANCE)]
     pub tolerance: f64,
     /// Adaptive: also locate sign changes of this signal, NAME.VAR (repeatable).
     #[arg(long = "event", value_name = "NAME.VAR")]

@@ -50,7 +50,7 @@ pub struct DemoArgs {
     #[arg(long, default_value = "gauss-seidel", value_parser = |s: &str| s.parse::<Algorithm>())]
     pub algorithm: Algorithm,
     /// Adaptive: relative tolerance.
-    #[arg(long, default_value_t = 1e-3)]
+    #[arg(long, default_value_t = master::DEFAULT_TOLERANCE)]
     pub tolerance: f64,
     /// Record every DT seconds (a multiple of the step; default 1e-5 s, or the step if longer).
     #[arg(long = "output-interval")]

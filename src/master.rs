@@ -88,6 +88,10 @@ const MAX_HALVINGS: u32 = 20;
 /// Four decades of step adaptation cover a contact event resolved to 1e-4 of the step.
 pub const DEFAULT_MIN_STEP_RATIO: f64 = 1e-4;
 
+/// Adaptive: default relative tolerance on the change of a coupled signal over one step
+/// ([`Options::tolerance`]): 0.1 % of the signal's running scale.
+pub const DEFAULT_TOLERANCE: f64 = 1e-3;
+
 /// Relative slack in comparisons of times and step counts: far above the round-off of sums of
 /// steps (1e-16 per addition, over up to 1e7 steps) and far below any step ratio that matters.
 const TIME_RTOL: f64 = 1e-9;
@@ -127,7 +131,7 @@ impl Options {
             stop_time: stop,
             step,
             min_step: None,
-            tolerance: 1e-3,
+            tolerance: DEFAULT_TOLERANCE,
             output_interval: None,
             event_signals: Vec::new(),
             contact_events: true,
@@ -826,7 +830,8 @@ fn run_adaptive(
     let mut out_count: u64 = 1;
     let mut since_pb = 0u32;
     while t < t1 - eps {
-        // Land exactly on the stop time and on output points.
+        // Land exactly on the stop time and on output points; a rest before the stop time
+        // shorter than half the smallest step joins this step rather than becoming one.
         let mut target = t + h;
         if let Some(o) = next_out {
             if target > o - eps {

@@ -99,6 +99,11 @@ pub struct System {
     pub parameters: Vec<(usize, u32, VarType, Value)>,
 }
 
+/// Two unit factors within this relative distance are the same factor: they are decimal
+/// literals of modelDescription files (1e-3 written as 0.001 or 1.0E-3 parses to the same double,
+/// but a factor computed by an exporter may carry round-off of a few ulps).
+const UNIT_FACTOR_RTOL: f64 = 1e-12;
+
 fn units_compatible(
     a_md: &ModelDescription,
     a: Option<&str>,
@@ -112,7 +117,7 @@ fn units_compatible(
             match (a_md.unit_definition(x), b_md.unit_definition(y)) {
                 (Some(ux), Some(uy)) if ux.has_base_unit && uy.has_base_unit => {
                     ux.exponents == uy.exponents
-                        && (ux.factor - uy.factor).abs() <= 1e-12 * ux.factor.abs()
+                        && (ux.factor - uy.factor).abs() <= UNIT_FACTOR_RTOL * ux.factor.abs()
                         && ux.offset == uy.offset
                 }
                 _ => false,
