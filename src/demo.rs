@@ -22,7 +22,7 @@ use crate::demo_figures;
 use crate::demo_report;
 use crate::error::{Error, Result};
 use crate::master::{self, Algorithm, Options, Recording, Tee};
-use crate::metrics::{drop_metrics, DropMetrics, BEARINGS};
+use crate::metrics::{drop_metrics, drop_signals, DropMetrics, BEARINGS};
 use crate::output::CsvSink;
 use crate::summary::DropSetup;
 use crate::system::{System, SystemSpec, VarRef};
@@ -263,25 +263,14 @@ pub fn case_spec(
     spec
 }
 
-/// The signals recorded in every case (bearing ones only where the bearings exist).
+/// The signals recorded in every case: those of the drop metrics, and the bearings' control
+/// forces where the bearings exist.
 pub fn case_record(case: Case) -> Vec<VarRef> {
-    let mut v = Vec::new();
-    for b in BEARINGS {
+    let bearings: &[&str] = if case == Case::Rigid { &[] } else { &BEARINGS };
+    let mut v = drop_signals(bearings);
+    for b in bearings {
         for ax in ["x", "y"] {
-            v.push(r(&format!("rotor.rotor{b}.{ax}")));
-        }
-        for ax in ["x", "y"] {
-            v.push(r(&format!("rotor.auxBearing{b}.contactForce.{ax}")));
-        }
-    }
-    if case != Case::Rigid {
-        for b in BEARINGS {
-            for ax in ["x", "y"] {
-                v.push(r(&format!("{b}.displacement.{ax}")));
-            }
-            for ax in ["x", "y"] {
-                v.push(r(&format!("{b}.controlForce.{ax}")));
-            }
+            v.push(r(&format!("{b}.controlForce.{ax}")));
         }
     }
     v

@@ -6,7 +6,7 @@ use std::path::Path;
 use crate::demo::{Case, ScenarioRun};
 use crate::error::Result;
 use crate::master::Recording;
-use crate::metrics::BEARINGS;
+use crate::metrics::{self, BEARINGS};
 use crate::plot::{render_bar_grid, render_grid, Bar, BarChart, Figure, Series};
 
 const UM: f64 = 1e6;
@@ -38,11 +38,7 @@ fn column(rec: &Recording, name: &str, scale: f64) -> Vec<f64> {
 }
 
 fn magnitude(rec: &Recording, x: &str, y: &str) -> Vec<f64> {
-    column(rec, x, 1.0)
-        .iter()
-        .zip(column(rec, y, 1.0))
-        .map(|(a, b)| a.hypot(b))
-        .collect()
+    metrics::magnitude(rec.column(x).unwrap_or(&[]), rec.column(y).unwrap_or(&[]))
 }
 
 fn circle(radius: f64) -> Series {

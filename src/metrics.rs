@@ -88,7 +88,8 @@ pub fn drop_signals(bearings: &[&str]) -> Vec<VarRef> {
     v
 }
 
-fn magnitude(x: &[f64], y: &[f64]) -> Vec<f64> {
+/// |(x, y)| sample by sample.
+pub fn magnitude(x: &[f64], y: &[f64]) -> Vec<f64> {
     x.iter().zip(y).map(|(a, b)| a.hypot(*b)).collect()
 }
 
