@@ -46,7 +46,9 @@ def test_summary_metrics_equal_aab_demo_summary(tmp_path, aab, fmu_dir):
             cmd += ["--set", f"{k}={v}"]
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
         assert r.returncode == 0, r.stderr
-        got = M.compute(list(M.BUILTIN), M.read_summary(summary), None)
+        s = M.read_summary(summary)
+        assert set(s["drop"]) == set(M.DROP), "the sweep's names are the summary's keys"
+        got = M.compute(list(M.BUILTIN), s, None)
         for n in M.BUILTIN:
             want = row[n]
             if n in ("sustained_rub", "backward_whirl"):
