@@ -343,7 +343,11 @@ pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Simulate(a) => simulate(&a),
         Command::Info { fmu } => info(&fmu),
-        Command::Demo(a) => crate::demo::run(&a),
+        Command::Demo(a) => {
+            let md = crate::demo::run(&a, &mut |line| eprintln!("aab demo: {line}"))?;
+            print!("{md}");
+            Ok(())
+        }
         Command::Figures { out } => crate::figures::run(&out),
     }
 }

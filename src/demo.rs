@@ -391,8 +391,9 @@ fn chosen(args: &DemoArgs) -> Result<Vec<&'static Scenario>> {
         .collect())
 }
 
-/// `aab demo`.
-pub fn run(args: &DemoArgs) -> Result<()> {
+/// `aab demo`: runs every case, telling `progress` a line before and after each one (the
+/// caller shows them), writes the outputs and returns the text of `summary.md`.
+pub fn run(args: &DemoArgs, progress: &mut dyn FnMut(String)) -> Result<String> {
     let started = std::time::Instant::now();
     let rotor = args.fmu_dir.join("RotorAMB.fmu");
     let bearing = args.fmu_dir.join("ActiveAuxiliaryBearing.fmu");
@@ -413,21 +414,21 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         let mut runs = Vec::new();
         for &case in scenario.cases {
             done += 1;
-            eprintln!(
-                "aab demo: [{done}/{total}] {}: {} ...",
+            progress(format!(
+                "[{done}/{total}] {}: {} ...",
                 scenario.id,
                 case.title()
-            );
+            ));
             let csv = args
                 .out
                 .join(format!("{}-{}.csv", scenario.id, case.name()));
             let run = run_case(scenario, case, args, &rotor, &bearing, Some(&csv))?;
             for n in &run.stats.notes {
-                eprintln!("aab demo: note: {n}");
+                progress(format!("note: {n}"));
             }
             let m = &run.metrics;
-            eprintln!(
-                "aab demo: [{done}/{total}] {}: {}: peak contact force {:.1} N, peak bearing travel {:.1} µm, backward whirl {}, {} steps, {:.1} s",
+            progress(format!(
+                "[{done}/{total}] {}: {}: peak contact force {:.1} N, peak bearing travel {:.1} µm, backward whirl {}, {} steps, {:.1} s",
                 scenario.id,
                 case.name(),
                 m.peak_contact_force,
@@ -435,7 +436,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
                 if m.backward_whirl { "yes" } else { "no" },
                 run.stats.accepted_steps,
                 run.seconds
-            );
+            ));
             runs.push(run);
         }
         let sr = ScenarioRun {
@@ -455,12 +456,11 @@ pub fn run(args: &DemoArgs) -> Result<()> {
     write("summary.md", &md)?;
     write("summary.csv", &demo_report::csv(&results))?;
     write("index.html", &demo_report::html(&results))?;
-    print!("{md}");
-    eprintln!(
-        "aab demo: {total} cases in {:.1} s; wrote {}/: a CSV per case, per scenario orbits, contact forces and bearing travel (PNG), {}, summary.md, summary.csv, index.html",
+    progress(format!(
+        "{total} cases in {:.1} s; wrote {}/: a CSV per case, per scenario orbits, contact forces and bearing travel (PNG), {}, summary.md, summary.csv, index.html",
         started.elapsed().as_secs_f64(),
         args.out.display(),
         demo_report::COMPARISON_PNG
-    );
-    Ok(())
+    ));
+    Ok(md)
 }
