@@ -6,15 +6,16 @@ per the contract, for a rigid bearing (bearing FMUs absent: displacement inputs 
 passive bearing (pid.enabled=false) and each controller of the `controller` enumeration, and
 writes docs/img/control-*.csv, control-*.md tables and control-*.png plots.
 
-Metrics (the definitions of `aab demo`, src/demo.rs): peak contact force |f_c| over A and B;
-contact time fraction after the event; sustained rub (in contact >= 90 % of the last quarter);
-backward whirl (sustained rub whose orbit about the bearing turns against the spin faster than
-10 rad/s); peak bearing travel |x_b| against 100 um; voltage saturation (share of samples with a
-voltage at 0 or v_max).
+Metrics: those of `aab demo`, read from the run summary of `aab simulate --summary-json`
+(src/metrics.rs: peak contact force |f_c| over A and B; contact time fraction after the event, the
+AMB failure or the shock; sustained rub; backward whirl; peak bearing travel |x_b|, here against
+the 100 um stroke), and the voltage saturation (share of samples after the event with a voltage
+at 0 or v_max), from the recorded voltages.
 
 usage: control-study.py AAB ROTOR_FMU BEARING_FMU OUT_DIR [--quick]
 """
 import csv
+import json
 import math
 import os
 import subprocess
@@ -41,7 +42,8 @@ LAST_STEP = STEP  # the step the last successful run() used
 
 
 def run(case, stop, sets, step=STEP):
-    """One co-simulation; returns the columns of its CSV as numpy arrays."""
+    """One co-simulation; returns the columns of its CSV as numpy arrays, and its run summary
+    under the key "summary"."""
     args = [AAB, "simulate", "--fmu", f"rotor={ROTOR}"]
     if case != "rigid":
         args += ["--fmu", f"A={BEARING}", "--fmu", f"B={BEARING}"]
@@ -56,7 +58,8 @@ def run(case, stop, sets, step=STEP):
                 args += ["--set", f"{b}.controller={ENUM[case]}"]
     for k, v in sets.items():
         args += ["--set", f"rotor.{k}={v!r}"]
-    rec = ["rotor.spinSpeed"]
+    # The plots' traces and the voltages; the summary's metrics record their own signals.
+    rec = []
     for b in "AB":
         rec += [f"rotor.rotor{b}.x", f"rotor.rotor{b}.y"]
         rec += [f"rotor.auxBearing{b}.contactForce.x", f"rotor.auxBearing{b}.contactForce.y"]
@@ -67,7 +70,8 @@ def run(case, stop, sets, step=STEP):
         args += ["--record", r]
     with tempfile.TemporaryDirectory() as d:
         out = os.path.join(d, "o.csv")
-        args += ["--stop-time", str(stop), "--step", str(step), "--output", out]
+        summary_path = os.path.join(d, "s.json")
+        args += ["--stop-time", str(stop), "--step", str(step), "--output", out, "--summary-json", summary_path]
         p = subprocess.run(args, capture_output=True, text=True)
         if p.returncode != 0:
             # A run that fails (e.g. the rotor's contact solve after the bearing's line has
@@ -82,11 +86,15 @@ def run(case, stop, sets, step=STEP):
             return None
         with open(out) as f:
             rows = list(csv.reader(f))
+        with open(summary_path) as f:
+            summary = json.load(f)
     global LAST_STEP
     LAST_STEP = step
     head = rows[0]
     data = np.array([[float(x) for x in r] for r in rows[1:]])
-    return {h: data[:, i] for i, h in enumerate(head)}
+    cols = {h: data[:, i] for i, h in enumerate(head)}
+    cols["summary"] = summary
+    return cols
 
 
 def failed(msg="aab failed"):
@@ -104,40 +112,22 @@ def measure(c, t_event):
 
 
 def metrics(c, t_event):
+    drop = c["summary"]["drop"]
     t = c["time"]
     after = t >= t_event
-    tail = t >= t[-1] - 0.25 * (t[-1] - t_event)
-    peak_f, travel, sat = 0.0, 0.0, 0.0
-    contact = np.zeros_like(t, dtype=bool)
-    best = (-1.0, None)
+    sat = 0.0
     for b in "AB":
-        f = np.hypot(c[f"rotor.auxBearing{b}.contactForce.x"], c[f"rotor.auxBearing{b}.contactForce.y"])
-        peak_f = max(peak_f, f.max())
-        contact |= f > 0
-        frac = np.mean(f[tail] > 0)
-        if frac >= best[0]:
-            best = (frac, b)
-        if f"{b}.displacement.x" in c:
-            travel = max(travel, np.hypot(c[f"{b}.displacement.x"], c[f"{b}.displacement.y"]).max())
+        if f"{b}.actuator.xNeg.voltage" in c:
             v = np.stack([c[f"{b}.actuator.{a}.voltage"] for a in ("xNeg", "xPos", "yNeg", "yPos")])
             s = np.any((v <= 0.0) | (v >= VMAX), axis=0)
             sat = max(sat, np.mean(s[after]))
-    frac_contact = np.mean(contact[after])
-    rub = best[0] >= 0.9
-    b = best[1]
-    bx = c.get(f"{b}.displacement.x", np.zeros_like(t))
-    by = c.get(f"{b}.displacement.y", np.zeros_like(t))
-    ang = np.unwrap(np.arctan2(c[f"rotor.rotor{b}.y"] - by, c[f"rotor.rotor{b}.x"] - bx))
-    idx = np.where(tail)[0]
-    rate = (ang[idx[-1]] - ang[idx[0]]) / (t[idx[-1]] - t[idx[0]]) if len(idx) > 2 else 0.0
-    spin = c["rotor.spinSpeed"][0]
-    rate *= -1.0 if spin < 0 else 1.0
+    travel = drop["peak_bearing_displacement_m"]
     return dict(
-        peak_contact_force_N=peak_f,
-        contact_time_fraction=frac_contact,
-        sustained_rub=bool(rub),
-        backward_whirl=bool(rub and rate < -10.0),
-        whirl_rate_rad_s=rate,
+        peak_contact_force_N=drop["peak_contact_force_N"],
+        contact_time_fraction=drop["contact_time_fraction"],
+        sustained_rub=drop["sustained_rub"],
+        backward_whirl=drop["backward_whirl"],
+        whirl_rate_rad_s=drop["whirl_rate_rad_s"],
         peak_travel_um=travel * 1e6,
         travel_within_100um=bool(travel <= 100e-6),
         voltage_saturation_fraction=sat,

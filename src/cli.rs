@@ -231,7 +231,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
             stop_time: stop,
             drop: drop
                 .as_ref()
-                .map(|d| crate::metrics::drop_metrics(&drop_rec, d.failure_time, d.spin)),
+                .map(|d| crate::metrics::drop_metrics(&drop_rec, d.event_time, d.spin)),
             stats,
             wall_time_s: wall_time,
         };

@@ -363,7 +363,7 @@ pub fn run_case(
         }
         None => master::run(&mut sys, &record, &opts, &mut rec)?,
     };
-    let metrics = drop_metrics(&rec, drop.failure_time, drop.spin);
+    let metrics = drop_metrics(&rec, drop.event_time, drop.spin);
     Ok(CaseRun {
         case,
         recording: rec,

@@ -18,7 +18,8 @@ pub const ROTOR: &str = "rotor";
 /// The component names of the two auxiliary bearings, and the suffixes of the rotor's ports.
 pub const BEARINGS: [&str; 2] = ["A", "B"];
 
-/// Share of the time after the failure, at its end, over which a rub and its whirl are judged.
+/// Share of the time after the event (the AMB failure or a shock), at its end, over which a
+/// rub and its whirl are judged.
 /// The landing transient (the first bounces) is over a few milliseconds after the failure; the
 /// last quarter of the demo's 90 ms after it starts 68 ms after, and spans several turns of a
 /// whirl at the rates a rub reaches (hundreds of rad/s).
@@ -44,8 +45,8 @@ pub struct DropMetrics {
     /// The largest |F| = hypot(Fx, Fy) of the contact force at either bearing [N].
     #[serde(rename = "peak_contact_force_N")]
     pub peak_contact_force: f64,
-    /// Share of the samples at t >= the failure time with a non-zero contact force at either
-    /// bearing (0 when the AMBs do not fail within the run). The rotor's contact force is
+    /// Share of the samples at t >= the event time (the AMB failure, or an earlier shock) with
+    /// a non-zero contact force at either bearing (0 when the event is after the run). The rotor's contact force is
     /// exactly 0 while the gap is open, so "non-zero" is "in contact".
     #[serde(rename = "contact_time_fraction")]
     pub contact_fraction: f64,
@@ -53,7 +54,7 @@ pub struct DropMetrics {
     #[serde(rename = "peak_bearing_displacement_m")]
     pub peak_bearing_displacement: f64,
     /// One bearing in contact during at least [`SUSTAINED_RUB_SHARE`] of the samples of the
-    /// last [`TAIL_SHARE`] of the time after the failure (that bearing, the later one on a tie,
+    /// last [`TAIL_SHARE`] of the time after the event (that bearing, the later one on a tie,
     /// is "the rubbing bearing").
     pub sustained_rub: bool,
     /// A sustained rub whose whirl rate is below [`BACKWARD_WHIRL_RATE`].
@@ -106,15 +107,16 @@ fn wrapped(mut da: f64) -> f64 {
     da
 }
 
-/// The metrics of a recorded drop whose AMBs fail at `failure_time` [s], spinning at `spin`
-/// [rad/s] (only its sign matters). Signals missing from `rec` count as absent bearings.
-pub fn drop_metrics(rec: &Recording, failure_time: f64, spin: f64) -> DropMetrics {
+/// The metrics of a recorded drop whose event (the AMB failure, or a shock) starts at
+/// `event_time` [s], spinning at `spin` [rad/s] (only its sign matters). Signals missing from
+/// `rec` count as absent bearings.
+pub fn drop_metrics(rec: &Recording, event_time: f64, spin: f64) -> DropMetrics {
     let t = &rec.time;
     let col = |n: String| rec.column(&n).unwrap_or(&[]);
-    let after: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= failure_time).collect();
+    let after: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= event_time).collect();
     let tail_start = t
         .last()
-        .map(|&te| te - TAIL_SHARE * (te - failure_time))
+        .map(|&te| te - TAIL_SHARE * (te - event_time))
         .unwrap_or(0.0);
     let tail: Vec<usize> = after
         .iter()

@@ -47,8 +47,10 @@ impl RunSummary {
 #[derive(Debug, Clone)]
 pub struct DropSetup {
     pub signals: Vec<VarRef>,
-    /// `rotor.amb.failureTime` [s].
-    pub failure_time: f64,
+    /// When the event starts [s]: `rotor.amb.failureTime`, or `rotor.shock.start` when a shock
+    /// acts (non-zero `shock.acceleration` and `shock.duration`) and starts earlier; a shock
+    /// with the AMBs on is the event of its own run.
+    pub event_time: f64,
     /// `rotor.speed` [rad/s]; only its sign matters (the sense of the spin).
     pub spin: f64,
 }
@@ -63,6 +65,13 @@ impl DropSetup {
         };
         let failure_time = sys.initial_f64(&var("amb.failureTime"))?;
         let spin = sys.initial_f64(&var("speed"))?;
+        let value = |v: &str| sys.initial_f64(&var(v)).unwrap_or(0.0);
+        let shock = value("shock.acceleration") != 0.0 && value("shock.duration") > 0.0;
+        let event_time = if shock {
+            failure_time.min(value("shock.start"))
+        } else {
+            failure_time
+        };
         let bearings: Vec<&str> = metrics::BEARINGS
             .into_iter()
             .filter(|b| sys.component_index(b).is_some())
@@ -73,7 +82,7 @@ impl DropSetup {
             .all(|s| sys.resolve(s).is_ok())
             .then_some(DropSetup {
                 signals,
-                failure_time,
+                event_time,
                 spin,
             })
     }

@@ -97,3 +97,16 @@ def test_reductions_of_any_signal(tmp_path):
                    "final(c.x)": 2.0, "rms(c.y)": (16 / 3) ** 0.5, "max_hypot(c.x,c.y)": 5.0}
     assert M.parse_metric("max(rotor.midspan.y)") == ("max", ["rotor.midspan.y"])
     assert M.parse_metric("loudness") is None
+
+
+def test_a_shock_with_the_ambs_on_is_the_event_of_its_run(tmp_path, aab, fmu_dir):
+    """The 20 g shock of docs/control.md (rotor thrown up, AMBs on, 0.4 mm): the metrics count
+    from the shock's start (the AMBs never fail: from their failure time nothing would count)."""
+    summary = tmp_path / "s.json"
+    r = subprocess.run([str(aab), "simulate", "--fmu", f"rotor={fmu_dir / 'RotorAMB.fmu'}", "--set", "rotor.clearance=0.0004",
+                        "--set", f"rotor.shock.acceleration={20 * 9.80665!r}", "--set", "rotor.shock.start=0.01",
+                        "--set", "rotor.shock.duration=0.01", "--stop-time", "0.05", "--step", "1e-5", "--quiet",
+                        "--summary-json", str(summary)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    drop = M.read_summary(summary)["drop"]
+    assert drop["peak_contact_force_N"] > 0 and 0 < drop["contact_time_fraction"] < 1, drop
