@@ -7,7 +7,8 @@
 //! - `passive`: two ActiveAuxiliaryBearing instances `A` and `B` wired per the contract, with
 //!   `pid.enabled=false` (voltages held at v_max/2: the hydraulic bearing is a passive
 //!   spring-damper);
-//! - `pid`: the same with the paper's PID (`controller=paperPid`);
+//! - `pid`: the same with the paper's PID (`pid.enabled=true`, the FMU's default controller
+//!   `paperPid`);
 //! - `admittance`, `whirlBreaking`: the contact-force laws of docs/control.md §4b.
 //!
 //! The AMBs fail at `amb.failureTime`; the rotor drops onto the auxiliary bearings. The
@@ -104,14 +105,17 @@ impl Case {
             Case::WhirlBreaking => "whirl-breaking",
         }
     }
-    /// The bearing's `controller` item when the controller is on; `None` when it is off or
-    /// there is no bearing.
-    fn controller(self) -> Option<&'static str> {
+    /// Whether the bearings' controller is on.
+    fn controller_on(self) -> bool {
+        !matches!(self, Case::Rigid | Case::Passive)
+    }
+    /// The bearings' `controller` item, when it is not the FMU's default, `paperPid` (the
+    /// paper's PID, which the `pid` case runs).
+    fn law(self) -> Option<&'static str> {
         match self {
-            Case::Rigid | Case::Passive => None,
-            Case::Pid => Some("paperPid"),
             Case::Admittance => Some("admittance"),
             Case::WhirlBreaking => Some("whirlBreaking"),
+            Case::Rigid | Case::Passive | Case::Pid => None,
         }
     }
 }
@@ -239,9 +243,9 @@ pub fn case_spec(
         spec.components.push((b.into(), bearing_fmu.to_path_buf()));
         spec.parameters.push((
             r(&format!("{b}.pid.enabled")),
-            case.controller().is_some().to_string(),
+            case.controller_on().to_string(),
         ));
-        if let Some(c) = case.controller() {
+        if let Some(c) = case.law() {
             spec.parameters
                 .push((r(&format!("{b}.controller")), c.to_string()));
         }
@@ -448,6 +452,8 @@ pub fn run(args: &DemoArgs, progress: &mut dyn FnMut(String)) -> Result<String> 
         results.push(sr);
     }
     demo_figures::comparison(&args.out.join(demo_report::COMPARISON_PNG), &results)?;
+    let ssp = crate::demo_ssp::write(args, &rotor, &bearing)?;
+    progress(format!("wrote {}", ssp.display()));
     let md = demo_report::markdown(&results);
     let write = |name: &str, text: &str| {
         let p = args.out.join(name);

@@ -1,10 +1,11 @@
-//! `aab`: a co-simulation master for FMI 3.0 Co-Simulation FMUs, and the study of a rotor drop
+//! `aab`: a co-simulation master for FMI 2.0 and FMI 3.0 Co-Simulation FMUs, and the study of a rotor drop
 //! on active auxiliary bearings built on it.
 
 pub mod cli;
 pub mod demo;
 pub mod demo_figures;
 pub mod demo_report;
+pub mod demo_ssp;
 pub mod error;
 pub mod figures;
 pub mod fmu;
@@ -13,5 +14,6 @@ pub mod metrics;
 pub mod output;
 pub mod plot;
 pub mod ssp;
+pub mod ssp_write;
 pub mod summary;
 pub mod system;

@@ -46,7 +46,10 @@ pub struct SystemSpec {
     pub parameters: Vec<(VarRef, String)>,
     pub start_time: Option<f64>,
     pub stop_time: Option<f64>,
+    /// The communication step [s] the system description proposes.
     pub step: Option<f64>,
+    /// The recording interval [s] the system description proposes.
+    pub output_interval: Option<f64>,
 }
 
 impl SystemSpec {
@@ -356,11 +359,14 @@ impl System {
                         component: c.name.clone(),
                         variable: v.name.clone(),
                     };
-                    // aliases share a value reference: record the first name only
+                    // aliases share a value reference: record the first name only (FMI 2.0
+                    // numbers each type apart, so an alias also shares the type)
                     if !out.iter().any(|o: &VarRef| {
                         o.component == c.name
-                            && c.md().variable(&o.variable).map(|x| x.value_reference)
-                                == Some(v.value_reference)
+                            && c.md()
+                                .variable(&o.variable)
+                                .map(|x| (x.value_reference, x.ty))
+                                == Some((v.value_reference, v.ty))
                     }) {
                         out.push(r);
                     }

@@ -14,12 +14,21 @@
 //! A step with more digits that repeats the previous one (a fixed-step master's 1 µs) gets
 //! discretisations of its own. What is left below H_SUB_MAX / 2^LADDER_LEVELS ≈ 5 fs is not
 //! advanced (relative error ≤ 5e-15 s × the fastest rate, ~1e-8), nor a remainder within 1e-9
-//! of the step (a master's round-off of t, [`COUNT_TOL`]).
+//! of the step (a master's round-off of t, [`aab_stepping::COUNT_TOL`]).
+//!
+//! Every finite h > 0 is a step (FMI 3.0 §4.2.1: `fmi3DoStep` with any positive step). A step
+//! shorter than [`H_LADDER_MIN`] (an importer's float remainder of its time grid, 5.2e-18 s)
+//! is advanced exactly by the ZOH of its own length, which the matrix exponential gives for any
+//! h; the ladder's 5 fs resolution would leave up to 5e-6 of a 1 ns step unadvanced. Such a
+//! step is not recorded as the master's typical step, so the steps around it take the path they
+//! take without it. A step of any length above H_SUB_MAX is covered by substeps of at most
+//! H_SUB_MAX: there is no largest step.
 
 use crate::error::BearingError;
 use crate::model::{AxisModel, Mode, N_INPUTS};
 use crate::params::BearingParams;
 use crate::zoh::Discrete;
+use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
 use serde::{Deserialize, Serialize};
 use std::sync::{Arc, OnceLock};
 
@@ -27,12 +36,12 @@ use std::sync::{Arc, OnceLock};
 pub const H_SUB_MAX: f64 = 5.0e-6;
 /// Dyadic bisection levels for locating a mode switch inside a substep.
 pub const EVENT_LEVELS: usize = 8;
-/// Smallest accepted communication step [s].
-pub const H_MIN: f64 = 1.0e-9;
-/// Largest accepted communication step [s].
-pub const H_MAX: f64 = 1.0;
+/// Shortest communication step covered by the shared ladder [s]; a shorter one is advanced by
+/// the exact ZOH of its own length (one matrix exponential per mode on first use).
+pub const H_LADDER_MIN: f64 = 1.0e-9;
 /// Levels of the shared ladder that covers one-off steps (pieces down to 5 µs / 2^30).
 pub const LADDER_LEVELS: usize = 30;
+/// Discretisation slots per engine: the ladder, the master's typical step and two others.
 const CACHE_SLOTS: usize = 4;
 
 /// Inputs held constant over a communication step (ZOH).
@@ -78,7 +87,10 @@ struct Cache {
 }
 
 impl Cache {
-    fn slot_for(&mut self, h: f64, levels: usize) -> usize {
+    /// The slot of step `h` at `levels`, made on first use. When all slots are taken, the next
+    /// one in turn is replaced, except the shared ladder and the slot of the step `keep` (the
+    /// master's typical one): a one-off step must not cost the regular steps their matrices.
+    fn slot_for(&mut self, h: f64, levels: usize, keep: f64) -> usize {
         let bits = h.to_bits();
         if let Some(i) = self
             .slots
@@ -98,8 +110,13 @@ impl Cache {
             self.slots.push(slot);
             self.slots.len() - 1
         } else {
-            let i = self.next_evict;
-            self.next_evict = (self.next_evict + 1) % CACHE_SLOTS;
+            let kept = |s: &Slot| s.levels == LADDER_LEVELS || s.h_bits == keep.to_bits();
+            let mut i = self.next_evict;
+            // At most two of the CACHE_SLOTS (> 2) slots are kept, so this ends.
+            while kept(&self.slots[i]) {
+                i = (i + 1) % CACHE_SLOTS;
+            }
+            self.next_evict = (i + 1) % CACHE_SLOTS;
             self.slots[i] = slot;
             i
         }
@@ -121,47 +138,6 @@ fn disc<'a>(
         let dt = hs / (1u64 << level) as f64;
         Box::new(Discrete::new(&a, &b, dt))
     })
-}
-
-/// Relative tolerance within which a communication step counts as a whole number of
-/// substeps. A master's `t_next - t` is off its nominal step by the round-off of t
-/// (ulp(t) / h = 1e-11 at t = 0.5 s, h = 10 µs); counted exactly, such a step took a third
-/// substep or 30 femtosecond ladder pieces and ran 10× slower. What this drops is at most
-/// 1e-9 of the step, below the 5e-9 that [`canonical_step`] already allows.
-const COUNT_TOL: f64 = 1e-9;
-
-/// `x` rounded to the nearest integer when within [`COUNT_TOL`] of it (relative).
-fn snap_count(x: f64) -> f64 {
-    let r = x.round();
-    if (x - r).abs() <= COUNT_TOL * r.max(1.0) {
-        r
-    } else {
-        x
-    }
-}
-
-/// The substep the discretisation is built for: `h` rounded to 9 significant decimal digits.
-///
-/// Masters compute the communication step as `t_next - t`, which differs from the nominal
-/// step in its last bits from one step to the next (19 different values over 1e5 steps of
-/// 1 µs); keyed by the exact bits, a new value cost new matrix exponentials. A step written
-/// with at most 9 significant digits (1e-6, 2.5e-5) maps to itself exactly; any other is
-/// advanced over a substep within 5e-9 relative of the true one.
-fn canonical_step(h: f64) -> f64 {
-    if !(h.is_finite() && h > 0.0) {
-        return h;
-    }
-    let k = 8 - h.log10().floor() as i32;
-    if !(0..=300).contains(&k) {
-        return h;
-    }
-    let den = 10f64.powi(k);
-    let q = (h * den).round() / den;
-    if q > 0.0 && (q - h).abs() <= 1e-8 * h {
-        q
-    } else {
-        h
-    }
 }
 
 /// Serialised form: everything that defines the future, nothing derived.
@@ -259,30 +235,24 @@ impl TryFrom<Snapshot> for ActiveAuxiliaryBearing {
     type Error = BearingError;
     fn try_from(s: Snapshot) -> Result<Self, BearingError> {
         let mut b = ActiveAuxiliaryBearing::new(&s.params)?;
-        for axis in 0..2 {
-            if s.state[axis].len() != b.model.layout.n {
-                return Err(BearingError::Numerical(format!(
-                    "snapshot state length {} does not match the model ({})",
-                    s.state[axis].len(),
-                    b.model.layout.n
-                )));
-            }
-        }
-        for axis in 0..2 {
-            if s.cavity[axis].len() != 2 * b.model.layout.nn {
-                return Err(BearingError::Numerical(format!(
-                    "snapshot cavity length {} does not match the model ({})",
-                    s.cavity[axis].len(),
-                    2 * b.model.layout.nn
-                )));
-            }
-        }
         b.state = s.state;
         b.cavity = s.cavity;
         b.mode = s.mode;
         b.hysteresis_voltage = s.hysteresis_voltage;
         b.last_substep = s.last_substep;
+        b.validate_state()?;
         Ok(b)
+    }
+}
+
+/// `Err(InvalidState)` naming the first non-finite entry of `v`, if any.
+fn check_finite(what: &str, v: &[f64]) -> Result<(), BearingError> {
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(i) => Err(BearingError::InvalidState(format!(
+            "{what}[{i}] = {} is not finite",
+            v[i]
+        ))),
+        None => Ok(()),
     }
 }
 
@@ -308,6 +278,65 @@ impl ActiveAuxiliaryBearing {
             scratch2: vec![0.0; n],
             backup: [vec![0.0; n], vec![0.0; n]],
         })
+    }
+
+    /// Check every field that a corrupted serialised state could get wrong: the parameters,
+    /// the vector lengths the layout implies, finite values, modes in range, cavities and
+    /// play-operator outputs where a run can take them. Deserialisation calls it; the FMU calls
+    /// it after restoring a serialised FMU state.
+    pub fn validate_state(&self) -> Result<(), BearingError> {
+        self.params.validate()?;
+        let l = &self.model.layout;
+        let vmax = self.params.piezo.max_voltage;
+        let r = self.params.piezo.hysteresis_width;
+        for axis in 0..2 {
+            let name = ["x", "y"][axis];
+            if self.state[axis].len() != l.n {
+                return Err(BearingError::InvalidState(format!(
+                    "state of axis {name} has {} entries, the model {}",
+                    self.state[axis].len(),
+                    l.n
+                )));
+            }
+            if self.cavity[axis].len() != 2 * l.nn {
+                return Err(BearingError::InvalidState(format!(
+                    "cavities of axis {name}: {} entries, the lines have {} nodes",
+                    self.cavity[axis].len(),
+                    2 * l.nn
+                )));
+            }
+            check_finite("state", &self.state[axis])?;
+            check_finite("cavity", &self.cavity[axis])?;
+            if let Some(v) = self.cavity[axis].iter().find(|&&v| v < 0.0) {
+                return Err(BearingError::InvalidState(format!(
+                    "negative cavity volume {v:e} m³ on axis {name}"
+                )));
+            }
+            let m = self.mode[axis];
+            if !(-1..=1).contains(&m.sat) || !(-1..=1).contains(&m.stop) {
+                return Err(BearingError::InvalidState(format!(
+                    "mode of axis {name} out of range: saturation {}, end stop {} (each -1, 0 or 1)",
+                    m.sat, m.stop
+                )));
+            }
+            // The play operator's output stays within r of a voltage in [0, v_max].
+            for &y in &self.hysteresis_voltage[axis] {
+                if !(y.is_finite() && (-r..=vmax + r).contains(&y)) {
+                    return Err(BearingError::InvalidState(format!(
+                        "hysteresis voltage {y} V of axis {name} outside [{}, {}] V",
+                        -r,
+                        vmax + r
+                    )));
+                }
+            }
+        }
+        if !(self.last_substep.is_finite() && self.last_substep >= 0.0) {
+            return Err(BearingError::InvalidState(format!(
+                "last substep {} s is not a step",
+                self.last_substep
+            )));
+        }
+        Ok(())
     }
 
     /// The parameters.
@@ -390,8 +419,6 @@ impl ActiveAuxiliaryBearing {
     pub fn output(&self) -> BearingOutput {
         let l = &self.model.layout;
         let mut o = BearingOutput::default();
-        let t = self.params.piezo.transform_ratio;
-        let vb = 0.5 * self.params.piezo.max_voltage;
         for axis in 0..2 {
             let x = &self.state[axis];
             let m = &self.model;
@@ -399,15 +426,9 @@ impl ActiveAuxiliaryBearing {
             o.velocity[axis] = m.ph(x, l.xb + 1);
             o.actuator_displacement[2 * axis] = m.ph(x, 0);
             o.actuator_displacement[2 * axis + 1] = m.ph(x, l.xar);
-            let u = if self.params.pid.enabled {
-                self.model.u_c(x, self.mode[axis])
-            } else {
-                0.0
-            };
+            let u = self.control_signal(axis);
             o.control_force[axis] = u;
-            let vmax = self.params.piezo.max_voltage;
-            o.voltage[2 * axis] = (vb + u / t).clamp(0.0, vmax);
-            o.voltage[2 * axis + 1] = (vb - u / t).clamp(0.0, vmax);
+            [o.voltage[2 * axis], o.voltage[2 * axis + 1]] = self.stack_voltages(u);
         }
         o
     }
@@ -422,13 +443,8 @@ impl ActiveAuxiliaryBearing {
                 value: h,
             });
         }
-        // A master's t_next - t may fall a few ulps short of a bound it meant to hit.
-        if !(H_MIN * (1.0 - 1e-9)..=H_MAX * (1.0 + 1e-9)).contains(&h) {
-            return Err(BearingError::InvalidStep {
-                h,
-                min: H_MIN,
-                max: H_MAX,
-            });
+        if h <= 0.0 {
+            return Err(BearingError::InvalidStep { h });
         }
         for (i, &v) in input.contact_force.iter().enumerate() {
             if !v.is_finite() {
@@ -473,13 +489,16 @@ impl ActiveAuxiliaryBearing {
         // a step of other digits gets discretisations of its own once it repeats (or on the
         // first step: a fixed-step master's first step is its typical one).
         let repeated = hs.to_bits() == self.last_substep.to_bits() || self.last_substep == 0.0;
-        if ticks.count_ones() > 4 && repeated {
-            let slot = self.cache.slot_for(hs, EVENT_LEVELS);
+        let below_ladder = h < H_LADDER_MIN;
+        if below_ladder || (ticks.count_ones() > 4 && repeated) {
+            let slot = self.cache.slot_for(hs, EVENT_LEVELS, self.last_substep);
             for _ in 0..n_sub_i {
                 self.substep(input, slot, hs, EVENT_LEVELS, 1 << EVENT_LEVELS);
             }
         } else {
-            let slot = self.cache.slot_for(h_max_sub, LADDER_LEVELS);
+            let slot = self
+                .cache
+                .slot_for(h_max_sub, LADDER_LEVELS, self.last_substep);
             for _ in 0..n_full as u64 {
                 self.substep(input, slot, h_max_sub, LADDER_LEVELS, 1 << LADDER_LEVELS);
             }
@@ -487,7 +506,9 @@ impl ActiveAuxiliaryBearing {
                 self.substep(input, slot, h_max_sub, LADDER_LEVELS, ticks);
             }
         }
-        self.last_substep = hs;
+        if !below_ladder {
+            self.last_substep = hs;
+        }
         for axis in 0..2 {
             if let Some((i, &v)) = self.state[axis]
                 .iter()
@@ -514,21 +535,30 @@ impl ActiveAuxiliaryBearing {
         Ok(())
     }
 
+    /// PID control signal u_c of `axis` (eq. (18)) [N]; 0 with the PID disabled.
+    fn control_signal(&self, axis: usize) -> f64 {
+        if self.params.pid.enabled {
+            self.model.u_c(&self.state[axis], self.mode[axis])
+        } else {
+            0.0
+        }
+    }
+
+    /// Applied voltages v_in of the two stacks of an axis [V]: the bias v_max/2 plus and minus
+    /// u_c / T, clamped to the amplifier range [0, v_max] (eq. (18)).
+    fn stack_voltages(&self, u: f64) -> [f64; 2] {
+        let t = self.params.piezo.transform_ratio;
+        let vmax = self.params.piezo.max_voltage;
+        let vb = 0.5 * vmax;
+        [(vb + u / t).clamp(0.0, vmax), (vb - u / t).clamp(0.0, vmax)]
+    }
+
     /// Play operator on each stack's voltage; returns the extra stack force T (v_eff − v_in)
     /// applied over the next substep (eq. (6) with v_c the operator's lag).
     fn hysteresis_correction(&mut self, axis: usize) -> [f64; 2] {
         let t = self.params.piezo.transform_ratio;
-        let vmax = self.params.piezo.max_voltage;
         let r = self.params.piezo.hysteresis_width;
-        let u = if self.params.pid.enabled {
-            self.model.u_c(&self.state[axis], self.mode[axis])
-        } else {
-            0.0
-        };
-        let vin = [
-            (0.5 * vmax + u / t).clamp(0.0, vmax),
-            (0.5 * vmax - u / t).clamp(0.0, vmax),
-        ];
+        let vin = self.stack_voltages(self.control_signal(axis));
         let mut out = [0.0; 2];
         for side in 0..2 {
             let y = &mut self.hysteresis_voltage[axis][side];
@@ -690,5 +720,66 @@ impl ActiveAuxiliaryBearing {
                 min_level = 0;
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod validate_state_tests {
+    use super::*;
+
+    fn running() -> ActiveAuxiliaryBearing {
+        let mut p = BearingParams::default();
+        p.piezo.hysteresis = true;
+        let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+        let u = BearingInput {
+            contact_force: [1500.0, -700.0],
+            actuator_disturbance: [0.0; 4],
+        };
+        for _ in 0..200 {
+            b.step(&u, 1e-5).unwrap();
+        }
+        b
+    }
+
+    /// Each kind of corruption, applied to a valid state: refused by `validate_state` with a
+    /// message naming it, and by deserialisation.
+    #[test]
+    fn a_valid_state_passes_and_each_corruption_is_refused() {
+        let b = running();
+        b.validate_state().unwrap();
+        let n = b.model.layout.n;
+        type Corrupt = fn(&mut ActiveAuxiliaryBearing);
+        let cases: [(&str, Corrupt); 11] = [
+            ("parameter", |b| b.params.seal.stiffness = f64::NAN),
+            ("entries", |b| b.state[1].push(0.0)),
+            ("entries", |b| {
+                b.cavity[0].pop();
+            }),
+            ("not finite", |b| b.state[0][3] = f64::INFINITY),
+            ("not finite", |b| b.cavity[1][0] = f64::NAN),
+            ("negative cavity", |b| b.cavity[0][1] = -1e-12),
+            ("mode", |b| b.mode[1].sat = 2),
+            ("mode", |b| b.mode[0].stop = -2),
+            ("hysteresis", |b| b.hysteresis_voltage[0][1] = 1e9),
+            ("hysteresis", |b| b.hysteresis_voltage[1][0] = f64::NAN),
+            ("last substep", |b| b.last_substep = -1e-6),
+        ];
+        for (what, corrupt) in cases {
+            let mut c = b.clone();
+            corrupt(&mut c);
+            let e = c.validate_state().unwrap_err().to_string();
+            assert!(e.contains(what), "{what}: {e}");
+            let bytes = postcard::to_allocvec(&c).unwrap();
+            assert!(
+                postcard::from_bytes::<ActiveAuxiliaryBearing>(&bytes).is_err(),
+                "{what}: deserialised"
+            );
+        }
+        assert_eq!(b.state[0].len(), n);
+        let bytes = postcard::to_allocvec(&b).unwrap();
+        postcard::from_bytes::<ActiveAuxiliaryBearing>(&bytes)
+            .unwrap()
+            .validate_state()
+            .unwrap();
     }
 }

@@ -1,0 +1,49 @@
+//! The demo's system as a standard SSP: `aab demo --out DIR` writes `DIR/drop.ssp`, the `pid`
+//! case of the `gentle` drop (RotorAMB `rotor` with ActiveAuxiliaryBearing `A` and `B`, PID on,
+//! the scenario's failure time and the demo's `--set` values) with its default experiment (stop
+//! time, communication step, output interval), so that `aab simulate DIR/drop.ssp` repeats
+//! `DIR/gentle-pid.csv` bit for bit (with
+//! `--record` of the demo's columns) and any SSP 1.0 tool opens it. The passive case is the same
+//! archive with `--set A.pid.enabled=false --set B.pid.enabled=false`.
+
+use std::path::{Path, PathBuf};
+
+use crate::demo::{case_spec, Case, DemoArgs, Settings, SCENARIOS};
+use crate::error::{Error, Result};
+use crate::ssp_write::{describe, write_ssp, Experiment, SspFiles};
+use crate::system::VarRef;
+
+/// The SSD's system name.
+pub const NAME: &str = "drop";
+
+/// The SSD, SSVs and FMUs of the `pid` case of the demo's `gentle` drop.
+pub fn files(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<SspFiles> {
+    let gentle = &SCENARIOS[0];
+    let settings = Settings::of(gentle, args);
+    let mut spec = case_spec(Case::Pid, rotor, bearing, settings.failure_time);
+    for (k, v) in gentle.rotor {
+        spec.parameters
+            .push((VarRef::parse(&format!("rotor.{k}"))?, v.to_string()));
+    }
+    // The demo's --set values, as its runs take them (NAME rotor, A or B).
+    for s in &args.sets {
+        let (k, v) = s
+            .split_once('=')
+            .ok_or_else(|| Error::system(format!("`{s}` is not NAME.VAR=VALUE")))?;
+        spec.parameters.push((VarRef::parse(k)?, v.to_string()));
+    }
+    let exp = Experiment {
+        start_time: 0.0,
+        stop_time: settings.stop_time,
+        step: Some(settings.step),
+        output_interval: Some(settings.output_interval),
+    };
+    describe(NAME, &spec, &exp)
+}
+
+/// Write `out/drop.ssp`; returns its path.
+pub fn write(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<PathBuf> {
+    let path = args.out.join(format!("{NAME}.ssp"));
+    write_ssp(&path, &files(args, rotor, bearing)?)?;
+    Ok(path)
+}
