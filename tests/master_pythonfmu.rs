@@ -7,23 +7,7 @@
 mod master_support;
 
 use master_support::*;
-use std::path::{Path, PathBuf};
-
-fn pythonfmu3_rotor(dir: &Path) -> PathBuf {
-    std::fs::copy(
-        repo().join("tests/master_support/pyrotor.py"),
-        dir.join("pyrotor.py"),
-    )
-    .unwrap();
-    let o = std::process::Command::new(venv_python())
-        .current_dir(dir)
-        .args(["-m", "pythonfmu3", "build", "-f", "pyrotor.py", "-d"])
-        .arg(dir)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    dir.join("PyRotor.fmu")
-}
+use std::path::Path;
 
 const RECORD: [&str; 6] = [
     "R.auxBearingA.contactForce.x",

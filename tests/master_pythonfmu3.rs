@@ -40,35 +40,11 @@ fn bearing_alone(dir: &Path, bearing: &Path, force_y: f64) -> f64 {
     last_row(&out).1[1]
 }
 
-/// PyRotor.fmu, exported by pythonfmu3 from tests/master_support/pyrotor.py into `d`.
-fn build_pyrotor(d: &Path) -> std::path::PathBuf {
-    let py = venv_python();
-    std::fs::copy(
-        repo().join("tests/master_support/pyrotor.py"),
-        d.join("pyrotor.py"),
-    )
-    .unwrap();
-    let o = std::process::Command::new(&py)
-        .current_dir(d)
-        .args(["-m", "pythonfmu3", "build", "-f", "pyrotor.py", "-d"])
-        .arg(d)
-        .output()
-        .unwrap();
-    assert!(
-        o.status.success(),
-        "pythonfmu3 build failed: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let rotor = d.join("PyRotor.fmu");
-    assert!(rotor.is_file());
-    rotor
-}
-
 #[test]
 fn pythonfmu3_rotor_rests_on_the_active_auxiliary_bearing() {
     let d = scratch("pythonfmu3");
     let bearing = project_fmu("ActiveAuxiliaryBearing");
-    let rotor = build_pyrotor(&d);
+    let rotor = pythonfmu3_rotor(&d);
 
     let (mass, g, clearance, kc) = (10.0, 9.81, 0.5e-3, 2.0e7);
     let weight = mass * g;
@@ -157,77 +133,4 @@ fn pythonfmu3_rotor_rests_on_the_active_auxiliary_bearing() {
         (yr - want).abs() < 1e-3 * weight / kc,
         "rotor y {yr:e} vs {want:e}"
     );
-}
-
-/// The master library runs a Python FMU without changing the process environment (a change
-/// while another thread reads it is undefined behaviour). The library is run in a child process
-/// (this test binary, the test below) whose PYTHONPATH the parent sets up, as `aab`'s `main`
-/// would; there a thread reads the environment all along the run.
-#[test]
-fn the_library_runs_a_python_fmu_without_touching_the_environment() {
-    let d = scratch("pythonfmu3-env");
-    let rotor = build_pyrotor(&d);
-    let py = venv_python();
-    let site = aab::fmu::python_env::site_packages_of(&py).expect("the venv's site-packages");
-    let o = std::process::Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "python_fmu_in_process",
-            "--ignored",
-            "--nocapture",
-            "--test-threads",
-            "1",
-        ])
-        .env("PYTHONPATH", &site)
-        .env("AAB_PYTHON", &py)
-        .env("AAB_TEST_PYROTOR", &rotor)
-        .current_dir(repo())
-        .output()
-        .unwrap();
-    let out = format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
-    assert!(o.status.success(), "{out}");
-    assert!(out.contains("1 passed"), "the child ran the test: {out}");
-}
-
-#[test]
-#[ignore = "run in a child process by the_library_runs_a_python_fmu_without_touching_the_environment"]
-fn python_fmu_in_process() {
-    use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-    let rotor = std::env::var_os("AAB_TEST_PYROTOR").expect("set by the parent test");
-    let before = std::env::var_os("PYTHONPATH");
-    let done = AtomicBool::new(false);
-    let reads = AtomicU64::new(0);
-    std::thread::scope(|scope| {
-        let watcher = scope.spawn(|| {
-            while !done.load(Ordering::Relaxed) {
-                assert_eq!(
-                    std::env::var_os("PYTHONPATH"),
-                    before,
-                    "the environment changed during the run"
-                );
-                reads.fetch_add(1, Ordering::Relaxed);
-            }
-        });
-        let mut spec = aab::system::SystemSpec::default();
-        spec.add_component("R", Path::new(&rotor)).unwrap();
-        let result = aab::system::System::build(&spec, false).and_then(|mut sys| {
-            let opts = aab::master::Options {
-                progress: false,
-                ..aab::master::Options::fixed(aab::master::Algorithm::GaussSeidel, 0.0, 0.01, 1e-4)
-            };
-            let record = sys.all_outputs();
-            let mut rec = aab::master::Recording::default();
-            aab::master::run(&mut sys, &record, &opts, &mut rec)
-        });
-        done.store(true, Ordering::Relaxed);
-        watcher.join().unwrap();
-        let stats = result.unwrap();
-        assert_eq!(stats.accepted_steps, 100);
-    });
-    assert!(reads.load(Ordering::Relaxed) > 0);
-    assert_eq!(std::env::var_os("PYTHONPATH"), before);
 }

@@ -212,6 +212,29 @@ pub fn project_fmu(name: &str) -> PathBuf {
     p
 }
 
+/// Build the pythonfmu3 (FMI 3.0) rotor of `pyrotor.py` into `dir`.
+pub fn pythonfmu3_rotor(dir: &Path) -> PathBuf {
+    std::fs::copy(
+        repo().join("tests/master_support/pyrotor.py"),
+        dir.join("pyrotor.py"),
+    )
+    .unwrap();
+    let o = Command::new(venv_python())
+        .current_dir(dir)
+        .args(["-m", "pythonfmu3", "build", "-f", "pyrotor.py", "-d"])
+        .arg(dir)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "pythonfmu3 build failed (is pythonfmu3 in .venv? scripts/setup-venv.sh): {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let p = dir.join("PyRotor.fmu");
+    assert!(p.is_file());
+    p
+}
+
 /// Build the pythonfmu (FMI 2.0) rotor of `pyrotor2.py` into `dir` (with FMU state, as
 /// pythonfmu's `--handle-state` declares it).
 pub fn pythonfmu_rotor(dir: &Path) -> PathBuf {

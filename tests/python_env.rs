@@ -1,0 +1,91 @@
+//! The master library runs a Python FMU without changing the process environment: a change
+//! while another thread reads it is undefined behaviour, so PYTHONPATH is set by `aab`'s `main`
+//! before any thread starts (src/fmu/python_env.rs), never by the library.
+//!
+//! Without the test harness (`harness = false`): the test must start single-threaded to set up
+//! the environment soundly, which the harness's threads forbid. The binary runs twice: as the
+//! parent it builds a pythonfmu3 FMU and starts itself with the venv's site-packages on
+//! PYTHONPATH (set for the child by the parent, the way `main` would); as the child it loads,
+//! instantiates and runs that FMU through the library while a second thread reads PYTHONPATH
+//! throughout, and fails if it ever changes.
+
+mod master_support;
+
+use master_support::*;
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+
+const CHILD: &str = "AAB_TEST_PYTHON_ENV_FMU";
+
+fn parent() {
+    let d = scratch("python_env");
+    let rotor = pythonfmu3_rotor(&d);
+    let py = venv_python();
+    let site = aab::fmu::python_env::site_packages_of(&py).expect("the venv's site-packages");
+    let o = std::process::Command::new(std::env::current_exe().unwrap())
+        .env("PYTHONPATH", &site)
+        .env("AAB_PYTHON", &py)
+        .env(CHILD, &rotor)
+        .current_dir(repo())
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "child: {}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("child: 100 steps"), "{out}");
+    println!("{}", out.trim());
+}
+
+fn child(rotor: &Path) {
+    let before = std::env::var_os("PYTHONPATH");
+    let done = AtomicBool::new(false);
+    let reads = AtomicU64::new(0);
+    let stats = std::thread::scope(|scope| {
+        let watcher = scope.spawn(|| {
+            while !done.load(Ordering::Relaxed) {
+                assert_eq!(
+                    std::env::var_os("PYTHONPATH"),
+                    before,
+                    "the environment changed during the run"
+                );
+                reads.fetch_add(1, Ordering::Relaxed);
+            }
+        });
+        let mut spec = aab::system::SystemSpec::default();
+        spec.add_component("R", rotor).unwrap();
+        let result = aab::system::System::build(&spec, false).and_then(|mut sys| {
+            let opts = aab::master::Options {
+                progress: false,
+                ..aab::master::Options::fixed(aab::master::Algorithm::GaussSeidel, 0.0, 0.01, 1e-4)
+            };
+            let record = sys.all_outputs();
+            let mut rec = aab::master::Recording::default();
+            aab::master::run(&mut sys, &record, &opts, &mut rec)
+        });
+        done.store(true, Ordering::Relaxed);
+        watcher.join().expect("the environment stayed the same");
+        result.expect("the Python FMU runs in-process")
+    });
+    assert_eq!(stats.accepted_steps, 100);
+    assert!(reads.load(Ordering::Relaxed) > 0, "the watcher ran");
+    assert_eq!(std::env::var_os("PYTHONPATH"), before);
+    println!(
+        "child: {} steps, PYTHONPATH read {} times while the library ran, never changed",
+        stats.accepted_steps,
+        reads.load(Ordering::Relaxed)
+    );
+}
+
+fn main() {
+    match std::env::var_os(CHILD) {
+        Some(rotor) => child(Path::new(&rotor)),
+        None => {
+            parent();
+            println!("test python_env ... ok");
+        }
+    }
+}
