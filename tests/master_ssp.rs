@@ -420,7 +420,10 @@ fn omsimulator_refused_drop_ssp_without_its_master_annotation() {
     let master = &system[ann..];
     assert!(master.contains("<oms:FixedStepMaster"), "{master}");
     assert!(
-        master.contains(&format!(r#"stepSize="{:?}""#, args.step)),
+        master.contains(&format!(
+            r#"stepSize="{:?}""#,
+            aab::demo::Settings::of(&aab::demo::SCENARIOS[0], &args).step
+        )),
         "{master}"
     );
 }
