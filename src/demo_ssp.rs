@@ -1,13 +1,14 @@
 //! The demo's system as a standard SSP: `aab demo --out DIR` writes `DIR/drop.ssp`, the `pid`
-//! case (RotorAMB `rotor` with ActiveAuxiliaryBearing `A` and `B`, PID on, the demo's failure
-//! time and `--set` values) with its default experiment (stop time, communication step, output
-//! interval), so that `aab simulate DIR/drop.ssp` repeats `DIR/pid.csv` bit for bit (with
+//! case of the `gentle` drop (RotorAMB `rotor` with ActiveAuxiliaryBearing `A` and `B`, PID on,
+//! the scenario's failure time and the demo's `--set` values) with its default experiment (stop
+//! time, communication step, output interval), so that `aab simulate DIR/drop.ssp` repeats
+//! `DIR/gentle-pid.csv` bit for bit (with
 //! `--record` of the demo's columns) and any SSP 1.0 tool opens it. The passive case is the same
 //! archive with `--set A.pid.enabled=false --set B.pid.enabled=false`.
 
 use std::path::{Path, PathBuf};
 
-use crate::demo::{case_spec, Case, DemoArgs};
+use crate::demo::{case_spec, Case, DemoArgs, Settings, SCENARIOS};
 use crate::error::{Error, Result};
 use crate::ssp_write::{describe, write_ssp, Experiment, SspFiles};
 use crate::system::VarRef;
@@ -15,9 +16,15 @@ use crate::system::VarRef;
 /// The SSD's system name.
 pub const NAME: &str = "drop";
 
-/// The SSD, SSVs and FMUs of the demo's `pid` case.
+/// The SSD, SSVs and FMUs of the `pid` case of the demo's `gentle` drop.
 pub fn files(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<SspFiles> {
-    let mut spec = case_spec(Case::Pid, rotor, bearing, args.failure_time);
+    let gentle = &SCENARIOS[0];
+    let settings = Settings::of(gentle, args);
+    let mut spec = case_spec(Case::Pid, rotor, bearing, settings.failure_time);
+    for (k, v) in gentle.rotor {
+        spec.parameters
+            .push((VarRef::parse(&format!("rotor.{k}"))?, v.to_string()));
+    }
     // The demo's --set values, as its runs take them (NAME rotor, A or B).
     for s in &args.sets {
         let (k, v) = s
@@ -27,9 +34,9 @@ pub fn files(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<SspFiles> 
     }
     let exp = Experiment {
         start_time: 0.0,
-        stop_time: args.stop_time,
-        step: Some(args.step),
-        output_interval: Some(args.output_interval),
+        stop_time: settings.stop_time,
+        step: Some(settings.step),
+        output_interval: Some(settings.output_interval),
     };
     describe(NAME, &spec, &exp)
 }

@@ -3,13 +3,17 @@
 
 pub mod cli;
 pub mod demo;
+pub mod demo_figures;
+pub mod demo_report;
 pub mod demo_ssp;
 pub mod error;
 pub mod figures;
 pub mod fmu;
 pub mod master;
+pub mod metrics;
 pub mod output;
 pub mod plot;
 pub mod ssp;
 pub mod ssp_write;
+pub mod summary;
 pub mod system;

@@ -102,6 +102,11 @@ pub struct System {
     pub parameters: Vec<(usize, u32, VarType, Value)>,
 }
 
+/// Two unit factors within this relative distance are the same factor: they are decimal
+/// literals of modelDescription files (1e-3 written as 0.001 or 1.0E-3 parses to the same double,
+/// but a factor computed by an exporter may carry round-off of a few ulps).
+const UNIT_FACTOR_RTOL: f64 = 1e-12;
+
 fn units_compatible(
     a_md: &ModelDescription,
     a: Option<&str>,
@@ -115,7 +120,7 @@ fn units_compatible(
             match (a_md.unit_definition(x), b_md.unit_definition(y)) {
                 (Some(ux), Some(uy)) if ux.has_base_unit && uy.has_base_unit => {
                     ux.exponents == uy.exponents
-                        && (ux.factor - uy.factor).abs() <= 1e-12 * ux.factor.abs()
+                        && (ux.factor - uy.factor).abs() <= UNIT_FACTOR_RTOL * ux.factor.abs()
                         && ux.offset == uy.offset
                 }
                 _ => false,
@@ -326,6 +331,22 @@ impl System {
             )));
         }
         Ok((ci, v.value_reference, v.ty))
+    }
+
+    /// The value `NAME.VAR` starts the run with, as a number: the last value given for it
+    /// (`parameters`), else its start value in the model description.
+    pub fn initial_f64(&self, r: &VarRef) -> Option<f64> {
+        let ci = self.component_index(&r.component)?;
+        let v = self.components[ci].md().variable(&r.variable)?;
+        match self
+            .parameters
+            .iter()
+            .rev()
+            .find(|(c, vr, _, _)| *c == ci && *vr == v.value_reference)
+        {
+            Some((_, _, _, value)) => Some(value.as_f64()),
+            None => v.start.as_deref()?.trim().parse().ok(),
+        }
     }
 
     /// Every scalar output of every component, in component and declaration order.

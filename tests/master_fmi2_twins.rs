@@ -12,7 +12,15 @@ fn demo(out: &Path, fmu_dir: &Path) {
     let o = aab()
         .args(["demo", "--out", out.to_str().unwrap()])
         .args(["--fmu-dir", fmu_dir.to_str().unwrap()])
-        .args(["--failure-time", "0.002", "--stop-time", "0.02", "--quiet"])
+        .args([
+            "--scenario",
+            "gentle",
+            "--failure-time",
+            "0.002",
+            "--stop-time",
+            "0.02",
+        ])
+        .arg("--quiet")
         .output()
         .unwrap();
     assert!(o.status.success(), "{}: {}", fmu_dir.display(), stderr(&o));
@@ -28,14 +36,14 @@ fn demo_with_the_fmi2_twins_is_the_fmi3_demo_bit_for_bit() {
     demo(&d3, &repo().join("target/fmu"));
     demo(&d2, &repo().join("target/fmu/fmi2"));
     for case in ["rigid", "passive", "pid"] {
-        let a = std::fs::read_to_string(d3.join(format!("{case}.csv"))).unwrap();
-        let b = std::fs::read_to_string(d2.join(format!("{case}.csv"))).unwrap();
+        let a = std::fs::read_to_string(d3.join(format!("gentle-{case}.csv"))).unwrap();
+        let b = std::fs::read_to_string(d2.join(format!("gentle-{case}.csv"))).unwrap();
         assert_eq!(a.lines().count(), 2002, "{case}");
         assert!(
             a == b,
             "{case}: the FMI 2.0 twins differ from the FMI 3.0 FMUs"
         );
-        let (h, rows) = read_csv(&d2.join(format!("{case}.csv")));
+        let (h, rows) = read_csv(&d2.join(format!("gentle-{case}.csv")));
         let f = column(&h, &rows, "rotor.auxBearingA.contactForce.y");
         assert!(
             f.iter().any(|&v| v != 0.0),

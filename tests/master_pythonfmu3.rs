@@ -43,26 +43,8 @@ fn bearing_alone(dir: &Path, bearing: &Path, force_y: f64) -> f64 {
 #[test]
 fn pythonfmu3_rotor_rests_on_the_active_auxiliary_bearing() {
     let d = scratch("pythonfmu3");
-    let py = venv_python();
     let bearing = project_fmu("ActiveAuxiliaryBearing");
-    std::fs::copy(
-        repo().join("tests/master_support/pyrotor.py"),
-        d.join("pyrotor.py"),
-    )
-    .unwrap();
-    let o = std::process::Command::new(&py)
-        .current_dir(&d)
-        .args(["-m", "pythonfmu3", "build", "-f", "pyrotor.py", "-d"])
-        .arg(&d)
-        .output()
-        .unwrap();
-    assert!(
-        o.status.success(),
-        "pythonfmu3 build failed: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let rotor = d.join("PyRotor.fmu");
-    assert!(rotor.is_file());
+    let rotor = pythonfmu3_rotor(&d);
 
     let (mass, g, clearance, kc) = (10.0, 9.81, 0.5e-3, 2.0e7);
     let weight = mass * g;

@@ -25,7 +25,15 @@ fn drop_ssp_repeats_the_demo_bit_for_bit() {
     let d = scratch("drop_ssp");
     let o = aab()
         .args(["demo", "--out", d.to_str().unwrap()])
-        .args(["--failure-time", "0.002", "--stop-time", "0.02", "--quiet"])
+        .args([
+            "--scenario",
+            "gentle",
+            "--failure-time",
+            "0.002",
+            "--stop-time",
+            "0.02",
+        ])
+        .arg("--quiet")
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
@@ -43,7 +51,7 @@ fn drop_ssp_repeats_the_demo_bit_for_bit() {
             ][..],
         ),
     ] {
-        let demo_csv = d.join(format!("{case}.csv"));
+        let demo_csv = d.join(format!("gentle-{case}.csv"));
         let out = d.join(format!("ssp-{case}.csv"));
         // No --stop-time, --step or --output-interval: the SSD's default experiment has them.
         let o = aab()
@@ -75,8 +83,8 @@ fn drop_ssp_repeats_the_demo_bit_for_bit() {
     }
     // The two cases differ, so the --set reached the SSV's parameters.
     assert_ne!(
-        std::fs::read_to_string(d.join("pid.csv")).unwrap(),
-        std::fs::read_to_string(d.join("passive.csv")).unwrap()
+        std::fs::read_to_string(d.join("gentle-pid.csv")).unwrap(),
+        std::fs::read_to_string(d.join("gentle-passive.csv")).unwrap()
     );
 }
 
@@ -127,7 +135,7 @@ fn drop_ssd_and_ssv_validate_against_the_ssp_schemas() {
     let d = scratch("drop_ssp_schema");
     let o = aab()
         .args(["demo", "--out", d.to_str().unwrap()])
-        .args(["--stop-time", "0.001", "--quiet"])
+        .args(["--scenario", "gentle", "--stop-time", "0.001", "--quiet"])
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
@@ -179,7 +187,15 @@ fn drop_ssp_of_the_fmi2_twins_with_an_enumeration() {
             "--fmu-dir",
             repo().join("target/fmu/fmi2").to_str().unwrap(),
         ])
-        .args(["--failure-time", "0.002", "--stop-time", "0.02", "--quiet"])
+        .args([
+            "--scenario",
+            "gentle",
+            "--failure-time",
+            "0.002",
+            "--stop-time",
+            "0.02",
+        ])
+        .arg("--quiet")
         .args([
             "--set",
             "A.controller=admittance",
@@ -225,14 +241,14 @@ fn drop_ssp_of_the_fmi2_twins_with_an_enumeration() {
     let o = aab()
         .arg("simulate")
         .arg(&ssp)
-        .args(record_flags(&d.join("pid.csv")))
+        .args(record_flags(&d.join("gentle-pid.csv")))
         .args(["--quiet", "--output", out.to_str().unwrap()])
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(
         std::fs::read_to_string(&out).unwrap()
-            == std::fs::read_to_string(d.join("pid.csv")).unwrap(),
+            == std::fs::read_to_string(d.join("gentle-pid.csv")).unwrap(),
         "simulate drop.ssp (FMI 2.0) differs from the demo"
     );
 }
@@ -291,7 +307,14 @@ fn fmpy_ssp_simulator_runs_drop_ssp_like_aab() {
             "--fmu-dir",
             repo().join("target/fmu/fmi2").to_str().unwrap(),
         ])
-        .args(["--failure-time", "0.002005", "--stop-time", "0.02"])
+        .args([
+            "--scenario",
+            "gentle",
+            "--failure-time",
+            "0.002005",
+            "--stop-time",
+            "0.02",
+        ])
         .args(["--step", "1e-5", "--output-interval", "1e-5", "--quiet"])
         .output()
         .unwrap();
@@ -397,7 +420,10 @@ fn omsimulator_refused_drop_ssp_without_its_master_annotation() {
     let master = &system[ann..];
     assert!(master.contains("<oms:FixedStepMaster"), "{master}");
     assert!(
-        master.contains(&format!(r#"stepSize="{:?}""#, args.step)),
+        master.contains(&format!(
+            r#"stepSize="{:?}""#,
+            aab::demo::Settings::of(&aab::demo::SCENARIOS[0], &args).step
+        )),
         "{master}"
     );
 }

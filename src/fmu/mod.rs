@@ -18,6 +18,7 @@ pub mod elf;
 pub mod instance;
 mod log;
 pub mod model_description;
+pub mod python_env;
 pub mod value;
 
 pub use instance::{Fmu, Instance, StepOutcome};
