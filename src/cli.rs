@@ -357,6 +357,6 @@ pub fn run(cli: Cli) -> Result<()> {
             print!("{md}");
             Ok(())
         }
-        Command::Figures { out } => crate::figures::run(&out),
+        Command::Figures { out } => crate::figures::run(&out, &mut |line| eprintln!("{line}")),
     }
 }

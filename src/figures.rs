@@ -6,7 +6,9 @@ use std::path::Path;
 use crate::error::{Error, Result};
 use crate::plot::{render_png, write_figure_csv};
 
-pub fn run(out: &Path) -> Result<()> {
+/// Writes every figure, telling `progress` a line per figure and one at the end (the CLI prints
+/// them; the library does not).
+pub fn run(out: &Path, progress: &mut dyn FnMut(String)) -> Result<()> {
     std::fs::create_dir_all(out).map_err(|e| Error::write(out, e))?;
     let figs = aab_bearing_studies::figures::all_figures()
         .map_err(|e| Error::system(format!("the bearing figures: {e}")))?;
@@ -16,8 +18,8 @@ pub fn run(out: &Path) -> Result<()> {
     for fig in figs {
         write_figure_csv(&fig, &out.join(format!("{}.csv", fig.id)))?;
         render_png(&fig, &out.join(format!("{}.png", fig.id)))?;
-        eprintln!("aab figures: {} ({})", fig.id, fig.title);
+        progress(format!("aab figures: {} ({})", fig.id, fig.title));
     }
-    eprintln!("aab figures: wrote {}", out.display());
+    progress(format!("aab figures: wrote {}", out.display()));
     Ok(())
 }
