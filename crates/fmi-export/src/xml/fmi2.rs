@@ -8,10 +8,10 @@
 //! is index 1).
 
 use super::{
-    causality, close, empty, enumeration_types, finish, initial, initial_unknowns, open, outputs,
-    real, start_document, unit_definitions, variability,
+    close, common_attributes, empty, enumeration_items, enumeration_types, finish,
+    initial_unknowns, log_categories_and_experiment, open, outputs, start_document,
+    type_attributes, unit_definitions,
 };
-use crate::logging::LogCategory;
 use crate::variables::{Kind, TIME_VR};
 use crate::{instantiation_token, Model};
 
@@ -66,45 +66,13 @@ pub fn model_description<M: Model>() -> String {
         for (name, items) in enums {
             open(&mut w, "SimpleType", &[("name", name.into())]);
             open(&mut w, "Enumeration", &[]);
-            for (value, item, description) in items {
-                empty(
-                    &mut w,
-                    "Item",
-                    &[
-                        ("name", (*item).into()),
-                        ("value", value.to_string()),
-                        ("description", (*description).into()),
-                    ],
-                );
-            }
+            enumeration_items(&mut w, items);
             close(&mut w, "Enumeration");
             close(&mut w, "SimpleType");
         }
         close(&mut w, "TypeDefinitions");
     }
-
-    open(&mut w, "LogCategories", &[]);
-    for c in LogCategory::ALL {
-        empty(
-            &mut w,
-            "Category",
-            &[
-                ("name", c.name().into()),
-                ("description", c.description().into()),
-            ],
-        );
-    }
-    close(&mut w, "LogCategories");
-
-    empty(
-        &mut w,
-        "DefaultExperiment",
-        &[
-            ("startTime", real(info.default_start)),
-            ("stopTime", real(info.default_stop)),
-            ("stepSize", real(info.default_step)),
-        ],
-    );
+    log_categories_and_experiment(&mut w, info);
 
     open(&mut w, "ModelVariables", &[]);
     open(
@@ -121,73 +89,20 @@ pub fn model_description<M: Model>() -> String {
     empty(&mut w, "Real", &[("unit", "s".into())]);
     close(&mut w, "ScalarVariable");
     for v in vars {
-        let mut attrs: Vec<(&str, String)> = vec![
-            ("name", v.name.into()),
-            ("valueReference", v.vr.to_string()),
-            ("description", v.description.into()),
-            ("causality", causality(v.causality).into()),
-            ("variability", variability(v.variability).into()),
-        ];
-        if let Some(i) = v.initial {
-            attrs.push(("initial", initial(i).into()));
-        }
-        let start = v.has_start();
-        let mut typed: Vec<(&str, String)> = Vec::new();
+        let mut typed = type_attributes(v, &defaults);
         let element = match &v.kind {
-            Kind::Float64 {
-                unit,
-                min,
-                max,
-                get,
-                ..
-            } => {
-                if let Some(u) = unit {
-                    typed.push(("unit", (*u).into()));
-                }
-                if let Some(m) = min {
-                    typed.push(("min", real(*m)));
-                }
-                if let Some(m) = max {
-                    typed.push(("max", real(*m)));
-                }
-                if start {
-                    typed.push(("start", real(get(&defaults))));
-                }
-                "Real"
-            }
-            Kind::Int32 { min, max, get, .. } => {
-                if let Some(m) = min {
-                    typed.push(("min", m.to_string()));
-                }
-                if let Some(m) = max {
-                    typed.push(("max", m.to_string()));
-                }
-                if start {
-                    typed.push(("start", get(&defaults).to_string()));
-                }
-                "Integer"
-            }
-            Kind::Enumeration { type_name, get, .. } => {
-                typed.push(("declaredType", (*type_name).into()));
-                if start {
-                    typed.push(("start", get(&defaults).to_string()));
-                }
-                "Enumeration"
-            }
-            Kind::Boolean { get, .. } => {
-                if start {
-                    typed.push(("start", get(&defaults).to_string()));
-                }
-                "Boolean"
-            }
+            Kind::Float64 { .. } => "Real",
+            Kind::Int32 { .. } => "Integer",
+            Kind::Enumeration { .. } => "Enumeration",
+            Kind::Boolean { .. } => "Boolean",
             Kind::String { get, .. } => {
-                if start {
+                if v.has_start() {
                     typed.push(("start", get(&defaults)));
                 }
                 "String"
             }
         };
-        open(&mut w, "ScalarVariable", &attrs);
+        open(&mut w, "ScalarVariable", &common_attributes(v));
         empty(&mut w, element, &typed);
         close(&mut w, "ScalarVariable");
     }

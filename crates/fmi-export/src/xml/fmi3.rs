@@ -1,10 +1,10 @@
 //! FMI 3.0 `modelDescription.xml` (FMI 3.0 §2.4).
 
 use super::{
-    causality, close, empty, enumeration_types, finish, initial, initial_unknowns, open, outputs,
-    real, start_document, unit_definitions, variability,
+    close, common_attributes, empty, enumeration_items, enumeration_types, finish,
+    initial_unknowns, log_categories_and_experiment, open, outputs, real, start_document,
+    type_attributes, unit_definitions,
 };
-use crate::logging::LogCategory;
 use crate::variables::{Kind, TIME_VR};
 use crate::{instantiation_token, Model};
 
@@ -56,44 +56,12 @@ pub fn model_description<M: Model>() -> String {
         open(&mut w, "TypeDefinitions", &[]);
         for (name, items) in enums {
             open(&mut w, "EnumerationType", &[("name", name.into())]);
-            for (value, item, description) in items {
-                empty(
-                    &mut w,
-                    "Item",
-                    &[
-                        ("name", (*item).into()),
-                        ("value", value.to_string()),
-                        ("description", (*description).into()),
-                    ],
-                );
-            }
+            enumeration_items(&mut w, items);
             close(&mut w, "EnumerationType");
         }
         close(&mut w, "TypeDefinitions");
     }
-
-    open(&mut w, "LogCategories", &[]);
-    for c in LogCategory::ALL {
-        empty(
-            &mut w,
-            "Category",
-            &[
-                ("name", c.name().into()),
-                ("description", c.description().into()),
-            ],
-        );
-    }
-    close(&mut w, "LogCategories");
-
-    empty(
-        &mut w,
-        "DefaultExperiment",
-        &[
-            ("startTime", real(info.default_start)),
-            ("stopTime", real(info.default_stop)),
-            ("stepSize", real(info.default_step)),
-        ],
-    );
+    log_categories_and_experiment(&mut w, info);
 
     open(&mut w, "ModelVariables", &[]);
     empty(
@@ -109,66 +77,15 @@ pub fn model_description<M: Model>() -> String {
         ],
     );
     for v in vars {
-        let mut attrs: Vec<(&str, String)> = vec![
-            ("name", v.name.into()),
-            ("valueReference", v.vr.to_string()),
-            ("description", v.description.into()),
-            ("causality", causality(v.causality).into()),
-            ("variability", variability(v.variability).into()),
-        ];
-        if let Some(i) = v.initial {
-            attrs.push(("initial", initial(i).into()));
-        }
-        let start = v.has_start();
+        let mut attrs = common_attributes(v);
+        attrs.extend(type_attributes(v, &defaults));
         let element = match &v.kind {
-            Kind::Float64 {
-                unit,
-                min,
-                max,
-                get,
-                ..
-            } => {
-                if let Some(u) = unit {
-                    attrs.push(("unit", (*u).into()));
-                }
-                if let Some(m) = min {
-                    attrs.push(("min", real(*m)));
-                }
-                if let Some(m) = max {
-                    attrs.push(("max", real(*m)));
-                }
-                if start {
-                    attrs.push(("start", real(get(&defaults))));
-                }
-                "Float64"
-            }
-            Kind::Int32 { min, max, get, .. } => {
-                if let Some(m) = min {
-                    attrs.push(("min", m.to_string()));
-                }
-                if let Some(m) = max {
-                    attrs.push(("max", m.to_string()));
-                }
-                if start {
-                    attrs.push(("start", get(&defaults).to_string()));
-                }
-                "Int32"
-            }
-            Kind::Enumeration { type_name, get, .. } => {
-                attrs.push(("declaredType", (*type_name).into()));
-                if start {
-                    attrs.push(("start", get(&defaults).to_string()));
-                }
-                "Enumeration"
-            }
-            Kind::Boolean { get, .. } => {
-                if start {
-                    attrs.push(("start", get(&defaults).to_string()));
-                }
-                "Boolean"
-            }
+            Kind::Float64 { .. } => "Float64",
+            Kind::Int32 { .. } => "Int32",
+            Kind::Enumeration { .. } => "Enumeration",
+            Kind::Boolean { .. } => "Boolean",
             Kind::String { get, .. } => {
-                if start {
+                if v.has_start() {
                     open(&mut w, "String", &attrs);
                     empty(&mut w, "Start", &[("value", get(&defaults))]);
                     close(&mut w, "String");

@@ -7,8 +7,10 @@ pub mod fmi3;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
+use crate::logging::LogCategory;
 use crate::units;
 use crate::variables::{Causality, Initial, Kind, Variability, Variable};
+use crate::ModelInfo;
 
 pub use fmi2::model_description as model_description_fmi2;
 pub use fmi3::model_description;
@@ -150,4 +152,117 @@ pub(crate) fn initial_unknowns<M>(vars: &[Variable<M>]) -> impl Iterator<Item = 
             Causality::Output | Causality::CalculatedParameter
         ) && v.effective_initial() != Some(Initial::Exact)
     })
+}
+
+/// The `Item`s of one enumeration type (the same element in both versions).
+pub(crate) fn enumeration_items(w: &mut W, items: Items) {
+    for (value, item, description) in items {
+        empty(
+            w,
+            "Item",
+            &[
+                ("name", (*item).into()),
+                ("value", value.to_string()),
+                ("description", (*description).into()),
+            ],
+        );
+    }
+}
+
+/// `<LogCategories>` and `<DefaultExperiment>`, which both versions write alike and in this
+/// order.
+pub(crate) fn log_categories_and_experiment(w: &mut W, info: &ModelInfo) {
+    open(w, "LogCategories", &[]);
+    for c in LogCategory::ALL {
+        empty(
+            w,
+            "Category",
+            &[
+                ("name", c.name().into()),
+                ("description", c.description().into()),
+            ],
+        );
+    }
+    close(w, "LogCategories");
+    empty(
+        w,
+        "DefaultExperiment",
+        &[
+            ("startTime", real(info.default_start)),
+            ("stopTime", real(info.default_stop)),
+            ("stepSize", real(info.default_step)),
+        ],
+    );
+}
+
+/// The attributes every variable has in both versions: name, value reference, description,
+/// causality, variability and, where set, initial.
+pub(crate) fn common_attributes<M>(v: &Variable<M>) -> Vec<(&'static str, String)> {
+    let mut attrs: Vec<(&str, String)> = vec![
+        ("name", v.name.into()),
+        ("valueReference", v.vr.to_string()),
+        ("description", v.description.into()),
+        ("causality", causality(v.causality).into()),
+        ("variability", variability(v.variability).into()),
+    ];
+    if let Some(i) = v.initial {
+        attrs.push(("initial", initial(i).into()));
+    }
+    attrs
+}
+
+/// The type-specific attributes (unit, min, max, declaredType, start) of a variable, with the
+/// start read from the default model; FMI 3.0 puts them on the typed element, FMI 2.0 on the
+/// typed child of `ScalarVariable`.
+pub(crate) fn type_attributes<M>(v: &Variable<M>, defaults: &M) -> Vec<(&'static str, String)> {
+    let start = v.has_start();
+    let mut a: Vec<(&str, String)> = Vec::new();
+    match &v.kind {
+        Kind::Float64 {
+            unit,
+            min,
+            max,
+            get,
+            ..
+        } => {
+            if let Some(u) = unit {
+                a.push(("unit", (*u).into()));
+            }
+            if let Some(m) = min {
+                a.push(("min", real(*m)));
+            }
+            if let Some(m) = max {
+                a.push(("max", real(*m)));
+            }
+            if start {
+                a.push(("start", real(get(defaults))));
+            }
+        }
+        Kind::Int32 { min, max, get, .. } => {
+            if let Some(m) = min {
+                a.push(("min", m.to_string()));
+            }
+            if let Some(m) = max {
+                a.push(("max", m.to_string()));
+            }
+            if start {
+                a.push(("start", get(defaults).to_string()));
+            }
+        }
+        Kind::Enumeration { type_name, get, .. } => {
+            a.push(("declaredType", (*type_name).into()));
+            if start {
+                a.push(("start", get(defaults).to_string()));
+            }
+        }
+        Kind::Boolean { get, .. } => {
+            if start {
+                a.push(("start", get(defaults).to_string()));
+            }
+        }
+        // A String's start is an element in FMI 3.0 and an attribute in FMI 2.0: each
+        // generator writes it.
+        Kind::String { .. } => {}
+    }
+    a
 }
