@@ -97,10 +97,12 @@ fn definitions() -> String {
          last {:.0} % of the time after the failure. Backward whirl: a sustained rub whose orbit \
          about the bearing turns against the spin (whirl rate below {} rad/s). Rigid: bearing \
          displacement inputs held at 0. Peak bearing travel: the largest |x_b| of A and B (the \
-         stroke is 100 µm; past it the bearing meets its housing end stop).",
+         paper's design stroke is 100 µm; the housing end stop is at {:.0} µm along each axis, \
+         endStop.travel).",
         SUSTAINED_RUB_SHARE * 100.0,
         TAIL_SHARE * 100.0,
-        BACKWARD_WHIRL_RATE
+        BACKWARD_WHIRL_RATE,
+        aab_bearing::BearingParams::default().end_stop.travel * 1e6
     )
 }
 
