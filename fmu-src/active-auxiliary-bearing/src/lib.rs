@@ -3,7 +3,9 @@
 
 use std::sync::OnceLock;
 
-use aab_bearing::{ActiveAuxiliaryBearing, BearingError, BearingInput, BearingParams, Controller};
+use aab_bearing::{
+    ActiveAuxiliaryBearing, BearingError, BearingInput, BearingOutput, BearingParams, Controller,
+};
 use aab_fmi_export::{Causality, Kind, Model, ModelError, ModelInfo, Variability, Variable};
 use serde::{Deserialize, Serialize};
 
@@ -19,6 +21,9 @@ pub struct Bearing {
     /// Wave ringing takes the pressure to zero many times an episode, so later times are not
     /// repeated.
     cavitating: bool,
+    /// The outputs at the current communication point, computed once when the state changes
+    /// (`engine.output()` evaluates every output at once; an importer reads several per step).
+    output: BearingOutput,
 }
 
 impl Clone for Bearing {
@@ -28,6 +33,7 @@ impl Clone for Bearing {
             input: self.input,
             engine: self.engine.clone(),
             cavitating: self.cavitating,
+            output: self.output,
         }
     }
 
@@ -37,6 +43,7 @@ impl Clone for Bearing {
         self.input = src.input;
         self.engine.clone_from(&src.engine);
         self.cavitating = src.cavitating;
+        self.output = src.output;
     }
 }
 
@@ -48,6 +55,7 @@ impl Default for Bearing {
         Bearing {
             params,
             input: BearingInput::default(),
+            output: engine.output(),
             engine,
             cavitating: false,
         }
@@ -88,7 +96,12 @@ impl Bearing {
         }
         self.engine
             .validate_state()
-            .or_else(|e| refuse(e.to_string()))
+            .or_else(|e| refuse(e.to_string()))?;
+        // The kept outputs are a function of the state: any other value is a corruption.
+        if self.output != self.engine.output() {
+            return refuse("the kept outputs differ from those of the state".into());
+        }
+        Ok(())
     }
 }
 
@@ -116,7 +129,7 @@ impl Model for Bearing {
     /// `ActiveAuxiliaryBearing::step` restores its state on failure, and nothing else changes
     /// in a step (test `a_failed_step_leaves_the_model_as_it_was`).
     const STEP_IS_ATOMIC: bool = true;
-    /// Outputs are read from the state at the communication point (`engine.output()`).
+    /// Outputs are those of the state at the communication point (kept in `output`).
     const DIRECT_FEEDTHROUGH: bool = false;
     fn validate_state(&self) -> Result<(), ModelError> {
         Bearing::validate_state(self)
@@ -132,11 +145,14 @@ impl Model for Bearing {
 
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
         self.engine = ActiveAuxiliaryBearing::new(&self.params).map_err(model_error)?;
+        self.output = self.engine.output();
         Ok(())
     }
 
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
-        self.engine.step(&self.input, h).map_err(model_error)
+        self.engine.step(&self.input, h).map_err(model_error)?;
+        self.output = self.engine.output();
+        Ok(())
     }
 
     fn take_warning(&mut self) -> Option<String> {
@@ -172,6 +188,7 @@ impl Model for Bearing {
 /// `fmi3ExitInitializationMode` decides.
 fn rebuild(m: &mut Bearing) {
     if let Ok(e) = ActiveAuxiliaryBearing::new(&m.params) {
+        m.output = e.output();
         m.engine = e;
     }
 }
@@ -347,50 +364,50 @@ fn table() -> Vec<Variable<Bearing>> {
             "displacement.x",
             "Auxiliary bearing displacement from its centred rest position, x",
             "m",
-            |m| m.engine.output().displacement[0],
+            |m| m.output.displacement[0],
         ),
         Variable::output(
             8,
             "displacement.y",
             "Auxiliary bearing displacement from its centred rest position, y (up)",
             "m",
-            |m| m.engine.output().displacement[1],
+            |m| m.output.displacement[1],
         ),
         Variable::output(
             9,
             "velocity.x",
             "Auxiliary bearing velocity, x",
             "m/s",
-            |m| m.engine.output().velocity[0],
+            |m| m.output.velocity[0],
         ),
         Variable::output(
             10,
             "velocity.y",
             "Auxiliary bearing velocity, y (up)",
             "m/s",
-            |m| m.engine.output().velocity[1],
+            |m| m.output.velocity[1],
         ),
-        stack_displacement(11, 0, |m| m.engine.output().actuator_displacement[0]),
-        stack_voltage(12, 0, |m| m.engine.output().voltage[0]),
-        stack_displacement(13, 1, |m| m.engine.output().actuator_displacement[1]),
-        stack_voltage(14, 1, |m| m.engine.output().voltage[1]),
-        stack_displacement(15, 2, |m| m.engine.output().actuator_displacement[2]),
-        stack_voltage(16, 2, |m| m.engine.output().voltage[2]),
-        stack_displacement(17, 3, |m| m.engine.output().actuator_displacement[3]),
-        stack_voltage(18, 3, |m| m.engine.output().voltage[3]),
+        stack_displacement(11, 0, |m| m.output.actuator_displacement[0]),
+        stack_voltage(12, 0, |m| m.output.voltage[0]),
+        stack_displacement(13, 1, |m| m.output.actuator_displacement[1]),
+        stack_voltage(14, 1, |m| m.output.voltage[1]),
+        stack_displacement(15, 2, |m| m.output.actuator_displacement[2]),
+        stack_voltage(16, 2, |m| m.output.voltage[2]),
+        stack_displacement(17, 3, |m| m.output.actuator_displacement[3]),
+        stack_voltage(18, 3, |m| m.output.voltage[3]),
         Variable::output(
             19,
             "controlForce.x",
             "Control signal u_c of the selected controller (eq. (18) for the PIDs), x",
             "N",
-            |m| m.engine.output().control_force[0],
+            |m| m.output.control_force[0],
         ),
         Variable::output(
             20,
             "controlForce.y",
             "Control signal u_c of the selected controller (eq. (18) for the PIDs), y",
             "N",
-            |m| m.engine.output().control_force[1],
+            |m| m.output.control_force[1],
         ),
         // Parameters.
         boolean!(
