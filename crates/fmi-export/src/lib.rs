@@ -7,13 +7,14 @@
 //! FMU-state snapshots and their checksummed serialisation ([`snapshot`]), and the generated
 //! `modelDescription.xml` of each version and the documentation ([`xml`], [`package`]).
 //!
-//! Modules, leaves first: [`mode`], [`logging`], [`units`], [`hash`], [`variables`] →
+//! Modules, leaves first: [`mode`], [`logging`], [`me`], [`units`], [`hash`], [`variables`] →
 //! [`snapshot`], [`xml`] → [`instance`] → [`ffi`], [`package`].
 
 pub mod ffi;
 pub mod hash;
 pub mod instance;
 pub mod logging;
+pub mod me;
 pub mod mode;
 pub mod package;
 pub mod snapshot;
@@ -23,6 +24,7 @@ pub mod xml;
 
 pub use instance::{Instance, StepResult};
 pub use logging::{LogCategory, LogSink};
+pub use me::{ContinuousState, EventIndicator, EventUpdate, ModelExchange};
 pub use mode::Mode;
 pub use variables::{check_table, BaseType, Causality, Initial, Kind, Variability, Variable};
 
@@ -106,6 +108,43 @@ pub trait Model:
     /// values). Called before a deserialized state is accepted.
     fn validate_state(&self) -> Result<(), ModelError> {
         Ok(())
+    }
+
+    // Model Exchange. A model that offers it returns its declaration from `model_exchange` and
+    // implements the methods below; the core calls them only on an instance made by
+    // InstantiateModelExchange, after ExitInitializationMode, with slices of the declared
+    // lengths and finite values (it checks both first).
+
+    /// The continuous states and event indicators; `None`: Co-Simulation only.
+    fn model_exchange() -> Option<&'static ModelExchange> {
+        None
+    }
+    /// The state dimension these parameters give (checked against the declaration after
+    /// `exit_initialization`).
+    fn n_continuous_states(&self) -> usize {
+        0
+    }
+    /// The continuous states x, in the declared order and units.
+    fn continuous_states(&self, _x: &mut [f64]) {}
+    /// Sets x (`fmi3SetContinuousStates`); a refusal leaves the model as it was.
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), ModelError> {
+        Err(ModelError::Fatal("Model Exchange is not offered".into()))
+    }
+    /// ẋ = f(t, x, u, mode) at the model's states and inputs, its discrete modes frozen.
+    fn derivatives(&self, _t: f64, _dx: &mut [f64]) -> Result<(), ModelError> {
+        Err(ModelError::Fatal("Model Exchange is not offered".into()))
+    }
+    /// The event indicators z at the model's states and inputs.
+    fn event_indicators(&self, _t: f64, _z: &mut [f64]) -> Result<(), ModelError> {
+        Err(ModelError::Fatal("Model Exchange is not offered".into()))
+    }
+    /// Event Mode at time t: switch the discrete modes to those the states call for.
+    fn update_discrete_states(&mut self, _t: f64) -> Result<EventUpdate, ModelError> {
+        Err(ModelError::Fatal("Model Exchange is not offered".into()))
+    }
+    /// An integrator step to t was accepted; `true` asks for Event Mode.
+    fn completed_integrator_step(&mut self, _t: f64) -> Result<bool, ModelError> {
+        Ok(false)
     }
 }
 
