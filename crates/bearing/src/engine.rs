@@ -41,6 +41,9 @@ pub const EVENT_LEVELS: usize = 8;
 pub const H_LADDER_MIN: f64 = 1.0e-9;
 /// Levels of the shared ladder that covers one-off steps (pieces down to 5 µs / 2^30).
 pub const LADDER_LEVELS: usize = 30;
+/// Vapour pressure p_v of the fluid [Pa] (absolute; 0 to the model's accuracy: the oil's is a
+/// few Pa against a static line pressure of MPa).
+pub const VAPOUR_PRESSURE: f64 = 0.0;
 /// Discretisation slots per engine: the ladder, the master's typical step and two others.
 const CACHE_SLOTS: usize = 4;
 
@@ -156,14 +159,14 @@ struct Snapshot {
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(into = "Snapshot", try_from = "Snapshot")]
 pub struct ActiveAuxiliaryBearing {
-    params: BearingParams,
+    pub(crate) params: BearingParams,
     /// Immutable after `new`; shared by clones.
-    model: Arc<AxisModel>,
-    state: [Vec<f64>; 2],
+    pub(crate) model: Arc<AxisModel>,
+    pub(crate) state: [Vec<f64>; 2],
     /// Vapour cavity volume at each line node [m³], line L's nodes then line R's, per axis
     /// (all zero while no node has reached the vapour pressure).
-    cavity: [Vec<f64>; 2],
-    mode: [Regime; 2],
+    pub(crate) cavity: [Vec<f64>; 2],
+    pub(crate) mode: [Regime; 2],
     /// Play-operator output (effective voltage) per axis and side [V].
     hysteresis_voltage: [[f64; 2]; 2],
     /// Canonical substep of the last step [s] (0: none yet): a step that repeats it is a
@@ -607,7 +610,7 @@ impl ActiveAuxiliaryBearing {
         let m = &self.model;
         let l = &m.layout;
         let p0 = m.static_pressure();
-        let p_v = 0.0;
+        let p_v = VAPOUR_PRESSURE;
         let x = &mut self.state[axis];
         let cav = &mut self.cavity[axis];
         let mut changed = false;

@@ -7,13 +7,15 @@
 #![allow(clippy::needless_range_loop)]
 
 // Leaf first: parameters; the line and the laws; the time-domain model and its exact
-// discretisation; the engine; the frequency response. Design studies are `aab-bearing-studies`.
+// discretisation; the engine; the hybrid ODE over the engine's state (Model Exchange); the
+// frequency response. Design studies are `aab-bearing-studies`.
 pub mod engine;
 pub mod error;
 pub mod frf;
 pub mod law;
 pub mod line;
 pub mod model;
+pub mod ode;
 pub mod params;
 pub mod zoh;
 

@@ -20,6 +20,7 @@ use crate::line::{sections, Section};
 use crate::params::BearingParams;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
 
 /// Number of inputs of the axis model: `[f_c, d_L, d_R, 1]`.
 pub const N_INPUTS: usize = 4;
@@ -179,6 +180,31 @@ pub struct AxisModel {
     pub scale: Vec<f64>,
     /// The selected controller's linear law (used when `pid.enabled`), see [`crate::control`].
     pub law: LinearLaw,
+    /// [`AxisModel::continuous_physical`] of each regime, built on first use (the hybrid ODE,
+    /// [`crate::ode`], evaluates it at every derivative).
+    physical: PhysicalCache,
+}
+
+/// The physical (A, B) of each regime, by [`Regime::index`]. A cache of a function of the
+/// model's parameters: two models are equal whatever their caches hold.
+#[derive(Clone, Default)]
+struct PhysicalCache(Vec<OnceLock<(DMatrix<f64>, DMatrix<f64>)>>);
+
+impl PartialEq for PhysicalCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for PhysicalCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let built = self.0.iter().filter(|c| c.get().is_some()).count();
+        write!(
+            f,
+            "PhysicalCache({built} of {} regimes built)",
+            self.0.len()
+        )
+    }
 }
 
 impl AxisModel {
@@ -227,7 +253,13 @@ impl AxisModel {
             layout,
             scale,
             law,
+            physical: PhysicalCache((0..Regime::COUNT).map(|_| OnceLock::new()).collect()),
         }
+    }
+
+    /// [`AxisModel::continuous_physical`] of `mode`, built once per model and regime.
+    pub fn physical(&self, mode: Regime) -> &(DMatrix<f64>, DMatrix<f64>) {
+        self.physical.0[mode.index()].get_or_init(|| self.continuous_physical(mode))
     }
 
     /// Physical value of state `i` from the scaled state ξ.

@@ -1,0 +1,332 @@
+//! The bearing as a hybrid ODE (Model Exchange): continuous states, their derivatives and the
+//! event indicators of both axes, from the (A, B) of every regime that the stepping engine
+//! discretises ([`AxisModel::continuous_physical`]), with the regimes and the open vapour
+//! cavities as discrete states (docs/physics.md, section 11).
+//!
+//! State: axis x then axis y, each in the physical layout of [`crate::model`], except at the
+//! line nodes: node k's state is the equivalent pressure y_k = p_k − V_k/C_k (deviation from
+//! the static p_0; V_k its cavity volume, C_k its compliance), so that the ODE integrates
+//! C_k y_k = C_k p_k − V_k, the quantity the engine's cavity model conserves. While the node
+//! is liquid, p_k = y_k and V_k = 0; while its cavity is open (a discrete flag),
+//! p_k = p_v − p_0 is held and V_k = C_k (p_v − p_0 − y_k). Either way
+//! ẏ_k = (q_in − q_out)/C_k: no node row of A holds a node column.
+//!
+//! Within a mode (regimes and cavity flags frozen) ẋ = A(regime) x_e + B(regime) [f_c, d_L,
+//! d_R, 1], x_e the state with each open node's pressure held at p_v − p_0.
+//!
+//! Event indicators per axis ([`AXIS_INDICATORS`] then one per node of line L and of line R):
+//! N_L, N_R (plug contact forces N_0 + k_c δ; lifted off below 0), u_lin − U, u_lin + U
+//! (saturated above U, below −U), x_b − s_h, x_b + s_h (end stop beyond ±s_h) and
+//! y_k − (p_v − p_0) (p_k − p_v while liquid, −V_k/C_k while a cavity is open; a cavity below 0).
+//! An indicator whose mode cannot occur (controller off, end stop stiffness 0, cavitation off)
+//! is the constant 1.
+//!
+//! Every indicator is a function of the continuous state alone, not of the modes, so an event
+//! update moves none of them: the modes [`ActiveAuxiliaryBearing::ode_update`] derives from the
+//! state are a fixed point at once, and the continuous state is the same before and after
+//! (C·p − V and the mechanical states are continuous through every switch).
+//!
+//! Chattering (a mode that flips back at once). A switch of contact, end stop or cavity
+//! changes forces, i.e. second derivatives of its indicator: the first derivative
+//! (k_c (v_p ∓ v_b), v_b, (q_in − q_out)/C_k) is a function of the state and continuous
+//! through the switch, so a crossing with a nonzero slope leaves the state on the new side and
+//! the new mode cannot undo the switch at once; a grazing crossing (slope 0) switches back only
+//! after the finite time the new mode's forces need. The saturation is the one switch that
+//! changes its indicator's slope: saturated, the integrator stops (ż = 0), removing g_z x_b
+//! from du_lin/dt. Where the rest of the slope lies between 0 and that term, neither mode
+//! holds (a sliding motion on u_lin = ±U along which u_c = ±U and only z's rate is
+//! undetermined): each switch is then an event at the importer's root-finding resolution, as
+//! the engine's switches are at its 20 ns bisection grid, until the slope of the linear mode
+//! turns; both approximate the sliding solution, and the interval is bounded by the time the
+//! slope needs to change sign. No hysteresis band is added to any indicator: Model Exchange
+//! and Co-Simulation switch at the same state.
+//!
+//! The play operator of `piezo.hysteresis` is not part of the ODE
+//! ([`ActiveAuxiliaryBearing::ode_supported`] refuses it).
+
+use crate::engine::{ActiveAuxiliaryBearing, BearingInput, VAPOUR_PRESSURE};
+use crate::error::BearingError;
+use crate::model::N_INPUTS;
+use serde::{Deserialize, Serialize};
+
+/// Event indicators per axis before the line nodes: N_L, N_R, u_lin − U, u_lin + U,
+/// x_b − s_h, x_b + s_h.
+pub const AXIS_INDICATORS: usize = 6;
+
+/// The open vapour cavities of the ODE, a discrete state: per axis, one flag per node of
+/// line L then line R (the engine's order of cavity volumes).
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Cavities {
+    /// `open[axis][node]`: the node holds p_v with a cavity volume of C (p_v − p_0 − y).
+    pub open: [Vec<bool>; 2],
+}
+
+impl ActiveAuxiliaryBearing {
+    /// Whether the hybrid ODE represents these parameters: the play operator of
+    /// `piezo.hysteresis` has no ODE form here.
+    pub fn ode_supported(&self) -> Result<(), BearingError> {
+        if self.params.piezo.hysteresis {
+            return Err(BearingError::InvalidParameter {
+                name: "piezo.hysteresis",
+                value: 1.0,
+                reason: "the play operator is not part of the hybrid ODE of Model Exchange \
+                         (Co-Simulation models it)"
+                    .into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Number of continuous states, both axes.
+    pub fn ode_len(&self) -> usize {
+        2 * self.model.layout.n
+    }
+
+    /// Number of event indicators, both axes.
+    pub fn ode_indicator_len(&self) -> usize {
+        2 * (AXIS_INDICATORS + 2 * self.model.layout.nn)
+    }
+
+    /// Index of `i` in the ODE state if it is a line node: (axis-local node index into the
+    /// cavity vector, node compliance).
+    fn node_of(&self, i: usize) -> Option<(usize, f64)> {
+        let l = &self.model.layout;
+        [l.line_l, l.line_r]
+            .into_iter()
+            .enumerate()
+            .find(|&(_, ls)| (ls..ls + l.nn).contains(&i))
+            .map(|(side, ls)| (side * l.nn + i - ls, self.model.line.node_c[i - ls]))
+    }
+
+    /// The cavities open in the engine's state (V_k > 0).
+    pub fn cavities_open(&self) -> Cavities {
+        Cavities {
+            open: self
+                .cavity
+                .clone()
+                .map(|c| c.iter().map(|&v| v > 0.0).collect()),
+        }
+    }
+
+    /// The ODE state x of the engine's (state, cavity) representation.
+    pub fn ode_state(&self, x: &mut [f64]) {
+        let n = self.model.layout.n;
+        for axis in 0..2 {
+            let s = &self.state[axis];
+            for i in 0..n {
+                let mut v = self.model.ph(s, i);
+                if let Some((k, c)) = self.node_of(i) {
+                    v -= self.cavity[axis][k] / c;
+                }
+                x[axis * n + i] = v;
+            }
+        }
+    }
+
+    /// Checks `open` against this engine: its lengths, no cavity without `line.cavitation`, and
+    /// every node with a cavity volume flagged open (the representation of
+    /// [`Self::set_ode_state`]).
+    pub fn check_cavities(&self, open: &Cavities) -> Result<(), BearingError> {
+        let nodes = 2 * self.model.layout.nn;
+        for axis in 0..2 {
+            let name = ["x", "y"][axis];
+            let f = &open.open[axis];
+            if f.len() != nodes {
+                return Err(BearingError::InvalidState(format!(
+                    "cavity flags of axis {name}: {} entries, the lines have {nodes} nodes",
+                    f.len()
+                )));
+            }
+            if !self.params.line.cavitation && f.iter().any(|&o| o) {
+                return Err(BearingError::InvalidState(format!(
+                    "an open cavity on axis {name} with line.cavitation off"
+                )));
+            }
+            if let Some(k) = (0..nodes).find(|&k| self.cavity[axis][k] > 0.0 && !f[k]) {
+                return Err(BearingError::InvalidState(format!(
+                    "node {k} of axis {name} holds a cavity volume but is flagged liquid"
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// Sets the engine's (state, cavity) from the ODE state x and the cavity flags: a liquid
+    /// node has p = y and no cavity; an open one holds p_v with V = C (p_v − p_0 − y), or,
+    /// beyond its indicator's zero (V < 0, between a root and the event), p = y and no volume,
+    /// so the engine's state stays one that stepping reaches. The regimes are kept. A refusal
+    /// (wrong length, a non-finite entry) leaves the engine as it was.
+    pub fn set_ode_state(&mut self, x: &[f64], open: &Cavities) -> Result<(), BearingError> {
+        if x.len() != self.ode_len() {
+            return Err(BearingError::Numerical(format!(
+                "ODE state length {} does not match the model ({})",
+                x.len(),
+                self.ode_len()
+            )));
+        }
+        if let Some((i, &v)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(BearingError::NonFinite {
+                what: "state",
+                index: i,
+                value: v,
+            });
+        }
+        self.check_flag_lengths(open)?;
+        let n = self.model.layout.n;
+        let held = VAPOUR_PRESSURE - self.model.static_pressure();
+        for axis in 0..2 {
+            for i in 0..n {
+                let mut v = x[axis * n + i];
+                if let Some((k, c)) = self.node_of(i) {
+                    let volume = c * (held - v);
+                    let cav = &mut self.cavity[axis][k];
+                    *cav = 0.0;
+                    if open.open[axis][k] && volume > 0.0 {
+                        *cav = volume;
+                        v = held;
+                    }
+                }
+                self.state[axis][i] = v * self.model.scale[i];
+            }
+        }
+        Ok(())
+    }
+
+    fn check_flag_lengths(&self, open: &Cavities) -> Result<(), BearingError> {
+        let nodes = 2 * self.model.layout.nn;
+        match open.open.iter().position(|f| f.len() != nodes) {
+            Some(axis) => Err(BearingError::InvalidState(format!(
+                "cavity flags of axis {axis}: {} entries, the lines have {nodes} nodes",
+                open.open[axis].len()
+            ))),
+            None => Ok(()),
+        }
+    }
+
+    /// ẋ at the engine's state, regimes and the cavity flags frozen, inputs `input`
+    /// (ZOH-free: the inputs at this instant).
+    pub fn ode_derivatives(
+        &self,
+        open: &Cavities,
+        input: &BearingInput,
+        dx: &mut [f64],
+    ) -> Result<(), BearingError> {
+        self.check_flag_lengths(open)?;
+        let n = self.model.layout.n;
+        let held = VAPOUR_PRESSURE - self.model.static_pressure();
+        for axis in 0..2 {
+            let (a, b) = self.model.physical(self.mode[axis]);
+            let u: [f64; N_INPUTS] = [
+                input.contact_force[axis],
+                input.actuator_disturbance[2 * axis],
+                input.actuator_disturbance[2 * axis + 1],
+                1.0,
+            ];
+            let out = &mut dx[axis * n..(axis + 1) * n];
+            out.fill(0.0);
+            let s = &self.state[axis];
+            for j in 0..n {
+                let xj = match self.node_of(j) {
+                    Some((k, _)) if open.open[axis][k] => held,
+                    _ => self.model.ph(s, j),
+                };
+                for (o, &aij) in out.iter_mut().zip(a.column(j).iter()) {
+                    *o += aij * xj;
+                }
+            }
+            for (j, &uj) in u.iter().enumerate() {
+                for (o, &bij) in out.iter_mut().zip(b.column(j).iter()) {
+                    *o += bij * uj;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The event indicators at the engine's state (module docs for the list and signs).
+    pub fn ode_indicators(&self, z: &mut [f64]) {
+        let m = &self.model;
+        let l = &m.layout;
+        let p = &self.params;
+        let per_axis = AXIS_INDICATORS + 2 * l.nn;
+        let held = VAPOUR_PRESSURE - m.static_pressure();
+        for axis in 0..2 {
+            let s = &self.state[axis];
+            let zi = &mut z[axis * per_axis..(axis + 1) * per_axis];
+            let nf = m.contact_forces(s);
+            zi[0] = nf[0];
+            zi[1] = nf[1];
+            if p.pid.enabled {
+                let (u, lim) = (m.u_lin(s), m.u_limit());
+                zi[2] = u - lim;
+                zi[3] = u + lim;
+            } else {
+                zi[2] = 1.0;
+                zi[3] = 1.0;
+            }
+            if p.end_stop.stiffness != 0.0 {
+                let (xb, sh) = (m.ph(s, l.xb), p.end_stop.travel);
+                zi[4] = xb - sh;
+                zi[5] = xb + sh;
+            } else {
+                zi[4] = 1.0;
+                zi[5] = 1.0;
+            }
+            for (side, ls) in [l.line_l, l.line_r].into_iter().enumerate() {
+                for k in 0..l.nn {
+                    let j = side * l.nn + k;
+                    zi[AXIS_INDICATORS + j] = if p.line.cavitation {
+                        let y = m.ph(s, ls + k) - self.cavity[axis][j] / m.line.node_c[k];
+                        y - held
+                    } else {
+                        1.0
+                    };
+                }
+            }
+        }
+    }
+
+    /// Event update: the regimes ([`crate::model::AxisModel::regime_for`], iterated to its
+    /// fixed point) and the cavity flags (open where y < p_v − p_0, with `line.cavitation`)
+    /// that the state calls for; the engine's representation follows the new flags, the ODE
+    /// state is unchanged. Returns whether a mode changed.
+    pub fn ode_update(&mut self, open: &mut Cavities) -> Result<bool, BearingError> {
+        self.check_flag_lengths(open)?;
+        let m = &self.model;
+        let mut changed = false;
+        for axis in 0..2 {
+            let mut r = self.mode[axis];
+            // regime_for depends on the previous regime only through the saturation, whose
+            // next value is final after one pass; the bound is a guard, not a tolerance.
+            for _ in 0..4 {
+                let next = m.regime_for(&self.state[axis], r);
+                if next == r {
+                    break;
+                }
+                r = next;
+            }
+            changed |= r != self.mode[axis];
+            self.mode[axis] = r;
+        }
+        let mut x = vec![0.0; self.ode_len()];
+        self.ode_state(&mut x);
+        let n = m.layout.n;
+        let held = VAPOUR_PRESSURE - m.static_pressure();
+        let cavitation = self.params.line.cavitation;
+        let mut flipped = false;
+        for axis in 0..2 {
+            for i in 0..n {
+                if let Some((k, _)) = self.node_of(i) {
+                    let now = cavitation && x[axis * n + i] < held;
+                    flipped |= now != open.open[axis][k];
+                    open.open[axis][k] = now;
+                }
+            }
+        }
+        if flipped {
+            // The engine's (p, V) of a node follows its flag; y is unchanged.
+            self.set_ode_state(&x, open)?;
+        }
+        Ok(changed || flipped)
+    }
+}
