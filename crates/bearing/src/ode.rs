@@ -108,6 +108,15 @@ impl ActiveAuxiliaryBearing {
         }
     }
 
+    /// [`Self::cavities_open`] into `c`, reusing its vectors (after every step of a
+    /// Co-Simulation, where the flags follow the volumes).
+    pub fn cavities_open_into(&self, c: &mut Cavities) {
+        for (flags, volumes) in c.open.iter_mut().zip(&self.cavity) {
+            flags.clear();
+            flags.extend(volumes.iter().map(|&v| v > 0.0));
+        }
+    }
+
     /// The ODE state x of the engine's (state, cavity) representation.
     pub fn ode_state(&self, x: &mut [f64]) {
         let n = self.model.layout.n;

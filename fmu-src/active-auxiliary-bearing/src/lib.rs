@@ -1,12 +1,18 @@
 //! ActiveAuxiliaryBearing.fmu: the variable table and the model of one active auxiliary
 //! bearing (physics in `aab-bearing`, FMI glue in `aab-fmi-export`). Nothing else lives here.
 
+mod me;
+
 use std::sync::OnceLock;
 
+use aab_bearing::ode::Cavities;
 use aab_bearing::{
     ActiveAuxiliaryBearing, BearingError, BearingInput, BearingOutput, BearingParams, Controller,
 };
-use aab_fmi_export::{Causality, Kind, Model, ModelError, ModelInfo, Variability, Variable};
+use aab_fmi_export::{
+    Causality, EventUpdate, Kind, Model, ModelError, ModelExchange, ModelInfo, Variability,
+    Variable,
+};
 use serde::{Deserialize, Serialize};
 
 /// The FMU's whole state: parameters, the inputs last set, and the stepping engine.
@@ -24,6 +30,9 @@ pub struct Bearing {
     /// The outputs at the current communication point, computed once when the state changes
     /// (`engine.output()` evaluates every output at once; an importer reads several per step).
     output: BearingOutput,
+    /// The open vapour cavities, the discrete state of Model Exchange next to the engine's
+    /// regimes (`aab_bearing::ode`); in Co-Simulation those of the engine's cavity volumes.
+    cavities: Cavities,
 }
 
 impl Clone for Bearing {
@@ -34,6 +43,7 @@ impl Clone for Bearing {
             engine: self.engine.clone(),
             cavitating: self.cavitating,
             output: self.output,
+            cavities: self.cavities.clone(),
         }
     }
 
@@ -44,6 +54,7 @@ impl Clone for Bearing {
         self.engine.clone_from(&src.engine);
         self.cavitating = src.cavitating;
         self.output = src.output;
+        self.cavities.clone_from(&src.cavities);
     }
 }
 
@@ -56,6 +67,7 @@ impl Default for Bearing {
             params,
             input: BearingInput::default(),
             output: engine.output(),
+            cavities: engine.cavities_open(),
             engine,
             cavitating: false,
         }
@@ -101,7 +113,15 @@ impl Bearing {
         if self.output != self.engine.output() {
             return refuse("the kept outputs differ from those of the state".into());
         }
-        Ok(())
+        self.engine
+            .check_cavities(&self.cavities)
+            .or_else(|e| refuse(e.to_string()))
+    }
+
+    /// The Model Exchange discrete state of the engine's cavity volumes (after a step or a
+    /// rebuild of the engine).
+    fn sync_cavities(&mut self) {
+        self.engine.cavities_open_into(&mut self.cavities);
     }
 }
 
@@ -146,13 +166,37 @@ impl Model for Bearing {
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
         self.engine = ActiveAuxiliaryBearing::new(&self.params).map_err(model_error)?;
         self.output = self.engine.output();
+        self.sync_cavities();
         Ok(())
     }
 
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
         self.engine.step(&self.input, h).map_err(model_error)?;
         self.output = self.engine.output();
+        self.sync_cavities();
         Ok(())
+    }
+
+    fn model_exchange() -> Option<&'static ModelExchange> {
+        Some(me::declaration())
+    }
+    fn n_continuous_states(&self) -> usize {
+        self.engine.ode_len()
+    }
+    fn continuous_states(&self, x: &mut [f64]) {
+        self.me_continuous_states(x)
+    }
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        self.me_set_continuous_states(x)
+    }
+    fn derivatives(&self, _t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
+        self.me_derivatives(dx)
+    }
+    fn event_indicators(&self, _t: f64, z: &mut [f64]) -> Result<(), ModelError> {
+        self.me_event_indicators(z)
+    }
+    fn update_discrete_states(&mut self, _t: f64) -> Result<EventUpdate, ModelError> {
+        self.me_update_discrete_states()
     }
 
     fn take_warning(&mut self) -> Option<String> {
@@ -190,6 +234,7 @@ fn rebuild(m: &mut Bearing) {
     if let Ok(e) = ActiveAuxiliaryBearing::new(&m.params) {
         m.output = e.output();
         m.engine = e;
+        m.sync_cavities();
     }
 }
 

@@ -1,0 +1,360 @@
+//! Model Exchange of ActiveAuxiliaryBearing: the declaration of its continuous states, their
+//! derivatives and its event indicators, and the model's side of the Model Exchange calls, all
+//! over the hybrid ODE of `aab_bearing::ode` (the physics; nothing of it here).
+//!
+//! States, axis x then y, in the order of `aab_bearing::model`: `state.<stack>.stack.x|v`,
+//! `state.<stack>.line.y[k]` (node k from the stack, the equivalent pressure p − V/C),
+//! `state.<stack>.line.q[j]` (branch j, towards the bearing), `state.<stack>.plug.x|v`,
+//! `state.<axis>.bearing.x|v`, the same for the opposing stack, and
+//! `state.<axis>.controller.z|w`; `<stack>` is xNeg, xPos, yNeg or yPos. Indicators, per axis:
+//! `indicator.<stack>.contact` for both plugs, `indicator.<axis>.saturation.upper|lower`,
+//! `indicator.<axis>.endStop.upper|lower` and `indicator.<stack>.line.cavity[k]` for both lines.
+//!
+//! The description fixes the state count: that of the default line discretisation
+//! (`line.segments` and the section lengths set how many nodes the lines have). The export
+//! layer does not tell a model whether an instance is Model Exchange, so the parameters the
+//! ODE cannot take (another state count, `piezo.hysteresis`) are refused by the first Model
+//! Exchange call after initialisation (an importer's first event update), with a message that
+//! names the declared count.
+
+use std::sync::OnceLock;
+
+use aab_bearing::model::AxisModel;
+use aab_bearing::ode::AXIS_INDICATORS;
+use aab_bearing::BearingParams;
+use aab_fmi_export::{ContinuousState, EventIndicator, EventUpdate, ModelError, ModelExchange};
+
+use crate::{model_error, Bearing};
+
+/// Value reference of the first state, derivative and indicator.
+const STATE_VR: u32 = 1000;
+const DERIVATIVE_VR: u32 = 2000;
+const INDICATOR_VR: u32 = 3000;
+
+/// Nominal displacement [m]: the bearing's and the stacks' motions are micrometres.
+const NOMINAL_DISPLACEMENT: f64 = 1e-6;
+/// Nominal velocity [m/s]: a micrometre at the kilohertz of the line and the stacks.
+const NOMINAL_VELOCITY: f64 = 1e-3;
+/// Nominal pressure deviation [Pa]: MPa (the static line pressure is tens of MPa).
+const NOMINAL_PRESSURE: f64 = 1e6;
+
+fn state(
+    name: String,
+    description: String,
+    unit: Option<&'static str>,
+    derivative_unit: Option<&'static str>,
+    nominal: f64,
+) -> ContinuousState {
+    ContinuousState {
+        name,
+        description,
+        unit,
+        derivative_unit,
+        nominal,
+    }
+}
+
+fn indicator(name: String, description: String) -> EventIndicator {
+    EventIndicator { name, description }
+}
+
+/// The states of one side as [stack, line, plug], each in layout order (the negative side
+/// lays them out in this order, the positive side in the reverse one).
+fn side_states(stack: &str, nn: usize, nb: usize, flow_nominal: f64) -> [Vec<ContinuousState>; 3] {
+    let s = |what: &str| format!("state.{stack}.{what}");
+    let piezo = vec![
+        state(
+            s("stack.x"),
+            format!("Piezo stack {stack} displacement x_a from rest, positive into its line"),
+            Some("m"),
+            Some("m/s"),
+            NOMINAL_DISPLACEMENT,
+        ),
+        state(
+            s("stack.v"),
+            format!("Piezo stack {stack} velocity"),
+            Some("m/s"),
+            Some("m/s2"),
+            NOMINAL_VELOCITY,
+        ),
+    ];
+    let mut line = Vec::with_capacity(nn + nb);
+    for k in 0..nn {
+        line.push(state(
+            s(&format!("line.y[{k}]")),
+            format!(
+                "Line {stack}, node {k} from the stack: equivalent pressure p - V/C, deviation \
+                 from the static pressure [Pa] (V the vapour cavity volume, C the node \
+                 compliance; the pressure itself while the node is liquid)"
+            ),
+            Some("Pa"),
+            None,
+            NOMINAL_PRESSURE,
+        ));
+    }
+    for j in 0..nb {
+        line.push(state(
+            s(&format!("line.q[{j}]")),
+            format!("Line {stack}, branch {j} from the stack: flow towards the bearing [m3/s]"),
+            None,
+            None,
+            flow_nominal,
+        ));
+    }
+    let plug = vec![
+        state(
+            s("plug.x"),
+            format!("Plug {stack} displacement x_p from rest, positive out of its line"),
+            Some("m"),
+            Some("m/s"),
+            NOMINAL_DISPLACEMENT,
+        ),
+        state(
+            s("plug.v"),
+            format!("Plug {stack} velocity"),
+            Some("m/s"),
+            Some("m/s2"),
+            NOMINAL_VELOCITY,
+        ),
+    ];
+    [piezo, line, plug]
+}
+
+fn build(p: &BearingParams) -> ModelExchange {
+    let m = AxisModel::new(p);
+    let l = &m.layout;
+    let flow_nominal = m.line.area_b * NOMINAL_VELOCITY;
+    let mut states = Vec::with_capacity(2 * l.n);
+    let mut indicators = Vec::with_capacity(2 * (AXIS_INDICATORS + 2 * l.nn));
+    for (axis, [neg, pos]) in [("x", ["xNeg", "xPos"]), ("y", ["yNeg", "yPos"])] {
+        let [stack_l, line_l, plug_l] = side_states(neg, l.nn, l.nb, flow_nominal);
+        let [stack_r, line_r, plug_r] = side_states(pos, l.nn, l.nb, flow_nominal);
+        states.extend(stack_l);
+        states.extend(line_l);
+        states.extend(plug_l);
+        states.push(state(
+            format!("state.{axis}.bearing.x"),
+            format!("Bearing displacement along {axis} from its centred rest position"),
+            Some("m"),
+            Some("m/s"),
+            NOMINAL_DISPLACEMENT,
+        ));
+        states.push(state(
+            format!("state.{axis}.bearing.v"),
+            format!("Bearing velocity along {axis}"),
+            Some("m/s"),
+            Some("m/s2"),
+            NOMINAL_VELOCITY,
+        ));
+        states.extend(plug_r);
+        states.extend(line_r);
+        states.extend(stack_r);
+        states.push(state(
+            format!("state.{axis}.controller.z"),
+            format!(
+                "Controller state z of axis {axis}: the PIDs' integral of x_b [m.s], the \
+                 contact-force laws' low-passed x_b [m] (docs/control.md)"
+            ),
+            None,
+            None,
+            NOMINAL_DISPLACEMENT * 1e-3,
+        ));
+        states.push(state(
+            format!("state.{axis}.controller.w"),
+            format!(
+                "Controller state w of axis {axis}: the PIDs' derivative filter of x_b [m], the \
+                 contact-force laws' filtered contact force [N] (docs/control.md)"
+            ),
+            None,
+            None,
+            NOMINAL_DISPLACEMENT,
+        ));
+        for stack in [neg, pos] {
+            indicators.push(indicator(
+                format!("indicator.{stack}.contact"),
+                format!("Contact force of plug {stack}, N_0 + k_c delta [N]: lifted off below 0"),
+            ));
+        }
+        indicators.push(indicator(
+            format!("indicator.{axis}.saturation.upper"),
+            format!(
+                "u_lin - U of axis {axis} [N]: saturated at +U above 0 (1 with the controller off)"
+            ),
+        ));
+        indicators.push(indicator(
+            format!("indicator.{axis}.saturation.lower"),
+            format!(
+                "u_lin + U of axis {axis} [N]: saturated at -U below 0 (1 with the controller off)"
+            ),
+        ));
+        indicators.push(indicator(
+            format!("indicator.{axis}.endStop.upper"),
+            format!("x_b - s_h of axis {axis} [m]: on the end stop above 0 (1 without end stop)"),
+        ));
+        indicators.push(indicator(
+            format!("indicator.{axis}.endStop.lower"),
+            format!("x_b + s_h of axis {axis} [m]: on the end stop below 0 (1 without end stop)"),
+        ));
+        for stack in [neg, pos] {
+            for k in 0..l.nn {
+                indicators.push(indicator(
+                    format!("indicator.{stack}.line.cavity[{k}]"),
+                    format!(
+                        "Line {stack}, node {k}: p - p_v while liquid, -V/C while a vapour \
+                         cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)"
+                    ),
+                ));
+            }
+        }
+    }
+    ModelExchange {
+        states,
+        indicators,
+        state_vr: STATE_VR,
+        derivative_vr: DERIVATIVE_VR,
+        indicator_vr: INDICATOR_VR,
+        needs_completed_integrator_step: false,
+    }
+}
+
+/// The declaration, for the default parameters.
+pub(crate) fn declaration() -> &'static ModelExchange {
+    static ME: OnceLock<ModelExchange> = OnceLock::new();
+    ME.get_or_init(|| build(&BearingParams::default()))
+}
+
+impl Bearing {
+    /// The parameters the declared ODE cannot take: another state count, the play operator.
+    fn check_model_exchange(&self) -> Result<(), ModelError> {
+        let declared = declaration().states.len();
+        let n = self.engine.ode_len();
+        if n != declared {
+            return Err(ModelError::Fatal(format!(
+                "Model Exchange declares {declared} continuous states (the default line \
+                 discretisation); these parameters (line.segments = {}, the section lengths) \
+                 give {n}: set them back or use Co-Simulation",
+                self.params.line.segments
+            )));
+        }
+        self.engine.ode_supported().map_err(model_error)
+    }
+
+    pub(crate) fn me_continuous_states(&self, x: &mut [f64]) {
+        self.engine.ode_state(x);
+    }
+
+    pub(crate) fn me_set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        self.check_model_exchange()?;
+        self.engine
+            .set_ode_state(x, &self.cavities)
+            .map_err(model_error)?;
+        self.output = self.engine.output();
+        Ok(())
+    }
+
+    pub(crate) fn me_derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
+        self.check_model_exchange()?;
+        self.engine
+            .ode_derivatives(&self.cavities, &self.input, dx)
+            .map_err(model_error)
+    }
+
+    pub(crate) fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
+        self.check_model_exchange()?;
+        self.engine.ode_indicators(z);
+        Ok(())
+    }
+
+    /// The modes the state calls for; every indicator is a function of the state alone, so
+    /// the switch moves none of them and no further update is needed, and the continuous
+    /// state is unchanged (aab_bearing::ode).
+    pub(crate) fn me_update_discrete_states(&mut self) -> Result<EventUpdate, ModelError> {
+        self.check_model_exchange()?;
+        self.engine
+            .ode_update(&mut self.cavities)
+            .map_err(model_error)?;
+        self.output = self.engine.output();
+        Ok(EventUpdate::default())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use aab_fmi_export::Model;
+
+    /// The declaration has a state per ODE state and an indicator per ODE indicator of the
+    /// default parameters, distinct names, positive nominals, and the value-reference ranges
+    /// apart from each other and from the variable table.
+    #[test]
+    fn the_declaration_matches_the_ode() {
+        let me = declaration();
+        let mut b = Bearing::default();
+        b.exit_initialization().unwrap();
+        assert_eq!(me.states.len(), b.engine.ode_len());
+        assert_eq!(me.indicators.len(), b.engine.ode_indicator_len());
+        let mut names: Vec<&str> = me.states.iter().map(|s| s.name.as_str()).collect();
+        names.extend(me.indicators.iter().map(|i| i.name.as_str()));
+        let n = names.len();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), n, "duplicate names");
+        assert!(me.states.iter().all(|s| s.nominal > 0.0));
+        let l = &b.engine.model().layout;
+        assert_eq!(me.states[l.xb].name, "state.x.bearing.x");
+        assert_eq!(me.states[l.n + l.xar].name, "state.yPos.stack.x");
+        assert_eq!(me.states[l.n + l.line_r].name, "state.yPos.line.y[0]");
+        let [s, d, z] = me.ranges();
+        assert!(s.1 <= d.0 && d.1 <= z.0);
+        let max_vr = Bearing::variables().iter().map(|v| v.vr).max().unwrap();
+        assert!(max_vr < s.0);
+    }
+
+    /// Model Exchange refuses a state count other than the declared one and the play
+    /// operator, naming the count and the parameter.
+    #[test]
+    fn parameters_the_declaration_cannot_take_are_refused() {
+        let mut b = Bearing::default();
+        b.params.line.segments = 6;
+        b.exit_initialization().unwrap();
+        let e = b.me_update_discrete_states().unwrap_err().to_string();
+        let declared = declaration().states.len().to_string();
+        assert!(e.contains(&declared) && e.contains("line.segments"), "{e}");
+        let mut b = Bearing::default();
+        b.params.piezo.hysteresis = true;
+        b.exit_initialization().unwrap();
+        let mut dx = vec![0.0; b.engine.ode_len()];
+        let e = b.me_derivatives(&mut dx).unwrap_err().to_string();
+        assert!(e.contains("piezo.hysteresis"), "{e}");
+    }
+
+    /// Setting states keeps the outputs those of the state, and the model valid; an event
+    /// update after a pull that cavitates keeps both.
+    #[test]
+    fn set_states_recomputes_the_outputs() {
+        let mut b = Bearing::default();
+        b.exit_initialization().unwrap();
+        let mut x = vec![0.0; b.engine.ode_len()];
+        b.me_continuous_states(&mut x);
+        let l = b.engine.model().layout;
+        x[l.xb] = 3e-6;
+        x[l.n + l.xb + 1] = -2e-3;
+        b.me_set_continuous_states(&x).unwrap();
+        assert_eq!(b.output.displacement[0], b.engine.output().displacement[0]);
+        assert!((b.output.displacement[0] - 3e-6).abs() < 1e-20);
+        assert!((b.output.velocity[1] + 2e-3).abs() < 1e-18);
+        b.validate_state().unwrap();
+        // A pull beyond the vapour pressure: the event opens cavities, outputs and FMU state
+        // stay consistent.
+        let p0 = b.engine.model().static_pressure();
+        x[l.line_l] = -1.5 * p0;
+        b.me_set_continuous_states(&x).unwrap();
+        b.me_update_discrete_states().unwrap();
+        assert!(b.cavities.open[0][0]);
+        assert!(b.engine.cavity_volume() > 0.0);
+        b.validate_state().unwrap();
+        let mut y = vec![0.0; x.len()];
+        b.me_continuous_states(&mut y);
+        assert!((y[l.line_l] - x[l.line_l]).abs() < 1e-15 * p0);
+    }
+}
