@@ -1,0 +1,253 @@
+//! fmpy, the reference FMI tool for Python, simulates ActiveAuxiliaryBearing.fmu as Model
+//! Exchange with CVode (its default solver: BDF, relative tolerance rtol, absolute tolerance
+//! rtol × each state's nominal), in FMI 3.0 and in the FMI 2.0 twin, against our Co-Simulation
+//! engine driven directly at a small step: the paper's Fig. 6 pulse, a lift-off and a
+//! cavitating pull. `fmpy validate` passes on both.
+
+mod fmu_common;
+use fmu_common::{fmu_path, repo};
+
+use aab_bearing::{ActiveAuxiliaryBearing, BearingInput, BearingParams};
+use std::process::Command;
+
+const NAME: &str = "ActiveAuxiliaryBearing";
+/// CVode's relative tolerance in these runs.
+const RTOL: f64 = 1e-6;
+/// The outputs compared.
+const OUTPUTS: [&str; 3] = [
+    "displacement.x",
+    "actuator.xNeg.displacement",
+    "actuator.xPos.displacement",
+];
+
+/// One load case: a rectangular load `value` on the input `column` from 0 to `until`.
+struct Case {
+    name: &'static str,
+    params: BearingParams,
+    start_values: &'static str,
+    column: &'static str,
+    value: f64,
+    until: f64,
+    stop: f64,
+    /// The Co-Simulation step of the reference [s].
+    h: f64,
+}
+
+fn cases() -> Vec<Case> {
+    let mut lift = BearingParams::default();
+    lift.seal.preload = 200.0;
+    lift.line.cavitation = false;
+    vec![
+        // Fig. 6: 10 kN for 10 µs on the bearing along +x (crates/bearing-studies,
+        // PULSE_FORCE and PULSE_DURATION).
+        Case {
+            name: "Fig. 6 pulse",
+            params: BearingParams::default(),
+            start_values: "",
+            column: "contactForce.x",
+            value: 1e4,
+            until: 10e-6,
+            stop: 3e-3,
+            h: 1e-6,
+        },
+        // The same pulse at 200 N preload: the plugs lift off and re-contact.
+        Case {
+            name: "lift-off",
+            params: lift,
+            start_values: "seal.preload=200,line.cavitation=false",
+            column: "contactForce.x",
+            value: 1e4,
+            until: 10e-6,
+            stop: 2e-3,
+            h: 1e-6,
+        },
+        // A stack pulled out of its line with 20 kN for 2 ms: the line cavitates, the cavities
+        // collapse after the pull.
+        Case {
+            name: "cavitating pull",
+            params: BearingParams::default(),
+            start_values: "",
+            column: "actuatorDisturbance.xNeg",
+            value: -2e4,
+            until: 2e-3,
+            stop: 4e-3,
+            h: 1e-7,
+        },
+    ]
+}
+
+/// fmpy's Model Exchange run of `fmu` (every row: the regular ones every `interval` and one
+/// per event).
+fn fmpy_me(fmu: &str, case: &Case, interval: f64) -> Vec<Vec<f64>> {
+    let python = repo().join(".venv/bin/python");
+    assert!(
+        python.exists(),
+        "{} is missing: run `bash scripts/setup-venv.sh`",
+        python.display()
+    );
+    let tag = fmu.replace('/', "-");
+    let dir = std::env::temp_dir().join(format!(
+        "aab-fmpy-me-{tag}-{}-{}",
+        case.name.replace(' ', "-").replace('.', ""),
+        std::process::id()
+    ));
+    std::fs::create_dir_all(&dir).unwrap();
+    let input = dir.join("input.csv");
+    let (v, u, s) = (case.value, case.until, case.stop);
+    std::fs::write(
+        &input,
+        format!(
+            "time,{}\n0.0,{v:?}\n{u:?},{v:?}\n{u:?},0.0\n{s:?},0.0\n",
+            case.column
+        ),
+    )
+    .unwrap();
+    let output = dir.join("output.csv");
+    let st = Command::new(python)
+        .arg(repo().join("tests/python/fmpy_me_run.py"))
+        .arg(fmu_path(fmu))
+        .arg(interval.to_string())
+        .arg(case.stop.to_string())
+        .arg(RTOL.to_string())
+        .arg(&input)
+        .arg(&output)
+        .args(OUTPUTS)
+        .env("AAB_FMPY_START_VALUES", case.start_values)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}: {}",
+        case.name,
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let rows = std::fs::read_to_string(&output)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let _ = std::fs::remove_dir_all(&dir);
+    rows
+}
+
+/// The Co-Simulation engine at step `case.h`, the outputs every `interval` from 0.
+fn cs_reference(case: &Case, interval: f64) -> Vec<[f64; 3]> {
+    let mut b = ActiveAuxiliaryBearing::new(&case.params).unwrap();
+    let per = (interval / case.h).round() as usize;
+    let n = (case.stop / case.h).round() as usize;
+    let mut out = Vec::with_capacity(n / per + 1);
+    for k in 0..=n {
+        if k % per == 0 {
+            let o = b.output();
+            out.push([
+                o.displacement[0],
+                o.actuator_displacement[0],
+                o.actuator_displacement[1],
+            ]);
+        }
+        if k < n {
+            let t = k as f64 * case.h;
+            let mut input = BearingInput::default();
+            // The load acts over [0, until): the steps that start before its end.
+            let on = t < case.until - 0.5 * case.h;
+            let v = if on { case.value } else { 0.0 };
+            match case.column {
+                "contactForce.x" => input.contact_force[0] = v,
+                "actuatorDisturbance.xNeg" => input.actuator_disturbance[0] = v,
+                other => panic!("{other}"),
+            }
+            b.step(&input, case.h).unwrap();
+        }
+    }
+    out
+}
+
+/// The rows of an fmpy run on the regular grid k·interval (the first of the rows at one grid
+/// time), and the number of event rows.
+fn on_grid(rows: &[Vec<f64>], interval: f64) -> (Vec<Vec<f64>>, usize) {
+    let mut grid: Vec<Vec<f64>> = Vec::new();
+    for r in rows {
+        let k = (r[0] / interval).round();
+        if (r[0] - k * interval).abs() < 1e-9 * interval && k as usize == grid.len() {
+            grid.push(r.clone());
+        }
+    }
+    let events = rows.len() - grid.len();
+    (grid, events)
+}
+
+/// Model Exchange through fmpy and CVode against the Co-Simulation engine.
+///
+/// Tolerance. CVode keeps each step's local error below rtol·|x| + rtol·nominal in its
+/// weighted RMS norm; over a run the errors of the steps add up, damped by the system's
+/// decay, to a global error of a few tens of rtol relative to the response's peak (the usual
+/// factor between a BDF solver's local tolerance and its global error; measured here below
+/// 20 rtol). The Co-Simulation reference is exact within a regime and locates switches to
+/// 20 ns or less (its own error ≤ 1.6e-7 of the peak, docs/physics.md section 7); with
+/// cavities its splitting is first order in the step (1.3 % at 0.5 µs, section 4), so the pull
+/// runs at 0.1 µs. The bound is 100 rtol of the peak for the smooth cases and, for the pull,
+/// that plus the reference's splitting error at 0.1 µs, bounded by 1e-3 of the peak (the error
+/// at 0.5 µs scaled to 0.1 µs, first order, is 0.26 %, of which the compared outputs carry a
+/// fraction).
+#[test]
+fn model_exchange_in_fmpy_matches_co_simulation() {
+    let interval = 1e-5;
+    for case in cases() {
+        let reference = cs_reference(&case, interval);
+        let peak: [f64; 3] = std::array::from_fn(|j| {
+            reference.iter().fold(0.0f64, |m, r| m.max(r[j].abs()))
+        });
+        let bound = if case.name == "cavitating pull" {
+            100.0 * RTOL + 1e-3
+        } else {
+            100.0 * RTOL
+        };
+        for fmu in [NAME.to_string(), format!("fmi2/{NAME}")] {
+            let rows = fmpy_me(&fmu, &case, interval);
+            let (grid, events) = on_grid(&rows, interval);
+            assert_eq!(grid.len(), reference.len(), "{}: {fmu}", case.name);
+            let mut worst = [0.0f64; 3];
+            for (row, r) in grid.iter().zip(&reference) {
+                for j in 0..3 {
+                    worst[j] = worst[j].max((row[1 + j] - r[j]).abs() / peak[j]);
+                }
+            }
+            println!(
+                "{} ({fmu}): max |ME - CS| / peak = {:.2e}, {:.2e}, {:.2e} (peaks {:.3e}, {:.3e}, \
+                 {:.3e} m), {events} event rows",
+                case.name, worst[0], worst[1], worst[2], peak[0], peak[1], peak[2]
+            );
+            for j in 0..3 {
+                assert!(
+                    worst[j] < bound,
+                    "{} ({fmu}): {} differs by {:.3e} of its peak (bound {bound:.1e})",
+                    case.name,
+                    OUTPUTS[j],
+                    worst[j]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn fmpy_validate_finds_no_problem_with_model_exchange() {
+    for fmu in [NAME.to_string(), format!("fmi2/{NAME}")] {
+        let out = Command::new(repo().join(".venv/bin/python"))
+            .args(["-m", "fmpy", "validate"])
+            .arg(fmu_path(&fmu))
+            .output()
+            .unwrap();
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(out.status.success(), "{fmu}: {text}");
+        assert!(text.contains("No problems found"), "{fmu}: {text}");
+        let info = Command::new(repo().join(".venv/bin/python"))
+            .args(["-m", "fmpy", "info"])
+            .arg(fmu_path(&fmu))
+            .output()
+            .unwrap();
+        let info = String::from_utf8_lossy(&info.stdout);
+        assert!(info.contains("Model Exchange"), "{fmu}: {info}");
+    }
+}
