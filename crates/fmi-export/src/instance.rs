@@ -5,7 +5,8 @@
 //! message it logs.
 
 use crate::logging::{LogCategory, LogSink};
-use crate::mode::Mode;
+use crate::me::MeVariable;
+use crate::mode::{Interface, Mode};
 use crate::snapshot::Snapshot;
 use crate::variables::{find, BaseType, Causality, Initial, Kind, Variability, Variable, TIME_VR};
 use crate::{instantiation_token, Model, ModelError};
@@ -148,26 +149,47 @@ pub struct StepResult {
 /// One instance of model `M`.
 pub struct Instance<M: Model> {
     name: String,
-    mode: Mode,
-    /// Current communication point [s]; set from the master's own numbers at each step so it
-    /// never drifts from the master's time.
-    time: f64,
-    start_time: f64,
+    pub(crate) interface: Interface,
+    pub(crate) mode: Mode,
+    /// Current communication point (Co-Simulation) or the time set by the importer (Model
+    /// Exchange) [s]; taken from the importer's own numbers so it never drifts from its time.
+    pub(crate) time: f64,
+    pub(crate) start_time: f64,
     stop_time: Option<f64>,
-    model: M,
+    pub(crate) model: M,
     sink: Option<LogSink>,
     logging_on: bool,
     categories: [bool; 4],
 }
 
 impl<M: Model> Instance<M> {
-    /// Instantiation: refuses a token that is not this table's.
+    /// Co-Simulation instantiation: refuses a token that is not this table's.
     pub fn new(
         name: &str,
         token: &str,
         logging_on: bool,
         sink: Option<LogSink>,
     ) -> Result<Self, (FmiError, Option<LogSink>)> {
+        Self::with_interface(Interface::CoSimulation, name, token, logging_on, sink)
+    }
+
+    /// Instantiation for `interface`; Model Exchange only where the model declares it.
+    pub fn with_interface(
+        interface: Interface,
+        name: &str,
+        token: &str,
+        logging_on: bool,
+        sink: Option<LogSink>,
+    ) -> Result<Self, (FmiError, Option<LogSink>)> {
+        if interface == Interface::ModelExchange && M::model_exchange().is_none() {
+            return Err((
+                FmiError::Unsupported {
+                    function: "InstantiateModelExchange",
+                    reason: "this FMU offers Co-Simulation only",
+                },
+                sink,
+            ));
+        }
         let expected = instantiation_token::<M>();
         if token != expected {
             return Err((
@@ -180,6 +202,7 @@ impl<M: Model> Instance<M> {
         }
         let mut inst = Instance {
             name: name.to_owned(),
+            interface,
             mode: Mode::Instantiated,
             time: 0.0,
             start_time: 0.0,
@@ -198,6 +221,9 @@ impl<M: Model> Instance<M> {
     }
     pub fn mode(&self) -> Mode {
         self.mode
+    }
+    pub fn interface(&self) -> Interface {
+        self.interface
     }
     pub fn time(&self) -> f64 {
         self.time
@@ -234,7 +260,7 @@ impl<M: Model> Instance<M> {
         self.log(category, &format!("{function}: {err}"));
     }
 
-    fn require(&self, function: &'static str, allowed: &[Mode]) -> Result<(), FmiError> {
+    pub(crate) fn require(&self, function: &'static str, allowed: &[Mode]) -> Result<(), FmiError> {
         if allowed.contains(&self.mode) {
             Ok(())
         } else {
@@ -327,9 +353,15 @@ impl<M: Model> Instance<M> {
         let mut trial = self.model.clone();
         match trial.exit_initialization() {
             Ok(()) => {
+                if self.interface == Interface::ModelExchange {
+                    Self::check_state_count(&trial)?;
+                }
                 self.model = trial;
-                self.mode = Mode::StepMode;
-                self.log(LogCategory::Events, "entered Step Mode");
+                self.mode = match self.interface {
+                    Interface::CoSimulation => Mode::StepMode,
+                    Interface::ModelExchange => Mode::EventMode,
+                };
+                self.log(LogCategory::Events, &format!("entered {:?}", self.mode));
                 Ok(())
             }
             // The engine refused the parameters as a whole (say, an unstable closed loop):
@@ -353,7 +385,15 @@ impl<M: Model> Instance<M> {
 
     /// Terminate.
     pub fn terminate(&mut self) -> Result<(), FmiError> {
-        self.require("Terminate", &[Mode::InitializationMode, Mode::StepMode])?;
+        self.require(
+            "Terminate",
+            &[
+                Mode::InitializationMode,
+                Mode::StepMode,
+                Mode::EventMode,
+                Mode::ContinuousTimeMode,
+            ],
+        )?;
         self.mode = Mode::Terminated;
         self.log(LogCategory::Events, "terminated");
         Ok(())
@@ -380,13 +420,19 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// The variable `vr` if `access` reaches it. The independent variable (vr 0) is not in the
-    /// table: it is answered by [`Self::get_float64`] and refused everywhere else with its name.
+    /// The variable `vr` if `access` reaches it. The independent variable (vr 0) and the Model
+    /// Exchange states, derivatives and indicators are not in the table: they are answered by
+    /// [`Self::get_float64`] and refused everywhere else with their names.
     fn variable(vr: u32, access: Access) -> Result<&'static Variable<M>, FmiError> {
-        if vr == TIME_VR {
+        let float_only = if vr == TIME_VR {
+            Some("time")
+        } else {
+            crate::me::name_of::<M>(vr)
+        };
+        if let Some(name) = float_only {
             return Err(FmiError::WrongType {
                 vr,
-                name: "time",
+                name,
                 actual: BaseType::Float64,
                 requested: access.base(),
             });
@@ -412,6 +458,8 @@ impl<M: Model> Instance<M> {
             &[
                 Mode::InitializationMode,
                 Mode::StepMode,
+                Mode::EventMode,
+                Mode::ContinuousTimeMode,
                 Mode::Terminated,
                 Mode::Failed,
             ],
@@ -425,10 +473,14 @@ impl<M: Model> Instance<M> {
                     && v.variability != Variability::Constant
                     && v.effective_initial() != Some(Initial::Calculated)
             }
-            Mode::StepMode => {
+            Mode::StepMode | Mode::EventMode => {
                 v.causality == Causality::Input
                     || (v.causality == Causality::Parameter
                         && v.variability == Variability::Tunable)
+            }
+            // Relations are frozen between events: only continuous inputs may change.
+            Mode::ContinuousTimeMode => {
+                v.causality == Causality::Input && v.variability == Variability::Continuous
             }
             Mode::Terminated | Mode::Failed => false,
         };
@@ -472,7 +524,8 @@ impl<M: Model> Instance<M> {
             let v = Self::variable(vr, access)?;
             self.check_settable(v)?;
             check(v, x)?;
-            tunable |= self.mode == Mode::StepMode && v.causality == Causality::Parameter;
+            tunable |= matches!(self.mode, Mode::StepMode | Mode::EventMode)
+                && v.causality == Causality::Parameter;
         }
         if tunable {
             let mut trial = self.model.clone();
@@ -494,9 +547,21 @@ impl<M: Model> Instance<M> {
     pub fn get_float64(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
         self.check_get("GetFloat64")?;
         Self::check_counts(vrs.len(), out.len())?;
+        let me = M::model_exchange();
+        let mut me_values = None;
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             if vr == TIME_VR {
                 *o = self.time;
+            } else if let Some(which) = me.and_then(|d| d.lookup(vr)) {
+                if me_values.is_none() {
+                    me_values = Some(self.me_values("GetFloat64")?);
+                }
+                let (x, dx, z) = me_values.as_ref().expect("set above");
+                *o = match which {
+                    MeVariable::State(i) => x[i],
+                    MeVariable::Derivative(i) => dx[i],
+                    MeVariable::Indicator(j) => z[j],
+                };
             } else if let Kind::Float64 { get, .. } = &Self::variable(vr, Access::Float64)?.kind {
                 *o = get(&self.model);
             }
@@ -505,6 +570,11 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
+        if let Some(me) = M::model_exchange() {
+            if vrs.iter().any(|&vr| me.lookup(vr).is_some()) {
+                return self.set_float64_with_states(me, vrs, values);
+            }
+        }
         self.set_all(
             "SetFloat64",
             vrs,
@@ -707,10 +777,12 @@ impl<M: Model> Instance<M> {
     }
 
     /// The modes in which an FMU state may be taken (every one but `Failed`).
-    const STATE_MODES: [Mode; 4] = [
+    const STATE_MODES: [Mode; 6] = [
         Mode::Instantiated,
         Mode::InitializationMode,
         Mode::StepMode,
+        Mode::EventMode,
+        Mode::ContinuousTimeMode,
         Mode::Terminated,
     ];
 
@@ -738,17 +810,26 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// SetFMUState: also the way out of `Failed`.
-    pub fn set_state(&mut self, s: &Snapshot<M>) {
+    /// SetFMUState: also the way out of `Failed`. A state taken in a mode of the other
+    /// interface (Step Mode for a Model Exchange instance, say) is refused: this instance's
+    /// state machine has no such state.
+    pub fn set_state(&mut self, s: &Snapshot<M>) -> Result<(), FmiError> {
+        if let Some(other) = s.mode.interface().filter(|&i| i != self.interface) {
+            return Err(FmiError::BadState(format!(
+                "the state was taken in {:?} by a {other:?} instance; this is a {:?} instance",
+                s.mode, self.interface
+            )));
+        }
         self.mode = s.mode;
         self.time = s.time;
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         self.model.clone_from(&s.model);
+        Ok(())
     }
 }
 
-fn check_float<M>(v: &Variable<M>, x: f64) -> Result<(), FmiError> {
+pub(crate) fn check_float<M>(v: &Variable<M>, x: f64) -> Result<(), FmiError> {
     if !x.is_finite() {
         // A bounded parameter's refusal names its bounds too, as every other refusal does.
         let range = match &v.kind {

@@ -8,7 +8,8 @@
 //! `modelDescription.xml` of each version and the documentation ([`xml`], [`package`]).
 //!
 //! Modules, leaves first: [`mode`], [`logging`], [`me`], [`units`], [`hash`], [`variables`] →
-//! [`snapshot`], [`xml`] → [`instance`] → [`ffi`], [`package`].
+//! [`snapshot`], [`xml`] → [`instance`] (Co-Simulation and the common calls),
+//! [`model_exchange`] → [`ffi`], [`package`].
 
 pub mod ffi;
 pub mod hash;
@@ -16,6 +17,7 @@ pub mod instance;
 pub mod logging;
 pub mod me;
 pub mod mode;
+pub mod model_exchange;
 pub mod package;
 pub mod snapshot;
 pub mod units;
@@ -25,7 +27,7 @@ pub mod xml;
 pub use instance::{Instance, StepResult};
 pub use logging::{LogCategory, LogSink};
 pub use me::{ContinuousState, EventIndicator, EventUpdate, ModelExchange};
-pub use mode::Mode;
+pub use mode::{Interface, Mode};
 pub use variables::{check_table, BaseType, Causality, Initial, Kind, Variability, Variable};
 
 /// Static facts about a model, written to `modelDescription.xml`.

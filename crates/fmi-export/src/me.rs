@@ -28,10 +28,15 @@ pub struct EventIndicator {
     pub description: String,
 }
 
-/// The Model Exchange declaration of a model.
+/// The Model Exchange declaration of a model (built once by the FMU crate, see
+/// [`ModelExchange::new`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelExchange {
     pub states: Vec<ContinuousState>,
+    /// `der(<state name>)` of each state, made once so that a name can be lent for `'static`.
+    derivative_names: Vec<String>,
+    /// The description of each derivative, made from its state's.
+    derivative_descriptions: Vec<String>,
     pub indicators: Vec<EventIndicator>,
     /// Value reference of state 0; state i has `state_vr + i`.
     pub state_vr: u32,
@@ -53,6 +58,47 @@ pub enum MeVariable {
 }
 
 impl ModelExchange {
+    pub fn new(
+        states: Vec<ContinuousState>,
+        indicators: Vec<EventIndicator>,
+        [state_vr, derivative_vr, indicator_vr]: [u32; 3],
+        needs_completed_integrator_step: bool,
+    ) -> Self {
+        let derivative_names = states.iter().map(|s| format!("der({})", s.name)).collect();
+        let derivative_descriptions = states
+            .iter()
+            .map(|s| format!("Time derivative of {}", s.name))
+            .collect();
+        ModelExchange {
+            states,
+            derivative_names,
+            derivative_descriptions,
+            indicators,
+            state_vr,
+            derivative_vr,
+            indicator_vr,
+            needs_completed_integrator_step,
+        }
+    }
+
+    /// `der(<state name>)` of each state, in the order of the states.
+    pub fn derivative_names(&self) -> &[String] {
+        &self.derivative_names
+    }
+
+    /// The description of each derivative, in the order of the states.
+    pub fn derivative_descriptions(&self) -> &[String] {
+        &self.derivative_descriptions
+    }
+
+    pub fn n_states(&self) -> usize {
+        self.states.len()
+    }
+
+    pub fn n_indicators(&self) -> usize {
+        self.indicators.len()
+    }
+
     /// The state, derivative or indicator that `vr` names, if any.
     pub fn lookup(&self, vr: u32) -> Option<MeVariable> {
         let within =
@@ -94,4 +140,72 @@ pub struct EventUpdate {
     pub values_of_continuous_states_changed: bool,
     /// The next time event, if one is scheduled.
     pub next_event_time: Option<f64>,
+}
+
+/// The name of the state, derivative or indicator that `vr` names in `M`'s declaration.
+pub fn name_of<M: crate::Model>(vr: u32) -> Option<&'static str> {
+    let me = M::model_exchange()?;
+    Some(match me.lookup(vr)? {
+        MeVariable::State(i) => me.states[i].name.as_str(),
+        MeVariable::Derivative(i) => me.derivative_names()[i].as_str(),
+        MeVariable::Indicator(j) => me.indicators[j].name.as_str(),
+    })
+}
+
+/// Checks a model's Model Exchange declaration against its variable table: value references
+/// apart from the table's and from time, names unique across both, units known, nominals
+/// positive and finite, at least one state. `Ok` for a model without Model Exchange.
+pub fn check_model_exchange<M: crate::Model>() -> Result<(), String> {
+    let Some(me) = M::model_exchange() else {
+        return Ok(());
+    };
+    if me.n_states() == 0 {
+        return Err("Model Exchange declares no continuous state".into());
+    }
+    let ranges = me.ranges();
+    for (i, &(a, b)) in ranges.iter().enumerate() {
+        if (a..b).contains(&crate::variables::TIME_VR) {
+            return Err("a Model Exchange range contains value reference 0 (time)".into());
+        }
+        for &(c, d) in &ranges[i + 1..] {
+            if a < d && c < b {
+                return Err(format!(
+                    "value reference ranges [{a}, {b}) and [{c}, {d}) overlap"
+                ));
+            }
+        }
+        if let Some(v) = M::variables().iter().find(|v| a <= v.vr && v.vr < b) {
+            return Err(format!(
+                "{} (vr {}) lies in the Model Exchange range [{a}, {b})",
+                v.name, v.vr
+            ));
+        }
+    }
+    let mut names: std::collections::HashSet<&str> =
+        M::variables().iter().map(|v| v.name).collect();
+    let me_names = me
+        .states
+        .iter()
+        .map(|s| s.name.as_str())
+        .chain(me.derivative_names().iter().map(String::as_str))
+        .chain(me.indicators.iter().map(|z| z.name.as_str()));
+    for name in me_names {
+        if !names.insert(name) {
+            return Err(format!("variable name {name:?} appears twice"));
+        }
+    }
+    for s in &me.states {
+        for u in [s.unit, s.derivative_unit].into_iter().flatten() {
+            if crate::units::lookup(u).is_none() {
+                return Err(format!("{}: unit {u:?} is not in the unit table", s.name));
+            }
+        }
+        if !(s.nominal.is_finite() && s.nominal > 0.0) {
+            return Err(format!(
+                "{}: nominal {} must be positive and finite",
+                s.name, s.nominal
+            ));
+        }
+    }
+    Ok(())
 }

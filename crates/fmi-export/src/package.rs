@@ -195,6 +195,10 @@ pub fn cli<M: Model>() -> std::process::ExitCode {
         eprintln!("{name}: inconsistent variable table: {e}");
         return ExitCode::FAILURE;
     }
+    if let Err(e) = crate::me::check_model_exchange::<M>() {
+        eprintln!("{name}: inconsistent Model Exchange declaration: {e}");
+        return ExitCode::FAILURE;
+    }
     let check = |version, path: &str| match std::fs::read_to_string(path) {
         Ok(text) if text == model_description::<M>(version) => Ok(()),
         Ok(_) => Err(format!(

@@ -48,6 +48,14 @@ pub const UNITS: &[(&str, BaseUnit)] = &[
     ("rad", u(0, 0, 0, 0, 1)),
     ("rad/s", u(0, 0, -1, 0, 1)),
     ("Hz", u(0, 0, -1, 0, 0)),
+    // Time derivatives and integrals of the above, for Model Exchange states.
+    ("m.s", u(0, 1, 1, 0, 0)),
+    ("m3/s", u(0, 3, -1, 0, 0)),
+    ("m3/s2", u(0, 3, -2, 0, 0)),
+    ("Pa/s", u(1, -1, -3, 0, 0)),
+    ("N/s", u(1, 1, -3, 0, 0)),
+    ("V/s", u(1, 2, -4, -1, 0)),
+    ("rad/s2", u(0, 0, -2, 0, 1)),
 ];
 
 pub fn lookup(name: &str) -> Option<BaseUnit> {

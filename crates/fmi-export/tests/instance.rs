@@ -373,12 +373,12 @@ fn snapshot_restores_bit_identical_and_serialises() {
             .collect::<Vec<_>>()
     };
     let first = run(&mut i);
-    i.set_state(&s);
+    i.set_state(&s).unwrap();
     assert_eq!(run(&mut i), first);
     let bytes = s.to_bytes();
     let back = Snapshot::<Osc>::from_bytes(&bytes).unwrap();
     let (mut fresh, _) = instance(true);
-    fresh.set_state(&back);
+    fresh.set_state(&back).unwrap();
     assert_eq!(run(&mut fresh), first);
     // Corrupt or foreign bytes are refused.
     assert!(Snapshot::<Osc>::from_bytes(&bytes[..bytes.len() / 2]).is_err());

@@ -1,4 +1,4 @@
-//! The FMI 2.0 C ABI (`fmi2Functions.h`, Co-Simulation): thin `extern "C"` twins of the same
+//! The FMI 2.0 C ABI (`fmi2Functions.h`, Co-Simulation and Model Exchange): thin `extern "C"` twins of the same
 //! core methods that [`super::fmi3`] calls, with FMI 2.0's types and its few differences:
 //!
 //! - `fmi2SetupExperiment` stores tolerance, start and stop time until
@@ -19,7 +19,7 @@ pub use fmi_sys::fmi2::*;
 use super::{c_message, c_str, guard, slice, slice_mut, FfiInstance, Outcome};
 use crate::instance::{FmiError, Instance};
 use crate::logging::{LogCategory, LogSink};
-use crate::mode::Mode;
+use crate::mode::{Interface, Mode};
 use crate::Model;
 
 /// Marks a live FMI 2.0 instance ("AABFMI20"); see [`super::FfiInstance`].
@@ -160,18 +160,23 @@ pub unsafe fn instantiate<M: Model>(
                 "instanceName must be a UTF-8 string, not NULL".into(),
             );
         };
-        if fmu_type != fmi2Type_fmi2CoSimulation {
-            return fail(
-                &mut sink,
-                format!("fmuType {fmu_type} is not fmi2CoSimulation: this FMU offers Co-Simulation only"),
-            );
-        }
+        #[allow(non_upper_case_globals)]
+        let interface = match fmu_type {
+            fmi2Type_fmi2CoSimulation => Interface::CoSimulation,
+            fmi2Type_fmi2ModelExchange => Interface::ModelExchange,
+            other => {
+                return fail(
+                    &mut sink,
+                    format!("fmuType {other} is neither fmi2ModelExchange nor fmi2CoSimulation"),
+                )
+            }
+        };
         // SAFETY: NUL-terminated or NULL.
         let guid = match unsafe { c_str(fmu_guid, "fmuGUID") } {
             Ok(g) => g.to_owned(),
             Err(e) => return fail(&mut sink, e.to_string()),
         };
-        match Instance::<M>::new(&name, &guid, logging_on != 0, sink.take()) {
+        match Instance::<M>::with_interface(interface, &name, &guid, logging_on != 0, sink.take()) {
             Ok(inner) => FfiInstance::into_raw(inner, Fmi2Extra::default(), MAGIC),
             Err((err, s)) => {
                 sink = s;
@@ -542,6 +547,109 @@ pub unsafe fn get_string_status<M: Model>(
     }
 }
 
+pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe {
+        call::<M>(c, "fmi2EnterEventMode", |inst| {
+            inst.inner.enter_event_mode()?;
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+pub unsafe fn new_discrete_states<M: Model>(
+    c: fmi2Component,
+    event_info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, "fmi2NewDiscreteStates", |inst| {
+            if event_info.is_null() {
+                return Err(FmiError::NullPointer("eventInfo"));
+            }
+            let u = inst.inner.update_discrete_states()?;
+            *event_info = fmi2EventInfo {
+                newDiscreteStatesNeeded: boolean(u.discrete_states_need_update),
+                terminateSimulation: boolean(u.terminate_simulation),
+                // The nominals are declared constants.
+                nominalsOfContinuousStatesChanged: boolean(false),
+                valuesOfContinuousStatesChanged: boolean(u.values_of_continuous_states_changed),
+                nextEventTimeDefined: boolean(u.next_event_time.is_some()),
+                nextEventTime: u.next_event_time.unwrap_or(0.0),
+            };
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe {
+        call::<M>(c, "fmi2EnterContinuousTimeMode", |inst| {
+            inst.inner.enter_continuous_time_mode()?;
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+pub unsafe fn completed_integrator_step<M: Model>(
+    c: fmi2Component,
+    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate_simulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, "fmi2CompletedIntegratorStep", |inst| {
+            if enter_event_mode.is_null() || terminate_simulation.is_null() {
+                return Err(FmiError::NullPointer(
+                    "enterEventMode or terminateSimulation",
+                ));
+            }
+            let event = inst.inner.completed_integrator_step()?;
+            *enter_event_mode = boolean(event);
+            *terminate_simulation = boolean(false);
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+pub unsafe fn set_time<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    unsafe {
+        call::<M>(c, "fmi2SetTime", |inst| {
+            inst.inner.set_time(time)?;
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+pub unsafe fn set_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, "fmi2SetContinuousStates", |inst| {
+            let x = slice(x, nx, "x")?;
+            inst.inner.set_continuous_states(x)?;
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+/// The four Model Exchange array getters: one shape, one core method each.
+pub unsafe fn get_me_array<M: Model>(
+    c: fmi2Component,
+    function: &'static str,
+    values: *mut fmi2Real,
+    n: usize,
+    get: fn(&Instance<M>, &mut [f64]) -> Result<(), FmiError>,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, function, |inst| {
+            let out = slice_mut(values, n, "values")?;
+            get(&inst.inner, out)?;
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
 /// Functions of capabilities this FMU does not declare: `fmi2Error` with the reason.
 pub unsafe fn unsupported<M: Model>(
     c: fmi2Component,
@@ -746,17 +854,74 @@ macro_rules! __export_fmi2 {
                 fmi2GetDirectionalDerivative fmi2GetDirectionalDerivativeTYPE "providesDirectionalDerivative is false" (_vUnknown_ref: *const fmi2ValueReference, _nUnknown: usize, _vKnown_ref: *const fmi2ValueReference, _nKnown: usize, _dvKnown: *const fmi2Real, _dvUnknown: *mut fmi2Real);
                 fmi2SetRealInputDerivatives fmi2SetRealInputDerivativesTYPE "canInterpolateInputs is false" (_vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *const fmi2Real);
                 fmi2GetRealOutputDerivatives fmi2GetRealOutputDerivativesTYPE "maxOutputDerivativeOrder is 0" (_vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *mut fmi2Real);
-                fmi2EnterEventMode fmi2EnterEventModeTYPE "Model Exchange is not provided" ();
-                fmi2NewDiscreteStates fmi2NewDiscreteStatesTYPE "Model Exchange is not provided" (_eventInfo: *mut fmi2EventInfo);
-                fmi2EnterContinuousTimeMode fmi2EnterContinuousTimeModeTYPE "Model Exchange is not provided" ();
-                fmi2CompletedIntegratorStep fmi2CompletedIntegratorStepTYPE "Model Exchange is not provided" (_noSetFMUStatePriorToCurrentPoint: fmi2Boolean, _enterEventMode: *mut fmi2Boolean, _terminateSimulation: *mut fmi2Boolean);
-                fmi2SetTime fmi2SetTimeTYPE "Model Exchange is not provided" (_time: fmi2Real);
-                fmi2SetContinuousStates fmi2SetContinuousStatesTYPE "Model Exchange is not provided" (_x: *const fmi2Real, _nx: usize);
-                fmi2GetDerivatives fmi2GetDerivativesTYPE "Model Exchange is not provided" (_derivatives: *mut fmi2Real, _nx: usize);
-                fmi2GetEventIndicators fmi2GetEventIndicatorsTYPE "Model Exchange is not provided" (_eventIndicators: *mut fmi2Real, _ni: usize);
-                fmi2GetContinuousStates fmi2GetContinuousStatesTYPE "Model Exchange is not provided" (_x: *mut fmi2Real, _nx: usize);
-                fmi2GetNominalsOfContinuousStates fmi2GetNominalsOfContinuousStatesTYPE "Model Exchange is not provided" (_x_nominal: *mut fmi2Real, _nx: usize);
             }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                unsafe { enter_event_mode::<M>(c) }
+            }
+            check_type!(fmi2EnterEventMode, fmi2EnterEventModeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut fmi2EventInfo) -> fmi2Status {
+                unsafe { new_discrete_states::<M>(c, eventInfo) }
+            }
+            check_type!(fmi2NewDiscreteStates, fmi2NewDiscreteStatesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                unsafe { enter_continuous_time_mode::<M>(c) }
+            }
+            check_type!(fmi2EnterContinuousTimeMode, fmi2EnterContinuousTimeModeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+                enterEventMode: *mut fmi2Boolean,
+                terminateSimulation: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe {
+                    completed_integrator_step::<M>(c, noSetFMUStatePriorToCurrentPoint, enterEventMode, terminateSimulation)
+                }
+            }
+            check_type!(fmi2CompletedIntegratorStep, fmi2CompletedIntegratorStepTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+                unsafe { set_time::<M>(c, time) }
+            }
+            check_type!(fmi2SetTime, fmi2SetTimeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
+                unsafe { set_continuous_states::<M>(c, x, nx) }
+            }
+            check_type!(fmi2SetContinuousStates, fmi2SetContinuousStatesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> fmi2Status {
+                unsafe { get_me_array::<M>(c, "fmi2GetDerivatives", derivatives, nx, $crate::Instance::<M>::get_derivatives) }
+            }
+            check_type!(fmi2GetDerivatives, fmi2GetDerivativesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize) -> fmi2Status {
+                unsafe { get_me_array::<M>(c, "fmi2GetEventIndicators", eventIndicators, ni, $crate::Instance::<M>::get_event_indicators) }
+            }
+            check_type!(fmi2GetEventIndicators, fmi2GetEventIndicatorsTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
+                unsafe { get_me_array::<M>(c, "fmi2GetContinuousStates", x, nx, $crate::Instance::<M>::get_continuous_states) }
+            }
+            check_type!(fmi2GetContinuousStates, fmi2GetContinuousStatesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize) -> fmi2Status {
+                unsafe { get_me_array::<M>(c, "fmi2GetNominalsOfContinuousStates", x_nominal, nx, $crate::Instance::<M>::get_nominals) }
+            }
+            check_type!(fmi2GetNominalsOfContinuousStates, fmi2GetNominalsOfContinuousStatesTYPE);
         }
     };
 }

@@ -15,6 +15,7 @@ pub use fmi_sys::fmi3::*;
 use super::{c_message, c_str, guard, slice, slice_mut, write_out, FfiInstance, Outcome};
 use crate::instance::{FmiError, Instance};
 use crate::logging::{LogCategory, LogSink};
+use crate::mode::Interface;
 use crate::Model;
 
 /// Marks a live FMI 3.0 instance ("AABFMI30"); an FMI 2.0 instance carries another number, so
@@ -77,19 +78,16 @@ pub unsafe fn get_version() -> *const c_char {
     c"3.0".as_ptr()
 }
 
-pub unsafe fn instantiate_co_simulation<M: Model>(
+/// Makes the instance for `interface` (both instantiation functions end here).
+unsafe fn instantiate<M: Model>(
+    interface: Interface,
+    function: &'static str,
     instance_name: fmi3String,
     instantiation_token: fmi3String,
-    _resource_path: fmi3String,
-    _visible: fmi3Boolean,
     logging_on: fmi3Boolean,
     event_mode_used: fmi3Boolean,
-    _early_return_allowed: fmi3Boolean,
-    _required_intermediate_variables: *const fmi3ValueReference,
-    _n_required_intermediate_variables: usize,
     instance_environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
-    _intermediate_update: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
     let result = catch_unwind(AssertUnwindSafe(|| {
         let mut sink = log_message.map(|callback| {
@@ -101,10 +99,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
         });
         let fail = |sink: &mut Option<LogSink>, msg: String| {
             if let Some(s) = sink.as_mut() {
-                s(
-                    LogCategory::Error,
-                    &format!("fmi3InstantiateCoSimulation: {msg}"),
-                );
+                s(LogCategory::Error, &format!("{function}: {msg}"));
             }
             std::ptr::null_mut::<c_void>()
         };
@@ -126,7 +121,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
                 "eventModeUsed = true, but this FMU declares hasEventMode = false".into(),
             );
         }
-        match Instance::<M>::new(&name, &token, logging_on, sink.take()) {
+        match Instance::<M>::with_interface(interface, &name, &token, logging_on, sink.take()) {
             Ok(inner) => FfiInstance::into_raw(inner, (), MAGIC),
             Err((err, s)) => {
                 sink = s;
@@ -137,7 +132,58 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     result.unwrap_or(std::ptr::null_mut())
 }
 
-/// Model Exchange and Scheduled Execution are not provided: NULL, with a message.
+pub unsafe fn instantiate_model_exchange<M: Model>(
+    instance_name: fmi3String,
+    instantiation_token: fmi3String,
+    _resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    unsafe {
+        instantiate::<M>(
+            Interface::ModelExchange,
+            "fmi3InstantiateModelExchange",
+            instance_name,
+            instantiation_token,
+            logging_on,
+            false,
+            instance_environment,
+            log_message,
+        )
+    }
+}
+
+pub unsafe fn instantiate_co_simulation<M: Model>(
+    instance_name: fmi3String,
+    instantiation_token: fmi3String,
+    _resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    event_mode_used: fmi3Boolean,
+    _early_return_allowed: fmi3Boolean,
+    _required_intermediate_variables: *const fmi3ValueReference,
+    _n_required_intermediate_variables: usize,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    _intermediate_update: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    unsafe {
+        instantiate::<M>(
+            Interface::CoSimulation,
+            "fmi3InstantiateCoSimulation",
+            instance_name,
+            instantiation_token,
+            logging_on,
+            event_mode_used,
+            instance_environment,
+            log_message,
+        )
+    }
+}
+
+/// Scheduled Execution is not provided: NULL, with a message.
 pub unsafe fn instantiate_unsupported(
     interface: &str,
     instance_environment: fmi3InstanceEnvironment,
@@ -152,7 +198,7 @@ pub unsafe fn instantiate_unsupported(
             .sink();
             sink(
                 LogCategory::Error,
-                &format!("{interface} is not supported: this is a Co-Simulation FMU"),
+                &format!("{interface} is not supported by this FMU"),
             );
         }
     }));
@@ -470,6 +516,143 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     }
 }
 
+pub unsafe fn enter_event_mode<M: Model>(instance: fmi3Instance) -> fmi3Status {
+    unsafe {
+        call::<M>(instance, "fmi3EnterEventMode", |inst| {
+            inst.inner.enter_event_mode()?;
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+pub unsafe fn update_discrete_states<M: Model>(
+    instance: fmi3Instance,
+    discrete_states_need_update: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    nominals_of_continuous_states_changed: *mut fmi3Boolean,
+    values_of_continuous_states_changed: *mut fmi3Boolean,
+    next_event_time_defined: *mut fmi3Boolean,
+    next_event_time: *mut fmi3Float64,
+) -> fmi3Status {
+    unsafe {
+        call::<M>(instance, "fmi3UpdateDiscreteStates", |inst| {
+            for p in [
+                discrete_states_need_update,
+                terminate_simulation,
+                nominals_of_continuous_states_changed,
+                values_of_continuous_states_changed,
+                next_event_time_defined,
+            ] {
+                if p.is_null() {
+                    return Err(FmiError::NullPointer("an output argument"));
+                }
+            }
+            if next_event_time.is_null() {
+                return Err(FmiError::NullPointer("nextEventTime"));
+            }
+            let u = inst.inner.update_discrete_states()?;
+            write_out(discrete_states_need_update, u.discrete_states_need_update);
+            write_out(terminate_simulation, u.terminate_simulation);
+            // The nominals are declared constants.
+            write_out(nominals_of_continuous_states_changed, false);
+            write_out(
+                values_of_continuous_states_changed,
+                u.values_of_continuous_states_changed,
+            );
+            write_out(next_event_time_defined, u.next_event_time.is_some());
+            write_out(next_event_time, u.next_event_time.unwrap_or(0.0));
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+pub unsafe fn enter_continuous_time_mode<M: Model>(instance: fmi3Instance) -> fmi3Status {
+    unsafe {
+        call::<M>(instance, "fmi3EnterContinuousTimeMode", |inst| {
+            inst.inner.enter_continuous_time_mode()?;
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+pub unsafe fn completed_integrator_step<M: Model>(
+    instance: fmi3Instance,
+    _no_set_fmu_state_prior_to_current_point: fmi3Boolean,
+    enter_event_mode: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    unsafe {
+        call::<M>(instance, "fmi3CompletedIntegratorStep", |inst| {
+            if enter_event_mode.is_null() || terminate_simulation.is_null() {
+                return Err(FmiError::NullPointer(
+                    "enterEventMode or terminateSimulation",
+                ));
+            }
+            let event = inst.inner.completed_integrator_step()?;
+            write_out(enter_event_mode, event);
+            write_out(terminate_simulation, false);
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+pub unsafe fn set_time<M: Model>(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+    unsafe {
+        call::<M>(instance, "fmi3SetTime", |inst| {
+            inst.inner.set_time(time)?;
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+pub unsafe fn set_continuous_states<M: Model>(
+    instance: fmi3Instance,
+    values: *const fmi3Float64,
+    n: usize,
+) -> fmi3Status {
+    unsafe {
+        call::<M>(instance, "fmi3SetContinuousStates", |inst| {
+            let x = slice(values, n, "continuousStates")?;
+            inst.inner.set_continuous_states(x)?;
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+/// The four Model Exchange array getters: one shape, one core method each.
+pub unsafe fn get_me_array<M: Model>(
+    instance: fmi3Instance,
+    function: &'static str,
+    values: *mut fmi3Float64,
+    n: usize,
+    get: fn(&Instance<M>, &mut [f64]) -> Result<(), FmiError>,
+) -> fmi3Status {
+    unsafe {
+        call::<M>(instance, function, |inst| {
+            let out = slice_mut(values, n, "values")?;
+            get(&inst.inner, out)?;
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
+pub unsafe fn get_number<M: Model>(
+    instance: fmi3Instance,
+    function: &'static str,
+    n: *mut usize,
+    get: fn(&Instance<M>) -> Result<usize, FmiError>,
+) -> fmi3Status {
+    unsafe {
+        call::<M>(instance, function, |inst| {
+            if n.is_null() {
+                return Err(FmiError::NullPointer("nEventIndicators/nContinuousStates"));
+            }
+            write_out(n, get(&inst.inner)?);
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
 /// Exports the whole of `fmi3Functions.h` for one model type under the standard's names.
 /// Each signature is checked at compile time against the `fmi3*TYPE` of the FMI headers.
 #[doc(hidden)]
@@ -508,16 +691,24 @@ macro_rules! __export_fmi3 {
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-                _instanceName: fmi3String,
-                _instantiationToken: fmi3String,
-                _resourcePath: fmi3String,
-                _visible: fmi3Boolean,
-                _loggingOn: fmi3Boolean,
+                instanceName: fmi3String,
+                instantiationToken: fmi3String,
+                resourcePath: fmi3String,
+                visible: fmi3Boolean,
+                loggingOn: fmi3Boolean,
                 instanceEnvironment: fmi3InstanceEnvironment,
                 logMessage: fmi3LogMessageCallback,
             ) -> fmi3Instance {
                 unsafe {
-                    instantiate_unsupported("Model Exchange", instanceEnvironment, logMessage)
+                    instantiate_model_exchange::<M>(
+                        instanceName,
+                        instantiationToken,
+                        resourcePath,
+                        visible,
+                        loggingOn,
+                        instanceEnvironment,
+                        logMessage,
+                    )
                 }
             }
             check_type!(fmi3InstantiateModelExchange, fmi3InstantiateModelExchangeTYPE);
@@ -611,7 +802,6 @@ macro_rules! __export_fmi3 {
 
             // Capabilities this FMU does not declare: fmi3Error with the reason.
             $crate::__fmi3_unsupported! {
-                fmi3EnterEventMode fmi3EnterEventModeTYPE "hasEventMode is false" ();
                 fmi3GetNumberOfVariableDependencies fmi3GetNumberOfVariableDependenciesTYPE "providesPerElementDependencies is false" (_valueReference: fmi3ValueReference, _nDependencies: *mut usize);
                 fmi3GetVariableDependencies fmi3GetVariableDependenciesTYPE "providesPerElementDependencies is false" (_dependent: fmi3ValueReference, _elementIndicesOfDependent: *mut usize, _independents: *mut fmi3ValueReference, _elementIndicesOfIndependents: *mut usize, _dependencyKinds: *mut fmi3DependencyKind, _nDependencies: usize);
                 fmi3GetDirectionalDerivative fmi3GetDirectionalDerivativeTYPE "providesDirectionalDerivatives is false" (_unknowns: *const fmi3ValueReference, _nUnknowns: usize, _knowns: *const fmi3ValueReference, _nKnowns: usize, _seed: *const fmi3Float64, _nSeed: usize, _sensitivity: *mut fmi3Float64, _nSensitivity: usize);
@@ -624,23 +814,152 @@ macro_rules! __export_fmi3 {
                 fmi3SetIntervalFraction fmi3SetIntervalFractionTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64);
                 fmi3SetShiftDecimal fmi3SetShiftDecimalTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _shifts: *const fmi3Float64);
                 fmi3SetShiftFraction fmi3SetShiftFractionTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64);
-                fmi3UpdateDiscreteStates fmi3UpdateDiscreteStatesTYPE "hasEventMode is false" (_discreteStatesNeedUpdate: *mut fmi3Boolean, _terminateSimulation: *mut fmi3Boolean, _nominalsOfContinuousStatesChanged: *mut fmi3Boolean, _valuesOfContinuousStatesChanged: *mut fmi3Boolean, _nextEventTimeDefined: *mut fmi3Boolean, _nextEventTime: *mut fmi3Float64);
-                fmi3CompletedIntegratorStep fmi3CompletedIntegratorStepTYPE "Model Exchange is not provided" (_noSetFMUStatePriorToCurrentPoint: fmi3Boolean, _enterEventMode: *mut fmi3Boolean, _terminateSimulation: *mut fmi3Boolean);
-                fmi3SetTime fmi3SetTimeTYPE "Model Exchange is not provided" (_time: fmi3Float64);
-                fmi3GetNumberOfEventIndicators fmi3GetNumberOfEventIndicatorsTYPE "Model Exchange is not provided" (_n: *mut usize);
-                fmi3GetNumberOfContinuousStates fmi3GetNumberOfContinuousStatesTYPE "Model Exchange is not provided" (_n: *mut usize);
                 fmi3GetOutputDerivatives fmi3GetOutputDerivativesTYPE "maxOutputDerivativeOrder is 0" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _orders: *const fmi3Int32, _values: *mut fmi3Float64, _nValues: usize);
                 fmi3ActivateModelPartition fmi3ActivateModelPartitionTYPE "Scheduled Execution is not provided" (_clockReference: fmi3ValueReference, _activationTime: fmi3Float64);
                 fmi3EnterConfigurationMode fmi3EnterConfigurationModeTYPE "there are no structural parameters" ();
                 fmi3ExitConfigurationMode fmi3ExitConfigurationModeTYPE "there are no structural parameters" ();
                 fmi3EvaluateDiscreteStates fmi3EvaluateDiscreteStatesTYPE "hasEventMode is false" ();
-                fmi3EnterContinuousTimeMode fmi3EnterContinuousTimeModeTYPE "Model Exchange is not provided" ();
-                fmi3SetContinuousStates fmi3SetContinuousStatesTYPE "Model Exchange is not provided" (_values: *const fmi3Float64, _n: usize);
-                fmi3GetContinuousStateDerivatives fmi3GetContinuousStateDerivativesTYPE "Model Exchange is not provided" (_values: *mut fmi3Float64, _n: usize);
-                fmi3GetEventIndicators fmi3GetEventIndicatorsTYPE "Model Exchange is not provided" (_values: *mut fmi3Float64, _n: usize);
-                fmi3GetContinuousStates fmi3GetContinuousStatesTYPE "Model Exchange is not provided" (_values: *mut fmi3Float64, _n: usize);
-                fmi3GetNominalsOfContinuousStates fmi3GetNominalsOfContinuousStatesTYPE "Model Exchange is not provided" (_values: *mut fmi3Float64, _n: usize);
             }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
+                unsafe { enter_event_mode::<M>(instance) }
+            }
+            check_type!(fmi3EnterEventMode, fmi3EnterEventModeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+                instance: fmi3Instance,
+                discreteStatesNeedUpdate: *mut fmi3Boolean,
+                terminateSimulation: *mut fmi3Boolean,
+                nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+                valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+                nextEventTimeDefined: *mut fmi3Boolean,
+                nextEventTime: *mut fmi3Float64,
+            ) -> fmi3Status {
+                unsafe {
+                    update_discrete_states::<M>(
+                        instance,
+                        discreteStatesNeedUpdate,
+                        terminateSimulation,
+                        nominalsOfContinuousStatesChanged,
+                        valuesOfContinuousStatesChanged,
+                        nextEventTimeDefined,
+                        nextEventTime,
+                    )
+                }
+            }
+            check_type!(fmi3UpdateDiscreteStates, fmi3UpdateDiscreteStatesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
+                unsafe { enter_continuous_time_mode::<M>(instance) }
+            }
+            check_type!(fmi3EnterContinuousTimeMode, fmi3EnterContinuousTimeModeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+                instance: fmi3Instance,
+                noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+                enterEventMode: *mut fmi3Boolean,
+                terminateSimulation: *mut fmi3Boolean,
+            ) -> fmi3Status {
+                unsafe {
+                    completed_integrator_step::<M>(
+                        instance,
+                        noSetFMUStatePriorToCurrentPoint,
+                        enterEventMode,
+                        terminateSimulation,
+                    )
+                }
+            }
+            check_type!(fmi3CompletedIntegratorStep, fmi3CompletedIntegratorStepTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+                unsafe { set_time::<M>(instance, time) }
+            }
+            check_type!(fmi3SetTime, fmi3SetTimeTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetContinuousStates(
+                instance: fmi3Instance,
+                continuousStates: *const fmi3Float64,
+                nContinuousStates: usize,
+            ) -> fmi3Status {
+                unsafe { set_continuous_states::<M>(instance, continuousStates, nContinuousStates) }
+            }
+            check_type!(fmi3SetContinuousStates, fmi3SetContinuousStatesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+                instance: fmi3Instance,
+                derivatives: *mut fmi3Float64,
+                nContinuousStates: usize,
+            ) -> fmi3Status {
+                unsafe {
+                    get_me_array::<M>(instance, "fmi3GetContinuousStateDerivatives", derivatives, nContinuousStates, $crate::Instance::<M>::get_derivatives)
+                }
+            }
+            check_type!(fmi3GetContinuousStateDerivatives, fmi3GetContinuousStateDerivativesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetEventIndicators(
+                instance: fmi3Instance,
+                eventIndicators: *mut fmi3Float64,
+                nEventIndicators: usize,
+            ) -> fmi3Status {
+                unsafe {
+                    get_me_array::<M>(instance, "fmi3GetEventIndicators", eventIndicators, nEventIndicators, $crate::Instance::<M>::get_event_indicators)
+                }
+            }
+            check_type!(fmi3GetEventIndicators, fmi3GetEventIndicatorsTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetContinuousStates(
+                instance: fmi3Instance,
+                continuousStates: *mut fmi3Float64,
+                nContinuousStates: usize,
+            ) -> fmi3Status {
+                unsafe {
+                    get_me_array::<M>(instance, "fmi3GetContinuousStates", continuousStates, nContinuousStates, $crate::Instance::<M>::get_continuous_states)
+                }
+            }
+            check_type!(fmi3GetContinuousStates, fmi3GetContinuousStatesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+                instance: fmi3Instance,
+                nominals: *mut fmi3Float64,
+                nContinuousStates: usize,
+            ) -> fmi3Status {
+                unsafe {
+                    get_me_array::<M>(instance, "fmi3GetNominalsOfContinuousStates", nominals, nContinuousStates, $crate::Instance::<M>::get_nominals)
+                }
+            }
+            check_type!(fmi3GetNominalsOfContinuousStates, fmi3GetNominalsOfContinuousStatesTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+                instance: fmi3Instance,
+                nEventIndicators: *mut usize,
+            ) -> fmi3Status {
+                unsafe {
+                    get_number::<M>(instance, "fmi3GetNumberOfEventIndicators", nEventIndicators, $crate::Instance::<M>::number_of_event_indicators)
+                }
+            }
+            check_type!(fmi3GetNumberOfEventIndicators, fmi3GetNumberOfEventIndicatorsTYPE);
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+                instance: fmi3Instance,
+                nContinuousStates: *mut usize,
+            ) -> fmi3Status {
+                unsafe {
+                    get_number::<M>(instance, "fmi3GetNumberOfContinuousStates", nContinuousStates, $crate::Instance::<M>::number_of_continuous_states)
+                }
+            }
+            check_type!(fmi3GetNumberOfContinuousStates, fmi3GetNumberOfContinuousStatesTYPE);
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {

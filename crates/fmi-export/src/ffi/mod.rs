@@ -303,7 +303,7 @@ pub unsafe fn set_fmu_state<M: Model, X>(
     let i = owns(inst, state)?;
     // SAFETY: registered, hence live.
     let snap = unsafe { &*inst.states[i] };
-    inst.inner.set_state(snap);
+    inst.inner.set_state(snap)?;
     Ok(Outcome::Ok)
 }
 

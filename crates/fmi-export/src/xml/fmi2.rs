@@ -9,8 +9,8 @@
 
 use super::{
     close, common_attributes, empty, enumeration_items, enumeration_types, finish,
-    initial_unknowns, log_categories_and_experiment, open, outputs, start_document,
-    type_attributes, unit_definitions,
+    initial_unknowns, log_categories_and_experiment, me_common_attributes, me_rows,
+    me_type_attributes, open, outputs, start_document, type_attributes, unit_definitions,
 };
 use crate::variables::{Kind, TIME_VR};
 use crate::{instantiation_token, Model};
@@ -20,6 +20,9 @@ pub fn model_description<M: Model>() -> String {
     let info = M::info();
     let vars = M::variables();
     let defaults = M::default();
+    let me = M::model_exchange();
+    let me_rows = me_rows::<M>();
+    let n_states = me.map_or(0, |m| m.n_states());
     let mut w = start_document();
     open(
         &mut w,
@@ -37,9 +40,31 @@ pub fn model_description<M: Model>() -> String {
                 format!("aab-fmi-export {}", env!("CARGO_PKG_VERSION")),
             ),
             ("variableNamingConvention", "structured".into()),
-            ("numberOfEventIndicators", "0".into()),
+            (
+                "numberOfEventIndicators",
+                me.map_or(0, |m| m.n_indicators()).to_string(),
+            ),
         ],
     );
+    if let Some(me) = me {
+        empty(
+            &mut w,
+            "ModelExchange",
+            &[
+                ("modelIdentifier", info.model_identifier.to_string()),
+                (
+                    "completedIntegratorStepNotNeeded",
+                    (!me.needs_completed_integrator_step).to_string(),
+                ),
+                ("needsExecutionTool", "false".into()),
+                ("canBeInstantiatedOnlyOncePerProcess", "false".into()),
+                ("canNotUseMemoryManagementFunctions", "true".into()),
+                ("canGetAndSetFMUstate", "true".into()),
+                ("canSerializeFMUstate", "true".into()),
+                ("providesDirectionalDerivative", "false".into()),
+            ],
+        );
+    }
     empty(
         &mut w,
         "CoSimulation",
@@ -106,9 +131,20 @@ pub fn model_description<M: Model>() -> String {
         empty(&mut w, element, &typed);
         close(&mut w, "ScalarVariable");
     }
+    // 1-based positions in ModelVariables: time first, then the table in order, then the
+    // Model Exchange rows in order.
+    let me_index = |row: usize| vars.len() + 2 + row;
+    for r in &me_rows {
+        let mut typed = me_type_attributes(r);
+        if let Some(i) = r.derivative_of {
+            typed.insert(0, ("derivative", me_index(i).to_string()));
+        }
+        open(&mut w, "ScalarVariable", &me_common_attributes(r));
+        empty(&mut w, "Real", &typed);
+        close(&mut w, "ScalarVariable");
+    }
     close(&mut w, "ModelVariables");
 
-    // 1-based positions in ModelVariables: time first, then the table in order.
     let index = |vr: u32| {
         let i = vars
             .iter()
@@ -120,18 +156,32 @@ pub fn model_description<M: Model>() -> String {
     open(&mut w, "Outputs", &[]);
     for v in outputs(vars) {
         let mut a = vec![("index", index(v.vr))];
-        // See the FMI 3.0 generator: without direct feedthrough no output depends on an input.
+        // See the FMI 3.0 generator: without direct feedthrough no output depends on an input,
+        // only on the continuous states (where Model Exchange has them).
         if !M::DIRECT_FEEDTHROUGH {
-            a.push(("dependencies", String::new()));
+            let states: Vec<String> = (0..n_states).map(|r| me_index(r).to_string()).collect();
+            a.push(("dependencies", states.join(" ")));
         }
         empty(&mut w, "Unknown", &a);
     }
     close(&mut w, "Outputs");
-    let initial: Vec<_> = initial_unknowns(vars).collect();
+    if n_states > 0 {
+        open(&mut w, "Derivatives", &[]);
+        for row in n_states..2 * n_states {
+            empty(&mut w, "Unknown", &[("index", me_index(row).to_string())]);
+        }
+        close(&mut w, "Derivatives");
+    }
+    // In index order, as FMI 2.0 requires: the table's, then the states and derivatives
+    // (computed in initialization, initial = calculated).
+    let initial: Vec<String> = initial_unknowns(vars)
+        .map(|v| index(v.vr))
+        .chain((0..2 * n_states).map(|row| me_index(row).to_string()))
+        .collect();
     if !initial.is_empty() {
         open(&mut w, "InitialUnknowns", &[]);
-        for v in initial {
-            empty(&mut w, "Unknown", &[("index", index(v.vr))]);
+        for i in initial {
+            empty(&mut w, "Unknown", &[("index", i)]);
         }
         close(&mut w, "InitialUnknowns");
     }

@@ -2,8 +2,8 @@
 
 use super::{
     close, common_attributes, empty, enumeration_items, enumeration_types, finish,
-    initial_unknowns, log_categories_and_experiment, open, outputs, real, start_document,
-    type_attributes, unit_definitions,
+    initial_unknowns, log_categories_and_experiment, me_common_attributes, me_rows,
+    me_type_attributes, open, outputs, real, start_document, type_attributes, unit_definitions,
 };
 use crate::variables::{Kind, TIME_VR};
 use crate::{instantiation_token, Model};
@@ -13,6 +13,7 @@ pub fn model_description<M: Model>() -> String {
     let info = M::info();
     let vars = M::variables();
     let defaults = M::default();
+    let me_rows = me_rows::<M>();
     let mut w = start_document();
     open(
         &mut w,
@@ -32,6 +33,27 @@ pub fn model_description<M: Model>() -> String {
             ("variableNamingConvention", "structured".into()),
         ],
     );
+    // The same capabilities for both interfaces: one instance type serves them.
+    if let Some(me) = M::model_exchange() {
+        empty(
+            &mut w,
+            "ModelExchange",
+            &[
+                ("modelIdentifier", info.model_identifier.to_string()),
+                (
+                    "needsCompletedIntegratorStep",
+                    me.needs_completed_integrator_step.to_string(),
+                ),
+                ("canGetAndSetFMUState", "true".into()),
+                ("canSerializeFMUState", "true".into()),
+                ("canBeInstantiatedOnlyOncePerProcess", "false".into()),
+                ("needsExecutionTool", "false".into()),
+                ("providesDirectionalDerivatives", "false".into()),
+                ("providesAdjointDerivatives", "false".into()),
+                ("providesPerElementDependencies", "false".into()),
+            ],
+        );
+    }
     let mut cs = vec![
         ("modelIdentifier", info.model_identifier.to_string()),
         ("canHandleVariableCommunicationStepSize", "true".into()),
@@ -96,15 +118,30 @@ pub fn model_description<M: Model>() -> String {
         };
         empty(&mut w, element, &attrs);
     }
+    for r in &me_rows {
+        let mut attrs = me_common_attributes(r);
+        if let Some(i) = r.derivative_of {
+            attrs.push(("derivative", me_rows[i].vr.to_string()));
+        }
+        attrs.extend(me_type_attributes(r));
+        empty(&mut w, "Float64", &attrs);
+    }
     close(&mut w, "ModelVariables");
 
-    // Without direct feedthrough an output depends on no input at the same instant: an empty
-    // dependency list says so (FMI 3.0 §2.4.8); otherwise the attribute is left out, which
-    // declares a dependency on every input.
+    // Without direct feedthrough an output depends on no input at the same instant: a
+    // dependency list without inputs says so (FMI 3.0 §2.4.8); otherwise the attribute is left
+    // out, which declares a dependency on every known. The list holds the continuous states
+    // where Model Exchange has them (an output is a function of the state), and is empty for
+    // Co-Simulation only.
+    let state_vrs: Vec<String> = me_rows
+        .iter()
+        .take(M::model_exchange().map_or(0, |m| m.n_states()))
+        .map(|r| r.vr.to_string())
+        .collect();
     let deps = |vr: u32| {
         let mut a = vec![("valueReference", vr.to_string())];
         if !M::DIRECT_FEEDTHROUGH {
-            a.push(("dependencies", String::new()));
+            a.push(("dependencies", state_vrs.join(" ")));
         }
         a
     };
@@ -112,13 +149,34 @@ pub fn model_description<M: Model>() -> String {
     for v in outputs(vars) {
         empty(&mut w, "Output", &deps(v.vr));
     }
+    let me = M::model_exchange();
+    let derivatives = me_rows.iter().filter(|r| r.derivative_of.is_some());
+    for r in derivatives.clone() {
+        empty(
+            &mut w,
+            "ContinuousStateDerivative",
+            &[("valueReference", r.vr.to_string())],
+        );
+    }
     // Initial values follow the parameters (outputs read in Initialization Mode are those of
-    // the parameters set so far): no dependency list, i.e. all of them.
-    for v in initial_unknowns(vars) {
+    // the parameters set so far): no dependency list, i.e. all of them. The states and their
+    // derivatives are computed in initialization too (initial = calculated).
+    let states = me_rows.iter().take(me.map_or(0, |m| m.n_states()));
+    let initial = initial_unknowns(vars)
+        .map(|v| v.vr)
+        .chain(states.chain(derivatives).map(|r| r.vr));
+    for vr in initial {
         empty(
             &mut w,
             "InitialUnknown",
-            &[("valueReference", v.vr.to_string())],
+            &[("valueReference", vr.to_string())],
+        );
+    }
+    for r in me_rows.iter().skip(2 * me.map_or(0, |m| m.n_states())) {
+        empty(
+            &mut w,
+            "EventIndicator",
+            &[("valueReference", r.vr.to_string())],
         );
     }
     close(&mut w, "ModelStructure");

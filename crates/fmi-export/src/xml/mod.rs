@@ -10,7 +10,7 @@ use quick_xml::Writer;
 use crate::logging::LogCategory;
 use crate::units;
 use crate::variables::{Causality, Initial, Kind, Variability, Variable};
-use crate::ModelInfo;
+use crate::{Model, ModelInfo};
 
 pub use fmi2::model_description as model_description_fmi2;
 pub use fmi3::model_description;
@@ -89,18 +89,21 @@ pub(crate) fn finish(w: W) -> String {
 
 /// `<UnitDefinitions>`: "s" for the independent variable, then every unit a Float64 variable
 /// names, in table order (the same element in both versions).
-pub(crate) fn unit_definitions<M>(w: &mut W, vars: &[Variable<M>]) {
+pub(crate) fn unit_definitions<M: Model>(w: &mut W, vars: &[Variable<M>]) {
     let mut used: Vec<&str> = vec!["s"];
-    for v in vars {
-        if let Kind::Float64 { unit: Some(u), .. } = v.kind {
-            if !used.contains(&u) {
-                used.push(u);
-            }
+    let me_units = me_rows::<M>().into_iter().filter_map(|r| r.unit);
+    let table_units = vars.iter().filter_map(|v| match v.kind {
+        Kind::Float64 { unit, .. } => unit,
+        _ => None,
+    });
+    for u in table_units.chain(me_units) {
+        if !used.contains(&u) {
+            used.push(u);
         }
     }
     open(w, "UnitDefinitions", &[]);
     for u in &used {
-        let b = units::lookup(u).expect("units checked by check_table");
+        let b = units::lookup(u).expect("units checked by check_table and check_model_exchange");
         open(w, "Unit", &[("name", (*u).into())]);
         let mut attrs = Vec::new();
         for (k, e) in [
@@ -263,6 +266,89 @@ pub(crate) fn type_attributes<M>(v: &Variable<M>, defaults: &M) -> Vec<(&'static
         // A String's start is an element in FMI 3.0 and an attribute in FMI 2.0: each
         // generator writes it.
         Kind::String { .. } => {}
+    }
+    a
+}
+
+/// What a Model Exchange row of `ModelVariables` needs, for both versions.
+pub(crate) struct MeRow<'a> {
+    pub name: &'a str,
+    pub vr: u32,
+    pub description: &'a str,
+    pub unit: Option<&'static str>,
+    pub nominal: Option<f64>,
+    /// A derivative names its state: the position of the state among the rows.
+    pub derivative_of: Option<usize>,
+}
+
+/// The states, then their derivatives, then the event indicators of `M` (none without Model
+/// Exchange), in value-reference order within each group.
+pub(crate) fn me_rows<M: Model>() -> Vec<MeRow<'static>> {
+    let Some(me) = M::model_exchange() else {
+        return Vec::new();
+    };
+    let n = me.n_states();
+    let mut rows: Vec<MeRow<'static>> = me
+        .states
+        .iter()
+        .enumerate()
+        .map(|(i, s)| MeRow {
+            name: &s.name,
+            vr: me.state_vr + i as u32,
+            description: &s.description,
+            unit: s.unit,
+            nominal: Some(s.nominal),
+            derivative_of: None,
+        })
+        .collect();
+    let derivatives = me
+        .derivative_names()
+        .iter()
+        .zip(me.derivative_descriptions());
+    for (i, (s, (name, description))) in me.states.iter().zip(derivatives).enumerate() {
+        rows.push(MeRow {
+            name,
+            vr: me.derivative_vr + i as u32,
+            description,
+            unit: s.derivative_unit,
+            nominal: None,
+            derivative_of: Some(i),
+        });
+    }
+    for (j, z) in me.indicators.iter().enumerate() {
+        rows.push(MeRow {
+            name: &z.name,
+            vr: me.indicator_vr + j as u32,
+            description: &z.description,
+            unit: None,
+            nominal: None,
+            derivative_of: None,
+        });
+    }
+    debug_assert_eq!(rows.len(), 2 * n + me.n_indicators());
+    rows
+}
+
+/// The attributes of a Model Exchange row common to both versions (FMI 2.0 puts the unit on
+/// the `Real` child, the generators split them).
+pub(crate) fn me_common_attributes(r: &MeRow) -> Vec<(&'static str, String)> {
+    vec![
+        ("name", r.name.into()),
+        ("valueReference", r.vr.to_string()),
+        ("description", r.description.into()),
+        ("causality", "local".into()),
+        ("variability", "continuous".into()),
+    ]
+}
+
+/// Unit and nominal of a Model Exchange row.
+pub(crate) fn me_type_attributes(r: &MeRow) -> Vec<(&'static str, String)> {
+    let mut a = Vec::new();
+    if let Some(u) = r.unit {
+        a.push(("unit", u.into()));
+    }
+    if let Some(n) = r.nominal {
+        a.push(("nominal", real(n)));
     }
     a
 }
