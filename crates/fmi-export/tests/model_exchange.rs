@@ -536,3 +536,11 @@ fn both_descriptions_declare_the_states_derivatives_and_indicators() {
         "{xml2}"
     );
 }
+
+#[test]
+fn the_documentation_lists_the_states_and_indicators() {
+    let html = aab_fmi_export::package::documentation_html::<Ball>();
+    assert!(html.contains("Model Exchange: 2 continuous states, 1 event indicators"));
+    assert!(html.contains("<tr><td><code>v</code></td><td>1001</td><td>m/s</td><td>1</td>"));
+    assert!(html.contains("<td><code>floor</code></td><td>3000</td>"));
+}

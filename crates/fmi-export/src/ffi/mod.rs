@@ -229,7 +229,12 @@ pub fn no_such_type<M: Model, X>(
             "value reference 0 is the independent variable time (Float64); {function} does not apply"
         ))),
         Some(&vr) => match crate::variables::find(M::variables(), vr) {
-            None => Err(FmiError::UnknownValueReference(vr)),
+            None => match crate::me::name_of::<M>(vr) {
+                Some(name) => Err(FmiError::BadArgument(format!(
+                    "value reference {vr} ({name}) is a Float64; {function} does not apply"
+                ))),
+                None => Err(FmiError::UnknownValueReference(vr)),
+            },
             Some(v) => Err(FmiError::BadArgument(format!(
                 "value reference {vr} ({}) is a {}; {function} does not apply",
                 v.name,
