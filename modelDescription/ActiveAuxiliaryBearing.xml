@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="ActiveAuxiliaryBearing" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{706bd26a-8758-40a2-4b80-3d6761b0d376}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="ActiveAuxiliaryBearing" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
   <CoSimulation modelIdentifier="ActiveAuxiliaryBearing" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -46,6 +47,18 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="m3/s">
+      <BaseUnit m="3" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+    </Unit>
+    <Unit name="m3/s2">
+      <BaseUnit m="3" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -139,22 +152,402 @@
     <Boolean name="line.cavitation" valueReference="72" description="Column separation at the vapour pressure (discrete vapour cavity model) on (on by default; off: the linear fluid model, warned of below 0 Pa)" causality="parameter" variability="fixed" start="true"/>
     <Float64 name="endStop.travel" valueReference="73" description="travel s_h of the bearing to its housing end stop, along each axis" causality="parameter" variability="fixed" unit="m" min="1e-6" max="0.1" start="0.0002"/>
     <Float64 name="endStop.stiffness" valueReference="74" description="stiffness k_h of the bearing/housing end-stop contact (0: no end stop)" causality="parameter" variability="fixed" unit="N/m" min="0" max="1000000000000" start="1000000000"/>
+    <Float64 name="state.xNeg.stack.x" valueReference="1000" description="Piezo stack xNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.xNeg.stack.v" valueReference="1001" description="Piezo stack xNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.xNeg.line.y[0]" valueReference="1002" description="Line xNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[1]" valueReference="1003" description="Line xNeg, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[2]" valueReference="1004" description="Line xNeg, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[3]" valueReference="1005" description="Line xNeg, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[4]" valueReference="1006" description="Line xNeg, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[5]" valueReference="1007" description="Line xNeg, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[6]" valueReference="1008" description="Line xNeg, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[7]" valueReference="1009" description="Line xNeg, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[8]" valueReference="1010" description="Line xNeg, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[9]" valueReference="1011" description="Line xNeg, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[10]" valueReference="1012" description="Line xNeg, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.q[0]" valueReference="1013" description="Line xNeg, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[1]" valueReference="1014" description="Line xNeg, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[2]" valueReference="1015" description="Line xNeg, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[3]" valueReference="1016" description="Line xNeg, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[4]" valueReference="1017" description="Line xNeg, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[5]" valueReference="1018" description="Line xNeg, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[6]" valueReference="1019" description="Line xNeg, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[7]" valueReference="1020" description="Line xNeg, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[8]" valueReference="1021" description="Line xNeg, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[9]" valueReference="1022" description="Line xNeg, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.plug.x" valueReference="1023" description="Plug xNeg displacement x_p from rest, positive out of its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.xNeg.plug.v" valueReference="1024" description="Plug xNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.x.bearing.x" valueReference="1025" description="Bearing displacement along x from its centred rest position" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.x.bearing.v" valueReference="1026" description="Bearing velocity along x" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.xPos.plug.x" valueReference="1027" description="Plug xPos displacement x_p from rest, positive out of its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.xPos.plug.v" valueReference="1028" description="Plug xPos velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.xPos.line.y[0]" valueReference="1029" description="Line xPos, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[1]" valueReference="1030" description="Line xPos, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[2]" valueReference="1031" description="Line xPos, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[3]" valueReference="1032" description="Line xPos, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[4]" valueReference="1033" description="Line xPos, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[5]" valueReference="1034" description="Line xPos, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[6]" valueReference="1035" description="Line xPos, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[7]" valueReference="1036" description="Line xPos, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[8]" valueReference="1037" description="Line xPos, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[9]" valueReference="1038" description="Line xPos, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[10]" valueReference="1039" description="Line xPos, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.q[0]" valueReference="1040" description="Line xPos, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[1]" valueReference="1041" description="Line xPos, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[2]" valueReference="1042" description="Line xPos, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[3]" valueReference="1043" description="Line xPos, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[4]" valueReference="1044" description="Line xPos, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[5]" valueReference="1045" description="Line xPos, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[6]" valueReference="1046" description="Line xPos, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[7]" valueReference="1047" description="Line xPos, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[8]" valueReference="1048" description="Line xPos, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[9]" valueReference="1049" description="Line xPos, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.stack.x" valueReference="1050" description="Piezo stack xPos displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.xPos.stack.v" valueReference="1051" description="Piezo stack xPos velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.x.controller.z" valueReference="1052" description="Controller state z of axis x: the PIDs&apos; integral of x_b [m.s], the contact-force laws&apos; low-passed x_b [m] (docs/control.md)" causality="local" variability="continuous" nominal="1e-9"/>
+    <Float64 name="state.x.controller.w" valueReference="1053" description="Controller state w of axis x: the PIDs&apos; derivative filter of x_b [m], the contact-force laws&apos; filtered contact force [N] (docs/control.md)" causality="local" variability="continuous" nominal="1e-6"/>
+    <Float64 name="state.yNeg.stack.x" valueReference="1054" description="Piezo stack yNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.yNeg.stack.v" valueReference="1055" description="Piezo stack yNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.yNeg.line.y[0]" valueReference="1056" description="Line yNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[1]" valueReference="1057" description="Line yNeg, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[2]" valueReference="1058" description="Line yNeg, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[3]" valueReference="1059" description="Line yNeg, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[4]" valueReference="1060" description="Line yNeg, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[5]" valueReference="1061" description="Line yNeg, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[6]" valueReference="1062" description="Line yNeg, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[7]" valueReference="1063" description="Line yNeg, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[8]" valueReference="1064" description="Line yNeg, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[9]" valueReference="1065" description="Line yNeg, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[10]" valueReference="1066" description="Line yNeg, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.q[0]" valueReference="1067" description="Line yNeg, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[1]" valueReference="1068" description="Line yNeg, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[2]" valueReference="1069" description="Line yNeg, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[3]" valueReference="1070" description="Line yNeg, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[4]" valueReference="1071" description="Line yNeg, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[5]" valueReference="1072" description="Line yNeg, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[6]" valueReference="1073" description="Line yNeg, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[7]" valueReference="1074" description="Line yNeg, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[8]" valueReference="1075" description="Line yNeg, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[9]" valueReference="1076" description="Line yNeg, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.plug.x" valueReference="1077" description="Plug yNeg displacement x_p from rest, positive out of its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.yNeg.plug.v" valueReference="1078" description="Plug yNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.y.bearing.x" valueReference="1079" description="Bearing displacement along y from its centred rest position" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.y.bearing.v" valueReference="1080" description="Bearing velocity along y" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.yPos.plug.x" valueReference="1081" description="Plug yPos displacement x_p from rest, positive out of its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.yPos.plug.v" valueReference="1082" description="Plug yPos velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.yPos.line.y[0]" valueReference="1083" description="Line yPos, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[1]" valueReference="1084" description="Line yPos, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[2]" valueReference="1085" description="Line yPos, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[3]" valueReference="1086" description="Line yPos, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[4]" valueReference="1087" description="Line yPos, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[5]" valueReference="1088" description="Line yPos, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[6]" valueReference="1089" description="Line yPos, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[7]" valueReference="1090" description="Line yPos, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[8]" valueReference="1091" description="Line yPos, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[9]" valueReference="1092" description="Line yPos, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[10]" valueReference="1093" description="Line yPos, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.q[0]" valueReference="1094" description="Line yPos, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[1]" valueReference="1095" description="Line yPos, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[2]" valueReference="1096" description="Line yPos, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[3]" valueReference="1097" description="Line yPos, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[4]" valueReference="1098" description="Line yPos, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[5]" valueReference="1099" description="Line yPos, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[6]" valueReference="1100" description="Line yPos, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[7]" valueReference="1101" description="Line yPos, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[8]" valueReference="1102" description="Line yPos, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[9]" valueReference="1103" description="Line yPos, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.stack.x" valueReference="1104" description="Piezo stack yPos displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.yPos.stack.v" valueReference="1105" description="Piezo stack yPos velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.y.controller.z" valueReference="1106" description="Controller state z of axis y: the PIDs&apos; integral of x_b [m.s], the contact-force laws&apos; low-passed x_b [m] (docs/control.md)" causality="local" variability="continuous" nominal="1e-9"/>
+    <Float64 name="state.y.controller.w" valueReference="1107" description="Controller state w of axis y: the PIDs&apos; derivative filter of x_b [m], the contact-force laws&apos; filtered contact force [N] (docs/control.md)" causality="local" variability="continuous" nominal="1e-6"/>
+    <Float64 name="der(state.xNeg.stack.x)" valueReference="2000" description="Time derivative of state.xNeg.stack.x" causality="local" variability="continuous" derivative="1000" unit="m/s"/>
+    <Float64 name="der(state.xNeg.stack.v)" valueReference="2001" description="Time derivative of state.xNeg.stack.v" causality="local" variability="continuous" derivative="1001" unit="m/s2"/>
+    <Float64 name="der(state.xNeg.line.y[0])" valueReference="2002" description="Time derivative of state.xNeg.line.y[0]" causality="local" variability="continuous" derivative="1002" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[1])" valueReference="2003" description="Time derivative of state.xNeg.line.y[1]" causality="local" variability="continuous" derivative="1003" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[2])" valueReference="2004" description="Time derivative of state.xNeg.line.y[2]" causality="local" variability="continuous" derivative="1004" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[3])" valueReference="2005" description="Time derivative of state.xNeg.line.y[3]" causality="local" variability="continuous" derivative="1005" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[4])" valueReference="2006" description="Time derivative of state.xNeg.line.y[4]" causality="local" variability="continuous" derivative="1006" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[5])" valueReference="2007" description="Time derivative of state.xNeg.line.y[5]" causality="local" variability="continuous" derivative="1007" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[6])" valueReference="2008" description="Time derivative of state.xNeg.line.y[6]" causality="local" variability="continuous" derivative="1008" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[7])" valueReference="2009" description="Time derivative of state.xNeg.line.y[7]" causality="local" variability="continuous" derivative="1009" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[8])" valueReference="2010" description="Time derivative of state.xNeg.line.y[8]" causality="local" variability="continuous" derivative="1010" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[9])" valueReference="2011" description="Time derivative of state.xNeg.line.y[9]" causality="local" variability="continuous" derivative="1011" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[10])" valueReference="2012" description="Time derivative of state.xNeg.line.y[10]" causality="local" variability="continuous" derivative="1012" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.q[0])" valueReference="2013" description="Time derivative of state.xNeg.line.q[0]" causality="local" variability="continuous" derivative="1013" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[1])" valueReference="2014" description="Time derivative of state.xNeg.line.q[1]" causality="local" variability="continuous" derivative="1014" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[2])" valueReference="2015" description="Time derivative of state.xNeg.line.q[2]" causality="local" variability="continuous" derivative="1015" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[3])" valueReference="2016" description="Time derivative of state.xNeg.line.q[3]" causality="local" variability="continuous" derivative="1016" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[4])" valueReference="2017" description="Time derivative of state.xNeg.line.q[4]" causality="local" variability="continuous" derivative="1017" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[5])" valueReference="2018" description="Time derivative of state.xNeg.line.q[5]" causality="local" variability="continuous" derivative="1018" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[6])" valueReference="2019" description="Time derivative of state.xNeg.line.q[6]" causality="local" variability="continuous" derivative="1019" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[7])" valueReference="2020" description="Time derivative of state.xNeg.line.q[7]" causality="local" variability="continuous" derivative="1020" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[8])" valueReference="2021" description="Time derivative of state.xNeg.line.q[8]" causality="local" variability="continuous" derivative="1021" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[9])" valueReference="2022" description="Time derivative of state.xNeg.line.q[9]" causality="local" variability="continuous" derivative="1022" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.plug.x)" valueReference="2023" description="Time derivative of state.xNeg.plug.x" causality="local" variability="continuous" derivative="1023" unit="m/s"/>
+    <Float64 name="der(state.xNeg.plug.v)" valueReference="2024" description="Time derivative of state.xNeg.plug.v" causality="local" variability="continuous" derivative="1024" unit="m/s2"/>
+    <Float64 name="der(state.x.bearing.x)" valueReference="2025" description="Time derivative of state.x.bearing.x" causality="local" variability="continuous" derivative="1025" unit="m/s"/>
+    <Float64 name="der(state.x.bearing.v)" valueReference="2026" description="Time derivative of state.x.bearing.v" causality="local" variability="continuous" derivative="1026" unit="m/s2"/>
+    <Float64 name="der(state.xPos.plug.x)" valueReference="2027" description="Time derivative of state.xPos.plug.x" causality="local" variability="continuous" derivative="1027" unit="m/s"/>
+    <Float64 name="der(state.xPos.plug.v)" valueReference="2028" description="Time derivative of state.xPos.plug.v" causality="local" variability="continuous" derivative="1028" unit="m/s2"/>
+    <Float64 name="der(state.xPos.line.y[0])" valueReference="2029" description="Time derivative of state.xPos.line.y[0]" causality="local" variability="continuous" derivative="1029" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[1])" valueReference="2030" description="Time derivative of state.xPos.line.y[1]" causality="local" variability="continuous" derivative="1030" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[2])" valueReference="2031" description="Time derivative of state.xPos.line.y[2]" causality="local" variability="continuous" derivative="1031" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[3])" valueReference="2032" description="Time derivative of state.xPos.line.y[3]" causality="local" variability="continuous" derivative="1032" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[4])" valueReference="2033" description="Time derivative of state.xPos.line.y[4]" causality="local" variability="continuous" derivative="1033" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[5])" valueReference="2034" description="Time derivative of state.xPos.line.y[5]" causality="local" variability="continuous" derivative="1034" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[6])" valueReference="2035" description="Time derivative of state.xPos.line.y[6]" causality="local" variability="continuous" derivative="1035" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[7])" valueReference="2036" description="Time derivative of state.xPos.line.y[7]" causality="local" variability="continuous" derivative="1036" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[8])" valueReference="2037" description="Time derivative of state.xPos.line.y[8]" causality="local" variability="continuous" derivative="1037" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[9])" valueReference="2038" description="Time derivative of state.xPos.line.y[9]" causality="local" variability="continuous" derivative="1038" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[10])" valueReference="2039" description="Time derivative of state.xPos.line.y[10]" causality="local" variability="continuous" derivative="1039" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.q[0])" valueReference="2040" description="Time derivative of state.xPos.line.q[0]" causality="local" variability="continuous" derivative="1040" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[1])" valueReference="2041" description="Time derivative of state.xPos.line.q[1]" causality="local" variability="continuous" derivative="1041" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[2])" valueReference="2042" description="Time derivative of state.xPos.line.q[2]" causality="local" variability="continuous" derivative="1042" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[3])" valueReference="2043" description="Time derivative of state.xPos.line.q[3]" causality="local" variability="continuous" derivative="1043" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[4])" valueReference="2044" description="Time derivative of state.xPos.line.q[4]" causality="local" variability="continuous" derivative="1044" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[5])" valueReference="2045" description="Time derivative of state.xPos.line.q[5]" causality="local" variability="continuous" derivative="1045" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[6])" valueReference="2046" description="Time derivative of state.xPos.line.q[6]" causality="local" variability="continuous" derivative="1046" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[7])" valueReference="2047" description="Time derivative of state.xPos.line.q[7]" causality="local" variability="continuous" derivative="1047" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[8])" valueReference="2048" description="Time derivative of state.xPos.line.q[8]" causality="local" variability="continuous" derivative="1048" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[9])" valueReference="2049" description="Time derivative of state.xPos.line.q[9]" causality="local" variability="continuous" derivative="1049" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.stack.x)" valueReference="2050" description="Time derivative of state.xPos.stack.x" causality="local" variability="continuous" derivative="1050" unit="m/s"/>
+    <Float64 name="der(state.xPos.stack.v)" valueReference="2051" description="Time derivative of state.xPos.stack.v" causality="local" variability="continuous" derivative="1051" unit="m/s2"/>
+    <Float64 name="der(state.x.controller.z)" valueReference="2052" description="Time derivative of state.x.controller.z" causality="local" variability="continuous" derivative="1052"/>
+    <Float64 name="der(state.x.controller.w)" valueReference="2053" description="Time derivative of state.x.controller.w" causality="local" variability="continuous" derivative="1053"/>
+    <Float64 name="der(state.yNeg.stack.x)" valueReference="2054" description="Time derivative of state.yNeg.stack.x" causality="local" variability="continuous" derivative="1054" unit="m/s"/>
+    <Float64 name="der(state.yNeg.stack.v)" valueReference="2055" description="Time derivative of state.yNeg.stack.v" causality="local" variability="continuous" derivative="1055" unit="m/s2"/>
+    <Float64 name="der(state.yNeg.line.y[0])" valueReference="2056" description="Time derivative of state.yNeg.line.y[0]" causality="local" variability="continuous" derivative="1056" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[1])" valueReference="2057" description="Time derivative of state.yNeg.line.y[1]" causality="local" variability="continuous" derivative="1057" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[2])" valueReference="2058" description="Time derivative of state.yNeg.line.y[2]" causality="local" variability="continuous" derivative="1058" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[3])" valueReference="2059" description="Time derivative of state.yNeg.line.y[3]" causality="local" variability="continuous" derivative="1059" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[4])" valueReference="2060" description="Time derivative of state.yNeg.line.y[4]" causality="local" variability="continuous" derivative="1060" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[5])" valueReference="2061" description="Time derivative of state.yNeg.line.y[5]" causality="local" variability="continuous" derivative="1061" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[6])" valueReference="2062" description="Time derivative of state.yNeg.line.y[6]" causality="local" variability="continuous" derivative="1062" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[7])" valueReference="2063" description="Time derivative of state.yNeg.line.y[7]" causality="local" variability="continuous" derivative="1063" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[8])" valueReference="2064" description="Time derivative of state.yNeg.line.y[8]" causality="local" variability="continuous" derivative="1064" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[9])" valueReference="2065" description="Time derivative of state.yNeg.line.y[9]" causality="local" variability="continuous" derivative="1065" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[10])" valueReference="2066" description="Time derivative of state.yNeg.line.y[10]" causality="local" variability="continuous" derivative="1066" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.q[0])" valueReference="2067" description="Time derivative of state.yNeg.line.q[0]" causality="local" variability="continuous" derivative="1067" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[1])" valueReference="2068" description="Time derivative of state.yNeg.line.q[1]" causality="local" variability="continuous" derivative="1068" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[2])" valueReference="2069" description="Time derivative of state.yNeg.line.q[2]" causality="local" variability="continuous" derivative="1069" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[3])" valueReference="2070" description="Time derivative of state.yNeg.line.q[3]" causality="local" variability="continuous" derivative="1070" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[4])" valueReference="2071" description="Time derivative of state.yNeg.line.q[4]" causality="local" variability="continuous" derivative="1071" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[5])" valueReference="2072" description="Time derivative of state.yNeg.line.q[5]" causality="local" variability="continuous" derivative="1072" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[6])" valueReference="2073" description="Time derivative of state.yNeg.line.q[6]" causality="local" variability="continuous" derivative="1073" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[7])" valueReference="2074" description="Time derivative of state.yNeg.line.q[7]" causality="local" variability="continuous" derivative="1074" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[8])" valueReference="2075" description="Time derivative of state.yNeg.line.q[8]" causality="local" variability="continuous" derivative="1075" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[9])" valueReference="2076" description="Time derivative of state.yNeg.line.q[9]" causality="local" variability="continuous" derivative="1076" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.plug.x)" valueReference="2077" description="Time derivative of state.yNeg.plug.x" causality="local" variability="continuous" derivative="1077" unit="m/s"/>
+    <Float64 name="der(state.yNeg.plug.v)" valueReference="2078" description="Time derivative of state.yNeg.plug.v" causality="local" variability="continuous" derivative="1078" unit="m/s2"/>
+    <Float64 name="der(state.y.bearing.x)" valueReference="2079" description="Time derivative of state.y.bearing.x" causality="local" variability="continuous" derivative="1079" unit="m/s"/>
+    <Float64 name="der(state.y.bearing.v)" valueReference="2080" description="Time derivative of state.y.bearing.v" causality="local" variability="continuous" derivative="1080" unit="m/s2"/>
+    <Float64 name="der(state.yPos.plug.x)" valueReference="2081" description="Time derivative of state.yPos.plug.x" causality="local" variability="continuous" derivative="1081" unit="m/s"/>
+    <Float64 name="der(state.yPos.plug.v)" valueReference="2082" description="Time derivative of state.yPos.plug.v" causality="local" variability="continuous" derivative="1082" unit="m/s2"/>
+    <Float64 name="der(state.yPos.line.y[0])" valueReference="2083" description="Time derivative of state.yPos.line.y[0]" causality="local" variability="continuous" derivative="1083" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[1])" valueReference="2084" description="Time derivative of state.yPos.line.y[1]" causality="local" variability="continuous" derivative="1084" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[2])" valueReference="2085" description="Time derivative of state.yPos.line.y[2]" causality="local" variability="continuous" derivative="1085" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[3])" valueReference="2086" description="Time derivative of state.yPos.line.y[3]" causality="local" variability="continuous" derivative="1086" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[4])" valueReference="2087" description="Time derivative of state.yPos.line.y[4]" causality="local" variability="continuous" derivative="1087" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[5])" valueReference="2088" description="Time derivative of state.yPos.line.y[5]" causality="local" variability="continuous" derivative="1088" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[6])" valueReference="2089" description="Time derivative of state.yPos.line.y[6]" causality="local" variability="continuous" derivative="1089" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[7])" valueReference="2090" description="Time derivative of state.yPos.line.y[7]" causality="local" variability="continuous" derivative="1090" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[8])" valueReference="2091" description="Time derivative of state.yPos.line.y[8]" causality="local" variability="continuous" derivative="1091" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[9])" valueReference="2092" description="Time derivative of state.yPos.line.y[9]" causality="local" variability="continuous" derivative="1092" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[10])" valueReference="2093" description="Time derivative of state.yPos.line.y[10]" causality="local" variability="continuous" derivative="1093" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.q[0])" valueReference="2094" description="Time derivative of state.yPos.line.q[0]" causality="local" variability="continuous" derivative="1094" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[1])" valueReference="2095" description="Time derivative of state.yPos.line.q[1]" causality="local" variability="continuous" derivative="1095" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[2])" valueReference="2096" description="Time derivative of state.yPos.line.q[2]" causality="local" variability="continuous" derivative="1096" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[3])" valueReference="2097" description="Time derivative of state.yPos.line.q[3]" causality="local" variability="continuous" derivative="1097" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[4])" valueReference="2098" description="Time derivative of state.yPos.line.q[4]" causality="local" variability="continuous" derivative="1098" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[5])" valueReference="2099" description="Time derivative of state.yPos.line.q[5]" causality="local" variability="continuous" derivative="1099" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[6])" valueReference="2100" description="Time derivative of state.yPos.line.q[6]" causality="local" variability="continuous" derivative="1100" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[7])" valueReference="2101" description="Time derivative of state.yPos.line.q[7]" causality="local" variability="continuous" derivative="1101" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[8])" valueReference="2102" description="Time derivative of state.yPos.line.q[8]" causality="local" variability="continuous" derivative="1102" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[9])" valueReference="2103" description="Time derivative of state.yPos.line.q[9]" causality="local" variability="continuous" derivative="1103" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.stack.x)" valueReference="2104" description="Time derivative of state.yPos.stack.x" causality="local" variability="continuous" derivative="1104" unit="m/s"/>
+    <Float64 name="der(state.yPos.stack.v)" valueReference="2105" description="Time derivative of state.yPos.stack.v" causality="local" variability="continuous" derivative="1105" unit="m/s2"/>
+    <Float64 name="der(state.y.controller.z)" valueReference="2106" description="Time derivative of state.y.controller.z" causality="local" variability="continuous" derivative="1106"/>
+    <Float64 name="der(state.y.controller.w)" valueReference="2107" description="Time derivative of state.y.controller.w" causality="local" variability="continuous" derivative="1107"/>
+    <Float64 name="indicator.xNeg.contact" valueReference="3000" description="Contact force of plug xNeg, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xPos.contact" valueReference="3001" description="Contact force of plug xPos, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous"/>
+    <Float64 name="indicator.x.saturation.upper" valueReference="3002" description="u_lin - U of axis x [N]: saturated at +U above 0 (1 with the controller off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.x.saturation.lower" valueReference="3003" description="u_lin + U of axis x [N]: saturated at -U below 0 (1 with the controller off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.x.endStop.upper" valueReference="3004" description="x_b - s_h of axis x [m]: on the end stop above 0 (1 without end stop)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.x.endStop.lower" valueReference="3005" description="x_b + s_h of axis x [m]: on the end stop below 0 (1 without end stop)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xNeg.line.cavity[0]" valueReference="3006" description="Line xNeg, node 0: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xNeg.line.cavity[1]" valueReference="3007" description="Line xNeg, node 1: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xNeg.line.cavity[2]" valueReference="3008" description="Line xNeg, node 2: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xNeg.line.cavity[3]" valueReference="3009" description="Line xNeg, node 3: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xNeg.line.cavity[4]" valueReference="3010" description="Line xNeg, node 4: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xNeg.line.cavity[5]" valueReference="3011" description="Line xNeg, node 5: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xNeg.line.cavity[6]" valueReference="3012" description="Line xNeg, node 6: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xNeg.line.cavity[7]" valueReference="3013" description="Line xNeg, node 7: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xNeg.line.cavity[8]" valueReference="3014" description="Line xNeg, node 8: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xNeg.line.cavity[9]" valueReference="3015" description="Line xNeg, node 9: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xNeg.line.cavity[10]" valueReference="3016" description="Line xNeg, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xPos.line.cavity[0]" valueReference="3017" description="Line xPos, node 0: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xPos.line.cavity[1]" valueReference="3018" description="Line xPos, node 1: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xPos.line.cavity[2]" valueReference="3019" description="Line xPos, node 2: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xPos.line.cavity[3]" valueReference="3020" description="Line xPos, node 3: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xPos.line.cavity[4]" valueReference="3021" description="Line xPos, node 4: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xPos.line.cavity[5]" valueReference="3022" description="Line xPos, node 5: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xPos.line.cavity[6]" valueReference="3023" description="Line xPos, node 6: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xPos.line.cavity[7]" valueReference="3024" description="Line xPos, node 7: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xPos.line.cavity[8]" valueReference="3025" description="Line xPos, node 8: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xPos.line.cavity[9]" valueReference="3026" description="Line xPos, node 9: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.xPos.line.cavity[10]" valueReference="3027" description="Line xPos, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yNeg.contact" valueReference="3028" description="Contact force of plug yNeg, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yPos.contact" valueReference="3029" description="Contact force of plug yPos, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous"/>
+    <Float64 name="indicator.y.saturation.upper" valueReference="3030" description="u_lin - U of axis y [N]: saturated at +U above 0 (1 with the controller off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.y.saturation.lower" valueReference="3031" description="u_lin + U of axis y [N]: saturated at -U below 0 (1 with the controller off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.y.endStop.upper" valueReference="3032" description="x_b - s_h of axis y [m]: on the end stop above 0 (1 without end stop)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.y.endStop.lower" valueReference="3033" description="x_b + s_h of axis y [m]: on the end stop below 0 (1 without end stop)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yNeg.line.cavity[0]" valueReference="3034" description="Line yNeg, node 0: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yNeg.line.cavity[1]" valueReference="3035" description="Line yNeg, node 1: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yNeg.line.cavity[2]" valueReference="3036" description="Line yNeg, node 2: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yNeg.line.cavity[3]" valueReference="3037" description="Line yNeg, node 3: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yNeg.line.cavity[4]" valueReference="3038" description="Line yNeg, node 4: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yNeg.line.cavity[5]" valueReference="3039" description="Line yNeg, node 5: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yNeg.line.cavity[6]" valueReference="3040" description="Line yNeg, node 6: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yNeg.line.cavity[7]" valueReference="3041" description="Line yNeg, node 7: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yNeg.line.cavity[8]" valueReference="3042" description="Line yNeg, node 8: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yNeg.line.cavity[9]" valueReference="3043" description="Line yNeg, node 9: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yNeg.line.cavity[10]" valueReference="3044" description="Line yNeg, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yPos.line.cavity[0]" valueReference="3045" description="Line yPos, node 0: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yPos.line.cavity[1]" valueReference="3046" description="Line yPos, node 1: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yPos.line.cavity[2]" valueReference="3047" description="Line yPos, node 2: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yPos.line.cavity[3]" valueReference="3048" description="Line yPos, node 3: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yPos.line.cavity[4]" valueReference="3049" description="Line yPos, node 4: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yPos.line.cavity[5]" valueReference="3050" description="Line yPos, node 5: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yPos.line.cavity[6]" valueReference="3051" description="Line yPos, node 6: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yPos.line.cavity[7]" valueReference="3052" description="Line yPos, node 7: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yPos.line.cavity[8]" valueReference="3053" description="Line yPos, node 8: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yPos.line.cavity[9]" valueReference="3054" description="Line yPos, node 9: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
+    <Float64 name="indicator.yPos.line.cavity[10]" valueReference="3055" description="Line yPos, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="7" dependencies=""/>
-    <Output valueReference="8" dependencies=""/>
-    <Output valueReference="9" dependencies=""/>
-    <Output valueReference="10" dependencies=""/>
-    <Output valueReference="11" dependencies=""/>
-    <Output valueReference="12" dependencies=""/>
-    <Output valueReference="13" dependencies=""/>
-    <Output valueReference="14" dependencies=""/>
-    <Output valueReference="15" dependencies=""/>
-    <Output valueReference="16" dependencies=""/>
-    <Output valueReference="17" dependencies=""/>
-    <Output valueReference="18" dependencies=""/>
-    <Output valueReference="19" dependencies=""/>
-    <Output valueReference="20" dependencies=""/>
+    <Output valueReference="7" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="8" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="9" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="10" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="11" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="12" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="13" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="14" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="15" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="16" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="17" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="18" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="19" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <Output valueReference="20" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107"/>
+    <ContinuousStateDerivative valueReference="2000"/>
+    <ContinuousStateDerivative valueReference="2001"/>
+    <ContinuousStateDerivative valueReference="2002"/>
+    <ContinuousStateDerivative valueReference="2003"/>
+    <ContinuousStateDerivative valueReference="2004"/>
+    <ContinuousStateDerivative valueReference="2005"/>
+    <ContinuousStateDerivative valueReference="2006"/>
+    <ContinuousStateDerivative valueReference="2007"/>
+    <ContinuousStateDerivative valueReference="2008"/>
+    <ContinuousStateDerivative valueReference="2009"/>
+    <ContinuousStateDerivative valueReference="2010"/>
+    <ContinuousStateDerivative valueReference="2011"/>
+    <ContinuousStateDerivative valueReference="2012"/>
+    <ContinuousStateDerivative valueReference="2013"/>
+    <ContinuousStateDerivative valueReference="2014"/>
+    <ContinuousStateDerivative valueReference="2015"/>
+    <ContinuousStateDerivative valueReference="2016"/>
+    <ContinuousStateDerivative valueReference="2017"/>
+    <ContinuousStateDerivative valueReference="2018"/>
+    <ContinuousStateDerivative valueReference="2019"/>
+    <ContinuousStateDerivative valueReference="2020"/>
+    <ContinuousStateDerivative valueReference="2021"/>
+    <ContinuousStateDerivative valueReference="2022"/>
+    <ContinuousStateDerivative valueReference="2023"/>
+    <ContinuousStateDerivative valueReference="2024"/>
+    <ContinuousStateDerivative valueReference="2025"/>
+    <ContinuousStateDerivative valueReference="2026"/>
+    <ContinuousStateDerivative valueReference="2027"/>
+    <ContinuousStateDerivative valueReference="2028"/>
+    <ContinuousStateDerivative valueReference="2029"/>
+    <ContinuousStateDerivative valueReference="2030"/>
+    <ContinuousStateDerivative valueReference="2031"/>
+    <ContinuousStateDerivative valueReference="2032"/>
+    <ContinuousStateDerivative valueReference="2033"/>
+    <ContinuousStateDerivative valueReference="2034"/>
+    <ContinuousStateDerivative valueReference="2035"/>
+    <ContinuousStateDerivative valueReference="2036"/>
+    <ContinuousStateDerivative valueReference="2037"/>
+    <ContinuousStateDerivative valueReference="2038"/>
+    <ContinuousStateDerivative valueReference="2039"/>
+    <ContinuousStateDerivative valueReference="2040"/>
+    <ContinuousStateDerivative valueReference="2041"/>
+    <ContinuousStateDerivative valueReference="2042"/>
+    <ContinuousStateDerivative valueReference="2043"/>
+    <ContinuousStateDerivative valueReference="2044"/>
+    <ContinuousStateDerivative valueReference="2045"/>
+    <ContinuousStateDerivative valueReference="2046"/>
+    <ContinuousStateDerivative valueReference="2047"/>
+    <ContinuousStateDerivative valueReference="2048"/>
+    <ContinuousStateDerivative valueReference="2049"/>
+    <ContinuousStateDerivative valueReference="2050"/>
+    <ContinuousStateDerivative valueReference="2051"/>
+    <ContinuousStateDerivative valueReference="2052"/>
+    <ContinuousStateDerivative valueReference="2053"/>
+    <ContinuousStateDerivative valueReference="2054"/>
+    <ContinuousStateDerivative valueReference="2055"/>
+    <ContinuousStateDerivative valueReference="2056"/>
+    <ContinuousStateDerivative valueReference="2057"/>
+    <ContinuousStateDerivative valueReference="2058"/>
+    <ContinuousStateDerivative valueReference="2059"/>
+    <ContinuousStateDerivative valueReference="2060"/>
+    <ContinuousStateDerivative valueReference="2061"/>
+    <ContinuousStateDerivative valueReference="2062"/>
+    <ContinuousStateDerivative valueReference="2063"/>
+    <ContinuousStateDerivative valueReference="2064"/>
+    <ContinuousStateDerivative valueReference="2065"/>
+    <ContinuousStateDerivative valueReference="2066"/>
+    <ContinuousStateDerivative valueReference="2067"/>
+    <ContinuousStateDerivative valueReference="2068"/>
+    <ContinuousStateDerivative valueReference="2069"/>
+    <ContinuousStateDerivative valueReference="2070"/>
+    <ContinuousStateDerivative valueReference="2071"/>
+    <ContinuousStateDerivative valueReference="2072"/>
+    <ContinuousStateDerivative valueReference="2073"/>
+    <ContinuousStateDerivative valueReference="2074"/>
+    <ContinuousStateDerivative valueReference="2075"/>
+    <ContinuousStateDerivative valueReference="2076"/>
+    <ContinuousStateDerivative valueReference="2077"/>
+    <ContinuousStateDerivative valueReference="2078"/>
+    <ContinuousStateDerivative valueReference="2079"/>
+    <ContinuousStateDerivative valueReference="2080"/>
+    <ContinuousStateDerivative valueReference="2081"/>
+    <ContinuousStateDerivative valueReference="2082"/>
+    <ContinuousStateDerivative valueReference="2083"/>
+    <ContinuousStateDerivative valueReference="2084"/>
+    <ContinuousStateDerivative valueReference="2085"/>
+    <ContinuousStateDerivative valueReference="2086"/>
+    <ContinuousStateDerivative valueReference="2087"/>
+    <ContinuousStateDerivative valueReference="2088"/>
+    <ContinuousStateDerivative valueReference="2089"/>
+    <ContinuousStateDerivative valueReference="2090"/>
+    <ContinuousStateDerivative valueReference="2091"/>
+    <ContinuousStateDerivative valueReference="2092"/>
+    <ContinuousStateDerivative valueReference="2093"/>
+    <ContinuousStateDerivative valueReference="2094"/>
+    <ContinuousStateDerivative valueReference="2095"/>
+    <ContinuousStateDerivative valueReference="2096"/>
+    <ContinuousStateDerivative valueReference="2097"/>
+    <ContinuousStateDerivative valueReference="2098"/>
+    <ContinuousStateDerivative valueReference="2099"/>
+    <ContinuousStateDerivative valueReference="2100"/>
+    <ContinuousStateDerivative valueReference="2101"/>
+    <ContinuousStateDerivative valueReference="2102"/>
+    <ContinuousStateDerivative valueReference="2103"/>
+    <ContinuousStateDerivative valueReference="2104"/>
+    <ContinuousStateDerivative valueReference="2105"/>
+    <ContinuousStateDerivative valueReference="2106"/>
+    <ContinuousStateDerivative valueReference="2107"/>
     <InitialUnknown valueReference="7"/>
     <InitialUnknown valueReference="8"/>
     <InitialUnknown valueReference="9"/>
@@ -169,5 +562,277 @@
     <InitialUnknown valueReference="18"/>
     <InitialUnknown valueReference="19"/>
     <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="1000"/>
+    <InitialUnknown valueReference="1001"/>
+    <InitialUnknown valueReference="1002"/>
+    <InitialUnknown valueReference="1003"/>
+    <InitialUnknown valueReference="1004"/>
+    <InitialUnknown valueReference="1005"/>
+    <InitialUnknown valueReference="1006"/>
+    <InitialUnknown valueReference="1007"/>
+    <InitialUnknown valueReference="1008"/>
+    <InitialUnknown valueReference="1009"/>
+    <InitialUnknown valueReference="1010"/>
+    <InitialUnknown valueReference="1011"/>
+    <InitialUnknown valueReference="1012"/>
+    <InitialUnknown valueReference="1013"/>
+    <InitialUnknown valueReference="1014"/>
+    <InitialUnknown valueReference="1015"/>
+    <InitialUnknown valueReference="1016"/>
+    <InitialUnknown valueReference="1017"/>
+    <InitialUnknown valueReference="1018"/>
+    <InitialUnknown valueReference="1019"/>
+    <InitialUnknown valueReference="1020"/>
+    <InitialUnknown valueReference="1021"/>
+    <InitialUnknown valueReference="1022"/>
+    <InitialUnknown valueReference="1023"/>
+    <InitialUnknown valueReference="1024"/>
+    <InitialUnknown valueReference="1025"/>
+    <InitialUnknown valueReference="1026"/>
+    <InitialUnknown valueReference="1027"/>
+    <InitialUnknown valueReference="1028"/>
+    <InitialUnknown valueReference="1029"/>
+    <InitialUnknown valueReference="1030"/>
+    <InitialUnknown valueReference="1031"/>
+    <InitialUnknown valueReference="1032"/>
+    <InitialUnknown valueReference="1033"/>
+    <InitialUnknown valueReference="1034"/>
+    <InitialUnknown valueReference="1035"/>
+    <InitialUnknown valueReference="1036"/>
+    <InitialUnknown valueReference="1037"/>
+    <InitialUnknown valueReference="1038"/>
+    <InitialUnknown valueReference="1039"/>
+    <InitialUnknown valueReference="1040"/>
+    <InitialUnknown valueReference="1041"/>
+    <InitialUnknown valueReference="1042"/>
+    <InitialUnknown valueReference="1043"/>
+    <InitialUnknown valueReference="1044"/>
+    <InitialUnknown valueReference="1045"/>
+    <InitialUnknown valueReference="1046"/>
+    <InitialUnknown valueReference="1047"/>
+    <InitialUnknown valueReference="1048"/>
+    <InitialUnknown valueReference="1049"/>
+    <InitialUnknown valueReference="1050"/>
+    <InitialUnknown valueReference="1051"/>
+    <InitialUnknown valueReference="1052"/>
+    <InitialUnknown valueReference="1053"/>
+    <InitialUnknown valueReference="1054"/>
+    <InitialUnknown valueReference="1055"/>
+    <InitialUnknown valueReference="1056"/>
+    <InitialUnknown valueReference="1057"/>
+    <InitialUnknown valueReference="1058"/>
+    <InitialUnknown valueReference="1059"/>
+    <InitialUnknown valueReference="1060"/>
+    <InitialUnknown valueReference="1061"/>
+    <InitialUnknown valueReference="1062"/>
+    <InitialUnknown valueReference="1063"/>
+    <InitialUnknown valueReference="1064"/>
+    <InitialUnknown valueReference="1065"/>
+    <InitialUnknown valueReference="1066"/>
+    <InitialUnknown valueReference="1067"/>
+    <InitialUnknown valueReference="1068"/>
+    <InitialUnknown valueReference="1069"/>
+    <InitialUnknown valueReference="1070"/>
+    <InitialUnknown valueReference="1071"/>
+    <InitialUnknown valueReference="1072"/>
+    <InitialUnknown valueReference="1073"/>
+    <InitialUnknown valueReference="1074"/>
+    <InitialUnknown valueReference="1075"/>
+    <InitialUnknown valueReference="1076"/>
+    <InitialUnknown valueReference="1077"/>
+    <InitialUnknown valueReference="1078"/>
+    <InitialUnknown valueReference="1079"/>
+    <InitialUnknown valueReference="1080"/>
+    <InitialUnknown valueReference="1081"/>
+    <InitialUnknown valueReference="1082"/>
+    <InitialUnknown valueReference="1083"/>
+    <InitialUnknown valueReference="1084"/>
+    <InitialUnknown valueReference="1085"/>
+    <InitialUnknown valueReference="1086"/>
+    <InitialUnknown valueReference="1087"/>
+    <InitialUnknown valueReference="1088"/>
+    <InitialUnknown valueReference="1089"/>
+    <InitialUnknown valueReference="1090"/>
+    <InitialUnknown valueReference="1091"/>
+    <InitialUnknown valueReference="1092"/>
+    <InitialUnknown valueReference="1093"/>
+    <InitialUnknown valueReference="1094"/>
+    <InitialUnknown valueReference="1095"/>
+    <InitialUnknown valueReference="1096"/>
+    <InitialUnknown valueReference="1097"/>
+    <InitialUnknown valueReference="1098"/>
+    <InitialUnknown valueReference="1099"/>
+    <InitialUnknown valueReference="1100"/>
+    <InitialUnknown valueReference="1101"/>
+    <InitialUnknown valueReference="1102"/>
+    <InitialUnknown valueReference="1103"/>
+    <InitialUnknown valueReference="1104"/>
+    <InitialUnknown valueReference="1105"/>
+    <InitialUnknown valueReference="1106"/>
+    <InitialUnknown valueReference="1107"/>
+    <InitialUnknown valueReference="2000"/>
+    <InitialUnknown valueReference="2001"/>
+    <InitialUnknown valueReference="2002"/>
+    <InitialUnknown valueReference="2003"/>
+    <InitialUnknown valueReference="2004"/>
+    <InitialUnknown valueReference="2005"/>
+    <InitialUnknown valueReference="2006"/>
+    <InitialUnknown valueReference="2007"/>
+    <InitialUnknown valueReference="2008"/>
+    <InitialUnknown valueReference="2009"/>
+    <InitialUnknown valueReference="2010"/>
+    <InitialUnknown valueReference="2011"/>
+    <InitialUnknown valueReference="2012"/>
+    <InitialUnknown valueReference="2013"/>
+    <InitialUnknown valueReference="2014"/>
+    <InitialUnknown valueReference="2015"/>
+    <InitialUnknown valueReference="2016"/>
+    <InitialUnknown valueReference="2017"/>
+    <InitialUnknown valueReference="2018"/>
+    <InitialUnknown valueReference="2019"/>
+    <InitialUnknown valueReference="2020"/>
+    <InitialUnknown valueReference="2021"/>
+    <InitialUnknown valueReference="2022"/>
+    <InitialUnknown valueReference="2023"/>
+    <InitialUnknown valueReference="2024"/>
+    <InitialUnknown valueReference="2025"/>
+    <InitialUnknown valueReference="2026"/>
+    <InitialUnknown valueReference="2027"/>
+    <InitialUnknown valueReference="2028"/>
+    <InitialUnknown valueReference="2029"/>
+    <InitialUnknown valueReference="2030"/>
+    <InitialUnknown valueReference="2031"/>
+    <InitialUnknown valueReference="2032"/>
+    <InitialUnknown valueReference="2033"/>
+    <InitialUnknown valueReference="2034"/>
+    <InitialUnknown valueReference="2035"/>
+    <InitialUnknown valueReference="2036"/>
+    <InitialUnknown valueReference="2037"/>
+    <InitialUnknown valueReference="2038"/>
+    <InitialUnknown valueReference="2039"/>
+    <InitialUnknown valueReference="2040"/>
+    <InitialUnknown valueReference="2041"/>
+    <InitialUnknown valueReference="2042"/>
+    <InitialUnknown valueReference="2043"/>
+    <InitialUnknown valueReference="2044"/>
+    <InitialUnknown valueReference="2045"/>
+    <InitialUnknown valueReference="2046"/>
+    <InitialUnknown valueReference="2047"/>
+    <InitialUnknown valueReference="2048"/>
+    <InitialUnknown valueReference="2049"/>
+    <InitialUnknown valueReference="2050"/>
+    <InitialUnknown valueReference="2051"/>
+    <InitialUnknown valueReference="2052"/>
+    <InitialUnknown valueReference="2053"/>
+    <InitialUnknown valueReference="2054"/>
+    <InitialUnknown valueReference="2055"/>
+    <InitialUnknown valueReference="2056"/>
+    <InitialUnknown valueReference="2057"/>
+    <InitialUnknown valueReference="2058"/>
+    <InitialUnknown valueReference="2059"/>
+    <InitialUnknown valueReference="2060"/>
+    <InitialUnknown valueReference="2061"/>
+    <InitialUnknown valueReference="2062"/>
+    <InitialUnknown valueReference="2063"/>
+    <InitialUnknown valueReference="2064"/>
+    <InitialUnknown valueReference="2065"/>
+    <InitialUnknown valueReference="2066"/>
+    <InitialUnknown valueReference="2067"/>
+    <InitialUnknown valueReference="2068"/>
+    <InitialUnknown valueReference="2069"/>
+    <InitialUnknown valueReference="2070"/>
+    <InitialUnknown valueReference="2071"/>
+    <InitialUnknown valueReference="2072"/>
+    <InitialUnknown valueReference="2073"/>
+    <InitialUnknown valueReference="2074"/>
+    <InitialUnknown valueReference="2075"/>
+    <InitialUnknown valueReference="2076"/>
+    <InitialUnknown valueReference="2077"/>
+    <InitialUnknown valueReference="2078"/>
+    <InitialUnknown valueReference="2079"/>
+    <InitialUnknown valueReference="2080"/>
+    <InitialUnknown valueReference="2081"/>
+    <InitialUnknown valueReference="2082"/>
+    <InitialUnknown valueReference="2083"/>
+    <InitialUnknown valueReference="2084"/>
+    <InitialUnknown valueReference="2085"/>
+    <InitialUnknown valueReference="2086"/>
+    <InitialUnknown valueReference="2087"/>
+    <InitialUnknown valueReference="2088"/>
+    <InitialUnknown valueReference="2089"/>
+    <InitialUnknown valueReference="2090"/>
+    <InitialUnknown valueReference="2091"/>
+    <InitialUnknown valueReference="2092"/>
+    <InitialUnknown valueReference="2093"/>
+    <InitialUnknown valueReference="2094"/>
+    <InitialUnknown valueReference="2095"/>
+    <InitialUnknown valueReference="2096"/>
+    <InitialUnknown valueReference="2097"/>
+    <InitialUnknown valueReference="2098"/>
+    <InitialUnknown valueReference="2099"/>
+    <InitialUnknown valueReference="2100"/>
+    <InitialUnknown valueReference="2101"/>
+    <InitialUnknown valueReference="2102"/>
+    <InitialUnknown valueReference="2103"/>
+    <InitialUnknown valueReference="2104"/>
+    <InitialUnknown valueReference="2105"/>
+    <InitialUnknown valueReference="2106"/>
+    <InitialUnknown valueReference="2107"/>
+    <EventIndicator valueReference="3000"/>
+    <EventIndicator valueReference="3001"/>
+    <EventIndicator valueReference="3002"/>
+    <EventIndicator valueReference="3003"/>
+    <EventIndicator valueReference="3004"/>
+    <EventIndicator valueReference="3005"/>
+    <EventIndicator valueReference="3006"/>
+    <EventIndicator valueReference="3007"/>
+    <EventIndicator valueReference="3008"/>
+    <EventIndicator valueReference="3009"/>
+    <EventIndicator valueReference="3010"/>
+    <EventIndicator valueReference="3011"/>
+    <EventIndicator valueReference="3012"/>
+    <EventIndicator valueReference="3013"/>
+    <EventIndicator valueReference="3014"/>
+    <EventIndicator valueReference="3015"/>
+    <EventIndicator valueReference="3016"/>
+    <EventIndicator valueReference="3017"/>
+    <EventIndicator valueReference="3018"/>
+    <EventIndicator valueReference="3019"/>
+    <EventIndicator valueReference="3020"/>
+    <EventIndicator valueReference="3021"/>
+    <EventIndicator valueReference="3022"/>
+    <EventIndicator valueReference="3023"/>
+    <EventIndicator valueReference="3024"/>
+    <EventIndicator valueReference="3025"/>
+    <EventIndicator valueReference="3026"/>
+    <EventIndicator valueReference="3027"/>
+    <EventIndicator valueReference="3028"/>
+    <EventIndicator valueReference="3029"/>
+    <EventIndicator valueReference="3030"/>
+    <EventIndicator valueReference="3031"/>
+    <EventIndicator valueReference="3032"/>
+    <EventIndicator valueReference="3033"/>
+    <EventIndicator valueReference="3034"/>
+    <EventIndicator valueReference="3035"/>
+    <EventIndicator valueReference="3036"/>
+    <EventIndicator valueReference="3037"/>
+    <EventIndicator valueReference="3038"/>
+    <EventIndicator valueReference="3039"/>
+    <EventIndicator valueReference="3040"/>
+    <EventIndicator valueReference="3041"/>
+    <EventIndicator valueReference="3042"/>
+    <EventIndicator valueReference="3043"/>
+    <EventIndicator valueReference="3044"/>
+    <EventIndicator valueReference="3045"/>
+    <EventIndicator valueReference="3046"/>
+    <EventIndicator valueReference="3047"/>
+    <EventIndicator valueReference="3048"/>
+    <EventIndicator valueReference="3049"/>
+    <EventIndicator valueReference="3050"/>
+    <EventIndicator valueReference="3051"/>
+    <EventIndicator valueReference="3052"/>
+    <EventIndicator valueReference="3053"/>
+    <EventIndicator valueReference="3054"/>
+    <EventIndicator valueReference="3055"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -29,7 +29,9 @@ struct Case {
     value: f64,
     until: f64,
     stop: f64,
-    /// The Co-Simulation step of the reference [s].
+    /// The Co-Simulation step of the reference [s]: 1 µs where the engine is exact within a
+    /// regime (its switches located to 4 ns), 25 ns where its cavity splitting, first order in
+    /// the step, needs it.
     h: f64,
 }
 
@@ -71,7 +73,7 @@ fn cases() -> Vec<Case> {
             value: -2e4,
             until: 2e-3,
             stop: 4e-3,
-            h: 1e-7,
+            h: 2.5e-8,
         },
     ]
 }
@@ -131,11 +133,11 @@ fn fmpy_me(fmu: &str, case: &Case, interval: f64) -> Vec<Vec<f64>> {
     rows
 }
 
-/// The Co-Simulation engine at step `case.h`, the outputs every `interval` from 0.
-fn cs_reference(case: &Case, interval: f64) -> Vec<[f64; 3]> {
+/// The Co-Simulation engine at step `h`, the outputs every `interval` from 0.
+fn cs_reference(case: &Case, h: f64, interval: f64) -> Vec<[f64; 3]> {
     let mut b = ActiveAuxiliaryBearing::new(&case.params).unwrap();
-    let per = (interval / case.h).round() as usize;
-    let n = (case.stop / case.h).round() as usize;
+    let per = (interval / h).round() as usize;
+    let n = (case.stop / h).round() as usize;
     let mut out = Vec::with_capacity(n / per + 1);
     for k in 0..=n {
         if k % per == 0 {
@@ -147,17 +149,17 @@ fn cs_reference(case: &Case, interval: f64) -> Vec<[f64; 3]> {
             ]);
         }
         if k < n {
-            let t = k as f64 * case.h;
+            let t = k as f64 * h;
             let mut input = BearingInput::default();
             // The load acts over [0, until): the steps that start before its end.
-            let on = t < case.until - 0.5 * case.h;
+            let on = t < case.until - 0.5 * h;
             let v = if on { case.value } else { 0.0 };
             match case.column {
                 "contactForce.x" => input.contact_force[0] = v,
                 "actuatorDisturbance.xNeg" => input.actuator_disturbance[0] = v,
                 other => panic!("{other}"),
             }
-            b.step(&input, case.h).unwrap();
+            b.step(&input, h).unwrap();
         }
     }
     out
@@ -180,28 +182,33 @@ fn on_grid(rows: &[Vec<f64>], interval: f64) -> (Vec<Vec<f64>>, usize) {
 /// Model Exchange through fmpy and CVode against the Co-Simulation engine.
 ///
 /// Tolerance. CVode keeps each step's local error below rtol·|x| + rtol·nominal in its
-/// weighted RMS norm; over a run the errors of the steps add up, damped by the system's
-/// decay, to a global error of a few tens of rtol relative to the response's peak (the usual
-/// factor between a BDF solver's local tolerance and its global error; measured here below
-/// 20 rtol). The Co-Simulation reference is exact within a regime and locates switches to
-/// 20 ns or less (its own error ≤ 1.6e-7 of the peak, docs/physics.md section 7); with
-/// cavities its splitting is first order in the step (1.3 % at 0.5 µs, section 4), so the pull
-/// runs at 0.1 µs. The bound is 100 rtol of the peak for the smooth cases and, for the pull,
-/// that plus the reference's splitting error at 0.1 µs, bounded by 1e-3 of the peak (the error
-/// at 0.5 µs scaled to 0.1 µs, first order, is 0.26 %, of which the compared outputs carry a
-/// fraction).
+/// weighted RMS norm; the global error is that accumulated over the run, a modest multiple of
+/// rtol relative to the response's peak for these damped responses (measured: 15 to 31 rtol
+/// at rtol = 1e-6 and at 1e-8 alike, so it scales with rtol). The bound is 100 rtol of the
+/// peak plus the reference's own error. The engine is exact within a regime and locates
+/// switches to 4 ns at 1 µs (its own error ≤ 1.6e-7 of the peak, docs/physics.md section 7:
+/// inside 100 rtol); with cavities its splitting is first order in the step, so the reference
+/// error is estimated as |CS(2h) − CS(h)| (first order: the error of CS(h) is that
+/// difference) and added twice (the estimate's own uncertainty); measured, ME − CS halves with
+/// h from 100 ns to 12.5 ns (4.6e-5, 2.4e-5, 1.2e-5, 6.3e-6 of the peak at rtol = 1e-8).
 #[test]
 fn model_exchange_in_fmpy_matches_co_simulation() {
     let interval = 1e-5;
     for case in cases() {
-        let reference = cs_reference(&case, interval);
-        let peak: [f64; 3] = std::array::from_fn(|j| {
-            reference.iter().fold(0.0f64, |m, r| m.max(r[j].abs()))
-        });
-        let bound = if case.name == "cavitating pull" {
-            100.0 * RTOL + 1e-3
+        let reference = cs_reference(&case, case.h, interval);
+        let peak: [f64; 3] =
+            std::array::from_fn(|j| reference.iter().fold(0.0f64, |m, r| m.max(r[j].abs())));
+        let reference_error: [f64; 3] = if case.params.line.cavitation {
+            let coarse = cs_reference(&case, 2.0 * case.h, interval);
+            std::array::from_fn(|j| {
+                coarse
+                    .iter()
+                    .zip(&reference)
+                    .fold(0.0f64, |m, (a, b)| m.max((a[j] - b[j]).abs()))
+                    / peak[j]
+            })
         } else {
-            100.0 * RTOL
+            [0.0; 3]
         };
         for fmu in [NAME.to_string(), format!("fmi2/{NAME}")] {
             let rows = fmpy_me(&fmu, &case, interval);
@@ -215,13 +222,23 @@ fn model_exchange_in_fmpy_matches_co_simulation() {
             }
             println!(
                 "{} ({fmu}): max |ME - CS| / peak = {:.2e}, {:.2e}, {:.2e} (peaks {:.3e}, {:.3e}, \
-                 {:.3e} m), {events} event rows",
-                case.name, worst[0], worst[1], worst[2], peak[0], peak[1], peak[2]
+                 {:.3e} m; reference error {:.1e}, {:.1e}, {:.1e}), {events} event rows",
+                case.name,
+                worst[0],
+                worst[1],
+                worst[2],
+                peak[0],
+                peak[1],
+                peak[2],
+                reference_error[0],
+                reference_error[1],
+                reference_error[2]
             );
             for j in 0..3 {
+                let bound = 100.0 * RTOL + 2.0 * reference_error[j];
                 assert!(
                     worst[j] < bound,
-                    "{} ({fmu}): {} differs by {:.3e} of its peak (bound {bound:.1e})",
+                    "{} ({fmu}): {} differs by {:.3e} of its peak (bound {bound:.2e})",
                     case.name,
                     OUTPUTS[j],
                     worst[j]

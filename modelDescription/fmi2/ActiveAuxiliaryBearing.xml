@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveAuxiliaryBearing" guid="{706bd26a-8758-40a2-4b80-3d6761b0d376}" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveAuxiliaryBearing" guid="{706bd26a-8758-40a2-4b80-3d6761b0d376}" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="56">
+  <ModelExchange modelIdentifier="ActiveAuxiliaryBearing" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ActiveAuxiliaryBearing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -46,6 +47,18 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="m3/s">
+      <BaseUnit m="3" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+    </Unit>
+    <Unit name="m3/s2">
+      <BaseUnit m="3" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -291,24 +304,950 @@
     <ScalarVariable name="endStop.stiffness" valueReference="74" description="stiffness k_h of the bearing/housing end-stop contact (0: no end stop)" causality="parameter" variability="fixed">
       <Real unit="N/m" min="0" max="1000000000000" start="1000000000"/>
     </ScalarVariable>
+    <ScalarVariable name="state.xNeg.stack.x" valueReference="1000" description="Piezo stack xNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous">
+      <Real unit="m" nominal="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.stack.v" valueReference="1001" description="Piezo stack xNeg velocity" causality="local" variability="continuous">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.y[0]" valueReference="1002" description="Line xNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.y[1]" valueReference="1003" description="Line xNeg, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.y[2]" valueReference="1004" description="Line xNeg, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.y[3]" valueReference="1005" description="Line xNeg, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.y[4]" valueReference="1006" description="Line xNeg, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.y[5]" valueReference="1007" description="Line xNeg, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.y[6]" valueReference="1008" description="Line xNeg, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.y[7]" valueReference="1009" description="Line xNeg, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.y[8]" valueReference="1010" description="Line xNeg, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.y[9]" valueReference="1011" description="Line xNeg, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.y[10]" valueReference="1012" description="Line xNeg, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.q[0]" valueReference="1013" description="Line xNeg, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.q[1]" valueReference="1014" description="Line xNeg, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.q[2]" valueReference="1015" description="Line xNeg, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.q[3]" valueReference="1016" description="Line xNeg, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.q[4]" valueReference="1017" description="Line xNeg, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.q[5]" valueReference="1018" description="Line xNeg, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.q[6]" valueReference="1019" description="Line xNeg, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.q[7]" valueReference="1020" description="Line xNeg, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.q[8]" valueReference="1021" description="Line xNeg, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.line.q[9]" valueReference="1022" description="Line xNeg, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.plug.x" valueReference="1023" description="Plug xNeg displacement x_p from rest, positive out of its line" causality="local" variability="continuous">
+      <Real unit="m" nominal="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xNeg.plug.v" valueReference="1024" description="Plug xNeg velocity" causality="local" variability="continuous">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.x.bearing.x" valueReference="1025" description="Bearing displacement along x from its centred rest position" causality="local" variability="continuous">
+      <Real unit="m" nominal="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.x.bearing.v" valueReference="1026" description="Bearing velocity along x" causality="local" variability="continuous">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.plug.x" valueReference="1027" description="Plug xPos displacement x_p from rest, positive out of its line" causality="local" variability="continuous">
+      <Real unit="m" nominal="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.plug.v" valueReference="1028" description="Plug xPos velocity" causality="local" variability="continuous">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.y[0]" valueReference="1029" description="Line xPos, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.y[1]" valueReference="1030" description="Line xPos, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.y[2]" valueReference="1031" description="Line xPos, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.y[3]" valueReference="1032" description="Line xPos, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.y[4]" valueReference="1033" description="Line xPos, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.y[5]" valueReference="1034" description="Line xPos, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.y[6]" valueReference="1035" description="Line xPos, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.y[7]" valueReference="1036" description="Line xPos, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.y[8]" valueReference="1037" description="Line xPos, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.y[9]" valueReference="1038" description="Line xPos, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.y[10]" valueReference="1039" description="Line xPos, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.q[0]" valueReference="1040" description="Line xPos, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.q[1]" valueReference="1041" description="Line xPos, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.q[2]" valueReference="1042" description="Line xPos, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.q[3]" valueReference="1043" description="Line xPos, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.q[4]" valueReference="1044" description="Line xPos, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.q[5]" valueReference="1045" description="Line xPos, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.q[6]" valueReference="1046" description="Line xPos, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.q[7]" valueReference="1047" description="Line xPos, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.q[8]" valueReference="1048" description="Line xPos, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.line.q[9]" valueReference="1049" description="Line xPos, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.stack.x" valueReference="1050" description="Piezo stack xPos displacement x_a from rest, positive into its line" causality="local" variability="continuous">
+      <Real unit="m" nominal="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.xPos.stack.v" valueReference="1051" description="Piezo stack xPos velocity" causality="local" variability="continuous">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.x.controller.z" valueReference="1052" description="Controller state z of axis x: the PIDs&apos; integral of x_b [m.s], the contact-force laws&apos; low-passed x_b [m] (docs/control.md)" causality="local" variability="continuous">
+      <Real nominal="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.x.controller.w" valueReference="1053" description="Controller state w of axis x: the PIDs&apos; derivative filter of x_b [m], the contact-force laws&apos; filtered contact force [N] (docs/control.md)" causality="local" variability="continuous">
+      <Real nominal="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.stack.x" valueReference="1054" description="Piezo stack yNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous">
+      <Real unit="m" nominal="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.stack.v" valueReference="1055" description="Piezo stack yNeg velocity" causality="local" variability="continuous">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.y[0]" valueReference="1056" description="Line yNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.y[1]" valueReference="1057" description="Line yNeg, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.y[2]" valueReference="1058" description="Line yNeg, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.y[3]" valueReference="1059" description="Line yNeg, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.y[4]" valueReference="1060" description="Line yNeg, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.y[5]" valueReference="1061" description="Line yNeg, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.y[6]" valueReference="1062" description="Line yNeg, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.y[7]" valueReference="1063" description="Line yNeg, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.y[8]" valueReference="1064" description="Line yNeg, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.y[9]" valueReference="1065" description="Line yNeg, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.y[10]" valueReference="1066" description="Line yNeg, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.q[0]" valueReference="1067" description="Line yNeg, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.q[1]" valueReference="1068" description="Line yNeg, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.q[2]" valueReference="1069" description="Line yNeg, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.q[3]" valueReference="1070" description="Line yNeg, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.q[4]" valueReference="1071" description="Line yNeg, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.q[5]" valueReference="1072" description="Line yNeg, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.q[6]" valueReference="1073" description="Line yNeg, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.q[7]" valueReference="1074" description="Line yNeg, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.q[8]" valueReference="1075" description="Line yNeg, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.line.q[9]" valueReference="1076" description="Line yNeg, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.plug.x" valueReference="1077" description="Plug yNeg displacement x_p from rest, positive out of its line" causality="local" variability="continuous">
+      <Real unit="m" nominal="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yNeg.plug.v" valueReference="1078" description="Plug yNeg velocity" causality="local" variability="continuous">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.y.bearing.x" valueReference="1079" description="Bearing displacement along y from its centred rest position" causality="local" variability="continuous">
+      <Real unit="m" nominal="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.y.bearing.v" valueReference="1080" description="Bearing velocity along y" causality="local" variability="continuous">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.plug.x" valueReference="1081" description="Plug yPos displacement x_p from rest, positive out of its line" causality="local" variability="continuous">
+      <Real unit="m" nominal="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.plug.v" valueReference="1082" description="Plug yPos velocity" causality="local" variability="continuous">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.y[0]" valueReference="1083" description="Line yPos, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.y[1]" valueReference="1084" description="Line yPos, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.y[2]" valueReference="1085" description="Line yPos, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.y[3]" valueReference="1086" description="Line yPos, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.y[4]" valueReference="1087" description="Line yPos, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.y[5]" valueReference="1088" description="Line yPos, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.y[6]" valueReference="1089" description="Line yPos, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.y[7]" valueReference="1090" description="Line yPos, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.y[8]" valueReference="1091" description="Line yPos, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.y[9]" valueReference="1092" description="Line yPos, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.y[10]" valueReference="1093" description="Line yPos, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+      <Real unit="Pa" nominal="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.q[0]" valueReference="1094" description="Line yPos, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.q[1]" valueReference="1095" description="Line yPos, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.q[2]" valueReference="1096" description="Line yPos, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.q[3]" valueReference="1097" description="Line yPos, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.q[4]" valueReference="1098" description="Line yPos, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.q[5]" valueReference="1099" description="Line yPos, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.q[6]" valueReference="1100" description="Line yPos, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.q[7]" valueReference="1101" description="Line yPos, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.q[8]" valueReference="1102" description="Line yPos, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.line.q[9]" valueReference="1103" description="Line yPos, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous">
+      <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.stack.x" valueReference="1104" description="Piezo stack yPos displacement x_a from rest, positive into its line" causality="local" variability="continuous">
+      <Real unit="m" nominal="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.yPos.stack.v" valueReference="1105" description="Piezo stack yPos velocity" causality="local" variability="continuous">
+      <Real unit="m/s" nominal="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.y.controller.z" valueReference="1106" description="Controller state z of axis y: the PIDs&apos; integral of x_b [m.s], the contact-force laws&apos; low-passed x_b [m] (docs/control.md)" causality="local" variability="continuous">
+      <Real nominal="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.y.controller.w" valueReference="1107" description="Controller state w of axis y: the PIDs&apos; derivative filter of x_b [m], the contact-force laws&apos; filtered contact force [N] (docs/control.md)" causality="local" variability="continuous">
+      <Real nominal="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.stack.x)" valueReference="2000" description="Time derivative of state.xNeg.stack.x" causality="local" variability="continuous">
+      <Real derivative="76" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.stack.v)" valueReference="2001" description="Time derivative of state.xNeg.stack.v" causality="local" variability="continuous">
+      <Real derivative="77" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[0])" valueReference="2002" description="Time derivative of state.xNeg.line.y[0]" causality="local" variability="continuous">
+      <Real derivative="78" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[1])" valueReference="2003" description="Time derivative of state.xNeg.line.y[1]" causality="local" variability="continuous">
+      <Real derivative="79" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[2])" valueReference="2004" description="Time derivative of state.xNeg.line.y[2]" causality="local" variability="continuous">
+      <Real derivative="80" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[3])" valueReference="2005" description="Time derivative of state.xNeg.line.y[3]" causality="local" variability="continuous">
+      <Real derivative="81" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[4])" valueReference="2006" description="Time derivative of state.xNeg.line.y[4]" causality="local" variability="continuous">
+      <Real derivative="82" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[5])" valueReference="2007" description="Time derivative of state.xNeg.line.y[5]" causality="local" variability="continuous">
+      <Real derivative="83" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[6])" valueReference="2008" description="Time derivative of state.xNeg.line.y[6]" causality="local" variability="continuous">
+      <Real derivative="84" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[7])" valueReference="2009" description="Time derivative of state.xNeg.line.y[7]" causality="local" variability="continuous">
+      <Real derivative="85" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[8])" valueReference="2010" description="Time derivative of state.xNeg.line.y[8]" causality="local" variability="continuous">
+      <Real derivative="86" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[9])" valueReference="2011" description="Time derivative of state.xNeg.line.y[9]" causality="local" variability="continuous">
+      <Real derivative="87" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[10])" valueReference="2012" description="Time derivative of state.xNeg.line.y[10]" causality="local" variability="continuous">
+      <Real derivative="88" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[0])" valueReference="2013" description="Time derivative of state.xNeg.line.q[0]" causality="local" variability="continuous">
+      <Real derivative="89" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[1])" valueReference="2014" description="Time derivative of state.xNeg.line.q[1]" causality="local" variability="continuous">
+      <Real derivative="90" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[2])" valueReference="2015" description="Time derivative of state.xNeg.line.q[2]" causality="local" variability="continuous">
+      <Real derivative="91" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[3])" valueReference="2016" description="Time derivative of state.xNeg.line.q[3]" causality="local" variability="continuous">
+      <Real derivative="92" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[4])" valueReference="2017" description="Time derivative of state.xNeg.line.q[4]" causality="local" variability="continuous">
+      <Real derivative="93" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[5])" valueReference="2018" description="Time derivative of state.xNeg.line.q[5]" causality="local" variability="continuous">
+      <Real derivative="94" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[6])" valueReference="2019" description="Time derivative of state.xNeg.line.q[6]" causality="local" variability="continuous">
+      <Real derivative="95" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[7])" valueReference="2020" description="Time derivative of state.xNeg.line.q[7]" causality="local" variability="continuous">
+      <Real derivative="96" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[8])" valueReference="2021" description="Time derivative of state.xNeg.line.q[8]" causality="local" variability="continuous">
+      <Real derivative="97" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[9])" valueReference="2022" description="Time derivative of state.xNeg.line.q[9]" causality="local" variability="continuous">
+      <Real derivative="98" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.plug.x)" valueReference="2023" description="Time derivative of state.xNeg.plug.x" causality="local" variability="continuous">
+      <Real derivative="99" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.plug.v)" valueReference="2024" description="Time derivative of state.xNeg.plug.v" causality="local" variability="continuous">
+      <Real derivative="100" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x.bearing.x)" valueReference="2025" description="Time derivative of state.x.bearing.x" causality="local" variability="continuous">
+      <Real derivative="101" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x.bearing.v)" valueReference="2026" description="Time derivative of state.x.bearing.v" causality="local" variability="continuous">
+      <Real derivative="102" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.plug.x)" valueReference="2027" description="Time derivative of state.xPos.plug.x" causality="local" variability="continuous">
+      <Real derivative="103" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.plug.v)" valueReference="2028" description="Time derivative of state.xPos.plug.v" causality="local" variability="continuous">
+      <Real derivative="104" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[0])" valueReference="2029" description="Time derivative of state.xPos.line.y[0]" causality="local" variability="continuous">
+      <Real derivative="105" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[1])" valueReference="2030" description="Time derivative of state.xPos.line.y[1]" causality="local" variability="continuous">
+      <Real derivative="106" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[2])" valueReference="2031" description="Time derivative of state.xPos.line.y[2]" causality="local" variability="continuous">
+      <Real derivative="107" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[3])" valueReference="2032" description="Time derivative of state.xPos.line.y[3]" causality="local" variability="continuous">
+      <Real derivative="108" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[4])" valueReference="2033" description="Time derivative of state.xPos.line.y[4]" causality="local" variability="continuous">
+      <Real derivative="109" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[5])" valueReference="2034" description="Time derivative of state.xPos.line.y[5]" causality="local" variability="continuous">
+      <Real derivative="110" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[6])" valueReference="2035" description="Time derivative of state.xPos.line.y[6]" causality="local" variability="continuous">
+      <Real derivative="111" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[7])" valueReference="2036" description="Time derivative of state.xPos.line.y[7]" causality="local" variability="continuous">
+      <Real derivative="112" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[8])" valueReference="2037" description="Time derivative of state.xPos.line.y[8]" causality="local" variability="continuous">
+      <Real derivative="113" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[9])" valueReference="2038" description="Time derivative of state.xPos.line.y[9]" causality="local" variability="continuous">
+      <Real derivative="114" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[10])" valueReference="2039" description="Time derivative of state.xPos.line.y[10]" causality="local" variability="continuous">
+      <Real derivative="115" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[0])" valueReference="2040" description="Time derivative of state.xPos.line.q[0]" causality="local" variability="continuous">
+      <Real derivative="116" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[1])" valueReference="2041" description="Time derivative of state.xPos.line.q[1]" causality="local" variability="continuous">
+      <Real derivative="117" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[2])" valueReference="2042" description="Time derivative of state.xPos.line.q[2]" causality="local" variability="continuous">
+      <Real derivative="118" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[3])" valueReference="2043" description="Time derivative of state.xPos.line.q[3]" causality="local" variability="continuous">
+      <Real derivative="119" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[4])" valueReference="2044" description="Time derivative of state.xPos.line.q[4]" causality="local" variability="continuous">
+      <Real derivative="120" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[5])" valueReference="2045" description="Time derivative of state.xPos.line.q[5]" causality="local" variability="continuous">
+      <Real derivative="121" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[6])" valueReference="2046" description="Time derivative of state.xPos.line.q[6]" causality="local" variability="continuous">
+      <Real derivative="122" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[7])" valueReference="2047" description="Time derivative of state.xPos.line.q[7]" causality="local" variability="continuous">
+      <Real derivative="123" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[8])" valueReference="2048" description="Time derivative of state.xPos.line.q[8]" causality="local" variability="continuous">
+      <Real derivative="124" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[9])" valueReference="2049" description="Time derivative of state.xPos.line.q[9]" causality="local" variability="continuous">
+      <Real derivative="125" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.stack.x)" valueReference="2050" description="Time derivative of state.xPos.stack.x" causality="local" variability="continuous">
+      <Real derivative="126" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.stack.v)" valueReference="2051" description="Time derivative of state.xPos.stack.v" causality="local" variability="continuous">
+      <Real derivative="127" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x.controller.z)" valueReference="2052" description="Time derivative of state.x.controller.z" causality="local" variability="continuous">
+      <Real derivative="128"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x.controller.w)" valueReference="2053" description="Time derivative of state.x.controller.w" causality="local" variability="continuous">
+      <Real derivative="129"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.stack.x)" valueReference="2054" description="Time derivative of state.yNeg.stack.x" causality="local" variability="continuous">
+      <Real derivative="130" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.stack.v)" valueReference="2055" description="Time derivative of state.yNeg.stack.v" causality="local" variability="continuous">
+      <Real derivative="131" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[0])" valueReference="2056" description="Time derivative of state.yNeg.line.y[0]" causality="local" variability="continuous">
+      <Real derivative="132" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[1])" valueReference="2057" description="Time derivative of state.yNeg.line.y[1]" causality="local" variability="continuous">
+      <Real derivative="133" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[2])" valueReference="2058" description="Time derivative of state.yNeg.line.y[2]" causality="local" variability="continuous">
+      <Real derivative="134" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[3])" valueReference="2059" description="Time derivative of state.yNeg.line.y[3]" causality="local" variability="continuous">
+      <Real derivative="135" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[4])" valueReference="2060" description="Time derivative of state.yNeg.line.y[4]" causality="local" variability="continuous">
+      <Real derivative="136" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[5])" valueReference="2061" description="Time derivative of state.yNeg.line.y[5]" causality="local" variability="continuous">
+      <Real derivative="137" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[6])" valueReference="2062" description="Time derivative of state.yNeg.line.y[6]" causality="local" variability="continuous">
+      <Real derivative="138" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[7])" valueReference="2063" description="Time derivative of state.yNeg.line.y[7]" causality="local" variability="continuous">
+      <Real derivative="139" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[8])" valueReference="2064" description="Time derivative of state.yNeg.line.y[8]" causality="local" variability="continuous">
+      <Real derivative="140" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[9])" valueReference="2065" description="Time derivative of state.yNeg.line.y[9]" causality="local" variability="continuous">
+      <Real derivative="141" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[10])" valueReference="2066" description="Time derivative of state.yNeg.line.y[10]" causality="local" variability="continuous">
+      <Real derivative="142" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[0])" valueReference="2067" description="Time derivative of state.yNeg.line.q[0]" causality="local" variability="continuous">
+      <Real derivative="143" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[1])" valueReference="2068" description="Time derivative of state.yNeg.line.q[1]" causality="local" variability="continuous">
+      <Real derivative="144" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[2])" valueReference="2069" description="Time derivative of state.yNeg.line.q[2]" causality="local" variability="continuous">
+      <Real derivative="145" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[3])" valueReference="2070" description="Time derivative of state.yNeg.line.q[3]" causality="local" variability="continuous">
+      <Real derivative="146" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[4])" valueReference="2071" description="Time derivative of state.yNeg.line.q[4]" causality="local" variability="continuous">
+      <Real derivative="147" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[5])" valueReference="2072" description="Time derivative of state.yNeg.line.q[5]" causality="local" variability="continuous">
+      <Real derivative="148" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[6])" valueReference="2073" description="Time derivative of state.yNeg.line.q[6]" causality="local" variability="continuous">
+      <Real derivative="149" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[7])" valueReference="2074" description="Time derivative of state.yNeg.line.q[7]" causality="local" variability="continuous">
+      <Real derivative="150" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[8])" valueReference="2075" description="Time derivative of state.yNeg.line.q[8]" causality="local" variability="continuous">
+      <Real derivative="151" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[9])" valueReference="2076" description="Time derivative of state.yNeg.line.q[9]" causality="local" variability="continuous">
+      <Real derivative="152" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.plug.x)" valueReference="2077" description="Time derivative of state.yNeg.plug.x" causality="local" variability="continuous">
+      <Real derivative="153" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.plug.v)" valueReference="2078" description="Time derivative of state.yNeg.plug.v" causality="local" variability="continuous">
+      <Real derivative="154" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.y.bearing.x)" valueReference="2079" description="Time derivative of state.y.bearing.x" causality="local" variability="continuous">
+      <Real derivative="155" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.y.bearing.v)" valueReference="2080" description="Time derivative of state.y.bearing.v" causality="local" variability="continuous">
+      <Real derivative="156" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.plug.x)" valueReference="2081" description="Time derivative of state.yPos.plug.x" causality="local" variability="continuous">
+      <Real derivative="157" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.plug.v)" valueReference="2082" description="Time derivative of state.yPos.plug.v" causality="local" variability="continuous">
+      <Real derivative="158" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[0])" valueReference="2083" description="Time derivative of state.yPos.line.y[0]" causality="local" variability="continuous">
+      <Real derivative="159" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[1])" valueReference="2084" description="Time derivative of state.yPos.line.y[1]" causality="local" variability="continuous">
+      <Real derivative="160" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[2])" valueReference="2085" description="Time derivative of state.yPos.line.y[2]" causality="local" variability="continuous">
+      <Real derivative="161" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[3])" valueReference="2086" description="Time derivative of state.yPos.line.y[3]" causality="local" variability="continuous">
+      <Real derivative="162" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[4])" valueReference="2087" description="Time derivative of state.yPos.line.y[4]" causality="local" variability="continuous">
+      <Real derivative="163" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[5])" valueReference="2088" description="Time derivative of state.yPos.line.y[5]" causality="local" variability="continuous">
+      <Real derivative="164" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[6])" valueReference="2089" description="Time derivative of state.yPos.line.y[6]" causality="local" variability="continuous">
+      <Real derivative="165" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[7])" valueReference="2090" description="Time derivative of state.yPos.line.y[7]" causality="local" variability="continuous">
+      <Real derivative="166" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[8])" valueReference="2091" description="Time derivative of state.yPos.line.y[8]" causality="local" variability="continuous">
+      <Real derivative="167" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[9])" valueReference="2092" description="Time derivative of state.yPos.line.y[9]" causality="local" variability="continuous">
+      <Real derivative="168" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[10])" valueReference="2093" description="Time derivative of state.yPos.line.y[10]" causality="local" variability="continuous">
+      <Real derivative="169" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[0])" valueReference="2094" description="Time derivative of state.yPos.line.q[0]" causality="local" variability="continuous">
+      <Real derivative="170" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[1])" valueReference="2095" description="Time derivative of state.yPos.line.q[1]" causality="local" variability="continuous">
+      <Real derivative="171" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[2])" valueReference="2096" description="Time derivative of state.yPos.line.q[2]" causality="local" variability="continuous">
+      <Real derivative="172" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[3])" valueReference="2097" description="Time derivative of state.yPos.line.q[3]" causality="local" variability="continuous">
+      <Real derivative="173" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[4])" valueReference="2098" description="Time derivative of state.yPos.line.q[4]" causality="local" variability="continuous">
+      <Real derivative="174" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[5])" valueReference="2099" description="Time derivative of state.yPos.line.q[5]" causality="local" variability="continuous">
+      <Real derivative="175" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[6])" valueReference="2100" description="Time derivative of state.yPos.line.q[6]" causality="local" variability="continuous">
+      <Real derivative="176" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[7])" valueReference="2101" description="Time derivative of state.yPos.line.q[7]" causality="local" variability="continuous">
+      <Real derivative="177" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[8])" valueReference="2102" description="Time derivative of state.yPos.line.q[8]" causality="local" variability="continuous">
+      <Real derivative="178" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[9])" valueReference="2103" description="Time derivative of state.yPos.line.q[9]" causality="local" variability="continuous">
+      <Real derivative="179" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.stack.x)" valueReference="2104" description="Time derivative of state.yPos.stack.x" causality="local" variability="continuous">
+      <Real derivative="180" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.stack.v)" valueReference="2105" description="Time derivative of state.yPos.stack.v" causality="local" variability="continuous">
+      <Real derivative="181" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.y.controller.z)" valueReference="2106" description="Time derivative of state.y.controller.z" causality="local" variability="continuous">
+      <Real derivative="182"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.y.controller.w)" valueReference="2107" description="Time derivative of state.y.controller.w" causality="local" variability="continuous">
+      <Real derivative="183"/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xNeg.contact" valueReference="3000" description="Contact force of plug xNeg, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xPos.contact" valueReference="3001" description="Contact force of plug xPos, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.x.saturation.upper" valueReference="3002" description="u_lin - U of axis x [N]: saturated at +U above 0 (1 with the controller off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.x.saturation.lower" valueReference="3003" description="u_lin + U of axis x [N]: saturated at -U below 0 (1 with the controller off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.x.endStop.upper" valueReference="3004" description="x_b - s_h of axis x [m]: on the end stop above 0 (1 without end stop)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.x.endStop.lower" valueReference="3005" description="x_b + s_h of axis x [m]: on the end stop below 0 (1 without end stop)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xNeg.line.cavity[0]" valueReference="3006" description="Line xNeg, node 0: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xNeg.line.cavity[1]" valueReference="3007" description="Line xNeg, node 1: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xNeg.line.cavity[2]" valueReference="3008" description="Line xNeg, node 2: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xNeg.line.cavity[3]" valueReference="3009" description="Line xNeg, node 3: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xNeg.line.cavity[4]" valueReference="3010" description="Line xNeg, node 4: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xNeg.line.cavity[5]" valueReference="3011" description="Line xNeg, node 5: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xNeg.line.cavity[6]" valueReference="3012" description="Line xNeg, node 6: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xNeg.line.cavity[7]" valueReference="3013" description="Line xNeg, node 7: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xNeg.line.cavity[8]" valueReference="3014" description="Line xNeg, node 8: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xNeg.line.cavity[9]" valueReference="3015" description="Line xNeg, node 9: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xNeg.line.cavity[10]" valueReference="3016" description="Line xNeg, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xPos.line.cavity[0]" valueReference="3017" description="Line xPos, node 0: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xPos.line.cavity[1]" valueReference="3018" description="Line xPos, node 1: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xPos.line.cavity[2]" valueReference="3019" description="Line xPos, node 2: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xPos.line.cavity[3]" valueReference="3020" description="Line xPos, node 3: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xPos.line.cavity[4]" valueReference="3021" description="Line xPos, node 4: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xPos.line.cavity[5]" valueReference="3022" description="Line xPos, node 5: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xPos.line.cavity[6]" valueReference="3023" description="Line xPos, node 6: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xPos.line.cavity[7]" valueReference="3024" description="Line xPos, node 7: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xPos.line.cavity[8]" valueReference="3025" description="Line xPos, node 8: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xPos.line.cavity[9]" valueReference="3026" description="Line xPos, node 9: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.xPos.line.cavity[10]" valueReference="3027" description="Line xPos, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.contact" valueReference="3028" description="Contact force of plug yNeg, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.contact" valueReference="3029" description="Contact force of plug yPos, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.y.saturation.upper" valueReference="3030" description="u_lin - U of axis y [N]: saturated at +U above 0 (1 with the controller off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.y.saturation.lower" valueReference="3031" description="u_lin + U of axis y [N]: saturated at -U below 0 (1 with the controller off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.y.endStop.upper" valueReference="3032" description="x_b - s_h of axis y [m]: on the end stop above 0 (1 without end stop)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.y.endStop.lower" valueReference="3033" description="x_b + s_h of axis y [m]: on the end stop below 0 (1 without end stop)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.line.cavity[0]" valueReference="3034" description="Line yNeg, node 0: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.line.cavity[1]" valueReference="3035" description="Line yNeg, node 1: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.line.cavity[2]" valueReference="3036" description="Line yNeg, node 2: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.line.cavity[3]" valueReference="3037" description="Line yNeg, node 3: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.line.cavity[4]" valueReference="3038" description="Line yNeg, node 4: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.line.cavity[5]" valueReference="3039" description="Line yNeg, node 5: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.line.cavity[6]" valueReference="3040" description="Line yNeg, node 6: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.line.cavity[7]" valueReference="3041" description="Line yNeg, node 7: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.line.cavity[8]" valueReference="3042" description="Line yNeg, node 8: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.line.cavity[9]" valueReference="3043" description="Line yNeg, node 9: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.line.cavity[10]" valueReference="3044" description="Line yNeg, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[0]" valueReference="3045" description="Line yPos, node 0: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[1]" valueReference="3046" description="Line yPos, node 1: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[2]" valueReference="3047" description="Line yPos, node 2: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[3]" valueReference="3048" description="Line yPos, node 3: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[4]" valueReference="3049" description="Line yPos, node 4: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[5]" valueReference="3050" description="Line yPos, node 5: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[6]" valueReference="3051" description="Line yPos, node 6: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[7]" valueReference="3052" description="Line yPos, node 7: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[8]" valueReference="3053" description="Line yPos, node 8: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[9]" valueReference="3054" description="Line yPos, node 9: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[10]" valueReference="3055" description="Line yPos, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
+      <Unknown index="8" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="9" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="10" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="11" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="12" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="13" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="14" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="15" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="16" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="17" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="18" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="19" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="20" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
+      <Unknown index="21" dependencies="76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="8"/>
       <Unknown index="9"/>
@@ -324,6 +1263,222 @@
       <Unknown index="19"/>
       <Unknown index="20"/>
       <Unknown index="21"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -445,36 +445,68 @@ impl AxisModel {
 
     /// Would-be total contact forces [N_L, N_R] = N_0 + k_c δ (negative = a gap).
     pub fn contact_forces(&self, x: &[f64]) -> [f64; 2] {
+        let z = self.switching_functions(x);
+        [z[0], z[1]]
+    }
+
+    /// The switching functions of the regimes at the scaled state ξ: [N_L, N_R, u_lin − U,
+    /// u_lin + U, x_b − s_h, x_b + s_h]; [`AxisModel::regime_for`] switches where they change
+    /// sign (those of a mode that cannot occur are computed all the same).
+    pub fn switching_functions(&self, x: &[f64]) -> [f64; 6] {
+        self.switching(x, 1.0)
+    }
+
+    /// Their time derivatives at the scaled state rate ξ̇ (they are affine in ξ).
+    pub fn switching_rates(&self, dx: &[f64]) -> [f64; 6] {
+        self.switching(dx, 0.0)
+    }
+
+    /// The switching functions with their constant terms times `affine` (1: the functions,
+    /// 0: their linear part).
+    fn switching(&self, x: &[f64], affine: f64) -> [f64; 6] {
         let l = &self.layout;
         let kc = self.params.plug.contact_stiffness;
-        let n0 = self.params.seal.preload;
+        let n0 = self.params.seal.preload * affine;
+        let u = self.u_lin(x);
+        let lim = self.u_limit() * affine;
+        let xb = self.ph(x, l.xb);
+        let sh = self.params.end_stop.travel * affine;
         [
-            n0 + kc * (self.ph(x, l.xpl) - self.ph(x, l.xb)),
-            n0 + kc * (self.ph(x, l.xpr) + self.ph(x, l.xb)),
+            n0 + kc * (self.ph(x, l.xpl) - xb),
+            n0 + kc * (self.ph(x, l.xpr) + xb),
+            u - lim,
+            u + lim,
+            xb - sh,
+            xb + sh,
         ]
     }
 
     /// The mode consistent with the state, given the previous mode (hysteresis-free switching
     /// on the continuous functions N and u_lin).
     pub fn regime_for(&self, x: &[f64], prev: Regime) -> Regime {
-        let nf = self.contact_forces(x);
-        let u = self.u_lin(x);
-        let lim = self.u_limit();
+        self.regime_of(&self.switching_functions(x), prev)
+    }
+
+    /// The mode of the switching-function values `z` ([`AxisModel::switching_functions`]),
+    /// given the previous mode: lifted where N < 0, saturated beyond ±U (and back inside),
+    /// on the end stop beyond ±s_h.
+    pub fn regime_of(&self, z: &[f64; 6], prev: Regime) -> Regime {
+        let (above, below) = (z[2] > 0.0, z[3] < 0.0);
         let sat = if !self.params.pid.enabled {
             0
         } else {
             match prev.sat {
-                0 if u > lim => 1,
-                0 if u < -lim => -1,
-                1 if u < lim => {
-                    if u < -lim {
+                0 if above => 1,
+                0 if below => -1,
+                1 if z[2] < 0.0 => {
+                    if below {
                         -1
                     } else {
                         0
                     }
                 }
-                -1 if u > -lim => {
-                    if u > lim {
+                -1 if z[3] > 0.0 => {
+                    if above {
                         1
                     } else {
                         0
@@ -483,20 +515,18 @@ impl AxisModel {
                 s => s,
             }
         };
-        let xb = self.ph(x, self.layout.xb);
-        let sh = self.params.end_stop.travel;
         let stop = if self.params.end_stop.stiffness == 0.0 {
             0
-        } else if xb > sh {
+        } else if z[4] > 0.0 {
             1
-        } else if xb < -sh {
+        } else if z[5] < 0.0 {
             -1
         } else {
             0
         };
         Regime {
-            lift_l: nf[0] < 0.0,
-            lift_r: nf[1] < 0.0,
+            lift_l: z[0] < 0.0,
+            lift_r: z[1] < 0.0,
             sat,
             stop,
         }

@@ -256,37 +256,19 @@ impl ActiveAuxiliaryBearing {
     pub fn ode_indicators(&self, z: &mut [f64]) {
         let m = &self.model;
         let l = &m.layout;
-        let p = &self.params;
         let per_axis = AXIS_INDICATORS + 2 * l.nn;
-        let held = VAPOUR_PRESSURE - m.static_pressure();
         for axis in 0..2 {
-            let s = &self.state[axis];
             let zi = &mut z[axis * per_axis..(axis + 1) * per_axis];
-            let nf = m.contact_forces(s);
-            zi[0] = nf[0];
-            zi[1] = nf[1];
-            if p.pid.enabled {
-                let (u, lim) = (m.u_lin(s), m.u_limit());
-                zi[2] = u - lim;
-                zi[3] = u + lim;
-            } else {
-                zi[2] = 1.0;
-                zi[3] = 1.0;
-            }
-            if p.end_stop.stiffness != 0.0 {
-                let (xb, sh) = (m.ph(s, l.xb), p.end_stop.travel);
-                zi[4] = xb - sh;
-                zi[5] = xb + sh;
-            } else {
-                zi[4] = 1.0;
-                zi[5] = 1.0;
-            }
+            let sw = m.switching_functions(&self.state[axis]);
+            zi[..AXIS_INDICATORS].copy_from_slice(&sw);
+            self.disable_impossible(zi);
             for (side, ls) in [l.line_l, l.line_r].into_iter().enumerate() {
                 for k in 0..l.nn {
                     let j = side * l.nn + k;
-                    zi[AXIS_INDICATORS + j] = if p.line.cavitation {
-                        let y = m.ph(s, ls + k) - self.cavity[axis][j] / m.line.node_c[k];
-                        y - held
+                    zi[AXIS_INDICATORS + j] = if self.params.line.cavitation {
+                        let y = m.ph(&self.state[axis], ls + k)
+                            - self.cavity[axis][j] / m.line.node_c[k];
+                        y - self.held_pressure()
                     } else {
                         1.0
                     };
@@ -295,20 +277,58 @@ impl ActiveAuxiliaryBearing {
         }
     }
 
-    /// Event update: the regimes ([`crate::model::AxisModel::regime_for`], iterated to its
+    /// The constant 1 for the indicators of a mode that cannot occur.
+    fn disable_impossible(&self, zi: &mut [f64]) {
+        if !self.params.pid.enabled {
+            zi[2] = 1.0;
+            zi[3] = 1.0;
+        }
+        if self.params.end_stop.stiffness == 0.0 {
+            zi[4] = 1.0;
+            zi[5] = 1.0;
+        }
+    }
+
+    /// The held pressure deviation p_v − p_0 of an open cavity [Pa].
+    fn held_pressure(&self) -> f64 {
+        VAPOUR_PRESSURE - self.model.static_pressure()
+    }
+
+    /// Event update: the regimes ([`crate::model::AxisModel::regime_of`], iterated to its
     /// fixed point) and the cavity flags (open where y < p_v − p_0, with `line.cavitation`)
     /// that the state calls for; the engine's representation follows the new flags, the ODE
-    /// state is unchanged. Returns whether a mode changed.
-    pub fn ode_update(&mut self, open: &mut Cavities) -> Result<bool, BearingError> {
+    /// state is unchanged. An indicator that is exactly 0 (a root the solver located exactly,
+    /// which CVode, for one, then leaves out of its root finding at the restart) counts with
+    /// the sign of its rate at `input`: the mode is that of the side the state moves to.
+    /// Returns whether a mode changed.
+    pub fn ode_update(
+        &mut self,
+        open: &mut Cavities,
+        input: &BearingInput,
+    ) -> Result<bool, BearingError> {
         self.check_flag_lengths(open)?;
+        let n = self.model.layout.n;
+        let mut x = vec![0.0; self.ode_len()];
+        self.ode_state(&mut x);
+        let mut dx = vec![0.0; self.ode_len()];
+        self.ode_derivatives(open, input, &mut dx)?;
         let m = &self.model;
+        let l = &m.layout;
+        let held = self.held_pressure();
+        let cavitation = self.params.line.cavitation;
         let mut changed = false;
+        let mut flipped = false;
         for axis in 0..2 {
+            let rate: Vec<f64> = (0..n).map(|i| dx[axis * n + i] * m.scale[i]).collect();
+            let z = m.switching_functions(&self.state[axis]);
+            let dz = m.switching_rates(&rate);
+            let z: [f64; AXIS_INDICATORS] =
+                std::array::from_fn(|i| if z[i] != 0.0 { z[i] } else { dz[i] });
             let mut r = self.mode[axis];
-            // regime_for depends on the previous regime only through the saturation, whose
+            // regime_of depends on the previous regime only through the saturation, whose
             // next value is final after one pass; the bound is a guard, not a tolerance.
             for _ in 0..4 {
-                let next = m.regime_for(&self.state[axis], r);
+                let next = m.regime_of(&z, r);
                 if next == r {
                     break;
                 }
@@ -316,19 +336,15 @@ impl ActiveAuxiliaryBearing {
             }
             changed |= r != self.mode[axis];
             self.mode[axis] = r;
-        }
-        let mut x = vec![0.0; self.ode_len()];
-        self.ode_state(&mut x);
-        let n = m.layout.n;
-        let held = VAPOUR_PRESSURE - m.static_pressure();
-        let cavitation = self.params.line.cavitation;
-        let mut flipped = false;
-        for axis in 0..2 {
-            for i in 0..n {
-                if let Some((k, _)) = self.node_of(i) {
-                    let now = cavitation && x[axis * n + i] < held;
-                    flipped |= now != open.open[axis][k];
-                    open.open[axis][k] = now;
+            for (side, ls) in [l.line_l, l.line_r].into_iter().enumerate() {
+                for k in 0..l.nn {
+                    let i = axis * n + ls + k;
+                    let zk = x[i] - held;
+                    let zk = if zk != 0.0 { zk } else { dx[i] };
+                    let now = cavitation && zk < 0.0;
+                    let flag = &mut open.open[axis][side * l.nn + k];
+                    flipped |= now != *flag;
+                    *flag = now;
                 }
             }
         }

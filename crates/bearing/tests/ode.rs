@@ -358,7 +358,10 @@ fn event_update_is_a_fixed_point_and_keeps_the_state() {
         open: [vec![false; nodes], vec![false; nodes]],
     };
     c.set_ode_state(&x, &flags).unwrap();
-    assert!(c.ode_update(&mut flags).unwrap(), "nothing switched");
+    assert!(
+        c.ode_update(&mut flags, &BearingInput::default()).unwrap(),
+        "nothing switched"
+    );
     assert_eq!(flags, b.cavities_open());
     assert_eq!(c.regimes(), b.regimes());
     let y = ode_state(&c);
@@ -369,7 +372,10 @@ fn event_update_is_a_fixed_point_and_keeps_the_state() {
             "{i}"
         );
     }
-    assert!(!c.ode_update(&mut flags).unwrap(), "not a fixed point");
+    assert!(
+        !c.ode_update(&mut flags, &BearingInput::default()).unwrap(),
+        "not a fixed point"
+    );
 }
 
 /// The play operator has no ODE form: refused, naming the parameter.
@@ -382,4 +388,38 @@ fn hysteresis_is_refused() {
     let b = ActiveAuxiliaryBearing::new(&p).unwrap();
     let e = b.ode_supported().unwrap_err().to_string();
     assert!(e.contains("piezo.hysteresis"), "{e}");
+}
+
+/// An indicator that is exactly zero at the event (a root located exactly, which CVode leaves
+/// out of its root finding at the restart) switches by the sign of its rate: a node at
+/// exactly the vapour pressure opens its cavity while its pressure falls and stays liquid
+/// while it rises.
+#[test]
+fn an_indicator_exactly_at_zero_switches_by_its_rate() {
+    let mut outcomes = Vec::new();
+    for (steps, input) in [(60, pull(-2e4)), (60, pull(2e4))] {
+        let b = run(&BearingParams::default(), input, steps, 0);
+        assert_eq!(b.cavity_volume(), 0.0);
+        let mut x = ode_state(&b);
+        let held = -b.model().static_pressure();
+        let i = b.model().layout.line_l;
+        x[i] = held;
+        let mut c = b.clone();
+        let mut flags = c.cavities_open();
+        c.set_ode_state(&x, &flags).unwrap();
+        let mut z = vec![0.0; c.ode_indicator_len()];
+        c.ode_indicators(&mut z);
+        assert_eq!(z[AXIS_INDICATORS], 0.0);
+        let mut dx = vec![0.0; c.ode_len()];
+        c.ode_derivatives(&flags, &input, &mut dx).unwrap();
+        assert!(dx[i] != 0.0);
+        c.ode_update(&mut flags, &input).unwrap();
+        assert_eq!(flags.open[0][0], dx[i] < 0.0, "rate {}", dx[i]);
+        outcomes.push(flags.open[0][0]);
+    }
+    assert_eq!(
+        outcomes,
+        [true, false],
+        "a pull lowers the pressure, a push raises it"
+    );
 }

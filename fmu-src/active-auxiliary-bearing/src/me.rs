@@ -11,11 +11,11 @@
 //! `indicator.<axis>.endStop.upper|lower` and `indicator.<stack>.line.cavity[k]` for both lines.
 //!
 //! The description fixes the state count: that of the default line discretisation
-//! (`line.segments` and the section lengths set how many nodes the lines have). The export
-//! layer does not tell a model whether an instance is Model Exchange, so the parameters the
-//! ODE cannot take (another state count, `piezo.hysteresis`) are refused by the first Model
-//! Exchange call after initialisation (an importer's first event update), with a message that
-//! names the declared count.
+//! (`line.segments` and the section lengths set how many nodes the lines have); the export
+//! layer refuses another count at ExitInitializationMode of a Model Exchange instance. It does
+//! not tell a model which interface an instance is for, so `piezo.hysteresis` (the play
+//! operator, not part of the ODE) is refused by the first Model Exchange call after
+//! initialisation (an importer's first event update), as is another state count.
 
 use std::sync::OnceLock;
 
@@ -88,16 +88,16 @@ fn side_states(stack: &str, nn: usize, nb: usize, flow_nominal: f64) -> [Vec<Con
                  compliance; the pressure itself while the node is liquid)"
             ),
             Some("Pa"),
-            None,
+            Some("Pa/s"),
             NOMINAL_PRESSURE,
         ));
     }
     for j in 0..nb {
         line.push(state(
             s(&format!("line.q[{j}]")),
-            format!("Line {stack}, branch {j} from the stack: flow towards the bearing [m3/s]"),
-            None,
-            None,
+            format!("Line {stack}, branch {j} from the stack: flow towards the bearing"),
+            Some("m3/s"),
+            Some("m3/s2"),
             flow_nominal,
         ));
     }
@@ -207,14 +207,12 @@ fn build(p: &BearingParams) -> ModelExchange {
             }
         }
     }
-    ModelExchange {
+    ModelExchange::new(
         states,
         indicators,
-        state_vr: STATE_VR,
-        derivative_vr: DERIVATIVE_VR,
-        indicator_vr: INDICATOR_VR,
-        needs_completed_integrator_step: false,
-    }
+        [STATE_VR, DERIVATIVE_VR, INDICATOR_VR],
+        false,
+    )
 }
 
 /// The declaration, for the default parameters.
@@ -271,7 +269,7 @@ impl Bearing {
     pub(crate) fn me_update_discrete_states(&mut self) -> Result<EventUpdate, ModelError> {
         self.check_model_exchange()?;
         self.engine
-            .ode_update(&mut self.cavities)
+            .ode_update(&mut self.cavities, &self.input)
             .map_err(model_error)?;
         self.output = self.engine.output();
         Ok(EventUpdate::default())
