@@ -354,5 +354,17 @@ mod tests {
         let mut y = vec![0.0; x.len()];
         b.me_continuous_states(&mut y);
         assert!((y[l.line_l] - x[l.line_l]).abs() < 1e-15 * p0);
+        // The flags are part of the FMU state: kept by a serialise/restore, and a flag that
+        // calls a node with a cavity volume liquid is refused.
+        let back: Bearing = postcard::from_bytes(&postcard::to_allocvec(&b).unwrap()).unwrap();
+        back.validate_state().unwrap();
+        assert_eq!(back.cavities, b.cavities);
+        let mut bad = b.clone();
+        bad.cavities.open[0][0] = false;
+        let e = bad.validate_state().unwrap_err().to_string();
+        assert!(e.contains("flagged liquid"), "{e}");
+        let mut bad = b.clone();
+        bad.cavities.open[1].pop();
+        assert!(bad.validate_state().is_err());
     }
 }
