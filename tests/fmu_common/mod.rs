@@ -114,6 +114,42 @@ impl Fmu {
     }
 }
 
+impl Fmu {
+    /// A Model Exchange instance (None, with the messages in [`LAST_FAILED`], if refused).
+    pub fn instantiate_me(&self, name: &str) -> Option<Inst<'_>> {
+        let log: Box<Log> = Box::default();
+        let log_ptr = Box::into_raw(log);
+        let cname = CString::new(name).unwrap();
+        let ctoken = CString::new(self.token()).unwrap();
+        // SAFETY: valid strings; the environment pointer lives as long as the Inst.
+        let inst = unsafe {
+            self.lib.fmi3InstantiateModelExchange(
+                cname.as_ptr(),
+                ctoken.as_ptr(),
+                std::ptr::null(),
+                false,
+                true,
+                log_ptr as *mut c_void,
+                Some(logger),
+            )
+        };
+        // SAFETY: from Box::into_raw above.
+        let log = unsafe { Box::from_raw(log_ptr) };
+        if inst.is_null() {
+            LAST_FAILED
+                .lock()
+                .unwrap()
+                .clone_from(&log.0.lock().unwrap());
+            return None;
+        }
+        Some(Inst {
+            fmu: self,
+            ptr: inst,
+            log,
+        })
+    }
+}
+
 impl Drop for Fmu {
     fn drop(&mut self) {
         let _ = std::fs::remove_dir_all(&self.dir);
