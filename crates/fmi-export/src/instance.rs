@@ -351,9 +351,17 @@ impl<M: Model> Instance<M> {
     pub fn exit_initialization_mode(&mut self) -> Result<(), FmiError> {
         self.require("ExitInitializationMode", &[Mode::InitializationMode])?;
         let mut trial = self.model.clone();
-        match trial.exit_initialization() {
+        let me = self.interface == Interface::ModelExchange;
+        let exited = trial.exit_initialization().and_then(|()| {
+            if me {
+                trial.prepare_model_exchange()
+            } else {
+                Ok(())
+            }
+        });
+        match exited {
             Ok(()) => {
-                if self.interface == Interface::ModelExchange {
+                if me {
                     Self::check_state_count(&trial)?;
                 }
                 self.model = trial;

@@ -121,6 +121,13 @@ pub trait Model:
     fn model_exchange() -> Option<&'static ModelExchange> {
         None
     }
+    /// Called after `exit_initialization` on a Model Exchange instance only (and on the trial
+    /// copy that answers ME calls in Initialization Mode): refuse what Model Exchange cannot
+    /// do with these parameters, switch to the ME representation. A refusal leaves the
+    /// instance in Initialization Mode, as one of `exit_initialization` does.
+    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
+        Ok(())
+    }
     /// The state dimension these parameters give (checked against the declaration after
     /// `exit_initialization`).
     fn n_continuous_states(&self) -> usize {

@@ -64,7 +64,15 @@ impl<M: Model> Instance<M> {
     fn evaluated_model(&self, function: &'static str) -> Result<Cow<'_, M>, FmiError> {
         if self.mode == Mode::InitializationMode {
             let mut trial = self.model.clone();
-            trial.exit_initialization().map_err(|e| match e {
+            let me = self.interface == Interface::ModelExchange;
+            let exited = trial.exit_initialization().and_then(|()| {
+                if me {
+                    trial.prepare_model_exchange()
+                } else {
+                    Ok(())
+                }
+            });
+            exited.map_err(|e| match e {
                 ModelError::Fatal(m) => FmiError::ParametersRefused(m),
                 e => e.into(),
             })?;

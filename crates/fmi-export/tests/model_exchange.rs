@@ -97,6 +97,17 @@ impl Model for Ball {
     fn model_exchange() -> Option<&'static ModelExchange> {
         Some(declaration())
     }
+    /// A limit of the ME formulation alone, to test the hook: Co-Simulation takes any h0.
+    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
+        if self.h0 > 50.0 {
+            return Err(ModelError::InvalidParameter {
+                name: "h0".into(),
+                value: self.h0.to_string(),
+                reason: "Model Exchange takes at most 50 m".into(),
+            });
+        }
+        Ok(())
+    }
     fn n_continuous_states(&self) -> usize {
         2
     }
@@ -543,4 +554,23 @@ fn the_documentation_lists_the_states_and_indicators() {
     assert!(html.contains("Model Exchange: 2 continuous states, 1 event indicators"));
     assert!(html.contains("<tr><td><code>v</code></td><td>1001</td><td>m/s</td><td>1</td>"));
     assert!(html.contains("<td><code>floor</code></td><td>3000</td>"));
+}
+
+#[test]
+fn what_model_exchange_refuses_leaves_the_instance_in_initialization() {
+    let mut me = me_instance();
+    me.set_float64(&[1], &[60.0]).unwrap();
+    me.enter_initialization_mode(None, 0.0, None).unwrap();
+    assert!(me.get_derivatives(&mut [0.0; 2]).is_err());
+    let e = me.exit_initialization_mode().unwrap_err().to_string();
+    assert!(e.contains("at most 50 m"), "{e}");
+    assert_eq!(me.mode(), Mode::InitializationMode);
+    me.set_float64(&[1], &[40.0]).unwrap();
+    me.exit_initialization_mode().unwrap();
+    let mut cs = Instance::<Ball>::new("cs", &instantiation_token::<Ball>(), false, None)
+        .map_err(|(e, _)| e)
+        .unwrap();
+    cs.set_float64(&[1], &[60.0]).unwrap();
+    cs.enter_initialization_mode(None, 0.0, None).unwrap();
+    cs.exit_initialization_mode().unwrap();
 }
