@@ -106,10 +106,11 @@ fn model_exchange_misuse_is_refused_with_a_message_and_changes_nothing() {
         assert_eq!(unsafe { lib.fmi3EnterContinuousTimeMode(p) }, ERROR);
         assert_eq!(me.i.step(0.0, 1e-5), ERROR, "{name}: DoStep on ME");
         me.i.init();
-        // Event Mode: states are set in Continuous-Time Mode only; no integrator step yet.
+        // Event Mode: no integrator step yet.
         let (s, x0) = me.states();
         assert_eq!(s, OK, "{name}");
-        assert_eq!(me.set_states(&x0), ERROR, "{name}");
+        // Re-setting the states in Event Mode is accepted (OpenModelica's FMI 2.0 import does).
+        assert_eq!(me.set_states(&x0), OK, "{name}");
         let (mut ev, mut term) = (false, false);
         assert_eq!(
             unsafe { lib.fmi3CompletedIntegratorStep(p, true, &mut ev, &mut term) },

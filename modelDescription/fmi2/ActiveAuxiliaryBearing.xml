@@ -66,9 +66,6 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="0.01" stepSize="1e-5"/>
   <ModelVariables>
-    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
-      <Real unit="s"/>
-    </ScalarVariable>
     <ScalarVariable name="contactForce.x" valueReference="1" description="Force the rotor exerts on the auxiliary bearing, x" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
@@ -294,6 +291,7 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
+      <Unknown index="7" dependencies=""/>
       <Unknown index="8" dependencies=""/>
       <Unknown index="9" dependencies=""/>
       <Unknown index="10" dependencies=""/>
@@ -307,9 +305,9 @@
       <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="7"/>
       <Unknown index="8"/>
       <Unknown index="9"/>
       <Unknown index="10"/>
@@ -323,7 +321,6 @@
       <Unknown index="18"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
-      <Unknown index="21"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -56,9 +56,6 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="0.05" stepSize="1e-5"/>
   <ModelVariables>
-    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
-      <Real unit="s"/>
-    </ScalarVariable>
     <ScalarVariable name="auxBearingA.displacement.x" valueReference="1" description="Displacement of auxiliary bearing A along x" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
@@ -269,6 +266,7 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
+      <Unknown index="9" dependencies=""/>
       <Unknown index="10" dependencies=""/>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
@@ -301,9 +299,9 @@
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
       <Unknown index="12"/>
@@ -336,7 +334,6 @@
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
-      <Unknown index="42"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

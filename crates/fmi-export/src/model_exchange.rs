@@ -257,9 +257,15 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// SetContinuousStates: Continuous-Time Mode; every value finite, all or nothing.
+    /// SetContinuousStates: Continuous-Time Mode, and Event Mode, where an importer re-sets
+    /// the states after an event (OpenModelica's FMI 2.0 import does right after
+    /// initialization; the next event update derives the modes from them); every value finite,
+    /// all or nothing.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), FmiError> {
-        let me = self.require_me("SetContinuousStates", &[Mode::ContinuousTimeMode])?;
+        let me = self.require_me(
+            "SetContinuousStates",
+            &[Mode::ContinuousTimeMode, Mode::EventMode],
+        )?;
         Self::check_length(me, "continuousStates", x.len())?;
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             return Err(FmiError::BadArgument(format!(

@@ -102,19 +102,21 @@ fn model_exchange_html<M: Model>() -> String {
          physics code. Model Exchange: {} continuous states, {} event indicators. The state \
          variables are locals; their derivatives are <code>der(&lt;state&gt;)</code> at value \
          references {}+; the event indicators follow at {}+.</p>\n\
-         <table><tr><th>state</th><th>vr</th><th>unit</th><th>nominal</th><th>description</th></tr>\n",
+         <table><tr><th>state</th><th>vr</th><th>unit</th><th>nominal</th><th>derivative (vr)</th><th>description</th></tr>\n",
         me.n_states(),
         me.n_indicators(),
         me.derivative_vr,
         me.indicator_vr
     );
-    for (i, st) in me.states.iter().enumerate() {
+    for (i, (st, der)) in me.states.iter().zip(me.derivative_names()).enumerate() {
         s.push_str(&format!(
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td><code>{}</code> ({})</td><td>{}</td></tr>\n",
             escape(&st.name),
             me.state_vr + i as u32,
             escape(st.unit.unwrap_or("")),
             real(st.nominal),
+            escape(der),
+            me.derivative_vr + i as u32,
             escape(&st.description)
         ));
     }

@@ -269,8 +269,8 @@ fn misuse_of_the_model_exchange_calls_is_refused_and_changes_nothing() {
     assert_eq!(i.number_of_event_indicators().unwrap(), 1);
 
     let mut i = in_event_mode(1.0);
-    // Event Mode: states are set in Continuous-Time Mode only; no integrator step here.
-    assert!(i.set_continuous_states(&[0.5, 0.0]).is_err());
+    // Event Mode: no integrator step here; states may be re-set (the next update follows them).
+    i.set_continuous_states(&[1.0, 0.0]).unwrap();
     assert!(i.completed_integrator_step().is_err());
     assert!(i.do_step(0.0, 1e-3).is_err());
     i.enter_continuous_time_mode().unwrap();
@@ -537,13 +537,14 @@ fn both_descriptions_declare_the_states_derivatives_and_indicators() {
     let xml2 = aab_fmi_export::xml::model_description_fmi2::<Ball>();
     assert!(xml2.contains("numberOfEventIndicators=\"1\""));
     assert!(xml2.contains("<ModelExchange modelIdentifier=\"Ball\""));
-    // time is 1, h0 2, height 3, h 4, v 5, der(h) 6: der(h) is the derivative of index 4.
+    // h0 1, height 2, h 3, v 4, der(h) 5: der(h) is the derivative of index 3; no `time` row.
+    assert!(!xml2.contains("name=\"time\""));
     assert!(
-        xml2.contains("<Real derivative=\"4\" unit=\"m/s\"/>"),
+        xml2.contains("<Real derivative=\"3\" unit=\"m/s\"/>"),
         "{xml2}"
     );
     assert!(
-        xml2.contains("<Derivatives>\n      <Unknown index=\"6\"/>"),
+        xml2.contains("<Derivatives>\n      <Unknown index=\"5\"/>"),
         "{xml2}"
     );
 }
@@ -552,7 +553,9 @@ fn both_descriptions_declare_the_states_derivatives_and_indicators() {
 fn the_documentation_lists_the_states_and_indicators() {
     let html = aab_fmi_export::package::documentation_html::<Ball>();
     assert!(html.contains("Model Exchange: 2 continuous states, 1 event indicators"));
-    assert!(html.contains("<tr><td><code>v</code></td><td>1001</td><td>m/s</td><td>1</td>"));
+    assert!(html.contains(
+        "<tr><td><code>v</code></td><td>1001</td><td>m/s</td><td>1</td><td><code>der(v)</code> (2001)</td>"
+    ));
     assert!(html.contains("<td><code>floor</code></td><td>3000</td>"));
 }
 

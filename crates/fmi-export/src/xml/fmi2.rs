@@ -4,15 +4,15 @@
 //! What differs from FMI 3.0: a `guid` (the instantiation token, so a stale description is
 //! refused the same way), `ScalarVariable` elements with a typed child (`Real`, `Integer`,
 //! `Boolean`, `String`, `Enumeration`), enumeration types as `SimpleType`, and `ModelStructure`
-//! naming variables by their 1-based index in `ModelVariables` (the independent variable `time`
-//! is index 1).
+//! naming variables by their 1-based index in `ModelVariables`, and no `time` row (see the
+//! comment where `ModelVariables` is written).
 
 use super::{
     close, common_attributes, empty, enumeration_items, enumeration_types, finish,
     initial_unknowns, log_categories_and_experiment, me_common_attributes, me_rows,
     me_type_attributes, open, outputs, start_document, type_attributes, unit_definitions,
 };
-use crate::variables::{Kind, TIME_VR};
+use crate::variables::Kind;
 use crate::{instantiation_token, Model};
 
 /// The whole FMI 2.0 `modelDescription.xml` of model `M`.
@@ -99,20 +99,11 @@ pub fn model_description<M: Model>() -> String {
     }
     log_categories_and_experiment(&mut w, info);
 
+    // No `time` row: FMI 2.0 makes the independent variable optional (implicitly `time`, in
+    // s, §2.2.7), and OpenModelica's FMI 2.0 import declares a declared one as a Modelica
+    // variable `time` that shadows the built-in (OpenModelica issue #13014). The core still
+    // answers value reference 0 with the time.
     open(&mut w, "ModelVariables", &[]);
-    open(
-        &mut w,
-        "ScalarVariable",
-        &[
-            ("name", "time".into()),
-            ("valueReference", TIME_VR.to_string()),
-            ("description", "Simulation time".into()),
-            ("causality", "independent".into()),
-            ("variability", "continuous".into()),
-        ],
-    );
-    empty(&mut w, "Real", &[("unit", "s".into())]);
-    close(&mut w, "ScalarVariable");
     for v in vars {
         let mut typed = type_attributes(v, &defaults);
         let element = match &v.kind {
@@ -131,9 +122,8 @@ pub fn model_description<M: Model>() -> String {
         empty(&mut w, element, &typed);
         close(&mut w, "ScalarVariable");
     }
-    // 1-based positions in ModelVariables: time first, then the table in order, then the
-    // Model Exchange rows in order.
-    let me_index = |row: usize| vars.len() + 2 + row;
+    // 1-based positions in ModelVariables: the table in order, then the Model Exchange rows.
+    let me_index = |row: usize| vars.len() + 1 + row;
     for r in &me_rows {
         let mut typed = me_type_attributes(r);
         if let Some(i) = r.derivative_of {
@@ -150,7 +140,7 @@ pub fn model_description<M: Model>() -> String {
             .iter()
             .position(|v| v.vr == vr)
             .expect("a variable of the table");
-        (i + 2).to_string()
+        (i + 1).to_string()
     };
     open(&mut w, "ModelStructure", &[]);
     open(&mut w, "Outputs", &[]);
