@@ -180,6 +180,9 @@ impl Model for Bearing {
     fn model_exchange() -> Option<&'static ModelExchange> {
         Some(me::declaration())
     }
+    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
+        self.me_prepare()
+    }
     fn n_continuous_states(&self) -> usize {
         self.engine.ode_len()
     }

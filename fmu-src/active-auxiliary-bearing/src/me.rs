@@ -11,11 +11,10 @@
 //! `indicator.<axis>.endStop.upper|lower` and `indicator.<stack>.line.cavity[k]` for both lines.
 //!
 //! The description fixes the state count: that of the default line discretisation
-//! (`line.segments` and the section lengths set how many nodes the lines have); the export
-//! layer refuses another count at ExitInitializationMode of a Model Exchange instance. It does
-//! not tell a model which interface an instance is for, so `piezo.hysteresis` (the play
-//! operator, not part of the ODE) is refused by the first Model Exchange call after
-//! initialisation (an importer's first event update), as is another state count.
+//! (`line.segments` and the section lengths set how many nodes the lines have). A Model
+//! Exchange instance refuses another count, and `piezo.hysteresis` (the play operator, not
+//! part of the ODE), at ExitInitializationMode (`prepare_model_exchange`), with a message that
+//! names the declared count.
 
 use std::sync::OnceLock;
 
@@ -237,12 +236,17 @@ impl Bearing {
         self.engine.ode_supported().map_err(model_error)
     }
 
+    /// ExitInitializationMode of a Model Exchange instance: refuse what the declared ODE cannot
+    /// take (the cavity flags are those of the engine built by `exit_initialization`).
+    pub(crate) fn me_prepare(&mut self) -> Result<(), ModelError> {
+        self.check_model_exchange()
+    }
+
     pub(crate) fn me_continuous_states(&self, x: &mut [f64]) {
         self.engine.ode_state(x);
     }
 
     pub(crate) fn me_set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
-        self.check_model_exchange()?;
         self.engine
             .set_ode_state(x, &self.cavities)
             .map_err(model_error)?;
@@ -251,14 +255,12 @@ impl Bearing {
     }
 
     pub(crate) fn me_derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
-        self.check_model_exchange()?;
         self.engine
             .ode_derivatives(&self.cavities, &self.input, dx)
             .map_err(model_error)
     }
 
     pub(crate) fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
-        self.check_model_exchange()?;
         self.engine.ode_indicators(z);
         Ok(())
     }
@@ -267,7 +269,6 @@ impl Bearing {
     /// the switch moves none of them and no further update is needed, and the continuous
     /// state is unchanged (aab_bearing::ode).
     pub(crate) fn me_update_discrete_states(&mut self) -> Result<EventUpdate, ModelError> {
-        self.check_model_exchange()?;
         self.engine
             .ode_update(&mut self.cavities, &self.input)
             .map_err(model_error)?;
@@ -309,20 +310,22 @@ mod tests {
     }
 
     /// Model Exchange refuses a state count other than the declared one and the play
-    /// operator, naming the count and the parameter.
+    /// operator, naming the count and the parameter; the defaults pass.
     #[test]
     fn parameters_the_declaration_cannot_take_are_refused() {
         let mut b = Bearing::default();
+        b.exit_initialization().unwrap();
+        b.prepare_model_exchange().unwrap();
+        let mut b = Bearing::default();
         b.params.line.segments = 6;
         b.exit_initialization().unwrap();
-        let e = b.me_update_discrete_states().unwrap_err().to_string();
+        let e = b.prepare_model_exchange().unwrap_err().to_string();
         let declared = declaration().states.len().to_string();
         assert!(e.contains(&declared) && e.contains("line.segments"), "{e}");
         let mut b = Bearing::default();
         b.params.piezo.hysteresis = true;
         b.exit_initialization().unwrap();
-        let mut dx = vec![0.0; b.engine.ode_len()];
-        let e = b.me_derivatives(&mut dx).unwrap_err().to_string();
+        let e = b.prepare_model_exchange().unwrap_err().to_string();
         assert!(e.contains("piezo.hysteresis"), "{e}");
     }
 
