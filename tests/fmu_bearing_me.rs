@@ -268,3 +268,41 @@ fn fmpy_validate_finds_no_problem_with_model_exchange() {
         assert!(info.contains("Model Exchange"), "{fmu}: {info}");
     }
 }
+
+/// What the declared ODE cannot take is refused at ExitInitializationMode of a Model Exchange
+/// instance (fmpy's run fails there), in both FMI versions: another line discretisation (the
+/// state count is fixed by the description) and the play operator.
+#[test]
+fn model_exchange_refuses_what_its_declaration_cannot_take() {
+    for start_values in ["line.segments=6", "piezo.hysteresis=true"] {
+        for fmu in [NAME.to_string(), format!("fmi2/{NAME}")] {
+            let dir = std::env::temp_dir().join(format!(
+                "aab-fmpy-me-refused-{}-{}",
+                fmu.replace('/', "-"),
+                std::process::id()
+            ));
+            std::fs::create_dir_all(&dir).unwrap();
+            let input = dir.join("input.csv");
+            std::fs::write(&input, "time,contactForce.x\n0.0,0.0\n1e-4,0.0\n").unwrap();
+            let st = Command::new(repo().join(".venv/bin/python"))
+                .arg(repo().join("tests/python/fmpy_me_run.py"))
+                .arg(fmu_path(&fmu))
+                .arg("1e-5")
+                .arg("1e-4")
+                .arg(RTOL.to_string())
+                .arg(&input)
+                .arg(dir.join("output.csv"))
+                .arg("displacement.x")
+                .env("AAB_FMPY_START_VALUES", start_values)
+                .output()
+                .unwrap();
+            let _ = std::fs::remove_dir_all(&dir);
+            let err = String::from_utf8_lossy(&st.stderr);
+            assert!(!st.status.success(), "{fmu} with {start_values}: ran");
+            assert!(
+                err.contains("ExitInitializationMode"),
+                "{fmu} with {start_values}: {err}"
+            );
+        }
+    }
+}

@@ -82,23 +82,18 @@ fn null_instance_name_and_token_are_refused_without_crash() {
     }
 }
 
+/// The bearing offers Model Exchange: an instance is made, with the declared counts (its calls
+/// and their misuse: tests/fmu_model_exchange.rs).
 #[test]
-fn model_exchange_is_refused() {
+fn model_exchange_is_offered() {
     let fmu = Fmu::load(NAME);
-    let name = c("a");
-    let token = c(&fmu.token());
-    let p = unsafe {
-        fmu.lib.fmi3InstantiateModelExchange(
-            name.as_ptr(),
-            token.as_ptr(),
-            std::ptr::null(),
-            false,
-            true,
-            std::ptr::null_mut(),
-            None,
-        )
-    };
-    assert!(p.is_null());
+    let i = fmu.instantiate_me("a").expect("a Model Exchange instance");
+    let (mut nx, mut nz) = (0usize, 0usize);
+    unsafe {
+        assert_eq!(fmu.lib.fmi3GetNumberOfContinuousStates(i.ptr, &mut nx), OK);
+        assert_eq!(fmu.lib.fmi3GetNumberOfEventIndicators(i.ptr, &mut nz), OK);
+    }
+    assert_eq!((nx, nz), (108, 56));
 }
 
 #[test]
@@ -132,9 +127,14 @@ fn illegal_call_sequences_are_refused_and_the_instance_goes_on() {
     assert_eq!(unsafe { fmu.lib.fmi3Reset(i.ptr) }, OK);
     i.init();
     assert_eq!(i.step(0.0, 1e-5), OK);
-    // Functions of capabilities we do not declare.
+    // A Model Exchange function on a Co-Simulation instance, and a capability we do not
+    // declare.
     assert_eq!(unsafe { fmu.lib.fmi3EnterEventMode(i.ptr) }, ERROR);
-    assert!(i.last_message().contains("not supported"));
+    assert!(
+        i.last_message().contains("made for Co-Simulation"),
+        "{}",
+        i.last_message()
+    );
     assert_eq!(unsafe { fmu.lib.fmi3EnterConfigurationMode(i.ptr) }, ERROR);
     assert_eq!(i.step(1e-5, 1e-5), OK);
 }

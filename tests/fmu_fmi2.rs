@@ -136,13 +136,10 @@ fn a_run_through_fmi2_is_bit_identical_to_fmi3() {
 fn instantiation_refuses_what_fmi2_does_not_allow() {
     let f = Fmu2::load(BEARING);
     let cb = Fmu2::callbacks();
+    // The bearing offers Model Exchange too (its calls: tests/fmu_model_exchange.rs).
     assert!(f
         .instantiate_with("me", fmi2Type_fmi2ModelExchange, &f.guid(), Some(&cb))
-        .is_none());
-    assert!(messages("me")
-        .last()
-        .unwrap()
-        .contains("Co-Simulation only"));
+        .is_some());
     assert!(f
         .instantiate_with("stale", fmi2Type_fmi2CoSimulation, "{0}", Some(&cb))
         .is_none());
