@@ -1,8 +1,8 @@
 //! fmpy, the reference FMI tool for Python, simulates ActiveAuxiliaryBearing.fmu as Model
 //! Exchange with CVode (its default solver: BDF, relative tolerance rtol, absolute tolerance
 //! rtol × each state's nominal), in FMI 3.0 and in the FMI 2.0 twin, against our Co-Simulation
-//! engine driven directly at a small step: the paper's Fig. 6 pulse, a lift-off and a
-//! cavitating pull. `fmpy validate` passes on both.
+//! engine driven directly at a small step: the paper's Fig. 6 pulse, a lift-off, a saturated
+//! controller and a cavitating pull. `fmpy validate` passes on both.
 
 mod fmu_common;
 use fmu_common::{fmu_path, repo};
@@ -39,6 +39,10 @@ fn cases() -> Vec<Case> {
     let mut lift = BearingParams::default();
     lift.seal.preload = 200.0;
     lift.line.cavitation = false;
+    let mut saturating = BearingParams::default();
+    saturating.pid.enabled = true;
+    saturating.piezo.max_voltage = 2.0;
+    saturating.piezo.hysteresis_width = 0.0;
     vec![
         // Fig. 6: 10 kN for 10 µs on the bearing along +x (crates/bearing-studies,
         // PULSE_FORCE and PULSE_DURATION).
@@ -61,6 +65,18 @@ fn cases() -> Vec<Case> {
             value: 1e4,
             until: 10e-6,
             stop: 2e-3,
+            h: 1e-6,
+        },
+        // The paper's PID with an amplifier range of 2 V (U = 10 N): a 3 kN load for 300 µs
+        // saturates it, and it leaves saturation after the load.
+        Case {
+            name: "saturated controller",
+            params: saturating,
+            start_values: "pid.enabled=true,piezo.maxVoltage=2,piezo.hysteresisWidth=0",
+            column: "contactForce.x",
+            value: 3e3,
+            until: 300e-6,
+            stop: 3e-3,
             h: 1e-6,
         },
         // A stack pulled out of its line with 20 kN for 2 ms: the line cavitates, the cavities
