@@ -24,7 +24,8 @@
 //! Every indicator is a function of the continuous state alone, not of the modes, so an event
 //! update moves none of them: the modes [`ActiveAuxiliaryBearing::ode_update`] derives from the
 //! state are a fixed point at once, and the continuous state is the same before and after
-//! (C·p − V and the mechanical states are continuous through every switch).
+//! (C·p − V and the mechanical states are continuous through every switch). An indicator that
+//! is exactly 0 at the event decides by the sign of its rate (the side the state moves to).
 //!
 //! Chattering (a mode that flips back at once). A switch of contact, end stop or cavity
 //! changes forces, i.e. second derivatives of its indicator: the first derivative
@@ -212,8 +213,8 @@ impl ActiveAuxiliaryBearing {
         }
     }
 
-    /// ẋ at the engine's state, regimes and the cavity flags frozen, inputs `input`
-    /// (ZOH-free: the inputs at this instant).
+    /// ẋ at the engine's state, regimes and the cavity flags frozen, at the inputs of this
+    /// instant.
     pub fn ode_derivatives(
         &self,
         open: &Cavities,
