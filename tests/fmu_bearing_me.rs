@@ -2,7 +2,7 @@
 //! Exchange with CVode (its default solver: BDF, relative tolerance rtol, absolute tolerance
 //! rtol × each state's nominal), in FMI 3.0 and in the FMI 2.0 twin, against our Co-Simulation
 //! engine driven directly at a small step: the paper's Fig. 6 pulse, a lift-off, a saturated
-//! controller and a cavitating pull. `fmpy validate` passes on both.
+//! controller, the play operator and a cavitating pull. `fmpy validate` passes on both.
 
 mod fmu_common;
 use fmu_common::{fmu_path, repo};
@@ -39,6 +39,10 @@ fn cases() -> Vec<Case> {
     let mut lift = BearingParams::default();
     lift.seal.preload = 200.0;
     lift.line.cavitation = false;
+    let mut play = BearingParams::default();
+    play.pid.enabled = true;
+    play.piezo.hysteresis = true;
+    play.piezo.hysteresis_width = 0.5;
     let mut saturating = BearingParams::default();
     saturating.pid.enabled = true;
     saturating.piezo.max_voltage = 2.0;
@@ -78,6 +82,18 @@ fn cases() -> Vec<Case> {
             until: 300e-6,
             stop: 3e-3,
             h: 1e-6,
+        },
+        // The paper's PID with the play operator at r = 0.5 V: a 3 kN load for 100 µs drags the
+        // stacks' outputs up and down several times.
+        Case {
+            name: "play operator",
+            params: play,
+            start_values: "pid.enabled=true,piezo.hysteresis=true,piezo.hysteresisWidth=0.5",
+            column: "contactForce.x",
+            value: 3e3,
+            until: 100e-6,
+            stop: 2e-3,
+            h: 2.5e-8,
         },
         // A stack pulled out of its line with 20 kN for 2 ms: the line cavitates, the cavities
         // collapse after the pull.
@@ -214,7 +230,9 @@ fn model_exchange_in_fmpy_matches_co_simulation() {
         let reference = cs_reference(&case, case.h, interval);
         let peak: [f64; 3] =
             std::array::from_fn(|j| reference.iter().fold(0.0f64, |m, r| m.max(r[j].abs())));
-        let reference_error: [f64; 3] = if case.params.line.cavitation {
+        // The engine's cavities and play operator are applied per substep (first order).
+        let split = case.params.line.cavitation || case.params.piezo.hysteresis;
+        let reference_error: [f64; 3] = if split {
             let coarse = cs_reference(&case, 2.0 * case.h, interval);
             std::array::from_fn(|j| {
                 coarse
@@ -287,10 +305,10 @@ fn fmpy_validate_finds_no_problem_with_model_exchange() {
 
 /// What the declared ODE cannot take is refused at ExitInitializationMode of a Model Exchange
 /// instance (fmpy's run fails there), in both FMI versions: another line discretisation (the
-/// state count is fixed by the description) and the play operator.
+/// state count is fixed by the description).
 #[test]
 fn model_exchange_refuses_what_its_declaration_cannot_take() {
-    for start_values in ["line.segments=6", "piezo.hysteresis=true"] {
+    for start_values in ["line.segments=6", "line.actuatorChamber.length=0.05"] {
         for fmu in [NAME.to_string(), format!("fmi2/{NAME}")] {
             let dir = std::env::temp_dir().join(format!(
                 "aab-fmpy-me-refused-{}-{}",

@@ -93,7 +93,7 @@ fn model_exchange_is_offered() {
         assert_eq!(fmu.lib.fmi3GetNumberOfContinuousStates(i.ptr, &mut nx), OK);
         assert_eq!(fmu.lib.fmi3GetNumberOfEventIndicators(i.ptr, &mut nz), OK);
     }
-    assert_eq!((nx, nz), (108, 56));
+    assert_eq!((nx, nz), (108, 64));
 }
 
 #[test]

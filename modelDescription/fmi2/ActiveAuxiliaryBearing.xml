@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveAuxiliaryBearing" guid="{706bd26a-8758-40a2-4b80-3d6761b0d376}" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="56">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveAuxiliaryBearing" guid="{706bd26a-8758-40a2-4b80-3d6761b0d376}" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="64">
   <ModelExchange modelIdentifier="ActiveAuxiliaryBearing" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ActiveAuxiliaryBearing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -1033,88 +1033,112 @@
     <ScalarVariable name="indicator.xPos.line.cavity[10]" valueReference="3027" description="Line xPos, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yNeg.contact" valueReference="3028" description="Contact force of plug yNeg, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.xNeg.play.upper" valueReference="3028" description="Play operator of stack xNeg: v_in - y - r [V] while its output y holds (dragged up above 0), dv_in/dt [V/s] while dragged up (released below 0), 1 while dragged down or with piezo.hysteresis off" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yPos.contact" valueReference="3029" description="Contact force of plug yPos, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.xNeg.play.lower" valueReference="3029" description="Play operator of stack xNeg: v_in - y + r [V] while its output y holds (dragged down below 0), dv_in/dt [V/s] while dragged down (released above 0), 1 while dragged up or with piezo.hysteresis off" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.y.saturation.upper" valueReference="3030" description="u_lin - U of axis y [N]: saturated at +U above 0 (1 with the controller off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.xPos.play.upper" valueReference="3030" description="Play operator of stack xPos: v_in - y - r [V] while its output y holds (dragged up above 0), dv_in/dt [V/s] while dragged up (released below 0), 1 while dragged down or with piezo.hysteresis off" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.y.saturation.lower" valueReference="3031" description="u_lin + U of axis y [N]: saturated at -U below 0 (1 with the controller off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.xPos.play.lower" valueReference="3031" description="Play operator of stack xPos: v_in - y + r [V] while its output y holds (dragged down below 0), dv_in/dt [V/s] while dragged down (released above 0), 1 while dragged up or with piezo.hysteresis off" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.y.endStop.upper" valueReference="3032" description="x_b - s_h of axis y [m]: on the end stop above 0 (1 without end stop)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yNeg.contact" valueReference="3032" description="Contact force of plug yNeg, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.y.endStop.lower" valueReference="3033" description="x_b + s_h of axis y [m]: on the end stop below 0 (1 without end stop)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yPos.contact" valueReference="3033" description="Contact force of plug yPos, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yNeg.line.cavity[0]" valueReference="3034" description="Line yNeg, node 0: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.y.saturation.upper" valueReference="3034" description="u_lin - U of axis y [N]: saturated at +U above 0 (1 with the controller off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yNeg.line.cavity[1]" valueReference="3035" description="Line yNeg, node 1: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.y.saturation.lower" valueReference="3035" description="u_lin + U of axis y [N]: saturated at -U below 0 (1 with the controller off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yNeg.line.cavity[2]" valueReference="3036" description="Line yNeg, node 2: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.y.endStop.upper" valueReference="3036" description="x_b - s_h of axis y [m]: on the end stop above 0 (1 without end stop)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yNeg.line.cavity[3]" valueReference="3037" description="Line yNeg, node 3: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.y.endStop.lower" valueReference="3037" description="x_b + s_h of axis y [m]: on the end stop below 0 (1 without end stop)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yNeg.line.cavity[4]" valueReference="3038" description="Line yNeg, node 4: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yNeg.line.cavity[0]" valueReference="3038" description="Line yNeg, node 0: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yNeg.line.cavity[5]" valueReference="3039" description="Line yNeg, node 5: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yNeg.line.cavity[1]" valueReference="3039" description="Line yNeg, node 1: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yNeg.line.cavity[6]" valueReference="3040" description="Line yNeg, node 6: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yNeg.line.cavity[2]" valueReference="3040" description="Line yNeg, node 2: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yNeg.line.cavity[7]" valueReference="3041" description="Line yNeg, node 7: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yNeg.line.cavity[3]" valueReference="3041" description="Line yNeg, node 3: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yNeg.line.cavity[8]" valueReference="3042" description="Line yNeg, node 8: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yNeg.line.cavity[4]" valueReference="3042" description="Line yNeg, node 4: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yNeg.line.cavity[9]" valueReference="3043" description="Line yNeg, node 9: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yNeg.line.cavity[5]" valueReference="3043" description="Line yNeg, node 5: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yNeg.line.cavity[10]" valueReference="3044" description="Line yNeg, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yNeg.line.cavity[6]" valueReference="3044" description="Line yNeg, node 6: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yPos.line.cavity[0]" valueReference="3045" description="Line yPos, node 0: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yNeg.line.cavity[7]" valueReference="3045" description="Line yNeg, node 7: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yPos.line.cavity[1]" valueReference="3046" description="Line yPos, node 1: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yNeg.line.cavity[8]" valueReference="3046" description="Line yNeg, node 8: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yPos.line.cavity[2]" valueReference="3047" description="Line yPos, node 2: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yNeg.line.cavity[9]" valueReference="3047" description="Line yNeg, node 9: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yPos.line.cavity[3]" valueReference="3048" description="Line yPos, node 3: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yNeg.line.cavity[10]" valueReference="3048" description="Line yNeg, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yPos.line.cavity[4]" valueReference="3049" description="Line yPos, node 4: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yPos.line.cavity[0]" valueReference="3049" description="Line yPos, node 0: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yPos.line.cavity[5]" valueReference="3050" description="Line yPos, node 5: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yPos.line.cavity[1]" valueReference="3050" description="Line yPos, node 1: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yPos.line.cavity[6]" valueReference="3051" description="Line yPos, node 6: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yPos.line.cavity[2]" valueReference="3051" description="Line yPos, node 2: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yPos.line.cavity[7]" valueReference="3052" description="Line yPos, node 7: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yPos.line.cavity[3]" valueReference="3052" description="Line yPos, node 3: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yPos.line.cavity[8]" valueReference="3053" description="Line yPos, node 8: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yPos.line.cavity[4]" valueReference="3053" description="Line yPos, node 4: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yPos.line.cavity[9]" valueReference="3054" description="Line yPos, node 9: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yPos.line.cavity[5]" valueReference="3054" description="Line yPos, node 5: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="indicator.yPos.line.cavity[10]" valueReference="3055" description="Line yPos, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+    <ScalarVariable name="indicator.yPos.line.cavity[6]" valueReference="3055" description="Line yPos, node 6: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[7]" valueReference="3056" description="Line yPos, node 7: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[8]" valueReference="3057" description="Line yPos, node 8: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[9]" valueReference="3058" description="Line yPos, node 9: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.line.cavity[10]" valueReference="3059" description="Line yPos, node 10: p - p_v while liquid, -V/C while a vapour cavity is open [Pa]: a cavity below 0 (1 with line.cavitation off)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.play.upper" valueReference="3060" description="Play operator of stack yNeg: v_in - y - r [V] while its output y holds (dragged up above 0), dv_in/dt [V/s] while dragged up (released below 0), 1 while dragged down or with piezo.hysteresis off" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yNeg.play.lower" valueReference="3061" description="Play operator of stack yNeg: v_in - y + r [V] while its output y holds (dragged down below 0), dv_in/dt [V/s] while dragged down (released above 0), 1 while dragged up or with piezo.hysteresis off" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.play.upper" valueReference="3062" description="Play operator of stack yPos: v_in - y - r [V] while its output y holds (dragged up above 0), dv_in/dt [V/s] while dragged up (released below 0), 1 while dragged down or with piezo.hysteresis off" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="indicator.yPos.play.lower" valueReference="3063" description="Play operator of stack yPos: v_in - y + r [V] while its output y holds (dragged down below 0), dv_in/dt [V/s] while dragged down (released above 0), 1 while dragged up or with piezo.hysteresis off" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
   </ModelVariables>

@@ -168,7 +168,7 @@ pub struct ActiveAuxiliaryBearing {
     pub(crate) cavity: [Vec<f64>; 2],
     pub(crate) mode: [Regime; 2],
     /// Play-operator output (effective voltage) per axis and side [V].
-    hysteresis_voltage: [[f64; 2]; 2],
+    pub(crate) hysteresis_voltage: [[f64; 2]; 2],
     /// Canonical substep of the last step [s] (0: none yet): a step that repeats it is a
     /// fixed-step master's, worth discretisations of its own. Serialised, so that a restored
     /// state takes the same path (bit-identical futures).
@@ -548,7 +548,7 @@ impl ActiveAuxiliaryBearing {
     }
 
     /// PID control signal u_c of `axis` (eq. (18)) [N]; 0 with the PID disabled.
-    fn control_signal(&self, axis: usize) -> f64 {
+    pub(crate) fn control_signal(&self, axis: usize) -> f64 {
         if self.params.pid.enabled {
             self.model.u_c(&self.state[axis], self.mode[axis])
         } else {
@@ -558,7 +558,7 @@ impl ActiveAuxiliaryBearing {
 
     /// Applied voltages v_in of the two stacks of an axis [V]: the bias v_max/2 plus and minus
     /// u_c / T, clamped to the amplifier range [0, v_max] (eq. (18)).
-    fn stack_voltages(&self, u: f64) -> [f64; 2] {
+    pub(crate) fn stack_voltages(&self, u: f64) -> [f64; 2] {
         let t = self.params.piezo.transform_ratio;
         let vmax = self.params.piezo.max_voltage;
         let vb = 0.5 * vmax;

@@ -42,8 +42,14 @@
 //! slope needs to change sign. No hysteresis band is added to any indicator: Model Exchange
 //! and Co-Simulation switch at the same state.
 //!
-//! The play operator of `piezo.hysteresis` is not part of the ODE
-//! ([`ActiveAuxiliaryBearing::ode_supported`] refuses it).
+//! The play operator of `piezo.hysteresis` (section 3 of docs/physics.md) is a discrete state
+//! of each stack ([`Play`]): its output y holds while |v_in − y| < r, and v_in drags it
+//! (y = v_in ∓ r) once the band's edge is reached, until v_in turns. The stack sees the extra
+//! force T (y − v_in) as a disturbance input, as in the engine. Indicators per stack (after the
+//! line nodes): while y holds, v_in − y − r (dragged up above 0) and v_in − y + r (dragged down
+//! below 0); while dragged up, v̇_in (released below 0) and 1; while dragged down, 1 and v̇_in
+//! (released above 0); 1 and 1 with `piezo.hysteresis` off. These two depend on the mode (the
+//! solver restarts at every event) and v̇_in on the inputs.
 
 use crate::engine::{ActiveAuxiliaryBearing, BearingInput, VAPOUR_PRESSURE};
 use crate::error::BearingError;
@@ -53,6 +59,19 @@ use serde::{Deserialize, Serialize};
 /// Event indicators per axis before the line nodes: N_L, N_R, u_lin − U, u_lin + U,
 /// x_b − s_h, x_b + s_h.
 pub const AXIS_INDICATORS: usize = 6;
+/// Event indicators per axis after the line nodes: two per stack (L, R) for its play operator.
+pub const PLAY_INDICATORS: usize = 4;
+
+/// The play operators of the ODE, a discrete state: per axis and stack (L, R), 0 while the
+/// output y holds (the engine's `hysteresis_voltage`), +1 while v_in drags it up
+/// (y = v_in − r), −1 while v_in drags it down (y = v_in + r). All 0 with `piezo.hysteresis`
+/// off. While dragged, the engine's stored y is the one it was dragged from; the event that
+/// releases it stores y = v_in ∓ r.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Play {
+    /// `drag[axis][stack]`: 0 holding, +1 dragged up, −1 dragged down.
+    pub drag: [[i8; 2]; 2],
+}
 
 /// The open vapour cavities of the ODE, a discrete state: per axis, one flag per node of
 /// line L then line R (the engine's order of cavity volumes).
@@ -63,21 +82,6 @@ pub struct Cavities {
 }
 
 impl ActiveAuxiliaryBearing {
-    /// Whether the hybrid ODE represents these parameters: the play operator of
-    /// `piezo.hysteresis` has no ODE form here.
-    pub fn ode_supported(&self) -> Result<(), BearingError> {
-        if self.params.piezo.hysteresis {
-            return Err(BearingError::InvalidParameter {
-                name: "piezo.hysteresis",
-                value: 1.0,
-                reason: "the play operator is not part of the hybrid ODE of Model Exchange \
-                         (Co-Simulation models it)"
-                    .into(),
-            });
-        }
-        Ok(())
-    }
-
     /// Number of continuous states, both axes.
     pub fn ode_len(&self) -> usize {
         2 * self.model.layout.n
@@ -85,7 +89,59 @@ impl ActiveAuxiliaryBearing {
 
     /// Number of event indicators, both axes.
     pub fn ode_indicator_len(&self) -> usize {
-        2 * (AXIS_INDICATORS + 2 * self.model.layout.nn)
+        2 * self.indicators_per_axis()
+    }
+
+    fn indicators_per_axis(&self) -> usize {
+        AXIS_INDICATORS + 2 * self.model.layout.nn + PLAY_INDICATORS
+    }
+
+    /// Checks `play` against the parameters: each mode −1, 0 or 1, all 0 without
+    /// `piezo.hysteresis`.
+    pub fn check_play(&self, play: &Play) -> Result<(), BearingError> {
+        let flat = play.drag.iter().flatten();
+        if let Some(d) = flat.clone().find(|d| !(-1..=1).contains(*d)) {
+            return Err(BearingError::InvalidState(format!(
+                "play operator mode {d} (each -1, 0 or 1)"
+            )));
+        }
+        if !self.params.piezo.hysteresis && flat.into_iter().any(|&d| d != 0) {
+            return Err(BearingError::InvalidState(
+                "a dragged play operator with piezo.hysteresis off".into(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The applied voltages v_in of an axis's stacks [V] and their rates [V/s] at the
+    /// physical ODE rate `dx` of that axis (0 while saturated, or clamped to [0, v_max]).
+    fn voltages_and_rates(&self, axis: usize, dx: &[f64]) -> ([f64; 2], [f64; 2]) {
+        let m = &self.model;
+        let vin = self.stack_voltages(self.control_signal(axis));
+        let du = if self.params.pid.enabled && self.mode[axis].sat == 0 {
+            let rate: Vec<f64> = dx.iter().zip(&m.scale).map(|(d, s)| d * s).collect();
+            m.switching_rates(&rate)[2]
+        } else {
+            0.0
+        };
+        let t = self.params.piezo.transform_ratio;
+        let vmax = self.params.piezo.max_voltage;
+        let free = |v: f64| v > 0.0 && v < vmax;
+        let rate = [
+            if free(vin[0]) { du / t } else { 0.0 },
+            if free(vin[1]) { -du / t } else { 0.0 },
+        ];
+        (vin, rate)
+    }
+
+    /// The play operator's output y of a stack in mode `drag` at the applied voltage `vin`.
+    fn play_output(&self, axis: usize, side: usize, drag: i8, vin: f64) -> f64 {
+        let r = self.params.piezo.hysteresis_width;
+        match drag {
+            1 => vin - r,
+            -1 => vin + r,
+            _ => self.hysteresis_voltage[axis][side],
+        }
     }
 
     /// Index of `i` in the ODE state if it is a line node: (axis-local node index into the
@@ -218,6 +274,7 @@ impl ActiveAuxiliaryBearing {
     pub fn ode_derivatives(
         &self,
         open: &Cavities,
+        play: &Play,
         input: &BearingInput,
         dx: &mut [f64],
     ) -> Result<(), BearingError> {
@@ -226,12 +283,21 @@ impl ActiveAuxiliaryBearing {
         let held = VAPOUR_PRESSURE - self.model.static_pressure();
         for axis in 0..2 {
             let (a, b) = self.model.physical(self.mode[axis]);
-            let u: [f64; N_INPUTS] = [
+            let mut u: [f64; N_INPUTS] = [
                 input.contact_force[axis],
                 input.actuator_disturbance[2 * axis],
                 input.actuator_disturbance[2 * axis + 1],
                 1.0,
             ];
+            if self.params.piezo.hysteresis {
+                // The play operator's lag: the extra stack force T (y − v_in) (eq. (6)).
+                let t = self.params.piezo.transform_ratio;
+                let vin = self.stack_voltages(self.control_signal(axis));
+                for side in 0..2 {
+                    let y = self.play_output(axis, side, play.drag[axis][side], vin[side]);
+                    u[1 + side] += t * (y - vin[side]);
+                }
+            }
             let out = &mut dx[axis * n..(axis + 1) * n];
             out.fill(0.0);
             let s = &self.state[axis];
@@ -253,11 +319,23 @@ impl ActiveAuxiliaryBearing {
         Ok(())
     }
 
-    /// The event indicators at the engine's state (module docs for the list and signs).
-    pub fn ode_indicators(&self, z: &mut [f64]) {
+    /// The event indicators at the engine's state, the modes and the inputs (module docs for
+    /// the list and signs).
+    pub fn ode_indicators(
+        &self,
+        open: &Cavities,
+        play: &Play,
+        input: &BearingInput,
+        z: &mut [f64],
+    ) -> Result<(), BearingError> {
         let m = &self.model;
         let l = &m.layout;
-        let per_axis = AXIS_INDICATORS + 2 * l.nn;
+        let per_axis = self.indicators_per_axis();
+        let mut dx = Vec::new();
+        if self.params.piezo.hysteresis {
+            dx.resize(self.ode_len(), 0.0);
+            self.ode_derivatives(open, play, input, &mut dx)?;
+        }
         for axis in 0..2 {
             let zi = &mut z[axis * per_axis..(axis + 1) * per_axis];
             let sw = m.switching_functions(&self.state[axis]);
@@ -275,7 +353,27 @@ impl ActiveAuxiliaryBearing {
                     };
                 }
             }
+            let zp = &mut zi[AXIS_INDICATORS + 2 * l.nn..];
+            zp.fill(1.0);
+            if self.params.piezo.hysteresis {
+                let n = l.n;
+                let (vin, rate) = self.voltages_and_rates(axis, &dx[axis * n..(axis + 1) * n]);
+                let r = self.params.piezo.hysteresis_width;
+                for side in 0..2 {
+                    let y = self.hysteresis_voltage[axis][side];
+                    let pair = &mut zp[2 * side..2 * side + 2];
+                    match play.drag[axis][side] {
+                        1 => pair[0] = rate[side],
+                        -1 => pair[1] = rate[side],
+                        _ => {
+                            pair[0] = vin[side] - y - r;
+                            pair[1] = vin[side] - y + r;
+                        }
+                    }
+                }
+            }
         }
+        Ok(())
     }
 
     /// The constant 1 for the indicators of a mode that cannot occur.
@@ -305,6 +403,7 @@ impl ActiveAuxiliaryBearing {
     pub fn ode_update(
         &mut self,
         open: &mut Cavities,
+        play: &mut Play,
         input: &BearingInput,
     ) -> Result<bool, BearingError> {
         self.check_flag_lengths(open)?;
@@ -312,7 +411,7 @@ impl ActiveAuxiliaryBearing {
         let mut x = vec![0.0; self.ode_len()];
         self.ode_state(&mut x);
         let mut dx = vec![0.0; self.ode_len()];
-        self.ode_derivatives(open, input, &mut dx)?;
+        self.ode_derivatives(open, play, input, &mut dx)?;
         let m = &self.model;
         let l = &m.layout;
         let held = self.held_pressure();
@@ -353,6 +452,75 @@ impl ActiveAuxiliaryBearing {
             // The engine's (p, V) of a node follows its flag; y is unchanged.
             self.set_ode_state(&x, open)?;
         }
-        Ok(changed || flipped)
+        let dragged = self.params.piezo.hysteresis && self.update_play(open, play, input)?;
+        Ok(changed || flipped || dragged)
+    }
+
+    /// The play operators' modes at the new regimes and flags (the rate of v_in depends on the
+    /// saturation): a stack holding its output is dragged where v_in has reached the band's
+    /// edge moving outwards (beyond the edge moving inwards: y is put on the edge and held); a
+    /// dragged one is released where v_in turns or stops, storing y = v_in ∓ r, and with r = 0
+    /// dragged the other way at once where v_in turns. One pass is the fixed point: a release
+    /// leaves v_in at the edge it left, moving inwards or not at all.
+    fn update_play(
+        &mut self,
+        open: &Cavities,
+        play: &mut Play,
+        input: &BearingInput,
+    ) -> Result<bool, BearingError> {
+        let n = self.model.layout.n;
+        let r = self.params.piezo.hysteresis_width;
+        let mut dx = vec![0.0; self.ode_len()];
+        self.ode_derivatives(open, play, input, &mut dx)?;
+        let mut changed = false;
+        for axis in 0..2 {
+            let (vin, rate) = self.voltages_and_rates(axis, &dx[axis * n..(axis + 1) * n]);
+            for side in 0..2 {
+                let drag = &mut play.drag[axis][side];
+                let y = &mut self.hysteresis_voltage[axis][side];
+                let (v, dv) = (vin[side], rate[side]);
+                let turned = |d: i8| {
+                    if r == 0.0 && dv * (d as f64) < 0.0 {
+                        -d
+                    } else {
+                        0
+                    }
+                };
+                let next = match *drag {
+                    d @ (1 | -1) if dv * (d as f64) <= 0.0 => {
+                        *y = v - d as f64 * r;
+                        turned(d)
+                    }
+                    // Beyond the band's edge (a state set from outside, or an engine's,
+                    // whose play lags by a substep), the play puts y on the edge first.
+                    0 => {
+                        let (up, down) = (v - *y - r, v - *y + r);
+                        if up > 0.0 || (up == 0.0 && dv > 0.0) {
+                            if dv > 0.0 {
+                                1
+                            } else {
+                                *y = v - r;
+                                changed = true;
+                                0
+                            }
+                        } else if down < 0.0 || (down == 0.0 && dv < 0.0) {
+                            if dv < 0.0 {
+                                -1
+                            } else {
+                                *y = v + r;
+                                changed = true;
+                                0
+                            }
+                        } else {
+                            0
+                        }
+                    }
+                    d => d,
+                };
+                changed |= next != *drag;
+                *drag = next;
+            }
+        }
+        Ok(changed)
     }
 }

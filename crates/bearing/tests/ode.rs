@@ -1,8 +1,8 @@
 //! The hybrid ODE (Model Exchange) against the stepping engine: derivatives as the limit of
 //! engine steps, the energy balance, indicator signs against the engine's regimes and cavities,
-//! the state conversion, the event update and the refusal of the play operator.
+//! the state conversion, the event update and the play operator's modes.
 #![allow(clippy::needless_range_loop)]
-use aab_bearing::ode::{Cavities, AXIS_INDICATORS};
+use aab_bearing::ode::{Cavities, Play, AXIS_INDICATORS};
 use aab_bearing::*;
 
 /// Every damping term and the line's viscous friction off: the model is then conservative.
@@ -52,9 +52,19 @@ fn ode_state(b: &ActiveAuxiliaryBearing) -> Vec<f64> {
     x
 }
 
+/// The play operators' modes of an engine's state (its outputs sit at the band's edge after a
+/// step that moved them): those an event update derives, starting from holding.
+fn play_of(b: &ActiveAuxiliaryBearing, input: &BearingInput) -> Play {
+    let mut c = b.clone();
+    let mut play = Play::default();
+    c.ode_update(&mut c.cavities_open(), &mut play, input)
+        .unwrap();
+    play
+}
+
 fn derivatives(b: &ActiveAuxiliaryBearing, input: &BearingInput) -> Vec<f64> {
     let mut dx = vec![0.0; b.ode_len()];
-    b.ode_derivatives(&b.cavities_open(), input, &mut dx)
+    b.ode_derivatives(&b.cavities_open(), &play_of(b, input), input, &mut dx)
         .unwrap();
     dx
 }
@@ -82,6 +92,9 @@ fn cases() -> Vec<(&'static str, ActiveAuxiliaryBearing, BearingInput)> {
     let lifted = run(&low, bearing_force(1e3), 300, 0);
     let saturated = run(&saturating(), bearing_force(3e3), 200, 0);
     let cavitating = run(&p, pull(-2e4), 150, 0);
+    let hysteretic = run(&hysteretic(), bearing_force(3e3), 100, 0);
+    let dragged = play_of(&hysteretic, &bearing_force(3e3));
+    assert!(dragged.drag[0].iter().any(|&d| d != 0), "{dragged:?}");
     assert_eq!(contact.regimes(), [Default::default(); 2]);
     assert!(lifted.regimes()[0].lift_l, "{:?}", lifted.regimes());
     assert!(saturated.regimes()[0].sat != 0, "{:?}", saturated.regimes());
@@ -91,7 +104,18 @@ fn cases() -> Vec<(&'static str, ActiveAuxiliaryBearing, BearingInput)> {
         ("lifted", lifted, bearing_force(1e3)),
         ("saturated", saturated, bearing_force(3e3)),
         ("cavitating", cavitating, pull(-2e4)),
+        ("hysteretic", hysteretic, bearing_force(3e3)),
     ]
+}
+
+/// The paper's PID with the play operator at r = 0.5 V: a 3 kN load moves the stack voltages
+/// by volts, beyond the band.
+fn hysteretic() -> BearingParams {
+    let mut p = BearingParams::default();
+    p.pid.enabled = true;
+    p.piezo.hysteresis = true;
+    p.piezo.hysteresis_width = 0.5;
+    p
 }
 
 /// The paper's PID with an amplifier range 1/500 of the paper's (U = 10 N): a 3 kN load
@@ -219,7 +243,7 @@ fn indicators_change_sign_where_the_regimes_switch() {
     for (p, input, on) in runs {
         let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
         let nn = b.model().layout.nn;
-        let per_axis = AXIS_INDICATORS + 2 * nn;
+        let per_axis = AXIS_INDICATORS + 2 * nn + aab_bearing::ode::PLAY_INDICATORS;
         let mut z = vec![0.0; b.ode_indicator_len()];
         assert_eq!(z.len(), 2 * per_axis);
         for k in 0..3000 {
@@ -229,8 +253,9 @@ fn indicators_change_sign_where_the_regimes_switch() {
                 BearingInput::default()
             };
             b.step(&i, 1e-6).unwrap();
-            b.ode_indicators(&mut z);
             let cav = b.cavities_open();
+            b.ode_indicators(&cav, &Play::default(), &i, &mut z)
+                .unwrap();
             for axis in 0..2 {
                 let r = b.regimes()[axis];
                 let zi = &z[axis * per_axis..];
@@ -270,10 +295,12 @@ fn indicators_change_sign_where_the_regimes_switch() {
     off.line.cavitation = false;
     let b = run(&off, pull(-2e4), 500, 0);
     let mut z = vec![0.0; b.ode_indicator_len()];
-    b.ode_indicators(&mut z);
+    b.ode_indicators(&b.cavities_open(), &Play::default(), &pull(-2e4), &mut z)
+        .unwrap();
     let per_axis = z.len() / 2;
     for axis in 0..2 {
         let zi = &z[axis * per_axis..(axis + 1) * per_axis];
+        // Saturation, end stop, cavities and the play operators.
         assert!(zi[2..].iter().all(|&v| v == 1.0), "{zi:?}");
     }
 }
@@ -358,8 +385,10 @@ fn event_update_is_a_fixed_point_and_keeps_the_state() {
         open: [vec![false; nodes], vec![false; nodes]],
     };
     c.set_ode_state(&x, &flags).unwrap();
+    let mut play = Play::default();
+    let none = BearingInput::default();
     assert!(
-        c.ode_update(&mut flags, &BearingInput::default()).unwrap(),
+        c.ode_update(&mut flags, &mut play, &none).unwrap(),
         "nothing switched"
     );
     assert_eq!(flags, b.cavities_open());
@@ -373,21 +402,66 @@ fn event_update_is_a_fixed_point_and_keeps_the_state() {
         );
     }
     assert!(
-        !c.ode_update(&mut flags, &BearingInput::default()).unwrap(),
+        !c.ode_update(&mut flags, &mut play, &none).unwrap(),
         "not a fixed point"
     );
 }
 
-/// The play operator has no ODE form: refused, naming the parameter.
+/// The play operator's modes: along an engine run with the play on, the mode an event update
+/// derives is the way the output moves (dragged up while v_in rises at the band's upper
+/// edge, ...), its indicators say so (a dragged stack's rate indicator has the drag's sign, a
+/// holding one is inside its band), a second update changes nothing, and corrupted modes are
+/// refused.
 #[test]
-fn hysteresis_is_refused() {
-    let mut p = BearingParams::default();
-    let b = ActiveAuxiliaryBearing::new(&p).unwrap();
-    b.ode_supported().unwrap();
-    p.piezo.hysteresis = true;
-    let b = ActiveAuxiliaryBearing::new(&p).unwrap();
-    let e = b.ode_supported().unwrap_err().to_string();
-    assert!(e.contains("piezo.hysteresis"), "{e}");
+fn the_play_operator_modes_follow_the_voltage() {
+    let p = hysteretic();
+    let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+    let per_axis = b.ode_indicator_len() / 2;
+    let first = per_axis - 4;
+    let mut seen = [0usize; 3];
+    for k in 0..600 {
+        let input = if k < 100 {
+            bearing_force(3e3)
+        } else {
+            BearingInput::default()
+        };
+        b.step(&input, 1e-6).unwrap();
+        let mut c = b.clone();
+        let mut open = c.cavities_open();
+        let mut play = Play::default();
+        c.ode_update(&mut open, &mut play, &input).unwrap();
+        let mut z = vec![0.0; c.ode_indicator_len()];
+        c.ode_indicators(&open, &play, &input, &mut z).unwrap();
+        for axis in 0..2 {
+            for side in 0..2 {
+                let d = play.drag[axis][side];
+                let pair = &z[axis * per_axis + first + 2 * side..][..2];
+                match d {
+                    1 => assert!(pair[0] > 0.0 && pair[1] == 1.0, "{k}: {pair:?}"),
+                    -1 => assert!(pair[0] == 1.0 && pair[1] < 0.0, "{k}: {pair:?}"),
+                    // Within the band, to the rounding of v − (v − r) − r where y was put on
+                    // its edge (1e-12 V against volts).
+                    _ => assert!(pair[0] <= 1e-12 && pair[1] >= -1e-12, "{k}: {pair:?}"),
+                }
+                seen[(d + 1) as usize] += 1;
+            }
+        }
+        let again = play;
+        assert!(!c.ode_update(&mut open, &mut play, &input).unwrap(), "{k}");
+        assert_eq!(play, again);
+        c.check_play(&play).unwrap();
+    }
+    println!("stack steps dragged down, holding, dragged up: {seen:?}");
+    assert!(seen.iter().all(|&s| s > 0), "{seen:?}");
+    let bad = Play {
+        drag: [[2, 0], [0, 0]],
+    };
+    assert!(b.check_play(&bad).is_err());
+    let off = ActiveAuxiliaryBearing::new(&BearingParams::default()).unwrap();
+    let dragged = Play {
+        drag: [[1, 0], [0, 0]],
+    };
+    assert!(off.check_play(&dragged).is_err());
 }
 
 /// An indicator that is exactly zero at the event (a root located exactly, which CVode leaves
@@ -408,12 +482,13 @@ fn an_indicator_exactly_at_zero_switches_by_its_rate() {
         let mut flags = c.cavities_open();
         c.set_ode_state(&x, &flags).unwrap();
         let mut z = vec![0.0; c.ode_indicator_len()];
-        c.ode_indicators(&mut z);
+        let mut play = Play::default();
+        c.ode_indicators(&flags, &play, &input, &mut z).unwrap();
         assert_eq!(z[AXIS_INDICATORS], 0.0);
         let mut dx = vec![0.0; c.ode_len()];
-        c.ode_derivatives(&flags, &input, &mut dx).unwrap();
+        c.ode_derivatives(&flags, &play, &input, &mut dx).unwrap();
         assert!(dx[i] != 0.0);
-        c.ode_update(&mut flags, &input).unwrap();
+        c.ode_update(&mut flags, &mut play, &input).unwrap();
         assert_eq!(flags.open[0][0], dx[i] < 0.0, "rate {}", dx[i]);
         outcomes.push(flags.open[0][0]);
     }

@@ -5,7 +5,7 @@ mod me;
 
 use std::sync::OnceLock;
 
-use aab_bearing::ode::Cavities;
+use aab_bearing::ode::{Cavities, Play};
 use aab_bearing::{
     ActiveAuxiliaryBearing, BearingError, BearingInput, BearingOutput, BearingParams, Controller,
 };
@@ -33,6 +33,9 @@ pub struct Bearing {
     /// The open vapour cavities, the discrete state of Model Exchange next to the engine's
     /// regimes (`aab_bearing::ode`); in Co-Simulation those of the engine's cavity volumes.
     cavities: Cavities,
+    /// The play operators' modes, Model Exchange's discrete state of `piezo.hysteresis`
+    /// (all holding in Co-Simulation, where the engine clamps the outputs at every substep).
+    play: Play,
 }
 
 impl Clone for Bearing {
@@ -44,6 +47,7 @@ impl Clone for Bearing {
             cavitating: self.cavitating,
             output: self.output,
             cavities: self.cavities.clone(),
+            play: self.play,
         }
     }
 
@@ -55,6 +59,7 @@ impl Clone for Bearing {
         self.cavitating = src.cavitating;
         self.output = src.output;
         self.cavities.clone_from(&src.cavities);
+        self.play = src.play;
     }
 }
 
@@ -68,6 +73,7 @@ impl Default for Bearing {
             input: BearingInput::default(),
             output: engine.output(),
             cavities: engine.cavities_open(),
+            play: Play::default(),
             engine,
             cavitating: false,
         }
@@ -115,6 +121,7 @@ impl Bearing {
         }
         self.engine
             .check_cavities(&self.cavities)
+            .and_then(|()| self.engine.check_play(&self.play))
             .or_else(|e| refuse(e.to_string()))
     }
 
@@ -167,6 +174,7 @@ impl Model for Bearing {
         self.engine = ActiveAuxiliaryBearing::new(&self.params).map_err(model_error)?;
         self.output = self.engine.output();
         self.sync_cavities();
+        self.play = Play::default();
         Ok(())
     }
 

@@ -8,18 +8,19 @@
 //! `state.<axis>.bearing.x|v`, the same for the opposing stack, and
 //! `state.<axis>.controller.z|w`; `<stack>` is xNeg, xPos, yNeg or yPos. Indicators, per axis:
 //! `indicator.<stack>.contact` for both plugs, `indicator.<axis>.saturation.upper|lower`,
-//! `indicator.<axis>.endStop.upper|lower` and `indicator.<stack>.line.cavity[k]` for both lines.
+//! `indicator.<axis>.endStop.upper|lower`, `indicator.<stack>.line.cavity[k]` for both lines and
+//! `indicator.<stack>.play.upper|lower` for both stacks.
 //!
 //! The description fixes the state count: that of the default line discretisation
 //! (`line.segments` and the section lengths set how many nodes the lines have). A Model
-//! Exchange instance refuses another count, and `piezo.hysteresis` (the play operator, not
-//! part of the ODE), at ExitInitializationMode (`prepare_model_exchange`), with a message that
-//! names the declared count.
+//! Exchange instance refuses another count at ExitInitializationMode
+//! (`prepare_model_exchange`), with a message that
+//! names the declared count; `piezo.hysteresis` is part of the ODE (aab_bearing::ode).
 
 use std::sync::OnceLock;
 
 use aab_bearing::model::AxisModel;
-use aab_bearing::ode::AXIS_INDICATORS;
+use aab_bearing::ode::{AXIS_INDICATORS, PLAY_INDICATORS};
 use aab_bearing::BearingParams;
 use aab_fmi_export::{ContinuousState, EventIndicator, EventUpdate, ModelError, ModelExchange};
 
@@ -124,7 +125,7 @@ fn build(p: &BearingParams) -> ModelExchange {
     let l = &m.layout;
     let flow_nominal = m.line.area_b * NOMINAL_VELOCITY;
     let mut states = Vec::with_capacity(2 * l.n);
-    let mut indicators = Vec::with_capacity(2 * (AXIS_INDICATORS + 2 * l.nn));
+    let mut indicators = Vec::with_capacity(2 * (AXIS_INDICATORS + 2 * l.nn + PLAY_INDICATORS));
     for (axis, [neg, pos]) in [("x", ["xNeg", "xPos"]), ("y", ["yNeg", "yPos"])] {
         let [stack_l, line_l, plug_l] = side_states(neg, l.nn, l.nb, flow_nominal);
         let [stack_r, line_r, plug_r] = side_states(pos, l.nn, l.nb, flow_nominal);
@@ -205,6 +206,24 @@ fn build(p: &BearingParams) -> ModelExchange {
                 ));
             }
         }
+        for stack in [neg, pos] {
+            indicators.push(indicator(
+                format!("indicator.{stack}.play.upper"),
+                format!(
+                    "Play operator of stack {stack}: v_in - y - r [V] while its output y holds \
+                     (dragged up above 0), dv_in/dt [V/s] while dragged up (released below 0), \
+                     1 while dragged down or with piezo.hysteresis off"
+                ),
+            ));
+            indicators.push(indicator(
+                format!("indicator.{stack}.play.lower"),
+                format!(
+                    "Play operator of stack {stack}: v_in - y + r [V] while its output y holds \
+                     (dragged down below 0), dv_in/dt [V/s] while dragged down (released above \
+                     0), 1 while dragged up or with piezo.hysteresis off"
+                ),
+            ));
+        }
     }
     ModelExchange::new(
         states,
@@ -221,7 +240,7 @@ pub(crate) fn declaration() -> &'static ModelExchange {
 }
 
 impl Bearing {
-    /// The parameters the declared ODE cannot take: another state count, the play operator.
+    /// The parameters the declared ODE cannot take: another state count.
     fn check_model_exchange(&self) -> Result<(), ModelError> {
         let declared = declaration().states.len();
         let n = self.engine.ode_len();
@@ -233,7 +252,7 @@ impl Bearing {
                 self.params.line.segments
             )));
         }
-        self.engine.ode_supported().map_err(model_error)
+        Ok(())
     }
 
     /// ExitInitializationMode of a Model Exchange instance: refuse what the declared ODE cannot
@@ -256,13 +275,14 @@ impl Bearing {
 
     pub(crate) fn me_derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
         self.engine
-            .ode_derivatives(&self.cavities, &self.input, dx)
+            .ode_derivatives(&self.cavities, &self.play, &self.input, dx)
             .map_err(model_error)
     }
 
     pub(crate) fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
-        self.engine.ode_indicators(z);
-        Ok(())
+        self.engine
+            .ode_indicators(&self.cavities, &self.play, &self.input, z)
+            .map_err(model_error)
     }
 
     /// The modes the state calls for; every indicator is a function of the state alone, so
@@ -270,7 +290,7 @@ impl Bearing {
     /// state is unchanged (aab_bearing::ode).
     pub(crate) fn me_update_discrete_states(&mut self) -> Result<EventUpdate, ModelError> {
         self.engine
-            .ode_update(&mut self.cavities, &self.input)
+            .ode_update(&mut self.cavities, &mut self.play, &self.input)
             .map_err(model_error)?;
         self.output = self.engine.output();
         Ok(EventUpdate::default())
@@ -309,11 +329,12 @@ mod tests {
         assert!(max_vr < s.0);
     }
 
-    /// Model Exchange refuses a state count other than the declared one and the play
-    /// operator, naming the count and the parameter; the defaults pass.
+    /// Model Exchange refuses a state count other than the declared one, naming the count and
+    /// the parameter; the defaults and the play operator pass.
     #[test]
     fn parameters_the_declaration_cannot_take_are_refused() {
         let mut b = Bearing::default();
+        b.params.piezo.hysteresis = true;
         b.exit_initialization().unwrap();
         b.prepare_model_exchange().unwrap();
         let mut b = Bearing::default();
@@ -322,11 +343,6 @@ mod tests {
         let e = b.prepare_model_exchange().unwrap_err().to_string();
         let declared = declaration().states.len().to_string();
         assert!(e.contains(&declared) && e.contains("line.segments"), "{e}");
-        let mut b = Bearing::default();
-        b.params.piezo.hysteresis = true;
-        b.exit_initialization().unwrap();
-        let e = b.prepare_model_exchange().unwrap_err().to_string();
-        assert!(e.contains("piezo.hysteresis"), "{e}");
     }
 
     /// Setting states keeps the outputs those of the state, and the model valid; an event
@@ -369,5 +385,9 @@ mod tests {
         let mut bad = b.clone();
         bad.cavities.open[1].pop();
         assert!(bad.validate_state().is_err());
+        let mut bad = b.clone();
+        bad.play.drag[1][0] = 1;
+        let e = bad.validate_state().unwrap_err().to_string();
+        assert!(e.contains("piezo.hysteresis"), "{e}");
     }
 }
