@@ -14,16 +14,18 @@
 //! Within a mode (regimes and cavity flags frozen) ẋ = A(regime) x_e + B(regime) [f_c, d_L,
 //! d_R, 1], x_e the state with each open node's pressure held at p_v − p_0.
 //!
-//! Event indicators per axis ([`AXIS_INDICATORS`] then one per node of line L and of line R):
+//! Event indicators per axis ([`AXIS_INDICATORS`], one per node of line L and of line R, then
+//! [`PLAY_INDICATORS`], below):
 //! N_L, N_R (plug contact forces N_0 + k_c δ; lifted off below 0), u_lin − U, u_lin + U
 //! (saturated above U, below −U), x_b − s_h, x_b + s_h (end stop beyond ±s_h) and
 //! y_k − (p_v − p_0) (p_k − p_v while liquid, −V_k/C_k while a cavity is open; a cavity below 0).
 //! An indicator whose mode cannot occur (controller off, end stop stiffness 0, cavitation off)
 //! is the constant 1.
 //!
-//! Every indicator is a function of the continuous state alone, not of the modes, so an event
+//! These indicators are functions of the continuous state alone, not of the modes, so an event
 //! update moves none of them: the modes [`ActiveAuxiliaryBearing::ode_update`] derives from the
-//! state are a fixed point at once, and the continuous state is the same before and after
+//! state are a fixed point at once (the play operators', decided after the regimes, too: a
+//! switch changes forces, not the rate of v_in), and the continuous state is the same before and after
 //! (C·p − V and the mechanical states are continuous through every switch). An indicator that
 //! is exactly 0 at the event decides by the sign of its rate (the side the state moves to).
 //!

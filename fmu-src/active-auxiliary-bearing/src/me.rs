@@ -285,9 +285,8 @@ impl Bearing {
             .map_err(model_error)
     }
 
-    /// The modes the state calls for; every indicator is a function of the state alone, so
-    /// the switch moves none of them and no further update is needed, and the continuous
-    /// state is unchanged (aab_bearing::ode).
+    /// The modes the state calls for, a fixed point at once (no further update is needed), the
+    /// continuous state unchanged (aab_bearing::ode).
     pub(crate) fn me_update_discrete_states(&mut self) -> Result<EventUpdate, ModelError> {
         self.engine
             .ode_update(&mut self.cavities, &mut self.play, &self.input)
