@@ -26,8 +26,9 @@
 //! update moves none of them: the modes [`ActiveAuxiliaryBearing::ode_update`] derives from the
 //! state are a fixed point at once (the play operators', decided after the regimes, too: a
 //! switch changes forces, not the rate of v_in), and the continuous state is the same before
-//! and after (C·p − V and the mechanical states are continuous through every switch). An indicator that
-//! is exactly 0 at the event decides by the sign of its rate (the side the state moves to).
+//! and after (C·p − V and the mechanical states are continuous through every switch). An
+//! indicator that is exactly 0 at the event decides by the sign of its rate (the side the
+//! state moves to).
 //!
 //! Chattering (a mode that flips back at once). A switch of contact, end stop or cavity
 //! changes forces, i.e. second derivatives of its indicator: the first derivative
