@@ -261,11 +261,27 @@ impl Bearing {
         self.check_model_exchange()
     }
 
+    /// `Err` unless a slice has the ODE's length (the export layer passes the declared ones;
+    /// this keeps a mismatch from indexing out of range).
+    fn check_len(&self, what: &str, len: usize, expected: usize) -> Result<(), ModelError> {
+        if len == expected {
+            Ok(())
+        } else {
+            Err(ModelError::Fatal(format!(
+                "{what}: {len} values, the model has {expected}"
+            )))
+        }
+    }
+
+    /// The states; a slice of another length is left untouched.
     pub(crate) fn me_continuous_states(&self, x: &mut [f64]) {
-        self.engine.ode_state(x);
+        if x.len() == self.engine.ode_len() {
+            self.engine.ode_state(x);
+        }
     }
 
     pub(crate) fn me_set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        self.check_len("continuous states", x.len(), self.engine.ode_len())?;
         self.engine
             .set_ode_state(x, &self.cavities)
             .map_err(model_error)?;
@@ -274,12 +290,14 @@ impl Bearing {
     }
 
     pub(crate) fn me_derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
+        self.check_len("derivatives", dx.len(), self.engine.ode_len())?;
         self.engine
             .ode_derivatives(&self.cavities, &self.play, &self.input, dx)
             .map_err(model_error)
     }
 
     pub(crate) fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
+        self.check_len("event indicators", z.len(), self.engine.ode_indicator_len())?;
         self.engine
             .ode_indicators(&self.cavities, &self.play, &self.input, z)
             .map_err(model_error)
@@ -342,6 +360,22 @@ mod tests {
         let e = b.prepare_model_exchange().unwrap_err().to_string();
         let declared = declaration().states.len().to_string();
         assert!(e.contains(&declared) && e.contains("line.segments"), "{e}");
+    }
+
+    /// Slices of another length than the model's are refused or left untouched, never
+    /// indexed out of range.
+    #[test]
+    fn slices_of_another_length_are_refused() {
+        let mut b = Bearing::default();
+        b.exit_initialization().unwrap();
+        let n = b.engine.ode_len();
+        let mut short = vec![7.0; n - 1];
+        b.me_continuous_states(&mut short);
+        assert!(short.iter().all(|&v| v == 7.0));
+        assert!(b.me_set_continuous_states(&short).is_err());
+        assert!(b.me_derivatives(&mut short).is_err());
+        let mut z = vec![0.0; b.engine.ode_indicator_len() + 1];
+        assert!(b.me_event_indicators(&mut z).is_err());
     }
 
     /// Setting states keeps the outputs those of the state, and the model valid; an event
