@@ -17,7 +17,7 @@
 
 use crate::analysis::closed_loop_abscissa;
 use crate::contact::ContactEval;
-use crate::model::{Ladder, Level, Model, LADDER_LEVELS};
+use crate::model::{saturate, Ladder, Level, Model, LADDER_LEVELS};
 use crate::{RotorError, RotorParams};
 use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
 use nalgebra::{DMatrix, DVector, Matrix4, Vector4};
@@ -134,35 +134,35 @@ pub struct RotorOutput {
 
 /// Dynamic state (what is serialized besides the parameters).
 #[derive(Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-struct Dynamic {
+pub(crate) struct Dynamic {
     /// Linear state (modal coordinates, velocities, integrators, filtered forces).
-    s: Vec<f64>,
+    pub(crate) s: Vec<f64>,
     /// Spin speed [rad/s].
-    omega: f64,
+    pub(crate) omega: f64,
     /// Spin angle [rad].
-    phi: f64,
+    pub(crate) phi: f64,
     /// Contact force on the rotor [A x, A y, B x, B y] [N].
-    fc: [f64; 4],
+    pub(crate) fc: [f64; 4],
     /// Contact force one substep earlier (Newton start by extrapolation) [N].
-    fc_prev: [f64; 4],
+    pub(crate) fc_prev: [f64; 4],
     /// Length of the last substep [s].
-    dt_prev: f64,
+    pub(crate) dt_prev: f64,
     /// Base substep (canonical) of the last communication step [s] (0: none yet).
-    last_dt0: f64,
+    pub(crate) last_dt0: f64,
     /// Friction drag torque at A, B [N m].
-    torque: [f64; 2],
+    pub(crate) torque: [f64; 2],
     /// Normal force at A, B [N].
-    normal: [f64; 2],
+    pub(crate) normal: [f64; 2],
     /// Signed penetration at A, B [m].
-    delta: [f64; 2],
+    pub(crate) delta: [f64; 2],
     /// Tangential friction force at A, B [N].
-    tangential: [f64; 2],
+    pub(crate) tangential: [f64; 2],
     /// AMBs acting.
-    amb_on: bool,
+    pub(crate) amb_on: bool,
     /// Peak normal force at A, B during the last step [N].
-    peak: [f64; 2],
+    pub(crate) peak: [f64; 2],
     /// Time of the state [s].
-    time: f64,
+    pub(crate) time: f64,
 }
 
 impl Clone for Dynamic {
@@ -219,11 +219,11 @@ pub struct StepStats {
 #[derive(Debug, serde::Serialize, serde::Deserialize)]
 #[serde(try_from = "Snapshot", into = "Snapshot")]
 pub struct RotorAmb {
-    params: RotorParams,
+    pub(crate) params: RotorParams,
     /// Immutable after `new`; shared so that a clone (the FMI layer keeps one per step and
     /// per FMU state) copies only the dynamic state.
-    model: Arc<Model>,
-    state: Dynamic,
+    pub(crate) model: Arc<Model>,
+    pub(crate) state: Dynamic,
     /// Discretisation ladders (immutable once built), shared between clones likewise.
     ladders: Vec<Arc<Ladder>>,
     scratch: Scratch,
@@ -286,15 +286,6 @@ impl TryFrom<Snapshot> for RotorAmb {
         r.validate_state()?;
         Ok(r)
     }
-}
-
-/// Rotate [x, y] into the AMB control axes at ±45° from the vertical, saturate each at ±fmax
-/// and rotate back.
-fn saturate(f: [f64; 2], fmax: f64) -> [f64; 2] {
-    let r = core::f64::consts::FRAC_1_SQRT_2;
-    let a1 = (r * (f[0] + f[1])).clamp(-fmax, fmax);
-    let a2 = (r * (-f[0] + f[1])).clamp(-fmax, fmax);
-    [r * (a1 - a2), r * (a1 + a2)]
 }
 
 impl RotorAmb {
@@ -801,7 +792,6 @@ impl RotorAmb {
         let p = &self.params;
         let m = &self.model;
         let dt = tb - ta;
-        let nm = m.nm;
         let nq = m.nq();
         let sc = &mut self.scratch;
         // u0: forces at ta (contact, unbalance, body); u1: at tb without contact.
@@ -813,13 +803,8 @@ impl RotorAmb {
         let (phi0, phi1) = (self.state.phi, self.state.phi + om * dt);
         let ay0 = body_accel(p, ta);
         let ay1 = body_accel(p, tb);
-        for i in 0..nm {
-            let r = m.row_unb[i];
-            sc.u0[i] += r * fu * phi0.cos();
-            sc.u0[nm + i] += r * fu * phi0.sin() + m.body[i] * ay0;
-            sc.u1[i] += r * fu * phi1.cos();
-            sc.u1[nm + i] += r * fu * phi1.sin() + m.body[i] * ay1;
-        }
+        m.add_unbalance_and_body(fu, phi0, ay0, sc.u0.as_mut_slice());
+        m.add_unbalance_and_body(fu, phi1, ay1, sc.u1.as_mut_slice());
         // u1 <- u1 - u0 (FOH increment), then u0 += explicit ZOH forces.
         sc.u1 -= &sc.u0;
         let amb_on = match which {
@@ -827,31 +812,9 @@ impl RotorAmb {
             Lv::Micro(on) => on,
         };
         if amb_on {
-            let iff = m.iff();
-            for b in 0..2 {
-                let f = [sc.s[iff + 2 * b], sc.s[iff + 2 * b + 1]];
-                let fs = saturate(f, p.amb_force_capacity);
-                let (dx, dy) = (fs[0] - f[0], fs[1] - f[1]);
-                if dx != 0.0 || dy != 0.0 {
-                    for i in 0..nm {
-                        sc.u0[i] += m.row_amb[b][i] * dx;
-                        sc.u0[nm + i] += m.row_amb[b][i] * dy;
-                    }
-                }
-            }
+            m.add_saturation_excess(sc.s.as_slice(), p.amb_force_capacity, sc.u0.as_mut_slice());
         }
-        let dom = om - m.omega0;
-        if dom != 0.0 {
-            // -(Ω - Ω0) G ξ̇
-            for i in 0..nq {
-                let mut acc = 0.0;
-                for j in 0..nq {
-                    acc += m.gyro[(i, j)] * sc.s[nq + j];
-                }
-                sc.tmp[i] = -dom * acc;
-            }
-            sc.u0 += &sc.tmp;
-        }
+        m.add_gyroscopic_change(om, sc.s.as_slice(), sc.u0.as_mut_slice());
         match which {
             Lv::Ladder(li, k) => {
                 let lv = &self.ladders[li].levels[k];
@@ -1078,13 +1041,18 @@ impl RotorAmb {
 }
 
 /// Body acceleration along y in the housing frame at time t: -g plus the shock pulse.
-fn body_accel(p: &RotorParams, t: f64) -> f64 {
-    let shock =
-        if p.shock_duration > 0.0 && t >= p.shock_start && t < p.shock_start + p.shock_duration {
-            p.shock_acceleration
-        } else {
-            0.0
-        };
+pub(crate) fn body_accel(p: &RotorParams, t: f64) -> f64 {
+    body_accel_in(p, shock_active(p, t))
+}
+
+/// Whether the rectangular shock pulse acts at time t (start included, end excluded).
+pub(crate) fn shock_active(p: &RotorParams, t: f64) -> bool {
+    p.shock_duration > 0.0 && t >= p.shock_start && t < p.shock_start + p.shock_duration
+}
+
+/// Body acceleration along y [m/s²] with the shock pulse acting or not.
+pub(crate) fn body_accel_in(p: &RotorParams, shock: bool) -> f64 {
+    let shock = if shock { p.shock_acceleration } else { 0.0 };
     -p.gravity + shock
 }
 

@@ -19,6 +19,7 @@ mod engine;
 mod error;
 pub mod fe;
 pub mod model;
+pub mod ode;
 mod params;
 
 pub use engine::{AuxBearingState, RotorAmb, RotorInput, RotorOutput, StepStats, CHUNK_MAX};

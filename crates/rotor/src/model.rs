@@ -216,6 +216,53 @@ impl Model {
         }
     }
 
+    /// Adds the modal loads of the unbalance `m e Ω²` (force `fu` [N] at spin angle `phi`
+    /// [rad]) and of the body acceleration `ay` [m/s²] along y to `out` (length nq).
+    pub fn add_unbalance_and_body(&self, fu: f64, phi: f64, ay: f64, out: &mut [f64]) {
+        let nm = self.nm;
+        for i in 0..nm {
+            let r = self.row_unb[i];
+            out[i] += r * fu * phi.cos();
+            out[nm + i] += r * fu * phi.sin() + self.body[i] * ay;
+        }
+    }
+
+    /// Adds what AMB saturation takes off the filtered force commands of state `s` (the
+    /// system matrix applies them unsaturated): `sat(f) - f` at each AMB node, capacity `fmax`
+    /// [N] per control axis.
+    pub fn add_saturation_excess(&self, s: &[f64], fmax: f64, out: &mut [f64]) {
+        let nm = self.nm;
+        let iff = self.iff();
+        for b in 0..2 {
+            let f = [s[iff + 2 * b], s[iff + 2 * b + 1]];
+            let fs = saturate(f, fmax);
+            let (dx, dy) = (fs[0] - f[0], fs[1] - f[1]);
+            if dx != 0.0 || dy != 0.0 {
+                for i in 0..nm {
+                    out[i] += self.row_amb[b][i] * dx;
+                    out[nm + i] += self.row_amb[b][i] * dy;
+                }
+            }
+        }
+    }
+
+    /// Adds the change of the gyroscopic load at spin speed `omega` [rad/s] from the one at
+    /// Ω0 built into the system matrices: `-(Ω - Ω0) G ξ̇`.
+    pub fn add_gyroscopic_change(&self, omega: f64, s: &[f64], out: &mut [f64]) {
+        let dom = omega - self.omega0;
+        if dom == 0.0 {
+            return;
+        }
+        let nq = self.nq();
+        for i in 0..nq {
+            let mut acc = 0.0;
+            for j in 0..nq {
+                acc += self.gyro[(i, j)] * s[nq + j];
+            }
+            out[i] += -dom * acc;
+        }
+    }
+
     /// Physical displacement (x, y) at a node given its modal row, from state `s`.
     pub fn node_disp(&self, row: &DVector<f64>, s: &[f64]) -> [f64; 2] {
         let nm = self.nm;
@@ -381,4 +428,13 @@ fn make_level(
         sx,
         sv,
     }
+}
+
+/// Rotate [x, y] into the AMB control axes at ±45° from the vertical, saturate each at ±fmax
+/// and rotate back.
+pub(crate) fn saturate(f: [f64; 2], fmax: f64) -> [f64; 2] {
+    let r = core::f64::consts::FRAC_1_SQRT_2;
+    let a1 = (r * (f[0] + f[1])).clamp(-fmax, fmax);
+    let a2 = (r * (-f[0] + f[1])).clamp(-fmax, fmax);
+    [r * (a1 - a2), r * (a1 + a2)]
 }
