@@ -2,9 +2,12 @@
 //! bearings with auxiliary bearings A and B (physics in `aab-rotor`, FMI glue in
 //! `aab-fmi-export`). Nothing else lives here.
 
+mod me;
+
 use std::sync::OnceLock;
 
-use aab_fmi_export::{Model, ModelError, ModelInfo, Variable};
+use aab_fmi_export::{EventUpdate, Model, ModelError, ModelExchange, ModelInfo, Variable};
+use aab_rotor::ode::Modes;
 use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams};
 use serde::{Deserialize, Serialize};
 
@@ -16,6 +19,9 @@ pub struct Rotor {
     engine: RotorAmb,
     /// Outputs at the current time, kept so that a Get reads a value, not a computation.
     output: RotorOutput,
+    /// Model Exchange: the discrete modes of the last event update or state set (`None` in
+    /// Co-Simulation and before the first).
+    modes: Option<Modes>,
 }
 
 impl Clone for Rotor {
@@ -25,6 +31,7 @@ impl Clone for Rotor {
             input: self.input,
             engine: self.engine.clone(),
             output: self.output,
+            modes: self.modes,
         }
     }
 
@@ -34,6 +41,7 @@ impl Clone for Rotor {
         self.input = src.input;
         self.engine.clone_from(&src.engine);
         self.output = src.output;
+        self.modes = src.modes;
     }
 }
 
@@ -48,6 +56,7 @@ impl Default for Rotor {
             input: RotorInput::default(),
             engine,
             output,
+            modes: None,
         }
     }
 }
@@ -90,6 +99,11 @@ impl Rotor {
             .or_else(|e| refuse(e.to_string()))?;
         if self.output != self.engine.output() {
             return refuse("the outputs are not those of the engine's state".into());
+        }
+        if let Some(modes) = self.modes {
+            if modes.amb_on != self.output.amb_active {
+                return refuse("the AMB mode is not the engine's".into());
+            }
         }
         Ok(())
     }
@@ -142,6 +156,7 @@ impl Model for Rotor {
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
         self.engine = RotorAmb::new(&self.params).map_err(model_error)?;
         self.output = self.engine.output();
+        self.modes = None;
         Ok(())
     }
 
@@ -149,6 +164,28 @@ impl Model for Rotor {
         self.engine.step(&self.input, t, h).map_err(model_error)?;
         self.output = self.engine.output();
         Ok(())
+    }
+
+    fn model_exchange() -> Option<&'static ModelExchange> {
+        Some(me::declaration())
+    }
+    fn n_continuous_states(&self) -> usize {
+        self.engine.ode_len()
+    }
+    fn continuous_states(&self, x: &mut [f64]) {
+        self.engine.ode_state(x);
+    }
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        self.me_set_continuous_states(x)
+    }
+    fn derivatives(&self, t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
+        self.me_derivatives(t, dx)
+    }
+    fn event_indicators(&self, _t: f64, z: &mut [f64]) -> Result<(), ModelError> {
+        self.me_event_indicators(z)
+    }
+    fn update_discrete_states(&mut self, t: f64) -> Result<EventUpdate, ModelError> {
+        self.me_update_discrete_states(t)
     }
 }
 
@@ -216,7 +253,10 @@ fn table() -> Vec<Variable<Rotor>> {
                 )),
                 "m",
                 |m| m.input.aux[$s].displacement[$a],
-                |m, v| m.input.aux[$s].displacement[$a] = v,
+                |m, v| {
+                    m.input.aux[$s].displacement[$a] = v;
+                    m.input_changed();
+                },
             ));
             t.push(Variable::input(
                 $vr + 1,
@@ -227,7 +267,10 @@ fn table() -> Vec<Variable<Rotor>> {
                 )),
                 "m/s",
                 |m| m.input.aux[$s].velocity[$a],
-                |m, v| m.input.aux[$s].velocity[$a] = v,
+                |m, v| {
+                    m.input.aux[$s].velocity[$a] = v;
+                    m.input_changed();
+                },
             ));
         };
     }

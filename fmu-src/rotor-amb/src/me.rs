@@ -1,0 +1,382 @@
+//! RotorAMB as Model Exchange: the declaration of its continuous states, derivatives and event
+//! indicators, and the `Model` methods over the rotor's ODE (`aab_rotor::ode`).
+//!
+//! The state vector is the engine's `[s, Ω, φ]`: modal coordinates and velocities of both
+//! planes, the AMB PID integrators and filtered force commands, spin speed and angle. Its
+//! dimension does not depend on the parameters (modes kept per plane is a constant).
+
+use std::sync::OnceLock;
+
+use aab_fmi_export::{ContinuousState, EventIndicator, EventUpdate, ModelError, ModelExchange};
+use aab_rotor::model::MODES_PER_PLANE;
+use aab_rotor::ode::{next_time_event, Modes};
+use aab_rotor::{RotorAmb, RotorParams};
+
+use crate::{model_error, Rotor, AXES, SIDES};
+
+/// Value references: states from 1000, their derivatives from 2000, indicators from 3000.
+const STATE_VR: u32 = 1000;
+const DERIVATIVE_VR: u32 = 2000;
+const INDICATOR_VR: u32 = 3000;
+
+/// The declaration, with nominals from the default parameters (a description is static).
+pub(crate) fn declaration() -> &'static ModelExchange {
+    static ME: OnceLock<ModelExchange> = OnceLock::new();
+    ME.get_or_init(|| {
+        let p = RotorParams::default();
+        let engine =
+            RotorAmb::new(&p).expect("the default parameters are valid (tested in aab-rotor)");
+        let mass = engine.model().mass;
+        let weight = mass * p.gravity;
+        let state =
+            |name: String, description: String, unit, derivative_unit, nominal| ContinuousState {
+                name,
+                description,
+                unit,
+                derivative_unit,
+                nominal,
+            };
+        let mut states = Vec::new();
+        // A rigid translation by the clearance has the modal amplitude c √m (mass-normalised
+        // modes); the impact velocity of a drop through it is √(2 g c).
+        let q_nominal = p.clearance * mass.sqrt();
+        let v_nominal = (2.0 * p.gravity * p.clearance).sqrt() * mass.sqrt();
+        for (what, nominal, unit) in [
+            ("coordinate", q_nominal, "m kg^(1/2)"),
+            ("velocity", v_nominal, "m kg^(1/2)/s"),
+        ] {
+            for axis in AXES {
+                for i in 1..=MODES_PER_PLANE {
+                    states.push(state(
+                        format!("modal.{axis}.{what}[{i}]"),
+                        format!(
+                            "Modal {what} of mode {i} in the {axis} plane (mass-normalised \
+                             modes of the free-free, non-rotating rotor; 1 and 2 rigid) [{unit}]"
+                        ),
+                        None,
+                        None,
+                        nominal,
+                    ));
+                }
+            }
+        }
+        // The integrators hold the weight per bearing through k_i; the commands carry it.
+        for side in SIDES {
+            for axis in AXES {
+                states.push(state(
+                    format!("amb{side}.integrator.{axis}"),
+                    format!(
+                        "Integral of the sensed rotor displacement at AMB {side}, {axis} \
+                         (PID integrator state) [m s]"
+                    ),
+                    None,
+                    Some("m"),
+                    0.5 * weight / p.amb_ki,
+                ));
+            }
+        }
+        for side in SIDES {
+            for axis in AXES {
+                states.push(state(
+                    format!("amb{side}.command.{axis}"),
+                    format!(
+                        "PID force command of AMB {side} along {axis} after the roll-off \
+                         filter, before saturation"
+                    ),
+                    Some("N"),
+                    None,
+                    0.5 * weight,
+                ));
+            }
+        }
+        states.push(state(
+            "spin.speed".into(),
+            "Spin speed Ω (slowed by the friction drag torque)".into(),
+            Some("rad/s"),
+            None,
+            p.speed,
+        ));
+        states.push(state(
+            "spin.angle".into(),
+            "Spin angle φ (phase of the unbalance)".into(),
+            Some("rad"),
+            Some("rad/s"),
+            1.0,
+        ));
+        assert_eq!(
+            states.len(),
+            engine.ode_len(),
+            "the declared states are the ODE's"
+        );
+        let indicators = SIDES
+            .iter()
+            .map(|side| EventIndicator {
+                name: format!("auxBearing{side}.gap"),
+                description: format!(
+                    "Clearance minus the radial excursion of the rotor relative to auxiliary \
+                     bearing {side}: zero at contact onset"
+                ),
+            })
+            .collect();
+        ModelExchange {
+            states,
+            indicators,
+            state_vr: STATE_VR,
+            derivative_vr: DERIVATIVE_VR,
+            indicator_vr: INDICATOR_VR,
+            needs_completed_integrator_step: false,
+        }
+    })
+}
+
+fn finite(what: &str, v: &[f64]) -> Result<(), ModelError> {
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(i) => Err(ModelError::Discard(format!(
+            "{what} [{i}] = {} is not finite",
+            v[i]
+        ))),
+        None => Ok(()),
+    }
+}
+
+impl Rotor {
+    /// The discrete modes in force: those of the last event update, else those at t (the
+    /// importer evaluates before its first event update only at the start time).
+    fn modes_at(&self, t: f64) -> Modes {
+        self.modes.unwrap_or_else(|| Modes::at(&self.params, t))
+    }
+
+    /// An input was set: in Model Exchange the contact, and so the outputs, follow at once.
+    pub(crate) fn input_changed(&mut self) {
+        if self.modes.is_some() {
+            self.engine.refresh_contact(&self.input);
+            self.output = self.engine.output();
+        }
+    }
+
+    pub(crate) fn me_set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        let modes = self.modes_at(self.engine.time());
+        self.engine
+            .set_ode_state(x, &self.input, modes)
+            .map_err(model_error)?;
+        self.modes = Some(modes);
+        self.output = self.engine.output();
+        Ok(())
+    }
+
+    /// A derivative that overflows (a state far beyond the clearance) is discarded: the
+    /// importer retries with a shorter step.
+    pub(crate) fn me_derivatives(&self, t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
+        self.engine
+            .ode_derivatives(&self.input, self.modes_at(t), dx);
+        finite("derivative", dx)
+    }
+
+    pub(crate) fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
+        self.engine.ode_indicators(&self.input, z);
+        finite("event indicator", z)
+    }
+
+    pub(crate) fn me_update_discrete_states(&mut self, t: f64) -> Result<EventUpdate, ModelError> {
+        let modes = Modes::at(&self.params, t);
+        let mut x = vec![0.0; self.engine.ode_len()];
+        self.engine.ode_state(&mut x);
+        self.engine
+            .set_ode_state(&x, &self.input, modes)
+            .map_err(model_error)?;
+        self.modes = Some(modes);
+        self.output = self.engine.output();
+        Ok(EventUpdate {
+            // Neither mode moves a state: the AMB failure and the shock change the forces.
+            discrete_states_need_update: false,
+            terminate_simulation: false,
+            values_of_continuous_states_changed: false,
+            next_event_time: next_time_event(&self.params, t),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use aab_fmi_export::Model;
+
+    fn me_rotor(params: RotorParams) -> Rotor {
+        let mut m = Rotor {
+            params,
+            ..Default::default()
+        };
+        m.exit_initialization().unwrap();
+        m.update_discrete_states(0.0).unwrap();
+        m
+    }
+
+    fn state(m: &Rotor) -> Vec<f64> {
+        let mut x = vec![0.0; m.n_continuous_states()];
+        m.continuous_states(&mut x);
+        x
+    }
+
+    /// One state per entry of the ODE, names unique and distinct from the table's, nominals
+    /// positive, units known to the generator; value references in their three ranges.
+    #[test]
+    fn the_declaration_is_the_odes() {
+        let me = declaration();
+        let m = me_rotor(RotorParams::default());
+        assert_eq!(me.states.len(), m.n_continuous_states());
+        assert_eq!(me.indicators.len(), aab_rotor::ode::N_INDICATORS);
+        let mut names: Vec<&str> = me.states.iter().map(|s| s.name.as_str()).collect();
+        names.extend(me.indicators.iter().map(|z| z.name.as_str()));
+        names.extend(<Rotor as Model>::variables().iter().map(|v| v.name));
+        let n = names.len();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), n, "a name is declared twice");
+        for s in &me.states {
+            assert!(
+                s.nominal.is_finite() && s.nominal > 0.0,
+                "{}: {}",
+                s.name,
+                s.nominal
+            );
+            for u in [s.unit, s.derivative_unit].into_iter().flatten() {
+                assert!(
+                    aab_fmi_export::units::lookup(u).is_some(),
+                    "{}: {u}",
+                    s.name
+                );
+            }
+        }
+        assert_eq!(me.ranges(), [(1000, 1050), (2000, 2050), (3000, 3002)]);
+        assert_eq!(me.states[me.states.len() - 2].name, "spin.speed");
+        assert_eq!(state(&m)[me.states.len() - 2], RotorParams::default().speed);
+    }
+
+    /// Setting a state in contact recomputes the outputs from it (the contact force of the
+    /// law at that state), and the FMU state stays valid; a bad state is refused unchanged.
+    #[test]
+    fn outputs_follow_the_states_set() {
+        let mut m = me_rotor(RotorParams {
+            amb_failure_time: 0.0,
+            ..Default::default()
+        });
+        let model = m.engine.model().clone();
+        let mut x = state(&m);
+        // Lower the rigid translation mode of the y plane until A and B penetrate by ~2 µm.
+        let (nm, c) = (model.nm, m.params.clearance);
+        let ya = |x: &[f64]| model.node_disp(&model.row_aux[0], x)[1];
+        let mut k = 0;
+        while ya(&x) > -(c + 2e-6) {
+            for i in 0..2 {
+                x[nm + i] -= 1e-6 * model.row_aux[0][i].signum();
+            }
+            k += 1;
+            assert!(k < 100_000, "never reached the bearing");
+        }
+        m.set_continuous_states(&x).unwrap();
+        assert!(
+            m.output.normal_force[0] > 0.0,
+            "{:?}",
+            m.output.normal_force
+        );
+        assert!(
+            m.output.contact_force[0][1] < 0.0,
+            "the rotor presses the bearing down"
+        );
+        m.validate_state().unwrap();
+        let mut z = [0.0; 2];
+        m.event_indicators(0.0, &mut z).unwrap();
+        assert!(z[0] < 0.0);
+        let before = postcard::to_allocvec(&m).unwrap();
+        let mut bad = x.clone();
+        bad[0] = f64::NAN;
+        assert!(m.set_continuous_states(&bad).is_err());
+        assert!(m.set_continuous_states(&x[1..]).is_err());
+        assert_eq!(postcard::to_allocvec(&m).unwrap(), before);
+        // An input moves the bearing away: the contact ends at once in Model Exchange.
+        let set = |m: &mut Rotor, vr: u32, v: f64| {
+            let var = <Rotor as Model>::variables()
+                .iter()
+                .find(|v| v.vr == vr)
+                .unwrap();
+            let aab_fmi_export::Kind::Float64 { set, .. } = &var.kind else {
+                unreachable!()
+            };
+            set.unwrap()(m, v);
+        };
+        set(&mut m, 3, -1e-4); // auxBearingA.displacement.y
+        assert_eq!(m.output.normal_force[0], 0.0);
+        m.validate_state().unwrap();
+    }
+
+    /// In Co-Simulation an input changes no output before the next step.
+    #[test]
+    fn co_simulation_outputs_wait_for_the_step() {
+        let mut m = Rotor::default();
+        m.exit_initialization().unwrap();
+        let before = m.output;
+        let var = <Rotor as Model>::variables()
+            .iter()
+            .find(|v| v.vr == 3)
+            .unwrap();
+        let aab_fmi_export::Kind::Float64 { set, .. } = &var.kind else {
+            unreachable!()
+        };
+        set.unwrap()(&mut m, 1e-3);
+        assert_eq!(m.output, before);
+    }
+
+    /// Event updates switch the modes at the time events and schedule the next one; the
+    /// derivatives follow the mode (the AMB force is gone after the failure).
+    #[test]
+    fn event_updates_switch_the_modes_at_the_time_events() {
+        let mut m = me_rotor(RotorParams {
+            amb_failure_time: 2e-3,
+            shock_acceleration: 10.0 * aab_rotor::G0,
+            shock_start: 1e-3,
+            shock_duration: 3e-3,
+            ..Default::default()
+        });
+        let u = m.update_discrete_states(0.0).unwrap();
+        assert_eq!(u.next_event_time, Some(1e-3));
+        assert!(!u.values_of_continuous_states_changed && !u.discrete_states_need_update);
+        let n = m.n_continuous_states();
+        let accel = |m: &Rotor| {
+            let mut dx = vec![0.0; n];
+            m.derivatives(0.0, &mut dx).unwrap();
+            dx[m.engine.model().nq() + m.engine.model().nm] // rigid mode 1 of the y plane
+        };
+        let a0 = accel(&m);
+        assert_eq!(
+            m.update_discrete_states(1e-3).unwrap().next_event_time,
+            Some(2e-3)
+        );
+        let a1 = accel(&m);
+        assert!(m.output.amb_active);
+        assert_eq!(
+            m.update_discrete_states(2e-3).unwrap().next_event_time,
+            Some(4e-3)
+        );
+        assert!(!m.output.amb_active && m.output.amb_force == [[0.0; 2]; 2]);
+        let a2 = accel(&m);
+        assert_eq!(
+            m.update_discrete_states(4e-3).unwrap().next_event_time,
+            None
+        );
+        // The shock adds its 10 g to the body load of the mode (only that term changes; the
+        // sum rounds at 1e-16 of the larger); the failure takes away the AMB force that
+        // carried the weight, g of body load to within the AMB's other forces at the
+        // levitated state (unbalance orbit, negative stiffness: 5 %).
+        println!("modal accelerations: {a0:.4e}, {a1:.4e}, {a2:.4e}");
+        let (g, body) = (m.params.gravity, m.engine.model().body[0]);
+        assert!((a1 - a0 - 10.0 * g * body).abs() <= 1e-12 * a1.abs());
+        assert!((a1 - a2 - g * body).abs() <= 0.05 * g * body.abs());
+        m.validate_state().unwrap();
+        let mut bad = m.clone();
+        bad.modes = Some(Modes {
+            amb_on: true,
+            shock_on: false,
+        });
+        assert!(bad.validate_state().is_err());
+    }
+}
