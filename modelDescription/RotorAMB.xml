@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="RotorAMB" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{b096064e-0440-e93d-8be1-53b8483be531}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="RotorAMB" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
   <CoSimulation modelIdentifier="RotorAMB" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -46,6 +47,18 @@
     </Unit>
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m.s">
+      <BaseUnit m="1" s="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -126,41 +139,193 @@
     <Float64 name="gravity" valueReference="67" description="g: gravity along -y [m/s²]." causality="parameter" variability="fixed" unit="m/s2" min="0" max="100" start="9.80665"/>
     <Float64 name="solver.maxStep" valueReference="68" description="Largest internal substep out of contact [s] (the linear part is integrated exactly, so  this only bounds how late a contact onset is detected and the explicit AMB saturation)." causality="parameter" variability="fixed" unit="s" min="1e-7" max="0.0001" start="1e-5"/>
     <Float64 name="solver.contactStep" valueReference="69" description="Largest internal substep in contact [s] (implicit first-order-hold contact solve)." causality="parameter" variability="fixed" unit="s" min="1e-8" max="1e-5" start="1e-6"/>
+    <Float64 name="modal.x.coordinate[1]" valueReference="1000" description="Modal coordinate of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[2]" valueReference="1001" description="Modal coordinate of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[3]" valueReference="1002" description="Modal coordinate of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[4]" valueReference="1003" description="Modal coordinate of mode 4 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[5]" valueReference="1004" description="Modal coordinate of mode 5 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[6]" valueReference="1005" description="Modal coordinate of mode 6 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[7]" valueReference="1006" description="Modal coordinate of mode 7 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[8]" valueReference="1007" description="Modal coordinate of mode 8 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[9]" valueReference="1008" description="Modal coordinate of mode 9 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[10]" valueReference="1009" description="Modal coordinate of mode 10 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[1]" valueReference="1010" description="Modal coordinate of mode 1 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[2]" valueReference="1011" description="Modal coordinate of mode 2 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[3]" valueReference="1012" description="Modal coordinate of mode 3 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[4]" valueReference="1013" description="Modal coordinate of mode 4 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[5]" valueReference="1014" description="Modal coordinate of mode 5 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[6]" valueReference="1015" description="Modal coordinate of mode 6 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[7]" valueReference="1016" description="Modal coordinate of mode 7 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[8]" valueReference="1017" description="Modal coordinate of mode 8 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[9]" valueReference="1018" description="Modal coordinate of mode 9 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[10]" valueReference="1019" description="Modal coordinate of mode 10 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.velocity[1]" valueReference="1020" description="Modal velocity of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[2]" valueReference="1021" description="Modal velocity of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[3]" valueReference="1022" description="Modal velocity of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[4]" valueReference="1023" description="Modal velocity of mode 4 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[5]" valueReference="1024" description="Modal velocity of mode 5 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[6]" valueReference="1025" description="Modal velocity of mode 6 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[7]" valueReference="1026" description="Modal velocity of mode 7 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[8]" valueReference="1027" description="Modal velocity of mode 8 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[9]" valueReference="1028" description="Modal velocity of mode 9 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[10]" valueReference="1029" description="Modal velocity of mode 10 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[1]" valueReference="1030" description="Modal velocity of mode 1 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[2]" valueReference="1031" description="Modal velocity of mode 2 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[3]" valueReference="1032" description="Modal velocity of mode 3 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[4]" valueReference="1033" description="Modal velocity of mode 4 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[5]" valueReference="1034" description="Modal velocity of mode 5 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[6]" valueReference="1035" description="Modal velocity of mode 6 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[7]" valueReference="1036" description="Modal velocity of mode 7 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[8]" valueReference="1037" description="Modal velocity of mode 8 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[9]" valueReference="1038" description="Modal velocity of mode 9 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[10]" valueReference="1039" description="Modal velocity of mode 10 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="ambA.integrator.x" valueReference="1040" description="Integral of the sensed rotor displacement at AMB A, x (PID integrator state)" causality="local" variability="continuous" unit="m.s" nominal="0.0032059201445938804"/>
+    <Float64 name="ambA.integrator.y" valueReference="1041" description="Integral of the sensed rotor displacement at AMB A, y (PID integrator state)" causality="local" variability="continuous" unit="m.s" nominal="0.0032059201445938804"/>
+    <Float64 name="ambB.integrator.x" valueReference="1042" description="Integral of the sensed rotor displacement at AMB B, x (PID integrator state)" causality="local" variability="continuous" unit="m.s" nominal="0.0032059201445938804"/>
+    <Float64 name="ambB.integrator.y" valueReference="1043" description="Integral of the sensed rotor displacement at AMB B, y (PID integrator state)" causality="local" variability="continuous" unit="m.s" nominal="0.0032059201445938804"/>
+    <Float64 name="ambA.command.x" valueReference="1044" description="PID force command of AMB A along x after the roll-off filter, before saturation" causality="local" variability="continuous" unit="N" nominal="32.059201445938804"/>
+    <Float64 name="ambA.command.y" valueReference="1045" description="PID force command of AMB A along y after the roll-off filter, before saturation" causality="local" variability="continuous" unit="N" nominal="32.059201445938804"/>
+    <Float64 name="ambB.command.x" valueReference="1046" description="PID force command of AMB B along x after the roll-off filter, before saturation" causality="local" variability="continuous" unit="N" nominal="32.059201445938804"/>
+    <Float64 name="ambB.command.y" valueReference="1047" description="PID force command of AMB B along y after the roll-off filter, before saturation" causality="local" variability="continuous" unit="N" nominal="32.059201445938804"/>
+    <Float64 name="spin.speed" valueReference="1048" description="Spin speed Ω (slowed by the friction drag torque)" causality="local" variability="continuous" unit="rad/s" nominal="500"/>
+    <Float64 name="spin.angle" valueReference="1049" description="Spin angle φ (phase of the unbalance)" causality="local" variability="continuous" unit="rad" nominal="1"/>
+    <Float64 name="der(modal.x.coordinate[1])" valueReference="2000" description="Time derivative of modal.x.coordinate[1]" causality="local" variability="continuous" derivative="1000"/>
+    <Float64 name="der(modal.x.coordinate[2])" valueReference="2001" description="Time derivative of modal.x.coordinate[2]" causality="local" variability="continuous" derivative="1001"/>
+    <Float64 name="der(modal.x.coordinate[3])" valueReference="2002" description="Time derivative of modal.x.coordinate[3]" causality="local" variability="continuous" derivative="1002"/>
+    <Float64 name="der(modal.x.coordinate[4])" valueReference="2003" description="Time derivative of modal.x.coordinate[4]" causality="local" variability="continuous" derivative="1003"/>
+    <Float64 name="der(modal.x.coordinate[5])" valueReference="2004" description="Time derivative of modal.x.coordinate[5]" causality="local" variability="continuous" derivative="1004"/>
+    <Float64 name="der(modal.x.coordinate[6])" valueReference="2005" description="Time derivative of modal.x.coordinate[6]" causality="local" variability="continuous" derivative="1005"/>
+    <Float64 name="der(modal.x.coordinate[7])" valueReference="2006" description="Time derivative of modal.x.coordinate[7]" causality="local" variability="continuous" derivative="1006"/>
+    <Float64 name="der(modal.x.coordinate[8])" valueReference="2007" description="Time derivative of modal.x.coordinate[8]" causality="local" variability="continuous" derivative="1007"/>
+    <Float64 name="der(modal.x.coordinate[9])" valueReference="2008" description="Time derivative of modal.x.coordinate[9]" causality="local" variability="continuous" derivative="1008"/>
+    <Float64 name="der(modal.x.coordinate[10])" valueReference="2009" description="Time derivative of modal.x.coordinate[10]" causality="local" variability="continuous" derivative="1009"/>
+    <Float64 name="der(modal.y.coordinate[1])" valueReference="2010" description="Time derivative of modal.y.coordinate[1]" causality="local" variability="continuous" derivative="1010"/>
+    <Float64 name="der(modal.y.coordinate[2])" valueReference="2011" description="Time derivative of modal.y.coordinate[2]" causality="local" variability="continuous" derivative="1011"/>
+    <Float64 name="der(modal.y.coordinate[3])" valueReference="2012" description="Time derivative of modal.y.coordinate[3]" causality="local" variability="continuous" derivative="1012"/>
+    <Float64 name="der(modal.y.coordinate[4])" valueReference="2013" description="Time derivative of modal.y.coordinate[4]" causality="local" variability="continuous" derivative="1013"/>
+    <Float64 name="der(modal.y.coordinate[5])" valueReference="2014" description="Time derivative of modal.y.coordinate[5]" causality="local" variability="continuous" derivative="1014"/>
+    <Float64 name="der(modal.y.coordinate[6])" valueReference="2015" description="Time derivative of modal.y.coordinate[6]" causality="local" variability="continuous" derivative="1015"/>
+    <Float64 name="der(modal.y.coordinate[7])" valueReference="2016" description="Time derivative of modal.y.coordinate[7]" causality="local" variability="continuous" derivative="1016"/>
+    <Float64 name="der(modal.y.coordinate[8])" valueReference="2017" description="Time derivative of modal.y.coordinate[8]" causality="local" variability="continuous" derivative="1017"/>
+    <Float64 name="der(modal.y.coordinate[9])" valueReference="2018" description="Time derivative of modal.y.coordinate[9]" causality="local" variability="continuous" derivative="1018"/>
+    <Float64 name="der(modal.y.coordinate[10])" valueReference="2019" description="Time derivative of modal.y.coordinate[10]" causality="local" variability="continuous" derivative="1019"/>
+    <Float64 name="der(modal.x.velocity[1])" valueReference="2020" description="Time derivative of modal.x.velocity[1]" causality="local" variability="continuous" derivative="1020"/>
+    <Float64 name="der(modal.x.velocity[2])" valueReference="2021" description="Time derivative of modal.x.velocity[2]" causality="local" variability="continuous" derivative="1021"/>
+    <Float64 name="der(modal.x.velocity[3])" valueReference="2022" description="Time derivative of modal.x.velocity[3]" causality="local" variability="continuous" derivative="1022"/>
+    <Float64 name="der(modal.x.velocity[4])" valueReference="2023" description="Time derivative of modal.x.velocity[4]" causality="local" variability="continuous" derivative="1023"/>
+    <Float64 name="der(modal.x.velocity[5])" valueReference="2024" description="Time derivative of modal.x.velocity[5]" causality="local" variability="continuous" derivative="1024"/>
+    <Float64 name="der(modal.x.velocity[6])" valueReference="2025" description="Time derivative of modal.x.velocity[6]" causality="local" variability="continuous" derivative="1025"/>
+    <Float64 name="der(modal.x.velocity[7])" valueReference="2026" description="Time derivative of modal.x.velocity[7]" causality="local" variability="continuous" derivative="1026"/>
+    <Float64 name="der(modal.x.velocity[8])" valueReference="2027" description="Time derivative of modal.x.velocity[8]" causality="local" variability="continuous" derivative="1027"/>
+    <Float64 name="der(modal.x.velocity[9])" valueReference="2028" description="Time derivative of modal.x.velocity[9]" causality="local" variability="continuous" derivative="1028"/>
+    <Float64 name="der(modal.x.velocity[10])" valueReference="2029" description="Time derivative of modal.x.velocity[10]" causality="local" variability="continuous" derivative="1029"/>
+    <Float64 name="der(modal.y.velocity[1])" valueReference="2030" description="Time derivative of modal.y.velocity[1]" causality="local" variability="continuous" derivative="1030"/>
+    <Float64 name="der(modal.y.velocity[2])" valueReference="2031" description="Time derivative of modal.y.velocity[2]" causality="local" variability="continuous" derivative="1031"/>
+    <Float64 name="der(modal.y.velocity[3])" valueReference="2032" description="Time derivative of modal.y.velocity[3]" causality="local" variability="continuous" derivative="1032"/>
+    <Float64 name="der(modal.y.velocity[4])" valueReference="2033" description="Time derivative of modal.y.velocity[4]" causality="local" variability="continuous" derivative="1033"/>
+    <Float64 name="der(modal.y.velocity[5])" valueReference="2034" description="Time derivative of modal.y.velocity[5]" causality="local" variability="continuous" derivative="1034"/>
+    <Float64 name="der(modal.y.velocity[6])" valueReference="2035" description="Time derivative of modal.y.velocity[6]" causality="local" variability="continuous" derivative="1035"/>
+    <Float64 name="der(modal.y.velocity[7])" valueReference="2036" description="Time derivative of modal.y.velocity[7]" causality="local" variability="continuous" derivative="1036"/>
+    <Float64 name="der(modal.y.velocity[8])" valueReference="2037" description="Time derivative of modal.y.velocity[8]" causality="local" variability="continuous" derivative="1037"/>
+    <Float64 name="der(modal.y.velocity[9])" valueReference="2038" description="Time derivative of modal.y.velocity[9]" causality="local" variability="continuous" derivative="1038"/>
+    <Float64 name="der(modal.y.velocity[10])" valueReference="2039" description="Time derivative of modal.y.velocity[10]" causality="local" variability="continuous" derivative="1039"/>
+    <Float64 name="der(ambA.integrator.x)" valueReference="2040" description="Time derivative of ambA.integrator.x" causality="local" variability="continuous" derivative="1040" unit="m"/>
+    <Float64 name="der(ambA.integrator.y)" valueReference="2041" description="Time derivative of ambA.integrator.y" causality="local" variability="continuous" derivative="1041" unit="m"/>
+    <Float64 name="der(ambB.integrator.x)" valueReference="2042" description="Time derivative of ambB.integrator.x" causality="local" variability="continuous" derivative="1042" unit="m"/>
+    <Float64 name="der(ambB.integrator.y)" valueReference="2043" description="Time derivative of ambB.integrator.y" causality="local" variability="continuous" derivative="1043" unit="m"/>
+    <Float64 name="der(ambA.command.x)" valueReference="2044" description="Time derivative of ambA.command.x" causality="local" variability="continuous" derivative="1044" unit="N/s"/>
+    <Float64 name="der(ambA.command.y)" valueReference="2045" description="Time derivative of ambA.command.y" causality="local" variability="continuous" derivative="1045" unit="N/s"/>
+    <Float64 name="der(ambB.command.x)" valueReference="2046" description="Time derivative of ambB.command.x" causality="local" variability="continuous" derivative="1046" unit="N/s"/>
+    <Float64 name="der(ambB.command.y)" valueReference="2047" description="Time derivative of ambB.command.y" causality="local" variability="continuous" derivative="1047" unit="N/s"/>
+    <Float64 name="der(spin.speed)" valueReference="2048" description="Time derivative of spin.speed" causality="local" variability="continuous" derivative="1048" unit="rad/s2"/>
+    <Float64 name="der(spin.angle)" valueReference="2049" description="Time derivative of spin.angle" causality="local" variability="continuous" derivative="1049" unit="rad/s"/>
+    <Float64 name="auxBearingA.gap" valueReference="3000" description="Clearance minus the radial excursion of the rotor relative to auxiliary bearing A: zero at contact onset" causality="local" variability="continuous"/>
+    <Float64 name="auxBearingB.gap" valueReference="3001" description="Clearance minus the radial excursion of the rotor relative to auxiliary bearing B: zero at contact onset" causality="local" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="9" dependencies=""/>
-    <Output valueReference="10" dependencies=""/>
-    <Output valueReference="11" dependencies=""/>
-    <Output valueReference="12" dependencies=""/>
-    <Output valueReference="13" dependencies=""/>
-    <Output valueReference="14" dependencies=""/>
-    <Output valueReference="15" dependencies=""/>
-    <Output valueReference="16" dependencies=""/>
-    <Output valueReference="17" dependencies=""/>
-    <Output valueReference="18" dependencies=""/>
-    <Output valueReference="19" dependencies=""/>
-    <Output valueReference="20" dependencies=""/>
-    <Output valueReference="21" dependencies=""/>
-    <Output valueReference="22" dependencies=""/>
-    <Output valueReference="23" dependencies=""/>
-    <Output valueReference="24" dependencies=""/>
-    <Output valueReference="25" dependencies=""/>
-    <Output valueReference="26" dependencies=""/>
-    <Output valueReference="27" dependencies=""/>
-    <Output valueReference="28" dependencies=""/>
-    <Output valueReference="29" dependencies=""/>
-    <Output valueReference="30" dependencies=""/>
-    <Output valueReference="31" dependencies=""/>
-    <Output valueReference="32" dependencies=""/>
-    <Output valueReference="33" dependencies=""/>
-    <Output valueReference="34" dependencies=""/>
-    <Output valueReference="35" dependencies=""/>
-    <Output valueReference="36" dependencies=""/>
-    <Output valueReference="37" dependencies=""/>
-    <Output valueReference="38" dependencies=""/>
-    <Output valueReference="39" dependencies=""/>
-    <Output valueReference="40" dependencies=""/>
-    <Output valueReference="41" dependencies=""/>
+    <Output valueReference="9" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="10" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="11" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="12" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="13" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="14" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="15" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="16" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="17" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="18" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="19" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="20" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="21" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="22" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="23" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="24" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="25" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="26" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="27" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="28" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="29" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="30" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="31" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="32" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="33" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="34" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="35" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="36" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="37" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="38" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="39" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="40" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <Output valueReference="41" dependencies="1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049"/>
+    <ContinuousStateDerivative valueReference="2000"/>
+    <ContinuousStateDerivative valueReference="2001"/>
+    <ContinuousStateDerivative valueReference="2002"/>
+    <ContinuousStateDerivative valueReference="2003"/>
+    <ContinuousStateDerivative valueReference="2004"/>
+    <ContinuousStateDerivative valueReference="2005"/>
+    <ContinuousStateDerivative valueReference="2006"/>
+    <ContinuousStateDerivative valueReference="2007"/>
+    <ContinuousStateDerivative valueReference="2008"/>
+    <ContinuousStateDerivative valueReference="2009"/>
+    <ContinuousStateDerivative valueReference="2010"/>
+    <ContinuousStateDerivative valueReference="2011"/>
+    <ContinuousStateDerivative valueReference="2012"/>
+    <ContinuousStateDerivative valueReference="2013"/>
+    <ContinuousStateDerivative valueReference="2014"/>
+    <ContinuousStateDerivative valueReference="2015"/>
+    <ContinuousStateDerivative valueReference="2016"/>
+    <ContinuousStateDerivative valueReference="2017"/>
+    <ContinuousStateDerivative valueReference="2018"/>
+    <ContinuousStateDerivative valueReference="2019"/>
+    <ContinuousStateDerivative valueReference="2020"/>
+    <ContinuousStateDerivative valueReference="2021"/>
+    <ContinuousStateDerivative valueReference="2022"/>
+    <ContinuousStateDerivative valueReference="2023"/>
+    <ContinuousStateDerivative valueReference="2024"/>
+    <ContinuousStateDerivative valueReference="2025"/>
+    <ContinuousStateDerivative valueReference="2026"/>
+    <ContinuousStateDerivative valueReference="2027"/>
+    <ContinuousStateDerivative valueReference="2028"/>
+    <ContinuousStateDerivative valueReference="2029"/>
+    <ContinuousStateDerivative valueReference="2030"/>
+    <ContinuousStateDerivative valueReference="2031"/>
+    <ContinuousStateDerivative valueReference="2032"/>
+    <ContinuousStateDerivative valueReference="2033"/>
+    <ContinuousStateDerivative valueReference="2034"/>
+    <ContinuousStateDerivative valueReference="2035"/>
+    <ContinuousStateDerivative valueReference="2036"/>
+    <ContinuousStateDerivative valueReference="2037"/>
+    <ContinuousStateDerivative valueReference="2038"/>
+    <ContinuousStateDerivative valueReference="2039"/>
+    <ContinuousStateDerivative valueReference="2040"/>
+    <ContinuousStateDerivative valueReference="2041"/>
+    <ContinuousStateDerivative valueReference="2042"/>
+    <ContinuousStateDerivative valueReference="2043"/>
+    <ContinuousStateDerivative valueReference="2044"/>
+    <ContinuousStateDerivative valueReference="2045"/>
+    <ContinuousStateDerivative valueReference="2046"/>
+    <ContinuousStateDerivative valueReference="2047"/>
+    <ContinuousStateDerivative valueReference="2048"/>
+    <ContinuousStateDerivative valueReference="2049"/>
     <InitialUnknown valueReference="9"/>
     <InitialUnknown valueReference="10"/>
     <InitialUnknown valueReference="11"/>
@@ -194,5 +359,107 @@
     <InitialUnknown valueReference="39"/>
     <InitialUnknown valueReference="40"/>
     <InitialUnknown valueReference="41"/>
+    <InitialUnknown valueReference="1000"/>
+    <InitialUnknown valueReference="1001"/>
+    <InitialUnknown valueReference="1002"/>
+    <InitialUnknown valueReference="1003"/>
+    <InitialUnknown valueReference="1004"/>
+    <InitialUnknown valueReference="1005"/>
+    <InitialUnknown valueReference="1006"/>
+    <InitialUnknown valueReference="1007"/>
+    <InitialUnknown valueReference="1008"/>
+    <InitialUnknown valueReference="1009"/>
+    <InitialUnknown valueReference="1010"/>
+    <InitialUnknown valueReference="1011"/>
+    <InitialUnknown valueReference="1012"/>
+    <InitialUnknown valueReference="1013"/>
+    <InitialUnknown valueReference="1014"/>
+    <InitialUnknown valueReference="1015"/>
+    <InitialUnknown valueReference="1016"/>
+    <InitialUnknown valueReference="1017"/>
+    <InitialUnknown valueReference="1018"/>
+    <InitialUnknown valueReference="1019"/>
+    <InitialUnknown valueReference="1020"/>
+    <InitialUnknown valueReference="1021"/>
+    <InitialUnknown valueReference="1022"/>
+    <InitialUnknown valueReference="1023"/>
+    <InitialUnknown valueReference="1024"/>
+    <InitialUnknown valueReference="1025"/>
+    <InitialUnknown valueReference="1026"/>
+    <InitialUnknown valueReference="1027"/>
+    <InitialUnknown valueReference="1028"/>
+    <InitialUnknown valueReference="1029"/>
+    <InitialUnknown valueReference="1030"/>
+    <InitialUnknown valueReference="1031"/>
+    <InitialUnknown valueReference="1032"/>
+    <InitialUnknown valueReference="1033"/>
+    <InitialUnknown valueReference="1034"/>
+    <InitialUnknown valueReference="1035"/>
+    <InitialUnknown valueReference="1036"/>
+    <InitialUnknown valueReference="1037"/>
+    <InitialUnknown valueReference="1038"/>
+    <InitialUnknown valueReference="1039"/>
+    <InitialUnknown valueReference="1040"/>
+    <InitialUnknown valueReference="1041"/>
+    <InitialUnknown valueReference="1042"/>
+    <InitialUnknown valueReference="1043"/>
+    <InitialUnknown valueReference="1044"/>
+    <InitialUnknown valueReference="1045"/>
+    <InitialUnknown valueReference="1046"/>
+    <InitialUnknown valueReference="1047"/>
+    <InitialUnknown valueReference="1048"/>
+    <InitialUnknown valueReference="1049"/>
+    <InitialUnknown valueReference="2000"/>
+    <InitialUnknown valueReference="2001"/>
+    <InitialUnknown valueReference="2002"/>
+    <InitialUnknown valueReference="2003"/>
+    <InitialUnknown valueReference="2004"/>
+    <InitialUnknown valueReference="2005"/>
+    <InitialUnknown valueReference="2006"/>
+    <InitialUnknown valueReference="2007"/>
+    <InitialUnknown valueReference="2008"/>
+    <InitialUnknown valueReference="2009"/>
+    <InitialUnknown valueReference="2010"/>
+    <InitialUnknown valueReference="2011"/>
+    <InitialUnknown valueReference="2012"/>
+    <InitialUnknown valueReference="2013"/>
+    <InitialUnknown valueReference="2014"/>
+    <InitialUnknown valueReference="2015"/>
+    <InitialUnknown valueReference="2016"/>
+    <InitialUnknown valueReference="2017"/>
+    <InitialUnknown valueReference="2018"/>
+    <InitialUnknown valueReference="2019"/>
+    <InitialUnknown valueReference="2020"/>
+    <InitialUnknown valueReference="2021"/>
+    <InitialUnknown valueReference="2022"/>
+    <InitialUnknown valueReference="2023"/>
+    <InitialUnknown valueReference="2024"/>
+    <InitialUnknown valueReference="2025"/>
+    <InitialUnknown valueReference="2026"/>
+    <InitialUnknown valueReference="2027"/>
+    <InitialUnknown valueReference="2028"/>
+    <InitialUnknown valueReference="2029"/>
+    <InitialUnknown valueReference="2030"/>
+    <InitialUnknown valueReference="2031"/>
+    <InitialUnknown valueReference="2032"/>
+    <InitialUnknown valueReference="2033"/>
+    <InitialUnknown valueReference="2034"/>
+    <InitialUnknown valueReference="2035"/>
+    <InitialUnknown valueReference="2036"/>
+    <InitialUnknown valueReference="2037"/>
+    <InitialUnknown valueReference="2038"/>
+    <InitialUnknown valueReference="2039"/>
+    <InitialUnknown valueReference="2040"/>
+    <InitialUnknown valueReference="2041"/>
+    <InitialUnknown valueReference="2042"/>
+    <InitialUnknown valueReference="2043"/>
+    <InitialUnknown valueReference="2044"/>
+    <InitialUnknown valueReference="2045"/>
+    <InitialUnknown valueReference="2046"/>
+    <InitialUnknown valueReference="2047"/>
+    <InitialUnknown valueReference="2048"/>
+    <InitialUnknown valueReference="2049"/>
+    <EventIndicator valueReference="3000"/>
+    <EventIndicator valueReference="3001"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAMB" guid="{b096064e-0440-e93d-8be1-53b8483be531}" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAMB" guid="{b096064e-0440-e93d-8be1-53b8483be531}" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="RotorAMB" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="RotorAMB" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -46,6 +47,18 @@
     </Unit>
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m.s">
+      <BaseUnit m="1" s="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -266,43 +279,401 @@
     <ScalarVariable name="solver.contactStep" valueReference="69" description="Largest internal substep in contact [s] (implicit first-order-hold contact solve)." causality="parameter" variability="fixed">
       <Real unit="s" min="1e-8" max="1e-5" start="1e-6"/>
     </ScalarVariable>
+    <ScalarVariable name="modal.x.coordinate[1]" valueReference="1000" description="Modal coordinate of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.coordinate[2]" valueReference="1001" description="Modal coordinate of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.coordinate[3]" valueReference="1002" description="Modal coordinate of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.coordinate[4]" valueReference="1003" description="Modal coordinate of mode 4 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.coordinate[5]" valueReference="1004" description="Modal coordinate of mode 5 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.coordinate[6]" valueReference="1005" description="Modal coordinate of mode 6 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.coordinate[7]" valueReference="1006" description="Modal coordinate of mode 7 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.coordinate[8]" valueReference="1007" description="Modal coordinate of mode 8 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.coordinate[9]" valueReference="1008" description="Modal coordinate of mode 9 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.coordinate[10]" valueReference="1009" description="Modal coordinate of mode 10 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.coordinate[1]" valueReference="1010" description="Modal coordinate of mode 1 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.coordinate[2]" valueReference="1011" description="Modal coordinate of mode 2 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.coordinate[3]" valueReference="1012" description="Modal coordinate of mode 3 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.coordinate[4]" valueReference="1013" description="Modal coordinate of mode 4 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.coordinate[5]" valueReference="1014" description="Modal coordinate of mode 5 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.coordinate[6]" valueReference="1015" description="Modal coordinate of mode 6 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.coordinate[7]" valueReference="1016" description="Modal coordinate of mode 7 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.coordinate[8]" valueReference="1017" description="Modal coordinate of mode 8 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.coordinate[9]" valueReference="1018" description="Modal coordinate of mode 9 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.coordinate[10]" valueReference="1019" description="Modal coordinate of mode 10 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+      <Real nominal="0.0012785008308473882"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.velocity[1]" valueReference="1020" description="Modal velocity of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.velocity[2]" valueReference="1021" description="Modal velocity of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.velocity[3]" valueReference="1022" description="Modal velocity of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.velocity[4]" valueReference="1023" description="Modal velocity of mode 4 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.velocity[5]" valueReference="1024" description="Modal velocity of mode 5 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.velocity[6]" valueReference="1025" description="Modal velocity of mode 6 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.velocity[7]" valueReference="1026" description="Modal velocity of mode 7 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.velocity[8]" valueReference="1027" description="Modal velocity of mode 8 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.velocity[9]" valueReference="1028" description="Modal velocity of mode 9 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.x.velocity[10]" valueReference="1029" description="Modal velocity of mode 10 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.velocity[1]" valueReference="1030" description="Modal velocity of mode 1 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.velocity[2]" valueReference="1031" description="Modal velocity of mode 2 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.velocity[3]" valueReference="1032" description="Modal velocity of mode 3 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.velocity[4]" valueReference="1033" description="Modal velocity of mode 4 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.velocity[5]" valueReference="1034" description="Modal velocity of mode 5 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.velocity[6]" valueReference="1035" description="Modal velocity of mode 6 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.velocity[7]" valueReference="1036" description="Modal velocity of mode 7 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.velocity[8]" valueReference="1037" description="Modal velocity of mode 8 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.velocity[9]" valueReference="1038" description="Modal velocity of mode 9 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="modal.y.velocity[10]" valueReference="1039" description="Modal velocity of mode 10 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+      <Real nominal="0.2532161189416614"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambA.integrator.x" valueReference="1040" description="Integral of the sensed rotor displacement at AMB A, x (PID integrator state)" causality="local" variability="continuous">
+      <Real unit="m.s" nominal="0.0032059201445938804"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambA.integrator.y" valueReference="1041" description="Integral of the sensed rotor displacement at AMB A, y (PID integrator state)" causality="local" variability="continuous">
+      <Real unit="m.s" nominal="0.0032059201445938804"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambB.integrator.x" valueReference="1042" description="Integral of the sensed rotor displacement at AMB B, x (PID integrator state)" causality="local" variability="continuous">
+      <Real unit="m.s" nominal="0.0032059201445938804"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambB.integrator.y" valueReference="1043" description="Integral of the sensed rotor displacement at AMB B, y (PID integrator state)" causality="local" variability="continuous">
+      <Real unit="m.s" nominal="0.0032059201445938804"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambA.command.x" valueReference="1044" description="PID force command of AMB A along x after the roll-off filter, before saturation" causality="local" variability="continuous">
+      <Real unit="N" nominal="32.059201445938804"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambA.command.y" valueReference="1045" description="PID force command of AMB A along y after the roll-off filter, before saturation" causality="local" variability="continuous">
+      <Real unit="N" nominal="32.059201445938804"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambB.command.x" valueReference="1046" description="PID force command of AMB B along x after the roll-off filter, before saturation" causality="local" variability="continuous">
+      <Real unit="N" nominal="32.059201445938804"/>
+    </ScalarVariable>
+    <ScalarVariable name="ambB.command.y" valueReference="1047" description="PID force command of AMB B along y after the roll-off filter, before saturation" causality="local" variability="continuous">
+      <Real unit="N" nominal="32.059201445938804"/>
+    </ScalarVariable>
+    <ScalarVariable name="spin.speed" valueReference="1048" description="Spin speed Ω (slowed by the friction drag torque)" causality="local" variability="continuous">
+      <Real unit="rad/s" nominal="500"/>
+    </ScalarVariable>
+    <ScalarVariable name="spin.angle" valueReference="1049" description="Spin angle φ (phase of the unbalance)" causality="local" variability="continuous">
+      <Real unit="rad" nominal="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.coordinate[1])" valueReference="2000" description="Time derivative of modal.x.coordinate[1]" causality="local" variability="continuous">
+      <Real derivative="71"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.coordinate[2])" valueReference="2001" description="Time derivative of modal.x.coordinate[2]" causality="local" variability="continuous">
+      <Real derivative="72"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.coordinate[3])" valueReference="2002" description="Time derivative of modal.x.coordinate[3]" causality="local" variability="continuous">
+      <Real derivative="73"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.coordinate[4])" valueReference="2003" description="Time derivative of modal.x.coordinate[4]" causality="local" variability="continuous">
+      <Real derivative="74"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.coordinate[5])" valueReference="2004" description="Time derivative of modal.x.coordinate[5]" causality="local" variability="continuous">
+      <Real derivative="75"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.coordinate[6])" valueReference="2005" description="Time derivative of modal.x.coordinate[6]" causality="local" variability="continuous">
+      <Real derivative="76"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.coordinate[7])" valueReference="2006" description="Time derivative of modal.x.coordinate[7]" causality="local" variability="continuous">
+      <Real derivative="77"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.coordinate[8])" valueReference="2007" description="Time derivative of modal.x.coordinate[8]" causality="local" variability="continuous">
+      <Real derivative="78"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.coordinate[9])" valueReference="2008" description="Time derivative of modal.x.coordinate[9]" causality="local" variability="continuous">
+      <Real derivative="79"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.coordinate[10])" valueReference="2009" description="Time derivative of modal.x.coordinate[10]" causality="local" variability="continuous">
+      <Real derivative="80"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.coordinate[1])" valueReference="2010" description="Time derivative of modal.y.coordinate[1]" causality="local" variability="continuous">
+      <Real derivative="81"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.coordinate[2])" valueReference="2011" description="Time derivative of modal.y.coordinate[2]" causality="local" variability="continuous">
+      <Real derivative="82"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.coordinate[3])" valueReference="2012" description="Time derivative of modal.y.coordinate[3]" causality="local" variability="continuous">
+      <Real derivative="83"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.coordinate[4])" valueReference="2013" description="Time derivative of modal.y.coordinate[4]" causality="local" variability="continuous">
+      <Real derivative="84"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.coordinate[5])" valueReference="2014" description="Time derivative of modal.y.coordinate[5]" causality="local" variability="continuous">
+      <Real derivative="85"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.coordinate[6])" valueReference="2015" description="Time derivative of modal.y.coordinate[6]" causality="local" variability="continuous">
+      <Real derivative="86"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.coordinate[7])" valueReference="2016" description="Time derivative of modal.y.coordinate[7]" causality="local" variability="continuous">
+      <Real derivative="87"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.coordinate[8])" valueReference="2017" description="Time derivative of modal.y.coordinate[8]" causality="local" variability="continuous">
+      <Real derivative="88"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.coordinate[9])" valueReference="2018" description="Time derivative of modal.y.coordinate[9]" causality="local" variability="continuous">
+      <Real derivative="89"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.coordinate[10])" valueReference="2019" description="Time derivative of modal.y.coordinate[10]" causality="local" variability="continuous">
+      <Real derivative="90"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[1])" valueReference="2020" description="Time derivative of modal.x.velocity[1]" causality="local" variability="continuous">
+      <Real derivative="91"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[2])" valueReference="2021" description="Time derivative of modal.x.velocity[2]" causality="local" variability="continuous">
+      <Real derivative="92"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[3])" valueReference="2022" description="Time derivative of modal.x.velocity[3]" causality="local" variability="continuous">
+      <Real derivative="93"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[4])" valueReference="2023" description="Time derivative of modal.x.velocity[4]" causality="local" variability="continuous">
+      <Real derivative="94"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[5])" valueReference="2024" description="Time derivative of modal.x.velocity[5]" causality="local" variability="continuous">
+      <Real derivative="95"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[6])" valueReference="2025" description="Time derivative of modal.x.velocity[6]" causality="local" variability="continuous">
+      <Real derivative="96"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[7])" valueReference="2026" description="Time derivative of modal.x.velocity[7]" causality="local" variability="continuous">
+      <Real derivative="97"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[8])" valueReference="2027" description="Time derivative of modal.x.velocity[8]" causality="local" variability="continuous">
+      <Real derivative="98"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[9])" valueReference="2028" description="Time derivative of modal.x.velocity[9]" causality="local" variability="continuous">
+      <Real derivative="99"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[10])" valueReference="2029" description="Time derivative of modal.x.velocity[10]" causality="local" variability="continuous">
+      <Real derivative="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[1])" valueReference="2030" description="Time derivative of modal.y.velocity[1]" causality="local" variability="continuous">
+      <Real derivative="101"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[2])" valueReference="2031" description="Time derivative of modal.y.velocity[2]" causality="local" variability="continuous">
+      <Real derivative="102"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[3])" valueReference="2032" description="Time derivative of modal.y.velocity[3]" causality="local" variability="continuous">
+      <Real derivative="103"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[4])" valueReference="2033" description="Time derivative of modal.y.velocity[4]" causality="local" variability="continuous">
+      <Real derivative="104"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[5])" valueReference="2034" description="Time derivative of modal.y.velocity[5]" causality="local" variability="continuous">
+      <Real derivative="105"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[6])" valueReference="2035" description="Time derivative of modal.y.velocity[6]" causality="local" variability="continuous">
+      <Real derivative="106"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[7])" valueReference="2036" description="Time derivative of modal.y.velocity[7]" causality="local" variability="continuous">
+      <Real derivative="107"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[8])" valueReference="2037" description="Time derivative of modal.y.velocity[8]" causality="local" variability="continuous">
+      <Real derivative="108"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[9])" valueReference="2038" description="Time derivative of modal.y.velocity[9]" causality="local" variability="continuous">
+      <Real derivative="109"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[10])" valueReference="2039" description="Time derivative of modal.y.velocity[10]" causality="local" variability="continuous">
+      <Real derivative="110"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(ambA.integrator.x)" valueReference="2040" description="Time derivative of ambA.integrator.x" causality="local" variability="continuous">
+      <Real derivative="111" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(ambA.integrator.y)" valueReference="2041" description="Time derivative of ambA.integrator.y" causality="local" variability="continuous">
+      <Real derivative="112" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(ambB.integrator.x)" valueReference="2042" description="Time derivative of ambB.integrator.x" causality="local" variability="continuous">
+      <Real derivative="113" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(ambB.integrator.y)" valueReference="2043" description="Time derivative of ambB.integrator.y" causality="local" variability="continuous">
+      <Real derivative="114" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(ambA.command.x)" valueReference="2044" description="Time derivative of ambA.command.x" causality="local" variability="continuous">
+      <Real derivative="115" unit="N/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(ambA.command.y)" valueReference="2045" description="Time derivative of ambA.command.y" causality="local" variability="continuous">
+      <Real derivative="116" unit="N/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(ambB.command.x)" valueReference="2046" description="Time derivative of ambB.command.x" causality="local" variability="continuous">
+      <Real derivative="117" unit="N/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(ambB.command.y)" valueReference="2047" description="Time derivative of ambB.command.y" causality="local" variability="continuous">
+      <Real derivative="118" unit="N/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(spin.speed)" valueReference="2048" description="Time derivative of spin.speed" causality="local" variability="continuous">
+      <Real derivative="119" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(spin.angle)" valueReference="2049" description="Time derivative of spin.angle" causality="local" variability="continuous">
+      <Real derivative="120" unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.gap" valueReference="3000" description="Clearance minus the radial excursion of the rotor relative to auxiliary bearing A: zero at contact onset" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.gap" valueReference="3001" description="Clearance minus the radial excursion of the rotor relative to auxiliary bearing B: zero at contact onset" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
+      <Unknown index="10" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="11" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="12" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="13" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="14" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="15" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="16" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="17" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="18" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="19" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="20" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="21" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="22" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="23" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="24" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="25" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="26" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="27" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="28" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="29" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="30" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="31" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="32" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="33" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="34" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="35" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="36" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="37" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="38" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="39" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="40" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="41" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="42" dependencies="71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="10"/>
       <Unknown index="11"/>
@@ -337,6 +708,106 @@
       <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -67,9 +67,9 @@ pub(crate) fn declaration() -> &'static ModelExchange {
                     format!("amb{side}.integrator.{axis}"),
                     format!(
                         "Integral of the sensed rotor displacement at AMB {side}, {axis} \
-                         (PID integrator state) [m s]"
+                         (PID integrator state)"
                     ),
-                    None,
+                    Some("m.s"),
                     Some("m"),
                     0.5 * weight / p.amb_ki,
                 ));
@@ -84,7 +84,7 @@ pub(crate) fn declaration() -> &'static ModelExchange {
                          filter, before saturation"
                     ),
                     Some("N"),
-                    None,
+                    Some("N/s"),
                     0.5 * weight,
                 ));
             }
@@ -93,7 +93,7 @@ pub(crate) fn declaration() -> &'static ModelExchange {
             "spin.speed".into(),
             "Spin speed Ω (slowed by the friction drag torque)".into(),
             Some("rad/s"),
-            None,
+            Some("rad/s2"),
             p.speed,
         ));
         states.push(state(
@@ -118,14 +118,12 @@ pub(crate) fn declaration() -> &'static ModelExchange {
                 ),
             })
             .collect();
-        ModelExchange {
+        ModelExchange::new(
             states,
             indicators,
-            state_vr: STATE_VR,
-            derivative_vr: DERIVATIVE_VR,
-            indicator_vr: INDICATOR_VR,
-            needs_completed_integrator_step: false,
-        }
+            [STATE_VR, DERIVATIVE_VR, INDICATOR_VR],
+            false,
+        )
     })
 }
 
@@ -217,39 +215,18 @@ mod tests {
         x
     }
 
-    /// One state per entry of the ODE, names unique and distinct from the table's, nominals
-    /// positive, units known to the generator; value references in their three ranges.
+    /// One state per entry of the ODE, the declaration sound against the variable table
+    /// (names, units, nominals, value reference ranges), the ranges those of the contract.
     #[test]
     fn the_declaration_is_the_odes() {
         let me = declaration();
+        aab_fmi_export::me::check_model_exchange::<Rotor>().unwrap();
         let m = me_rotor(RotorParams::default());
-        assert_eq!(me.states.len(), m.n_continuous_states());
-        assert_eq!(me.indicators.len(), aab_rotor::ode::N_INDICATORS);
-        let mut names: Vec<&str> = me.states.iter().map(|s| s.name.as_str()).collect();
-        names.extend(me.indicators.iter().map(|z| z.name.as_str()));
-        names.extend(<Rotor as Model>::variables().iter().map(|v| v.name));
-        let n = names.len();
-        names.sort_unstable();
-        names.dedup();
-        assert_eq!(names.len(), n, "a name is declared twice");
-        for s in &me.states {
-            assert!(
-                s.nominal.is_finite() && s.nominal > 0.0,
-                "{}: {}",
-                s.name,
-                s.nominal
-            );
-            for u in [s.unit, s.derivative_unit].into_iter().flatten() {
-                assert!(
-                    aab_fmi_export::units::lookup(u).is_some(),
-                    "{}: {u}",
-                    s.name
-                );
-            }
-        }
+        assert_eq!(me.n_states(), m.n_continuous_states());
+        assert_eq!(me.n_indicators(), aab_rotor::ode::N_INDICATORS);
         assert_eq!(me.ranges(), [(1000, 1050), (2000, 2050), (3000, 3002)]);
-        assert_eq!(me.states[me.states.len() - 2].name, "spin.speed");
-        assert_eq!(state(&m)[me.states.len() - 2], RotorParams::default().speed);
+        assert_eq!(me.states[me.n_states() - 2].name, "spin.speed");
+        assert_eq!(state(&m)[me.n_states() - 2], RotorParams::default().speed);
     }
 
     /// Setting a state in contact recomputes the outputs from it (the contact force of the
