@@ -19,8 +19,8 @@ pub struct Rotor {
     engine: RotorAmb,
     /// Outputs at the current time, kept so that a Get reads a value, not a computation.
     output: RotorOutput,
-    /// Model Exchange: the discrete modes of the last event update or state set (`None` in
-    /// Co-Simulation and before the first).
+    /// Model Exchange: the discrete modes in force, from ExitInitializationMode on (`None` in
+    /// Co-Simulation).
     modes: Option<Modes>,
 }
 
@@ -168,6 +168,10 @@ impl Model for Rotor {
 
     fn model_exchange() -> Option<&'static ModelExchange> {
         Some(me::declaration())
+    }
+    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
+        self.me_prepare();
+        Ok(())
     }
     fn n_continuous_states(&self) -> usize {
         self.engine.ode_len()

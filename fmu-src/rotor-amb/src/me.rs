@@ -138,8 +138,15 @@ fn finite(what: &str, v: &[f64]) -> Result<(), ModelError> {
 }
 
 impl Rotor {
-    /// The discrete modes in force: those of the last event update, else those at t (the
-    /// importer evaluates before its first event update only at the start time).
+    /// A Model Exchange instance after ExitInitializationMode: the modes at the engine's start
+    /// (t = 0, as in Co-Simulation); the importer's first event update sets those of its start
+    /// time.
+    pub(crate) fn me_prepare(&mut self) {
+        self.modes = Some(Modes::at(&self.params, self.engine.time()));
+    }
+
+    /// The discrete modes in force; a Co-Simulation instance asked for Model Exchange values
+    /// (an importer recording the states) evaluates with those at t.
     fn modes_at(&self, t: f64) -> Modes {
         self.modes.unwrap_or_else(|| Modes::at(&self.params, t))
     }
@@ -205,6 +212,7 @@ mod tests {
             ..Default::default()
         };
         m.exit_initialization().unwrap();
+        m.prepare_model_exchange().unwrap();
         m.update_discrete_states(0.0).unwrap();
         m
     }
