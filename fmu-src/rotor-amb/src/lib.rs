@@ -7,7 +7,6 @@ mod me;
 use std::sync::OnceLock;
 
 use aab_fmi_export::{EventUpdate, Model, ModelError, ModelExchange, ModelInfo, Variable};
-use aab_rotor::ode::Modes;
 use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams};
 use serde::{Deserialize, Serialize};
 
@@ -19,9 +18,8 @@ pub struct Rotor {
     engine: RotorAmb,
     /// Outputs at the current time, kept so that a Get reads a value, not a computation.
     output: RotorOutput,
-    /// Model Exchange: the discrete modes in force, from ExitInitializationMode on (`None` in
-    /// Co-Simulation).
-    modes: Option<Modes>,
+    /// Model Exchange: whether the instance serves it, and its discrete modes.
+    me: me::MeModes,
 }
 
 impl Clone for Rotor {
@@ -31,7 +29,7 @@ impl Clone for Rotor {
             input: self.input,
             engine: self.engine.clone(),
             output: self.output,
-            modes: self.modes,
+            me: self.me,
         }
     }
 
@@ -41,7 +39,7 @@ impl Clone for Rotor {
         self.input = src.input;
         self.engine.clone_from(&src.engine);
         self.output = src.output;
-        self.modes = src.modes;
+        self.me = src.me;
     }
 }
 
@@ -56,7 +54,7 @@ impl Default for Rotor {
             input: RotorInput::default(),
             engine,
             output,
-            modes: None,
+            me: me::MeModes::Off,
         }
     }
 }
@@ -100,7 +98,7 @@ impl Rotor {
         if self.output != self.engine.output() {
             return refuse("the outputs are not those of the engine's state".into());
         }
-        if let Some(modes) = self.modes {
+        if let me::MeModes::Switched(modes) = self.me {
             if modes.amb_on != self.output.amb_active {
                 return refuse("the AMB mode is not the engine's".into());
             }
@@ -156,7 +154,7 @@ impl Model for Rotor {
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
         self.engine = RotorAmb::new(&self.params).map_err(model_error)?;
         self.output = self.engine.output();
-        self.modes = None;
+        self.me = me::MeModes::Off;
         Ok(())
     }
 

@@ -12,6 +12,8 @@ use aab_rotor::model::MODES_PER_PLANE;
 use aab_rotor::ode::{next_time_event, Modes};
 use aab_rotor::{RotorAmb, RotorParams};
 
+use serde::{Deserialize, Serialize};
+
 use crate::{model_error, Rotor, AXES, SIDES};
 
 /// Value references: states from 1000, their derivatives from 2000, indicators from 3000.
@@ -137,34 +139,50 @@ fn finite(what: &str, v: &[f64]) -> Result<(), ModelError> {
     }
 }
 
+/// What an instance holds for Model Exchange.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub(crate) enum MeModes {
+    /// A Co-Simulation instance (or one not initialized yet): inputs change no output before
+    /// the next step.
+    #[default]
+    Off,
+    /// A Model Exchange instance before its first event update: the modes are those at the
+    /// time of each evaluation (the start time, where the importer evaluates then).
+    Initial,
+    /// The modes of the last event update.
+    Switched(Modes),
+}
+
 impl Rotor {
-    /// A Model Exchange instance after ExitInitializationMode: the modes at the engine's start
-    /// (t = 0, as in Co-Simulation); the importer's first event update sets those of its start
-    /// time.
+    /// A Model Exchange instance after ExitInitializationMode.
     pub(crate) fn me_prepare(&mut self) {
-        self.modes = Some(Modes::at(&self.params, self.engine.time()));
+        self.me = MeModes::Initial;
     }
 
-    /// The discrete modes in force; a Co-Simulation instance asked for Model Exchange values
-    /// (an importer recording the states) evaluates with those at t.
+    /// The discrete modes in force at t (a Co-Simulation instance asked for Model Exchange
+    /// values, by an importer recording the states, evaluates with those at t too).
     fn modes_at(&self, t: f64) -> Modes {
-        self.modes.unwrap_or_else(|| Modes::at(&self.params, t))
+        match self.me {
+            MeModes::Switched(modes) => modes,
+            MeModes::Off | MeModes::Initial => Modes::at(&self.params, t),
+        }
     }
 
     /// An input was set: in Model Exchange the contact, and so the outputs, follow at once.
     pub(crate) fn input_changed(&mut self) {
-        if self.modes.is_some() {
+        if self.me != MeModes::Off {
             self.engine.refresh_contact(&self.input);
             self.output = self.engine.output();
         }
     }
 
+    /// Before the first event update the modes for the outputs are those at the engine's
+    /// start (t = 0); the update that follows sets those of the importer's time.
     pub(crate) fn me_set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
         let modes = self.modes_at(self.engine.time());
         self.engine
             .set_ode_state(x, &self.input, modes)
             .map_err(model_error)?;
-        self.modes = Some(modes);
         self.output = self.engine.output();
         Ok(())
     }
@@ -189,7 +207,7 @@ impl Rotor {
         self.engine
             .set_ode_state(&x, &self.input, modes)
             .map_err(model_error)?;
-        self.modes = Some(modes);
+        self.me = MeModes::Switched(modes);
         self.output = self.engine.output();
         Ok(EventUpdate {
             // Neither mode moves a state: the AMB failure and the shock change the forces.
@@ -358,10 +376,45 @@ mod tests {
         assert!((a1 - a2 - g * body).abs() <= 0.05 * g * body.abs());
         m.validate_state().unwrap();
         let mut bad = m.clone();
-        bad.modes = Some(Modes {
+        bad.me = MeModes::Switched(Modes {
             amb_on: true,
             shock_on: false,
         });
         assert!(bad.validate_state().is_err());
+    }
+
+    /// Before the first event update the modes are those at the time of the evaluation: an
+    /// importer starting after the AMB failure evaluates the dropped rotor at its start. A
+    /// serialised FMU state keeps the modes of the last update.
+    #[test]
+    fn modes_before_the_first_update_follow_the_time_and_survive_serialisation() {
+        let mut m = Rotor {
+            params: RotorParams {
+                amb_failure_time: 1.0,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        m.exit_initialization().unwrap();
+        m.prepare_model_exchange().unwrap();
+        let n = m.n_continuous_states();
+        let ddy = |m: &Rotor, t: f64| {
+            let mut dx = vec![0.0; n];
+            m.derivatives(t, &mut dx).unwrap();
+            dx
+        };
+        let (on, off) = (ddy(&m, 0.5), ddy(&m, 2.0));
+        assert_ne!(on, off, "the AMB loop acts before the failure only");
+        m.update_discrete_states(2.0).unwrap();
+        assert_eq!(ddy(&m, 2.0), off);
+        assert_eq!(
+            ddy(&m, 0.5),
+            off,
+            "after an update the modes hold until the next"
+        );
+        let back: Rotor = postcard::from_bytes(&postcard::to_allocvec(&m).unwrap()).unwrap();
+        back.validate_state().unwrap();
+        assert_eq!(back.me, m.me);
+        assert_eq!(ddy(&back, 2.0), off);
     }
 }
