@@ -175,7 +175,10 @@ impl Model for Rotor {
         self.engine.ode_len()
     }
     fn continuous_states(&self, x: &mut [f64]) {
-        self.engine.ode_state(x);
+        // The core passes the declared length; any other is left untouched, not overrun.
+        if x.len() == self.engine.ode_len() {
+            self.engine.ode_state(x);
+        }
     }
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
         self.me_set_continuous_states(x)

@@ -129,6 +129,17 @@ pub(crate) fn declaration() -> &'static ModelExchange {
     })
 }
 
+fn length(what: &str, v: &[f64], n: usize) -> Result<(), ModelError> {
+    if v.len() == n {
+        Ok(())
+    } else {
+        Err(ModelError::Fatal(format!(
+            "{} {what} asked for, the model has {n}",
+            v.len()
+        )))
+    }
+}
+
 fn finite(what: &str, v: &[f64]) -> Result<(), ModelError> {
     match v.iter().position(|x| !x.is_finite()) {
         Some(i) => Err(ModelError::Discard(format!(
@@ -189,13 +200,17 @@ impl Rotor {
 
     /// A derivative that overflows (a state far beyond the clearance) is discarded: the
     /// importer retries with a shorter step.
+    /// (The core passes slices of the declared lengths; a wrong one is refused here too, not
+    /// indexed out of range.)
     pub(crate) fn me_derivatives(&self, t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
+        length("derivatives", dx, self.engine.ode_len())?;
         self.engine
             .ode_derivatives(&self.input, self.modes_at(t), dx);
         finite("derivative", dx)
     }
 
     pub(crate) fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
+        length("event indicators", z, aab_rotor::ode::N_INDICATORS)?;
         self.engine.ode_indicators(&self.input, z);
         finite("event indicator", z)
     }
@@ -416,5 +431,18 @@ mod tests {
         back.validate_state().unwrap();
         assert_eq!(back.me, m.me);
         assert_eq!(ddy(&back, 2.0), off);
+    }
+
+    /// Slices of another length than the declaration's are refused, not overrun.
+    #[test]
+    fn wrong_lengths_are_refused() {
+        let m = me_rotor(RotorParams::default());
+        let n = m.n_continuous_states();
+        assert!(m.derivatives(0.0, &mut vec![0.0; n - 1]).is_err());
+        assert!(m.derivatives(0.0, &mut vec![0.0; n + 1]).is_err());
+        assert!(m.event_indicators(0.0, &mut [0.0; 3]).is_err());
+        let mut short = vec![7.0; n - 1];
+        m.continuous_states(&mut short);
+        assert!(short.iter().all(|v| *v == 7.0));
     }
 }
