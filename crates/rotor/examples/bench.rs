@@ -60,4 +60,29 @@ fn main() {
         "Hertz f(δ): {:.3} µs per call ({acc:.1})",
         start.elapsed().as_secs_f64()
     );
+    // Model Exchange: one evaluation of f (what an importer's solver calls per stage), free
+    // and in contact at both bearings after a drop.
+    for (what, fail, steps) in [("levitated", 1e9, 0), ("in contact", 0.0, 30_000)] {
+        let p = RotorParams {
+            amb_failure_time: fail,
+            ..Default::default()
+        };
+        let mut r = RotorAmb::new(&p).unwrap();
+        let (_, t) = time_steps(&mut r, 0.0, 10e-6, steps);
+        let modes = aab_rotor::ode::Modes::at(&p, t);
+        let input = RotorInput::default();
+        let mut dx = vec![0.0; r.ode_len()];
+        let n = 200_000;
+        let start = Instant::now();
+        let mut acc = 0.0;
+        for _ in 0..n {
+            r.ode_derivatives(&input, modes, &mut dx);
+            acc += dx[0];
+        }
+        println!(
+            "ODE derivative ({what}, normal forces {:?} N): {:.3} µs per call ({acc:.1e})",
+            r.output().normal_force,
+            start.elapsed().as_secs_f64() / n as f64 * 1e6
+        );
+    }
 }
