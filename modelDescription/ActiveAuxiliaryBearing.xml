@@ -62,7 +62,7 @@
     <Category name="logStatusDiscard" description="Messages of calls that return Discard"/>
     <Category name="logStatusError" description="Messages of calls that return Error"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="0.01" stepSize="1e-5"/>
+  <DefaultExperiment startTime="0" stopTime="0.01" tolerance="1e-6" stepSize="1e-5"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time" unit="s"/>
     <Float64 name="contactForce.x" valueReference="1" description="Force the rotor exerts on the auxiliary bearing, x" causality="input" variability="continuous" unit="N" start="0"/>

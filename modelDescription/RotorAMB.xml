@@ -54,7 +54,7 @@
     <Category name="logStatusDiscard" description="Messages of calls that return Discard"/>
     <Category name="logStatusError" description="Messages of calls that return Error"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="0.05" stepSize="1e-5"/>
+  <DefaultExperiment startTime="0" stopTime="0.05" tolerance="1e-6" stepSize="1e-5"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time" unit="s"/>
     <Float64 name="auxBearingA.displacement.x" valueReference="1" description="Displacement of auxiliary bearing A along x" causality="input" variability="continuous" unit="m" start="0"/>

@@ -43,6 +43,9 @@ pub struct ModelInfo {
     pub default_start: f64,
     pub default_stop: f64,
     pub default_step: f64,
+    /// `DefaultExperiment` `tolerance`: the relative tolerance a solver integrating the model
+    /// as Model Exchange should use (a Co-Simulation FMU steps with its own error control).
+    pub default_tolerance: Option<f64>,
     /// `fixedInternalStepSize`, where the model steps internally on a fixed grid.
     pub fixed_internal_step_size: Option<f64>,
     /// HTML fragment describing the model, its sign conventions and the reference paper, for

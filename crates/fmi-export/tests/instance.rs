@@ -32,6 +32,7 @@ static INFO: ModelInfo = ModelInfo {
     default_start: 0.0,
     default_stop: 1.0,
     default_step: 1e-3,
+    default_tolerance: None,
     fixed_internal_step_size: None,
     documentation_html: "",
 };

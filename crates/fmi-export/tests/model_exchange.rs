@@ -37,6 +37,7 @@ static INFO: ModelInfo = ModelInfo {
     default_start: 0.0,
     default_stop: 3.0,
     default_step: 1e-3,
+    default_tolerance: None,
     fixed_internal_step_size: None,
     documentation_html: "",
 };

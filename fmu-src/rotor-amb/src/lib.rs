@@ -163,6 +163,9 @@ static INFO: ModelInfo = ModelInfo {
     default_start: 0.0,
     default_stop: 0.05,
     default_step: 1e-5,
+    // CVode at this relative tolerance (absolute: it times each state's nominal) reproduces the
+    // Co-Simulation responses within 100 tolerances of their peaks (tests/fmu_*_me.rs).
+    default_tolerance: Some(1e-6),
     fixed_internal_step_size: None,
     documentation_html: include_str!("../documentation.html"),
 };

@@ -187,15 +187,15 @@ pub(crate) fn log_categories_and_experiment(w: &mut W, info: &ModelInfo) {
         );
     }
     close(w, "LogCategories");
-    empty(
-        w,
-        "DefaultExperiment",
-        &[
-            ("startTime", real(info.default_start)),
-            ("stopTime", real(info.default_stop)),
-            ("stepSize", real(info.default_step)),
-        ],
-    );
+    let mut experiment = vec![
+        ("startTime", real(info.default_start)),
+        ("stopTime", real(info.default_stop)),
+    ];
+    if let Some(tol) = info.default_tolerance {
+        experiment.push(("tolerance", real(tol)));
+    }
+    experiment.push(("stepSize", real(info.default_step)));
+    empty(w, "DefaultExperiment", &experiment);
 }
 
 /// The attributes every variable has in both versions: name, value reference, description,
