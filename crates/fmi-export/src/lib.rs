@@ -108,6 +108,15 @@ pub trait Model:
     /// (`dependencies=""` in `ModelStructure`), which spares an importer a spurious algebraic
     /// loop when two FMUs feed each other (the rotor and its bearings).
     const DIRECT_FEEDTHROUGH: bool = true;
+    /// With `DIRECT_FEEDTHROUGH = false`, the inputs that output `output_vr` nevertheless
+    /// depends on at the same instant under Model Exchange, where an output is evaluated from
+    /// the states and the inputs as set (the rotor's contact force from the bearing's
+    /// displacement). The description has one `ModelStructure` for both interfaces, so these
+    /// are declared for Co-Simulation too, where they over-state the dependency: harmless, a
+    /// loop needs a dependency in both directions.
+    fn output_dependencies(_output_vr: u32) -> &'static [u32] {
+        &[]
+    }
     /// Checks a model decoded from a serialized FMU state: every field that a corrupted byte
     /// could make inconsistent (discrete modes, vector lengths against the parameters, finite
     /// values). Called before a deserialized state is accepted.

@@ -139,6 +139,17 @@ impl Model for Rotor {
     const STEP_IS_ATOMIC: bool = true;
     /// Outputs are read from the state at the communication point (`engine.output()`).
     const DIRECT_FEEDTHROUGH: bool = false;
+    /// Under Model Exchange the contact quantities of an auxiliary bearing follow its
+    /// displacement and velocity inputs at once (`me.rs`).
+    fn output_dependencies(output_vr: u32) -> &'static [u32] {
+        const A_INPUTS: [u32; 4] = [1, 2, 3, 4];
+        const B_INPUTS: [u32; 4] = [5, 6, 7, 8];
+        match output_vr {
+            9 | 10 | 29 | 31 | 33 | 35 | 37 => &A_INPUTS,
+            11 | 12 | 30 | 32 | 34 | 36 | 38 => &B_INPUTS,
+            _ => &[],
+        }
+    }
     fn validate_state(&self) -> Result<(), ModelError> {
         Rotor::validate_state(self)
     }

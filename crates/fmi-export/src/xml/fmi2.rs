@@ -149,8 +149,18 @@ pub fn model_description<M: Model>() -> String {
         // See the FMI 3.0 generator: without direct feedthrough no output depends on an input,
         // only on the continuous states (where Model Exchange has them).
         if !M::DIRECT_FEEDTHROUGH {
-            let states: Vec<String> = (0..n_states).map(|r| me_index(r).to_string()).collect();
-            a.push(("dependencies", states.join(" ")));
+            // Ascending indices, as FMI 2.0 requires: the table's inputs come before the states.
+            let mut inputs: Vec<usize> = M::output_dependencies(v.vr)
+                .iter()
+                .map(|&i| index(i).parse().expect("an index"))
+                .collect();
+            inputs.sort_unstable();
+            let all: Vec<String> = inputs
+                .iter()
+                .map(usize::to_string)
+                .chain((0..n_states).map(|r| me_index(r).to_string()))
+                .collect();
+            a.push(("dependencies", all.join(" ")));
         }
         empty(&mut w, "Unknown", &a);
     }

@@ -141,7 +141,9 @@ pub fn model_description<M: Model>() -> String {
     let deps = |vr: u32| {
         let mut a = vec![("valueReference", vr.to_string())];
         if !M::DIRECT_FEEDTHROUGH {
-            a.push(("dependencies", state_vrs.join(" ")));
+            let inputs = M::output_dependencies(vr).iter().map(|i| i.to_string());
+            let all: Vec<String> = inputs.chain(state_vrs.iter().cloned()).collect();
+            a.push(("dependencies", all.join(" ")));
         }
         a
     };
