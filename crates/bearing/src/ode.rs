@@ -304,18 +304,23 @@ impl ActiveAuxiliaryBearing {
             let out = &mut dx[axis * n..(axis + 1) * n];
             out.fill(0.0);
             let s = &self.state[axis];
-            for j in 0..n {
+            // Column by column over the contiguous column-major storage (the loop vectorises).
+            for (j, col) in a.as_slice().chunks_exact(n).enumerate() {
                 let xj = match self.node_of(j) {
                     Some((k, _)) if open.open[axis][k] => held,
                     _ => self.model.ph(s, j),
                 };
-                for (o, &aij) in out.iter_mut().zip(a.column(j).iter()) {
-                    *o += aij * xj;
+                if xj != 0.0 {
+                    for (o, &aij) in out.iter_mut().zip(col) {
+                        *o += aij * xj;
+                    }
                 }
             }
-            for (j, &uj) in u.iter().enumerate() {
-                for (o, &bij) in out.iter_mut().zip(b.column(j).iter()) {
-                    *o += bij * uj;
+            for (&uj, col) in u.iter().zip(b.as_slice().chunks_exact(n)) {
+                if uj != 0.0 {
+                    for (o, &bij) in out.iter_mut().zip(col) {
+                        *o += bij * uj;
+                    }
                 }
             }
         }
