@@ -129,21 +129,20 @@ pub fn model_description<M: Model>() -> String {
     close(&mut w, "ModelVariables");
 
     // Without direct feedthrough an output depends on no input at the same instant: a
-    // dependency list without inputs says so (FMI 3.0 §2.4.8); otherwise the attribute is left
-    // out, which declares a dependency on every known. The list holds the continuous states
-    // where Model Exchange has them (an output is a function of the state), and is empty for
-    // Co-Simulation only.
-    let state_vrs: Vec<String> = me_rows
-        .iter()
-        .take(M::model_exchange().map_or(0, |m| m.n_states()))
-        .map(|r| r.vr.to_string())
-        .collect();
+    // dependency list of the inputs it does follow (`Model::output_dependencies`, often none)
+    // says so (FMI 3.0 §2.4.8); otherwise the attribute is left out, which declares a
+    // dependency on every known. The continuous states, knowns too under Model Exchange, are
+    // left out of these lists: OMSimulator (b3cd4589) reads FMI 3.0 dependencies as FMI 2.0
+    // indices and refuses an FMU whose list names a value reference beyond its variable count
+    // (the states' 1000+). The FMI 2.0 twin lists them (`xml/fmi2.rs`).
     let deps = |vr: u32| {
         let mut a = vec![("valueReference", vr.to_string())];
         if !M::DIRECT_FEEDTHROUGH {
-            let inputs = M::output_dependencies(vr).iter().map(|i| i.to_string());
-            let all: Vec<String> = inputs.chain(state_vrs.iter().cloned()).collect();
-            a.push(("dependencies", all.join(" ")));
+            let inputs: Vec<String> = M::output_dependencies(vr)
+                .iter()
+                .map(|i| i.to_string())
+                .collect();
+            a.push(("dependencies", inputs.join(" ")));
         }
         a
     };
