@@ -152,222 +152,222 @@
     <Boolean name="line.cavitation" valueReference="72" description="Column separation at the vapour pressure (discrete vapour cavity model) on (on by default; off: the linear fluid model, warned of below 0 Pa)" causality="parameter" variability="fixed" start="true"/>
     <Float64 name="endStop.travel" valueReference="73" description="travel s_h of the bearing to its housing end stop, along each axis" causality="parameter" variability="fixed" unit="m" min="1e-6" max="0.1" start="0.0002"/>
     <Float64 name="endStop.stiffness" valueReference="74" description="stiffness k_h of the bearing/housing end-stop contact (0: no end stop)" causality="parameter" variability="fixed" unit="N/m" min="0" max="1000000000000" start="1000000000"/>
-    <Float64 name="state.xNeg.stack.x" valueReference="1000" description="Piezo stack xNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
-    <Float64 name="state.xNeg.stack.v" valueReference="1001" description="Piezo stack xNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
-    <Float64 name="state.xNeg.line.y[0]" valueReference="1002" description="Line xNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xNeg.line.y[1]" valueReference="1003" description="Line xNeg, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xNeg.line.y[2]" valueReference="1004" description="Line xNeg, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xNeg.line.y[3]" valueReference="1005" description="Line xNeg, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xNeg.line.y[4]" valueReference="1006" description="Line xNeg, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xNeg.line.y[5]" valueReference="1007" description="Line xNeg, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xNeg.line.y[6]" valueReference="1008" description="Line xNeg, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xNeg.line.y[7]" valueReference="1009" description="Line xNeg, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xNeg.line.y[8]" valueReference="1010" description="Line xNeg, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xNeg.line.y[9]" valueReference="1011" description="Line xNeg, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xNeg.line.y[10]" valueReference="1012" description="Line xNeg, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xNeg.line.q[0]" valueReference="1013" description="Line xNeg, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xNeg.line.q[1]" valueReference="1014" description="Line xNeg, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xNeg.line.q[2]" valueReference="1015" description="Line xNeg, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xNeg.line.q[3]" valueReference="1016" description="Line xNeg, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xNeg.line.q[4]" valueReference="1017" description="Line xNeg, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xNeg.line.q[5]" valueReference="1018" description="Line xNeg, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xNeg.line.q[6]" valueReference="1019" description="Line xNeg, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xNeg.line.q[7]" valueReference="1020" description="Line xNeg, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xNeg.line.q[8]" valueReference="1021" description="Line xNeg, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xNeg.line.q[9]" valueReference="1022" description="Line xNeg, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xNeg.plug.x" valueReference="1023" description="Plug xNeg displacement x_p from rest, positive out of its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
-    <Float64 name="state.xNeg.plug.v" valueReference="1024" description="Plug xNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
-    <Float64 name="state.x.bearing.x" valueReference="1025" description="Bearing displacement along x from its centred rest position" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
-    <Float64 name="state.x.bearing.v" valueReference="1026" description="Bearing velocity along x" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
-    <Float64 name="state.xPos.plug.x" valueReference="1027" description="Plug xPos displacement x_p from rest, positive out of its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
-    <Float64 name="state.xPos.plug.v" valueReference="1028" description="Plug xPos velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
-    <Float64 name="state.xPos.line.y[0]" valueReference="1029" description="Line xPos, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xPos.line.y[1]" valueReference="1030" description="Line xPos, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xPos.line.y[2]" valueReference="1031" description="Line xPos, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xPos.line.y[3]" valueReference="1032" description="Line xPos, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xPos.line.y[4]" valueReference="1033" description="Line xPos, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xPos.line.y[5]" valueReference="1034" description="Line xPos, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xPos.line.y[6]" valueReference="1035" description="Line xPos, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xPos.line.y[7]" valueReference="1036" description="Line xPos, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xPos.line.y[8]" valueReference="1037" description="Line xPos, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xPos.line.y[9]" valueReference="1038" description="Line xPos, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xPos.line.y[10]" valueReference="1039" description="Line xPos, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.xPos.line.q[0]" valueReference="1040" description="Line xPos, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xPos.line.q[1]" valueReference="1041" description="Line xPos, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xPos.line.q[2]" valueReference="1042" description="Line xPos, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xPos.line.q[3]" valueReference="1043" description="Line xPos, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xPos.line.q[4]" valueReference="1044" description="Line xPos, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xPos.line.q[5]" valueReference="1045" description="Line xPos, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xPos.line.q[6]" valueReference="1046" description="Line xPos, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xPos.line.q[7]" valueReference="1047" description="Line xPos, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xPos.line.q[8]" valueReference="1048" description="Line xPos, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xPos.line.q[9]" valueReference="1049" description="Line xPos, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.xPos.stack.x" valueReference="1050" description="Piezo stack xPos displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
-    <Float64 name="state.xPos.stack.v" valueReference="1051" description="Piezo stack xPos velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
-    <Float64 name="state.x.controller.z" valueReference="1052" description="Controller state z of axis x: the PIDs&apos; integral of x_b [m.s], the contact-force laws&apos; low-passed x_b [m] (docs/control.md)" causality="local" variability="continuous" nominal="1e-9"/>
-    <Float64 name="state.x.controller.w" valueReference="1053" description="Controller state w of axis x: the PIDs&apos; derivative filter of x_b [m], the contact-force laws&apos; filtered contact force [N] (docs/control.md)" causality="local" variability="continuous" nominal="1e-6"/>
-    <Float64 name="state.yNeg.stack.x" valueReference="1054" description="Piezo stack yNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
-    <Float64 name="state.yNeg.stack.v" valueReference="1055" description="Piezo stack yNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
-    <Float64 name="state.yNeg.line.y[0]" valueReference="1056" description="Line yNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yNeg.line.y[1]" valueReference="1057" description="Line yNeg, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yNeg.line.y[2]" valueReference="1058" description="Line yNeg, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yNeg.line.y[3]" valueReference="1059" description="Line yNeg, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yNeg.line.y[4]" valueReference="1060" description="Line yNeg, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yNeg.line.y[5]" valueReference="1061" description="Line yNeg, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yNeg.line.y[6]" valueReference="1062" description="Line yNeg, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yNeg.line.y[7]" valueReference="1063" description="Line yNeg, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yNeg.line.y[8]" valueReference="1064" description="Line yNeg, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yNeg.line.y[9]" valueReference="1065" description="Line yNeg, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yNeg.line.y[10]" valueReference="1066" description="Line yNeg, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yNeg.line.q[0]" valueReference="1067" description="Line yNeg, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yNeg.line.q[1]" valueReference="1068" description="Line yNeg, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yNeg.line.q[2]" valueReference="1069" description="Line yNeg, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yNeg.line.q[3]" valueReference="1070" description="Line yNeg, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yNeg.line.q[4]" valueReference="1071" description="Line yNeg, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yNeg.line.q[5]" valueReference="1072" description="Line yNeg, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yNeg.line.q[6]" valueReference="1073" description="Line yNeg, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yNeg.line.q[7]" valueReference="1074" description="Line yNeg, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yNeg.line.q[8]" valueReference="1075" description="Line yNeg, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yNeg.line.q[9]" valueReference="1076" description="Line yNeg, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yNeg.plug.x" valueReference="1077" description="Plug yNeg displacement x_p from rest, positive out of its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
-    <Float64 name="state.yNeg.plug.v" valueReference="1078" description="Plug yNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
-    <Float64 name="state.y.bearing.x" valueReference="1079" description="Bearing displacement along y from its centred rest position" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
-    <Float64 name="state.y.bearing.v" valueReference="1080" description="Bearing velocity along y" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
-    <Float64 name="state.yPos.plug.x" valueReference="1081" description="Plug yPos displacement x_p from rest, positive out of its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
-    <Float64 name="state.yPos.plug.v" valueReference="1082" description="Plug yPos velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
-    <Float64 name="state.yPos.line.y[0]" valueReference="1083" description="Line yPos, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yPos.line.y[1]" valueReference="1084" description="Line yPos, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yPos.line.y[2]" valueReference="1085" description="Line yPos, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yPos.line.y[3]" valueReference="1086" description="Line yPos, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yPos.line.y[4]" valueReference="1087" description="Line yPos, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yPos.line.y[5]" valueReference="1088" description="Line yPos, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yPos.line.y[6]" valueReference="1089" description="Line yPos, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yPos.line.y[7]" valueReference="1090" description="Line yPos, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yPos.line.y[8]" valueReference="1091" description="Line yPos, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yPos.line.y[9]" valueReference="1092" description="Line yPos, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yPos.line.y[10]" valueReference="1093" description="Line yPos, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
-    <Float64 name="state.yPos.line.q[0]" valueReference="1094" description="Line yPos, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yPos.line.q[1]" valueReference="1095" description="Line yPos, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yPos.line.q[2]" valueReference="1096" description="Line yPos, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yPos.line.q[3]" valueReference="1097" description="Line yPos, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yPos.line.q[4]" valueReference="1098" description="Line yPos, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yPos.line.q[5]" valueReference="1099" description="Line yPos, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yPos.line.q[6]" valueReference="1100" description="Line yPos, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yPos.line.q[7]" valueReference="1101" description="Line yPos, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yPos.line.q[8]" valueReference="1102" description="Line yPos, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yPos.line.q[9]" valueReference="1103" description="Line yPos, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
-    <Float64 name="state.yPos.stack.x" valueReference="1104" description="Piezo stack yPos displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
-    <Float64 name="state.yPos.stack.v" valueReference="1105" description="Piezo stack yPos velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
-    <Float64 name="state.y.controller.z" valueReference="1106" description="Controller state z of axis y: the PIDs&apos; integral of x_b [m.s], the contact-force laws&apos; low-passed x_b [m] (docs/control.md)" causality="local" variability="continuous" nominal="1e-9"/>
-    <Float64 name="state.y.controller.w" valueReference="1107" description="Controller state w of axis y: the PIDs&apos; derivative filter of x_b [m], the contact-force laws&apos; filtered contact force [N] (docs/control.md)" causality="local" variability="continuous" nominal="1e-6"/>
-    <Float64 name="der(state.xNeg.stack.x)" valueReference="2000" description="Time derivative of state.xNeg.stack.x" causality="local" variability="continuous" derivative="1000" unit="m/s"/>
-    <Float64 name="der(state.xNeg.stack.v)" valueReference="2001" description="Time derivative of state.xNeg.stack.v" causality="local" variability="continuous" derivative="1001" unit="m/s2"/>
-    <Float64 name="der(state.xNeg.line.y[0])" valueReference="2002" description="Time derivative of state.xNeg.line.y[0]" causality="local" variability="continuous" derivative="1002" unit="Pa/s"/>
-    <Float64 name="der(state.xNeg.line.y[1])" valueReference="2003" description="Time derivative of state.xNeg.line.y[1]" causality="local" variability="continuous" derivative="1003" unit="Pa/s"/>
-    <Float64 name="der(state.xNeg.line.y[2])" valueReference="2004" description="Time derivative of state.xNeg.line.y[2]" causality="local" variability="continuous" derivative="1004" unit="Pa/s"/>
-    <Float64 name="der(state.xNeg.line.y[3])" valueReference="2005" description="Time derivative of state.xNeg.line.y[3]" causality="local" variability="continuous" derivative="1005" unit="Pa/s"/>
-    <Float64 name="der(state.xNeg.line.y[4])" valueReference="2006" description="Time derivative of state.xNeg.line.y[4]" causality="local" variability="continuous" derivative="1006" unit="Pa/s"/>
-    <Float64 name="der(state.xNeg.line.y[5])" valueReference="2007" description="Time derivative of state.xNeg.line.y[5]" causality="local" variability="continuous" derivative="1007" unit="Pa/s"/>
-    <Float64 name="der(state.xNeg.line.y[6])" valueReference="2008" description="Time derivative of state.xNeg.line.y[6]" causality="local" variability="continuous" derivative="1008" unit="Pa/s"/>
-    <Float64 name="der(state.xNeg.line.y[7])" valueReference="2009" description="Time derivative of state.xNeg.line.y[7]" causality="local" variability="continuous" derivative="1009" unit="Pa/s"/>
-    <Float64 name="der(state.xNeg.line.y[8])" valueReference="2010" description="Time derivative of state.xNeg.line.y[8]" causality="local" variability="continuous" derivative="1010" unit="Pa/s"/>
-    <Float64 name="der(state.xNeg.line.y[9])" valueReference="2011" description="Time derivative of state.xNeg.line.y[9]" causality="local" variability="continuous" derivative="1011" unit="Pa/s"/>
-    <Float64 name="der(state.xNeg.line.y[10])" valueReference="2012" description="Time derivative of state.xNeg.line.y[10]" causality="local" variability="continuous" derivative="1012" unit="Pa/s"/>
-    <Float64 name="der(state.xNeg.line.q[0])" valueReference="2013" description="Time derivative of state.xNeg.line.q[0]" causality="local" variability="continuous" derivative="1013" unit="m3/s2"/>
-    <Float64 name="der(state.xNeg.line.q[1])" valueReference="2014" description="Time derivative of state.xNeg.line.q[1]" causality="local" variability="continuous" derivative="1014" unit="m3/s2"/>
-    <Float64 name="der(state.xNeg.line.q[2])" valueReference="2015" description="Time derivative of state.xNeg.line.q[2]" causality="local" variability="continuous" derivative="1015" unit="m3/s2"/>
-    <Float64 name="der(state.xNeg.line.q[3])" valueReference="2016" description="Time derivative of state.xNeg.line.q[3]" causality="local" variability="continuous" derivative="1016" unit="m3/s2"/>
-    <Float64 name="der(state.xNeg.line.q[4])" valueReference="2017" description="Time derivative of state.xNeg.line.q[4]" causality="local" variability="continuous" derivative="1017" unit="m3/s2"/>
-    <Float64 name="der(state.xNeg.line.q[5])" valueReference="2018" description="Time derivative of state.xNeg.line.q[5]" causality="local" variability="continuous" derivative="1018" unit="m3/s2"/>
-    <Float64 name="der(state.xNeg.line.q[6])" valueReference="2019" description="Time derivative of state.xNeg.line.q[6]" causality="local" variability="continuous" derivative="1019" unit="m3/s2"/>
-    <Float64 name="der(state.xNeg.line.q[7])" valueReference="2020" description="Time derivative of state.xNeg.line.q[7]" causality="local" variability="continuous" derivative="1020" unit="m3/s2"/>
-    <Float64 name="der(state.xNeg.line.q[8])" valueReference="2021" description="Time derivative of state.xNeg.line.q[8]" causality="local" variability="continuous" derivative="1021" unit="m3/s2"/>
-    <Float64 name="der(state.xNeg.line.q[9])" valueReference="2022" description="Time derivative of state.xNeg.line.q[9]" causality="local" variability="continuous" derivative="1022" unit="m3/s2"/>
-    <Float64 name="der(state.xNeg.plug.x)" valueReference="2023" description="Time derivative of state.xNeg.plug.x" causality="local" variability="continuous" derivative="1023" unit="m/s"/>
-    <Float64 name="der(state.xNeg.plug.v)" valueReference="2024" description="Time derivative of state.xNeg.plug.v" causality="local" variability="continuous" derivative="1024" unit="m/s2"/>
-    <Float64 name="der(state.x.bearing.x)" valueReference="2025" description="Time derivative of state.x.bearing.x" causality="local" variability="continuous" derivative="1025" unit="m/s"/>
-    <Float64 name="der(state.x.bearing.v)" valueReference="2026" description="Time derivative of state.x.bearing.v" causality="local" variability="continuous" derivative="1026" unit="m/s2"/>
-    <Float64 name="der(state.xPos.plug.x)" valueReference="2027" description="Time derivative of state.xPos.plug.x" causality="local" variability="continuous" derivative="1027" unit="m/s"/>
-    <Float64 name="der(state.xPos.plug.v)" valueReference="2028" description="Time derivative of state.xPos.plug.v" causality="local" variability="continuous" derivative="1028" unit="m/s2"/>
-    <Float64 name="der(state.xPos.line.y[0])" valueReference="2029" description="Time derivative of state.xPos.line.y[0]" causality="local" variability="continuous" derivative="1029" unit="Pa/s"/>
-    <Float64 name="der(state.xPos.line.y[1])" valueReference="2030" description="Time derivative of state.xPos.line.y[1]" causality="local" variability="continuous" derivative="1030" unit="Pa/s"/>
-    <Float64 name="der(state.xPos.line.y[2])" valueReference="2031" description="Time derivative of state.xPos.line.y[2]" causality="local" variability="continuous" derivative="1031" unit="Pa/s"/>
-    <Float64 name="der(state.xPos.line.y[3])" valueReference="2032" description="Time derivative of state.xPos.line.y[3]" causality="local" variability="continuous" derivative="1032" unit="Pa/s"/>
-    <Float64 name="der(state.xPos.line.y[4])" valueReference="2033" description="Time derivative of state.xPos.line.y[4]" causality="local" variability="continuous" derivative="1033" unit="Pa/s"/>
-    <Float64 name="der(state.xPos.line.y[5])" valueReference="2034" description="Time derivative of state.xPos.line.y[5]" causality="local" variability="continuous" derivative="1034" unit="Pa/s"/>
-    <Float64 name="der(state.xPos.line.y[6])" valueReference="2035" description="Time derivative of state.xPos.line.y[6]" causality="local" variability="continuous" derivative="1035" unit="Pa/s"/>
-    <Float64 name="der(state.xPos.line.y[7])" valueReference="2036" description="Time derivative of state.xPos.line.y[7]" causality="local" variability="continuous" derivative="1036" unit="Pa/s"/>
-    <Float64 name="der(state.xPos.line.y[8])" valueReference="2037" description="Time derivative of state.xPos.line.y[8]" causality="local" variability="continuous" derivative="1037" unit="Pa/s"/>
-    <Float64 name="der(state.xPos.line.y[9])" valueReference="2038" description="Time derivative of state.xPos.line.y[9]" causality="local" variability="continuous" derivative="1038" unit="Pa/s"/>
-    <Float64 name="der(state.xPos.line.y[10])" valueReference="2039" description="Time derivative of state.xPos.line.y[10]" causality="local" variability="continuous" derivative="1039" unit="Pa/s"/>
-    <Float64 name="der(state.xPos.line.q[0])" valueReference="2040" description="Time derivative of state.xPos.line.q[0]" causality="local" variability="continuous" derivative="1040" unit="m3/s2"/>
-    <Float64 name="der(state.xPos.line.q[1])" valueReference="2041" description="Time derivative of state.xPos.line.q[1]" causality="local" variability="continuous" derivative="1041" unit="m3/s2"/>
-    <Float64 name="der(state.xPos.line.q[2])" valueReference="2042" description="Time derivative of state.xPos.line.q[2]" causality="local" variability="continuous" derivative="1042" unit="m3/s2"/>
-    <Float64 name="der(state.xPos.line.q[3])" valueReference="2043" description="Time derivative of state.xPos.line.q[3]" causality="local" variability="continuous" derivative="1043" unit="m3/s2"/>
-    <Float64 name="der(state.xPos.line.q[4])" valueReference="2044" description="Time derivative of state.xPos.line.q[4]" causality="local" variability="continuous" derivative="1044" unit="m3/s2"/>
-    <Float64 name="der(state.xPos.line.q[5])" valueReference="2045" description="Time derivative of state.xPos.line.q[5]" causality="local" variability="continuous" derivative="1045" unit="m3/s2"/>
-    <Float64 name="der(state.xPos.line.q[6])" valueReference="2046" description="Time derivative of state.xPos.line.q[6]" causality="local" variability="continuous" derivative="1046" unit="m3/s2"/>
-    <Float64 name="der(state.xPos.line.q[7])" valueReference="2047" description="Time derivative of state.xPos.line.q[7]" causality="local" variability="continuous" derivative="1047" unit="m3/s2"/>
-    <Float64 name="der(state.xPos.line.q[8])" valueReference="2048" description="Time derivative of state.xPos.line.q[8]" causality="local" variability="continuous" derivative="1048" unit="m3/s2"/>
-    <Float64 name="der(state.xPos.line.q[9])" valueReference="2049" description="Time derivative of state.xPos.line.q[9]" causality="local" variability="continuous" derivative="1049" unit="m3/s2"/>
-    <Float64 name="der(state.xPos.stack.x)" valueReference="2050" description="Time derivative of state.xPos.stack.x" causality="local" variability="continuous" derivative="1050" unit="m/s"/>
-    <Float64 name="der(state.xPos.stack.v)" valueReference="2051" description="Time derivative of state.xPos.stack.v" causality="local" variability="continuous" derivative="1051" unit="m/s2"/>
-    <Float64 name="der(state.x.controller.z)" valueReference="2052" description="Time derivative of state.x.controller.z" causality="local" variability="continuous" derivative="1052"/>
-    <Float64 name="der(state.x.controller.w)" valueReference="2053" description="Time derivative of state.x.controller.w" causality="local" variability="continuous" derivative="1053"/>
-    <Float64 name="der(state.yNeg.stack.x)" valueReference="2054" description="Time derivative of state.yNeg.stack.x" causality="local" variability="continuous" derivative="1054" unit="m/s"/>
-    <Float64 name="der(state.yNeg.stack.v)" valueReference="2055" description="Time derivative of state.yNeg.stack.v" causality="local" variability="continuous" derivative="1055" unit="m/s2"/>
-    <Float64 name="der(state.yNeg.line.y[0])" valueReference="2056" description="Time derivative of state.yNeg.line.y[0]" causality="local" variability="continuous" derivative="1056" unit="Pa/s"/>
-    <Float64 name="der(state.yNeg.line.y[1])" valueReference="2057" description="Time derivative of state.yNeg.line.y[1]" causality="local" variability="continuous" derivative="1057" unit="Pa/s"/>
-    <Float64 name="der(state.yNeg.line.y[2])" valueReference="2058" description="Time derivative of state.yNeg.line.y[2]" causality="local" variability="continuous" derivative="1058" unit="Pa/s"/>
-    <Float64 name="der(state.yNeg.line.y[3])" valueReference="2059" description="Time derivative of state.yNeg.line.y[3]" causality="local" variability="continuous" derivative="1059" unit="Pa/s"/>
-    <Float64 name="der(state.yNeg.line.y[4])" valueReference="2060" description="Time derivative of state.yNeg.line.y[4]" causality="local" variability="continuous" derivative="1060" unit="Pa/s"/>
-    <Float64 name="der(state.yNeg.line.y[5])" valueReference="2061" description="Time derivative of state.yNeg.line.y[5]" causality="local" variability="continuous" derivative="1061" unit="Pa/s"/>
-    <Float64 name="der(state.yNeg.line.y[6])" valueReference="2062" description="Time derivative of state.yNeg.line.y[6]" causality="local" variability="continuous" derivative="1062" unit="Pa/s"/>
-    <Float64 name="der(state.yNeg.line.y[7])" valueReference="2063" description="Time derivative of state.yNeg.line.y[7]" causality="local" variability="continuous" derivative="1063" unit="Pa/s"/>
-    <Float64 name="der(state.yNeg.line.y[8])" valueReference="2064" description="Time derivative of state.yNeg.line.y[8]" causality="local" variability="continuous" derivative="1064" unit="Pa/s"/>
-    <Float64 name="der(state.yNeg.line.y[9])" valueReference="2065" description="Time derivative of state.yNeg.line.y[9]" causality="local" variability="continuous" derivative="1065" unit="Pa/s"/>
-    <Float64 name="der(state.yNeg.line.y[10])" valueReference="2066" description="Time derivative of state.yNeg.line.y[10]" causality="local" variability="continuous" derivative="1066" unit="Pa/s"/>
-    <Float64 name="der(state.yNeg.line.q[0])" valueReference="2067" description="Time derivative of state.yNeg.line.q[0]" causality="local" variability="continuous" derivative="1067" unit="m3/s2"/>
-    <Float64 name="der(state.yNeg.line.q[1])" valueReference="2068" description="Time derivative of state.yNeg.line.q[1]" causality="local" variability="continuous" derivative="1068" unit="m3/s2"/>
-    <Float64 name="der(state.yNeg.line.q[2])" valueReference="2069" description="Time derivative of state.yNeg.line.q[2]" causality="local" variability="continuous" derivative="1069" unit="m3/s2"/>
-    <Float64 name="der(state.yNeg.line.q[3])" valueReference="2070" description="Time derivative of state.yNeg.line.q[3]" causality="local" variability="continuous" derivative="1070" unit="m3/s2"/>
-    <Float64 name="der(state.yNeg.line.q[4])" valueReference="2071" description="Time derivative of state.yNeg.line.q[4]" causality="local" variability="continuous" derivative="1071" unit="m3/s2"/>
-    <Float64 name="der(state.yNeg.line.q[5])" valueReference="2072" description="Time derivative of state.yNeg.line.q[5]" causality="local" variability="continuous" derivative="1072" unit="m3/s2"/>
-    <Float64 name="der(state.yNeg.line.q[6])" valueReference="2073" description="Time derivative of state.yNeg.line.q[6]" causality="local" variability="continuous" derivative="1073" unit="m3/s2"/>
-    <Float64 name="der(state.yNeg.line.q[7])" valueReference="2074" description="Time derivative of state.yNeg.line.q[7]" causality="local" variability="continuous" derivative="1074" unit="m3/s2"/>
-    <Float64 name="der(state.yNeg.line.q[8])" valueReference="2075" description="Time derivative of state.yNeg.line.q[8]" causality="local" variability="continuous" derivative="1075" unit="m3/s2"/>
-    <Float64 name="der(state.yNeg.line.q[9])" valueReference="2076" description="Time derivative of state.yNeg.line.q[9]" causality="local" variability="continuous" derivative="1076" unit="m3/s2"/>
-    <Float64 name="der(state.yNeg.plug.x)" valueReference="2077" description="Time derivative of state.yNeg.plug.x" causality="local" variability="continuous" derivative="1077" unit="m/s"/>
-    <Float64 name="der(state.yNeg.plug.v)" valueReference="2078" description="Time derivative of state.yNeg.plug.v" causality="local" variability="continuous" derivative="1078" unit="m/s2"/>
-    <Float64 name="der(state.y.bearing.x)" valueReference="2079" description="Time derivative of state.y.bearing.x" causality="local" variability="continuous" derivative="1079" unit="m/s"/>
-    <Float64 name="der(state.y.bearing.v)" valueReference="2080" description="Time derivative of state.y.bearing.v" causality="local" variability="continuous" derivative="1080" unit="m/s2"/>
-    <Float64 name="der(state.yPos.plug.x)" valueReference="2081" description="Time derivative of state.yPos.plug.x" causality="local" variability="continuous" derivative="1081" unit="m/s"/>
-    <Float64 name="der(state.yPos.plug.v)" valueReference="2082" description="Time derivative of state.yPos.plug.v" causality="local" variability="continuous" derivative="1082" unit="m/s2"/>
-    <Float64 name="der(state.yPos.line.y[0])" valueReference="2083" description="Time derivative of state.yPos.line.y[0]" causality="local" variability="continuous" derivative="1083" unit="Pa/s"/>
-    <Float64 name="der(state.yPos.line.y[1])" valueReference="2084" description="Time derivative of state.yPos.line.y[1]" causality="local" variability="continuous" derivative="1084" unit="Pa/s"/>
-    <Float64 name="der(state.yPos.line.y[2])" valueReference="2085" description="Time derivative of state.yPos.line.y[2]" causality="local" variability="continuous" derivative="1085" unit="Pa/s"/>
-    <Float64 name="der(state.yPos.line.y[3])" valueReference="2086" description="Time derivative of state.yPos.line.y[3]" causality="local" variability="continuous" derivative="1086" unit="Pa/s"/>
-    <Float64 name="der(state.yPos.line.y[4])" valueReference="2087" description="Time derivative of state.yPos.line.y[4]" causality="local" variability="continuous" derivative="1087" unit="Pa/s"/>
-    <Float64 name="der(state.yPos.line.y[5])" valueReference="2088" description="Time derivative of state.yPos.line.y[5]" causality="local" variability="continuous" derivative="1088" unit="Pa/s"/>
-    <Float64 name="der(state.yPos.line.y[6])" valueReference="2089" description="Time derivative of state.yPos.line.y[6]" causality="local" variability="continuous" derivative="1089" unit="Pa/s"/>
-    <Float64 name="der(state.yPos.line.y[7])" valueReference="2090" description="Time derivative of state.yPos.line.y[7]" causality="local" variability="continuous" derivative="1090" unit="Pa/s"/>
-    <Float64 name="der(state.yPos.line.y[8])" valueReference="2091" description="Time derivative of state.yPos.line.y[8]" causality="local" variability="continuous" derivative="1091" unit="Pa/s"/>
-    <Float64 name="der(state.yPos.line.y[9])" valueReference="2092" description="Time derivative of state.yPos.line.y[9]" causality="local" variability="continuous" derivative="1092" unit="Pa/s"/>
-    <Float64 name="der(state.yPos.line.y[10])" valueReference="2093" description="Time derivative of state.yPos.line.y[10]" causality="local" variability="continuous" derivative="1093" unit="Pa/s"/>
-    <Float64 name="der(state.yPos.line.q[0])" valueReference="2094" description="Time derivative of state.yPos.line.q[0]" causality="local" variability="continuous" derivative="1094" unit="m3/s2"/>
-    <Float64 name="der(state.yPos.line.q[1])" valueReference="2095" description="Time derivative of state.yPos.line.q[1]" causality="local" variability="continuous" derivative="1095" unit="m3/s2"/>
-    <Float64 name="der(state.yPos.line.q[2])" valueReference="2096" description="Time derivative of state.yPos.line.q[2]" causality="local" variability="continuous" derivative="1096" unit="m3/s2"/>
-    <Float64 name="der(state.yPos.line.q[3])" valueReference="2097" description="Time derivative of state.yPos.line.q[3]" causality="local" variability="continuous" derivative="1097" unit="m3/s2"/>
-    <Float64 name="der(state.yPos.line.q[4])" valueReference="2098" description="Time derivative of state.yPos.line.q[4]" causality="local" variability="continuous" derivative="1098" unit="m3/s2"/>
-    <Float64 name="der(state.yPos.line.q[5])" valueReference="2099" description="Time derivative of state.yPos.line.q[5]" causality="local" variability="continuous" derivative="1099" unit="m3/s2"/>
-    <Float64 name="der(state.yPos.line.q[6])" valueReference="2100" description="Time derivative of state.yPos.line.q[6]" causality="local" variability="continuous" derivative="1100" unit="m3/s2"/>
-    <Float64 name="der(state.yPos.line.q[7])" valueReference="2101" description="Time derivative of state.yPos.line.q[7]" causality="local" variability="continuous" derivative="1101" unit="m3/s2"/>
-    <Float64 name="der(state.yPos.line.q[8])" valueReference="2102" description="Time derivative of state.yPos.line.q[8]" causality="local" variability="continuous" derivative="1102" unit="m3/s2"/>
-    <Float64 name="der(state.yPos.line.q[9])" valueReference="2103" description="Time derivative of state.yPos.line.q[9]" causality="local" variability="continuous" derivative="1103" unit="m3/s2"/>
-    <Float64 name="der(state.yPos.stack.x)" valueReference="2104" description="Time derivative of state.yPos.stack.x" causality="local" variability="continuous" derivative="1104" unit="m/s"/>
-    <Float64 name="der(state.yPos.stack.v)" valueReference="2105" description="Time derivative of state.yPos.stack.v" causality="local" variability="continuous" derivative="1105" unit="m/s2"/>
-    <Float64 name="der(state.y.controller.z)" valueReference="2106" description="Time derivative of state.y.controller.z" causality="local" variability="continuous" derivative="1106"/>
-    <Float64 name="der(state.y.controller.w)" valueReference="2107" description="Time derivative of state.y.controller.w" causality="local" variability="continuous" derivative="1107"/>
+    <Float64 name="state.xNeg.stack.x" valueReference="100" description="Piezo stack xNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.xNeg.stack.v" valueReference="101" description="Piezo stack xNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.xNeg.line.y[0]" valueReference="102" description="Line xNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[1]" valueReference="103" description="Line xNeg, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[2]" valueReference="104" description="Line xNeg, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[3]" valueReference="105" description="Line xNeg, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[4]" valueReference="106" description="Line xNeg, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[5]" valueReference="107" description="Line xNeg, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[6]" valueReference="108" description="Line xNeg, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[7]" valueReference="109" description="Line xNeg, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[8]" valueReference="110" description="Line xNeg, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[9]" valueReference="111" description="Line xNeg, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.y[10]" valueReference="112" description="Line xNeg, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xNeg.line.q[0]" valueReference="113" description="Line xNeg, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[1]" valueReference="114" description="Line xNeg, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[2]" valueReference="115" description="Line xNeg, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[3]" valueReference="116" description="Line xNeg, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[4]" valueReference="117" description="Line xNeg, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[5]" valueReference="118" description="Line xNeg, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[6]" valueReference="119" description="Line xNeg, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[7]" valueReference="120" description="Line xNeg, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[8]" valueReference="121" description="Line xNeg, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.line.q[9]" valueReference="122" description="Line xNeg, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xNeg.plug.x" valueReference="123" description="Plug xNeg displacement x_p from rest, positive out of its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.xNeg.plug.v" valueReference="124" description="Plug xNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.x.bearing.x" valueReference="125" description="Bearing displacement along x from its centred rest position" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.x.bearing.v" valueReference="126" description="Bearing velocity along x" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.xPos.plug.x" valueReference="127" description="Plug xPos displacement x_p from rest, positive out of its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.xPos.plug.v" valueReference="128" description="Plug xPos velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.xPos.line.y[0]" valueReference="129" description="Line xPos, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[1]" valueReference="130" description="Line xPos, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[2]" valueReference="131" description="Line xPos, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[3]" valueReference="132" description="Line xPos, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[4]" valueReference="133" description="Line xPos, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[5]" valueReference="134" description="Line xPos, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[6]" valueReference="135" description="Line xPos, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[7]" valueReference="136" description="Line xPos, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[8]" valueReference="137" description="Line xPos, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[9]" valueReference="138" description="Line xPos, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.y[10]" valueReference="139" description="Line xPos, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.xPos.line.q[0]" valueReference="140" description="Line xPos, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[1]" valueReference="141" description="Line xPos, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[2]" valueReference="142" description="Line xPos, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[3]" valueReference="143" description="Line xPos, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[4]" valueReference="144" description="Line xPos, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[5]" valueReference="145" description="Line xPos, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[6]" valueReference="146" description="Line xPos, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[7]" valueReference="147" description="Line xPos, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[8]" valueReference="148" description="Line xPos, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.line.q[9]" valueReference="149" description="Line xPos, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.xPos.stack.x" valueReference="150" description="Piezo stack xPos displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.xPos.stack.v" valueReference="151" description="Piezo stack xPos velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.x.controller.z" valueReference="152" description="Controller state z of axis x: the PIDs&apos; integral of x_b [m.s], the contact-force laws&apos; low-passed x_b [m] (docs/control.md)" causality="local" variability="continuous" nominal="1e-9"/>
+    <Float64 name="state.x.controller.w" valueReference="153" description="Controller state w of axis x: the PIDs&apos; derivative filter of x_b [m], the contact-force laws&apos; filtered contact force [N] (docs/control.md)" causality="local" variability="continuous" nominal="1e-6"/>
+    <Float64 name="state.yNeg.stack.x" valueReference="154" description="Piezo stack yNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.yNeg.stack.v" valueReference="155" description="Piezo stack yNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.yNeg.line.y[0]" valueReference="156" description="Line yNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[1]" valueReference="157" description="Line yNeg, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[2]" valueReference="158" description="Line yNeg, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[3]" valueReference="159" description="Line yNeg, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[4]" valueReference="160" description="Line yNeg, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[5]" valueReference="161" description="Line yNeg, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[6]" valueReference="162" description="Line yNeg, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[7]" valueReference="163" description="Line yNeg, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[8]" valueReference="164" description="Line yNeg, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[9]" valueReference="165" description="Line yNeg, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.y[10]" valueReference="166" description="Line yNeg, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yNeg.line.q[0]" valueReference="167" description="Line yNeg, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[1]" valueReference="168" description="Line yNeg, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[2]" valueReference="169" description="Line yNeg, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[3]" valueReference="170" description="Line yNeg, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[4]" valueReference="171" description="Line yNeg, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[5]" valueReference="172" description="Line yNeg, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[6]" valueReference="173" description="Line yNeg, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[7]" valueReference="174" description="Line yNeg, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[8]" valueReference="175" description="Line yNeg, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.line.q[9]" valueReference="176" description="Line yNeg, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yNeg.plug.x" valueReference="177" description="Plug yNeg displacement x_p from rest, positive out of its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.yNeg.plug.v" valueReference="178" description="Plug yNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.y.bearing.x" valueReference="179" description="Bearing displacement along y from its centred rest position" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.y.bearing.v" valueReference="180" description="Bearing velocity along y" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.yPos.plug.x" valueReference="181" description="Plug yPos displacement x_p from rest, positive out of its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.yPos.plug.v" valueReference="182" description="Plug yPos velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.yPos.line.y[0]" valueReference="183" description="Line yPos, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[1]" valueReference="184" description="Line yPos, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[2]" valueReference="185" description="Line yPos, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[3]" valueReference="186" description="Line yPos, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[4]" valueReference="187" description="Line yPos, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[5]" valueReference="188" description="Line yPos, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[6]" valueReference="189" description="Line yPos, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[7]" valueReference="190" description="Line yPos, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[8]" valueReference="191" description="Line yPos, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[9]" valueReference="192" description="Line yPos, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.y[10]" valueReference="193" description="Line yPos, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
+    <Float64 name="state.yPos.line.q[0]" valueReference="194" description="Line yPos, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[1]" valueReference="195" description="Line yPos, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[2]" valueReference="196" description="Line yPos, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[3]" valueReference="197" description="Line yPos, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[4]" valueReference="198" description="Line yPos, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[5]" valueReference="199" description="Line yPos, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[6]" valueReference="200" description="Line yPos, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[7]" valueReference="201" description="Line yPos, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[8]" valueReference="202" description="Line yPos, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.line.q[9]" valueReference="203" description="Line yPos, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous" unit="m3/s" nominal="1.5393804002589986e-7"/>
+    <Float64 name="state.yPos.stack.x" valueReference="204" description="Piezo stack yPos displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
+    <Float64 name="state.yPos.stack.v" valueReference="205" description="Piezo stack yPos velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
+    <Float64 name="state.y.controller.z" valueReference="206" description="Controller state z of axis y: the PIDs&apos; integral of x_b [m.s], the contact-force laws&apos; low-passed x_b [m] (docs/control.md)" causality="local" variability="continuous" nominal="1e-9"/>
+    <Float64 name="state.y.controller.w" valueReference="207" description="Controller state w of axis y: the PIDs&apos; derivative filter of x_b [m], the contact-force laws&apos; filtered contact force [N] (docs/control.md)" causality="local" variability="continuous" nominal="1e-6"/>
+    <Float64 name="der(state.xNeg.stack.x)" valueReference="2000" description="Time derivative of state.xNeg.stack.x" causality="local" variability="continuous" derivative="100" unit="m/s"/>
+    <Float64 name="der(state.xNeg.stack.v)" valueReference="2001" description="Time derivative of state.xNeg.stack.v" causality="local" variability="continuous" derivative="101" unit="m/s2"/>
+    <Float64 name="der(state.xNeg.line.y[0])" valueReference="2002" description="Time derivative of state.xNeg.line.y[0]" causality="local" variability="continuous" derivative="102" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[1])" valueReference="2003" description="Time derivative of state.xNeg.line.y[1]" causality="local" variability="continuous" derivative="103" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[2])" valueReference="2004" description="Time derivative of state.xNeg.line.y[2]" causality="local" variability="continuous" derivative="104" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[3])" valueReference="2005" description="Time derivative of state.xNeg.line.y[3]" causality="local" variability="continuous" derivative="105" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[4])" valueReference="2006" description="Time derivative of state.xNeg.line.y[4]" causality="local" variability="continuous" derivative="106" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[5])" valueReference="2007" description="Time derivative of state.xNeg.line.y[5]" causality="local" variability="continuous" derivative="107" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[6])" valueReference="2008" description="Time derivative of state.xNeg.line.y[6]" causality="local" variability="continuous" derivative="108" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[7])" valueReference="2009" description="Time derivative of state.xNeg.line.y[7]" causality="local" variability="continuous" derivative="109" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[8])" valueReference="2010" description="Time derivative of state.xNeg.line.y[8]" causality="local" variability="continuous" derivative="110" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[9])" valueReference="2011" description="Time derivative of state.xNeg.line.y[9]" causality="local" variability="continuous" derivative="111" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.y[10])" valueReference="2012" description="Time derivative of state.xNeg.line.y[10]" causality="local" variability="continuous" derivative="112" unit="Pa/s"/>
+    <Float64 name="der(state.xNeg.line.q[0])" valueReference="2013" description="Time derivative of state.xNeg.line.q[0]" causality="local" variability="continuous" derivative="113" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[1])" valueReference="2014" description="Time derivative of state.xNeg.line.q[1]" causality="local" variability="continuous" derivative="114" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[2])" valueReference="2015" description="Time derivative of state.xNeg.line.q[2]" causality="local" variability="continuous" derivative="115" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[3])" valueReference="2016" description="Time derivative of state.xNeg.line.q[3]" causality="local" variability="continuous" derivative="116" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[4])" valueReference="2017" description="Time derivative of state.xNeg.line.q[4]" causality="local" variability="continuous" derivative="117" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[5])" valueReference="2018" description="Time derivative of state.xNeg.line.q[5]" causality="local" variability="continuous" derivative="118" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[6])" valueReference="2019" description="Time derivative of state.xNeg.line.q[6]" causality="local" variability="continuous" derivative="119" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[7])" valueReference="2020" description="Time derivative of state.xNeg.line.q[7]" causality="local" variability="continuous" derivative="120" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[8])" valueReference="2021" description="Time derivative of state.xNeg.line.q[8]" causality="local" variability="continuous" derivative="121" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.line.q[9])" valueReference="2022" description="Time derivative of state.xNeg.line.q[9]" causality="local" variability="continuous" derivative="122" unit="m3/s2"/>
+    <Float64 name="der(state.xNeg.plug.x)" valueReference="2023" description="Time derivative of state.xNeg.plug.x" causality="local" variability="continuous" derivative="123" unit="m/s"/>
+    <Float64 name="der(state.xNeg.plug.v)" valueReference="2024" description="Time derivative of state.xNeg.plug.v" causality="local" variability="continuous" derivative="124" unit="m/s2"/>
+    <Float64 name="der(state.x.bearing.x)" valueReference="2025" description="Time derivative of state.x.bearing.x" causality="local" variability="continuous" derivative="125" unit="m/s"/>
+    <Float64 name="der(state.x.bearing.v)" valueReference="2026" description="Time derivative of state.x.bearing.v" causality="local" variability="continuous" derivative="126" unit="m/s2"/>
+    <Float64 name="der(state.xPos.plug.x)" valueReference="2027" description="Time derivative of state.xPos.plug.x" causality="local" variability="continuous" derivative="127" unit="m/s"/>
+    <Float64 name="der(state.xPos.plug.v)" valueReference="2028" description="Time derivative of state.xPos.plug.v" causality="local" variability="continuous" derivative="128" unit="m/s2"/>
+    <Float64 name="der(state.xPos.line.y[0])" valueReference="2029" description="Time derivative of state.xPos.line.y[0]" causality="local" variability="continuous" derivative="129" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[1])" valueReference="2030" description="Time derivative of state.xPos.line.y[1]" causality="local" variability="continuous" derivative="130" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[2])" valueReference="2031" description="Time derivative of state.xPos.line.y[2]" causality="local" variability="continuous" derivative="131" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[3])" valueReference="2032" description="Time derivative of state.xPos.line.y[3]" causality="local" variability="continuous" derivative="132" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[4])" valueReference="2033" description="Time derivative of state.xPos.line.y[4]" causality="local" variability="continuous" derivative="133" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[5])" valueReference="2034" description="Time derivative of state.xPos.line.y[5]" causality="local" variability="continuous" derivative="134" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[6])" valueReference="2035" description="Time derivative of state.xPos.line.y[6]" causality="local" variability="continuous" derivative="135" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[7])" valueReference="2036" description="Time derivative of state.xPos.line.y[7]" causality="local" variability="continuous" derivative="136" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[8])" valueReference="2037" description="Time derivative of state.xPos.line.y[8]" causality="local" variability="continuous" derivative="137" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[9])" valueReference="2038" description="Time derivative of state.xPos.line.y[9]" causality="local" variability="continuous" derivative="138" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.y[10])" valueReference="2039" description="Time derivative of state.xPos.line.y[10]" causality="local" variability="continuous" derivative="139" unit="Pa/s"/>
+    <Float64 name="der(state.xPos.line.q[0])" valueReference="2040" description="Time derivative of state.xPos.line.q[0]" causality="local" variability="continuous" derivative="140" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[1])" valueReference="2041" description="Time derivative of state.xPos.line.q[1]" causality="local" variability="continuous" derivative="141" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[2])" valueReference="2042" description="Time derivative of state.xPos.line.q[2]" causality="local" variability="continuous" derivative="142" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[3])" valueReference="2043" description="Time derivative of state.xPos.line.q[3]" causality="local" variability="continuous" derivative="143" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[4])" valueReference="2044" description="Time derivative of state.xPos.line.q[4]" causality="local" variability="continuous" derivative="144" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[5])" valueReference="2045" description="Time derivative of state.xPos.line.q[5]" causality="local" variability="continuous" derivative="145" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[6])" valueReference="2046" description="Time derivative of state.xPos.line.q[6]" causality="local" variability="continuous" derivative="146" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[7])" valueReference="2047" description="Time derivative of state.xPos.line.q[7]" causality="local" variability="continuous" derivative="147" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[8])" valueReference="2048" description="Time derivative of state.xPos.line.q[8]" causality="local" variability="continuous" derivative="148" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.line.q[9])" valueReference="2049" description="Time derivative of state.xPos.line.q[9]" causality="local" variability="continuous" derivative="149" unit="m3/s2"/>
+    <Float64 name="der(state.xPos.stack.x)" valueReference="2050" description="Time derivative of state.xPos.stack.x" causality="local" variability="continuous" derivative="150" unit="m/s"/>
+    <Float64 name="der(state.xPos.stack.v)" valueReference="2051" description="Time derivative of state.xPos.stack.v" causality="local" variability="continuous" derivative="151" unit="m/s2"/>
+    <Float64 name="der(state.x.controller.z)" valueReference="2052" description="Time derivative of state.x.controller.z" causality="local" variability="continuous" derivative="152"/>
+    <Float64 name="der(state.x.controller.w)" valueReference="2053" description="Time derivative of state.x.controller.w" causality="local" variability="continuous" derivative="153"/>
+    <Float64 name="der(state.yNeg.stack.x)" valueReference="2054" description="Time derivative of state.yNeg.stack.x" causality="local" variability="continuous" derivative="154" unit="m/s"/>
+    <Float64 name="der(state.yNeg.stack.v)" valueReference="2055" description="Time derivative of state.yNeg.stack.v" causality="local" variability="continuous" derivative="155" unit="m/s2"/>
+    <Float64 name="der(state.yNeg.line.y[0])" valueReference="2056" description="Time derivative of state.yNeg.line.y[0]" causality="local" variability="continuous" derivative="156" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[1])" valueReference="2057" description="Time derivative of state.yNeg.line.y[1]" causality="local" variability="continuous" derivative="157" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[2])" valueReference="2058" description="Time derivative of state.yNeg.line.y[2]" causality="local" variability="continuous" derivative="158" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[3])" valueReference="2059" description="Time derivative of state.yNeg.line.y[3]" causality="local" variability="continuous" derivative="159" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[4])" valueReference="2060" description="Time derivative of state.yNeg.line.y[4]" causality="local" variability="continuous" derivative="160" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[5])" valueReference="2061" description="Time derivative of state.yNeg.line.y[5]" causality="local" variability="continuous" derivative="161" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[6])" valueReference="2062" description="Time derivative of state.yNeg.line.y[6]" causality="local" variability="continuous" derivative="162" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[7])" valueReference="2063" description="Time derivative of state.yNeg.line.y[7]" causality="local" variability="continuous" derivative="163" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[8])" valueReference="2064" description="Time derivative of state.yNeg.line.y[8]" causality="local" variability="continuous" derivative="164" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[9])" valueReference="2065" description="Time derivative of state.yNeg.line.y[9]" causality="local" variability="continuous" derivative="165" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.y[10])" valueReference="2066" description="Time derivative of state.yNeg.line.y[10]" causality="local" variability="continuous" derivative="166" unit="Pa/s"/>
+    <Float64 name="der(state.yNeg.line.q[0])" valueReference="2067" description="Time derivative of state.yNeg.line.q[0]" causality="local" variability="continuous" derivative="167" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[1])" valueReference="2068" description="Time derivative of state.yNeg.line.q[1]" causality="local" variability="continuous" derivative="168" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[2])" valueReference="2069" description="Time derivative of state.yNeg.line.q[2]" causality="local" variability="continuous" derivative="169" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[3])" valueReference="2070" description="Time derivative of state.yNeg.line.q[3]" causality="local" variability="continuous" derivative="170" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[4])" valueReference="2071" description="Time derivative of state.yNeg.line.q[4]" causality="local" variability="continuous" derivative="171" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[5])" valueReference="2072" description="Time derivative of state.yNeg.line.q[5]" causality="local" variability="continuous" derivative="172" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[6])" valueReference="2073" description="Time derivative of state.yNeg.line.q[6]" causality="local" variability="continuous" derivative="173" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[7])" valueReference="2074" description="Time derivative of state.yNeg.line.q[7]" causality="local" variability="continuous" derivative="174" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[8])" valueReference="2075" description="Time derivative of state.yNeg.line.q[8]" causality="local" variability="continuous" derivative="175" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.line.q[9])" valueReference="2076" description="Time derivative of state.yNeg.line.q[9]" causality="local" variability="continuous" derivative="176" unit="m3/s2"/>
+    <Float64 name="der(state.yNeg.plug.x)" valueReference="2077" description="Time derivative of state.yNeg.plug.x" causality="local" variability="continuous" derivative="177" unit="m/s"/>
+    <Float64 name="der(state.yNeg.plug.v)" valueReference="2078" description="Time derivative of state.yNeg.plug.v" causality="local" variability="continuous" derivative="178" unit="m/s2"/>
+    <Float64 name="der(state.y.bearing.x)" valueReference="2079" description="Time derivative of state.y.bearing.x" causality="local" variability="continuous" derivative="179" unit="m/s"/>
+    <Float64 name="der(state.y.bearing.v)" valueReference="2080" description="Time derivative of state.y.bearing.v" causality="local" variability="continuous" derivative="180" unit="m/s2"/>
+    <Float64 name="der(state.yPos.plug.x)" valueReference="2081" description="Time derivative of state.yPos.plug.x" causality="local" variability="continuous" derivative="181" unit="m/s"/>
+    <Float64 name="der(state.yPos.plug.v)" valueReference="2082" description="Time derivative of state.yPos.plug.v" causality="local" variability="continuous" derivative="182" unit="m/s2"/>
+    <Float64 name="der(state.yPos.line.y[0])" valueReference="2083" description="Time derivative of state.yPos.line.y[0]" causality="local" variability="continuous" derivative="183" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[1])" valueReference="2084" description="Time derivative of state.yPos.line.y[1]" causality="local" variability="continuous" derivative="184" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[2])" valueReference="2085" description="Time derivative of state.yPos.line.y[2]" causality="local" variability="continuous" derivative="185" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[3])" valueReference="2086" description="Time derivative of state.yPos.line.y[3]" causality="local" variability="continuous" derivative="186" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[4])" valueReference="2087" description="Time derivative of state.yPos.line.y[4]" causality="local" variability="continuous" derivative="187" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[5])" valueReference="2088" description="Time derivative of state.yPos.line.y[5]" causality="local" variability="continuous" derivative="188" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[6])" valueReference="2089" description="Time derivative of state.yPos.line.y[6]" causality="local" variability="continuous" derivative="189" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[7])" valueReference="2090" description="Time derivative of state.yPos.line.y[7]" causality="local" variability="continuous" derivative="190" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[8])" valueReference="2091" description="Time derivative of state.yPos.line.y[8]" causality="local" variability="continuous" derivative="191" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[9])" valueReference="2092" description="Time derivative of state.yPos.line.y[9]" causality="local" variability="continuous" derivative="192" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.y[10])" valueReference="2093" description="Time derivative of state.yPos.line.y[10]" causality="local" variability="continuous" derivative="193" unit="Pa/s"/>
+    <Float64 name="der(state.yPos.line.q[0])" valueReference="2094" description="Time derivative of state.yPos.line.q[0]" causality="local" variability="continuous" derivative="194" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[1])" valueReference="2095" description="Time derivative of state.yPos.line.q[1]" causality="local" variability="continuous" derivative="195" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[2])" valueReference="2096" description="Time derivative of state.yPos.line.q[2]" causality="local" variability="continuous" derivative="196" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[3])" valueReference="2097" description="Time derivative of state.yPos.line.q[3]" causality="local" variability="continuous" derivative="197" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[4])" valueReference="2098" description="Time derivative of state.yPos.line.q[4]" causality="local" variability="continuous" derivative="198" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[5])" valueReference="2099" description="Time derivative of state.yPos.line.q[5]" causality="local" variability="continuous" derivative="199" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[6])" valueReference="2100" description="Time derivative of state.yPos.line.q[6]" causality="local" variability="continuous" derivative="200" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[7])" valueReference="2101" description="Time derivative of state.yPos.line.q[7]" causality="local" variability="continuous" derivative="201" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[8])" valueReference="2102" description="Time derivative of state.yPos.line.q[8]" causality="local" variability="continuous" derivative="202" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.line.q[9])" valueReference="2103" description="Time derivative of state.yPos.line.q[9]" causality="local" variability="continuous" derivative="203" unit="m3/s2"/>
+    <Float64 name="der(state.yPos.stack.x)" valueReference="2104" description="Time derivative of state.yPos.stack.x" causality="local" variability="continuous" derivative="204" unit="m/s"/>
+    <Float64 name="der(state.yPos.stack.v)" valueReference="2105" description="Time derivative of state.yPos.stack.v" causality="local" variability="continuous" derivative="205" unit="m/s2"/>
+    <Float64 name="der(state.y.controller.z)" valueReference="2106" description="Time derivative of state.y.controller.z" causality="local" variability="continuous" derivative="206"/>
+    <Float64 name="der(state.y.controller.w)" valueReference="2107" description="Time derivative of state.y.controller.w" causality="local" variability="continuous" derivative="207"/>
     <Float64 name="indicator.xNeg.contact" valueReference="3000" description="Contact force of plug xNeg, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous"/>
     <Float64 name="indicator.xPos.contact" valueReference="3001" description="Contact force of plug xPos, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous"/>
     <Float64 name="indicator.x.saturation.upper" valueReference="3002" description="u_lin - U of axis x [N]: saturated at +U above 0 (1 with the controller off)" causality="local" variability="continuous"/>
@@ -570,114 +570,114 @@
     <InitialUnknown valueReference="18"/>
     <InitialUnknown valueReference="19"/>
     <InitialUnknown valueReference="20"/>
-    <InitialUnknown valueReference="1000"/>
-    <InitialUnknown valueReference="1001"/>
-    <InitialUnknown valueReference="1002"/>
-    <InitialUnknown valueReference="1003"/>
-    <InitialUnknown valueReference="1004"/>
-    <InitialUnknown valueReference="1005"/>
-    <InitialUnknown valueReference="1006"/>
-    <InitialUnknown valueReference="1007"/>
-    <InitialUnknown valueReference="1008"/>
-    <InitialUnknown valueReference="1009"/>
-    <InitialUnknown valueReference="1010"/>
-    <InitialUnknown valueReference="1011"/>
-    <InitialUnknown valueReference="1012"/>
-    <InitialUnknown valueReference="1013"/>
-    <InitialUnknown valueReference="1014"/>
-    <InitialUnknown valueReference="1015"/>
-    <InitialUnknown valueReference="1016"/>
-    <InitialUnknown valueReference="1017"/>
-    <InitialUnknown valueReference="1018"/>
-    <InitialUnknown valueReference="1019"/>
-    <InitialUnknown valueReference="1020"/>
-    <InitialUnknown valueReference="1021"/>
-    <InitialUnknown valueReference="1022"/>
-    <InitialUnknown valueReference="1023"/>
-    <InitialUnknown valueReference="1024"/>
-    <InitialUnknown valueReference="1025"/>
-    <InitialUnknown valueReference="1026"/>
-    <InitialUnknown valueReference="1027"/>
-    <InitialUnknown valueReference="1028"/>
-    <InitialUnknown valueReference="1029"/>
-    <InitialUnknown valueReference="1030"/>
-    <InitialUnknown valueReference="1031"/>
-    <InitialUnknown valueReference="1032"/>
-    <InitialUnknown valueReference="1033"/>
-    <InitialUnknown valueReference="1034"/>
-    <InitialUnknown valueReference="1035"/>
-    <InitialUnknown valueReference="1036"/>
-    <InitialUnknown valueReference="1037"/>
-    <InitialUnknown valueReference="1038"/>
-    <InitialUnknown valueReference="1039"/>
-    <InitialUnknown valueReference="1040"/>
-    <InitialUnknown valueReference="1041"/>
-    <InitialUnknown valueReference="1042"/>
-    <InitialUnknown valueReference="1043"/>
-    <InitialUnknown valueReference="1044"/>
-    <InitialUnknown valueReference="1045"/>
-    <InitialUnknown valueReference="1046"/>
-    <InitialUnknown valueReference="1047"/>
-    <InitialUnknown valueReference="1048"/>
-    <InitialUnknown valueReference="1049"/>
-    <InitialUnknown valueReference="1050"/>
-    <InitialUnknown valueReference="1051"/>
-    <InitialUnknown valueReference="1052"/>
-    <InitialUnknown valueReference="1053"/>
-    <InitialUnknown valueReference="1054"/>
-    <InitialUnknown valueReference="1055"/>
-    <InitialUnknown valueReference="1056"/>
-    <InitialUnknown valueReference="1057"/>
-    <InitialUnknown valueReference="1058"/>
-    <InitialUnknown valueReference="1059"/>
-    <InitialUnknown valueReference="1060"/>
-    <InitialUnknown valueReference="1061"/>
-    <InitialUnknown valueReference="1062"/>
-    <InitialUnknown valueReference="1063"/>
-    <InitialUnknown valueReference="1064"/>
-    <InitialUnknown valueReference="1065"/>
-    <InitialUnknown valueReference="1066"/>
-    <InitialUnknown valueReference="1067"/>
-    <InitialUnknown valueReference="1068"/>
-    <InitialUnknown valueReference="1069"/>
-    <InitialUnknown valueReference="1070"/>
-    <InitialUnknown valueReference="1071"/>
-    <InitialUnknown valueReference="1072"/>
-    <InitialUnknown valueReference="1073"/>
-    <InitialUnknown valueReference="1074"/>
-    <InitialUnknown valueReference="1075"/>
-    <InitialUnknown valueReference="1076"/>
-    <InitialUnknown valueReference="1077"/>
-    <InitialUnknown valueReference="1078"/>
-    <InitialUnknown valueReference="1079"/>
-    <InitialUnknown valueReference="1080"/>
-    <InitialUnknown valueReference="1081"/>
-    <InitialUnknown valueReference="1082"/>
-    <InitialUnknown valueReference="1083"/>
-    <InitialUnknown valueReference="1084"/>
-    <InitialUnknown valueReference="1085"/>
-    <InitialUnknown valueReference="1086"/>
-    <InitialUnknown valueReference="1087"/>
-    <InitialUnknown valueReference="1088"/>
-    <InitialUnknown valueReference="1089"/>
-    <InitialUnknown valueReference="1090"/>
-    <InitialUnknown valueReference="1091"/>
-    <InitialUnknown valueReference="1092"/>
-    <InitialUnknown valueReference="1093"/>
-    <InitialUnknown valueReference="1094"/>
-    <InitialUnknown valueReference="1095"/>
-    <InitialUnknown valueReference="1096"/>
-    <InitialUnknown valueReference="1097"/>
-    <InitialUnknown valueReference="1098"/>
-    <InitialUnknown valueReference="1099"/>
-    <InitialUnknown valueReference="1100"/>
-    <InitialUnknown valueReference="1101"/>
-    <InitialUnknown valueReference="1102"/>
-    <InitialUnknown valueReference="1103"/>
-    <InitialUnknown valueReference="1104"/>
-    <InitialUnknown valueReference="1105"/>
-    <InitialUnknown valueReference="1106"/>
-    <InitialUnknown valueReference="1107"/>
+    <InitialUnknown valueReference="100"/>
+    <InitialUnknown valueReference="101"/>
+    <InitialUnknown valueReference="102"/>
+    <InitialUnknown valueReference="103"/>
+    <InitialUnknown valueReference="104"/>
+    <InitialUnknown valueReference="105"/>
+    <InitialUnknown valueReference="106"/>
+    <InitialUnknown valueReference="107"/>
+    <InitialUnknown valueReference="108"/>
+    <InitialUnknown valueReference="109"/>
+    <InitialUnknown valueReference="110"/>
+    <InitialUnknown valueReference="111"/>
+    <InitialUnknown valueReference="112"/>
+    <InitialUnknown valueReference="113"/>
+    <InitialUnknown valueReference="114"/>
+    <InitialUnknown valueReference="115"/>
+    <InitialUnknown valueReference="116"/>
+    <InitialUnknown valueReference="117"/>
+    <InitialUnknown valueReference="118"/>
+    <InitialUnknown valueReference="119"/>
+    <InitialUnknown valueReference="120"/>
+    <InitialUnknown valueReference="121"/>
+    <InitialUnknown valueReference="122"/>
+    <InitialUnknown valueReference="123"/>
+    <InitialUnknown valueReference="124"/>
+    <InitialUnknown valueReference="125"/>
+    <InitialUnknown valueReference="126"/>
+    <InitialUnknown valueReference="127"/>
+    <InitialUnknown valueReference="128"/>
+    <InitialUnknown valueReference="129"/>
+    <InitialUnknown valueReference="130"/>
+    <InitialUnknown valueReference="131"/>
+    <InitialUnknown valueReference="132"/>
+    <InitialUnknown valueReference="133"/>
+    <InitialUnknown valueReference="134"/>
+    <InitialUnknown valueReference="135"/>
+    <InitialUnknown valueReference="136"/>
+    <InitialUnknown valueReference="137"/>
+    <InitialUnknown valueReference="138"/>
+    <InitialUnknown valueReference="139"/>
+    <InitialUnknown valueReference="140"/>
+    <InitialUnknown valueReference="141"/>
+    <InitialUnknown valueReference="142"/>
+    <InitialUnknown valueReference="143"/>
+    <InitialUnknown valueReference="144"/>
+    <InitialUnknown valueReference="145"/>
+    <InitialUnknown valueReference="146"/>
+    <InitialUnknown valueReference="147"/>
+    <InitialUnknown valueReference="148"/>
+    <InitialUnknown valueReference="149"/>
+    <InitialUnknown valueReference="150"/>
+    <InitialUnknown valueReference="151"/>
+    <InitialUnknown valueReference="152"/>
+    <InitialUnknown valueReference="153"/>
+    <InitialUnknown valueReference="154"/>
+    <InitialUnknown valueReference="155"/>
+    <InitialUnknown valueReference="156"/>
+    <InitialUnknown valueReference="157"/>
+    <InitialUnknown valueReference="158"/>
+    <InitialUnknown valueReference="159"/>
+    <InitialUnknown valueReference="160"/>
+    <InitialUnknown valueReference="161"/>
+    <InitialUnknown valueReference="162"/>
+    <InitialUnknown valueReference="163"/>
+    <InitialUnknown valueReference="164"/>
+    <InitialUnknown valueReference="165"/>
+    <InitialUnknown valueReference="166"/>
+    <InitialUnknown valueReference="167"/>
+    <InitialUnknown valueReference="168"/>
+    <InitialUnknown valueReference="169"/>
+    <InitialUnknown valueReference="170"/>
+    <InitialUnknown valueReference="171"/>
+    <InitialUnknown valueReference="172"/>
+    <InitialUnknown valueReference="173"/>
+    <InitialUnknown valueReference="174"/>
+    <InitialUnknown valueReference="175"/>
+    <InitialUnknown valueReference="176"/>
+    <InitialUnknown valueReference="177"/>
+    <InitialUnknown valueReference="178"/>
+    <InitialUnknown valueReference="179"/>
+    <InitialUnknown valueReference="180"/>
+    <InitialUnknown valueReference="181"/>
+    <InitialUnknown valueReference="182"/>
+    <InitialUnknown valueReference="183"/>
+    <InitialUnknown valueReference="184"/>
+    <InitialUnknown valueReference="185"/>
+    <InitialUnknown valueReference="186"/>
+    <InitialUnknown valueReference="187"/>
+    <InitialUnknown valueReference="188"/>
+    <InitialUnknown valueReference="189"/>
+    <InitialUnknown valueReference="190"/>
+    <InitialUnknown valueReference="191"/>
+    <InitialUnknown valueReference="192"/>
+    <InitialUnknown valueReference="193"/>
+    <InitialUnknown valueReference="194"/>
+    <InitialUnknown valueReference="195"/>
+    <InitialUnknown valueReference="196"/>
+    <InitialUnknown valueReference="197"/>
+    <InitialUnknown valueReference="198"/>
+    <InitialUnknown valueReference="199"/>
+    <InitialUnknown valueReference="200"/>
+    <InitialUnknown valueReference="201"/>
+    <InitialUnknown valueReference="202"/>
+    <InitialUnknown valueReference="203"/>
+    <InitialUnknown valueReference="204"/>
+    <InitialUnknown valueReference="205"/>
+    <InitialUnknown valueReference="206"/>
+    <InitialUnknown valueReference="207"/>
     <InitialUnknown valueReference="2000"/>
     <InitialUnknown valueReference="2001"/>
     <InitialUnknown valueReference="2002"/>

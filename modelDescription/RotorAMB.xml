@@ -139,106 +139,106 @@
     <Float64 name="gravity" valueReference="67" description="g: gravity along -y [m/s²]." causality="parameter" variability="fixed" unit="m/s2" min="0" max="100" start="9.80665"/>
     <Float64 name="solver.maxStep" valueReference="68" description="Largest internal substep out of contact [s] (the linear part is integrated exactly, so  this only bounds how late a contact onset is detected and the explicit AMB saturation)." causality="parameter" variability="fixed" unit="s" min="1e-7" max="0.0001" start="1e-5"/>
     <Float64 name="solver.contactStep" valueReference="69" description="Largest internal substep in contact [s] (implicit first-order-hold contact solve)." causality="parameter" variability="fixed" unit="s" min="1e-8" max="1e-5" start="1e-6"/>
-    <Float64 name="modal.x.coordinate[1]" valueReference="1000" description="Modal coordinate of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.x.coordinate[2]" valueReference="1001" description="Modal coordinate of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.x.coordinate[3]" valueReference="1002" description="Modal coordinate of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.x.coordinate[4]" valueReference="1003" description="Modal coordinate of mode 4 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.x.coordinate[5]" valueReference="1004" description="Modal coordinate of mode 5 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.x.coordinate[6]" valueReference="1005" description="Modal coordinate of mode 6 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.x.coordinate[7]" valueReference="1006" description="Modal coordinate of mode 7 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.x.coordinate[8]" valueReference="1007" description="Modal coordinate of mode 8 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.x.coordinate[9]" valueReference="1008" description="Modal coordinate of mode 9 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.x.coordinate[10]" valueReference="1009" description="Modal coordinate of mode 10 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.y.coordinate[1]" valueReference="1010" description="Modal coordinate of mode 1 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.y.coordinate[2]" valueReference="1011" description="Modal coordinate of mode 2 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.y.coordinate[3]" valueReference="1012" description="Modal coordinate of mode 3 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.y.coordinate[4]" valueReference="1013" description="Modal coordinate of mode 4 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.y.coordinate[5]" valueReference="1014" description="Modal coordinate of mode 5 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.y.coordinate[6]" valueReference="1015" description="Modal coordinate of mode 6 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.y.coordinate[7]" valueReference="1016" description="Modal coordinate of mode 7 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.y.coordinate[8]" valueReference="1017" description="Modal coordinate of mode 8 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.y.coordinate[9]" valueReference="1018" description="Modal coordinate of mode 9 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.y.coordinate[10]" valueReference="1019" description="Modal coordinate of mode 10 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
-    <Float64 name="modal.x.velocity[1]" valueReference="1020" description="Modal velocity of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.x.velocity[2]" valueReference="1021" description="Modal velocity of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.x.velocity[3]" valueReference="1022" description="Modal velocity of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.x.velocity[4]" valueReference="1023" description="Modal velocity of mode 4 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.x.velocity[5]" valueReference="1024" description="Modal velocity of mode 5 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.x.velocity[6]" valueReference="1025" description="Modal velocity of mode 6 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.x.velocity[7]" valueReference="1026" description="Modal velocity of mode 7 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.x.velocity[8]" valueReference="1027" description="Modal velocity of mode 8 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.x.velocity[9]" valueReference="1028" description="Modal velocity of mode 9 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.x.velocity[10]" valueReference="1029" description="Modal velocity of mode 10 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.y.velocity[1]" valueReference="1030" description="Modal velocity of mode 1 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.y.velocity[2]" valueReference="1031" description="Modal velocity of mode 2 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.y.velocity[3]" valueReference="1032" description="Modal velocity of mode 3 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.y.velocity[4]" valueReference="1033" description="Modal velocity of mode 4 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.y.velocity[5]" valueReference="1034" description="Modal velocity of mode 5 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.y.velocity[6]" valueReference="1035" description="Modal velocity of mode 6 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.y.velocity[7]" valueReference="1036" description="Modal velocity of mode 7 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.y.velocity[8]" valueReference="1037" description="Modal velocity of mode 8 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.y.velocity[9]" valueReference="1038" description="Modal velocity of mode 9 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="modal.y.velocity[10]" valueReference="1039" description="Modal velocity of mode 10 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
-    <Float64 name="ambA.integrator.x" valueReference="1040" description="Integral of the sensed rotor displacement at AMB A, x (PID integrator state)" causality="local" variability="continuous" unit="m.s" nominal="0.0032059201445938804"/>
-    <Float64 name="ambA.integrator.y" valueReference="1041" description="Integral of the sensed rotor displacement at AMB A, y (PID integrator state)" causality="local" variability="continuous" unit="m.s" nominal="0.0032059201445938804"/>
-    <Float64 name="ambB.integrator.x" valueReference="1042" description="Integral of the sensed rotor displacement at AMB B, x (PID integrator state)" causality="local" variability="continuous" unit="m.s" nominal="0.0032059201445938804"/>
-    <Float64 name="ambB.integrator.y" valueReference="1043" description="Integral of the sensed rotor displacement at AMB B, y (PID integrator state)" causality="local" variability="continuous" unit="m.s" nominal="0.0032059201445938804"/>
-    <Float64 name="ambA.command.x" valueReference="1044" description="PID force command of AMB A along x after the roll-off filter, before saturation" causality="local" variability="continuous" unit="N" nominal="32.059201445938804"/>
-    <Float64 name="ambA.command.y" valueReference="1045" description="PID force command of AMB A along y after the roll-off filter, before saturation" causality="local" variability="continuous" unit="N" nominal="32.059201445938804"/>
-    <Float64 name="ambB.command.x" valueReference="1046" description="PID force command of AMB B along x after the roll-off filter, before saturation" causality="local" variability="continuous" unit="N" nominal="32.059201445938804"/>
-    <Float64 name="ambB.command.y" valueReference="1047" description="PID force command of AMB B along y after the roll-off filter, before saturation" causality="local" variability="continuous" unit="N" nominal="32.059201445938804"/>
-    <Float64 name="spin.speed" valueReference="1048" description="Spin speed Ω (slowed by the friction drag torque)" causality="local" variability="continuous" unit="rad/s" nominal="500"/>
-    <Float64 name="spin.angle" valueReference="1049" description="Spin angle φ (phase of the unbalance)" causality="local" variability="continuous" unit="rad" nominal="1"/>
-    <Float64 name="der(modal.x.coordinate[1])" valueReference="2000" description="Time derivative of modal.x.coordinate[1]" causality="local" variability="continuous" derivative="1000"/>
-    <Float64 name="der(modal.x.coordinate[2])" valueReference="2001" description="Time derivative of modal.x.coordinate[2]" causality="local" variability="continuous" derivative="1001"/>
-    <Float64 name="der(modal.x.coordinate[3])" valueReference="2002" description="Time derivative of modal.x.coordinate[3]" causality="local" variability="continuous" derivative="1002"/>
-    <Float64 name="der(modal.x.coordinate[4])" valueReference="2003" description="Time derivative of modal.x.coordinate[4]" causality="local" variability="continuous" derivative="1003"/>
-    <Float64 name="der(modal.x.coordinate[5])" valueReference="2004" description="Time derivative of modal.x.coordinate[5]" causality="local" variability="continuous" derivative="1004"/>
-    <Float64 name="der(modal.x.coordinate[6])" valueReference="2005" description="Time derivative of modal.x.coordinate[6]" causality="local" variability="continuous" derivative="1005"/>
-    <Float64 name="der(modal.x.coordinate[7])" valueReference="2006" description="Time derivative of modal.x.coordinate[7]" causality="local" variability="continuous" derivative="1006"/>
-    <Float64 name="der(modal.x.coordinate[8])" valueReference="2007" description="Time derivative of modal.x.coordinate[8]" causality="local" variability="continuous" derivative="1007"/>
-    <Float64 name="der(modal.x.coordinate[9])" valueReference="2008" description="Time derivative of modal.x.coordinate[9]" causality="local" variability="continuous" derivative="1008"/>
-    <Float64 name="der(modal.x.coordinate[10])" valueReference="2009" description="Time derivative of modal.x.coordinate[10]" causality="local" variability="continuous" derivative="1009"/>
-    <Float64 name="der(modal.y.coordinate[1])" valueReference="2010" description="Time derivative of modal.y.coordinate[1]" causality="local" variability="continuous" derivative="1010"/>
-    <Float64 name="der(modal.y.coordinate[2])" valueReference="2011" description="Time derivative of modal.y.coordinate[2]" causality="local" variability="continuous" derivative="1011"/>
-    <Float64 name="der(modal.y.coordinate[3])" valueReference="2012" description="Time derivative of modal.y.coordinate[3]" causality="local" variability="continuous" derivative="1012"/>
-    <Float64 name="der(modal.y.coordinate[4])" valueReference="2013" description="Time derivative of modal.y.coordinate[4]" causality="local" variability="continuous" derivative="1013"/>
-    <Float64 name="der(modal.y.coordinate[5])" valueReference="2014" description="Time derivative of modal.y.coordinate[5]" causality="local" variability="continuous" derivative="1014"/>
-    <Float64 name="der(modal.y.coordinate[6])" valueReference="2015" description="Time derivative of modal.y.coordinate[6]" causality="local" variability="continuous" derivative="1015"/>
-    <Float64 name="der(modal.y.coordinate[7])" valueReference="2016" description="Time derivative of modal.y.coordinate[7]" causality="local" variability="continuous" derivative="1016"/>
-    <Float64 name="der(modal.y.coordinate[8])" valueReference="2017" description="Time derivative of modal.y.coordinate[8]" causality="local" variability="continuous" derivative="1017"/>
-    <Float64 name="der(modal.y.coordinate[9])" valueReference="2018" description="Time derivative of modal.y.coordinate[9]" causality="local" variability="continuous" derivative="1018"/>
-    <Float64 name="der(modal.y.coordinate[10])" valueReference="2019" description="Time derivative of modal.y.coordinate[10]" causality="local" variability="continuous" derivative="1019"/>
-    <Float64 name="der(modal.x.velocity[1])" valueReference="2020" description="Time derivative of modal.x.velocity[1]" causality="local" variability="continuous" derivative="1020"/>
-    <Float64 name="der(modal.x.velocity[2])" valueReference="2021" description="Time derivative of modal.x.velocity[2]" causality="local" variability="continuous" derivative="1021"/>
-    <Float64 name="der(modal.x.velocity[3])" valueReference="2022" description="Time derivative of modal.x.velocity[3]" causality="local" variability="continuous" derivative="1022"/>
-    <Float64 name="der(modal.x.velocity[4])" valueReference="2023" description="Time derivative of modal.x.velocity[4]" causality="local" variability="continuous" derivative="1023"/>
-    <Float64 name="der(modal.x.velocity[5])" valueReference="2024" description="Time derivative of modal.x.velocity[5]" causality="local" variability="continuous" derivative="1024"/>
-    <Float64 name="der(modal.x.velocity[6])" valueReference="2025" description="Time derivative of modal.x.velocity[6]" causality="local" variability="continuous" derivative="1025"/>
-    <Float64 name="der(modal.x.velocity[7])" valueReference="2026" description="Time derivative of modal.x.velocity[7]" causality="local" variability="continuous" derivative="1026"/>
-    <Float64 name="der(modal.x.velocity[8])" valueReference="2027" description="Time derivative of modal.x.velocity[8]" causality="local" variability="continuous" derivative="1027"/>
-    <Float64 name="der(modal.x.velocity[9])" valueReference="2028" description="Time derivative of modal.x.velocity[9]" causality="local" variability="continuous" derivative="1028"/>
-    <Float64 name="der(modal.x.velocity[10])" valueReference="2029" description="Time derivative of modal.x.velocity[10]" causality="local" variability="continuous" derivative="1029"/>
-    <Float64 name="der(modal.y.velocity[1])" valueReference="2030" description="Time derivative of modal.y.velocity[1]" causality="local" variability="continuous" derivative="1030"/>
-    <Float64 name="der(modal.y.velocity[2])" valueReference="2031" description="Time derivative of modal.y.velocity[2]" causality="local" variability="continuous" derivative="1031"/>
-    <Float64 name="der(modal.y.velocity[3])" valueReference="2032" description="Time derivative of modal.y.velocity[3]" causality="local" variability="continuous" derivative="1032"/>
-    <Float64 name="der(modal.y.velocity[4])" valueReference="2033" description="Time derivative of modal.y.velocity[4]" causality="local" variability="continuous" derivative="1033"/>
-    <Float64 name="der(modal.y.velocity[5])" valueReference="2034" description="Time derivative of modal.y.velocity[5]" causality="local" variability="continuous" derivative="1034"/>
-    <Float64 name="der(modal.y.velocity[6])" valueReference="2035" description="Time derivative of modal.y.velocity[6]" causality="local" variability="continuous" derivative="1035"/>
-    <Float64 name="der(modal.y.velocity[7])" valueReference="2036" description="Time derivative of modal.y.velocity[7]" causality="local" variability="continuous" derivative="1036"/>
-    <Float64 name="der(modal.y.velocity[8])" valueReference="2037" description="Time derivative of modal.y.velocity[8]" causality="local" variability="continuous" derivative="1037"/>
-    <Float64 name="der(modal.y.velocity[9])" valueReference="2038" description="Time derivative of modal.y.velocity[9]" causality="local" variability="continuous" derivative="1038"/>
-    <Float64 name="der(modal.y.velocity[10])" valueReference="2039" description="Time derivative of modal.y.velocity[10]" causality="local" variability="continuous" derivative="1039"/>
-    <Float64 name="der(ambA.integrator.x)" valueReference="2040" description="Time derivative of ambA.integrator.x" causality="local" variability="continuous" derivative="1040" unit="m"/>
-    <Float64 name="der(ambA.integrator.y)" valueReference="2041" description="Time derivative of ambA.integrator.y" causality="local" variability="continuous" derivative="1041" unit="m"/>
-    <Float64 name="der(ambB.integrator.x)" valueReference="2042" description="Time derivative of ambB.integrator.x" causality="local" variability="continuous" derivative="1042" unit="m"/>
-    <Float64 name="der(ambB.integrator.y)" valueReference="2043" description="Time derivative of ambB.integrator.y" causality="local" variability="continuous" derivative="1043" unit="m"/>
-    <Float64 name="der(ambA.command.x)" valueReference="2044" description="Time derivative of ambA.command.x" causality="local" variability="continuous" derivative="1044" unit="N/s"/>
-    <Float64 name="der(ambA.command.y)" valueReference="2045" description="Time derivative of ambA.command.y" causality="local" variability="continuous" derivative="1045" unit="N/s"/>
-    <Float64 name="der(ambB.command.x)" valueReference="2046" description="Time derivative of ambB.command.x" causality="local" variability="continuous" derivative="1046" unit="N/s"/>
-    <Float64 name="der(ambB.command.y)" valueReference="2047" description="Time derivative of ambB.command.y" causality="local" variability="continuous" derivative="1047" unit="N/s"/>
-    <Float64 name="der(spin.speed)" valueReference="2048" description="Time derivative of spin.speed" causality="local" variability="continuous" derivative="1048" unit="rad/s2"/>
-    <Float64 name="der(spin.angle)" valueReference="2049" description="Time derivative of spin.angle" causality="local" variability="continuous" derivative="1049" unit="rad/s"/>
+    <Float64 name="modal.x.coordinate[1]" valueReference="100" description="Modal coordinate of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[2]" valueReference="101" description="Modal coordinate of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[3]" valueReference="102" description="Modal coordinate of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[4]" valueReference="103" description="Modal coordinate of mode 4 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[5]" valueReference="104" description="Modal coordinate of mode 5 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[6]" valueReference="105" description="Modal coordinate of mode 6 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[7]" valueReference="106" description="Modal coordinate of mode 7 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[8]" valueReference="107" description="Modal coordinate of mode 8 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[9]" valueReference="108" description="Modal coordinate of mode 9 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.coordinate[10]" valueReference="109" description="Modal coordinate of mode 10 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[1]" valueReference="110" description="Modal coordinate of mode 1 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[2]" valueReference="111" description="Modal coordinate of mode 2 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[3]" valueReference="112" description="Modal coordinate of mode 3 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[4]" valueReference="113" description="Modal coordinate of mode 4 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[5]" valueReference="114" description="Modal coordinate of mode 5 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[6]" valueReference="115" description="Modal coordinate of mode 6 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[7]" valueReference="116" description="Modal coordinate of mode 7 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[8]" valueReference="117" description="Modal coordinate of mode 8 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[9]" valueReference="118" description="Modal coordinate of mode 9 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.y.coordinate[10]" valueReference="119" description="Modal coordinate of mode 10 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
+    <Float64 name="modal.x.velocity[1]" valueReference="120" description="Modal velocity of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[2]" valueReference="121" description="Modal velocity of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[3]" valueReference="122" description="Modal velocity of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[4]" valueReference="123" description="Modal velocity of mode 4 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[5]" valueReference="124" description="Modal velocity of mode 5 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[6]" valueReference="125" description="Modal velocity of mode 6 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[7]" valueReference="126" description="Modal velocity of mode 7 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[8]" valueReference="127" description="Modal velocity of mode 8 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[9]" valueReference="128" description="Modal velocity of mode 9 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.x.velocity[10]" valueReference="129" description="Modal velocity of mode 10 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[1]" valueReference="130" description="Modal velocity of mode 1 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[2]" valueReference="131" description="Modal velocity of mode 2 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[3]" valueReference="132" description="Modal velocity of mode 3 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[4]" valueReference="133" description="Modal velocity of mode 4 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[5]" valueReference="134" description="Modal velocity of mode 5 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[6]" valueReference="135" description="Modal velocity of mode 6 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[7]" valueReference="136" description="Modal velocity of mode 7 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[8]" valueReference="137" description="Modal velocity of mode 8 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[9]" valueReference="138" description="Modal velocity of mode 9 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="modal.y.velocity[10]" valueReference="139" description="Modal velocity of mode 10 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous" nominal="0.2532161189416614"/>
+    <Float64 name="ambA.integrator.x" valueReference="140" description="Integral of the sensed rotor displacement at AMB A, x (PID integrator state)" causality="local" variability="continuous" unit="m.s" nominal="0.0032059201445938804"/>
+    <Float64 name="ambA.integrator.y" valueReference="141" description="Integral of the sensed rotor displacement at AMB A, y (PID integrator state)" causality="local" variability="continuous" unit="m.s" nominal="0.0032059201445938804"/>
+    <Float64 name="ambB.integrator.x" valueReference="142" description="Integral of the sensed rotor displacement at AMB B, x (PID integrator state)" causality="local" variability="continuous" unit="m.s" nominal="0.0032059201445938804"/>
+    <Float64 name="ambB.integrator.y" valueReference="143" description="Integral of the sensed rotor displacement at AMB B, y (PID integrator state)" causality="local" variability="continuous" unit="m.s" nominal="0.0032059201445938804"/>
+    <Float64 name="ambA.command.x" valueReference="144" description="PID force command of AMB A along x after the roll-off filter, before saturation" causality="local" variability="continuous" unit="N" nominal="32.059201445938804"/>
+    <Float64 name="ambA.command.y" valueReference="145" description="PID force command of AMB A along y after the roll-off filter, before saturation" causality="local" variability="continuous" unit="N" nominal="32.059201445938804"/>
+    <Float64 name="ambB.command.x" valueReference="146" description="PID force command of AMB B along x after the roll-off filter, before saturation" causality="local" variability="continuous" unit="N" nominal="32.059201445938804"/>
+    <Float64 name="ambB.command.y" valueReference="147" description="PID force command of AMB B along y after the roll-off filter, before saturation" causality="local" variability="continuous" unit="N" nominal="32.059201445938804"/>
+    <Float64 name="spin.speed" valueReference="148" description="Spin speed Ω (slowed by the friction drag torque)" causality="local" variability="continuous" unit="rad/s" nominal="500"/>
+    <Float64 name="spin.angle" valueReference="149" description="Spin angle φ (phase of the unbalance)" causality="local" variability="continuous" unit="rad" nominal="1"/>
+    <Float64 name="der(modal.x.coordinate[1])" valueReference="2000" description="Time derivative of modal.x.coordinate[1]" causality="local" variability="continuous" derivative="100"/>
+    <Float64 name="der(modal.x.coordinate[2])" valueReference="2001" description="Time derivative of modal.x.coordinate[2]" causality="local" variability="continuous" derivative="101"/>
+    <Float64 name="der(modal.x.coordinate[3])" valueReference="2002" description="Time derivative of modal.x.coordinate[3]" causality="local" variability="continuous" derivative="102"/>
+    <Float64 name="der(modal.x.coordinate[4])" valueReference="2003" description="Time derivative of modal.x.coordinate[4]" causality="local" variability="continuous" derivative="103"/>
+    <Float64 name="der(modal.x.coordinate[5])" valueReference="2004" description="Time derivative of modal.x.coordinate[5]" causality="local" variability="continuous" derivative="104"/>
+    <Float64 name="der(modal.x.coordinate[6])" valueReference="2005" description="Time derivative of modal.x.coordinate[6]" causality="local" variability="continuous" derivative="105"/>
+    <Float64 name="der(modal.x.coordinate[7])" valueReference="2006" description="Time derivative of modal.x.coordinate[7]" causality="local" variability="continuous" derivative="106"/>
+    <Float64 name="der(modal.x.coordinate[8])" valueReference="2007" description="Time derivative of modal.x.coordinate[8]" causality="local" variability="continuous" derivative="107"/>
+    <Float64 name="der(modal.x.coordinate[9])" valueReference="2008" description="Time derivative of modal.x.coordinate[9]" causality="local" variability="continuous" derivative="108"/>
+    <Float64 name="der(modal.x.coordinate[10])" valueReference="2009" description="Time derivative of modal.x.coordinate[10]" causality="local" variability="continuous" derivative="109"/>
+    <Float64 name="der(modal.y.coordinate[1])" valueReference="2010" description="Time derivative of modal.y.coordinate[1]" causality="local" variability="continuous" derivative="110"/>
+    <Float64 name="der(modal.y.coordinate[2])" valueReference="2011" description="Time derivative of modal.y.coordinate[2]" causality="local" variability="continuous" derivative="111"/>
+    <Float64 name="der(modal.y.coordinate[3])" valueReference="2012" description="Time derivative of modal.y.coordinate[3]" causality="local" variability="continuous" derivative="112"/>
+    <Float64 name="der(modal.y.coordinate[4])" valueReference="2013" description="Time derivative of modal.y.coordinate[4]" causality="local" variability="continuous" derivative="113"/>
+    <Float64 name="der(modal.y.coordinate[5])" valueReference="2014" description="Time derivative of modal.y.coordinate[5]" causality="local" variability="continuous" derivative="114"/>
+    <Float64 name="der(modal.y.coordinate[6])" valueReference="2015" description="Time derivative of modal.y.coordinate[6]" causality="local" variability="continuous" derivative="115"/>
+    <Float64 name="der(modal.y.coordinate[7])" valueReference="2016" description="Time derivative of modal.y.coordinate[7]" causality="local" variability="continuous" derivative="116"/>
+    <Float64 name="der(modal.y.coordinate[8])" valueReference="2017" description="Time derivative of modal.y.coordinate[8]" causality="local" variability="continuous" derivative="117"/>
+    <Float64 name="der(modal.y.coordinate[9])" valueReference="2018" description="Time derivative of modal.y.coordinate[9]" causality="local" variability="continuous" derivative="118"/>
+    <Float64 name="der(modal.y.coordinate[10])" valueReference="2019" description="Time derivative of modal.y.coordinate[10]" causality="local" variability="continuous" derivative="119"/>
+    <Float64 name="der(modal.x.velocity[1])" valueReference="2020" description="Time derivative of modal.x.velocity[1]" causality="local" variability="continuous" derivative="120"/>
+    <Float64 name="der(modal.x.velocity[2])" valueReference="2021" description="Time derivative of modal.x.velocity[2]" causality="local" variability="continuous" derivative="121"/>
+    <Float64 name="der(modal.x.velocity[3])" valueReference="2022" description="Time derivative of modal.x.velocity[3]" causality="local" variability="continuous" derivative="122"/>
+    <Float64 name="der(modal.x.velocity[4])" valueReference="2023" description="Time derivative of modal.x.velocity[4]" causality="local" variability="continuous" derivative="123"/>
+    <Float64 name="der(modal.x.velocity[5])" valueReference="2024" description="Time derivative of modal.x.velocity[5]" causality="local" variability="continuous" derivative="124"/>
+    <Float64 name="der(modal.x.velocity[6])" valueReference="2025" description="Time derivative of modal.x.velocity[6]" causality="local" variability="continuous" derivative="125"/>
+    <Float64 name="der(modal.x.velocity[7])" valueReference="2026" description="Time derivative of modal.x.velocity[7]" causality="local" variability="continuous" derivative="126"/>
+    <Float64 name="der(modal.x.velocity[8])" valueReference="2027" description="Time derivative of modal.x.velocity[8]" causality="local" variability="continuous" derivative="127"/>
+    <Float64 name="der(modal.x.velocity[9])" valueReference="2028" description="Time derivative of modal.x.velocity[9]" causality="local" variability="continuous" derivative="128"/>
+    <Float64 name="der(modal.x.velocity[10])" valueReference="2029" description="Time derivative of modal.x.velocity[10]" causality="local" variability="continuous" derivative="129"/>
+    <Float64 name="der(modal.y.velocity[1])" valueReference="2030" description="Time derivative of modal.y.velocity[1]" causality="local" variability="continuous" derivative="130"/>
+    <Float64 name="der(modal.y.velocity[2])" valueReference="2031" description="Time derivative of modal.y.velocity[2]" causality="local" variability="continuous" derivative="131"/>
+    <Float64 name="der(modal.y.velocity[3])" valueReference="2032" description="Time derivative of modal.y.velocity[3]" causality="local" variability="continuous" derivative="132"/>
+    <Float64 name="der(modal.y.velocity[4])" valueReference="2033" description="Time derivative of modal.y.velocity[4]" causality="local" variability="continuous" derivative="133"/>
+    <Float64 name="der(modal.y.velocity[5])" valueReference="2034" description="Time derivative of modal.y.velocity[5]" causality="local" variability="continuous" derivative="134"/>
+    <Float64 name="der(modal.y.velocity[6])" valueReference="2035" description="Time derivative of modal.y.velocity[6]" causality="local" variability="continuous" derivative="135"/>
+    <Float64 name="der(modal.y.velocity[7])" valueReference="2036" description="Time derivative of modal.y.velocity[7]" causality="local" variability="continuous" derivative="136"/>
+    <Float64 name="der(modal.y.velocity[8])" valueReference="2037" description="Time derivative of modal.y.velocity[8]" causality="local" variability="continuous" derivative="137"/>
+    <Float64 name="der(modal.y.velocity[9])" valueReference="2038" description="Time derivative of modal.y.velocity[9]" causality="local" variability="continuous" derivative="138"/>
+    <Float64 name="der(modal.y.velocity[10])" valueReference="2039" description="Time derivative of modal.y.velocity[10]" causality="local" variability="continuous" derivative="139"/>
+    <Float64 name="der(ambA.integrator.x)" valueReference="2040" description="Time derivative of ambA.integrator.x" causality="local" variability="continuous" derivative="140" unit="m"/>
+    <Float64 name="der(ambA.integrator.y)" valueReference="2041" description="Time derivative of ambA.integrator.y" causality="local" variability="continuous" derivative="141" unit="m"/>
+    <Float64 name="der(ambB.integrator.x)" valueReference="2042" description="Time derivative of ambB.integrator.x" causality="local" variability="continuous" derivative="142" unit="m"/>
+    <Float64 name="der(ambB.integrator.y)" valueReference="2043" description="Time derivative of ambB.integrator.y" causality="local" variability="continuous" derivative="143" unit="m"/>
+    <Float64 name="der(ambA.command.x)" valueReference="2044" description="Time derivative of ambA.command.x" causality="local" variability="continuous" derivative="144" unit="N/s"/>
+    <Float64 name="der(ambA.command.y)" valueReference="2045" description="Time derivative of ambA.command.y" causality="local" variability="continuous" derivative="145" unit="N/s"/>
+    <Float64 name="der(ambB.command.x)" valueReference="2046" description="Time derivative of ambB.command.x" causality="local" variability="continuous" derivative="146" unit="N/s"/>
+    <Float64 name="der(ambB.command.y)" valueReference="2047" description="Time derivative of ambB.command.y" causality="local" variability="continuous" derivative="147" unit="N/s"/>
+    <Float64 name="der(spin.speed)" valueReference="2048" description="Time derivative of spin.speed" causality="local" variability="continuous" derivative="148" unit="rad/s2"/>
+    <Float64 name="der(spin.angle)" valueReference="2049" description="Time derivative of spin.angle" causality="local" variability="continuous" derivative="149" unit="rad/s"/>
     <Float64 name="auxBearingA.gap" valueReference="3000" description="Clearance minus the radial excursion of the rotor relative to auxiliary bearing A: zero at contact onset" causality="local" variability="continuous"/>
     <Float64 name="auxBearingB.gap" valueReference="3001" description="Clearance minus the radial excursion of the rotor relative to auxiliary bearing B: zero at contact onset" causality="local" variability="continuous"/>
   </ModelVariables>
@@ -359,56 +359,56 @@
     <InitialUnknown valueReference="39"/>
     <InitialUnknown valueReference="40"/>
     <InitialUnknown valueReference="41"/>
-    <InitialUnknown valueReference="1000"/>
-    <InitialUnknown valueReference="1001"/>
-    <InitialUnknown valueReference="1002"/>
-    <InitialUnknown valueReference="1003"/>
-    <InitialUnknown valueReference="1004"/>
-    <InitialUnknown valueReference="1005"/>
-    <InitialUnknown valueReference="1006"/>
-    <InitialUnknown valueReference="1007"/>
-    <InitialUnknown valueReference="1008"/>
-    <InitialUnknown valueReference="1009"/>
-    <InitialUnknown valueReference="1010"/>
-    <InitialUnknown valueReference="1011"/>
-    <InitialUnknown valueReference="1012"/>
-    <InitialUnknown valueReference="1013"/>
-    <InitialUnknown valueReference="1014"/>
-    <InitialUnknown valueReference="1015"/>
-    <InitialUnknown valueReference="1016"/>
-    <InitialUnknown valueReference="1017"/>
-    <InitialUnknown valueReference="1018"/>
-    <InitialUnknown valueReference="1019"/>
-    <InitialUnknown valueReference="1020"/>
-    <InitialUnknown valueReference="1021"/>
-    <InitialUnknown valueReference="1022"/>
-    <InitialUnknown valueReference="1023"/>
-    <InitialUnknown valueReference="1024"/>
-    <InitialUnknown valueReference="1025"/>
-    <InitialUnknown valueReference="1026"/>
-    <InitialUnknown valueReference="1027"/>
-    <InitialUnknown valueReference="1028"/>
-    <InitialUnknown valueReference="1029"/>
-    <InitialUnknown valueReference="1030"/>
-    <InitialUnknown valueReference="1031"/>
-    <InitialUnknown valueReference="1032"/>
-    <InitialUnknown valueReference="1033"/>
-    <InitialUnknown valueReference="1034"/>
-    <InitialUnknown valueReference="1035"/>
-    <InitialUnknown valueReference="1036"/>
-    <InitialUnknown valueReference="1037"/>
-    <InitialUnknown valueReference="1038"/>
-    <InitialUnknown valueReference="1039"/>
-    <InitialUnknown valueReference="1040"/>
-    <InitialUnknown valueReference="1041"/>
-    <InitialUnknown valueReference="1042"/>
-    <InitialUnknown valueReference="1043"/>
-    <InitialUnknown valueReference="1044"/>
-    <InitialUnknown valueReference="1045"/>
-    <InitialUnknown valueReference="1046"/>
-    <InitialUnknown valueReference="1047"/>
-    <InitialUnknown valueReference="1048"/>
-    <InitialUnknown valueReference="1049"/>
+    <InitialUnknown valueReference="100"/>
+    <InitialUnknown valueReference="101"/>
+    <InitialUnknown valueReference="102"/>
+    <InitialUnknown valueReference="103"/>
+    <InitialUnknown valueReference="104"/>
+    <InitialUnknown valueReference="105"/>
+    <InitialUnknown valueReference="106"/>
+    <InitialUnknown valueReference="107"/>
+    <InitialUnknown valueReference="108"/>
+    <InitialUnknown valueReference="109"/>
+    <InitialUnknown valueReference="110"/>
+    <InitialUnknown valueReference="111"/>
+    <InitialUnknown valueReference="112"/>
+    <InitialUnknown valueReference="113"/>
+    <InitialUnknown valueReference="114"/>
+    <InitialUnknown valueReference="115"/>
+    <InitialUnknown valueReference="116"/>
+    <InitialUnknown valueReference="117"/>
+    <InitialUnknown valueReference="118"/>
+    <InitialUnknown valueReference="119"/>
+    <InitialUnknown valueReference="120"/>
+    <InitialUnknown valueReference="121"/>
+    <InitialUnknown valueReference="122"/>
+    <InitialUnknown valueReference="123"/>
+    <InitialUnknown valueReference="124"/>
+    <InitialUnknown valueReference="125"/>
+    <InitialUnknown valueReference="126"/>
+    <InitialUnknown valueReference="127"/>
+    <InitialUnknown valueReference="128"/>
+    <InitialUnknown valueReference="129"/>
+    <InitialUnknown valueReference="130"/>
+    <InitialUnknown valueReference="131"/>
+    <InitialUnknown valueReference="132"/>
+    <InitialUnknown valueReference="133"/>
+    <InitialUnknown valueReference="134"/>
+    <InitialUnknown valueReference="135"/>
+    <InitialUnknown valueReference="136"/>
+    <InitialUnknown valueReference="137"/>
+    <InitialUnknown valueReference="138"/>
+    <InitialUnknown valueReference="139"/>
+    <InitialUnknown valueReference="140"/>
+    <InitialUnknown valueReference="141"/>
+    <InitialUnknown valueReference="142"/>
+    <InitialUnknown valueReference="143"/>
+    <InitialUnknown valueReference="144"/>
+    <InitialUnknown valueReference="145"/>
+    <InitialUnknown valueReference="146"/>
+    <InitialUnknown valueReference="147"/>
+    <InitialUnknown valueReference="148"/>
+    <InitialUnknown valueReference="149"/>
     <InitialUnknown valueReference="2000"/>
     <InitialUnknown valueReference="2001"/>
     <InitialUnknown valueReference="2002"/>

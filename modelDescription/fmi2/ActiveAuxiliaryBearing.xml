@@ -301,328 +301,328 @@
     <ScalarVariable name="endStop.stiffness" valueReference="74" description="stiffness k_h of the bearing/housing end-stop contact (0: no end stop)" causality="parameter" variability="fixed">
       <Real unit="N/m" min="0" max="1000000000000" start="1000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.stack.x" valueReference="1000" description="Piezo stack xNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.stack.x" valueReference="100" description="Piezo stack xNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous">
       <Real unit="m" nominal="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.stack.v" valueReference="1001" description="Piezo stack xNeg velocity" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.stack.v" valueReference="101" description="Piezo stack xNeg velocity" causality="local" variability="continuous">
       <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.y[0]" valueReference="1002" description="Line xNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.y[0]" valueReference="102" description="Line xNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.y[1]" valueReference="1003" description="Line xNeg, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.y[1]" valueReference="103" description="Line xNeg, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.y[2]" valueReference="1004" description="Line xNeg, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.y[2]" valueReference="104" description="Line xNeg, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.y[3]" valueReference="1005" description="Line xNeg, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.y[3]" valueReference="105" description="Line xNeg, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.y[4]" valueReference="1006" description="Line xNeg, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.y[4]" valueReference="106" description="Line xNeg, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.y[5]" valueReference="1007" description="Line xNeg, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.y[5]" valueReference="107" description="Line xNeg, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.y[6]" valueReference="1008" description="Line xNeg, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.y[6]" valueReference="108" description="Line xNeg, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.y[7]" valueReference="1009" description="Line xNeg, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.y[7]" valueReference="109" description="Line xNeg, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.y[8]" valueReference="1010" description="Line xNeg, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.y[8]" valueReference="110" description="Line xNeg, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.y[9]" valueReference="1011" description="Line xNeg, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.y[9]" valueReference="111" description="Line xNeg, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.y[10]" valueReference="1012" description="Line xNeg, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.y[10]" valueReference="112" description="Line xNeg, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.q[0]" valueReference="1013" description="Line xNeg, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.q[0]" valueReference="113" description="Line xNeg, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.q[1]" valueReference="1014" description="Line xNeg, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.q[1]" valueReference="114" description="Line xNeg, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.q[2]" valueReference="1015" description="Line xNeg, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.q[2]" valueReference="115" description="Line xNeg, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.q[3]" valueReference="1016" description="Line xNeg, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.q[3]" valueReference="116" description="Line xNeg, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.q[4]" valueReference="1017" description="Line xNeg, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.q[4]" valueReference="117" description="Line xNeg, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.q[5]" valueReference="1018" description="Line xNeg, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.q[5]" valueReference="118" description="Line xNeg, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.q[6]" valueReference="1019" description="Line xNeg, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.q[6]" valueReference="119" description="Line xNeg, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.q[7]" valueReference="1020" description="Line xNeg, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.q[7]" valueReference="120" description="Line xNeg, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.q[8]" valueReference="1021" description="Line xNeg, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.q[8]" valueReference="121" description="Line xNeg, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.line.q[9]" valueReference="1022" description="Line xNeg, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.line.q[9]" valueReference="122" description="Line xNeg, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.plug.x" valueReference="1023" description="Plug xNeg displacement x_p from rest, positive out of its line" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.plug.x" valueReference="123" description="Plug xNeg displacement x_p from rest, positive out of its line" causality="local" variability="continuous">
       <Real unit="m" nominal="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xNeg.plug.v" valueReference="1024" description="Plug xNeg velocity" causality="local" variability="continuous">
+    <ScalarVariable name="state.xNeg.plug.v" valueReference="124" description="Plug xNeg velocity" causality="local" variability="continuous">
       <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.x.bearing.x" valueReference="1025" description="Bearing displacement along x from its centred rest position" causality="local" variability="continuous">
+    <ScalarVariable name="state.x.bearing.x" valueReference="125" description="Bearing displacement along x from its centred rest position" causality="local" variability="continuous">
       <Real unit="m" nominal="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="state.x.bearing.v" valueReference="1026" description="Bearing velocity along x" causality="local" variability="continuous">
+    <ScalarVariable name="state.x.bearing.v" valueReference="126" description="Bearing velocity along x" causality="local" variability="continuous">
       <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.plug.x" valueReference="1027" description="Plug xPos displacement x_p from rest, positive out of its line" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.plug.x" valueReference="127" description="Plug xPos displacement x_p from rest, positive out of its line" causality="local" variability="continuous">
       <Real unit="m" nominal="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.plug.v" valueReference="1028" description="Plug xPos velocity" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.plug.v" valueReference="128" description="Plug xPos velocity" causality="local" variability="continuous">
       <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.y[0]" valueReference="1029" description="Line xPos, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.y[0]" valueReference="129" description="Line xPos, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.y[1]" valueReference="1030" description="Line xPos, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.y[1]" valueReference="130" description="Line xPos, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.y[2]" valueReference="1031" description="Line xPos, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.y[2]" valueReference="131" description="Line xPos, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.y[3]" valueReference="1032" description="Line xPos, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.y[3]" valueReference="132" description="Line xPos, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.y[4]" valueReference="1033" description="Line xPos, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.y[4]" valueReference="133" description="Line xPos, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.y[5]" valueReference="1034" description="Line xPos, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.y[5]" valueReference="134" description="Line xPos, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.y[6]" valueReference="1035" description="Line xPos, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.y[6]" valueReference="135" description="Line xPos, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.y[7]" valueReference="1036" description="Line xPos, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.y[7]" valueReference="136" description="Line xPos, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.y[8]" valueReference="1037" description="Line xPos, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.y[8]" valueReference="137" description="Line xPos, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.y[9]" valueReference="1038" description="Line xPos, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.y[9]" valueReference="138" description="Line xPos, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.y[10]" valueReference="1039" description="Line xPos, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.y[10]" valueReference="139" description="Line xPos, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.q[0]" valueReference="1040" description="Line xPos, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.q[0]" valueReference="140" description="Line xPos, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.q[1]" valueReference="1041" description="Line xPos, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.q[1]" valueReference="141" description="Line xPos, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.q[2]" valueReference="1042" description="Line xPos, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.q[2]" valueReference="142" description="Line xPos, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.q[3]" valueReference="1043" description="Line xPos, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.q[3]" valueReference="143" description="Line xPos, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.q[4]" valueReference="1044" description="Line xPos, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.q[4]" valueReference="144" description="Line xPos, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.q[5]" valueReference="1045" description="Line xPos, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.q[5]" valueReference="145" description="Line xPos, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.q[6]" valueReference="1046" description="Line xPos, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.q[6]" valueReference="146" description="Line xPos, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.q[7]" valueReference="1047" description="Line xPos, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.q[7]" valueReference="147" description="Line xPos, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.q[8]" valueReference="1048" description="Line xPos, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.q[8]" valueReference="148" description="Line xPos, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.line.q[9]" valueReference="1049" description="Line xPos, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.line.q[9]" valueReference="149" description="Line xPos, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.stack.x" valueReference="1050" description="Piezo stack xPos displacement x_a from rest, positive into its line" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.stack.x" valueReference="150" description="Piezo stack xPos displacement x_a from rest, positive into its line" causality="local" variability="continuous">
       <Real unit="m" nominal="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="state.xPos.stack.v" valueReference="1051" description="Piezo stack xPos velocity" causality="local" variability="continuous">
+    <ScalarVariable name="state.xPos.stack.v" valueReference="151" description="Piezo stack xPos velocity" causality="local" variability="continuous">
       <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.x.controller.z" valueReference="1052" description="Controller state z of axis x: the PIDs&apos; integral of x_b [m.s], the contact-force laws&apos; low-passed x_b [m] (docs/control.md)" causality="local" variability="continuous">
+    <ScalarVariable name="state.x.controller.z" valueReference="152" description="Controller state z of axis x: the PIDs&apos; integral of x_b [m.s], the contact-force laws&apos; low-passed x_b [m] (docs/control.md)" causality="local" variability="continuous">
       <Real nominal="1e-9"/>
     </ScalarVariable>
-    <ScalarVariable name="state.x.controller.w" valueReference="1053" description="Controller state w of axis x: the PIDs&apos; derivative filter of x_b [m], the contact-force laws&apos; filtered contact force [N] (docs/control.md)" causality="local" variability="continuous">
+    <ScalarVariable name="state.x.controller.w" valueReference="153" description="Controller state w of axis x: the PIDs&apos; derivative filter of x_b [m], the contact-force laws&apos; filtered contact force [N] (docs/control.md)" causality="local" variability="continuous">
       <Real nominal="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.stack.x" valueReference="1054" description="Piezo stack yNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.stack.x" valueReference="154" description="Piezo stack yNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous">
       <Real unit="m" nominal="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.stack.v" valueReference="1055" description="Piezo stack yNeg velocity" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.stack.v" valueReference="155" description="Piezo stack yNeg velocity" causality="local" variability="continuous">
       <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.y[0]" valueReference="1056" description="Line yNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.y[0]" valueReference="156" description="Line yNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.y[1]" valueReference="1057" description="Line yNeg, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.y[1]" valueReference="157" description="Line yNeg, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.y[2]" valueReference="1058" description="Line yNeg, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.y[2]" valueReference="158" description="Line yNeg, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.y[3]" valueReference="1059" description="Line yNeg, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.y[3]" valueReference="159" description="Line yNeg, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.y[4]" valueReference="1060" description="Line yNeg, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.y[4]" valueReference="160" description="Line yNeg, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.y[5]" valueReference="1061" description="Line yNeg, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.y[5]" valueReference="161" description="Line yNeg, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.y[6]" valueReference="1062" description="Line yNeg, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.y[6]" valueReference="162" description="Line yNeg, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.y[7]" valueReference="1063" description="Line yNeg, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.y[7]" valueReference="163" description="Line yNeg, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.y[8]" valueReference="1064" description="Line yNeg, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.y[8]" valueReference="164" description="Line yNeg, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.y[9]" valueReference="1065" description="Line yNeg, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.y[9]" valueReference="165" description="Line yNeg, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.y[10]" valueReference="1066" description="Line yNeg, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.y[10]" valueReference="166" description="Line yNeg, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.q[0]" valueReference="1067" description="Line yNeg, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.q[0]" valueReference="167" description="Line yNeg, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.q[1]" valueReference="1068" description="Line yNeg, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.q[1]" valueReference="168" description="Line yNeg, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.q[2]" valueReference="1069" description="Line yNeg, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.q[2]" valueReference="169" description="Line yNeg, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.q[3]" valueReference="1070" description="Line yNeg, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.q[3]" valueReference="170" description="Line yNeg, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.q[4]" valueReference="1071" description="Line yNeg, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.q[4]" valueReference="171" description="Line yNeg, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.q[5]" valueReference="1072" description="Line yNeg, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.q[5]" valueReference="172" description="Line yNeg, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.q[6]" valueReference="1073" description="Line yNeg, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.q[6]" valueReference="173" description="Line yNeg, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.q[7]" valueReference="1074" description="Line yNeg, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.q[7]" valueReference="174" description="Line yNeg, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.q[8]" valueReference="1075" description="Line yNeg, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.q[8]" valueReference="175" description="Line yNeg, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.line.q[9]" valueReference="1076" description="Line yNeg, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.line.q[9]" valueReference="176" description="Line yNeg, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.plug.x" valueReference="1077" description="Plug yNeg displacement x_p from rest, positive out of its line" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.plug.x" valueReference="177" description="Plug yNeg displacement x_p from rest, positive out of its line" causality="local" variability="continuous">
       <Real unit="m" nominal="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yNeg.plug.v" valueReference="1078" description="Plug yNeg velocity" causality="local" variability="continuous">
+    <ScalarVariable name="state.yNeg.plug.v" valueReference="178" description="Plug yNeg velocity" causality="local" variability="continuous">
       <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.y.bearing.x" valueReference="1079" description="Bearing displacement along y from its centred rest position" causality="local" variability="continuous">
+    <ScalarVariable name="state.y.bearing.x" valueReference="179" description="Bearing displacement along y from its centred rest position" causality="local" variability="continuous">
       <Real unit="m" nominal="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="state.y.bearing.v" valueReference="1080" description="Bearing velocity along y" causality="local" variability="continuous">
+    <ScalarVariable name="state.y.bearing.v" valueReference="180" description="Bearing velocity along y" causality="local" variability="continuous">
       <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.plug.x" valueReference="1081" description="Plug yPos displacement x_p from rest, positive out of its line" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.plug.x" valueReference="181" description="Plug yPos displacement x_p from rest, positive out of its line" causality="local" variability="continuous">
       <Real unit="m" nominal="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.plug.v" valueReference="1082" description="Plug yPos velocity" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.plug.v" valueReference="182" description="Plug yPos velocity" causality="local" variability="continuous">
       <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.y[0]" valueReference="1083" description="Line yPos, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.y[0]" valueReference="183" description="Line yPos, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.y[1]" valueReference="1084" description="Line yPos, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.y[1]" valueReference="184" description="Line yPos, node 1 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.y[2]" valueReference="1085" description="Line yPos, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.y[2]" valueReference="185" description="Line yPos, node 2 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.y[3]" valueReference="1086" description="Line yPos, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.y[3]" valueReference="186" description="Line yPos, node 3 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.y[4]" valueReference="1087" description="Line yPos, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.y[4]" valueReference="187" description="Line yPos, node 4 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.y[5]" valueReference="1088" description="Line yPos, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.y[5]" valueReference="188" description="Line yPos, node 5 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.y[6]" valueReference="1089" description="Line yPos, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.y[6]" valueReference="189" description="Line yPos, node 6 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.y[7]" valueReference="1090" description="Line yPos, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.y[7]" valueReference="190" description="Line yPos, node 7 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.y[8]" valueReference="1091" description="Line yPos, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.y[8]" valueReference="191" description="Line yPos, node 8 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.y[9]" valueReference="1092" description="Line yPos, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.y[9]" valueReference="192" description="Line yPos, node 9 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.y[10]" valueReference="1093" description="Line yPos, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.y[10]" valueReference="193" description="Line yPos, node 10 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous">
       <Real unit="Pa" nominal="1000000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.q[0]" valueReference="1094" description="Line yPos, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.q[0]" valueReference="194" description="Line yPos, branch 0 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.q[1]" valueReference="1095" description="Line yPos, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.q[1]" valueReference="195" description="Line yPos, branch 1 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.q[2]" valueReference="1096" description="Line yPos, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.q[2]" valueReference="196" description="Line yPos, branch 2 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.q[3]" valueReference="1097" description="Line yPos, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.q[3]" valueReference="197" description="Line yPos, branch 3 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.q[4]" valueReference="1098" description="Line yPos, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.q[4]" valueReference="198" description="Line yPos, branch 4 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.q[5]" valueReference="1099" description="Line yPos, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.q[5]" valueReference="199" description="Line yPos, branch 5 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.q[6]" valueReference="1100" description="Line yPos, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.q[6]" valueReference="200" description="Line yPos, branch 6 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.q[7]" valueReference="1101" description="Line yPos, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.q[7]" valueReference="201" description="Line yPos, branch 7 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.q[8]" valueReference="1102" description="Line yPos, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.q[8]" valueReference="202" description="Line yPos, branch 8 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.line.q[9]" valueReference="1103" description="Line yPos, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.line.q[9]" valueReference="203" description="Line yPos, branch 9 from the stack: flow towards the bearing" causality="local" variability="continuous">
       <Real unit="m3/s" nominal="1.5393804002589986e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.stack.x" valueReference="1104" description="Piezo stack yPos displacement x_a from rest, positive into its line" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.stack.x" valueReference="204" description="Piezo stack yPos displacement x_a from rest, positive into its line" causality="local" variability="continuous">
       <Real unit="m" nominal="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="state.yPos.stack.v" valueReference="1105" description="Piezo stack yPos velocity" causality="local" variability="continuous">
+    <ScalarVariable name="state.yPos.stack.v" valueReference="205" description="Piezo stack yPos velocity" causality="local" variability="continuous">
       <Real unit="m/s" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.y.controller.z" valueReference="1106" description="Controller state z of axis y: the PIDs&apos; integral of x_b [m.s], the contact-force laws&apos; low-passed x_b [m] (docs/control.md)" causality="local" variability="continuous">
+    <ScalarVariable name="state.y.controller.z" valueReference="206" description="Controller state z of axis y: the PIDs&apos; integral of x_b [m.s], the contact-force laws&apos; low-passed x_b [m] (docs/control.md)" causality="local" variability="continuous">
       <Real nominal="1e-9"/>
     </ScalarVariable>
-    <ScalarVariable name="state.y.controller.w" valueReference="1107" description="Controller state w of axis y: the PIDs&apos; derivative filter of x_b [m], the contact-force laws&apos; filtered contact force [N] (docs/control.md)" causality="local" variability="continuous">
+    <ScalarVariable name="state.y.controller.w" valueReference="207" description="Controller state w of axis y: the PIDs&apos; derivative filter of x_b [m], the contact-force laws&apos; filtered contact force [N] (docs/control.md)" causality="local" variability="continuous">
       <Real nominal="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.xNeg.stack.x)" valueReference="2000" description="Time derivative of state.xNeg.stack.x" causality="local" variability="continuous">

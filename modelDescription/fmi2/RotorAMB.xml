@@ -276,154 +276,154 @@
     <ScalarVariable name="solver.contactStep" valueReference="69" description="Largest internal substep in contact [s] (implicit first-order-hold contact solve)." causality="parameter" variability="fixed">
       <Real unit="s" min="1e-8" max="1e-5" start="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.coordinate[1]" valueReference="1000" description="Modal coordinate of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.coordinate[1]" valueReference="100" description="Modal coordinate of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.coordinate[2]" valueReference="1001" description="Modal coordinate of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.coordinate[2]" valueReference="101" description="Modal coordinate of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.coordinate[3]" valueReference="1002" description="Modal coordinate of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.coordinate[3]" valueReference="102" description="Modal coordinate of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.coordinate[4]" valueReference="1003" description="Modal coordinate of mode 4 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.coordinate[4]" valueReference="103" description="Modal coordinate of mode 4 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.coordinate[5]" valueReference="1004" description="Modal coordinate of mode 5 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.coordinate[5]" valueReference="104" description="Modal coordinate of mode 5 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.coordinate[6]" valueReference="1005" description="Modal coordinate of mode 6 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.coordinate[6]" valueReference="105" description="Modal coordinate of mode 6 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.coordinate[7]" valueReference="1006" description="Modal coordinate of mode 7 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.coordinate[7]" valueReference="106" description="Modal coordinate of mode 7 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.coordinate[8]" valueReference="1007" description="Modal coordinate of mode 8 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.coordinate[8]" valueReference="107" description="Modal coordinate of mode 8 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.coordinate[9]" valueReference="1008" description="Modal coordinate of mode 9 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.coordinate[9]" valueReference="108" description="Modal coordinate of mode 9 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.coordinate[10]" valueReference="1009" description="Modal coordinate of mode 10 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.coordinate[10]" valueReference="109" description="Modal coordinate of mode 10 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.coordinate[1]" valueReference="1010" description="Modal coordinate of mode 1 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.coordinate[1]" valueReference="110" description="Modal coordinate of mode 1 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.coordinate[2]" valueReference="1011" description="Modal coordinate of mode 2 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.coordinate[2]" valueReference="111" description="Modal coordinate of mode 2 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.coordinate[3]" valueReference="1012" description="Modal coordinate of mode 3 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.coordinate[3]" valueReference="112" description="Modal coordinate of mode 3 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.coordinate[4]" valueReference="1013" description="Modal coordinate of mode 4 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.coordinate[4]" valueReference="113" description="Modal coordinate of mode 4 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.coordinate[5]" valueReference="1014" description="Modal coordinate of mode 5 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.coordinate[5]" valueReference="114" description="Modal coordinate of mode 5 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.coordinate[6]" valueReference="1015" description="Modal coordinate of mode 6 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.coordinate[6]" valueReference="115" description="Modal coordinate of mode 6 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.coordinate[7]" valueReference="1016" description="Modal coordinate of mode 7 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.coordinate[7]" valueReference="116" description="Modal coordinate of mode 7 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.coordinate[8]" valueReference="1017" description="Modal coordinate of mode 8 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.coordinate[8]" valueReference="117" description="Modal coordinate of mode 8 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.coordinate[9]" valueReference="1018" description="Modal coordinate of mode 9 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.coordinate[9]" valueReference="118" description="Modal coordinate of mode 9 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.coordinate[10]" valueReference="1019" description="Modal coordinate of mode 10 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.coordinate[10]" valueReference="119" description="Modal coordinate of mode 10 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.velocity[1]" valueReference="1020" description="Modal velocity of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.velocity[1]" valueReference="120" description="Modal velocity of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.velocity[2]" valueReference="1021" description="Modal velocity of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.velocity[2]" valueReference="121" description="Modal velocity of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.velocity[3]" valueReference="1022" description="Modal velocity of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.velocity[3]" valueReference="122" description="Modal velocity of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.velocity[4]" valueReference="1023" description="Modal velocity of mode 4 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.velocity[4]" valueReference="123" description="Modal velocity of mode 4 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.velocity[5]" valueReference="1024" description="Modal velocity of mode 5 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.velocity[5]" valueReference="124" description="Modal velocity of mode 5 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.velocity[6]" valueReference="1025" description="Modal velocity of mode 6 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.velocity[6]" valueReference="125" description="Modal velocity of mode 6 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.velocity[7]" valueReference="1026" description="Modal velocity of mode 7 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.velocity[7]" valueReference="126" description="Modal velocity of mode 7 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.velocity[8]" valueReference="1027" description="Modal velocity of mode 8 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.velocity[8]" valueReference="127" description="Modal velocity of mode 8 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.velocity[9]" valueReference="1028" description="Modal velocity of mode 9 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.velocity[9]" valueReference="128" description="Modal velocity of mode 9 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.x.velocity[10]" valueReference="1029" description="Modal velocity of mode 10 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.x.velocity[10]" valueReference="129" description="Modal velocity of mode 10 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.velocity[1]" valueReference="1030" description="Modal velocity of mode 1 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.velocity[1]" valueReference="130" description="Modal velocity of mode 1 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.velocity[2]" valueReference="1031" description="Modal velocity of mode 2 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.velocity[2]" valueReference="131" description="Modal velocity of mode 2 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.velocity[3]" valueReference="1032" description="Modal velocity of mode 3 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.velocity[3]" valueReference="132" description="Modal velocity of mode 3 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.velocity[4]" valueReference="1033" description="Modal velocity of mode 4 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.velocity[4]" valueReference="133" description="Modal velocity of mode 4 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.velocity[5]" valueReference="1034" description="Modal velocity of mode 5 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.velocity[5]" valueReference="134" description="Modal velocity of mode 5 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.velocity[6]" valueReference="1035" description="Modal velocity of mode 6 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.velocity[6]" valueReference="135" description="Modal velocity of mode 6 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.velocity[7]" valueReference="1036" description="Modal velocity of mode 7 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.velocity[7]" valueReference="136" description="Modal velocity of mode 7 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.velocity[8]" valueReference="1037" description="Modal velocity of mode 8 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.velocity[8]" valueReference="137" description="Modal velocity of mode 8 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.velocity[9]" valueReference="1038" description="Modal velocity of mode 9 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.velocity[9]" valueReference="138" description="Modal velocity of mode 9 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="modal.y.velocity[10]" valueReference="1039" description="Modal velocity of mode 10 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
+    <ScalarVariable name="modal.y.velocity[10]" valueReference="139" description="Modal velocity of mode 10 in the y plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)/s]" causality="local" variability="continuous">
       <Real nominal="0.2532161189416614"/>
     </ScalarVariable>
-    <ScalarVariable name="ambA.integrator.x" valueReference="1040" description="Integral of the sensed rotor displacement at AMB A, x (PID integrator state)" causality="local" variability="continuous">
+    <ScalarVariable name="ambA.integrator.x" valueReference="140" description="Integral of the sensed rotor displacement at AMB A, x (PID integrator state)" causality="local" variability="continuous">
       <Real unit="m.s" nominal="0.0032059201445938804"/>
     </ScalarVariable>
-    <ScalarVariable name="ambA.integrator.y" valueReference="1041" description="Integral of the sensed rotor displacement at AMB A, y (PID integrator state)" causality="local" variability="continuous">
+    <ScalarVariable name="ambA.integrator.y" valueReference="141" description="Integral of the sensed rotor displacement at AMB A, y (PID integrator state)" causality="local" variability="continuous">
       <Real unit="m.s" nominal="0.0032059201445938804"/>
     </ScalarVariable>
-    <ScalarVariable name="ambB.integrator.x" valueReference="1042" description="Integral of the sensed rotor displacement at AMB B, x (PID integrator state)" causality="local" variability="continuous">
+    <ScalarVariable name="ambB.integrator.x" valueReference="142" description="Integral of the sensed rotor displacement at AMB B, x (PID integrator state)" causality="local" variability="continuous">
       <Real unit="m.s" nominal="0.0032059201445938804"/>
     </ScalarVariable>
-    <ScalarVariable name="ambB.integrator.y" valueReference="1043" description="Integral of the sensed rotor displacement at AMB B, y (PID integrator state)" causality="local" variability="continuous">
+    <ScalarVariable name="ambB.integrator.y" valueReference="143" description="Integral of the sensed rotor displacement at AMB B, y (PID integrator state)" causality="local" variability="continuous">
       <Real unit="m.s" nominal="0.0032059201445938804"/>
     </ScalarVariable>
-    <ScalarVariable name="ambA.command.x" valueReference="1044" description="PID force command of AMB A along x after the roll-off filter, before saturation" causality="local" variability="continuous">
+    <ScalarVariable name="ambA.command.x" valueReference="144" description="PID force command of AMB A along x after the roll-off filter, before saturation" causality="local" variability="continuous">
       <Real unit="N" nominal="32.059201445938804"/>
     </ScalarVariable>
-    <ScalarVariable name="ambA.command.y" valueReference="1045" description="PID force command of AMB A along y after the roll-off filter, before saturation" causality="local" variability="continuous">
+    <ScalarVariable name="ambA.command.y" valueReference="145" description="PID force command of AMB A along y after the roll-off filter, before saturation" causality="local" variability="continuous">
       <Real unit="N" nominal="32.059201445938804"/>
     </ScalarVariable>
-    <ScalarVariable name="ambB.command.x" valueReference="1046" description="PID force command of AMB B along x after the roll-off filter, before saturation" causality="local" variability="continuous">
+    <ScalarVariable name="ambB.command.x" valueReference="146" description="PID force command of AMB B along x after the roll-off filter, before saturation" causality="local" variability="continuous">
       <Real unit="N" nominal="32.059201445938804"/>
     </ScalarVariable>
-    <ScalarVariable name="ambB.command.y" valueReference="1047" description="PID force command of AMB B along y after the roll-off filter, before saturation" causality="local" variability="continuous">
+    <ScalarVariable name="ambB.command.y" valueReference="147" description="PID force command of AMB B along y after the roll-off filter, before saturation" causality="local" variability="continuous">
       <Real unit="N" nominal="32.059201445938804"/>
     </ScalarVariable>
-    <ScalarVariable name="spin.speed" valueReference="1048" description="Spin speed Ω (slowed by the friction drag torque)" causality="local" variability="continuous">
+    <ScalarVariable name="spin.speed" valueReference="148" description="Spin speed Ω (slowed by the friction drag torque)" causality="local" variability="continuous">
       <Real unit="rad/s" nominal="500"/>
     </ScalarVariable>
-    <ScalarVariable name="spin.angle" valueReference="1049" description="Spin angle φ (phase of the unbalance)" causality="local" variability="continuous">
+    <ScalarVariable name="spin.angle" valueReference="149" description="Spin angle φ (phase of the unbalance)" causality="local" variability="continuous">
       <Real unit="rad" nominal="1"/>
     </ScalarVariable>
     <ScalarVariable name="der(modal.x.coordinate[1])" valueReference="2000" description="Time derivative of modal.x.coordinate[1]" causality="local" variability="continuous">

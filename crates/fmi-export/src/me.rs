@@ -162,6 +162,19 @@ pub fn check_model_exchange<M: crate::Model>() -> Result<(), String> {
     if me.n_states() == 0 {
         return Err("Model Exchange declares no continuous state".into());
     }
+    // OMSimulator's FMI 3.0 components (b3cd4589 and its successors) take the `derivative`
+    // attribute, a state's value reference, for a 1-based position in ModelVariables and write
+    // there: a state value reference beyond the variable count corrupted its heap. States kept
+    // below it are read as some variable's position, which that tool tolerates.
+    let n_variables = 1 + M::variables().len() + 2 * me.n_states() + me.n_indicators();
+    let last_state = me.state_vr as usize + me.n_states();
+    if last_state > n_variables {
+        return Err(format!(
+            "state value references up to {} exceed the {n_variables} variables of the \
+             description; start the states lower",
+            last_state - 1
+        ));
+    }
     let ranges = me.ranges();
     for (i, &(a, b)) in ranges.iter().enumerate() {
         if (a..b).contains(&crate::variables::TIME_VR) {

@@ -72,7 +72,7 @@ fn declaration() -> &'static ModelExchange {
                 name: "floor".into(),
                 description: "height above the floor".into(),
             }],
-            [1000, 2000, 3000],
+            [3, 20, 30],
             false,
         )
     })
@@ -228,8 +228,7 @@ fn an_importer_loop_finds_the_analytic_bounce_times() {
     assert_eq!(i.model().bounces, 2);
     // The states read as variables are the same numbers.
     let mut by_vr = [0.0; 4];
-    i.get_float64(&[1000, 1001, 2001, 3000], &mut by_vr)
-        .unwrap();
+    i.get_float64(&[3, 4, 21, 30], &mut by_vr).unwrap();
     i.get_continuous_states(&mut x).unwrap();
     assert_eq!(&by_vr[..2], &x);
     assert_eq!(by_vr[2], -G);
@@ -289,16 +288,13 @@ fn misuse_of_the_model_exchange_calls_is_refused_and_changes_nothing() {
     assert!(i.set_time(f64::NAN).is_err());
     assert!(i.set_time(-1.0).is_err());
     // Through the variables: a state is settable here, a derivative or an indicator never.
-    assert!(i.set_float64(&[2000], &[1.0]).is_err());
-    assert!(i.set_float64(&[3000], &[1.0]).is_err());
-    assert!(i.set_float64(&[1000, 1001], &[0.5, f64::NAN]).is_err());
-    assert!(
-        i.set_float64(&[1000, 1], &[0.5, 3.0]).is_err(),
-        "h0 is fixed"
-    );
-    assert!(i.get_int32(&[1000], &mut [0]).is_err());
+    assert!(i.set_float64(&[20], &[1.0]).is_err());
+    assert!(i.set_float64(&[30], &[1.0]).is_err());
+    assert!(i.set_float64(&[3, 4], &[0.5, f64::NAN]).is_err());
+    assert!(i.set_float64(&[3, 1], &[0.5, 3.0]).is_err(), "h0 is fixed");
+    assert!(i.get_int32(&[3], &mut [0]).is_err());
     assert_eq!(before, *i.model());
-    i.set_float64(&[1001], &[-2.0]).unwrap();
+    i.set_float64(&[4], &[-2.0]).unwrap();
     assert_eq!(i.model().v, -2.0);
 }
 
@@ -315,7 +311,7 @@ fn a_co_simulation_instance_refuses_model_exchange_calls_and_states_cross_no_int
     assert!(cs.get_derivatives(&mut [0.0; 2]).is_err());
     // A Co-Simulation importer may still read the states as variables.
     let mut x = [0.0; 2];
-    cs.get_float64(&[1000, 2001], &mut x).unwrap();
+    cs.get_float64(&[3, 21], &mut x).unwrap();
     assert_eq!(x, [0.0, -G]);
     // A state taken in Step Mode does not fit a Model Exchange instance, nor the other way.
     let step_state = cs.get_state().unwrap();
@@ -531,10 +527,10 @@ fn fmi2_model_exchange_through_the_c_functions() {
 fn both_descriptions_declare_the_states_derivatives_and_indicators() {
     let xml3 = aab_fmi_export::xml::model_description::<Ball>();
     assert!(xml3.contains("<ModelExchange modelIdentifier=\"Ball\""));
-    assert!(xml3.contains("name=\"der(h)\" valueReference=\"2000\""));
-    assert!(xml3.contains("derivative=\"1000\""));
-    assert!(xml3.contains("<ContinuousStateDerivative valueReference=\"2001\"/>"));
-    assert!(xml3.contains("<EventIndicator valueReference=\"3000\"/>"));
+    assert!(xml3.contains("name=\"der(h)\" valueReference=\"20\""));
+    assert!(xml3.contains("derivative=\"3\""));
+    assert!(xml3.contains("<ContinuousStateDerivative valueReference=\"21\"/>"));
+    assert!(xml3.contains("<EventIndicator valueReference=\"30\"/>"));
     let xml2 = aab_fmi_export::xml::model_description_fmi2::<Ball>();
     assert!(xml2.contains("numberOfEventIndicators=\"1\""));
     assert!(xml2.contains("<ModelExchange modelIdentifier=\"Ball\""));
@@ -555,9 +551,9 @@ fn the_documentation_lists_the_states_and_indicators() {
     let html = aab_fmi_export::package::documentation_html::<Ball>();
     assert!(html.contains("Model Exchange: 2 continuous states, 1 event indicators"));
     assert!(html.contains(
-        "<tr><td><code>v</code></td><td>1001</td><td>m/s</td><td>1</td><td><code>der(v)</code> (2001)</td>"
+        "<tr><td><code>v</code></td><td>4</td><td>m/s</td><td>1</td><td><code>der(v)</code> (21)</td>"
     ));
-    assert!(html.contains("<td><code>floor</code></td><td>3000</td>"));
+    assert!(html.contains("<td><code>floor</code></td><td>30</td>"));
 }
 
 #[test]
@@ -577,4 +573,13 @@ fn what_model_exchange_refuses_leaves_the_instance_in_initialization() {
     cs.set_float64(&[1], &[60.0]).unwrap();
     cs.enter_initialization_mode(None, 0.0, None).unwrap();
     cs.exit_initialization_mode().unwrap();
+}
+
+/// A state value reference beyond the description's variable count is refused at packing:
+/// OMSimulator's FMI 3.0 import writes at that position (see `check_model_exchange`).
+#[test]
+fn state_value_references_stay_below_the_variable_count() {
+    let me = declaration();
+    let n_variables = 1 + VARS.len() + 2 * me.n_states() + me.n_indicators();
+    assert!(me.state_vr as usize + me.n_states() <= n_variables);
 }

@@ -26,8 +26,9 @@ use aab_fmi_export::{ContinuousState, EventIndicator, EventUpdate, ModelError, M
 
 use crate::{model_error, Bearing};
 
-/// Value reference of the first state, derivative and indicator.
-const STATE_VR: u32 = 1000;
+/// Value reference of the first state (below the number of variables, see
+/// `aab_fmi_export::me::check_model_exchange`), derivative and indicator.
+const STATE_VR: u32 = 100;
 const DERIVATIVE_VR: u32 = 2000;
 const INDICATOR_VR: u32 = 3000;
 

@@ -16,8 +16,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::{model_error, Rotor, AXES, SIDES};
 
-/// Value references: states from 1000, their derivatives from 2000, indicators from 3000.
-const STATE_VR: u32 = 1000;
+/// Value references: states from 100 (see `check_model_exchange`: below the variable count), their derivatives from 2000, indicators from 3000.
+const STATE_VR: u32 = 100;
 const DERIVATIVE_VR: u32 = 2000;
 const INDICATOR_VR: u32 = 3000;
 
@@ -265,7 +265,7 @@ mod tests {
         let m = me_rotor(RotorParams::default());
         assert_eq!(me.n_states(), m.n_continuous_states());
         assert_eq!(me.n_indicators(), aab_rotor::ode::N_INDICATORS);
-        assert_eq!(me.ranges(), [(1000, 1050), (2000, 2050), (3000, 3002)]);
+        assert_eq!(me.ranges(), [(100, 150), (2000, 2050), (3000, 3002)]);
         assert_eq!(me.states[me.n_states() - 2].name, "spin.speed");
         assert_eq!(state(&m)[me.n_states() - 2], RotorParams::default().speed);
     }

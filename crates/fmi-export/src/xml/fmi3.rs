@@ -134,7 +134,7 @@ pub fn model_description<M: Model>() -> String {
     // dependency on every known. The continuous states, knowns too under Model Exchange, are
     // left out of these lists: OMSimulator (b3cd4589) reads FMI 3.0 dependencies as FMI 2.0
     // indices and refuses an FMU whose list names a value reference beyond its variable count
-    // (the states' 1000+). The FMI 2.0 twin lists them (`xml/fmi2.rs`).
+    // (the states', 100+ in our FMUs). The FMI 2.0 twin lists them (`xml/fmi2.rs`).
     let deps = |vr: u32| {
         let mut a = vec![("valueReference", vr.to_string())];
         if !M::DIRECT_FEEDTHROUGH {
