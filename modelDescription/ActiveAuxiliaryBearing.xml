@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ActiveAuxiliaryBearing" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{706bd26a-8758-40a2-4b80-3d6761b0d376}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ActiveAuxiliaryBearing" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{3d2133fa-7f9e-55c7-c3df-46a12c75c983}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ActiveAuxiliaryBearing" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -46,6 +46,12 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="m/N">
+      <BaseUnit kg="-1" s="2"/>
+    </Unit>
+    <Unit name="s/kg">
+      <BaseUnit kg="-1" s="1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -139,6 +145,15 @@
     <Boolean name="line.cavitation" valueReference="72" description="Column separation at the vapour pressure (discrete vapour cavity model) on (on by default; off: the linear fluid model, warned of below 0 Pa)" causality="parameter" variability="fixed" start="true"/>
     <Float64 name="endStop.travel" valueReference="73" description="travel s_h of the bearing to its housing end stop, along each axis" causality="parameter" variability="fixed" unit="m" min="1e-6" max="0.1" start="0.0002"/>
     <Float64 name="endStop.stiffness" valueReference="74" description="stiffness k_h of the bearing/housing end-stop contact (0: no end stop)" causality="parameter" variability="fixed" unit="N/m" min="0" max="1000000000000" start="1000000000"/>
+    <Float64 name="stepPrediction.horizon" valueReference="75" description="Step the prediction is for: the last communication step if it repeated the one before, else 0 (no prediction: velocity extrapolation, zero compliance)" causality="output" variability="continuous" unit="s"/>
+    <Float64 name="stepPrediction.displacement.x" valueReference="76" description="Displacement at the end of a step of the horizon with no contact force, x" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="stepPrediction.displacement.y" valueReference="77" description="Displacement at the end of a step of the horizon with no contact force, y" causality="output" variability="continuous" unit="m"/>
+    <Float64 name="stepPrediction.velocity.x" valueReference="78" description="Velocity at the end of a step of the horizon with no contact force, x" causality="output" variability="continuous" unit="m/s"/>
+    <Float64 name="stepPrediction.velocity.y" valueReference="79" description="Velocity at the end of a step of the horizon with no contact force, y" causality="output" variability="continuous" unit="m/s"/>
+    <Float64 name="stepPrediction.compliance.x" valueReference="80" description="Displacement at the end of a step of the horizon per unit contact force held over it, x" causality="output" variability="continuous" unit="m/N"/>
+    <Float64 name="stepPrediction.compliance.y" valueReference="81" description="Displacement at the end of a step of the horizon per unit contact force held over it, y" causality="output" variability="continuous" unit="m/N"/>
+    <Float64 name="stepPrediction.velocityCompliance.x" valueReference="82" description="Velocity at the end of a step of the horizon per unit contact force held over it, x" causality="output" variability="continuous" unit="s/kg"/>
+    <Float64 name="stepPrediction.velocityCompliance.y" valueReference="83" description="Velocity at the end of a step of the horizon per unit contact force held over it, y" causality="output" variability="continuous" unit="s/kg"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="7" dependencies=""/>
@@ -155,6 +170,15 @@
     <Output valueReference="18" dependencies=""/>
     <Output valueReference="19" dependencies=""/>
     <Output valueReference="20" dependencies=""/>
+    <Output valueReference="75" dependencies=""/>
+    <Output valueReference="76" dependencies=""/>
+    <Output valueReference="77" dependencies=""/>
+    <Output valueReference="78" dependencies=""/>
+    <Output valueReference="79" dependencies=""/>
+    <Output valueReference="80" dependencies=""/>
+    <Output valueReference="81" dependencies=""/>
+    <Output valueReference="82" dependencies=""/>
+    <Output valueReference="83" dependencies=""/>
     <InitialUnknown valueReference="7"/>
     <InitialUnknown valueReference="8"/>
     <InitialUnknown valueReference="9"/>
@@ -169,5 +193,14 @@
     <InitialUnknown valueReference="18"/>
     <InitialUnknown valueReference="19"/>
     <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="75"/>
+    <InitialUnknown valueReference="76"/>
+    <InitialUnknown valueReference="77"/>
+    <InitialUnknown valueReference="78"/>
+    <InitialUnknown valueReference="79"/>
+    <InitialUnknown valueReference="80"/>
+    <InitialUnknown valueReference="81"/>
+    <InitialUnknown valueReference="82"/>
+    <InitialUnknown valueReference="83"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RotorAMB" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{b096064e-0440-e93d-8be1-53b8483be531}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RotorAMB" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{4b865226-3ecf-cd83-793d-dade3337ead7}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="RotorAMB" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -46,6 +46,12 @@
     </Unit>
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m/N">
+      <BaseUnit kg="-1" s="2"/>
+    </Unit>
+    <Unit name="s/kg">
+      <BaseUnit kg="-1" s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -126,6 +132,28 @@
     <Float64 name="gravity" valueReference="67" description="g: gravity along -y [m/s²]." causality="parameter" variability="fixed" unit="m/s2" min="0" max="100" start="9.80665"/>
     <Float64 name="solver.maxStep" valueReference="68" description="Largest internal substep out of contact [s] (the linear part is integrated exactly, so  this only bounds how late a contact onset is detected and the explicit AMB saturation)." causality="parameter" variability="fixed" unit="s" min="1e-7" max="0.0001" start="1e-5"/>
     <Float64 name="solver.contactStep" valueReference="69" description="Largest internal substep in contact [s] (implicit first-order-hold contact solve)." causality="parameter" variability="fixed" unit="s" min="1e-8" max="1e-5" start="1e-6"/>
+    <Float64 name="auxBearingA.meanContactForce.x" valueReference="70" description="Force the rotor exerts on auxiliary bearing A along x, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="auxBearingA.meanContactForce.y" valueReference="71" description="Force the rotor exerts on auxiliary bearing A along y, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="auxBearingB.meanContactForce.x" valueReference="72" description="Force the rotor exerts on auxiliary bearing B along x, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="auxBearingB.meanContactForce.y" valueReference="73" description="Force the rotor exerts on auxiliary bearing B along y, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="auxBearingA.stepPrediction.horizon" valueReference="74" description="Step of the prediction of auxiliary bearing A (0: none; used only when it is the communication step)" causality="input" variability="continuous" unit="s" start="0"/>
+    <Float64 name="auxBearingA.stepPrediction.displacement.x" valueReference="75" description="Displacement at the end of the step with no contact force (auxiliary bearing A), x" causality="input" variability="continuous" unit="m" start="0"/>
+    <Float64 name="auxBearingA.stepPrediction.velocity.x" valueReference="76" description="Velocity at the end of the step with no contact force (auxiliary bearing A), x" causality="input" variability="continuous" unit="m/s" start="0"/>
+    <Float64 name="auxBearingA.stepPrediction.compliance.x" valueReference="77" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing A), x" causality="input" variability="continuous" unit="m/N" start="0"/>
+    <Float64 name="auxBearingA.stepPrediction.velocityCompliance.x" valueReference="78" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing A), x" causality="input" variability="continuous" unit="s/kg" start="0"/>
+    <Float64 name="auxBearingA.stepPrediction.displacement.y" valueReference="79" description="Displacement at the end of the step with no contact force (auxiliary bearing A), y" causality="input" variability="continuous" unit="m" start="0"/>
+    <Float64 name="auxBearingA.stepPrediction.velocity.y" valueReference="80" description="Velocity at the end of the step with no contact force (auxiliary bearing A), y" causality="input" variability="continuous" unit="m/s" start="0"/>
+    <Float64 name="auxBearingA.stepPrediction.compliance.y" valueReference="81" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing A), y" causality="input" variability="continuous" unit="m/N" start="0"/>
+    <Float64 name="auxBearingA.stepPrediction.velocityCompliance.y" valueReference="82" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing A), y" causality="input" variability="continuous" unit="s/kg" start="0"/>
+    <Float64 name="auxBearingB.stepPrediction.horizon" valueReference="83" description="Step of the prediction of auxiliary bearing B (0: none; used only when it is the communication step)" causality="input" variability="continuous" unit="s" start="0"/>
+    <Float64 name="auxBearingB.stepPrediction.displacement.x" valueReference="84" description="Displacement at the end of the step with no contact force (auxiliary bearing B), x" causality="input" variability="continuous" unit="m" start="0"/>
+    <Float64 name="auxBearingB.stepPrediction.velocity.x" valueReference="85" description="Velocity at the end of the step with no contact force (auxiliary bearing B), x" causality="input" variability="continuous" unit="m/s" start="0"/>
+    <Float64 name="auxBearingB.stepPrediction.compliance.x" valueReference="86" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing B), x" causality="input" variability="continuous" unit="m/N" start="0"/>
+    <Float64 name="auxBearingB.stepPrediction.velocityCompliance.x" valueReference="87" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing B), x" causality="input" variability="continuous" unit="s/kg" start="0"/>
+    <Float64 name="auxBearingB.stepPrediction.displacement.y" valueReference="88" description="Displacement at the end of the step with no contact force (auxiliary bearing B), y" causality="input" variability="continuous" unit="m" start="0"/>
+    <Float64 name="auxBearingB.stepPrediction.velocity.y" valueReference="89" description="Velocity at the end of the step with no contact force (auxiliary bearing B), y" causality="input" variability="continuous" unit="m/s" start="0"/>
+    <Float64 name="auxBearingB.stepPrediction.compliance.y" valueReference="90" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing B), y" causality="input" variability="continuous" unit="m/N" start="0"/>
+    <Float64 name="auxBearingB.stepPrediction.velocityCompliance.y" valueReference="91" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing B), y" causality="input" variability="continuous" unit="s/kg" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="9" dependencies=""/>
@@ -161,6 +189,10 @@
     <Output valueReference="39" dependencies=""/>
     <Output valueReference="40" dependencies=""/>
     <Output valueReference="41" dependencies=""/>
+    <Output valueReference="70" dependencies=""/>
+    <Output valueReference="71" dependencies=""/>
+    <Output valueReference="72" dependencies=""/>
+    <Output valueReference="73" dependencies=""/>
     <InitialUnknown valueReference="9"/>
     <InitialUnknown valueReference="10"/>
     <InitialUnknown valueReference="11"/>
@@ -194,5 +226,9 @@
     <InitialUnknown valueReference="39"/>
     <InitialUnknown valueReference="40"/>
     <InitialUnknown valueReference="41"/>
+    <InitialUnknown valueReference="70"/>
+    <InitialUnknown valueReference="71"/>
+    <InitialUnknown valueReference="72"/>
+    <InitialUnknown valueReference="73"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveAuxiliaryBearing" guid="{706bd26a-8758-40a2-4b80-3d6761b0d376}" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveAuxiliaryBearing" guid="{3d2133fa-7f9e-55c7-c3df-46a12c75c983}" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ActiveAuxiliaryBearing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -46,6 +46,12 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="m/N">
+      <BaseUnit kg="-1" s="2"/>
+    </Unit>
+    <Unit name="s/kg">
+      <BaseUnit kg="-1" s="1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -291,6 +297,33 @@
     <ScalarVariable name="endStop.stiffness" valueReference="74" description="stiffness k_h of the bearing/housing end-stop contact (0: no end stop)" causality="parameter" variability="fixed">
       <Real unit="N/m" min="0" max="1000000000000" start="1000000000"/>
     </ScalarVariable>
+    <ScalarVariable name="stepPrediction.horizon" valueReference="75" description="Step the prediction is for: the last communication step if it repeated the one before, else 0 (no prediction: velocity extrapolation, zero compliance)" causality="output" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="stepPrediction.displacement.x" valueReference="76" description="Displacement at the end of a step of the horizon with no contact force, x" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="stepPrediction.displacement.y" valueReference="77" description="Displacement at the end of a step of the horizon with no contact force, y" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="stepPrediction.velocity.x" valueReference="78" description="Velocity at the end of a step of the horizon with no contact force, x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="stepPrediction.velocity.y" valueReference="79" description="Velocity at the end of a step of the horizon with no contact force, y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="stepPrediction.compliance.x" valueReference="80" description="Displacement at the end of a step of the horizon per unit contact force held over it, x" causality="output" variability="continuous">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stepPrediction.compliance.y" valueReference="81" description="Displacement at the end of a step of the horizon per unit contact force held over it, y" causality="output" variability="continuous">
+      <Real unit="m/N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stepPrediction.velocityCompliance.x" valueReference="82" description="Velocity at the end of a step of the horizon per unit contact force held over it, x" causality="output" variability="continuous">
+      <Real unit="s/kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="stepPrediction.velocityCompliance.y" valueReference="83" description="Velocity at the end of a step of the horizon per unit contact force held over it, y" causality="output" variability="continuous">
+      <Real unit="s/kg"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -308,6 +341,15 @@
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
       <Unknown index="21" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="8"/>
@@ -324,6 +366,15 @@
       <Unknown index="19"/>
       <Unknown index="20"/>
       <Unknown index="21"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAMB" guid="{b096064e-0440-e93d-8be1-53b8483be531}" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAMB" guid="{4b865226-3ecf-cd83-793d-dade3337ead7}" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RotorAMB" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -46,6 +46,12 @@
     </Unit>
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m/N">
+      <BaseUnit kg="-1" s="2"/>
+    </Unit>
+    <Unit name="s/kg">
+      <BaseUnit kg="-1" s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -266,6 +272,72 @@
     <ScalarVariable name="solver.contactStep" valueReference="69" description="Largest internal substep in contact [s] (implicit first-order-hold contact solve)." causality="parameter" variability="fixed">
       <Real unit="s" min="1e-8" max="1e-5" start="1e-6"/>
     </ScalarVariable>
+    <ScalarVariable name="auxBearingA.meanContactForce.x" valueReference="70" description="Force the rotor exerts on auxiliary bearing A along x, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.meanContactForce.y" valueReference="71" description="Force the rotor exerts on auxiliary bearing A along y, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.meanContactForce.x" valueReference="72" description="Force the rotor exerts on auxiliary bearing B along x, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.meanContactForce.y" valueReference="73" description="Force the rotor exerts on auxiliary bearing B along y, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.horizon" valueReference="74" description="Step of the prediction of auxiliary bearing A (0: none; used only when it is the communication step)" causality="input" variability="continuous">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.displacement.x" valueReference="75" description="Displacement at the end of the step with no contact force (auxiliary bearing A), x" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.velocity.x" valueReference="76" description="Velocity at the end of the step with no contact force (auxiliary bearing A), x" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.compliance.x" valueReference="77" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing A), x" causality="input" variability="continuous">
+      <Real unit="m/N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.velocityCompliance.x" valueReference="78" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing A), x" causality="input" variability="continuous">
+      <Real unit="s/kg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.displacement.y" valueReference="79" description="Displacement at the end of the step with no contact force (auxiliary bearing A), y" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.velocity.y" valueReference="80" description="Velocity at the end of the step with no contact force (auxiliary bearing A), y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.compliance.y" valueReference="81" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing A), y" causality="input" variability="continuous">
+      <Real unit="m/N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.velocityCompliance.y" valueReference="82" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing A), y" causality="input" variability="continuous">
+      <Real unit="s/kg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.horizon" valueReference="83" description="Step of the prediction of auxiliary bearing B (0: none; used only when it is the communication step)" causality="input" variability="continuous">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.displacement.x" valueReference="84" description="Displacement at the end of the step with no contact force (auxiliary bearing B), x" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.velocity.x" valueReference="85" description="Velocity at the end of the step with no contact force (auxiliary bearing B), x" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.compliance.x" valueReference="86" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing B), x" causality="input" variability="continuous">
+      <Real unit="m/N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.velocityCompliance.x" valueReference="87" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing B), x" causality="input" variability="continuous">
+      <Real unit="s/kg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.displacement.y" valueReference="88" description="Displacement at the end of the step with no contact force (auxiliary bearing B), y" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.velocity.y" valueReference="89" description="Velocity at the end of the step with no contact force (auxiliary bearing B), y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.compliance.y" valueReference="90" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing B), y" causality="input" variability="continuous">
+      <Real unit="m/N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.velocityCompliance.y" valueReference="91" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing B), y" causality="input" variability="continuous">
+      <Real unit="s/kg" start="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -302,6 +374,10 @@
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="10"/>
@@ -337,6 +413,10 @@
       <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -27,6 +27,7 @@
 use crate::error::BearingError;
 use crate::model::{AxisModel, Regime, N_INPUTS};
 use crate::params::BearingParams;
+use crate::prediction::PredictionCache;
 use crate::zoh::Discrete;
 use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
 use serde::{Deserialize, Serialize};
@@ -67,6 +68,19 @@ pub struct BearingOutput {
     pub voltage: [f64; 4],
     /// PID control signal u_c of eq. (18) (negative-feedback sign), [x, y] [N]; 0 if disabled.
     pub control_force: [f64; 2],
+    /// Horizon of the step prediction [s]: the last step when it repeated the one before
+    /// (a fixed-step master's), else 0 (no prediction; the fields below then extrapolate
+    /// with the velocity, zero compliance). See [`crate::prediction`].
+    pub step_prediction_horizon: f64,
+    /// Displacement at the end of a step of the horizon with no contact force (the last
+    /// step's actuator disturbances held), [x, y] [m].
+    pub predicted_displacement: [f64; 2],
+    /// Velocity at the end of that step, [x, y] [m/s].
+    pub predicted_velocity: [f64; 2],
+    /// Displacement at the end of that step per unit contact force held over it, [x, y] [m/N].
+    pub step_compliance: [f64; 2],
+    /// Velocity at the end of that step per unit contact force held over it, [x, y] [m/(N s)].
+    pub step_velocity_compliance: [f64; 2],
 }
 
 #[derive(Clone, Debug)]
@@ -149,6 +163,19 @@ struct Snapshot {
     mode: [Regime; 2],
     hysteresis_voltage: [[f64; 2]; 2],
     last_substep: f64,
+    steps: LastSteps,
+}
+
+/// The last two communication steps and the disturbances held over the last one: what the
+/// step prediction is made from. Serialised, so that a restored state predicts alike.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct LastSteps {
+    /// Last step [s] (0: none yet).
+    last: f64,
+    /// The step before it [s] (0: none).
+    before: f64,
+    /// Actuator disturbances of the last step [N].
+    disturbance: [f64; 4],
 }
 
 /// The active auxiliary bearing: two identical axes (x, y), each with two opposing
@@ -170,7 +197,10 @@ pub struct ActiveAuxiliaryBearing {
     /// fixed-step master's, worth discretisations of its own. Serialised, so that a restored
     /// state takes the same path (bit-identical futures).
     last_substep: f64,
+    steps: LastSteps,
     cache: Cache,
+    /// Step rows of the prediction (see [`crate::prediction`]), shared by clones.
+    prediction: PredictionCache,
     scratch: Vec<f64>,
     scratch2: Vec<f64>,
     backup: [Vec<f64>; 2],
@@ -186,7 +216,9 @@ impl Clone for ActiveAuxiliaryBearing {
             mode: self.mode,
             hysteresis_voltage: self.hysteresis_voltage,
             last_substep: self.last_substep,
+            steps: self.steps,
             cache: self.cache.clone(),
+            prediction: self.prediction.clone(),
             scratch: self.scratch.clone(),
             scratch2: self.scratch2.clone(),
             backup: self.backup.clone(),
@@ -213,6 +245,8 @@ impl Clone for ActiveAuxiliaryBearing {
         self.mode = src.mode;
         self.hysteresis_voltage = src.hysteresis_voltage;
         self.last_substep = src.last_substep;
+        self.steps = src.steps;
+        self.prediction.clone_from(&src.prediction);
         self.scratch.resize(src.scratch.len(), 0.0);
         self.scratch2.resize(src.scratch2.len(), 0.0);
     }
@@ -227,6 +261,7 @@ impl From<ActiveAuxiliaryBearing> for Snapshot {
             mode: b.mode,
             hysteresis_voltage: b.hysteresis_voltage,
             last_substep: b.last_substep,
+            steps: b.steps,
         }
     }
 }
@@ -240,7 +275,9 @@ impl TryFrom<Snapshot> for ActiveAuxiliaryBearing {
         b.mode = s.mode;
         b.hysteresis_voltage = s.hysteresis_voltage;
         b.last_substep = s.last_substep;
+        b.steps = s.steps;
         b.validate_state()?;
+        b.update_prediction_horizon();
         Ok(b)
     }
 }
@@ -282,7 +319,9 @@ impl ActiveAuxiliaryBearing {
             mode: [Regime::default(); 2],
             hysteresis_voltage: [[vb; 2]; 2],
             last_substep: 0.0,
+            steps: LastSteps::default(),
             cache: Cache::default(),
+            prediction: PredictionCache::default(),
             scratch: vec![0.0; n],
             scratch2: vec![0.0; n],
             backup: [vec![0.0; n], vec![0.0; n]],
@@ -339,6 +378,14 @@ impl ActiveAuxiliaryBearing {
                 }
             }
         }
+        let st = &self.steps;
+        if !(st.last.is_finite() && st.last >= 0.0 && st.before.is_finite() && st.before >= 0.0) {
+            return Err(BearingError::InvalidState(format!(
+                "last steps {} s, {} s are not steps",
+                st.last, st.before
+            )));
+        }
+        check_finite("last disturbance", &st.disturbance)?;
         if !(self.last_substep.is_finite() && self.last_substep >= 0.0) {
             return Err(BearingError::InvalidState(format!(
                 "last substep {} s is not a step",
@@ -438,8 +485,40 @@ impl ActiveAuxiliaryBearing {
             let u = self.control_signal(axis);
             o.control_force[axis] = u;
             [o.voltage[2 * axis], o.voltage[2 * axis + 1]] = self.stack_voltages(u);
+            let dist = [
+                self.steps.disturbance[2 * axis],
+                self.steps.disturbance[2 * axis + 1],
+            ];
+            match self.prediction.predict(m, self.mode[axis], x, dist) {
+                Some(p) => {
+                    o.predicted_displacement[axis] = p.displacement;
+                    o.predicted_velocity[axis] = p.velocity;
+                    o.step_compliance[axis] = p.compliance;
+                    o.step_velocity_compliance[axis] = p.velocity_compliance;
+                }
+                None => {
+                    o.predicted_displacement[axis] =
+                        o.displacement[axis] + o.velocity[axis] * self.steps.last;
+                    o.predicted_velocity[axis] = o.velocity[axis];
+                }
+            }
         }
+        o.step_prediction_horizon = self.prediction.horizon().unwrap_or(0.0);
         o
+    }
+
+    /// Predict over the last step if it repeated the one before (see [`BearingOutput`]); a
+    /// varying step (an adaptive master's) would cost a matrix exponential per step.
+    fn update_prediction_horizon(&mut self) {
+        // A master's h = t_next - t varies in its last bits: compared, and predicted for, at 9
+        // significant digits, as the substeps are.
+        let st = self.steps;
+        let last = canonical_step(st.last);
+        if st.last > 0.0 && last.to_bits() == canonical_step(st.before).to_bits() {
+            self.prediction.set_horizon(last);
+        } else {
+            self.prediction = PredictionCache::default();
+        }
     }
 
     /// Advance by the communication step `h` with `input` held constant (ZOH). The caller never
@@ -518,6 +597,12 @@ impl ActiveAuxiliaryBearing {
         if !below_ladder {
             self.last_substep = hs;
         }
+        let steps_before = self.steps;
+        self.steps = LastSteps {
+            last: h,
+            before: steps_before.last,
+            disturbance: input.actuator_disturbance,
+        };
         for axis in 0..2 {
             if let Some((i, &v)) = self.state[axis]
                 .iter()
@@ -530,6 +615,7 @@ impl ActiveAuxiliaryBearing {
                 }
                 self.mode = saved_modes;
                 self.hysteresis_voltage = saved_hyst;
+                self.steps = steps_before;
                 match &saved_cavity {
                     Some(c) => self.cavity.clone_from(c),
                     None => self.cavity.iter_mut().for_each(|c| c.fill(0.0)),
@@ -541,6 +627,7 @@ impl ActiveAuxiliaryBearing {
                 });
             }
         }
+        self.update_prediction_horizon();
         Ok(())
     }
 

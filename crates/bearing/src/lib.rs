@@ -15,6 +15,7 @@ pub mod law;
 pub mod line;
 pub mod model;
 pub mod params;
+pub mod prediction;
 pub mod zoh;
 
 pub use engine::{ActiveAuxiliaryBearing, BearingInput, BearingOutput};

@@ -142,7 +142,20 @@ fn a_step_of_10_s_equals_the_same_interval_in_ordinary_steps() {
             "axis {axis}"
         );
     }
-    assert_eq!(one.output(), many.output());
+    // The step prediction depends on the steps taken (it is for the last step when that
+    // repeated the one before: none after one step, 10 ms after a thousand); the rest of
+    // the outputs is the state's.
+    let motion = |o: BearingOutput| BearingOutput {
+        step_prediction_horizon: 0.0,
+        predicted_displacement: [0.0; 2],
+        predicted_velocity: [0.0; 2],
+        step_compliance: [0.0; 2],
+        step_velocity_compliance: [0.0; 2],
+        ..o
+    };
+    assert_eq!(motion(one.output()), motion(many.output()));
+    assert_eq!(one.output().step_prediction_horizon, 0.0);
+    assert_eq!(many.output().step_prediction_horizon, 0.01);
     // Settled under the held push: not a trivially equal rest state.
     assert!(one.output().displacement[0] != moving().output().displacement[0]);
 }

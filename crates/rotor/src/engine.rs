@@ -84,6 +84,48 @@ pub struct AuxBearingState {
     pub displacement: [f64; 2],
     /// Bearing velocity [x, y] [m/s].
     pub velocity: [f64; 2],
+    /// The bearing's prediction of its motion over the next step (zero: none).
+    pub prediction: StepPrediction,
+}
+
+/// A bearing's prediction of the next communication step (its `stepPrediction.*` outputs):
+/// where it ends with no contact force, and how far a contact force held over the step moves
+/// it. Used only when the horizon is the rotor's step; the rotor then solves its contact with
+/// the bearing's compliance in series with its own (an interface-Jacobian coupling), instead
+/// of the bearing extrapolated with its velocity.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct StepPrediction {
+    /// Step the prediction is for [s] (0: none).
+    pub horizon: f64,
+    /// Displacement at the end of the step with no contact force [x, y] [m].
+    pub displacement: [f64; 2],
+    /// Velocity at the end of the step with no contact force [x, y] [m/s].
+    pub velocity: [f64; 2],
+    /// Displacement at the end of the step per unit force on the bearing held over it [m/N].
+    pub compliance: [f64; 2],
+    /// Velocity at the end of the step per unit force on the bearing held over it [m/(N s)].
+    pub velocity_compliance: [f64; 2],
+}
+
+impl StepPrediction {
+    fn values(&self) -> impl Iterator<Item = &f64> {
+        std::iter::once(&self.horizon)
+            .chain(&self.displacement)
+            .chain(&self.velocity)
+            .chain(&self.compliance)
+            .chain(&self.velocity_compliance)
+    }
+}
+
+/// A bearing's motion at one instant of a step, as the contact solve sees it.
+#[derive(Clone, Copy, Debug, Default)]
+struct BearingAt {
+    /// Displacement and velocity with no contact force [x, y, vx, vy].
+    free: [f64; 4],
+    /// Displacement per unit force on the bearing held since the step's start [x, y] [m/N].
+    cd: [f64; 2],
+    /// Velocity likewise [x, y] [m/(N s)].
+    cv: [f64; 2],
 }
 
 /// Inputs of one communication step.
@@ -124,6 +166,11 @@ pub struct RotorOutput {
     /// Largest normal contact force at A/B over the internal substeps of the last step [N]
     /// (impacts are much shorter than a large communication step).
     pub peak_normal_force: [f64; 2],
+    /// Force the rotor exerts ON auxiliary bearing A/B, mean over the last communication step
+    /// (its impulse divided by the step) [N]: held over the next step by a bearing, it passes the
+    /// impulse the rotor delivered, where the end value [`RotorOutput::contact_force`] held
+    /// over the step shifts the impulse by half a step.
+    pub mean_contact_force: [[f64; 2]; 2],
     /// Friction force on the rotor along t = ẑ × n at A/B [N] (signed).
     pub friction_force: [f64; 2],
     /// Friction drag torque on the spin at A/B [N m].
@@ -161,6 +208,9 @@ struct Dynamic {
     amb_on: bool,
     /// Peak normal force at A, B during the last step [N].
     peak: [f64; 2],
+    /// Contact force on the rotor [A x, A y, B x, B y], mean over the last step [N] (during a
+    /// step: the impulse so far [N s]).
+    mean_fc: [f64; 4],
     /// Time of the state [s].
     time: f64,
 }
@@ -198,6 +248,8 @@ struct Scratch {
     tmp: DVector<f64>,
     h1: DVector<f64>,
     h2: DVector<f64>,
+    /// The communication step being taken [s] (the horizon a bearing prediction must have).
+    h: f64,
 }
 
 /// Work counters since construction (not part of the serialized state).
@@ -326,6 +378,7 @@ impl RotorAmb {
             tmp: DVector::zeros(model.nq()),
             h1: DVector::zeros(n),
             h2: DVector::zeros(n),
+            h: 0.0,
         };
         let mut r = RotorAmb {
             params: params.clone(),
@@ -344,6 +397,7 @@ impl RotorAmb {
                 tangential: [0.0; 2],
                 amb_on,
                 peak: [0.0; 2],
+                mean_fc: [0.0; 4],
                 time: 0.0,
             },
             ladders: Vec::new(),
@@ -384,11 +438,12 @@ impl RotorAmb {
         if let Some(i) = st.s.iter().position(|v| !v.is_finite()) {
             return bad(format!("linear state [{i}] = {} is not finite", st.s[i]));
         }
-        let finite: [(&str, &[f64]); 8] = [
+        let finite: [(&str, &[f64]); 9] = [
             ("spin speed", &[st.omega]),
             ("spin angle", &[st.phi]),
             ("contact force", &st.fc),
             ("previous contact force", &st.fc_prev),
+            ("mean contact force", &st.mean_fc),
             ("drag torque", &st.torque),
             ("penetration", &st.delta),
             ("friction force", &st.tangential),
@@ -491,6 +546,7 @@ impl RotorAmb {
             o.eccentricity[b] = self.state.delta[b] + m.law.clearance;
             o.friction_force[b] = self.state.tangential[b];
             o.peak_normal_force[b] = self.state.peak[b];
+            o.mean_contact_force[b] = [-self.state.mean_fc[2 * b], -self.state.mean_fc[2 * b + 1]];
             o.drag_torque[b] = self.state.torque[b];
             if self.state.amb_on {
                 let iff = m.iff();
@@ -526,6 +582,7 @@ impl RotorAmb {
             if a.displacement
                 .iter()
                 .chain(a.velocity.iter())
+                .chain(a.prediction.values())
                 .any(|v| !v.is_finite())
             {
                 return Err(RotorError::NonFinite { what: "input" });
@@ -544,7 +601,9 @@ impl RotorAmb {
         let backup = self.state.clone(); // no allocation: its state vector is empty
         self.state.s = s_keep;
         self.state.peak = self.state.normal;
+        self.state.mean_fc = [0.0; 4];
         self.scratch.s.as_mut_slice().copy_from_slice(&self.state.s);
+        self.scratch.h = h;
         let mut res = Ok(());
         for j in 0..nchunk {
             res = self.cover(input, t, t + hc * j as f64, hc, nsub, dt0);
@@ -561,6 +620,9 @@ impl RotorAmb {
             Ok(()) => {
                 self.state.s.copy_from_slice(self.scratch.s.as_slice());
                 self.state.time = t + h;
+                for f in &mut self.state.mean_fc {
+                    *f /= h;
+                }
                 if !sub_resolution {
                     self.state.last_dt0 = canonical_step(dt0);
                 }
@@ -781,16 +843,54 @@ impl RotorAmb {
         self.state.fc.iter().any(|&f| f != 0.0)
     }
 
-    fn bearing_at(input: &RotorInput, tc: f64, t: f64) -> [[f64; 4]; 2] {
-        let mut out = [[0.0; 4]; 2];
+    /// Both bearings at time t of the step [tc, tc + h]. With a prediction for h: the cubic
+    /// Hermite between the state at tc and the predicted end, and the compliance grown from
+    /// zero (no displacement or velocity at tc) to the predicted one at the end, the same
+    /// interpolation (exact at both ends; a held force moves a mass-like bearing as s²).
+    /// Without: extrapolated with the velocity, rigid.
+    fn bearing_at(input: &RotorInput, tc: f64, h: f64, t: f64) -> [BearingAt; 2] {
+        let mut out = [BearingAt::default(); 2];
         for b in 0..2 {
             let a = &input.aux[b];
-            out[b] = [
-                a.displacement[0] + a.velocity[0] * (t - tc),
-                a.displacement[1] + a.velocity[1] * (t - tc),
-                a.velocity[0],
-                a.velocity[1],
-            ];
+            let p = &a.prediction;
+            // The bearing's horizon is the master's step as the bearing saw it; both come from
+            // the same time grid, so they agree to its round-off.
+            if p.horizon > 0.0 && (p.horizon - h).abs() <= COUNT_TOL * h {
+                let th = ((t - tc) / h).clamp(0.0, 1.0);
+                let (t2, t3) = (th * th, th * th * th);
+                let (h00, h10, h01, h11) = (
+                    2.0 * t3 - 3.0 * t2 + 1.0,
+                    t3 - 2.0 * t2 + th,
+                    3.0 * t2 - 2.0 * t3,
+                    t3 - t2,
+                );
+                let (g00, g10, g01, g11) = (
+                    6.0 * t2 - 6.0 * th,
+                    3.0 * t2 - 4.0 * th + 1.0,
+                    6.0 * th - 6.0 * t2,
+                    3.0 * t2 - 2.0 * th,
+                );
+                for j in 0..2 {
+                    let (d0, v0, d1, v1) = (
+                        a.displacement[j],
+                        a.velocity[j],
+                        p.displacement[j],
+                        p.velocity[j],
+                    );
+                    out[b].free[j] = h00 * d0 + h10 * h * v0 + h01 * d1 + h11 * h * v1;
+                    out[b].free[2 + j] = (g00 * d0 + g10 * h * v0 + g01 * d1 + g11 * h * v1) / h;
+                    let (cd, cv) = (p.compliance[j], p.velocity_compliance[j]);
+                    out[b].cd[j] = h01 * cd + h11 * h * cv;
+                    out[b].cv[j] = (g01 * cd + g11 * h * cv) / h;
+                }
+            } else {
+                out[b].free = [
+                    a.displacement[0] + a.velocity[0] * (t - tc),
+                    a.displacement[1] + a.velocity[1] * (t - tc),
+                    a.velocity[0],
+                    a.velocity[1],
+                ];
+            }
         }
         out
     }
@@ -880,8 +980,8 @@ impl RotorAmb {
             }
         }
         // Penetration check at the end and at mid-step.
-        let xb = Self::bearing_at(input, tc, tb);
-        let xm = Self::bearing_at(input, tc, 0.5 * (ta + tb));
+        let xb = Self::bearing_at(input, tc, sc.h, tb).map(|b| b.free);
+        let xm = Self::bearing_at(input, tc, sc.h, 0.5 * (ta + tb)).map(|b| b.free);
         let c = m.law.clearance;
         for b in 0..2 {
             let d0 = m.node_disp(&m.row_aux[b], sc.s.as_slice());
@@ -927,16 +1027,29 @@ impl RotorAmb {
         };
         let dt = tb - ta;
         let om0 = self.state.omega;
-        let xb = Self::bearing_at(input, tc, tb);
         let sc = &mut self.scratch;
+        let bearing = Self::bearing_at(input, tc, sc.h, tb);
         let mut dpred = Vector4::zeros();
         let mut vpred = Vector4::zeros();
+        // The relative motion's sensitivity to F (force on the rotor): the rotor's own, plus the
+        // bearing's compliance (the bearing feels -F, so d = x_r - x_b gains +c F).
+        let (mut sx, mut sv) = (lv.sx, lv.sv);
+        // A predicting bearing holds the step's mean force (`meanContactForce`, the contract):
+        // at tb, the mean so far, (I + dt/2 (F_a + F)) / (tb - tc) with I the impulse since tc
+        // and F_a the force at ta, is linear in the unknown end force F.
+        let since = tb - tc;
         for b in 0..2 {
             let d = m.node_disp(&m.row_aux[b], sc.pred.as_slice());
             let v = m.node_vel(&m.row_aux[b], sc.pred.as_slice());
             for j in 0..2 {
-                dpred[2 * b + j] = d[j] - xb[b][j];
-                vpred[2 * b + j] = v[j] - xb[b][2 + j];
+                let i = 2 * b + j;
+                let (cd, cv) = (bearing[b].cd[j], bearing[b].cv[j]);
+                let known = (self.state.mean_fc[i] + 0.5 * dt * self.state.fc[i]) / since;
+                let per_f = 0.5 * dt / since;
+                dpred[i] = d[j] - bearing[b].free[j] + cd * known;
+                vpred[i] = v[j] - bearing[b].free[2 + j] + cv * known;
+                sx[(i, i)] += cd * per_f;
+                sv[(i, i)] += cv * per_f;
             }
         }
         // Initial guess: linear extrapolation of the last two substeps' contact forces.
@@ -954,8 +1067,8 @@ impl RotorAmb {
             let law = m.law;
             let eval =
                 |f: &Vector4<f64>, ev: &mut [ContactEval; 2]| -> (Vector4<f64>, Matrix4<f64>) {
-                    let d = dpred + lv.sx * f;
-                    let v = vpred + lv.sv * f;
+                    let d = dpred + sx * f;
+                    let v = vpred + sv * f;
                     let mut r = *f;
                     let mut ld = Matrix4::zeros();
                     let mut lvv = Matrix4::zeros();
@@ -970,7 +1083,7 @@ impl RotorAmb {
                         }
                         ev[b] = e;
                     }
-                    let jac = Matrix4::identity() - ld * lv.sx - lvv * lv.sv;
+                    let jac = Matrix4::identity() - ld * sx - lvv * sv;
                     (r, jac)
                 };
             // Newton with line search; if it fails from the extrapolated start, once more from
@@ -1063,6 +1176,10 @@ impl RotorAmb {
             self.state.phi = self.state.phi.rem_euclid(2.0 * core::f64::consts::PI);
         }
         self.state.omega = om1;
+        // The force is piecewise linear in time (FOH), so the trapezoid is its exact impulse.
+        for i in 0..4 {
+            self.state.mean_fc[i] += 0.5 * dt * (self.state.fc[i] + f[i]);
+        }
         self.state.fc_prev = self.state.fc;
         self.state.dt_prev = dt;
         self.state.fc = [f[0], f[1], f[2], f[3]];

@@ -21,6 +21,8 @@ pub mod fe;
 pub mod model;
 mod params;
 
-pub use engine::{AuxBearingState, RotorAmb, RotorInput, RotorOutput, StepStats, CHUNK_MAX};
+pub use engine::{
+    AuxBearingState, RotorAmb, RotorInput, RotorOutput, StepPrediction, StepStats, CHUNK_MAX,
+};
 pub use error::RotorError;
 pub use params::{ParamSpec, RotorParams, G0, PARAMETERS};

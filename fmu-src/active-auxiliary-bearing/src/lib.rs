@@ -516,7 +516,100 @@ fn table() -> Vec<Variable<Bearing>> {
         ),
         real!(73, end_stop.travel),
         real!(74, end_stop.stiffness),
+        // The step prediction (crates/bearing/src/prediction.rs), appended after the parameters
+        // (value references are never reused).
+        Variable::output(
+            75,
+            "stepPrediction.horizon",
+            "Step the prediction is for: the last communication step if it repeated the one \
+             before, else 0 (no prediction: velocity extrapolation, zero compliance)",
+            "s",
+            |m| m.output.step_prediction_horizon,
+        ),
+        prediction(
+            76,
+            "displacement",
+            0,
+            "Displacement at the end of a step of the horizon with no contact force",
+            "m",
+            |m| m.output.predicted_displacement[0],
+        ),
+        prediction(
+            77,
+            "displacement",
+            1,
+            "Displacement at the end of a step of the horizon with no contact force",
+            "m",
+            |m| m.output.predicted_displacement[1],
+        ),
+        prediction(
+            78,
+            "velocity",
+            0,
+            "Velocity at the end of a step of the horizon with no contact force",
+            "m/s",
+            |m| m.output.predicted_velocity[0],
+        ),
+        prediction(
+            79,
+            "velocity",
+            1,
+            "Velocity at the end of a step of the horizon with no contact force",
+            "m/s",
+            |m| m.output.predicted_velocity[1],
+        ),
+        prediction(
+            80,
+            "compliance",
+            0,
+            "Displacement at the end of a step of the horizon per unit contact force held over it",
+            "m/N",
+            |m| m.output.step_compliance[0],
+        ),
+        prediction(
+            81,
+            "compliance",
+            1,
+            "Displacement at the end of a step of the horizon per unit contact force held over it",
+            "m/N",
+            |m| m.output.step_compliance[1],
+        ),
+        prediction(
+            82,
+            "velocityCompliance",
+            0,
+            "Velocity at the end of a step of the horizon per unit contact force held over it",
+            "s/kg",
+            |m| m.output.step_velocity_compliance[0],
+        ),
+        prediction(
+            83,
+            "velocityCompliance",
+            1,
+            "Velocity at the end of a step of the horizon per unit contact force held over it",
+            "s/kg",
+            |m| m.output.step_velocity_compliance[1],
+        ),
     ]
+}
+
+/// An output of the step prediction along axis `a` (0 = x, 1 = y).
+fn prediction(
+    vr: u32,
+    what: &str,
+    a: usize,
+    desc: &str,
+    unit: &'static str,
+    get: Getter,
+) -> Variable<Bearing> {
+    let axis = ["x", "y"][a];
+    Variable::output(
+        vr,
+        leak(format!("stepPrediction.{what}.{axis}")),
+        leak(format!("{desc}, {axis}")),
+        unit,
+        get,
+    )
 }
 
 aab_fmi_export::export_fmu!(Bearing);

@@ -71,6 +71,11 @@ impl Rotor {
                 .displacement
                 .iter()
                 .chain(&a.velocity)
+                .chain(&a.prediction.displacement)
+                .chain(&a.prediction.velocity)
+                .chain(&a.prediction.compliance)
+                .chain(&a.prediction.velocity_compliance)
+                .chain(std::iter::once(&a.prediction.horizon))
                 .find(|v| !v.is_finite())
             {
                 return refuse(format!("input {v} is not finite"));
@@ -392,6 +397,55 @@ fn table() -> Vec<Variable<Rotor>> {
         param!(68, solver_max_step),
         param!(69, solver_contact_step),
     ]);
+
+    // Outputs added after the parameters (value references are never reused).
+    vec_out!(
+        70,
+        "auxBearing{}.meanContactForce.{}",
+        "Force the rotor exerts on auxiliary bearing {} along {}, mean over the last \
+         communication step (impulse / step): the input a bearing holds over the next step",
+        "N",
+        mean_contact_force
+    );
+
+    // Inputs: the bearings' step predictions (their `stepPrediction.*` outputs), used in the
+    // contact solve when their horizon is the communication step.
+    macro_rules! prediction_inputs {
+        ($vr:literal, $s:literal) => {
+            t.push(Variable::input(
+                $vr,
+                leak(format!("auxBearing{}.stepPrediction.horizon", SIDES[$s])),
+                leak(format!(
+                    "Step of the prediction of auxiliary bearing {} (0: none; used only when \
+                     it is the communication step)",
+                    SIDES[$s]
+                )),
+                "s",
+                |m| m.input.aux[$s].prediction.horizon,
+                |m, v| m.input.aux[$s].prediction.horizon = v,
+            ));
+            prediction_inputs!(@axis $vr + 1, $s, 0);
+            prediction_inputs!(@axis $vr + 5, $s, 1);
+        };
+        (@axis $vr:expr, $s:literal, $a:literal) => {
+            prediction_inputs!(@one $vr, $s, $a, "displacement", "Displacement at the end of the step with no contact force", "m", displacement);
+            prediction_inputs!(@one $vr + 1, $s, $a, "velocity", "Velocity at the end of the step with no contact force", "m/s", velocity);
+            prediction_inputs!(@one $vr + 2, $s, $a, "compliance", "Displacement at the end of the step per unit contact force held over it", "m/N", compliance);
+            prediction_inputs!(@one $vr + 3, $s, $a, "velocityCompliance", "Velocity at the end of the step per unit contact force held over it", "s/kg", velocity_compliance);
+        };
+        (@one $vr:expr, $s:literal, $a:literal, $what:literal, $desc:literal, $unit:literal, $field:ident) => {
+            t.push(Variable::input(
+                $vr,
+                leak(format!("auxBearing{}.stepPrediction.{}.{}", SIDES[$s], $what, AXES[$a])),
+                leak(format!("{} (auxiliary bearing {}), {}", $desc, SIDES[$s], AXES[$a])),
+                $unit,
+                |m| m.input.aux[$s].prediction.$field[$a],
+                |m, v| m.input.aux[$s].prediction.$field[$a] = v,
+            ));
+        };
+    }
+    prediction_inputs!(74, 0);
+    prediction_inputs!(83, 1);
     t
 }
 

@@ -1,0 +1,167 @@
+//! The step prediction a bearing offers the model that drives it (an interface-Jacobian
+//! coupling): where the bearing will be at the end of the next communication step if no contact
+//! force acts on it, and how far a contact force held over that step moves it.
+//!
+//! Within one mode the bearing is linear, so over a step h with the inputs held (ZOH)
+//! `x(t+h) = Φ(h) x(t) + Γ(h) u`, and the bearing displacement and velocity at t + h are two
+//! rows of that update: `d(t+h) = d_free + c_d f`, `v(t+h) = v_free + c_v f`, with `f` the contact
+//! force held over the step, `c_d = (Γ(h))_{x_b, f}` [m/N] and `c_v = (Γ(h))_{v_b, f}` [m/(N s)].
+//! A rotor that solves its contact with these sees the bearing's response within its own step
+//! instead of the bearing's position one step late. The rows are exact for the mode at the
+//! start of the step; mode switches, cavitation and the play operator inside the step are not
+//! predicted (the bearing's own step still takes them).
+
+use crate::model::{AxisModel, Regime, N_INPUTS};
+use crate::zoh::Discrete;
+use std::sync::{Arc, OnceLock};
+
+/// The displacement and velocity rows of [Φ(h) Γ(h)] for one mode, in physical units, acting
+/// on the scaled state ξ.
+#[derive(Clone, Debug, PartialEq)]
+struct StepRows {
+    /// x_b(t+h) = d · ξ(t) + dg · u.
+    d: Vec<f64>,
+    dg: [f64; N_INPUTS],
+    /// v_b(t+h) = v · ξ(t) + vg · u.
+    v: Vec<f64>,
+    vg: [f64; N_INPUTS],
+}
+
+impl StepRows {
+    fn new(model: &AxisModel, mode: Regime, h: f64) -> Self {
+        let (a, b) = model.continuous(mode);
+        let z = Discrete::new(&a, &b, h);
+        let (n, m) = (z.n, z.m);
+        let l = &model.layout;
+        let row = |i: usize| -> (Vec<f64>, [f64; N_INPUTS]) {
+            let s = model.scale[i];
+            let phi = z.phi[i * n..(i + 1) * n].iter().map(|p| p / s).collect();
+            let mut g = [0.0; N_INPUTS];
+            for (k, gk) in g.iter_mut().enumerate() {
+                *gk = z.gamma[i * m + k] / s;
+            }
+            (phi, g)
+        };
+        let (d, dg) = row(l.xb);
+        let (v, vg) = row(l.xb + 1);
+        StepRows { d, dg, v, vg }
+    }
+}
+
+/// The prediction of one axis over the horizon of [`PredictionCache`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AxisPrediction {
+    /// Bearing displacement at t + h with no contact force [m].
+    pub displacement: f64,
+    /// Bearing velocity at t + h with no contact force [m/s].
+    pub velocity: f64,
+    /// ∂x_b(t+h)/∂f for a contact force f held over the step [m/N].
+    pub compliance: f64,
+    /// ∂v_b(t+h)/∂f [m/(N s)].
+    pub velocity_compliance: f64,
+}
+
+/// The step rows of every mode for one horizon, built on first use and shared by clones (the
+/// FMI layer clones the model for every FMU state), like the engine's discretisations.
+#[derive(Clone, Debug, Default)]
+pub struct PredictionCache {
+    horizon: f64,
+    rows: Option<Arc<[OnceLock<Box<StepRows>>]>>,
+}
+
+impl PredictionCache {
+    /// Predict over `h` from now on (nothing to build if it is the horizon already).
+    pub fn set_horizon(&mut self, h: f64) {
+        if self.rows.is_none() || self.horizon.to_bits() != h.to_bits() {
+            self.horizon = h;
+            self.rows = Some((0..Regime::COUNT).map(|_| OnceLock::new()).collect());
+        }
+    }
+
+    /// The horizon [s], if one is set.
+    pub fn horizon(&self) -> Option<f64> {
+        self.rows.as_ref().map(|_| self.horizon)
+    }
+
+    /// Prediction of one axis at scaled state `xi` in `mode`, with the actuator disturbances
+    /// `disturbance` [N] (and no contact force) held over the horizon. `None` without a horizon.
+    pub fn predict(
+        &self,
+        model: &AxisModel,
+        mode: Regime,
+        xi: &[f64],
+        disturbance: [f64; 2],
+    ) -> Option<AxisPrediction> {
+        let rows = self.rows.as_ref()?;
+        let r =
+            rows[mode.index()].get_or_init(|| Box::new(StepRows::new(model, mode, self.horizon)));
+        // Inputs in the order of the model: contact force, the two disturbances, the constant.
+        let u = [0.0, disturbance[0], disturbance[1], 1.0];
+        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| p * q).sum::<f64>();
+        Some(AxisPrediction {
+            displacement: dot(&r.d, xi) + dot(&r.dg, &u),
+            velocity: dot(&r.v, xi) + dot(&r.vg, &u),
+            compliance: r.dg[0],
+            velocity_compliance: r.vg[0],
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{ActiveAuxiliaryBearing, BearingInput, BearingParams};
+
+    /// The prediction is the bearing's own step: a step of the horizon with a contact force f
+    /// ends at d_free + c_d f, v_free + c_v f (one mode throughout: a small force on the rest
+    /// state, PID on, so the controller's states take part).
+    #[test]
+    fn prediction_is_the_step_of_its_horizon() {
+        let mut p = BearingParams::default();
+        p.pid.enabled = true;
+        let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
+        let h = 1e-6;
+        let warm = BearingInput {
+            contact_force: [3.0, -5.0],
+            ..Default::default()
+        };
+        for _ in 0..20 {
+            b.step(&warm, h).unwrap();
+        }
+        let o = b.output();
+        assert_eq!(o.step_prediction_horizon, h);
+        let f = [-7.0, 11.0];
+        let mut c = b.clone();
+        c.step(
+            &BearingInput {
+                contact_force: f,
+                ..Default::default()
+            },
+            h,
+        )
+        .unwrap();
+        let after = c.output();
+        for axis in 0..2 {
+            let d = o.predicted_displacement[axis] + o.step_compliance[axis] * f[axis];
+            let v = o.predicted_velocity[axis] + o.step_velocity_compliance[axis] * f[axis];
+            // Same Φ and Γ as the step (one exponential of the same matrices, h = 1 µs is one
+            // substep): they differ by the round-off of two summation orders, ~1e-15 of the
+            // terms; 1e-9 of the displacement scale is far below any physical effect.
+            assert!(
+                (d - after.displacement[axis]).abs()
+                    <= 1e-9 * after.displacement[axis].abs().max(1e-9),
+                "axis {axis}: predicted {d}, stepped {}",
+                after.displacement[axis]
+            );
+            assert!(
+                (v - after.velocity[axis]).abs() <= 1e-9 * after.velocity[axis].abs().max(1e-6),
+                "axis {axis}: predicted {v}, stepped {}",
+                after.velocity[axis]
+            );
+            // A force pushes the bearing its way: positive compliance (mass-like at 1 µs:
+            // c_d ≈ h²/(2 m_b), c_v ≈ h/m_b within the stiffness' correction (ω h)²).
+            let mb = p.bearing.mass;
+            assert!((o.step_compliance[axis] / (h * h / (2.0 * mb)) - 1.0).abs() < 0.05);
+            assert!((o.step_velocity_compliance[axis] / (h / mb) - 1.0).abs() < 0.05);
+        }
+    }
+}
