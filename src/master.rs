@@ -276,7 +276,10 @@ enum Step {
 /// the grouped Get/Set calls that move values between the slots and the components.
 struct Coupler<'s> {
     sys: &'s mut System,
+    /// Per component, the Gets of every step: the values a connection or an event test reads.
     gets: Vec<Vec<GetGroup>>,
+    /// Per component, the Gets of the values that are only recorded: read at output points.
+    record_gets: Vec<Vec<GetGroup>>,
     sets: Vec<Vec<SetGroup>>,
     values: Vec<Value>,
     buf: Vec<Value>,
@@ -338,21 +341,24 @@ impl<'s> Coupler<'s> {
             event_slots.push(slot(k));
         }
         let n = sys.components.len();
-        let mut gets = Vec::with_capacity(n);
-        for ci in 0..n {
+        let mut every_step = vec![false; slot_list.len()];
+        for &s in coupled_src.iter().chain(&event_slots) {
+            every_step[s] = true;
+        }
+        let gets_of = |ci: usize, step: bool| -> Vec<GetGroup> {
             let items: Vec<(VarType, u32, usize)> = slot_list
                 .iter()
                 .enumerate()
-                .filter(|(_, k)| k.0 == ci)
+                .filter(|&(s, k)| k.0 == ci && every_step[s] == step)
                 .map(|(s, k)| (k.2, k.1, s))
                 .collect();
-            gets.push(
-                group(items)
-                    .into_iter()
-                    .map(|(ty, vrs, slots)| GetGroup { ty, vrs, slots })
-                    .collect(),
-            );
-        }
+            group(items)
+                .into_iter()
+                .map(|(ty, vrs, slots)| GetGroup { ty, vrs, slots })
+                .collect()
+        };
+        let gets: Vec<Vec<GetGroup>> = (0..n).map(|ci| gets_of(ci, true)).collect();
+        let record_gets: Vec<Vec<GetGroup>> = (0..n).map(|ci| gets_of(ci, false)).collect();
         let mut sets = Vec::with_capacity(n);
         for ci in 0..n {
             let items: Vec<(VarType, u32, usize)> = sys
@@ -381,6 +387,7 @@ impl<'s> Coupler<'s> {
         Ok(Coupler {
             sys,
             gets,
+            record_gets,
             sets,
             values,
             buf: Vec::new(),
@@ -392,13 +399,43 @@ impl<'s> Coupler<'s> {
         })
     }
 
+    /// The values of component `ci` that the next step needs (connections, event tests).
     fn get_outputs(&mut self, ci: usize) -> Result<()> {
-        for g in &self.gets[ci] {
-            self.sys.components[ci]
-                .instance
-                .get(g.ty, &g.vrs, &mut self.buf)?;
+        Self::get_groups(
+            self.sys,
+            &self.gets[ci],
+            ci,
+            &mut self.values,
+            &mut self.buf,
+        )
+    }
+
+    /// The recorded-only values of every component, before a row is written (a step does not
+    /// need them: reading them at every step cost 13.7 % of the rotor drop, docs/profile.md).
+    fn get_recorded(&mut self) -> Result<()> {
+        for ci in 0..self.sys.components.len() {
+            Self::get_groups(
+                self.sys,
+                &self.record_gets[ci],
+                ci,
+                &mut self.values,
+                &mut self.buf,
+            )?;
+        }
+        Ok(())
+    }
+
+    fn get_groups(
+        sys: &mut System,
+        groups: &[GetGroup],
+        ci: usize,
+        values: &mut [Value],
+        buf: &mut Vec<Value>,
+    ) -> Result<()> {
+        for g in groups {
+            sys.components[ci].instance.get(g.ty, &g.vrs, buf)?;
             for (k, &s) in g.slots.iter().enumerate() {
-                self.values[s] = std::mem::replace(&mut self.buf[k], Value::Bool(false));
+                values[s] = std::mem::replace(&mut buf[k], Value::Bool(false));
             }
         }
         Ok(())
@@ -512,11 +549,14 @@ impl<'s> Coupler<'s> {
         Ok(())
     }
 
-    fn recorded(&self) -> Vec<Value> {
-        self.record_slots
+    /// The recorded values now (reads the recorded-only ones from the components first).
+    fn recorded(&mut self) -> Result<Vec<Value>> {
+        self.get_recorded()?;
+        Ok(self
+            .record_slots
             .iter()
             .map(|&s| self.values[s].clone())
-            .collect()
+            .collect())
     }
 
     /// Normalised coupling error of the last step (<= 1 is acceptable) and whether the
@@ -610,7 +650,7 @@ pub fn run(
     let mut coupler = Coupler::new(sys, record, opts)?;
     sink.header(record)?;
     coupler.initialize(t0, t1)?;
-    sink.row(t0, &coupler.recorded())?;
+    sink.row(t0, &coupler.recorded()?)?;
     let pb = progress_bar(opts);
     let mut stats = Stats {
         rollback_available: rollback,
@@ -794,7 +834,7 @@ fn run_fixed(
         }
         t = next;
         if n % every == 0 || n == n_steps {
-            sink.row(t, &coupler.recorded())?;
+            sink.row(t, &coupler.recorded()?)?;
         }
         if n % PROGRESS_EVERY_FIXED == 0 {
             pb.set_position(((t - t0) / span * PROGRESS_TICKS as f64) as u64);
@@ -915,17 +955,17 @@ fn run_adaptive(
         }
         match next_out {
             Some(o) if (t - o).abs() <= eps => {
-                sink.row(t, &coupler.recorded())?;
+                sink.row(t, &coupler.recorded()?)?;
                 out_count += 1;
                 let d = opts.output_interval.unwrap_or(hmax);
                 next_out = Some(t0 + out_count as f64 * d);
             }
             Some(_) => {
                 if t >= t1 - eps {
-                    sink.row(t, &coupler.recorded())?;
+                    sink.row(t, &coupler.recorded()?)?;
                 }
             }
-            None => sink.row(t, &coupler.recorded())?,
+            None => sink.row(t, &coupler.recorded()?)?,
         }
         since_pb += 1;
         if since_pb >= PROGRESS_EVERY_ADAPTIVE {

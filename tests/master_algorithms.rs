@@ -535,3 +535,25 @@ fn a_late_discard_replays_from_the_checkpoint_like_saving_every_step() {
         }
     }
 }
+
+/// The master reads a recorded-only output (one no connection needs) only at output points:
+/// the rows at an output interval are those of the run that records every step, bit for bit,
+/// coupled or not (A.springForce is coupled, A.x and B.x only recorded).
+#[test]
+fn recorded_only_outputs_read_at_output_points_are_those_of_every_step() {
+    let (d, f) = osc("recorded-only");
+    for alg in ["gauss-seidel", "jacobi"] {
+        let common = ["--stop-time", "0.2", "--step", "0.001", "--algorithm", alg];
+        let (h1, r1, _) = run_pair(&f, &d, &format!("every-{alg}"), &common);
+        let mut sparse = common.to_vec();
+        sparse.extend(["--output-interval", "0.01"]);
+        let (h2, r2, _) = run_pair(&f, &d, &format!("sparse-{alg}"), &sparse);
+        assert_eq!(h1, h2);
+        assert!(h1.iter().any(|c| c == "A.x") && h1.iter().any(|c| c == "A.springForce"));
+        assert_eq!(r1.len(), 201, "{alg}");
+        assert_eq!(r2.len(), 21, "{alg}");
+        for (k, row) in r2.iter().enumerate() {
+            assert_eq!(row, &r1[10 * k], "{alg}: row {k}");
+        }
+    }
+}
