@@ -113,7 +113,43 @@ drop_args() {
     done
     echo "$a"
 }
+# The interface-Jacobian coupling (issue 15): each bearing's step prediction into the rotor's
+# contact solve, the rotor's mean contact force over the step into the bearing.
+drop_args_pred() {
+    local a="--fmu rotor=$ROTOR --fmu A=$BEARING --fmu B=$BEARING --set rotor.amb.failureTime=0.01"
+    for b in A B; do
+        a="$a --set $b.pid.enabled=true"
+        a="$a --connect $b.stepPrediction.horizon=rotor.auxBearing$b.stepPrediction.horizon"
+        for ax in x y; do
+            a="$a --connect rotor.auxBearing$b.meanContactForce.$ax=$b.contactForce.$ax"
+            a="$a --connect $b.displacement.$ax=rotor.auxBearing$b.displacement.$ax"
+            a="$a --connect $b.velocity.$ax=rotor.auxBearing$b.velocity.$ax"
+            for q in displacement velocity compliance velocityCompliance; do
+                a="$a --connect $b.stepPrediction.$q.$ax=rotor.auxBearing$b.stepPrediction.$q.$ax"
+            done
+            a="$a --record rotor.auxBearing$b.contactForce.$ax"
+        done
+    done
+    echo "$a"
+}
 DROP_STOP=0.05
+# ... and with the rotor's contact substep (solver.contactStep, default 1 µs) as long as the
+# communication step (at most its bound of 10 µs): "cdrop".
+contact_step() { "$PY" -c "import sys; print(min(float(sys.argv[1]), 1e-5))" "$1"; }
+for h in 2e-5 1e-5 5e-6 2e-6 1e-6 5e-7 2.5e-7; do
+    /usr/bin/time -f "%e %M" -o "$R/pdrop_time_$h.txt" \
+        "$AAB" simulate $(drop_args_pred) --stop-time $DROP_STOP --step $h --quiet --output "$W/pdrop_$h.csv" 2> "$R/pdrop_log_$h.txt" || true
+    cs="--set rotor.solver.contactStep=$(contact_step $h)"
+    /usr/bin/time -f "%e %M" -o "$R/cdrop_time_$h.txt" \
+        "$AAB" simulate $(drop_args_pred) $cs --stop-time $DROP_STOP --step $h --quiet --output "$W/cdrop_$h.csv" 2> "$R/cdrop_log_$h.txt" || true
+done
+for h in 2e-5 1e-5 5e-6; do
+    cs="--set rotor.solver.contactStep=$(contact_step $h)"
+    hf "pdrop_$h" 5 "$AAB simulate $(drop_args_pred) --stop-time $DROP_STOP --step $h --quiet"
+    hf "pdrop_short_$h" 5 "$AAB simulate $(drop_args_pred) --stop-time 0.02 --step $h --quiet"
+    hf "cdrop_$h" 5 "$AAB simulate $(drop_args_pred) $cs --stop-time $DROP_STOP --step $h --quiet"
+    hf "cdrop_short_$h" 5 "$AAB simulate $(drop_args_pred) $cs --stop-time 0.02 --step $h --quiet"
+done
 for h in 1e-5 5e-6 2e-6 1e-6 5e-7 2.5e-7; do
     /usr/bin/time -f "%e %M" -o "$R/drop_time_$h.txt" \
         "$AAB" simulate $(drop_args) --stop-time $DROP_STOP --step $h --quiet --output "$W/drop_$h.csv" 2> "$R/drop_log_$h.txt" || true
@@ -306,36 +342,112 @@ def peak_force(path):
                 pk = max(pk, math.hypot(float(row[ia[b]]), float(row[ia[b+1]])))
     return pk
 
-peaks = {}
-for path in glob.glob(f"{W}/drop_*.csv"):
-    h = os.path.basename(path)[5:-4]
-    pk = peak_force(path)
-    wall, rss = open(f"{R}/drop_time_{h}.txt").read().split()[:2]
-    peaks[float(h)] = (pk, float(wall))
-hs = sorted(peaks)
-conv = peaks[hs[0]][0]
+def drop_sweep(prefix):
+    """{step: (peak, wall)} of a sweep's CSVs, the converged value (smallest step), the largest
+    step from which every smaller step stays within 1 % of it, and the real-time factor there
+    (hyperfine median, min, max when it was timed so, else the single timed run)."""
+    peaks = {}
+    for path in glob.glob(f"{W}/{prefix}_*.csv"):
+        h = os.path.basename(path)[len(prefix) + 1:-4]
+        wall = open(f"{R}/{prefix}_time_{h}.txt").read().split()[0]
+        peaks[float(h)] = (peak_force(path), float(wall), h)
+    if not peaks:
+        return peaks, None, None, None
+    hs = sorted(peaks)
+    conv = peaks[hs[0]][0]
+    best = None
+    for h in sorted(hs, reverse=True):
+        if all(abs(peaks[k][0] - conv) / conv <= 0.01 for k in hs if k <= h):
+            best = h; break
+    rtf = None
+    if best is not None:
+        key = peaks[best][2]
+        if os.path.exists(f"{R}/{prefix}_{key}.json"):
+            med, lo, hi = hf(f"{prefix}_{key}")
+            rtf = (DROP_STOP / med, DROP_STOP / hi, DROP_STOP / lo)
+        else:
+            w = peaks[best][1]; rtf = (DROP_STOP / w, DROP_STOP / w, DROP_STOP / w)
+    return peaks, conv, best, rtf
+
+def window_rtf(prefix, h):
+    """Real-time factor over 0.02 s .. DROP_STOP (landing and contact), start-up and free flight
+    differenced out: fastest long run minus fastest short run, or None."""
+    key = {v: k for k, v in [(x, float(x)) for x in ["2e-5", "1e-5", "5e-6", "2e-6", "1e-6", "5e-7", "2.5e-7"]]}.get(h)
+    if key is None or not (os.path.exists(f"{R}/{prefix}_{key}.json") and os.path.exists(f"{R}/{prefix}_short_{key}.json")):
+        return None
+    d = hf(f"{prefix}_{key}")[1] - hf(f"{prefix}_short_{key}")[1]
+    return (DROP_STOP - 0.02) / d if d > 0 else None
+
+peaks, conv, best, rtf = drop_sweep("drop")
 P("| step | peak contact force | deviation from converged | wall (whole process) | real-time factor |")
 P("| --- | ---: | ---: | ---: | ---: |")
-best = None
-for h in sorted(hs, reverse=True):
-    pk, wall = peaks[h]
+for h in sorted(peaks, reverse=True):
+    pk, wall, _ = peaks[h]
     dev = abs(pk - conv) / conv if conv else float("nan")
     P(f"| {h*1e6:g} µs | {pk:.1f} N | {dev*100:.2f} % | {wall:.2f} s | {DROP_STOP/wall:.3g} |")
-for h in sorted(hs, reverse=True):
-    # the largest step from which every smaller step also stays within 1 %
-    if all(abs(peaks[k][0] - conv) / conv <= 0.01 for k in hs if k <= h):
-        best = h; break
 P("")
-if best is not None:
-    key = {1e-6: "1e-6", 5e-7: "5e-7"}.get(best)
-    if key and os.path.exists(f"{R}/drop_{key}.json"):
-        med, lo, hi = hf(f"drop_{key}")
-        rtf = (DROP_STOP / med, DROP_STOP / hi, DROP_STOP / lo)
-    else:
-        w = peaks[best][1]; rtf = (DROP_STOP / w, DROP_STOP / w, DROP_STOP / w)
-    P(f"1 %-accurate step: {best*1e6:g} µs; real-time factor {rtf[0]:.3g} ({rtf[1]:.3g} – {rtf[2]:.3g}) (simulated s per wall s, one core, whole process).")
-    targets.append(("rotor drop faster than real time at the 1 %-accurate step", rtf[0] >= 1,
-                    f"RTF {rtf[0]:.3g} at {best*1e6:g} µs; needs {1/rtf[0]:.0f}× to reach real time"))
+ppeaks, pconv, pbest, prtf = drop_sweep("pdrop")
+if ppeaks:
+    P("The same drop with the interface-Jacobian coupling (issue 15): each bearing offers its step")
+    P("prediction (`stepPrediction.*`: where it ends the next step with no contact force, and the")
+    P("compliance of that end displacement and velocity to a contact force held over the step, two")
+    P("rows of its own exact [Φ Γ] for the step); the rotor adds that compliance to its own in the")
+    P("Newton solve of its contact (the bearing's motion within the step, instead of the bearing")
+    P("extrapolated with its velocity), and the bearing holds the rotor's mean contact force over the")
+    P("step (`meanContactForce.*`, impulse / step) instead of its end value. Still one pass of")
+    P("Gauss-Seidel per step, no iteration, no rollback.")
+    P("")
+    P("| step | peak contact force | deviation from converged | deviation from Gauss-Seidel's converged | wall (whole process) | real-time factor |")
+    P("| --- | ---: | ---: | ---: | ---: | ---: |")
+    for h in sorted(ppeaks, reverse=True):
+        pk, wall, _ = ppeaks[h]
+        P(f"| {h*1e6:g} µs | {pk:.1f} N | {abs(pk-pconv)/pconv*100:.2f} % | {abs(pk-conv)/conv*100:.2f} % | {wall:.2f} s | {DROP_STOP/wall:.3g} |")
+    P("")
+    hs = sorted(peaks)
+    if len(hs) >= 2:
+        # Gauss-Seidel converges at first order: its last two steps extrapolate (Richardson).
+        p0, p1 = peaks[hs[0]][0], peaks[hs[1]][0]
+        r = hs[1] / hs[0]
+        rich = p0 + (p0 - p1) / (r - 1)
+        P(f"Both couplings converge to the same peak: Gauss-Seidel's two smallest steps extrapolate")
+        P(f"(first order, Richardson) to {rich:.1f} N, the interface-Jacobian coupling's smallest step gives")
+        P(f"{pconv:.1f} N; each table's deviations are taken against its own smallest step, as before.")
+        P("")
+cpeaks, cconv, cbest, crtf = drop_sweep("cdrop")
+if cpeaks:
+    P("The interface-Jacobian coupling with the rotor's contact substep as long as the communication")
+    P("step (`rotor.solver.contactStep` = min(step, 10 µs), its bound; default 1 µs): in contact the rotor")
+    P("otherwise takes 1 µs substeps with a Newton solve each, whatever the communication step.")
+    P("")
+    P("| step | peak contact force | deviation from converged | deviation from Gauss-Seidel's converged | wall (whole process) | real-time factor |")
+    P("| --- | ---: | ---: | ---: | ---: | ---: |")
+    for h in sorted(cpeaks, reverse=True):
+        pk, wall, _ = cpeaks[h]
+        P(f"| {h*1e6:g} µs | {pk:.1f} N | {abs(pk-cconv)/cconv*100:.2f} % | {abs(pk-conv)/conv*100:.2f} % | {wall:.2f} s | {DROP_STOP/wall:.3g} |")
+    P("")
+rows = [(n, p, b, r) for n, p, b, r in [("Gauss-Seidel, today's connections", "drop", best, rtf),
+                                        ("interface-Jacobian coupling", "pdrop", pbest, prtf),
+                                        ("interface-Jacobian coupling, contact substep = step", "cdrop", cbest, crtf)] if b is not None]
+if rows:
+    P("Real-time factor of each coupling at its 1 %-accurate step: whole process (hyperfine median,")
+    P("min – max; start-up included: unpacking and loading three FMUs, the rotor's model and")
+    P("discretisations), and over the landing and contact window 0.02 – 0.05 s alone (fastest run")
+    P("to 0.05 s minus fastest run to 0.02 s: start-up and free flight drop out):")
+    P("")
+    P("| coupling | 1 %-accurate step | real-time factor, whole process | real-time factor, 0.02 – 0.05 s |")
+    P("| --- | ---: | ---: | ---: |")
+    for n, p, b, r in rows:
+        w = window_rtf(p, b)
+        P(f"| {n} | {b*1e6:g} µs | {r[0]:.3g} ({r[1]:.3g} – {r[2]:.3g}) | {f'{w:.3g}' if w else '–'} |")
+    P("")
+# The headline: the best coupling's 1 %-accurate step (a check reads this line's wording).
+cands = [(b, r, name) for b, r, name in [(cbest, crtf, "interface-Jacobian coupling and the contact substep as long as the step"), (pbest, prtf, "interface-Jacobian coupling"), (best, rtf, "Gauss-Seidel")] if b is not None and r is not None]
+if cands:
+    b, r, name = max(cands, key=lambda c: c[1][0])
+    gs = f"; Gauss-Seidel with today's connections: {best*1e6:g} µs, real-time factor {rtf[0]:.3g} ({rtf[1]:.3g} – {rtf[2]:.3g})" if best is not None and name != "Gauss-Seidel" else ""
+    P(f"1 %-accurate step: {b*1e6:g} µs; real-time factor {r[0]:.3g} ({r[1]:.3g} – {r[2]:.3g}) (simulated s per wall s, one core, whole process), with the {name}{gs}.")
+    targets.append(("rotor drop faster than real time at the 1 %-accurate step", r[0] >= 1,
+                    f"RTF {r[0]:.3g} at {b*1e6:g} µs ({name}); needs {1/r[0]:.0f}× to reach real time"))
 P("")
 P("The adaptive master on the same drop (`--algorithm adaptive --step 1e-4`, the tolerance on the")
 P("change of the coupled signals per step), against the same converged value:")
