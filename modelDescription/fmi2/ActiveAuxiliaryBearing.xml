@@ -70,11 +70,8 @@
     <Category name="logStatusDiscard" description="Messages of calls that return Discard"/>
     <Category name="logStatusError" description="Messages of calls that return Error"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="0.01" stepSize="1e-5"/>
+  <DefaultExperiment startTime="0" stopTime="0.01" tolerance="1e-6" stepSize="1e-5"/>
   <ModelVariables>
-    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
-      <Real unit="s"/>
-    </ScalarVariable>
     <ScalarVariable name="contactForce.x" valueReference="1" description="Force the rotor exerts on the auxiliary bearing, x" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
@@ -327,6 +324,7 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
+      <Unknown index="7" dependencies=""/>
       <Unknown index="8" dependencies=""/>
       <Unknown index="9" dependencies=""/>
       <Unknown index="10" dependencies=""/>
@@ -340,7 +338,7 @@
       <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
@@ -349,9 +347,9 @@
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="7"/>
       <Unknown index="8"/>
       <Unknown index="9"/>
       <Unknown index="10"/>
@@ -365,7 +363,7 @@
       <Unknown index="18"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
-      <Unknown index="21"/>
+      <Unknown index="75"/>
       <Unknown index="76"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
@@ -374,7 +372,6 @@
       <Unknown index="81"/>
       <Unknown index="82"/>
       <Unknown index="83"/>
-      <Unknown index="84"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

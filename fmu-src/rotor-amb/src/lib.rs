@@ -2,9 +2,11 @@
 //! bearings with auxiliary bearings A and B (physics in `aab-rotor`, FMI glue in
 //! `aab-fmi-export`). Nothing else lives here.
 
+mod me;
+
 use std::sync::OnceLock;
 
-use aab_fmi_export::{Model, ModelError, ModelInfo, Variable};
+use aab_fmi_export::{EventUpdate, Model, ModelError, ModelExchange, ModelInfo, Variable};
 use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams};
 use serde::{Deserialize, Serialize};
 
@@ -16,6 +18,8 @@ pub struct Rotor {
     engine: RotorAmb,
     /// Outputs at the current time, kept so that a Get reads a value, not a computation.
     output: RotorOutput,
+    /// Model Exchange: whether the instance serves it, and its discrete modes.
+    me: me::MeModes,
 }
 
 impl Clone for Rotor {
@@ -25,6 +29,7 @@ impl Clone for Rotor {
             input: self.input,
             engine: self.engine.clone(),
             output: self.output,
+            me: self.me,
         }
     }
 
@@ -34,6 +39,7 @@ impl Clone for Rotor {
         self.input = src.input;
         self.engine.clone_from(&src.engine);
         self.output = src.output;
+        self.me = src.me;
     }
 }
 
@@ -48,6 +54,7 @@ impl Default for Rotor {
             input: RotorInput::default(),
             engine,
             output,
+            me: me::MeModes::Off,
         }
     }
 }
@@ -96,6 +103,11 @@ impl Rotor {
         if self.output != self.engine.output() {
             return refuse("the outputs are not those of the engine's state".into());
         }
+        if let me::MeModes::Switched(modes) = self.me {
+            if modes.amb_on != self.output.amb_active {
+                return refuse("the AMB mode is not the engine's".into());
+            }
+        }
         Ok(())
     }
 }
@@ -132,6 +144,17 @@ impl Model for Rotor {
     const STEP_IS_ATOMIC: bool = true;
     /// Outputs are read from the state at the communication point (`engine.output()`).
     const DIRECT_FEEDTHROUGH: bool = false;
+    /// Under Model Exchange the contact quantities of an auxiliary bearing follow its
+    /// displacement and velocity inputs at once (`me.rs`).
+    fn output_dependencies(output_vr: u32) -> &'static [u32] {
+        const A_INPUTS: [u32; 4] = [1, 2, 3, 4];
+        const B_INPUTS: [u32; 4] = [5, 6, 7, 8];
+        match output_vr {
+            9 | 10 | 29 | 31 | 33 | 35 | 37 => &A_INPUTS,
+            11 | 12 | 30 | 32 | 34 | 36 | 38 => &B_INPUTS,
+            _ => &[],
+        }
+    }
     fn validate_state(&self) -> Result<(), ModelError> {
         Rotor::validate_state(self)
     }
@@ -147,6 +170,7 @@ impl Model for Rotor {
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
         self.engine = RotorAmb::new(&self.params).map_err(model_error)?;
         self.output = self.engine.output();
+        self.me = me::MeModes::Off;
         Ok(())
     }
 
@@ -154,6 +178,35 @@ impl Model for Rotor {
         self.engine.step(&self.input, t, h).map_err(model_error)?;
         self.output = self.engine.output();
         Ok(())
+    }
+
+    fn model_exchange() -> Option<&'static ModelExchange> {
+        Some(me::declaration())
+    }
+    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
+        self.me_prepare();
+        Ok(())
+    }
+    fn n_continuous_states(&self) -> usize {
+        self.engine.ode_len()
+    }
+    fn continuous_states(&self, x: &mut [f64]) {
+        // The core passes the declared length; any other is left untouched, not overrun.
+        if x.len() == self.engine.ode_len() {
+            self.engine.ode_state(x);
+        }
+    }
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        self.me_set_continuous_states(x)
+    }
+    fn derivatives(&self, t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
+        self.me_derivatives(t, dx)
+    }
+    fn event_indicators(&self, _t: f64, z: &mut [f64]) -> Result<(), ModelError> {
+        self.me_event_indicators(z)
+    }
+    fn update_discrete_states(&mut self, t: f64) -> Result<EventUpdate, ModelError> {
+        self.me_update_discrete_states(t)
     }
 }
 
@@ -168,6 +221,9 @@ static INFO: ModelInfo = ModelInfo {
     default_start: 0.0,
     default_stop: 0.05,
     default_step: 1e-5,
+    // CVode at this relative tolerance (absolute: it times each state's nominal) reproduces the
+    // Co-Simulation responses within 100 tolerances of their peaks (tests/fmu_*_me.rs).
+    default_tolerance: Some(1e-6),
     fixed_internal_step_size: None,
     documentation_html: include_str!("../documentation.html"),
 };
@@ -221,7 +277,10 @@ fn table() -> Vec<Variable<Rotor>> {
                 )),
                 "m",
                 |m| m.input.aux[$s].displacement[$a],
-                |m, v| m.input.aux[$s].displacement[$a] = v,
+                |m, v| {
+                    m.input.aux[$s].displacement[$a] = v;
+                    m.input_changed();
+                },
             ));
             t.push(Variable::input(
                 $vr + 1,
@@ -232,7 +291,10 @@ fn table() -> Vec<Variable<Rotor>> {
                 )),
                 "m/s",
                 |m| m.input.aux[$s].velocity[$a],
-                |m, v| m.input.aux[$s].velocity[$a] = v,
+                |m, v| {
+                    m.input.aux[$s].velocity[$a] = v;
+                    m.input_changed();
+                },
             ));
         };
     }
