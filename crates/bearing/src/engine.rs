@@ -859,7 +859,7 @@ mod validate_state_tests {
         b.validate_state().unwrap();
         let n = b.model.layout.n;
         type Corrupt = fn(&mut ActiveAuxiliaryBearing);
-        let cases: [(&str, Corrupt); 11] = [
+        let cases: [(&str, Corrupt); 14] = [
             ("parameter", |b| b.params.seal.stiffness = f64::NAN),
             ("entries", |b| b.state[1].push(0.0)),
             ("entries", |b| {
@@ -873,6 +873,11 @@ mod validate_state_tests {
             ("hysteresis", |b| b.hysteresis_voltage[0][1] = 1e9),
             ("hysteresis", |b| b.hysteresis_voltage[1][0] = f64::NAN),
             ("last substep", |b| b.last_substep = -1e-6),
+            ("last steps", |b| b.steps.last = f64::NAN),
+            ("last steps", |b| b.steps.before = -1e-6),
+            ("last disturbance", |b| {
+                b.steps.disturbance[2] = f64::INFINITY
+            }),
         ];
         for (what, corrupt) in cases {
             let mut c = b.clone();

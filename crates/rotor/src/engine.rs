@@ -1246,7 +1246,7 @@ mod validate_state_tests {
         }
         r.validate_state().unwrap();
         type Corrupt = fn(&mut RotorAmb);
-        let cases: [(&str, Corrupt); 10] = [
+        let cases: [(&str, Corrupt); 11] = [
             ("parameter", |r| r.params.friction = -0.5),
             ("entries", |r| r.state.s.push(0.0)),
             ("linear state", |r| r.state.s[5] = f64::NAN),
@@ -1255,6 +1255,7 @@ mod validate_state_tests {
             ("time", |r| r.state.time = f64::NAN),
             ("normal force", |r| r.state.normal[0] = -1.0),
             ("peak normal force", |r| r.state.peak[1] = f64::NAN),
+            ("mean contact force", |r| r.state.mean_fc[3] = f64::NAN),
             ("last substep", |r| r.state.dt_prev = -1e-6),
             ("last base substep", |r| r.state.last_dt0 = f64::INFINITY),
         ];
