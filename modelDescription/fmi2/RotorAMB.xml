@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAMB" guid="{b096064e-0440-e93d-8be1-53b8483be531}" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAMB" guid="{4b865226-3ecf-cd83-793d-dade3337ead7}" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="RotorAMB" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="RotorAMB" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -47,6 +47,12 @@
     </Unit>
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m/N">
+      <BaseUnit kg="-1" s="2"/>
+    </Unit>
+    <Unit name="s/kg">
+      <BaseUnit kg="-1" s="1"/>
     </Unit>
     <Unit name="m.s">
       <BaseUnit m="1" s="1"/>
@@ -276,6 +282,72 @@
     <ScalarVariable name="solver.contactStep" valueReference="69" description="Largest internal substep in contact [s] (implicit first-order-hold contact solve)." causality="parameter" variability="fixed">
       <Real unit="s" min="1e-8" max="1e-5" start="1e-6"/>
     </ScalarVariable>
+    <ScalarVariable name="auxBearingA.meanContactForce.x" valueReference="70" description="Force the rotor exerts on auxiliary bearing A along x, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.meanContactForce.y" valueReference="71" description="Force the rotor exerts on auxiliary bearing A along y, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.meanContactForce.x" valueReference="72" description="Force the rotor exerts on auxiliary bearing B along x, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.meanContactForce.y" valueReference="73" description="Force the rotor exerts on auxiliary bearing B along y, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.horizon" valueReference="74" description="Step of the prediction of auxiliary bearing A (0: none; used only when it is the communication step)" causality="input" variability="continuous">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.displacement.x" valueReference="75" description="Displacement at the end of the step with no contact force (auxiliary bearing A), x" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.velocity.x" valueReference="76" description="Velocity at the end of the step with no contact force (auxiliary bearing A), x" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.compliance.x" valueReference="77" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing A), x" causality="input" variability="continuous">
+      <Real unit="m/N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.velocityCompliance.x" valueReference="78" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing A), x" causality="input" variability="continuous">
+      <Real unit="s/kg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.displacement.y" valueReference="79" description="Displacement at the end of the step with no contact force (auxiliary bearing A), y" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.velocity.y" valueReference="80" description="Velocity at the end of the step with no contact force (auxiliary bearing A), y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.compliance.y" valueReference="81" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing A), y" causality="input" variability="continuous">
+      <Real unit="m/N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.stepPrediction.velocityCompliance.y" valueReference="82" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing A), y" causality="input" variability="continuous">
+      <Real unit="s/kg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.horizon" valueReference="83" description="Step of the prediction of auxiliary bearing B (0: none; used only when it is the communication step)" causality="input" variability="continuous">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.displacement.x" valueReference="84" description="Displacement at the end of the step with no contact force (auxiliary bearing B), x" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.velocity.x" valueReference="85" description="Velocity at the end of the step with no contact force (auxiliary bearing B), x" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.compliance.x" valueReference="86" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing B), x" causality="input" variability="continuous">
+      <Real unit="m/N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.velocityCompliance.x" valueReference="87" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing B), x" causality="input" variability="continuous">
+      <Real unit="s/kg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.displacement.y" valueReference="88" description="Displacement at the end of the step with no contact force (auxiliary bearing B), y" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.velocity.y" valueReference="89" description="Velocity at the end of the step with no contact force (auxiliary bearing B), y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.compliance.y" valueReference="90" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing B), y" causality="input" variability="continuous">
+      <Real unit="m/N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.stepPrediction.velocityCompliance.y" valueReference="91" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing B), y" causality="input" variability="continuous">
+      <Real unit="s/kg" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="modal.x.coordinate[1]" valueReference="100" description="Modal coordinate of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
@@ -427,154 +499,154 @@
       <Real unit="rad" nominal="1"/>
     </ScalarVariable>
     <ScalarVariable name="der(modal.x.coordinate[1])" valueReference="2000" description="Time derivative of modal.x.coordinate[1]" causality="local" variability="continuous">
-      <Real derivative="70"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[2])" valueReference="2001" description="Time derivative of modal.x.coordinate[2]" causality="local" variability="continuous">
-      <Real derivative="71"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[3])" valueReference="2002" description="Time derivative of modal.x.coordinate[3]" causality="local" variability="continuous">
-      <Real derivative="72"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[4])" valueReference="2003" description="Time derivative of modal.x.coordinate[4]" causality="local" variability="continuous">
-      <Real derivative="73"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[5])" valueReference="2004" description="Time derivative of modal.x.coordinate[5]" causality="local" variability="continuous">
-      <Real derivative="74"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[6])" valueReference="2005" description="Time derivative of modal.x.coordinate[6]" causality="local" variability="continuous">
-      <Real derivative="75"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[7])" valueReference="2006" description="Time derivative of modal.x.coordinate[7]" causality="local" variability="continuous">
-      <Real derivative="76"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[8])" valueReference="2007" description="Time derivative of modal.x.coordinate[8]" causality="local" variability="continuous">
-      <Real derivative="77"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[9])" valueReference="2008" description="Time derivative of modal.x.coordinate[9]" causality="local" variability="continuous">
-      <Real derivative="78"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[10])" valueReference="2009" description="Time derivative of modal.x.coordinate[10]" causality="local" variability="continuous">
-      <Real derivative="79"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[1])" valueReference="2010" description="Time derivative of modal.y.coordinate[1]" causality="local" variability="continuous">
-      <Real derivative="80"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[2])" valueReference="2011" description="Time derivative of modal.y.coordinate[2]" causality="local" variability="continuous">
-      <Real derivative="81"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[3])" valueReference="2012" description="Time derivative of modal.y.coordinate[3]" causality="local" variability="continuous">
-      <Real derivative="82"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[4])" valueReference="2013" description="Time derivative of modal.y.coordinate[4]" causality="local" variability="continuous">
-      <Real derivative="83"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[5])" valueReference="2014" description="Time derivative of modal.y.coordinate[5]" causality="local" variability="continuous">
-      <Real derivative="84"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[6])" valueReference="2015" description="Time derivative of modal.y.coordinate[6]" causality="local" variability="continuous">
-      <Real derivative="85"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[7])" valueReference="2016" description="Time derivative of modal.y.coordinate[7]" causality="local" variability="continuous">
-      <Real derivative="86"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[8])" valueReference="2017" description="Time derivative of modal.y.coordinate[8]" causality="local" variability="continuous">
-      <Real derivative="87"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[9])" valueReference="2018" description="Time derivative of modal.y.coordinate[9]" causality="local" variability="continuous">
-      <Real derivative="88"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[10])" valueReference="2019" description="Time derivative of modal.y.coordinate[10]" causality="local" variability="continuous">
-      <Real derivative="89"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[1])" valueReference="2020" description="Time derivative of modal.x.velocity[1]" causality="local" variability="continuous">
-      <Real derivative="90"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[2])" valueReference="2021" description="Time derivative of modal.x.velocity[2]" causality="local" variability="continuous">
-      <Real derivative="91"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[3])" valueReference="2022" description="Time derivative of modal.x.velocity[3]" causality="local" variability="continuous">
       <Real derivative="92"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[4])" valueReference="2023" description="Time derivative of modal.x.velocity[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[2])" valueReference="2001" description="Time derivative of modal.x.coordinate[2]" causality="local" variability="continuous">
       <Real derivative="93"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[5])" valueReference="2024" description="Time derivative of modal.x.velocity[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[3])" valueReference="2002" description="Time derivative of modal.x.coordinate[3]" causality="local" variability="continuous">
       <Real derivative="94"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[6])" valueReference="2025" description="Time derivative of modal.x.velocity[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[4])" valueReference="2003" description="Time derivative of modal.x.coordinate[4]" causality="local" variability="continuous">
       <Real derivative="95"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[7])" valueReference="2026" description="Time derivative of modal.x.velocity[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[5])" valueReference="2004" description="Time derivative of modal.x.coordinate[5]" causality="local" variability="continuous">
       <Real derivative="96"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[8])" valueReference="2027" description="Time derivative of modal.x.velocity[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[6])" valueReference="2005" description="Time derivative of modal.x.coordinate[6]" causality="local" variability="continuous">
       <Real derivative="97"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[9])" valueReference="2028" description="Time derivative of modal.x.velocity[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[7])" valueReference="2006" description="Time derivative of modal.x.coordinate[7]" causality="local" variability="continuous">
       <Real derivative="98"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[10])" valueReference="2029" description="Time derivative of modal.x.velocity[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[8])" valueReference="2007" description="Time derivative of modal.x.coordinate[8]" causality="local" variability="continuous">
       <Real derivative="99"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[1])" valueReference="2030" description="Time derivative of modal.y.velocity[1]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[9])" valueReference="2008" description="Time derivative of modal.x.coordinate[9]" causality="local" variability="continuous">
       <Real derivative="100"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[2])" valueReference="2031" description="Time derivative of modal.y.velocity[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[10])" valueReference="2009" description="Time derivative of modal.x.coordinate[10]" causality="local" variability="continuous">
       <Real derivative="101"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[3])" valueReference="2032" description="Time derivative of modal.y.velocity[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[1])" valueReference="2010" description="Time derivative of modal.y.coordinate[1]" causality="local" variability="continuous">
       <Real derivative="102"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[4])" valueReference="2033" description="Time derivative of modal.y.velocity[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[2])" valueReference="2011" description="Time derivative of modal.y.coordinate[2]" causality="local" variability="continuous">
       <Real derivative="103"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[5])" valueReference="2034" description="Time derivative of modal.y.velocity[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[3])" valueReference="2012" description="Time derivative of modal.y.coordinate[3]" causality="local" variability="continuous">
       <Real derivative="104"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[6])" valueReference="2035" description="Time derivative of modal.y.velocity[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[4])" valueReference="2013" description="Time derivative of modal.y.coordinate[4]" causality="local" variability="continuous">
       <Real derivative="105"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[7])" valueReference="2036" description="Time derivative of modal.y.velocity[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[5])" valueReference="2014" description="Time derivative of modal.y.coordinate[5]" causality="local" variability="continuous">
       <Real derivative="106"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[8])" valueReference="2037" description="Time derivative of modal.y.velocity[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[6])" valueReference="2015" description="Time derivative of modal.y.coordinate[6]" causality="local" variability="continuous">
       <Real derivative="107"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[9])" valueReference="2038" description="Time derivative of modal.y.velocity[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[7])" valueReference="2016" description="Time derivative of modal.y.coordinate[7]" causality="local" variability="continuous">
       <Real derivative="108"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[10])" valueReference="2039" description="Time derivative of modal.y.velocity[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[8])" valueReference="2017" description="Time derivative of modal.y.coordinate[8]" causality="local" variability="continuous">
       <Real derivative="109"/>
     </ScalarVariable>
+    <ScalarVariable name="der(modal.y.coordinate[9])" valueReference="2018" description="Time derivative of modal.y.coordinate[9]" causality="local" variability="continuous">
+      <Real derivative="110"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.coordinate[10])" valueReference="2019" description="Time derivative of modal.y.coordinate[10]" causality="local" variability="continuous">
+      <Real derivative="111"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[1])" valueReference="2020" description="Time derivative of modal.x.velocity[1]" causality="local" variability="continuous">
+      <Real derivative="112"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[2])" valueReference="2021" description="Time derivative of modal.x.velocity[2]" causality="local" variability="continuous">
+      <Real derivative="113"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[3])" valueReference="2022" description="Time derivative of modal.x.velocity[3]" causality="local" variability="continuous">
+      <Real derivative="114"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[4])" valueReference="2023" description="Time derivative of modal.x.velocity[4]" causality="local" variability="continuous">
+      <Real derivative="115"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[5])" valueReference="2024" description="Time derivative of modal.x.velocity[5]" causality="local" variability="continuous">
+      <Real derivative="116"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[6])" valueReference="2025" description="Time derivative of modal.x.velocity[6]" causality="local" variability="continuous">
+      <Real derivative="117"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[7])" valueReference="2026" description="Time derivative of modal.x.velocity[7]" causality="local" variability="continuous">
+      <Real derivative="118"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[8])" valueReference="2027" description="Time derivative of modal.x.velocity[8]" causality="local" variability="continuous">
+      <Real derivative="119"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[9])" valueReference="2028" description="Time derivative of modal.x.velocity[9]" causality="local" variability="continuous">
+      <Real derivative="120"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.x.velocity[10])" valueReference="2029" description="Time derivative of modal.x.velocity[10]" causality="local" variability="continuous">
+      <Real derivative="121"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[1])" valueReference="2030" description="Time derivative of modal.y.velocity[1]" causality="local" variability="continuous">
+      <Real derivative="122"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[2])" valueReference="2031" description="Time derivative of modal.y.velocity[2]" causality="local" variability="continuous">
+      <Real derivative="123"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[3])" valueReference="2032" description="Time derivative of modal.y.velocity[3]" causality="local" variability="continuous">
+      <Real derivative="124"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[4])" valueReference="2033" description="Time derivative of modal.y.velocity[4]" causality="local" variability="continuous">
+      <Real derivative="125"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[5])" valueReference="2034" description="Time derivative of modal.y.velocity[5]" causality="local" variability="continuous">
+      <Real derivative="126"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[6])" valueReference="2035" description="Time derivative of modal.y.velocity[6]" causality="local" variability="continuous">
+      <Real derivative="127"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[7])" valueReference="2036" description="Time derivative of modal.y.velocity[7]" causality="local" variability="continuous">
+      <Real derivative="128"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[8])" valueReference="2037" description="Time derivative of modal.y.velocity[8]" causality="local" variability="continuous">
+      <Real derivative="129"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[9])" valueReference="2038" description="Time derivative of modal.y.velocity[9]" causality="local" variability="continuous">
+      <Real derivative="130"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[10])" valueReference="2039" description="Time derivative of modal.y.velocity[10]" causality="local" variability="continuous">
+      <Real derivative="131"/>
+    </ScalarVariable>
     <ScalarVariable name="der(ambA.integrator.x)" valueReference="2040" description="Time derivative of ambA.integrator.x" causality="local" variability="continuous">
-      <Real derivative="110" unit="m"/>
+      <Real derivative="132" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambA.integrator.y)" valueReference="2041" description="Time derivative of ambA.integrator.y" causality="local" variability="continuous">
-      <Real derivative="111" unit="m"/>
+      <Real derivative="133" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambB.integrator.x)" valueReference="2042" description="Time derivative of ambB.integrator.x" causality="local" variability="continuous">
-      <Real derivative="112" unit="m"/>
+      <Real derivative="134" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambB.integrator.y)" valueReference="2043" description="Time derivative of ambB.integrator.y" causality="local" variability="continuous">
-      <Real derivative="113" unit="m"/>
+      <Real derivative="135" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambA.command.x)" valueReference="2044" description="Time derivative of ambA.command.x" causality="local" variability="continuous">
-      <Real derivative="114" unit="N/s"/>
+      <Real derivative="136" unit="N/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambA.command.y)" valueReference="2045" description="Time derivative of ambA.command.y" causality="local" variability="continuous">
-      <Real derivative="115" unit="N/s"/>
+      <Real derivative="137" unit="N/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambB.command.x)" valueReference="2046" description="Time derivative of ambB.command.x" causality="local" variability="continuous">
-      <Real derivative="116" unit="N/s"/>
+      <Real derivative="138" unit="N/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambB.command.y)" valueReference="2047" description="Time derivative of ambB.command.y" causality="local" variability="continuous">
-      <Real derivative="117" unit="N/s"/>
+      <Real derivative="139" unit="N/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(spin.speed)" valueReference="2048" description="Time derivative of spin.speed" causality="local" variability="continuous">
-      <Real derivative="118" unit="rad/s2"/>
+      <Real derivative="140" unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="der(spin.angle)" valueReference="2049" description="Time derivative of spin.angle" causality="local" variability="continuous">
-      <Real derivative="119" unit="rad/s"/>
+      <Real derivative="141" unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="auxBearingA.gap" valueReference="3000" description="Clearance minus the radial excursion of the rotor relative to auxiliary bearing A: zero at contact onset" causality="local" variability="continuous">
       <Real/>
@@ -585,63 +657,45 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="9" dependencies="1 2 3 4 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="10" dependencies="1 2 3 4 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="11" dependencies="5 6 7 8 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="12" dependencies="5 6 7 8 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="13" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="14" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="15" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="16" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="17" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="18" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="19" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="20" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="21" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="22" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="23" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="24" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="25" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="26" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="27" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="28" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="29" dependencies="1 2 3 4 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="30" dependencies="5 6 7 8 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="31" dependencies="1 2 3 4 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="32" dependencies="5 6 7 8 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="33" dependencies="1 2 3 4 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="34" dependencies="5 6 7 8 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="35" dependencies="1 2 3 4 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="36" dependencies="5 6 7 8 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="37" dependencies="1 2 3 4 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="38" dependencies="5 6 7 8 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="39" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="40" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
-      <Unknown index="41" dependencies="70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
+      <Unknown index="9" dependencies="1 2 3 4 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="10" dependencies="1 2 3 4 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="11" dependencies="5 6 7 8 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="12" dependencies="5 6 7 8 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="13" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="14" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="15" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="16" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="17" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="18" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="19" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="20" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="21" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="22" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="23" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="24" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="25" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="26" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="27" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="28" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="29" dependencies="1 2 3 4 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="30" dependencies="5 6 7 8 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="31" dependencies="1 2 3 4 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="32" dependencies="5 6 7 8 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="33" dependencies="1 2 3 4 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="34" dependencies="5 6 7 8 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="35" dependencies="1 2 3 4 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="36" dependencies="5 6 7 8 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="37" dependencies="1 2 3 4 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="38" dependencies="5 6 7 8 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="39" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="40" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="41" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="70" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="71" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="72" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
+      <Unknown index="73" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-      <Unknown index="128"/>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="135"/>
-      <Unknown index="136"/>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
-      <Unknown index="139"/>
-      <Unknown index="140"/>
-      <Unknown index="141"/>
       <Unknown index="142"/>
       <Unknown index="143"/>
       <Unknown index="144"/>
@@ -670,6 +724,28 @@
       <Unknown index="167"/>
       <Unknown index="168"/>
       <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -709,24 +785,6 @@
       <Unknown index="71"/>
       <Unknown index="72"/>
       <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
       <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
@@ -805,6 +863,28 @@
       <Unknown index="167"/>
       <Unknown index="168"/>
       <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

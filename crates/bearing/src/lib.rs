@@ -17,6 +17,7 @@ pub mod line;
 pub mod model;
 pub mod ode;
 pub mod params;
+pub mod prediction;
 pub mod zoh;
 
 pub use engine::{ActiveAuxiliaryBearing, BearingInput, BearingOutput};
