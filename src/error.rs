@@ -27,7 +27,7 @@ pub enum Error {
         "{path}: FMI version {version} is not supported; this master imports FMI 2.0 and FMI 3.0 FMUs"
     )]
     UnsupportedVersion { path: PathBuf, version: String },
-    #[error("{path}: the FMU has no Co-Simulation interface (no <CoSimulation> element)")]
+    #[error("{path}: the FMU has neither a Co-Simulation nor a Model Exchange interface (no <CoSimulation>, no <ModelExchange> element)")]
     NoCoSimulation { path: PathBuf },
     #[error("{path}: no binary for this platform: expected {expected}")]
     NoBinary { path: PathBuf, expected: String },

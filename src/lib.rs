@@ -10,6 +10,7 @@ pub mod error;
 pub mod figures;
 pub mod fmu;
 pub mod master;
+pub mod me;
 pub mod metrics;
 pub mod output;
 pub mod plot;

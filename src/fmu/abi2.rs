@@ -18,7 +18,7 @@ use crate::error::{Error, Result};
 
 /// The resolved FMI 2.0 functions of one loaded binary.
 pub struct Abi2 {
-    b: sys::Fmi2Binding,
+    pub(super) b: sys::Fmi2Binding,
 }
 
 macro_rules! check_symbols {
@@ -27,7 +27,7 @@ macro_rules! check_symbols {
     };
 }
 
-fn status(s: sys::fmi2Status) -> Status {
+pub(super) fn status(s: sys::fmi2Status) -> Status {
     Status::from_code(s)
 }
 
@@ -73,12 +73,12 @@ unsafe extern "C" fn log_sink(
 /// What `fmi2Instantiate` receives by pointer: the FMU may keep the pointer (FMI 2.0, 2.1.5),
 /// so the instance owns this box until after `fmi2FreeInstance`.
 pub struct Callbacks {
-    functions: sys::fmi2CallbackFunctions,
+    pub(super) functions: sys::fmi2CallbackFunctions,
     target: LogTarget,
 }
 
 impl Callbacks {
-    fn new(env: &LogEnv) -> Box<Callbacks> {
+    pub(super) fn new(env: &LogEnv) -> Box<Callbacks> {
         let mut cb = Box::new(Callbacks {
             functions: sys::fmi2CallbackFunctions {
                 logger: Some(aab_fmi2_logger),
@@ -99,7 +99,7 @@ impl Callbacks {
 
 /// `file:///abs/path/resources`, the `fmuResourceLocation` URI (RFC 3986: bytes other than
 /// unreserved characters and `/` percent-encoded).
-fn file_uri(dir: &Path) -> String {
+pub(super) fn file_uri(dir: &Path) -> String {
     let abs = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
     let mut s = String::from("file://");
     for &b in abs.to_string_lossy().as_bytes() {
@@ -133,8 +133,12 @@ impl Abi2 {
             fmi2EnterInitializationMode,
             fmi2ExitInitializationMode,
             fmi2Terminate,
-            fmi2DoStep,
         );
+        // The Model Exchange functions are checked when an instance of that interface is made
+        // (`check_me_symbols`): an FMU used for Co-Simulation needs none of them.
+        if md.has_co_simulation {
+            check_symbols!(b, missing, fmi2DoStep);
+        }
         let used: std::collections::HashSet<VarType> = md.variables.iter().map(|v| v.ty).collect();
         if used.contains(&VarType::Float64) {
             check_symbols!(b, missing, fmi2GetReal, fmi2SetReal);
@@ -148,7 +152,12 @@ impl Abi2 {
         if used.contains(&VarType::String) {
             check_symbols!(b, missing, fmi2GetString, fmi2SetString);
         }
-        if md.co_simulation.can_get_and_set_fmu_state {
+        if md.co_simulation.can_get_and_set_fmu_state
+            || md
+                .model_exchange
+                .as_ref()
+                .is_some_and(|m| m.can_get_and_set_fmu_state)
+        {
             check_symbols!(
                 b,
                 missing,

@@ -17,7 +17,7 @@ pub type Call = (&'static str, Status);
 
 /// The resolved FMI 3.0 functions of one loaded binary.
 pub struct Abi3 {
-    b: sys::Fmi3Binding,
+    pub(super) b: sys::Fmi3Binding,
 }
 
 macro_rules! check_symbols {
@@ -26,12 +26,12 @@ macro_rules! check_symbols {
     };
 }
 
-fn status(s: sys::fmi3Status) -> Status {
+pub(super) fn status(s: sys::fmi3Status) -> Status {
     Status::from_code(s)
 }
 
 /// The logger callback: `instanceEnvironment` is the instance's `LogEnv`.
-unsafe extern "C" fn log_message(
+pub(super) unsafe extern "C" fn log_message(
     env: sys::fmi3InstanceEnvironment,
     st: sys::fmi3Status,
     category: sys::fmi3String,
@@ -75,13 +75,16 @@ impl Abi3 {
             b,
             missing,
             fmi3GetVersion,
-            fmi3InstantiateCoSimulation,
             fmi3FreeInstance,
             fmi3EnterInitializationMode,
             fmi3ExitInitializationMode,
             fmi3Terminate,
-            fmi3DoStep,
         );
+        // The Model Exchange functions are checked when an instance of that interface is made
+        // (`check_me_symbols`): an FMU used for Co-Simulation needs none of them.
+        if md.has_co_simulation {
+            check_symbols!(b, missing, fmi3InstantiateCoSimulation, fmi3DoStep);
+        }
         let used: std::collections::HashSet<VarType> = md.variables.iter().map(|v| v.ty).collect();
         macro_rules! need_type {
             ($ty:expr, $get:ident, $set:ident) => {
@@ -103,7 +106,12 @@ impl Abi3 {
         need_type!(VarType::UInt64, fmi3GetUInt64, fmi3SetUInt64);
         need_type!(VarType::Boolean, fmi3GetBoolean, fmi3SetBoolean);
         need_type!(VarType::String, fmi3GetString, fmi3SetString);
-        if md.co_simulation.can_get_and_set_fmu_state {
+        if md.co_simulation.can_get_and_set_fmu_state
+            || md
+                .model_exchange
+                .as_ref()
+                .is_some_and(|m| m.can_get_and_set_fmu_state)
+        {
             check_symbols!(
                 b,
                 missing,

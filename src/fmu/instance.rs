@@ -105,7 +105,7 @@ impl Unpacked {
         format!(
             "binaries/{}/{}.{}",
             platform,
-            self.md.co_simulation.model_identifier,
+            self.md.model_identifier(),
             library_suffix()
         )
     }
@@ -125,7 +125,7 @@ impl Unpacked {
 }
 
 /// The binary's functions, per FMI version (boxed: the tables are kilobytes of pointers).
-enum Abi {
+pub(super) enum Abi {
     V2(Box<Abi2>),
     V3(Box<Abi3>),
 }
@@ -144,7 +144,7 @@ macro_rules! abi {
 /// A loaded FMU: the model description and the resolved functions of its FMI version.
 pub struct Fmu {
     pub unpacked: Unpacked,
-    abi: Abi,
+    pub(super) abi: Abi,
 }
 
 impl std::fmt::Debug for Fmu {
@@ -273,10 +273,15 @@ fn locate_libpython() -> std::result::Result<String, String> {
 
 /// Life-cycle state of an instance, to call only what the standard allows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Phase {
+pub(super) enum Phase {
     Instantiated,
     Initialization,
+    /// Co-Simulation: Step Mode.
     Step,
+    /// Model Exchange: Event Mode.
+    Event,
+    /// Model Exchange: Continuous-Time Mode.
+    ContinuousTime,
     Terminated,
     Failed,
     Broken,
@@ -294,15 +299,44 @@ pub enum StepOutcome {
     Terminate { time: f64 },
 }
 
-/// One Co-Simulation instance of an FMU.
+/// Which interface of an FMU an instance is made for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    CoSimulation,
+    ModelExchange,
+}
+
+impl Interface {
+    /// The command-line name: `cs`, `me`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::CoSimulation => "cs",
+            Interface::ModelExchange => "me",
+        }
+    }
+}
+
+impl std::str::FromStr for Interface {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s.trim() {
+            "cs" => Ok(Interface::CoSimulation),
+            "me" => Ok(Interface::ModelExchange),
+            other => Err(format!("unknown interface `{other}` (cs, me)")),
+        }
+    }
+}
+
+/// One instance of an FMU, Co-Simulation or Model Exchange (`me.rs` holds the ME calls).
 pub struct Instance {
     pub name: String,
-    fmu: Arc<Fmu>,
-    ptr: *mut c_void,
-    env: Box<LogEnv>,
+    pub(super) fmu: Arc<Fmu>,
+    pub(super) ptr: *mut c_void,
+    pub(super) env: Box<LogEnv>,
     /// FMI 2.0 only: the callbacks struct the FMU may keep a pointer to.
     _callbacks: Option<Box<Callbacks>>,
-    phase: Phase,
+    pub(super) phase: Phase,
+    pub(super) interface: Interface,
     states: Vec<*mut c_void>,
     /// Reused by `get`/`set` of Float64, the type of every coupling signal: a step of the
     /// master allocates nothing.
@@ -320,7 +354,38 @@ impl std::fmt::Debug for Instance {
 impl Instance {
     /// Instantiate for Co-Simulation with the FMU's instantiationToken (FMI 2.0: guid).
     pub fn new(fmu: Arc<Fmu>, name: &str, verbose: bool) -> Result<Instance> {
+        Self::with_interface(fmu, name, verbose, Interface::CoSimulation)
+    }
+
+    /// Instantiate for `interface`, which the FMU must offer.
+    pub fn with_interface(
+        fmu: Arc<Fmu>,
+        name: &str,
+        verbose: bool,
+        interface: Interface,
+    ) -> Result<Instance> {
         let version = fmu.version();
+        let offered = match interface {
+            Interface::CoSimulation => fmu.md().has_co_simulation,
+            Interface::ModelExchange => fmu.md().has_model_exchange,
+        };
+        if !offered {
+            return Err(Error::system(format!(
+                "{name}: {} does not offer {} (its model description has no <{}> element)",
+                fmu.path().display(),
+                match interface {
+                    Interface::CoSimulation => "Co-Simulation",
+                    Interface::ModelExchange => "Model Exchange",
+                },
+                match interface {
+                    Interface::CoSimulation => "CoSimulation",
+                    Interface::ModelExchange => "ModelExchange",
+                }
+            )));
+        }
+        if interface == Interface::ModelExchange {
+            abi!(fmu, a => a.check_me_symbols(fmu.md(), fmu.path()))?;
+        }
         let env = Box::new(LogEnv::new(name, verbose, version));
         let cname = CString::new(name).map_err(|_| Error::system("instance name contains NUL"))?;
         let token = &fmu.md().instantiation_token;
@@ -329,13 +394,21 @@ impl Instance {
         let resources = fmu.unpacked.root.join("resources");
         // SAFETY: env (boxed) and the callbacks are kept in the Instance and dropped only
         // after fmi*FreeInstance (Drop).
-        let (ptr, callbacks) = match &fmu.abi {
-            Abi::V2(a) => {
+        let (ptr, callbacks) = match (&fmu.abi, interface) {
+            (Abi::V2(a), Interface::CoSimulation) => {
                 let (p, cb) = unsafe { a.instantiate(&cname, &ctoken, &resources, &env)? };
                 (p, Some(cb))
             }
-            Abi::V3(a) => (
+            (Abi::V2(a), Interface::ModelExchange) => {
+                let (p, cb) = unsafe { a.instantiate_me(&cname, &ctoken, &resources, &env)? };
+                (p, Some(cb))
+            }
+            (Abi::V3(a), Interface::CoSimulation) => (
                 unsafe { a.instantiate(&cname, &ctoken, &resources, &env)? },
+                None,
+            ),
+            (Abi::V3(a), Interface::ModelExchange) => (
+                unsafe { a.instantiate_me(&cname, &ctoken, &resources, &env)? },
                 None,
             ),
         };
@@ -354,6 +427,7 @@ impl Instance {
             env,
             _callbacks: callbacks,
             phase: Phase::Instantiated,
+            interface,
             states: Vec::new(),
             f64buf: Vec::new(),
         })
@@ -366,7 +440,11 @@ impl Instance {
         self.fmu.md()
     }
 
-    fn check(&mut self, (function, status): Call) -> Result<()> {
+    pub fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    pub(super) fn check(&mut self, (function, status): Call) -> Result<()> {
         if status.is_ok() {
             return Ok(());
         }
@@ -396,12 +474,22 @@ impl Instance {
         // SAFETY: a live instance.
         let call = abi!(self.fmu, a => unsafe { a.exit_initialization_mode(self.ptr) });
         self.check(call)?;
-        self.phase = Phase::Step;
+        // Model Exchange leaves initialization into Event Mode (FMI 3.0 3.2.2, FMI 2.0 3.2.3).
+        self.phase = match self.interface {
+            Interface::CoSimulation => Phase::Step,
+            Interface::ModelExchange => Phase::Event,
+        };
         Ok(())
     }
 
     /// One step from `t` over `h`.
     pub fn do_step(&mut self, t: f64, h: f64, no_set_state_prior: bool) -> Result<StepOutcome> {
+        if self.interface != Interface::CoSimulation {
+            return Err(Error::system(format!(
+                "{}: a Model Exchange instance cannot take a Co-Simulation step",
+                self.name
+            )));
+        }
         // SAFETY: a live instance.
         let (call, terminate, last) =
             abi!(self.fmu, a => unsafe { a.do_step(self.ptr, t, h, no_set_state_prior) });
@@ -495,7 +583,10 @@ impl Instance {
 
     /// Terminate (if the instance is in a state that allows it).
     pub fn terminate(&mut self) -> Result<()> {
-        if matches!(self.phase, Phase::Initialization | Phase::Step) {
+        if matches!(
+            self.phase,
+            Phase::Initialization | Phase::Step | Phase::Event | Phase::ContinuousTime
+        ) {
             // SAFETY: a live instance.
             let call = abi!(self.fmu, a => unsafe { a.terminate(self.ptr) });
             self.check(call)?;
@@ -512,7 +603,10 @@ impl Drop for Instance {
             return;
         }
         let ptr = self.ptr;
-        if matches!(self.phase, Phase::Initialization | Phase::Step) {
+        if matches!(
+            self.phase,
+            Phase::Initialization | Phase::Step | Phase::Event | Phase::ContinuousTime
+        ) {
             // SAFETY: a live instance.
             let _ = abi!(self.fmu, a => unsafe { a.terminate(ptr) });
         }

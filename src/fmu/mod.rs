@@ -1,7 +1,9 @@
-//! Import of FMI 2.0 and FMI 3.0 Co-Simulation FMUs: unpack, read, load, instantiate.
+//! Import of FMI 2.0 and FMI 3.0 FMUs, Co-Simulation and Model Exchange: unpack, read, load,
+//! instantiate.
 //!
 //! One importer: `model_description.rs` reads both versions into one model, `instance.rs`
-//! drives one life cycle; `abi2.rs` and `abi3.rs` make the calls where the C ABIs differ.
+//! drives one life cycle (`me.rs` the Model Exchange part of it); `abi2.rs` and `abi3.rs` make
+//! the calls where the C ABIs differ, `abi_me.rs` their Model Exchange calls.
 //!
 //! The layer is written on `fmi-sys` (bindgen types plus a libloading binding that resolves each
 //! symbol as a `Result`) rather than on the `fmi` crate's `Fmi3Import`, because the master needs
@@ -13,15 +15,18 @@
 
 mod abi2;
 mod abi3;
+mod abi_me;
 pub mod archive;
 pub mod elf;
 pub mod instance;
 mod log;
+pub mod me;
 pub mod model_description;
 pub mod python_env;
 pub mod value;
 
-pub use instance::{Fmu, Instance, StepOutcome};
+pub use abi_me::EventInfo;
+pub use instance::{Fmu, Instance, Interface, StepOutcome};
 pub use model_description::{
     Causality, FmiVersion, Initial, ModelDescription, ModelVariable, VarType, Variability,
 };

@@ -313,6 +313,16 @@ pub struct CoSimulation {
     pub has_event_mode: bool,
 }
 
+/// The `<ModelExchange>` element (FMI 2.0 spells the state flag `canGetAndSetFMUstate`).
+#[derive(Debug, Clone, Default)]
+pub struct ModelExchangeInfo {
+    pub model_identifier: String,
+    pub needs_completed_integrator_step: bool,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_be_instantiated_only_once_per_process: bool,
+    pub provides_directional_derivatives: bool,
+}
+
 #[derive(Debug, Clone, Default)]
 pub struct DefaultExperiment {
     pub start_time: Option<f64>,
@@ -333,14 +343,28 @@ pub struct ModelDescription {
     pub instantiation_token: String,
     pub description: Option<String>,
     pub generation_tool: Option<String>,
+    /// The `<CoSimulation>` element; `None` for an FMU that offers Model Exchange only.
     pub co_simulation: CoSimulation,
+    pub has_co_simulation: bool,
     pub has_model_exchange: bool,
+    /// The `<ModelExchange>` element, when the FMU offers Model Exchange.
+    pub model_exchange: Option<ModelExchangeInfo>,
     pub has_scheduled_execution: bool,
     pub variables: Vec<ModelVariable>,
     pub type_definitions: Vec<TypeDefinition>,
     pub units: Vec<UnitDefinition>,
     pub default_experiment: Option<DefaultExperiment>,
+    /// Number of event indicators: FMI 3.0's `<EventIndicator>` elements of `<ModelStructure>`,
+    /// FMI 2.0's `numberOfEventIndicators`.
     pub event_indicator_count: usize,
+    /// Indices into `variables` of the continuous-state derivatives, in state-vector order
+    /// (FMI 3.0 `<ContinuousStateDerivative>`, FMI 2.0 `<Derivatives><Unknown>`): their count is
+    /// the number of continuous states.
+    pub derivatives: Vec<usize>,
+    /// Per output of `<ModelStructure>` (index into `variables`): the indices of the variables
+    /// it depends on directly, `None` when the description does not say (then, per FMI 3.0
+    /// 2.4.8 and FMI 2.0 2.2.8, it may depend on every input).
+    pub output_dependencies: Vec<(usize, Option<Vec<usize>>)>,
     /// Indices into `variables` of the outputs `<ModelStructure>` lists (FMI 2.0 only: its
     /// 1-based `index`, checked to name an output).
     pub structure_outputs: Vec<usize>,
@@ -354,6 +378,29 @@ impl ModelDescription {
     }
     pub fn variable_index(&self, name: &str) -> Option<usize> {
         self.by_name.get(name).copied()
+    }
+    /// Number of continuous states (Model Exchange).
+    pub fn n_continuous_states(&self) -> usize {
+        self.derivatives.len()
+    }
+    /// The model identifier of the binary: the Co-Simulation one, else the Model Exchange one
+    /// (one binary serves both where an FMU offers both).
+    pub fn model_identifier(&self) -> &str {
+        if self.has_co_simulation {
+            &self.co_simulation.model_identifier
+        } else {
+            self.model_exchange
+                .as_ref()
+                .map(|m| m.model_identifier.as_str())
+                .unwrap_or("")
+        }
+    }
+    /// Whether output `output` (index into `variables`) may depend directly on input `input`.
+    pub fn output_depends_on(&self, output: usize, input: usize) -> bool {
+        match self.output_dependencies.iter().find(|(o, _)| *o == output) {
+            Some((_, Some(deps))) => deps.contains(&input),
+            _ => true,
+        }
     }
     pub fn type_definition(&self, name: &str) -> Option<&TypeDefinition> {
         self.type_definitions.iter().find(|t| t.name == name)
@@ -434,6 +481,24 @@ fn untyped(pending: &Option<Attrs>, path: &Path) -> Result<()> {
     }
 }
 
+/// The `dependencies` attribute: `None` when absent (every known may be a dependency).
+fn dependency_list(a: &Attrs, path: &Path) -> Result<Option<Vec<u64>>> {
+    a.get("dependencies")
+        .map(|s| {
+            s.split_whitespace()
+                .map(|d| {
+                    d.parse::<u64>().map_err(|_| {
+                        malformed(
+                            path,
+                            format!("dependencies=\"{s}\" is not a list of numbers"),
+                        )
+                    })
+                })
+                .collect()
+        })
+        .transpose()
+}
+
 fn flag(a: &Attrs, key: &str) -> bool {
     matches!(a.get(key).map(String::as_str), Some("true") | Some("1"))
 }
@@ -464,6 +529,11 @@ impl<'p> Parser<'p> {
         // FMI 2.0: the elements that differ from FMI 3.0 take their own arms below.
         let mut fmi2 = false;
         let mut fmi2_outputs: Vec<usize> = Vec::new();
+        // (output, dependencies) of <ModelStructure> as written: FMI 3.0 value references,
+        // FMI 2.0 1-based indices; resolved to variable indices at the end.
+        let mut raw_deps: Vec<(u64, Option<Vec<u64>>)> = Vec::new();
+        let mut raw_derivatives: Vec<u64> = Vec::new();
+        let mut saw_me = false;
         // FMI 2.0 `ScalarVariable` / `SimpleType` attributes until their type element comes.
         let mut pending: Option<Attrs> = None;
         loop {
@@ -512,13 +582,33 @@ impl<'p> Parser<'p> {
                         description: a.get("description").cloned(),
                         generation_tool: a.get("generationTool").cloned(),
                         co_simulation: CoSimulation::default(),
+                        has_co_simulation: false,
                         has_model_exchange: false,
+                        model_exchange: None,
                         has_scheduled_execution: false,
                         variables: Vec::new(),
                         type_definitions: Vec::new(),
                         units: Vec::new(),
                         default_experiment: None,
-                        event_indicator_count: 0,
+                        event_indicator_count: if fmi2 {
+                            a.get("numberOfEventIndicators")
+                                .map(|s| {
+                                    s.trim().parse::<usize>().map_err(|_| {
+                                        malformed(
+                                            path,
+                                            format!(
+                                                "numberOfEventIndicators=\"{s}\" is not a count"
+                                            ),
+                                        )
+                                    })
+                                })
+                                .transpose()?
+                                .unwrap_or(0)
+                        } else {
+                            0
+                        },
+                        derivatives: Vec::new(),
+                        output_dependencies: Vec::new(),
                         structure_outputs: Vec::new(),
                         by_name: HashMap::new(),
                     });
@@ -591,7 +681,40 @@ impl<'p> Parser<'p> {
                     };
                 }
                 (Some("fmiModelDescription"), "ModelExchange") => {
-                    md.as_mut().expect("root parsed").has_model_exchange = true;
+                    saw_me = true;
+                    let id = a
+                        .get("modelIdentifier")
+                        .cloned()
+                        .ok_or_else(|| malformed(path, "<ModelExchange> has no modelIdentifier"))?;
+                    if id.is_empty() || id.contains('/') || id.contains("..") {
+                        return Err(malformed(path, format!("invalid modelIdentifier `{id}`")));
+                    }
+                    let m = md.as_mut().expect("root parsed");
+                    m.has_model_exchange = true;
+                    m.model_exchange = Some(ModelExchangeInfo {
+                        model_identifier: id,
+                        needs_completed_integrator_step: flag(&a, "needsCompletedIntegratorStep"),
+                        can_get_and_set_fmu_state: flag(
+                            &a,
+                            if fmi2 {
+                                "canGetAndSetFMUstate"
+                            } else {
+                                "canGetAndSetFMUState"
+                            },
+                        ),
+                        can_be_instantiated_only_once_per_process: flag(
+                            &a,
+                            "canBeInstantiatedOnlyOncePerProcess",
+                        ),
+                        provides_directional_derivatives: flag(
+                            &a,
+                            if fmi2 {
+                                "providesDirectionalDerivative"
+                            } else {
+                                "providesDirectionalDerivatives"
+                            },
+                        ),
+                    });
                 }
                 (Some("fmiModelDescription"), "ScheduledExecution") => {
                     md.as_mut().expect("root parsed").has_scheduled_execution = true;
@@ -692,6 +815,32 @@ impl<'p> Parser<'p> {
                             malformed(path, "<Outputs><Unknown> without a valid index")
                         })?;
                     fmi2_outputs.push(index);
+                    raw_deps.push((index as u64, dependency_list(&a, path)?));
+                }
+                (Some("Derivatives"), "Unknown") if fmi2 => {
+                    let index = a
+                        .get("index")
+                        .and_then(|s| s.trim().parse::<u64>().ok())
+                        .ok_or_else(|| {
+                            malformed(path, "<Derivatives><Unknown> without a valid index")
+                        })?;
+                    raw_derivatives.push(index);
+                }
+                (
+                    Some("ModelStructure"),
+                    "Output" | "ContinuousStateDerivative" | "EventIndicator",
+                ) if !fmi2 => {
+                    let vr = a
+                        .get("valueReference")
+                        .and_then(|s| s.trim().parse::<u64>().ok())
+                        .ok_or_else(|| {
+                            malformed(path, format!("<{name}> without a valid valueReference"))
+                        })?;
+                    match name.as_str() {
+                        "Output" => raw_deps.push((vr, dependency_list(&a, path)?)),
+                        "ContinuousStateDerivative" => raw_derivatives.push(vr),
+                        _ => md.as_mut().expect("root parsed").event_indicator_count += 1,
+                    }
                 }
                 (Some("TypeDefinitions"), tname) if tname.ends_with("Type") => {
                     let ty = VarType::from_element(&tname[..tname.len() - 4]).ok_or_else(|| {
@@ -775,9 +924,6 @@ impl<'p> Parser<'p> {
                         }
                     }
                 }
-                (Some("EventIndicators"), "Unknown") => {
-                    md.as_mut().expect("root parsed").event_indicator_count += 1;
-                }
                 _ => {}
             }
             if !empty {
@@ -814,7 +960,49 @@ impl<'p> Parser<'p> {
         if !stack.is_empty() {
             return Err(malformed(path, format!("unclosed element <{}>", stack[0])));
         }
-        if !saw_cs {
+        // FMI 2.0: 1-based indices into the ScalarVariable list; FMI 3.0: value references.
+        let resolve = |raw: u64, what: &str| -> Result<usize> {
+            let found = if fmi2 {
+                usize::try_from(raw)
+                    .ok()
+                    .and_then(|i| i.checked_sub(1))
+                    .filter(|&i| i < md.variables.len())
+            } else {
+                md.variables
+                    .iter()
+                    .position(|v| u64::from(v.value_reference) == raw)
+            };
+            found.ok_or_else(|| {
+                malformed(
+                    path,
+                    format!(
+                        "<ModelStructure> {what} {} {raw} names no variable",
+                        if fmi2 { "index" } else { "valueReference" }
+                    ),
+                )
+            })
+        };
+        let mut derivatives = Vec::with_capacity(raw_derivatives.len());
+        for raw in raw_derivatives {
+            derivatives.push(resolve(raw, "derivative")?);
+        }
+        let mut output_dependencies = Vec::with_capacity(raw_deps.len());
+        for (raw, deps) in raw_deps {
+            let o = resolve(raw, "output")?;
+            let deps = match deps {
+                None => None,
+                Some(list) => Some(
+                    list.into_iter()
+                        .map(|d| resolve(d, "dependency"))
+                        .collect::<Result<Vec<_>>>()?,
+                ),
+            };
+            output_dependencies.push((o, deps));
+        }
+        md.derivatives = derivatives;
+        md.output_dependencies = output_dependencies;
+        md.has_co_simulation = saw_cs;
+        if !saw_cs && !saw_me {
             return Err(Error::NoCoSimulation {
                 path: path.to_path_buf(),
             });
@@ -1031,9 +1219,12 @@ mod tests {
                 "fmiVersion {v}"
             );
         }
-        let no_cs = MD.replace("<CoSimulation", "<ModelExchange");
+        let neither = MD.replace(
+            r#"<CoSimulation modelIdentifier="M" canGetAndSetFMUState="true" canHandleVariableCommunicationStepSize="true"/>"#,
+            "",
+        );
         assert!(matches!(
-            ModelDescription::parse(&no_cs, Path::new("t")),
+            ModelDescription::parse(&neither, Path::new("t")),
             Err(Error::NoCoSimulation { .. })
         ));
         let broken = MD.replace("</ModelVariables>", "");
@@ -1041,5 +1232,79 @@ mod tests {
             ModelDescription::parse(&broken, Path::new("t")),
             Err(Error::MalformedXml { .. })
         ));
+    }
+    /// A Model Exchange-only description in the shape pythonfmu3 writes it (FMI 3.0, 2.4.8).
+    const MD_ME: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="Ball" instantiationToken="{t}">
+  <ModelExchange modelIdentifier="Ball" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent"/>
+    <Float64 name="h" valueReference="1" causality="output" initial="exact" start="1"/>
+    <Float64 name="der(h)" valueReference="2" derivative="1"/>
+    <Float64 name="v" valueReference="3" causality="output" initial="exact" start="0"/>
+    <Float64 name="der(v)" valueReference="4" derivative="3"/>
+    <Float64 name="u" valueReference="5" causality="input" start="0"/>
+    <Float64 name="y" valueReference="6" causality="output"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="1"/>
+    <Output valueReference="3" dependencies=""/>
+    <Output valueReference="6" dependencies="5 1"/>
+    <ContinuousStateDerivative valueReference="2"/>
+    <ContinuousStateDerivative valueReference="4"/>
+    <EventIndicator valueReference="1"/>
+  </ModelStructure>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn parses_model_exchange_states_indicators_and_dependencies() {
+        let md = ModelDescription::parse(MD_ME, Path::new("me.fmu")).unwrap();
+        assert!(!md.has_co_simulation && md.has_model_exchange);
+        let me = md.model_exchange.as_ref().unwrap();
+        assert!(me.needs_completed_integrator_step && me.can_get_and_set_fmu_state);
+        assert_eq!(md.model_identifier(), "Ball");
+        assert_eq!(md.n_continuous_states(), 2);
+        assert_eq!(md.event_indicator_count, 1);
+        let idx = |n: &str| md.variable_index(n).unwrap();
+        assert_eq!(md.derivatives, vec![idx("der(h)"), idx("der(v)")]);
+        // no attribute: may depend on everything; "": on nothing; a list: on what it names
+        assert!(md.output_depends_on(idx("h"), idx("u")));
+        assert!(!md.output_depends_on(idx("v"), idx("u")));
+        assert!(md.output_depends_on(idx("y"), idx("u")));
+        let no_u = MD_ME.replace(r#"dependencies="5 1""#, r#"dependencies="1""#);
+        let md = ModelDescription::parse(&no_u, Path::new("me.fmu")).unwrap();
+        assert!(!md.output_depends_on(idx("y"), idx("u")));
+        let dangling = MD_ME.replace(
+            r#"<ContinuousStateDerivative valueReference="4"/>"#,
+            r#"<ContinuousStateDerivative valueReference="40"/>"#,
+        );
+        let e = ModelDescription::parse(&dangling, Path::new("t")).unwrap_err();
+        assert!(e.to_string().contains("names no variable"), "{e}");
+    }
+
+    #[test]
+    fn parses_fmi2_derivatives_and_number_of_event_indicators() {
+        let me2 = MD2
+            .replace(
+                r#"generationTool="t">"#,
+                r#"generationTool="t" numberOfEventIndicators="3">
+  <ModelExchange modelIdentifier="M2" needsCompletedIntegratorStep="false"/>"#,
+            )
+            .replace(
+                "<ModelStructure>",
+                r#"<ModelStructure><Derivatives><Unknown index="3"/></Derivatives>"#,
+            );
+        let md = ModelDescription::parse(&me2, Path::new("t2.fmu")).unwrap();
+        assert!(md.has_co_simulation && md.has_model_exchange);
+        assert_eq!(md.event_indicator_count, 3);
+        assert_eq!(md.derivatives, vec![2]);
+        // FMI 2.0 dependencies are 1-based indices: "2" is `f`, index 1
+        assert!(md.output_depends_on(3, 1));
+        assert!(!md.output_depends_on(3, 0));
+        let bad = me2.replace(
+            r#"numberOfEventIndicators="3""#,
+            r#"numberOfEventIndicators="x""#,
+        );
+        assert!(ModelDescription::parse(&bad, Path::new("t")).is_err());
     }
 }

@@ -1,0 +1,245 @@
+//! The integration core against analytic solutions: a linear oscillator, a stiff
+//! Prothero–Robinson problem, a bouncing ball (state events with reinitialisation), a switch
+//! by time events, and an error of the model that must reach the caller.
+
+use std::cell::RefCell;
+
+use super::integrator::{integrate, EventEnd, Hybrid, PointEnd, StepEnd, Tolerances};
+use crate::error::{Error, Result};
+
+/// A closure-free hybrid ODE for the tests: derivatives, indicators, an event reset.
+struct Model {
+    n: usize,
+    nz: usize,
+    f: fn(&mut Model, f64, &[f64], &mut [f64]),
+    g: fn(&Model, f64, &[f64], &mut [f64]),
+    reset: fn(&mut Model, f64, &mut [f64]) -> EventEnd,
+    /// Free parameter the event handler may change (the mode of a switch).
+    mode: f64,
+    events: Vec<f64>,
+    fail_after: Option<f64>,
+}
+
+impl Hybrid for Model {
+    fn n_states(&self) -> usize {
+        self.n
+    }
+    fn n_indicators(&self) -> usize {
+        self.nz
+    }
+    fn derivatives(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<()> {
+        if self.fail_after.is_some_and(|tf| t > tf) {
+            return Err(Error::system(format!("test model fails at t={t}")));
+        }
+        (self.f)(self, t, x, dx);
+        Ok(())
+    }
+    fn indicators(&mut self, t: f64, x: &[f64], z: &mut [f64]) -> Result<()> {
+        (self.g)(self, t, x, z);
+        Ok(())
+    }
+    fn completed_step(&mut self, _t: f64, _x: &[f64]) -> Result<StepEnd> {
+        Ok(StepEnd::default())
+    }
+    fn event(&mut self, t: f64, x: &mut [f64]) -> Result<EventEnd> {
+        self.events.push(t);
+        Ok((self.reset)(self, t, x))
+    }
+}
+
+fn no_roots(_: &Model, _: f64, _: &[f64], _: &mut [f64]) {}
+fn no_reset(_: &mut Model, _: f64, _: &mut [f64]) -> EventEnd {
+    EventEnd::default()
+}
+
+fn model(n: usize, f: fn(&mut Model, f64, &[f64], &mut [f64])) -> Model {
+    Model {
+        n,
+        nz: 0,
+        f,
+        g: no_roots,
+        reset: no_reset,
+        mode: 0.0,
+        events: Vec::new(),
+        fail_after: None,
+    }
+}
+
+/// Run and collect (t, x) at the communication points.
+fn run(
+    m: Model,
+    x0: &[f64],
+    t_end: f64,
+    h: f64,
+    rtol: f64,
+    first: Option<f64>,
+) -> (Model, Vec<(f64, Vec<f64>)>, super::integrator::Counts) {
+    let cell = RefCell::new(m);
+    let tol = Tolerances {
+        rtol,
+        atol: vec![rtol; x0.len()],
+    };
+    let mut pts = Vec::new();
+    let counts = integrate(&cell, 0.0, x0, t_end, h, &tol, first, &mut |_, t, x| {
+        pts.push((t, x.to_vec()));
+        Ok(PointEnd::default())
+    })
+    .unwrap();
+    (cell.into_inner(), pts, counts)
+}
+
+#[test]
+fn linear_oscillator_follows_cos_and_sin() {
+    // x'' = -ω² x, x(0) = 1, x'(0) = 0: x = cos ωt, v = -ω sin ωt; five periods.
+    fn f(_: &mut Model, _t: f64, x: &[f64], dx: &mut [f64]) {
+        let w2 = (2.0 * std::f64::consts::PI).powi(2);
+        dx[0] = x[1];
+        dx[1] = -w2 * x[0];
+    }
+    let rtol = 1e-8;
+    let (_, pts, counts) = run(model(2, f), &[1.0, 0.0], 5.0, 0.05, rtol, None);
+    assert_eq!(pts.len(), 100);
+    assert_eq!(pts.last().unwrap().0, 5.0);
+    let w = 2.0 * std::f64::consts::PI;
+    let worst = pts
+        .iter()
+        .map(|(t, x)| (x[0] - (w * t).cos()).abs())
+        .fold(0.0, f64::max);
+    // BDF's local error is held to rtol per step; over the ~10^3 steps of five periods the
+    // global (mostly phase) error grows to about steps × rtol = 1e-5; 1e-4 leaves a factor 10.
+    assert!(
+        worst < 1e-4,
+        "max |x - cos| = {worst:e} in {} steps",
+        counts.steps
+    );
+    // and it is an error control, not luck: a looser tolerance is measurably worse
+    let (_, loose, _) = run(model(2, f), &[1.0, 0.0], 5.0, 0.05, 1e-4, None);
+    let worst_loose = loose
+        .iter()
+        .map(|(t, x)| (x[0] - (w * t).cos()).abs())
+        .fold(0.0, f64::max);
+    assert!(worst_loose > worst * 10.0, "{worst_loose:e} vs {worst:e}");
+}
+
+#[test]
+fn stiff_prothero_robinson_takes_few_steps() {
+    // y' = -λ (y - cos t) - sin t, y(0) = 1: y = cos t. λ = 1e6 makes an explicit method
+    // take steps below 2/λ = 2 µs, 5e6 of them over 10 s; BDF follows cos t with large steps.
+    fn f(_: &mut Model, t: f64, x: &[f64], dx: &mut [f64]) {
+        dx[0] = -1e6 * (x[0] - t.cos()) - t.sin();
+    }
+    let (_, pts, counts) = run(model(1, f), &[1.0], 10.0, 0.5, 1e-6, None);
+    let worst = pts
+        .iter()
+        .map(|(t, x)| (x[0] - t.cos()).abs())
+        .fold(0.0, f64::max);
+    // The smooth solution is tracked to about rtol (the stiff error is damped at once).
+    assert!(worst < 1e-5, "{worst:e}");
+    assert!(counts.steps < 2000, "{} steps", counts.steps);
+}
+
+/// Bouncing ball: h' = v, v' = -g; indicator h; at h = 0, v ← -e v.
+const G: f64 = 9.81;
+const E: f64 = 0.8;
+
+fn ball_f(_: &mut Model, _t: f64, x: &[f64], dx: &mut [f64]) {
+    dx[0] = x[1];
+    dx[1] = -G;
+}
+fn ball_g(_: &Model, _t: f64, x: &[f64], z: &mut [f64]) {
+    z[0] = x[0];
+}
+fn ball_reset(_: &mut Model, _t: f64, x: &mut [f64]) -> EventEnd {
+    if x[1] < 0.0 {
+        x[1] = -E * x[1];
+    }
+    x[0] = x[0].max(0.0);
+    EventEnd::default()
+}
+
+#[test]
+fn bouncing_ball_bounces_at_the_analytic_times() {
+    let h0 = 1.0;
+    let m = Model {
+        nz: 1,
+        g: ball_g,
+        reset: ball_reset,
+        ..model(2, ball_f)
+    };
+    let (m, pts, counts) = run(m, &[h0, 0.0], 2.5, 0.01, 1e-8, None);
+    // First impact at sqrt(2 h0 / g); then flights of 2 v_k / g with v_k = e^k v_1.
+    let t1 = (2.0 * h0 / G).sqrt();
+    let v1 = G * t1;
+    let mut expected = vec![t1];
+    let mut v = v1;
+    while *expected.last().unwrap() < 2.4 {
+        v *= E;
+        expected.push(expected.last().unwrap() + 2.0 * v / G);
+    }
+    expected.retain(|&t| t < 2.5);
+    assert_eq!(
+        m.events.len(),
+        expected.len(),
+        "{:?} vs {expected:?}",
+        m.events
+    );
+    assert_eq!(counts.state_events as usize, expected.len());
+    for (got, want) in m.events.iter().zip(&expected) {
+        // The root is located on the dense output of a solution held to rtol = 1e-8; each
+        // bounce inherits the error of the last one (a time error δ changes v by g δ): 1e-6
+        // over four bounces is two decades above the solver's error.
+        assert!((got - want).abs() < 1e-6, "bounce at {got} vs {want}");
+    }
+    // Energy after the k-th bounce: the apex height is e^(2k) h0.
+    let after_first = pts
+        .iter()
+        .filter(|(t, _)| *t > t1 && *t < expected[1])
+        .map(|(_, x)| x[0])
+        .fold(0.0, f64::max);
+    assert!((after_first - E * E * h0).abs() < 1e-3, "{after_first}");
+    assert!(pts.iter().all(|(_, x)| x[0] > -1e-6));
+}
+
+#[test]
+fn time_events_switch_at_the_scheduled_times() {
+    // x' = mode; mode = +1 until the time event at 0.35, then -1; x(1) = 0.35 - 0.65.
+    fn f(m: &mut Model, _t: f64, _x: &[f64], dx: &mut [f64]) {
+        dx[0] = m.mode;
+    }
+    fn reset(m: &mut Model, _t: f64, _x: &mut [f64]) -> EventEnd {
+        m.mode = -1.0;
+        EventEnd::default()
+    }
+    let m = Model {
+        reset,
+        mode: 1.0,
+        ..model(1, f)
+    };
+    let (m, pts, counts) = run(m, &[0.0], 1.0, 0.1, 1e-6, Some(0.35));
+    assert_eq!(m.events, vec![0.35]);
+    assert_eq!(counts.time_events, 1);
+    // A piecewise linear solution is exact for BDF up to round-off of the sums of steps.
+    let last = pts.last().unwrap();
+    assert!((last.1[0] - (-0.3)).abs() < 1e-9, "{:?}", last);
+}
+
+#[test]
+fn an_error_of_the_model_reaches_the_caller() {
+    fn f(_: &mut Model, _t: f64, x: &[f64], dx: &mut [f64]) {
+        dx[0] = -x[0];
+    }
+    let m = Model {
+        fail_after: Some(0.5),
+        ..model(1, f)
+    };
+    let cell = RefCell::new(m);
+    let tol = Tolerances {
+        rtol: 1e-6,
+        atol: vec![1e-6],
+    };
+    let e = integrate(&cell, 0.0, &[1.0], 1.0, 0.1, &tol, None, &mut |_, _, _| {
+        Ok(PointEnd::default())
+    })
+    .unwrap_err();
+    assert!(e.to_string().contains("test model fails"), "{e}");
+}
