@@ -14,7 +14,7 @@ use crate::system::{System, SystemSpec, VarRef};
 #[command(
     name = "aab",
     version = env!("AAB_VERSION"),
-    about = "Co-simulation master for FMI 2.0 and FMI 3.0 Co-Simulation FMUs, and the rotor drop on active auxiliary bearings"
+    about = "Co-simulation master for FMI 2.0 and FMI 3.0 FMUs (Co-Simulation and Model Exchange), and the rotor drop on active auxiliary bearings"
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -64,9 +64,15 @@ pub struct SimulateArgs {
     /// Adaptive: smallest communication step (default step/1e4).
     #[arg(long = "min-step", value_name = "H")]
     pub min_step: Option<f64>,
-    /// Adaptive: relative tolerance on the change of coupled signals per step.
-    #[arg(long, default_value_t = master::DEFAULT_TOLERANCE)]
-    pub tolerance: f64,
+    /// Adaptive: relative tolerance on the change of coupled signals per step (default 1e-3).
+    /// Model Exchange: relative tolerance of the solver (default: the ME FMUs'
+    /// DefaultExperiment, else 1e-5).
+    #[arg(long)]
+    pub tolerance: Option<f64>,
+    /// Run component NAME through its Model Exchange (`me`) or Co-Simulation (`cs`, the
+    /// default) interface (repeatable; `*=me` for every component).
+    #[arg(long = "interface", value_name = "NAME=me|cs")]
+    pub interfaces: Vec<String>,
     /// Adaptive: also locate sign changes of this signal, NAME.VAR (repeatable).
     #[arg(long = "event", value_name = "NAME.VAR")]
     pub events: Vec<String>,
@@ -127,6 +133,16 @@ pub fn build_spec(args: &SimulateArgs) -> Result<(SystemSpec, Option<crate::ssp:
         spec.connections
             .push((VarRef::parse(from)?, VarRef::parse(to)?));
     }
+    for i in &args.interfaces {
+        let (name, kind) = split_eq(i, "NAME=me|cs")?;
+        let kind: crate::fmu::Interface = kind.parse().map_err(Error::system)?;
+        if name.trim() == "*" {
+            let names: Vec<String> = spec.components.iter().map(|(n, _)| n.clone()).collect();
+            spec.interfaces.extend(names.into_iter().map(|n| (n, kind)));
+        } else {
+            spec.interfaces.push((name.trim().to_string(), kind));
+        }
+    }
     for s in &args.sets {
         let (r, v) = s
             .split_once('=')
@@ -162,7 +178,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         stop_time: stop,
         step,
         min_step: args.min_step,
-        tolerance: args.tolerance,
+        tolerance: args.tolerance.unwrap_or(master::DEFAULT_TOLERANCE),
         output_interval: args.output_interval.or(spec.output_interval),
         event_signals: args
             .events
@@ -191,14 +207,32 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
     let mut drop_rec = Recording::default();
     let mut to_drop = Select::new(&mut drop_rec, drop_columns);
     let started = std::time::Instant::now();
+    let me = sys
+        .components
+        .iter()
+        .any(|c| c.instance.interface() == crate::fmu::Interface::ModelExchange);
+    let me_opts = crate::me::run::MeOptions {
+        start_time: start,
+        stop_time: stop,
+        step,
+        tolerance: args.tolerance.or(spec.tolerance),
+        output_interval: opts.output_interval,
+    };
+    let go = |sys: &mut System, sink: &mut dyn Sink| {
+        if me {
+            crate::me::run::run(sys, &recorded, &me_opts, sink)
+        } else {
+            master::run(sys, &recorded, &opts, sink)
+        }
+    };
     let stats = match &args.output {
         Some(p) => {
             let mut csv = CsvSink::create(p)?;
             let mut to_csv = Select::new(&mut csv, (0..record.len()).collect());
             let mut tee = Tee(&mut to_csv, &mut to_drop);
-            master::run(&mut sys, &recorded, &opts, &mut tee)?
+            go(&mut sys, &mut tee)?
         }
-        None => master::run(&mut sys, &recorded, &opts, &mut to_drop as &mut dyn Sink)?,
+        None => go(&mut sys, &mut to_drop as &mut dyn Sink)?,
     };
     let wall_time = started.elapsed().as_secs_f64();
     for n in &stats.notes {
@@ -228,7 +262,11 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
             aab_version: env!("AAB_VERSION"),
             components: sys.components.iter().map(|c| c.name.clone()).collect(),
             connections: sys.connections.len(),
-            algorithm: args.algorithm.name().into(),
+            algorithm: if me {
+                "model-exchange".into()
+            } else {
+                args.algorithm.name().into()
+            },
             start_time: start,
             stop_time: stop,
             drop: drop
@@ -259,15 +297,25 @@ pub fn info(path: &Path) -> Result<()> {
         crate::fmu::FmiVersion::V2 => println!("guid:                  {}", md.instantiation_token),
         crate::fmu::FmiVersion::V3 => println!("instantiation token:   {}", md.instantiation_token),
     }
-    let mut interfaces = vec!["CoSimulation"];
-    if md.has_model_exchange {
+    let mut interfaces = Vec::new();
+    if md.has_co_simulation {
+        interfaces.push("CoSimulation");
+    }
+    if let Some(me) = &md.model_exchange {
         interfaces.push("ModelExchange");
+        println!(
+            "model exchange:        {} continuous states, {} event indicators, \
+             needsCompletedIntegratorStep: {}",
+            md.n_continuous_states(),
+            md.event_indicator_count,
+            yes(me.needs_completed_integrator_step)
+        );
     }
     if md.has_scheduled_execution {
         interfaces.push("ScheduledExecution");
     }
     println!("interfaces:            {}", interfaces.join(", "));
-    println!("model identifier:      {}", cs.model_identifier);
+    println!("model identifier:      {}", md.model_identifier());
     let bin = u.binary_relative();
     println!(
         "binary:                {bin} ({})",

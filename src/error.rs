@@ -40,9 +40,11 @@ pub enum Error {
         missing: Vec<String>,
     },
     #[error("{instance}: {} failed (the FMU rejected {} `{token}` or could not start){}",
-        instantiate_function(*.version), token_name(*.version), fmu_said(.log))]
+        .function, token_name(*.version), fmu_said(.log))]
     InstantiationFailed {
         instance: String,
+        /// `fmi2Instantiate`, `fmi3InstantiateCoSimulation`, `fmi3InstantiateModelExchange`.
+        function: &'static str,
         version: FmiVersion,
         token: String,
         log: Option<String>,
@@ -66,13 +68,6 @@ pub enum Error {
     },
     #[error("{0}")]
     Plot(String),
-}
-
-fn instantiate_function(v: FmiVersion) -> &'static str {
-    match v {
-        FmiVersion::V2 => "fmi2Instantiate",
-        FmiVersion::V3 => "fmi3InstantiateCoSimulation",
-    }
 }
 
 fn token_name(v: FmiVersion) -> &'static str {

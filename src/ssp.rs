@@ -339,6 +339,17 @@ fn read_ssd(ssd: &Path, base: &Path) -> Result<SystemSpec> {
                 };
                 spec.step = num("stepSize")?;
                 spec.output_interval = num("outputInterval")?;
+                spec.tolerance = num("tolerance")?;
+            }
+            "Interface" if aab_annotation => {
+                let (Some(c), Some(i)) = (a.get("component"), a.get("interface")) else {
+                    return Err(bad(
+                        ssd,
+                        "<aab:Interface> needs component=\"NAME\" and interface=\"me|cs\"",
+                    ));
+                };
+                let i = i.parse().map_err(|e: String| bad(ssd, e))?;
+                spec.interfaces.push((c.clone(), i));
             }
             _ => {}
         }

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::error::{Error, Result};
-use crate::fmu::{Causality, Fmu, Instance, ModelDescription, Value, VarType};
+use crate::fmu::{Causality, Fmu, Instance, Interface, ModelDescription, Value, VarType};
 
 /// `NAME.VAR`: variable `VAR` of component `NAME`.
 #[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -50,6 +50,11 @@ pub struct SystemSpec {
     pub step: Option<f64>,
     /// The recording interval [s] the system description proposes.
     pub output_interval: Option<f64>,
+    /// The interface of a component where it is not Co-Simulation (`--interface NAME=me`, the
+    /// SSD's `org.aab.master` annotation); later entries win.
+    pub interfaces: Vec<(String, Interface)>,
+    /// The relative tolerance of the Model Exchange solver the system description proposes.
+    pub tolerance: Option<f64>,
 }
 
 impl SystemSpec {
@@ -139,6 +144,18 @@ impl System {
                 "no components: give an .ssp/.ssd or at least one --fmu NAME=PATH",
             ));
         }
+        for (name, _) in &spec.interfaces {
+            if !spec.components.iter().any(|(n, _)| n == name) {
+                return Err(Error::system(format!(
+                    "interface given for `{name}`, which is no component (components: {})",
+                    spec.components
+                        .iter()
+                        .map(|(n, _)| n.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )));
+            }
+        }
         let mut loaded: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
         let mut components = Vec::new();
         for (name, path) in &spec.components {
@@ -159,7 +176,13 @@ impl System {
                     f
                 }
             };
-            let instance = Instance::new(fmu, name, verbose)?;
+            let interface = spec
+                .interfaces
+                .iter()
+                .rev()
+                .find(|(n, _)| n == name)
+                .map_or(Interface::CoSimulation, |(_, i)| *i);
+            let instance = Instance::with_interface(fmu, name, verbose, interface)?;
             components.push(Component {
                 name: name.clone(),
                 instance,

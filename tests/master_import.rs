@@ -137,7 +137,81 @@ fn no_cosimulation_interface() {
             ("binaries/x86_64-linux/Osc.so", &so),
         ],
     );
-    expect_refused(&p, "no Co-Simulation interface");
+    // A Model Exchange-only description is read (`info`) and refused for Co-Simulation.
+    let o = run(&["info", p.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("interfaces:            ModelExchange"));
+    let spec = format!("X={}", p.display());
+    let sim = |extra: &[&str]| {
+        let mut a = vec![
+            "simulate",
+            "--fmu",
+            &spec,
+            "--stop-time",
+            "0.01",
+            "--step",
+            "0.001",
+        ];
+        a.extend_from_slice(extra);
+        let o = run(&a);
+        assert!(!o.status.success(), "{a:?} succeeded");
+        stderr(&o)
+    };
+    let e = sim(&[]);
+    assert!(e.contains("does not offer Co-Simulation"), "{e}");
+    // The test binary exports every FMI 3.0 function, fmi3InstantiateModelExchange as a
+    // stub that returns NULL: the refusal names that function.
+    let e = sim(&["--interface", "X=me"]);
+    assert!(e.contains("fmi3InstantiateModelExchange failed"), "{e}");
+    // An FMI 2.0 binary with Co-Simulation functions only, described as offering both: it
+    // co-simulates, and as Model Exchange the symbol check lists what it lacks.
+    let so2 = build_osc2_so(&d, &[]);
+    let md2 = osc2_md(OSC_TOKEN).replace(
+        "<CoSimulation",
+        "<ModelExchange modelIdentifier=\"Osc\"/>\n  <CoSimulation",
+    );
+    let p3 = d.join("both2.fmu");
+    zip_entries(
+        &p3,
+        &[
+            ("modelDescription.xml", md2.as_bytes()),
+            ("binaries/linux64/Osc.so", &so2),
+        ],
+    );
+    let spec3 = format!("X={}", p3.display());
+    let base = [
+        "simulate",
+        "--fmu",
+        &spec3,
+        "--stop-time",
+        "0.01",
+        "--step",
+        "0.001",
+    ];
+    let o = run(&base);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mut me = base.to_vec();
+    me.extend_from_slice(&["--interface", "X=me"]);
+    let o = run(&me);
+    assert!(!o.status.success());
+    let e = stderr(&o);
+    assert!(
+        e.contains("lacks required FMI 2.0 functions") && e.contains("fmi2GetDerivatives"),
+        "{e}"
+    );
+    let neither = md.replace("<ModelExchange", "<ScheduledExecution");
+    let p2 = d.join("neither.fmu");
+    zip_entries(
+        &p2,
+        &[
+            ("modelDescription.xml", neither.as_bytes()),
+            ("binaries/x86_64-linux/Osc.so", &so),
+        ],
+    );
+    expect_refused(
+        &p2,
+        "neither a Co-Simulation nor a Model Exchange interface",
+    );
 }
 
 #[test]

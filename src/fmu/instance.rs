@@ -415,6 +415,11 @@ impl Instance {
         if ptr.is_null() {
             return Err(Error::InstantiationFailed {
                 instance: name.to_string(),
+                function: match (version, interface) {
+                    (FmiVersion::V2, _) => "fmi2Instantiate",
+                    (FmiVersion::V3, Interface::CoSimulation) => "fmi3InstantiateCoSimulation",
+                    (FmiVersion::V3, Interface::ModelExchange) => "fmi3InstantiateModelExchange",
+                },
                 version,
                 token: token.clone(),
                 log: env.take_last(),

@@ -60,6 +60,9 @@ pub struct PointEnd {
     pub stop: bool,
 }
 
+/// What the caller does at each communication point (time, states there).
+pub type AtPoint<'a, M> = dyn FnMut(&RefCell<M>, f64, &[f64]) -> Result<PointEnd> + 'a;
+
 /// Tolerances of the integration.
 #[derive(Debug, Clone)]
 pub struct Tolerances {
@@ -211,7 +214,7 @@ pub fn integrate<M: Hybrid>(
     h: f64,
     tol: &Tolerances,
     first_event: Option<f64>,
-    at_point: &mut dyn FnMut(&RefCell<M>, f64, &[f64]) -> Result<PointEnd>,
+    at_point: &mut AtPoint<'_, M>,
 ) -> Result<Counts> {
     let (n_model, nz) = {
         let m = model.borrow();

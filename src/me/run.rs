@@ -93,7 +93,7 @@ pub fn run(
         let mut plant = m.borrow_mut();
         let (stop, changed) = plant.communication_point(t, x)?;
         k += 1;
-        if k % every == 0 || t >= t1 || stop.is_some() {
+        if k.is_multiple_of(every) || t >= t1 || stop.is_some() {
             if let Err(e) = sink.row(t, &plant.recorded()) {
                 sink_error = Some(e);
                 return Ok(PointEnd {

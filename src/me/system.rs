@@ -569,10 +569,10 @@ fn me_levels(sys: &System, is_me: &[bool], src: &[usize]) -> Result<Vec<Level>> 
     }
     let mut mark = vec![Mark::New; conns.len()];
     let mut level_of = vec![0; conns.len()];
-    for i in 0..conns.len() {
+    for (i, level) in level_of.iter_mut().enumerate() {
         let mut path = Vec::new();
         match visit(i, &deps, &mut mark, &mut path) {
-            Ok(l) => level_of[i] = l,
+            Ok(l) => *level = l,
             Err(cycle) => {
                 let names: Vec<String> = cycle
                     .iter()

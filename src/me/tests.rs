@@ -151,7 +151,7 @@ fn ball_g(_: &Model, _t: f64, x: &[f64], z: &mut [f64]) {
 }
 fn ball_reset(_: &mut Model, _t: f64, x: &mut [f64]) -> EventEnd {
     if x[1] < 0.0 {
-        x[1] = -E * x[1];
+        x[1] *= -E;
     }
     x[0] = x[0].max(0.0);
     EventEnd::default()
