@@ -16,7 +16,8 @@
 use std::cell::RefCell;
 
 use diffsol::{
-    NalgebraLU, NalgebraMat, NalgebraVec, OdeBuilder, OdeSolverMethod, OdeSolverStopReason, Vector,
+    FaerLU, FaerMat, FaerVec, OdeBuilder, OdeSolverConfig, OdeSolverMethod, OdeSolverStopReason,
+    Vector,
 };
 
 use crate::error::{Error, Result};
@@ -204,8 +205,12 @@ fn solver_error(t: f64, e: impl std::fmt::Display) -> Error {
 
 /// Integrate `model` from (t0, x0) to `t_end`, calling `at_point` at every communication point
 /// `t0 + k h` (the last one `t_end`), with the states there. `first_event` is the time event
-/// the initialization scheduled, if any.
+/// the initialization scheduled, if any. `stop_at_points`: the solver stops (and may restart)
+/// at every point, for inputs that `at_point` changes; else points between its steps are
+/// interpolated.
 #[allow(clippy::too_many_arguments)]
+// `emit!` forgets the stop time after a restart also where the loop ends right after.
+#[allow(unused_assignments)]
 pub fn integrate<M: Hybrid>(
     model: &RefCell<M>,
     t0: f64,
@@ -214,6 +219,7 @@ pub fn integrate<M: Hybrid>(
     h: f64,
     tol: &Tolerances,
     first_event: Option<f64>,
+    stop_at_points: bool,
     at_point: &mut AtPoint<'_, M>,
 ) -> Result<Counts> {
     let (n_model, nz) = {
@@ -249,7 +255,7 @@ pub fn integrate<M: Hybrid>(
         n: n_model,
     };
     let sh = &shared;
-    let problem = OdeBuilder::<NalgebraMat<f64>>::new()
+    let problem = OdeBuilder::<FaerMat<f64>>::new()
         .t0(t0)
         .rtol(tol.rtol)
         .atol(atol)
@@ -268,8 +274,11 @@ pub fn integrate<M: Hybrid>(
         .build()
         .map_err(|e| solver_error(t0, e))?;
     let mut solver = problem
-        .bdf::<NalgebraLU<f64>>()
+        .bdf::<FaerLU<f64>>()
         .map_err(|e| shared.take_error().unwrap_or_else(|| solver_error(t0, e)))?;
+    // diffsol caps the steps of a solver's life (5000 by default); a run's length is the
+    // caller's to choose, so no cap here.
+    *solver.config_mut().as_base_mut().maximum_number_timesteps = usize::MAX;
 
     let span = t_end - t0;
     let eps = SAME_TIME_RTOL * span.abs().max(t_end.abs());
@@ -294,7 +303,7 @@ pub fn integrate<M: Hybrid>(
     let mut stop_set: Option<f64> = None;
     let mut t_last = t0;
     let mut events_here = 0u32;
-    let state_vec = |s: &NalgebraVec<f64>| -> Vec<f64> {
+    let state_vec = |s: &FaerVec<f64>| -> Vec<f64> {
         if n_model == 0 {
             Vec::new()
         } else {
@@ -316,121 +325,161 @@ pub fn integrate<M: Hybrid>(
         }};
     }
 
-    'points: for k in 1..=n_points {
-        let tp = grid(k);
-        loop {
-            let target = match next_event {
-                Some(te) if te < tp - eps => te,
-                _ => tp,
-            };
-            if stop_set != Some(target) {
-                solver
-                    .set_stop_time(target)
-                    .map_err(|e| solver_error(solver.state().t, e))?;
-                stop_set = Some(target);
-            }
-            let reason = solver.step();
-            if let Some(e) = shared.take_error() {
-                return Err(e);
-            }
-            let reason = reason.map_err(|e| solver_error(solver.state().t, e))?;
-            let (t_ev, kind) = match reason {
-                OdeSolverStopReason::InternalTimestep | OdeSolverStopReason::TstopReached => {
-                    let reached = matches!(reason, OdeSolverStopReason::TstopReached);
-                    let t = if reached { target } else { solver.state().t };
-                    counts.steps += 1;
-                    let dt = t - t_last;
-                    if dt > 0.0 {
-                        counts.min_step = counts.min_step.min(dt);
-                        counts.max_step = counts.max_step.max(dt);
-                    }
-                    t_last = t;
-                    let x = state_vec(solver.state().y);
-                    let end = model.borrow_mut().completed_step(t, &x)?;
-                    if end.terminate {
-                        counts.terminated_at = Some(t);
-                        counts.end_time = t;
-                        at_point(model, t, &x)?;
-                        break 'points;
-                    }
-                    if reached {
-                        stop_set = None;
-                    }
-                    let time_event = reached && next_event.is_some_and(|te| (te - t).abs() <= eps);
-                    if time_event {
-                        counts.time_events += 1;
-                        (Some(t), true)
-                    } else if end.event {
-                        counts.step_events += 1;
-                        (Some(t), true)
-                    } else {
-                        (None, reached && (t - tp).abs() <= eps)
-                    }
+    // Emit the communication points up to `limit` (strictly before it with `strict`): at the
+    // solver's time from its state, before it from the dense output of the last step. Evaluates
+    // to whether the caller asked to stop.
+    let mut k: u64 = 1;
+    macro_rules! emit {
+        ($limit:expr, $strict:expr) => {{
+            let limit: f64 = $limit;
+            let mut stop = false;
+            while k <= n_points {
+                let tp = grid(k);
+                let due = if $strict {
+                    tp < limit - eps
+                } else {
+                    tp <= limit + eps
+                };
+                if !due {
+                    break;
                 }
-                OdeSolverStopReason::RootFound(tr, _) => {
-                    solver.state_mut_back(tr).map_err(|e| solver_error(tr, e))?;
+                let ts = solver.state().t;
+                let x = if (tp - ts).abs() <= eps {
+                    state_vec(solver.state().y)
+                } else {
+                    let v = solver.interpolate(tp).map_err(|e| solver_error(tp, e))?;
+                    state_vec(&v)
+                };
+                let end = at_point(model, tp, &x)?;
+                counts.end_time = tp;
+                k += 1;
+                if end.stop {
+                    stop = true;
+                    break;
+                }
+                if end.inputs_changed {
+                    restart!(&x);
+                    stop_set = None;
                     if let Some(e) = shared.take_error() {
                         return Err(e);
                     }
-                    counts.state_events += 1;
-                    counts.steps += 1;
-                    t_last = tr;
-                    (Some(tr), true)
                 }
-            };
-            if let Some(te) = t_ev {
-                let mut x = state_vec(solver.state().y);
-                let out = model.borrow_mut().event(te, &mut x)?;
-                if out.terminate {
-                    counts.terminated_at = Some(te);
-                    counts.end_time = te;
-                    at_point(model, te, &x)?;
-                    break 'points;
+            }
+            stop
+        }};
+    }
+
+    while k <= n_points {
+        // With inputs held from outside, the solver stops at every communication point (the
+        // inputs jump there); otherwise only at time events and the end, and the points in
+        // between come from its dense output, as an ODE importer's output grid does.
+        let target = {
+            let bound = if stop_at_points { grid(k) } else { t_end };
+            match next_event {
+                Some(te) if te < bound - eps => te,
+                _ => bound,
+            }
+        };
+        if stop_set != Some(target) {
+            solver
+                .set_stop_time(target)
+                .map_err(|e| solver_error(solver.state().t, e))?;
+            stop_set = Some(target);
+        }
+        let reason = solver.step();
+        if let Some(e) = shared.take_error() {
+            return Err(e);
+        }
+        let reason = reason.map_err(|e| solver_error(solver.state().t, e))?;
+        let t_event = match reason {
+            OdeSolverStopReason::InternalTimestep | OdeSolverStopReason::TstopReached => {
+                let reached = matches!(reason, OdeSolverStopReason::TstopReached);
+                let t = if reached { target } else { solver.state().t };
+                if reached {
+                    stop_set = None;
                 }
-                next_event = match out.next_event_time {
-                    Some(tn) if tn > te + eps => {
-                        events_here = 0;
-                        Some(tn)
+                counts.steps += 1;
+                let dt = t - t_last;
+                if dt > 0.0 {
+                    counts.min_step = counts.min_step.min(dt);
+                    counts.max_step = counts.max_step.max(dt);
+                }
+                t_last = t;
+                let x = state_vec(solver.state().y);
+                let end = model.borrow_mut().completed_step(t, &x)?;
+                let time_event = reached && next_event.is_some_and(|te| (te - t).abs() <= eps);
+                if end.terminate {
+                    counts.terminated_at = Some(t);
+                    if !emit!(t, false) && counts.end_time < t {
+                        at_point(model, t, &x)?;
+                        counts.end_time = t;
                     }
-                    Some(_) => {
-                        events_here += 1;
-                        if events_here > MAX_EVENTS_PER_INSTANT {
-                            return Err(Error::system(format!(
-                                "Model Exchange: more than {MAX_EVENTS_PER_INSTANT} time events \
-                                 at t={te}: the model schedules its next event at or before now"
-                            )));
-                        }
-                        Some(te)
+                    break;
+                }
+                if time_event {
+                    counts.time_events += 1;
+                    Some(t)
+                } else if end.event {
+                    counts.step_events += 1;
+                    Some(t)
+                } else {
+                    if emit!(t, false) {
+                        break;
                     }
-                    None => None,
-                };
-                restart!(&x);
-                stop_set = None;
-                if let Some(e) = shared.take_error() {
-                    return Err(e);
-                }
-                let at_tp = (te - tp).abs() <= eps;
-                if !at_tp {
-                    continue;
-                }
-            } else if !kind {
-                continue;
-            }
-            // At the communication point tp.
-            let x = state_vec(solver.state().y);
-            let end = at_point(model, tp, &x)?;
-            counts.end_time = tp;
-            if end.stop {
-                break 'points;
-            }
-            if end.inputs_changed {
-                restart!(&x);
-                stop_set = None;
-                if let Some(e) = shared.take_error() {
-                    return Err(e);
+                    None
                 }
             }
-            continue 'points;
+            OdeSolverStopReason::RootFound(tr, _) => {
+                counts.state_events += 1;
+                counts.steps += 1;
+                t_last = tr;
+                Some(tr)
+            }
+        };
+        let Some(te) = t_event else { continue };
+        // The points before the event see the states before it.
+        if emit!(te, true) {
+            break;
+        }
+        if solver.state().t != te {
+            solver.state_mut_back(te).map_err(|e| solver_error(te, e))?;
+            if let Some(e) = shared.take_error() {
+                return Err(e);
+            }
+        }
+        let mut x = state_vec(solver.state().y);
+        let out = model.borrow_mut().event(te, &mut x)?;
+        if out.terminate {
+            counts.terminated_at = Some(te);
+            at_point(model, te, &x)?;
+            counts.end_time = te;
+            break;
+        }
+        next_event = match out.next_event_time {
+            Some(tn) if tn > te + eps => {
+                events_here = 0;
+                Some(tn)
+            }
+            Some(_) => {
+                events_here += 1;
+                if events_here > MAX_EVENTS_PER_INSTANT {
+                    return Err(Error::system(format!(
+                        "Model Exchange: more than {MAX_EVENTS_PER_INSTANT} time events \
+                         at t={te}: the model schedules its next event at or before now"
+                    )));
+                }
+                Some(te)
+            }
+            None => None,
+        };
+        restart!(&x);
+        stop_set = None;
+        if let Some(e) = shared.take_error() {
+            return Err(e);
+        }
+        // A point at the event instant sees the states after it.
+        if emit!(te, false) {
+            break;
         }
     }
     counts.rhs_calls = shared.calls.get();

@@ -89,38 +89,50 @@ pub fn run(
     let mut k: u64 = 0;
     let mut terminated: Option<String> = None;
     let mut sink_error: Option<Error> = None;
-    let counts = integrate(&cell, t0, &x0, t1, h, &tol, first_event, &mut |m, t, x| {
-        let mut plant = m.borrow_mut();
-        let (stop, changed) = plant.communication_point(t, x)?;
-        k += 1;
-        if k.is_multiple_of(every) || t >= t1 || stop.is_some() {
-            if let Err(e) = sink.row(t, &plant.recorded()) {
-                sink_error = Some(e);
-                return Ok(PointEnd {
-                    inputs_changed: false,
-                    stop: true,
-                });
+    let stop_at_points = cell.borrow().n_cs() > 0;
+    let counts = integrate(
+        &cell,
+        t0,
+        &x0,
+        t1,
+        h,
+        &tol,
+        first_event,
+        stop_at_points,
+        &mut |m, t, x| {
+            let mut plant = m.borrow_mut();
+            let (stop, changed) = plant.communication_point(t, x)?;
+            k += 1;
+            if k.is_multiple_of(every) || t >= t1 || stop.is_some() {
+                if let Err(e) = sink.row(t, &plant.recorded()) {
+                    sink_error = Some(e);
+                    return Ok(PointEnd {
+                        inputs_changed: false,
+                        stop: true,
+                    });
+                }
             }
-        }
-        let end = PointEnd {
-            inputs_changed: changed,
-            stop: stop.is_some(),
-        };
-        if stop.is_some() {
-            terminated = stop;
-        }
-        Ok(end)
-    })?;
+            let end = PointEnd {
+                inputs_changed: changed,
+                stop: stop.is_some(),
+            };
+            if stop.is_some() {
+                terminated = stop;
+            }
+            Ok(end)
+        },
+    )?;
     if let Some(e) = sink_error {
         return Err(e);
     }
     sink.finish()?;
-    let plant = cell.into_inner();
+    let mut plant = cell.into_inner();
     for c in &mut plant.sys.components {
         c.instance.terminate()?;
     }
-    let mut notes = vec![format!(
-        "Model Exchange: {n_me} component(s), {} states, BDF (diffsol) with rtol {rtol:e}: {} \
+    let mut notes = std::mem::take(&mut plant.notes);
+    notes.insert(0, format!(
+        "Model Exchange: {n_me} component(s), {} states, BDF (diffsol, dense LU of faer) with rtol {rtol:e}: {} \
          steps, {} state, {} time and {} step events, {} right-hand-side evaluations",
         x0.len(),
         counts.steps,
@@ -128,7 +140,7 @@ pub fn run(
         counts.time_events,
         counts.step_events,
         counts.rhs_calls
-    )];
+    ));
     if let Some(t) = counts.terminated_at {
         terminated.get_or_insert_with(|| format!("a Model Exchange component at t={t}"));
     }

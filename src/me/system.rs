@@ -117,6 +117,13 @@ pub struct Plant<'s> {
     xbuf: Vec<f64>,
     /// Time of the last communication point.
     t_last: f64,
+    /// Number of connections between ME components.
+    n_me_connections: usize,
+    /// Slots that changed on the last confirming pass (reused buffer).
+    confirm: Vec<usize>,
+    undeclared_noted: bool,
+    /// What the user should know about the run.
+    pub notes: Vec<String>,
 }
 
 impl<'s> Plant<'s> {
@@ -170,6 +177,11 @@ impl<'s> Plant<'s> {
         }
 
         let levels = me_levels(sys, &is_me, &src)?;
+        let n_me_connections = sys
+            .connections
+            .iter()
+            .filter(|c| is_me[c.from_comp] && is_me[c.to_comp])
+            .count();
         let all_gets = group_gets(
             slot_list
                 .iter()
@@ -208,6 +220,10 @@ impl<'s> Plant<'s> {
             pushed: None,
             xbuf: Vec::new(),
             t_last: 0.0,
+            n_me_connections,
+            confirm: Vec::new(),
+            undeclared_noted: false,
+            notes: Vec::new(),
         })
     }
 
@@ -256,7 +272,11 @@ impl<'s> Plant<'s> {
         Ok(())
     }
 
-    /// Evaluate the ME-to-ME connections, level by level.
+    /// Evaluate the ME-to-ME connections, level by level, then confirm: read their sources
+    /// once more, and while a value changed (an output depends on an input its FMU's
+    /// `<ModelStructure>` does not declare), set and read again, so that the right-hand side
+    /// is a function of (t, x) whatever the declarations say. A chain of n connections
+    /// settles in n passes; one that does not is an undeclared algebraic loop.
     fn propagate(&mut self) -> Result<()> {
         for l in 0..self.levels.len() {
             self.run_gets(Which::Level(l))?;
@@ -268,6 +288,59 @@ impl<'s> Plant<'s> {
                 ..
             } = self;
             Self::run_sets(sys, values, buf, &levels[l].sets)?;
+        }
+        if self.levels.is_empty() {
+            return Ok(());
+        }
+        let max_passes = self.n_me_connections + 1;
+        for pass in 0..=max_passes {
+            let before = std::mem::take(&mut self.confirm);
+            let mut now = before;
+            now.clear();
+            for l in 0..self.levels.len() {
+                for g in &self.levels[l].gets {
+                    self.sys.components[g.ci]
+                        .instance
+                        .get(g.ty, &g.vrs, &mut self.buf)?;
+                    for (k, &s) in g.slots.iter().enumerate() {
+                        if self.values[s] != self.buf[k] {
+                            now.push(s);
+                            self.values[s] = self.buf[k].clone();
+                        }
+                    }
+                }
+            }
+            let changed = !now.is_empty();
+            self.confirm = now;
+            if !changed {
+                return Ok(());
+            }
+            if pass == max_passes {
+                return Err(Error::system(
+                    "Model Exchange: the connections between ME components do not settle: an \
+                     algebraic loop that the FMUs' ModelStructure does not declare",
+                ));
+            }
+            if !self.undeclared_noted {
+                self.undeclared_noted = true;
+                self.notes.push(
+                    "an output of a Model Exchange component changed with an input that its \
+                     ModelStructure does not list among the output's dependencies; the master \
+                     evaluates the connections until they settle (one more pass per such \
+                     dependency)"
+                        .to_string(),
+                );
+            }
+            for l in 0..self.levels.len() {
+                let Plant {
+                    sys,
+                    values,
+                    buf,
+                    levels,
+                    ..
+                } = self;
+                Self::run_sets(sys, values, buf, &levels[l].sets)?;
+            }
         }
         Ok(())
     }
@@ -496,6 +569,11 @@ impl<'s> Plant<'s> {
 
     pub fn n_me(&self) -> usize {
         self.me.len()
+    }
+
+    /// Number of Co-Simulation components.
+    pub fn n_cs(&self) -> usize {
+        self.cs.len()
     }
 }
 

@@ -73,6 +73,7 @@ fn run(
     h: f64,
     rtol: f64,
     first: Option<f64>,
+    stop_at_points: bool,
 ) -> (Model, Vec<(f64, Vec<f64>)>, super::integrator::Counts) {
     let cell = RefCell::new(m);
     let tol = Tolerances {
@@ -80,10 +81,20 @@ fn run(
         atol: vec![rtol; x0.len()],
     };
     let mut pts = Vec::new();
-    let counts = integrate(&cell, 0.0, x0, t_end, h, &tol, first, &mut |_, t, x| {
-        pts.push((t, x.to_vec()));
-        Ok(PointEnd::default())
-    })
+    let counts = integrate(
+        &cell,
+        0.0,
+        x0,
+        t_end,
+        h,
+        &tol,
+        first,
+        stop_at_points,
+        &mut |_, t, x| {
+            pts.push((t, x.to_vec()));
+            Ok(PointEnd::default())
+        },
+    )
     .unwrap();
     (cell.into_inner(), pts, counts)
 }
@@ -97,7 +108,7 @@ fn linear_oscillator_follows_cos_and_sin() {
         dx[1] = -w2 * x[0];
     }
     let rtol = 1e-8;
-    let (_, pts, counts) = run(model(2, f), &[1.0, 0.0], 5.0, 0.05, rtol, None);
+    let (_, pts, counts) = run(model(2, f), &[1.0, 0.0], 5.0, 0.05, rtol, None, false);
     assert_eq!(pts.len(), 100);
     assert_eq!(pts.last().unwrap().0, 5.0);
     let w = 2.0 * std::f64::consts::PI;
@@ -113,7 +124,7 @@ fn linear_oscillator_follows_cos_and_sin() {
         counts.steps
     );
     // and it is an error control, not luck: a looser tolerance is measurably worse
-    let (_, loose, _) = run(model(2, f), &[1.0, 0.0], 5.0, 0.05, 1e-4, None);
+    let (_, loose, _) = run(model(2, f), &[1.0, 0.0], 5.0, 0.05, 1e-4, None, false);
     let worst_loose = loose
         .iter()
         .map(|(t, x)| (x[0] - (w * t).cos()).abs())
@@ -128,7 +139,7 @@ fn stiff_prothero_robinson_takes_few_steps() {
     fn f(_: &mut Model, t: f64, x: &[f64], dx: &mut [f64]) {
         dx[0] = -1e6 * (x[0] - t.cos()) - t.sin();
     }
-    let (_, pts, counts) = run(model(1, f), &[1.0], 10.0, 0.5, 1e-6, None);
+    let (_, pts, counts) = run(model(1, f), &[1.0], 10.0, 0.5, 1e-6, None, false);
     let worst = pts
         .iter()
         .map(|(t, x)| (x[0] - t.cos()).abs())
@@ -159,6 +170,13 @@ fn ball_reset(_: &mut Model, _t: f64, x: &mut [f64]) -> EventEnd {
 
 #[test]
 fn bouncing_ball_bounces_at_the_analytic_times() {
+    // Both ways of meeting the communication points: interpolated, and stopped at each.
+    for stop in [false, true] {
+        bouncing_ball(stop);
+    }
+}
+
+fn bouncing_ball(stop_at_points: bool) {
     let h0 = 1.0;
     let m = Model {
         nz: 1,
@@ -166,7 +184,7 @@ fn bouncing_ball_bounces_at_the_analytic_times() {
         reset: ball_reset,
         ..model(2, ball_f)
     };
-    let (m, pts, counts) = run(m, &[h0, 0.0], 2.5, 0.01, 1e-8, None);
+    let (m, pts, counts) = run(m, &[h0, 0.0], 2.5, 0.01, 1e-8, None, stop_at_points);
     // First impact at sqrt(2 h0 / g); then flights of 2 v_k / g with v_k = e^k v_1.
     let t1 = (2.0 * h0 / G).sqrt();
     let v1 = G * t1;
@@ -215,7 +233,7 @@ fn time_events_switch_at_the_scheduled_times() {
         mode: 1.0,
         ..model(1, f)
     };
-    let (m, pts, counts) = run(m, &[0.0], 1.0, 0.1, 1e-6, Some(0.35));
+    let (m, pts, counts) = run(m, &[0.0], 1.0, 0.1, 1e-6, Some(0.35), false);
     assert_eq!(m.events, vec![0.35]);
     assert_eq!(counts.time_events, 1);
     // A piecewise linear solution is exact for BDF up to round-off of the sums of steps.
@@ -237,9 +255,17 @@ fn an_error_of_the_model_reaches_the_caller() {
         rtol: 1e-6,
         atol: vec![1e-6],
     };
-    let e = integrate(&cell, 0.0, &[1.0], 1.0, 0.1, &tol, None, &mut |_, _, _| {
-        Ok(PointEnd::default())
-    })
+    let e = integrate(
+        &cell,
+        0.0,
+        &[1.0],
+        1.0,
+        0.1,
+        &tol,
+        None,
+        false,
+        &mut |_, _, _| Ok(PointEnd::default()),
+    )
     .unwrap_err();
     assert!(e.to_string().contains("test model fails"), "{e}");
 }
