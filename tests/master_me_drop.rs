@@ -1,0 +1,137 @@
+//! The demo's gentle drop (the paper's PID, AMBs off at 10 ms) with the project's FMUs as Model
+//! Exchange: all three integrated together by the master's BDF, and the rotor as ME with the
+//! two bearings as Co-Simulation, against the Co-Simulation drop at 0.25 µs.
+//!
+//! The reference is the Co-Simulation drop extrapolated to step zero: its coupling error is of
+//! first order in the step (zero-order hold of the exchanged signals), so 2 F(h) - F(2h) removes
+//! the first-order term and |F(h) - F(2h)| bounds what is left (the second-order rest is smaller
+//! than the first-order term it corrects). Measured (25 ms): CS 783.82 N at 0.25 µs, 782.30 N at
+//! 0.5 µs, extrapolated 785.35 N; all-ME at rtol 1e-6 785.41 N; mixed 788.01 N at 0.25 µs and
+//! 790.75 N at 0.5 µs (extrapolated 785.27 N); first contact at 20.1085 ms in all.
+
+mod master_support;
+
+use master_support::*;
+use std::path::Path;
+
+/// Stop after the first impact and its rebound (contact at 20.1 ms, peak at 20.13 ms).
+const STOP: &str = "0.025";
+
+fn drop_run(dir: &Path, tag: &str, step: &str, extra: &[&str]) -> (f64, f64) {
+    let rotor = project_fmu("RotorAMB");
+    let bearing = project_fmu("ActiveAuxiliaryBearing");
+    let out = dir.join(format!("{tag}.csv"));
+    let mut a: Vec<String> = vec![
+        "simulate".into(),
+        "--fmu".into(),
+        format!("rotor={}", rotor.display()),
+    ];
+    for b in ["A", "B"] {
+        a.push("--fmu".into());
+        a.push(format!("{b}={}", bearing.display()));
+        a.push("--set".into());
+        a.push(format!("{b}.pid.enabled=true"));
+        for ax in ["x", "y"] {
+            for (from, to) in [
+                (
+                    format!("rotor.auxBearing{b}.contactForce.{ax}"),
+                    format!("{b}.contactForce.{ax}"),
+                ),
+                (
+                    format!("{b}.displacement.{ax}"),
+                    format!("rotor.auxBearing{b}.displacement.{ax}"),
+                ),
+                (
+                    format!("{b}.velocity.{ax}"),
+                    format!("rotor.auxBearing{b}.velocity.{ax}"),
+                ),
+            ] {
+                a.push("--connect".into());
+                a.push(format!("{from}={to}"));
+            }
+            a.push("--record".into());
+            a.push(format!("rotor.auxBearing{b}.contactForce.{ax}"));
+        }
+    }
+    for s in [
+        "--set",
+        "rotor.amb.failureTime=0.01",
+        "--stop-time",
+        STOP,
+        "--step",
+        step,
+        "--quiet",
+        "--output",
+    ] {
+        a.push(s.into());
+    }
+    a.push(out.to_string_lossy().into_owned());
+    a.extend(extra.iter().map(|s| s.to_string()));
+    let o = aab().args(&a).output().unwrap();
+    assert!(o.status.success(), "{tag}: {}", stderr(&o));
+    let (h, rows) = read_csv(&out);
+    let t = column(&h, &rows, "time");
+    let f: Vec<Vec<f64>> = ["A", "B"]
+        .iter()
+        .flat_map(|b| {
+            ["x", "y"]
+                .map(|ax| column(&h, &rows, &format!("rotor.auxBearing{b}.contactForce.{ax}")))
+        })
+        .collect();
+    let (mut first, mut peak) = (None, 0.0_f64);
+    for k in 0..t.len() {
+        let m = f[0][k].hypot(f[1][k]).max(f[2][k].hypot(f[3][k]));
+        if m > 0.0 && first.is_none() {
+            first = Some(t[k]);
+        }
+        peak = peak.max(m);
+    }
+    (first.unwrap_or_else(|| panic!("{tag}: no contact")), peak)
+}
+
+#[test]
+fn model_exchange_drops_agree_with_the_co_simulation_drop() {
+    let d = scratch("me-drop");
+    let (t_cs, f_cs) = drop_run(&d, "cs", "2.5e-7", &[]);
+    let (_, f_cs2) = drop_run(&d, "cs2", "5e-7", &[]);
+    let f_ref = 2.0 * f_cs - f_cs2;
+    let cs_err = (f_cs - f_cs2).abs();
+    // One 0.25 µs output step: the output grid's resolution of the first contact.
+    let grid = 2.5e-7;
+
+    let rtol = 1e-6;
+    let (t_me, f_me) = drop_run(
+        &d,
+        "me",
+        "2.5e-7",
+        &["--interface", "*=me", "--tolerance", "1e-6"],
+    );
+    // The solver's error on the peak: 100 rtol of it, the margin BDF's local control leaves to
+    // the global error over the few hundred steps of an impact (measured 0.06 N, 0.1 rtol).
+    let me_err = 100.0 * rtol * f_ref;
+    assert!(
+        (f_me - f_ref).abs() <= cs_err + me_err,
+        "all-ME peak {f_me} N vs CS {f_ref} N (extrapolated) ± {cs_err} + {me_err}"
+    );
+    // The CS drop sees a contact at the end of the step that starts it (zero-order hold): the
+    // same instant up to one step and the grid.
+    assert!(
+        (t_me - t_cs).abs() <= 2.0 * grid,
+        "first contact {t_me} vs {t_cs}"
+    );
+
+    let (t_mx, f_mx) = drop_run(&d, "mixed", "2.5e-7", &["--interface", "rotor=me"]);
+    let (_, f_mx2) = drop_run(&d, "mixed2", "5e-7", &["--interface", "rotor=me"]);
+    // The mixed drop holds the bearings' signals over a step as the CS drop does: first order
+    // in the step, its error estimate |F(h) - F(2h)| (2.7 N measured), twice that as margin,
+    // plus the reference's own.
+    let mx_err = 2.0 * (f_mx - f_mx2).abs() + cs_err;
+    assert!(
+        (f_mx - f_ref).abs() <= mx_err,
+        "mixed peak {f_mx} N vs CS {f_ref} N (extrapolated) ± {mx_err}"
+    );
+    assert!(
+        (t_mx - t_cs).abs() <= 2.0 * grid,
+        "first contact {t_mx} vs {t_cs}"
+    );
+}
