@@ -132,6 +132,27 @@ for h in 1e-6 5e-7; do
     done
 done
 
+# --- 2b. the drop as Model Exchange (issue 18): all three FMUs integrated together by aab's BDF,
+# the rotor as ME with CS bearings, and one ME FMU (RotorAMB onto fixed bearings) against fmpy
+cat > "$W/fmpy_me.py" <<'EOF'
+import sys
+from fmpy import simulate_fmu
+fmu, stop, dt, rtol = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
+simulate_fmu(fmu, fmi_type='ModelExchange', solver='CVode', relative_tolerance=rtol,
+             start_values={'amb.failureTime': 0.01}, stop_time=stop, output_interval=dt)
+EOF
+for tol in 1e-5 1e-6; do
+    /usr/bin/time -f "%e %M" -o "$R/medrop_time_$tol.txt" \
+        "$AAB" simulate $(drop_args) --interface '*=me' --tolerance $tol --stop-time $DROP_STOP --step 1e-6 --quiet --output "$W/medrop_$tol.csv" --summary-json "$R/medrop_summary_$tol.json" 2> "$R/medrop_log_$tol.txt" || true
+done
+for h in 1e-6 5e-7; do
+    /usr/bin/time -f "%e %M" -o "$R/mxdrop_time_$h.txt" \
+        "$AAB" simulate $(drop_args) --interface rotor=me --tolerance 1e-6 --stop-time $DROP_STOP --step $h --quiet --output "$W/mxdrop_$h.csv" --summary-json "$R/mxdrop_summary_$h.json" 2> "$R/mxdrop_log_$h.txt" || true
+done
+ME_STOP=0.03
+hf "aab_rotor_me" $FMPY_RUNS "$AAB simulate --fmu rotor=$ROTOR --interface rotor=me --set rotor.amb.failureTime=0.01 --tolerance 1e-6 --stop-time $ME_STOP --step 1e-5 --quiet"
+hf "fmpy_rotor_me" $FMPY_RUNS "$PY $W/fmpy_me.py $ROTOR $ME_STOP 1e-5 1e-6"
+
 # --- 3. scaling: line segments, bearing instances --------------------------------------------
 for s in 2 4 8 16; do
     for k in 1 2 3; do
@@ -350,6 +371,28 @@ for tol in ["1e-2", "1e-3"]:
     sp = f"{R}/adrop_summary_{tol}.json"
     steps = json.load(open(sp))["steps"] if os.path.exists(sp) else "?"
     P(f"| {tol} | {steps} | {pk:.1f} N | {abs(pk-conv)/conv*100:.2f} % | {wall:.2f} s | {DROP_STOP/wall:.3g} |")
+P("")
+P("The same drop as Model Exchange (`--interface '*=me'`: RotorAMB and both bearings integrated")
+P("together by aab's BDF, 1 µs output grid; `--interface rotor=me`: the rotor as ME, the bearings")
+P("as Co-Simulation at the step), against the same converged value:")
+P("")
+P("| run | steps | peak contact force | deviation | wall (whole process) | real-time factor |")
+P("| --- | ---: | ---: | ---: | ---: | ---: |")
+for label, path, tpath, spath in (
+        [(f"all ME, rtol {t}", f"{W}/medrop_{t}.csv", f"{R}/medrop_time_{t}.txt", f"{R}/medrop_summary_{t}.json") for t in ("1e-5", "1e-6")]
+        + [(f"ME rotor + CS bearings, step {float(h)*1e6:g} µs", f"{W}/mxdrop_{h}.csv", f"{R}/mxdrop_time_{h}.txt", f"{R}/mxdrop_summary_{h}.json") for h in ("1e-6", "5e-7")]):
+    if not os.path.exists(path) or os.path.getsize(path) == 0:
+        P(f"| {label} | – | failed | | | |"); continue
+    pk = peak_force(path)
+    wall = float(open(tpath).read().split()[0])
+    steps = json.load(open(spath))["steps"] if os.path.exists(spath) else "?"
+    P(f"| {label} | {steps} | {pk:.1f} N | {abs(pk-conv)/conv*100:.2f} % | {wall:.2f} s | {DROP_STOP/wall:.3g} |")
+if os.path.exists(f"{R}/aab_rotor_me.json") and os.path.exists(f"{R}/fmpy_rotor_me.json"):
+    a = hf("aab_rotor_me"); f = hf("fmpy_rotor_me")
+    P("")
+    P("One ME FMU, RotorAMB dropping onto fixed bearings (0.03 s, rtol 1e-6, 10 µs output), whole")
+    P(f"process: aab {a[0]:.2f} s ({a[1]:.2f} – {a[2]:.2f}), fmpy's CVode {f[0]:.2f} s ({f[1]:.2f} – {f[2]:.2f}),")
+    P(f"fmpy / aab {f[0]/a[0]:.2f}.")
 P("")
 P("Master overhead in the coupled run: per-step wall of `aab simulate` between 0.02 s and 0.05 s")
 P("(whole-process times of the two runs differenced, so start-up drops out; the window holds the")
