@@ -8,7 +8,8 @@
 //! `modelDescription.xml` of each version and the documentation ([`xml`], [`package`]).
 //!
 //! Modules, leaves first: [`mode`], [`logging`], [`me`], [`units`], [`hash`], [`variables`] →
-//! [`snapshot`], [`xml`] → [`instance`] → [`ffi`], [`package`].
+//! [`snapshot`], [`xml`] → [`instance`] (Co-Simulation and the common calls),
+//! [`model_exchange`] → [`ffi`], [`package`].
 
 pub mod ffi;
 pub mod hash;
@@ -16,6 +17,7 @@ pub mod instance;
 pub mod logging;
 pub mod me;
 pub mod mode;
+pub mod model_exchange;
 pub mod package;
 pub mod snapshot;
 pub mod units;
@@ -25,7 +27,7 @@ pub mod xml;
 pub use instance::{Instance, StepResult};
 pub use logging::{LogCategory, LogSink};
 pub use me::{ContinuousState, EventIndicator, EventUpdate, ModelExchange};
-pub use mode::Mode;
+pub use mode::{Interface, Mode};
 pub use variables::{check_table, BaseType, Causality, Initial, Kind, Variability, Variable};
 
 /// Static facts about a model, written to `modelDescription.xml`.
@@ -41,6 +43,9 @@ pub struct ModelInfo {
     pub default_start: f64,
     pub default_stop: f64,
     pub default_step: f64,
+    /// `DefaultExperiment` `tolerance`: the relative tolerance a solver integrating the model
+    /// as Model Exchange should use (a Co-Simulation FMU steps with its own error control).
+    pub default_tolerance: Option<f64>,
     /// `fixedInternalStepSize`, where the model steps internally on a fixed grid.
     pub fixed_internal_step_size: Option<f64>,
     /// HTML fragment describing the model, its sign conventions and the reference paper, for
@@ -103,6 +108,15 @@ pub trait Model:
     /// (`dependencies=""` in `ModelStructure`), which spares an importer a spurious algebraic
     /// loop when two FMUs feed each other (the rotor and its bearings).
     const DIRECT_FEEDTHROUGH: bool = true;
+    /// With `DIRECT_FEEDTHROUGH = false`, the inputs that output `output_vr` nevertheless
+    /// depends on at the same instant under Model Exchange, where an output is evaluated from
+    /// the states and the inputs as set (the rotor's contact force from the bearing's
+    /// displacement). The description has one `ModelStructure` for both interfaces, so these
+    /// are declared for Co-Simulation too, where they over-state the dependency: harmless, a
+    /// loop needs a dependency in both directions.
+    fn output_dependencies(_output_vr: u32) -> &'static [u32] {
+        &[]
+    }
     /// Checks a model decoded from a serialized FMU state: every field that a corrupted byte
     /// could make inconsistent (discrete modes, vector lengths against the parameters, finite
     /// values). Called before a deserialized state is accepted.
@@ -118,6 +132,13 @@ pub trait Model:
     /// The continuous states and event indicators; `None`: Co-Simulation only.
     fn model_exchange() -> Option<&'static ModelExchange> {
         None
+    }
+    /// Called after `exit_initialization` on a Model Exchange instance only (and on the trial
+    /// copy that answers ME calls in Initialization Mode): refuse what Model Exchange cannot
+    /// do with these parameters, switch to the ME representation. A refusal leaves the
+    /// instance in Initialization Mode, as one of `exit_initialization` does.
+    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
+        Ok(())
     }
     /// The state dimension these parameters give (checked against the declaration after
     /// `exit_initialization`).

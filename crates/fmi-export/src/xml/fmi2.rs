@@ -4,15 +4,15 @@
 //! What differs from FMI 3.0: a `guid` (the instantiation token, so a stale description is
 //! refused the same way), `ScalarVariable` elements with a typed child (`Real`, `Integer`,
 //! `Boolean`, `String`, `Enumeration`), enumeration types as `SimpleType`, and `ModelStructure`
-//! naming variables by their 1-based index in `ModelVariables` (the independent variable `time`
-//! is index 1).
+//! naming variables by their 1-based index in `ModelVariables`, and no `time` row (see the
+//! comment where `ModelVariables` is written).
 
 use super::{
     close, common_attributes, empty, enumeration_items, enumeration_types, finish,
-    initial_unknowns, log_categories_and_experiment, open, outputs, start_document,
-    type_attributes, unit_definitions,
+    initial_unknowns, log_categories_and_experiment, me_common_attributes, me_rows,
+    me_type_attributes, open, outputs, start_document, type_attributes, unit_definitions,
 };
-use crate::variables::{Kind, TIME_VR};
+use crate::variables::Kind;
 use crate::{instantiation_token, Model};
 
 /// The whole FMI 2.0 `modelDescription.xml` of model `M`.
@@ -20,6 +20,9 @@ pub fn model_description<M: Model>() -> String {
     let info = M::info();
     let vars = M::variables();
     let defaults = M::default();
+    let me = M::model_exchange();
+    let me_rows = me_rows::<M>();
+    let n_states = me.map_or(0, |m| m.n_states());
     let mut w = start_document();
     open(
         &mut w,
@@ -37,9 +40,31 @@ pub fn model_description<M: Model>() -> String {
                 format!("aab-fmi-export {}", env!("CARGO_PKG_VERSION")),
             ),
             ("variableNamingConvention", "structured".into()),
-            ("numberOfEventIndicators", "0".into()),
+            (
+                "numberOfEventIndicators",
+                me.map_or(0, |m| m.n_indicators()).to_string(),
+            ),
         ],
     );
+    if let Some(me) = me {
+        empty(
+            &mut w,
+            "ModelExchange",
+            &[
+                ("modelIdentifier", info.model_identifier.to_string()),
+                (
+                    "completedIntegratorStepNotNeeded",
+                    (!me.needs_completed_integrator_step).to_string(),
+                ),
+                ("needsExecutionTool", "false".into()),
+                ("canBeInstantiatedOnlyOncePerProcess", "false".into()),
+                ("canNotUseMemoryManagementFunctions", "true".into()),
+                ("canGetAndSetFMUstate", "true".into()),
+                ("canSerializeFMUstate", "true".into()),
+                ("providesDirectionalDerivative", "false".into()),
+            ],
+        );
+    }
     empty(
         &mut w,
         "CoSimulation",
@@ -74,20 +99,11 @@ pub fn model_description<M: Model>() -> String {
     }
     log_categories_and_experiment(&mut w, info);
 
+    // No `time` row: FMI 2.0 makes the independent variable optional (implicitly `time`, in
+    // s, §2.2.7), and OpenModelica's FMI 2.0 import declares a declared one as a Modelica
+    // variable `time` that shadows the built-in (OpenModelica issue #13014). The core still
+    // answers value reference 0 with the time.
     open(&mut w, "ModelVariables", &[]);
-    open(
-        &mut w,
-        "ScalarVariable",
-        &[
-            ("name", "time".into()),
-            ("valueReference", TIME_VR.to_string()),
-            ("description", "Simulation time".into()),
-            ("causality", "independent".into()),
-            ("variability", "continuous".into()),
-        ],
-    );
-    empty(&mut w, "Real", &[("unit", "s".into())]);
-    close(&mut w, "ScalarVariable");
     for v in vars {
         let mut typed = type_attributes(v, &defaults);
         let element = match &v.kind {
@@ -106,32 +122,66 @@ pub fn model_description<M: Model>() -> String {
         empty(&mut w, element, &typed);
         close(&mut w, "ScalarVariable");
     }
+    // 1-based positions in ModelVariables: the table in order, then the Model Exchange rows.
+    let me_index = |row: usize| vars.len() + 1 + row;
+    for r in &me_rows {
+        let mut typed = me_type_attributes(r);
+        if let Some(i) = r.derivative_of {
+            typed.insert(0, ("derivative", me_index(i).to_string()));
+        }
+        open(&mut w, "ScalarVariable", &me_common_attributes(r));
+        empty(&mut w, "Real", &typed);
+        close(&mut w, "ScalarVariable");
+    }
     close(&mut w, "ModelVariables");
 
-    // 1-based positions in ModelVariables: time first, then the table in order.
     let index = |vr: u32| {
         let i = vars
             .iter()
             .position(|v| v.vr == vr)
             .expect("a variable of the table");
-        (i + 2).to_string()
+        (i + 1).to_string()
     };
     open(&mut w, "ModelStructure", &[]);
     open(&mut w, "Outputs", &[]);
     for v in outputs(vars) {
         let mut a = vec![("index", index(v.vr))];
-        // See the FMI 3.0 generator: without direct feedthrough no output depends on an input.
+        // See the FMI 3.0 generator: without direct feedthrough no output depends on an input,
+        // only on the continuous states (where Model Exchange has them).
         if !M::DIRECT_FEEDTHROUGH {
-            a.push(("dependencies", String::new()));
+            // Ascending indices, as FMI 2.0 requires: the table's inputs come before the states.
+            let mut inputs: Vec<usize> = M::output_dependencies(v.vr)
+                .iter()
+                .map(|&i| index(i).parse().expect("an index"))
+                .collect();
+            inputs.sort_unstable();
+            let all: Vec<String> = inputs
+                .iter()
+                .map(usize::to_string)
+                .chain((0..n_states).map(|r| me_index(r).to_string()))
+                .collect();
+            a.push(("dependencies", all.join(" ")));
         }
         empty(&mut w, "Unknown", &a);
     }
     close(&mut w, "Outputs");
-    let initial: Vec<_> = initial_unknowns(vars).collect();
+    if n_states > 0 {
+        open(&mut w, "Derivatives", &[]);
+        for row in n_states..2 * n_states {
+            empty(&mut w, "Unknown", &[("index", me_index(row).to_string())]);
+        }
+        close(&mut w, "Derivatives");
+    }
+    // In index order, as FMI 2.0 requires: the table's, then the states and derivatives
+    // (computed in initialization, initial = calculated).
+    let initial: Vec<String> = initial_unknowns(vars)
+        .map(|v| index(v.vr))
+        .chain((0..2 * n_states).map(|row| me_index(row).to_string()))
+        .collect();
     if !initial.is_empty() {
         open(&mut w, "InitialUnknowns", &[]);
-        for v in initial {
-            empty(&mut w, "Unknown", &[("index", index(v.vr))]);
+        for i in initial {
+            empty(&mut w, "Unknown", &[("index", i)]);
         }
         close(&mut w, "InitialUnknowns");
     }
