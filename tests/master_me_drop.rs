@@ -6,8 +6,8 @@
 //! first order in the step (zero-order hold of the exchanged signals), so 2 F(h) - F(2h) removes
 //! the first-order term and |F(h) - F(2h)| bounds what is left (the second-order rest is smaller
 //! than the first-order term it corrects). Measured (25 ms): CS 783.82 N at 0.25 µs, 782.30 N at
-//! 0.5 µs, extrapolated 785.35 N; all-ME at rtol 1e-6 785.41 N; mixed 788.01 N at 0.25 µs and
-//! 790.75 N at 0.5 µs (extrapolated 785.27 N); first contact at 20.1085 ms in all.
+//! 0.5 µs, extrapolated 785.35 N; all-ME at rtol 1e-6 785.41 N; mixed 786.62 N at 0.25 µs and
+//! 790.80 N at 0.5 µs (extrapolated 782.43 N); first contact at 20.1085 ms in all.
 
 mod master_support;
 
@@ -123,7 +123,7 @@ fn model_exchange_drops_agree_with_the_co_simulation_drop() {
     let (t_mx, f_mx) = drop_run(&d, "mixed", "2.5e-7", &["--interface", "rotor=me"]);
     let (_, f_mx2) = drop_run(&d, "mixed2", "5e-7", &["--interface", "rotor=me"]);
     // The mixed drop holds the bearings' signals over a step as the CS drop does: first order
-    // in the step, its error estimate |F(h) - F(2h)| (2.7 N measured), twice that as margin,
+    // in the step, its error estimate |F(h) - F(2h)| (4.2 N measured), twice that as margin,
     // plus the reference's own.
     let mx_err = 2.0 * (f_mx - f_mx2).abs() + cs_err;
     assert!(
