@@ -135,3 +135,61 @@ fn model_exchange_drops_agree_with_the_co_simulation_drop() {
         "first contact {t_mx} vs {t_cs}"
     );
 }
+
+#[test]
+fn the_drop_ssd_runs_as_model_exchange_by_its_annotation_or_the_flag() {
+    // examples/drop (the demo's gentle PID drop) with the FMUs beside it; the annotation
+    // `aab:Interface` and `--interface` select the same run, byte for byte.
+    let d = scratch("me-drop-ssd");
+    let res = d.join("resources");
+    std::fs::create_dir_all(&res).unwrap();
+    for f in std::fs::read_dir(repo().join("examples/drop/resources")).unwrap() {
+        let f = f.unwrap().path();
+        std::fs::copy(&f, res.join(f.file_name().unwrap())).unwrap();
+    }
+    for name in ["RotorAMB", "ActiveAuxiliaryBearing"] {
+        std::fs::copy(project_fmu(name), res.join(format!("{name}.fmu"))).unwrap();
+    }
+    let ssd = std::fs::read_to_string(repo().join("examples/drop/SystemStructure.ssd")).unwrap();
+    let tag = r#"<aab:Experiment xmlns:aab="urn:aab:master:1""#;
+    assert!(ssd.contains(tag));
+    let annotated = ssd.replacen(
+        tag,
+        &format!(
+            r#"<aab:Interface xmlns:aab="urn:aab:master:1" component="rotor" interface="me"/>{tag}"#
+        ),
+        1,
+    );
+    std::fs::write(d.join("plain.ssd"), &ssd).unwrap();
+    std::fs::write(d.join("me.ssd"), &annotated).unwrap();
+    let run_ssd = |file: &str, extra: &[&str], out: &str| {
+        let mut a = vec![
+            "simulate".to_string(),
+            d.join(file).to_string_lossy().into_owned(),
+            "--stop-time".into(),
+            "0.021".into(),
+            "--quiet".into(),
+            "--output".into(),
+            d.join(out).to_string_lossy().into_owned(),
+        ];
+        a.extend(extra.iter().map(|s| s.to_string()));
+        let o = aab().args(&a).output().unwrap();
+        assert!(o.status.success(), "{file}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains("Model Exchange: 1 component(s)"),
+            "{}",
+            stderr(&o)
+        );
+        std::fs::read(d.join(out)).unwrap()
+    };
+    let by_annotation = run_ssd("me.ssd", &[], "a.csv");
+    let by_flag = run_ssd("plain.ssd", &["--interface", "rotor=me"], "f.csv");
+    assert!(
+        by_annotation == by_flag,
+        "the annotated SSD and the flag differ"
+    );
+    // The first contact (20.1 ms) lies inside the run: the rotor met a bearing.
+    let (h, rows) = read_csv(&d.join("a.csv"));
+    let f = column(&h, &rows, "rotor.auxBearingA.contactForce.y");
+    assert!(f.iter().any(|v| *v != 0.0));
+}
