@@ -193,3 +193,73 @@ fn the_drop_ssd_runs_as_model_exchange_by_its_annotation_or_the_flag() {
     let f = column(&h, &rows, "rotor.auxBearingA.contactForce.y");
     assert!(f.iter().any(|v| *v != 0.0));
 }
+
+#[test]
+fn the_fmi2_twins_as_model_exchange_give_the_fmi3_drop_byte_for_byte() {
+    // The same models behind the other ABI: fmi2SetTime/SetContinuousStates/GetDerivatives/
+    // GetEventIndicators/NewDiscreteStates where FMI 3.0 has its calls. Until just after the
+    // first contact (20.1 ms), every component as Model Exchange.
+    let d = scratch("me-drop-fmi2");
+    let run = |rotor: &Path, bearing: &Path, out: &str| {
+        let mut a: Vec<String> = vec![
+            "simulate".into(),
+            "--fmu".into(),
+            format!("rotor={}", rotor.display()),
+            "--interface".into(),
+            "*=me".into(),
+        ];
+        for b in ["A", "B"] {
+            a.push("--fmu".into());
+            a.push(format!("{b}={}", bearing.display()));
+            for ax in ["x", "y"] {
+                for (from, to) in [
+                    (
+                        format!("rotor.auxBearing{b}.contactForce.{ax}"),
+                        format!("{b}.contactForce.{ax}"),
+                    ),
+                    (
+                        format!("{b}.displacement.{ax}"),
+                        format!("rotor.auxBearing{b}.displacement.{ax}"),
+                    ),
+                    (
+                        format!("{b}.velocity.{ax}"),
+                        format!("rotor.auxBearing{b}.velocity.{ax}"),
+                    ),
+                ] {
+                    a.push("--connect".into());
+                    a.push(format!("{from}={to}"));
+                }
+            }
+        }
+        for s in [
+            "--set",
+            "rotor.amb.failureTime=0.01",
+            "--stop-time",
+            "0.021",
+            "--step",
+            "1e-6",
+            "--tolerance",
+            "1e-6",
+            "--quiet",
+            "--output",
+        ] {
+            a.push(s.into());
+        }
+        a.push(d.join(out).to_string_lossy().into_owned());
+        let o = aab().args(&a).output().unwrap();
+        assert!(o.status.success(), "{out}: {}", stderr(&o));
+        std::fs::read_to_string(d.join(out)).unwrap()
+    };
+    let v3 = run(
+        &project_fmu("RotorAMB"),
+        &project_fmu("ActiveAuxiliaryBearing"),
+        "fmi3.csv",
+    );
+    let v2 = run(
+        &project_fmu2("RotorAMB"),
+        &project_fmu2("ActiveAuxiliaryBearing"),
+        "fmi2.csv",
+    );
+    assert!(v3.lines().count() > 21000);
+    assert!(v2 == v3, "the FMI 2.0 and FMI 3.0 ME drops differ");
+}
