@@ -27,7 +27,7 @@ pub enum Error {
         "{path}: FMI version {version} is not supported; this master imports FMI 2.0 and FMI 3.0 FMUs"
     )]
     UnsupportedVersion { path: PathBuf, version: String },
-    #[error("{path}: the FMU has no Co-Simulation interface (no <CoSimulation> element)")]
+    #[error("{path}: the FMU has neither a Co-Simulation nor a Model Exchange interface (no <CoSimulation>, no <ModelExchange> element)")]
     NoCoSimulation { path: PathBuf },
     #[error("{path}: no binary for this platform: expected {expected}")]
     NoBinary { path: PathBuf, expected: String },
@@ -40,9 +40,11 @@ pub enum Error {
         missing: Vec<String>,
     },
     #[error("{instance}: {} failed (the FMU rejected {} `{token}` or could not start){}",
-        instantiate_function(*.version), token_name(*.version), fmu_said(.log))]
+        .function, token_name(*.version), fmu_said(.log))]
     InstantiationFailed {
         instance: String,
+        /// `fmi2Instantiate`, `fmi3InstantiateCoSimulation`, `fmi3InstantiateModelExchange`.
+        function: &'static str,
         version: FmiVersion,
         token: String,
         log: Option<String>,
@@ -66,13 +68,6 @@ pub enum Error {
     },
     #[error("{0}")]
     Plot(String),
-}
-
-fn instantiate_function(v: FmiVersion) -> &'static str {
-    match v {
-        FmiVersion::V2 => "fmi2Instantiate",
-        FmiVersion::V3 => "fmi3InstantiateCoSimulation",
-    }
 }
 
 fn token_name(v: FmiVersion) -> &'static str {
