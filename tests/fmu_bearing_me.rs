@@ -138,15 +138,15 @@ fn fmpy_me(fmu: &str, case: &Case, interval: f64) -> Vec<Vec<f64>> {
     .unwrap();
     let output = dir.join("output.csv");
     let st = Command::new(python)
-        .arg(repo().join("tests/python/fmpy_me_run.py"))
+        .arg(repo().join("tests/python/fmpy_me.py"))
         .arg(fmu_path(fmu))
-        .arg(interval.to_string())
         .arg(case.stop.to_string())
+        .arg(interval.to_string())
         .arg(RTOL.to_string())
-        .arg(&input)
         .arg(&output)
         .args(OUTPUTS)
         .env("AAB_FMPY_START_VALUES", case.start_values)
+        .env("AAB_FMPY_INPUT", &input)
         .output()
         .unwrap();
     assert!(
@@ -319,15 +319,15 @@ fn model_exchange_refuses_what_its_declaration_cannot_take() {
             let input = dir.join("input.csv");
             std::fs::write(&input, "time,contactForce.x\n0.0,0.0\n1e-4,0.0\n").unwrap();
             let st = Command::new(repo().join(".venv/bin/python"))
-                .arg(repo().join("tests/python/fmpy_me_run.py"))
+                .arg(repo().join("tests/python/fmpy_me.py"))
                 .arg(fmu_path(&fmu))
-                .arg("1e-5")
                 .arg("1e-4")
+                .arg("1e-5")
                 .arg(RTOL.to_string())
-                .arg(&input)
                 .arg(dir.join("output.csv"))
                 .arg("displacement.x")
                 .env("AAB_FMPY_START_VALUES", start_values)
+                .env("AAB_FMPY_INPUT", &input)
                 .output()
                 .unwrap();
             let _ = std::fs::remove_dir_all(&dir);

@@ -21,6 +21,19 @@ fn all_float64(fmu: &Fmu) -> Vec<u32> {
         .collect()
 }
 
+/// Value references of the Float64 variables whose names start with `prefix`.
+fn all_float64_named(fmu: &Fmu, prefix: &str) -> Vec<u32> {
+    fmu.xml
+        .split("<Float64 ")
+        .skip(1)
+        .filter(|e| e.starts_with(&format!("name=\"{prefix}")))
+        .map(|e| {
+            let i = e.find("valueReference=\"").unwrap() + 16;
+            e[i..].split('"').next().unwrap().parse().unwrap()
+        })
+        .collect()
+}
+
 fn errors(i: &Inst) -> Vec<String> {
     i.log
         .0
@@ -118,11 +131,19 @@ fn omsimulator_last_step_of_a_few_attoseconds_is_taken() {
         let y_after = i.get(&all_float64(&fmu)).1;
         assert_eq!(y_after[0], t + remainder);
         // Over a few attoseconds nothing physical moves measurably: every output within 1e-9 of
-        // its own size (a velocity of 1 m/s moves 5e-18 m), none non-finite.
-        for (a, b) in y_before.iter().zip(&y_after).skip(1) {
+        // its own size (a velocity of 1 m/s moves 5e-18 m), none non-finite. The bearing's
+        // step prediction is about the next step, not the state: it predicts for a step that
+        // repeats the one before, and a remainder step does not, so its horizon drops to 0
+        // (docs/coupling.md); it is left out here.
+        let prediction = all_float64_named(&fmu, "stepPrediction.");
+        let vrs = all_float64(&fmu);
+        for ((a, b), vr) in y_before.iter().zip(&y_after).zip(&vrs).skip(1) {
+            if prediction.contains(vr) {
+                continue;
+            }
             assert!(
                 (a - b).abs() <= 1e-9 * a.abs().max(1e-300) + 1e-12,
-                "{name}: {a} -> {b}"
+                "{name}: vr {vr}: {a} -> {b}"
             );
         }
         // And the smallest steps of all, past the stop time's remainder.

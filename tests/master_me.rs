@@ -90,7 +90,7 @@ fn bouncing_ball_matches_fmpy_and_the_closed_form() {
     assert!(said.contains("4 state"), "{said}");
     let theirs = d.join("fmpy.csv");
     let o = Command::new(venv_python())
-        .arg(repo().join("tests/python/fmpy_me_compare.py"))
+        .arg(repo().join("tests/python/fmpy_me.py"))
         .args([fmu.to_str().unwrap(), "2", "0.01", rtol])
         .arg(&theirs)
         .args(["h", "v"])
