@@ -14,6 +14,7 @@ pub mod me;
 pub mod metrics;
 pub mod output;
 pub mod plot;
+mod slots;
 pub mod ssp;
 pub mod ssp_write;
 pub mod summary;

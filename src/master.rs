@@ -8,7 +8,6 @@
 //! the same instance; after a rollback (`fmi3SetFMUState`) the master sets inputs and steps before
 //! it reads again, using the outputs it cached at the restored communication point.
 
-use std::collections::HashMap;
 use std::io::IsTerminal;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -16,6 +15,7 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::fmu::{StepOutcome, Value, VarType};
+use crate::slots::Slots;
 use crate::system::{System, VarRef};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -307,24 +307,7 @@ fn group<T>(items: Vec<(VarType, u32, T)>) -> Vec<(VarType, Vec<u32>, Vec<T>)> {
 
 impl<'s> Coupler<'s> {
     fn new(sys: &'s mut System, record: &[VarRef], opts: &Options) -> Result<Self> {
-        let mut slot_of: HashMap<(usize, u32, VarType), usize> = HashMap::new();
-        let mut slot_list: Vec<(usize, u32, VarType)> = Vec::new();
-        let mut slot = |k: (usize, u32, VarType)| -> usize {
-            *slot_of.entry(k).or_insert_with(|| {
-                slot_list.push(k);
-                slot_list.len() - 1
-            })
-        };
-        let coupled_src: Vec<usize> = sys
-            .connections
-            .iter()
-            .map(|c| slot((c.from_comp, c.from_vr, c.ty)))
-            .collect();
-        let mut record_slots = Vec::new();
-        for r in record {
-            let k = sys.resolve(r)?;
-            record_slots.push(slot(k));
-        }
+        let (mut slots, coupled_src, record_slots) = Slots::of(sys, record)?;
         let mut event_slots = Vec::new();
         for r in &opts.event_signals {
             let k = sys.resolve(r)?;
@@ -338,8 +321,9 @@ impl<'s> Coupler<'s> {
                     "event signal `{r}` must be a Float or signed Int variable"
                 )));
             }
-            event_slots.push(slot(k));
+            event_slots.push(slots.slot(k));
         }
+        let slot_list = slots.keys();
         let n = sys.components.len();
         let mut every_step = vec![false; slot_list.len()];
         for &s in coupled_src.iter().chain(&event_slots) {
@@ -375,7 +359,7 @@ impl<'s> Coupler<'s> {
                     .collect(),
             );
         }
-        let values = slot_list.iter().map(|k| Value::zero(k.2)).collect();
+        let values = slots.zero_values();
         let coupled: Vec<(usize, Option<f64>)> = sys
             .connections
             .iter()

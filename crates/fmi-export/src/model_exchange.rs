@@ -14,6 +14,16 @@ use crate::mode::{Interface, Mode};
 use crate::{Model, ModelError};
 use std::borrow::Cow;
 
+/// Where states, derivatives and event indicators can be read: from Initialization Mode on,
+/// Failed included (a read changes nothing and helps diagnose).
+const READ_MODES: [Mode; 5] = [
+    Mode::InitializationMode,
+    Mode::EventMode,
+    Mode::ContinuousTimeMode,
+    Mode::Terminated,
+    Mode::Failed,
+];
+
 /// The values a Get of Model Exchange variables reads: states, derivatives, indicators.
 pub(crate) type MeValues = (Vec<f64>, Vec<f64>, Vec<f64>);
 
@@ -279,16 +289,7 @@ impl<M: Model> Instance<M> {
 
     /// GetContinuousStates.
     pub fn get_continuous_states(&self, x: &mut [f64]) -> Result<(), FmiError> {
-        let me = self.require_me(
-            "GetContinuousStates",
-            &[
-                Mode::InitializationMode,
-                Mode::EventMode,
-                Mode::ContinuousTimeMode,
-                Mode::Terminated,
-                Mode::Failed,
-            ],
-        )?;
+        let me = self.require_me("GetContinuousStates", &READ_MODES)?;
         Self::check_length(me, "continuousStates", x.len())?;
         self.evaluated_model("GetContinuousStates")?
             .continuous_states(x);
@@ -298,16 +299,7 @@ impl<M: Model> Instance<M> {
     /// GetContinuousStateDerivatives / GetDerivatives. A non-finite derivative (a state far
     /// outside the model's range) is refused, never handed to the solver.
     pub fn get_derivatives(&self, dx: &mut [f64]) -> Result<(), FmiError> {
-        let me = self.require_me(
-            "GetDerivatives",
-            &[
-                Mode::InitializationMode,
-                Mode::EventMode,
-                Mode::ContinuousTimeMode,
-                Mode::Terminated,
-                Mode::Failed,
-            ],
-        )?;
+        let me = self.require_me("GetDerivatives", &READ_MODES)?;
         Self::check_length(me, "derivatives", dx.len())?;
         self.evaluated_model("GetDerivatives")?
             .derivatives(self.time, dx)?;
@@ -324,16 +316,7 @@ impl<M: Model> Instance<M> {
 
     /// GetEventIndicators.
     pub fn get_event_indicators(&self, z: &mut [f64]) -> Result<(), FmiError> {
-        let me = self.require_me(
-            "GetEventIndicators",
-            &[
-                Mode::InitializationMode,
-                Mode::EventMode,
-                Mode::ContinuousTimeMode,
-                Mode::Terminated,
-                Mode::Failed,
-            ],
-        )?;
+        let me = self.require_me("GetEventIndicators", &READ_MODES)?;
         Self::check_length(me, "eventIndicators", z.len())?;
         self.evaluated_model("GetEventIndicators")?
             .event_indicators(self.time, z)?;
