@@ -182,8 +182,9 @@ impl Fmu {
                 },
             });
         }
-        let bytes = std::fs::read(&lib_path).map_err(|e| Error::io(&lib_path, e))?;
-        if elf::needs_host_libpython(&bytes) {
+        let undefined = elf::undefined_dynamic_symbols_of_file(&lib_path)
+            .map_err(|e| Error::io(&lib_path, e))?;
+        if elf::needs_host_libpython(&undefined) {
             preload_libpython().map_err(|reason| Error::LoadFailed {
                 path: path.to_path_buf(),
                 reason: format!("the binary needs libpython from the host: {reason}"),
