@@ -199,22 +199,28 @@ pub fn write_fmu<M: Model>(version: FmiVersion, library: &Path, out: &Path) -> R
     {
         let file = std::fs::File::create(&tmp).map_err(io)?;
         let mut zip = zip::ZipWriter::new(file);
-        let opts = zip::write::SimpleFileOptions::default()
+        let deflated = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated)
             .unix_permissions(0o644);
-        let mut add = |name: &str, bytes: &[u8]| -> std::io::Result<()> {
+        // The library is stored, not deflated: every importer unpacks it on every load, and
+        // inflating ~1 MB took about a third of a three-FMU system's start-up in aab (user
+        // time 25 → 14 ms), for an archive 2.6× smaller; the text entries compress 10×.
+        let stored = deflated.compression_method(zip::CompressionMethod::Stored);
+        let mut add = |name: &str, bytes: &[u8], opts| -> std::io::Result<()> {
             zip.start_file(name, opts).map_err(std::io::Error::other)?;
             zip.write_all(bytes)
         };
         add(
             "modelDescription.xml",
             model_description::<M>(version).as_bytes(),
+            deflated,
         )
         .map_err(io)?;
-        add(&binary, &so).map_err(io)?;
+        add(&binary, &so, stored).map_err(io)?;
         add(
             "documentation/index.html",
             documentation_html::<M>().as_bytes(),
+            deflated,
         )
         .map_err(io)?;
         zip.finish().map_err(|e| io(std::io::Error::other(e)))?;
