@@ -432,20 +432,24 @@ impl<M: Model> Instance<M> {
     /// Exchange states, derivatives and indicators are not in the table: they are answered by
     /// [`Self::get_float64`] and refused everywhere else with their names.
     fn variable(vr: u32, access: Access) -> Result<&'static Variable<M>, FmiError> {
-        let float_only = if vr == TIME_VR {
-            Some("time")
-        } else {
-            crate::me::name_of::<M>(vr)
-        };
-        if let Some(name) = float_only {
-            return Err(FmiError::WrongType {
-                vr,
-                name,
-                actual: BaseType::Float64,
-                requested: access.base(),
+        // The table first: time and the Model Exchange variables are apart from it
+        // (`check_table`, `check_model_exchange`), and the table is what every step reads.
+        let Some(v) = find(M::variables(), vr) else {
+            let float_only = if vr == TIME_VR {
+                Some("time")
+            } else {
+                crate::me::name_of::<M>(vr)
+            };
+            return Err(match float_only {
+                Some(name) => FmiError::WrongType {
+                    vr,
+                    name,
+                    actual: BaseType::Float64,
+                    requested: access.base(),
+                },
+                None => FmiError::UnknownValueReference(vr),
             });
-        }
-        let v = find(M::variables(), vr).ok_or(FmiError::UnknownValueReference(vr))?;
+        };
         if !access.reaches(v.base_type()) {
             return Err(FmiError::WrongType {
                 vr,
@@ -558,7 +562,9 @@ impl<M: Model> Instance<M> {
         let me = M::model_exchange();
         let mut me_values = None;
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if vr == TIME_VR {
+            if let Some(Kind::Float64 { get, .. }) = find(M::variables(), vr).map(|v| &v.kind) {
+                *o = get(&self.model);
+            } else if vr == TIME_VR {
                 *o = self.time;
             } else if let Some(which) = me.and_then(|d| d.lookup(vr)) {
                 if me_values.is_none() {

@@ -318,10 +318,60 @@ pub fn check_table<M: Default>(table: &[Variable<M>]) -> Result<(), TableError> 
     Ok(())
 }
 
-/// Finds a variable by value reference (the table is sorted, see [`check_table`]).
+/// Finds a variable by value reference (the table is sorted, see [`check_table`]). Tables are
+/// usually dense from their first reference, so the slot `vr` would have there is tried before
+/// the binary search: an importer reads and writes a few dozen variables every step.
 pub fn find<M>(table: &[Variable<M>], vr: u32) -> Option<&Variable<M>> {
+    let first = table.first()?.vr;
+    if let Some(v) = vr
+        .checked_sub(first)
+        .and_then(|i| table.get(usize::try_from(i).ok()?))
+    {
+        if v.vr == vr {
+            return Some(v);
+        }
+    }
     table
         .binary_search_by_key(&vr, |v| v.vr)
         .ok()
         .map(|i| &table[i])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn var(vr: u32) -> Variable<()> {
+        Variable {
+            vr,
+            name: "v",
+            description: "",
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            initial: None,
+            kind: Kind::Boolean {
+                get: |_| true,
+                set: None,
+            },
+        }
+    }
+
+    /// The slot probe of a dense table and the binary search of a sparse one find the same
+    /// variables, and nothing for references below, between and beyond them.
+    #[test]
+    fn find_in_dense_and_sparse_tables() {
+        let dense: Vec<_> = (1..=5).map(var).collect();
+        let sparse: Vec<_> = [2, 3, 7, 100, 101].into_iter().map(var).collect();
+        for table in [&dense, &sparse] {
+            let vrs: Vec<u32> = table.iter().map(|v| v.vr).collect();
+            for vr in 0..=110 {
+                assert_eq!(
+                    find(table, vr).map(|v| v.vr),
+                    vrs.contains(&vr).then_some(vr)
+                );
+            }
+            assert!(find(table, u32::MAX).is_none());
+        }
+        assert!(find::<()>(&[], 1).is_none());
+    }
 }
