@@ -99,11 +99,23 @@ for h in 1e-6 1e-5; do
     done
 done
 
+# --- 1b. aab vs fmpy on a third-party FMU: PyRotor, exported by pythonfmu3 from the master
+# tests' tests/master_support/pyrotor.py (a rigid rotor on a fixed bearing, 10 Python substeps
+# per 10 µs step); per step = the difference of a long and a short run, so start-up drops out.
+mkdir -p "$W/py"
+cp tests/master_support/pyrotor.py "$W/py/"
+(cd "$W/py" && "$PY" -m pythonfmu3 build -f pyrotor.py -d "$W/py" >/dev/null)
+PYROTOR=$W/py/PyRotor.fmu
+for stop in 0.1 0.02; do
+    hf "aab_pyrotor_$stop" $FMPY_RUNS "$AAB simulate --fmu R=$PYROTOR --stop-time $stop --step 1e-5 --quiet"
+    hf "fmpy_pyrotor_$stop" $FMPY_RUNS "$PY $W/fmpy_run.py $PYROTOR 1e-5 $stop"
+done
+
 # --- 2. the rotor drop (PID bearings): accuracy of the peak contact force vs step, RTF -------
 drop_args() {
     local a="--fmu rotor=$ROTOR --fmu A=$BEARING --fmu B=$BEARING --set rotor.amb.failureTime=0.01"
     for b in A B; do
-        a="$a --set $b.pid.enabled=true"
+        a="$a --set $b.pid.enabled=${DROP_PID:-true}"
         for ax in x y; do
             a="$a --connect rotor.auxBearing$b.contactForce.$ax=$b.contactForce.$ax"
             a="$a --connect $b.displacement.$ax=rotor.auxBearing$b.displacement.$ax"
@@ -118,7 +130,7 @@ drop_args() {
 drop_args_pred() {
     local a="--fmu rotor=$ROTOR --fmu A=$BEARING --fmu B=$BEARING --set rotor.amb.failureTime=0.01"
     for b in A B; do
-        a="$a --set $b.pid.enabled=true"
+        a="$a --set $b.pid.enabled=${DROP_PID:-true}"
         a="$a --connect $b.stepPrediction.horizon=rotor.auxBearing$b.stepPrediction.horizon"
         for ax in x y; do
             a="$a --connect rotor.auxBearing$b.meanContactForce.$ax=$b.contactForce.$ax"
@@ -167,6 +179,39 @@ for h in 1e-6 5e-7; do
         "$PROBE" coupled "$ROTOR" "$BEARING" $h $DROP_SHORT > "$R/probe_coupled_short_${h}_$k.txt"
     done
 done
+
+# --- 2c. the routes of issue 15 side by side, in this run and this binary: each FMU's earlier
+# update selected by its parameter, for the demo's paper-PID case and its passive case. Peak
+# from one recorded run, whole-process time to DROP_STOP and of a one-step run (the start-up:
+# unpacking, loading, instantiating, initialising three FMUs) by hyperfine.
+BEARING_DENSE=""
+if "$AAB" info "$BEARING" | grep -q 'solver.modalUpdate'; then
+    BEARING_DENSE="--set A.solver.modalUpdate=false --set B.solver.modalUpdate=false"
+fi
+ROTOR_OLD=""
+route_args() {  # route -> extra arguments after drop_args/drop_args_pred
+    case $1 in
+        gs) echo "$BEARING_DENSE $ROTOR_OLD" ;;
+        ij) echo "--set rotor.solver.contactStep=1e-5 $BEARING_DENSE $ROTOR_OLD" ;;
+        ijm) echo "--set rotor.solver.contactStep=1e-5 $ROTOR_OLD" ;;
+        ijmr) echo "--set rotor.solver.contactStep=1e-5" ;;
+    esac
+}
+for pid in true false; do
+    export DROP_PID=$pid
+    "$AAB" simulate $(drop_args_pred) --stop-time $DROP_STOP --step 2.5e-7 --quiet --output "$W/route_${pid}_conv.csv" 2> /dev/null || true
+    for rh in gs:1e-6 ij:1e-5 ijm:1e-5 ijmr:1e-5 ijmr:5e-6; do
+        route=${rh%%:*}; h=${rh#*:}; key=${route}_$h
+        if [ $route = gs ]; then args="$(drop_args)"; else args="$(drop_args_pred)"; fi
+        args="$args $(route_args $route)"
+        [ "$h" = 5e-6 ] && args="$args --set rotor.solver.contactStep=5e-6"
+        echo "$h" > "$R/route_${pid}_${key}_step.txt"
+        "$AAB" simulate $args --stop-time $DROP_STOP --step $h --quiet --output "$W/route_${pid}_${key}.csv" 2> "$R/route_${pid}_${key}_log.txt" || true
+        hf "route_${pid}_${key}" $RUNS "$AAB simulate $args --stop-time $DROP_STOP --step $h --quiet"
+        hf "route_${pid}_${key}_one" $RUNS "$AAB simulate $args --stop-time $h --step $h --quiet"
+    done
+done
+unset DROP_PID
 
 # --- 2b. the drop as Model Exchange (issue 18): all three FMUs integrated together by aab's BDF,
 # the rotor as ME with CS bearings, and one ME FMU (RotorAMB onto fixed bearings) against fmpy
@@ -309,6 +354,27 @@ P("")
 ok = all(r >= 5 for r in ratios.values())
 targets.append(("aab ≥ 5× faster than fmpy, whole process", ok,
                 ", ".join(f"{r:.1f}× at {float(h)*1e6:g} µs" for h, r in ratios.items())))
+
+# 1b. third-party FMU
+if os.path.exists(f"{R}/aab_pyrotor_0.1.json"):
+  P("## aab against fmpy on a third-party FMU")
+  P("")
+  P("PyRotor.fmu, exported by pythonfmu3 from `tests/master_support/pyrotor.py` (FMI 3.0")
+  P("Co-Simulation: a rigid rotor on a fixed bearing, penalty contact, 10 Python substeps per")
+  P("step), 10 µs step, every output recorded in memory. Per step = (fastest run to 0.1 s −")
+  P("fastest run to 0.02 s) / 8000 steps, so both tools' start-up (each embeds a Python interpreter")
+  P("for the FMU) drops out.")
+  P("")
+  P("| tool | whole process, 0.1 s | whole process, 0.02 s | per step |")
+  P("| --- | ---: | ---: | ---: |")
+  py_per = {}
+  for tool in ["aab", "fmpy"]:
+      lo, sh = hf(f"{tool}_pyrotor_0.1"), hf(f"{tool}_pyrotor_0.02")
+      py_per[tool] = (lo[1] - sh[1]) / 8000
+      P(f"| {tool} | {tri(*lo, f=s_)} | {tri(*sh, f=s_)} | {us(py_per[tool] * 1e6)} |")
+  P("")
+  P(f"fmpy / aab per step: {py_per['fmpy'] / py_per['aab']:.2f}× (the FMU's own Python dominates both).")
+  P("")
 
 # overhead per step
 P("## The master's own overhead per communication step")
@@ -467,8 +533,124 @@ if cands:
     b, r, name = max(cands, key=lambda c: c[1][0])
     gs = f"; Gauss-Seidel with today's connections: {best*1e6:g} µs, real-time factor {rtf[0]:.3g} ({rtf[1]:.3g} – {rtf[2]:.3g})" if best is not None and name != "Gauss-Seidel" else ""
     P(f"1 %-accurate step: {b*1e6:g} µs; real-time factor {r[0]:.3g} ({r[1]:.3g} – {r[2]:.3g}) (simulated s per wall s, one core, whole process), with the {name}{gs}.")
-    targets.append(("rotor drop faster than real time at the 1 %-accurate step", r[0] >= 1,
-                    f"RTF {r[0]:.3g} at {b*1e6:g} µs ({name}); needs {1/r[0]:.0f}× to reach real time"))
+    targets.append(("rotor drop faster than real time at the 1 %-accurate step, whole process", r[0] >= 1,
+                    f"RTF {r[0]:.3g} at {b*1e6:g} µs ({name})"))
+P("")
+# What bounds the 1 %-step from below: the peak is read at communication points only, and the
+# impact lasts ~75 µs. The converged run (0.25 µs) sampled on coarser grids gives the error of
+# the sampling alone, whatever the coupling.
+conv_path = f"{W}/pdrop_2.5e-7.csv"
+if os.path.exists(conv_path):
+    with open(conv_path) as fh:
+        rd = csv.reader(fh); hdr = next(rd)
+        ia = [hdr.index(f"rotor.auxBearing{b}.contactForce.{ax}") for b in "AB" for ax in "xy"]
+        ts, fs = [], []
+        for row in rd:
+            ts.append(float(row[0]))
+            fs.append(max(math.hypot(float(row[ia[0]]), float(row[ia[1]])), math.hypot(float(row[ia[2]]), float(row[ia[3]]))))
+    fpk = max(fs); kpk = fs.index(fpk)
+    k0 = kpk
+    while k0 > 0 and fs[k0 - 1] > 0: k0 -= 1
+    k1 = kpk
+    while k1 < len(fs) - 1 and fs[k1 + 1] > 0: k1 += 1
+    P(f"What bounds the step: the peak is read at the communication points, and the first impact")
+    P(f"lasts {(ts[k1] - ts[k0])*1e6:.0f} µs (contact force above zero around the peak of the 0.25 µs run). That run's")
+    P("force sampled on coarser grids gives the deviation of the sampling alone, whatever the coupling")
+    P("(on the grid from t = 0, as the master's; worst over the grid's offsets):")
+    P("")
+    P("| grid | deviation, grid from t = 0 | worst offset |")
+    P("| ---: | ---: | ---: |")
+    for hgrid in (2e-6, 5e-6, 1e-5, 2e-5):
+        s = int(round(hgrid / 2.5e-7))
+        on = max(fs[0::s]); worst = min(max(fs[o::s]) for o in range(s))
+        P(f"| {hgrid*1e6:g} µs | {(on/fpk-1)*100:.2f} % | {(worst/fpk-1)*100:.2f} % |")
+    P("")
+    s10 = int(round(1e-5 / 2.5e-7)); s5 = int(round(5e-6 / 2.5e-7))
+    w10 = min(max(fs[o::s10]) for o in range(s10)) / fpk - 1
+    w5 = min(max(fs[o::s5]) for o in range(s5)) / fpk - 1
+    P(f"The 10 µs grid of this drop happens to fall within {abs(max(fs[0::s10])/fpk-1)*100:.2f} % of the peak; an impact")
+    P(f"between its points would lose up to {abs(w10)*100:.1f} % to the sampling alone, so 10 µs is 1 %-accurate")
+    P(f"for this drop's phase only, and 5 µs whatever the phase (sampling ≤ {abs(w5)*100:.2f} %).")
+    P("Beyond 10 µs no coupling can hold 1 % on this measure, and since the FMUs' cost is per")
+    P("internal substep (the bearing's 5 µs event grid, the rotor's 10 µs), a longer communication")
+    P("step would not be cheaper either: real time has to come from cheaper substeps.")
+    P("")
+# Error against step, each coupling, and the sampling alone: docs/img/coupling-error-vs-step.png
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.2), dpi=110)
+    floor = 1e-5
+    for pk, cv, label, mk in ((peaks, conv, "Gauss-Seidel (contract connections)", "o"),
+                              (ppeaks, pconv, "interface-Jacobian coupling", "s"),
+                              (cpeaks, cconv, "interface-Jacobian, contact substep = step", "^")):
+        hs_ = sorted(h for h in pk if h > min(pk))
+        if cv and hs_:
+            ax.loglog([h * 1e6 for h in hs_], [max(abs(pk[h][0] - cv) / cv, floor) for h in hs_], marker=mk, label=label)
+    if os.path.exists(conv_path):
+        grids = [2e-6, 5e-6, 1e-5, 2e-5]
+        ax.loglog([g * 1e6 for g in grids], [max(abs(max(fs[0::int(round(g / 2.5e-7))]) / fpk - 1), floor) for g in grids],
+                  "k--", label="sampling alone, the master's grid")
+        ax.loglog([g * 1e6 for g in grids], [max(abs(min(max(fs[o::int(round(g / 2.5e-7))]) for o in range(int(round(g / 2.5e-7)))) / fpk - 1), floor) for g in grids],
+                  "k:", label="sampling alone, worst grid offset")
+    ax.axhline(0.01, color="grey", lw=0.8)
+    ax.set_xlabel("communication step [µs]")
+    ax.set_ylabel("|peak contact force deviation| (relative)")
+    ax.set_title("Rotor drop: peak contact force error against step")
+    ax.legend(fontsize=7)
+    ax.grid(True, which="both", lw=0.3)
+    img = os.path.join(os.path.dirname(OUT), "img", "coupling-error-vs-step.png")
+    fig.tight_layout(); fig.savefig(img); plt.close(fig)
+    P("![Peak contact force error against step](img/coupling-error-vs-step.png)")
+    P("")
+    P(f"(Deviations below {floor:g} drawn at {floor:g}; the grey line is 1 %.)")
+    P("")
+except ImportError:
+    pass
+# 2c. the routes side by side
+ROUTES = [("gs_1e-6", "Gauss-Seidel, the contract's connections; dense bearing update; earlier rotor update"),
+          ("ij_1e-5", "interface-Jacobian coupling, contact substep = step; dense bearing update; earlier rotor update"),
+          ("ijm_1e-5", "the same with the bearing's modal update"),
+          ("ijmr_1e-5", "the same with the bearing's modal update and the rotor's route"),
+          ("ijmr_5e-6", "the same at 5 µs (1 % whatever the impact's phase on the grid)")]
+if os.path.exists(f"{R}/route_true_gs_1e-6.json"):
+    P("### The routes side by side")
+    P("")
+    P("Each route in the same run and the same binaries, the earlier update of each FMU selected by")
+    P("its parameter (`solver.modalUpdate = false` for the bearings' dense [Φ Γ] update), for the")
+    P("demo's paper-PID case and its passive case (`pid.enabled = false`). Deviation: of the peak")
+    P("contact force from that case's converged value (interface-Jacobian coupling at 0.25 µs).")
+    P("Real-time factor = simulated / wall time, one core: whole process (hyperfine median, min – max),")
+    P("and of the stepping alone, start-up excluded (fastest run to 0.05 s minus fastest one-step run:")
+    P("unpacking, loading, instantiating and initialising three FMUs drop out).")
+    P("")
+    P("| case | route | step | peak contact force | deviation | start-up | real-time factor, whole process | real-time factor, stepping |")
+    P("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+    route_rtf = {}
+    for pid, case in (("true", "paper PID"), ("false", "passive")):
+        cpath = f"{W}/route_{pid}_conv.csv"
+        rconv = peak_force(cpath) if os.path.exists(cpath) else None
+        for key, name in ROUTES:
+            path = f"{W}/route_{pid}_{key}.csv"
+            if not os.path.exists(f"{R}/route_{pid}_{key}.json") or not os.path.exists(path):
+                continue
+            h = float(open(f"{R}/route_{pid}_{key}_step.txt").read())
+            pk = peak_force(path)
+            full = hf(f"route_{pid}_{key}"); one = hf(f"route_{pid}_{key}_one")
+            step_rtf = DROP_STOP / (full[1] - one[1]) if full[1] > one[1] else float("nan")
+            route_rtf[(pid, key)] = (full, step_rtf, abs(pk - rconv) / rconv if rconv else float("nan"), h)
+            P(f"| {case} | {name} | {h*1e6:g} µs | {pk:.1f} N | {abs(pk-rconv)/rconv*100:.2f} % | {s_(one[1])} | "
+              f"{DROP_STOP/full[0]:.3g} ({DROP_STOP/full[2]:.3g} – {DROP_STOP/full[1]:.3g}) | {step_rtf:.3g} |")
+    P("")
+    best_route = [(k, v) for k, v in route_rtf.items() if v[2] <= 0.01]
+    if best_route:
+        (pid, key), (full, srtf, dev, h) = max(best_route, key=lambda kv: kv[1][1])
+        ok = all(route_rtf.get((p, key), (None, 0, 1))[1] >= 1 and route_rtf.get((p, key), (None, 0, 1))[2] <= 0.01 for p in ("true", "false"))
+        targets.append(("rotor drop faster than real time at a 1 %-accurate step (stepping, both cases)", ok,
+                        ", ".join(f"{'PID' if p == 'true' else 'passive'}: stepping RTF {route_rtf[(p, key)][1]:.3g}, "
+                                  f"whole process {DROP_STOP/route_rtf[(p, key)][0][0]:.3g}, deviation {route_rtf[(p, key)][2]*100:.2f} %"
+                                  for p in ("true", "false") if (p, key) in route_rtf) + f" ({dict(ROUTES)[key]}, {h*1e6:g} µs)"))
 P("")
 P("The adaptive master on the same drop (`--algorithm adaptive --step 1e-4`, the tolerance on the")
 P("change of the coupled signals per step), against the same converged value:")
