@@ -213,6 +213,20 @@ for pid in true false; do
 done
 unset DROP_PID
 
+# --- 2d. where the time goes: perf on the final route (PID case, 10 µs), the FMUs packed from the
+# unstripped release libraries and run unpacked so that perf names their functions
+if command -v perf >/dev/null && perf record -o /dev/null true >/dev/null 2>&1; then
+    for fmu in active-auxiliary-bearing:active_auxiliary_bearing:ActiveAuxiliaryBearing rotor-amb:rotor_amb:RotorAMB; do
+        IFS=: read -r crate lib id <<< "$fmu"
+        "$TARGET/release/$crate-pack" --pack "$TARGET/release/lib$lib.so" "$W/sym_$id.fmu"
+        mkdir -p "$W/sym/$id" && (cd "$W/sym/$id" && unzip -q -o "$W/sym_$id.fmu")
+    done
+    args="$(ROTOR=$W/sym/RotorAMB BEARING=$W/sym/ActiveAuxiliaryBearing drop_args_pred) $(route_args ijmr)"
+    perf record -F 20000 -o "$W/perf.data" "$AAB" simulate $args --stop-time 0.3 --step 1e-5 --quiet 2>/dev/null >/dev/null || true
+    perf report -i "$W/perf.data" --no-children --sort dso -g none --stdio 2>/dev/null | grep '%' > "$R/perf_dso.txt" || true
+    perf report -i "$W/perf.data" --no-children --sort dso,symbol -g none --stdio 2>/dev/null | grep '%' | head -25 > "$R/perf_symbols.txt" || true
+fi
+
 # --- 2b. the drop as Model Exchange (issue 18): all three FMUs integrated together by aab's BDF,
 # the rotor as ME with CS bearings, and one ME FMU (RotorAMB onto fixed bearings) against fmpy
 cat > "$W/fmpy_me.py" <<'EOF'
@@ -652,6 +666,28 @@ if os.path.exists(f"{R}/route_true_gs_1e-6.json"):
                                   f"whole process {DROP_STOP/route_rtf[(p, key)][0][0]:.3g}, deviation {route_rtf[(p, key)][2]*100:.2f} %"
                                   for p in ("true", "false") if (p, key) in route_rtf) + f" ({dict(ROUTES)[key]}, {h*1e6:g} µs)"))
 P("")
+if os.path.exists(f"{R}/perf_dso.txt") and os.path.getsize(f"{R}/perf_dso.txt") > 0:
+    P("### Where the time goes")
+    P("")
+    P("`perf record` of the last route (paper PID, 10 µs) over 0.3 s simulated (the landing, then")
+    P("rolling contact; start-up included but small), by shared object and by function (the FMUs")
+    P("packed from the unstripped libraries so that perf names their functions; inlined functions")
+    P("count in their caller):")
+    P("")
+    P("| shared object | share |")
+    P("| --- | ---: |")
+    for line in open(f"{R}/perf_dso.txt"):
+        p_ = line.split()
+        if len(p_) >= 2 and p_[0].endswith("%"):
+            P(f"| {' '.join(p_[1:])} | {p_[0]} |")
+    P("")
+    P("| function | shared object | share |")
+    P("| --- | --- | ---: |")
+    for line in open(f"{R}/perf_symbols.txt"):
+        m_ = re.match(r"\s*([0-9.]+%)\s+(\S+)\s+\[[.k]\]\s+(.*?)\s*(-\s+-\s*)?$", line)
+        if m_:
+            P(f"| `{m_.group(3)[:90]}` | {m_.group(2)} | {m_.group(1)} |")
+    P("")
 P("The adaptive master on the same drop (`--algorithm adaptive --step 1e-4`, the tolerance on the")
 P("change of the coupled signals per step), against the same converged value:")
 P("")
