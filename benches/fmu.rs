@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use aab::demo::{case_spec, Case};
+use aab::demo::{case_spec, Case, Coupling, Settings};
 use aab::fmu::{Fmu, Instance, Value, VarType};
 use aab::master::{self, Algorithm, Options, Sink};
 use aab::system::{System, VarRef};
@@ -136,7 +136,16 @@ fn coupled_step(c: &mut Criterion) {
         .sample_size(10)
         .measurement_time(Duration::from_secs(20));
     for case in [Case::Rigid, Case::Pid] {
-        let spec = case_spec(case, &rotor, &bearing, 0.0);
+        let settings = Settings {
+            failure_time: 0.0,
+            stop_time: 1.0,
+            step: h,
+            output_interval: h,
+            algorithm: Algorithm::GaussSeidel,
+            tolerance: master::DEFAULT_TOLERANCE,
+            coupling: Coupling::Contract,
+        };
+        let spec = case_spec(case, &rotor, &bearing, &settings);
         g.bench_function(BenchmarkId::from_parameter(case.name()), |b| {
             b.iter_custom(|iters| {
                 let mut sys = System::build(&spec, false).expect("system");

@@ -53,6 +53,11 @@ pub struct DemoArgs {
     /// Adaptive: relative tolerance.
     #[arg(long, default_value_t = master::DEFAULT_TOLERANCE)]
     pub tolerance: f64,
+    /// How rotor and bearings exchange the contact: `contract` (the contract's connections) or
+    /// `interface-jacobian` (the bearings' step predictions into the rotor's contact solve, the
+    /// rotor's mean contact force into the bearings: docs/coupling.md; Gauss-Seidel only).
+    #[arg(long, default_value = "contract", value_parser = |s: &str| s.parse::<Coupling>())]
+    pub coupling: Coupling,
     /// Record every DT seconds (a multiple of the step; default 1e-5 s, or the step if longer).
     #[arg(long = "output-interval")]
     pub output_interval: Option<f64>,
@@ -64,6 +69,52 @@ pub struct DemoArgs {
     #[arg(long)]
     pub quiet: bool,
 }
+
+/// How the rotor and the bearings of a case are connected.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Coupling {
+    /// The contract's connections: contact force to the bearing, its displacement and velocity
+    /// to the rotor.
+    Contract,
+    /// The interface-Jacobian coupling of docs/coupling.md: as well the bearing's step
+    /// prediction to the rotor, and the rotor's mean contact force over the step (instead of
+    /// its end value) to the bearing; the rotor's contact substep as long as the step (at most
+    /// its 10 µs bound).
+    InterfaceJacobian,
+}
+
+impl Coupling {
+    pub fn name(self) -> &'static str {
+        match self {
+            Coupling::Contract => "contract",
+            Coupling::InterfaceJacobian => "interface-jacobian",
+        }
+    }
+}
+
+impl std::str::FromStr for Coupling {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "contract" => Ok(Coupling::Contract),
+            "interface-jacobian" => Ok(Coupling::InterfaceJacobian),
+            _ => Err(format!(
+                "unknown coupling `{s}` (contract or interface-jacobian)"
+            )),
+        }
+    }
+}
+
+/// The rotor's `solver.contactStep` bound [s] (`crates/rotor/src/params.rs`).
+const CONTACT_STEP_MAX: f64 = 1e-5;
+
+/// The step predictions a bearing offers (`stepPrediction.<name>.<axis>`).
+const PREDICTIONS: [&str; 4] = [
+    "displacement",
+    "velocity",
+    "compliance",
+    "velocityCompliance",
+];
 
 /// The auxiliary-bearing cases.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -204,6 +255,7 @@ pub struct Settings {
     pub output_interval: f64,
     pub algorithm: Algorithm,
     pub tolerance: f64,
+    pub coupling: Coupling,
 }
 
 impl Settings {
@@ -216,7 +268,23 @@ impl Settings {
             output_interval: args.output_interval.unwrap_or(OUTPUT_INTERVAL.max(step)),
             algorithm: args.algorithm,
             tolerance: args.tolerance,
+            coupling: args.coupling,
         }
+    }
+
+    /// Refuses what the settings cannot run: the bearing predicts for the last step when it
+    /// repeated, and the rotor must step before the bearings within one communication step, so
+    /// the interface-Jacobian coupling needs Gauss-Seidel at a fixed step.
+    pub fn check(&self) -> Result<()> {
+        if self.coupling == Coupling::InterfaceJacobian && self.algorithm != Algorithm::GaussSeidel
+        {
+            return Err(Error::system(format!(
+                "--coupling interface-jacobian needs --algorithm gauss-seidel (fixed step, rotor \
+                 first), not {}",
+                self.algorithm.name()
+            )));
+        }
+        Ok(())
     }
 }
 
@@ -224,20 +292,30 @@ fn r(s: &str) -> VarRef {
     VarRef::parse(s).expect("a well-formed NAME.VAR literal")
 }
 
-/// The system of one case, per the contract's wiring.
+/// The system of one case, per the contract's wiring or the interface-Jacobian coupling
+/// (`settings.coupling`; the rigid case has no bearing to couple).
 pub fn case_spec(
     case: Case,
     rotor_fmu: &Path,
     bearing_fmu: &Path,
-    failure_time: f64,
+    settings: &Settings,
 ) -> SystemSpec {
     let mut spec = SystemSpec::default();
     spec.components
         .push(("rotor".into(), rotor_fmu.to_path_buf()));
-    spec.parameters
-        .push((r("rotor.amb.failureTime"), format!("{failure_time:?}")));
+    spec.parameters.push((
+        r("rotor.amb.failureTime"),
+        format!("{:?}", settings.failure_time),
+    ));
     if case == Case::Rigid {
         return spec;
+    }
+    let ij = settings.coupling == Coupling::InterfaceJacobian;
+    if ij {
+        spec.parameters.push((
+            r("rotor.solver.contactStep"),
+            format!("{:?}", settings.step.min(CONTACT_STEP_MAX)),
+        ));
     }
     for b in BEARINGS {
         spec.components.push((b.into(), bearing_fmu.to_path_buf()));
@@ -249,11 +327,30 @@ pub fn case_spec(
             spec.parameters
                 .push((r(&format!("{b}.controller")), c.to_string()));
         }
-        for ax in ["x", "y"] {
+        if ij {
             spec.connections.push((
-                r(&format!("rotor.auxBearing{b}.contactForce.{ax}")),
+                r(&format!("{b}.stepPrediction.horizon")),
+                r(&format!("rotor.auxBearing{b}.stepPrediction.horizon")),
+            ));
+        }
+        for ax in ["x", "y"] {
+            let force = if ij {
+                "meanContactForce"
+            } else {
+                "contactForce"
+            };
+            spec.connections.push((
+                r(&format!("rotor.auxBearing{b}.{force}.{ax}")),
                 r(&format!("{b}.contactForce.{ax}")),
             ));
+            if ij {
+                for q in PREDICTIONS {
+                    spec.connections.push((
+                        r(&format!("{b}.stepPrediction.{q}.{ax}")),
+                        r(&format!("rotor.auxBearing{b}.stepPrediction.{q}.{ax}")),
+                    ));
+                }
+            }
             spec.connections.push((
                 r(&format!("{b}.displacement.{ax}")),
                 r(&format!("rotor.auxBearing{b}.displacement.{ax}")),
@@ -317,7 +414,8 @@ pub fn run_case(
 ) -> Result<CaseRun> {
     let started = std::time::Instant::now();
     let settings = Settings::of(scenario, args);
-    let mut spec = case_spec(case, rotor, bearing, settings.failure_time);
+    settings.check()?;
+    let mut spec = case_spec(case, rotor, bearing, &settings);
     for (k, v) in scenario.rotor {
         spec.parameters.push((
             VarRef {

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use crate::demo::{Case, CaseRun, ScenarioRun};
+use crate::demo::{Case, CaseRun, Coupling, ScenarioRun};
 use crate::demo_figures::{format_force, scenario_pngs};
 use crate::master::Algorithm;
 use crate::metrics::{BACKWARD_WHIRL_RATE, SUSTAINED_RUB_SHARE, TAIL_SHARE};
@@ -80,8 +80,15 @@ const GLANCE_HEADER: [&str; 6] = [
 
 fn settings_line(sr: &ScenarioRun) -> String {
     let s = &sr.settings;
+    let coupling = match s.coupling {
+        Coupling::Contract => "",
+        Coupling::InterfaceJacobian => {
+            " The bearings are coupled through their step predictions (interface-Jacobian \
+             coupling, docs/coupling.md)."
+        }
+    };
     format!(
-        "AMB failure at t = {:?} s, simulated to {:?} s, {} communication step {:?} s, recorded every {:?} s.",
+        "AMB failure at t = {:?} s, simulated to {:?} s, {} communication step {:?} s, recorded every {:?} s.{coupling}",
         s.failure_time,
         s.stop_time,
         algorithm(s.algorithm),

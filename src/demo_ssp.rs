@@ -20,7 +20,8 @@ pub const NAME: &str = "drop";
 pub fn files(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<SspFiles> {
     let gentle = &SCENARIOS[0];
     let settings = Settings::of(gentle, args);
-    let mut spec = case_spec(Case::Pid, rotor, bearing, settings.failure_time);
+    settings.check()?;
+    let mut spec = case_spec(Case::Pid, rotor, bearing, &settings);
     for (k, v) in gentle.rotor {
         spec.parameters
             .push((VarRef::parse(&format!("rotor.{k}"))?, v.to_string()));

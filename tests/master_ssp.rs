@@ -22,7 +22,50 @@ fn record_flags(csv: &Path) -> Vec<String> {
 
 #[test]
 fn drop_ssp_repeats_the_demo_bit_for_bit() {
-    let d = scratch("drop_ssp");
+    drop_ssp_repeats_the_demo("drop_ssp", &[]);
+}
+
+/// The demo with the interface-Jacobian coupling writes it into drop.ssp: the step predictions
+/// connected, the rotor's mean contact force (not its end value) into the bearings, the contact
+/// substep as long as the step; `aab simulate drop.ssp` repeats it bit for bit.
+#[test]
+fn drop_ssp_carries_the_interface_jacobian_coupling() {
+    let d = drop_ssp_repeats_the_demo(
+        "drop_ssp_ij",
+        &["--coupling", "interface-jacobian", "--step", "1e-5"],
+    );
+    let ssd = zip_entry(&d.join("drop.ssp"), "SystemStructure.ssd");
+    for b in ["A", "B"] {
+        for c in [
+            format!("startElement=\"{b}\" startConnector=\"stepPrediction.compliance.y\""),
+            format!("startElement=\"rotor\" startConnector=\"auxBearing{b}.meanContactForce.x\""),
+        ] {
+            assert!(ssd.contains(&c), "{c} missing from the SSD");
+        }
+        assert!(
+            !ssd.contains(&format!("startConnector=\"auxBearing{b}.contactForce.x\"")),
+            "the end-of-step force is not connected with this coupling"
+        );
+    }
+    // A coupling that needs a fixed-step Gauss-Seidel pass is refused with another algorithm.
+    let o = aab()
+        .args(["demo", "--out", d.join("adaptive").to_str().unwrap()])
+        .args(["--scenario", "gentle", "--coupling", "interface-jacobian"])
+        .args(["--algorithm", "adaptive", "--quiet"])
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("needs --algorithm gauss-seidel"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+/// Runs the demo's gentle drop (failure at 2 ms, to 20 ms) with `extra` arguments, then
+/// `aab simulate drop.ssp` for its pid and passive cases, each equal to the demo's CSV.
+fn drop_ssp_repeats_the_demo(name: &str, extra: &[&str]) -> std::path::PathBuf {
+    let d = scratch(name);
     let o = aab()
         .args(["demo", "--out", d.to_str().unwrap()])
         .args([
@@ -33,6 +76,7 @@ fn drop_ssp_repeats_the_demo_bit_for_bit() {
             "--stop-time",
             "0.02",
         ])
+        .args(extra)
         .arg("--quiet")
         .output()
         .unwrap();
@@ -86,6 +130,7 @@ fn drop_ssp_repeats_the_demo_bit_for_bit() {
         std::fs::read_to_string(d.join("gentle-pid.csv")).unwrap(),
         std::fs::read_to_string(d.join("gentle-passive.csv")).unwrap()
     );
+    d
 }
 
 const VALIDATE: &str = r#"
@@ -426,4 +471,12 @@ fn omsimulator_refused_drop_ssp_without_its_master_annotation() {
         )),
         "{master}"
     );
+}
+
+/// The text of one entry of a zip archive.
+fn zip_entry(archive: &Path, entry: &str) -> String {
+    let mut z = zip::ZipArchive::new(std::fs::File::open(archive).unwrap()).unwrap();
+    let mut text = String::new();
+    std::io::Read::read_to_string(&mut z.by_name(entry).unwrap(), &mut text).unwrap();
+    text
 }
