@@ -17,6 +17,7 @@
 
 use crate::analysis::closed_loop_abscissa;
 use crate::contact::ContactEval;
+use crate::kernel::mat_vec;
 use crate::model::{saturate, Ladder, Level, Model, LADDER_LEVELS};
 use crate::{RotorError, RotorParams};
 use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
@@ -401,6 +402,7 @@ impl RotorAmb {
                 g1c: DMatrix::zeros(n, 4),
                 sx: Matrix4::zeros(),
                 sv: Matrix4::zeros(),
+                active: n,
             },
             stats: StepStats::default(),
         };
@@ -918,9 +920,15 @@ impl RotorAmb {
         match which {
             Lv::Ladder(li, k) => {
                 let lv = &self.ladders[li].levels[k];
-                sc.pred.gemv(1.0, &lv.phi, &sc.s, 0.0);
-                sc.pred.gemv(1.0, &lv.g0, &sc.u0, 1.0);
-                sc.pred.gemv(1.0, &lv.g1, &sc.u1, 1.0);
+                let (n, k) = (m.n, lv.active);
+                let (s, pred) = (sc.s.as_slice(), sc.pred.as_mut_slice());
+                let parts = [
+                    (lv.phi.as_slice(), &s[..k]),
+                    (lv.g0.as_slice(), sc.u0.as_slice()),
+                    (lv.g1.as_slice(), sc.u1.as_slice()),
+                ];
+                mat_vec(&mut pred[..k], n, &parts, false);
+                pred[k..].copy_from_slice(&s[k..]);
             }
             Lv::Micro(on) => {
                 // Horner: Σ_k (εA)^k c_k with c_k = s/k! + ε B u0/(k+1)! + ε B Δu/(k+2)!
@@ -1128,7 +1136,9 @@ impl RotorAmb {
         // s1 = pred + Γ1 Ψc F1
         sc.s.copy_from(&sc.pred);
         if f != Vector4::zeros() {
-            sc.s.gemv(1.0, &lv.g1c, &f, 1.0);
+            let k = lv.active;
+            let parts = [(lv.g1c.as_slice(), f.as_slice())];
+            mat_vec(&mut sc.s.as_mut_slice()[..k], m.n, &parts, true);
         }
         // Spin: trapezoidal torque.
         let tau0 = self.state.torque[0] + self.state.torque[1];

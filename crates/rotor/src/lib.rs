@@ -18,6 +18,7 @@ pub mod contact;
 mod engine;
 mod error;
 pub mod fe;
+mod kernel;
 pub mod model;
 pub mod ode;
 mod params;

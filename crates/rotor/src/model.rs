@@ -45,6 +45,9 @@ pub struct Model {
     pub body: DVector<f64>,
     /// Reduced gyroscopic matrix (2nm × 2nm), multiply by Ω.
     pub gyro: DMatrix<f64>,
+    /// The non-zero blocks of `gyro` = [0 R; -R 0] by rows (2nm × nm, row-major): row i < nm
+    /// is row i of R (it reads the y-plane velocities), row nm + i of -R (the x-plane ones).
+    gyro_rows: Vec<f64>,
     /// Continuous system matrix with the AMBs acting, at the nominal speed.
     pub a_on: DMatrix<f64>,
     /// Continuous system matrix with the AMBs off (rotor drop).
@@ -98,6 +101,16 @@ impl Model {
         let mut gyro = DMatrix::zeros(nq, nq);
         gyro.view_mut((0, nm), (nm, nm)).copy_from(&rr);
         gyro.view_mut((nm, 0), (nm, nm)).copy_from(&(-&rr));
+        let gyro_rows = (0..nq)
+            .flat_map(|i| (0..nm).map(move |j| (i, j)))
+            .map(|(i, j)| {
+                if i < nm {
+                    gyro[(i, nm + j)]
+                } else {
+                    gyro[(i, j)]
+                }
+            })
+            .collect();
         let n = 4 * nm + 8;
         let omega0 = p.speed;
         // Rotor part shared by both matrices.
@@ -166,6 +179,7 @@ impl Model {
             row_unb,
             body,
             gyro,
+            gyro_rows,
             a_on,
             a_off,
             omega0,
@@ -253,11 +267,16 @@ impl Model {
         if dom == 0.0 {
             return;
         }
-        let nq = self.nq();
-        for i in 0..nq {
+        let (nm, nq) = (self.nm, self.nq());
+        let (vx, vy) = (&s[nq..nq + nm], &s[nq + nm..nq + 2 * nm]);
+        // The sum over the zero block of a row of G leaves it at +0 (or, after the non-zero
+        // block, unchanged), so each row's sum over its non-zero block, in the same order, is
+        // the product with the whole row: `gyro_rows` holds those blocks.
+        for (i, row) in self.gyro_rows.chunks_exact(nm).enumerate() {
+            let v = if i < nm { vy } else { vx };
             let mut acc = 0.0;
-            for j in 0..nq {
-                acc += self.gyro[(i, j)] * s[nq + j];
+            for (g, v) in row.iter().zip(v) {
+                acc += g * v;
             }
             out[i] += -dom * acc;
         }
@@ -266,24 +285,23 @@ impl Model {
     /// Physical displacement (x, y) at a node given its modal row, from state `s`.
     pub fn node_disp(&self, row: &DVector<f64>, s: &[f64]) -> [f64; 2] {
         let nm = self.nm;
-        let (mut x, mut y) = (0.0, 0.0);
-        for i in 0..nm {
-            x += row[i] * s[i];
-            y += row[i] * s[nm + i];
-        }
-        [x, y]
+        Self::row_xy(row, &s[..nm], &s[nm..2 * nm])
     }
 
     /// Physical velocity (x, y) at a node.
     pub fn node_vel(&self, row: &DVector<f64>, s: &[f64]) -> [f64; 2] {
-        let nm = self.nm;
-        let nq = 2 * nm;
-        let (mut x, mut y) = (0.0, 0.0);
-        for i in 0..nm {
-            x += row[i] * s[nq + i];
-            y += row[i] * s[nq + nm + i];
+        let nq = self.nq();
+        Self::row_xy(row, &s[nq..nq + self.nm], &s[nq + self.nm..2 * nq])
+    }
+
+    /// `[row · x, row · y]`, each summed in index order.
+    fn row_xy(row: &DVector<f64>, x: &[f64], y: &[f64]) -> [f64; 2] {
+        let (mut px, mut py) = (0.0, 0.0);
+        for ((r, x), y) in row.as_slice().iter().zip(x).zip(y) {
+            px += r * x;
+            py += r * y;
         }
-        [x, y]
+        [px, py]
     }
 }
 
@@ -345,6 +363,11 @@ pub struct Level {
     pub sx: Matrix4<f64>,
     /// Contact-node velocity sensitivity ∂v/∂F_c1 (4 × 4).
     pub sv: Matrix4<f64>,
+    /// States `0..active` are the ones the substep moves; the rest are held: their rows of Φ
+    /// are unit rows and of Γ0, Γ1 zero, and no moving state reads them (Φ zero there), to
+    /// the bit. With the AMBs off, the controller's integrators and filtered forces (no input,
+    /// no dynamics in `a_off`); otherwise all n.
+    pub active: usize,
 }
 
 /// Dyadic ladder: `levels[k].dt = dt0 / 2^k`.
@@ -419,6 +442,7 @@ fn make_level(
             sv[(2 * b + 1, j)] = v[1];
         }
     }
+    let active = held_from(model, &phi, &g0, &g1);
     Level {
         dt,
         phi,
@@ -427,6 +451,25 @@ fn make_level(
         g1c,
         sx,
         sv,
+        active,
+    }
+}
+
+/// The first held state of a discretisation (see [`Level::active`]): the controller's first
+/// state if every entry that makes it held is exactly 0 or 1 (so skipping them changes no bit
+/// of a result but the sign of an exact zero), else n.
+fn held_from(model: &Model, phi: &DMatrix<f64>, g0: &DMatrix<f64>, g1: &DMatrix<f64>) -> usize {
+    let (n, k) = (model.n, model.iz());
+    let held_rows = (k..n).all(|i| {
+        (0..n).all(|j| phi[(i, j)] == if i == j { 1.0 } else { 0.0 })
+            && g0.row(i).iter().all(|v| *v == 0.0)
+            && g1.row(i).iter().all(|v| *v == 0.0)
+    });
+    let unread = (0..k).all(|i| (k..n).all(|j| phi[(i, j)] == 0.0));
+    if held_rows && unread {
+        k
+    } else {
+        n
     }
 }
 
@@ -437,4 +480,22 @@ pub(crate) fn saturate(f: [f64; 2], fmax: f64) -> [f64; 2] {
     let a1 = (r * (f[0] + f[1])).clamp(-fmax, fmax);
     let a2 = (r * (-f[0] + f[1])).clamp(-fmax, fmax);
     [r * (a1 - a2), r * (a1 + a2)]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// With the AMBs off the controller's states are held (exactly, so the update skips them);
+    /// with them on every state moves.
+    #[test]
+    fn the_controller_is_held_exactly_with_the_ambs_off() {
+        let m = Model::new(&RotorParams::default()).unwrap();
+        for (amb_on, active) in [(false, m.iz()), (true, m.n)] {
+            let l = Ladder::new(&m, 1e-5, amb_on);
+            for lv in &l.levels {
+                assert_eq!(lv.active, active, "AMBs on: {amb_on}, dt {}", lv.dt);
+            }
+        }
+    }
 }
