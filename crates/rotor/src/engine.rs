@@ -18,7 +18,7 @@
 use crate::analysis::closed_loop_abscissa;
 use crate::contact::ContactEval;
 use crate::kernel::mat_vec;
-use crate::model::{saturate, Ladder, Level, Model, LADDER_LEVELS};
+use crate::model::{saturate, Ladder, Level, Model, FORCING_CHANNELS, LADDER_LEVELS};
 use crate::{RotorError, RotorParams};
 use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
 use nalgebra::{DMatrix, DVector, Matrix4, Vector4};
@@ -400,6 +400,8 @@ impl RotorAmb {
                 g0: DMatrix::zeros(0, 0),
                 g1: DMatrix::zeros(0, 0),
                 g1c: DMatrix::zeros(n, 4),
+                g0f: DMatrix::zeros(0, 0),
+                g1f: DMatrix::zeros(0, 0),
                 sx: Matrix4::zeros(),
                 sv: Matrix4::zeros(),
                 active: n,
@@ -896,23 +898,25 @@ impl RotorAmb {
         let dt = tb - ta;
         let nq = m.nq();
         let sc = &mut self.scratch;
-        // u0: forces at ta (contact, unbalance, body); u1: at tb without contact.
-        sc.u0.fill(0.0);
-        sc.u1.fill(0.0);
-        m.aux_modal_force(&self.state.fc, &mut sc.u0);
         let om = self.state.omega;
         let fu = p.unbalance * om * om;
         let (phi0, phi1) = (self.state.phi, self.state.phi + om * dt);
         let ay0 = body_accel(p, ta);
         let ay1 = body_accel(p, tb);
-        m.add_unbalance_and_body(fu, phi0, ay0, sc.u0.as_mut_slice());
-        m.add_unbalance_and_body(fu, phi1, ay1, sc.u1.as_mut_slice());
-        // u1 <- u1 - u0 (FOH increment), then u0 += explicit ZOH forces.
-        sc.u1 -= &sc.u0;
         let amb_on = match which {
             Lv::Ladder(li, _) => self.ladders[li].amb_on,
             Lv::Micro(on) => on,
         };
+        // u0: the explicit ZOH loads (saturation excess, gyroscopic change) on a ladder rung,
+        // all the loads at ta for a micro step; u1: the FOH increment of the loads.
+        sc.u0.fill(0.0);
+        if let Lv::Micro(_) = which {
+            sc.u1.fill(0.0);
+            m.aux_modal_force(&self.state.fc, &mut sc.u0);
+            m.add_unbalance_and_body(fu, phi0, ay0, sc.u0.as_mut_slice());
+            m.add_unbalance_and_body(fu, phi1, ay1, sc.u1.as_mut_slice());
+            sc.u1 -= &sc.u0;
+        }
         if amb_on {
             m.add_saturation_excess(sc.s.as_slice(), p.amb_force_capacity, sc.u0.as_mut_slice());
         }
@@ -921,13 +925,38 @@ impl RotorAmb {
             Lv::Ladder(li, k) => {
                 let lv = &self.ladders[li].levels[k];
                 let (n, k) = (m.n, lv.active);
+                // The unbalance, body and contact loads by their amplitudes (FORCING_CHANNELS)
+                // at ta and their FOH increment to tb (no contact force at tb: the prediction).
+                let fc = self.state.fc;
+                let (u0, u1) = (
+                    [fu * phi0.cos(), fu * phi0.sin()],
+                    [fu * phi1.cos(), fu * phi1.sin()],
+                );
+                let a0 = [u0[0], u0[1], ay0, fc[0], fc[1], fc[2], fc[3]];
+                let da = [
+                    u1[0] - u0[0],
+                    u1[1] - u0[1],
+                    ay1 - ay0,
+                    -fc[0],
+                    -fc[1],
+                    -fc[2],
+                    -fc[3],
+                ];
+                let channels = if fc == [0.0; 4] { 3 } else { FORCING_CHANNELS };
                 let (s, pred) = (sc.s.as_slice(), sc.pred.as_mut_slice());
+                let explicit = sc.u0.iter().any(|v| *v != 0.0);
                 let parts = [
                     (lv.phi.as_slice(), &s[..k]),
+                    (lv.g0f.as_slice(), &a0[..channels]),
+                    (lv.g1f.as_slice(), &da[..channels]),
                     (lv.g0.as_slice(), sc.u0.as_slice()),
-                    (lv.g1.as_slice(), sc.u1.as_slice()),
                 ];
-                mat_vec(&mut pred[..k], n, &parts, false);
+                mat_vec(
+                    &mut pred[..k],
+                    n,
+                    &parts[..if explicit { 4 } else { 3 }],
+                    false,
+                );
                 pred[k..].copy_from_slice(&s[k..]);
             }
             Lv::Micro(on) => {

@@ -346,6 +346,33 @@ pub fn modal_basis(
     Ok((omega, psi))
 }
 
+/// The loads of the substep update by amplitude: the unbalance force along x (`m e Ω² cos φ`)
+/// and y (`… sin φ`) at its node, the body acceleration along y, then the contact forces
+/// `[A x, A y, B x, B y]` (the order of [`Level::g0f`]'s columns; the contact last, so that out
+/// of contact the first three columns are the whole forcing).
+pub const FORCING_CHANNELS: usize = 7;
+
+impl Model {
+    /// The modal load (length nq) of a unit amplitude of each forcing channel, as columns.
+    pub fn forcing_loads(&self) -> DMatrix<f64> {
+        let (nm, nq) = (self.nm, self.nq());
+        let mut l = DMatrix::zeros(nq, FORCING_CHANNELS);
+        for i in 0..nm {
+            l[(i, 0)] = self.row_unb[i];
+            l[(nm + i, 1)] = self.row_unb[i];
+            l[(nm + i, 2)] = self.body[i];
+        }
+        for j in 0..4 {
+            let mut f = [0.0; 4];
+            f[j] = 1.0;
+            let mut u = DVector::zeros(nq);
+            self.aux_modal_force(&f, &mut u);
+            l.set_column(3 + j, &u);
+        }
+        l
+    }
+}
+
 /// One rung of the discretisation ladder.
 #[derive(Clone, Debug)]
 pub struct Level {
@@ -359,6 +386,11 @@ pub struct Level {
     pub g1: DMatrix<f64>,
     /// Γ1 Ψ_c: end-state response to contact forces at the end of the substep (n × 4).
     pub g1c: DMatrix<f64>,
+    /// Γ0 times the load shapes of the [`FORCING_CHANNELS`] (n × 7): the response to the
+    /// unbalance, body and contact forces through their amplitudes, not their 2nm modal loads.
+    pub g0f: DMatrix<f64>,
+    /// Γ1 times the same load shapes (n × 7).
+    pub g1f: DMatrix<f64>,
     /// Contact-node displacement sensitivity ∂d/∂F_c1 (4 × 4).
     pub sx: Matrix4<f64>,
     /// Contact-node velocity sensitivity ∂v/∂F_c1 (4 × 4).
@@ -443,8 +475,11 @@ fn make_level(
         }
     }
     let active = held_from(model, &phi, &g0, &g1);
+    let loads = model.forcing_loads();
     Level {
         dt,
+        g0f: &g0 * &loads,
+        g1f: &g1 * &loads,
         phi,
         g0,
         g1,

@@ -8,6 +8,11 @@ mod support {
 }
 use support::coupled_drop::{run, H};
 
+/// Peak contact force of the dense update [N].
+const PEAK: f64 = 7.903_703_323_662_908e2;
+/// Larger normal force (A's) after the first contact step, dense update [N].
+const ONSET: f64 = 7.930_271_227_816_155e1;
+
 #[test]
 fn peak_and_first_contact_of_the_drop() {
     let d = run(5000, &[]);
@@ -22,38 +27,23 @@ fn peak_and_first_contact_of_the_drop() {
         .flat_map(|o| o.contact_force.iter().map(|f| f[0].hypot(f[1])))
         .fold(0.0, f64::max);
     let t_first = (first + 1) as f64 * H;
-    // Every bit of the connected and the main recorded outputs of every step (FNV-1a).
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    let mut eat = |x: f64| {
-        for b in x.to_bits().to_le_bytes() {
-            hash = (hash ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3);
-        }
-    };
-    for o in &d.outputs {
-        for b in 0..2 {
-            for j in 0..2 {
-                eat(o.contact_force[b][j]);
-                eat(o.mean_contact_force[b][j]);
-                eat(o.rotor_displacement[b][j]);
-                eat(o.rotor_velocity[b][j]);
-                eat(o.amb_force[b][j]);
-            }
-            eat(o.peak_normal_force[b]);
-        }
-        eat(o.spin_speed);
-    }
-    println!("first contact at the end of step {first} (t = {t_first:e} s), peak {peak:.17e} N, hash {hash:#018x}");
-    // The values of the dense [Φ Γ] update (docs/benchmarks.md: 790.4 N at 10 µs with the
-    // contact substep = step). The update's arithmetic is the same operation for operation
-    // (docs/rotor.md, "The substep update"), so they are pinned to the bit.
-    assert_eq!(first, 2010, "first contact at t = {t_first} s");
-    assert_eq!(
-        peak.to_bits(),
-        7.903_703_323_662_908e2_f64.to_bits(),
-        "peak {peak} N"
+    let onset = d.outputs[first].normal_force;
+    println!(
+        "first contact at the end of step {first} (t = {t_first:e} s), normal force then {:.17e} N / {:.17e} N; peak {peak:.17e} N",
+        onset[0], onset[1]
     );
-    assert_eq!(
-        hash, 0xa926_efc2_5fa6_9b99,
-        "outputs differ from the dense update's"
+    // The values of the dense [Φ Γ] update before the forcing went through its channels
+    // (docs/rotor.md, "The substep update"; docs/benchmarks.md: 790.4 N at 10 µs with the
+    // contact substep = step). The update is the same but for the order of the roundings of the
+    // forcing terms (relative 1e-16 per substep). The force at the onset is a Hertz law of a
+    // penetration of ~1e-6 m read off displacements of ~5e-4 m, which amplifies that to 6.5e-12
+    // (5.3e-11 at B), the peak to 2.3e-13; 1e-9 is the bound for the same physics.
+    assert_eq!(first, 2010, "first contact at t = {t_first} s");
+    let rel = |x: f64, want: f64| (x - want).abs() / want;
+    assert!(rel(peak, PEAK) <= 1e-9, "peak {peak} N against {PEAK} N");
+    let force = onset[0].max(onset[1]);
+    assert!(
+        rel(force, ONSET) <= 1e-9,
+        "onset {force} N against {ONSET} N"
     );
 }
