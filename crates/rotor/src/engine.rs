@@ -108,13 +108,26 @@ pub struct StepPrediction {
     pub velocity_compliance: [f64; 2],
 }
 
-impl StepPrediction {
-    fn values(&self) -> impl Iterator<Item = &f64> {
-        std::iter::once(&self.horizon)
-            .chain(&self.displacement)
-            .chain(&self.velocity)
-            .chain(&self.compliance)
-            .chain(&self.velocity_compliance)
+impl AuxBearingState {
+    /// Whether every value is finite.
+    fn is_finite(&self) -> bool {
+        let p = &self.prediction;
+        let v = [
+            self.displacement[0],
+            self.displacement[1],
+            self.velocity[0],
+            self.velocity[1],
+            p.horizon,
+            p.displacement[0],
+            p.displacement[1],
+            p.velocity[0],
+            p.velocity[1],
+            p.compliance[0],
+            p.compliance[1],
+            p.velocity_compliance[0],
+            p.velocity_compliance[1],
+        ];
+        v.iter().all(|x| x.is_finite())
     }
 }
 
@@ -251,6 +264,25 @@ struct Scratch {
     h2: DVector<f64>,
     /// The communication step being taken [s] (the horizon a bearing prediction must have).
     h: f64,
+    /// The last substeps given to `canonical_step` and its answers (a pure function of the
+    /// bits, a logarithm and a power each: a step asks it a few times for the same two).
+    canon: [(u64, f64); 2],
+    /// The bearings at the end of the substep last predicted, and that end's time (bits):
+    /// the contact solve that completes the substep reads them again.
+    bearing_end: (u64, [BearingAt; 2]),
+}
+
+impl Scratch {
+    /// `canonical_step(dt)`, remembered for the last two arguments.
+    fn canonical(&mut self, dt: f64) -> f64 {
+        let key = dt.to_bits();
+        if let Some(&(_, c)) = self.canon.iter().find(|(k, _)| *k == key) {
+            return c;
+        }
+        let c = canonical_step(dt);
+        self.canon = [(key, c), self.canon[0]];
+        c
+    }
 }
 
 /// Work counters since construction (not part of the serialized state).
@@ -371,6 +403,9 @@ impl RotorAmb {
             h1: DVector::zeros(n),
             h2: DVector::zeros(n),
             h: 0.0,
+            // The bits of a NaN, which no substep has.
+            canon: [(f64::NAN.to_bits(), f64::NAN); 2],
+            bearing_end: (f64::NAN.to_bits(), [BearingAt::default(); 2]),
         };
         let mut r = RotorAmb {
             params: params.clone(),
@@ -573,15 +608,8 @@ impl RotorAmb {
                 reason: "must be positive".into(),
             });
         }
-        for a in &input.aux {
-            if a.displacement
-                .iter()
-                .chain(a.velocity.iter())
-                .chain(a.prediction.values())
-                .any(|v| !v.is_finite())
-            {
-                return Err(RotorError::NonFinite { what: "input" });
-            }
+        if !input.aux.iter().all(AuxBearingState::is_finite) {
+            return Err(RotorError::NonFinite { what: "input" });
         }
         let nchunk = snap_count(h / CHUNK_MAX).ceil().max(1.0) as usize;
         let hc = h / nchunk as f64;
@@ -619,7 +647,7 @@ impl RotorAmb {
                     *f /= h;
                 }
                 if !sub_resolution {
-                    self.state.last_dt0 = canonical_step(dt0);
+                    self.state.last_dt0 = self.scratch.canonical(dt0);
                 }
                 Ok(())
             }
@@ -649,9 +677,9 @@ impl RotorAmb {
         dt0: f64,
     ) -> Result<(), RotorError> {
         let base = self.params.solver_max_step;
-        let c0 = canonical_step(dt0);
+        let c0 = self.scratch.canonical(dt0);
         if c0.to_bits() == self.state.last_dt0.to_bits()
-            || c0.to_bits() == canonical_step(base).to_bits()
+            || c0.to_bits() == self.scratch.canonical(base).to_bits()
         {
             for i in 0..nsub {
                 self.base_substep(input, tc, t + dt0 * i as f64, dt0, 1 << LADDER_LEVELS)?;
@@ -746,7 +774,7 @@ impl RotorAmb {
     }
 
     fn ladder_index(&mut self, dt0: f64, amb_on: bool) -> usize {
-        let dt0 = canonical_step(dt0);
+        let dt0 = self.scratch.canonical(dt0);
         if let Some(i) = self
             .ladders
             .iter()
@@ -980,7 +1008,9 @@ impl RotorAmb {
             }
         }
         // Penetration check at the end and at mid-step.
-        let xb = Self::bearing_at(input, tc, sc.h, tb).map(|b| b.free);
+        let end = Self::bearing_at(input, tc, sc.h, tb);
+        sc.bearing_end = (tb.to_bits(), end);
+        let xb = end.map(|b| b.free);
         let xm = Self::bearing_at(input, tc, sc.h, 0.5 * (ta + tb)).map(|b| b.free);
         let c = m.law.clearance;
         for b in 0..2 {
@@ -1028,7 +1058,11 @@ impl RotorAmb {
         let dt = tb - ta;
         let om0 = self.state.omega;
         let sc = &mut self.scratch;
-        let bearing = Self::bearing_at(input, tc, sc.h, tb);
+        let bearing = if sc.bearing_end.0 == tb.to_bits() {
+            sc.bearing_end.1
+        } else {
+            Self::bearing_at(input, tc, sc.h, tb)
+        };
         let mut dpred = Vector4::zeros();
         let mut vpred = Vector4::zeros();
         // The relative motion's sensitivity to F (force on the rotor): the rotor's own, plus the
