@@ -312,7 +312,7 @@ pub struct RotorAmb {
     /// Discretisation ladders (immutable once built), shared between clones likewise.
     ladders: Vec<Arc<Ladder>>,
     scratch: Scratch,
-    /// Work space of a micro step's contact sensitivities (phi, g0, g1 unused).
+    /// Work space of a micro step's contact sensitivities (only g1c, sx, sv used).
     micro: Level,
     stats: StepStats,
 }
@@ -432,11 +432,11 @@ impl RotorAmb {
             micro: Level {
                 dt: 0.0,
                 phi: DMatrix::zeros(0, 0),
-                g0: DMatrix::zeros(0, 0),
-                g1: DMatrix::zeros(0, 0),
                 g1c: DMatrix::zeros(n, 4),
                 g0f: DMatrix::zeros(0, 0),
                 g1f: DMatrix::zeros(0, 0),
+                g0s: DMatrix::zeros(0, 0),
+                g0g: DMatrix::zeros(0, 0),
                 sx: Matrix4::zeros(),
                 sv: Matrix4::zeros(),
                 active: n,
@@ -935,20 +935,12 @@ impl RotorAmb {
             Lv::Ladder(li, _) => self.ladders[li].amb_on,
             Lv::Micro(on) => on,
         };
-        // u0: the explicit ZOH loads (saturation excess, gyroscopic change) on a ladder rung,
-        // all the loads at ta for a micro step; u1: the FOH increment of the loads.
-        sc.u0.fill(0.0);
-        if let Lv::Micro(_) = which {
-            sc.u1.fill(0.0);
-            m.aux_modal_force(&self.state.fc, &mut sc.u0);
-            m.add_unbalance_and_body(fu, phi0, ay0, sc.u0.as_mut_slice());
-            m.add_unbalance_and_body(fu, phi1, ay1, sc.u1.as_mut_slice());
-            sc.u1 -= &sc.u0;
-        }
-        if amb_on {
-            m.add_saturation_excess(sc.s.as_slice(), p.amb_force_capacity, sc.u0.as_mut_slice());
-        }
-        m.add_gyroscopic_change(om, sc.s.as_slice(), sc.u0.as_mut_slice());
+        // The saturation excess at the AMBs [A x, A y, B x, B y] (explicit, held).
+        let excess = if amb_on {
+            m.saturation_excess(sc.s.as_slice(), p.amb_force_capacity)
+        } else {
+            [0.0; 4]
+        };
         match which {
             Lv::Ladder(li, k) => {
                 let lv = &self.ladders[li].levels[k];
@@ -972,22 +964,40 @@ impl RotorAmb {
                 ];
                 let channels = if fc == [0.0; 4] { 3 } else { FORCING_CHANNELS };
                 let (s, pred) = (sc.s.as_slice(), sc.pred.as_mut_slice());
-                let explicit = sc.u0.iter().any(|v| *v != 0.0);
-                let parts = [
+                let mut parts: [(&[f64], &[f64]); 5] = [
                     (lv.phi.as_slice(), &s[..k]),
                     (lv.g0f.as_slice(), &a0[..channels]),
                     (lv.g1f.as_slice(), &da[..channels]),
-                    (lv.g0.as_slice(), sc.u0.as_slice()),
+                    (&[], &[]),
+                    (&[], &[]),
                 ];
-                mat_vec(
-                    &mut pred[..k],
-                    n,
-                    &parts[..if explicit { 4 } else { 3 }],
-                    false,
-                );
+                let mut used = 3;
+                if excess != [0.0; 4] {
+                    parts[used] = (lv.g0s.as_slice(), &excess);
+                    used += 1;
+                }
+                // The gyroscopic change -(Ω - Ω0) G ξ̇ through Γ0 G (`Level::g0g`).
+                let dom = om - m.omega0;
+                if dom != 0.0 {
+                    for (x, v) in sc.tmp.iter_mut().zip(&s[nq..2 * nq]) {
+                        *x = -dom * v;
+                    }
+                    parts[used] = (lv.g0g.as_slice(), sc.tmp.as_slice());
+                    used += 1;
+                }
+                mat_vec(&mut pred[..k], n, &parts[..used], false);
                 pred[k..].copy_from_slice(&s[k..]);
             }
             Lv::Micro(on) => {
+                // u0: all the loads at ta; u1: their FOH increment to tb.
+                sc.u0.fill(0.0);
+                sc.u1.fill(0.0);
+                m.aux_modal_force(&self.state.fc, &mut sc.u0);
+                m.add_unbalance_and_body(fu, phi0, ay0, sc.u0.as_mut_slice());
+                m.add_unbalance_and_body(fu, phi1, ay1, sc.u1.as_mut_slice());
+                sc.u1 -= &sc.u0;
+                m.add_amb_loads(&excess, sc.u0.as_mut_slice());
+                m.add_gyroscopic_change(om, sc.s.as_slice(), sc.u0.as_mut_slice());
                 // Horner: Σ_k (εA)^k c_k with c_k = s/k! + ε B u0/(k+1)! + ε B Δu/(k+2)!
                 // (the series of Φ, Γ0, Γ1; ε ρ(A) ≤ 0.015 so 12 terms are exact to round-off).
                 let a = if on { &m.a_on } else { &m.a_off };

@@ -245,12 +245,29 @@ impl Model {
     /// system matrix applies them unsaturated): `sat(f) - f` at each AMB node, capacity `fmax`
     /// [N] per control axis.
     pub fn add_saturation_excess(&self, s: &[f64], fmax: f64, out: &mut [f64]) {
-        let nm = self.nm;
+        self.add_amb_loads(&self.saturation_excess(s, fmax), out);
+    }
+
+    /// What AMB saturation takes off the filtered force commands of state `s`, `sat(f) - f`
+    /// [N], per AMB axis [A x, A y, B x, B y] (capacity `fmax` [N] per control axis).
+    pub fn saturation_excess(&self, s: &[f64], fmax: f64) -> [f64; 4] {
         let iff = self.iff();
+        let mut e = [0.0; 4];
         for b in 0..2 {
             let f = [s[iff + 2 * b], s[iff + 2 * b + 1]];
             let fs = saturate(f, fmax);
-            let (dx, dy) = (fs[0] - f[0], fs[1] - f[1]);
+            e[2 * b] = fs[0] - f[0];
+            e[2 * b + 1] = fs[1] - f[1];
+        }
+        e
+    }
+
+    /// Adds the modal loads of forces `f` [N] at the AMB nodes [A x, A y, B x, B y] to `out`
+    /// (length nq); an AMB with no force adds nothing.
+    pub fn add_amb_loads(&self, f: &[f64; 4], out: &mut [f64]) {
+        let nm = self.nm;
+        for b in 0..2 {
+            let (dx, dy) = (f[2 * b], f[2 * b + 1]);
             if dx != 0.0 || dy != 0.0 {
                 for i in 0..nm {
                     out[i] += self.row_amb[b][i] * dx;
@@ -353,6 +370,20 @@ pub fn modal_basis(
 pub const FORCING_CHANNELS: usize = 7;
 
 impl Model {
+    /// The modal loads (length nq) of unit forces at the AMB nodes [A x, A y, B x, B y], as
+    /// columns.
+    pub fn amb_loads(&self) -> DMatrix<f64> {
+        let mut l = DMatrix::zeros(self.nq(), 4);
+        for j in 0..4 {
+            let mut f = [0.0; 4];
+            f[j] = 1.0;
+            let mut u = vec![0.0; self.nq()];
+            self.add_amb_loads(&f, &mut u);
+            l.set_column(j, &DVector::from_vec(u));
+        }
+        l
+    }
+
     /// The modal load (length nq) of a unit amplitude of each forcing channel, as columns.
     pub fn forcing_loads(&self) -> DMatrix<f64> {
         let (nm, nq) = (self.nm, self.nq());
@@ -380,10 +411,6 @@ pub struct Level {
     pub dt: f64,
     /// e^{A dt}.
     pub phi: DMatrix<f64>,
-    /// ZOH input matrix.
-    pub g0: DMatrix<f64>,
-    /// FOH ramp input matrix.
-    pub g1: DMatrix<f64>,
     /// Γ1 Ψ_c: end-state response to contact forces at the end of the substep (n × 4).
     pub g1c: DMatrix<f64>,
     /// Γ0 times the load shapes of the [`FORCING_CHANNELS`] (n × 7): the response to the
@@ -391,6 +418,12 @@ pub struct Level {
     pub g0f: DMatrix<f64>,
     /// Γ1 times the same load shapes (n × 7).
     pub g1f: DMatrix<f64>,
+    /// Γ0 times the load shapes of forces at the AMB nodes [A x, A y, B x, B y] (n × 4): the
+    /// response to the saturation excess, held over the substep.
+    pub g0s: DMatrix<f64>,
+    /// Γ0 G (n × 2nm): the response to the gyroscopic change `-(Ω - Ω0) G ξ̇`, held over the
+    /// substep, per unit of `-(Ω - Ω0) ξ̇`.
+    pub g0g: DMatrix<f64>,
     /// Contact-node displacement sensitivity ∂d/∂F_c1 (4 × 4).
     pub sx: Matrix4<f64>,
     /// Contact-node velocity sensitivity ∂v/∂F_c1 (4 × 4).
@@ -480,9 +513,9 @@ fn make_level(
         dt,
         g0f: &g0 * &loads,
         g1f: &g1 * &loads,
+        g0s: &g0 * &model.amb_loads(),
+        g0g: &g0 * &model.gyro,
         phi,
-        g0,
-        g1,
         g1c,
         sx,
         sv,

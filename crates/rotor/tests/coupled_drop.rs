@@ -1,6 +1,6 @@
 //! The coupled drop at the 10 µs step of the real-time benchmark (`tests/support/coupled_drop.rs`):
-//! the peak contact force and the first contact of the rotor are those of the dense update
-//! (the engine's step form is exact; see docs/rotor.md, "The substep update").
+//! the first contact and the peak contact force of the rotor are those of the dense form of the
+//! substep update (docs/rotor.md, "The substep update").
 
 mod support {
     #[path = "coupled_drop.rs"]
@@ -8,9 +8,9 @@ mod support {
 }
 use support::coupled_drop::{run, H};
 
-/// Peak contact force of the dense update [N].
+/// Peak contact force of the dense form of the update [N].
 const PEAK: f64 = 7.903_703_323_662_908e2;
-/// Larger normal force (A's) after the first contact step, dense update [N].
+/// Larger normal force (A's) after the first contact step, dense form of the update [N].
 const ONSET: f64 = 7.930_271_227_816_155e1;
 
 #[test]
@@ -32,12 +32,12 @@ fn peak_and_first_contact_of_the_drop() {
         "first contact at the end of step {first} (t = {t_first:e} s), normal force then {:.17e} N / {:.17e} N; peak {peak:.17e} N",
         onset[0], onset[1]
     );
-    // The values of the dense [Φ Γ] update before the forcing went through its channels
-    // (docs/rotor.md, "The substep update"; docs/benchmarks.md: 790.4 N at 10 µs with the
-    // contact substep = step). The update is the same but for the order of the roundings of the
-    // forcing terms (relative 1e-16 per substep). The force at the onset is a Hertz law of a
-    // penetration of ~1e-6 m read off displacements of ~5e-4 m, which amplifies that to 6.5e-12
-    // (5.3e-11 at B), the peak to 2.3e-13; 1e-9 is the bound for the same physics.
+    // PEAK and ONSET are the values of the dense form of the same update, `Φ s + Γ0 u0 + Γ1 Δu`
+    // with the 2nm modal loads (docs/benchmarks.md: 790.4 N at 10 µs with the contact substep =
+    // step). The engine's form (docs/rotor.md, "The substep update") differs only in the order
+    // of the roundings of the forcing terms (relative 1e-16 per substep). The force at the onset is a Hertz law of a
+    // penetration of ~1e-6 m read off displacements of ~5e-4 m, which amplifies that to 7.2e-12
+    // (5.2e-11 at B), the peak to 2.2e-13; 1e-9 is the bound for the same physics.
     assert_eq!(first, 2010, "first contact at t = {t_first} s");
     let rel = |x: f64, want: f64| (x - want).abs() / want;
     assert!(rel(peak, PEAK) <= 1e-9, "peak {peak} N against {PEAK} N");
