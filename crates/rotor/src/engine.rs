@@ -17,7 +17,8 @@
 
 use crate::analysis::closed_loop_abscissa;
 use crate::contact::ContactEval;
-use crate::model::{saturate, Ladder, Level, Model, LADDER_LEVELS};
+use crate::kernel::mat_vec;
+use crate::model::{saturate, Ladder, Level, Model, FORCING_CHANNELS, LADDER_LEVELS};
 use crate::{RotorError, RotorParams};
 use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
 use nalgebra::{DMatrix, DVector, Matrix4, Vector4};
@@ -107,13 +108,26 @@ pub struct StepPrediction {
     pub velocity_compliance: [f64; 2],
 }
 
-impl StepPrediction {
-    fn values(&self) -> impl Iterator<Item = &f64> {
-        std::iter::once(&self.horizon)
-            .chain(&self.displacement)
-            .chain(&self.velocity)
-            .chain(&self.compliance)
-            .chain(&self.velocity_compliance)
+impl AuxBearingState {
+    /// Whether every value is finite.
+    fn is_finite(&self) -> bool {
+        let p = &self.prediction;
+        let v = [
+            self.displacement[0],
+            self.displacement[1],
+            self.velocity[0],
+            self.velocity[1],
+            p.horizon,
+            p.displacement[0],
+            p.displacement[1],
+            p.velocity[0],
+            p.velocity[1],
+            p.compliance[0],
+            p.compliance[1],
+            p.velocity_compliance[0],
+            p.velocity_compliance[1],
+        ];
+        v.iter().all(|x| x.is_finite())
     }
 }
 
@@ -250,6 +264,25 @@ struct Scratch {
     h2: DVector<f64>,
     /// The communication step being taken [s] (the horizon a bearing prediction must have).
     h: f64,
+    /// The last substeps given to `canonical_step` and its answers (a pure function of the
+    /// bits, a logarithm and a power each: a step asks it a few times for the same two).
+    canon: [(u64, f64); 2],
+    /// The bearings at the end of the substep last predicted, and that end's time (bits):
+    /// the contact solve that completes the substep reads them again.
+    bearing_end: (u64, [BearingAt; 2]),
+}
+
+impl Scratch {
+    /// `canonical_step(dt)`, remembered for the last two arguments.
+    fn canonical(&mut self, dt: f64) -> f64 {
+        let key = dt.to_bits();
+        if let Some(&(_, c)) = self.canon.iter().find(|(k, _)| *k == key) {
+            return c;
+        }
+        let c = canonical_step(dt);
+        self.canon = [(key, c), self.canon[0]];
+        c
+    }
 }
 
 /// Work counters since construction (not part of the serialized state).
@@ -279,7 +312,7 @@ pub struct RotorAmb {
     /// Discretisation ladders (immutable once built), shared between clones likewise.
     ladders: Vec<Arc<Ladder>>,
     scratch: Scratch,
-    /// Work space of a micro step's contact sensitivities (phi, g0, g1 unused).
+    /// Work space of a micro step's contact sensitivities (only g1c, sx, sv used).
     micro: Level,
     stats: StepStats,
 }
@@ -370,6 +403,9 @@ impl RotorAmb {
             h1: DVector::zeros(n),
             h2: DVector::zeros(n),
             h: 0.0,
+            // The bits of a NaN, which no substep has.
+            canon: [(f64::NAN.to_bits(), f64::NAN); 2],
+            bearing_end: (f64::NAN.to_bits(), [BearingAt::default(); 2]),
         };
         let mut r = RotorAmb {
             params: params.clone(),
@@ -396,11 +432,14 @@ impl RotorAmb {
             micro: Level {
                 dt: 0.0,
                 phi: DMatrix::zeros(0, 0),
-                g0: DMatrix::zeros(0, 0),
-                g1: DMatrix::zeros(0, 0),
                 g1c: DMatrix::zeros(n, 4),
+                g0f: DMatrix::zeros(0, 0),
+                g1f: DMatrix::zeros(0, 0),
+                g0s: DMatrix::zeros(0, 0),
+                g0g: DMatrix::zeros(0, 0),
                 sx: Matrix4::zeros(),
                 sv: Matrix4::zeros(),
+                active: n,
             },
             stats: StepStats::default(),
         };
@@ -569,15 +608,8 @@ impl RotorAmb {
                 reason: "must be positive".into(),
             });
         }
-        for a in &input.aux {
-            if a.displacement
-                .iter()
-                .chain(a.velocity.iter())
-                .chain(a.prediction.values())
-                .any(|v| !v.is_finite())
-            {
-                return Err(RotorError::NonFinite { what: "input" });
-            }
+        if !input.aux.iter().all(AuxBearingState::is_finite) {
+            return Err(RotorError::NonFinite { what: "input" });
         }
         let nchunk = snap_count(h / CHUNK_MAX).ceil().max(1.0) as usize;
         let hc = h / nchunk as f64;
@@ -615,7 +647,7 @@ impl RotorAmb {
                     *f /= h;
                 }
                 if !sub_resolution {
-                    self.state.last_dt0 = canonical_step(dt0);
+                    self.state.last_dt0 = self.scratch.canonical(dt0);
                 }
                 Ok(())
             }
@@ -645,9 +677,9 @@ impl RotorAmb {
         dt0: f64,
     ) -> Result<(), RotorError> {
         let base = self.params.solver_max_step;
-        let c0 = canonical_step(dt0);
+        let c0 = self.scratch.canonical(dt0);
         if c0.to_bits() == self.state.last_dt0.to_bits()
-            || c0.to_bits() == canonical_step(base).to_bits()
+            || c0.to_bits() == self.scratch.canonical(base).to_bits()
         {
             for i in 0..nsub {
                 self.base_substep(input, tc, t + dt0 * i as f64, dt0, 1 << LADDER_LEVELS)?;
@@ -742,7 +774,7 @@ impl RotorAmb {
     }
 
     fn ladder_index(&mut self, dt0: f64, amb_on: bool) -> usize {
-        let dt0 = canonical_step(dt0);
+        let dt0 = self.scratch.canonical(dt0);
         if let Some(i) = self
             .ladders
             .iter()
@@ -894,35 +926,78 @@ impl RotorAmb {
         let dt = tb - ta;
         let nq = m.nq();
         let sc = &mut self.scratch;
-        // u0: forces at ta (contact, unbalance, body); u1: at tb without contact.
-        sc.u0.fill(0.0);
-        sc.u1.fill(0.0);
-        m.aux_modal_force(&self.state.fc, &mut sc.u0);
         let om = self.state.omega;
         let fu = p.unbalance * om * om;
         let (phi0, phi1) = (self.state.phi, self.state.phi + om * dt);
         let ay0 = body_accel(p, ta);
         let ay1 = body_accel(p, tb);
-        m.add_unbalance_and_body(fu, phi0, ay0, sc.u0.as_mut_slice());
-        m.add_unbalance_and_body(fu, phi1, ay1, sc.u1.as_mut_slice());
-        // u1 <- u1 - u0 (FOH increment), then u0 += explicit ZOH forces.
-        sc.u1 -= &sc.u0;
         let amb_on = match which {
             Lv::Ladder(li, _) => self.ladders[li].amb_on,
             Lv::Micro(on) => on,
         };
-        if amb_on {
-            m.add_saturation_excess(sc.s.as_slice(), p.amb_force_capacity, sc.u0.as_mut_slice());
-        }
-        m.add_gyroscopic_change(om, sc.s.as_slice(), sc.u0.as_mut_slice());
+        // The saturation excess at the AMBs [A x, A y, B x, B y] (explicit, held).
+        let excess = if amb_on {
+            m.saturation_excess(sc.s.as_slice(), p.amb_force_capacity)
+        } else {
+            [0.0; 4]
+        };
         match which {
             Lv::Ladder(li, k) => {
                 let lv = &self.ladders[li].levels[k];
-                sc.pred.gemv(1.0, &lv.phi, &sc.s, 0.0);
-                sc.pred.gemv(1.0, &lv.g0, &sc.u0, 1.0);
-                sc.pred.gemv(1.0, &lv.g1, &sc.u1, 1.0);
+                let (n, k) = (m.n, lv.active);
+                // The unbalance, body and contact loads by their amplitudes (FORCING_CHANNELS)
+                // at ta and their FOH increment to tb (no contact force at tb: the prediction).
+                let fc = self.state.fc;
+                let (u0, u1) = (
+                    [fu * phi0.cos(), fu * phi0.sin()],
+                    [fu * phi1.cos(), fu * phi1.sin()],
+                );
+                let a0 = [u0[0], u0[1], ay0, fc[0], fc[1], fc[2], fc[3]];
+                let da = [
+                    u1[0] - u0[0],
+                    u1[1] - u0[1],
+                    ay1 - ay0,
+                    -fc[0],
+                    -fc[1],
+                    -fc[2],
+                    -fc[3],
+                ];
+                let channels = if fc == [0.0; 4] { 3 } else { FORCING_CHANNELS };
+                let (s, pred) = (sc.s.as_slice(), sc.pred.as_mut_slice());
+                let mut parts: [(&[f64], &[f64]); 5] = [
+                    (lv.phi.as_slice(), &s[..k]),
+                    (lv.g0f.as_slice(), &a0[..channels]),
+                    (lv.g1f.as_slice(), &da[..channels]),
+                    (&[], &[]),
+                    (&[], &[]),
+                ];
+                let mut used = 3;
+                if excess != [0.0; 4] {
+                    parts[used] = (lv.g0s.as_slice(), &excess);
+                    used += 1;
+                }
+                // The gyroscopic change -(Ω - Ω0) G ξ̇ through Γ0 G (`Level::g0g`).
+                let dom = om - m.omega0;
+                if dom != 0.0 {
+                    for (x, v) in sc.tmp.iter_mut().zip(&s[nq..2 * nq]) {
+                        *x = -dom * v;
+                    }
+                    parts[used] = (lv.g0g.as_slice(), sc.tmp.as_slice());
+                    used += 1;
+                }
+                mat_vec(&mut pred[..k], n, &parts[..used], false);
+                pred[k..].copy_from_slice(&s[k..]);
             }
             Lv::Micro(on) => {
+                // u0: all the loads at ta; u1: their FOH increment to tb.
+                sc.u0.fill(0.0);
+                sc.u1.fill(0.0);
+                m.aux_modal_force(&self.state.fc, &mut sc.u0);
+                m.add_unbalance_and_body(fu, phi0, ay0, sc.u0.as_mut_slice());
+                m.add_unbalance_and_body(fu, phi1, ay1, sc.u1.as_mut_slice());
+                sc.u1 -= &sc.u0;
+                m.add_amb_loads(&excess, sc.u0.as_mut_slice());
+                m.add_gyroscopic_change(om, sc.s.as_slice(), sc.u0.as_mut_slice());
                 // Horner: Σ_k (εA)^k c_k with c_k = s/k! + ε B u0/(k+1)! + ε B Δu/(k+2)!
                 // (the series of Φ, Γ0, Γ1; ε ρ(A) ≤ 0.015 so 12 terms are exact to round-off).
                 let a = if on { &m.a_on } else { &m.a_off };
@@ -943,7 +1018,9 @@ impl RotorAmb {
             }
         }
         // Penetration check at the end and at mid-step.
-        let xb = Self::bearing_at(input, tc, sc.h, tb).map(|b| b.free);
+        let end = Self::bearing_at(input, tc, sc.h, tb);
+        sc.bearing_end = (tb.to_bits(), end);
+        let xb = end.map(|b| b.free);
         let xm = Self::bearing_at(input, tc, sc.h, 0.5 * (ta + tb)).map(|b| b.free);
         let c = m.law.clearance;
         for b in 0..2 {
@@ -991,7 +1068,11 @@ impl RotorAmb {
         let dt = tb - ta;
         let om0 = self.state.omega;
         let sc = &mut self.scratch;
-        let bearing = Self::bearing_at(input, tc, sc.h, tb);
+        let bearing = if sc.bearing_end.0 == tb.to_bits() {
+            sc.bearing_end.1
+        } else {
+            Self::bearing_at(input, tc, sc.h, tb)
+        };
         let mut dpred = Vector4::zeros();
         let mut vpred = Vector4::zeros();
         // The relative motion's sensitivity to F (force on the rotor): the rotor's own, plus the
@@ -1128,7 +1209,9 @@ impl RotorAmb {
         // s1 = pred + Γ1 Ψc F1
         sc.s.copy_from(&sc.pred);
         if f != Vector4::zeros() {
-            sc.s.gemv(1.0, &lv.g1c, &f, 1.0);
+            let k = lv.active;
+            let parts = [(lv.g1c.as_slice(), f.as_slice())];
+            mat_vec(&mut sc.s.as_mut_slice()[..k], m.n, &parts, true);
         }
         // Spin: trapezoidal torque.
         let tau0 = self.state.torque[0] + self.state.torque[1];
