@@ -180,31 +180,39 @@ for h in 1e-6 5e-7; do
     done
 done
 
-# --- 2c. the routes of issue 15 side by side, in this run and this binary: each FMU's earlier
-# update selected by its parameter, for the demo's paper-PID case and its passive case. Peak
-# from one recorded run, whole-process time to DROP_STOP and of a one-step run (the start-up:
-# unpacking, loading, instantiating, initialising three FMUs) by hyperfine.
-BEARING_DENSE=""
-if "$AAB" info "$BEARING" | grep -q 'solver.modalUpdate'; then
-    BEARING_DENSE="--set A.solver.modalUpdate=false --set B.solver.modalUpdate=false"
-fi
-ROTOR_OLD=""
-route_args() {  # route -> extra arguments after drop_args/drop_args_pred
+# --- 2c. the routes of issue 15 side by side, in this run: the FMUs of BENCH_BASELINE (the
+# commit before this round of issue 15: the bearing's dense update, the rotor's earlier update,
+# the export layer's binary search) built here in their own target dir, mixed with today's,
+# for the demo's paper-PID case and its passive case. Peak from one recorded run; whole-process
+# time to DROP_STOP and of a one-step run (the start-up: unpacking, loading, instantiating,
+# initialising three FMUs) by hyperfine.
+BASE_REV=${BENCH_BASELINE:-d8dae56}
+BASE_T=$TARGET/bench-baseline
+rm -rf "$W/base"
+git worktree add --detach "$W/base" "$BASE_REV" >/dev/null 2>&1
+(cd "$W/base" && CARGO_TARGET_DIR=$BASE_T cargo build --release --quiet -p active-auxiliary-bearing-fmu -p rotor-amb-fmu)
+for fmu in active-auxiliary-bearing:active_auxiliary_bearing:ActiveAuxiliaryBearing rotor-amb:rotor_amb:RotorAMB; do
+    IFS=: read -r crate lib id <<< "$fmu"
+    strip --strip-unneeded -o "$W/base_lib$lib.so" "$BASE_T/release/lib$lib.so"
+    "$BASE_T/release/$crate-pack" --pack "$W/base_lib$lib.so" "$W/base_$id.fmu"
+done
+git worktree remove --force "$W/base"
+git rev-parse --short "$BASE_REV" > "$R/baseline_rev.txt"
+route_fmus() {  # route -> ROTOR=... BEARING=... of that route
     case $1 in
-        gs) echo "$BEARING_DENSE $ROTOR_OLD" ;;
-        ij) echo "--set rotor.solver.contactStep=1e-5 $BEARING_DENSE $ROTOR_OLD" ;;
-        ijm) echo "--set rotor.solver.contactStep=1e-5 $ROTOR_OLD" ;;
-        ijmr) echo "--set rotor.solver.contactStep=1e-5" ;;
+        gs|ij) echo "$W/base_RotorAMB.fmu $W/base_ActiveAuxiliaryBearing.fmu" ;;
+        ijr) echo "$ROOT/target/fmu/RotorAMB.fmu $W/base_ActiveAuxiliaryBearing.fmu" ;;
+        ijrm) echo "$ROOT/target/fmu/RotorAMB.fmu $ROOT/target/fmu/ActiveAuxiliaryBearing.fmu" ;;
     esac
 }
 for pid in true false; do
     export DROP_PID=$pid
     "$AAB" simulate $(drop_args_pred) --stop-time $DROP_STOP --step 2.5e-7 --quiet --output "$W/route_${pid}_conv.csv" 2> /dev/null || true
-    for rh in gs:1e-6 ij:1e-5 ijm:1e-5 ijmr:1e-5 ijmr:5e-6; do
+    for rh in gs:1e-6 ij:1e-5 ijr:1e-5 ijrm:1e-5 ijrm:5e-6; do
         route=${rh%%:*}; h=${rh#*:}; key=${route}_$h
-        if [ $route = gs ]; then args="$(drop_args)"; else args="$(drop_args_pred)"; fi
-        args="$args $(route_args $route)"
-        [ "$h" = 5e-6 ] && args="$args --set rotor.solver.contactStep=5e-6"
+        read -r rf bf <<< "$(route_fmus $route)"
+        if [ $route = gs ]; then args="$(ROTOR=$rf BEARING=$bf drop_args)"
+        else args="$(ROTOR=$rf BEARING=$bf drop_args_pred) --set rotor.solver.contactStep=$h"; fi
         echo "$h" > "$R/route_${pid}_${key}_step.txt"
         "$AAB" simulate $args --stop-time $DROP_STOP --step $h --quiet --output "$W/route_${pid}_${key}.csv" 2> "$R/route_${pid}_${key}_log.txt" || true
         hf "route_${pid}_${key}" $RUNS "$AAB simulate $args --stop-time $DROP_STOP --step $h --quiet"
@@ -221,7 +229,7 @@ if command -v perf >/dev/null && perf record -o /dev/null true >/dev/null 2>&1; 
         "$TARGET/release/$crate-pack" --pack "$TARGET/release/lib$lib.so" "$W/sym_$id.fmu"
         mkdir -p "$W/sym/$id" && (cd "$W/sym/$id" && unzip -q -o "$W/sym_$id.fmu")
     done
-    args="$(ROTOR=$W/sym/RotorAMB BEARING=$W/sym/ActiveAuxiliaryBearing drop_args_pred) $(route_args ijmr)"
+    args="$(ROTOR=$W/sym/RotorAMB BEARING=$W/sym/ActiveAuxiliaryBearing drop_args_pred) --set rotor.solver.contactStep=1e-5"
     perf record -F 20000 -o "$W/perf.data" "$AAB" simulate $args --stop-time 0.3 --step 1e-5 --quiet 2>/dev/null >/dev/null || true
     perf report -i "$W/perf.data" --no-children --sort dso -g none --stdio 2>/dev/null | grep '%' > "$R/perf_dso.txt" || true
     perf report -i "$W/perf.data" --no-children --sort dso,symbol -g none --stdio 2>/dev/null | grep '%' | head -25 > "$R/perf_symbols.txt" || true
@@ -623,16 +631,18 @@ try:
 except ImportError:
     pass
 # 2c. the routes side by side
-ROUTES = [("gs_1e-6", "Gauss-Seidel, the contract's connections; dense bearing update; earlier rotor update"),
-          ("ij_1e-5", "interface-Jacobian coupling, contact substep = step; dense bearing update; earlier rotor update"),
-          ("ijm_1e-5", "the same with the bearing's modal update"),
-          ("ijmr_1e-5", "the same with the bearing's modal update and the rotor's route"),
-          ("ijmr_5e-6", "the same at 5 µs (1 % whatever the impact's phase on the grid)")]
+ROUTES = [("gs_1e-6", "Gauss-Seidel, the contract's connections; the baseline's FMUs"),
+          ("ij_1e-5", "interface-Jacobian coupling, contact substep = step; the baseline's FMUs"),
+          ("ijr_1e-5", "the same with today's rotor (its substep update) and the baseline's bearings"),
+          ("ijrm_1e-5", "the same with today's rotor and today's bearings (modal update)"),
+          ("ijrm_5e-6", "the same at 5 µs (1 % whatever the impact's phase on the grid)")]
 if os.path.exists(f"{R}/route_true_gs_1e-6.json"):
+    base_rev = open(f"{R}/baseline_rev.txt").read().strip() if os.path.exists(f"{R}/baseline_rev.txt") else "?"
     P("### The routes side by side")
     P("")
-    P("Each route in the same run and the same binaries, the earlier update of each FMU selected by")
-    P("its parameter (`solver.modalUpdate = false` for the bearings' dense [Φ Γ] update), for the")
+    P(f"Each route in the same run and with the same master, the baseline's FMUs (commit {base_rev}, before")
+    P("this round: the bearing's dense [Φ Γ] update, the rotor's earlier substep update, the export")
+    P("layer's lookups) built by this run from the repository's history and mixed with today's, for the")
     P("demo's paper-PID case and its passive case (`pid.enabled = false`). Deviation: of the peak")
     P("contact force from that case's converged value (interface-Jacobian coupling at 0.25 µs).")
     P("Real-time factor = simulated / wall time, one core: whole process (hyperfine median, min – max),")
@@ -923,6 +933,17 @@ P("  discretisations at start 5 %, the output sinks 3 %, the bearings' step pred
 P("  lever is the bearing's update in modal form (its bare arithmetic: `modal` above, about 2× below")
 P("  dense at 10 µs), then a larger bearing substep (H_SUB_MAX = 5 µs is the event grid); what the")
 P("  coupling cannot reach is 1 % at 20 µs (7 %: the impact lasts ~80 µs, four steps).")
+P("- Changed, issue 15, second round: (1) the export layer finds a variable by the slot its value")
+P("  reference has in the (dense) table before any search, and looks in the table before time and")
+P("  the Model Exchange ranges: Get/Set were ~15 % of the 10 µs drop (perf), ~5 % after. (2) Loading")
+P("  an FMU reads only the ELF tables it needs to tell whether the binary wants the host's libpython")
+P("  (the whole 1 MB library before: a tenth of the start-up). (3) Our FMUs store their library")
+P("  uncompressed, so no importer inflates ~1 MB per load (user time of the drop's start-up 25 → 14 ms;")
+P("  archives 0.39/0.45 → 0.88/1.01 MB). (4) The rotor's substep update (docs/rotor.md, 'The substep")
+P("  update'): one register-blocked [Φ Γ0 Γ1] kernel, the controller's states skipped with the AMBs")
+P("  off, loads by their few amplitudes through precomputed Γ·shape columns: 3.9 → 2.1 µs per 10 µs")
+P("  step in the coupled drop (instructions per step 44.9k → 26.1k), the drop's peak within 2.2e-13.")
+P("  (5) The bearing's modal update (docs/physics.md): see the routes table for what it buys.")
 P("")
 P("## Targets of issue 9")
 P("")
