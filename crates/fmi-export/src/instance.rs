@@ -312,6 +312,7 @@ impl<M: Model> Instance<M> {
         self.time = start_time;
         self.stop_time = stop_time;
         self.mode = Mode::InitializationMode;
+        self.model.parameters_changed();
         self.log(LogCategory::Events, "entered Initialization Mode");
         Ok(())
     }
@@ -547,8 +548,14 @@ impl<M: Model> Instance<M> {
             trial.tunable_changed()?;
             self.model = trial;
         } else {
+            let mut parameter = false;
             for (&vr, &x) in vrs.iter().zip(values) {
-                write(Self::variable(vr, access)?, &mut self.model, x);
+                let v = Self::variable(vr, access)?;
+                parameter |= v.causality == Causality::Parameter;
+                write(v, &mut self.model, x);
+            }
+            if parameter && self.mode == Mode::InitializationMode {
+                self.model.parameters_changed();
             }
         }
         Ok(())

@@ -102,6 +102,12 @@ pub trait Model:
     fn tunable_changed(&mut self) -> Result<(), ModelError> {
         Ok(())
     }
+    /// Parameters may have been set and outputs may be read next: called at
+    /// EnterInitializationMode (Sets before it come in Instantiated, where no Get is allowed) and
+    /// after every Set that writes a parameter in Initialization Mode. A model whose
+    /// Initialization-Mode outputs follow its parameters brings them up to date here, once per
+    /// batch of Sets rather than in every setter.
+    fn parameters_changed(&mut self) {}
     /// Whether the outputs follow the inputs at the same instant. The FMUs here compute their
     /// outputs from the state at the communication point, so an input set now changes no output
     /// before the next step: `false` declares outputs without dependencies on inputs

@@ -20,6 +20,11 @@ pub struct Rotor {
     output: RotorOutput,
     /// Model Exchange: whether the instance serves it, and its discrete modes.
     me: me::MeModes,
+    /// The engine is `RotorAmb::new(engine.params())` untouched (built in Initialization Mode
+    /// and not stepped since), so ExitInitializationMode need not build it again (~1.3 ms).
+    /// Not serialised: a restored state rebuilds.
+    #[serde(skip)]
+    fresh: bool,
 }
 
 impl Clone for Rotor {
@@ -30,6 +35,7 @@ impl Clone for Rotor {
             engine: self.engine.clone(),
             output: self.output,
             me: self.me,
+            fresh: self.fresh,
         }
     }
 
@@ -40,6 +46,7 @@ impl Clone for Rotor {
         self.engine.clone_from(&src.engine);
         self.output = src.output;
         self.me = src.me;
+        self.fresh = src.fresh;
     }
 }
 
@@ -55,6 +62,7 @@ impl Default for Rotor {
             engine,
             output,
             me: me::MeModes::Off,
+            fresh: true,
         }
     }
 }
@@ -130,11 +138,17 @@ fn model_error(e: RotorError) -> ModelError {
     }
 }
 
-/// See the bearing FMU: outputs in Initialization Mode follow the parameters set so far.
+/// Outputs in Initialization Mode follow the parameters set so far (as the bearing FMU's): the
+/// engine is rebuilt when they differ from its own. A combination the engine refuses keeps the
+/// last engine; ExitInitializationMode then reports the refusal.
 fn rebuild(m: &mut Rotor) {
+    if m.fresh && m.engine.params() == &m.params {
+        return;
+    }
     if let Ok(e) = RotorAmb::new(&m.params) {
         m.output = e.output();
         m.engine = e;
+        m.fresh = true;
     }
 }
 
@@ -168,10 +182,17 @@ impl Model for Rotor {
     }
 
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
-        self.engine = RotorAmb::new(&self.params).map_err(model_error)?;
-        self.output = self.engine.output();
+        if !(self.fresh && self.engine.params() == &self.params) {
+            self.engine = RotorAmb::new(&self.params).map_err(model_error)?;
+            self.output = self.engine.output();
+        }
+        self.fresh = false;
         self.me = me::MeModes::Off;
         Ok(())
+    }
+
+    fn parameters_changed(&mut self) {
+        rebuild(self);
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
@@ -244,10 +265,7 @@ macro_rules! param {
             Some(spec.min),
             Some(spec.max),
             |m: &Rotor| m.params.$field,
-            |m: &mut Rotor, v: f64| {
-                m.params.$field = v;
-                rebuild(m);
-            },
+            |m: &mut Rotor, v: f64| m.params.$field = v,
         )
     }};
 }
@@ -533,6 +551,54 @@ mod model_description_tests {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Outputs in Initialization Mode follow the parameters however they were set (before
+    /// EnterInitializationMode or in it), although the setters only write the field and the
+    /// engine is built once per batch (`parameters_changed`) and not again at
+    /// ExitInitializationMode: every Get and the first step equal those of an engine built
+    /// from scratch for the same parameters.
+    #[test]
+    fn initialization_outputs_follow_parameters_set_in_either_mode() {
+        use aab_fmi_export::{instantiation_token, Instance};
+        const CLEARANCE: u32 = 43;
+        const ECCENTRICITY_A: u32 = 35;
+        const ROTOR_A_Y: u32 = 14;
+        let scratch = |clearance: f64| {
+            RotorAmb::new(&RotorParams {
+                clearance,
+                ..RotorParams::default()
+            })
+            .unwrap()
+        };
+        let Ok(mut inst) =
+            Instance::<Rotor>::new("r", &instantiation_token::<Rotor>(), false, None)
+        else {
+            panic!("instantiation refused");
+        };
+        inst.set_float64(&[CLEARANCE], &[0.6e-3]).unwrap();
+        inst.enter_initialization_mode(None, 0.0, None).unwrap();
+        let mut got = [0.0; 2];
+        inst.get_float64(&[ECCENTRICITY_A, ROTOR_A_Y], &mut got)
+            .unwrap();
+        let want = scratch(0.6e-3).output();
+        assert_eq!(got, [want.eccentricity[0], want.rotor_displacement[0][1]]);
+        inst.set_float64(&[CLEARANCE], &[0.7e-3]).unwrap();
+        inst.get_float64(&[ECCENTRICITY_A, ROTOR_A_Y], &mut got)
+            .unwrap();
+        let want = scratch(0.7e-3).output();
+        assert_eq!(got, [want.eccentricity[0], want.rotor_displacement[0][1]]);
+        // Not vacuous: the clearance shows in the outputs read.
+        assert_ne!(
+            want.eccentricity[0],
+            scratch(0.6e-3).output().eccentricity[0]
+        );
+        inst.exit_initialization_mode().unwrap();
+        let mut e = scratch(0.7e-3);
+        e.step(&RotorInput::default(), 0.0, 1e-5).unwrap();
+        inst.do_step(0.0, 1e-5).unwrap();
+        inst.get_float64(&[ROTOR_A_Y], &mut got[..1]).unwrap();
+        assert_eq!(got[0], e.output().rotor_displacement[0][1]);
+    }
 
     /// `clone_from` (the in-place FMU state save) into a model with another history gives
     /// the same future as a fresh clone, in contact too.
