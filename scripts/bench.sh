@@ -549,15 +549,6 @@ if rows:
         w = window_rtf(p, b)
         P(f"| {n} | {b*1e6:g} µs | {r[0]:.3g} ({r[1]:.3g} – {r[2]:.3g}) | {f'{w:.3g}' if w else '–'} |")
     P("")
-# The headline: the best coupling's 1 %-accurate step (a check reads this line's wording).
-cands = [(b, r, name) for b, r, name in [(cbest, crtf, "interface-Jacobian coupling and the contact substep as long as the step"), (pbest, prtf, "interface-Jacobian coupling"), (best, rtf, "Gauss-Seidel")] if b is not None and r is not None]
-if cands:
-    b, r, name = max(cands, key=lambda c: c[1][0])
-    gs = f"; Gauss-Seidel with today's connections: {best*1e6:g} µs, real-time factor {rtf[0]:.3g} ({rtf[1]:.3g} – {rtf[2]:.3g})" if best is not None and name != "Gauss-Seidel" else ""
-    P(f"1 %-accurate step: {b*1e6:g} µs; real-time factor {r[0]:.3g} ({r[1]:.3g} – {r[2]:.3g}) (simulated s per wall s, one core, whole process), with the {name}{gs}.")
-    targets.append(("rotor drop faster than real time at the 1 %-accurate step, whole process", r[0] >= 1,
-                    f"RTF {r[0]:.3g} at {b*1e6:g} µs ({name})"))
-P("")
 # What bounds the 1 %-step from below: the peak is read at communication points only, and the
 # impact lasts ~75 µs. The converged run (0.25 µs) sampled on coarser grids gives the error of
 # the sampling alone, whatever the coupling.
@@ -675,6 +666,22 @@ if os.path.exists(f"{R}/route_true_gs_1e-6.json"):
                         ", ".join(f"{'PID' if p == 'true' else 'passive'}: stepping RTF {route_rtf[(p, key)][1]:.3g}, "
                                   f"whole process {DROP_STOP/route_rtf[(p, key)][0][0]:.3g}, deviation {route_rtf[(p, key)][2]*100:.2f} %"
                                   for p in ("true", "false") if (p, key) in route_rtf) + f" ({dict(ROUTES)[key]}, {h*1e6:g} µs)"))
+P("")
+# The headline: the best coupling's 1 %-accurate step (a check reads this line's wording), its
+# whole-process real-time factor, and the stepping one from the routes table.
+cands = [(b, r, name) for b, r, name in [(cbest, crtf, "interface-Jacobian coupling and the contact substep as long as the step"), (pbest, prtf, "interface-Jacobian coupling"), (best, rtf, "Gauss-Seidel")] if b is not None and r is not None]
+if cands:
+    b, r, name = max(cands, key=lambda c: c[1][0])
+    gs = f"; Gauss-Seidel with today's connections: {best*1e6:g} µs, real-time factor {rtf[0]:.3g} ({rtf[1]:.3g} – {rtf[2]:.3g})" if best is not None and name != "Gauss-Seidel" else ""
+    stepping = ""
+    rr = globals().get("route_rtf", {})
+    if ("true", f"ijrm_{b:g}") in rr or ("true", "ijrm_1e-5") in rr:
+        k = ("true", "ijrm_1e-5") if abs(b - 1e-5) < 1e-12 else ("true", "ijrm_5e-6")
+        if k in rr:
+            stepping = f", {rr[k][1]:.3g} for the stepping alone (start-up excluded)"
+    P(f"1 %-accurate step: {b*1e6:g} µs; real-time factor {r[0]:.3g} ({r[1]:.3g} – {r[2]:.3g}) (simulated s per wall s, one core, whole process){stepping}, with the {name}{gs}.")
+    targets.append(("rotor drop faster than real time at the 1 %-accurate step, whole process", r[0] >= 1,
+                    f"RTF {r[0]:.3g} at {b*1e6:g} µs ({name})"))
 P("")
 if os.path.exists(f"{R}/perf_dso.txt") and os.path.getsize(f"{R}/perf_dso.txt") > 0:
     P("### Where the time goes")
