@@ -14,6 +14,7 @@ pub mod error;
 pub mod frf;
 pub mod law;
 pub mod line;
+pub mod modal;
 pub mod model;
 pub mod ode;
 pub mod params;
