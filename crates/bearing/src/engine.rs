@@ -25,9 +25,11 @@
 //! H_SUB_MAX: there is no largest step.
 
 use crate::error::BearingError;
+use crate::modal::ModalStep;
+use crate::modal_axis::ModalMode;
 use crate::model::{AxisModel, Regime, N_INPUTS};
 use crate::params::BearingParams;
-use crate::prediction::PredictionCache;
+use crate::prediction::{AxisCoords, PredictionCache};
 use crate::zoh::Discrete;
 use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
 use serde::{Deserialize, Serialize};
@@ -95,6 +97,19 @@ struct Slot {
     /// clones (the FMI layer clones the model at every step and every FMU state), so a clone
     /// costs one reference count, not the matrices.
     disc: Arc<[OnceLock<Box<Discrete>>]>,
+    /// The modal steps of the modes that have a modal form, indexed like `disc`.
+    modal: Arc<[OnceLock<Box<ModalStep>>]>,
+}
+
+/// The modal form of each regime by [`Regime::index`] (None: the dense update), built on first
+/// use and shared by clones.
+type ModeCache = Arc<[OnceLock<Option<Box<ModalMode>>>]>;
+
+/// The modal form of `mode`, built on first use.
+fn modal_mode<'a>(modes: &'a ModeCache, model: &AxisModel, mode: Regime) -> Option<&'a ModalMode> {
+    modes[mode.index()]
+        .get_or_init(|| ModalMode::new(model, mode).map(Box::new))
+        .as_deref()
 }
 
 #[derive(Clone, Debug, Default)]
@@ -120,6 +135,9 @@ impl Cache {
             h_bits: bits,
             levels,
             disc: (0..Regime::COUNT * (levels + 1))
+                .map(|_| OnceLock::new())
+                .collect(),
+            modal: (0..Regime::COUNT * (levels + 1))
                 .map(|_| OnceLock::new())
                 .collect(),
         };
@@ -157,11 +175,32 @@ fn disc<'a>(
     })
 }
 
+/// The modal step of `mode` (whose modal form is `mm`) at substep `hs / 2^level`, built on
+/// first use: no matrix exponential, only the blocks' small ones.
+fn modal_step<'a>(
+    cache: &'a Cache,
+    mm: &ModalMode,
+    slot: usize,
+    mode: Regime,
+    level: usize,
+    hs: f64,
+) -> &'a ModalStep {
+    let idx = mode.index() * (cache.slots[slot].levels + 1) + level;
+    cache.slots[slot].modal[idx].get_or_init(|| {
+        let dt = hs / (1u64 << level) as f64;
+        Box::new(mm.basis.step(dt))
+    })
+}
+
 /// Serialised form: everything that defines the future, nothing derived.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 struct Snapshot {
     params: BearingParams,
+    /// ξ of each axis (built from z where that is the running state).
     state: [Vec<f64>; 2],
+    /// z of each axis where it is the running state: restored as is, so that a restored
+    /// state's future is bit-identical (ξ → z would differ by round-off).
+    modal: [Option<Vec<f64>>; 2],
     cavity: [Vec<f64>; 2],
     mode: [Regime; 2],
     hysteresis_voltage: [[f64; 2]; 2],
@@ -189,7 +228,19 @@ pub struct ActiveAuxiliaryBearing {
     pub(crate) params: BearingParams,
     /// Immutable after `new`; shared by clones.
     pub(crate) model: Arc<AxisModel>,
+    /// Scaled physical state ξ of each axis: the running state where `modal[axis]` is
+    /// false, else stale (read ξ with [`ActiveAuxiliaryBearing::xi`]).
     pub(crate) state: [Vec<f64>; 2],
+    /// Modal coordinates z of each axis in the basis of its mode: the running state where
+    /// `modal[axis]` (the mode has a modal form and the dense update is not forced).
+    z: [Vec<f64>; 2],
+    modal: [bool; 2],
+    /// ξ of a modal axis, built from z on first read after a step.
+    xi_cache: [OnceLock<Vec<f64>>; 2],
+    /// The modal form of each mode, shared by clones.
+    modes: ModeCache,
+    /// Every mode takes the dense update (a comparison path, not serialised).
+    dense_only: bool,
     /// Vapour cavity volume at each line node [m³], line L's nodes then line R's, per axis
     /// (all zero while no node has reached the vapour pressure).
     pub(crate) cavity: [Vec<f64>; 2],
@@ -207,6 +258,7 @@ pub struct ActiveAuxiliaryBearing {
     scratch: Vec<f64>,
     scratch2: Vec<f64>,
     backup: [Vec<f64>; 2],
+    backup_z: [Vec<f64>; 2],
 }
 
 impl Clone for ActiveAuxiliaryBearing {
@@ -215,6 +267,11 @@ impl Clone for ActiveAuxiliaryBearing {
             params: self.params.clone(),
             model: Arc::clone(&self.model),
             state: self.state.clone(),
+            z: self.z.clone(),
+            modal: self.modal,
+            xi_cache: self.xi_cache.clone(),
+            modes: Arc::clone(&self.modes),
+            dense_only: self.dense_only,
             cavity: self.cavity.clone(),
             mode: self.mode,
             hysteresis_voltage: self.hysteresis_voltage,
@@ -225,6 +282,7 @@ impl Clone for ActiveAuxiliaryBearing {
             scratch: self.scratch.clone(),
             scratch2: self.scratch2.clone(),
             backup: self.backup.clone(),
+            backup_z: self.backup_z.clone(),
         }
     }
 
@@ -239,12 +297,22 @@ impl Clone for ActiveAuxiliaryBearing {
         if !Arc::ptr_eq(&self.model, &src.model) {
             self.model = Arc::clone(&src.model);
             self.cache.clone_from(&src.cache);
+            self.modes = Arc::clone(&src.modes);
         }
         for axis in 0..2 {
-            self.state[axis].clone_from(&src.state[axis]);
+            // Only the running representation is copied; the other one is stale or derived.
+            if src.modal[axis] {
+                self.z[axis].clone_from(&src.z[axis]);
+            } else {
+                self.state[axis].clone_from(&src.state[axis]);
+            }
+            self.xi_cache[axis].take();
             self.cavity[axis].clone_from(&src.cavity[axis]);
             self.backup[axis].resize(src.backup[axis].len(), 0.0);
+            self.backup_z[axis].resize(src.backup_z[axis].len(), 0.0);
         }
+        self.modal = src.modal;
+        self.dense_only = src.dense_only;
         self.mode = src.mode;
         self.hysteresis_voltage = src.hysteresis_voltage;
         self.last_substep = src.last_substep;
@@ -257,9 +325,12 @@ impl Clone for ActiveAuxiliaryBearing {
 
 impl From<ActiveAuxiliaryBearing> for Snapshot {
     fn from(b: ActiveAuxiliaryBearing) -> Self {
+        let state = [b.xi(0).to_vec(), b.xi(1).to_vec()];
+        let modal = [0, 1].map(|axis| b.modal[axis].then(|| b.z[axis].clone()));
         Snapshot {
             params: b.params,
-            state: b.state,
+            state,
+            modal,
             cavity: b.cavity,
             mode: b.mode,
             hysteresis_voltage: b.hysteresis_voltage,
@@ -274,6 +345,12 @@ impl TryFrom<Snapshot> for ActiveAuxiliaryBearing {
     fn try_from(s: Snapshot) -> Result<Self, BearingError> {
         let mut b = ActiveAuxiliaryBearing::new(&s.params)?;
         b.state = s.state;
+        for (axis, z) in s.modal.into_iter().enumerate() {
+            if let Some(z) = z {
+                b.z[axis] = z;
+                b.modal[axis] = true;
+            }
+        }
         b.cavity = s.cavity;
         b.mode = s.mode;
         b.hysteresis_voltage = s.hysteresis_voltage;
@@ -318,6 +395,11 @@ impl ActiveAuxiliaryBearing {
             params: params.clone(),
             model,
             state: [vec![0.0; n], vec![0.0; n]],
+            z: [vec![0.0; n], vec![0.0; n]],
+            modal: [false; 2],
+            xi_cache: Default::default(),
+            modes: (0..Regime::COUNT).map(|_| OnceLock::new()).collect(),
+            dense_only: false,
             cavity: [vec![0.0; nodes], vec![0.0; nodes]],
             mode: [Regime::default(); 2],
             hysteresis_voltage: [[vb; 2]; 2],
@@ -328,6 +410,7 @@ impl ActiveAuxiliaryBearing {
             scratch: vec![0.0; n],
             scratch2: vec![0.0; n],
             backup: [vec![0.0; n], vec![0.0; n]],
+            backup_z: [vec![0.0; n], vec![0.0; n]],
         })
     }
 
@@ -342,10 +425,27 @@ impl ActiveAuxiliaryBearing {
         let r = self.params.piezo.hysteresis_width;
         for axis in 0..2 {
             let name = ["x", "y"][axis];
-            if self.state[axis].len() != l.n {
+            let m = self.mode[axis];
+            if !(-1..=1).contains(&m.sat) || !(-1..=1).contains(&m.stop) {
+                return Err(BearingError::InvalidState(format!(
+                    "mode of axis {name} out of range: saturation {}, end stop {} (each -1, 0 or 1)",
+                    m.sat, m.stop
+                )));
+            }
+            if self.modal[axis] && modal_mode(&self.modes, &self.model, m).is_none() {
+                return Err(BearingError::InvalidState(format!(
+                    "modal coordinates of axis {name} in a mode without a modal form"
+                )));
+            }
+            let running = if self.modal[axis] {
+                &self.z[axis]
+            } else {
+                &self.state[axis]
+            };
+            if running.len() != l.n || self.state[axis].len() != l.n {
                 return Err(BearingError::InvalidState(format!(
                     "state of axis {name} has {} entries, the model {}",
-                    self.state[axis].len(),
+                    running.len().min(self.state[axis].len()),
                     l.n
                 )));
             }
@@ -356,18 +456,12 @@ impl ActiveAuxiliaryBearing {
                     2 * l.nn
                 )));
             }
-            check_finite("state", &self.state[axis])?;
+            check_finite("state", running)?;
+            check_finite("state", self.xi(axis))?;
             check_finite("cavity", &self.cavity[axis])?;
             if let Some(v) = self.cavity[axis].iter().find(|&&v| v < 0.0) {
                 return Err(BearingError::InvalidState(format!(
                     "negative cavity volume {v:e} m³ on axis {name}"
-                )));
-            }
-            let m = self.mode[axis];
-            if !(-1..=1).contains(&m.sat) || !(-1..=1).contains(&m.stop) {
-                return Err(BearingError::InvalidState(format!(
-                    "mode of axis {name} out of range: saturation {}, end stop {} (each -1, 0 or 1)",
-                    m.sat, m.stop
                 )));
             }
             // The play operator's output stays within r of a voltage in [0, v_max].
@@ -411,12 +505,78 @@ impl ActiveAuxiliaryBearing {
     /// Scaled state vector ξ of axis 0 (x) or 1 (y), see [`crate::model`] for the layout and
     /// [`AxisModel::ph`] for physical values.
     pub fn axis_state(&self, axis: usize) -> Result<&[f64], BearingError> {
-        Ok(&self.state[axis_index(axis)?])
+        Ok(self.xi(axis_index(axis)?))
+    }
+
+    /// Scaled state ξ of `axis` (0 or 1): the running state, or built from the modal
+    /// coordinates on first read after a step.
+    pub(crate) fn xi(&self, axis: usize) -> &[f64] {
+        if !self.modal[axis] {
+            return &self.state[axis];
+        }
+        self.xi_cache[axis].get_or_init(|| {
+            let mut x = vec![0.0; self.model.layout.n];
+            if let Some(mm) = modal_mode(&self.modes, &self.model, self.mode[axis]) {
+                mm.basis.to_state(&self.z[axis], &mut x);
+            }
+            x
+        })
+    }
+
+    /// Make ξ the running state of `axis` (from z where that is it).
+    pub(crate) fn make_physical(&mut self, axis: usize) {
+        if self.modal[axis] {
+            if let Some(mm) = modal_mode(&self.modes, &self.model, self.mode[axis]) {
+                mm.basis.to_state(&self.z[axis], &mut self.state[axis]);
+            }
+            self.modal[axis] = false;
+        }
+        self.xi_cache[axis].take();
+    }
+
+    /// Make z the running state of `axis` where its mode has a modal form (and the dense
+    /// update is not forced): z = V⁻¹ ξ, one n×n product.
+    fn enter_modal(&mut self, axis: usize) {
+        if self.modal[axis] || self.dense_only {
+            return;
+        }
+        if let Some(mm) = modal_mode(&self.modes, &self.model, self.mode[axis]) {
+            mm.basis.to_modal(&self.state[axis], &mut self.z[axis]);
+            self.modal[axis] = true;
+            self.xi_cache[axis].take();
+        }
+    }
+
+    /// Switch `axis` to `next`, mapping its running state into the new mode's basis (or to ξ
+    /// where the new mode has no modal form).
+    fn set_mode(&mut self, axis: usize, next: Regime) {
+        if next != self.mode[axis] {
+            self.make_physical(axis);
+            self.mode[axis] = next;
+            self.enter_modal(axis);
+        }
+    }
+
+    /// Take the dense [Φ Γ] update in every mode (`true`), or the modal one where a mode has
+    /// it (`false`, the default). The dense path is the reference the modal one is tested
+    /// against (the same physics to round-off); it is not part of the serialised state.
+    pub fn use_dense_update(&mut self, dense: bool) {
+        self.dense_only = dense;
+        if dense {
+            for axis in 0..2 {
+                self.make_physical(axis);
+            }
+        }
+    }
+
+    /// Whether each axis runs in modal coordinates now.
+    pub fn modal_axes(&self) -> [bool; 2] {
+        self.modal
     }
 
     /// Physical state vector of axis 0 (x) or 1 (y) (layout in [`crate::model`]).
     pub fn axis_state_physical(&self, axis: usize) -> Result<Vec<f64>, BearingError> {
-        let x = &self.state[axis_index(axis)?];
+        let x = self.xi(axis_index(axis)?);
         Ok((0..x.len()).map(|i| self.model.ph(x, i)).collect())
     }
 
@@ -438,6 +598,7 @@ impl ActiveAuxiliaryBearing {
                 value: v,
             });
         }
+        self.make_physical(axis);
         for (i, s) in self.state[axis].iter_mut().enumerate() {
             *s = x[i] * self.model.scale[i];
         }
@@ -454,15 +615,31 @@ impl ActiveAuxiliaryBearing {
     /// Smallest absolute line pressure over all nodes of both axes [Pa] (cavitation monitor).
     pub fn min_abs_pressure(&self) -> f64 {
         self.model
-            .min_abs_pressure(&self.state[0])
-            .min(self.model.min_abs_pressure(&self.state[1]))
+            .min_abs_pressure(self.xi(0))
+            .min(self.model.min_abs_pressure(self.xi(1)))
+    }
+
+    /// Whether a line node's absolute pressure may be at or below `p` [Pa]: exact for an axis
+    /// in physical coordinates, a conservative bound from ‖z‖ (no false "no") for a modal
+    /// one; [`ActiveAuxiliaryBearing::min_abs_pressure`] then says where exactly.
+    pub fn pressure_may_reach(&self, p: f64) -> bool {
+        let p0 = self.model.static_pressure();
+        (0..2).any(|axis| {
+            if self.modal[axis] {
+                modal_mode(&self.modes, &self.model, self.mode[axis]).map_or(true, |mm| {
+                    p0 + mm.pressure_deviation_bound(&self.z[axis]) <= p
+                })
+            } else {
+                self.model.min_abs_pressure(&self.state[axis]) <= p
+            }
+        })
     }
 
     /// Total contact forces plug/bearing [xNeg, xPos, yNeg, yPos] [N] (0 when lifted off).
     pub fn plug_contact_forces(&self) -> [f64; 4] {
         let mut out = [0.0; 4];
         for axis in 0..2 {
-            let f = self.model.contact_forces(&self.state[axis]);
+            let f = self.model.contact_forces(self.xi(axis));
             out[2 * axis] = f[0].max(0.0);
             out[2 * axis + 1] = f[1].max(0.0);
         }
@@ -471,7 +648,7 @@ impl ActiveAuxiliaryBearing {
 
     /// Energy of the deviation state (both axes) [J], see [`AxisModel::energy`].
     pub fn energy(&self) -> f64 {
-        self.model.energy(&self.state[0]) + self.model.energy(&self.state[1])
+        self.model.energy(self.xi(0)) + self.model.energy(self.xi(1))
     }
 
     /// Outputs at the current time.
@@ -479,12 +656,30 @@ impl ActiveAuxiliaryBearing {
         let l = &self.model.layout;
         let mut o = BearingOutput::default();
         for axis in 0..2 {
-            let x = &self.state[axis];
             let m = &self.model;
-            o.displacement[axis] = m.ph(x, l.xb);
-            o.velocity[axis] = m.ph(x, l.xb + 1);
-            o.actuator_displacement[2 * axis] = m.ph(x, 0);
-            o.actuator_displacement[2 * axis + 1] = m.ph(x, l.xar);
+            let mm = if self.modal[axis] {
+                modal_mode(&self.modes, m, self.mode[axis])
+            } else {
+                None
+            };
+            let coords = match mm {
+                Some(mm) => {
+                    let [xb, vb, xal, xar] = mm.outputs(&self.z[axis]);
+                    o.displacement[axis] = xb;
+                    o.velocity[axis] = vb;
+                    o.actuator_displacement[2 * axis] = xal;
+                    o.actuator_displacement[2 * axis + 1] = xar;
+                    AxisCoords::Modal(&self.z[axis], &mm.basis)
+                }
+                None => {
+                    let x = &self.state[axis];
+                    o.displacement[axis] = m.ph(x, l.xb);
+                    o.velocity[axis] = m.ph(x, l.xb + 1);
+                    o.actuator_displacement[2 * axis] = m.ph(x, 0);
+                    o.actuator_displacement[2 * axis + 1] = m.ph(x, l.xar);
+                    AxisCoords::Physical(x)
+                }
+            };
             let u = self.control_signal(axis);
             o.control_force[axis] = u;
             [o.voltage[2 * axis], o.voltage[2 * axis + 1]] = self.stack_voltages(u);
@@ -492,7 +687,7 @@ impl ActiveAuxiliaryBearing {
                 self.steps.disturbance[2 * axis],
                 self.steps.disturbance[2 * axis + 1],
             ];
-            match self.prediction.predict(m, self.mode[axis], x, dist) {
+            match self.prediction.predict(m, self.mode[axis], coords, dist) {
                 Some(p) => {
                     o.predicted_displacement[axis] = p.displacement;
                     o.predicted_velocity[axis] = p.velocity;
@@ -558,8 +753,26 @@ impl ActiveAuxiliaryBearing {
         let n_sub = snap_count(h / H_SUB_MAX).ceil().max(1.0);
         let n_sub_i = n_sub as u64;
         let hs = canonical_step(h / n_sub);
+        let saved_modal = self.modal;
         for axis in 0..2 {
-            self.backup[axis].copy_from_slice(&self.state[axis]);
+            if self.modal[axis] {
+                self.backup_z[axis].copy_from_slice(&self.z[axis]);
+            } else {
+                self.backup[axis].copy_from_slice(&self.state[axis]);
+            }
+        }
+        // A step below the ladder moves ξ by less than the round-off of reading it from z
+        // (cond(V) ε of the state): it takes the dense update, which resolves it per component.
+        let below_ladder = h < H_LADDER_MIN;
+        let dense_only = self.dense_only;
+        self.dense_only |= below_ladder;
+        for axis in 0..2 {
+            if self.dense_only {
+                self.make_physical(axis);
+            } else {
+                self.enter_modal(axis);
+            }
+            self.xi_cache[axis].take();
         }
         let saved_modes = self.mode;
         let saved_hyst = self.hysteresis_voltage;
@@ -580,7 +793,6 @@ impl ActiveAuxiliaryBearing {
         // a step of other digits gets discretisations of its own once it repeats (or on the
         // first step: a fixed-step master's first step is its typical one).
         let repeated = hs.to_bits() == self.last_substep.to_bits() || self.last_substep == 0.0;
-        let below_ladder = h < H_LADDER_MIN;
         if below_ladder || (ticks.count_ones() > 4 && repeated) {
             let slot = self.cache.slot_for(hs, EVENT_LEVELS, self.last_substep);
             for _ in 0..n_sub_i {
@@ -607,15 +819,22 @@ impl ActiveAuxiliaryBearing {
             disturbance: input.actuator_disturbance,
         };
         for axis in 0..2 {
-            if let Some((i, &v)) = self.state[axis]
-                .iter()
-                .enumerate()
-                .find(|(_, v)| !v.is_finite())
-            {
+            let running = if self.modal[axis] {
+                &self.z[axis]
+            } else {
+                &self.state[axis]
+            };
+            if let Some((i, &v)) = running.iter().enumerate().find(|(_, v)| !v.is_finite()) {
                 for ax in 0..2 {
-                    let (s, b) = (&mut self.state[ax], &self.backup[ax]);
-                    s.copy_from_slice(b);
+                    if saved_modal[ax] {
+                        self.z[ax].copy_from_slice(&self.backup_z[ax]);
+                    } else {
+                        self.state[ax].copy_from_slice(&self.backup[ax]);
+                    }
+                    self.xi_cache[ax].take();
                 }
+                self.modal = saved_modal;
+                self.dense_only = dense_only;
                 self.mode = saved_modes;
                 self.hysteresis_voltage = saved_hyst;
                 self.steps = steps_before;
@@ -630,16 +849,21 @@ impl ActiveAuxiliaryBearing {
                 });
             }
         }
+        self.dense_only = dense_only;
         self.update_prediction_horizon();
         Ok(())
     }
 
     /// PID control signal u_c of `axis` (eq. (18)) [N]; 0 with the PID disabled.
     pub(crate) fn control_signal(&self, axis: usize) -> f64 {
-        if self.params.pid.enabled {
-            self.model.u_c(&self.state[axis], self.mode[axis])
-        } else {
-            0.0
+        if !self.params.pid.enabled {
+            return 0.0;
+        }
+        let mode = self.mode[axis];
+        match self.modal[axis] {
+            true => modal_mode(&self.modes, &self.model, mode)
+                .map_or(0.0, |mm| mm.u_c(&self.model, &self.z[axis], mode)),
+            false => self.model.u_c(&self.state[axis], mode),
         }
     }
 
@@ -667,13 +891,17 @@ impl ActiveAuxiliaryBearing {
         out
     }
 
-    /// Matrix exponentials built so far in this engine's cache (a cost diagnostic: each is
-    /// ~0.3 ms; a fixed-step run builds a handful and then none).
+    /// Discretisations built so far in this engine's cache (a cost diagnostic: a dense one is
+    /// a matrix exponential, ~0.3 ms, a modal one the blocks' small exponentials, ~20 µs; a
+    /// fixed-step run builds a handful and then none).
     pub fn discretisations_built(&self) -> usize {
         self.cache
             .slots
             .iter()
-            .map(|s| s.disc.iter().filter(|d| d.get().is_some()).count())
+            .map(|s| {
+                s.disc.iter().filter(|d| d.get().is_some()).count()
+                    + s.modal.iter().filter(|d| d.get().is_some()).count()
+            })
             .sum()
     }
 
@@ -694,6 +922,10 @@ impl ActiveAuxiliaryBearing {
     /// negative has collapsed, and its excess compresses the liquid, p = p_v − V/C. The mode is
     /// re-derived, since the end pressures carry the plug contact.
     fn cavitate(&mut self, axis: usize) {
+        if self.modal[axis] {
+            self.cavitate_modal(axis);
+            return;
+        }
         let m = &self.model;
         let l = &m.layout;
         let p0 = m.static_pressure();
@@ -722,7 +954,54 @@ impl ActiveAuxiliaryBearing {
             }
         }
         if changed {
-            self.mode[axis] = m.regime_for(&self.state[axis], self.mode[axis]);
+            let next = m.regime_for(&self.state[axis], self.mode[axis]);
+            self.set_mode(axis, next);
+        }
+    }
+
+    /// [`Self::cavitate`] of an axis in modal coordinates. With no cavity open, a bound from
+    /// ‖z‖ rules out most substeps at the cost of one norm; otherwise each node's pressure is
+    /// its row of V times z, and a node held at p_v changes z by the change of its ξ times
+    /// its column of V⁻¹ (which leaves the other nodes' ξ as they were, V V⁻¹ = I).
+    fn cavitate_modal(&mut self, axis: usize) {
+        let m = &self.model;
+        let Some(mm) = modal_mode(&self.modes, m, self.mode[axis]) else {
+            return;
+        };
+        let p0 = m.static_pressure();
+        let p_v = VAPOUR_PRESSURE;
+        let cav = &mut self.cavity[axis];
+        if p0 + mm.pressure_deviation_bound(&self.z[axis]) > p_v && cav.iter().all(|&v| v <= 0.0) {
+            return;
+        }
+        let l = &m.layout;
+        let z = &mut self.z[axis];
+        let mut changed = false;
+        for (node, &(i, per)) in mm.nodes().iter().enumerate() {
+            let v = &mut cav[node];
+            let xi = crate::modal::dot(mm.basis.v_row(i), z);
+            let p = p0 + xi * per;
+            if *v > 0.0 || p < p_v {
+                let c = m.line.node_c[node % l.nn];
+                let v_new = *v + c * (p_v - p);
+                let p_new = if v_new > 0.0 {
+                    *v = v_new;
+                    p_v
+                } else {
+                    *v = 0.0;
+                    p_v - v_new / c
+                };
+                let delta = (p_new - p0) * m.scale[i] - xi;
+                for (zk, &wk) in z.iter_mut().zip(mm.basis.w_col(i)) {
+                    *zk += delta * wk;
+                }
+                changed = true;
+            }
+        }
+        if changed {
+            self.xi_cache[axis].take();
+            let next = m.regime_of(&mm.switching(m, &self.z[axis]), self.mode[axis]);
+            self.set_mode(axis, next);
         }
     }
 
@@ -742,7 +1021,8 @@ impl ActiveAuxiliaryBearing {
                 u[2] += corr[1];
             }
         }
-        if ticks == 1 << levels && self.mode[0] == self.mode[1] {
+        if ticks == 1 << levels && self.mode[0] == self.mode[1] && !self.modal[0] && !self.modal[1]
+        {
             // Fast path: both axes in the same mode share Φ; try the full substep.
             let mode = self.mode[0];
             let d = disc(&self.cache, &self.model, slot, mode, 0, hs);
@@ -802,20 +1082,41 @@ impl ActiveAuxiliaryBearing {
             }
             let piece = 1u64 << (levels - level);
             let mode = self.mode[axis];
-            let d = disc(&self.cache, &self.model, slot, mode, level, hs);
-            {
-                d.apply(&self.state[axis], u, &mut self.scratch);
-            }
-            let next = self.model.regime_for(&self.scratch, mode);
+            let modal = if self.modal[axis] {
+                modal_mode(&self.modes, &self.model, mode)
+            } else {
+                None
+            };
+            let next = match modal {
+                Some(mm) => {
+                    let st = modal_step(&self.cache, mm, slot, mode, level, hs);
+                    st.apply(&self.z[axis], u, &mut self.scratch2);
+                    self.model
+                        .regime_of(&mm.switching(&self.model, &self.scratch2), mode)
+                }
+                None => {
+                    let d = disc(&self.cache, &self.model, slot, mode, level, hs);
+                    d.apply(&self.state[axis], u, &mut self.scratch);
+                    self.model.regime_for(&self.scratch, mode)
+                }
+            };
+            let modal = modal.is_some();
+            let accept = |this: &mut Self| {
+                if modal {
+                    std::mem::swap(&mut this.z[axis], &mut this.scratch2);
+                } else {
+                    std::mem::swap(&mut this.state[axis], &mut this.scratch);
+                }
+            };
             if next == mode {
-                std::mem::swap(&mut self.state[axis], &mut self.scratch);
+                accept(self);
                 remaining -= piece;
             } else if level < EVENT_LEVELS.min(levels) {
                 min_level = level + 1;
             } else {
-                std::mem::swap(&mut self.state[axis], &mut self.scratch);
+                accept(self);
                 remaining -= piece;
-                self.mode[axis] = next;
+                self.set_mode(axis, next);
                 min_level = 0;
             }
         }
@@ -825,6 +1126,18 @@ impl ActiveAuxiliaryBearing {
 #[cfg(test)]
 mod validate_state_tests {
     use super::*;
+
+    impl ActiveAuxiliaryBearing {
+        /// The running state of `axis`, z or ξ.
+        fn running_mut(&mut self, axis: usize) -> &mut Vec<f64> {
+            self.xi_cache[axis].take();
+            if self.modal[axis] {
+                &mut self.z[axis]
+            } else {
+                &mut self.state[axis]
+            }
+        }
+    }
 
     fn running() -> ActiveAuxiliaryBearing {
         let mut p = BearingParams::default();
@@ -864,11 +1177,11 @@ mod validate_state_tests {
         type Corrupt = fn(&mut ActiveAuxiliaryBearing);
         let cases: [(&str, Corrupt); 14] = [
             ("parameter", |b| b.params.seal.stiffness = f64::NAN),
-            ("entries", |b| b.state[1].push(0.0)),
+            ("entries", |b| b.running_mut(1).push(0.0)),
             ("entries", |b| {
                 b.cavity[0].pop();
             }),
-            ("not finite", |b| b.state[0][3] = f64::INFINITY),
+            ("not finite", |b| b.running_mut(0)[3] = f64::INFINITY),
             ("not finite", |b| b.cavity[1][0] = f64::NAN),
             ("negative cavity", |b| b.cavity[0][1] = -1e-12),
             ("mode", |b| b.mode[1].sat = 2),
@@ -893,7 +1206,7 @@ mod validate_state_tests {
                 "{what}: deserialised"
             );
         }
-        assert_eq!(b.state[0].len(), n);
+        assert_eq!(b.xi(0).len(), n);
         let bytes = postcard::to_allocvec(&b).unwrap();
         postcard::from_bytes::<ActiveAuxiliaryBearing>(&bytes)
             .unwrap()

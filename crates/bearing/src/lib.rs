@@ -15,6 +15,7 @@ pub mod frf;
 pub mod law;
 pub mod line;
 pub mod modal;
+pub mod modal_axis;
 pub mod model;
 pub mod ode;
 pub mod params;

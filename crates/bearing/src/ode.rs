@@ -181,7 +181,7 @@ impl ActiveAuxiliaryBearing {
     pub fn ode_state(&self, x: &mut [f64]) {
         let n = self.model.layout.n;
         for axis in 0..2 {
-            let s = &self.state[axis];
+            let s = self.xi(axis);
             for i in 0..n {
                 let mut v = self.model.ph(s, i);
                 if let Some((k, c)) = self.node_of(i) {
@@ -244,6 +244,8 @@ impl ActiveAuxiliaryBearing {
         let n = self.model.layout.n;
         let held = VAPOUR_PRESSURE - self.model.static_pressure();
         for axis in 0..2 {
+            // Every entry of ξ is set below: ξ is the running state from here on.
+            self.make_physical(axis);
             for i in 0..n {
                 let mut v = x[axis * n + i];
                 if let Some((k, c)) = self.node_of(i) {
@@ -303,7 +305,7 @@ impl ActiveAuxiliaryBearing {
             }
             let out = &mut dx[axis * n..(axis + 1) * n];
             out.fill(0.0);
-            let s = &self.state[axis];
+            let s = self.xi(axis);
             // Column by column over the contiguous column-major storage (the loop vectorises).
             for (j, col) in a.as_slice().chunks_exact(n).enumerate() {
                 let xj = match self.node_of(j) {
@@ -346,15 +348,15 @@ impl ActiveAuxiliaryBearing {
         }
         for axis in 0..2 {
             let zi = &mut z[axis * per_axis..(axis + 1) * per_axis];
-            let sw = m.switching_functions(&self.state[axis]);
+            let sw = m.switching_functions(self.xi(axis));
             zi[..AXIS_INDICATORS].copy_from_slice(&sw);
             self.disable_impossible(zi);
             for (side, ls) in [l.line_l, l.line_r].into_iter().enumerate() {
                 for k in 0..l.nn {
                     let j = side * l.nn + k;
                     zi[AXIS_INDICATORS + j] = if self.params.line.cavitation {
-                        let y = m.ph(&self.state[axis], ls + k)
-                            - self.cavity[axis][j] / m.line.node_c[k];
+                        let y =
+                            m.ph(self.xi(axis), ls + k) - self.cavity[axis][j] / m.line.node_c[k];
                         y - self.held_pressure()
                     } else {
                         1.0
@@ -415,6 +417,10 @@ impl ActiveAuxiliaryBearing {
         input: &BearingInput,
     ) -> Result<bool, BearingError> {
         self.check_flag_lengths(open)?;
+        // The regimes may change below: ξ, which does not depend on them, is the running state.
+        for axis in 0..2 {
+            self.make_physical(axis);
+        }
         let n = self.model.layout.n;
         let mut x = vec![0.0; self.ode_len()];
         self.ode_state(&mut x);

@@ -11,6 +11,7 @@
 //! start of the step; mode switches, cavitation and the play operator inside the step are not
 //! predicted (the bearing's own step still takes them).
 
+use crate::modal::{dot, ModalBasis};
 use crate::model::{AxisModel, Regime, N_INPUTS};
 use crate::zoh::Discrete;
 use std::sync::{Arc, OnceLock};
@@ -25,6 +26,19 @@ struct StepRows {
     /// v_b(t+h) = v · ξ(t) + vg · u.
     v: Vec<f64>,
     vg: [f64; N_INPUTS],
+    /// d and v in modal coordinates (dᵀV, vᵀV), built on first use: the basis of a mode is
+    /// a function of the mode.
+    modal: OnceLock<(Vec<f64>, Vec<f64>)>,
+}
+
+/// The state an axis is read from: its scaled physical state ξ, or its modal coordinates z
+/// in a mode's basis.
+#[derive(Clone, Copy, Debug)]
+pub enum AxisCoords<'a> {
+    /// ξ.
+    Physical(&'a [f64]),
+    /// z and the basis it is in.
+    Modal(&'a [f64], &'a ModalBasis),
 }
 
 impl StepRows {
@@ -44,7 +58,13 @@ impl StepRows {
         };
         let (d, dg) = row(l.xb);
         let (v, vg) = row(l.xb + 1);
-        StepRows { d, dg, v, vg }
+        StepRows {
+            d,
+            dg,
+            v,
+            vg,
+            modal: OnceLock::new(),
+        }
     }
 }
 
@@ -83,13 +103,13 @@ impl PredictionCache {
         self.rows.as_ref().map(|_| self.horizon)
     }
 
-    /// Prediction of one axis at scaled state `xi` in `mode`, with the actuator disturbances
+    /// Prediction of one axis at state `x` in `mode`, with the actuator disturbances
     /// `disturbance` [N] (and no contact force) held over the horizon. `None` without a horizon.
     pub fn predict(
         &self,
         model: &AxisModel,
         mode: Regime,
-        xi: &[f64],
+        x: AxisCoords<'_>,
         disturbance: [f64; 2],
     ) -> Option<AxisPrediction> {
         let rows = self.rows.as_ref()?;
@@ -97,10 +117,18 @@ impl PredictionCache {
             rows[mode.index()].get_or_init(|| Box::new(StepRows::new(model, mode, self.horizon)));
         // Inputs in the order of the model: contact force, the two disturbances, the constant.
         let u = [0.0, disturbance[0], disturbance[1], 1.0];
-        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| p * q).sum::<f64>();
+        let (d, v, s) = match x {
+            AxisCoords::Physical(xi) => (&r.d, &r.v, xi),
+            AxisCoords::Modal(z, basis) => {
+                let (d, v) = r
+                    .modal
+                    .get_or_init(|| (basis.row_of(&r.d), basis.row_of(&r.v)));
+                (d, v, z)
+            }
+        };
         Some(AxisPrediction {
-            displacement: dot(&r.d, xi) + dot(&r.dg, &u),
-            velocity: dot(&r.v, xi) + dot(&r.vg, &u),
+            displacement: dot(d, s) + dot(&r.dg, &u),
+            velocity: dot(v, s) + dot(&r.vg, &u),
             compliance: r.dg[0],
             velocity_compliance: r.vg[0],
         })
