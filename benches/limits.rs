@@ -1,6 +1,9 @@
 //! Each model step next to the bare arithmetic of its state update (the limit), native (no
 //! FFI), and the cheaper forms of the same update:
-//! - `bearing_step/{1us,10us,100us}`: `ActiveAuxiliaryBearing::step` (both axes);
+//! - `bearing_step/{1us,10us,100us}`: `ActiveAuxiliaryBearing::step` (both axes, the modal
+//!   update); `bearing_step_dense/*`: the same with `use_dense_update(true)` (the dense [Φ Γ]
+//!   update); `bearing_step_output/*` and `bearing_step_output_dense/*`: a step and the
+//!   outputs after it, what the FMU's `fmi3DoStep` does;
 //!   `bearing_limit/dense/*`: the same number of dense n×n (+ n×m input) mat-vecs, two axes,
 //!   nothing else; `bearing_limit/sparse_phi/*`: Φ(h) with the entries below 1e-12 of its
 //!   largest dropped, in CSR (the "banded" form: a wave crosses only a few segments per
@@ -115,13 +118,29 @@ fn bearing(c: &mut Criterion) {
         let _ = writeln!(report, "bearing.mode_changes_per_1e5_steps {changes}");
         let _ = writeln!(report, "bearing.mode_after_0.1s {:?}", e.regimes());
     }
-    let mut g = c.benchmark_group("bearing_step");
-    for (label, h) in [("1us", 1e-6), ("10us", 1e-5), ("100us", 1e-4)] {
-        let mut e = engine.clone();
-        e.step(&input, h).expect("warm-up step");
-        g.bench_function(label, |bch| bch.iter(|| e.step(&input, h).expect("step")));
+    for (group, dense, output) in [
+        ("bearing_step", false, false),
+        ("bearing_step_dense", true, false),
+        ("bearing_step_output", false, true),
+        ("bearing_step_output_dense", true, true),
+    ] {
+        let mut g = c.benchmark_group(group);
+        for (label, h) in [("1us", 1e-6), ("10us", 1e-5), ("100us", 1e-4)] {
+            let mut e = engine.clone();
+            e.use_dense_update(dense);
+            e.step(&input, h).expect("warm-up step");
+            assert_eq!(e.modal_axes(), [!dense; 2], "{group}: the update measured");
+            g.bench_function(label, |bch| {
+                bch.iter(|| {
+                    e.step(&input, h).expect("step");
+                    if output {
+                        black_box(e.output());
+                    }
+                })
+            });
+        }
+        g.finish();
     }
-    g.finish();
 
     let mut g = c.benchmark_group("bearing_limit");
     for (label, h) in [("1us", 1e-6), ("10us", 1e-5), ("100us", 1e-4)] {

@@ -69,9 +69,12 @@ pub struct ModalBasis {
 /// The exact ZOH of a [`ModalBasis`] over one step t.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModalStep {
-    /// (start, dim) of each block.
+    /// The leading 2×2 blocks (coordinates 0..d0.len()): z'_i = d0_i z_i + d1_i z_(i xor 1).
+    d0: Vec<f64>,
+    d1: Vec<f64>,
+    /// (start, dim) of each other block.
     blocks: Vec<(usize, usize)>,
-    /// e^{Λ_b t} of each block, row-major, one after the other.
+    /// e^{Λ_b t} of each other block, row-major, one after the other.
     e: Vec<f64>,
     /// Γ_z = ∫₀ᵗ e^{Λτ}dτ V⁻¹B, column-major (one contiguous column per input).
     gamma_cols: Vec<f64>,
@@ -215,6 +218,7 @@ impl ModalBasis {
                 }
             }
             let ac = ar.map(|x| Complex64::new(x, 0.0));
+            let mut qs: Vec<DMatrix<f64>> = Vec::new();
             for c in 0..eig.len() {
                 if root(&mut parent, c) != c {
                     continue;
@@ -238,8 +242,21 @@ impl ModalBasis {
                     .filter(|&i| root(&mut parent, i) != c)
                     .map(|i| eig[i])
                     .collect();
-                let q = cluster_basis(&ac, &members, &others, dim)
-                    .ok_or_else(|| format!("no invariant subspace for the cluster {members:?}"))?;
+                qs.push(
+                    cluster_basis(&ac, &members, &others, dim).ok_or_else(|| {
+                        format!("no invariant subspace for the cluster {members:?}")
+                    })?,
+                );
+            }
+            // The 2×2 blocks first, then the larger ones, then the 1×1: the step's kernel
+            // takes the pairs in one vectorised pass.
+            qs.sort_by_key(|q| match q.ncols() {
+                2 => 0,
+                1 => 2,
+                _ => 1,
+            });
+            for q in &qs {
+                let dim = q.ncols();
                 for j in 0..dim {
                     for (i, &ri) in rest.iter().enumerate() {
                         vm[(ri, col + j)] = q[(i, j)];
@@ -357,7 +374,7 @@ impl ModalBasis {
     /// The exact ZOH over the step `t`.
     pub fn step(&self, t: f64) -> ModalStep {
         let (n, m) = (self.n, self.m);
-        let mut e = Vec::new();
+        let (mut d0, mut d1, mut e, mut others) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let mut gamma_cols = vec![0.0; n * m];
         for bl in &self.blocks {
             let d = bl.dim;
@@ -371,17 +388,27 @@ impl ModalBasis {
                 }
             }
             let ex = aug.exp();
-            for i in 0..d {
-                for j in 0..d {
-                    e.push(ex[(i, j)]);
+            if d == 2 && bl.start == d0.len() {
+                d0.extend([ex[(0, 0)], ex[(1, 1)]]);
+                d1.extend([ex[(0, 1)], ex[(1, 0)]]);
+            } else {
+                others.push((bl.start, d));
+                for i in 0..d {
+                    for j in 0..d {
+                        e.push(ex[(i, j)]);
+                    }
                 }
+            }
+            for i in 0..d {
                 for j in 0..m {
                     gamma_cols[j * n + bl.start + i] = ex[(i, d + j)];
                 }
             }
         }
         ModalStep {
-            blocks: self.blocks.iter().map(|b| (b.start, b.dim)).collect(),
+            d0,
+            d1,
+            blocks: others,
             e,
             gamma_cols,
         }
@@ -400,6 +427,16 @@ impl ModalStep {
     pub fn apply(&self, z: &[f64], u: &[f64], out: &mut [f64]) {
         let n = self.gamma_cols.len() / u.len().max(1);
         let (out, z) = (&mut out[..n], &z[..n]);
+        let p = self.d0.len();
+        for (((o, zz), a), b) in out[..p]
+            .chunks_exact_mut(2)
+            .zip(z[..p].chunks_exact(2))
+            .zip(self.d0.chunks_exact(2))
+            .zip(self.d1.chunks_exact(2))
+        {
+            o[0] = a[0] * zz[0] + b[0] * zz[1];
+            o[1] = a[1] * zz[1] + b[1] * zz[0];
+        }
         let mut k = 0;
         for &(s, d) in &self.blocks {
             match d {

@@ -13,25 +13,31 @@
 use crate::modal::{dot, ModalBasis};
 use crate::model::{AxisModel, Regime};
 
+/// The four sums Σ_k rows[k][j] z_k.
+#[inline]
+fn rows4(rows: &[[f64; 4]], z: &[f64]) -> [f64; 4] {
+    let mut acc = [0.0; 4];
+    for (r, &zk) in rows.iter().zip(z) {
+        for j in 0..4 {
+            acc[j] += r[j] * zk;
+        }
+    }
+    acc
+}
+
 /// A mode's modal basis and rows, see the module doc.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModalMode {
     /// The basis of the mode's scaled (A, B).
     pub basis: ModalBasis,
-    /// k_c (x_pL − x_b) [N]: the linear part of N_L.
-    n_l: Vec<f64>,
-    /// k_c (x_pR + x_b) [N]: the linear part of N_R.
-    n_r: Vec<f64>,
-    /// u_lin [N] (zeros with the PID disabled, as [`AxisModel::u_lin`]).
+    /// Per modal coordinate k, the rows of [k_c (x_pL − x_b) (the linear part of N_L) [N],
+    /// k_c (x_pR + x_b) (of N_R) [N], u_lin [N] (zeros with the PID disabled, as
+    /// [`AxisModel::u_lin`]), x_b [m]]: interleaved, so the four sums vectorise as one.
+    switching: Vec<[f64; 4]>,
+    /// u_lin [N].
     u_lin: Vec<f64>,
-    /// x_b [m].
-    x_b: Vec<f64>,
-    /// v_b [m/s].
-    v_b: Vec<f64>,
-    /// x_aL [m].
-    x_al: Vec<f64>,
-    /// x_aR [m].
-    x_ar: Vec<f64>,
+    /// Per modal coordinate, the rows of [x_b [m], v_b [m/s], x_aL [m], x_aR [m]].
+    outputs: Vec<[f64; 4]>,
     /// The node states (scaled index) and their pressure per unit ξ, 1/s_i [Pa].
     nodes: Vec<(usize, f64)>,
     /// max over the nodes of ‖V[i, :]‖₂ / s_i [Pa]: |p_i − p_0| ≤ this × ‖z‖₂ (Cauchy-Schwarz).
@@ -74,14 +80,26 @@ impl ModalMode {
             .iter()
             .map(|&(i, per)| dot(basis.v_row(i), basis.v_row(i)).sqrt() * per)
             .fold(0.0, f64::max);
+        let interleave = |rows: [Vec<f64>; 4]| -> Vec<[f64; 4]> {
+            (0..n)
+                .map(|k| [rows[0][k], rows[1][k], rows[2][k], rows[3][k]])
+                .collect()
+        };
+        let u_lin = basis.row_of(&c_u);
         Some(ModalMode {
-            n_l: basis.row_of(&c_l),
-            n_r: basis.row_of(&c_r),
-            u_lin: basis.row_of(&c_u),
-            x_b: basis.row_of(&unit(l.xb)),
-            v_b: basis.row_of(&unit(l.xb + 1)),
-            x_al: basis.row_of(&unit(0)),
-            x_ar: basis.row_of(&unit(l.xar)),
+            switching: interleave([
+                basis.row_of(&c_l),
+                basis.row_of(&c_r),
+                u_lin.clone(),
+                basis.row_of(&unit(l.xb)),
+            ]),
+            u_lin,
+            outputs: interleave([
+                basis.row_of(&unit(l.xb)),
+                basis.row_of(&unit(l.xb + 1)),
+                basis.row_of(&unit(0)),
+                basis.row_of(&unit(l.xar)),
+            ]),
             nodes,
             node_bound,
             basis,
@@ -93,18 +111,10 @@ impl ModalMode {
     pub fn switching(&self, model: &AxisModel, z: &[f64]) -> [f64; 6] {
         let p = &model.params;
         let n0 = p.seal.preload;
-        let u = self.u_lin(z);
+        let [n_l, n_r, u, xb] = rows4(&self.switching, z);
         let lim = model.u_limit();
-        let xb = dot(&self.x_b, z);
         let sh = p.end_stop.travel;
-        [
-            n0 + dot(&self.n_l, z),
-            n0 + dot(&self.n_r, z),
-            u - lim,
-            u + lim,
-            xb - sh,
-            xb + sh,
-        ]
+        [n0 + n_l, n0 + n_r, u - lim, u + lim, xb - sh, xb + sh]
     }
 
     /// u_lin at z [N] (0 with the PID disabled).
@@ -123,18 +133,23 @@ impl ModalMode {
 
     /// [x_b, v_b, x_aL, x_aR] at z (physical units).
     pub fn outputs(&self, z: &[f64]) -> [f64; 4] {
-        [
-            dot(&self.x_b, z),
-            dot(&self.v_b, z),
-            dot(&self.x_al, z),
-            dot(&self.x_ar, z),
-        ]
+        rows4(&self.outputs, z)
     }
 
     /// A lower bound of every node pressure deviation p_i − p_0 at z [Pa], from ‖z‖₂. The
     /// factor 1 + 1e-12 covers the round-off of the exact rows' dot products (n ε ≈ 1e-14).
     pub fn pressure_deviation_bound(&self, z: &[f64]) -> f64 {
-        -self.node_bound * dot(z, z).sqrt() * (1.0 + 1e-12)
+        // Four partial sums (vectorised); the sum's own round-off is inside the margin.
+        let mut acc = [0.0; 4];
+        let chunks = z.chunks_exact(4);
+        let tail: f64 = chunks.remainder().iter().map(|v| v * v).sum();
+        for c in chunks {
+            for j in 0..4 {
+                acc[j] += c[j] * c[j];
+            }
+        }
+        let norm2 = acc[0] + acc[1] + acc[2] + acc[3] + tail;
+        -self.node_bound * norm2.sqrt() * (1.0 + 1e-12)
     }
 
     /// The node states (scaled index) and pressure per unit ξ.
