@@ -626,9 +626,8 @@ impl ActiveAuxiliaryBearing {
         let p0 = self.model.static_pressure();
         (0..2).any(|axis| {
             if self.modal[axis] {
-                modal_mode(&self.modes, &self.model, self.mode[axis]).map_or(true, |mm| {
-                    p0 + mm.pressure_deviation_bound(&self.z[axis]) <= p
-                })
+                modal_mode(&self.modes, &self.model, self.mode[axis])
+                    .is_none_or(|mm| p0 + mm.pressure_deviation_bound(&self.z[axis]) <= p)
             } else {
                 self.model.min_abs_pressure(&self.state[axis]) <= p
             }

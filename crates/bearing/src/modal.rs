@@ -304,7 +304,8 @@ impl ModalBasis {
             s += d;
         }
         let off_rel = off.norm() / (cond * a.norm().max(f64::MIN_POSITIVE));
-        if !(off_rel <= RESIDUAL_MAX) {
+        // Also refuses a NaN.
+        if off_rel.is_nan() || off_rel > RESIDUAL_MAX {
             return Err(format!("off-block part {off_rel:e} of cond(V) ‖A‖"));
         }
         let wbm = &wm * b;

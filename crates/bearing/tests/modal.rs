@@ -4,6 +4,9 @@ use aab_bearing::modal_axis::ModalMode;
 use aab_bearing::model::{AxisModel, Regime};
 use aab_bearing::*;
 
+/// Whether a run shows what its case is about, from its regimes and its outputs.
+type Shows = fn(&[[Regime; 2]], &[Vec<f64>]) -> bool;
+
 /// One load case: `load` held for the first `on` seconds, then nothing, until `stop`.
 struct Case {
     name: &'static str,
@@ -12,7 +15,7 @@ struct Case {
     on: f64,
     stop: f64,
     /// What the case is about happens in the run (its regimes, its outputs).
-    shows: fn(&[[Regime; 2]], &[Vec<f64>]) -> bool,
+    shows: Shows,
 }
 
 fn anything(_: &[[Regime; 2]], _: &[Vec<f64>]) -> bool {

@@ -214,6 +214,11 @@ impl Model for Bearing {
         if self.cavitating {
             return None;
         }
+        // A bound first (one norm per axis in modal coordinates), the nodes' exact minimum
+        // only where it may be reached.
+        if !self.engine.pressure_may_reach(0.0) {
+            return None;
+        }
         let p = self.engine.min_abs_pressure();
         let onset = p <= 0.0;
         self.cavitating = onset;
