@@ -12,10 +12,11 @@
 //! on t, so a new step size costs small exponentials only.
 //!
 //! The eigenvalues are those of the real Schur form (nalgebra's Francis QR); each cluster's
-//! subspace comes from block inverse iteration at the cluster's centre and an SVD of its real
-//! and imaginary parts. A decomposition is accepted only if cond₁(V) ≤ [`COND_MAX`] and
-//! V⁻¹AV is block-diagonal to round-off (off-block part ≤ [`RESIDUAL_MAX`] of ‖A‖); otherwise
-//! (a defective or nearly defective eigenvalue) the caller keeps the dense update.
+//! subspace comes from block inverse iteration at the cluster's centre, on the Hessenberg form
+//! of A (O(n²) per shift), and an SVD of its real and imaginary parts. A decomposition is
+//! accepted only if cond₁(V) ≤ [`COND_MAX`] and V⁻¹AV is block-diagonal to round-off
+//! (off-block part ≤ [`RESIDUAL_MAX`] of ‖A‖); otherwise (a defective or nearly defective
+//! eigenvalue) the caller keeps the dense update.
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
@@ -111,15 +112,77 @@ fn orthonormal(mut y: DMatrix<Complex64>) -> Option<DMatrix<Complex64>> {
     Some(y)
 }
 
-/// A real orthonormal basis (n × dim) of the invariant subspace of `a` for the eigenvalues
-/// `cluster` (each complex pair once, by its member with positive imaginary part).
+/// (H − μI) of an upper Hessenberg H (row-major), factorised with partial pivoting between
+/// adjacent rows: O(n²) to build and to solve, against the O(n³) of a dense LU per cluster.
+struct HessenbergLu {
+    n: usize,
+    /// U, row-major.
+    u: Vec<Complex64>,
+    /// The multiplier of each elimination step and whether it swapped rows k and k + 1.
+    l: Vec<(Complex64, bool)>,
+}
+
+impl HessenbergLu {
+    /// None if (H − μI) is singular to working precision (a zero pivot).
+    fn new(h: &[f64], n: usize, mu: Complex64) -> Option<Self> {
+        let mut u: Vec<Complex64> = h.iter().map(|&x| Complex64::new(x, 0.0)).collect();
+        for i in 0..n {
+            u[i * n + i] -= mu;
+        }
+        let mut l = Vec::with_capacity(n.saturating_sub(1));
+        for k in 0..n.saturating_sub(1) {
+            let swap = u[(k + 1) * n + k].norm() > u[k * n + k].norm();
+            if swap {
+                for j in k..n {
+                    u.swap(k * n + j, (k + 1) * n + j);
+                }
+            }
+            let p = u[k * n + k];
+            if p == Complex64::new(0.0, 0.0) {
+                return None;
+            }
+            let m = u[(k + 1) * n + k] / p;
+            for j in k + 1..n {
+                let t = u[k * n + j];
+                u[(k + 1) * n + j] -= m * t;
+            }
+            u[(k + 1) * n + k] = Complex64::new(0.0, 0.0);
+            l.push((m, swap));
+        }
+        (n == 0 || u[n * n - 1] != Complex64::new(0.0, 0.0)).then_some(HessenbergLu { n, u, l })
+    }
+
+    /// b ← (H − μI)⁻¹ b.
+    fn solve(&self, b: &mut [Complex64]) {
+        let n = self.n;
+        for (k, &(m, swap)) in self.l.iter().enumerate() {
+            if swap {
+                b.swap(k, k + 1);
+            }
+            let t = b[k];
+            b[k + 1] -= m * t;
+        }
+        for i in (0..n).rev() {
+            let row = &self.u[i * n..(i + 1) * n];
+            let mut acc = b[i];
+            for j in i + 1..n {
+                acc -= row[j] * b[j];
+            }
+            b[i] = acc / row[i];
+        }
+    }
+}
+
+/// A real orthonormal basis (n × dim) of the invariant subspace of the upper Hessenberg `h`
+/// (row-major n × n) for the eigenvalues `cluster` (each complex pair once, by its member with
+/// positive imaginary part).
 fn cluster_basis(
-    a: &DMatrix<Complex64>,
+    h: &[f64],
+    n: usize,
     cluster: &[Complex64],
     others: &[Complex64],
     dim: usize,
 ) -> Option<DMatrix<f64>> {
-    let n = a.nrows();
     let k = cluster.len();
     let centre = cluster.iter().sum::<Complex64>() / k as f64;
     // Shift off the cluster by the geometric mean of its radius and its distance to the
@@ -127,7 +190,7 @@ fn cluster_basis(
     // each sweep damps the other eigenvalues by √(radius / gap), while (A − μI) stays far
     // from singular to working precision even for a defective eigenvalue, which round-off
     // splits into ±√(ε‖A‖).
-    let norm = a.iter().map(|c| c.norm()).fold(0.0, f64::max).max(1.0);
+    let norm = h.iter().map(|c| c.abs()).fold(0.0, f64::max).max(1.0);
     let radius = cluster
         .iter()
         .map(|l| (l - centre).norm())
@@ -138,14 +201,20 @@ fn cluster_basis(
         .fold(f64::INFINITY, f64::min);
     let off = (radius * gap).sqrt().min(0.5 * gap).max(norm * 1e-13);
     let mu = centre + Complex64::new(off, off);
-    let mut c = a.clone();
-    for i in 0..n {
-        c[(i, i)] -= mu;
-    }
-    let lu = c.lu();
+    let lu = HessenbergLu::new(h, n, mu)?;
     let mut y = orthonormal(start_vectors(n, k))?;
+    let mut col = vec![Complex64::new(0.0, 0.0); n];
     for _ in 0..SWEEPS {
-        y = orthonormal(lu.solve(&y)?)?;
+        for j in 0..k {
+            for i in 0..n {
+                col[i] = y[(i, j)];
+            }
+            lu.solve(&mut col);
+            for i in 0..n {
+                y[(i, j)] = col[i];
+            }
+        }
+        y = orthonormal(y)?;
     }
     // The real subspace spanned by the real and imaginary parts, through its largest
     // singular vectors (a real eigenvector's imaginary part is parallel to its real part).
@@ -217,7 +286,10 @@ impl ModalBasis {
                     }
                 }
             }
-            let ac = ar.map(|x| Complex64::new(x, 0.0));
+            // Inverse iteration on the Hessenberg form H = Qᵀ A Q (O(n²) per shift), the
+            // subspaces mapped back by Q (orthogonal: they stay orthonormal).
+            let (q_h, hm) = ar.clone().hessenberg().unpack();
+            let h: Vec<f64> = (0..r * r).map(|k| hm[(k / r, k % r)]).collect();
             let mut qs: Vec<DMatrix<f64>> = Vec::new();
             for c in 0..eig.len() {
                 if root(&mut parent, c) != c {
@@ -243,7 +315,7 @@ impl ModalBasis {
                     .map(|i| eig[i])
                     .collect();
                 qs.push(
-                    cluster_basis(&ac, &members, &others, dim).ok_or_else(|| {
+                    &q_h * cluster_basis(&h, r, &members, &others, dim).ok_or_else(|| {
                         format!("no invariant subspace for the cluster {members:?}")
                     })?,
                 );

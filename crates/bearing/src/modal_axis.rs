@@ -4,11 +4,9 @@
 //! switching functions of [`AxisModel::switching_functions`], the PID's u_lin, the outputs,
 //! and a bound on the node pressures for the cavity check.
 //!
-//! Which modes have one with the default parameters (`tests/modal.rs` checks it): all 36
-//! without the PID; with the PID, all but the linear-controller modes with the end stop
-//! engaged and plug R lifted (a defective eigenvalue 0 of the PID's integrator and the lines'
-//! volume invariants that the decomposition does not resolve to round-off). Those keep the
-//! dense update.
+//! With the default parameters every one of the 36 regimes has one, PID off and on
+//! (`tests/modal.rs` checks it, cond(V) 30–815); a mode without one (a defective eigenvalue
+//! that the decomposition does not resolve to round-off) keeps the dense update.
 
 use crate::modal::{dot, ModalBasis};
 use crate::model::{AxisModel, Regime};

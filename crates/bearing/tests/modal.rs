@@ -245,9 +245,8 @@ fn a_restored_modal_state_continues_bit_identically() {
     }
 }
 
-/// The regimes of the default parameters (PID off and on) that keep the dense update, as
-/// `modal_axis` documents: without the PID none; with it, the linear controller with the end
-/// stop engaged and plug R lifted. Every accepted basis is well conditioned.
+/// Every regime of the default parameters, PID off and on, has a modal form (`modal_axis`
+/// documents it), with a well-conditioned basis.
 #[test]
 fn the_default_parameters_modes_that_have_a_modal_form() {
     for pid in [false, true] {
@@ -268,19 +267,6 @@ fn the_default_parameters_modes_that_have_a_modal_form() {
                 None => dense.push(r),
             }
         }
-        let expected: Vec<Regime> = if pid {
-            [-1, 1]
-                .into_iter()
-                .map(|stop| Regime {
-                    lift_l: false,
-                    lift_r: true,
-                    sat: 0,
-                    stop,
-                })
-                .collect()
-        } else {
-            Vec::new()
-        };
-        assert_eq!(dense, expected, "PID {pid}");
+        assert_eq!(dense, Vec::<Regime>::new(), "PID {pid}");
     }
 }
