@@ -239,7 +239,8 @@ pub struct ActiveAuxiliaryBearing {
     xi_cache: [OnceLock<Vec<f64>>; 2],
     /// The modal form of each mode, shared by clones.
     modes: ModeCache,
-    /// Every mode takes the dense update (a comparison path, not serialised).
+    /// Every mode takes the dense update during this step (a step below the ladder); outside a
+    /// step false. Whether modes take their modal form otherwise is `solver.modal_update`.
     dense_only: bool,
     /// Vapour cavity volume at each line node [m³], line L's nodes then line R's, per axis
     /// (all zero while no node has reached the vapour pressure).
@@ -537,7 +538,7 @@ impl ActiveAuxiliaryBearing {
     /// Make z the running state of `axis` where its mode has a modal form (and the dense
     /// update is not forced): z = V⁻¹ ξ, one n×n product.
     fn enter_modal(&mut self, axis: usize) {
-        if self.modal[axis] || self.dense_only {
+        if self.modal[axis] || self.dense_only || !self.params.solver.modal_update {
             return;
         }
         if let Some(mm) = modal_mode(&self.modes, &self.model, self.mode[axis]) {
@@ -558,10 +559,10 @@ impl ActiveAuxiliaryBearing {
     }
 
     /// Take the dense [Φ Γ] update in every mode (`true`), or the modal one where a mode has
-    /// it (`false`, the default). The dense path is the reference the modal one is tested
-    /// against (the same physics to round-off); it is not part of the serialised state.
+    /// it (`false`, the default): sets `solver.modal_update`. The dense path is the reference
+    /// the modal one is tested against (the same physics to round-off).
     pub fn use_dense_update(&mut self, dense: bool) {
-        self.dense_only = dense;
+        self.params.solver.modal_update = !dense;
         if dense {
             for axis in 0..2 {
                 self.make_physical(axis);
@@ -766,7 +767,7 @@ impl ActiveAuxiliaryBearing {
         let dense_only = self.dense_only;
         self.dense_only |= below_ladder;
         for axis in 0..2 {
-            if self.dense_only {
+            if self.dense_only || !self.params.solver.modal_update {
                 self.make_physical(axis);
             } else {
                 self.enter_modal(axis);

@@ -28,5 +28,5 @@ pub use law::LinearLaw;
 pub use params::{
     BearingMassParams, BearingParams, ChamberParams, ControlParams, Controller, EndStopParams,
     FluidParams, ForceLawParams, IsolatorParams, LineParams, ParamInfo, PidParams, PiezoParams,
-    PipeParams, PlugParams, RetunedPidParams, SealParams, PARAMETERS,
+    PipeParams, PlugParams, RetunedPidParams, SealParams, SolverParams, PARAMETERS,
 };

@@ -192,6 +192,24 @@ pub struct BearingParams {
     /// Gains of the controllers beyond the paper's PID (docs/control.md).
     #[serde(default = "default_control")]
     pub control: ControlParams,
+    /// Numerical choices of the stepping engine.
+    #[serde(default)]
+    pub solver: SolverParams,
+}
+
+/// Numerical choices of the stepping engine: not physics (the results agree to round-off,
+/// `tests/modal.rs`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SolverParams {
+    /// Update each mode in its modal (block-diagonal) form where it has one (the default);
+    /// off: the dense [Φ Γ] update in every mode (docs/physics.md, section 7).
+    pub modal_update: bool,
+}
+
+impl Default for SolverParams {
+    fn default() -> Self {
+        SolverParams { modal_update: true }
+    }
 }
 
 /// Which controller acts when `pid.enabled` is true (off always means both voltages at
@@ -500,6 +518,7 @@ impl Default for BearingParams {
             pid: PidParams::default(),
             controller: Controller::PaperPid,
             control: ControlParams::default(),
+            solver: SolverParams::default(),
         };
         p.set_real_defaults();
         p

@@ -654,6 +654,13 @@ fn table() -> Vec<Variable<Bearing>> {
             "s/kg",
             |m| m.output.step_velocity_compliance[1],
         ),
+        boolean!(
+            84,
+            "solver.modalUpdate",
+            "Each regime's update in its modal (block-diagonal) form where it has one (on by \
+             default; off: the dense update in every regime, the same results to round-off)",
+            solver.modal_update
+        ),
     ]
 }
 
