@@ -258,6 +258,8 @@ pub struct ActiveAuxiliaryBearing {
     prediction: PredictionCache,
     scratch: Vec<f64>,
     scratch2: Vec<f64>,
+    /// Node pressures of the cavity check.
+    node_scratch: Vec<f64>,
     backup: [Vec<f64>; 2],
     backup_z: [Vec<f64>; 2],
 }
@@ -282,6 +284,7 @@ impl Clone for ActiveAuxiliaryBearing {
             prediction: self.prediction.clone(),
             scratch: self.scratch.clone(),
             scratch2: self.scratch2.clone(),
+            node_scratch: Vec::new(),
             backup: self.backup.clone(),
             backup_z: self.backup_z.clone(),
         }
@@ -410,6 +413,7 @@ impl ActiveAuxiliaryBearing {
             prediction: PredictionCache::default(),
             scratch: vec![0.0; n],
             scratch2: vec![0.0; n],
+            node_scratch: Vec::new(),
             backup: [vec![0.0; n], vec![0.0; n]],
             backup_z: [vec![0.0; n], vec![0.0; n]],
         })
@@ -615,23 +619,33 @@ impl ActiveAuxiliaryBearing {
 
     /// Smallest absolute line pressure over all nodes of both axes [Pa] (cavitation monitor).
     pub fn min_abs_pressure(&self) -> f64 {
-        self.model
-            .min_abs_pressure(self.xi(0))
-            .min(self.model.min_abs_pressure(self.xi(1)))
+        (0..2)
+            .map(|axis| self.min_abs_pressure_of(axis))
+            .fold(f64::INFINITY, f64::min)
     }
 
-    /// Whether a line node's absolute pressure may be at or below `p` [Pa]: exact for an axis
-    /// in physical coordinates, a conservative bound from ‖z‖ (no false "no") for a modal
-    /// one; [`ActiveAuxiliaryBearing::min_abs_pressure`] then says where exactly.
-    pub fn pressure_may_reach(&self, p: f64) -> bool {
+    /// [`Self::min_abs_pressure`] of one axis: its node rows of z where it runs modal.
+    fn min_abs_pressure_of(&self, axis: usize) -> f64 {
+        match modal_mode(&self.modes, &self.model, self.mode[axis]).filter(|_| self.modal[axis]) {
+            Some(mm) => {
+                let mut dp = vec![0.0; mm.nodes().len()];
+                mm.node_pressures(&self.z[axis], &mut dp);
+                self.model.static_pressure() + dp.iter().copied().fold(f64::INFINITY, f64::min)
+            }
+            None => self.model.min_abs_pressure(&self.state[axis]),
+        }
+    }
+
+    /// Whether a line node's absolute pressure is at or below `p` [Pa]. An axis in modal
+    /// coordinates is ruled out by the bound from ‖z‖ at the cost of one norm, and only where
+    /// that reaches `p` are its node rows taken.
+    pub fn pressure_reaches(&self, p: f64) -> bool {
         let p0 = self.model.static_pressure();
         (0..2).any(|axis| {
-            if self.modal[axis] {
-                modal_mode(&self.modes, &self.model, self.mode[axis])
-                    .is_none_or(|mm| p0 + mm.pressure_deviation_bound(&self.z[axis]) <= p)
-            } else {
-                self.model.min_abs_pressure(&self.state[axis]) <= p
-            }
+            let bounded = self.modal[axis]
+                && modal_mode(&self.modes, &self.model, self.mode[axis])
+                    .is_some_and(|mm| p0 + mm.pressure_deviation_bound(&self.z[axis]) > p);
+            !bounded && self.min_abs_pressure_of(axis) <= p
         })
     }
 
@@ -976,11 +990,13 @@ impl ActiveAuxiliaryBearing {
         }
         let l = &m.layout;
         let z = &mut self.z[axis];
+        let dp = &mut self.node_scratch;
+        dp.resize(mm.nodes().len(), 0.0);
+        mm.node_pressures(z, dp);
         let mut changed = false;
-        for (node, &(i, per)) in mm.nodes().iter().enumerate() {
+        for (node, &(i, _)) in mm.nodes().iter().enumerate() {
             let v = &mut cav[node];
-            let xi = crate::modal::dot(mm.basis.v_row(i), z);
-            let p = p0 + xi * per;
+            let p = p0 + dp[node];
             if *v > 0.0 || p < p_v {
                 let c = m.line.node_c[node % l.nn];
                 let v_new = *v + c * (p_v - p);
@@ -991,7 +1007,7 @@ impl ActiveAuxiliaryBearing {
                     *v = 0.0;
                     p_v - v_new / c
                 };
-                let delta = (p_new - p0) * m.scale[i] - xi;
+                let delta = (p_new - p) * m.scale[i];
                 for (zk, &wk) in z.iter_mut().zip(mm.basis.w_col(i)) {
                     *zk += delta * wk;
                 }

@@ -38,6 +38,9 @@ pub struct ModalMode {
     outputs: Vec<[f64; 4]>,
     /// The node states (scaled index) and their pressure per unit ξ, 1/s_i [Pa].
     nodes: Vec<(usize, f64)>,
+    /// The node pressure deviations per unit z, column-major (nodes × n) [Pa]: p − p_0 of
+    /// every node as one product whose inner loop runs over the nodes (vectorised).
+    node_cols: Vec<f64>,
     /// max over the nodes of ‖V[i, :]‖₂ / s_i [Pa]: |p_i − p_0| ≤ this × ‖z‖₂ (Cauchy-Schwarz).
     node_bound: f64,
 }
@@ -74,6 +77,10 @@ impl ModalMode {
             .into_iter()
             .flat_map(|ls| (ls..ls + l.nn).map(|i| (i, 1.0 / s[i])))
             .collect();
+        let node_cols: Vec<f64> = (0..n)
+            .flat_map(|k| nodes.iter().map(move |&(i, per)| (i, per, k)))
+            .map(|(i, per, k)| basis.v_row(i)[k] * per)
+            .collect();
         let node_bound = nodes
             .iter()
             .map(|&(i, per)| dot(basis.v_row(i), basis.v_row(i)).sqrt() * per)
@@ -99,6 +106,7 @@ impl ModalMode {
                 basis.row_of(&unit(l.xar)),
             ]),
             nodes,
+            node_cols,
             node_bound,
             basis,
         })
@@ -148,6 +156,19 @@ impl ModalMode {
         }
         let norm2 = acc[0] + acc[1] + acc[2] + acc[3] + tail;
         -self.node_bound * norm2.sqrt() * (1.0 + 1e-12)
+    }
+
+    /// The pressure deviation p_i − p_0 of every node at z [Pa], in the order of
+    /// [`ModalMode::nodes`].
+    pub fn node_pressures(&self, z: &[f64], out: &mut [f64]) {
+        let m = self.nodes.len();
+        let out = &mut out[..m];
+        out.fill(0.0);
+        for (col, &zk) in self.node_cols.chunks_exact(m).zip(z) {
+            for (o, &c) in out.iter_mut().zip(col) {
+                *o += c * zk;
+            }
+        }
     }
 
     /// The node states (scaled index) and pressure per unit ξ.

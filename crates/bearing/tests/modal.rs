@@ -145,6 +145,16 @@ fn run(case: &Case, h: f64, dense: bool) -> (Vec<Vec<f64>>, usize, Vec<[Regime; 
         };
         b.step(&input, h).unwrap();
         modal += usize::from(b.modal_axes().iter().any(|&m| m));
+        // The bound-first answer is the exact one (the FMU's cavitation warning asks it).
+        let p0 = b.model().static_pressure();
+        for p in [0.0, 0.5 * p0, 0.99 * p0] {
+            assert_eq!(
+                b.pressure_reaches(p),
+                b.min_abs_pressure() <= p,
+                "{} at {h:e}, step {k}, {p} Pa",
+                case.name
+            );
+        }
         if regimes.last() != Some(&b.regimes()) {
             regimes.push(b.regimes());
         }

@@ -214,9 +214,9 @@ impl Model for Bearing {
         if self.cavitating {
             return None;
         }
-        // A bound first (one norm per axis in modal coordinates), the nodes' exact minimum
-        // only where it may be reached.
-        if !self.engine.pressure_may_reach(0.0) {
+        // The engine rules an onset out by a bound where it can (one norm per axis in modal
+        // coordinates); the minimum itself is for the message.
+        if !self.engine.pressure_reaches(0.0) {
             return None;
         }
         let p = self.engine.min_abs_pressure();
