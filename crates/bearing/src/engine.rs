@@ -260,6 +260,10 @@ pub struct ActiveAuxiliaryBearing {
     scratch2: Vec<f64>,
     /// Node pressures of the cavity check.
     node_scratch: Vec<f64>,
+    /// The smallest absolute node pressure of each modal axis [Pa] where the last cavity
+    /// check took the exact rows at the current z (NaN: not known), so that the FMU's
+    /// cavitation warning after the step does not take them again.
+    node_min: [f64; 2],
     backup: [Vec<f64>; 2],
     backup_z: [Vec<f64>; 2],
 }
@@ -285,6 +289,7 @@ impl Clone for ActiveAuxiliaryBearing {
             scratch: self.scratch.clone(),
             scratch2: self.scratch2.clone(),
             node_scratch: Vec::new(),
+            node_min: self.node_min,
             backup: self.backup.clone(),
             backup_z: self.backup_z.clone(),
         }
@@ -317,6 +322,7 @@ impl Clone for ActiveAuxiliaryBearing {
         }
         self.modal = src.modal;
         self.dense_only = src.dense_only;
+        self.node_min = src.node_min;
         self.mode = src.mode;
         self.hysteresis_voltage = src.hysteresis_voltage;
         self.last_substep = src.last_substep;
@@ -414,6 +420,7 @@ impl ActiveAuxiliaryBearing {
             scratch: vec![0.0; n],
             scratch2: vec![0.0; n],
             node_scratch: Vec::new(),
+            node_min: [f64::NAN; 2],
             backup: [vec![0.0; n], vec![0.0; n]],
             backup_z: [vec![0.0; n], vec![0.0; n]],
         })
@@ -626,6 +633,9 @@ impl ActiveAuxiliaryBearing {
 
     /// [`Self::min_abs_pressure`] of one axis: its node rows of z where it runs modal.
     fn min_abs_pressure_of(&self, axis: usize) -> f64 {
+        if self.modal[axis] && !self.node_min[axis].is_nan() {
+            return self.node_min[axis];
+        }
         match modal_mode(&self.modes, &self.model, self.mode[axis]).filter(|_| self.modal[axis]) {
             Some(mm) => {
                 let mut dp = vec![0.0; mm.nodes().len()];
@@ -768,6 +778,7 @@ impl ActiveAuxiliaryBearing {
         let n_sub_i = n_sub as u64;
         let hs = canonical_step(h / n_sub);
         let saved_modal = self.modal;
+        self.node_min = [f64::NAN; 2];
         for axis in 0..2 {
             if self.modal[axis] {
                 self.backup_z[axis].copy_from_slice(&self.z[axis]);
@@ -848,6 +859,7 @@ impl ActiveAuxiliaryBearing {
                     self.xi_cache[ax].take();
                 }
                 self.modal = saved_modal;
+                self.node_min = [f64::NAN; 2];
                 self.dense_only = dense_only;
                 self.mode = saved_modes;
                 self.hysteresis_voltage = saved_hyst;
@@ -985,6 +997,7 @@ impl ActiveAuxiliaryBearing {
         let p0 = m.static_pressure();
         let p_v = VAPOUR_PRESSURE;
         let cav = &mut self.cavity[axis];
+        self.node_min[axis] = f64::NAN;
         if p0 + mm.pressure_deviation_bound(&self.z[axis]) > p_v && cav.iter().all(|&v| v <= 0.0) {
             return;
         }
@@ -994,6 +1007,7 @@ impl ActiveAuxiliaryBearing {
         dp.resize(mm.nodes().len(), 0.0);
         mm.node_pressures(z, dp);
         let mut changed = false;
+        let mut p_min = f64::INFINITY;
         for (node, &(i, _)) in mm.nodes().iter().enumerate() {
             let v = &mut cav[node];
             let p = p0 + dp[node];
@@ -1012,8 +1026,12 @@ impl ActiveAuxiliaryBearing {
                     *zk += delta * wk;
                 }
                 changed = true;
+                p_min = p_min.min(p_new);
+            } else {
+                p_min = p_min.min(p);
             }
         }
+        self.node_min[axis] = p_min;
         if changed {
             self.xi_cache[axis].take();
             let next = m.regime_of(&mm.switching(m, &self.z[axis]), self.mode[axis]);

@@ -41,8 +41,9 @@ pub struct ModalMode {
     /// The node pressure deviations per unit z, column-major (nodes × n) [Pa]: p − p_0 of
     /// every node as one product whose inner loop runs over the nodes (vectorised).
     node_cols: Vec<f64>,
-    /// max over the nodes of ‖V[i, :]‖₂ / s_i [Pa]: |p_i − p_0| ≤ this × ‖z‖₂ (Cauchy-Schwarz).
-    node_bound: f64,
+    /// Per modal coordinate k, max over the nodes of |V[i, k]| / s_i [Pa]:
+    /// |p_i − p_0| = |Σ_k V[i, k] z_k| / s_i ≤ Σ_k (this) |z_k| (the triangle inequality).
+    node_bound: Vec<f64>,
 }
 
 impl ModalMode {
@@ -81,10 +82,10 @@ impl ModalMode {
             .flat_map(|k| nodes.iter().map(move |&(i, per)| (i, per, k)))
             .map(|(i, per, k)| basis.v_row(i)[k] * per)
             .collect();
-        let node_bound = nodes
-            .iter()
-            .map(|&(i, per)| dot(basis.v_row(i), basis.v_row(i)).sqrt() * per)
-            .fold(0.0, f64::max);
+        let node_bound: Vec<f64> = node_cols
+            .chunks_exact(nodes.len())
+            .map(|col| col.iter().fold(0.0f64, |m, c| m.max(c.abs())))
+            .collect();
         let interleave = |rows: [Vec<f64>; 4]| -> Vec<[f64; 4]> {
             (0..n)
                 .map(|k| [rows[0][k], rows[1][k], rows[2][k], rows[3][k]])
@@ -142,20 +143,17 @@ impl ModalMode {
         rows4(&self.outputs, z)
     }
 
-    /// A lower bound of every node pressure deviation p_i − p_0 at z [Pa], from ‖z‖₂. The
-    /// factor 1 + 1e-12 covers the round-off of the exact rows' dot products (n ε ≈ 1e-14).
+    /// A lower bound of every node pressure deviation p_i − p_0 at z [Pa], n operations
+    /// against the exact rows' (nodes × n). The factor 1 + 1e-12 covers the round-off of the
+    /// exact rows' sums (n ε ≈ 1e-14) and of the bound's own.
     pub fn pressure_deviation_bound(&self, z: &[f64]) -> f64 {
-        // Four partial sums (vectorised); the sum's own round-off is inside the margin.
-        let mut acc = [0.0; 4];
-        let chunks = z.chunks_exact(4);
-        let tail: f64 = chunks.remainder().iter().map(|v| v * v).sum();
-        for c in chunks {
-            for j in 0..4 {
-                acc[j] += c[j] * c[j];
-            }
-        }
-        let norm2 = acc[0] + acc[1] + acc[2] + acc[3] + tail;
-        -self.node_bound * norm2.sqrt() * (1.0 + 1e-12)
+        let sum: f64 = self
+            .node_bound
+            .iter()
+            .zip(z)
+            .map(|(c, zk)| c * zk.abs())
+            .sum();
+        -sum * (1.0 + 1e-12)
     }
 
     /// The pressure deviation p_i − p_0 of every node at z [Pa], in the order of
