@@ -582,10 +582,11 @@ mod tests {
         }
     }
 
-    /// Two identical decoupled oscillators (a repeated pair with independent eigenvectors)
-    /// have no well-conditioned basis from inverse iteration: refused, not wrong.
+    /// Two identical decoupled oscillators (a repeated pair with independent eigenvectors,
+    /// where single eigenvectors from inverse iteration would be parallel) share one 4×4
+    /// block, and its update is exact.
     #[test]
-    fn repeated_eigenvalues_are_refused_or_exact() {
+    fn a_repeated_pair_is_one_block_and_exact() {
         let mut a = DMatrix::<f64>::zeros(4, 4);
         for k in 0..2 {
             a[(2 * k, 2 * k + 1)] = 1.0;
@@ -593,8 +594,9 @@ mod tests {
             a[(2 * k + 1, 2 * k + 1)] = -0.1;
         }
         let b = DMatrix::from_element(4, 1, 1.0);
-        if let Some(basis) = ModalBasis::new(&a, &b) {
-            // Accepted only with a good basis: then it is exact.
+        let basis = ModalBasis::new(&a, &b).expect("the pair's invariant subspace");
+        assert_eq!(basis.block_dims(), vec![4]);
+        {
             let d = Discrete::new(&a, &b, 0.1);
             let x = [1.0, -2.0, 0.5, 3.0];
             let (mut z, mut z1, mut x1, mut dense) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
@@ -602,6 +604,8 @@ mod tests {
             basis.step(0.1).apply(&z, &[1.0], &mut z1);
             basis.to_state(&z1, &mut x1);
             d.apply(&x, &[1.0], &mut dense);
+            // States of order 1, an orthonormal block basis: both updates are exact to a few
+            // ulps; 1e-10 leaves room for the exponentials' own round-off (‖A t‖ ≈ 0.2).
             for i in 0..4 {
                 assert!((x1[i] - dense[i]).abs() < 1e-10, "{i}");
             }
