@@ -59,8 +59,8 @@ pub struct ModalBasis {
     v: Vec<f64>,
     /// V⁻¹, column-major: a change δ of x_i changes z by δ · V⁻¹[:, i].
     w_cols: Vec<f64>,
-    /// V⁻¹, row-major: z_k = V⁻¹[k, :] · x.
-    w_rows: Vec<f64>,
+    /// V, column-major: x = Σ_k z_k V[:, k], a sum of columns whose inner loop vectorises.
+    v_cols: Vec<f64>,
     /// V⁻¹ B, row-major (n × m).
     wb: Vec<f64>,
     /// cond₁(V) = ‖V‖₁ ‖V⁻¹‖₁.
@@ -387,7 +387,7 @@ impl ModalBasis {
             blocks,
             v: (0..n * n).map(|k| vm[(k / n, k % n)]).collect(),
             w_cols: wm.as_slice().to_vec(),
-            w_rows: (0..n * n).map(|k| wm[(k / n, k % n)]).collect(),
+            v_cols: vm.as_slice().to_vec(),
             wb: (0..n * m).map(|k| wbm[(k / m, k % m)]).collect(),
             cond,
         })
@@ -431,17 +431,12 @@ impl ModalBasis {
 
     /// x = V z.
     pub fn to_state(&self, z: &[f64], x: &mut [f64]) {
-        for (i, xi) in x.iter_mut().enumerate().take(self.n) {
-            *xi = dot(self.v_row(i), z);
-        }
+        axpy_columns(&self.v_cols, z, &mut x[..self.n]);
     }
 
     /// z = V⁻¹ x.
     pub fn to_modal(&self, x: &[f64], z: &mut [f64]) {
-        let n = self.n;
-        for (k, zk) in z.iter_mut().enumerate().take(n) {
-            *zk = dot(&self.w_rows[k * n..(k + 1) * n], x);
-        }
+        axpy_columns(&self.w_cols, x, &mut z[..self.n]);
     }
 
     /// The exact ZOH over the step `t`.
@@ -484,6 +479,16 @@ impl ModalBasis {
             blocks: others,
             e,
             gamma_cols,
+        }
+    }
+}
+
+/// out = Σ_k a_k · cols[k] (column-major, one column per entry of `a`).
+fn axpy_columns(cols: &[f64], a: &[f64], out: &mut [f64]) {
+    out.fill(0.0);
+    for (col, &ak) in cols.chunks_exact(out.len()).zip(a) {
+        for (o, &c) in out.iter_mut().zip(col) {
+            *o += c * ak;
         }
     }
 }
