@@ -14,6 +14,8 @@ pub mod error;
 pub mod frf;
 pub mod law;
 pub mod line;
+pub mod modal;
+pub mod modal_axis;
 pub mod model;
 pub mod ode;
 pub mod params;
@@ -26,5 +28,5 @@ pub use law::LinearLaw;
 pub use params::{
     BearingMassParams, BearingParams, ChamberParams, ControlParams, Controller, EndStopParams,
     FluidParams, ForceLawParams, IsolatorParams, LineParams, ParamInfo, PidParams, PiezoParams,
-    PipeParams, PlugParams, RetunedPidParams, SealParams, PARAMETERS,
+    PipeParams, PlugParams, RetunedPidParams, SealParams, SolverParams, PARAMETERS,
 };

@@ -214,6 +214,11 @@ impl Model for Bearing {
         if self.cavitating {
             return None;
         }
+        // The engine rules an onset out by a bound where it can (one norm per axis in modal
+        // coordinates); the minimum itself is for the message.
+        if !self.engine.pressure_reaches(0.0) {
+            return None;
+        }
         let p = self.engine.min_abs_pressure();
         let onset = p <= 0.0;
         self.cavitating = onset;
@@ -648,6 +653,13 @@ fn table() -> Vec<Variable<Bearing>> {
             "Velocity at the end of a step of the horizon per unit contact force held over it",
             "s/kg",
             |m| m.output.step_velocity_compliance[1],
+        ),
+        boolean!(
+            84,
+            "solver.modalUpdate",
+            "Each regime's update in its modal (block-diagonal) form where it has one (on by \
+             default; off: the dense update in every regime, the same results to round-off)",
+            solver.modal_update
         ),
     ]
 }

@@ -1,0 +1,176 @@
+//! One axis mode in modal coordinates: the basis of its continuous model ([`crate::modal`])
+//! and the rows the engine's hot path reads from the modal coordinates z instead of the
+//! physical state (each physical quantity cᵀx used there is one row (cᵀV) · z): the
+//! switching functions of [`AxisModel::switching_functions`], the PID's u_lin, the outputs,
+//! and a bound on the node pressures for the cavity check.
+//!
+//! With the default parameters every one of the 36 regimes has one, PID off and on
+//! (`tests/modal.rs` checks it, cond(V) 30–815); a mode without one (a defective eigenvalue
+//! that the decomposition does not resolve to round-off) keeps the dense update.
+
+use crate::modal::{dot, ModalBasis};
+use crate::model::{AxisModel, Regime};
+
+/// The four sums Σ_k rows[k][j] z_k.
+#[inline]
+fn rows4(rows: &[[f64; 4]], z: &[f64]) -> [f64; 4] {
+    let mut acc = [0.0; 4];
+    for (r, &zk) in rows.iter().zip(z) {
+        for j in 0..4 {
+            acc[j] += r[j] * zk;
+        }
+    }
+    acc
+}
+
+/// A mode's modal basis and rows, see the module doc.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModalMode {
+    /// The basis of the mode's scaled (A, B).
+    pub basis: ModalBasis,
+    /// Per modal coordinate k, the rows of [k_c (x_pL − x_b) (the linear part of N_L) [N],
+    /// k_c (x_pR + x_b) (of N_R) [N], u_lin [N] (zeros with the PID disabled, as
+    /// [`AxisModel::u_lin`]), x_b [m]]: interleaved, so the four sums vectorise as one.
+    switching: Vec<[f64; 4]>,
+    /// u_lin [N].
+    u_lin: Vec<f64>,
+    /// Per modal coordinate, the rows of [x_b [m], v_b [m/s], x_aL [m], x_aR [m]].
+    outputs: Vec<[f64; 4]>,
+    /// The node states (scaled index) and their pressure per unit ξ, 1/s_i [Pa].
+    nodes: Vec<(usize, f64)>,
+    /// The node pressure deviations per unit z, column-major (nodes × n) [Pa]: p − p_0 of
+    /// every node as one product whose inner loop runs over the nodes (vectorised).
+    node_cols: Vec<f64>,
+    /// Per modal coordinate k, max over the nodes of |V[i, k]| / s_i [Pa]:
+    /// |p_i − p_0| = |Σ_k V[i, k] z_k| / s_i ≤ Σ_k (this) |z_k| (the triangle inequality).
+    node_bound: Vec<f64>,
+}
+
+impl ModalMode {
+    /// The modal form of `mode`, or None where its basis is not accepted (the dense update is
+    /// used there).
+    pub fn new(model: &AxisModel, mode: Regime) -> Option<Self> {
+        let (a, b) = model.continuous(mode);
+        let basis = ModalBasis::new(&a, &b)?;
+        let l = &model.layout;
+        let n = l.n;
+        let s = &model.scale;
+        let unit = |i: usize| -> Vec<f64> {
+            let mut c = vec![0.0; n];
+            c[i] = 1.0 / s[i];
+            c
+        };
+        let kc = model.params.plug.contact_stiffness;
+        let mut c_l = vec![0.0; n];
+        c_l[l.xpl] = kc / s[l.xpl];
+        c_l[l.xb] = -kc / s[l.xb];
+        let mut c_r = vec![0.0; n];
+        c_r[l.xpr] = kc / s[l.xpr];
+        c_r[l.xb] = kc / s[l.xb];
+        let mut c_u = vec![0.0; n];
+        if model.params.pid.enabled {
+            let g = model.u_gains();
+            for (idx, gain) in [(l.xb, g[0]), (l.z, g[1]), (l.w, g[2]), (l.xb + 1, g[3])] {
+                c_u[idx] += gain / s[idx];
+            }
+        }
+        let nodes: Vec<(usize, f64)> = [l.line_l, l.line_r]
+            .into_iter()
+            .flat_map(|ls| (ls..ls + l.nn).map(|i| (i, 1.0 / s[i])))
+            .collect();
+        let node_cols: Vec<f64> = (0..n)
+            .flat_map(|k| nodes.iter().map(move |&(i, per)| (i, per, k)))
+            .map(|(i, per, k)| basis.v_row(i)[k] * per)
+            .collect();
+        let node_bound: Vec<f64> = node_cols
+            .chunks_exact(nodes.len())
+            .map(|col| col.iter().fold(0.0f64, |m, c| m.max(c.abs())))
+            .collect();
+        let interleave = |rows: [Vec<f64>; 4]| -> Vec<[f64; 4]> {
+            (0..n)
+                .map(|k| [rows[0][k], rows[1][k], rows[2][k], rows[3][k]])
+                .collect()
+        };
+        let u_lin = basis.row_of(&c_u);
+        Some(ModalMode {
+            switching: interleave([
+                basis.row_of(&c_l),
+                basis.row_of(&c_r),
+                u_lin.clone(),
+                basis.row_of(&unit(l.xb)),
+            ]),
+            u_lin,
+            outputs: interleave([
+                basis.row_of(&unit(l.xb)),
+                basis.row_of(&unit(l.xb + 1)),
+                basis.row_of(&unit(0)),
+                basis.row_of(&unit(l.xar)),
+            ]),
+            nodes,
+            node_cols,
+            node_bound,
+            basis,
+        })
+    }
+
+    /// The switching functions at z, in the order and with the constants of
+    /// [`AxisModel::switching_functions`].
+    pub fn switching(&self, model: &AxisModel, z: &[f64]) -> [f64; 6] {
+        let p = &model.params;
+        let n0 = p.seal.preload;
+        let [n_l, n_r, u, xb] = rows4(&self.switching, z);
+        let lim = model.u_limit();
+        let sh = p.end_stop.travel;
+        [n0 + n_l, n0 + n_r, u - lim, u + lim, xb - sh, xb + sh]
+    }
+
+    /// u_lin at z [N] (0 with the PID disabled).
+    pub fn u_lin(&self, z: &[f64]) -> f64 {
+        dot(&self.u_lin, z)
+    }
+
+    /// u_c at z in `mode` [N], as [`AxisModel::u_c`].
+    pub fn u_c(&self, model: &AxisModel, z: &[f64], mode: Regime) -> f64 {
+        if mode.sat == 0 {
+            self.u_lin(z)
+        } else {
+            mode.sat as f64 * model.u_limit()
+        }
+    }
+
+    /// [x_b, v_b, x_aL, x_aR] at z (physical units).
+    pub fn outputs(&self, z: &[f64]) -> [f64; 4] {
+        rows4(&self.outputs, z)
+    }
+
+    /// A lower bound of every node pressure deviation p_i − p_0 at z [Pa], n operations
+    /// against the exact rows' (nodes × n). The factor 1 + 1e-12 covers the round-off of the
+    /// exact rows' sums (n ε ≈ 1e-14) and of the bound's own.
+    pub fn pressure_deviation_bound(&self, z: &[f64]) -> f64 {
+        let sum: f64 = self
+            .node_bound
+            .iter()
+            .zip(z)
+            .map(|(c, zk)| c * zk.abs())
+            .sum();
+        -sum * (1.0 + 1e-12)
+    }
+
+    /// The pressure deviation p_i − p_0 of every node at z [Pa], in the order of
+    /// [`ModalMode::nodes`].
+    pub fn node_pressures(&self, z: &[f64], out: &mut [f64]) {
+        let m = self.nodes.len();
+        let out = &mut out[..m];
+        out.fill(0.0);
+        for (col, &zk) in self.node_cols.chunks_exact(m).zip(z) {
+            for (o, &c) in out.iter_mut().zip(col) {
+                *o += c * zk;
+            }
+        }
+    }
+
+    /// The node states (scaled index) and pressure per unit ξ.
+    pub fn nodes(&self) -> &[(usize, f64)] {
+        &self.nodes
+    }
+}
