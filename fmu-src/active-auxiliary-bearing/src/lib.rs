@@ -36,6 +36,11 @@ pub struct Bearing {
     /// The play operators' modes, Model Exchange's discrete state of `piezo.hysteresis`
     /// (all holding in Co-Simulation, where the engine clamps the outputs at every substep).
     play: Play,
+    /// The engine is `ActiveAuxiliaryBearing::new(engine.params())` untouched (built in
+    /// Initialization Mode and not stepped since), so ExitInitializationMode need not build it
+    /// again. Not serialised: a restored state rebuilds.
+    #[serde(skip)]
+    fresh: bool,
 }
 
 impl Clone for Bearing {
@@ -48,6 +53,7 @@ impl Clone for Bearing {
             output: self.output,
             cavities: self.cavities.clone(),
             play: self.play,
+            fresh: self.fresh,
         }
     }
 
@@ -60,6 +66,7 @@ impl Clone for Bearing {
         self.output = src.output;
         self.cavities.clone_from(&src.cavities);
         self.play = src.play;
+        self.fresh = src.fresh;
     }
 }
 
@@ -76,6 +83,7 @@ impl Default for Bearing {
             play: Play::default(),
             engine,
             cavitating: false,
+            fresh: true,
         }
     }
 }
@@ -171,11 +179,18 @@ impl Model for Bearing {
     }
 
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
-        self.engine = ActiveAuxiliaryBearing::new(&self.params).map_err(model_error)?;
-        self.output = self.engine.output();
-        self.sync_cavities();
+        if !(self.fresh && self.engine.params() == &self.params) {
+            self.engine = ActiveAuxiliaryBearing::new(&self.params).map_err(model_error)?;
+            self.output = self.engine.output();
+            self.sync_cavities();
+        }
+        self.fresh = false;
         self.play = Play::default();
         Ok(())
+    }
+
+    fn parameters_changed(&mut self) {
+        rebuild(self);
     }
 
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
@@ -242,15 +257,19 @@ impl Model for Bearing {
     }
 }
 
-/// Rebuilds the engine after a parameter change before initialisation, so that outputs read
-/// in Initialization Mode are those of the parameters set; a combination that is not valid
-/// yet (half-way through setting related parameters) keeps the old engine until
-/// `fmi3ExitInitializationMode` decides.
+/// Rebuilds the engine when the parameters differ from its own (`Model::parameters_changed`:
+/// at EnterInitializationMode and after a Set in it), so that outputs read in Initialization
+/// Mode are those of the parameters set; a combination that is not valid yet (half-way through
+/// setting related parameters) keeps the old engine until `fmi3ExitInitializationMode` decides.
 fn rebuild(m: &mut Bearing) {
+    if m.fresh && m.engine.params() == &m.params {
+        return;
+    }
     if let Ok(e) = ActiveAuxiliaryBearing::new(&m.params) {
         m.output = e.output();
         m.engine = e;
         m.sync_cavities();
+        m.fresh = true;
     }
 }
 
@@ -293,10 +312,7 @@ macro_rules! real {
             Some(info.min),
             Some(info.max),
             |m: &Bearing| m.params.$($path).+,
-            |m: &mut Bearing, v: f64| {
-                m.params.$($path).+ = v;
-                rebuild(m);
-            },
+            |m: &mut Bearing, v: f64| m.params.$($path).+ = v,
         )
     }};
 }
@@ -313,10 +329,7 @@ macro_rules! boolean {
             initial: None,
             kind: Kind::Boolean {
                 get: |m| m.params.$($path).+,
-                set: Some(|m, v| {
-                    m.params.$($path).+ = v;
-                    rebuild(m);
-                }),
+                set: Some(|m, v| m.params.$($path).+ = v),
             },
         }
     };
@@ -498,10 +511,7 @@ fn table() -> Vec<Variable<Bearing>> {
                 min: Some(aab_bearing::params::SEGMENTS_MIN as i32),
                 max: Some(aab_bearing::params::SEGMENTS_MAX as i32),
                 get: |m| m.params.line.segments as i32,
-                set: Some(|m, v| {
-                    m.params.line.segments = v.max(0) as u32;
-                    rebuild(m);
-                }),
+                set: Some(|m, v| m.params.line.segments = v.max(0) as u32),
             },
         },
         real!(24, seal.stiffness),
@@ -566,7 +576,6 @@ fn table() -> Vec<Variable<Bearing>> {
                     // The export layer admits only the listed item values.
                     if let Some(c) = Controller::from_value(v) {
                         m.params.controller = c;
-                        rebuild(m);
                     }
                 }),
             },
