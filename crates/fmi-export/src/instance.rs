@@ -566,14 +566,13 @@ impl<M: Model> Instance<M> {
     pub fn get_float64(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
         self.check_get("GetFloat64")?;
         Self::check_counts(vrs.len(), out.len())?;
-        let me = M::model_exchange();
         let mut me_values = None;
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             if let Some(Kind::Float64 { get, .. }) = find(M::variables(), vr).map(|v| &v.kind) {
                 *o = get(&self.model);
             } else if vr == TIME_VR {
                 *o = self.time;
-            } else if let Some(which) = me.and_then(|d| d.lookup(vr)) {
+            } else if let Some(which) = M::model_exchange().and_then(|d| d.lookup(vr)) {
                 if me_values.is_none() {
                     me_values = Some(self.me_values("GetFloat64")?);
                 }
@@ -591,9 +590,13 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
-        if let Some(me) = M::model_exchange() {
-            if vrs.iter().any(|&vr| me.lookup(vr).is_some()) {
-                return self.set_float64_with_states(me, vrs, values);
+        // The Model Exchange declaration is asked only for references outside the table: a
+        // Co-Simulation importer never makes the model build it (RotorAMB's takes ~1 ms).
+        if vrs.iter().any(|&vr| find(M::variables(), vr).is_none()) {
+            if let Some(me) = M::model_exchange() {
+                if vrs.iter().any(|&vr| me.lookup(vr).is_some()) {
+                    return self.set_float64_with_states(me, vrs, values);
+                }
             }
         }
         self.set_all(
