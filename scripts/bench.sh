@@ -106,7 +106,7 @@ mkdir -p "$W/py"
 cp tests/master_support/pyrotor.py "$W/py/"
 (cd "$W/py" && "$PY" -m pythonfmu3 build -f pyrotor.py -d "$W/py" >/dev/null)
 PYROTOR=$W/py/PyRotor.fmu
-for stop in 0.1 0.02; do
+for stop in 0.2 0.02; do
     hf "aab_pyrotor_$stop" $FMPY_RUNS "$AAB simulate --fmu R=$PYROTOR --stop-time $stop --step 1e-5 --quiet"
     hf "fmpy_pyrotor_$stop" $FMPY_RUNS "$PY $W/fmpy_run.py $PYROTOR 1e-5 $stop"
 done
@@ -182,7 +182,8 @@ done
 
 # --- 2c. the routes of issue 15 side by side, in this run: the FMUs of BENCH_BASELINE (the
 # commit before this round of issue 15: the bearing's dense update, the rotor's earlier update,
-# the export layer's binary search) built here in their own target dir, mixed with today's,
+# the export layer's binary search) built here in their own target dir, and today's with the
+# bearings' dense update (solver.modalUpdate = false) and as they are,
 # for the demo's paper-PID case and its passive case. Peak from one recorded run; whole-process
 # time to DROP_STOP and of a one-step run (the start-up: unpacking, loading, instantiating,
 # initialising three FMUs) by hyperfine.
@@ -201,7 +202,7 @@ git rev-parse --short "$BASE_REV" > "$R/baseline_rev.txt"
 route_fmus() {  # route -> ROTOR=... BEARING=... of that route
     case $1 in
         gs|ij) echo "$W/base_RotorAMB.fmu $W/base_ActiveAuxiliaryBearing.fmu" ;;
-        ijr) echo "$ROOT/target/fmu/RotorAMB.fmu $W/base_ActiveAuxiliaryBearing.fmu" ;;
+        ijr) echo "$ROOT/target/fmu/RotorAMB.fmu $ROOT/target/fmu/ActiveAuxiliaryBearing.fmu" ;;
         ijrm) echo "$ROOT/target/fmu/RotorAMB.fmu $ROOT/target/fmu/ActiveAuxiliaryBearing.fmu" ;;
     esac
 }
@@ -213,6 +214,8 @@ for pid in true false; do
         read -r rf bf <<< "$(route_fmus $route)"
         if [ $route = gs ]; then args="$(ROTOR=$rf BEARING=$bf drop_args)"
         else args="$(ROTOR=$rf BEARING=$bf drop_args_pred) --set rotor.solver.contactStep=$h"; fi
+        # Today's bearing with its earlier, dense update (solver.modalUpdate = false).
+        [ $route = ijr ] && args="$args --set A.solver.modalUpdate=false --set B.solver.modalUpdate=false"
         echo "$h" > "$R/route_${pid}_${key}_step.txt"
         "$AAB" simulate $args --stop-time $DROP_STOP --step $h --quiet --output "$W/route_${pid}_${key}.csv" 2> "$R/route_${pid}_${key}_log.txt" || true
         hf "route_${pid}_${key}" $RUNS "$AAB simulate $args --stop-time $DROP_STOP --step $h --quiet"
@@ -280,6 +283,8 @@ done
 # --- 5. criterion benches --------------------------------------------------------------------
 AAB_LIMITS_REPORT=$R/limits.txt cargo bench --quiet --bench limits -- $CRIT > "$R/criterion_limits.txt" 2>&1
 cargo bench --quiet --bench fmu -- $CRIT > "$R/criterion_fmu.txt" 2>&1
+# The rotor's substep update on the coupled drop's recorded inputs (free, drop, contact windows)
+cargo bench --quiet -p aab-rotor --bench drop_step -- $CRIT > "$R/criterion_rotor.txt" 2>&1
 
 fi
 
@@ -378,21 +383,21 @@ targets.append(("aab ≥ 5× faster than fmpy, whole process", ok,
                 ", ".join(f"{r:.1f}× at {float(h)*1e6:g} µs" for h, r in ratios.items())))
 
 # 1b. third-party FMU
-if os.path.exists(f"{R}/aab_pyrotor_0.1.json"):
+if os.path.exists(f"{R}/aab_pyrotor_0.2.json"):
   P("## aab against fmpy on a third-party FMU")
   P("")
   P("PyRotor.fmu, exported by pythonfmu3 from `tests/master_support/pyrotor.py` (FMI 3.0")
   P("Co-Simulation: a rigid rotor on a fixed bearing, penalty contact, 10 Python substeps per")
-  P("step), 10 µs step, every output recorded in memory. Per step = (fastest run to 0.1 s −")
-  P("fastest run to 0.02 s) / 8000 steps, so both tools' start-up (each embeds a Python interpreter")
+  P("step), 10 µs step, every output recorded in memory. Per step = (fastest run to 0.2 s −")
+  P("fastest run to 0.02 s) / 18000 steps, so both tools' start-up (each embeds a Python interpreter")
   P("for the FMU) drops out.")
   P("")
-  P("| tool | whole process, 0.1 s | whole process, 0.02 s | per step |")
+  P("| tool | whole process, 0.2 s | whole process, 0.02 s | per step |")
   P("| --- | ---: | ---: | ---: |")
   py_per = {}
   for tool in ["aab", "fmpy"]:
-      lo, sh = hf(f"{tool}_pyrotor_0.1"), hf(f"{tool}_pyrotor_0.02")
-      py_per[tool] = (lo[1] - sh[1]) / 8000
+      lo, sh = hf(f"{tool}_pyrotor_0.2"), hf(f"{tool}_pyrotor_0.02")
+      py_per[tool] = (lo[1] - sh[1]) / 18000
       P(f"| {tool} | {tri(*lo, f=s_)} | {tri(*sh, f=s_)} | {us(py_per[tool] * 1e6)} |")
   P("")
   P(f"fmpy / aab per step: {py_per['fmpy'] / py_per['aab']:.2f}× (the FMU's own Python dominates both).")
@@ -624,17 +629,18 @@ except ImportError:
 # 2c. the routes side by side
 ROUTES = [("gs_1e-6", "Gauss-Seidel, the contract's connections; the baseline's FMUs"),
           ("ij_1e-5", "interface-Jacobian coupling, contact substep = step; the baseline's FMUs"),
-          ("ijr_1e-5", "the same with today's rotor (its substep update) and the baseline's bearings"),
-          ("ijrm_1e-5", "the same with today's rotor and today's bearings (modal update)"),
+          ("ijr_1e-5", "the same with today's FMUs, the bearings' dense update (`solver.modalUpdate = false`)"),
+          ("ijrm_1e-5", "the same with today's FMUs as they are (the bearings' modal update)"),
           ("ijrm_5e-6", "the same at 5 µs (1 % whatever the impact's phase on the grid)")]
 if os.path.exists(f"{R}/route_true_gs_1e-6.json"):
     base_rev = open(f"{R}/baseline_rev.txt").read().strip() if os.path.exists(f"{R}/baseline_rev.txt") else "?"
     P("### The routes side by side")
     P("")
-    P(f"Each route in the same run and with the same master, the baseline's FMUs (commit {base_rev}, before")
+    P(f"Each route in the same run and with the same master: the baseline's FMUs (commit {base_rev}, before")
     P("this round: the bearing's dense [Φ Γ] update, the rotor's earlier substep update, the export")
-    P("layer's lookups) built by this run from the repository's history and mixed with today's, for the")
-    P("demo's paper-PID case and its passive case (`pid.enabled = false`). Deviation: of the peak")
+    P("layer's lookups, deflated libraries) built by this run from the repository's history, and today's")
+    P("with and without the bearings' modal update, for the demo's paper-PID case and its passive case")
+    P("(`pid.enabled = false`). Deviation: of the peak")
     P("contact force from that case's converged value (interface-Jacobian coupling at 0.25 µs).")
     P("Real-time factor = simulated / wall time, one core: whole process (hyperfine median, min – max),")
     P("and of the stepping alone, start-up excluded (fastest run to 0.05 s minus fastest one-step run:")
