@@ -576,17 +576,18 @@ if os.path.exists(conv_path):
     P("force sampled on coarser grids gives the deviation of the sampling alone, whatever the coupling")
     P("(on the grid from t = 0, as the master's; worst over the grid's offsets):")
     P("")
+    def sampled(grid):
+        """Deviation of the peak read on a grid of `grid` [s]: from t = 0, and at the worst offset."""
+        s = int(round(grid / 2.5e-7))
+        return max(fs[0::s]) / fpk - 1, min(max(fs[o::s]) for o in range(s)) / fpk - 1
     P("| grid | deviation, grid from t = 0 | worst offset |")
     P("| ---: | ---: | ---: |")
     for hgrid in (2e-6, 5e-6, 1e-5, 2e-5):
-        s = int(round(hgrid / 2.5e-7))
-        on = max(fs[0::s]); worst = min(max(fs[o::s]) for o in range(s))
-        P(f"| {hgrid*1e6:g} µs | {(on/fpk-1)*100:.2f} % | {(worst/fpk-1)*100:.2f} % |")
+        on, worst = sampled(hgrid)
+        P(f"| {hgrid*1e6:g} µs | {on*100:.2f} % | {worst*100:.2f} % |")
     P("")
-    s10 = int(round(1e-5 / 2.5e-7)); s5 = int(round(5e-6 / 2.5e-7))
-    w10 = min(max(fs[o::s10]) for o in range(s10)) / fpk - 1
-    w5 = min(max(fs[o::s5]) for o in range(s5)) / fpk - 1
-    P(f"The 10 µs grid of this drop happens to fall within {abs(max(fs[0::s10])/fpk-1)*100:.2f} % of the peak; an impact")
+    (on10, w10), (_, w5) = sampled(1e-5), sampled(5e-6)
+    P(f"The 10 µs grid of this drop happens to fall within {abs(on10)*100:.2f} % of the peak; an impact")
     P(f"between its points would lose up to {abs(w10)*100:.1f} % to the sampling alone, so 10 µs is 1 %-accurate")
     P(f"for this drop's phase only, and 5 µs whatever the phase (sampling ≤ {abs(w5)*100:.2f} %).")
     P("Beyond 10 µs no coupling can hold 1 % on this measure, and since the FMUs' cost is per")
@@ -608,9 +609,9 @@ try:
             ax.loglog([h * 1e6 for h in hs_], [max(abs(pk[h][0] - cv) / cv, floor) for h in hs_], marker=mk, label=label)
     if os.path.exists(conv_path):
         grids = [2e-6, 5e-6, 1e-5, 2e-5]
-        ax.loglog([g * 1e6 for g in grids], [max(abs(max(fs[0::int(round(g / 2.5e-7))]) / fpk - 1), floor) for g in grids],
+        ax.loglog([g * 1e6 for g in grids], [max(abs(sampled(g)[0]), floor) for g in grids],
                   "k--", label="sampling alone, the master's grid")
-        ax.loglog([g * 1e6 for g in grids], [max(abs(min(max(fs[o::int(round(g / 2.5e-7))]) for o in range(int(round(g / 2.5e-7)))) / fpk - 1), floor) for g in grids],
+        ax.loglog([g * 1e6 for g in grids], [max(abs(sampled(g)[1]), floor) for g in grids],
                   "k:", label="sampling alone, worst grid offset")
     ax.axhline(0.01, color="grey", lw=0.8)
     ax.set_xlabel("communication step [µs]")
