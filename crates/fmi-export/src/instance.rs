@@ -582,8 +582,10 @@ impl<M: Model> Instance<M> {
                     MeVariable::Derivative(i) => dx[i],
                     MeVariable::Indicator(j) => z[j],
                 };
-            } else if let Kind::Float64 { get, .. } = &Self::variable(vr, Access::Float64)?.kind {
-                *o = get(&self.model);
+            } else {
+                // Neither a Float64 of the table, nor time, nor a Model Exchange variable:
+                // `variable` names the refusal (wrong type or unknown reference).
+                Self::variable(vr, Access::Float64)?;
             }
         }
         Ok(())
