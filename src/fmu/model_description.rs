@@ -451,10 +451,26 @@ struct Parser<'p> {
     path: &'p Path,
 }
 
-type Attrs = HashMap<String, String>;
+/// An element's attributes in document order. An element has a handful, so a list searched
+/// from the end costs less than hashing every name (a tenth of reading a large description);
+/// the last of equal names wins, as an insert into a map would.
+#[derive(Clone, Debug, Default)]
+struct Attrs(Vec<(String, String)>);
+
+impl Attrs {
+    fn get(&self, key: &str) -> Option<&String> {
+        self.0.iter().rev().find(|(k, _)| k == key).map(|(_, v)| v)
+    }
+    fn insert(&mut self, key: String, value: String) {
+        self.0.push((key, value));
+    }
+    fn extend(&mut self, other: Attrs) {
+        self.0.extend(other.0);
+    }
+}
 
 fn attrs_of(e: &BytesStart<'_>, path: &Path) -> Result<Attrs> {
-    let mut out = HashMap::new();
+    let mut out = Attrs::default();
     for a in e.attributes() {
         let a = a.map_err(|err| malformed(path, format!("bad attribute: {err}")))?;
         let key = String::from_utf8_lossy(a.key.local_name().as_ref()).into_owned();
@@ -749,7 +765,7 @@ impl<'p> Parser<'p> {
                     if let Some(u) = m.units.last_mut() {
                         let keys = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
                         for (i, k) in keys.iter().enumerate() {
-                            if let Some(v) = a.get(*k) {
+                            if let Some(v) = a.get(k) {
                                 u.exponents[i] = v.trim().parse().map_err(|_| {
                                     malformed(path, format!("BaseUnit {k}=\"{v}\" not an integer"))
                                 })?;
