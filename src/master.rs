@@ -282,7 +282,10 @@ struct Coupler<'s> {
     record_gets: Vec<Vec<GetGroup>>,
     sets: Vec<Vec<SetGroup>>,
     values: Vec<Value>,
+    /// Scratch of the Gets and Sets: values of any type, and Float64 ones, which take
+    /// [`Instance::get_f64`] / [`Instance::set_f64`] without a [`Value`] each.
     buf: Vec<Value>,
+    fbuf: Vec<f64>,
     record_slots: Vec<usize>,
     /// (source slot, scale) per connection, for the error estimate
     coupled: Vec<(usize, Option<f64>)>,
@@ -375,6 +378,7 @@ impl<'s> Coupler<'s> {
             sets,
             values,
             buf: Vec::new(),
+            fbuf: Vec::new(),
             record_slots,
             coupled,
             running_max,
@@ -391,6 +395,7 @@ impl<'s> Coupler<'s> {
             ci,
             &mut self.values,
             &mut self.buf,
+            &mut self.fbuf,
         )
     }
 
@@ -404,6 +409,7 @@ impl<'s> Coupler<'s> {
                 ci,
                 &mut self.values,
                 &mut self.buf,
+                &mut self.fbuf,
             )?;
         }
         Ok(())
@@ -415,9 +421,20 @@ impl<'s> Coupler<'s> {
         ci: usize,
         values: &mut [Value],
         buf: &mut Vec<Value>,
+        fbuf: &mut Vec<f64>,
     ) -> Result<()> {
         for g in groups {
-            sys.components[ci].instance.get(g.ty, &g.vrs, buf)?;
+            let instance = &mut sys.components[ci].instance;
+            if g.ty == VarType::Float64 {
+                fbuf.clear();
+                fbuf.resize(g.vrs.len(), 0.0);
+                instance.get_f64(&g.vrs, fbuf)?;
+                for (&x, &s) in fbuf.iter().zip(&g.slots) {
+                    values[s] = Value::Float(x);
+                }
+                continue;
+            }
+            instance.get(g.ty, &g.vrs, buf)?;
             for (k, &s) in g.slots.iter().enumerate() {
                 values[s] = std::mem::replace(&mut buf[k], Value::Bool(false));
             }
@@ -431,9 +448,16 @@ impl<'s> Coupler<'s> {
             sets,
             values,
             buf,
+            fbuf,
             ..
         } = self;
         for g in &sets[ci] {
+            if g.ty == VarType::Float64 {
+                fbuf.clear();
+                fbuf.extend(g.sources.iter().map(|&s| values[s].as_f64()));
+                sys.components[ci].instance.set_f64(&g.vrs, fbuf)?;
+                continue;
+            }
             buf.clear();
             buf.extend(g.sources.iter().map(|&s| values[s].clone()));
             sys.components[ci].instance.set(g.ty, &g.vrs, buf)?;

@@ -336,6 +336,28 @@ impl Abi2 {
         ("fmi2FreeFMUstate", status(s))
     }
 
+    /// Get Real values into `out` (as many as `vrs`).
+    ///
+    /// # Safety
+    /// `c` is a live instance of this binary.
+    pub unsafe fn get_f64(&self, c: *mut c_void, vrs: &[u32], out: &mut [f64]) -> Call {
+        let n = vrs.len().min(out.len());
+        // SAFETY: both buffers hold n; symbol checked at load for types in use.
+        let s = unsafe { self.b.fmi2GetReal(c, vrs.as_ptr(), n, out.as_mut_ptr()) };
+        ("fmi2GetReal", status(s))
+    }
+
+    /// Set Real values (as many as `vrs`).
+    ///
+    /// # Safety
+    /// `c` is a live instance of this binary.
+    pub unsafe fn set_f64(&self, c: *mut c_void, vrs: &[u32], values: &[f64]) -> Call {
+        let n = vrs.len().min(values.len());
+        // SAFETY: both buffers hold n; symbol checked at load for types in use.
+        let s = unsafe { self.b.fmi2SetReal(c, vrs.as_ptr(), n, values.as_ptr()) };
+        ("fmi2SetReal", status(s))
+    }
+
     /// Get the values of variables of one type into `out`; `None` for a type FMI 2.0 lacks.
     ///
     /// # Safety
@@ -354,10 +376,10 @@ impl Abi2 {
             VarType::Float64 => {
                 f64buf.clear();
                 f64buf.resize(n, 0.0);
-                // SAFETY: buffer of length n; symbol checked at load for types in use.
-                let s = unsafe { b.fmi2GetReal(c, vrs.as_ptr(), n, f64buf.as_mut_ptr()) };
+                // SAFETY: the caller's contract.
+                let call = unsafe { self.get_f64(c, vrs, f64buf) };
                 out.extend(f64buf.iter().map(|&v| Value::Float(v)));
-                ("fmi2GetReal", status(s))
+                call
             }
             VarType::Int32 | VarType::Enumeration => {
                 let mut buf: Vec<sys::fmi2Integer> = vec![0; n];
@@ -406,9 +428,8 @@ impl Abi2 {
             VarType::Float64 => {
                 f64buf.clear();
                 f64buf.extend(values.iter().map(Value::as_f64));
-                // SAFETY: buffer of length n; symbol checked at load for types in use.
-                let s = unsafe { b.fmi2SetReal(c, vrs.as_ptr(), n, f64buf.as_ptr()) };
-                ("fmi2SetReal", status(s))
+                // SAFETY: the caller's contract.
+                unsafe { self.set_f64(c, vrs, f64buf) }
             }
             VarType::Int32 | VarType::Enumeration => {
                 let buf: Vec<sys::fmi2Integer> = values

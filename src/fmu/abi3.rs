@@ -262,6 +262,34 @@ impl Abi3 {
         ("fmi3FreeFMUState", status(s))
     }
 
+    /// Get Float64 values into `out` (as many as `vrs`).
+    ///
+    /// # Safety
+    /// `c` is a live instance of this binary.
+    pub unsafe fn get_f64(&self, c: *mut c_void, vrs: &[u32], out: &mut [f64]) -> Call {
+        let n = vrs.len().min(out.len());
+        // SAFETY: both buffers hold n; symbol checked at load for types in use.
+        let s = unsafe {
+            self.b
+                .fmi3GetFloat64(c, vrs.as_ptr(), n, out.as_mut_ptr(), n)
+        };
+        ("fmi3GetFloat64", status(s))
+    }
+
+    /// Set Float64 values (as many as `vrs`).
+    ///
+    /// # Safety
+    /// `c` is a live instance of this binary.
+    pub unsafe fn set_f64(&self, c: *mut c_void, vrs: &[u32], values: &[f64]) -> Call {
+        let n = vrs.len().min(values.len());
+        // SAFETY: both buffers hold n; symbol checked at load for types in use.
+        let s = unsafe {
+            self.b
+                .fmi3SetFloat64(c, vrs.as_ptr(), n, values.as_ptr(), n)
+        };
+        ("fmi3SetFloat64", status(s))
+    }
+
     /// Get the values of variables of one type into `out`.
     ///
     /// # Safety
@@ -289,10 +317,10 @@ impl Abi3 {
             VarType::Float64 => {
                 f64buf.clear();
                 f64buf.resize(n, 0.0);
-                // SAFETY: buffer of length n; symbol checked at load for types in use.
-                let s = unsafe { b.fmi3GetFloat64(c, vrs.as_ptr(), n, f64buf.as_mut_ptr(), n) };
+                // SAFETY: the caller's contract.
+                let call = unsafe { self.get_f64(c, vrs, f64buf) };
                 out.extend(f64buf.iter().map(|&v| Value::Float(v)));
-                ("fmi3GetFloat64", status(s))
+                call
             }
             VarType::Float32 => get_num!(fmi3GetFloat32, f32, |v| Value::Float(v as f64)),
             VarType::Int8 => get_num!(fmi3GetInt8, i8, |v| Value::Int(v as i64)),
@@ -344,9 +372,8 @@ impl Abi3 {
             VarType::Float64 => {
                 f64buf.clear();
                 f64buf.extend(values.iter().map(Value::as_f64));
-                // SAFETY: buffer of length n; symbol checked at load for types in use.
-                let s = unsafe { b.fmi3SetFloat64(c, vrs.as_ptr(), n, f64buf.as_ptr(), n) };
-                ("fmi3SetFloat64", status(s))
+                // SAFETY: the caller's contract.
+                unsafe { self.set_f64(c, vrs, f64buf) }
             }
             VarType::Float32 => set_num!(fmi3SetFloat32, f32, |v| v.as_f64() as f32),
             VarType::Int8 => set_num!(fmi3SetInt8, i8, |v| v.as_i64() as i8),

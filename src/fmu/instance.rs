@@ -560,20 +560,46 @@ impl Instance {
         }
     }
 
+    /// Read Float64 variables into `out` (one per reference), without the [`Value`]s of
+    /// [`Self::get`]: the master's per-step path.
+    pub fn get_f64(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        self.check_len(vrs.len(), out.len())?;
+        if vrs.is_empty() {
+            return Ok(());
+        }
+        // SAFETY: a live instance; out has vrs.len() entries.
+        let call = abi!(self.fmu, a => unsafe { a.get_f64(self.ptr, vrs, out) });
+        self.check(call)
+    }
+
+    /// Set Float64 variables from `values` (one per reference), as [`Self::get_f64`].
+    pub fn set_f64(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        self.check_len(vrs.len(), values.len())?;
+        if vrs.is_empty() {
+            return Ok(());
+        }
+        // SAFETY: a live instance; values has vrs.len() entries.
+        let call = abi!(self.fmu, a => unsafe { a.set_f64(self.ptr, vrs, values) });
+        self.check(call)
+    }
+
+    fn check_len(&self, n: usize, values: usize) -> Result<()> {
+        if values == n {
+            return Ok(());
+        }
+        // The FMU would read or write n values in a shorter buffer.
+        Err(Error::system(format!(
+            "{}: {values} values for {n} value references",
+            self.name
+        )))
+    }
+
     /// Set the values of variables of one type.
     pub fn set(&mut self, ty: VarType, vrs: &[u32], values: &[Value]) -> Result<()> {
         if vrs.is_empty() {
             return Ok(());
         }
-        let n = vrs.len();
-        if values.len() != n {
-            // The FMU would read n values from a shorter buffer.
-            return Err(Error::system(format!(
-                "{}: {} values for {n} value references",
-                self.name,
-                values.len()
-            )));
-        }
+        self.check_len(vrs.len(), values.len())?;
         let buf = &mut self.f64buf;
         // SAFETY: a live instance; values has n entries.
         let call = abi!(self.fmu, a => unsafe { a.set(self.ptr, ty, vrs, values, buf) });
