@@ -11,6 +11,9 @@ use crate::snapshot::Snapshot;
 use crate::variables::{find, BaseType, Causality, Initial, Kind, Variability, Variable, TIME_VR};
 use crate::{instantiation_token, Model, ModelError};
 
+/// References a Set resolves on the stack; a larger Set takes one allocation.
+const RESOLVED_ON_STACK: usize = 32;
+
 /// Why a call was refused. Each message names what was wrong and, where it helps, what is
 /// allowed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -529,8 +532,18 @@ impl<M: Model> Instance<M> {
             });
         }
         Self::check_counts(vrs.len(), values.len())?;
+        // Each reference is looked up once, for the checks and the writes: a Set of an
+        // importer's usual size resolves on the stack.
+        let mut on_stack = [None; RESOLVED_ON_STACK];
+        let mut on_heap = Vec::new();
+        let resolved: &mut [Option<&'static Variable<M>>] = if vrs.len() <= RESOLVED_ON_STACK {
+            &mut on_stack[..vrs.len()]
+        } else {
+            on_heap.resize(vrs.len(), None);
+            &mut on_heap
+        };
         let mut tunable = false;
-        for (&vr, &x) in vrs.iter().zip(values) {
+        for ((&vr, &x), slot) in vrs.iter().zip(values).zip(resolved.iter_mut()) {
             if vr == TIME_VR {
                 return Err(FmiError::IndependentVariable { operation });
             }
@@ -539,18 +552,19 @@ impl<M: Model> Instance<M> {
             check(v, x)?;
             tunable |= matches!(self.mode, Mode::StepMode | Mode::EventMode)
                 && v.causality == Causality::Parameter;
+            *slot = Some(v);
         }
+        let resolved = resolved.iter().flatten().zip(values);
         if tunable {
             let mut trial = self.model.clone();
-            for (&vr, &x) in vrs.iter().zip(values) {
-                write(Self::variable(vr, access)?, &mut trial, x);
+            for (v, &x) in resolved {
+                write(v, &mut trial, x);
             }
             trial.tunable_changed()?;
             self.model = trial;
         } else {
             let mut parameter = false;
-            for (&vr, &x) in vrs.iter().zip(values) {
-                let v = Self::variable(vr, access)?;
+            for (v, &x) in resolved {
                 parameter |= v.causality == Causality::Parameter;
                 write(v, &mut self.model, x);
             }
