@@ -206,16 +206,21 @@ route_fmus() {  # route -> ROTOR=... BEARING=... of that route
         ijrm) echo "$ROOT/target/fmu/RotorAMB.fmu $ROOT/target/fmu/ActiveAuxiliaryBearing.fmu" ;;
     esac
 }
+route_args() {  # route step -> the drop's arguments of that route (DROP_PID set by the caller)
+    local route=$1 h=$2 rf bf args
+    read -r rf bf <<< "$(route_fmus $route)"
+    if [ $route = gs ]; then args="$(ROTOR=$rf BEARING=$bf drop_args)"
+    else args="$(ROTOR=$rf BEARING=$bf drop_args_pred) --set rotor.solver.contactStep=$h"; fi
+    # Today's bearing with its earlier, dense update (solver.modalUpdate = false).
+    [ $route = ijr ] && args="$args --set A.solver.modalUpdate=false --set B.solver.modalUpdate=false"
+    echo "$args"
+}
 for pid in true false; do
     export DROP_PID=$pid
     "$AAB" simulate $(drop_args_pred) --stop-time $DROP_STOP --step 2.5e-7 --quiet --output "$W/route_${pid}_conv.csv" 2> /dev/null || true
     for rh in gs:1e-6 ij:1e-5 ijr:1e-5 ijrm:1e-5 ijrm:5e-6; do
         route=${rh%%:*}; h=${rh#*:}; key=${route}_$h
-        read -r rf bf <<< "$(route_fmus $route)"
-        if [ $route = gs ]; then args="$(ROTOR=$rf BEARING=$bf drop_args)"
-        else args="$(ROTOR=$rf BEARING=$bf drop_args_pred) --set rotor.solver.contactStep=$h"; fi
-        # Today's bearing with its earlier, dense update (solver.modalUpdate = false).
-        [ $route = ijr ] && args="$args --set A.solver.modalUpdate=false --set B.solver.modalUpdate=false"
+        args=$(route_args $route $h)
         echo "$h" > "$R/route_${pid}_${key}_step.txt"
         "$AAB" simulate $args --stop-time $DROP_STOP --step $h --quiet --output "$W/route_${pid}_${key}.csv" 2> "$R/route_${pid}_${key}_log.txt" || true
         hf "route_${pid}_${key}" $RUNS "$AAB simulate $args --stop-time $DROP_STOP --step $h --quiet"
@@ -223,6 +228,23 @@ for pid in true false; do
     done
 done
 unset DROP_PID
+
+# --- 2c. the same routes in instructions (callgrind), which do not move with the host's load as
+# the wall times above do: a run to DROP_STOP and a one-step run (the start-up) side by side
+if ! command -v valgrind >/dev/null; then
+    (apt-get install -y -qq valgrind >/dev/null 2>&1 || { apt-get update -qq && apt-get install -y -qq valgrind >/dev/null; }) || true
+fi
+if command -v valgrind >/dev/null; then
+    for rh in true:ij:1e-5 true:ijr:1e-5 true:ijrm:1e-5 false:ij:1e-5 false:ijrm:1e-5; do
+        IFS=: read -r pid route h <<< "$rh"; key=${route}_$h
+        export DROP_PID=$pid; args=$(route_args $route $h)
+        # The two runs side by side on the two cores: an instruction count does not depend on it.
+        valgrind --tool=callgrind --callgrind-out-file=/dev/null "$AAB" simulate $args --stop-time $DROP_STOP --step $h --quiet 2> "$R/cg_${pid}_${key}.txt" >/dev/null &
+        valgrind --tool=callgrind --callgrind-out-file=/dev/null "$AAB" simulate $args --stop-time $h --step $h --quiet 2> "$R/cg_${pid}_${key}_one.txt" >/dev/null || true
+        wait || true
+    done
+    unset DROP_PID
+fi
 
 # --- 2d. where the time goes: perf on the final route (PID case, 10 µs), the FMUs packed from the
 # unstripped release libraries and run unpacked so that perf names their functions
@@ -665,6 +687,26 @@ if os.path.exists(f"{R}/route_true_gs_1e-6.json"):
             P(f"| {case} | {name} | {h*1e6:g} µs | {pk:.1f} N | {abs(pk-rconv)/rconv*100:.2f} % | {s_(one[1])} | "
               f"{DROP_STOP/full[0]:.3g} ({DROP_STOP/full[2]:.3g} – {DROP_STOP/full[1]:.3g}) | {step_rtf:.3g} |")
     P("")
+    def refs(path):
+        m_ = re.search(r"I\s+refs:\s+([0-9,]+)", open(path).read()) if os.path.exists(path) else None
+        return int(m_.group(1).replace(",", "")) if m_ else None
+    cg_rows = []
+    for pid, case in (("true", "paper PID"), ("false", "passive")):
+        for key, name in ROUTES:
+            full, one = refs(f"{R}/cg_{pid}_{key}.txt"), refs(f"{R}/cg_{pid}_{key}_one.txt")
+            if full and one:
+                h = float(open(f"{R}/route_{pid}_{key}_step.txt").read())
+                cg_rows.append((case, name, h, full, one, (full - one) / (round(DROP_STOP / h) - 1)))
+    if cg_rows:
+        P("The same routes in instructions (callgrind, `I refs` of the whole `aab simulate` process, in")
+        P("the same run): unlike the wall times they do not move with the host's load. Start-up = the")
+        P("one-step run; per step = the difference of the two over the steps between.")
+        P("")
+        P("| case | route | step | instructions, whole process | start-up | per step |")
+        P("| --- | --- | ---: | ---: | ---: | ---: |")
+        for case, name, h, full, one, per in cg_rows:
+            P(f"| {case} | {name} | {h*1e6:g} µs | {full/1e6:.0f}e6 | {one/1e6:.0f}e6 | {per/1e3:.1f}e3 |")
+        P("")
     best_route = [(k, v) for k, v in route_rtf.items() if v[2] <= 0.01]
     if best_route:
         (pid, key), (full, srtf, dev, h) = max(best_route, key=lambda kv: kv[1][1])
