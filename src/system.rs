@@ -170,7 +170,9 @@ impl System {
                 {
                     f.clone()
                 }
-                _ => {
+                // A second instance of a once-per-process FMU loads a private copy.
+                Some(_) => Fmu::load_private(path)?,
+                None => {
                     let f = Fmu::load(path)?;
                     loaded.insert(key, f.clone());
                     f

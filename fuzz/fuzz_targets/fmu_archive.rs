@@ -1,6 +1,8 @@
-//! The master's FMU archive reader (`Unpacked::open`: unzip with its zip-bomb cap, then the
-//! model description) on arbitrary bytes as an `.fmu`: an error or an FMU, never a panic;
-//! nothing written outside the unpack folder, no symlink unpacked, no more than the cap.
+//! The master's FMU archive reader (`Unpacked::open_private`: the unpacking of `Unpacked::open`
+//! into the sandbox rather than the kept trees of `src/fmu/unpack_cache.rs`; unzip with its
+//! zip-bomb cap, then the model description) on arbitrary bytes as an `.fmu`: an error or an
+//! FMU, never a panic; nothing written outside the unpack folder, no symlink unpacked, no more
+//! than the cap.
 #![no_main]
 
 use std::sync::OnceLock;
@@ -11,7 +13,7 @@ fuzz_target!(|data: &[u8]| {
     static SANDBOX: OnceLock<aab_fuzz::Sandbox> = OnceLock::new();
     let sb = SANDBOX.get_or_init(|| aab_fuzz::Sandbox::new("fmu"));
     std::fs::write(&sb.archive, data).unwrap();
-    if let Ok(fmu) = aab::fmu::instance::Unpacked::open(&sb.archive) {
+    if let Ok(fmu) = aab::fmu::instance::Unpacked::open_private(&sb.archive) {
         aab_fuzz::Sandbox::check_unpacked(&fmu.root);
         assert!(fmu.root.starts_with(&sb.deep));
     }

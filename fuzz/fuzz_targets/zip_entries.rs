@@ -105,7 +105,7 @@ fuzz_target!(|data: &[u8]| {
     aab_fuzz::Sandbox::check_unpacked(&out);
     std::fs::remove_dir_all(&out).unwrap();
     sb.check_nothing_escaped();
-    if let Ok(fmu) = aab::fmu::instance::Unpacked::open(&sb.archive) {
+    if let Ok(fmu) = aab::fmu::instance::Unpacked::open_private(&sb.archive) {
         aab_fuzz::Sandbox::check_unpacked(&fmu.root);
     }
     sb.check_nothing_escaped();

@@ -15,6 +15,7 @@ use super::elf;
 use super::log::{LogEnv, Status};
 use super::model_description::{FmiVersion, ModelDescription, VarType};
 use super::python_env;
+use super::unpack_cache::UnpackCache;
 use super::value::Value;
 use crate::error::{Error, Result};
 
@@ -60,16 +61,37 @@ pub struct Unpacked {
     pub source: PathBuf,
     pub root: PathBuf,
     pub md: ModelDescription,
+    /// Whether `root` is a tree kept in the [`UnpackCache`].
+    pub kept: bool,
     _tmp: Option<TempDir>,
 }
 
 impl Unpacked {
     /// Unpack `path` (an `.fmu` zip, or a directory holding an unpacked FMU) and read its
     /// model description.
+    /// An archive is unpacked once into the user's [`UnpackCache`] and read from there by
+    /// later loads and runs.
     pub fn open(path: &Path) -> Result<Self> {
+        Self::open_with(path, UnpackCache::from_env())
+    }
+
+    /// [`Self::open`] into a private temporary directory, never a kept one: a second copy of
+    /// an FMU whose binary may be loaded only once per process needs a file of its own.
+    pub fn open_private(path: &Path) -> Result<Self> {
+        Self::open_with(path, None)
+    }
+
+    fn open_with(path: &Path, cache: Option<UnpackCache>) -> Result<Self> {
         let meta = std::fs::metadata(path).map_err(|e| Error::io(path, e))?;
+        let kept = match (&cache, meta.is_dir()) {
+            (Some(c), false) => c.unpacked(path)?,
+            _ => None,
+        };
+        let is_kept = kept.is_some();
         let (root, tmp) = if meta.is_dir() {
             (path.to_path_buf(), None)
+        } else if let Some(kept) = kept {
+            (kept, None)
         } else {
             let tmp = TempDir::new("aab-fmu")?;
             unzip_into(path, tmp.path())?;
@@ -91,6 +113,7 @@ impl Unpacked {
             source: path.to_path_buf(),
             root,
             md,
+            kept: is_kept,
             _tmp: tmp,
         })
     }
@@ -169,6 +192,27 @@ impl Fmu {
     /// Unpack, read and load the FMU at `path`.
     pub fn load(path: &Path) -> Result<Arc<Fmu>> {
         let unpacked = Unpacked::open(path)?;
+        // A kept tree is one file for every load of the same content, and the loader hands
+        // out one library per file: an FMU that may be instantiated only once per process
+        // gets a private copy even on its first load.
+        if unpacked.kept
+            && unpacked
+                .md
+                .co_simulation
+                .can_be_instantiated_only_once_per_process
+        {
+            return Self::load_private(path);
+        }
+        Self::load_unpacked(path, unpacked)
+    }
+
+    /// [`Self::load`] from a private unpacked copy ([`Unpacked::open_private`]), so that the
+    /// binary is loaded anew even where this process has loaded the same FMU before.
+    pub fn load_private(path: &Path) -> Result<Arc<Fmu>> {
+        Self::load_unpacked(path, Unpacked::open_private(path)?)
+    }
+
+    fn load_unpacked(path: &Path, unpacked: Unpacked) -> Result<Arc<Fmu>> {
         let rel = unpacked.binary_relative();
         let lib_path = unpacked.root.join(&rel);
         if !lib_path.is_file() {

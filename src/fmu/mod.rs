@@ -23,6 +23,7 @@ mod log;
 pub mod me;
 pub mod model_description;
 pub mod python_env;
+pub mod unpack_cache;
 pub mod value;
 
 pub use abi_me::EventInfo;
