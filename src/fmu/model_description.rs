@@ -470,7 +470,7 @@ impl Attrs {
 }
 
 fn attrs_of(e: &BytesStart<'_>, path: &Path) -> Result<Attrs> {
-    let mut out = Attrs::default();
+    let mut out = Attrs(Vec::with_capacity(8));
     for a in e.attributes() {
         let a = a.map_err(|err| malformed(path, format!("bad attribute: {err}")))?;
         let key = String::from_utf8_lossy(a.key.local_name().as_ref()).into_owned();
