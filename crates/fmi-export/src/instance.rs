@@ -7,6 +7,7 @@
 use crate::logging::{LogCategory, LogSink};
 use crate::me::MeVariable;
 use crate::mode::{Interface, Mode};
+use crate::set_plan::SetPlan;
 use crate::snapshot::Snapshot;
 use crate::variables::{find, BaseType, Causality, Initial, Kind, Variability, Variable, TIME_VR};
 use crate::{instantiation_token, Model, ModelError};
@@ -163,6 +164,8 @@ pub struct Instance<M: Model> {
     sink: Option<LogSink>,
     logging_on: bool,
     categories: [bool; 4],
+    /// The importer's repeated Float64 Set of inputs, checked and written without lookups.
+    set_plan: SetPlan<M>,
 }
 
 impl<M: Model> Instance<M> {
@@ -214,6 +217,7 @@ impl<M: Model> Instance<M> {
             sink,
             logging_on,
             categories: [true; 4],
+            set_plan: SetPlan::default(),
         };
         inst.log(LogCategory::Events, "instantiated");
         Ok(inst)
@@ -606,6 +610,9 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
+        if self.set_plan.apply(self.mode, vrs, values, &mut self.model) {
+            return Ok(());
+        }
         // The Model Exchange declaration is asked only for references outside the table: a
         // Co-Simulation importer never makes the model build it (RotorAMB's takes ~1 ms).
         if vrs.iter().any(|&vr| find(M::variables(), vr).is_none()) {
@@ -626,7 +633,9 @@ impl<M: Model> Instance<M> {
                     set(m, x);
                 }
             },
-        )
+        )?;
+        self.set_plan.observe(self.mode, vrs, M::variables());
+        Ok(())
     }
 
     pub fn get_int32(&self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmiError> {

@@ -19,6 +19,7 @@ pub mod me;
 pub mod mode;
 pub mod model_exchange;
 pub mod package;
+mod set_plan;
 pub mod snapshot;
 pub mod units;
 pub mod variables;

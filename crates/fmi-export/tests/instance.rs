@@ -247,6 +247,30 @@ fn value_references_types_lengths_and_values_are_checked() {
     assert_eq!(j.get_string(&[5], 1).unwrap(), vec!["hello".to_owned()]);
 }
 
+/// An importer's Set repeated every step (planned after its second call) keeps the general
+/// path's answers: a refused value changes nothing and is named, and a call that the mode
+/// does not allow stays refused.
+#[test]
+fn a_repeated_set_keeps_every_check() {
+    let (mut i, _) = stepping();
+    for k in 0..4 {
+        i.set_float64(&[2, 2], &[k as f64, 1.5]).unwrap();
+        assert_eq!(i.model().f, 1.5, "the last of equal references wins");
+    }
+    for bad in [f64::NAN, f64::INFINITY] {
+        assert!(matches!(
+            i.set_float64(&[2, 2], &[1.0, bad]),
+            Err(FmiError::NonFinite { .. })
+        ));
+        assert_eq!(i.model().f, 1.5);
+    }
+    i.set_float64(&[2, 2], &[0.0, 2.5]).unwrap();
+    assert_eq!(i.model().f, 2.5);
+    i.terminate().unwrap();
+    assert!(i.set_float64(&[2, 2], &[0.0, 3.5]).is_err());
+    assert_eq!(i.model().f, 2.5);
+}
+
 /// Regression (docs/hardening.md): a NaN or infinite value of a bounded parameter was refused
 /// with a message that named the variable but not its bounds.
 #[test]
