@@ -4,10 +4,12 @@
 //! `String` and `Enumeration` keep their names; the `guid` is the instantiation token; a
 //! `SimpleType` is a type definition. The master's algorithms see one model whatever the version.
 
+use std::borrow::Cow;
 use std::collections::HashMap;
 use std::fmt;
 use std::path::Path;
 
+use quick_xml::events::attributes::Attributes;
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::Reader;
 
@@ -451,34 +453,63 @@ struct Parser<'p> {
     path: &'p Path,
 }
 
-/// An element's attributes in document order. An element has a handful, so a list searched
-/// from the end costs less than hashing every name (a tenth of reading a large description);
-/// the last of equal names wins, as an insert into a map would.
+/// An element's attributes in document order, borrowed from the document where a value holds
+/// no escapes. An element has a handful, so a list searched from the end costs less than
+/// hashing every name, and borrowing spares two allocations per attribute (together a fifth of
+/// reading a large description); the last of equal names wins, as an insert into a map would.
 #[derive(Clone, Debug, Default)]
-struct Attrs(Vec<(String, String)>);
+struct Attrs<'x>(Vec<(Cow<'x, str>, Cow<'x, str>)>);
 
-impl Attrs {
-    fn get(&self, key: &str) -> Option<&String> {
-        self.0.iter().rev().find(|(k, _)| k == key).map(|(_, v)| v)
+impl<'x> Attrs<'x> {
+    fn get(&self, key: &str) -> Option<&str> {
+        self.0
+            .iter()
+            .rev()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.as_ref())
     }
-    fn insert(&mut self, key: String, value: String) {
-        self.0.push((key, value));
-    }
-    fn extend(&mut self, other: Attrs) {
+    fn extend(&mut self, other: Attrs<'x>) {
         self.0.extend(other.0);
     }
 }
 
-fn attrs_of(e: &BytesStart<'_>, path: &Path) -> Result<Attrs> {
+/// The attributes of `e`, an element of `doc`: borrowed from `doc` where `e` lies in it (a
+/// reader over a string hands out such elements), else copied out of `e`.
+fn attrs_of<'x>(doc: &'x str, e: &BytesStart<'_>, path: &Path) -> Result<Attrs<'x>> {
+    let name_len = e.name().as_ref().len();
+    let raw: &[u8] = e;
+    let offset = (raw.as_ptr() as usize).wrapping_sub(doc.as_ptr() as usize);
+    let inside = offset
+        .checked_add(raw.len())
+        .is_some_and(|end| end <= doc.len());
+    if let Some(text) = inside
+        .then(|| doc.get(offset..offset + raw.len()))
+        .flatten()
+    {
+        return collect_attrs(Attributes::new(text, name_len), path);
+    }
+    let text =
+        std::str::from_utf8(raw).map_err(|_| malformed(path, "an element's text is not UTF-8"))?;
+    let a = collect_attrs(Attributes::new(text, name_len), path)?;
+    Ok(Attrs(
+        a.0.into_iter()
+            .map(|(k, v)| (Cow::Owned(k.into_owned()), Cow::Owned(v.into_owned())))
+            .collect(),
+    ))
+}
+
+fn collect_attrs<'x>(attributes: Attributes<'x>, path: &Path) -> Result<Attrs<'x>> {
     let mut out = Attrs(Vec::with_capacity(8));
-    for a in e.attributes() {
+    for a in attributes {
         let a = a.map_err(|err| malformed(path, format!("bad attribute: {err}")))?;
-        let key = String::from_utf8_lossy(a.key.local_name().as_ref()).into_owned();
+        let k = a.key.local_name().into_inner();
+        let key = std::str::from_utf8(k)
+            .map(Cow::Borrowed)
+            .unwrap_or_else(|_| Cow::Owned(String::from_utf8_lossy(k).into_owned()));
         let value = a
             .unescape_value()
-            .map_err(|err| malformed(path, format!("bad attribute value: {err}")))?
-            .into_owned();
-        out.insert(key, value);
+            .map_err(|err| malformed(path, format!("bad attribute value: {err}")))?;
+        out.0.push((key, value));
     }
     Ok(out)
 }
@@ -490,7 +521,7 @@ fn untyped(pending: &Option<Attrs>, path: &Path) -> Result<()> {
             path,
             format!(
                 "`{}` has no type element (Real, Integer, Boolean, String or Enumeration)",
-                p.get("name").map(String::as_str).unwrap_or("")
+                p.get("name").unwrap_or("")
             ),
         )),
         None => Ok(()),
@@ -516,7 +547,7 @@ fn dependency_list(a: &Attrs, path: &Path) -> Result<Option<Vec<u64>>> {
 }
 
 fn flag(a: &Attrs, key: &str) -> bool {
-    matches!(a.get(key).map(String::as_str), Some("true") | Some("1"))
+    matches!(a.get(key), Some("true") | Some("1"))
 }
 
 fn float_attr(a: &Attrs, key: &str, path: &Path) -> Result<Option<f64>> {
@@ -556,9 +587,9 @@ impl<'p> Parser<'p> {
             let ev = reader
                 .read_event()
                 .map_err(|e| malformed(path, format!("{e} at byte {}", reader.error_position())))?;
-            let (e, empty) = match &ev {
-                Event::Start(e) => (e.clone(), false),
-                Event::Empty(e) => (e.clone(), true),
+            let (e, empty) = match ev {
+                Event::Start(e) => (e, false),
+                Event::Empty(e) => (e, true),
                 Event::End(_) => {
                     stack.pop();
                     continue;
@@ -567,11 +598,11 @@ impl<'p> Parser<'p> {
                 _ => continue,
             };
             let name = String::from_utf8_lossy(e.local_name().as_ref()).into_owned();
-            let a = attrs_of(&e, path)?;
+            let a = attrs_of(xml, &e, path)?;
             let parent = stack.last().map(String::as_str);
             match (parent, name.as_str()) {
                 (None, "fmiModelDescription") => {
-                    let version = a.get("fmiVersion").cloned().unwrap_or_default();
+                    let version = a.get("fmiVersion").map(str::to_owned).unwrap_or_default();
                     let Some(major) = FmiVersion::from_attribute(&version) else {
                         return Err(Error::UnsupportedVersion {
                             path: path.to_path_buf(),
@@ -586,17 +617,17 @@ impl<'p> Parser<'p> {
                         FmiVersion::V3 => "instantiationToken",
                         FmiVersion::V2 => "guid",
                     };
-                    let token = a.get(token_key).cloned().ok_or_else(|| {
+                    let token = a.get(token_key).map(str::to_owned).ok_or_else(|| {
                         malformed(path, format!("fmiModelDescription has no {token_key}"))
                     })?;
                     fmi2 = major == FmiVersion::V2;
                     md = Some(ModelDescription {
                         fmi_version: version,
                         version: major,
-                        model_name: a.get("modelName").cloned().unwrap_or_default(),
+                        model_name: a.get("modelName").map(str::to_owned).unwrap_or_default(),
                         instantiation_token: token,
-                        description: a.get("description").cloned(),
-                        generation_tool: a.get("generationTool").cloned(),
+                        description: a.get("description").map(str::to_owned),
+                        generation_tool: a.get("generationTool").map(str::to_owned),
                         co_simulation: CoSimulation::default(),
                         has_co_simulation: false,
                         has_model_exchange: false,
@@ -643,7 +674,7 @@ impl<'p> Parser<'p> {
                     let m = md.as_mut().expect("root parsed");
                     let id = a
                         .get("modelIdentifier")
-                        .cloned()
+                        .map(str::to_owned)
                         .ok_or_else(|| malformed(path, "<CoSimulation> has no modelIdentifier"))?;
                     if id.is_empty() || id.contains('/') || id.contains("..") {
                         return Err(malformed(path, format!("invalid modelIdentifier `{id}`")));
@@ -700,7 +731,7 @@ impl<'p> Parser<'p> {
                     saw_me = true;
                     let id = a
                         .get("modelIdentifier")
-                        .cloned()
+                        .map(str::to_owned)
                         .ok_or_else(|| malformed(path, "<ModelExchange> has no modelIdentifier"))?;
                     if id.is_empty() || id.contains('/') || id.contains("..") {
                         return Err(malformed(path, format!("invalid modelIdentifier `{id}`")));
@@ -747,7 +778,7 @@ impl<'p> Parser<'p> {
                 (Some("UnitDefinitions"), "Unit") => {
                     let name = a
                         .get("name")
-                        .cloned()
+                        .map(str::to_owned)
                         .ok_or_else(|| malformed(path, "<Unit> without name"))?;
                     md.as_mut()
                         .expect("root parsed")
@@ -787,7 +818,7 @@ impl<'p> Parser<'p> {
                     let outer = pending.take().unwrap_or_default();
                     let name = outer
                         .get("name")
-                        .cloned()
+                        .map(str::to_owned)
                         .ok_or_else(|| malformed(path, "<SimpleType> without name"))?;
                     md.as_mut()
                         .expect("root parsed")
@@ -795,8 +826,8 @@ impl<'p> Parser<'p> {
                         .push(TypeDefinition {
                             name,
                             ty,
-                            unit: a.get("unit").cloned(),
-                            quantity: a.get("quantity").cloned(),
+                            unit: a.get("unit").map(str::to_owned),
+                            quantity: a.get("quantity").map(str::to_owned),
                             nominal: float_attr(&a, "nominal", path)?,
                             items: Vec::new(),
                         });
@@ -864,7 +895,7 @@ impl<'p> Parser<'p> {
                     })?;
                     let name = a
                         .get("name")
-                        .cloned()
+                        .map(str::to_owned)
                         .ok_or_else(|| malformed(path, format!("<{tname}> without name")))?;
                     md.as_mut()
                         .expect("root parsed")
@@ -872,15 +903,15 @@ impl<'p> Parser<'p> {
                         .push(TypeDefinition {
                             name,
                             ty,
-                            unit: a.get("unit").cloned(),
-                            quantity: a.get("quantity").cloned(),
+                            unit: a.get("unit").map(str::to_owned),
+                            quantity: a.get("quantity").map(str::to_owned),
                             nominal: float_attr(&a, "nominal", path)?,
                             items: Vec::new(),
                         });
                 }
                 (Some("EnumerationType" | "Enumeration"), "Item") => {
                     let m = md.as_mut().expect("root parsed");
-                    let item_name = a.get("name").cloned().unwrap_or_default();
+                    let item_name = a.get("name").map(str::to_owned).unwrap_or_default();
                     let value = a
                         .get("value")
                         .and_then(|v| v.trim().parse::<i64>().ok())
@@ -921,7 +952,7 @@ impl<'p> Parser<'p> {
                                 // several <Start>: an array of strings
                                 v.is_array = true;
                             }
-                            v.start = Some(s.clone());
+                            v.start = Some(s.to_owned());
                         }
                     }
                 }
@@ -930,9 +961,9 @@ impl<'p> Parser<'p> {
                     if let (Some(orig), Some(alias)) = (m.variables.last().cloned(), a.get("name"))
                     {
                         let mut v = orig;
-                        v.name = alias.clone();
+                        v.name = alias.to_owned();
                         if let Some(d) = a.get("description") {
-                            v.description = Some(d.clone());
+                            v.description = Some(d.to_owned());
                         }
                         if !m.by_name.contains_key(&v.name) {
                             m.by_name.insert(v.name.clone(), m.variables.len());
@@ -1030,7 +1061,7 @@ impl<'p> Parser<'p> {
         let path = self.path;
         let name = a
             .get("name")
-            .cloned()
+            .map(str::to_owned)
             .ok_or_else(|| malformed(path, format!("a <{ty}> variable without name")))?;
         let vr = a
             .get("valueReference")
@@ -1067,7 +1098,7 @@ impl<'p> Parser<'p> {
                 malformed(path, format!("variable `{name}`: unknown initial `{c}`"))
             })?),
         };
-        let start = a.get("start").cloned();
+        let start = a.get("start").map(str::to_owned);
         let is_array = start.as_deref().is_some_and(|s| {
             ty.is_value_type() && ty != VarType::String && s.split_whitespace().count() > 1
         });
@@ -1079,11 +1110,11 @@ impl<'p> Parser<'p> {
             variability,
             initial,
             start,
-            unit: a.get("unit").cloned(),
-            declared_type: a.get("declaredType").cloned(),
-            description: a.get("description").cloned(),
-            min: a.get("min").cloned(),
-            max: a.get("max").cloned(),
+            unit: a.get("unit").map(str::to_owned),
+            declared_type: a.get("declaredType").map(str::to_owned),
+            description: a.get("description").map(str::to_owned),
+            min: a.get("min").map(str::to_owned),
+            max: a.get("max").map(str::to_owned),
             nominal: float_attr(a, "nominal", path)?,
             is_array,
         })
