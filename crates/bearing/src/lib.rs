@@ -20,6 +20,7 @@ pub mod model;
 pub mod ode;
 pub mod params;
 pub mod prediction;
+pub mod real_schur;
 pub mod zoh;
 
 pub use engine::{ActiveAuxiliaryBearing, BearingInput, BearingOutput};

@@ -11,13 +11,16 @@
 //! (≈ 2n) plus n per non-zero input instead of the dense [Φ Γ]'s n (n + m); V does not depend
 //! on t, so a new step size costs small exponentials only.
 //!
-//! The eigenvalues are those of the real Schur form (nalgebra's Francis QR); each cluster's
-//! subspace comes from block inverse iteration at the cluster's centre, on the Hessenberg form
-//! of A (O(n²) per shift), and an SVD of its real and imaginary parts. A decomposition is
+//! The real Schur form A = Q T Qᵀ ([`crate::real_schur`]) gives the eigenvalues (T's diagonal
+//! blocks), which are clustered; a block diagonalisation of T by small Sylvester equations
+//! between blocks of different clusters (Bavely–Stewart) gives each cluster's invariant
+//! subspace as columns of Q Y, orthonormalised per cluster: real arithmetic throughout, one
+//! O(n³) Schur form and O(n³) products, no iteration beyond the Schur form's. A decomposition is
 //! accepted only if cond₁(V) ≤ [`COND_MAX`] and V⁻¹AV is block-diagonal to round-off
 //! (off-block part ≤ [`RESIDUAL_MAX`] of ‖A‖); otherwise (a defective or nearly defective
 //! eigenvalue) the caller keeps the dense update.
 
+use crate::real_schur::{DiagBlock, RealSchur};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
@@ -28,14 +31,13 @@ pub const COND_MAX: f64 = 1.0e4;
 /// Accepted off-block part of V⁻¹AV relative to ‖A‖ (Frobenius), over cond(V): a few
 /// thousand ulps, what a backward-stable decomposition of an n ≈ 50 matrix reaches.
 const RESIDUAL_MAX: f64 = 1.0e-12;
-/// Eigenvalues closer than this relative to their size share a block: inverse iteration
-/// separates two eigenvectors by the ratio of the eigenvalues' distance to the shift, and a
-/// 1e-3 gap with [`SWEEPS`] sweeps leaves less than 1e-15 of one in the other.
+/// Eigenvalues closer than this relative to their size share a block: the Sylvester equation
+/// that separates two clusters divides by their distance, so V's condition grows as its
+/// inverse; 1e-3 splits what is well apart and leaves the rest to one block (the acceptance
+/// checks catch what is left ill-conditioned).
 const CLUSTER_GAP: f64 = 1.0e-3;
 /// Eigenvalues within this of 0 relative to ‖A‖ are one cluster (conserved quantities).
 const ZERO_GAP: f64 = 1.0e-9;
-/// Block inverse-iteration sweeps per cluster.
-const SWEEPS: usize = 12;
 
 /// A diagonal block of Λ: coordinates start..start + dim.
 #[derive(Clone, Debug, PartialEq)]
@@ -81,160 +83,209 @@ pub struct ModalStep {
     gamma_cols: Vec<f64>,
 }
 
-/// Deterministic start vectors of inverse iteration: no invariant subspace is orthogonal to
-/// them in practice, and a rebuilt basis is bit-identical.
-fn start_vectors(n: usize, k: usize) -> DMatrix<Complex64> {
-    DMatrix::from_fn(n, k, |i, j| {
-        let t = (i + 1) as f64 * (j as f64 + 1.7);
-        Complex64::new(1.0 + 0.5 * (1.3 * t).sin(), 0.8 * (0.37 * t).cos())
-    })
-}
-
-/// Orthonormal columns spanning those of `y` (Gram-Schmidt twice, which is as accurate as
-/// Householder for a few columns).
-fn orthonormal(mut y: DMatrix<Complex64>) -> Option<DMatrix<Complex64>> {
-    for j in 0..y.ncols() {
-        for _ in 0..2 {
-            for i in 0..j {
-                let qi = y.column(i).clone_owned();
-                let c = qi.dotc(&y.column(j));
-                let mut col = y.column_mut(j);
-                col -= qi * c;
+/// X with T₁ X − X T₂ = R, for diagonal blocks T₁ (p × p) and T₂ (q × q) of a real Schur form
+/// (p, q ≤ 2; all row-major): the pq × pq Kronecker system by Gaussian elimination with
+/// partial pivoting. None where it is singular to working precision (T₁ and T₂ share an
+/// eigenvalue, which the clustering rules out).
+fn sylvester(t1: &[f64; 4], p: usize, t2: &[f64; 4], q: usize, r: &[f64; 4]) -> Option<[f64; 4]> {
+    let m = p * q;
+    let mut k = [[0.0; 5]; 4];
+    for a in 0..p {
+        for b in 0..q {
+            let row = a * q + b;
+            for c in 0..p {
+                k[row][c * q + b] += t1[a * p + c];
             }
+            for c in 0..q {
+                k[row][a * q + c] -= t2[c * q + b];
+            }
+            k[row][4] = r[a * q + b];
         }
-        let s = y.column(j).norm();
-        if !(s.is_finite() && s > 0.0) {
+    }
+    let scale = k[..m]
+        .iter()
+        .flat_map(|row| row[..m].iter())
+        .fold(0.0f64, |s, x| s.max(x.abs()));
+    for col in 0..m {
+        let piv = (col..m).fold(col, |b, i| {
+            if k[i][col].abs() > k[b][col].abs() {
+                i
+            } else {
+                b
+            }
+        });
+        k.swap(col, piv);
+        let d = k[col][col];
+        if d.is_nan() || d.abs() <= f64::EPSILON * scale {
             return None;
         }
-        let mut col = y.column_mut(j);
-        col /= Complex64::new(s, 0.0);
-    }
-    Some(y)
-}
-
-/// (H − μI) of an upper Hessenberg H (row-major), factorised with partial pivoting between
-/// adjacent rows: O(n²) to build and to solve, against the O(n³) of a dense LU per cluster.
-struct HessenbergLu {
-    n: usize,
-    /// U, row-major.
-    u: Vec<Complex64>,
-    /// The multiplier of each elimination step and whether it swapped rows k and k + 1.
-    l: Vec<(Complex64, bool)>,
-}
-
-impl HessenbergLu {
-    /// None if (H − μI) is singular to working precision (a zero pivot).
-    fn new(h: &[f64], n: usize, mu: Complex64) -> Option<Self> {
-        let mut u: Vec<Complex64> = h.iter().map(|&x| Complex64::new(x, 0.0)).collect();
-        for i in 0..n {
-            u[i * n + i] -= mu;
+        for i in col + 1..m {
+            let f = k[i][col] / d;
+            for j in col..m {
+                k[i][j] -= f * k[col][j];
+            }
+            k[i][4] -= f * k[col][4];
         }
-        let mut l = Vec::with_capacity(n.saturating_sub(1));
-        for k in 0..n.saturating_sub(1) {
-            let swap = u[(k + 1) * n + k].norm() > u[k * n + k].norm();
-            if swap {
-                for j in k..n {
-                    u.swap(k * n + j, (k + 1) * n + j);
+    }
+    let mut x = [0.0; 4];
+    for i in (0..m).rev() {
+        let s: f64 = (i + 1..m).map(|j| k[i][j] * x[j]).sum();
+        x[i] = (k[i][4] - s) / k[i][i];
+    }
+    x.iter().all(|v| v.is_finite()).then_some(x)
+}
+
+/// Orthonormal columns spanning `cols` (Gram-Schmidt twice, which is as accurate as
+/// Householder for a few columns); false where a column is in the span of the others to
+/// within 1e-6 of its length (the subspace would have fewer dimensions than its eigenvalues).
+fn orthonormalise(cols: &mut [Vec<f64>]) -> bool {
+    for j in 0..cols.len() {
+        let (done, rest) = cols.split_at_mut(j);
+        let c = &mut rest[0];
+        let before = dot(c, c).sqrt();
+        for _ in 0..2 {
+            for qi in done.iter() {
+                let f = dot(qi, c);
+                for (x, &y) in c.iter_mut().zip(qi) {
+                    *x -= f * y;
                 }
             }
-            let p = u[k * n + k];
-            if p == Complex64::new(0.0, 0.0) {
-                return None;
-            }
-            let m = u[(k + 1) * n + k] / p;
-            for j in k + 1..n {
-                let t = u[k * n + j];
-                u[(k + 1) * n + j] -= m * t;
-            }
-            u[(k + 1) * n + k] = Complex64::new(0.0, 0.0);
-            l.push((m, swap));
         }
-        (n == 0 || u[n * n - 1] != Complex64::new(0.0, 0.0)).then_some(HessenbergLu { n, u, l })
-    }
-
-    /// b ← (H − μI)⁻¹ b.
-    fn solve(&self, b: &mut [Complex64]) {
-        let n = self.n;
-        for (k, &(m, swap)) in self.l.iter().enumerate() {
-            if swap {
-                b.swap(k, k + 1);
-            }
-            let t = b[k];
-            b[k + 1] -= m * t;
+        let s = dot(c, c).sqrt();
+        if !(s.is_finite() && s > 1e-6 * before) {
+            return false;
         }
-        for i in (0..n).rev() {
-            let row = &self.u[i * n..(i + 1) * n];
-            let mut acc = b[i];
-            for j in i + 1..n {
-                acc -= row[j] * b[j];
-            }
-            b[i] = acc / row[i];
+        for x in c.iter_mut() {
+            *x /= s;
         }
     }
+    true
 }
 
-/// A real orthonormal basis (n × dim) of the invariant subspace of the upper Hessenberg `h`
-/// (row-major n × n) for the eigenvalues `cluster` (each complex pair once, by its member with
-/// positive imaginary part).
-fn cluster_basis(
-    h: &[f64],
-    n: usize,
-    cluster: &[Complex64],
-    others: &[Complex64],
-    dim: usize,
-) -> Option<DMatrix<f64>> {
-    let k = cluster.len();
-    let centre = cluster.iter().sum::<Complex64>() / k as f64;
-    // Shift off the cluster by the geometric mean of its radius and its distance to the
-    // nearest other eigenvalue (at least a few ulps of ‖A‖, so the LU has no zero pivot):
-    // each sweep damps the other eigenvalues by √(radius / gap), while (A − μI) stays far
-    // from singular to working precision even for a defective eigenvalue, which round-off
-    // splits into ±√(ε‖A‖).
-    let norm = h.iter().map(|c| c.abs()).fold(0.0, f64::max).max(1.0);
-    let radius = cluster
-        .iter()
-        .map(|l| (l - centre).norm())
-        .fold(0.0, f64::max);
-    let gap = others
-        .iter()
-        .map(|l| (l - centre).norm())
-        .fold(f64::INFINITY, f64::min);
-    let off = (radius * gap).sqrt().min(0.5 * gap).max(norm * 1e-13);
-    let mu = centre + Complex64::new(off, off);
-    let lu = HessenbergLu::new(h, n, mu)?;
-    let mut y = orthonormal(start_vectors(n, k))?;
-    let mut col = vec![Complex64::new(0.0, 0.0); n];
-    for _ in 0..SWEEPS {
-        for j in 0..k {
-            for i in 0..n {
-                col[i] = y[(i, j)];
-            }
-            lu.solve(&mut col);
-            for i in 0..n {
-                y[(i, j)] = col[i];
-            }
-        }
-        y = orthonormal(y)?;
-    }
-    // The real subspace spanned by the real and imaginary parts, through its largest
-    // singular vectors (a real eigenvector's imaginary part is parallel to its real part).
-    let mut ri = DMatrix::<f64>::zeros(n, 2 * k);
-    for j in 0..k {
-        for i in 0..n {
-            ri[(i, j)] = y[(i, j)].re;
-            ri[(i, k + j)] = y[(i, j)].im;
+/// The diagonal block `b` of the row-major r × r `t`, row-major in the leading b.dim².
+fn diag_block(t: &[f64], r: usize, b: &DiagBlock) -> [f64; 4] {
+    let mut o = [0.0; 4];
+    for p in 0..b.dim {
+        for q in 0..b.dim {
+            o[p * b.dim + q] = t[(b.start + p) * r + b.start + q];
         }
     }
-    let svd = ri.svd(true, false);
-    let u = svd.u?;
-    let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
-    idx.sort_by(|&p, &q| svd.singular_values[q].total_cmp(&svd.singular_values[p]));
-    let s0 = svd.singular_values[idx[0]];
-    // The subspace has exactly `dim` real dimensions: the next singular value is round-off.
-    if dim > idx.len() || svd.singular_values[idx[dim - 1]] <= 1e-6 * s0 {
-        return None;
+    o
+}
+
+/// Orthonormal columns spanning a real invariant subspace.
+type Subspace = Vec<Vec<f64>>;
+
+/// The real invariant subspaces of the clusters of A = Q T Qᵀ (`cluster[k]`: the cluster of
+/// diagonal block k), as orthonormal columns per cluster, in the order of the clusters' first
+/// blocks.
+///
+/// Block diagonalisation (Bavely & Stewart): T Y = Y M with Y unit upper block triangular and
+/// M_IJ = 0 wherever the blocks I and J belong to different clusters, so that A (QY)_c =
+/// (QY)_c M_cc for the columns of each cluster c. Column block J, for I = J − 1 down to 0,
+/// with R_IJ = Σ_{I<K<J} (Y_IK M_KJ − T_IK Y_KJ) − T_IJ (everything in it already known):
+/// T_II Y_IJ − Y_IJ T_JJ − M_IJ = R_IJ, solved by Y_IJ = 0, M_IJ = −R_IJ within a cluster
+/// and by M_IJ = 0 and the small Sylvester equation for Y_IJ across clusters, whose
+/// eigenvalues are apart. O(r³/6) in all, real arithmetic.
+fn cluster_subspaces(schur: &RealSchur, cluster: &[usize]) -> Result<Vec<Subspace>, String> {
+    let (r, t, diag) = (schur.n, &schur.t, &schur.blocks);
+    let mut y = vec![0.0; r * r];
+    for i in 0..r {
+        y[i * r + i] = 1.0;
     }
-    Some(DMatrix::from_fn(n, dim, |i, j| u[(i, idx[j])]))
+    // M_KJ of the current column block J (rows K of J's cluster), two columns per row.
+    let mut m_col = vec![0.0; 2 * r];
+    for (jb, bj) in diag.iter().enumerate() {
+        let (cj, dj) = (bj.start, bj.dim);
+        let tjj = diag_block(t, r, bj);
+        for ib in (0..jb).rev() {
+            let bi = &diag[ib];
+            let (ri, di) = (bi.start, bi.dim);
+            let mut rhs = [0.0; 4];
+            for p in 0..di {
+                let row = ri + p;
+                let t_row = &t[row * r..(row + 1) * r];
+                for q in 0..dj {
+                    let col = cj + q;
+                    let mut acc = -t_row[col];
+                    for k in ri + di..cj {
+                        acc -= t_row[k] * y[k * r + col];
+                    }
+                    rhs[p * dj + q] = acc;
+                }
+            }
+            for bk in diag[ib + 1..jb]
+                .iter()
+                .zip(&cluster[ib + 1..jb])
+                .filter(|&(_, &c)| c == cluster[jb])
+                .map(|(b, _)| b)
+            {
+                for p in 0..di {
+                    for q in 0..dj {
+                        for k in bk.start..bk.start + bk.dim {
+                            rhs[p * dj + q] += y[(ri + p) * r + k] * m_col[2 * k + q];
+                        }
+                    }
+                }
+            }
+            if cluster[ib] == cluster[jb] {
+                for p in 0..di {
+                    for q in 0..dj {
+                        m_col[2 * (ri + p) + q] = -rhs[p * dj + q];
+                    }
+                }
+            } else {
+                let x = sylvester(&diag_block(t, r, bi), di, &tjj, dj, &rhs).ok_or_else(|| {
+                    format!(
+                        "the eigenvalues {} and {} do not separate",
+                        bi.eigenvalue, bj.eigenvalue
+                    )
+                })?;
+                for p in 0..di {
+                    for q in 0..dj {
+                        y[(ri + p) * r + cj + q] = x[p * dj + q];
+                    }
+                }
+            }
+        }
+    }
+    // The columns of Q Y: Σ_k Y_k,col (row k of Qᵀ), over the rows k ≤ the column's block.
+    let mut groups: Vec<(usize, Subspace)> = Vec::new();
+    for (bj, &c) in diag.iter().zip(cluster) {
+        let end = bj.start + bj.dim;
+        let g = match groups.iter().position(|(gc, _)| *gc == c) {
+            Some(g) => g,
+            None => {
+                groups.push((c, Vec::new()));
+                groups.len() - 1
+            }
+        };
+        for col in bj.start..end {
+            let mut v = vec![0.0; r];
+            for k in 0..end {
+                let yk = y[k * r + col];
+                if yk != 0.0 {
+                    for (vi, &qk) in v.iter_mut().zip(&schur.qt[k * r..(k + 1) * r]) {
+                        *vi += yk * qk;
+                    }
+                }
+            }
+            groups[g].1.push(v);
+        }
+    }
+    groups
+        .into_iter()
+        .map(|(_, mut cols)| {
+            if orthonormalise(&mut cols) {
+                Ok(cols)
+            } else {
+                Err(format!(
+                    "a degenerate invariant subspace of {} columns",
+                    cols.len()
+                ))
+            }
+        })
+        .collect()
 }
 
 impl ModalBasis {
@@ -259,16 +310,18 @@ impl ModalBasis {
         let mut dims = Vec::new();
         let mut col = 0;
         if r > 0 {
-            let ar = DMatrix::from_fn(r, r, |i, j| a[(rest[i], rest[j])]);
-            let anorm = ar.norm();
-            let schur = nalgebra::Schur::try_new(ar.clone(), f64::EPSILON, 100 * r)
-                .ok_or("the Schur iteration did not converge")?;
-            let eig: Vec<Complex64> = schur.complex_eigenvalues().iter().copied().collect();
-            if eig.iter().any(|l| !(l.re.is_finite() && l.im.is_finite())) {
-                return Err("a non-finite eigenvalue".into());
-            }
-            // Clusters: the transitive closure of "closer than CLUSTER_GAP" (union-find).
-            let mut parent: Vec<usize> = (0..eig.len()).collect();
+            let a_rows: Vec<f64> = (0..r * r).map(|k| a[(rest[k / r], rest[k % r])]).collect();
+            let anorm = a_rows.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let schur = RealSchur::new(&a_rows, r).ok_or("the Schur iteration did not converge")?;
+            let diag = &schur.blocks;
+            // Clusters of diagonal blocks: the transitive closure of "an eigenvalue of one
+            // closer than CLUSTER_GAP to one of the other" (union-find). A 2×2 block holds a
+            // pair and its mirror image, so each is compared with the other's λ and λ̄.
+            let close = |x: Complex64, y: Complex64| {
+                let size = x.norm().max(y.norm());
+                (x - y).norm() <= CLUSTER_GAP * size || size <= ZERO_GAP * anorm
+            };
+            let mut parent: Vec<usize> = (0..diag.len()).collect();
             fn root(p: &mut [usize], mut i: usize) -> usize {
                 while p[i] != i {
                     p[i] = p[p[i]];
@@ -276,66 +329,32 @@ impl ModalBasis {
                 }
                 i
             }
-            for i in 0..eig.len() {
+            for i in 0..diag.len() {
                 for j in 0..i {
-                    let d = (eig[i] - eig[j]).norm();
-                    let size = eig[i].norm().max(eig[j].norm());
-                    if d <= CLUSTER_GAP * size || size <= ZERO_GAP * anorm {
+                    let (x, y) = (diag[i].eigenvalue, diag[j].eigenvalue);
+                    if close(x, y) || close(x, y.conj()) {
                         let (ri, rj) = (root(&mut parent, i), root(&mut parent, j));
                         parent[ri] = rj;
                     }
                 }
             }
-            // Inverse iteration on the Hessenberg form H = Qᵀ A Q (O(n²) per shift), the
-            // subspaces mapped back by Q (orthogonal: they stay orthonormal).
-            let (q_h, hm) = ar.clone().hessenberg().unpack();
-            let h: Vec<f64> = (0..r * r).map(|k| hm[(k / r, k % r)]).collect();
-            let mut qs: Vec<DMatrix<f64>> = Vec::new();
-            for c in 0..eig.len() {
-                if root(&mut parent, c) != c {
-                    continue;
-                }
-                let members: Vec<Complex64> = (0..eig.len())
-                    .filter(|&i| root(&mut parent, i) == c)
-                    .map(|i| eig[i])
-                    .collect();
-                // A cluster off the real axis has its mirror image as another cluster, whose
-                // real subspace it shares (taken once, from the upper half-plane); one that
-                // reaches the real axis (real eigenvalues, or a pair split off a defective
-                // real one) is its own mirror image.
-                let (dim, members) = if members.iter().all(|l| l.im < 0.0) {
-                    continue;
-                } else if members.iter().all(|l| l.im > 0.0) {
-                    (2 * members.len(), members)
-                } else {
-                    (members.len(), members)
-                };
-                let others: Vec<Complex64> = (0..eig.len())
-                    .filter(|&i| root(&mut parent, i) != c)
-                    .map(|i| eig[i])
-                    .collect();
-                qs.push(
-                    &q_h * cluster_basis(&h, r, &members, &others, dim).ok_or_else(|| {
-                        format!("no invariant subspace for the cluster {members:?}")
-                    })?,
-                );
-            }
+            let cluster: Vec<usize> = (0..diag.len()).map(|i| root(&mut parent, i)).collect();
+            let mut groups = cluster_subspaces(&schur, &cluster)?;
             // The 2×2 blocks first, then the larger ones, then the 1×1: the step's kernel
             // takes the pairs in one vectorised pass.
-            qs.sort_by_key(|q| match q.ncols() {
+            groups.sort_by_key(|q| match q.len() {
                 2 => 0,
                 1 => 2,
                 _ => 1,
             });
-            for q in &qs {
-                let dim = q.ncols();
-                for j in 0..dim {
-                    for (i, &ri) in rest.iter().enumerate() {
-                        vm[(ri, col + j)] = q[(i, j)];
+            for q in &groups {
+                for (j, qj) in q.iter().enumerate() {
+                    for (&ri, &x) in rest.iter().zip(qj) {
+                        vm[(ri, col + j)] = x;
                     }
                 }
-                dims.push(dim);
-                col += dim;
+                dims.push(q.len());
+                col += q.len();
             }
             if col != r {
                 return Err(format!("{col} modal coordinates for {r} states"));
