@@ -84,7 +84,22 @@ fn reflect_rows(m: &mut [f64], n: usize, r0: usize, c0: usize, v: &[f64], tau: f
 fn reflect_cols(m: &mut [f64], n: usize, r1: usize, c0: usize, v: &[f64], tau: f64) {
     for i in 0..r1 {
         let row = &mut m[i * n + c0..i * n + c0 + v.len()];
-        let s: f64 = row.iter().zip(v).map(|(x, vk)| x * vk).sum::<f64>() * tau;
+        // Four partial sums, so the dot product vectorises.
+        let mut acc = [0.0; 4];
+        let mut rc = row.chunks_exact(4);
+        let mut vc = v.chunks_exact(4);
+        for (x, y) in (&mut rc).zip(&mut vc) {
+            for l in 0..4 {
+                acc[l] += x[l] * y[l];
+            }
+        }
+        let tail: f64 = rc
+            .remainder()
+            .iter()
+            .zip(vc.remainder())
+            .map(|(x, y)| x * y)
+            .sum();
+        let s = tau * ((acc[0] + acc[1]) + (acc[2] + acc[3]) + tail);
         for (x, &vk) in row.iter_mut().zip(v) {
             *x -= s * vk;
         }
@@ -116,11 +131,21 @@ fn rotate_cols(m: &mut [f64], n: usize, r1: usize, r: usize, c: f64, s: f64) {
 fn reflect3_rows(m: &mut [f64], n: usize, k: usize, c0: usize, v1: f64, v2: f64, tau: f64) {
     let (r0, rest) = m[k * n..(k + 3) * n].split_at_mut(n);
     let (r1, r2) = rest.split_at_mut(n);
-    for ((a, b), c) in r0[c0..].iter_mut().zip(&mut r1[c0..]).zip(&mut r2[c0..]) {
-        let s = tau * (*a + v1 * *b + v2 * *c);
-        *a -= s;
-        *b -= s * v1;
-        *c -= s * v2;
+    reflect3_slices(&mut r0[c0..], &mut r1[c0..], &mut r2[c0..], v1, v2, tau);
+}
+
+/// [`reflect3_rows`] on three equal-length slices. Not inlined: as arguments the slices are
+/// known not to alias, and the loop vectorises.
+#[inline(never)]
+fn reflect3_slices(r0: &mut [f64], r1: &mut [f64], r2: &mut [f64], v1: f64, v2: f64, tau: f64) {
+    let len = r0.len();
+    let (r1, r2) = (&mut r1[..len], &mut r2[..len]);
+    let (t1, t2) = (tau * v1, tau * v2);
+    for j in 0..len {
+        let s = r0[j] + v1 * r1[j] + v2 * r2[j];
+        r0[j] -= tau * s;
+        r1[j] -= t1 * s;
+        r2[j] -= t2 * s;
     }
 }
 
