@@ -173,8 +173,12 @@ fn diag_block(t: &[f64], r: usize, b: &DiagBlock) -> [f64; 4] {
     o
 }
 
-/// Orthonormal columns spanning a real invariant subspace.
-type Subspace = Vec<Vec<f64>>;
+/// One cluster's part of the basis over the coupled states: orthonormal columns of V that
+/// span its real invariant subspace, and the matching rows of V⁻¹.
+struct Subspace {
+    cols: Vec<Vec<f64>>,
+    rows: Vec<Vec<f64>>,
+}
 
 /// The real invariant subspaces of the clusters of A = Q T Qᵀ (`cluster[k]`: the cluster of
 /// diagonal block k), as orthonormal columns per cluster, in the order of the clusters' first
@@ -250,13 +254,15 @@ fn cluster_subspaces(schur: &RealSchur, cluster: &[usize]) -> Result<Vec<Subspac
         }
     }
     // The columns of Q Y: Σ_k Y_k,col (row k of Qᵀ), over the rows k ≤ the column's block.
-    let mut groups: Vec<(usize, Subspace)> = Vec::new();
+    // Per cluster c (Schur-order columns S_c): U_c = (Q Y)[:, S_c] = Σ_k Y_k,col (row k of Qᵀ)
+    // over the rows k up to the column's block.
+    let mut groups: Vec<(usize, Vec<usize>, Vec<Vec<f64>>)> = Vec::new();
     for (bj, &c) in diag.iter().zip(cluster) {
         let end = bj.start + bj.dim;
-        let g = match groups.iter().position(|(gc, _)| *gc == c) {
+        let g = match groups.iter().position(|(gc, _, _)| *gc == c) {
             Some(g) => g,
             None => {
-                groups.push((c, Vec::new()));
+                groups.push((c, Vec::new(), Vec::new()));
                 groups.len() - 1
             }
         };
@@ -270,20 +276,51 @@ fn cluster_subspaces(schur: &RealSchur, cluster: &[usize]) -> Result<Vec<Subspac
                     }
                 }
             }
-            groups[g].1.push(v);
+            groups[g].1.push(col);
+            groups[g].2.push(v);
         }
     }
+    // (QY)⁻¹ = Y⁻¹ Qᵀ =: Z, by back-substitution in the unit upper triangular Y (Y Z = Qᵀ,
+    // row by row from the last): O(r³/2), no pivoting, exact where Y is.
+    let mut z = schur.qt.clone();
+    for i in (0..r).rev() {
+        let (head, tail) = z.split_at_mut((i + 1) * r);
+        let zi = &mut head[i * r..];
+        for (k, zk) in (i + 1..r).zip(tail.chunks_exact(r)) {
+            let yik = y[i * r + k];
+            if yik != 0.0 {
+                for (a, &b) in zi.iter_mut().zip(zk) {
+                    *a -= yik * b;
+                }
+            }
+        }
+    }
+    // V_c = U_c R_c⁻¹ with R_c = V_cᵀ U_c (U_c lies in the span of the orthonormal V_c), so
+    // the rows of V⁻¹ = R Pᵀ Y⁻¹ Qᵀ for cluster c are R_c Z[S_c, :].
     groups
         .into_iter()
-        .map(|(_, mut cols)| {
-            if orthonormalise(&mut cols) {
-                Ok(cols)
-            } else {
-                Err(format!(
+        .map(|(_, idx, u)| {
+            let mut cols = u.clone();
+            if !orthonormalise(&mut cols) {
+                return Err(format!(
                     "a degenerate invariant subspace of {} columns",
                     cols.len()
-                ))
+                ));
             }
+            let rows = cols
+                .iter()
+                .map(|vj| {
+                    let mut row = vec![0.0; r];
+                    for (ul, &l) in u.iter().zip(&idx) {
+                        let f = dot(vj, ul);
+                        for (a, &b) in row.iter_mut().zip(&z[l * r..(l + 1) * r]) {
+                            *a += f * b;
+                        }
+                    }
+                    row
+                })
+                .collect();
+            Ok(Subspace { cols, rows })
         })
         .collect()
 }
@@ -306,7 +343,9 @@ impl ModalBasis {
             .collect();
         let rest: Vec<usize> = (0..n).filter(|&i| !decoupled[i]).collect();
         let r = rest.len();
+        // V and V⁻¹ (both from the one decomposition, see `cluster_subspaces`).
         let mut vm = DMatrix::<f64>::zeros(n, n);
+        let mut wm = DMatrix::<f64>::zeros(n, n);
         let mut dims = Vec::new();
         let mut col = 0;
         if r > 0 {
@@ -342,19 +381,20 @@ impl ModalBasis {
             let mut groups = cluster_subspaces(&schur, &cluster)?;
             // The 2×2 blocks first, then the larger ones, then the 1×1: the step's kernel
             // takes the pairs in one vectorised pass.
-            groups.sort_by_key(|q| match q.len() {
+            groups.sort_by_key(|g| match g.cols.len() {
                 2 => 0,
                 1 => 2,
                 _ => 1,
             });
-            for q in &groups {
-                for (j, qj) in q.iter().enumerate() {
-                    for (&ri, &x) in rest.iter().zip(qj) {
-                        vm[(ri, col + j)] = x;
+            for g in &groups {
+                for (j, (vj, wj)) in g.cols.iter().zip(&g.rows).enumerate() {
+                    for ((&ri, &v), &w) in rest.iter().zip(vj).zip(wj) {
+                        vm[(ri, col + j)] = v;
+                        wm[(col + j, ri)] = w;
                     }
                 }
-                dims.push(q.len());
-                col += q.len();
+                dims.push(g.cols.len());
+                col += g.cols.len();
             }
             if col != r {
                 return Err(format!("{col} modal coordinates for {r} states"));
@@ -362,10 +402,10 @@ impl ModalBasis {
         }
         for i in (0..n).filter(|&i| decoupled[i]) {
             vm[(i, col)] = 1.0;
+            wm[(col, i)] = 1.0;
             dims.push(1);
             col += 1;
         }
-        let wm = vm.clone().lu().try_inverse().ok_or("a singular basis")?;
         let norm1 = |x: &DMatrix<f64>| {
             (0..x.ncols())
                 .map(|j| x.column(j).iter().map(|v| v.abs()).sum::<f64>())
@@ -602,6 +642,49 @@ mod tests {
                     x1[i],
                     dense[i]
                 );
+            }
+        }
+    }
+
+    /// V⁻¹ comes from the decomposition (Y⁻¹Qᵀ), not from inverting V: V⁻¹ V = I to round-off
+    /// on the test systems, with and without decoupled states, and on the bearing's default
+    /// mode with the PID (clusters of 1, 2, 3 and 4 dimensions).
+    #[test]
+    fn the_basis_inverse_inverts_it() {
+        let n = 7;
+        let mut a = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j) as f64).sin() * 100.0);
+        let coupled = a.clone();
+        for j in 0..n {
+            a[(6, j)] = 0.0;
+            a[(j, 6)] = 0.0;
+        }
+        a[(6, 6)] = -3.0;
+        let mut p = crate::BearingParams::default();
+        p.pid.enabled = true;
+        let (bearing, bb) =
+            crate::model::AxisModel::new(&p).continuous(crate::model::Regime::default());
+        for (a, b) in [
+            (a, DMatrix::from_element(n, 1, 1.0)),
+            (coupled, DMatrix::from_element(n, 1, 1.0)),
+            (bearing, bb),
+        ] {
+            let basis = ModalBasis::new(&a, &b).expect("an accepted basis");
+            assert!(basis.block_dims().len() > 1);
+            let n = basis.n;
+            let (mut x, mut z) = (vec![0.0; n], vec![0.0; n]);
+            for k in 0..n {
+                let mut e = vec![0.0; n];
+                e[k] = 1.0;
+                basis.to_state(&e, &mut x);
+                basis.to_modal(&x, &mut z);
+                for i in 0..n {
+                    // Exact to cond(V) n ε ≈ 1e-14 × cond(V) (cond(V) ≤ 1e3 here).
+                    assert!(
+                        (z[i] - e[i]).abs() <= 1e-13 * basis.cond(),
+                        "n={n}: (V⁻¹V)[{i},{k}] = {}",
+                        z[i]
+                    );
+                }
             }
         }
     }
