@@ -170,31 +170,42 @@ impl RealSchur {
             return None;
         }
         let mut t = a.to_vec();
-        let mut qt = vec![0.0; n * n];
-        for i in 0..n {
-            qt[i * n + i] = 1.0;
-        }
         let mut w = vec![0.0; n];
-        let mut v = vec![0.0; n];
-        // Hessenberg form: T ← P T P column by column, Qᵀ ← P Qᵀ (P symmetric).
+        // Hessenberg form: T ← P_k T P_k column by column (P_k symmetric, acting on rows and
+        // columns k + 1..n), each P_k kept (its τ, and v from offset k in `vs`).
+        let mut vs = vec![0.0; n * n];
+        let mut taus = vec![0.0; n];
         for k in 0..n.saturating_sub(2) {
             let m = n - k - 1;
-            let v = &mut v[..m];
+            let v = &mut vs[k * n..k * n + m];
             for i in 0..m {
                 v[i] = t[(k + 1 + i) * n + k];
             }
             let (tau, beta) = reflector(v);
+            taus[k] = tau;
             if tau == 0.0 {
                 continue;
             }
             reflect_rows(&mut t, n, k + 1, k + 1, v, tau, &mut w);
             reflect_cols(&mut t, n, n, k + 1, v, tau);
-            reflect_rows(&mut qt, n, k + 1, 0, v, tau, &mut w);
             t[(k + 1) * n + k] = beta;
             for i in k + 2..n {
                 t[i * n + k] = 0.0;
             }
         }
+        // Q = P_0 P_1 ⋯ P_{n−3}, from the last factor back: P_k then acts on the trailing
+        // block k + 1..n only (2/3 of the work of accumulating forwards, LAPACK's dorghr).
+        let mut q = vec![0.0; n * n];
+        for i in 0..n {
+            q[i * n + i] = 1.0;
+        }
+        for k in (0..n.saturating_sub(2)).rev() {
+            if taus[k] != 0.0 {
+                let v = &vs[k * n..k * n + n - k - 1];
+                reflect_rows(&mut q, n, k + 1, k + 1, v, taus[k], &mut w);
+            }
+        }
+        let qt: Vec<f64> = (0..n * n).map(|k| q[(k % n) * n + k / n]).collect();
         let mut s = RealSchur {
             n,
             t,
