@@ -88,49 +88,69 @@ pub struct ModalStep {
 /// partial pivoting. None where it is singular to working precision (T₁ and T₂ share an
 /// eigenvalue, which the clustering rules out).
 fn sylvester(t1: &[f64; 4], p: usize, t2: &[f64; 4], q: usize, r: &[f64; 4]) -> Option<[f64; 4]> {
-    let m = p * q;
-    let mut k = [[0.0; 5]; 4];
-    for a in 0..p {
-        for b in 0..q {
-            let row = a * q + b;
-            for c in 0..p {
-                k[row][c * q + b] += t1[a * p + c];
+    // Sizes as constants, so each case's loops unroll.
+    match (p, q) {
+        (1, 1) => sylvester_sized::<1, 1>(t1, t2, r),
+        (1, 2) => sylvester_sized::<1, 2>(t1, t2, r),
+        (2, 1) => sylvester_sized::<2, 1>(t1, t2, r),
+        _ => sylvester_sized::<2, 2>(t1, t2, r),
+    }
+}
+
+/// [`sylvester`] for p = P, q = Q.
+fn sylvester_sized<const P: usize, const Q: usize>(
+    t1: &[f64; 4],
+    t2: &[f64; 4],
+    r: &[f64; 4],
+) -> Option<[f64; 4]> {
+    let m = P * Q;
+    let mut k = [[0.0; 4]; 4];
+    let mut x = [0.0; 4];
+    for a in 0..P {
+        for b in 0..Q {
+            let row = a * Q + b;
+            for c in 0..P {
+                k[row][c * Q + b] += t1[a * P + c];
             }
-            for c in 0..q {
-                k[row][a * q + c] -= t2[c * q + b];
+            for c in 0..Q {
+                k[row][a * Q + c] -= t2[c * Q + b];
             }
-            k[row][4] = r[a * q + b];
+            x[row] = r[row];
         }
     }
-    let scale = k[..m]
-        .iter()
-        .flat_map(|row| row[..m].iter())
-        .fold(0.0f64, |s, x| s.max(x.abs()));
+    let mut scale = 0.0f64;
+    for row in &k[..m] {
+        for v in &row[..m] {
+            scale = scale.max(v.abs());
+        }
+    }
     for col in 0..m {
-        let piv = (col..m).fold(col, |b, i| {
-            if k[i][col].abs() > k[b][col].abs() {
-                i
-            } else {
-                b
+        let mut piv = col;
+        for i in col + 1..m {
+            if k[i][col].abs() > k[piv][col].abs() {
+                piv = i;
             }
-        });
+        }
         k.swap(col, piv);
+        x.swap(col, piv);
         let d = k[col][col];
         if d.is_nan() || d.abs() <= f64::EPSILON * scale {
             return None;
         }
         for i in col + 1..m {
             let f = k[i][col] / d;
-            for j in col..m {
+            for j in col + 1..m {
                 k[i][j] -= f * k[col][j];
             }
-            k[i][4] -= f * k[col][4];
+            x[i] -= f * x[col];
         }
     }
-    let mut x = [0.0; 4];
     for i in (0..m).rev() {
-        let s: f64 = (i + 1..m).map(|j| k[i][j] * x[j]).sum();
-        x[i] = (k[i][4] - s) / k[i][i];
+        let mut s = x[i];
+        for j in i + 1..m {
+            s -= k[i][j] * x[j];
+        }
+        x[i] = s / k[i][i];
     }
     x.iter().all(|v| v.is_finite()).then_some(x)
 }
@@ -193,9 +213,10 @@ struct Subspace {
 /// eigenvalues are apart. O(r³/6) in all, real arithmetic.
 fn cluster_subspaces(schur: &RealSchur, cluster: &[usize]) -> Result<Vec<Subspace>, String> {
     let (r, t, diag) = (schur.n, &schur.t, &schur.blocks);
-    let mut y = vec![0.0; r * r];
+    // Y column-major (yc[col r + k] = Y_k,col): the sums over k below read it contiguously.
+    let mut yc = vec![0.0; r * r];
     for i in 0..r {
-        y[i * r + i] = 1.0;
+        yc[i * r + i] = 1.0;
     }
     // M_KJ of the current column block J (rows K of J's cluster), two columns per row.
     let mut m_col = vec![0.0; 2 * r];
@@ -208,14 +229,11 @@ fn cluster_subspaces(schur: &RealSchur, cluster: &[usize]) -> Result<Vec<Subspac
             let mut rhs = [0.0; 4];
             for p in 0..di {
                 let row = ri + p;
-                let t_row = &t[row * r..(row + 1) * r];
+                let t_row = &t[row * r + ri + di..row * r + cj];
                 for q in 0..dj {
                     let col = cj + q;
-                    let mut acc = -t_row[col];
-                    for k in ri + di..cj {
-                        acc -= t_row[k] * y[k * r + col];
-                    }
-                    rhs[p * dj + q] = acc;
+                    rhs[p * dj + q] =
+                        -t[row * r + col] - dot4(t_row, &yc[col * r + ri + di..col * r + cj]);
                 }
             }
             for bk in diag[ib + 1..jb]
@@ -227,7 +245,7 @@ fn cluster_subspaces(schur: &RealSchur, cluster: &[usize]) -> Result<Vec<Subspac
                 for p in 0..di {
                     for q in 0..dj {
                         for k in bk.start..bk.start + bk.dim {
-                            rhs[p * dj + q] += y[(ri + p) * r + k] * m_col[2 * k + q];
+                            rhs[p * dj + q] += yc[k * r + ri + p] * m_col[2 * k + q];
                         }
                     }
                 }
@@ -247,59 +265,49 @@ fn cluster_subspaces(schur: &RealSchur, cluster: &[usize]) -> Result<Vec<Subspac
                 })?;
                 for p in 0..di {
                     for q in 0..dj {
-                        y[(ri + p) * r + cj + q] = x[p * dj + q];
+                        yc[(cj + q) * r + ri + p] = x[p * dj + q];
                     }
                 }
             }
         }
     }
-    // The columns of Q Y: Σ_k Y_k,col (row k of Qᵀ), over the rows k ≤ the column's block.
-    // Per cluster c (Schur-order columns S_c): U_c = (Q Y)[:, S_c] = Σ_k Y_k,col (row k of Qᵀ)
-    // over the rows k up to the column's block.
-    let mut groups: Vec<(usize, Vec<usize>, Vec<Vec<f64>>)> = Vec::new();
+    // Y⁻¹ =: X, unit upper triangular, row by row from X Y = I:
+    // X_ij = −Σ_{i≤k<j} X_ik Y_kj (O(r³/6)).
+    let mut x = vec![0.0; r * r];
+    for i in 0..r {
+        let xi = &mut x[i * r..(i + 1) * r];
+        xi[i] = 1.0;
+        for j in i + 1..r {
+            xi[j] = -dot4(&xi[i..j], &yc[j * r + i..j * r + j]);
+        }
+    }
+    // Q Y, and (QY)⁻¹ = Y⁻¹ Qᵀ = X Qᵀ: two products of r × r matrices. `qt` row-major is Q
+    // column-major; `x` row-major is Xᵀ column-major.
+    let q = DMatrix::from_column_slice(r, r, &schur.qt);
+    let u_all = &q * DMatrix::from_column_slice(r, r, &yc);
+    // Zᵀ = Q Xᵀ, column-major: column l is row l of Z, contiguous.
+    let z_t = &q * DMatrix::from_column_slice(r, r, &x);
+    // Per cluster c (Schur-order columns S_c): U_c = (Q Y)[:, S_c], orthonormalised to V_c.
+    let mut groups: Vec<(usize, Vec<usize>)> = Vec::new();
     for (bj, &c) in diag.iter().zip(cluster) {
-        let end = bj.start + bj.dim;
-        let g = match groups.iter().position(|(gc, _, _)| *gc == c) {
+        let g = match groups.iter().position(|(gc, _)| *gc == c) {
             Some(g) => g,
             None => {
-                groups.push((c, Vec::new(), Vec::new()));
+                groups.push((c, Vec::new()));
                 groups.len() - 1
             }
         };
-        for col in bj.start..end {
-            let mut v = vec![0.0; r];
-            for k in 0..end {
-                let yk = y[k * r + col];
-                if yk != 0.0 {
-                    for (vi, &qk) in v.iter_mut().zip(&schur.qt[k * r..(k + 1) * r]) {
-                        *vi += yk * qk;
-                    }
-                }
-            }
-            groups[g].1.push(col);
-            groups[g].2.push(v);
-        }
-    }
-    // (QY)⁻¹ = Y⁻¹ Qᵀ =: Z, by back-substitution in the unit upper triangular Y (Y Z = Qᵀ,
-    // row by row from the last): O(r³/2), no pivoting, exact where Y is.
-    let mut z = schur.qt.clone();
-    for i in (0..r).rev() {
-        let (head, tail) = z.split_at_mut((i + 1) * r);
-        let zi = &mut head[i * r..];
-        for (k, zk) in (i + 1..r).zip(tail.chunks_exact(r)) {
-            let yik = y[i * r + k];
-            if yik != 0.0 {
-                for (a, &b) in zi.iter_mut().zip(zk) {
-                    *a -= yik * b;
-                }
-            }
-        }
+        groups[g].1.extend(bj.start..bj.start + bj.dim);
     }
     // V_c = U_c R_c⁻¹ with R_c = V_cᵀ U_c (U_c lies in the span of the orthonormal V_c), so
     // the rows of V⁻¹ = R Pᵀ Y⁻¹ Qᵀ for cluster c are R_c Z[S_c, :].
     groups
         .into_iter()
-        .map(|(_, idx, u)| {
+        .map(|(_, idx)| {
+            let u: Vec<Vec<f64>> = idx
+                .iter()
+                .map(|&l| u_all.column(l).as_slice().to_vec())
+                .collect();
             let mut cols = u.clone();
             if !orthonormalise(&mut cols) {
                 return Err(format!(
@@ -313,7 +321,7 @@ fn cluster_subspaces(schur: &RealSchur, cluster: &[usize]) -> Result<Vec<Subspac
                     let mut row = vec![0.0; r];
                     for (ul, &l) in u.iter().zip(&idx) {
                         let f = dot(vj, ul);
-                        for (a, &b) in row.iter_mut().zip(&z[l * r..(l + 1) * r]) {
+                        for (a, &b) in row.iter_mut().zip(z_t.column(l).as_slice()) {
                             *a += f * b;
                         }
                     }
@@ -323,6 +331,24 @@ fn cluster_subspaces(schur: &RealSchur, cluster: &[usize]) -> Result<Vec<Subspac
             Ok(Subspace { cols, rows })
         })
         .collect()
+}
+
+/// a · b with four partial sums (which vectorise), for the decomposition's long products.
+fn dot4(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (ac, bc) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ac
+        .remainder()
+        .iter()
+        .zip(bc.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in ac.zip(bc) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 impl ModalBasis {
@@ -349,16 +375,21 @@ impl ModalBasis {
         let mut dims = Vec::new();
         let mut col = 0;
         if r > 0 {
-            let a_rows: Vec<f64> = (0..r * r).map(|k| a[(rest[k / r], rest[k % r])]).collect();
+            let a_rows: Vec<f64> = rest
+                .iter()
+                .flat_map(|&i| rest.iter().map(move |&j| a[(i, j)]))
+                .collect();
             let anorm = a_rows.iter().map(|x| x * x).sum::<f64>().sqrt();
             let schur = RealSchur::new(&a_rows, r).ok_or("the Schur iteration did not converge")?;
             let diag = &schur.blocks;
             // Clusters of diagonal blocks: the transitive closure of "an eigenvalue of one
             // closer than CLUSTER_GAP to one of the other" (union-find). A 2×2 block holds a
             // pair and its mirror image, so each is compared with the other's λ and λ̄.
+            // In squares (no square roots in the n² comparisons).
             let close = |x: Complex64, y: Complex64| {
-                let size = x.norm().max(y.norm());
-                (x - y).norm() <= CLUSTER_GAP * size || size <= ZERO_GAP * anorm
+                let size2 = x.norm_sqr().max(y.norm_sqr());
+                (x - y).norm_sqr() <= CLUSTER_GAP * CLUSTER_GAP * size2
+                    || size2 <= ZERO_GAP * ZERO_GAP * anorm * anorm
             };
             let mut parent: Vec<usize> = (0..diag.len()).collect();
             fn root(p: &mut [usize], mut i: usize) -> usize {
@@ -415,7 +446,19 @@ impl ModalBasis {
         if !(cond.is_finite() && cond <= COND_MAX) {
             return Err(format!("cond(V) = {cond:e}"));
         }
-        let lam = &wm * a * &vm;
+        // Λ = V⁻¹ (A V), A V through A's non-zeros (A is sparse: the lines are chains).
+        let mut av = DMatrix::<f64>::zeros(n, n);
+        for j in 0..n {
+            for i in 0..n {
+                let aij = a[(i, j)];
+                if aij != 0.0 {
+                    for k in 0..n {
+                        av[(i, k)] += aij * vm[(j, k)];
+                    }
+                }
+            }
+        }
+        let lam = &wm * av;
         let mut off = lam.clone();
         let mut blocks = Vec::with_capacity(dims.len());
         let mut s = 0;
@@ -444,10 +487,10 @@ impl ModalBasis {
             n,
             m,
             blocks,
-            v: (0..n * n).map(|k| vm[(k / n, k % n)]).collect(),
+            v: vm.transpose().as_slice().to_vec(),
             w_cols: wm.as_slice().to_vec(),
             v_cols: vm.as_slice().to_vec(),
-            wb: (0..n * m).map(|k| wbm[(k / m, k % m)]).collect(),
+            wb: wbm.transpose().as_slice().to_vec(),
             cond,
         })
     }
