@@ -175,8 +175,18 @@ impl RealSchur {
         // columns k + 1..n), each P_k kept (its τ, and v from offset k in `vs`).
         let mut vs = vec![0.0; n * n];
         let mut taus = vec![0.0; n];
+        // A reflection spans column k's rows k + 1 down to its last non-zero only: where A is
+        // sparse (the lines are chains), the first ones are short.
+        let mut lens = vec![0; n];
         for k in 0..n.saturating_sub(2) {
-            let m = n - k - 1;
+            let m = (k + 1..n)
+                .rev()
+                .find(|&i| t[i * n + k] != 0.0)
+                .map_or(0, |i| i - k);
+            lens[k] = m;
+            if m < 2 {
+                continue;
+            }
             let v = &mut vs[k * n..k * n + m];
             for i in 0..m {
                 v[i] = t[(k + 1 + i) * n + k];
@@ -189,7 +199,7 @@ impl RealSchur {
             reflect_rows(&mut t, n, k + 1, k + 1, v, tau, &mut w);
             reflect_cols(&mut t, n, n, k + 1, v, tau);
             t[(k + 1) * n + k] = beta;
-            for i in k + 2..n {
+            for i in k + 2..k + 1 + m {
                 t[i * n + k] = 0.0;
             }
         }
@@ -201,7 +211,7 @@ impl RealSchur {
         }
         for k in (0..n.saturating_sub(2)).rev() {
             if taus[k] != 0.0 {
-                let v = &vs[k * n..k * n + n - k - 1];
+                let v = &vs[k * n..k * n + lens[k]];
                 reflect_rows(&mut q, n, k + 1, k + 1, v, taus[k], &mut w);
             }
         }
