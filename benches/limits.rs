@@ -15,6 +15,9 @@
 //!   plus the implicit contact solve's arithmetic (law, 4×4 Jacobian and inverse per Newton
 //!   iteration, at the engine's measured iteration count) and the n×4 end correction.
 //!
+//! - `bearing_modal_basis/{pid_off,pid_on}`: the modal basis of the mode at rest, what a
+//!   bearing instance computes on its first step.
+//!
 //! With `AAB_LIMITS_REPORT=FILE` it also writes the sizes and accuracy figures that
 //! `docs/benchmarks.md` quotes (nonzeros, the truncation error of the sparse Φ, the error of a
 //! trapezoidal banded step) as `key value` lines.
@@ -415,5 +418,21 @@ fn bearing(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bearing);
+/// `bearing_modal_basis/{pid_off,pid_on}`: `ModalBasis::new` of the default parameters' mode
+/// at rest (the basis a bearing builds on its first step), once per iteration.
+fn modal_basis(c: &mut Criterion) {
+    let mut g = c.benchmark_group("bearing_modal_basis");
+    for (label, pid) in [("pid_off", false), ("pid_on", true)] {
+        let mut params = BearingParams::default();
+        params.pid.enabled = pid;
+        let engine = ActiveAuxiliaryBearing::new(&params).expect("default bearing");
+        let (a, b) = engine.model().continuous(Regime::default());
+        g.bench_function(label, |bch| {
+            bch.iter(|| aab_bearing::modal::ModalBasis::new(black_box(&a), black_box(&b)))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bearing, modal_basis);
 criterion_main!(benches);
