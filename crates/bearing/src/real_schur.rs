@@ -152,8 +152,23 @@ fn reflect3_slices(r0: &mut [f64], r1: &mut [f64], r2: &mut [f64], v1: f64, v2: 
 /// The 3×3 reflection from the right on columns k..k+3 of the row-major `m`, rows `0..r1`.
 #[inline]
 fn reflect3_cols(m: &mut [f64], n: usize, r1: usize, k: usize, v1: f64, v2: f64, tau: f64) {
-    for row in m[..r1 * n].chunks_exact_mut(n) {
-        let x = &mut row[k..k + 3];
+    // Two rows at a time: the two rows' sums are independent and pair up in SIMD lanes.
+    let mut pairs = m[..r1 * n].chunks_exact_mut(2 * n);
+    for two in &mut pairs {
+        let (ra, rb) = two.split_at_mut(n);
+        let (a, b) = (&mut ra[k..k + 3], &mut rb[k..k + 3]);
+        let sa = tau * (a[0] + v1 * a[1] + v2 * a[2]);
+        let sb = tau * (b[0] + v1 * b[1] + v2 * b[2]);
+        a[0] -= sa;
+        b[0] -= sb;
+        a[1] -= sa * v1;
+        b[1] -= sb * v1;
+        a[2] -= sa * v2;
+        b[2] -= sb * v2;
+    }
+    let last = pairs.into_remainder();
+    if !last.is_empty() {
+        let x = &mut last[k..k + 3];
         let s = tau * (x[0] + v1 * x[1] + v2 * x[2]);
         x[0] -= s;
         x[1] -= s * v1;
