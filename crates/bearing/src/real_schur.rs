@@ -177,17 +177,16 @@ fn reflect3_cols(m: &mut [f64], n: usize, r1: usize, k: usize, v1: f64, v2: f64,
 }
 
 impl RealSchur {
-    /// The real Schur form of the row-major n × n `a`, or None where the iteration does not
-    /// converge or meets a non-finite number.
+    /// The real Schur form of the row-major n × n `a`, or None where `a` has another length,
+    /// the iteration does not converge or it meets a non-finite number.
     pub fn new(a: &[f64], n: usize) -> Option<Self> {
-        assert_eq!(a.len(), n * n, "a row-major n × n matrix");
-        if a.iter().any(|x| !x.is_finite()) {
+        if a.len() != n * n || a.iter().any(|x| !x.is_finite()) {
             return None;
         }
         let mut t = a.to_vec();
         let mut w = vec![0.0; n];
         // Hessenberg form: T ← P_k T P_k column by column (P_k symmetric, acting on rows and
-        // columns k + 1..n), each P_k kept (its τ, and v from offset k in `vs`).
+        // columns k + 1..n), each P_k kept (its τ, and v from offset k n in `vs`).
         let mut vs = vec![0.0; n * n];
         let mut taus = vec![0.0; n];
         // A reflection spans column k's rows k + 1 down to its last non-zero only: where A is
@@ -541,5 +540,6 @@ mod tests {
             assert!((x - (k + 1) as f64).abs() < 1e-12, "{l:?}");
         }
         assert!(RealSchur::new(&[f64::NAN], 1).is_none());
+        assert!(RealSchur::new(&[1.0, 2.0, 3.0], 2).is_none(), "not 2 × 2");
     }
 }
