@@ -29,7 +29,7 @@ use crate::modal::ModalStep;
 use crate::modal_axis::ModalMode;
 use crate::model::{AxisModel, Regime, N_INPUTS};
 use crate::params::BearingParams;
-use crate::prediction::{AxisCoords, PredictionCache};
+use crate::prediction::PredictionCache;
 use crate::zoh::Discrete;
 use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
 use serde::{Deserialize, Serialize};
@@ -264,6 +264,13 @@ pub struct ActiveAuxiliaryBearing {
     /// check took the exact rows at the current z (NaN: not known), so that the FMU's
     /// cavitation warning after the step does not take them again.
     node_min: [f64; 2],
+    /// p_0 plus the node pressure bound ([`ModalMode::pressure_deviation_bound`]) of each
+    /// modal axis at the current z [Pa], where the last cavity check took it (NaN: not
+    /// known), so that [`Self::pressure_reaches`] after the step does not take it again.
+    bound_min: [f64; 2],
+    /// `canonical_step` of the last arguments (a pure function of the bits, a logarithm and a
+    /// power each: a step asks it for its substep, H_SUB_MAX and the last two steps).
+    canon: [(u64, f64); 4],
     backup: [Vec<f64>; 2],
     backup_z: [Vec<f64>; 2],
 }
@@ -290,6 +297,8 @@ impl Clone for ActiveAuxiliaryBearing {
             scratch2: self.scratch2.clone(),
             node_scratch: Vec::new(),
             node_min: self.node_min,
+            bound_min: self.bound_min,
+            canon: self.canon,
             backup: self.backup.clone(),
             backup_z: self.backup_z.clone(),
         }
@@ -323,6 +332,7 @@ impl Clone for ActiveAuxiliaryBearing {
         self.modal = src.modal;
         self.dense_only = src.dense_only;
         self.node_min = src.node_min;
+        self.bound_min = src.bound_min;
         self.mode = src.mode;
         self.hysteresis_voltage = src.hysteresis_voltage;
         self.last_substep = src.last_substep;
@@ -381,6 +391,25 @@ fn axis_index(axis: usize) -> Result<usize, BearingError> {
     }
 }
 
+/// The first non-finite entry of `v` and its index, if any. The common case, all finite, is
+/// decided by one product per entry (x · 0 is NaN exactly where x is not finite) summed in
+/// independent lanes, which vectorises; only a non-finite vector is searched entry by entry.
+fn first_non_finite(v: &[f64]) -> Option<(usize, &f64)> {
+    let mut lanes = [0.0f64; 4];
+    let chunks = v.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for j in 0..4 {
+            lanes[j] += c[j] * 0.0;
+        }
+    }
+    let tail: f64 = rest.iter().map(|x| x * 0.0).sum();
+    if (lanes.iter().sum::<f64>() + tail).is_finite() {
+        return None;
+    }
+    v.iter().enumerate().find(|(_, x)| !x.is_finite())
+}
+
 /// `Err(InvalidState)` naming the first non-finite entry of `v`, if any.
 fn check_finite(what: &str, v: &[f64]) -> Result<(), BearingError> {
     match v.iter().position(|x| !x.is_finite()) {
@@ -421,6 +450,8 @@ impl ActiveAuxiliaryBearing {
             scratch2: vec![0.0; n],
             node_scratch: Vec::new(),
             node_min: [f64::NAN; 2],
+            bound_min: [f64::NAN; 2],
+            canon: [(0, 0.0); 4],
             backup: [vec![0.0; n], vec![0.0; n]],
             backup_z: [vec![0.0; n], vec![0.0; n]],
         })
@@ -652,9 +683,14 @@ impl ActiveAuxiliaryBearing {
     pub fn pressure_reaches(&self, p: f64) -> bool {
         let p0 = self.model.static_pressure();
         (0..2).any(|axis| {
-            let bounded = self.modal[axis]
-                && modal_mode(&self.modes, &self.model, self.mode[axis])
-                    .is_some_and(|mm| p0 + mm.pressure_deviation_bound(&self.z[axis]) > p);
+            let lower = || {
+                if !self.bound_min[axis].is_nan() {
+                    return Some(self.bound_min[axis]);
+                }
+                modal_mode(&self.modes, &self.model, self.mode[axis])
+                    .map(|mm| p0 + mm.pressure_deviation_bound(&self.z[axis]))
+            };
+            let bounded = self.modal[axis] && lower().is_some_and(|b| b > p);
             !bounded && self.min_abs_pressure_of(axis) <= p
         })
     }
@@ -686,32 +722,40 @@ impl ActiveAuxiliaryBearing {
             } else {
                 None
             };
-            let coords = match mm {
-                Some(mm) => {
-                    let [xb, vb, xal, xar] = mm.outputs(&self.z[axis]);
-                    o.displacement[axis] = xb;
-                    o.velocity[axis] = vb;
-                    o.actuator_displacement[2 * axis] = xal;
-                    o.actuator_displacement[2 * axis + 1] = xar;
-                    AxisCoords::Modal(&self.z[axis], &mm.basis)
-                }
-                None => {
-                    let x = &self.state[axis];
-                    o.displacement[axis] = m.ph(x, l.xb);
-                    o.velocity[axis] = m.ph(x, l.xb + 1);
-                    o.actuator_displacement[2 * axis] = m.ph(x, 0);
-                    o.actuator_displacement[2 * axis + 1] = m.ph(x, l.xar);
-                    AxisCoords::Physical(x)
-                }
-            };
-            let u = self.control_signal(axis);
-            o.control_force[axis] = u;
-            [o.voltage[2 * axis], o.voltage[2 * axis + 1]] = self.stack_voltages(u);
+            let mode = self.mode[axis];
             let dist = [
                 self.steps.disturbance[2 * axis],
                 self.steps.disturbance[2 * axis + 1],
             ];
-            match self.prediction.predict(m, self.mode[axis], coords, dist) {
+            // A modal axis with a prediction reads everything from z in one pass.
+            let readout = mm.and_then(|mm| {
+                self.prediction
+                    .modal_readout(m, mode, mm, &self.z[axis], dist)
+            });
+            let (outputs, u, prediction) = match (mm, readout) {
+                (_, Some(r)) => {
+                    let u = match self.params.pid.enabled {
+                        true => ModalMode::u_c_of(m, mode, || r.u_lin),
+                        false => 0.0,
+                    };
+                    (r.outputs, u, Some(r.prediction))
+                }
+                (Some(mm), None) => (mm.outputs(&self.z[axis]), self.control_signal(axis), None),
+                (None, _) => {
+                    let x = &self.state[axis];
+                    let outputs = [m.ph(x, l.xb), m.ph(x, l.xb + 1), m.ph(x, 0), m.ph(x, l.xar)];
+                    let prediction = self.prediction.predict(m, mode, x, dist);
+                    (outputs, self.control_signal(axis), prediction)
+                }
+            };
+            let [xb, vb, xal, xar] = outputs;
+            o.displacement[axis] = xb;
+            o.velocity[axis] = vb;
+            o.actuator_displacement[2 * axis] = xal;
+            o.actuator_displacement[2 * axis + 1] = xar;
+            o.control_force[axis] = u;
+            [o.voltage[2 * axis], o.voltage[2 * axis + 1]] = self.stack_voltages(u);
+            match prediction {
                 Some(p) => {
                     o.predicted_displacement[axis] = p.displacement;
                     o.predicted_velocity[axis] = p.velocity;
@@ -729,14 +773,25 @@ impl ActiveAuxiliaryBearing {
         o
     }
 
+    /// `canonical_step(h)`, remembered for the last four arguments.
+    fn canonical(&mut self, h: f64) -> f64 {
+        let key = h.to_bits();
+        if let Some(&(_, c)) = self.canon.iter().find(|(k, _)| *k == key) {
+            return c;
+        }
+        let c = canonical_step(h);
+        self.canon = [(key, c), self.canon[0], self.canon[1], self.canon[2]];
+        c
+    }
+
     /// Predict over the last step if it repeated the one before (see [`BearingOutput`]); a
     /// varying step (an adaptive master's) would cost a matrix exponential per step.
     fn update_prediction_horizon(&mut self) {
         // A master's h = t_next - t varies in its last bits: compared, and predicted for, at 9
         // significant digits, as the substeps are.
         let st = self.steps;
-        let last = canonical_step(st.last);
-        if st.last > 0.0 && last.to_bits() == canonical_step(st.before).to_bits() {
+        let last = self.canonical(st.last);
+        if st.last > 0.0 && last.to_bits() == self.canonical(st.before).to_bits() {
             self.prediction.set_horizon(last);
         } else {
             self.prediction = PredictionCache::default();
@@ -776,9 +831,10 @@ impl ActiveAuxiliaryBearing {
         }
         let n_sub = snap_count(h / H_SUB_MAX).ceil().max(1.0);
         let n_sub_i = n_sub as u64;
-        let hs = canonical_step(h / n_sub);
+        let hs = self.canonical(h / n_sub);
         let saved_modal = self.modal;
         self.node_min = [f64::NAN; 2];
+        self.bound_min = [f64::NAN; 2];
         for axis in 0..2 {
             if self.modal[axis] {
                 self.backup_z[axis].copy_from_slice(&self.z[axis]);
@@ -803,7 +859,7 @@ impl ActiveAuxiliaryBearing {
         let saved_hyst = self.hysteresis_voltage;
         // Cavities are rare and small (2 nn values per axis): a copy, not a standing buffer.
         let saved_cavity = self.cavities_present().then(|| self.cavity.clone());
-        let h_max_sub = canonical_step(H_SUB_MAX);
+        let h_max_sub = self.canonical(H_SUB_MAX);
         let n_full = snap_count(h / h_max_sub).floor().max(0.0);
         let rem = (h - n_full * h_max_sub).max(0.0);
         let tick = h_max_sub / (1u64 << LADDER_LEVELS) as f64;
@@ -849,7 +905,7 @@ impl ActiveAuxiliaryBearing {
             } else {
                 &self.state[axis]
             };
-            if let Some((i, &v)) = running.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            if let Some((i, &v)) = first_non_finite(running) {
                 for ax in 0..2 {
                     if saved_modal[ax] {
                         self.z[ax].copy_from_slice(&self.backup_z[ax]);
@@ -860,6 +916,8 @@ impl ActiveAuxiliaryBearing {
                 }
                 self.modal = saved_modal;
                 self.node_min = [f64::NAN; 2];
+                self.bound_min = [f64::NAN; 2];
+                self.bound_min = [f64::NAN; 2];
                 self.dense_only = dense_only;
                 self.mode = saved_modes;
                 self.hysteresis_voltage = saved_hyst;
@@ -937,7 +995,11 @@ impl ActiveAuxiliaryBearing {
     }
 
     fn cavities_present(&self) -> bool {
-        self.cavity.iter().flatten().any(|&v| v > 0.0)
+        // Without an early exit, which the common case (none) does not need: it vectorises.
+        self.cavity
+            .iter()
+            .flatten()
+            .fold(false, |open, &v| open | (v > 0.0))
     }
 
     /// Discrete vapour cavity model at the line nodes, applied after each substep (first-order
@@ -998,7 +1060,9 @@ impl ActiveAuxiliaryBearing {
         let p_v = VAPOUR_PRESSURE;
         let cav = &mut self.cavity[axis];
         self.node_min[axis] = f64::NAN;
-        if p0 + mm.pressure_deviation_bound(&self.z[axis]) > p_v && cav.iter().all(|&v| v <= 0.0) {
+        let lower = p0 + mm.pressure_deviation_bound(&self.z[axis]);
+        self.bound_min[axis] = lower;
+        if lower > p_v && cav.iter().all(|&v| v <= 0.0) {
             return;
         }
         let l = &m.layout;
@@ -1033,6 +1097,7 @@ impl ActiveAuxiliaryBearing {
         }
         self.node_min[axis] = p_min;
         if changed {
+            self.bound_min[axis] = f64::NAN;
             self.xi_cache[axis].take();
             let next = m.regime_of(&mm.switching(m, &self.z[axis]), self.mode[axis]);
             self.set_mode(axis, next);

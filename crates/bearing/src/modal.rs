@@ -67,12 +67,20 @@ pub struct ModalBasis {
     cond: f64,
 }
 
-/// The exact ZOH of a [`ModalBasis`] over one step t.
+/// The exact ZOH of a [`ModalBasis`] over one step t, laid out for [`ModalStep::apply`]: each
+/// block's exponential in a fixed-size form where its dimension is a common one, so that the
+/// products unroll without per-element bounds checks or loop counters.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModalStep {
-    /// The leading 2×2 blocks (coordinates 0..d0.len()): z'_i = d0_i z_i + d1_i z_(i xor 1).
-    d0: Vec<f64>,
-    d1: Vec<f64>,
+    /// State dimension.
+    n: usize,
+    /// The leading 2×2 blocks (coordinates 0..2 pairs.len()), per pair its exponential
+    /// column-major, [e₀₀, e₁₀, e₀₁, e₁₁]: z' = (column 0) z₀ + (column 1) z₁, which
+    /// vectorises as two products of pairs.
+    pairs: Vec<[f64; 4]>,
+    /// The 4×4 blocks (two nearly coincident pairs, e.g. the two lines' modes): their first
+    /// coordinate and e^{Λ_b t}, column-major (likewise a sum of four scaled columns).
+    quads: Vec<(usize, [f64; 16])>,
     /// (start, dim) of each other block.
     blocks: Vec<(usize, usize)>,
     /// e^{Λ_b t} of each other block, row-major, one after the other.
@@ -442,7 +450,8 @@ impl ModalBasis {
     /// The exact ZOH over the step `t`.
     pub fn step(&self, t: f64) -> ModalStep {
         let (n, m) = (self.n, self.m);
-        let (mut d0, mut d1, mut e, mut others) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let (mut pairs, mut quads, mut e, mut others) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let mut gamma_cols = vec![0.0; n * m];
         for bl in &self.blocks {
             let d = bl.dim;
@@ -456,9 +465,10 @@ impl ModalBasis {
                 }
             }
             let ex = aug.exp();
-            if d == 2 && bl.start == d0.len() {
-                d0.extend([ex[(0, 0)], ex[(1, 1)]]);
-                d1.extend([ex[(0, 1)], ex[(1, 0)]]);
+            if d == 2 && bl.start == 2 * pairs.len() {
+                pairs.push([ex[(0, 0)], ex[(1, 0)], ex[(0, 1)], ex[(1, 1)]]);
+            } else if d == 4 {
+                quads.push((bl.start, std::array::from_fn(|k| ex[(k % 4, k / 4)])));
             } else {
                 others.push((bl.start, d));
                 for i in 0..d {
@@ -474,8 +484,9 @@ impl ModalBasis {
             }
         }
         ModalStep {
-            d0,
-            d1,
+            n,
+            pairs,
+            quads,
             blocks: others,
             e,
             gamma_cols,
@@ -500,20 +511,39 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 impl ModalStep {
-    /// out = e^{Λt} z + Γ_z u (no allocation).
+    /// out = e^{Λt} z + Γ_z u (no allocation). Each entry is summed in the order of the
+    /// block's row (left to right), then the inputs' columns in input order, whatever the
+    /// block's layout: the result does not depend on how the blocks are stored.
     #[inline]
     pub fn apply(&self, z: &[f64], u: &[f64], out: &mut [f64]) {
-        let n = self.gamma_cols.len() / u.len().max(1);
+        let n = self.n;
         let (out, z) = (&mut out[..n], &z[..n]);
-        let p = self.d0.len();
-        for (((o, zz), a), b) in out[..p]
+        let p = 2 * self.pairs.len();
+        for ((o, zz), e) in out[..p]
             .chunks_exact_mut(2)
             .zip(z[..p].chunks_exact(2))
-            .zip(self.d0.chunks_exact(2))
-            .zip(self.d1.chunks_exact(2))
+            .zip(&self.pairs)
         {
-            o[0] = a[0] * zz[0] + b[0] * zz[1];
-            o[1] = a[1] * zz[1] + b[1] * zz[0];
+            // Entry i: e_i0 z0 + e_i1 z1 (a sum of two terms is the same in either order).
+            let (z0, z1) = (zz[0], zz[1]);
+            let (a, b) = ([e[0] * z0, e[1] * z0], [e[2] * z1, e[3] * z1]);
+            o[0] = a[0] + b[0];
+            o[1] = a[1] + b[1];
+        }
+        for (s, e) in &self.quads {
+            let zb = &z[*s..*s + 4];
+            // Entry i: ((e_i0 z0 + e_i1 z1) + e_i2 z2) + e_i3 z3, column by column.
+            let mut acc = [0.0f64; 4];
+            for i in 0..4 {
+                acc[i] = e[i] * zb[0];
+            }
+            for (j, &zj) in zb.iter().enumerate().skip(1) {
+                let col = &e[4 * j..4 * j + 4];
+                for i in 0..4 {
+                    acc[i] += col[i] * zj;
+                }
+            }
+            out[*s..*s + 4].copy_from_slice(&acc);
         }
         let mut k = 0;
         for &(s, d) in &self.blocks {
@@ -525,6 +555,12 @@ impl ModalStep {
                     out[s] = e[0] * z0 + e[1] * z1;
                     out[s + 1] = e[2] * z0 + e[3] * z1;
                 }
+                3 => {
+                    let (e, zb) = (&self.e[k..k + 9], &z[s..s + 3]);
+                    for i in 0..3 {
+                        out[s + i] = e[3 * i] * zb[0] + e[3 * i + 1] * zb[1] + e[3 * i + 2] * zb[2];
+                    }
+                }
                 _ => {
                     for i in 0..d {
                         out[s + i] = dot(&self.e[k + i * d..k + (i + 1) * d], &z[s..s + d]);
@@ -533,12 +569,25 @@ impl ModalStep {
             }
             k += d * d;
         }
-        for (col, &a) in self.gamma_cols.chunks_exact(n).zip(u) {
-            if a == 0.0 {
-                continue;
-            }
-            for (o, &c) in out.iter_mut().zip(col) {
-                *o += c * a;
+        // The non-zero inputs two at a time: one pass over `out` per pair of columns, each
+        // entry still adding the first column's term and then the second's.
+        let mut cols = self
+            .gamma_cols
+            .chunks_exact(n)
+            .zip(u)
+            .filter(|(_, &a)| a != 0.0);
+        while let Some((c0, &a0)) = cols.next() {
+            match cols.next() {
+                Some((c1, &a1)) => {
+                    for ((o, &g0), &g1) in out.iter_mut().zip(c0).zip(c1) {
+                        *o = (*o + g0 * a0) + g1 * a1;
+                    }
+                }
+                None => {
+                    for (o, &g0) in out.iter_mut().zip(c0) {
+                        *o += g0 * a0;
+                    }
+                }
             }
         }
     }

@@ -131,8 +131,13 @@ impl ModalMode {
 
     /// u_c at z in `mode` [N], as [`AxisModel::u_c`].
     pub fn u_c(&self, model: &AxisModel, z: &[f64], mode: Regime) -> f64 {
+        Self::u_c_of(model, mode, || self.u_lin(z))
+    }
+
+    /// u_c in `mode` [N] with u_lin from `u_lin` (read only where the PID is not saturated).
+    pub fn u_c_of(model: &AxisModel, mode: Regime, u_lin: impl FnOnce() -> f64) -> f64 {
         if mode.sat == 0 {
-            self.u_lin(z)
+            u_lin()
         } else {
             mode.sat as f64 * model.u_limit()
         }
@@ -143,16 +148,37 @@ impl ModalMode {
         rows4(&self.outputs, z)
     }
 
+    /// The rows of [`ModalMode::outputs`], per modal coordinate.
+    pub fn output_rows(&self) -> &[[f64; 4]] {
+        &self.outputs
+    }
+
+    /// The row of [`ModalMode::u_lin`].
+    pub fn u_lin_row(&self) -> &[f64] {
+        &self.u_lin
+    }
+
     /// A lower bound of every node pressure deviation p_i − p_0 at z [Pa], n operations
     /// against the exact rows' (nodes × n). The factor 1 + 1e-12 covers the round-off of the
     /// exact rows' sums (n ε ≈ 1e-14) and of the bound's own.
     pub fn pressure_deviation_bound(&self, z: &[f64]) -> f64 {
-        let sum: f64 = self
-            .node_bound
+        // Four independent partial sums (any order is within the factor's round-off): they
+        // vectorise, a single running sum does not.
+        let mut lanes = [0.0f64; 4];
+        let m = self.node_bound.len().min(z.len());
+        let (cs, zs) = (self.node_bound[..m].chunks_exact(4), z[..m].chunks_exact(4));
+        let tail: f64 = cs
+            .remainder()
             .iter()
-            .zip(z)
+            .zip(zs.remainder())
             .map(|(c, zk)| c * zk.abs())
             .sum();
+        for (c, zk) in cs.zip(zs) {
+            for j in 0..4 {
+                lanes[j] += c[j] * zk[j].abs();
+            }
+        }
+        let sum = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail;
         -sum * (1.0 + 1e-12)
     }
 

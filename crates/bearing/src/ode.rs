@@ -172,8 +172,14 @@ impl ActiveAuxiliaryBearing {
     /// Co-Simulation, where the flags follow the volumes).
     pub fn cavities_open_into(&self, c: &mut Cavities) {
         for (flags, volumes) in c.open.iter_mut().zip(&self.cavity) {
-            flags.clear();
-            flags.extend(volumes.iter().map(|&v| v > 0.0));
+            if flags.len() == volumes.len() {
+                for (f, &v) in flags.iter_mut().zip(volumes) {
+                    *f = v > 0.0;
+                }
+            } else {
+                flags.clear();
+                flags.extend(volumes.iter().map(|&v| v > 0.0));
+            }
         }
     }
 

@@ -11,7 +11,8 @@
 //! start of the step; mode switches, cavitation and the play operator inside the step are not
 //! predicted (the bearing's own step still takes them).
 
-use crate::modal::{dot, ModalBasis};
+use crate::modal::dot;
+use crate::modal_axis::ModalMode;
 use crate::model::{AxisModel, Regime, N_INPUTS};
 use crate::zoh::Discrete;
 use std::sync::{Arc, OnceLock};
@@ -26,19 +27,22 @@ struct StepRows {
     /// v_b(t+h) = v · ξ(t) + vg · u.
     v: Vec<f64>,
     vg: [f64; N_INPUTS],
-    /// d and v in modal coordinates (dᵀV, vᵀV), built on first use: the basis of a mode is
-    /// a function of the mode.
-    modal: OnceLock<(Vec<f64>, Vec<f64>)>,
+    /// Per modal coordinate k, the rows of everything an output reads from z, interleaved:
+    /// the mode's outputs [x_b, v_b, x_aL, x_aR] ([`ModalMode::outputs`]), its u_lin, then
+    /// d and v in modal coordinates (dᵀV, vᵀV), and a zero (eight lanes, two vectors of
+    /// four). Built on first use: the basis of a mode is a function of the mode.
+    modal: OnceLock<Vec<[f64; 8]>>,
 }
 
-/// The state an axis is read from: its scaled physical state ξ, or its modal coordinates z
-/// in a mode's basis.
-#[derive(Clone, Copy, Debug)]
-pub enum AxisCoords<'a> {
-    /// ξ.
-    Physical(&'a [f64]),
-    /// z and the basis it is in.
-    Modal(&'a [f64], &'a ModalBasis),
+/// What the outputs of an axis in modal coordinates read from z, in one pass over it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ModalReadout {
+    /// [x_b [m], v_b [m/s], x_aL [m], x_aR [m]], as [`ModalMode::outputs`].
+    pub outputs: [f64; 4],
+    /// u_lin [N], as [`ModalMode::u_lin`].
+    pub u_lin: f64,
+    /// The prediction over the horizon.
+    pub prediction: AxisPrediction,
 }
 
 impl StepRows {
@@ -103,35 +107,72 @@ impl PredictionCache {
         self.rows.as_ref().map(|_| self.horizon)
     }
 
-    /// Prediction of one axis at state `x` in `mode`, with the actuator disturbances
-    /// `disturbance` [N] (and no contact force) held over the horizon. `None` without a horizon.
+    /// The step rows of `mode`, built on first use. `None` without a horizon.
+    fn rows(&self, model: &AxisModel, mode: Regime) -> Option<&StepRows> {
+        let rows = self.rows.as_ref()?;
+        Some(rows[mode.index()].get_or_init(|| Box::new(StepRows::new(model, mode, self.horizon))))
+    }
+
+    /// Prediction of one axis at the scaled state `xi` in `mode`, with the actuator
+    /// disturbances `disturbance` [N] (and no contact force) held over the horizon. `None`
+    /// without a horizon.
     pub fn predict(
         &self,
         model: &AxisModel,
         mode: Regime,
-        x: AxisCoords<'_>,
+        xi: &[f64],
         disturbance: [f64; 2],
     ) -> Option<AxisPrediction> {
-        let rows = self.rows.as_ref()?;
-        let r =
-            rows[mode.index()].get_or_init(|| Box::new(StepRows::new(model, mode, self.horizon)));
+        let r = self.rows(model, mode)?;
+        Some(r.prediction(dot(&r.d, xi), dot(&r.v, xi), disturbance))
+    }
+
+    /// The outputs, u_lin and the prediction of an axis at the modal coordinates `z` of
+    /// `mode` (whose modal form is `mm`), in one pass over z: each is the sum its own row
+    /// gives, in the same order. `None` without a horizon.
+    pub fn modal_readout(
+        &self,
+        model: &AxisModel,
+        mode: Regime,
+        mm: &ModalMode,
+        z: &[f64],
+        disturbance: [f64; 2],
+    ) -> Option<ModalReadout> {
+        let r = self.rows(model, mode)?;
+        let rows = r.modal.get_or_init(|| {
+            let (d, v) = (mm.basis.row_of(&r.d), mm.basis.row_of(&r.v));
+            (0..mm.basis.n)
+                .map(|k| {
+                    let o = mm.output_rows()[k];
+                    [o[0], o[1], o[2], o[3], mm.u_lin_row()[k], d[k], v[k], 0.0]
+                })
+                .collect()
+        });
+        let mut acc = [0.0f64; 8];
+        for (row, &zk) in rows.iter().zip(z) {
+            for j in 0..8 {
+                acc[j] += row[j] * zk;
+            }
+        }
+        Some(ModalReadout {
+            outputs: [acc[0], acc[1], acc[2], acc[3]],
+            u_lin: acc[4],
+            prediction: r.prediction(acc[5], acc[6], disturbance),
+        })
+    }
+}
+
+impl StepRows {
+    /// The prediction from the state's part of the displacement and velocity rows.
+    fn prediction(&self, d_state: f64, v_state: f64, disturbance: [f64; 2]) -> AxisPrediction {
         // Inputs in the order of the model: contact force, the two disturbances, the constant.
         let u = [0.0, disturbance[0], disturbance[1], 1.0];
-        let (d, v, s) = match x {
-            AxisCoords::Physical(xi) => (&r.d, &r.v, xi),
-            AxisCoords::Modal(z, basis) => {
-                let (d, v) = r
-                    .modal
-                    .get_or_init(|| (basis.row_of(&r.d), basis.row_of(&r.v)));
-                (d, v, z)
-            }
-        };
-        Some(AxisPrediction {
-            displacement: dot(d, s) + dot(&r.dg, &u),
-            velocity: dot(v, s) + dot(&r.vg, &u),
-            compliance: r.dg[0],
-            velocity_compliance: r.vg[0],
-        })
+        AxisPrediction {
+            displacement: d_state + dot(&self.dg, &u),
+            velocity: v_state + dot(&self.vg, &u),
+            compliance: self.dg[0],
+            velocity_compliance: self.vg[0],
+        }
     }
 }
 
