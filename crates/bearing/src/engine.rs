@@ -1120,8 +1120,11 @@ impl ActiveAuxiliaryBearing {
                 u[2] += corr[1];
             }
         }
-        if ticks == 1 << levels && self.mode[0] == self.mode[1] && !self.modal[0] && !self.modal[1]
-        {
+        let full = ticks == 1 << levels;
+        let shared = self.mode[0] == self.mode[1];
+        if full && shared && self.modal[0] && self.modal[1] {
+            self.substep_modal_pair(&us, slot, hs, levels);
+        } else if full && shared && !self.modal[0] && !self.modal[1] {
             // Fast path: both axes in the same mode share Φ; try the full substep.
             let mode = self.mode[0];
             let d = disc(&self.cache, &self.model, slot, mode, 0, hs);
@@ -1157,6 +1160,44 @@ impl ActiveAuxiliaryBearing {
             for axis in 0..2 {
                 self.cavitate(axis);
             }
+        }
+    }
+
+    /// The modal fast path of [`Self::substep`]: both axes in one mode share its modal step and
+    /// rows, so the full substep is tried for both in one pass; an axis whose mode would
+    /// change takes [`Self::advance_axis`] (which tries the same full piece first, then
+    /// bisects), as it would alone.
+    fn substep_modal_pair(&mut self, us: &[[f64; N_INPUTS]; 2], slot: usize, hs: f64, levels: usize) {
+        let mode = self.mode[0];
+        let Some(mm) = modal_mode(&self.modes, &self.model, mode) else {
+            for (axis, u) in us.iter().enumerate() {
+                self.advance_axis(axis, slot, hs, u, levels, 1 << levels);
+            }
+            return;
+        };
+        let st = modal_step(&self.cache, mm, slot, mode, 0, hs);
+        let (z0, z1) = (&self.z[0], &self.z[1]);
+        st.apply2(
+            [z0, z1],
+            [&us[0], &us[1]],
+            [&mut self.scratch, &mut self.scratch2],
+        );
+        let [s0, s1] = mm.switching2(&self.model, &self.scratch, &self.scratch2);
+        let ok = [
+            self.model.regime_of(&s0, mode) == mode,
+            self.model.regime_of(&s1, mode) == mode,
+        ];
+        // Axis 1's candidate first: advance_axis works in scratch2.
+        if ok[1] {
+            std::mem::swap(&mut self.z[1], &mut self.scratch2);
+        }
+        if ok[0] {
+            std::mem::swap(&mut self.z[0], &mut self.scratch);
+        } else {
+            self.advance_axis(0, slot, hs, &us[0], levels, 1 << levels);
+        }
+        if !ok[1] {
+            self.advance_axis(1, slot, hs, &us[1], levels, 1 << levels);
         }
     }
 

@@ -510,6 +510,34 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(p, q)| p * q).sum()
 }
 
+/// One leading 2×2 block (column-major `e`): entry i is e_i0 z0 + e_i1 z1 (a sum of two
+/// terms is the same in either order), as two products of pairs.
+#[inline(always)]
+fn pair(e: &[f64; 4], z: &[f64], o: &mut [f64]) {
+    let (z0, z1) = (z[0], z[1]);
+    let (a, b) = ([e[0] * z0, e[1] * z0], [e[2] * z1, e[3] * z1]);
+    o[0] = a[0] + b[0];
+    o[1] = a[1] + b[1];
+}
+
+/// One 4×4 block (column-major `e`): entry i is ((e_i0 z0 + e_i1 z1) + e_i2 z2) + e_i3 z3,
+/// summed column by column.
+#[inline(always)]
+fn quad(e: &[f64; 16], z: &[f64], o: &mut [f64]) {
+    let zb = &z[..4];
+    let mut acc = [0.0f64; 4];
+    for i in 0..4 {
+        acc[i] = e[i] * zb[0];
+    }
+    for (j, &zj) in zb.iter().enumerate().skip(1) {
+        let col = &e[4 * j..4 * j + 4];
+        for i in 0..4 {
+            acc[i] += col[i] * zj;
+        }
+    }
+    o[..4].copy_from_slice(&acc);
+}
+
 impl ModalStep {
     /// out = e^{Λt} z + Γ_z u (no allocation). Each entry is summed in the order of the
     /// block's row (left to right), then the inputs' columns in input order, whatever the
@@ -524,27 +552,45 @@ impl ModalStep {
             .zip(z[..p].chunks_exact(2))
             .zip(&self.pairs)
         {
-            // Entry i: e_i0 z0 + e_i1 z1 (a sum of two terms is the same in either order).
-            let (z0, z1) = (zz[0], zz[1]);
-            let (a, b) = ([e[0] * z0, e[1] * z0], [e[2] * z1, e[3] * z1]);
-            o[0] = a[0] + b[0];
-            o[1] = a[1] + b[1];
+            pair(e, zz, o);
         }
         for (s, e) in &self.quads {
-            let zb = &z[*s..*s + 4];
-            // Entry i: ((e_i0 z0 + e_i1 z1) + e_i2 z2) + e_i3 z3, column by column.
-            let mut acc = [0.0f64; 4];
-            for i in 0..4 {
-                acc[i] = e[i] * zb[0];
-            }
-            for (j, &zj) in zb.iter().enumerate().skip(1) {
-                let col = &e[4 * j..4 * j + 4];
-                for i in 0..4 {
-                    acc[i] += col[i] * zj;
-                }
-            }
-            out[*s..*s + 4].copy_from_slice(&acc);
+            quad(e, &z[*s..], &mut out[*s..]);
         }
+        self.other_blocks(z, out);
+        self.add_inputs(u, out);
+    }
+
+    /// [`ModalStep::apply`] of two states at once (the bearing's two axes in one mode): one
+    /// pass over the exponentials for both, each result the one `apply` gives.
+    pub fn apply2(&self, z: [&[f64]; 2], u: [&[f64]; 2], out: [&mut [f64]; 2]) {
+        let n = self.n;
+        let [o0, o1] = out;
+        let (o0, o1, z0, z1) = (&mut o0[..n], &mut o1[..n], &z[0][..n], &z[1][..n]);
+        let p = 2 * self.pairs.len();
+        for ((((a, b), za), zb), e) in o0[..p]
+            .chunks_exact_mut(2)
+            .zip(o1[..p].chunks_exact_mut(2))
+            .zip(z0[..p].chunks_exact(2))
+            .zip(z1[..p].chunks_exact(2))
+            .zip(&self.pairs)
+        {
+            pair(e, za, a);
+            pair(e, zb, b);
+        }
+        for (s, e) in &self.quads {
+            quad(e, &z0[*s..], &mut o0[*s..]);
+            quad(e, &z1[*s..], &mut o1[*s..]);
+        }
+        self.other_blocks(z0, o0);
+        self.other_blocks(z1, o1);
+        self.add_inputs(u[0], o0);
+        self.add_inputs(u[1], o1);
+    }
+
+    /// The blocks other than the leading pairs and the 4×4 ones: out = e^{Λ_b t} z there.
+    #[inline]
+    fn other_blocks(&self, z: &[f64], out: &mut [f64]) {
         let mut k = 0;
         for &(s, d) in &self.blocks {
             match d {
@@ -569,8 +615,13 @@ impl ModalStep {
             }
             k += d * d;
         }
-        // The non-zero inputs two at a time: one pass over `out` per pair of columns, each
-        // entry still adding the first column's term and then the second's.
+    }
+
+    /// out += Γ_z u: the non-zero inputs two at a time, one pass over `out` per pair of
+    /// columns, each entry still adding the first column's term and then the second's.
+    #[inline]
+    fn add_inputs(&self, u: &[f64], out: &mut [f64]) {
+        let n = self.n;
         let mut cols = self
             .gamma_cols
             .chunks_exact(n)

@@ -23,6 +23,19 @@ fn rows4(rows: &[[f64; 4]], z: &[f64]) -> [f64; 4] {
     acc
 }
 
+/// [`rows4`] of two vectors in one pass over the rows.
+#[inline]
+fn rows4x2(rows: &[[f64; 4]], z0: &[f64], z1: &[f64]) -> [[f64; 4]; 2] {
+    let mut acc = [[0.0; 4]; 2];
+    for ((r, &a), &b) in rows.iter().zip(z0).zip(z1) {
+        for j in 0..4 {
+            acc[0][j] += r[j] * a;
+            acc[1][j] += r[j] * b;
+        }
+    }
+    acc
+}
+
 /// A mode's modal basis and rows, see the module doc.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModalMode {
@@ -116,9 +129,19 @@ impl ModalMode {
     /// The switching functions at z, in the order and with the constants of
     /// [`AxisModel::switching_functions`].
     pub fn switching(&self, model: &AxisModel, z: &[f64]) -> [f64; 6] {
+        Self::thresholds(model, rows4(&self.switching, z))
+    }
+
+    /// [`ModalMode::switching`] of two states in one pass over the rows (the bearing's two
+    /// axes in one mode).
+    pub fn switching2(&self, model: &AxisModel, z0: &[f64], z1: &[f64]) -> [[f64; 6]; 2] {
+        rows4x2(&self.switching, z0, z1).map(|sums| Self::thresholds(model, sums))
+    }
+
+    /// The switching functions from the sums of their rows [N_L − N₀, N_R − N₀, u_lin, x_b].
+    fn thresholds(model: &AxisModel, [n_l, n_r, u, xb]: [f64; 4]) -> [f64; 6] {
         let p = &model.params;
         let n0 = p.seal.preload;
-        let [n_l, n_r, u, xb] = rows4(&self.switching, z);
         let lim = model.u_limit();
         let sh = p.end_stop.travel;
         [n0 + n_l, n0 + n_r, u - lim, u + lim, xb - sh, xb + sh]
