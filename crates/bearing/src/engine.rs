@@ -30,6 +30,7 @@ use crate::modal_axis::ModalMode;
 use crate::model::{AxisModel, Regime, N_INPUTS};
 use crate::params::BearingParams;
 use crate::prediction::PredictionCache;
+use crate::switch_bound::{regime_at, SwitchBox};
 use crate::zoh::Discrete;
 use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
 use serde::{Deserialize, Serialize};
@@ -268,6 +269,9 @@ pub struct ActiveAuxiliaryBearing {
     /// modal axis at the current z [Pa], where the last cavity check took it (NaN: not
     /// known), so that [`Self::pressure_reaches`] after the step does not take it again.
     bound_min: [f64; 2],
+    /// The switching box of each modal axis at its current z ([`crate::switch_bound`]; None:
+    /// not known). Derived, not serialised; cleared wherever z changes other than by a piece.
+    switch_box: [Option<SwitchBox>; 2],
     /// `canonical_step` of the last arguments (a pure function of the bits, a logarithm and a
     /// power each: a step asks it for its substep, H_SUB_MAX and the last two steps).
     canon: [(u64, f64); 4],
@@ -298,6 +302,7 @@ impl Clone for ActiveAuxiliaryBearing {
             node_scratch: Vec::new(),
             node_min: self.node_min,
             bound_min: self.bound_min,
+            switch_box: self.switch_box,
             canon: self.canon,
             backup: self.backup.clone(),
             backup_z: self.backup_z.clone(),
@@ -333,6 +338,7 @@ impl Clone for ActiveAuxiliaryBearing {
         self.dense_only = src.dense_only;
         self.node_min = src.node_min;
         self.bound_min = src.bound_min;
+        self.switch_box = src.switch_box;
         self.mode = src.mode;
         self.hysteresis_voltage = src.hysteresis_voltage;
         self.last_substep = src.last_substep;
@@ -451,6 +457,7 @@ impl ActiveAuxiliaryBearing {
             node_scratch: Vec::new(),
             node_min: [f64::NAN; 2],
             bound_min: [f64::NAN; 2],
+            switch_box: [None; 2],
             canon: [(0, 0.0); 4],
             backup: [vec![0.0; n], vec![0.0; n]],
             backup_z: [vec![0.0; n], vec![0.0; n]],
@@ -568,6 +575,7 @@ impl ActiveAuxiliaryBearing {
 
     /// Make ξ the running state of `axis` (from z where that is it).
     pub(crate) fn make_physical(&mut self, axis: usize) {
+        self.switch_box[axis] = None;
         if self.modal[axis] {
             if let Some(mm) = modal_mode(&self.modes, &self.model, self.mode[axis]) {
                 mm.basis.to_state(&self.z[axis], &mut self.state[axis]);
@@ -584,6 +592,7 @@ impl ActiveAuxiliaryBearing {
             return;
         }
         if let Some(mm) = modal_mode(&self.modes, &self.model, self.mode[axis]) {
+            self.switch_box[axis] = None;
             mm.basis.to_modal(&self.state[axis], &mut self.z[axis]);
             self.modal[axis] = true;
             self.xi_cache[axis].take();
@@ -917,6 +926,7 @@ impl ActiveAuxiliaryBearing {
                 self.modal = saved_modal;
                 self.node_min = [f64::NAN; 2];
                 self.bound_min = [f64::NAN; 2];
+                self.switch_box = [None; 2];
                 self.bound_min = [f64::NAN; 2];
                 self.dense_only = dense_only;
                 self.mode = saved_modes;
@@ -1098,6 +1108,7 @@ impl ActiveAuxiliaryBearing {
         self.node_min[axis] = p_min;
         if changed {
             self.bound_min[axis] = f64::NAN;
+            self.switch_box[axis] = None;
             self.xi_cache[axis].take();
             let next = m.regime_of(&mm.switching(m, &self.z[axis]), self.mode[axis]);
             self.set_mode(axis, next);
@@ -1167,7 +1178,13 @@ impl ActiveAuxiliaryBearing {
     /// rows, so the full substep is tried for both in one pass; an axis whose mode would
     /// change takes [`Self::advance_axis`] (which tries the same full piece first, then
     /// bisects), as it would alone.
-    fn substep_modal_pair(&mut self, us: &[[f64; N_INPUTS]; 2], slot: usize, hs: f64, levels: usize) {
+    fn substep_modal_pair(
+        &mut self,
+        us: &[[f64; N_INPUTS]; 2],
+        slot: usize,
+        hs: f64,
+        levels: usize,
+    ) {
         let mode = self.mode[0];
         let Some(mm) = modal_mode(&self.modes, &self.model, mode) else {
             for (axis, u) in us.iter().enumerate() {
@@ -1182,17 +1199,18 @@ impl ActiveAuxiliaryBearing {
             [&us[0], &us[1]],
             [&mut self.scratch, &mut self.scratch2],
         );
-        let [s0, s1] = mm.switching2(&self.model, &self.scratch, &self.scratch2);
-        let ok = [
-            self.model.regime_of(&s0, mode) == mode,
-            self.model.regime_of(&s1, mode) == mode,
-        ];
+        let m = &self.model;
+        let (r0, b0) = regime_at(m, mm, mode, z0, &self.scratch, self.switch_box[0].as_ref());
+        let (r1, b1) = regime_at(m, mm, mode, z1, &self.scratch2, self.switch_box[1].as_ref());
+        let ok = [r0 == mode, r1 == mode];
         // Axis 1's candidate first: advance_axis works in scratch2.
         if ok[1] {
             std::mem::swap(&mut self.z[1], &mut self.scratch2);
+            self.switch_box[1] = Some(b1);
         }
         if ok[0] {
             std::mem::swap(&mut self.z[0], &mut self.scratch);
+            self.switch_box[0] = Some(b0);
         } else {
             self.advance_axis(0, slot, hs, &us[0], levels, 1 << levels);
         }
@@ -1227,12 +1245,22 @@ impl ActiveAuxiliaryBearing {
             } else {
                 None
             };
+            let mut new_box = None;
             let next = match modal {
                 Some(mm) => {
                     let st = modal_step(&self.cache, mm, slot, mode, level, hs);
                     st.apply(&self.z[axis], u, &mut self.scratch2);
-                    self.model
-                        .regime_of(&mm.switching(&self.model, &self.scratch2), mode)
+                    let old_box = self.switch_box[axis].as_ref();
+                    let (next, b) = regime_at(
+                        &self.model,
+                        mm,
+                        mode,
+                        &self.z[axis],
+                        &self.scratch2,
+                        old_box,
+                    );
+                    new_box = Some(b);
+                    next
                 }
                 None => {
                     let d = disc(&self.cache, &self.model, slot, mode, level, hs);
@@ -1244,6 +1272,7 @@ impl ActiveAuxiliaryBearing {
             let accept = |this: &mut Self| {
                 if modal {
                     std::mem::swap(&mut this.z[axis], &mut this.scratch2);
+                    this.switch_box[axis] = new_box;
                 } else {
                     std::mem::swap(&mut this.state[axis], &mut this.scratch);
                 }
@@ -1271,6 +1300,7 @@ mod validate_state_tests {
         /// The running state of `axis`, z or ξ.
         fn running_mut(&mut self, axis: usize) -> &mut Vec<f64> {
             self.xi_cache[axis].take();
+            self.switch_box[axis] = None;
             if self.modal[axis] {
                 &mut self.z[axis]
             } else {

@@ -20,6 +20,7 @@ pub mod model;
 pub mod ode;
 pub mod params;
 pub mod prediction;
+pub mod switch_bound;
 pub mod zoh;
 
 pub use engine::{ActiveAuxiliaryBearing, BearingInput, BearingOutput};

@@ -23,17 +23,44 @@ fn rows4(rows: &[[f64; 4]], z: &[f64]) -> [f64; 4] {
     acc
 }
 
-/// [`rows4`] of two vectors in one pass over the rows.
-#[inline]
-fn rows4x2(rows: &[[f64; 4]], z0: &[f64], z1: &[f64]) -> [[f64; 4]; 2] {
-    let mut acc = [[0.0; 4]; 2];
-    for ((r, &a), &b) in rows.iter().zip(z0).zip(z1) {
-        for j in 0..4 {
-            acc[0][j] += r[j] * a;
-            acc[1][j] += r[j] * b;
+/// Σ_k w_k |a_k − b_k| in four independent partial sums, as the two pairs an SSE2 register
+/// holds, so that it vectorises (a single running sum does not); the order differs from a
+/// sequential sum's by round-off only.
+fn weighted_abs_diff_sum(w: &[f64], a: &[f64], b: &[f64]) -> f64 {
+    let m = w.len().min(a.len()).min(b.len());
+    let (w, a, b) = (
+        w[..m].chunks_exact(4),
+        a[..m].chunks_exact(4),
+        b[..m].chunks_exact(4),
+    );
+    let tail: f64 = (w.remainder().iter().zip(a.remainder()).zip(b.remainder()))
+        .map(|((w, x), y)| w * (x - y).abs())
+        .sum();
+    let (mut lo, mut hi) = ([0.0f64; 2], [0.0f64; 2]);
+    for ((w, x), y) in w.zip(a).zip(b) {
+        for j in 0..2 {
+            lo[j] += w[j] * (x[j] - y[j]).abs();
+            hi[j] += w[2 + j] * (x[2 + j] - y[2 + j]).abs();
         }
     }
-    acc
+    ((lo[0] + lo[1]) + (hi[0] + hi[1])) + tail
+}
+
+/// Σ_k w_k |a_k|, summed as [`weighted_abs_diff_sum`].
+fn weighted_abs_sum(w: &[f64], a: &[f64]) -> f64 {
+    let m = w.len().min(a.len());
+    let (w, a) = (w[..m].chunks_exact(4), a[..m].chunks_exact(4));
+    let tail: f64 = (w.remainder().iter().zip(a.remainder()))
+        .map(|(w, x)| w * x.abs())
+        .sum();
+    let (mut lo, mut hi) = ([0.0f64; 2], [0.0f64; 2]);
+    for (w, x) in w.zip(a) {
+        for j in 0..2 {
+            lo[j] += w[j] * x[j].abs();
+            hi[j] += w[2 + j] * x[2 + j].abs();
+        }
+    }
+    ((lo[0] + lo[1]) + (hi[0] + hi[1])) + tail
 }
 
 /// A mode's modal basis and rows, see the module doc.
@@ -47,6 +74,11 @@ pub struct ModalMode {
     switching: Vec<[f64; 4]>,
     /// u_lin [N].
     u_lin: Vec<f64>,
+    /// Per switching row j, σ_j = max_k |R_jk| (in the row's unit), R the rows of `switching`.
+    switch_scale: [f64; 4],
+    /// Per modal coordinate k, ω_k = max_j |R_jk| / σ_j over the rows with σ_j > 0, so that
+    /// |R_j · d| ≤ σ_j Σ_k ω_k |d_k| for every row and every d.
+    switch_weight: Vec<f64>,
     /// Per modal coordinate, the rows of [x_b [m], v_b [m/s], x_aL [m], x_aR [m]].
     outputs: Vec<[f64; 4]>,
     /// The node states (scaled index) and their pressure per unit ξ, 1/s_i [Pa].
@@ -105,14 +137,31 @@ impl ModalMode {
                 .collect()
         };
         let u_lin = basis.row_of(&c_u);
+        let switching = interleave([
+            basis.row_of(&c_l),
+            basis.row_of(&c_r),
+            u_lin.clone(),
+            basis.row_of(&unit(l.xb)),
+        ]);
+        let mut switch_scale = [0.0f64; 4];
+        for r in &switching {
+            for j in 0..4 {
+                switch_scale[j] = switch_scale[j].max(r[j].abs());
+            }
+        }
+        let switch_weight = switching
+            .iter()
+            .map(|r| {
+                (0..4)
+                    .filter(|&j| switch_scale[j] > 0.0)
+                    .fold(0.0f64, |w, j| w.max(r[j].abs() / switch_scale[j]))
+            })
+            .collect();
         Some(ModalMode {
-            switching: interleave([
-                basis.row_of(&c_l),
-                basis.row_of(&c_r),
-                u_lin.clone(),
-                basis.row_of(&unit(l.xb)),
-            ]),
+            switching,
             u_lin,
+            switch_scale,
+            switch_weight,
             outputs: interleave([
                 basis.row_of(&unit(l.xb)),
                 basis.row_of(&unit(l.xb + 1)),
@@ -129,22 +178,45 @@ impl ModalMode {
     /// The switching functions at z, in the order and with the constants of
     /// [`AxisModel::switching_functions`].
     pub fn switching(&self, model: &AxisModel, z: &[f64]) -> [f64; 6] {
-        Self::thresholds(model, rows4(&self.switching, z))
+        Self::thresholds(model, self.switching_sums(z))
     }
 
-    /// [`ModalMode::switching`] of two states in one pass over the rows (the bearing's two
-    /// axes in one mode).
-    pub fn switching2(&self, model: &AxisModel, z0: &[f64], z1: &[f64]) -> [[f64; 6]; 2] {
-        rows4x2(&self.switching, z0, z1).map(|sums| Self::thresholds(model, sums))
+    /// The sums of the switching rows at z, [N_L − N₀, N_R − N₀, u_lin, x_b] ([N], [N], [N],
+    /// [m]): what [`ModalMode::thresholds`] turns into the switching functions.
+    pub fn switching_sums(&self, z: &[f64]) -> [f64; 4] {
+        rows4(&self.switching, z)
     }
 
-    /// The switching functions from the sums of their rows [N_L − N₀, N_R − N₀, u_lin, x_b].
-    fn thresholds(model: &AxisModel, [n_l, n_r, u, xb]: [f64; 4]) -> [f64; 6] {
+    /// The switching functions from the sums of their rows ([`ModalMode::switching_sums`]):
+    /// each function is one sum plus a constant, so it is non-decreasing in that sum, also
+    /// in floating point.
+    pub fn thresholds(model: &AxisModel, [n_l, n_r, u, xb]: [f64; 4]) -> [f64; 6] {
         let p = &model.params;
         let n0 = p.seal.preload;
         let lim = model.u_limit();
         let sh = p.end_stop.travel;
         [n0 + n_l, n0 + n_r, u - lim, u + lim, xb - sh, xb + sh]
+    }
+
+    /// σ of the switching rows, see [`ModalMode::switch_change`].
+    pub fn switch_scale(&self) -> [f64; 4] {
+        self.switch_scale
+    }
+
+    /// Σ_k ω_k |a_k − b_k|: |R_j · (a − b)| ≤ σ_j times this, for each switching row j
+    /// (n operations against the rows' 4 n; summed in four lanes, so it vectorises: its
+    /// round-off is for the caller to allow for).
+    pub fn switch_change(&self, a: &[f64], b: &[f64]) -> f64 {
+        weighted_abs_diff_sum(&self.switch_weight, a, b)
+    }
+
+    /// Σ_k ω_k |z_k|: |R_j| · |z| ≤ σ_j times this (the scale of the rows' round-off at z).
+    pub fn switch_size(&self, z: &[f64]) -> f64 {
+        self.switch_weight
+            .iter()
+            .zip(z)
+            .map(|(w, zk)| w * zk.abs())
+            .sum()
     }
 
     /// u_lin at z [N] (0 with the PID disabled).
@@ -185,23 +257,8 @@ impl ModalMode {
     /// against the exact rows' (nodes × n). The factor 1 + 1e-12 covers the round-off of the
     /// exact rows' sums (n ε ≈ 1e-14) and of the bound's own.
     pub fn pressure_deviation_bound(&self, z: &[f64]) -> f64 {
-        // Four independent partial sums (any order is within the factor's round-off): they
-        // vectorise, a single running sum does not.
-        let mut lanes = [0.0f64; 4];
-        let m = self.node_bound.len().min(z.len());
-        let (cs, zs) = (self.node_bound[..m].chunks_exact(4), z[..m].chunks_exact(4));
-        let tail: f64 = cs
-            .remainder()
-            .iter()
-            .zip(zs.remainder())
-            .map(|(c, zk)| c * zk.abs())
-            .sum();
-        for (c, zk) in cs.zip(zs) {
-            for j in 0..4 {
-                lanes[j] += c[j] * zk[j].abs();
-            }
-        }
-        let sum = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail;
+        // Summed in lanes (any order is within the factor's round-off).
+        let sum = weighted_abs_sum(&self.node_bound, z);
         -sum * (1.0 + 1e-12)
     }
 
