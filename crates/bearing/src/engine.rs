@@ -737,10 +737,8 @@ impl ActiveAuxiliaryBearing {
                 self.steps.disturbance[2 * axis + 1],
             ];
             // A modal axis with a prediction reads everything from z in one pass.
-            let readout = mm.and_then(|mm| {
-                self.prediction
-                    .modal_readout(m, mode, mm, &self.z[axis], dist)
-            });
+            let readout =
+                mm.and_then(|mm| self.prediction.modal_readout(mode, mm, &self.z[axis], dist));
             let (outputs, u, prediction) = match (mm, readout) {
                 (_, Some(r)) => {
                     let u = match self.params.pid.enabled {

@@ -588,6 +588,35 @@ impl ModalStep {
         self.add_inputs(u[1], o1);
     }
 
+    /// A row r read after the step: r · z' = (rᵀ e^{Λt}) · z + (rᵀ Γ_z) · u; returns the two
+    /// rows (n and m entries). O(n): each block's rows once.
+    pub fn row_through(&self, r: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let n = self.n;
+        let r = &r[..n];
+        let mut out = vec![0.0; n];
+        for (q, e) in self.pairs.iter().enumerate() {
+            let (r0, r1) = (r[2 * q], r[2 * q + 1]);
+            // Column-major: column j is e[2j..2j + 2].
+            out[2 * q] = r0 * e[0] + r1 * e[1];
+            out[2 * q + 1] = r0 * e[2] + r1 * e[3];
+        }
+        for (s, e) in &self.quads {
+            for j in 0..4 {
+                out[s + j] = dot(&r[*s..*s + 4], &e[4 * j..4 * j + 4]);
+            }
+        }
+        let mut k = 0;
+        for &(s, d) in &self.blocks {
+            // Row-major: entry (i, j) is e[k + i d + j].
+            for j in 0..d {
+                out[s + j] = (0..d).map(|i| r[s + i] * self.e[k + i * d + j]).sum();
+            }
+            k += d * d;
+        }
+        let gamma = self.gamma_cols.chunks_exact(n).map(|c| dot(r, c)).collect();
+        (out, gamma)
+    }
+
     /// The blocks other than the leading pairs and the 4×4 ones: out = e^{Λ_b t} z there.
     #[inline]
     fn other_blocks(&self, z: &[f64], out: &mut [f64]) {
@@ -687,6 +716,34 @@ mod tests {
         }
     }
 
+    /// A row read through the step is the row of the stepped state: r · apply(z, u) =
+    /// row_through(r) · (z, u), on the test system of the test above.
+    #[test]
+    fn a_row_through_the_step_reads_the_stepped_state() {
+        let n = 7;
+        let mut a = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j) as f64).sin() * 100.0);
+        for j in 0..n {
+            a[(6, j)] = 0.0;
+            a[(j, 6)] = 0.0;
+        }
+        a[(6, 6)] = -3.0;
+        let b = DMatrix::from_fn(n, 2, |i, j| (i + j) as f64 + 1.0);
+        let basis = ModalBasis::new(&a, &b).expect("well-conditioned test system");
+        let st = basis.step(1e-3);
+        let z: Vec<f64> = (0..n).map(|i| 0.3 * i as f64 - 1.0).collect();
+        let r: Vec<f64> = (0..n).map(|i| (i as f64 * 1.7).cos()).collect();
+        let u = [0.5, -1.0];
+        let mut z1 = vec![0.0; n];
+        st.apply(&z, &u, &mut z1);
+        let (rz, ru) = st.row_through(&r);
+        let (stepped, through) = (dot(&r, &z1), dot(&rz, &z) + dot(&ru, &u));
+        // The same products summed in another order: round-off of terms of order 1-10.
+        assert!(
+            (stepped - through).abs() <= 1e-12 * (1.0 + stepped.abs()),
+            "{stepped} {through}"
+        );
+    }
+
     /// Two identical decoupled oscillators (a repeated pair with independent eigenvectors,
     /// where single eigenvectors from inverse iteration would be parallel) share one 4×4
     /// block, and its update is exact.
@@ -714,6 +771,12 @@ mod tests {
             for i in 0..4 {
                 assert!((x1[i] - dense[i]).abs() < 1e-10, "{i}");
             }
+            // A row read through the 4×4 block's step reads the stepped state (the same
+            // products in another order: a few ulps of terms of order 1).
+            let r = [0.3, -1.1, 0.7, 2.0];
+            let (rz, ru) = basis.step(0.1).row_through(&r);
+            let through = dot(&rz, &z) + dot(&ru, &[1.0]);
+            assert!((dot(&r, &z1) - through).abs() < 1e-13, "{through}");
         }
     }
 }

@@ -17,36 +17,29 @@ use crate::model::{AxisModel, Regime, N_INPUTS};
 use crate::zoh::Discrete;
 use std::sync::{Arc, OnceLock};
 
-/// The displacement and velocity rows of [Φ(h) Γ(h)] for one mode, in physical units, acting
-/// on the scaled state ξ.
-#[derive(Clone, Debug, PartialEq)]
-struct StepRows {
-    /// x_b(t+h) = d · ξ(t) + dg · u.
-    d: Vec<f64>,
-    dg: [f64; N_INPUTS],
-    /// v_b(t+h) = v · ξ(t) + vg · u.
-    v: Vec<f64>,
-    vg: [f64; N_INPUTS],
-    /// Per modal coordinate k, the rows of everything an output reads from z, interleaved:
-    /// the mode's outputs [x_b, v_b, x_aL, x_aR] ([`ModalMode::outputs`]), its u_lin, then
-    /// d and v in modal coordinates (dᵀV, vᵀV), and a zero (eight lanes, two vectors of
-    /// four). Built on first use: the basis of a mode is a function of the mode.
-    modal: OnceLock<Vec<[f64; 8]>>,
-}
+/// The inputs' part of the displacement and velocity rows: x_b(t+h) gains dg · u, v_b(t+h)
+/// vg · u, in physical units.
+type InputRows = ([f64; N_INPUTS], [f64; N_INPUTS]);
 
-/// What the outputs of an axis in modal coordinates read from z, in one pass over it.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct ModalReadout {
-    /// [x_b [m], v_b [m/s], x_aL [m], x_aR [m]], as [`ModalMode::outputs`].
-    pub outputs: [f64; 4],
-    /// u_lin [N], as [`ModalMode::u_lin`].
-    pub u_lin: f64,
-    /// The prediction over the horizon.
-    pub prediction: AxisPrediction,
+/// The displacement and velocity rows of [Φ(h) Γ(h)] for one mode over the horizon, in
+/// physical units, each form built on first use: the basis of a mode is a function of the
+/// mode.
+#[derive(Debug, Default)]
+struct StepRows {
+    /// Acting on the scaled state ξ (a dense axis): x_b(t+h) = d · ξ(t) + dg · u,
+    /// v_b(t+h) = v · ξ(t) + vg · u, from the matrix exponential over the horizon.
+    physical: OnceLock<(Vec<f64>, Vec<f64>, InputRows)>,
+    /// Acting on the modal coordinates z (an axis in the mode's modal form), from the mode's
+    /// modal step over the horizon (its blocks' small exponentials, no dense one): per modal
+    /// coordinate k, the rows of everything an output reads from z, interleaved: the mode's
+    /// outputs [x_b, v_b, x_aL, x_aR] ([`ModalMode::outputs`]), its u_lin, then d and v
+    /// (x_b and v_b read through the step), and a zero (eight lanes, two vectors of four).
+    modal: OnceLock<(Vec<[f64; 8]>, InputRows)>,
 }
 
 impl StepRows {
-    fn new(model: &AxisModel, mode: Regime, h: f64) -> Self {
+    /// The physical rows over `h` (one matrix exponential of the mode's (A, B)).
+    fn physical(model: &AxisModel, mode: Regime, h: f64) -> (Vec<f64>, Vec<f64>, InputRows) {
         let (a, b) = model.continuous(mode);
         let z = Discrete::new(&a, &b, h);
         let (n, m) = (z.n, z.m);
@@ -62,14 +55,41 @@ impl StepRows {
         };
         let (d, dg) = row(l.xb);
         let (v, vg) = row(l.xb + 1);
-        StepRows {
-            d,
-            dg,
-            v,
-            vg,
-            modal: OnceLock::new(),
-        }
+        (d, v, (dg, vg))
     }
+
+    /// The modal rows over `h` of the mode whose modal form is `mm`.
+    fn modal(mm: &ModalMode, h: f64) -> (Vec<[f64; 8]>, InputRows) {
+        let st = mm.basis.step(h);
+        let through = |col: usize| {
+            let r: Vec<f64> = mm.output_rows().iter().map(|o| o[col]).collect();
+            let (rz, ru) = st.row_through(&r);
+            let mut g = [0.0; N_INPUTS];
+            for (gk, &v) in g.iter_mut().zip(&ru) {
+                *gk = v;
+            }
+            (rz, g)
+        };
+        let ((d, dg), (v, vg)) = (through(0), through(1));
+        let rows = (0..mm.basis.n)
+            .map(|k| {
+                let o = mm.output_rows()[k];
+                [o[0], o[1], o[2], o[3], mm.u_lin_row()[k], d[k], v[k], 0.0]
+            })
+            .collect();
+        (rows, (dg, vg))
+    }
+}
+
+/// What the outputs of an axis in modal coordinates read from z, in one pass over it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ModalReadout {
+    /// [x_b [m], v_b [m/s], x_aL [m], x_aR [m]], as [`ModalMode::outputs`].
+    pub outputs: [f64; 4],
+    /// u_lin [N], as [`ModalMode::u_lin`].
+    pub u_lin: f64,
+    /// The prediction over the horizon.
+    pub prediction: AxisPrediction,
 }
 
 /// The prediction of one axis over the horizon of [`PredictionCache`].
@@ -107,10 +127,10 @@ impl PredictionCache {
         self.rows.as_ref().map(|_| self.horizon)
     }
 
-    /// The step rows of `mode`, built on first use. `None` without a horizon.
-    fn rows(&self, model: &AxisModel, mode: Regime) -> Option<&StepRows> {
+    /// The step rows of `mode` (each form built on first use). `None` without a horizon.
+    fn rows(&self, mode: Regime) -> Option<&StepRows> {
         let rows = self.rows.as_ref()?;
-        Some(rows[mode.index()].get_or_init(|| Box::new(StepRows::new(model, mode, self.horizon))))
+        Some(rows[mode.index()].get_or_init(Box::default))
     }
 
     /// Prediction of one axis at the scaled state `xi` in `mode`, with the actuator
@@ -123,8 +143,12 @@ impl PredictionCache {
         xi: &[f64],
         disturbance: [f64; 2],
     ) -> Option<AxisPrediction> {
-        let r = self.rows(model, mode)?;
-        Some(r.prediction(dot(&r.d, xi), dot(&r.v, xi), disturbance))
+        let h = self.horizon;
+        let (d, v, inputs) = self
+            .rows(mode)?
+            .physical
+            .get_or_init(|| StepRows::physical(model, mode, h));
+        Some(prediction(dot(d, xi), dot(v, xi), inputs, disturbance))
     }
 
     /// The outputs, u_lin and the prediction of an axis at the modal coordinates `z` of
@@ -132,22 +156,16 @@ impl PredictionCache {
     /// gives, in the same order. `None` without a horizon.
     pub fn modal_readout(
         &self,
-        model: &AxisModel,
         mode: Regime,
         mm: &ModalMode,
         z: &[f64],
         disturbance: [f64; 2],
     ) -> Option<ModalReadout> {
-        let r = self.rows(model, mode)?;
-        let rows = r.modal.get_or_init(|| {
-            let (d, v) = (mm.basis.row_of(&r.d), mm.basis.row_of(&r.v));
-            (0..mm.basis.n)
-                .map(|k| {
-                    let o = mm.output_rows()[k];
-                    [o[0], o[1], o[2], o[3], mm.u_lin_row()[k], d[k], v[k], 0.0]
-                })
-                .collect()
-        });
+        let h = self.horizon;
+        let (rows, inputs) = self
+            .rows(mode)?
+            .modal
+            .get_or_init(|| StepRows::modal(mm, h));
         let mut acc = [0.0f64; 8];
         for (row, &zk) in rows.iter().zip(z) {
             for j in 0..8 {
@@ -157,22 +175,26 @@ impl PredictionCache {
         Some(ModalReadout {
             outputs: [acc[0], acc[1], acc[2], acc[3]],
             u_lin: acc[4],
-            prediction: r.prediction(acc[5], acc[6], disturbance),
+            prediction: prediction(acc[5], acc[6], inputs, disturbance),
         })
     }
 }
 
-impl StepRows {
-    /// The prediction from the state's part of the displacement and velocity rows.
-    fn prediction(&self, d_state: f64, v_state: f64, disturbance: [f64; 2]) -> AxisPrediction {
-        // Inputs in the order of the model: contact force, the two disturbances, the constant.
-        let u = [0.0, disturbance[0], disturbance[1], 1.0];
-        AxisPrediction {
-            displacement: d_state + dot(&self.dg, &u),
-            velocity: v_state + dot(&self.vg, &u),
-            compliance: self.dg[0],
-            velocity_compliance: self.vg[0],
-        }
+/// The prediction from the state's part of the displacement and velocity rows and their
+/// inputs' part.
+fn prediction(
+    d_state: f64,
+    v_state: f64,
+    (dg, vg): &InputRows,
+    disturbance: [f64; 2],
+) -> AxisPrediction {
+    // Inputs in the order of the model: contact force, the two disturbances, the constant.
+    let u = [0.0, disturbance[0], disturbance[1], 1.0];
+    AxisPrediction {
+        displacement: d_state + dot(dg, &u),
+        velocity: v_state + dot(vg, &u),
+        compliance: dg[0],
+        velocity_compliance: vg[0],
     }
 }
 
