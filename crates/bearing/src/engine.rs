@@ -416,6 +416,23 @@ fn first_non_finite(v: &[f64]) -> Option<(usize, &f64)> {
     v.iter().enumerate().find(|(_, x)| !x.is_finite())
 }
 
+/// Whether a cavity of `volumes` is open (V > 0, or not a number). Volumes are never
+/// negative (the cavity model's invariant, checked by `validate_state`), so their sum is
+/// positive exactly where one is: summed in lanes, without an early exit, which the common
+/// case (none open) does not need, it vectorises.
+fn any_open(volumes: &[f64]) -> bool {
+    let mut lanes = [0.0f64; 4];
+    let chunks = volumes.chunks_exact(4);
+    let tail: f64 = chunks.remainder().iter().sum();
+    for c in chunks {
+        for j in 0..4 {
+            lanes[j] += c[j];
+        }
+    }
+    let total = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail;
+    total > 0.0 || total.is_nan()
+}
+
 /// `Err(InvalidState)` naming the first non-finite entry of `v`, if any.
 fn check_finite(what: &str, v: &[f64]) -> Result<(), BearingError> {
     match v.iter().position(|x| !x.is_finite()) {
@@ -1003,11 +1020,7 @@ impl ActiveAuxiliaryBearing {
     }
 
     fn cavities_present(&self) -> bool {
-        // Without an early exit, which the common case (none) does not need: it vectorises.
-        self.cavity
-            .iter()
-            .flatten()
-            .fold(false, |open, &v| open | (v > 0.0))
+        self.cavity.iter().any(|c| any_open(c))
     }
 
     /// Discrete vapour cavity model at the line nodes, applied after each substep (first-order
@@ -1068,9 +1081,20 @@ impl ActiveAuxiliaryBearing {
         let p_v = VAPOUR_PRESSURE;
         let cav = &mut self.cavity[axis];
         self.node_min[axis] = f64::NAN;
-        let lower = p0 + mm.pressure_deviation_bound(&self.z[axis]);
+        // The bound carried through the substep's pieces where it rules a node out; else the
+        // bound at z, kept for the pieces to come.
+        let carried = self.switch_box[axis].map_or(f64::NAN, |b| b.pressure_low);
+        let lower = if carried > p_v {
+            carried
+        } else {
+            let lower = p0 + mm.pressure_deviation_bound(&self.z[axis]);
+            if let Some(b) = &mut self.switch_box[axis] {
+                b.pressure_low = lower;
+            }
+            lower
+        };
         self.bound_min[axis] = lower;
-        if lower > p_v && cav.iter().all(|&v| v <= 0.0) {
+        if lower > p_v && !any_open(cav) {
             return;
         }
         let l = &m.layout;

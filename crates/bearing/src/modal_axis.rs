@@ -210,6 +210,41 @@ impl ModalMode {
         weighted_abs_diff_sum(&self.switch_weight, a, b)
     }
 
+    /// [`ModalMode::switch_change`] and Σ_k c_k |a_k − b_k| with c the node bound of
+    /// [`ModalMode::pressure_deviation_bound`] (how far any node pressure moves from b to a,
+    /// at most [Pa]), in one pass; summed in lanes, their round-off for the caller to allow
+    /// for.
+    pub fn changes(&self, a: &[f64], b: &[f64]) -> (f64, f64) {
+        let (ws, ps) = (&self.switch_weight, &self.node_bound);
+        let m = ws.len().min(ps.len()).min(a.len()).min(b.len());
+        let (ws, ps) = (ws[..m].chunks_exact(4), ps[..m].chunks_exact(4));
+        let (xs, ys) = (a[..m].chunks_exact(4), b[..m].chunks_exact(4));
+        let (mut tw, mut tp) = (0.0, 0.0);
+        let rest = (ws.remainder().iter().zip(ps.remainder()))
+            .zip(xs.remainder().iter().zip(ys.remainder()));
+        for ((w, p), (x, y)) in rest {
+            let d = (x - y).abs();
+            tw += w * d;
+            tp += p * d;
+        }
+        let (mut sw, mut sp) = ([0.0f64; 4], [0.0f64; 4]);
+        for (((w, p), x), y) in ws.zip(ps).zip(xs).zip(ys) {
+            let mut d = [0.0f64; 4];
+            for j in 0..4 {
+                d[j] = (x[j] - y[j]).abs();
+            }
+            for j in 0..4 {
+                sw[j] += w[j] * d[j];
+                sp[j] += p[j] * d[j];
+            }
+        }
+        let (sw, sp) = (
+            [sw[0] + sw[2], sw[1] + sw[3]],
+            [sp[0] + sp[2], sp[1] + sp[3]],
+        );
+        ((sw[0] + sw[1]) + tw, (sp[0] + sp[1]) + tp)
+    }
+
     /// Σ_k ω_k |z_k|: |R_j| · |z| ≤ σ_j times this (the scale of the rows' round-off at z).
     pub fn switch_size(&self, z: &[f64]) -> f64 {
         self.switch_weight

@@ -38,6 +38,11 @@ pub struct SwitchBox {
     /// An upper bound of Σ_k ω_k |z_k| at the exact check's z and at the current z.
     size_then: f64,
     size_now: f64,
+    /// A lower bound of every absolute node pressure at the current z [Pa] (NaN: not known):
+    /// the node pressure bound ([`ModalMode::pressure_deviation_bound`]) where the cavity
+    /// check last took it, less each piece's largest node pressure change since
+    /// ([`ModalMode::changes`]).
+    pub pressure_low: f64,
 }
 
 /// The distance of each switching function to the threshold its component of `mode` keeps
@@ -79,8 +84,11 @@ pub fn regime_at(
     z_new: &[f64],
     old: Option<&SwitchBox>,
 ) -> (Regime, SwitchBox) {
+    let mut pressure_low = f64::NAN;
     if let Some(b) = old {
-        let w = mm.switch_change(z_new, z_old) * (1.0 + SUM_SLACK);
+        let (w, wp) = mm.changes(z_new, z_old);
+        let w = w * (1.0 + SUM_SLACK);
+        pressure_low = b.pressure_low - wp * (1.0 + SUM_SLACK);
         let moved = (b.moved + w) * (1.0 + SUM_SLACK);
         let size_now = (b.size_now + w) * (1.0 + SUM_SLACK);
         // The exact rows at z_new differ from those at the check by at most σ_j times the
@@ -89,6 +97,7 @@ pub fn regime_at(
             let next = SwitchBox {
                 moved,
                 size_now,
+                pressure_low,
                 ..*b
             };
             return (mode, next);
@@ -119,6 +128,7 @@ pub fn regime_at(
         moved: 0.0,
         size_then: size,
         size_now: size,
+        pressure_low,
     };
     (next, known)
 }
