@@ -89,6 +89,9 @@ pub struct ModalMode {
     /// Per modal coordinate k, max over the nodes of |V[i, k]| / s_i [Pa]:
     /// |p_i − p_0| = |Σ_k V[i, k] z_k| / s_i ≤ Σ_k (this) |z_k| (the triangle inequality).
     node_bound: Vec<f64>,
+    /// Per modal coordinate k, [ω_k, node bound_k] side by side, the weights of
+    /// [`ModalMode::changes`] (one load and one product of a pair per coordinate).
+    change_weights: Vec<[f64; 2]>,
 }
 
 impl ModalMode {
@@ -149,7 +152,7 @@ impl ModalMode {
                 switch_scale[j] = switch_scale[j].max(r[j].abs());
             }
         }
-        let switch_weight = switching
+        let switch_weight: Vec<f64> = switching
             .iter()
             .map(|r| {
                 (0..4)
@@ -161,6 +164,11 @@ impl ModalMode {
             switching,
             u_lin,
             switch_scale,
+            change_weights: switch_weight
+                .iter()
+                .zip(&node_bound)
+                .map(|(&w, &p)| [w, p])
+                .collect(),
             switch_weight,
             outputs: interleave([
                 basis.row_of(&unit(l.xb)),
@@ -215,34 +223,31 @@ impl ModalMode {
     /// at most [Pa]), in one pass; summed in lanes, their round-off for the caller to allow
     /// for.
     pub fn changes(&self, a: &[f64], b: &[f64]) -> (f64, f64) {
-        let (ws, ps) = (&self.switch_weight, &self.node_bound);
-        let m = ws.len().min(ps.len()).min(a.len()).min(b.len());
-        let (ws, ps) = (ws[..m].chunks_exact(4), ps[..m].chunks_exact(4));
-        let (xs, ys) = (a[..m].chunks_exact(4), b[..m].chunks_exact(4));
-        let (mut tw, mut tp) = (0.0, 0.0);
-        let rest = (ws.remainder().iter().zip(ps.remainder()))
-            .zip(xs.remainder().iter().zip(ys.remainder()));
-        for ((w, p), (x, y)) in rest {
-            let d = (x - y).abs();
-            tw += w * d;
-            tp += p * d;
-        }
-        let (mut sw, mut sp) = ([0.0f64; 4], [0.0f64; 4]);
-        for (((w, p), x), y) in ws.zip(ps).zip(xs).zip(ys) {
-            let mut d = [0.0f64; 4];
-            for j in 0..4 {
-                d[j] = (x[j] - y[j]).abs();
-            }
-            for j in 0..4 {
-                sw[j] += w[j] * d[j];
-                sp[j] += p[j] * d[j];
-            }
-        }
-        let (sw, sp) = (
-            [sw[0] + sw[2], sw[1] + sw[3]],
-            [sp[0] + sp[2], sp[1] + sp[3]],
+        let cw = &self.change_weights;
+        let m = cw.len().min(a.len()).min(b.len());
+        // Two accumulator pairs (even and odd coordinates): independent sums, one vector each.
+        let (cs, xs, ys) = (
+            cw[..m].chunks_exact(2),
+            a[..m].chunks_exact(2),
+            b[..m].chunks_exact(2),
         );
-        ((sw[0] + sw[1]) + tw, (sp[0] + sp[1]) + tp)
+        let mut acc = [[0.0f64; 2]; 2];
+        if let (Some(c), Some(x), Some(y)) = (
+            cs.remainder().first(),
+            xs.remainder().first(),
+            ys.remainder().first(),
+        ) {
+            let d = (x - y).abs();
+            acc[0] = [c[0] * d, c[1] * d];
+        }
+        for ((c, x), y) in cs.zip(xs).zip(ys) {
+            for h in 0..2 {
+                let d = (x[h] - y[h]).abs();
+                acc[h][0] += c[h][0] * d;
+                acc[h][1] += c[h][1] * d;
+            }
+        }
+        (acc[0][0] + acc[1][0], acc[0][1] + acc[1][1])
     }
 
     /// Σ_k ω_k |z_k|: |R_j| · |z| ≤ σ_j times this (the scale of the rows' round-off at z).
