@@ -29,7 +29,8 @@ use crate::modal::ModalStep;
 use crate::modal_axis::ModalMode;
 use crate::model::{AxisModel, Regime, N_INPUTS};
 use crate::params::BearingParams;
-use crate::prediction::{AxisCoords, PredictionCache};
+use crate::prediction::PredictionCache;
+use crate::switch_bound::{regime_at, SwitchBox};
 use crate::zoh::Discrete;
 use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
 use serde::{Deserialize, Serialize};
@@ -264,6 +265,16 @@ pub struct ActiveAuxiliaryBearing {
     /// check took the exact rows at the current z (NaN: not known), so that the FMU's
     /// cavitation warning after the step does not take them again.
     node_min: [f64; 2],
+    /// p_0 plus the node pressure bound ([`ModalMode::pressure_deviation_bound`]) of each
+    /// modal axis at the current z [Pa], where the last cavity check took it (NaN: not
+    /// known), so that [`Self::pressure_reaches`] after the step does not take it again.
+    bound_min: [f64; 2],
+    /// The switching box of each modal axis at its current z ([`crate::switch_bound`]; None:
+    /// not known). Derived, not serialised; cleared wherever z changes other than by a piece.
+    switch_box: [Option<SwitchBox>; 2],
+    /// `canonical_step` of the last arguments (a pure function of the bits, a logarithm and a
+    /// power each: a step asks it for its substep, H_SUB_MAX and the last two steps).
+    canon: [(u64, f64); 4],
     backup: [Vec<f64>; 2],
     backup_z: [Vec<f64>; 2],
 }
@@ -290,6 +301,9 @@ impl Clone for ActiveAuxiliaryBearing {
             scratch2: self.scratch2.clone(),
             node_scratch: Vec::new(),
             node_min: self.node_min,
+            bound_min: self.bound_min,
+            switch_box: self.switch_box,
+            canon: self.canon,
             backup: self.backup.clone(),
             backup_z: self.backup_z.clone(),
         }
@@ -323,6 +337,8 @@ impl Clone for ActiveAuxiliaryBearing {
         self.modal = src.modal;
         self.dense_only = src.dense_only;
         self.node_min = src.node_min;
+        self.bound_min = src.bound_min;
+        self.switch_box = src.switch_box;
         self.mode = src.mode;
         self.hysteresis_voltage = src.hysteresis_voltage;
         self.last_substep = src.last_substep;
@@ -381,6 +397,42 @@ fn axis_index(axis: usize) -> Result<usize, BearingError> {
     }
 }
 
+/// The first non-finite entry of `v` and its index, if any. The common case, all finite, is
+/// decided by one product per entry (x · 0 is NaN exactly where x is not finite) summed in
+/// independent lanes, which vectorises; only a non-finite vector is searched entry by entry.
+fn first_non_finite(v: &[f64]) -> Option<(usize, &f64)> {
+    let mut lanes = [0.0f64; 4];
+    let chunks = v.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for j in 0..4 {
+            lanes[j] += c[j] * 0.0;
+        }
+    }
+    let tail: f64 = rest.iter().map(|x| x * 0.0).sum();
+    if (lanes.iter().sum::<f64>() + tail).is_finite() {
+        return None;
+    }
+    v.iter().enumerate().find(|(_, x)| !x.is_finite())
+}
+
+/// Whether a cavity of `volumes` is open (V > 0, or not a number). Volumes are never
+/// negative (the cavity model's invariant, checked by `validate_state`), so their sum is
+/// positive exactly where one is: summed in lanes, without an early exit, which the common
+/// case (none open) does not need, it vectorises.
+fn any_open(volumes: &[f64]) -> bool {
+    let mut lanes = [0.0f64; 4];
+    let chunks = volumes.chunks_exact(4);
+    let tail: f64 = chunks.remainder().iter().sum();
+    for c in chunks {
+        for j in 0..4 {
+            lanes[j] += c[j];
+        }
+    }
+    let total = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail;
+    total > 0.0 || total.is_nan()
+}
+
 /// `Err(InvalidState)` naming the first non-finite entry of `v`, if any.
 fn check_finite(what: &str, v: &[f64]) -> Result<(), BearingError> {
     match v.iter().position(|x| !x.is_finite()) {
@@ -421,6 +473,9 @@ impl ActiveAuxiliaryBearing {
             scratch2: vec![0.0; n],
             node_scratch: Vec::new(),
             node_min: [f64::NAN; 2],
+            bound_min: [f64::NAN; 2],
+            switch_box: [None; 2],
+            canon: [(0, 0.0); 4],
             backup: [vec![0.0; n], vec![0.0; n]],
             backup_z: [vec![0.0; n], vec![0.0; n]],
         })
@@ -537,6 +592,7 @@ impl ActiveAuxiliaryBearing {
 
     /// Make ξ the running state of `axis` (from z where that is it).
     pub(crate) fn make_physical(&mut self, axis: usize) {
+        self.switch_box[axis] = None;
         if self.modal[axis] {
             if let Some(mm) = modal_mode(&self.modes, &self.model, self.mode[axis]) {
                 mm.basis.to_state(&self.z[axis], &mut self.state[axis]);
@@ -553,6 +609,7 @@ impl ActiveAuxiliaryBearing {
             return;
         }
         if let Some(mm) = modal_mode(&self.modes, &self.model, self.mode[axis]) {
+            self.switch_box[axis] = None;
             mm.basis.to_modal(&self.state[axis], &mut self.z[axis]);
             self.modal[axis] = true;
             self.xi_cache[axis].take();
@@ -652,9 +709,14 @@ impl ActiveAuxiliaryBearing {
     pub fn pressure_reaches(&self, p: f64) -> bool {
         let p0 = self.model.static_pressure();
         (0..2).any(|axis| {
-            let bounded = self.modal[axis]
-                && modal_mode(&self.modes, &self.model, self.mode[axis])
-                    .is_some_and(|mm| p0 + mm.pressure_deviation_bound(&self.z[axis]) > p);
+            let lower = || {
+                if !self.bound_min[axis].is_nan() {
+                    return Some(self.bound_min[axis]);
+                }
+                modal_mode(&self.modes, &self.model, self.mode[axis])
+                    .map(|mm| p0 + mm.pressure_deviation_bound(&self.z[axis]))
+            };
+            let bounded = self.modal[axis] && lower().is_some_and(|b| b > p);
             !bounded && self.min_abs_pressure_of(axis) <= p
         })
     }
@@ -686,32 +748,38 @@ impl ActiveAuxiliaryBearing {
             } else {
                 None
             };
-            let coords = match mm {
-                Some(mm) => {
-                    let [xb, vb, xal, xar] = mm.outputs(&self.z[axis]);
-                    o.displacement[axis] = xb;
-                    o.velocity[axis] = vb;
-                    o.actuator_displacement[2 * axis] = xal;
-                    o.actuator_displacement[2 * axis + 1] = xar;
-                    AxisCoords::Modal(&self.z[axis], &mm.basis)
-                }
-                None => {
-                    let x = &self.state[axis];
-                    o.displacement[axis] = m.ph(x, l.xb);
-                    o.velocity[axis] = m.ph(x, l.xb + 1);
-                    o.actuator_displacement[2 * axis] = m.ph(x, 0);
-                    o.actuator_displacement[2 * axis + 1] = m.ph(x, l.xar);
-                    AxisCoords::Physical(x)
-                }
-            };
-            let u = self.control_signal(axis);
-            o.control_force[axis] = u;
-            [o.voltage[2 * axis], o.voltage[2 * axis + 1]] = self.stack_voltages(u);
+            let mode = self.mode[axis];
             let dist = [
                 self.steps.disturbance[2 * axis],
                 self.steps.disturbance[2 * axis + 1],
             ];
-            match self.prediction.predict(m, self.mode[axis], coords, dist) {
+            // A modal axis with a prediction reads everything from z in one pass.
+            let readout =
+                mm.and_then(|mm| self.prediction.modal_readout(mode, mm, &self.z[axis], dist));
+            let (outputs, u, prediction) = match (mm, readout) {
+                (_, Some(r)) => {
+                    let u = match self.params.pid.enabled {
+                        true => ModalMode::u_c_of(m, mode, || r.u_lin),
+                        false => 0.0,
+                    };
+                    (r.outputs, u, Some(r.prediction))
+                }
+                (Some(mm), None) => (mm.outputs(&self.z[axis]), self.control_signal(axis), None),
+                (None, _) => {
+                    let x = &self.state[axis];
+                    let outputs = [m.ph(x, l.xb), m.ph(x, l.xb + 1), m.ph(x, 0), m.ph(x, l.xar)];
+                    let prediction = self.prediction.predict(m, mode, x, dist);
+                    (outputs, self.control_signal(axis), prediction)
+                }
+            };
+            let [xb, vb, xal, xar] = outputs;
+            o.displacement[axis] = xb;
+            o.velocity[axis] = vb;
+            o.actuator_displacement[2 * axis] = xal;
+            o.actuator_displacement[2 * axis + 1] = xar;
+            o.control_force[axis] = u;
+            [o.voltage[2 * axis], o.voltage[2 * axis + 1]] = self.stack_voltages(u);
+            match prediction {
                 Some(p) => {
                     o.predicted_displacement[axis] = p.displacement;
                     o.predicted_velocity[axis] = p.velocity;
@@ -729,14 +797,25 @@ impl ActiveAuxiliaryBearing {
         o
     }
 
+    /// `canonical_step(h)`, remembered for the last four arguments.
+    fn canonical(&mut self, h: f64) -> f64 {
+        let key = h.to_bits();
+        if let Some(&(_, c)) = self.canon.iter().find(|(k, _)| *k == key) {
+            return c;
+        }
+        let c = canonical_step(h);
+        self.canon = [(key, c), self.canon[0], self.canon[1], self.canon[2]];
+        c
+    }
+
     /// Predict over the last step if it repeated the one before (see [`BearingOutput`]); a
     /// varying step (an adaptive master's) would cost a matrix exponential per step.
     fn update_prediction_horizon(&mut self) {
         // A master's h = t_next - t varies in its last bits: compared, and predicted for, at 9
         // significant digits, as the substeps are.
         let st = self.steps;
-        let last = canonical_step(st.last);
-        if st.last > 0.0 && last.to_bits() == canonical_step(st.before).to_bits() {
+        let last = self.canonical(st.last);
+        if st.last > 0.0 && last.to_bits() == self.canonical(st.before).to_bits() {
             self.prediction.set_horizon(last);
         } else {
             self.prediction = PredictionCache::default();
@@ -776,9 +855,10 @@ impl ActiveAuxiliaryBearing {
         }
         let n_sub = snap_count(h / H_SUB_MAX).ceil().max(1.0);
         let n_sub_i = n_sub as u64;
-        let hs = canonical_step(h / n_sub);
+        let hs = self.canonical(h / n_sub);
         let saved_modal = self.modal;
         self.node_min = [f64::NAN; 2];
+        self.bound_min = [f64::NAN; 2];
         for axis in 0..2 {
             if self.modal[axis] {
                 self.backup_z[axis].copy_from_slice(&self.z[axis]);
@@ -803,7 +883,7 @@ impl ActiveAuxiliaryBearing {
         let saved_hyst = self.hysteresis_voltage;
         // Cavities are rare and small (2 nn values per axis): a copy, not a standing buffer.
         let saved_cavity = self.cavities_present().then(|| self.cavity.clone());
-        let h_max_sub = canonical_step(H_SUB_MAX);
+        let h_max_sub = self.canonical(H_SUB_MAX);
         let n_full = snap_count(h / h_max_sub).floor().max(0.0);
         let rem = (h - n_full * h_max_sub).max(0.0);
         let tick = h_max_sub / (1u64 << LADDER_LEVELS) as f64;
@@ -849,7 +929,7 @@ impl ActiveAuxiliaryBearing {
             } else {
                 &self.state[axis]
             };
-            if let Some((i, &v)) = running.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            if let Some((i, &v)) = first_non_finite(running) {
                 for ax in 0..2 {
                     if saved_modal[ax] {
                         self.z[ax].copy_from_slice(&self.backup_z[ax]);
@@ -860,6 +940,9 @@ impl ActiveAuxiliaryBearing {
                 }
                 self.modal = saved_modal;
                 self.node_min = [f64::NAN; 2];
+                self.bound_min = [f64::NAN; 2];
+                self.switch_box = [None; 2];
+                self.bound_min = [f64::NAN; 2];
                 self.dense_only = dense_only;
                 self.mode = saved_modes;
                 self.hysteresis_voltage = saved_hyst;
@@ -937,7 +1020,7 @@ impl ActiveAuxiliaryBearing {
     }
 
     fn cavities_present(&self) -> bool {
-        self.cavity.iter().flatten().any(|&v| v > 0.0)
+        self.cavity.iter().any(|c| any_open(c))
     }
 
     /// Discrete vapour cavity model at the line nodes, applied after each substep (first-order
@@ -998,7 +1081,20 @@ impl ActiveAuxiliaryBearing {
         let p_v = VAPOUR_PRESSURE;
         let cav = &mut self.cavity[axis];
         self.node_min[axis] = f64::NAN;
-        if p0 + mm.pressure_deviation_bound(&self.z[axis]) > p_v && cav.iter().all(|&v| v <= 0.0) {
+        // The bound carried through the substep's pieces where it rules a node out; else the
+        // bound at z, kept for the pieces to come.
+        let carried = self.switch_box[axis].map_or(f64::NAN, |b| b.pressure_low);
+        let lower = if carried > p_v {
+            carried
+        } else {
+            let lower = p0 + mm.pressure_deviation_bound(&self.z[axis]);
+            if let Some(b) = &mut self.switch_box[axis] {
+                b.pressure_low = lower;
+            }
+            lower
+        };
+        self.bound_min[axis] = lower;
+        if lower > p_v && !any_open(cav) {
             return;
         }
         let l = &m.layout;
@@ -1033,6 +1129,8 @@ impl ActiveAuxiliaryBearing {
         }
         self.node_min[axis] = p_min;
         if changed {
+            self.bound_min[axis] = f64::NAN;
+            self.switch_box[axis] = None;
             self.xi_cache[axis].take();
             let next = m.regime_of(&mm.switching(m, &self.z[axis]), self.mode[axis]);
             self.set_mode(axis, next);
@@ -1055,8 +1153,11 @@ impl ActiveAuxiliaryBearing {
                 u[2] += corr[1];
             }
         }
-        if ticks == 1 << levels && self.mode[0] == self.mode[1] && !self.modal[0] && !self.modal[1]
-        {
+        let full = ticks == 1 << levels;
+        let shared = self.mode[0] == self.mode[1];
+        if full && shared && self.modal[0] && self.modal[1] {
+            self.substep_modal_pair(&us, slot, hs, levels);
+        } else if full && shared && !self.modal[0] && !self.modal[1] {
             // Fast path: both axes in the same mode share Φ; try the full substep.
             let mode = self.mode[0];
             let d = disc(&self.cache, &self.model, slot, mode, 0, hs);
@@ -1095,6 +1196,51 @@ impl ActiveAuxiliaryBearing {
         }
     }
 
+    /// The modal fast path of [`Self::substep`]: both axes in one mode share its modal step and
+    /// rows, so the full substep is tried for both in one pass; an axis whose mode would
+    /// change takes [`Self::advance_axis`] (which tries the same full piece first, then
+    /// bisects), as it would alone.
+    fn substep_modal_pair(
+        &mut self,
+        us: &[[f64; N_INPUTS]; 2],
+        slot: usize,
+        hs: f64,
+        levels: usize,
+    ) {
+        let mode = self.mode[0];
+        let Some(mm) = modal_mode(&self.modes, &self.model, mode) else {
+            for (axis, u) in us.iter().enumerate() {
+                self.advance_axis(axis, slot, hs, u, levels, 1 << levels);
+            }
+            return;
+        };
+        let st = modal_step(&self.cache, mm, slot, mode, 0, hs);
+        let (z0, z1) = (&self.z[0], &self.z[1]);
+        st.apply2(
+            [z0, z1],
+            [&us[0], &us[1]],
+            [&mut self.scratch, &mut self.scratch2],
+        );
+        let m = &self.model;
+        let (r0, b0) = regime_at(m, mm, mode, z0, &self.scratch, self.switch_box[0].as_ref());
+        let (r1, b1) = regime_at(m, mm, mode, z1, &self.scratch2, self.switch_box[1].as_ref());
+        let ok = [r0 == mode, r1 == mode];
+        // Axis 1's candidate first: advance_axis works in scratch2.
+        if ok[1] {
+            std::mem::swap(&mut self.z[1], &mut self.scratch2);
+            self.switch_box[1] = Some(b1);
+        }
+        if ok[0] {
+            std::mem::swap(&mut self.z[0], &mut self.scratch);
+            self.switch_box[0] = Some(b0);
+        } else {
+            self.advance_axis(0, slot, hs, &us[0], levels, 1 << levels);
+        }
+        if !ok[1] {
+            self.advance_axis(1, slot, hs, &us[1], levels, 1 << levels);
+        }
+    }
+
     /// Advance one axis over `total` ticks of `hs / 2^levels` in the largest dyadic pieces that
     /// fit; a piece that changes the mode is bisected until it is at most hs / 2^EVENT_LEVELS.
     fn advance_axis(
@@ -1121,12 +1267,22 @@ impl ActiveAuxiliaryBearing {
             } else {
                 None
             };
+            let mut new_box = None;
             let next = match modal {
                 Some(mm) => {
                     let st = modal_step(&self.cache, mm, slot, mode, level, hs);
                     st.apply(&self.z[axis], u, &mut self.scratch2);
-                    self.model
-                        .regime_of(&mm.switching(&self.model, &self.scratch2), mode)
+                    let old_box = self.switch_box[axis].as_ref();
+                    let (next, b) = regime_at(
+                        &self.model,
+                        mm,
+                        mode,
+                        &self.z[axis],
+                        &self.scratch2,
+                        old_box,
+                    );
+                    new_box = Some(b);
+                    next
                 }
                 None => {
                     let d = disc(&self.cache, &self.model, slot, mode, level, hs);
@@ -1138,6 +1294,7 @@ impl ActiveAuxiliaryBearing {
             let accept = |this: &mut Self| {
                 if modal {
                     std::mem::swap(&mut this.z[axis], &mut this.scratch2);
+                    this.switch_box[axis] = new_box;
                 } else {
                     std::mem::swap(&mut this.state[axis], &mut this.scratch);
                 }
@@ -1165,6 +1322,7 @@ mod validate_state_tests {
         /// The running state of `axis`, z or ξ.
         fn running_mut(&mut self, axis: usize) -> &mut Vec<f64> {
             self.xi_cache[axis].take();
+            self.switch_box[axis] = None;
             if self.modal[axis] {
                 &mut self.z[axis]
             } else {

@@ -21,6 +21,7 @@ pub mod ode;
 pub mod params;
 pub mod prediction;
 pub mod real_schur;
+pub mod switch_bound;
 pub mod zoh;
 
 pub use engine::{ActiveAuxiliaryBearing, BearingInput, BearingOutput};

@@ -69,12 +69,20 @@ pub struct ModalBasis {
     cond: f64,
 }
 
-/// The exact ZOH of a [`ModalBasis`] over one step t.
+/// The exact ZOH of a [`ModalBasis`] over one step t, laid out for [`ModalStep::apply`]: each
+/// block's exponential in a fixed-size form where its dimension is a common one, so that the
+/// products unroll without per-element bounds checks or loop counters.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModalStep {
-    /// The leading 2×2 blocks (coordinates 0..d0.len()): z'_i = d0_i z_i + d1_i z_(i xor 1).
-    d0: Vec<f64>,
-    d1: Vec<f64>,
+    /// State dimension.
+    n: usize,
+    /// The leading 2×2 blocks (coordinates 0..2 pairs.len()), per pair its exponential
+    /// column-major, [e₀₀, e₁₀, e₀₁, e₁₁]: z' = (column 0) z₀ + (column 1) z₁, which
+    /// vectorises as two products of pairs.
+    pairs: Vec<[f64; 4]>,
+    /// The 4×4 blocks (two nearly coincident pairs, e.g. the two lines' modes): their first
+    /// coordinate and e^{Λ_b t}, column-major (likewise a sum of four scaled columns).
+    quads: Vec<(usize, [f64; 16])>,
     /// (start, dim) of each other block.
     blocks: Vec<(usize, usize)>,
     /// e^{Λ_b t} of each other block, row-major, one after the other.
@@ -544,7 +552,8 @@ impl ModalBasis {
     /// The exact ZOH over the step `t`.
     pub fn step(&self, t: f64) -> ModalStep {
         let (n, m) = (self.n, self.m);
-        let (mut d0, mut d1, mut e, mut others) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let (mut pairs, mut quads, mut e, mut others) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let mut gamma_cols = vec![0.0; n * m];
         for bl in &self.blocks {
             let d = bl.dim;
@@ -558,9 +567,10 @@ impl ModalBasis {
                 }
             }
             let ex = aug.exp();
-            if d == 2 && bl.start == d0.len() {
-                d0.extend([ex[(0, 0)], ex[(1, 1)]]);
-                d1.extend([ex[(0, 1)], ex[(1, 0)]]);
+            if d == 2 && bl.start == 2 * pairs.len() {
+                pairs.push([ex[(0, 0)], ex[(1, 0)], ex[(0, 1)], ex[(1, 1)]]);
+            } else if d == 4 {
+                quads.push((bl.start, std::array::from_fn(|k| ex[(k % 4, k / 4)])));
             } else {
                 others.push((bl.start, d));
                 for i in 0..d {
@@ -576,8 +586,9 @@ impl ModalBasis {
             }
         }
         ModalStep {
-            d0,
-            d1,
+            n,
+            pairs,
+            quads,
             blocks: others,
             e,
             gamma_cols,
@@ -601,22 +612,116 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(p, q)| p * q).sum()
 }
 
+/// One leading 2×2 block (column-major `e`): entry i is e_i0 z0 + e_i1 z1 (a sum of two
+/// terms is the same in either order), as two products of pairs.
+#[inline(always)]
+fn pair(e: &[f64; 4], z: &[f64], o: &mut [f64]) {
+    let (z0, z1) = (z[0], z[1]);
+    let (a, b) = ([e[0] * z0, e[1] * z0], [e[2] * z1, e[3] * z1]);
+    o[0] = a[0] + b[0];
+    o[1] = a[1] + b[1];
+}
+
+/// One 4×4 block (column-major `e`): entry i is ((e_i0 z0 + e_i1 z1) + e_i2 z2) + e_i3 z3,
+/// summed column by column.
+#[inline(always)]
+fn quad(e: &[f64; 16], z: &[f64], o: &mut [f64]) {
+    let zb = &z[..4];
+    let mut acc = [0.0f64; 4];
+    for i in 0..4 {
+        acc[i] = e[i] * zb[0];
+    }
+    for (j, &zj) in zb.iter().enumerate().skip(1) {
+        let col = &e[4 * j..4 * j + 4];
+        for i in 0..4 {
+            acc[i] += col[i] * zj;
+        }
+    }
+    o[..4].copy_from_slice(&acc);
+}
+
 impl ModalStep {
-    /// out = e^{Λt} z + Γ_z u (no allocation).
+    /// out = e^{Λt} z + Γ_z u (no allocation). Each entry is summed in the order of the
+    /// block's row (left to right), then the inputs' columns in input order, whatever the
+    /// block's layout: the result does not depend on how the blocks are stored.
     #[inline]
     pub fn apply(&self, z: &[f64], u: &[f64], out: &mut [f64]) {
-        let n = self.gamma_cols.len() / u.len().max(1);
+        let n = self.n;
         let (out, z) = (&mut out[..n], &z[..n]);
-        let p = self.d0.len();
-        for (((o, zz), a), b) in out[..p]
+        let p = 2 * self.pairs.len();
+        for ((o, zz), e) in out[..p]
             .chunks_exact_mut(2)
             .zip(z[..p].chunks_exact(2))
-            .zip(self.d0.chunks_exact(2))
-            .zip(self.d1.chunks_exact(2))
+            .zip(&self.pairs)
         {
-            o[0] = a[0] * zz[0] + b[0] * zz[1];
-            o[1] = a[1] * zz[1] + b[1] * zz[0];
+            pair(e, zz, o);
         }
+        for (s, e) in &self.quads {
+            quad(e, &z[*s..], &mut out[*s..]);
+        }
+        self.other_blocks(z, out);
+        self.add_inputs(u, out);
+    }
+
+    /// [`ModalStep::apply`] of two states at once (the bearing's two axes in one mode): one
+    /// pass over the exponentials for both, each result the one `apply` gives.
+    pub fn apply2(&self, z: [&[f64]; 2], u: [&[f64]; 2], out: [&mut [f64]; 2]) {
+        let n = self.n;
+        let [o0, o1] = out;
+        let (o0, o1, z0, z1) = (&mut o0[..n], &mut o1[..n], &z[0][..n], &z[1][..n]);
+        let p = 2 * self.pairs.len();
+        for ((((a, b), za), zb), e) in o0[..p]
+            .chunks_exact_mut(2)
+            .zip(o1[..p].chunks_exact_mut(2))
+            .zip(z0[..p].chunks_exact(2))
+            .zip(z1[..p].chunks_exact(2))
+            .zip(&self.pairs)
+        {
+            pair(e, za, a);
+            pair(e, zb, b);
+        }
+        for (s, e) in &self.quads {
+            quad(e, &z0[*s..], &mut o0[*s..]);
+            quad(e, &z1[*s..], &mut o1[*s..]);
+        }
+        self.other_blocks(z0, o0);
+        self.other_blocks(z1, o1);
+        self.add_inputs(u[0], o0);
+        self.add_inputs(u[1], o1);
+    }
+
+    /// A row r read after the step: r · z' = (rᵀ e^{Λt}) · z + (rᵀ Γ_z) · u; returns the two
+    /// rows (n and m entries). O(n): each block's rows once.
+    pub fn row_through(&self, r: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let n = self.n;
+        let r = &r[..n];
+        let mut out = vec![0.0; n];
+        for (q, e) in self.pairs.iter().enumerate() {
+            let (r0, r1) = (r[2 * q], r[2 * q + 1]);
+            // Column-major: column j is e[2j..2j + 2].
+            out[2 * q] = r0 * e[0] + r1 * e[1];
+            out[2 * q + 1] = r0 * e[2] + r1 * e[3];
+        }
+        for (s, e) in &self.quads {
+            for j in 0..4 {
+                out[s + j] = dot(&r[*s..*s + 4], &e[4 * j..4 * j + 4]);
+            }
+        }
+        let mut k = 0;
+        for &(s, d) in &self.blocks {
+            // Row-major: entry (i, j) is e[k + i d + j].
+            for j in 0..d {
+                out[s + j] = (0..d).map(|i| r[s + i] * self.e[k + i * d + j]).sum();
+            }
+            k += d * d;
+        }
+        let gamma = self.gamma_cols.chunks_exact(n).map(|c| dot(r, c)).collect();
+        (out, gamma)
+    }
+
+    /// The blocks other than the leading pairs and the 4×4 ones: out = e^{Λ_b t} z there.
+    #[inline]
+    fn other_blocks(&self, z: &[f64], out: &mut [f64]) {
         let mut k = 0;
         for &(s, d) in &self.blocks {
             match d {
@@ -627,6 +732,12 @@ impl ModalStep {
                     out[s] = e[0] * z0 + e[1] * z1;
                     out[s + 1] = e[2] * z0 + e[3] * z1;
                 }
+                3 => {
+                    let (e, zb) = (&self.e[k..k + 9], &z[s..s + 3]);
+                    for i in 0..3 {
+                        out[s + i] = e[3 * i] * zb[0] + e[3 * i + 1] * zb[1] + e[3 * i + 2] * zb[2];
+                    }
+                }
                 _ => {
                     for i in 0..d {
                         out[s + i] = dot(&self.e[k + i * d..k + (i + 1) * d], &z[s..s + d]);
@@ -635,12 +746,30 @@ impl ModalStep {
             }
             k += d * d;
         }
-        for (col, &a) in self.gamma_cols.chunks_exact(n).zip(u) {
-            if a == 0.0 {
-                continue;
-            }
-            for (o, &c) in out.iter_mut().zip(col) {
-                *o += c * a;
+    }
+
+    /// out += Γ_z u: the non-zero inputs two at a time, one pass over `out` per pair of
+    /// columns, each entry still adding the first column's term and then the second's.
+    #[inline]
+    fn add_inputs(&self, u: &[f64], out: &mut [f64]) {
+        let n = self.n;
+        let mut cols = self
+            .gamma_cols
+            .chunks_exact(n)
+            .zip(u)
+            .filter(|(_, &a)| a != 0.0);
+        while let Some((c0, &a0)) = cols.next() {
+            match cols.next() {
+                Some((c1, &a1)) => {
+                    for ((o, &g0), &g1) in out.iter_mut().zip(c0).zip(c1) {
+                        *o = (*o + g0 * a0) + g1 * a1;
+                    }
+                }
+                None => {
+                    for (o, &g0) in out.iter_mut().zip(c0) {
+                        *o += g0 * a0;
+                    }
+                }
             }
         }
     }
@@ -732,6 +861,34 @@ mod tests {
         }
     }
 
+    /// A row read through the step is the row of the stepped state: r · apply(z, u) =
+    /// row_through(r) · (z, u), on the test system of the test above.
+    #[test]
+    fn a_row_through_the_step_reads_the_stepped_state() {
+        let n = 7;
+        let mut a = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j) as f64).sin() * 100.0);
+        for j in 0..n {
+            a[(6, j)] = 0.0;
+            a[(j, 6)] = 0.0;
+        }
+        a[(6, 6)] = -3.0;
+        let b = DMatrix::from_fn(n, 2, |i, j| (i + j) as f64 + 1.0);
+        let basis = ModalBasis::new(&a, &b).expect("well-conditioned test system");
+        let st = basis.step(1e-3);
+        let z: Vec<f64> = (0..n).map(|i| 0.3 * i as f64 - 1.0).collect();
+        let r: Vec<f64> = (0..n).map(|i| (i as f64 * 1.7).cos()).collect();
+        let u = [0.5, -1.0];
+        let mut z1 = vec![0.0; n];
+        st.apply(&z, &u, &mut z1);
+        let (rz, ru) = st.row_through(&r);
+        let (stepped, through) = (dot(&r, &z1), dot(&rz, &z) + dot(&ru, &u));
+        // The same products summed in another order: round-off of terms of order 1-10.
+        assert!(
+            (stepped - through).abs() <= 1e-12 * (1.0 + stepped.abs()),
+            "{stepped} {through}"
+        );
+    }
+
     /// Two identical decoupled oscillators (a repeated pair with independent eigenvectors,
     /// where single eigenvectors from inverse iteration would be parallel) share one 4×4
     /// block, and its update is exact.
@@ -759,6 +916,12 @@ mod tests {
             for i in 0..4 {
                 assert!((x1[i] - dense[i]).abs() < 1e-10, "{i}");
             }
+            // A row read through the 4×4 block's step reads the stepped state (the same
+            // products in another order: a few ulps of terms of order 1).
+            let r = [0.3, -1.1, 0.7, 2.0];
+            let (rz, ru) = basis.step(0.1).row_through(&r);
+            let through = dot(&rz, &z) + dot(&ru, &[1.0]);
+            assert!((dot(&r, &z1) - through).abs() < 1e-13, "{through}");
         }
     }
 }

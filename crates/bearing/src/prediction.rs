@@ -11,38 +11,35 @@
 //! start of the step; mode switches, cavitation and the play operator inside the step are not
 //! predicted (the bearing's own step still takes them).
 
-use crate::modal::{dot, ModalBasis};
+use crate::modal::dot;
+use crate::modal_axis::ModalMode;
 use crate::model::{AxisModel, Regime, N_INPUTS};
 use crate::zoh::Discrete;
 use std::sync::{Arc, OnceLock};
 
-/// The displacement and velocity rows of [Φ(h) Γ(h)] for one mode, in physical units, acting
-/// on the scaled state ξ.
-#[derive(Clone, Debug, PartialEq)]
-struct StepRows {
-    /// x_b(t+h) = d · ξ(t) + dg · u.
-    d: Vec<f64>,
-    dg: [f64; N_INPUTS],
-    /// v_b(t+h) = v · ξ(t) + vg · u.
-    v: Vec<f64>,
-    vg: [f64; N_INPUTS],
-    /// d and v in modal coordinates (dᵀV, vᵀV), built on first use: the basis of a mode is
-    /// a function of the mode.
-    modal: OnceLock<(Vec<f64>, Vec<f64>)>,
-}
+/// The inputs' part of the displacement and velocity rows: x_b(t+h) gains dg · u, v_b(t+h)
+/// vg · u, in physical units.
+type InputRows = ([f64; N_INPUTS], [f64; N_INPUTS]);
 
-/// The state an axis is read from: its scaled physical state ξ, or its modal coordinates z
-/// in a mode's basis.
-#[derive(Clone, Copy, Debug)]
-pub enum AxisCoords<'a> {
-    /// ξ.
-    Physical(&'a [f64]),
-    /// z and the basis it is in.
-    Modal(&'a [f64], &'a ModalBasis),
+/// The displacement and velocity rows of [Φ(h) Γ(h)] for one mode over the horizon, in
+/// physical units, each form built on first use: the basis of a mode is a function of the
+/// mode.
+#[derive(Debug, Default)]
+struct StepRows {
+    /// Acting on the scaled state ξ (a dense axis): x_b(t+h) = d · ξ(t) + dg · u,
+    /// v_b(t+h) = v · ξ(t) + vg · u, from the matrix exponential over the horizon.
+    physical: OnceLock<(Vec<f64>, Vec<f64>, InputRows)>,
+    /// Acting on the modal coordinates z (an axis in the mode's modal form), from the mode's
+    /// modal step over the horizon (its blocks' small exponentials, no dense one): per modal
+    /// coordinate k, the rows of everything an output reads from z, interleaved: the mode's
+    /// outputs [x_b, v_b, x_aL, x_aR] ([`ModalMode::outputs`]), its u_lin, then d and v
+    /// (x_b and v_b read through the step), and a zero (eight lanes, two vectors of four).
+    modal: OnceLock<(Vec<[f64; 8]>, InputRows)>,
 }
 
 impl StepRows {
-    fn new(model: &AxisModel, mode: Regime, h: f64) -> Self {
+    /// The physical rows over `h` (one matrix exponential of the mode's (A, B)).
+    fn physical(model: &AxisModel, mode: Regime, h: f64) -> (Vec<f64>, Vec<f64>, InputRows) {
         let (a, b) = model.continuous(mode);
         let z = Discrete::new(&a, &b, h);
         let (n, m) = (z.n, z.m);
@@ -58,14 +55,41 @@ impl StepRows {
         };
         let (d, dg) = row(l.xb);
         let (v, vg) = row(l.xb + 1);
-        StepRows {
-            d,
-            dg,
-            v,
-            vg,
-            modal: OnceLock::new(),
-        }
+        (d, v, (dg, vg))
     }
+
+    /// The modal rows over `h` of the mode whose modal form is `mm`.
+    fn modal(mm: &ModalMode, h: f64) -> (Vec<[f64; 8]>, InputRows) {
+        let st = mm.basis.step(h);
+        let through = |col: usize| {
+            let r: Vec<f64> = mm.output_rows().iter().map(|o| o[col]).collect();
+            let (rz, ru) = st.row_through(&r);
+            let mut g = [0.0; N_INPUTS];
+            for (gk, &v) in g.iter_mut().zip(&ru) {
+                *gk = v;
+            }
+            (rz, g)
+        };
+        let ((d, dg), (v, vg)) = (through(0), through(1));
+        let rows = (0..mm.basis.n)
+            .map(|k| {
+                let o = mm.output_rows()[k];
+                [o[0], o[1], o[2], o[3], mm.u_lin_row()[k], d[k], v[k], 0.0]
+            })
+            .collect();
+        (rows, (dg, vg))
+    }
+}
+
+/// What the outputs of an axis in modal coordinates read from z, in one pass over it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ModalReadout {
+    /// [x_b [m], v_b [m/s], x_aL [m], x_aR [m]], as [`ModalMode::outputs`].
+    pub outputs: [f64; 4],
+    /// u_lin [N], as [`ModalMode::u_lin`].
+    pub u_lin: f64,
+    /// The prediction over the horizon.
+    pub prediction: AxisPrediction,
 }
 
 /// The prediction of one axis over the horizon of [`PredictionCache`].
@@ -103,35 +127,74 @@ impl PredictionCache {
         self.rows.as_ref().map(|_| self.horizon)
     }
 
-    /// Prediction of one axis at state `x` in `mode`, with the actuator disturbances
-    /// `disturbance` [N] (and no contact force) held over the horizon. `None` without a horizon.
+    /// The step rows of `mode` (each form built on first use). `None` without a horizon.
+    fn rows(&self, mode: Regime) -> Option<&StepRows> {
+        let rows = self.rows.as_ref()?;
+        Some(rows[mode.index()].get_or_init(Box::default))
+    }
+
+    /// Prediction of one axis at the scaled state `xi` in `mode`, with the actuator
+    /// disturbances `disturbance` [N] (and no contact force) held over the horizon. `None`
+    /// without a horizon.
     pub fn predict(
         &self,
         model: &AxisModel,
         mode: Regime,
-        x: AxisCoords<'_>,
+        xi: &[f64],
         disturbance: [f64; 2],
     ) -> Option<AxisPrediction> {
-        let rows = self.rows.as_ref()?;
-        let r =
-            rows[mode.index()].get_or_init(|| Box::new(StepRows::new(model, mode, self.horizon)));
-        // Inputs in the order of the model: contact force, the two disturbances, the constant.
-        let u = [0.0, disturbance[0], disturbance[1], 1.0];
-        let (d, v, s) = match x {
-            AxisCoords::Physical(xi) => (&r.d, &r.v, xi),
-            AxisCoords::Modal(z, basis) => {
-                let (d, v) = r
-                    .modal
-                    .get_or_init(|| (basis.row_of(&r.d), basis.row_of(&r.v)));
-                (d, v, z)
+        let h = self.horizon;
+        let (d, v, inputs) = self
+            .rows(mode)?
+            .physical
+            .get_or_init(|| StepRows::physical(model, mode, h));
+        Some(prediction(dot(d, xi), dot(v, xi), inputs, disturbance))
+    }
+
+    /// The outputs, u_lin and the prediction of an axis at the modal coordinates `z` of
+    /// `mode` (whose modal form is `mm`), in one pass over z: each is the sum its own row
+    /// gives, in the same order. `None` without a horizon.
+    pub fn modal_readout(
+        &self,
+        mode: Regime,
+        mm: &ModalMode,
+        z: &[f64],
+        disturbance: [f64; 2],
+    ) -> Option<ModalReadout> {
+        let h = self.horizon;
+        let (rows, inputs) = self
+            .rows(mode)?
+            .modal
+            .get_or_init(|| StepRows::modal(mm, h));
+        let mut acc = [0.0f64; 8];
+        for (row, &zk) in rows.iter().zip(z) {
+            for j in 0..8 {
+                acc[j] += row[j] * zk;
             }
-        };
-        Some(AxisPrediction {
-            displacement: dot(d, s) + dot(&r.dg, &u),
-            velocity: dot(v, s) + dot(&r.vg, &u),
-            compliance: r.dg[0],
-            velocity_compliance: r.vg[0],
+        }
+        Some(ModalReadout {
+            outputs: [acc[0], acc[1], acc[2], acc[3]],
+            u_lin: acc[4],
+            prediction: prediction(acc[5], acc[6], inputs, disturbance),
         })
+    }
+}
+
+/// The prediction from the state's part of the displacement and velocity rows and their
+/// inputs' part.
+fn prediction(
+    d_state: f64,
+    v_state: f64,
+    (dg, vg): &InputRows,
+    disturbance: [f64; 2],
+) -> AxisPrediction {
+    // Inputs in the order of the model: contact force, the two disturbances, the constant.
+    let u = [0.0, disturbance[0], disturbance[1], 1.0];
+    AxisPrediction {
+        displacement: d_state + dot(dg, &u),
+        velocity: v_state + dot(vg, &u),
+        compliance: dg[0],
+        velocity_compliance: vg[0],
     }
 }
 
