@@ -311,6 +311,8 @@ pub struct RotorAmb {
     pub(crate) state: Dynamic,
     /// Discretisation ladders (immutable once built), shared between clones likewise.
     ladders: Vec<Arc<Ladder>>,
+    /// The closed loop of `model` was checked stable (a property of the model alone).
+    loop_checked: bool,
     scratch: Scratch,
     /// Work space of a micro step's contact sensitivities (only g1c, sx, sv used).
     micro: Level,
@@ -324,6 +326,7 @@ impl Clone for RotorAmb {
             model: Arc::clone(&self.model),
             state: self.state.clone(),
             ladders: self.ladders.clone(),
+            loop_checked: self.loop_checked,
             scratch: self.scratch.clone(),
             micro: self.micro.clone(),
             stats: self.stats,
@@ -339,9 +342,12 @@ impl Clone for RotorAmb {
         // state): with the same model, this instance keeps its own, so that restoring a state
         // taken before a rejected step keeps the ladder that step built (an adaptive master at
         // its smallest step would otherwise rebuild one, ~1 ms, at every step).
-        if !Arc::ptr_eq(&self.model, &src.model) {
+        if Arc::ptr_eq(&self.model, &src.model) {
+            self.loop_checked |= src.loop_checked;
+        } else {
             self.model = Arc::clone(&src.model);
             self.ladders.clone_from(&src.ladders);
+            self.loop_checked = src.loop_checked;
         }
         self.state.clone_from(&src.state);
         if self.scratch.s.len() != src.scratch.s.len()
@@ -378,12 +384,35 @@ impl RotorAmb {
     /// under gravity with the AMBs acting (sensors centred, integrators holding the weight), on
     /// the steady unbalance orbit, spinning at `speed`, spin angle 0.
     pub fn new(params: &RotorParams) -> Result<Self, RotorError> {
+        Self::build(params, None)
+    }
+
+    /// `RotorAmb::new(params)`, the same to the bit, reusing this engine's model, its
+    /// discretisation ladders and its closed-loop check where `params` differ from this
+    /// engine's only in parameters the model does not read ([`Model::same_model`]: loads,
+    /// events, limits, substeps). An FMU whose parameters are set one batch at a time (the
+    /// failure time, say) then builds the model once.
+    pub fn with_params(&self, params: &RotorParams) -> Result<Self, RotorError> {
+        if Model::same_model(&self.params, params) {
+            Self::build(params, Some(self))
+        } else {
+            Self::build(params, None)
+        }
+    }
+
+    /// [`RotorAmb::new`], with the model (and what depends on it alone) of `reuse` if given.
+    fn build(params: &RotorParams, reuse: Option<&RotorAmb>) -> Result<Self, RotorError> {
         params.validate()?;
-        let model = Arc::new(Model::new(params)?);
+        let model = match reuse {
+            Some(r) => Arc::clone(&r.model),
+            None => Arc::new(Model::new(params)?),
+        };
         let n = model.n;
         let amb_on = params.amb_failure_time > 0.0;
-        // The loop must be stable while the AMBs act (not checked if they never do).
-        if amb_on {
+        // The loop must be stable while the AMBs act (not checked if they never do; a model
+        // that passed is not checked again).
+        let loop_checked = reuse.is_some_and(|r| r.loop_checked);
+        if amb_on && !loop_checked {
             let ab = closed_loop_abscissa(&model);
             if ab.is_nan() || ab > 1e-3 {
                 return Err(RotorError::Model {
@@ -427,7 +456,8 @@ impl RotorAmb {
                 mean_fc: [0.0; 4],
                 time: 0.0,
             },
-            ladders: Vec::new(),
+            ladders: reuse.map_or_else(Vec::new, |r| r.ladders.clone()),
+            loop_checked: amb_on || loop_checked,
             scratch,
             micro: Level {
                 dt: 0.0,
@@ -1307,6 +1337,50 @@ fn initial_state(model: &Model, p: &RotorParams) -> Result<DVector<f64>, RotorEr
         return Err(RotorError::NonFinite { what: "state" });
     }
     Ok(s)
+}
+
+#[cfg(test)]
+mod with_params_tests {
+    use super::*;
+
+    /// An engine built by `with_params` from another is `new`'s to the bit: state, outputs
+    /// and the steps after (through the AMB failure and into contact). It shares the model
+    /// only where the parameters the model reads are the same.
+    #[test]
+    fn with_params_is_new_and_shares_the_model_only_when_it_may() {
+        let base = RotorAmb::new(&RotorParams::default()).unwrap();
+        let cases = [
+            ("amb.failureTime", 0.002, true),
+            ("gravity", 5.0, true),
+            ("unbalance", 1e-4, true),
+            ("solver.contactStep", 1e-5, true),
+            ("speed", 800.0, false),
+            ("friction", 0.3, false),
+        ];
+        for (name, v, shared) in cases {
+            let mut p = RotorParams::default();
+            p.set(name, v).unwrap();
+            let mut a = base.with_params(&p).unwrap();
+            let mut b = RotorAmb::new(&p).unwrap();
+            assert_eq!(Arc::ptr_eq(&a.model, &base.model), shared, "{name}");
+            assert_eq!(a.state, b.state, "{name}");
+            let mut t = 0.0;
+            for _ in 0..600 {
+                a.step(&RotorInput::default(), t, 1e-5).unwrap();
+                b.step(&RotorInput::default(), t, 1e-5).unwrap();
+                t += 1e-5;
+                assert_eq!(a.output(), b.output(), "{name} at t = {t}");
+            }
+            assert_eq!(a.state, b.state, "{name}");
+        }
+        // An unstable loop is refused whichever way the engine is built.
+        let p = RotorParams {
+            amb_kp: 0.0,
+            ..Default::default()
+        };
+        assert!(RotorAmb::new(&p).is_err());
+        assert!(base.with_params(&p).is_err());
+    }
 }
 
 #[cfg(test)]

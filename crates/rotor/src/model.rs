@@ -77,6 +77,31 @@ impl Model {
         4 * self.nm + 4
     }
 
+    /// The parameters (FMU names) that [`Model::new`] does not read: the loads (unbalance,
+    /// gravity, shock), the failure time, the AMB limits (saturation, stator clearance) and
+    /// the solver's substeps. A test builds the model with each changed and finds it the same.
+    pub const UNREAD: [&'static str; 10] = [
+        "amb.failureTime",
+        "shock.acceleration",
+        "shock.start",
+        "shock.duration",
+        "unbalance",
+        "amb.forceCapacity",
+        "amb.clearance",
+        "gravity",
+        "solver.maxStep",
+        "solver.contactStep",
+    ];
+
+    /// Whether [`Model::new`] builds the same model from `a` and from `b`: every parameter it
+    /// reads has the same bits in both.
+    pub fn same_model(a: &RotorParams, b: &RotorParams) -> bool {
+        crate::PARAMETERS.iter().all(|spec| {
+            Self::UNREAD.contains(&spec.name)
+                || a.get(spec.name).map(f64::to_bits) == b.get(spec.name).map(f64::to_bits)
+        })
+    }
+
     /// Build from parameters.
     pub fn new(p: &RotorParams) -> Result<Model, RotorError> {
         Self::with_layout(p, &crate::fe::LAYOUT)
@@ -553,6 +578,33 @@ pub(crate) fn saturate(f: [f64; 2], fmax: f64) -> [f64; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Each parameter that [`Model::same_model`] ignores leaves the model as it is (every
+    /// field, to the bit, through its `Debug` form, which prints each f64 exactly), each
+    /// other changes it.
+    #[test]
+    fn the_parameters_the_model_does_not_read_leave_it_unchanged() {
+        let p0 = RotorParams::default();
+        let m0 = format!("{:?}", Model::new(&p0).unwrap());
+        for spec in crate::PARAMETERS {
+            let mut p = p0.clone();
+            // A valid value away from the default (the clearances stay apart).
+            let v = if spec.name == "clearance" {
+                0.6e-3
+            } else if spec.name == "amb.clearance" {
+                1e-3
+            } else {
+                spec.default + 0.25 * (spec.max - spec.default)
+            };
+            p.set(spec.name, v).unwrap();
+            p.validate().unwrap();
+            assert_ne!(v, spec.default, "{}", spec.name);
+            let m = format!("{:?}", Model::new(&p).unwrap());
+            let unread = Model::UNREAD.contains(&spec.name);
+            assert_eq!(Model::same_model(&p0, &p), unread, "{}", spec.name);
+            assert_eq!(m == m0, unread, "{} = {v}", spec.name);
+        }
+    }
 
     /// With the AMBs off the controller's states are held (exactly, so the update skips them);
     /// with them on every state moves.

@@ -145,7 +145,7 @@ fn rebuild(m: &mut Rotor) {
     if m.fresh && m.engine.params() == &m.params {
         return;
     }
-    if let Ok(e) = RotorAmb::new(&m.params) {
+    if let Ok(e) = m.engine.with_params(&m.params) {
         m.output = e.output();
         m.engine = e;
         m.fresh = true;
@@ -183,7 +183,7 @@ impl Model for Rotor {
 
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
         if !(self.fresh && self.engine.params() == &self.params) {
-            self.engine = RotorAmb::new(&self.params).map_err(model_error)?;
+            self.engine = self.engine.with_params(&self.params).map_err(model_error)?;
             self.output = self.engine.output();
         }
         self.fresh = false;
