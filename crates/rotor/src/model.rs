@@ -8,8 +8,9 @@
 //!
 //! Discretisation over a substep of length T with a first-order-hold (piecewise-linear) input
 //! `u(τ) = u0 + (u1 - u0) τ/T` is exact: `s(T) = Φ s0 + Γ0 u0 + Γ1 (u1 - u0)` with
-//! `Φ = e^{AT}`, `Γ0 = ∫ e^{A(T-τ)} B dτ`, `Γ1 = ∫ e^{A(T-τ)} B τ/T dτ`, all three taken from
-//! one exponential of an augmented matrix. Halving ladders are built by exact doubling.
+//! `Φ = e^{AT}`, `Γ0 = ∫ e^{A(T-τ)} B dτ`, `Γ1 = ∫ e^{A(T-τ)} B τ/T dτ`, all three summed
+//! from one Taylor series of `e^{AT}` (`Model::discretise`). Halving ladders are built by exact
+//! doubling.
 
 use crate::contact::{ContactLaw, Hertz};
 use crate::fe::{FeOptions, PlaneModel};
@@ -225,25 +226,58 @@ impl Model {
     }
 
     /// Exact FOH discretisation of `a` over `dt`: (Φ, Γ0, Γ1).
+    ///
+    /// With X = A h and `T_k = X^k / k!`, the three are the series `Φ = Σ T_k`,
+    /// `Γ0 = h Σ T_k B / (k + 1)`, `Γ1 = h Σ T_k B / ((k + 1)(k + 2))` (B u puts the modal
+    /// forces u on the modal accelerations, so `T_k B` is a block of columns of `T_k`), summed
+    /// over a step h = dt / 2^s short enough that the series converges fast, then doubled s
+    /// times exactly ([`double`]). The terms are bounded entry by entry in the norm scaled by
+    /// a positive vector v with `|A| v ≤ ρ̄ v` ([`abs_spectral_bound`]): there
+    /// `‖D⁻¹ |T_k| D‖ ≤ (ρ̄ h)^k / k!`, so the series is cut once that bound of the remainder is
+    /// below [`SERIES_TOL`], whatever the units of the states make the entries of A.
     pub fn discretise(
         &self,
         a: &DMatrix<f64>,
         dt: f64,
     ) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
         let n = self.n;
-        let m = self.nq();
-        let mut aug = DMatrix::zeros(n + 2 * m, n + 2 * m);
-        aug.view_mut((0, 0), (n, n)).copy_from(&(a * dt));
-        aug.view_mut((0, n), (n, m)).copy_from(&(self.b() * dt));
-        for i in 0..m {
-            aug[(n + i, n + m + i)] = 1.0;
+        let nq = self.nq();
+        let (rho, _) = abs_spectral_bound(a);
+        let mut halvings = 0;
+        let mut h = dt;
+        while rho * h > SERIES_THETA && halvings < MAX_HALVINGS {
+            h *= 0.5;
+            halvings += 1;
         }
-        let e = aug.exp();
-        (
-            e.view((0, 0), (n, n)).into_owned(),
-            e.view((0, n), (n, m)).into_owned(),
-            e.view((0, n + m), (n, m)).into_owned(),
-        )
+        let theta = rho * h;
+        let x = a * h;
+        let mut t = DMatrix::identity(n, n);
+        let mut phi = t.clone();
+        let mut g0: DMatrix<f64> = t.columns(nq, nq).into_owned();
+        let mut g1 = &g0 * 0.5;
+        let mut work = DMatrix::zeros(n, n);
+        // The remainder after term k is at most θ^(k+1)/(k+1)! · 1/(1 - θ/(k+2)).
+        let mut term = 1.0;
+        for k in 1..=MAX_TERMS {
+            let kf = k as f64;
+            work.gemm(1.0 / kf, &x, &t, 0.0);
+            std::mem::swap(&mut t, &mut work);
+            phi += &t;
+            let tb = t.columns(nq, nq);
+            g0 += tb / (kf + 1.0);
+            g1 += tb / ((kf + 1.0) * (kf + 2.0));
+            term *= theta / kf;
+            let next = term * theta / (kf + 1.0);
+            if next / (1.0 - theta / (kf + 2.0)) <= SERIES_TOL {
+                break;
+            }
+        }
+        g0 *= h;
+        g1 *= h;
+        for _ in 0..halvings {
+            double(&mut phi, &mut g0, &mut g1);
+        }
+        (phi, g0, g1)
     }
 
     /// Modal force vector (length nq) of forces at aux A and B, `f = [A x, A y, B x, B y]`.
@@ -473,7 +507,7 @@ pub struct Ladder {
 
 impl Ladder {
     /// Build for base substep `dt0`: one exponential at the finest rung, then exact doubling
-    /// `Φ' = Φ²`, `Γ0' = ΦΓ0 + Γ0`, `Γ1' = ½(ΦΓ1 + Γ0 + Γ1)`.
+    /// ([`double`]).
     pub fn new(model: &Model, dt0: f64, amb_on: bool) -> Ladder {
         let a = if amb_on { &model.a_on } else { &model.a_off };
         let kmax = LADDER_LEVELS;
@@ -484,11 +518,7 @@ impl Ladder {
         for k in 0..=kmax {
             fine_to_coarse.push(make_level(model, dt, phi.clone(), g0.clone(), g1.clone()));
             if k < kmax {
-                let g1n = (&phi * &g1 + &g0 + &g1) * 0.5;
-                let g0n = &phi * &g0 + &g0;
-                phi = &phi * &phi;
-                g0 = g0n;
-                g1 = g1n;
+                double(&mut phi, &mut g0, &mut g1);
                 dt *= 2.0;
             }
         }
@@ -499,6 +529,62 @@ impl Ladder {
             levels: fine_to_coarse,
         }
     }
+}
+
+/// The discretisation over 2T from the one over T (exact): `Φ' = Φ²`, `Γ0' = ΦΓ0 + Γ0`,
+/// `Γ1' = ½(ΦΓ1 + Γ0 + Γ1)`.
+fn double(phi: &mut DMatrix<f64>, g0: &mut DMatrix<f64>, g1: &mut DMatrix<f64>) {
+    let g1n = (&*phi * &*g1 + &*g0 + &*g1) * 0.5;
+    let g0n = &*phi * &*g0 + &*g0;
+    *phi = &*phi * &*phi;
+    *g0 = g0n;
+    *g1 = g1n;
+}
+
+/// Largest θ = ρ̄ h the series of [`Model::discretise`] is summed at (≈ 16 terms there; a
+/// halving costs a doubling, as much as two terms). The ladder's finest rung (≤ 3.2e-6 s) is
+/// below it without a halving: ρ̄ ≈ 1.7e5 1/s, the highest kept mode.
+const SERIES_THETA: f64 = 0.6;
+/// Halvings at most (a dt of 1e12 s at ρ̄ = 1e9 1/s needs 70; more is no finite step).
+const MAX_HALVINGS: usize = 200;
+/// Terms at most: at θ ≤ [`SERIES_THETA`] the cut below comes after ~16.
+const MAX_TERMS: usize = 40;
+/// The series is cut where its remainder, in the scaled norm, is below this: a sixteenth of
+/// the unit round-off, so the sum is the rounded one.
+const SERIES_TOL: f64 = f64::EPSILON / 16.0;
+/// Power iterations behind [`abs_spectral_bound`] (a bound at each; the least is kept).
+const POWER_ITERATIONS: usize = 40;
+
+/// An upper bound ρ̄ of the spectral radius of |A| (entrywise absolute values) and a vector
+/// v > 0 with |A| v ≤ ρ̄ v (Collatz–Wielandt): `max_i (|A| v)_i / v_i` for the iterates v of
+/// the power method, kept positive by a floor. Any v > 0 gives a valid bound; the iterations
+/// only make it tight.
+fn abs_spectral_bound(a: &DMatrix<f64>) -> (f64, DVector<f64>) {
+    let n = a.nrows();
+    let abs = a.abs();
+    let mut v = DVector::from_element(n, 1.0);
+    let mut w = DVector::zeros(n);
+    let mut best = (f64::INFINITY, v.clone());
+    for _ in 0..POWER_ITERATIONS {
+        w.gemv(1.0, &abs, &v, 0.0);
+        let bound = w
+            .iter()
+            .zip(v.iter())
+            .map(|(w, v)| w / v)
+            .fold(0.0, f64::max);
+        if bound < best.0 {
+            best = (bound, v.clone());
+        }
+        let top = w.max();
+        if !(top > 0.0 && top.is_finite()) {
+            break;
+        }
+        // The floor keeps every entry positive (a zero row of |A| would zero it).
+        v.iter_mut()
+            .zip(w.iter())
+            .for_each(|(v, w)| *v = (w / top).max(1e-30));
+    }
+    best
 }
 
 fn make_level(
@@ -579,6 +665,50 @@ pub(crate) fn saturate(f: [f64; 2], fmax: f64) -> [f64; 2] {
 mod tests {
     use super::*;
 
+    /// The augmented-matrix exponential (nalgebra's Padé with scaling and squaring) of the
+    /// same FOH discretisation: an independent reference for [`Model::discretise`]. Padé is
+    /// accurate relative to the norm of its argument, so the states are first scaled by powers
+    /// of two (exact) that balance A: the entries of A mix units (a modal displacement drives
+    /// the filtered force by ~1e9 N per unit), and unbalanced its norm would set the error of
+    /// the small entries.
+    fn discretise_by_exp(m: &Model, a: &DMatrix<f64>, dt: f64) -> [DMatrix<f64>; 3] {
+        let (n, q) = (m.n, m.nq());
+        let (_, v) = abs_spectral_bound(a);
+        let d: Vec<f64> = v
+            .iter()
+            .map(|x| 2f64.powi(x.log2().round() as i32))
+            .collect();
+        let mut aug = DMatrix::zeros(n + 2 * q, n + 2 * q);
+        let b = m.b();
+        for i in 0..n {
+            for j in 0..n {
+                aug[(i, j)] = a[(i, j)] * dt * d[j] / d[i];
+            }
+            for j in 0..q {
+                aug[(i, n + j)] = b[(i, j)] * dt / d[i];
+            }
+        }
+        for i in 0..q {
+            aug[(n + i, n + q + i)] = 1.0;
+        }
+        let e = aug.exp();
+        let mut out = [
+            e.view((0, 0), (n, n)).into_owned(),
+            e.view((0, n), (n, q)).into_owned(),
+            e.view((0, n + q), (n, q)).into_owned(),
+        ];
+        for i in 0..n {
+            for j in 0..n {
+                out[0][(i, j)] *= d[i] / d[j];
+            }
+            for j in 0..q {
+                out[1][(i, j)] *= d[i];
+                out[2][(i, j)] *= d[i];
+            }
+        }
+        out
+    }
+
     /// Each parameter that [`Model::same_model`] ignores leaves the model as it is (every
     /// field, to the bit, through its `Debug` form, which prints each f64 exactly), each
     /// other changes it.
@@ -603,6 +733,76 @@ mod tests {
             let unread = Model::UNREAD.contains(&spec.name);
             assert_eq!(Model::same_model(&p0, &p), unread, "{}", spec.name);
             assert_eq!(m == m0, unread, "{} = {v}", spec.name);
+        }
+    }
+
+    /// The series against the balanced Padé exponential, entry by entry in the norm scaled
+    /// by the balancing vector (the units of the states): at the ladder's finest rungs
+    /// (solver.maxStep 1e-7 .. 1e-4 over 32) and beyond, up to a 3 ms substep.
+    #[test]
+    fn the_series_discretisation_is_the_exponential() {
+        let m = Model::new(&RotorParams::default()).unwrap();
+        for (a, on) in [(&m.a_on, true), (&m.a_off, false)] {
+            let (_, v) = abs_spectral_bound(a);
+            for dt in [1e-7 / 32.0, 1e-5 / 32.0, 1e-4 / 32.0, 1e-5, 1e-4, 3e-3] {
+                let (p, g0, g1) = m.discretise(a, dt);
+                let r = discretise_by_exp(&m, a, dt);
+                for (name, x, y, cols) in [
+                    ("phi", &p, &r[0], Some(&v)),
+                    ("g0", &g0, &r[1], None),
+                    ("g1", &g1, &r[2], None),
+                ] {
+                    // ‖D⁻¹ (X - Y) E‖∞ / ‖D⁻¹ Y E‖∞, D = diag(v), E = D for Φ, else 1.
+                    let scaled = |z: &DMatrix<f64>| -> f64 {
+                        (0..z.nrows())
+                            .map(|i| {
+                                (0..z.ncols())
+                                    .map(|j| z[(i, j)].abs() * cols.map_or(1.0, |c| c[j]) / v[i])
+                                    .sum::<f64>()
+                            })
+                            .fold(0.0, f64::max)
+                    };
+                    let err = scaled(&(x - y)) / scaled(y);
+                    // Each is a few round-offs from the exact map in this norm (1e-16 .. 1e-15
+                    // up to 1e-4 s); over 3 ms both square ~10 times, each squaring doubling
+                    // the relative error at least (1e-13 .. 1e-12).
+                    let tol = if dt <= 1e-4 { 1e-14 } else { 1e-11 };
+                    assert!(err <= tol, "AMBs on {on}, dt {dt:e}, {name}: {err:.2e}");
+                }
+            }
+        }
+    }
+
+    /// At rest with the AMBs off each mode is a damped oscillator `ξ̈ + 2ζω ξ̇ + ω² ξ = u` of
+    /// its own: Γ0 against its closed form `(1 - e^{-a}(cos b + a/b sin b))/ω²` (a = ζωh,
+    /// b = ω_d h) at the ladder's finest rung. A Padé exponential of the unbalanced augmented
+    /// matrix is off by 1.0e-10 there (mode 3), its error relative to the norm the AMB gains'
+    /// entries give the matrix.
+    #[test]
+    fn the_series_discretisation_of_a_mode_is_the_closed_form() {
+        let p = RotorParams {
+            speed: 0.0,
+            ..Default::default()
+        };
+        let m = Model::new(&p).unwrap();
+        let h = 1e-5 / 32.0;
+        let (_, g0, _) = m.discretise(&m.a_off, h);
+        for i in 2..m.nm {
+            let (w, z) = (m.omega[i], p.rotor_damping_ratio);
+            let wd = w * (1.0 - z * z).sqrt();
+            let (a, b) = (z * w * h, wd * h);
+            // 1 - e^{-a}(cos b + a/b sin b) without the cancellation of 1 - cos b:
+            // e^{-a} = 1 + E, cos b = 1 - C. What still cancels are terms of order a, no
+            // larger than the result (≈ b²/2), so a few round-offs remain; the series is as
+            // close (6e-16 at most here).
+            let (e, c) = ((-a).exp_m1(), 2.0 * (0.5 * b).sin().powi(2));
+            let exact = (-e + c + e * c - (1.0 + e) * (a / b) * b.sin()) / (w * w);
+            let tol = 16.0 * f64::EPSILON;
+            let err = (g0[(i, i)] - exact).abs() / exact;
+            assert!(
+                err <= tol,
+                "mode {i}, ω = {w:.4e} rad/s: {err:.2e} > {tol:.2e}"
+            );
         }
     }
 
