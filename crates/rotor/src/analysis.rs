@@ -104,14 +104,49 @@ pub fn closed_loop_modes(params: &RotorParams) -> Result<Vec<WhirlMode>, RotorEr
 }
 
 /// Largest real part of the closed-loop eigenvalues [1/s] (negative: stable).
+///
+/// The rotor, the AMBs and their controllers are the same in x and y, and the gyroscopic
+/// term turns x into y: in the state ordered as x-plane part x, y-plane part y, A is
+/// `[[P, -Q], [Q, P]]`, similar to diag(P + iQ, P - iQ) (the complex coordinates x ± iy),
+/// so its eigenvalues are those of P + iQ and their conjugates: the same real parts from a
+/// matrix of half the order. Checked entry by entry; a matrix not of that form (none built
+/// here) is solved whole.
 pub fn closed_loop_abscissa(model: &Model) -> f64 {
-    model
-        .a_on
-        .clone()
-        .complex_eigenvalues()
+    let a = &model.a_on;
+    let (x, y) = plane_indices(model);
+    let h = x.len();
+    let mut pq = DMatrix::from_element(h, h, Complex64::new(0.0, 0.0));
+    let mut split = true;
+    'rows: for i in 0..h {
+        for j in 0..h {
+            let (p, q) = (a[(x[i], x[j])], a[(y[i], x[j])]);
+            if a[(y[i], y[j])] != p || a[(x[i], y[j])] != -q {
+                split = false;
+                break 'rows;
+            }
+            pq[(i, j)] = Complex64::new(p, q);
+        }
+    }
+    let abscissa = |re: &mut dyn Iterator<Item = f64>| re.fold(f64::NEG_INFINITY, f64::max);
+    match pq.eigenvalues() {
+        Some(l) if split => abscissa(&mut l.iter().map(|l| l.re)),
+        _ => abscissa(&mut a.clone().complex_eigenvalues().iter().map(|l| l.re)),
+    }
+}
+
+/// The states of the x plane and, in the same order, their y-plane counterparts: modal
+/// displacements, modal velocities, integrators and filtered forces (A then B).
+fn plane_indices(m: &Model) -> (Vec<usize>, Vec<usize>) {
+    let (nm, nq, iz, iff) = (m.nm, m.nq(), m.iz(), m.iff());
+    let x: Vec<usize> = (0..nm)
+        .chain(nq..nq + nm)
+        .chain([iz, iz + 2, iff, iff + 2])
+        .collect();
+    let y = x
         .iter()
-        .map(|l| l.re)
-        .fold(f64::NEG_INFINITY, f64::max)
+        .map(|&i| if i < 2 * nq { i + nm } else { i + 1 })
+        .collect();
+    (x, y)
 }
 
 /// Eigenvalues of `a` with Im > 0, classified forward/backward from the eigenvector's orbit
@@ -239,4 +274,40 @@ pub fn campbell(
             })
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The abscissa from the complex half-order matrix is the whole matrix's, for the default
+    /// loop, at rest and at top speed, with no integrator, and for an unstable loop (k_p = 0).
+    #[test]
+    fn the_half_order_abscissa_is_the_whole_matrix_one() {
+        let cases: [(&str, f64); 5] = [
+            ("speed", 500.0),
+            ("speed", 0.0),
+            ("speed", 5000.0),
+            ("amb.ki", 0.0),
+            ("amb.kp", 0.0),
+        ];
+        for (name, v) in cases {
+            let mut p = RotorParams::default();
+            p.set(name, v).unwrap();
+            let m = Model::new(&p).unwrap();
+            let whole = m
+                .a_on
+                .clone()
+                .complex_eigenvalues()
+                .iter()
+                .map(|l| l.re)
+                .fold(f64::NEG_INFINITY, f64::max);
+            let half = closed_loop_abscissa(&m);
+            // Two QR iterations on matrices of norm ~1e10 (these units) find the slow pole
+            // (-8.3e-3 1/s, the integrators') to ~1e-5 1/s (1.5e-5 apart at 5000 rad/s);
+            // 1e-4 is a tenth of the 1e-3 1/s margin `RotorAmb::new` refuses beyond.
+            let tol = 1e-4 + 1e-5 * whole.abs();
+            assert!((half - whole).abs() <= tol, "{name} = {v}");
+        }
+    }
 }

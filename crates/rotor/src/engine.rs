@@ -313,6 +313,8 @@ pub struct RotorAmb {
     ladders: Vec<Arc<Ladder>>,
     /// The closed loop of `model` was checked stable (a property of the model alone).
     loop_checked: bool,
+    /// The linear state `new` starts from (the model's, at these gravity and unbalance).
+    initial: Arc<Vec<f64>>,
     scratch: Scratch,
     /// Work space of a micro step's contact sensitivities (only g1c, sx, sv used).
     micro: Level,
@@ -327,6 +329,7 @@ impl Clone for RotorAmb {
             state: self.state.clone(),
             ladders: self.ladders.clone(),
             loop_checked: self.loop_checked,
+            initial: Arc::clone(&self.initial),
             scratch: self.scratch.clone(),
             micro: self.micro.clone(),
             stats: self.stats,
@@ -349,6 +352,7 @@ impl Clone for RotorAmb {
             self.ladders.clone_from(&src.ladders);
             self.loop_checked = src.loop_checked;
         }
+        self.initial = Arc::clone(&src.initial);
         self.state.clone_from(&src.state);
         if self.scratch.s.len() != src.scratch.s.len()
             || self.micro.g1c.shape() != src.micro.g1c.shape()
@@ -390,7 +394,8 @@ impl RotorAmb {
     /// `RotorAmb::new(params)`, the same to the bit, reusing this engine's model, its
     /// discretisation ladders and its closed-loop check where `params` differ from this
     /// engine's only in parameters the model does not read ([`Model::same_model`]: loads,
-    /// events, limits, substeps). An FMU whose parameters are set one batch at a time (the
+    /// events, limits, substeps), and its initial state where the gravity and the unbalance
+    /// are the same too. An FMU whose parameters are set one batch at a time (the
     /// failure time, say) then builds the model once.
     pub fn with_params(&self, params: &RotorParams) -> Result<Self, RotorError> {
         if Model::same_model(&self.params, params) {
@@ -422,7 +427,16 @@ impl RotorAmb {
                 });
             }
         }
-        let s = initial_state(&model, params)?;
+        // The initial state reads the model, the gravity and the unbalance alone.
+        let initial = match reuse {
+            Some(r)
+                if r.params.gravity.to_bits() == params.gravity.to_bits()
+                    && r.params.unbalance.to_bits() == params.unbalance.to_bits() =>
+            {
+                Arc::clone(&r.initial)
+            }
+            _ => Arc::new(initial_state(&model, params)?.as_slice().to_vec()),
+        };
         let scratch = Scratch {
             s: DVector::zeros(n),
             pred: DVector::zeros(n),
@@ -440,7 +454,7 @@ impl RotorAmb {
             params: params.clone(),
             model,
             state: Dynamic {
-                s: s.as_slice().to_vec(),
+                s: initial.to_vec(),
                 omega: params.speed,
                 phi: 0.0,
                 fc: [0.0; 4],
@@ -457,6 +471,7 @@ impl RotorAmb {
                 time: 0.0,
             },
             ladders: reuse.map_or_else(Vec::new, |r| r.ladders.clone()),
+            initial,
             loop_checked: amb_on || loop_checked,
             scratch,
             micro: Level {
