@@ -352,7 +352,9 @@ impl Clone for RotorAmb {
             self.ladders.clone_from(&src.ladders);
             self.loop_checked = src.loop_checked;
         }
-        self.initial = Arc::clone(&src.initial);
+        if !Arc::ptr_eq(&self.initial, &src.initial) {
+            self.initial = Arc::clone(&src.initial);
+        }
         self.state.clone_from(&src.state);
         if self.scratch.s.len() != src.scratch.s.len()
             || self.micro.g1c.shape() != src.micro.g1c.shape()
