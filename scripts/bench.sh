@@ -227,6 +227,9 @@ for pid in true false; do
         hf "route_${pid}_${key}_one" $RUNS "$AAB simulate $args --stop-time $h --step $h --quiet"
     done
 done
+# The start-up again with every archive unpacked afresh, not read from the kept trees.
+export DROP_PID=true
+hf "route_true_ijrm_1e-5_one_unpacked" $RUNS "env AAB_FMU_CACHE=off $AAB simulate $(route_args ijrm 1e-5) --stop-time 1e-5 --step 1e-5 --quiet"
 unset DROP_PID
 
 # --- 2c. the same routes in instructions (callgrind), which do not move with the host's load as
@@ -386,7 +389,9 @@ P("")
 P("## aab against fmpy on ActiveAuxiliaryBearing.fmu")
 P("")
 P("Same FMU, same input (`contactForce.y = -100 N`), same communication step, 0.1 s simulated,")
-P("every output recorded in memory (aab without `--output`, fmpy `simulate_fmu`).")
+P("every output recorded in memory (aab without `--output`, fmpy `simulate_fmu`). aab reads the")
+P("FMU's unpacked tree kept from its earlier runs (`src/fmu/unpack_cache.rs`), fmpy unpacks the")
+P("archive on every run; the per-step figures below difference two runs, which cancels either.")
 P("")
 P("| step | aab whole process | fmpy whole process | fmpy / aab (medians) | fmpy / aab (fastest runs) |")
 P("| --- | ---: | ---: | ---: | ---: |")
@@ -686,6 +691,11 @@ if os.path.exists(f"{R}/route_true_gs_1e-6.json"):
             route_rtf[(pid, key)] = (full, step_rtf, abs(pk - rconv) / rconv if rconv else float("nan"), h)
             P(f"| {case} | {name} | {h*1e6:g} µs | {pk:.1f} N | {abs(pk-rconv)/rconv*100:.2f} % | {s_(one[1])} | "
               f"{DROP_STOP/full[0]:.3g} ({DROP_STOP/full[2]:.3g} – {DROP_STOP/full[1]:.3g}) | {step_rtf:.3g} |")
+    if os.path.exists(f"{R}/route_true_ijrm_1e-5_one_unpacked.json") and os.path.exists(f"{R}/route_true_ijrm_1e-5_one.json"):
+        kept, fresh = hf("route_true_ijrm_1e-5_one"), hf("route_true_ijrm_1e-5_one_unpacked")
+        P(f"The start-ups read each FMU's unpacked tree kept from an earlier run (`src/fmu/unpack_cache.rs`;")
+        P(f"hyperfine's warm-up run makes it); unpacking every archive afresh (`AAB_FMU_CACHE=off`) takes the")
+        P(f"paper-PID case's one-step run from {s_(kept[1])} to {s_(fresh[1])} (fastest runs; medians {s_(kept[0])} and {s_(fresh[0])}).")
     P("")
     def refs(path):
         m_ = re.search(r"I\s+refs:\s+([0-9,]+)", open(path).read()) if os.path.exists(path) else None
