@@ -390,7 +390,16 @@ impl RotorAmb {
     /// under gravity with the AMBs acting (sensors centred, integrators holding the weight), on
     /// the steady unbalance orbit, spinning at `speed`, spin angle 0.
     pub fn new(params: &RotorParams) -> Result<Self, RotorError> {
-        Self::build(params, None)
+        Self::build(params, None, false)
+    }
+
+    /// `RotorAmb::new(&RotorParams::default())`, the same to the bit, without solving for the
+    /// closed loop's eigenvalues: the default loop is stable (`new` accepts it; the test
+    /// `the_default_loop_is_stable` keeps it so). What an FMU instantiates before any
+    /// parameter is set; an engine built from it by [`RotorAmb::with_params`] keeps the model
+    /// and skips the check only where the model is the default's.
+    pub fn with_default_params() -> Result<Self, RotorError> {
+        Self::build(&RotorParams::default(), None, true)
     }
 
     /// `RotorAmb::new(params)`, the same to the bit, reusing this engine's model, its
@@ -401,14 +410,19 @@ impl RotorAmb {
     /// failure time, say) then builds the model once.
     pub fn with_params(&self, params: &RotorParams) -> Result<Self, RotorError> {
         if Model::same_model(&self.params, params) {
-            Self::build(params, Some(self))
+            Self::build(params, Some(self), false)
         } else {
-            Self::build(params, None)
+            Self::build(params, None, false)
         }
     }
 
-    /// [`RotorAmb::new`], with the model (and what depends on it alone) of `reuse` if given.
-    fn build(params: &RotorParams, reuse: Option<&RotorAmb>) -> Result<Self, RotorError> {
+    /// [`RotorAmb::new`], with the model (and what depends on it alone) of `reuse` if given;
+    /// `default_loop`: the parameters are the defaults, whose loop is known stable.
+    fn build(
+        params: &RotorParams,
+        reuse: Option<&RotorAmb>,
+        default_loop: bool,
+    ) -> Result<Self, RotorError> {
         params.validate()?;
         let model = match reuse {
             Some(r) => Arc::clone(&r.model),
@@ -418,7 +432,7 @@ impl RotorAmb {
         let amb_on = params.amb_failure_time > 0.0;
         // The loop must be stable while the AMBs act (not checked if they never do; a model
         // that passed is not checked again).
-        let loop_checked = reuse.is_some_and(|r| r.loop_checked);
+        let loop_checked = default_loop || reuse.is_some_and(|r| r.loop_checked);
         if amb_on && !loop_checked {
             let ab = closed_loop_abscissa(&model);
             if ab.is_nan() || ab > 1e-3 {
@@ -1390,6 +1404,14 @@ mod with_params_tests {
             }
             assert_eq!(a.state, b.state, "{name}");
         }
+        // From the default engine without its check, likewise.
+        let fresh = RotorAmb::with_default_params().unwrap();
+        assert_eq!(fresh.state, base.state);
+        let mut p = RotorParams::default();
+        p.set("amb.failureTime", 0.01).unwrap();
+        let a = fresh.with_params(&p).unwrap();
+        assert!(Arc::ptr_eq(&a.model, &fresh.model));
+        assert_eq!(a.state, RotorAmb::new(&p).unwrap().state);
         // An unstable loop is refused whichever way the engine is built.
         let p = RotorParams {
             amb_kp: 0.0,
@@ -1397,6 +1419,17 @@ mod with_params_tests {
         };
         assert!(RotorAmb::new(&p).is_err());
         assert!(base.with_params(&p).is_err());
+        assert!(fresh.with_params(&p).is_err());
+    }
+
+    /// What `with_default_params` relies on: the default loop passes `new`'s check, with a
+    /// margin far above the check's round-off (1e-5 1/s, `analysis.rs` tests).
+    #[test]
+    fn the_default_loop_is_stable() {
+        let m = Model::new(&RotorParams::default()).unwrap();
+        let ab = closed_loop_abscissa(&m);
+        assert!(ab < -1e-3, "abscissa {ab:e} 1/s");
+        assert!(RotorAmb::new(&RotorParams::default()).is_ok());
     }
 }
 

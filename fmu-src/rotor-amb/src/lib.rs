@@ -53,8 +53,8 @@ impl Clone for Rotor {
 impl Default for Rotor {
     fn default() -> Self {
         let params = RotorParams::default();
-        let engine =
-            RotorAmb::new(&params).expect("the default parameters are valid (tested in aab-rotor)");
+        let engine = RotorAmb::with_default_params()
+            .expect("the default parameters are valid (tested in aab-rotor)");
         let output = engine.output();
         Rotor {
             params,
