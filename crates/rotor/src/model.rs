@@ -542,8 +542,9 @@ fn double(phi: &mut DMatrix<f64>, g0: &mut DMatrix<f64>, g1: &mut DMatrix<f64>) 
 }
 
 /// Largest θ = ρ̄ h the series of [`Model::discretise`] is summed at (≈ 16 terms there; a
-/// halving costs a doubling, as much as two terms). The ladder's finest rung (≤ 3.2e-6 s) is
-/// below it without a halving: ρ̄ ≈ 1.7e5 1/s, the highest kept mode.
+/// halving costs a doubling, as much as two terms). For these matrices ρ̄ ≈ 3e5 1/s (the
+/// Perron root of |A|, above the highest kept mode's 4.5e4 rad/s): the finest rung of a 10 µs
+/// substep is at θ ≈ 0.09 (9 terms), of a 0.1 ms one after a halving.
 const SERIES_THETA: f64 = 0.6;
 /// Halvings at most (a dt of 1e12 s at ρ̄ = 1e9 1/s needs 70; more is no finite step).
 const MAX_HALVINGS: usize = 200;
