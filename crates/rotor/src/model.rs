@@ -777,8 +777,8 @@ mod tests {
     /// At rest with the AMBs off each mode is a damped oscillator `ξ̈ + 2ζω ξ̇ + ω² ξ = u` of
     /// its own: Γ0 against its closed form `(1 - e^{-a}(cos b + a/b sin b))/ω²` (a = ζωh,
     /// b = ω_d h) at the ladder's finest rung. A Padé exponential of the unbalanced augmented
-    /// matrix is off by 1.0e-10 there (mode 3, the second flexible one), its error relative to the norm the AMB gains'
-    /// entries give the matrix.
+    /// matrix is off by 1.0e-10 there (mode 3, the second flexible one), its error relative
+    /// to the norm the AMB gains' entries give the matrix.
     #[test]
     fn the_series_discretisation_of_a_mode_is_the_closed_form() {
         let p = RotorParams {
