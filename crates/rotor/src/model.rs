@@ -542,8 +542,9 @@ fn double(phi: &mut DMatrix<f64>, g0: &mut DMatrix<f64>, g1: &mut DMatrix<f64>) 
 }
 
 /// Largest θ = ρ̄ h the series of [`Model::discretise`] is summed at (≈ 16 terms there; a
-/// halving costs a doubling, as much as two terms). The ladder's finest rung (≤ 3.2e-6 s) is
-/// below it without a halving: ρ̄ ≈ 1.7e5 1/s, the highest kept mode.
+/// halving costs a doubling, as much as two terms). For these matrices ρ̄ ≈ 3e5 1/s (the
+/// Perron root of |A|, above the highest kept mode's 4.5e4 rad/s): the finest rung of a 10 µs
+/// substep is at θ ≈ 0.09 (9 terms), of a 0.1 ms one after a halving.
 const SERIES_THETA: f64 = 0.6;
 /// Halvings at most (a dt of 1e12 s at ρ̄ = 1e9 1/s needs 70; more is no finite step).
 const MAX_HALVINGS: usize = 200;
@@ -776,8 +777,8 @@ mod tests {
     /// At rest with the AMBs off each mode is a damped oscillator `ξ̈ + 2ζω ξ̇ + ω² ξ = u` of
     /// its own: Γ0 against its closed form `(1 - e^{-a}(cos b + a/b sin b))/ω²` (a = ζωh,
     /// b = ω_d h) at the ladder's finest rung. A Padé exponential of the unbalanced augmented
-    /// matrix is off by 1.0e-10 there (mode 3), its error relative to the norm the AMB gains'
-    /// entries give the matrix.
+    /// matrix is off by 1.0e-10 there (mode 3, the second flexible one), its error relative
+    /// to the norm the AMB gains' entries give the matrix.
     #[test]
     fn the_series_discretisation_of_a_mode_is_the_closed_form() {
         let p = RotorParams {
