@@ -116,7 +116,12 @@ def test_a_killed_worker_does_not_lose_a_case(tmp_path, study_path, serial_table
 
 
 def test_interrupted_sweep_resumes_without_recomputing_finished_cases(tmp_path, study_path, aab):
-    wrapper, log = logging_aab(tmp_path, aab)
+    # From the fourth call on the stand-in waits while the marker exists: a case takes
+    # ~0.05 s, so without it the whole sweep can end before the interrupt arrives.
+    slow = tmp_path / "slow"
+    slow.touch()
+    wrapper, log = logging_aab(tmp_path, aab, extra=(
+        f'[ -e \'{slow}\' ] && [ "$(wc -l < \'{tmp_path / "aab-calls.log"}\')" -gt 3 ] && sleep 5'))
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "aab_sweep", "run", str(study_path), "--out", str(out), "--aab", str(wrapper),
            "--workers", "2"]
@@ -134,6 +139,7 @@ def test_interrupted_sweep_resumes_without_recomputing_finished_cases(tmp_path, 
     partial = table(out / "results.partial.csv")
     assert len(partial) == len(finished)
     n_first = len(calls(log))
+    slow.unlink()
 
     r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
