@@ -23,30 +23,9 @@ fn rows4(rows: &[[f64; 4]], z: &[f64]) -> [f64; 4] {
     acc
 }
 
-/// Σ_k w_k |a_k − b_k| in four independent partial sums, as the two pairs an SSE2 register
-/// holds, so that it vectorises (a single running sum does not); the order differs from a
-/// sequential sum's by round-off only.
-fn weighted_abs_diff_sum(w: &[f64], a: &[f64], b: &[f64]) -> f64 {
-    let m = w.len().min(a.len()).min(b.len());
-    let (w, a, b) = (
-        w[..m].chunks_exact(4),
-        a[..m].chunks_exact(4),
-        b[..m].chunks_exact(4),
-    );
-    let tail: f64 = (w.remainder().iter().zip(a.remainder()).zip(b.remainder()))
-        .map(|((w, x), y)| w * (x - y).abs())
-        .sum();
-    let (mut lo, mut hi) = ([0.0f64; 2], [0.0f64; 2]);
-    for ((w, x), y) in w.zip(a).zip(b) {
-        for j in 0..2 {
-            lo[j] += w[j] * (x[j] - y[j]).abs();
-            hi[j] += w[2 + j] * (x[2 + j] - y[2 + j]).abs();
-        }
-    }
-    ((lo[0] + lo[1]) + (hi[0] + hi[1])) + tail
-}
-
-/// Σ_k w_k |a_k|, summed as [`weighted_abs_diff_sum`].
+/// Σ_k w_k |a_k| in four independent partial sums, as the two pairs an SSE2 register holds,
+/// so that it vectorises (a single running sum does not); the order differs from a sequential
+/// sum's by round-off only.
 fn weighted_abs_sum(w: &[f64], a: &[f64]) -> f64 {
     let m = w.len().min(a.len());
     let (w, a) = (w[..m].chunks_exact(4), a[..m].chunks_exact(4));
@@ -206,19 +185,13 @@ impl ModalMode {
         [n0 + n_l, n0 + n_r, u - lim, u + lim, xb - sh, xb + sh]
     }
 
-    /// σ of the switching rows, see [`ModalMode::switch_change`].
+    /// σ of the switching rows, see [`ModalMode::changes`].
     pub fn switch_scale(&self) -> [f64; 4] {
         self.switch_scale
     }
 
-    /// Σ_k ω_k |a_k − b_k|: |R_j · (a − b)| ≤ σ_j times this, for each switching row j
-    /// (n operations against the rows' 4 n; summed in four lanes, so it vectorises: its
-    /// round-off is for the caller to allow for).
-    pub fn switch_change(&self, a: &[f64], b: &[f64]) -> f64 {
-        weighted_abs_diff_sum(&self.switch_weight, a, b)
-    }
-
-    /// [`ModalMode::switch_change`] and Σ_k c_k |a_k − b_k| with c the node bound of
+    /// Σ_k ω_k |a_k − b_k| (|R_j · (a − b)| ≤ σ_j times this, for each switching row j: n
+    /// operations against the rows' 4 n) and Σ_k c_k |a_k − b_k| with c the node bound of
     /// [`ModalMode::pressure_deviation_bound`] (how far any node pressure moves from b to a,
     /// at most [Pa]), in one pass; summed in lanes, their round-off for the caller to allow
     /// for.

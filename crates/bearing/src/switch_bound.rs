@@ -8,7 +8,7 @@
 //! PID, an interval for the end stop). An exact check at z records how far each function is
 //! from the threshold its component keeps, per unit σ_j of its row: the margin
 //! ([`SwitchBox`]). A piece from z to z' moves row j's real sum by at most
-//! σ_j Σ_k ω_k |z'_k − z_k| ([`ModalMode::switch_change`]), and the sums the exact rows give
+//! σ_j Σ_k ω_k |z'_k − z_k| ([`ModalMode::changes`]), and the sums the exact rows give
 //! are within their round-off ([`ROUND_OFF`] σ_j Σ_k ω_k |z_k|) of the real ones. While the
 //! pieces' changes since the check and both round-offs stay below the margin, the exact rows
 //! would find the current mode: the decision, and with it the result, is the exact check's.
