@@ -81,6 +81,11 @@ pub struct ModalStep {
     /// The 4×4 blocks (two nearly coincident pairs, e.g. the two lines' modes): their first
     /// coordinate and e^{Λ_b t}, column-major (likewise a sum of four scaled columns).
     quads: Vec<(usize, [f64; 16])>,
+    /// The 1×1 blocks (real eigenvalues, decoupled states): coordinate and e^{λt}.
+    singles: Vec<(usize, f64)>,
+    /// The 3×3 blocks (λ = 0 of the lines' volume invariants with the PID's integrator):
+    /// first coordinate and e^{Λ_b t}, row-major.
+    triples: Vec<(usize, [f64; 9])>,
     /// (start, dim) of each other block.
     blocks: Vec<(usize, usize)>,
     /// e^{Λ_b t} of each other block, row-major, one after the other.
@@ -452,6 +457,7 @@ impl ModalBasis {
         let (n, m) = (self.n, self.m);
         let (mut pairs, mut quads, mut e, mut others) =
             (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let (mut singles, mut triples) = (Vec::new(), Vec::new());
         let mut gamma_cols = vec![0.0; n * m];
         for bl in &self.blocks {
             let d = bl.dim;
@@ -469,6 +475,10 @@ impl ModalBasis {
                 pairs.push([ex[(0, 0)], ex[(1, 0)], ex[(0, 1)], ex[(1, 1)]]);
             } else if d == 4 {
                 quads.push((bl.start, std::array::from_fn(|k| ex[(k % 4, k / 4)])));
+            } else if d == 1 {
+                singles.push((bl.start, ex[(0, 0)]));
+            } else if d == 3 {
+                triples.push((bl.start, std::array::from_fn(|k| ex[(k / 3, k % 3)])));
             } else {
                 others.push((bl.start, d));
                 for i in 0..d {
@@ -487,6 +497,8 @@ impl ModalBasis {
             n,
             pairs,
             quads,
+            singles,
+            triples,
             blocks: others,
             e,
             gamma_cols,
@@ -605,6 +617,14 @@ impl ModalStep {
                 out[s + j] = dot(&r[*s..*s + 4], &e[4 * j..4 * j + 4]);
             }
         }
+        for &(s, e) in &self.singles {
+            out[s] = r[s] * e;
+        }
+        for (s, e) in &self.triples {
+            for j in 0..3 {
+                out[s + j] = (0..3).map(|i| r[s + i] * e[3 * i + j]).sum();
+            }
+        }
         let mut k = 0;
         for &(s, d) in &self.blocks {
             // Row-major: entry (i, j) is e[k + i d + j].
@@ -620,6 +640,15 @@ impl ModalStep {
     /// The blocks other than the leading pairs and the 4×4 ones: out = e^{Λ_b t} z there.
     #[inline]
     fn other_blocks(&self, z: &[f64], out: &mut [f64]) {
+        for &(s, e) in &self.singles {
+            out[s] = e * z[s];
+        }
+        for (s, e) in &self.triples {
+            let (o, zb) = (&mut out[*s..*s + 3], &z[*s..*s + 3]);
+            for i in 0..3 {
+                o[i] = e[3 * i] * zb[0] + e[3 * i + 1] * zb[1] + e[3 * i + 2] * zb[2];
+            }
+        }
         let mut k = 0;
         for &(s, d) in &self.blocks {
             match d {
