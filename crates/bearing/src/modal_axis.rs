@@ -5,7 +5,7 @@
 //! and a bound on the node pressures for the cavity check.
 //!
 //! With the default parameters every one of the 36 regimes has one, PID off and on
-//! (`tests/modal.rs` checks it, cond(V) 30–815); a mode without one (a defective eigenvalue
+//! (`tests/modal.rs` checks it, cond(V) 27–638); a mode without one (a defective eigenvalue
 //! that the decomposition does not resolve to round-off) keeps the dense update.
 
 use crate::modal::{dot, ModalBasis};

@@ -167,7 +167,7 @@ fn run(case: &Case, h: f64, dense: bool) -> (Vec<Vec<f64>>, usize, Vec<[Regime; 
 /// each output's peak (issue 15), and both visit the same regimes in the same order.
 ///
 /// Why 1e-9 holds: both are the exact ZOH of the same linear model to round-off. The modal
-/// update's round-off per step is ≈ cond(V) n ε of the state (cond(V) ≤ 815 with these
+/// update's round-off per step is ≈ cond(V) n ε of the state (cond(V) ≤ 638 with these
 /// parameters, n = 54: ≈ 5e-12), the dense one's ≈ n ε; the damped modes forget older errors
 /// within a few of their time constants, so the difference stays near the per-step round-off
 /// times the steps a mode remembers. A switch found at another bisection tick would cost far
