@@ -809,17 +809,26 @@ mod tests {
     use super::*;
     use crate::zoh::Discrete;
 
-    /// A damped, non-symmetric test system with complex pairs, real eigenvalues and a
-    /// decoupled state: V ZOH of the modal form equals the dense matrix exponential's.
+    /// A damped, non-symmetric n × n test matrix with complex pairs and real eigenvalues; with
+    /// `decoupled`, its last state is decoupled from the others (eigenvalue −3).
+    fn test_system(n: usize, decoupled: bool) -> DMatrix<f64> {
+        let mut a = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j) as f64).sin() * 100.0);
+        if decoupled {
+            for j in 0..n {
+                a[(n - 1, j)] = 0.0;
+                a[(j, n - 1)] = 0.0;
+            }
+            a[(n - 1, n - 1)] = -3.0;
+        }
+        a
+    }
+
+    /// On the decoupled test system: V ZOH of the modal form equals the dense matrix
+    /// exponential's.
     #[test]
     fn modal_step_matches_the_matrix_exponential() {
         let n = 7;
-        let mut a = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j) as f64).sin() * 100.0);
-        for j in 0..n {
-            a[(6, j)] = 0.0;
-            a[(j, 6)] = 0.0;
-        }
-        a[(6, 6)] = -3.0;
+        let a = test_system(n, true);
         let b = DMatrix::from_fn(n, 2, |i, j| (i + j) as f64 + 1.0);
         let basis = ModalBasis::new(&a, &b).expect("well-conditioned test system");
         let x: Vec<f64> = (0..n).map(|i| i as f64 - 3.0).collect();
@@ -853,13 +862,7 @@ mod tests {
     #[test]
     fn the_basis_inverse_inverts_it() {
         let n = 7;
-        let mut a = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j) as f64).sin() * 100.0);
-        let coupled = a.clone();
-        for j in 0..n {
-            a[(6, j)] = 0.0;
-            a[(j, 6)] = 0.0;
-        }
-        a[(6, 6)] = -3.0;
+        let (a, coupled) = (test_system(n, true), test_system(n, false));
         let mut p = crate::BearingParams::default();
         p.pid.enabled = true;
         let (bearing, bb) =
@@ -891,16 +894,11 @@ mod tests {
     }
 
     /// A row read through the step is the row of the stepped state: r · apply(z, u) =
-    /// row_through(r) · (z, u), on the test system of the test above.
+    /// row_through(r) · (z, u), on the decoupled test system.
     #[test]
     fn a_row_through_the_step_reads_the_stepped_state() {
         let n = 7;
-        let mut a = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j) as f64).sin() * 100.0);
-        for j in 0..n {
-            a[(6, j)] = 0.0;
-            a[(j, 6)] = 0.0;
-        }
-        a[(6, 6)] = -3.0;
+        let a = test_system(n, true);
         let b = DMatrix::from_fn(n, 2, |i, j| (i + j) as f64 + 1.0);
         let basis = ModalBasis::new(&a, &b).expect("well-conditioned test system");
         let st = basis.step(1e-3);
