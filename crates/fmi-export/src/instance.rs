@@ -4,6 +4,7 @@
 //! without a version prefix (`DoStep`), and the ABI prefixes its own function name to each
 //! message it logs.
 
+use crate::get_plan::GetPlans;
 use crate::logging::{LogCategory, LogSink};
 use crate::me::MeVariable;
 use crate::mode::{Interface, Mode};
@@ -166,6 +167,8 @@ pub struct Instance<M: Model> {
     categories: [bool; 4],
     /// The importer's repeated Float64 Set of inputs, checked and written without lookups.
     set_plan: SetPlan<M>,
+    /// The importer's repeated Float64 Gets of table variables, read without lookups.
+    get_plans: GetPlans<M>,
 }
 
 impl<M: Model> Instance<M> {
@@ -218,6 +221,7 @@ impl<M: Model> Instance<M> {
             logging_on,
             categories: [true; 4],
             set_plan: SetPlan::default(),
+            get_plans: GetPlans::default(),
         };
         inst.log(LogCategory::Events, "instantiated");
         Ok(inst)
@@ -581,12 +585,16 @@ impl<M: Model> Instance<M> {
 
     /// Reads Float64 variables; value reference 0 is the independent variable and answers the
     /// instance's current time.
-    pub fn get_float64(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
+    pub fn get_float64(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
         self.check_get("GetFloat64")?;
         Self::check_counts(vrs.len(), out.len())?;
+        if self.get_plans.apply(vrs, &self.model, out) {
+            return Ok(());
+        }
+        let table = M::variables();
         let mut me_values = None;
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if let Some(Kind::Float64 { get, .. }) = find(M::variables(), vr).map(|v| &v.kind) {
+            if let Some(Kind::Float64 { get, .. }) = find(table, vr).map(|v| &v.kind) {
                 *o = get(&self.model);
             } else if vr == TIME_VR {
                 *o = self.time;
@@ -606,6 +614,7 @@ impl<M: Model> Instance<M> {
                 Self::variable(vr, Access::Float64)?;
             }
         }
+        self.get_plans.observe(vrs, table);
         Ok(())
     }
 

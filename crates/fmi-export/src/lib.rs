@@ -12,6 +12,7 @@
 //! [`model_exchange`] → [`ffi`], [`package`].
 
 pub mod ffi;
+mod get_plan;
 pub mod hash;
 pub mod instance;
 pub mod logging;
