@@ -254,16 +254,57 @@ pub struct Stats {
     pub notes: Vec<String>,
 }
 
-struct GetGroup {
-    ty: VarType,
-    vrs: Vec<u32>,
-    slots: Vec<usize>,
+/// One Get call of a component.
+enum GetGroup {
+    /// Float64 values read straight into the slots `first..first + vrs.len()`.
+    Float64 { vrs: Vec<u32>, first: usize },
+    /// Values of another type, into the slots `slots` (slot numbers of [`SlotValues::others`]).
+    Other {
+        ty: VarType,
+        vrs: Vec<u32>,
+        slots: Vec<usize>,
+    },
 }
+
+/// One Set call of a component: the source slot of each value, numbered as its type's
+/// values in [`SlotValues`] (`floats` for Float64, `others` otherwise).
 struct SetGroup {
     ty: VarType,
     vrs: Vec<u32>,
-    /// source slot of each value
     sources: Vec<usize>,
+}
+
+/// The master's value of every slot. The Float64 slots (every coupling signal of the drop)
+/// come first, as plain numbers that the per-step Gets and Sets move without a [`Value`]
+/// each, in the order of the Gets, so that a Float64 Get reads into a run of slots; the
+/// slots of the other types follow as [`Value`]s. Slot `s` is `floats[s]` below
+/// `floats.len()` and `others[s - floats.len()]` from there.
+#[derive(Clone, PartialEq)]
+struct SlotValues {
+    floats: Vec<f64>,
+    others: Vec<Value>,
+}
+
+impl SlotValues {
+    fn value(&self, s: usize) -> Value {
+        match self.floats.get(s) {
+            Some(&x) => Value::Float(x),
+            None => self.others[s - self.floats.len()].clone(),
+        }
+    }
+
+    fn as_f64(&self, s: usize) -> f64 {
+        match self.floats.get(s) {
+            Some(&x) => x,
+            None => self.others[s - self.floats.len()].as_f64(),
+        }
+    }
+
+    /// A copy into `self`, reusing its buffers.
+    fn copy_from(&mut self, other: &SlotValues) {
+        self.floats.clone_from(&other.floats);
+        self.others.clone_from(&other.others);
+    }
 }
 
 enum Step {
@@ -281,12 +322,14 @@ struct Coupler<'s> {
     /// Per component, the Gets of the values that are only recorded: read at output points.
     record_gets: Vec<Vec<GetGroup>>,
     sets: Vec<Vec<SetGroup>>,
-    values: Vec<Value>,
+    values: SlotValues,
     /// Scratch of the Gets and Sets: values of any type, and Float64 ones, which take
     /// [`Instance::get_f64`] / [`Instance::set_f64`] without a [`Value`] each.
     buf: Vec<Value>,
     fbuf: Vec<f64>,
     record_slots: Vec<usize>,
+    /// The recorded row handed to the sink, reused from row to row.
+    row: Vec<Value>,
     /// (source slot, scale) per connection, for the error estimate
     coupled: Vec<(usize, Option<f64>)>,
     running_max: Vec<f64>,
@@ -326,22 +369,59 @@ impl<'s> Coupler<'s> {
             }
             event_slots.push(slots.slot(k));
         }
-        let slot_list = slots.keys();
+        let keys = slots.keys();
         let n = sys.components.len();
-        let mut every_step = vec![false; slot_list.len()];
+        let mut every_step = vec![false; keys.len()];
         for &s in coupled_src.iter().chain(&event_slots) {
             every_step[s] = true;
         }
+        // The slots renumbered as `SlotValues` keeps them: the Float64 ones first, by
+        // component, each component's every-step ones before its recorded-only ones (the
+        // order of the Gets); then the others. `order[new] = old`, `new_of[old] = new`.
+        let is_float = |old: usize| keys[old].2 == VarType::Float64;
+        let mut order: Vec<usize> = Vec::with_capacity(keys.len());
+        for ci in 0..n {
+            for step in [true, false] {
+                order.extend(
+                    (0..keys.len()).filter(|&old| {
+                        is_float(old) && keys[old].0 == ci && every_step[old] == step
+                    }),
+                );
+            }
+        }
+        let n_float = order.len();
+        order.extend((0..keys.len()).filter(|&old| !is_float(old)));
+        let mut new_of = vec![0; keys.len()];
+        for (new, &old) in order.iter().enumerate() {
+            new_of[old] = new;
+        }
+        // Per type, the number of a slot among its type's values.
+        let typed = |new: usize| if new < n_float { new } else { new - n_float };
         let gets_of = |ci: usize, step: bool| -> Vec<GetGroup> {
-            let items: Vec<(VarType, u32, usize)> = slot_list
+            let items: Vec<(VarType, u32, usize)> = order
                 .iter()
                 .enumerate()
-                .filter(|&(s, k)| k.0 == ci && every_step[s] == step)
-                .map(|(s, k)| (k.2, k.1, s))
+                .filter(|&(_, &old)| keys[old].0 == ci && every_step[old] == step)
+                .map(|(new, &old)| (keys[old].2, keys[old].1, new))
                 .collect();
             group(items)
                 .into_iter()
-                .map(|(ty, vrs, slots)| GetGroup { ty, vrs, slots })
+                .map(|(ty, vrs, slots)| {
+                    if ty == VarType::Float64 {
+                        // contiguous by the order above
+                        debug_assert!(slots.windows(2).all(|w| w[1] == w[0] + 1));
+                        GetGroup::Float64 {
+                            vrs,
+                            first: slots[0],
+                        }
+                    } else {
+                        GetGroup::Other {
+                            ty,
+                            vrs,
+                            slots: slots.into_iter().map(typed).collect(),
+                        }
+                    }
+                })
                 .collect()
         };
         let gets: Vec<Vec<GetGroup>> = (0..n).map(|ci| gets_of(ci, true)).collect();
@@ -353,7 +433,7 @@ impl<'s> Coupler<'s> {
                 .iter()
                 .zip(&coupled_src)
                 .filter(|(c, _)| c.to_comp == ci)
-                .map(|(c, &s)| (c.ty, c.to_vr, s))
+                .map(|(c, &s)| (c.ty, c.to_vr, typed(new_of[s])))
                 .collect();
             sets.push(
                 group(items)
@@ -362,14 +442,26 @@ impl<'s> Coupler<'s> {
                     .collect(),
             );
         }
-        let values = slots.zero_values();
+        let zeros = slots.zero_values();
+        let values = SlotValues {
+            floats: order[..n_float]
+                .iter()
+                .map(|&old| zeros[old].as_f64())
+                .collect(),
+            others: order[n_float..]
+                .iter()
+                .map(|&old| zeros[old].clone())
+                .collect(),
+        };
         let coupled: Vec<(usize, Option<f64>)> = sys
             .connections
             .iter()
             .zip(&coupled_src)
             .filter(|(c, _)| c.ty != VarType::String)
-            .map(|(c, &s)| (s, c.nominal))
+            .map(|(c, &s)| (new_of[s], c.nominal))
             .collect();
+        let record_slots: Vec<usize> = record_slots.iter().map(|&s| new_of[s]).collect();
+        let event_slots: Vec<usize> = event_slots.iter().map(|&s| new_of[s]).collect();
         let running_max = vec![0.0; coupled.len()];
         Ok(Coupler {
             sys,
@@ -379,6 +471,7 @@ impl<'s> Coupler<'s> {
             values,
             buf: Vec::new(),
             fbuf: Vec::new(),
+            row: Vec::with_capacity(record_slots.len()),
             record_slots,
             coupled,
             running_max,
@@ -395,7 +488,6 @@ impl<'s> Coupler<'s> {
             ci,
             &mut self.values,
             &mut self.buf,
-            &mut self.fbuf,
         )
     }
 
@@ -409,7 +501,6 @@ impl<'s> Coupler<'s> {
                 ci,
                 &mut self.values,
                 &mut self.buf,
-                &mut self.fbuf,
             )?;
         }
         Ok(())
@@ -419,24 +510,21 @@ impl<'s> Coupler<'s> {
         sys: &mut System,
         groups: &[GetGroup],
         ci: usize,
-        values: &mut [Value],
+        values: &mut SlotValues,
         buf: &mut Vec<Value>,
-        fbuf: &mut Vec<f64>,
     ) -> Result<()> {
+        let instance = &mut sys.components[ci].instance;
         for g in groups {
-            let instance = &mut sys.components[ci].instance;
-            if g.ty == VarType::Float64 {
-                fbuf.clear();
-                fbuf.resize(g.vrs.len(), 0.0);
-                instance.get_f64(&g.vrs, fbuf)?;
-                for (&x, &s) in fbuf.iter().zip(&g.slots) {
-                    values[s] = Value::Float(x);
+            match g {
+                GetGroup::Float64 { vrs, first } => {
+                    instance.get_f64(vrs, &mut values.floats[*first..*first + vrs.len()])?;
                 }
-                continue;
-            }
-            instance.get(g.ty, &g.vrs, buf)?;
-            for (k, &s) in g.slots.iter().enumerate() {
-                values[s] = std::mem::replace(&mut buf[k], Value::Bool(false));
+                GetGroup::Other { ty, vrs, slots } => {
+                    instance.get(*ty, vrs, buf)?;
+                    for (k, &s) in slots.iter().enumerate() {
+                        values.others[s] = std::mem::replace(&mut buf[k], Value::Bool(false));
+                    }
+                }
             }
         }
         Ok(())
@@ -454,12 +542,12 @@ impl<'s> Coupler<'s> {
         for g in &sets[ci] {
             if g.ty == VarType::Float64 {
                 fbuf.clear();
-                fbuf.extend(g.sources.iter().map(|&s| values[s].as_f64()));
+                fbuf.extend(g.sources.iter().map(|&s| values.floats[s]));
                 sys.components[ci].instance.set_f64(&g.vrs, fbuf)?;
                 continue;
             }
             buf.clear();
-            buf.extend(g.sources.iter().map(|&s| values[s].clone()));
+            buf.extend(g.sources.iter().map(|&s| values.others[s].clone()));
             sys.components[ci].instance.set(g.ty, &g.vrs, buf)?;
         }
         Ok(())
@@ -498,7 +586,7 @@ impl<'s> Coupler<'s> {
             self.get_outputs(ci)?;
         }
         for (k, &(s, _)) in self.coupled.iter().enumerate() {
-            self.running_max[k] = self.values[s].as_f64().abs();
+            self.running_max[k] = self.values.as_f64(s).abs();
         }
         Ok(())
     }
@@ -549,32 +637,36 @@ impl<'s> Coupler<'s> {
         }
         Ok(())
     }
-    fn restore(&mut self, values: &[Value]) -> Result<()> {
+    fn restore(&mut self, values: &SlotValues) -> Result<()> {
         for c in &mut self.sys.components {
             c.instance.restore_state(0)?;
         }
-        self.values.clone_from_slice(values);
+        self.values.copy_from(values);
         Ok(())
     }
 
     /// The recorded values now (reads the recorded-only ones from the components first).
-    fn recorded(&mut self) -> Result<Vec<Value>> {
+    fn recorded(&mut self) -> Result<&[Value]> {
         self.get_recorded()?;
-        Ok(self
-            .record_slots
-            .iter()
-            .map(|&s| self.values[s].clone())
-            .collect())
+        let Coupler {
+            row,
+            values,
+            record_slots,
+            ..
+        } = self;
+        row.clear();
+        row.extend(record_slots.iter().map(|&s| values.value(s)));
+        Ok(row)
     }
 
     /// Normalised coupling error of the last step (<= 1 is acceptable) and whether the
     /// step crossed an event (contact on/off or a sign change of an event signal).
-    fn assess(&mut self, before: &[Value], rtol: f64, contact_events: bool) -> (f64, bool) {
+    fn assess(&mut self, before: &SlotValues, rtol: f64, contact_events: bool) -> (f64, bool) {
         let mut err: f64 = 0.0;
         let mut event = false;
         for (k, &(s, nominal)) in self.coupled.iter().enumerate() {
-            let a = before[s].as_f64();
-            let b = self.values[s].as_f64();
+            let a = before.as_f64(s);
+            let b = self.values.as_f64(s);
             if !a.is_finite() || !b.is_finite() {
                 err = f64::INFINITY;
                 continue;
@@ -592,8 +684,8 @@ impl<'s> Coupler<'s> {
             }
         }
         for &s in &self.event_slots {
-            let a = before[s].as_f64();
-            let b = self.values[s].as_f64();
+            let a = before.as_f64(s);
+            let b = self.values.as_f64(s);
             if (a < 0.0 && b >= 0.0) || (a > 0.0 && b <= 0.0) {
                 event = true;
             }
@@ -603,7 +695,7 @@ impl<'s> Coupler<'s> {
 
     fn accept(&mut self) {
         for (k, &(s, _)) in self.coupled.iter().enumerate() {
-            let v = self.values[s].as_f64().abs();
+            let v = self.values.as_f64(s).abs();
             if v.is_finite() && v > self.running_max[k] {
                 self.running_max[k] = v;
             }
@@ -658,7 +750,7 @@ pub fn run(
     let mut coupler = Coupler::new(sys, record, opts)?;
     sink.header(record)?;
     coupler.initialize(t0, t1)?;
-    sink.row(t0, &coupler.recorded()?)?;
+    sink.row(t0, coupler.recorded()?)?;
     let pb = progress_bar(opts);
     let mut stats = Stats {
         rollback_available: rollback,
@@ -792,7 +884,7 @@ fn run_fixed(
     // Before the first discard the states are saved every k_cp steps (at step `cp`, with the
     // master's values then); from it on, at every step.
     let mut every_step = k_cp == 1;
-    let mut cp: Option<(u64, Vec<Value>)> = None;
+    let mut cp: Option<(u64, SlotValues)> = None;
     let mut t = t0;
     for n in 1..=n_steps {
         let next = grid(n);
@@ -842,7 +934,7 @@ fn run_fixed(
         }
         t = next;
         if n % every == 0 || n == n_steps {
-            sink.row(t, &coupler.recorded()?)?;
+            sink.row(t, coupler.recorded()?)?;
         }
         if n % PROGRESS_EVERY_FIXED == 0 {
             pb.set_position(((t - t0) / span * PROGRESS_TICKS as f64) as u64);
@@ -877,6 +969,8 @@ fn run_adaptive(
     let mut next_out = opts.output_interval.map(|d| t0 + d);
     let mut out_count: u64 = 1;
     let mut since_pb = 0u32;
+    // The values at the start of the step, for the error estimate and a rollback.
+    let mut before = coupler.values.clone();
     while t < t1 - eps {
         // Land exactly on the stop time and on output points; a rest before the stop time
         // shorter than half the smallest step joins this step rather than becoming one.
@@ -890,7 +984,7 @@ fn run_adaptive(
             target = t1;
         }
         let hh = target - t;
-        let before = coupler.values.clone();
+        before.copy_from(&coupler.values);
         if rollback {
             coupler.save()?;
         }
@@ -963,17 +1057,17 @@ fn run_adaptive(
         }
         match next_out {
             Some(o) if (t - o).abs() <= eps => {
-                sink.row(t, &coupler.recorded()?)?;
+                sink.row(t, coupler.recorded()?)?;
                 out_count += 1;
                 let d = opts.output_interval.unwrap_or(hmax);
                 next_out = Some(t0 + out_count as f64 * d);
             }
             Some(_) => {
                 if t >= t1 - eps {
-                    sink.row(t, &coupler.recorded()?)?;
+                    sink.row(t, coupler.recorded()?)?;
                 }
             }
-            None => sink.row(t, &coupler.recorded()?)?,
+            None => sink.row(t, coupler.recorded()?)?,
         }
         since_pb += 1;
         if since_pb >= PROGRESS_EVERY_ADAPTIVE {
