@@ -272,6 +272,10 @@ struct SetGroup {
     ty: VarType,
     vrs: Vec<u32>,
     sources: Vec<usize>,
+    /// Float64 sources that are a run of slots `run..run + sources.len()` are set straight
+    /// from them. The drop's are: each input group reads the outputs of one Get (slots in
+    /// connection order on both sides).
+    run: Option<usize>,
 }
 
 /// The master's value of every slot. The Float64 slots (every coupling signal of the drop)
@@ -438,7 +442,18 @@ impl<'s> Coupler<'s> {
             sets.push(
                 group(items)
                     .into_iter()
-                    .map(|(ty, vrs, sources)| SetGroup { ty, vrs, sources })
+                    .map(|(ty, vrs, sources)| {
+                        let consecutive = sources.windows(2).all(|w| w[1] == w[0] + 1);
+                        let run = (ty == VarType::Float64 && consecutive)
+                            .then(|| sources.first().copied())
+                            .flatten();
+                        SetGroup {
+                            ty,
+                            vrs,
+                            sources,
+                            run,
+                        }
+                    })
                     .collect(),
             );
         }
@@ -540,6 +555,11 @@ impl<'s> Coupler<'s> {
             ..
         } = self;
         for g in &sets[ci] {
+            if let Some(first) = g.run {
+                let run = &values.floats[first..first + g.sources.len()];
+                sys.components[ci].instance.set_f64(&g.vrs, run)?;
+                continue;
+            }
             if g.ty == VarType::Float64 {
                 fbuf.clear();
                 fbuf.extend(g.sources.iter().map(|&s| values.floats[s]));
