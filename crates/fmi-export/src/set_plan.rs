@@ -12,19 +12,18 @@
 use crate::mode::Mode;
 use crate::variables::{find, Causality, Kind, Variable};
 
-/// One planned value: its setter and bounds (±∞ where the variable declares none).
-struct Slot<M> {
-    set: fn(&mut M, f64),
-    min: f64,
-    max: f64,
-}
-
 pub(crate) struct SetPlan<M> {
     /// The mode the plan's settability checks were made in.
     mode: Option<Mode>,
     /// The references of the plan.
     vrs: Vec<u32>,
-    slots: Vec<Slot<M>>,
+    /// Per planned value: its setter and the range a value must lie in, apart so that the
+    /// checks of a call run as one branch-free pass over the values. The range is the declared
+    /// bounds clamped to the finite numbers (`f64::MIN`, `f64::MAX` where none is declared):
+    /// `lo <= x <= hi` is then "finite and within the bounds", NaN failing both comparisons.
+    setters: Vec<fn(&mut M, f64)>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
     /// The references of the last call, planned or not.
     last: Vec<u32>,
 }
@@ -34,7 +33,9 @@ impl<M> Default for SetPlan<M> {
         SetPlan {
             mode: None,
             vrs: Vec::new(),
-            slots: Vec::new(),
+            setters: Vec::new(),
+            lo: Vec::new(),
+            hi: Vec::new(),
             last: Vec::new(),
         }
     }
@@ -47,14 +48,15 @@ impl<M> SetPlan<M> {
         if self.mode != Some(mode) || self.vrs != vrs || values.len() != vrs.len() {
             return false;
         }
-        let ok = self
-            .slots
+        // `&`, not `&&`: every value is checked whichever fails, so the pass has no branch.
+        let ok = values
             .iter()
-            .zip(values)
-            .all(|(s, &x)| x.is_finite() && x >= s.min && x <= s.max);
+            .zip(&self.lo)
+            .zip(&self.hi)
+            .fold(true, |ok, ((&x, &lo), &hi)| ok & (x >= lo) & (x <= hi));
         if ok {
-            for (s, &x) in self.slots.iter().zip(values) {
-                (s.set)(model, x);
+            for (set, &x) in self.setters.iter().zip(values) {
+                set(model, x);
             }
         }
         ok
@@ -68,6 +70,7 @@ impl<M> SetPlan<M> {
             self.last.extend_from_slice(vrs);
             return;
         }
+        type Slot<M> = (fn(&mut M, f64), f64, f64);
         let slots: Option<Vec<Slot<M>>> = vrs
             .iter()
             .map(|&vr| match find(table, vr).map(|v| (v, &v.kind)) {
@@ -79,11 +82,11 @@ impl<M> SetPlan<M> {
                         max,
                         ..
                     },
-                )) if v.causality == Causality::Input => Some(Slot {
-                    set: *set,
-                    min: min.unwrap_or(f64::NEG_INFINITY),
-                    max: max.unwrap_or(f64::INFINITY),
-                }),
+                )) if v.causality == Causality::Input => Some((
+                    *set,
+                    min.unwrap_or(f64::MIN).max(f64::MIN),
+                    max.unwrap_or(f64::MAX).min(f64::MAX),
+                )),
                 _ => None,
             })
             .collect();
@@ -91,7 +94,9 @@ impl<M> SetPlan<M> {
             self.mode = Some(mode);
             self.vrs.clear();
             self.vrs.extend_from_slice(vrs);
-            self.slots = slots;
+            self.setters = slots.iter().map(|s| s.0).collect();
+            self.lo = slots.iter().map(|s| s.1).collect();
+            self.hi = slots.iter().map(|s| s.2).collect();
         }
     }
 }
@@ -160,6 +165,8 @@ mod tests {
             [2.0, 1.5],
             [2.0, -0.1],
             [f64::INFINITY, 0.5],
+            [f64::NEG_INFINITY, 0.5],
+            [2.0, f64::NAN],
         ] {
             assert!(!p.apply(Mode::StepMode, &[1, 2], &bad, &mut m), "{bad:?}");
             assert_eq!((m.a, m.b), (1.0, 0.5), "a refused call writes nothing");
@@ -169,6 +176,11 @@ mod tests {
         assert!(!p.apply(Mode::StepMode, &[2, 1], &[0.5, 3.0], &mut m));
         assert!(!p.apply(Mode::StepMode, &[1, 2], &[3.0], &mut m));
         assert_eq!((m.a, m.b), (1.0, 0.5));
+        // The largest finite numbers and the bounds themselves pass.
+        for ok in [[f64::MAX, 1.0], [f64::MIN, 0.0]] {
+            assert!(p.apply(Mode::StepMode, &[1, 2], &ok, &mut m), "{ok:?}");
+            assert_eq!([m.a, m.b], ok);
+        }
     }
 
     /// A Set that includes a parameter is never planned (its Set has side effects).
