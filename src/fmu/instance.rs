@@ -494,10 +494,18 @@ impl Instance {
         self.interface
     }
 
-    pub(super) fn check(&mut self, (function, status): Call) -> Result<()> {
-        if status.is_ok() {
+    /// Every call of a step passes here: the OK answer inline, the refusal apart.
+    #[inline]
+    pub(super) fn check(&mut self, call: Call) -> Result<()> {
+        if call.1.is_ok() {
             return Ok(());
         }
+        self.refused(call)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn refused(&mut self, (function, status): Call) -> Result<()> {
         match status {
             Status::Fatal => self.phase = Phase::Broken,
             Status::Discard => {}
