@@ -324,7 +324,8 @@ struct Coupler<'s> {
     /// Per component, the Gets of every step: the values a connection or an event test reads.
     gets: Vec<Vec<GetGroup>>,
     /// Per component, the Gets of the values that are only recorded: read at output points.
-    record_gets: Vec<Vec<GetGroup>>,
+    /// Only the components that have such values, with their index.
+    record_gets: Vec<(usize, Vec<GetGroup>)>,
     sets: Vec<Vec<SetGroup>>,
     values: SlotValues,
     /// Scratch of the Gets and Sets: values of any type, and Float64 ones, which take
@@ -429,7 +430,10 @@ impl<'s> Coupler<'s> {
                 .collect()
         };
         let gets: Vec<Vec<GetGroup>> = (0..n).map(|ci| gets_of(ci, true)).collect();
-        let record_gets: Vec<Vec<GetGroup>> = (0..n).map(|ci| gets_of(ci, false)).collect();
+        let record_gets: Vec<(usize, Vec<GetGroup>)> = (0..n)
+            .map(|ci| (ci, gets_of(ci, false)))
+            .filter(|(_, groups)| !groups.is_empty())
+            .collect();
         let mut sets = Vec::with_capacity(n);
         for ci in 0..n {
             let items: Vec<(VarType, u32, usize)> = sys
@@ -509,14 +513,8 @@ impl<'s> Coupler<'s> {
     /// The recorded-only values of every component, before a row is written (a step does not
     /// need them: reading them at every step cost 13.7 % of the rotor drop, docs/profile.md).
     fn get_recorded(&mut self) -> Result<()> {
-        for ci in 0..self.sys.components.len() {
-            Self::get_groups(
-                self.sys,
-                &self.record_gets[ci],
-                ci,
-                &mut self.values,
-                &mut self.buf,
-            )?;
+        for (ci, groups) in &self.record_gets {
+            Self::get_groups(self.sys, groups, *ci, &mut self.values, &mut self.buf)?;
         }
         Ok(())
     }
