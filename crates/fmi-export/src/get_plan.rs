@@ -164,7 +164,7 @@ mod tests {
         for a in &arrays {
             p.observe(a, &t);
         }
-        let mut buf = vec![0.0; PLANS + 1];
+        let mut buf = [0.0; PLANS + 1];
         assert!(
             !p.apply(&arrays[0], &m, &mut buf[..1]),
             "the oldest is gone"
