@@ -15,7 +15,7 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::fmu::{StepOutcome, Value, VarType};
-use crate::slots::Slots;
+use crate::slots::{SlotKey, Slots};
 use crate::system::{System, VarRef};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -356,6 +356,26 @@ fn group<T>(items: Vec<(VarType, u32, T)>) -> Vec<(VarType, Vec<u32>, Vec<T>)> {
     out
 }
 
+/// The slots renumbered as [`SlotValues`] keeps them, `order[new] = old`, and the number of
+/// Float64 slots: the Float64 ones first, by component, each component's every-step ones
+/// (`every_step[old]`) before its recorded-only ones, which is the order of the Gets; then the
+/// others. Within each of these runs the slots keep their order.
+fn slot_order(keys: &[SlotKey], every_step: &[bool], n_components: usize) -> (Vec<usize>, usize) {
+    let is_float = |old: usize| keys[old].2 == VarType::Float64;
+    let mut order: Vec<usize> = Vec::with_capacity(keys.len());
+    for ci in 0..n_components {
+        for step in [true, false] {
+            order.extend(
+                (0..keys.len())
+                    .filter(|&old| is_float(old) && keys[old].0 == ci && every_step[old] == step),
+            );
+        }
+    }
+    let n_float = order.len();
+    order.extend((0..keys.len()).filter(|&old| !is_float(old)));
+    (order, n_float)
+}
+
 impl<'s> Coupler<'s> {
     fn new(sys: &'s mut System, record: &[VarRef], opts: &Options) -> Result<Self> {
         let (mut slots, coupled_src, record_slots) = Slots::of(sys, record)?;
@@ -380,22 +400,7 @@ impl<'s> Coupler<'s> {
         for &s in coupled_src.iter().chain(&event_slots) {
             every_step[s] = true;
         }
-        // The slots renumbered as `SlotValues` keeps them: the Float64 ones first, by
-        // component, each component's every-step ones before its recorded-only ones (the
-        // order of the Gets); then the others. `order[new] = old`, `new_of[old] = new`.
-        let is_float = |old: usize| keys[old].2 == VarType::Float64;
-        let mut order: Vec<usize> = Vec::with_capacity(keys.len());
-        for ci in 0..n {
-            for step in [true, false] {
-                order.extend(
-                    (0..keys.len()).filter(|&old| {
-                        is_float(old) && keys[old].0 == ci && every_step[old] == step
-                    }),
-                );
-            }
-        }
-        let n_float = order.len();
-        order.extend((0..keys.len()).filter(|&old| !is_float(old)));
+        let (order, n_float) = slot_order(keys, &every_step, n);
         let mut new_of = vec![0; keys.len()];
         for (new, &old) in order.iter().enumerate() {
             new_of[old] = new;
@@ -1096,4 +1101,51 @@ fn run_adaptive(
     }
     stats.end_time = t;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The renumbering is a permutation that puts every Float64 slot first, each
+    /// (component, every step or not) Get of them a run in the original order, then the
+    /// other types in the original order; the values read back by slot as they were stored.
+    #[test]
+    fn float_slots_come_first_in_runs_of_their_gets() {
+        use VarType::{Boolean, Float64, Int32};
+        // (component, vr, type), every step?: interleaved components and types
+        let slots: [(SlotKey, bool); 8] = [
+            ((1, 10, Float64), true),
+            ((0, 20, Float64), true),
+            ((1, 11, Int32), true),
+            ((0, 21, Float64), false),
+            ((1, 12, Float64), true),
+            ((0, 22, Float64), true),
+            ((0, 23, Boolean), false),
+            ((1, 13, Float64), false),
+        ];
+        let keys: Vec<SlotKey> = slots.iter().map(|s| s.0).collect();
+        let every_step: Vec<bool> = slots.iter().map(|s| s.1).collect();
+        let (order, n_float) = slot_order(&keys, &every_step, 2);
+        assert_eq!(order, [1, 5, 3, 0, 4, 7, 2, 6]);
+        assert_eq!(n_float, 6);
+        let mut sorted = order.clone();
+        sorted.sort_unstable();
+        assert_eq!(sorted, (0..keys.len()).collect::<Vec<_>>());
+
+        let values = SlotValues {
+            floats: (0..n_float).map(|k| k as f64 + 0.5).collect(),
+            others: vec![Value::Int(7), Value::Bool(true)],
+        };
+        assert_eq!(values.value(2), Value::Float(2.5));
+        assert_eq!(values.as_f64(5), 5.5);
+        assert_eq!(values.value(6), Value::Int(7));
+        assert_eq!(values.as_f64(7), 1.0);
+        let mut copy = SlotValues {
+            floats: vec![0.0; n_float],
+            others: vec![Value::Int(0), Value::Bool(false)],
+        };
+        copy.copy_from(&values);
+        assert!(copy == values);
+    }
 }
