@@ -15,7 +15,7 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::fmu::{StepOutcome, Value, VarType};
-use crate::slots::Slots;
+use crate::slots::{SlotKey, Slots};
 use crate::system::{System, VarRef};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -254,16 +254,61 @@ pub struct Stats {
     pub notes: Vec<String>,
 }
 
-struct GetGroup {
-    ty: VarType,
-    vrs: Vec<u32>,
-    slots: Vec<usize>,
+/// One Get call of a component.
+enum GetGroup {
+    /// Float64 values read straight into the slots `first..first + vrs.len()`.
+    Float64 { vrs: Vec<u32>, first: usize },
+    /// Values of another type, into the slots `slots` (slot numbers of [`SlotValues::others`]).
+    Other {
+        ty: VarType,
+        vrs: Vec<u32>,
+        slots: Vec<usize>,
+    },
 }
+
+/// One Set call of a component: the source slot of each value, numbered as its type's
+/// values in [`SlotValues`] (`floats` for Float64, `others` otherwise).
 struct SetGroup {
     ty: VarType,
     vrs: Vec<u32>,
-    /// source slot of each value
     sources: Vec<usize>,
+    /// Float64 sources that are a run of slots `run..run + sources.len()` are set straight
+    /// from them. The drop's are: each input group reads the outputs of one Get (slots in
+    /// connection order on both sides).
+    run: Option<usize>,
+}
+
+/// The master's value of every slot. The Float64 slots (every coupling signal of the drop)
+/// come first, as plain numbers that the per-step Gets and Sets move without a [`Value`]
+/// each, in the order of the Gets, so that a Float64 Get reads into a run of slots; the
+/// slots of the other types follow as [`Value`]s. Slot `s` is `floats[s]` below
+/// `floats.len()` and `others[s - floats.len()]` from there.
+#[derive(Clone, PartialEq)]
+struct SlotValues {
+    floats: Vec<f64>,
+    others: Vec<Value>,
+}
+
+impl SlotValues {
+    fn value(&self, s: usize) -> Value {
+        match self.floats.get(s) {
+            Some(&x) => Value::Float(x),
+            None => self.others[s - self.floats.len()].clone(),
+        }
+    }
+
+    fn as_f64(&self, s: usize) -> f64 {
+        match self.floats.get(s) {
+            Some(&x) => x,
+            None => self.others[s - self.floats.len()].as_f64(),
+        }
+    }
+
+    /// A copy into `self`, reusing its buffers.
+    fn copy_from(&mut self, other: &SlotValues) {
+        self.floats.clone_from(&other.floats);
+        self.others.clone_from(&other.others);
+    }
 }
 
 enum Step {
@@ -279,14 +324,17 @@ struct Coupler<'s> {
     /// Per component, the Gets of every step: the values a connection or an event test reads.
     gets: Vec<Vec<GetGroup>>,
     /// Per component, the Gets of the values that are only recorded: read at output points.
-    record_gets: Vec<Vec<GetGroup>>,
+    /// Only the components that have such values, with their index.
+    record_gets: Vec<(usize, Vec<GetGroup>)>,
     sets: Vec<Vec<SetGroup>>,
-    values: Vec<Value>,
+    values: SlotValues,
     /// Scratch of the Gets and Sets: values of any type, and Float64 ones, which take
     /// [`Instance::get_f64`] / [`Instance::set_f64`] without a [`Value`] each.
     buf: Vec<Value>,
     fbuf: Vec<f64>,
     record_slots: Vec<usize>,
+    /// The recorded row handed to the sink, reused from row to row.
+    row: Vec<Value>,
     /// (source slot, scale) per connection, for the error estimate
     coupled: Vec<(usize, Option<f64>)>,
     running_max: Vec<f64>,
@@ -308,6 +356,26 @@ fn group<T>(items: Vec<(VarType, u32, T)>) -> Vec<(VarType, Vec<u32>, Vec<T>)> {
     out
 }
 
+/// The slots renumbered as [`SlotValues`] keeps them, `order[new] = old`, and the number of
+/// Float64 slots: the Float64 ones first, by component, each component's every-step ones
+/// (`every_step[old]`) before its recorded-only ones, which is the order of the Gets; then the
+/// others. Within each of these runs the slots keep their order.
+fn slot_order(keys: &[SlotKey], every_step: &[bool], n_components: usize) -> (Vec<usize>, usize) {
+    let is_float = |old: usize| keys[old].2 == VarType::Float64;
+    let mut order: Vec<usize> = Vec::with_capacity(keys.len());
+    for ci in 0..n_components {
+        for step in [true, false] {
+            order.extend(
+                (0..keys.len())
+                    .filter(|&old| is_float(old) && keys[old].0 == ci && every_step[old] == step),
+            );
+        }
+    }
+    let n_float = order.len();
+    order.extend((0..keys.len()).filter(|&old| !is_float(old)));
+    (order, n_float)
+}
+
 impl<'s> Coupler<'s> {
     fn new(sys: &'s mut System, record: &[VarRef], opts: &Options) -> Result<Self> {
         let (mut slots, coupled_src, record_slots) = Slots::of(sys, record)?;
@@ -326,26 +394,51 @@ impl<'s> Coupler<'s> {
             }
             event_slots.push(slots.slot(k));
         }
-        let slot_list = slots.keys();
+        let keys = slots.keys();
         let n = sys.components.len();
-        let mut every_step = vec![false; slot_list.len()];
+        let mut every_step = vec![false; keys.len()];
         for &s in coupled_src.iter().chain(&event_slots) {
             every_step[s] = true;
         }
+        let (order, n_float) = slot_order(keys, &every_step, n);
+        let mut new_of = vec![0; keys.len()];
+        for (new, &old) in order.iter().enumerate() {
+            new_of[old] = new;
+        }
+        // Per type, the number of a slot among its type's values.
+        let typed = |new: usize| if new < n_float { new } else { new - n_float };
         let gets_of = |ci: usize, step: bool| -> Vec<GetGroup> {
-            let items: Vec<(VarType, u32, usize)> = slot_list
+            let items: Vec<(VarType, u32, usize)> = order
                 .iter()
                 .enumerate()
-                .filter(|&(s, k)| k.0 == ci && every_step[s] == step)
-                .map(|(s, k)| (k.2, k.1, s))
+                .filter(|&(_, &old)| keys[old].0 == ci && every_step[old] == step)
+                .map(|(new, &old)| (keys[old].2, keys[old].1, new))
                 .collect();
             group(items)
                 .into_iter()
-                .map(|(ty, vrs, slots)| GetGroup { ty, vrs, slots })
+                .map(|(ty, vrs, slots)| {
+                    if ty == VarType::Float64 {
+                        // contiguous by the order above
+                        debug_assert!(slots.windows(2).all(|w| w[1] == w[0] + 1));
+                        GetGroup::Float64 {
+                            vrs,
+                            first: slots[0],
+                        }
+                    } else {
+                        GetGroup::Other {
+                            ty,
+                            vrs,
+                            slots: slots.into_iter().map(typed).collect(),
+                        }
+                    }
+                })
                 .collect()
         };
         let gets: Vec<Vec<GetGroup>> = (0..n).map(|ci| gets_of(ci, true)).collect();
-        let record_gets: Vec<Vec<GetGroup>> = (0..n).map(|ci| gets_of(ci, false)).collect();
+        let record_gets: Vec<(usize, Vec<GetGroup>)> = (0..n)
+            .map(|ci| (ci, gets_of(ci, false)))
+            .filter(|(_, groups)| !groups.is_empty())
+            .collect();
         let mut sets = Vec::with_capacity(n);
         for ci in 0..n {
             let items: Vec<(VarType, u32, usize)> = sys
@@ -353,23 +446,46 @@ impl<'s> Coupler<'s> {
                 .iter()
                 .zip(&coupled_src)
                 .filter(|(c, _)| c.to_comp == ci)
-                .map(|(c, &s)| (c.ty, c.to_vr, s))
+                .map(|(c, &s)| (c.ty, c.to_vr, typed(new_of[s])))
                 .collect();
             sets.push(
                 group(items)
                     .into_iter()
-                    .map(|(ty, vrs, sources)| SetGroup { ty, vrs, sources })
+                    .map(|(ty, vrs, sources)| {
+                        let consecutive = sources.windows(2).all(|w| w[1] == w[0] + 1);
+                        let run = (ty == VarType::Float64 && consecutive)
+                            .then(|| sources.first().copied())
+                            .flatten();
+                        SetGroup {
+                            ty,
+                            vrs,
+                            sources,
+                            run,
+                        }
+                    })
                     .collect(),
             );
         }
-        let values = slots.zero_values();
+        let zeros = slots.zero_values();
+        let values = SlotValues {
+            floats: order[..n_float]
+                .iter()
+                .map(|&old| zeros[old].as_f64())
+                .collect(),
+            others: order[n_float..]
+                .iter()
+                .map(|&old| zeros[old].clone())
+                .collect(),
+        };
         let coupled: Vec<(usize, Option<f64>)> = sys
             .connections
             .iter()
             .zip(&coupled_src)
             .filter(|(c, _)| c.ty != VarType::String)
-            .map(|(c, &s)| (s, c.nominal))
+            .map(|(c, &s)| (new_of[s], c.nominal))
             .collect();
+        let record_slots: Vec<usize> = record_slots.iter().map(|&s| new_of[s]).collect();
+        let event_slots: Vec<usize> = event_slots.iter().map(|&s| new_of[s]).collect();
         let running_max = vec![0.0; coupled.len()];
         Ok(Coupler {
             sys,
@@ -379,6 +495,7 @@ impl<'s> Coupler<'s> {
             values,
             buf: Vec::new(),
             fbuf: Vec::new(),
+            row: Vec::with_capacity(record_slots.len()),
             record_slots,
             coupled,
             running_max,
@@ -395,22 +512,14 @@ impl<'s> Coupler<'s> {
             ci,
             &mut self.values,
             &mut self.buf,
-            &mut self.fbuf,
         )
     }
 
     /// The recorded-only values of every component, before a row is written (a step does not
     /// need them: reading them at every step cost 13.7 % of the rotor drop, docs/profile.md).
     fn get_recorded(&mut self) -> Result<()> {
-        for ci in 0..self.sys.components.len() {
-            Self::get_groups(
-                self.sys,
-                &self.record_gets[ci],
-                ci,
-                &mut self.values,
-                &mut self.buf,
-                &mut self.fbuf,
-            )?;
+        for (ci, groups) in &self.record_gets {
+            Self::get_groups(self.sys, groups, *ci, &mut self.values, &mut self.buf)?;
         }
         Ok(())
     }
@@ -419,24 +528,21 @@ impl<'s> Coupler<'s> {
         sys: &mut System,
         groups: &[GetGroup],
         ci: usize,
-        values: &mut [Value],
+        values: &mut SlotValues,
         buf: &mut Vec<Value>,
-        fbuf: &mut Vec<f64>,
     ) -> Result<()> {
+        let instance = &mut sys.components[ci].instance;
         for g in groups {
-            let instance = &mut sys.components[ci].instance;
-            if g.ty == VarType::Float64 {
-                fbuf.clear();
-                fbuf.resize(g.vrs.len(), 0.0);
-                instance.get_f64(&g.vrs, fbuf)?;
-                for (&x, &s) in fbuf.iter().zip(&g.slots) {
-                    values[s] = Value::Float(x);
+            match g {
+                GetGroup::Float64 { vrs, first } => {
+                    instance.get_f64(vrs, &mut values.floats[*first..*first + vrs.len()])?;
                 }
-                continue;
-            }
-            instance.get(g.ty, &g.vrs, buf)?;
-            for (k, &s) in g.slots.iter().enumerate() {
-                values[s] = std::mem::replace(&mut buf[k], Value::Bool(false));
+                GetGroup::Other { ty, vrs, slots } => {
+                    instance.get(*ty, vrs, buf)?;
+                    for (k, &s) in slots.iter().enumerate() {
+                        values.others[s] = std::mem::replace(&mut buf[k], Value::Bool(false));
+                    }
+                }
             }
         }
         Ok(())
@@ -452,14 +558,19 @@ impl<'s> Coupler<'s> {
             ..
         } = self;
         for g in &sets[ci] {
+            if let Some(first) = g.run {
+                let run = &values.floats[first..first + g.sources.len()];
+                sys.components[ci].instance.set_f64(&g.vrs, run)?;
+                continue;
+            }
             if g.ty == VarType::Float64 {
                 fbuf.clear();
-                fbuf.extend(g.sources.iter().map(|&s| values[s].as_f64()));
+                fbuf.extend(g.sources.iter().map(|&s| values.floats[s]));
                 sys.components[ci].instance.set_f64(&g.vrs, fbuf)?;
                 continue;
             }
             buf.clear();
-            buf.extend(g.sources.iter().map(|&s| values[s].clone()));
+            buf.extend(g.sources.iter().map(|&s| values.others[s].clone()));
             sys.components[ci].instance.set(g.ty, &g.vrs, buf)?;
         }
         Ok(())
@@ -498,7 +609,7 @@ impl<'s> Coupler<'s> {
             self.get_outputs(ci)?;
         }
         for (k, &(s, _)) in self.coupled.iter().enumerate() {
-            self.running_max[k] = self.values[s].as_f64().abs();
+            self.running_max[k] = self.values.as_f64(s).abs();
         }
         Ok(())
     }
@@ -549,32 +660,36 @@ impl<'s> Coupler<'s> {
         }
         Ok(())
     }
-    fn restore(&mut self, values: &[Value]) -> Result<()> {
+    fn restore(&mut self, values: &SlotValues) -> Result<()> {
         for c in &mut self.sys.components {
             c.instance.restore_state(0)?;
         }
-        self.values.clone_from_slice(values);
+        self.values.copy_from(values);
         Ok(())
     }
 
     /// The recorded values now (reads the recorded-only ones from the components first).
-    fn recorded(&mut self) -> Result<Vec<Value>> {
+    fn recorded(&mut self) -> Result<&[Value]> {
         self.get_recorded()?;
-        Ok(self
-            .record_slots
-            .iter()
-            .map(|&s| self.values[s].clone())
-            .collect())
+        let Coupler {
+            row,
+            values,
+            record_slots,
+            ..
+        } = self;
+        row.clear();
+        row.extend(record_slots.iter().map(|&s| values.value(s)));
+        Ok(row)
     }
 
     /// Normalised coupling error of the last step (<= 1 is acceptable) and whether the
     /// step crossed an event (contact on/off or a sign change of an event signal).
-    fn assess(&mut self, before: &[Value], rtol: f64, contact_events: bool) -> (f64, bool) {
+    fn assess(&mut self, before: &SlotValues, rtol: f64, contact_events: bool) -> (f64, bool) {
         let mut err: f64 = 0.0;
         let mut event = false;
         for (k, &(s, nominal)) in self.coupled.iter().enumerate() {
-            let a = before[s].as_f64();
-            let b = self.values[s].as_f64();
+            let a = before.as_f64(s);
+            let b = self.values.as_f64(s);
             if !a.is_finite() || !b.is_finite() {
                 err = f64::INFINITY;
                 continue;
@@ -592,8 +707,8 @@ impl<'s> Coupler<'s> {
             }
         }
         for &s in &self.event_slots {
-            let a = before[s].as_f64();
-            let b = self.values[s].as_f64();
+            let a = before.as_f64(s);
+            let b = self.values.as_f64(s);
             if (a < 0.0 && b >= 0.0) || (a > 0.0 && b <= 0.0) {
                 event = true;
             }
@@ -603,7 +718,7 @@ impl<'s> Coupler<'s> {
 
     fn accept(&mut self) {
         for (k, &(s, _)) in self.coupled.iter().enumerate() {
-            let v = self.values[s].as_f64().abs();
+            let v = self.values.as_f64(s).abs();
             if v.is_finite() && v > self.running_max[k] {
                 self.running_max[k] = v;
             }
@@ -658,7 +773,7 @@ pub fn run(
     let mut coupler = Coupler::new(sys, record, opts)?;
     sink.header(record)?;
     coupler.initialize(t0, t1)?;
-    sink.row(t0, &coupler.recorded()?)?;
+    sink.row(t0, coupler.recorded()?)?;
     let pb = progress_bar(opts);
     let mut stats = Stats {
         rollback_available: rollback,
@@ -792,7 +907,7 @@ fn run_fixed(
     // Before the first discard the states are saved every k_cp steps (at step `cp`, with the
     // master's values then); from it on, at every step.
     let mut every_step = k_cp == 1;
-    let mut cp: Option<(u64, Vec<Value>)> = None;
+    let mut cp: Option<(u64, SlotValues)> = None;
     let mut t = t0;
     for n in 1..=n_steps {
         let next = grid(n);
@@ -842,7 +957,7 @@ fn run_fixed(
         }
         t = next;
         if n % every == 0 || n == n_steps {
-            sink.row(t, &coupler.recorded()?)?;
+            sink.row(t, coupler.recorded()?)?;
         }
         if n % PROGRESS_EVERY_FIXED == 0 {
             pb.set_position(((t - t0) / span * PROGRESS_TICKS as f64) as u64);
@@ -877,6 +992,8 @@ fn run_adaptive(
     let mut next_out = opts.output_interval.map(|d| t0 + d);
     let mut out_count: u64 = 1;
     let mut since_pb = 0u32;
+    // The values at the start of the step, for the error estimate and a rollback.
+    let mut before = coupler.values.clone();
     while t < t1 - eps {
         // Land exactly on the stop time and on output points; a rest before the stop time
         // shorter than half the smallest step joins this step rather than becoming one.
@@ -890,7 +1007,7 @@ fn run_adaptive(
             target = t1;
         }
         let hh = target - t;
-        let before = coupler.values.clone();
+        before.copy_from(&coupler.values);
         if rollback {
             coupler.save()?;
         }
@@ -963,17 +1080,17 @@ fn run_adaptive(
         }
         match next_out {
             Some(o) if (t - o).abs() <= eps => {
-                sink.row(t, &coupler.recorded()?)?;
+                sink.row(t, coupler.recorded()?)?;
                 out_count += 1;
                 let d = opts.output_interval.unwrap_or(hmax);
                 next_out = Some(t0 + out_count as f64 * d);
             }
             Some(_) => {
                 if t >= t1 - eps {
-                    sink.row(t, &coupler.recorded()?)?;
+                    sink.row(t, coupler.recorded()?)?;
                 }
             }
-            None => sink.row(t, &coupler.recorded()?)?,
+            None => sink.row(t, coupler.recorded()?)?,
         }
         since_pb += 1;
         if since_pb >= PROGRESS_EVERY_ADAPTIVE {
@@ -984,4 +1101,51 @@ fn run_adaptive(
     }
     stats.end_time = t;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The renumbering is a permutation that puts every Float64 slot first, each
+    /// (component, every step or not) Get of them a run in the original order, then the
+    /// other types in the original order; the values read back by slot as they were stored.
+    #[test]
+    fn float_slots_come_first_in_runs_of_their_gets() {
+        use VarType::{Boolean, Float64, Int32};
+        // (component, vr, type), every step?: interleaved components and types
+        let slots: [(SlotKey, bool); 8] = [
+            ((1, 10, Float64), true),
+            ((0, 20, Float64), true),
+            ((1, 11, Int32), true),
+            ((0, 21, Float64), false),
+            ((1, 12, Float64), true),
+            ((0, 22, Float64), true),
+            ((0, 23, Boolean), false),
+            ((1, 13, Float64), false),
+        ];
+        let keys: Vec<SlotKey> = slots.iter().map(|s| s.0).collect();
+        let every_step: Vec<bool> = slots.iter().map(|s| s.1).collect();
+        let (order, n_float) = slot_order(&keys, &every_step, 2);
+        assert_eq!(order, [1, 5, 3, 0, 4, 7, 2, 6]);
+        assert_eq!(n_float, 6);
+        let mut sorted = order.clone();
+        sorted.sort_unstable();
+        assert_eq!(sorted, (0..keys.len()).collect::<Vec<_>>());
+
+        let values = SlotValues {
+            floats: (0..n_float).map(|k| k as f64 + 0.5).collect(),
+            others: vec![Value::Int(7), Value::Bool(true)],
+        };
+        assert_eq!(values.value(2), Value::Float(2.5));
+        assert_eq!(values.as_f64(5), 5.5);
+        assert_eq!(values.value(6), Value::Int(7));
+        assert_eq!(values.as_f64(7), 1.0);
+        let mut copy = SlotValues {
+            floats: vec![0.0; n_float],
+            others: vec![Value::Int(0), Value::Bool(false)],
+        };
+        copy.copy_from(&values);
+        assert!(copy == values);
+    }
 }
