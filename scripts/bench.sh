@@ -693,6 +693,7 @@ if os.path.exists(f"{R}/route_true_gs_1e-6.json"):
               f"{DROP_STOP/full[0]:.3g} ({DROP_STOP/full[2]:.3g} – {DROP_STOP/full[1]:.3g}) | {step_rtf:.3g} |")
     if os.path.exists(f"{R}/route_true_ijrm_1e-5_one_unpacked.json") and os.path.exists(f"{R}/route_true_ijrm_1e-5_one.json"):
         kept, fresh = hf("route_true_ijrm_1e-5_one"), hf("route_true_ijrm_1e-5_one_unpacked")
+        P("")
         P(f"The start-ups read each FMU's unpacked tree kept from an earlier run (`src/fmu/unpack_cache.rs`;")
         P(f"hyperfine's warm-up run makes it); unpacking every archive afresh (`AAB_FMU_CACHE=off`) takes the")
         P(f"paper-PID case's one-step run from {s_(kept[1])} to {s_(fresh[1])} (fastest runs; medians {s_(kept[0])} and {s_(fresh[0])}).")
