@@ -58,12 +58,16 @@ impl<M> GetPlans<M> {
         if vrs.is_empty() || self.plans.iter().any(|p| p.vrs == vrs) {
             return;
         }
-        let all_table = vrs
+        let getters: Option<Vec<fn(&M) -> f64>> = vrs
             .iter()
-            .all(|&vr| matches!(find(table, vr).map(|v| &v.kind), Some(Kind::Float64 { .. })));
-        if !all_table {
+            .map(|&vr| match find(table, vr).map(|v| &v.kind) {
+                Some(Kind::Float64 { get, .. }) => Some(*get),
+                _ => None,
+            })
+            .collect();
+        let Some(getters) = getters else {
             return;
-        }
+        };
         let plan = if self.plans.len() < PLANS {
             self.plans.push(Plan {
                 vrs: Vec::new(),
@@ -77,14 +81,7 @@ impl<M> GetPlans<M> {
         };
         plan.vrs.clear();
         plan.vrs.extend_from_slice(vrs);
-        plan.getters.clear();
-        plan.getters.extend(
-            vrs.iter()
-                .filter_map(|&vr| match find(table, vr).map(|v| &v.kind) {
-                    Some(Kind::Float64 { get, .. }) => Some(*get),
-                    _ => None,
-                }),
-        );
+        plan.getters = getters;
     }
 }
 
