@@ -16,9 +16,12 @@ use crate::variables::{find, Kind, Variable};
 /// importer that reads a few more; past it the oldest plan is replaced.
 pub(crate) const PLANS: usize = 4;
 
+/// A Float64 variable's getter.
+type Getter<M> = fn(&M) -> f64;
+
 struct Plan<M> {
     vrs: Vec<u32>,
-    getters: Vec<fn(&M) -> f64>,
+    getters: Vec<Getter<M>>,
 }
 
 pub(crate) struct GetPlans<M> {
@@ -58,7 +61,7 @@ impl<M> GetPlans<M> {
         if vrs.is_empty() || self.plans.iter().any(|p| p.vrs == vrs) {
             return;
         }
-        let getters: Option<Vec<fn(&M) -> f64>> = vrs
+        let getters: Option<Vec<Getter<M>>> = vrs
             .iter()
             .map(|&vr| match find(table, vr).map(|v| &v.kind) {
                 Some(Kind::Float64 { get, .. }) => Some(*get),
