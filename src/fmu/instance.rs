@@ -118,6 +118,22 @@ impl Unpacked {
         })
     }
 
+    /// The same FMU in a private temporary directory where its tree is a kept one (the
+    /// description already read is kept too); anything else as it is.
+    pub fn into_private(self) -> Result<Self> {
+        if !self.kept {
+            return Ok(self);
+        }
+        let tmp = TempDir::new("aab-fmu")?;
+        unzip_into(&self.source, tmp.path())?;
+        Ok(Unpacked {
+            root: tmp.path().to_path_buf(),
+            kept: false,
+            _tmp: Some(tmp),
+            ..self
+        })
+    }
+
     /// `binaries/<platform>/<modelIdentifier>.so`, relative to the FMU root, with the
     /// platform directory of the FMU's FMI version.
     pub fn binary_relative(&self) -> String {
@@ -195,14 +211,15 @@ impl Fmu {
         // A kept tree is one file for every load of the same content, and the loader hands
         // out one library per file: an FMU that may be instantiated only once per process
         // gets a private copy even on its first load.
-        if unpacked.kept
-            && unpacked
-                .md
-                .co_simulation
-                .can_be_instantiated_only_once_per_process
-        {
-            return Self::load_private(path);
-        }
+        let once = unpacked
+            .md
+            .co_simulation
+            .can_be_instantiated_only_once_per_process;
+        let unpacked = if once {
+            unpacked.into_private()?
+        } else {
+            unpacked
+        };
         Self::load_unpacked(path, unpacked)
     }
 
@@ -705,5 +722,60 @@ impl Drop for Instance {
         // SAFETY: a live instance, freed once; the log context and the FMI 2.0 callbacks are
         // dropped after this.
         abi!(self.fmu, a => unsafe { a.free_instance(ptr) });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write;
+
+    /// An FMU read from a kept tree moves to a private copy of its own with the description
+    /// already read (what a once-per-process FMU's load does); the kept tree stays as it was.
+    #[test]
+    fn a_kept_tree_moves_to_a_private_copy() {
+        let d = std::env::temp_dir().join(format!("aab-into-private-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        let archive = d.join("m.fmu");
+        let md = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="{t}">
+  <CoSimulation modelIdentifier="M" canBeInstantiatedOnlyOncePerProcess="true"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+  </ModelVariables>
+  <ModelStructure/>
+</fmiModelDescription>"#;
+        let mut z = zip::ZipWriter::new(std::fs::File::create(&archive).unwrap());
+        for (name, data) in [
+            ("modelDescription.xml", md.as_bytes()),
+            ("binaries/x/M.so", b"lib"),
+        ] {
+            z.start_file(name, zip::write::SimpleFileOptions::default())
+                .unwrap();
+            z.write_all(data).unwrap();
+        }
+        z.finish().unwrap();
+        let cache = UnpackCache::at(d.join("cache")).unwrap();
+        let kept = Unpacked::open_with(&archive, Some(cache)).unwrap();
+        assert!(kept.kept);
+        let kept_root = kept.root.clone();
+        assert!(
+            kept.md
+                .co_simulation
+                .can_be_instantiated_only_once_per_process
+        );
+        let private = kept.into_private().unwrap();
+        assert!(!private.kept);
+        assert_ne!(private.root, kept_root);
+        assert_eq!(
+            std::fs::read(private.root.join("binaries/x/M.so")).unwrap(),
+            b"lib"
+        );
+        assert!(kept_root.join("binaries/x/M.so").is_file());
+        let root = private.root.clone();
+        drop(private);
+        assert!(!root.exists(), "the private copy goes with its FMU");
+        std::fs::remove_dir_all(&d).unwrap();
     }
 }
