@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RotorAMB" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{4b865226-3ecf-cd83-793d-dade3337ead7}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RotorAMB" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{b3999d66-ad57-24fd-6163-1a32dcc83a31}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RotorAMB" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
   <CoSimulation modelIdentifier="RotorAMB" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" providesIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -144,7 +144,7 @@
     <Float64 name="rotor.dampingRatio" valueReference="66" description="ζ: modal damping ratio of the flexible shaft modes (stationary damping C_r of eq. (1))  [1]. Choice: 0.002, typical of a solid steel shaft with shrink-fitted parts." causality="parameter" variability="fixed" unit="1" min="0" max="0.5" start="0.002"/>
     <Float64 name="gravity" valueReference="67" description="g: gravity along -y [m/s²]." causality="parameter" variability="fixed" unit="m/s2" min="0" max="100" start="9.80665"/>
     <Float64 name="solver.maxStep" valueReference="68" description="Largest internal substep out of contact [s] (the linear part is integrated exactly, so  this only bounds how late a contact onset is detected and the explicit AMB saturation)." causality="parameter" variability="fixed" unit="s" min="1e-7" max="0.0001" start="1e-5"/>
-    <Float64 name="solver.contactStep" valueReference="69" description="Largest internal substep in contact [s] (implicit first-order-hold contact solve)." causality="parameter" variability="fixed" unit="s" min="1e-8" max="1e-5" start="1e-6"/>
+    <Float64 name="solver.contactStep" valueReference="69" description="Largest internal substep in contact [s] (implicit first-order-hold contact solve).  0 (the default): chosen per step, as long as the communication step (at most 10 µs)  when both bearings predict that step (the interface-Jacobian coupling,  docs/coupling.md), else 1 µs; a positive value overrides both." causality="parameter" variability="fixed" unit="s" min="0" max="1e-5" start="0"/>
     <Float64 name="auxBearingA.meanContactForce.x" valueReference="70" description="Force the rotor exerts on auxiliary bearing A along x, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous" unit="N"/>
     <Float64 name="auxBearingA.meanContactForce.y" valueReference="71" description="Force the rotor exerts on auxiliary bearing A along y, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous" unit="N"/>
     <Float64 name="auxBearingB.meanContactForce.x" valueReference="72" description="Force the rotor exerts on auxiliary bearing B along x, mean over the last communication step (impulse / step): the input a bearing holds over the next step" causality="output" variability="continuous" unit="N"/>
@@ -167,6 +167,8 @@
     <Float64 name="auxBearingB.stepPrediction.velocity.y" valueReference="89" description="Velocity at the end of the step with no contact force (auxiliary bearing B), y" causality="input" variability="continuous" unit="m/s" start="0"/>
     <Float64 name="auxBearingB.stepPrediction.compliance.y" valueReference="90" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing B), y" causality="input" variability="continuous" unit="m/N" start="0"/>
     <Float64 name="auxBearingB.stepPrediction.velocityCompliance.y" valueReference="91" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing B), y" causality="input" variability="continuous" unit="s/kg" start="0"/>
+    <Float64 name="auxBearingA.peakContactForce" valueReference="92" description="Largest magnitude of the force the rotor exerts on auxiliary bearing A within the last communication step, over its internal substeps (an impact shorter than the step is not missed)" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="auxBearingB.peakContactForce" valueReference="93" description="Largest magnitude of the force the rotor exerts on auxiliary bearing B within the last communication step, over its internal substeps (an impact shorter than the step is not missed)" causality="output" variability="continuous" unit="N"/>
     <Float64 name="modal.x.coordinate[1]" valueReference="100" description="Modal coordinate of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
     <Float64 name="modal.x.coordinate[2]" valueReference="101" description="Modal coordinate of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
     <Float64 name="modal.x.coordinate[3]" valueReference="102" description="Modal coordinate of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
@@ -308,6 +310,8 @@
     <Output valueReference="71" dependencies=""/>
     <Output valueReference="72" dependencies=""/>
     <Output valueReference="73" dependencies=""/>
+    <Output valueReference="92" dependencies=""/>
+    <Output valueReference="93" dependencies=""/>
     <ContinuousStateDerivative valueReference="2000"/>
     <ContinuousStateDerivative valueReference="2001"/>
     <ContinuousStateDerivative valueReference="2002"/>
@@ -395,6 +399,8 @@
     <InitialUnknown valueReference="71"/>
     <InitialUnknown valueReference="72"/>
     <InitialUnknown valueReference="73"/>
+    <InitialUnknown valueReference="92"/>
+    <InitialUnknown valueReference="93"/>
     <InitialUnknown valueReference="100"/>
     <InitialUnknown valueReference="101"/>
     <InitialUnknown valueReference="102"/>

@@ -75,6 +75,13 @@ const NEWTON_ACCEPT: f64 = 1e-6;
 /// Spin angle [rad] beyond which it is wrapped into [0, 2π): ulp(1e6) = 1.2e-10 rad keeps the
 /// unbalance phase exact to far below the FOH error of the unbalance force.
 const SPIN_ANGLE_WRAP: f64 = 1e6;
+/// Contact substep bound [s] against a bearing that predicts nothing (extrapolated with its
+/// velocity, rigid within the step): 1 µs holds the drop's peak to 0.6 % (docs/benchmarks.md).
+pub const CONTACT_STEP_RIGID: f64 = 1.0e-6;
+/// Longest contact substep [s]: the upper bound of `solver.contactStep`, and of the automatic
+/// one of the interface-Jacobian coupling (beyond it the Newton start by extrapolation and the
+/// FOH error of the Hertz force grow with the square of the substep; docs/rotor.md §5).
+pub const CONTACT_STEP_MAX: f64 = 1.0e-5;
 /// Discretisation ladders kept per instance (oldest evicted; a ladder costs ~1 ms to build).
 const MAX_LADDERS: usize = 4;
 
@@ -131,6 +138,22 @@ impl AuxBearingState {
     }
 }
 
+impl StepPrediction {
+    /// Whether this prediction is for the step `h`. The bearing's horizon is the master's step
+    /// as the bearing saw it; both come from the same time grid, so they agree to its
+    /// round-off.
+    pub fn is_for(&self, h: f64) -> bool {
+        self.horizon > 0.0 && (self.horizon - h).abs() <= COUNT_TOL * h
+    }
+}
+
+impl Dynamic {
+    /// Magnitude of the contact force at A, B [N].
+    pub(crate) fn force_magnitudes(&self) -> [f64; 2] {
+        [self.fc[0].hypot(self.fc[1]), self.fc[2].hypot(self.fc[3])]
+    }
+}
+
 /// A bearing's motion at one instant of a step, as the contact solve sees it.
 #[derive(Clone, Copy, Debug, Default)]
 struct BearingAt {
@@ -180,6 +203,11 @@ pub struct RotorOutput {
     /// Largest normal contact force at A/B over the internal substeps of the last step [N]
     /// (impacts are much shorter than a large communication step).
     pub peak_normal_force: [f64; 2],
+    /// Largest magnitude of the contact force (normal and friction) on auxiliary bearing A/B
+    /// within the last communication step [N]. Between substep ends the force is linear in
+    /// time (first-order hold) and its magnitude convex, so the largest at a substep end is the
+    /// largest within the step: a peak that does not depend on the master's output interval.
+    pub peak_contact_force: [f64; 2],
     /// Force the rotor exerts ON auxiliary bearing A/B, mean over the last communication step
     /// (its impulse divided by the step) [N]: held over the next step by a bearing, it passes the
     /// impulse the rotor delivered, where the end value [`RotorOutput::contact_force`] held
@@ -222,6 +250,8 @@ pub(crate) struct Dynamic {
     pub(crate) amb_on: bool,
     /// Peak normal force at A, B during the last step [N].
     pub(crate) peak: [f64; 2],
+    /// Peak magnitude of the contact force at A, B during the last step [N].
+    pub(crate) peak_force: [f64; 2],
     /// Contact force on the rotor [A x, A y, B x, B y], mean over the last step [N] (during a
     /// step: the impulse so far [N s]).
     pub(crate) mean_fc: [f64; 4],
@@ -264,6 +294,8 @@ struct Scratch {
     h2: DVector<f64>,
     /// The communication step being taken [s] (the horizon a bearing prediction must have).
     h: f64,
+    /// The contact substep bound of the step being taken [s] ([`RotorAmb::contact_step`]).
+    contact_step: f64,
     /// The last substeps given to `canonical_step` and its answers (a pure function of the
     /// bits, a logarithm and a power each: a step asks it a few times for the same two).
     canon: [(u64, f64); 2],
@@ -462,6 +494,7 @@ impl RotorAmb {
             h1: DVector::zeros(n),
             h2: DVector::zeros(n),
             h: 0.0,
+            contact_step: CONTACT_STEP_RIGID,
             // The bits of a NaN, which no substep has.
             canon: [(f64::NAN.to_bits(), f64::NAN); 2],
             bearing_end: (f64::NAN.to_bits(), [BearingAt::default(); 2]),
@@ -483,6 +516,7 @@ impl RotorAmb {
                 tangential: [0.0; 2],
                 amb_on,
                 peak: [0.0; 2],
+                peak_force: [0.0; 2],
                 mean_fc: [0.0; 4],
                 time: 0.0,
             },
@@ -545,9 +579,10 @@ impl RotorAmb {
                 return bad(format!("{what} {x} is not finite"));
             }
         }
-        let non_negative: [(&str, &[f64]); 4] = [
+        let non_negative: [(&str, &[f64]); 5] = [
             ("normal force", &st.normal),
             ("peak normal force", &st.peak),
+            ("peak contact force", &st.peak_force),
             ("last substep", &[st.dt_prev]),
             ("last base substep", &[st.last_dt0]),
         ];
@@ -637,6 +672,7 @@ impl RotorAmb {
             o.eccentricity[b] = self.state.delta[b] + m.law.clearance;
             o.friction_force[b] = self.state.tangential[b];
             o.peak_normal_force[b] = self.state.peak[b];
+            o.peak_contact_force[b] = self.state.peak_force[b];
             o.mean_contact_force[b] = [-self.state.mean_fc[2 * b], -self.state.mean_fc[2 * b + 1]];
             o.drag_torque[b] = self.state.torque[b];
             if self.state.amb_on {
@@ -685,6 +721,8 @@ impl RotorAmb {
         let backup = self.state.clone(); // no allocation: its state vector is empty
         self.state.s = s_keep;
         self.state.peak = self.state.normal;
+        self.state.peak_force = self.state.force_magnitudes();
+        self.scratch.contact_step = self.contact_step(input, h);
         self.state.mean_fc = [0.0; 4];
         self.scratch.s.as_mut_slice().copy_from_slice(&self.state.s);
         self.scratch.h = h;
@@ -864,9 +902,7 @@ impl RotorAmb {
         let kmax = LADDER_LEVELS;
         let ticks: u64 = 1 << kmax;
         let mut kc = 0;
-        while kc < kmax
-            && dt0 / (1u64 << kc) as f64 > self.params.solver_contact_step * (1.0 + 1e-12)
-        {
+        while kc < kmax && dt0 / (1u64 << kc) as f64 > self.scratch.contact_step * (1.0 + 1e-12) {
             kc += 1;
         }
         let tf = self.params.amb_failure_time;
@@ -923,6 +959,22 @@ impl RotorAmb {
         Ok(())
     }
 
+    /// The bound on the substeps in contact over the step `h` [s]: `solver.contactStep` where
+    /// it is set (positive); else, when both bearings predict this step (the interface-Jacobian
+    /// coupling), the step itself up to [`CONTACT_STEP_MAX`], since the contact solve then
+    /// follows the bearing's own exact motion over the step and a shorter substep buys no
+    /// accuracy the coupling keeps (docs/coupling.md); else [`CONTACT_STEP_RIGID`].
+    fn contact_step(&self, input: &RotorInput, h: f64) -> f64 {
+        let set = self.params.solver_contact_step;
+        if set > 0.0 {
+            set
+        } else if input.aux.iter().all(|a| a.prediction.is_for(h)) {
+            h.min(CONTACT_STEP_MAX)
+        } else {
+            CONTACT_STEP_RIGID
+        }
+    }
+
     fn in_contact(&self) -> bool {
         self.state.fc.iter().any(|&f| f != 0.0)
     }
@@ -937,9 +989,7 @@ impl RotorAmb {
         for b in 0..2 {
             let a = &input.aux[b];
             let p = &a.prediction;
-            // The bearing's horizon is the master's step as the bearing saw it; both come from
-            // the same time grid, so they agree to its round-off.
-            if p.horizon > 0.0 && (p.horizon - h).abs() <= COUNT_TOL * h {
+            if p.is_for(h) {
                 let th = ((t - tc) / h).clamp(0.0, 1.0);
                 let (t2, t3) = (th * th, th * th * th);
                 let (h00, h10, h01, h11) = (
@@ -1297,6 +1347,10 @@ impl RotorAmb {
             self.state.tangential[b] = evals[b].tangential;
             self.state.peak[b] = self.state.peak[b].max(evals[b].normal);
         }
+        let mag = self.state.force_magnitudes();
+        for b in 0..2 {
+            self.state.peak_force[b] = self.state.peak_force[b].max(mag[b]);
+        }
         Ok(())
     }
 }
@@ -1368,6 +1422,52 @@ fn initial_state(model: &Model, p: &RotorParams) -> Result<DVector<f64>, RotorEr
         return Err(RotorError::NonFinite { what: "state" });
     }
     Ok(s)
+}
+
+#[cfg(test)]
+mod contact_step_tests {
+    use super::*;
+
+    fn predicting(h: [f64; 2]) -> RotorInput {
+        let mut input = RotorInput::default();
+        for (a, h) in input.aux.iter_mut().zip(h) {
+            a.prediction.horizon = h;
+        }
+        input
+    }
+
+    /// The contact substep follows the coupling: the step itself (up to the bound) when both
+    /// bearings predict it, 1 µs against a bearing that does not, and `solver.contactStep`
+    /// whenever it is set.
+    #[test]
+    fn the_contact_step_follows_the_prediction_unless_set() {
+        let auto = RotorAmb::new(&RotorParams::default()).unwrap();
+        let h = 5e-6;
+        assert_eq!(auto.contact_step(&predicting([h, h]), h), h);
+        assert_eq!(
+            auto.contact_step(&predicting([4e-5, 4e-5]), 4e-5),
+            CONTACT_STEP_MAX
+        );
+        // A master's round-off in the step still matches the horizon.
+        assert_eq!(
+            auto.contact_step(&predicting([h, h]), h * (1.0 + 1e-14)),
+            h * (1.0 + 1e-14)
+        );
+        for other in [[h, 0.0], [0.0, 0.0], [2.0 * h, 2.0 * h]] {
+            assert_eq!(
+                auto.contact_step(&predicting(other), h),
+                CONTACT_STEP_RIGID,
+                "{other:?}"
+            );
+        }
+        let set = RotorAmb::new(&RotorParams {
+            solver_contact_step: 2.5e-7,
+            ..Default::default()
+        })
+        .unwrap();
+        assert_eq!(set.contact_step(&predicting([h, h]), h), 2.5e-7);
+        assert_eq!(set.contact_step(&predicting([0.0, 0.0]), h), 2.5e-7);
+    }
 }
 
 #[cfg(test)]

@@ -119,6 +119,7 @@ impl RotorAmb {
             self.state.tangential[b] = e.tangential;
             self.state.torque[b] = e.torque;
         }
+        self.state.peak_force = self.state.force_magnitudes();
     }
 
     /// The contact at A and B for the current state and the bearings as set in `input`.

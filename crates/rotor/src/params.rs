@@ -160,7 +160,10 @@ rotor_params! {
     /// this only bounds how late a contact onset is detected and the explicit AMB saturation).
     solver_max_step: "solver.maxStep", "s", 10.0e-6, [1.0e-7, 1.0e-4];
     /// Largest internal substep in contact [s] (implicit first-order-hold contact solve).
-    solver_contact_step: "solver.contactStep", "s", 1.0e-6, [1.0e-8, 1.0e-5];
+    /// 0 (the default): chosen per step, as long as the communication step (at most 10 µs)
+    /// when both bearings predict that step (the interface-Jacobian coupling,
+    /// docs/coupling.md), else 1 µs; a positive value overrides both.
+    solver_contact_step: "solver.contactStep", "s", 0.0, [0.0, 1.0e-5];
 }
 
 impl RotorParams {

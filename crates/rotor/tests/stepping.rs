@@ -558,3 +558,42 @@ fn a_masters_round_off_in_the_step_takes_the_regular_substeps() {
         "{d:e}"
     );
 }
+
+/// The in-step peak of the contact force: a 40 µs step covers the same four 10 µs base
+/// substeps as four 10 µs steps (fixed bearings, inputs zero, so nothing else differs), so
+/// through the landing its peak is exactly the largest of the four steps' peaks, and at least
+/// the force's magnitude at the end of each of them: an impact shorter than the step is seen.
+#[test]
+fn a_long_steps_peak_is_the_largest_of_its_pieces() {
+    let p = RotorParams {
+        amb_failure_time: 1e-3,
+        ..Default::default()
+    };
+    let inp = RotorInput::default();
+    let mut long = RotorAmb::new(&p).unwrap();
+    let mut short = RotorAmb::new(&p).unwrap();
+    let (hl, k) = (40e-6, 4);
+    let hs = hl / k as f64;
+    let mut hit = 0.0_f64;
+    for i in 0..(0.013 / hl) as usize {
+        let t = i as f64 * hl;
+        long.step(&inp, t, hl).unwrap();
+        let mut largest = [0.0_f64; 2];
+        for j in 0..k {
+            short.step(&inp, t + j as f64 * hs, hs).unwrap();
+            let o = short.output();
+            for b in 0..2 {
+                let end = o.contact_force[b][0].hypot(o.contact_force[b][1]);
+                assert!(o.peak_contact_force[b] >= end, "peak below the end value");
+                largest[b] = largest[b].max(o.peak_contact_force[b]);
+            }
+        }
+        let o = long.output();
+        for b in 0..2 {
+            assert_eq!(o.peak_contact_force[b], largest[b], "t = {t}, bearing {b}");
+            hit = hit.max(largest[b]);
+        }
+    }
+    // The 0.5 mm drop lands with more than 1 kN (drop_converges_for_all_communication_steps).
+    assert!(hit > 1000.0, "no landing in the window: {hit} N");
+}

@@ -487,7 +487,6 @@ fn table() -> Vec<Variable<Rotor>> {
         "N",
         mean_contact_force
     );
-
     // Inputs: the bearings' step predictions (their `stepPrediction.*` outputs), used in the
     // contact solve when their horizon is the communication step.
     macro_rules! prediction_inputs {
@@ -526,6 +525,16 @@ fn table() -> Vec<Variable<Rotor>> {
     }
     prediction_inputs!(74, 0);
     prediction_inputs!(83, 1);
+
+    side_out!(
+        92,
+        "auxBearing{}.peakContactForce",
+        "Largest magnitude of the force the rotor exerts on auxiliary bearing {} within the last \
+         communication step, over its internal substeps (an impact shorter than the step is \
+         not missed)",
+        "N",
+        peak_contact_force
+    );
     t
 }
 
