@@ -24,6 +24,9 @@ GRID_KINDS = ("grid", "linspace", "logspace")
 RANDOM_KINDS = ("uniform", "loguniform", "choice", "integers")
 SPEC_KEYS = set(GRID_KINDS) | set(RANDOM_KINDS) | {"targets"}
 WIRINGS = ("rotor-drop", "rotor-only", "custom")
+# How rotor-drop connects rotor and bearings; the first is the default (`aab demo --coupling`).
+COUPLINGS = ("interface-jacobian", "contract")
+PREDICTIONS = ("displacement", "velocity", "compliance", "velocityCompliance")
 DEFAULT_METRICS = ["peak_contact_force_N", "contact_time_fraction", "peak_bearing_displacement_m",
                    "sustained_rub", "backward_whirl"]
 KEY_VERSION = 1
@@ -117,12 +120,22 @@ class Study:
         return n * self.samples
 
 
-def rotor_drop_connections(bearings=("A", "B")) -> list[tuple[str, str]]:
-    """The contract's wiring of RotorAMB `rotor` and ActiveAuxiliaryBearing `A`, `B` (as src/demo.rs)."""
+def rotor_drop_connections(bearings=("A", "B"), coupling="interface-jacobian") -> list[tuple[str, str]]:
+    """RotorAMB `rotor` and ActiveAuxiliaryBearing `A`, `B` wired as `aab demo` wires them: the
+    contract's connections, and for the interface-Jacobian coupling (docs/coupling.md) the
+    bearings' step predictions into the rotor and the rotor's mean contact force over the step
+    (instead of its end value) into the bearings."""
+    ij = coupling == "interface-jacobian"
     c = []
     for b in bearings:
+        if ij:
+            c.append((f"{b}.stepPrediction.horizon", f"rotor.auxBearing{b}.stepPrediction.horizon"))
         for ax in ("x", "y"):
-            c.append((f"rotor.auxBearing{b}.contactForce.{ax}", f"{b}.contactForce.{ax}"))
+            force = "meanContactForce" if ij else "contactForce"
+            c.append((f"rotor.auxBearing{b}.{force}.{ax}", f"{b}.contactForce.{ax}"))
+            if ij:
+                for q in PREDICTIONS:
+                    c.append((f"{b}.stepPrediction.{q}.{ax}", f"rotor.auxBearing{b}.stepPrediction.{q}.{ax}"))
             c.append((f"{b}.displacement.{ax}", f"rotor.auxBearing{b}.displacement.{ax}"))
             c.append((f"{b}.velocity.{ax}", f"rotor.auxBearing{b}.velocity.{ax}"))
     return c
@@ -469,12 +482,18 @@ def load_study(path, fmu_dir=None) -> Study:
         ck.err("system: expected a table")
         sysd = {}
     for k in sysd:
-        if k not in ("wiring", "fmu_dir", "fmus", "connections"):
-            ck.unknown("system", k, "wiring, fmu_dir, fmus, connections")
+        if k not in ("wiring", "coupling", "fmu_dir", "fmus", "connections"):
+            ck.unknown("system", k, "wiring, coupling, fmu_dir, fmus, connections")
     wiring = sysd.get("wiring", "custom" if "connections" in sysd else "rotor-drop")
     if wiring not in WIRINGS:
         ck.err(f"system.wiring: `{wiring}` is not one of {', '.join(WIRINGS)}")
         wiring = "custom"
+    coupling = sysd.get("coupling", COUPLINGS[0])
+    if coupling not in COUPLINGS:
+        ck.err(f"system.coupling: `{coupling}` is not one of {', '.join(COUPLINGS)}")
+        coupling = COUPLINGS[0]
+    elif "coupling" in sysd and wiring != "rotor-drop":
+        ck.err("system.coupling: only the rotor-drop wiring has a coupling to choose")
     # Where the FMUs of the wiring are: --fmu-dir or $AAB_FMU_DIR (relative to the working
     # directory), else system.fmu_dir (relative to the study file), else target/fmu of this checkout.
     override = fmu_dir or os.environ.get("AAB_FMU_DIR")
@@ -517,7 +536,7 @@ def load_study(path, fmu_dir=None) -> Study:
         shas[cname] = sha256_file(q)
     connections: list[tuple[str, str]] = []
     if wiring == "rotor-drop":
-        connections = rotor_drop_connections()
+        connections = rotor_drop_connections(coupling=coupling)
     extra = sysd.get("connections", [])
     if not isinstance(extra, list):
         ck.err("system.connections: expected an array of \"FROM=TO\"")
@@ -557,6 +576,12 @@ def load_study(path, fmu_dir=None) -> Study:
     if algorithm not in ALGORITHMS:
         ck.err(f"simulation.algorithm: `{algorithm}` is not one of {', '.join(ALGORITHMS)}")
     tolerance = ck.num("simulation.tolerance", sim.get("tolerance"), positive=True, allow_none=True)
+    if wiring == "rotor-drop" and coupling == "interface-jacobian" and algorithm != "gauss-seidel":
+        # The bearing predicts for the last step when it repeated, and the rotor must step
+        # before the bearings within a step (docs/coupling.md).
+        ck.err(f"simulation.algorithm: `{algorithm}` with the rotor-drop wiring needs "
+               "system.coupling = \"contract\" (the interface-Jacobian coupling, the default, "
+               "runs Gauss-Seidel at a fixed step)")
     output_interval = ck.num("simulation.output_interval", sim.get("output_interval"), positive=True, allow_none=True)
     timeout = ck.num("simulation.timeout", sim.get("timeout", 3600.0), positive=True)
     if start_time is not None and stop_time is not None and stop_time <= start_time:

@@ -146,3 +146,28 @@ def test_linspace_logspace_and_nested_names(tmp_path, fmu_dir):
     assert s.parameters[1].values[0] == 1e-5 and s.parameters[1].values[-1] == 1e-3
     assert abs(s.parameters[1].values[1] - 1e-4) < 1e-18
     assert s.n_cases == 9
+
+
+def test_rotor_drop_wiring_couples_through_the_step_prediction_unless_told_otherwise(tmp_path, fmu_dir):
+    body = "[parameters]\nrotor.clearance = [4e-4]\n"
+    ij = set(load_study(write_study(tmp_path, fmu_dir, body)).connections)
+    for b in "AB":
+        assert (f"rotor.auxBearing{b}.meanContactForce.y", f"{b}.contactForce.y") in ij
+        assert (f"{b}.stepPrediction.horizon", f"rotor.auxBearing{b}.stepPrediction.horizon") in ij
+        assert (f"{b}.stepPrediction.compliance.x", f"rotor.auxBearing{b}.stepPrediction.compliance.x") in ij
+        assert (f"rotor.auxBearing{b}.contactForce.y", f"{b}.contactForce.y") not in ij
+    # 2 bearings x (horizon + 2 axes x (force, 4 predictions, displacement, velocity))
+    assert len(ij) == 2 * (1 + 2 * 7)
+    p = write_study(tmp_path, fmu_dir, body, name="c")
+    p.write_text(p.read_text().replace('wiring = "rotor-drop"', 'wiring = "rotor-drop"\ncoupling = "contract"'))
+    contract = set(load_study(p).connections)
+    assert len(contract) == 2 * 2 * 3 and ("rotor.auxBearingB.contactForce.x", "B.contactForce.x") in contract
+    # The interface-Jacobian coupling runs Gauss-Seidel at a fixed step only.
+    p.write_text(p.read_text().replace('coupling = "contract"\n', "").replace("step = 1e-5", 'step = 1e-5\nalgorithm = "adaptive"'))
+    with pytest.raises(StudyError) as e:
+        load_study(p)
+    assert "simulation.algorithm" in str(e.value) and 'coupling = "contract"' in str(e.value)
+    p.write_text(p.read_text().replace('wiring = "rotor-drop"', 'wiring = "rotor-drop"\ncoupling = "tight"'))
+    with pytest.raises(StudyError) as e:
+        load_study(p)
+    assert "system.coupling" in str(e.value) and "`tight`" in str(e.value)
