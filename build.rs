@@ -1,7 +1,7 @@
-//! The master's build-time jobs: record which commit it was built from, so that
+//! The command line's build-time job: record which commit it was built from, so that
 //! `aab --version` (and every result a user reports) names the exact sources (outside a git
-//! checkout, a source tarball, the version says so); and compile the FMI 2.0 logger shim
-//! (`src/fmu/fmi2_logger.c`), since FMI 2.0's logger callback is C-variadic.
+//! checkout, a source tarball, the version says so). The FMI 2.0 logger shim is the master
+//! crate's (crates/master/build.rs).
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -19,12 +19,6 @@ fn git(args: &[&str]) -> Option<String> {
 }
 
 fn main() {
-    cc::Build::new()
-        .file("src/fmu/fmi2_logger.c")
-        .warnings(true)
-        .extra_warnings(true)
-        .compile("aab_fmi2_logger");
-    println!("cargo:rerun-if-changed=src/fmu/fmi2_logger.c");
     let commit = git(&["describe", "--always", "--abbrev=12"]);
     println!(
         "cargo:rustc-env=AAB_VERSION={} ({})",

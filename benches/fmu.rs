@@ -1,11 +1,11 @@
 //! FMU-level benchmarks through the C ABI of the built `.so` (loaded by the master's importer,
-//! `aab::fmu`, whose calls are thin wrappers over the FMI 3.0 functions):
+//! `aab_master::fmu`, whose calls are thin wrappers over the FMI 3.0 functions):
 //! - `bearing_do_step/{1us,10us,100us}`: one `fmi3DoStep` of ActiveAuxiliaryBearing;
 //! - `rotor_do_step/{free,contact}`: one `fmi3DoStep` of RotorAMB at 1 µs, levitated (AMBs on)
 //!   and in contact after a drop (`contact` restores the FMU state before every step; the
 //!   restore alone is `rotor_restore_state`, subtract it);
 //! - `coupled_step/{rigid,pid}`: one Gauss-Seidel communication step of the rotor drop at 1 µs
-//!   through `aab::master::run` (slope of run time against step count, so the set-up and the
+//!   through `aab_master::master::run` (slope of run time against step count, so the set-up and the
 //!   initialisation drop out);
 //! - `instantiate_initialise/{bearing,rotor}`: instantiate + enter/exit initialisation mode.
 //!
@@ -15,10 +15,10 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use aab::demo::{case_spec, Case, Coupling, Settings};
-use aab::fmu::{Fmu, Instance, Value, VarType};
-use aab::master::{self, Algorithm, Options, Sink};
-use aab::system::{System, VarRef};
+use aab_drop::demo::{case_spec, Case, Coupling, Settings};
+use aab_master::fmu::{Fmu, Instance, Value, VarType};
+use aab_master::master::{self, Algorithm, Options, Sink};
+use aab_master::system::{System, VarRef};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode};
 
 fn fmu_dir() -> PathBuf {
@@ -116,10 +116,10 @@ fn rotor_do_step(c: &mut Criterion) {
 
 struct Null;
 impl Sink for Null {
-    fn header(&mut self, _: &[VarRef]) -> aab::error::Result<()> {
+    fn header(&mut self, _: &[VarRef]) -> aab_master::error::Result<()> {
         Ok(())
     }
-    fn row(&mut self, _: f64, _: &[Value]) -> aab::error::Result<()> {
+    fn row(&mut self, _: f64, _: &[Value]) -> aab_master::error::Result<()> {
         Ok(())
     }
 }

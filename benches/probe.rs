@@ -16,8 +16,8 @@ use std::ffi::{c_void, CString};
 use std::path::Path;
 use std::time::Instant;
 
-use aab::fmu::instance::Unpacked;
-use aab::fmu::{Causality, VarType};
+use aab_master::fmu::instance::Unpacked;
+use aab_master::fmu::{Causality, VarType};
 use fmi_sys::fmi3 as sys;
 
 struct Lib {

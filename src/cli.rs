@@ -4,11 +4,13 @@ use std::path::{Path, PathBuf};
 
 use clap::{Args, Parser, Subcommand};
 
-use crate::error::{Error, Result};
-use crate::fmu::instance::Unpacked;
-use crate::master::{self, Algorithm, Options, Recording, Select, Sink, Tee};
-use crate::output::CsvSink;
-use crate::system::{System, SystemSpec, VarRef};
+use aab_drop::summary::DropSummary;
+use aab_master::error::{Error, Result};
+use aab_master::fmu::instance::Unpacked;
+use aab_master::master::{self, Algorithm, Options, Recording, Select, Sink, Tee};
+use aab_master::output::CsvSink;
+use aab_master::summary::SummaryExtension;
+use aab_master::system::{System, SystemSpec, VarRef};
 
 #[derive(Parser, Debug)]
 #[command(
@@ -31,7 +33,7 @@ pub enum Command {
         fmu: PathBuf,
     },
     /// The main job: rotor drops on two active auxiliary bearings, rigid, passive and controlled.
-    Demo(crate::demo::DemoArgs),
+    Demo(aab_drop::demo::DemoArgs),
     /// Write every figure of the bearing study as <id>.csv and <id>.png.
     Figures {
         #[arg(long, default_value = "out/figures")]
@@ -116,10 +118,10 @@ fn split_eq<'a>(s: &'a str, what: &str) -> Result<(&'a str, &'a str)> {
 
 /// Build the system spec from the SSP (if any) and the flags; returns the holder of an
 /// unpacked SSP archive too.
-pub fn build_spec(args: &SimulateArgs) -> Result<(SystemSpec, Option<crate::ssp::SspSystem>)> {
+pub fn build_spec(args: &SimulateArgs) -> Result<(SystemSpec, Option<aab_master::ssp::SspSystem>)> {
     let (mut spec, holder) = match &args.system {
         Some(p) => {
-            let s = crate::ssp::load(p)?;
+            let s = aab_master::ssp::load(p)?;
             (s.spec.clone(), Some(s))
         }
         None => (SystemSpec::default(), None),
@@ -135,7 +137,7 @@ pub fn build_spec(args: &SimulateArgs) -> Result<(SystemSpec, Option<crate::ssp:
     }
     for i in &args.interfaces {
         let (name, kind) = split_eq(i, "NAME=me|cs")?;
-        let kind: crate::fmu::Interface = kind.parse().map_err(Error::system)?;
+        let kind: aab_master::fmu::Interface = kind.parse().map_err(Error::system)?;
         if name.trim() == "*" {
             let names: Vec<String> = spec.components.iter().map(|(n, _)| n.clone()).collect();
             spec.interfaces.extend(names.into_iter().map(|n| (n, kind)));
@@ -189,15 +191,12 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         checkpoint_interval: args.checkpoint_interval,
         progress: !args.quiet,
     };
-    // The drop metrics read their own signals, recorded next to the user's and kept apart
-    // from the result file.
-    let drop = args
-        .summary_json
-        .as_ref()
-        .and_then(|_| crate::summary::DropSetup::of(&sys));
+    // The studies' summary sections (here the drop's metrics) read their own signals, recorded
+    // next to the user's and kept apart from the result file.
+    let drop = args.summary_json.as_ref().map(|_| DropSummary::of(&sys));
     let mut recorded = record.clone();
     let mut drop_columns = Vec::new();
-    for s in drop.iter().flat_map(|d| &d.signals) {
+    for s in drop.iter().flat_map(|d| d.signals()) {
         let i = recorded.iter().position(|r| r == s).unwrap_or_else(|| {
             recorded.push(s.clone());
             recorded.len() - 1
@@ -210,8 +209,8 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
     let me = sys
         .components
         .iter()
-        .any(|c| c.instance.interface() == crate::fmu::Interface::ModelExchange);
-    let me_opts = crate::me::run::MeOptions {
+        .any(|c| c.instance.interface() == aab_master::fmu::Interface::ModelExchange);
+    let me_opts = aab_master::me::run::MeOptions {
         start_time: start,
         stop_time: stop,
         step,
@@ -220,7 +219,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
     };
     let go = |sys: &mut System, sink: &mut dyn Sink| {
         if me {
-            crate::me::run::run(sys, &recorded, &me_opts, sink)
+            aab_master::me::run::run(sys, &recorded, &me_opts, sink)
         } else {
             master::run(sys, &recorded, &opts, sink)
         }
@@ -257,8 +256,8 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
             .unwrap_or_default()
     );
     if let Some(p) = &args.summary_json {
-        let summary = crate::summary::RunSummary {
-            format: crate::summary::FORMAT,
+        let summary = aab_master::summary::RunSummary {
+            format: aab_master::summary::FORMAT,
             aab_version: env!("AAB_VERSION"),
             components: sys.components.iter().map(|c| c.name.clone()).collect(),
             connections: sys.connections.len(),
@@ -269,11 +268,9 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
             },
             start_time: start,
             stop_time: stop,
-            drop: drop
-                .as_ref()
-                .map(|d| crate::metrics::drop_metrics(&drop_rec, d.event_time, d.spin)),
             stats,
             wall_time_s: wall_time,
+            sections: drop.as_ref().map(|d| d.section(&drop_rec)),
         };
         summary.write(p)?;
     }
@@ -294,8 +291,12 @@ pub fn info(path: &Path) -> Result<()> {
         println!("generation tool:       {g}");
     }
     match md.version {
-        crate::fmu::FmiVersion::V2 => println!("guid:                  {}", md.instantiation_token),
-        crate::fmu::FmiVersion::V3 => println!("instantiation token:   {}", md.instantiation_token),
+        aab_master::fmu::FmiVersion::V2 => {
+            println!("guid:                  {}", md.instantiation_token)
+        }
+        aab_master::fmu::FmiVersion::V3 => {
+            println!("instantiation token:   {}", md.instantiation_token)
+        }
     }
     let mut interfaces = Vec::new();
     if md.has_co_simulation {
@@ -401,7 +402,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Simulate(a) => simulate(&a),
         Command::Info { fmu } => info(&fmu),
         Command::Demo(a) => {
-            let md = crate::demo::run(&a, &mut |line| eprintln!("aab demo: {line}"))?;
+            let md = aab_drop::demo::run(&a, &mut |line| eprintln!("aab demo: {line}"))?;
             print!("{md}");
             Ok(())
         }

@@ -3,8 +3,8 @@
 
 use std::path::Path;
 
-use crate::error::{Error, Result};
-use crate::plot::{render_png, write_figure_csv};
+use aab_drop::plot::{render_png, write_figure_csv};
+use aab_master::error::{Error, Result};
 
 /// Writes every figure, telling `progress` a line per figure and one at the end (the CLI prints
 /// them; the library does not).

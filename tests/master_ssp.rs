@@ -304,7 +304,7 @@ fn examples_drop_is_what_the_demo_writes() {
     let aab::cli::Command::Demo(args) = cli.command else {
         panic!("not the demo command")
     };
-    let files = aab::demo_ssp::files(
+    let files = aab_drop::demo_ssp::files(
         &args,
         &project_fmu("RotorAMB"),
         &project_fmu("ActiveAuxiliaryBearing"),
@@ -451,7 +451,7 @@ fn omsimulator_refused_drop_ssp_without_its_master_annotation() {
     let aab::cli::Command::Demo(args) = cli.command else {
         panic!("not the demo command")
     };
-    let files = aab::demo_ssp::files(
+    let files = aab_drop::demo_ssp::files(
         &args,
         &project_fmu("RotorAMB"),
         &project_fmu("ActiveAuxiliaryBearing"),
@@ -467,7 +467,7 @@ fn omsimulator_refused_drop_ssp_without_its_master_annotation() {
     assert!(
         master.contains(&format!(
             r#"stepSize="{:?}""#,
-            aab::demo::Settings::of(&aab::demo::SCENARIOS[0], &args).step
+            aab_drop::demo::Settings::of(&aab_drop::demo::SCENARIOS[0], &args).step
         )),
         "{master}"
     );

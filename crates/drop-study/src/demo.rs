@@ -21,12 +21,12 @@ use clap::Args;
 
 use crate::demo_figures;
 use crate::demo_report;
-use crate::error::{Error, Result};
-use crate::master::{self, Algorithm, Options, Recording, Tee};
 use crate::metrics::{drop_metrics, drop_signals, DropMetrics, BEARINGS};
-use crate::output::CsvSink;
 use crate::summary::DropSetup;
-use crate::system::{System, SystemSpec, VarRef};
+use aab_master::error::{Error, Result};
+use aab_master::master::{self, Algorithm, Options, Recording, Tee};
+use aab_master::output::CsvSink;
+use aab_master::system::{System, SystemSpec, VarRef};
 
 #[derive(Args, Debug, Clone)]
 pub struct DemoArgs {
@@ -453,7 +453,7 @@ pub fn run_case(
         output_interval: Some(settings.output_interval),
         event_signals: Vec::new(),
         contact_events: true,
-        checkpoint_interval: crate::master::CHECKPOINT_INTERVAL,
+        checkpoint_interval: aab_master::master::CHECKPOINT_INTERVAL,
         progress: !args.quiet,
     };
     let mut rec = Recording::default();

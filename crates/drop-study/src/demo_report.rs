@@ -5,8 +5,8 @@ use std::fmt::Write as _;
 
 use crate::demo::{Case, CaseRun, Coupling, ScenarioRun};
 use crate::demo_figures::{format_force, scenario_pngs};
-use crate::master::Algorithm;
 use crate::metrics::{BACKWARD_WHIRL_RATE, SUSTAINED_RUB_SHARE, TAIL_SHARE};
+use aab_master::master::Algorithm;
 
 /// The comparison figure's file name.
 pub const COMPARISON_PNG: &str = "comparison.png";

@@ -10,8 +10,8 @@
 
 use serde::Serialize;
 
-use crate::master::Recording;
-use crate::system::VarRef;
+use aab_master::master::Recording;
+use aab_master::system::VarRef;
 
 /// The component name of the rotor in a drop.
 pub const ROTOR: &str = "rotor";

@@ -9,9 +9,9 @@
 use std::path::{Path, PathBuf};
 
 use crate::demo::{case_spec, Case, DemoArgs, Settings, SCENARIOS};
-use crate::error::{Error, Result};
-use crate::ssp_write::{describe, write_ssp, Experiment, SspFiles};
-use crate::system::VarRef;
+use aab_master::error::{Error, Result};
+use aab_master::ssp_write::{describe, write_ssp, Experiment, SspFiles};
+use aab_master::system::VarRef;
 
 /// The SSD's system name.
 pub const NAME: &str = "drop";

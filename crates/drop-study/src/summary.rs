@@ -1,46 +1,14 @@
-//! The machine-readable summary of a run (`aab simulate --summary-json FILE`): what the master
-//! did (steps, rejections, discards, events, wall time) and, for a rotor drop, what the drop did
-//! ([`crate::metrics`]). Sweeps and tests read it instead of the human-readable lines.
-
-use std::path::Path;
+//! The drop's section of the run summary (`aab simulate --summary-json FILE`): for a rotor
+//! drop, what the drop did ([`crate::metrics`]), next to what the master did
+//! ([`aab_master::summary::RunSummary`]).
 
 use serde::Serialize;
 
-use crate::error::{Error, Result};
-use crate::master::Stats;
+use aab_master::master::Recording;
+use aab_master::summary::SummaryExtension;
+use aab_master::system::{System, VarRef};
+
 use crate::metrics::{self, DropMetrics};
-use crate::system::{System, VarRef};
-
-/// Version of the summary's layout; a reader checks it.
-pub const FORMAT: u32 = 1;
-
-/// One run.
-#[derive(Debug, Clone, Serialize)]
-pub struct RunSummary {
-    pub format: u32,
-    /// `aab --version` of the master that ran.
-    pub aab_version: &'static str,
-    /// Component names in execution order.
-    pub components: Vec<String>,
-    pub connections: usize,
-    pub algorithm: String,
-    pub start_time: f64,
-    pub stop_time: f64,
-    #[serde(flatten)]
-    pub stats: Stats,
-    /// Wall time of the run from initialization to the last step [s].
-    pub wall_time_s: f64,
-    /// The drop metrics, when the system is a rotor drop ([`DropSetup::of`]).
-    pub drop: Option<DropMetrics>,
-}
-
-impl RunSummary {
-    pub fn write(&self, path: &Path) -> Result<()> {
-        let text = serde_json::to_string_pretty(self)
-            .map_err(|e| Error::system(format!("run summary: {e}")))?;
-        std::fs::write(path, text + "\n").map_err(|e| Error::write(path, e))
-    }
-}
 
 /// What the drop metrics of a system need: the signals to record and the two numbers of the
 /// rotor that shape them.
@@ -85,5 +53,38 @@ impl DropSetup {
                 event_time,
                 spin,
             })
+    }
+}
+
+/// The drop's summary extension: the drop metrics when the system is a rotor drop
+/// ([`DropSetup::of`]), else `null`.
+#[derive(Debug, Clone)]
+pub struct DropSummary(pub Option<DropSetup>);
+
+/// The drop's section of the summary.
+#[derive(Debug, Clone, Serialize)]
+pub struct DropSection {
+    /// The drop metrics, when the system is a rotor drop.
+    pub drop: Option<DropMetrics>,
+}
+
+impl DropSummary {
+    pub fn of(sys: &System) -> DropSummary {
+        DropSummary(DropSetup::of(sys))
+    }
+}
+
+impl SummaryExtension for DropSummary {
+    type Section = DropSection;
+    fn signals(&self) -> &[VarRef] {
+        self.0.as_ref().map_or(&[], |d| &d.signals)
+    }
+    fn section(&self, rec: &Recording) -> DropSection {
+        DropSection {
+            drop: self
+                .0
+                .as_ref()
+                .map(|d| metrics::drop_metrics(rec, d.event_time, d.spin)),
+        }
     }
 }

@@ -4,10 +4,10 @@
 use std::path::Path;
 
 use crate::demo::{Case, ScenarioRun};
-use crate::error::Result;
-use crate::master::Recording;
 use crate::metrics::{self, BEARINGS};
 use crate::plot::{render_bar_grid, render_grid, Bar, BarChart, Figure, Series};
+use aab_master::error::Result;
+use aab_master::master::Recording;
 
 const UM: f64 = 1e6;
 

@@ -8,7 +8,7 @@ use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::error::{Error, Result};
+use aab_master::error::{Error, Result};
 
 /// A chart (axes, labels, curves) and one of its curves: the bearing studies' figures and the
 /// master's own plots are the same data.
@@ -381,7 +381,7 @@ pub fn write_figure_csv(fig: &Figure, path: &Path) -> Result<()> {
     use std::io::Write;
     let f = std::fs::File::create(path).map_err(|e| Error::write(path, e))?;
     let mut out = std::io::BufWriter::new(f);
-    let q = |s: &str| crate::fmu::Value::Str(s.to_string()).to_string();
+    let q = |s: &str| aab_master::fmu::Value::Str(s.to_string()).to_string();
     writeln!(out, "series,{},{}", q(&fig.x_label), q(&fig.y_label))
         .map_err(|e| Error::write(path, e))?;
     for s in &fig.series {
@@ -462,7 +462,7 @@ mod tests {
 
     #[test]
     fn renders_linear_and_log_pngs() {
-        let dir = crate::fmu::archive::TempDir::new("aab-plot-test").unwrap();
+        let dir = aab_master::fmu::archive::TempDir::new("aab-plot-test").unwrap();
         let fig = Figure {
             id: "t".into(),
             title: "Test µm".into(),
