@@ -78,6 +78,12 @@ pub struct SimulateArgs {
     /// Adaptive: also locate sign changes of this signal, NAME.VAR (repeatable).
     #[arg(long = "event", value_name = "NAME.VAR")]
     pub events: Vec<String>,
+    /// Record this signal, NAME.VAR, as its largest value over the steps since the last row
+    /// (read at every step) instead of its value at the row (repeatable). With
+    /// `--summary-json` of a rotor drop, RotorAMB's `peakContactForce` outputs are so by
+    /// themselves.
+    #[arg(long = "record-peak", value_name = "NAME.VAR")]
+    pub record_peaks: Vec<String>,
     /// Adaptive: do not locate changes of coupled signals between zero and non-zero.
     #[arg(long = "no-contact-events")]
     pub no_contact_events: bool,
@@ -166,7 +172,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         )
     })?;
     let mut sys = System::build(&spec, args.log)?;
-    let record: Vec<VarRef> = if args.records.is_empty() {
+    let mut record: Vec<VarRef> = if args.records.is_empty() {
         sys.all_outputs()
     } else {
         args.records
@@ -174,7 +180,15 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
             .map(|r| VarRef::parse(r))
             .collect::<Result<_>>()?
     };
-    let opts = Options {
+    let mut peak_signals = Vec::new();
+    for r in &args.record_peaks {
+        let r = VarRef::parse(r)?;
+        if !record.contains(&r) {
+            record.push(r.clone());
+        }
+        peak_signals.push(r);
+    }
+    let mut opts = Options {
         algorithm: args.algorithm,
         start_time: start,
         stop_time: stop,
@@ -187,6 +201,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
             .iter()
             .map(|r| VarRef::parse(r))
             .collect::<Result<_>>()?,
+        peak_signals,
         contact_events: !args.no_contact_events,
         checkpoint_interval: args.checkpoint_interval,
         progress: !args.quiet,
@@ -202,6 +217,13 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
             recorded.len() - 1
         });
         drop_columns.push(i);
+    }
+    // The drop's in-step peaks count over every step, whatever the output interval.
+    let peaks = aab_drop::metrics::peak_signals();
+    for s in drop.iter().flat_map(|d| d.signals()) {
+        if peaks.contains(s) && !opts.peak_signals.contains(s) {
+            opts.peak_signals.push(s.clone());
+        }
     }
     let mut drop_rec = Recording::default();
     let mut to_drop = Select::new(&mut drop_rec, drop_columns);

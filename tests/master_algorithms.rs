@@ -557,3 +557,42 @@ fn recorded_only_outputs_read_at_output_points_are_those_of_every_step() {
         }
     }
 }
+
+/// `--record-peak`: at an output interval of ten steps, a peak signal's row is the largest of
+/// its values at the ten steps since the row before (those of the run that records every
+/// step, bit for bit), and every other column is its value at the row as before.
+#[test]
+fn a_peak_signal_is_recorded_as_the_largest_since_the_last_row() {
+    let (d, f) = osc("record-peak");
+    for alg in ["gauss-seidel", "jacobi"] {
+        let common = ["--stop-time", "0.2", "--step", "0.001", "--algorithm", alg];
+        let (h1, r1, _) = run_pair(&f, &d, &format!("peak-every-{alg}"), &common);
+        let mut sparse = common.to_vec();
+        sparse.extend(["--output-interval", "0.01", "--record-peak", "A.x"]);
+        let (h2, r2, _) = run_pair(&f, &d, &format!("peak-sparse-{alg}"), &sparse);
+        assert_eq!(h1, h2);
+        let x = h1.iter().position(|c| c == "A.x").unwrap();
+        let mut held_differs = false;
+        for (k, row) in r2.iter().enumerate() {
+            let window = if k == 0 {
+                &r1[..1]
+            } else {
+                &r1[10 * k - 9..=10 * k]
+            };
+            let largest = window
+                .iter()
+                .map(|r| r[x])
+                .fold(f64::NEG_INFINITY, f64::max);
+            assert_eq!(row[x], largest, "{alg}: row {k}");
+            held_differs |= row[x] != r1[10 * k][x];
+            for (c, v) in row.iter().enumerate().filter(|&(c, _)| c != x) {
+                assert_eq!(*v, r1[10 * k][c], "{alg}: row {k}, column {}", h1[c]);
+            }
+        }
+        // A.x moves within a window (it falls from its start value), so the hold is seen.
+        assert!(
+            held_differs,
+            "{alg}: no row where the hold differs from the sample"
+        );
+    }
+}

@@ -21,7 +21,7 @@ use clap::Args;
 
 use crate::demo_figures;
 use crate::demo_report;
-use crate::metrics::{drop_metrics, drop_signals, DropMetrics, BEARINGS};
+use crate::metrics::{drop_metrics, drop_signals, peak_signals, peak_time, DropMetrics, BEARINGS};
 use crate::summary::DropSetup;
 use aab_master::error::{Error, Result};
 use aab_master::master::{self, Algorithm, Options, Recording, Tee};
@@ -53,11 +53,12 @@ pub struct DemoArgs {
     /// Adaptive: relative tolerance.
     #[arg(long, default_value_t = master::DEFAULT_TOLERANCE)]
     pub tolerance: f64,
-    /// How rotor and bearings exchange the contact: `contract` (the contract's connections) or
-    /// `interface-jacobian` (the bearings' step predictions into the rotor's contact solve, the
-    /// rotor's mean contact force into the bearings: docs/coupling.md; Gauss-Seidel only).
-    #[arg(long, default_value = "contract", value_parser = |s: &str| s.parse::<Coupling>())]
-    pub coupling: Coupling,
+    /// How rotor and bearings exchange the contact: `interface-jacobian` (the bearings' step
+    /// predictions into the rotor's contact solve, the rotor's mean contact force into the
+    /// bearings: docs/coupling.md; Gauss-Seidel only) or `contract` (the contract's connections
+    /// alone). Default: interface-jacobian with Gauss-Seidel, contract with another algorithm.
+    #[arg(long, value_parser = |s: &str| s.parse::<Coupling>())]
+    pub coupling: Option<Coupling>,
     /// Record every DT seconds (a multiple of the step; default 1e-5 s, or the step if longer).
     #[arg(long = "output-interval")]
     pub output_interval: Option<f64>,
@@ -68,6 +69,10 @@ pub struct DemoArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Skip the step check: each case run again at half its step up to just past its peak,
+    /// whose peak the tables give beside the case's.
+    #[arg(long = "no-step-check")]
+    pub no_step_check: bool,
 }
 
 /// How the rotor and the bearings of a case are connected.
@@ -78,8 +83,8 @@ pub enum Coupling {
     Contract,
     /// The interface-Jacobian coupling of docs/coupling.md: as well the bearing's step
     /// prediction to the rotor, and the rotor's mean contact force over the step (instead of
-    /// its end value) to the bearing; the rotor's contact substep as long as the step (at most
-    /// its 10 µs bound).
+    /// its end value) to the bearing; the rotor then takes its contact substep as long as the
+    /// step (at most its 10 µs bound) by itself.
     InterfaceJacobian,
 }
 
@@ -104,9 +109,6 @@ impl std::str::FromStr for Coupling {
         }
     }
 }
-
-/// The rotor's `solver.contactStep` bound [s] (`crates/rotor/src/params.rs`).
-const CONTACT_STEP_MAX: f64 = 1e-5;
 
 /// The step predictions a bearing offers (`stepPrediction.<name>.<axis>`).
 const PREDICTIONS: [&str; 4] = [
@@ -203,7 +205,7 @@ pub const SCENARIOS: [Scenario; 3] = [
         rotor: &[],
         failure_time: 0.01,
         stop_time: 0.1,
-        step: 1e-6,
+        step: 1e-5,
         cases: &[Case::Rigid, Case::Passive, Case::Pid],
     },
     Scenario {
@@ -268,7 +270,13 @@ impl Settings {
             output_interval: args.output_interval.unwrap_or(OUTPUT_INTERVAL.max(step)),
             algorithm: args.algorithm,
             tolerance: args.tolerance,
-            coupling: args.coupling,
+            coupling: args
+                .coupling
+                .unwrap_or(if args.algorithm == Algorithm::GaussSeidel {
+                    Coupling::InterfaceJacobian
+                } else {
+                    Coupling::Contract
+                }),
         }
     }
 
@@ -311,12 +319,6 @@ pub fn case_spec(
         return spec;
     }
     let ij = settings.coupling == Coupling::InterfaceJacobian;
-    if ij {
-        spec.parameters.push((
-            r("rotor.solver.contactStep"),
-            format!("{:?}", settings.step.min(CONTACT_STEP_MAX)),
-        ));
-    }
     for b in BEARINGS {
         spec.components.push((b.into(), bearing_fmu.to_path_buf()));
         spec.parameters.push((
@@ -369,6 +371,7 @@ pub fn case_spec(
 pub fn case_record(case: Case) -> Vec<VarRef> {
     let bearings: &[&str] = if case == Case::Rigid { &[] } else { &BEARINGS };
     let mut v = drop_signals(bearings);
+    v.extend(peak_signals());
     for b in bearings {
         for ax in ["x", "y"] {
             v.push(r(&format!("{b}.controlForce.{ax}")));
@@ -385,8 +388,10 @@ pub struct CaseRun {
     pub metrics: DropMetrics,
     /// The rotor's auxiliary-bearing clearance [m], for the orbit plots.
     pub clearance: Option<f64>,
-    /// Wall time of the case, loading the FMUs included [s].
+    /// Wall time of the case, loading the FMUs included [s] (the step check apart).
     pub seconds: f64,
+    /// The same case at half the step, when it was run.
+    pub check: Option<StepCheck>,
 }
 
 /// One scenario as run.
@@ -403,19 +408,47 @@ impl ScenarioRun {
     }
 }
 
-/// Run one case of `scenario`; records into `csv` when given.
-pub fn run_case(
+/// How far past the main run's peak the check at half the step runs [s]: the peak of the
+/// landing and of a rub after it is over within a millisecond (the first impact lasts about
+/// 75 µs, a bounce some hundreds), and the check's cost stays below twice the run's up to
+/// there.
+pub const CHECK_TAIL: f64 = 2e-3;
+
+/// The step check of a case: the same case at half the step, from the start to
+/// [`CHECK_TAIL`] past the main run's peak, recording every step.
+#[derive(Debug, Clone, Copy)]
+pub struct StepCheck {
+    /// The check's step [s] (half the case's).
+    pub step: f64,
+    /// Where the check stopped [s].
+    pub until: f64,
+    /// Its peak contact force [N].
+    pub peak: f64,
+}
+
+impl StepCheck {
+    /// The case's peak against the check's, relative: an estimate of the case's error (the
+    /// couplings converge at first order or better, so the error of the step is at most about
+    /// twice this change).
+    pub fn change(&self, peak: f64) -> f64 {
+        if self.peak > 0.0 {
+            peak / self.peak - 1.0
+        } else {
+            0.0
+        }
+    }
+}
+
+/// The system of one case with the scenario's and the command line's parameters.
+fn case_system(
     scenario: &Scenario,
     case: Case,
     args: &DemoArgs,
     rotor: &Path,
     bearing: &Path,
-    csv: Option<&Path>,
-) -> Result<CaseRun> {
-    let started = std::time::Instant::now();
-    let settings = Settings::of(scenario, args);
-    settings.check()?;
-    let mut spec = case_spec(case, rotor, bearing, &settings);
+    settings: &Settings,
+) -> Result<(System, DropSetup)> {
+    let mut spec = case_spec(case, rotor, bearing, settings);
     for (k, v) in scenario.rotor {
         spec.parameters.push((
             VarRef {
@@ -434,16 +467,18 @@ pub fn run_case(
             spec.parameters.push((vr, v.to_string()));
         }
     }
-    let mut sys = System::build(&spec, false)?;
+    let sys = System::build(&spec, false)?;
     let drop = DropSetup::of(&sys).ok_or_else(|| {
         Error::system(format!(
             "{}: not a rotor drop (no amb.failureTime or speed)",
             rotor.display()
         ))
     })?;
-    let clearance = sys.initial_f64(&r("rotor.clearance"));
-    let record = case_record(case);
-    let opts = Options {
+    Ok((sys, drop))
+}
+
+fn options(settings: &Settings, quiet: bool) -> Options {
+    Options {
         algorithm: settings.algorithm,
         start_time: 0.0,
         stop_time: settings.stop_time,
@@ -452,10 +487,31 @@ pub fn run_case(
         tolerance: settings.tolerance,
         output_interval: Some(settings.output_interval),
         event_signals: Vec::new(),
+        peak_signals: peak_signals(),
         contact_events: true,
         checkpoint_interval: aab_master::master::CHECKPOINT_INTERVAL,
-        progress: !args.quiet,
-    };
+        progress: !quiet,
+    }
+}
+
+/// Run one case of `scenario`; records into `csv` when given. With `check`, runs the step
+/// check ([`StepCheck`]) too.
+pub fn run_case(
+    scenario: &Scenario,
+    case: Case,
+    args: &DemoArgs,
+    rotor: &Path,
+    bearing: &Path,
+    csv: Option<&Path>,
+    check: bool,
+) -> Result<CaseRun> {
+    let started = std::time::Instant::now();
+    let settings = Settings::of(scenario, args);
+    settings.check()?;
+    let (mut sys, drop) = case_system(scenario, case, args, rotor, bearing, &settings)?;
+    let clearance = sys.initial_f64(&r("rotor.clearance"));
+    let record = case_record(case);
+    let opts = options(&settings, args.quiet);
     let mut rec = Recording::default();
     let stats = match csv {
         Some(p) => {
@@ -465,14 +521,61 @@ pub fn run_case(
         }
         None => master::run(&mut sys, &record, &opts, &mut rec)?,
     };
+    // The FMUs unloaded before the check loads its own.
+    std::mem::drop(sys);
     let metrics = drop_metrics(&rec, drop.event_time, drop.spin);
+    let seconds = started.elapsed().as_secs_f64();
+    let check = if check {
+        Some(step_check(
+            scenario, case, args, rotor, bearing, &settings, &rec,
+        )?)
+    } else {
+        None
+    };
     Ok(CaseRun {
         case,
         recording: rec,
         stats,
         metrics,
         clearance,
-        seconds: started.elapsed().as_secs_f64(),
+        seconds,
+        check,
+    })
+}
+
+/// The case again at half the step, up to [`CHECK_TAIL`] past the peak of `main`, recorded
+/// at every step (the rotor's in-step peak is of its last step only).
+fn step_check(
+    scenario: &Scenario,
+    case: Case,
+    args: &DemoArgs,
+    rotor: &Path,
+    bearing: &Path,
+    settings: &Settings,
+    main: &Recording,
+) -> Result<StepCheck> {
+    let step = settings.step / 2.0;
+    let until = (peak_time(main) + CHECK_TAIL).min(settings.stop_time);
+    // On the half step's own grid, so that the check's last step is a whole one.
+    let until = ((until / step).ceil() * step).min(settings.stop_time);
+    let half = Settings {
+        step,
+        stop_time: until,
+        output_interval: step,
+        ..settings.clone()
+    };
+    let (mut sys, drop) = case_system(scenario, case, args, rotor, bearing, &half)?;
+    let mut rec = Recording::default();
+    master::run(
+        &mut sys,
+        &case_record(case),
+        &options(&half, true),
+        &mut rec,
+    )?;
+    Ok(StepCheck {
+        step,
+        until,
+        peak: drop_metrics(&rec, drop.event_time, drop.spin).peak_contact_force,
     })
 }
 
@@ -524,7 +627,15 @@ pub fn run(args: &DemoArgs, progress: &mut dyn FnMut(String)) -> Result<String> 
             let csv = args
                 .out
                 .join(format!("{}-{}.csv", scenario.id, case.name()));
-            let run = run_case(scenario, case, args, &rotor, &bearing, Some(&csv))?;
+            let run = run_case(
+                scenario,
+                case,
+                args,
+                &rotor,
+                &bearing,
+                Some(&csv),
+                !args.no_step_check,
+            )?;
             for n in &run.stats.notes {
                 progress(format!("note: {n}"));
             }

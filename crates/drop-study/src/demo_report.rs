@@ -46,6 +46,41 @@ fn versus_passive(sr: &ScenarioRun, run: &CaseRun) -> String {
     }
 }
 
+/// The peak of the step check and the case's change against it: "783.1 N at 5 µs (+0.9 %)",
+/// or "—" without a check.
+fn check_cells(run: &CaseRun) -> [String; 2] {
+    match &run.check {
+        Some(c) => {
+            let d = c.change(run.metrics.peak_contact_force) * 100.0;
+            let sign = if d < 0.0 { "\u{2212}" } else { "+" };
+            [format!("{:.1}", c.peak), format!("{sign}{:.1} %", d.abs())]
+        }
+        None => ["—".into(), "—".into()],
+    }
+}
+
+/// What the step check says of the scenario, for its settings line.
+fn check_line(sr: &ScenarioRun) -> String {
+    let Some(c) = sr.runs.iter().find_map(|r| r.check) else {
+        return String::new();
+    };
+    let worst = sr
+        .runs
+        .iter()
+        .filter_map(|r| {
+            r.check
+                .map(|c| c.change(r.metrics.peak_contact_force).abs())
+        })
+        .fold(0.0, f64::max);
+    format!(
+        " Step check: each case again at half the step ({:?} s), to {:.0} ms past its peak; \
+         the largest change of a peak is {:.1} %.",
+        c.step,
+        crate::demo::CHECK_TAIL * 1e3,
+        worst * 100.0
+    )
+}
+
 fn travel_um(run: &CaseRun) -> String {
     format!("{:.0} µm", run.metrics.peak_bearing_displacement * 1e6)
 }
@@ -88,12 +123,13 @@ fn settings_line(sr: &ScenarioRun) -> String {
         }
     };
     format!(
-        "AMB failure at t = {:?} s, simulated to {:?} s, {} communication step {:?} s, recorded every {:?} s.{coupling}",
+        "AMB failure at t = {:?} s, simulated to {:?} s, {} communication step {:?} s, recorded every {:?} s.{coupling}{}",
         s.failure_time,
         s.stop_time,
         algorithm(s.algorithm),
         s.step,
-        s.output_interval
+        s.output_interval,
+        check_line(sr)
     )
 }
 
@@ -132,17 +168,18 @@ pub fn markdown(results: &[ScenarioRun]) -> String {
         let _ = writeln!(md, "{}\n", settings_line(sr));
         let _ = writeln!(
             md,
-            "| case | peak contact force [N] | contact time fraction | peak bearing travel [µm] | sustained rub | backward whirl | whirl rate [rad/s] | steps | wall time [s] |"
+            "| case | peak contact force [N] | at half the step [N] | change | contact time fraction | peak bearing travel [µm] | sustained rub | backward whirl | whirl rate [rad/s] | steps | wall time [s] |"
         );
         let _ = writeln!(
             md,
-            "| --- | ---: | ---: | ---: | --- | --- | ---: | ---: | ---: |"
+            "| --- | ---: | ---: | ---: | ---: | ---: | --- | --- | ---: | ---: | ---: |"
         );
         for run in &sr.runs {
             let m = &run.metrics;
+            let [half, change] = check_cells(run);
             let _ = writeln!(
                 md,
-                "| {} | {:.1} | {:.3} | {:.2} | {} | {} | {:.0} | {} | {:.1} |",
+                "| {} | {:.1} | {half} | {change} | {:.3} | {:.2} | {} | {} | {:.0} | {} | {:.1} |",
                 run.case.name(),
                 m.peak_contact_force,
                 m.contact_fraction,
@@ -183,14 +220,14 @@ pub fn glance_table(results: &[ScenarioRun]) -> String {
 /// [`crate::metrics::DropMetrics`].
 pub fn csv(results: &[ScenarioRun]) -> String {
     let mut s = String::from(
-        "scenario,case,peak_contact_force_N,contact_time_fraction,peak_bearing_displacement_m,sustained_rub,backward_whirl,whirl_rate_rad_s,steps,rejected_steps,wall_time_s\n",
+        "scenario,case,peak_contact_force_N,contact_time_fraction,peak_bearing_displacement_m,sustained_rub,backward_whirl,whirl_rate_rad_s,steps,rejected_steps,wall_time_s,step_s,check_step_s,check_peak_contact_force_N\n",
     );
     for sr in results {
         for run in &sr.runs {
             let m = &run.metrics;
             let _ = writeln!(
                 s,
-                "{},{},{:?},{:?},{:?},{},{},{:?},{},{},{:?}",
+                "{},{},{:?},{:?},{:?},{},{},{:?},{},{},{:?},{:?},{},{}",
                 sr.scenario.id,
                 run.case.name(),
                 m.peak_contact_force,
@@ -201,7 +238,10 @@ pub fn csv(results: &[ScenarioRun]) -> String {
                 m.whirl_rate,
                 run.stats.accepted_steps,
                 run.stats.rejected_steps,
-                run.seconds
+                run.seconds,
+                sr.settings.step,
+                run.check.map_or(String::new(), |c| format!("{:?}", c.step)),
+                run.check.map_or(String::new(), |c| format!("{:?}", c.peak)),
             );
         }
     }
@@ -287,9 +327,12 @@ pub fn html(results: &[ScenarioRun]) -> String {
             .iter()
             .map(|run| {
                 let m = &run.metrics;
+                let [half, change] = check_cells(run);
                 vec![
                     run.case.title().to_string(),
                     format!("{:.1}", m.peak_contact_force),
+                    half,
+                    change,
                     versus_passive(sr, run),
                     format!("{:.3}", m.contact_fraction),
                     format!("{:.2}", m.peak_bearing_displacement * 1e6),
@@ -303,6 +346,8 @@ pub fn html(results: &[ScenarioRun]) -> String {
             &[
                 "case",
                 "peak contact force [N]",
+                "at half the step [N]",
+                "change",
                 "vs passive",
                 "contact time fraction",
                 "peak bearing travel [µm]",
@@ -311,7 +356,9 @@ pub fn html(results: &[ScenarioRun]) -> String {
                 "whirl rate [rad/s]",
             ],
             &rows,
-            &[false, true, true, true, true, false, false, true],
+            &[
+                false, true, true, true, true, true, true, false, false, true,
+            ],
         ));
         let [orbits, forces, travel] = scenario_pngs(sr.scenario.id);
         for (src, alt) in [

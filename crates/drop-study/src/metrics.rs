@@ -42,7 +42,9 @@ pub const BACKWARD_WHIRL_RATE: f64 = -10.0;
 /// names of the sweeps.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct DropMetrics {
-    /// The largest |F| = hypot(Fx, Fy) of the contact force at either bearing [N].
+    /// The largest |F| = hypot(Fx, Fy) of the contact force at either bearing [N]: within the
+    /// steps, where the rotor reports its in-step peak ([`peak_signals`]), else at the
+    /// recorded points.
     #[serde(rename = "peak_contact_force_N")]
     pub peak_contact_force: f64,
     /// Share of the samples at t >= the event time (the AMB failure, or an earlier shock) with
@@ -87,6 +89,45 @@ pub fn drop_signals(bearings: &[&str]) -> Vec<VarRef> {
         }
     }
     v
+}
+
+/// The rotor's in-step peaks of the contact force (RotorAMB's
+/// `auxBearing{A,B}.peakContactForce`: the largest over its internal substeps of the last
+/// step), which [`drop_metrics`] reads where the rotor has them: an impact shorter than the
+/// step or the output interval then still counts with its peak.
+pub fn peak_signals() -> Vec<VarRef> {
+    BEARINGS
+        .iter()
+        .map(|b| VarRef {
+            component: ROTOR.to_string(),
+            variable: format!("auxBearing{b}.peakContactForce"),
+        })
+        .collect()
+}
+
+/// The time of the largest contact force of `rec` (as [`DropMetrics::peak_contact_force`]
+/// finds it) [s]; 0 without contact.
+pub fn peak_time(rec: &Recording) -> f64 {
+    let col = |n: String| rec.column(&n).unwrap_or(&[]);
+    let mut best = (0.0, 0.0);
+    for b in BEARINGS {
+        let f = magnitude(
+            col(format!("{ROTOR}.auxBearing{b}.contactForce.x")),
+            col(format!("{ROTOR}.auxBearing{b}.contactForce.y")),
+        );
+        let p = col(format!("{ROTOR}.auxBearing{b}.peakContactForce"));
+        for (i, &t) in rec.time.iter().enumerate() {
+            let fi = f
+                .get(i)
+                .copied()
+                .unwrap_or(0.0)
+                .max(p.get(i).copied().unwrap_or(0.0));
+            if fi > best.0 {
+                best = (fi, t);
+            }
+        }
+    }
+    best.1
 }
 
 /// |(x, y)| sample by sample.
@@ -136,6 +177,9 @@ pub fn drop_metrics(rec: &Recording, event_time: f64, spin: f64) -> DropMetrics 
             if fi > 0.0 {
                 in_contact[i] = true;
             }
+        }
+        for &p in col(format!("{ROTOR}.auxBearing{b}.peakContactForce")) {
+            m.peak_contact_force = m.peak_contact_force.max(p);
         }
         let tail_share = if tail.is_empty() || f.is_empty() {
             0.0
@@ -235,6 +279,20 @@ mod tests {
         // The same orbit spun the other way is a forward whirl.
         let m = drop_metrics(&rec, 0.01, -500.0);
         assert!(m.whirl_rate > 0.0 && !m.backward_whirl, "{m:?}");
+    }
+
+    /// An impact between two recorded points: the end values miss it, the rotor's in-step
+    /// peak does not, and the larger of the two counts.
+    #[test]
+    fn the_peak_is_taken_inside_the_steps_where_the_rotor_reports_it() {
+        let mut rec = orbit(0.0, 0.0, |t| if t > 0.05 { 100.0 } else { 0.0 }, 1e-5, 0.1);
+        assert_eq!(drop_metrics(&rec, 0.01, 500.0).peak_contact_force, 100.0);
+        let n = rec.time.len();
+        let mut peak = vec![0.0; n];
+        peak[n / 4] = 900.0;
+        rec.names.push(peak_signals()[1].to_string());
+        rec.columns.push(peak);
+        assert_eq!(drop_metrics(&rec, 0.01, 500.0).peak_contact_force, 900.0);
     }
 
     #[test]

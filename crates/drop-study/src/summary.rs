@@ -44,15 +44,21 @@ impl DropSetup {
             .into_iter()
             .filter(|b| sys.component_index(b).is_some())
             .collect();
-        let signals = metrics::drop_signals(&bearings);
-        signals
-            .iter()
-            .all(|s| sys.resolve(s).is_ok())
-            .then_some(DropSetup {
-                signals,
-                event_time,
-                spin,
-            })
+        let mut signals = metrics::drop_signals(&bearings);
+        if !signals.iter().all(|s| sys.resolve(s).is_ok()) {
+            return None;
+        }
+        // A rotor of another make may lack the in-step peaks; its peak is then the recorded one.
+        signals.extend(
+            metrics::peak_signals()
+                .into_iter()
+                .filter(|s| sys.resolve(s).is_ok()),
+        );
+        Some(DropSetup {
+            signals,
+            event_time,
+            spin,
+        })
     }
 }
 

@@ -70,6 +70,11 @@ pub struct Options {
     pub output_interval: Option<f64>,
     /// Extra signals whose sign change the adaptive master locates (`NAME.VAR`).
     pub event_signals: Vec<VarRef>,
+    /// Recorded signals (Float) recorded as their largest value over the steps since the last
+    /// recorded row instead of their value at it, read at every step: a signal that is itself
+    /// the peak of an FMU's last step (RotorAMB's `peakContactForce`) keeps its peak whatever
+    /// the output interval.
+    pub peak_signals: Vec<VarRef>,
     /// Adaptive: locate changes between zero and non-zero of coupled signals (contact state).
     pub contact_events: bool,
     /// Fixed algorithms with FMUs that can save their state: save every FMU every this many
@@ -134,6 +139,7 @@ impl Options {
             tolerance: DEFAULT_TOLERANCE,
             output_interval: None,
             event_signals: Vec::new(),
+            peak_signals: Vec::new(),
             contact_events: true,
             checkpoint_interval: CHECKPOINT_INTERVAL,
             progress: true,
@@ -287,6 +293,9 @@ struct SetGroup {
 struct SlotValues {
     floats: Vec<f64>,
     others: Vec<Value>,
+    /// Per peak signal ([`Options::peak_signals`]), its largest value over the steps since the
+    /// last row (−∞: none yet); kept here so that a rolled-back step's values leave with it.
+    held: Vec<f64>,
 }
 
 impl SlotValues {
@@ -308,6 +317,7 @@ impl SlotValues {
     fn copy_from(&mut self, other: &SlotValues) {
         self.floats.clone_from(&other.floats);
         self.others.clone_from(&other.others);
+        self.held.clone_from(&other.held);
     }
 }
 
@@ -333,6 +343,10 @@ struct Coupler<'s> {
     buf: Vec<Value>,
     fbuf: Vec<f64>,
     record_slots: Vec<usize>,
+    /// Per recorded slot, the index of its peak hold in [`SlotValues::held`], if it is one.
+    record_held: Vec<Option<usize>>,
+    /// The slot of each peak signal (the order of [`SlotValues::held`]).
+    peak_slots: Vec<usize>,
     /// The recorded row handed to the sink, reused from row to row.
     row: Vec<Value>,
     /// (source slot, scale) per connection, for the error estimate
@@ -394,10 +408,24 @@ impl<'s> Coupler<'s> {
             }
             event_slots.push(slots.slot(k));
         }
+        let mut peak_slots = Vec::new();
+        for r in &opts.peak_signals {
+            let k = sys.resolve(r)?;
+            if !k.2.is_float() {
+                return Err(Error::system(format!(
+                    "peak signal `{r}` must be a Float variable"
+                )));
+            }
+            let s = slots.slot(k);
+            if !record_slots.contains(&s) {
+                return Err(Error::system(format!("peak signal `{r}` is not recorded")));
+            }
+            peak_slots.push(s);
+        }
         let keys = slots.keys();
         let n = sys.components.len();
         let mut every_step = vec![false; keys.len()];
-        for &s in coupled_src.iter().chain(&event_slots) {
+        for &s in coupled_src.iter().chain(&event_slots).chain(&peak_slots) {
             every_step[s] = true;
         }
         let (order, n_float) = slot_order(keys, &every_step, n);
@@ -476,6 +504,7 @@ impl<'s> Coupler<'s> {
                 .iter()
                 .map(|&old| zeros[old].clone())
                 .collect(),
+            held: vec![f64::NEG_INFINITY; peak_slots.len()],
         };
         let coupled: Vec<(usize, Option<f64>)> = sys
             .connections
@@ -484,7 +513,12 @@ impl<'s> Coupler<'s> {
             .filter(|(c, _)| c.ty != VarType::String)
             .map(|(c, &s)| (new_of[s], c.nominal))
             .collect();
+        let record_held: Vec<Option<usize>> = record_slots
+            .iter()
+            .map(|s| peak_slots.iter().position(|p| p == s))
+            .collect();
         let record_slots: Vec<usize> = record_slots.iter().map(|&s| new_of[s]).collect();
+        let peak_slots: Vec<usize> = peak_slots.iter().map(|&s| new_of[s]).collect();
         let event_slots: Vec<usize> = event_slots.iter().map(|&s| new_of[s]).collect();
         let running_max = vec![0.0; coupled.len()];
         Ok(Coupler {
@@ -497,6 +531,8 @@ impl<'s> Coupler<'s> {
             fbuf: Vec::new(),
             row: Vec::with_capacity(record_slots.len()),
             record_slots,
+            record_held,
+            peak_slots,
             coupled,
             running_max,
             event_slots,
@@ -651,6 +687,10 @@ impl<'s> Coupler<'s> {
                 }
             }
         }
+        for (k, &s) in self.peak_slots.iter().enumerate() {
+            let v = self.values.as_f64(s);
+            self.values.held[k] = self.values.held[k].max(v);
+        }
         Ok(Step::Done)
     }
 
@@ -675,10 +715,20 @@ impl<'s> Coupler<'s> {
             row,
             values,
             record_slots,
+            record_held,
             ..
         } = self;
         row.clear();
-        row.extend(record_slots.iter().map(|&s| values.value(s)));
+        row.extend(
+            record_slots
+                .iter()
+                .zip(record_held.iter())
+                .map(|(&s, held)| match held {
+                    Some(k) => Value::Float(values.held[*k].max(values.as_f64(s))),
+                    None => values.value(s),
+                }),
+        );
+        values.held.fill(f64::NEG_INFINITY);
         Ok(row)
     }
 
