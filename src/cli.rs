@@ -160,6 +160,16 @@ pub fn build_spec(args: &SimulateArgs) -> Result<(SystemSpec, Option<aab_master:
     Ok((spec, holder))
 }
 
+/// The output interval: the command line's, else the system file's where it is a whole
+/// multiple of the step (a system rerun at a longer `--step` than its file's records every
+/// step instead of failing), else every step.
+fn output_interval(given: Option<f64>, file: Option<f64>, step: f64) -> Option<f64> {
+    given.or(file.filter(|&d| {
+        let m = d / step;
+        m.round() >= 1.0 && (m - m.round()).abs() <= 1e-6 * m
+    }))
+}
+
 pub fn simulate(args: &SimulateArgs) -> Result<()> {
     let (spec, _holder) = build_spec(args)?;
     let start = args.start_time.or(spec.start_time).unwrap_or(0.0);
@@ -195,7 +205,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         step,
         min_step: args.min_step,
         tolerance: args.tolerance.unwrap_or(master::DEFAULT_TOLERANCE),
-        output_interval: args.output_interval.or(spec.output_interval),
+        output_interval: output_interval(args.output_interval, spec.output_interval, step),
         event_signals: args
             .events
             .iter()
@@ -429,5 +439,23 @@ pub fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::Figures { out } => crate::figures::run(&out, &mut |line| eprintln!("{line}")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::output_interval;
+
+    /// A system file's output interval holds where it is a whole multiple of the step; a
+    /// rerun at a longer step records every step (the demo's drop.ssp at `--step 2e-5`
+    /// failed on its 1e-5 s interval); the command line's always holds.
+    #[test]
+    fn a_file_output_interval_that_the_step_does_not_divide_gives_way() {
+        assert_eq!(output_interval(None, Some(1e-5), 1e-6), Some(1e-5));
+        assert_eq!(output_interval(None, Some(1e-5), 1e-5), Some(1e-5));
+        assert_eq!(output_interval(None, Some(1e-5), 2e-5), None);
+        assert_eq!(output_interval(None, Some(1e-5), 3e-6), None);
+        assert_eq!(output_interval(Some(4e-5), Some(1e-5), 2e-5), Some(4e-5));
+        assert_eq!(output_interval(None, None, 2e-5), None);
     }
 }
