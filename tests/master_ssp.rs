@@ -25,16 +25,17 @@ fn drop_ssp_repeats_the_demo_bit_for_bit() {
     drop_ssp_repeats_the_demo("drop_ssp", &[]);
 }
 
-/// The demo with the interface-Jacobian coupling writes it into drop.ssp: the step predictions
-/// connected, the rotor's mean contact force (not its end value) into the bearings, the contact
-/// substep as long as the step; `aab simulate drop.ssp` repeats it bit for bit.
+/// The demo writes its default coupling, the interface-Jacobian one, into drop.ssp: the step
+/// predictions connected, the rotor's mean contact force (not its end value) into the
+/// bearings, and no contact substep to remember (the rotor takes it from the prediction's
+/// horizon); `aab simulate drop.ssp` repeats it bit for bit. `--coupling contract` writes the
+/// contract's connections alone.
 #[test]
-fn drop_ssp_carries_the_interface_jacobian_coupling() {
-    let d = drop_ssp_repeats_the_demo(
-        "drop_ssp_ij",
-        &["--coupling", "interface-jacobian", "--step", "1e-5"],
-    );
+fn drop_ssp_carries_the_interface_jacobian_coupling_by_default() {
+    let d = drop_ssp_repeats_the_demo("drop_ssp_ij", &["--step", "1e-5"]);
     let ssd = zip_entry(&d.join("drop.ssp"), "SystemStructure.ssd");
+    let rotor_ssv = zip_entry(&d.join("drop.ssp"), "resources/rotor.ssv");
+    assert!(!rotor_ssv.contains("contactStep"), "{rotor_ssv}");
     for b in ["A", "B"] {
         for c in [
             format!("startElement=\"{b}\" startConnector=\"stepPrediction.compliance.y\""),
@@ -47,6 +48,17 @@ fn drop_ssp_carries_the_interface_jacobian_coupling() {
             "the end-of-step force is not connected with this coupling"
         );
     }
+    let c = scratch("drop_ssp_contract");
+    let o = aab()
+        .args(["demo", "--out", c.to_str().unwrap()])
+        .args(["--scenario", "gentle", "--coupling", "contract"])
+        .args(["--stop-time", "0.001", "--no-step-check", "--quiet"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let ssd = zip_entry(&c.join("drop.ssp"), "SystemStructure.ssd");
+    assert!(ssd.contains("startConnector=\"auxBearingA.contactForce.x\""));
+    assert!(!ssd.contains("startConnector=\"stepPrediction.horizon\""));
     // A coupling that needs a fixed-step Gauss-Seidel pass is refused with another algorithm.
     let o = aab()
         .args(["demo", "--out", d.join("adaptive").to_str().unwrap()])
@@ -191,7 +203,9 @@ fn drop_ssd_and_ssv_validate_against_the_ssp_schemas() {
         "fmpy refuses drop.ssp: {}",
         String::from_utf8_lossy(&v.stderr)
     );
-    assert_eq!(String::from_utf8_lossy(&v.stdout).trim(), "drop 3 12 3");
+    // 3 components; 30 connections: per bearing the contract's 6 (force, displacement,
+    // velocity; x and y) and the step prediction's 9 (horizon, 4 per axis); 3 parameter sets.
+    assert_eq!(String::from_utf8_lossy(&v.stdout).trim(), "drop 3 30 3");
     // The validation is real: an element the schema does not allow, or a Boolean that is no
     // xs:boolean, is refused.
     let bad = d.join("bad-ssd.ssp");
@@ -429,7 +443,7 @@ fn fmpy_ssp_simulator_runs_drop_ssp_like_aab() {
             compared += 1;
         }
     }
-    assert_eq!(inputs, 12 + 3, "12 connected inputs, 3 bound parameters");
+    assert_eq!(inputs, 30 + 3, "30 connected inputs, 3 bound parameters");
     assert!(hb.len() > 50, "{} connectors", hb.len());
     // Not vacuous: the rotor landed on bearing A within the run.
     let f = column(&ha, &ra, "rotor.auxBearingA.contactForce.y");
