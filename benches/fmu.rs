@@ -15,7 +15,8 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use aab_drop::demo::{case_spec, Case, Coupling, Settings};
+use aab_drop::cases::{Case, Coupling, Settings};
+use aab_drop::wiring::case_spec;
 use aab_master::fmu::{Fmu, Instance, Value, VarType};
 use aab_master::master::{self, Algorithm, Options, Sink};
 use aab_master::system::{System, VarRef};

@@ -7,7 +7,7 @@ passive bearing (pid.enabled=false) and each controller of the `controller` enum
 writes docs/img/control-*.csv, control-*.md tables and control-*.png plots.
 
 Metrics: those of `aab demo`, read from the run summary of `aab simulate --summary-json`
-(src/metrics.rs: peak contact force |f_c| over A and B; contact time fraction after the event, the
+(crates/drop-study/src/metrics.rs: peak contact force |f_c| over A and B; contact time fraction after the event, the
 AMB failure or the shock; sustained rub; backward whirl; peak bearing travel |x_b|, here against
 the 100 um stroke), and the voltage saturation (share of samples after the event with a voltage
 at 0 or v_max), from the recorded voltages.

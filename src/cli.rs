@@ -33,7 +33,7 @@ pub enum Command {
         fmu: PathBuf,
     },
     /// The main job: rotor drops on two active auxiliary bearings, rigid, passive and controlled.
-    Demo(aab_drop::demo::DemoArgs),
+    Demo(aab_drop::cases::DemoArgs),
     /// Write every figure of the bearing study as <id>.csv and <id>.png.
     Figures {
         #[arg(long, default_value = "out/figures")]

@@ -219,7 +219,7 @@ fn demo_writes_every_case_table_figure_and_the_page() {
     }
 }
 
-/// The claims each scenario's lesson makes (src/demo.rs, `SCENARIOS`), on the demo's numbers.
+/// The claims each scenario's lesson makes (crates/drop-study/src/cases.rs, `SCENARIOS`), on the demo's numbers.
 #[test]
 fn demo_numbers_tell_the_scenarios_story() {
     let rows = summary_rows(demo_out());

@@ -467,7 +467,7 @@ fn omsimulator_refused_drop_ssp_without_its_master_annotation() {
     assert!(
         master.contains(&format!(
             r#"stepSize="{:?}""#,
-            aab_drop::demo::Settings::of(&aab_drop::demo::SCENARIOS[0], &args).step
+            aab_drop::cases::Settings::of(&aab_drop::cases::SCENARIOS[0], &args).step
         )),
         "{master}"
     );

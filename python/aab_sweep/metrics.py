@@ -1,7 +1,7 @@
 """Metrics of one case: the master's own, read from the summary that `aab simulate --summary-json`
 wrote, and reductions of recorded signals, computed from its result CSV.
 
-From the summary (computed once, in Rust: `src/metrics.rs` for the drop, `src/master.rs` for the
+From the summary (computed once, in Rust: `crates/drop-study/src/metrics.rs` for the drop, `crates/master/src/master.rs` for the
 steps; their definitions are documented there and in docs/sweeps.md):
 
 - the rotor-drop metrics, the columns of `aab demo`'s summary.csv: `peak_contact_force_N`,
@@ -20,7 +20,7 @@ import re
 
 import numpy as np
 
-# The summary's layout this reader knows (`FORMAT` in src/summary.rs).
+# The summary's layout this reader knows (`FORMAT` in crates/master/src/summary.rs).
 SUMMARY_FORMAT = 1
 # Metrics of the rotor drop: keys of the summary's `drop` object.
 DROP = ("peak_contact_force_N", "contact_time_fraction", "peak_bearing_displacement_m", "sustained_rub",

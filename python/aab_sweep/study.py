@@ -118,7 +118,7 @@ class Study:
 
 
 def rotor_drop_connections(bearings=("A", "B")) -> list[tuple[str, str]]:
-    """The contract's wiring of RotorAMB `rotor` and ActiveAuxiliaryBearing `A`, `B` (as src/demo.rs)."""
+    """The contract's wiring of RotorAMB `rotor` and ActiveAuxiliaryBearing `A`, `B` (as crates/drop-study/src/wiring.rs)."""
     c = []
     for b in bearings:
         for ax in ("x", "y"):

@@ -1,5 +1,5 @@
 """The sweep's built-in metrics are those of `aab demo`'s summary, read from the run summary of
-`aab simulate --summary-json`: same code (src/metrics.rs), so the same numbers bit for bit."""
+`aab simulate --summary-json`: same code (crates/drop-study/src/metrics.rs), so the same numbers bit for bit."""
 
 import csv
 import json
@@ -15,7 +15,7 @@ SETS = {"rotor.amb.failureTime": "0.002", "rotor.shock.acceleration": "-98.1", "
 
 
 def wiring(fmu_dir, case):
-    """`aab simulate` flags of a demo case (src/demo.rs, `case_spec`)."""
+    """`aab simulate` flags of a demo case (crates/drop-study/src/wiring.rs, `case_spec`)."""
     a = ["--fmu", f"rotor={fmu_dir / 'RotorAMB.fmu'}"]
     if case == "rigid":
         return a

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use crate::demo::{Case, ScenarioRun};
+use crate::cases::{Case, ScenarioRun};
 use crate::metrics::{self, BEARINGS};
 use crate::plot::{render_bar_grid, render_grid, Bar, BarChart, Figure, Series};
 use aab_master::error::Result;
@@ -136,7 +136,7 @@ pub fn comparison(path: &Path, results: &[ScenarioRun]) -> Result<()> {
     let mut force = Vec::new();
     let mut travel = Vec::new();
     for sr in results {
-        let bars = |value: &dyn Fn(&crate::demo::CaseRun) -> (f64, String)| -> Vec<Bar> {
+        let bars = |value: &dyn Fn(&crate::cases::CaseRun) -> (f64, String)| -> Vec<Bar> {
             sr.runs
                 .iter()
                 .map(|run| {

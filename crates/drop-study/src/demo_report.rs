@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use crate::demo::{Case, CaseRun, Coupling, ScenarioRun};
+use crate::cases::{Case, CaseRun, Coupling, ScenarioRun};
 use crate::demo_figures::{format_force, scenario_pngs};
 use crate::metrics::{BACKWARD_WHIRL_RATE, SUSTAINED_RUB_SHARE, TAIL_SHARE};
 use aab_master::master::Algorithm;

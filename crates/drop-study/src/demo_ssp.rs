@@ -8,7 +8,8 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::demo::{case_spec, Case, DemoArgs, Settings, SCENARIOS};
+use crate::cases::{Case, DemoArgs, Settings, SCENARIOS};
+use crate::wiring::case_spec;
 use aab_master::error::{Error, Result};
 use aab_master::ssp_write::{describe, write_ssp, Experiment, SspFiles};
 use aab_master::system::VarRef;

@@ -4,6 +4,7 @@
 //! figures ([`demo_figures`], drawn by [`plot`]), page and tables ([`demo_report`]) and SSP
 //! ([`demo_ssp`]), and the drop section of `aab simulate --summary-json` ([`summary`]).
 
+pub mod cases;
 pub mod demo;
 pub mod demo_figures;
 pub mod demo_report;
@@ -11,3 +12,4 @@ pub mod demo_ssp;
 pub mod metrics;
 pub mod plot;
 pub mod summary;
+pub mod wiring;
