@@ -7,7 +7,7 @@ import math
 import re
 from pathlib import Path
 
-from .runner import write_atomic
+from .files import write_atomic
 
 
 def _num(v):

@@ -16,8 +16,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import case as C
+from .files import write_atomic
 from .fmu import default_aab, sha256_file
-from .study import Case, Study, fmt_value
+from .maps import plot_maps
+from .study import Case, Study, fmt_value, key_id
 
 STATUSES = ("ok", "failed", "timeout")
 
@@ -45,34 +47,6 @@ class SweepResult:
     @property
     def failed(self) -> int:
         return sum(1 for r in self.rows if r["status"] != "ok")
-
-
-# ---------------------------------------------------------------------------------------------
-# atomic files
-
-
-_UMASK = os.umask(0)
-os.umask(_UMASK)
-
-
-def write_atomic(path: Path, data: bytes | str):
-    """Write a whole file or nothing: a temporary file in the same directory, fsync, rename."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.tmp-")
-    try:
-        os.fchmod(fd, 0o666 & ~_UMASK)
-        with os.fdopen(fd, "wb") as f:
-            f.write(data.encode() if isinstance(data, str) else data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
 
 
 # ---------------------------------------------------------------------------------------------
@@ -394,8 +368,6 @@ def run_sweep(study: Study, out_dir, *, client=None, scheduler: str | None = Non
             pass
     result = SweepResult(out_dir, rows, computed, reused, tables)
     if maps and study.maps:
-        from .maps import plot_maps
-
         result.maps = plot_maps(study, rows, out_dir)
     prog.note(f"{len(rows)} cases ({result.failed} not ok; {len(computed)} run now, {len(reused)} reused); "
               f"table {tables[0]}" + (f", maps {', '.join(str(p) for p in result.maps)}" if result.maps else ""))
@@ -426,7 +398,5 @@ def payload_from_inputs(inputs: dict, aab, fmu_dir=None) -> dict:
     if fmu_dir:
         paths = {n: str(Path(fmu_dir) / Path(p).name) for n, p in paths.items()}
     paths = {n: str(Path(p).resolve()) for n, p in paths.items()}
-    from .study import key_id
-
     return {"case_id": key_id(key), "index": -1, "key": key, "fmu_paths": paths, "aab": str(aab),
             "aab_sha256": sha256_file(aab), "timeout": inputs.get("timeout", 3600.0)}
