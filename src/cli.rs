@@ -146,10 +146,7 @@ pub fn build_spec(args: &SimulateArgs) -> Result<(SystemSpec, Option<aab_master:
         }
     }
     for s in &args.sets {
-        let (r, v) = s
-            .split_once('=')
-            .ok_or_else(|| Error::system(format!("`{s}` is not of the form NAME.VAR=VALUE")))?;
-        spec.parameters.push((VarRef::parse(r)?, v.to_string()));
+        spec.parameters.push(VarRef::parse_assignment(s)?);
     }
     Ok((spec, holder))
 }

@@ -38,12 +38,9 @@ pub fn run_case(
         ));
     }
     for s in &args.sets {
-        let (k, v) = s
-            .split_once('=')
-            .ok_or_else(|| Error::system(format!("`{s}` is not NAME.VAR=VALUE")))?;
-        let vr = VarRef::parse(k)?;
+        let (vr, v) = VarRef::parse_assignment(s)?;
         if vr.component == "rotor" || case != Case::Rigid {
-            spec.parameters.push((vr, v.to_string()));
+            spec.parameters.push((vr, v));
         }
     }
     let mut sys = System::build(&spec, false)?;

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 use crate::cases::{Case, DemoArgs, Settings, SCENARIOS};
 use crate::wiring::case_spec;
-use aab_master::error::{Error, Result};
+use aab_master::error::Result;
 use aab_master::ssp_write::{describe, write_ssp, Experiment, SspFiles};
 use aab_master::system::VarRef;
 
@@ -29,10 +29,7 @@ pub fn files(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<SspFiles> 
     }
     // The demo's --set values, as its runs take them (NAME rotor, A or B).
     for s in &args.sets {
-        let (k, v) = s
-            .split_once('=')
-            .ok_or_else(|| Error::system(format!("`{s}` is not NAME.VAR=VALUE")))?;
-        spec.parameters.push((VarRef::parse(k)?, v.to_string()));
+        spec.parameters.push(VarRef::parse_assignment(s)?);
     }
     let exp = Experiment {
         start_time: 0.0,

@@ -27,6 +27,15 @@ impl VarRef {
             ))),
         }
     }
+
+    /// A `NAME.VAR=VALUE` assignment (`--set`): split at the first `=` (a string value may hold
+    /// one); the value as written, possibly empty (an empty string).
+    pub fn parse_assignment(s: &str) -> Result<(Self, String)> {
+        let (r, v) = s
+            .split_once('=')
+            .ok_or_else(|| Error::system(format!("`{s}` is not of the form NAME.VAR=VALUE")))?;
+        Ok((VarRef::parse(r)?, v.to_string()))
+    }
 }
 
 impl std::fmt::Display for VarRef {
@@ -399,5 +408,27 @@ impl System {
             }
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_assignment_splits_at_its_first_equals_sign_and_keeps_the_value_as_written() {
+        let (r, v) = VarRef::parse_assignment(" A.pid.enabled=false").unwrap();
+        assert_eq!(
+            (r.component.as_str(), r.variable.as_str()),
+            ("A", "pid.enabled")
+        );
+        assert_eq!(v, "false");
+        let (_, v) = VarRef::parse_assignment("rotor.label=a=b ").unwrap();
+        assert_eq!(v, "a=b ");
+        let (_, v) = VarRef::parse_assignment("rotor.label=").unwrap();
+        assert_eq!(v, "");
+        for bad in ["rotor.speed", "speed=1", "=1", ".speed=1"] {
+            assert!(VarRef::parse_assignment(bad).is_err(), "{bad}");
+        }
     }
 }
