@@ -61,6 +61,8 @@ pub struct SimulateArgs {
     /// Communication step (adaptive: the initial and largest step).
     #[arg(long, value_name = "H")]
     pub step: Option<f64>,
+    /// The Co-Simulation algorithm. A system with a Model Exchange component (`--interface`)
+    /// runs the Model Exchange path instead, which refuses an algorithm other than the default.
     #[arg(long, default_value = "gauss-seidel", value_parser = parse_algorithm)]
     pub algorithm: Algorithm,
     /// Adaptive: smallest communication step (default step/1e4).
@@ -207,6 +209,16 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         .components
         .iter()
         .any(|c| c.instance.interface() == aab_master::fmu::Interface::ModelExchange);
+    // The ME path integrates the ME components together and steps the CS ones at its
+    // communication points: no coupling algorithm to choose, so an explicit one is refused
+    // rather than ignored (the default cannot be told from an explicit gauss-seidel).
+    if me && args.algorithm != Algorithm::GaussSeidel {
+        return Err(Error::system(format!(
+            "--algorithm {} applies to Co-Simulation systems; this one has a Model Exchange \
+             component (--interface), which the Model Exchange path runs",
+            args.algorithm.name()
+        )));
+    }
     let me_opts = aab_master::me::run::MeOptions {
         start_time: start,
         stop_time: stop,

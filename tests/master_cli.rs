@@ -30,3 +30,26 @@ fn info_into_a_closed_pipe_ends_quietly() {
     child.wait().unwrap();
     assert!(!err.contains("panicked"), "{err}");
 }
+
+/// `--algorithm` was silently ignored for a system with a Model Exchange component (the ME
+/// path has no coupling algorithm): now refused with the reason.
+#[test]
+fn an_algorithm_for_a_model_exchange_system_is_refused() {
+    let fmu = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("target/fmu/ActiveAuxiliaryBearing.fmu");
+    assert!(fmu.exists(), "run `bash scripts/build-fmus.sh` first");
+    let o = Command::new(env!("CARGO_BIN_EXE_aab"))
+        .arg("simulate")
+        .arg("--fmu")
+        .arg(format!("A={}", fmu.display()))
+        .args(["--interface", "A=me", "--algorithm", "jacobi"])
+        .args(["--stop-time", "1e-3", "--step", "1e-4", "--quiet"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "{err}");
+    assert!(
+        err.contains("--algorithm jacobi applies to Co-Simulation systems"),
+        "{err}"
+    );
+}

@@ -178,7 +178,7 @@ pub struct AxisModel {
     /// Energy scaling ξ_i = s_i x_i of every state (sqrt of stiffness, mass, compliance or
     /// inertance), so the engine's matrices are well balanced (undamped part skew-symmetric).
     pub scale: Vec<f64>,
-    /// The selected controller's linear law (used when `pid.enabled`), see [`crate::control`].
+    /// The selected controller's linear law (used when `pid.enabled`), see [`crate::law`].
     pub law: LinearLaw,
     /// [`AxisModel::continuous_physical`] of each regime, built on first use (the hybrid ODE,
     /// [`crate::ode`], evaluates it at every derivative).
@@ -378,7 +378,7 @@ impl AxisModel {
             b[(vb, one)] += mode.stop as f64 * kh * sh / mb;
         }
 
-        // Controller (crate::control): u_lin = g_x x_b + g_v v_b + g_z z + g_w w,
+        // Controller (crate::law): u_lin = g_x x_b + g_v v_b + g_z z + g_w w,
         // ż = x_b (integrator) or r_z (x_b − z), ẇ = r_w (a_x x_b + a_v v_b + a_f f_c − w).
         // For the paper's PID this is eq. (18) with the sign of negative feedback:
         // u_c = −(g_p x_b + g_i z + g_d ω_c (x_b − w)), ż = x_b, ẇ = ω_c (x_b − w).

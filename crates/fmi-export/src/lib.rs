@@ -1,4 +1,5 @@
-//! A generic FMI Co-Simulation export layer, FMI 3.0 and FMI 2.0 from one core.
+//! A generic FMI export layer, Co-Simulation and Model Exchange, FMI 3.0 and FMI 2.0 from one
+//! core.
 //!
 //! An FMU crate declares its variable table ([`Variable`]) and its model ([`Model`]) and calls
 //! [`export_fmu!`]; this crate supplies everything else: one core with the state machine and

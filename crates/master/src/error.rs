@@ -28,7 +28,7 @@ pub enum Error {
     )]
     UnsupportedVersion { path: PathBuf, version: String },
     #[error("{path}: the FMU has neither a Co-Simulation nor a Model Exchange interface (no <CoSimulation>, no <ModelExchange> element)")]
-    NoCoSimulation { path: PathBuf },
+    NoInterface { path: PathBuf },
     #[error("{path}: no binary for this platform: expected {expected}")]
     NoBinary { path: PathBuf, expected: String },
     #[error("{path}: cannot load the FMU binary: {reason}")]

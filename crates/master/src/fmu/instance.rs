@@ -1,4 +1,5 @@
-//! Loading an FMU's binary and driving one Co-Simulation instance of it, FMI 2.0 or 3.0.
+//! Loading an FMU's binary and driving one instance of it, FMI 2.0 or 3.0, through its
+//! Co-Simulation interface (here) or its Model Exchange one (the calls in `me.rs`).
 //!
 //! One life cycle for both versions: the phase, the checks of every status, the saved states
 //! and the log routing live here; `abi2.rs` and `abi3.rs` hold the calls where the two C ABIs

@@ -1050,7 +1050,7 @@ impl<'p> Parser<'p> {
         md.output_dependencies = output_dependencies;
         md.has_co_simulation = saw_cs;
         if !saw_cs && !saw_me {
-            return Err(Error::NoCoSimulation {
+            return Err(Error::NoInterface {
                 path: path.to_path_buf(),
             });
         }
@@ -1272,7 +1272,7 @@ mod tests {
         );
         assert!(matches!(
             ModelDescription::parse(&neither, Path::new("t")),
-            Err(Error::NoCoSimulation { .. })
+            Err(Error::NoInterface { .. })
         ));
         let broken = MD.replace("</ModelVariables>", "");
         assert!(matches!(
