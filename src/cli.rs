@@ -33,7 +33,7 @@ pub enum Command {
         fmu: PathBuf,
     },
     /// The main job: rotor drops on two active auxiliary bearings, rigid, passive and controlled.
-    Demo(aab_drop::demo::DemoArgs),
+    Demo(aab_drop::cases::DemoArgs),
     /// Write every figure of the bearing study as <id>.csv and <id>.png.
     Figures {
         #[arg(long, default_value = "out/figures")]
@@ -61,6 +61,8 @@ pub struct SimulateArgs {
     /// Communication step (adaptive: the initial and largest step).
     #[arg(long, value_name = "H")]
     pub step: Option<f64>,
+    /// The Co-Simulation algorithm. A system with a Model Exchange component (`--interface`)
+    /// runs the Model Exchange path instead, which refuses an algorithm other than the default.
     #[arg(long, default_value = "gauss-seidel", value_parser = parse_algorithm)]
     pub algorithm: Algorithm,
     /// Adaptive: smallest communication step (default step/1e4).
@@ -152,10 +154,7 @@ pub fn build_spec(args: &SimulateArgs) -> Result<(SystemSpec, Option<aab_master:
         }
     }
     for s in &args.sets {
-        let (r, v) = s
-            .split_once('=')
-            .ok_or_else(|| Error::system(format!("`{s}` is not of the form NAME.VAR=VALUE")))?;
-        spec.parameters.push((VarRef::parse(r)?, v.to_string()));
+        spec.parameters.push(VarRef::parse_assignment(s)?);
     }
     Ok((spec, holder))
 }
@@ -242,6 +241,16 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         .components
         .iter()
         .any(|c| c.instance.interface() == aab_master::fmu::Interface::ModelExchange);
+    // The ME path integrates the ME components together and steps the CS ones at its
+    // communication points: no coupling algorithm to choose, so an explicit one is refused
+    // rather than ignored (the default cannot be told from an explicit gauss-seidel).
+    if me && args.algorithm != Algorithm::GaussSeidel {
+        return Err(Error::system(format!(
+            "--algorithm {} applies to Co-Simulation systems; this one has a Model Exchange \
+             component (--interface), which the Model Exchange path runs",
+            args.algorithm.name()
+        )));
+    }
     let me_opts = aab_master::me::run::MeOptions {
         start_time: start,
         stop_time: stop,

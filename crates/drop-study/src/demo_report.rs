@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use crate::demo::{Case, CaseRun, Coupling, ScenarioRun};
+use crate::cases::{Case, CaseRun, Coupling, ScenarioRun};
 use crate::demo_figures::{format_force, scenario_pngs};
 use crate::metrics::{BACKWARD_WHIRL_RATE, SUSTAINED_RUB_SHARE, TAIL_SHARE};
 use aab_master::master::Algorithm;
@@ -76,7 +76,7 @@ fn check_line(sr: &ScenarioRun) -> String {
         " Step check: each case again at half the step ({:?} s), to {:.0} ms past its peak; \
          the largest change of a peak is {:.1} %.",
         c.step,
-        crate::demo::CHECK_TAIL * 1e3,
+        crate::cases::CHECK_TAIL * 1e3,
         worst * 100.0
     )
 }
