@@ -212,9 +212,9 @@ struct Snapshot {
 /// The last two communication steps and the disturbances held over the last one: what the
 /// step prediction is made from. Serialised, so that a restored state predicts alike.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-struct LastSteps {
+pub(crate) struct LastSteps {
     /// Last step [s] (0: none yet).
-    last: f64,
+    pub(crate) last: f64,
     /// The step before it [s] (0: none).
     before: f64,
     /// Actuator disturbances of the last step [N].
@@ -253,10 +253,10 @@ pub struct ActiveAuxiliaryBearing {
     /// fixed-step master's, worth discretisations of its own. Serialised, so that a restored
     /// state takes the same path (bit-identical futures).
     last_substep: f64,
-    steps: LastSteps,
+    pub(crate) steps: LastSteps,
     cache: Cache,
     /// Step rows of the prediction (see [`crate::prediction`]), shared by clones.
-    prediction: PredictionCache,
+    pub(crate) prediction: PredictionCache,
     scratch: Vec<f64>,
     scratch2: Vec<f64>,
     /// Node pressures of the cavity check.

@@ -18,6 +18,7 @@ pub mod modal;
 pub mod modal_axis;
 pub mod model;
 pub mod ode;
+pub mod ode_jacobian;
 pub mod params;
 pub mod prediction;
 pub mod real_schur;

@@ -102,6 +102,16 @@ impl Regime {
     /// Number of regimes, the range of [`Regime::index`].
     pub const COUNT: usize = 36;
 
+    /// Every regime, by [`Regime::index`].
+    pub fn all() -> impl Iterator<Item = Regime> {
+        (0..Self::COUNT).map(|i| Regime {
+            lift_l: i % 2 == 1,
+            lift_r: (i / 2) % 2 == 1,
+            sat: ((i / 4) % 3) as i8 - 1,
+            stop: (i / 12) as i8 - 1,
+        })
+    }
+
     /// Dense index 0..[`Regime::COUNT`].
     pub fn index(&self) -> usize {
         (self.lift_l as usize)

@@ -151,6 +151,23 @@ impl PredictionCache {
         Some(prediction(dot(d, xi), dot(v, xi), inputs, disturbance))
     }
 
+    /// The state part of [`Self::predict`] (displacement and velocity rows times `xi`, the
+    /// inputs' terms left out): the prediction's derivative along a seed `xi` of the scaled
+    /// state. `None` without a horizon.
+    pub fn predict_linear(
+        &self,
+        model: &AxisModel,
+        mode: Regime,
+        xi: &[f64],
+    ) -> Option<(f64, f64)> {
+        let h = self.horizon;
+        let (d, v, _) = self
+            .rows(mode)?
+            .physical
+            .get_or_init(|| StepRows::physical(model, mode, h));
+        Some((dot(d, xi), dot(v, xi)))
+    }
+
     /// The outputs, u_lin and the prediction of an axis at the modal coordinates `z` of
     /// `mode` (whose modal form is `mm`), in one pass over z: each is the sum its own row
     /// gives, in the same order. `None` without a horizon.

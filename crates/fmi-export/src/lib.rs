@@ -11,6 +11,7 @@
 //! [`snapshot`], [`xml`] → [`instance`] (Co-Simulation and the common calls),
 //! [`model_exchange`] → [`ffi`], [`package`].
 
+pub mod directional;
 pub mod ffi;
 mod get_plan;
 pub mod hash;
@@ -26,6 +27,7 @@ pub mod units;
 pub mod variables;
 pub mod xml;
 
+pub use directional::Seeds;
 pub use instance::{Instance, StepResult};
 pub use logging::{LogCategory, LogSink};
 pub use me::{ContinuousState, EventIndicator, EventUpdate, ModelExchange};
@@ -124,6 +126,25 @@ pub trait Model:
     /// loop needs a dependency in both directions.
     fn output_dependencies(_output_vr: u32) -> &'static [u32] {
         &[]
+    }
+    /// `providesDirectionalDerivatives` (FMI 3.0) / `providesDirectionalDerivative` (FMI 2.0):
+    /// the model answers [`Model::directional_derivatives`], exactly (not by differences, which
+    /// an importer can do itself).
+    const PROVIDES_DIRECTIONAL_DERIVATIVES: bool = false;
+    /// The sensitivities along `seeds` at the model's state and inputs, its modes frozen: of
+    /// every state derivative into `d_derivatives` (empty under Co-Simulation, where
+    /// `seeds.states` is empty too) and of each output of `seeds.outputs` into `d_outputs`.
+    /// The core has checked every reference (states, continuous inputs, outputs).
+    fn directional_derivatives(
+        &self,
+        _t: f64,
+        _seeds: &Seeds,
+        _d_derivatives: &mut [f64],
+        _d_outputs: &mut [f64],
+    ) -> Result<(), ModelError> {
+        Err(ModelError::Fatal(
+            "directional derivatives are not provided".into(),
+        ))
     }
     /// Checks a model decoded from a serialized FMU state: every field that a corrupted byte
     /// could make inconsistent (discrete modes, vector lengths against the parameters, finite

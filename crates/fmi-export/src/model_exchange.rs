@@ -71,7 +71,7 @@ impl<M: Model> Instance<M> {
 
     /// The model to evaluate: the instance's own once initialized, a trial copy in
     /// Initialization Mode (see the module documentation).
-    fn evaluated_model(&self, function: &'static str) -> Result<Cow<'_, M>, FmiError> {
+    pub(crate) fn evaluated_model(&self, function: &'static str) -> Result<Cow<'_, M>, FmiError> {
         if self.mode == Mode::InitializationMode {
             let mut trial = self.model.clone();
             let me = self.interface == Interface::ModelExchange;

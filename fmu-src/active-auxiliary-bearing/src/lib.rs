@@ -221,6 +221,17 @@ impl Model for Bearing {
     fn event_indicators(&self, _t: f64, z: &mut [f64]) -> Result<(), ModelError> {
         self.me_event_indicators(z)
     }
+    /// The ODE is affine within a mode: its Jacobian is A of the mode (`aab_bearing::ode_jacobian`).
+    const PROVIDES_DIRECTIONAL_DERIVATIVES: bool = true;
+    fn directional_derivatives(
+        &self,
+        _t: f64,
+        seeds: &aab_fmi_export::Seeds,
+        d_dx: &mut [f64],
+        d_out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        self.me_directional_derivatives(seeds, d_dx, d_out)
+    }
     fn update_discrete_states(&mut self, _t: f64) -> Result<EventUpdate, ModelError> {
         self.me_update_discrete_states()
     }

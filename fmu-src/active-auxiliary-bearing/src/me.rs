@@ -21,8 +21,12 @@ use std::sync::OnceLock;
 
 use aab_bearing::model::AxisModel;
 use aab_bearing::ode::{AXIS_INDICATORS, PLAY_INDICATORS};
+use aab_bearing::BearingInput;
 use aab_bearing::BearingParams;
-use aab_fmi_export::{ContinuousState, EventIndicator, EventUpdate, ModelError, ModelExchange};
+use aab_fmi_export::variables::find;
+use aab_fmi_export::{
+    ContinuousState, EventIndicator, EventUpdate, Kind, Model, ModelError, ModelExchange, Seeds,
+};
 
 use crate::{model_error, Bearing};
 
@@ -302,6 +306,57 @@ impl Bearing {
         self.engine
             .ode_indicators(&self.cavities, &self.play, &self.input, z)
             .map_err(model_error)
+    }
+
+    /// Directional derivatives of the state derivatives and the outputs
+    /// (`aab_bearing::ode_jacobian`): exact within the frozen modes. The seeded inputs and the
+    /// asked outputs are reached through the variable table's own setters and getters, on a copy
+    /// whose inputs hold the seeds and whose outputs hold the sensitivities. Under
+    /// Co-Simulation (no state seeds) the outputs follow no input of this instant: all 0.
+    pub(crate) fn me_directional_derivatives(
+        &self,
+        seeds: &Seeds,
+        d_dx: &mut [f64],
+        d_out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let len = self.engine.ode_len();
+        let zeros;
+        let v = if seeds.states.is_empty() {
+            zeros = vec![0.0; len];
+            &zeros
+        } else {
+            self.check_len("state seeds", seeds.states.len(), len)?;
+            &seeds.states
+        };
+        let mut probe = self.clone();
+        probe.input = BearingInput::default();
+        for &(vr, s) in &seeds.inputs {
+            if let Some(Kind::Float64 { set: Some(set), .. }) =
+                find(Self::variables(), vr).map(|v| &v.kind)
+            {
+                set(&mut probe, s);
+            }
+        }
+        if !d_dx.is_empty() {
+            self.check_len("derivative sensitivities", d_dx.len(), len)?;
+            self.engine
+                .ode_jacobian_times(&self.cavities, &self.play, v, &probe.input, d_dx)
+                .map_err(model_error)?;
+        }
+        if !seeds.outputs.is_empty() {
+            probe.output = self
+                .engine
+                .output_jacobian_times(&self.cavities, v)
+                .map_err(model_error)?;
+            for (o, &vr) in d_out.iter_mut().zip(&seeds.outputs) {
+                if let Some(Kind::Float64 { get, .. }) =
+                    find(Self::variables(), vr).map(|v| &v.kind)
+                {
+                    *o = get(&probe);
+                }
+            }
+        }
+        Ok(())
     }
 
     /// The modes the state calls for, a fixed point at once (no further update is needed), the

@@ -633,6 +633,30 @@ pub unsafe fn set_continuous_states<M: Model>(
     }
 }
 
+/// fmi2GetDirectionalDerivative: `nKnown` seeds in `dvKnown`, `nUnknown` sensitivities into
+/// `dvUnknown` (the core refuses it where the model does not provide it).
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    unknowns: *const fmi2ValueReference,
+    n_unknown: usize,
+    knowns: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, "fmi2GetDirectionalDerivative", |inst| {
+            let unknowns = slice(unknowns, n_unknown, "vUnknown_ref")?;
+            let knowns = slice(knowns, n_known, "vKnown_ref")?;
+            let seed = slice(dv_known, n_known, "dvKnown")?;
+            let out = slice_mut(dv_unknown, n_unknown, "dvUnknown")?;
+            inst.inner
+                .get_directional_derivative(unknowns, knowns, seed, out)?;
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
 /// The four Model Exchange array getters: one shape, one core method each.
 pub unsafe fn get_me_array<M: Model>(
     c: fmi2Component,
@@ -849,9 +873,14 @@ macro_rules! __export_fmi2 {
             }
             check_type!(fmi2DeSerializeFMUstate, fmi2DeSerializeFMUstateTYPE);
 
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, vUnknown_ref: *const fmi2ValueReference, nUnknown: usize, vKnown_ref: *const fmi2ValueReference, nKnown: usize, dvKnown: *const fmi2Real, dvUnknown: *mut fmi2Real) -> fmi2Status {
+                unsafe { get_directional_derivative::<M>(c, vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown) }
+            }
+            check_type!(fmi2GetDirectionalDerivative, fmi2GetDirectionalDerivativeTYPE);
+
             // Capabilities this FMU does not declare: fmi2Error with the reason.
             $crate::__fmi2_unsupported! {
-                fmi2GetDirectionalDerivative fmi2GetDirectionalDerivativeTYPE "providesDirectionalDerivative is false" (_vUnknown_ref: *const fmi2ValueReference, _nUnknown: usize, _vKnown_ref: *const fmi2ValueReference, _nKnown: usize, _dvKnown: *const fmi2Real, _dvUnknown: *mut fmi2Real);
                 fmi2SetRealInputDerivatives fmi2SetRealInputDerivativesTYPE "canInterpolateInputs is false" (_vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *const fmi2Real);
                 fmi2GetRealOutputDerivatives fmi2GetRealOutputDerivativesTYPE "maxOutputDerivativeOrder is 0" (_vr: *const fmi2ValueReference, _nvr: usize, _order: *const fmi2Integer, _value: *mut fmi2Real);
             }

@@ -619,6 +619,32 @@ pub unsafe fn set_continuous_states<M: Model>(
     }
 }
 
+/// fmi3GetDirectionalDerivative (the core refuses it where the model does not provide it).
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn get_directional_derivative<M: Model>(
+    instance: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    n_unknowns: usize,
+    knowns: *const fmi3ValueReference,
+    n_knowns: usize,
+    seed: *const fmi3Float64,
+    n_seed: usize,
+    sensitivity: *mut fmi3Float64,
+    n_sensitivity: usize,
+) -> fmi3Status {
+    unsafe {
+        call::<M>(instance, "fmi3GetDirectionalDerivative", |inst| {
+            let unknowns = slice(unknowns, n_unknowns, "unknowns")?;
+            let knowns = slice(knowns, n_knowns, "knowns")?;
+            let seed = slice(seed, n_seed, "seed")?;
+            let out = slice_mut(sensitivity, n_sensitivity, "sensitivity")?;
+            inst.inner
+                .get_directional_derivative(unknowns, knowns, seed, out)?;
+            Ok(Outcome::Ok)
+        })
+    }
+}
+
 /// The four Model Exchange array getters: one shape, one core method each.
 pub unsafe fn get_me_array<M: Model>(
     instance: fmi3Instance,
@@ -800,11 +826,28 @@ macro_rules! __export_fmi3 {
             }
             check_type!(fmi3ExitInitializationMode, fmi3ExitInitializationModeTYPE);
 
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+                instance: fmi3Instance,
+                unknowns: *const fmi3ValueReference,
+                nUnknowns: usize,
+                knowns: *const fmi3ValueReference,
+                nKnowns: usize,
+                seed: *const fmi3Float64,
+                nSeed: usize,
+                sensitivity: *mut fmi3Float64,
+                nSensitivity: usize,
+            ) -> fmi3Status {
+                unsafe {
+                    get_directional_derivative::<M>(instance, unknowns, nUnknowns, knowns, nKnowns, seed, nSeed, sensitivity, nSensitivity)
+                }
+            }
+            check_type!(fmi3GetDirectionalDerivative, fmi3GetDirectionalDerivativeTYPE);
+
             // Capabilities this FMU does not declare: fmi3Error with the reason.
             $crate::__fmi3_unsupported! {
                 fmi3GetNumberOfVariableDependencies fmi3GetNumberOfVariableDependenciesTYPE "providesPerElementDependencies is false" (_valueReference: fmi3ValueReference, _nDependencies: *mut usize);
                 fmi3GetVariableDependencies fmi3GetVariableDependenciesTYPE "providesPerElementDependencies is false" (_dependent: fmi3ValueReference, _elementIndicesOfDependent: *mut usize, _independents: *mut fmi3ValueReference, _elementIndicesOfIndependents: *mut usize, _dependencyKinds: *mut fmi3DependencyKind, _nDependencies: usize);
-                fmi3GetDirectionalDerivative fmi3GetDirectionalDerivativeTYPE "providesDirectionalDerivatives is false" (_unknowns: *const fmi3ValueReference, _nUnknowns: usize, _knowns: *const fmi3ValueReference, _nKnowns: usize, _seed: *const fmi3Float64, _nSeed: usize, _sensitivity: *mut fmi3Float64, _nSensitivity: usize);
                 fmi3GetAdjointDerivative fmi3GetAdjointDerivativeTYPE "providesAdjointDerivatives is false" (_unknowns: *const fmi3ValueReference, _nUnknowns: usize, _knowns: *const fmi3ValueReference, _nKnowns: usize, _seed: *const fmi3Float64, _nSeed: usize, _sensitivity: *mut fmi3Float64, _nSensitivity: usize);
                 fmi3GetIntervalDecimal fmi3GetIntervalDecimalTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _intervals: *mut fmi3Float64, _qualifiers: *mut fmi3IntervalQualifier);
                 fmi3GetIntervalFraction fmi3GetIntervalFractionTYPE "there are no clocks" (_valueReferences: *const fmi3ValueReference, _nValueReferences: usize, _counters: *mut fmi3UInt64, _resolutions: *mut fmi3UInt64, _qualifiers: *mut fmi3IntervalQualifier);

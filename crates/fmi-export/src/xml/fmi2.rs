@@ -61,7 +61,10 @@ pub fn model_description<M: Model>() -> String {
                 ("canNotUseMemoryManagementFunctions", "true".into()),
                 ("canGetAndSetFMUstate", "true".into()),
                 ("canSerializeFMUstate", "true".into()),
-                ("providesDirectionalDerivative", "false".into()),
+                (
+                    "providesDirectionalDerivative",
+                    M::PROVIDES_DIRECTIONAL_DERIVATIVES.to_string(),
+                ),
             ],
         );
     }
@@ -80,7 +83,10 @@ pub fn model_description<M: Model>() -> String {
             ("canNotUseMemoryManagementFunctions", "true".into()),
             ("canGetAndSetFMUstate", "true".into()),
             ("canSerializeFMUstate", "true".into()),
-            ("providesDirectionalDerivative", "false".into()),
+            (
+                "providesDirectionalDerivative",
+                M::PROVIDES_DIRECTIONAL_DERIVATIVES.to_string(),
+            ),
         ],
     );
     unit_definitions(&mut w, vars);

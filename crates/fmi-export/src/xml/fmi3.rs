@@ -48,7 +48,10 @@ pub fn model_description<M: Model>() -> String {
                 ("canSerializeFMUState", "true".into()),
                 ("canBeInstantiatedOnlyOncePerProcess", "false".into()),
                 ("needsExecutionTool", "false".into()),
-                ("providesDirectionalDerivatives", "false".into()),
+                (
+                    "providesDirectionalDerivatives",
+                    M::PROVIDES_DIRECTIONAL_DERIVATIVES.to_string(),
+                ),
                 ("providesAdjointDerivatives", "false".into()),
                 ("providesPerElementDependencies", "false".into()),
             ],
@@ -61,7 +64,10 @@ pub fn model_description<M: Model>() -> String {
         ("canSerializeFMUState", "true".into()),
         ("canBeInstantiatedOnlyOncePerProcess", "false".into()),
         ("needsExecutionTool", "false".into()),
-        ("providesDirectionalDerivatives", "false".into()),
+        (
+            "providesDirectionalDerivatives",
+            M::PROVIDES_DIRECTIONAL_DERIVATIVES.to_string(),
+        ),
         ("providesAdjointDerivatives", "false".into()),
         ("providesPerElementDependencies", "false".into()),
         ("providesIntermediateUpdate", "false".into()),

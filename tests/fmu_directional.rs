@@ -1,0 +1,346 @@
+//! fmi3GetDirectionalDerivative and fmi2GetDirectionalDerivative of ActiveAuxiliaryBearing,
+//! as an importer calls them: the sensitivities of the state derivatives and the outputs to the
+//! states and the inputs against central differences of the FMU's own derivatives and outputs
+//! (the ODE is affine within a mode, so a difference is exact up to round-off), Co-Simulation
+//! outputs that follow no input of the same instant, and refusals where the call does not
+//! apply. RotorAMB does not provide them (its contact law is nonlinear).
+
+mod fmu_common;
+
+use fmu_common::*;
+
+/// Value references of the derivatives, states and Float64 outputs of the FMI 3.0 description.
+fn references(xml: &str) -> (Vec<u32>, Vec<u32>, Vec<u32>) {
+    let mut der = Vec::new();
+    let mut states = Vec::new();
+    let mut outputs = Vec::new();
+    for line in xml.lines().filter(|l| l.contains("<Float64 ")) {
+        let attr = |a: &str| {
+            line.split(&format!(" {a}=\""))
+                .nth(1)
+                .map(|r| r.split('"').next().unwrap().to_string())
+        };
+        let vr: u32 = attr("valueReference").unwrap().parse().unwrap();
+        if let Some(s) = attr("derivative") {
+            der.push(vr);
+            states.push(s.parse().unwrap());
+        } else if attr("causality").as_deref() == Some("output") {
+            outputs.push(vr);
+        }
+    }
+    (der, states, outputs)
+}
+
+struct Probe<'a> {
+    i: Inst<'a>,
+    der: Vec<u32>,
+    states: Vec<u32>,
+    outputs: Vec<u32>,
+}
+
+impl Probe<'_> {
+    fn dd(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> (fmi3Status, Vec<f64>) {
+        let mut out = vec![f64::NAN; unknowns.len()];
+        let s = unsafe {
+            self.i.fmu.lib.fmi3GetDirectionalDerivative(
+                self.i.ptr,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                seed.len(),
+                out.as_mut_ptr(),
+                out.len(),
+            )
+        };
+        (s, out)
+    }
+    /// Derivatives then outputs at the states `x`.
+    fn eval(&self, x: &[f64]) -> Vec<f64> {
+        let lib = &self.i.fmu.lib;
+        assert_eq!(
+            unsafe { lib.fmi3SetContinuousStates(self.i.ptr, x.as_ptr(), x.len()) },
+            OK
+        );
+        let mut dx = vec![0.0; x.len()];
+        let s =
+            unsafe { lib.fmi3GetContinuousStateDerivatives(self.i.ptr, dx.as_mut_ptr(), dx.len()) };
+        assert_eq!(s, OK);
+        let (s, y) = self.i.get(&self.outputs);
+        assert_eq!(s, OK);
+        dx.extend(y);
+        dx
+    }
+}
+
+/// Along every state and each input, the derivatives' and outputs' sensitivity equals a central
+/// difference to 1e-6 of the column's largest entry plus the difference's round-off (1e-13 of
+/// the values over the step), at a state off the rest with a contact force applied and the
+/// controller on; seeds add up (a two-state seed is the sum of its columns).
+#[test]
+fn directional_derivatives_match_central_differences() {
+    let fmu = Fmu::load("ActiveAuxiliaryBearing");
+    assert!(fmu.xml.contains("providesDirectionalDerivatives=\"true\""));
+    let (der, states, outputs) = references(&fmu.xml);
+    let i = fmu.instantiate_me("dd").expect("Model Exchange instance");
+    let lib = &fmu.lib;
+    assert_eq!(i.enter_init(0.0), OK);
+    assert_eq!(i.set_bool(fmu.vr("pid.enabled"), true), OK);
+    assert_eq!(i.exit_init(), OK);
+    let force = [fmu.vr("contactForce.x"), fmu.vr("contactForce.y")];
+    assert_eq!(i.set(&force, &[30.0, -100.0]), OK);
+    let mut f = [false; 5];
+    let mut next = 0.0;
+    let [a, b, c, d, e] = &mut f;
+    assert_eq!(
+        unsafe { lib.fmi3UpdateDiscreteStates(i.ptr, a, b, c, d, e, &mut next) },
+        OK
+    );
+    assert_eq!(unsafe { lib.fmi3EnterContinuousTimeMode(i.ptr) }, OK);
+    let p = Probe {
+        i,
+        der,
+        states,
+        outputs,
+    };
+    let n = p.states.len();
+    let mut x = vec![0.0; n];
+    assert_eq!(
+        unsafe { lib.fmi3GetContinuousStates(p.i.ptr, x.as_mut_ptr(), n) },
+        OK
+    );
+    let nominal = {
+        let mut v = vec![0.0; n];
+        unsafe { lib.fmi3GetNominalsOfContinuousStates(p.i.ptr, v.as_mut_ptr(), n) };
+        v
+    };
+    for (k, xk) in x.iter_mut().enumerate() {
+        *xk += 0.3 * nominal[k] * ((k % 7) as f64 - 3.0) / 3.0;
+    }
+    let unknowns: Vec<u32> = p.der.iter().chain(&p.outputs).copied().collect();
+    let f0 = p.eval(&x);
+    let fsize = f0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let mut knowns: Vec<(u32, f64)> = p
+        .states
+        .iter()
+        .copied()
+        .zip(nominal.iter().map(|v| 1e-3 * v))
+        .collect();
+    knowns.extend(force.iter().map(|&vr| (vr, 1.0)));
+    for &(vr, h) in &knowns {
+        let (s, jv) = p.dd(&unknowns, &[vr], &[1.0]);
+        assert_eq!(s, OK, "{:?}", p.i.messages());
+        let (fp, fm) = match p.states.iter().position(|&s| s == vr) {
+            Some(k) => {
+                let (mut xp, mut xm) = (x.clone(), x.clone());
+                xp[k] += h;
+                xm[k] -= h;
+                (p.eval(&xp), p.eval(&xm))
+            }
+            None => {
+                let j = force.iter().position(|&f| f == vr).unwrap();
+                let base = [30.0, -100.0];
+                let mut up = base;
+                up[j] += h;
+                assert_eq!(p.i.set(&force, &up), OK);
+                let fp = p.eval(&x);
+                up[j] -= 2.0 * h;
+                assert_eq!(p.i.set(&force, &up), OK);
+                let fm = p.eval(&x);
+                assert_eq!(p.i.set(&force, &base), OK);
+                (fp, fm)
+            }
+        };
+        let fd: Vec<f64> = fp
+            .iter()
+            .zip(&fm)
+            .map(|(a, b)| (a - b) / (2.0 * h))
+            .collect();
+        let size = fd.iter().chain(&jv).fold(0.0f64, |m, v| m.max(v.abs()));
+        for (r, (&j, &d)) in jv.iter().zip(&fd).enumerate() {
+            let tol = 1e-6 * size + 1e-13 * fsize / h;
+            assert!(
+                (j - d).abs() <= tol,
+                "known {vr}, unknown {}: {j} against {d}",
+                unknowns[r]
+            );
+        }
+    }
+    // Linear in the seed: two states at once give the sum of their columns.
+    let (k1, k2) = (p.states[3], p.states[n - 5]);
+    let (_, a) = p.dd(&unknowns, &[k1], &[2.0]);
+    let (_, b) = p.dd(&unknowns, &[k2], &[-1.5]);
+    let (_, ab) = p.dd(&unknowns, &[k1, k2], &[2.0, -1.5]);
+    for r in 0..unknowns.len() {
+        assert!(
+            (ab[r] - a[r] - b[r]).abs() <= 1e-12 * (a[r].abs() + b[r].abs()),
+            "{r}"
+        );
+    }
+    // Refused: a parameter as known, a state as unknown, a repeated known, unequal lengths.
+    let param = fmu.vr("pid.enabled");
+    assert_eq!(p.dd(&unknowns, &[param], &[1.0]).0, ERROR);
+    assert_eq!(p.dd(&[p.states[0]], &[p.states[0]], &[1.0]).0, ERROR);
+    assert_eq!(p.dd(&unknowns, &[k1, k1], &[1.0, 1.0]).0, ERROR);
+    let mut out = [0.0; 1];
+    let s = unsafe {
+        lib.fmi3GetDirectionalDerivative(
+            p.i.ptr,
+            unknowns.as_ptr(),
+            1,
+            [k1].as_ptr(),
+            1,
+            [1.0].as_ptr(),
+            0,
+            out.as_mut_ptr(),
+            1,
+        )
+    };
+    assert_eq!(s, ERROR);
+}
+
+/// Co-Simulation: the outputs follow no input at the same instant (the description's
+/// dependencies="" under Co-Simulation), and the states are no knowns there.
+#[test]
+fn co_simulation_outputs_do_not_follow_the_inputs_of_the_instant() {
+    let fmu = Fmu::load("ActiveAuxiliaryBearing");
+    let (_, states, outputs) = references(&fmu.xml);
+    let i = fmu.instantiate("cs");
+    i.init();
+    let force = fmu.vr("contactForce.y");
+    assert_eq!(i.set(&[force], &[-100.0]), OK);
+    assert_eq!(i.step(0.0, 1e-5), OK);
+    let mut out = vec![f64::NAN; outputs.len()];
+    let s = unsafe {
+        fmu.lib.fmi3GetDirectionalDerivative(
+            i.ptr,
+            outputs.as_ptr(),
+            outputs.len(),
+            [force].as_ptr(),
+            1,
+            [1.0].as_ptr(),
+            1,
+            out.as_mut_ptr(),
+            out.len(),
+        )
+    };
+    assert_eq!(s, OK, "{:?}", i.messages());
+    assert!(out.iter().all(|&v| v == 0.0), "{out:?}");
+    let s = unsafe {
+        fmu.lib.fmi3GetDirectionalDerivative(
+            i.ptr,
+            outputs.as_ptr(),
+            1,
+            [states[0]].as_ptr(),
+            1,
+            [1.0].as_ptr(),
+            1,
+            out.as_mut_ptr(),
+            1,
+        )
+    };
+    assert_eq!(s, ERROR);
+}
+
+/// RotorAMB declares no directional derivatives and refuses the call with a message.
+#[test]
+fn the_rotor_refuses_directional_derivatives() {
+    let fmu = Fmu::load("RotorAMB");
+    assert!(fmu.xml.contains("providesDirectionalDerivatives=\"false\""));
+    let i = fmu.instantiate("cs");
+    i.init();
+    let mut out = [0.0];
+    let s = unsafe {
+        fmu.lib.fmi3GetDirectionalDerivative(
+            i.ptr,
+            [1].as_ptr(),
+            1,
+            [1].as_ptr(),
+            1,
+            [1.0].as_ptr(),
+            1,
+            out.as_mut_ptr(),
+            1,
+        )
+    };
+    assert_eq!(s, ERROR);
+    assert!(
+        i.last_message().contains("providesDirectionalDerivatives"),
+        "{}",
+        i.last_message()
+    );
+}
+
+/// FMI 2.0: the same sensitivities as FMI 3.0's through fmi2GetDirectionalDerivative (one
+/// column, all derivatives).
+#[test]
+fn fmi2_directional_derivatives_are_those_of_fmi3() {
+    use fmu_common::fmi2::*;
+    let f = Fmu2::load("ActiveAuxiliaryBearing");
+    assert!(f.xml.contains("providesDirectionalDerivative=\"true\""));
+    let cb = Fmu2::callbacks();
+    let inst = f
+        .instantiate_with("me2", fmi2Type_fmi2ModelExchange, &f.guid(), Some(&cb))
+        .expect("FMI 2.0 Model Exchange instance");
+    inst.init();
+    let c = inst.c;
+    let mut info = fmi2EventInfo {
+        newDiscreteStatesNeeded: 0,
+        terminateSimulation: 0,
+        nominalsOfContinuousStatesChanged: 0,
+        valuesOfContinuousStatesChanged: 0,
+        nextEventTimeDefined: 0,
+        nextEventTime: 0.0,
+    };
+    let fmu3 = Fmu::load("ActiveAuxiliaryBearing");
+    let (der, states, _) = references(&fmu3.xml);
+    let i3 = fmu3.instantiate_me("me3").expect("Model Exchange instance");
+    i3.init();
+    let mut fl = [false; 5];
+    let mut next = 0.0;
+    let [a, b, cc, d, e] = &mut fl;
+    unsafe {
+        assert_eq!(f.lib.fmi2NewDiscreteStates(c, &mut info), OK);
+        assert_eq!(f.lib.fmi2EnterContinuousTimeMode(c), OK);
+        assert_eq!(
+            fmu3.lib
+                .fmi3UpdateDiscreteStates(i3.ptr, a, b, cc, d, e, &mut next),
+            OK
+        );
+        assert_eq!(fmu3.lib.fmi3EnterContinuousTimeMode(i3.ptr), OK);
+    }
+    // The FMI 2.0 twin numbers its states and derivatives as the FMI 3.0 description does.
+    for &k in &[states[1], states[40]] {
+        let mut s2 = vec![f64::NAN; der.len()];
+        let r = unsafe {
+            f.lib.fmi2GetDirectionalDerivative(
+                c,
+                der.as_ptr(),
+                der.len(),
+                [k].as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                s2.as_mut_ptr(),
+            )
+        };
+        assert_eq!(r, OK, "{}", inst.last_message());
+        let mut s3 = vec![f64::NAN; der.len()];
+        let r = unsafe {
+            fmu3.lib.fmi3GetDirectionalDerivative(
+                i3.ptr,
+                der.as_ptr(),
+                der.len(),
+                [k].as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                1,
+                s3.as_mut_ptr(),
+                s3.len(),
+            )
+        };
+        assert_eq!(r, OK);
+        assert_eq!(s2, s3);
+        assert!(s3.iter().any(|&v| v != 0.0));
+    }
+}
