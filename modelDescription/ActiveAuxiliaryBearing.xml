@@ -450,137 +450,137 @@
     <Float64 name="indicator.yPos.play.lower" valueReference="3063" description="Play operator of stack yPos: v_in - y + r [V] while its output y holds (dragged down below 0), dv_in/dt [V/s] while dragged down (released above 0), 1 while dragged up or with piezo.hysteresis off" causality="local" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="7" dependencies=""/>
-    <Output valueReference="8" dependencies=""/>
-    <Output valueReference="9" dependencies=""/>
-    <Output valueReference="10" dependencies=""/>
-    <Output valueReference="11" dependencies=""/>
-    <Output valueReference="12" dependencies=""/>
-    <Output valueReference="13" dependencies=""/>
-    <Output valueReference="14" dependencies=""/>
-    <Output valueReference="15" dependencies=""/>
-    <Output valueReference="16" dependencies=""/>
-    <Output valueReference="17" dependencies=""/>
-    <Output valueReference="18" dependencies=""/>
-    <Output valueReference="19" dependencies=""/>
-    <Output valueReference="20" dependencies=""/>
+    <Output valueReference="7" dependencies="125"/>
+    <Output valueReference="8" dependencies="179"/>
+    <Output valueReference="9" dependencies="126"/>
+    <Output valueReference="10" dependencies="180"/>
+    <Output valueReference="11" dependencies="100"/>
+    <Output valueReference="12" dependencies="125 126 152 153"/>
+    <Output valueReference="13" dependencies="150"/>
+    <Output valueReference="14" dependencies="125 126 152 153"/>
+    <Output valueReference="15" dependencies="154"/>
+    <Output valueReference="16" dependencies="179 180 206 207"/>
+    <Output valueReference="17" dependencies="204"/>
+    <Output valueReference="18" dependencies="179 180 206 207"/>
+    <Output valueReference="19" dependencies="125 126 152 153"/>
+    <Output valueReference="20" dependencies="179 180 206 207"/>
     <Output valueReference="75" dependencies=""/>
-    <Output valueReference="76" dependencies=""/>
-    <Output valueReference="77" dependencies=""/>
-    <Output valueReference="78" dependencies=""/>
-    <Output valueReference="79" dependencies=""/>
+    <Output valueReference="76" dependencies="100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153"/>
+    <Output valueReference="77" dependencies="154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207"/>
+    <Output valueReference="78" dependencies="100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153"/>
+    <Output valueReference="79" dependencies="154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207"/>
     <Output valueReference="80" dependencies=""/>
     <Output valueReference="81" dependencies=""/>
     <Output valueReference="82" dependencies=""/>
     <Output valueReference="83" dependencies=""/>
-    <ContinuousStateDerivative valueReference="2000"/>
-    <ContinuousStateDerivative valueReference="2001"/>
-    <ContinuousStateDerivative valueReference="2002"/>
-    <ContinuousStateDerivative valueReference="2003"/>
-    <ContinuousStateDerivative valueReference="2004"/>
-    <ContinuousStateDerivative valueReference="2005"/>
-    <ContinuousStateDerivative valueReference="2006"/>
-    <ContinuousStateDerivative valueReference="2007"/>
-    <ContinuousStateDerivative valueReference="2008"/>
-    <ContinuousStateDerivative valueReference="2009"/>
-    <ContinuousStateDerivative valueReference="2010"/>
-    <ContinuousStateDerivative valueReference="2011"/>
-    <ContinuousStateDerivative valueReference="2012"/>
-    <ContinuousStateDerivative valueReference="2013"/>
-    <ContinuousStateDerivative valueReference="2014"/>
-    <ContinuousStateDerivative valueReference="2015"/>
-    <ContinuousStateDerivative valueReference="2016"/>
-    <ContinuousStateDerivative valueReference="2017"/>
-    <ContinuousStateDerivative valueReference="2018"/>
-    <ContinuousStateDerivative valueReference="2019"/>
-    <ContinuousStateDerivative valueReference="2020"/>
-    <ContinuousStateDerivative valueReference="2021"/>
-    <ContinuousStateDerivative valueReference="2022"/>
-    <ContinuousStateDerivative valueReference="2023"/>
-    <ContinuousStateDerivative valueReference="2024"/>
-    <ContinuousStateDerivative valueReference="2025"/>
-    <ContinuousStateDerivative valueReference="2026"/>
-    <ContinuousStateDerivative valueReference="2027"/>
-    <ContinuousStateDerivative valueReference="2028"/>
-    <ContinuousStateDerivative valueReference="2029"/>
-    <ContinuousStateDerivative valueReference="2030"/>
-    <ContinuousStateDerivative valueReference="2031"/>
-    <ContinuousStateDerivative valueReference="2032"/>
-    <ContinuousStateDerivative valueReference="2033"/>
-    <ContinuousStateDerivative valueReference="2034"/>
-    <ContinuousStateDerivative valueReference="2035"/>
-    <ContinuousStateDerivative valueReference="2036"/>
-    <ContinuousStateDerivative valueReference="2037"/>
-    <ContinuousStateDerivative valueReference="2038"/>
-    <ContinuousStateDerivative valueReference="2039"/>
-    <ContinuousStateDerivative valueReference="2040"/>
-    <ContinuousStateDerivative valueReference="2041"/>
-    <ContinuousStateDerivative valueReference="2042"/>
-    <ContinuousStateDerivative valueReference="2043"/>
-    <ContinuousStateDerivative valueReference="2044"/>
-    <ContinuousStateDerivative valueReference="2045"/>
-    <ContinuousStateDerivative valueReference="2046"/>
-    <ContinuousStateDerivative valueReference="2047"/>
-    <ContinuousStateDerivative valueReference="2048"/>
-    <ContinuousStateDerivative valueReference="2049"/>
-    <ContinuousStateDerivative valueReference="2050"/>
-    <ContinuousStateDerivative valueReference="2051"/>
-    <ContinuousStateDerivative valueReference="2052"/>
-    <ContinuousStateDerivative valueReference="2053"/>
-    <ContinuousStateDerivative valueReference="2054"/>
-    <ContinuousStateDerivative valueReference="2055"/>
-    <ContinuousStateDerivative valueReference="2056"/>
-    <ContinuousStateDerivative valueReference="2057"/>
-    <ContinuousStateDerivative valueReference="2058"/>
-    <ContinuousStateDerivative valueReference="2059"/>
-    <ContinuousStateDerivative valueReference="2060"/>
-    <ContinuousStateDerivative valueReference="2061"/>
-    <ContinuousStateDerivative valueReference="2062"/>
-    <ContinuousStateDerivative valueReference="2063"/>
-    <ContinuousStateDerivative valueReference="2064"/>
-    <ContinuousStateDerivative valueReference="2065"/>
-    <ContinuousStateDerivative valueReference="2066"/>
-    <ContinuousStateDerivative valueReference="2067"/>
-    <ContinuousStateDerivative valueReference="2068"/>
-    <ContinuousStateDerivative valueReference="2069"/>
-    <ContinuousStateDerivative valueReference="2070"/>
-    <ContinuousStateDerivative valueReference="2071"/>
-    <ContinuousStateDerivative valueReference="2072"/>
-    <ContinuousStateDerivative valueReference="2073"/>
-    <ContinuousStateDerivative valueReference="2074"/>
-    <ContinuousStateDerivative valueReference="2075"/>
-    <ContinuousStateDerivative valueReference="2076"/>
-    <ContinuousStateDerivative valueReference="2077"/>
-    <ContinuousStateDerivative valueReference="2078"/>
-    <ContinuousStateDerivative valueReference="2079"/>
-    <ContinuousStateDerivative valueReference="2080"/>
-    <ContinuousStateDerivative valueReference="2081"/>
-    <ContinuousStateDerivative valueReference="2082"/>
-    <ContinuousStateDerivative valueReference="2083"/>
-    <ContinuousStateDerivative valueReference="2084"/>
-    <ContinuousStateDerivative valueReference="2085"/>
-    <ContinuousStateDerivative valueReference="2086"/>
-    <ContinuousStateDerivative valueReference="2087"/>
-    <ContinuousStateDerivative valueReference="2088"/>
-    <ContinuousStateDerivative valueReference="2089"/>
-    <ContinuousStateDerivative valueReference="2090"/>
-    <ContinuousStateDerivative valueReference="2091"/>
-    <ContinuousStateDerivative valueReference="2092"/>
-    <ContinuousStateDerivative valueReference="2093"/>
-    <ContinuousStateDerivative valueReference="2094"/>
-    <ContinuousStateDerivative valueReference="2095"/>
-    <ContinuousStateDerivative valueReference="2096"/>
-    <ContinuousStateDerivative valueReference="2097"/>
-    <ContinuousStateDerivative valueReference="2098"/>
-    <ContinuousStateDerivative valueReference="2099"/>
-    <ContinuousStateDerivative valueReference="2100"/>
-    <ContinuousStateDerivative valueReference="2101"/>
-    <ContinuousStateDerivative valueReference="2102"/>
-    <ContinuousStateDerivative valueReference="2103"/>
-    <ContinuousStateDerivative valueReference="2104"/>
-    <ContinuousStateDerivative valueReference="2105"/>
-    <ContinuousStateDerivative valueReference="2106"/>
-    <ContinuousStateDerivative valueReference="2107"/>
+    <ContinuousStateDerivative valueReference="2000" dependencies="101" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2001" dependencies="3 100 101 102 125 126 152 153" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2002" dependencies="101 113" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2003" dependencies="113 114" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2004" dependencies="114 115" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2005" dependencies="115 116" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2006" dependencies="116 117" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2007" dependencies="117 118" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2008" dependencies="118 119" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2009" dependencies="119 120" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2010" dependencies="120 121" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2011" dependencies="121 122" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2012" dependencies="122 124" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2013" dependencies="102 103 113" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2014" dependencies="103 104 114" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2015" dependencies="104 105 115" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2016" dependencies="105 106 116" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2017" dependencies="106 107 117" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2018" dependencies="107 108 118" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2019" dependencies="108 109 119" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2020" dependencies="109 110 120" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2021" dependencies="110 111 121" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2022" dependencies="111 112 122" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2023" dependencies="124" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2024" dependencies="112 123 124 125" dependenciesKind="discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2025" dependencies="126" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2026" dependencies="1 123 125 126 127" dependenciesKind="discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2027" dependencies="128" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2028" dependencies="125 127 128 139" dependenciesKind="discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2029" dependencies="140 151" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2030" dependencies="140 141" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2031" dependencies="141 142" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2032" dependencies="142 143" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2033" dependencies="143 144" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2034" dependencies="144 145" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2035" dependencies="145 146" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2036" dependencies="146 147" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2037" dependencies="147 148" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2038" dependencies="148 149" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2039" dependencies="128 149" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2040" dependencies="129 130 140" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2041" dependencies="130 131 141" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2042" dependencies="131 132 142" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2043" dependencies="132 133 143" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2044" dependencies="133 134 144" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2045" dependencies="134 135 145" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2046" dependencies="135 136 146" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2047" dependencies="136 137 147" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2048" dependencies="137 138 148" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2049" dependencies="138 139 149" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2050" dependencies="151" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2051" dependencies="4 125 126 129 150 151 152 153" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2052" dependencies="125 152" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2053" dependencies="1 125 126 153" dependenciesKind="discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2054" dependencies="155" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2055" dependencies="5 154 155 156 179 180 206 207" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2056" dependencies="155 167" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2057" dependencies="167 168" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2058" dependencies="168 169" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2059" dependencies="169 170" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2060" dependencies="170 171" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2061" dependencies="171 172" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2062" dependencies="172 173" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2063" dependencies="173 174" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2064" dependencies="174 175" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2065" dependencies="175 176" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2066" dependencies="176 178" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2067" dependencies="156 157 167" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2068" dependencies="157 158 168" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2069" dependencies="158 159 169" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2070" dependencies="159 160 170" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2071" dependencies="160 161 171" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2072" dependencies="161 162 172" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2073" dependencies="162 163 173" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2074" dependencies="163 164 174" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2075" dependencies="164 165 175" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2076" dependencies="165 166 176" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2077" dependencies="178" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2078" dependencies="166 177 178 179" dependenciesKind="discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2079" dependencies="180" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2080" dependencies="2 177 179 180 181" dependenciesKind="discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2081" dependencies="182" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2082" dependencies="179 181 182 193" dependenciesKind="discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2083" dependencies="194 205" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2084" dependencies="194 195" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2085" dependencies="195 196" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2086" dependencies="196 197" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2087" dependencies="197 198" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2088" dependencies="198 199" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2089" dependencies="199 200" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2090" dependencies="200 201" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2091" dependencies="201 202" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2092" dependencies="202 203" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2093" dependencies="182 203" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2094" dependencies="183 184 194" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2095" dependencies="184 185 195" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2096" dependencies="185 186 196" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2097" dependencies="186 187 197" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2098" dependencies="187 188 198" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2099" dependencies="188 189 199" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2100" dependencies="189 190 200" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2101" dependencies="190 191 201" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2102" dependencies="191 192 202" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2103" dependencies="192 193 203" dependenciesKind="discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2104" dependencies="205" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2105" dependencies="6 179 180 183 204 205 206 207" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2106" dependencies="179 206" dependenciesKind="discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2107" dependencies="2 179 180 207" dependenciesKind="discrete discrete discrete discrete"/>
     <InitialUnknown valueReference="7"/>
     <InitialUnknown valueReference="8"/>
     <InitialUnknown valueReference="9"/>

@@ -344,3 +344,87 @@ fn fmi2_directional_derivatives_are_those_of_fmi3() {
         assert!(s3.iter().any(|&v| v != 0.0));
     }
 }
+
+/// The declared `dependencies` of every state derivative and output (FMI 3.0) cover every
+/// nonzero of a dense probe: each state's and input's column of the exact Jacobian, with the
+/// controller and the play operator on (which the description's lists include); the lists
+/// are sparse (a few entries per derivative), and the outputs list states but no input (no
+/// direct feedthrough).
+#[test]
+fn declared_dependencies_cover_a_dense_probe() {
+    let fmu = Fmu::load("ActiveAuxiliaryBearing");
+    let (der, states, outputs) = references(&fmu.xml);
+    let mut declared = std::collections::HashMap::new();
+    for line in fmu.xml.lines() {
+        let l = line.trim();
+        if !(l.starts_with("<ContinuousStateDerivative ") || l.starts_with("<Output ")) {
+            continue;
+        }
+        let attr = |a: &str| {
+            l.split(&format!(" {a}=\""))
+                .nth(1)
+                .map(|r| r.split('"').next().unwrap())
+        };
+        let vr: u32 = attr("valueReference").unwrap().parse().unwrap();
+        let deps: Vec<u32> = attr("dependencies")
+            .expect("a dependency list")
+            .split_whitespace()
+            .map(|d| d.parse().unwrap())
+            .collect();
+        if let Some(kinds) = attr("dependenciesKind") {
+            assert_eq!(kinds.split_whitespace().count(), deps.len());
+        }
+        declared.insert(vr, deps);
+    }
+    let inputs: Vec<u32> = (1..=6).collect();
+    for o in &outputs {
+        assert!(
+            declared[o].iter().all(|d| !inputs.contains(d)),
+            "output {o} lists an input"
+        );
+    }
+    let total: usize = der.iter().map(|d| declared[d].len()).sum();
+    assert!(
+        total < 8 * der.len(),
+        "{total} dependencies for {} derivatives",
+        der.len()
+    );
+    let i = fmu
+        .instantiate_me("probe")
+        .expect("Model Exchange instance");
+    assert_eq!(i.enter_init(0.0), OK);
+    assert_eq!(i.set_bool(fmu.vr("pid.enabled"), true), OK);
+    assert_eq!(i.set_bool(fmu.vr("piezo.hysteresis"), true), OK);
+    assert_eq!(i.exit_init(), OK);
+    let mut f = [false; 5];
+    let mut next = 0.0;
+    let [a, b, c, d, e] = &mut f;
+    let lib = &fmu.lib;
+    assert_eq!(
+        unsafe { lib.fmi3UpdateDiscreteStates(i.ptr, a, b, c, d, e, &mut next) },
+        OK
+    );
+    assert_eq!(unsafe { lib.fmi3EnterContinuousTimeMode(i.ptr) }, OK);
+    let p = Probe {
+        i,
+        der: der.clone(),
+        states: states.clone(),
+        outputs: outputs.clone(),
+    };
+    let unknowns: Vec<u32> = der.iter().chain(&outputs).copied().collect();
+    let mut nonzeros = 0;
+    for &k in states.iter().chain(&inputs) {
+        let (s, col) = p.dd(&unknowns, &[k], &[1.0]);
+        assert_eq!(s, OK);
+        for (u, v) in unknowns.iter().zip(col) {
+            if v != 0.0 {
+                nonzeros += 1;
+                assert!(
+                    declared[u].contains(&k),
+                    "unknown {u} depends on {k}, not declared"
+                );
+            }
+        }
+    }
+    assert!(nonzeros > der.len(), "the probe found {nonzeros} nonzeros");
+}

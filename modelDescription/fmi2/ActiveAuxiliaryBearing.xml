@@ -1180,139 +1180,139 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="7" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="8" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="9" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="10" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="11" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="12" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="13" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="14" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="15" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="16" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="17" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="18" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="19" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="20" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="75" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="76" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="77" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="78" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="79" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="80" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="81" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="82" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
-      <Unknown index="83" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+      <Unknown index="7" dependencies="110"/>
+      <Unknown index="8" dependencies="164"/>
+      <Unknown index="9" dependencies="111"/>
+      <Unknown index="10" dependencies="165"/>
+      <Unknown index="11" dependencies="85"/>
+      <Unknown index="12" dependencies="110 111 137 138"/>
+      <Unknown index="13" dependencies="135"/>
+      <Unknown index="14" dependencies="110 111 137 138"/>
+      <Unknown index="15" dependencies="139"/>
+      <Unknown index="16" dependencies="164 165 191 192"/>
+      <Unknown index="17" dependencies="189"/>
+      <Unknown index="18" dependencies="164 165 191 192"/>
+      <Unknown index="19" dependencies="110 111 137 138"/>
+      <Unknown index="20" dependencies="164 165 191 192"/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
+      <Unknown index="77" dependencies="139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+      <Unknown index="78" dependencies="85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
+      <Unknown index="79" dependencies="139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="193"/>
-      <Unknown index="194"/>
-      <Unknown index="195"/>
-      <Unknown index="196"/>
-      <Unknown index="197"/>
-      <Unknown index="198"/>
-      <Unknown index="199"/>
-      <Unknown index="200"/>
-      <Unknown index="201"/>
-      <Unknown index="202"/>
-      <Unknown index="203"/>
-      <Unknown index="204"/>
-      <Unknown index="205"/>
-      <Unknown index="206"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
-      <Unknown index="209"/>
-      <Unknown index="210"/>
-      <Unknown index="211"/>
-      <Unknown index="212"/>
-      <Unknown index="213"/>
-      <Unknown index="214"/>
-      <Unknown index="215"/>
-      <Unknown index="216"/>
-      <Unknown index="217"/>
-      <Unknown index="218"/>
-      <Unknown index="219"/>
-      <Unknown index="220"/>
-      <Unknown index="221"/>
-      <Unknown index="222"/>
-      <Unknown index="223"/>
-      <Unknown index="224"/>
-      <Unknown index="225"/>
-      <Unknown index="226"/>
-      <Unknown index="227"/>
-      <Unknown index="228"/>
-      <Unknown index="229"/>
-      <Unknown index="230"/>
-      <Unknown index="231"/>
-      <Unknown index="232"/>
-      <Unknown index="233"/>
-      <Unknown index="234"/>
-      <Unknown index="235"/>
-      <Unknown index="236"/>
-      <Unknown index="237"/>
-      <Unknown index="238"/>
-      <Unknown index="239"/>
-      <Unknown index="240"/>
-      <Unknown index="241"/>
-      <Unknown index="242"/>
-      <Unknown index="243"/>
-      <Unknown index="244"/>
-      <Unknown index="245"/>
-      <Unknown index="246"/>
-      <Unknown index="247"/>
-      <Unknown index="248"/>
-      <Unknown index="249"/>
-      <Unknown index="250"/>
-      <Unknown index="251"/>
-      <Unknown index="252"/>
-      <Unknown index="253"/>
-      <Unknown index="254"/>
-      <Unknown index="255"/>
-      <Unknown index="256"/>
-      <Unknown index="257"/>
-      <Unknown index="258"/>
-      <Unknown index="259"/>
-      <Unknown index="260"/>
-      <Unknown index="261"/>
-      <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="264"/>
-      <Unknown index="265"/>
-      <Unknown index="266"/>
-      <Unknown index="267"/>
-      <Unknown index="268"/>
-      <Unknown index="269"/>
-      <Unknown index="270"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="273"/>
-      <Unknown index="274"/>
-      <Unknown index="275"/>
-      <Unknown index="276"/>
-      <Unknown index="277"/>
-      <Unknown index="278"/>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
-      <Unknown index="289"/>
-      <Unknown index="290"/>
-      <Unknown index="291"/>
-      <Unknown index="292"/>
-      <Unknown index="293"/>
-      <Unknown index="294"/>
-      <Unknown index="295"/>
-      <Unknown index="296"/>
-      <Unknown index="297"/>
-      <Unknown index="298"/>
-      <Unknown index="299"/>
-      <Unknown index="300"/>
+      <Unknown index="193" dependencies="86" dependenciesKind="discrete"/>
+      <Unknown index="194" dependencies="3 85 86 87 110 111 137 138" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
+      <Unknown index="195" dependencies="86 98" dependenciesKind="discrete discrete"/>
+      <Unknown index="196" dependencies="98 99" dependenciesKind="discrete discrete"/>
+      <Unknown index="197" dependencies="99 100" dependenciesKind="discrete discrete"/>
+      <Unknown index="198" dependencies="100 101" dependenciesKind="discrete discrete"/>
+      <Unknown index="199" dependencies="101 102" dependenciesKind="discrete discrete"/>
+      <Unknown index="200" dependencies="102 103" dependenciesKind="discrete discrete"/>
+      <Unknown index="201" dependencies="103 104" dependenciesKind="discrete discrete"/>
+      <Unknown index="202" dependencies="104 105" dependenciesKind="discrete discrete"/>
+      <Unknown index="203" dependencies="105 106" dependenciesKind="discrete discrete"/>
+      <Unknown index="204" dependencies="106 107" dependenciesKind="discrete discrete"/>
+      <Unknown index="205" dependencies="107 109" dependenciesKind="discrete discrete"/>
+      <Unknown index="206" dependencies="87 88 98" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="207" dependencies="88 89 99" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="208" dependencies="89 90 100" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="209" dependencies="90 91 101" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="210" dependencies="91 92 102" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="211" dependencies="92 93 103" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="212" dependencies="93 94 104" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="213" dependencies="94 95 105" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="214" dependencies="95 96 106" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="215" dependencies="96 97 107" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="216" dependencies="109" dependenciesKind="discrete"/>
+      <Unknown index="217" dependencies="97 108 109 110" dependenciesKind="discrete discrete discrete discrete"/>
+      <Unknown index="218" dependencies="111" dependenciesKind="discrete"/>
+      <Unknown index="219" dependencies="1 108 110 111 112" dependenciesKind="discrete discrete discrete discrete discrete"/>
+      <Unknown index="220" dependencies="113" dependenciesKind="discrete"/>
+      <Unknown index="221" dependencies="110 112 113 124" dependenciesKind="discrete discrete discrete discrete"/>
+      <Unknown index="222" dependencies="125 136" dependenciesKind="discrete discrete"/>
+      <Unknown index="223" dependencies="125 126" dependenciesKind="discrete discrete"/>
+      <Unknown index="224" dependencies="126 127" dependenciesKind="discrete discrete"/>
+      <Unknown index="225" dependencies="127 128" dependenciesKind="discrete discrete"/>
+      <Unknown index="226" dependencies="128 129" dependenciesKind="discrete discrete"/>
+      <Unknown index="227" dependencies="129 130" dependenciesKind="discrete discrete"/>
+      <Unknown index="228" dependencies="130 131" dependenciesKind="discrete discrete"/>
+      <Unknown index="229" dependencies="131 132" dependenciesKind="discrete discrete"/>
+      <Unknown index="230" dependencies="132 133" dependenciesKind="discrete discrete"/>
+      <Unknown index="231" dependencies="133 134" dependenciesKind="discrete discrete"/>
+      <Unknown index="232" dependencies="113 134" dependenciesKind="discrete discrete"/>
+      <Unknown index="233" dependencies="114 115 125" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="234" dependencies="115 116 126" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="235" dependencies="116 117 127" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="236" dependencies="117 118 128" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="237" dependencies="118 119 129" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="238" dependencies="119 120 130" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="239" dependencies="120 121 131" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="240" dependencies="121 122 132" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="241" dependencies="122 123 133" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="242" dependencies="123 124 134" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="243" dependencies="136" dependenciesKind="discrete"/>
+      <Unknown index="244" dependencies="4 110 111 114 135 136 137 138" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
+      <Unknown index="245" dependencies="110 137" dependenciesKind="discrete discrete"/>
+      <Unknown index="246" dependencies="1 110 111 138" dependenciesKind="discrete discrete discrete discrete"/>
+      <Unknown index="247" dependencies="140" dependenciesKind="discrete"/>
+      <Unknown index="248" dependencies="5 139 140 141 164 165 191 192" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
+      <Unknown index="249" dependencies="140 152" dependenciesKind="discrete discrete"/>
+      <Unknown index="250" dependencies="152 153" dependenciesKind="discrete discrete"/>
+      <Unknown index="251" dependencies="153 154" dependenciesKind="discrete discrete"/>
+      <Unknown index="252" dependencies="154 155" dependenciesKind="discrete discrete"/>
+      <Unknown index="253" dependencies="155 156" dependenciesKind="discrete discrete"/>
+      <Unknown index="254" dependencies="156 157" dependenciesKind="discrete discrete"/>
+      <Unknown index="255" dependencies="157 158" dependenciesKind="discrete discrete"/>
+      <Unknown index="256" dependencies="158 159" dependenciesKind="discrete discrete"/>
+      <Unknown index="257" dependencies="159 160" dependenciesKind="discrete discrete"/>
+      <Unknown index="258" dependencies="160 161" dependenciesKind="discrete discrete"/>
+      <Unknown index="259" dependencies="161 163" dependenciesKind="discrete discrete"/>
+      <Unknown index="260" dependencies="141 142 152" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="261" dependencies="142 143 153" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="262" dependencies="143 144 154" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="263" dependencies="144 145 155" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="264" dependencies="145 146 156" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="265" dependencies="146 147 157" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="266" dependencies="147 148 158" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="267" dependencies="148 149 159" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="268" dependencies="149 150 160" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="269" dependencies="150 151 161" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="270" dependencies="163" dependenciesKind="discrete"/>
+      <Unknown index="271" dependencies="151 162 163 164" dependenciesKind="discrete discrete discrete discrete"/>
+      <Unknown index="272" dependencies="165" dependenciesKind="discrete"/>
+      <Unknown index="273" dependencies="2 162 164 165 166" dependenciesKind="discrete discrete discrete discrete discrete"/>
+      <Unknown index="274" dependencies="167" dependenciesKind="discrete"/>
+      <Unknown index="275" dependencies="164 166 167 178" dependenciesKind="discrete discrete discrete discrete"/>
+      <Unknown index="276" dependencies="179 190" dependenciesKind="discrete discrete"/>
+      <Unknown index="277" dependencies="179 180" dependenciesKind="discrete discrete"/>
+      <Unknown index="278" dependencies="180 181" dependenciesKind="discrete discrete"/>
+      <Unknown index="279" dependencies="181 182" dependenciesKind="discrete discrete"/>
+      <Unknown index="280" dependencies="182 183" dependenciesKind="discrete discrete"/>
+      <Unknown index="281" dependencies="183 184" dependenciesKind="discrete discrete"/>
+      <Unknown index="282" dependencies="184 185" dependenciesKind="discrete discrete"/>
+      <Unknown index="283" dependencies="185 186" dependenciesKind="discrete discrete"/>
+      <Unknown index="284" dependencies="186 187" dependenciesKind="discrete discrete"/>
+      <Unknown index="285" dependencies="187 188" dependenciesKind="discrete discrete"/>
+      <Unknown index="286" dependencies="167 188" dependenciesKind="discrete discrete"/>
+      <Unknown index="287" dependencies="168 169 179" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="288" dependencies="169 170 180" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="289" dependencies="170 171 181" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="290" dependencies="171 172 182" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="291" dependencies="172 173 183" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="292" dependencies="173 174 184" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="293" dependencies="174 175 185" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="294" dependencies="175 176 186" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="295" dependencies="176 177 187" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="296" dependencies="177 178 188" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="297" dependencies="190" dependenciesKind="discrete"/>
+      <Unknown index="298" dependencies="6 164 165 168 189 190 191 192" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
+      <Unknown index="299" dependencies="164 191" dependenciesKind="discrete discrete"/>
+      <Unknown index="300" dependencies="2 164 165 192" dependenciesKind="discrete discrete discrete discrete"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="7"/>

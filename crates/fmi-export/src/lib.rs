@@ -30,7 +30,7 @@ pub mod xml;
 pub use directional::Seeds;
 pub use instance::{Instance, StepResult};
 pub use logging::{LogCategory, LogSink};
-pub use me::{ContinuousState, EventIndicator, EventUpdate, ModelExchange};
+pub use me::{ContinuousState, Dependencies, EventIndicator, EventUpdate, ModelExchange};
 pub use mode::{Interface, Mode};
 pub use variables::{check_table, BaseType, Causality, Initial, Kind, Variability, Variable};
 

@@ -28,6 +28,16 @@ pub struct EventIndicator {
     pub description: String,
 }
 
+/// What one state derivative or output may depend on (`ModelStructure` dependencies), in
+/// every mode and for every value of the parameters.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Dependencies {
+    /// Indices of the continuous states, ascending.
+    pub states: Vec<usize>,
+    /// Value references of the inputs, ascending.
+    pub inputs: Vec<u32>,
+}
+
 /// The Model Exchange declaration of a model (built once by the FMU crate, see
 /// [`ModelExchange::new`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -47,6 +57,13 @@ pub struct ModelExchange {
     /// Whether the model must hear of every completed integrator step
     /// (`needsCompletedIntegratorStep`).
     pub needs_completed_integrator_step: bool,
+    /// The declared sparsity of the state derivatives, one entry per state; `None`: each may
+    /// depend on every known (the attribute is left out). Within a mode each dependency is
+    /// linear with a factor that changes only at events (`dependenciesKind="discrete"`).
+    pub derivative_dependencies: Option<Vec<Dependencies>>,
+    /// The states each listed output depends on under Model Exchange (where the states are
+    /// knowns), by value reference; an output not listed may depend on every state.
+    pub output_state_dependencies: Vec<(u32, Vec<usize>)>,
 }
 
 /// Which part of the Model Exchange declaration a value reference names.
@@ -78,7 +95,28 @@ impl ModelExchange {
             derivative_vr,
             indicator_vr,
             needs_completed_integrator_step,
+            derivative_dependencies: None,
+            output_state_dependencies: Vec::new(),
         }
+    }
+
+    /// The declaration with its sparsity (see the fields).
+    pub fn with_dependencies(
+        mut self,
+        derivatives: Vec<Dependencies>,
+        outputs: Vec<(u32, Vec<usize>)>,
+    ) -> Self {
+        self.derivative_dependencies = Some(derivatives);
+        self.output_state_dependencies = outputs;
+        self
+    }
+
+    /// The states output `vr` depends on, if declared.
+    pub fn output_states(&self, vr: u32) -> Option<&[usize]> {
+        self.output_state_dependencies
+            .iter()
+            .find(|(o, _)| *o == vr)
+            .map(|(_, s)| s.as_slice())
     }
 
     /// `der(<state name>)` of each state, in the order of the states.
@@ -207,6 +245,30 @@ pub fn check_model_exchange<M: crate::Model>() -> Result<(), String> {
             return Err(format!("variable name {name:?} appears twice"));
         }
     }
+    if let Some(deps) = &me.derivative_dependencies {
+        if deps.len() != me.n_states() {
+            return Err(format!(
+                "{} derivative dependency lists for {} states",
+                deps.len(),
+                me.n_states()
+            ));
+        }
+        for (i, d) in deps.iter().enumerate() {
+            check_dependencies::<M>(&me.derivative_names()[i], d, me.n_states())?;
+        }
+    }
+    for (vr, states) in &me.output_state_dependencies {
+        let name = M::variables()
+            .iter()
+            .find(|v| v.vr == *vr && v.causality == crate::Causality::Output)
+            .map(|v| v.name)
+            .ok_or_else(|| format!("output dependencies of {vr}, which is no output"))?;
+        let d = Dependencies {
+            states: states.clone(),
+            inputs: Vec::new(),
+        };
+        check_dependencies::<M>(name, &d, me.n_states())?;
+    }
     for s in &me.states {
         for u in [s.unit, s.derivative_unit].into_iter().flatten() {
             if crate::units::lookup(u).is_none() {
@@ -218,6 +280,31 @@ pub fn check_model_exchange<M: crate::Model>() -> Result<(), String> {
                 "{}: nominal {} must be positive and finite",
                 s.name, s.nominal
             ));
+        }
+    }
+    Ok(())
+}
+
+/// A dependency list names existing states and inputs, each once, ascending.
+fn check_dependencies<M: crate::Model>(
+    name: &str,
+    d: &Dependencies,
+    n_states: usize,
+) -> Result<(), String> {
+    if !d.states.windows(2).all(|w| w[0] < w[1]) || d.states.iter().any(|&i| i >= n_states) {
+        return Err(format!(
+            "{name}: the state dependencies are not ascending state indices"
+        ));
+    }
+    if !d.inputs.windows(2).all(|w| w[0] < w[1]) {
+        return Err(format!("{name}: the input dependencies are not ascending"));
+    }
+    for vr in &d.inputs {
+        if !M::variables()
+            .iter()
+            .any(|v| v.vr == *vr && v.causality == crate::Causality::Input)
+        {
+            return Err(format!("{name}: dependency {vr} is not an input"));
         }
     }
     Ok(())

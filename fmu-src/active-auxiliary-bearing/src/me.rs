@@ -21,11 +21,14 @@ use std::sync::OnceLock;
 
 use aab_bearing::model::AxisModel;
 use aab_bearing::ode::{AXIS_INDICATORS, PLAY_INDICATORS};
-use aab_bearing::BearingInput;
+use std::collections::BTreeSet;
+
 use aab_bearing::BearingParams;
+use aab_bearing::{ActiveAuxiliaryBearing, BearingInput, Controller};
 use aab_fmi_export::variables::find;
 use aab_fmi_export::{
-    ContinuousState, EventIndicator, EventUpdate, Kind, Model, ModelError, ModelExchange, Seeds,
+    ContinuousState, Dependencies, EventIndicator, EventUpdate, Kind, Model, ModelError,
+    ModelExchange, Seeds,
 };
 
 use crate::{model_error, Bearing};
@@ -230,12 +233,103 @@ fn build(p: &BearingParams) -> ModelExchange {
             ));
         }
     }
+    let (derivatives, outputs) = sparsity(p);
     ModelExchange::new(
         states,
         indicators,
         [STATE_VR, DERIVATIVE_VR, INDICATOR_VR],
         false,
     )
+    .with_dependencies(derivatives, outputs)
+}
+
+/// The declared sparsity: of the state derivatives, the union of the ODE's Jacobian pattern
+/// (`aab_bearing::ode_jacobian`) over every controller with the controller and the play
+/// operator on, in every regime (the parameters that are off by default add entries; none
+/// of the defaults is zero, so other values only keep or remove entries); of the outputs,
+/// the states they are read from (x_b, v_b, x_a; u_c and v_in from the controller's inputs
+/// x_b, v_b, z, w; the step prediction from its axis's whole state, its rows being dense).
+fn sparsity(p: &BearingParams) -> (Vec<Dependencies>, Vec<(u32, Vec<usize>)>) {
+    let mut states: Vec<BTreeSet<usize>> = Vec::new();
+    let mut inputs: Vec<BTreeSet<usize>> = Vec::new();
+    for controller in Controller::ALL {
+        let mut q = p.clone();
+        q.pid.enabled = true;
+        q.piezo.hysteresis = true;
+        q.controller = controller;
+        let engine = ActiveAuxiliaryBearing::new(&q).expect("the defaults with the controller on");
+        let pat = engine.ode_jacobian_pattern();
+        states.resize(pat.states.len(), BTreeSet::new());
+        inputs.resize(pat.inputs.len(), BTreeSet::new());
+        for (acc, row) in states.iter_mut().zip(pat.states) {
+            acc.extend(row);
+        }
+        for (acc, row) in inputs.iter_mut().zip(pat.inputs) {
+            acc.extend(row);
+        }
+    }
+    // The pattern's inputs in order [contactForce.x, .y, actuatorDisturbance.xNeg .. .yPos].
+    let input_names = [
+        "contactForce.x",
+        "contactForce.y",
+        "actuatorDisturbance.xNeg",
+        "actuatorDisturbance.xPos",
+        "actuatorDisturbance.yNeg",
+        "actuatorDisturbance.yPos",
+    ];
+    let vr = |name: &str| {
+        Bearing::variables()
+            .iter()
+            .find(|v| v.name == name)
+            .map(|v| v.vr)
+            .expect("a variable of the table")
+    };
+    let derivatives = states
+        .into_iter()
+        .zip(inputs)
+        .map(|(s, u)| {
+            let mut inputs: Vec<u32> = u.into_iter().map(|k| vr(input_names[k])).collect();
+            inputs.sort_unstable();
+            Dependencies {
+                states: s.into_iter().collect(),
+                inputs,
+            }
+        })
+        .collect();
+    let l = AxisModel::new(p).layout;
+    let n = l.n;
+    let mut outputs = Vec::new();
+    for (a, axis) in ["x", "y"].into_iter().enumerate() {
+        let at = |i: usize| a * n + i;
+        let controller = {
+            let mut c = vec![at(l.xb), at(l.xb + 1), at(l.z), at(l.w)];
+            c.sort_unstable();
+            c
+        };
+        let [neg, pos] = [["xNeg", "xPos"], ["yNeg", "yPos"]][a];
+        let entries = [
+            (format!("displacement.{axis}"), vec![at(l.xb)]),
+            (format!("velocity.{axis}"), vec![at(l.xb + 1)]),
+            (format!("actuator.{neg}.displacement"), vec![at(0)]),
+            (format!("actuator.{pos}.displacement"), vec![at(l.xar)]),
+            (format!("actuator.{neg}.voltage"), controller.clone()),
+            (format!("actuator.{pos}.voltage"), controller.clone()),
+            (format!("controlForce.{axis}"), controller),
+            (
+                format!("stepPrediction.displacement.{axis}"),
+                (at(0)..at(n)).collect(),
+            ),
+            (
+                format!("stepPrediction.velocity.{axis}"),
+                (at(0)..at(n)).collect(),
+            ),
+            (format!("stepPrediction.compliance.{axis}"), vec![]),
+            (format!("stepPrediction.velocityCompliance.{axis}"), vec![]),
+        ];
+        outputs.extend(entries.into_iter().map(|(name, s)| (vr(&name), s)));
+    }
+    outputs.push((vr("stepPrediction.horizon"), vec![]));
+    (derivatives, outputs)
 }
 
 /// The declaration, for the default parameters.

@@ -161,10 +161,17 @@ pub fn model_description<M: Model>() -> String {
                 .map(|&i| index(i).parse().expect("an index"))
                 .collect();
             inputs.sort_unstable();
+            let declared = M::model_exchange()
+                .filter(|m| m.derivative_dependencies.is_some())
+                .and_then(|m| m.output_states(v.vr));
+            let states: Vec<usize> = match declared {
+                Some(s) => s.to_vec(),
+                None => (0..n_states).collect(),
+            };
             let all: Vec<String> = inputs
                 .iter()
                 .map(usize::to_string)
-                .chain((0..n_states).map(|r| me_index(r).to_string()))
+                .chain(states.into_iter().map(|r| me_index(r).to_string()))
                 .collect();
             a.push(("dependencies", all.join(" ")));
         }
@@ -173,8 +180,23 @@ pub fn model_description<M: Model>() -> String {
     close(&mut w, "Outputs");
     if n_states > 0 {
         open(&mut w, "Derivatives", &[]);
+        let declared = M::model_exchange().and_then(|m| m.derivative_dependencies.as_ref());
         for row in n_states..2 * n_states {
-            empty(&mut w, "Unknown", &[("index", me_index(row).to_string())]);
+            let mut a = vec![("index", me_index(row).to_string())];
+            if let Some(d) = declared.map(|d| &d[row - n_states]) {
+                // Ascending indices: the table's inputs come before the states.
+                let mut known: Vec<usize> = d
+                    .inputs
+                    .iter()
+                    .map(|&vr| index(vr).parse().expect("an index"))
+                    .collect();
+                known.sort_unstable();
+                known.extend(d.states.iter().map(|&j| me_index(j)));
+                let list: Vec<String> = known.iter().map(usize::to_string).collect();
+                a.push(("dependencies", list.join(" ")));
+                a.push(("dependenciesKind", vec!["discrete"; known.len()].join(" ")));
+            }
+            empty(&mut w, "Unknown", &a);
         }
         close(&mut w, "Derivatives");
     }

@@ -141,14 +141,25 @@ pub fn model_description<M: Model>() -> String {
     // left out of these lists: OMSimulator (b3cd4589) reads FMI 3.0 dependencies as FMI 2.0
     // indices and refuses an FMU whose list names a value reference beyond its variable count
     // (the states', 100+ in our FMUs). The FMI 2.0 twin lists them (`xml/fmi2.rs`).
+    // A model that declares its sparsity (`ModelExchange::with_dependencies`) lists the states
+    // too, as the standard has it: an output computed from the states depends on them under
+    // Model Exchange; no input is listed, so the Co-Simulation meaning (no direct
+    // feedthrough) stays visible. Those state value references lie below the variable count
+    // (`check_model_exchange`), which OMSimulator's reading as positions accepts.
+    let me = M::model_exchange();
+    let state_vr = |i: usize| me.map_or(0, |m| m.state_vr) + i as u32;
     let deps = |vr: u32| {
         let mut a = vec![("valueReference", vr.to_string())];
         if !M::DIRECT_FEEDTHROUGH {
-            let inputs: Vec<String> = M::output_dependencies(vr)
-                .iter()
-                .map(|i| i.to_string())
-                .collect();
-            a.push(("dependencies", inputs.join(" ")));
+            let declared = me
+                .filter(|m| m.derivative_dependencies.is_some())
+                .and_then(|m| m.output_states(vr))
+                .unwrap_or(&[]);
+            let mut known: Vec<u32> = M::output_dependencies(vr).to_vec();
+            known.extend(declared.iter().map(|&i| state_vr(i)));
+            known.sort_unstable();
+            let list: Vec<String> = known.iter().map(u32::to_string).collect();
+            a.push(("dependencies", list.join(" ")));
         }
         a
     };
@@ -156,14 +167,19 @@ pub fn model_description<M: Model>() -> String {
     for v in outputs(vars) {
         empty(&mut w, "Output", &deps(v.vr));
     }
-    let me = M::model_exchange();
     let derivatives = me_rows.iter().filter(|r| r.derivative_of.is_some());
-    for r in derivatives.clone() {
-        empty(
-            &mut w,
-            "ContinuousStateDerivative",
-            &[("valueReference", r.vr.to_string())],
-        );
+    let declared = me.and_then(|m| m.derivative_dependencies.as_ref());
+    for (i, r) in derivatives.clone().enumerate() {
+        let mut a = vec![("valueReference", r.vr.to_string())];
+        if let Some(d) = declared.map(|d| &d[i]) {
+            let mut known: Vec<u32> = d.inputs.clone();
+            known.extend(d.states.iter().map(|&j| state_vr(j)));
+            known.sort_unstable();
+            let list: Vec<String> = known.iter().map(u32::to_string).collect();
+            a.push(("dependencies", list.join(" ")));
+            a.push(("dependenciesKind", vec!["discrete"; known.len()].join(" ")));
+        }
+        empty(&mut w, "ContinuousStateDerivative", &a);
     }
     // Initial values follow the parameters (outputs read in Initialization Mode are those of
     // the parameters set so far): no dependency list, i.e. all of them. The states and their
