@@ -1051,3 +1051,9 @@ P("")
 open(OUT, "w").write("\n".join(out) + "\n")
 print(f"wrote {OUT}")
 EOF
+
+# --- Model Exchange in fmpy's CVode (issue 25): its own section, appended to the report -------
+if [ -z "${BENCH_REPORT_ONLY:-}" ]; then
+    bash scripts/bench-me.sh "$R/me" > "$R/me.md" || echo "bench: bench-me.sh failed" >&2
+fi
+if [ -s "$R/me.md" ]; then { echo; cat "$R/me.md"; } >> "$ROOT/docs/benchmarks.md"; fi
