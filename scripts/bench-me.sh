@@ -5,13 +5,14 @@
 # (issue 25)"; scripts/bench.sh appends it to docs/benchmarks.md. Not a test: it measures.
 #   bash scripts/bench-me.sh [RESULTS_DIR]      (FMUs from scripts/build-fmus.sh)
 #   BENCH_ME_RUNS=N  wall-time repetitions of each ME run (default 3)
+#   BENCH_ME_REPORT_ONLY=1  the section from the results already in RESULTS_DIR
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PY:-$PWD/.venv/bin/python}
 R=${1:-$(mktemp -d /tmp/aab-bench-me.XXXXXX)}
 mkdir -p "$R"
 RUNS=${BENCH_ME_RUNS:-3}
-for c in bearing:ActiveAuxiliaryBearing rotor:RotorAMB; do
+[ -n "${BENCH_ME_REPORT_ONLY:-}" ] || for c in bearing:ActiveAuxiliaryBearing rotor:RotorAMB; do
     IFS=: read -r case id <<< "$c"
     for v in "" fmi2/; do
         tag=${case}_${v%/}; tag=${tag%_}
@@ -34,7 +35,10 @@ P("whole `simulate_fmu` call (median of the runs; `scripts/bench-me.sh`, `script
 P("Bearing: `contactForce.y = -100 N` from t = 0, 0.05 s, output every 0.1 ms, against Co-Simulation")
 P("at 10 µs. Rotor: `amb.failureTime = 0.01` onto fixed bearings, 0.03 s, output every 10 µs, against")
 P("Co-Simulation at 1 µs. Deviation: the largest over the outputs (the step prediction left out: it")
-P("predicts a communication step, which Model Exchange has not) of |ME − CS| over the output's range.")
+P("predicts a communication step, which Model Exchange has not; for the rotor also the samples at")
+P("t = 0 and next to the AMBs' failure, see `scripts/bench_me_fmpy.py`) of |ME − CS| over the output's")
+P("range. The wall times move several-fold with the shared host's load (this run: a load average of")
+P("~10 on 2 cores); CVode's counts do not.")
 P("")
 P("| FMU | ME wall | CS wall | CVode steps | f calls | Jacobians (f calls in them) | error-test failures | root-function calls | largest deviation | step-limiting states (share of the weighted local error) |")
 P("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |")
@@ -77,6 +81,15 @@ P("- Nominals: today's are consistent with the 100 N response (displacements and
 P("  10–20 nominals, pressures at 0.5). Loosening displacements ×10 and velocities and flows ×20 (tried,")
 P("  not kept: it only loosens the absolute tolerance) took the run from 59433 to 48650 steps, still")
 P("  limited by `line.q[9]`: the nominals are not the lever.")
+P("")
+P("Before and after issue 25 (before: d498d34; the counts are the solver's, independent of the host):")
+P("")
+P("| case | before | after | why |")
+P("| --- | --- | --- | --- |")
+P("| bearing, fmpy CVode ME (the issue's case) | 59433 steps, 1015 Jacobians, 27 s (issue), 26–31 s here | the same counts (table above; its wall times are a loaded host's) | fmpy uses neither the directional derivatives nor the sparsity |")
+P("| rotor, fmpy CVode ME (onto fixed bearings) | unchanged FMU | table above | RotorAMB unchanged |")
+P("| aab all-ME drop, rtol 1e-6 (`--interface '*=me'`) | 50199 steps, 24.08 s (the drop table above) | unchanged | aab's integrator still differences and factorises densely: issue 25's route 5 not done |")
+P("")
 P("- Left: the line's modes above a cut-off replaced by their static contribution (issue 25, route 2),")
 P("  the one route that removes the steps; not done, so the issue's ≤ 1.3 s is not reached.")
 P("")

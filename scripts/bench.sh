@@ -1056,4 +1056,4 @@ EOF
 if [ -z "${BENCH_REPORT_ONLY:-}" ]; then
     bash scripts/bench-me.sh "$R/me" > "$R/me.md" || echo "bench: bench-me.sh failed" >&2
 fi
-if [ -s "$R/me.md" ]; then { echo; cat "$R/me.md"; } >> "$ROOT/docs/benchmarks.md"; fi
+if [ -s "$R/me.md" ]; then cat "$R/me.md" >> "$ROOT/docs/benchmarks.md"; fi
