@@ -349,6 +349,69 @@ mod tests {
         }
     }
 
+    /// The outputs' derivative along each state equals a central difference of the outputs
+    /// (affine in the state within a mode), with the step prediction's horizon set by two
+    /// equal steps, so that its rows are the ones differentiated; tolerance as above.
+    #[test]
+    fn output_derivatives_match_central_differences() {
+        let mut p = BearingParams::default();
+        p.pid.enabled = true;
+        let mut e = engine(&p);
+        let input = BearingInput {
+            contact_force: [20.0, -80.0],
+            ..BearingInput::default()
+        };
+        e.step(&input, 1e-5).unwrap();
+        e.step(&input, 1e-5).unwrap();
+        assert!(
+            e.output().step_prediction_horizon > 0.0,
+            "the horizon is set"
+        );
+        let len = e.ode_len();
+        let mut x = vec![0.0; len];
+        e.ode_state(&mut x);
+        let open = e.cavities_open();
+        let flat = |o: &BearingOutput| {
+            let mut v = Vec::new();
+            v.extend(o.displacement);
+            v.extend(o.velocity);
+            v.extend(o.actuator_displacement);
+            v.extend(o.voltage);
+            v.extend(o.control_force);
+            v.extend(o.predicted_displacement);
+            v.extend(o.predicted_velocity);
+            v
+        };
+        let l = e.model.layout;
+        for j in 0..len {
+            let k = j % l.n;
+            let line = (l.line_l..l.xpl).contains(&k) || (l.line_r..l.xar).contains(&k);
+            let h = if line { 1e3 } else { 1e-9 };
+            let mut v = vec![0.0; len];
+            v[j] = 1.0;
+            let jv = flat(&e.output_jacobian_times(&open, &v).unwrap());
+            let at = |d: f64| {
+                let mut f = e.clone();
+                let mut y = x.clone();
+                y[j] += d;
+                f.set_ode_state(&y, &open).unwrap();
+                flat(&f.output())
+            };
+            let (fp, fm, f0) = (at(h), at(-h), flat(&e.output()));
+            let size = fp.iter().chain(&fm).fold(0.0f64, |m, a| m.max(a.abs()));
+            let fsize = f0.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+            for (r, (a, (b, c))) in jv.iter().zip(fp.iter().zip(&fm)).enumerate() {
+                let fd = (b - c) / (2.0 * h);
+                // Round-off of the difference: ~1e-16 of the outputs over the step.
+                let tol = 1e-6 * a.abs().max(fd.abs()) + 1e-13 * fsize.max(size) / h;
+                assert!(
+                    (a - fd).abs() <= tol,
+                    "state {j}, output {r}: {a} against {fd}"
+                );
+            }
+        }
+    }
+
     /// The pattern covers every nonzero of the Jacobian of the regimes reached here (a dense
     /// probe: every column of ∂ẋ/∂x through [`ActiveAuxiliaryBearing::ode_jacobian_times`]).
     #[test]
