@@ -191,7 +191,7 @@ BASE_REV=${BENCH_BASELINE:-d8dae56}
 BASE_T=$TARGET/bench-baseline
 rm -rf "$W/base"
 git worktree add --detach "$W/base" "$BASE_REV" >/dev/null 2>&1
-(cd "$W/base" && CARGO_TARGET_DIR=$BASE_T cargo build --release --quiet -p active-auxiliary-bearing-fmu -p rotor-amb-fmu)
+(cd "$W/base" && CARGO_TARGET_DIR=$BASE_T cargo build --release --quiet -p active-auxiliary-bearing-fmu -p rotor-amb-fmu $([ -d crates/fmu-pack ] && echo -p aab-fmu-pack))
 for fmu in active-auxiliary-bearing:active_auxiliary_bearing:ActiveAuxiliaryBearing rotor-amb:rotor_amb:RotorAMB; do
     IFS=: read -r crate lib id <<< "$fmu"
     strip --strip-unneeded -o "$W/base_lib$lib.so" "$BASE_T/release/lib$lib.so"

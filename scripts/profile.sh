@@ -16,7 +16,7 @@ STOP=${PROFILE_STOP:-0.022}
 STEP=${PROFILE_STEP:-1e-6}
 T=${PROFILE_TARGET_DIR:-target/profile-build}
 export CARGO_TARGET_DIR=$T CARGO_PROFILE_RELEASE_DEBUG=line-tables-only
-cargo build --release --quiet -p active-auxiliary-bearing-fmu -p rotor-amb-fmu -p aab
+cargo build --release --quiet -p active-auxiliary-bearing-fmu -p rotor-amb-fmu -p aab-fmu-pack -p aab
 OUT=$T/profile
 mkdir -p "$OUT/fmu"
 for fmu in active-auxiliary-bearing:active_auxiliary_bearing:ActiveAuxiliaryBearing rotor-amb:rotor_amb:RotorAMB; do

@@ -184,14 +184,18 @@ pub fn model_description<M: Model>(version: FmiVersion) -> String {
     }
 }
 
-/// Writes the `.fmu` archive of `version`: `modelDescription.xml`, the shared library under
-/// [`binary_path`], and `documentation/index.html`. One library serves both versions (it
-/// exports the `fmi2*` and the `fmi3*` functions).
-pub fn write_fmu<M: Model>(version: FmiVersion, library: &Path, out: &Path) -> Result<(), String> {
-    let info = M::info();
-    let binary = binary_path(version, info.model_identifier)?;
+/// Writes the `.fmu` archive of `version`: `modelDescription.xml`, each of `libraries` (its
+/// name in the archive, such as [`binary_path`], and its bytes) in the order given, and
+/// `documentation/index.html`. One library serves both versions (it exports
+/// the `fmi2*` and the `fmi3*` functions). The packer (crate `aab-fmu-pack`) names and checks
+/// the libraries; this writes them.
+pub fn write_fmu<M: Model>(
+    version: FmiVersion,
+    libraries: &[(String, Vec<u8>)],
+    out: &Path,
+) -> Result<(), String> {
+    let description = model_description::<M>(version);
     let io = |e: std::io::Error| format!("{}: {e}", out.display());
-    let so = std::fs::read(library).map_err(|e| format!("{}: {e}", library.display()))?;
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).map_err(io)?;
     }
@@ -210,13 +214,10 @@ pub fn write_fmu<M: Model>(version: FmiVersion, library: &Path, out: &Path) -> R
             zip.start_file(name, opts).map_err(std::io::Error::other)?;
             zip.write_all(bytes)
         };
-        add(
-            "modelDescription.xml",
-            model_description::<M>(version).as_bytes(),
-            deflated,
-        )
-        .map_err(io)?;
-        add(&binary, &so, stored).map_err(io)?;
+        add("modelDescription.xml", description.as_bytes(), deflated).map_err(io)?;
+        for (name, bytes) in libraries {
+            add(name, bytes, stored).map_err(io)?;
+        }
         add(
             "documentation/index.html",
             documentation_html::<M>().as_bytes(),
@@ -226,62 +227,4 @@ pub fn write_fmu<M: Model>(version: FmiVersion, library: &Path, out: &Path) -> R
         zip.finish().map_err(|e| io(std::io::Error::other(e)))?;
     }
     std::fs::rename(tmp, out).map_err(io)
-}
-
-/// The command line of an FMU crate's packing binary (`src/bin/pack.rs`, one line):
-///
-/// - `--model-description PATH` / `--model-description-fmi2 PATH` writes the generated
-///   FMI 3.0 / FMI 2.0 `modelDescription.xml`;
-/// - `--check-model-description PATH` (and `-fmi2`) fails if the file differs from it;
-/// - `--pack LIBRARY OUT.fmu` / `--pack-fmi2 LIBRARY OUT.fmu` writes the archive around the
-///   built shared library.
-///
-/// Each FMU has its own binary because an executable cannot link two FMU crates: both export
-/// the same `fmi2*`/`fmi3*` symbols.
-pub fn cli<M: Model>() -> std::process::ExitCode {
-    use std::process::ExitCode;
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let name = M::info().model_identifier;
-    if let Err(e) = crate::variables::check_table(M::variables()) {
-        eprintln!("{name}: inconsistent variable table: {e}");
-        return ExitCode::FAILURE;
-    }
-    if let Err(e) = crate::me::check_model_exchange::<M>() {
-        eprintln!("{name}: inconsistent Model Exchange declaration: {e}");
-        return ExitCode::FAILURE;
-    }
-    let check = |version, path: &str| match std::fs::read_to_string(path) {
-        Ok(text) if text == model_description::<M>(version) => Ok(()),
-        Ok(_) => Err(format!(
-            "{path} differs from the variable table; regenerate it with --model-description"
-        )),
-        Err(e) => Err(format!("{path}: {e}")),
-    };
-    let write = |version, path: &str| {
-        std::fs::write(path, model_description::<M>(version)).map_err(|e| format!("{path}: {e}"))
-    };
-    let result = match args.iter().map(String::as_str).collect::<Vec<_>>()[..] {
-        ["--model-description", path] => write(FmiVersion::V3, path),
-        ["--model-description-fmi2", path] => write(FmiVersion::V2, path),
-        ["--check-model-description", path] => check(FmiVersion::V3, path),
-        ["--check-model-description-fmi2", path] => check(FmiVersion::V2, path),
-        ["--pack", library, out] => {
-            write_fmu::<M>(FmiVersion::V3, Path::new(library), Path::new(out))
-        }
-        ["--pack-fmi2", library, out] => {
-            write_fmu::<M>(FmiVersion::V2, Path::new(library), Path::new(out))
-        }
-        _ => Err(
-            "usage: --model-description[-fmi2] PATH | --check-model-description[-fmi2] PATH | \
-             --pack[-fmi2] LIBRARY OUT.fmu"
-                .to_owned(),
-        ),
-    };
-    match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("{name}: {e}");
-            ExitCode::FAILURE
-        }
-    }
 }

@@ -696,7 +696,7 @@ aab_fmi_export::export_fmu!(Bearing);
 
 /// The checked-in `modelDescription/ActiveAuxiliaryBearing.xml` is what this table generates: the published
 /// description cannot drift from the code. Regenerate with
-/// `cargo run -p active-auxiliary-bearing-fmu --bin active-auxiliary-bearing-pack -- --model-description modelDescription/ActiveAuxiliaryBearing.xml`.
+/// `cargo run -p aab-fmu-pack --bin active-auxiliary-bearing-pack -- --model-description modelDescription/ActiveAuxiliaryBearing.xml`.
 #[cfg(test)]
 mod model_description_tests {
     #[test]
@@ -707,7 +707,7 @@ mod model_description_tests {
         assert!(
             on_disk == aab_fmi_export::xml::model_description::<super::Bearing>(),
             "modelDescription/ActiveAuxiliaryBearing.xml differs from the variable table; regenerate it with \
-             `cargo run -p active-auxiliary-bearing-fmu --bin active-auxiliary-bearing-pack -- --model-description modelDescription/ActiveAuxiliaryBearing.xml`"
+             `cargo run -p aab-fmu-pack --bin active-auxiliary-bearing-pack -- --model-description modelDescription/ActiveAuxiliaryBearing.xml`"
         );
     }
 }

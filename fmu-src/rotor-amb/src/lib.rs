@@ -533,7 +533,7 @@ aab_fmi_export::export_fmu!(Rotor);
 
 /// The checked-in `modelDescription/RotorAMB.xml` is what this table generates: the published
 /// description cannot drift from the code. Regenerate with
-/// `cargo run -p rotor-amb-fmu --bin rotor-amb-pack -- --model-description modelDescription/RotorAMB.xml`.
+/// `cargo run -p aab-fmu-pack --bin rotor-amb-pack -- --model-description modelDescription/RotorAMB.xml`.
 #[cfg(test)]
 mod model_description_tests {
     #[test]
@@ -543,7 +543,7 @@ mod model_description_tests {
         assert!(
             on_disk == aab_fmi_export::xml::model_description::<super::Rotor>(),
             "modelDescription/RotorAMB.xml differs from the variable table; regenerate it with \
-             `cargo run -p rotor-amb-fmu --bin rotor-amb-pack -- --model-description modelDescription/RotorAMB.xml`"
+             `cargo run -p aab-fmu-pack --bin rotor-amb-pack -- --model-description modelDescription/RotorAMB.xml`"
         );
     }
 }

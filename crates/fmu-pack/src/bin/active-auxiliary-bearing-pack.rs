@@ -1,5 +1,5 @@
 //! Packs ActiveAuxiliaryBearing.fmu and writes its modelDescription.xml (see
-//! `aab_fmi_export::package::cli`).
+//! `aab_fmu_pack::cli`).
 fn main() -> std::process::ExitCode {
-    aab_fmi_export::package::cli::<active_auxiliary_bearing::Bearing>()
+    aab_fmu_pack::cli::<active_auxiliary_bearing::Bearing>()
 }

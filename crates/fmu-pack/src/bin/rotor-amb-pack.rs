@@ -1,0 +1,4 @@
+//! Packs RotorAMB.fmu and writes its modelDescription.xml (see `aab_fmu_pack::cli`).
+fn main() -> std::process::ExitCode {
+    aab_fmu_pack::cli::<rotor_amb::Rotor>()
+}
