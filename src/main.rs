@@ -3,7 +3,9 @@ use clap::Parser;
 fn main() {
     // `aab info FMU | head` closes the pipe early: die quietly of SIGPIPE like any Unix filter,
     // instead of Rust's default (ignore the signal, then panic in println! on EPIPE).
+    // Windows has no SIGPIPE (a closed pipe is an error there, not a signal).
     // SAFETY: restoring the default disposition of one signal before any thread starts.
+    #[cfg(unix)]
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }

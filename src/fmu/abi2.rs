@@ -98,12 +98,22 @@ impl Callbacks {
 }
 
 /// `file:///abs/path/resources`, the `fmuResourceLocation` URI (RFC 3986: bytes other than
-/// unreserved characters and `/` percent-encoded).
+/// unreserved characters and `/` percent-encoded; on Windows RFC 8089's
+/// `file:///C:/abs/path/resources`).
 pub(super) fn file_uri(dir: &Path) -> String {
     let abs = std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf());
+    let path = abs.to_string_lossy();
+    // Windows: canonicalize gives the verbatim `\\?\C:\...`; the URI's path is `/C:/...`.
+    let path = if cfg!(windows) {
+        let plain = path.strip_prefix(r"\\?\").unwrap_or(&path);
+        format!("/{}", plain.replace('\\', "/"))
+    } else {
+        path.into_owned()
+    };
+    let keep: &[u8] = if cfg!(windows) { b"/-._~:" } else { b"/-._~" };
     let mut s = String::from("file://");
-    for &b in abs.to_string_lossy().as_bytes() {
-        if b.is_ascii_alphanumeric() || b"/-._~".contains(&b) {
+    for &b in path.as_bytes() {
+        if b.is_ascii_alphanumeric() || keep.contains(&b) {
             s.push(b as char);
         } else {
             s.push_str(&format!("%{b:02X}"));

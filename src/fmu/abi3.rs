@@ -150,13 +150,7 @@ impl Abi3 {
         resource_dir: &Path,
         env: &LogEnv,
     ) -> Result<*mut c_void> {
-        // The resourcePath argument: the directory with a trailing slash.
-        let mut res = resource_dir.to_string_lossy().into_owned();
-        if !res.ends_with('/') {
-            res.push('/');
-        }
-        let res =
-            std::ffi::CString::new(res).map_err(|_| Error::system("resource path contains NUL"))?;
+        let res = super::abi_me::resource_path(resource_dir)?;
         // SAFETY: all strings are valid for the call; env outlives the instance (the caller
         // frees it after fmi3FreeInstance); the symbol was checked at load.
         Ok(unsafe {

@@ -41,11 +41,12 @@ fn missing_error(md: &ModelDescription, fmu: &Path, missing: Vec<String>) -> Res
     }
 }
 
-/// The resource directory with a trailing slash (FMI 3.0 `resourcePath`).
-fn resource_path(dir: &Path) -> Result<CString> {
+/// The resource directory with a trailing separator (FMI 3.0 `resourcePath`: `/` on Unix,
+/// `\` on Windows).
+pub(super) fn resource_path(dir: &Path) -> Result<CString> {
     let mut res = dir.to_string_lossy().into_owned();
-    if !res.ends_with('/') {
-        res.push('/');
+    if !res.ends_with(std::path::MAIN_SEPARATOR) {
+        res.push(std::path::MAIN_SEPARATOR);
     }
     CString::new(res).map_err(|_| Error::system("resource path contains NUL"))
 }

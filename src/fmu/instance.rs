@@ -4,7 +4,7 @@
 //! and the log routing live here; `abi2.rs` and `abi3.rs` hold the calls where the two C ABIs
 //! differ, behind the same method names, so that the master sees one `Instance`.
 
-use std::ffi::{c_void, CStr, CString};
+use std::ffi::{c_void, CString};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, OnceLock};
 
@@ -19,12 +19,17 @@ use super::unpack_cache::UnpackCache;
 use super::value::Value;
 use crate::error::{Error, Result};
 
-/// The FMI 3.0 platform directory below `binaries/` for this build of the master.
+/// The FMI 3.0 platform directory below `binaries/` for this build of the master (FMI 3.0,
+/// §2.5.1.1: `<arch>-<os>`).
 pub fn platform_tuple() -> &'static str {
     if cfg!(all(target_arch = "x86_64", target_os = "linux")) {
         "x86_64-linux"
     } else if cfg!(all(target_arch = "aarch64", target_os = "linux")) {
         "aarch64-linux"
+    } else if cfg!(all(target_arch = "x86_64", target_os = "windows")) {
+        "x86_64-windows"
+    } else if cfg!(all(target_arch = "aarch64", target_os = "windows")) {
+        "aarch64-windows"
     } else if cfg!(all(target_arch = "x86_64", target_os = "macos")) {
         "x86_64-darwin"
     } else if cfg!(all(target_arch = "aarch64", target_os = "macos")) {
@@ -34,23 +39,29 @@ pub fn platform_tuple() -> &'static str {
     }
 }
 
-/// The FMI 2.0 platform directory (FMI 2.0, 2.4: `linux64`, `darwin64`, ...). The standard
-/// names no ARM platform; `aarch64-linux` is what FMI 2.0 exporters use there.
+/// The FMI 2.0 platform directory (FMI 2.0, 2.4: `linux64`, `win64`, `darwin64`, ...). The
+/// standard names no ARM platform; `aarch64-linux` is what FMI 2.0 exporters use there, and
+/// `darwin64` what they (and fmpy) use on every 64-bit Mac, with a universal binary inside.
 pub fn fmi2_platform() -> &'static str {
     if cfg!(all(target_arch = "x86_64", target_os = "linux")) {
         "linux64"
     } else if cfg!(all(target_arch = "aarch64", target_os = "linux")) {
         "aarch64-linux"
-    } else if cfg!(all(target_arch = "x86_64", target_os = "macos")) {
+    } else if cfg!(all(target_arch = "x86_64", target_os = "windows")) {
+        "win64"
+    } else if cfg!(target_os = "macos") {
         "darwin64"
     } else {
         "unknown"
     }
 }
 
+/// The file extension of a shared library on this platform.
 fn library_suffix() -> &'static str {
     if cfg!(target_os = "macos") {
         "dylib"
+    } else if cfg!(target_os = "windows") {
+        "dll"
     } else {
         "so"
     }
@@ -269,28 +280,32 @@ impl Fmu {
 /// Looks at `AAB_LIBPYTHON` (a path to libpython), else asks the Python interpreters of
 /// [`python_env::interpreters`]. The embedded interpreter finds the packages the FMU imports
 /// (pythonfmu3) through `PYTHONPATH`, which this library leaves alone: see [`python_env`].
+/// Only ELF libraries leave libpython to the host ([`elf::needs_host_libpython`]), so only Unix
+/// preloads it; a Windows FMU links its python DLL by name.
 fn preload_libpython() -> std::result::Result<(), String> {
     static DONE: OnceLock<std::result::Result<(), String>> = OnceLock::new();
     DONE.get_or_init(|| {
         let lib = locate_libpython()?;
-        let c = CString::new(lib.clone()).map_err(|e| e.to_string())?;
-        // SAFETY: dlopen with a valid C string; the handle is kept for the life of the process.
-        let h = unsafe { libc::dlopen(c.as_ptr(), libc::RTLD_NOW | libc::RTLD_GLOBAL) };
-        if h.is_null() {
-            // SAFETY: dlerror returns a thread-local C string or null.
-            let err = unsafe { libc::dlerror() };
-            let msg = if err.is_null() {
-                "unknown error".to_string()
-            } else {
-                unsafe { CStr::from_ptr(err) }
-                    .to_string_lossy()
-                    .into_owned()
-            };
-            return Err(format!("dlopen({lib}) failed: {msg}"));
-        }
-        Ok(())
+        open_global(&lib).map_err(|e| format!("loading {lib} failed: {e}"))
     })
     .clone()
+}
+
+/// Loads `lib` with its symbols global (RTLD_GLOBAL), for the libraries loaded after it, and
+/// keeps it for the life of the process.
+#[cfg(unix)]
+fn open_global(lib: &str) -> std::result::Result<(), String> {
+    use libloading::os::unix::{Library, RTLD_GLOBAL, RTLD_NOW};
+    // SAFETY: loading libpython runs its initialisers, which is what embedding Python means.
+    let handle = unsafe { Library::open(Some(lib), RTLD_NOW | RTLD_GLOBAL) };
+    // Never unloaded: the FMUs loaded after it resolve their Python symbols against it.
+    let _kept_for_the_process = handle.map_err(|e| e.to_string())?.into_raw();
+    Ok(())
+}
+
+#[cfg(not(unix))]
+fn open_global(_lib: &str) -> std::result::Result<(), String> {
+    Err("a host-provided libpython is an ELF convention; this platform links it by name".into())
 }
 
 fn locate_libpython() -> std::result::Result<String, String> {
@@ -314,7 +329,7 @@ fn locate_libpython() -> std::result::Result<String, String> {
                 let text = String::from_utf8_lossy(&out.stdout).into_owned();
                 let mut lines = text.lines();
                 let lib = lines.next().unwrap_or("").trim().to_string();
-                if lib.is_empty() || !lib.contains(".so") {
+                if lib.is_empty() || !lib.contains(&format!(".{}", library_suffix())) {
                     errors.push(format!("{py} has no shared libpython"));
                     continue;
                 }

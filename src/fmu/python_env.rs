@@ -11,33 +11,47 @@
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 
+/// A virtual environment's interpreter, relative to the environment (PEP 405: `bin/` on Unix,
+/// `Scripts\` on Windows).
+const VENV_PYTHON: &str = if cfg!(windows) {
+    ".venv\\Scripts\\python.exe"
+} else {
+    ".venv/bin/python"
+};
+
 /// The interpreters asked for libpython, in order: `AAB_PYTHON`, `./.venv/bin/python` (when it
-/// exists), `python3` from `PATH`.
+/// exists; `.venv\Scripts\python.exe` on Windows), `python3` from `PATH`.
 pub fn interpreters() -> Vec<String> {
     std::env::var("AAB_PYTHON")
         .ok()
         .into_iter()
         .chain(
-            Path::new(".venv/bin/python")
+            Path::new(VENV_PYTHON)
                 .exists()
-                .then(|| ".venv/bin/python".to_string()),
+                .then(|| VENV_PYTHON.to_string()),
         )
         .chain(std::iter::once("python3".to_string()))
         .collect()
 }
 
-/// `name` as a path: itself when it names a file, else its first match on `PATH`.
+/// `name` as a path: itself when it names a file, else its first match on `PATH` (with the
+/// `.exe` that Windows adds to a program's name).
 fn find_program(name: &str) -> Option<PathBuf> {
-    if name.contains('/') {
+    if name.contains('/') || (cfg!(windows) && name.contains('\\')) {
         return Some(PathBuf::from(name));
     }
+    let file = if cfg!(windows) && !name.ends_with(".exe") {
+        format!("{name}.exe")
+    } else {
+        name.to_owned()
+    };
     std::env::split_paths(&std::env::var_os("PATH")?)
-        .map(|d| d.join(name))
+        .map(|d| d.join(&file))
         .find(|p| p.is_file())
 }
 
 /// The site-packages of the virtual environment (PEP 405) that `interpreter` lives in: the
-/// directory above `bin/` holds `pyvenv.cfg`, whose `version` (or `version_info`) gives
+/// directory above `bin/` (`Scripts\` on Windows) holds `pyvenv.cfg`, whose `version` (or `version_info`) gives
 /// `lib/pythonX.Y/site-packages`. `None` for an interpreter outside a virtual environment.
 /// The interpreter's path is taken as written: a venv's `python` is a link to the base
 /// interpreter, and resolving it would leave the environment.
@@ -50,10 +64,14 @@ pub fn site_packages_of(interpreter: &Path) -> Option<PathBuf> {
     })?;
     let mut parts = version.split('.');
     let (major, minor) = (parts.next()?, parts.next()?);
-    let site = venv
-        .join("lib")
-        .join(format!("python{major}.{minor}"))
-        .join("site-packages");
+    // Windows venvs have no version in the path: `Lib\site-packages`.
+    let site = if cfg!(windows) {
+        venv.join("Lib").join("site-packages")
+    } else {
+        venv.join("lib")
+            .join(format!("python{major}.{minor}"))
+            .join("site-packages")
+    };
     site.is_dir().then_some(site)
 }
 

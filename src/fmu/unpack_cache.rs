@@ -13,8 +13,15 @@
 //! least recently used beyond that go, but never one used within [`KEEP_RECENT`].
 //!
 //! Where: `AAB_FMU_CACHE` (a directory; `off` turns the cache off), else
-//! `$XDG_CACHE_HOME/aab/fmu`, else `$HOME/.cache/aab/fmu`. Where no such directory can be
-//! made, archives are unpacked into a private temporary directory as without the cache.
+//! `$XDG_CACHE_HOME/aab/fmu`, else (Windows) `%LOCALAPPDATA%\aab\fmu`, else
+//! `$HOME/.cache/aab/fmu`. Where no such directory can be made, archives are unpacked into a
+//! private temporary directory as without the cache.
+//!
+//! No file locks: every step is a rename or a read that another run may race with and lose
+//! (then it finds the other's complete entry, or unpacks privately), on every platform. On
+//! Windows a loaded library cannot be removed, so evicting an entry that a run still uses
+//! (one started more than [`KEEP_RECENT`] ago) stops part-way: that run keeps its library, and
+//! the next run finds the entry incomplete and unpacks privately.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -45,10 +52,17 @@ impl UnpackCache {
             Some(v) if v == "off" || v.is_empty() => return None,
             Some(v) => PathBuf::from(v),
             None => {
-                let base = std::env::var_os("XDG_CACHE_HOME")
-                    .filter(|v| !v.is_empty())
+                let var = |name| std::env::var_os(name).filter(|v| !v.is_empty());
+                // Windows has no HOME; its per-user cache is under LOCALAPPDATA.
+                let windows = || {
+                    var("LOCALAPPDATA")
+                        .filter(|_| cfg!(windows))
+                        .map(PathBuf::from)
+                };
+                let base = var("XDG_CACHE_HOME")
                     .map(PathBuf::from)
-                    .or_else(|| std::env::var_os("HOME").map(|h| Path::new(&h).join(".cache")))?;
+                    .or_else(windows)
+                    .or_else(|| var("HOME").map(|h| Path::new(&h).join(".cache")))?;
                 base.join("aab").join("fmu")
             }
         };
