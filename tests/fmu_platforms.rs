@@ -341,3 +341,29 @@ fn a_library_of_another_platform_is_refused() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The packer's lists of FMI functions against a library that implements the standard whole:
+/// ours exports every function of the lists, and nothing `fmi2*`/`fmi3*` the lists do not name
+/// beyond Scheduled Execution, which it exports (answering with an error) and does not declare.
+/// A name missing from a list would let a library without it through.
+#[test]
+fn the_lists_of_promised_functions_are_those_of_the_standard() {
+    let ours = platform::exports_of(&std::fs::read(linux_library()).unwrap()).unwrap();
+    let promised = promised();
+    for f in &promised {
+        assert!(ours.iter().any(|e| e == f), "our library lacks {f}");
+    }
+    let scheduled = [
+        "fmi3InstantiateScheduledExecution",
+        "fmi3ActivateModelPartition",
+    ];
+    let unlisted: Vec<&String> = ours
+        .iter()
+        .filter(|e| e.starts_with("fmi2") || e.starts_with("fmi3"))
+        .filter(|e| !promised.contains(&e.as_str()) && !scheduled.contains(&e.as_str()))
+        .collect();
+    assert!(
+        unlisted.is_empty(),
+        "not in the packer's lists: {unlisted:?}"
+    );
+}
