@@ -18,10 +18,34 @@ use crate::fmu::{StepOutcome, Value, VarType};
 use crate::slots::{SlotKey, Slots};
 use crate::system::{System, VarRef};
 
+/// A coupling algorithm of the command line (`--algorithm`): a stepping [`Order`] with a
+/// [`StepControl`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Algorithm {
+    /// Jacobi order, fixed step.
     Jacobi,
+    /// Gauss-Seidel order, fixed step.
     GaussSeidel,
+    /// Gauss-Seidel order, adaptive step.
+    Adaptive,
+}
+
+/// The order in which the components step within one communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Order {
+    /// Every component from the outputs of the last step: set all inputs, step all, get all.
+    Jacobi,
+    /// One after another in execution order, each from the outputs its predecessors just gave.
+    GaussSeidel,
+}
+
+/// How the communication step is chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepControl {
+    /// The given step throughout (a discarded step retried at halves).
+    Fixed,
+    /// Adapted to the change of the coupled signals (`tolerance`), with steps rejected and
+    /// retried where the FMUs can restore their state.
     Adaptive,
 }
 
@@ -31,6 +55,18 @@ impl Algorithm {
         Algorithm::GaussSeidel,
         Algorithm::Adaptive,
     ];
+    pub fn order(self) -> Order {
+        match self {
+            Algorithm::Jacobi => Order::Jacobi,
+            Algorithm::GaussSeidel | Algorithm::Adaptive => Order::GaussSeidel,
+        }
+    }
+    pub fn step_control(self) -> StepControl {
+        match self {
+            Algorithm::Jacobi | Algorithm::GaussSeidel => StepControl::Fixed,
+            Algorithm::Adaptive => StepControl::Adaptive,
+        }
+    }
     /// The command-line name.
     pub fn name(self) -> &'static str {
         match self {
@@ -339,7 +375,7 @@ struct Coupler<'s> {
     coupled: Vec<(usize, Option<f64>)>,
     running_max: Vec<f64>,
     event_slots: Vec<usize>,
-    algorithm: Algorithm,
+    order: Order,
 }
 
 fn group<T>(items: Vec<(VarType, u32, T)>) -> Vec<(VarType, Vec<u32>, Vec<T>)> {
@@ -500,7 +536,7 @@ impl<'s> Coupler<'s> {
             coupled,
             running_max,
             event_slots,
-            algorithm: opts.algorithm,
+            order: opts.algorithm.order(),
         })
     }
 
@@ -617,8 +653,8 @@ impl<'s> Coupler<'s> {
     /// One communication step of every component from `t` over `h`.
     fn step(&mut self, t: f64, h: f64, no_prior_set: bool) -> Result<Step> {
         let n = self.sys.components.len();
-        match self.algorithm {
-            Algorithm::Jacobi => {
+        match self.order {
+            Order::Jacobi => {
                 for ci in 0..n {
                     self.set_inputs(ci)?;
                 }
@@ -636,7 +672,7 @@ impl<'s> Coupler<'s> {
                     self.get_outputs(ci)?;
                 }
             }
-            Algorithm::GaussSeidel | Algorithm::Adaptive => {
+            Order::GaussSeidel => {
                 for ci in 0..n {
                     self.set_inputs(ci)?;
                     match self.sys.components[ci]
@@ -780,11 +816,9 @@ pub fn run(
         min_step_taken: f64::INFINITY,
         ..Default::default()
     };
-    let result = match opts.algorithm {
-        Algorithm::Jacobi | Algorithm::GaussSeidel => {
-            run_fixed(&mut coupler, opts, rollback, sink, &pb, &mut stats)
-        }
-        Algorithm::Adaptive => {
+    let result = match opts.algorithm.step_control() {
+        StepControl::Fixed => run_fixed(&mut coupler, opts, rollback, sink, &pb, &mut stats),
+        StepControl::Adaptive => {
             if !rollback {
                 stats.notes.push(format!(
                     "not every FMU can save and restore its state; the adaptive master \
