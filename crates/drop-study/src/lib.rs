@@ -6,8 +6,8 @@
 
 pub mod cases;
 pub mod demo;
-pub mod demo_figures;
-pub mod demo_report;
+mod demo_figures;
+mod demo_report;
 pub mod demo_ssp;
 pub mod metrics;
 pub mod plot;

@@ -6,9 +6,9 @@
 //! `system.rs` makes the ME components and their connections one hybrid ODE; `run.rs` drives a
 //! run of a mixed system and records it.
 
-pub mod integrator;
+mod integrator;
 pub mod run;
-pub mod system;
+mod system;
 
 #[cfg(test)]
 mod tests;
