@@ -422,12 +422,18 @@ fn an_fmi3_instance_is_refused_by_the_fmi2_functions() {
 
 /// The steps importers send that a model finds inconvenient, through FMI 2.0 too: the float
 /// remainder of a time grid (a few attoseconds) and 2 s (above the rotor's internal maximum of
-/// 1 s; the 10 s case is `fmu_importers`), both FMUs.
+/// 1 s; the 10 s case is `fmu_importers`), both FMUs. 2 s is beyond the bearing's default bound
+/// on one call (0.5 s, tests/harden_bounded_calls.rs), which the importer raises to cover it.
 #[test]
 fn fmi2_takes_every_finite_positive_step() {
     for name in [BEARING, ROTOR] {
         let f = Fmu2::load(name);
         let i = f.instantiate(&format!("steps-{name}"));
+        let bound = f.vr("solver.maxSubstepsPerCall");
+        assert_eq!(
+            unsafe { f.lib.fmi2SetInteger(i.c, &bound, 1, &1_000_000) },
+            OK
+        );
         i.init();
         let mut t = 0.0;
         for h in [1e-5, 5.2e-18, 1e-18, 1e-5, 2.0, 1e-5] {

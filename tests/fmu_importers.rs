@@ -156,12 +156,19 @@ fn omsimulator_last_step_of_a_few_attoseconds_is_taken() {
 }
 
 /// A step of 10 s (a tool's default experiment, a user asking for the steady state) is legal;
-/// an internal maximum is the FMU's to subdivide.
+/// an internal maximum is the FMU's to subdivide. Its work is beyond the default bound on one
+/// call (`solver.maxSubstepsPerCall`, tests/harden_bounded_calls.rs), which the importer raises
+/// here to cover it: 2e6 substeps are 10 s of the bearing's 5 µs, 20 s of the rotor's 10 µs.
 #[test]
 fn a_step_of_ten_seconds_is_taken() {
     for name in [BEARING, ROTOR] {
         let fmu = Fmu::load(name);
         let i = fmu.instantiate("long");
+        let bound = fmu.vr("solver.maxSubstepsPerCall");
+        assert_eq!(
+            unsafe { fmu.lib.fmi3SetInt32(i.ptr, &bound, 1, &2_000_000, 1) },
+            OK
+        );
         i.init();
         assert_eq!(i.step(0.0, 10.0), OK, "{name}: {:?}", i.messages());
         let (s, v) = i.get(&all_float64(&fmu));

@@ -76,6 +76,23 @@ impl Fmu {
     }
 
     pub fn instantiate_with(&self, name: &str, token: &str, logging: bool) -> Option<Inst<'_>> {
+        self.instantiate_cs(name, token, logging, false)
+    }
+
+    /// A Co-Simulation instance that allows early returns from `fmi3DoStep`.
+    pub fn instantiate_early(&self, name: &str) -> Inst<'_> {
+        self.instantiate_cs(name, &self.token(), true, true)
+            .expect("instantiation failed")
+    }
+
+    /// `fmi3InstantiateCoSimulation` with `earlyReturnAllowed = early_return`.
+    pub fn instantiate_cs(
+        &self,
+        name: &str,
+        token: &str,
+        logging: bool,
+        early_return: bool,
+    ) -> Option<Inst<'_>> {
         let log: Box<Log> = Box::default();
         let log_ptr = Box::into_raw(log);
         let cname = CString::new(name).unwrap();
@@ -89,7 +106,7 @@ impl Fmu {
                 false,
                 logging,
                 false,
-                false,
+                early_return,
                 std::ptr::null(),
                 0,
                 log_ptr as *mut c_void,
@@ -248,6 +265,16 @@ impl Inst<'_> {
     }
     pub fn set_bool(&self, vr: u32, v: bool) -> fmi3Status {
         unsafe { self.fmu.lib.fmi3SetBoolean(self.ptr, &vr, 1, &v, 1) }
+    }
+    /// `fmi3DoStep`: the status, `earlyReturn` and `lastSuccessfulTime`.
+    pub fn step_full(&self, t: f64, h: f64) -> (fmi3Status, bool, f64) {
+        let (mut a, mut b, mut early, mut last) = (false, false, false, f64::NAN);
+        let s = unsafe {
+            self.fmu
+                .lib
+                .fmi3DoStep(self.ptr, t, h, true, &mut a, &mut b, &mut early, &mut last)
+        };
+        (s, early, last)
     }
     pub fn step(&self, t: f64, h: f64) -> fmi3Status {
         let (mut a, mut b, mut c, mut last) = (false, false, false, 0.0);

@@ -32,7 +32,7 @@ use crate::params::BearingParams;
 use crate::prediction::PredictionCache;
 use crate::switch_bound::{regime_at, SwitchBox};
 use crate::zoh::Discrete;
-use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
+use aab_stepping::{canonical_step, snap_count, WorkBound, COUNT_TOL};
 use serde::{Deserialize, Serialize};
 use std::sync::{Arc, OnceLock};
 
@@ -825,6 +825,45 @@ impl ActiveAuxiliaryBearing {
     /// Advance by the communication step `h` with `input` held constant (ZOH). The caller never
     /// chooses substeps. On error the state is left unchanged.
     pub fn step(&mut self, input: &BearingInput, h: f64) -> Result<(), BearingError> {
+        self.step_bounded(input, h, WorkBound::UNBOUNDED)
+            .map(|_| ())
+    }
+
+    /// [`Self::step`] within a bound on its work: at most `bound.max_substeps` substeps of
+    /// [`H_SUB_MAX`] (~3 µs of wall time each; the bisection that locates a mode switch inside
+    /// one is bounded by [`EVENT_LEVELS`]). A step within the bound is the same to the bit as
+    /// unbounded. A longer one, with `bound.stop_early`, is taken as the step of
+    /// `max_substeps · H_SUB_MAX` (what the bound covers), and `Some` of that length is
+    /// returned; without, it is refused ([`BearingError::WorkBound`]) and nothing changes.
+    /// `None`: the step was taken whole.
+    pub fn step_bounded(
+        &mut self,
+        input: &BearingInput,
+        h: f64,
+        bound: WorkBound,
+    ) -> Result<Option<f64>, BearingError> {
+        if !(h.is_finite() && h > 0.0) {
+            return self.step_whole(input, h).map(|()| None);
+        }
+        let max_substeps = bound.max_substeps.max(1);
+        let substeps = snap_count(h / H_SUB_MAX).ceil().max(1.0);
+        if substeps <= max_substeps as f64 {
+            return self.step_whole(input, h).map(|()| None);
+        }
+        let reach = max_substeps as f64 * H_SUB_MAX;
+        if !bound.stop_early {
+            return Err(BearingError::WorkBound {
+                h,
+                substeps,
+                substep: H_SUB_MAX,
+                max_substeps,
+                reach,
+            });
+        }
+        self.step_whole(input, reach).map(|()| Some(reach))
+    }
+
+    fn step_whole(&mut self, input: &BearingInput, h: f64) -> Result<(), BearingError> {
         if !h.is_finite() {
             return Err(BearingError::NonFinite {
                 what: "step size",
@@ -1404,5 +1443,50 @@ mod validate_state_tests {
             .unwrap()
             .validate_state()
             .unwrap();
+    }
+}
+
+#[cfg(test)]
+mod work_bound_tests {
+    use super::*;
+
+    /// Within its bound a step is the unbounded one to the bit; beyond it, allowed to end
+    /// early, it is the step the bound covers (bound · H_SUB_MAX), to the bit; not allowed, it
+    /// is refused with nothing changed.
+    #[test]
+    fn a_bounded_step_is_the_unbounded_one_or_the_step_the_bound_covers() {
+        let mut p = BearingParams::default();
+        p.pid.enabled = true;
+        let input = BearingInput {
+            contact_force: [300.0, -150.0],
+            actuator_disturbance: [0.0; 4],
+        };
+        let base = ActiveAuxiliaryBearing::new(&p).unwrap();
+        let bytes = |b: &ActiveAuxiliaryBearing| postcard::to_allocvec(b).unwrap();
+        let bound = WorkBound {
+            max_substeps: 1000,
+            stop_early: false,
+        };
+        let (mut a, mut b) = (base.clone(), base.clone());
+        assert_eq!(a.step_bounded(&input, 5e-3, bound).unwrap(), None);
+        b.step(&input, 5e-3).unwrap();
+        assert_eq!(bytes(&a), bytes(&b));
+
+        let reach = 1000.0 * H_SUB_MAX;
+        let early = WorkBound {
+            stop_early: true,
+            ..bound
+        };
+        for h in [1e300, 100.0, 5.0001e-3] {
+            let (mut a, mut b) = (base.clone(), base.clone());
+            assert_eq!(a.step_bounded(&input, h, early).unwrap(), Some(reach));
+            b.step(&input, reach).unwrap();
+            assert_eq!(bytes(&a), bytes(&b), "h = {h}");
+
+            let mut c = base.clone();
+            let e = c.step_bounded(&input, h, bound).unwrap_err();
+            assert!(matches!(e, BearingError::WorkBound { .. }), "{e}");
+            assert_eq!(bytes(&c), bytes(&base), "h = {h}");
+        }
     }
 }

@@ -29,6 +29,24 @@ pub enum BearingError {
         /// Requested step.
         h: f64,
     },
+    /// The step needs more substeps than its [`aab_stepping::WorkBound`] allows and may not
+    /// end early; the state is unchanged.
+    #[error(
+        "the step of {h} s takes {substeps} substeps of at most {substep} s, more than \
+         {max_substeps}, the bound of one step (within it the step covers {reach} s)"
+    )]
+    WorkBound {
+        /// The step asked for [s].
+        h: f64,
+        /// Substeps it takes.
+        substeps: f64,
+        /// Their length [s].
+        substep: f64,
+        /// The bound.
+        max_substeps: u64,
+        /// The part of the step the bound covers [s].
+        reach: f64,
+    },
     /// A numerical operation failed (singular matrix, non-converging search).
     #[error("numerical failure: {0}")]
     Numerical(String),

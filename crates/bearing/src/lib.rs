@@ -24,6 +24,7 @@ pub mod real_schur;
 pub mod switch_bound;
 pub mod zoh;
 
+pub use aab_stepping::WorkBound;
 pub use engine::{ActiveAuxiliaryBearing, BearingInput, BearingOutput};
 pub use error::BearingError;
 pub use law::LinearLaw;

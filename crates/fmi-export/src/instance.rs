@@ -11,7 +11,7 @@ use crate::mode::{Interface, Mode};
 use crate::set_plan::SetPlan;
 use crate::snapshot::Snapshot;
 use crate::variables::{find, BaseType, Causality, Initial, Kind, Variability, Variable, TIME_VR};
-use crate::{instantiation_token, Model, ModelError};
+use crate::{instantiation_token, Model, ModelError, StepEnd};
 
 /// References a Set resolves on the stack; a larger Set takes one allocation.
 const RESOLVED_ON_STACK: usize = 32;
@@ -149,6 +149,9 @@ pub struct StepResult {
     /// The model's warning, if it raised one: the ABI logs it under its own function name
     /// (`logStatusWarning`) and answers Warning.
     pub warning: Option<String>,
+    /// The step ended early, at `last_successful_time`, for this reason (the model's bound on
+    /// the work of one call): FMI 3.0 answers with `earlyReturn`, FMI 2.0 with `fmi2Discard`.
+    pub early: Option<String>,
 }
 
 /// One instance of model `M`.
@@ -786,11 +789,25 @@ impl<M: Model> Instance<M> {
     }
 
     /// DoStep. A model failure that leaves the state consistent is a Discard with the
-    /// state before the step kept.
+    /// state before the step kept, as is a step beyond the model's bound on the work of one
+    /// call (the importer did not allow an early return).
     pub fn do_step(
         &mut self,
         current_communication_point: f64,
         step: f64,
+    ) -> Result<StepResult, FmiError> {
+        self.do_step_bounded(current_communication_point, step, false)
+    }
+
+    /// DoStep that may end early (`may_stop_early`: FMI 3.0 with `earlyReturnAllowed`, FMI
+    /// 2.0 always, whose `fmi2Discard` reports the time reached): a step beyond the model's
+    /// bound on the work of one call ends at the time in `last_successful_time`, the
+    /// instance's time from then on, with `early` set.
+    pub fn do_step_bounded(
+        &mut self,
+        current_communication_point: f64,
+        step: f64,
+        may_stop_early: bool,
     ) -> Result<StepResult, FmiError> {
         self.require("DoStep", &[Mode::StepMode])?;
         if !(step.is_finite() && step > 0.0) {
@@ -813,16 +830,30 @@ impl<M: Model> Instance<M> {
             }
         }
         let before = (!M::STEP_IS_ATOMIC).then(|| self.model.clone());
-        match self.model.do_step(t, step) {
-            Ok(()) => {
-                self.time = end;
+        match self.model.do_step_bounded(t, step, may_stop_early) {
+            Ok(reached) => {
+                let (time, early) = match reached {
+                    StepEnd::Complete => (end, None),
+                    // A model's early end lies inside the step; anything else is its bug, and
+                    // the time is kept within the step whatever it says.
+                    StepEnd::Early { time, reason } if may_stop_early => {
+                        (time.clamp(t, end), Some(reason))
+                    }
+                    StepEnd::Early { .. } => {
+                        return Err(FmiError::Panic(
+                            "the model ended a step early without being allowed to".into(),
+                        ))
+                    }
+                };
+                self.time = time;
                 let warning = self
                     .model
                     .take_warning()
                     .map(|w| format!("at t = {t}: {w}"));
                 Ok(StepResult {
-                    last_successful_time: end,
+                    last_successful_time: time,
                     warning,
+                    early,
                 })
             }
             Err(e) => {

@@ -74,6 +74,16 @@ pub enum ModelError {
     Fatal(String),
 }
 
+/// Where a step that did not fail ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepEnd {
+    /// At t + h.
+    Complete,
+    /// Short of t + h, at `time`, with the state there: the step needed more work than one
+    /// call may take. `reason` names the bound and how to raise it.
+    Early { time: f64, reason: String },
+}
+
 /// What an FMU crate implements: its state (the whole of it: parameters, inputs, engine) and
 /// its variable table.
 ///
@@ -94,6 +104,23 @@ pub trait Model:
     fn exit_initialization(&mut self) -> Result<(), ModelError>;
     /// Advance by `h` from `t`, inputs as last set. Only called in Step Mode.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError>;
+    /// Whether [`Model::do_step_bounded`] may end a step early (FMI 3.0's
+    /// `mightReturnEarlyFromDoStep`).
+    const MIGHT_RETURN_EARLY: bool = false;
+    /// What the export layer calls for a step: [`Model::do_step`] within the model's bound on
+    /// the work of one call, so that every call returns in bounded time. A step that needs
+    /// more ends early at a time t < t_e < t + h with the state there when `may_stop_early`
+    /// ([`StepEnd::Early`]); otherwise it is refused with `ModelError::Discard` and the state
+    /// before the step. The default has no bound.
+    fn do_step_bounded(
+        &mut self,
+        t: f64,
+        h: f64,
+        may_stop_early: bool,
+    ) -> Result<StepEnd, ModelError> {
+        let _ = may_stop_early;
+        self.do_step(t, h).map(|()| StepEnd::Complete)
+    }
     /// After a successful step: a condition the caller should know of but that does not stop
     /// the step (a model assumption left behind, say). Logged in `logStatusWarning` and
     /// answered with `fmi3Warning`.

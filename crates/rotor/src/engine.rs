@@ -20,7 +20,7 @@ use crate::contact::ContactEval;
 use crate::kernel::mat_vec;
 use crate::model::{saturate, Ladder, Level, Model, FORCING_CHANNELS, LADDER_LEVELS};
 use crate::{RotorError, RotorParams};
-use aab_stepping::{canonical_step, snap_count, COUNT_TOL};
+use aab_stepping::{canonical_step, snap_count, WorkBound, COUNT_TOL};
 use nalgebra::{DMatrix, DVector, Matrix4, Vector4};
 use num_complex::Complex64;
 use std::sync::Arc;
@@ -270,6 +270,9 @@ struct Scratch {
     /// The bearings at the end of the substep last predicted, and that end's time (bits):
     /// the contact solve that completes the substep reads them again.
     bearing_end: (u64, [BearingAt; 2]),
+    /// The substep count ([`StepStats::substeps`]) at which the step being taken ends at its
+    /// next base substep boundary (its work bound).
+    stop_at: u64,
 }
 
 impl Scratch {
@@ -465,6 +468,7 @@ impl RotorAmb {
             // The bits of a NaN, which no substep has.
             canon: [(f64::NAN.to_bits(), f64::NAN); 2],
             bearing_end: (f64::NAN.to_bits(), [BearingAt::default(); 2]),
+            stop_at: u64::MAX,
         };
         let mut r = RotorAmb {
             params: params.clone(),
@@ -657,6 +661,26 @@ impl RotorAmb {
     /// Advance from time `t` by the communication step `h` with the inputs held (bearing
     /// displacement extrapolated with the bearing velocity). On error the state is unchanged.
     pub fn step(&mut self, input: &RotorInput, t: f64, h: f64) -> Result<(), RotorError> {
+        self.step_bounded(input, t, h, WorkBound::UNBOUNDED)
+            .map(|_| ())
+    }
+
+    /// [`RotorAmb::step`] within a bound on its work: at most `bound.max_substeps` internal
+    /// substeps (every substep counts, the refinements at a contact onset and in contact too:
+    /// ~2 µs of wall time each at rest, ~5 µs in contact). A step within the bound is the same
+    /// to the bit as unbounded. One that needs more, with `bound.stop_early`, ends at the first
+    /// base substep boundary at which the bound is used up, and one whose base substeps alone
+    /// are more than the bound is taken as the step of `max_substeps · solver.maxStep` (what
+    /// the bound covers at rest); without `stop_early` it is refused
+    /// ([`RotorError::WorkBound`]) and the state is unchanged. Returns `None` for a whole step,
+    /// `Some(time)` for one that ended early at `time` (the state's time).
+    pub fn step_bounded(
+        &mut self,
+        input: &RotorInput,
+        t: f64,
+        h: f64,
+        bound: WorkBound,
+    ) -> Result<Option<f64>, RotorError> {
         if !t.is_finite() {
             return Err(RotorError::NonFinite { what: "t" });
         }
@@ -672,13 +696,33 @@ impl RotorAmb {
         if !input.aux.iter().all(AuxBearingState::is_finite) {
             return Err(RotorError::NonFinite { what: "input" });
         }
-        let nchunk = snap_count(h / CHUNK_MAX).ceil().max(1.0) as usize;
-        let hc = h / nchunk as f64;
+        let max_substeps = bound.max_substeps.max(1);
+        let max_step = self.params.solver_max_step;
+        // Base substeps of the whole step, counted as below without casting (h = 1e300 gives
+        // more than usize holds).
+        let chunks = snap_count(h / CHUNK_MAX).ceil().max(1.0);
+        let base = chunks * snap_count(h / chunks / max_step).ceil().max(1.0);
+        let mut hr = h;
+        if base > max_substeps as f64 {
+            // What the bound covers at rest, never more than the step.
+            let reach = (max_substeps as f64 * max_step).min(h);
+            if !bound.stop_early {
+                return Err(RotorError::WorkBound {
+                    t,
+                    h,
+                    max_substeps,
+                    reached: t + reach,
+                });
+            }
+            hr = reach;
+        }
+        let nchunk = snap_count(hr / CHUNK_MAX).ceil().max(1.0) as usize;
+        let hc = hr / nchunk as f64;
         // At most CHUNK_MAX / 1e-7 = 1e7 base substeps per chunk (solver.maxStep ≥ 1e-7 s).
-        let nsub = snap_count(hc / self.params.solver_max_step).ceil().max(1.0) as usize;
+        let nsub = snap_count(hc / max_step).ceil().max(1.0) as usize;
         let dt0 = hc / nsub as f64;
-        let dtf = self.params.solver_max_step / (1u64 << LADDER_LEVELS) as f64;
-        let sub_resolution = h <= MICRO_MIN * dtf;
+        let dtf = max_step / (1u64 << LADDER_LEVELS) as f64;
+        let sub_resolution = hr <= MICRO_MIN * dtf;
         // The linear state is advanced in scratch and copied back only on success; the scalars are
         // restored on failure, so a failed step leaves the state untouched.
         let s_keep = std::mem::take(&mut self.state.s);
@@ -687,30 +731,43 @@ impl RotorAmb {
         self.state.peak = self.state.normal;
         self.state.mean_fc = [0.0; 4];
         self.scratch.s.as_mut_slice().copy_from_slice(&self.state.s);
-        self.scratch.h = h;
-        let mut res = Ok(());
+        self.scratch.h = hr;
+        // The substep count at which the step stops at its next base substep boundary (the
+        // first base substep is always taken: the count starts below it).
+        self.scratch.stop_at = self.stats.substeps.saturating_add(max_substeps);
+        let mut res = Ok(None);
         for j in 0..nchunk {
             res = self.cover(input, t, t + hc * j as f64, hc, nsub, dt0);
-            if res.is_err() {
+            if !matches!(res, Ok(None)) {
                 break;
             }
         }
-        if res.is_ok()
-            && (self.scratch.s.iter().any(|v| !v.is_finite()) || !self.state.omega.is_finite())
-        {
+        if let Ok(Some(reached)) = res {
+            if !bound.stop_early {
+                res = Err(RotorError::WorkBound {
+                    t,
+                    h,
+                    max_substeps,
+                    reached,
+                });
+            }
+        }
+        if res.is_ok() && !self.finite_after_step() {
             res = Err(RotorError::NonFinite { what: "state" });
         }
         match res {
-            Ok(()) => {
+            Ok(early) => {
+                let end = early.unwrap_or(t + hr);
                 self.state.s.copy_from_slice(self.scratch.s.as_slice());
-                self.state.time = t + h;
+                self.state.time = end;
+                let covered = if early.is_some() { end - t } else { hr };
                 for f in &mut self.state.mean_fc {
-                    *f /= h;
+                    *f /= covered;
                 }
                 if !sub_resolution {
                     self.state.last_dt0 = self.scratch.canonical(dt0);
                 }
-                Ok(())
+                Ok(if hr < h { Some(end) } else { early })
             }
             Err(e) => {
                 let s_keep = std::mem::take(&mut self.state.s);
@@ -721,6 +778,25 @@ impl RotorAmb {
         }
     }
 
+    /// Whether the state a step leaves is finite: the linear state, the spin and the contact
+    /// quantities, which a bearing input far beyond any contact (|x_b| near `f64::MAX`) can
+    /// overflow without a contact solve noticing (a state [`Self::validate_state`] refuses).
+    fn finite_after_step(&self) -> bool {
+        let st = &self.state;
+        let scalars = [st.omega, st.phi];
+        self.scratch.s.iter().all(|v| v.is_finite())
+            && scalars
+                .iter()
+                .chain(&st.fc)
+                .chain(&st.mean_fc)
+                .chain(&st.torque)
+                .chain(&st.normal)
+                .chain(&st.delta)
+                .chain(&st.tangential)
+                .chain(&st.peak)
+                .all(|v| v.is_finite())
+    }
+
     /// Cover [t, t + h] of the step that starts at `tc` (where the inputs hold). A step whose
     /// base substep dt0 = h/n repeats the previous step's (or is `solver.maxStep` itself) uses a
     /// ladder built for dt0: n equal base substeps. Any other step (a one-off h of an adaptive
@@ -728,6 +804,9 @@ impl RotorAmb {
     /// the remainder as dyadic pieces of the same ladder, then a last piece shorter than
     /// maxStep/32 by the series of the exponential. Deterministic in the (serialized) state, so
     /// clones and round trips stay bit-identical.
+    ///
+    /// Returns `Some(time)` when the work bound of the step (`scratch.stop_at`) was used up at
+    /// the base substep boundary `time` before the end, `None` when [t, t + h] was covered.
     fn cover(
         &mut self,
         input: &RotorInput,
@@ -736,25 +815,33 @@ impl RotorAmb {
         h: f64,
         nsub: usize,
         dt0: f64,
-    ) -> Result<(), RotorError> {
+    ) -> Result<Option<f64>, RotorError> {
         let base = self.params.solver_max_step;
         let c0 = self.scratch.canonical(dt0);
         if c0.to_bits() == self.state.last_dt0.to_bits()
             || c0.to_bits() == self.scratch.canonical(base).to_bits()
         {
             for i in 0..nsub {
-                self.base_substep(input, tc, t + dt0 * i as f64, dt0, 1 << LADDER_LEVELS)?;
+                let ta = t + dt0 * i as f64;
+                if self.stats.substeps >= self.scratch.stop_at {
+                    return Ok(Some(ta));
+                }
+                self.base_substep(input, tc, ta, dt0, 1 << LADDER_LEVELS)?;
             }
-            return Ok(());
+            return Ok(None);
         }
         let nfull = snap_count(h / base).floor().max(0.0) as usize;
         for i in 0..nfull {
-            self.base_substep(input, tc, t + base * i as f64, base, 1 << LADDER_LEVELS)?;
+            let ta = t + base * i as f64;
+            if self.stats.substeps >= self.scratch.stop_at {
+                return Ok(Some(ta));
+            }
+            self.base_substep(input, tc, ta, base, 1 << LADDER_LEVELS)?;
         }
         let t1 = t + base * nfull as f64;
         let rem = (h - base * nfull as f64).max(0.0);
         if rem <= COUNT_TOL * h {
-            return Ok(());
+            return Ok(None);
         }
         let dtf = base / (1u64 << LADDER_LEVELS) as f64;
         let ticks = ((rem / dtf) * (1.0 + 1e-12))
@@ -778,7 +865,7 @@ impl RotorAmb {
             self.state.fc_prev = fc_prev;
             self.state.dt_prev = dt_prev;
         }
-        Ok(())
+        Ok(None)
     }
 
     /// A substep shorter than dt0/32 by the series of the matrix exponential (no ladder).
@@ -1482,5 +1569,99 @@ mod validate_state_tests {
             .unwrap()
             .validate_state()
             .unwrap();
+    }
+}
+
+#[cfg(test)]
+mod work_bound_tests {
+    use super::*;
+
+    fn bytes(r: &RotorAmb) -> Vec<u8> {
+        postcard::to_allocvec(r).unwrap()
+    }
+
+    /// Within its bound a step is the unbounded one to the bit. Beyond it at rest, allowed to
+    /// end early, it is the step of what the bound covers (bound · solver.maxStep), to the
+    /// bit; not allowed, it is refused with the state unchanged.
+    #[test]
+    fn a_bounded_step_is_the_unbounded_one_or_the_step_the_bound_covers() {
+        let p = RotorParams::default();
+        let base = RotorAmb::new(&p).unwrap();
+        let input = RotorInput::default();
+        let bound = WorkBound {
+            max_substeps: 1000,
+            stop_early: false,
+        };
+        let (mut a, mut b) = (base.clone(), base.clone());
+        assert_eq!(a.step_bounded(&input, 0.0, 0.01, bound).unwrap(), None);
+        b.step(&input, 0.0, 0.01).unwrap();
+        assert_eq!(bytes(&a), bytes(&b));
+
+        let reach = 1000.0 * p.solver_max_step;
+        let early = WorkBound {
+            stop_early: true,
+            ..bound
+        };
+        for h in [1e300, 100.0, 0.0105] {
+            let (mut a, mut b) = (base.clone(), base.clone());
+            assert_eq!(a.step_bounded(&input, 0.0, h, early).unwrap(), Some(reach));
+            b.step(&input, 0.0, reach).unwrap();
+            assert_eq!(bytes(&a), bytes(&b), "h = {h}");
+
+            let mut c = base.clone();
+            let e = c.step_bounded(&input, 0.0, h, bound).unwrap_err();
+            assert!(matches!(e, RotorError::WorkBound { .. }), "{e}");
+            assert_eq!(bytes(&c), bytes(&base), "h = {h}");
+        }
+    }
+
+    /// In contact the substeps are refined (16 per base substep at the defaults), so a step
+    /// whose base substeps are within the bound can use it up: it ends at the first base
+    /// substep boundary where it is used up (at most one base substep, 32 substeps, beyond),
+    /// with a valid state at that time; not allowed to end early, it is refused unchanged.
+    #[test]
+    fn a_step_in_contact_ends_at_the_base_substep_where_its_bound_is_used_up() {
+        let p = RotorParams {
+            amb_failure_time: 0.0,
+            ..Default::default()
+        };
+        let mut base = RotorAmb::new(&p).unwrap();
+        let input = RotorInput::default();
+        // Dropped at t = 0, the rotor rests on both auxiliary bearings after 0.1 s.
+        let mut t = 0.0;
+        for _ in 0..100 {
+            base.step(&input, t, 1e-3).unwrap();
+            t += 1e-3;
+        }
+        assert!(base.output().normal_force.iter().all(|f| *f > 0.0));
+        let bound = WorkBound {
+            max_substeps: 3000,
+            stop_early: true,
+        };
+        // 1000 base substeps: within the bound, were there no refinement.
+        let h = 0.01;
+        let mut a = base.clone();
+        let before = a.stats().substeps;
+        let end = a
+            .step_bounded(&input, t, h, bound)
+            .unwrap()
+            .expect("the step ends early");
+        let used = a.stats().substeps - before;
+        assert!((3000..3000 + 32).contains(&used), "{used} substeps");
+        assert!(end > t && end < t + h);
+        let k = (end - t) / p.solver_max_step;
+        assert!((k - k.round()).abs() < 1e-6, "{k} base substeps");
+        assert_eq!(a.time(), end);
+        a.validate_state().unwrap();
+        a.step(&input, end, 1e-5).unwrap();
+
+        let mut c = base.clone();
+        let refused = WorkBound {
+            stop_early: false,
+            ..bound
+        };
+        let e = c.step_bounded(&input, t, h, refused).unwrap_err();
+        assert!(matches!(e, RotorError::WorkBound { .. }), "{e}");
+        assert_eq!(bytes(&c), bytes(&base));
     }
 }

@@ -44,6 +44,22 @@ pub enum RotorError {
         /// Remaining residual norm [N].
         residual: f64,
     },
+    /// The step needs more internal substeps than its [`aab_stepping::WorkBound`] allows and
+    /// may not end early; the state is unchanged.
+    #[error(
+        "the step of {h} s from t = {t} s takes more than {max_substeps} internal substeps, \
+         the bound of one step (within it the step reaches t = {reached} s)"
+    )]
+    WorkBound {
+        /// Start of the step [s].
+        t: f64,
+        /// The step asked for [s].
+        h: f64,
+        /// The bound.
+        max_substeps: u64,
+        /// Where an early end would have been [s].
+        reached: f64,
+    },
     /// A state from outside (a deserialised FMU state) that no run of the model reaches.
     #[error("invalid state: {0}")]
     InvalidState(String),

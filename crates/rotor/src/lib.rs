@@ -23,6 +23,7 @@ pub mod model;
 pub mod ode;
 mod params;
 
+pub use aab_stepping::WorkBound;
 pub use engine::{
     AuxBearingState, RotorAmb, RotorInput, RotorOutput, StepPrediction, StepStats, CHUNK_MAX,
 };

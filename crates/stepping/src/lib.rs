@@ -47,6 +47,29 @@ pub fn canonical_step(h: f64) -> f64 {
     }
 }
 
+/// A bound on the work of one communication step, so that a call from an importer returns in
+/// bounded time whatever step it asks for (h = 100 s costs about 50 s of wall time unbounded;
+/// h = 1e300 would never end).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WorkBound {
+    /// Internal substeps one step may take; what a substep is, is the engine's to say. At
+    /// least one is always taken.
+    pub max_substeps: u64,
+    /// What a step that needs more does: `true`, it ends early at the last substep boundary
+    /// within the bound, with the state there (FMI 3.0's early return, FMI 2.0's
+    /// `fmi2Discard` with `fmi2LastSuccessfulTime`); `false`, it is refused with the state
+    /// unchanged (FMI 3.0's `fmi3Discard`).
+    pub stop_early: bool,
+}
+
+impl WorkBound {
+    /// No bound: every step is taken whole.
+    pub const UNBOUNDED: WorkBound = WorkBound {
+        max_substeps: u64::MAX,
+        stop_early: false,
+    };
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

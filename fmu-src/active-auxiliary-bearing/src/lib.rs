@@ -8,10 +8,11 @@ use std::sync::OnceLock;
 use aab_bearing::ode::{Cavities, Play};
 use aab_bearing::{
     ActiveAuxiliaryBearing, BearingError, BearingInput, BearingOutput, BearingParams, Controller,
+    WorkBound,
 };
 use aab_fmi_export::{
-    Causality, EventUpdate, Kind, Model, ModelError, ModelExchange, ModelInfo, Variability,
-    Variable,
+    Causality, EventUpdate, Kind, Model, ModelError, ModelExchange, ModelInfo, StepEnd,
+    Variability, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -36,6 +37,8 @@ pub struct Bearing {
     /// The play operators' modes, Model Exchange's discrete state of `piezo.hysteresis`
     /// (all holding in Co-Simulation, where the engine clamps the outputs at every substep).
     play: Play,
+    /// `solver.maxSubstepsPerCall`: the bound on the work of one `fmi3DoStep`/`fmi2DoStep`.
+    max_substeps_per_call: i32,
     /// The engine is `ActiveAuxiliaryBearing::new(engine.params())` untouched (built in
     /// Initialization Mode and not stepped since), so ExitInitializationMode need not build it
     /// again. Not serialised: a restored state rebuilds.
@@ -53,6 +56,7 @@ impl Clone for Bearing {
             output: self.output,
             cavities: self.cavities.clone(),
             play: self.play,
+            max_substeps_per_call: self.max_substeps_per_call,
             fresh: self.fresh,
         }
     }
@@ -66,6 +70,7 @@ impl Clone for Bearing {
         self.output = src.output;
         self.cavities.clone_from(&src.cavities);
         self.play = src.play;
+        self.max_substeps_per_call = src.max_substeps_per_call;
         self.fresh = src.fresh;
     }
 }
@@ -83,10 +88,20 @@ impl Default for Bearing {
             play: Play::default(),
             engine,
             cavitating: false,
+            max_substeps_per_call: MAX_SUBSTEPS_PER_CALL,
             fresh: true,
         }
     }
 }
+
+/// Default of `solver.maxSubstepsPerCall`, the substeps of 5 µs
+/// ([`aab_bearing::engine::H_SUB_MAX`]) one call may take. Measured on the 2-core development
+/// machine: about 3 µs of wall time per substep, so a call takes at most about 0.3 s, and
+/// covers 0.5 s of simulated time.
+pub const MAX_SUBSTEPS_PER_CALL: i32 = 100_000;
+/// Bounds of `solver.maxSubstepsPerCall`: from 0.5 ms per call (50 steps of the default
+/// experiment's 10 µs) to about an hour of wall time per call.
+pub const MAX_SUBSTEPS_PER_CALL_RANGE: (i32, i32) = (100, 1_000_000_000);
 
 impl Bearing {
     pub fn params(&self) -> &BearingParams {
@@ -110,6 +125,13 @@ impl Bearing {
             .chain(&self.input.actuator_disturbance);
         if let Some(v) = inputs.into_iter().find(|v| !v.is_finite()) {
             return refuse(format!("input {v} is not finite"));
+        }
+        let (lo, hi) = MAX_SUBSTEPS_PER_CALL_RANGE;
+        if !(lo..=hi).contains(&self.max_substeps_per_call) {
+            return refuse(format!(
+                "solver.maxSubstepsPerCall = {} outside [{lo}, {hi}]",
+                self.max_substeps_per_call
+            ));
         }
         for info in aab_bearing::PARAMETERS {
             let v = self.params.get(info.name).unwrap_or(f64::NAN);
@@ -156,6 +178,10 @@ fn model_error(e: BearingError) -> ModelError {
         BearingError::NonFinite { .. } | BearingError::Numerical(_) => {
             ModelError::Discard(e.to_string())
         }
+        BearingError::WorkBound { .. } => ModelError::Discard(format!(
+            "{e}: solver.maxSubstepsPerCall; take shorter steps, raise it, or instantiate with \
+             earlyReturnAllowed (FMI 3.0) to get the part within the bound"
+        )),
         other => ModelError::Fatal(other.to_string()),
     }
 }
@@ -193,11 +219,39 @@ impl Model for Bearing {
         rebuild(self);
     }
 
-    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ModelError> {
-        self.engine.step(&self.input, h).map_err(model_error)?;
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
+        self.do_step_bounded(t, h, false).map(|_| ())
+    }
+
+    const MIGHT_RETURN_EARLY: bool = true;
+    fn do_step_bounded(
+        &mut self,
+        t: f64,
+        h: f64,
+        may_stop_early: bool,
+    ) -> Result<StepEnd, ModelError> {
+        let bound = WorkBound {
+            max_substeps: self.max_substeps_per_call.max(1) as u64,
+            stop_early: may_stop_early,
+        };
+        let covered = self
+            .engine
+            .step_bounded(&self.input, h, bound)
+            .map_err(model_error)?;
         self.output = self.engine.output();
         self.sync_cavities();
-        Ok(())
+        Ok(match covered {
+            None => StepEnd::Complete,
+            Some(part) => StepEnd::Early {
+                time: t + part,
+                reason: format!(
+                    "the step of {h} s takes more than solver.maxSubstepsPerCall = {} substeps \
+                     of {} s, the bound of one call ({part} s); raise it for longer calls",
+                    self.max_substeps_per_call,
+                    aab_bearing::engine::H_SUB_MAX
+                ),
+            },
+        })
     }
 
     fn model_exchange() -> Option<&'static ModelExchange> {
@@ -670,6 +724,25 @@ fn table() -> Vec<Variable<Bearing>> {
              default; off: the dense update in every regime, the same results to round-off)",
             solver.modal_update
         ),
+        // The bound on the work of one call (issue 27's range: 90-99).
+        Variable {
+            vr: 90,
+            name: "solver.maxSubstepsPerCall",
+            description: "Most substeps of 5 us one fmi3DoStep/fmi2DoStep takes (0.5 s of \
+                          simulated time and about 0.3 s of wall time at the default): a longer \
+                          step returns early (FMI 3.0 with earlyReturnAllowed) or ends with \
+                          fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), or else is refused \
+                          with fmi3Discard",
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: None,
+            kind: Kind::Int32 {
+                min: Some(MAX_SUBSTEPS_PER_CALL_RANGE.0),
+                max: Some(MAX_SUBSTEPS_PER_CALL_RANGE.1),
+                get: |m| m.max_substeps_per_call,
+                set: Some(|m, v| m.max_substeps_per_call = v),
+            },
+        },
     ]
 }
 

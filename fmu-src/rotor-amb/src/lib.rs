@@ -6,8 +6,11 @@ mod me;
 
 use std::sync::OnceLock;
 
-use aab_fmi_export::{EventUpdate, Model, ModelError, ModelExchange, ModelInfo, Variable};
-use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams};
+use aab_fmi_export::{
+    Causality, EventUpdate, Kind, Model, ModelError, ModelExchange, ModelInfo, StepEnd,
+    Variability, Variable,
+};
+use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams, WorkBound};
 use serde::{Deserialize, Serialize};
 
 /// The FMU's whole state: parameters, the inputs last set, and the stepping engine.
@@ -20,6 +23,8 @@ pub struct Rotor {
     output: RotorOutput,
     /// Model Exchange: whether the instance serves it, and its discrete modes.
     me: me::MeModes,
+    /// `solver.maxSubstepsPerCall`: the bound on the work of one `fmi3DoStep`/`fmi2DoStep`.
+    max_substeps_per_call: i32,
     /// The engine is `RotorAmb::new(engine.params())` untouched (built in Initialization Mode
     /// and not stepped since), so ExitInitializationMode need not build it again (~1.3 ms).
     /// Not serialised: a restored state rebuilds.
@@ -35,6 +40,7 @@ impl Clone for Rotor {
             engine: self.engine.clone(),
             output: self.output,
             me: self.me,
+            max_substeps_per_call: self.max_substeps_per_call,
             fresh: self.fresh,
         }
     }
@@ -46,6 +52,7 @@ impl Clone for Rotor {
         self.engine.clone_from(&src.engine);
         self.output = src.output;
         self.me = src.me;
+        self.max_substeps_per_call = src.max_substeps_per_call;
         self.fresh = src.fresh;
     }
 }
@@ -62,10 +69,22 @@ impl Default for Rotor {
             engine,
             output,
             me: me::MeModes::Off,
+            max_substeps_per_call: MAX_SUBSTEPS_PER_CALL,
             fresh: true,
         }
     }
 }
+
+/// Default of `solver.maxSubstepsPerCall`, the internal substeps one call may take (every
+/// substep counts: a base substep of `solver.maxStep`, and the refinements at a contact onset
+/// and in contact). Measured on the 2-core development machine: about 2 µs of wall time per
+/// substep at rest and 5 µs in contact, so a call takes at most about 0.5 s; at rest with the
+/// default `solver.maxStep` the bound covers 1 s of simulated time, in contact about 0.1 s.
+pub const MAX_SUBSTEPS_PER_CALL: i32 = 100_000;
+/// Bounds of `solver.maxSubstepsPerCall`: from what a step of the default experiment needs in
+/// contact (10 µs of 1 µs substeps, with room for the onset refinement) to about an hour of
+/// wall time per call.
+pub const MAX_SUBSTEPS_PER_CALL_RANGE: (i32, i32) = (100, 1_000_000_000);
 
 impl Rotor {
     pub fn params(&self) -> &RotorParams {
@@ -95,6 +114,13 @@ impl Rotor {
             {
                 return refuse(format!("input {v} is not finite"));
             }
+        }
+        let (lo, hi) = MAX_SUBSTEPS_PER_CALL_RANGE;
+        if !(lo..=hi).contains(&self.max_substeps_per_call) {
+            return refuse(format!(
+                "solver.maxSubstepsPerCall = {} outside [{lo}, {hi}]",
+                self.max_substeps_per_call
+            ));
         }
         for spec in aab_rotor::PARAMETERS {
             let v = self.params.get(spec.name).unwrap_or(f64::NAN);
@@ -134,6 +160,10 @@ fn model_error(e: RotorError) -> ModelError {
         RotorError::NonFinite { .. } | RotorError::ContactSolve { .. } => {
             ModelError::Discard(e.to_string())
         }
+        RotorError::WorkBound { .. } => ModelError::Discard(format!(
+            "{e}: solver.maxSubstepsPerCall; take shorter steps, raise it, or instantiate with \
+             earlyReturnAllowed (FMI 3.0) to get the part within the bound"
+        )),
         other => ModelError::Fatal(other.to_string()),
     }
 }
@@ -196,9 +226,39 @@ impl Model for Rotor {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
-        self.engine.step(&self.input, t, h).map_err(model_error)?;
+        self.do_step_bounded(t, h, false).map(|_| ())
+    }
+
+    const MIGHT_RETURN_EARLY: bool = true;
+    fn do_step_bounded(
+        &mut self,
+        t: f64,
+        h: f64,
+        may_stop_early: bool,
+    ) -> Result<StepEnd, ModelError> {
+        let bound = WorkBound {
+            max_substeps: self.max_substeps_per_call.max(1) as u64,
+            stop_early: may_stop_early,
+        };
+        let early = self
+            .engine
+            .step_bounded(&self.input, t, h, bound)
+            .map_err(model_error)?;
         self.output = self.engine.output();
-        Ok(())
+        Ok(match early {
+            None => StepEnd::Complete,
+            Some(time) => StepEnd::Early {
+                time,
+                reason: format!(
+                    "the step of {h} s takes more than solver.maxSubstepsPerCall = {} internal \
+                     substeps (of solver.maxStep = {} s at rest, solver.contactStep = {} s in \
+                     contact), the bound of one call; raise it for longer calls",
+                    self.max_substeps_per_call,
+                    self.params.solver_max_step,
+                    self.params.solver_contact_step
+                ),
+            },
+        })
     }
 
     fn model_exchange() -> Option<&'static ModelExchange> {
@@ -526,6 +586,26 @@ fn table() -> Vec<Variable<Rotor>> {
     }
     prediction_inputs!(74, 0);
     prediction_inputs!(83, 1);
+
+    // The bound on the work of one call (issue 27's range: 94-99, 150-159).
+    t.push(Variable {
+        vr: 94,
+        name: "solver.maxSubstepsPerCall",
+        description: "Most internal substeps one fmi3DoStep/fmi2DoStep takes (about 0.5 s of \
+                      wall time at the default; at rest 1 s of simulated time at the default \
+                      solver.maxStep, in contact about 0.1 s): a longer step returns early \
+                      (FMI 3.0 with earlyReturnAllowed) or ends with fmi2Discard at \
+                      fmi2LastSuccessfulTime (FMI 2.0), or else is refused with fmi3Discard",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: None,
+        kind: Kind::Int32 {
+            min: Some(MAX_SUBSTEPS_PER_CALL_RANGE.0),
+            max: Some(MAX_SUBSTEPS_PER_CALL_RANGE.1),
+            get: |m| m.max_substeps_per_call,
+            set: Some(|m, v| m.max_substeps_per_call = v),
+        },
+    });
     t
 }
 
@@ -653,15 +733,17 @@ mod tests {
     }
 
     /// Every declared parameter is an FMU parameter once, under its declared FMU name, and
-    /// each accessor reaches its own field.
+    /// each accessor reaches its own field; the one other parameter is the FMU's bound on the
+    /// work of one call.
     #[test]
     fn every_physics_parameter_is_an_fmu_parameter_once() {
         let vars = <Rotor as Model>::variables();
-        let params = vars
+        let params: Vec<_> = vars
             .iter()
             .filter(|v| v.causality == aab_fmi_export::Causality::Parameter)
-            .count();
-        assert_eq!(params, aab_rotor::PARAMETERS.len());
+            .filter(|v| v.name != "solver.maxSubstepsPerCall")
+            .collect();
+        assert_eq!(params.len(), aab_rotor::PARAMETERS.len());
         for spec in aab_rotor::PARAMETERS {
             let found: Vec<_> = vars.iter().filter(|v| v.name == spec.name).collect();
             assert_eq!(found.len(), 1, "{}", spec.name);

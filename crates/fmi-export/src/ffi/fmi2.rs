@@ -423,10 +423,33 @@ pub unsafe fn do_step<M: Model>(
 ) -> fmi2Status {
     unsafe {
         call::<M>(c, "fmi2DoStep", |inst| {
-            let r = inst
-                .inner
-                .do_step(current_communication_point, communication_step_size);
+            // FMI 2.0 §4.2.3: fmi2Discard "if the slave computed successfully only a
+            // subinterval of the communication step", whose end fmi2GetRealStatus
+            // (fmi2LastSuccessfulTime) answers: a step beyond the model's bound on the work of
+            // one call ends there.
+            let r = inst.inner.do_step_bounded(
+                current_communication_point,
+                communication_step_size,
+                true,
+            );
             let outcome = match &r {
+                Ok(s) if s.early.is_some() => {
+                    if let Some(w) = &s.warning {
+                        inst.inner
+                            .log(LogCategory::Warning, &format!("fmi2DoStep {w}"));
+                    }
+                    let why = s.early.as_deref().unwrap_or_default();
+                    inst.inner.log(
+                        LogCategory::Discard,
+                        &format!(
+                            "fmi2DoStep: the step ended at t = {} (fmi2LastSuccessfulTime), short \
+                             of t = {}: {why}",
+                            s.last_successful_time,
+                            current_communication_point + communication_step_size
+                        ),
+                    );
+                    Outcome::Discard
+                }
                 Ok(s) => match &s.warning {
                     Some(w) => {
                         inst.inner
@@ -494,7 +517,8 @@ pub unsafe fn get_real_status<M: Model>(
                 return Err(FmiError::NullPointer("value"));
             }
             if kind == fmi2StatusKind_fmi2LastSuccessfulTime {
-                // A discarded step is rolled back: the last successful time is the FMU's time.
+                // The FMU's time: the end of the last step, of the part of it that a step ended
+                // early covered, or the start of a step refused (rolled back).
                 *value = inst.inner.time();
                 return Ok(Outcome::Ok);
             }

@@ -22,8 +22,15 @@ use crate::Model;
 /// a pointer handed to the wrong ABI is refused.
 const MAGIC: u64 = 0x4141_4246_4d49_3330;
 
-/// FMI 3.0 keeps nothing beside the core.
-pub type Fmi3Instance<M> = FfiInstance<M, ()>;
+/// What FMI 3.0 keeps beside the core.
+#[derive(Default)]
+pub struct Fmi3Extra {
+    /// `earlyReturnAllowed` of `fmi3InstantiateCoSimulation`: a step beyond the model's bound
+    /// on the work of one call then returns early instead of `fmi3Discard`.
+    early_return_allowed: bool,
+}
+
+pub type Fmi3Instance<M> = FfiInstance<M, Fmi3Extra>;
 
 fn status(outcome: Outcome) -> fmi3Status {
     match outcome {
@@ -40,7 +47,7 @@ unsafe fn call<M: Model>(
     body: impl FnOnce(&mut Fmi3Instance<M>) -> Result<Outcome, FmiError>,
 ) -> fmi3Status {
     // SAFETY: the importer passes what instantiation returned; `guard` checks it.
-    status(unsafe { guard::<M, ()>(instance, MAGIC, function, body) })
+    status(unsafe { guard::<M, Fmi3Extra>(instance, MAGIC, function, body) })
 }
 
 /// The importer's logger callback and environment. The environment pointer is the
@@ -86,6 +93,7 @@ unsafe fn instantiate<M: Model>(
     instantiation_token: fmi3String,
     logging_on: fmi3Boolean,
     event_mode_used: fmi3Boolean,
+    early_return_allowed: bool,
     instance_environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
 ) -> fmi3Instance {
@@ -113,8 +121,8 @@ unsafe fn instantiate<M: Model>(
             Err(e) => return fail(&mut sink, e.to_string()),
         };
         // FMI 3.0 §4.3.1: eventModeUsed "may only be fmi3True if hasEventMode = true,
-        // otherwise the FMU must raise an error". earlyReturnAllowed only permits an early
-        // return, which this FMU never takes: accepted.
+        // otherwise the FMU must raise an error". earlyReturnAllowed permits the early return
+        // of a step beyond the model's bound on the work of one call.
         if event_mode_used {
             return fail(
                 &mut sink,
@@ -122,7 +130,13 @@ unsafe fn instantiate<M: Model>(
             );
         }
         match Instance::<M>::with_interface(interface, &name, &token, logging_on, sink.take()) {
-            Ok(inner) => FfiInstance::into_raw(inner, (), MAGIC),
+            Ok(inner) => FfiInstance::into_raw(
+                inner,
+                Fmi3Extra {
+                    early_return_allowed,
+                },
+                MAGIC,
+            ),
             Err((err, s)) => {
                 sink = s;
                 fail(&mut sink, err.to_string())
@@ -149,6 +163,7 @@ pub unsafe fn instantiate_model_exchange<M: Model>(
             instantiation_token,
             logging_on,
             false,
+            false,
             instance_environment,
             log_message,
         )
@@ -162,7 +177,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     _visible: fmi3Boolean,
     logging_on: fmi3Boolean,
     event_mode_used: fmi3Boolean,
-    _early_return_allowed: fmi3Boolean,
+    early_return_allowed: fmi3Boolean,
     _required_intermediate_variables: *const fmi3ValueReference,
     _n_required_intermediate_variables: usize,
     instance_environment: fmi3InstanceEnvironment,
@@ -177,6 +192,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
             instantiation_token,
             logging_on,
             event_mode_used,
+            early_return_allowed,
             instance_environment,
             log_message,
         )
@@ -207,7 +223,7 @@ pub unsafe fn instantiate_unsupported(
 
 pub unsafe fn free_instance<M: Model>(instance: fmi3Instance) {
     // SAFETY: see `super::free`.
-    unsafe { super::free::<M, ()>(instance, MAGIC) }
+    unsafe { super::free::<M, Fmi3Extra>(instance, MAGIC) }
 }
 
 pub unsafe fn set_debug_logging<M: Model>(
@@ -432,10 +448,24 @@ pub unsafe fn do_step<M: Model>(
         call::<M>(instance, "fmi3DoStep", |inst| {
             // On refusal lastSuccessfulTime stays at the communication point: nothing moved.
             write_out(last_successful_time, inst.inner.time());
-            let r = inst
-                .inner
-                .do_step(current_communication_point, communication_step_size)?;
+            let r = inst.inner.do_step_bounded(
+                current_communication_point,
+                communication_step_size,
+                inst.extra.early_return_allowed,
+            )?;
             write_out(last_successful_time, r.last_successful_time);
+            if let Some(why) = &r.early {
+                // FMI 3.0 §4.2.1: an early return "for any other reason" is the FMU's request
+                // for a communication point at lastSuccessfulTime; fmi3OK, not an error.
+                write_out(early_return, true);
+                inst.inner.log(
+                    LogCategory::Events,
+                    &format!(
+                        "fmi3DoStep returned early at t = {}: {why}",
+                        r.last_successful_time
+                    ),
+                );
+            }
             Ok(match r.warning {
                 Some(w) => {
                     inst.inner

@@ -65,6 +65,10 @@ pub fn model_description<M: Model>() -> String {
         ("providesAdjointDerivatives", "false".into()),
         ("providesPerElementDependencies", "false".into()),
         ("providesIntermediateUpdate", "false".into()),
+        (
+            "mightReturnEarlyFromDoStep",
+            M::MIGHT_RETURN_EARLY.to_string(),
+        ),
         ("hasEventMode", "false".into()),
     ];
     if let Some(h) = info.fixed_internal_step_size {
