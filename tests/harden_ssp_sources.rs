@@ -4,7 +4,6 @@
 //! refused at once with a message naming the file.
 
 use std::path::Path;
-use std::time::{Duration, Instant};
 
 fn ssd_with_source(dir: &Path, source: &str) -> std::path::PathBuf {
     let p = dir.join("s.ssd");
@@ -28,16 +27,12 @@ fn ssv_source_dev_zero_is_refused() {
     std::fs::create_dir_all(&dir).unwrap();
     for source in ["/dev/zero", "file:/dev/zero", "."] {
         let ssd = ssd_with_source(&dir, source);
-        let t0 = Instant::now();
+        // Refused before any read: the message says why (a read of /dev/zero would not end
+        // before memory did, so no clock is needed to tell).
         let err = match aab::ssp::load(&ssd) {
             Ok(_) => panic!("{source}: accepted"),
             Err(e) => e.to_string(),
         };
-        assert!(
-            t0.elapsed() < Duration::from_secs(5),
-            "{source}: took {:?}",
-            t0.elapsed()
-        );
         assert!(err.contains("not a regular file"), "{source}: {err}");
     }
     // The SSD path itself.

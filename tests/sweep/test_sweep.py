@@ -6,7 +6,6 @@ import os
 import signal
 import subprocess
 import sys
-import time
 
 import pytest
 from conftest import ROOT, calls, logging_aab, table, write_study
@@ -116,30 +115,49 @@ def test_a_killed_worker_does_not_lose_a_case(tmp_path, study_path, serial_table
 
 
 def test_interrupted_sweep_resumes_without_recomputing_finished_cases(tmp_path, study_path, aab):
-    # From the fourth call on the stand-in waits while the marker exists: a case takes
-    # ~0.05 s, so without it the whole sweep can end before the interrupt arrives.
-    slow = tmp_path / "slow"
-    slow.touch()
+    # From the fourth call on, the stand-in blocks on a gate (a FIFO the test holds open for
+    # writing) until the test releases it: exactly three cases can finish, however fast or slow
+    # the machine, and the interrupt is sent once the third is recorded (its progress line), so
+    # the sweep cannot end before the interrupt takes effect. No sleep, no deadline.
+    gate = tmp_path / "gate"
+    os.mkfifo(gate)
+    holder = os.open(gate, os.O_RDWR)  # a writer: the stand-ins' open does not block, their read does
     wrapper, log = logging_aab(tmp_path, aab, extra=(
-        f'[ -e \'{slow}\' ] && [ "$(wc -l < \'{tmp_path / "aab-calls.log"}\')" -gt 3 ] && sleep 5'))
+        f'if [ "$(wc -l < \'{tmp_path / "aab-calls.log"}\')" -gt 3 ] && [ -p \'{gate}\' ]; then '
+        f'read _ < \'{gate}\'; fi 2>/dev/null'))
+
+    def release():
+        # New callers pass the gate once it is gone; the blocked ones read EOF when the last
+        # writer closes (a caller between the test and the open finds no FIFO and goes on).
+        if gate.exists():
+            gate.unlink()
+        os.close(holder)
+
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "aab_sweep", "run", str(study_path), "--out", str(out), "--aab", str(wrapper),
            "--workers", "2"]
-    p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and len(list((out / "cases").glob("*.json"))) < 3:
-        time.sleep(0.05)
-    p.send_signal(signal.SIGINT)  # Ctrl-C
-    _, err = p.communicate(timeout=120)
+    p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        seen = []
+        for line in p.stderr:  # one progress line per recorded case (stderr is not a terminal)
+            seen.append(line)
+            if "[3/8]" in line:
+                break
+        else:
+            pytest.fail("the sweep ended before its third case: " + "".join(seen))
+        p.send_signal(signal.SIGINT)  # Ctrl-C
+        err = "".join(seen) + p.stderr.read()
+        p.wait()
+    finally:
+        release()
     assert p.returncode == 130, err
-    assert "interrupted with" in err and "run the same command again to resume" in err
+    assert "interrupted with 3 of 8 cases finished" in err and "run the same command again to resume" in err
     finished = {f.name: (f.stat().st_mtime_ns, f.read_bytes()) for f in (out / "cases").glob("*.json")}
-    assert 3 <= len(finished) < 8, err
+    assert len(finished) == 3, err
     assert not (out / "results.csv").exists()
     partial = table(out / "results.partial.csv")
     assert len(partial) == len(finished)
     n_first = len(calls(log))
-    slow.unlink()
 
     r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
@@ -159,21 +177,23 @@ def test_interrupted_sweep_resumes_without_recomputing_finished_cases(tmp_path, 
 
 
 def test_timed_out_and_failing_cases_are_recorded_and_the_sweep_goes_on(tmp_path, fmu_dir, aab):
-    # the master hangs for one clearance (a stand-in that sleeps), fails for another
+    # The master hangs for one clearance (a stand-in that never ends on its own), fails for
+    # another. The case timeout is 20 times what a real case of this study takes (~0.5 s), so a
+    # busy machine cannot make a real case time out; the hung one is killed at it. Its sleep
+    # carries this process's id, so that the check for it finds no other test's.
+    hang = f"sleep 600.{os.getpid()}"
     wrapper, log = logging_aab(tmp_path, aab, extra=(
-        'case "$*" in *rotor.clearance=0.0005*) exec sleep 600;; esac\n'
+        f'case "$*" in *rotor.clearance=0.0005*) exec {hang};; esac\n'
         'case "$*" in *rotor.clearance=0.0006*) echo "aab: error: something broke" >&2; exit 3;; esac'))
     p = write_study(tmp_path, fmu_dir, "[parameters]\nrotor.clearance = [4e-4, 5e-4, 6e-4, 7e-4]\n",
-                    stop_time=0.002, timeout=1.5)
-    t0 = time.monotonic()
+                    stop_time=0.002, timeout=10)
     res = run_sweep(load_study(p), tmp_path / "out", serial=True, aab=wrapper, progress=False)
-    assert time.monotonic() - t0 < 30
     st = {r["rotor.clearance"]: (r["status"], r["error"]) for r in res.rows}
     assert st[4e-4] == ("ok", "") and st[7e-4] == ("ok", "")
-    assert st[5e-4] == ("timeout", "timed out after 1.5 s")
+    assert st[5e-4] == ("timeout", "timed out after 10 s")
     assert st[6e-4] == ("failed", "aab: error: something broke")
     # the hung stand-in was killed with its process group
-    assert subprocess.run(["pgrep", "-f", "sleep 600"], capture_output=True).stdout == b""
+    assert subprocess.run(["pgrep", "-f", hang], capture_output=True).stdout == b""
     # failed cases count as finished; --retry-failed runs them again
     n = len(calls(log))
     run_sweep(load_study(p), tmp_path / "out", serial=True, aab=wrapper, progress=False)
