@@ -44,8 +44,15 @@ fn child(rotor: &Path) {
     let before = std::env::var_os("PYTHONPATH");
     let done = AtomicBool::new(false);
     let reads = AtomicU64::new(0);
+    // The watcher reads once before the run starts (the barrier), so that "it ran" does not
+    // depend on how the threads are scheduled.
+    let started = std::sync::Barrier::new(2);
     let stats = std::thread::scope(|scope| {
         let watcher = scope.spawn(|| {
+            let first = std::env::var_os("PYTHONPATH");
+            reads.fetch_add(1, Ordering::Relaxed);
+            started.wait();
+            assert_eq!(first, before, "the environment changed before the run");
             while !done.load(Ordering::Relaxed) {
                 assert_eq!(
                     std::env::var_os("PYTHONPATH"),
@@ -55,6 +62,7 @@ fn child(rotor: &Path) {
                 reads.fetch_add(1, Ordering::Relaxed);
             }
         });
+        started.wait();
         let mut spec = aab::system::SystemSpec::default();
         spec.add_component("R", rotor).unwrap();
         let result = aab::system::System::build(&spec, false).and_then(|mut sys| {
