@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RotorAMB" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{a990429d-5288-30e7-d154-b00544c3e5b3}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RotorAMB" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{dcc65a14-92e7-37b9-77cf-352df05db765}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RotorAMB" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
   <CoSimulation modelIdentifier="RotorAMB" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" hasEventMode="false"/>
   <UnitDefinitions>
@@ -168,6 +168,8 @@
     <Float64 name="auxBearingB.stepPrediction.compliance.y" valueReference="90" description="Displacement at the end of the step per unit contact force held over it (auxiliary bearing B), y" causality="input" variability="continuous" unit="m/N" start="0"/>
     <Float64 name="auxBearingB.stepPrediction.velocityCompliance.y" valueReference="91" description="Velocity at the end of the step per unit contact force held over it (auxiliary bearing B), y" causality="input" variability="continuous" unit="s/kg" start="0"/>
     <Int32 name="solver.maxSubstepsPerCall" valueReference="94" description="Most internal substeps one fmi3DoStep/fmi2DoStep takes (about 0.5 s of wall time at the default; at rest 1 s of simulated time at the default solver.maxStep, in contact about 0.1 s): a longer step returns early (FMI 3.0 with earlyReturnAllowed) or ends with fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), or else is refused with fmi3Discard" causality="parameter" variability="fixed" min="100" max="1000000000" start="100000"/>
+    <Float64 name="auxBearingA.contactLawRange" valueReference="150" description="Largest normal contact force at auxiliary bearing A over the last communication step relative to the transition force f_t of eq. (3): above 1 the force is beyond the contact law&apos;s range (continued linearly there; warned of once per episode)" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="auxBearingB.contactLawRange" valueReference="151" description="Largest normal contact force at auxiliary bearing B over the last communication step relative to the transition force f_t of eq. (3): above 1 the force is beyond the contact law&apos;s range (continued linearly there; warned of once per episode)" causality="output" variability="continuous" unit="1"/>
     <Float64 name="modal.x.coordinate[1]" valueReference="100" description="Modal coordinate of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
     <Float64 name="modal.x.coordinate[2]" valueReference="101" description="Modal coordinate of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
     <Float64 name="modal.x.coordinate[3]" valueReference="102" description="Modal coordinate of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
@@ -309,6 +311,8 @@
     <Output valueReference="71" dependencies=""/>
     <Output valueReference="72" dependencies=""/>
     <Output valueReference="73" dependencies=""/>
+    <Output valueReference="150" dependencies=""/>
+    <Output valueReference="151" dependencies=""/>
     <ContinuousStateDerivative valueReference="2000"/>
     <ContinuousStateDerivative valueReference="2001"/>
     <ContinuousStateDerivative valueReference="2002"/>
@@ -396,6 +400,8 @@
     <InitialUnknown valueReference="71"/>
     <InitialUnknown valueReference="72"/>
     <InitialUnknown valueReference="73"/>
+    <InitialUnknown valueReference="150"/>
+    <InitialUnknown valueReference="151"/>
     <InitialUnknown valueReference="100"/>
     <InitialUnknown valueReference="101"/>
     <InitialUnknown valueReference="102"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAMB" guid="{a990429d-5288-30e7-d154-b00544c3e5b3}" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAMB" guid="{dcc65a14-92e7-37b9-77cf-352df05db765}" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="RotorAMB" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="RotorAMB" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -351,6 +351,12 @@
     <ScalarVariable name="solver.maxSubstepsPerCall" valueReference="94" description="Most internal substeps one fmi3DoStep/fmi2DoStep takes (about 0.5 s of wall time at the default; at rest 1 s of simulated time at the default solver.maxStep, in contact about 0.1 s): a longer step returns early (FMI 3.0 with earlyReturnAllowed) or ends with fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), or else is refused with fmi3Discard" causality="parameter" variability="fixed">
       <Integer min="100" max="1000000000" start="100000"/>
     </ScalarVariable>
+    <ScalarVariable name="auxBearingA.contactLawRange" valueReference="150" description="Largest normal contact force at auxiliary bearing A over the last communication step relative to the transition force f_t of eq. (3): above 1 the force is beyond the contact law&apos;s range (continued linearly there; warned of once per episode)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.contactLawRange" valueReference="151" description="Largest normal contact force at auxiliary bearing B over the last communication step relative to the transition force f_t of eq. (3): above 1 the force is beyond the contact law&apos;s range (continued linearly there; warned of once per episode)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
     <ScalarVariable name="modal.x.coordinate[1]" valueReference="100" description="Modal coordinate of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
       <Real nominal="0.0012785008308473882"/>
     </ScalarVariable>
@@ -502,154 +508,154 @@
       <Real unit="rad" nominal="1"/>
     </ScalarVariable>
     <ScalarVariable name="der(modal.x.coordinate[1])" valueReference="2000" description="Time derivative of modal.x.coordinate[1]" causality="local" variability="continuous">
-      <Real derivative="93"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[2])" valueReference="2001" description="Time derivative of modal.x.coordinate[2]" causality="local" variability="continuous">
-      <Real derivative="94"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[3])" valueReference="2002" description="Time derivative of modal.x.coordinate[3]" causality="local" variability="continuous">
       <Real derivative="95"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[4])" valueReference="2003" description="Time derivative of modal.x.coordinate[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[2])" valueReference="2001" description="Time derivative of modal.x.coordinate[2]" causality="local" variability="continuous">
       <Real derivative="96"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[5])" valueReference="2004" description="Time derivative of modal.x.coordinate[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[3])" valueReference="2002" description="Time derivative of modal.x.coordinate[3]" causality="local" variability="continuous">
       <Real derivative="97"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[6])" valueReference="2005" description="Time derivative of modal.x.coordinate[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[4])" valueReference="2003" description="Time derivative of modal.x.coordinate[4]" causality="local" variability="continuous">
       <Real derivative="98"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[7])" valueReference="2006" description="Time derivative of modal.x.coordinate[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[5])" valueReference="2004" description="Time derivative of modal.x.coordinate[5]" causality="local" variability="continuous">
       <Real derivative="99"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[8])" valueReference="2007" description="Time derivative of modal.x.coordinate[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[6])" valueReference="2005" description="Time derivative of modal.x.coordinate[6]" causality="local" variability="continuous">
       <Real derivative="100"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[9])" valueReference="2008" description="Time derivative of modal.x.coordinate[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[7])" valueReference="2006" description="Time derivative of modal.x.coordinate[7]" causality="local" variability="continuous">
       <Real derivative="101"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[10])" valueReference="2009" description="Time derivative of modal.x.coordinate[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[8])" valueReference="2007" description="Time derivative of modal.x.coordinate[8]" causality="local" variability="continuous">
       <Real derivative="102"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[1])" valueReference="2010" description="Time derivative of modal.y.coordinate[1]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[9])" valueReference="2008" description="Time derivative of modal.x.coordinate[9]" causality="local" variability="continuous">
       <Real derivative="103"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[2])" valueReference="2011" description="Time derivative of modal.y.coordinate[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[10])" valueReference="2009" description="Time derivative of modal.x.coordinate[10]" causality="local" variability="continuous">
       <Real derivative="104"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[3])" valueReference="2012" description="Time derivative of modal.y.coordinate[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[1])" valueReference="2010" description="Time derivative of modal.y.coordinate[1]" causality="local" variability="continuous">
       <Real derivative="105"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[4])" valueReference="2013" description="Time derivative of modal.y.coordinate[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[2])" valueReference="2011" description="Time derivative of modal.y.coordinate[2]" causality="local" variability="continuous">
       <Real derivative="106"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[5])" valueReference="2014" description="Time derivative of modal.y.coordinate[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[3])" valueReference="2012" description="Time derivative of modal.y.coordinate[3]" causality="local" variability="continuous">
       <Real derivative="107"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[6])" valueReference="2015" description="Time derivative of modal.y.coordinate[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[4])" valueReference="2013" description="Time derivative of modal.y.coordinate[4]" causality="local" variability="continuous">
       <Real derivative="108"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[7])" valueReference="2016" description="Time derivative of modal.y.coordinate[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[5])" valueReference="2014" description="Time derivative of modal.y.coordinate[5]" causality="local" variability="continuous">
       <Real derivative="109"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[8])" valueReference="2017" description="Time derivative of modal.y.coordinate[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[6])" valueReference="2015" description="Time derivative of modal.y.coordinate[6]" causality="local" variability="continuous">
       <Real derivative="110"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[9])" valueReference="2018" description="Time derivative of modal.y.coordinate[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[7])" valueReference="2016" description="Time derivative of modal.y.coordinate[7]" causality="local" variability="continuous">
       <Real derivative="111"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[10])" valueReference="2019" description="Time derivative of modal.y.coordinate[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[8])" valueReference="2017" description="Time derivative of modal.y.coordinate[8]" causality="local" variability="continuous">
       <Real derivative="112"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[1])" valueReference="2020" description="Time derivative of modal.x.velocity[1]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[9])" valueReference="2018" description="Time derivative of modal.y.coordinate[9]" causality="local" variability="continuous">
       <Real derivative="113"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[2])" valueReference="2021" description="Time derivative of modal.x.velocity[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[10])" valueReference="2019" description="Time derivative of modal.y.coordinate[10]" causality="local" variability="continuous">
       <Real derivative="114"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[3])" valueReference="2022" description="Time derivative of modal.x.velocity[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[1])" valueReference="2020" description="Time derivative of modal.x.velocity[1]" causality="local" variability="continuous">
       <Real derivative="115"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[4])" valueReference="2023" description="Time derivative of modal.x.velocity[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[2])" valueReference="2021" description="Time derivative of modal.x.velocity[2]" causality="local" variability="continuous">
       <Real derivative="116"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[5])" valueReference="2024" description="Time derivative of modal.x.velocity[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[3])" valueReference="2022" description="Time derivative of modal.x.velocity[3]" causality="local" variability="continuous">
       <Real derivative="117"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[6])" valueReference="2025" description="Time derivative of modal.x.velocity[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[4])" valueReference="2023" description="Time derivative of modal.x.velocity[4]" causality="local" variability="continuous">
       <Real derivative="118"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[7])" valueReference="2026" description="Time derivative of modal.x.velocity[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[5])" valueReference="2024" description="Time derivative of modal.x.velocity[5]" causality="local" variability="continuous">
       <Real derivative="119"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[8])" valueReference="2027" description="Time derivative of modal.x.velocity[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[6])" valueReference="2025" description="Time derivative of modal.x.velocity[6]" causality="local" variability="continuous">
       <Real derivative="120"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[9])" valueReference="2028" description="Time derivative of modal.x.velocity[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[7])" valueReference="2026" description="Time derivative of modal.x.velocity[7]" causality="local" variability="continuous">
       <Real derivative="121"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[10])" valueReference="2029" description="Time derivative of modal.x.velocity[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[8])" valueReference="2027" description="Time derivative of modal.x.velocity[8]" causality="local" variability="continuous">
       <Real derivative="122"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[1])" valueReference="2030" description="Time derivative of modal.y.velocity[1]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[9])" valueReference="2028" description="Time derivative of modal.x.velocity[9]" causality="local" variability="continuous">
       <Real derivative="123"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[2])" valueReference="2031" description="Time derivative of modal.y.velocity[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[10])" valueReference="2029" description="Time derivative of modal.x.velocity[10]" causality="local" variability="continuous">
       <Real derivative="124"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[3])" valueReference="2032" description="Time derivative of modal.y.velocity[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[1])" valueReference="2030" description="Time derivative of modal.y.velocity[1]" causality="local" variability="continuous">
       <Real derivative="125"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[4])" valueReference="2033" description="Time derivative of modal.y.velocity[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[2])" valueReference="2031" description="Time derivative of modal.y.velocity[2]" causality="local" variability="continuous">
       <Real derivative="126"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[5])" valueReference="2034" description="Time derivative of modal.y.velocity[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[3])" valueReference="2032" description="Time derivative of modal.y.velocity[3]" causality="local" variability="continuous">
       <Real derivative="127"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[6])" valueReference="2035" description="Time derivative of modal.y.velocity[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[4])" valueReference="2033" description="Time derivative of modal.y.velocity[4]" causality="local" variability="continuous">
       <Real derivative="128"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[7])" valueReference="2036" description="Time derivative of modal.y.velocity[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[5])" valueReference="2034" description="Time derivative of modal.y.velocity[5]" causality="local" variability="continuous">
       <Real derivative="129"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[8])" valueReference="2037" description="Time derivative of modal.y.velocity[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[6])" valueReference="2035" description="Time derivative of modal.y.velocity[6]" causality="local" variability="continuous">
       <Real derivative="130"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[9])" valueReference="2038" description="Time derivative of modal.y.velocity[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[7])" valueReference="2036" description="Time derivative of modal.y.velocity[7]" causality="local" variability="continuous">
       <Real derivative="131"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[10])" valueReference="2039" description="Time derivative of modal.y.velocity[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[8])" valueReference="2037" description="Time derivative of modal.y.velocity[8]" causality="local" variability="continuous">
       <Real derivative="132"/>
     </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[9])" valueReference="2038" description="Time derivative of modal.y.velocity[9]" causality="local" variability="continuous">
+      <Real derivative="133"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[10])" valueReference="2039" description="Time derivative of modal.y.velocity[10]" causality="local" variability="continuous">
+      <Real derivative="134"/>
+    </ScalarVariable>
     <ScalarVariable name="der(ambA.integrator.x)" valueReference="2040" description="Time derivative of ambA.integrator.x" causality="local" variability="continuous">
-      <Real derivative="133" unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(ambA.integrator.y)" valueReference="2041" description="Time derivative of ambA.integrator.y" causality="local" variability="continuous">
-      <Real derivative="134" unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(ambB.integrator.x)" valueReference="2042" description="Time derivative of ambB.integrator.x" causality="local" variability="continuous">
       <Real derivative="135" unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="der(ambB.integrator.y)" valueReference="2043" description="Time derivative of ambB.integrator.y" causality="local" variability="continuous">
+    <ScalarVariable name="der(ambA.integrator.y)" valueReference="2041" description="Time derivative of ambA.integrator.y" causality="local" variability="continuous">
       <Real derivative="136" unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="der(ambB.integrator.x)" valueReference="2042" description="Time derivative of ambB.integrator.x" causality="local" variability="continuous">
+      <Real derivative="137" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(ambB.integrator.y)" valueReference="2043" description="Time derivative of ambB.integrator.y" causality="local" variability="continuous">
+      <Real derivative="138" unit="m"/>
+    </ScalarVariable>
     <ScalarVariable name="der(ambA.command.x)" valueReference="2044" description="Time derivative of ambA.command.x" causality="local" variability="continuous">
-      <Real derivative="137" unit="N/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(ambA.command.y)" valueReference="2045" description="Time derivative of ambA.command.y" causality="local" variability="continuous">
-      <Real derivative="138" unit="N/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(ambB.command.x)" valueReference="2046" description="Time derivative of ambB.command.x" causality="local" variability="continuous">
       <Real derivative="139" unit="N/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(ambB.command.y)" valueReference="2047" description="Time derivative of ambB.command.y" causality="local" variability="continuous">
+    <ScalarVariable name="der(ambA.command.y)" valueReference="2045" description="Time derivative of ambA.command.y" causality="local" variability="continuous">
       <Real derivative="140" unit="N/s"/>
     </ScalarVariable>
+    <ScalarVariable name="der(ambB.command.x)" valueReference="2046" description="Time derivative of ambB.command.x" causality="local" variability="continuous">
+      <Real derivative="141" unit="N/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(ambB.command.y)" valueReference="2047" description="Time derivative of ambB.command.y" causality="local" variability="continuous">
+      <Real derivative="142" unit="N/s"/>
+    </ScalarVariable>
     <ScalarVariable name="der(spin.speed)" valueReference="2048" description="Time derivative of spin.speed" causality="local" variability="continuous">
-      <Real derivative="141" unit="rad/s2"/>
+      <Real derivative="143" unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="der(spin.angle)" valueReference="2049" description="Time derivative of spin.angle" causality="local" variability="continuous">
-      <Real derivative="142" unit="rad/s"/>
+      <Real derivative="144" unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="auxBearingA.gap" valueReference="3000" description="Clearance minus the radial excursion of the rotor relative to auxiliary bearing A: zero at contact onset" causality="local" variability="continuous">
       <Real/>
@@ -660,47 +666,47 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="9" dependencies="1 2 3 4 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="10" dependencies="1 2 3 4 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="11" dependencies="5 6 7 8 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="12" dependencies="5 6 7 8 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="13" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="14" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="15" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="16" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="17" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="18" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="19" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="20" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="21" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="22" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="23" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="24" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="25" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="26" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="27" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="28" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="29" dependencies="1 2 3 4 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="30" dependencies="5 6 7 8 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="31" dependencies="1 2 3 4 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="32" dependencies="5 6 7 8 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="33" dependencies="1 2 3 4 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="34" dependencies="5 6 7 8 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="35" dependencies="1 2 3 4 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="36" dependencies="5 6 7 8 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="37" dependencies="1 2 3 4 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="38" dependencies="5 6 7 8 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="39" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="40" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="41" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="70" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="71" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="72" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
-      <Unknown index="73" dependencies="93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142"/>
+      <Unknown index="9" dependencies="1 2 3 4 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="10" dependencies="1 2 3 4 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="11" dependencies="5 6 7 8 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="12" dependencies="5 6 7 8 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="13" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="14" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="15" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="16" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="17" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="18" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="19" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="20" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="21" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="22" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="23" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="24" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="25" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="26" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="27" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="28" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="29" dependencies="1 2 3 4 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="30" dependencies="5 6 7 8 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="31" dependencies="1 2 3 4 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="32" dependencies="5 6 7 8 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="33" dependencies="1 2 3 4 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="34" dependencies="5 6 7 8 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="35" dependencies="1 2 3 4 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="36" dependencies="5 6 7 8 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="37" dependencies="1 2 3 4 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="38" dependencies="5 6 7 8 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="39" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="40" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="41" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="70" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="71" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="72" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="73" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="93" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="94" dependencies="95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="143"/>
-      <Unknown index="144"/>
       <Unknown index="145"/>
       <Unknown index="146"/>
       <Unknown index="147"/>
@@ -749,6 +755,8 @@
       <Unknown index="190"/>
       <Unknown index="191"/>
       <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -888,6 +896,8 @@
       <Unknown index="190"/>
       <Unknown index="191"/>
       <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

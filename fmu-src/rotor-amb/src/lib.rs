@@ -25,6 +25,9 @@ pub struct Rotor {
     me: me::MeModes,
     /// `solver.maxSubstepsPerCall`: the bound on the work of one `fmi3DoStep`/`fmi2DoStep`.
     max_substeps_per_call: i32,
+    /// At A, B: the contact force is in an episode above the transition force f_t of eq. (3),
+    /// where `docs/rotor.md` continues the law linearly (warned of once per episode).
+    beyond_law: [bool; 2],
     /// The engine is `RotorAmb::new(engine.params())` untouched (built in Initialization Mode
     /// and not stepped since), so ExitInitializationMode need not build it again (~1.3 ms).
     /// Not serialised: a restored state rebuilds.
@@ -41,6 +44,7 @@ impl Clone for Rotor {
             output: self.output,
             me: self.me,
             max_substeps_per_call: self.max_substeps_per_call,
+            beyond_law: self.beyond_law,
             fresh: self.fresh,
         }
     }
@@ -53,6 +57,7 @@ impl Clone for Rotor {
         self.output = src.output;
         self.me = src.me;
         self.max_substeps_per_call = src.max_substeps_per_call;
+        self.beyond_law = src.beyond_law;
         self.fresh = src.fresh;
     }
 }
@@ -70,6 +75,7 @@ impl Default for Rotor {
             output,
             me: me::MeModes::Off,
             max_substeps_per_call: MAX_SUBSTEPS_PER_CALL,
+            beyond_law: [false; 2],
             fresh: true,
         }
     }
@@ -92,6 +98,13 @@ impl Rotor {
     }
     pub fn engine(&self) -> &RotorAmb {
         &self.engine
+    }
+
+    /// The largest normal force at A, B over the last step relative to the transition force
+    /// f_t of eq. (3) (`auxBearing*.contactLawRange`): above 1 the force is beyond the range of
+    /// the contact law, which is continued linearly there (`docs/rotor.md`).
+    pub fn contact_law_range(&self, b: usize) -> f64 {
+        self.output.peak_normal_force[b] / self.engine.model().law.hertz.ft
     }
 
     /// Check a restored (deserialised) FMU state for what no sequence of FMI calls produces:
@@ -218,7 +231,30 @@ impl Model for Rotor {
         }
         self.fresh = false;
         self.me = me::MeModes::Off;
+        self.beyond_law = [false; 2];
         Ok(())
+    }
+
+    /// Once per episode at each auxiliary bearing: the contact force went above the transition
+    /// force f_t of eq. (3) (the episode ends when a step's peak is back below it).
+    fn take_warning(&mut self) -> Option<String> {
+        let mut said = Vec::new();
+        for (b, side) in SIDES.iter().enumerate() {
+            let range = self.contact_law_range(b);
+            let beyond = range > 1.0;
+            if beyond && !self.beyond_law[b] {
+                said.push(format!(
+                    "auxiliary bearing {side}: peak contact force {:.4e} N, beyond the contact \
+                     law's range (eq. (3) up to its transition force f_t = {:.4e} N, continued \
+                     linearly above it; docs/rotor.md): {range:.3} f_t (output \
+                     auxBearing{side}.contactLawRange)",
+                    self.output.peak_normal_force[b],
+                    self.engine.model().law.hertz.ft
+                ));
+            }
+            self.beyond_law[b] = beyond;
+        }
+        (!said.is_empty()).then(|| said.join("; "))
     }
 
     fn parameters_changed(&mut self) {
@@ -606,6 +642,27 @@ fn table() -> Vec<Variable<Rotor>> {
             set: Some(|m, v| m.max_substeps_per_call = v),
         },
     });
+
+    // Validity flags (issue 27's range): the contact force against the range of eq. (3).
+    for (k, side) in SIDES.iter().enumerate() {
+        let get: fn(&Rotor) -> f64 = if k == 0 {
+            |m| m.contact_law_range(0)
+        } else {
+            |m| m.contact_law_range(1)
+        };
+        t.push(Variable::output(
+            150 + k as u32,
+            leak(format!("auxBearing{side}.contactLawRange")),
+            leak(format!(
+                "Largest normal contact force at auxiliary bearing {side} over the last \
+                 communication step relative to the transition force f_t of eq. (3): above 1 \
+                 the force is beyond the contact law's range (continued linearly there; warned \
+                 of once per episode)"
+            )),
+            "1",
+            get,
+        ));
+    }
     t
 }
 
@@ -730,6 +787,53 @@ mod tests {
         let before = postcard::to_allocvec(&m).unwrap();
         assert!(m.do_step(t, 1e-6).is_err(), "the step should fail");
         assert_eq!(postcard::to_allocvec(&m).unwrap(), before);
+    }
+
+    /// Issue 27: a contact force above the transition force f_t of eq. (3) is said once per
+    /// episode and per bearing (a Warning with the value), and shows in the output
+    /// `auxBearing*.contactLawRange` (peak / f_t); an episode ends with a step back below f_t.
+    #[test]
+    fn a_force_beyond_the_contact_law_is_warned_of_once_per_episode() {
+        let mut m = Rotor::default();
+        m.exit_initialization().unwrap();
+        let ft = m.engine.model().law.hertz.ft;
+        let range = |m: &Rotor, vr: u32| {
+            let v = Rotor::variables().iter().find(|v| v.vr == vr).unwrap();
+            let aab_fmi_export::Kind::Float64 { get, .. } = &v.kind else {
+                panic!("not a Float64");
+            };
+            get(m)
+        };
+        assert_eq!(m.take_warning(), None);
+        assert_eq!(range(&m, 150), 0.0);
+        let mut peaks = |m: &mut Rotor, a: f64, b: f64| {
+            m.output.peak_normal_force = [a, b];
+            m.take_warning()
+        };
+        let w = peaks(&mut m, 1.9 * ft, 0.5 * ft).expect("a warning");
+        assert!(
+            w.contains("auxiliary bearing A") && !w.contains("bearing B"),
+            "{w}"
+        );
+        assert!(
+            w.contains("beyond the contact law's range") && w.contains("1.900 f_t"),
+            "{w}"
+        );
+        assert_eq!(range(&m, 150), 1.9);
+        assert_eq!(range(&m, 151), 0.5);
+        // The same episode: said once.
+        assert_eq!(peaks(&mut m, 2.5 * ft, 0.5 * ft), None);
+        // B enters its own episode; A's ends and a new one is said again.
+        let w = peaks(&mut m, 0.9 * ft, 1.2 * ft).expect("B's warning");
+        assert!(
+            w.contains("auxiliary bearing B") && !w.contains("bearing A"),
+            "{w}"
+        );
+        let w = peaks(&mut m, 1.1 * ft, 1.3 * ft).expect("A's second episode");
+        assert!(
+            w.contains("auxiliary bearing A") && !w.contains("bearing B"),
+            "{w}"
+        );
     }
 
     /// Every declared parameter is an FMU parameter once, under its declared FMU name, and
