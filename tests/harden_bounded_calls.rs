@@ -481,7 +481,7 @@ fn run_fmi2(name: &str, seed: u64, me: bool) {
                 nextEventTime: 0.0,
             };
             let s = unsafe { lib.fmi2NewDiscreteStates(c, &mut info) };
-            valid(s as u32, "fmi2NewDiscreteStates");
+            valid(s, "fmi2NewDiscreteStates");
             if s > 1 || info.newDiscreteStatesNeeded == 0 {
                 return;
             }
@@ -489,28 +489,22 @@ fn run_fmi2(name: &str, seed: u64, me: bool) {
         panic!("{name}: the event iteration never ends");
     };
     let init = |rng: &mut Rng| unsafe {
-        valid(
-            lib.fmi2SetInteger(c, &bound, 1, &SMALL_BOUND) as u32,
-            "set bound",
-        );
+        valid(lib.fmi2SetInteger(c, &bound, 1, &SMALL_BOUND), "set bound");
         for _ in 0..rng.below(4) {
             let v = rng.pick(&floats);
             let x = extreme(rng, v);
-            valid(inst.set(&[v.vr], &[x]) as u32, "set parameter");
+            valid(inst.set(&[v.vr], &[x]), "set parameter");
         }
-        valid(inst.setup(0.0, None) as u32, "setup");
-        valid(lib.fmi2EnterInitializationMode(c) as u32, "enter init");
+        valid(inst.setup(0.0, None), "setup");
+        valid(lib.fmi2EnterInitializationMode(c), "enter init");
         if lib.fmi2ExitInitializationMode(c) != OK {
-            valid(lib.fmi2Reset(c) as u32, "reset");
-            valid(
-                lib.fmi2SetInteger(c, &bound, 1, &SMALL_BOUND) as u32,
-                "set bound",
-            );
+            valid(lib.fmi2Reset(c), "reset");
+            valid(lib.fmi2SetInteger(c, &bound, 1, &SMALL_BOUND), "set bound");
             inst.init();
         }
         if me {
             iterate();
-            valid(lib.fmi2EnterContinuousTimeMode(c) as u32, "continuous");
+            valid(lib.fmi2EnterContinuousTimeMode(c), "continuous");
         }
     };
     init(&mut rng);
@@ -523,12 +517,12 @@ fn run_fmi2(name: &str, seed: u64, me: bool) {
             rng.pick(&floats)
         };
         match rng.below(if k < sweep { 2 } else { 8 }) {
-            0 => valid(inst.set(&[v.vr], &[extreme(&mut rng, v)]) as u32, "set"),
+            0 => valid(inst.set(&[v.vr], &[extreme(&mut rng, v)]), "set"),
             1 if !me => {
                 let h = rng.pick(&STEPS);
                 let at = if rng.below(8) == 0 { t + 1.0 } else { t };
                 let s = inst.step(at, h);
-                valid(s as u32, "fmi2DoStep");
+                valid(s, "fmi2DoStep");
                 let mut last = f64::NAN;
                 unsafe {
                     lib.fmi2GetRealStatus(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut last)
@@ -539,47 +533,41 @@ fn run_fmi2(name: &str, seed: u64, me: bool) {
             }
             1 => unsafe {
                 let tt = rng.pick(&[t + 1e-5, 1e300, -1.0, f64::NAN, t]);
-                valid(lib.fmi2SetTime(c, tt) as u32, "fmi2SetTime");
+                valid(lib.fmi2SetTime(c, tt), "fmi2SetTime");
                 let mut x = vec![0.0; nx];
-                valid(
-                    lib.fmi2GetContinuousStates(c, x.as_mut_ptr(), nx) as u32,
-                    "states",
-                );
+                valid(lib.fmi2GetContinuousStates(c, x.as_mut_ptr(), nx), "states");
                 if nx > 0 && rng.below(2) == 0 {
                     let i = rng.below(nx);
                     x[i] = extreme(&mut rng, v);
                 }
-                valid(
-                    lib.fmi2SetContinuousStates(c, x.as_ptr(), nx) as u32,
-                    "set states",
-                );
+                valid(lib.fmi2SetContinuousStates(c, x.as_ptr(), nx), "set states");
                 let mut dx = vec![0.0; nx];
                 valid(
-                    lib.fmi2GetDerivatives(c, dx.as_mut_ptr(), nx) as u32,
+                    lib.fmi2GetDerivatives(c, dx.as_mut_ptr(), nx),
                     "derivatives",
                 );
                 let mut z = vec![0.0; nz];
                 valid(
-                    lib.fmi2GetEventIndicators(c, z.as_mut_ptr(), nz) as u32,
+                    lib.fmi2GetEventIndicators(c, z.as_mut_ptr(), nz),
                     "indicators",
                 );
                 let (mut ev, mut term) = (0, 0);
                 valid(
-                    lib.fmi2CompletedIntegratorStep(c, 1, &mut ev, &mut term) as u32,
+                    lib.fmi2CompletedIntegratorStep(c, 1, &mut ev, &mut term),
                     "completed",
                 );
             },
             2 if me => unsafe {
-                valid(lib.fmi2EnterEventMode(c) as u32, "event mode");
+                valid(lib.fmi2EnterEventMode(c), "event mode");
                 iterate();
-                valid(lib.fmi2EnterContinuousTimeMode(c) as u32, "continuous");
+                valid(lib.fmi2EnterContinuousTimeMode(c), "continuous");
             },
             3 if rng.below(4) == 0 => {
-                unsafe { valid(lib.fmi2Reset(c) as u32, "reset") };
+                unsafe { valid(lib.fmi2Reset(c), "reset") };
                 init(&mut rng);
                 t = 0.0;
             }
-            _ => valid(inst.get(&all).0 as u32, "get"),
+            _ => valid(inst.get(&all).0, "get"),
         }
     }
 }

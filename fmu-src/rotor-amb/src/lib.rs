@@ -806,7 +806,7 @@ mod tests {
         };
         assert_eq!(m.take_warning(), None);
         assert_eq!(range(&m, 150), 0.0);
-        let mut peaks = |m: &mut Rotor, a: f64, b: f64| {
+        let peaks = |m: &mut Rotor, a: f64, b: f64| {
             m.output.peak_normal_force = [a, b];
             m.take_warning()
         };
