@@ -6,8 +6,11 @@ mod me;
 
 use std::sync::OnceLock;
 
-use aab_fmi_export::{EventUpdate, Model, ModelError, ModelExchange, ModelInfo, Variable};
-use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams};
+use aab_fmi_export::{
+    Causality, EventUpdate, Kind, Model, ModelError, ModelExchange, ModelInfo, StepEnd,
+    Variability, Variable,
+};
+use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams, WorkBound};
 use serde::{Deserialize, Serialize};
 
 /// The FMU's whole state: parameters, the inputs last set, and the stepping engine.
@@ -20,6 +23,11 @@ pub struct Rotor {
     output: RotorOutput,
     /// Model Exchange: whether the instance serves it, and its discrete modes.
     me: me::MeModes,
+    /// `solver.maxSubstepsPerCall`: the bound on the work of one `fmi3DoStep`/`fmi2DoStep`.
+    max_substeps_per_call: i32,
+    /// At A, B: the contact force is in an episode above the transition force f_t of eq. (3),
+    /// where `docs/rotor.md` continues the law linearly (warned of once per episode).
+    beyond_law: [bool; 2],
     /// The engine is `RotorAmb::new(engine.params())` untouched (built in Initialization Mode
     /// and not stepped since), so ExitInitializationMode need not build it again (~1.3 ms).
     /// Not serialised: a restored state rebuilds.
@@ -35,6 +43,8 @@ impl Clone for Rotor {
             engine: self.engine.clone(),
             output: self.output,
             me: self.me,
+            max_substeps_per_call: self.max_substeps_per_call,
+            beyond_law: self.beyond_law,
             fresh: self.fresh,
         }
     }
@@ -46,6 +56,8 @@ impl Clone for Rotor {
         self.engine.clone_from(&src.engine);
         self.output = src.output;
         self.me = src.me;
+        self.max_substeps_per_call = src.max_substeps_per_call;
+        self.beyond_law = src.beyond_law;
         self.fresh = src.fresh;
     }
 }
@@ -62,10 +74,23 @@ impl Default for Rotor {
             engine,
             output,
             me: me::MeModes::Off,
+            max_substeps_per_call: MAX_SUBSTEPS_PER_CALL,
+            beyond_law: [false; 2],
             fresh: true,
         }
     }
 }
+
+/// Default of `solver.maxSubstepsPerCall`, the internal substeps one call may take (every
+/// substep counts: a base substep of `solver.maxStep`, and the refinements at a contact onset
+/// and in contact). Measured on the 2-core development machine: about 2 µs of wall time per
+/// substep at rest and 5 µs in contact, so a call takes at most about 0.5 s; at rest with the
+/// default `solver.maxStep` the bound covers 1 s of simulated time, in contact about 0.1 s.
+pub const MAX_SUBSTEPS_PER_CALL: i32 = 100_000;
+/// Bounds of `solver.maxSubstepsPerCall`: from what a step of the default experiment needs in
+/// contact (10 µs of 1 µs substeps, with room for the onset refinement) to about an hour of
+/// wall time per call.
+pub const MAX_SUBSTEPS_PER_CALL_RANGE: (i32, i32) = (100, 1_000_000_000);
 
 impl Rotor {
     pub fn params(&self) -> &RotorParams {
@@ -73,6 +98,13 @@ impl Rotor {
     }
     pub fn engine(&self) -> &RotorAmb {
         &self.engine
+    }
+
+    /// The largest normal force at A, B over the last step relative to the transition force
+    /// f_t of eq. (3) (`auxBearing*.contactLawRange`): above 1 the force is beyond the range of
+    /// the contact law, which is continued linearly there (`docs/rotor.md`).
+    pub fn contact_law_range(&self, b: usize) -> f64 {
+        self.output.peak_normal_force[b] / self.engine.model().law.hertz.ft
     }
 
     /// Check a restored (deserialised) FMU state for what no sequence of FMI calls produces:
@@ -95,6 +127,13 @@ impl Rotor {
             {
                 return refuse(format!("input {v} is not finite"));
             }
+        }
+        let (lo, hi) = MAX_SUBSTEPS_PER_CALL_RANGE;
+        if !(lo..=hi).contains(&self.max_substeps_per_call) {
+            return refuse(format!(
+                "solver.maxSubstepsPerCall = {} outside [{lo}, {hi}]",
+                self.max_substeps_per_call
+            ));
         }
         for spec in aab_rotor::PARAMETERS {
             let v = self.params.get(spec.name).unwrap_or(f64::NAN);
@@ -134,6 +173,10 @@ fn model_error(e: RotorError) -> ModelError {
         RotorError::NonFinite { .. } | RotorError::ContactSolve { .. } => {
             ModelError::Discard(e.to_string())
         }
+        RotorError::WorkBound { .. } => ModelError::Discard(format!(
+            "{e}: solver.maxSubstepsPerCall; take shorter steps, raise it, or instantiate with \
+             earlyReturnAllowed (FMI 3.0) to get the part within the bound"
+        )),
         other => ModelError::Fatal(other.to_string()),
     }
 }
@@ -188,7 +231,30 @@ impl Model for Rotor {
         }
         self.fresh = false;
         self.me = me::MeModes::Off;
+        self.beyond_law = [false; 2];
         Ok(())
+    }
+
+    /// Once per episode at each auxiliary bearing: the contact force went above the transition
+    /// force f_t of eq. (3) (the episode ends when a step's peak is back below it).
+    fn take_warning(&mut self) -> Option<String> {
+        let mut said = Vec::new();
+        for (b, side) in SIDES.iter().enumerate() {
+            let range = self.contact_law_range(b);
+            let beyond = range > 1.0;
+            if beyond && !self.beyond_law[b] {
+                said.push(format!(
+                    "auxiliary bearing {side}: peak contact force {:.4e} N, beyond the contact \
+                     law's range (eq. (3) up to its transition force f_t = {:.4e} N, continued \
+                     linearly above it; docs/rotor.md): {range:.3} f_t (output \
+                     auxBearing{side}.contactLawRange)",
+                    self.output.peak_normal_force[b],
+                    self.engine.model().law.hertz.ft
+                ));
+            }
+            self.beyond_law[b] = beyond;
+        }
+        (!said.is_empty()).then(|| said.join("; "))
     }
 
     fn parameters_changed(&mut self) {
@@ -196,9 +262,39 @@ impl Model for Rotor {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), ModelError> {
-        self.engine.step(&self.input, t, h).map_err(model_error)?;
+        self.do_step_bounded(t, h, false).map(|_| ())
+    }
+
+    const MIGHT_RETURN_EARLY: bool = true;
+    fn do_step_bounded(
+        &mut self,
+        t: f64,
+        h: f64,
+        may_stop_early: bool,
+    ) -> Result<StepEnd, ModelError> {
+        let bound = WorkBound {
+            max_substeps: self.max_substeps_per_call.max(1) as u64,
+            stop_early: may_stop_early,
+        };
+        let early = self
+            .engine
+            .step_bounded(&self.input, t, h, bound)
+            .map_err(model_error)?;
         self.output = self.engine.output();
-        Ok(())
+        Ok(match early {
+            None => StepEnd::Complete,
+            Some(time) => StepEnd::Early {
+                time,
+                reason: format!(
+                    "the step of {h} s takes more than solver.maxSubstepsPerCall = {} internal \
+                     substeps (of solver.maxStep = {} s at rest, solver.contactStep = {} s in \
+                     contact), the bound of one call; raise it for longer calls",
+                    self.max_substeps_per_call,
+                    self.params.solver_max_step,
+                    self.params.solver_contact_step
+                ),
+            },
+        })
     }
 
     fn model_exchange() -> Option<&'static ModelExchange> {
@@ -535,6 +631,47 @@ fn table() -> Vec<Variable<Rotor>> {
         "N",
         peak_contact_force
     );
+
+    // The bound on the work of one call (issue 27's range: 94-99, 150-159).
+    t.push(Variable {
+        vr: 94,
+        name: "solver.maxSubstepsPerCall",
+        description: "Most internal substeps one fmi3DoStep/fmi2DoStep takes (about 0.5 s of \
+                      wall time at the default; at rest 1 s of simulated time at the default \
+                      solver.maxStep, in contact about 0.1 s): a longer step returns early \
+                      (FMI 3.0 with earlyReturnAllowed) or ends with fmi2Discard at \
+                      fmi2LastSuccessfulTime (FMI 2.0), or else is refused with fmi3Discard",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: None,
+        kind: Kind::Int32 {
+            min: Some(MAX_SUBSTEPS_PER_CALL_RANGE.0),
+            max: Some(MAX_SUBSTEPS_PER_CALL_RANGE.1),
+            get: |m| m.max_substeps_per_call,
+            set: Some(|m, v| m.max_substeps_per_call = v),
+        },
+    });
+
+    // Validity flags (issue 27's range): the contact force against the range of eq. (3).
+    for (k, side) in SIDES.iter().enumerate() {
+        let get: fn(&Rotor) -> f64 = if k == 0 {
+            |m| m.contact_law_range(0)
+        } else {
+            |m| m.contact_law_range(1)
+        };
+        t.push(Variable::output(
+            150 + k as u32,
+            leak(format!("auxBearing{side}.contactLawRange")),
+            leak(format!(
+                "Largest normal contact force at auxiliary bearing {side} over the last \
+                 communication step relative to the transition force f_t of eq. (3): above 1 \
+                 the force is beyond the contact law's range (continued linearly there; warned \
+                 of once per episode)"
+            )),
+            "1",
+            get,
+        ));
+    }
     t
 }
 
@@ -661,16 +798,65 @@ mod tests {
         assert_eq!(postcard::to_allocvec(&m).unwrap(), before);
     }
 
+    /// Issue 27: a contact force above the transition force f_t of eq. (3) is said once per
+    /// episode and per bearing (a Warning with the value), and shows in the output
+    /// `auxBearing*.contactLawRange` (peak / f_t); an episode ends with a step back below f_t.
+    #[test]
+    fn a_force_beyond_the_contact_law_is_warned_of_once_per_episode() {
+        let mut m = Rotor::default();
+        m.exit_initialization().unwrap();
+        let ft = m.engine.model().law.hertz.ft;
+        let range = |m: &Rotor, vr: u32| {
+            let v = Rotor::variables().iter().find(|v| v.vr == vr).unwrap();
+            let aab_fmi_export::Kind::Float64 { get, .. } = &v.kind else {
+                panic!("not a Float64");
+            };
+            get(m)
+        };
+        assert_eq!(m.take_warning(), None);
+        assert_eq!(range(&m, 150), 0.0);
+        let peaks = |m: &mut Rotor, a: f64, b: f64| {
+            m.output.peak_normal_force = [a, b];
+            m.take_warning()
+        };
+        let w = peaks(&mut m, 1.9 * ft, 0.5 * ft).expect("a warning");
+        assert!(
+            w.contains("auxiliary bearing A") && !w.contains("bearing B"),
+            "{w}"
+        );
+        assert!(
+            w.contains("beyond the contact law's range") && w.contains("1.900 f_t"),
+            "{w}"
+        );
+        assert_eq!(range(&m, 150), 1.9);
+        assert_eq!(range(&m, 151), 0.5);
+        // The same episode: said once.
+        assert_eq!(peaks(&mut m, 2.5 * ft, 0.5 * ft), None);
+        // B enters its own episode; A's ends and a new one is said again.
+        let w = peaks(&mut m, 0.9 * ft, 1.2 * ft).expect("B's warning");
+        assert!(
+            w.contains("auxiliary bearing B") && !w.contains("bearing A"),
+            "{w}"
+        );
+        let w = peaks(&mut m, 1.1 * ft, 1.3 * ft).expect("A's second episode");
+        assert!(
+            w.contains("auxiliary bearing A") && !w.contains("bearing B"),
+            "{w}"
+        );
+    }
+
     /// Every declared parameter is an FMU parameter once, under its declared FMU name, and
-    /// each accessor reaches its own field.
+    /// each accessor reaches its own field; the one other parameter is the FMU's bound on the
+    /// work of one call.
     #[test]
     fn every_physics_parameter_is_an_fmu_parameter_once() {
         let vars = <Rotor as Model>::variables();
-        let params = vars
+        let params: Vec<_> = vars
             .iter()
             .filter(|v| v.causality == aab_fmi_export::Causality::Parameter)
-            .count();
-        assert_eq!(params, aab_rotor::PARAMETERS.len());
+            .filter(|v| v.name != "solver.maxSubstepsPerCall")
+            .collect();
+        assert_eq!(params.len(), aab_rotor::PARAMETERS.len());
         for spec in aab_rotor::PARAMETERS {
             let found: Vec<_> = vars.iter().filter(|v| v.name == spec.name).collect();
             assert_eq!(found.len(), 1, "{}", spec.name);
