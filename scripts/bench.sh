@@ -729,7 +729,7 @@ if os.path.exists(f"{R}/route_true_gs_1e-6.json"):
 P("")
 # The headline: the best coupling's 1 %-accurate step (a check reads this line's wording), its
 # whole-process real-time factor, and the stepping one from the routes table.
-cands = [(b, r, name) for b, r, name in [(cbest, crtf, "interface-Jacobian coupling and the contact substep as long as the step"), (pbest, prtf, "interface-Jacobian coupling"), (best, rtf, "Gauss-Seidel")] if b is not None and r is not None]
+cands = [(b, r, name) for b, r, name in [(cbest, crtf, "interface-Jacobian coupling and the contact substep as long as the step, the default of `aab demo` and its `drop.ssp`"), (pbest, prtf, "interface-Jacobian coupling"), (best, rtf, "Gauss-Seidel")] if b is not None and r is not None]
 if cands:
     b, r, name = max(cands, key=lambda c: c[1][0])
     gs = f"; Gauss-Seidel with today's connections: {best*1e6:g} µs, real-time factor {rtf[0]:.3g} ({rtf[1]:.3g} – {rtf[2]:.3g})" if best is not None and name != "Gauss-Seidel" else ""
@@ -1057,3 +1057,10 @@ if [ -z "${BENCH_REPORT_ONLY:-}" ]; then
     bash scripts/bench-me.sh "$R/me" > "$R/me.md" || echo "bench: bench-me.sh failed" >&2
 fi
 if [ -s "$R/me.md" ]; then cat "$R/me.md" >> "$ROOT/docs/benchmarks.md"; fi
+
+# --- What a user gets by default (issue 24): the demo, its drop.ssp, the long drop, a sweep ------
+if [ -z "${BENCH_REPORT_ONLY:-}" ]; then
+    "$PY" scripts/bench_defaults.py --aab "$AAB" --fmu-dir "$ROOT/target/fmu" --runs $((QUICK == 1 ? 1 : 3)) \
+        --work "$W/defaults" > "$R/defaults.md" || echo "bench: bench_defaults.py failed" >&2
+fi
+if [ -s "$R/defaults.md" ]; then { echo; cat "$R/defaults.md"; } >> "$ROOT/docs/benchmarks.md"; fi
