@@ -228,7 +228,10 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         drop_columns.push(i);
     }
     // The drop's in-step peaks count over every step, whatever the output interval.
-    let peaks = aab_drop::metrics::peak_signals();
+    let peaks: Vec<VarRef> = aab_drop::metrics::peak_signals()
+        .into_iter()
+        .chain(aab_drop::metrics::validity_signals())
+        .collect();
     for s in drop.iter().flat_map(|d| d.signals()) {
         if peaks.contains(s) && !opts.peak_signals.contains(s) {
             opts.peak_signals.push(s.clone());

@@ -9,7 +9,7 @@ use crate::cases::{
 };
 use crate::demo_figures;
 use crate::demo_report;
-use crate::metrics::{drop_metrics, peak_signals, peak_time};
+use crate::metrics::{drop_metrics, peak_signals, peak_time, validity_signals};
 use crate::summary::DropSetup;
 use crate::wiring::{case_record, case_spec, r};
 use aab_master::error::{Error, Result};
@@ -62,7 +62,10 @@ fn options(settings: &Settings, quiet: bool) -> Options {
         tolerance: settings.tolerance,
         output_interval: Some(settings.output_interval),
         event_signals: Vec::new(),
-        peak_signals: peak_signals(),
+        peak_signals: peak_signals()
+            .into_iter()
+            .chain(validity_signals())
+            .collect(),
         contact_events: true,
         checkpoint_interval: aab_master::master::CHECKPOINT_INTERVAL,
         progress: !quiet,

@@ -59,6 +59,16 @@ fn check_cells(run: &CaseRun) -> [String; 2] {
     }
 }
 
+/// The peak contact force, marked where it lies beyond the range of the contact law, eq. (3)
+/// (the rotor's `contactLawRange` above 1): "482.6 kN, beyond the contact law's range (1.9 f_t)".
+fn peak_cell(run: &CaseRun) -> String {
+    let f = format_force(run.metrics.peak_contact_force);
+    match crate::metrics::contact_law_range(&run.recording) {
+        Some(r) if r > 1.0 => format!("{f}, beyond the contact law's range ({r:.1} f_t)"),
+        _ => f,
+    }
+}
+
 /// What the step check says of the scenario, for its settings line.
 fn check_line(sr: &ScenarioRun) -> String {
     let Some(c) = sr.runs.iter().find_map(|r| r.check) else {
@@ -94,7 +104,7 @@ fn glance_rows(results: &[ScenarioRun]) -> Vec<[String; 6]> {
             rows.push([
                 sr.scenario.id.to_string(),
                 run.case.title().to_string(),
-                format_force(run.metrics.peak_contact_force),
+                peak_cell(run),
                 versus_passive(sr, run),
                 travel_um(run),
                 yes(run.metrics.backward_whirl).to_string(),

@@ -105,6 +105,30 @@ pub fn peak_signals() -> Vec<VarRef> {
         .collect()
 }
 
+/// The rotor's validity flags of the contact law (RotorAMB's `auxBearing{A,B}.contactLawRange`:
+/// the largest normal force of its last step over the transition force f_t of eq. (3), above
+/// which the law is continued linearly beyond its range), read where the rotor has them.
+pub fn validity_signals() -> Vec<VarRef> {
+    BEARINGS
+        .iter()
+        .map(|b| VarRef {
+            component: ROTOR.to_string(),
+            variable: format!("auxBearing{b}.contactLawRange"),
+        })
+        .collect()
+}
+
+/// The largest contact force of `rec` over the contact law's transition force f_t (from
+/// [`validity_signals`]); `None` when the rotor does not report it. Above 1 the peak lies
+/// beyond the range of eq. (3).
+pub fn contact_law_range(rec: &Recording) -> Option<f64> {
+    validity_signals()
+        .iter()
+        .filter_map(|s| rec.column(&s.to_string()))
+        .flat_map(|c| c.iter().copied())
+        .reduce(f64::max)
+}
+
 /// The time of the largest contact force of `rec` (as [`DropMetrics::peak_contact_force`]
 /// finds it) [s]; 0 without contact.
 pub fn peak_time(rec: &Recording) -> f64 {

@@ -48,10 +48,12 @@ impl DropSetup {
         if !signals.iter().all(|s| sys.resolve(s).is_ok()) {
             return None;
         }
-        // A rotor of another make may lack the in-step peaks; its peak is then the recorded one.
+        // A rotor of another make may lack the in-step peaks and the validity flags; its peak
+        // is then the recorded one, unmarked.
         signals.extend(
             metrics::peak_signals()
                 .into_iter()
+                .chain(metrics::validity_signals())
                 .filter(|s| sys.resolve(s).is_ok()),
         );
         Some(DropSetup {
@@ -72,6 +74,9 @@ pub struct DropSummary(pub Option<DropSetup>);
 pub struct DropSection {
     /// The drop metrics, when the system is a rotor drop.
     pub drop: Option<DropMetrics>,
+    /// The largest contact force over the contact law's transition force f_t, eq. (3), when
+    /// the rotor reports it: above 1 the peak is beyond the law's range.
+    pub contact_law_range: Option<f64>,
 }
 
 impl DropSummary {
@@ -91,6 +96,10 @@ impl SummaryExtension for DropSummary {
                 .0
                 .as_ref()
                 .map(|d| metrics::drop_metrics(rec, d.event_time, d.spin)),
+            contact_law_range: self
+                .0
+                .as_ref()
+                .and_then(|_| metrics::contact_law_range(rec)),
         }
     }
 }

@@ -8,7 +8,7 @@ use std::path::Path;
 use aab_master::system::{SystemSpec, VarRef};
 
 use crate::cases::{Case, Coupling, Settings};
-use crate::metrics::{drop_signals, peak_signals, BEARINGS};
+use crate::metrics::{drop_signals, peak_signals, validity_signals, BEARINGS};
 
 /// The step predictions a bearing offers (`stepPrediction.<name>.<axis>`).
 const PREDICTIONS: [&str; 4] = [
@@ -95,6 +95,7 @@ pub fn case_record(case: Case) -> Vec<VarRef> {
     let bearings: &[&str] = if case == Case::Rigid { &[] } else { &BEARINGS };
     let mut v = drop_signals(bearings);
     v.extend(peak_signals());
+    v.extend(validity_signals());
     for b in bearings {
         for ax in ["x", "y"] {
             v.push(r(&format!("{b}.controlForce.{ax}")));

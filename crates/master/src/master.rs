@@ -1220,6 +1220,7 @@ mod tests {
         let values = SlotValues {
             floats: (0..n_float).map(|k| k as f64 + 0.5).collect(),
             others: vec![Value::Int(7), Value::Bool(true)],
+            held: vec![3.0],
         };
         assert_eq!(values.value(2), Value::Float(2.5));
         assert_eq!(values.as_f64(5), 5.5);
@@ -1228,6 +1229,7 @@ mod tests {
         let mut copy = SlotValues {
             floats: vec![0.0; n_float],
             others: vec![Value::Int(0), Value::Bool(false)],
+            held: vec![f64::NEG_INFINITY],
         };
         copy.copy_from(&values);
         assert!(copy == values);
