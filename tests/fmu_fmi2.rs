@@ -290,6 +290,8 @@ fn status_queries_answer_what_a_synchronous_fmu_knows() {
         );
         assert_eq!(f.lib.fmi2CancelStep(i.c), ERROR);
         assert!(i.last_message().contains("asynchronously"));
+        // The bearing provides directional derivatives (tests/fmu_directional.rs): a call that
+        // asks for none, with empty (null) arrays, is legal and answers OK.
         assert_eq!(
             f.lib.fmi2GetDirectionalDerivative(
                 i.c,
@@ -300,7 +302,7 @@ fn status_queries_answer_what_a_synchronous_fmu_knows() {
                 std::ptr::null(),
                 std::ptr::null_mut()
             ),
-            ERROR
+            OK
         );
     }
 }
