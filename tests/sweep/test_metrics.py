@@ -9,16 +9,23 @@ import pytest
 
 from aab_sweep import metrics as M
 from aab_sweep.case import command
+from aab_sweep.study import rotor_drop_connections
 
 DROP = ["--stop-time", "0.012", "--step", "1e-5", "--output-interval", "1e-5"]
 SETS = {"rotor.amb.failureTime": "0.002", "rotor.shock.acceleration": "-98.1", "rotor.shock.duration": "0.012"}
 
 
 def wiring(fmu_dir, case):
-    """`aab simulate` flags of a demo case (crates/drop-study/src/wiring.rs, `case_spec`)."""
+    """`aab simulate` flags of a demo case (crates/drop-study/src/wiring.rs, `case_spec`): the
+    sweeps' rotor-drop wiring, the demo's default coupling."""
     a = ["--fmu", f"rotor={fmu_dir / 'RotorAMB.fmu'}"]
     if case == "rigid":
         return a
+    for b in "AB":
+        a += ["--fmu", f"{b}={fmu_dir / 'ActiveAuxiliaryBearing.fmu'}", "--set", f"{b}.pid.enabled={str(case == 'pid').lower()}"]
+    for src, dst in rotor_drop_connections():
+        a += ["--connect", f"{src}={dst}"]
+    return a
     for b in "AB":
         a += ["--fmu", f"{b}={fmu_dir / 'ActiveAuxiliaryBearing.fmu'}", "--set", f"{b}.pid.enabled={str(case == 'pid').lower()}"]
         for ax in "xy":
