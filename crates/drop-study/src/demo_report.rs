@@ -91,8 +91,24 @@ fn check_line(sr: &ScenarioRun) -> String {
     )
 }
 
+/// The peak bearing travel, marked where a bearing reached its housing end stop along an axis
+/// (|x_b| at or beyond `endStop.travel`, the default's: the demo sets no other): "309 µm, on
+/// the end stop".
 fn travel_um(run: &CaseRun) -> String {
-    format!("{:.0} µm", run.metrics.peak_bearing_displacement * 1e6)
+    let travel = aab_bearing::BearingParams::default().end_stop.travel;
+    let on_stop = crate::metrics::BEARINGS.iter().any(|b| {
+        ["x", "y"].iter().any(|ax| {
+            run.recording
+                .column(&format!("{b}.displacement.{ax}"))
+                .is_some_and(|c| c.iter().any(|v| v.abs() >= travel))
+        })
+    });
+    let um = format!("{:.0} µm", run.metrics.peak_bearing_displacement * 1e6);
+    if on_stop {
+        format!("{um}, on the end stop")
+    } else {
+        um
+    }
 }
 
 /// The rows of the at-a-glance table: drop, case, peak contact force, against passive, peak
