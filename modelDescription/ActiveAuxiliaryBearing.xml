@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ActiveAuxiliaryBearing" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{e6626341-9d03-5190-c465-6315d4691f0c}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ActiveAuxiliaryBearing" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{51dd2e7d-7376-d668-ecc4-29f65e99ff14}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="ActiveAuxiliaryBearing" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
   <CoSimulation modelIdentifier="ActiveAuxiliaryBearing" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="false" providesPerElementDependencies="false" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" hasEventMode="false"/>
   <UnitDefinitions>
@@ -169,6 +169,8 @@
     <Float64 name="stepPrediction.velocityCompliance.y" valueReference="83" description="Velocity at the end of a step of the horizon per unit contact force held over it, y" causality="output" variability="continuous" unit="s/kg"/>
     <Boolean name="solver.modalUpdate" valueReference="84" description="Each regime&apos;s update in its modal (block-diagonal) form where it has one (on by default; off: the dense update in every regime, the same results to round-off)" causality="parameter" variability="fixed" start="true"/>
     <Int32 name="solver.maxSubstepsPerCall" valueReference="90" description="Most substeps of 5 us one fmi3DoStep/fmi2DoStep takes (0.5 s of simulated time and about 0.3 s of wall time at the default): a longer step returns early (FMI 3.0 with earlyReturnAllowed) or ends with fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), or else is refused with fmi3Discard" causality="parameter" variability="fixed" min="100" max="1000000000" start="100000"/>
+    <Float64 name="validity.endStop.x" valueReference="91" description="Bearing displacement along x over the travel to the housing end stop (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the bearing is on its end stop, beyond the design&apos;s stroke (warned of once per episode)" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="validity.endStop.y" valueReference="92" description="Bearing displacement along y over the travel to the housing end stop (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the bearing is on its end stop, beyond the design&apos;s stroke (warned of once per episode)" causality="output" variability="continuous" unit="1"/>
     <Float64 name="state.xNeg.stack.x" valueReference="100" description="Piezo stack xNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
     <Float64 name="state.xNeg.stack.v" valueReference="101" description="Piezo stack xNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
     <Float64 name="state.xNeg.line.y[0]" valueReference="102" description="Line xNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
@@ -474,6 +476,8 @@
     <Output valueReference="81" dependencies=""/>
     <Output valueReference="82" dependencies=""/>
     <Output valueReference="83" dependencies=""/>
+    <Output valueReference="91" dependencies="125"/>
+    <Output valueReference="92" dependencies="179"/>
     <ContinuousStateDerivative valueReference="2000" dependencies="101" dependenciesKind="discrete"/>
     <ContinuousStateDerivative valueReference="2001" dependencies="3 100 101 102 125 126 152 153" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
     <ContinuousStateDerivative valueReference="2002" dependencies="101 113" dependenciesKind="discrete discrete"/>
@@ -605,6 +609,8 @@
     <InitialUnknown valueReference="81"/>
     <InitialUnknown valueReference="82"/>
     <InitialUnknown valueReference="83"/>
+    <InitialUnknown valueReference="91"/>
+    <InitialUnknown valueReference="92"/>
     <InitialUnknown valueReference="100"/>
     <InitialUnknown valueReference="101"/>
     <InitialUnknown valueReference="102"/>

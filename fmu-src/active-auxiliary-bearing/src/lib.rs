@@ -28,6 +28,9 @@ pub struct Bearing {
     /// Wave ringing takes the pressure to zero many times an episode, so later times are not
     /// repeated.
     cavitating: bool,
+    /// Along x and y: the bearing was on its housing end stop at the last communication point
+    /// (an episode there is warned of once, when it begins).
+    on_end_stop: [bool; 2],
     /// The outputs at the current communication point, computed once when the state changes
     /// (`engine.output()` evaluates every output at once; an importer reads several per step).
     output: BearingOutput,
@@ -53,6 +56,7 @@ impl Clone for Bearing {
             input: self.input,
             engine: self.engine.clone(),
             cavitating: self.cavitating,
+            on_end_stop: self.on_end_stop,
             output: self.output,
             cavities: self.cavities.clone(),
             play: self.play,
@@ -67,6 +71,7 @@ impl Clone for Bearing {
         self.input = src.input;
         self.engine.clone_from(&src.engine);
         self.cavitating = src.cavitating;
+        self.on_end_stop = src.on_end_stop;
         self.output = src.output;
         self.cavities.clone_from(&src.cavities);
         self.play = src.play;
@@ -88,6 +93,7 @@ impl Default for Bearing {
             play: Play::default(),
             engine,
             cavitating: false,
+            on_end_stop: [false; 2],
             max_substeps_per_call: MAX_SUBSTEPS_PER_CALL,
             fresh: true,
         }
@@ -291,6 +297,45 @@ impl Model for Bearing {
     }
 
     fn take_warning(&mut self) -> Option<String> {
+        let said: Vec<String> = [self.cavitation_warning(), self.end_stop_warning()]
+            .into_iter()
+            .flatten()
+            .collect();
+        (!said.is_empty()).then(|| said.join("; "))
+    }
+}
+
+impl Bearing {
+    /// The bearing's displacement along `axis` over the travel to its housing end stop,
+    /// `endStop.travel` (`validity.endStop.*`), signed like the displacement (so linear in the
+    /// state, and its directional derivative exact): at ±1 and beyond the bearing is on the
+    /// stop, beyond the design's stroke.
+    pub fn end_stop_ratio(&self, axis: usize) -> f64 {
+        self.output.displacement[axis] / self.params.end_stop.travel
+    }
+
+    /// Once per episode along each axis: the bearing reached its housing end stop (the episode
+    /// ends at a communication point off the stop).
+    fn end_stop_warning(&mut self) -> Option<String> {
+        let mut said = Vec::new();
+        for (axis, name) in ["x", "y"].into_iter().enumerate() {
+            let ratio = self.end_stop_ratio(axis).abs();
+            let on = ratio >= 1.0;
+            if on && !self.on_end_stop[axis] {
+                said.push(format!(
+                    "the bearing reached its housing end stop along {name} within the step \
+                     (displacement {:.4e} m, {ratio:.3} times endStop.travel = {:.4e} m), \
+                     beyond the design's stroke (output validity.endStop.{name})",
+                    self.output.displacement[axis], self.params.end_stop.travel
+                ));
+            }
+            self.on_end_stop[axis] = on;
+        }
+        (!said.is_empty()).then(|| said.join("; "))
+    }
+
+    /// The first time in a run that a line reached the vapour pressure.
+    fn cavitation_warning(&mut self) -> Option<String> {
         if self.cavitating {
             return None;
         }
@@ -735,7 +780,7 @@ fn table() -> Vec<Variable<Bearing>> {
              default; off: the dense update in every regime, the same results to round-off)",
             solver.modal_update
         ),
-        // The bound on the work of one call (issue 27's range: 90-99).
+        // The validity flags and the bound on the work of one call (issue 27's range: 90-99).
         Variable {
             vr: 90,
             name: "solver.maxSubstepsPerCall",
@@ -754,6 +799,24 @@ fn table() -> Vec<Variable<Bearing>> {
                 set: Some(|m, v| m.max_substeps_per_call = v),
             },
         },
+        Variable::output(
+            91,
+            "validity.endStop.x",
+            "Bearing displacement along x over the travel to the housing end stop \
+             (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the \
+             bearing is on its end stop, beyond the design's stroke (warned of once per episode)",
+            "1",
+            |m| m.end_stop_ratio(0),
+        ),
+        Variable::output(
+            92,
+            "validity.endStop.y",
+            "Bearing displacement along y over the travel to the housing end stop \
+             (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the \
+             bearing is on its end stop, beyond the design's stroke (warned of once per episode)",
+            "1",
+            |m| m.end_stop_ratio(1),
+        ),
     ]
 }
 
@@ -793,6 +856,44 @@ mod model_description_tests {
             "modelDescription/ActiveAuxiliaryBearing.xml differs from the variable table; regenerate it with \
              `cargo run -p aab-fmu-pack --bin active-auxiliary-bearing-pack -- --model-description modelDescription/ActiveAuxiliaryBearing.xml`"
         );
+    }
+}
+
+#[cfg(test)]
+mod end_stop_tests {
+    use super::*;
+
+    /// A contact force far beyond the rating pushes the bearing onto its housing end stop:
+    /// `validity.endStop.y` reaches 1, and the FMU warns once per episode on the stop: as many
+    /// warnings as arrivals on the stop (it bounces there: several per push), none along x, none
+    /// while it stays on the stop or off it.
+    #[test]
+    fn the_end_stop_is_warned_of_once_per_episode() {
+        let mut m = Bearing::default();
+        m.exit_initialization().unwrap();
+        let (mut arrivals, mut warned, mut was_on) = (0, 0, false);
+        // 100 N moves the bearing about 6 µm: 5e4 N would take it far past the 200 µm travel.
+        for (force, steps) in [(-5.0e4, 2000), (0.0, 4000), (-5.0e4, 2000)] {
+            m.input.contact_force[1] = force;
+            for _ in 0..steps {
+                m.do_step(0.0, 1e-5).unwrap();
+                let on = m.end_stop_ratio(1).abs() >= 1.0;
+                arrivals += usize::from(on && !was_on);
+                was_on = on;
+                assert!(m.end_stop_ratio(0).abs() < 1.0);
+                let w = m.take_warning().unwrap_or_default();
+                assert!(!w.contains("along x"), "{w}");
+                warned += w.matches("end stop along y").count();
+            }
+            if force == 0.0 {
+                assert!(!was_on, "released, yet on the stop");
+            }
+        }
+        assert!(
+            arrivals >= 2,
+            "on the stop in each push: {arrivals} arrivals"
+        );
+        assert_eq!(warned, arrivals);
     }
 }
 
@@ -895,11 +996,14 @@ mod cavitation_tests {
         );
     }
 
+    /// Within the stroke nothing is warned of. 100 N moves the bearing about 6 µm: a force
+    /// stepped to 1000 N settles near 60 µm and overshoots to at most twice that, clear of the
+    /// 200 µm end stop (2000 N stepped on overshoots onto it, which is warned of).
     #[test]
     fn normal_operation_does_not_warn() {
         let mut m = Bearing::default();
         m.exit_initialization().unwrap();
-        m.input.contact_force = [2000.0, -1000.0];
+        m.input.contact_force = [1000.0, -500.0];
         for _ in 0..2000 {
             m.do_step(0.0, 1e-6).unwrap();
             assert_eq!(m.take_warning(), None);

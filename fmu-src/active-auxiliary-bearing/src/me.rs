@@ -309,6 +309,7 @@ fn sparsity(p: &BearingParams) -> (Vec<Dependencies>, Vec<(u32, Vec<usize>)>) {
         let [neg, pos] = [["xNeg", "xPos"], ["yNeg", "yPos"]][a];
         let entries = [
             (format!("displacement.{axis}"), vec![at(l.xb)]),
+            (format!("validity.endStop.{axis}"), vec![at(l.xb)]),
             (format!("velocity.{axis}"), vec![at(l.xb + 1)]),
             (format!("actuator.{neg}.displacement"), vec![at(0)]),
             (format!("actuator.{pos}.displacement"), vec![at(l.xar)]),
