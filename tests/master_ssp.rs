@@ -411,38 +411,17 @@ fn fmpy_ssp_simulator_runs_drop_ssp_like_aab() {
         ra.len(),
         rb.len()
     );
-    let mut compared = 0;
-    let mut inputs = 0;
-    let mut worst = 0.0f64;
-    for (j, name) in hb.iter().enumerate().skip(1) {
-        // fmpy reports the connected inputs (copies of outputs aab records) and the bound
-        // parameters too.
-        if !ha.contains(name) {
-            inputs += 1;
-            continue;
-        }
-        let a = column(&ha, &ra, name);
-        let b: Vec<f64> = rb.iter().map(|r| r[j]).collect();
-        let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        for k in 0..2000 {
-            // Both run the same FMUs on the same inputs; only the communication points differ,
-            // by the round-off of fmpy's t += h (up to ~3e-16 s at 10 ms), which reaches the
-            // models through their time-dependent terms: 1e-11 of a signal's largest magnitude
-            // before contact, 2.3e-8 after the landing (the stiff contact amplifies it; the
-            // contact force and penetration), asserted at 1e-6. A wrong parameter, connection
-            // or step order differs at order one.
-            let (x, y) = (a[k + 1], b[k]);
-            if scale > 0.0 {
-                worst = worst.max((x - y).abs() / scale);
-            }
-            assert!(
-                (x - y).abs() <= 1e-6 * scale,
-                "{name} at t = {:e}: aab {x:e}, fmpy {y:e} (scale {scale:e})",
-                rb[k][0] + 1e-5
-            );
-            compared += 1;
-        }
-    }
+    // Both run the same FMUs on the same inputs; only the communication points differ, by the
+    // round-off of fmpy's t += h (up to ~3e-16 s at 10 ms), which reaches the models through
+    // their time-dependent terms: 1e-11 of a signal's largest magnitude before contact, 2.3e-8
+    // after the landing (the stiff contact amplifies it; the contact force and penetration),
+    // asserted at 1e-6. A wrong parameter, connection or step order differs at order one. fmpy
+    // reports the connected inputs (copies of outputs aab records) and the bound parameters too.
+    let FmpyComparison {
+        compared,
+        others: inputs,
+        worst,
+    } = compare_with_fmpy((&ha, &ra), (&hb, &rb), 2000, 1e-6);
     assert_eq!(inputs, 30 + 3, "30 connected inputs, 3 bound parameters");
     assert!(hb.len() > 50, "{} connectors", hb.len());
     // Not vacuous: the rotor landed on bearing A within the run.

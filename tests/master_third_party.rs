@@ -74,36 +74,16 @@ fn fmpy_ssp_jacobi_of_the_interface_jacobian_drop_equals_aab_jacobi() {
             &horizon[..3]
         );
     }
-    let mut compared = 0;
-    let mut worst = 0.0f64;
-    for (j, name) in hb.iter().enumerate().skip(1) {
-        // fmpy also reports the connected inputs and the bound parameters; aab records outputs.
-        if !ha.contains(name) {
-            continue;
-        }
-        let a = column(&ha, &ra, name);
-        let b: Vec<f64> = rb.iter().map(|r| r[j]).collect();
-        let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        for k in 0..2000 {
-            // Same FMUs, same inputs, same order of calls within a step; only the
-            // communication points differ, by the round-off of fmpy's t += h (up to ~3e-16 s
-            // at 10 ms against aab's k h), which reaches the models through their
-            // time-dependent terms and is amplified by the stiff contact: at most 3.1e-8 of a
-            // signal's largest magnitude in this run, after the landing. Asserted at 1e-6 (30
-            // times that); a wrong parameter, connection or step order differs at order one
-            // (the Gauss-Seidel check below: 74 % of the peak).
-            let (x, y) = (a[k + 1], b[k]);
-            if scale > 0.0 {
-                worst = worst.max((x - y).abs() / scale);
-            }
-            assert!(
-                (x - y).abs() <= 1e-6 * scale,
-                "{name} at t = {:e}: aab {x:e}, fmpy {y:e} (scale {scale:e})",
-                rb[k][0] + 1e-5
-            );
-            compared += 1;
-        }
-    }
+    // Same FMUs, same inputs, same order of calls within a step; only the communication
+    // points differ, by the round-off of fmpy's t += h (up to ~3e-16 s at 10 ms against aab's
+    // k h), which reaches the models through their time-dependent terms and is amplified by the
+    // stiff contact: at most 3.1e-8 of a signal's largest magnitude in this run, after the
+    // landing. Asserted at 1e-6 (30 times that); a wrong parameter, connection or step order
+    // differs at order one (the Gauss-Seidel check below: 74 % of the peak). fmpy also reports
+    // the connected inputs and the bound parameters; aab records outputs.
+    let FmpyComparison {
+        compared, worst, ..
+    } = compare_with_fmpy((&ha, &ra), (&hb, &rb), 2000, 1e-6);
     assert!(compared > 50 * 2000, "{compared} values compared");
     // Not vacuous: the rotor landed on bearing A, and a Gauss-Seidel master (rotor first)
     // gets another contact force from the landing on, far beyond the tolerance above.

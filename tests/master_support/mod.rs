@@ -313,3 +313,53 @@ pub fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
         .unwrap_or_else(|| panic!("no column {name} in {header:?}"));
     rows.iter().map(|r| r[i]).collect()
 }
+
+/// What [`compare_with_fmpy`] compared.
+#[allow(dead_code)]
+pub struct FmpyComparison {
+    /// Values compared.
+    pub compared: usize,
+    /// fmpy's columns aab does not record (connected inputs, bound parameters).
+    pub others: usize,
+    /// The largest difference relative to its signal's largest magnitude.
+    pub worst: f64,
+}
+
+/// Every column of fmpy's SSP run (`hb`, `rb`: row k the step from t = k h, reported at its
+/// end) that aab records (`ha`, `ra`: row k at t = k h) equals aab's over `steps` steps to
+/// `rtol` of the signal's largest magnitude; the callers argue the tolerance.
+#[allow(dead_code)]
+pub fn compare_with_fmpy(
+    (ha, ra): (&[String], &[Vec<f64>]),
+    (hb, rb): (&[String], &[Vec<f64>]),
+    steps: usize,
+    rtol: f64,
+) -> FmpyComparison {
+    let mut c = FmpyComparison {
+        compared: 0,
+        others: 0,
+        worst: 0.0,
+    };
+    for (j, name) in hb.iter().enumerate().skip(1) {
+        if !ha.contains(name) {
+            c.others += 1;
+            continue;
+        }
+        let a = column(ha, ra, name);
+        let b: Vec<f64> = rb.iter().map(|r| r[j]).collect();
+        let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for k in 0..steps {
+            let (x, y) = (a[k + 1], b[k]);
+            if scale > 0.0 {
+                c.worst = c.worst.max((x - y).abs() / scale);
+            }
+            assert!(
+                (x - y).abs() <= rtol * scale,
+                "{name} at t = {:e}: aab {x:e}, fmpy {y:e} (scale {scale:e})",
+                rb[k][0] + (rb[1][0] - rb[0][0])
+            );
+            c.compared += 1;
+        }
+    }
+    c
+}
