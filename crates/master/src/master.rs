@@ -111,7 +111,8 @@ pub struct Options {
     /// the peak of an FMU's last step (RotorAMB's `peakContactForce`) keeps its peak whatever
     /// the output interval.
     pub peak_signals: Vec<VarRef>,
-    /// Adaptive: locate changes between zero and non-zero of coupled signals (contact state).
+    /// Adaptive: locate changes between zero and non-zero of coupled signals (contact state),
+    /// and the rise of a peak signal from zero (a contact inside one step).
     pub contact_events: bool,
     /// Fixed algorithms with FMUs that can save their state: save every FMU every this many
     /// steps, so that a discarded step can be retried in halves (restore, replay the steps
@@ -790,6 +791,17 @@ impl<'s> Coupler<'s> {
             }
             if contact_events && ((a == 0.0) != (b == 0.0)) {
                 event = true;
+            }
+        }
+        // A contact that begins and ends inside one step leaves every coupled signal at 0 at
+        // both ends; an FMU's in-step peak (a peak signal) still rises from the last step's 0.
+        // Only the rising edge: the falling one is a coupled signal's, located already, and a
+        // peak that falls to 0 a step later says the step before ended out of contact.
+        if contact_events {
+            for &s in &self.peak_slots {
+                if before.as_f64(s) == 0.0 && self.values.as_f64(s) != 0.0 {
+                    event = true;
+                }
             }
         }
         for &s in &self.event_slots {
