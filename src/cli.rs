@@ -82,8 +82,8 @@ pub struct SimulateArgs {
     pub events: Vec<String>,
     /// Record this signal, NAME.VAR, as its largest value over the steps since the last row
     /// (read at every step) instead of its value at the row (repeatable). With
-    /// `--summary-json` of a rotor drop, RotorAMB's `peakContactForce` outputs are so by
-    /// themselves.
+    /// `--summary-json` of a rotor drop, and with `--algorithm adaptive` (whose contact events
+    /// watch them), RotorAMB's `peakContactForce` outputs are so by themselves.
     #[arg(long = "record-peak", value_name = "NAME.VAR")]
     pub record_peaks: Vec<String>,
     /// Adaptive: do not locate changes of coupled signals between zero and non-zero.
@@ -235,6 +235,20 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
     for s in drop.iter().flat_map(|d| d.signals()) {
         if peaks.contains(s) && !opts.peak_signals.contains(s) {
             opts.peak_signals.push(s.clone());
+        }
+    }
+    // An adaptive run locates a contact that begins and ends inside one step by the rotor's
+    // in-step peak rising from zero (a peak signal): a drop's peaks are watched whether or not
+    // a summary asks for them, recorded apart from the result file like the summary's signals.
+    if opts.algorithm == Algorithm::Adaptive {
+        let outputs = sys.all_outputs();
+        for s in aab_drop::metrics::peak_signals() {
+            if outputs.contains(&s) && !opts.peak_signals.contains(&s) {
+                if !recorded.contains(&s) {
+                    recorded.push(s.clone());
+                }
+                opts.peak_signals.push(s);
+            }
         }
     }
     let mut drop_rec = Recording::default();

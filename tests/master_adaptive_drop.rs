@@ -57,6 +57,25 @@ fn a_contact_inside_one_adaptive_step_is_located() {
         &d.join("adaptive.json"),
         &["--algorithm", "adaptive", "--step", "1e-3"],
     );
+    // Without a summary the peaks are watched all the same: the largest recorded in-step peak
+    // of the same run (the same steps) is the summary's, bit for bit.
+    let csv = d.join("adaptive.csv");
+    let o = aab()
+        .arg("simulate")
+        .arg(&contract)
+        .args(["--stop-time", "0.05", "--quiet", "--algorithm", "adaptive"])
+        .args(["--step", "1e-3", "--output", csv.to_str().unwrap()])
+        .args(["--record", "rotor.auxBearingA.peakContactForce"])
+        .args(["--record", "rotor.auxBearingB.peakContactForce"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (_, rows) = read_csv(&csv);
+    let largest = rows
+        .iter()
+        .flat_map(|r| r[1..].iter().copied())
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert_eq!(largest, adaptive);
     let reference = peak(&ij, &d.join("reference.json"), &["--step", "2.5e-6"]);
     let dev = (adaptive - reference).abs() / reference;
     assert!(
