@@ -542,9 +542,13 @@ impl RotorAmb {
             },
             stats: StepStats::default(),
         };
+        // The eccentricity before the first step: the rotor's offset from a bearing at its
+        // centre (the bearing's displacement is an input, set after construction), as the
+        // contact solve measures it at every substep end.
         let o = r.output();
         for b in 0..2 {
-            r.state.delta[b] = o.eccentricity[b] - params.clearance;
+            let d = o.rotor_displacement[b];
+            r.state.delta[b] = d[0].hypot(d[1]) - r.model.law.clearance;
         }
         Ok(r)
     }
@@ -1611,6 +1615,24 @@ mod with_params_tests {
 
     /// What `with_default_params` relies on: the default loop passes `new`'s check, with a
     /// margin far above the check's round-off (1e-5 1/s, `analysis.rs` tests).
+    /// The bug: before the first step the eccentricity output read the clearance (a zero
+    /// `delta` read back), as if the rotor touched both bearings, while it sits near their
+    /// centres. It is the rotor's offset at the bearing node, the bearing at its centre, to the
+    /// round-off of adding the clearance back (a few ulps of 1e-4 m).
+    #[test]
+    fn the_eccentricity_before_the_first_step_is_the_rotors_offset() {
+        let r = RotorAmb::new(&RotorParams::default()).unwrap();
+        let o = r.output();
+        let c = r.model().law.clearance;
+        for b in 0..2 {
+            let d = o.rotor_displacement[b];
+            let offset = d[0].hypot(d[1]);
+            assert!((o.eccentricity[b] - offset).abs() <= 1e-15 * c.max(offset));
+            assert!(o.eccentricity[b] < 0.5 * c, "{} m", o.eccentricity[b]);
+            assert_eq!(o.penetration[b], 0.0);
+        }
+    }
+
     #[test]
     fn the_default_loop_is_stable() {
         let m = Model::new(&RotorParams::default()).unwrap();

@@ -706,12 +706,12 @@ mod tests {
     #[test]
     fn initialization_outputs_follow_parameters_set_in_either_mode() {
         use aab_fmi_export::{instantiation_token, Instance};
-        const CLEARANCE: u32 = 43;
-        const ECCENTRICITY_A: u32 = 35;
+        const SPEED: u32 = 42;
+        const SPIN_SPEED: u32 = 41;
         const ROTOR_A_Y: u32 = 14;
-        let scratch = |clearance: f64| {
+        let scratch = |speed: f64| {
             RotorAmb::new(&RotorParams {
-                clearance,
+                speed,
                 ..RotorParams::default()
             })
             .unwrap()
@@ -721,25 +721,22 @@ mod tests {
         else {
             panic!("instantiation refused");
         };
-        inst.set_float64(&[CLEARANCE], &[0.6e-3]).unwrap();
+        inst.set_float64(&[SPEED], &[600.0]).unwrap();
         inst.enter_initialization_mode(None, 0.0, None).unwrap();
         let mut got = [0.0; 2];
-        inst.get_float64(&[ECCENTRICITY_A, ROTOR_A_Y], &mut got)
+        inst.get_float64(&[SPIN_SPEED, ROTOR_A_Y], &mut got)
             .unwrap();
-        let want = scratch(0.6e-3).output();
-        assert_eq!(got, [want.eccentricity[0], want.rotor_displacement[0][1]]);
-        inst.set_float64(&[CLEARANCE], &[0.7e-3]).unwrap();
-        inst.get_float64(&[ECCENTRICITY_A, ROTOR_A_Y], &mut got)
+        let want = scratch(600.0).output();
+        assert_eq!(got, [want.spin_speed, want.rotor_displacement[0][1]]);
+        inst.set_float64(&[SPEED], &[700.0]).unwrap();
+        inst.get_float64(&[SPIN_SPEED, ROTOR_A_Y], &mut got)
             .unwrap();
-        let want = scratch(0.7e-3).output();
-        assert_eq!(got, [want.eccentricity[0], want.rotor_displacement[0][1]]);
-        // Not vacuous: the clearance shows in the outputs read.
-        assert_ne!(
-            want.eccentricity[0],
-            scratch(0.6e-3).output().eccentricity[0]
-        );
+        let want = scratch(700.0).output();
+        assert_eq!(got, [want.spin_speed, want.rotor_displacement[0][1]]);
+        // Not vacuous: the speed shows in the outputs read.
+        assert_ne!(want.spin_speed, scratch(600.0).output().spin_speed);
         inst.exit_initialization_mode().unwrap();
-        let mut e = scratch(0.7e-3);
+        let mut e = scratch(700.0);
         e.step(&RotorInput::default(), 0.0, 1e-5).unwrap();
         inst.do_step(0.0, 1e-5).unwrap();
         inst.get_float64(&[ROTOR_A_Y], &mut got[..1]).unwrap();
