@@ -1,0 +1,194 @@
+"""Model Exchange of our FMUs in fmpy's CVode (issue 25): wall time, CVode's own counters, the
+states that limit the step, and the deviation of every output from a Co-Simulation reference.
+
+    .venv/bin/python python/aab_bench/tools/me_fmpy.py bearing FMU [--runs N] [--json OUT]
+    .venv/bin/python python/aab_bench/tools/me_fmpy.py rotor FMU [--runs N] [--json OUT]
+
+(`scripts/bench.sh --section me-fmpy` runs it for both FMUs, FMI 3.0 and 2.0, and writes the
+report's section from the JSONs: `python/aab_bench/me_fmpy.py`.)
+
+bearing: contactForce.y = -100 N from t = 0, 0.05 s, output every 0.1 ms, rtol 1e-6, against
+Co-Simulation at 10 us. rotor: amb.failureTime = 0.01 onto fixed bearings, 0.03 s, output every
+10 us, rtol 1e-6, against Co-Simulation at 1 us. Prints one JSON object. Not a test: it measures.
+"""
+import argparse, ctypes, json, sys, time
+
+import numpy as np
+import fmpy
+from fmpy import simulate_fmu, read_model_description
+import fmpy.sundials as sun
+from fmpy.sundials.libraries import sundials_cvode
+
+CASES = {
+    "bearing": dict(stop=0.05, dt=1e-4, cs_step=1e-5, start={},
+                    input_name="contactForce.y", input_value=-100.0),
+    "rotor": dict(stop=0.03, dt=1e-5, cs_step=1e-6, start={"amb.failureTime": 0.01},
+                  # The AMBs' failure, and t = 0, where RotorAMB's Co-Simulation reports the
+                  # eccentricity of the clearance (5e-4) before its first step: an output of
+                  # the initialisation, not of the integration this measures.
+                  jumps=(0.0, 0.01),
+                  input_name=None, input_value=None),
+}
+
+COUNTERS = ["NumSteps", "NumRhsEvals", "NumLinSolvSetups", "NumErrTestFails",
+            "NumNonlinSolvIters", "NumNonlinSolvConvFails", "NumJacEvals", "NumLinRhsEvals",
+            "NumGEvals"]
+
+
+def _counter(mem, name):
+    f = getattr(sundials_cvode, "CVodeGet" + name)
+    f.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_long)]
+    v = ctypes.c_long(0)
+    f(mem, ctypes.byref(v))
+    return v.value
+
+
+class Probe:
+    """Wraps fmpy's CVodeSolver: adds up CVode's counters over its re-initialisations and notes
+    which states carry the largest weighted local error at each step (the step-limiting ones)."""
+
+    def __init__(self):
+        self.stats = {c: 0 for c in COUNTERS}
+        self.limiting = None
+        self.orders = {}
+        # Counters of the current CVode run (they restart at a re-initialisation).
+        self.current = {c: 0 for c in COUNTERS}
+
+    def install(self):
+        probe = self
+        base = sun.CVodeSolver
+        ewt_f = getattr(sundials_cvode, "CVodeGetErrWeights")
+        ele_f = getattr(sundials_cvode, "CVodeGetEstLocalErrors")
+        ord_f = getattr(sundials_cvode, "CVodeGetLastOrder")
+        for f in (ewt_f, ele_f):
+            f.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
+        ord_f.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int)]
+
+        class Counted(base):
+            def __init__(self, *a, **k):
+                super().__init__(*a, **k)
+                self._ewt = sun.N_VNew_Serial(self.nx, self.sunctx)
+                self._ele = sun.N_VNew_Serial(self.nx, self.sunctx)
+                if probe.limiting is None:
+                    probe.limiting = np.zeros(self.nx)
+
+            def step(self, t, tNext):
+                r = super().step(t, tNext)
+                ewt_f(self.cvode_mem, self._ewt)
+                ele_f(self.cvode_mem, self._ele)
+                w = np.ctypeslib.as_array(sun.NV_DATA_S(self._ewt), (self.nx,))
+                e = np.ctypeslib.as_array(sun.NV_DATA_S(self._ele), (self.nx,))
+                probe.limiting += (w * e) ** 2
+                o = ctypes.c_int(0)
+                ord_f(self.cvode_mem, ctypes.byref(o))
+                probe.orders[o.value] = probe.orders.get(o.value, 0) + 1
+                probe.current = {c: _counter(self.cvode_mem, c) for c in COUNTERS}
+                return r
+
+            def reset(self, time):
+                probe.restart()
+                super().reset(time)
+
+        sun.CVodeSolver = Counted
+
+    def restart(self):
+        for c in COUNTERS:
+            self.stats[c] += self.current[c]
+        self.current = {c: 0 for c in COUNTERS}
+
+    def total(self):
+        return {c: self.stats[c] + self.current[c] for c in COUNTERS}
+
+
+def run_me(fmu, case):
+    c = CASES[case]
+    kw = dict(fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-6,
+              stop_time=c["stop"], output_interval=c["dt"], start_values=c["start"])
+    if c["input_name"]:
+        kw["input"] = input_signal(c)
+    t0 = time.perf_counter()
+    r = simulate_fmu(fmu, **kw)
+    return time.perf_counter() - t0, r
+
+
+def run_cs(fmu, case):
+    c = CASES[case]
+    kw = dict(fmi_type="CoSimulation", stop_time=c["stop"], step_size=c["cs_step"],
+              output_interval=c["cs_step"], start_values=c["start"])
+    if c["input_name"]:
+        kw["input"] = input_signal(c)
+    t0 = time.perf_counter()
+    r = simulate_fmu(fmu, **kw)
+    return time.perf_counter() - t0, r
+
+
+def input_signal(c):
+    return np.array([(0.0, c["input_value"]), (c["stop"], c["input_value"])],
+                    dtype=[("time", np.float64), (c["input_name"], np.float64)])
+
+
+def deviation(me, cs, jumps=(), dt=0.0):
+    """Largest deviation of each output of the ME run from the CS run on the ME output grid,
+    relative to the output's range in the CS run."""
+    worst = {}
+    keep = np.ones(len(me["time"]), dtype=bool)
+    for t in jumps:
+        # A jump (a time event) falls between the grids' samples differently: one sample on
+        # either side of it is no measure of accuracy.
+        keep &= np.abs(me["time"] - t) > 1.5 * dt
+    for name in me.dtype.names[1:]:
+        if name.startswith(("stepPrediction.", "auxBearingA.meanContactForce", "auxBearingB.meanContactForce")):
+            # The prediction over the next communication step and the mean force over the last
+            # one: no step under Model Exchange (docs/coupling.md).
+            continue
+        ref = np.interp(me["time"], cs["time"], cs[name])
+        span = cs[name].max() - cs[name].min()
+        span = span if span > 0 else max(abs(cs[name]).max(), 1e-300)
+        worst[name] = float(np.max(np.abs(me[name] - ref)[keep]) / span)
+    return worst
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("case", choices=sorted(CASES))
+    ap.add_argument("fmu")
+    ap.add_argument("--runs", type=int, default=1)
+    ap.add_argument("--json")
+    a = ap.parse_args()
+    md = read_model_description(a.fmu)
+    # The state each derivative names, in the order of the derivatives (CVode's vector).
+    states = [next(v.name for v in md.modelVariables if v is d.derivative)
+              for d in md.modelVariables if d.derivative is not None]
+    # The counters from one run with the probe, the wall times from runs without it (its
+    # per-output-point queries would count in them).
+    base = sun.CVodeSolver
+    probe = Probe()
+    probe.install()
+    _, me = run_me(a.fmu, a.case)
+    stats = probe.total()
+    lim = probe.limiting.copy()
+    orders = dict(probe.orders)
+    sun.CVodeSolver = base
+    walls = [run_me(a.fmu, a.case)[0] for _ in range(max(1, a.runs))]
+    cs_wall, cs = run_cs(a.fmu, a.case)
+    c = CASES[a.case]
+    dev = deviation(me, cs, c.get("jumps", ()), c["dt"])
+    top = np.argsort(-lim)[:8]
+    tot = lim.sum()
+    out = dict(case=a.case, fmu=a.fmu, fmpy=fmpy.__version__, me_wall=sorted(walls),
+               cs_wall=cs_wall, cvode=stats, orders_at_output_points=orders,
+               limiting=[(states[i] if i < len(states) else str(i), float(lim[i] / tot))
+                         for i in top],
+               max_rel_deviation=max(dev.values()),
+               worst_outputs=sorted(dev.items(), key=lambda kv: -kv[1])[:4])
+    if a.case == "bearing":
+        out["displacement.y_end"] = dict(me=float(me["displacement.y"][-1]),
+                                         cs=float(cs["displacement.y"][-1]))
+    s = json.dumps(out, indent=1)
+    print(s)
+    if a.json:
+        open(a.json, "w").write(s + "\n")
+
+
+if __name__ == "__main__":
+    main()
