@@ -58,8 +58,10 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m aab_bench", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
-    r = sub.add_parser("run", help="measure and write the report")
-    r.add_argument("--quick", action="store_true", default=os.environ.get("BENCH_QUICK") == "1")
+    r = sub.add_parser("run", help="measure and write the report", description=__doc__,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    r.add_argument("--quick", action="store_true", default=os.environ.get("BENCH_QUICK") == "1",
+                   help="fewer repetitions, shorter criterion runs (a smoke run)")
     r.add_argument("--section", action="append", choices=list(SECTIONS), help="only this section (repeatable)")
     r.add_argument("--work", type=Path, help="work dir (default: a new /tmp/aab-bench.XXXXXX)")
     r.add_argument("--out", help="the page (default docs/benchmarks.md; WORK/benchmarks.md with --section)")

@@ -94,6 +94,8 @@ def write(res: Results, out: str, machine: dict, quick: bool, partial: bool = Fa
         text += me_section(res)
     if res.has("defaults.json"):
         text += defaults_section(res)
+    elif res.has("defaults.md"):  # a run of the shell script before: the section as it printed it
+        text += "\n" + res.read("defaults.md")
     with open(out, "w") as fh:
         fh.write(text)
     print(f"wrote {out}")
