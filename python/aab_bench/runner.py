@@ -95,12 +95,11 @@ class Bench:
         self.run_to([self.probe, *args], self.R / name)
 
     def ensure_tool(self, tool: str) -> bool:
-        """A Debian package's tool, installed if missing (hyperfine, valgrind)."""
+        """A Debian package's tool (valgrind), installed if missing; whether it is there."""
         if shutil.which(tool) or self.dry_run:
             return True
-        for cmd in (["apt-get", "install", "-y", "-qq", tool],):
-            if subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0:
-                return True
-        subprocess.run(["apt-get", "update", "-qq"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        subprocess.run(["apt-get", "install", "-y", "-qq", tool], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        quiet = dict(stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        if subprocess.run(["apt-get", "install", "-y", "-qq", tool], **quiet).returncode != 0:
+            subprocess.run(["apt-get", "update", "-qq"], **quiet)
+            subprocess.run(["apt-get", "install", "-y", "-qq", tool], **quiet)
         return shutil.which(tool) is not None
