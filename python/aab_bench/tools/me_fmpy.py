@@ -1,8 +1,11 @@
 """Model Exchange of our FMUs in fmpy's CVode (issue 25): wall time, CVode's own counters, the
 states that limit the step, and the deviation of every output from a Co-Simulation reference.
 
-    .venv/bin/python scripts/bench_me_fmpy.py bearing FMU [--runs N] [--json OUT]
-    .venv/bin/python scripts/bench_me_fmpy.py rotor FMU [--runs N] [--json OUT]
+    .venv/bin/python python/aab_bench/tools/me_fmpy.py bearing FMU [--runs N] [--json OUT]
+    .venv/bin/python python/aab_bench/tools/me_fmpy.py rotor FMU [--runs N] [--json OUT]
+
+(`scripts/bench.sh --section me-fmpy` runs it for both FMUs, FMI 3.0 and 2.0, and writes the
+report's section from the JSONs: `python/aab_bench/me_fmpy.py`.)
 
 bearing: contactForce.y = -100 N from t = 0, 0.05 s, output every 0.1 ms, rtol 1e-6, against
 Co-Simulation at 10 us. rotor: amb.failureTime = 0.01 onto fixed bearings, 0.03 s, output every
