@@ -23,10 +23,9 @@ CASES = {
     "bearing": dict(stop=0.05, dt=1e-4, cs_step=1e-5, start={},
                     input_name="contactForce.y", input_value=-100.0),
     "rotor": dict(stop=0.03, dt=1e-5, cs_step=1e-6, start={"amb.failureTime": 0.01},
-                  # The AMBs' failure, and t = 0, where RotorAMB's Co-Simulation reports the
-                  # eccentricity of the clearance (5e-4) before its first step: an output of
-                  # the initialisation, not of the integration this measures.
-                  jumps=(0.0, 0.01),
+                  # The AMBs' failure, where the AMB forces jump: ME and CS sample the jump
+                  # on either side.
+                  jumps=(0.01,),
                   input_name=None, input_value=None),
 }
 

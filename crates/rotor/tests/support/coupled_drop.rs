@@ -1,7 +1,7 @@
 //! The coupled rotor drop on the engines, in the master's Gauss-Seidel order with the
 //! interface-Jacobian coupling (docs/coupling.md): RotorAMB and two ActiveAuxiliaryBearing with
 //! the PID on, AMB failure at 10 ms, the rotor's contact substep as long as the 10 µs step
-//! (`scripts/bench.sh`'s `drop_args_pred` with `rotor.solver.contactStep=1e-5 --step 1e-5`).
+//! (`drop_args_pred` of `python/aab_bench/wiring.py` with `rotor.solver.contactStep=1e-5 --step 1e-5`).
 //! Shared by the drop regression test and the per-step bench (`#[path]` include).
 
 use aab_bearing::{ActiveAuxiliaryBearing, BearingInput, BearingParams};
