@@ -14,6 +14,7 @@ pub mod error;
 pub mod frf;
 pub mod law;
 pub mod line;
+pub mod line_reduction;
 pub mod modal;
 pub mod modal_axis;
 pub mod model;

@@ -518,6 +518,13 @@ impl ModalBasis {
         self.blocks.iter().map(|b| b.dim).collect()
     }
 
+    /// The diagonal blocks in coordinate order: (first coordinate, dimension, Λ_b row-major).
+    pub fn blocks(&self) -> impl Iterator<Item = (usize, usize, &[f64])> {
+        self.blocks
+            .iter()
+            .map(|b| (b.start, b.dim, b.lam.as_slice()))
+    }
+
     /// Row i of V: x_i = row · z.
     #[inline]
     pub fn v_row(&self, i: usize) -> &[f64] {
