@@ -450,6 +450,13 @@ impl ActiveAuxiliaryBearing {
     pub fn new(params: &BearingParams) -> Result<Self, BearingError> {
         params.validate()?;
         let model = Arc::new(AxisModel::new(params));
+        if let Err(e) = model.reduction() {
+            return Err(BearingError::InvalidParameter {
+                name: "line.mode_cutoff",
+                value: params.line.mode_cutoff,
+                reason: format!("the line has no modal basis to reduce in: {e}"),
+            });
+        }
         let n = model.layout.n;
         let nodes = 2 * model.layout.nn;
         let vb = 0.5 * params.piezo.max_voltage;

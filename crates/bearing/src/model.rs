@@ -17,6 +17,7 @@
 
 use crate::law::LinearLaw;
 use crate::line::{sections, Section};
+use crate::line_reduction::LineReduction;
 use crate::params::BearingParams;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
@@ -190,6 +191,10 @@ pub struct AxisModel {
     pub scale: Vec<f64>,
     /// The selected controller's linear law (used when `pid.enabled`), see [`crate::law`].
     pub law: LinearLaw,
+    /// The line's modes above `line.mode_cutoff` replaced by their static contribution
+    /// ([`crate::line_reduction`]): None with the full line (the cut-off 0, or no mode above
+    /// it), or why the line has no modal basis to reduce in.
+    reduction: Result<Option<LineReduction>, String>,
     /// [`AxisModel::continuous_physical`] of each regime, built on first use (the hybrid ODE,
     /// [`crate::ode`], evaluates it at every derivative).
     physical: PhysicalCache,
@@ -257,13 +262,40 @@ impl AxisModel {
         } else {
             kb.sqrt()
         };
-        AxisModel {
+        let mut m = AxisModel {
             params: params.clone(),
             line,
             layout,
             scale,
             law,
+            reduction: Ok(None),
             physical: PhysicalCache((0..Regime::COUNT).map(|_| OnceLock::new()).collect()),
+        };
+        if params.line.mode_cutoff > 0.0 {
+            m.reduction = m.line_reduction(params.line.mode_cutoff);
+        }
+        m
+    }
+
+    /// The reduction of this model's line at `cutoff_hz` ([`crate::line_reduction`]), from
+    /// the full lumped line of line L (line R is the same ladder, driven alike).
+    pub fn line_reduction(&self, cutoff_hz: f64) -> Result<Option<LineReduction>, String> {
+        let l = &self.layout;
+        let (a, _) = self.continuous_lumped(Regime::default());
+        let nl = l.nn + l.nb;
+        let a_l = a.view((l.line_l, l.line_l), (nl, nl)).clone_owned();
+        let b_l = DMatrix::from_fn(nl, 2, |i, c| {
+            a[(l.line_l + i, [StateLayout::XAL + 1, l.xpl + 1][c])]
+        });
+        LineReduction::new(&a_l, &b_l, &self.scale[l.line_l..l.line_l + nl], cutoff_hz)
+    }
+
+    /// The line reduction in use (None: the full lumped line), or why `line.mode_cutoff`
+    /// cannot be applied.
+    pub fn reduction(&self) -> Result<Option<&LineReduction>, &str> {
+        match &self.reduction {
+            Ok(r) => Ok(r.as_ref()),
+            Err(e) => Err(e),
         }
     }
 
@@ -298,8 +330,21 @@ impl AxisModel {
         0.5 * self.params.piezo.transform_ratio * self.params.piezo.max_voltage
     }
 
-    /// Continuous-time matrices (A, B) of eq. (5)-(19) in `mode`, physical state.
+    /// Continuous-time matrices (A, B) of eq. (5)-(19) in `mode`, physical state: the lumped
+    /// line's, with its modes above `line.mode_cutoff` at their static value where that is on
+    /// ([`crate::line_reduction`]).
     pub fn continuous_physical(&self, mode: Regime) -> (DMatrix<f64>, DMatrix<f64>) {
+        let (mut a, mut b) = self.continuous_lumped(mode);
+        if let Ok(Some(r)) = &self.reduction {
+            let l = &self.layout;
+            r.apply(&mut a, &mut b, l.line_l, StateLayout::XAL + 1, l.xpl + 1);
+            r.apply(&mut a, &mut b, l.line_r, l.xar + 1, l.xpr + 1);
+        }
+        (a, b)
+    }
+
+    /// (A, B) of eq. (5)-(19) in `mode` with the full lumped line, physical state.
+    pub fn continuous_lumped(&self, mode: Regime) -> (DMatrix<f64>, DMatrix<f64>) {
         let p = &self.params;
         let l = &self.layout;
         let n = l.n;

@@ -136,6 +136,12 @@ pub struct LineParams {
     /// (0 Pa, to the model's accuracy): the discrete vapour cavity model (DVCM, Wylie &
     /// Streeter) at the lumped nodes, docs/physics.md §4. Our default: on.
     pub cavitation: bool,
+    /// Cut-off f_c [Hz] above which the lumped line's modes (the line with its pistons held)
+    /// are replaced by their static contribution ([`crate::line_reduction`]); 0: the full
+    /// lumped line. At least [`MODE_CUTOFF_MIN`] where on (the specification's band stays
+    /// exact), and not with `cavitation` (a node held at the vapour pressure is no
+    /// combination of the kept modes).
+    pub mode_cutoff: f64,
 }
 
 /// The hydraulic fluid (mineral oil), Table 1.
@@ -490,7 +496,15 @@ bearing_params! {
         "travel s_h of the bearing to its housing end stop, along each axis";
     end_stop.stiffness: "endStop.stiffness", "N/m", 1.0e9, [0.0, 1.0e12],
         "stiffness k_h of the bearing/housing end-stop contact (0: no end stop)";
+    // Off by default: the default line.cavitation = true needs the full line (docs/physics.md,
+    // "The line's modes above a cut-off").
+    line.mode_cutoff: "line.modeCutoff", "Hz", 0.0, [0.0, 1.0e9],
+        "cut-off above which the line's modes take their static value (0: the full line; \
+         at least 1 kHz, and only with line.cavitation = false)";
 }
+
+/// Smallest `line.mode_cutoff` that is on [Hz]: the specification's 1 kHz band.
+pub const MODE_CUTOFF_MIN: f64 = 1.0e3;
 
 /// The FMU name of the real-valued parameter at field path `name`, if it is one.
 pub fn fmu_name_of(name: &str) -> Option<&'static str> {
@@ -580,6 +594,27 @@ impl BearingParams {
                 name: "piezo.hysteresis_width",
                 value: self.piezo.hysteresis_width,
                 reason: "must be below v_max / 2".into(),
+            });
+        }
+        let cutoff = self.line.mode_cutoff;
+        if cutoff != 0.0 && cutoff < MODE_CUTOFF_MIN {
+            return Err(BearingError::InvalidParameter {
+                name: "line.mode_cutoff",
+                value: cutoff,
+                reason: format!(
+                    "must be 0 (the full line) or at least {MODE_CUTOFF_MIN} Hz (the \
+                     specification's band is kept exact)"
+                ),
+            });
+        }
+        if cutoff != 0.0 && self.line.cavitation {
+            return Err(BearingError::InvalidParameter {
+                name: "line.mode_cutoff",
+                value: cutoff,
+                reason: "needs line.cavitation = false: a node held at the vapour pressure is \
+                         no combination of the kept line modes (set line.mode_cutoff = 0 for \
+                         the cavity model)"
+                    .into(),
             });
         }
         if !(SEGMENTS_MIN..=SEGMENTS_MAX).contains(&self.line.segments) {
