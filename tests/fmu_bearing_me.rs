@@ -33,12 +33,18 @@ struct Case {
     /// regime (its switches located to 4 ns), 25 ns where its cavity splitting, first order in
     /// the step, needs it.
     h: f64,
+    /// Whether CVode's own error is estimated, as |ME(rtol) − ME(rtol/100)|, and allowed for
+    /// (twice) in the bound: with the line reduced, CVode's steps are no longer held short by
+    /// the line's fastest modes and its global error is no longer a small multiple of rtol.
+    me_error: bool,
 }
 
 fn cases() -> Vec<Case> {
     let mut lift = BearingParams::default();
     lift.seal.preload = 200.0;
     lift.line.cavitation = false;
+    let mut reduced = lift.clone();
+    reduced.line.mode_cutoff = 5e3;
     let mut play = BearingParams::default();
     play.pid.enabled = true;
     play.piezo.hysteresis = true;
@@ -59,6 +65,7 @@ fn cases() -> Vec<Case> {
             until: 10e-6,
             stop: 3e-3,
             h: 1e-6,
+            me_error: false,
         },
         // The same pulse at 200 N preload: the plugs lift off and re-contact.
         Case {
@@ -70,6 +77,21 @@ fn cases() -> Vec<Case> {
             until: 10e-6,
             stop: 2e-3,
             h: 1e-6,
+            me_error: false,
+        },
+        // The same with the line's modes above 5 kHz at their static value
+        // (line.modeCutoff): the reduced line through lift-off and re-contact, one kept
+        // subspace in every regime.
+        Case {
+            name: "lift-off, reduced line",
+            params: reduced,
+            start_values: "seal.preload=200,line.cavitation=false,line.modeCutoff=5000",
+            column: "contactForce.x",
+            value: 1e4,
+            until: 10e-6,
+            stop: 2e-3,
+            h: 1e-6,
+            me_error: true,
         },
         // The paper's PID with an amplifier range of 2 V (U = 10 N): a 3 kN load for 300 µs
         // saturates it, and it leaves saturation after the load.
@@ -82,6 +104,7 @@ fn cases() -> Vec<Case> {
             until: 300e-6,
             stop: 3e-3,
             h: 1e-6,
+            me_error: false,
         },
         // The paper's PID with the play operator at r = 0.5 V: a 3 kN load for 100 µs drags the
         // stacks' outputs up and down several times.
@@ -94,6 +117,7 @@ fn cases() -> Vec<Case> {
             until: 100e-6,
             stop: 2e-3,
             h: 2.5e-8,
+            me_error: false,
         },
         // A stack pulled out of its line with 20 kN for 2 ms: the line cavitates, the cavities
         // collapse after the pull.
@@ -106,13 +130,14 @@ fn cases() -> Vec<Case> {
             until: 2e-3,
             stop: 4e-3,
             h: 2.5e-8,
+            me_error: false,
         },
     ]
 }
 
 /// fmpy's Model Exchange run of `fmu` (every row: the regular ones every `interval` and one
 /// per event).
-fn fmpy_me(fmu: &str, case: &Case, interval: f64) -> Vec<Vec<f64>> {
+fn fmpy_me(fmu: &str, case: &Case, interval: f64, rtol: f64) -> Vec<Vec<f64>> {
     let python = repo().join(".venv/bin/python");
     assert!(
         python.exists(),
@@ -121,8 +146,8 @@ fn fmpy_me(fmu: &str, case: &Case, interval: f64) -> Vec<Vec<f64>> {
     );
     let tag = fmu.replace('/', "-");
     let dir = std::env::temp_dir().join(format!(
-        "aab-fmpy-me-{tag}-{}-{}",
-        case.name.replace(' ', "-").replace('.', ""),
+        "aab-fmpy-me-{tag}-{}-{rtol:e}-{}",
+        case.name.replace([' ', ','], "-").replace('.', ""),
         std::process::id()
     ));
     std::fs::create_dir_all(&dir).unwrap();
@@ -142,7 +167,7 @@ fn fmpy_me(fmu: &str, case: &Case, interval: f64) -> Vec<Vec<f64>> {
         .arg(fmu_path(fmu))
         .arg(case.stop.to_string())
         .arg(interval.to_string())
-        .arg(RTOL.to_string())
+        .arg(rtol.to_string())
         .arg(&output)
         .args(OUTPUTS)
         .env("AAB_FMPY_START_VALUES", case.start_values)
@@ -223,6 +248,10 @@ fn on_grid(rows: &[Vec<f64>], interval: f64) -> (Vec<Vec<f64>>, usize) {
 /// error is estimated as |CS(2h) − CS(h)| (first order: the error of CS(h) is that
 /// difference) and added twice (the estimate's own uncertainty); measured, ME − CS halves with
 /// h from 100 ns to 12.5 ns (4.6e-5, 2.4e-5, 1.2e-5, 6.3e-6 of the peak at rtol = 1e-8).
+/// With the line reduced (`line.modeCutoff`) CVode's steps are no longer held short by the
+/// line's 10–92 kHz modes, and through the lift-off's events its global error reaches 2.6e-4 of
+/// the peak at rtol = 1e-6 (6e-6 at 1e-8: CVode's, not the model's); there its error is
+/// estimated as |ME(rtol) − ME(rtol/100)| and added twice, like the engine's.
 #[test]
 fn model_exchange_in_fmpy_matches_co_simulation() {
     let interval = 1e-5;
@@ -245,8 +274,19 @@ fn model_exchange_in_fmpy_matches_co_simulation() {
             [0.0; 3]
         };
         for fmu in [NAME.to_string(), format!("fmi2/{NAME}")] {
-            let rows = fmpy_me(&fmu, &case, interval);
+            let rows = fmpy_me(&fmu, &case, interval, RTOL);
             let (grid, events) = on_grid(&rows, interval);
+            let me_error: [f64; 3] = if case.me_error {
+                let (fine, _) = on_grid(&fmpy_me(&fmu, &case, interval, RTOL / 100.0), interval);
+                std::array::from_fn(|j| {
+                    fine.iter()
+                        .zip(&grid)
+                        .fold(0.0f64, |m, (a, b)| m.max((a[1 + j] - b[1 + j]).abs()))
+                        / peak[j]
+                })
+            } else {
+                [0.0; 3]
+            };
             assert_eq!(grid.len(), reference.len(), "{}: {fmu}", case.name);
             let mut worst = [0.0f64; 3];
             for (row, r) in grid.iter().zip(&reference) {
@@ -256,7 +296,8 @@ fn model_exchange_in_fmpy_matches_co_simulation() {
             }
             println!(
                 "{} ({fmu}): max |ME - CS| / peak = {:.2e}, {:.2e}, {:.2e} (peaks {:.3e}, {:.3e}, \
-                 {:.3e} m; reference error {:.1e}, {:.1e}, {:.1e}), {events} event rows",
+                 {:.3e} m; reference error {:.1e}, {:.1e}, {:.1e}; CVode's {:.1e}, {:.1e}, {:.1e}), \
+                 {events} event rows",
                 case.name,
                 worst[0],
                 worst[1],
@@ -266,10 +307,13 @@ fn model_exchange_in_fmpy_matches_co_simulation() {
                 peak[2],
                 reference_error[0],
                 reference_error[1],
-                reference_error[2]
+                reference_error[2],
+                me_error[0],
+                me_error[1],
+                me_error[2]
             );
             for j in 0..3 {
-                let bound = 100.0 * RTOL + 2.0 * reference_error[j];
+                let bound = 100.0 * RTOL + 2.0 * (reference_error[j] + me_error[j]);
                 assert!(
                     worst[j] < bound,
                     "{} ({fmu}): {} differs by {:.3e} of its peak (bound {bound:.2e})",

@@ -348,8 +348,11 @@ fn fmi2_directional_derivatives_are_those_of_fmi3() {
 /// The declared `dependencies` of every state derivative and output (FMI 3.0) cover every
 /// nonzero of a dense probe: each state's and input's column of the exact Jacobian, with the
 /// controller and the play operator on (which the description's lists include); the lists
-/// are sparse (a few entries per derivative), and the outputs list states but no input (no
-/// direct feedthrough).
+/// are sparse but for the lines (a few entries per derivative, 2.7 on average with the full
+/// ladder; the lists also cover `line.modeCutoff`'s reduced line, whose rows read the whole
+/// line, nl = 21 states, and its two pistons' velocities, and whose pistons read the whole
+/// line: at most 8 + nl entries in a list, at most 8 per derivative plus nl + 2 per line row in
+/// all), and the outputs list states but no input (no direct feedthrough).
 #[test]
 fn declared_dependencies_cover_a_dense_probe() {
     let fmu = Fmu::load("ActiveAuxiliaryBearing");
@@ -384,11 +387,15 @@ fn declared_dependencies_cover_a_dense_probe() {
         );
     }
     let total: usize = der.iter().map(|d| declared[d].len()).sum();
+    // 2 axes × 2 lines of nl = 11 nodes + 10 branches (the default 4 segments).
+    let nl = 21;
     assert!(
-        total < 8 * der.len(),
+        total < 8 * der.len() + 4 * nl * (nl + 2),
         "{total} dependencies for {} derivatives",
         der.len()
     );
+    let longest = der.iter().map(|d| declared[d].len()).max().unwrap_or(0);
+    assert!(longest <= 8 + nl, "a list of {longest} entries");
     let i = fmu
         .instantiate_me("probe")
         .expect("Model Exchange instance");

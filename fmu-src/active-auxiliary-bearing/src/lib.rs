@@ -780,6 +780,8 @@ fn table() -> Vec<Variable<Bearing>> {
              default; off: the dense update in every regime, the same results to round-off)",
             solver.modal_update
         ),
+        // The line's formulation (issue 25's range: 85-89).
+        real!(85, line.mode_cutoff),
         // The validity flags and the bound on the work of one call (issue 27's range: 90-99).
         Variable {
             vr: 90,

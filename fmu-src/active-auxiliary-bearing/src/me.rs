@@ -252,11 +252,19 @@ fn build(p: &BearingParams) -> ModelExchange {
 fn sparsity(p: &BearingParams) -> (Vec<Dependencies>, Vec<(u32, Vec<usize>)>) {
     let mut states: Vec<BTreeSet<usize>> = Vec::new();
     let mut inputs: Vec<BTreeSet<usize>> = Vec::new();
-    for controller in Controller::ALL {
+    // The line with its modes above a cut-off at their static value (line.modeCutoff, dense
+    // within each line) as well as the full lumped line: the cut-off is a parameter.
+    let cutoffs = [0.0, 5.0e3];
+    for (controller, cutoff) in Controller::ALL
+        .into_iter()
+        .flat_map(|c| cutoffs.map(|f| (c, f)))
+    {
         let mut q = p.clone();
         q.pid.enabled = true;
         q.piezo.hysteresis = true;
         q.controller = controller;
+        q.line.mode_cutoff = cutoff;
+        q.line.cavitation &= cutoff == 0.0;
         let engine = ActiveAuxiliaryBearing::new(&q).expect("the defaults with the controller on");
         let pat = engine.ode_jacobian_pattern();
         states.resize(pat.states.len(), BTreeSet::new());
