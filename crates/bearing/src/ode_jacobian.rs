@@ -249,13 +249,18 @@ mod tests {
     /// The ODE is affine within a mode, so a central difference is exact up to round-off:
     /// the directional derivative along each state and input matches it to 1e-6 of the
     /// column's size (the difference's round-off over a step of 1e-3 nominal-scaled units), in
-    /// the rest mode and in one with a saturated controller, the play operator and cavities.
+    /// the rest mode and in one with a saturated controller, the play operator and cavities,
+    /// and in the rest mode with the line reduced (`line.mode_cutoff`).
     #[test]
     fn directional_derivatives_match_central_differences() {
         let mut cases = Vec::new();
         let mut p = BearingParams::default();
         p.pid.enabled = true;
         cases.push((p.clone(), false));
+        let mut reduced = p.clone();
+        reduced.line.mode_cutoff = 5e3;
+        reduced.line.cavitation = false;
+        cases.push((reduced, false));
         p.piezo.hysteresis = true;
         cases.push((p.clone(), true));
         for (p, pulled) in cases {

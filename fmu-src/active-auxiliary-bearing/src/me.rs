@@ -245,7 +245,8 @@ fn build(p: &BearingParams) -> ModelExchange {
 
 /// The declared sparsity: of the state derivatives, the union of the ODE's Jacobian pattern
 /// (`aab_bearing::ode_jacobian`) over every controller with the controller and the play
-/// operator on, in every regime (the parameters that are off by default add entries; none
+/// operator on, in every regime, with the full lumped line and with `line.modeCutoff`'s
+/// reduced one (the parameters that are off by default add entries; none
 /// of the defaults is zero, so other values only keep or remove entries); of the outputs,
 /// the states they are read from (x_b, v_b, x_a; u_c and v_in from the controller's inputs
 /// x_b, v_b, z, w; the step prediction from its axis's whole state, its rows being dense).
