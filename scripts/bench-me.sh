@@ -12,12 +12,19 @@ PY=${PY:-$PWD/.venv/bin/python}
 R=${1:-$(mktemp -d /tmp/aab-bench-me.XXXXXX)}
 mkdir -p "$R"
 RUNS=${BENCH_ME_RUNS:-3}
-[ -n "${BENCH_ME_REPORT_ONLY:-}" ] || for c in bearing:ActiveAuxiliaryBearing rotor:RotorAMB; do
-    IFS=: read -r case id <<< "$c"
+# bearing_cut: the issue's case with the line's modes above 5 kHz at their static value
+# (line.modeCutoff, which needs line.cavitation = false; docs/physics.md section 12), against the
+# CS run with the same parameters.
+CUT="line.modeCutoff=5000 line.cavitation=false"
+[ -n "${BENCH_ME_REPORT_ONLY:-}" ] || for c in bearing:ActiveAuxiliaryBearing:bearing \
+        bearing_cut:ActiveAuxiliaryBearing:bearing rotor:RotorAMB:rotor; do
+    IFS=: read -r tag0 id case <<< "$c"
+    start=()
+    [ "$tag0" != bearing_cut ] || read -ra start <<< "--start $CUT"
     for v in "" fmi2/; do
-        tag=${case}_${v%/}; tag=${tag%_}
+        tag=${tag0}_${v%/}; tag=${tag%_}
         "$PY" scripts/bench_me_fmpy.py "$case" "target/fmu/${v}$id.fmu" --runs "$RUNS" \
-            --json "$R/me_$tag.json" >/dev/null 2>&1 || echo "bench-me: $tag failed" >&2
+            "${start[@]}" --json "$R/me_$tag.json" >/dev/null 2>&1 || echo "bench-me: $tag failed" >&2
     done
 done
 "$PY" - "$R" <<'PYEOF'
@@ -43,6 +50,8 @@ P("")
 P("| FMU | ME wall | CS wall | CVode steps | f calls | Jacobians (f calls in them) | error-test failures | root-function calls | largest deviation | step-limiting states (share of the weighted local error) |")
 P("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |")
 for tag, name in [("bearing", "ActiveAuxiliaryBearing (FMI 3.0)"), ("bearing_fmi2", "ActiveAuxiliaryBearing (FMI 2.0)"),
+                  ("bearing_cut", "ActiveAuxiliaryBearing, `line.modeCutoff` = 5 kHz (FMI 3.0)"),
+                  ("bearing_cut_fmi2", "ActiveAuxiliaryBearing, `line.modeCutoff` = 5 kHz (FMI 2.0)"),
                   ("rotor", "RotorAMB (FMI 3.0)"), ("rotor_fmi2", "RotorAMB (FMI 2.0)")]:
     d = load(tag)
     if d is None:
@@ -75,8 +84,25 @@ P("  `tests/fmu_directional.rs`): no change in fmpy, which does not call them (t
 P("  1015 Jacobians); they are for importers that do (OpenModelica's and Dymola's ME import can, aab")
 P("  can once its integrator asks for them).")
 P("- Declared sparsity (`dependencies`/`dependenciesKind` on every state derivative and output, FMI 3.0")
-P("  and 2.0; 2.7 entries per derivative instead of 114 knowns): no change in fmpy, which does not read")
-P("  it; a Jacobian coloured by it takes 8 right-hand sides (greedy colouring) instead of 108.")
+P("  and 2.0): no change in fmpy, which does not read it. With the full ladder alone it was 2.7 entries")
+P("  per derivative instead of 114 knowns, and a Jacobian coloured by it took 8 right-hand sides (greedy")
+P("  colouring) instead of 108; since the lists also cover `line.modeCutoff`'s reduced line (a fixed")
+P("  parameter: the description holds for every value), whose line rows are dense within the line,")
+P("  it is 20.2 entries per derivative (at most 29) and 28 right-hand sides.")
+cut = load("bearing_cut")
+if cut is not None:
+    c = cut["cvode"]
+    lim = ", ".join(f"`{n}` {v:.2f}" for n, v in cut["limiting"][:2])
+    P("- The line's modes above a cut-off at their static value (route 2, `line.modeCutoff`, VR 85,")
+    P("  docs/physics.md section 12; off by default, since it needs `line.cavitation = false`): at")
+    P(f"  5 kHz (`bench_me_fmpy.py bearing FMU --start {' '.join(f'{k}={str(v).lower()}' for k, v in cut['start'].items())}`),")
+    P(f"  {c['NumSteps']} steps, {c['NumJacEvals']} Jacobians (the `line.modeCutoff` rows above), every output within")
+    P(f"  {cut['max_rel_deviation']:.1e} of its range of the CS run with the same parameters; against the full line's")
+    P("  CS run 2.8e-3 (the reduction's own change of the transient, at the 3.3 and 3.8 kHz modes next")
+    P(f"  to the cut-off, docs/physics.md). The step-limiting states are now {lim}: the")
+    P("  32/36 kHz plug-contact modes (k_c = 1 GN/m on m_p = 25 g, damping 0.049 and 0.035), physics")
+    P("  that no line cut-off reaches (measured once at cut-offs of 2, 3, 4 kHz: 15872, 16140, 15772")
+    P("  steps).")
 P("- Nominals: today's are consistent with the 100 N response (displacements and velocities peak at")
 P("  10–20 nominals, pressures at 0.5). Loosening displacements ×10 and velocities and flows ×20 (tried,")
 P("  not kept: it only loosens the absolute tolerance) took the run from 59433 to 48650 steps, still")
@@ -89,9 +115,13 @@ P("| --- | --- | --- | --- |")
 P("| bearing, fmpy CVode ME (the issue's case) | 59433 steps, 1015 Jacobians, 27 s (issue), 26–31 s here | the same counts (table above; its wall times are a loaded host's) | fmpy uses neither the directional derivatives nor the sparsity |")
 P("| rotor, fmpy CVode ME (onto fixed bearings) | unchanged FMU | table above | RotorAMB unchanged |")
 P("| aab all-ME drop, rtol 1e-6 (`--interface '*=me'`) | 50199 steps, 24.08 s (the drop table above) | unchanged | aab's integrator still differences and factorises densely: issue 25's route 5 not done |")
+if cut is not None:
+    c = cut["cvode"]
+    P(f"| bearing, fmpy CVode ME, `line.modeCutoff` = 5 kHz, `line.cavitation` = false | (no such parameter) | {c['NumSteps']} steps, {c['NumJacEvals']} Jacobians, {statistics.median(cut['me_wall']):.2f} s (table above) | the line's 10–92 kHz modes at their static value; the plugs' 32/36 kHz contact modes now set the step |")
 P("")
-P("- Left: the line's modes above a cut-off replaced by their static contribution (issue 25, route 2),")
-P("  the one route that removes the steps; not done, so the issue's ≤ 1.3 s is not reached.")
+P("- Left: the issue's ≤ 1.3 s. Route 2 (the line's modes above a cut-off) removes the line's share")
+P("  of the steps; the plugs' contact modes set the rest. It is off by default: the reduction and")
+P("  the default cavity model do not combine (docs/physics.md section 12).")
 P("")
 print("\n".join(out))
 PYEOF

@@ -3,6 +3,11 @@ states that limit the step, and the deviation of every output from a Co-Simulati
 
     .venv/bin/python scripts/bench_me_fmpy.py bearing FMU [--runs N] [--json OUT]
     .venv/bin/python scripts/bench_me_fmpy.py rotor FMU [--runs N] [--json OUT]
+    ... [--start NAME=VALUE ...] [--cs-default]
+
+--start sets a start value of both runs (e.g. line.modeCutoff=5000 line.cavitation=false);
+with --cs-default the Co-Simulation reference keeps the FMU's defaults (the deviation is then
+that of the ME run with its start values from the default model's CS run).
 
 bearing: contactForce.y = -100 N from t = 0, 0.05 s, output every 0.1 ms, rtol 1e-6, against
 Co-Simulation at 10 us. rotor: amb.failureTime = 0.01 onto fixed bearings, 0.03 s, output every
@@ -97,10 +102,11 @@ class Probe:
         return {c: self.stats[c] + self.current[c] for c in COUNTERS}
 
 
-def run_me(fmu, case):
+def run_me(fmu, case, extra=None):
     c = CASES[case]
     kw = dict(fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-6,
-              stop_time=c["stop"], output_interval=c["dt"], start_values=c["start"])
+              stop_time=c["stop"], output_interval=c["dt"],
+              start_values={**c["start"], **(extra or {})})
     if c["input_name"]:
         kw["input"] = input_signal(c)
     t0 = time.perf_counter()
@@ -108,10 +114,10 @@ def run_me(fmu, case):
     return time.perf_counter() - t0, r
 
 
-def run_cs(fmu, case):
+def run_cs(fmu, case, extra=None):
     c = CASES[case]
     kw = dict(fmi_type="CoSimulation", stop_time=c["stop"], step_size=c["cs_step"],
-              output_interval=c["cs_step"], start_values=c["start"])
+              output_interval=c["cs_step"], start_values={**c["start"], **(extra or {})})
     if c["input_name"]:
         kw["input"] = input_signal(c)
     t0 = time.perf_counter()
@@ -151,7 +157,15 @@ def main():
     ap.add_argument("fmu")
     ap.add_argument("--runs", type=int, default=1)
     ap.add_argument("--json")
+    ap.add_argument("--start", nargs="*", default=[])
+    ap.add_argument("--cs-default", action="store_true")
     a = ap.parse_args()
+
+    def value(v):
+        if v in ("true", "false"):
+            return v == "true"
+        return float(v)
+    extra = {k: value(v) for k, v in (kv.split("=", 1) for kv in a.start)}
     md = read_model_description(a.fmu)
     # The state each derivative names, in the order of the derivatives (CVode's vector).
     states = [next(v.name for v in md.modelVariables if v is d.derivative)
@@ -161,18 +175,19 @@ def main():
     base = sun.CVodeSolver
     probe = Probe()
     probe.install()
-    _, me = run_me(a.fmu, a.case)
+    _, me = run_me(a.fmu, a.case, extra)
     stats = probe.total()
     lim = probe.limiting.copy()
     orders = dict(probe.orders)
     sun.CVodeSolver = base
-    walls = [run_me(a.fmu, a.case)[0] for _ in range(max(1, a.runs))]
-    cs_wall, cs = run_cs(a.fmu, a.case)
+    walls = [run_me(a.fmu, a.case, extra)[0] for _ in range(max(1, a.runs))]
+    cs_wall, cs = run_cs(a.fmu, a.case, None if a.cs_default else extra)
     c = CASES[a.case]
     dev = deviation(me, cs, c.get("jumps", ()), c["dt"])
     top = np.argsort(-lim)[:8]
     tot = lim.sum()
-    out = dict(case=a.case, fmu=a.fmu, fmpy=fmpy.__version__, me_wall=sorted(walls),
+    out = dict(case=a.case, fmu=a.fmu, fmpy=fmpy.__version__, start=extra,
+               cs_reference="defaults" if a.cs_default else "start values", me_wall=sorted(walls),
                cs_wall=cs_wall, cvode=stats, orders_at_output_points=orders,
                limiting=[(states[i] if i < len(states) else str(i), float(lim[i] / tot))
                          for i in top],
