@@ -19,9 +19,12 @@
 //! - the mechanics read the line's pressures at P x_l + D v.
 //!
 //! Every entry of the physical state is kept (the FMU's state count does not depend on the
-//! cut-off): the dropped modes' coordinates are a null space of the reduced A, never driven
-//! and never read, so a state that starts in the kept subspace (the rest state does) stays in
-//! it. The line's stored state is its kept part; the static part D v (driven by velocities,
+//! cut-off): the dropped modes' coordinates are never driven and never read, so a state that
+//! starts in the kept subspace (the rest state does) stays in it. They relax at their own
+//! rate, ż_b = −|λ_b| z_b (the line's rows get R = −Σ_F |λ_b| V_b V⁻¹_b), rather than sit at
+//! eigenvalue 0: a dropped component set from outside decays, and the axis's modal basis keeps
+//! them apart from its slow poles (frozen at 0 they shared a cluster with them, and one
+//! regime's basis was refused, cond(V) = 2.9e8). The line's stored state is its kept part; the static part D v (driven by velocities,
 //! not by the FMU's inputs) is in the forces on the pistons but not in the stored pressures
 //! and flows.
 //!
@@ -41,6 +44,8 @@ pub struct LineReduction {
     keep: DMatrix<f64>,
     /// D: nl × 2, the line state per unit [v_a, v_p] [Pa s/m, m² per unit].
     static_part: DMatrix<f64>,
+    /// R = −Σ_F |λ_b| V_b V⁻¹_b: nl × nl, the dropped coordinates' own rate (see `apply`).
+    relax: DMatrix<f64>,
     /// Frequencies |λ|/2π of the kept modal blocks [Hz], ascending.
     pub kept: Vec<f64>,
     /// Frequencies of the dropped blocks [Hz], ascending.
@@ -79,6 +84,7 @@ impl LineReduction {
         let wb = &w * &b_s;
         let mut keep = DMatrix::<f64>::zeros(nl, nl);
         let mut stat = DMatrix::<f64>::zeros(nl, 2);
+        let mut relax = DMatrix::<f64>::zeros(nl, nl);
         for (start, d, lam) in basis.blocks() {
             let f = block_frequency(d, lam);
             let vb = v.columns(start, d);
@@ -91,6 +97,7 @@ impl LineReduction {
                     .try_inverse()
                     .ok_or("a dropped block is singular")?;
                 stat -= vb * (inv * wb.rows(start, d));
+                relax -= f * (vb * w.rows(start, d));
             }
         }
         if dropped.is_empty() {
@@ -102,6 +109,7 @@ impl LineReduction {
         for i in 0..nl {
             for j in 0..nl {
                 keep[(i, j)] *= scale[j] / scale[i];
+                relax[(i, j)] *= scale[j] / scale[i];
             }
             for c in 0..2 {
                 stat[(i, c)] /= scale[i];
@@ -110,6 +118,7 @@ impl LineReduction {
         Ok(Some(LineReduction {
             keep,
             static_part: stat,
+            relax,
             kept,
             dropped,
         }))
@@ -127,7 +136,8 @@ impl LineReduction {
 
     /// Reduce the line at `ls` (nl states) of the full (A, B) of one axis, driven by the
     /// piston velocities at `va` (its node 0) and `vp` (its last node): its rows P·, its
-    /// columns ·P, and the rows that read it (the pistons') the dropped modes' static part.
+    /// columns ·P, its block the dropped coordinates' rates R, and the rows that read it (the
+    /// pistons') the dropped modes' static part.
     pub fn apply(
         &self,
         a: &mut DMatrix<f64>,
@@ -143,6 +153,8 @@ impl LineReduction {
         a.rows_mut(ls, nl).copy_from(&rows);
         let cols = a.columns(ls, nl) * &self.keep;
         a.columns_mut(ls, nl).copy_from(&cols);
+        let mut block = a.view_mut((ls, ls), (nl, nl));
+        block += &self.relax;
         let brows = &self.keep * b.rows(ls, nl);
         b.rows_mut(ls, nl).copy_from(&brows);
         let by_velocity = &reads * &self.static_part;

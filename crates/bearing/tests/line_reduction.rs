@@ -88,55 +88,50 @@ fn the_kept_modes_span_an_invariant_subspace_of_the_line() {
 }
 
 /// The line and its coupling to the pistons are the same in every regime (lift-off,
-/// saturation and the end stop change the mechanics only), so every regime's reduced A has
-/// the dropped line directions in its null space and maps into the kept ones: a state in the
-/// kept subspace stays there through every switch, and a switch needs no projection. Zero to
-/// round-off of A's entries (1e-9 of ‖A‖ in physical units, whose entries span 20 decades).
+/// saturation and the end stop change the mechanics only), so every regime's reduced A keeps
+/// the dropped line directions to themselves: the rest of the axis never reads them, nothing
+/// outside the line and nothing in the kept subspace drives them, and no input does. A state
+/// in the kept subspace stays there through every switch, and a switch needs no projection.
+/// Zero to round-off of A's entries in the energy scaling (1e-9 of its largest).
 #[test]
 fn every_regime_shares_the_kept_subspace() {
     for pid in [false, true] {
         let m = AxisModel::new(&reduced(pid));
         let r = m.reduction().unwrap().unwrap();
         let l = &m.layout;
-        let nl = l.nn + l.nb;
-        let dropped = DMatrix::<f64>::identity(nl, nl) - r.projector();
+        let (n, nl) = (l.n, l.nn + l.nb);
         for mode in Regime::all() {
             let (a, b) = m.continuous_physical(mode);
-            let sc = |i: usize, j: usize| a[(i, j)] * m.scale[i] / m.scale[j];
-            let a_s = DMatrix::from_fn(l.n, l.n, sc);
-            let norm = max_abs(&a_s);
+            let a_s = DMatrix::from_fn(n, n, |i, j| a[(i, j)] * m.scale[i] / m.scale[j]);
+            let tol = 1e-9 * max_abs(&a_s);
             for ls in [l.line_l, l.line_r] {
-                // A (I − P) e_j: the dropped directions are never read.
-                for j in 0..nl {
-                    for i in 0..l.n {
-                        let v: f64 = (0..nl)
-                            .map(|k| {
-                                a[(i, ls + k)] * dropped[(k, j)] * m.scale[i] / m.scale[ls + j]
-                            })
-                            .sum();
-                        assert!(v.abs() < 1e-9 * norm, "{mode:?}: A(I-P) [{i}, {j}] = {v:e}");
+                let s = &m.scale[ls..ls + nl];
+                let p = DMatrix::from_fn(nl, nl, |i, j| r.projector()[(i, j)] * s[i] / s[j]);
+                let dropped = DMatrix::<f64>::identity(nl, nl) - &p;
+                let outside = |i: usize| !(ls..ls + nl).contains(&i);
+                let read = a_s.columns(ls, nl) * &dropped;
+                let fed = &dropped * a_s.rows(ls, nl);
+                for i in (0..n).filter(|&i| outside(i)) {
+                    for j in 0..nl {
+                        assert!(read[(i, j)].abs() < tol, "{mode:?}: row {i} reads {j}");
+                        assert!(fed[(j, i)].abs() < tol, "{mode:?}: column {i} feeds {j}");
                     }
                 }
-                // (I − P) A: the line's rates have no dropped part.
-                for j in 0..l.n {
-                    for i in 0..nl {
-                        let v: f64 = (0..nl)
-                            .map(|k| {
-                                dropped[(i, k)] * a[(ls + k, j)] * m.scale[ls + i] / m.scale[j]
-                            })
-                            .sum();
-                        assert!(v.abs() < 1e-9 * norm, "{mode:?}: (I-P)A [{i}, {j}] = {v:e}");
-                    }
-                    for c in 0..b.ncols() {
-                        assert_eq!(b[(ls + j % nl, c)], 0.0, "an input drives the line");
-                    }
-                }
+                let from_kept = &dropped * a_s.view((ls, ls), (nl, nl)) * &p;
+                assert!(
+                    max_abs(&from_kept) < tol,
+                    "{mode:?}: the kept modes feed the dropped"
+                );
+                assert!(
+                    b.rows(ls, nl).iter().all(|&v| v == 0.0),
+                    "an input drives the line"
+                );
             }
         }
     }
 }
 
-/// In the band and beyond (1 Hz to 2 kHz, the specification's band is 1 kHz), controller off
+/// In the band and beyond (10 Hz to 2 kHz, the specification's band is 1 kHz), controller off
 /// and on, the reduction moves each entry of the lumped model's frequency response (stacks and
 /// bearing, [`frf_lumped`]) by less than a quarter of the lumped line's own deviation from the
 /// distributed line it discretises (eq. (15)-(17), [`frf`]), both relative to the exact
@@ -144,7 +139,8 @@ fn every_regime_shares_the_kept_subspace() {
 /// 0.11–0.19 of it below 300 Hz, 0.01–0.15 above.) The static part makes the error vanish
 /// like f² towards 0 Hz (a plain truncation would keep the dropped modes' static share): 100
 /// times larger at 100 Hz than at 10 Hz, to within 10 % (the next term, (f/f_1)² ≈ 3 % with
-/// the first mode at f_1 = 584 Hz; below 10 Hz the solves' round-off shows).
+/// the first mode at f_1 = 584 Hz). Below 10 Hz the solves' round-off shows (cond(sI − A) ε:
+/// 2e-9 and 6e-9 of the response at 1 Hz, with and without the dropped coordinates' rates).
 #[test]
 fn the_frequency_response_in_the_band_moves_by_less_than_the_lines_own_error() {
     for pid in [false, true] {
@@ -152,7 +148,7 @@ fn the_frequency_response_in_the_band_moves_by_less_than_the_lines_own_error() {
         let (mf, mr) = (AxisModel::new(&pf), AxisModel::new(&pr));
         let mut low = Vec::new();
         for f in [
-            1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 584.0, 1000.0, 1013.0, 1500.0, 2000.0,
+            10.0, 30.0, 100.0, 300.0, 584.0, 1000.0, 1013.0, 1500.0, 2000.0,
         ] {
             let w = 2.0 * PI * f;
             let (hf, hr, ex) = (
@@ -174,7 +170,7 @@ fn the_frequency_response_in_the_band_moves_by_less_than_the_lines_own_error() {
             );
             low.push(moved);
         }
-        let ratio = low[4] / low[2];
+        let ratio = low[2] / low[0];
         assert!((ratio - 100.0).abs() < 10.0, "pid {pid}: not f²: {ratio}");
     }
 }
@@ -336,4 +332,22 @@ fn a_cutoff_with_the_cavity_model_or_in_the_band_is_refused() {
     p.line.mode_cutoff = 0.0;
     p.line.cavitation = true;
     assert!(ActiveAuxiliaryBearing::new(&p).is_ok());
+}
+
+/// With the line reduced, every regime, controller off and on, still has a modal form with a
+/// well-conditioned basis, so the engine keeps its modal update: cond(V) below 1e3, as the
+/// full line's. (With the dropped coordinates frozen, at eigenvalue 0, the regime with plug R
+/// lifted and the PID on had none: cond(V) = 2.9e8, 0 shared with slow poles; each dropped
+/// block relaxing at its own rate −|λ_b| keeps them apart.)
+#[test]
+fn every_reduced_regime_has_a_modal_form() {
+    for pid in [false, true] {
+        let m = AxisModel::new(&reduced(pid));
+        for r in Regime::all() {
+            let mm = aab_bearing::modal_axis::ModalMode::new(&m, r);
+            let cond = mm.as_ref().map(|mm| mm.basis.cond());
+            println!("pid {pid} {r:?}: cond(V) {cond:?}");
+            assert!(cond.is_some_and(|c| c < 1e3), "pid {pid} {r:?}: {cond:?}");
+        }
+    }
 }
