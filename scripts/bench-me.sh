@@ -101,8 +101,8 @@ if cut is not None:
     P("  CS run 2.8e-3 (the reduction's own change of the transient, at the 3.3 and 3.8 kHz modes next")
     P(f"  to the cut-off, docs/physics.md). The step-limiting states are now {lim}: the")
     P("  32/36 kHz plug-contact modes (k_c = 1 GN/m on m_p = 25 g, damping 0.049 and 0.035), physics")
-    P("  that no line cut-off reaches (measured once at cut-offs of 2, 3, 4 kHz: 15872, 16140, 15772")
-    P("  steps).")
+    P("  that no line cut-off reaches (measured once at cut-offs of 2, 3, 4 kHz, the dropped coordinates")
+    P("  then frozen rather than decaying: 15872, 16140, 15772 steps, 14591 at 5 kHz).")
 P("- Nominals: today's are consistent with the 100 N response (displacements and velocities peak at")
 P("  10–20 nominals, pressures at 0.5). Loosening displacements ×10 and velocities and flows ×20 (tried,")
 P("  not kept: it only loosens the absolute tolerance) took the run from 59433 to 48650 steps, still")
@@ -115,6 +115,7 @@ P("| --- | --- | --- | --- |")
 P("| bearing, fmpy CVode ME (the issue's case) | 59433 steps, 1015 Jacobians, 27 s (issue), 26–31 s here | the same counts (table above; its wall times are a loaded host's) | fmpy uses neither the directional derivatives nor the sparsity |")
 P("| rotor, fmpy CVode ME (onto fixed bearings) | unchanged FMU | table above | RotorAMB unchanged |")
 P("| aab all-ME drop, rtol 1e-6 (`--interface '*=me'`) | 50199 steps, 24.08 s (the drop table above) | unchanged | aab's integrator still differences and factorises densely: issue 25's route 5 not done |")
+P("| aab all-ME drop as above, both bearings with `line.modeCutoff` = 5 kHz and `line.cavitation` = false (measured once) | 50199 steps, 355398 f calls, peak 785.37 N (cavitation off: the drop opens no cavity, the same run as with it) | 11907 steps, 83552 f calls, peak 784.92 N (−0.06 %); 44 s against 236 s for the full line, one run each on this host at a load average of 7–10 | aab's BDF no longer resolves the line's fast modes; its dense LU stays (route 5) |")
 if cut is not None:
     c = cut["cvode"]
     P(f"| bearing, fmpy CVode ME, `line.modeCutoff` = 5 kHz, `line.cavitation` = false | (no such parameter) | {c['NumSteps']} steps, {c['NumJacEvals']} Jacobians, {statistics.median(cut['me_wall']):.2f} s (table above) | the line's 10–92 kHz modes at their static value; the plugs' 32/36 kHz contact modes now set the step |")
