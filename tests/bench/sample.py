@@ -223,6 +223,15 @@ def make(work: Path, crit: Path) -> None:
                        NumLinRhsEvals=1015 * 108, NumGEvals=steps + 9),
             limiting=[["state.yNeg.line.q[9]", 0.4811], ["state.yPos.line.q[9]", 0.4702], ["state.x", 0.01]],
             max_rel_deviation=3.2e-4)))
+    # The reduced line's run (FMI 3.0 only: its FMI 2.0 run failed, no JSON)
+    (R / "me" / "me_bearing_cut.json").write_text(json.dumps(dict(
+        case="bearing", start={"line.modeCutoff": 5000.0, "line.cavitation": False},
+        me_wall=[8.4, 8.7, 9.9], cs_wall=1.1,
+        cvode=dict(NumSteps=14678, NumRhsEvals=2 * 14678 + 17, NumLinSolvSetups=14678 // 9, NumErrTestFails=97,
+                   NumNonlinSolvIters=2 * 14678, NumNonlinSolvConvFails=1, NumJacEvals=252,
+                   NumLinRhsEvals=252 * 108, NumGEvals=14678 + 9),
+        limiting=[["state.yNeg.plug.v", 0.4811], ["state.yPos.plug.v", 0.4702]],
+        max_rel_deviation=4.7e-5)))
 
     # What a user gets by default
     (R / "defaults.json").write_text(json.dumps(dict(

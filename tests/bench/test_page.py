@@ -1,5 +1,6 @@
-"""The whole page from a recorded run: the same bytes the shell script wrote from it, and what a
-partial run (`--section`) leaves out."""
+"""The whole page from a recorded run: the reference page `recorded/benchmarks.md` (first the
+bytes the shell script wrote from the same results; each change of the report's text since is a
+reviewed change of it), and what a partial run (`--section`) leaves out."""
 
 import re
 
@@ -9,7 +10,7 @@ from conftest import RECORDED, copy_without
 import sample
 
 
-def test_page_is_the_one_the_shell_script_wrote_from_the_same_results(page):
+def test_page_is_the_reference_page_of_the_same_results(page):
     text, out = page
     assert text == (RECORDED / "benchmarks.md").read_text()
     assert out.read_text() == text

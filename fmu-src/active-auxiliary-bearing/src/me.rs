@@ -245,18 +245,27 @@ fn build(p: &BearingParams) -> ModelExchange {
 
 /// The declared sparsity: of the state derivatives, the union of the ODE's Jacobian pattern
 /// (`aab_bearing::ode_jacobian`) over every controller with the controller and the play
-/// operator on, in every regime (the parameters that are off by default add entries; none
+/// operator on, in every regime, with the full lumped line and with `line.modeCutoff`'s
+/// reduced one (the parameters that are off by default add entries; none
 /// of the defaults is zero, so other values only keep or remove entries); of the outputs,
 /// the states they are read from (x_b, v_b, x_a; u_c and v_in from the controller's inputs
 /// x_b, v_b, z, w; the step prediction from its axis's whole state, its rows being dense).
 fn sparsity(p: &BearingParams) -> (Vec<Dependencies>, Vec<(u32, Vec<usize>)>) {
     let mut states: Vec<BTreeSet<usize>> = Vec::new();
     let mut inputs: Vec<BTreeSet<usize>> = Vec::new();
-    for controller in Controller::ALL {
+    // The line with its modes above a cut-off at their static value (line.modeCutoff, dense
+    // within each line) as well as the full lumped line: the cut-off is a parameter.
+    let cutoffs = [0.0, 5.0e3];
+    for (controller, cutoff) in Controller::ALL
+        .into_iter()
+        .flat_map(|c| cutoffs.map(|f| (c, f)))
+    {
         let mut q = p.clone();
         q.pid.enabled = true;
         q.piezo.hysteresis = true;
         q.controller = controller;
+        q.line.mode_cutoff = cutoff;
+        q.line.cavitation &= cutoff == 0.0;
         let engine = ActiveAuxiliaryBearing::new(&q).expect("the defaults with the controller on");
         let pat = engine.ode_jacobian_pattern();
         states.resize(pat.states.len(), BTreeSet::new());
