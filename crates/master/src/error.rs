@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use crate::fmu::FmiVersion;
+use crate::version::FmiVersion;
 
 /// Everything that can go wrong while importing an FMU or running a system.
 #[derive(Debug, thiserror::Error)]
@@ -40,7 +40,7 @@ pub enum Error {
         missing: Vec<String>,
     },
     #[error("{instance}: {} failed (the FMU rejected {} `{token}` or could not start){}",
-        .function, token_name(*.version), fmu_said(.log))]
+        .function, .version.instantiation_token_attribute(), fmu_said(.log))]
     InstantiationFailed {
         instance: String,
         /// `fmi2Instantiate`, `fmi3InstantiateCoSimulation`, `fmi3InstantiateModelExchange`.
@@ -68,13 +68,6 @@ pub enum Error {
     },
     #[error("{0}")]
     Plot(String),
-}
-
-fn token_name(v: FmiVersion) -> &'static str {
-    match v {
-        FmiVersion::V2 => "guid",
-        FmiVersion::V3 => "instantiationToken",
-    }
 }
 
 fn fmu_said(log: &Option<String>) -> String {

@@ -15,3 +15,4 @@ pub mod ssp;
 pub mod ssp_write;
 pub mod summary;
 pub mod system;
+mod version;

@@ -18,54 +18,7 @@ use std::fmt;
 use std::path::Path;
 
 use crate::error::{Error, Result};
-
-/// The major FMI version of an FMU: the ABI the importer drives.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum FmiVersion {
-    V2,
-    V3,
-}
-
-impl FmiVersion {
-    /// From the `fmiVersion` attribute; `None` for a version this master does not import.
-    pub fn from_attribute(s: &str) -> Option<Self> {
-        let s = s.trim();
-        if s.starts_with("3.") {
-            Some(FmiVersion::V3)
-        } else if s == "2.0" || s.starts_with("2.0.") {
-            Some(FmiVersion::V2)
-        } else {
-            None
-        }
-    }
-    /// The prefix of the C functions of this version: `fmi2`, `fmi3`.
-    pub fn prefix(self) -> &'static str {
-        match self {
-            FmiVersion::V2 => "fmi2",
-            FmiVersion::V3 => "fmi3",
-        }
-    }
-    /// The attribute of `<fmiModelDescription>` that holds the token instantiation passes:
-    /// FMI 2.0's `guid`, FMI 3.0's `instantiationToken`.
-    pub fn instantiation_token_attribute(self) -> &'static str {
-        match self {
-            FmiVersion::V2 => "guid",
-            FmiVersion::V3 => "instantiationToken",
-        }
-    }
-    pub fn name(self) -> &'static str {
-        match self {
-            FmiVersion::V2 => "FMI 2.0",
-            FmiVersion::V3 => "FMI 3.0",
-        }
-    }
-}
-
-impl fmt::Display for FmiVersion {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
+pub use crate::version::FmiVersion;
 
 /// The FMI 3.0 variable types (FMI 2.0 types are mapped onto them, see the module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
