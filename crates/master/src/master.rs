@@ -32,7 +32,7 @@ pub enum Algorithm {
 
 /// The order in which the components step within one communication step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Order {
+pub(crate) enum Order {
     /// Every component from the outputs of the last step: set all inputs, step all, get all.
     Jacobi,
     /// One after another in execution order, each from the outputs its predecessors just gave.
@@ -41,7 +41,7 @@ pub enum Order {
 
 /// How the communication step is chosen.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum StepControl {
+pub(crate) enum StepControl {
     /// The given step throughout (a discarded step retried at halves).
     Fixed,
     /// Adapted to the change of the coupled signals (`tolerance`), with steps rejected and
@@ -55,13 +55,13 @@ impl Algorithm {
         Algorithm::GaussSeidel,
         Algorithm::Adaptive,
     ];
-    pub fn order(self) -> Order {
+    pub(crate) fn order(self) -> Order {
         match self {
             Algorithm::Jacobi => Order::Jacobi,
             Algorithm::GaussSeidel | Algorithm::Adaptive => Order::GaussSeidel,
         }
     }
-    pub fn step_control(self) -> StepControl {
+    pub(crate) fn step_control(self) -> StepControl {
         match self {
             Algorithm::Jacobi | Algorithm::GaussSeidel => StepControl::Fixed,
             Algorithm::Adaptive => StepControl::Adaptive,
@@ -127,7 +127,7 @@ const MAX_HALVINGS: u32 = 20;
 
 /// Adaptive: the default smallest step as a share of the largest ([`Options::min_step`]).
 /// Four decades of step adaptation cover a contact event resolved to 1e-4 of the step.
-pub const DEFAULT_MIN_STEP_RATIO: f64 = 1e-4;
+pub(crate) const DEFAULT_MIN_STEP_RATIO: f64 = 1e-4;
 
 /// Adaptive: default relative tolerance on the change of a coupled signal over one step
 /// ([`Options::tolerance`]): 0.1 % of the signal's running scale.
@@ -288,7 +288,7 @@ pub struct Stats {
     pub min_step_taken: f64,
     pub max_step_taken: f64,
     pub end_time: f64,
-    pub rollback_available: bool,
+    pub(crate) rollback_available: bool,
     /// Set when an FMU asked to terminate before the stop time.
     pub terminated: Option<String>,
     /// What the user should know about how the run went (e.g. no rollback available);

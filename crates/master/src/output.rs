@@ -54,26 +54,3 @@ impl Sink for CsvSink {
         self.out.flush().map_err(|e| self.err(e))
     }
 }
-
-/// Write columns of numbers as CSV.
-pub fn write_columns(path: &Path, names: &[String], columns: &[&[f64]]) -> Result<()> {
-    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent).map_err(|e| Error::write(parent, e))?;
-    }
-    let f = File::create(path).map_err(|e| Error::write(path, e))?;
-    let mut out = BufWriter::new(f);
-    let header: Vec<String> = names
-        .iter()
-        .map(|n| Value::Str(n.clone()).to_string())
-        .collect();
-    writeln!(out, "{}", header.join(",")).map_err(|e| Error::write(path, e))?;
-    let rows = columns.iter().map(|c| c.len()).max().unwrap_or(0);
-    for i in 0..rows {
-        let cells: Vec<String> = columns
-            .iter()
-            .map(|c| c.get(i).map(|v| format!("{v:?}")).unwrap_or_default())
-            .collect();
-        writeln!(out, "{}", cells.join(",")).map_err(|e| Error::write(path, e))?;
-    }
-    out.flush().map_err(|e| Error::write(path, e))
-}

@@ -24,15 +24,15 @@ use crate::fmu::instance::Unpacked;
 use crate::fmu::{Causality, ModelDescription, Value, VarType};
 use crate::system::SystemSpec;
 
-pub const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
-pub const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
-pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+pub(crate) const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+pub(crate) const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+pub(crate) const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 /// The annotation type and namespace of the master's own experiment settings.
-pub const AAB_ANNOTATION: &str = "org.aab.master";
-pub const NS_AAB: &str = "urn:aab:master:1";
+pub(crate) const AAB_ANNOTATION: &str = "org.aab.master";
+pub(crate) const NS_AAB: &str = "urn:aab:master:1";
 /// OMSimulator's vendor annotation: type and namespace, as OMSimulator writes them itself.
-pub const OMS_ANNOTATION: &str = "org.openmodelica";
-pub const NS_OMS: &str =
+pub(crate) const OMS_ANNOTATION: &str = "org.openmodelica";
+pub(crate) const NS_OMS: &str =
     "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
 
 /// The experiment the SSD proposes.

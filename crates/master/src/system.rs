@@ -88,10 +88,10 @@ pub struct Connection {
     pub from: VarRef,
     pub to: VarRef,
     pub ty: VarType,
-    pub from_comp: usize,
-    pub from_vr: u32,
-    pub to_comp: usize,
-    pub to_vr: u32,
+    pub(crate) from_comp: usize,
+    pub(crate) from_vr: u32,
+    pub(crate) to_comp: usize,
+    pub(crate) to_vr: u32,
     /// Scale for the coupling-error estimate: the variable's nominal if declared.
     pub nominal: Option<f64>,
 }

@@ -12,7 +12,7 @@ pub enum FmiVersion {
 
 impl FmiVersion {
     /// From the `fmiVersion` attribute; `None` for a version this master does not import.
-    pub fn from_attribute(s: &str) -> Option<Self> {
+    pub(crate) fn from_attribute(s: &str) -> Option<Self> {
         let s = s.trim();
         if s.starts_with("3.") {
             Some(FmiVersion::V3)
@@ -31,7 +31,7 @@ impl FmiVersion {
     }
     /// The attribute of `<fmiModelDescription>` that holds the token instantiation passes:
     /// FMI 2.0's `guid`, FMI 3.0's `instantiationToken`.
-    pub fn instantiation_token_attribute(self) -> &'static str {
+    pub(crate) fn instantiation_token_attribute(self) -> &'static str {
         match self {
             FmiVersion::V2 => "guid",
             FmiVersion::V3 => "instantiationToken",

@@ -17,7 +17,7 @@ use super::value::Value;
 use crate::error::{Error, Result};
 
 /// The resolved FMI 2.0 functions of one loaded binary.
-pub struct Abi2 {
+pub(crate) struct Abi2 {
     pub(super) b: sys::Fmi2Binding,
 }
 
@@ -72,7 +72,7 @@ unsafe extern "C" fn log_sink(
 
 /// What `fmi2Instantiate` receives by pointer: the FMU may keep the pointer (FMI 2.0, 2.1.5),
 /// so the instance owns this box until after `fmi2FreeInstance`.
-pub struct Callbacks {
+pub(crate) struct Callbacks {
     pub(super) functions: sys::fmi2CallbackFunctions,
     target: LogTarget,
 }

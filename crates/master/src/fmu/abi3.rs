@@ -16,7 +16,7 @@ use crate::error::{Error, Result};
 pub type Call = (&'static str, Status);
 
 /// The resolved FMI 3.0 functions of one loaded binary.
-pub struct Abi3 {
+pub(crate) struct Abi3 {
     pub(super) b: sys::Fmi3Binding,
 }
 

@@ -18,8 +18,8 @@ use crate::error::{Error, Result};
 pub struct EventInfo {
     pub discrete_states_need_update: bool,
     pub terminate_simulation: bool,
-    pub nominals_changed: bool,
-    pub values_changed: bool,
+    pub(crate) nominals_changed: bool,
+    pub(crate) values_changed: bool,
     pub next_event_time: Option<f64>,
 }
 
@@ -53,7 +53,7 @@ pub(super) fn resource_path(dir: &Path) -> Result<CString> {
 
 impl Abi3 {
     /// Every Model Exchange function the master calls is there.
-    pub fn check_me_symbols(&self, md: &ModelDescription, fmu: &Path) -> Result<()> {
+    pub(crate) fn check_me_symbols(&self, md: &ModelDescription, fmu: &Path) -> Result<()> {
         let b = &self.b;
         let mut missing = Vec::new();
         check_symbols!(
@@ -228,7 +228,7 @@ fn b2(v: sys2::fmi2Boolean) -> bool {
 
 impl Abi2 {
     /// Every Model Exchange function the master calls is there.
-    pub fn check_me_symbols(&self, md: &ModelDescription, fmu: &Path) -> Result<()> {
+    pub(crate) fn check_me_symbols(&self, md: &ModelDescription, fmu: &Path) -> Result<()> {
         let b = &self.b;
         let mut missing = Vec::new();
         check_symbols!(

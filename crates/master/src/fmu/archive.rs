@@ -8,7 +8,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use crate::error::{Error, Result};
 
 /// Default cap on the bytes an archive may unpack to (a zip bomb guard).
-pub const DEFAULT_MAX_UNPACKED: u64 = 2 << 30;
+pub(crate) const DEFAULT_MAX_UNPACKED: u64 = 2 << 30;
 const MAX_ENTRIES: usize = 100_000;
 
 fn max_unpacked() -> u64 {

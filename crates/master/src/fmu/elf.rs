@@ -36,13 +36,16 @@ impl Image for FileImage {
     }
 }
 
-/// Names of the undefined dynamic symbols of a 64-bit little-endian ELF image.
-pub fn undefined_dynamic_symbols(mut bytes: &[u8]) -> Vec<String> {
+/// Names of the undefined dynamic symbols of a 64-bit little-endian ELF image in memory: the
+/// form the tests feed their synthetic images to.
+#[cfg(test)]
+fn undefined_dynamic_symbols(mut bytes: &[u8]) -> Vec<String> {
     parse(&mut bytes).unwrap_or_default()
 }
 
-/// [`undefined_dynamic_symbols`] of the file at `path`, reading only the tables it needs.
-pub fn undefined_dynamic_symbols_of_file(path: &Path) -> std::io::Result<Vec<String>> {
+/// Names of the undefined dynamic symbols of the 64-bit little-endian ELF file at `path`,
+/// reading only the tables it needs.
+pub(crate) fn undefined_dynamic_symbols_of_file(path: &Path) -> std::io::Result<Vec<String>> {
     let file = File::open(path)?;
     let len = file.metadata()?.len();
     Ok(parse(&mut FileImage { file, len }).unwrap_or_default())
@@ -108,7 +111,7 @@ fn parse(img: &mut dyn Image) -> Option<Vec<String>> {
 
 /// Whether a library with these undefined dynamic symbols needs the Python C API from the
 /// host process.
-pub fn needs_host_libpython(undefined: &[String]) -> bool {
+pub(crate) fn needs_host_libpython(undefined: &[String]) -> bool {
     undefined
         .iter()
         .any(|s| s == "Py_Initialize" || s == "Py_InitializeEx" || s == "PyGILState_Ensure")

@@ -22,7 +22,7 @@ use crate::error::{Error, Result};
 
 /// The FMI 3.0 platform directory below `binaries/` for this build of the master (FMI 3.0,
 /// §2.5.1.1: `<arch>-<os>`).
-pub fn platform_tuple() -> &'static str {
+pub(crate) fn platform_tuple() -> &'static str {
     if cfg!(all(target_arch = "x86_64", target_os = "linux")) {
         "x86_64-linux"
     } else if cfg!(all(target_arch = "aarch64", target_os = "linux")) {
@@ -43,7 +43,7 @@ pub fn platform_tuple() -> &'static str {
 /// The FMI 2.0 platform directory (FMI 2.0, 2.4: `linux64`, `win64`, `darwin64`, ...). The
 /// standard names no ARM platform; `aarch64-linux` is what FMI 2.0 exporters use there, and
 /// `darwin64` what they (and fmpy) use on every 64-bit Mac, with a universal binary inside.
-pub fn fmi2_platform() -> &'static str {
+pub(crate) fn fmi2_platform() -> &'static str {
     if cfg!(all(target_arch = "x86_64", target_os = "linux")) {
         "linux64"
     } else if cfg!(all(target_arch = "aarch64", target_os = "linux")) {
@@ -132,7 +132,7 @@ impl Unpacked {
 
     /// The same FMU in a private temporary directory where its tree is a kept one (the
     /// description already read is kept too); anything else as it is.
-    pub fn into_private(self) -> Result<Self> {
+    pub(crate) fn into_private(self) -> Result<Self> {
         if !self.kept {
             return Ok(self);
         }
@@ -237,7 +237,7 @@ impl Fmu {
 
     /// [`Self::load`] from a private unpacked copy ([`Unpacked::open_private`]), so that the
     /// binary is loaded anew even where this process has loaded the same FMU before.
-    pub fn load_private(path: &Path) -> Result<Arc<Fmu>> {
+    pub(crate) fn load_private(path: &Path) -> Result<Arc<Fmu>> {
         Self::load_unpacked(path, Unpacked::open_private(path)?)
     }
 
@@ -271,7 +271,7 @@ impl Fmu {
     }
 
     /// Whether this FMU can save and restore its state (and so be rolled back).
-    pub fn can_roll_back(&self) -> bool {
+    pub(crate) fn can_roll_back(&self) -> bool {
         self.md().co_simulation.can_get_and_set_fmu_state
     }
 }
@@ -598,7 +598,7 @@ impl Instance {
     }
 
     /// The text of the last error the FMU logged, if any (consumed).
-    pub fn take_last_log(&self) -> Option<String> {
+    pub(crate) fn take_last_log(&self) -> Option<String> {
         self.env.take_last()
     }
 
@@ -647,7 +647,7 @@ impl Instance {
 
     /// Read Float64 variables into `out` (one per reference), without the [`Value`]s of
     /// [`Self::get`]: the master's per-step path.
-    pub fn get_f64(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+    pub(crate) fn get_f64(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         self.check_len(vrs.len(), out.len())?;
         if vrs.is_empty() {
             return Ok(());
@@ -658,7 +658,7 @@ impl Instance {
     }
 
     /// Set Float64 variables from `values` (one per reference), as [`Self::get_f64`].
-    pub fn set_f64(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+    pub(crate) fn set_f64(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
         self.check_len(vrs.len(), values.len())?;
         if vrs.is_empty() {
             return Ok(());

@@ -7,7 +7,7 @@ use super::model_description::FmiVersion;
 /// A status returned by an FMI function (or passed to the logger), the same five codes in both
 /// versions (FMI 2.0 adds Pending, for asynchronous steps this master never requests).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
+pub(crate) enum Status {
     Ok,
     Warning,
     Discard,
@@ -20,7 +20,7 @@ pub enum Status {
 
 impl Status {
     /// From the C enumeration value, equal in FMI 2.0 and 3.0 (0 = OK ... 4 = Fatal).
-    pub fn from_code(code: u32) -> Status {
+    pub(crate) fn from_code(code: u32) -> Status {
         match code {
             0 => Status::Ok,
             1 => Status::Warning,
@@ -58,9 +58,9 @@ impl Status {
 /// The per-instance context of the logger callback: it routes each message to its instance's
 /// name and keeps the last error text for the error message of the failing call. Boxed by the
 /// instance, so that its address stays valid until after the instance is freed.
-pub struct LogEnv {
+pub(crate) struct LogEnv {
     pub name: String,
-    pub verbose: bool,
+    pub(crate) verbose: bool,
     pub version: FmiVersion,
     last_error: Mutex<Option<String>>,
 }
@@ -95,7 +95,7 @@ impl LogEnv {
     }
 
     /// The text of the last error the FMU logged, if any (consumed).
-    pub fn take_last(&self) -> Option<String> {
+    pub(crate) fn take_last(&self) -> Option<String> {
         self.last_error.lock().ok().and_then(|mut l| l.take())
     }
 }

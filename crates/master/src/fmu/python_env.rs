@@ -21,7 +21,7 @@ const VENV_PYTHON: &str = if cfg!(windows) {
 
 /// The interpreters asked for libpython, in order: `AAB_PYTHON`, `./.venv/bin/python` (when it
 /// exists; `.venv\Scripts\python.exe` on Windows), `python3` from `PATH`.
-pub fn interpreters() -> Vec<String> {
+pub(crate) fn interpreters() -> Vec<String> {
     std::env::var("AAB_PYTHON")
         .ok()
         .into_iter()
@@ -77,7 +77,7 @@ pub fn site_packages_of(interpreter: &Path) -> Option<PathBuf> {
 
 /// The site-packages of the first of [`interpreters`] that exists, when it is in a virtual
 /// environment.
-pub fn site_packages() -> Option<PathBuf> {
+pub(crate) fn site_packages() -> Option<PathBuf> {
     let first = interpreters().into_iter().find_map(|i| find_program(&i))?;
     site_packages_of(&first)
 }

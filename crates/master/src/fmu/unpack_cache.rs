@@ -32,22 +32,22 @@ use super::archive::unzip_into;
 use crate::error::{Error, Result};
 
 /// Entries kept; each is one unpacked FMU (~1 MB for ours).
-pub const MAX_ENTRIES: usize = 32;
+pub(crate) const MAX_ENTRIES: usize = 32;
 /// An entry used more recently than this is never evicted (another run may be loading it).
-pub const KEEP_RECENT: Duration = Duration::from_secs(3600);
+pub(crate) const KEEP_RECENT: Duration = Duration::from_secs(3600);
 const MANIFEST: &str = ".aab-manifest";
 
 static COUNTER: AtomicU64 = AtomicU64::new(0);
 
 /// A directory of unpacked archives.
 #[derive(Debug, Clone)]
-pub struct UnpackCache {
+pub(crate) struct UnpackCache {
     dir: PathBuf,
 }
 
 impl UnpackCache {
     /// The cache this process uses (see the module doc), or None where it is off.
-    pub fn from_env() -> Option<UnpackCache> {
+    pub(crate) fn from_env() -> Option<UnpackCache> {
         let dir = match std::env::var_os("AAB_FMU_CACHE") {
             Some(v) if v == "off" || v.is_empty() => return None,
             Some(v) => PathBuf::from(v),

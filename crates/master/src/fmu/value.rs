@@ -94,7 +94,7 @@ impl Value {
     }
 
     /// The value as a signed integer (Set of the integer types).
-    pub fn as_i64(&self) -> i64 {
+    pub(crate) fn as_i64(&self) -> i64 {
         match self {
             Value::Int(i) => *i,
             Value::UInt(u) => *u as i64,
@@ -113,7 +113,7 @@ impl Value {
 
     /// The values as C strings for a Set of String variables (an interior NUL cannot cross
     /// the C ABI and is dropped).
-    pub fn c_strings(values: &[Value]) -> Vec<std::ffi::CString> {
+    pub(crate) fn c_strings(values: &[Value]) -> Vec<std::ffi::CString> {
         values
             .iter()
             .map(|v| {

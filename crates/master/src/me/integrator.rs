@@ -31,14 +31,14 @@ pub struct StepEnd {
 
 /// What an event iteration ended with.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct EventEnd {
+pub(crate) struct EventEnd {
     pub terminate: bool,
     /// The next time event, if the model scheduled one.
     pub next_event_time: Option<f64>,
 }
 
 /// A hybrid ODE: the Model Exchange components together, or an analytic model in the tests.
-pub trait Hybrid {
+pub(crate) trait Hybrid {
     fn n_states(&self) -> usize;
     fn n_indicators(&self) -> usize;
     /// dx/dt at (t, x).
@@ -53,20 +53,20 @@ pub trait Hybrid {
 
 /// What the caller does at a communication point.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct PointEnd {
+pub(crate) struct PointEnd {
     /// Inputs from outside the hybrid ODE changed (Co-Simulation outputs held over the next
     /// interval): the right-hand side jumps, the solver restarts.
-    pub inputs_changed: bool,
+    pub(crate) inputs_changed: bool,
     /// Stop here.
     pub stop: bool,
 }
 
 /// What the caller does at each communication point (time, states there).
-pub type AtPoint<'a, M> = dyn FnMut(&RefCell<M>, f64, &[f64]) -> Result<PointEnd> + 'a;
+pub(crate) type AtPoint<'a, M> = dyn FnMut(&RefCell<M>, f64, &[f64]) -> Result<PointEnd> + 'a;
 
 /// Tolerances of the integration.
 #[derive(Debug, Clone)]
-pub struct Tolerances {
+pub(crate) struct Tolerances {
     /// Relative tolerance of the local error control.
     pub rtol: f64,
     /// Absolute tolerance per state (rtol × the state's nominal, as fmpy and CVODE importers
@@ -76,16 +76,16 @@ pub struct Tolerances {
 
 /// What the integration did.
 #[derive(Debug, Clone, Default)]
-pub struct Counts {
+pub(crate) struct Counts {
     pub steps: u64,
-    pub state_events: u64,
-    pub time_events: u64,
-    pub step_events: u64,
-    pub rhs_calls: u64,
+    pub(crate) state_events: u64,
+    pub(crate) time_events: u64,
+    pub(crate) step_events: u64,
+    pub(crate) rhs_calls: u64,
     pub min_step: f64,
     pub max_step: f64,
     /// Set when the model asked to terminate: the time.
-    pub terminated_at: Option<f64>,
+    pub(crate) terminated_at: Option<f64>,
     pub end_time: f64,
 }
 

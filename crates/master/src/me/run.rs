@@ -13,7 +13,7 @@ use crate::system::{System, VarRef};
 /// Default relative tolerance of the ME solver when neither `--tolerance` nor any ME FMU's
 /// DefaultExperiment gives one: fmpy's default (`relative_tolerance` 1e-5 when the model
 /// description has none), so that both integrate a model to the same accuracy by default.
-pub const DEFAULT_ME_TOLERANCE: f64 = 1e-5;
+pub(crate) const DEFAULT_ME_TOLERANCE: f64 = 1e-5;
 
 /// How to run a system with Model Exchange components.
 #[derive(Debug, Clone)]
@@ -31,7 +31,7 @@ pub struct MeOptions {
 
 /// The tolerance of a run: the option, else the smallest DefaultExperiment tolerance of the
 /// ME components, else [`DEFAULT_ME_TOLERANCE`].
-pub fn tolerance_of(sys: &System, given: Option<f64>) -> f64 {
+pub(crate) fn tolerance_of(sys: &System, given: Option<f64>) -> f64 {
     given.unwrap_or_else(|| {
         sys.components
             .iter()

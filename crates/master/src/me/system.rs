@@ -93,7 +93,7 @@ struct MePart {
 }
 
 /// The system as the integrator sees it (see the module doc).
-pub struct Plant<'s> {
+pub(crate) struct Plant<'s> {
     pub sys: &'s mut System,
     me: Vec<MePart>,
     /// Co-Simulation components, in system order.
@@ -416,7 +416,7 @@ impl<'s> Plant<'s> {
     /// Initialize every component (parameters, initialization mode with the connections
     /// propagated until they settle, the ME components' first event iteration): the states,
     /// their nominals and the first time event.
-    pub fn initialize(
+    pub(crate) fn initialize(
         &mut self,
         start: f64,
         stop: f64,
@@ -498,7 +498,11 @@ impl<'s> Plant<'s> {
     /// the latest outputs), hold their outputs as ME inputs. `Err` for a discard (this path
     /// has no rollback); `Ok(Some(name))` when a component asked to terminate;
     /// `Ok(None)` otherwise; the flag says whether ME inputs changed.
-    pub fn communication_point(&mut self, t: f64, x: &[f64]) -> Result<(Option<String>, bool)> {
+    pub(crate) fn communication_point(
+        &mut self,
+        t: f64,
+        x: &[f64],
+    ) -> Result<(Option<String>, bool)> {
         self.push(t, x)?;
         for p in 0..self.me.len() {
             let ci = self.me[p].ci;
@@ -567,12 +571,12 @@ impl<'s> Plant<'s> {
         Ok((stop, changed))
     }
 
-    pub fn n_me(&self) -> usize {
+    pub(crate) fn n_me(&self) -> usize {
         self.me.len()
     }
 
     /// Number of Co-Simulation components.
-    pub fn n_cs(&self) -> usize {
+    pub(crate) fn n_cs(&self) -> usize {
         self.cs.len()
     }
 }

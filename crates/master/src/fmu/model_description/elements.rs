@@ -105,13 +105,7 @@ pub(super) fn co_simulation(a: &Attrs, fmi2: bool, path: &Path) -> Result<CoSimu
         can_serialize_fmu_state: has("canSerializeFMUState"),
         provides_directional_derivatives: has("providesDirectionalDerivatives"),
         can_handle_variable_communication_step_size: has("canHandleVariableCommunicationStepSize"),
-        can_return_early_after_intermediate_update: has("canReturnEarlyAfterIntermediateUpdate"),
         fixed_internal_step_size: float_attr(a, "fixedInternalStepSize", path)?,
-        // Untrimmed, and anything but a count reads as 0: the master never asks for derivatives.
-        max_output_derivative_order: a
-            .get("maxOutputDerivativeOrder")
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(0),
         provides_intermediate_update: has("providesIntermediateUpdate"),
         has_event_mode: has("hasEventMode"),
     })
@@ -171,15 +165,13 @@ pub(super) fn base_unit(u: &mut UnitDefinition, a: &Attrs, path: &Path) -> Resul
     Ok(())
 }
 
-/// A type definition named `name` of type `ty`, from the attributes that carry its unit,
-/// quantity and nominal: FMI 3.0's `<Float64Type>` itself, FMI 2.0's type child of a
-/// `<SimpleType>`.
-fn type_definition_of(name: String, ty: VarType, a: &Attrs, path: &Path) -> Result<TypeDefinition> {
+/// A type definition named `name`, from the attributes that carry its unit and nominal: FMI
+/// 3.0's `<Float64Type>` itself, FMI 2.0's type child of a `<SimpleType>`. Its type is checked
+/// by the caller but not kept: a variable has its own.
+fn type_definition_of(name: String, a: &Attrs, path: &Path) -> Result<TypeDefinition> {
     Ok(TypeDefinition {
         name,
-        ty,
         unit: a.owned("unit"),
-        quantity: a.owned("quantity"),
         nominal: float_attr(a, "nominal", path)?,
         items: Vec::new(),
     })
@@ -187,14 +179,20 @@ fn type_definition_of(name: String, ty: VarType, a: &Attrs, path: &Path) -> Resu
 
 /// FMI 3.0 `<Float64Type>` (etc., the element `element`) of `<TypeDefinitions>`.
 pub(super) fn type_definition(element: &str, a: &Attrs, path: &Path) -> Result<TypeDefinition> {
-    let ty = element
+    if element
         .strip_suffix("Type")
         .and_then(VarType::from_element)
-        .ok_or_else(|| malformed(path, format!("unknown type definition <{element}>")))?;
+        .is_none()
+    {
+        return Err(malformed(
+            path,
+            format!("unknown type definition <{element}>"),
+        ));
+    }
     let name = a
         .owned("name")
         .ok_or_else(|| malformed(path, format!("<{element}> without name")))?;
-    type_definition_of(name, ty, a, path)
+    type_definition_of(name, a, path)
 }
 
 /// FMI 2.0 `<SimpleType>` (attributes `simple_type`) with its type child `element`
@@ -205,12 +203,16 @@ pub(super) fn fmi2_simple_type(
     a: &Attrs,
     path: &Path,
 ) -> Result<TypeDefinition> {
-    let ty = VarType::from_fmi2_element(element)
-        .ok_or_else(|| malformed(path, format!("unknown SimpleType element <{element}>")))?;
+    if VarType::from_fmi2_element(element).is_none() {
+        return Err(malformed(
+            path,
+            format!("unknown SimpleType element <{element}>"),
+        ));
+    }
     let name = simple_type
         .owned("name")
         .ok_or_else(|| malformed(path, "<SimpleType> without name"))?;
-    type_definition_of(name, ty, a, path)
+    type_definition_of(name, a, path)
 }
 
 /// `<Item>` of an enumeration type: (name, value).
@@ -484,15 +486,7 @@ mod tests {
     }
 
     #[test]
-    fn max_output_derivative_order_reads_untrimmed_and_falls_back_to_zero() {
-        let order = |s| {
-            let a = Attrs::of(&[("modelIdentifier", "M"), ("maxOutputDerivativeOrder", s)]);
-            co_simulation(&a, false, p())
-                .unwrap()
-                .max_output_derivative_order
-        };
-        assert_eq!((order("2"), order(" 2"), order("x")), (2, 0, 0));
-        // a fixedInternalStepSize that is not a number is an error, not a silent default
+    fn a_fixed_internal_step_size_that_is_no_number_is_refused() {
         let a = Attrs::of(&[("modelIdentifier", "M"), ("fixedInternalStepSize", "h")]);
         assert!(err(co_simulation(&a, false, p())).contains("is not a number"));
     }
@@ -522,7 +516,7 @@ mod tests {
             p(),
         )
         .unwrap();
-        assert_eq!((t.ty, t.unit.as_deref()), (VarType::Float64, Some("N")));
+        assert_eq!(t.unit.as_deref(), Some("N"));
         let e = err(type_definition(
             "RealType",
             &Attrs::of(&[("name", "F")]),
@@ -534,10 +528,7 @@ mod tests {
         // FMI 2.0: the name on <SimpleType>, the rest on its type child
         let s = Attrs::of(&[("name", "F")]);
         let t = fmi2_simple_type(&s, "Real", &Attrs::of(&[("nominal", "10")]), p()).unwrap();
-        assert_eq!(
-            (t.name.as_str(), t.ty, t.nominal),
-            ("F", VarType::Float64, Some(10.0))
-        );
+        assert_eq!((t.name.as_str(), t.nominal), ("F", Some(10.0)));
         let e = err(fmi2_simple_type(&s, "Float64", &Attrs::of(&[]), p()));
         assert!(e.contains("unknown SimpleType element <Float64>"), "{e}");
         let e = err(fmi2_simple_type(

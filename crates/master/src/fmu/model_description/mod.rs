@@ -99,11 +99,11 @@ impl VarType {
             VarType::Clock => "Clock",
         }
     }
-    pub fn is_float(self) -> bool {
+    pub(crate) fn is_float(self) -> bool {
         matches!(self, VarType::Float32 | VarType::Float64)
     }
     /// Whether the master can get, set, connect and record values of this type.
-    pub fn is_value_type(self) -> bool {
+    pub(crate) fn is_value_type(self) -> bool {
         !matches!(self, VarType::Binary | VarType::Clock)
     }
 }
@@ -219,7 +219,7 @@ pub struct ModelVariable {
     /// The start value as written in the XML (a String's `<Start value>` for strings).
     pub start: Option<String>,
     pub unit: Option<String>,
-    pub declared_type: Option<String>,
+    pub(crate) declared_type: Option<String>,
     pub description: Option<String>,
     pub min: Option<String>,
     pub max: Option<String>,
@@ -231,7 +231,7 @@ pub struct ModelVariable {
 impl ModelVariable {
     /// Whether the master may set this variable before initialization (FMI 3.0, 2.4.7.4).
     /// FMI 2.0 (2.2.7) gives the same rule.
-    pub fn settable_before_init(&self) -> bool {
+    pub(crate) fn settable_before_init(&self) -> bool {
         (self.variability != Variability::Constant
             && matches!(self.initial, Some(Initial::Exact) | Some(Initial::Approx)))
             || self.causality == Causality::Input
@@ -241,11 +241,9 @@ impl ModelVariable {
 
 /// A `<Float64Type>` (etc.) of `<TypeDefinitions>`.
 #[derive(Debug, Clone)]
-pub struct TypeDefinition {
+pub(crate) struct TypeDefinition {
     pub name: String,
-    pub ty: VarType,
     pub unit: Option<String>,
-    pub quantity: Option<String>,
     pub nominal: Option<f64>,
     /// Items of an `EnumerationType`: (name, value).
     pub items: Vec<(String, i64)>,
@@ -259,7 +257,7 @@ pub struct UnitDefinition {
     pub exponents: [i32; 8],
     pub factor: f64,
     pub offset: f64,
-    pub has_base_unit: bool,
+    pub(crate) has_base_unit: bool,
 }
 
 /// The `<CoSimulation>` element (FMI 2.0 spells the state flags `...FMUstate`; they land in the
@@ -273,9 +271,7 @@ pub struct CoSimulation {
     pub can_serialize_fmu_state: bool,
     pub provides_directional_derivatives: bool,
     pub can_handle_variable_communication_step_size: bool,
-    pub can_return_early_after_intermediate_update: bool,
     pub fixed_internal_step_size: Option<f64>,
-    pub max_output_derivative_order: u32,
     pub provides_intermediate_update: bool,
     pub has_event_mode: bool,
 }
@@ -313,12 +309,12 @@ pub struct ModelDescription {
     /// The `<CoSimulation>` element; `None` for an FMU that offers Model Exchange only.
     pub co_simulation: CoSimulation,
     pub has_co_simulation: bool,
-    pub has_model_exchange: bool,
+    pub(crate) has_model_exchange: bool,
     /// The `<ModelExchange>` element, when the FMU offers Model Exchange.
     pub model_exchange: Option<ModelExchangeInfo>,
     pub has_scheduled_execution: bool,
     pub variables: Vec<ModelVariable>,
-    pub type_definitions: Vec<TypeDefinition>,
+    pub(crate) type_definitions: Vec<TypeDefinition>,
     pub units: Vec<UnitDefinition>,
     pub default_experiment: Option<DefaultExperiment>,
     /// Number of event indicators: FMI 3.0's `<EventIndicator>` elements of `<ModelStructure>`,
@@ -334,7 +330,7 @@ pub struct ModelDescription {
     pub output_dependencies: Vec<(usize, Option<Vec<usize>>)>,
     /// Indices into `variables` of the outputs `<ModelStructure>` lists (FMI 2.0 only: its
     /// 1-based `index`, checked to name an output).
-    pub structure_outputs: Vec<usize>,
+    pub(crate) structure_outputs: Vec<usize>,
     by_name: HashMap<String, usize>,
 }
 
@@ -343,7 +339,7 @@ impl ModelDescription {
     pub fn variable(&self, name: &str) -> Option<&ModelVariable> {
         self.by_name.get(name).map(|&i| &self.variables[i])
     }
-    pub fn variable_index(&self, name: &str) -> Option<usize> {
+    pub(crate) fn variable_index(&self, name: &str) -> Option<usize> {
         self.by_name.get(name).copied()
     }
     /// Number of continuous states (Model Exchange).
@@ -363,13 +359,13 @@ impl ModelDescription {
         }
     }
     /// Whether output `output` (index into `variables`) may depend directly on input `input`.
-    pub fn output_depends_on(&self, output: usize, input: usize) -> bool {
+    pub(crate) fn output_depends_on(&self, output: usize, input: usize) -> bool {
         match self.output_dependencies.iter().find(|(o, _)| *o == output) {
             Some((_, Some(deps))) => deps.contains(&input),
             _ => true,
         }
     }
-    pub fn type_definition(&self, name: &str) -> Option<&TypeDefinition> {
+    pub(crate) fn type_definition(&self, name: &str) -> Option<&TypeDefinition> {
         self.type_definitions.iter().find(|t| t.name == name)
     }
     /// The unit of a variable: its own `unit`, else that of its declared type.
@@ -389,7 +385,7 @@ impl ModelDescription {
                 .and_then(|t| t.nominal)
         })
     }
-    pub fn unit_definition(&self, name: &str) -> Option<&UnitDefinition> {
+    pub(crate) fn unit_definition(&self, name: &str) -> Option<&UnitDefinition> {
         self.units.iter().find(|u| u.name == name)
     }
     /// Items of the enumeration type of variable `v`.
