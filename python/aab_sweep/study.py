@@ -19,14 +19,17 @@ from pathlib import Path
 from . import metrics as M
 from .fmu import ModelDescription, read_model_description, repo_root, sha256_file
 
-ALGORITHMS = ("jacobi", "gauss-seidel", "adaptive")
+# The names the Rust side defines (the algorithms, the couplings, the bearing's step
+# predictions), from the one file tests/sweep_names.rs keeps equal to the Rust lists.
+_RUST_NAMES = json.loads((Path(__file__).with_name("rust_names.json")).read_text())
+ALGORITHMS = tuple(_RUST_NAMES["algorithms"])
 GRID_KINDS = ("grid", "linspace", "logspace")
 RANDOM_KINDS = ("uniform", "loguniform", "choice", "integers")
 SPEC_KEYS = set(GRID_KINDS) | set(RANDOM_KINDS) | {"targets"}
 WIRINGS = ("rotor-drop", "rotor-only", "custom")
 # How rotor-drop connects rotor and bearings; the first is the default (`aab demo --coupling`).
-COUPLINGS = ("interface-jacobian", "contract")
-PREDICTIONS = ("displacement", "velocity", "compliance", "velocityCompliance")
+COUPLINGS = tuple(_RUST_NAMES["couplings"])
+PREDICTIONS = tuple(_RUST_NAMES["step_predictions"])
 DEFAULT_METRICS = ["peak_contact_force_N", "contact_time_fraction", "peak_bearing_displacement_m",
                    "sustained_rub", "backward_whirl"]
 KEY_VERSION = 1

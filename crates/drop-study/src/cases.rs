@@ -88,6 +88,8 @@ pub enum Coupling {
 }
 
 impl Coupling {
+    /// Every coupling; the first is the default with Gauss-Seidel (`Settings::of`).
+    pub const ALL: [Coupling; 2] = [Coupling::InterfaceJacobian, Coupling::Contract];
     pub fn name(self) -> &'static str {
         match self {
             Coupling::Contract => "contract",
@@ -99,13 +101,10 @@ impl Coupling {
 impl std::str::FromStr for Coupling {
     type Err = String;
     fn from_str(s: &str) -> std::result::Result<Self, String> {
-        match s {
-            "contract" => Ok(Coupling::Contract),
-            "interface-jacobian" => Ok(Coupling::InterfaceJacobian),
-            _ => Err(format!(
-                "unknown coupling `{s}` (contract or interface-jacobian)"
-            )),
-        }
+        Coupling::ALL
+            .into_iter()
+            .find(|c| c.name() == s)
+            .ok_or_else(|| format!("unknown coupling `{s}` (contract or interface-jacobian)"))
     }
 }
 

@@ -11,7 +11,7 @@ use crate::cases::{Case, Coupling, Settings};
 use crate::metrics::{drop_signals, peak_signals, validity_signals, BEARINGS};
 
 /// The step predictions a bearing offers (`stepPrediction.<name>.<axis>`).
-const PREDICTIONS: [&str; 4] = [
+pub const STEP_PREDICTIONS: [&str; 4] = [
     "displacement",
     "velocity",
     "compliance",
@@ -69,7 +69,7 @@ pub fn case_spec(
                 r(&format!("{b}.contactForce.{ax}")),
             ));
             if ij {
-                for q in PREDICTIONS {
+                for q in STEP_PREDICTIONS {
                     spec.connections.push((
                         r(&format!("{b}.stepPrediction.{q}.{ax}")),
                         r(&format!("rotor.auxBearing{b}.stepPrediction.{q}.{ax}")),
