@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ActiveAuxiliaryBearing" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{51dd2e7d-7376-d668-ecc4-29f65e99ff14}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ActiveAuxiliaryBearing" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{49e3f160-ca99-8fc4-33b7-53302a445188}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="ActiveAuxiliaryBearing" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
   <CoSimulation modelIdentifier="ActiveAuxiliaryBearing" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="false" providesPerElementDependencies="false" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" hasEventMode="false"/>
   <UnitDefinitions>
@@ -171,6 +171,10 @@
     <Int32 name="solver.maxSubstepsPerCall" valueReference="90" description="Most substeps of 5 us one fmi3DoStep/fmi2DoStep takes (0.5 s of simulated time and about 0.3 s of wall time at the default): a longer step returns early (FMI 3.0 with earlyReturnAllowed) or ends with fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), or else is refused with fmi3Discard" causality="parameter" variability="fixed" min="100" max="1000000000" start="100000"/>
     <Float64 name="validity.endStop.x" valueReference="91" description="Bearing displacement along x over the travel to the housing end stop (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the bearing is on its end stop, beyond the design&apos;s stroke (warned of once per episode)" causality="output" variability="continuous" unit="1"/>
     <Float64 name="validity.endStop.y" valueReference="92" description="Bearing displacement along y over the travel to the housing end stop (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the bearing is on its end stop, beyond the design&apos;s stroke (warned of once per episode)" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="validity.stroke.xNeg" valueReference="93" description="Piezo stack xNeg displacement (positive into its line) over its free stroke T*v_max/k_a (100 um for the defaults), signed, at the communication point: within its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it stays within -1..1; at -1 and below the line loads the stack beyond its blocked force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above it extends past its stroke (warned of once per episode)" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="validity.stroke.xPos" valueReference="94" description="Piezo stack xPos displacement (positive into its line) over its free stroke T*v_max/k_a (100 um for the defaults), signed, at the communication point: within its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it stays within -1..1; at -1 and below the line loads the stack beyond its blocked force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above it extends past its stroke (warned of once per episode)" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="validity.stroke.yNeg" valueReference="95" description="Piezo stack yNeg displacement (positive into its line) over its free stroke T*v_max/k_a (100 um for the defaults), signed, at the communication point: within its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it stays within -1..1; at -1 and below the line loads the stack beyond its blocked force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above it extends past its stroke (warned of once per episode)" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="validity.stroke.yPos" valueReference="96" description="Piezo stack yPos displacement (positive into its line) over its free stroke T*v_max/k_a (100 um for the defaults), signed, at the communication point: within its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it stays within -1..1; at -1 and below the line loads the stack beyond its blocked force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above it extends past its stroke (warned of once per episode)" causality="output" variability="continuous" unit="1"/>
     <Float64 name="state.xNeg.stack.x" valueReference="100" description="Piezo stack xNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous" unit="m" nominal="1e-6"/>
     <Float64 name="state.xNeg.stack.v" valueReference="101" description="Piezo stack xNeg velocity" causality="local" variability="continuous" unit="m/s" nominal="0.001"/>
     <Float64 name="state.xNeg.line.y[0]" valueReference="102" description="Line xNeg, node 0 from the stack: equivalent pressure p - V/C, deviation from the static pressure [Pa] (V the vapour cavity volume, C the node compliance; the pressure itself while the node is liquid)" causality="local" variability="continuous" unit="Pa" nominal="1000000"/>
@@ -478,6 +482,10 @@
     <Output valueReference="83" dependencies=""/>
     <Output valueReference="91" dependencies="125"/>
     <Output valueReference="92" dependencies="179"/>
+    <Output valueReference="93" dependencies="100"/>
+    <Output valueReference="94" dependencies="150"/>
+    <Output valueReference="95" dependencies="154"/>
+    <Output valueReference="96" dependencies="204"/>
     <ContinuousStateDerivative valueReference="2000" dependencies="101" dependenciesKind="discrete"/>
     <ContinuousStateDerivative valueReference="2001" dependencies="3 100 101 102 125 126 152 153" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
     <ContinuousStateDerivative valueReference="2002" dependencies="101 113" dependenciesKind="discrete discrete"/>
@@ -611,6 +619,10 @@
     <InitialUnknown valueReference="83"/>
     <InitialUnknown valueReference="91"/>
     <InitialUnknown valueReference="92"/>
+    <InitialUnknown valueReference="93"/>
+    <InitialUnknown valueReference="94"/>
+    <InitialUnknown valueReference="95"/>
+    <InitialUnknown valueReference="96"/>
     <InitialUnknown valueReference="100"/>
     <InitialUnknown valueReference="101"/>
     <InitialUnknown valueReference="102"/>

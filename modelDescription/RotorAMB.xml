@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RotorAMB" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{94fc267d-0fc2-f2d3-b24b-75b447c7367f}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RotorAMB" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{a8fc4c87-9a09-eb17-a569-1df1f3782153}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RotorAMB" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
   <CoSimulation modelIdentifier="RotorAMB" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" hasEventMode="false"/>
   <UnitDefinitions>
@@ -54,11 +54,11 @@
     <Unit name="s/kg">
       <BaseUnit kg="-1" s="1"/>
     </Unit>
-    <Unit name="m.s">
-      <BaseUnit m="1" s="1"/>
-    </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="m.s">
+      <BaseUnit m="1" s="1"/>
     </Unit>
     <Unit name="N/s">
       <BaseUnit kg="1" m="1" s="-3"/>
@@ -170,8 +170,13 @@
     <Float64 name="auxBearingA.peakContactForce" valueReference="92" description="Largest magnitude of the force the rotor exerts on auxiliary bearing A within the last communication step, over its internal substeps (an impact shorter than the step is not missed)" causality="output" variability="continuous" unit="N"/>
     <Float64 name="auxBearingB.peakContactForce" valueReference="93" description="Largest magnitude of the force the rotor exerts on auxiliary bearing B within the last communication step, over its internal substeps (an impact shorter than the step is not missed)" causality="output" variability="continuous" unit="N"/>
     <Int32 name="solver.maxSubstepsPerCall" valueReference="94" description="Most internal substeps one fmi3DoStep/fmi2DoStep takes (about 0.5 s of wall time at the default; at rest 1 s of simulated time at the default solver.maxStep, in contact about 0.1 s): a longer step returns early (FMI 3.0 with earlyReturnAllowed) or ends with fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), or else is refused with fmi3Discard" causality="parameter" variability="fixed" min="100" max="1000000000" start="100000"/>
+    <Float64 name="contact.yieldStrength" valueReference="95" description="σ_y: yield strength of the softer of collar and auxiliary-bearing race [Pa], for the  validity flag of the contact (`auxBearing*.elasticLimit`: the Hertz peak pressure over  the 1.79 σ_y of the onset of yield). Not in the paper, which gives E and ν only; 1 GPa:  a quenched-and-tempered alloy-steel collar (42CrMo4 / AISI 4140, 0.75 to 1.1 GPa); the  race&apos;s hardened bearing steel (100Cr6 / 52100) yields near 2 GPa. Used by no force." causality="parameter" variability="fixed" unit="Pa" min="100000000" max="5000000000" start="1000000000"/>
     <Float64 name="auxBearingA.contactLawRange" valueReference="150" description="Largest normal contact force at auxiliary bearing A over the last communication step relative to the transition force f_t of eq. (3): above 1 the force is beyond the contact law&apos;s range (continued linearly there; warned of once per episode)" causality="output" variability="continuous" unit="1"/>
     <Float64 name="auxBearingB.contactLawRange" valueReference="151" description="Largest normal contact force at auxiliary bearing B over the last communication step relative to the transition force f_t of eq. (3): above 1 the force is beyond the contact law&apos;s range (continued linearly there; warned of once per episode)" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="auxBearingA.contactArc" valueReference="152" description="Angle the contact arc of eq. (4) subtends at the collar&apos;s axis (l/R) at the largest normal force at auxiliary bearing A over the last communication step: at 1 rad (a sixth of the circumference) and beyond the arc is comparable to the collar&apos;s circumference, past Hertz&apos;s small-contact theory (warned of once per episode)" causality="output" variability="continuous" unit="rad"/>
+    <Float64 name="auxBearingB.contactArc" valueReference="153" description="Angle the contact arc of eq. (4) subtends at the collar&apos;s axis (l/R) at the largest normal force at auxiliary bearing B over the last communication step: at 1 rad (a sixth of the circumference) and beyond the arc is comparable to the collar&apos;s circumference, past Hertz&apos;s small-contact theory (warned of once per episode)" causality="output" variability="continuous" unit="rad"/>
+    <Float64 name="auxBearingA.elasticLimit" valueReference="154" description="Hertz peak contact pressure 4f/(pi l L) at the largest normal force at auxiliary bearing A over the last communication step, over the pressure of the onset of yield, 1.79 contact.yieldStrength (von Mises, line contact): at 1 and beyond the penetration is past what an elastic contact allows (warned of once per episode)" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="auxBearingB.elasticLimit" valueReference="155" description="Hertz peak contact pressure 4f/(pi l L) at the largest normal force at auxiliary bearing B over the last communication step, over the pressure of the onset of yield, 1.79 contact.yieldStrength (von Mises, line contact): at 1 and beyond the penetration is past what an elastic contact allows (warned of once per episode)" causality="output" variability="continuous" unit="1"/>
     <Float64 name="modal.x.coordinate[1]" valueReference="100" description="Modal coordinate of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
     <Float64 name="modal.x.coordinate[2]" valueReference="101" description="Modal coordinate of mode 2 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
     <Float64 name="modal.x.coordinate[3]" valueReference="102" description="Modal coordinate of mode 3 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous" nominal="0.0012785008308473882"/>
@@ -317,6 +322,10 @@
     <Output valueReference="93" dependencies=""/>
     <Output valueReference="150" dependencies=""/>
     <Output valueReference="151" dependencies=""/>
+    <Output valueReference="152" dependencies=""/>
+    <Output valueReference="153" dependencies=""/>
+    <Output valueReference="154" dependencies=""/>
+    <Output valueReference="155" dependencies=""/>
     <ContinuousStateDerivative valueReference="2000"/>
     <ContinuousStateDerivative valueReference="2001"/>
     <ContinuousStateDerivative valueReference="2002"/>
@@ -408,6 +417,10 @@
     <InitialUnknown valueReference="93"/>
     <InitialUnknown valueReference="150"/>
     <InitialUnknown valueReference="151"/>
+    <InitialUnknown valueReference="152"/>
+    <InitialUnknown valueReference="153"/>
+    <InitialUnknown valueReference="154"/>
+    <InitialUnknown valueReference="155"/>
     <InitialUnknown valueReference="100"/>
     <InitialUnknown valueReference="101"/>
     <InitialUnknown valueReference="102"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ActiveAuxiliaryBearing" guid="{51dd2e7d-7376-d668-ecc4-29f65e99ff14}" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="64">
+<fmiModelDescription fmiVersion="2.0" modelName="ActiveAuxiliaryBearing" guid="{49e3f160-ca99-8fc4-33b7-53302a445188}" description="Piezo-hydraulic active auxiliary bearing: four compression-only piezo stacks drive a rolling-element auxiliary bearing through closed hydraulic lines, with local control of the bearing (the paper&apos;s PID, a re-tuned PID, a contact-force reducing admittance law or a whirl-breaking law)" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="64">
   <ModelExchange modelIdentifier="ActiveAuxiliaryBearing" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ActiveAuxiliaryBearing" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -346,6 +346,18 @@
     <ScalarVariable name="validity.endStop.y" valueReference="92" description="Bearing displacement along y over the travel to the housing end stop (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the bearing is on its end stop, beyond the design&apos;s stroke (warned of once per episode)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="validity.stroke.xNeg" valueReference="93" description="Piezo stack xNeg displacement (positive into its line) over its free stroke T*v_max/k_a (100 um for the defaults), signed, at the communication point: within its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it stays within -1..1; at -1 and below the line loads the stack beyond its blocked force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above it extends past its stroke (warned of once per episode)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="validity.stroke.xPos" valueReference="94" description="Piezo stack xPos displacement (positive into its line) over its free stroke T*v_max/k_a (100 um for the defaults), signed, at the communication point: within its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it stays within -1..1; at -1 and below the line loads the stack beyond its blocked force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above it extends past its stroke (warned of once per episode)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="validity.stroke.yNeg" valueReference="95" description="Piezo stack yNeg displacement (positive into its line) over its free stroke T*v_max/k_a (100 um for the defaults), signed, at the communication point: within its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it stays within -1..1; at -1 and below the line loads the stack beyond its blocked force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above it extends past its stroke (warned of once per episode)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="validity.stroke.yPos" valueReference="96" description="Piezo stack yPos displacement (positive into its line) over its free stroke T*v_max/k_a (100 um for the defaults), signed, at the communication point: within its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it stays within -1..1; at -1 and below the line loads the stack beyond its blocked force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above it extends past its stroke (warned of once per episode)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
     <ScalarVariable name="state.xNeg.stack.x" valueReference="100" description="Piezo stack xNeg displacement x_a from rest, positive into its line" causality="local" variability="continuous">
       <Real unit="m" nominal="1e-6"/>
     </ScalarVariable>
@@ -671,328 +683,328 @@
       <Real nominal="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.xNeg.stack.x)" valueReference="2000" description="Time derivative of state.xNeg.stack.x" causality="local" variability="continuous">
-      <Real derivative="88" unit="m/s"/>
+      <Real derivative="92" unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.xNeg.stack.v)" valueReference="2001" description="Time derivative of state.xNeg.stack.v" causality="local" variability="continuous">
-      <Real derivative="89" unit="m/s2"/>
+      <Real derivative="93" unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.xNeg.line.y[0])" valueReference="2002" description="Time derivative of state.xNeg.line.y[0]" causality="local" variability="continuous">
-      <Real derivative="90" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.y[1])" valueReference="2003" description="Time derivative of state.xNeg.line.y[1]" causality="local" variability="continuous">
-      <Real derivative="91" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.y[2])" valueReference="2004" description="Time derivative of state.xNeg.line.y[2]" causality="local" variability="continuous">
-      <Real derivative="92" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.y[3])" valueReference="2005" description="Time derivative of state.xNeg.line.y[3]" causality="local" variability="continuous">
-      <Real derivative="93" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.y[4])" valueReference="2006" description="Time derivative of state.xNeg.line.y[4]" causality="local" variability="continuous">
       <Real derivative="94" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.y[5])" valueReference="2007" description="Time derivative of state.xNeg.line.y[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xNeg.line.y[1])" valueReference="2003" description="Time derivative of state.xNeg.line.y[1]" causality="local" variability="continuous">
       <Real derivative="95" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.y[6])" valueReference="2008" description="Time derivative of state.xNeg.line.y[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xNeg.line.y[2])" valueReference="2004" description="Time derivative of state.xNeg.line.y[2]" causality="local" variability="continuous">
       <Real derivative="96" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.y[7])" valueReference="2009" description="Time derivative of state.xNeg.line.y[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xNeg.line.y[3])" valueReference="2005" description="Time derivative of state.xNeg.line.y[3]" causality="local" variability="continuous">
       <Real derivative="97" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.y[8])" valueReference="2010" description="Time derivative of state.xNeg.line.y[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xNeg.line.y[4])" valueReference="2006" description="Time derivative of state.xNeg.line.y[4]" causality="local" variability="continuous">
       <Real derivative="98" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.y[9])" valueReference="2011" description="Time derivative of state.xNeg.line.y[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xNeg.line.y[5])" valueReference="2007" description="Time derivative of state.xNeg.line.y[5]" causality="local" variability="continuous">
       <Real derivative="99" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.y[10])" valueReference="2012" description="Time derivative of state.xNeg.line.y[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xNeg.line.y[6])" valueReference="2008" description="Time derivative of state.xNeg.line.y[6]" causality="local" variability="continuous">
       <Real derivative="100" unit="Pa/s"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[7])" valueReference="2009" description="Time derivative of state.xNeg.line.y[7]" causality="local" variability="continuous">
+      <Real derivative="101" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[8])" valueReference="2010" description="Time derivative of state.xNeg.line.y[8]" causality="local" variability="continuous">
+      <Real derivative="102" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[9])" valueReference="2011" description="Time derivative of state.xNeg.line.y[9]" causality="local" variability="continuous">
+      <Real derivative="103" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.y[10])" valueReference="2012" description="Time derivative of state.xNeg.line.y[10]" causality="local" variability="continuous">
+      <Real derivative="104" unit="Pa/s"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.xNeg.line.q[0])" valueReference="2013" description="Time derivative of state.xNeg.line.q[0]" causality="local" variability="continuous">
-      <Real derivative="101" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.q[1])" valueReference="2014" description="Time derivative of state.xNeg.line.q[1]" causality="local" variability="continuous">
-      <Real derivative="102" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.q[2])" valueReference="2015" description="Time derivative of state.xNeg.line.q[2]" causality="local" variability="continuous">
-      <Real derivative="103" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.q[3])" valueReference="2016" description="Time derivative of state.xNeg.line.q[3]" causality="local" variability="continuous">
-      <Real derivative="104" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.q[4])" valueReference="2017" description="Time derivative of state.xNeg.line.q[4]" causality="local" variability="continuous">
       <Real derivative="105" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.q[5])" valueReference="2018" description="Time derivative of state.xNeg.line.q[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xNeg.line.q[1])" valueReference="2014" description="Time derivative of state.xNeg.line.q[1]" causality="local" variability="continuous">
       <Real derivative="106" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.q[6])" valueReference="2019" description="Time derivative of state.xNeg.line.q[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xNeg.line.q[2])" valueReference="2015" description="Time derivative of state.xNeg.line.q[2]" causality="local" variability="continuous">
       <Real derivative="107" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.q[7])" valueReference="2020" description="Time derivative of state.xNeg.line.q[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xNeg.line.q[3])" valueReference="2016" description="Time derivative of state.xNeg.line.q[3]" causality="local" variability="continuous">
       <Real derivative="108" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.q[8])" valueReference="2021" description="Time derivative of state.xNeg.line.q[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xNeg.line.q[4])" valueReference="2017" description="Time derivative of state.xNeg.line.q[4]" causality="local" variability="continuous">
       <Real derivative="109" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.line.q[9])" valueReference="2022" description="Time derivative of state.xNeg.line.q[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xNeg.line.q[5])" valueReference="2018" description="Time derivative of state.xNeg.line.q[5]" causality="local" variability="continuous">
       <Real derivative="110" unit="m3/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[6])" valueReference="2019" description="Time derivative of state.xNeg.line.q[6]" causality="local" variability="continuous">
+      <Real derivative="111" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[7])" valueReference="2020" description="Time derivative of state.xNeg.line.q[7]" causality="local" variability="continuous">
+      <Real derivative="112" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[8])" valueReference="2021" description="Time derivative of state.xNeg.line.q[8]" causality="local" variability="continuous">
+      <Real derivative="113" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xNeg.line.q[9])" valueReference="2022" description="Time derivative of state.xNeg.line.q[9]" causality="local" variability="continuous">
+      <Real derivative="114" unit="m3/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.xNeg.plug.x)" valueReference="2023" description="Time derivative of state.xNeg.plug.x" causality="local" variability="continuous">
-      <Real derivative="111" unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xNeg.plug.v)" valueReference="2024" description="Time derivative of state.xNeg.plug.v" causality="local" variability="continuous">
-      <Real derivative="112" unit="m/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.x.bearing.x)" valueReference="2025" description="Time derivative of state.x.bearing.x" causality="local" variability="continuous">
-      <Real derivative="113" unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.x.bearing.v)" valueReference="2026" description="Time derivative of state.x.bearing.v" causality="local" variability="continuous">
-      <Real derivative="114" unit="m/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.plug.x)" valueReference="2027" description="Time derivative of state.xPos.plug.x" causality="local" variability="continuous">
       <Real derivative="115" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.plug.v)" valueReference="2028" description="Time derivative of state.xPos.plug.v" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xNeg.plug.v)" valueReference="2024" description="Time derivative of state.xNeg.plug.v" causality="local" variability="continuous">
       <Real derivative="116" unit="m/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.x.bearing.x)" valueReference="2025" description="Time derivative of state.x.bearing.x" causality="local" variability="continuous">
+      <Real derivative="117" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x.bearing.v)" valueReference="2026" description="Time derivative of state.x.bearing.v" causality="local" variability="continuous">
+      <Real derivative="118" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.plug.x)" valueReference="2027" description="Time derivative of state.xPos.plug.x" causality="local" variability="continuous">
+      <Real derivative="119" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.plug.v)" valueReference="2028" description="Time derivative of state.xPos.plug.v" causality="local" variability="continuous">
+      <Real derivative="120" unit="m/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.xPos.line.y[0])" valueReference="2029" description="Time derivative of state.xPos.line.y[0]" causality="local" variability="continuous">
-      <Real derivative="117" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.y[1])" valueReference="2030" description="Time derivative of state.xPos.line.y[1]" causality="local" variability="continuous">
-      <Real derivative="118" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.y[2])" valueReference="2031" description="Time derivative of state.xPos.line.y[2]" causality="local" variability="continuous">
-      <Real derivative="119" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.y[3])" valueReference="2032" description="Time derivative of state.xPos.line.y[3]" causality="local" variability="continuous">
-      <Real derivative="120" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.y[4])" valueReference="2033" description="Time derivative of state.xPos.line.y[4]" causality="local" variability="continuous">
       <Real derivative="121" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.y[5])" valueReference="2034" description="Time derivative of state.xPos.line.y[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xPos.line.y[1])" valueReference="2030" description="Time derivative of state.xPos.line.y[1]" causality="local" variability="continuous">
       <Real derivative="122" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.y[6])" valueReference="2035" description="Time derivative of state.xPos.line.y[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xPos.line.y[2])" valueReference="2031" description="Time derivative of state.xPos.line.y[2]" causality="local" variability="continuous">
       <Real derivative="123" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.y[7])" valueReference="2036" description="Time derivative of state.xPos.line.y[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xPos.line.y[3])" valueReference="2032" description="Time derivative of state.xPos.line.y[3]" causality="local" variability="continuous">
       <Real derivative="124" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.y[8])" valueReference="2037" description="Time derivative of state.xPos.line.y[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xPos.line.y[4])" valueReference="2033" description="Time derivative of state.xPos.line.y[4]" causality="local" variability="continuous">
       <Real derivative="125" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.y[9])" valueReference="2038" description="Time derivative of state.xPos.line.y[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xPos.line.y[5])" valueReference="2034" description="Time derivative of state.xPos.line.y[5]" causality="local" variability="continuous">
       <Real derivative="126" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.y[10])" valueReference="2039" description="Time derivative of state.xPos.line.y[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xPos.line.y[6])" valueReference="2035" description="Time derivative of state.xPos.line.y[6]" causality="local" variability="continuous">
       <Real derivative="127" unit="Pa/s"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[7])" valueReference="2036" description="Time derivative of state.xPos.line.y[7]" causality="local" variability="continuous">
+      <Real derivative="128" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[8])" valueReference="2037" description="Time derivative of state.xPos.line.y[8]" causality="local" variability="continuous">
+      <Real derivative="129" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[9])" valueReference="2038" description="Time derivative of state.xPos.line.y[9]" causality="local" variability="continuous">
+      <Real derivative="130" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.y[10])" valueReference="2039" description="Time derivative of state.xPos.line.y[10]" causality="local" variability="continuous">
+      <Real derivative="131" unit="Pa/s"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.xPos.line.q[0])" valueReference="2040" description="Time derivative of state.xPos.line.q[0]" causality="local" variability="continuous">
-      <Real derivative="128" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.q[1])" valueReference="2041" description="Time derivative of state.xPos.line.q[1]" causality="local" variability="continuous">
-      <Real derivative="129" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.q[2])" valueReference="2042" description="Time derivative of state.xPos.line.q[2]" causality="local" variability="continuous">
-      <Real derivative="130" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.q[3])" valueReference="2043" description="Time derivative of state.xPos.line.q[3]" causality="local" variability="continuous">
-      <Real derivative="131" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.q[4])" valueReference="2044" description="Time derivative of state.xPos.line.q[4]" causality="local" variability="continuous">
       <Real derivative="132" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.q[5])" valueReference="2045" description="Time derivative of state.xPos.line.q[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xPos.line.q[1])" valueReference="2041" description="Time derivative of state.xPos.line.q[1]" causality="local" variability="continuous">
       <Real derivative="133" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.q[6])" valueReference="2046" description="Time derivative of state.xPos.line.q[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xPos.line.q[2])" valueReference="2042" description="Time derivative of state.xPos.line.q[2]" causality="local" variability="continuous">
       <Real derivative="134" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.q[7])" valueReference="2047" description="Time derivative of state.xPos.line.q[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xPos.line.q[3])" valueReference="2043" description="Time derivative of state.xPos.line.q[3]" causality="local" variability="continuous">
       <Real derivative="135" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.q[8])" valueReference="2048" description="Time derivative of state.xPos.line.q[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xPos.line.q[4])" valueReference="2044" description="Time derivative of state.xPos.line.q[4]" causality="local" variability="continuous">
       <Real derivative="136" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.line.q[9])" valueReference="2049" description="Time derivative of state.xPos.line.q[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xPos.line.q[5])" valueReference="2045" description="Time derivative of state.xPos.line.q[5]" causality="local" variability="continuous">
       <Real derivative="137" unit="m3/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[6])" valueReference="2046" description="Time derivative of state.xPos.line.q[6]" causality="local" variability="continuous">
+      <Real derivative="138" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[7])" valueReference="2047" description="Time derivative of state.xPos.line.q[7]" causality="local" variability="continuous">
+      <Real derivative="139" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[8])" valueReference="2048" description="Time derivative of state.xPos.line.q[8]" causality="local" variability="continuous">
+      <Real derivative="140" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.xPos.line.q[9])" valueReference="2049" description="Time derivative of state.xPos.line.q[9]" causality="local" variability="continuous">
+      <Real derivative="141" unit="m3/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.xPos.stack.x)" valueReference="2050" description="Time derivative of state.xPos.stack.x" causality="local" variability="continuous">
-      <Real derivative="138" unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.xPos.stack.v)" valueReference="2051" description="Time derivative of state.xPos.stack.v" causality="local" variability="continuous">
-      <Real derivative="139" unit="m/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.x.controller.z)" valueReference="2052" description="Time derivative of state.x.controller.z" causality="local" variability="continuous">
-      <Real derivative="140"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.x.controller.w)" valueReference="2053" description="Time derivative of state.x.controller.w" causality="local" variability="continuous">
-      <Real derivative="141"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.stack.x)" valueReference="2054" description="Time derivative of state.yNeg.stack.x" causality="local" variability="continuous">
       <Real derivative="142" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.stack.v)" valueReference="2055" description="Time derivative of state.yNeg.stack.v" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.xPos.stack.v)" valueReference="2051" description="Time derivative of state.xPos.stack.v" causality="local" variability="continuous">
       <Real derivative="143" unit="m/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.x.controller.z)" valueReference="2052" description="Time derivative of state.x.controller.z" causality="local" variability="continuous">
+      <Real derivative="144"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.x.controller.w)" valueReference="2053" description="Time derivative of state.x.controller.w" causality="local" variability="continuous">
+      <Real derivative="145"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.stack.x)" valueReference="2054" description="Time derivative of state.yNeg.stack.x" causality="local" variability="continuous">
+      <Real derivative="146" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.stack.v)" valueReference="2055" description="Time derivative of state.yNeg.stack.v" causality="local" variability="continuous">
+      <Real derivative="147" unit="m/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.yNeg.line.y[0])" valueReference="2056" description="Time derivative of state.yNeg.line.y[0]" causality="local" variability="continuous">
-      <Real derivative="144" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.y[1])" valueReference="2057" description="Time derivative of state.yNeg.line.y[1]" causality="local" variability="continuous">
-      <Real derivative="145" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.y[2])" valueReference="2058" description="Time derivative of state.yNeg.line.y[2]" causality="local" variability="continuous">
-      <Real derivative="146" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.y[3])" valueReference="2059" description="Time derivative of state.yNeg.line.y[3]" causality="local" variability="continuous">
-      <Real derivative="147" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.y[4])" valueReference="2060" description="Time derivative of state.yNeg.line.y[4]" causality="local" variability="continuous">
       <Real derivative="148" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.y[5])" valueReference="2061" description="Time derivative of state.yNeg.line.y[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yNeg.line.y[1])" valueReference="2057" description="Time derivative of state.yNeg.line.y[1]" causality="local" variability="continuous">
       <Real derivative="149" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.y[6])" valueReference="2062" description="Time derivative of state.yNeg.line.y[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yNeg.line.y[2])" valueReference="2058" description="Time derivative of state.yNeg.line.y[2]" causality="local" variability="continuous">
       <Real derivative="150" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.y[7])" valueReference="2063" description="Time derivative of state.yNeg.line.y[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yNeg.line.y[3])" valueReference="2059" description="Time derivative of state.yNeg.line.y[3]" causality="local" variability="continuous">
       <Real derivative="151" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.y[8])" valueReference="2064" description="Time derivative of state.yNeg.line.y[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yNeg.line.y[4])" valueReference="2060" description="Time derivative of state.yNeg.line.y[4]" causality="local" variability="continuous">
       <Real derivative="152" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.y[9])" valueReference="2065" description="Time derivative of state.yNeg.line.y[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yNeg.line.y[5])" valueReference="2061" description="Time derivative of state.yNeg.line.y[5]" causality="local" variability="continuous">
       <Real derivative="153" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.y[10])" valueReference="2066" description="Time derivative of state.yNeg.line.y[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yNeg.line.y[6])" valueReference="2062" description="Time derivative of state.yNeg.line.y[6]" causality="local" variability="continuous">
       <Real derivative="154" unit="Pa/s"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[7])" valueReference="2063" description="Time derivative of state.yNeg.line.y[7]" causality="local" variability="continuous">
+      <Real derivative="155" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[8])" valueReference="2064" description="Time derivative of state.yNeg.line.y[8]" causality="local" variability="continuous">
+      <Real derivative="156" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[9])" valueReference="2065" description="Time derivative of state.yNeg.line.y[9]" causality="local" variability="continuous">
+      <Real derivative="157" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.y[10])" valueReference="2066" description="Time derivative of state.yNeg.line.y[10]" causality="local" variability="continuous">
+      <Real derivative="158" unit="Pa/s"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.yNeg.line.q[0])" valueReference="2067" description="Time derivative of state.yNeg.line.q[0]" causality="local" variability="continuous">
-      <Real derivative="155" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.q[1])" valueReference="2068" description="Time derivative of state.yNeg.line.q[1]" causality="local" variability="continuous">
-      <Real derivative="156" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.q[2])" valueReference="2069" description="Time derivative of state.yNeg.line.q[2]" causality="local" variability="continuous">
-      <Real derivative="157" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.q[3])" valueReference="2070" description="Time derivative of state.yNeg.line.q[3]" causality="local" variability="continuous">
-      <Real derivative="158" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.q[4])" valueReference="2071" description="Time derivative of state.yNeg.line.q[4]" causality="local" variability="continuous">
       <Real derivative="159" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.q[5])" valueReference="2072" description="Time derivative of state.yNeg.line.q[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yNeg.line.q[1])" valueReference="2068" description="Time derivative of state.yNeg.line.q[1]" causality="local" variability="continuous">
       <Real derivative="160" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.q[6])" valueReference="2073" description="Time derivative of state.yNeg.line.q[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yNeg.line.q[2])" valueReference="2069" description="Time derivative of state.yNeg.line.q[2]" causality="local" variability="continuous">
       <Real derivative="161" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.q[7])" valueReference="2074" description="Time derivative of state.yNeg.line.q[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yNeg.line.q[3])" valueReference="2070" description="Time derivative of state.yNeg.line.q[3]" causality="local" variability="continuous">
       <Real derivative="162" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.q[8])" valueReference="2075" description="Time derivative of state.yNeg.line.q[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yNeg.line.q[4])" valueReference="2071" description="Time derivative of state.yNeg.line.q[4]" causality="local" variability="continuous">
       <Real derivative="163" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.line.q[9])" valueReference="2076" description="Time derivative of state.yNeg.line.q[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yNeg.line.q[5])" valueReference="2072" description="Time derivative of state.yNeg.line.q[5]" causality="local" variability="continuous">
       <Real derivative="164" unit="m3/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[6])" valueReference="2073" description="Time derivative of state.yNeg.line.q[6]" causality="local" variability="continuous">
+      <Real derivative="165" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[7])" valueReference="2074" description="Time derivative of state.yNeg.line.q[7]" causality="local" variability="continuous">
+      <Real derivative="166" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[8])" valueReference="2075" description="Time derivative of state.yNeg.line.q[8]" causality="local" variability="continuous">
+      <Real derivative="167" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yNeg.line.q[9])" valueReference="2076" description="Time derivative of state.yNeg.line.q[9]" causality="local" variability="continuous">
+      <Real derivative="168" unit="m3/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.yNeg.plug.x)" valueReference="2077" description="Time derivative of state.yNeg.plug.x" causality="local" variability="continuous">
-      <Real derivative="165" unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yNeg.plug.v)" valueReference="2078" description="Time derivative of state.yNeg.plug.v" causality="local" variability="continuous">
-      <Real derivative="166" unit="m/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.y.bearing.x)" valueReference="2079" description="Time derivative of state.y.bearing.x" causality="local" variability="continuous">
-      <Real derivative="167" unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.y.bearing.v)" valueReference="2080" description="Time derivative of state.y.bearing.v" causality="local" variability="continuous">
-      <Real derivative="168" unit="m/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.plug.x)" valueReference="2081" description="Time derivative of state.yPos.plug.x" causality="local" variability="continuous">
       <Real derivative="169" unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.plug.v)" valueReference="2082" description="Time derivative of state.yPos.plug.v" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yNeg.plug.v)" valueReference="2078" description="Time derivative of state.yNeg.plug.v" causality="local" variability="continuous">
       <Real derivative="170" unit="m/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.y.bearing.x)" valueReference="2079" description="Time derivative of state.y.bearing.x" causality="local" variability="continuous">
+      <Real derivative="171" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.y.bearing.v)" valueReference="2080" description="Time derivative of state.y.bearing.v" causality="local" variability="continuous">
+      <Real derivative="172" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.plug.x)" valueReference="2081" description="Time derivative of state.yPos.plug.x" causality="local" variability="continuous">
+      <Real derivative="173" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.plug.v)" valueReference="2082" description="Time derivative of state.yPos.plug.v" causality="local" variability="continuous">
+      <Real derivative="174" unit="m/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.yPos.line.y[0])" valueReference="2083" description="Time derivative of state.yPos.line.y[0]" causality="local" variability="continuous">
-      <Real derivative="171" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.y[1])" valueReference="2084" description="Time derivative of state.yPos.line.y[1]" causality="local" variability="continuous">
-      <Real derivative="172" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.y[2])" valueReference="2085" description="Time derivative of state.yPos.line.y[2]" causality="local" variability="continuous">
-      <Real derivative="173" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.y[3])" valueReference="2086" description="Time derivative of state.yPos.line.y[3]" causality="local" variability="continuous">
-      <Real derivative="174" unit="Pa/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.y[4])" valueReference="2087" description="Time derivative of state.yPos.line.y[4]" causality="local" variability="continuous">
       <Real derivative="175" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.y[5])" valueReference="2088" description="Time derivative of state.yPos.line.y[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yPos.line.y[1])" valueReference="2084" description="Time derivative of state.yPos.line.y[1]" causality="local" variability="continuous">
       <Real derivative="176" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.y[6])" valueReference="2089" description="Time derivative of state.yPos.line.y[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yPos.line.y[2])" valueReference="2085" description="Time derivative of state.yPos.line.y[2]" causality="local" variability="continuous">
       <Real derivative="177" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.y[7])" valueReference="2090" description="Time derivative of state.yPos.line.y[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yPos.line.y[3])" valueReference="2086" description="Time derivative of state.yPos.line.y[3]" causality="local" variability="continuous">
       <Real derivative="178" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.y[8])" valueReference="2091" description="Time derivative of state.yPos.line.y[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yPos.line.y[4])" valueReference="2087" description="Time derivative of state.yPos.line.y[4]" causality="local" variability="continuous">
       <Real derivative="179" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.y[9])" valueReference="2092" description="Time derivative of state.yPos.line.y[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yPos.line.y[5])" valueReference="2088" description="Time derivative of state.yPos.line.y[5]" causality="local" variability="continuous">
       <Real derivative="180" unit="Pa/s"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.y[10])" valueReference="2093" description="Time derivative of state.yPos.line.y[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yPos.line.y[6])" valueReference="2089" description="Time derivative of state.yPos.line.y[6]" causality="local" variability="continuous">
       <Real derivative="181" unit="Pa/s"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[7])" valueReference="2090" description="Time derivative of state.yPos.line.y[7]" causality="local" variability="continuous">
+      <Real derivative="182" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[8])" valueReference="2091" description="Time derivative of state.yPos.line.y[8]" causality="local" variability="continuous">
+      <Real derivative="183" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[9])" valueReference="2092" description="Time derivative of state.yPos.line.y[9]" causality="local" variability="continuous">
+      <Real derivative="184" unit="Pa/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.y[10])" valueReference="2093" description="Time derivative of state.yPos.line.y[10]" causality="local" variability="continuous">
+      <Real derivative="185" unit="Pa/s"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.yPos.line.q[0])" valueReference="2094" description="Time derivative of state.yPos.line.q[0]" causality="local" variability="continuous">
-      <Real derivative="182" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.q[1])" valueReference="2095" description="Time derivative of state.yPos.line.q[1]" causality="local" variability="continuous">
-      <Real derivative="183" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.q[2])" valueReference="2096" description="Time derivative of state.yPos.line.q[2]" causality="local" variability="continuous">
-      <Real derivative="184" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.q[3])" valueReference="2097" description="Time derivative of state.yPos.line.q[3]" causality="local" variability="continuous">
-      <Real derivative="185" unit="m3/s2"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.q[4])" valueReference="2098" description="Time derivative of state.yPos.line.q[4]" causality="local" variability="continuous">
       <Real derivative="186" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.q[5])" valueReference="2099" description="Time derivative of state.yPos.line.q[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yPos.line.q[1])" valueReference="2095" description="Time derivative of state.yPos.line.q[1]" causality="local" variability="continuous">
       <Real derivative="187" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.q[6])" valueReference="2100" description="Time derivative of state.yPos.line.q[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yPos.line.q[2])" valueReference="2096" description="Time derivative of state.yPos.line.q[2]" causality="local" variability="continuous">
       <Real derivative="188" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.q[7])" valueReference="2101" description="Time derivative of state.yPos.line.q[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yPos.line.q[3])" valueReference="2097" description="Time derivative of state.yPos.line.q[3]" causality="local" variability="continuous">
       <Real derivative="189" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.q[8])" valueReference="2102" description="Time derivative of state.yPos.line.q[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yPos.line.q[4])" valueReference="2098" description="Time derivative of state.yPos.line.q[4]" causality="local" variability="continuous">
       <Real derivative="190" unit="m3/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.yPos.line.q[9])" valueReference="2103" description="Time derivative of state.yPos.line.q[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(state.yPos.line.q[5])" valueReference="2099" description="Time derivative of state.yPos.line.q[5]" causality="local" variability="continuous">
       <Real derivative="191" unit="m3/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[6])" valueReference="2100" description="Time derivative of state.yPos.line.q[6]" causality="local" variability="continuous">
+      <Real derivative="192" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[7])" valueReference="2101" description="Time derivative of state.yPos.line.q[7]" causality="local" variability="continuous">
+      <Real derivative="193" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[8])" valueReference="2102" description="Time derivative of state.yPos.line.q[8]" causality="local" variability="continuous">
+      <Real derivative="194" unit="m3/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.yPos.line.q[9])" valueReference="2103" description="Time derivative of state.yPos.line.q[9]" causality="local" variability="continuous">
+      <Real derivative="195" unit="m3/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.yPos.stack.x)" valueReference="2104" description="Time derivative of state.yPos.stack.x" causality="local" variability="continuous">
-      <Real derivative="192" unit="m/s"/>
+      <Real derivative="196" unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.yPos.stack.v)" valueReference="2105" description="Time derivative of state.yPos.stack.v" causality="local" variability="continuous">
-      <Real derivative="193" unit="m/s2"/>
+      <Real derivative="197" unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.y.controller.z)" valueReference="2106" description="Time derivative of state.y.controller.z" causality="local" variability="continuous">
-      <Real derivative="194"/>
+      <Real derivative="198"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.y.controller.w)" valueReference="2107" description="Time derivative of state.y.controller.w" causality="local" variability="continuous">
-      <Real derivative="195"/>
+      <Real derivative="199"/>
     </ScalarVariable>
     <ScalarVariable name="indicator.xNeg.contact" valueReference="3000" description="Contact force of plug xNeg, N_0 + k_c delta [N]: lifted off below 0" causality="local" variability="continuous">
       <Real/>
@@ -1189,141 +1201,145 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="7" dependencies="113"/>
-      <Unknown index="8" dependencies="167"/>
-      <Unknown index="9" dependencies="114"/>
-      <Unknown index="10" dependencies="168"/>
-      <Unknown index="11" dependencies="88"/>
-      <Unknown index="12" dependencies="113 114 140 141"/>
-      <Unknown index="13" dependencies="138"/>
-      <Unknown index="14" dependencies="113 114 140 141"/>
-      <Unknown index="15" dependencies="142"/>
-      <Unknown index="16" dependencies="167 168 194 195"/>
-      <Unknown index="17" dependencies="192"/>
-      <Unknown index="18" dependencies="167 168 194 195"/>
-      <Unknown index="19" dependencies="113 114 140 141"/>
-      <Unknown index="20" dependencies="167 168 194 195"/>
+      <Unknown index="7" dependencies="117"/>
+      <Unknown index="8" dependencies="171"/>
+      <Unknown index="9" dependencies="118"/>
+      <Unknown index="10" dependencies="172"/>
+      <Unknown index="11" dependencies="92"/>
+      <Unknown index="12" dependencies="117 118 144 145"/>
+      <Unknown index="13" dependencies="142"/>
+      <Unknown index="14" dependencies="117 118 144 145"/>
+      <Unknown index="15" dependencies="146"/>
+      <Unknown index="16" dependencies="171 172 198 199"/>
+      <Unknown index="17" dependencies="196"/>
+      <Unknown index="18" dependencies="171 172 198 199"/>
+      <Unknown index="19" dependencies="117 118 144 145"/>
+      <Unknown index="20" dependencies="171 172 198 199"/>
       <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies="88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
-      <Unknown index="77" dependencies="142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195"/>
-      <Unknown index="78" dependencies="88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141"/>
-      <Unknown index="79" dependencies="142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195"/>
+      <Unknown index="76" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="77" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199"/>
+      <Unknown index="78" dependencies="92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="79" dependencies="146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199"/>
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
-      <Unknown index="86" dependencies="113"/>
-      <Unknown index="87" dependencies="167"/>
+      <Unknown index="86" dependencies="117"/>
+      <Unknown index="87" dependencies="171"/>
+      <Unknown index="88" dependencies="92"/>
+      <Unknown index="89" dependencies="142"/>
+      <Unknown index="90" dependencies="146"/>
+      <Unknown index="91" dependencies="196"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="196" dependencies="89" dependenciesKind="discrete"/>
-      <Unknown index="197" dependencies="3 88 89 90 113 114 140 141" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
-      <Unknown index="198" dependencies="89 101" dependenciesKind="discrete discrete"/>
-      <Unknown index="199" dependencies="101 102" dependenciesKind="discrete discrete"/>
-      <Unknown index="200" dependencies="102 103" dependenciesKind="discrete discrete"/>
-      <Unknown index="201" dependencies="103 104" dependenciesKind="discrete discrete"/>
-      <Unknown index="202" dependencies="104 105" dependenciesKind="discrete discrete"/>
+      <Unknown index="200" dependencies="93" dependenciesKind="discrete"/>
+      <Unknown index="201" dependencies="3 92 93 94 117 118 144 145" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
+      <Unknown index="202" dependencies="93 105" dependenciesKind="discrete discrete"/>
       <Unknown index="203" dependencies="105 106" dependenciesKind="discrete discrete"/>
       <Unknown index="204" dependencies="106 107" dependenciesKind="discrete discrete"/>
       <Unknown index="205" dependencies="107 108" dependenciesKind="discrete discrete"/>
       <Unknown index="206" dependencies="108 109" dependenciesKind="discrete discrete"/>
       <Unknown index="207" dependencies="109 110" dependenciesKind="discrete discrete"/>
-      <Unknown index="208" dependencies="110 112" dependenciesKind="discrete discrete"/>
-      <Unknown index="209" dependencies="90 91 101" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="210" dependencies="91 92 102" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="211" dependencies="92 93 103" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="212" dependencies="93 94 104" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="208" dependencies="110 111" dependenciesKind="discrete discrete"/>
+      <Unknown index="209" dependencies="111 112" dependenciesKind="discrete discrete"/>
+      <Unknown index="210" dependencies="112 113" dependenciesKind="discrete discrete"/>
+      <Unknown index="211" dependencies="113 114" dependenciesKind="discrete discrete"/>
+      <Unknown index="212" dependencies="114 116" dependenciesKind="discrete discrete"/>
       <Unknown index="213" dependencies="94 95 105" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="214" dependencies="95 96 106" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="215" dependencies="96 97 107" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="216" dependencies="97 98 108" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="217" dependencies="98 99 109" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="218" dependencies="99 100 110" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="219" dependencies="112" dependenciesKind="discrete"/>
-      <Unknown index="220" dependencies="100 111 112 113" dependenciesKind="discrete discrete discrete discrete"/>
-      <Unknown index="221" dependencies="114" dependenciesKind="discrete"/>
-      <Unknown index="222" dependencies="1 111 113 114 115" dependenciesKind="discrete discrete discrete discrete discrete"/>
+      <Unknown index="219" dependencies="100 101 111" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="220" dependencies="101 102 112" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="221" dependencies="102 103 113" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="222" dependencies="103 104 114" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="223" dependencies="116" dependenciesKind="discrete"/>
-      <Unknown index="224" dependencies="113 115 116 127" dependenciesKind="discrete discrete discrete discrete"/>
-      <Unknown index="225" dependencies="128 139" dependenciesKind="discrete discrete"/>
-      <Unknown index="226" dependencies="128 129" dependenciesKind="discrete discrete"/>
-      <Unknown index="227" dependencies="129 130" dependenciesKind="discrete discrete"/>
-      <Unknown index="228" dependencies="130 131" dependenciesKind="discrete discrete"/>
-      <Unknown index="229" dependencies="131 132" dependenciesKind="discrete discrete"/>
+      <Unknown index="224" dependencies="104 115 116 117" dependenciesKind="discrete discrete discrete discrete"/>
+      <Unknown index="225" dependencies="118" dependenciesKind="discrete"/>
+      <Unknown index="226" dependencies="1 115 117 118 119" dependenciesKind="discrete discrete discrete discrete discrete"/>
+      <Unknown index="227" dependencies="120" dependenciesKind="discrete"/>
+      <Unknown index="228" dependencies="117 119 120 131" dependenciesKind="discrete discrete discrete discrete"/>
+      <Unknown index="229" dependencies="132 143" dependenciesKind="discrete discrete"/>
       <Unknown index="230" dependencies="132 133" dependenciesKind="discrete discrete"/>
       <Unknown index="231" dependencies="133 134" dependenciesKind="discrete discrete"/>
       <Unknown index="232" dependencies="134 135" dependenciesKind="discrete discrete"/>
       <Unknown index="233" dependencies="135 136" dependenciesKind="discrete discrete"/>
       <Unknown index="234" dependencies="136 137" dependenciesKind="discrete discrete"/>
-      <Unknown index="235" dependencies="116 137" dependenciesKind="discrete discrete"/>
-      <Unknown index="236" dependencies="117 118 128" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="237" dependencies="118 119 129" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="238" dependencies="119 120 130" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="239" dependencies="120 121 131" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="235" dependencies="137 138" dependenciesKind="discrete discrete"/>
+      <Unknown index="236" dependencies="138 139" dependenciesKind="discrete discrete"/>
+      <Unknown index="237" dependencies="139 140" dependenciesKind="discrete discrete"/>
+      <Unknown index="238" dependencies="140 141" dependenciesKind="discrete discrete"/>
+      <Unknown index="239" dependencies="120 141" dependenciesKind="discrete discrete"/>
       <Unknown index="240" dependencies="121 122 132" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="241" dependencies="122 123 133" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="242" dependencies="123 124 134" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="243" dependencies="124 125 135" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="244" dependencies="125 126 136" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="245" dependencies="126 127 137" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="246" dependencies="139" dependenciesKind="discrete"/>
-      <Unknown index="247" dependencies="4 113 114 117 138 139 140 141" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
-      <Unknown index="248" dependencies="113 140" dependenciesKind="discrete discrete"/>
-      <Unknown index="249" dependencies="1 113 114 141" dependenciesKind="discrete discrete discrete discrete"/>
+      <Unknown index="246" dependencies="127 128 138" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="247" dependencies="128 129 139" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="248" dependencies="129 130 140" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="249" dependencies="130 131 141" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="250" dependencies="143" dependenciesKind="discrete"/>
-      <Unknown index="251" dependencies="5 142 143 144 167 168 194 195" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
-      <Unknown index="252" dependencies="143 155" dependenciesKind="discrete discrete"/>
-      <Unknown index="253" dependencies="155 156" dependenciesKind="discrete discrete"/>
-      <Unknown index="254" dependencies="156 157" dependenciesKind="discrete discrete"/>
-      <Unknown index="255" dependencies="157 158" dependenciesKind="discrete discrete"/>
-      <Unknown index="256" dependencies="158 159" dependenciesKind="discrete discrete"/>
+      <Unknown index="251" dependencies="4 117 118 121 142 143 144 145" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
+      <Unknown index="252" dependencies="117 144" dependenciesKind="discrete discrete"/>
+      <Unknown index="253" dependencies="1 117 118 145" dependenciesKind="discrete discrete discrete discrete"/>
+      <Unknown index="254" dependencies="147" dependenciesKind="discrete"/>
+      <Unknown index="255" dependencies="5 146 147 148 171 172 198 199" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
+      <Unknown index="256" dependencies="147 159" dependenciesKind="discrete discrete"/>
       <Unknown index="257" dependencies="159 160" dependenciesKind="discrete discrete"/>
       <Unknown index="258" dependencies="160 161" dependenciesKind="discrete discrete"/>
       <Unknown index="259" dependencies="161 162" dependenciesKind="discrete discrete"/>
       <Unknown index="260" dependencies="162 163" dependenciesKind="discrete discrete"/>
       <Unknown index="261" dependencies="163 164" dependenciesKind="discrete discrete"/>
-      <Unknown index="262" dependencies="164 166" dependenciesKind="discrete discrete"/>
-      <Unknown index="263" dependencies="144 145 155" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="264" dependencies="145 146 156" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="265" dependencies="146 147 157" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="266" dependencies="147 148 158" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="262" dependencies="164 165" dependenciesKind="discrete discrete"/>
+      <Unknown index="263" dependencies="165 166" dependenciesKind="discrete discrete"/>
+      <Unknown index="264" dependencies="166 167" dependenciesKind="discrete discrete"/>
+      <Unknown index="265" dependencies="167 168" dependenciesKind="discrete discrete"/>
+      <Unknown index="266" dependencies="168 170" dependenciesKind="discrete discrete"/>
       <Unknown index="267" dependencies="148 149 159" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="268" dependencies="149 150 160" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="269" dependencies="150 151 161" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="270" dependencies="151 152 162" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="271" dependencies="152 153 163" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="272" dependencies="153 154 164" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="273" dependencies="166" dependenciesKind="discrete"/>
-      <Unknown index="274" dependencies="154 165 166 167" dependenciesKind="discrete discrete discrete discrete"/>
-      <Unknown index="275" dependencies="168" dependenciesKind="discrete"/>
-      <Unknown index="276" dependencies="2 165 167 168 169" dependenciesKind="discrete discrete discrete discrete discrete"/>
+      <Unknown index="273" dependencies="154 155 165" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="274" dependencies="155 156 166" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="275" dependencies="156 157 167" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="276" dependencies="157 158 168" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="277" dependencies="170" dependenciesKind="discrete"/>
-      <Unknown index="278" dependencies="167 169 170 181" dependenciesKind="discrete discrete discrete discrete"/>
-      <Unknown index="279" dependencies="182 193" dependenciesKind="discrete discrete"/>
-      <Unknown index="280" dependencies="182 183" dependenciesKind="discrete discrete"/>
-      <Unknown index="281" dependencies="183 184" dependenciesKind="discrete discrete"/>
-      <Unknown index="282" dependencies="184 185" dependenciesKind="discrete discrete"/>
-      <Unknown index="283" dependencies="185 186" dependenciesKind="discrete discrete"/>
+      <Unknown index="278" dependencies="158 169 170 171" dependenciesKind="discrete discrete discrete discrete"/>
+      <Unknown index="279" dependencies="172" dependenciesKind="discrete"/>
+      <Unknown index="280" dependencies="2 169 171 172 173" dependenciesKind="discrete discrete discrete discrete discrete"/>
+      <Unknown index="281" dependencies="174" dependenciesKind="discrete"/>
+      <Unknown index="282" dependencies="171 173 174 185" dependenciesKind="discrete discrete discrete discrete"/>
+      <Unknown index="283" dependencies="186 197" dependenciesKind="discrete discrete"/>
       <Unknown index="284" dependencies="186 187" dependenciesKind="discrete discrete"/>
       <Unknown index="285" dependencies="187 188" dependenciesKind="discrete discrete"/>
       <Unknown index="286" dependencies="188 189" dependenciesKind="discrete discrete"/>
       <Unknown index="287" dependencies="189 190" dependenciesKind="discrete discrete"/>
       <Unknown index="288" dependencies="190 191" dependenciesKind="discrete discrete"/>
-      <Unknown index="289" dependencies="170 191" dependenciesKind="discrete discrete"/>
-      <Unknown index="290" dependencies="171 172 182" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="291" dependencies="172 173 183" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="292" dependencies="173 174 184" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="293" dependencies="174 175 185" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="289" dependencies="191 192" dependenciesKind="discrete discrete"/>
+      <Unknown index="290" dependencies="192 193" dependenciesKind="discrete discrete"/>
+      <Unknown index="291" dependencies="193 194" dependenciesKind="discrete discrete"/>
+      <Unknown index="292" dependencies="194 195" dependenciesKind="discrete discrete"/>
+      <Unknown index="293" dependencies="174 195" dependenciesKind="discrete discrete"/>
       <Unknown index="294" dependencies="175 176 186" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="295" dependencies="176 177 187" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="296" dependencies="177 178 188" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="297" dependencies="178 179 189" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="298" dependencies="179 180 190" dependenciesKind="discrete discrete discrete"/>
       <Unknown index="299" dependencies="180 181 191" dependenciesKind="discrete discrete discrete"/>
-      <Unknown index="300" dependencies="193" dependenciesKind="discrete"/>
-      <Unknown index="301" dependencies="6 167 168 171 192 193 194 195" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
-      <Unknown index="302" dependencies="167 194" dependenciesKind="discrete discrete"/>
-      <Unknown index="303" dependencies="2 167 168 195" dependenciesKind="discrete discrete discrete discrete"/>
+      <Unknown index="300" dependencies="181 182 192" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="301" dependencies="182 183 193" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="302" dependencies="183 184 194" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="303" dependencies="184 185 195" dependenciesKind="discrete discrete discrete"/>
+      <Unknown index="304" dependencies="197" dependenciesKind="discrete"/>
+      <Unknown index="305" dependencies="6 171 172 175 196 197 198 199" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete"/>
+      <Unknown index="306" dependencies="171 198" dependenciesKind="discrete discrete"/>
+      <Unknown index="307" dependencies="2 171 172 199" dependenciesKind="discrete discrete discrete discrete"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="7"/>
@@ -1567,6 +1583,10 @@
       <Unknown index="301"/>
       <Unknown index="302"/>
       <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RotorAMB" guid="{94fc267d-0fc2-f2d3-b24b-75b447c7367f}" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="RotorAMB" guid="{a8fc4c87-9a09-eb17-a569-1df1f3782153}" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="RotorAMB" completedIntegratorStepNotNeeded="true" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="RotorAMB" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -54,11 +54,11 @@
     <Unit name="s/kg">
       <BaseUnit kg="-1" s="1"/>
     </Unit>
-    <Unit name="m.s">
-      <BaseUnit m="1" s="1"/>
-    </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="m.s">
+      <BaseUnit m="1" s="1"/>
     </Unit>
     <Unit name="N/s">
       <BaseUnit kg="1" m="1" s="-3"/>
@@ -357,10 +357,25 @@
     <ScalarVariable name="solver.maxSubstepsPerCall" valueReference="94" description="Most internal substeps one fmi3DoStep/fmi2DoStep takes (about 0.5 s of wall time at the default; at rest 1 s of simulated time at the default solver.maxStep, in contact about 0.1 s): a longer step returns early (FMI 3.0 with earlyReturnAllowed) or ends with fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), or else is refused with fmi3Discard" causality="parameter" variability="fixed">
       <Integer min="100" max="1000000000" start="100000"/>
     </ScalarVariable>
+    <ScalarVariable name="contact.yieldStrength" valueReference="95" description="σ_y: yield strength of the softer of collar and auxiliary-bearing race [Pa], for the  validity flag of the contact (`auxBearing*.elasticLimit`: the Hertz peak pressure over  the 1.79 σ_y of the onset of yield). Not in the paper, which gives E and ν only; 1 GPa:  a quenched-and-tempered alloy-steel collar (42CrMo4 / AISI 4140, 0.75 to 1.1 GPa); the  race&apos;s hardened bearing steel (100Cr6 / 52100) yields near 2 GPa. Used by no force." causality="parameter" variability="fixed">
+      <Real unit="Pa" min="100000000" max="5000000000" start="1000000000"/>
+    </ScalarVariable>
     <ScalarVariable name="auxBearingA.contactLawRange" valueReference="150" description="Largest normal contact force at auxiliary bearing A over the last communication step relative to the transition force f_t of eq. (3): above 1 the force is beyond the contact law&apos;s range (continued linearly there; warned of once per episode)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="auxBearingB.contactLawRange" valueReference="151" description="Largest normal contact force at auxiliary bearing B over the last communication step relative to the transition force f_t of eq. (3): above 1 the force is beyond the contact law&apos;s range (continued linearly there; warned of once per episode)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.contactArc" valueReference="152" description="Angle the contact arc of eq. (4) subtends at the collar&apos;s axis (l/R) at the largest normal force at auxiliary bearing A over the last communication step: at 1 rad (a sixth of the circumference) and beyond the arc is comparable to the collar&apos;s circumference, past Hertz&apos;s small-contact theory (warned of once per episode)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.contactArc" valueReference="153" description="Angle the contact arc of eq. (4) subtends at the collar&apos;s axis (l/R) at the largest normal force at auxiliary bearing B over the last communication step: at 1 rad (a sixth of the circumference) and beyond the arc is comparable to the collar&apos;s circumference, past Hertz&apos;s small-contact theory (warned of once per episode)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingA.elasticLimit" valueReference="154" description="Hertz peak contact pressure 4f/(pi l L) at the largest normal force at auxiliary bearing A over the last communication step, over the pressure of the onset of yield, 1.79 contact.yieldStrength (von Mises, line contact): at 1 and beyond the penetration is past what an elastic contact allows (warned of once per episode)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="auxBearingB.elasticLimit" valueReference="155" description="Hertz peak contact pressure 4f/(pi l L) at the largest normal force at auxiliary bearing B over the last communication step, over the pressure of the onset of yield, 1.79 contact.yieldStrength (von Mises, line contact): at 1 and beyond the penetration is past what an elastic contact allows (warned of once per episode)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="modal.x.coordinate[1]" valueReference="100" description="Modal coordinate of mode 1 in the x plane (mass-normalised modes of the free-free, non-rotating rotor; 1 and 2 rigid) [m kg^(1/2)]" causality="local" variability="continuous">
@@ -514,154 +529,154 @@
       <Real unit="rad" nominal="1"/>
     </ScalarVariable>
     <ScalarVariable name="der(modal.x.coordinate[1])" valueReference="2000" description="Time derivative of modal.x.coordinate[1]" causality="local" variability="continuous">
-      <Real derivative="97"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[2])" valueReference="2001" description="Time derivative of modal.x.coordinate[2]" causality="local" variability="continuous">
-      <Real derivative="98"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[3])" valueReference="2002" description="Time derivative of modal.x.coordinate[3]" causality="local" variability="continuous">
-      <Real derivative="99"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[4])" valueReference="2003" description="Time derivative of modal.x.coordinate[4]" causality="local" variability="continuous">
-      <Real derivative="100"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[5])" valueReference="2004" description="Time derivative of modal.x.coordinate[5]" causality="local" variability="continuous">
-      <Real derivative="101"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[6])" valueReference="2005" description="Time derivative of modal.x.coordinate[6]" causality="local" variability="continuous">
       <Real derivative="102"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[7])" valueReference="2006" description="Time derivative of modal.x.coordinate[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[2])" valueReference="2001" description="Time derivative of modal.x.coordinate[2]" causality="local" variability="continuous">
       <Real derivative="103"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[8])" valueReference="2007" description="Time derivative of modal.x.coordinate[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[3])" valueReference="2002" description="Time derivative of modal.x.coordinate[3]" causality="local" variability="continuous">
       <Real derivative="104"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[9])" valueReference="2008" description="Time derivative of modal.x.coordinate[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[4])" valueReference="2003" description="Time derivative of modal.x.coordinate[4]" causality="local" variability="continuous">
       <Real derivative="105"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.coordinate[10])" valueReference="2009" description="Time derivative of modal.x.coordinate[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[5])" valueReference="2004" description="Time derivative of modal.x.coordinate[5]" causality="local" variability="continuous">
       <Real derivative="106"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[1])" valueReference="2010" description="Time derivative of modal.y.coordinate[1]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[6])" valueReference="2005" description="Time derivative of modal.x.coordinate[6]" causality="local" variability="continuous">
       <Real derivative="107"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[2])" valueReference="2011" description="Time derivative of modal.y.coordinate[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[7])" valueReference="2006" description="Time derivative of modal.x.coordinate[7]" causality="local" variability="continuous">
       <Real derivative="108"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[3])" valueReference="2012" description="Time derivative of modal.y.coordinate[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[8])" valueReference="2007" description="Time derivative of modal.x.coordinate[8]" causality="local" variability="continuous">
       <Real derivative="109"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[4])" valueReference="2013" description="Time derivative of modal.y.coordinate[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[9])" valueReference="2008" description="Time derivative of modal.x.coordinate[9]" causality="local" variability="continuous">
       <Real derivative="110"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[5])" valueReference="2014" description="Time derivative of modal.y.coordinate[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.coordinate[10])" valueReference="2009" description="Time derivative of modal.x.coordinate[10]" causality="local" variability="continuous">
       <Real derivative="111"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[6])" valueReference="2015" description="Time derivative of modal.y.coordinate[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[1])" valueReference="2010" description="Time derivative of modal.y.coordinate[1]" causality="local" variability="continuous">
       <Real derivative="112"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[7])" valueReference="2016" description="Time derivative of modal.y.coordinate[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[2])" valueReference="2011" description="Time derivative of modal.y.coordinate[2]" causality="local" variability="continuous">
       <Real derivative="113"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[8])" valueReference="2017" description="Time derivative of modal.y.coordinate[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[3])" valueReference="2012" description="Time derivative of modal.y.coordinate[3]" causality="local" variability="continuous">
       <Real derivative="114"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[9])" valueReference="2018" description="Time derivative of modal.y.coordinate[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[4])" valueReference="2013" description="Time derivative of modal.y.coordinate[4]" causality="local" variability="continuous">
       <Real derivative="115"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.coordinate[10])" valueReference="2019" description="Time derivative of modal.y.coordinate[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[5])" valueReference="2014" description="Time derivative of modal.y.coordinate[5]" causality="local" variability="continuous">
       <Real derivative="116"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[1])" valueReference="2020" description="Time derivative of modal.x.velocity[1]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[6])" valueReference="2015" description="Time derivative of modal.y.coordinate[6]" causality="local" variability="continuous">
       <Real derivative="117"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[2])" valueReference="2021" description="Time derivative of modal.x.velocity[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[7])" valueReference="2016" description="Time derivative of modal.y.coordinate[7]" causality="local" variability="continuous">
       <Real derivative="118"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[3])" valueReference="2022" description="Time derivative of modal.x.velocity[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[8])" valueReference="2017" description="Time derivative of modal.y.coordinate[8]" causality="local" variability="continuous">
       <Real derivative="119"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[4])" valueReference="2023" description="Time derivative of modal.x.velocity[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[9])" valueReference="2018" description="Time derivative of modal.y.coordinate[9]" causality="local" variability="continuous">
       <Real derivative="120"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[5])" valueReference="2024" description="Time derivative of modal.x.velocity[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.coordinate[10])" valueReference="2019" description="Time derivative of modal.y.coordinate[10]" causality="local" variability="continuous">
       <Real derivative="121"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[6])" valueReference="2025" description="Time derivative of modal.x.velocity[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[1])" valueReference="2020" description="Time derivative of modal.x.velocity[1]" causality="local" variability="continuous">
       <Real derivative="122"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[7])" valueReference="2026" description="Time derivative of modal.x.velocity[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[2])" valueReference="2021" description="Time derivative of modal.x.velocity[2]" causality="local" variability="continuous">
       <Real derivative="123"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[8])" valueReference="2027" description="Time derivative of modal.x.velocity[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[3])" valueReference="2022" description="Time derivative of modal.x.velocity[3]" causality="local" variability="continuous">
       <Real derivative="124"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[9])" valueReference="2028" description="Time derivative of modal.x.velocity[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[4])" valueReference="2023" description="Time derivative of modal.x.velocity[4]" causality="local" variability="continuous">
       <Real derivative="125"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.x.velocity[10])" valueReference="2029" description="Time derivative of modal.x.velocity[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[5])" valueReference="2024" description="Time derivative of modal.x.velocity[5]" causality="local" variability="continuous">
       <Real derivative="126"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[1])" valueReference="2030" description="Time derivative of modal.y.velocity[1]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[6])" valueReference="2025" description="Time derivative of modal.x.velocity[6]" causality="local" variability="continuous">
       <Real derivative="127"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[2])" valueReference="2031" description="Time derivative of modal.y.velocity[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[7])" valueReference="2026" description="Time derivative of modal.x.velocity[7]" causality="local" variability="continuous">
       <Real derivative="128"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[3])" valueReference="2032" description="Time derivative of modal.y.velocity[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[8])" valueReference="2027" description="Time derivative of modal.x.velocity[8]" causality="local" variability="continuous">
       <Real derivative="129"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[4])" valueReference="2033" description="Time derivative of modal.y.velocity[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[9])" valueReference="2028" description="Time derivative of modal.x.velocity[9]" causality="local" variability="continuous">
       <Real derivative="130"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[5])" valueReference="2034" description="Time derivative of modal.y.velocity[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.x.velocity[10])" valueReference="2029" description="Time derivative of modal.x.velocity[10]" causality="local" variability="continuous">
       <Real derivative="131"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[6])" valueReference="2035" description="Time derivative of modal.y.velocity[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[1])" valueReference="2030" description="Time derivative of modal.y.velocity[1]" causality="local" variability="continuous">
       <Real derivative="132"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[7])" valueReference="2036" description="Time derivative of modal.y.velocity[7]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[2])" valueReference="2031" description="Time derivative of modal.y.velocity[2]" causality="local" variability="continuous">
       <Real derivative="133"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[8])" valueReference="2037" description="Time derivative of modal.y.velocity[8]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[3])" valueReference="2032" description="Time derivative of modal.y.velocity[3]" causality="local" variability="continuous">
       <Real derivative="134"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[9])" valueReference="2038" description="Time derivative of modal.y.velocity[9]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[4])" valueReference="2033" description="Time derivative of modal.y.velocity[4]" causality="local" variability="continuous">
       <Real derivative="135"/>
     </ScalarVariable>
-    <ScalarVariable name="der(modal.y.velocity[10])" valueReference="2039" description="Time derivative of modal.y.velocity[10]" causality="local" variability="continuous">
+    <ScalarVariable name="der(modal.y.velocity[5])" valueReference="2034" description="Time derivative of modal.y.velocity[5]" causality="local" variability="continuous">
       <Real derivative="136"/>
     </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[6])" valueReference="2035" description="Time derivative of modal.y.velocity[6]" causality="local" variability="continuous">
+      <Real derivative="137"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[7])" valueReference="2036" description="Time derivative of modal.y.velocity[7]" causality="local" variability="continuous">
+      <Real derivative="138"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[8])" valueReference="2037" description="Time derivative of modal.y.velocity[8]" causality="local" variability="continuous">
+      <Real derivative="139"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[9])" valueReference="2038" description="Time derivative of modal.y.velocity[9]" causality="local" variability="continuous">
+      <Real derivative="140"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(modal.y.velocity[10])" valueReference="2039" description="Time derivative of modal.y.velocity[10]" causality="local" variability="continuous">
+      <Real derivative="141"/>
+    </ScalarVariable>
     <ScalarVariable name="der(ambA.integrator.x)" valueReference="2040" description="Time derivative of ambA.integrator.x" causality="local" variability="continuous">
-      <Real derivative="137" unit="m"/>
+      <Real derivative="142" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambA.integrator.y)" valueReference="2041" description="Time derivative of ambA.integrator.y" causality="local" variability="continuous">
-      <Real derivative="138" unit="m"/>
+      <Real derivative="143" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambB.integrator.x)" valueReference="2042" description="Time derivative of ambB.integrator.x" causality="local" variability="continuous">
-      <Real derivative="139" unit="m"/>
+      <Real derivative="144" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambB.integrator.y)" valueReference="2043" description="Time derivative of ambB.integrator.y" causality="local" variability="continuous">
-      <Real derivative="140" unit="m"/>
+      <Real derivative="145" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambA.command.x)" valueReference="2044" description="Time derivative of ambA.command.x" causality="local" variability="continuous">
-      <Real derivative="141" unit="N/s"/>
+      <Real derivative="146" unit="N/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambA.command.y)" valueReference="2045" description="Time derivative of ambA.command.y" causality="local" variability="continuous">
-      <Real derivative="142" unit="N/s"/>
+      <Real derivative="147" unit="N/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambB.command.x)" valueReference="2046" description="Time derivative of ambB.command.x" causality="local" variability="continuous">
-      <Real derivative="143" unit="N/s"/>
+      <Real derivative="148" unit="N/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(ambB.command.y)" valueReference="2047" description="Time derivative of ambB.command.y" causality="local" variability="continuous">
-      <Real derivative="144" unit="N/s"/>
+      <Real derivative="149" unit="N/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(spin.speed)" valueReference="2048" description="Time derivative of spin.speed" causality="local" variability="continuous">
-      <Real derivative="145" unit="rad/s2"/>
+      <Real derivative="150" unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="der(spin.angle)" valueReference="2049" description="Time derivative of spin.angle" causality="local" variability="continuous">
-      <Real derivative="146" unit="rad/s"/>
+      <Real derivative="151" unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="auxBearingA.gap" valueReference="3000" description="Clearance minus the radial excursion of the rotor relative to auxiliary bearing A: zero at contact onset" causality="local" variability="continuous">
       <Real/>
@@ -672,54 +687,53 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="9" dependencies="1 2 3 4 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="10" dependencies="1 2 3 4 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="11" dependencies="5 6 7 8 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="12" dependencies="5 6 7 8 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="13" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="14" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="15" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="16" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="17" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="18" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="19" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="20" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="21" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="22" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="23" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="24" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="25" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="26" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="27" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="28" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="29" dependencies="1 2 3 4 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="30" dependencies="5 6 7 8 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="31" dependencies="1 2 3 4 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="32" dependencies="5 6 7 8 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="33" dependencies="1 2 3 4 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="34" dependencies="5 6 7 8 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="35" dependencies="1 2 3 4 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="36" dependencies="5 6 7 8 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="37" dependencies="1 2 3 4 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="38" dependencies="5 6 7 8 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="39" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="40" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="41" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="70" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="71" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="72" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="73" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="92" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="93" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="95" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
-      <Unknown index="96" dependencies="97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146"/>
+      <Unknown index="9" dependencies="1 2 3 4 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="10" dependencies="1 2 3 4 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="11" dependencies="5 6 7 8 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="12" dependencies="5 6 7 8 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="13" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="14" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="15" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="16" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="17" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="18" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="19" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="20" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="21" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="22" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="23" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="24" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="25" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="26" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="27" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="28" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="29" dependencies="1 2 3 4 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="30" dependencies="5 6 7 8 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="31" dependencies="1 2 3 4 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="32" dependencies="5 6 7 8 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="33" dependencies="1 2 3 4 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="34" dependencies="5 6 7 8 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="35" dependencies="1 2 3 4 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="36" dependencies="5 6 7 8 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="37" dependencies="1 2 3 4 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="38" dependencies="5 6 7 8 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="39" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="40" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="41" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="70" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="71" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="72" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="73" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="92" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="93" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="96" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="97" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="98" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="99" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="100" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
+      <Unknown index="101" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
-      <Unknown index="149"/>
-      <Unknown index="150"/>
-      <Unknown index="151"/>
       <Unknown index="152"/>
       <Unknown index="153"/>
       <Unknown index="154"/>
@@ -765,6 +779,11 @@
       <Unknown index="194"/>
       <Unknown index="195"/>
       <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -806,7 +825,6 @@
       <Unknown index="73"/>
       <Unknown index="92"/>
       <Unknown index="93"/>
-      <Unknown index="95"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
@@ -908,6 +926,11 @@
       <Unknown index="194"/>
       <Unknown index="195"/>
       <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -144,6 +144,12 @@ rotor_params! {
     /// (3)-(4). Not in the paper (eq. (3) is purely elastic); 5 s/m gives a coefficient of
     /// restitution ≈ 1 - 2χv/3 ≈ 0.67 for the 0.1 m/s impact of a 0.5 mm drop. 0: elastic.
     contact_damping: "contact.damping", "s/m", 5.0, [0.0, 1000.0];
+    /// σ_y: yield strength of the softer of collar and auxiliary-bearing race [Pa], for the
+    /// validity flag of the contact (`auxBearing*.elasticLimit`: the Hertz peak pressure over
+    /// the 1.79 σ_y of the onset of yield). Not in the paper, which gives E and ν only; 1 GPa:
+    /// a quenched-and-tempered alloy-steel collar (42CrMo4 / AISI 4140, 0.75 to 1.1 GPa); the
+    /// race's hardened bearing steel (100Cr6 / 52100) yields near 2 GPa. Used by no force.
+    contact_yield_strength: "contact.yieldStrength", "Pa", 1.0e9, [1.0e8, 5.0e9];
     /// E: Young's modulus of the shaft, eq. (1) [Pa] (steel). Bounds as for the contact: a much
     /// softer shaft would sag more than the clearance under its own weight.
     rotor_youngs_modulus: "rotor.youngsModulus", "Pa", 2.1e11, [4.0e10, 7.0e11];

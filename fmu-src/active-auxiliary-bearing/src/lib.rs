@@ -31,6 +31,9 @@ pub struct Bearing {
     /// Along x and y: the bearing was on its housing end stop at the last communication point
     /// (an episode there is warned of once, when it begins).
     on_end_stop: [bool; 2],
+    /// Per stack (xNeg, xPos, yNeg, yPos): it was beyond its free stroke at the last
+    /// communication point (an episode there is warned of once, when it begins).
+    beyond_stroke: [bool; 4],
     /// The outputs at the current communication point, computed once when the state changes
     /// (`engine.output()` evaluates every output at once; an importer reads several per step).
     output: BearingOutput,
@@ -57,6 +60,7 @@ impl Clone for Bearing {
             engine: self.engine.clone(),
             cavitating: self.cavitating,
             on_end_stop: self.on_end_stop,
+            beyond_stroke: self.beyond_stroke,
             output: self.output,
             cavities: self.cavities.clone(),
             play: self.play,
@@ -72,6 +76,7 @@ impl Clone for Bearing {
         self.engine.clone_from(&src.engine);
         self.cavitating = src.cavitating;
         self.on_end_stop = src.on_end_stop;
+        self.beyond_stroke = src.beyond_stroke;
         self.output = src.output;
         self.cavities.clone_from(&src.cavities);
         self.play = src.play;
@@ -94,6 +99,7 @@ impl Default for Bearing {
             engine,
             cavitating: false,
             on_end_stop: [false; 2],
+            beyond_stroke: [false; 4],
             max_substeps_per_call: MAX_SUBSTEPS_PER_CALL,
             fresh: true,
         }
@@ -297,10 +303,14 @@ impl Model for Bearing {
     }
 
     fn take_warning(&mut self) -> Option<String> {
-        let said: Vec<String> = [self.cavitation_warning(), self.end_stop_warning()]
-            .into_iter()
-            .flatten()
-            .collect();
+        let said: Vec<String> = [
+            self.cavitation_warning(),
+            self.end_stop_warning(),
+            self.stroke_warning(),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
         (!said.is_empty()).then(|| said.join("; "))
     }
 }
@@ -330,6 +340,53 @@ impl Bearing {
                 ));
             }
             self.on_end_stop[axis] = on;
+        }
+        (!said.is_empty()).then(|| said.join("; "))
+    }
+
+    /// The free stroke of a piezo stack, T·v_max/k_a [m] (100 µm for the defaults,
+    /// docs/physics.md section 3): the largest extension its voltage range gives unloaded, and
+    /// the compression its blocked force T·v_max gives at zero voltage.
+    pub fn free_stroke(&self) -> f64 {
+        let p = &self.params.piezo;
+        p.transform_ratio * p.max_voltage / p.stiffness
+    }
+
+    /// Stack `stack`'s displacement x_a (xNeg, xPos, yNeg, yPos; positive into its line) over
+    /// its free stroke T·v_max/k_a (`validity.stroke.*`), signed like the displacement (so
+    /// linear in the state, and its directional derivative exact). Statically
+    /// k_a x_a = T v − F with v in [0, v_max] and F = A_a p the line's load on the stack, so
+    /// within the stack's rating (v in its range, 0 ≤ F ≤ T·v_max) |x_a| ≤ T·v_max/k_a: at -1
+    /// and below the line pushes the stack back with more than its blocked force (10 kN: the
+    /// line above T·v_max/A_a = 65 MPa at the actuator piston), at 1 and above the stack
+    /// extends past its stroke (a load pulling it: only its casing's preload holds that).
+    pub fn stroke_ratio(&self, stack: usize) -> f64 {
+        self.output.actuator_displacement[stack] / self.free_stroke()
+    }
+
+    /// Once per episode for each stack: it went beyond its free stroke (the episode ends at a
+    /// communication point back within it).
+    fn stroke_warning(&mut self) -> Option<String> {
+        let mut said = Vec::new();
+        for (stack, name) in STACKS.into_iter().enumerate() {
+            let ratio = self.stroke_ratio(stack);
+            let beyond = ratio.abs() >= 1.0;
+            if beyond && !self.beyond_stroke[stack] {
+                let how = if ratio < 0.0 {
+                    "pushed back from its line beyond its free stroke (statically: a load on \
+                     it above its blocked force T·v_max)"
+                } else {
+                    "extended into its line beyond its free stroke"
+                };
+                said.push(format!(
+                    "piezo stack {name} {how} (displacement {:.4e} m, {ratio:.3} times the free \
+                     stroke T·v_max/k_a = {:.4e} m), beyond the actuator's rating (output \
+                     validity.stroke.{name})",
+                    self.output.actuator_displacement[stack],
+                    self.free_stroke()
+                ));
+            }
+            self.beyond_stroke[stack] = beyond;
         }
         (!said.is_empty()).then(|| said.join("; "))
     }
@@ -465,6 +522,9 @@ fn leak(s: String) -> &'static str {
 
 /// The variable table. Each variable's value reference is written where it is declared;
 /// `value-references.csv` pins the released ones (tests/value_references.rs).
+/// The stacks in the order of [`BearingOutput::actuator_displacement`].
+const STACKS: [&str; 4] = ["xNeg", "xPos", "yNeg", "yPos"];
+
 fn table() -> Vec<Variable<Bearing>> {
     let disturbance = |vr: u32, i: usize, get: Getter, set: Setter| {
         Variable::input(
@@ -817,6 +877,54 @@ fn table() -> Vec<Variable<Bearing>> {
             "1",
             |m| m.end_stop_ratio(1),
         ),
+        Variable::output(
+            93,
+            "validity.stroke.xNeg",
+            "Piezo stack xNeg displacement (positive into its line) over its free stroke \
+             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
+             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
+             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
+             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
+             it extends past its stroke (warned of once per episode)",
+            "1",
+            |m| m.stroke_ratio(0),
+        ),
+        Variable::output(
+            94,
+            "validity.stroke.xPos",
+            "Piezo stack xPos displacement (positive into its line) over its free stroke \
+             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
+             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
+             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
+             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
+             it extends past its stroke (warned of once per episode)",
+            "1",
+            |m| m.stroke_ratio(1),
+        ),
+        Variable::output(
+            95,
+            "validity.stroke.yNeg",
+            "Piezo stack yNeg displacement (positive into its line) over its free stroke \
+             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
+             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
+             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
+             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
+             it extends past its stroke (warned of once per episode)",
+            "1",
+            |m| m.stroke_ratio(2),
+        ),
+        Variable::output(
+            96,
+            "validity.stroke.yPos",
+            "Piezo stack yPos displacement (positive into its line) over its free stroke \
+             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
+             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
+             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
+             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
+             it extends past its stroke (warned of once per episode)",
+            "1",
+            |m| m.stroke_ratio(3),
+        ),
     ]
 }
 
@@ -898,6 +1006,65 @@ mod end_stop_tests {
 }
 
 #[cfg(test)]
+mod stroke_tests {
+    use super::*;
+
+    /// A piezo stack beyond its free stroke T·v_max/k_a (100 µm) is warned of once per
+    /// episode, and `validity.stroke.*` gives the displacement over the stroke. The paper's
+    /// Fig. 7 load case (a 10 kN impulse of 10 µs at a stack) stays well within it (the paper:
+    /// the disturbed stack oscillates lightly damped, ~10 µm); a 20 kN push held on the xPos
+    /// stack takes it about 20 kN/(k_a + the line's ~6.5 MN/m) ≈ 190 µm into its line, past
+    /// the stroke, and a release brings it back (the episode ends).
+    #[test]
+    fn a_stack_beyond_its_stroke_is_warned_of_once_per_episode() {
+        let mut m = Bearing::default();
+        m.exit_initialization().unwrap();
+        let stroke = m.free_stroke();
+        // 100 µm for the defaults (T = 10 N/V, v_max = 1000 V, k_a = 100 MN/m), to round-off.
+        assert!((stroke - 1e-4).abs() < 1e-16, "{stroke}");
+        let mut largest: f64 = 0.0;
+        m.input.actuator_disturbance[1] = 1.0e4;
+        for k in 0..2000 {
+            if k == 10 {
+                m.input.actuator_disturbance[1] = 0.0;
+            }
+            m.do_step(0.0, 1e-6).unwrap();
+            largest = (0..4).map(|s| m.stroke_ratio(s).abs()).fold(largest, f64::max);
+            let w = m.take_warning().unwrap_or_default();
+            assert!(!w.contains("stroke"), "{w}");
+        }
+        assert!(largest < 0.5, "the Fig. 7 pulse reaches {largest} strokes");
+        let (mut episodes, mut warned, mut was) = (0, 0, false);
+        for (push, steps) in [(2.0e4, 3000), (0.0, 6000), (2.0e4, 3000)] {
+            m.input.actuator_disturbance[1] = push;
+            for _ in 0..steps {
+                m.do_step(0.0, 1e-6).unwrap();
+                let ratio = m.stroke_ratio(1);
+                let beyond = ratio.abs() >= 1.0;
+                episodes += usize::from(beyond && !was);
+                was = beyond;
+                for other in [0, 2, 3] {
+                    assert!(m.stroke_ratio(other).abs() < 1.0);
+                }
+                let w = m.take_warning().unwrap_or_default();
+                for other in ["xNeg", "yNeg", "yPos"] {
+                    assert!(!w.contains(&format!("stack {other}")), "{w}");
+                }
+                warned += w.matches("piezo stack xPos").count();
+            }
+            if push == 0.0 {
+                assert!(!was, "released, yet beyond the stroke");
+            } else {
+                // Held, it settles beyond the stroke, into its line (positive).
+                assert!(m.stroke_ratio(1) > 1.0, "{}", m.stroke_ratio(1));
+            }
+        }
+        assert!(episodes >= 2, "beyond the stroke in each push: {episodes}");
+        assert_eq!(warned, episodes);
+    }
+}
+
+#[cfg(test)]
 mod cavitation_tests {
     use super::*;
 
@@ -920,7 +1087,9 @@ mod cavitation_tests {
                     m.do_step(0.0, 1e-6).unwrap();
                     min_p = min_p.min(m.engine.min_abs_pressure());
                     max_cavity = max_cavity.max(m.engine.cavity_volume());
-                    if let Some(w) = m.take_warning() {
+                    // The pull also takes the stack past its stroke (warned of per episode,
+                    // `stroke_tests`): only the line's warnings are counted here.
+                    if let Some(w) = m.take_warning().filter(|w| w.contains("hydraulic line")) {
                         warnings.push(w);
                     }
                 }
@@ -944,7 +1113,8 @@ mod cavitation_tests {
             back.input.actuator_disturbance[0] = -2.0e4;
             for _ in 0..2000 {
                 back.do_step(0.0, 1e-6).unwrap();
-                assert_eq!(back.take_warning(), None);
+                let w = back.take_warning().unwrap_or_default();
+                assert!(!w.contains("hydraulic line"), "{w}");
             }
         }
     }

@@ -313,6 +313,8 @@ fn sparsity(p: &BearingParams) -> (Vec<Dependencies>, Vec<(u32, Vec<usize>)>) {
             (format!("velocity.{axis}"), vec![at(l.xb + 1)]),
             (format!("actuator.{neg}.displacement"), vec![at(0)]),
             (format!("actuator.{pos}.displacement"), vec![at(l.xar)]),
+            (format!("validity.stroke.{neg}"), vec![at(0)]),
+            (format!("validity.stroke.{pos}"), vec![at(l.xar)]),
             (format!("actuator.{neg}.voltage"), controller.clone()),
             (format!("actuator.{pos}.voltage"), controller.clone()),
             (format!("controlForce.{axis}"), controller),

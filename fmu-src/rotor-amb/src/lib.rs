@@ -10,6 +10,7 @@ use aab_fmi_export::{
     Causality, EventUpdate, Kind, Model, ModelError, ModelExchange, ModelInfo, StepEnd,
     Variability, Variable,
 };
+use aab_rotor::validity::ContactValidity;
 use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams, WorkBound};
 use serde::{Deserialize, Serialize};
 
@@ -28,6 +29,10 @@ pub struct Rotor {
     /// At A, B: the contact force is in an episode above the transition force f_t of eq. (3),
     /// where `docs/rotor.md` continues the law linearly (warned of once per episode).
     beyond_law: [bool; 2],
+    /// At A, B: the contact arc of eq. (4) is in an episode of 1 rad or more (`contactArc`).
+    wide_arc: [bool; 2],
+    /// At A, B: the contact is in an episode past its elastic limit (`elasticLimit`).
+    beyond_elastic: [bool; 2],
     /// The engine is `RotorAmb::new(engine.params())` untouched (built in Initialization Mode
     /// and not stepped since), so ExitInitializationMode need not build it again (~1.3 ms).
     /// Not serialised: a restored state rebuilds.
@@ -45,6 +50,8 @@ impl Clone for Rotor {
             me: self.me,
             max_substeps_per_call: self.max_substeps_per_call,
             beyond_law: self.beyond_law,
+            wide_arc: self.wide_arc,
+            beyond_elastic: self.beyond_elastic,
             fresh: self.fresh,
         }
     }
@@ -58,6 +65,8 @@ impl Clone for Rotor {
         self.me = src.me;
         self.max_substeps_per_call = src.max_substeps_per_call;
         self.beyond_law = src.beyond_law;
+        self.wide_arc = src.wide_arc;
+        self.beyond_elastic = src.beyond_elastic;
         self.fresh = src.fresh;
     }
 }
@@ -76,6 +85,8 @@ impl Default for Rotor {
             me: me::MeModes::Off,
             max_substeps_per_call: MAX_SUBSTEPS_PER_CALL,
             beyond_law: [false; 2],
+            wide_arc: [false; 2],
+            beyond_elastic: [false; 2],
             fresh: true,
         }
     }
@@ -105,6 +116,22 @@ impl Rotor {
     /// the contact law, which is continued linearly there (`docs/rotor.md`).
     pub fn contact_law_range(&self, b: usize) -> f64 {
         self.output.peak_normal_force[b] / self.engine.model().law.hertz.ft
+    }
+
+    /// The angle [rad] the contact arc of eq. (4) subtends at the collar's axis, l/R, at the
+    /// largest normal force at A, B over the last step (`auxBearing*.contactArc`): at 1 rad
+    /// (a sixth of the circumference) and beyond, comparable to the collar's circumference
+    /// and past Hertz's small-contact theory ([`ContactValidity::arc`]).
+    pub fn contact_arc(&self, b: usize) -> f64 {
+        ContactValidity::new(self.engine.params()).arc(self.output.peak_normal_force[b])
+    }
+
+    /// The Hertz peak pressure at the largest normal force at A, B over the last step over
+    /// the pressure at the onset of yield, 1.79 `contact.yieldStrength`
+    /// (`auxBearing*.elasticLimit`): at 1 and beyond the penetration is past what an elastic
+    /// contact allows ([`ContactValidity::elastic_limit`]).
+    pub fn elastic_limit(&self, b: usize) -> f64 {
+        ContactValidity::new(self.engine.params()).elastic_limit(self.output.peak_normal_force[b])
     }
 
     /// Check a restored (deserialised) FMU state for what no sequence of FMI calls produces:
@@ -232,6 +259,8 @@ impl Model for Rotor {
         self.fresh = false;
         self.me = me::MeModes::Off;
         self.beyond_law = [false; 2];
+        self.wide_arc = [false; 2];
+        self.beyond_elastic = [false; 2];
         Ok(())
     }
 
@@ -253,6 +282,34 @@ impl Model for Rotor {
                 ));
             }
             self.beyond_law[b] = beyond;
+            let arc = self.contact_arc(b);
+            let wide = arc >= 1.0;
+            if wide && !self.wide_arc[b] {
+                said.push(format!(
+                    "auxiliary bearing {side}: peak contact force {:.4e} N, contact arc of eq. \
+                     (4) {:.4e} m, {arc:.3} rad of the collar's circumference (1 rad and more: \
+                     comparable to it, past Hertz's small-contact theory; docs/rotor.md) \
+                     (output auxBearing{side}.contactArc)",
+                    self.output.peak_normal_force[b],
+                    arc * self.engine.params().contact_rotor_radius
+                ));
+            }
+            self.wide_arc[b] = wide;
+            let limit = self.elastic_limit(b);
+            let yielding = limit >= 1.0;
+            if yielding && !self.beyond_elastic[b] {
+                let v = ContactValidity::new(self.engine.params());
+                let f = self.output.peak_normal_force[b];
+                said.push(format!(
+                    "auxiliary bearing {side}: peak contact force {f:.4e} N, Hertz peak \
+                     pressure {:.4e} Pa, {limit:.3} times the onset of yield (1.79 \
+                     contact.yieldStrength): penetrated beyond what an elastic contact allows \
+                     (from {:.4e} N; docs/rotor.md) (output auxBearing{side}.elasticLimit)",
+                    v.peak_pressure(f),
+                    v.yield_force()
+                ));
+            }
+            self.beyond_elastic[b] = yielding;
         }
         (!said.is_empty()).then(|| said.join("; "))
     }
@@ -652,6 +709,9 @@ fn table() -> Vec<Variable<Rotor>> {
         },
     });
 
+    // The yield strength of the contact's elastic limit (`auxBearing*.elasticLimit`).
+    t.push(param!(95, contact_yield_strength));
+
     // Validity flags (issue 27's range): the contact force against the range of eq. (3).
     for (k, side) in SIDES.iter().enumerate() {
         let get: fn(&Rotor) -> f64 = if k == 0 {
@@ -670,6 +730,39 @@ fn table() -> Vec<Variable<Rotor>> {
             )),
             "1",
             get,
+        ));
+    }
+    // The contact arc of eq. (4) and the elastic limit of the contact.
+    let arc: [fn(&Rotor) -> f64; 2] = [|m| m.contact_arc(0), |m| m.contact_arc(1)];
+    let elastic: [fn(&Rotor) -> f64; 2] = [|m| m.elastic_limit(0), |m| m.elastic_limit(1)];
+    for (k, side) in SIDES.iter().enumerate() {
+        t.push(Variable::output(
+            152 + k as u32,
+            leak(format!("auxBearing{side}.contactArc")),
+            leak(format!(
+                "Angle the contact arc of eq. (4) subtends at the collar's axis (l/R) at the \
+                 largest normal force at auxiliary bearing {side} over the last communication \
+                 step: at 1 rad (a sixth of the circumference) and beyond the arc is comparable \
+                 to the collar's circumference, past Hertz's small-contact theory (warned of \
+                 once per episode)"
+            )),
+            "rad",
+            arc[k],
+        ));
+    }
+    for (k, side) in SIDES.iter().enumerate() {
+        t.push(Variable::output(
+            154 + k as u32,
+            leak(format!("auxBearing{side}.elasticLimit")),
+            leak(format!(
+                "Hertz peak contact pressure 4f/(pi l L) at the largest normal force at \
+                 auxiliary bearing {side} over the last communication step, over the pressure \
+                 of the onset of yield, 1.79 contact.yieldStrength (von Mises, line contact): \
+                 at 1 and beyond the penetration is past what an elastic contact allows \
+                 (warned of once per episode)"
+            )),
+            "1",
+            elastic[k],
         ));
     }
     t
@@ -819,7 +912,7 @@ mod tests {
             m.output.peak_normal_force = [a, b];
             m.take_warning()
         };
-        let w = peaks(&mut m, 1.9 * ft, 0.5 * ft).expect("a warning");
+        let w = peaks(&mut m, 1.9 * ft, 0.25 * ft).expect("a warning");
         assert!(
             w.contains("auxiliary bearing A") && !w.contains("bearing B"),
             "{w}"
@@ -829,9 +922,9 @@ mod tests {
             "{w}"
         );
         assert_eq!(range(&m, 150), 1.9);
-        assert_eq!(range(&m, 151), 0.5);
+        assert_eq!(range(&m, 151), 0.25);
         // The same episode: said once.
-        assert_eq!(peaks(&mut m, 2.5 * ft, 0.5 * ft), None);
+        assert_eq!(peaks(&mut m, 2.5 * ft, 0.25 * ft), None);
         // B enters its own episode; A's ends and a new one is said again.
         let w = peaks(&mut m, 0.9 * ft, 1.2 * ft).expect("B's warning");
         assert!(
@@ -843,6 +936,60 @@ mod tests {
             w.contains("auxiliary bearing A") && !w.contains("bearing B"),
             "{w}"
         );
+    }
+
+    /// Issue 27: the contact arc of eq. (4) reaching 1 rad, and the Hertz peak pressure
+    /// reaching the onset of yield, are each said once per episode and per bearing, and show
+    /// in `auxBearing*.contactArc` (l/R) and `auxBearing*.elasticLimit` (p_0 / 1.79 σ_y). The
+    /// arc reaches 1 rad at (1/1.49)² = 0.45 f_t, below the law's own range; the defaults'
+    /// contact yields at 2.9 f_t (`aab_rotor::validity`). A quarter of f_t says nothing.
+    #[test]
+    fn a_wide_arc_and_a_yielding_contact_are_warned_of_once_per_episode() {
+        let mut m = Rotor::default();
+        m.exit_initialization().unwrap();
+        let ft = m.engine.model().law.hertz.ft;
+        let v = ContactValidity::new(m.engine.params());
+        let out = |m: &Rotor, vr: u32| {
+            let var = Rotor::variables().iter().find(|v| v.vr == vr).unwrap();
+            let aab_fmi_export::Kind::Float64 { get, .. } = &var.kind else {
+                panic!("not a Float64");
+            };
+            get(m)
+        };
+        let peaks = |m: &mut Rotor, a: f64, b: f64| {
+            m.output.peak_normal_force = [a, b];
+            m.take_warning()
+        };
+        assert_eq!(peaks(&mut m, 0.25 * ft, 0.25 * ft), None);
+        assert!(out(&m, 152) < 1.0 && out(&m, 155) < 1.0);
+        // An arc of 1.2 rad at A, below f_t: the arc alone.
+        let wide = ft * (1.2 / v.arc(ft)).powi(2);
+        let w = peaks(&mut m, wide, 0.25 * ft).expect("the arc's warning");
+        assert!(w.contains("auxBearingA.contactArc"), "{w}");
+        assert!(!w.contains("contactLawRange") && !w.contains("elasticLimit"), "{w}");
+        assert!(!w.contains("bearing B"), "{w}");
+        // Round-off of a square root of the force set for 1.2 rad.
+        assert!((out(&m, 152) - 1.2).abs() < 1e-12, "{}", out(&m, 152));
+        assert_eq!(out(&m, 153), v.arc(0.25 * ft));
+        assert_eq!(peaks(&mut m, 1.1 * wide, 0.25 * ft), None);
+        // Past the yield force at A: the elastic limit (and the law's range), the arc's
+        // episode going on.
+        let fy = v.yield_force();
+        let w = peaks(&mut m, 1.05 * fy, 0.25 * ft).expect("the yield's warning");
+        assert!(w.contains("auxBearingA.elasticLimit"), "{w}");
+        assert!(w.contains("auxBearingA.contactLawRange"), "{w}");
+        assert!(!w.contains("contactArc"), "{w}");
+        assert_eq!(out(&m, 154), v.elastic_limit(1.05 * fy));
+        assert!(out(&m, 154) > 1.0);
+        assert_eq!(peaks(&mut m, 1.2 * fy, 0.25 * ft), None);
+        // Out of contact the episodes end; all three come back at B.
+        assert_eq!(peaks(&mut m, 0.0, 0.0), None);
+        assert_eq!((out(&m, 152), out(&m, 154)), (0.0, 0.0));
+        let w = peaks(&mut m, 0.0, 1.05 * fy).expect("B's warnings");
+        for flag in ["contactArc", "elasticLimit", "contactLawRange"] {
+            assert!(w.contains(&format!("auxBearingB.{flag}")), "{w}");
+        }
+        assert!(!w.contains("auxBearingA"), "{w}");
     }
 
     /// Every declared parameter is an FMU parameter once, under its declared FMU name, and
