@@ -241,3 +241,109 @@ fn fmi2_model_exchange_instances_run_the_same_calls() {
         }
     }
 }
+
+/// Issue 27: the once-per-episode warnings come out of Model Exchange too, at the instants the
+/// importer has accepted a state: a completed integrator step and an event update (as at the
+/// end of a Co-Simulation step), answered Warning with the function, the time and the value in
+/// the log. The bearing's stack xNeg set 200 µm into its line, twice its 100 µm free stroke:
+/// one Warning, none while it stays there, one again after a return within the stroke. FMI 3.0
+/// and FMI 2.0.
+#[test]
+fn the_validity_warnings_come_out_of_model_exchange_steps_and_event_updates() {
+    let warning = fmi3Status_fmi3Warning;
+    let fmu = Fmu::load("ActiveAuxiliaryBearing");
+    let me = Me::new(&fmu);
+    let (lib, p) = (&fmu.lib, me.i.ptr);
+    me.i.init();
+    assert_eq!(me.update(), OK, "at rest: {:?}", me.i.messages());
+    assert_eq!(unsafe { lib.fmi3EnterContinuousTimeMode(p) }, OK);
+    let (_, rest) = me.states();
+    // State 0 is state.xNeg.stack.x (the module documentation of the bearing's me.rs).
+    let mut beyond = rest.clone();
+    beyond[0] = 2e-4;
+    let completed = || {
+        let (mut ev, mut term) = (false, false);
+        unsafe { lib.fmi3CompletedIntegratorStep(p, true, &mut ev, &mut term) }
+    };
+    assert_eq!(completed(), OK, "{:?}", me.i.messages());
+    assert_eq!(unsafe { lib.fmi3SetTime(p, 1e-4) }, OK);
+    assert_eq!(me.set_states(&beyond), OK);
+    me.i.clear_log();
+    assert_eq!(completed(), warning);
+    let said = me.i.messages().join("\n");
+    assert!(
+        said.contains("fmi3CompletedIntegratorStep at t = 0.0001")
+            && said.contains("piezo stack xNeg")
+            && said.contains("validity.stroke.xNeg"),
+        "{said}"
+    );
+    let vr = fmu.vr("validity.stroke.xNeg");
+    let (s, v) = me.i.get(&[vr]);
+    // 2e-4 m over 1e-4 m, to round-off.
+    assert!(s == OK && (v[0] - 2.0).abs() < 1e-12, "{s} {v:?}");
+    // The same episode: OK, in an event update too.
+    assert_eq!(completed(), OK);
+    assert_eq!(unsafe { lib.fmi3EnterEventMode(p) }, OK);
+    assert_eq!(me.update(), OK);
+    assert_eq!(unsafe { lib.fmi3EnterContinuousTimeMode(p) }, OK);
+    assert_eq!(me.set_states(&rest), OK);
+    assert_eq!(completed(), OK);
+    // A new episode, met at an event update.
+    assert_eq!(unsafe { lib.fmi3EnterEventMode(p) }, OK);
+    assert_eq!(me.set_states(&beyond), OK);
+    me.i.clear_log();
+    assert_eq!(me.update(), warning);
+    assert!(
+        me.i.last_message()
+            .contains("fmi3UpdateDiscreteStates at t = 0.0001"),
+        "{:?}",
+        me.i.messages()
+    );
+
+    use fmu_common::fmi2::*;
+    let f = Fmu2::load("ActiveAuxiliaryBearing");
+    let cb = Fmu2::callbacks();
+    let inst = f
+        .instantiate_with("me2-warning", fmi2Type_fmi2ModelExchange, &f.guid(), Some(&cb))
+        .expect("FMI 2.0 Model Exchange instance");
+    inst.init();
+    let c = inst.c;
+    let mut info = fmi2EventInfo {
+        newDiscreteStatesNeeded: 0,
+        terminateSimulation: 0,
+        nominalsOfContinuousStatesChanged: 0,
+        valuesOfContinuousStatesChanged: 0,
+        nextEventTimeDefined: 0,
+        nextEventTime: 0.0,
+    };
+    let n = rest.len();
+    let completed2 = || {
+        let (mut ev, mut term) = (0, 0);
+        unsafe { f.lib.fmi2CompletedIntegratorStep(c, 1, &mut ev, &mut term) }
+    };
+    unsafe {
+        assert_eq!(f.lib.fmi2NewDiscreteStates(c, &mut info), OK);
+        assert_eq!(f.lib.fmi2EnterContinuousTimeMode(c), OK);
+        assert_eq!(completed2(), OK);
+        assert_eq!(f.lib.fmi2SetTime(c, 2e-4), OK);
+        assert_eq!(f.lib.fmi2SetContinuousStates(c, beyond.as_ptr(), n), OK);
+        assert_eq!(completed2(), WARNING);
+        assert!(
+            inst.last_message()
+                .contains("fmi2CompletedIntegratorStep at t = 0.0002"),
+            "{}",
+            inst.last_message()
+        );
+        assert_eq!(completed2(), OK);
+        assert_eq!(f.lib.fmi2SetContinuousStates(c, rest.as_ptr(), n), OK);
+        assert_eq!(completed2(), OK);
+        assert_eq!(f.lib.fmi2EnterEventMode(c), OK);
+        assert_eq!(f.lib.fmi2SetContinuousStates(c, beyond.as_ptr(), n), OK);
+        assert_eq!(f.lib.fmi2NewDiscreteStates(c, &mut info), WARNING);
+        assert!(
+            inst.last_message().contains("fmi2NewDiscreteStates"),
+            "{}",
+            inst.last_message()
+        );
+    }
+}

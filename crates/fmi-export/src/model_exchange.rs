@@ -235,6 +235,23 @@ impl<M: Model> Instance<M> {
         Ok(self.model.completed_integrator_step(self.time)?)
     }
 
+    /// After an event update or a completed integrator step (the Model Exchange instants at
+    /// which the importer has accepted the state, as a Co-Simulation step's end): a condition
+    /// the model reports ([`Model::take_warning`]) is logged in `logStatusWarning` with the
+    /// function and the time; `true` asks the caller to answer Warning.
+    pub fn log_model_warning(&mut self, function: &str) -> bool {
+        match self.model.take_warning() {
+            Some(w) => {
+                self.log(
+                    LogCategory::Warning,
+                    &format!("{function} at t = {}: {w}", self.time),
+                );
+                true
+            }
+            None => false,
+        }
+    }
+
     /// SetTime: in Event Mode and Continuous-Time Mode (FMI 2.0 allows both; FMI 3.0 sets the
     /// time in Continuous-Time Mode). The time is the importer's: finite, and not before the
     /// start.

@@ -16,7 +16,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 pub use fmi_sys::fmi2::*;
 
-use super::{c_message, c_str, guard, slice, slice_mut, FfiInstance, Outcome};
+use super::{c_message, c_str, guard, slice, slice_mut, warned, FfiInstance, Outcome};
 use crate::instance::{FmiError, Instance};
 use crate::logging::{LogCategory, LogSink};
 use crate::mode::{Interface, Mode};
@@ -599,7 +599,7 @@ pub unsafe fn new_discrete_states<M: Model>(
                 nextEventTimeDefined: boolean(u.next_event_time.is_some()),
                 nextEventTime: u.next_event_time.unwrap_or(0.0),
             };
-            Ok(Outcome::Ok)
+            Ok(warned(inst.inner.log_model_warning("fmi2NewDiscreteStates")))
         })
     }
 }
@@ -629,7 +629,7 @@ pub unsafe fn completed_integrator_step<M: Model>(
             let event = inst.inner.completed_integrator_step()?;
             *enter_event_mode = boolean(event);
             *terminate_simulation = boolean(false);
-            Ok(Outcome::Ok)
+            Ok(warned(inst.inner.log_model_warning("fmi2CompletedIntegratorStep")))
         })
     }
 }

@@ -27,6 +27,15 @@ pub enum Outcome {
     Error,
 }
 
+/// Warning if the model had something to say (logged by the instance), else OK.
+pub(crate) fn warned(said: bool) -> Outcome {
+    if said {
+        Outcome::Warning
+    } else {
+        Outcome::Ok
+    }
+}
+
 impl From<&FmiError> for Outcome {
     fn from(err: &FmiError) -> Self {
         match err.status() {
