@@ -314,6 +314,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
             stop_time: stop,
             stats,
             wall_time_s: wall_time,
+            warnings: aab_master::summary::FmuWarnings::of(&sys),
             sections: drop.as_ref().map(|d| d.section(&drop_rec)),
         };
         summary.write(p)?;

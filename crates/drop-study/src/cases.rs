@@ -305,6 +305,11 @@ pub struct CaseRun {
     pub seconds: f64,
     /// The same case at half the step, when it was run.
     pub check: Option<StepCheck>,
+    /// The Warning messages of the FMUs in the run (the step check's apart), each
+    /// "component: message" (the first hundred per FMU: aab_master keeps those), and how many
+    /// there were: the models' validity flags, said once per episode.
+    pub warnings: Vec<String>,
+    pub warning_count: usize,
 }
 
 /// How far past the main run's peak the check at half the step runs [s]: the peak of the

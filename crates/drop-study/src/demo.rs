@@ -99,6 +99,12 @@ pub fn run_case(
         }
         None => master::run(&mut sys, &record, &opts, &mut rec)?,
     };
+    let (mut warnings, mut warning_count) = (Vec::new(), 0);
+    for c in &sys.components {
+        let (said, n) = c.instance.warnings();
+        warnings.extend(said.into_iter().map(|w| format!("{}: {w}", c.name)));
+        warning_count += n;
+    }
     // The FMUs unloaded before the check loads its own.
     std::mem::drop(sys);
     let metrics = drop_metrics(&rec, drop.event_time, drop.spin);
@@ -118,6 +124,8 @@ pub fn run_case(
         clearance,
         seconds,
         check,
+        warnings,
+        warning_count,
     })
 }
 

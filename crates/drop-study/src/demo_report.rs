@@ -59,14 +59,40 @@ fn check_cells(run: &CaseRun) -> [String; 2] {
     }
 }
 
-/// The peak contact force, marked where it lies beyond the range of the contact law, eq. (3)
-/// (the rotor's `contactLawRange` above 1): "482.6 kN, beyond the contact law's range (1.9 f_t)".
+/// The peak contact force, marked where the rotor's validity flags of the contact say it lies
+/// beyond the range of its law (`crate::metrics::VALIDITY_FLAGS` at 1 and above): "482.6 kN,
+/// beyond the contact law's range (2.0 f_t), contact arc 2.1 rad".
 fn peak_cell(run: &CaseRun) -> String {
-    let f = format_force(run.metrics.peak_contact_force);
-    match crate::metrics::contact_law_range(&run.recording) {
-        Some(r) if r > 1.0 => format!("{f}, beyond the contact law's range ({r:.1} f_t)"),
-        _ => f,
+    let mut cell = format_force(run.metrics.peak_contact_force);
+    let flag = |name| crate::metrics::validity_flag(&run.recording, name).filter(|v| *v >= 1.0);
+    if let Some(r) = flag("contactLawRange").filter(|r| *r > 1.0) {
+        let _ = write!(cell, ", beyond the contact law's range ({r:.1} f_t)");
     }
+    if let Some(a) = flag("contactArc") {
+        let _ = write!(cell, ", contact arc {a:.1} rad");
+    }
+    if let Some(e) = flag("elasticLimit") {
+        let _ = write!(cell, ", past the elastic limit ({e:.2} of the onset of yield)");
+    }
+    cell
+}
+
+/// The number of Warning messages of a case and the first few, for its line under the
+/// scenario's table: "none", or "3: bearingA: at t = ...".
+const WARNINGS_SHOWN: usize = 5;
+
+fn warning_lines(run: &CaseRun) -> Vec<String> {
+    let mut lines: Vec<String> = run.warnings.iter().take(WARNINGS_SHOWN).cloned().collect();
+    if run.warning_count > lines.len() {
+        lines.push(format!("… and {} more", run.warning_count - lines.len()));
+    }
+    lines
+}
+
+/// Whether a bearing FMU warned of a piezo stack beyond its stroke (its warning names the
+/// output `validity.stroke.<stack>`): the FMU checks every step, the recording only its rows.
+fn stack_beyond_stroke(run: &CaseRun) -> bool {
+    run.warnings.iter().any(|w| w.contains("validity.stroke."))
 }
 
 /// What the step check says of the scenario, for its settings line.
@@ -103,12 +129,14 @@ fn travel_um(run: &CaseRun) -> String {
                 .is_some_and(|c| c.iter().any(|v| v.abs() >= travel))
         })
     });
-    let um = format!("{:.0} µm", run.metrics.peak_bearing_displacement * 1e6);
+    let mut um = format!("{:.0} µm", run.metrics.peak_bearing_displacement * 1e6);
     if on_stop {
-        format!("{um}, on the end stop")
-    } else {
-        um
+        um.push_str(", on the end stop");
     }
+    if stack_beyond_stroke(run) {
+        um.push_str(", a piezo stack beyond its stroke");
+    }
+    um
 }
 
 /// The rows of the at-a-glance table: drop, case, peak contact force, against passive, peak
@@ -216,6 +244,18 @@ pub fn markdown(results: &[ScenarioRun]) -> String {
                 run.stats.accepted_steps,
                 run.seconds
             );
+        }
+        let _ = writeln!(md, "\nWarnings of the FMUs (validity flags, once per episode):\n");
+        for run in &sr.runs {
+            let lines = warning_lines(run);
+            if lines.is_empty() {
+                let _ = writeln!(md, "- {}: none", run.case.name());
+            } else {
+                let _ = writeln!(md, "- {}: {}", run.case.name(), run.warning_count);
+                for l in lines {
+                    let _ = writeln!(md, "  - {l}");
+                }
+            }
         }
         let pngs = scenario_pngs(sr.scenario.id);
         let _ = writeln!(
@@ -386,6 +426,23 @@ pub fn html(results: &[ScenarioRun]) -> String {
                 false, true, true, true, true, true, true, false, false, true,
             ],
         ));
+        let _ = writeln!(
+            h,
+            "<p>Warnings of the FMUs (validity flags, once per episode):</p>\n<ul>"
+        );
+        for run in &sr.runs {
+            let lines = warning_lines(run);
+            if lines.is_empty() {
+                let _ = writeln!(h, "<li>{}: none</li>", esc(run.case.title()));
+            } else {
+                let _ = write!(h, "<li>{}: {}<ul>", esc(run.case.title()), run.warning_count);
+                for l in lines {
+                    let _ = write!(h, "<li>{}</li>", esc(&l));
+                }
+                let _ = writeln!(h, "</ul></li>");
+            }
+        }
+        let _ = writeln!(h, "</ul>");
         let [orbits, forces, travel] = scenario_pngs(sr.scenario.id);
         for (src, alt) in [
             (orbits, "rotor orbits at A and B with the clearance circle"),
@@ -399,4 +456,77 @@ pub fn html(results: &[ScenarioRun]) -> String {
     h.push_str(IMAGE_CHECK);
     h.push_str("</body>\n</html>\n");
     h
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use aab_master::master::Recording;
+
+    /// A case whose recording holds `flags` (name, value at A) and whose FMUs said `warnings`.
+    fn run(flags: &[(&str, f64)], warnings: &[&str]) -> CaseRun {
+        let mut recording = Recording::default();
+        recording.time = vec![0.0, 1e-3];
+        for (name, v) in flags {
+            recording.names.push(format!("rotor.auxBearingA.{name}"));
+            recording.columns.push(vec![0.0, *v]);
+        }
+        CaseRun {
+            case: Case::Pid,
+            recording,
+            stats: Default::default(),
+            metrics: crate::metrics::DropMetrics {
+                peak_contact_force: 482.6e3,
+                peak_bearing_displacement: 309e-6,
+                ..Default::default()
+            },
+            clearance: None,
+            seconds: 0.0,
+            check: None,
+            warnings: warnings.iter().map(|w| w.to_string()).collect(),
+            warning_count: warnings.len(),
+        }
+    }
+
+    /// The peak is marked by each of the rotor's validity flags at 1 or above, and only then;
+    /// a bearing's warning of a stack beyond its stroke marks the travel.
+    #[test]
+    fn peaks_and_travels_are_marked_by_the_validity_flags() {
+        let plain = run(
+            &[
+                ("contactLawRange", 0.9),
+                ("contactArc", 0.99),
+                ("elasticLimit", 0.5),
+            ],
+            &[],
+        );
+        assert_eq!(peak_cell(&plain), "482.6 kN");
+        assert_eq!(travel_um(&plain), "309 µm");
+        assert!(warning_lines(&plain).is_empty());
+        let marked = run(
+            &[
+                ("contactLawRange", 1.96),
+                ("contactArc", 2.09),
+                ("elasticLimit", 1.2),
+            ],
+            &["bearingA: at t = 0.1: piezo stack xPos ... (output validity.stroke.xPos)"],
+        );
+        assert_eq!(
+            peak_cell(&marked),
+            "482.6 kN, beyond the contact law's range (2.0 f_t), contact arc 2.1 rad, past the \
+             elastic limit (1.20 of the onset of yield)"
+        );
+        assert_eq!(travel_um(&marked), "309 µm, a piezo stack beyond its stroke");
+        assert_eq!(warning_lines(&marked).len(), 1);
+    }
+
+    /// At most [`WARNINGS_SHOWN`] warnings are listed, then how many more there were.
+    #[test]
+    fn many_warnings_are_counted() {
+        let mut r = run(&[], &["a"; 7]);
+        r.warning_count = 250;
+        let lines = warning_lines(&r);
+        assert_eq!(lines.len(), WARNINGS_SHOWN + 1);
+        assert_eq!(lines.last().unwrap(), "… and 245 more");
+    }
 }

@@ -105,28 +105,42 @@ pub fn peak_signals() -> Vec<VarRef> {
         .collect()
 }
 
-/// The rotor's validity flags of the contact law (RotorAMB's `auxBearing{A,B}.contactLawRange`:
-/// the largest normal force of its last step over the transition force f_t of eq. (3), above
-/// which the law is continued linearly beyond its range), read where the rotor has them.
+/// The rotor's validity flags of its contact, per bearing, each the value of the largest
+/// normal force of its last step: `contactLawRange` (over the transition force f_t of eq. (3),
+/// above which the law is continued linearly beyond its range), `contactArc` (the angle of the
+/// contact arc of eq. (4) at the collar's axis, rad: from 1 rad on comparable to the collar's
+/// circumference) and `elasticLimit` (the Hertz peak pressure over the onset of yield).
+pub const VALIDITY_FLAGS: [&str; 3] = ["contactLawRange", "contactArc", "elasticLimit"];
+
+/// [`VALIDITY_FLAGS`] at both bearings (RotorAMB's `auxBearing{A,B}.<flag>`), read where the
+/// rotor has them.
 pub fn validity_signals() -> Vec<VarRef> {
-    BEARINGS
+    VALIDITY_FLAGS
         .iter()
-        .map(|b| VarRef {
-            component: ROTOR.to_string(),
-            variable: format!("auxBearing{b}.contactLawRange"),
+        .flat_map(|f| {
+            BEARINGS.iter().map(move |b| VarRef {
+                component: ROTOR.to_string(),
+                variable: format!("auxBearing{b}.{f}"),
+            })
         })
         .collect()
+}
+
+/// The largest value of the rotor's validity flag `flag` (one of [`VALIDITY_FLAGS`]) at either
+/// bearing in `rec`; `None` when the rotor does not report it.
+pub fn validity_flag(rec: &Recording, flag: &str) -> Option<f64> {
+    BEARINGS
+        .iter()
+        .filter_map(|b| rec.column(&format!("{ROTOR}.auxBearing{b}.{flag}")))
+        .flat_map(|c| c.iter().copied())
+        .reduce(f64::max)
 }
 
 /// The largest contact force of `rec` over the contact law's transition force f_t (from
 /// [`validity_signals`]); `None` when the rotor does not report it. Above 1 the peak lies
 /// beyond the range of eq. (3).
 pub fn contact_law_range(rec: &Recording) -> Option<f64> {
-    validity_signals()
-        .iter()
-        .filter_map(|s| rec.column(&s.to_string()))
-        .flat_map(|c| c.iter().copied())
-        .reduce(f64::max)
+    validity_flag(rec, "contactLawRange")
 }
 
 /// The time of the largest contact force of `rec` (as [`DropMetrics::peak_contact_force`]

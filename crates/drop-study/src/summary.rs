@@ -77,6 +77,12 @@ pub struct DropSection {
     /// The largest contact force over the contact law's transition force f_t, eq. (3), when
     /// the rotor reports it: above 1 the peak is beyond the law's range.
     pub contact_law_range: Option<f64>,
+    /// The largest angle of the contact arc of eq. (4) at the collar's axis [rad], when the
+    /// rotor reports it: from 1 rad on the arc is comparable to the collar's circumference.
+    pub contact_arc: Option<f64>,
+    /// The largest Hertz peak pressure over the onset of yield, when the rotor reports it: at
+    /// 1 and above the contact is past its elastic limit.
+    pub elastic_limit: Option<f64>,
 }
 
 impl DropSummary {
@@ -100,6 +106,14 @@ impl SummaryExtension for DropSummary {
                 .0
                 .as_ref()
                 .and_then(|_| metrics::contact_law_range(rec)),
+            contact_arc: self
+                .0
+                .as_ref()
+                .and_then(|_| metrics::validity_flag(rec, "contactArc")),
+            elastic_limit: self
+                .0
+                .as_ref()
+                .and_then(|_| metrics::validity_flag(rec, "elasticLimit")),
         }
     }
 }

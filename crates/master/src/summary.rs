@@ -30,9 +30,38 @@ pub struct RunSummary<S> {
     pub stats: Stats,
     /// Wall time of the run from initialization to the last step [s].
     pub wall_time_s: f64,
+    /// The Warning messages of each FMU that logged any (the models' validity flags, say).
+    pub warnings: Vec<FmuWarnings>,
     /// What the studies add ([`SummaryExtension::section`]).
     #[serde(flatten)]
     pub sections: S,
+}
+
+/// The Warning messages one component's FMU logged in the run.
+#[derive(Debug, Clone, Serialize)]
+pub struct FmuWarnings {
+    pub component: String,
+    /// How many there were.
+    pub count: usize,
+    /// The first hundred of them.
+    pub messages: Vec<String>,
+}
+
+impl FmuWarnings {
+    /// Those of every component of `sys` that logged any, in execution order.
+    pub fn of(sys: &crate::system::System) -> Vec<FmuWarnings> {
+        sys.components
+            .iter()
+            .filter_map(|c| {
+                let (messages, count) = c.instance.warnings();
+                (count > 0).then(|| FmuWarnings {
+                    component: c.name.clone(),
+                    count,
+                    messages,
+                })
+            })
+            .collect()
+    }
 }
 
 impl<S: Serialize> RunSummary<S> {

@@ -237,6 +237,22 @@ impl Abi2 {
         Ok((c, callbacks))
     }
 
+    /// `fmi2SetDebugLogging(on, categories)`, where the FMU exports it (None otherwise).
+    ///
+    /// # Safety
+    /// `c` is a live instance of this binary.
+    pub unsafe fn set_debug_logging(
+        &self,
+        c: *mut c_void,
+        categories: &[CString],
+    ) -> Option<Call> {
+        self.b.fmi2SetDebugLogging.as_ref().ok()?;
+        let ptrs: Vec<*const c_char> = categories.iter().map(|s| s.as_ptr()).collect();
+        // SAFETY: the caller's contract; the strings outlive the call; the symbol is there.
+        let s = unsafe { self.b.fmi2SetDebugLogging(c, 1, ptrs.len(), ptrs.as_ptr()) };
+        Some(("fmi2SetDebugLogging", status(s)))
+    }
+
     /// `fmi2SetupExperiment` then `fmi2EnterInitializationMode`: FMI 2.0 takes the start and
     /// stop time in a call of its own.
     ///

@@ -2,7 +2,7 @@
 //! fmi-sys's FMI 3.0 types. The life cycle and its checks live in `instance.rs`, shared with
 //! FMI 2.0.
 
-use std::ffi::{c_char, c_void, CStr};
+use std::ffi::{c_char, c_void, CStr, CString};
 use std::path::Path;
 
 use fmi_sys::fmi3 as sys;
@@ -169,6 +169,22 @@ impl Abi3 {
                 None,
             )
         })
+    }
+
+    /// `fmi3SetDebugLogging(on, categories)`, where the FMU exports it (None otherwise).
+    ///
+    /// # Safety
+    /// `c` is a live instance of this binary.
+    pub unsafe fn set_debug_logging(
+        &self,
+        c: *mut c_void,
+        categories: &[CString],
+    ) -> Option<Call> {
+        self.b.fmi3SetDebugLogging.as_ref().ok()?;
+        let ptrs: Vec<*const c_char> = categories.iter().map(|s| s.as_ptr()).collect();
+        // SAFETY: the caller's contract; the strings outlive the call; the symbol is there.
+        let s = unsafe { self.b.fmi3SetDebugLogging(c, true, ptrs.len(), ptrs.as_ptr()) };
+        Some(("fmi3SetDebugLogging", status(s)))
     }
 
     /// # Safety

@@ -503,7 +503,7 @@ impl Instance {
                 log: env.take_last(),
             });
         }
-        Ok(Instance {
+        let mut inst = Instance {
             name: name.to_string(),
             fmu,
             ptr,
@@ -513,7 +513,35 @@ impl Instance {
             interface,
             states: Vec::new(),
             f64buf: Vec::new(),
-        })
+        };
+        if !verbose {
+            inst.ask_for_warnings()?;
+        }
+        Ok(inst)
+    }
+
+    /// Without `--log` the instance is made with `loggingOn = false`, under which an FMU may
+    /// keep its warnings to itself (ours do): it is asked for its status categories
+    /// (`logStatus*` of its `<LogCategories>`: warnings, discards, errors) alone, so that the
+    /// warnings reach the log and the run's report, and the chatter of the other categories
+    /// does not. An FMU that declares none, or lacks SetDebugLogging, is left as it is.
+    fn ask_for_warnings(&mut self) -> Result<()> {
+        let categories: Vec<CString> = self
+            .md()
+            .log_categories
+            .iter()
+            .filter(|c| c.starts_with("logStatus"))
+            .filter_map(|c| CString::new(c.as_str()).ok())
+            .collect();
+        if categories.is_empty() {
+            return Ok(());
+        }
+        // SAFETY: a live instance of this FMU's binary.
+        let call = abi!(self.fmu, a => unsafe { a.set_debug_logging(self.ptr, &categories) });
+        match call {
+            Some(call) => self.check(call),
+            None => Ok(()),
+        }
     }
 
     pub fn fmu(&self) -> &Arc<Fmu> {
@@ -525,6 +553,12 @@ impl Instance {
 
     pub fn interface(&self) -> Interface {
         self.interface
+    }
+
+    /// The Warning messages the FMU logged so far (the first
+    /// hundred) and how many there were.
+    pub fn warnings(&self) -> (Vec<String>, usize) {
+        self.env.warnings()
     }
 
     /// Every call of a step passes here: the OK answer inline, the refusal apart.

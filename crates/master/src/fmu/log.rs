@@ -63,7 +63,14 @@ pub struct LogEnv {
     pub verbose: bool,
     pub version: FmiVersion,
     last_error: Mutex<Option<String>>,
+    /// The Warning messages so far: the first [`WARNINGS_KEPT`], and how many there were.
+    warnings: Mutex<(Vec<String>, usize)>,
 }
+
+/// How many Warning messages an instance keeps for its report (the rest are counted): the
+/// models say each condition once per episode, so a run's warnings are few unless an episode
+/// repeats for ever.
+pub const WARNINGS_KEPT: usize = 100;
 
 impl LogEnv {
     pub fn new(name: &str, verbose: bool, version: FmiVersion) -> Self {
@@ -72,6 +79,7 @@ impl LogEnv {
             verbose,
             version,
             last_error: Mutex::new(None),
+            warnings: Mutex::new((Vec::new(), 0)),
         }
     }
 
@@ -83,6 +91,14 @@ impl LogEnv {
                 *last = Some(message.to_string());
             }
         }
+        if status == Status::Warning {
+            if let Ok(mut w) = self.warnings.lock() {
+                if w.0.len() < WARNINGS_KEPT {
+                    w.0.push(message.to_string());
+                }
+                w.1 += 1;
+            }
+        }
         if self.verbose || status >= Status::Warning {
             eprintln!(
                 "[{}] {} {}: {}",
@@ -92,6 +108,15 @@ impl LogEnv {
                 message
             );
         }
+    }
+
+    /// The Warning messages the FMU logged so far (the first [`WARNINGS_KEPT`]) and their
+    /// number.
+    pub fn warnings(&self) -> (Vec<String>, usize) {
+        self.warnings
+            .lock()
+            .map(|w| w.clone())
+            .unwrap_or_default()
     }
 
     /// The text of the last error the FMU logged, if any (consumed).

@@ -370,6 +370,8 @@ pub struct ModelDescription {
     /// Indices into `variables` of the outputs `<ModelStructure>` lists (FMI 2.0 only: its
     /// 1-based `index`, checked to name an output).
     pub structure_outputs: Vec<usize>,
+    /// The names of `<LogCategories>`, in order.
+    pub log_categories: Vec<String>,
     by_name: HashMap<String, usize>,
 }
 
@@ -657,6 +659,7 @@ impl<'p> Parser<'p> {
                         derivatives: Vec::new(),
                         output_dependencies: Vec::new(),
                         structure_outputs: Vec::new(),
+                        log_categories: Vec::new(),
                         by_name: HashMap::new(),
                     });
                 }
@@ -762,6 +765,14 @@ impl<'p> Parser<'p> {
                             },
                         ),
                     });
+                }
+                (Some("LogCategories"), "Category") => {
+                    if let Some(name) = a.get("name") {
+                        md.as_mut()
+                            .expect("root parsed")
+                            .log_categories
+                            .push(name.to_owned());
+                    }
                 }
                 (Some("fmiModelDescription"), "ScheduledExecution") => {
                     md.as_mut().expect("root parsed").has_scheduled_execution = true;
