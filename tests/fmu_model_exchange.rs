@@ -304,7 +304,12 @@ fn the_validity_warnings_come_out_of_model_exchange_steps_and_event_updates() {
     let f = Fmu2::load("ActiveAuxiliaryBearing");
     let cb = Fmu2::callbacks();
     let inst = f
-        .instantiate_with("me2-warning", fmi2Type_fmi2ModelExchange, &f.guid(), Some(&cb))
+        .instantiate_with(
+            "me2-warning",
+            fmi2Type_fmi2ModelExchange,
+            &f.guid(),
+            Some(&cb),
+        )
         .expect("FMI 2.0 Model Exchange instance");
     inst.init();
     let c = inst.c;

@@ -72,7 +72,10 @@ fn peak_cell(run: &CaseRun) -> String {
         let _ = write!(cell, ", contact arc {a:.1} rad");
     }
     if let Some(e) = flag("elasticLimit") {
-        let _ = write!(cell, ", past the elastic limit ({e:.2} of the onset of yield)");
+        let _ = write!(
+            cell,
+            ", past the elastic limit ({e:.2} of the onset of yield)"
+        );
     }
     cell
 }
@@ -245,7 +248,10 @@ pub fn markdown(results: &[ScenarioRun]) -> String {
                 run.seconds
             );
         }
-        let _ = writeln!(md, "\nWarnings of the FMUs (validity flags, once per episode):\n");
+        let _ = writeln!(
+            md,
+            "\nWarnings of the FMUs (validity flags, once per episode):\n"
+        );
         for run in &sr.runs {
             let lines = warning_lines(run);
             if lines.is_empty() {
@@ -435,7 +441,12 @@ pub fn html(results: &[ScenarioRun]) -> String {
             if lines.is_empty() {
                 let _ = writeln!(h, "<li>{}: none</li>", esc(run.case.title()));
             } else {
-                let _ = write!(h, "<li>{}: {}<ul>", esc(run.case.title()), run.warning_count);
+                let _ = write!(
+                    h,
+                    "<li>{}: {}<ul>",
+                    esc(run.case.title()),
+                    run.warning_count
+                );
                 for l in lines {
                     let _ = write!(h, "<li>{}</li>", esc(&l));
                 }
@@ -516,7 +527,10 @@ mod tests {
             "482.6 kN, beyond the contact law's range (2.0 f_t), contact arc 2.1 rad, past the \
              elastic limit (1.20 of the onset of yield)"
         );
-        assert_eq!(travel_um(&marked), "309 µm, a piezo stack beyond its stroke");
+        assert_eq!(
+            travel_um(&marked),
+            "309 µm, a piezo stack beyond its stroke"
+        );
         assert_eq!(warning_lines(&marked).len(), 1);
     }
 

@@ -80,8 +80,9 @@ impl Model {
 
     /// The parameters (FMU names) that [`Model::new`] does not read: the loads (unbalance,
     /// gravity, shock), the failure time, the AMB limits (saturation, stator clearance) and
-    /// the solver's substeps. A test builds the model with each changed and finds it the same.
-    pub const UNREAD: [&'static str; 10] = [
+    /// the solver's substeps, and the yield strength of the contact's validity flag (no
+    /// force). A test builds the model with each changed and finds it the same.
+    pub const UNREAD: [&'static str; 11] = [
         "amb.failureTime",
         "shock.acceleration",
         "shock.start",
@@ -92,6 +93,7 @@ impl Model {
         "gravity",
         "solver.maxStep",
         "solver.contactStep",
+        "contact.yieldStrength",
     ];
 
     /// Whether [`Model::new`] builds the same model from `a` and from `b`: every parameter it

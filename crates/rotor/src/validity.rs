@@ -118,11 +118,17 @@ mod tests {
         let (big_r, r): (f64, f64) = (20e-3, 20.5e-3);
         let expected = 4.0 * (r / big_r).sqrt() / std::f64::consts::E;
         let arc = v.arc(hertz.ft);
-        assert!((arc - expected).abs() < 1e-12 * expected, "{arc} {expected}");
+        assert!(
+            (arc - expected).abs() < 1e-12 * expected,
+            "{arc} {expected}"
+        );
         assert!((arc - 1.49).abs() < 0.01, "{arc}");
         // The arc goes as √f: a quarter of the force, half the arc.
         let quarter = v.arc(hertz.ft / 4.0);
-        assert!((quarter - expected / 2.0).abs() < 1e-12 * expected, "{quarter}");
+        assert!(
+            (quarter - expected / 2.0).abs() < 1e-12 * expected,
+            "{quarter}"
+        );
         // Within the bearing's 10 kN rating the arc is a small one (0.3 rad).
         assert!(v.arc(1e4) < 0.31, "{}", v.arc(1e4));
     }
@@ -135,7 +141,11 @@ mod tests {
     fn the_elastic_limit_is_one_at_the_yield_force() {
         let (v, hertz) = defaults();
         let fy = v.yield_force();
-        assert!((v.elastic_limit(fy) - 1.0).abs() < 1e-12, "{}", v.elastic_limit(fy));
+        assert!(
+            (v.elastic_limit(fy) - 1.0).abs() < 1e-12,
+            "{}",
+            v.elastic_limit(fy)
+        );
         assert!(v.elastic_limit(0.99 * fy) < 1.0);
         assert!(v.elastic_limit(1.01 * fy) > 1.0);
         assert!((fy / 7.13e5 - 1.0).abs() < 0.01, "{fy:e}");

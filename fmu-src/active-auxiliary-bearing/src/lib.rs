@@ -1029,7 +1029,9 @@ mod stroke_tests {
                 m.input.actuator_disturbance[1] = 0.0;
             }
             m.do_step(0.0, 1e-6).unwrap();
-            largest = (0..4).map(|s| m.stroke_ratio(s).abs()).fold(largest, f64::max);
+            largest = (0..4)
+                .map(|s| m.stroke_ratio(s).abs())
+                .fold(largest, f64::max);
             let w = m.take_warning().unwrap_or_default();
             assert!(!w.contains("stroke"), "{w}");
         }

@@ -966,7 +966,10 @@ mod tests {
         let wide = ft * (1.2 / v.arc(ft)).powi(2);
         let w = peaks(&mut m, wide, 0.25 * ft).expect("the arc's warning");
         assert!(w.contains("auxBearingA.contactArc"), "{w}");
-        assert!(!w.contains("contactLawRange") && !w.contains("elasticLimit"), "{w}");
+        assert!(
+            !w.contains("contactLawRange") && !w.contains("elasticLimit"),
+            "{w}"
+        );
         assert!(!w.contains("bearing B"), "{w}");
         // Round-off of a square root of the force set for 1.2 rad.
         assert!((out(&m, 152) - 1.2).abs() < 1e-12, "{}", out(&m, 152));

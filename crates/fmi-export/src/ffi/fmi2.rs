@@ -599,7 +599,9 @@ pub unsafe fn new_discrete_states<M: Model>(
                 nextEventTimeDefined: boolean(u.next_event_time.is_some()),
                 nextEventTime: u.next_event_time.unwrap_or(0.0),
             };
-            Ok(warned(inst.inner.log_model_warning("fmi2NewDiscreteStates")))
+            Ok(warned(
+                inst.inner.log_model_warning("fmi2NewDiscreteStates"),
+            ))
         })
     }
 }
@@ -629,7 +631,9 @@ pub unsafe fn completed_integrator_step<M: Model>(
             let event = inst.inner.completed_integrator_step()?;
             *enter_event_mode = boolean(event);
             *terminate_simulation = boolean(false);
-            Ok(warned(inst.inner.log_model_warning("fmi2CompletedIntegratorStep")))
+            Ok(warned(
+                inst.inner.log_model_warning("fmi2CompletedIntegratorStep"),
+            ))
         })
     }
 }

@@ -12,9 +12,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 pub use fmi_sys::fmi3::*;
 
-use super::{
-    c_message, c_str, guard, slice, slice_mut, warned, write_out, FfiInstance, Outcome,
-};
+use super::{c_message, c_str, guard, slice, slice_mut, warned, write_out, FfiInstance, Outcome};
 use crate::instance::{FmiError, Instance};
 use crate::logging::{LogCategory, LogSink};
 use crate::mode::Interface;
@@ -593,7 +591,9 @@ pub unsafe fn update_discrete_states<M: Model>(
             );
             write_out(next_event_time_defined, u.next_event_time.is_some());
             write_out(next_event_time, u.next_event_time.unwrap_or(0.0));
-            Ok(warned(inst.inner.log_model_warning("fmi3UpdateDiscreteStates")))
+            Ok(warned(
+                inst.inner.log_model_warning("fmi3UpdateDiscreteStates"),
+            ))
         })
     }
 }
@@ -623,7 +623,9 @@ pub unsafe fn completed_integrator_step<M: Model>(
             let event = inst.inner.completed_integrator_step()?;
             write_out(enter_event_mode, event);
             write_out(terminate_simulation, false);
-            Ok(warned(inst.inner.log_model_warning("fmi3CompletedIntegratorStep")))
+            Ok(warned(
+                inst.inner.log_model_warning("fmi3CompletedIntegratorStep"),
+            ))
         })
     }
 }

@@ -241,11 +241,7 @@ impl Abi2 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn set_debug_logging(
-        &self,
-        c: *mut c_void,
-        categories: &[CString],
-    ) -> Option<Call> {
+    pub unsafe fn set_debug_logging(&self, c: *mut c_void, categories: &[CString]) -> Option<Call> {
         self.b.fmi2SetDebugLogging.as_ref().ok()?;
         let ptrs: Vec<*const c_char> = categories.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: the caller's contract; the strings outlive the call; the symbol is there.

@@ -175,15 +175,14 @@ impl Abi3 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn set_debug_logging(
-        &self,
-        c: *mut c_void,
-        categories: &[CString],
-    ) -> Option<Call> {
+    pub unsafe fn set_debug_logging(&self, c: *mut c_void, categories: &[CString]) -> Option<Call> {
         self.b.fmi3SetDebugLogging.as_ref().ok()?;
         let ptrs: Vec<*const c_char> = categories.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: the caller's contract; the strings outlive the call; the symbol is there.
-        let s = unsafe { self.b.fmi3SetDebugLogging(c, true, ptrs.len(), ptrs.as_ptr()) };
+        let s = unsafe {
+            self.b
+                .fmi3SetDebugLogging(c, true, ptrs.len(), ptrs.as_ptr())
+        };
         Some(("fmi3SetDebugLogging", status(s)))
     }
 

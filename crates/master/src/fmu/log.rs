@@ -113,10 +113,7 @@ impl LogEnv {
     /// The Warning messages the FMU logged so far (the first [`WARNINGS_KEPT`]) and their
     /// number.
     pub fn warnings(&self) -> (Vec<String>, usize) {
-        self.warnings
-            .lock()
-            .map(|w| w.clone())
-            .unwrap_or_default()
+        self.warnings.lock().map(|w| w.clone()).unwrap_or_default()
     }
 
     /// The text of the last error the FMU logged, if any (consumed).
