@@ -476,8 +476,10 @@ mod tests {
 
     /// A case whose recording holds `flags` (name, value at A) and whose FMUs said `warnings`.
     fn run(flags: &[(&str, f64)], warnings: &[&str]) -> CaseRun {
-        let mut recording = Recording::default();
-        recording.time = vec![0.0, 1e-3];
+        let mut recording = Recording {
+            time: vec![0.0, 1e-3],
+            ..Default::default()
+        };
         for (name, v) in flags {
             recording.names.push(format!("rotor.auxBearingA.{name}"));
             recording.columns.push(vec![0.0, *v]);
