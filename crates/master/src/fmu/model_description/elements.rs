@@ -66,6 +66,7 @@ pub(super) fn root(a: &Attrs, path: &Path) -> Result<ModelDescription> {
         derivatives: Vec::new(),
         output_dependencies: Vec::new(),
         structure_outputs: Vec::new(),
+        log_categories: Vec::new(),
         by_name: HashMap::new(),
     })
 }

@@ -331,6 +331,8 @@ pub struct ModelDescription {
     /// Indices into `variables` of the outputs `<ModelStructure>` lists (FMI 2.0 only: its
     /// 1-based `index`, checked to name an output).
     pub(crate) structure_outputs: Vec<usize>,
+    /// The names of `<LogCategories>`, in order.
+    pub log_categories: Vec<String>,
     by_name: HashMap<String, usize>,
 }
 

@@ -110,6 +110,11 @@ impl<'p, 'x> Walk<'p, 'x> {
                 md.model_exchange = Some(elements::model_exchange(&a, fmi2, path)?);
                 md.has_model_exchange = true;
             }
+            ("LogCategories", "Category") => {
+                if let Some(name) = a.owned("name") {
+                    md.log_categories.push(name);
+                }
+            }
             ("fmiModelDescription", "ScheduledExecution") => md.has_scheduled_execution = true,
             ("fmiModelDescription", "DefaultExperiment") => {
                 md.default_experiment = Some(elements::default_experiment(&a, path)?);
