@@ -6,7 +6,7 @@
 
 use crate::instance::{FmiError, Instance};
 use crate::me::MeVariable;
-use crate::mode::{Interface, Mode};
+use crate::mode::Mode;
 use crate::variables::{find, Causality, Kind, Variability};
 use crate::Model;
 
@@ -70,7 +70,7 @@ impl<M: Model> Instance<M> {
         if let Some(s) = seed.iter().find(|s| !s.is_finite()) {
             return Err(FmiError::BadArgument(format!("seed {s} is not finite")));
         }
-        let me = M::model_exchange().filter(|_| self.interface == Interface::ModelExchange);
+        let me = self.me_calls().map(|calls| calls.declaration());
         let table = M::variables();
         let mut seeds = Seeds {
             states: vec![0.0; me.map_or(0, |m| m.n_states())],

@@ -6,7 +6,7 @@
 
 use crate::get_plan::GetPlans;
 use crate::logging::{LogCategory, LogSink};
-use crate::me::MeVariable;
+use crate::me::{declaration_of, MeVariable};
 use crate::mode::{Interface, Mode};
 use crate::set_plan::SetPlan;
 use crate::snapshot::Snapshot;
@@ -193,7 +193,7 @@ impl<M: Model> Instance<M> {
         logging_on: bool,
         sink: Option<LogSink>,
     ) -> Result<Self, (FmiError, Option<LogSink>)> {
-        if interface == Interface::ModelExchange && M::model_exchange().is_none() {
+        if interface == Interface::ModelExchange && M::MODEL_EXCHANGE.is_none() {
             return Err((
                 FmiError::Unsupported {
                     function: "InstantiateModelExchange",
@@ -366,18 +366,15 @@ impl<M: Model> Instance<M> {
     pub fn exit_initialization_mode(&mut self) -> Result<(), FmiError> {
         self.require("ExitInitializationMode", &[Mode::InitializationMode])?;
         let mut trial = self.model.clone();
-        let me = self.interface == Interface::ModelExchange;
-        let exited = trial.exit_initialization().and_then(|()| {
-            if me {
-                trial.prepare_model_exchange()
-            } else {
-                Ok(())
-            }
+        let calls = self.me_calls();
+        let exited = trial.exit_initialization().and_then(|()| match calls {
+            Some(calls) => calls.prepare_model_exchange(&mut trial),
+            None => Ok(()),
         });
         match exited {
             Ok(()) => {
-                if me {
-                    Self::check_state_count(&trial)?;
+                if let Some(calls) = calls {
+                    Self::check_state_count(calls, &trial)?;
                 }
                 self.model = trial;
                 self.mode = match self.interface {
@@ -601,7 +598,7 @@ impl<M: Model> Instance<M> {
                 *o = get(&self.model);
             } else if vr == TIME_VR {
                 *o = self.time;
-            } else if let Some(which) = M::model_exchange().and_then(|d| d.lookup(vr)) {
+            } else if let Some(which) = declaration_of::<M>().and_then(|d| d.lookup(vr)) {
                 if me_values.is_none() {
                     me_values = Some(self.me_values("GetFloat64")?);
                 }
@@ -628,9 +625,12 @@ impl<M: Model> Instance<M> {
         // The Model Exchange declaration is asked only for references outside the table: a
         // Co-Simulation importer never makes the model build it (RotorAMB's takes ~1 ms).
         if vrs.iter().any(|&vr| find(M::variables(), vr).is_none()) {
-            if let Some(me) = M::model_exchange() {
-                if vrs.iter().any(|&vr| me.lookup(vr).is_some()) {
-                    return self.set_float64_with_states(me, vrs, values);
+            if let Some(calls) = M::MODEL_EXCHANGE {
+                if vrs
+                    .iter()
+                    .any(|&vr| calls.declaration().lookup(vr).is_some())
+                {
+                    return self.set_float64_with_states(calls, vrs, values);
                 }
             }
         }

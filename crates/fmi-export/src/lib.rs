@@ -1,8 +1,8 @@
 //! A generic FMI export layer, Co-Simulation and Model Exchange, FMI 3.0 and FMI 2.0 from one
 //! core.
 //!
-//! An FMU crate declares its variable table ([`Variable`]) and its model ([`Model`]) and calls
-//! [`export_fmu!`]; this crate supplies everything else: one core with the state machine and
+//! An FMU crate declares its variable table ([`Variable`]) and its model ([`Model`], and
+//! [`ModelExchangeModel`] where it offers Model Exchange) and calls [`export_fmu!`]; this crate supplies everything else: one core with the state machine and
 //! every argument check ([`Instance`], a safe Rust API that tests can drive directly), a thin C
 //! ABI per FMI version over it ([`ffi::fmi3`], [`ffi::fmi2`]: the only place with `unsafe`),
 //! FMU-state snapshots and their checksummed serialisation ([`snapshot`]), and the generated
@@ -31,7 +31,7 @@ pub mod xml;
 pub use directional::Seeds;
 pub use instance::{Instance, StepResult};
 pub use logging::{LogCategory, LogSink};
-pub use me::{ContinuousState, Dependencies, EventIndicator, EventUpdate, ModelExchange};
+pub use me::{ContinuousState, Dependencies, EventIndicator, EventUpdate, MeCalls, ModelExchange};
 pub use mode::{Interface, Mode};
 pub use variables::{check_table, BaseType, Causality, Initial, Kind, Variability, Variable};
 
@@ -181,46 +181,41 @@ pub trait Model:
         Ok(())
     }
 
-    // Model Exchange. A model that offers it returns its declaration from `model_exchange` and
-    // implements the methods below; the core calls them only on an instance made by
-    // InstantiateModelExchange, after ExitInitializationMode, with slices of the declared
-    // lengths and finite values (it checks both first).
+    /// Model Exchange, where the model offers it: `Some(MeCalls::of())` from a model that
+    /// implements [`ModelExchangeModel`] (its one line for the core to reach it); `None`, the
+    /// default: Co-Simulation only, and the core refuses every Model Exchange call.
+    const MODEL_EXCHANGE: Option<MeCalls<Self>> = None;
+}
 
-    /// The continuous states and event indicators; `None`: Co-Simulation only.
-    fn model_exchange() -> Option<&'static ModelExchange> {
-        None
-    }
+/// What a model that offers Model Exchange implements besides [`Model`] (and names in
+/// [`Model::MODEL_EXCHANGE`]). The core calls these only on an instance made by
+/// InstantiateModelExchange (or, for reads, on one whose importer records the states), after
+/// ExitInitializationMode, with slices of the declared lengths and finite values (it checks
+/// both first).
+pub trait ModelExchangeModel: Model {
+    /// The continuous states and event indicators.
+    fn declaration() -> &'static ModelExchange;
     /// Called after `exit_initialization` on a Model Exchange instance only (and on the trial
     /// copy that answers ME calls in Initialization Mode): refuse what Model Exchange cannot
     /// do with these parameters, switch to the ME representation. A refusal leaves the
     /// instance in Initialization Mode, as one of `exit_initialization` does.
-    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
-        Ok(())
-    }
+    fn prepare_model_exchange(&mut self) -> Result<(), ModelError>;
     /// The state dimension these parameters give (checked against the declaration after
     /// `exit_initialization`).
-    fn n_continuous_states(&self) -> usize {
-        0
-    }
+    fn n_continuous_states(&self) -> usize;
     /// The continuous states x, in the declared order and units.
-    fn continuous_states(&self, _x: &mut [f64]) {}
+    fn continuous_states(&self, x: &mut [f64]);
     /// Sets x (`fmi3SetContinuousStates`); a refusal leaves the model as it was.
-    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), ModelError> {
-        Err(ModelError::Fatal("Model Exchange is not offered".into()))
-    }
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError>;
     /// ẋ = f(t, x, u, mode) at the model's states and inputs, its discrete modes frozen.
-    fn derivatives(&self, _t: f64, _dx: &mut [f64]) -> Result<(), ModelError> {
-        Err(ModelError::Fatal("Model Exchange is not offered".into()))
-    }
+    fn derivatives(&self, t: f64, dx: &mut [f64]) -> Result<(), ModelError>;
     /// The event indicators z at the model's states and inputs.
-    fn event_indicators(&self, _t: f64, _z: &mut [f64]) -> Result<(), ModelError> {
-        Err(ModelError::Fatal("Model Exchange is not offered".into()))
-    }
+    fn event_indicators(&self, t: f64, z: &mut [f64]) -> Result<(), ModelError>;
     /// Event Mode at time t: switch the discrete modes to those the states call for.
-    fn update_discrete_states(&mut self, _t: f64) -> Result<EventUpdate, ModelError> {
-        Err(ModelError::Fatal("Model Exchange is not offered".into()))
-    }
-    /// An integrator step to t was accepted; `true` asks for Event Mode.
+    fn update_discrete_states(&mut self, t: f64) -> Result<EventUpdate, ModelError>;
+    /// An integrator step to t was accepted; `true` asks for Event Mode. The default asks for
+    /// nothing (an importer may skip the call unless the declaration sets
+    /// `needs_completed_integrator_step`).
     fn completed_integrator_step(&mut self, _t: f64) -> Result<bool, ModelError> {
         Ok(false)
     }

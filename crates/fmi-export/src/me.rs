@@ -1,10 +1,13 @@
 //! What a model declares for Model Exchange (a leaf module): its continuous states, their
 //! derivatives and its event indicators, each a variable of the model description with a value
-//! reference in a range of its own, and what an event update reports.
+//! reference in a range of its own, what an event update reports, and how the core reaches the
+//! model's Model Exchange calls ([`MeCalls`]).
 //!
 //! A model description fixes the number of states and event indicators, so a model whose state
 //! dimension depends on its parameters declares the dimension of its default parameters and
 //! refuses, at ExitInitializationMode, parameters that change it (the core checks the count too).
+
+use crate::{Model, ModelError, ModelExchangeModel};
 
 /// One continuous state x_i, in the order of the state vector.
 #[derive(Clone, Debug, PartialEq)]
@@ -180,9 +183,85 @@ pub struct EventUpdate {
     pub next_event_time: Option<f64>,
 }
 
+/// The Model Exchange calls of a model that implements [`ModelExchangeModel`], as the core
+/// reaches them from any [`Model`] ([`Model::MODEL_EXCHANGE`]). Made only by [`MeCalls::of`]:
+/// a model offers Model Exchange exactly when it implements the trait.
+pub struct MeCalls<M> {
+    declaration: fn() -> &'static ModelExchange,
+    prepare: fn(&mut M) -> Result<(), ModelError>,
+    n_states: fn(&M) -> usize,
+    states: fn(&M, &mut [f64]),
+    set_states: fn(&mut M, &[f64]) -> Result<(), ModelError>,
+    derivatives: fn(&M, f64, &mut [f64]) -> Result<(), ModelError>,
+    indicators: fn(&M, f64, &mut [f64]) -> Result<(), ModelError>,
+    update: fn(&mut M, f64) -> Result<EventUpdate, ModelError>,
+    completed_step: fn(&mut M, f64) -> Result<bool, ModelError>,
+}
+
+// Not derived: a derive would ask `M: Copy`, and the calls are plain function pointers.
+impl<M> Clone for MeCalls<M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<M> Copy for MeCalls<M> {}
+
+impl<M: ModelExchangeModel> MeCalls<M> {
+    /// The calls of `M`'s [`ModelExchangeModel`] implementation.
+    pub const fn of() -> Self {
+        MeCalls {
+            declaration: M::declaration,
+            prepare: M::prepare_model_exchange,
+            n_states: M::n_continuous_states,
+            states: M::continuous_states,
+            set_states: M::set_continuous_states,
+            derivatives: M::derivatives,
+            indicators: M::event_indicators,
+            update: M::update_discrete_states,
+            completed_step: M::completed_integrator_step,
+        }
+    }
+}
+
+/// Each forwards to the [`ModelExchangeModel`] method of the same name.
+impl<M> MeCalls<M> {
+    pub fn declaration(&self) -> &'static ModelExchange {
+        (self.declaration)()
+    }
+    pub fn prepare_model_exchange(&self, m: &mut M) -> Result<(), ModelError> {
+        (self.prepare)(m)
+    }
+    pub fn n_continuous_states(&self, m: &M) -> usize {
+        (self.n_states)(m)
+    }
+    pub fn continuous_states(&self, m: &M, x: &mut [f64]) {
+        (self.states)(m, x)
+    }
+    pub fn set_continuous_states(&self, m: &mut M, x: &[f64]) -> Result<(), ModelError> {
+        (self.set_states)(m, x)
+    }
+    pub fn derivatives(&self, m: &M, t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
+        (self.derivatives)(m, t, dx)
+    }
+    pub fn event_indicators(&self, m: &M, t: f64, z: &mut [f64]) -> Result<(), ModelError> {
+        (self.indicators)(m, t, z)
+    }
+    pub fn update_discrete_states(&self, m: &mut M, t: f64) -> Result<EventUpdate, ModelError> {
+        (self.update)(m, t)
+    }
+    pub fn completed_integrator_step(&self, m: &mut M, t: f64) -> Result<bool, ModelError> {
+        (self.completed_step)(m, t)
+    }
+}
+
+/// `M`'s Model Exchange declaration; `None` for a model that offers Co-Simulation only.
+pub fn declaration_of<M: Model>() -> Option<&'static ModelExchange> {
+    M::MODEL_EXCHANGE.map(|calls| calls.declaration())
+}
+
 /// The name of the state, derivative or indicator that `vr` names in `M`'s declaration.
-pub fn name_of<M: crate::Model>(vr: u32) -> Option<&'static str> {
-    let me = M::model_exchange()?;
+pub fn name_of<M: Model>(vr: u32) -> Option<&'static str> {
+    let me = declaration_of::<M>()?;
     Some(match me.lookup(vr)? {
         MeVariable::State(i) => me.states[i].name.as_str(),
         MeVariable::Derivative(i) => me.derivative_names()[i].as_str(),
@@ -193,8 +272,8 @@ pub fn name_of<M: crate::Model>(vr: u32) -> Option<&'static str> {
 /// Checks a model's Model Exchange declaration against its variable table: value references
 /// apart from the table's and from time, names unique across both, units known, nominals
 /// positive and finite, at least one state. `Ok` for a model without Model Exchange.
-pub fn check_model_exchange<M: crate::Model>() -> Result<(), String> {
-    let Some(me) = M::model_exchange() else {
+pub fn check_model_exchange<M: Model>() -> Result<(), String> {
+    let Some(me) = declaration_of::<M>() else {
         return Ok(());
     };
     if me.n_states() == 0 {
@@ -286,7 +365,7 @@ pub fn check_model_exchange<M: crate::Model>() -> Result<(), String> {
 }
 
 /// A dependency list names existing states and inputs, each once, ascending.
-fn check_dependencies<M: crate::Model>(
+fn check_dependencies<M: Model>(
     name: &str,
     d: &Dependencies,
     n_states: usize,

@@ -9,7 +9,7 @@
 
 use crate::instance::{FmiError, Instance};
 use crate::logging::LogCategory;
-use crate::me::{EventUpdate, MeVariable, ModelExchange};
+use crate::me::{EventUpdate, MeCalls, MeVariable, ModelExchange};
 use crate::mode::{Interface, Mode};
 use crate::{Model, ModelError};
 use std::borrow::Cow;
@@ -28,36 +28,41 @@ const READ_MODES: [Mode; 5] = [
 pub(crate) type MeValues = (Vec<f64>, Vec<f64>, Vec<f64>);
 
 impl<M: Model> Instance<M> {
-    /// The declaration, or a refusal naming `function` for a model without Model Exchange.
-    fn declaration(function: &'static str) -> Result<&'static ModelExchange, FmiError> {
-        M::model_exchange().ok_or(FmiError::Unsupported {
+    /// The model's Model Exchange calls, or a refusal naming `function` for a model without
+    /// Model Exchange.
+    fn offered(function: &'static str) -> Result<MeCalls<M>, FmiError> {
+        M::MODEL_EXCHANGE.ok_or(FmiError::Unsupported {
             function,
             reason: "this FMU offers Co-Simulation only",
         })
     }
 
-    /// A call that only a Model Exchange instance takes, in one of `allowed`.
+    /// The model's Model Exchange calls where this instance was made for Model Exchange.
+    pub(crate) fn me_calls(&self) -> Option<MeCalls<M>> {
+        M::MODEL_EXCHANGE.filter(|_| self.interface == Interface::ModelExchange)
+    }
+
+    /// A call that only a Model Exchange instance takes, in one of `allowed`: the model's calls
+    /// and its declaration.
     fn require_me(
         &self,
         function: &'static str,
         allowed: &[Mode],
-    ) -> Result<&'static ModelExchange, FmiError> {
-        let me = Self::declaration(function)?;
+    ) -> Result<(MeCalls<M>, &'static ModelExchange), FmiError> {
+        let calls = Self::offered(function)?;
         if self.interface != Interface::ModelExchange {
             return Err(FmiError::BadArgument(format!(
                 "{function} is a Model Exchange function; this instance was made for Co-Simulation"
             )));
         }
         self.require(function, allowed)?;
-        Ok(me)
+        Ok((calls, calls.declaration()))
     }
 
-    /// The state count of a built model against the declaration.
-    pub(crate) fn check_state_count(model: &M) -> Result<(), FmiError> {
-        let Some(me) = M::model_exchange() else {
-            return Ok(());
-        };
-        let n = model.n_continuous_states();
+    /// The state count of a model built for Model Exchange against the declaration.
+    pub(crate) fn check_state_count(calls: MeCalls<M>, model: &M) -> Result<(), FmiError> {
+        let me = calls.declaration();
+        let n = calls.n_continuous_states(model);
         if n != me.n_states() {
             return Err(FmiError::ParametersRefused(format!(
                 "these parameters give {n} continuous states; the model description declares {} \
@@ -74,19 +79,18 @@ impl<M: Model> Instance<M> {
     pub(crate) fn evaluated_model(&self, function: &'static str) -> Result<Cow<'_, M>, FmiError> {
         if self.mode == Mode::InitializationMode {
             let mut trial = self.model.clone();
-            let me = self.interface == Interface::ModelExchange;
-            let exited = trial.exit_initialization().and_then(|()| {
-                if me {
-                    trial.prepare_model_exchange()
-                } else {
-                    Ok(())
-                }
+            let calls = self.me_calls();
+            let exited = trial.exit_initialization().and_then(|()| match calls {
+                Some(calls) => calls.prepare_model_exchange(&mut trial),
+                None => Ok(()),
             });
             exited.map_err(|e| match e {
                 ModelError::Fatal(m) => FmiError::ParametersRefused(m),
                 e => e.into(),
             })?;
-            Self::check_state_count(&trial)?;
+            if let Some(calls) = calls {
+                Self::check_state_count(calls, &trial)?;
+            }
             return Ok(Cow::Owned(trial));
         }
         if self.mode == Mode::Instantiated {
@@ -101,21 +105,22 @@ impl<M: Model> Instance<M> {
     /// States, derivatives and indicators for a Get of Model Exchange variables (any
     /// interface: a Co-Simulation importer may record the states too).
     pub(crate) fn me_values(&self, function: &'static str) -> Result<MeValues, FmiError> {
-        let me = Self::declaration(function)?;
+        let calls = Self::offered(function)?;
+        let me = calls.declaration();
         let m = self.evaluated_model(function)?;
-        if m.n_continuous_states() != me.n_states() {
+        let n = calls.n_continuous_states(&m);
+        if n != me.n_states() {
             return Err(FmiError::BadArgument(format!(
-                "the states of these parameters ({}) are not the {} declared",
-                m.n_continuous_states(),
+                "the states of these parameters ({n}) are not the {} declared",
                 me.n_states()
             )));
         }
         let mut x = vec![0.0; me.n_states()];
         let mut dx = vec![0.0; me.n_states()];
         let mut z = vec![0.0; me.n_indicators()];
-        m.continuous_states(&mut x);
-        m.derivatives(self.time, &mut dx)?;
-        m.event_indicators(self.time, &mut z)?;
+        calls.continuous_states(&m, &mut x);
+        calls.derivatives(&m, self.time, &mut dx)?;
+        calls.event_indicators(&m, self.time, &mut z)?;
         Ok((x, dx, z))
     }
 
@@ -123,10 +128,11 @@ impl<M: Model> Instance<M> {
     /// the standard lets an importer set states through their variables), all or nothing.
     pub(crate) fn set_float64_with_states(
         &mut self,
-        me: &'static ModelExchange,
+        calls: MeCalls<M>,
         vrs: &[u32],
         values: &[f64],
     ) -> Result<(), FmiError> {
+        let me = calls.declaration();
         if vrs.len() != values.len() {
             return Err(FmiError::ArrayLength {
                 n_refs: vrs.len(),
@@ -135,7 +141,7 @@ impl<M: Model> Instance<M> {
             });
         }
         let mut x = vec![0.0; me.n_states()];
-        self.model.continuous_states(&mut x);
+        calls.continuous_states(&self.model, &mut x);
         let mut others = (Vec::new(), Vec::new());
         for (&vr, &v) in vrs.iter().zip(values) {
             match me.lookup(vr) {
@@ -181,7 +187,7 @@ impl<M: Model> Instance<M> {
         let result = self.set_float64(&others.0, &others.1);
         std::mem::swap(&mut trial, &mut self.model);
         result?;
-        trial.set_continuous_states(&x)?;
+        calls.set_continuous_states(&mut trial, &x)?;
         self.model = trial;
         Ok(())
     }
@@ -208,9 +214,9 @@ impl<M: Model> Instance<M> {
     /// UpdateDiscreteStates / NewDiscreteStates: the model switches its modes to what the
     /// states call for at this instant.
     pub fn update_discrete_states(&mut self) -> Result<EventUpdate, FmiError> {
-        self.require_me("UpdateDiscreteStates", &[Mode::EventMode])?;
+        let (calls, _) = self.require_me("UpdateDiscreteStates", &[Mode::EventMode])?;
         let mut trial = self.model.clone();
-        let update = trial.update_discrete_states(self.time)?;
+        let update = calls.update_discrete_states(&mut trial, self.time)?;
         if let Some(t) = update.next_event_time {
             if !t.is_finite() {
                 return Err(FmiError::Model(ModelError::Fatal(format!(
@@ -231,8 +237,8 @@ impl<M: Model> Instance<M> {
 
     /// CompletedIntegratorStep: `true` asks the importer for Event Mode.
     pub fn completed_integrator_step(&mut self) -> Result<bool, FmiError> {
-        self.require_me("CompletedIntegratorStep", &[Mode::ContinuousTimeMode])?;
-        Ok(self.model.completed_integrator_step(self.time)?)
+        let (calls, _) = self.require_me("CompletedIntegratorStep", &[Mode::ContinuousTimeMode])?;
+        Ok(calls.completed_integrator_step(&mut self.model, self.time)?)
     }
 
     /// SetTime: in Event Mode and Continuous-Time Mode (FMI 2.0 allows both; FMI 3.0 sets the
@@ -272,7 +278,7 @@ impl<M: Model> Instance<M> {
     /// initialization; the next event update derives the modes from them); every value finite,
     /// all or nothing.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), FmiError> {
-        let me = self.require_me(
+        let (calls, me) = self.require_me(
             "SetContinuousStates",
             &[Mode::ContinuousTimeMode, Mode::EventMode],
         )?;
@@ -283,26 +289,26 @@ impl<M: Model> Instance<M> {
                 me.states[i].name, x[i]
             )));
         }
-        self.model.set_continuous_states(x)?;
+        calls.set_continuous_states(&mut self.model, x)?;
         Ok(())
     }
 
     /// GetContinuousStates.
     pub fn get_continuous_states(&self, x: &mut [f64]) -> Result<(), FmiError> {
-        let me = self.require_me("GetContinuousStates", &READ_MODES)?;
+        let (calls, me) = self.require_me("GetContinuousStates", &READ_MODES)?;
         Self::check_length(me, "continuousStates", x.len())?;
-        self.evaluated_model("GetContinuousStates")?
-            .continuous_states(x);
+        let m = self.evaluated_model("GetContinuousStates")?;
+        calls.continuous_states(&m, x);
         Ok(())
     }
 
     /// GetContinuousStateDerivatives / GetDerivatives. A non-finite derivative (a state far
     /// outside the model's range) is refused, never handed to the solver.
     pub fn get_derivatives(&self, dx: &mut [f64]) -> Result<(), FmiError> {
-        let me = self.require_me("GetDerivatives", &READ_MODES)?;
+        let (calls, me) = self.require_me("GetDerivatives", &READ_MODES)?;
         Self::check_length(me, "derivatives", dx.len())?;
-        self.evaluated_model("GetDerivatives")?
-            .derivatives(self.time, dx)?;
+        let m = self.evaluated_model("GetDerivatives")?;
+        calls.derivatives(&m, self.time, dx)?;
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
             return Err(FmiError::Model(ModelError::Discard(format!(
                 "{} = {} at t = {}",
@@ -316,16 +322,16 @@ impl<M: Model> Instance<M> {
 
     /// GetEventIndicators.
     pub fn get_event_indicators(&self, z: &mut [f64]) -> Result<(), FmiError> {
-        let me = self.require_me("GetEventIndicators", &READ_MODES)?;
+        let (calls, me) = self.require_me("GetEventIndicators", &READ_MODES)?;
         Self::check_length(me, "eventIndicators", z.len())?;
-        self.evaluated_model("GetEventIndicators")?
-            .event_indicators(self.time, z)?;
+        let m = self.evaluated_model("GetEventIndicators")?;
+        calls.event_indicators(&m, self.time, z)?;
         Ok(())
     }
 
     /// GetNominalsOfContinuousStates: the declared nominals (they never change).
     pub fn get_nominals(&self, out: &mut [f64]) -> Result<(), FmiError> {
-        let me = self.require_me(
+        let (_, me) = self.require_me(
             "GetNominalsOfContinuousStates",
             &[
                 Mode::Instantiated,
@@ -347,6 +353,7 @@ impl<M: Model> Instance<M> {
     pub fn number_of_continuous_states(&self) -> Result<usize, FmiError> {
         Ok(self
             .require_me("GetNumberOfContinuousStates", &Mode::ALL)?
+            .1
             .n_states())
     }
 
@@ -354,6 +361,7 @@ impl<M: Model> Instance<M> {
     pub fn number_of_event_indicators(&self) -> Result<usize, FmiError> {
         Ok(self
             .require_me("GetNumberOfEventIndicators", &Mode::ALL)?
+            .1
             .n_indicators())
     }
 }

@@ -94,7 +94,7 @@ pub fn documentation_html<M: Model>() -> String {
 /// The Model Exchange section of the documentation: interfaces, states with units and nominals,
 /// event indicators (empty without Model Exchange).
 fn model_exchange_html<M: Model>() -> String {
-    let Some(me) = M::model_exchange() else {
+    let Some(me) = crate::me::declaration_of::<M>() else {
         return "<h2>Interfaces</h2>\n<p>Co-Simulation.</p>\n".into();
     };
     let mut s = format!(

@@ -11,8 +11,8 @@ use aab_fmi_export::ffi::{fmi2, fmi3};
 use aab_fmi_export::instance::FmiError;
 use aab_fmi_export::me::check_model_exchange;
 use aab_fmi_export::{
-    instantiation_token, ContinuousState, EventIndicator, EventUpdate, Instance, Interface, Mode,
-    Model, ModelError, ModelExchange, ModelInfo, Variable,
+    instantiation_token, ContinuousState, EventIndicator, EventUpdate, Instance, Interface,
+    MeCalls, Mode, Model, ModelError, ModelExchange, ModelExchangeModel, ModelInfo, Variable,
 };
 
 /// Gravity [m/s²] and restitution of the test ball.
@@ -95,8 +95,12 @@ impl Model for Ball {
         self.h += self.v * h;
         Ok(())
     }
-    fn model_exchange() -> Option<&'static ModelExchange> {
-        Some(declaration())
+    const MODEL_EXCHANGE: Option<MeCalls<Self>> = Some(MeCalls::of());
+}
+
+impl ModelExchangeModel for Ball {
+    fn declaration() -> &'static ModelExchange {
+        declaration()
     }
     /// A limit of the ME formulation alone, to test the hook: Co-Simulation takes any h0.
     fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {

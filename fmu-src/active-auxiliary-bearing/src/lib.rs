@@ -11,8 +11,7 @@ use aab_bearing::{
     WorkBound,
 };
 use aab_fmi_export::{
-    Causality, EventUpdate, Kind, Model, ModelError, ModelExchange, ModelInfo, StepEnd,
-    Variability, Variable,
+    Causality, Kind, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variability, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -260,27 +259,7 @@ impl Model for Bearing {
         })
     }
 
-    fn model_exchange() -> Option<&'static ModelExchange> {
-        Some(me::declaration())
-    }
-    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
-        self.me_prepare()
-    }
-    fn n_continuous_states(&self) -> usize {
-        self.engine.ode_len()
-    }
-    fn continuous_states(&self, x: &mut [f64]) {
-        self.me_continuous_states(x)
-    }
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
-        self.me_set_continuous_states(x)
-    }
-    fn derivatives(&self, _t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
-        self.me_derivatives(dx)
-    }
-    fn event_indicators(&self, _t: f64, z: &mut [f64]) -> Result<(), ModelError> {
-        self.me_event_indicators(z)
-    }
+    const MODEL_EXCHANGE: Option<MeCalls<Self>> = Some(MeCalls::of());
     /// The ODE is affine within a mode: its Jacobian is A of the mode (`aab_bearing::ode_jacobian`).
     const PROVIDES_DIRECTIONAL_DERIVATIVES: bool = true;
     fn directional_derivatives(
@@ -291,9 +270,6 @@ impl Model for Bearing {
         d_out: &mut [f64],
     ) -> Result<(), ModelError> {
         self.me_directional_derivatives(seeds, d_dx, d_out)
-    }
-    fn update_discrete_states(&mut self, _t: f64) -> Result<EventUpdate, ModelError> {
-        self.me_update_discrete_states()
     }
 
     fn take_warning(&mut self) -> Option<String> {

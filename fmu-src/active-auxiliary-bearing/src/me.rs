@@ -28,7 +28,7 @@ use aab_bearing::{ActiveAuxiliaryBearing, BearingInput, Controller};
 use aab_fmi_export::variables::find;
 use aab_fmi_export::{
     ContinuousState, Dependencies, EventIndicator, EventUpdate, Kind, Model, ModelError,
-    ModelExchange, Seeds,
+    ModelExchange, ModelExchangeModel, Seeds,
 };
 
 use crate::{model_error, Bearing};
@@ -334,7 +334,7 @@ fn sparsity(p: &BearingParams) -> (Vec<Dependencies>, Vec<(u32, Vec<usize>)>) {
 }
 
 /// The declaration, for the default parameters.
-pub(crate) fn declaration() -> &'static ModelExchange {
+fn declaration() -> &'static ModelExchange {
     static ME: OnceLock<ModelExchange> = OnceLock::new();
     ME.get_or_init(|| build(&BearingParams::default()))
 }
@@ -355,12 +355,6 @@ impl Bearing {
         Ok(())
     }
 
-    /// ExitInitializationMode of a Model Exchange instance: refuse what the declared ODE cannot
-    /// take (the cavity flags are those of the engine built by `exit_initialization`).
-    pub(crate) fn me_prepare(&mut self) -> Result<(), ModelError> {
-        self.check_model_exchange()
-    }
-
     /// `Err` unless a slice has the ODE's length (the export layer passes the declared ones;
     /// this keeps a mismatch from indexing out of range).
     fn check_len(&self, what: &str, len: usize, expected: usize) -> Result<(), ModelError> {
@@ -371,36 +365,6 @@ impl Bearing {
                 "{what}: {len} values, the model has {expected}"
             )))
         }
-    }
-
-    /// The states; a slice of another length is left untouched.
-    pub(crate) fn me_continuous_states(&self, x: &mut [f64]) {
-        if x.len() == self.engine.ode_len() {
-            self.engine.ode_state(x);
-        }
-    }
-
-    pub(crate) fn me_set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
-        self.check_len("continuous states", x.len(), self.engine.ode_len())?;
-        self.engine
-            .set_ode_state(x, &self.cavities)
-            .map_err(model_error)?;
-        self.output = self.engine.output();
-        Ok(())
-    }
-
-    pub(crate) fn me_derivatives(&self, dx: &mut [f64]) -> Result<(), ModelError> {
-        self.check_len("derivatives", dx.len(), self.engine.ode_len())?;
-        self.engine
-            .ode_derivatives(&self.cavities, &self.play, &self.input, dx)
-            .map_err(model_error)
-    }
-
-    pub(crate) fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
-        self.check_len("event indicators", z.len(), self.engine.ode_indicator_len())?;
-        self.engine
-            .ode_indicators(&self.cavities, &self.play, &self.input, z)
-            .map_err(model_error)
     }
 
     /// Directional derivatives of the state derivatives and the outputs
@@ -453,10 +417,56 @@ impl Bearing {
         }
         Ok(())
     }
+}
+
+impl ModelExchangeModel for Bearing {
+    fn declaration() -> &'static ModelExchange {
+        self::declaration()
+    }
+
+    /// ExitInitializationMode of a Model Exchange instance: refuse what the declared ODE cannot
+    /// take (the cavity flags are those of the engine built by `exit_initialization`).
+    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
+        self.check_model_exchange()
+    }
+
+    fn n_continuous_states(&self) -> usize {
+        self.engine.ode_len()
+    }
+
+    /// The states; a slice of another length is left untouched.
+    fn continuous_states(&self, x: &mut [f64]) {
+        if x.len() == self.engine.ode_len() {
+            self.engine.ode_state(x);
+        }
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        self.check_len("continuous states", x.len(), self.engine.ode_len())?;
+        self.engine
+            .set_ode_state(x, &self.cavities)
+            .map_err(model_error)?;
+        self.output = self.engine.output();
+        Ok(())
+    }
+
+    fn derivatives(&self, _t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
+        self.check_len("derivatives", dx.len(), self.engine.ode_len())?;
+        self.engine
+            .ode_derivatives(&self.cavities, &self.play, &self.input, dx)
+            .map_err(model_error)
+    }
+
+    fn event_indicators(&self, _t: f64, z: &mut [f64]) -> Result<(), ModelError> {
+        self.check_len("event indicators", z.len(), self.engine.ode_indicator_len())?;
+        self.engine
+            .ode_indicators(&self.cavities, &self.play, &self.input, z)
+            .map_err(model_error)
+    }
 
     /// The modes the state calls for, a fixed point at once (no further update is needed), the
     /// continuous state unchanged (aab_bearing::ode).
-    pub(crate) fn me_update_discrete_states(&mut self) -> Result<EventUpdate, ModelError> {
+    fn update_discrete_states(&mut self, _t: f64) -> Result<EventUpdate, ModelError> {
         self.engine
             .ode_update(&mut self.cavities, &mut self.play, &self.input)
             .map_err(model_error)?;
@@ -468,7 +478,7 @@ impl Bearing {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use aab_fmi_export::Model;
+    use aab_fmi_export::{Model, ModelExchangeModel};
 
     /// The declaration has a state per ODE state and an indicator per ODE indicator of the
     /// default parameters, distinct names, positive nominals, and the value-reference ranges
@@ -521,12 +531,12 @@ mod tests {
         b.exit_initialization().unwrap();
         let n = b.engine.ode_len();
         let mut short = vec![7.0; n - 1];
-        b.me_continuous_states(&mut short);
+        b.continuous_states(&mut short);
         assert!(short.iter().all(|&v| v == 7.0));
-        assert!(b.me_set_continuous_states(&short).is_err());
-        assert!(b.me_derivatives(&mut short).is_err());
+        assert!(b.set_continuous_states(&short).is_err());
+        assert!(b.derivatives(0.0, &mut short).is_err());
         let mut z = vec![0.0; b.engine.ode_indicator_len() + 1];
-        assert!(b.me_event_indicators(&mut z).is_err());
+        assert!(b.event_indicators(0.0, &mut z).is_err());
     }
 
     /// Setting states keeps the outputs those of the state, and the model valid; an event
@@ -536,11 +546,11 @@ mod tests {
         let mut b = Bearing::default();
         b.exit_initialization().unwrap();
         let mut x = vec![0.0; b.engine.ode_len()];
-        b.me_continuous_states(&mut x);
+        b.continuous_states(&mut x);
         let l = b.engine.model().layout;
         x[l.xb] = 3e-6;
         x[l.n + l.xb + 1] = -2e-3;
-        b.me_set_continuous_states(&x).unwrap();
+        b.set_continuous_states(&x).unwrap();
         assert_eq!(b.output.displacement[0], b.engine.output().displacement[0]);
         assert!((b.output.displacement[0] - 3e-6).abs() < 1e-20);
         assert!((b.output.velocity[1] + 2e-3).abs() < 1e-18);
@@ -549,13 +559,13 @@ mod tests {
         // stay consistent.
         let p0 = b.engine.model().static_pressure();
         x[l.line_l] = -1.5 * p0;
-        b.me_set_continuous_states(&x).unwrap();
-        b.me_update_discrete_states().unwrap();
+        b.set_continuous_states(&x).unwrap();
+        b.update_discrete_states(0.0).unwrap();
         assert!(b.cavities.open[0][0]);
         assert!(b.engine.cavity_volume() > 0.0);
         b.validate_state().unwrap();
         let mut y = vec![0.0; x.len()];
-        b.me_continuous_states(&mut y);
+        b.continuous_states(&mut y);
         assert!((y[l.line_l] - x[l.line_l]).abs() < 1e-15 * p0);
         // The flags are part of the FMU state: kept by a serialise/restore, and a flag that
         // calls a node with a cavity volume liquid is refused.

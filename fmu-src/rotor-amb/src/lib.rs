@@ -7,8 +7,7 @@ mod me;
 use std::sync::OnceLock;
 
 use aab_fmi_export::{
-    Causality, EventUpdate, Kind, Model, ModelError, ModelExchange, ModelInfo, StepEnd,
-    Variability, Variable,
+    Causality, Kind, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variability, Variable,
 };
 use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams, WorkBound};
 use serde::{Deserialize, Serialize};
@@ -297,34 +296,7 @@ impl Model for Rotor {
         })
     }
 
-    fn model_exchange() -> Option<&'static ModelExchange> {
-        Some(me::declaration())
-    }
-    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
-        self.me_prepare();
-        Ok(())
-    }
-    fn n_continuous_states(&self) -> usize {
-        self.engine.ode_len()
-    }
-    fn continuous_states(&self, x: &mut [f64]) {
-        // The core passes the declared length; any other is left untouched, not overrun.
-        if x.len() == self.engine.ode_len() {
-            self.engine.ode_state(x);
-        }
-    }
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
-        self.me_set_continuous_states(x)
-    }
-    fn derivatives(&self, t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
-        self.me_derivatives(t, dx)
-    }
-    fn event_indicators(&self, _t: f64, z: &mut [f64]) -> Result<(), ModelError> {
-        self.me_event_indicators(z)
-    }
-    fn update_discrete_states(&mut self, t: f64) -> Result<EventUpdate, ModelError> {
-        self.me_update_discrete_states(t)
-    }
+    const MODEL_EXCHANGE: Option<MeCalls<Self>> = Some(MeCalls::of());
 }
 
 static INFO: ModelInfo = ModelInfo {

@@ -1,5 +1,5 @@
 //! RotorAMB as Model Exchange: the declaration of its continuous states, derivatives and event
-//! indicators, and the `Model` methods over the rotor's ODE (`aab_rotor::ode`).
+//! indicators, and its `ModelExchangeModel` methods over the rotor's ODE (`aab_rotor::ode`).
 //!
 //! The state vector is the engine's `[s, Ω, φ]`: modal coordinates and velocities of both
 //! planes, the AMB PID integrators and filtered force commands, spin speed and angle. Its
@@ -7,7 +7,9 @@
 
 use std::sync::OnceLock;
 
-use aab_fmi_export::{ContinuousState, EventIndicator, EventUpdate, ModelError, ModelExchange};
+use aab_fmi_export::{
+    ContinuousState, EventIndicator, EventUpdate, ModelError, ModelExchange, ModelExchangeModel,
+};
 use aab_rotor::model::MODES_PER_PLANE;
 use aab_rotor::ode::{next_time_event, Modes};
 use aab_rotor::{RotorAmb, RotorParams};
@@ -22,7 +24,7 @@ const DERIVATIVE_VR: u32 = 2000;
 const INDICATOR_VR: u32 = 3000;
 
 /// The declaration, with nominals from the default parameters (a description is static).
-pub(crate) fn declaration() -> &'static ModelExchange {
+fn declaration() -> &'static ModelExchange {
     static ME: OnceLock<ModelExchange> = OnceLock::new();
     ME.get_or_init(|| {
         let p = RotorParams::default();
@@ -165,11 +167,6 @@ pub(crate) enum MeModes {
 }
 
 impl Rotor {
-    /// A Model Exchange instance after ExitInitializationMode.
-    pub(crate) fn me_prepare(&mut self) {
-        self.me = MeModes::Initial;
-    }
-
     /// The discrete modes in force at t (a Co-Simulation instance asked for Model Exchange
     /// values, by an importer recording the states, evaluates with those at t too).
     fn modes_at(&self, t: f64) -> Modes {
@@ -186,10 +183,33 @@ impl Rotor {
             self.output = self.engine.output();
         }
     }
+}
+
+impl ModelExchangeModel for Rotor {
+    fn declaration() -> &'static ModelExchange {
+        self::declaration()
+    }
+
+    /// A Model Exchange instance after ExitInitializationMode.
+    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
+        self.me = MeModes::Initial;
+        Ok(())
+    }
+
+    fn n_continuous_states(&self) -> usize {
+        self.engine.ode_len()
+    }
+
+    fn continuous_states(&self, x: &mut [f64]) {
+        // The core passes the declared length; any other is left untouched, not overrun.
+        if x.len() == self.engine.ode_len() {
+            self.engine.ode_state(x);
+        }
+    }
 
     /// Before the first event update the modes for the outputs are those at the engine's
     /// start (t = 0); the update that follows sets those of the importer's time.
-    pub(crate) fn me_set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
         let modes = self.modes_at(self.engine.time());
         self.engine
             .set_ode_state(x, &self.input, modes)
@@ -202,20 +222,20 @@ impl Rotor {
     /// importer retries with a shorter step.
     /// (The core passes slices of the declared lengths; a wrong one is refused here too, not
     /// indexed out of range.)
-    pub(crate) fn me_derivatives(&self, t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
+    fn derivatives(&self, t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
         length("derivatives", dx, self.engine.ode_len())?;
         self.engine
             .ode_derivatives(&self.input, self.modes_at(t), dx);
         finite("derivative", dx)
     }
 
-    pub(crate) fn me_event_indicators(&self, z: &mut [f64]) -> Result<(), ModelError> {
+    fn event_indicators(&self, _t: f64, z: &mut [f64]) -> Result<(), ModelError> {
         length("event indicators", z, aab_rotor::ode::N_INDICATORS)?;
         self.engine.ode_indicators(&self.input, z);
         finite("event indicator", z)
     }
 
-    pub(crate) fn me_update_discrete_states(&mut self, t: f64) -> Result<EventUpdate, ModelError> {
+    fn update_discrete_states(&mut self, t: f64) -> Result<EventUpdate, ModelError> {
         let modes = Modes::at(&self.params, t);
         let mut x = vec![0.0; self.engine.ode_len()];
         self.engine.ode_state(&mut x);
@@ -237,7 +257,7 @@ impl Rotor {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use aab_fmi_export::Model;
+    use aab_fmi_export::{Model, ModelExchangeModel};
 
     fn me_rotor(params: RotorParams) -> Rotor {
         let mut m = Rotor {

@@ -20,7 +20,7 @@ pub fn model_description<M: Model>() -> String {
     let info = M::info();
     let vars = M::variables();
     let defaults = M::default();
-    let me = M::model_exchange();
+    let me = crate::me::declaration_of::<M>();
     let me_rows = me_rows::<M>();
     let n_states = me.map_or(0, |m| m.n_states());
     let mut w = start_document();
@@ -161,7 +161,7 @@ pub fn model_description<M: Model>() -> String {
                 .map(|&i| index(i).parse().expect("an index"))
                 .collect();
             inputs.sort_unstable();
-            let declared = M::model_exchange()
+            let declared = crate::me::declaration_of::<M>()
                 .filter(|m| m.derivative_dependencies.is_some())
                 .and_then(|m| m.output_states(v.vr));
             let states: Vec<usize> = match declared {
@@ -180,7 +180,8 @@ pub fn model_description<M: Model>() -> String {
     close(&mut w, "Outputs");
     if n_states > 0 {
         open(&mut w, "Derivatives", &[]);
-        let declared = M::model_exchange().and_then(|m| m.derivative_dependencies.as_ref());
+        let declared =
+            crate::me::declaration_of::<M>().and_then(|m| m.derivative_dependencies.as_ref());
         for row in n_states..2 * n_states {
             let mut a = vec![("index", me_index(row).to_string())];
             if let Some(d) = declared.map(|d| &d[row - n_states]) {

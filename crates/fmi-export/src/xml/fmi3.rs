@@ -34,7 +34,7 @@ pub fn model_description<M: Model>() -> String {
         ],
     );
     // The same capabilities for both interfaces: one instance type serves them.
-    if let Some(me) = M::model_exchange() {
+    if let Some(me) = crate::me::declaration_of::<M>() {
         empty(
             &mut w,
             "ModelExchange",
@@ -150,7 +150,7 @@ pub fn model_description<M: Model>() -> String {
     // Model Exchange; no input is listed, so the Co-Simulation meaning (no direct
     // feedthrough) stays visible. Those state value references lie below the variable count
     // (`check_model_exchange`), which OMSimulator's reading as positions accepts.
-    let me = M::model_exchange();
+    let me = crate::me::declaration_of::<M>();
     let state_vr = |i: usize| me.map_or(0, |m| m.state_vr) + i as u32;
     let deps = |vr: u32| {
         let mut a = vec![("valueReference", vr.to_string())];

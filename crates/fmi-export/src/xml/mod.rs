@@ -284,7 +284,7 @@ pub(crate) struct MeRow<'a> {
 /// The states, then their derivatives, then the event indicators of `M` (none without Model
 /// Exchange), in value-reference order within each group.
 pub(crate) fn me_rows<M: Model>() -> Vec<MeRow<'static>> {
-    let Some(me) = M::model_exchange() else {
+    let Some(me) = crate::me::declaration_of::<M>() else {
         return Vec::new();
     };
     let n = me.n_states();
