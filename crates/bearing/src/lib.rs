@@ -31,6 +31,6 @@ pub use error::BearingError;
 pub use law::LinearLaw;
 pub use params::{
     BearingMassParams, BearingParams, ChamberParams, ControlParams, Controller, EndStopParams,
-    FluidParams, ForceLawParams, IsolatorParams, LineParams, ParamInfo, PidParams, PiezoParams,
+    FluidParams, ForceLawParams, IsolatorParams, LineParams, ParamSpec, PidParams, PiezoParams,
     PipeParams, PlugParams, RetunedPidParams, SealParams, SolverParams, PARAMETERS,
 };

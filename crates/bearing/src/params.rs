@@ -319,24 +319,7 @@ pub struct ControlParams {
     pub whirl: ForceLawParams,
 }
 
-/// Name, unit, default, bounds (inclusive) and description of one real-valued parameter.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ParamInfo {
-    /// Field path in [`BearingParams`], e.g. `piezo.transform_ratio` (errors name it).
-    pub name: &'static str,
-    /// Structured FMU name, e.g. `piezo.transformRatio`.
-    pub fmu_name: &'static str,
-    /// SI unit string.
-    pub unit: &'static str,
-    /// Default value.
-    pub default: f64,
-    /// Symbol and source.
-    pub description: &'static str,
-    /// Smallest physically meaningful value.
-    pub min: f64,
-    /// Largest physically meaningful value.
-    pub max: f64,
-}
+pub use aab_param_spec::ParamSpec;
 
 macro_rules! bearing_params {
     ($( $first:ident $(. $rest:ident)* : $fmu:literal, $unit:literal, $default:expr,
@@ -344,10 +327,10 @@ macro_rules! bearing_params {
         /// Every real-valued parameter, in declaration order. The booleans `pid.enabled`,
         /// `piezo.hysteresis`, `line.cavitation`, the integer `line.segments` (bounds
         /// [`SEGMENTS_MIN`], [`SEGMENTS_MAX`]) and `controller` are separate fields.
-        pub const PARAMETERS: &[ParamInfo] = &[
-            $( ParamInfo {
-                name: stringify!($first $(. $rest)*),
-                fmu_name: $fmu,
+        pub const PARAMETERS: &[ParamSpec] = &[
+            $( ParamSpec {
+                name: $fmu,
+                field: stringify!($first $(. $rest)*),
                 unit: $unit,
                 default: $default,
                 description: $desc,
@@ -357,23 +340,23 @@ macro_rules! bearing_params {
         ];
 
         impl BearingParams {
-            /// Value of the real-valued parameter at field path `name` (see [`PARAMETERS`]).
-            pub fn get(&self, name: &str) -> Option<f64> {
-                match name {
+            /// Value of the real-valued parameter at field path `field` (see [`PARAMETERS`]).
+            pub fn get(&self, field: &str) -> Option<f64> {
+                match field {
                     $( stringify!($first $(. $rest)*) => Some(self.$first $(. $rest)*), )*
                     _ => None,
                 }
             }
 
-            /// Set the real-valued parameter at field path `name`; the value is checked by
+            /// Set the real-valued parameter at field path `field`; the value is checked by
             /// [`Self::validate`] later (cross-parameter checks need the whole set).
-            pub fn set(&mut self, name: &str, value: f64) -> Result<(), BearingError> {
-                match name {
+            pub fn set(&mut self, field: &str, value: f64) -> Result<(), BearingError> {
+                match field {
                     $( stringify!($first $(. $rest)*) => {
                         self.$first $(. $rest)* = value;
                         Ok(())
                     } )*
-                    _ => Err(BearingError::UnknownParameter(name.to_string())),
+                    _ => Err(BearingError::UnknownParameter(field.to_string())),
                 }
             }
 
@@ -492,12 +475,9 @@ bearing_params! {
         "stiffness k_h of the bearing/housing end-stop contact (0: no end stop)";
 }
 
-/// The FMU name of the real-valued parameter at field path `name`, if it is one.
-pub fn fmu_name_of(name: &str) -> Option<&'static str> {
-    PARAMETERS
-        .iter()
-        .find(|p| p.name == name)
-        .map(|p| p.fmu_name)
+/// The FMU name of the real-valued parameter at field path `field`, if it is one.
+pub fn fmu_name_of(field: &str) -> Option<&'static str> {
+    aab_param_spec::by_field(PARAMETERS, field).map(|p| p.name)
 }
 
 impl Default for BearingParams {
@@ -543,22 +523,22 @@ impl BearingParams {
     /// cross-parameter conditions (pipe outer diameter > inner, hysteresis width < v_max/2,
     /// segments within [`SEGMENTS_MIN`, `SEGMENTS_MAX`]).
     pub fn validate(&self) -> Result<(), BearingError> {
-        for info in PARAMETERS {
-            let v = self.get(info.name).unwrap_or(f64::NAN);
+        for spec in PARAMETERS {
+            let v = self.get(spec.field).unwrap_or(f64::NAN);
             if !v.is_finite() {
                 return Err(BearingError::InvalidParameter {
-                    name: info.name,
+                    name: spec.field,
                     value: v,
                     reason: "must be finite".into(),
                 });
             }
-            if v < info.min || v > info.max {
+            if v < spec.min || v > spec.max {
                 return Err(BearingError::InvalidParameter {
-                    name: info.name,
+                    name: spec.field,
                     value: v,
                     reason: format!(
                         "outside the physical range [{}, {}] {}",
-                        info.min, info.max, info.unit
+                        spec.min, spec.max, spec.unit
                     ),
                 });
             }
@@ -601,16 +581,16 @@ mod tests {
     fn defaults_valid_and_named_access_round_trips() {
         let p = BearingParams::default();
         p.validate().unwrap();
-        for info in PARAMETERS {
-            let v = p.get(info.name).unwrap();
+        for spec in PARAMETERS {
+            let v = p.get(spec.field).unwrap();
             assert!(
-                v >= info.min && v <= info.max,
+                v >= spec.min && v <= spec.max,
                 "{} default {v} out of bounds",
-                info.name
+                spec.field
             );
             let mut q = p.clone();
-            q.set(info.name, v * 0.5 + info.min * 0.5).unwrap();
-            assert_eq!(q.get(info.name).unwrap(), v * 0.5 + info.min * 0.5);
+            q.set(spec.field, v * 0.5 + spec.min * 0.5).unwrap();
+            assert_eq!(q.get(spec.field).unwrap(), v * 0.5 + spec.min * 0.5);
         }
         assert!(p.clone().set("no.such", 1.0).is_err());
     }
@@ -621,10 +601,10 @@ mod tests {
     fn every_declaration_is_consistent() {
         let p = BearingParams::default();
         let mut seen = std::collections::BTreeSet::new();
-        for info in PARAMETERS {
+        for spec in PARAMETERS {
             let mut camel = String::new();
             let mut up = false;
-            for c in info.name.chars() {
+            for c in spec.field.chars() {
                 match (c, up) {
                     ('_', _) => up = true,
                     (c, true) => {
@@ -634,10 +614,10 @@ mod tests {
                     (c, false) => camel.push(c),
                 }
             }
-            assert_eq!(info.fmu_name, camel, "{}", info.name);
-            assert!(seen.insert(info.fmu_name), "{} twice", info.fmu_name);
-            assert_eq!(p.get(info.name), Some(info.default), "{}", info.name);
-            assert_eq!(fmu_name_of(info.name), Some(info.fmu_name));
+            assert_eq!(spec.name, camel, "{}", spec.field);
+            assert!(seen.insert(spec.name), "{} twice", spec.name);
+            assert_eq!(p.get(spec.field), Some(spec.default), "{}", spec.field);
+            assert_eq!(fmu_name_of(spec.field), Some(spec.name));
         }
         assert_eq!(fmu_name_of("line.segments"), None);
     }

@@ -2,6 +2,8 @@
 //! bounds. The FFI layer reads and writes variables through it and `modelDescription.xml` is
 //! generated from it, so the two cannot drift apart.
 
+use aab_param_spec::ParamSpec;
+
 /// The value reference of the independent variable `time`, declared by the export layer in
 /// every model description (FMI 3.0 and 2.0) and answered by the core with the instance's time;
 /// a table may not use it.
@@ -167,6 +169,33 @@ impl<M> Variable<M> {
     }
 
     /// Continuous Float64 input with a unit.
+    /// The FMU parameter of a physics crate's [`ParamSpec`]: its FMU name, its description on
+    /// one line, its unit and bounds, read and written by `get` and `set` (the model's accessors
+    /// of the spec's field; [`crate::spec_parameter!`] writes both from the field path).
+    pub fn real_parameter(
+        vr: u32,
+        spec: &'static ParamSpec,
+        get: fn(&M) -> f64,
+        set: fn(&mut M, f64),
+    ) -> Self {
+        let line = spec.description_line();
+        let description = if line == spec.description {
+            spec.description
+        } else {
+            leak(line)
+        };
+        Variable::parameter(
+            vr,
+            spec.name,
+            description,
+            spec.unit,
+            Some(spec.min),
+            Some(spec.max),
+            get,
+            set,
+        )
+    }
+
     pub const fn input(
         vr: u32,
         name: &'static str,
@@ -316,6 +345,37 @@ pub fn check_table<M: Default>(table: &[Variable<M>]) -> Result<(), TableError> 
         }
     }
     Ok(())
+}
+
+/// A string made `'static` for a variable table: names and descriptions formatted from parts.
+/// Tables are built once per process (in a `OnceLock`), never per instance, so what this
+/// leaks is bounded by the table.
+pub fn leak(s: String) -> &'static str {
+    Box::leak(s.into_boxed_str())
+}
+
+/// The spec of field path `field` among `specs`, for [`crate::spec_parameter!`]. Panics where
+/// there is none: a table names a field the physics crate does not declare, found when the
+/// table is built (each FMU crate's tests build it).
+pub fn spec_of(specs: &'static [ParamSpec], field: &str) -> &'static ParamSpec {
+    aab_param_spec::by_field(specs, field)
+        .unwrap_or_else(|| panic!("{field} is not among the declared parameters"))
+}
+
+/// The FMU parameter of the spec of field path `path` in `specs`
+/// ([`Variable::real_parameter`]), for a model of type `model` that keeps the parameters in
+/// its field `params`: `spec_parameter!(24, aab_bearing::PARAMETERS, Bearing,
+/// params.seal.stiffness)`.
+#[macro_export]
+macro_rules! spec_parameter {
+    ($vr:expr, $specs:expr, $model:ty, $params:ident . $($path:ident).+) => {
+        $crate::Variable::real_parameter(
+            $vr,
+            $crate::variables::spec_of($specs, stringify!($($path).+)),
+            |m: &$model| m.$params.$($path).+,
+            |m: &mut $model, v: f64| m.$params.$($path).+ = v,
+        )
+    };
 }
 
 /// Finds a variable by value reference (the table is sorted, see [`check_table`]). Tables are

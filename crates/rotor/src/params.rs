@@ -6,24 +6,7 @@ use crate::RotorError;
 /// Standard gravity [m/s²] (used for the default of `gravity` and the shock bounds).
 pub const G0: f64 = 9.80665;
 
-/// Description of one scalar parameter, for the FMU's modelDescription.xml.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ParamSpec {
-    /// FMU-side (structured) name, e.g. `amb.kp`.
-    pub name: &'static str,
-    /// Rust field name in [`RotorParams`].
-    pub field: &'static str,
-    /// SI unit string (`1` for dimensionless).
-    pub unit: &'static str,
-    /// Default value (paper value or documented choice).
-    pub default: f64,
-    /// Physical minimum (inclusive).
-    pub min: f64,
-    /// Physical maximum (inclusive).
-    pub max: f64,
-    /// Description: symbol, meaning, source.
-    pub description: &'static str,
-}
+pub use aab_param_spec::ParamSpec;
 
 macro_rules! rotor_params {
     ($( $(#[doc = $doc:literal])* $field:ident : $name:literal, $unit:literal, $default:expr, [$min:expr, $max:expr]; )*) => {
@@ -201,6 +184,6 @@ impl RotorParams {
 
     /// Spec of the parameter with FMU name `name`.
     pub fn spec(name: &str) -> Option<&'static ParamSpec> {
-        PARAMETERS.iter().find(|p| p.name == name)
+        aab_param_spec::by_name(PARAMETERS, name)
     }
 }

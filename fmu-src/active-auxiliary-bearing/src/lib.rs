@@ -10,6 +10,7 @@ use aab_bearing::{
     ActiveAuxiliaryBearing, BearingError, BearingInput, BearingOutput, BearingParams, Controller,
     WorkBound,
 };
+use aab_fmi_export::variables::leak;
 use aab_fmi_export::{
     Causality, Kind, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variability, Variable,
 };
@@ -138,12 +139,12 @@ impl Bearing {
                 self.max_substeps_per_call
             ));
         }
-        for info in aab_bearing::PARAMETERS {
-            let v = self.params.get(info.name).unwrap_or(f64::NAN);
-            if !(v.is_finite() && (info.min..=info.max).contains(&v)) {
+        for spec in aab_bearing::PARAMETERS {
+            let v = self.params.get(spec.field).unwrap_or(f64::NAN);
+            if !spec.admits(v) {
                 return refuse(format!(
                     "parameter {} = {v} outside [{}, {}]",
-                    info.fmu_name, info.min, info.max
+                    spec.name, spec.min, spec.max
                 ));
             }
         }
@@ -384,23 +385,9 @@ type Setter = fn(&mut Bearing, f64);
 /// A real parameter: value reference `$vr`, the field at `$path` in `BearingParams`; FMU
 /// name, description, unit and bounds from its declaration in `aab_bearing::PARAMETERS`.
 macro_rules! real {
-    ($vr:literal, $($path:ident).+) => {{
-        let name = stringify!($($path).+);
-        let info = aab_bearing::PARAMETERS
-            .iter()
-            .find(|p| p.name == name)
-            .unwrap_or_else(|| panic!("{name} is not in aab_bearing::PARAMETERS"));
-        Variable::parameter(
-            $vr,
-            info.fmu_name,
-            info.description,
-            info.unit,
-            Some(info.min),
-            Some(info.max),
-            |m: &Bearing| m.params.$($path).+,
-            |m: &mut Bearing, v: f64| m.params.$($path).+ = v,
-        )
-    }};
+    ($vr:literal, $($path:ident).+) => {
+        aab_fmi_export::spec_parameter!($vr, aab_bearing::PARAMETERS, Bearing, params.$($path).+)
+    };
 }
 
 /// A Boolean parameter at `$path` in `BearingParams`.
@@ -433,11 +420,6 @@ fn controller_items() -> &'static [(i64, &'static str, &'static str)] {
 }
 
 const ACTUATORS: [&str; 4] = ["xNeg", "xPos", "yNeg", "yPos"];
-
-fn leak(s: String) -> &'static str {
-    // Built once per process for the static table (OnceLock), never per instance.
-    Box::leak(s.into_boxed_str())
-}
 
 /// The variable table. Each variable's value reference is written where it is declared;
 /// `value-references.csv` pins the released ones (tests/value_references.rs).
@@ -991,23 +973,23 @@ mod cavitation_tests {
     #[test]
     fn every_physics_parameter_is_an_fmu_parameter_once() {
         let vars = <Bearing as Model>::variables();
-        for info in aab_bearing::PARAMETERS {
-            let found: Vec<_> = vars.iter().filter(|v| v.name == info.fmu_name).collect();
-            assert_eq!(found.len(), 1, "{}", info.fmu_name);
+        for spec in aab_bearing::PARAMETERS {
+            let found: Vec<_> = vars.iter().filter(|v| v.name == spec.name).collect();
+            assert_eq!(found.len(), 1, "{}", spec.name);
             let Kind::Float64 { get, set, .. } = &found[0].kind else {
-                panic!("{} is not a Float64", info.fmu_name);
+                panic!("{} is not a Float64", spec.name);
             };
             let set = set.expect("a parameter can be set");
             let mut m = Bearing::default();
-            let v = 0.5 * (info.default + info.max);
+            let v = 0.5 * (spec.default + spec.max);
             set(&mut m, v);
-            assert_eq!(get(&m), v, "{}", info.fmu_name);
-            assert_eq!(m.params.get(info.name), Some(v), "{}", info.fmu_name);
+            assert_eq!(get(&m), v, "{}", spec.name);
+            assert_eq!(m.params.get(spec.field), Some(v), "{}", spec.name);
             let changed = aab_bearing::PARAMETERS
                 .iter()
-                .filter(|o| m.params.get(o.name) != Some(o.default))
+                .filter(|o| m.params.get(o.field) != Some(o.default))
                 .count();
-            assert_eq!(changed, 1, "{} changed {changed} parameters", info.fmu_name);
+            assert_eq!(changed, 1, "{} changed {changed} parameters", spec.name);
         }
     }
 

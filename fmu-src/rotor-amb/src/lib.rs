@@ -6,6 +6,7 @@ mod me;
 
 use std::sync::OnceLock;
 
+use aab_fmi_export::variables::leak;
 use aab_fmi_export::{
     Causality, Kind, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variability, Variable,
 };
@@ -136,7 +137,7 @@ impl Rotor {
         }
         for spec in aab_rotor::PARAMETERS {
             let v = self.params.get(spec.name).unwrap_or(f64::NAN);
-            if !(v.is_finite() && (spec.min..=spec.max).contains(&v)) {
+            if !spec.admits(v) {
                 return refuse(format!(
                     "parameter {} = {v} outside [{}, {}]",
                     spec.name, spec.min, spec.max
@@ -320,31 +321,13 @@ static INFO: ModelInfo = ModelInfo {
 /// A parameter: value reference `$vr`, the field `$field` of `RotorParams`; FMU name,
 /// description, unit and bounds from its declaration in `aab_rotor::PARAMETERS`.
 macro_rules! param {
-    ($vr:literal, $field:ident) => {{
-        let spec = aab_rotor::PARAMETERS
-            .iter()
-            .find(|p| p.field == stringify!($field))
-            .unwrap_or_else(|| panic!("{} is not in aab_rotor::PARAMETERS", stringify!($field)));
-        Variable::parameter(
-            $vr,
-            spec.name,
-            leak(spec.description.trim().replace('\n', " ")),
-            spec.unit,
-            Some(spec.min),
-            Some(spec.max),
-            |m: &Rotor| m.params.$field,
-            |m: &mut Rotor, v: f64| m.params.$field = v,
-        )
-    }};
+    ($vr:literal, $field:ident) => {
+        aab_fmi_export::spec_parameter!($vr, aab_rotor::PARAMETERS, Rotor, params.$field)
+    };
 }
 
 const SIDES: [&str; 2] = ["A", "B"];
 const AXES: [&str; 2] = ["x", "y"];
-
-fn leak(s: String) -> &'static str {
-    // Built once per process for the static table (OnceLock), never per instance.
-    Box::leak(s.into_boxed_str())
-}
 
 /// The variable table. Each variable's value reference is written where it is declared (a
 /// group of four: A x, A y, B x, B y from the one given; of two: A, B);
