@@ -424,7 +424,7 @@ fn modal_basis(c: &mut Criterion) {
     let mut g = c.benchmark_group("bearing_modal_basis");
     for (label, pid) in [("pid_off", false), ("pid_on", true)] {
         let mut params = BearingParams::default();
-        params.pid.enabled = pid;
+        params.control_on = pid;
         let engine = ActiveAuxiliaryBearing::new(&params).expect("default bearing");
         let (a, b) = engine.model().continuous(Regime::default());
         g.bench_function(label, |bch| {

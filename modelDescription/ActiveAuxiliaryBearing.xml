@@ -104,7 +104,7 @@
     <Float64 name="actuator.yPos.voltage" valueReference="18" description="Voltage v_in applied to piezo stack yPos, within [0, v_max]" causality="output" variability="continuous" unit="V"/>
     <Float64 name="controlForce.x" valueReference="19" description="Control signal u_c of the selected controller (eq. (18) for the PIDs), x" causality="output" variability="continuous" unit="N"/>
     <Float64 name="controlForce.y" valueReference="20" description="Control signal u_c of the selected controller (eq. (18) for the PIDs), y" causality="output" variability="continuous" unit="N"/>
-    <Boolean name="pid.enabled" valueReference="21" description="Controller on; off holds both voltages of each axis at v_max/2" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="pid.enabled" valueReference="21" description="Control on: the law selected by the parameter controller acts, whichever it is, not only the PID (the name is kept from when the PID was the only law); off holds both voltages of each axis at v_max/2, the passive bearing" causality="parameter" variability="fixed" start="false"/>
     <Boolean name="piezo.hysteresis" valueReference="22" description="Rate-independent hysteresis v_c(q) of eq. (6) on (off by default)" causality="parameter" variability="fixed" start="false"/>
     <Int32 name="line.segments" valueReference="23" description="Lumped segments per pipe section of the time-domain line model (resolution)" causality="parameter" variability="fixed" min="1" max="64" start="4"/>
     <Float64 name="seal.stiffness" valueReference="24" description="combined seal stiffness k_s, Table 2" causality="parameter" variability="fixed" unit="N/m" min="1" max="10000000000" start="1000000"/>

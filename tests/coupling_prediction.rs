@@ -16,7 +16,7 @@ fn drop_peak(h: f64, predict: bool) -> f64 {
     };
     let mut rotor = RotorAmb::new(&rp).unwrap();
     let mut bp = BearingParams::default();
-    bp.pid.enabled = true;
+    bp.control_on = true;
     let first = ActiveAuxiliaryBearing::new(&bp).unwrap();
     let mut bearings = [first.clone(), first];
     let steps = (0.0205 / h).round() as usize;

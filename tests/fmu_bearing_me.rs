@@ -40,11 +40,11 @@ fn cases() -> Vec<Case> {
     lift.seal.preload = 200.0;
     lift.line.cavitation = false;
     let mut play = BearingParams::default();
-    play.pid.enabled = true;
+    play.control_on = true;
     play.piezo.hysteresis = true;
     play.piezo.hysteresis_width = 0.5;
     let mut saturating = BearingParams::default();
-    saturating.pid.enabled = true;
+    saturating.control_on = true;
     saturating.piezo.max_voltage = 2.0;
     saturating.piezo.hysteresis_width = 0.0;
     vec![

@@ -90,7 +90,7 @@ fn undamped_energy_stays_within_the_integrator_bound() {
     p.isolator.damping = 0.0;
     p.piezo.damping = 0.0;
     p.fluid.viscosity = 0.0;
-    p.pid.enabled = false;
+    p.control_on = false;
     let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
     let pulse = BearingInput {
         contact_force: [1e4, -5e3],

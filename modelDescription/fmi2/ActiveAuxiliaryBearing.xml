@@ -145,7 +145,7 @@
     <ScalarVariable name="controlForce.y" valueReference="20" description="Control signal u_c of the selected controller (eq. (18) for the PIDs), y" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="pid.enabled" valueReference="21" description="Controller on; off holds both voltages of each axis at v_max/2" causality="parameter" variability="fixed">
+    <ScalarVariable name="pid.enabled" valueReference="21" description="Control on: the law selected by the parameter controller acts, whichever it is, not only the PID (the name is kept from when the PID was the only law); off holds both voltages of each axis at v_max/2, the passive bearing" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="piezo.hysteresis" valueReference="22" description="Rate-independent hysteresis v_c(q) of eq. (6) on (off by default)" causality="parameter" variability="fixed">

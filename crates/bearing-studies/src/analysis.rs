@@ -175,7 +175,7 @@ pub fn line_frequencies_product_series(p: &BearingParams, f_max: f64, n_terms: u
 /// Peaks [rad/s] of |X_b/(T V_l)| of the exact system (eq. 15) below `w_max`.
 pub fn system_frequencies(p: &BearingParams, w_max: f64) -> Result<Vec<f64>, BearingError> {
     let mut q = p.clone();
-    q.pid.enabled = false;
+    q.control_on = false;
     // The peak search takes a plain magnitude; the first failure is kept and returned.
     let failure = std::cell::RefCell::new(None);
     let peaks = peaks_hz(10.0, w_max / (2.0 * PI), 6000, |f| {
@@ -196,7 +196,7 @@ pub fn system_frequencies(p: &BearingParams, w_max: f64) -> Result<Vec<f64>, Bea
 /// Flatness of |X_b/(T V_l)| up to `f` [Hz]: (max over (0, f] / DC value, value at f / DC).
 pub fn flatness(p: &BearingParams, f: f64) -> Result<(f64, f64), BearingError> {
     let mut q = p.clone();
-    q.pid.enabled = false;
+    q.control_on = false;
     let dc = frf(&q, 2.0 * PI * 0.1, None)?[1][0].norm();
     let mut mx: f64 = 0.0;
     for i in 1..=2000 {
@@ -210,7 +210,7 @@ pub fn flatness(p: &BearingParams, f: f64) -> Result<(f64, f64), BearingError> {
 /// g_p · that, plus the derivative path's loop gain near the first system mode.
 pub fn loop_gains(p: &BearingParams) -> Result<(f64, f64, f64), BearingError> {
     let mut q = p.clone();
-    q.pid.enabled = false;
+    q.control_on = false;
     let h = frf(&q, 2.0 * PI * 0.1, None)?;
     // u_c on stack L (+) and stack R (−)
     let g = (h[1][0] - h[1][2]).norm();

@@ -25,7 +25,7 @@ impl PlantFrf {
     /// Evaluate plant `p` on `grid`.
     pub fn new(p: &BearingParams, grid: &[f64]) -> Result<PlantFrf, BearingError> {
         let mut q = p.clone();
-        q.pid.enabled = false;
+        q.control_on = false;
         let mut g = Vec::with_capacity(grid.len());
         let mut gf = Vec::with_capacity(grid.len());
         for &w in grid {
@@ -68,13 +68,13 @@ impl PlantFrf {
 /// u_c acts with + on stack L and − on stack R, eq. (19).
 pub fn plant(p: &BearingParams, omega: f64) -> Result<C64, BearingError> {
     let mut q = p.clone();
-    q.pid.enabled = false;
+    q.control_on = false;
     let h = frf(&q, omega, None)?;
     Ok(h[1][0] - h[1][2])
 }
 
 /// Compliance X_b/F_c of the axis to the contact force, with the selected controller closing
-/// the loop if `p.pid.enabled` (exact line).
+/// the loop if `p.control_on` (exact line).
 pub fn compliance(p: &BearingParams, omega: f64) -> Result<C64, BearingError> {
     Ok(frf(p, omega, None)?[1][1])
 }
@@ -219,7 +219,7 @@ pub fn plant_frf_set(
 }
 
 /// Static stiffness of the bearing against the contact force [N/m] with the selected
-/// controller acting (`p.pid.enabled`), from the exact model at 0.01 Hz (an integrator makes
+/// controller acting (`p.control_on`), from the exact model at 0.01 Hz (an integrator makes
 /// it grow without bound as ω → 0; the value then reports 0.01 Hz).
 pub fn static_stiffness(p: &BearingParams) -> Result<f64, BearingError> {
     Ok(1.0 / compliance(p, 2.0 * PI * 0.01)?.norm())

@@ -125,7 +125,7 @@ pub fn fig3(p: &BearingParams) -> Vec<Figure> {
 /// Fig. 5: system frequency response, eq. (15), |X/F| [m/N].
 pub fn fig5(p: &BearingParams) -> Result<Figure, BearingError> {
     let mut q = p.clone();
-    q.pid.enabled = false;
+    q.control_on = false;
     let f = freqs(1500);
     let h = f
         .iter()
@@ -194,7 +194,7 @@ pub fn all_figures() -> Result<Vec<Figure>, BearingError> {
     let pulse =
         |p: &BearingParams, at| impulse(p, at, PULSE_FORCE, PULSE_DURATION, 1e-6, 10e-3, 10);
     let mut q = p.clone();
-    q.pid.enabled = false;
+    q.control_on = false;
     let label = format!("10 kN for {} µs", PULSE_DURATION * 1e6);
     let tb = pulse(&q, ImpulseAt::Bearing)?;
     v.extend(time_figs(
@@ -209,7 +209,7 @@ pub fn all_figures() -> Result<Vec<Figure>, BearingError> {
         &[(&label, &tp)],
     ));
     let mut c = p.clone();
-    c.pid.enabled = true;
+    c.control_on = true;
     let tc = pulse(&c, ImpulseAt::Piezo)?;
     {
         v.extend(time_figs(

@@ -14,7 +14,7 @@ use std::f64::consts::PI;
 
 fn with(c: Controller) -> BearingParams {
     let mut p = BearingParams::default();
-    p.pid.enabled = true;
+    p.control_on = true;
     p.controller = c;
     p
 }
@@ -352,7 +352,7 @@ fn voltages_within_limits() {
 #[test]
 fn controller_off_is_passive_exactly() {
     let passive = BearingParams::default();
-    assert!(!passive.pid.enabled);
+    assert!(!passive.control_on);
     let inputs = |k: usize| BearingInput {
         contact_force: [if k < 20 { 8.0e3 } else { 300.0 }, -2.0e3],
         actuator_disturbance: [if k < 5 { 5.0e3 } else { 0.0 }, 0.0, 0.0, 1.0e3],

@@ -174,7 +174,7 @@ fn pid_effect_and_loop_gain() {
     close(lp, 7.539e-5, 1e-3, "proportional loop gain");
     close(ld, 0.137, 5e-3, "derivative loop gain at w1");
     let mut c = p.clone();
-    c.pid.enabled = true;
+    c.control_on = true;
     let open = impulse(
         &p,
         ImpulseAt::Piezo,
@@ -295,7 +295,7 @@ fn figures_complete() {
 #[test]
 fn fig7_over_fig6_stays_below_the_papers_ratio_for_every_pulse_length() {
     let mut p = BearingParams::default();
-    p.pid.enabled = false;
+    p.control_on = false;
     // The paper's model has no housing end stop; the long pulses here push the bearing
     // past our 200 µm one, which would cap the direct peak and hide the comparison.
     p.end_stop.stiffness = 0.0;

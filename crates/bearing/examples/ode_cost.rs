@@ -18,7 +18,7 @@ fn time(n: usize, mut f: impl FnMut()) -> f64 {
 
 fn main() {
     let mut hysteretic = BearingParams::default();
-    hysteretic.pid.enabled = true;
+    hysteretic.control_on = true;
     hysteretic.piezo.hysteresis = true;
     hysteretic.piezo.hysteresis_width = 0.5;
     let load = |fx: f64, pull: f64| BearingInput {

@@ -758,7 +758,7 @@ impl ActiveAuxiliaryBearing {
                 mm.and_then(|mm| self.prediction.modal_readout(mode, mm, &self.z[axis], dist));
             let (outputs, u, prediction) = match (mm, readout) {
                 (_, Some(r)) => {
-                    let u = match self.params.pid.enabled {
+                    let u = match self.params.control_on {
                         true => ModalMode::u_c_of(m, mode, || r.u_lin),
                         false => 0.0,
                     };
@@ -1004,7 +1004,7 @@ impl ActiveAuxiliaryBearing {
 
     /// PID control signal u_c of `axis` (eq. (18)) [N]; 0 with the PID disabled.
     pub(crate) fn control_signal(&self, axis: usize) -> f64 {
-        if !self.params.pid.enabled {
+        if !self.params.control_on {
             return 0.0;
         }
         let mode = self.mode[axis];
@@ -1456,7 +1456,7 @@ mod work_bound_tests {
     #[test]
     fn a_bounded_step_is_the_unbounded_one_or_the_step_the_bound_covers() {
         let mut p = BearingParams::default();
-        p.pid.enabled = true;
+        p.control_on = true;
         let input = BearingInput {
             contact_force: [300.0, -150.0],
             actuator_disturbance: [0.0; 4],

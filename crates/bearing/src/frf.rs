@@ -55,7 +55,7 @@ pub fn frf(
     rhs[(0, 0)] = C64::new(1.0, 0.0);
     rhs[(2, 1)] = C64::new(1.0, 0.0);
     rhs[(4, 2)] = C64::new(1.0, 0.0);
-    if p.pid.enabled {
+    if p.control_on {
         // u_c = K_x(s) x_b + K_f(s) f_c (crate::law); stack L gets +u_c, stack R −u_c.
         let law = LinearLaw::of(p);
         let kx = law.k_x(s);

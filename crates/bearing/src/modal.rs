@@ -17,7 +17,7 @@
 //! subspace as columns of Q Y, orthonormalised per cluster: real arithmetic throughout, one
 //! O(n³) Schur form and O(n³) products, no iteration beyond the Schur form's. A decomposition is
 //! accepted only if cond₁(V) ≤ [`COND_MAX`] and V⁻¹AV is block-diagonal to round-off
-//! (off-block part ≤ [`RESIDUAL_MAX`] of ‖A‖); otherwise (a defective or nearly defective
+//! (off-block part ≤ `RESIDUAL_MAX` of ‖A‖); otherwise (a defective or nearly defective
 //! eigenvalue) the caller keeps the dense update.
 
 use crate::real_schur::{DiagBlock, RealSchur};
@@ -864,7 +864,7 @@ mod tests {
         let n = 7;
         let (a, coupled) = (test_system(n, true), test_system(n, false));
         let mut p = crate::BearingParams::default();
-        p.pid.enabled = true;
+        p.control_on = true;
         let (bearing, bb) =
             crate::model::AxisModel::new(&p).continuous(crate::model::Regime::default());
         for (a, b) in [

@@ -95,7 +95,7 @@ impl ModalMode {
         c_r[l.xpr] = kc / s[l.xpr];
         c_r[l.xb] = kc / s[l.xb];
         let mut c_u = vec![0.0; n];
-        if model.params.pid.enabled {
+        if model.params.control_on {
             let g = model.u_gains();
             for (idx, gain) in [(l.xb, g[0]), (l.z, g[1]), (l.w, g[2]), (l.xb + 1, g[3])] {
                 c_u[idx] += gain / s[idx];

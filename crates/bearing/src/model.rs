@@ -393,7 +393,7 @@ impl AxisModel {
         // For the paper's PID this is eq. (18) with the sign of negative feedback:
         // u_c = −(g_p x_b + g_i z + g_d ω_c (x_b − w)), ż = x_b, ẇ = ω_c (x_b − w).
         // Eq. (19): T Δv_L = +u_c on stack L, T Δv_R = −u_c on stack R.
-        if p.pid.enabled {
+        if p.control_on {
             let law = &self.law;
             let wr = law.w_rate;
             a[(l.w, l.xb)] = wr * law.w_x;
@@ -433,7 +433,7 @@ impl AxisModel {
 
     /// Unsaturated control signal u_lin from the state (0 if the PID is disabled).
     pub fn u_lin(&self, x: &[f64]) -> f64 {
-        if !self.params.pid.enabled {
+        if !self.params.control_on {
             return 0.0;
         }
         let g = self.u_gains();
@@ -502,7 +502,7 @@ impl AxisModel {
     /// on the end stop beyond ±s_h.
     pub fn regime_of(&self, z: &[f64; 6], prev: Regime) -> Regime {
         let (above, below) = (z[2] > 0.0, z[3] < 0.0);
-        let sat = if !self.params.pid.enabled {
+        let sat = if !self.params.control_on {
             0
         } else {
             match prev.sat {

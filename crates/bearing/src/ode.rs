@@ -1,6 +1,6 @@
 //! The bearing as a hybrid ODE (Model Exchange): continuous states, their derivatives and the
 //! event indicators of both axes, from the (A, B) of every regime that the stepping engine
-//! discretises ([`AxisModel::continuous_physical`]), with the regimes and the open vapour
+//! discretises ([`crate::model::AxisModel::continuous_physical`]), with the regimes and the open vapour
 //! cavities as discrete states (docs/physics.md, section 11).
 //!
 //! State: axis x then axis y, each in the physical layout of [`crate::model`], except at the
@@ -121,7 +121,7 @@ impl ActiveAuxiliaryBearing {
     fn voltages_and_rates(&self, axis: usize, dx: &[f64]) -> ([f64; 2], [f64; 2]) {
         let m = &self.model;
         let vin = self.stack_voltages(self.control_signal(axis));
-        let du = if self.params.pid.enabled && self.mode[axis].sat == 0 {
+        let du = if self.params.control_on && self.mode[axis].sat == 0 {
             let rate: Vec<f64> = dx.iter().zip(&m.scale).map(|(d, s)| d * s).collect();
             m.switching_rates(&rate)[2]
         } else {
@@ -394,7 +394,7 @@ impl ActiveAuxiliaryBearing {
 
     /// The constant 1 for the indicators of a mode that cannot occur.
     fn disable_impossible(&self, zi: &mut [f64]) {
-        if !self.params.pid.enabled {
+        if !self.params.control_on {
             zi[2] = 1.0;
             zi[3] = 1.0;
         }

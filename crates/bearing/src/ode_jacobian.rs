@@ -36,7 +36,7 @@ impl ActiveAuxiliaryBearing {
     /// slice of an ODE seed.
     fn control_signal_along(&self, axis: usize, v: &[f64]) -> f64 {
         let m = &self.model;
-        if !self.params.pid.enabled || self.mode[axis].sat != 0 {
+        if !self.params.control_on || self.mode[axis].sat != 0 {
             return 0.0;
         }
         let l = &m.layout;
@@ -198,7 +198,7 @@ impl ActiveAuxiliaryBearing {
                         }
                     }
                 }
-                if self.params.piezo.hysteresis && self.params.pid.enabled {
+                if self.params.piezo.hysteresis && self.params.control_on {
                     // The stack forces' inputs (columns 1, 2 of B) carry ∓δu_c.
                     for k in [1, 2] {
                         for i in 0..n {
@@ -254,7 +254,7 @@ mod tests {
     fn directional_derivatives_match_central_differences() {
         let mut cases = Vec::new();
         let mut p = BearingParams::default();
-        p.pid.enabled = true;
+        p.control_on = true;
         cases.push((p.clone(), false));
         p.piezo.hysteresis = true;
         cases.push((p.clone(), true));
@@ -355,7 +355,7 @@ mod tests {
     #[test]
     fn output_derivatives_match_central_differences() {
         let mut p = BearingParams::default();
-        p.pid.enabled = true;
+        p.control_on = true;
         let mut e = engine(&p);
         let input = BearingInput {
             contact_force: [20.0, -80.0],
@@ -417,7 +417,7 @@ mod tests {
     #[test]
     fn the_pattern_covers_a_dense_probe() {
         let mut p = BearingParams::default();
-        p.pid.enabled = true;
+        p.control_on = true;
         p.piezo.hysteresis = true;
         let e = engine(&p);
         let pat = e.ode_jacobian_pattern();

@@ -152,8 +152,6 @@ pub struct FluidParams {
 /// Local PID position controller, eq. (18)-(19).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PidParams {
-    /// Controller on; off holds both voltages of each axis at v_max / 2.
-    pub enabled: bool,
     /// Proportional gain g_p [N/m], paper 10 kN/m.
     pub kp: f64,
     /// Integral gain g_i [N/(m s)], paper "1 kN/ms" read as 1 kN/(m s).
@@ -184,9 +182,14 @@ pub struct BearingParams {
     pub line: LineParams,
     /// Hydraulic fluid, Table 1.
     pub fluid: FluidParams,
-    /// PID controller, eq. (18)-(19); `pid.enabled` switches whichever controller is selected.
+    /// The control law selected by `controller` acts (the FMU's `pid.enabled`, a name kept from
+    /// when the PID was the only law); off holds both voltages of each axis at v_max / 2, the
+    /// passive bearing. Kept just before `pid`, where it was `pid.enabled`: the serialised FMU
+    /// state (postcard, fields in order) is the same bytes.
+    pub control_on: bool,
+    /// The paper's PID controller, eq. (18)-(19).
     pub pid: PidParams,
-    /// Which controller acts when `pid.enabled` (docs/control.md); default the paper's PID.
+    /// Which controller acts when `control_on` (docs/control.md); default the paper's PID.
     #[serde(default)]
     pub controller: Controller,
     /// Gains of the controllers beyond the paper's PID (docs/control.md).
@@ -212,8 +215,8 @@ impl Default for SolverParams {
     }
 }
 
-/// Which controller acts when `pid.enabled` is true (off always means both voltages at
-/// v_max/2, the passive bearing).
+/// Which controller acts when `control_on` (FMU `pid.enabled`) is true (off always means both
+/// voltages at v_max/2, the passive bearing).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Controller {
     /// The paper's PID, eq. (18), with the gains `pid.kp`, `pid.ki`, `pid.kd`, `pid.cutoff`.
@@ -495,6 +498,7 @@ impl Default for BearingParams {
                 ..LineParams::default()
             },
             fluid: FluidParams::default(),
+            control_on: false,
             pid: PidParams::default(),
             controller: Controller::PaperPid,
             control: ControlParams::default(),
@@ -620,6 +624,62 @@ mod tests {
             assert_eq!(fmu_name_of(spec.field), Some(spec.name));
         }
         assert_eq!(fmu_name_of("line.segments"), None);
+    }
+
+    /// `control_on` was `pid.enabled`, the first field of `PidParams`; kept just before `pid`
+    /// it serialises (postcard: the fields in order, no names) to the same bytes, so FMU states
+    /// saved before the rename still restore. The old layout is mirrored here.
+    #[test]
+    fn control_on_serialises_where_pid_enabled_was() {
+        #[derive(Serialize)]
+        struct OldPid {
+            enabled: bool,
+            kp: f64,
+            ki: f64,
+            kd: f64,
+            cutoff: f64,
+        }
+        #[derive(Serialize)]
+        struct Old<'a> {
+            seal: &'a SealParams,
+            isolator: &'a IsolatorParams,
+            piezo: &'a PiezoParams,
+            plug: &'a PlugParams,
+            bearing: &'a BearingMassParams,
+            end_stop: &'a EndStopParams,
+            line: &'a LineParams,
+            fluid: &'a FluidParams,
+            pid: OldPid,
+            controller: Controller,
+            control: &'a ControlParams,
+            solver: &'a SolverParams,
+        }
+        let mut p = BearingParams::default();
+        p.control_on = true;
+        let old = Old {
+            seal: &p.seal,
+            isolator: &p.isolator,
+            piezo: &p.piezo,
+            plug: &p.plug,
+            bearing: &p.bearing,
+            end_stop: &p.end_stop,
+            line: &p.line,
+            fluid: &p.fluid,
+            pid: OldPid {
+                enabled: p.control_on,
+                kp: p.pid.kp,
+                ki: p.pid.ki,
+                kd: p.pid.kd,
+                cutoff: p.pid.cutoff,
+            },
+            controller: p.controller,
+            control: &p.control,
+            solver: &p.solver,
+        };
+        assert_eq!(
+            postcard::to_allocvec(&p).unwrap(),
+            postcard::to_allocvec(&old).unwrap()
+        );
     }
 
     #[test]

@@ -225,7 +225,7 @@ mod tests {
     #[test]
     fn prediction_is_the_step_of_its_horizon() {
         let mut p = BearingParams::default();
-        p.pid.enabled = true;
+        p.control_on = true;
         let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
         let h = 1e-6;
         let warm = BearingInput {

@@ -9,7 +9,7 @@
 //! from the threshold its component keeps, per unit σ_j of its row: the margin
 //! ([`SwitchBox`]). A piece from z to z' moves row j's real sum by at most
 //! σ_j Σ_k ω_k |z'_k − z_k| ([`ModalMode::changes`]), and the sums the exact rows give
-//! are within their round-off ([`ROUND_OFF`] σ_j Σ_k ω_k |z_k|) of the real ones. While the
+//! are within their round-off (`ROUND_OFF` σ_j Σ_k ω_k |z_k|) of the real ones. While the
 //! pieces' changes since the check and both round-offs stay below the margin, the exact rows
 //! would find the current mode: the decision, and with it the result, is the exact check's.
 //! Otherwise the exact rows are taken, which also renew the margin.
@@ -51,7 +51,7 @@ pub struct SwitchBox {
 /// functions move by less than its distance (the components of [`AxisModel::regime_of`]).
 fn distances(model: &AxisModel, f: &[f64; 6], mode: Regime) -> [f64; 4] {
     let side = |lifted: bool, v: f64| if lifted { -v } else { v };
-    let sat = if !model.params.pid.enabled {
+    let sat = if !model.params.control_on {
         f64::INFINITY
     } else {
         match mode.sat {
@@ -145,7 +145,7 @@ mod tests {
     #[test]
     fn the_bound_decides_as_the_exact_rows() {
         let mut p = BearingParams::default();
-        p.pid.enabled = true;
+        p.control_on = true;
         p.end_stop.stiffness = 1e8;
         let model = AxisModel::new(&p);
         let mode = Regime::default();

@@ -59,7 +59,7 @@ fn rest_is_equilibrium() {
 #[test]
 fn serialize_round_trip_and_clone_are_bit_identical() {
     let mut p = BearingParams::default();
-    p.pid.enabled = true;
+    p.control_on = true;
     p.piezo.hysteresis = true;
     let mut a = ActiveAuxiliaryBearing::new(&p).unwrap();
     let inp = BearingInput {
@@ -131,7 +131,7 @@ fn opposing_actuators_are_mirror_symmetric() {
 #[test]
 fn axes_are_independent() {
     let mut p = BearingParams::default();
-    p.pid.enabled = true;
+    p.control_on = true;
     let only_x = BearingInput {
         contact_force: [5e3, 0.0],
         actuator_disturbance: [1e3, 0.0, 0.0, 0.0],
@@ -195,7 +195,7 @@ fn static_compliance_matches_network() {
 #[test]
 fn a_singular_frequency_response_is_an_error() {
     let mut p = BearingParams::default();
-    p.pid.enabled = false;
+    p.control_on = false;
     let m = AxisModel::new(&p);
     let e = frf_lumped(&m, 0.0).unwrap_err();
     assert!(e.to_string().contains("singular"), "{e}");
@@ -233,7 +233,7 @@ fn lumped_converges_to_exact() {
 #[test]
 fn step_size_independent_with_held_input() {
     let mut p = BearingParams::default();
-    p.pid.enabled = true;
+    p.control_on = true;
     let inp = BearingInput {
         contact_force: [1e3, 0.0],
         actuator_disturbance: [0.0, 5e2, 0.0, 0.0],
@@ -349,7 +349,7 @@ fn lift_off_events() {
 #[test]
 fn saturation_and_anti_windup() {
     let mut p = BearingParams::default();
-    p.pid.enabled = true;
+    p.control_on = true;
     p.pid.kp = 1e9;
     p.pid.ki = 1e12;
     let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();

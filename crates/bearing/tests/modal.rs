@@ -37,11 +37,11 @@ fn cases() -> Vec<Case> {
     lift.seal.preload = 200.0;
     lift.line.cavitation = false;
     let mut saturating = BearingParams::default();
-    saturating.pid.enabled = true;
+    saturating.control_on = true;
     saturating.piezo.max_voltage = 2.0;
     saturating.piezo.hysteresis_width = 0.0;
     let mut play = BearingParams::default();
-    play.pid.enabled = true;
+    play.control_on = true;
     play.piezo.hysteresis = true;
     play.piezo.hysteresis_width = 0.5;
     // A preload no load here overcomes, so the bearing reaches the housing.
@@ -49,7 +49,7 @@ fn cases() -> Vec<Case> {
     stop.seal.preload = 1.0e5;
     stop.line.cavitation = false;
     let mut pid = BearingParams::default();
-    pid.pid.enabled = true;
+    pid.control_on = true;
     vec![
         Case {
             name: "Fig. 6 pulse",
@@ -261,7 +261,7 @@ fn a_restored_modal_state_continues_bit_identically() {
 fn the_default_parameters_modes_that_have_a_modal_form() {
     for pid in [false, true] {
         let mut p = BearingParams::default();
-        p.pid.enabled = pid;
+        p.control_on = pid;
         let m = AxisModel::new(&p);
         let mut dense = Vec::new();
         for idx in 0..Regime::COUNT {

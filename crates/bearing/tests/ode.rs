@@ -112,7 +112,7 @@ fn cases() -> Vec<(&'static str, ActiveAuxiliaryBearing, BearingInput)> {
 /// by volts, beyond the band.
 fn hysteretic() -> BearingParams {
     let mut p = BearingParams::default();
-    p.pid.enabled = true;
+    p.control_on = true;
     p.piezo.hysteresis = true;
     p.piezo.hysteresis_width = 0.5;
     p
@@ -122,7 +122,7 @@ fn hysteretic() -> BearingParams {
 /// saturates it.
 fn saturating() -> BearingParams {
     let mut p = BearingParams::default();
-    p.pid.enabled = true;
+    p.control_on = true;
     p.piezo.max_voltage /= 500.0;
     p.piezo.hysteresis_width = 0.0;
     p
@@ -169,7 +169,7 @@ fn derivatives_are_the_limit_of_engine_steps() {
 fn energy_balance_of_the_ode() {
     for damped in [false, true] {
         let mut p = BearingParams::default();
-        p.pid.enabled = false;
+        p.control_on = false;
         p.line.cavitation = false;
         if !damped {
             remove_damping(&mut p);
@@ -261,7 +261,7 @@ fn indicators_change_sign_where_the_regimes_switch() {
                 let zi = &z[axis * per_axis..];
                 assert_eq!(r.lift_l, zi[0] < 0.0, "step {k}");
                 assert_eq!(r.lift_r, zi[1] < 0.0, "step {k}");
-                if p.pid.enabled {
+                if p.control_on {
                     assert_eq!(r.sat == 1, zi[2] > 0.0, "step {k}");
                     assert_eq!(r.sat == -1, zi[3] < 0.0, "step {k}");
                 } else {
@@ -290,7 +290,7 @@ fn indicators_change_sign_where_the_regimes_switch() {
     );
 
     let mut off = BearingParams::default();
-    off.pid.enabled = false;
+    off.control_on = false;
     off.end_stop.stiffness = 0.0;
     off.line.cavitation = false;
     let b = run(&off, pull(-2e4), 500, 0);

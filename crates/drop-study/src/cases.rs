@@ -1,5 +1,5 @@
 //! The demo's drops and cases, and what a run of them gave: the types the demo's runs
-//! ([`crate::demo`]), figures ([`crate::demo_figures`]), page ([`crate::demo_report`]) and SSP
+//! ([`crate::demo`]), figures (`demo_figures`), page (`demo_report`) and SSP
 //! ([`crate::demo_ssp`]) share.
 //!
 //! Each case is a co-simulation of the RotorAMB FMU (component `rotor`):

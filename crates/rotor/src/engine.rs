@@ -1,4 +1,5 @@
-//! The stepping engine for co-simulation.
+//! The stepping engine: the rotor's own time integration, what Co-Simulation runs (Model
+//! Exchange integrates the same state as an ODE in the importer's solver, [`crate::ode`]).
 //!
 //! Integration scheme (see `docs/rotor.md` for the accuracy discussion):
 //! * The linear part (modal rotor + AMB PID + roll-off) is integrated **exactly** over every

@@ -231,10 +231,10 @@ impl Model {
     /// `Γ0 = h Σ T_k B / (k + 1)`, `Γ1 = h Σ T_k B / ((k + 1)(k + 2))` (B u puts the modal
     /// forces u on the modal accelerations, so `T_k B` is a block of columns of `T_k`), summed
     /// over a step h = dt / 2^s short enough that the series converges fast, then doubled s
-    /// times exactly ([`double`]). The terms are bounded entry by entry in the norm scaled by
-    /// a positive vector v with `|A| v ≤ ρ̄ v` ([`abs_spectral_bound`]): there
+    /// times exactly (`double`). The terms are bounded entry by entry in the norm scaled by
+    /// a positive vector v with `|A| v ≤ ρ̄ v` (`abs_spectral_bound`): there
     /// `‖D⁻¹ |T_k| D‖ ≤ (ρ̄ h)^k / k!`, so the series is cut once that bound of the remainder is
-    /// below [`SERIES_TOL`], whatever the units of the states make the entries of A.
+    /// below `SERIES_TOL`, whatever the units of the states make the entries of A.
     pub fn discretise(
         &self,
         a: &DMatrix<f64>,
@@ -507,7 +507,7 @@ pub struct Ladder {
 
 impl Ladder {
     /// Build for base substep `dt0`: one exponential at the finest rung, then exact doubling
-    /// ([`double`]).
+    /// (`double`).
     pub fn new(model: &Model, dt0: f64, amb_on: bool) -> Ladder {
         let a = if amb_on { &model.a_on } else { &model.a_off };
         let kmax = LADDER_LEVELS;

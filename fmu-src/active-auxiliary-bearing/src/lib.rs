@@ -558,8 +558,10 @@ fn table() -> Vec<Variable<Bearing>> {
         boolean!(
             21,
             "pid.enabled",
-            "Controller on; off holds both voltages of each axis at v_max/2",
-            pid.enabled
+            "Control on: the law selected by the parameter controller acts, whichever it is, \
+             not only the PID (the name is kept from when the PID was the only law); off holds \
+             both voltages of each axis at v_max/2, the passive bearing",
+            control_on
         ),
         boolean!(
             22,

@@ -254,7 +254,7 @@ fn sparsity(p: &BearingParams) -> (Vec<Dependencies>, Vec<(u32, Vec<usize>)>) {
     let mut inputs: Vec<BTreeSet<usize>> = Vec::new();
     for controller in Controller::ALL {
         let mut q = p.clone();
-        q.pid.enabled = true;
+        q.control_on = true;
         q.piezo.hysteresis = true;
         q.controller = controller;
         let engine = ActiveAuxiliaryBearing::new(&q).expect("the defaults with the controller on");

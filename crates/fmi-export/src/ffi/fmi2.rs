@@ -1,5 +1,6 @@
-//! The FMI 2.0 C ABI (`fmi2Functions.h`, Co-Simulation and Model Exchange): thin `extern "C"` twins of the same
-//! core methods that [`super::fmi3`] calls, with FMI 2.0's types and its few differences:
+//! The FMI 2.0 C ABI (`fmi2Functions.h`, Co-Simulation and Model Exchange): thin `extern "C"`
+//! twins of the same core methods that [`super::fmi3`] calls, with FMI 2.0's types and its few
+//! differences:
 //!
 //! - `fmi2SetupExperiment` stores tolerance, start and stop time until
 //!   `fmi2EnterInitializationMode` hands them to the core;

@@ -1,4 +1,5 @@
-//! The FMI 3.0 C ABI (`fmi3Functions.h`): thin `extern "C"` twins of the core's methods.
+//! The FMI 3.0 C ABI (`fmi3Functions.h`, Co-Simulation and Model Exchange): thin `extern "C"`
+//! twins of the core's methods.
 //!
 //! Each function checks pointers, turns C arrays into slices and runs the safe method inside
 //! [`super::guard`] (`catch_unwind`, refusal logged through the importer's logger), then maps the

@@ -51,7 +51,7 @@ pub struct Drop {
 pub fn run(steps: usize, keep: &[usize]) -> Drop {
     let mut rotor = RotorAmb::new(&rotor_params()).unwrap();
     let mut bp = BearingParams::default();
-    bp.pid.enabled = true;
+    bp.control_on = true;
     let first = ActiveAuxiliaryBearing::new(&bp).unwrap();
     let mut bearings = [first.clone(), first];
     let mut d = Drop {
