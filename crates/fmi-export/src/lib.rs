@@ -10,8 +10,9 @@
 //!
 //! Modules, leaves first: [`mode`], [`logging`], [`me`], [`units`], [`hash`], [`variables`] →
 //! [`snapshot`], [`xml`] → [`instance`] (Co-Simulation and the common calls),
-//! [`model_exchange`] → [`ffi`], [`package`].
+//! [`model_exchange`] → [`ffi`], [`package`]; [`bounded`], what a model's bounded step shares.
 
+pub mod bounded;
 pub mod directional;
 pub mod ffi;
 mod get_plan;

@@ -12,7 +12,7 @@ use aab_bearing::{
 };
 use aab_fmi_export::variables::leak;
 use aab_fmi_export::{
-    Causality, Kind, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variability, Variable,
+    bounded, Causality, Kind, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variability, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -132,13 +132,7 @@ impl Bearing {
         if let Some(v) = inputs.into_iter().find(|v| !v.is_finite()) {
             return refuse(format!("input {v} is not finite"));
         }
-        let (lo, hi) = MAX_SUBSTEPS_PER_CALL_RANGE;
-        if !(lo..=hi).contains(&self.max_substeps_per_call) {
-            return refuse(format!(
-                "solver.maxSubstepsPerCall = {} outside [{lo}, {hi}]",
-                self.max_substeps_per_call
-            ));
-        }
+        bounded::check(self.max_substeps_per_call, MAX_SUBSTEPS_PER_CALL_RANGE)?;
         for spec in aab_bearing::PARAMETERS {
             let v = self.params.get(spec.field).unwrap_or(f64::NAN);
             if !spec.admits(v) {
@@ -184,10 +178,7 @@ fn model_error(e: BearingError) -> ModelError {
         BearingError::NonFinite { .. } | BearingError::Numerical(_) => {
             ModelError::Discard(e.to_string())
         }
-        BearingError::WorkBound { .. } => ModelError::Discard(format!(
-            "{e}: solver.maxSubstepsPerCall; take shorter steps, raise it, or instantiate with \
-             earlyReturnAllowed (FMI 3.0) to get the part within the bound"
-        )),
+        BearingError::WorkBound { .. } => bounded::refusal(e),
         other => ModelError::Fatal(other.to_string()),
     }
 }
@@ -237,7 +228,7 @@ impl Model for Bearing {
         may_stop_early: bool,
     ) -> Result<StepEnd, ModelError> {
         let bound = WorkBound {
-            max_substeps: self.max_substeps_per_call.max(1) as u64,
+            max_substeps: bounded::substeps(self.max_substeps_per_call),
             stop_early: may_stop_early,
         };
         let covered = self
@@ -246,18 +237,15 @@ impl Model for Bearing {
             .map_err(model_error)?;
         self.output = self.engine.output();
         self.sync_cavities();
-        Ok(match covered {
-            None => StepEnd::Complete,
-            Some(part) => StepEnd::Early {
-                time: t + part,
-                reason: format!(
-                    "the step of {h} s takes more than solver.maxSubstepsPerCall = {} substeps \
-                     of {} s, the bound of one call ({part} s); raise it for longer calls",
-                    self.max_substeps_per_call,
-                    aab_bearing::engine::H_SUB_MAX
-                ),
-            },
-        })
+        Ok(bounded::step_end(covered.map(|part| t + part), |_| {
+            format!(
+                "the step of {h} s takes more than solver.maxSubstepsPerCall = {} substeps of \
+                 {} s, the bound of one call ({} s); raise it for longer calls",
+                self.max_substeps_per_call,
+                aab_bearing::engine::H_SUB_MAX,
+                covered.unwrap_or_default()
+            )
+        }))
     }
 
     const MODEL_EXCHANGE: Option<MeCalls<Self>> = Some(MeCalls::of());
@@ -741,24 +729,16 @@ fn table() -> Vec<Variable<Bearing>> {
             solver.modal_update
         ),
         // The validity flags and the bound on the work of one call (issue 27's range: 90-99).
-        Variable {
-            vr: 90,
-            name: "solver.maxSubstepsPerCall",
-            description: "Most substeps of 5 us one fmi3DoStep/fmi2DoStep takes (0.5 s of \
-                          simulated time and about 0.3 s of wall time at the default): a longer \
-                          step returns early (FMI 3.0 with earlyReturnAllowed) or ends with \
-                          fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), or else is refused \
-                          with fmi3Discard",
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: None,
-            kind: Kind::Int32 {
-                min: Some(MAX_SUBSTEPS_PER_CALL_RANGE.0),
-                max: Some(MAX_SUBSTEPS_PER_CALL_RANGE.1),
-                get: |m| m.max_substeps_per_call,
-                set: Some(|m, v| m.max_substeps_per_call = v),
-            },
-        },
+        bounded::parameter(
+            90,
+            "Most substeps of 5 us one fmi3DoStep/fmi2DoStep takes (0.5 s of simulated time and \
+             about 0.3 s of wall time at the default): a longer step returns early (FMI 3.0 with \
+             earlyReturnAllowed) or ends with fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), \
+             or else is refused with fmi3Discard",
+            MAX_SUBSTEPS_PER_CALL_RANGE,
+            |m| m.max_substeps_per_call,
+            |m, v| m.max_substeps_per_call = v,
+        ),
         Variable::output(
             91,
             "validity.endStop.x",

@@ -7,9 +7,7 @@ mod me;
 use std::sync::OnceLock;
 
 use aab_fmi_export::variables::leak;
-use aab_fmi_export::{
-    Causality, Kind, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variability, Variable,
-};
+use aab_fmi_export::{bounded, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variable};
 use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams, WorkBound};
 use serde::{Deserialize, Serialize};
 
@@ -128,13 +126,7 @@ impl Rotor {
                 return refuse(format!("input {v} is not finite"));
             }
         }
-        let (lo, hi) = MAX_SUBSTEPS_PER_CALL_RANGE;
-        if !(lo..=hi).contains(&self.max_substeps_per_call) {
-            return refuse(format!(
-                "solver.maxSubstepsPerCall = {} outside [{lo}, {hi}]",
-                self.max_substeps_per_call
-            ));
-        }
+        bounded::check(self.max_substeps_per_call, MAX_SUBSTEPS_PER_CALL_RANGE)?;
         for spec in aab_rotor::PARAMETERS {
             let v = self.params.get(spec.name).unwrap_or(f64::NAN);
             if !spec.admits(v) {
@@ -173,10 +165,7 @@ fn model_error(e: RotorError) -> ModelError {
         RotorError::NonFinite { .. } | RotorError::ContactSolve { .. } => {
             ModelError::Discard(e.to_string())
         }
-        RotorError::WorkBound { .. } => ModelError::Discard(format!(
-            "{e}: solver.maxSubstepsPerCall; take shorter steps, raise it, or instantiate with \
-             earlyReturnAllowed (FMI 3.0) to get the part within the bound"
-        )),
+        RotorError::WorkBound { .. } => bounded::refusal(e),
         other => ModelError::Fatal(other.to_string()),
     }
 }
@@ -273,28 +262,24 @@ impl Model for Rotor {
         may_stop_early: bool,
     ) -> Result<StepEnd, ModelError> {
         let bound = WorkBound {
-            max_substeps: self.max_substeps_per_call.max(1) as u64,
+            max_substeps: bounded::substeps(self.max_substeps_per_call),
             stop_early: may_stop_early,
         };
-        let early = self
+        let early_end = self
             .engine
             .step_bounded(&self.input, t, h, bound)
             .map_err(model_error)?;
         self.output = self.engine.output();
-        Ok(match early {
-            None => StepEnd::Complete,
-            Some(time) => StepEnd::Early {
-                time,
-                reason: format!(
-                    "the step of {h} s takes more than solver.maxSubstepsPerCall = {} internal \
-                     substeps (of solver.maxStep = {} s at rest, solver.contactStep = {} s in \
-                     contact), the bound of one call; raise it for longer calls",
-                    self.max_substeps_per_call,
-                    self.params.solver_max_step,
-                    self.params.solver_contact_step
-                ),
-            },
-        })
+        Ok(bounded::step_end(early_end, |_| {
+            format!(
+                "the step of {h} s takes more than solver.maxSubstepsPerCall = {} internal \
+                 substeps (of solver.maxStep = {} s at rest, solver.contactStep = {} s in \
+                 contact), the bound of one call; raise it for longer calls",
+                self.max_substeps_per_call,
+                self.params.solver_max_step,
+                self.params.solver_contact_step
+            )
+        }))
     }
 
     const MODEL_EXCHANGE: Option<MeCalls<Self>> = Some(MeCalls::of());
@@ -588,24 +573,17 @@ fn table() -> Vec<Variable<Rotor>> {
     );
 
     // The bound on the work of one call (issue 27's range: 94-99, 150-159).
-    t.push(Variable {
-        vr: 94,
-        name: "solver.maxSubstepsPerCall",
-        description: "Most internal substeps one fmi3DoStep/fmi2DoStep takes (about 0.5 s of \
-                      wall time at the default; at rest 1 s of simulated time at the default \
-                      solver.maxStep, in contact about 0.1 s): a longer step returns early \
-                      (FMI 3.0 with earlyReturnAllowed) or ends with fmi2Discard at \
-                      fmi2LastSuccessfulTime (FMI 2.0), or else is refused with fmi3Discard",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: None,
-        kind: Kind::Int32 {
-            min: Some(MAX_SUBSTEPS_PER_CALL_RANGE.0),
-            max: Some(MAX_SUBSTEPS_PER_CALL_RANGE.1),
-            get: |m| m.max_substeps_per_call,
-            set: Some(|m, v| m.max_substeps_per_call = v),
-        },
-    });
+    t.push(bounded::parameter(
+        94,
+        "Most internal substeps one fmi3DoStep/fmi2DoStep takes (about 0.5 s of wall time at \
+         the default; at rest 1 s of simulated time at the default solver.maxStep, in contact \
+         about 0.1 s): a longer step returns early (FMI 3.0 with earlyReturnAllowed) or ends \
+         with fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), or else is refused with \
+         fmi3Discard",
+        MAX_SUBSTEPS_PER_CALL_RANGE,
+        |m| m.max_substeps_per_call,
+        |m, v| m.max_substeps_per_call = v,
+    ));
 
     // Validity flags (issue 27's range): the contact force against the range of eq. (3).
     for (k, side) in SIDES.iter().enumerate() {
