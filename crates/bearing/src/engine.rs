@@ -221,6 +221,23 @@ pub(crate) struct LastSteps {
     disturbance: [f64; 4],
 }
 
+/// What a failed step restores, saved at its start: the running representation of each axis
+/// and the rest of the dynamic state a step changes. Its contents matter only within a step
+/// (never serialised).
+#[derive(Clone, Debug, Default)]
+struct Checkpoint {
+    /// The running state of each axis: z where `modal[axis]`, else ξ.
+    running: [Vec<f64>; 2],
+    modal: [bool; 2],
+    mode: [Regime; 2],
+    hysteresis_voltage: [[f64; 2]; 2],
+    /// The cavity volumes where any was open (rare and small: a copy, not a standing buffer);
+    /// `None`: all were closed.
+    cavity: Option<[Vec<f64>; 2]>,
+    last_substep: f64,
+    steps: LastSteps,
+}
+
 /// The active auxiliary bearing: two identical axes (x, y), each with two opposing
 /// piezo-hydraulic actuators.
 #[derive(Debug, Serialize, Deserialize)]
@@ -275,8 +292,7 @@ pub struct ActiveAuxiliaryBearing {
     /// `canonical_step` of the last arguments (a pure function of the bits, a logarithm and a
     /// power each: a step asks it for its substep, H_SUB_MAX and the last two steps).
     canon: [(u64, f64); 4],
-    backup: [Vec<f64>; 2],
-    backup_z: [Vec<f64>; 2],
+    checkpoint: Checkpoint,
 }
 
 impl Clone for ActiveAuxiliaryBearing {
@@ -304,8 +320,7 @@ impl Clone for ActiveAuxiliaryBearing {
             bound_min: self.bound_min,
             switch_box: self.switch_box,
             canon: self.canon,
-            backup: self.backup.clone(),
-            backup_z: self.backup_z.clone(),
+            checkpoint: self.checkpoint.clone(),
         }
     }
 
@@ -331,8 +346,8 @@ impl Clone for ActiveAuxiliaryBearing {
             }
             self.xi_cache[axis].take();
             self.cavity[axis].clone_from(&src.cavity[axis]);
-            self.backup[axis].resize(src.backup[axis].len(), 0.0);
-            self.backup_z[axis].resize(src.backup_z[axis].len(), 0.0);
+            let n = src.checkpoint.running[axis].len();
+            self.checkpoint.running[axis].resize(n, 0.0);
         }
         self.modal = src.modal;
         self.dense_only = src.dense_only;
@@ -476,8 +491,10 @@ impl ActiveAuxiliaryBearing {
             bound_min: [f64::NAN; 2],
             switch_box: [None; 2],
             canon: [(0, 0.0); 4],
-            backup: [vec![0.0; n], vec![0.0; n]],
-            backup_z: [vec![0.0; n], vec![0.0; n]],
+            checkpoint: Checkpoint {
+                running: [vec![0.0; n], vec![0.0; n]],
+                ..Checkpoint::default()
+            },
         })
     }
 
@@ -895,16 +912,9 @@ impl ActiveAuxiliaryBearing {
         let n_sub = snap_count(h / H_SUB_MAX).ceil().max(1.0);
         let n_sub_i = n_sub as u64;
         let hs = self.canonical(h / n_sub);
-        let saved_modal = self.modal;
         self.node_min = [f64::NAN; 2];
         self.bound_min = [f64::NAN; 2];
-        for axis in 0..2 {
-            if self.modal[axis] {
-                self.backup_z[axis].copy_from_slice(&self.z[axis]);
-            } else {
-                self.backup[axis].copy_from_slice(&self.state[axis]);
-            }
-        }
+        self.save_checkpoint();
         // A step below the ladder moves ξ by less than the round-off of reading it from z
         // (cond(V) ε of the state): it takes the dense update, which resolves it per component.
         let below_ladder = h < H_LADDER_MIN;
@@ -918,10 +928,6 @@ impl ActiveAuxiliaryBearing {
             }
             self.xi_cache[axis].take();
         }
-        let saved_modes = self.mode;
-        let saved_hyst = self.hysteresis_voltage;
-        // Cavities are rare and small (2 nn values per axis): a copy, not a standing buffer.
-        let saved_cavity = self.cavities_present().then(|| self.cavity.clone());
         let h_max_sub = self.canonical(H_SUB_MAX);
         let n_full = snap_count(h / h_max_sub).floor().max(0.0);
         let rem = (h - n_full * h_max_sub).max(0.0);
@@ -956,10 +962,9 @@ impl ActiveAuxiliaryBearing {
         if !below_ladder {
             self.last_substep = hs;
         }
-        let steps_before = self.steps;
         self.steps = LastSteps {
             last: h,
-            before: steps_before.last,
+            before: self.steps.last,
             disturbance: input.actuator_disturbance,
         };
         for axis in 0..2 {
@@ -969,37 +974,65 @@ impl ActiveAuxiliaryBearing {
                 &self.state[axis]
             };
             if let Some((i, &v)) = first_non_finite(running) {
-                for ax in 0..2 {
-                    if saved_modal[ax] {
-                        self.z[ax].copy_from_slice(&self.backup_z[ax]);
-                    } else {
-                        self.state[ax].copy_from_slice(&self.backup[ax]);
-                    }
-                    self.xi_cache[ax].take();
-                }
-                self.modal = saved_modal;
-                self.node_min = [f64::NAN; 2];
-                self.bound_min = [f64::NAN; 2];
-                self.switch_box = [None; 2];
-                self.bound_min = [f64::NAN; 2];
-                self.dense_only = dense_only;
-                self.mode = saved_modes;
-                self.hysteresis_voltage = saved_hyst;
-                self.steps = steps_before;
-                match &saved_cavity {
-                    Some(c) => self.cavity.clone_from(c),
-                    None => self.cavity.iter_mut().for_each(|c| c.fill(0.0)),
-                }
-                return Err(BearingError::NonFinite {
+                let err = BearingError::NonFinite {
                     what: "state",
                     index: i,
                     value: v,
-                });
+                };
+                self.roll_back();
+                self.dense_only = dense_only;
+                return Err(err);
             }
         }
         self.dense_only = dense_only;
         self.update_prediction_horizon();
         Ok(())
+    }
+
+    /// Saves what [`Self::roll_back`] restores, at the start of a step.
+    fn save_checkpoint(&mut self) {
+        let cavity = self.cavities_present().then(|| self.cavity.clone());
+        let c = &mut self.checkpoint;
+        for axis in 0..2 {
+            let running = if self.modal[axis] {
+                &self.z[axis]
+            } else {
+                &self.state[axis]
+            };
+            c.running[axis].copy_from_slice(running);
+        }
+        c.modal = self.modal;
+        c.mode = self.mode;
+        c.hysteresis_voltage = self.hysteresis_voltage;
+        c.cavity = cavity;
+        c.last_substep = self.last_substep;
+        c.steps = self.steps;
+    }
+
+    /// A failed step: back to the state saved at its start, the caches of the state dropped.
+    fn roll_back(&mut self) {
+        let c = &self.checkpoint;
+        for axis in 0..2 {
+            let running = if c.modal[axis] {
+                &mut self.z[axis]
+            } else {
+                &mut self.state[axis]
+            };
+            running.copy_from_slice(&c.running[axis]);
+            self.xi_cache[axis].take();
+        }
+        self.modal = c.modal;
+        self.mode = c.mode;
+        self.hysteresis_voltage = c.hysteresis_voltage;
+        match &c.cavity {
+            Some(saved) => self.cavity.clone_from(saved),
+            None => self.cavity.iter_mut().for_each(|v| v.fill(0.0)),
+        }
+        self.last_substep = c.last_substep;
+        self.steps = c.steps;
+        self.node_min = [f64::NAN; 2];
+        self.bound_min = [f64::NAN; 2];
+        self.switch_box = [None; 2];
     }
 
     /// PID control signal u_c of `axis` (eq. (18)) [N]; 0 with the PID disabled.
@@ -1443,6 +1476,37 @@ mod validate_state_tests {
             .unwrap()
             .validate_state()
             .unwrap();
+    }
+}
+
+#[cfg(test)]
+mod failed_step_tests {
+    use super::*;
+
+    /// A step that fails (a state near f64::MAX overflows in its first product) leaves the
+    /// engine as it was, byte for byte in its serialised state, also when its length is not
+    /// the last step's: the substep it was taken at is not remembered (it was, and chose the
+    /// discretisations of the steps after the retry).
+    #[test]
+    fn a_failed_step_of_another_length_leaves_the_engine_as_it_was() {
+        let mut b = ActiveAuxiliaryBearing::new(&BearingParams::default()).unwrap();
+        let input = BearingInput {
+            contact_force: [500.0, -100.0],
+            ..BearingInput::default()
+        };
+        for _ in 0..50 {
+            b.step(&input, 1e-6).unwrap();
+        }
+        let n = b.model.layout.n;
+        b.set_axis_state_physical(1, &vec![1e306; n]).unwrap();
+        let before = postcard::to_allocvec(&b).unwrap();
+        for h in [3e-6, 1e-6, 7.3e-6] {
+            assert!(
+                b.step(&input, h).is_err(),
+                "a step of {h} s should overflow"
+            );
+            assert_eq!(postcard::to_allocvec(&b).unwrap(), before, "after {h} s");
+        }
     }
 }
 
