@@ -41,12 +41,12 @@ pub fn substeps(max_substeps_per_call: i32) -> u64 {
 
 /// Where the step ended: at t + h (`early_end` `None`), or at `early_end`, short of it, with
 /// `reason` naming the bound.
-pub fn step_end(early_end: Option<f64>, reason: impl FnOnce(f64) -> String) -> StepEnd {
+pub fn step_end(early_end: Option<f64>, reason: impl FnOnce() -> String) -> StepEnd {
     match early_end {
         None => StepEnd::Complete,
         Some(time) => StepEnd::Early {
             time,
-            reason: reason(time),
+            reason: reason(),
         },
     }
 }
@@ -77,12 +77,12 @@ mod tests {
 
     #[test]
     fn a_step_ends_where_the_engine_stopped_and_says_why() {
-        assert_eq!(step_end(None, |_| unreachable!()), StepEnd::Complete);
+        assert_eq!(step_end(None, || unreachable!()), StepEnd::Complete);
         assert_eq!(
-            step_end(Some(0.25), |t| format!("stopped at {t}")),
+            step_end(Some(0.25), || "the bound".into()),
             StepEnd::Early {
                 time: 0.25,
-                reason: "stopped at 0.25".into()
+                reason: "the bound".into()
             }
         );
     }

@@ -237,7 +237,7 @@ impl Model for Bearing {
             .map_err(model_error)?;
         self.output = self.engine.output();
         self.sync_cavities();
-        Ok(bounded::step_end(covered.map(|part| t + part), |_| {
+        Ok(bounded::step_end(covered.map(|part| t + part), || {
             format!(
                 "the step of {h} s takes more than solver.maxSubstepsPerCall = {} substeps of \
                  {} s, the bound of one call ({} s); raise it for longer calls",

@@ -270,7 +270,7 @@ impl Model for Rotor {
             .step_bounded(&self.input, t, h, bound)
             .map_err(model_error)?;
         self.output = self.engine.output();
-        Ok(bounded::step_end(early_end, |_| {
+        Ok(bounded::step_end(early_end, || {
             format!(
                 "the step of {h} s takes more than solver.maxSubstepsPerCall = {} internal \
                  substeps (of solver.maxStep = {} s at rest, solver.contactStep = {} s in \
