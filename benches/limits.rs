@@ -423,8 +423,10 @@ fn bearing(c: &mut Criterion) {
 fn modal_basis(c: &mut Criterion) {
     let mut g = c.benchmark_group("bearing_modal_basis");
     for (label, pid) in [("pid_off", false), ("pid_on", true)] {
-        let mut params = BearingParams::default();
-        params.control_on = pid;
+        let params = BearingParams {
+            control_on: pid,
+            ..BearingParams::default()
+        };
         let engine = ActiveAuxiliaryBearing::new(&params).expect("default bearing");
         let (a, b) = engine.model().continuous(Regime::default());
         g.bench_function(label, |bch| {

@@ -15,8 +15,10 @@ fn drop_peak(h: f64, predict: bool) -> f64 {
         ..RotorParams::default()
     };
     let mut rotor = RotorAmb::new(&rp).unwrap();
-    let mut bp = BearingParams::default();
-    bp.control_on = true;
+    let bp = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     let first = ActiveAuxiliaryBearing::new(&bp).unwrap();
     let mut bearings = [first.clone(), first];
     let steps = (0.0205 / h).round() as usize;

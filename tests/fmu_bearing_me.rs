@@ -39,12 +39,16 @@ fn cases() -> Vec<Case> {
     let mut lift = BearingParams::default();
     lift.seal.preload = 200.0;
     lift.line.cavitation = false;
-    let mut play = BearingParams::default();
-    play.control_on = true;
+    let mut play = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     play.piezo.hysteresis = true;
     play.piezo.hysteresis_width = 0.5;
-    let mut saturating = BearingParams::default();
-    saturating.control_on = true;
+    let mut saturating = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     saturating.piezo.max_voltage = 2.0;
     saturating.piezo.hysteresis_width = 0.0;
     vec![

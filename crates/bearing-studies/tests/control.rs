@@ -13,8 +13,10 @@ use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
 fn with(c: Controller) -> BearingParams {
-    let mut p = BearingParams::default();
-    p.control_on = true;
+    let mut p = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     p.controller = c;
     p
 }

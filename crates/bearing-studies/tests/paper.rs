@@ -294,8 +294,10 @@ fn figures_complete() {
 /// impulse at the bearing gives 250 µm.
 #[test]
 fn fig7_over_fig6_stays_below_the_papers_ratio_for_every_pulse_length() {
-    let mut p = BearingParams::default();
-    p.control_on = false;
+    let mut p = BearingParams {
+        control_on: false,
+        ..BearingParams::default()
+    };
     // The paper's model has no housing end stop; the long pulses here push the bearing
     // past our 200 µm one, which would cap the direct peak and hide the comparison.
     p.end_stop.stiffness = 0.0;

@@ -17,8 +17,10 @@ fn time(n: usize, mut f: impl FnMut()) -> f64 {
 }
 
 fn main() {
-    let mut hysteretic = BearingParams::default();
-    hysteretic.control_on = true;
+    let mut hysteretic = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     hysteretic.piezo.hysteresis = true;
     hysteretic.piezo.hysteresis_width = 0.5;
     let load = |fx: f64, pull: f64| BearingInput {

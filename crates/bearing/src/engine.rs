@@ -1519,8 +1519,10 @@ mod work_bound_tests {
     /// is refused with nothing changed.
     #[test]
     fn a_bounded_step_is_the_unbounded_one_or_the_step_the_bound_covers() {
-        let mut p = BearingParams::default();
-        p.control_on = true;
+        let p = BearingParams {
+            control_on: true,
+            ..BearingParams::default()
+        };
         let input = BearingInput {
             contact_force: [300.0, -150.0],
             actuator_disturbance: [0.0; 4],

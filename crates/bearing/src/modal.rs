@@ -863,8 +863,10 @@ mod tests {
     fn the_basis_inverse_inverts_it() {
         let n = 7;
         let (a, coupled) = (test_system(n, true), test_system(n, false));
-        let mut p = crate::BearingParams::default();
-        p.control_on = true;
+        let p = crate::BearingParams {
+            control_on: true,
+            ..crate::BearingParams::default()
+        };
         let (bearing, bb) =
             crate::model::AxisModel::new(&p).continuous(crate::model::Regime::default());
         for (a, b) in [

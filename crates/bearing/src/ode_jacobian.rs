@@ -253,8 +253,10 @@ mod tests {
     #[test]
     fn directional_derivatives_match_central_differences() {
         let mut cases = Vec::new();
-        let mut p = BearingParams::default();
-        p.control_on = true;
+        let mut p = BearingParams {
+            control_on: true,
+            ..BearingParams::default()
+        };
         cases.push((p.clone(), false));
         p.piezo.hysteresis = true;
         cases.push((p.clone(), true));
@@ -354,8 +356,10 @@ mod tests {
     /// equal steps, so that its rows are the ones differentiated; tolerance as above.
     #[test]
     fn output_derivatives_match_central_differences() {
-        let mut p = BearingParams::default();
-        p.control_on = true;
+        let p = BearingParams {
+            control_on: true,
+            ..BearingParams::default()
+        };
         let mut e = engine(&p);
         let input = BearingInput {
             contact_force: [20.0, -80.0],
@@ -416,8 +420,10 @@ mod tests {
     /// probe: every column of ∂ẋ/∂x through [`ActiveAuxiliaryBearing::ode_jacobian_times`]).
     #[test]
     fn the_pattern_covers_a_dense_probe() {
-        let mut p = BearingParams::default();
-        p.control_on = true;
+        let mut p = BearingParams {
+            control_on: true,
+            ..BearingParams::default()
+        };
         p.piezo.hysteresis = true;
         let e = engine(&p);
         let pat = e.ode_jacobian_pattern();

@@ -654,8 +654,10 @@ mod tests {
             control: &'a ControlParams,
             solver: &'a SolverParams,
         }
-        let mut p = BearingParams::default();
-        p.control_on = true;
+        let p = BearingParams {
+            control_on: true,
+            ..BearingParams::default()
+        };
         let old = Old {
             seal: &p.seal,
             isolator: &p.isolator,

@@ -224,8 +224,10 @@ mod tests {
     /// state, PID on, so the controller's states take part).
     #[test]
     fn prediction_is_the_step_of_its_horizon() {
-        let mut p = BearingParams::default();
-        p.control_on = true;
+        let p = BearingParams {
+            control_on: true,
+            ..BearingParams::default()
+        };
         let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
         let h = 1e-6;
         let warm = BearingInput {

@@ -144,8 +144,10 @@ mod tests {
     /// pieces far from a threshold are decided by the bound alone.
     #[test]
     fn the_bound_decides_as_the_exact_rows() {
-        let mut p = BearingParams::default();
-        p.control_on = true;
+        let mut p = BearingParams {
+            control_on: true,
+            ..BearingParams::default()
+        };
         p.end_stop.stiffness = 1e8;
         let model = AxisModel::new(&p);
         let mode = Regime::default();

@@ -13,8 +13,10 @@ fn input(f: f64) -> BearingInput {
 
 /// A bearing in motion: 400 steps of 10 µs under a held push (the PID acting).
 fn moving() -> ActiveAuxiliaryBearing {
-    let mut p = BearingParams::default();
-    p.control_on = true;
+    let p = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();
     for _ in 0..400 {
         b.step(&input(800.0), 1e-5).unwrap();

@@ -58,8 +58,10 @@ fn rest_is_equilibrium() {
 
 #[test]
 fn serialize_round_trip_and_clone_are_bit_identical() {
-    let mut p = BearingParams::default();
-    p.control_on = true;
+    let mut p = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     p.piezo.hysteresis = true;
     let mut a = ActiveAuxiliaryBearing::new(&p).unwrap();
     let inp = BearingInput {
@@ -130,8 +132,10 @@ fn opposing_actuators_are_mirror_symmetric() {
 
 #[test]
 fn axes_are_independent() {
-    let mut p = BearingParams::default();
-    p.control_on = true;
+    let p = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     let only_x = BearingInput {
         contact_force: [5e3, 0.0],
         actuator_disturbance: [1e3, 0.0, 0.0, 0.0],
@@ -194,8 +198,10 @@ fn static_compliance_matches_network() {
 /// sI − A.
 #[test]
 fn a_singular_frequency_response_is_an_error() {
-    let mut p = BearingParams::default();
-    p.control_on = false;
+    let p = BearingParams {
+        control_on: false,
+        ..BearingParams::default()
+    };
     let m = AxisModel::new(&p);
     let e = frf_lumped(&m, 0.0).unwrap_err();
     assert!(e.to_string().contains("singular"), "{e}");
@@ -232,8 +238,10 @@ fn lumped_converges_to_exact() {
 /// (1 µs, 10 µs, 1 ms) beyond round-off.
 #[test]
 fn step_size_independent_with_held_input() {
-    let mut p = BearingParams::default();
-    p.control_on = true;
+    let p = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     let inp = BearingInput {
         contact_force: [1e3, 0.0],
         actuator_disturbance: [0.0, 5e2, 0.0, 0.0],
@@ -348,8 +356,10 @@ fn lift_off_events() {
 
 #[test]
 fn saturation_and_anti_windup() {
-    let mut p = BearingParams::default();
-    p.control_on = true;
+    let mut p = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     p.pid.kp = 1e9;
     p.pid.ki = 1e12;
     let mut b = ActiveAuxiliaryBearing::new(&p).unwrap();

@@ -36,20 +36,26 @@ fn cases() -> Vec<Case> {
     let mut lift = BearingParams::default();
     lift.seal.preload = 200.0;
     lift.line.cavitation = false;
-    let mut saturating = BearingParams::default();
-    saturating.control_on = true;
+    let mut saturating = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     saturating.piezo.max_voltage = 2.0;
     saturating.piezo.hysteresis_width = 0.0;
-    let mut play = BearingParams::default();
-    play.control_on = true;
+    let mut play = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     play.piezo.hysteresis = true;
     play.piezo.hysteresis_width = 0.5;
     // A preload no load here overcomes, so the bearing reaches the housing.
     let mut stop = BearingParams::default();
     stop.seal.preload = 1.0e5;
     stop.line.cavitation = false;
-    let mut pid = BearingParams::default();
-    pid.control_on = true;
+    let pid = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     vec![
         Case {
             name: "Fig. 6 pulse",
@@ -260,8 +266,10 @@ fn a_restored_modal_state_continues_bit_identically() {
 #[test]
 fn the_default_parameters_modes_that_have_a_modal_form() {
     for pid in [false, true] {
-        let mut p = BearingParams::default();
-        p.control_on = pid;
+        let p = BearingParams {
+            control_on: pid,
+            ..BearingParams::default()
+        };
         let m = AxisModel::new(&p);
         let mut dense = Vec::new();
         for idx in 0..Regime::COUNT {

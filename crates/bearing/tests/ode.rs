@@ -111,8 +111,10 @@ fn cases() -> Vec<(&'static str, ActiveAuxiliaryBearing, BearingInput)> {
 /// The paper's PID with the play operator at r = 0.5 V: a 3 kN load moves the stack voltages
 /// by volts, beyond the band.
 fn hysteretic() -> BearingParams {
-    let mut p = BearingParams::default();
-    p.control_on = true;
+    let mut p = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     p.piezo.hysteresis = true;
     p.piezo.hysteresis_width = 0.5;
     p
@@ -121,8 +123,10 @@ fn hysteretic() -> BearingParams {
 /// The paper's PID with an amplifier range 1/500 of the paper's (U = 10 N): a 3 kN load
 /// saturates it.
 fn saturating() -> BearingParams {
-    let mut p = BearingParams::default();
-    p.control_on = true;
+    let mut p = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     p.piezo.max_voltage /= 500.0;
     p.piezo.hysteresis_width = 0.0;
     p
@@ -168,8 +172,10 @@ fn derivatives_are_the_limit_of_engine_steps() {
 #[test]
 fn energy_balance_of_the_ode() {
     for damped in [false, true] {
-        let mut p = BearingParams::default();
-        p.control_on = false;
+        let mut p = BearingParams {
+            control_on: false,
+            ..BearingParams::default()
+        };
         p.line.cavitation = false;
         if !damped {
             remove_damping(&mut p);
@@ -289,8 +295,10 @@ fn indicators_change_sign_where_the_regimes_switch() {
         "a mode never occurred: {seen:?}"
     );
 
-    let mut off = BearingParams::default();
-    off.control_on = false;
+    let mut off = BearingParams {
+        control_on: false,
+        ..BearingParams::default()
+    };
     off.end_stop.stiffness = 0.0;
     off.line.cavitation = false;
     let b = run(&off, pull(-2e4), 500, 0);

@@ -50,8 +50,10 @@ pub struct Drop {
 /// Run the coupled drop for `steps` steps of [`H`], keeping the rotor at the steps in `keep`.
 pub fn run(steps: usize, keep: &[usize]) -> Drop {
     let mut rotor = RotorAmb::new(&rotor_params()).unwrap();
-    let mut bp = BearingParams::default();
-    bp.control_on = true;
+    let bp = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     let first = ActiveAuxiliaryBearing::new(&bp).unwrap();
     let mut bearings = [first.clone(), first];
     let mut d = Drop {
