@@ -45,12 +45,16 @@ fn cases() -> Vec<Case> {
     lift.line.cavitation = false;
     let mut reduced = lift.clone();
     reduced.line.mode_cutoff = 5e3;
-    let mut play = BearingParams::default();
-    play.pid.enabled = true;
+    let mut play = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     play.piezo.hysteresis = true;
     play.piezo.hysteresis_width = 0.5;
-    let mut saturating = BearingParams::default();
-    saturating.pid.enabled = true;
+    let mut saturating = BearingParams {
+        control_on: true,
+        ..BearingParams::default()
+    };
     saturating.piezo.max_voltage = 2.0;
     saturating.piezo.hysteresis_width = 0.0;
     vec![

@@ -21,7 +21,7 @@ fn reduced(pid: bool) -> BearingParams {
 /// The same with the full lumped line.
 fn full(pid: bool) -> BearingParams {
     let mut p = BearingParams::default();
-    p.pid.enabled = pid;
+    p.control_on = pid;
     p.line.cavitation = false;
     p
 }

@@ -10,9 +10,9 @@ use aab_bearing::{
     ActiveAuxiliaryBearing, BearingError, BearingInput, BearingOutput, BearingParams, Controller,
     WorkBound,
 };
+use aab_fmi_export::variables::leak;
 use aab_fmi_export::{
-    Causality, EventUpdate, Kind, Model, ModelError, ModelExchange, ModelInfo, StepEnd,
-    Variability, Variable,
+    bounded, Causality, Kind, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variability, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -138,19 +138,13 @@ impl Bearing {
         if let Some(v) = inputs.into_iter().find(|v| !v.is_finite()) {
             return refuse(format!("input {v} is not finite"));
         }
-        let (lo, hi) = MAX_SUBSTEPS_PER_CALL_RANGE;
-        if !(lo..=hi).contains(&self.max_substeps_per_call) {
-            return refuse(format!(
-                "solver.maxSubstepsPerCall = {} outside [{lo}, {hi}]",
-                self.max_substeps_per_call
-            ));
-        }
-        for info in aab_bearing::PARAMETERS {
-            let v = self.params.get(info.name).unwrap_or(f64::NAN);
-            if !(v.is_finite() && (info.min..=info.max).contains(&v)) {
+        bounded::check(self.max_substeps_per_call, MAX_SUBSTEPS_PER_CALL_RANGE)?;
+        for spec in aab_bearing::PARAMETERS {
+            let v = self.params.get(spec.field).unwrap_or(f64::NAN);
+            if !spec.admits(v) {
                 return refuse(format!(
                     "parameter {} = {v} outside [{}, {}]",
-                    info.fmu_name, info.min, info.max
+                    spec.name, spec.min, spec.max
                 ));
             }
         }
@@ -190,10 +184,7 @@ fn model_error(e: BearingError) -> ModelError {
         BearingError::NonFinite { .. } | BearingError::Numerical(_) => {
             ModelError::Discard(e.to_string())
         }
-        BearingError::WorkBound { .. } => ModelError::Discard(format!(
-            "{e}: solver.maxSubstepsPerCall; take shorter steps, raise it, or instantiate with \
-             earlyReturnAllowed (FMI 3.0) to get the part within the bound"
-        )),
+        BearingError::WorkBound { .. } => bounded::refusal(e),
         other => ModelError::Fatal(other.to_string()),
     }
 }
@@ -243,7 +234,7 @@ impl Model for Bearing {
         may_stop_early: bool,
     ) -> Result<StepEnd, ModelError> {
         let bound = WorkBound {
-            max_substeps: self.max_substeps_per_call.max(1) as u64,
+            max_substeps: bounded::substeps(self.max_substeps_per_call),
             stop_early: may_stop_early,
         };
         let covered = self
@@ -252,41 +243,18 @@ impl Model for Bearing {
             .map_err(model_error)?;
         self.output = self.engine.output();
         self.sync_cavities();
-        Ok(match covered {
-            None => StepEnd::Complete,
-            Some(part) => StepEnd::Early {
-                time: t + part,
-                reason: format!(
-                    "the step of {h} s takes more than solver.maxSubstepsPerCall = {} substeps \
-                     of {} s, the bound of one call ({part} s); raise it for longer calls",
-                    self.max_substeps_per_call,
-                    aab_bearing::engine::H_SUB_MAX
-                ),
-            },
-        })
+        Ok(bounded::step_end(covered.map(|part| t + part), || {
+            format!(
+                "the step of {h} s takes more than solver.maxSubstepsPerCall = {} substeps of \
+                 {} s, the bound of one call ({} s); raise it for longer calls",
+                self.max_substeps_per_call,
+                aab_bearing::engine::H_SUB_MAX,
+                covered.unwrap_or_default()
+            )
+        }))
     }
 
-    fn model_exchange() -> Option<&'static ModelExchange> {
-        Some(me::declaration())
-    }
-    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
-        self.me_prepare()
-    }
-    fn n_continuous_states(&self) -> usize {
-        self.engine.ode_len()
-    }
-    fn continuous_states(&self, x: &mut [f64]) {
-        self.me_continuous_states(x)
-    }
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
-        self.me_set_continuous_states(x)
-    }
-    fn derivatives(&self, _t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
-        self.me_derivatives(dx)
-    }
-    fn event_indicators(&self, _t: f64, z: &mut [f64]) -> Result<(), ModelError> {
-        self.me_event_indicators(z)
-    }
+    const MODEL_EXCHANGE: Option<MeCalls<Self>> = Some(MeCalls::of());
     /// The ODE is affine within a mode: its Jacobian is A of the mode (`aab_bearing::ode_jacobian`).
     const PROVIDES_DIRECTIONAL_DERIVATIVES: bool = true;
     fn directional_derivatives(
@@ -297,9 +265,6 @@ impl Model for Bearing {
         d_out: &mut [f64],
     ) -> Result<(), ModelError> {
         self.me_directional_derivatives(seeds, d_dx, d_out)
-    }
-    fn update_discrete_states(&mut self, _t: f64) -> Result<EventUpdate, ModelError> {
-        self.me_update_discrete_states()
     }
 
     fn take_warning(&mut self) -> Option<String> {
@@ -465,23 +430,9 @@ type Setter = fn(&mut Bearing, f64);
 /// A real parameter: value reference `$vr`, the field at `$path` in `BearingParams`; FMU
 /// name, description, unit and bounds from its declaration in `aab_bearing::PARAMETERS`.
 macro_rules! real {
-    ($vr:literal, $($path:ident).+) => {{
-        let name = stringify!($($path).+);
-        let info = aab_bearing::PARAMETERS
-            .iter()
-            .find(|p| p.name == name)
-            .unwrap_or_else(|| panic!("{name} is not in aab_bearing::PARAMETERS"));
-        Variable::parameter(
-            $vr,
-            info.fmu_name,
-            info.description,
-            info.unit,
-            Some(info.min),
-            Some(info.max),
-            |m: &Bearing| m.params.$($path).+,
-            |m: &mut Bearing, v: f64| m.params.$($path).+ = v,
-        )
-    }};
+    ($vr:literal, $($path:ident).+) => {
+        aab_fmi_export::spec_parameter!($vr, aab_bearing::PARAMETERS, Bearing, params.$($path).+)
+    };
 }
 
 /// A Boolean parameter at `$path` in `BearingParams`.
@@ -514,11 +465,6 @@ fn controller_items() -> &'static [(i64, &'static str, &'static str)] {
 }
 
 const ACTUATORS: [&str; 4] = ["xNeg", "xPos", "yNeg", "yPos"];
-
-fn leak(s: String) -> &'static str {
-    // Built once per process for the static table (OnceLock), never per instance.
-    Box::leak(s.into_boxed_str())
-}
 
 /// The variable table. Each variable's value reference is written where it is declared;
 /// `value-references.csv` pins the released ones (tests/value_references.rs).
@@ -660,8 +606,10 @@ fn table() -> Vec<Variable<Bearing>> {
         boolean!(
             21,
             "pid.enabled",
-            "Controller on; off holds both voltages of each axis at v_max/2",
-            pid.enabled
+            "Control on: the law selected by the parameter controller acts, whichever it is, \
+             not only the PID (the name is kept from when the PID was the only law); off holds \
+             both voltages of each axis at v_max/2, the passive bearing",
+            control_on
         ),
         boolean!(
             22,
@@ -843,24 +791,16 @@ fn table() -> Vec<Variable<Bearing>> {
         // The line's formulation (issue 25's range: 85-89).
         real!(85, line.mode_cutoff),
         // The validity flags and the bound on the work of one call (issue 27's range: 90-99).
-        Variable {
-            vr: 90,
-            name: "solver.maxSubstepsPerCall",
-            description: "Most substeps of 5 us one fmi3DoStep/fmi2DoStep takes (0.5 s of \
-                          simulated time and about 0.3 s of wall time at the default): a longer \
-                          step returns early (FMI 3.0 with earlyReturnAllowed) or ends with \
-                          fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), or else is refused \
-                          with fmi3Discard",
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: None,
-            kind: Kind::Int32 {
-                min: Some(MAX_SUBSTEPS_PER_CALL_RANGE.0),
-                max: Some(MAX_SUBSTEPS_PER_CALL_RANGE.1),
-                get: |m| m.max_substeps_per_call,
-                set: Some(|m, v| m.max_substeps_per_call = v),
-            },
-        },
+        bounded::parameter(
+            90,
+            "Most substeps of 5 us one fmi3DoStep/fmi2DoStep takes (0.5 s of simulated time and \
+             about 0.3 s of wall time at the default): a longer step returns early (FMI 3.0 with \
+             earlyReturnAllowed) or ends with fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), \
+             or else is refused with fmi3Discard",
+            MAX_SUBSTEPS_PER_CALL_RANGE,
+            |m| m.max_substeps_per_call,
+            |m, v| m.max_substeps_per_call = v,
+        ),
         Variable::output(
             91,
             "validity.endStop.x",
@@ -1189,23 +1129,23 @@ mod cavitation_tests {
     #[test]
     fn every_physics_parameter_is_an_fmu_parameter_once() {
         let vars = <Bearing as Model>::variables();
-        for info in aab_bearing::PARAMETERS {
-            let found: Vec<_> = vars.iter().filter(|v| v.name == info.fmu_name).collect();
-            assert_eq!(found.len(), 1, "{}", info.fmu_name);
+        for spec in aab_bearing::PARAMETERS {
+            let found: Vec<_> = vars.iter().filter(|v| v.name == spec.name).collect();
+            assert_eq!(found.len(), 1, "{}", spec.name);
             let Kind::Float64 { get, set, .. } = &found[0].kind else {
-                panic!("{} is not a Float64", info.fmu_name);
+                panic!("{} is not a Float64", spec.name);
             };
             let set = set.expect("a parameter can be set");
             let mut m = Bearing::default();
-            let v = 0.5 * (info.default + info.max);
+            let v = 0.5 * (spec.default + spec.max);
             set(&mut m, v);
-            assert_eq!(get(&m), v, "{}", info.fmu_name);
-            assert_eq!(m.params.get(info.name), Some(v), "{}", info.fmu_name);
+            assert_eq!(get(&m), v, "{}", spec.name);
+            assert_eq!(m.params.get(spec.field), Some(v), "{}", spec.name);
             let changed = aab_bearing::PARAMETERS
                 .iter()
-                .filter(|o| m.params.get(o.name) != Some(o.default))
+                .filter(|o| m.params.get(o.field) != Some(o.default))
                 .count();
-            assert_eq!(changed, 1, "{} changed {changed} parameters", info.fmu_name);
+            assert_eq!(changed, 1, "{} changed {changed} parameters", spec.name);
         }
     }
 

@@ -6,10 +6,8 @@ mod me;
 
 use std::sync::OnceLock;
 
-use aab_fmi_export::{
-    Causality, EventUpdate, Kind, Model, ModelError, ModelExchange, ModelInfo, StepEnd,
-    Variability, Variable,
-};
+use aab_fmi_export::variables::leak;
+use aab_fmi_export::{bounded, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variable};
 use aab_rotor::validity::ContactValidity;
 use aab_rotor::{RotorAmb, RotorError, RotorInput, RotorOutput, RotorParams, WorkBound};
 use serde::{Deserialize, Serialize};
@@ -155,16 +153,10 @@ impl Rotor {
                 return refuse(format!("input {v} is not finite"));
             }
         }
-        let (lo, hi) = MAX_SUBSTEPS_PER_CALL_RANGE;
-        if !(lo..=hi).contains(&self.max_substeps_per_call) {
-            return refuse(format!(
-                "solver.maxSubstepsPerCall = {} outside [{lo}, {hi}]",
-                self.max_substeps_per_call
-            ));
-        }
+        bounded::check(self.max_substeps_per_call, MAX_SUBSTEPS_PER_CALL_RANGE)?;
         for spec in aab_rotor::PARAMETERS {
             let v = self.params.get(spec.name).unwrap_or(f64::NAN);
-            if !(v.is_finite() && (spec.min..=spec.max).contains(&v)) {
+            if !spec.admits(v) {
                 return refuse(format!(
                     "parameter {} = {v} outside [{}, {}]",
                     spec.name, spec.min, spec.max
@@ -200,10 +192,7 @@ fn model_error(e: RotorError) -> ModelError {
         RotorError::NonFinite { .. } | RotorError::ContactSolve { .. } => {
             ModelError::Discard(e.to_string())
         }
-        RotorError::WorkBound { .. } => ModelError::Discard(format!(
-            "{e}: solver.maxSubstepsPerCall; take shorter steps, raise it, or instantiate with \
-             earlyReturnAllowed (FMI 3.0) to get the part within the bound"
-        )),
+        RotorError::WorkBound { .. } => bounded::refusal(e),
         other => ModelError::Fatal(other.to_string()),
     }
 }
@@ -330,58 +319,27 @@ impl Model for Rotor {
         may_stop_early: bool,
     ) -> Result<StepEnd, ModelError> {
         let bound = WorkBound {
-            max_substeps: self.max_substeps_per_call.max(1) as u64,
+            max_substeps: bounded::substeps(self.max_substeps_per_call),
             stop_early: may_stop_early,
         };
-        let early = self
+        let early_end = self
             .engine
             .step_bounded(&self.input, t, h, bound)
             .map_err(model_error)?;
         self.output = self.engine.output();
-        Ok(match early {
-            None => StepEnd::Complete,
-            Some(time) => StepEnd::Early {
-                time,
-                reason: format!(
-                    "the step of {h} s takes more than solver.maxSubstepsPerCall = {} internal \
-                     substeps (of solver.maxStep = {} s at rest, solver.contactStep = {} s in \
-                     contact), the bound of one call; raise it for longer calls",
-                    self.max_substeps_per_call,
-                    self.params.solver_max_step,
-                    self.params.solver_contact_step
-                ),
-            },
-        })
+        Ok(bounded::step_end(early_end, || {
+            format!(
+                "the step of {h} s takes more than solver.maxSubstepsPerCall = {} internal \
+                 substeps (of solver.maxStep = {} s at rest, solver.contactStep = {} s in \
+                 contact), the bound of one call; raise it for longer calls",
+                self.max_substeps_per_call,
+                self.params.solver_max_step,
+                self.params.solver_contact_step
+            )
+        }))
     }
 
-    fn model_exchange() -> Option<&'static ModelExchange> {
-        Some(me::declaration())
-    }
-    fn prepare_model_exchange(&mut self) -> Result<(), ModelError> {
-        self.me_prepare();
-        Ok(())
-    }
-    fn n_continuous_states(&self) -> usize {
-        self.engine.ode_len()
-    }
-    fn continuous_states(&self, x: &mut [f64]) {
-        // The core passes the declared length; any other is left untouched, not overrun.
-        if x.len() == self.engine.ode_len() {
-            self.engine.ode_state(x);
-        }
-    }
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
-        self.me_set_continuous_states(x)
-    }
-    fn derivatives(&self, t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
-        self.me_derivatives(t, dx)
-    }
-    fn event_indicators(&self, _t: f64, z: &mut [f64]) -> Result<(), ModelError> {
-        self.me_event_indicators(z)
-    }
-    fn update_discrete_states(&mut self, t: f64) -> Result<EventUpdate, ModelError> {
-        self.me_update_discrete_states(t)
-    }
+    const MODEL_EXCHANGE: Option<MeCalls<Self>> = Some(MeCalls::of());
 }
 
 static INFO: ModelInfo = ModelInfo {
@@ -405,31 +363,13 @@ static INFO: ModelInfo = ModelInfo {
 /// A parameter: value reference `$vr`, the field `$field` of `RotorParams`; FMU name,
 /// description, unit and bounds from its declaration in `aab_rotor::PARAMETERS`.
 macro_rules! param {
-    ($vr:literal, $field:ident) => {{
-        let spec = aab_rotor::PARAMETERS
-            .iter()
-            .find(|p| p.field == stringify!($field))
-            .unwrap_or_else(|| panic!("{} is not in aab_rotor::PARAMETERS", stringify!($field)));
-        Variable::parameter(
-            $vr,
-            spec.name,
-            leak(spec.description.trim().replace('\n', " ")),
-            spec.unit,
-            Some(spec.min),
-            Some(spec.max),
-            |m: &Rotor| m.params.$field,
-            |m: &mut Rotor, v: f64| m.params.$field = v,
-        )
-    }};
+    ($vr:literal, $field:ident) => {
+        aab_fmi_export::spec_parameter!($vr, aab_rotor::PARAMETERS, Rotor, params.$field)
+    };
 }
 
 const SIDES: [&str; 2] = ["A", "B"];
 const AXES: [&str; 2] = ["x", "y"];
-
-fn leak(s: String) -> &'static str {
-    // Built once per process for the static table (OnceLock), never per instance.
-    Box::leak(s.into_boxed_str())
-}
 
 /// The variable table. Each variable's value reference is written where it is declared (a
 /// group of four: A x, A y, B x, B y from the one given; of two: A, B);
@@ -690,24 +630,17 @@ fn table() -> Vec<Variable<Rotor>> {
     );
 
     // The bound on the work of one call (issue 27's range: 94-99, 150-159).
-    t.push(Variable {
-        vr: 94,
-        name: "solver.maxSubstepsPerCall",
-        description: "Most internal substeps one fmi3DoStep/fmi2DoStep takes (about 0.5 s of \
-                      wall time at the default; at rest 1 s of simulated time at the default \
-                      solver.maxStep, in contact about 0.1 s): a longer step returns early \
-                      (FMI 3.0 with earlyReturnAllowed) or ends with fmi2Discard at \
-                      fmi2LastSuccessfulTime (FMI 2.0), or else is refused with fmi3Discard",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: None,
-        kind: Kind::Int32 {
-            min: Some(MAX_SUBSTEPS_PER_CALL_RANGE.0),
-            max: Some(MAX_SUBSTEPS_PER_CALL_RANGE.1),
-            get: |m| m.max_substeps_per_call,
-            set: Some(|m, v| m.max_substeps_per_call = v),
-        },
-    });
+    t.push(bounded::parameter(
+        94,
+        "Most internal substeps one fmi3DoStep/fmi2DoStep takes (about 0.5 s of wall time at \
+         the default; at rest 1 s of simulated time at the default solver.maxStep, in contact \
+         about 0.1 s): a longer step returns early (FMI 3.0 with earlyReturnAllowed) or ends \
+         with fmi2Discard at fmi2LastSuccessfulTime (FMI 2.0), or else is refused with \
+         fmi3Discard",
+        MAX_SUBSTEPS_PER_CALL_RANGE,
+        |m| m.max_substeps_per_call,
+        |m, v| m.max_substeps_per_call = v,
+    ));
 
     // The yield strength of the contact's elastic limit (`auxBearing*.elasticLimit`).
     t.push(param!(95, contact_yield_strength));
