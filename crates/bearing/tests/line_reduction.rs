@@ -20,8 +20,10 @@ fn reduced(pid: bool) -> BearingParams {
 
 /// The same with the full lumped line.
 fn full(pid: bool) -> BearingParams {
-    let mut p = BearingParams::default();
-    p.control_on = pid;
+    let mut p = BearingParams {
+        control_on: pid,
+        ..BearingParams::default()
+    };
     p.line.cavitation = false;
     p
 }
