@@ -19,7 +19,8 @@ const H: f64 = 1e-5;
 /// docs/hardening.md). With the partner values listed the bound is accepted and steps; with
 /// none listed no partner value allows it: an outer pipe diameter at its declared minimum can
 /// never exceed the inner diameter, whose minimum is the same; a hysteresis half-width at its
-/// declared maximum is never below v_max / 2. For each, the refusal must come with a message
+/// declared maximum is never below v_max / 2. A partner that is a Boolean takes 0 as false. For
+/// each, the refusal must come with a message
 /// naming a variable, and the corrected instance must work.
 type Partners = &'static [(&'static str, f64)];
 const CROSS_CONSTRAINED: &[(&str, &str, Bound, Partners)] = &[
@@ -58,6 +59,14 @@ const CROSS_CONSTRAINED: &[(&str, &str, Bound, Partners)] = &[
         "piezo.maxVoltage",
         Bound::Min,
         &[("piezo.hysteresisWidth", 0.0)],
+    ),
+    // The reduced line and the cavity model do not combine (docs/physics.md section 12);
+    // a partner of 0 is the Boolean false.
+    (
+        "ActiveAuxiliaryBearing",
+        "line.modeCutoff",
+        Bound::Max,
+        &[("line.cavitation", 0.0)],
     ),
 ];
 
@@ -130,7 +139,9 @@ fn step_some(inst: &Inst<'_>, vars: &[Var], what: &str) {
 }
 
 fn set_one(inst: &Inst<'_>, v: &Var, x: f64) -> fmi3Status {
-    if v.ty == "Int32" {
+    if v.ty == "Boolean" {
+        inst.set_bool(v.vr, x != 0.0)
+    } else if v.ty == "Int32" {
         let xi = x as i32;
         unsafe { inst.fmu.lib.fmi3SetInt32(inst.ptr, &v.vr, 1, &xi, 1) }
     } else {
