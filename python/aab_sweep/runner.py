@@ -214,7 +214,8 @@ def _package_zip() -> str:
     d = tempfile.mkdtemp(prefix="aab-sweep-pkg-")
     p = os.path.join(d, "aab_sweep.zip")
     with zipfile.ZipFile(p, "w") as z:
-        for f in sorted(pkg.glob("*.py")):
+        # The modules and the package data they read (rust_names.json).
+        for f in sorted([*pkg.glob("*.py"), *pkg.glob("*.json")]):
             z.write(f, f"aab_sweep/{f.name}")
     return p
 

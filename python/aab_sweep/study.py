@@ -12,6 +12,7 @@ import itertools
 import json
 import math
 import os
+import pkgutil
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,7 +22,8 @@ from .fmu import ModelDescription, read_model_description, repo_root, sha256_fil
 
 # The names the Rust side defines (the algorithms, the couplings, the bearing's step
 # predictions), from the one file tests/sweep_names.rs keeps equal to the Rust lists.
-_RUST_NAMES = json.loads((Path(__file__).with_name("rust_names.json")).read_text())
+# Read as package data, not as a path: a Dask worker imports the package from a zip archive.
+_RUST_NAMES = json.loads(pkgutil.get_data(__package__, "rust_names.json").decode("utf-8"))
 ALGORITHMS = tuple(_RUST_NAMES["algorithms"])
 GRID_KINDS = ("grid", "linspace", "logspace")
 RANDOM_KINDS = ("uniform", "loguniform", "choice", "integers")
