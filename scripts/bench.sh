@@ -35,7 +35,6 @@ if [ $build = 1 ]; then
     fi
     bash scripts/setup-venv.sh
     bash scripts/build-fmus.sh
-    cargo build --release --quiet --bin aab
     # The benches, and the C-ABI timing driver benches/probe.rs among them.
     cargo bench --no-run --quiet 2>/dev/null || cargo bench --no-run
 fi

@@ -19,7 +19,11 @@ case "$(uname -s)" in
     MINGW* | MSYS* | CYGWIN*) prefix="" ext=dll ;;
     *) prefix=lib ext=so ;;
 esac
-cargo build --release --quiet -p active-auxiliary-bearing-fmu -p rotor-amb-fmu -p aab-fmu-pack
+# The whole workspace (the FMUs, their packers and the master `aab`) in one build: cargo unifies
+# the dependencies' features over the packages it builds, so building the FMU crates alone
+# compiled nalgebra, serde and everything above them once more for the master and again for
+# `cargo test --workspace`; one workspace build serves all three.
+cargo build --release --quiet --workspace
 STRIPPED="$TARGET/fmu-stripped"
 mkdir -p "$STRIPPED" target/fmu/fmi2
 for fmu in active-auxiliary-bearing:active_auxiliary_bearing:ActiveAuxiliaryBearing rotor-amb:rotor_amb:RotorAMB; do

@@ -8,7 +8,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ -z "${AAB:-}" ] || [ -z "${ROTOR_FMU:-}" ] || [ -z "${BEARING_FMU:-}" ]; then
     bash scripts/build-fmus.sh
-    cargo build --release --quiet --bin aab
 fi
 AAB=${AAB:-target/release/aab}
 ROTOR_FMU=${ROTOR_FMU:-target/fmu/RotorAMB.fmu}

@@ -11,7 +11,6 @@ cd "$(dirname "$0")/.."
 bash scripts/setup-venv.sh
 if [ "${AAB_SWEEP_NO_BUILD:-}" != 1 ]; then
     bash scripts/build-fmus.sh
-    cargo build --release --quiet --bin aab
 fi
 export AAB_BIN=${AAB_BIN:-${CARGO_TARGET_DIR:-target}/release/aab}
 export PYTHONPATH="$PWD/python${PYTHONPATH:+:$PYTHONPATH}"
