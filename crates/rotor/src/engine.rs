@@ -20,6 +20,7 @@ use crate::analysis::closed_loop_abscissa;
 use crate::contact::ContactEval;
 use crate::kernel::mat_vec;
 use crate::model::{saturate, Ladder, Level, Model, FORCING_CHANNELS, LADDER_LEVELS};
+use crate::quiet::{Loads, QuietModel, QuietRungs};
 use crate::{RotorError, RotorParams};
 use aab_stepping::{canonical_step, snap_count, WorkBound, COUNT_TOL};
 use nalgebra::{DMatrix, DVector, Matrix4, Vector4};
@@ -85,6 +86,8 @@ pub const CONTACT_STEP_RIGID: f64 = 1.0e-6;
 pub const CONTACT_STEP_MAX: f64 = 1.0e-5;
 /// Discretisation ladders kept per instance (oldest evicted; a ladder costs ~1 ms to build).
 const MAX_LADDERS: usize = 4;
+/// Quiet-substep rungs kept per instance (one per base substep; ~2 ms to build).
+const MAX_QUIET_RUNGS: usize = 2;
 
 /// State of one auxiliary bearing as delivered by the bearing FMU (housing frame).
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -306,6 +309,9 @@ struct Scratch {
     /// The substep count ([`StepStats::substeps`]) at which the step being taken ends at its
     /// next base substep boundary (its work bound).
     stop_at: u64,
+    /// A quiet substep's scaled homogeneous state and work vector (length n).
+    quiet_y: Vec<f64>,
+    quiet_work: Vec<f64>,
 }
 
 impl Scratch {
@@ -334,6 +340,8 @@ pub struct StepStats {
     pub rejected: u64,
     /// Discretisation ladders built (one matrix exponential and 5 doublings each).
     pub ladders_built: u64,
+    /// Quiet substeps: long exact substeps out of contact (each also counts in `substeps`).
+    pub quiet_substeps: u64,
 }
 
 /// The rotor on two AMBs with contact at auxiliary bearings A and B.
@@ -355,6 +363,12 @@ pub struct RotorAmb {
     /// Work space of a micro step's contact sensitivities (only g1c, sx, sv used).
     micro: Level,
     stats: StepStats,
+    /// Whether quiet substeps are taken where their bound allows ([`RotorAmb::set_quiet_steps`]).
+    quiet_steps: bool,
+    /// The model's quiet-substep data, once tried (inner `None`: the model has none).
+    quiet: Option<Arc<Option<QuietModel>>>,
+    /// Quiet-substep rungs per base substep (a cache like the ladders).
+    quiet_rungs: Vec<Arc<QuietRungs>>,
 }
 
 impl Clone for RotorAmb {
@@ -369,6 +383,9 @@ impl Clone for RotorAmb {
             scratch: self.scratch.clone(),
             micro: self.micro.clone(),
             stats: self.stats,
+            quiet_steps: self.quiet_steps,
+            quiet: self.quiet.clone(),
+            quiet_rungs: self.quiet_rungs.clone(),
         }
     }
 
@@ -383,11 +400,17 @@ impl Clone for RotorAmb {
         // its smallest step would otherwise rebuild one, ~1 ms, at every step).
         if Arc::ptr_eq(&self.model, &src.model) {
             self.loop_checked |= src.loop_checked;
+            if self.quiet.is_none() {
+                self.quiet.clone_from(&src.quiet);
+            }
         } else {
             self.model = Arc::clone(&src.model);
             self.ladders.clone_from(&src.ladders);
             self.loop_checked = src.loop_checked;
+            self.quiet.clone_from(&src.quiet);
+            self.quiet_rungs.clone_from(&src.quiet_rungs);
         }
+        self.quiet_steps = src.quiet_steps;
         if !Arc::ptr_eq(&self.initial, &src.initial) {
             self.initial = Arc::clone(&src.initial);
         }
@@ -503,6 +526,8 @@ impl RotorAmb {
             canon: [(f64::NAN.to_bits(), f64::NAN); 2],
             bearing_end: (f64::NAN.to_bits(), [BearingAt::default(); 2]),
             stop_at: u64::MAX,
+            quiet_y: vec![0.0; n],
+            quiet_work: vec![0.0; n],
         };
         let mut r = RotorAmb {
             params: params.clone(),
@@ -542,6 +567,9 @@ impl RotorAmb {
                 active: n,
             },
             stats: StepStats::default(),
+            quiet_steps: true,
+            quiet: reuse.and_then(|r| r.quiet.clone()),
+            quiet_rungs: reuse.map_or_else(Vec::new, |r| r.quiet_rungs.clone()),
         };
         // The eccentricity before the first step: the rotor's offset from a bearing at its
         // centre (the bearing's displacement is an input, set after construction), as the
@@ -713,8 +741,13 @@ impl RotorAmb {
     /// base substep boundary at which the bound is used up, and one whose base substeps alone
     /// are more than the bound is taken as the step of `max_substeps · solver.maxStep` (what
     /// the bound covers at rest); without `stop_early` it is refused
-    /// ([`RotorError::WorkBound`]) and the state is unchanged. Returns `None` for a whole step,
-    /// `Some(time)` for one that ended early at `time` (the state's time).
+    /// ([`RotorError::WorkBound`]) and the state is unchanged. With quiet substeps
+    /// ([`RotorAmb::set_quiet_steps`], the default) a substep at rest covers up to
+    /// [`CHUNK_MAX`], so such a step is taken up to `max_substeps · CHUNK_MAX` and ends (or is
+    /// refused) where the bound is used up. A quiet substep counts as one: its work is one
+    /// product of an n × n transition with the state and one quadratic form (the bound), about
+    /// twice a base substep's predictor. Returns `None` for a whole step, `Some(time)` for one
+    /// that ended early at `time` (the state's time).
     pub fn step_bounded(
         &mut self,
         input: &RotorInput,
@@ -746,8 +779,13 @@ impl RotorAmb {
         let mut hr = h;
         if base > max_substeps as f64 {
             // What the bound covers at rest, never more than the step.
-            let reach = (max_substeps as f64 * max_step).min(h);
-            if !bound.stop_early {
+            let per_substep = if self.quiet_steps {
+                CHUNK_MAX
+            } else {
+                max_step
+            };
+            let reach = (max_substeps as f64 * per_substep).min(h);
+            if !bound.stop_early && (!self.quiet_steps || reach < h) {
                 return Err(RotorError::WorkBound {
                     t,
                     h,
@@ -864,22 +902,34 @@ impl RotorAmb {
         if c0.to_bits() == self.state.last_dt0.to_bits()
             || c0.to_bits() == self.scratch.canonical(base).to_bits()
         {
-            for i in 0..nsub {
+            let mut i = 0;
+            while i < nsub {
                 let ta = t + dt0 * i as f64;
                 if self.stats.substeps >= self.scratch.stop_at {
                     return Ok(Some(ta));
                 }
+                if let Some(k) = self.quiet_substep(input, tc, t, i, dt0, nsub - i)? {
+                    i += k;
+                    continue;
+                }
                 self.base_substep(input, tc, ta, dt0, 1 << LADDER_LEVELS)?;
+                i += 1;
             }
             return Ok(None);
         }
         let nfull = snap_count(h / base).floor().max(0.0) as usize;
-        for i in 0..nfull {
+        let mut i = 0;
+        while i < nfull {
             let ta = t + base * i as f64;
             if self.stats.substeps >= self.scratch.stop_at {
                 return Ok(Some(ta));
             }
+            if let Some(k) = self.quiet_substep(input, tc, t, i, base, nfull - i)? {
+                i += k;
+                continue;
+            }
             self.base_substep(input, tc, ta, base, 1 << LADDER_LEVELS)?;
+            i += 1;
         }
         let t1 = t + base * nfull as f64;
         let rem = (h - base * nfull as f64).max(0.0);
@@ -909,6 +959,182 @@ impl RotorAmb {
             self.state.dt_prev = dt_prev;
         }
         Ok(None)
+    }
+
+    /// Whether long exact substeps out of contact are taken where their bound allows
+    /// (`crate::quiet`; the default). Off, every substep is at most `solver.maxStep`, as before
+    /// they existed. A setting of the engine, not of its serialized state (a deserialised
+    /// engine has them on).
+    pub fn set_quiet_steps(&mut self, on: bool) {
+        self.quiet_steps = on;
+    }
+
+    /// Whether quiet substeps are taken ([`RotorAmb::set_quiet_steps`]).
+    pub fn quiet_steps(&self) -> bool {
+        self.quiet_steps
+    }
+
+    /// The model's quiet-substep data, built at the first call.
+    fn quiet_model(&mut self) -> Option<Arc<Option<QuietModel>>> {
+        if self.quiet.is_none() {
+            self.quiet = Some(Arc::new(QuietModel::new(&self.model)));
+        }
+        self.quiet.clone()
+    }
+
+    /// The quiet rungs for the base substep `dt0` (built from its ladder's base rung).
+    fn quiet_rungs(&mut self, dt0: f64) -> Arc<QuietRungs> {
+        let c = self.scratch.canonical(dt0);
+        if let Some(r) = self
+            .quiet_rungs
+            .iter()
+            .find(|r| r.dt0.to_bits() == c.to_bits())
+        {
+            return Arc::clone(r);
+        }
+        let li = self.ladder_index(dt0, true);
+        let qm = self
+            .quiet
+            .clone()
+            .expect("quiet model built before its rungs");
+        let qm = (*qm).as_ref().expect("a model with quiet substeps");
+        let rungs = Arc::new(qm.rungs(c, &self.ladders[li].levels[0].phi));
+        if self.quiet_rungs.len() >= MAX_QUIET_RUNGS {
+            self.quiet_rungs.remove(0);
+        }
+        self.quiet_rungs.push(Arc::clone(&rungs));
+        rungs
+    }
+
+    /// A quiet substep from base substep `i` of [t, ...] (base substeps of `dt0`, `left` of
+    /// them to the end of the stretch): `2^j` base substeps at once (j ≥ 1, the longest that
+    /// fits) by the exact solution of `crate::quiet`, where the AMBs act at the nominal spin,
+    /// nothing touches, and the bound proves that neither a contact nor an AMB saturation nor
+    /// an event (AMB failure, shock edge) can begin within it. Returns the base substeps
+    /// covered, `None` (state untouched) where it does not apply: then the short path goes on.
+    fn quiet_substep(
+        &mut self,
+        input: &RotorInput,
+        tc: f64,
+        t: f64,
+        i: usize,
+        dt0: f64,
+        left: usize,
+    ) -> Result<Option<usize>, RotorError> {
+        let st = &self.state;
+        if !self.quiet_steps
+            || left < 2
+            || !st.amb_on
+            || self.in_contact()
+            || st.torque != [0.0; 2]
+            || st.omega.to_bits() != self.model.omega0.to_bits()
+        {
+            return Ok(None);
+        }
+        let ta = t + dt0 * i as f64;
+        let tf = self.params.amb_failure_time;
+        if ta >= tf {
+            return Ok(None);
+        }
+        let Some(qm) = self.quiet_model() else {
+            return Ok(None);
+        };
+        let Some(qm) = (*qm).as_ref() else {
+            return Ok(None);
+        };
+        let om = self.state.omega;
+        let p = &self.params;
+        let loads = Loads {
+            ay: body_accel(p, ta),
+            fu: p.unbalance * om * om,
+            phi: self.state.phi,
+        };
+        let fmax = p.amb_force_capacity;
+        let mut y = std::mem::take(&mut self.scratch.quiet_y);
+        let root = qm.start(self.scratch.s.as_slice(), loads, fmax, &mut y);
+        let Some(root) = root else {
+            self.scratch.quiet_y = y;
+            return Ok(None);
+        };
+        let rungs = self.quiet_rungs(dt0);
+        let p = &self.params;
+        let c = self.model.law.clearance;
+        let shock = p.shock_duration > 0.0 && p.shock_acceleration != 0.0;
+        let (ts0, ts1) = (p.shock_start, p.shock_start + p.shock_duration);
+        let start = Self::bearing_at(input, tc, self.scratch.h, ta);
+        let top = rungs.top().min(left.ilog2() as usize);
+        let mut taken = None;
+        for j in (1..=top).rev() {
+            let k = 1usize << j;
+            let tb = t + dt0 * (i + k) as f64;
+            // The AMBs act over the whole substep; the body load is constant over it.
+            if tb > tf
+                || body_accel(p, tb).to_bits() != loads.ay.to_bits()
+                || (shock && [ts0, ts1].iter().any(|&te| te > ta && te < tb))
+            {
+                continue;
+            }
+            let end = Self::bearing_at(input, tc, self.scratch.h, tb);
+            let dt = tb - ta;
+            let clear = (0..2).all(|b| {
+                let (a, e) = (start[b].free, end[b].free);
+                let points = [
+                    [a[0], a[1]],
+                    [a[0] + a[2] * dt / 3.0, a[1] + a[3] * dt / 3.0],
+                    [e[0] - e[2] * dt / 3.0, e[1] - e[3] * dt / 3.0],
+                    [e[0], e[1]],
+                ];
+                qm.clear_of(b, loads, root, &points, c)
+            });
+            if clear {
+                taken = Some((j, k, tb, end));
+                break;
+            }
+        }
+        let Some((j, k, tb, end)) = taken else {
+            self.scratch.quiet_y = y;
+            return Ok(None);
+        };
+        let dt = tb - ta;
+        let phi1 = self.state.phi + dt * om;
+        let mut work = std::mem::take(&mut self.scratch.quiet_work);
+        qm.advance(
+            &rungs,
+            j,
+            &y,
+            loads,
+            phi1,
+            self.scratch.s.as_mut_slice(),
+            &mut work,
+        );
+        self.scratch.quiet_y = y;
+        self.scratch.quiet_work = work;
+        self.stats.substeps += 1;
+        self.stats.quiet_substeps += 1;
+        // What the short path's `finish` leaves out of contact.
+        let st = &mut self.state;
+        st.phi = phi1;
+        if st.phi.abs() > SPIN_ANGLE_WRAP {
+            st.phi = st.phi.rem_euclid(2.0 * core::f64::consts::PI);
+        }
+        st.fc_prev = st.fc;
+        st.dt_prev = dt0;
+        let m = &self.model;
+        let since = tb - tc;
+        for b in 0..2 {
+            let d = m.node_disp(&m.row_aux[b], self.scratch.s.as_slice());
+            let mut r = [0.0; 2];
+            for jj in 0..2 {
+                let known = st.mean_fc[2 * b + jj] / since;
+                r[jj] = d[jj] - end[b].free[jj] + end[b].cd[jj] * known;
+            }
+            st.delta[b] = r[0].hypot(r[1]) - m.law.clearance;
+            st.torque[b] = 0.0;
+            st.normal[b] = 0.0;
+            st.tangential[b] = 0.0;
+        }
+        st.amb_on = tb < tf;
+        Ok(Some(k))
     }
 
     /// A substep shorter than dt0/32 by the series of the matrix exponential (no ladder).
@@ -1709,7 +1935,8 @@ mod work_bound_tests {
     #[test]
     fn a_bounded_step_is_the_unbounded_one_or_the_step_the_bound_covers() {
         let p = RotorParams::default();
-        let base = RotorAmb::new(&p).unwrap();
+        let mut base = RotorAmb::new(&p).unwrap();
+        base.set_quiet_steps(false);
         let input = RotorInput::default();
         let bound = WorkBound {
             max_substeps: 1000,
@@ -1736,6 +1963,43 @@ mod work_bound_tests {
             assert!(matches!(e, RotorError::WorkBound { .. }), "{e}");
             assert_eq!(bytes(&c), bytes(&base), "h = {h}");
         }
+    }
+
+    /// With quiet substeps a step at rest covers up to a second per substep: one of 100 s
+    /// within a bound of 1000 substeps is taken whole in far fewer; one of 1e300 s, allowed
+    /// to end early, ends at the base substep where the bound is used up, beyond what short
+    /// substeps cover, with a valid state; not allowed, it is refused unchanged.
+    #[test]
+    fn a_bounded_step_at_rest_with_quiet_substeps_ends_where_its_bound_is_used_up() {
+        let p = RotorParams::default();
+        let base = RotorAmb::new(&p).unwrap();
+        let input = RotorInput::default();
+        let bound = WorkBound {
+            max_substeps: 1000,
+            stop_early: false,
+        };
+        let mut a = base.clone();
+        assert_eq!(a.step_bounded(&input, 0.0, 100.0, bound).unwrap(), None);
+        assert!(a.stats().substeps < 1000, "{:?}", a.stats());
+        let early = WorkBound {
+            stop_early: true,
+            ..bound
+        };
+        let mut b = base.clone();
+        let end = b.step_bounded(&input, 0.0, 1e300, early).unwrap().unwrap();
+        assert_eq!(b.stats().substeps, 1000);
+        assert!(
+            end > 1000.0 * p.solver_max_step && end <= 1000.0 * CHUNK_MAX,
+            "{end}"
+        );
+        let k = end / p.solver_max_step;
+        assert!((k - k.round()).abs() < 1e-6 * k, "{k} base substeps");
+        assert_eq!(b.time(), end);
+        b.validate_state().unwrap();
+        let mut c = base.clone();
+        let e = c.step_bounded(&input, 0.0, 1e300, bound).unwrap_err();
+        assert!(matches!(e, RotorError::WorkBound { .. }), "{e}");
+        assert_eq!(bytes(&c), bytes(&base));
     }
 
     /// In contact the substeps are refined (16 per base substep at the defaults), so a step

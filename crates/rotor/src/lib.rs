@@ -22,6 +22,7 @@ mod kernel;
 pub mod model;
 pub mod ode;
 mod params;
+mod quiet;
 pub mod validity;
 
 pub use aab_stepping::WorkBound;

@@ -80,7 +80,8 @@ fn the_float_remainder_at_the_end_of_a_grid_is_a_step() {
 /// substep boundaries are computed from a different origin (chunk vs step start): each is off
 /// by at most ulp(10 s) = 1.8e-15 s, not accumulating, which shifts the unbalance force's
 /// phase by ≤ Ω · 1.8e-15 s ≈ 1e-12 rad (Ω = 500 rad/s). Bound: 1e-12 of the largest state
-/// (the forced orbit); events (none here) and the bearing (at rest) add nothing.
+/// (the forced orbit); events (none here) and the bearing (at rest) add nothing. Quiet
+/// substeps off: they cover both runs in other pieces (tests/quiet_substeps.rs).
 #[test]
 fn a_step_of_10_s_equals_the_same_interval_in_ordinary_steps() {
     let p = RotorParams {
@@ -90,6 +91,8 @@ fn a_step_of_10_s_equals_the_same_interval_in_ordinary_steps() {
     let u = RotorInput::default();
     let mut one = RotorAmb::new(&p).unwrap();
     let mut many = RotorAmb::new(&p).unwrap();
+    one.set_quiet_steps(false);
+    many.set_quiet_steps(false);
     one.step(&u, 0.0, 10.0).unwrap();
     for i in 0..1000 {
         many.step(&u, i as f64 * 0.01, 0.01).unwrap();

@@ -563,6 +563,8 @@ fn a_masters_round_off_in_the_step_takes_the_regular_substeps() {
 /// substeps as four 10 µs steps (fixed bearings, inputs zero, so nothing else differs), so
 /// through the landing its peak is exactly the largest of the four steps' peaks, and at least
 /// the force's magnitude at the end of each of them: an impact shorter than the step is seen.
+/// Quiet substeps off: before the failure they would cover the long step's four base
+/// substeps in one, exact where the short steps interpolate the unbalance.
 #[test]
 fn a_long_steps_peak_is_the_largest_of_its_pieces() {
     let p = RotorParams {
@@ -572,6 +574,8 @@ fn a_long_steps_peak_is_the_largest_of_its_pieces() {
     let inp = RotorInput::default();
     let mut long = RotorAmb::new(&p).unwrap();
     let mut short = RotorAmb::new(&p).unwrap();
+    long.set_quiet_steps(false);
+    short.set_quiet_steps(false);
     let (hl, k) = (40e-6, 4);
     let hs = hl / k as f64;
     let mut hit = 0.0_f64;
