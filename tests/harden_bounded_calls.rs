@@ -26,6 +26,28 @@ const FMUS: [&str; 2] = ["ActiveAuxiliaryBearing", "RotorAMB"];
 const BOUND: &str = "solver.maxSubstepsPerCall";
 /// Steps that took a minute or never ended before the bound.
 const LONG: [f64; 4] = [1e300, f64::MAX, 100.0, 10.0];
+
+/// The steps of [`LONG`] beyond the bound of FMU `name` at rest: the rotor's quiet substeps
+/// (long exact substeps out of contact, up to 1 s each) take 100 s and 10 s within it.
+fn long_steps(name: &str) -> &'static [f64] {
+    if name == "RotorAMB" {
+        &LONG[..2]
+    } else {
+        &LONG
+    }
+}
+
+/// Whether an early end at `last` of a step from `t` is where the bound of FMU `name` ends
+/// at rest: `reach` (what its substeps of solver.maxStep cover) after t; for the rotor, whose
+/// quiet substeps cover more, beyond that, at a base substep of its 10 µs.
+fn ends_at_the_bound(name: &str, t: f64, last: f64, reach: f64) -> bool {
+    if name == "RotorAMB" {
+        let k = (last - t) / 1e-5;
+        last > t + reach && (k - k.round()).abs() <= 1e-6 * k
+    } else {
+        last == t + reach
+    }
+}
 /// Steps every FMI call refuses at once.
 const BAD: [f64; 7] = [
     0.0,
@@ -76,7 +98,7 @@ fn fmi3_steps_beyond_the_bound_are_discarded_with_the_state_unchanged() {
         inst.init();
         let (s, before) = inst.get(&outs);
         assert_eq!(s, OK);
-        for h in LONG {
+        for &h in long_steps(name) {
             let (s, early, last) = inst.step_full(0.0, h);
             assert_eq!(s, DISCARD, "{name}, h = {h}: {:?}", inst.messages());
             assert!(!early, "{name}: no early return unless allowed");
@@ -91,11 +113,25 @@ fn fmi3_steps_beyond_the_bound_are_discarded_with_the_state_unchanged() {
         let (s, early, last) = inst.step_full(0.0, 1e-5);
         assert_eq!((s, early), (OK, false), "{name}: {:?}", inst.messages());
         assert_eq!(last, 1e-5);
+        // The rest of LONG is within the bound: taken whole.
+        let mut t = last;
+        for &h in &LONG[long_steps(name).len()..] {
+            let (s, early, last) = inst.step_full(t, h);
+            assert_eq!(
+                (s, early),
+                (OK, false),
+                "{name}, h = {h}: {:?}",
+                inst.messages()
+            );
+            assert_eq!(last, t + h);
+            t = last;
+        }
     }
 }
 
 /// FMI 3.0 with `earlyReturnAllowed`: a step beyond the bound advances to what the bound
-/// covers at rest (0.5 s of the bearing's 5 µs substeps, 1 s of the rotor's 10 µs ones) and
+/// covers at rest (0.5 s of the bearing's 5 µs substeps; beyond 1 s of the rotor's 10 µs ones,
+/// its quiet substeps covering up to 1 s each) and
 /// returns early there with fmi3OK; the importer goes on from `lastSuccessfulTime`.
 #[test]
 fn fmi3_steps_beyond_the_bound_return_early_where_allowed() {
@@ -106,7 +142,7 @@ fn fmi3_steps_beyond_the_bound_return_early_where_allowed() {
         let inst = fmu.instantiate_early("early");
         inst.init();
         let mut t = 0.0;
-        for h in LONG {
+        for &h in long_steps(name) {
             let (s, early, last) = inst.step_full(t, h);
             assert_eq!(
                 (s, early),
@@ -115,7 +151,10 @@ fn fmi3_steps_beyond_the_bound_return_early_where_allowed() {
                 inst.messages()
             );
             // The bound's reach from t, in the FMU's arithmetic (t + reach).
-            assert_eq!(last, t + reach, "{name}, h = {h}");
+            assert!(
+                ends_at_the_bound(name, t, last, reach),
+                "{name}, h = {h}: {last}"
+            );
             let m = inst.last_message();
             assert!(m.contains(BOUND) && m.contains("early"), "{name}: {m}");
             let (s, y) = inst.get(&outs);
@@ -177,7 +216,7 @@ fn fmi2_steps_beyond_the_bound_end_with_discard_at_the_last_successful_time() {
         let inst = f.instantiate(&format!("long2-{name}"));
         inst.init();
         let mut t = 0.0;
-        for h in LONG {
+        for &h in long_steps(name) {
             assert_eq!(inst.step(t, h), DISCARD, "{name}, h = {h}");
             let m = inst.last_message();
             assert!(m.contains(BOUND), "{name}: {m}");
@@ -199,7 +238,10 @@ fn fmi2_steps_beyond_the_bound_end_with_discard_at_the_last_successful_time() {
                 );
             }
             assert_eq!(status, DISCARD, "{name}");
-            assert_eq!(last, t + reach, "{name}, h = {h}");
+            assert!(
+                ends_at_the_bound(name, t, last, reach),
+                "{name}, h = {h}: {last}"
+            );
             t = last;
         }
         for h in BAD {
