@@ -1098,12 +1098,12 @@ impl RotorAmb {
         let dt = tb - ta;
         let phi1 = self.state.phi + dt * om;
         let mut work = std::mem::take(&mut self.scratch.quiet_work);
+        let end_loads = Loads { phi: phi1, ..loads };
         qm.advance(
             &rungs,
             j,
             &y,
-            loads,
-            phi1,
+            end_loads,
             self.scratch.s.as_mut_slice(),
             &mut work,
         );

@@ -237,14 +237,14 @@ impl QuietModel {
     }
 
     /// The exact end of the substep over `rungs.phis[j]`: `s = s_p(φ1) + D Φ y` (`y` from
-    /// [`QuietModel::start`]; `work` of the state's length).
+    /// [`QuietModel::start`], `end` the loads at the spin angle φ1 of the end; `work` of the
+    /// state's length).
     pub(crate) fn advance(
         &self,
         rungs: &QuietRungs,
         j: usize,
         y: &[f64],
-        l: Loads,
-        phi1: f64,
+        end: Loads,
         s: &mut [f64],
         work: &mut [f64],
     ) {
@@ -260,7 +260,7 @@ impl QuietModel {
                 }
             }
         }
-        self.steady(l, phi1, s);
+        self.steady(end, end.phi, s);
         for i in 0..n {
             s[i] += self.d[i] * work[i];
         }
