@@ -137,6 +137,19 @@ pub struct ContactEval {
     pub torque: f64,
     /// Relative sliding velocity of the rotor surface over the bearing along t [m/s].
     pub slip: f64,
+    /// ∂force/∂Ω (through the sliding velocity v_t = v·t + Ω R) [N s].
+    pub dfo: [f64; 2],
+    /// ∂f_n/∂d [N/m] and ∂f_n/∂v [N s/m] of the normal force magnitude.
+    pub dnd: [f64; 2],
+    /// See `dnd`.
+    pub dnv: [f64; 2],
+    /// ∂(friction force along t)/∂d [N/m], ∂/∂v [N s/m], ∂/∂Ω [N s]; the drag torque is R
+    /// times the friction force, its derivatives too.
+    pub dtd: [f64; 2],
+    /// See `dtd`.
+    pub dtv: [f64; 2],
+    /// See `dtd`.
+    pub dto: f64,
 }
 
 /// Contact law at one bearing.
@@ -222,6 +235,16 @@ impl ContactLaw {
                 out.dfv[i][j] = -n[i] * gv[j] - mu * t[i] * (s * gv[j] + fnn * ds * t[j]);
             }
         }
+        // ∂v_t/∂Ω = R: the friction force −μ f_n s(v_t) along t moves with Ω through s alone.
+        let dso = ds * self.radius;
+        for i in 0..2 {
+            out.dfo[i] = -mu * fnn * dso * t[i];
+            out.dtd[i] = -mu * (s * gd[i] + fnn * ds * dvt_dd[i]);
+            out.dtv[i] = -mu * (s * gv[i] + fnn * ds * t[i]);
+        }
+        out.dnd = gd;
+        out.dnv = gv;
+        out.dto = -mu * fnn * dso;
         out.normal = fnn;
         out.tangential = -mu * fnn * s;
         out.torque = self.radius * out.tangential;

@@ -21,6 +21,7 @@ pub mod fe;
 mod kernel;
 pub mod model;
 pub mod ode;
+pub mod ode_jacobian;
 mod params;
 pub mod validity;
 

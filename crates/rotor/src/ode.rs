@@ -123,7 +123,7 @@ impl RotorAmb {
     }
 
     /// The contact at A and B for the current state and the bearings as set in `input`.
-    fn ode_contact(&self, input: &RotorInput) -> [ContactEval; 2] {
+    pub(crate) fn ode_contact(&self, input: &RotorInput) -> [ContactEval; 2] {
         let m = &self.model;
         let s = self.state.s.as_slice();
         std::array::from_fn(|b| {

@@ -84,6 +84,27 @@ impl ContactValidity {
         self.peak_pressure(f) / (YIELD_ONSET_PRESSURE_RATIO * self.yield_strength)
     }
 
+    /// d(arc)/df [rad/N] at the normal force `f` (a directional derivative of
+    /// `auxBearing*.contactArc`): the arc is l/R with l ∝ √f (eq. (4)), so its slope is
+    /// arc/(2f) in contact; 0 at f ≤ 0, out of contact (the slope is infinite at the onset).
+    pub fn arc_slope(&self, f: f64) -> f64 {
+        if f > 0.0 {
+            0.5 * self.arc(f) / f
+        } else {
+            0.0
+        }
+    }
+
+    /// d(elastic limit)/df [1/N] at `f`: p_0 ∝ f/l ∝ √f, so limit/(2f) in contact, 0 out of
+    /// it (as [`ContactValidity::arc_slope`]).
+    pub fn elastic_limit_slope(&self, f: f64) -> f64 {
+        if f > 0.0 {
+            0.5 * self.elastic_limit(f) / f
+        } else {
+            0.0
+        }
+    }
+
     /// The normal force f_y [N] at the onset of yield: with l² = 16 R r f/B (eq. (4),
     /// B = 8 E L c/2.15²), p_0 = √(f B/(R r))/(π L), so f_y = (1.79 σ_y π L)² R r / B.
     pub fn yield_force(&self) -> f64 {
@@ -155,5 +176,20 @@ mod tests {
         assert!((v.peak_pressure(f) - closed).abs() < 1e-12 * closed);
         assert!((closed / 2.12e8 - 1.0).abs() < 0.01, "{closed:e}");
         assert_eq!(v.elastic_limit(0.0), 0.0);
+    }
+
+    /// The slopes are the central differences of the flags (√f: truncation (h/f)²/8 ~ 1e-9 at
+    /// h = 1e-4 f, round-off 1e-16/1e-4), and 0 out of contact.
+    #[test]
+    fn the_slopes_are_those_of_the_flags() {
+        let (v, hertz) = defaults();
+        for f in [1.0, 1e3, 0.3 * hertz.ft] {
+            let h = 1e-4 * f;
+            let arc = (v.arc(f + h) - v.arc(f - h)) / (2.0 * h);
+            let lim = (v.elastic_limit(f + h) - v.elastic_limit(f - h)) / (2.0 * h);
+            assert!((v.arc_slope(f) - arc).abs() < 1e-8 * arc, "{f}");
+            assert!((v.elastic_limit_slope(f) - lim).abs() < 1e-8 * lim, "{f}");
+        }
+        assert_eq!((v.arc_slope(0.0), v.elastic_limit_slope(0.0)), (0.0, 0.0));
     }
 }
