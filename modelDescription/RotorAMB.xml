@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="3.0" modelName="RotorAMB" description="Flexible rotor (0.6 m, 30 mm, 6.5 kg) on two 8-pole active magnetic bearings with PID control, with Hertzian contact and dry friction at auxiliary bearings A and B" author="aab developers" version="0.1.0" license="MIT OR Apache-2.0" instantiationToken="{a8fc4c87-9a09-eb17-a569-1df1f3782153}" generationTool="aab-fmi-export 0.1.0" variableNamingConvention="structured">
-  <ModelExchange modelIdentifier="RotorAMB" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
-  <CoSimulation modelIdentifier="RotorAMB" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" hasEventMode="false"/>
+  <ModelExchange modelIdentifier="RotorAMB" needsCompletedIntegratorStep="false" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="false" providesPerElementDependencies="false"/>
+  <CoSimulation modelIdentifier="RotorAMB" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" needsExecutionTool="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="false" providesPerElementDependencies="false" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -281,101 +281,101 @@
     <Float64 name="auxBearingB.gap" valueReference="3001" description="Clearance minus the radial excursion of the rotor relative to auxiliary bearing B: zero at contact onset" causality="local" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="9" dependencies="1 2 3 4"/>
-    <Output valueReference="10" dependencies="1 2 3 4"/>
-    <Output valueReference="11" dependencies="5 6 7 8"/>
-    <Output valueReference="12" dependencies="5 6 7 8"/>
-    <Output valueReference="13" dependencies=""/>
-    <Output valueReference="14" dependencies=""/>
-    <Output valueReference="15" dependencies=""/>
-    <Output valueReference="16" dependencies=""/>
-    <Output valueReference="17" dependencies=""/>
-    <Output valueReference="18" dependencies=""/>
-    <Output valueReference="19" dependencies=""/>
-    <Output valueReference="20" dependencies=""/>
-    <Output valueReference="21" dependencies=""/>
-    <Output valueReference="22" dependencies=""/>
-    <Output valueReference="23" dependencies=""/>
-    <Output valueReference="24" dependencies=""/>
-    <Output valueReference="25" dependencies=""/>
-    <Output valueReference="26" dependencies=""/>
-    <Output valueReference="27" dependencies=""/>
-    <Output valueReference="28" dependencies=""/>
-    <Output valueReference="29" dependencies="1 2 3 4"/>
-    <Output valueReference="30" dependencies="5 6 7 8"/>
-    <Output valueReference="31" dependencies="1 2 3 4"/>
-    <Output valueReference="32" dependencies="5 6 7 8"/>
-    <Output valueReference="33" dependencies="1 2 3 4"/>
-    <Output valueReference="34" dependencies="5 6 7 8"/>
-    <Output valueReference="35" dependencies="1 2 3 4"/>
-    <Output valueReference="36" dependencies="5 6 7 8"/>
-    <Output valueReference="37" dependencies="1 2 3 4"/>
-    <Output valueReference="38" dependencies="5 6 7 8"/>
-    <Output valueReference="39" dependencies=""/>
-    <Output valueReference="40" dependencies=""/>
-    <Output valueReference="41" dependencies=""/>
+    <Output valueReference="9" dependencies="1 2 3 4 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 148"/>
+    <Output valueReference="10" dependencies="1 2 3 4 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 148"/>
+    <Output valueReference="11" dependencies="5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 148"/>
+    <Output valueReference="12" dependencies="5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 148"/>
+    <Output valueReference="13" dependencies="100 101 102 103 104 105 106 107 108 109"/>
+    <Output valueReference="14" dependencies="110 111 112 113 114 115 116 117 118 119"/>
+    <Output valueReference="15" dependencies="100 101 102 103 104 105 106 107 108 109"/>
+    <Output valueReference="16" dependencies="110 111 112 113 114 115 116 117 118 119"/>
+    <Output valueReference="17" dependencies="120 121 122 123 124 125 126 127 128 129"/>
+    <Output valueReference="18" dependencies="130 131 132 133 134 135 136 137 138 139"/>
+    <Output valueReference="19" dependencies="120 121 122 123 124 125 126 127 128 129"/>
+    <Output valueReference="20" dependencies="130 131 132 133 134 135 136 137 138 139"/>
+    <Output valueReference="21" dependencies="100 101 102 103 104 105 106 107 108 109 144 145"/>
+    <Output valueReference="22" dependencies="110 111 112 113 114 115 116 117 118 119 144 145"/>
+    <Output valueReference="23" dependencies="100 101 102 103 104 105 106 107 108 109 146 147"/>
+    <Output valueReference="24" dependencies="110 111 112 113 114 115 116 117 118 119 146 147"/>
+    <Output valueReference="25" dependencies="100 101 102 103 104 105 106 107 108 109"/>
+    <Output valueReference="26" dependencies="110 111 112 113 114 115 116 117 118 119"/>
+    <Output valueReference="27" dependencies="100 101 102 103 104 105 106 107 108 109"/>
+    <Output valueReference="28" dependencies="110 111 112 113 114 115 116 117 118 119"/>
+    <Output valueReference="29" dependencies="1 2 3 4 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+    <Output valueReference="30" dependencies="5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+    <Output valueReference="31" dependencies="1 2 3 4 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 148"/>
+    <Output valueReference="32" dependencies="5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 148"/>
+    <Output valueReference="33" dependencies="1 2 3 4 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
+    <Output valueReference="34" dependencies="5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
+    <Output valueReference="35" dependencies="1 2 3 4 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
+    <Output valueReference="36" dependencies="5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119"/>
+    <Output valueReference="37" dependencies="1 2 3 4 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 148"/>
+    <Output valueReference="38" dependencies="5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 148"/>
+    <Output valueReference="39" dependencies="100 101 102 103 104 105 106 107 108 109"/>
+    <Output valueReference="40" dependencies="110 111 112 113 114 115 116 117 118 119"/>
+    <Output valueReference="41" dependencies="148"/>
     <Output valueReference="70" dependencies=""/>
     <Output valueReference="71" dependencies=""/>
     <Output valueReference="72" dependencies=""/>
     <Output valueReference="73" dependencies=""/>
-    <Output valueReference="92" dependencies=""/>
-    <Output valueReference="93" dependencies=""/>
-    <Output valueReference="150" dependencies=""/>
-    <Output valueReference="151" dependencies=""/>
-    <Output valueReference="152" dependencies=""/>
-    <Output valueReference="153" dependencies=""/>
-    <Output valueReference="154" dependencies=""/>
-    <Output valueReference="155" dependencies=""/>
-    <ContinuousStateDerivative valueReference="2000"/>
-    <ContinuousStateDerivative valueReference="2001"/>
-    <ContinuousStateDerivative valueReference="2002"/>
-    <ContinuousStateDerivative valueReference="2003"/>
-    <ContinuousStateDerivative valueReference="2004"/>
-    <ContinuousStateDerivative valueReference="2005"/>
-    <ContinuousStateDerivative valueReference="2006"/>
-    <ContinuousStateDerivative valueReference="2007"/>
-    <ContinuousStateDerivative valueReference="2008"/>
-    <ContinuousStateDerivative valueReference="2009"/>
-    <ContinuousStateDerivative valueReference="2010"/>
-    <ContinuousStateDerivative valueReference="2011"/>
-    <ContinuousStateDerivative valueReference="2012"/>
-    <ContinuousStateDerivative valueReference="2013"/>
-    <ContinuousStateDerivative valueReference="2014"/>
-    <ContinuousStateDerivative valueReference="2015"/>
-    <ContinuousStateDerivative valueReference="2016"/>
-    <ContinuousStateDerivative valueReference="2017"/>
-    <ContinuousStateDerivative valueReference="2018"/>
-    <ContinuousStateDerivative valueReference="2019"/>
-    <ContinuousStateDerivative valueReference="2020"/>
-    <ContinuousStateDerivative valueReference="2021"/>
-    <ContinuousStateDerivative valueReference="2022"/>
-    <ContinuousStateDerivative valueReference="2023"/>
-    <ContinuousStateDerivative valueReference="2024"/>
-    <ContinuousStateDerivative valueReference="2025"/>
-    <ContinuousStateDerivative valueReference="2026"/>
-    <ContinuousStateDerivative valueReference="2027"/>
-    <ContinuousStateDerivative valueReference="2028"/>
-    <ContinuousStateDerivative valueReference="2029"/>
-    <ContinuousStateDerivative valueReference="2030"/>
-    <ContinuousStateDerivative valueReference="2031"/>
-    <ContinuousStateDerivative valueReference="2032"/>
-    <ContinuousStateDerivative valueReference="2033"/>
-    <ContinuousStateDerivative valueReference="2034"/>
-    <ContinuousStateDerivative valueReference="2035"/>
-    <ContinuousStateDerivative valueReference="2036"/>
-    <ContinuousStateDerivative valueReference="2037"/>
-    <ContinuousStateDerivative valueReference="2038"/>
-    <ContinuousStateDerivative valueReference="2039"/>
-    <ContinuousStateDerivative valueReference="2040"/>
-    <ContinuousStateDerivative valueReference="2041"/>
-    <ContinuousStateDerivative valueReference="2042"/>
-    <ContinuousStateDerivative valueReference="2043"/>
-    <ContinuousStateDerivative valueReference="2044"/>
-    <ContinuousStateDerivative valueReference="2045"/>
-    <ContinuousStateDerivative valueReference="2046"/>
-    <ContinuousStateDerivative valueReference="2047"/>
-    <ContinuousStateDerivative valueReference="2048"/>
-    <ContinuousStateDerivative valueReference="2049"/>
+    <Output valueReference="92" dependencies="1 2 3 4 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 148"/>
+    <Output valueReference="93" dependencies="5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 148"/>
+    <Output valueReference="150" dependencies="1 2 3 4 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+    <Output valueReference="151" dependencies="5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+    <Output valueReference="152" dependencies="1 2 3 4 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+    <Output valueReference="153" dependencies="5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+    <Output valueReference="154" dependencies="1 2 3 4 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+    <Output valueReference="155" dependencies="5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+    <ContinuousStateDerivative valueReference="2000" dependencies="120" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2001" dependencies="121" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2002" dependencies="122" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2003" dependencies="123" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2004" dependencies="124" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2005" dependencies="125" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2006" dependencies="126" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2007" dependencies="127" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2008" dependencies="128" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2009" dependencies="129" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2010" dependencies="130" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2011" dependencies="131" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2012" dependencies="132" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2013" dependencies="133" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2014" dependencies="134" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2015" dependencies="135" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2016" dependencies="136" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2017" dependencies="137" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2018" dependencies="138" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2019" dependencies="139" dependenciesKind="discrete"/>
+    <ContinuousStateDerivative valueReference="2020" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2021" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2022" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2023" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2024" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2025" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2026" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2027" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2028" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2029" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2030" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2031" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2032" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2033" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2034" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2035" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2036" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2037" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2038" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2039" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 144 145 146 147 148 149" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2040" dependencies="100 101 102 103 104 105 106 107 108 109" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2041" dependencies="110 111 112 113 114 115 116 117 118 119" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2042" dependencies="100 101 102 103 104 105 106 107 108 109" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2043" dependencies="110 111 112 113 114 115 116 117 118 119" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2044" dependencies="100 101 102 103 104 105 106 107 108 109 120 121 122 123 124 125 126 127 128 129 140 144" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2045" dependencies="110 111 112 113 114 115 116 117 118 119 130 131 132 133 134 135 136 137 138 139 141 145" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2046" dependencies="100 101 102 103 104 105 106 107 108 109 120 121 122 123 124 125 126 127 128 129 142 146" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2047" dependencies="110 111 112 113 114 115 116 117 118 119 130 131 132 133 134 135 136 137 138 139 143 147" dependenciesKind="discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete discrete"/>
+    <ContinuousStateDerivative valueReference="2048" dependencies="1 2 3 4 5 6 7 8 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 148" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="2049" dependencies="148" dependenciesKind="discrete"/>
     <InitialUnknown valueReference="9"/>
     <InitialUnknown valueReference="10"/>
     <InitialUnknown valueReference="11"/>

@@ -39,6 +39,32 @@ pub struct Dependencies {
     pub states: Vec<usize>,
     /// Value references of the inputs, ascending.
     pub inputs: Vec<u32>,
+    /// The entries of `states` whose factor moves with the state (a nonlinear model:
+    /// `dependenciesKind="dependent"`); the others are linear with a factor that changes only
+    /// at events (`"discrete"`). Ascending.
+    pub nonlinear_states: Vec<usize>,
+    /// The entries of `inputs` likewise. Ascending.
+    pub nonlinear_inputs: Vec<u32>,
+}
+
+impl Dependencies {
+    /// `dependenciesKind` of state `j` (one of `states`).
+    pub fn state_kind(&self, j: usize) -> &'static str {
+        if self.nonlinear_states.binary_search(&j).is_ok() {
+            "dependent"
+        } else {
+            "discrete"
+        }
+    }
+
+    /// `dependenciesKind` of input `vr` (one of `inputs`).
+    pub fn input_kind(&self, vr: u32) -> &'static str {
+        if self.nonlinear_inputs.binary_search(&vr).is_ok() {
+            "dependent"
+        } else {
+            "discrete"
+        }
+    }
 }
 
 /// The Model Exchange declaration of a model (built once by the FMU crate, see
@@ -62,7 +88,8 @@ pub struct ModelExchange {
     pub needs_completed_integrator_step: bool,
     /// The declared sparsity of the state derivatives, one entry per state; `None`: each may
     /// depend on every known (the attribute is left out). Within a mode each dependency is
-    /// linear with a factor that changes only at events (`dependenciesKind="discrete"`).
+    /// linear with a factor that changes only at events (`dependenciesKind="discrete"`) but
+    /// where [`Dependencies`] names it nonlinear (`"dependent"`).
     pub derivative_dependencies: Option<Vec<Dependencies>>,
     /// The states each listed output depends on under Model Exchange (where the states are
     /// knowns), by value reference; an output not listed may depend on every state.
@@ -344,7 +371,7 @@ pub fn check_model_exchange<M: Model>() -> Result<(), String> {
             .ok_or_else(|| format!("output dependencies of {vr}, which is no output"))?;
         let d = Dependencies {
             states: states.clone(),
-            inputs: Vec::new(),
+            ..Dependencies::default()
         };
         check_dependencies::<M>(name, &d, me.n_states())?;
     }
@@ -377,6 +404,18 @@ fn check_dependencies<M: Model>(
     }
     if !d.inputs.windows(2).all(|w| w[0] < w[1]) {
         return Err(format!("{name}: the input dependencies are not ascending"));
+    }
+    let ascending_within = |sub: &[usize], all: &[usize]| {
+        sub.windows(2).all(|w| w[0] < w[1]) && sub.iter().all(|j| all.binary_search(j).is_ok())
+    };
+    let inputs: Vec<usize> = d.inputs.iter().map(|&v| v as usize).collect();
+    let nonlinear_inputs: Vec<usize> = d.nonlinear_inputs.iter().map(|&v| v as usize).collect();
+    if !ascending_within(&d.nonlinear_states, &d.states)
+        || !ascending_within(&nonlinear_inputs, &inputs)
+    {
+        return Err(format!(
+            "{name}: the nonlinear dependencies are not an ascending part of the dependencies"
+        ));
     }
     for vr in &d.inputs {
         if !M::variables()

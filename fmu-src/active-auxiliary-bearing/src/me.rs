@@ -302,6 +302,7 @@ fn sparsity(p: &BearingParams) -> (Vec<Dependencies>, Vec<(u32, Vec<usize>)>) {
             Dependencies {
                 states: s.into_iter().collect(),
                 inputs,
+                ..Dependencies::default()
             }
         })
         .collect();

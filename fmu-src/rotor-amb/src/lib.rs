@@ -222,11 +222,24 @@ impl Model for Rotor {
     fn output_dependencies(output_vr: u32) -> &'static [u32] {
         const A_INPUTS: [u32; 4] = [1, 2, 3, 4];
         const B_INPUTS: [u32; 4] = [5, 6, 7, 8];
+        // The peak contact force and the validity flags of the peak normal force too: under
+        // Model Exchange the peaks are the present forces (`RotorAmb::set_ode_state`).
         match output_vr {
-            9 | 10 | 29 | 31 | 33 | 35 | 37 => &A_INPUTS,
-            11 | 12 | 30 | 32 | 34 | 36 | 38 => &B_INPUTS,
+            9 | 10 | 29 | 31 | 33 | 35 | 37 | 92 | 150 | 152 | 154 => &A_INPUTS,
+            11 | 12 | 30 | 32 | 34 | 36 | 38 | 93 | 151 | 153 | 155 => &B_INPUTS,
             _ => &[],
         }
+    }
+    /// Exact (`aab_rotor::ode_jacobian`), Model Exchange and Co-Simulation.
+    const PROVIDES_DIRECTIONAL_DERIVATIVES: bool = true;
+    fn directional_derivatives(
+        &self,
+        t: f64,
+        seeds: &aab_fmi_export::Seeds,
+        d_dx: &mut [f64],
+        d_out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        self.me_directional_derivatives(t, seeds, d_dx, d_out)
     }
     fn validate_state(&self) -> Result<(), ModelError> {
         Rotor::validate_state(self)

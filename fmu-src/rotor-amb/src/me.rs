@@ -7,12 +7,15 @@
 
 use std::sync::OnceLock;
 
+use aab_fmi_export::variables::find;
 use aab_fmi_export::{
-    ContinuousState, EventIndicator, EventUpdate, ModelError, ModelExchange, ModelExchangeModel,
+    ContinuousState, Dependencies, EventIndicator, EventUpdate, Kind, Model, ModelError,
+    ModelExchange, ModelExchangeModel, Seeds,
 };
 use aab_rotor::model::MODES_PER_PLANE;
 use aab_rotor::ode::{next_time_event, Modes};
-use aab_rotor::{RotorAmb, RotorParams};
+use aab_rotor::validity::ContactValidity;
+use aab_rotor::{RotorAmb, RotorInput, RotorParams};
 
 use serde::{Deserialize, Serialize};
 
@@ -122,13 +125,70 @@ fn declaration() -> &'static ModelExchange {
                 ),
             })
             .collect();
+        let (derivatives, outputs) = sparsity(&engine);
         ModelExchange::new(
             states,
             indicators,
             [STATE_VR, DERIVATIVE_VR, INDICATOR_VR],
             false,
         )
+        .with_dependencies(derivatives, outputs)
     })
+}
+
+/// Value reference of the ODE's input k (`aab_rotor::ode_jacobian::input_index`: A's
+/// displacement x, velocity x, displacement y, velocity y, then B's), the order of the table's
+/// value references 1-8.
+fn input_vr(k: usize) -> u32 {
+    1 + k as u32
+}
+
+/// The declared sparsity: of the state derivatives, the ODE's Jacobian pattern
+/// (`RotorAmb::ode_jacobian_pattern`, both AMB modes), its contact, unbalance, gyroscopic and
+/// saturation entries `dependent`, the linear model's `discrete`; of the outputs, the states
+/// each is read from under Model Exchange (`RotorAmb::output_pattern`; the contact outputs
+/// follow their bearing's inputs too, `Model::output_dependencies`).
+fn sparsity(engine: &RotorAmb) -> (Vec<Dependencies>, Vec<(u32, Vec<usize>)>) {
+    let pat = engine.ode_jacobian_pattern();
+    let vrs = |k: &[usize]| -> Vec<u32> { k.iter().map(|&k| input_vr(k)).collect() };
+    let derivatives = (0..pat.states.len())
+        .map(|i| Dependencies {
+            states: pat.states[i].clone(),
+            inputs: vrs(&pat.inputs[i]),
+            nonlinear_states: pat.nonlinear_states[i].clone(),
+            nonlinear_inputs: vrs(&pat.nonlinear_inputs[i]),
+        })
+        .collect();
+    let o = engine.output_pattern();
+    let mut outputs = Vec::new();
+    for b in 0..2 {
+        let vr = b as u32;
+        for a in 0..2 {
+            let k = 2 * vr + a as u32;
+            outputs.push((9 + k, o.contact[b].clone()));
+            outputs.push((13 + k, o.rotor_displacement[b][a].clone()));
+            outputs.push((17 + k, o.rotor_velocity[b][a].clone()));
+            outputs.push((21 + k, o.amb_force[b][a].clone()));
+            outputs.push((25 + k, o.amb_displacement[b][a].clone()));
+            // Set by a step only: constant under Model Exchange.
+            outputs.push((70 + k, Vec::new()));
+        }
+        outputs.push((29 + vr, o.normal[b].clone()));
+        outputs.push((31 + vr, o.contact[b].clone()));
+        outputs.push((33 + vr, o.excursion[b].clone()));
+        outputs.push((35 + vr, o.excursion[b].clone()));
+        outputs.push((37 + vr, o.contact[b].clone()));
+        outputs.push((92 + vr, o.contact[b].clone()));
+        for flag in [150, 152, 154] {
+            outputs.push((flag + vr, o.normal[b].clone()));
+        }
+    }
+    for (a, axis) in o.midspan.iter().enumerate() {
+        outputs.push((39 + a as u32, axis.clone()));
+    }
+    outputs.push((41, o.spin_speed.clone()));
+    outputs.sort_by_key(|(vr, _)| *vr);
+    (derivatives, outputs)
 }
 
 fn length(what: &str, v: &[f64], n: usize) -> Result<(), ModelError> {
@@ -182,6 +242,86 @@ impl Rotor {
             self.engine.refresh_contact(&self.input);
             self.output = self.engine.output();
         }
+    }
+}
+
+impl Rotor {
+    /// Directional derivatives of the state derivatives and the outputs
+    /// (`aab_rotor::ode_jacobian`): exact, at the state, the inputs and the modes in force at
+    /// `t`. The input seeds are read through the table's setters (on a copy whose inputs hold
+    /// the seeds); the step predictions, which the ODE does not read, move nothing. The asked
+    /// outputs are read through the table's getters from a copy whose outputs hold the
+    /// sensitivities (each getter reads its field, or its field over a constant), but for the
+    /// contact arc and the elastic limit, √ of the peak normal force, which are chained here.
+    /// Under Co-Simulation (no state seeds) the outputs follow no input of this instant: 0.
+    pub(crate) fn me_directional_derivatives(
+        &self,
+        t: f64,
+        seeds: &Seeds,
+        d_dx: &mut [f64],
+        d_out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let len = self.engine.ode_len();
+        let zeros;
+        let v = if seeds.states.is_empty() {
+            zeros = vec![0.0; len];
+            &zeros
+        } else {
+            length("state seeds", &seeds.states, len)?;
+            &seeds.states
+        };
+        let mut du = RotorInput::default();
+        let mut probe = None;
+        if !seeds.inputs.is_empty() || !seeds.outputs.is_empty() {
+            let mut p = self.clone();
+            // A probe: its setters write the seeds without evaluating the contact at them.
+            p.me = MeModes::Off;
+            p.input = RotorInput::default();
+            for &(vr, s) in &seeds.inputs {
+                if let Some(Kind::Float64 { set: Some(set), .. }) =
+                    find(Self::variables(), vr).map(|v| &v.kind)
+                {
+                    set(&mut p, s);
+                }
+            }
+            du = p.input;
+            probe = Some(p);
+        }
+        if !d_dx.is_empty() {
+            length("derivative sensitivities", d_dx, len)?;
+            self.engine
+                .ode_jacobian_times(&self.input, self.modes_at(t), v, &du, d_dx)
+                .map_err(model_error)?;
+        }
+        if let Some(mut p) = probe.filter(|_| !seeds.outputs.is_empty()) {
+            if self.me == MeModes::Off {
+                du = RotorInput::default();
+            }
+            let o = self
+                .engine
+                .output_jacobian_times(&self.input, v, &du)
+                .map_err(model_error)?;
+            p.output = o;
+            let flags = ContactValidity::new(self.engine.params());
+            let f = self.output.peak_normal_force;
+            for (out, &vr) in d_out.iter_mut().zip(&seeds.outputs) {
+                *out = match vr {
+                    152 | 153 => {
+                        flags.arc_slope(f[(vr - 152) as usize])
+                            * o.peak_normal_force[(vr - 152) as usize]
+                    }
+                    154 | 155 => {
+                        flags.elastic_limit_slope(f[(vr - 154) as usize])
+                            * o.peak_normal_force[(vr - 154) as usize]
+                    }
+                    _ => match find(Self::variables(), vr).map(|v| &v.kind) {
+                        Some(Kind::Float64 { get, .. }) => get(&p),
+                        _ => 0.0,
+                    },
+                };
+            }
+        }
+        Ok(())
     }
 }
 

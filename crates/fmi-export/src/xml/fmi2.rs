@@ -186,16 +186,17 @@ pub fn model_description<M: Model>() -> String {
             let mut a = vec![("index", me_index(row).to_string())];
             if let Some(d) = declared.map(|d| &d[row - n_states]) {
                 // Ascending indices: the table's inputs come before the states.
-                let mut known: Vec<usize> = d
+                let mut known: Vec<(usize, &str)> = d
                     .inputs
                     .iter()
-                    .map(|&vr| index(vr).parse().expect("an index"))
+                    .map(|&vr| (index(vr).parse().expect("an index"), d.input_kind(vr)))
                     .collect();
                 known.sort_unstable();
-                known.extend(d.states.iter().map(|&j| me_index(j)));
-                let list: Vec<String> = known.iter().map(usize::to_string).collect();
+                known.extend(d.states.iter().map(|&j| (me_index(j), d.state_kind(j))));
+                let list: Vec<String> = known.iter().map(|k| k.0.to_string()).collect();
+                let kinds: Vec<&str> = known.iter().map(|k| k.1).collect();
                 a.push(("dependencies", list.join(" ")));
-                a.push(("dependenciesKind", vec!["discrete"; known.len()].join(" ")));
+                a.push(("dependenciesKind", kinds.join(" ")));
             }
             empty(&mut w, "Unknown", &a);
         }

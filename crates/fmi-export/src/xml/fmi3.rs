@@ -176,12 +176,14 @@ pub fn model_description<M: Model>() -> String {
     for (i, r) in derivatives.clone().enumerate() {
         let mut a = vec![("valueReference", r.vr.to_string())];
         if let Some(d) = declared.map(|d| &d[i]) {
-            let mut known: Vec<u32> = d.inputs.clone();
-            known.extend(d.states.iter().map(|&j| state_vr(j)));
+            let mut known: Vec<(u32, &str)> =
+                d.inputs.iter().map(|&vr| (vr, d.input_kind(vr))).collect();
+            known.extend(d.states.iter().map(|&j| (state_vr(j), d.state_kind(j))));
             known.sort_unstable();
-            let list: Vec<String> = known.iter().map(u32::to_string).collect();
+            let list: Vec<String> = known.iter().map(|k| k.0.to_string()).collect();
+            let kinds: Vec<&str> = known.iter().map(|k| k.1).collect();
             a.push(("dependencies", list.join(" ")));
-            a.push(("dependenciesKind", vec!["discrete"; known.len()].join(" ")));
+            a.push(("dependenciesKind", kinds.join(" ")));
         }
         empty(&mut w, "ContinuousStateDerivative", &a);
     }
