@@ -3,7 +3,7 @@
 //! states and the inputs against central differences of the FMU's own derivatives and outputs
 //! (the ODE is affine within a mode, so a difference is exact up to round-off), Co-Simulation
 //! outputs that follow no input of the same instant, and refusals where the call does not
-//! apply. RotorAMB does not provide them (its contact law is nonlinear).
+//! apply. RotorAMB likewise, its nonlinear contact law differentiated exactly at the point.
 
 mod fmu_common;
 
@@ -243,20 +243,214 @@ fn co_simulation_outputs_do_not_follow_the_inputs_of_the_instant() {
     assert_eq!(s, ERROR);
 }
 
-/// RotorAMB declares no directional derivatives and refuses the call with a message.
+/// A RotorAMB Model Exchange instance, dropped (`amb.failureTime` = `failure`), in
+/// Continuous-Time Mode at t = 0.
+fn rotor_me(fmu: &Fmu, failure: f64) -> Probe<'_> {
+    let (der, states, outputs) = references(&fmu.xml);
+    let i = fmu
+        .instantiate_me("rotor")
+        .expect("Model Exchange instance");
+    assert_eq!(i.enter_init(0.0), OK);
+    assert_eq!(i.set(&[fmu.vr("amb.failureTime")], &[failure]), OK);
+    assert_eq!(i.exit_init(), OK);
+    let mut f = [false; 5];
+    let mut next = 0.0;
+    let [a, b, c, d, e] = &mut f;
+    let lib = &fmu.lib;
+    assert_eq!(
+        unsafe { lib.fmi3UpdateDiscreteStates(i.ptr, a, b, c, d, e, &mut next) },
+        OK
+    );
+    assert_eq!(unsafe { lib.fmi3EnterContinuousTimeMode(i.ptr) }, OK);
+    Probe {
+        i,
+        der,
+        states,
+        outputs,
+    }
+}
+
+/// The rotor's inputs (bearing displacement, velocity: A x, A y, B x, B y each) in the order
+/// of their value references 1-8.
+const ROTOR_INPUTS: [u32; 8] = [1, 2, 3, 4, 5, 6, 7, 8];
+
+/// Central differences of the rotor's derivatives and outputs along every state and input
+/// against its directional derivatives, at the states `x` and the inputs `u`. Steps: 1e-6 of
+/// each state's nominal (~1e-9 m of rotor displacement, 1e-7 m/s of velocity), 1e-9 m and
+/// 1e-7 m/s for the inputs: small against where the contact law bends (over the micrometres
+/// of penetration, the friction over v_ε = 1e-2 m/s), so the truncation (h/δ)² stays far
+/// below the tolerance's 1e-6 of the column; the round-off term is 1e-14 of the values over
+/// the step (the contact force's Newton solve stops at 1e-15 in ln f).
+fn rotor_check(p: &Probe, x: &[f64], u: &[f64; 8]) {
+    let lib = &p.i.fmu.lib;
+    let n = x.len();
+    let nominal = {
+        let mut v = vec![0.0; n];
+        unsafe { lib.fmi3GetNominalsOfContinuousStates(p.i.ptr, v.as_mut_ptr(), n) };
+        v
+    };
+    assert_eq!(p.i.set(&ROTOR_INPUTS, u), OK);
+    let unknowns: Vec<u32> = p.der.iter().chain(&p.outputs).copied().collect();
+    let f0 = p.eval(x);
+    let fsize = f0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let mut knowns: Vec<(u32, f64)> = p
+        .states
+        .iter()
+        .copied()
+        .zip(nominal.iter().map(|v| 1e-6 * v))
+        .collect();
+    knowns.extend(
+        ROTOR_INPUTS
+            .iter()
+            .map(|&vr| (vr, if vr % 2 == 1 { 1e-9 } else { 1e-7 })),
+    );
+    for &(vr, h) in &knowns {
+        p.eval(x);
+        let (s, jv) = p.dd(&unknowns, &[vr], &[1.0]);
+        assert_eq!(s, OK, "{:?}", p.i.messages());
+        let (fp, fm) = match p.states.iter().position(|&s| s == vr) {
+            Some(k) => {
+                let (mut xp, mut xm) = (x.to_vec(), x.to_vec());
+                xp[k] += h;
+                xm[k] -= h;
+                (p.eval(&xp), p.eval(&xm))
+            }
+            None => {
+                let j = (vr - 1) as usize;
+                let mut up = *u;
+                up[j] += h;
+                assert_eq!(p.i.set(&ROTOR_INPUTS, &up), OK);
+                let fp = p.eval(x);
+                up[j] -= 2.0 * h;
+                assert_eq!(p.i.set(&ROTOR_INPUTS, &up), OK);
+                let fm = p.eval(x);
+                assert_eq!(p.i.set(&ROTOR_INPUTS, u), OK);
+                (fp, fm)
+            }
+        };
+        let fd: Vec<f64> = fp
+            .iter()
+            .zip(&fm)
+            .map(|(a, b)| (a - b) / (2.0 * h))
+            .collect();
+        let size = fd.iter().chain(&jv).fold(0.0f64, |m, v| m.max(v.abs()));
+        for (r, (&j, &d)) in jv.iter().zip(&fd).enumerate() {
+            let tol = 1e-6 * size + 1e-14 * fsize / h;
+            assert!(
+                (j - d).abs() <= tol,
+                "known {vr}, unknown {}: {j} against {d} (tol {tol})",
+                unknowns[r]
+            );
+        }
+    }
+}
+
+/// RotorAMB: the sensitivities of the derivatives and outputs (the contact law of eq. (2)-(4)
+/// with friction is nonlinear: differentiated exactly at the point, `aab_rotor::ode_jacobian`)
+/// against central differences through fmi3GetDirectionalDerivative, levitated out of
+/// contact, and dropped with both auxiliary bearings pushed into the rotor by their inputs,
+/// A with its tangential velocity cancelling the surface speed Ω R (where the regularised
+/// friction is steepest), B sliding; seeds add up.
 #[test]
-fn the_rotor_refuses_directional_derivatives() {
+fn rotor_directional_derivatives_match_central_differences() {
     let fmu = Fmu::load("RotorAMB");
-    assert!(fmu.xml.contains("providesDirectionalDerivatives=\"false\""));
+    assert!(fmu.xml.contains("providesDirectionalDerivatives=\"true\""));
+    let lib = &fmu.lib;
+    for failure in [1e9, 0.0] {
+        let p = rotor_me(&fmu, failure);
+        let n = p.states.len();
+        let mut x = vec![0.0; n];
+        assert_eq!(
+            unsafe { lib.fmi3GetContinuousStates(p.i.ptr, x.as_mut_ptr(), n) },
+            OK
+        );
+        let nominal = {
+            let mut v = vec![0.0; n];
+            unsafe { lib.fmi3GetNominalsOfContinuousStates(p.i.ptr, v.as_mut_ptr(), n) };
+            v
+        };
+        // Off the rest by a little of every state (the rotor stays near the centre).
+        for (k, xk) in x.iter_mut().enumerate().take(n - 2) {
+            *xk += 1e-3 * nominal[k] * ((k % 7) as f64 - 3.0) / 3.0;
+        }
+        let (c, omega, radius) = (0.5e-3, x[n - 2], 20e-3);
+        let u = if failure > 0.0 {
+            [0.0; 8]
+        } else {
+            // A lifted by c + 3 µm under the rotor (n = -y, t = +x), its x velocity cancelling
+            // Ω R but for 2 mm/s; B pushed sideways by c + 2 µm.
+            [
+                0.0,
+                omega * radius - 2e-3,
+                c + 3e-6,
+                0.01,
+                -(c + 2e-6),
+                0.02,
+                0.0,
+                -0.03,
+            ]
+        };
+        assert_eq!(p.i.set(&ROTOR_INPUTS, &u), OK);
+        p.eval(&x);
+        let (s, forces) = p.i.get(&[
+            fmu.vr("auxBearingA.normalForce"),
+            fmu.vr("auxBearingB.normalForce"),
+        ]);
+        assert_eq!(s, OK);
+        if failure > 0.0 {
+            assert_eq!(forces, [0.0, 0.0]);
+        } else {
+            assert!(forces.iter().all(|&f| f > 100.0), "{forces:?}");
+        }
+        rotor_check(&p, &x, &u);
+        // Linear in the seed: a state and an input at once give the sum of their columns.
+        let unknowns: Vec<u32> = p.der.iter().chain(&p.outputs).copied().collect();
+        let (k1, k2) = (p.states[11], 4);
+        let (_, a) = p.dd(&unknowns, &[k1], &[2.0]);
+        let (_, b) = p.dd(&unknowns, &[k2], &[-1.5]);
+        let (_, ab) = p.dd(&unknowns, &[k1, k2], &[2.0, -1.5]);
+        for r in 0..unknowns.len() {
+            assert!(
+                (ab[r] - a[r] - b[r]).abs() <= 1e-12 * (a[r].abs() + b[r].abs()),
+                "{r}"
+            );
+        }
+    }
+}
+
+/// RotorAMB under Co-Simulation: the outputs follow no input at the same instant (an input
+/// changes no output before the next step), so their sensitivities to the inputs are 0 even in
+/// contact; the states are no knowns there.
+#[test]
+fn rotor_co_simulation_outputs_do_not_follow_the_inputs_of_the_instant() {
+    let fmu = Fmu::load("RotorAMB");
+    let (_, states, outputs) = references(&fmu.xml);
     let i = fmu.instantiate("cs");
     i.init();
-    let mut out = [0.0];
+    assert_eq!(i.set(&[3], &[0.5e-3 + 3e-6]), OK);
+    assert_eq!(i.step(0.0, 1e-6), OK);
+    let mut out = vec![f64::NAN; outputs.len()];
     let s = unsafe {
         fmu.lib.fmi3GetDirectionalDerivative(
             i.ptr,
-            [1].as_ptr(),
+            outputs.as_ptr(),
+            outputs.len(),
+            ROTOR_INPUTS.as_ptr(),
+            8,
+            [1.0; 8].as_ptr(),
+            8,
+            out.as_mut_ptr(),
+            out.len(),
+        )
+    };
+    assert_eq!(s, OK, "{:?}", i.messages());
+    assert!(out.iter().all(|&v| v == 0.0), "{out:?}");
+    let s = unsafe {
+        fmu.lib.fmi3GetDirectionalDerivative(
+            i.ptr,
+            outputs.as_ptr(),
             1,
-            [1].as_ptr(),
+            [states[0]].as_ptr(),
             1,
             [1.0].as_ptr(),
             1,
@@ -265,10 +459,159 @@ fn the_rotor_refuses_directional_derivatives() {
         )
     };
     assert_eq!(s, ERROR);
+}
+
+/// RotorAMB, FMI 2.0: fmi2GetDirectionalDerivative gives FMI 3.0's sensitivities, in contact
+/// (the FMI 2.0 twin numbers its states and derivatives as the FMI 3.0 description does).
+#[test]
+fn rotor_fmi2_directional_derivatives_are_those_of_fmi3() {
+    use fmu_common::fmi2::*;
+    let f = Fmu2::load("RotorAMB");
+    assert!(f.xml.contains("providesDirectionalDerivative=\"true\""));
+    let cb = Fmu2::callbacks();
+    let inst = f
+        .instantiate_with("me2", fmi2Type_fmi2ModelExchange, &f.guid(), Some(&cb))
+        .expect("FMI 2.0 Model Exchange instance");
+    let c = inst.c;
+    let failure = [45u32];
+    let inputs = [0.0, 0.0, 0.5e-3 + 3e-6, 0.01, 0.0, 0.0, 0.0, 0.0];
+    assert_eq!(inst.setup(0.0, None), OK);
+    unsafe {
+        assert_eq!(f.lib.fmi2EnterInitializationMode(c), OK);
+        assert_eq!(inst.set(&failure, &[0.0]), OK);
+        assert_eq!(f.lib.fmi2ExitInitializationMode(c), OK);
+        let mut info = std::mem::zeroed::<fmi2EventInfo>();
+        assert_eq!(f.lib.fmi2NewDiscreteStates(c, &mut info), OK);
+        assert_eq!(f.lib.fmi2EnterContinuousTimeMode(c), OK);
+    }
+    assert_eq!(inst.set(&ROTOR_INPUTS, &inputs), OK);
+    let fmu3 = Fmu::load("RotorAMB");
+    assert_eq!(fmu3.vr("amb.failureTime"), failure[0]);
+    let p = rotor_me(&fmu3, 0.0);
+    assert_eq!(p.i.set(&ROTOR_INPUTS, &inputs), OK);
+    let (s, nf) = p.i.get(&[fmu3.vr("auxBearingA.normalForce")]);
+    assert!(s == OK && nf[0] > 0.0, "{nf:?}");
+    let unknowns: Vec<u32> = p.der.iter().chain(&p.outputs).copied().collect();
+    for &k in &[p.states[1], p.states[25], p.states[48], 3, 4] {
+        let mut s2 = vec![f64::NAN; unknowns.len()];
+        let r = unsafe {
+            f.lib.fmi2GetDirectionalDerivative(
+                c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                [k].as_ptr(),
+                1,
+                [1.0].as_ptr(),
+                s2.as_mut_ptr(),
+            )
+        };
+        assert_eq!(r, OK, "{}", inst.last_message());
+        let (r, s3) = p.dd(&unknowns, &[k], &[1.0]);
+        assert_eq!(r, OK);
+        assert_eq!(s2, s3);
+        assert!(s3.iter().any(|&v| v != 0.0));
+    }
+}
+
+/// RotorAMB: the declared dependencies (FMI 3.0) of every state derivative and output cover
+/// every nonzero of a dense probe (each state's and input's column of the exact Jacobian), in
+/// contact and levitated with a saturated AMB; each list has its kinds, and the entries
+/// declared `discrete` (linear, a factor changing only at events) keep their value from one
+/// point to another of the same mode.
+#[test]
+fn rotor_declared_dependencies_cover_a_dense_probe() {
+    let fmu = Fmu::load("RotorAMB");
+    let (der, _, outputs) = references(&fmu.xml);
+    let mut declared = std::collections::HashMap::new();
+    let mut discrete = std::collections::HashSet::new();
+    for line in fmu.xml.lines() {
+        let l = line.trim();
+        if !(l.starts_with("<ContinuousStateDerivative ") || l.starts_with("<Output ")) {
+            continue;
+        }
+        let attr = |a: &str| {
+            l.split(&format!(" {a}=\""))
+                .nth(1)
+                .map(|r| r.split('"').next().unwrap())
+        };
+        let vr: u32 = attr("valueReference").unwrap().parse().unwrap();
+        let deps: Vec<u32> = attr("dependencies")
+            .expect("a dependency list")
+            .split_whitespace()
+            .map(|d| d.parse().unwrap())
+            .collect();
+        if l.starts_with("<ContinuousStateDerivative ") {
+            let kinds: Vec<&str> = attr("dependenciesKind")
+                .expect("kinds")
+                .split_whitespace()
+                .collect();
+            assert_eq!(kinds.len(), deps.len());
+            for (d, k) in deps.iter().zip(kinds) {
+                assert!(k == "discrete" || k == "dependent", "{k}");
+                if k == "discrete" {
+                    discrete.insert((vr, *d));
+                }
+            }
+        }
+        declared.insert(vr, deps);
+    }
+    let unknowns: Vec<u32> = der.iter().chain(&outputs).copied().collect();
+    let mut nonzeros = 0;
+    let lib = &fmu.lib;
+    for (failure, u) in [
+        (
+            0.0,
+            [
+                0.0,
+                0.0,
+                0.5e-3 + 3e-6,
+                0.01,
+                -0.5e-3 - 2e-6,
+                0.02,
+                0.0,
+                -0.03,
+            ],
+        ),
+        (1e9, [0.0; 8]),
+    ] {
+        let p = rotor_me(&fmu, failure);
+        let n = p.states.len();
+        let mut x = vec![0.0; n];
+        unsafe { lib.fmi3GetContinuousStates(p.i.ptr, x.as_mut_ptr(), n) };
+        // AMB A's x command beyond its capacity (2600 N), with motion.
+        x[n - 6] = 3e4;
+        x[25] = 0.01;
+        assert_eq!(p.i.set(&ROTOR_INPUTS, &u), OK);
+        let mut columns = Vec::new();
+        for shift in [0.0, 1e-3] {
+            let y: Vec<f64> = x.iter().map(|v| v * (1.0 + shift)).collect();
+            p.eval(&y);
+            let mut cols = Vec::new();
+            for &k in p.states.iter().chain(&ROTOR_INPUTS) {
+                let (s, col) = p.dd(&unknowns, &[k], &[1.0]);
+                assert_eq!(s, OK);
+                cols.push((k, col));
+            }
+            columns.push(cols);
+        }
+        for ((k, a), (_, b)) in columns[0].iter().zip(&columns[1]) {
+            for (r, u) in unknowns.iter().enumerate() {
+                if a[r] != 0.0 {
+                    nonzeros += 1;
+                    assert!(
+                        declared[u].contains(k),
+                        "unknown {u} depends on {k}, not declared"
+                    );
+                }
+                if discrete.contains(&(*u, *k)) {
+                    assert_eq!(a[r], b[r], "unknown {u} on {k} is declared discrete");
+                }
+            }
+        }
+    }
     assert!(
-        i.last_message().contains("providesDirectionalDerivatives"),
-        "{}",
-        i.last_message()
+        nonzeros > 2 * der.len(),
+        "the probe found {nonzeros} nonzeros"
     );
 }
 
