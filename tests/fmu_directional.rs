@@ -278,9 +278,11 @@ const ROTOR_INPUTS: [u32; 8] = [1, 2, 3, 4, 5, 6, 7, 8];
 /// against its directional derivatives, at the states `x` and the inputs `u`. Steps: 1e-6 of
 /// each state's nominal (~1e-9 m of rotor displacement, 1e-7 m/s of velocity), 1e-9 m and
 /// 1e-7 m/s for the inputs: small against where the contact law bends (over the micrometres
-/// of penetration, the friction over v_ε = 1e-2 m/s), so the truncation (h/δ)² stays far
-/// below the tolerance's 1e-6 of the column; the round-off term is 1e-14 of the values over
-/// the step (the contact force's Newton solve stops at 1e-15 in ln f).
+/// of penetration, the friction over v_ε = 1e-2 m/s), so the truncation (h/δ)² is ~1e-9 of
+/// the terms an entry sums. Tolerance per entry as `aab_rotor::ode_jacobian`'s test: 1e-5 of
+/// the entry plus 1e-8 of the column's largest (derivatives and outputs apart: terms cancel
+/// up to ~1e3-fold in the friction's entries at zero sliding), plus the round-off, 1e-14 of
+/// the row's values over the step (the contact force's Newton solve stops at 1e-15 in ln f).
 fn rotor_check(p: &Probe, x: &[f64], u: &[f64; 8]) {
     let lib = &p.i.fmu.lib;
     let n = x.len();
@@ -333,9 +335,13 @@ fn rotor_check(p: &Probe, x: &[f64], u: &[f64; 8]) {
             .zip(&fm)
             .map(|(a, b)| (a - b) / (2.0 * h))
             .collect();
-        let size = fd.iter().chain(&jv).fold(0.0f64, |m, v| m.max(v.abs()));
+        let nd = p.der.len();
         for (r, (&j, &d)) in jv.iter().zip(&fd).enumerate() {
-            let tol = 1e-6 * size + 1e-14 * fsize / h;
+            // The column's largest entry among the derivatives, or among the outputs.
+            let group = if r < nd { 0..nd } else { nd..jv.len() };
+            let col = group.fold(0.0f64, |m, k| m.max(jv[k].abs()).max(fd[k].abs()));
+            let row = fp[r].abs().max(fm[r].abs()).max(1e-6 * fsize);
+            let tol = 1e-5 * j.abs().max(d.abs()) + 1e-8 * col + 1e-14 * row / h;
             assert!(
                 (j - d).abs() <= tol,
                 "known {vr}, unknown {}: {j} against {d} (tol {tol})",

@@ -577,10 +577,13 @@ mod tests {
     }
 
     /// Central differences of the right-hand side and of the outputs along every state and
-    /// input against the directional derivatives, at `x` and `input`. Tolerance: the central
-    /// difference's truncation h² f'''/6 ~ (h/δ)² of the slope at these steps ([`steps`]), far
-    /// below 1e-6 of the column's largest entry, plus its round-off, 1e-14 of the values over
-    /// the step (the contact force's own solve).
+    /// input against the directional derivatives, at `x` and `input`. Tolerance, per entry:
+    /// the central difference's truncation h² f'''/6 ~ (h/δ)² of the slope at these steps
+    /// ([`steps`]), ~1e-9 of the terms an entry sums; those terms cancel up to ~1e3-fold in
+    /// the friction's entries at zero sliding (μ f_n s' against the normal force's), so 1e-5 of
+    /// the entry plus 1e-8 of the column's largest entry (derivatives and outputs apart), plus
+    /// the round-off, 1e-14 of the row's values over the step (the contact force's Newton
+    /// solve stops at 1e-15 in ln f).
     fn check(e: &RotorAmb, input: &RotorInput, modes: Modes, x: &[f64]) {
         let len = e.ode_len();
         let (h, hu) = steps(e);
@@ -631,7 +634,10 @@ mod tests {
                     .chain(exact.iter())
                     .fold(0.0f64, |a, v| a.max(v.abs()));
                 for (i, (a, b)) in exact.iter().zip(&fd).enumerate() {
-                    let tol = 1e-6 * col + 1e-14 * size / step;
+                    let row = p[i].abs().max(m[i].abs());
+                    let tol = 1e-5 * a.abs().max(b.abs())
+                        + 1e-8 * col
+                        + 1e-14 * row.max(1e-6 * size) / step;
                     assert!(
                         (a - b).abs() <= tol,
                         "known {j}, {what} {i}: {a:e} against {b:e} (tol {tol:e})"

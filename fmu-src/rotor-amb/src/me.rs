@@ -430,6 +430,20 @@ mod tests {
         assert_eq!(state(&m)[me.n_states() - 2], RotorParams::default().speed);
     }
 
+    /// The declared sparsity names every output of the table (an output added later without
+    /// its states would be declared to depend on none), and its derivatives' lists every state.
+    #[test]
+    fn the_sparsity_lists_every_output() {
+        let me = declaration();
+        for v in <Rotor as Model>::variables() {
+            if v.causality == aab_fmi_export::Causality::Output {
+                assert!(me.output_states(v.vr).is_some(), "{} is not declared", v.name);
+            }
+        }
+        let deps = me.derivative_dependencies.as_ref().expect("declared");
+        assert_eq!(deps.len(), me.n_states());
+    }
+
     /// Setting a state in contact recomputes the outputs from it (the contact force of the
     /// law at that state), and the FMU state stays valid; a bad state is refused unchanged.
     #[test]

@@ -3,11 +3,15 @@ states that limit the step, and the deviation of every output from a Co-Simulati
 
     .venv/bin/python python/aab_bench/tools/me_fmpy.py bearing FMU [--runs N] [--json OUT]
     .venv/bin/python python/aab_bench/tools/me_fmpy.py rotor FMU [--runs N] [--json OUT]
-    ... [--start NAME=VALUE ...] [--cs-default]
+    ... [--start NAME=VALUE ...] [--cs-default] [--exact-jacobian]
 
 --start sets a start value of both runs (e.g. line.modeCutoff=5000 line.cavitation=false);
 with --cs-default the Co-Simulation reference keeps the FMU's defaults (the deviation is then
 that of the ME run with its start values from the default model's CS run).
+
+--exact-jacobian gives fmpy's CVode the FMU's own Jacobian (CVodeSetJacFn, one
+fmi3GetDirectionalDerivative per column) instead of its dense difference one: what an importer
+that uses providesDirectionalDerivatives gets (fmpy 0.3.32 itself never calls it).
 
 (`scripts/bench.sh --section me-fmpy` runs it for both FMUs, FMI 3.0 and 2.0, and writes the
 report's section from the JSONs: `python/aab_bench/me_fmpy.py`.)
@@ -104,6 +108,45 @@ class Probe:
         return {c: self.stats[c] + self.current[c] for c in COUNTERS}
 
 
+def install_exact_jacobian(md):
+    """Makes fmpy's CVodeSolver take its Jacobian from the FMU's directional derivatives
+    (FMI 3.0 only): column j is GetDirectionalDerivative of every derivative along state j."""
+    from ctypes import CFUNCTYPE, POINTER, c_int, c_void_p
+    from fmpy.sundials.libraries import sundials_sunmatrixdense
+    data_f = sundials_sunmatrixdense.SUNDenseMatrix_Data
+    data_f.argtypes = [c_void_p]
+    data_f.restype = POINTER(ctypes.c_double)
+    nv = sun.N_Vector
+    jac_t = CFUNCTYPE(c_int, ctypes.c_double, nv, nv, c_void_p, c_void_p, nv, nv, nv)
+    set_jac = sundials_cvode.CVodeSetJacFn
+    set_jac.argtypes = [c_void_p, jac_t]
+    set_jac.restype = c_int
+    ders = [v for v in md.modelVariables if v.derivative is not None]
+    der_vrs = [v.valueReference for v in ders]
+    state_vrs = [v.derivative.valueReference for v in ders]
+    base = sun.CVodeSolver
+
+    class Exact(base):
+        def __init__(self, *a, **k):
+            super().__init__(*a, **k)
+            fmu = self.get_x.__self__
+            nx = self.nx
+
+            def jac(t, y, fy, J, user, t1, t2, t3):
+                self.set_time(t)
+                self.set_x(sun.NV_DATA_S(y), nx)
+                a = np.ctypeslib.as_array(data_f(J), (nx * nx,))
+                for j, vr in enumerate(state_vrs):
+                    # Column-major: column j holds ∂ẋ/∂x_j.
+                    a[j * nx:(j + 1) * nx] = fmu.getDirectionalDerivative(der_vrs, [vr], [1.0])
+                return 0
+
+            self.jac_ = jac_t(jac)
+            assert set_jac(self.cvode_mem, self.jac_) == 0
+
+    sun.CVodeSolver = Exact
+
+
 def run_me(fmu, case, extra=None):
     c = CASES[case]
     kw = dict(fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-6,
@@ -161,6 +204,7 @@ def main():
     ap.add_argument("--json")
     ap.add_argument("--start", nargs="*", default=[])
     ap.add_argument("--cs-default", action="store_true")
+    ap.add_argument("--exact-jacobian", action="store_true")
     a = ap.parse_args()
 
     def value(v):
@@ -172,6 +216,8 @@ def main():
     # The state each derivative names, in the order of the derivatives (CVode's vector).
     states = [next(v.name for v in md.modelVariables if v is d.derivative)
               for d in md.modelVariables if d.derivative is not None]
+    if a.exact_jacobian:
+        install_exact_jacobian(md)
     # The counters from one run with the probe, the wall times from runs without it (its
     # per-output-point queries would count in them).
     base = sun.CVodeSolver
@@ -189,6 +235,7 @@ def main():
     top = np.argsort(-lim)[:8]
     tot = lim.sum()
     out = dict(case=a.case, fmu=a.fmu, fmpy=fmpy.__version__, start=extra,
+               jacobian="FMU directional derivatives" if a.exact_jacobian else "fmpy's differences",
                cs_reference="defaults" if a.cs_default else "start values", me_wall=sorted(walls),
                cs_wall=cs_wall, cvode=stats, orders_at_output_points=orders,
                limiting=[(states[i] if i < len(states) else str(i), float(lim[i] / tot))
