@@ -25,7 +25,8 @@ CASES = [("bearing", "ActiveAuxiliaryBearing", "", "bearing", []),
          ("bearing", "ActiveAuxiliaryBearing", "fmi2/", "bearing_fmi2", []),
          ("bearing", "ActiveAuxiliaryBearing", "", "bearing_cut", CUT),
          ("bearing", "ActiveAuxiliaryBearing", "fmi2/", "bearing_cut_fmi2", CUT),
-         ("rotor", "RotorAMB", "", "rotor", []), ("rotor", "RotorAMB", "fmi2/", "rotor_fmi2", [])]
+         ("rotor", "RotorAMB", "", "rotor", []), ("rotor", "RotorAMB", "fmi2/", "rotor_fmi2", []),
+         ("rotor", "RotorAMB", "", "rotor_exact", None)]
 
 
 def measure(b) -> None:
@@ -34,7 +35,8 @@ def measure(b) -> None:
     if not b.dry_run:
         out.mkdir(parents=True, exist_ok=True)
     for case, ident, v, tag, start in CASES:
-        extra = ["--start", *start] if start else []
+        # None: CVode given the FMU's own Jacobian (its directional derivatives).
+        extra = ["--exact-jacobian"] if start is None else ["--start", *start] if start else []
         rc = b.run([b.py, TOOLS / "me_fmpy.py", case, b.root / f"target/fmu/{v}{ident}.fmu", "--runs", runs,
                     *extra, "--json", out / f"me_{tag}.json"], check=False, cwd=b.root,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -70,7 +72,8 @@ def report(res: Results, d: Doc) -> None:
     for tag, name in [("bearing", "ActiveAuxiliaryBearing (FMI 3.0)"), ("bearing_fmi2", "ActiveAuxiliaryBearing (FMI 2.0)"),
                       ("bearing_cut", "ActiveAuxiliaryBearing, `line.modeCutoff` = 5 kHz (FMI 3.0)"),
                       ("bearing_cut_fmi2", "ActiveAuxiliaryBearing, `line.modeCutoff` = 5 kHz (FMI 2.0)"),
-                      ("rotor", "RotorAMB (FMI 3.0)"), ("rotor_fmi2", "RotorAMB (FMI 2.0)")]:
+                      ("rotor", "RotorAMB (FMI 3.0)"), ("rotor_fmi2", "RotorAMB (FMI 2.0)"),
+                      ("rotor_exact", "RotorAMB, CVode given the FMU's Jacobian (`--exact-jacobian`, FMI 3.0)")]:
         m = load(tag)
         if m is None:
             P(f"| {name} | failed | | | | | | | | |"); continue
@@ -131,12 +134,28 @@ def report(res: Results, d: Doc) -> None:
     P("| case | before | after | why |")
     P("| --- | --- | --- | --- |")
     P("| bearing, fmpy CVode ME (the issue's case) | 59433 steps, 1015 Jacobians, 27 s (issue), 26–31 s here | the same counts (table above; its wall times are a loaded host's) | fmpy uses neither the directional derivatives nor the sparsity |")
-    P("| rotor, fmpy CVode ME (onto fixed bearings) | unchanged FMU | table above | RotorAMB unchanged |")
+    rotor, exact = load("rotor"), load("rotor_exact")
+    if rotor is not None and exact is not None:
+        c, e = rotor["cvode"], exact["cvode"]
+        P(f"| rotor, fmpy CVode ME (onto fixed bearings) | 3442 steps, 82 Jacobians (4100 f calls in them; the FMU of 69c9695) | {c['NumSteps']} steps, {c['NumJacEvals']} Jacobians; with the FMU's exact Jacobian given to CVode (`--exact-jacobian`) {e['NumSteps']} steps, {e['NumJacEvals']} Jacobians ({e['NumLinRhsEvals']} f calls in them) | fmpy does not call the directional derivatives (below) |")
+    else:
+        P("| rotor, fmpy CVode ME (onto fixed bearings) | 3442 steps, 82 Jacobians | failed | |")
     P("| aab all-ME drop, rtol 1e-6 (`--interface '*=me'`) | 50199 steps, 24.08 s (the drop table above) | unchanged | aab's integrator still differences and factorises densely: issue 25's route 5 not done |")
     if cut is not None:
         c = cut["cvode"]
         P(f"| bearing, fmpy CVode ME, `line.modeCutoff` = 5 kHz, `line.cavitation` = false | (no such parameter) | {c['NumSteps']} steps, {c['NumJacEvals']} Jacobians, {statistics.median(cut['me_wall']):.2f} s (table above) | the line's 10–92 kHz modes at their static value; the plugs' 32/36 kHz contact modes now set the step |")
     P("")
+    P("- RotorAMB provides exact directional derivatives too (FMI 3.0 and 2.0, ME and CS: the contact law")
+    P("  of eq. 2-4 and its regularised friction differentiated at the point, `crates/rotor/src/ode_jacobian.rs`)")
+    P("  and its ME sparsity (25.6 knowns per derivative of 58; the 20 modal accelerations dense, the contact")
+    P("  coupling both planes). fmpy ignores them, as it did the bearing's: the same counts as before. Given")
+    P("  to CVode as its Jacobian function (`tools/me_fmpy.py rotor FMU --exact-jacobian`: one")
+    P("  `fmi3GetDirectionalDerivative` per column) they save steps (the RotorAMB rows above; the difference")
+    P("  Jacobian is poor in contact, where the law's stiffness changes within a difference step) and every")
+    P("  right-hand side of the Jacobians; in fmpy the wall time does not follow, a column through its Python")
+    P("  wrapper costing about what a right-hand side does. An importer that calls from C gets the steps.")
+    P("  The rotor's largest deviation is `auxBearing*.contactArc` before and after: a √ of the peak normal")
+    P("  force, sampled at the ME run's output points, over each 1 µs step in the CS run.")
     P("- Left: the issue's ≤ 1.3 s. Route 2 (the line's modes above a cut-off) removes the line's share")
     P("  of the steps; the plugs' contact modes set the rest. It is off by default: the reduction and")
     P("  the default cavity model do not combine (docs/physics.md section 12).")

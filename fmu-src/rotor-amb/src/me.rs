@@ -437,7 +437,11 @@ mod tests {
         let me = declaration();
         for v in <Rotor as Model>::variables() {
             if v.causality == aab_fmi_export::Causality::Output {
-                assert!(me.output_states(v.vr).is_some(), "{} is not declared", v.name);
+                assert!(
+                    me.output_states(v.vr).is_some(),
+                    "{} is not declared",
+                    v.name
+                );
             }
         }
         let deps = me.derivative_dependencies.as_ref().expect("declared");
