@@ -675,7 +675,7 @@ mod tests {
         let iff = m.iff();
         x[iff] = 3.0 * p.amb_force_capacity;
         x[iff + 1] = 0.5 * p.amb_force_capacity;
-        x[iff + 3] = -1.0 * p.amb_force_capacity;
+        x[iff + 3] = -p.amb_force_capacity;
         x[m.nq() + 3] = 0.05;
         x[m.n] = 1.3 * p.speed;
         let input = RotorInput::default();
