@@ -73,6 +73,15 @@ pub struct SimulateArgs {
     /// DefaultExperiment, else 1e-5).
     #[arg(long)]
     pub tolerance: Option<f64>,
+    /// Model Exchange: the Jacobian of the solver's Newton iterations, `assembled` from each
+    /// component's blocks (its directional derivatives where it provides them, else
+    /// differences of that component alone) or `differenced` over the whole right-hand side.
+    #[arg(long = "me-jacobian", default_value = "assembled", value_parser = parse_me_jacobian)]
+    pub me_jacobian: bool,
+    /// Model Exchange: factorise the Newton matrix `sparse` (on the assembled Jacobian's
+    /// pattern) or `dense`.
+    #[arg(long = "me-lu", default_value = "sparse", value_parser = parse_me_lu)]
+    pub me_lu: aab_master::me::run::LinearAlgebra,
     /// Run component NAME through its Model Exchange (`me`) or Co-Simulation (`cs`, the
     /// default) interface (repeatable; `*=me` for every component).
     #[arg(long = "interface", value_name = "NAME=me|cs")]
@@ -116,6 +125,23 @@ pub struct SimulateArgs {
 
 fn parse_algorithm(s: &str) -> std::result::Result<Algorithm, String> {
     s.parse()
+}
+
+fn parse_me_jacobian(s: &str) -> std::result::Result<bool, String> {
+    match s.trim() {
+        "assembled" => Ok(true),
+        "differenced" => Ok(false),
+        o => Err(format!("unknown Jacobian `{o}` (assembled, differenced)")),
+    }
+}
+
+fn parse_me_lu(s: &str) -> std::result::Result<aab_master::me::run::LinearAlgebra, String> {
+    use aab_master::me::run::LinearAlgebra;
+    match s.trim() {
+        "sparse" => Ok(LinearAlgebra::Sparse),
+        "dense" => Ok(LinearAlgebra::Dense),
+        o => Err(format!("unknown LU `{o}` (sparse, dense)")),
+    }
 }
 
 fn split_eq<'a>(s: &'a str, what: &str) -> Result<(&'a str, &'a str)> {
@@ -274,6 +300,10 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         step,
         tolerance: args.tolerance.or(spec.tolerance),
         output_interval: opts.output_interval,
+        solver: aab_master::me::run::SolverChoice {
+            assembled: args.me_jacobian,
+            linear: args.me_lu,
+        },
     };
     let go = |sys: &mut System, sink: &mut dyn Sink| {
         if me {

@@ -220,6 +220,41 @@ impl Abi3 {
         };
         ("fmi3GetNominalsOfContinuousStates", abi3::status(s))
     }
+    /// Whether the binary exports `fmi3GetDirectionalDerivative`.
+    pub(crate) fn has_directional_derivative(&self) -> bool {
+        self.b.fmi3GetDirectionalDerivative.is_ok()
+    }
+
+    /// `fmi3GetDirectionalDerivative`: `sensitivity[i]` = Σ_j ∂unknowns[i]/∂knowns[j] seed[j].
+    ///
+    /// # Safety
+    /// `c` is a live instance of this binary that exports the function
+    /// (`has_directional_derivative`); `seed` has one value per known, `sensitivity` one per
+    /// unknown.
+    pub unsafe fn get_directional_derivative(
+        &self,
+        c: *mut c_void,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Call {
+        // SAFETY: the caller's contract; every slice passed with its own length.
+        let s = unsafe {
+            self.b.fmi3GetDirectionalDerivative(
+                c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                seed.len(),
+                sensitivity.as_mut_ptr(),
+                sensitivity.len(),
+            )
+        };
+        ("fmi3GetDirectionalDerivative", abi3::status(s))
+    }
 }
 
 fn b2(v: sys2::fmi2Boolean) -> bool {
@@ -392,5 +427,41 @@ impl Abi2 {
                 .fmi2GetNominalsOfContinuousStates(c, n.as_mut_ptr(), n.len())
         };
         ("fmi2GetNominalsOfContinuousStates", abi2::status(s))
+    }
+
+    /// Whether the binary exports `fmi2GetDirectionalDerivative`.
+    pub(crate) fn has_directional_derivative(&self) -> bool {
+        self.b.fmi2GetDirectionalDerivative.is_ok()
+    }
+
+    /// `fmi2GetDirectionalDerivative`: `sensitivity[i]` = Σ_j ∂unknowns[i]/∂knowns[j] seed[j].
+    ///
+    /// # Safety
+    /// `c` is a live instance of this binary that exports the function
+    /// (`has_directional_derivative`); `seed` has one value per known, `sensitivity` one per
+    /// unknown.
+    pub unsafe fn get_directional_derivative(
+        &self,
+        c: *mut c_void,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Call {
+        debug_assert!(seed.len() == knowns.len() && sensitivity.len() == unknowns.len());
+        // SAFETY: the caller's contract; FMI 2.0 takes the seed and sensitivity lengths from
+        // the knowns and unknowns, which the caller matched.
+        let s = unsafe {
+            self.b.fmi2GetDirectionalDerivative(
+                c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                sensitivity.as_mut_ptr(),
+            )
+        };
+        ("fmi2GetDirectionalDerivative", abi2::status(s))
     }
 }

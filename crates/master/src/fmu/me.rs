@@ -179,4 +179,59 @@ impl Instance {
         let call = abi!(self, a => unsafe { a.get_nominals(self.ptr, n) });
         self.check(call)
     }
+
+    /// Whether this instance can give exact directional derivatives: the model description
+    /// says `providesDirectionalDerivatives` for the instance's interface and the binary
+    /// exports the function.
+    pub(crate) fn provides_directional_derivatives(&self) -> bool {
+        let md = self.md();
+        let declared = match self.interface {
+            Interface::ModelExchange => md
+                .model_exchange
+                .as_ref()
+                .is_some_and(|m| m.provides_directional_derivatives),
+            Interface::CoSimulation => md.co_simulation.provides_directional_derivatives,
+        };
+        declared && abi!(self, a => a.has_directional_derivative())
+    }
+
+    /// `GetDirectionalDerivative` (FMI 3.0 2.2.11, FMI 2.0 2.1.9) at the instance's current
+    /// values: `sensitivity[i]` = Σ_j ∂unknowns[i]/∂knowns[j] seed[j], the unknowns and knowns
+    /// by value reference (knowns: continuous states and inputs under Model Exchange).
+    pub(crate) fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Result<()> {
+        let f = "GetDirectionalDerivative";
+        self.require(f, &[Phase::Event, Phase::ContinuousTime])?;
+        if !self.provides_directional_derivatives() {
+            return Err(Error::system(format!(
+                "{}: {f} called on an FMU that does not provide directional derivatives",
+                self.name
+            )));
+        }
+        if seed.len() != knowns.len() || sensitivity.len() != unknowns.len() {
+            return Err(Error::system(format!(
+                "{}: {f} with {} knowns and {} seeds, {} unknowns and {} sensitivities",
+                self.name,
+                knowns.len(),
+                seed.len(),
+                unknowns.len(),
+                sensitivity.len()
+            )));
+        }
+        if unknowns.is_empty() || knowns.is_empty() {
+            sensitivity.fill(0.0);
+            return Ok(());
+        }
+        // SAFETY: a live instance whose binary exports the function (checked above); the
+        // seed and sensitivity lengths match the knowns and unknowns.
+        let call = abi!(self, a => unsafe {
+            a.get_directional_derivative(self.ptr, unknowns, knowns, seed, sensitivity)
+        });
+        self.check(call)
+    }
 }

@@ -16,8 +16,8 @@
 use std::cell::RefCell;
 
 use diffsol::{
-    FaerLU, FaerMat, FaerVec, OdeBuilder, OdeSolverConfig, OdeSolverMethod, OdeSolverStopReason,
-    Vector,
+    FaerContext, FaerLU, FaerMat, FaerSparseLU, FaerSparseMat, FaerVec, LinearSolver, Matrix,
+    OdeBuilder, OdeEquations, OdeSolverConfig, OdeSolverMethod, OdeSolverStopReason, Op, Vector,
 };
 
 use crate::error::{Error, Result};
@@ -49,6 +49,46 @@ pub(crate) trait Hybrid {
     fn completed_step(&mut self, t: f64, x: &[f64]) -> Result<StepEnd>;
     /// An event at (t, x): the event iteration; `x` holds the states it leaves.
     fn event(&mut self, t: f64, x: &mut [f64]) -> Result<EventEnd>;
+    /// The pattern of the model's own Jacobian ∂ẋ/∂x (CSR: row pointers, columns), fixed for
+    /// the run; `None`: the integrator differences the right-hand side.
+    fn jacobian_pattern(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+        None
+    }
+    /// Evaluate the model's Jacobian at (t, x) (with a pattern only).
+    fn eval_jacobian(&mut self, _t: f64, _x: &[f64]) -> Result<()> {
+        Ok(())
+    }
+    /// y = J v, J as last evaluated (with a pattern only).
+    fn jacobian_times(&self, _v: &[f64], y: &mut [f64]) {
+        y.fill(0.0);
+    }
+}
+
+/// The linear algebra of the Newton iterations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LinearAlgebra {
+    /// faer's dense LU.
+    Dense,
+    /// faer's sparse LU on the Jacobian's pattern (needs the model's own Jacobian).
+    Sparse,
+}
+
+/// Where the Jacobian comes from and how the Newton matrix is factorised.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SolverChoice {
+    /// The model's own Jacobian where it has one (`Hybrid::jacobian_pattern`), else forward
+    /// differences of the whole right-hand side.
+    pub assembled: bool,
+    pub linear: LinearAlgebra,
+}
+
+impl Default for SolverChoice {
+    fn default() -> Self {
+        SolverChoice {
+            assembled: true,
+            linear: LinearAlgebra::Sparse,
+        }
+    }
 }
 
 /// What the caller does at a communication point.
@@ -82,6 +122,12 @@ pub(crate) struct Counts {
     pub(crate) time_events: u64,
     pub(crate) step_events: u64,
     pub(crate) rhs_calls: u64,
+    /// Jacobian evaluations (the solver's), Newton matrix factorisations, error-test failures.
+    pub(crate) jacobians: u64,
+    pub(crate) factorisations: u64,
+    pub(crate) error_test_failures: u64,
+    /// Which Jacobian and linear algebra the run used.
+    pub(crate) solver: Option<SolverChoice>,
     pub min_step: f64,
     pub max_step: f64,
     /// Set when the model asked to terminate: the time.
@@ -112,6 +158,8 @@ struct Shared<'m, M> {
     error: RefCell<Option<Error>>,
     /// (t, x, f(t, x)) of the last base point of the Jacobian.
     base: RefCell<(f64, Vec<f64>, Vec<f64>)>,
+    /// The model's own Jacobian is used (else differences).
+    assembled: bool,
     nominal_scale: Vec<f64>,
     calls: std::cell::Cell<u64>,
     /// Number of states of the model; 0 integrates one dummy state with derivative 0 so that
@@ -143,8 +191,36 @@ impl<M: Hybrid> Shared<'_, M> {
         }
     }
 
-    /// J v by a forward difference along v from a cached base point.
+    /// J v: by the model's Jacobian at (t, x) (evaluated once per point), else by a forward
+    /// difference.
     fn jac_mul(&self, t: f64, x: &[f64], v: &[f64], y: &mut [f64]) {
+        if self.n == 0 {
+            y.fill(0.0);
+            return;
+        }
+        if !self.assembled {
+            return self.fd_jac_mul(t, x, v, y);
+        }
+        if self.error.borrow().is_some() {
+            y.fill(f64::NAN);
+            return;
+        }
+        {
+            let mut base = self.base.borrow_mut();
+            if base.0 != t || base.1 != x {
+                if let Err(e) = self.model.borrow_mut().eval_jacobian(t, x) {
+                    self.fail(e);
+                    y.fill(f64::NAN);
+                    return;
+                }
+                *base = (t, x.to_vec(), Vec::new());
+            }
+        }
+        self.model.borrow().jacobian_times(v, y);
+    }
+
+    /// J v by a forward difference along v from a cached base point.
+    fn fd_jac_mul(&self, t: f64, x: &[f64], v: &[f64], y: &mut [f64]) {
         let vmax = v.iter().fold(0.0_f64, |m, a| m.max(a.abs()));
         if vmax == 0.0 || self.n == 0 {
             y.fill(0.0);
@@ -209,8 +285,6 @@ fn solver_error(t: f64, e: impl std::fmt::Display) -> Error {
 /// at every point, for inputs that `at_point` changes; else points between its steps are
 /// interpolated.
 #[allow(clippy::too_many_arguments)]
-// `emit!` forgets the stop time after a restart also where the loop ends right after.
-#[allow(unused_assignments)]
 pub fn integrate<M: Hybrid>(
     model: &RefCell<M>,
     t0: f64,
@@ -218,10 +292,76 @@ pub fn integrate<M: Hybrid>(
     t_end: f64,
     h: f64,
     tol: &Tolerances,
+    choice: SolverChoice,
     first_event: Option<f64>,
     stop_at_points: bool,
     at_point: &mut AtPoint<'_, M>,
 ) -> Result<Counts> {
+    let has_own = model.borrow().jacobian_pattern().is_some();
+    // A sparse factorisation needs the pattern, which only the model's own Jacobian gives
+    // (the solver finds it by probing J v with NaN, which a difference quotient does not
+    // carry).
+    let choice = SolverChoice {
+        assembled: choice.assembled && has_own,
+        linear: if choice.assembled && has_own {
+            choice.linear
+        } else {
+            LinearAlgebra::Dense
+        },
+    };
+    let args = Args {
+        t0,
+        x0,
+        t_end,
+        h,
+        tol,
+        choice,
+        first_event,
+        stop_at_points,
+    };
+    match choice.linear {
+        LinearAlgebra::Dense => {
+            integrate_with::<M, FaerMat<f64>, FaerLU<f64>>(model, args, at_point)
+        }
+        LinearAlgebra::Sparse => {
+            integrate_with::<M, FaerSparseMat<f64>, FaerSparseLU<f64>>(model, args, at_point)
+        }
+    }
+}
+
+struct Args<'a> {
+    t0: f64,
+    x0: &'a [f64],
+    t_end: f64,
+    h: f64,
+    tol: &'a Tolerances,
+    choice: SolverChoice,
+    first_event: Option<f64>,
+    stop_at_points: bool,
+}
+
+// `emit!` forgets the stop time after a restart also where the loop ends right after.
+#[allow(unused_assignments)]
+fn integrate_with<M: Hybrid, Mat, LS>(
+    model: &RefCell<M>,
+    args: Args<'_>,
+    at_point: &mut AtPoint<'_, M>,
+) -> Result<Counts>
+where
+    Mat: Matrix<T = f64, V = FaerVec<f64>, C = FaerContext>,
+    for<'b> &'b Mat: std::ops::Mul<diffsol::Scale<f64>, Output = Mat>,
+    LS: LinearSolver<Mat>,
+{
+    let Args {
+        t0,
+        x0,
+        t_end,
+        h,
+        tol,
+        choice,
+        first_event,
+        stop_at_points,
+    } = args;
     let (n_model, nz) = {
         let m = model.borrow();
         (m.n_states(), m.n_indicators())
@@ -250,12 +390,13 @@ pub fn integrate<M: Hybrid>(
         model,
         error: RefCell::new(None),
         base: RefCell::new((f64::NAN, Vec::new(), Vec::new())),
+        assembled: choice.assembled,
         nominal_scale: atol.iter().map(|a| a / tol.rtol).collect(),
         calls: std::cell::Cell::new(0),
         n: n_model,
     };
     let sh = &shared;
-    let problem = OdeBuilder::<FaerMat<f64>>::new()
+    let problem = OdeBuilder::<Mat>::new()
         .t0(t0)
         .rtol(tol.rtol)
         .atol(atol)
@@ -274,7 +415,7 @@ pub fn integrate<M: Hybrid>(
         .build()
         .map_err(|e| solver_error(t0, e))?;
     let mut solver = problem
-        .bdf::<FaerLU<f64>>()
+        .bdf::<LS>()
         .map_err(|e| shared.take_error().unwrap_or_else(|| solver_error(t0, e)))?;
     // diffsol caps the steps of a solver's life (5000 by default); a run's length is the
     // caller's to choose, so no cap here.
@@ -483,6 +624,11 @@ pub fn integrate<M: Hybrid>(
         }
     }
     counts.rhs_calls = shared.calls.get();
+    let stats = solver.get_statistics();
+    counts.factorisations = stats.number_of_linear_solver_setups as u64;
+    counts.error_test_failures = stats.number_of_error_test_failures as u64;
+    counts.jacobians = problem.eqn.rhs().statistics().number_of_matrix_evals as u64;
+    counts.solver = Some(choice);
     if counts.min_step == f64::INFINITY {
         counts.min_step = 0.0;
     }

@@ -7,6 +7,7 @@
 //! run of a mixed system and records it.
 
 mod integrator;
+mod jacobian;
 pub mod run;
 mod system;
 

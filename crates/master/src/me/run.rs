@@ -5,6 +5,7 @@
 use std::cell::RefCell;
 
 use super::integrator::{integrate, PointEnd, Tolerances};
+pub use super::integrator::{LinearAlgebra, SolverChoice};
 use super::system::Plant;
 use crate::error::{Error, Result};
 use crate::master::{Sink, Stats};
@@ -27,6 +28,8 @@ pub struct MeOptions {
     pub tolerance: Option<f64>,
     /// Record only every this many seconds (a whole multiple of the step).
     pub output_interval: Option<f64>,
+    /// The Jacobian (assembled from the components' blocks, or differenced) and the LU.
+    pub solver: SolverChoice,
 }
 
 /// The tolerance of a run: the option, else the smallest DefaultExperiment tolerance of the
@@ -97,6 +100,7 @@ pub fn run(
         t1,
         h,
         &tol,
+        opts.solver,
         first_event,
         stop_at_points,
         &mut |m, t, x| {
@@ -131,15 +135,36 @@ pub fn run(
         c.instance.terminate()?;
     }
     let mut notes = std::mem::take(&mut plant.notes);
+    let choice = counts.solver.unwrap_or_default();
+    let lu = match choice.linear {
+        LinearAlgebra::Dense => "dense",
+        LinearAlgebra::Sparse => "sparse",
+    };
+    let jc = plant.jac.counts;
+    let jacobian = if choice.assembled {
+        format!(
+            "{}; {} directional-derivative calls, {} single-component right-hand sides in its \
+             differenced blocks",
+            plant.jac.describe(),
+            jc.directional_calls,
+            jc.component_rhs
+        )
+    } else {
+        "Jacobian by forward differences of the whole right-hand side".to_string()
+    };
     notes.insert(0, format!(
-        "Model Exchange: {n_me} component(s), {} states, BDF (diffsol, dense LU of faer) with rtol {rtol:e}: {} \
-         steps, {} state, {} time and {} step events, {} right-hand-side evaluations",
+        "Model Exchange: {n_me} component(s), {} states, BDF (diffsol, {lu} LU of faer) with rtol {rtol:e}: {} \
+         steps, {} state, {} time and {} step events, {} right-hand-side evaluations, {} \
+         Jacobians, {} factorisations, {} error-test failures; {jacobian}",
         x0.len(),
         counts.steps,
         counts.state_events,
         counts.time_events,
         counts.step_events,
-        counts.rhs_calls
+        counts.rhs_calls,
+        counts.jacobians,
+        counts.factorisations,
+        counts.error_test_failures,
     ));
     if let Some(t) = counts.terminated_at {
         terminated.get_or_insert_with(|| format!("a Model Exchange component at t={t}"));

@@ -12,6 +12,7 @@
 use std::collections::HashMap;
 
 use super::integrator::{EventEnd, Hybrid, StepEnd};
+use super::jacobian::SystemJacobian;
 use crate::error::{Error, Result};
 use crate::fmu::{Interface, StepOutcome, Value, VarType};
 use crate::system::{System, VarRef};
@@ -84,10 +85,10 @@ struct Level {
 }
 
 /// One ME component's place in the state and indicator vectors.
-struct MePart {
-    ci: usize,
-    x0: usize,
-    nx: usize,
+pub(super) struct MePart {
+    pub(super) ci: usize,
+    pub(super) x0: usize,
+    pub(super) nx: usize,
     z0: usize,
     nz: usize,
 }
@@ -122,6 +123,8 @@ pub(crate) struct Plant<'s> {
     /// Slots that changed on the last confirming pass (reused buffer).
     confirm: Vec<usize>,
     undeclared_noted: bool,
+    /// The Jacobian assembled from the components' blocks.
+    pub(super) jac: SystemJacobian,
     /// What the user should know about the run.
     pub notes: Vec<String>,
 }
@@ -203,6 +206,14 @@ impl<'s> Plant<'s> {
         let held_sets = sets_into(&|from, to| !is_me[from] && is_me[to]);
         let init_sets = sets_into(&|_, _| true);
         let values = slot_list.iter().map(|k| Value::zero(k.2)).collect();
+        let me_links: Vec<(usize, u32, usize, u32, usize)> = sys
+            .connections
+            .iter()
+            .zip(&src)
+            .filter(|(c, _)| is_me[c.from_comp] && is_me[c.to_comp] && c.ty == VarType::Float64)
+            .map(|(c, &s)| (c.from_comp, c.from_vr, c.to_comp, c.to_vr, s))
+            .collect();
+        let jac = SystemJacobian::new(sys, &me, &me_links);
         Ok(Plant {
             sys,
             me,
@@ -223,6 +234,7 @@ impl<'s> Plant<'s> {
             n_me_connections,
             confirm: Vec::new(),
             undeclared_noted: false,
+            jac,
             notes: Vec::new(),
         })
     }
@@ -471,6 +483,7 @@ impl<'s> Plant<'s> {
                 *v = 1.0;
             }
         }
+        self.jac.set_nominals(&nominals);
         self.push(start, &x)?;
         self.run_gets(Which::All)?;
         self.t_last = start;
@@ -716,6 +729,19 @@ impl Hybrid for Plant<'_> {
                 .get_derivatives(&mut dx[p.x0..p.x0 + p.nx])?;
         }
         Ok(())
+    }
+    fn jacobian_pattern(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+        Some((self.jac.row_ptr.clone(), self.jac.cols.clone()))
+    }
+    fn eval_jacobian(&mut self, t: f64, x: &[f64]) -> Result<()> {
+        self.push(t, x)?;
+        let Plant {
+            sys, values, jac, ..
+        } = self;
+        jac.evaluate(sys, x, values)
+    }
+    fn jacobian_times(&self, v: &[f64], y: &mut [f64]) {
+        self.jac.mul(v, y);
     }
     fn indicators(&mut self, t: f64, x: &[f64], z: &mut [f64]) -> Result<()> {
         self.push(t, x)?;

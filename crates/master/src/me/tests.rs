@@ -4,7 +4,7 @@
 
 use std::cell::RefCell;
 
-use super::integrator::{integrate, EventEnd, Hybrid, PointEnd, StepEnd, Tolerances};
+use super::integrator::{integrate, EventEnd, Hybrid, PointEnd, SolverChoice, StepEnd, Tolerances};
 use crate::error::{Error, Result};
 
 /// A closure-free hybrid ODE for the tests: derivatives, indicators, an event reset.
@@ -88,6 +88,7 @@ fn run(
         t_end,
         h,
         &tol,
+        SolverChoice::default(),
         first,
         stop_at_points,
         &mut |_, t, x| {
@@ -262,6 +263,7 @@ fn an_error_of_the_model_reaches_the_caller() {
         1.0,
         0.1,
         &tol,
+        SolverChoice::default(),
         None,
         false,
         &mut |_, _, _| Ok(PointEnd::default()),

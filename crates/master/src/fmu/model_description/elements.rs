@@ -64,6 +64,8 @@ pub(super) fn root(a: &Attrs, path: &Path) -> Result<ModelDescription> {
         default_experiment: None,
         event_indicator_count,
         derivatives: Vec::new(),
+        states: Vec::new(),
+        derivative_dependencies: Vec::new(),
         output_dependencies: Vec::new(),
         structure_outputs: Vec::new(),
         log_categories: Vec::new(),
@@ -297,6 +299,7 @@ pub(super) fn variable(ty: VarType, a: &Attrs, path: &Path) -> Result<ModelVaria
         max: a.owned("max"),
         nominal: float_attr(a, "nominal", path)?,
         is_array,
+        derivative: a.parsed::<u64>("derivative"),
     })
 }
 

@@ -226,6 +226,10 @@ pub struct ModelVariable {
     pub nominal: Option<f64>,
     /// Has `<Dimension>` children: an array variable, listed but not connected or recorded.
     pub is_array: bool,
+    /// The `derivative` attribute as written: the state this variable is the derivative of
+    /// (FMI 3.0 its value reference, FMI 2.0 its 1-based index); resolved into
+    /// [`ModelDescription::states`].
+    pub(crate) derivative: Option<u64>,
 }
 
 impl ModelVariable {
@@ -324,6 +328,13 @@ pub struct ModelDescription {
     /// (FMI 3.0 `<ContinuousStateDerivative>`, FMI 2.0 `<Derivatives><Unknown>`): their count is
     /// the number of continuous states.
     pub derivatives: Vec<usize>,
+    /// Per derivative (parallel to `derivatives`): the index into `variables` of its state
+    /// (the derivative's `derivative` attribute), `None` when it names none.
+    pub(crate) states: Vec<Option<usize>>,
+    /// Per derivative (parallel to `derivatives`): the indices of the variables (states,
+    /// inputs) it depends on, `None` when the description does not say (then it may depend on
+    /// every known, FMI 3.0 2.4.8, FMI 2.0 2.2.8).
+    pub(crate) derivative_dependencies: Vec<Option<Vec<usize>>>,
     /// Per output of `<ModelStructure>` (index into `variables`): the indices of the variables
     /// it depends on directly, `None` when the description does not say (then, per FMI 3.0
     /// 2.4.8 and FMI 2.0 2.2.8, it may depend on every input).

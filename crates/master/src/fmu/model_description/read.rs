@@ -59,7 +59,8 @@ struct Walk<'p, 'x> {
     /// (output, dependencies) of <ModelStructure> as written: FMI 3.0 value references,
     /// FMI 2.0 1-based indices; resolved to variable indices at the end.
     raw_deps: Vec<(u64, Option<Vec<u64>>)>,
-    raw_derivatives: Vec<u64>,
+    /// (derivative, dependencies) as written, like `raw_deps`.
+    raw_derivatives: Vec<(u64, Option<Vec<u64>>)>,
 }
 
 impl<'p, 'x> Walk<'p, 'x> {
@@ -155,7 +156,8 @@ impl<'p, 'x> Walk<'p, 'x> {
             }
             ("Derivatives", "Unknown") if fmi2 => {
                 let index = elements::structure_key(&a, "index", "<Derivatives><Unknown>", path)?;
-                self.raw_derivatives.push(index);
+                let deps = elements::dependency_list(&a, path)?;
+                self.raw_derivatives.push((index, deps));
             }
             ("ModelStructure", "Output" | "ContinuousStateDerivative" | "EventIndicator")
                 if !fmi2 =>
@@ -166,7 +168,9 @@ impl<'p, 'x> Walk<'p, 'x> {
                     "Output" => self
                         .raw_deps
                         .push((vr, elements::dependency_list(&a, path)?)),
-                    "ContinuousStateDerivative" => self.raw_derivatives.push(vr),
+                    "ContinuousStateDerivative" => self
+                        .raw_derivatives
+                        .push((vr, elements::dependency_list(&a, path)?)),
                     _ => md.event_indicator_count += 1,
                 }
             }
@@ -216,24 +220,37 @@ impl<'p, 'x> Walk<'p, 'x> {
         }
         let fmi2 = self.fmi2;
         let find = |raw, what| resolve(&md.variables, fmi2, raw, what, path);
-        let mut derivatives = Vec::with_capacity(self.raw_derivatives.len());
-        for raw in self.raw_derivatives {
+        let find_all = |deps: Option<Vec<u64>>| -> Result<Option<Vec<usize>>> {
+            deps.map(|list| {
+                list.into_iter()
+                    .map(|d| find(d, "dependency"))
+                    .collect::<Result<Vec<_>>>()
+            })
+            .transpose()
+        };
+        let n = self.raw_derivatives.len();
+        let (mut derivatives, mut derivative_dependencies) =
+            (Vec::with_capacity(n), Vec::with_capacity(n));
+        for (raw, deps) in self.raw_derivatives {
             derivatives.push(find(raw, "derivative")?);
+            derivative_dependencies.push(find_all(deps)?);
         }
         let mut output_dependencies = Vec::with_capacity(self.raw_deps.len());
         for (raw, deps) in self.raw_deps {
-            let o = find(raw, "output")?;
-            let deps = match deps {
-                None => None,
-                Some(list) => Some(
-                    list.into_iter()
-                        .map(|d| find(d, "dependency"))
-                        .collect::<Result<Vec<_>>>()?,
-                ),
-            };
-            output_dependencies.push((o, deps));
+            output_dependencies.push((find(raw, "output")?, find_all(deps)?));
         }
+        // A derivative's state by its `derivative` attribute; one that names no variable is
+        // no state the master can seed (its Jacobian column is then differenced).
+        md.states = derivatives
+            .iter()
+            .map(|&d| {
+                md.variables[d]
+                    .derivative
+                    .and_then(|raw| resolve(&md.variables, fmi2, raw, "state", path).ok())
+            })
+            .collect();
         md.derivatives = derivatives;
+        md.derivative_dependencies = derivative_dependencies;
         md.output_dependencies = output_dependencies;
         md.has_co_simulation = self.saw_cs;
         if !self.saw_cs && !self.saw_me {
