@@ -12,4 +12,6 @@ pub mod run;
 mod system;
 
 #[cfg(test)]
+mod jacobian_tests;
+#[cfg(test)]
 mod tests;

@@ -271,3 +271,145 @@ fn an_error_of_the_model_reaches_the_caller() {
     .unwrap_err();
     assert!(e.to_string().contains("test model fails"), "{e}");
 }
+
+/// The decay chain x₁ → x₂ → … → x₅ (rates k_i spread over four decades: stiff), with its own
+/// Jacobian (lower bidiagonal): the sparse and the dense LU and the differenced Jacobian.
+struct Chain {
+    k: Vec<f64>,
+    vals: Vec<f64>,
+}
+
+impl Chain {
+    fn pattern(&self) -> (Vec<usize>, Vec<usize>) {
+        let (mut row_ptr, mut cols) = (vec![0], Vec::new());
+        for i in 0..self.k.len() {
+            if i > 0 {
+                cols.push(i - 1);
+            }
+            cols.push(i);
+            row_ptr.push(cols.len());
+        }
+        (row_ptr, cols)
+    }
+}
+
+impl Hybrid for Chain {
+    fn n_states(&self) -> usize {
+        self.k.len()
+    }
+    fn n_indicators(&self) -> usize {
+        0
+    }
+    fn derivatives(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<()> {
+        for i in 0..x.len() {
+            dx[i] = -self.k[i] * x[i] + if i > 0 { self.k[i - 1] * x[i - 1] } else { 0.0 };
+        }
+        Ok(())
+    }
+    fn indicators(&mut self, _t: f64, _x: &[f64], _z: &mut [f64]) -> Result<()> {
+        Ok(())
+    }
+    fn completed_step(&mut self, _t: f64, _x: &[f64]) -> Result<StepEnd> {
+        Ok(StepEnd::default())
+    }
+    fn event(&mut self, _t: f64, _x: &mut [f64]) -> Result<EventEnd> {
+        Ok(EventEnd::default())
+    }
+    fn jacobian_pattern(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+        Some(self.pattern())
+    }
+    fn eval_jacobian(&mut self, _t: f64, _x: &[f64]) -> Result<()> {
+        self.vals.clear();
+        for i in 0..self.k.len() {
+            if i > 0 {
+                self.vals.push(self.k[i - 1]);
+            }
+            self.vals.push(-self.k[i]);
+        }
+        Ok(())
+    }
+    fn jacobian_times(&self, v: &[f64], y: &mut [f64]) {
+        let (row_ptr, cols) = self.pattern();
+        for i in 0..y.len() {
+            y[i] = (row_ptr[i]..row_ptr[i + 1])
+                .map(|p| self.vals[p] * v[cols[p]])
+                .sum();
+        }
+    }
+}
+
+/// Bateman's solution of the chain from x(0) = e₁: x_n(t) = (∏_{i<n} k_i) Σ_{j≤n}
+/// e^{-k_j t} / ∏_{l≤n, l≠j} (k_l − k_j).
+fn bateman(k: &[f64], n: usize, t: f64) -> f64 {
+    let prod: f64 = k[..n].iter().product();
+    (0..=n)
+        .map(|j| {
+            let den: f64 = (0..=n).filter(|&l| l != j).map(|l| k[l] - k[j]).product();
+            (-k[j] * t).exp() / den
+        })
+        .sum::<f64>()
+        * prod
+}
+
+#[test]
+fn sparse_and_dense_lu_and_differenced_jacobian_give_the_same_solution() {
+    use super::integrator::LinearAlgebra;
+    let k = vec![1.0, 1e4, 30.0, 1e3, 3.0];
+    let x0 = [1.0, 0.0, 0.0, 0.0, 0.0];
+    let rtol = 1e-6;
+    let mut runs = Vec::new();
+    for (assembled, linear) in [
+        (true, LinearAlgebra::Sparse),
+        (true, LinearAlgebra::Dense),
+        (false, LinearAlgebra::Dense),
+    ] {
+        let cell = RefCell::new(Chain {
+            k: k.clone(),
+            vals: Vec::new(),
+        });
+        let tol = Tolerances {
+            rtol,
+            atol: vec![rtol; 5],
+        };
+        let mut pts = Vec::new();
+        let counts = integrate(
+            &cell,
+            0.0,
+            &x0,
+            5.0,
+            0.05,
+            &tol,
+            SolverChoice { assembled, linear },
+            None,
+            false,
+            &mut |_, t, x| {
+                pts.push((t, x.to_vec()));
+                Ok(PointEnd::default())
+            },
+        )
+        .unwrap();
+        assert_eq!(counts.solver, Some(SolverChoice { assembled, linear }));
+        runs.push(pts);
+    }
+    for pts in &runs {
+        assert_eq!(pts.len(), 100);
+        // The global error of BDF with a local tolerance of rtol (relative, and absolute rtol
+        // on these O(1) states) over the few hundred steps: 100 rtol, as the tests above.
+        for (t, x) in pts {
+            for (n, xn) in x.iter().enumerate() {
+                let e = bateman(&k, n, *t);
+                assert!(
+                    (xn - e).abs() <= 100.0 * rtol,
+                    "x{n}({t}) = {xn}, Bateman {e}"
+                );
+            }
+        }
+    }
+    // The sparse and the dense LU factorise the same Newton matrix: the same steps, the
+    // solutions apart by round-off, far below the tolerance.
+    for ((_, a), (_, b)) in runs[0].iter().zip(&runs[1]) {
+        for (p, q) in a.iter().zip(b) {
+            assert!((p - q).abs() <= 1e-3 * rtol, "sparse {p} vs dense {q}");
+        }
+    }
+}
