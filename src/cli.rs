@@ -76,11 +76,13 @@ pub struct SimulateArgs {
     /// Model Exchange: the Jacobian of the solver's Newton iterations, `assembled` from each
     /// component's blocks (its directional derivatives where it provides them, else
     /// differences of that component alone) or `differenced` over the whole right-hand side.
-    #[arg(long = "me-jacobian", default_value = "assembled", value_parser = parse_me_jacobian)]
+    #[arg(long = "me-jacobian", value_name = "assembled|differenced", default_value = "assembled",
+          value_parser = parse_me_jacobian, action = clap::ArgAction::Set)]
     pub me_jacobian: bool,
     /// Model Exchange: factorise the Newton matrix `sparse` (on the assembled Jacobian's
     /// pattern) or `dense`.
-    #[arg(long = "me-lu", default_value = "sparse", value_parser = parse_me_lu)]
+    #[arg(long = "me-lu", value_name = "sparse|dense", default_value = "sparse",
+          value_parser = parse_me_lu)]
     pub me_lu: aab_master::me::run::LinearAlgebra,
     /// Run component NAME through its Model Exchange (`me`) or Co-Simulation (`cs`, the
     /// default) interface (repeatable; `*=me` for every component).
