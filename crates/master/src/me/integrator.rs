@@ -297,7 +297,8 @@ pub fn integrate<M: Hybrid>(
     stop_at_points: bool,
     at_point: &mut AtPoint<'_, M>,
 ) -> Result<Counts> {
-    let has_own = model.borrow().jacobian_pattern().is_some();
+    // No states: diffsol integrates one dummy state, which no model's pattern covers.
+    let has_own = model.borrow().n_states() > 0 && model.borrow().jacobian_pattern().is_some();
     // A sparse factorisation needs the pattern, which only the model's own Jacobian gives
     // (the solver finds it by probing J v with NaN, which a difference quotient does not
     // carry).
