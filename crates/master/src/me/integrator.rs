@@ -456,6 +456,9 @@ where
     macro_rules! restart {
         ($x:expr) => {{
             let t = solver.state().t;
+            // The model's mode or inputs changed at this (t, x): a Jacobian (or difference
+            // base) kept for it is of the old right-hand side.
+            *shared.base.borrow_mut() = (f64::NAN, Vec::new(), Vec::new());
             let xs: Vec<f64> = if n_model == 0 { vec![0.0] } else { $x.to_vec() };
             let mut dy = vec![0.0; n];
             shared.rhs(t, &xs, &mut dy);
