@@ -7,8 +7,11 @@
 //! run of a mixed system and records it.
 
 mod integrator;
+mod jacobian;
 pub mod run;
 mod system;
 
+#[cfg(test)]
+mod jacobian_tests;
 #[cfg(test)]
 mod tests;
