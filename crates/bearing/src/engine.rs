@@ -193,22 +193,6 @@ fn modal_step<'a>(
     })
 }
 
-/// Serialised form: everything that defines the future, nothing derived.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-struct Snapshot {
-    params: BearingParams,
-    /// ξ of each axis (built from z where that is the running state).
-    state: [Vec<f64>; 2],
-    /// z of each axis where it is the running state: restored as is, so that a restored
-    /// state's future is bit-identical (ξ → z would differ by round-off).
-    modal: [Option<Vec<f64>>; 2],
-    cavity: [Vec<f64>; 2],
-    mode: [Regime; 2],
-    hysteresis_voltage: [[f64; 2]; 2],
-    last_substep: f64,
-    steps: LastSteps,
-}
-
 /// The last two communication steps and the disturbances held over the last one: what the
 /// step prediction is made from. Serialised, so that a restored state predicts alike.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -221,21 +205,179 @@ pub(crate) struct LastSteps {
     disturbance: [f64; 4],
 }
 
-/// What a failed step restores, saved at its start: the running representation of each axis
-/// and the rest of the dynamic state a step changes. Its contents matter only within a step
-/// (never serialised).
-#[derive(Clone, Debug, Default)]
-struct Checkpoint {
-    /// The running state of each axis: z where `modal[axis]`, else ξ.
-    running: [Vec<f64>; 2],
-    modal: [bool; 2],
+/// The dynamic state: everything that defines the future besides the parameters. A step
+/// changes it, a failed step restores it (one assignment of the copy saved at the step's
+/// start), a clone copies it and serialisation saves it. Everything else in the engine is
+/// immutable (the parameters and the model), a cache of this state ([`Derived`]), a shared cache
+/// of the model and the step sizes, or work space ([`Scratch`]).
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
+#[serde(into = "SavedDynamic", from = "SavedDynamic")]
+pub(crate) struct Dynamic {
+    /// Scaled physical state ξ of each axis: the running state where `modal[axis]` is
+    /// false, else stale (read ξ with [`ActiveAuxiliaryBearing::xi`]).
+    pub(crate) xi: [Vec<f64>; 2],
+    /// Modal coordinates z of each axis in the basis of its mode: the running state where
+    /// `modal[axis]` (the mode has a modal form and the dense update is not forced), else
+    /// stale.
+    pub(crate) z: [Vec<f64>; 2],
+    /// Which representation of each axis runs: z (true) or ξ.
+    pub(crate) modal: [bool; 2],
+    /// Vapour cavity volume at each line node [m³], line L's nodes then line R's, per axis
+    /// (all zero while no node has reached the vapour pressure).
+    pub(crate) cavity: [Vec<f64>; 2],
+    pub(crate) mode: [Regime; 2],
+    /// Play-operator output (effective voltage) per axis and side [V].
+    pub(crate) hysteresis_voltage: [[f64; 2]; 2],
+    /// Canonical substep of the last step [s] (0: none yet): a step that repeats it is a
+    /// fixed-step master's, worth discretisations of its own. Saved, so that a restored
+    /// state takes the same path (bit-identical futures).
+    pub(crate) last_substep: f64,
+    pub(crate) steps: LastSteps,
+}
+
+impl Dynamic {
+    /// The running state of `axis`: z where it runs modal, else ξ.
+    fn running(&self, axis: usize) -> &[f64] {
+        match self.modal[axis] {
+            true => &self.z[axis],
+            false => &self.xi[axis],
+        }
+    }
+}
+
+impl Clone for Dynamic {
+    fn clone(&self) -> Self {
+        Dynamic {
+            xi: self.xi.clone(),
+            z: self.z.clone(),
+            cavity: self.cavity.clone(),
+            ..*self
+        }
+    }
+
+    /// Keeps the allocations (a step saves its start, and the FMI layer copies a state at every
+    /// step of a master that can roll back); every other field is a plain value.
+    fn clone_from(&mut self, src: &Self) {
+        for axis in 0..2 {
+            self.xi[axis].clone_from(&src.xi[axis]);
+            self.z[axis].clone_from(&src.z[axis]);
+            self.cavity[axis].clone_from(&src.cavity[axis]);
+        }
+        self.modal = src.modal;
+        self.mode = src.mode;
+        self.hysteresis_voltage = src.hysteresis_voltage;
+        self.last_substep = src.last_substep;
+        self.steps = src.steps;
+    }
+}
+
+/// The saved form of [`Dynamic`]: ξ of each axis, and z where that is the running state
+/// (restored as is, so that a restored state's future is bit-identical: ξ → z would differ by
+/// round-off); the stale representation is not saved. [`Snapshot`]'s conversion makes ξ of a
+/// modal axis current before it is saved.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct SavedDynamic {
+    state: [Vec<f64>; 2],
+    modal: [Option<Vec<f64>>; 2],
+    cavity: [Vec<f64>; 2],
     mode: [Regime; 2],
     hysteresis_voltage: [[f64; 2]; 2],
-    /// The cavity volumes where any was open (rare and small: a copy, not a standing buffer);
-    /// `None`: all were closed.
-    cavity: Option<[Vec<f64>; 2]>,
     last_substep: f64,
     steps: LastSteps,
+}
+
+impl From<Dynamic> for SavedDynamic {
+    fn from(d: Dynamic) -> Self {
+        let [z0, z1] = d.z;
+        let modal = [(d.modal[0], z0), (d.modal[1], z1)].map(|(m, z)| m.then_some(z));
+        SavedDynamic {
+            state: d.xi,
+            modal,
+            cavity: d.cavity,
+            mode: d.mode,
+            hysteresis_voltage: d.hysteresis_voltage,
+            last_substep: d.last_substep,
+            steps: d.steps,
+        }
+    }
+}
+
+impl From<SavedDynamic> for Dynamic {
+    fn from(s: SavedDynamic) -> Self {
+        let modal = s.modal.each_ref().map(Option::is_some);
+        // The stale z of a physical axis: a buffer of ξ's length (validate_state checks it).
+        let [z0, z1] = s.modal;
+        let z = [
+            z0.unwrap_or_else(|| vec![0.0; s.state[0].len()]),
+            z1.unwrap_or_else(|| vec![0.0; s.state[1].len()]),
+        ];
+        Dynamic {
+            xi: s.state,
+            z,
+            modal,
+            cavity: s.cavity,
+            mode: s.mode,
+            hysteresis_voltage: s.hysteresis_voltage,
+            last_substep: s.last_substep,
+            steps: s.steps,
+        }
+    }
+}
+
+/// Serialised form: the parameters and the dynamic state; the model and every cache are
+/// rebuilt from them.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Snapshot {
+    params: BearingParams,
+    state: Dynamic,
+}
+
+/// Caches of the dynamic state, derived from it: cleared wherever it changes other than by the
+/// step that keeps them, never saved nor restored.
+#[derive(Clone, Debug)]
+struct Derived {
+    /// ξ of a modal axis, built from z on first read after a step.
+    xi: [OnceLock<Vec<f64>>; 2],
+    /// The smallest absolute node pressure of each modal axis [Pa] where the last cavity
+    /// check took the exact rows at the current z (NaN: not known), so that the FMU's
+    /// cavitation warning after the step does not take them again.
+    node_min: [f64; 2],
+    /// p_0 plus the node pressure bound ([`ModalMode::pressure_deviation_bound`]) of each
+    /// modal axis at the current z [Pa], where the last cavity check took it (NaN: not
+    /// known), so that [`ActiveAuxiliaryBearing::pressure_reaches`] after the step does not
+    /// take it again.
+    bound_min: [f64; 2],
+    /// The switching box of each modal axis at its current z ([`crate::switch_bound`]; None:
+    /// not known). Cleared wherever z changes other than by a piece.
+    switch_box: [Option<SwitchBox>; 2],
+}
+
+impl Default for Derived {
+    fn default() -> Self {
+        Derived {
+            xi: Default::default(),
+            node_min: [f64::NAN; 2],
+            bound_min: [f64::NAN; 2],
+            switch_box: [None; 2],
+        }
+    }
+}
+
+/// Work space: contents never outlive a step (or a call), so clones size it, never copy it.
+#[derive(Clone, Debug, Default)]
+struct Scratch {
+    /// A candidate ξ (the dense update) of axis 0.
+    a: Vec<f64>,
+    /// A candidate ξ of axis 1, or a candidate z.
+    b: Vec<f64>,
+    /// Node pressures of the cavity check.
+    nodes: Vec<f64>,
+    /// `canonical_step` of the last arguments (a pure function of the bits, a logarithm and a
+    /// power each: a step asks it for its substep, H_SUB_MAX and the last two steps).
+    canon: [(u64, f64); 4],
+    /// Every mode takes the dense update during this step (a step below the ladder); outside a
+    /// step false. Whether modes take their modal form otherwise is `solver.modal_update`.
+    dense_only: bool,
 }
 
 /// The active auxiliary bearing: two identical axes (x, y), each with two opposing
@@ -246,53 +388,19 @@ pub struct ActiveAuxiliaryBearing {
     pub(crate) params: BearingParams,
     /// Immutable after `new`; shared by clones.
     pub(crate) model: Arc<AxisModel>,
-    /// Scaled physical state ξ of each axis: the running state where `modal[axis]` is
-    /// false, else stale (read ξ with [`ActiveAuxiliaryBearing::xi`]).
-    pub(crate) state: [Vec<f64>; 2],
-    /// Modal coordinates z of each axis in the basis of its mode: the running state where
-    /// `modal[axis]` (the mode has a modal form and the dense update is not forced).
-    z: [Vec<f64>; 2],
-    modal: [bool; 2],
-    /// ξ of a modal axis, built from z on first read after a step.
-    xi_cache: [OnceLock<Vec<f64>>; 2],
+    pub(crate) state: Dynamic,
+    /// The state at the start of the step being taken, which a failed step restores (its
+    /// contents matter only within a step).
+    checkpoint: Dynamic,
+    derived: Derived,
     /// The modal form of each mode, shared by clones.
     modes: ModeCache,
-    /// Every mode takes the dense update during this step (a step below the ladder); outside a
-    /// step false. Whether modes take their modal form otherwise is `solver.modal_update`.
-    dense_only: bool,
-    /// Vapour cavity volume at each line node [m³], line L's nodes then line R's, per axis
-    /// (all zero while no node has reached the vapour pressure).
-    pub(crate) cavity: [Vec<f64>; 2],
-    pub(crate) mode: [Regime; 2],
-    /// Play-operator output (effective voltage) per axis and side [V].
-    pub(crate) hysteresis_voltage: [[f64; 2]; 2],
-    /// Canonical substep of the last step [s] (0: none yet): a step that repeats it is a
-    /// fixed-step master's, worth discretisations of its own. Serialised, so that a restored
-    /// state takes the same path (bit-identical futures).
-    last_substep: f64,
-    pub(crate) steps: LastSteps,
+    /// Discretisations by step size and mode, shared by clones.
     cache: Cache,
-    /// Step rows of the prediction (see [`crate::prediction`]), shared by clones.
+    /// Step rows of the prediction (see [`crate::prediction`]), shared by clones; its horizon
+    /// follows `state.steps`.
     pub(crate) prediction: PredictionCache,
-    scratch: Vec<f64>,
-    scratch2: Vec<f64>,
-    /// Node pressures of the cavity check.
-    node_scratch: Vec<f64>,
-    /// The smallest absolute node pressure of each modal axis [Pa] where the last cavity
-    /// check took the exact rows at the current z (NaN: not known), so that the FMU's
-    /// cavitation warning after the step does not take them again.
-    node_min: [f64; 2],
-    /// p_0 plus the node pressure bound ([`ModalMode::pressure_deviation_bound`]) of each
-    /// modal axis at the current z [Pa], where the last cavity check took it (NaN: not
-    /// known), so that [`Self::pressure_reaches`] after the step does not take it again.
-    bound_min: [f64; 2],
-    /// The switching box of each modal axis at its current z ([`crate::switch_bound`]; None:
-    /// not known). Derived, not serialised; cleared wherever z changes other than by a piece.
-    switch_box: [Option<SwitchBox>; 2],
-    /// `canonical_step` of the last arguments (a pure function of the bits, a logarithm and a
-    /// power each: a step asks it for its substep, H_SUB_MAX and the last two steps).
-    canon: [(u64, f64); 4],
-    checkpoint: Checkpoint,
+    scratch: Scratch,
 }
 
 impl Clone for ActiveAuxiliaryBearing {
@@ -301,32 +409,17 @@ impl Clone for ActiveAuxiliaryBearing {
             params: self.params.clone(),
             model: Arc::clone(&self.model),
             state: self.state.clone(),
-            z: self.z.clone(),
-            modal: self.modal,
-            xi_cache: self.xi_cache.clone(),
+            checkpoint: self.checkpoint.clone(),
+            derived: self.derived.clone(),
             modes: Arc::clone(&self.modes),
-            dense_only: self.dense_only,
-            cavity: self.cavity.clone(),
-            mode: self.mode,
-            hysteresis_voltage: self.hysteresis_voltage,
-            last_substep: self.last_substep,
-            steps: self.steps,
             cache: self.cache.clone(),
             prediction: self.prediction.clone(),
             scratch: self.scratch.clone(),
-            scratch2: self.scratch2.clone(),
-            node_scratch: Vec::new(),
-            node_min: self.node_min,
-            bound_min: self.bound_min,
-            switch_box: self.switch_box,
-            canon: self.canon,
-            checkpoint: self.checkpoint.clone(),
         }
     }
 
     /// Reuses this bearing's buffers: the FMI layer copies the model into a saved FMU state at
-    /// every step of a master that can roll back. The work vectors are sized, not copied (their
-    /// contents never outlive a step).
+    /// every step of a master that can roll back. The work space is sized, not copied.
     fn clone_from(&mut self, src: &Self) {
         self.params.clone_from(&src.params);
         // The discretisation cache depends on the model and the step sizes only: with the same
@@ -337,46 +430,27 @@ impl Clone for ActiveAuxiliaryBearing {
             self.cache.clone_from(&src.cache);
             self.modes = Arc::clone(&src.modes);
         }
-        for axis in 0..2 {
-            // Only the running representation is copied; the other one is stale or derived.
-            if src.modal[axis] {
-                self.z[axis].clone_from(&src.z[axis]);
-            } else {
-                self.state[axis].clone_from(&src.state[axis]);
-            }
-            self.xi_cache[axis].take();
-            self.cavity[axis].clone_from(&src.cavity[axis]);
-            let n = src.checkpoint.running[axis].len();
-            self.checkpoint.running[axis].resize(n, 0.0);
-        }
-        self.modal = src.modal;
-        self.dense_only = src.dense_only;
-        self.node_min = src.node_min;
-        self.bound_min = src.bound_min;
-        self.switch_box = src.switch_box;
-        self.mode = src.mode;
-        self.hysteresis_voltage = src.hysteresis_voltage;
-        self.last_substep = src.last_substep;
-        self.steps = src.steps;
+        self.state.clone_from(&src.state);
+        // ξ of a modal axis is rebuilt on first read rather than copied.
+        self.derived = Derived {
+            xi: Default::default(),
+            ..src.derived
+        };
         self.prediction.clone_from(&src.prediction);
-        self.scratch.resize(src.scratch.len(), 0.0);
-        self.scratch2.resize(src.scratch2.len(), 0.0);
+        self.scratch.a.resize(src.scratch.a.len(), 0.0);
+        self.scratch.b.resize(src.scratch.b.len(), 0.0);
+        self.scratch.dense_only = src.scratch.dense_only;
     }
 }
 
 impl From<ActiveAuxiliaryBearing> for Snapshot {
     fn from(b: ActiveAuxiliaryBearing) -> Self {
-        let state = [b.xi(0).to_vec(), b.xi(1).to_vec()];
-        let modal = [0, 1].map(|axis| b.modal[axis].then(|| b.z[axis].clone()));
+        let xi = [b.xi(0).to_vec(), b.xi(1).to_vec()];
+        let mut state = b.state;
+        state.xi = xi;
         Snapshot {
             params: b.params,
             state,
-            modal,
-            cavity: b.cavity,
-            mode: b.mode,
-            hysteresis_voltage: b.hysteresis_voltage,
-            last_substep: b.last_substep,
-            steps: b.steps,
         }
     }
 }
@@ -386,17 +460,6 @@ impl TryFrom<Snapshot> for ActiveAuxiliaryBearing {
     fn try_from(s: Snapshot) -> Result<Self, BearingError> {
         let mut b = ActiveAuxiliaryBearing::new(&s.params)?;
         b.state = s.state;
-        for (axis, z) in s.modal.into_iter().enumerate() {
-            if let Some(z) = z {
-                b.z[axis] = z;
-                b.modal[axis] = true;
-            }
-        }
-        b.cavity = s.cavity;
-        b.mode = s.mode;
-        b.hysteresis_voltage = s.hysteresis_voltage;
-        b.last_substep = s.last_substep;
-        b.steps = s.steps;
         b.validate_state()?;
         b.update_prediction_horizon();
         Ok(b)
@@ -475,32 +538,29 @@ impl ActiveAuxiliaryBearing {
         let n = model.layout.n;
         let nodes = 2 * model.layout.nn;
         let vb = 0.5 * params.piezo.max_voltage;
-        Ok(ActiveAuxiliaryBearing {
-            params: params.clone(),
-            model,
-            state: [vec![0.0; n], vec![0.0; n]],
+        let state = Dynamic {
+            xi: [vec![0.0; n], vec![0.0; n]],
             z: [vec![0.0; n], vec![0.0; n]],
             modal: [false; 2],
-            xi_cache: Default::default(),
-            modes: (0..Regime::COUNT).map(|_| OnceLock::new()).collect(),
-            dense_only: false,
             cavity: [vec![0.0; nodes], vec![0.0; nodes]],
             mode: [Regime::default(); 2],
             hysteresis_voltage: [[vb; 2]; 2],
             last_substep: 0.0,
             steps: LastSteps::default(),
+        };
+        Ok(ActiveAuxiliaryBearing {
+            params: params.clone(),
+            model,
+            checkpoint: state.clone(),
+            state,
+            derived: Derived::default(),
+            modes: (0..Regime::COUNT).map(|_| OnceLock::new()).collect(),
             cache: Cache::default(),
             prediction: PredictionCache::default(),
-            scratch: vec![0.0; n],
-            scratch2: vec![0.0; n],
-            node_scratch: Vec::new(),
-            node_min: [f64::NAN; 2],
-            bound_min: [f64::NAN; 2],
-            switch_box: [None; 2],
-            canon: [(0, 0.0); 4],
-            checkpoint: Checkpoint {
-                running: [vec![0.0; n], vec![0.0; n]],
-                ..Checkpoint::default()
+            scratch: Scratch {
+                a: vec![0.0; n],
+                b: vec![0.0; n],
+                ..Scratch::default()
             },
         })
     }
@@ -516,47 +576,43 @@ impl ActiveAuxiliaryBearing {
         let r = self.params.piezo.hysteresis_width;
         for axis in 0..2 {
             let name = ["x", "y"][axis];
-            let m = self.mode[axis];
+            let m = self.state.mode[axis];
             if !(-1..=1).contains(&m.sat) || !(-1..=1).contains(&m.stop) {
                 return Err(BearingError::InvalidState(format!(
                     "mode of axis {name} out of range: saturation {}, end stop {} (each -1, 0 or 1)",
                     m.sat, m.stop
                 )));
             }
-            if self.modal[axis] && modal_mode(&self.modes, &self.model, m).is_none() {
+            if self.state.modal[axis] && modal_mode(&self.modes, &self.model, m).is_none() {
                 return Err(BearingError::InvalidState(format!(
                     "modal coordinates of axis {name} in a mode without a modal form"
                 )));
             }
-            let running = if self.modal[axis] {
-                &self.z[axis]
-            } else {
-                &self.state[axis]
-            };
-            if running.len() != l.n || self.state[axis].len() != l.n {
+            let running = self.state.running(axis);
+            if running.len() != l.n || self.state.xi[axis].len() != l.n {
                 return Err(BearingError::InvalidState(format!(
                     "state of axis {name} has {} entries, the model {}",
-                    running.len().min(self.state[axis].len()),
+                    running.len().min(self.state.xi[axis].len()),
                     l.n
                 )));
             }
-            if self.cavity[axis].len() != 2 * l.nn {
+            if self.state.cavity[axis].len() != 2 * l.nn {
                 return Err(BearingError::InvalidState(format!(
                     "cavities of axis {name}: {} entries, the lines have {} nodes",
-                    self.cavity[axis].len(),
+                    self.state.cavity[axis].len(),
                     2 * l.nn
                 )));
             }
             check_finite("state", running)?;
             check_finite("state", self.xi(axis))?;
-            check_finite("cavity", &self.cavity[axis])?;
-            if let Some(v) = self.cavity[axis].iter().find(|&&v| v < 0.0) {
+            check_finite("cavity", &self.state.cavity[axis])?;
+            if let Some(v) = self.state.cavity[axis].iter().find(|&&v| v < 0.0) {
                 return Err(BearingError::InvalidState(format!(
                     "negative cavity volume {v:e} m³ on axis {name}"
                 )));
             }
             // The play operator's output stays within r of a voltage in [0, v_max].
-            for &y in &self.hysteresis_voltage[axis] {
+            for &y in &self.state.hysteresis_voltage[axis] {
                 if !(y.is_finite() && (-r..=vmax + r).contains(&y)) {
                     return Err(BearingError::InvalidState(format!(
                         "hysteresis voltage {y} V of axis {name} outside [{}, {}] V",
@@ -566,7 +622,7 @@ impl ActiveAuxiliaryBearing {
                 }
             }
         }
-        let st = &self.steps;
+        let st = &self.state.steps;
         if !(st.last.is_finite() && st.last >= 0.0 && st.before.is_finite() && st.before >= 0.0) {
             return Err(BearingError::InvalidState(format!(
                 "last steps {} s, {} s are not steps",
@@ -574,10 +630,10 @@ impl ActiveAuxiliaryBearing {
             )));
         }
         check_finite("last disturbance", &st.disturbance)?;
-        if !(self.last_substep.is_finite() && self.last_substep >= 0.0) {
+        if !(self.state.last_substep.is_finite() && self.state.last_substep >= 0.0) {
             return Err(BearingError::InvalidState(format!(
                 "last substep {} s is not a step",
-                self.last_substep
+                self.state.last_substep
             )));
         }
         Ok(())
@@ -602,13 +658,13 @@ impl ActiveAuxiliaryBearing {
     /// Scaled state ξ of `axis` (0 or 1): the running state, or built from the modal
     /// coordinates on first read after a step.
     pub(crate) fn xi(&self, axis: usize) -> &[f64] {
-        if !self.modal[axis] {
-            return &self.state[axis];
+        if !self.state.modal[axis] {
+            return &self.state.xi[axis];
         }
-        self.xi_cache[axis].get_or_init(|| {
+        self.derived.xi[axis].get_or_init(|| {
             let mut x = vec![0.0; self.model.layout.n];
-            if let Some(mm) = modal_mode(&self.modes, &self.model, self.mode[axis]) {
-                mm.basis.to_state(&self.z[axis], &mut x);
+            if let Some(mm) = modal_mode(&self.modes, &self.model, self.state.mode[axis]) {
+                mm.basis.to_state(&self.state.z[axis], &mut x);
             }
             x
         })
@@ -616,36 +672,38 @@ impl ActiveAuxiliaryBearing {
 
     /// Make ξ the running state of `axis` (from z where that is it).
     pub(crate) fn make_physical(&mut self, axis: usize) {
-        self.switch_box[axis] = None;
-        if self.modal[axis] {
-            if let Some(mm) = modal_mode(&self.modes, &self.model, self.mode[axis]) {
-                mm.basis.to_state(&self.z[axis], &mut self.state[axis]);
+        self.derived.switch_box[axis] = None;
+        if self.state.modal[axis] {
+            if let Some(mm) = modal_mode(&self.modes, &self.model, self.state.mode[axis]) {
+                mm.basis
+                    .to_state(&self.state.z[axis], &mut self.state.xi[axis]);
             }
-            self.modal[axis] = false;
+            self.state.modal[axis] = false;
         }
-        self.xi_cache[axis].take();
+        self.derived.xi[axis].take();
     }
 
     /// Make z the running state of `axis` where its mode has a modal form (and the dense
     /// update is not forced): z = V⁻¹ ξ, one n×n product.
     fn enter_modal(&mut self, axis: usize) {
-        if self.modal[axis] || self.dense_only || !self.params.solver.modal_update {
+        if self.state.modal[axis] || self.scratch.dense_only || !self.params.solver.modal_update {
             return;
         }
-        if let Some(mm) = modal_mode(&self.modes, &self.model, self.mode[axis]) {
-            self.switch_box[axis] = None;
-            mm.basis.to_modal(&self.state[axis], &mut self.z[axis]);
-            self.modal[axis] = true;
-            self.xi_cache[axis].take();
+        if let Some(mm) = modal_mode(&self.modes, &self.model, self.state.mode[axis]) {
+            self.derived.switch_box[axis] = None;
+            mm.basis
+                .to_modal(&self.state.xi[axis], &mut self.state.z[axis]);
+            self.state.modal[axis] = true;
+            self.derived.xi[axis].take();
         }
     }
 
     /// Switch `axis` to `next`, mapping its running state into the new mode's basis (or to ξ
     /// where the new mode has no modal form).
     fn set_mode(&mut self, axis: usize, next: Regime) {
-        if next != self.mode[axis] {
+        if next != self.state.mode[axis] {
             self.make_physical(axis);
-            self.mode[axis] = next;
+            self.state.mode[axis] = next;
             self.enter_modal(axis);
         }
     }
@@ -664,7 +722,7 @@ impl ActiveAuxiliaryBearing {
 
     /// Whether each axis runs in modal coordinates now.
     pub fn modal_axes(&self) -> [bool; 2] {
-        self.modal
+        self.state.modal
     }
 
     /// Physical state vector of axis 0 (x) or 1 (y) (layout in [`crate::model`]).
@@ -692,17 +750,19 @@ impl ActiveAuxiliaryBearing {
             });
         }
         self.make_physical(axis);
-        for (i, s) in self.state[axis].iter_mut().enumerate() {
+        for (i, s) in self.state.xi[axis].iter_mut().enumerate() {
             *s = x[i] * self.model.scale[i];
         }
-        self.cavity[axis].fill(0.0);
-        self.mode[axis] = self.model.regime_for(&self.state[axis], Regime::default());
+        self.state.cavity[axis].fill(0.0);
+        self.state.mode[axis] = self
+            .model
+            .regime_for(&self.state.xi[axis], Regime::default());
         Ok(())
     }
 
     /// Current piecewise-linear mode of each axis.
     pub fn regimes(&self) -> [Regime; 2] {
-        self.mode
+        self.state.mode
     }
 
     /// Smallest absolute line pressure over all nodes of both axes [Pa] (cavitation monitor).
@@ -714,16 +774,18 @@ impl ActiveAuxiliaryBearing {
 
     /// [`Self::min_abs_pressure`] of one axis: its node rows of z where it runs modal.
     fn min_abs_pressure_of(&self, axis: usize) -> f64 {
-        if self.modal[axis] && !self.node_min[axis].is_nan() {
-            return self.node_min[axis];
+        if self.state.modal[axis] && !self.derived.node_min[axis].is_nan() {
+            return self.derived.node_min[axis];
         }
-        match modal_mode(&self.modes, &self.model, self.mode[axis]).filter(|_| self.modal[axis]) {
+        match modal_mode(&self.modes, &self.model, self.state.mode[axis])
+            .filter(|_| self.state.modal[axis])
+        {
             Some(mm) => {
                 let mut dp = vec![0.0; mm.nodes().len()];
-                mm.node_pressures(&self.z[axis], &mut dp);
+                mm.node_pressures(&self.state.z[axis], &mut dp);
                 self.model.static_pressure() + dp.iter().copied().fold(f64::INFINITY, f64::min)
             }
-            None => self.model.min_abs_pressure(&self.state[axis]),
+            None => self.model.min_abs_pressure(&self.state.xi[axis]),
         }
     }
 
@@ -734,13 +796,13 @@ impl ActiveAuxiliaryBearing {
         let p0 = self.model.static_pressure();
         (0..2).any(|axis| {
             let lower = || {
-                if !self.bound_min[axis].is_nan() {
-                    return Some(self.bound_min[axis]);
+                if !self.derived.bound_min[axis].is_nan() {
+                    return Some(self.derived.bound_min[axis]);
                 }
-                modal_mode(&self.modes, &self.model, self.mode[axis])
-                    .map(|mm| p0 + mm.pressure_deviation_bound(&self.z[axis]))
+                modal_mode(&self.modes, &self.model, self.state.mode[axis])
+                    .map(|mm| p0 + mm.pressure_deviation_bound(&self.state.z[axis]))
             };
-            let bounded = self.modal[axis] && lower().is_some_and(|b| b > p);
+            let bounded = self.state.modal[axis] && lower().is_some_and(|b| b > p);
             !bounded && self.min_abs_pressure_of(axis) <= p
         })
     }
@@ -767,19 +829,21 @@ impl ActiveAuxiliaryBearing {
         let mut o = BearingOutput::default();
         for axis in 0..2 {
             let m = &self.model;
-            let mm = if self.modal[axis] {
-                modal_mode(&self.modes, m, self.mode[axis])
+            let mm = if self.state.modal[axis] {
+                modal_mode(&self.modes, m, self.state.mode[axis])
             } else {
                 None
             };
-            let mode = self.mode[axis];
+            let mode = self.state.mode[axis];
             let dist = [
-                self.steps.disturbance[2 * axis],
-                self.steps.disturbance[2 * axis + 1],
+                self.state.steps.disturbance[2 * axis],
+                self.state.steps.disturbance[2 * axis + 1],
             ];
             // A modal axis with a prediction reads everything from z in one pass.
-            let readout =
-                mm.and_then(|mm| self.prediction.modal_readout(mode, mm, &self.z[axis], dist));
+            let readout = mm.and_then(|mm| {
+                self.prediction
+                    .modal_readout(mode, mm, &self.state.z[axis], dist)
+            });
             let (outputs, u, prediction) = match (mm, readout) {
                 (_, Some(r)) => {
                     let u = match self.params.control_on {
@@ -788,9 +852,13 @@ impl ActiveAuxiliaryBearing {
                     };
                     (r.outputs, u, Some(r.prediction))
                 }
-                (Some(mm), None) => (mm.outputs(&self.z[axis]), self.control_signal(axis), None),
+                (Some(mm), None) => (
+                    mm.outputs(&self.state.z[axis]),
+                    self.control_signal(axis),
+                    None,
+                ),
                 (None, _) => {
-                    let x = &self.state[axis];
+                    let x = &self.state.xi[axis];
                     let outputs = [m.ph(x, l.xb), m.ph(x, l.xb + 1), m.ph(x, 0), m.ph(x, l.xar)];
                     let prediction = self.prediction.predict(m, mode, x, dist);
                     (outputs, self.control_signal(axis), prediction)
@@ -812,7 +880,7 @@ impl ActiveAuxiliaryBearing {
                 }
                 None => {
                     o.predicted_displacement[axis] =
-                        o.displacement[axis] + o.velocity[axis] * self.steps.last;
+                        o.displacement[axis] + o.velocity[axis] * self.state.steps.last;
                     o.predicted_velocity[axis] = o.velocity[axis];
                 }
             }
@@ -824,11 +892,16 @@ impl ActiveAuxiliaryBearing {
     /// `canonical_step(h)`, remembered for the last four arguments.
     fn canonical(&mut self, h: f64) -> f64 {
         let key = h.to_bits();
-        if let Some(&(_, c)) = self.canon.iter().find(|(k, _)| *k == key) {
+        if let Some(&(_, c)) = self.scratch.canon.iter().find(|(k, _)| *k == key) {
             return c;
         }
         let c = canonical_step(h);
-        self.canon = [(key, c), self.canon[0], self.canon[1], self.canon[2]];
+        self.scratch.canon = [
+            (key, c),
+            self.scratch.canon[0],
+            self.scratch.canon[1],
+            self.scratch.canon[2],
+        ];
         c
     }
 
@@ -837,7 +910,7 @@ impl ActiveAuxiliaryBearing {
     fn update_prediction_horizon(&mut self) {
         // A master's h = t_next - t varies in its last bits: compared, and predicted for, at 9
         // significant digits, as the substeps are.
-        let st = self.steps;
+        let st = self.state.steps;
         let last = self.canonical(st.last);
         if st.last > 0.0 && last.to_bits() == self.canonical(st.before).to_bits() {
             self.prediction.set_horizon(last);
@@ -919,21 +992,21 @@ impl ActiveAuxiliaryBearing {
         let n_sub = snap_count(h / H_SUB_MAX).ceil().max(1.0);
         let n_sub_i = n_sub as u64;
         let hs = self.canonical(h / n_sub);
-        self.node_min = [f64::NAN; 2];
-        self.bound_min = [f64::NAN; 2];
+        self.derived.node_min = [f64::NAN; 2];
+        self.derived.bound_min = [f64::NAN; 2];
         self.save_checkpoint();
         // A step below the ladder moves ξ by less than the round-off of reading it from z
         // (cond(V) ε of the state): it takes the dense update, which resolves it per component.
         let below_ladder = h < H_LADDER_MIN;
-        let dense_only = self.dense_only;
-        self.dense_only |= below_ladder;
+        let dense_only = self.scratch.dense_only;
+        self.scratch.dense_only |= below_ladder;
         for axis in 0..2 {
-            if self.dense_only || !self.params.solver.modal_update {
+            if self.scratch.dense_only || !self.params.solver.modal_update {
                 self.make_physical(axis);
             } else {
                 self.enter_modal(axis);
             }
-            self.xi_cache[axis].take();
+            self.derived.xi[axis].take();
         }
         let h_max_sub = self.canonical(H_SUB_MAX);
         let n_full = snap_count(h / h_max_sub).floor().max(0.0);
@@ -949,16 +1022,19 @@ impl ActiveAuxiliaryBearing {
         // Dyadic steps (an adaptive master's, or 5 µs·k/2^j) are exact in a few ladder pieces;
         // a step of other digits gets discretisations of its own once it repeats (or on the
         // first step: a fixed-step master's first step is its typical one).
-        let repeated = hs.to_bits() == self.last_substep.to_bits() || self.last_substep == 0.0;
+        let repeated =
+            hs.to_bits() == self.state.last_substep.to_bits() || self.state.last_substep == 0.0;
         if below_ladder || (ticks.count_ones() > 4 && repeated) {
-            let slot = self.cache.slot_for(hs, EVENT_LEVELS, self.last_substep);
+            let slot = self
+                .cache
+                .slot_for(hs, EVENT_LEVELS, self.state.last_substep);
             for _ in 0..n_sub_i {
                 self.substep(input, slot, hs, EVENT_LEVELS, 1 << EVENT_LEVELS);
             }
         } else {
             let slot = self
                 .cache
-                .slot_for(h_max_sub, LADDER_LEVELS, self.last_substep);
+                .slot_for(h_max_sub, LADDER_LEVELS, self.state.last_substep);
             for _ in 0..n_full as u64 {
                 self.substep(input, slot, h_max_sub, LADDER_LEVELS, 1 << LADDER_LEVELS);
             }
@@ -967,19 +1043,15 @@ impl ActiveAuxiliaryBearing {
             }
         }
         if !below_ladder {
-            self.last_substep = hs;
+            self.state.last_substep = hs;
         }
-        self.steps = LastSteps {
+        self.state.steps = LastSteps {
             last: h,
-            before: self.steps.last,
+            before: self.state.steps.last,
             disturbance: input.actuator_disturbance,
         };
         for axis in 0..2 {
-            let running = if self.modal[axis] {
-                &self.z[axis]
-            } else {
-                &self.state[axis]
-            };
+            let running = self.state.running(axis);
             if let Some((i, &v)) = first_non_finite(running) {
                 let err = BearingError::NonFinite {
                     what: "state",
@@ -987,59 +1059,24 @@ impl ActiveAuxiliaryBearing {
                     value: v,
                 };
                 self.roll_back();
-                self.dense_only = dense_only;
+                self.scratch.dense_only = dense_only;
                 return Err(err);
             }
         }
-        self.dense_only = dense_only;
+        self.scratch.dense_only = dense_only;
         self.update_prediction_horizon();
         Ok(())
     }
 
     /// Saves what [`Self::roll_back`] restores, at the start of a step.
     fn save_checkpoint(&mut self) {
-        let cavity = self.cavities_present().then(|| self.cavity.clone());
-        let c = &mut self.checkpoint;
-        for axis in 0..2 {
-            let running = if self.modal[axis] {
-                &self.z[axis]
-            } else {
-                &self.state[axis]
-            };
-            c.running[axis].copy_from_slice(running);
-        }
-        c.modal = self.modal;
-        c.mode = self.mode;
-        c.hysteresis_voltage = self.hysteresis_voltage;
-        c.cavity = cavity;
-        c.last_substep = self.last_substep;
-        c.steps = self.steps;
+        self.checkpoint.clone_from(&self.state);
     }
 
     /// A failed step: back to the state saved at its start, the caches of the state dropped.
     fn roll_back(&mut self) {
-        let c = &self.checkpoint;
-        for axis in 0..2 {
-            let running = if c.modal[axis] {
-                &mut self.z[axis]
-            } else {
-                &mut self.state[axis]
-            };
-            running.copy_from_slice(&c.running[axis]);
-            self.xi_cache[axis].take();
-        }
-        self.modal = c.modal;
-        self.mode = c.mode;
-        self.hysteresis_voltage = c.hysteresis_voltage;
-        match &c.cavity {
-            Some(saved) => self.cavity.clone_from(saved),
-            None => self.cavity.iter_mut().for_each(|v| v.fill(0.0)),
-        }
-        self.last_substep = c.last_substep;
-        self.steps = c.steps;
-        self.node_min = [f64::NAN; 2];
-        self.bound_min = [f64::NAN; 2];
-        self.switch_box = [None; 2];
+        self.state.clone_from(&self.checkpoint);
+        self.derived = Derived::default();
     }
 
     /// PID control signal u_c of `axis` (eq. (18)) [N]; 0 with the PID disabled.
@@ -1047,11 +1084,11 @@ impl ActiveAuxiliaryBearing {
         if !self.params.control_on {
             return 0.0;
         }
-        let mode = self.mode[axis];
-        match self.modal[axis] {
+        let mode = self.state.mode[axis];
+        match self.state.modal[axis] {
             true => modal_mode(&self.modes, &self.model, mode)
-                .map_or(0.0, |mm| mm.u_c(&self.model, &self.z[axis], mode)),
-            false => self.model.u_c(&self.state[axis], mode),
+                .map_or(0.0, |mm| mm.u_c(&self.model, &self.state.z[axis], mode)),
+            false => self.model.u_c(&self.state.xi[axis], mode),
         }
     }
 
@@ -1072,7 +1109,7 @@ impl ActiveAuxiliaryBearing {
         let vin = self.stack_voltages(self.control_signal(axis));
         let mut out = [0.0; 2];
         for side in 0..2 {
-            let y = &mut self.hysteresis_voltage[axis][side];
+            let y = &mut self.state.hysteresis_voltage[axis][side];
             *y = y.clamp(vin[side] - r, vin[side] + r);
             out[side] = t * (*y - vin[side]);
         }
@@ -1095,11 +1132,7 @@ impl ActiveAuxiliaryBearing {
 
     /// Total vapour cavity volume in the four lines [m³] (zero without column separation).
     pub fn cavity_volume(&self) -> f64 {
-        self.cavity.iter().flatten().sum()
-    }
-
-    fn cavities_present(&self) -> bool {
-        self.cavity.iter().any(|c| any_open(c))
+        self.state.cavity.iter().flatten().sum()
     }
 
     /// Discrete vapour cavity model at the line nodes, applied after each substep (first-order
@@ -1110,7 +1143,7 @@ impl ActiveAuxiliaryBearing {
     /// negative has collapsed, and its excess compresses the liquid, p = p_v − V/C. The mode is
     /// re-derived, since the end pressures carry the plug contact.
     fn cavitate(&mut self, axis: usize) {
-        if self.modal[axis] {
+        if self.state.modal[axis] {
             self.cavitate_modal(axis);
             return;
         }
@@ -1118,8 +1151,8 @@ impl ActiveAuxiliaryBearing {
         let l = &m.layout;
         let p0 = m.static_pressure();
         let p_v = VAPOUR_PRESSURE;
-        let x = &mut self.state[axis];
-        let cav = &mut self.cavity[axis];
+        let x = &mut self.state.xi[axis];
+        let cav = &mut self.state.cavity[axis];
         let mut changed = false;
         for (side, ls) in [l.line_l, l.line_r].into_iter().enumerate() {
             for k in 0..l.nn {
@@ -1142,7 +1175,7 @@ impl ActiveAuxiliaryBearing {
             }
         }
         if changed {
-            let next = m.regime_for(&self.state[axis], self.mode[axis]);
+            let next = m.regime_for(&self.state.xi[axis], self.state.mode[axis]);
             self.set_mode(axis, next);
         }
     }
@@ -1153,32 +1186,32 @@ impl ActiveAuxiliaryBearing {
     /// its column of V⁻¹ (which leaves the other nodes' ξ as they were, V V⁻¹ = I).
     fn cavitate_modal(&mut self, axis: usize) {
         let m = &self.model;
-        let Some(mm) = modal_mode(&self.modes, m, self.mode[axis]) else {
+        let Some(mm) = modal_mode(&self.modes, m, self.state.mode[axis]) else {
             return;
         };
         let p0 = m.static_pressure();
         let p_v = VAPOUR_PRESSURE;
-        let cav = &mut self.cavity[axis];
-        self.node_min[axis] = f64::NAN;
+        let cav = &mut self.state.cavity[axis];
+        self.derived.node_min[axis] = f64::NAN;
         // The bound carried through the substep's pieces where it rules a node out; else the
         // bound at z, kept for the pieces to come.
-        let carried = self.switch_box[axis].map_or(f64::NAN, |b| b.pressure_low);
+        let carried = self.derived.switch_box[axis].map_or(f64::NAN, |b| b.pressure_low);
         let lower = if carried > p_v {
             carried
         } else {
-            let lower = p0 + mm.pressure_deviation_bound(&self.z[axis]);
-            if let Some(b) = &mut self.switch_box[axis] {
+            let lower = p0 + mm.pressure_deviation_bound(&self.state.z[axis]);
+            if let Some(b) = &mut self.derived.switch_box[axis] {
                 b.pressure_low = lower;
             }
             lower
         };
-        self.bound_min[axis] = lower;
+        self.derived.bound_min[axis] = lower;
         if lower > p_v && !any_open(cav) {
             return;
         }
         let l = &m.layout;
-        let z = &mut self.z[axis];
-        let dp = &mut self.node_scratch;
+        let z = &mut self.state.z[axis];
+        let dp = &mut self.scratch.nodes;
         dp.resize(mm.nodes().len(), 0.0);
         mm.node_pressures(z, dp);
         let mut changed = false;
@@ -1206,12 +1239,12 @@ impl ActiveAuxiliaryBearing {
                 p_min = p_min.min(p);
             }
         }
-        self.node_min[axis] = p_min;
+        self.derived.node_min[axis] = p_min;
         if changed {
-            self.bound_min[axis] = f64::NAN;
-            self.switch_box[axis] = None;
-            self.xi_cache[axis].take();
-            let next = m.regime_of(&mm.switching(m, &self.z[axis]), self.mode[axis]);
+            self.derived.bound_min[axis] = f64::NAN;
+            self.derived.switch_box[axis] = None;
+            self.derived.xi[axis].take();
+            let next = m.regime_of(&mm.switching(m, &self.state.z[axis]), self.state.mode[axis]);
             self.set_mode(axis, next);
         }
     }
@@ -1233,33 +1266,33 @@ impl ActiveAuxiliaryBearing {
             }
         }
         let full = ticks == 1 << levels;
-        let shared = self.mode[0] == self.mode[1];
-        if full && shared && self.modal[0] && self.modal[1] {
+        let shared = self.state.mode[0] == self.state.mode[1];
+        if full && shared && self.state.modal[0] && self.state.modal[1] {
             self.substep_modal_pair(&us, slot, hs, levels);
-        } else if full && shared && !self.modal[0] && !self.modal[1] {
+        } else if full && shared && !self.state.modal[0] && !self.state.modal[1] {
             // Fast path: both axes in the same mode share Φ; try the full substep.
-            let mode = self.mode[0];
+            let mode = self.state.mode[0];
             let d = disc(&self.cache, &self.model, slot, mode, 0, hs);
             {
-                let (s0, s1) = self.state.split_at(1);
+                let (s0, s1) = self.state.xi.split_at(1);
                 d.apply2(
                     &s0[0],
                     &us[0],
-                    &mut self.scratch,
+                    &mut self.scratch.a,
                     &s1[0],
                     &us[1],
-                    &mut self.scratch2,
+                    &mut self.scratch.b,
                 );
             }
-            let ok0 = self.model.regime_for(&self.scratch, mode) == mode;
-            let ok1 = self.model.regime_for(&self.scratch2, mode) == mode;
+            let ok0 = self.model.regime_for(&self.scratch.a, mode) == mode;
+            let ok1 = self.model.regime_for(&self.scratch.b, mode) == mode;
             if ok0 {
-                std::mem::swap(&mut self.state[0], &mut self.scratch);
+                std::mem::swap(&mut self.state.xi[0], &mut self.scratch.a);
             } else {
                 self.advance_axis(0, slot, hs, &us[0], levels, ticks);
             }
             if ok1 {
-                std::mem::swap(&mut self.state[1], &mut self.scratch2);
+                std::mem::swap(&mut self.state.xi[1], &mut self.scratch.b);
             } else {
                 self.advance_axis(1, slot, hs, &us[1], levels, ticks);
             }
@@ -1286,7 +1319,7 @@ impl ActiveAuxiliaryBearing {
         hs: f64,
         levels: usize,
     ) {
-        let mode = self.mode[0];
+        let mode = self.state.mode[0];
         let Some(mm) = modal_mode(&self.modes, &self.model, mode) else {
             for (axis, u) in us.iter().enumerate() {
                 self.advance_axis(axis, slot, hs, u, levels, 1 << levels);
@@ -1294,24 +1327,38 @@ impl ActiveAuxiliaryBearing {
             return;
         };
         let st = modal_step(&self.cache, mm, slot, mode, 0, hs);
-        let (z0, z1) = (&self.z[0], &self.z[1]);
+        let (z0, z1) = (&self.state.z[0], &self.state.z[1]);
         st.apply2(
             [z0, z1],
             [&us[0], &us[1]],
-            [&mut self.scratch, &mut self.scratch2],
+            [&mut self.scratch.a, &mut self.scratch.b],
         );
         let m = &self.model;
-        let (r0, b0) = regime_at(m, mm, mode, z0, &self.scratch, self.switch_box[0].as_ref());
-        let (r1, b1) = regime_at(m, mm, mode, z1, &self.scratch2, self.switch_box[1].as_ref());
+        let (r0, b0) = regime_at(
+            m,
+            mm,
+            mode,
+            z0,
+            &self.scratch.a,
+            self.derived.switch_box[0].as_ref(),
+        );
+        let (r1, b1) = regime_at(
+            m,
+            mm,
+            mode,
+            z1,
+            &self.scratch.b,
+            self.derived.switch_box[1].as_ref(),
+        );
         let ok = [r0 == mode, r1 == mode];
         // Axis 1's candidate first: advance_axis works in scratch2.
         if ok[1] {
-            std::mem::swap(&mut self.z[1], &mut self.scratch2);
-            self.switch_box[1] = Some(b1);
+            std::mem::swap(&mut self.state.z[1], &mut self.scratch.b);
+            self.derived.switch_box[1] = Some(b1);
         }
         if ok[0] {
-            std::mem::swap(&mut self.z[0], &mut self.scratch);
-            self.switch_box[0] = Some(b0);
+            std::mem::swap(&mut self.state.z[0], &mut self.scratch.a);
+            self.derived.switch_box[0] = Some(b0);
         } else {
             self.advance_axis(0, slot, hs, &us[0], levels, 1 << levels);
         }
@@ -1340,8 +1387,8 @@ impl ActiveAuxiliaryBearing {
                 level += 1;
             }
             let piece = 1u64 << (levels - level);
-            let mode = self.mode[axis];
-            let modal = if self.modal[axis] {
+            let mode = self.state.mode[axis];
+            let modal = if self.state.modal[axis] {
                 modal_mode(&self.modes, &self.model, mode)
             } else {
                 None
@@ -1350,14 +1397,14 @@ impl ActiveAuxiliaryBearing {
             let next = match modal {
                 Some(mm) => {
                     let st = modal_step(&self.cache, mm, slot, mode, level, hs);
-                    st.apply(&self.z[axis], u, &mut self.scratch2);
-                    let old_box = self.switch_box[axis].as_ref();
+                    st.apply(&self.state.z[axis], u, &mut self.scratch.b);
+                    let old_box = self.derived.switch_box[axis].as_ref();
                     let (next, b) = regime_at(
                         &self.model,
                         mm,
                         mode,
-                        &self.z[axis],
-                        &self.scratch2,
+                        &self.state.z[axis],
+                        &self.scratch.b,
                         old_box,
                     );
                     new_box = Some(b);
@@ -1365,17 +1412,17 @@ impl ActiveAuxiliaryBearing {
                 }
                 None => {
                     let d = disc(&self.cache, &self.model, slot, mode, level, hs);
-                    d.apply(&self.state[axis], u, &mut self.scratch);
-                    self.model.regime_for(&self.scratch, mode)
+                    d.apply(&self.state.xi[axis], u, &mut self.scratch.a);
+                    self.model.regime_for(&self.scratch.a, mode)
                 }
             };
             let modal = modal.is_some();
             let accept = |this: &mut Self| {
                 if modal {
-                    std::mem::swap(&mut this.z[axis], &mut this.scratch2);
-                    this.switch_box[axis] = new_box;
+                    std::mem::swap(&mut this.state.z[axis], &mut this.scratch.b);
+                    this.derived.switch_box[axis] = new_box;
                 } else {
-                    std::mem::swap(&mut this.state[axis], &mut this.scratch);
+                    std::mem::swap(&mut this.state.xi[axis], &mut this.scratch.a);
                 }
             };
             if next == mode {
@@ -1400,12 +1447,11 @@ mod validate_state_tests {
     impl ActiveAuxiliaryBearing {
         /// The running state of `axis`, z or ξ.
         fn running_mut(&mut self, axis: usize) -> &mut Vec<f64> {
-            self.xi_cache[axis].take();
-            self.switch_box[axis] = None;
-            if self.modal[axis] {
-                &mut self.z[axis]
-            } else {
-                &mut self.state[axis]
+            self.derived.xi[axis].take();
+            self.derived.switch_box[axis] = None;
+            match self.state.modal[axis] {
+                true => &mut self.state.z[axis],
+                false => &mut self.state.xi[axis],
             }
         }
     }
@@ -1450,20 +1496,22 @@ mod validate_state_tests {
             ("parameter", |b| b.params.seal.stiffness = f64::NAN),
             ("entries", |b| b.running_mut(1).push(0.0)),
             ("entries", |b| {
-                b.cavity[0].pop();
+                b.state.cavity[0].pop();
             }),
             ("not finite", |b| b.running_mut(0)[3] = f64::INFINITY),
-            ("not finite", |b| b.cavity[1][0] = f64::NAN),
-            ("negative cavity", |b| b.cavity[0][1] = -1e-12),
-            ("mode", |b| b.mode[1].sat = 2),
-            ("mode", |b| b.mode[0].stop = -2),
-            ("hysteresis", |b| b.hysteresis_voltage[0][1] = 1e9),
-            ("hysteresis", |b| b.hysteresis_voltage[1][0] = f64::NAN),
-            ("last substep", |b| b.last_substep = -1e-6),
-            ("last steps", |b| b.steps.last = f64::NAN),
-            ("last steps", |b| b.steps.before = -1e-6),
+            ("not finite", |b| b.state.cavity[1][0] = f64::NAN),
+            ("negative cavity", |b| b.state.cavity[0][1] = -1e-12),
+            ("mode", |b| b.state.mode[1].sat = 2),
+            ("mode", |b| b.state.mode[0].stop = -2),
+            ("hysteresis", |b| b.state.hysteresis_voltage[0][1] = 1e9),
+            ("hysteresis", |b| {
+                b.state.hysteresis_voltage[1][0] = f64::NAN
+            }),
+            ("last substep", |b| b.state.last_substep = -1e-6),
+            ("last steps", |b| b.state.steps.last = f64::NAN),
+            ("last steps", |b| b.state.steps.before = -1e-6),
             ("last disturbance", |b| {
-                b.steps.disturbance[2] = f64::INFINITY
+                b.state.steps.disturbance[2] = f64::INFINITY
             }),
         ];
         for (what, corrupt) in cases {

@@ -121,7 +121,7 @@ impl ActiveAuxiliaryBearing {
     fn voltages_and_rates(&self, axis: usize, dx: &[f64]) -> ([f64; 2], [f64; 2]) {
         let m = &self.model;
         let vin = self.stack_voltages(self.control_signal(axis));
-        let du = if self.params.control_on && self.mode[axis].sat == 0 {
+        let du = if self.params.control_on && self.state.mode[axis].sat == 0 {
             let rate: Vec<f64> = dx.iter().zip(&m.scale).map(|(d, s)| d * s).collect();
             m.switching_rates(&rate)[2]
         } else {
@@ -143,7 +143,7 @@ impl ActiveAuxiliaryBearing {
         match drag {
             1 => vin - r,
             -1 => vin + r,
-            _ => self.hysteresis_voltage[axis][side],
+            _ => self.state.hysteresis_voltage[axis][side],
         }
     }
 
@@ -162,6 +162,7 @@ impl ActiveAuxiliaryBearing {
     pub fn cavities_open(&self) -> Cavities {
         Cavities {
             open: self
+                .state
                 .cavity
                 .clone()
                 .map(|c| c.iter().map(|&v| v > 0.0).collect()),
@@ -171,7 +172,7 @@ impl ActiveAuxiliaryBearing {
     /// [`Self::cavities_open`] into `c`, reusing its vectors (after every step of a
     /// Co-Simulation, where the flags follow the volumes).
     pub fn cavities_open_into(&self, c: &mut Cavities) {
-        for (flags, volumes) in c.open.iter_mut().zip(&self.cavity) {
+        for (flags, volumes) in c.open.iter_mut().zip(&self.state.cavity) {
             if flags.len() == volumes.len() {
                 for (f, &v) in flags.iter_mut().zip(volumes) {
                     *f = v > 0.0;
@@ -191,7 +192,7 @@ impl ActiveAuxiliaryBearing {
             for i in 0..n {
                 let mut v = self.model.ph(s, i);
                 if let Some((k, c)) = self.node_of(i) {
-                    v -= self.cavity[axis][k] / c;
+                    v -= self.state.cavity[axis][k] / c;
                 }
                 x[axis * n + i] = v;
             }
@@ -217,7 +218,7 @@ impl ActiveAuxiliaryBearing {
                     "an open cavity on axis {name} with line.cavitation off"
                 )));
             }
-            if let Some(k) = (0..nodes).find(|&k| self.cavity[axis][k] > 0.0 && !f[k]) {
+            if let Some(k) = (0..nodes).find(|&k| self.state.cavity[axis][k] > 0.0 && !f[k]) {
                 return Err(BearingError::InvalidState(format!(
                     "node {k} of axis {name} holds a cavity volume but is flagged liquid"
                 )));
@@ -256,14 +257,14 @@ impl ActiveAuxiliaryBearing {
                 let mut v = x[axis * n + i];
                 if let Some((k, c)) = self.node_of(i) {
                     let volume = c * (held - v);
-                    let cav = &mut self.cavity[axis][k];
+                    let cav = &mut self.state.cavity[axis][k];
                     *cav = 0.0;
                     if open.open[axis][k] && volume > 0.0 {
                         *cav = volume;
                         v = held;
                     }
                 }
-                self.state[axis][i] = v * self.model.scale[i];
+                self.state.xi[axis][i] = v * self.model.scale[i];
             }
         }
         Ok(())
@@ -293,7 +294,7 @@ impl ActiveAuxiliaryBearing {
         let n = self.model.layout.n;
         let held = VAPOUR_PRESSURE - self.model.static_pressure();
         for axis in 0..2 {
-            let (a, b) = self.model.physical(self.mode[axis]);
+            let (a, b) = self.model.physical(self.state.mode[axis]);
             let mut u: [f64; N_INPUTS] = [
                 input.contact_force[axis],
                 input.actuator_disturbance[2 * axis],
@@ -361,8 +362,8 @@ impl ActiveAuxiliaryBearing {
                 for k in 0..l.nn {
                     let j = side * l.nn + k;
                     zi[AXIS_INDICATORS + j] = if self.params.line.cavitation {
-                        let y =
-                            m.ph(self.xi(axis), ls + k) - self.cavity[axis][j] / m.line.node_c[k];
+                        let y = m.ph(self.xi(axis), ls + k)
+                            - self.state.cavity[axis][j] / m.line.node_c[k];
                         y - self.held_pressure()
                     } else {
                         1.0
@@ -376,7 +377,7 @@ impl ActiveAuxiliaryBearing {
                 let (vin, rate) = self.voltages_and_rates(axis, &dx[axis * n..(axis + 1) * n]);
                 let r = self.params.piezo.hysteresis_width;
                 for side in 0..2 {
-                    let y = self.hysteresis_voltage[axis][side];
+                    let y = self.state.hysteresis_voltage[axis][side];
                     let pair = &mut zp[2 * side..2 * side + 2];
                     match play.drag[axis][side] {
                         1 => pair[0] = rate[side],
@@ -440,11 +441,11 @@ impl ActiveAuxiliaryBearing {
         let mut flipped = false;
         for axis in 0..2 {
             let rate: Vec<f64> = (0..n).map(|i| dx[axis * n + i] * m.scale[i]).collect();
-            let z = m.switching_functions(&self.state[axis]);
+            let z = m.switching_functions(&self.state.xi[axis]);
             let dz = m.switching_rates(&rate);
             let z: [f64; AXIS_INDICATORS] =
                 std::array::from_fn(|i| if z[i] != 0.0 { z[i] } else { dz[i] });
-            let mut r = self.mode[axis];
+            let mut r = self.state.mode[axis];
             // regime_of depends on the previous regime only through the saturation, whose
             // next value is final after one pass; the bound is a guard, not a tolerance.
             for _ in 0..4 {
@@ -454,8 +455,8 @@ impl ActiveAuxiliaryBearing {
                 }
                 r = next;
             }
-            changed |= r != self.mode[axis];
-            self.mode[axis] = r;
+            changed |= r != self.state.mode[axis];
+            self.state.mode[axis] = r;
             for (side, ls) in [l.line_l, l.line_r].into_iter().enumerate() {
                 for k in 0..l.nn {
                     let i = axis * n + ls + k;
@@ -497,7 +498,7 @@ impl ActiveAuxiliaryBearing {
             let (vin, rate) = self.voltages_and_rates(axis, &dx[axis * n..(axis + 1) * n]);
             for side in 0..2 {
                 let drag = &mut play.drag[axis][side];
-                let y = &mut self.hysteresis_voltage[axis][side];
+                let y = &mut self.state.hysteresis_voltage[axis][side];
                 let (v, dv) = (vin[side], rate[side]);
                 let turned = |d: i8| {
                     if r == 0.0 && dv * (d as f64) < 0.0 {

@@ -36,7 +36,7 @@ impl ActiveAuxiliaryBearing {
     /// slice of an ODE seed.
     fn control_signal_along(&self, axis: usize, v: &[f64]) -> f64 {
         let m = &self.model;
-        if !self.params.control_on || self.mode[axis].sat != 0 {
+        if !self.params.control_on || self.state.mode[axis].sat != 0 {
             return 0.0;
         }
         let l = &m.layout;
@@ -72,7 +72,7 @@ impl ActiveAuxiliaryBearing {
         }
         let n = self.model.layout.n;
         for axis in 0..2 {
-            let (a, b) = self.model.physical(self.mode[axis]);
+            let (a, b) = self.model.physical(self.state.mode[axis]);
             let va = &v[axis * n..(axis + 1) * n];
             let mut u = [
                 du.contact_force[axis],
@@ -159,13 +159,17 @@ impl ActiveAuxiliaryBearing {
                     }
                 })
                 .collect();
-            match self.prediction.predict_linear(m, self.mode[axis], &xi) {
+            match self
+                .prediction
+                .predict_linear(m, self.state.mode[axis], &xi)
+            {
                 Some((d, vel)) => {
                     o.predicted_displacement[axis] = d;
                     o.predicted_velocity[axis] = vel;
                 }
                 None => {
-                    o.predicted_displacement[axis] = va[l.xb] + va[l.xb + 1] * self.steps.last;
+                    o.predicted_displacement[axis] =
+                        va[l.xb] + va[l.xb + 1] * self.state.steps.last;
                     o.predicted_velocity[axis] = va[l.xb + 1];
                 }
             }
