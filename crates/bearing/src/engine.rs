@@ -30,7 +30,8 @@ use crate::modal_axis::ModalMode;
 use crate::model::{AxisModel, Regime, N_INPUTS};
 use crate::params::BearingParams;
 use crate::prediction::PredictionCache;
-use crate::switch_bound::{regime_at, SwitchBox};
+use crate::quiet::{QuietMode, QUIET_MAX_LEVEL, QUIET_MIN_LEVEL};
+use crate::switch_bound::{regime_at, sure_margin, SwitchBox};
 use crate::zoh::Discrete;
 use aab_stepping::{canonical_step, snap_count, WorkBound, COUNT_TOL};
 use serde::{Deserialize, Serialize};
@@ -378,6 +379,36 @@ struct Scratch {
     /// Every mode takes the dense update during this step (a step below the ladder); outside a
     /// step false. Whether modes take their modal form otherwise is `solver.modal_update`.
     dense_only: bool,
+    /// The centre of the quiet bound of each axis ([`crate::quiet`]) and its input image.
+    centre_z: [Vec<f64>; 2],
+    g: [Vec<f64>; 2],
+    /// The radii of the quiet bound, and zeros to measure them against.
+    radii: Vec<f64>,
+    zeros: Vec<f64>,
+    /// Long substeps taken since construction (a work counter, not state).
+    long_substeps: u64,
+}
+
+/// What the quiet substeps build on first use, per mode, shared by clones.
+#[derive(Clone, Debug)]
+struct QuietCache {
+    /// The bound's data of each mode by [`Regime::index`] (None: no modal form).
+    modes: Arc<[OnceLock<Option<Box<QuietMode>>>]>,
+    /// The modal step of 2^level event-grid substeps, index mode.index() * (QUIET_MAX_LEVEL + 1)
+    /// + level.
+    steps: Arc<[OnceLock<Box<ModalStep>>]>,
+}
+
+impl Default for QuietCache {
+    fn default() -> Self {
+        let levels = QUIET_MAX_LEVEL as usize + 1;
+        QuietCache {
+            modes: (0..Regime::COUNT).map(|_| OnceLock::new()).collect(),
+            steps: (0..Regime::COUNT * levels)
+                .map(|_| OnceLock::new())
+                .collect(),
+        }
+    }
 }
 
 /// The active auxiliary bearing: two identical axes (x, y), each with two opposing
@@ -400,6 +431,8 @@ pub struct ActiveAuxiliaryBearing {
     /// Step rows of the prediction (see [`crate::prediction`]), shared by clones; its horizon
     /// follows `state.steps`.
     pub(crate) prediction: PredictionCache,
+    /// The long substeps of quiet phases, shared by clones.
+    quiet: QuietCache,
     scratch: Scratch,
 }
 
@@ -414,6 +447,7 @@ impl Clone for ActiveAuxiliaryBearing {
             modes: Arc::clone(&self.modes),
             cache: self.cache.clone(),
             prediction: self.prediction.clone(),
+            quiet: self.quiet.clone(),
             scratch: self.scratch.clone(),
         }
     }
@@ -429,6 +463,7 @@ impl Clone for ActiveAuxiliaryBearing {
             self.model = Arc::clone(&src.model);
             self.cache.clone_from(&src.cache);
             self.modes = Arc::clone(&src.modes);
+            self.quiet = src.quiet.clone();
         }
         self.state.clone_from(&src.state);
         // ξ of a modal axis is rebuilt on first read rather than copied.
@@ -439,6 +474,12 @@ impl Clone for ActiveAuxiliaryBearing {
         self.prediction.clone_from(&src.prediction);
         self.scratch.a.resize(src.scratch.a.len(), 0.0);
         self.scratch.b.resize(src.scratch.b.len(), 0.0);
+        let sc = &mut self.scratch;
+        let [c0, c1] = &mut sc.centre_z;
+        let [g0, g1] = &mut sc.g;
+        for v in [c0, c1, g0, g1, &mut sc.radii, &mut sc.zeros] {
+            v.resize(src.scratch.a.len(), 0.0);
+        }
         self.scratch.dense_only = src.scratch.dense_only;
     }
 }
@@ -557,9 +598,14 @@ impl ActiveAuxiliaryBearing {
             modes: (0..Regime::COUNT).map(|_| OnceLock::new()).collect(),
             cache: Cache::default(),
             prediction: PredictionCache::default(),
+            quiet: QuietCache::default(),
             scratch: Scratch {
                 a: vec![0.0; n],
                 b: vec![0.0; n],
+                radii: vec![0.0; n],
+                zeros: vec![0.0; n],
+                centre_z: [vec![0.0; n], vec![0.0; n]],
+                g: [vec![0.0; n], vec![0.0; n]],
                 ..Scratch::default()
             },
         })
@@ -1035,8 +1081,29 @@ impl ActiveAuxiliaryBearing {
             let slot = self
                 .cache
                 .slot_for(h_max_sub, LADDER_LEVELS, self.state.last_substep);
-            for _ in 0..n_full as u64 {
+            let quiet = self.quiet_possible();
+            let mut left = n_full as u64;
+            // Substeps to take on the grid before the next try of a long one.
+            let mut wait = 0u64;
+            let mut backoff = 1u64 << QUIET_MIN_LEVEL;
+            while left > 0 {
+                if quiet && wait == 0 && left >= 1 << QUIET_MIN_LEVEL {
+                    let top = (63 - left.leading_zeros()).min(QUIET_MAX_LEVEL);
+                    if let Some(level) = self.quiet_level(input, h_max_sub, top) {
+                        self.quiet_substep(input, h_max_sub, level);
+                        left -= 1 << level;
+                        backoff = 1 << QUIET_MIN_LEVEL;
+                        continue;
+                    }
+                    // A try costs some ten grid substeps: after each failure in a row, twice as
+                    // many grid substeps before the next (a function of the step's start, so a
+                    // restored state takes the same path).
+                    wait = backoff;
+                    backoff = (2 * backoff).min(1 << 10);
+                }
                 self.substep(input, slot, h_max_sub, LADDER_LEVELS, 1 << LADDER_LEVELS);
+                left -= 1;
+                wait = wait.saturating_sub(1);
             }
             if ticks > 0 {
                 self.substep(input, slot, h_max_sub, LADDER_LEVELS, ticks);
@@ -1128,6 +1195,12 @@ impl ActiveAuxiliaryBearing {
                     + s.modal.iter().filter(|d| d.get().is_some()).count()
             })
             .sum()
+    }
+
+    /// Long substeps of quiet phases taken since construction ([`crate::quiet`]; a work
+    /// counter, not part of the state).
+    pub fn long_substeps_taken(&self) -> u64 {
+        self.scratch.long_substeps
     }
 
     /// Total vapour cavity volume in the four lines [m³] (zero without column separation).
@@ -1247,6 +1320,142 @@ impl ActiveAuxiliaryBearing {
             let next = m.regime_of(&mm.switching(m, &self.state.z[axis]), self.state.mode[axis]);
             self.set_mode(axis, next);
         }
+    }
+
+    /// Whether this step may take long substeps at all ([`crate::quiet`]): both axes run modal
+    /// and nothing is updated per substep besides the linear update (the play operator is).
+    fn quiet_possible(&self) -> bool {
+        !self.scratch.dense_only
+            && self.params.solver.modal_update
+            && !self.params.piezo.hysteresis
+            && self.state.modal == [true; 2]
+    }
+
+    /// The inputs of `axis` over a substep without the play operator.
+    fn axis_input(input: &BearingInput, axis: usize) -> [f64; N_INPUTS] {
+        [
+            input.contact_force[axis],
+            input.actuator_disturbance[2 * axis],
+            input.actuator_disturbance[2 * axis + 1],
+            1.0,
+        ]
+    }
+
+    /// The longest rung 2^level · `hs` (level from QUIET_MIN_LEVEL to `top`) over which the
+    /// quiet bound proves that neither axis can change its mode nor a node reach the vapour
+    /// pressure at any time ([`crate::quiet`]); None where not even the shortest. The centres
+    /// are made once; the radii grow with the length, so the levels are bisected.
+    fn quiet_level(&mut self, input: &BearingInput, hs: f64, top: u32) -> Option<u32> {
+        let modes = Arc::clone(&self.modes);
+        let quiet = self.quiet.clone();
+        let mut axes = Vec::with_capacity(2);
+        for axis in 0..2 {
+            let mode = self.state.mode[axis];
+            let mm = modal_mode(&modes, &self.model, mode)?;
+            let qm = quiet.modes[mode.index()]
+                .get_or_init(|| QuietMode::new(mm).map(Box::new))
+                .as_deref()?;
+            if self.params.line.cavitation && any_open(&self.state.cavity[axis]) {
+                return None;
+            }
+            let u = Self::axis_input(input, axis);
+            let (margin, pressure) = self.centre(axis, mode, mm, qm, &u);
+            // (NaN fails too.)
+            if margin.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+                return None;
+            }
+            axes.push((mm, qm, margin, pressure));
+        }
+        let (mut lo, mut hi) = (QUIET_MIN_LEVEL, top);
+        let mut best = None;
+        while lo <= hi {
+            let mid = (lo + hi).div_ceil(2);
+            let h = hs * (1u64 << mid) as f64;
+            let fits = axes
+                .iter()
+                .enumerate()
+                .all(|(axis, &(mm, qm, margin, pressure))| {
+                    let sc = &mut self.scratch;
+                    let z = &self.state.z[axis];
+                    if !qm.radii(z, &sc.centre_z[axis], &sc.g[axis], h, &mut sc.radii) {
+                        return false;
+                    }
+                    let (w, wp) = mm.changes(&sc.radii, &sc.zeros);
+                    let slack = 1.0 + 1e-9;
+                    let low = pressure - wp * slack;
+                    (w * slack).partial_cmp(&margin) == Some(std::cmp::Ordering::Less)
+                        && (!self.params.line.cavitation
+                            || low.partial_cmp(&VAPOUR_PRESSURE)
+                                == Some(std::cmp::Ordering::Greater))
+                });
+            if fits {
+                best = Some(mid);
+                lo = mid + 1;
+            } else if mid == QUIET_MIN_LEVEL {
+                break;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        best
+    }
+
+    /// Advance both axes by one exact substep of 2^level · `hs`, where [`Self::quiet_level`]
+    /// proved it quiet.
+    fn quiet_substep(&mut self, input: &BearingInput, hs: f64, level: u32) {
+        let h = hs * (1u64 << level) as f64;
+        let modes = Arc::clone(&self.modes);
+        let quiet = self.quiet.clone();
+        for axis in 0..2 {
+            let mode = self.state.mode[axis];
+            let Some(mm) = modal_mode(&modes, &self.model, mode) else {
+                return;
+            };
+            let idx = mode.index() * (QUIET_MAX_LEVEL as usize + 1) + level as usize;
+            let st = quiet.steps[idx].get_or_init(|| Box::new(mm.basis.step(h)));
+            let u = Self::axis_input(input, axis);
+            st.apply(&self.state.z[axis], &u, &mut self.scratch.b);
+            std::mem::swap(&mut self.state.z[axis], &mut self.scratch.b);
+            self.derived.xi[axis].take();
+            self.derived.switch_box[axis] = None;
+            self.derived.node_min[axis] = f64::NAN;
+            self.derived.bound_min[axis] = f64::NAN;
+        }
+        self.scratch.long_substeps += 1;
+    }
+
+    /// The centre of the quiet bound of `axis` in `mode` with inputs `u` from its current z,
+    /// into `scratch.centre_z[axis]` with the input image in `scratch.g[axis]`: its sure
+    /// margin and a lower bound of every absolute node pressure there [Pa].
+    fn centre(
+        &mut self,
+        axis: usize,
+        mode: Regime,
+        mm: &ModalMode,
+        qm: &QuietMode,
+        u: &[f64; N_INPUTS],
+    ) -> (f64, f64) {
+        let sc = &mut self.scratch;
+        let (c, g) = (&mut sc.centre_z[axis], &mut sc.g[axis]);
+        mm.basis.input_image(u, g);
+        qm.centre(&self.state.z[axis], g, c);
+        let margin = sure_margin(&self.model, mm, mode, c);
+        if !self.params.line.cavitation || margin.is_nan() || margin <= 0.0 {
+            return (margin, f64::INFINITY);
+        }
+        let p0 = self.model.static_pressure();
+        // The node bound first (n operations); the exact rows only where it is not far above p_v.
+        let cheap = p0 + mm.pressure_deviation_bound(c);
+        if cheap > VAPOUR_PRESSURE + 0.5 * (p0 - VAPOUR_PRESSURE) {
+            return (margin, cheap);
+        }
+        sc.nodes.resize(mm.nodes().len(), 0.0);
+        mm.node_pressures(c, &mut sc.nodes);
+        // The exact rows' round-off at ẑ: within the node bound's 1e-12 of Σ c_k |ẑ_k|.
+        let pressure = p0
+            + sc.nodes.iter().copied().fold(f64::INFINITY, f64::min)
+            + 1e-12 * mm.pressure_deviation_bound(c);
+        (margin, pressure)
     }
 
     /// Advance both axes over `ticks` of `hs / 2^levels` (a whole substep when ticks = 2^levels).

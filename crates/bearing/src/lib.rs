@@ -22,6 +22,7 @@ pub mod ode;
 pub mod ode_jacobian;
 pub mod params;
 pub mod prediction;
+pub mod quiet;
 pub mod real_schur;
 pub mod switch_bound;
 pub mod zoh;

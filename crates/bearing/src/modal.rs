@@ -525,6 +525,13 @@ impl ModalBasis {
             .map(|b| (b.start, b.dim, b.lam.as_slice()))
     }
 
+    /// g = V⁻¹B u, the input's image in the modal coordinates (ż = Λ z + g).
+    pub fn input_image(&self, u: &[f64], g: &mut [f64]) {
+        for (gi, row) in g[..self.n].iter_mut().zip(self.wb.chunks_exact(self.m)) {
+            *gi = row.iter().zip(u).map(|(w, u)| w * u).sum();
+        }
+    }
+
     /// Row i of V: x_i = row · z.
     #[inline]
     pub fn v_row(&self, i: usize) -> &[f64] {

@@ -133,6 +133,31 @@ pub fn regime_at(
     (next, known)
 }
 
+/// How far `mode` holds around `z` for sure: the smallest distance of a switching function at
+/// z to the threshold of `mode`'s component, per unit σ_j of its row, less the round-off of the
+/// exact rows at z. A z' with Σ_k ω_k |z'_k − z_k| below it ([`ModalMode::changes`]) is in
+/// `mode` (the same argument as [`regime_at`]'s); negative or −∞ where `mode` does not hold at
+/// z (or z is not finite).
+pub fn sure_margin(model: &AxisModel, mm: &ModalMode, mode: Regime, z: &[f64]) -> f64 {
+    let f = ModalMode::thresholds(model, mm.switching_sums(z));
+    if model.regime_of(&f, mode) != mode {
+        return f64::NEG_INFINITY;
+    }
+    let sigma = mm.switch_scale();
+    let d = distances(model, &f, mode);
+    let margin = (0..4)
+        .filter(|&j| sigma[j] > 0.0)
+        .map(|j| d[j] * (1.0 - ADD_SLACK) / sigma[j])
+        .fold(f64::INFINITY, |m, x| if x >= m { m } else { x });
+    let size = mm.switch_size(z) * (1.0 + SUM_SLACK);
+    let sure = margin - ROUND_OFF * size;
+    if sure.is_nan() {
+        f64::NEG_INFINITY
+    } else {
+        sure
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

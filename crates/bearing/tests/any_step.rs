@@ -126,8 +126,11 @@ fn the_float_remainder_at_the_end_of_a_grid_is_a_step() {
 }
 
 /// 10 s in one step against the same 10 s in 1000 steps of 10 ms with the same held input:
-/// both are covered by the same 2·10⁶ substeps of 5 µs (a step is cut into whole substeps
-/// of H_SUB_MAX), so the two runs perform the same operations and agree bit for bit.
+/// both cover it on the 5 µs grid where a mode could change and in long exact substeps where
+/// none can (`aab_bearing::quiet`), in different pieces, so they agree to the round-off of
+/// the pieces: each is exact to ~cond(V) ε (cond(V) ≤ 1e3 here, `tests/modal.rs`) of the
+/// state, and the 10 ms run takes at most 2·10⁶ of them, which a stable system does not
+/// accumulate beyond ~1e-9 of the state's size.
 #[test]
 fn a_step_of_10_s_equals_the_same_interval_in_ordinary_steps() {
     let mut one = moving();
@@ -138,11 +141,16 @@ fn a_step_of_10_s_equals_the_same_interval_in_ordinary_steps() {
         many.step(&u, 0.01).unwrap();
     }
     for axis in 0..2 {
-        assert_eq!(
+        let (a, b) = (
             one.axis_state(axis).unwrap(),
             many.axis_state(axis).unwrap(),
-            "axis {axis}"
         );
+        let scale = inf_norm(a).max(inf_norm(b));
+        let d = a
+            .iter()
+            .zip(b)
+            .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+        assert!(d <= 1e-9 * scale, "axis {axis}: {d:e} of {scale:e}");
     }
     // The step prediction depends on the steps taken (it is for the last step when that
     // repeated the one before: none after one step, 10 ms after a thousand); the rest of
@@ -155,7 +163,17 @@ fn a_step_of_10_s_equals_the_same_interval_in_ordinary_steps() {
         step_velocity_compliance: [0.0; 2],
         ..o
     };
-    assert_eq!(motion(one.output()), motion(many.output()));
+    let (mo, mm) = (motion(one.output()), motion(many.output()));
+    let close = |a: &[f64], b: &[f64]| {
+        let scale = inf_norm(a).max(inf_norm(b)).max(f64::MIN_POSITIVE);
+        a.iter().zip(b).all(|(p, q)| (p - q).abs() <= 1e-9 * scale)
+    };
+    assert!(close(&mo.displacement, &mm.displacement), "{mo:?} {mm:?}");
+    // The velocity (at rest, itself of the state's round-off) is a state component, compared
+    // above at the state's scale.
+    assert!(close(&mo.actuator_displacement, &mm.actuator_displacement));
+    assert!(close(&mo.voltage, &mm.voltage));
+    assert!(close(&mo.control_force, &mm.control_force));
     assert_eq!(one.output().step_prediction_horizon, 0.0);
     assert_eq!(many.output().step_prediction_horizon, 0.01);
     // Settled under the held push: not a trivially equal rest state.
