@@ -3,24 +3,24 @@
 
 use aab_bearing::BearingParams;
 
-/// Names of the Table 1 and Table 2 parameters that the robustness study varies by ±30 %.
+/// FMU names of the Table 1 and Table 2 parameters that the robustness study varies by ±30 %.
 pub const TABLE_PARAMETERS: [&str; 25] = [
     // Table 1
-    "line.actuator_chamber.length",
-    "line.bearing_chamber.length",
-    "line.actuator_chamber.diameter",
-    "line.bearing_chamber.diameter",
+    "line.actuatorChamber.length",
+    "line.bearingChamber.length",
+    "line.actuatorChamber.diameter",
+    "line.bearingChamber.diameter",
     "line.internal.length",
-    "line.internal.inner_diameter",
-    "line.internal.outer_diameter",
-    "line.internal.poisson_ratio",
-    "line.internal.youngs_modulus",
+    "line.internal.innerDiameter",
+    "line.internal.outerDiameter",
+    "line.internal.poissonRatio",
+    "line.internal.youngsModulus",
     "line.external.length",
-    "line.external.inner_diameter",
-    "line.external.outer_diameter",
-    "line.external.poisson_ratio",
-    "line.external.youngs_modulus",
-    "fluid.bulk_modulus",
+    "line.external.innerDiameter",
+    "line.external.outerDiameter",
+    "line.external.poissonRatio",
+    "line.external.youngsModulus",
+    "fluid.bulkModulus",
     "fluid.viscosity",
     "fluid.density",
     // Table 2

@@ -467,7 +467,7 @@ impl ActiveAuxiliaryBearing {
         let model = Arc::new(AxisModel::new(params));
         if let Err(e) = model.reduction() {
             return Err(BearingError::InvalidParameter {
-                name: "line.mode_cutoff",
+                name: "line.modeCutoff",
                 value: params.line.mode_cutoff,
                 reason: format!("the line has no modal basis to reduce in: {e}"),
             });

@@ -4,24 +4,205 @@
 //! Every real-valued parameter is declared once, in the `bearing_params!` invocation below:
 //! its field path, FMU name, unit, default, physical bounds and description. From that one
 //! row come [`PARAMETERS`] (what the FMU's variable table and `modelDescription.xml` show),
-//! [`BearingParams::get`] / [`BearingParams::set`] by name, the bounds check of
-//! [`BearingParams::validate`] and the real-valued defaults of [`BearingParams::default`]
-//! (Tables 1 and 2 of the paper plus the documented choices of `docs/physics.md`). The
+//! [`BearingParams::get`] / [`BearingParams::set`] by FMU name, the bounds check of
+//! [`BearingParams::check_bounds`], the real-valued defaults of [`BearingParams::default`]
+//! (Tables 1 and 2 of the paper plus the documented choices of `docs/physics.md`) and the
+//! first lines of each field's documentation (`param_doc!`); a field's own doc comment adds
+//! only what the row does not say (the source of a value, the reason for a choice). The
 //! booleans, `line.segments` and the controller are declared with their fields.
 
 use crate::error::BearingError;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
+pub use aab_param_spec::ParamSpec;
+
+macro_rules! bearing_params {
+    ($( $first:ident $(. $rest:ident)* : $fmu:tt, $unit:literal, $default:expr,
+        [$min:expr, $max:expr], $desc:literal; )*) => {
+        /// Every real-valued parameter, in declaration order. The booleans `pid.enabled`,
+        /// `piezo.hysteresis`, `line.cavitation`, the integer `line.segments` (bounds
+        /// [`SEGMENTS_MIN`], [`SEGMENTS_MAX`]) and `controller` are separate fields.
+        pub const PARAMETERS: &[ParamSpec] = &[
+            $( ParamSpec {
+                name: $fmu,
+                field: stringify!($first $(. $rest)*),
+                unit: $unit,
+                default: $default,
+                description: $desc,
+                min: $min,
+                max: $max,
+            }, )*
+        ];
+
+        /// The documentation of the field of FMU name `$fmu`, from its row: name, description,
+        /// unit, bounds and default (a field of a type two components share shows both rows).
+        macro_rules! param_doc {
+            $( ($fmu) => {
+                concat!(
+                    "`", $fmu, "`: ", $desc, " [", $unit, "], within [", stringify!($min),
+                    ", ", stringify!($max), "], default ", stringify!($default), "."
+                )
+            }; )*
+        }
+
+        impl BearingParams {
+            /// Value of the real-valued parameter of FMU name `name` (e.g. `"seal.stiffness"`,
+            /// see [`PARAMETERS`]).
+            pub fn get(&self, name: &str) -> Option<f64> {
+                match name {
+                    $( $fmu => Some(self.$first $(. $rest)*), )*
+                    _ => None,
+                }
+            }
+
+            /// Set the real-valued parameter of FMU name `name`; the value is checked by
+            /// [`Self::validate`] later (cross-parameter checks need the whole set).
+            pub fn set(&mut self, name: &str, value: f64) -> Result<(), BearingError> {
+                match name {
+                    $( $fmu => {
+                        self.$first $(. $rest)* = value;
+                        Ok(())
+                    } )*
+                    _ => Err(BearingError::UnknownParameter(name.to_string())),
+                }
+            }
+
+            /// Every real-valued parameter, in the order of [`PARAMETERS`].
+            fn values(&self) -> [f64; PARAMETERS.len()] {
+                [ $( self.$first $(. $rest)*, )* ]
+            }
+
+            /// Every real-valued parameter at its declared default.
+            fn set_real_defaults(&mut self) {
+                $( self.$first $(. $rest)* = $default; )*
+            }
+        }
+    };
+}
+
+bearing_params! {
+    seal.stiffness: "seal.stiffness", "N/m", 1.0e6, [1.0, 1.0e10],
+        "combined seal stiffness k_s, Table 2";
+    seal.damping: "seal.damping", "N.s/m", 500.0, [0.0, 1.0e6],
+        "combined seal damping c_s, Table 2";
+    seal.preload: "seal.preload", "N", 5.0e3, [0.0, 1.0e6],
+        "static plug/bearing contact force N_0 at rest (preload)";
+    isolator.stiffness: "isolator.stiffness", "N/m", 1.0e6, [0.0, 1.0e10],
+        "isolator stiffness k_i, Table 2";
+    isolator.damping: "isolator.damping", "N.s/m", 100.0, [0.0, 1.0e6],
+        "isolator damping c_i, Table 2";
+    piezo.mass: "piezo.mass", "kg", 0.275, [1.0e-4, 100.0],
+        "piezo stack mass m_a, Table 2";
+    piezo.stiffness: "piezo.stiffness", "N/m", 100.0e6, [1.0e3, 1.0e11],
+        "piezo stack stiffness k_a, Table 2";
+    piezo.damping: "piezo.damping", "N.s/m", 324.0, [0.0, 1.0e6],
+        "piezo stack damping c_a, Table 2";
+    piezo.transform_ratio: "piezo.transformRatio", "N/V", 10.0, [1.0e-3, 1.0e4],
+        "electromechanical transform ratio T, eq. (6)";
+    piezo.max_voltage: "piezo.maxVoltage", "V", 1000.0, [1.0, 1.0e4],
+        "maximum control voltage v_max, eq. (19)";
+    piezo.hysteresis_width: "piezo.hysteresisWidth", "V", 75.0, [0.0, 1.0e4],
+        "half-width r of the play hysteresis operator";
+    plug.mass: "plug.mass", "kg", 0.025, [1.0e-5, 10.0],
+        "plug mass m_p, Table 2";
+    plug.contact_stiffness: "plug.contactStiffness", "N/m", 1.0e9, [1.0e5, 1.0e12],
+        "plug/bearing contact stiffness k_c";
+    bearing.mass: "bearing.mass", "kg", 0.18, [1.0e-3, 100.0],
+        "auxiliary bearing mass m_b";
+    line.actuator_chamber.length: "line.actuatorChamber.length", "m", 9.0e-3, [1.0e-4, 1.0],
+        "actuator chamber length l(a), Table 1";
+    line.actuator_chamber.diameter: "line.actuatorChamber.diameter", "m", 14.0e-3, [1.0e-4, 0.5],
+        "actuator chamber diameter, Table 1";
+    line.bearing_chamber.length: "line.bearingChamber.length", "m", 4.0e-3, [1.0e-4, 1.0],
+        "bearing chamber length l(b), Table 1";
+    line.bearing_chamber.diameter: "line.bearingChamber.diameter", "m", 14.0e-3, [1.0e-4, 0.5],
+        "bearing chamber diameter, Table 1";
+    line.internal.length: "line.internal.length", "m", 70.0e-3, [1.0e-4, 10.0],
+        "internal pipe length l(i), Table 1";
+    line.internal.inner_diameter: "line.internal.innerDiameter", "m", 3.0e-3, [1.0e-4, 0.1],
+        "internal pipe inner diameter d_i, Table 1";
+    line.internal.outer_diameter: "line.internal.outerDiameter", "m", 5.0e-3, [1.0e-4, 0.2],
+        "internal pipe outer diameter d_o, Table 1";
+    line.internal.poisson_ratio: "line.internal.poissonRatio", "1", 0.34, [0.0, 0.4999],
+        "internal pipe Poisson's ratio µ, Table 1";
+    line.internal.youngs_modulus: "line.internal.youngsModulus", "Pa", 104.0e9, [1.0e6, 1.0e12],
+        "internal pipe Young's modulus E, Table 1";
+    line.external.length: "line.external.length", "m", 350.0e-3, [1.0e-4, 10.0],
+        "external pipe length l(e), Table 1";
+    line.external.inner_diameter: "line.external.innerDiameter", "m", 3.36e-3, [1.0e-4, 0.1],
+        "external pipe inner diameter d_i, Table 1";
+    line.external.outer_diameter: "line.external.outerDiameter", "m", 4.8e-3, [1.0e-4, 0.2],
+        "external pipe outer diameter d_o, Table 1";
+    line.external.poisson_ratio: "line.external.poissonRatio", "1", 0.25, [0.0, 0.4999],
+        "external pipe Poisson's ratio µ, Table 1";
+    line.external.youngs_modulus: "line.external.youngsModulus", "Pa", 210.0e9, [1.0e6, 1.0e12],
+        "external pipe Young's modulus E, Table 1";
+    fluid.bulk_modulus: "fluid.bulkModulus", "Pa", 1.6e9, [1.0e6, 1.0e11],
+        "fluid bulk modulus β, Table 1";
+    fluid.viscosity: "fluid.viscosity", "Pa.s", 0.003, [0.0, 10.0],
+        "fluid dynamic viscosity, Table 1";
+    fluid.density: "fluid.density", "kg/m3", 860.0, [1.0, 2.0e4],
+        "fluid density ρ, Table 1";
+    pid.kp: "pid.kp", "N/m", 10.0e3, [0.0, 1.0e10],
+        "proportional gain g_p, eq. (18)";
+    pid.ki: "pid.ki", "N/(m.s)", 1.0e3, [0.0, 1.0e13],
+        "integral gain g_i, eq. (18)";
+    pid.kd: "pid.kd", "N.s/m", 900.0, [0.0, 1.0e7],
+        "derivative gain g_d, eq. (18)";
+    pid.cutoff: "pid.cutoff", "rad/s", 2.0 * PI * 1000.0, [1.0, 1.0e8],
+        "derivative filter cut-off ω_c, eq. (18)";
+    // control.retuned.*: chosen by crates/bearing-studies/examples/control_design.rs (docs/control.md, section 3).
+    control.retuned.kp: "control.retuned.kp", "N/m", 2.0e6, [0.0, 1.0e10],
+        "re-tuned PID proportional gain (docs/control.md)";
+    control.retuned.ki: "control.retuned.ki", "N/(m.s)", 1.0e9, [0.0, 1.0e13],
+        "re-tuned PID integral gain";
+    control.retuned.kd: "control.retuned.kd", "N.s/m", 1.0e3, [0.0, 1.0e7],
+        "re-tuned PID derivative gain";
+    control.retuned.cutoff: "control.retuned.cutoff", "rad/s", 2.0 * PI * 1000.0, [1.0, 1.0e8],
+        "re-tuned PID derivative filter cut-off";
+    // control.admittance.*: designed on the loop closed through the contact (docs/control.md,
+    // section 4): softening s G(0) = 0.14 (static stiffness −13 %, GM ≥ 6 dB on every ±30 %
+    // plant), a small yield (y k_c ≤ 1e8 N/m at a 1e9 N/m contact: yield 0.3 is unstable
+    // there) and damping, all rolled off at 150 Hz, far below the 579 Hz mode and the line's
+    // wave modes; stable through a 1e7–1e9 N/m contact (tests/control.rs).
+    control.admittance.softening: "control.admittance.softening", "N/m", 1.9e7, [0.0, 1.0e10],
+        "admittance law: positive feedback of the bearing displacement (softening)";
+    control.admittance.yield_gain: "control.admittance.yieldGain", "1", 0.1, [0.0, 100.0],
+        "admittance law: feed-forward of the filtered contact force into u_c (yield)";
+    control.admittance.damping: "control.admittance.damping", "N.s/m", 3.0e3, [0.0, 1.0e7],
+        "admittance law: negative feedback of the bearing velocity";
+    control.admittance.cutoff: "control.admittance.cutoff", "rad/s", 2.0 * PI * 150.0, [1.0, 1.0e8],
+        "admittance law: low-pass cut-off of both paths";
+    control.whirl.softening: "control.whirl.softening", "N/m", 1.9e7, [0.0, 1.0e10],
+        "whirl-breaking law: positive feedback of the bearing displacement (softening)";
+    control.whirl.yield_gain: "control.whirl.yieldGain", "1", 0.1, [0.0, 100.0],
+        "whirl-breaking law: feed-forward of the filtered contact force into u_c";
+    control.whirl.damping: "control.whirl.damping", "N.s/m", 6.0e3, [0.0, 1.0e7],
+        "whirl-breaking law: negative feedback of the bearing velocity";
+    control.whirl.cutoff: "control.whirl.cutoff", "rad/s", 2.0 * PI * 150.0, [1.0, 1.0e8],
+        "whirl-breaking law: low-pass cut-off of both paths";
+    end_stop.travel: "endStop.travel", "m", 200.0e-6, [1.0e-6, 0.1],
+        "travel s_h of the bearing to its housing end stop, along each axis";
+    end_stop.stiffness: "endStop.stiffness", "N/m", 1.0e9, [0.0, 1.0e12],
+        "stiffness k_h of the bearing/housing end-stop contact (0: no end stop)";
+    // Off by default: the default line.cavitation = true needs the full line (docs/physics.md,
+    // "The line's modes above a cut-off").
+    line.mode_cutoff: "line.modeCutoff", "Hz", 0.0, [0.0, 1.0e9],
+        "cut-off above which the line's modes take their static value (0: the full line; \
+         at least 1 kHz, and only with line.cavitation = false)";
+}
+
 /// Combined seal (primary SKY seal + secondary O-ring) acting on each plug, Table 2.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct SealParams {
-    /// Combined seal stiffness k_s [N/m], Table 2 (1 MN/m).
+    #[doc = param_doc!("seal.stiffness")]
     pub stiffness: f64,
-    /// Combined seal damping c_s [N s/m], Table 2 (500 N s/m).
+    #[doc = param_doc!("seal.damping")]
     pub damping: f64,
-    /// Static compressive contact force N_0 between each plug and the bearing at rest [N]
-    /// (the bearing preload; it sets the static line pressure p_0 = N_0 / A_b). Our choice:
+    #[doc = param_doc!("seal.preload")]
+    ///
+    /// The bearing preload: it sets the static line pressure p_0 = N_0 / A_b. Our choice:
     /// 5 kN = T v_max / 2, so the stack is at its unstrained length at the bias voltage;
     /// docs/physics.md shows it keeps the paper's load cases free of lift-off and cavitation.
     pub preload: f64,
@@ -30,10 +211,12 @@ pub struct SealParams {
 /// Rubber isolators supporting the hydraulic lines in the housing, Table 2.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct IsolatorParams {
-    /// Isolator stiffness k_i [N/m], Table 2 (1 MN/m). Acts laterally on the bearing end of
-    /// each line, i.e. on the bearing along the *orthogonal* axis (layout, docs/physics.md).
+    #[doc = param_doc!("isolator.stiffness")]
+    ///
+    /// Acts laterally on the bearing end of each line, i.e. on the bearing along the
+    /// *orthogonal* axis (layout, docs/physics.md).
     pub stiffness: f64,
-    /// Isolator damping c_i [N s/m], Table 2 (100 N s/m).
+    #[doc = param_doc!("isolator.damping")]
     pub damping: f64,
 }
 
@@ -42,79 +225,111 @@ pub struct IsolatorParams {
 /// (docs/physics.md, section 1).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct EndStopParams {
-    /// Travel s_h of the bearing from its centred rest position to the housing along each
-    /// axis [m]. Our choice 200 µm: twice the 100 µm design stroke, so no load case within
-    /// the design envelope reaches it.
+    #[doc = param_doc!("endStop.travel")]
+    ///
+    /// From the bearing's centred rest position. Our choice 200 µm: twice the 100 µm design
+    /// stroke, so no load case within the design envelope reaches it.
     pub travel: f64,
-    /// Stiffness k_h of the bearing/housing contact [N/m], acting on |x_b| − s_h beyond the
-    /// travel. Our choice 1 GN/m, the order of the plug contact k_c (steel on steel).
+    #[doc = param_doc!("endStop.stiffness")]
+    ///
+    /// Acts on |x_b| − s_h beyond the travel. Our choice 1 GN/m, the order of the plug
+    /// contact k_c (steel on steel).
     pub stiffness: f64,
 }
 
 /// Piezo stack, eq. (5)-(6), Table 2.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PiezoParams {
-    /// Stack mass m_a [kg], Table 2 (275 g).
+    #[doc = param_doc!("piezo.mass")]
     pub mass: f64,
-    /// Stack stiffness k_a [N/m], Table 2 (100 MN/m).
+    #[doc = param_doc!("piezo.stiffness")]
     pub stiffness: f64,
-    /// Stack damping c_a [N s/m], Table 2 (324 N s/m).
+    #[doc = param_doc!("piezo.damping")]
     pub damping: f64,
-    /// Electromechanical transform ratio T [N/V], eq. (6). Not in the paper; our choice
-    /// 10 N/V: with v_max = 1000 V the stack's blocked force is T v_max = 10 kN (the load
-    /// specification) and its free stroke T v_max / k_a = 100 µm (the displacement specification).
+    #[doc = param_doc!("piezo.transformRatio")]
+    ///
+    /// Not in the paper; our choice 10 N/V: with v_max = 1000 V the stack's blocked force is
+    /// T v_max = 10 kN (the load specification) and its free stroke T v_max / k_a = 100 µm
+    /// (the displacement specification).
     pub transform_ratio: f64,
-    /// Maximum control voltage v_max [V], eq. (19). Not in the paper; our choice 1000 V
-    /// (a high-voltage multilayer stack).
+    #[doc = param_doc!("piezo.maxVoltage")]
+    ///
+    /// Not in the paper; our choice 1000 V (a high-voltage multilayer stack).
     pub max_voltage: f64,
     /// Enable the rate-independent hysteresis operator v_c(q) of eq. (6) (a play operator on
     /// the voltage). Off by default: the paper's results are linear and, in closed loop,
     /// "a near linear response from v_in to x_a can be achieved".
     pub hysteresis: bool,
-    /// Half-width r of the play (backlash) hysteresis operator [V]; our choice 75 V, i.e. a
-    /// major-loop width of 2r / v_max = 15 %, typical of soft PZT driven open loop.
+    #[doc = param_doc!("piezo.hysteresisWidth")]
+    ///
+    /// The play (backlash) operator's. Our choice 75 V, i.e. a major-loop width of
+    /// 2r / v_max = 15 %, typical of soft PZT driven open loop.
     pub hysteresis_width: f64,
 }
 
 /// Plug (piston) at the bearing end of each line, Table 2.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PlugParams {
-    /// Plug mass m_p [kg], Table 2 (25 g).
+    #[doc = param_doc!("plug.mass")]
     pub mass: f64,
-    /// Compression-only contact stiffness k_c between plug and bearing outer race [N/m].
-    /// Not in the paper; our choice 1 GN/m (steel on steel, kN loads); it is 150 times the
-    /// hydraulic stiffness, so it changes the paper's quantities by < 1 %.
+    #[doc = param_doc!("plug.contactStiffness")]
+    ///
+    /// Compression only, between plug and bearing outer race. Not in the paper; our choice
+    /// 1 GN/m (steel on steel, kN loads); it is 150 times the hydraulic stiffness, so it
+    /// changes the paper's quantities by < 1 %.
     pub contact_stiffness: f64,
 }
 
 /// The rolling-element auxiliary bearing.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct BearingMassParams {
-    /// Bearing mass m_b [kg], "System Configuration" (0.18 kg).
+    #[doc = param_doc!("bearing.mass")]
+    ///
+    /// The paper's "System Configuration".
     pub mass: f64,
 }
 
 /// A piston chamber (treated as rigid walled; Table 1 gives no wall data).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ChamberParams {
-    /// Chamber length l [m], Table 1.
+    #[doc = param_doc!("line.actuatorChamber.length")]
+    ///
+    #[doc = param_doc!("line.bearingChamber.length")]
     pub length: f64,
-    /// Chamber (= piston) diameter [m], Table 1 (14 mm).
+    #[doc = param_doc!("line.actuatorChamber.diameter")]
+    ///
+    #[doc = param_doc!("line.bearingChamber.diameter")]
+    ///
+    /// The piston's diameter too.
     pub diameter: f64,
 }
 
 /// An elastic pipe of the hydraulic line, eq. (13), Table 1.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PipeParams {
-    /// Pipe length l [m], Table 1.
+    #[doc = param_doc!("line.internal.length")]
+    ///
+    #[doc = param_doc!("line.external.length")]
     pub length: f64,
-    /// Inner diameter d_i [m], Table 1.
+    #[doc = param_doc!("line.internal.innerDiameter")]
+    ///
+    #[doc = param_doc!("line.external.innerDiameter")]
     pub inner_diameter: f64,
-    /// Outer diameter d_o [m], Table 1.
+    #[doc = param_doc!("line.internal.outerDiameter")]
+    ///
+    #[doc = param_doc!("line.external.outerDiameter")]
     pub outer_diameter: f64,
-    /// Poisson's ratio µ of the pipe wall [-], Table 1.
+    #[doc = param_doc!("line.internal.poissonRatio")]
+    ///
+    #[doc = param_doc!("line.external.poissonRatio")]
+    ///
+    /// Of the pipe wall.
     pub poisson_ratio: f64,
-    /// Young's modulus E of the pipe wall [Pa], Table 1.
+    #[doc = param_doc!("line.internal.youngsModulus")]
+    ///
+    #[doc = param_doc!("line.external.youngsModulus")]
+    ///
+    /// Of the pipe wall.
     pub youngs_modulus: f64,
 }
 
@@ -136,35 +351,42 @@ pub struct LineParams {
     /// (0 Pa, to the model's accuracy): the discrete vapour cavity model (DVCM, Wylie &
     /// Streeter) at the lumped nodes, docs/physics.md §4. Our default: on.
     pub cavitation: bool,
-    /// Cut-off f_c [Hz] above which the lumped line's modes (the line with its pistons held)
-    /// are replaced by their static contribution ([`crate::line_reduction`]); 0: the full
-    /// lumped line. At least [`MODE_CUTOFF_MIN`] where on (the specification's band stays
-    /// exact), and not with `cavitation` (a node held at the vapour pressure is no
-    /// combination of the kept modes).
+    #[doc = param_doc!("line.modeCutoff")]
+    ///
+    /// The lumped line's modes (the line with its pistons held) above f_c are replaced by
+    /// their static contribution ([`crate::line_reduction`]). At least [`MODE_CUTOFF_MIN`]
+    /// where on (the specification's band stays exact), and not with `cavitation` (a node
+    /// held at the vapour pressure is no combination of the kept modes).
     pub mode_cutoff: f64,
 }
 
 /// The hydraulic fluid (mineral oil), Table 1.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct FluidParams {
-    /// Fluid bulk modulus β [Pa], Table 1 (1.6 GPa).
+    #[doc = param_doc!("fluid.bulkModulus")]
     pub bulk_modulus: f64,
-    /// Dynamic viscosity µ_f [Pa s], Table 1 ("ν = 0.003 N s m^-2", a dynamic viscosity).
+    #[doc = param_doc!("fluid.viscosity")]
+    ///
+    /// µ_f: Table 1 writes "ν = 0.003 N s m^-2", a dynamic viscosity.
     pub viscosity: f64,
-    /// Fluid density ρ [kg/m^3], Table 1 (860).
+    #[doc = param_doc!("fluid.density")]
     pub density: f64,
 }
 
 /// Local PID position controller, eq. (18)-(19).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct PidParams {
-    /// Proportional gain g_p [N/m], paper 10 kN/m.
+    #[doc = param_doc!("pid.kp")]
     pub kp: f64,
-    /// Integral gain g_i [N/(m s)], paper "1 kN/ms" read as 1 kN/(m s).
+    #[doc = param_doc!("pid.ki")]
+    ///
+    /// The paper's "1 kN/ms", read as 1 kN/(m s).
     pub ki: f64,
-    /// Derivative gain g_d [N s/m], paper 0.9 kN s/m.
+    #[doc = param_doc!("pid.kd")]
     pub kd: f64,
-    /// Derivative filter cut-off ω_c [rad/s], paper "1 kHz" read as 2π·1000 rad/s.
+    #[doc = param_doc!("pid.cutoff")]
+    ///
+    /// The paper's "1 kHz", read as 2π·1000 rad/s.
     pub cutoff: f64,
 }
 
@@ -290,13 +512,13 @@ impl Controller {
 /// Gains of the re-tuned PID (same structure as eq. (18), negative feedback).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct RetunedPidParams {
-    /// Proportional gain [N/m].
+    #[doc = param_doc!("control.retuned.kp")]
     pub kp: f64,
-    /// Integral gain [N/(m s)].
+    #[doc = param_doc!("control.retuned.ki")]
     pub ki: f64,
-    /// Derivative gain [N s/m].
+    #[doc = param_doc!("control.retuned.kd")]
     pub kd: f64,
-    /// Derivative filter cut-off [rad/s].
+    #[doc = param_doc!("control.retuned.cutoff")]
     pub cutoff: f64,
 }
 
@@ -305,15 +527,26 @@ pub struct RetunedPidParams {
 /// `cutoff` (the roll-off keeps the loop gain low at the line's wave modes near 1.5 and 3 kHz).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ForceLawParams {
-    /// Softening: positive feedback of x_b [N/m]; lowers the bearing's static stiffness by the
-    /// factor 1 − softening · G(0) (G(0) = 7.5 nm/N nominal).
+    #[doc = param_doc!("control.admittance.softening")]
+    ///
+    #[doc = param_doc!("control.whirl.softening")]
+    ///
+    /// Lowers the bearing's static stiffness by the factor 1 − softening · G(0)
+    /// (G(0) = 7.5 nm/N nominal).
     pub softening: f64,
-    /// Yield: feed-forward of the contact force into u_c [1] (u_c = yield · f_c moves the
-    /// bearing along the force).
+    #[doc = param_doc!("control.admittance.yieldGain")]
+    ///
+    #[doc = param_doc!("control.whirl.yieldGain")]
+    ///
+    /// u_c = yield · f_c moves the bearing along the force.
     pub yield_gain: f64,
-    /// Damping: negative feedback of v_b [N s/m].
+    #[doc = param_doc!("control.admittance.damping")]
+    ///
+    #[doc = param_doc!("control.whirl.damping")]
     pub damping: f64,
-    /// Low-pass cut-off of both paths [rad/s].
+    #[doc = param_doc!("control.admittance.cutoff")]
+    ///
+    #[doc = param_doc!("control.whirl.cutoff")]
     pub cutoff: f64,
 }
 
@@ -328,174 +561,8 @@ pub struct ControlParams {
     pub whirl: ForceLawParams,
 }
 
-pub use aab_param_spec::ParamSpec;
-
-macro_rules! bearing_params {
-    ($( $first:ident $(. $rest:ident)* : $fmu:literal, $unit:literal, $default:expr,
-        [$min:expr, $max:expr], $desc:literal; )*) => {
-        /// Every real-valued parameter, in declaration order. The booleans `pid.enabled`,
-        /// `piezo.hysteresis`, `line.cavitation`, the integer `line.segments` (bounds
-        /// [`SEGMENTS_MIN`], [`SEGMENTS_MAX`]) and `controller` are separate fields.
-        pub const PARAMETERS: &[ParamSpec] = &[
-            $( ParamSpec {
-                name: $fmu,
-                field: stringify!($first $(. $rest)*),
-                unit: $unit,
-                default: $default,
-                description: $desc,
-                min: $min,
-                max: $max,
-            }, )*
-        ];
-
-        impl BearingParams {
-            /// Value of the real-valued parameter at field path `field` (see [`PARAMETERS`]).
-            pub fn get(&self, field: &str) -> Option<f64> {
-                match field {
-                    $( stringify!($first $(. $rest)*) => Some(self.$first $(. $rest)*), )*
-                    _ => None,
-                }
-            }
-
-            /// Set the real-valued parameter at field path `field`; the value is checked by
-            /// [`Self::validate`] later (cross-parameter checks need the whole set).
-            pub fn set(&mut self, field: &str, value: f64) -> Result<(), BearingError> {
-                match field {
-                    $( stringify!($first $(. $rest)*) => {
-                        self.$first $(. $rest)* = value;
-                        Ok(())
-                    } )*
-                    _ => Err(BearingError::UnknownParameter(field.to_string())),
-                }
-            }
-
-            /// Every real-valued parameter at its declared default.
-            fn set_real_defaults(&mut self) {
-                $( self.$first $(. $rest)* = $default; )*
-            }
-        }
-    };
-}
-
-bearing_params! {
-    seal.stiffness: "seal.stiffness", "N/m", 1.0e6, [1.0, 1.0e10],
-        "combined seal stiffness k_s, Table 2";
-    seal.damping: "seal.damping", "N.s/m", 500.0, [0.0, 1.0e6],
-        "combined seal damping c_s, Table 2";
-    seal.preload: "seal.preload", "N", 5.0e3, [0.0, 1.0e6],
-        "static plug/bearing contact force N_0 at rest (preload)";
-    isolator.stiffness: "isolator.stiffness", "N/m", 1.0e6, [0.0, 1.0e10],
-        "isolator stiffness k_i, Table 2";
-    isolator.damping: "isolator.damping", "N.s/m", 100.0, [0.0, 1.0e6],
-        "isolator damping c_i, Table 2";
-    piezo.mass: "piezo.mass", "kg", 0.275, [1.0e-4, 100.0],
-        "piezo stack mass m_a, Table 2";
-    piezo.stiffness: "piezo.stiffness", "N/m", 100.0e6, [1.0e3, 1.0e11],
-        "piezo stack stiffness k_a, Table 2";
-    piezo.damping: "piezo.damping", "N.s/m", 324.0, [0.0, 1.0e6],
-        "piezo stack damping c_a, Table 2";
-    piezo.transform_ratio: "piezo.transformRatio", "N/V", 10.0, [1.0e-3, 1.0e4],
-        "electromechanical transform ratio T, eq. (6)";
-    piezo.max_voltage: "piezo.maxVoltage", "V", 1000.0, [1.0, 1.0e4],
-        "maximum control voltage v_max, eq. (19)";
-    piezo.hysteresis_width: "piezo.hysteresisWidth", "V", 75.0, [0.0, 1.0e4],
-        "half-width r of the play hysteresis operator";
-    plug.mass: "plug.mass", "kg", 0.025, [1.0e-5, 10.0],
-        "plug mass m_p, Table 2";
-    plug.contact_stiffness: "plug.contactStiffness", "N/m", 1.0e9, [1.0e5, 1.0e12],
-        "plug/bearing contact stiffness k_c";
-    bearing.mass: "bearing.mass", "kg", 0.18, [1.0e-3, 100.0],
-        "auxiliary bearing mass m_b";
-    line.actuator_chamber.length: "line.actuatorChamber.length", "m", 9.0e-3, [1.0e-4, 1.0],
-        "actuator chamber length l(a), Table 1";
-    line.actuator_chamber.diameter: "line.actuatorChamber.diameter", "m", 14.0e-3, [1.0e-4, 0.5],
-        "actuator chamber diameter, Table 1";
-    line.bearing_chamber.length: "line.bearingChamber.length", "m", 4.0e-3, [1.0e-4, 1.0],
-        "bearing chamber length l(b), Table 1";
-    line.bearing_chamber.diameter: "line.bearingChamber.diameter", "m", 14.0e-3, [1.0e-4, 0.5],
-        "bearing chamber diameter, Table 1";
-    line.internal.length: "line.internal.length", "m", 70.0e-3, [1.0e-4, 10.0],
-        "internal pipe length l(i), Table 1";
-    line.internal.inner_diameter: "line.internal.innerDiameter", "m", 3.0e-3, [1.0e-4, 0.1],
-        "internal pipe inner diameter d_i, Table 1";
-    line.internal.outer_diameter: "line.internal.outerDiameter", "m", 5.0e-3, [1.0e-4, 0.2],
-        "internal pipe outer diameter d_o, Table 1";
-    line.internal.poisson_ratio: "line.internal.poissonRatio", "1", 0.34, [0.0, 0.4999],
-        "internal pipe Poisson's ratio µ, Table 1";
-    line.internal.youngs_modulus: "line.internal.youngsModulus", "Pa", 104.0e9, [1.0e6, 1.0e12],
-        "internal pipe Young's modulus E, Table 1";
-    line.external.length: "line.external.length", "m", 350.0e-3, [1.0e-4, 10.0],
-        "external pipe length l(e), Table 1";
-    line.external.inner_diameter: "line.external.innerDiameter", "m", 3.36e-3, [1.0e-4, 0.1],
-        "external pipe inner diameter d_i, Table 1";
-    line.external.outer_diameter: "line.external.outerDiameter", "m", 4.8e-3, [1.0e-4, 0.2],
-        "external pipe outer diameter d_o, Table 1";
-    line.external.poisson_ratio: "line.external.poissonRatio", "1", 0.25, [0.0, 0.4999],
-        "external pipe Poisson's ratio µ, Table 1";
-    line.external.youngs_modulus: "line.external.youngsModulus", "Pa", 210.0e9, [1.0e6, 1.0e12],
-        "external pipe Young's modulus E, Table 1";
-    fluid.bulk_modulus: "fluid.bulkModulus", "Pa", 1.6e9, [1.0e6, 1.0e11],
-        "fluid bulk modulus β, Table 1";
-    fluid.viscosity: "fluid.viscosity", "Pa.s", 0.003, [0.0, 10.0],
-        "fluid dynamic viscosity, Table 1";
-    fluid.density: "fluid.density", "kg/m3", 860.0, [1.0, 2.0e4],
-        "fluid density ρ, Table 1";
-    pid.kp: "pid.kp", "N/m", 10.0e3, [0.0, 1.0e10],
-        "proportional gain g_p, eq. (18)";
-    pid.ki: "pid.ki", "N/(m.s)", 1.0e3, [0.0, 1.0e13],
-        "integral gain g_i, eq. (18)";
-    pid.kd: "pid.kd", "N.s/m", 900.0, [0.0, 1.0e7],
-        "derivative gain g_d, eq. (18)";
-    pid.cutoff: "pid.cutoff", "rad/s", 2.0 * PI * 1000.0, [1.0, 1.0e8],
-        "derivative filter cut-off ω_c, eq. (18)";
-    // control.retuned.*: chosen by crates/bearing-studies/examples/control_design.rs (docs/control.md, section 3).
-    control.retuned.kp: "control.retuned.kp", "N/m", 2.0e6, [0.0, 1.0e10],
-        "re-tuned PID proportional gain (docs/control.md)";
-    control.retuned.ki: "control.retuned.ki", "N/(m.s)", 1.0e9, [0.0, 1.0e13],
-        "re-tuned PID integral gain";
-    control.retuned.kd: "control.retuned.kd", "N.s/m", 1.0e3, [0.0, 1.0e7],
-        "re-tuned PID derivative gain";
-    control.retuned.cutoff: "control.retuned.cutoff", "rad/s", 2.0 * PI * 1000.0, [1.0, 1.0e8],
-        "re-tuned PID derivative filter cut-off";
-    // control.admittance.*: designed on the loop closed through the contact (docs/control.md,
-    // section 4): softening s G(0) = 0.14 (static stiffness −13 %, GM ≥ 6 dB on every ±30 %
-    // plant), a small yield (y k_c ≤ 1e8 N/m at a 1e9 N/m contact: yield 0.3 is unstable
-    // there) and damping, all rolled off at 150 Hz, far below the 579 Hz mode and the line's
-    // wave modes; stable through a 1e7–1e9 N/m contact (tests/control.rs).
-    control.admittance.softening: "control.admittance.softening", "N/m", 1.9e7, [0.0, 1.0e10],
-        "admittance law: positive feedback of the bearing displacement (softening)";
-    control.admittance.yield_gain: "control.admittance.yieldGain", "1", 0.1, [0.0, 100.0],
-        "admittance law: feed-forward of the filtered contact force into u_c (yield)";
-    control.admittance.damping: "control.admittance.damping", "N.s/m", 3.0e3, [0.0, 1.0e7],
-        "admittance law: negative feedback of the bearing velocity";
-    control.admittance.cutoff: "control.admittance.cutoff", "rad/s", 2.0 * PI * 150.0, [1.0, 1.0e8],
-        "admittance law: low-pass cut-off of both paths";
-    control.whirl.softening: "control.whirl.softening", "N/m", 1.9e7, [0.0, 1.0e10],
-        "whirl-breaking law: positive feedback of the bearing displacement (softening)";
-    control.whirl.yield_gain: "control.whirl.yieldGain", "1", 0.1, [0.0, 100.0],
-        "whirl-breaking law: feed-forward of the filtered contact force into u_c";
-    control.whirl.damping: "control.whirl.damping", "N.s/m", 6.0e3, [0.0, 1.0e7],
-        "whirl-breaking law: negative feedback of the bearing velocity";
-    control.whirl.cutoff: "control.whirl.cutoff", "rad/s", 2.0 * PI * 150.0, [1.0, 1.0e8],
-        "whirl-breaking law: low-pass cut-off of both paths";
-    end_stop.travel: "endStop.travel", "m", 200.0e-6, [1.0e-6, 0.1],
-        "travel s_h of the bearing to its housing end stop, along each axis";
-    end_stop.stiffness: "endStop.stiffness", "N/m", 1.0e9, [0.0, 1.0e12],
-        "stiffness k_h of the bearing/housing end-stop contact (0: no end stop)";
-    // Off by default: the default line.cavitation = true needs the full line (docs/physics.md,
-    // "The line's modes above a cut-off").
-    line.mode_cutoff: "line.modeCutoff", "Hz", 0.0, [0.0, 1.0e9],
-        "cut-off above which the line's modes take their static value (0: the full line; \
-         at least 1 kHz, and only with line.cavitation = false)";
-}
-
 /// Smallest `line.mode_cutoff` that is on [Hz]: the specification's 1 kHz band.
 pub const MODE_CUTOFF_MIN: f64 = 1.0e3;
-
-/// The FMU name of the real-valued parameter at field path `field`, if it is one.
-pub fn fmu_name_of(field: &str) -> Option<&'static str> {
-    aab_param_spec::by_field(PARAMETERS, field).map(|p| p.name)
-}
 
 impl Default for BearingParams {
     fn default() -> Self {
@@ -537,33 +604,28 @@ pub const SEGMENTS_MIN: u32 = 1;
 pub const SEGMENTS_MAX: u32 = 64;
 
 impl BearingParams {
-    /// Check every value against [`PARAMETERS`] (finite, within bounds) and the
-    /// cross-parameter conditions (pipe outer diameter > inner, hysteresis width < v_max/2,
-    /// segments within [`SEGMENTS_MIN`, `SEGMENTS_MAX`]).
-    pub fn validate(&self) -> Result<(), BearingError> {
-        for spec in PARAMETERS {
-            let v = self.get(spec.field).unwrap_or(f64::NAN);
-            if !v.is_finite() {
-                return Err(BearingError::InvalidParameter {
-                    name: spec.field,
-                    value: v,
-                    reason: "must be finite".into(),
-                });
-            }
-            if v < spec.min || v > spec.max {
-                return Err(BearingError::InvalidParameter {
-                    name: spec.field,
-                    value: v,
-                    reason: format!(
-                        "outside the physical range [{}, {}] {}",
-                        spec.min, spec.max, spec.unit
-                    ),
-                });
-            }
+    /// Check every real-valued parameter against its bounds in [`PARAMETERS`] (finite,
+    /// min ≤ v ≤ max): what the FMU checks of a restored state, whose parameters may be a set
+    /// half-way through being changed.
+    pub fn check_bounds(&self) -> Result<(), BearingError> {
+        match aab_param_spec::first_refused(PARAMETERS, &self.values()) {
+            Some((spec, value, reason)) => Err(BearingError::InvalidParameter {
+                name: spec.name,
+                value,
+                reason,
+            }),
+            None => Ok(()),
         }
+    }
+
+    /// [`Self::check_bounds`] and the cross-parameter conditions (pipe outer diameter > inner,
+    /// hysteresis width < v_max/2, the line's mode cut-off, segments within
+    /// [`SEGMENTS_MIN`], [`SEGMENTS_MAX`]). Errors name the FMU parameters.
+    pub fn validate(&self) -> Result<(), BearingError> {
+        self.check_bounds()?;
         for (pipe, name) in [
-            (&self.line.internal, "line.internal.outer_diameter"),
-            (&self.line.external, "line.external.outer_diameter"),
+            (&self.line.internal, "line.internal.outerDiameter"),
+            (&self.line.external, "line.external.outerDiameter"),
         ] {
             if pipe.outer_diameter <= pipe.inner_diameter {
                 return Err(BearingError::InvalidParameter {
@@ -575,7 +637,7 @@ impl BearingParams {
         }
         if self.piezo.hysteresis_width >= 0.5 * self.piezo.max_voltage {
             return Err(BearingError::InvalidParameter {
-                name: "piezo.hysteresis_width",
+                name: "piezo.hysteresisWidth",
                 value: self.piezo.hysteresis_width,
                 reason: "must be below v_max / 2".into(),
             });
@@ -583,7 +645,7 @@ impl BearingParams {
         let cutoff = self.line.mode_cutoff;
         if cutoff != 0.0 && cutoff < MODE_CUTOFF_MIN {
             return Err(BearingError::InvalidParameter {
-                name: "line.mode_cutoff",
+                name: "line.modeCutoff",
                 value: cutoff,
                 reason: format!(
                     "must be 0 (the full line) or at least {MODE_CUTOFF_MIN} Hz (the \
@@ -593,10 +655,10 @@ impl BearingParams {
         }
         if cutoff != 0.0 && self.line.cavitation {
             return Err(BearingError::InvalidParameter {
-                name: "line.mode_cutoff",
+                name: "line.modeCutoff",
                 value: cutoff,
                 reason: "needs line.cavitation = false: a node held at the vapour pressure is \
-                         no combination of the kept line modes (set line.mode_cutoff = 0 for \
+                         no combination of the kept line modes (set line.modeCutoff = 0 for \
                          the cavity model)"
                     .into(),
             });
@@ -620,18 +682,21 @@ mod tests {
     fn defaults_valid_and_named_access_round_trips() {
         let p = BearingParams::default();
         p.validate().unwrap();
-        for spec in PARAMETERS {
-            let v = p.get(spec.field).unwrap();
+        for (spec, v) in PARAMETERS.iter().zip(p.values()) {
+            assert_eq!(p.get(spec.name), Some(v), "{}", spec.name);
             assert!(
                 v >= spec.min && v <= spec.max,
                 "{} default {v} out of bounds",
-                spec.field
+                spec.name
             );
             let mut q = p.clone();
-            q.set(spec.field, v * 0.5 + spec.min * 0.5).unwrap();
-            assert_eq!(q.get(spec.field).unwrap(), v * 0.5 + spec.min * 0.5);
+            q.set(spec.name, v * 0.5 + spec.min * 0.5).unwrap();
+            assert_eq!(q.get(spec.name).unwrap(), v * 0.5 + spec.min * 0.5);
         }
         assert!(p.clone().set("no.such", 1.0).is_err());
+        // By FMU name only: the Rust path of a renamed field is no name.
+        assert_eq!(p.get("piezo.transform_ratio"), None);
+        assert!(p.clone().set("piezo.transform_ratio", 1.0).is_err());
     }
 
     /// The FMU name is the field path with each `_x` written `X`, unique; the declared default
@@ -655,10 +720,28 @@ mod tests {
             }
             assert_eq!(spec.name, camel, "{}", spec.field);
             assert!(seen.insert(spec.name), "{} twice", spec.name);
-            assert_eq!(p.get(spec.field), Some(spec.default), "{}", spec.field);
-            assert_eq!(fmu_name_of(spec.field), Some(spec.name));
+            assert_eq!(p.get(spec.name), Some(spec.default), "{}", spec.name);
         }
-        assert_eq!(fmu_name_of("line.segments"), None);
+    }
+
+    /// A bound is refused under the FMU name, before any cross-condition.
+    #[test]
+    fn check_bounds_names_the_fmu_parameter() {
+        let mut p = BearingParams::default();
+        p.piezo.transform_ratio = -1.0;
+        assert!(matches!(
+            p.check_bounds(),
+            Err(BearingError::InvalidParameter {
+                name: "piezo.transformRatio",
+                ..
+            })
+        ));
+        p.piezo.transform_ratio = f64::INFINITY;
+        let e = p.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("piezo.transformRatio") && e.contains("finite"),
+            "{e}"
+        );
     }
 
     /// `control_on` was `pid.enabled`, the first field of `PidParams`; kept just before `pid`
@@ -735,7 +818,7 @@ mod tests {
         assert!(matches!(
             p.validate(),
             Err(BearingError::InvalidParameter {
-                name: "line.external.outer_diameter",
+                name: "line.external.outerDiameter",
                 ..
             })
         ));

@@ -324,13 +324,13 @@ fn a_cutoff_with_the_cavity_model_or_in_the_band_is_refused() {
     p.line.mode_cutoff = 5e3;
     let e = ActiveAuxiliaryBearing::new(&p).unwrap_err().to_string();
     assert!(
-        e.contains("line.mode_cutoff") && e.contains("cavitation"),
+        e.contains("line.modeCutoff") && e.contains("cavitation"),
         "{e}"
     );
     p.line.cavitation = false;
     p.line.mode_cutoff = 500.0;
     let e = ActiveAuxiliaryBearing::new(&p).unwrap_err().to_string();
-    assert!(e.contains("line.mode_cutoff") && e.contains("1000"), "{e}");
+    assert!(e.contains("line.modeCutoff") && e.contains("1000"), "{e}");
     p.line.mode_cutoff = 0.0;
     p.line.cavitation = true;
     assert!(ActiveAuxiliaryBearing::new(&p).is_ok());

@@ -354,24 +354,26 @@ pub fn leak(s: String) -> &'static str {
     Box::leak(s.into_boxed_str())
 }
 
-/// The spec of field path `field` among `specs`, for [`crate::spec_parameter!`]. Panics where
-/// there is none: a table names a field the physics crate does not declare, found when the
-/// table is built (each FMU crate's tests build it).
-pub fn spec_of(specs: &'static [ParamSpec], field: &str) -> &'static ParamSpec {
-    aab_param_spec::by_field(specs, field)
-        .unwrap_or_else(|| panic!("{field} is not among the declared parameters"))
+/// The spec of field path `field` among `specs`, for [`crate::spec_parameter!`], which calls
+/// it in a constant: a table naming a field the physics crate does not declare fails to
+/// compile.
+pub const fn spec_of(specs: &'static [ParamSpec], field: &str) -> &'static ParamSpec {
+    match aab_param_spec::by_field(specs, field) {
+        Some(spec) => spec,
+        None => panic!("the field is not among the declared parameters"),
+    }
 }
 
 /// The FMU parameter of the spec of field path `path` in `specs`
 /// ([`Variable::real_parameter`]), for a model of type `model` that keeps the parameters in
 /// its field `params`: `spec_parameter!(24, aab_bearing::PARAMETERS, Bearing,
-/// params.seal.stiffness)`.
+/// params.seal.stiffness)`. The spec is found when the table is compiled.
 #[macro_export]
 macro_rules! spec_parameter {
     ($vr:expr, $specs:expr, $model:ty, $params:ident . $($path:ident).+) => {
         $crate::Variable::real_parameter(
             $vr,
-            $crate::variables::spec_of($specs, stringify!($($path).+)),
+            const { $crate::variables::spec_of($specs, stringify!($($path).+)) },
             |m: &$model| m.$params.$($path).+,
             |m: &mut $model, v: f64| m.$params.$($path).+ = v,
         )

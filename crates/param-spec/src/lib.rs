@@ -32,6 +32,21 @@ impl ParamSpec {
         v.is_finite() && (self.min..=self.max).contains(&v)
     }
 
+    /// Why `v` is no value of this parameter (not finite, or outside its bounds), or `None`
+    /// where it [admits](Self::admits) it: the one wording of both models' refusals.
+    pub fn refusal(&self, v: f64) -> Option<String> {
+        if !v.is_finite() {
+            Some("must be finite".into())
+        } else if !self.admits(v) {
+            Some(format!(
+                "must lie in [{:e}, {:e}] {}",
+                self.min, self.max, self.unit
+            ))
+        } else {
+            None
+        }
+    }
+
     /// The description on one line: trimmed, line breaks as spaces (what a model description
     /// shows).
     pub fn description_line(&self) -> String {
@@ -39,14 +54,45 @@ impl ParamSpec {
     }
 }
 
-/// The spec of field path `field` in `specs`.
-pub fn by_field<'a>(specs: &'a [ParamSpec], field: &str) -> Option<&'a ParamSpec> {
-    specs.iter().find(|s| s.field == field)
+/// The first of `specs` whose value (the same position in `values`) it refuses: the spec, the
+/// value and the [reason](ParamSpec::refusal).
+pub fn first_refused<'a>(
+    specs: &'a [ParamSpec],
+    values: &[f64],
+) -> Option<(&'a ParamSpec, f64, String)> {
+    specs
+        .iter()
+        .zip(values)
+        .find_map(|(s, &v)| s.refusal(v).map(|why| (s, v, why)))
 }
 
-/// The spec of FMU name `name` in `specs`.
-pub fn by_name<'a>(specs: &'a [ParamSpec], name: &str) -> Option<&'a ParamSpec> {
-    specs.iter().find(|s| s.name == name)
+/// The spec of field path `field` in `specs`; a `const fn`, so that a table naming a field
+/// by its path finds its spec when it is compiled (`aab_fmi_export::spec_parameter!`).
+pub const fn by_field<'a>(specs: &'a [ParamSpec], field: &str) -> Option<&'a ParamSpec> {
+    let mut i = 0;
+    while i < specs.len() {
+        if str_eq(specs[i].field, field) {
+            return Some(&specs[i]);
+        }
+        i += 1;
+    }
+    None
+}
+
+/// `a == b` in a constant context (`PartialEq` is not `const`).
+const fn str_eq(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
 }
 
 #[cfg(test)]
@@ -75,14 +121,36 @@ mod tests {
     ];
 
     #[test]
-    fn specs_are_found_by_field_and_by_name() {
+    fn specs_are_found_by_field() {
         assert_eq!(by_field(&SPECS, "amb_kp").map(|s| s.name), Some("amb.kp"));
         assert_eq!(
-            by_name(&SPECS, "piezo.transformRatio").map(|s| s.field),
-            Some("piezo.transform_ratio")
+            by_field(&SPECS, "piezo.transform_ratio").map(|s| s.name),
+            Some("piezo.transformRatio")
         );
+        // The FMU name is not the field path; a prefix is not the path.
         assert_eq!(by_field(&SPECS, "amb.kp"), None);
-        assert_eq!(by_name(&SPECS, "amb_kp"), None);
+        assert_eq!(by_field(&SPECS, "amb_k"), None);
+        const FOUND: Option<&ParamSpec> = by_field(&SPECS, "amb_kp");
+        assert_eq!(FOUND, Some(&SPECS[0]));
+    }
+
+    #[test]
+    fn the_first_refused_value_and_why() {
+        assert_eq!(SPECS[0].refusal(1.0), None);
+        assert_eq!(
+            SPECS[0].refusal(f64::NAN).as_deref(),
+            Some("must be finite")
+        );
+        assert_eq!(
+            SPECS[1].refusal(3.0).as_deref(),
+            Some("must lie in [0e0, 2e0] N/V")
+        );
+        assert_eq!(first_refused(&SPECS, &[1.0, 2.0]), None);
+        let (spec, v, why) = first_refused(&SPECS, &[1.0, -1.0]).unwrap();
+        assert_eq!(
+            (spec.name, v, why.as_str()),
+            ("piezo.transformRatio", -1.0, "must lie in [0e0, 2e0] N/V")
+        );
     }
 
     #[test]

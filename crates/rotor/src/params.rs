@@ -156,25 +156,24 @@ rotor_params! {
 }
 
 impl RotorParams {
-    /// Check every field against its bounds in [`PARAMETERS`] (finite, min ≤ v ≤ max) and the
-    /// cross-conditions (auxiliary clearance smaller than the AMB clearance).
-    pub fn validate(&self) -> Result<(), RotorError> {
-        for (spec, v) in PARAMETERS.iter().zip(self.values()) {
-            if !v.is_finite() {
-                return Err(RotorError::InvalidParameter {
-                    name: spec.name,
-                    value: v,
-                    reason: "must be finite".into(),
-                });
-            }
-            if v < spec.min || v > spec.max {
-                return Err(RotorError::InvalidParameter {
-                    name: spec.name,
-                    value: v,
-                    reason: format!("must lie in [{:e}, {:e}] {}", spec.min, spec.max, spec.unit),
-                });
-            }
+    /// Check every field against its bounds in [`PARAMETERS`] (finite, min ≤ v ≤ max): what
+    /// the FMU checks of a restored state, whose parameters may be a set half-way through
+    /// being changed.
+    pub fn check_bounds(&self) -> Result<(), RotorError> {
+        match aab_param_spec::first_refused(PARAMETERS, &self.values()) {
+            Some((spec, value, reason)) => Err(RotorError::InvalidParameter {
+                name: spec.name,
+                value,
+                reason,
+            }),
+            None => Ok(()),
         }
+    }
+
+    /// [`Self::check_bounds`] and the cross-conditions (auxiliary clearance smaller than the
+    /// AMB clearance).
+    pub fn validate(&self) -> Result<(), RotorError> {
+        self.check_bounds()?;
         if self.clearance >= self.amb_clearance {
             return Err(RotorError::InvalidParameter {
                 name: "clearance",
@@ -186,10 +185,5 @@ impl RotorParams {
             });
         }
         Ok(())
-    }
-
-    /// Spec of the parameter with FMU name `name`.
-    pub fn spec(name: &str) -> Option<&'static ParamSpec> {
-        aab_param_spec::by_name(PARAMETERS, name)
     }
 }

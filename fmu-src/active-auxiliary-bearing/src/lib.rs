@@ -139,15 +139,9 @@ impl Bearing {
             return refuse(format!("input {v} is not finite"));
         }
         bounded::check(self.max_substeps_per_call, MAX_SUBSTEPS_PER_CALL_RANGE)?;
-        for spec in aab_bearing::PARAMETERS {
-            let v = self.params.get(spec.field).unwrap_or(f64::NAN);
-            if !spec.admits(v) {
-                return refuse(format!(
-                    "parameter {} = {v} outside [{}, {}]",
-                    spec.name, spec.min, spec.max
-                ));
-            }
-        }
+        self.params
+            .check_bounds()
+            .or_else(|e| refuse(e.to_string()))?;
         self.engine
             .validate_state()
             .or_else(|e| refuse(e.to_string()))?;
@@ -175,9 +169,7 @@ fn model_error(e: BearingError) -> ModelError {
             value,
             reason,
         } => ModelError::InvalidParameter {
-            name: aab_bearing::params::fmu_name_of(name)
-                .unwrap_or(name)
-                .to_owned(),
+            name: name.to_owned(),
             value: value.to_string(),
             reason,
         },
@@ -1140,10 +1132,10 @@ mod cavitation_tests {
             let v = 0.5 * (spec.default + spec.max);
             set(&mut m, v);
             assert_eq!(get(&m), v, "{}", spec.name);
-            assert_eq!(m.params.get(spec.field), Some(v), "{}", spec.name);
+            assert_eq!(m.params.get(spec.name), Some(v), "{}", spec.name);
             let changed = aab_bearing::PARAMETERS
                 .iter()
-                .filter(|o| m.params.get(o.field) != Some(o.default))
+                .filter(|o| m.params.get(o.name) != Some(o.default))
                 .count();
             assert_eq!(changed, 1, "{} changed {changed} parameters", spec.name);
         }

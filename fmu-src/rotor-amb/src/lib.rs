@@ -154,15 +154,9 @@ impl Rotor {
             }
         }
         bounded::check(self.max_substeps_per_call, MAX_SUBSTEPS_PER_CALL_RANGE)?;
-        for spec in aab_rotor::PARAMETERS {
-            let v = self.params.get(spec.name).unwrap_or(f64::NAN);
-            if !spec.admits(v) {
-                return refuse(format!(
-                    "parameter {} = {v} outside [{}, {}]",
-                    spec.name, spec.min, spec.max
-                ));
-            }
-        }
+        self.params
+            .check_bounds()
+            .or_else(|e| refuse(e.to_string()))?;
         self.engine
             .validate_state()
             .or_else(|e| refuse(e.to_string()))?;
