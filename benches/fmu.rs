@@ -5,7 +5,7 @@
 //!   and in contact after a drop (`contact` restores the FMU state before every step; the
 //!   restore alone is `rotor_restore_state`, subtract it);
 //! - `coupled_step/{rigid,pid}`: one Gauss-Seidel communication step of the rotor drop at 1 µs
-//!   through `aab_master::master::run` (slope of run time against step count, so the set-up and the
+//!   through `aab_master::run` (slope of run time against step count, so the set-up and the
 //!   initialisation drop out);
 //! - `instantiate_initialise/{bearing,rotor}`: instantiate + enter/exit initialisation mode.
 //!
@@ -15,11 +15,9 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use aab_drop::cases::{Case, Coupling, Settings};
-use aab_drop::wiring::case_spec;
-use aab_master::fmu::{Fmu, Instance, Value, VarType};
-use aab_master::master::{self, Algorithm, Options, Sink};
-use aab_master::system::{System, VarRef};
+use aab_drop::case_spec;
+use aab_drop::{Case, Coupling, Settings};
+use aab_master::{Algorithm, Fmu, Instance, Options, Sink, System, Value, VarRef, VarType};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode};
 
 fn fmu_dir() -> PathBuf {
@@ -117,10 +115,10 @@ fn rotor_do_step(c: &mut Criterion) {
 
 struct Null;
 impl Sink for Null {
-    fn header(&mut self, _: &[VarRef]) -> aab_master::error::Result<()> {
+    fn header(&mut self, _: &[VarRef]) -> aab_master::Result<()> {
         Ok(())
     }
-    fn row(&mut self, _: f64, _: &[Value]) -> aab_master::error::Result<()> {
+    fn row(&mut self, _: f64, _: &[Value]) -> aab_master::Result<()> {
         Ok(())
     }
 }
@@ -143,7 +141,7 @@ fn coupled_step(c: &mut Criterion) {
             step: h,
             output_interval: h,
             algorithm: Algorithm::GaussSeidel,
-            tolerance: master::DEFAULT_TOLERANCE,
+            tolerance: aab_master::DEFAULT_TOLERANCE,
             coupling: Coupling::Contract,
         };
         let spec = case_spec(case, &rotor, &bearing, &settings);
@@ -153,7 +151,7 @@ fn coupled_step(c: &mut Criterion) {
                 let mut opts = Options::fixed(Algorithm::GaussSeidel, 0.0, iters as f64 * h, h);
                 opts.progress = false;
                 let t0 = Instant::now();
-                master::run(&mut sys, &[], &opts, &mut Null).expect("run");
+                aab_master::run(&mut sys, &[], &opts, &mut Null).expect("run");
                 t0.elapsed()
             })
         });

@@ -16,8 +16,7 @@ use std::ffi::{c_void, CString};
 use std::path::Path;
 use std::time::Instant;
 
-use aab_master::fmu::instance::Unpacked;
-use aab_master::fmu::{Causality, VarType};
+use aab_master::{Causality, Unpacked, VarType};
 use fmi_sys::fmi3 as sys;
 
 struct Lib {

@@ -4,13 +4,11 @@ use std::path::{Path, PathBuf};
 
 use clap::{Args, Parser, Subcommand};
 
-use aab_drop::summary::DropSummary;
-use aab_master::error::{Error, Result};
-use aab_master::fmu::instance::Unpacked;
-use aab_master::master::{self, Algorithm, Options, Recording, Select, Sink, Tee};
-use aab_master::output::CsvSink;
-use aab_master::summary::SummaryExtension;
-use aab_master::system::{System, SystemSpec, VarRef};
+use aab_drop::DropSummary;
+use aab_master::{
+    Algorithm, CsvSink, Error, Options, Recording, Result, Select, Sink, SummaryExtension, System,
+    SystemSpec, Tee, Unpacked, VarRef,
+};
 
 #[derive(Parser, Debug)]
 #[command(
@@ -33,7 +31,7 @@ pub enum Command {
         fmu: PathBuf,
     },
     /// The main job: rotor drops on two active auxiliary bearings, rigid, passive and controlled.
-    Demo(aab_drop::cases::DemoArgs),
+    Demo(aab_drop::DemoArgs),
     /// Write every figure of the bearing study as <id>.csv and <id>.png.
     Figures {
         #[arg(long, default_value = "out/figures")]
@@ -44,74 +42,74 @@ pub enum Command {
 #[derive(Args, Debug, Clone)]
 pub struct SimulateArgs {
     /// A system description: SYSTEM.ssp (archive) or SYSTEM.ssd.
-    pub system: Option<PathBuf>,
+    system: Option<PathBuf>,
     /// Add a component NAME, an instance of the FMU at PATH (repeatable).
     #[arg(long = "fmu", value_name = "NAME=PATH")]
-    pub fmus: Vec<String>,
+    fmus: Vec<String>,
     /// Feed output FROM into input TO, both NAME.VAR (repeatable).
     #[arg(long = "connect", value_name = "NAME.VAR=NAME.VAR")]
-    pub connects: Vec<String>,
+    connects: Vec<String>,
     /// Set a parameter or start value before initialization (repeatable).
     #[arg(long = "set", value_name = "NAME.VAR=VALUE")]
-    pub sets: Vec<String>,
+    sets: Vec<String>,
     #[arg(long = "start-time", value_name = "T0")]
-    pub start_time: Option<f64>,
+    start_time: Option<f64>,
     #[arg(long = "stop-time", value_name = "T")]
-    pub stop_time: Option<f64>,
+    stop_time: Option<f64>,
     /// Communication step (adaptive: the initial and largest step).
     #[arg(long, value_name = "H")]
-    pub step: Option<f64>,
+    step: Option<f64>,
     /// The Co-Simulation algorithm. A system with a Model Exchange component (`--interface`)
     /// runs the Model Exchange path instead, which refuses an algorithm other than the default.
     #[arg(long, default_value = "gauss-seidel", value_parser = parse_algorithm)]
-    pub algorithm: Algorithm,
+    algorithm: Algorithm,
     /// Adaptive: smallest communication step (default step/1e4).
     #[arg(long = "min-step", value_name = "H")]
-    pub min_step: Option<f64>,
+    min_step: Option<f64>,
     /// Adaptive: relative tolerance on the change of coupled signals per step (default 1e-3).
     /// Model Exchange: relative tolerance of the solver (default: the ME FMUs'
     /// DefaultExperiment, else 1e-5).
     #[arg(long)]
-    pub tolerance: Option<f64>,
+    tolerance: Option<f64>,
     /// Run component NAME through its Model Exchange (`me`) or Co-Simulation (`cs`, the
     /// default) interface (repeatable; `*=me` for every component).
     #[arg(long = "interface", value_name = "NAME=me|cs")]
-    pub interfaces: Vec<String>,
+    interfaces: Vec<String>,
     /// Adaptive: also locate sign changes of this signal, NAME.VAR (repeatable).
     #[arg(long = "event", value_name = "NAME.VAR")]
-    pub events: Vec<String>,
+    events: Vec<String>,
     /// Record this signal, NAME.VAR, as its largest value over the steps since the last row
     /// (read at every step) instead of its value at the row (repeatable). With
     /// `--summary-json` of a rotor drop, and with `--algorithm adaptive` (whose contact events
     /// watch them), RotorAMB's `peakContactForce` outputs are so by themselves.
     #[arg(long = "record-peak", value_name = "NAME.VAR")]
-    pub record_peaks: Vec<String>,
+    record_peaks: Vec<String>,
     /// Adaptive: do not locate changes of coupled signals between zero and non-zero.
     #[arg(long = "no-contact-events")]
-    pub no_contact_events: bool,
+    no_contact_events: bool,
     /// Fixed steps: save the FMU states every N steps to retry a discarded step (restore,
     /// replay, halve); after a first discard, every step. 1 saves every step.
-    #[arg(long = "checkpoint-interval", value_name = "N", default_value_t = master::CHECKPOINT_INTERVAL)]
-    pub checkpoint_interval: u64,
+    #[arg(long = "checkpoint-interval", value_name = "N", default_value_t = aab_master::CHECKPOINT_INTERVAL)]
+    checkpoint_interval: u64,
     /// Result file (default: no file, a summary only).
     #[arg(long, value_name = "FILE.csv")]
-    pub output: Option<PathBuf>,
+    output: Option<PathBuf>,
     /// Record this variable instead of every output (repeatable).
     #[arg(long = "record", value_name = "NAME.VAR")]
-    pub records: Vec<String>,
+    records: Vec<String>,
     /// Record only every DT seconds.
     #[arg(long = "output-interval", value_name = "DT")]
-    pub output_interval: Option<f64>,
+    output_interval: Option<f64>,
     /// Write a machine-readable summary (JSON): steps, rejections, discards, events, wall time
     /// and, for a rotor drop (a component `rotor`), the drop metrics of `aab demo`.
     #[arg(long = "summary-json", value_name = "FILE.json")]
-    pub summary_json: Option<PathBuf>,
+    summary_json: Option<PathBuf>,
     /// Pass loggingOn=true to the FMUs and print all their messages.
     #[arg(long)]
-    pub log: bool,
+    log: bool,
     /// No progress bar.
     #[arg(long)]
-    pub quiet: bool,
+    quiet: bool,
 }
 
 fn parse_algorithm(s: &str) -> std::result::Result<Algorithm, String> {
@@ -126,10 +124,10 @@ fn split_eq<'a>(s: &'a str, what: &str) -> Result<(&'a str, &'a str)> {
 
 /// Build the system spec from the SSP (if any) and the flags; returns the holder of an
 /// unpacked SSP archive too.
-pub fn build_spec(args: &SimulateArgs) -> Result<(SystemSpec, Option<aab_master::ssp::SspSystem>)> {
+fn build_spec(args: &SimulateArgs) -> Result<(SystemSpec, Option<aab_master::SspSystem>)> {
     let (mut spec, holder) = match &args.system {
         Some(p) => {
-            let s = aab_master::ssp::load(p)?;
+            let s = aab_master::load_ssp(p)?;
             (s.spec.clone(), Some(s))
         }
         None => (SystemSpec::default(), None),
@@ -145,7 +143,7 @@ pub fn build_spec(args: &SimulateArgs) -> Result<(SystemSpec, Option<aab_master:
     }
     for i in &args.interfaces {
         let (name, kind) = split_eq(i, "NAME=me|cs")?;
-        let kind: aab_master::fmu::Interface = kind.parse().map_err(Error::system)?;
+        let kind: aab_master::Interface = kind.parse().map_err(Error::system)?;
         if name.trim() == "*" {
             let names: Vec<String> = spec.components.iter().map(|(n, _)| n.clone()).collect();
             spec.interfaces.extend(names.into_iter().map(|n| (n, kind)));
@@ -169,7 +167,7 @@ fn output_interval(given: Option<f64>, file: Option<f64>, step: f64) -> Option<f
     }))
 }
 
-pub fn simulate(args: &SimulateArgs) -> Result<()> {
+fn simulate(args: &SimulateArgs) -> Result<()> {
     let (spec, _holder) = build_spec(args)?;
     let start = args.start_time.or(spec.start_time).unwrap_or(0.0);
     let stop = args.stop_time.or(spec.stop_time).ok_or_else(|| {
@@ -203,7 +201,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         stop_time: stop,
         step,
         min_step: args.min_step,
-        tolerance: args.tolerance.unwrap_or(master::DEFAULT_TOLERANCE),
+        tolerance: args.tolerance.unwrap_or(aab_master::DEFAULT_TOLERANCE),
         output_interval: output_interval(args.output_interval, spec.output_interval, step),
         event_signals: args
             .events
@@ -228,9 +226,9 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
         drop_columns.push(i);
     }
     // The drop's in-step peaks count over every step, whatever the output interval.
-    let peaks: Vec<VarRef> = aab_drop::metrics::peak_signals()
+    let peaks: Vec<VarRef> = aab_drop::peak_signals()
         .into_iter()
-        .chain(aab_drop::metrics::validity_signals())
+        .chain(aab_drop::validity_signals())
         .collect();
     for s in drop.iter().flat_map(|d| d.signals()) {
         if peaks.contains(s) && !opts.peak_signals.contains(s) {
@@ -242,7 +240,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
     // a summary asks for them, recorded apart from the result file like the summary's signals.
     if opts.algorithm == Algorithm::Adaptive {
         let outputs = sys.all_outputs();
-        for s in aab_drop::metrics::peak_signals() {
+        for s in aab_drop::peak_signals() {
             if outputs.contains(&s) && !opts.peak_signals.contains(&s) {
                 if !recorded.contains(&s) {
                     recorded.push(s.clone());
@@ -257,7 +255,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
     let me = sys
         .components
         .iter()
-        .any(|c| c.instance.interface() == aab_master::fmu::Interface::ModelExchange);
+        .any(|c| c.instance.interface() == aab_master::Interface::ModelExchange);
     // The ME path integrates the ME components together and steps the CS ones at its
     // communication points: no coupling algorithm to choose, so an explicit one is refused
     // rather than ignored (the default cannot be told from an explicit gauss-seidel).
@@ -268,7 +266,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
             args.algorithm.name()
         )));
     }
-    let me_opts = aab_master::me::run::MeOptions {
+    let me_opts = aab_master::MeOptions {
         start_time: start,
         stop_time: stop,
         step,
@@ -277,9 +275,9 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
     };
     let go = |sys: &mut System, sink: &mut dyn Sink| {
         if me {
-            aab_master::me::run::run(sys, &recorded, &me_opts, sink)
+            aab_master::run_model_exchange(sys, &recorded, &me_opts, sink)
         } else {
-            master::run(sys, &recorded, &opts, sink)
+            aab_master::run(sys, &recorded, &opts, sink)
         }
     };
     let stats = match &args.output {
@@ -314,8 +312,8 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
             .unwrap_or_default()
     );
     if let Some(p) = &args.summary_json {
-        let summary = aab_master::summary::RunSummary {
-            format: aab_master::summary::FORMAT,
+        let summary = aab_master::RunSummary {
+            format: aab_master::SUMMARY_FORMAT,
             aab_version: env!("AAB_VERSION"),
             components: sys.components.iter().map(|c| c.name.clone()).collect(),
             connections: sys.connections.len(),
@@ -328,7 +326,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
             stop_time: stop,
             stats,
             wall_time_s: wall_time,
-            warnings: aab_master::summary::FmuWarnings::of(&sys),
+            warnings: aab_master::FmuWarnings::of(&sys),
             sections: drop.as_ref().map(|d| d.section(&drop_rec)),
         };
         summary.write(p)?;
@@ -336,7 +334,7 @@ pub fn simulate(args: &SimulateArgs) -> Result<()> {
     Ok(())
 }
 
-pub fn info(path: &Path) -> Result<()> {
+fn info(path: &Path) -> Result<()> {
     let u = Unpacked::open(path)?;
     let md = &u.md;
     let cs = &md.co_simulation;
@@ -350,10 +348,10 @@ pub fn info(path: &Path) -> Result<()> {
         println!("generation tool:       {g}");
     }
     match md.version {
-        aab_master::fmu::FmiVersion::V2 => {
+        aab_master::FmiVersion::V2 => {
             println!("guid:                  {}", md.instantiation_token)
         }
-        aab_master::fmu::FmiVersion::V3 => {
+        aab_master::FmiVersion::V3 => {
             println!("instantiation token:   {}", md.instantiation_token)
         }
     }
@@ -461,7 +459,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Simulate(a) => simulate(&a),
         Command::Info { fmu } => info(&fmu),
         Command::Demo(a) => {
-            let md = aab_drop::demo::run(&a, &mut |line| eprintln!("aab demo: {line}"))?;
+            let md = aab_drop::run_demo(&a, &mut |line| eprintln!("aab demo: {line}"))?;
             print!("{md}");
             Ok(())
         }

@@ -3,12 +3,12 @@
 
 use std::path::Path;
 
-use aab_drop::plot::{render_png, write_figure_csv};
-use aab_master::error::{Error, Result};
+use aab_drop::{render_png, write_figure_csv};
+use aab_master::{Error, Result};
 
 /// Writes every figure, telling `progress` a line per figure and one at the end (the CLI prints
 /// them; the library does not).
-pub fn run(out: &Path, progress: &mut dyn FnMut(String)) -> Result<()> {
+pub(crate) fn run(out: &Path, progress: &mut dyn FnMut(String)) -> Result<()> {
     std::fs::create_dir_all(out).map_err(|e| Error::write(out, e))?;
     let figs = aab_bearing_studies::figures::all_figures()
         .map_err(|e| Error::system(format!("the bearing figures: {e}")))?;

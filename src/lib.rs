@@ -3,4 +3,4 @@
 //! bearing study's figures (`aab-bearing-studies`).
 
 pub mod cli;
-pub mod figures;
+mod figures;

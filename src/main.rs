@@ -10,9 +10,9 @@ fn main() {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
     // A Python FMU's embedded interpreter finds its packages through PYTHONPATH; the library
-    // never changes the environment (see aab_master::fmu::python_env), so it is set here, once.
+    // never changes the environment (see aab_master::pythonpath_with_site), so it is set here, once.
     // Sound: no other thread exists yet that could read the environment meanwhile.
-    if let Some(path) = aab_master::fmu::python_env::pythonpath_with_site() {
+    if let Some(path) = aab_master::pythonpath_with_site() {
         std::env::set_var("PYTHONPATH", path);
     }
     let cli = aab::cli::Cli::parse();

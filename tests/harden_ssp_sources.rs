@@ -1,5 +1,5 @@
 //! Regression (found by fuzzing the SSP reader, docs/hardening.md): an `.ssd` whose
-//! ParameterBinding `source` named `/dev/zero` made `aab_master::ssp::load` read until memory ran
+//! ParameterBinding `source` named `/dev/zero` made `aab_master::load_ssp` read until memory ran
 //! out. Sources and the SSD itself must be regular files of bounded size; anything else is
 //! refused at once with a message naming the file.
 
@@ -29,14 +29,14 @@ fn ssv_source_dev_zero_is_refused() {
         let ssd = ssd_with_source(&dir, source);
         // Refused before any read: the message says why (a read of /dev/zero would not end
         // before memory did, so no clock is needed to tell).
-        let err = match aab_master::ssp::load(&ssd) {
+        let err = match aab_master::load_ssp(&ssd) {
             Ok(_) => panic!("{source}: accepted"),
             Err(e) => e.to_string(),
         };
         assert!(err.contains("not a regular file"), "{source}: {err}");
     }
     // The SSD path itself.
-    let err = aab_master::ssp::load(Path::new("/dev/zero"))
+    let err = aab_master::load_ssp(Path::new("/dev/zero"))
         .err()
         .expect("accepted /dev/zero");
     assert!(err.to_string().contains("not a regular file"), "{err}");

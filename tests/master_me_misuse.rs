@@ -6,7 +6,7 @@
 
 mod master_support;
 
-use aab_master::fmu::{Fmu, Instance, Interface};
+use aab_master::{Fmu, Instance, Interface};
 use master_support::*;
 
 fn misuse_refused(path: &std::path::Path) {

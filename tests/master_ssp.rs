@@ -318,7 +318,7 @@ fn examples_drop_is_what_the_demo_writes() {
     let aab::cli::Command::Demo(args) = cli.command else {
         panic!("not the demo command")
     };
-    let files = aab_drop::demo_ssp::files(
+    let files = aab_drop::demo_ssp_files(
         &args,
         &project_fmu("RotorAMB"),
         &project_fmu("ActiveAuxiliaryBearing"),
@@ -444,7 +444,7 @@ fn omsimulator_refused_drop_ssp_without_its_master_annotation() {
     let aab::cli::Command::Demo(args) = cli.command else {
         panic!("not the demo command")
     };
-    let files = aab_drop::demo_ssp::files(
+    let files = aab_drop::demo_ssp_files(
         &args,
         &project_fmu("RotorAMB"),
         &project_fmu("ActiveAuxiliaryBearing"),
@@ -460,7 +460,7 @@ fn omsimulator_refused_drop_ssp_without_its_master_annotation() {
     assert!(
         master.contains(&format!(
             r#"stepSize="{:?}""#,
-            aab_drop::cases::Settings::of(&aab_drop::cases::SCENARIOS[0], &args).step
+            aab_drop::Settings::of(&aab_drop::SCENARIOS[0], &args).step
         )),
         "{master}"
     );

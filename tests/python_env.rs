@@ -21,8 +21,7 @@ fn parent() {
     let d = scratch("python_env");
     let rotor = pythonfmu3_rotor(&d);
     let py = venv_python();
-    let site =
-        aab_master::fmu::python_env::site_packages_of(&py).expect("the venv's site-packages");
+    let site = aab_master::site_packages_of(&py).expect("the venv's site-packages");
     let o = std::process::Command::new(std::env::current_exe().unwrap())
         .env("PYTHONPATH", &site)
         .env("AAB_PYTHON", &py)
@@ -64,21 +63,16 @@ fn child(rotor: &Path) {
             }
         });
         started.wait();
-        let mut spec = aab_master::system::SystemSpec::default();
+        let mut spec = aab_master::SystemSpec::default();
         spec.add_component("R", rotor).unwrap();
-        let result = aab_master::system::System::build(&spec, false).and_then(|mut sys| {
-            let opts = aab_master::master::Options {
+        let result = aab_master::System::build(&spec, false).and_then(|mut sys| {
+            let opts = aab_master::Options {
                 progress: false,
-                ..aab_master::master::Options::fixed(
-                    aab_master::master::Algorithm::GaussSeidel,
-                    0.0,
-                    0.01,
-                    1e-4,
-                )
+                ..aab_master::Options::fixed(aab_master::Algorithm::GaussSeidel, 0.0, 0.01, 1e-4)
             };
             let record = sys.all_outputs();
-            let mut rec = aab_master::master::Recording::default();
-            aab_master::master::run(&mut sys, &record, &opts, &mut rec)
+            let mut rec = aab_master::Recording::default();
+            aab_master::run(&mut sys, &record, &opts, &mut rec)
         });
         done.store(true, Ordering::Relaxed);
         watcher.join().expect("the environment stayed the same");

@@ -5,9 +5,9 @@
 
 use std::path::Path;
 
-use aab_drop::cases::Coupling;
-use aab_drop::wiring::STEP_PREDICTIONS;
-use aab_master::master::Algorithm;
+use aab_drop::Coupling;
+use aab_drop::STEP_PREDICTIONS;
+use aab_master::Algorithm;
 
 #[test]
 fn the_sweeps_names_file_lists_what_the_rust_side_defines() {

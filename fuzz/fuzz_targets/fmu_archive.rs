@@ -13,7 +13,7 @@ fuzz_target!(|data: &[u8]| {
     static SANDBOX: OnceLock<aab_fuzz::Sandbox> = OnceLock::new();
     let sb = SANDBOX.get_or_init(|| aab_fuzz::Sandbox::new("fmu"));
     std::fs::write(&sb.archive, data).unwrap();
-    if let Ok(fmu) = aab_master::fmu::instance::Unpacked::open_private(&sb.archive) {
+    if let Ok(fmu) = aab_master::Unpacked::open_private(&sb.archive) {
         aab_fuzz::Sandbox::check_unpacked(&fmu.root);
         assert!(fmu.root.starts_with(&sb.deep));
     }
@@ -21,7 +21,7 @@ fuzz_target!(|data: &[u8]| {
     // The same bytes through the low-level unpacker, into a folder kept for the checks.
     let out = sb.deep.join("out");
     std::fs::create_dir_all(&out).unwrap();
-    let _ = aab_master::fmu::archive::unzip_into(&sb.archive, &out);
+    let _ = aab_master::unzip_into(&sb.archive, &out);
     aab_fuzz::Sandbox::check_unpacked(&out);
     std::fs::remove_dir_all(&out).unwrap();
     sb.check_nothing_escaped();

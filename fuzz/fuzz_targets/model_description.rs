@@ -10,7 +10,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(xml) = std::str::from_utf8(data) else {
         return;
     };
-    if let Ok(md) = aab_master::fmu::ModelDescription::parse(xml, Path::new("fuzz.fmu")) {
+    if let Ok(md) = aab_master::ModelDescription::parse(xml, Path::new("fuzz.fmu")) {
         let id = &md.co_simulation.model_identifier;
         assert!(
             !id.is_empty() && !id.contains('/') && !id.contains(".."),

@@ -11,7 +11,7 @@ fuzz_target!(|data: &[u8]| {
     static SANDBOX: OnceLock<aab_fuzz::Sandbox> = OnceLock::new();
     let sb = SANDBOX.get_or_init(|| aab_fuzz::Sandbox::new("ssd"));
     std::fs::write(&sb.archive, data).unwrap();
-    if let Ok(sys) = aab_master::ssp::load(&sb.archive) {
+    if let Ok(sys) = aab_master::load_ssp(&sb.archive) {
         for (name, _) in &sys.spec.components {
             assert!(!name.is_empty() && !name.contains('.'), "{name:?}");
         }

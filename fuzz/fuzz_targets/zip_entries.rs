@@ -101,11 +101,11 @@ fuzz_target!(|data: &[u8]| {
     std::fs::write(&sb.archive, bytes.into_inner()).unwrap();
     let out = sb.deep.join("out");
     std::fs::create_dir_all(&out).unwrap();
-    let _ = aab_master::fmu::archive::unzip_into(&sb.archive, &out);
+    let _ = aab_master::unzip_into(&sb.archive, &out);
     aab_fuzz::Sandbox::check_unpacked(&out);
     std::fs::remove_dir_all(&out).unwrap();
     sb.check_nothing_escaped();
-    if let Ok(fmu) = aab_master::fmu::instance::Unpacked::open_private(&sb.archive) {
+    if let Ok(fmu) = aab_master::Unpacked::open_private(&sb.archive) {
         aab_fuzz::Sandbox::check_unpacked(&fmu.root);
     }
     sb.check_nothing_escaped();

@@ -22,8 +22,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use aab_master::error::{Error, Result};
-use aab_master::master::{self, Algorithm, Recording};
+use aab_master::{Algorithm, Error, Recording, Result};
 
 use crate::metrics::DropMetrics;
 
@@ -50,7 +49,7 @@ pub struct DemoArgs {
     #[arg(long, default_value = "gauss-seidel", value_parser = |s: &str| s.parse::<Algorithm>())]
     pub algorithm: Algorithm,
     /// Adaptive: relative tolerance.
-    #[arg(long, default_value_t = master::DEFAULT_TOLERANCE)]
+    #[arg(long, default_value_t = aab_master::DEFAULT_TOLERANCE)]
     pub tolerance: f64,
     /// How rotor and bearings exchange the contact: `interface-jacobian` (the bearings' step
     /// predictions into the rotor's contact solve, the rotor's mean contact force into the
@@ -242,7 +241,7 @@ pub const SCENARIOS: [Scenario; 3] = [
 
 /// The default output interval [s]: every 10 µs resolves a bounce (hundreds of µs) and the
 /// whirl (a turn of several ms), and keeps the CSVs small.
-pub const OUTPUT_INTERVAL: f64 = 1e-5;
+pub(crate) const OUTPUT_INTERVAL: f64 = 1e-5;
 
 /// A scenario as run: its settings after the command line's overrides.
 #[derive(Debug, Clone)]
@@ -293,10 +292,10 @@ impl Settings {
 }
 
 /// One case as run.
-pub struct CaseRun {
+pub(crate) struct CaseRun {
     pub case: Case,
     pub recording: Recording,
-    pub stats: master::Stats,
+    pub stats: aab_master::Stats,
     pub metrics: DropMetrics,
     /// The rotor's auxiliary-bearing clearance [m], for the orbit plots.
     pub clearance: Option<f64>,
@@ -315,16 +314,14 @@ pub struct CaseRun {
 /// landing and of a rub after it is over within a millisecond (the first impact lasts about
 /// 75 µs, a bounce some hundreds), and the check's cost stays below twice the run's up to
 /// there.
-pub const CHECK_TAIL: f64 = 2e-3;
+pub(crate) const CHECK_TAIL: f64 = 2e-3;
 
 /// The step check of a case: the same case at half the step, from the start to
 /// [`CHECK_TAIL`] past the main run's peak, recording every step.
 #[derive(Debug, Clone, Copy)]
-pub struct StepCheck {
+pub(crate) struct StepCheck {
     /// The check's step [s] (half the case's).
     pub step: f64,
-    /// Where the check stopped [s].
-    pub until: f64,
     /// Its peak contact force [N].
     pub peak: f64,
 }
@@ -333,7 +330,7 @@ impl StepCheck {
     /// The case's peak against the check's, relative: an estimate of the case's error (the
     /// couplings converge at first order or better, so the error of the step is at most about
     /// twice this change).
-    pub fn change(&self, peak: f64) -> f64 {
+    pub(crate) fn change(&self, peak: f64) -> f64 {
         if self.peak > 0.0 {
             peak / self.peak - 1.0
         } else {
@@ -343,7 +340,7 @@ impl StepCheck {
 }
 
 /// One scenario as run.
-pub struct ScenarioRun {
+pub(crate) struct ScenarioRun {
     pub scenario: Scenario,
     pub settings: Settings,
     pub runs: Vec<CaseRun>,
@@ -351,7 +348,7 @@ pub struct ScenarioRun {
 
 impl ScenarioRun {
     /// The run of `case`, when the scenario has it.
-    pub fn case(&self, case: Case) -> Option<&CaseRun> {
+    pub(crate) fn case(&self, case: Case) -> Option<&CaseRun> {
         self.runs.iter().find(|r| r.case == case)
     }
 }

@@ -12,10 +12,7 @@ use crate::demo_report;
 use crate::metrics::{drop_metrics, peak_signals, peak_time, validity_signals};
 use crate::summary::DropSetup;
 use crate::wiring::{case_record, case_spec, r};
-use aab_master::error::{Error, Result};
-use aab_master::master::{self, Options, Recording, Tee};
-use aab_master::output::CsvSink;
-use aab_master::system::{System, VarRef};
+use aab_master::{CsvSink, Error, Options, Recording, Result, System, Tee, VarRef};
 
 /// The system of one case with the scenario's and the command line's parameters.
 fn case_system(
@@ -67,14 +64,14 @@ fn options(settings: &Settings, quiet: bool) -> Options {
             .chain(validity_signals())
             .collect(),
         contact_events: true,
-        checkpoint_interval: aab_master::master::CHECKPOINT_INTERVAL,
+        checkpoint_interval: aab_master::CHECKPOINT_INTERVAL,
         progress: !quiet,
     }
 }
 
 /// Run one case of `scenario`; records into `csv` when given. With `check`, runs the step
 /// check ([`StepCheck`]) too.
-pub fn run_case(
+pub(crate) fn run_case(
     scenario: &Scenario,
     case: Case,
     args: &DemoArgs,
@@ -95,9 +92,9 @@ pub fn run_case(
         Some(p) => {
             let mut sink = CsvSink::create(p)?;
             let mut tee = Tee(&mut rec, &mut sink);
-            master::run(&mut sys, &record, &opts, &mut tee)?
+            aab_master::run(&mut sys, &record, &opts, &mut tee)?
         }
-        None => master::run(&mut sys, &record, &opts, &mut rec)?,
+        None => aab_master::run(&mut sys, &record, &opts, &mut rec)?,
     };
     let (mut warnings, mut warning_count) = (Vec::new(), 0);
     for c in &sys.components {
@@ -152,7 +149,7 @@ fn step_check(
     };
     let (mut sys, drop) = case_system(scenario, case, args, rotor, bearing, &half)?;
     let mut rec = Recording::default();
-    master::run(
+    aab_master::run(
         &mut sys,
         &case_record(case),
         &options(&half, true),
@@ -160,7 +157,6 @@ fn step_check(
     )?;
     Ok(StepCheck {
         step,
-        until,
         peak: drop_metrics(&rec, drop.event_time, drop.spin).peak_contact_force,
     })
 }

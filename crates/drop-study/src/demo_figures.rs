@@ -6,13 +6,12 @@ use std::path::Path;
 use crate::cases::{Case, ScenarioRun};
 use crate::metrics::{self, BEARINGS};
 use crate::plot::{render_bar_grid, render_grid, Bar, BarChart, Figure, Series};
-use aab_master::error::Result;
-use aab_master::master::Recording;
+use aab_master::{Recording, Result};
 
 const UM: f64 = 1e6;
 
 /// The file names of a scenario's figures, in the order [`scenario_plots`] writes them.
-pub fn scenario_pngs(id: &str) -> [String; 3] {
+pub(crate) fn scenario_pngs(id: &str) -> [String; 3] {
     [
         format!("{id}-orbits.png"),
         format!("{id}-contact_forces.png"),
@@ -21,7 +20,7 @@ pub fn scenario_pngs(id: &str) -> [String; 3] {
 }
 
 /// One colour per case across every figure (indices into the plot palette).
-pub fn color(case: Case) -> usize {
+pub(crate) fn color(case: Case) -> usize {
     match case {
         Case::Rigid => 7,
         Case::Passive => 0,
@@ -52,7 +51,7 @@ fn circle(radius: f64) -> Series {
 }
 
 /// The orbit, contact-force and bearing-travel figures of one scenario.
-pub fn scenario_plots(out: &Path, sr: &ScenarioRun) -> Result<()> {
+pub(crate) fn scenario_plots(out: &Path, sr: &ScenarioRun) -> Result<()> {
     let id = sr.scenario.id;
     let mut orbits = Vec::new();
     let mut forces = Vec::new();
@@ -132,7 +131,7 @@ pub fn scenario_plots(out: &Path, sr: &ScenarioRun) -> Result<()> {
 
 /// Peak contact force (log scale: a rigid bearing in whirl reaches hundreds of kN, a controlled
 /// one a few) and peak bearing travel of every case, one panel per scenario and quantity.
-pub fn comparison(path: &Path, results: &[ScenarioRun]) -> Result<()> {
+pub(crate) fn comparison(path: &Path, results: &[ScenarioRun]) -> Result<()> {
     let mut force = Vec::new();
     let mut travel = Vec::new();
     for sr in results {
@@ -175,7 +174,7 @@ pub fn comparison(path: &Path, results: &[ScenarioRun]) -> Result<()> {
 }
 
 /// A force for a label: N below 10 kN, else kN, three significant digits.
-pub fn format_force(f: f64) -> String {
+pub(crate) fn format_force(f: f64) -> String {
     if f.abs() < 1e4 {
         format!("{f:.0} N")
     } else {

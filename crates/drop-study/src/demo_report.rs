@@ -6,13 +6,13 @@ use std::fmt::Write as _;
 use crate::cases::{Case, CaseRun, Coupling, ScenarioRun};
 use crate::demo_figures::{format_force, scenario_pngs};
 use crate::metrics::{BACKWARD_WHIRL_RATE, SUSTAINED_RUB_SHARE, TAIL_SHARE};
-use aab_master::master::Algorithm;
+use aab_master::Algorithm;
 
 /// The comparison figure's file name.
-pub const COMPARISON_PNG: &str = "comparison.png";
+pub(crate) const COMPARISON_PNG: &str = "comparison.png";
 
 /// The heading of the table that the README shows.
-pub const GLANCE_HEADING: &str = "## At a glance";
+pub(crate) const GLANCE_HEADING: &str = "## At a glance";
 
 fn yes(b: bool) -> &'static str {
     if b {
@@ -212,7 +212,7 @@ const INTRO: &str = "The AMBs fail and the rotor drops onto auxiliary bearings A
     RotorAMB.fmu and two ActiveAuxiliaryBearing.fmu by the aab master.";
 
 /// `summary.md`.
-pub fn markdown(results: &[ScenarioRun]) -> String {
+pub(crate) fn markdown(results: &[ScenarioRun]) -> String {
     let mut md = String::new();
     let _ = writeln!(md, "# Rotor drops on two active auxiliary bearings\n");
     let _ = writeln!(md, "{INTRO}\n");
@@ -278,7 +278,7 @@ pub fn markdown(results: &[ScenarioRun]) -> String {
 }
 
 /// The at-a-glance table in Markdown (the README carries it).
-pub fn glance_table(results: &[ScenarioRun]) -> String {
+pub(crate) fn glance_table(results: &[ScenarioRun]) -> String {
     let mut md = String::new();
     let _ = writeln!(md, "| {} |", GLANCE_HEADER.join(" | "));
     let _ = writeln!(md, "| --- | --- | ---: | ---: | ---: | --- |");
@@ -290,7 +290,7 @@ pub fn glance_table(results: &[ScenarioRun]) -> String {
 
 /// `summary.csv`: one row per case, full precision; the metric columns are the names of
 /// [`crate::metrics::DropMetrics`].
-pub fn csv(results: &[ScenarioRun]) -> String {
+pub(crate) fn csv(results: &[ScenarioRun]) -> String {
     let mut s = String::from(
         "scenario,case,peak_contact_force_N,contact_time_fraction,peak_bearing_displacement_m,sustained_rub,backward_whirl,whirl_rate_rad_s,steps,rejected_steps,wall_time_s,step_s,check_step_s,check_peak_contact_force_N\n",
     );
@@ -363,7 +363,7 @@ const STYLE: &str = "<style>\nbody { font-family: sans-serif; max-width: 1500px;
     border: 1px solid #ddd; }\n.lesson { font-size: 1.1em; }\n</style>\n";
 
 /// `index.html`.
-pub fn html(results: &[ScenarioRun]) -> String {
+pub(crate) fn html(results: &[ScenarioRun]) -> String {
     let mut h = String::from(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
          <title>aab: rotor drops on active auxiliary bearings</title>\n",
@@ -472,7 +472,7 @@ pub fn html(results: &[ScenarioRun]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use aab_master::master::Recording;
+    use aab_master::Recording;
 
     /// A case whose recording holds `flags` (name, value at A) and whose FMUs said `warnings`.
     fn run(flags: &[(&str, f64)], warnings: &[&str]) -> CaseRun {

@@ -10,12 +10,10 @@ use std::path::{Path, PathBuf};
 
 use crate::cases::{Case, DemoArgs, Settings, SCENARIOS};
 use crate::wiring::case_spec;
-use aab_master::error::Result;
-use aab_master::ssp_write::{describe, write_ssp, Experiment, SspFiles};
-use aab_master::system::VarRef;
+use aab_master::{describe, write_ssp, Experiment, Result, SspFiles, VarRef};
 
 /// The SSD's system name.
-pub const NAME: &str = "drop";
+pub(crate) const NAME: &str = "drop";
 
 /// The SSD, SSVs and FMUs of the `pid` case of the demo's `gentle` drop.
 pub fn files(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<SspFiles> {
@@ -41,7 +39,7 @@ pub fn files(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<SspFiles> 
 }
 
 /// Write `out/drop.ssp`; returns its path.
-pub fn write(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<PathBuf> {
+pub(crate) fn write(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<PathBuf> {
     let path = args.out.join(format!("{NAME}.ssp"));
     write_ssp(&path, &files(args, rotor, bearing)?)?;
     Ok(path)

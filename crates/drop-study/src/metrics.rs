@@ -10,31 +10,30 @@
 
 use serde::Serialize;
 
-use aab_master::master::Recording;
-use aab_master::system::VarRef;
+use aab_master::{Recording, VarRef};
 
 /// The component name of the rotor in a drop.
-pub const ROTOR: &str = "rotor";
+pub(crate) const ROTOR: &str = "rotor";
 /// The component names of the two auxiliary bearings, and the suffixes of the rotor's ports.
-pub const BEARINGS: [&str; 2] = ["A", "B"];
+pub(crate) const BEARINGS: [&str; 2] = ["A", "B"];
 
 /// Share of the time after the event (the AMB failure or a shock), at its end, over which a
 /// rub and its whirl are judged.
 /// The landing transient (the first bounces) is over a few milliseconds after the failure; the
 /// last quarter of the demo's 90 ms after it starts 68 ms after, and spans several turns of a
 /// whirl at the rates a rub reaches (hundreds of rad/s).
-pub const TAIL_SHARE: f64 = 0.25;
+pub(crate) const TAIL_SHARE: f64 = 0.25;
 
 /// A rub is sustained when one bearing is in contact during at least this share of the tail.
 /// Bouncing drops stay well below it; a rub that loses contact briefly (a rebound off a
 /// surface irregularity or a single bounce of the housing) stays above it.
-pub const SUSTAINED_RUB_SHARE: f64 = 0.9;
+pub(crate) const SUSTAINED_RUB_SHARE: f64 = 0.9;
 
 /// A sustained rub is backward whirl when its orbit turns against the spin faster than this
 /// [rad/s]. A rotor that rests or slides at the bottom of the clearance drifts at a few rad/s
 /// either way; a backward whirl turns at a sizeable fraction of the spin (hundreds of rad/s at
 /// the spins studied, 500–2000 rad/s).
-pub const BACKWARD_WHIRL_RATE: f64 = -10.0;
+pub(crate) const BACKWARD_WHIRL_RATE: f64 = -10.0;
 
 /// The metrics of one drop.
 ///
@@ -69,7 +68,7 @@ pub struct DropMetrics {
 
 /// The signals [`drop_metrics`] reads, for a drop with the bearing components `bearings`
 /// (none in a rigid case).
-pub fn drop_signals(bearings: &[&str]) -> Vec<VarRef> {
+pub(crate) fn drop_signals(bearings: &[&str]) -> Vec<VarRef> {
     let r = |c: &str, v: String| VarRef {
         component: c.to_string(),
         variable: v,
@@ -110,7 +109,7 @@ pub fn peak_signals() -> Vec<VarRef> {
 /// above which the law is continued linearly beyond its range), `contactArc` (the angle of the
 /// contact arc of eq. (4) at the collar's axis, rad: from 1 rad on comparable to the collar's
 /// circumference) and `elasticLimit` (the Hertz peak pressure over the onset of yield).
-pub const VALIDITY_FLAGS: [&str; 3] = ["contactLawRange", "contactArc", "elasticLimit"];
+pub(crate) const VALIDITY_FLAGS: [&str; 3] = ["contactLawRange", "contactArc", "elasticLimit"];
 
 /// [`VALIDITY_FLAGS`] at both bearings (RotorAMB's `auxBearing{A,B}.<flag>`), read where the
 /// rotor has them.
@@ -128,7 +127,7 @@ pub fn validity_signals() -> Vec<VarRef> {
 
 /// The largest value of the rotor's validity flag `flag` (one of [`VALIDITY_FLAGS`]) at either
 /// bearing in `rec`; `None` when the rotor does not report it.
-pub fn validity_flag(rec: &Recording, flag: &str) -> Option<f64> {
+pub(crate) fn validity_flag(rec: &Recording, flag: &str) -> Option<f64> {
     BEARINGS
         .iter()
         .filter_map(|b| rec.column(&format!("{ROTOR}.auxBearing{b}.{flag}")))
@@ -139,13 +138,13 @@ pub fn validity_flag(rec: &Recording, flag: &str) -> Option<f64> {
 /// The largest contact force of `rec` over the contact law's transition force f_t (from
 /// [`validity_signals`]); `None` when the rotor does not report it. Above 1 the peak lies
 /// beyond the range of eq. (3).
-pub fn contact_law_range(rec: &Recording) -> Option<f64> {
+pub(crate) fn contact_law_range(rec: &Recording) -> Option<f64> {
     validity_flag(rec, "contactLawRange")
 }
 
 /// The time of the largest contact force of `rec` (as [`DropMetrics::peak_contact_force`]
 /// finds it) [s]; 0 without contact.
-pub fn peak_time(rec: &Recording) -> f64 {
+pub(crate) fn peak_time(rec: &Recording) -> f64 {
     let col = |n: String| rec.column(&n).unwrap_or(&[]);
     let mut best = (0.0, 0.0);
     for b in BEARINGS {
@@ -169,7 +168,7 @@ pub fn peak_time(rec: &Recording) -> f64 {
 }
 
 /// |(x, y)| sample by sample.
-pub fn magnitude(x: &[f64], y: &[f64]) -> Vec<f64> {
+pub(crate) fn magnitude(x: &[f64], y: &[f64]) -> Vec<f64> {
     x.iter().zip(y).map(|(a, b)| a.hypot(*b)).collect()
 }
 
@@ -189,7 +188,7 @@ fn wrapped(mut da: f64) -> f64 {
 /// The metrics of a recorded drop whose event (the AMB failure, or a shock) starts at
 /// `event_time` [s], spinning at `spin` [rad/s] (only its sign matters). Signals missing from
 /// `rec` count as absent bearings.
-pub fn drop_metrics(rec: &Recording, event_time: f64, spin: f64) -> DropMetrics {
+pub(crate) fn drop_metrics(rec: &Recording, event_time: f64, spin: f64) -> DropMetrics {
     let t = &rec.time;
     let col = |n: String| rec.column(&n).unwrap_or(&[]);
     let after: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= event_time).collect();

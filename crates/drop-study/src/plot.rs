@@ -8,11 +8,11 @@ use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use aab_master::error::{Error, Result};
+use aab_master::{Error, Result};
 
 /// A chart (axes, labels, curves) and one of its curves: the bearing studies' figures and the
 /// master's own plots are the same data.
-pub use aab_bearing_studies::figures::{Figure, Series};
+pub(crate) use aab_bearing_studies::figures::{Figure, Series};
 
 const COLORS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
@@ -38,7 +38,7 @@ fn register_fonts() {
 
 /// Keep at most about `max` points, keeping each bucket's minimum and maximum so that peaks
 /// (contact force spikes) survive.
-pub fn decimate(x: &[f64], y: &[f64], max: usize) -> Vec<(f64, f64)> {
+pub(crate) fn decimate(x: &[f64], y: &[f64], max: usize) -> Vec<(f64, f64)> {
     let n = x.len().min(y.len());
     if n <= max || max < 4 {
         return x.iter().zip(y).map(|(&a, &b)| (a, b)).collect();
@@ -98,7 +98,7 @@ fn bounds(fig: &Figure, log: bool, pick: impl Fn(&Series) -> &Vec<f64>) -> (f64,
 }
 
 /// Axis tick text: at most four significant digits, exponent form for very small or large.
-pub fn tick(v: &f64) -> String {
+pub(crate) fn tick(v: &f64) -> String {
     let v = *v;
     if v == 0.0 {
         return "0".into();
@@ -236,7 +236,12 @@ pub fn render_png(fig: &Figure, path: &Path) -> Result<()> {
 }
 
 /// Several figures side by side (`cols` per row), each panel `panel` pixels.
-pub fn render_grid(figs: &[Figure], cols: usize, panel: (u32, u32), path: &Path) -> Result<()> {
+pub(crate) fn render_grid(
+    figs: &[Figure],
+    cols: usize,
+    panel: (u32, u32),
+    path: &Path,
+) -> Result<()> {
     register_fonts();
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(|e| Error::write(parent, e))?;
@@ -257,7 +262,7 @@ pub fn render_grid(figs: &[Figure], cols: usize, panel: (u32, u32), path: &Path)
 /// One bar of a [`BarChart`]: its label, its value and its colour (an index into the palette,
 /// so that one case keeps one colour across charts).
 #[derive(Debug, Clone)]
-pub struct Bar {
+pub(crate) struct Bar {
     pub label: String,
     pub value: f64,
     /// Text written above the bar (the value with its unit).
@@ -267,7 +272,7 @@ pub struct Bar {
 
 /// A bar chart: one value per bar, bars side by side.
 #[derive(Debug, Clone, Default)]
-pub struct BarChart {
+pub(crate) struct BarChart {
     pub title: String,
     pub y_label: String,
     /// Values spanning decades (a rigid bearing in whirl against a controlled one).
@@ -349,7 +354,7 @@ where
 }
 
 /// Bar charts side by side (`cols` per row), each panel `panel` pixels.
-pub fn render_bar_grid(
+pub(crate) fn render_bar_grid(
     charts: &[BarChart],
     cols: usize,
     panel: (u32, u32),
@@ -381,7 +386,7 @@ pub fn write_figure_csv(fig: &Figure, path: &Path) -> Result<()> {
     use std::io::Write;
     let f = std::fs::File::create(path).map_err(|e| Error::write(path, e))?;
     let mut out = std::io::BufWriter::new(f);
-    let q = |s: &str| aab_master::fmu::Value::Str(s.to_string()).to_string();
+    let q = |s: &str| aab_master::Value::Str(s.to_string()).to_string();
     writeln!(out, "series,{},{}", q(&fig.x_label), q(&fig.y_label))
         .map_err(|e| Error::write(path, e))?;
     for s in &fig.series {
@@ -462,7 +467,7 @@ mod tests {
 
     #[test]
     fn renders_linear_and_log_pngs() {
-        let dir = aab_master::fmu::archive::TempDir::new("aab-plot-test").unwrap();
+        let dir = aab_master::TempDir::new("aab-plot-test").unwrap();
         let fig = Figure {
             id: "t".into(),
             title: "Test µm".into(),

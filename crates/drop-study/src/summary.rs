@@ -1,12 +1,10 @@
 //! The drop's section of the run summary (`aab simulate --summary-json FILE`): for a rotor
 //! drop, what the drop did ([`crate::metrics`]), next to what the master did
-//! ([`aab_master::summary::RunSummary`]).
+//! ([`aab_master::RunSummary`]).
 
 use serde::Serialize;
 
-use aab_master::master::Recording;
-use aab_master::summary::SummaryExtension;
-use aab_master::system::{System, VarRef};
+use aab_master::{Recording, SummaryExtension, System, VarRef};
 
 use crate::metrics::{self, DropMetrics};
 

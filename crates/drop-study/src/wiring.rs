@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use aab_master::system::{SystemSpec, VarRef};
+use aab_master::{SystemSpec, VarRef};
 
 use crate::cases::{Case, Coupling, Settings};
 use crate::metrics::{drop_signals, peak_signals, validity_signals, BEARINGS};
@@ -91,7 +91,7 @@ pub fn case_spec(
 
 /// The signals recorded in every case: those of the drop metrics, and the bearings' control
 /// forces where the bearings exist.
-pub fn case_record(case: Case) -> Vec<VarRef> {
+pub(crate) fn case_record(case: Case) -> Vec<VarRef> {
     let bearings: &[&str] = if case == Case::Rigid { &[] } else { &BEARINGS };
     let mut v = drop_signals(bearings);
     v.extend(peak_signals());

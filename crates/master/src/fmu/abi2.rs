@@ -125,7 +125,7 @@ pub(super) fn file_uri(dir: &Path) -> String {
 impl Abi2 {
     /// Load the library and check that every function the master will call for this model is
     /// there, that `fmi2GetVersion` says 2.0 (or 2.0.x) and `fmi2GetTypesPlatform` "default".
-    pub fn load(lib_path: &Path, md: &ModelDescription, fmu: &Path) -> Result<Self> {
+    pub(super) fn load(lib_path: &Path, md: &ModelDescription, fmu: &Path) -> Result<Self> {
         // SAFETY: loading a library runs its initialisers; that is what importing an FMU means.
         let b = unsafe { sys::Fmi2Binding::new(lib_path) }.map_err(|e| Error::LoadFailed {
             path: fmu.to_path_buf(),
@@ -211,7 +211,7 @@ impl Abi2 {
     /// # Safety
     /// `env` and the returned callbacks must stay where they are until after `free_instance`
     /// of the returned instance: the FMU keeps the callbacks' pointer and logs with `env`.
-    pub unsafe fn instantiate(
+    pub(super) unsafe fn instantiate(
         &self,
         name: &CStr,
         guid: &CStr,
@@ -241,7 +241,11 @@ impl Abi2 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn set_debug_logging(&self, c: *mut c_void, categories: &[CString]) -> Option<Call> {
+    pub(super) unsafe fn set_debug_logging(
+        &self,
+        c: *mut c_void,
+        categories: &[CString],
+    ) -> Option<Call> {
         self.b.fmi2SetDebugLogging.as_ref().ok()?;
         let ptrs: Vec<*const c_char> = categories.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: the caller's contract; the strings outlive the call; the symbol is there.
@@ -254,7 +258,7 @@ impl Abi2 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary (so for every method below).
-    pub unsafe fn enter_initialization_mode(
+    pub(super) unsafe fn enter_initialization_mode(
         &self,
         c: *mut c_void,
         start: f64,
@@ -281,7 +285,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn exit_initialization_mode(&self, c: *mut c_void) -> Call {
+    pub(super) unsafe fn exit_initialization_mode(&self, c: *mut c_void) -> Call {
         // SAFETY: the caller's contract; symbol checked at load.
         let s = unsafe { self.b.fmi2ExitInitializationMode(c) };
         ("fmi2ExitInitializationMode", status(s))
@@ -294,7 +298,7 @@ impl Abi2 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn do_step(
+    pub(super) unsafe fn do_step(
         &self,
         c: *mut c_void,
         t: f64,
@@ -336,7 +340,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live instance; `st` null or a state of this instance.
-    pub unsafe fn get_state(&self, c: *mut c_void, st: &mut *mut c_void) -> Call {
+    pub(super) unsafe fn get_state(&self, c: *mut c_void, st: &mut *mut c_void) -> Call {
         // SAFETY: the caller's contract; symbol checked at load when the FMU declares states.
         let s = unsafe { self.b.fmi2GetFMUstate(c, st) };
         ("fmi2GetFMUstate", status(s))
@@ -344,7 +348,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live instance; `st` a state of this instance.
-    pub unsafe fn set_state(&self, c: *mut c_void, st: *mut c_void) -> Call {
+    pub(super) unsafe fn set_state(&self, c: *mut c_void, st: *mut c_void) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi2SetFMUstate(c, st) };
         ("fmi2SetFMUstate", status(s))
@@ -352,7 +356,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live instance; `st` a state of this instance.
-    pub unsafe fn free_state(&self, c: *mut c_void, st: &mut *mut c_void) -> Call {
+    pub(super) unsafe fn free_state(&self, c: *mut c_void, st: &mut *mut c_void) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi2FreeFMUstate(c, st) };
         ("fmi2FreeFMUstate", status(s))
@@ -362,7 +366,7 @@ impl Abi2 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn get_f64(&self, c: *mut c_void, vrs: &[u32], out: &mut [f64]) -> Call {
+    pub(super) unsafe fn get_f64(&self, c: *mut c_void, vrs: &[u32], out: &mut [f64]) -> Call {
         let n = vrs.len().min(out.len());
         // SAFETY: both buffers hold n; symbol checked at load for types in use.
         let s = unsafe { self.b.fmi2GetReal(c, vrs.as_ptr(), n, out.as_mut_ptr()) };
@@ -373,7 +377,7 @@ impl Abi2 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn set_f64(&self, c: *mut c_void, vrs: &[u32], values: &[f64]) -> Call {
+    pub(super) unsafe fn set_f64(&self, c: *mut c_void, vrs: &[u32], values: &[f64]) -> Call {
         let n = vrs.len().min(values.len());
         // SAFETY: both buffers hold n; symbol checked at load for types in use.
         let s = unsafe { self.b.fmi2SetReal(c, vrs.as_ptr(), n, values.as_ptr()) };
@@ -384,7 +388,7 @@ impl Abi2 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn get(
+    pub(super) unsafe fn get(
         &self,
         c: *mut c_void,
         ty: VarType,
@@ -436,7 +440,7 @@ impl Abi2 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn set(
+    pub(super) unsafe fn set(
         &self,
         c: *mut c_void,
         ty: VarType,
@@ -484,7 +488,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn terminate(&self, c: *mut c_void) -> Call {
+    pub(super) unsafe fn terminate(&self, c: *mut c_void) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi2Terminate(c) };
         ("fmi2Terminate", status(s))
@@ -492,7 +496,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live instance of this binary; it is freed and must not be used again.
-    pub unsafe fn free_instance(&self, c: *mut c_void) {
+    pub(super) unsafe fn free_instance(&self, c: *mut c_void) {
         // SAFETY: the caller's contract.
         unsafe { self.b.fmi2FreeInstance(c) }
     }

@@ -13,7 +13,7 @@ use super::value::Value;
 use crate::error::{Error, Result};
 
 /// A function name and what it returned.
-pub type Call = (&'static str, Status);
+pub(super) type Call = (&'static str, Status);
 
 /// The resolved FMI 3.0 functions of one loaded binary.
 pub(crate) struct Abi3 {
@@ -64,7 +64,7 @@ pub(super) unsafe fn text(p: *const c_char) -> String {
 impl Abi3 {
     /// Load the library and check that every function the master will call for this model is
     /// there, and that `fmi3GetVersion` says 3.x.
-    pub fn load(lib_path: &Path, md: &ModelDescription, fmu: &Path) -> Result<Self> {
+    pub(super) fn load(lib_path: &Path, md: &ModelDescription, fmu: &Path) -> Result<Self> {
         // SAFETY: loading a library runs its initialisers; that is what importing an FMU means.
         let b = unsafe { sys::Fmi3Binding::new(lib_path) }.map_err(|e| Error::LoadFailed {
             path: fmu.to_path_buf(),
@@ -143,7 +143,7 @@ impl Abi3 {
     /// # Safety
     /// `env` must stay where it is until after `free_instance` of the returned instance: the
     /// FMU calls the logger with it.
-    pub unsafe fn instantiate(
+    pub(super) unsafe fn instantiate(
         &self,
         name: &CStr,
         token: &CStr,
@@ -175,7 +175,11 @@ impl Abi3 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn set_debug_logging(&self, c: *mut c_void, categories: &[CString]) -> Option<Call> {
+    pub(super) unsafe fn set_debug_logging(
+        &self,
+        c: *mut c_void,
+        categories: &[CString],
+    ) -> Option<Call> {
         self.b.fmi3SetDebugLogging.as_ref().ok()?;
         let ptrs: Vec<*const c_char> = categories.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: the caller's contract; the strings outlive the call; the symbol is there.
@@ -188,7 +192,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live instance of this binary (so for every method below).
-    pub unsafe fn enter_initialization_mode(
+    pub(super) unsafe fn enter_initialization_mode(
         &self,
         c: *mut c_void,
         start: f64,
@@ -210,7 +214,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn exit_initialization_mode(&self, c: *mut c_void) -> Call {
+    pub(super) unsafe fn exit_initialization_mode(&self, c: *mut c_void) -> Call {
         // SAFETY: the caller's contract; symbol checked at load.
         let s = unsafe { self.b.fmi3ExitInitializationMode(c) };
         ("fmi3ExitInitializationMode", status(s))
@@ -220,7 +224,7 @@ impl Abi3 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn do_step(
+    pub(super) unsafe fn do_step(
         &self,
         c: *mut c_void,
         t: f64,
@@ -249,7 +253,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live instance; `st` null or a state of this instance.
-    pub unsafe fn get_state(&self, c: *mut c_void, st: &mut *mut c_void) -> Call {
+    pub(super) unsafe fn get_state(&self, c: *mut c_void, st: &mut *mut c_void) -> Call {
         // SAFETY: the caller's contract; symbol checked at load when the FMU declares states.
         let s = unsafe { self.b.fmi3GetFMUState(c, st) };
         ("fmi3GetFMUState", status(s))
@@ -257,7 +261,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live instance; `st` a state of this instance.
-    pub unsafe fn set_state(&self, c: *mut c_void, st: *mut c_void) -> Call {
+    pub(super) unsafe fn set_state(&self, c: *mut c_void, st: *mut c_void) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi3SetFMUState(c, st) };
         ("fmi3SetFMUState", status(s))
@@ -265,7 +269,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live instance; `st` a state of this instance.
-    pub unsafe fn free_state(&self, c: *mut c_void, st: &mut *mut c_void) -> Call {
+    pub(super) unsafe fn free_state(&self, c: *mut c_void, st: &mut *mut c_void) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi3FreeFMUState(c, st) };
         ("fmi3FreeFMUState", status(s))
@@ -275,7 +279,7 @@ impl Abi3 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn get_f64(&self, c: *mut c_void, vrs: &[u32], out: &mut [f64]) -> Call {
+    pub(super) unsafe fn get_f64(&self, c: *mut c_void, vrs: &[u32], out: &mut [f64]) -> Call {
         let n = vrs.len().min(out.len());
         // SAFETY: both buffers hold n; symbol checked at load for types in use.
         let s = unsafe {
@@ -289,7 +293,7 @@ impl Abi3 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn set_f64(&self, c: *mut c_void, vrs: &[u32], values: &[f64]) -> Call {
+    pub(super) unsafe fn set_f64(&self, c: *mut c_void, vrs: &[u32], values: &[f64]) -> Call {
         let n = vrs.len().min(values.len());
         // SAFETY: both buffers hold n; symbol checked at load for types in use.
         let s = unsafe {
@@ -303,7 +307,7 @@ impl Abi3 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn get(
+    pub(super) unsafe fn get(
         &self,
         c: *mut c_void,
         ty: VarType,
@@ -359,7 +363,7 @@ impl Abi3 {
     ///
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn set(
+    pub(super) unsafe fn set(
         &self,
         c: *mut c_void,
         ty: VarType,
@@ -407,7 +411,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live instance of this binary.
-    pub unsafe fn terminate(&self, c: *mut c_void) -> Call {
+    pub(super) unsafe fn terminate(&self, c: *mut c_void) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi3Terminate(c) };
         ("fmi3Terminate", status(s))
@@ -415,7 +419,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live instance of this binary; it is freed and must not be used again.
-    pub unsafe fn free_instance(&self, c: *mut c_void) {
+    pub(super) unsafe fn free_instance(&self, c: *mut c_void) {
         // SAFETY: the caller's contract.
         unsafe { self.b.fmi3FreeInstance(c) }
     }

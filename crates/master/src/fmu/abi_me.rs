@@ -79,7 +79,7 @@ impl Abi3 {
     /// # Safety
     /// `env` must stay where it is until after `free_instance` of the returned instance; the
     /// ME symbols were checked (`check_me_symbols`).
-    pub unsafe fn instantiate_me(
+    pub(super) unsafe fn instantiate_me(
         &self,
         name: &CStr,
         token: &CStr,
@@ -103,7 +103,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary (so for every method below).
-    pub unsafe fn enter_event_mode(&self, c: *mut c_void) -> Call {
+    pub(super) unsafe fn enter_event_mode(&self, c: *mut c_void) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi3EnterEventMode(c) };
         ("fmi3EnterEventMode", abi3::status(s))
@@ -111,7 +111,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary.
-    pub unsafe fn update_discrete_states(&self, c: *mut c_void) -> (Call, EventInfo) {
+    pub(super) unsafe fn update_discrete_states(&self, c: *mut c_void) -> (Call, EventInfo) {
         let (mut need, mut term, mut nom, mut val, mut defined) =
             (false, false, false, false, false);
         let mut next = 0.0;
@@ -139,7 +139,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary.
-    pub unsafe fn enter_continuous_time_mode(&self, c: *mut c_void) -> Call {
+    pub(super) unsafe fn enter_continuous_time_mode(&self, c: *mut c_void) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi3EnterContinuousTimeMode(c) };
         ("fmi3EnterContinuousTimeMode", abi3::status(s))
@@ -149,7 +149,7 @@ impl Abi3 {
     ///
     /// # Safety
     /// `c` is a live ME instance of this binary.
-    pub unsafe fn completed_integrator_step(
+    pub(super) unsafe fn completed_integrator_step(
         &self,
         c: *mut c_void,
         no_set_prior: bool,
@@ -169,7 +169,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary.
-    pub unsafe fn set_time(&self, c: *mut c_void, t: f64) -> Call {
+    pub(super) unsafe fn set_time(&self, c: *mut c_void, t: f64) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi3SetTime(c, t) };
         ("fmi3SetTime", abi3::status(s))
@@ -177,7 +177,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary; `x` has the FMU's number of states.
-    pub unsafe fn set_continuous_states(&self, c: *mut c_void, x: &[f64]) -> Call {
+    pub(super) unsafe fn set_continuous_states(&self, c: *mut c_void, x: &[f64]) -> Call {
         // SAFETY: the caller's contract; x.len() values readable.
         let s = unsafe { self.b.fmi3SetContinuousStates(c, x.as_ptr(), x.len()) };
         ("fmi3SetContinuousStates", abi3::status(s))
@@ -185,7 +185,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary; `x` has the FMU's number of states.
-    pub unsafe fn get_continuous_states(&self, c: *mut c_void, x: &mut [f64]) -> Call {
+    pub(super) unsafe fn get_continuous_states(&self, c: *mut c_void, x: &mut [f64]) -> Call {
         // SAFETY: the caller's contract; x.len() values writable.
         let s = unsafe { self.b.fmi3GetContinuousStates(c, x.as_mut_ptr(), x.len()) };
         ("fmi3GetContinuousStates", abi3::status(s))
@@ -193,7 +193,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary; `dx` has the FMU's number of states.
-    pub unsafe fn get_derivatives(&self, c: *mut c_void, dx: &mut [f64]) -> Call {
+    pub(super) unsafe fn get_derivatives(&self, c: *mut c_void, dx: &mut [f64]) -> Call {
         // SAFETY: the caller's contract; dx.len() values writable.
         let s = unsafe {
             self.b
@@ -204,7 +204,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary; `z` has the FMU's number of indicators.
-    pub unsafe fn get_event_indicators(&self, c: *mut c_void, z: &mut [f64]) -> Call {
+    pub(super) unsafe fn get_event_indicators(&self, c: *mut c_void, z: &mut [f64]) -> Call {
         // SAFETY: the caller's contract; z.len() values writable.
         let s = unsafe { self.b.fmi3GetEventIndicators(c, z.as_mut_ptr(), z.len()) };
         ("fmi3GetEventIndicators", abi3::status(s))
@@ -212,7 +212,7 @@ impl Abi3 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary; `n` has the FMU's number of states.
-    pub unsafe fn get_nominals(&self, c: *mut c_void, n: &mut [f64]) -> Call {
+    pub(super) unsafe fn get_nominals(&self, c: *mut c_void, n: &mut [f64]) -> Call {
         // SAFETY: the caller's contract; n.len() values writable.
         let s = unsafe {
             self.b
@@ -253,7 +253,7 @@ impl Abi2 {
     /// # Safety
     /// `env` and the returned callbacks must stay where they are until after `free_instance`
     /// of the returned instance.
-    pub unsafe fn instantiate_me(
+    pub(super) unsafe fn instantiate_me(
         &self,
         name: &CStr,
         guid: &CStr,
@@ -280,7 +280,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary (so for every method below).
-    pub unsafe fn enter_event_mode(&self, c: *mut c_void) -> Call {
+    pub(super) unsafe fn enter_event_mode(&self, c: *mut c_void) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi2EnterEventMode(c) };
         ("fmi2EnterEventMode", abi2::status(s))
@@ -290,7 +290,7 @@ impl Abi2 {
     ///
     /// # Safety
     /// `c` is a live ME instance of this binary.
-    pub unsafe fn update_discrete_states(&self, c: *mut c_void) -> (Call, EventInfo) {
+    pub(super) unsafe fn update_discrete_states(&self, c: *mut c_void) -> (Call, EventInfo) {
         let mut e = sys2::fmi2EventInfo {
             newDiscreteStatesNeeded: 0,
             terminateSimulation: 0,
@@ -313,7 +313,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary.
-    pub unsafe fn enter_continuous_time_mode(&self, c: *mut c_void) -> Call {
+    pub(super) unsafe fn enter_continuous_time_mode(&self, c: *mut c_void) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi2EnterContinuousTimeMode(c) };
         ("fmi2EnterContinuousTimeMode", abi2::status(s))
@@ -321,7 +321,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary.
-    pub unsafe fn completed_integrator_step(
+    pub(super) unsafe fn completed_integrator_step(
         &self,
         c: *mut c_void,
         no_set_prior: bool,
@@ -345,7 +345,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary.
-    pub unsafe fn set_time(&self, c: *mut c_void, t: f64) -> Call {
+    pub(super) unsafe fn set_time(&self, c: *mut c_void, t: f64) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi2SetTime(c, t) };
         ("fmi2SetTime", abi2::status(s))
@@ -353,7 +353,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary; `x` has the FMU's number of states.
-    pub unsafe fn set_continuous_states(&self, c: *mut c_void, x: &[f64]) -> Call {
+    pub(super) unsafe fn set_continuous_states(&self, c: *mut c_void, x: &[f64]) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi2SetContinuousStates(c, x.as_ptr(), x.len()) };
         ("fmi2SetContinuousStates", abi2::status(s))
@@ -361,7 +361,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary; `x` has the FMU's number of states.
-    pub unsafe fn get_continuous_states(&self, c: *mut c_void, x: &mut [f64]) -> Call {
+    pub(super) unsafe fn get_continuous_states(&self, c: *mut c_void, x: &mut [f64]) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi2GetContinuousStates(c, x.as_mut_ptr(), x.len()) };
         ("fmi2GetContinuousStates", abi2::status(s))
@@ -369,7 +369,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary; `dx` has the FMU's number of states.
-    pub unsafe fn get_derivatives(&self, c: *mut c_void, dx: &mut [f64]) -> Call {
+    pub(super) unsafe fn get_derivatives(&self, c: *mut c_void, dx: &mut [f64]) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi2GetDerivatives(c, dx.as_mut_ptr(), dx.len()) };
         ("fmi2GetDerivatives", abi2::status(s))
@@ -377,7 +377,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary; `z` has the FMU's number of indicators.
-    pub unsafe fn get_event_indicators(&self, c: *mut c_void, z: &mut [f64]) -> Call {
+    pub(super) unsafe fn get_event_indicators(&self, c: *mut c_void, z: &mut [f64]) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe { self.b.fmi2GetEventIndicators(c, z.as_mut_ptr(), z.len()) };
         ("fmi2GetEventIndicators", abi2::status(s))
@@ -385,7 +385,7 @@ impl Abi2 {
 
     /// # Safety
     /// `c` is a live ME instance of this binary; `n` has the FMU's number of states.
-    pub unsafe fn get_nominals(&self, c: *mut c_void, n: &mut [f64]) -> Call {
+    pub(super) unsafe fn get_nominals(&self, c: *mut c_void, n: &mut [f64]) -> Call {
         // SAFETY: the caller's contract.
         let s = unsafe {
             self.b

@@ -31,11 +31,11 @@ impl Status {
             _ => Status::Unknown,
         }
     }
-    pub fn is_ok(self) -> bool {
+    pub(super) fn is_ok(self) -> bool {
         matches!(self, Status::Ok | Status::Warning)
     }
     /// The standard's name of the code, `fmi2Discard`, `fmi3Error`, ...
-    pub fn name(self, version: FmiVersion) -> &'static str {
+    pub(super) fn name(self, version: FmiVersion) -> &'static str {
         use FmiVersion::{V2, V3};
         match (version, self) {
             (V2, Status::Ok) => "fmi2OK",
@@ -70,10 +70,10 @@ pub(crate) struct LogEnv {
 /// How many Warning messages an instance keeps for its report (the rest are counted): the
 /// models say each condition once per episode, so a run's warnings are few unless an episode
 /// repeats for ever.
-pub const WARNINGS_KEPT: usize = 100;
+pub(super) const WARNINGS_KEPT: usize = 100;
 
 impl LogEnv {
-    pub fn new(name: &str, verbose: bool, version: FmiVersion) -> Self {
+    pub(super) fn new(name: &str, verbose: bool, version: FmiVersion) -> Self {
         LogEnv {
             name: name.to_string(),
             verbose,
@@ -85,7 +85,7 @@ impl LogEnv {
 
     /// One message from the FMU: kept when Discard or worse, printed when Warning or worse
     /// (everything with `--log`).
-    pub fn record(&self, status: Status, category: &str, message: &str) {
+    pub(super) fn record(&self, status: Status, category: &str, message: &str) {
         if status >= Status::Discard {
             if let Ok(mut last) = self.last_error.lock() {
                 *last = Some(message.to_string());
@@ -112,7 +112,7 @@ impl LogEnv {
 
     /// The Warning messages the FMU logged so far (the first [`WARNINGS_KEPT`]) and their
     /// number.
-    pub fn warnings(&self) -> (Vec<String>, usize) {
+    pub(super) fn warnings(&self) -> (Vec<String>, usize) {
         self.warnings.lock().map(|w| w.clone()).unwrap_or_default()
     }
 

@@ -16,19 +16,16 @@
 mod abi2;
 mod abi3;
 mod abi_me;
-pub mod archive;
+pub(crate) mod archive;
 pub(crate) mod elf;
-pub mod instance;
+pub(crate) mod instance;
 mod log;
 pub(crate) mod me;
 pub(crate) mod model_description;
-pub mod python_env;
+pub(crate) mod python_env;
 pub(crate) mod unpack_cache;
 pub(crate) mod value;
 
-pub use abi_me::EventInfo;
-pub use instance::{Fmu, Instance, Interface, StepOutcome};
-pub use model_description::{
-    Causality, FmiVersion, Initial, ModelDescription, ModelVariable, VarType, Variability,
-};
+pub(crate) use instance::{Fmu, Instance, Interface, StepOutcome};
+pub(crate) use model_description::{Causality, ModelDescription, ModelVariable, VarType};
 pub use value::Value;

@@ -70,7 +70,7 @@ impl UnpackCache {
     }
 
     /// A cache in `dir` (made if missing), or None where it cannot be made.
-    pub fn at(dir: PathBuf) -> Option<UnpackCache> {
+    pub(crate) fn at(dir: PathBuf) -> Option<UnpackCache> {
         fs::create_dir_all(&dir).ok()?;
         Some(UnpackCache { dir })
     }
@@ -78,7 +78,7 @@ impl UnpackCache {
     /// The unpacked tree of `archive`: the kept one, or one unpacked into the cache now.
     /// `Ok(None)` where the cache cannot take it (a full disk, a read-only directory): the
     /// caller unpacks privately. An archive that cannot be unpacked is the error it is.
-    pub fn unpacked(&self, archive: &Path) -> Result<Option<PathBuf>> {
+    pub(crate) fn unpacked(&self, archive: &Path) -> Result<Option<PathBuf>> {
         let manifest = manifest_of(archive)?;
         let entry = self
             .dir

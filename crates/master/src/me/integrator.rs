@@ -24,7 +24,7 @@ use crate::error::{Error, Result};
 
 /// What a step ended with, as the model reports it (`CompletedIntegratorStep`).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct StepEnd {
+pub(super) struct StepEnd {
     pub event: bool,
     pub terminate: bool,
 }
@@ -211,7 +211,7 @@ fn solver_error(t: f64, e: impl std::fmt::Display) -> Error {
 #[allow(clippy::too_many_arguments)]
 // `emit!` forgets the stop time after a restart also where the loop ends right after.
 #[allow(unused_assignments)]
-pub fn integrate<M: Hybrid>(
+pub(super) fn integrate<M: Hybrid>(
     model: &RefCell<M>,
     t0: f64,
     x0: &[f64],

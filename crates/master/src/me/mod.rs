@@ -7,7 +7,7 @@
 //! run of a mixed system and records it.
 
 mod integrator;
-pub mod run;
+pub(crate) mod run;
 mod system;
 
 #[cfg(test)]

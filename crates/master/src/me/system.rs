@@ -129,7 +129,7 @@ pub(crate) struct Plant<'s> {
 impl<'s> Plant<'s> {
     /// Lay out the states, connections and recording of `sys`; refuses an algebraic loop
     /// among its ME components.
-    pub fn new(sys: &'s mut System, record: &[VarRef]) -> Result<Self> {
+    pub(super) fn new(sys: &'s mut System, record: &[VarRef]) -> Result<Self> {
         let n = sys.components.len();
         let is_me: Vec<bool> = sys
             .components
@@ -486,7 +486,7 @@ impl<'s> Plant<'s> {
     }
 
     /// The recorded values, as last read.
-    pub fn recorded(&self) -> Vec<Value> {
+    pub(super) fn recorded(&self) -> Vec<Value> {
         self.record_slots
             .iter()
             .map(|&s| self.values[s].clone())

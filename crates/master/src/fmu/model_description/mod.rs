@@ -18,7 +18,7 @@ use std::fmt;
 use std::path::Path;
 
 use crate::error::{Error, Result};
-pub use crate::version::FmiVersion;
+pub(crate) use crate::version::FmiVersion;
 
 /// The FMI 3.0 variable types (FMI 2.0 types are mapped onto them, see the module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
