@@ -24,7 +24,7 @@ use crate::error::{Error, Result};
 
 /// What a step ended with, as the model reports it (`CompletedIntegratorStep`).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct StepEnd {
+pub(super) struct StepEnd {
     pub event: bool,
     pub terminate: bool,
 }
@@ -285,7 +285,9 @@ fn solver_error(t: f64, e: impl std::fmt::Display) -> Error {
 /// at every point, for inputs that `at_point` changes; else points between its steps are
 /// interpolated.
 #[allow(clippy::too_many_arguments)]
-pub fn integrate<M: Hybrid>(
+// `emit!` forgets the stop time after a restart also where the loop ends right after.
+#[allow(unused_assignments)]
+pub(super) fn integrate<M: Hybrid>(
     model: &RefCell<M>,
     t0: f64,
     x0: &[f64],

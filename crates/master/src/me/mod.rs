@@ -8,7 +8,7 @@
 
 mod integrator;
 mod jacobian;
-pub mod run;
+pub(crate) mod run;
 mod system;
 
 #[cfg(test)]
