@@ -140,7 +140,7 @@ def report(res: Results, d: Doc) -> None:
         P(f"| rotor, fmpy CVode ME (onto fixed bearings) | 3442 steps, 82 Jacobians (4100 f calls in them; the FMU of 69c9695) | {c['NumSteps']} steps, {c['NumJacEvals']} Jacobians; with the FMU's exact Jacobian given to CVode (`--exact-jacobian`) {e['NumSteps']} steps, {e['NumJacEvals']} Jacobians ({e['NumLinRhsEvals']} f calls in them) | fmpy does not call the directional derivatives (below) |")
     else:
         P("| rotor, fmpy CVode ME (onto fixed bearings) | 3442 steps, 82 Jacobians | failed | |")
-    P("| aab all-ME drop, rtol 1e-6 (`--interface '*=me'`) | 50199 steps, 24.08 s (the drop table above) | unchanged | aab's integrator still differences and factorises densely: issue 25's route 5 not done |")
+    P("| aab all-ME drop, rtol 1e-6 (`--interface '*=me'`) | 50199 steps, 24.08 s (the drop table above; the integrator of 69c9695) | the drop table above | aab's integrator assembles the Jacobian from the FMUs' directional derivatives and the declared sparsity and factorises it sparse (`--me-jacobian`, `--me-lu`) |")
     if cut is not None:
         c = cut["cvode"]
         P(f"| bearing, fmpy CVode ME, `line.modeCutoff` = 5 kHz, `line.cavitation` = false | (no such parameter) | {c['NumSteps']} steps, {c['NumJacEvals']} Jacobians, {statistics.median(cut['me_wall']):.2f} s (table above) | the line's 10–92 kHz modes at their static value; the plugs' 32/36 kHz contact modes now set the step |")

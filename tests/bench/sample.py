@@ -223,6 +223,14 @@ def make(work: Path, crit: Path) -> None:
                        NumLinRhsEvals=1015 * 108, NumGEvals=steps + 9),
             limiting=[["state.yNeg.line.q[9]", 0.4811], ["state.yPos.line.q[9]", 0.4702], ["state.x", 0.01]],
             max_rel_deviation=3.2e-4)))
+    # The rotor with CVode given the FMU's exact Jacobian (no f call inside its Jacobians)
+    (R / "me" / "me_rotor_exact.json").write_text(json.dumps(dict(
+        case="rotor", exact_jacobian=True, me_wall=[1.5, 1.6, 1.7], cs_wall=0.7,
+        cvode=dict(NumSteps=2387, NumRhsEvals=2962, NumLinSolvSetups=2387 // 9, NumErrTestFails=41,
+                   NumNonlinSolvIters=2 * 2387, NumNonlinSolvConvFails=0, NumJacEvals=67,
+                   NumLinRhsEvals=0, NumGEvals=2387 + 9),
+        limiting=[["state.rotor.q[3]", 0.31]],
+        max_rel_deviation=8.9e-2)))
     # The reduced line's run (FMI 3.0 only: its FMI 2.0 run failed, no JSON)
     (R / "me" / "me_bearing_cut.json").write_text(json.dumps(dict(
         case="bearing", start={"line.modeCutoff": 5000.0, "line.cavitation": False},

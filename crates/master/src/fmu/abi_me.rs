@@ -231,7 +231,7 @@ impl Abi3 {
     /// `c` is a live instance of this binary that exports the function
     /// (`has_directional_derivative`); `seed` has one value per known, `sensitivity` one per
     /// unknown.
-    pub unsafe fn get_directional_derivative(
+    pub(super) unsafe fn get_directional_derivative(
         &self,
         c: *mut c_void,
         unknowns: &[u32],
@@ -440,7 +440,7 @@ impl Abi2 {
     /// `c` is a live instance of this binary that exports the function
     /// (`has_directional_derivative`); `seed` has one value per known, `sensitivity` one per
     /// unknown.
-    pub unsafe fn get_directional_derivative(
+    pub(super) unsafe fn get_directional_derivative(
         &self,
         c: *mut c_void,
         unknowns: &[u32],
