@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
 use crate::fmu::Value;
-use crate::master::Sink;
+use crate::sink::Sink;
 use crate::system::VarRef;
 
 /// Streams rows `time,NAME.VAR,...` to a file, floats in shortest round-trip form.

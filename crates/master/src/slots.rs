@@ -1,6 +1,6 @@
 //! The master's value slots: one per distinct variable (component, value reference, type) that a
 //! connection reads, that is recorded or watched, shared by the Co-Simulation coupler
-//! ([`crate::master`]) and the Model Exchange plant ([`crate::me`]).
+//! ([`crate::exchange`]) and the Model Exchange plant ([`crate::me`]).
 
 use std::collections::HashMap;
 

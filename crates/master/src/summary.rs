@@ -7,8 +7,9 @@ use std::path::Path;
 
 use serde::Serialize;
 
+use crate::algorithm::Stats;
 use crate::error::{Error, Result};
-use crate::master::{Recording, Stats};
+use crate::sink::Recording;
 use crate::system::VarRef;
 
 /// Version of the summary's layout; a reader checks it.

@@ -7,8 +7,9 @@ use std::cell::RefCell;
 use super::integrator::{integrate, PointEnd, Tolerances};
 pub use super::integrator::{LinearAlgebra, SolverChoice};
 use super::system::Plant;
+use crate::algorithm::Stats;
 use crate::error::{Error, Result};
-use crate::master::{Sink, Stats};
+use crate::sink::Sink;
 use crate::system::{System, VarRef};
 
 /// Default relative tolerance of the ME solver when neither `--tolerance` nor any ME FMU's

@@ -1,0 +1,276 @@
+//! The coupling algorithms: fixed-step Jacobi and Gauss-Seidel, and an adaptive communication step
+//! with rollback through FMU states.
+//! The exchange of values they step is [`crate::exchange`]; the fixed-step loop is
+//! [`fixed`], the adaptive one [`adaptive`].
+
+mod adaptive;
+mod fixed;
+
+use adaptive::run_adaptive;
+use fixed::run_fixed;
+
+use std::io::IsTerminal;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::exchange::{Coupler, Order};
+use crate::sink::Sink;
+use crate::system::{System, VarRef};
+
+/// A coupling algorithm of the command line (`--algorithm`): a stepping [`Order`] with a
+/// [`StepControl`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Algorithm {
+    /// Jacobi order, fixed step.
+    Jacobi,
+    /// Gauss-Seidel order, fixed step.
+    GaussSeidel,
+    /// Gauss-Seidel order, adaptive step.
+    Adaptive,
+}
+
+/// How the communication step is chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum StepControl {
+    /// The given step throughout (a discarded step retried at halves).
+    Fixed,
+    /// Adapted to the change of the coupled signals (`tolerance`), with steps rejected and
+    /// retried where the FMUs can restore their state.
+    Adaptive,
+}
+
+impl Algorithm {
+    pub const ALL: [Algorithm; 3] = [
+        Algorithm::Jacobi,
+        Algorithm::GaussSeidel,
+        Algorithm::Adaptive,
+    ];
+    pub(crate) fn order(self) -> Order {
+        match self {
+            Algorithm::Jacobi => Order::Jacobi,
+            Algorithm::GaussSeidel | Algorithm::Adaptive => Order::GaussSeidel,
+        }
+    }
+    pub(crate) fn step_control(self) -> StepControl {
+        match self {
+            Algorithm::Jacobi | Algorithm::GaussSeidel => StepControl::Fixed,
+            Algorithm::Adaptive => StepControl::Adaptive,
+        }
+    }
+    /// The command-line name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::Jacobi => "jacobi",
+            Algorithm::GaussSeidel => "gauss-seidel",
+            Algorithm::Adaptive => "adaptive",
+        }
+    }
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        Algorithm::ALL
+            .into_iter()
+            .find(|a| a.name() == s)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Algorithm::ALL.iter().map(|a| a.name()).collect();
+                format!("unknown algorithm `{s}` ({})", names.join(", "))
+            })
+    }
+}
+
+/// How to run a system.
+#[derive(Debug, Clone)]
+pub struct Options {
+    pub algorithm: Algorithm,
+    pub start_time: f64,
+    pub stop_time: f64,
+    /// Fixed algorithms: the communication step. Adaptive: the initial and largest step.
+    pub step: f64,
+    /// Adaptive: the smallest step (default step × [`DEFAULT_MIN_STEP_RATIO`]).
+    pub min_step: Option<f64>,
+    /// Adaptive: relative tolerance on the change of every coupled signal over one step.
+    pub tolerance: f64,
+    /// Record only every this many seconds (a multiple of the step for fixed algorithms).
+    pub output_interval: Option<f64>,
+    /// Extra signals whose sign change the adaptive master locates (`NAME.VAR`).
+    pub event_signals: Vec<VarRef>,
+    /// Recorded signals (Float) recorded as their largest value over the steps since the last
+    /// recorded row instead of their value at it, read at every step: a signal that is itself
+    /// the peak of an FMU's last step (RotorAMB's `peakContactForce`) keeps its peak whatever
+    /// the output interval.
+    pub peak_signals: Vec<VarRef>,
+    /// Adaptive: locate changes between zero and non-zero of coupled signals (contact state),
+    /// and the rise of a peak signal from zero (a contact inside one step).
+    pub contact_events: bool,
+    /// Fixed algorithms with FMUs that can save their state: save every FMU every this many
+    /// steps, so that a discarded step can be retried in halves (restore, replay the steps
+    /// since, halve). After the first discard the states are saved at every step.
+    pub checkpoint_interval: u64,
+    pub progress: bool,
+}
+
+/// Adaptive: the default smallest step as a share of the largest ([`Options::min_step`]).
+/// Four decades of step adaptation cover a contact event resolved to 1e-4 of the step.
+pub(crate) const DEFAULT_MIN_STEP_RATIO: f64 = 1e-4;
+
+/// Adaptive: default relative tolerance on the change of a coupled signal over one step
+/// ([`Options::tolerance`]): 0.1 % of the signal's running scale.
+pub const DEFAULT_TOLERANCE: f64 = 1e-3;
+
+/// Relative slack in comparisons of times and step counts: far above the round-off of sums of
+/// steps (1e-16 per addition, over up to 1e7 steps) and far below any step ratio that matters.
+pub(super) const TIME_RTOL: f64 = 1e-9;
+
+/// Resolution of the progress bar (positions per run).
+pub(super) const PROGRESS_TICKS: u64 = 1000;
+
+/// Default of [`Options::checkpoint_interval`]: a state save per step cost 15–20 % of a coupled
+/// run; one per 64 steps is noise, and a first discard replays at most 63 steps.
+pub const CHECKPOINT_INTERVAL: u64 = 64;
+
+impl Options {
+    pub fn fixed(algorithm: Algorithm, start: f64, stop: f64, step: f64) -> Self {
+        Options {
+            algorithm,
+            start_time: start,
+            stop_time: stop,
+            step,
+            min_step: None,
+            tolerance: DEFAULT_TOLERANCE,
+            output_interval: None,
+            event_signals: Vec::new(),
+            peak_signals: Vec::new(),
+            contact_events: true,
+            checkpoint_interval: CHECKPOINT_INTERVAL,
+            progress: true,
+        }
+    }
+}
+
+/// What a run did.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct Stats {
+    #[serde(rename = "steps")]
+    pub accepted_steps: u64,
+    #[serde(rename = "rejected_steps")]
+    pub rejected_steps: u64,
+    #[serde(rename = "discarded_steps")]
+    pub discarded_steps: u64,
+    pub events_located: u64,
+    pub min_step_taken: f64,
+    pub max_step_taken: f64,
+    pub end_time: f64,
+    pub(crate) rollback_available: bool,
+    /// Set when an FMU asked to terminate before the stop time.
+    pub terminated: Option<String>,
+    /// What the user should know about how the run went (e.g. no rollback available);
+    /// the caller decides where to show it.
+    pub notes: Vec<String>,
+}
+
+fn progress_bar(opts: &Options) -> ProgressBar {
+    if !opts.progress || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::with_draw_target(Some(PROGRESS_TICKS), ProgressDrawTarget::stderr());
+    pb.set_style(
+        ProgressStyle::with_template("{bar:40} {percent:>3}% t={msg} eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    pb
+}
+
+/// Run the system from start to stop, recording `record` into `sink`.
+pub fn run(
+    sys: &mut System,
+    record: &[VarRef],
+    opts: &Options,
+    sink: &mut dyn Sink,
+) -> Result<Stats> {
+    let (t0, t1, h) = (opts.start_time, opts.stop_time, opts.step);
+    if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
+        return Err(Error::system(format!(
+            "stop time {t1} must be finite and after start time {t0}"
+        )));
+    }
+    if !(h.is_finite() && h > 0.0) {
+        return Err(Error::system(format!("step {h} must be positive")));
+    }
+    if let Some(d) = opts.output_interval {
+        if !(d.is_finite() && d > 0.0) {
+            return Err(Error::system(format!(
+                "output interval {d} must be positive"
+            )));
+        }
+    }
+    let rollback = sys
+        .components
+        .iter()
+        .all(|c| c.instance.fmu().can_roll_back());
+    let variable_step = sys.components.iter().all(|c| {
+        c.md()
+            .co_simulation
+            .can_handle_variable_communication_step_size
+    });
+    let mut coupler = Coupler::new(
+        sys,
+        record,
+        &opts.event_signals,
+        &opts.peak_signals,
+        opts.algorithm.order(),
+    )?;
+    sink.header(record)?;
+    coupler.initialize(t0, t1)?;
+    sink.row(t0, coupler.recorded()?)?;
+    let pb = progress_bar(opts);
+    let mut stats = Stats {
+        rollback_available: rollback,
+        min_step_taken: f64::INFINITY,
+        ..Default::default()
+    };
+    let result = match opts.algorithm.step_control() {
+        StepControl::Fixed => run_fixed(&mut coupler, opts, rollback, sink, &pb, &mut stats),
+        StepControl::Adaptive => {
+            if !rollback {
+                stats.notes.push(format!(
+                    "not every FMU can save and restore its state; the adaptive master \
+                     adapts the step but cannot reject a step{}",
+                    if variable_step {
+                        ""
+                    } else {
+                        ", and some FMU needs a fixed step: running fixed steps"
+                    }
+                ));
+            }
+            run_adaptive(
+                &mut coupler,
+                opts,
+                rollback,
+                variable_step,
+                sink,
+                &pb,
+                &mut stats,
+            )
+        }
+    };
+    pb.finish_and_clear();
+    result?;
+    sink.finish()?;
+    for c in &mut coupler.sys.components {
+        c.instance.terminate()?;
+    }
+    if stats.min_step_taken == f64::INFINITY {
+        stats.min_step_taken = 0.0;
+    }
+    Ok(stats)
+}
+
+fn note_step(stats: &mut Stats, h: f64) {
+    stats.accepted_steps += 1;
+    stats.min_step_taken = stats.min_step_taken.min(h);
+    stats.max_step_taken = stats.max_step_taken.max(h);
+}
