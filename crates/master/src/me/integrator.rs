@@ -15,9 +15,11 @@
 
 use std::cell::RefCell;
 
+use diffsol::error::OdeSolverError;
 use diffsol::{
-    FaerContext, FaerLU, FaerMat, FaerSparseLU, FaerSparseMat, FaerVec, LinearSolver, Matrix,
-    OdeBuilder, OdeEquations, OdeSolverConfig, OdeSolverMethod, OdeSolverStopReason, Op, Vector,
+    DiffsolError, FaerContext, FaerLU, FaerMat, FaerSparseLU, FaerSparseMat, FaerVec, LinearSolver,
+    Matrix, OdeBuilder, OdeEquations, OdeSolverConfig, OdeSolverMethod, OdeSolverStopReason, Op,
+    Vector,
 };
 
 use crate::error::{Error, Result};
@@ -217,6 +219,25 @@ impl<M: Hybrid> Shared<'_, M> {
             }
         }
         self.model.borrow().jacobian_times(v, y);
+        self.refuse_non_finite(t, v, y);
+    }
+
+    /// A finite v must give a finite J v: a NaN or infinite entry of the model's Jacobian (or
+    /// of a difference quotient of a finite right-hand side) is the model's fault and would
+    /// only be spread by the LU, then cut the step down to nothing. Refused at once, naming the
+    /// row. (diffsol finds J's pattern by products with NaN in v, which are not checked.)
+    fn refuse_non_finite(&self, t: f64, v: &[f64], y: &mut [f64]) {
+        if !v.iter().all(|a| a.is_finite()) {
+            return;
+        }
+        if let Some(i) = y.iter().position(|a| !a.is_finite()) {
+            self.fail(Error::system(format!(
+                "Model Exchange: the Jacobian of the right-hand side is not finite at t={t} \
+                 (row {i} of J v is {}): the Newton matrix cannot be factorised",
+                y[i]
+            )));
+            y.fill(f64::NAN);
+        }
     }
 
     /// J v by a forward difference along v from a cached base point.
@@ -246,9 +267,14 @@ impl<M: Hybrid> Shared<'_, M> {
         let xp: Vec<f64> = x.iter().zip(v).map(|(xi, vi)| xi + delta * vi).collect();
         let mut f1 = vec![0.0; x.len()];
         self.rhs(t, &xp, &mut f1);
-        let base = self.base.borrow();
-        for ((yi, a), b) in y.iter_mut().zip(&f1).zip(&base.2) {
-            *yi = (a - b) / delta;
+        {
+            let base = self.base.borrow();
+            for ((yi, a), b) in y.iter_mut().zip(&f1).zip(&base.2) {
+                *yi = (a - b) / delta;
+            }
+        }
+        if self.error.borrow().is_none() {
+            self.refuse_non_finite(t, v, y);
         }
     }
 
@@ -277,6 +303,28 @@ impl<M: Hybrid> Shared<'_, M> {
 
 fn solver_error(t: f64, e: impl std::fmt::Display) -> Error {
     Error::system(format!("the Model Exchange solver failed at t={t}: {e}"))
+}
+
+/// The solver's own failure of a step, with what it means. diffsol treats a Newton iteration
+/// that does not converge as CVODE treats a recoverable failure of its linear solver: it
+/// refactorises at a step cut to 0.3 times, up to its limit of failures or of the smallest step.
+/// A Newton matrix singular to working precision (a singular LU yields non-finite
+/// corrections, which fail the iteration) ends here, as does a right-hand side that is not
+/// finite. faer's sparse LU panics only on a structurally singular pattern, which diffsol's
+/// Newton matrix I − c J cannot have: its pattern always holds the whole diagonal.
+fn step_error(t: f64, e: &DiffsolError) -> Error {
+    let why = match e {
+        DiffsolError::OdeSolverError(
+            OdeSolverError::TooManyNonlinearSolverFailures { .. }
+            | OdeSolverError::StepSizeTooSmall { .. },
+        ) => {
+            " (the Newton iteration failed at every step size tried: the Newton matrix \
+             I - h*gamma*J is singular to working precision, or the right-hand side is not \
+             finite)"
+        }
+        _ => "",
+    };
+    solver_error(t, format!("{e}{why}"))
 }
 
 /// Integrate `model` from (t0, x0) to `t_end`, calling `at_point` at every communication point
@@ -537,7 +585,7 @@ where
         if let Some(e) = shared.take_error() {
             return Err(e);
         }
-        let reason = reason.map_err(|e| solver_error(solver.state().t, e))?;
+        let reason = reason.map_err(|e| step_error(solver.state().t, &e))?;
         let t_event = match reason {
             OdeSolverStopReason::InternalTimestep | OdeSolverStopReason::TstopReached => {
                 let reached = matches!(reason, OdeSolverStopReason::TstopReached);

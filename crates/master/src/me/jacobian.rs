@@ -15,8 +15,8 @@
 //! is fixed for the run: the solver colours it once and factorises it sparse or dense.
 
 use super::system::MePart;
-use crate::error::Result;
-use crate::fmu::{Causality, Value};
+use crate::error::{Error, Result};
+use crate::fmu::{Causality, Value, VarType};
 use crate::system::System;
 
 /// Relative step of a forward difference: the square root of the unit round-off balances
@@ -390,8 +390,48 @@ impl SystemJacobian {
             } else {
                 self.differenced_blocks(sys, pi, x, values)?;
             }
+            self.check_finite(sys, pi)?;
         }
         self.compose();
+        Ok(())
+    }
+
+    /// A non-finite entry of a block is the component's fault (its right-hand side at the
+    /// point was finite, or the solver would not ask for a Jacobian there): refused here, with
+    /// the entry named, before it reaches the Newton matrix, whose LU would only spread it.
+    fn check_finite(&self, sys: &System, pi: usize) -> Result<()> {
+        let p = &self.parts[pi];
+        for (r, (cols, vals)) in p.rows.iter().zip(&p.vals).enumerate() {
+            let Some(q) = vals.iter().position(|v| !v.is_finite()) else {
+                continue;
+            };
+            let comp = &sys.components[p.ci];
+            let md = comp.md();
+            let name = |vr: u32| {
+                md.variables
+                    .iter()
+                    .find(|v| v.value_reference == vr && v.ty == VarType::Float64)
+                    .map_or_else(|| format!("vr {vr}"), |v| v.name.clone())
+            };
+            let known = if p.knowns.is_empty() {
+                format!("state {}", cols[q])
+            } else {
+                name(p.knowns[cols[q]])
+            };
+            return Err(Error::system(format!(
+                "Model Exchange: {}'s {} Jacobian entry d {} / d {} is {} \
+                 (the Newton matrix cannot be factorised)",
+                comp.name,
+                if p.exact {
+                    "directional-derivative"
+                } else {
+                    "differenced"
+                },
+                name(p.unknowns[r]),
+                known,
+                vals[q]
+            )));
+        }
         Ok(())
     }
 

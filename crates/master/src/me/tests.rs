@@ -413,3 +413,131 @@ fn sparse_and_dense_lu_and_differenced_jacobian_give_the_same_solution() {
         }
     }
 }
+
+/// n states all driven by their sum, x_i' = −s Σ_j x_j, with its own (dense) Jacobian −s 𝟙𝟙ᵀ
+/// (eigenvalues −n s and 0, n − 1 times), optionally with a NaN entry. For c s far above 1/ε
+/// the Newton matrix I − c J rounds to c s 𝟙𝟙ᵀ, of rank one: singular to working precision at
+/// every step size until h falls below ~1/(ε s). n = 120 makes faer's sparse LU take its
+/// supernodal path (dense blocks), n = 2 its simplicial one.
+struct AllCoupled {
+    n: usize,
+    s: f64,
+    nan_entry: Option<usize>,
+    vals: Vec<f64>,
+}
+
+impl Hybrid for AllCoupled {
+    fn n_states(&self) -> usize {
+        self.n
+    }
+    fn n_indicators(&self) -> usize {
+        0
+    }
+    fn derivatives(&mut self, _t: f64, x: &[f64], dx: &mut [f64]) -> Result<()> {
+        let d = -self.s * x.iter().sum::<f64>();
+        dx.fill(d);
+        Ok(())
+    }
+    fn indicators(&mut self, _t: f64, _x: &[f64], _z: &mut [f64]) -> Result<()> {
+        Ok(())
+    }
+    fn completed_step(&mut self, _t: f64, _x: &[f64]) -> Result<StepEnd> {
+        Ok(StepEnd::default())
+    }
+    fn event(&mut self, _t: f64, _x: &mut [f64]) -> Result<EventEnd> {
+        Ok(EventEnd::default())
+    }
+    fn jacobian_pattern(&self) -> Option<(Vec<usize>, Vec<usize>)> {
+        let n = self.n;
+        let row_ptr = (0..=n).map(|i| i * n).collect();
+        let cols = (0..n * n).map(|k| k % n).collect();
+        Some((row_ptr, cols))
+    }
+    fn eval_jacobian(&mut self, _t: f64, _x: &[f64]) -> Result<()> {
+        self.vals = vec![-self.s; self.n * self.n];
+        if let Some(k) = self.nan_entry {
+            self.vals[k] = f64::NAN;
+        }
+        Ok(())
+    }
+    fn jacobian_times(&self, v: &[f64], y: &mut [f64]) {
+        let n = self.n;
+        for (i, yi) in y.iter_mut().enumerate() {
+            *yi = (0..n).map(|j| self.vals[i * n + j] * v[j]).sum();
+        }
+    }
+}
+
+fn run_all_coupled(m: AllCoupled, linear: super::integrator::LinearAlgebra) -> Result<()> {
+    let n = m.n;
+    let cell = RefCell::new(m);
+    let tol = Tolerances {
+        rtol: 1e-6,
+        atol: vec![1e-6; n],
+    };
+    let x0: Vec<f64> = (0..n).map(|i| 1.0 / (1.0 + i as f64)).collect();
+    integrate(
+        &cell,
+        0.0,
+        &x0,
+        1.0,
+        0.1,
+        &tol,
+        SolverChoice {
+            assembled: true,
+            linear,
+        },
+        None,
+        false,
+        &mut |_, _, _| Ok(PointEnd::default()),
+    )
+    .map(|_| ())
+}
+
+// Regression (issue 25): a Newton matrix singular to working precision, through faer's sparse
+// LU (simplicial for n = 2; supernodal for the dense n = 120, faer taking that path above 40
+// flops per entry of the factors, about n/2 for a dense block) and the dense one, must end the
+// run with an error, not a panic, and in bounded time: diffsol cuts the step on every failed
+// Newton iteration until c s falls below 1/ε, where the −n s mode asks for steps of ~1/s and
+// the smallest step ends it.
+#[test]
+fn singular_newton_matrix_is_an_error_not_a_panic() {
+    use super::integrator::LinearAlgebra;
+    for n in [2, 120] {
+        for linear in [LinearAlgebra::Sparse, LinearAlgebra::Dense] {
+            let m = AllCoupled {
+                n,
+                s: 1e40,
+                nan_entry: None,
+                vals: Vec::new(),
+            };
+            let e = run_all_coupled(m, linear).unwrap_err().to_string();
+            assert!(
+                e.contains("singular to working precision"),
+                "{n} {linear:?}: {e}"
+            );
+        }
+    }
+}
+
+// Regression (issue 25): a NaN entry in a model's own Jacobian (its right-hand side finite)
+// must be refused with an error naming it, before the LU, sparse or dense.
+#[test]
+fn nan_in_the_jacobian_is_an_error_not_a_panic() {
+    use super::integrator::LinearAlgebra;
+    for n in [2, 120] {
+        for linear in [LinearAlgebra::Sparse, LinearAlgebra::Dense] {
+            let m = AllCoupled {
+                n,
+                s: 1.0,
+                nan_entry: Some(1),
+                vals: Vec::new(),
+            };
+            let e = run_all_coupled(m, linear).unwrap_err().to_string();
+            assert!(
+                e.contains("Jacobian of the right-hand side is not finite") && e.contains("row 0"),
+                "{n} {linear:?}: {e}"
+            );
+        }
+    }
+}
