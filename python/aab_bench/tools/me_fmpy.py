@@ -9,6 +9,13 @@ states that limit the step, and the deviation of every output from a Co-Simulati
 with --cs-default the Co-Simulation reference keeps the FMU's defaults (the deviation is then
 that of the ME run with its start values from the default model's CS run).
 
+--rtol sets CVode's relative tolerance (1e-6 by default; absolute: rtol × nominal, fmpy's).
+--max-order N sets CVode's largest BDF order (CVodeSetMaxOrd, 5 by default); --stab-lim-det turns
+on its stability limit detection (CVodeSetStabLimDet), which lowers the order when BDF of order
+3-5 goes unstable on lightly damped modes near the imaginary axis. The counters then add the
+order of every internal step ("orders_per_step", read from the right-hand side callback as the
+step count advances), not only at the output points.
+
 --exact-jacobian gives fmpy's CVode the FMU's own Jacobian (CVodeSetJacFn, one
 fmi3GetDirectionalDerivative per column) instead of its dense difference one: what an importer
 that uses providesDirectionalDerivatives gets (fmpy 0.3.32 itself never calls it).
@@ -59,6 +66,7 @@ class Probe:
         self.stats = {c: 0 for c in COUNTERS}
         self.limiting = None
         self.orders = {}
+        self.step_orders = {}
         # Counters of the current CVode run (they restart at a re-initialisation).
         self.current = {c: 0 for c in COUNTERS}
 
@@ -71,6 +79,8 @@ class Probe:
         for f in (ewt_f, ele_f):
             f.argtypes = [ctypes.c_void_p, ctypes.c_void_p]
         ord_f.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int)]
+        steps_f = getattr(sundials_cvode, "CVodeGetNumSteps")
+        steps_f.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_long)]
 
         class Counted(base):
             def __init__(self, *a, **k):
@@ -79,6 +89,17 @@ class Probe:
                 self._ele = sun.N_VNew_Serial(self.nx, self.sunctx)
                 if probe.limiting is None:
                     probe.limiting = np.zeros(self.nx)
+
+            def f(self, t, y, ydot, user_data):
+                # The step count advances once per accepted step: the order of that step.
+                n = ctypes.c_long(0)
+                steps_f(self.cvode_mem, ctypes.byref(n))
+                if n.value != getattr(self, "_seen", 0):
+                    self._seen = n.value
+                    o = ctypes.c_int(0)
+                    ord_f(self.cvode_mem, ctypes.byref(o))
+                    probe.step_orders[o.value] = probe.step_orders.get(o.value, 0) + 1
+                return super().f(t, y, ydot, user_data)
 
             def step(self, t, tNext):
                 r = super().step(t, tNext)
@@ -95,6 +116,7 @@ class Probe:
 
             def reset(self, time):
                 probe.restart()
+                self._seen = 0
                 super().reset(time)
 
         sun.CVodeSolver = Counted
@@ -106,6 +128,27 @@ class Probe:
 
     def total(self):
         return {c: self.stats[c] + self.current[c] for c in COUNTERS}
+
+
+def install_cvode_options(max_order=None, stab_lim_det=False):
+    """Makes fmpy's CVodeSolver set CVode's largest order and its stability limit detection
+    (kept by fmpy's CVodeReInit at events: optional inputs survive a re-initialisation)."""
+    from ctypes import c_int, c_void_p
+    set_ord = sundials_cvode.CVodeSetMaxOrd
+    set_ord.argtypes = [c_void_p, c_int]
+    set_sld = sundials_cvode.CVodeSetStabLimDet
+    set_sld.argtypes = [c_void_p, c_int]
+    base = sun.CVodeSolver
+
+    class Options(base):
+        def __init__(self, *a, **k):
+            super().__init__(*a, **k)
+            if max_order is not None:
+                assert set_ord(self.cvode_mem, int(max_order)) == 0
+            if stab_lim_det:
+                assert set_sld(self.cvode_mem, 1) == 0
+
+    sun.CVodeSolver = Options
 
 
 def install_exact_jacobian(md):
@@ -147,9 +190,9 @@ def install_exact_jacobian(md):
     sun.CVodeSolver = Exact
 
 
-def run_me(fmu, case, extra=None):
+def run_me(fmu, case, extra=None, rtol=1e-6):
     c = CASES[case]
-    kw = dict(fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-6,
+    kw = dict(fmi_type="ModelExchange", solver="CVode", relative_tolerance=rtol,
               stop_time=c["stop"], output_interval=c["dt"],
               start_values={**c["start"], **(extra or {})})
     if c["input_name"]:
@@ -205,6 +248,9 @@ def main():
     ap.add_argument("--start", nargs="*", default=[])
     ap.add_argument("--cs-default", action="store_true")
     ap.add_argument("--exact-jacobian", action="store_true")
+    ap.add_argument("--max-order", type=int)
+    ap.add_argument("--rtol", type=float, default=1e-6)
+    ap.add_argument("--stab-lim-det", action="store_true")
     a = ap.parse_args()
 
     def value(v):
@@ -218,17 +264,20 @@ def main():
               for d in md.modelVariables if d.derivative is not None]
     if a.exact_jacobian:
         install_exact_jacobian(md)
+    if a.max_order is not None or a.stab_lim_det:
+        install_cvode_options(a.max_order, a.stab_lim_det)
     # The counters from one run with the probe, the wall times from runs without it (its
     # per-output-point queries would count in them).
     base = sun.CVodeSolver
     probe = Probe()
     probe.install()
-    _, me = run_me(a.fmu, a.case, extra)
+    _, me = run_me(a.fmu, a.case, extra, a.rtol)
     stats = probe.total()
     lim = probe.limiting.copy()
     orders = dict(probe.orders)
+    step_orders = dict(sorted(probe.step_orders.items()))
     sun.CVodeSolver = base
-    walls = [run_me(a.fmu, a.case, extra)[0] for _ in range(max(1, a.runs))]
+    walls = [run_me(a.fmu, a.case, extra, a.rtol)[0] for _ in range(max(1, a.runs))]
     cs_wall, cs = run_cs(a.fmu, a.case, None if a.cs_default else extra)
     c = CASES[a.case]
     dev = deviation(me, cs, c.get("jumps", ()), c["dt"])
@@ -237,7 +286,9 @@ def main():
     out = dict(case=a.case, fmu=a.fmu, fmpy=fmpy.__version__, start=extra,
                jacobian="FMU directional derivatives" if a.exact_jacobian else "fmpy's differences",
                cs_reference="defaults" if a.cs_default else "start values", me_wall=sorted(walls),
+               rtol=a.rtol, max_order=a.max_order or 5, stab_lim_det=a.stab_lim_det,
                cs_wall=cs_wall, cvode=stats, orders_at_output_points=orders,
+               orders_per_step=step_orders,
                limiting=[(states[i] if i < len(states) else str(i), float(lim[i] / tot))
                          for i in top],
                max_rel_deviation=max(dev.values()),
