@@ -307,11 +307,13 @@ fn solver_error(t: f64, e: impl std::fmt::Display) -> Error {
 
 /// The solver's own failure of a step, with what it means. diffsol treats a Newton iteration
 /// that does not converge as CVODE treats a recoverable failure of its linear solver: it
-/// refactorises at a step cut to 0.3 times, up to its limit of failures or of the smallest step.
+/// re-evaluates the Jacobian, then cuts the step to 0.3 times and refactorises, up to its
+/// limit of failures or of the smallest step.
 /// A Newton matrix singular to working precision (a singular LU yields non-finite
 /// corrections, which fail the iteration) ends here, as does a right-hand side that is not
-/// finite. faer's sparse LU panics only on a structurally singular pattern, which diffsol's
-/// Newton matrix I − c J cannot have: its pattern always holds the whole diagonal.
+/// finite. faer's sparse LU panics (diffsol `expect`s its result) only on a structurally
+/// singular pattern or when out of memory; the first diffsol's Newton matrix I − c J cannot
+/// have: its pattern always holds the whole diagonal.
 fn step_error(t: f64, e: &DiffsolError) -> Error {
     let why = match e {
         DiffsolError::OdeSolverError(
