@@ -9,7 +9,7 @@ use crate::cases::{
 };
 use crate::demo_figures;
 use crate::demo_report;
-use crate::metrics::{drop_metrics, peak_signals, peak_time, validity_signals};
+use crate::metrics::{drop_metrics, peak_force_signals, peak_signals, peak_time, validity_signals};
 use crate::summary::DropSetup;
 use crate::wiring::{case_record, case_spec, r};
 use aab_master::{CsvSink, Error, Options, Recording, Result, System, Tee, VarRef};
@@ -149,12 +149,13 @@ fn step_check(
     };
     let (mut sys, drop) = case_system(scenario, case, args, rotor, bearing, &half)?;
     let mut rec = Recording::default();
-    aab_master::run(
-        &mut sys,
-        &case_record(case),
-        &options(&half, true),
-        &mut rec,
-    )?;
+    // Only what the peak reads: the master then gets six values from the rotor per step
+    // instead of the case's twenty-odd, and none from the bearings.
+    let opts = Options {
+        peak_signals: peak_signals(),
+        ..options(&half, true)
+    };
+    aab_master::run(&mut sys, &peak_force_signals(), &opts, &mut rec)?;
     Ok(StepCheck {
         step,
         peak: drop_metrics(&rec, drop.event_time, drop.spin).peak_contact_force,

@@ -104,6 +104,23 @@ pub fn peak_signals() -> Vec<VarRef> {
         .collect()
 }
 
+/// The signals [`DropMetrics::peak_contact_force`] reads: each bearing's contact force and the
+/// rotor's in-step peak of it ([`peak_signals`]). A run that wants only the peak (the step
+/// check) records these alone, and the master gets nothing else from the FMUs at its steps.
+pub(crate) fn peak_force_signals() -> Vec<VarRef> {
+    let mut v: Vec<VarRef> = BEARINGS
+        .iter()
+        .flat_map(|b| {
+            ["x", "y"].map(|ax| VarRef {
+                component: ROTOR.to_string(),
+                variable: format!("auxBearing{b}.contactForce.{ax}"),
+            })
+        })
+        .collect();
+    v.extend(peak_signals());
+    v
+}
+
 /// The rotor's validity flags of its contact, per bearing, each the value of the largest
 /// normal force of its last step: `contactLawRange` (over the transition force f_t of eq. (3),
 /// above which the law is continued linearly beyond its range), `contactArc` (the angle of the
