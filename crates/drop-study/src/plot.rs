@@ -163,9 +163,17 @@ where
         .draw()
         .map_err(plot_err)?;
     let mut labelled = false;
+    // A series along a linear x (a time series) keeps each pixel column's lowest and highest
+    // point, all that a trace 2 px wide can show; each segment is a polygon to fill, so more
+    // points only cost. An orbit (equal axes) is a path, not a function of x: about 6000 points.
+    let max_points = if fig.equal_axes || fig.log_x {
+        6000
+    } else {
+        2 * chart.plotting_area().dim_in_pixel().0 as usize
+    };
     for (i, s) in fig.series.iter().enumerate() {
         let color = COLORS[i % COLORS.len()];
-        let pts: Vec<(f64, f64)> = decimate(&s.x, &s.y, 6000)
+        let pts: Vec<(f64, f64)> = decimate(&s.x, &s.y, max_points)
             .into_iter()
             .filter(|(a, b)| {
                 a.is_finite()
