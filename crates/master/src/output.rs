@@ -75,7 +75,8 @@ impl Sink for CsvSink {
 /// reads back as `v`; positional from 1e-4 up to 1e16, with at least one fractional digit,
 /// else `d.ddde-N`), from zmij's shortest digits: std's formatter spent about a fifth of a
 /// recorded demo case. zmij writes the same digits (both give the shortest round trip nearest
-/// to `v`) in its own layout (`1.5e-07`, `0.00005`), which this re-lays; where `v` lies
+/// to `v`), in std's layout within the positional range and in its own outside it (`1.5e-07`,
+/// `0.00005`), which this re-lays; where `v` lies
 /// exactly halfway between two shortest candidates the two break the tie differently, so
 /// there ([`may_tie`]) std writes it.
 fn push_f64(out: &mut String, buf: &mut zmij::Buffer, v: f64) {
@@ -85,7 +86,16 @@ fn push_f64(out: &mut String, buf: &mut zmij::Buffer, v: f64) {
         let _ = write!(out, "{v:?}");
         return;
     }
-    let text = buf.format_finite(v.abs());
+    let a = v.abs();
+    let text = buf.format_finite(a);
+    if v < 0.0 {
+        out.push('-');
+    }
+    // From 1e-4 up to 1e16 zmij lays the digits out positionally as std does.
+    if (1e-4..1e16).contains(&a) {
+        out.push_str(text);
+        return;
+    }
     // The significant digits and the decimal exponent e of 0.d₁d₂… × 10^e.
     let (mantissa, exp10) = match text.split_once('e') {
         Some((m, e)) => (m, e.parse::<i32>().unwrap_or(0)),
@@ -110,34 +120,14 @@ fn push_f64(out: &mut String, buf: &mut zmij::Buffer, v: f64) {
     fn ascii(b: &[u8]) -> &str {
         std::str::from_utf8(b).unwrap_or("")
     }
-    if v < 0.0 {
-        out.push('-');
+    // Outside it std writes `d.ddde-N`, zmij `d.ddde-NN` (or positionally down to 1e-5).
+    out.push_str(ascii(&d[..1]));
+    if n > 1 {
+        out.push('.');
+        out.push_str(ascii(&d[1..]));
     }
-    let a = v.abs();
-    if (1e-4..1e16).contains(&a) {
-        if point <= 0 {
-            out.push_str("0.");
-            out.extend(std::iter::repeat_n('0', (-point) as usize));
-            out.push_str(ascii(d));
-        } else if (point as usize) < n {
-            let (i, f) = d.split_at(point as usize);
-            out.push_str(ascii(i));
-            out.push('.');
-            out.push_str(ascii(f));
-        } else {
-            out.push_str(ascii(d));
-            out.extend(std::iter::repeat_n('0', point as usize - n));
-            out.push_str(".0");
-        }
-    } else {
-        out.push_str(ascii(&d[..1]));
-        if n > 1 {
-            out.push('.');
-            out.push_str(ascii(&d[1..]));
-        }
-        use std::fmt::Write as _;
-        let _ = write!(out, "e{}", point - 1);
-    }
+    use std::fmt::Write as _;
+    let _ = write!(out, "e{}", point - 1);
 }
 
 /// Whether the positive, finite `a` can lie halfway between two shortest decimals: only when
