@@ -66,6 +66,17 @@ pub struct SimulateArgs {
     /// Adaptive: smallest communication step (default step/1e4).
     #[arg(long = "min-step", value_name = "H")]
     min_step: Option<f64>,
+    /// Adaptive: step on the dyadic ladder of steps `--step` × 2^k up to this one (default:
+    /// the SSD's `maxStep` when the step is the SSD's, no `--step`; without either, the
+    /// error-controlled step of `--tolerance`).
+    /// The ladder watches the rotor's in-step contact peaks (docs/coupling.md, "The adaptive
+    /// master's ladder").
+    #[arg(long = "max-step", value_name = "H")]
+    max_step: Option<f64>,
+    /// Adaptive ladder: the top rung while a contact is on (default: the SSD's
+    /// `activeMaxStep`, else `--step`).
+    #[arg(long = "active-max-step", value_name = "H")]
+    active_max_step: Option<f64>,
     /// Adaptive: relative tolerance on the change of coupled signals per step (default 1e-3).
     /// Model Exchange: relative tolerance of the solver (default: the ME FMUs'
     /// DefaultExperiment, else 1e-5).
@@ -239,6 +250,7 @@ fn simulate(args: &SimulateArgs) -> Result<()> {
         peak_signals,
         contact_events: !args.no_contact_events,
         checkpoint_interval: args.checkpoint_interval,
+        ladder: None,
         progress: !args.quiet,
     };
     // The studies' summary sections (here the drop's metrics) read their own signals, recorded
@@ -275,6 +287,32 @@ fn simulate(args: &SimulateArgs) -> Result<()> {
                 }
                 opts.peak_signals.push(s);
             }
+        }
+    }
+    // The ladder (an SSD's `maxStep`, or --max-step) watches the rotor's in-step contact
+    // peaks: 0 out of contact, rising from 0 in the step a contact begins in.
+    if opts.algorithm == Algorithm::Adaptive {
+        // The SSD's ladder goes with its step: a --step of the user's is the old meaning
+        // (the initial and largest step of the error-controlled master) unless --max-step
+        // asks for a ladder from it.
+        let from_ssd = if args.step.is_none() {
+            spec.max_step
+        } else {
+            None
+        };
+        if let Some(max_step) = args.max_step.or(from_ssd) {
+            let outputs = sys.all_outputs();
+            opts.ladder = Some(aab_master::Ladder {
+                max_step,
+                active_max_step: args
+                    .active_max_step
+                    .or(spec.active_max_step.filter(|_| args.step.is_none()))
+                    .unwrap_or(step),
+                signals: aab_drop::peak_signals()
+                    .into_iter()
+                    .filter(|s| outputs.contains(s))
+                    .collect(),
+            });
         }
     }
     let mut drop_rec = Recording::default();

@@ -65,6 +65,7 @@ fn options(settings: &Settings, quiet: bool) -> Options {
             .collect(),
         contact_events: true,
         checkpoint_interval: aab_master::CHECKPOINT_INTERVAL,
+        ladder: None,
         progress: !quiet,
     }
 }

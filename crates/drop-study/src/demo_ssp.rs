@@ -34,9 +34,21 @@ pub fn files(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<SspFiles> 
         stop_time: settings.stop_time,
         step: Some(settings.step),
         output_interval: Some(settings.output_interval),
+        // The adaptive master's ladder: contacts at the step (the 1 %-step), the idle phases
+        // (levitated, in flight) on steps up to 2^LADDER_RUNGS times it (docs/coupling.md,
+        // "The adaptive master's ladder").
+        max_step: Some(settings.step * f64::from(1u32 << LADDER_RUNGS)),
+        active_max_step: None,
     };
     describe(NAME, &spec, &exp)
 }
+
+/// Rungs of the adaptive master's ladder above the step in `drop.ssp`: 1.28 ms from the
+/// gentle drop's 10 µs. Measured (docs/benchmarks.md, "The adaptive master's ladder"): the
+/// levitated phase and the flights between bounces take a few dozen steps per rung, so a
+/// higher top rung saves little, and each rejected step in which a contact began costs a
+/// step of the top rung.
+const LADDER_RUNGS: u32 = 7;
 
 /// Write `out/drop.ssp`; returns its path.
 pub(crate) fn write(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<PathBuf> {

@@ -118,6 +118,8 @@ pub(crate) struct Coupler<'s> {
     coupled: Vec<(usize, Option<f64>)>,
     running_max: Vec<f64>,
     event_slots: Vec<usize>,
+    /// The slots of the adaptive ladder's signals ([`crate::algorithm::Ladder::signals`]).
+    ladder_slots: Vec<usize>,
     order: Order,
 }
 
@@ -161,6 +163,7 @@ impl<'s> Coupler<'s> {
         record: &[VarRef],
         event_signals: &[VarRef],
         peak_signals: &[VarRef],
+        ladder_signals: &[VarRef],
         stepping: Order,
     ) -> Result<Self> {
         let (mut slots, coupled_src, record_slots) = Slots::of(sys, record)?;
@@ -193,10 +196,25 @@ impl<'s> Coupler<'s> {
             }
             peak_slots.push(s);
         }
+        let mut ladder_slots = Vec::new();
+        for r in ladder_signals {
+            let k = sys.resolve(r)?;
+            if !k.2.is_float() {
+                return Err(Error::system(format!(
+                    "ladder signal `{r}` must be a Float variable"
+                )));
+            }
+            ladder_slots.push(slots.slot(k));
+        }
         let keys = slots.keys();
         let n = sys.components.len();
         let mut every_step = vec![false; keys.len()];
-        for &s in coupled_src.iter().chain(&event_slots).chain(&peak_slots) {
+        for &s in coupled_src
+            .iter()
+            .chain(&event_slots)
+            .chain(&peak_slots)
+            .chain(&ladder_slots)
+        {
             every_step[s] = true;
         }
         let (order, n_float) = slot_order(keys, &every_step, n);
@@ -291,6 +309,7 @@ impl<'s> Coupler<'s> {
         let record_slots: Vec<usize> = record_slots.iter().map(|&s| new_of[s]).collect();
         let peak_slots: Vec<usize> = peak_slots.iter().map(|&s| new_of[s]).collect();
         let event_slots: Vec<usize> = event_slots.iter().map(|&s| new_of[s]).collect();
+        let ladder_slots: Vec<usize> = ladder_slots.iter().map(|&s| new_of[s]).collect();
         let running_max = vec![0.0; coupled.len()];
         Ok(Coupler {
             sys,
@@ -307,6 +326,7 @@ impl<'s> Coupler<'s> {
             coupled,
             running_max,
             event_slots,
+            ladder_slots,
             order: stepping,
         })
     }
@@ -551,6 +571,37 @@ impl<'s> Coupler<'s> {
             }
         }
         (err, event)
+    }
+
+    /// The ladder's reading of the last step ([`crate::algorithm::Ladder`]) from its signals
+    /// (an FMU's in-step peak of its coupling force, 0 while the coupling is idle) alone: whether one rose from 0
+    /// or an event signal changed sign (something began inside the step), whether one is
+    /// non-zero now (the coupling is active), and the largest relative change of a non-zero
+    /// peak over the step against `rtol` (≤ 1: the step follows the peaks' change). The other
+    /// coupled signals are left out: what the components report about the step itself (the
+    /// bearing's prediction horizon) changes with the step, not with the physics.
+    pub(crate) fn assess_peaks(&self, before: &SlotValues, rtol: f64) -> (bool, bool, f64) {
+        let (mut rose, mut active, mut err) = (false, false, 0.0f64);
+        for &s in &self.ladder_slots {
+            let (a, b) = (before.as_f64(s), self.values.as_f64(s));
+            if !b.is_finite() {
+                return (true, true, f64::INFINITY);
+            }
+            if a == 0.0 && b != 0.0 {
+                rose = true;
+            }
+            if b != 0.0 {
+                active = true;
+                err = err.max((b - a).abs() / (rtol * a.abs().max(b.abs())));
+            }
+        }
+        for &s in &self.event_slots {
+            let (a, b) = (before.as_f64(s), self.values.as_f64(s));
+            if (a < 0.0 && b >= 0.0) || (a > 0.0 && b <= 0.0) {
+                rose = true;
+            }
+        }
+        (rose, active, err)
     }
 
     pub(crate) fn accept(&mut self) {

@@ -25,7 +25,10 @@ mod summary;
 mod system;
 mod version;
 
-pub use algorithm::{run, Algorithm, Options, Stats, CHECKPOINT_INTERVAL, DEFAULT_TOLERANCE};
+pub use algorithm::{
+    run, Algorithm, Ladder, Options, Stats, CHECKPOINT_INTERVAL, DEFAULT_TOLERANCE,
+    LADDER_CLIMB_AFTER,
+};
 pub use error::{Error, Result};
 pub use fmu::archive::{unzip_into, TempDir};
 pub use fmu::instance::{Fmu, Instance, Interface, Unpacked};

@@ -340,6 +340,8 @@ fn read_ssd(ssd: &Path, base: &Path) -> Result<SystemSpec> {
                 spec.step = num("stepSize")?;
                 spec.output_interval = num("outputInterval")?;
                 spec.tolerance = num("tolerance")?;
+                spec.max_step = num("maxStep")?;
+                spec.active_max_step = num("activeMaxStep")?;
             }
             "Interface" if aab_annotation => {
                 let (Some(c), Some(i)) = (a.get("component"), a.get("interface")) else {

@@ -44,6 +44,10 @@ pub struct Experiment {
     pub step: Option<f64>,
     /// The master's recording interval [s].
     pub output_interval: Option<f64>,
+    /// The adaptive master's top rung [s] and top rung while the coupling is active
+    /// ([`crate::Ladder`]): `--algorithm adaptive` steps on the ladder from `step`.
+    pub max_step: Option<f64>,
+    pub active_max_step: Option<f64>,
 }
 
 /// The text files of an SSP and the FMUs it packs.
@@ -284,7 +288,11 @@ pub fn describe(name: &str, spec: &SystemSpec, exp: &Experiment) -> Result<SspFi
         r#"  <ssd:DefaultExperiment startTime="{:?}" stopTime="{:?}""#,
         exp.start_time, exp.stop_time
     );
-    if exp.step.is_some() || exp.output_interval.is_some() {
+    if exp.step.is_some()
+        || exp.output_interval.is_some()
+        || exp.max_step.is_some()
+        || exp.active_max_step.is_some()
+    {
         let _ = writeln!(w, ">");
         let _ = writeln!(w, "    <ssd:Annotations>");
         let _ = write!(
@@ -296,6 +304,12 @@ pub fn describe(name: &str, spec: &SystemSpec, exp: &Experiment) -> Result<SspFi
         }
         if let Some(dt) = exp.output_interval {
             let _ = write!(w, r#" outputInterval="{dt:?}""#);
+        }
+        if let Some(h) = exp.max_step {
+            let _ = write!(w, r#" maxStep="{h:?}""#);
+        }
+        if let Some(h) = exp.active_max_step {
+            let _ = write!(w, r#" activeMaxStep="{h:?}""#);
         }
         let _ = writeln!(w, "/></ssc:Annotation>");
         let _ = writeln!(w, "    </ssd:Annotations>");

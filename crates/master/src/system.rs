@@ -64,6 +64,12 @@ pub struct SystemSpec {
     pub interfaces: Vec<(String, Interface)>,
     /// The relative tolerance of the Model Exchange solver the system description proposes.
     pub tolerance: Option<f64>,
+    /// The adaptive master's top rung [s] the system description proposes: with it,
+    /// `--algorithm adaptive` steps on the dyadic ladder from [`Self::step`]
+    /// ([`crate::Ladder`]).
+    pub max_step: Option<f64>,
+    /// The ladder's top rung while the coupling is active [s] ([`crate::Ladder`]).
+    pub active_max_step: Option<f64>,
 }
 
 impl SystemSpec {

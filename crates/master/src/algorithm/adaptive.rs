@@ -4,7 +4,10 @@
 use indicatif::ProgressBar;
 
 use super::fixed::run_fixed;
-use super::{note_step, Options, Stats, DEFAULT_MIN_STEP_RATIO, PROGRESS_TICKS, TIME_RTOL};
+use super::{
+    note_step, Ladder, Options, Stats, DEFAULT_MIN_STEP_RATIO, LADDER_CLIMB_AFTER, PROGRESS_TICKS,
+    TIME_RTOL,
+};
 use crate::error::{Error, Result};
 use crate::exchange::{Coupler, Step};
 use crate::sink::Sink;
@@ -34,6 +37,17 @@ pub(super) fn run_adaptive(
     stats: &mut Stats,
 ) -> Result<()> {
     if !variable_step {
+        return run_fixed(coupler, opts, rollback, sink, pb, stats);
+    }
+    if let Some(ladder) = &opts.ladder {
+        if rollback {
+            return run_ladder(coupler, opts, ladder, sink, pb, stats);
+        }
+        stats.notes.push(
+            "the ladder rejects the steps in which a contact begins, which needs every FMU's \
+             state: running fixed steps of the base rung"
+                .to_string(),
+        );
         return run_fixed(coupler, opts, rollback, sink, pb, stats);
     }
     let (t0, t1, hmax) = (opts.start_time, opts.stop_time, opts.step);
@@ -147,6 +161,160 @@ pub(super) fn run_adaptive(
                 }
             }
             None => sink.row(t, coupler.recorded()?)?,
+        }
+        since_pb += 1;
+        if since_pb >= PROGRESS_EVERY_ADAPTIVE {
+            since_pb = 0;
+            pb.set_position(((t - t0) / span * PROGRESS_TICKS as f64) as u64);
+            pb.set_message(format!("{t:.6} h={hh:.2e}"));
+        }
+    }
+    stats.end_time = t;
+    Ok(())
+}
+
+/// Ladder: in an active phase the step climbs a rung only after steps whose relative change
+/// of the ladder signals stayed within this share of the tolerance, and falls a rung after a
+/// step beyond the tolerance: a factor of 10 between the two keeps it from climbing into a
+/// rung it leaves again a few steps later (each change costs the bearing's prediction for a
+/// step, docs/coupling.md).
+const LADDER_CLIMB_ERR: f64 = 0.1;
+
+/// The rung of `h` on the ladder from `base`: the largest k with base × 2^k ≤ h (0 if h is
+/// below the base).
+fn rung_of(base: f64, h: f64) -> u32 {
+    let mut k = 0;
+    while k < 40 && base * (2u64 << k) as f64 <= h * (1.0 + TIME_RTOL) {
+        k += 1;
+    }
+    k
+}
+
+/// The adaptive master on a dyadic ladder of steps ([`Ladder`]). The time is kept as a whole
+/// number of base steps from the start (no sum of rounded steps), and a rung is only climbed
+/// where the time is a whole number of the new rung's steps.
+fn run_ladder(
+    coupler: &mut Coupler<'_>,
+    opts: &Options,
+    ladder: &Ladder,
+    sink: &mut dyn Sink,
+    pb: &ProgressBar,
+    stats: &mut Stats,
+) -> Result<()> {
+    let (t0, t1, base) = (opts.start_time, opts.stop_time, opts.step);
+    let top = rung_of(base, ladder.max_step);
+    let active_top = rung_of(base, ladder.active_max_step).min(top);
+    let span = t1 - t0;
+    let eps = SAME_TIME_RTOL * span.max(t1.abs());
+    // base steps from t0 to t
+    let mut n: u64 = 0;
+    let mut t = t0;
+    let mut k: u32 = 0;
+    // calm steps (idle, or active within a tenth of the tolerance) on this rung in a row
+    let mut calm_run = 0u32;
+    // no climbing before this time: the end of a rejected step in which a contact began
+    let mut hold_until = t0;
+    let mut next_out = opts.output_interval.map(|d| t0 + d);
+    let mut since_pb = 0u32;
+    let mut before = coupler.values.clone();
+    while t < t1 - eps {
+        let units = 1u64 << k;
+        let mut target = t0 + (n + units) as f64 * base;
+        if target > t1 - eps || t1 - target < base * 0.5 {
+            target = t1;
+        }
+        let hh = target - t;
+        before.copy_from(&coupler.values);
+        // Only a step above the base rung can be rejected (a save per step costs 15-20 % of
+        // the drop, `CHECKPOINT_INTERVAL`).
+        let can_reject = k > 0;
+        if can_reject {
+            coupler.save()?;
+        }
+        match coupler.step(t, hh, !can_reject)? {
+            Step::Terminate(ci, time) => {
+                let name = coupler.sys.components[ci].name.clone();
+                stats.notes.push(format!(
+                    "{name} asked to terminate the simulation at t={time}"
+                ));
+                stats.terminated = Some(format!("{name} at t={time}"));
+                stats.end_time = t;
+                return Ok(());
+            }
+            Step::Discard(ci) => {
+                stats.discarded_steps += 1;
+                if k == 0 {
+                    let name = coupler.sys.components[ci].name.clone();
+                    let said = coupler.sys.components[ci]
+                        .instance
+                        .take_last_log()
+                        .map(|m| format!(" ({m})"))
+                        .unwrap_or_default();
+                    return Err(Error::system(format!(
+                        "{name} discarded the step at t={t} (h={hh}){said} on the ladder's \
+                         base rung"
+                    )));
+                }
+                coupler.restore(&before)?;
+                k -= 1;
+                calm_run = 0;
+                continue;
+            }
+            Step::Done => {}
+        }
+        let (rose, active, err) = coupler.assess_peaks(&before, opts.tolerance);
+        // A contact began inside the step: retry on the base rung, which it then begins on
+        // (and walks there on steps of one length, so that the bearing predicts for it).
+        // A step too long for the active coupling's change: a rung lower.
+        let reject = if rose && k > 0 {
+            hold_until = hold_until.max(target);
+            Some(0)
+        } else if active && k > active_top {
+            Some(active_top)
+        } else if active && err > 1.0 && k > 0 {
+            Some(k - 1)
+        } else {
+            None
+        };
+        if let Some(lower) = reject {
+            stats.rejected_steps += 1;
+            coupler.restore(&before)?;
+            k = lower;
+            calm_run = 0;
+            continue;
+        }
+        if rose {
+            stats.events_located += 1;
+        }
+        coupler.accept();
+        note_step(stats, hh);
+        t = target;
+        n += units;
+        // calm: idle, or active and changing within a tenth of the tolerance
+        calm_run = if !active || err <= LADDER_CLIMB_ERR {
+            calm_run + 1
+        } else {
+            0
+        };
+        let cap = if active { active_top } else { top };
+        if k < cap
+            && calm_run >= LADDER_CLIMB_AFTER
+            && t >= hold_until - eps
+            && n % (2u64 << k) == 0
+        {
+            k += 1;
+            calm_run = 0;
+        }
+        match (next_out, opts.output_interval) {
+            (Some(o), Some(d)) => {
+                // a row at the first step end at or past each output point
+                if t >= o - eps || t >= t1 - eps {
+                    sink.row(t, coupler.recorded()?)?;
+                    let past = ((t - t0) / d + TIME_RTOL).floor() as u64 + 1;
+                    next_out = Some(t0 + past as f64 * d);
+                }
+            }
+            _ => sink.row(t, coupler.recorded()?)?,
         }
         since_pb += 1;
         if since_pb >= PROGRESS_EVERY_ADAPTIVE {

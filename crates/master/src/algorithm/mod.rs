@@ -110,8 +110,37 @@ pub struct Options {
     /// steps, so that a discarded step can be retried in halves (restore, replay the steps
     /// since, halve). After the first discard the states are saved at every step.
     pub checkpoint_interval: u64,
+    /// Adaptive: step on a dyadic ladder ([`Ladder`]) instead of the error-controlled step.
+    pub ladder: Option<Ladder>,
     pub progress: bool,
 }
+
+/// The adaptive master's dyadic ladder of steps: rungs `step × 2^k` (`step`, the base rung, is
+/// [`Options::step`], the step the coupling needs where it is active), up to `max_step`.
+///
+/// The step changes only between rungs, so a component that prepares for its last step
+/// (the bearing's interface-Jacobian prediction, for a step that repeated the one before)
+/// has it again one step after each change, and each rung's preparation is the same. While
+/// every ladder signal is 0 (the coupling idle: no contact) the step climbs a rung after
+/// [`LADDER_CLIMB_AFTER`] steps; a step in which one rises from 0 (or an event signal changes
+/// sign) is rejected and retried a rung lower, down to the base rung, so a contact begins on
+/// the base rung. While one is non-zero the step stays at most `active_max_step`, climbing a
+/// rung after [`LADDER_CLIMB_AFTER`] steps whose relative change of the signals is within a
+/// tenth of [`Options::tolerance`], and falling a rung after a step beyond it.
+#[derive(Debug, Clone)]
+pub struct Ladder {
+    /// The top rung [s] (rounded down to `step × 2^k`).
+    pub max_step: f64,
+    /// The top rung while a ladder signal is non-zero [s] (rounded down likewise; the base
+    /// rung if smaller).
+    pub active_max_step: f64,
+    /// Float outputs that are 0 while the coupling is idle (RotorAMB's in-step peaks of the
+    /// contact force).
+    pub signals: Vec<VarRef>,
+}
+
+/// Ladder: steps on a rung before the step climbs to the next ([`Ladder`]).
+pub const LADDER_CLIMB_AFTER: u32 = 4;
 
 /// Adaptive: the default smallest step as a share of the largest ([`Options::min_step`]).
 /// Four decades of step adaptation cover a contact event resolved to 1e-4 of the step.
@@ -146,6 +175,7 @@ impl Options {
             peak_signals: Vec::new(),
             contact_events: true,
             checkpoint_interval: CHECKPOINT_INTERVAL,
+            ladder: None,
             progress: true,
         }
     }
@@ -221,6 +251,7 @@ pub fn run(
         record,
         &opts.event_signals,
         &opts.peak_signals,
+        opts.ladder.as_ref().map_or(&[][..], |l| &l.signals[..]),
         opts.algorithm.order(),
     )?;
     sink.header(record)?;
