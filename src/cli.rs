@@ -77,6 +77,11 @@ pub struct SimulateArgs {
     /// `activeMaxStep`, else `--step`).
     #[arg(long = "active-max-step", value_name = "H")]
     active_max_step: Option<f64>,
+    /// Adaptive ladder: a Float output, NAME.VAR, that is 0 while the coupling is idle
+    /// (repeatable; default: the rotor's in-step contact peaks, `rotor.auxBearing{A,B}.
+    /// peakContactForce`, where the system has them).
+    #[arg(long = "ladder-signal", value_name = "NAME.VAR")]
+    ladder_signals: Vec<String>,
     /// Adaptive: relative tolerance on the change of coupled signals per step (default 1e-3).
     /// Model Exchange: relative tolerance of the solver (default: the ME FMUs'
     /// DefaultExperiment, else 1e-5).
@@ -308,10 +313,17 @@ fn simulate(args: &SimulateArgs) -> Result<()> {
                     .active_max_step
                     .or(spec.active_max_step.filter(|_| args.step.is_none()))
                     .unwrap_or(step),
-                signals: aab_drop::peak_signals()
-                    .into_iter()
-                    .filter(|s| outputs.contains(s))
-                    .collect(),
+                signals: if args.ladder_signals.is_empty() {
+                    aab_drop::peak_signals()
+                        .into_iter()
+                        .filter(|s| outputs.contains(s))
+                        .collect()
+                } else {
+                    args.ladder_signals
+                        .iter()
+                        .map(|r| VarRef::parse(r))
+                        .collect::<Result<_>>()?
+                },
             });
         }
     }

@@ -84,3 +84,41 @@ fn a_contact_inside_one_adaptive_step_is_located() {
         100.0 * dev
     );
 }
+
+/// The default `drop.ssp` (interface-Jacobian wiring, its 10 µs step and its `maxStep`) under
+/// `--algorithm adaptive` with no other flag steps on the dyadic ladder: long steps while the
+/// rotor is levitated (out of contact), the impact on the base rung, where the bearing's
+/// prediction is for the step the rotor takes. Its peak is then the fixed 10 µs run's, which
+/// is within 1 % of the converged one (+0.65 %, docs/benchmarks.md).
+///
+/// Reference: the same file at a fixed 2.5 µs (within 0.3 % of the converged peak, the step
+/// table of docs/benchmarks.md); 1 % is the accuracy the 10 µs step is chosen for. The ladder
+/// reaches the fixed 10 µs run's peak to 1e-5 (measured: 790.3710 N against 790.3703 N; the
+/// steps before the impact differ, the contact itself is on the same 10 µs steps).
+#[test]
+fn the_default_drop_ssp_adaptive_steps_long_out_of_contact_and_keeps_the_peak() {
+    let d = scratch("adaptive_drop_ladder");
+    let ij = drop_ssp(&d.join("ij"), "interface-jacobian");
+    let json = d.join("ladder.json");
+    let ladder = peak(&ij, &json, &["--algorithm", "adaptive"]);
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let largest = s["max_step_taken"].as_f64().unwrap();
+    assert!(largest > 1e-4, "long steps out of contact: {largest}");
+    assert!(
+        s["steps"].as_u64().unwrap() < 5000,
+        "fewer steps than 5000 fixed ones: {s}"
+    );
+    let fixed = peak(&ij, &d.join("fixed.json"), &[]);
+    assert!(
+        (ladder - fixed).abs() < 1e-5 * fixed,
+        "ladder {ladder} N, fixed 10 µs {fixed} N"
+    );
+    let reference = peak(&ij, &d.join("reference.json"), &["--step", "2.5e-6"]);
+    let dev = (ladder - reference).abs() / reference;
+    assert!(
+        dev < 0.01,
+        "ladder peak {ladder} N against {reference} N ({:.2} %)",
+        100.0 * dev
+    );
+}

@@ -596,3 +596,102 @@ fn a_peak_signal_is_recorded_as_the_largest_since_the_last_row() {
         );
     }
 }
+
+/// The adaptive master's dyadic ladder (`--max-step`) on a system whose answer is known: A a
+/// free oscillator (x = 0.01 cos 10t, zero crossings at t = π/20 + kπ/10), B driven by it,
+/// C at rest (its `springForce` is 0 throughout: an idle coupling).
+///
+/// - Idle (ladder signal C.springForce): the step climbs rung by rung to the top, every step is
+///   the base times a power of two and starts on the grid of its own length, and an event
+///   signal (A.x) sends the step in which it changes sign back to the base rung: each of the
+///   two crossings in [0, 0.5] s (0.157 s, 0.471 s) lies in a base step, within two steps of
+///   the analytic time (semi-implicit Euler at 1 ms). The grid is checked on the recorded
+///   times (a row at every step).
+/// - Active throughout (ladder signal A.springForce, never 0) with the active top at the base:
+///   the ladder is the fixed base step, value for value.
+#[test]
+fn ladder_steps_climb_when_idle_and_fall_to_the_base_at_an_event() {
+    let (d, f) = osc("ladder");
+    let c = format!("C={}", f.display());
+    let base = 1e-3;
+    let (h, r, ran) = run_pair(
+        &f,
+        &d,
+        "idle",
+        &[
+            "--fmu",
+            &c,
+            "--stop-time",
+            "0.5",
+            "--step",
+            "1e-3",
+            "--algorithm",
+            "adaptive",
+            "--max-step",
+            "0.016",
+            "--ladder-signal",
+            "C.springForce",
+            "--event",
+            "A.x",
+        ],
+    );
+    let t = column(&h, &r, "time");
+    let x = column(&h, &r, "A.x");
+    assert_eq!(*t.last().unwrap(), 0.5, "lands on the stop time");
+    let largest = ran.summary["max_step_taken"].as_f64().unwrap();
+    assert!((largest - 0.016).abs() < 1e-12, "the top rung: {ran}");
+    assert_eq!(ran.stat("events_located"), 2, "{ran}");
+    assert!(ran.stat("rejected_steps") >= 2, "{ran}");
+    let mut crossings = 0;
+    for i in 1..t.len() {
+        let step = t[i] - t[i - 1];
+        let units = step / base;
+        let rung = units.round();
+        // a power of two of the base (to the rounding of the times), starting on its grid,
+        // save the last, cut to the stop time
+        if i + 1 < t.len() {
+            assert!((units - rung).abs() < 1e-6, "step {step} at t={}", t[i - 1]);
+            assert!(
+                rung >= 1.0 && (rung as u64).is_power_of_two(),
+                "step {step}"
+            );
+            let start = t[i - 1] / base;
+            assert!(
+                ((start / rung).round() * rung - start).abs() < 1e-6,
+                "step {step} off its grid at t={}",
+                t[i - 1]
+            );
+        }
+        if (x[i - 1] > 0.0) != (x[i] > 0.0) {
+            crossings += 1;
+            assert!((step - base).abs() < 1e-9, "a crossing in a step of {step}");
+            let k = ((t[i] - std::f64::consts::PI / 20.0) / (std::f64::consts::PI / 10.0)).round();
+            let analytic = std::f64::consts::PI / 20.0 + k * std::f64::consts::PI / 10.0;
+            assert!((t[i] - analytic).abs() < 2.0 * base, "crossing at {}", t[i]);
+        }
+    }
+    assert_eq!(crossings, 2);
+
+    let fixed_args = ["--stop-time", "0.2", "--step", "1e-3"];
+    let (hf, rf, _) = run_pair(&f, &d, "fixed", &fixed_args);
+    let (ha, ra, ran) = run_pair(
+        &f,
+        &d,
+        "active",
+        &[
+            "--stop-time",
+            "0.2",
+            "--step",
+            "1e-3",
+            "--algorithm",
+            "adaptive",
+            "--max-step",
+            "0.016",
+            "--ladder-signal",
+            "A.springForce",
+        ],
+    );
+    assert_eq!(ha, hf);
+    assert_eq!(ra, rf, "the active ladder at its base is the fixed step");
+    assert_eq!(ran.stat("rejected_steps"), 0);
+}
