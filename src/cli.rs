@@ -82,7 +82,8 @@ pub struct SimulateArgs {
     /// peakContactForce`, where the system has them).
     #[arg(long = "ladder-signal", value_name = "NAME.VAR")]
     ladder_signals: Vec<String>,
-    /// Adaptive: relative tolerance on the change of coupled signals per step (default 1e-3).
+    /// Adaptive: relative tolerance on the change of coupled signals per step (default 1e-3;
+    /// on the ladder, of its signals while they are non-zero, default 0.1).
     /// Model Exchange: relative tolerance of the solver (default: the ME FMUs'
     /// DefaultExperiment, else 1e-5).
     #[arg(long)]
@@ -313,6 +314,9 @@ fn simulate(args: &SimulateArgs) -> Result<()> {
                     .active_max_step
                     .or(spec.active_max_step.filter(|_| args.step.is_none()))
                     .unwrap_or(step),
+                tolerance: args
+                    .tolerance
+                    .unwrap_or(aab_master::DEFAULT_LADDER_TOLERANCE),
                 signals: if args.ladder_signals.is_empty() {
                     aab_drop::peak_signals()
                         .into_iter()

@@ -34,11 +34,13 @@ pub fn files(args: &DemoArgs, rotor: &Path, bearing: &Path) -> Result<SspFiles> 
         stop_time: settings.stop_time,
         step: Some(settings.step),
         output_interval: Some(settings.output_interval),
-        // The adaptive master's ladder: contacts at the step (the 1 %-step), the idle phases
-        // (levitated, in flight) on steps up to 2^LADDER_RUNGS times it (docs/coupling.md,
-        // "The adaptive master's ladder").
+        // The adaptive master's ladder: contacts begin on the step (the 1 %-step), the idle
+        // phases (levitated, in flight) on steps up to 2^LADDER_RUNGS times it, a steady
+        // contact on twice the step (docs/coupling.md, "The adaptive master's ladder"; 4 and 8
+        // times it gave no less CPU and a rolling contact further from the converged one,
+        // docs/benchmarks.md).
         max_step: Some(settings.step * f64::from(1u32 << LADDER_RUNGS)),
-        active_max_step: None,
+        active_max_step: Some(2.0 * settings.step),
     };
     describe(NAME, &spec, &exp)
 }

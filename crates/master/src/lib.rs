@@ -26,8 +26,8 @@ mod system;
 mod version;
 
 pub use algorithm::{
-    run, Algorithm, Ladder, Options, Stats, CHECKPOINT_INTERVAL, DEFAULT_TOLERANCE,
-    LADDER_CLIMB_AFTER,
+    run, Algorithm, Ladder, Options, Stats, CHECKPOINT_INTERVAL, DEFAULT_LADDER_TOLERANCE,
+    DEFAULT_TOLERANCE, LADDER_CLIMB_AFTER,
 };
 pub use error::{Error, Result};
 pub use fmu::archive::{unzip_into, TempDir};

@@ -443,7 +443,7 @@ mod tests {
   <ssd:DefaultExperiment startTime="0" stopTime="0.5">
     <ssd:Annotations>
       <ssc:Annotation type="org.other.tool"><o:Experiment xmlns:o="urn:o" stepSize="7"/></ssc:Annotation>
-      <ssc:Annotation type="org.aab.master"><aab:Experiment xmlns:aab="urn:aab:master:1" stepSize="1e-6" outputInterval="1e-5"/></ssc:Annotation>
+      <ssc:Annotation type="org.aab.master"><aab:Experiment xmlns:aab="urn:aab:master:1" stepSize="1e-6" outputInterval="1e-5" maxStep="1.28e-4"/></ssc:Annotation>
     </ssd:Annotations>
   </ssd:DefaultExperiment>
 </ssd:SystemStructureDescription>"#,
@@ -464,5 +464,8 @@ mod tests {
         // Only the master's own annotation sets the step; another tool's is ignored.
         assert_eq!(s.spec.step, Some(1e-6));
         assert_eq!(s.spec.output_interval, Some(1e-5));
+        // the adaptive ladder's top rung; no top rung in contact given
+        assert_eq!(s.spec.max_step, Some(1.28e-4));
+        assert_eq!(s.spec.active_max_step, None);
     }
 }

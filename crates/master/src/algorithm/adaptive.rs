@@ -262,7 +262,7 @@ fn run_ladder(
             }
             Step::Done => {}
         }
-        let (rose, active, err) = coupler.assess_peaks(&before, opts.tolerance);
+        let (rose, active, err) = coupler.assess_peaks(&before, ladder.tolerance);
         // A contact began inside the step: retry on the base rung, which it then begins on
         // (and walks there on steps of one length, so that the bearing predicts for it).
         // A step too long for the active coupling's change: a rung lower.

@@ -122,11 +122,11 @@ pub struct Options {
 /// (the bearing's interface-Jacobian prediction, for a step that repeated the one before)
 /// has it again one step after each change, and each rung's preparation is the same. While
 /// every ladder signal is 0 (the coupling idle: no contact) the step climbs a rung after
-/// [`LADDER_CLIMB_AFTER`] steps; a step in which one rises from 0 (or an event signal changes
+/// [`LADDER_CLIMB_AFTER`] steps on a rung; a step in which one rises from 0 (or an event signal changes
 /// sign) is rejected and retried a rung lower, down to the base rung, so a contact begins on
 /// the base rung. While one is non-zero the step stays at most `active_max_step`, climbing a
 /// rung after [`LADDER_CLIMB_AFTER`] steps whose relative change of the signals is within a
-/// tenth of [`Options::tolerance`], and falling a rung after a step beyond it.
+/// tenth of [`Ladder::tolerance`], and falling a rung after a step beyond it.
 #[derive(Debug, Clone)]
 pub struct Ladder {
     /// The top rung [s] (rounded down to `step × 2^k`).
@@ -137,10 +137,25 @@ pub struct Ladder {
     /// Float outputs that are 0 while the coupling is idle (RotorAMB's in-step peaks of the
     /// contact force).
     pub signals: Vec<VarRef>,
+    /// The largest relative change of a non-zero ladder signal over one step in an active
+    /// phase (default [`DEFAULT_LADDER_TOLERANCE`]).
+    pub tolerance: f64,
 }
 
-/// Ladder: steps on a rung before the step climbs to the next ([`Ladder`]).
-pub const LADDER_CLIMB_AFTER: u32 = 4;
+/// Default of [`Ladder::tolerance`]: a step changing the in-step contact peak by more than 10 %
+/// is followed by one a rung lower, and the step climbs only after steps that change it by at
+/// most 1 %. Measured on the drop's rolling contact (docs/benchmarks.md, "The adaptive master's
+/// ladder"): with 20 µs allowed in contact, the late forces as close to the 5 µs run's as the
+/// fixed 10 µs run's (rms 0.27 N against 0.59 N on ~36 N).
+pub const DEFAULT_LADDER_TOLERANCE: f64 = 0.1;
+
+/// Ladder: calm steps on a rung before the step climbs to the next ([`Ladder`]). Each change
+/// of the step costs the components (the bearing rebuilds its prediction rows, and predicts
+/// nothing for the step after the change): on the drop's bounces, whose flights last a few ms,
+/// climbing after 4 steps cost 0.24 s of CPU to 0.2 s against 0.19 s at the fixed base step;
+/// after 16, 0.21 s (one run each, docs/benchmarks.md); after 64, 0.20 s, but the levitated
+/// phase then takes longer to reach the top rung.
+pub const LADDER_CLIMB_AFTER: u32 = 16;
 
 /// Adaptive: the default smallest step as a share of the largest ([`Options::min_step`]).
 /// Four decades of step adaptation cover a contact event resolved to 1e-4 of the step.
