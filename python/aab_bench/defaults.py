@@ -100,6 +100,8 @@ def measure(b, runs: int, before_aab: str | None = None, before_fmu_dir: str | N
         ("drop.ssp, Gauss-Seidel, 10 µs (the default)", ssp, ["--step", "1e-5"]),
         ("drop.ssp of the contract wiring, adaptive, steps up to 1 ms", contract / "drop.ssp",
          ["--step", "1e-3", "--algorithm", "adaptive"]),
+        # the SSD's step and its ladder (maxStep, activeMaxStep): what a user gets
+        ("drop.ssp, adaptive (its ladder: 10 µs to 1.28 ms)", ssp, ["--algorithm", "adaptive"]),
     ]):
         sj = work / f"long-{k}.json"
         w, c, _ = timed([b.aab, "simulate", str(s), "--stop-time", "0.5", "--quiet", "--summary-json", str(sj),
