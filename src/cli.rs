@@ -24,7 +24,7 @@ pub struct Cli {
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Co-simulate a system of FMUs (an SSP/SSD file and/or --fmu/--connect/--set).
-    Simulate(SimulateArgs),
+    Simulate(Box<SimulateArgs>),
     /// Print an FMU's model name, interface, capability flags and variables.
     Info {
         /// The .fmu file (or an unpacked FMU directory).
@@ -56,7 +56,8 @@ pub struct SimulateArgs {
     start_time: Option<f64>,
     #[arg(long = "stop-time", value_name = "T")]
     stop_time: Option<f64>,
-    /// Communication step (adaptive: the initial and largest step).
+    /// Communication step (adaptive: the initial and largest step; on the ladder of
+    /// `--max-step`, the base rung).
     #[arg(long, value_name = "H")]
     step: Option<f64>,
     /// The Co-Simulation algorithm. A system with a Model Exchange component (`--interface`)

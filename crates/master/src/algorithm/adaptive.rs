@@ -300,7 +300,7 @@ fn run_ladder(
         if k < cap
             && calm_run >= LADDER_CLIMB_AFTER
             && t >= hold_until - eps
-            && n % (2u64 << k) == 0
+            && n.is_multiple_of(2u64 << k)
         {
             k += 1;
             calm_run = 0;
