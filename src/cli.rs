@@ -24,7 +24,7 @@ pub struct Cli {
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Co-simulate a system of FMUs (an SSP/SSD file and/or --fmu/--connect/--set).
-    Simulate(SimulateArgs),
+    Simulate(Box<SimulateArgs>),
     /// Print an FMU's model name, interface, capability flags and variables.
     Info {
         /// The .fmu file (or an unpacked FMU directory).
@@ -56,7 +56,8 @@ pub struct SimulateArgs {
     start_time: Option<f64>,
     #[arg(long = "stop-time", value_name = "T")]
     stop_time: Option<f64>,
-    /// Communication step (adaptive: the initial and largest step).
+    /// Communication step (adaptive: the initial and largest step; on the ladder of
+    /// `--max-step`, the base rung).
     #[arg(long, value_name = "H")]
     step: Option<f64>,
     /// The Co-Simulation algorithm. A system with a Model Exchange component (`--interface`)
@@ -66,7 +67,24 @@ pub struct SimulateArgs {
     /// Adaptive: smallest communication step (default step/1e4).
     #[arg(long = "min-step", value_name = "H")]
     min_step: Option<f64>,
-    /// Adaptive: relative tolerance on the change of coupled signals per step (default 1e-3).
+    /// Adaptive: step on the dyadic ladder of steps `--step` × 2^k up to this one (default:
+    /// the SSD's `maxStep` when the step is the SSD's, no `--step`; without either, the
+    /// error-controlled step of `--tolerance`).
+    /// The ladder watches the rotor's in-step contact peaks (docs/coupling.md, "The adaptive
+    /// master's ladder").
+    #[arg(long = "max-step", value_name = "H")]
+    max_step: Option<f64>,
+    /// Adaptive ladder: the top rung while a contact is on (default: the SSD's
+    /// `activeMaxStep`, else `--step`).
+    #[arg(long = "active-max-step", value_name = "H")]
+    active_max_step: Option<f64>,
+    /// Adaptive ladder: a Float output, NAME.VAR, that is 0 while the coupling is idle
+    /// (repeatable; default: the rotor's in-step contact peaks, `rotor.auxBearing{A,B}.
+    /// peakContactForce`, where the system has them).
+    #[arg(long = "ladder-signal", value_name = "NAME.VAR")]
+    ladder_signals: Vec<String>,
+    /// Adaptive: relative tolerance on the change of coupled signals per step (default 1e-3;
+    /// on the ladder, of its signals while they are non-zero, default 0.1).
     /// Model Exchange: relative tolerance of the solver (default: the ME FMUs'
     /// DefaultExperiment, else 1e-5).
     #[arg(long)]
@@ -239,6 +257,7 @@ fn simulate(args: &SimulateArgs) -> Result<()> {
         peak_signals,
         contact_events: !args.no_contact_events,
         checkpoint_interval: args.checkpoint_interval,
+        ladder: None,
         progress: !args.quiet,
     };
     // The studies' summary sections (here the drop's metrics) read their own signals, recorded
@@ -275,6 +294,42 @@ fn simulate(args: &SimulateArgs) -> Result<()> {
                 }
                 opts.peak_signals.push(s);
             }
+        }
+    }
+    // The ladder (an SSD's `maxStep`, or --max-step) watches the rotor's in-step contact
+    // peaks: 0 out of contact, rising from 0 in the step a contact begins in.
+    if opts.algorithm == Algorithm::Adaptive {
+        // The SSD's ladder goes with its step: a --step of the user's is the old meaning
+        // (the initial and largest step of the error-controlled master) unless --max-step
+        // asks for a ladder from it.
+        let from_ssd = if args.step.is_none() {
+            spec.max_step
+        } else {
+            None
+        };
+        if let Some(max_step) = args.max_step.or(from_ssd) {
+            let outputs = sys.all_outputs();
+            opts.ladder = Some(aab_master::Ladder {
+                max_step,
+                active_max_step: args
+                    .active_max_step
+                    .or(spec.active_max_step.filter(|_| args.step.is_none()))
+                    .unwrap_or(step),
+                tolerance: args
+                    .tolerance
+                    .unwrap_or(aab_master::DEFAULT_LADDER_TOLERANCE),
+                signals: if args.ladder_signals.is_empty() {
+                    aab_drop::peak_signals()
+                        .into_iter()
+                        .filter(|s| outputs.contains(s))
+                        .collect()
+                } else {
+                    args.ladder_signals
+                        .iter()
+                        .map(|r| VarRef::parse(r))
+                        .collect::<Result<_>>()?
+                },
+            });
         }
     }
     let mut drop_rec = Recording::default();
