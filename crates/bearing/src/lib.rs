@@ -32,7 +32,9 @@ pub use engine::{ActiveAuxiliaryBearing, BearingInput, BearingOutput};
 pub use error::BearingError;
 pub use law::LinearLaw;
 pub use params::{
-    BearingMassParams, BearingParams, ChamberParams, ControlParams, Controller, EndStopParams,
-    FluidParams, ForceLawParams, IsolatorParams, LineParams, ParamSpec, PidParams, PiezoParams,
-    PipeParams, PlugParams, RetunedPidParams, SealParams, SolverParams, PARAMETERS,
+    BearingMassParams, BearingParams, BoolSpec, ChamberParams, ControlParams, Controller,
+    EndStopParams, EnumSpec, FluidParams, ForceLawParams, IntSpec, IsolatorParams, LineParams,
+    ParamSpec, PidParams, PiezoParams, PipeParams, PlugParams, RetunedPidParams, SealParams,
+    SolverParams, BOOLEAN_PARAMETERS, CONTROLLER_ITEMS, ENUMERATION_PARAMETERS, INTEGER_PARAMETERS,
+    PARAMETERS,
 };

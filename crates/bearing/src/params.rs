@@ -9,20 +9,37 @@
 //! (Tables 1 and 2 of the paper plus the documented choices of `docs/physics.md`) and the
 //! first lines of each field's documentation (`param_doc!`); a field's own doc comment adds
 //! only what the row does not say (the source of a value, the reason for a choice). The
-//! booleans, `line.segments` and the controller are declared with their fields.
+//! Boolean, integer and enumeration parameters have rows of their own kind in the same
+//! invocation ([`BOOLEAN_PARAMETERS`], [`INTEGER_PARAMETERS`], [`ENUMERATION_PARAMETERS`]):
+//! FMU name, default, bounds or items, and the one description the FMU shows.
 
 use crate::error::BearingError;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-pub use aab_param_spec::ParamSpec;
+pub use aab_param_spec::{BoolSpec, EnumItem, EnumSpec, IntSpec, ParamSpec};
 
 macro_rules! bearing_params {
-    ($( $first:ident $(. $rest:ident)* : $fmu:tt, $unit:literal, $default:expr,
-        [$min:expr, $max:expr], $desc:literal; )*) => {
-        /// Every real-valued parameter, in declaration order. The booleans `pid.enabled`,
-        /// `piezo.hysteresis`, `line.cavitation`, the integer `line.segments` (bounds
-        /// [`SEGMENTS_MIN`], [`SEGMENTS_MAX`]) and `controller` are separate fields.
+    (
+        real {
+            $( $first:ident $(. $rest:ident)* : $fmu:tt, $unit:literal, $default:expr,
+                [$min:expr, $max:expr], $desc:literal; )*
+        }
+        boolean {
+            $( $bfirst:ident $(. $brest:ident)* : $bfmu:tt, $bdefault:literal, $bdesc:literal; )*
+        }
+        integer {
+            $( $ifirst:ident $(. $irest:ident)* : $ifmu:tt, $idefault:literal,
+                [$imin:literal, $imax:literal], $idesc:literal; )*
+        }
+        enumeration {
+            $( $efirst:ident $(. $erest:ident)* : $efmu:tt, $etype:literal, $eitems:expr,
+                $edefault:expr, $edesc:literal; )*
+        }
+    ) => {
+        /// Every real-valued parameter, in declaration order. The Boolean, integer and
+        /// enumeration parameters are in [`BOOLEAN_PARAMETERS`], [`INTEGER_PARAMETERS`] and
+        /// [`ENUMERATION_PARAMETERS`].
         pub const PARAMETERS: &[ParamSpec] = &[
             $( ParamSpec {
                 name: $fmu,
@@ -35,6 +52,40 @@ macro_rules! bearing_params {
             }, )*
         ];
 
+        /// Every Boolean parameter (a switch), in declaration order.
+        pub const BOOLEAN_PARAMETERS: &[BoolSpec] = &[
+            $( BoolSpec {
+                name: $bfmu,
+                field: stringify!($bfirst $(. $brest)*),
+                default: $bdefault,
+                description: $bdesc,
+            }, )*
+        ];
+
+        /// Every integer parameter, in declaration order.
+        pub const INTEGER_PARAMETERS: &[IntSpec] = &[
+            $( IntSpec {
+                name: $ifmu,
+                field: stringify!($ifirst $(. $irest)*),
+                default: $idefault,
+                min: $imin,
+                max: $imax,
+                description: $idesc,
+            }, )*
+        ];
+
+        /// Every enumeration parameter, in declaration order.
+        pub const ENUMERATION_PARAMETERS: &[EnumSpec] = &[
+            $( EnumSpec {
+                name: $efmu,
+                field: stringify!($efirst $(. $erest)*),
+                type_name: $etype,
+                items: $eitems,
+                default: $edefault as i64,
+                description: $edesc,
+            }, )*
+        ];
+
         /// The documentation of the field of FMU name `$fmu`, from its row: name, description,
         /// unit, bounds and default (a field of a type two components share shows both rows).
         macro_rules! param_doc {
@@ -42,6 +93,20 @@ macro_rules! bearing_params {
                 concat!(
                     "`", $fmu, "`: ", $desc, " [", $unit, "], within [", stringify!($min),
                     ", ", stringify!($max), "], default ", stringify!($default), "."
+                )
+            }; )*
+            $( ($bfmu) => {
+                concat!("`", $bfmu, "`: ", $bdesc, ". Default ", stringify!($bdefault), ".")
+            }; )*
+            $( ($ifmu) => {
+                concat!(
+                    "`", $ifmu, "`: ", $idesc, ", within [", stringify!($imin), ", ",
+                    stringify!($imax), "], default ", stringify!($idefault), "."
+                )
+            }; )*
+            $( ($efmu) => {
+                concat!(
+                    "`", $efmu, "`: ", $edesc, ". Default [`", stringify!($edefault), "`]."
                 )
             }; )*
         }
@@ -73,15 +138,19 @@ macro_rules! bearing_params {
                 [ $( self.$first $(. $rest)*, )* ]
             }
 
-            /// Every real-valued parameter at its declared default.
-            fn set_real_defaults(&mut self) {
+            /// Every declared parameter at its declared default.
+            fn set_declared_defaults(&mut self) {
                 $( self.$first $(. $rest)* = $default; )*
+                $( self.$bfirst $(. $brest)* = $bdefault; )*
+                $( self.$ifirst $(. $irest)* = $idefault; )*
+                $( self.$efirst $(. $erest)* = $edefault; )*
             }
         }
     };
 }
 
 bearing_params! {
+    real {
     seal.stiffness: "seal.stiffness", "N/m", 1.0e6, [1.0, 1.0e10],
         "combined seal stiffness k_s, Table 2";
     seal.damping: "seal.damping", "N.s/m", 500.0, [0.0, 1.0e6],
@@ -191,6 +260,29 @@ bearing_params! {
     line.mode_cutoff: "line.modeCutoff", "Hz", 0.0, [0.0, 1.0e9],
         "cut-off above which the line's modes take their static value (0: the full line; \
          at least 1 kHz, and only with line.cavitation = false)";
+    }
+    boolean {
+    control_on: "pid.enabled", false,
+        "Control on: the law selected by the parameter controller acts, whichever it is, \
+         not only the PID (the name is kept from when the PID was the only law); off holds \
+         both voltages of each axis at v_max/2, the passive bearing";
+    piezo.hysteresis: "piezo.hysteresis", false,
+        "Rate-independent hysteresis v_c(q) of eq. (6) on (off by default)";
+    line.cavitation: "line.cavitation", true,
+        "Column separation at the vapour pressure (discrete vapour cavity model) on \
+         (on by default; off: the linear fluid model, warned of below 0 Pa)";
+    solver.modal_update: "solver.modalUpdate", true,
+        "Each regime's update in its modal (block-diagonal) form where it has one (on by \
+         default; off: the dense update in every regime, the same results to round-off)";
+    }
+    integer {
+    line.segments: "line.segments", 4, [1, 64],
+        "Lumped segments per pipe section of the time-domain line model (resolution)";
+    }
+    enumeration {
+    controller: "controller", "ControllerType", CONTROLLER_ITEMS, Controller::PaperPid,
+        "Which controller acts when pid.enabled is true (docs/control.md)";
+    }
 }
 
 /// Combined seal (primary SKY seal + secondary O-ring) acting on each plug, Table 2.
@@ -256,9 +348,10 @@ pub struct PiezoParams {
     ///
     /// Not in the paper; our choice 1000 V (a high-voltage multilayer stack).
     pub max_voltage: f64,
-    /// Enable the rate-independent hysteresis operator v_c(q) of eq. (6) (a play operator on
-    /// the voltage). Off by default: the paper's results are linear and, in closed loop,
-    /// "a near linear response from v_in to x_a can be achieved".
+    #[doc = param_doc!("piezo.hysteresis")]
+    ///
+    /// A play operator on the voltage. Off by default: the paper's results are linear and, in
+    /// closed loop, "a near linear response from v_in to x_a can be achieved".
     pub hysteresis: bool,
     #[doc = param_doc!("piezo.hysteresisWidth")]
     ///
@@ -344,12 +437,16 @@ pub struct LineParams {
     pub internal: PipeParams,
     /// External pipe, Table 1 (350 mm, 3.36/4.8 mm, steel E = 210 GPa).
     pub external: PipeParams,
-    /// Lumped segments per pipe section (internal and external pipe each); the chambers get
-    /// ceil(segments * l_chamber / l_internal) >= 1. Resolution of the time-domain line.
+    #[doc = param_doc!("line.segments")]
+    ///
+    /// The internal and external pipe each; the chambers get
+    /// ceil(segments * l_chamber / l_internal) >= 1.
     pub segments: u32,
-    /// Column separation where a node's absolute pressure would fall below the vapour pressure
-    /// (0 Pa, to the model's accuracy): the discrete vapour cavity model (DVCM, Wylie &
-    /// Streeter) at the lumped nodes, docs/physics.md §4. Our default: on.
+    #[doc = param_doc!("line.cavitation")]
+    ///
+    /// Where a node's absolute pressure would fall below the vapour pressure (0 Pa, to the
+    /// model's accuracy): the discrete vapour cavity model (DVCM, Wylie & Streeter) at the
+    /// lumped nodes, docs/physics.md §4.
     pub cavitation: bool,
     #[doc = param_doc!("line.modeCutoff")]
     ///
@@ -410,14 +507,14 @@ pub struct BearingParams {
     pub line: LineParams,
     /// Hydraulic fluid, Table 1.
     pub fluid: FluidParams,
-    /// The control law selected by `controller` acts (the FMU's `pid.enabled`, a name kept from
-    /// when the PID was the only law); off holds both voltages of each axis at v_max / 2, the
-    /// passive bearing. Kept just before `pid`, where it was `pid.enabled`: the serialised FMU
-    /// state (postcard, fields in order) is the same bytes.
+    #[doc = param_doc!("pid.enabled")]
+    ///
+    /// Kept just before `pid`, where it was `pid.enabled`: the serialised FMU state (postcard,
+    /// fields in order) is the same bytes.
     pub control_on: bool,
     /// The paper's PID controller, eq. (18)-(19).
     pub pid: PidParams,
-    /// Which controller acts when `control_on` (docs/control.md); default the paper's PID.
+    #[doc = param_doc!("controller")]
     #[serde(default)]
     pub controller: Controller,
     /// Gains of the controllers beyond the paper's PID (docs/control.md).
@@ -432,8 +529,9 @@ pub struct BearingParams {
 /// `tests/modal.rs`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SolverParams {
-    /// Update each mode in its modal (block-diagonal) form where it has one (the default);
-    /// off: the dense [Φ Γ] update in every mode (docs/physics.md, section 7).
+    #[doc = param_doc!("solver.modalUpdate")]
+    ///
+    /// Off: the dense [Φ Γ] update in every mode (docs/physics.md, section 7).
     pub modal_update: bool,
 }
 
@@ -449,16 +547,41 @@ impl Default for SolverParams {
 pub enum Controller {
     /// The paper's PID, eq. (18), with the gains `pid.kp`, `pid.ki`, `pid.kd`, `pid.cutoff`.
     #[default]
-    PaperPid,
+    PaperPid = 1,
     /// PID re-tuned on the identified plant, gains `control.retuned.*`.
-    RetunedPid,
+    RetunedPid = 2,
     /// Contact-force reducing admittance law: the bearing yields under the contact force
     /// (softened, damped), within the voltage limits, and recentres.
-    Admittance,
+    Admittance = 3,
     /// Whirl-breaking law: the admittance law plus strong damping of the bearing's motion, so
     /// a rub that drags the bearing round loses energy instead of locking into backward whirl.
-    WhirlBreaking,
+    WhirlBreaking = 4,
 }
+
+/// The items of the FMU's `controller` enumeration (`ControllerType`): value, name and
+/// description of each [`Controller`], in the order of [`Controller::ALL`].
+pub const CONTROLLER_ITEMS: &[EnumItem] = &[
+    (
+        Controller::PaperPid as i64,
+        "paperPid",
+        "The paper's PID, eq. (18), gains pid.kp, pid.ki, pid.kd, pid.cutoff",
+    ),
+    (
+        Controller::RetunedPid as i64,
+        "retunedPid",
+        "PID re-tuned on the identified plant (gain margin >= 6 dB, phase margin >= 45 deg on +-30 % plants), gains control.retuned.*",
+    ),
+    (
+        Controller::Admittance as i64,
+        "admittance",
+        "Contact-force reducing law: the bearing yields under the contact force within the voltage limits and recentres, control.admittance.*",
+    ),
+    (
+        Controller::WhirlBreaking as i64,
+        "whirlBreaking",
+        "Whirl-breaking law: contact-force yield plus active damping of the bearing motion, control.whirl.*",
+    ),
+];
 
 impl Controller {
     /// All controllers in the order of their FMU enumeration values 1, 2, 3, 4.
@@ -470,42 +593,38 @@ impl Controller {
     ];
     /// FMU enumeration value (1-based).
     pub fn value(self) -> i64 {
-        match self {
-            Controller::PaperPid => 1,
-            Controller::RetunedPid => 2,
-            Controller::Admittance => 3,
-            Controller::WhirlBreaking => 4,
-        }
+        self as i64
     }
     /// From an FMU enumeration value.
     pub fn from_value(v: i64) -> Option<Controller> {
         Controller::ALL.into_iter().find(|c| c.value() == v)
     }
+    /// Its item of [`CONTROLLER_ITEMS`].
+    fn item(self) -> &'static EnumItem {
+        // ALL and CONTROLLER_ITEMS list the controllers in the same order (tested).
+        &CONTROLLER_ITEMS[self as usize - 1]
+    }
     /// FMU item name.
     pub fn name(self) -> &'static str {
-        match self {
-            Controller::PaperPid => "paperPid",
-            Controller::RetunedPid => "retunedPid",
-            Controller::Admittance => "admittance",
-            Controller::WhirlBreaking => "whirlBreaking",
-        }
+        self.item().1
     }
     /// One-line description (the FMU enumeration item's).
     pub fn description(self) -> &'static str {
-        match self {
-            Controller::PaperPid => {
-                "The paper's PID, eq. (18), gains pid.kp, pid.ki, pid.kd, pid.cutoff"
-            }
-            Controller::RetunedPid => {
-                "PID re-tuned on the identified plant (gain margin >= 6 dB, phase margin >= 45 deg on +-30 % plants), gains control.retuned.*"
-            }
-            Controller::Admittance => {
-                "Contact-force reducing law: the bearing yields under the contact force within the voltage limits and recentres, control.admittance.*"
-            }
-            Controller::WhirlBreaking => {
-                "Whirl-breaking law: contact-force yield plus active damping of the bearing motion, control.whirl.*"
-            }
-        }
+        self.item().2
+    }
+}
+
+impl From<Controller> for i64 {
+    fn from(c: Controller) -> i64 {
+        c.value()
+    }
+}
+
+impl TryFrom<i64> for Controller {
+    type Error = i64;
+    /// The controller of FMU enumeration value `v`, or `v` where it names none.
+    fn try_from(v: i64) -> Result<Controller, i64> {
+        Controller::from_value(v).ok_or(v)
     }
 }
 
@@ -573,11 +692,7 @@ impl Default for BearingParams {
             plug: PlugParams::default(),
             bearing: BearingMassParams::default(),
             end_stop: EndStopParams::default(),
-            line: LineParams {
-                segments: 4,
-                cavitation: true,
-                ..LineParams::default()
-            },
+            line: LineParams::default(),
             fluid: FluidParams::default(),
             control_on: false,
             pid: PidParams::default(),
@@ -585,7 +700,7 @@ impl Default for BearingParams {
             control: ControlParams::default(),
             solver: SolverParams::default(),
         };
-        p.set_real_defaults();
+        p.set_declared_defaults();
         p
     }
 }
@@ -598,10 +713,11 @@ fn default_control() -> ControlParams {
     BearingParams::default().control
 }
 
-/// Smallest allowed `line.segments`.
-pub const SEGMENTS_MIN: u32 = 1;
-/// Largest allowed `line.segments` (keeps the state small enough for fast stepping).
-pub const SEGMENTS_MAX: u32 = 64;
+/// Smallest allowed `line.segments` (its row's bound).
+pub const SEGMENTS_MIN: u32 = INTEGER_PARAMETERS[0].min as u32;
+/// Largest allowed `line.segments` (its row's bound: keeps the state small enough for fast
+/// stepping).
+pub const SEGMENTS_MAX: u32 = INTEGER_PARAMETERS[0].max as u32;
 
 impl BearingParams {
     /// Check every real-valued parameter against its bounds in [`PARAMETERS`] (finite,
@@ -724,6 +840,39 @@ mod tests {
         }
     }
 
+    /// The rows of the other kinds: `line.segments` is the only integer (the bounds
+    /// `SEGMENTS_MIN`, `SEGMENTS_MAX` are read from it) and every declared default is the
+    /// default's value.
+    #[test]
+    fn the_other_kinds_declare_the_defaults() {
+        let p = BearingParams::default();
+        let switches = [
+            p.control_on,
+            p.piezo.hysteresis,
+            p.line.cavitation,
+            p.solver.modal_update,
+        ];
+        assert_eq!(BOOLEAN_PARAMETERS.len(), switches.len());
+        for (spec, v) in BOOLEAN_PARAMETERS.iter().zip(switches) {
+            assert_eq!(spec.default, v, "{}", spec.name);
+        }
+        assert_eq!(
+            (BOOLEAN_PARAMETERS[0].name, BOOLEAN_PARAMETERS[0].field),
+            ("pid.enabled", "control_on")
+        );
+        let [segments] = INTEGER_PARAMETERS else {
+            panic!("one integer parameter")
+        };
+        assert_eq!(segments.field, "line.segments");
+        assert_eq!(i64::from(segments.default), i64::from(p.line.segments));
+        assert!(segments.admits(segments.default.into()));
+        let [controller] = ENUMERATION_PARAMETERS else {
+            panic!("one enumeration parameter")
+        };
+        assert_eq!(controller.default, p.controller.value());
+        assert_eq!(controller.items, CONTROLLER_ITEMS);
+    }
+
     /// A bound is refused under the FMU name, before any cross-condition.
     #[test]
     fn check_bounds_names_the_fmu_parameter() {
@@ -804,9 +953,12 @@ mod tests {
 
     #[test]
     fn enumeration_values_round_trip() {
-        for c in Controller::ALL {
+        for (c, item) in Controller::ALL.into_iter().zip(CONTROLLER_ITEMS) {
             assert_eq!(Controller::from_value(c.value()), Some(c));
+            assert_eq!(c.value(), item.0);
+            assert_eq!((c.name(), c.description()), (item.1, item.2));
         }
+        assert_eq!(CONTROLLER_ITEMS.len(), Controller::ALL.len());
         assert_eq!(Controller::from_value(0), None);
         assert_eq!(Controller::from_value(5), None);
     }

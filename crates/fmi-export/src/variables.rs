@@ -2,7 +2,7 @@
 //! bounds. The FFI layer reads and writes variables through it and `modelDescription.xml` is
 //! generated from it, so the two cannot drift apart.
 
-use aab_param_spec::ParamSpec;
+use aab_param_spec::{BoolSpec, EnumSpec, IntSpec, ParamSpec};
 
 /// The value reference of the independent variable `time`, declared by the export layer in
 /// every model description (FMI 3.0 and 2.0) and answered by the core with the instance's time;
@@ -61,7 +61,7 @@ pub enum Kind<M> {
         /// Name of the enumeration type in `TypeDefinitions`.
         type_name: &'static str,
         /// `(value, name, description)` of each item.
-        items: &'static [(i64, &'static str, &'static str)],
+        items: &'static [aab_param_spec::EnumItem],
         get: fn(&M) -> i64,
         set: Option<fn(&mut M, i64)>,
     },
@@ -139,6 +139,24 @@ impl<M> Variable<M> {
         !matches!(self.effective_initial(), Some(Initial::Calculated))
     }
 
+    /// A fixed parameter of kind `kind`.
+    const fn fixed_parameter(
+        vr: u32,
+        name: &'static str,
+        description: &'static str,
+        kind: Kind<M>,
+    ) -> Self {
+        Variable {
+            vr,
+            name,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: None,
+            kind,
+        }
+    }
+
     /// Parameter shorthand: fixed Float64 parameter with unit and bounds.
     #[allow(clippy::too_many_arguments)]
     pub const fn parameter(
@@ -151,21 +169,14 @@ impl<M> Variable<M> {
         get: fn(&M) -> f64,
         set: fn(&mut M, f64),
     ) -> Self {
-        Variable {
-            vr,
-            name,
-            description,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: None,
-            kind: Kind::Float64 {
-                unit: Some(unit),
-                min,
-                max,
-                get,
-                set: Some(set),
-            },
-        }
+        let kind = Kind::Float64 {
+            unit: Some(unit),
+            min,
+            max,
+            get,
+            set: Some(set),
+        };
+        Variable::fixed_parameter(vr, name, description, kind)
     }
 
     /// Continuous Float64 input with a unit.
@@ -194,6 +205,57 @@ impl<M> Variable<M> {
             get,
             set,
         )
+    }
+
+    /// The FMU parameter of a physics crate's [`BoolSpec`]: its FMU name and description, read
+    /// and written by `get` and `set` ([`crate::bool_spec_parameter!`]).
+    pub const fn boolean_parameter(
+        vr: u32,
+        spec: &'static BoolSpec,
+        get: fn(&M) -> bool,
+        set: fn(&mut M, bool),
+    ) -> Self {
+        let kind = Kind::Boolean {
+            get,
+            set: Some(set),
+        };
+        Variable::fixed_parameter(vr, spec.name, spec.description, kind)
+    }
+
+    /// The FMU parameter of a physics crate's [`IntSpec`]: its FMU name, description and
+    /// bounds (the export layer refuses a value outside them before `set` sees it;
+    /// [`crate::int_spec_parameter!`]).
+    pub const fn integer_parameter(
+        vr: u32,
+        spec: &'static IntSpec,
+        get: fn(&M) -> i32,
+        set: fn(&mut M, i32),
+    ) -> Self {
+        let kind = Kind::Int32 {
+            min: Some(spec.min),
+            max: Some(spec.max),
+            get,
+            set: Some(set),
+        };
+        Variable::fixed_parameter(vr, spec.name, spec.description, kind)
+    }
+
+    /// The FMU parameter of a physics crate's [`EnumSpec`]: its FMU name, description,
+    /// enumeration type and items (the export layer refuses a value that is no item before
+    /// `set` sees it; [`crate::enum_spec_parameter!`]).
+    pub const fn enumeration_parameter(
+        vr: u32,
+        spec: &'static EnumSpec,
+        get: fn(&M) -> i64,
+        set: fn(&mut M, i64),
+    ) -> Self {
+        let kind = Kind::Enumeration {
+            type_name: spec.type_name,
+            items: spec.items,
+            get,
+            set: Some(set),
+        };
+        Variable::fixed_parameter(vr, spec.name, spec.description, kind)
     }
 
     pub const fn input(
@@ -354,15 +416,45 @@ pub fn leak(s: String) -> &'static str {
     Box::leak(s.into_boxed_str())
 }
 
-/// The spec of field path `field` among `specs`, for [`crate::spec_parameter!`], which calls
-/// it in a constant: a table naming a field the physics crate does not declare fails to
-/// compile.
-pub const fn spec_of(specs: &'static [ParamSpec], field: &str) -> &'static ParamSpec {
-    match aab_param_spec::by_field(specs, field) {
-        Some(spec) => spec,
-        None => panic!("the field is not among the declared parameters"),
-    }
+/// The spec of field path `field` among `specs`, for [`crate::spec_parameter!`] and its
+/// siblings, which call it in a constant: a table naming a field the physics crate does not
+/// declare fails to compile.
+macro_rules! spec_of {
+    ($(#[$doc:meta])* $fn:ident, $spec:ty, $find:path) => {
+        $(#[$doc])*
+        pub const fn $fn(specs: &'static [$spec], field: &str) -> &'static $spec {
+            match $find(specs, field) {
+                Some(spec) => spec,
+                None => panic!("the field is not among the declared parameters"),
+            }
+        }
+    };
 }
+
+spec_of!(
+    /// The real parameter of field path `field`.
+    spec_of,
+    ParamSpec,
+    aab_param_spec::by_field
+);
+spec_of!(
+    /// The Boolean parameter of field path `field`.
+    bool_spec_of,
+    BoolSpec,
+    aab_param_spec::bool_by_field
+);
+spec_of!(
+    /// The integer parameter of field path `field`.
+    int_spec_of,
+    IntSpec,
+    aab_param_spec::int_by_field
+);
+spec_of!(
+    /// The enumeration parameter of field path `field`.
+    enum_spec_of,
+    EnumSpec,
+    aab_param_spec::enum_by_field
+);
 
 /// The FMU parameter of the spec of field path `path` in `specs`
 /// ([`Variable::real_parameter`]), for a model of type `model` that keeps the parameters in
@@ -376,6 +468,59 @@ macro_rules! spec_parameter {
             const { $crate::variables::spec_of($specs, stringify!($($path).+)) },
             |m: &$model| m.$params.$($path).+,
             |m: &mut $model, v: f64| m.$params.$($path).+ = v,
+        )
+    };
+}
+
+/// [`spec_parameter!`](crate::spec_parameter) of a Boolean parameter
+/// ([`Variable::boolean_parameter`]): `bool_spec_parameter!(21, aab_bearing::BOOLEAN_PARAMETERS,
+/// Bearing, params.control_on)`.
+#[macro_export]
+macro_rules! bool_spec_parameter {
+    ($vr:expr, $specs:expr, $model:ty, $params:ident . $($path:ident).+) => {
+        $crate::Variable::boolean_parameter(
+            $vr,
+            const { $crate::variables::bool_spec_of($specs, stringify!($($path).+)) },
+            |m: &$model| m.$params.$($path).+,
+            |m: &mut $model, v: bool| m.$params.$($path).+ = v,
+        )
+    };
+}
+
+/// [`spec_parameter!`](crate::spec_parameter) of an integer parameter
+/// ([`Variable::integer_parameter`]) whose field is of any integer type: the export layer
+/// passes `set` only values within the spec's bounds, which the bounds keep representable.
+#[macro_export]
+macro_rules! int_spec_parameter {
+    ($vr:expr, $specs:expr, $model:ty, $params:ident . $($path:ident).+) => {
+        $crate::Variable::integer_parameter(
+            $vr,
+            const { $crate::variables::int_spec_of($specs, stringify!($($path).+)) },
+            |m: &$model| i32::try_from(m.$params.$($path).+).unwrap_or(i32::MAX),
+            |m: &mut $model, v: i32| {
+                if let Ok(v) = ::core::convert::TryFrom::try_from(v) {
+                    m.$params.$($path).+ = v;
+                }
+            },
+        )
+    };
+}
+
+/// [`spec_parameter!`](crate::spec_parameter) of an enumeration parameter
+/// ([`Variable::enumeration_parameter`]) whose field's type converts into its item value
+/// (`From`) and back (`TryFrom<i64>`): the export layer passes `set` only item values.
+#[macro_export]
+macro_rules! enum_spec_parameter {
+    ($vr:expr, $specs:expr, $model:ty, $params:ident . $($path:ident).+) => {
+        $crate::Variable::enumeration_parameter(
+            $vr,
+            const { $crate::variables::enum_spec_of($specs, stringify!($($path).+)) },
+            |m: &$model| i64::from(m.$params.$($path).+),
+            |m: &mut $model, v: i64| {
+                if let Ok(v) = ::core::convert::TryFrom::try_from(v) {
+                    m.$params.$($path).+ = v;
+                }
+            },
         )
     };
 }

@@ -7,13 +7,10 @@ use std::sync::OnceLock;
 
 use aab_bearing::ode::{Cavities, Play};
 use aab_bearing::{
-    ActiveAuxiliaryBearing, BearingError, BearingInput, BearingOutput, BearingParams, Controller,
-    WorkBound,
+    ActiveAuxiliaryBearing, BearingError, BearingInput, BearingOutput, BearingParams, WorkBound,
 };
 use aab_fmi_export::variables::leak;
-use aab_fmi_export::{
-    bounded, Causality, Kind, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variability, Variable,
-};
+use aab_fmi_export::{bounded, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variable};
 use serde::{Deserialize, Serialize};
 
 /// The FMU's whole state: parameters, the inputs last set, and the stepping engine.
@@ -427,33 +424,17 @@ macro_rules! real {
     };
 }
 
-/// A Boolean parameter at `$path` in `BearingParams`.
+/// A Boolean parameter: value reference `$vr`, the field at `$path` in `BearingParams`; FMU
+/// name and description from its declaration in `aab_bearing::BOOLEAN_PARAMETERS`.
 macro_rules! boolean {
-    ($vr:literal, $name:literal, $desc:expr, $($path:ident).+) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            description: $desc,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: None,
-            kind: Kind::Boolean {
-                get: |m| m.params.$($path).+,
-                set: Some(|m, v| m.params.$($path).+ = v),
-            },
-        }
+    ($vr:literal, $($path:ident).+) => {
+        aab_fmi_export::bool_spec_parameter!(
+            $vr,
+            aab_bearing::BOOLEAN_PARAMETERS,
+            Bearing,
+            params.$($path).+
+        )
     };
-}
-
-/// Items of the `controller` Enumeration: [`Controller::ALL`], named and described there.
-fn controller_items() -> &'static [(i64, &'static str, &'static str)] {
-    static ITEMS: OnceLock<Vec<(i64, &'static str, &'static str)>> = OnceLock::new();
-    ITEMS.get_or_init(|| {
-        Controller::ALL
-            .iter()
-            .map(|c| (c.value(), c.name(), c.description()))
-            .collect()
-    })
 }
 
 const ACTUATORS: [&str; 4] = ["xNeg", "xPos", "yNeg", "yPos"];
@@ -595,35 +576,14 @@ fn table() -> Vec<Variable<Bearing>> {
             |m| m.output.control_force[1],
         ),
         // Parameters.
-        boolean!(
-            21,
-            "pid.enabled",
-            "Control on: the law selected by the parameter controller acts, whichever it is, \
-             not only the PID (the name is kept from when the PID was the only law); off holds \
-             both voltages of each axis at v_max/2, the passive bearing",
-            control_on
+        boolean!(21, control_on),
+        boolean!(22, piezo.hysteresis),
+        aab_fmi_export::int_spec_parameter!(
+            23,
+            aab_bearing::INTEGER_PARAMETERS,
+            Bearing,
+            params.line.segments
         ),
-        boolean!(
-            22,
-            "piezo.hysteresis",
-            "Rate-independent hysteresis v_c(q) of eq. (6) on (off by default)",
-            piezo.hysteresis
-        ),
-        Variable {
-            vr: 23,
-            name: "line.segments",
-            description:
-                "Lumped segments per pipe section of the time-domain line model (resolution)",
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: None,
-            kind: Kind::Int32 {
-                min: Some(aab_bearing::params::SEGMENTS_MIN as i32),
-                max: Some(aab_bearing::params::SEGMENTS_MAX as i32),
-                get: |m| m.params.line.segments as i32,
-                set: Some(|m, v| m.params.line.segments = v.max(0) as u32),
-            },
-        },
         real!(24, seal.stiffness),
         real!(25, seal.damping),
         real!(26, seal.preload),
@@ -671,32 +631,13 @@ fn table() -> Vec<Variable<Bearing>> {
         real!(68, control.whirl.yield_gain),
         real!(69, control.whirl.damping),
         real!(70, control.whirl.cutoff),
-        Variable {
-            vr: 71,
-            name: "controller",
-            description: "Which controller acts when pid.enabled is true (docs/control.md)",
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: None,
-            kind: Kind::Enumeration {
-                type_name: "ControllerType",
-                items: controller_items(),
-                get: |m| m.params.controller.value(),
-                set: Some(|m, v| {
-                    // The export layer admits only the listed item values.
-                    if let Some(c) = Controller::from_value(v) {
-                        m.params.controller = c;
-                    }
-                }),
-            },
-        },
-        boolean!(
-            72,
-            "line.cavitation",
-            "Column separation at the vapour pressure (discrete vapour cavity model) on \
-             (on by default; off: the linear fluid model, warned of below 0 Pa)",
-            line.cavitation
+        aab_fmi_export::enum_spec_parameter!(
+            71,
+            aab_bearing::ENUMERATION_PARAMETERS,
+            Bearing,
+            params.controller
         ),
+        boolean!(72, line.cavitation),
         real!(73, end_stop.travel),
         real!(74, end_stop.stiffness),
         // The step prediction (crates/bearing/src/prediction.rs), appended after the parameters
@@ -773,13 +714,7 @@ fn table() -> Vec<Variable<Bearing>> {
             "s/kg",
             |m| m.output.step_velocity_compliance[1],
         ),
-        boolean!(
-            84,
-            "solver.modalUpdate",
-            "Each regime's update in its modal (block-diagonal) form where it has one (on by \
-             default; off: the dense update in every regime, the same results to round-off)",
-            solver.modal_update
-        ),
+        boolean!(84, solver.modal_update),
         // The line's formulation (issue 25's range: 85-89).
         real!(85, line.mode_cutoff),
         // The validity flags and the bound on the work of one call (issue 27's range: 90-99).
@@ -1124,7 +1059,7 @@ mod cavitation_tests {
         for spec in aab_bearing::PARAMETERS {
             let found: Vec<_> = vars.iter().filter(|v| v.name == spec.name).collect();
             assert_eq!(found.len(), 1, "{}", spec.name);
-            let Kind::Float64 { get, set, .. } = &found[0].kind else {
+            let aab_fmi_export::Kind::Float64 { get, set, .. } = &found[0].kind else {
                 panic!("{} is not a Float64", spec.name);
             };
             let set = set.expect("a parameter can be set");
