@@ -11,6 +11,7 @@
 //! the same instance; after a rollback (`fmi3SetFMUState`) the master sets inputs and steps before
 //! it reads again, using the outputs it cached at the restored communication point.
 
+use crate::calls::{self, get_into, group_gets, group_sets, set_from};
 use crate::error::{Error, Result};
 use crate::fmu::{StepOutcome, Value, VarType};
 use crate::slots::{SlotKey, Slots};
@@ -86,6 +87,27 @@ impl SlotValues {
     }
 }
 
+/// Initialization propagates every connection: all outputs read, then all inputs set.
+impl calls::Exchange for Coupler<'_> {
+    type Values = SlotValues;
+    fn system(&mut self) -> &mut System {
+        self.sys
+    }
+    fn values(&self) -> &SlotValues {
+        &self.values
+    }
+    fn pass(&mut self) -> Result<()> {
+        let n = self.sys.components.len();
+        for ci in 0..n {
+            self.get_outputs(ci)?;
+        }
+        for ci in 0..n {
+            self.set_inputs(ci)?;
+        }
+        Ok(())
+    }
+}
+
 pub(crate) enum Step {
     Done,
     Discard(usize),
@@ -119,20 +141,6 @@ pub(crate) struct Coupler<'s> {
     running_max: Vec<f64>,
     event_slots: Vec<usize>,
     order: Order,
-}
-
-fn group<T>(items: Vec<(VarType, u32, T)>) -> Vec<(VarType, Vec<u32>, Vec<T>)> {
-    let mut out: Vec<(VarType, Vec<u32>, Vec<T>)> = Vec::new();
-    for (ty, vr, t) in items {
-        match out.iter_mut().find(|g| g.0 == ty) {
-            Some(g) => {
-                g.1.push(vr);
-                g.2.push(t);
-            }
-            None => out.push((ty, vec![vr], vec![t])),
-        }
-    }
-    out
 }
 
 /// The slots renumbered as [`SlotValues`] keeps them, `order[new] = old`, and the number of
@@ -207,13 +215,12 @@ impl<'s> Coupler<'s> {
         // Per type, the number of a slot among its type's values.
         let typed = |new: usize| if new < n_float { new } else { new - n_float };
         let gets_of = |ci: usize, step: bool| -> Vec<GetGroup> {
-            let items: Vec<(VarType, u32, usize)> = order
+            let items = order
                 .iter()
                 .enumerate()
                 .filter(|&(_, &old)| keys[old].0 == ci && every_step[old] == step)
-                .map(|(new, &old)| (keys[old].2, keys[old].1, new))
-                .collect();
-            group(items)
+                .map(|(new, &old)| (keys[old].2, keys[old].1, new));
+            group_gets(items)
                 .into_iter()
                 .map(|(ty, vrs, slots)| {
                     if ty == VarType::Float64 {
@@ -240,15 +247,14 @@ impl<'s> Coupler<'s> {
             .collect();
         let mut sets = Vec::with_capacity(n);
         for ci in 0..n {
-            let items: Vec<(VarType, u32, usize)> = sys
+            let items = sys
                 .connections
                 .iter()
                 .zip(&coupled_src)
                 .filter(|(c, _)| c.to_comp == ci)
-                .map(|(c, &s)| (c.ty, c.to_vr, typed(new_of[s])))
-                .collect();
+                .map(|(c, &s)| (c.ty, c.to_vr, typed(new_of[s])));
             sets.push(
-                group(items)
+                group_sets(items)
                     .into_iter()
                     .map(|(ty, vrs, sources)| {
                         let consecutive = sources.windows(2).all(|w| w[1] == w[0] + 1);
@@ -345,10 +351,7 @@ impl<'s> Coupler<'s> {
                     instance.get_f64(vrs, &mut values.floats[*first..*first + vrs.len()])?;
                 }
                 GetGroup::Other { ty, vrs, slots } => {
-                    instance.get(*ty, vrs, buf)?;
-                    for (k, &s) in slots.iter().enumerate() {
-                        values.others[s] = std::mem::replace(&mut buf[k], Value::Bool(false));
-                    }
+                    get_into(instance, *ty, vrs, slots, &mut values.others, buf)?;
                 }
             }
         }
@@ -376,42 +379,15 @@ impl<'s> Coupler<'s> {
                 sys.components[ci].instance.set_f64(&g.vrs, fbuf)?;
                 continue;
             }
-            buf.clear();
-            buf.extend(g.sources.iter().map(|&s| values.others[s].clone()));
-            sys.components[ci].instance.set(g.ty, &g.vrs, buf)?;
+            let instance = &mut sys.components[ci].instance;
+            set_from(instance, g.ty, &g.vrs, &g.sources, &values.others, buf)?;
         }
         Ok(())
     }
 
     pub(crate) fn initialize(&mut self, start: f64, stop: f64) -> Result<()> {
-        let params = std::mem::take(&mut self.sys.parameters);
-        for (ci, vr, ty, v) in &params {
-            self.sys.components[*ci]
-                .instance
-                .set(*ty, &[*vr], std::slice::from_ref(v))?;
-        }
-        self.sys.parameters = params;
-        for c in &mut self.sys.components {
-            c.instance.enter_initialization_mode(start, Some(stop))?;
-        }
-        // Propagate outputs to inputs until they settle (algebraic loops through
-        // initialization): a chain of n components settles in n passes, one more confirms.
+        calls::initialize(self, start, stop)?;
         let n = self.sys.components.len();
-        for _ in 0..=n {
-            let before = self.values.clone();
-            for ci in 0..n {
-                self.get_outputs(ci)?;
-            }
-            for ci in 0..n {
-                self.set_inputs(ci)?;
-            }
-            if before == self.values {
-                break;
-            }
-        }
-        for c in &mut self.sys.components {
-            c.instance.exit_initialization_mode()?;
-        }
         for ci in 0..n {
             self.get_outputs(ci)?;
         }

@@ -12,6 +12,7 @@
 #![warn(unreachable_pub)]
 
 mod algorithm;
+mod calls;
 mod error;
 mod exchange;
 mod fmu;

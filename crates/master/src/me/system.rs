@@ -9,12 +9,12 @@
 //! connection comes after it. A cycle of such dependencies is an algebraic loop, refused with
 //! the loop spelled out: the master has no algebraic solver.
 
-use std::collections::HashMap;
-
 use super::integrator::{EventEnd, Hybrid, StepEnd};
 use super::jacobian::SystemJacobian;
+use crate::calls::{self, get_into, group_gets, group_sets, set_from};
 use crate::error::{Error, Result};
 use crate::fmu::{Interface, StepOutcome, Value, VarType};
+use crate::slots::Slots;
 use crate::system::{System, VarRef};
 
 /// An event iteration that still asks for updates after this many rounds is refused: FMI 3.0
@@ -38,44 +38,51 @@ struct Sets {
     sources: Vec<usize>,
 }
 
-fn group_gets(items: Vec<(usize, VarType, u32, usize)>) -> Vec<Gets> {
-    let mut out: Vec<Gets> = Vec::new();
-    for (ci, ty, vr, slot) in items {
-        match out.iter_mut().find(|g| g.ci == ci && g.ty == ty) {
-            Some(g) => {
-                if !g.vrs.contains(&vr) {
-                    g.vrs.push(vr);
-                    g.slots.push(slot);
-                }
-            }
-            None => out.push(Gets {
-                ci,
-                ty,
-                vrs: vec![vr],
-                slots: vec![slot],
-            }),
-        }
-    }
-    out
+/// A group of [`group_gets`] or [`group_sets`] keyed by (component, type).
+type Grouped = Vec<((usize, VarType), Vec<u32>, Vec<usize>)>;
+
+/// The Get calls of the grouped `calls`.
+fn gets_of(calls: Grouped) -> Vec<Gets> {
+    calls
+        .into_iter()
+        .map(|((ci, ty), vrs, slots)| Gets { ci, ty, vrs, slots })
+        .collect()
 }
 
-fn group_sets(items: Vec<(usize, VarType, u32, usize)>) -> Vec<Sets> {
-    let mut out: Vec<Sets> = Vec::new();
-    for (ci, ty, vr, src) in items {
-        match out.iter_mut().find(|g| g.ci == ci && g.ty == ty) {
-            Some(g) => {
-                g.vrs.push(vr);
-                g.sources.push(src);
-            }
-            None => out.push(Sets {
-                ci,
-                ty,
-                vrs: vec![vr],
-                sources: vec![src],
-            }),
-        }
+/// The Set calls of the grouped `calls`.
+fn sets_of(calls: Grouped) -> Vec<Sets> {
+    calls
+        .into_iter()
+        .map(|((ci, ty), vrs, sources)| Sets {
+            ci,
+            ty,
+            vrs,
+            sources,
+        })
+        .collect()
+}
+
+/// Initialization propagates every connection into any component: every slot read, then
+/// every connected input set (as the Co-Simulation coupler does).
+impl calls::Exchange for Plant<'_> {
+    type Values = Vec<Value>;
+    fn system(&mut self) -> &mut System {
+        self.sys
     }
-    out
+    fn values(&self) -> &Vec<Value> {
+        &self.values
+    }
+    fn pass(&mut self) -> Result<()> {
+        self.run_gets(Which::All)?;
+        let Plant {
+            sys,
+            values,
+            buf,
+            init_sets,
+            ..
+        } = self;
+        Self::run_sets(sys, values, buf, init_sets)
+    }
 }
 
 /// One level of ME-to-ME connections: their sources are read, then their targets set.
@@ -160,24 +167,8 @@ impl<'s> Plant<'s> {
         }
         let cs: Vec<usize> = (0..n).filter(|&ci| !is_me[ci]).collect();
 
-        let mut slot_of: HashMap<(usize, u32, VarType), usize> = HashMap::new();
-        let mut slot_list: Vec<(usize, u32, VarType)> = Vec::new();
-        let mut slot = |k: (usize, u32, VarType)| -> usize {
-            *slot_of.entry(k).or_insert_with(|| {
-                slot_list.push(k);
-                slot_list.len() - 1
-            })
-        };
-        let src: Vec<usize> = sys
-            .connections
-            .iter()
-            .map(|c| slot((c.from_comp, c.from_vr, c.ty)))
-            .collect();
-        let mut record_slots = Vec::new();
-        for r in record {
-            let k = sys.resolve(r)?;
-            record_slots.push(slot(k));
-        }
+        let (slots, src, record_slots) = Slots::of(sys, record)?;
+        let slot_list = slots.keys();
 
         let levels = me_levels(sys, &is_me, &src)?;
         let n_me_connections = sys
@@ -185,27 +176,25 @@ impl<'s> Plant<'s> {
             .iter()
             .filter(|c| is_me[c.from_comp] && is_me[c.to_comp])
             .count();
-        let all_gets = group_gets(
+        let all_gets = gets_of(group_gets(
             slot_list
                 .iter()
                 .enumerate()
-                .map(|(s, k)| (k.0, k.2, k.1, s))
-                .collect(),
-        );
+                .map(|(s, k)| ((k.0, k.2), k.1, s)),
+        ));
         let sets_into = |pred: &dyn Fn(usize, usize) -> bool| {
-            group_sets(
+            sets_of(group_sets(
                 sys.connections
                     .iter()
                     .zip(&src)
                     .filter(|(c, _)| pred(c.from_comp, c.to_comp))
-                    .map(|(c, &s)| (c.to_comp, c.ty, c.to_vr, s))
-                    .collect(),
-            )
+                    .map(|(c, &s)| ((c.to_comp, c.ty), c.to_vr, s)),
+            ))
         };
         let cs_sets = cs.iter().map(|&ci| sets_into(&|_, to| to == ci)).collect();
         let held_sets = sets_into(&|from, to| !is_me[from] && is_me[to]);
         let init_sets = sets_into(&|_, _| true);
-        let values = slot_list.iter().map(|k| Value::zero(k.2)).collect();
+        let values = slots.zero_values();
         let me_links: Vec<(usize, u32, usize, u32, usize)> = sys
             .connections
             .iter()
@@ -253,19 +242,15 @@ impl<'s> Plant<'s> {
             Which::All => all_gets,
             Which::Component(ci) => {
                 for g in all_gets.iter().filter(|g| g.ci == ci) {
-                    sys.components[g.ci].instance.get(g.ty, &g.vrs, buf)?;
-                    for (k, &s) in g.slots.iter().enumerate() {
-                        values[s] = std::mem::replace(&mut buf[k], Value::Bool(false));
-                    }
+                    let instance = &mut sys.components[g.ci].instance;
+                    get_into(instance, g.ty, &g.vrs, &g.slots, values, buf)?;
                 }
                 return Ok(());
             }
         };
         for g in gets {
-            sys.components[g.ci].instance.get(g.ty, &g.vrs, buf)?;
-            for (k, &s) in g.slots.iter().enumerate() {
-                values[s] = std::mem::replace(&mut buf[k], Value::Bool(false));
-            }
+            let instance = &mut sys.components[g.ci].instance;
+            get_into(instance, g.ty, &g.vrs, &g.slots, values, buf)?;
         }
         Ok(())
     }
@@ -277,9 +262,8 @@ impl<'s> Plant<'s> {
         sets: &[Sets],
     ) -> Result<()> {
         for g in sets {
-            buf.clear();
-            buf.extend(g.sources.iter().map(|&s| values[s].clone()));
-            sys.components[g.ci].instance.set(g.ty, &g.vrs, buf)?;
+            let instance = &mut sys.components[g.ci].instance;
+            set_from(instance, g.ty, &g.vrs, &g.sources, values, buf)?;
         }
         Ok(())
     }
@@ -433,36 +417,7 @@ impl<'s> Plant<'s> {
         start: f64,
         stop: f64,
     ) -> Result<(Vec<f64>, Vec<f64>, Option<f64>)> {
-        let params = std::mem::take(&mut self.sys.parameters);
-        for (ci, vr, ty, v) in &params {
-            self.sys.components[*ci]
-                .instance
-                .set(*ty, &[*vr], std::slice::from_ref(v))?;
-        }
-        self.sys.parameters = params;
-        for c in &mut self.sys.components {
-            c.instance.enter_initialization_mode(start, Some(stop))?;
-        }
-        // As the Co-Simulation master does: a chain of n components settles in n passes.
-        let n = self.sys.components.len();
-        for _ in 0..=n {
-            let before = self.values.clone();
-            self.run_gets(Which::All)?;
-            let Plant {
-                sys,
-                values,
-                buf,
-                init_sets,
-                ..
-            } = self;
-            Self::run_sets(sys, values, buf, init_sets)?;
-            if before == self.values {
-                break;
-            }
-        }
-        for c in &mut self.sys.components {
-            c.instance.exit_initialization_mode()?;
-        }
+        calls::initialize(self, start, stop)?;
         let end = self.event_iteration(start)?;
         if end.terminate {
             return Err(Error::system(format!(
@@ -691,24 +646,14 @@ fn me_levels(sys: &System, is_me: &[bool], src: &[usize]) -> Result<Vec<Level>> 
     let mut levels = Vec::with_capacity(n_levels);
     for l in 0..n_levels {
         let members: Vec<usize> = (0..conns.len()).filter(|&i| level_of[i] == l).collect();
-        let gets = group_gets(
-            members
-                .iter()
-                .map(|&i| {
-                    let c = &sys.connections[conns[i]];
-                    (c.from_comp, c.ty, c.from_vr, src[conns[i]])
-                })
-                .collect(),
-        );
-        let sets = group_sets(
-            members
-                .iter()
-                .map(|&i| {
-                    let c = &sys.connections[conns[i]];
-                    (c.to_comp, c.ty, c.to_vr, src[conns[i]])
-                })
-                .collect(),
-        );
+        let gets = gets_of(group_gets(members.iter().map(|&i| {
+            let c = &sys.connections[conns[i]];
+            ((c.from_comp, c.ty), c.from_vr, src[conns[i]])
+        })));
+        let sets = sets_of(group_sets(members.iter().map(|&i| {
+            let c = &sys.connections[conns[i]];
+            ((c.to_comp, c.ty), c.to_vr, src[conns[i]])
+        })));
         levels.push(Level { gets, sets });
     }
     Ok(levels)
