@@ -469,6 +469,25 @@ fn rotor_co_simulation_outputs_do_not_follow_the_inputs_of_the_instant() {
 
 /// RotorAMB, FMI 2.0: fmi2GetDirectionalDerivative gives FMI 3.0's sensitivities, in contact
 /// (the FMI 2.0 twin numbers its states and derivatives as the FMI 3.0 description does).
+/// The FMI 2.0 instance's sensitivities of `unknowns` to the known `k` (seed 1): the column
+/// the FMI 3.0 twin is compared with.
+fn fmi2_column(inst: &fmu_common::fmi2::Inst2, unknowns: &[u32], k: u32) -> Vec<f64> {
+    let mut column = vec![f64::NAN; unknowns.len()];
+    let r = unsafe {
+        inst.fmu.lib.fmi2GetDirectionalDerivative(
+            inst.c,
+            unknowns.as_ptr(),
+            unknowns.len(),
+            [k].as_ptr(),
+            1,
+            [1.0].as_ptr(),
+            column.as_mut_ptr(),
+        )
+    };
+    assert_eq!(r, fmu_common::fmi2::OK, "{}", inst.last_message());
+    column
+}
+
 #[test]
 fn rotor_fmi2_directional_derivatives_are_those_of_fmi3() {
     use fmu_common::fmi2::*;
@@ -499,19 +518,7 @@ fn rotor_fmi2_directional_derivatives_are_those_of_fmi3() {
     assert!(s == OK && nf[0] > 0.0, "{nf:?}");
     let unknowns: Vec<u32> = p.der.iter().chain(&p.outputs).copied().collect();
     for &k in &[p.states[1], p.states[25], p.states[48], 3, 4] {
-        let mut s2 = vec![f64::NAN; unknowns.len()];
-        let r = unsafe {
-            f.lib.fmi2GetDirectionalDerivative(
-                c,
-                unknowns.as_ptr(),
-                unknowns.len(),
-                [k].as_ptr(),
-                1,
-                [1.0].as_ptr(),
-                s2.as_mut_ptr(),
-            )
-        };
-        assert_eq!(r, OK, "{}", inst.last_message());
+        let s2 = fmi2_column(&inst, &unknowns, k);
         let (r, s3) = p.dd(&unknowns, &[k], &[1.0]);
         assert_eq!(r, OK);
         assert_eq!(s2, s3);
@@ -661,19 +668,7 @@ fn fmi2_directional_derivatives_are_those_of_fmi3() {
     }
     // The FMI 2.0 twin numbers its states and derivatives as the FMI 3.0 description does.
     for &k in &[states[1], states[40]] {
-        let mut s2 = vec![f64::NAN; der.len()];
-        let r = unsafe {
-            f.lib.fmi2GetDirectionalDerivative(
-                c,
-                der.as_ptr(),
-                der.len(),
-                [k].as_ptr(),
-                1,
-                [1.0].as_ptr(),
-                s2.as_mut_ptr(),
-            )
-        };
-        assert_eq!(r, OK, "{}", inst.last_message());
+        let s2 = fmi2_column(&inst, &der, k);
         let mut s3 = vec![f64::NAN; der.len()];
         let r = unsafe {
             fmu3.lib.fmi3GetDirectionalDerivative(

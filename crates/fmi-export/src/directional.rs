@@ -7,8 +7,9 @@
 use crate::instance::{FmiError, Instance};
 use crate::me::MeVariable;
 use crate::mode::Mode;
-use crate::variables::{find, Causality, Kind, Variability};
-use crate::Model;
+use crate::variables::{find, Causality, Kind, Variability, Variable};
+use crate::{Model, ModelError};
+use std::borrow::Cow;
 
 /// Where the standard allows the call: Initialization Mode on (the model evaluated as in
 /// GetDerivatives there), Failed excluded.
@@ -30,6 +31,52 @@ pub struct Seeds {
     pub inputs: Vec<(u32, f64)>,
     /// The outputs whose sensitivity is asked for.
     pub outputs: Vec<u32>,
+}
+
+impl Seeds {
+    /// The direction in the `len` states: the state seeds, or zeros where there are none
+    /// (Co-Simulation, where the states are no knowns); seeds of another length are refused.
+    pub fn state_direction(&self, len: usize) -> Result<Cow<'_, [f64]>, ModelError> {
+        if self.states.is_empty() {
+            Ok(Cow::Owned(vec![0.0; len]))
+        } else {
+            check_len("state seeds", self.states.len(), len)?;
+            Ok(Cow::Borrowed(&self.states))
+        }
+    }
+
+    /// Write each seeded input into `model` through its setter in `table` (the core admits
+    /// only continuous Float64 inputs as knowns).
+    pub fn set_inputs<M>(&self, table: &[Variable<M>], model: &mut M) {
+        for &(vr, s) in &self.inputs {
+            if let Some(Kind::Float64 { set: Some(set), .. }) = find(table, vr).map(|v| &v.kind) {
+                set(model, s);
+            }
+        }
+    }
+
+    /// Read each asked output of `model` into `d_out` through its getter in `table`: the
+    /// sensitivities, where `model` is a copy whose outputs hold them.
+    pub fn get_outputs<M>(&self, table: &[Variable<M>], model: &M, d_out: &mut [f64]) {
+        for (o, &vr) in d_out.iter_mut().zip(&self.outputs) {
+            *o = match find(table, vr).map(|v| &v.kind) {
+                Some(Kind::Float64 { get, .. }) => get(model),
+                _ => 0.0,
+            };
+        }
+    }
+}
+
+/// Refuses `len` values of `what` where the model has `expected`: the one wording of both
+/// models' refusals of a slice of the wrong length.
+pub fn check_len(what: &str, len: usize, expected: usize) -> Result<(), ModelError> {
+    if len == expected {
+        Ok(())
+    } else {
+        Err(ModelError::Fatal(format!(
+            "{what}: {len} values, the model has {expected}"
+        )))
+    }
 }
 
 /// Where each unknown's sensitivity is found.

@@ -29,7 +29,7 @@ pub mod units;
 pub mod variables;
 pub mod xml;
 
-pub use directional::Seeds;
+pub use directional::{check_len, Seeds};
 pub use instance::{Instance, StepResult};
 pub use logging::{LogCategory, LogSink};
 pub use me::{ContinuousState, Dependencies, EventIndicator, EventUpdate, MeCalls, ModelExchange};

@@ -437,21 +437,19 @@ macro_rules! boolean {
     };
 }
 
-const ACTUATORS: [&str; 4] = ["xNeg", "xPos", "yNeg", "yPos"];
-
-/// The variable table. Each variable's value reference is written where it is declared;
-/// `value-references.csv` pins the released ones (tests/value_references.rs).
 /// The stacks in the order of [`BearingOutput::actuator_displacement`].
 const STACKS: [&str; 4] = ["xNeg", "xPos", "yNeg", "yPos"];
 
+/// The variable table. Each variable's value reference is written where it is declared;
+/// `value-references.csv` pins the released ones (tests/value_references.rs).
 fn table() -> Vec<Variable<Bearing>> {
     let disturbance = |vr: u32, i: usize, get: Getter, set: Setter| {
         Variable::input(
             vr,
-            leak(format!("actuatorDisturbance.{}", ACTUATORS[i])),
+            leak(format!("actuatorDisturbance.{}", STACKS[i])),
             leak(format!(
                 "External force on piezo stack {} (the paper's impulse at the actuator), positive into its line",
-                ACTUATORS[i]
+                STACKS[i]
             )),
             "N",
             get,
@@ -461,10 +459,10 @@ fn table() -> Vec<Variable<Bearing>> {
     let stack_displacement = |vr: u32, i: usize, get: Getter| {
         Variable::output(
             vr,
-            leak(format!("actuator.{}.displacement", ACTUATORS[i])),
+            leak(format!("actuator.{}.displacement", STACKS[i])),
             leak(format!(
                 "Piezo stack {} displacement x_a, positive into its hydraulic line",
-                ACTUATORS[i]
+                STACKS[i]
             )),
             "m",
             get,
@@ -473,10 +471,10 @@ fn table() -> Vec<Variable<Bearing>> {
     let stack_voltage = |vr: u32, i: usize, get: Getter| {
         Variable::output(
             vr,
-            leak(format!("actuator.{}.voltage", ACTUATORS[i])),
+            leak(format!("actuator.{}.voltage", STACKS[i])),
             leak(format!(
                 "Voltage v_in applied to piezo stack {}, within [0, v_max]",
-                ACTUATORS[i]
+                STACKS[i]
             )),
             "V",
             get,
@@ -728,72 +726,12 @@ fn table() -> Vec<Variable<Bearing>> {
             |m| m.max_substeps_per_call,
             |m, v| m.max_substeps_per_call = v,
         ),
-        Variable::output(
-            91,
-            "validity.endStop.x",
-            "Bearing displacement along x over the travel to the housing end stop \
-             (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the \
-             bearing is on its end stop, beyond the design's stroke (warned of once per episode)",
-            "1",
-            |m| m.end_stop_ratio(0),
-        ),
-        Variable::output(
-            92,
-            "validity.endStop.y",
-            "Bearing displacement along y over the travel to the housing end stop \
-             (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the \
-             bearing is on its end stop, beyond the design's stroke (warned of once per episode)",
-            "1",
-            |m| m.end_stop_ratio(1),
-        ),
-        Variable::output(
-            93,
-            "validity.stroke.xNeg",
-            "Piezo stack xNeg displacement (positive into its line) over its free stroke \
-             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
-             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
-             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
-             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
-             it extends past its stroke (warned of once per episode)",
-            "1",
-            |m| m.stroke_ratio(0),
-        ),
-        Variable::output(
-            94,
-            "validity.stroke.xPos",
-            "Piezo stack xPos displacement (positive into its line) over its free stroke \
-             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
-             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
-             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
-             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
-             it extends past its stroke (warned of once per episode)",
-            "1",
-            |m| m.stroke_ratio(1),
-        ),
-        Variable::output(
-            95,
-            "validity.stroke.yNeg",
-            "Piezo stack yNeg displacement (positive into its line) over its free stroke \
-             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
-             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
-             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
-             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
-             it extends past its stroke (warned of once per episode)",
-            "1",
-            |m| m.stroke_ratio(2),
-        ),
-        Variable::output(
-            96,
-            "validity.stroke.yPos",
-            "Piezo stack yPos displacement (positive into its line) over its free stroke \
-             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
-             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
-             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
-             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
-             it extends past its stroke (warned of once per episode)",
-            "1",
-            |m| m.stroke_ratio(3),
-        ),
+        end_stop_validity(91, 0, |m| m.end_stop_ratio(0)),
+        end_stop_validity(92, 1, |m| m.end_stop_ratio(1)),
+        stroke_validity(93, 0, |m| m.stroke_ratio(0)),
+        stroke_validity(94, 1, |m| m.stroke_ratio(1)),
+        stroke_validity(95, 2, |m| m.stroke_ratio(2)),
+        stroke_validity(96, 3, |m| m.stroke_ratio(3)),
     ]
 }
 
@@ -812,6 +750,41 @@ fn prediction(
         leak(format!("stepPrediction.{what}.{axis}")),
         leak(format!("{desc}, {axis}")),
         unit,
+        get,
+    )
+}
+
+/// The validity flag of the end stop along axis `a` (0 = x, 1 = y).
+fn end_stop_validity(vr: u32, a: usize, get: Getter) -> Variable<Bearing> {
+    let axis = ["x", "y"][a];
+    Variable::output(
+        vr,
+        leak(format!("validity.endStop.{axis}")),
+        leak(format!(
+            "Bearing displacement along {axis} over the travel to the housing end stop \
+             (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the \
+             bearing is on its end stop, beyond the design's stroke (warned of once per episode)"
+        )),
+        "1",
+        get,
+    )
+}
+
+/// The validity flag of the stroke of piezo stack `i` (the order of [`STACKS`]).
+fn stroke_validity(vr: u32, i: usize, get: Getter) -> Variable<Bearing> {
+    let stack = STACKS[i];
+    Variable::output(
+        vr,
+        leak(format!("validity.stroke.{stack}")),
+        leak(format!(
+            "Piezo stack {stack} displacement (positive into its line) over its free stroke \
+             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
+             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
+             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
+             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
+             it extends past its stroke (warned of once per episode)"
+        )),
+        "1",
         get,
     )
 }

@@ -25,9 +25,8 @@ use std::collections::BTreeSet;
 
 use aab_bearing::BearingParams;
 use aab_bearing::{ActiveAuxiliaryBearing, BearingInput, Controller};
-use aab_fmi_export::variables::find;
 use aab_fmi_export::{
-    ContinuousState, Dependencies, EventIndicator, EventUpdate, Kind, Model, ModelError,
+    check_len, ContinuousState, Dependencies, EventIndicator, EventUpdate, Model, ModelError,
     ModelExchange, ModelExchangeModel, Seeds,
 };
 
@@ -369,16 +368,6 @@ impl Bearing {
 
     /// `Err` unless a slice has the ODE's length (the export layer passes the declared ones;
     /// this keeps a mismatch from indexing out of range).
-    fn check_len(&self, what: &str, len: usize, expected: usize) -> Result<(), ModelError> {
-        if len == expected {
-            Ok(())
-        } else {
-            Err(ModelError::Fatal(format!(
-                "{what}: {len} values, the model has {expected}"
-            )))
-        }
-    }
-
     /// Directional derivatives of the state derivatives and the outputs
     /// (`aab_bearing::ode_jacobian`): exact within the frozen modes. The seeded inputs and the
     /// asked outputs are reached through the variable table's own setters and getters, on a copy
@@ -391,25 +380,12 @@ impl Bearing {
         d_out: &mut [f64],
     ) -> Result<(), ModelError> {
         let len = self.engine.ode_len();
-        let zeros;
-        let v = if seeds.states.is_empty() {
-            zeros = vec![0.0; len];
-            &zeros
-        } else {
-            self.check_len("state seeds", seeds.states.len(), len)?;
-            &seeds.states
-        };
+        let v = &*seeds.state_direction(len)?;
         let mut probe = self.clone();
         probe.input = BearingInput::default();
-        for &(vr, s) in &seeds.inputs {
-            if let Some(Kind::Float64 { set: Some(set), .. }) =
-                find(Self::variables(), vr).map(|v| &v.kind)
-            {
-                set(&mut probe, s);
-            }
-        }
+        seeds.set_inputs(Self::variables(), &mut probe);
         if !d_dx.is_empty() {
-            self.check_len("derivative sensitivities", d_dx.len(), len)?;
+            check_len("derivative sensitivities", d_dx.len(), len)?;
             self.engine
                 .ode_jacobian_times(&self.cavities, &self.play, v, &probe.input, d_dx)
                 .map_err(model_error)?;
@@ -419,13 +395,7 @@ impl Bearing {
                 .engine
                 .output_jacobian_times(&self.cavities, v)
                 .map_err(model_error)?;
-            for (o, &vr) in d_out.iter_mut().zip(&seeds.outputs) {
-                if let Some(Kind::Float64 { get, .. }) =
-                    find(Self::variables(), vr).map(|v| &v.kind)
-                {
-                    *o = get(&probe);
-                }
-            }
+            seeds.get_outputs(Self::variables(), &probe, d_out);
         }
         Ok(())
     }
@@ -454,7 +424,7 @@ impl ModelExchangeModel for Bearing {
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
-        self.check_len("continuous states", x.len(), self.engine.ode_len())?;
+        check_len("continuous states", x.len(), self.engine.ode_len())?;
         self.engine
             .set_ode_state(x, &self.cavities)
             .map_err(model_error)?;
@@ -463,14 +433,14 @@ impl ModelExchangeModel for Bearing {
     }
 
     fn derivatives(&self, _t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
-        self.check_len("derivatives", dx.len(), self.engine.ode_len())?;
+        check_len("derivatives", dx.len(), self.engine.ode_len())?;
         self.engine
             .ode_derivatives(&self.cavities, &self.play, &self.input, dx)
             .map_err(model_error)
     }
 
     fn event_indicators(&self, _t: f64, z: &mut [f64]) -> Result<(), ModelError> {
-        self.check_len("event indicators", z.len(), self.engine.ode_indicator_len())?;
+        check_len("event indicators", z.len(), self.engine.ode_indicator_len())?;
         self.engine
             .ode_indicators(&self.cavities, &self.play, &self.input, z)
             .map_err(model_error)

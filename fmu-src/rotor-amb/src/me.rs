@@ -7,9 +7,8 @@
 
 use std::sync::OnceLock;
 
-use aab_fmi_export::variables::find;
 use aab_fmi_export::{
-    ContinuousState, Dependencies, EventIndicator, EventUpdate, Kind, Model, ModelError,
+    check_len, ContinuousState, Dependencies, EventIndicator, EventUpdate, Model, ModelError,
     ModelExchange, ModelExchangeModel, Seeds,
 };
 use aab_rotor::model::MODES_PER_PLANE;
@@ -191,17 +190,6 @@ fn sparsity(engine: &RotorAmb) -> (Vec<Dependencies>, Vec<(u32, Vec<usize>)>) {
     (derivatives, outputs)
 }
 
-fn length(what: &str, v: &[f64], n: usize) -> Result<(), ModelError> {
-    if v.len() == n {
-        Ok(())
-    } else {
-        Err(ModelError::Fatal(format!(
-            "{} {what} asked for, the model has {n}",
-            v.len()
-        )))
-    }
-}
-
 fn finite(what: &str, v: &[f64]) -> Result<(), ModelError> {
     match v.iter().position(|x| !x.is_finite()) {
         Some(i) => Err(ModelError::Discard(format!(
@@ -262,14 +250,7 @@ impl Rotor {
         d_out: &mut [f64],
     ) -> Result<(), ModelError> {
         let len = self.engine.ode_len();
-        let zeros;
-        let v = if seeds.states.is_empty() {
-            zeros = vec![0.0; len];
-            &zeros
-        } else {
-            length("state seeds", &seeds.states, len)?;
-            &seeds.states
-        };
+        let v = &*seeds.state_direction(len)?;
         let mut du = RotorInput::default();
         let mut probe = None;
         if !seeds.inputs.is_empty() || !seeds.outputs.is_empty() {
@@ -277,18 +258,12 @@ impl Rotor {
             // A probe: its setters write the seeds without evaluating the contact at them.
             p.me = MeModes::Off;
             p.input = RotorInput::default();
-            for &(vr, s) in &seeds.inputs {
-                if let Some(Kind::Float64 { set: Some(set), .. }) =
-                    find(Self::variables(), vr).map(|v| &v.kind)
-                {
-                    set(&mut p, s);
-                }
-            }
+            seeds.set_inputs(Self::variables(), &mut p);
             du = p.input;
             probe = Some(p);
         }
         if !d_dx.is_empty() {
-            length("derivative sensitivities", d_dx, len)?;
+            check_len("derivative sensitivities", d_dx.len(), len)?;
             self.engine
                 .ode_jacobian_times(&self.input, self.modes_at(t), v, &du, d_dx)
                 .map_err(model_error)?;
@@ -304,21 +279,19 @@ impl Rotor {
             p.output = o;
             let flags = ContactValidity::new(self.engine.params());
             let f = self.output.peak_normal_force;
+            seeds.get_outputs(Self::variables(), &p, d_out);
             for (out, &vr) in d_out.iter_mut().zip(&seeds.outputs) {
-                *out = match vr {
+                match vr {
                     152 | 153 => {
-                        flags.arc_slope(f[(vr - 152) as usize])
-                            * o.peak_normal_force[(vr - 152) as usize]
+                        let k = (vr - 152) as usize;
+                        *out = flags.arc_slope(f[k]) * o.peak_normal_force[k];
                     }
                     154 | 155 => {
-                        flags.elastic_limit_slope(f[(vr - 154) as usize])
-                            * o.peak_normal_force[(vr - 154) as usize]
+                        let k = (vr - 154) as usize;
+                        *out = flags.elastic_limit_slope(f[k]) * o.peak_normal_force[k];
                     }
-                    _ => match find(Self::variables(), vr).map(|v| &v.kind) {
-                        Some(Kind::Float64 { get, .. }) => get(&p),
-                        _ => 0.0,
-                    },
-                };
+                    _ => {}
+                }
             }
         }
         Ok(())
@@ -363,14 +336,14 @@ impl ModelExchangeModel for Rotor {
     /// (The core passes slices of the declared lengths; a wrong one is refused here too, not
     /// indexed out of range.)
     fn derivatives(&self, t: f64, dx: &mut [f64]) -> Result<(), ModelError> {
-        length("derivatives", dx, self.engine.ode_len())?;
+        check_len("derivatives", dx.len(), self.engine.ode_len())?;
         self.engine
             .ode_derivatives(&self.input, self.modes_at(t), dx);
         finite("derivative", dx)
     }
 
     fn event_indicators(&self, _t: f64, z: &mut [f64]) -> Result<(), ModelError> {
-        length("event indicators", z, aab_rotor::ode::N_INDICATORS)?;
+        check_len("event indicators", z.len(), aab_rotor::ode::N_INDICATORS)?;
         self.engine.ode_indicators(&self.input, z);
         finite("event indicator", z)
     }
