@@ -7,13 +7,10 @@ use std::sync::OnceLock;
 
 use aab_bearing::ode::{Cavities, Play};
 use aab_bearing::{
-    ActiveAuxiliaryBearing, BearingError, BearingInput, BearingOutput, BearingParams, Controller,
-    WorkBound,
+    ActiveAuxiliaryBearing, BearingError, BearingInput, BearingOutput, BearingParams, WorkBound,
 };
 use aab_fmi_export::variables::leak;
-use aab_fmi_export::{
-    bounded, Causality, Kind, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variability, Variable,
-};
+use aab_fmi_export::{bounded, MeCalls, Model, ModelError, ModelInfo, StepEnd, Variable};
 use serde::{Deserialize, Serialize};
 
 /// The FMU's whole state: parameters, the inputs last set, and the stepping engine.
@@ -427,50 +424,32 @@ macro_rules! real {
     };
 }
 
-/// A Boolean parameter at `$path` in `BearingParams`.
+/// A Boolean parameter: value reference `$vr`, the field at `$path` in `BearingParams`; FMU
+/// name and description from its declaration in `aab_bearing::BOOLEAN_PARAMETERS`.
 macro_rules! boolean {
-    ($vr:literal, $name:literal, $desc:expr, $($path:ident).+) => {
-        Variable {
-            vr: $vr,
-            name: $name,
-            description: $desc,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: None,
-            kind: Kind::Boolean {
-                get: |m| m.params.$($path).+,
-                set: Some(|m, v| m.params.$($path).+ = v),
-            },
-        }
+    ($vr:literal, $($path:ident).+) => {
+        aab_fmi_export::bool_spec_parameter!(
+            $vr,
+            aab_bearing::BOOLEAN_PARAMETERS,
+            Bearing,
+            params.$($path).+
+        )
     };
 }
 
-/// Items of the `controller` Enumeration: [`Controller::ALL`], named and described there.
-fn controller_items() -> &'static [(i64, &'static str, &'static str)] {
-    static ITEMS: OnceLock<Vec<(i64, &'static str, &'static str)>> = OnceLock::new();
-    ITEMS.get_or_init(|| {
-        Controller::ALL
-            .iter()
-            .map(|c| (c.value(), c.name(), c.description()))
-            .collect()
-    })
-}
-
-const ACTUATORS: [&str; 4] = ["xNeg", "xPos", "yNeg", "yPos"];
-
-/// The variable table. Each variable's value reference is written where it is declared;
-/// `value-references.csv` pins the released ones (tests/value_references.rs).
 /// The stacks in the order of [`BearingOutput::actuator_displacement`].
 const STACKS: [&str; 4] = ["xNeg", "xPos", "yNeg", "yPos"];
 
+/// The variable table. Each variable's value reference is written where it is declared;
+/// `value-references.csv` pins the released ones (tests/value_references.rs).
 fn table() -> Vec<Variable<Bearing>> {
     let disturbance = |vr: u32, i: usize, get: Getter, set: Setter| {
         Variable::input(
             vr,
-            leak(format!("actuatorDisturbance.{}", ACTUATORS[i])),
+            leak(format!("actuatorDisturbance.{}", STACKS[i])),
             leak(format!(
                 "External force on piezo stack {} (the paper's impulse at the actuator), positive into its line",
-                ACTUATORS[i]
+                STACKS[i]
             )),
             "N",
             get,
@@ -480,10 +459,10 @@ fn table() -> Vec<Variable<Bearing>> {
     let stack_displacement = |vr: u32, i: usize, get: Getter| {
         Variable::output(
             vr,
-            leak(format!("actuator.{}.displacement", ACTUATORS[i])),
+            leak(format!("actuator.{}.displacement", STACKS[i])),
             leak(format!(
                 "Piezo stack {} displacement x_a, positive into its hydraulic line",
-                ACTUATORS[i]
+                STACKS[i]
             )),
             "m",
             get,
@@ -492,10 +471,10 @@ fn table() -> Vec<Variable<Bearing>> {
     let stack_voltage = |vr: u32, i: usize, get: Getter| {
         Variable::output(
             vr,
-            leak(format!("actuator.{}.voltage", ACTUATORS[i])),
+            leak(format!("actuator.{}.voltage", STACKS[i])),
             leak(format!(
                 "Voltage v_in applied to piezo stack {}, within [0, v_max]",
-                ACTUATORS[i]
+                STACKS[i]
             )),
             "V",
             get,
@@ -595,35 +574,14 @@ fn table() -> Vec<Variable<Bearing>> {
             |m| m.output.control_force[1],
         ),
         // Parameters.
-        boolean!(
-            21,
-            "pid.enabled",
-            "Control on: the law selected by the parameter controller acts, whichever it is, \
-             not only the PID (the name is kept from when the PID was the only law); off holds \
-             both voltages of each axis at v_max/2, the passive bearing",
-            control_on
+        boolean!(21, control_on),
+        boolean!(22, piezo.hysteresis),
+        aab_fmi_export::int_spec_parameter!(
+            23,
+            aab_bearing::INTEGER_PARAMETERS,
+            Bearing,
+            params.line.segments
         ),
-        boolean!(
-            22,
-            "piezo.hysteresis",
-            "Rate-independent hysteresis v_c(q) of eq. (6) on (off by default)",
-            piezo.hysteresis
-        ),
-        Variable {
-            vr: 23,
-            name: "line.segments",
-            description:
-                "Lumped segments per pipe section of the time-domain line model (resolution)",
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: None,
-            kind: Kind::Int32 {
-                min: Some(aab_bearing::params::SEGMENTS_MIN as i32),
-                max: Some(aab_bearing::params::SEGMENTS_MAX as i32),
-                get: |m| m.params.line.segments as i32,
-                set: Some(|m, v| m.params.line.segments = v.max(0) as u32),
-            },
-        },
         real!(24, seal.stiffness),
         real!(25, seal.damping),
         real!(26, seal.preload),
@@ -671,32 +629,13 @@ fn table() -> Vec<Variable<Bearing>> {
         real!(68, control.whirl.yield_gain),
         real!(69, control.whirl.damping),
         real!(70, control.whirl.cutoff),
-        Variable {
-            vr: 71,
-            name: "controller",
-            description: "Which controller acts when pid.enabled is true (docs/control.md)",
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: None,
-            kind: Kind::Enumeration {
-                type_name: "ControllerType",
-                items: controller_items(),
-                get: |m| m.params.controller.value(),
-                set: Some(|m, v| {
-                    // The export layer admits only the listed item values.
-                    if let Some(c) = Controller::from_value(v) {
-                        m.params.controller = c;
-                    }
-                }),
-            },
-        },
-        boolean!(
-            72,
-            "line.cavitation",
-            "Column separation at the vapour pressure (discrete vapour cavity model) on \
-             (on by default; off: the linear fluid model, warned of below 0 Pa)",
-            line.cavitation
+        aab_fmi_export::enum_spec_parameter!(
+            71,
+            aab_bearing::ENUMERATION_PARAMETERS,
+            Bearing,
+            params.controller
         ),
+        boolean!(72, line.cavitation),
         real!(73, end_stop.travel),
         real!(74, end_stop.stiffness),
         // The step prediction (crates/bearing/src/prediction.rs), appended after the parameters
@@ -773,13 +712,7 @@ fn table() -> Vec<Variable<Bearing>> {
             "s/kg",
             |m| m.output.step_velocity_compliance[1],
         ),
-        boolean!(
-            84,
-            "solver.modalUpdate",
-            "Each regime's update in its modal (block-diagonal) form where it has one (on by \
-             default; off: the dense update in every regime, the same results to round-off)",
-            solver.modal_update
-        ),
+        boolean!(84, solver.modal_update),
         // The line's formulation (issue 25's range: 85-89).
         real!(85, line.mode_cutoff),
         // The validity flags and the bound on the work of one call (issue 27's range: 90-99).
@@ -793,72 +726,12 @@ fn table() -> Vec<Variable<Bearing>> {
             |m| m.max_substeps_per_call,
             |m, v| m.max_substeps_per_call = v,
         ),
-        Variable::output(
-            91,
-            "validity.endStop.x",
-            "Bearing displacement along x over the travel to the housing end stop \
-             (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the \
-             bearing is on its end stop, beyond the design's stroke (warned of once per episode)",
-            "1",
-            |m| m.end_stop_ratio(0),
-        ),
-        Variable::output(
-            92,
-            "validity.endStop.y",
-            "Bearing displacement along y over the travel to the housing end stop \
-             (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the \
-             bearing is on its end stop, beyond the design's stroke (warned of once per episode)",
-            "1",
-            |m| m.end_stop_ratio(1),
-        ),
-        Variable::output(
-            93,
-            "validity.stroke.xNeg",
-            "Piezo stack xNeg displacement (positive into its line) over its free stroke \
-             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
-             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
-             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
-             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
-             it extends past its stroke (warned of once per episode)",
-            "1",
-            |m| m.stroke_ratio(0),
-        ),
-        Variable::output(
-            94,
-            "validity.stroke.xPos",
-            "Piezo stack xPos displacement (positive into its line) over its free stroke \
-             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
-             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
-             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
-             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
-             it extends past its stroke (warned of once per episode)",
-            "1",
-            |m| m.stroke_ratio(1),
-        ),
-        Variable::output(
-            95,
-            "validity.stroke.yNeg",
-            "Piezo stack yNeg displacement (positive into its line) over its free stroke \
-             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
-             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
-             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
-             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
-             it extends past its stroke (warned of once per episode)",
-            "1",
-            |m| m.stroke_ratio(2),
-        ),
-        Variable::output(
-            96,
-            "validity.stroke.yPos",
-            "Piezo stack yPos displacement (positive into its line) over its free stroke \
-             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
-             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
-             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
-             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
-             it extends past its stroke (warned of once per episode)",
-            "1",
-            |m| m.stroke_ratio(3),
-        ),
+        end_stop_validity(91, 0, |m| m.end_stop_ratio(0)),
+        end_stop_validity(92, 1, |m| m.end_stop_ratio(1)),
+        stroke_validity(93, 0, |m| m.stroke_ratio(0)),
+        stroke_validity(94, 1, |m| m.stroke_ratio(1)),
+        stroke_validity(95, 2, |m| m.stroke_ratio(2)),
+        stroke_validity(96, 3, |m| m.stroke_ratio(3)),
     ]
 }
 
@@ -877,6 +750,41 @@ fn prediction(
         leak(format!("stepPrediction.{what}.{axis}")),
         leak(format!("{desc}, {axis}")),
         unit,
+        get,
+    )
+}
+
+/// The validity flag of the end stop along axis `a` (0 = x, 1 = y).
+fn end_stop_validity(vr: u32, a: usize, get: Getter) -> Variable<Bearing> {
+    let axis = ["x", "y"][a];
+    Variable::output(
+        vr,
+        leak(format!("validity.endStop.{axis}")),
+        leak(format!(
+            "Bearing displacement along {axis} over the travel to the housing end stop \
+             (endStop.travel), signed, at the communication point: at 1 or -1 and beyond the \
+             bearing is on its end stop, beyond the design's stroke (warned of once per episode)"
+        )),
+        "1",
+        get,
+    )
+}
+
+/// The validity flag of the stroke of piezo stack `i` (the order of [`STACKS`]).
+fn stroke_validity(vr: u32, i: usize, get: Getter) -> Variable<Bearing> {
+    let stack = STACKS[i];
+    Variable::output(
+        vr,
+        leak(format!("validity.stroke.{stack}")),
+        leak(format!(
+            "Piezo stack {stack} displacement (positive into its line) over its free stroke \
+             T*v_max/k_a (100 um for the defaults), signed, at the communication point: within \
+             its rating (voltage in [0, v_max], line load at most the blocked force T*v_max) it \
+             stays within -1..1; at -1 and below the line loads the stack beyond its blocked \
+             force (the line above T*v_max/A_a at the actuator piston, 65 MPa), at 1 and above \
+             it extends past its stroke (warned of once per episode)"
+        )),
+        "1",
         get,
     )
 }
@@ -1124,7 +1032,7 @@ mod cavitation_tests {
         for spec in aab_bearing::PARAMETERS {
             let found: Vec<_> = vars.iter().filter(|v| v.name == spec.name).collect();
             assert_eq!(found.len(), 1, "{}", spec.name);
-            let Kind::Float64 { get, set, .. } = &found[0].kind else {
+            let aab_fmi_export::Kind::Float64 { get, set, .. } = &found[0].kind else {
                 panic!("{} is not a Float64", spec.name);
             };
             let set = set.expect("a parameter can be set");
