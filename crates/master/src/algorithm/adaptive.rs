@@ -5,8 +5,8 @@ use indicatif::ProgressBar;
 
 use super::fixed::run_fixed;
 use super::{
-    note_step, Ladder, Options, Stats, DEFAULT_MIN_STEP_RATIO, LADDER_CLIMB_AFTER, PROGRESS_TICKS,
-    TIME_RTOL,
+    note_step, note_termination, Ladder, Options, Stats, DEFAULT_MIN_STEP_RATIO,
+    LADDER_CLIMB_AFTER, PROGRESS_TICKS, TIME_RTOL,
 };
 use crate::error::{Error, Result};
 use crate::exchange::{Coupler, Step};
@@ -84,12 +84,7 @@ pub(super) fn run_adaptive(
         let outcome = coupler.step(t, hh, !rollback)?;
         match outcome {
             Step::Terminate(ci, time) => {
-                let name = coupler.sys.components[ci].name.clone();
-                stats.notes.push(format!(
-                    "{name} asked to terminate the simulation at t={time}"
-                ));
-                stats.terminated = Some(format!("{name} at t={time}"));
-                stats.end_time = t;
+                note_termination(stats, &coupler.sys.components[ci].name, time, t);
                 return Ok(());
             }
             Step::Discard(ci) => {
@@ -233,12 +228,7 @@ fn run_ladder(
         }
         match coupler.step(t, hh, !can_reject)? {
             Step::Terminate(ci, time) => {
-                let name = coupler.sys.components[ci].name.clone();
-                stats.notes.push(format!(
-                    "{name} asked to terminate the simulation at t={time}"
-                ));
-                stats.terminated = Some(format!("{name} at t={time}"));
-                stats.end_time = t;
+                note_termination(stats, &coupler.sys.components[ci].name, time, t);
                 return Ok(());
             }
             Step::Discard(ci) => {

@@ -3,7 +3,9 @@
 
 use indicatif::ProgressBar;
 
-use super::{note_step, Options, Stats, PROGRESS_TICKS, TIME_RTOL};
+use super::{
+    note_step, note_termination, steps_per_row, Options, Stats, PROGRESS_TICKS, TIME_RTOL,
+};
 use crate::error::{Error, Result};
 use crate::exchange::{Coupler, SlotValues, Step};
 use crate::sink::Sink;
@@ -12,10 +14,6 @@ use crate::sink::Sink;
 /// communication step (1e-6 s of a 1 s step) is far below any step an FMU that accepts small
 /// steps at all would need; an FMU that still discards there will discard at any step.
 const MAX_HALVINGS: u32 = 20;
-
-/// Relative slack of "the output interval is a whole multiple of the step": intervals are
-/// given in decimal (1e-5 over 1e-6 is 10.000000000000002 in binary).
-const MULTIPLE_RTOL: f64 = 1e-6;
 
 /// The progress bar is updated every this many steps: drawing costs microseconds, a step of
 /// the coupled drop about ten.
@@ -86,18 +84,7 @@ pub(super) fn run_fixed(
     if (n_float - n_float.round()).abs() > TIME_RTOL * n_float.max(1.0) {
         n_steps = n_float.ceil() as u64;
     }
-    let every = match opts.output_interval {
-        None => 1,
-        Some(d) => {
-            let m = d / h;
-            if (m - m.round()).abs() > MULTIPLE_RTOL * m.max(1.0) || m.round() < 1.0 {
-                return Err(Error::system(format!(
-                    "output interval {d} is not a whole multiple of the step {h}"
-                )));
-            }
-            m.round() as u64
-        }
-    };
+    let every = steps_per_row(opts.output_interval, h)?;
     let grid = |n: u64| if n == n_steps { t1 } else { t0 + n as f64 * h };
     let k_cp = opts.checkpoint_interval.max(1);
     // Before the first discard the states are saved every k_cp steps (at step `cp`, with the
@@ -143,12 +130,7 @@ pub(super) fn run_fixed(
             fixed_interval(coupler, t, hh, rollback, 0, stats)?
         };
         if let Some((ci, time)) = outcome {
-            let name = coupler.sys.components[ci].name.clone();
-            stats.notes.push(format!(
-                "{name} asked to terminate the simulation at t={time}"
-            ));
-            stats.terminated = Some(format!("{name} at t={time}"));
-            stats.end_time = t;
+            note_termination(stats, &coupler.sys.components[ci].name, time, t);
             return Ok(());
         }
         t = next;

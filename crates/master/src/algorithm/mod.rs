@@ -236,21 +236,10 @@ pub fn run(
     opts: &Options,
     sink: &mut dyn Sink,
 ) -> Result<Stats> {
-    let (t0, t1, h) = (opts.start_time, opts.stop_time, opts.step);
-    if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
-        return Err(Error::system(format!(
-            "stop time {t1} must be finite and after start time {t0}"
-        )));
-    }
-    if !(h.is_finite() && h > 0.0) {
-        return Err(Error::system(format!("step {h} must be positive")));
-    }
+    let (t0, t1) = (opts.start_time, opts.stop_time);
+    check_span(t0, t1, opts.step)?;
     if let Some(d) = opts.output_interval {
-        if !(d.is_finite() && d > 0.0) {
-            return Err(Error::system(format!(
-                "output interval {d} must be positive"
-            )));
-        }
+        check_interval(d)?;
     }
     let rollback = sys
         .components
@@ -313,6 +302,57 @@ pub fn run(
         stats.min_step_taken = 0.0;
     }
     Ok(stats)
+}
+
+/// Relative slack of "the output interval is a whole multiple of the step": intervals are
+/// given in decimal (1e-5 over 1e-6 is 10.000000000000002 in binary).
+const MULTIPLE_RTOL: f64 = 1e-6;
+
+/// What every run (Co-Simulation or Model Exchange) asks of its span and step.
+pub(crate) fn check_span(t0: f64, t1: f64, h: f64) -> Result<()> {
+    if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
+        return Err(Error::system(format!(
+            "stop time {t1} must be finite and after start time {t0}"
+        )));
+    }
+    if !(h.is_finite() && h > 0.0) {
+        return Err(Error::system(format!("step {h} must be positive")));
+    }
+    Ok(())
+}
+
+fn check_interval(d: f64) -> Result<()> {
+    if !(d.is_finite() && d > 0.0) {
+        return Err(Error::system(format!(
+            "output interval {d} must be positive"
+        )));
+    }
+    Ok(())
+}
+
+/// Steps per recorded row of a run on a fixed grid of step `h`: the output interval (every
+/// step if none) as a whole multiple of the step.
+pub(crate) fn steps_per_row(output_interval: Option<f64>, h: f64) -> Result<u64> {
+    let Some(d) = output_interval else {
+        return Ok(1);
+    };
+    check_interval(d)?;
+    let m = d / h;
+    if (m - m.round()).abs() > MULTIPLE_RTOL * m.max(1.0) || m.round() < 1.0 {
+        return Err(Error::system(format!(
+            "output interval {d} is not a whole multiple of the step {h}"
+        )));
+    }
+    Ok(m.round() as u64)
+}
+
+/// An FMU asked to end the run at its `time`; the run ends at the last communication point `t`.
+fn note_termination(stats: &mut Stats, name: &str, time: f64, t: f64) {
+    stats.notes.push(format!(
+        "{name} asked to terminate the simulation at t={time}"
+    ));
+    stats.terminated = Some(format!("{name} at t={time}"));
+    stats.end_time = t;
 }
 
 fn note_step(stats: &mut Stats, h: f64) {

@@ -7,7 +7,7 @@ use std::cell::RefCell;
 use super::integrator::{integrate, PointEnd, Tolerances};
 pub use super::integrator::{LinearAlgebra, SolverChoice};
 use super::system::Plant;
-use crate::algorithm::Stats;
+use crate::algorithm::{check_span, steps_per_row, Stats};
 use crate::error::{Error, Result};
 use crate::sink::Sink;
 use crate::system::{System, VarRef};
@@ -55,30 +55,8 @@ pub fn run(
     sink: &mut dyn Sink,
 ) -> Result<Stats> {
     let (t0, t1, h) = (opts.start_time, opts.stop_time, opts.step);
-    if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
-        return Err(Error::system(format!(
-            "stop time {t1} must be finite and after start time {t0}"
-        )));
-    }
-    if !(h.is_finite() && h > 0.0) {
-        return Err(Error::system(format!("step {h} must be positive")));
-    }
-    let every = match opts.output_interval {
-        None => 1,
-        Some(d) => {
-            let m = d / h;
-            // Intervals are given in decimal: 1e-5 over 1e-6 is 10.000000000000002.
-            if !(d.is_finite() && d > 0.0)
-                || (m - m.round()).abs() > 1e-6 * m.max(1.0)
-                || m.round() < 1.0
-            {
-                return Err(Error::system(format!(
-                    "output interval {d} is not a whole multiple of the step {h}"
-                )));
-            }
-            m.round() as u64
-        }
-    };
+    check_span(t0, t1, h)?;
+    let every = steps_per_row(opts.output_interval, h)?;
     let rtol = tolerance_of(sys, opts.tolerance);
     let mut plant = Plant::new(sys, record)?;
     sink.header(record)?;
