@@ -5,7 +5,8 @@
 use std::path::Path;
 
 use crate::cases::{
-    Case, CaseRun, DemoArgs, Scenario, ScenarioRun, Settings, StepCheck, CHECK_TAIL, SCENARIOS,
+    Case, CaseRun, Coupling, DemoArgs, Scenario, ScenarioRun, Settings, StepCheck, CHECK_TAIL,
+    SCENARIOS,
 };
 use crate::demo_figures;
 use crate::demo_report;
@@ -13,6 +14,7 @@ use crate::metrics::{drop_metrics, peak_force_signals, peak_signals, peak_time, 
 use crate::summary::DropSetup;
 use crate::wiring::{case_record, case_spec, r};
 use aab_master::{CsvSink, Error, Options, Recording, Result, System, Tee, VarRef};
+use aab_rotor::CONTACT_STEP_RIGID;
 
 /// The system of one case with the scenario's and the command line's parameters.
 fn case_system(
@@ -127,6 +129,30 @@ pub(crate) fn run_case(
     })
 }
 
+/// The rotor's contact substep bound for the step check where it does not follow the
+/// communication step: half of `solver.contactStep` where the user set it, else, against a
+/// bearing that predicts nothing (the rigid case, the contract wiring), half of the rotor's
+/// [`CONTACT_STEP_RIGID`]. Halving the step alone would leave those runs' contact substeps
+/// where they were (the rotor halves its base substep down to the bound either way), and the
+/// check would repeat the run instead of measuring its discretisation.
+fn check_contact_step(case: Case, args: &DemoArgs, settings: &Settings) -> Option<f64> {
+    let set = args
+        .sets
+        .iter()
+        .filter_map(|s| VarRef::parse_assignment(s).ok())
+        .filter(|(vr, _)| vr.component == "rotor" && vr.variable == "solver.contactStep")
+        .filter_map(|(_, v)| v.trim().parse::<f64>().ok())
+        .next_back()
+        .filter(|&v| v > 0.0);
+    match set {
+        Some(v) => Some(v / 2.0),
+        None if case == Case::Rigid || settings.coupling != Coupling::InterfaceJacobian => {
+            Some(CONTACT_STEP_RIGID / 2.0)
+        }
+        None => None,
+    }
+}
+
 /// The case again at half the step, up to [`CHECK_TAIL`] past the peak of `main`, recorded
 /// at every step (the rotor's in-step peak is of its last step only).
 fn step_check(
@@ -148,7 +174,12 @@ fn step_check(
         output_interval: step,
         ..settings.clone()
     };
-    let (mut sys, drop) = case_system(scenario, case, args, rotor, bearing, &half)?;
+    let mut args = args.clone();
+    if let Some(bound) = check_contact_step(case, &args, settings) {
+        args.sets
+            .push(format!("rotor.solver.contactStep={bound:?}"));
+    }
+    let (mut sys, drop) = case_system(scenario, case, &args, rotor, bearing, &half)?;
     let mut rec = Recording::default();
     // Only what the peak reads: the master then gets six values from the rotor per step
     // instead of the case's twenty-odd, and none from the bearings.
@@ -262,4 +293,43 @@ pub fn run(args: &DemoArgs, progress: &mut dyn FnMut(String)) -> Result<String> 
         demo_report::COMPARISON_PNG
     ));
     Ok(md)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Cli {
+        #[command(flatten)]
+        demo: DemoArgs,
+    }
+
+    fn bound(case: Case, flags: &[&str]) -> Option<f64> {
+        let args = Cli::parse_from(std::iter::once("demo").chain(flags.iter().copied())).demo;
+        let settings = Settings::of(&SCENARIOS[0], &args);
+        check_contact_step(case, &args, &settings)
+    }
+
+    /// The rigid cases' step check halved the communication step only, and the rotor, which
+    /// halves its base substep down to its 1 µs bound against a bearing that predicts nothing,
+    /// took the same 0.625 µs substeps at 10 µs and at 5 µs: the check repeated the run.
+    #[test]
+    fn rigid_step_check_halves_the_contact_substep_too() {
+        assert_eq!(bound(Case::Rigid, &[]), Some(CONTACT_STEP_RIGID / 2.0));
+        assert_eq!(
+            bound(Case::Passive, &["--coupling", "contract"]),
+            Some(CONTACT_STEP_RIGID / 2.0)
+        );
+        // The interface-Jacobian coupling: the substep follows the step, which the check halves.
+        assert_eq!(bound(Case::Passive, &[]), None);
+        // A bound the user set is halved, whatever the coupling.
+        for case in [Case::Rigid, Case::Pid] {
+            assert_eq!(
+                bound(case, &["--set", "rotor.solver.contactStep=2e-6"]),
+                Some(1e-6)
+            );
+        }
+    }
 }

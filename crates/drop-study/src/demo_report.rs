@@ -112,8 +112,10 @@ fn check_line(sr: &ScenarioRun) -> String {
         })
         .fold(0.0, f64::max);
     format!(
-        " Step check: each case again at half the step ({:?} s), to {:.0} ms past its peak; \
-         the largest change of a peak is {:.1} %.",
+        " Step check: each case again at half the step ({:?} s), to {:.0} ms past its peak \
+         (where the rotor's contact substep does not follow the step, against the rigid \
+         bearings or with the contract wiring, at half its contact substep bound too); the \
+         largest change of a peak is {:.1} %.",
         c.step,
         crate::cases::CHECK_TAIL * 1e3,
         worst * 100.0

@@ -29,6 +29,7 @@ pub mod validity;
 pub use aab_stepping::WorkBound;
 pub use engine::{
     AuxBearingState, RotorAmb, RotorInput, RotorOutput, StepPrediction, StepStats, CHUNK_MAX,
+    CONTACT_STEP_RIGID,
 };
 pub use error::RotorError;
 pub use params::{ParamSpec, RotorParams, G0, PARAMETERS};
