@@ -27,6 +27,17 @@ const GROW_MAX: f64 = 2.0;
 /// The progress bar is updated every this many accepted steps.
 const PROGRESS_EVERY_ADAPTIVE: u32 = 64;
 
+/// Counts an accepted step and redraws the bar every [`PROGRESS_EVERY_ADAPTIVE`] of them
+/// (`done`: the share of the span covered).
+fn show_progress(pb: &ProgressBar, since: &mut u32, done: f64, t: f64, h: f64) {
+    *since += 1;
+    if *since >= PROGRESS_EVERY_ADAPTIVE {
+        *since = 0;
+        pb.set_position((done * PROGRESS_TICKS as f64) as u64);
+        pb.set_message(format!("{t:.6} h={h:.2e}"));
+    }
+}
+
 pub(super) fn run_adaptive(
     coupler: &mut Coupler<'_>,
     opts: &Options,
@@ -157,12 +168,7 @@ pub(super) fn run_adaptive(
             }
             None => sink.row(t, coupler.recorded()?)?,
         }
-        since_pb += 1;
-        if since_pb >= PROGRESS_EVERY_ADAPTIVE {
-            since_pb = 0;
-            pb.set_position(((t - t0) / span * PROGRESS_TICKS as f64) as u64);
-            pb.set_message(format!("{t:.6} h={hh:.2e}"));
-        }
+        show_progress(pb, &mut since_pb, (t - t0) / span, t, hh);
     }
     stats.end_time = t;
     Ok(())
@@ -306,12 +312,7 @@ fn run_ladder(
             }
             _ => sink.row(t, coupler.recorded()?)?,
         }
-        since_pb += 1;
-        if since_pb >= PROGRESS_EVERY_ADAPTIVE {
-            since_pb = 0;
-            pb.set_position(((t - t0) / span * PROGRESS_TICKS as f64) as u64);
-            pb.set_message(format!("{t:.6} h={hh:.2e}"));
-        }
+        show_progress(pb, &mut since_pb, (t - t0) / span, t, hh);
     }
     stats.end_time = t;
     Ok(())
